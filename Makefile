@@ -1,0 +1,29 @@
+# `make run` and `make test` are the two commands; both set up what is missing first.
+BUILD_DIR ?= build
+BUILD_TYPE ?= Release
+JOBS ?= 2
+
+.PHONY: all setup configure build test run bench clean
+
+all: build
+
+setup:
+	@scripts/setup.sh
+
+configure: setup
+	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) >/dev/null
+
+build: configure
+	@cmake --build $(BUILD_DIR) -j$(JOBS)
+
+test: build
+	@cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
+
+run: build
+	@$(BUILD_DIR)/bin/setplay --help
+
+bench: build
+	@scripts/bench.sh
+
+clean:
+	rm -rf $(BUILD_DIR)

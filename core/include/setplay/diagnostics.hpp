@@ -1,0 +1,48 @@
+// Findings of the parser and the validator: values collected in a list, never thrown.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "setplay/model.hpp"
+
+namespace setplay {
+
+enum class Severity : std::uint8_t { error, warning };
+
+struct Diagnostic {
+  Severity severity = Severity::error;
+  std::string code;     // stable, documented in docs/language.md, e.g. "E101"
+  std::string message;  // names the thing: "role `recever` is not declared"
+  Span span;            // where; begin == end marks a position
+  std::string hint;     // optional: "did you mean `receiver`?"
+};
+
+using Diagnostics = std::vector<Diagnostic>;
+
+bool has_errors(const Diagnostics& diagnostics);
+
+// 1-based line and column; columns count characters (UTF-8 code points), not bytes.
+struct LineColumn {
+  std::uint32_t line = 1;
+  std::uint32_t column = 1;
+};
+
+// Turns byte offsets into line:column on demand (the parser stores offsets only).
+class SourceMap {
+ public:
+  explicit SourceMap(std::string_view text);
+  LineColumn locate(std::uint32_t offset) const;
+
+ private:
+  std::string_view text_;
+  std::vector<std::uint32_t> line_starts_;
+};
+
+// "FILE:LINE:COL: error|warning: message [code]" and, when there is one, a hint line.
+std::string format_diagnostic(const Diagnostic& diagnostic, std::string_view file_name,
+                              const SourceMap& source);
+
+}  // namespace setplay

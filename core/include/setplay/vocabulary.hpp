@@ -1,0 +1,109 @@
+// The language's vocabularies, each written once: play modes, action and condition
+// shapes, field profiles with the geometry of every named region and the league's
+// physical constants. Parser, validator, printer, JSON, the preview engine and (through
+// GET /api/profiles) the browser all read these tables; nobody keeps a copy.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "setplay/model.hpp"
+
+namespace setplay {
+
+// ------------------------------------------------------------------------ play modes
+// The rcss coach-language play modes, in the order the 2D simulator lists them.
+std::span<const std::string_view> play_modes();
+bool is_play_mode(std::string_view name);
+
+// ----------------------------------------------------------------------------- shapes
+// The arguments an action or a condition takes, so that each layer handles a kind by
+// looking it up rather than by knowing it.
+enum class ArgumentShape : std::uint8_t {
+  none,             // (hold)
+  region,           // (pos :region R)
+  players,          // (mark :players L)
+  region_or_players,  // (bto :region R | :players L) [:type T]
+  objects_or_region,  // (attentionTo :object O | :region R)
+  integer_value,    // (htype N)
+  y_value,          // (moveToOffSideLine :y D)
+  actions,          // (seq A A ...)
+};
+
+struct ActionShape {
+  ActionKind kind;
+  std::string_view name;
+  ArgumentShape shape;
+  bool takes_type;  // accepts :type normal|fast|slow
+  bool with_ball;   // performed by the ball owner (pass, shot, dribble, ...)
+};
+std::span<const ActionShape> action_shapes();  // every known action, extension excluded
+const ActionShape* find_action(std::string_view name);
+const ActionShape& action_shape(ActionKind kind);
+
+struct ConditionShape {
+  ConditionKind kind;
+  std::string_view name;  // for compare: empty (the subjects are in compare_subjects())
+  std::string_view arguments;  // human summary, e.g. ":players L [:min N] [:max N] :region R"
+};
+std::span<const ConditionShape> condition_shapes();
+const ConditionShape* find_condition(std::string_view name);
+const ConditionShape& condition_shape(ConditionKind kind);
+
+std::span<const std::string_view> compare_subjects();  // time our_goals opp_goals goal_diff
+std::string_view compare_op_text(CompareOp op);       // "<", "<=", "==", "!=", ">=", ">"
+std::optional<CompareOp> parse_compare_op(std::string_view text);
+
+std::span<const std::string_view> pass_types();  // normal fast slow
+std::string_view param_type_name(ParamType type);  // integer decimal region point
+
+// --------------------------------------------------------------------- field profiles
+struct Vec2 {
+  double x = 0, y = 0;
+  bool operator==(const Vec2&) const = default;
+};
+
+// The geometry of a named region: a convex polygon in metres (rectangles have 4
+// corners, slices 3), in the profile's coordinates: x towards the opponent goal.
+struct NamedRegionGeometry {
+  std::string_view name;
+  std::vector<Vec2> polygon;
+  bool outside = false;  // `outside`: the complement of the field
+};
+
+// Names some files use for which another name is the right one (SPlanner's
+// opp_penalty_box is the library's their_penalty_box).
+struct RegionAlias {
+  std::string_view alias;
+  std::string_view canonical;
+};
+
+// A league: field size, named regions, and the physics the preview engine simulates.
+struct FieldProfile {
+  std::string_view name;         // rcss2d, msl
+  std::string_view description;
+  double length = 0, width = 0;  // metres, x in [-length/2, length/2]
+  double goal_width = 0, penalty_area_length = 0, penalty_area_width = 0;
+  double goal_area_length = 0, goal_area_width = 0, center_circle_radius = 0;
+  double cycle_seconds = 0;       // one simulation cycle (waitTime, abortTime count these)
+  double player_speed_max = 0;    // m/s
+  double player_radius = 0;       // m
+  double ball_speed_max = 0;      // m/s
+  double ball_decay = 0;          // speed factor per cycle
+  double ball_radius = 0;         // m
+  double kickable_distance = 0;   // m from the player's centre to the ball's
+  double max_pass_distance = 0;   // m
+  int players_per_team = 11;
+  std::vector<NamedRegionGeometry> named_regions;
+  std::vector<RegionAlias> aliases;
+};
+
+std::span<const FieldProfile> field_profiles();
+const FieldProfile* find_profile(std::string_view name);
+const FieldProfile& default_profile();  // rcss2d
+const NamedRegionGeometry* find_named_region(const FieldProfile& profile, std::string_view name);
+
+}  // namespace setplay
