@@ -1,0 +1,13 @@
+# bench/: Google Benchmark programs, one per *_bench.cpp. Figures, never tests.
+file(GLOB SETPLAY_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(source ${SETPLAY_BENCH_SOURCES})
+  get_filename_component(bench_name ${source} NAME_WE)
+  add_executable(${bench_name} ${source})
+  target_link_libraries(${bench_name} PRIVATE setplay_core benchmark::benchmark)
+  foreach(optional_layer setplay_preview setplay_test_generator)
+    if(TARGET ${optional_layer})
+      target_link_libraries(${bench_name} PRIVATE ${optional_layer})
+    endif()
+  endforeach()
+  target_compile_definitions(${bench_name} PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
+endforeach()

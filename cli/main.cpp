@@ -1,0 +1,50 @@
+// `setplay`: the command-line face of the editor. Each subcommand lives in cmd_*.cpp.
+#include <algorithm>
+#include <iostream>
+#include <memory>
+
+#include "command.hpp"
+
+namespace setplay::cli {
+std::vector<Command>& command_registry() {
+  static std::vector<Command> registry;
+  return registry;
+}
+}  // namespace setplay::cli
+
+int main(int argc, char** argv) {
+  using namespace setplay::cli;
+  CLI::App app{"setplay: check, format, convert, preview and serve RoboCup Setplays", "setplay"};
+  app.set_version_flag("--version", std::string("setplay ") + SETPLAY_VERSION);
+  app.require_subcommand(0, 1);
+  app.fallthrough(false);
+
+  auto& commands = command_registry();
+  std::stable_sort(commands.begin(), commands.end(),
+                   [](const Command& a, const Command& b) { return a.order < b.order; });
+  std::function<int()> run;
+  for (auto& command : commands) {
+    CLI::App* sub = app.add_subcommand(command.name, command.description);
+    sub->set_version_flag("--version", std::string("setplay ") + SETPLAY_VERSION);
+    auto action = std::make_shared<std::function<int()>>(command.define(*sub));
+    sub->callback([action, &run] { run = *action; });
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return exit_usage;
+  }
+  if (!run) {
+    std::cout << app.help();
+    return argc > 1 ? exit_usage : exit_ok;
+  }
+  return run();
+}

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Runs every benchmark program and script, printing their figures (make bench).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+for program in build/bin/*_bench; do
+  [ -x "$program" ] || continue
+  echo "== $program"
+  "$program" --benchmark_counters_tabular=true
+done
+for script in bench/*.sh bench/*.mjs; do
+  [ -f "$script" ] || continue
+  echo "== $script"
+  case "$script" in *.sh) bash "$script" ;; *.mjs) node "$script" ;; esac
+done
