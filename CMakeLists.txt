@@ -28,7 +28,7 @@ enable_testing()
 include(GoogleTest)
 
 # Layers, lowest first; each folder owns its CMakeLists.txt and its tests.
-foreach(layer core preview_sim render server tests cli bench web)
+foreach(layer core preview_sim render setplays server tests cli bench web)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()
