@@ -1,0 +1,110 @@
+// The preview engine's public face: run a setplay in a small simulated world and
+// receive its trace line by line. No Box2D here; the physics stays inside preview_sim/.
+// Semantics, scenario format and trace format: docs/preview.md.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "setplay/model.hpp"
+#include "setplay/vocabulary.hpp"
+
+namespace setplay::preview {
+
+// ----------------------------------------------------------------------------- scenario
+enum class OpponentBehaviour : std::uint8_t { static_, mark_nearest, press_ball, keeper };
+std::string_view behaviour_name(OpponentBehaviour behaviour);  // "static", "mark_nearest", ...
+
+struct ScenarioPlayer {
+  std::uint32_t number = 0;
+  double x = 0, y = 0;  // metres, profile coordinates (x towards the opponent goal)
+};
+
+struct ScenarioOpponent {
+  std::uint32_t number = 0;
+  double x = 0, y = 0;
+  OpponentBehaviour behaviour = OpponentBehaviour::static_;
+};
+
+// A value for a setplay parameter: (integer|decimal) number, (ptVar) point, (regVar) region.
+struct ParameterValue {
+  enum class Kind : std::uint8_t { number, point, region } kind = Kind::number;
+  double number = 0;
+  Vec2 point;
+  std::optional<Region> region;  // for Kind::region, in the model's own form
+};
+
+struct KickNoise {
+  double direction_deg_stddev = 0;   // Gaussian error added to every kick's direction
+  double speed_fraction_stddev = 0;  // Gaussian relative error of every kick's speed
+};
+
+struct Scenario {
+  std::string profile = "rcss2d";  // a field profile name (vocabulary.hpp)
+  std::string play_mode;           // initial play mode; empty: play_on
+  Vec2 ball;
+  std::vector<ScenarioPlayer> our_players;
+  std::vector<ScenarioOpponent> opponents;
+  std::uint64_t seed = 1;
+  KickNoise noise;
+  std::uint32_t time_limit = 600;  // cycles of the profile; the run ends as timeout after it
+  int our_goals = 0, opp_goals = 0;  // the score at the start (for goal_diff conditions)
+  std::map<std::string, ParameterValue> parameters;  // by parameter name
+};
+
+// Strict: an unknown field, a wrong type or a bad value fails, and `error` names the
+// field ("opponents[1].behaviour: expected one of static, mark_nearest, press_ball, keeper").
+// Fields left out keep the defaults above.
+bool parse_scenario(std::string_view json_text, Scenario& out, std::string& error);
+std::string scenario_to_json(const Scenario& scenario);  // parse_scenario reads it back
+
+// Our players at the step-0 positions, the ball at the lead player, the play mode that
+// step 0's condition asks for, no opponents.
+Scenario default_scenario(const Setplay& setplay, const FieldProfile& profile);
+
+// ----------------------------------------------------------------------------- running
+enum class Assignment : std::uint8_t {
+  optimal,  // minimum total distance of roles to step-0 positions (Hungarian method)
+  greedy    // CAMBADA: roles in priority order, each takes the closest free player
+};
+
+struct PreviewOptions {
+  std::string profile_override;        // non-empty: replaces Scenario::profile
+  std::optional<std::uint64_t> seed;   // replaces Scenario::seed
+  Assignment assignment = Assignment::optimal;
+  std::optional<std::uint32_t> time_limit;  // replaces Scenario::time_limit
+  bool frames = true;                  // false: events and summary only (faster)
+};
+
+enum class Outcome : std::uint8_t {
+  finished,  // a `finish` transition fired
+  aborted,   // abortCond, an abortTime, an `abort` transition, or the sink stopped the run
+  timeout,   // the time limit passed first
+  error      // the setplay or scenario cannot be run (no steps, unknown profile, ...)
+};
+std::string_view outcome_name(Outcome outcome);  // "finished", "aborted", "timeout", "error"
+
+struct PreviewSummary {
+  Outcome outcome = Outcome::error;
+  std::string reason;                     // why it ended, for people
+  std::uint32_t cycles = 0;               // cycles simulated
+  std::vector<std::uint32_t> steps_visited;  // step ids in the order they were entered
+  std::vector<std::pair<std::string, std::uint32_t>> roles;  // role -> our player number
+  std::vector<std::string> messages;      // team messages, e.g. "S0 10 7 11", "0 1", "1 -1"
+  bool stopped_by_sink = false;           // the sink returned false
+};
+
+// Each trace line (one JSON object, no newline) goes to `sink` as soon as it is made;
+// a sink returning false stops the run (the summary line is then not sent).
+using TraceSink = std::function<bool(const std::string& json_line)>;
+
+PreviewSummary run_preview(const Setplay& setplay, const Scenario& scenario,
+                           const PreviewOptions& options, const TraceSink& sink);
+
+}  // namespace setplay::preview
