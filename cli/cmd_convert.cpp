@@ -1,0 +1,90 @@
+// setplay convert --to json|setplay FILE: between the text form and the JSON form.
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "io.hpp"
+#include "setplay/json.hpp"
+#include "source_file.hpp"
+
+namespace setplay::cli {
+namespace {
+
+struct ConvertOptions {
+  std::string file;
+  std::string to;
+  std::string from = "auto";
+  std::string output;
+};
+
+// JSON input is recognised by its first non-blank character.
+bool looks_like_json(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t\r\n");
+  return first != std::string::npos && (text[first] == '{' || text[first] == '[');
+}
+
+bool read_document(const ConvertOptions& options, Document& document) {
+  std::string error;
+  auto text = read_input(options.file, error);
+  if (!text) {
+    std::cerr << "setplay: " << error << '\n';
+    return false;
+  }
+  const std::string name = display_name(options.file);
+  const bool json_input = options.from == "json" || (options.from == "auto" && looks_like_json(*text));
+  if (!json_input) {
+    ParseResult parsed = parse(*text);
+    if (has_errors(parsed.diagnostics)) {
+      print_diagnostics(std::cerr, name, *text, parsed.diagnostics);
+      return false;
+    }
+    document = std::move(parsed.document);
+    return true;
+  }
+  const auto json = nlohmann::json::parse(*text, nullptr, /*allow_exceptions=*/false);
+  if (json.is_discarded()) {
+    std::cerr << name << ": error: not valid JSON\n";
+    return false;
+  }
+  JsonDecodeError decode_error;
+  if (!from_json(json, document, decode_error)) {
+    std::cerr << name << ": error: " << decode_error.path << ": " << decode_error.message << '\n';
+    return false;
+  }
+  return true;
+}
+
+int run_convert(const ConvertOptions& options) {
+  Document document;
+  if (!read_document(options, document)) return exit_findings;
+  const std::string result = options.to == "json" ? to_json(document).dump(2) + "\n" : print(document);
+  if (options.output.empty() || options.output == "-") {
+    std::cout << result;
+    return exit_ok;
+  }
+  std::string error;
+  if (!write_file_atomically(options.output, result, error)) {
+    std::cerr << "setplay convert: " << error << '\n';
+    return exit_findings;
+  }
+  return exit_ok;
+}
+
+const CommandRegistration registration{{
+    "convert", "convert between the setplay text form and its JSON form", 30,
+    [](CLI::App& app) {
+      auto options = std::make_shared<ConvertOptions>();
+      app.add_option("--to", options->to, "target form")
+          ->required()
+          ->check(CLI::IsMember({"json", "setplay"}));
+      app.add_option("--from", options->from, "source form (auto: JSON if it starts with '{')")
+          ->check(CLI::IsMember({"auto", "json", "setplay"}))
+          ->capture_default_str();
+      app.add_option("-o,--output", options->output, "write here instead of stdout (atomically)");
+      app.add_option("file", options->file, "input file ('-' reads stdin)")->required();
+      app.footer("Exit status: 0 success, 1 invalid input, 2 usage.");
+      return [options] { return run_convert(*options); };
+    }}};
+
+}  // namespace
+}  // namespace setplay::cli

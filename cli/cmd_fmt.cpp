@@ -1,0 +1,73 @@
+// setplay fmt FILE...: print in the canonical form; -w rewrites, --check only tells.
+#include <algorithm>
+#include <iostream>
+
+#include "command.hpp"
+#include "io.hpp"
+#include "source_file.hpp"
+
+namespace setplay::cli {
+namespace {
+
+struct FormatOptions {
+  std::vector<std::string> files;
+  bool write = false;
+  bool check = false;
+  bool strict = false;
+};
+
+int run_format(const FormatOptions& options) {
+  if (options.write && options.check) {
+    std::cerr << "setplay fmt: -w and --check exclude each other\n";
+    return exit_usage;
+  }
+  if (options.write && std::find(options.files.begin(), options.files.end(), "-") != options.files.end()) {
+    std::cerr << "setplay fmt: -w cannot rewrite stdin\n";
+    return exit_usage;
+  }
+  int status = exit_ok;
+  for (const auto& path : options.files) {
+    auto file = load_source(path, std::cerr);
+    if (!file) {
+      status = exit_findings;
+      continue;
+    }
+    if (has_errors(file->parsed.diagnostics)) {
+      // A file that does not parse is never rewritten: formatting it would lose text.
+      print_diagnostics(std::cerr, file->name, file->text, file->parsed.diagnostics);
+      status = exit_findings;
+      continue;
+    }
+    const std::string formatted = print(file->parsed.document, {.keep_comments = !options.strict});
+    if (options.check) {
+      if (formatted != file->text) {
+        std::cerr << file->name << ": not in canonical form\n";
+        status = exit_findings;
+      }
+    } else if (options.write) {
+      std::string error;
+      if (formatted != file->text && !write_file_atomically(path, formatted, error)) {
+        std::cerr << "setplay fmt: " << error << '\n';
+        status = exit_findings;
+      }
+    } else {
+      std::cout << formatted;
+    }
+  }
+  return status;
+}
+
+const CommandRegistration registration{{
+    "fmt", "print setplay files in the canonical form the FC Portugal library loads", 20,
+    [](CLI::App& app) {
+      auto options = std::make_shared<FormatOptions>();
+      app.add_option("files", options->files, "setplay files ('-' reads stdin)")->required();
+      app.add_flag("-w,--write", options->write, "rewrite the files in place (atomically)");
+      app.add_flag("--check", options->check, "exit 1 when a file is not in canonical form");
+      app.add_flag("--strict", options->strict, "drop ';' comments, which the old library cannot read");
+      app.footer("Exit status: 0 success, 1 parse errors or (with --check) unformatted files, 2 usage.");
+      return [options] { return run_format(*options); };
+    }}};
+
+}  // namespace
+}  // namespace setplay::cli

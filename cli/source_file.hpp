@@ -1,0 +1,31 @@
+// A setplay file as the subcommands see it: its name, its text, what parsing found.
+#pragma once
+
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "setplay/setplay.hpp"
+
+namespace setplay::cli {
+
+struct SourceFile {
+  std::string name;  // as diagnostics show it
+  std::string text;
+  ParseResult parsed;
+};
+
+// Reads and parses `path` ("-" for stdin). On a read failure prints why and returns nullopt.
+std::optional<SourceFile> load_source(const std::string& path, std::ostream& errors);
+
+// Prints each diagnostic as FILE:LINE:COL: severity: message [code], in source order.
+void print_diagnostics(std::ostream& out, const std::string& name, const std::string& text,
+                       Diagnostics diagnostics);
+
+// Adds `--profile` limited to the names in core's profile table.
+CLI::Option* add_profile_option(CLI::App& app, std::string& profile);
+
+}  // namespace setplay::cli

@@ -1,0 +1,194 @@
+// The `setplay` command tested as a process: exit codes, stdout, stderr, files.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+void spit(const fs::path& path, const std::string& content) {
+  std::ofstream(path, std::ios::binary) << content;
+}
+
+std::string quote(const std::string& word) {
+  std::string quoted = "'";
+  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("setplay_cli_test_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    for (const auto& entry : fs::directory_iterator(fixtures())) fs::copy(entry.path(), dir_ / entry.path().filename());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static fs::path fixtures() { return fs::path(SETPLAY_SOURCE_DIR) / "cli" / "tests" / "fixtures"; }
+  fs::path file(const std::string& name) const { return dir_ / name; }
+
+  // Runs `setplay ARGS` in the temp folder, with `input` on stdin.
+  Outcome run(const std::vector<std::string>& args, const std::string& input = "") const {
+    spit(dir_ / "stdin.txt", input);
+    std::string command = "cd " + quote(dir_.string()) + " && " + quote(SETPLAY_BIN);
+    for (const auto& arg : args) command += " " + quote(arg);
+    command += " <stdin.txt >stdout.txt 2>stderr.txt";
+    const int status = std::system(command.c_str());
+    Outcome outcome;
+    outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    outcome.out = slurp(dir_ / "stdout.txt");
+    outcome.err = slurp(dir_ / "stderr.txt");
+    return outcome;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, HelpAndVersionOnEveryCommand) {
+  for (const std::vector<std::string> args :
+       {std::vector<std::string>{"--help"}, {"check", "--help"}, {"fmt", "--help"}, {"convert", "--help"}}) {
+    const Outcome outcome = run(args);
+    EXPECT_EQ(outcome.exit_code, 0) << args[0];
+    EXPECT_NE(outcome.out.find("Usage"), std::string::npos) << outcome.out;
+  }
+  const Outcome version = run({"--version"});
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_NE(version.out.find("setplay "), std::string::npos);
+  EXPECT_EQ(run({"check", "--version"}).exit_code, 0);
+}
+
+TEST_F(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(run({"no-such-command"}).exit_code, 2);
+  EXPECT_EQ(run({"check"}).exit_code, 2);
+  EXPECT_EQ(run({"check", "--profile", "nowhere", "x.setplay"}).exit_code, 2);
+  EXPECT_EQ(run({"check", "--format", "yaml", "x.setplay"}).exit_code, 2);
+  EXPECT_EQ(run({"fmt", "-w", "-"}).exit_code, 2);
+  EXPECT_EQ(run({"fmt", "-w", "--check", "thesis_corner_fig47.setplay"}).exit_code, 2);
+  EXPECT_EQ(run({"convert", "thesis_corner_fig47.setplay"}).exit_code, 2);  // --to missing
+  EXPECT_EQ(run({"convert", "--to", "xml", "thesis_corner_fig47.setplay"}).exit_code, 2);
+}
+
+TEST_F(Cli, CheckThesisCornerHasNoErrors) {
+  const Outcome outcome = run({"check", "thesis_corner_fig47.setplay"});
+  EXPECT_EQ(outcome.exit_code, 0) << outcome.out << outcome.err;
+  EXPECT_EQ(outcome.out.find("error:"), std::string::npos) << outcome.out;
+}
+
+TEST_F(Cli, CheckReportsAnUndeclaredRoleWithItsPlace) {
+  const Outcome outcome = run({"check", "undeclared_role.setplay"});
+  EXPECT_EQ(outcome.exit_code, 1);
+  const std::regex expected(R"(undeclared_role\.setplay:7:59: error: [^\n]*recever[^\n]* \[E\d+\])");
+  EXPECT_TRUE(std::regex_search(outcome.out, expected)) << outcome.out;
+  EXPECT_NE(outcome.out.find("receiver"), std::string::npos) << "a did-you-mean hint: " << outcome.out;
+}
+
+TEST_F(Cli, CheckReportsEverySyntaxError) {
+  const Outcome outcome = run({"check", "syntax_errors.setplay"});
+  EXPECT_EQ(outcome.exit_code, 1);
+  EXPECT_TRUE(std::regex_search(outcome.out, std::regex(R"(syntax_errors\.setplay:4:25: error: .*\[E\d+\])")))
+      << outcome.out;
+  EXPECT_TRUE(std::regex_search(outcome.out, std::regex(R"(syntax_errors\.setplay:8:\d+: error: .*\[E\d+\])")))
+      << outcome.out;
+}
+
+TEST_F(Cli, CheckReadsStdin) {
+  const Outcome outcome = run({"check", "-"}, slurp(file("undeclared_role.setplay")));
+  EXPECT_EQ(outcome.exit_code, 1);
+  EXPECT_NE(outcome.out.find("<stdin>:7:59: error:"), std::string::npos) << outcome.out;
+}
+
+TEST_F(Cli, CheckJsonFormatCountsFindings) {
+  const Outcome outcome = run({"check", "--format", "json", "undeclared_role.setplay", "thesis_corner_fig47.setplay"});
+  EXPECT_EQ(outcome.exit_code, 1);
+  EXPECT_NE(outcome.out.find("\"files\""), std::string::npos);
+  EXPECT_TRUE(std::regex_search(outcome.out, std::regex(R"("errors": [1-9])"))) << outcome.out;
+  EXPECT_TRUE(std::regex_search(outcome.out, std::regex(R"("line": 7)"))) << outcome.out;
+  EXPECT_TRUE(std::regex_search(outcome.out, std::regex(R"("column": 59)"))) << outcome.out;
+}
+
+TEST_F(Cli, CheckOfAMissingFileFailsWithItsName) {
+  const Outcome outcome = run({"check", "absent.setplay"});
+  EXPECT_EQ(outcome.exit_code, 1);
+  EXPECT_NE(outcome.err.find("absent.setplay"), std::string::npos) << outcome.err;
+}
+
+TEST_F(Cli, FmtPrintsTheCanonicalFormAndIsIdempotent) {
+  const Outcome first = run({"fmt", "thesis_corner_fig47.setplay"});
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_NE(first.out.find(":directives (list"), std::string::npos);
+  EXPECT_NE(first.out.find(":invertible false"), std::string::npos);
+  spit(file("once.setplay"), first.out);
+  EXPECT_EQ(run({"fmt", "once.setplay"}).out, first.out);
+  EXPECT_EQ(run({"fmt", "--check", "once.setplay"}).exit_code, 0);
+  const Outcome unformatted = run({"fmt", "--check", "thesis_corner_fig47.setplay"});
+  EXPECT_EQ(unformatted.exit_code, 1);
+  EXPECT_NE(unformatted.err.find("thesis_corner_fig47.setplay"), std::string::npos);
+}
+
+TEST_F(Cli, FmtWriteRewritesInPlace) {
+  const std::string canonical = run({"fmt", "thesis_corner_fig47.setplay"}).out;
+  const Outcome outcome = run({"fmt", "-w", "thesis_corner_fig47.setplay"});
+  EXPECT_EQ(outcome.exit_code, 0) << outcome.err;
+  EXPECT_EQ(slurp(file("thesis_corner_fig47.setplay")), canonical);
+  for (const auto& entry : fs::directory_iterator(dir_))
+    EXPECT_NE(entry.path().filename().string().rfind(".thesis", 0), 0u) << "temp file left: " << entry.path();
+}
+
+TEST_F(Cli, FmtNeverRewritesAFileThatDoesNotParse) {
+  const std::string before = slurp(file("syntax_errors.setplay"));
+  const Outcome outcome = run({"fmt", "-w", "syntax_errors.setplay"});
+  EXPECT_EQ(outcome.exit_code, 1);
+  EXPECT_NE(outcome.err.find("syntax_errors.setplay:4:25: error:"), std::string::npos) << outcome.err;
+  EXPECT_EQ(slurp(file("syntax_errors.setplay")), before);
+}
+
+TEST_F(Cli, ConvertRoundTripsThroughJson) {
+  const Outcome json = run({"convert", "--to", "json", "thesis_corner_fig47.setplay"});
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  EXPECT_NE(json.out.find("\"setplays\""), std::string::npos);
+  spit(file("corner.json"), json.out);
+  const Outcome back = run({"convert", "--to", "setplay", "corner.json"});
+  ASSERT_EQ(back.exit_code, 0) << back.err;
+  EXPECT_EQ(back.out, run({"fmt", "thesis_corner_fig47.setplay"}).out);
+  const Outcome from_stdin = run({"convert", "--to", "setplay", "-"}, json.out);
+  EXPECT_EQ(from_stdin.out, back.out);
+}
+
+TEST_F(Cli, ConvertNamesTheBadJsonField) {
+  spit(file("bad.json"), R"({"setplays": [{"name": "x", "steps": [{"id": "zero"}]}]})");
+  const Outcome outcome = run({"convert", "--to", "setplay", "bad.json"});
+  EXPECT_EQ(outcome.exit_code, 1);
+  EXPECT_NE(outcome.err.find("/setplays/0/steps/0/id"), std::string::npos) << outcome.err;
+  spit(file("broken.json"), "{\"setplays\": [");
+  EXPECT_EQ(run({"convert", "--to", "setplay", "broken.json"}).exit_code, 1);
+}
+
+TEST_F(Cli, ConvertWritesAnOutputFile) {
+  const Outcome outcome = run({"convert", "--to", "json", "-o", "out.json", "thesis_corner_fig47.setplay"});
+  EXPECT_EQ(outcome.exit_code, 0) << outcome.err;
+  EXPECT_NE(slurp(file("out.json")).find("simpleCorner"), std::string::npos);
+}
+
+}  // namespace
