@@ -1,0 +1,387 @@
+// The tables behind vocabulary.hpp. Each vocabulary is written once, here; the region
+// geometry of a profile is computed from its own dimensions so that rcss2d and msl
+// never drift apart. docs/profiles.md describes every region and the convention.
+#include "setplay/vocabulary.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace setplay {
+
+// ------------------------------------------------------------------------ play modes
+namespace {
+
+constexpr std::array<std::string_view, 31> kPlayModes = {
+    "bko",           "time_over",     "play_on",       "ko_our",        "ko_our_after",
+    "ko_opp",        "ko_opp_after",  "ki_our",        "ki_our_after",  "ki_opp",
+    "ki_opp_after",  "fk_our",        "fk_our_after",  "fk_opp",        "fk_opp_after",
+    "ifk_our",       "ifk_our_after", "ifk_opp",       "ifk_opp_after", "ck_our",
+    "ck_our_after",  "ck_opp",        "ck_opp_after",  "gk_our",        "gk_our_after",
+    "gk_opp",        "gk_opp_after",  "gc_our",        "gc_opp",        "ag_our",
+    "ag_opp",
+};
+
+}  // namespace
+
+std::span<const std::string_view> play_modes() { return kPlayModes; }
+
+bool is_play_mode(std::string_view name) {
+  const auto modes = play_modes();
+  return std::find(modes.begin(), modes.end(), name) != modes.end();
+}
+
+// ----------------------------------------------------------------------------- shapes
+namespace {
+
+using AS = ArgumentShape;
+constexpr std::array<ActionShape, 18> kActionShapes = {{
+    {ActionKind::pos, "pos", AS::region, false, false},
+    {ActionKind::bto, "bto", AS::region_or_players, true, true},
+    {ActionKind::mark, "mark", AS::players, false, false},
+    {ActionKind::markl, "markl", AS::region_or_players, false, false},
+    {ActionKind::markGoal, "markGoal", AS::none, false, false},
+    {ActionKind::oline, "oline", AS::region, false, false},
+    {ActionKind::clear, "clear", AS::region, false, true},
+    {ActionKind::hold, "hold", AS::none, false, true},
+    {ActionKind::dribble, "dribble", AS::region, false, true},
+    {ActionKind::shoot, "shoot", AS::none, false, true},
+    {ActionKind::tackle, "tackle", AS::players, false, false},
+    {ActionKind::intercept, "intercept", AS::none, false, false},
+    {ActionKind::receiveBall, "receiveBall", AS::none, false, false},
+    {ActionKind::stop, "stop", AS::none, false, false},
+    {ActionKind::attentionTo, "attentionTo", AS::objects_or_region, false, false},
+    {ActionKind::htype, "htype", AS::integer_value, false, false},
+    {ActionKind::seq, "seq", AS::actions, false, false},
+    {ActionKind::moveToOffSideLine, "moveToOffSideLine", AS::y_value, false, false},
+}};
+
+// An extension's shape depends on what was written; callers look at the node itself.
+constexpr ActionShape kExtensionAction = {ActionKind::extension, "", AS::none, true, false};
+
+constexpr std::array<ConditionShape, 14> kConditionShapes = {{
+    {ConditionKind::true_, "true", ""},
+    {ConditionKind::false_, "false", ""},
+    {ConditionKind::ppos, "ppos", ":players L [:min N] [:max N] :region R"},
+    {ConditionKind::bpos, "bpos", ":region R"},
+    {ConditionKind::bowner, "bowner", ":players L"},
+    {ConditionKind::playm, "playm", "PLAY_MODE"},
+    {ConditionKind::canShoot, "canShoot", ":players L"},
+    {ConditionKind::canPassPl, "canPassPl", ":from L :to L"},
+    {ConditionKind::canPassReg, "canPassReg", ":from L :to R"},
+    {ConditionKind::and_, "and", "C C ..."},
+    {ConditionKind::or_, "or", "C C ..."},
+    {ConditionKind::not_, "not", "C"},
+    {ConditionKind::compare, "", "SUBJECT OP N, SUBJECT one of time our_goals opp_goals goal_diff"},
+    {ConditionKind::nearOffsideLine, "nearOffsideLine", ":players L"},
+}};
+
+constexpr ConditionShape kExtensionCondition = {ConditionKind::extension, "",
+                                                "[:players L] [:region R] [:type T]"};
+
+constexpr std::array<std::string_view, 4> kCompareSubjects = {"time", "our_goals", "opp_goals",
+                                                             "goal_diff"};
+constexpr std::array<std::string_view, 6> kCompareOps = {"<", "<=", "==", "!=", ">=", ">"};
+constexpr std::array<std::string_view, 3> kPassTypes = {"normal", "fast", "slow"};
+
+}  // namespace
+
+std::span<const ActionShape> action_shapes() { return kActionShapes; }
+
+const ActionShape* find_action(std::string_view name) {
+  for (const ActionShape& shape : kActionShapes)
+    if (shape.name == name) return &shape;
+  return nullptr;
+}
+
+const ActionShape& action_shape(ActionKind kind) {
+  for (const ActionShape& shape : kActionShapes)
+    if (shape.kind == kind) return shape;
+  return kExtensionAction;
+}
+
+std::span<const ConditionShape> condition_shapes() { return kConditionShapes; }
+
+const ConditionShape* find_condition(std::string_view name) {
+  if (name.empty()) return nullptr;
+  for (const ConditionShape& shape : kConditionShapes)
+    if (shape.name == name) return &shape;
+  // A comparison's head is its subject: `(time > 100)`.
+  if (std::find(kCompareSubjects.begin(), kCompareSubjects.end(), name) != kCompareSubjects.end())
+    return &condition_shape(ConditionKind::compare);
+  return nullptr;
+}
+
+const ConditionShape& condition_shape(ConditionKind kind) {
+  for (const ConditionShape& shape : kConditionShapes)
+    if (shape.kind == kind) return shape;
+  return kExtensionCondition;
+}
+
+std::span<const std::string_view> compare_subjects() { return kCompareSubjects; }
+
+std::string_view compare_op_text(CompareOp op) {
+  return kCompareOps[static_cast<std::size_t>(op)];
+}
+
+std::optional<CompareOp> parse_compare_op(std::string_view text) {
+  for (std::size_t i = 0; i < kCompareOps.size(); ++i)
+    if (kCompareOps[i] == text) return static_cast<CompareOp>(i);
+  return std::nullopt;
+}
+
+std::span<const std::string_view> pass_types() { return kPassTypes; }
+
+std::string_view param_type_name(ParamType type) {
+  switch (type) {
+    case ParamType::integer: return "integer";
+    case ParamType::decimal: return "decimal";
+    case ParamType::region: return "region";
+    case ParamType::point: return "point";
+  }
+  return "integer";
+}
+
+// --------------------------------------------------------------------- field profiles
+namespace {
+
+// Kick-ins and corners are taken on or just outside the lines: the outer bands and
+// halves reach this far beyond the field.
+constexpr double kOuterMargin = 1.0;
+
+// Counter-clockwise in the (x, y) plane; rectangles start at their minimum corner.
+std::vector<Vec2> rectangle(double x0, double y0, double x1, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+std::vector<Vec2> counter_clockwise(std::vector<Vec2> polygon) {
+  double twice_area = 0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Vec2& a = polygon[i];
+    const Vec2& b = polygon[(i + 1) % polygon.size()];
+    twice_area += a.x * b.y - b.x * a.y;
+  }
+  if (twice_area < 0) std::reverse(polygon.begin(), polygon.end());
+  return polygon;
+}
+
+// Names are string_views into the profile's own storage of composed names, because the
+// thesis names are built from parts (our_ + leftwing + _back).
+struct RegionBuilder {
+  std::vector<NamedRegionGeometry>& regions;
+  std::vector<std::string>& names;  // stable storage: reserved up front
+
+  void add(std::string name, std::vector<Vec2> polygon, bool outside = false) {
+    names.push_back(std::move(name));
+    regions.push_back({names.back(), counter_clockwise(std::move(polygon)), outside});
+  }
+};
+
+// The composed names must outlive the profiles; one store per profile, never resized
+// after it has been filled (reserve covers every region).
+struct ProfileStorage {
+  std::vector<std::string> names;
+};
+
+FieldProfile make_profile(std::string_view name, std::string_view description, double length,
+                          double width, double goal_width, double penalty_length,
+                          double penalty_width, double goal_area_length, double goal_area_width,
+                          double centre_circle, ProfileStorage& storage) {
+  FieldProfile p;
+  p.name = name;
+  p.description = description;
+  p.length = length;
+  p.width = width;
+  p.goal_width = goal_width;
+  p.penalty_area_length = penalty_length;
+  p.penalty_area_width = penalty_width;
+  p.goal_area_length = goal_area_length;
+  p.goal_area_width = goal_area_width;
+  p.center_circle_radius = centre_circle;
+
+  storage.names.reserve(256);
+  RegionBuilder b{p.named_regions, storage.names};
+  const double hl = length / 2, hw = width / 2, m = kOuterMargin;
+
+  // --- shared by both vocabularies
+  b.add("field", rectangle(-hl, -hw, hl, hw));
+  b.add("outside", rectangle(-hl, -hw, hl, hw), /*outside=*/true);
+  b.add("our_middle_field", rectangle(-hl, -hw, 0, hw));
+  b.add("their_middle_field", rectangle(0, -hw, hl, hw));
+  b.add("our_penalty_box", rectangle(-hl, -penalty_width / 2, -hl + penalty_length, penalty_width / 2));
+  b.add("their_penalty_box", rectangle(hl - penalty_length, -penalty_width / 2, hl, penalty_width / 2));
+
+  // --- the library's (agent2d) geometry
+  b.add("left", rectangle(-hl - m, -hw - m, hl + m, 0));
+  b.add("right", rectangle(-hl - m, 0, hl + m, hw + m));
+  {
+    const std::array<std::string_view, 6> y_bands = {"far_left",     "mid_left",  "centre_left",
+                                                     "centre_right", "mid_right", "far_right"};
+    for (int i = 0; i < 6; ++i) {
+      double y0 = -hw + width * i / 6, y1 = -hw + width * (i + 1) / 6;
+      if (i == 0) y0 -= m;
+      if (i == 5) y1 += m;
+      b.add(std::string(y_bands[i]), rectangle(-hl, y0, hl, y1));
+    }
+    // our_middle/their_middle are these bands; the thesis' middle lanes are named
+    // only in their composed forms (our_middle_back ...), see docs/profiles.md.
+    const std::array<std::string_view, 6> x_bands = {"our_back",    "our_middle",   "our_front",
+                                                     "their_front", "their_middle", "their_back"};
+    for (int i = 0; i < 6; ++i)
+      b.add(std::string(x_bands[i]),
+            rectangle(-hl + length * i / 6, -hw, -hl + length * (i + 1) / 6, hw));
+  }
+  {
+    // Nine 10-degree slices each side, from their goal's centre out to a third of the
+    // field length; sl_1/sr_1 lie along the goal line, sl_9/sr_9 along the x axis.
+    const Vec2 apex{hl, 0};
+    const double radius = length / 3;
+    const auto ray = [&](double degrees) {
+      const double a = degrees * std::numbers::pi / 180;
+      return Vec2{apex.x + radius * std::cos(a), apex.y + radius * std::sin(a)};
+    };
+    for (int k = 1; k <= 9; ++k)
+      b.add("sl_" + std::to_string(k), {apex, ray(-90.0 - 10 * (k - 1)), ray(-90.0 - 10 * k)});
+    for (int k = 9; k >= 1; --k)
+      b.add("sr_" + std::to_string(k), {apex, ray(90.0 + 10 * (k - 1)), ray(90.0 + 10 * k)});
+  }
+
+  // --- the thesis BNF names. Lanes across y: a wing is outside the penalty area's
+  // width, the middle lane within it. Depth bands in a half: back (nearest that side's
+  // own goal line), middle, front (nearest the halfway line), as the agent2d x-bands.
+  {
+    const double lane = penalty_width / 2;
+    struct Lane {
+      std::string_view name;
+      double y0, y1;
+    };
+    const std::array<Lane, 3> lanes = {{{"leftwing", -hw, -lane},
+                                        {"middle", -lane, lane},
+                                        {"rightwing", lane, hw}}};
+    struct Side {
+      std::string_view prefix;
+      double sign;  // -1: our half (x < 0), +1: their half
+    };
+    const std::array<Side, 2> sides = {{{"our_", -1}, {"their_", 1}}};
+    const double third = hl / 3;  // depth of a back/middle/front band in a half
+    for (const Side& side : sides) {
+      // x extent of depth band d (0 back, 1 middle, 2 front) in this half
+      const auto depth = [&](int d) {
+        const double near_goal = side.sign * (hl - third * d);
+        const double towards_centre = side.sign * (hl - third * (d + 1));
+        return std::pair{std::min(near_goal, towards_centre), std::max(near_goal, towards_centre)};
+      };
+      const double half_x0 = side.sign < 0 ? -hl : 0, half_x1 = side.sign < 0 ? 0 : hl;
+      for (const Lane& l : lanes) {
+        if (l.name != "middle")  // our_middle is the agent2d x-band (added above)
+          b.add(std::string(side.prefix) + std::string(l.name),
+                rectangle(half_x0, l.y0, half_x1, l.y1));
+        const std::array<std::string_view, 3> depth_names = {"_back", "_middle", "_front"};
+        for (int d = 0; d < 3; ++d) {
+          if (l.name == "middle" && d == 1) continue;  // no our_middle_middle in the BNF
+          const auto [x0, x1] = depth(d);
+          b.add(std::string(side.prefix) + std::string(l.name) + std::string(depth_names[d]),
+                rectangle(x0, l.y0, x1, l.y1));
+        }
+      }
+      // The middle lane's back and front bands split at y = 0 into left and right.
+      for (int d : {0, 2}) {
+        const auto [x0, x1] = depth(d);
+        const std::string base =
+            std::string(side.prefix) + (d == 0 ? "middle_back" : "middle_front");
+        b.add(base + "_left", rectangle(x0, -lane, x1, 0));
+        b.add(base + "_right", rectangle(x0, 0, x1, lane));
+      }
+      // The penalty box across y: left and right of the goal area, and the goal
+      // area's width in between; the goal area itself; three target strips in the
+      // goal mouth, one goal-line-deep strip each.
+      const double line = side.sign * hl;
+      const double box_inner = side.sign * (hl - penalty_length);
+      const double goal_area_inner = side.sign * (hl - goal_area_length);
+      const double strip_inner = side.sign * (hl - std::min(1.0, goal_area_length / 4));
+      const double ga = goal_area_width / 2, pa = penalty_width / 2, g = goal_width / 2;
+      const auto span_x = [&](double a, double c) { return std::pair{std::min(a, c), std::max(a, c)}; };
+      const auto [bx0, bx1] = span_x(line, box_inner);
+      b.add(std::string(side.prefix) + "left_box", rectangle(bx0, -pa, bx1, -ga));
+      b.add(std::string(side.prefix) + "center_box", rectangle(bx0, -ga, bx1, ga));
+      b.add(std::string(side.prefix) + "right_box", rectangle(bx0, ga, bx1, pa));
+      const auto [gx0, gx1] = span_x(line, goal_area_inner);
+      b.add(std::string(side.prefix) + "goalie_area", rectangle(gx0, -ga, gx1, ga));
+      const auto [sx0, sx1] = span_x(line, strip_inner);
+      b.add(std::string(side.prefix) + "goal_left", rectangle(sx0, -g, sx1, -g / 3));
+      b.add(std::string(side.prefix) + "goal_center", rectangle(sx0, -g / 3, sx1, g / 3));
+      b.add(std::string(side.prefix) + "goal_right", rectangle(sx0, g / 3, sx1, g));
+    }
+  }
+  b.add("defensive_third", rectangle(-hl, -hw, -hl / 3, hw));
+  b.add("middle_third", rectangle(-hl / 3, -hw, hl / 3, hw));
+  b.add("attacking_third", rectangle(hl / 3, -hw, hl, hw));
+
+  p.aliases = {{"opp_penalty_box", "their_penalty_box"},
+               {"our_goal_box", "our_goalie_area"},
+               {"opp_goal_box", "their_goalie_area"}};
+  return p;
+}
+
+std::vector<FieldProfile> build_profiles() {
+  static ProfileStorage rcss_storage, msl_storage;
+  std::vector<FieldProfile> profiles;
+
+  FieldProfile rcss = make_profile("rcss2d", "RoboCup 2D simulation league (rcssserver defaults)",
+                                   105, 68, 14.02, 16.5, 40.32, 5.5, 18.32, 9.15, rcss_storage);
+  rcss.cycle_seconds = 0.1;
+  rcss.player_speed_max = 10.5;  // 1.05 m/cycle
+  rcss.player_radius = 0.3;
+  rcss.ball_speed_max = 30.0;  // 3.0 m/cycle
+  rcss.ball_decay = 0.94;
+  rcss.ball_radius = 0.085;
+  rcss.kickable_distance = 0.7;
+  rcss.max_pass_distance = 35;
+  rcss.players_per_team = 11;
+  profiles.push_back(std::move(rcss));
+
+  FieldProfile msl = make_profile("msl", "RoboCup Middle-Size league (CAMBADA robots)", 18, 12, 2,
+                                  2.25, 6.5, 0.75, 3.5, 2, msl_storage);
+  msl.cycle_seconds = 0.04;
+  msl.player_speed_max = 2.0;
+  msl.player_radius = 0.485 / 2;
+  msl.ball_speed_max = 8.0;
+  msl.ball_decay = 0.985;  // per 40 ms cycle: a rolling ball on carpet
+  msl.ball_radius = 0.11;
+  msl.kickable_distance = msl.player_radius + msl.ball_radius + 0.05;
+  msl.max_pass_distance = 12;
+  msl.players_per_team = 5;
+  profiles.push_back(std::move(msl));
+  return profiles;
+}
+
+const std::vector<FieldProfile>& profiles_table() {
+  static const std::vector<FieldProfile> table = build_profiles();
+  return table;
+}
+
+}  // namespace
+
+std::span<const FieldProfile> field_profiles() { return profiles_table(); }
+
+const FieldProfile* find_profile(std::string_view name) {
+  for (const FieldProfile& profile : profiles_table())
+    if (profile.name == name) return &profile;
+  return nullptr;
+}
+
+const FieldProfile& default_profile() { return profiles_table().front(); }
+
+// Aliases resolve to their canonical region, so a preview of an SPlanner file still
+// finds `opp_penalty_box`; the validator warns about the alias separately.
+const NamedRegionGeometry* find_named_region(const FieldProfile& profile, std::string_view name) {
+  for (const NamedRegionGeometry& region : profile.named_regions)
+    if (region.name == name) return &region;
+  for (const RegionAlias& alias : profile.aliases)
+    if (alias.alias == name) return find_named_region(profile, alias.canonical);
+  return nullptr;
+}
+
+}  // namespace setplay

@@ -1,0 +1,155 @@
+// The vocabulary tables: every play mode, action and condition known once, and every
+// profile's named regions shaped as docs/profiles.md says.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "setplay/vocabulary.hpp"
+
+namespace setplay {
+namespace {
+
+// ------------------------------------------------------------------------ play modes
+TEST(PlayModes, EveryRcssModeIsKnown) {
+  const char* modes[] = {"bko",          "time_over",     "play_on",       "ko_our",
+                         "ko_our_after", "ko_opp",        "ko_opp_after",  "ki_our",
+                         "ki_our_after", "ki_opp",        "ki_opp_after",  "fk_our",
+                         "fk_our_after", "fk_opp",        "fk_opp_after",  "ifk_our",
+                         "ifk_our_after", "ifk_opp",      "ifk_opp_after", "ck_our",
+                         "ck_our_after", "ck_opp",        "ck_opp_after",  "gk_our",
+                         "gk_our_after", "gk_opp",        "gk_opp_after",  "gc_our",
+                         "gc_opp",       "ag_our",        "ag_opp"};
+  for (const char* mode : modes) EXPECT_TRUE(is_play_mode(mode)) << mode;
+  EXPECT_EQ(play_modes().size(), std::size(modes));
+}
+
+TEST(PlayModes, UnknownAndNearMissesAreRejected) {
+  for (const char* mode : {"", "ck", "CK_OUR", "ck_our ", "corner", "play-on"})
+    EXPECT_FALSE(is_play_mode(mode)) << mode;
+}
+
+TEST(PlayModes, NoDuplicates) {
+  std::set<std::string_view> seen(play_modes().begin(), play_modes().end());
+  EXPECT_EQ(seen.size(), play_modes().size());
+}
+
+// ---------------------------------------------------------------------------- actions
+TEST(ActionShapes, EveryKindButExtensionHasExactlyOneShape) {
+  for (int k = 0; k < static_cast<int>(ActionKind::extension); ++k) {
+    const auto kind = static_cast<ActionKind>(k);
+    int count = 0;
+    for (const ActionShape& shape : action_shapes()) count += shape.kind == kind;
+    EXPECT_EQ(count, 1) << "kind " << k;
+    const ActionShape& shape = action_shape(kind);
+    EXPECT_EQ(shape.kind, kind);
+    ASSERT_NE(find_action(shape.name), nullptr) << shape.name;
+    EXPECT_EQ(find_action(shape.name)->kind, kind);
+  }
+  EXPECT_EQ(action_shapes().size(), static_cast<std::size_t>(ActionKind::extension));
+  EXPECT_EQ(action_shape(ActionKind::extension).kind, ActionKind::extension);
+}
+
+struct ActionRow {
+  const char* name;
+  ArgumentShape shape;
+  bool takes_type;
+  bool with_ball;
+};
+
+class ActionShapeRows : public ::testing::TestWithParam<ActionRow> {};
+
+TEST_P(ActionShapeRows, MatchesTheLanguage) {
+  const ActionRow& row = GetParam();
+  const ActionShape* shape = find_action(row.name);
+  ASSERT_NE(shape, nullptr);
+  EXPECT_EQ(shape->shape, row.shape);
+  EXPECT_EQ(shape->takes_type, row.takes_type);
+  EXPECT_EQ(shape->with_ball, row.with_ball);
+}
+
+using AS = ArgumentShape;
+INSTANTIATE_TEST_SUITE_P(
+    All, ActionShapeRows,
+    ::testing::Values(ActionRow{"pos", AS::region, false, false},
+                      ActionRow{"bto", AS::region_or_players, true, true},
+                      ActionRow{"mark", AS::players, false, false},
+                      ActionRow{"markl", AS::region_or_players, false, false},
+                      ActionRow{"markGoal", AS::none, false, false},
+                      ActionRow{"oline", AS::region, false, false},
+                      ActionRow{"clear", AS::region, false, true},
+                      ActionRow{"hold", AS::none, false, true},
+                      ActionRow{"dribble", AS::region, false, true},
+                      ActionRow{"shoot", AS::none, false, true},
+                      ActionRow{"tackle", AS::players, false, false},
+                      ActionRow{"intercept", AS::none, false, false},
+                      ActionRow{"receiveBall", AS::none, false, false},
+                      ActionRow{"stop", AS::none, false, false},
+                      ActionRow{"attentionTo", AS::objects_or_region, false, false},
+                      ActionRow{"htype", AS::integer_value, false, false},
+                      ActionRow{"seq", AS::actions, false, false},
+                      ActionRow{"moveToOffSideLine", AS::y_value, false, false}));
+
+TEST(ActionShapes, UnknownNamesAreNotFound) {
+  EXPECT_EQ(find_action("passTo"), nullptr);
+  EXPECT_EQ(find_action("BTO"), nullptr);
+  EXPECT_EQ(find_action(""), nullptr);
+}
+
+// ------------------------------------------------------------------------- conditions
+TEST(ConditionShapes, EveryKindButExtensionHasOneShape) {
+  for (int k = 0; k < static_cast<int>(ConditionKind::extension); ++k) {
+    const auto kind = static_cast<ConditionKind>(k);
+    int count = 0;
+    for (const ConditionShape& shape : condition_shapes()) count += shape.kind == kind;
+    EXPECT_EQ(count, 1) << "kind " << k;
+    EXPECT_EQ(condition_shape(kind).kind, kind);
+  }
+}
+
+TEST(ConditionShapes, NamesFindTheirKind) {
+  const std::pair<const char*, ConditionKind> rows[] = {
+      {"true", ConditionKind::true_},       {"false", ConditionKind::false_},
+      {"ppos", ConditionKind::ppos},        {"bpos", ConditionKind::bpos},
+      {"bowner", ConditionKind::bowner},    {"playm", ConditionKind::playm},
+      {"canShoot", ConditionKind::canShoot}, {"canPassPl", ConditionKind::canPassPl},
+      {"canPassReg", ConditionKind::canPassReg}, {"and", ConditionKind::and_},
+      {"or", ConditionKind::or_},           {"not", ConditionKind::not_},
+      {"nearOffsideLine", ConditionKind::nearOffsideLine},
+      {"time", ConditionKind::compare},     {"goal_diff", ConditionKind::compare}};
+  for (const auto& [name, kind] : rows) {
+    const ConditionShape* shape = find_condition(name);
+    ASSERT_NE(shape, nullptr) << name;
+    EXPECT_EQ(shape->kind, kind) << name;
+  }
+  EXPECT_EQ(find_condition(""), nullptr);
+  EXPECT_EQ(find_condition("canpass"), nullptr);
+}
+
+TEST(Compare, SubjectsAndOperatorsRoundTrip) {
+  EXPECT_EQ(compare_subjects().size(), 4u);
+  for (CompareOp op : {CompareOp::lt, CompareOp::le, CompareOp::eq, CompareOp::ne, CompareOp::ge,
+                       CompareOp::gt}) {
+    const auto parsed = parse_compare_op(compare_op_text(op));
+    ASSERT_TRUE(parsed.has_value());
+    EXPECT_EQ(*parsed, op);
+  }
+  EXPECT_EQ(compare_op_text(CompareOp::le), "<=");
+  EXPECT_FALSE(parse_compare_op("=").has_value());
+  EXPECT_FALSE(parse_compare_op("<>").has_value());
+}
+
+TEST(PassTypesAndParams, Names) {
+  ASSERT_EQ(pass_types().size(), 3u);
+  EXPECT_EQ(pass_types()[0], "normal");
+  EXPECT_EQ(pass_types()[1], "fast");
+  EXPECT_EQ(pass_types()[2], "slow");
+  EXPECT_EQ(param_type_name(ParamType::integer), "integer");
+  EXPECT_EQ(param_type_name(ParamType::decimal), "decimal");
+  EXPECT_EQ(param_type_name(ParamType::region), "region");
+  EXPECT_EQ(param_type_name(ParamType::point), "point");
+}
+
+}  // namespace
+}  // namespace setplay
