@@ -1,0 +1,82 @@
+// The HTTP client of the editor's server (docs/api.md). `fetch` and `EventSource` are
+// injected so that tests can run it against fakes.
+
+export class ApiError extends Error {
+  constructor(status, body) {
+    super((body && body.error) || `HTTP ${status}`);
+    this.status = status;
+    this.body = body || {};
+  }
+}
+
+function libraryPath(name) {
+  return '/api/library/' + encodeURIComponent(String(name).replace(/\.setplay$/, ''));
+}
+
+export function createApi({ fetch: fetchImpl = globalThis.fetch?.bind(globalThis), EventSource: ES = globalThis.EventSource, base = '' } = {}) {
+  async function request(method, path, { json, body, headers = {}, raw = false } = {}) {
+    const init = { method, headers: { ...headers } };
+    if (json !== undefined) {
+      init.body = JSON.stringify(json);
+      init.headers['Content-Type'] = 'application/json';
+    } else if (body !== undefined) {
+      init.body = body;
+    }
+    const res = await fetchImpl(base + path, init);
+    if (raw) return res;
+    const text = await res.text();
+    let data = null;
+    if (text) {
+      try { data = JSON.parse(text); } catch { data = { error: text }; }
+    }
+    if (!res.ok) throw new ApiError(res.status, data);
+    return data;
+  }
+
+  return {
+    parse: (text, profile) => request('POST', '/api/parse', { json: profile ? { text, profile } : { text } }),
+    validate: (text, profile) => request('POST', '/api/validate', { json: profile ? { text, profile } : { text } }),
+    formatNode: async (node, kind) => (await request('POST', '/api/format', { json: { node, kind } })).text,
+    formatText: async (text, strict = false) => (await request('POST', '/api/format', { json: { text, strict } })).text,
+    profiles: () => request('GET', '/api/profiles'),
+
+    listLibrary: async () => (await request('GET', '/api/library')).files || [],
+    async readFile(name) {
+      const res = await request('GET', libraryPath(name), { raw: true });
+      const text = await res.text();
+      if (!res.ok) {
+        let data = null;
+        try { data = JSON.parse(text); } catch { data = { error: text }; }
+        throw new ApiError(res.status, data);
+      }
+      return { text, etag: res.headers.get('ETag') };
+    },
+    // Saves only if the file still has `etag`; a 409 comes back as ApiError with body.etag.
+    saveFile: (name, text, etag) => request('PUT', libraryPath(name), {
+      json: { text }, headers: { 'If-Match': etag || '*' },
+    }),
+    createFile: (name, text) => request('POST', '/api/library', { json: { name, text } }),
+    deleteFile: (name, etag) => request('DELETE', libraryPath(name), etag ? { headers: { 'If-Match': etag } } : {}),
+    libraryEvents: () => new ES(base + '/api/library/events'),
+
+    startPreview: (request_) => request('POST', '/api/preview', { json: request_ }),
+    previewEvents: (events, rate) => new ES(base + events + (rate != null ? `?rate=${rate}` : '')),
+  };
+}
+
+// Profiles as the views use them: a name -> profile map plus the shared vocabulary.
+export function normalizeProfiles(raw) {
+  const profiles = new Map();
+  for (const p of (raw && raw.profiles) || []) profiles.set(p.name, p);
+  return {
+    defaultProfile: (raw && raw.defaultProfile) || 'rcss2d',
+    profiles,
+    playModes: (raw && raw.playModes) || [],
+    actions: (raw && raw.actions) || [],
+    conditions: (raw && raw.conditions) || [],
+    compareSubjects: (raw && raw.compareSubjects) || [],
+    compareOps: (raw && raw.compareOps) || [],
+    passTypes: (raw && raw.passTypes) || [],
+    paramTypes: (raw && raw.paramTypes) || [],
+  };
+}

@@ -1,0 +1,63 @@
+// Keeps the model and diagnostics in step with the text: every text change that did not
+// come from the server schedules POST /api/parse (debounced while typing); an answer is
+// applied only if the text has not changed since, and never enters the undo history.
+export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, onError } = {}) {
+  let timer = null;
+  let inFlight = null;
+  let waiters = [];
+
+  async function run() {
+    timer = null;
+    const state = store.getState();
+    const version = state.version;
+    const text = state.text;
+    const request = api.parse(text, state.profileName).then(
+      (result) => {
+        if (store.getState().version !== version) return;
+        store.dispatch({
+          model: result.document,
+          modelVersion: version,
+          diagnostics: result.diagnostics || [],
+          set: { parsePending: false },
+          annotations: { origin: 'server', addToHistory: false },
+        });
+      },
+      (error) => { if (onError) onError(error); },
+    );
+    inFlight = request;
+    await request;
+    if (inFlight === request) inFlight = null;
+    if (!timer && store.getState().version === version) {
+      const done = waiters;
+      waiters = [];
+      done.forEach((fn) => fn());
+    }
+  }
+
+  function schedule(delay) {
+    if (timer) clearTimeout(timer);
+    timer = setTimeout(run, delay);
+    if (!store.getState().parsePending) store.dispatch({ set: { parsePending: true } });
+  }
+
+  const unsubscribe = store.subscribe((state, prev, tr) => {
+    if (state.version === prev.version) return;
+    const origin = tr.annotations?.origin;
+    if (origin === 'server') return;
+    schedule(origin === 'input' ? inputDelay : editDelay);
+  });
+
+  return {
+    // Parses now, and resolves when the model matches the current text.
+    flush() {
+      const state = store.getState();
+      if (state.modelVersion === state.version && !timer) return Promise.resolve();
+      return new Promise((resolve) => {
+        waiters.push(resolve);
+        if (timer) { clearTimeout(timer); timer = null; }
+        run();
+      });
+    },
+    stop() { unsubscribe(); if (timer) clearTimeout(timer); },
+  };
+}

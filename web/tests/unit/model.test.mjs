@@ -1,0 +1,65 @@
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import {
+  mapBytePosition, mapSpans, kindOfNode, nodePathAtByte, regionShape, shapeCenter, stepPositions, getAt, setAt,
+} from '../../src/model.js';
+import { smallDocument } from './helpers.mjs';
+
+test('positions map through edits by side', () => {
+  const edits = [{ from: 10, to: 14, length: 2 }, { from: 20, to: 20, length: 3 }];
+  const cases = [
+    [5, -1, 5], [10, -1, 10], [12, -1, 10], [12, 1, 12], [14, 1, 12], [15, -1, 13],
+    [20, -1, 21], [20, 1, 18], [25, 1, 26],
+  ];
+  for (const [pos, side, expected] of cases) assert.equal(mapBytePosition(pos, edits, side), expected, `${pos}/${side}`);
+});
+
+test('mapSpans leaves never-text spans alone', () => {
+  const out = mapSpans({ a: { span: [0, 0] }, b: [{ span: [5, 9] }] }, [{ from: 0, to: 1, length: 3 }]);
+  assert.deepEqual(out.a.span, [0, 0]);
+  assert.deepEqual(out.b[0].span, [7, 11]);
+});
+
+test('kinds come from the node fields', () => {
+  const cases = [
+    [{ cond: 'true' }, 'condition'], [{ action: 'hold' }, 'action'], [{ region: 'named', name: 'field' }, 'region'],
+    [{ point: 'ball' }, 'point'], [{ steps: [], players: [] }, 'setplay'], [{ id: 0, participants: [] }, 'step'],
+    [{ kind: 'finish', directives: [] }, 'transition'], [{ kind: 'do', players: [], actions: [] }, 'directive'],
+    [{ player: { role: 'r' } }, 'participant'], [{ role: 'r' }, 'player'], [{ team: 'opp', number: 3 }, 'player'],
+    [{ object: 'ball' }, null], [null, null],
+  ];
+  for (const [node, kind] of cases) assert.equal(kindOfNode(node), kind, JSON.stringify(node));
+});
+
+test('nodePathAtByte finds the innermost node', () => {
+  const { text, model } = smallDocument();
+  const at = Buffer.byteLength(text.slice(0, text.indexOf(':x 3'))) + 1;
+  assert.deepEqual(nodePathAtByte(model, at), ['setplays', 0, 'steps', 0, 'participants', 1, 'at', 'point']);
+});
+
+test('region shapes and centres', () => {
+  const ctx = { ball: { x: 1, y: 1 }, profile: { namedRegions: [{ name: 'box', polygon: [[0, 0], [2, 0], [2, 2], [0, 2]] }], aliases: [{ alias: 'b', canonical: 'box' }] } };
+  const xy = (x, y) => ({ point: 'xy', x, y });
+  assert.deepEqual(shapeCenter(regionShape({ region: 'rec', points: [xy(0, 0), xy(4, 2)] }, ctx)), { x: 2, y: 1 });
+  assert.deepEqual(shapeCenter(regionShape({ region: 'named', name: 'b' }, ctx)), { x: 1, y: 1 });
+  assert.deepEqual(regionShape({ region: 'point', point: { point: 'rel', x: 2, y: -1, origin: { point: 'ball' } } }, ctx), { shape: 'point', x: 3, y: 0 });
+  assert.equal(regionShape({ region: 'point', point: xy({ param: 'X' }, 0) }, ctx).shape, 'unknown');
+  const arc = regionShape({ region: 'arc', center: xy(0, 0), radiusSmall: 0, radiusLarge: 2, angleBegin: 0, angleSpan: 180 }, ctx);
+  const c = shapeCenter(arc);
+  assert.ok(Math.abs(c.x) < 1e-9 && Math.abs(c.y - 1) < 1e-9);
+});
+
+test('step positions inherit from earlier steps', () => {
+  const { model } = smallDocument();
+  const pos = stepPositions(model.setplays[0], 1, {});
+  assert.deepEqual(pos.get('role:r'), { x: 5, y: 6 });
+  assert.deepEqual(pos.get('role:s'), { x: 3, y: -4 });
+});
+
+test('setAt shares untouched branches', () => {
+  const root = { a: { b: 1 }, c: [1, 2] };
+  const out = setAt(root, ['c', 1], 5);
+  assert.equal(out.a, root.a);
+  assert.deepEqual(getAt(out, ['c']), [1, 5]);
+  assert.deepEqual(root.c, [1, 2]);
+});
