@@ -1,0 +1,680 @@
+// The canonical printer: the one spelling our tools write, chosen so that the FC Portugal
+// library and SPlanner 1.5 load it (docs/language.md, "Canonical form").
+//
+// Layout: a setplay's header scalars on its first line, every other header field on a
+// line of its own, one step per block, one transition per block, one directive per
+// line; everything below a directive stays on its line. The old library joins lines
+// with no separator, so a line that would end in a token gets a trailing space.
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <set>
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "setplay/setplay.hpp"
+
+namespace setplay {
+namespace {
+
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
+
+// ------------------------------------------------------------ role names of a setplay
+// Every role name written anywhere in a setplay, to decide whether bare names are safe.
+class RoleCollector {
+ public:
+  std::set<std::string> names;
+
+  void player(const PlayerRef& p) {
+    if (p.is_role()) names.insert(p.role);
+  }
+  void players(const std::vector<PlayerRef>& list) {
+    for (const PlayerRef& p : list) player(p);
+  }
+  void point(const Point& pt) {
+    std::visit(Overloaded{
+                   [&](const PointOfPlayer& v) { player(v.player); },
+                   [&](const PointRelative& v) { point(*v.origin); },
+                   [&](const PointVariable& v) {
+                     if (v.value) point(**v.value);
+                   },
+                   [&](const PointArithmetic& v) {
+                     point(*v.lhs);
+                     point(*v.rhs);
+                   },
+                   [](const auto&) {},
+               },
+               pt.value);
+  }
+  void region(const Region& r) {
+    std::visit(Overloaded{
+                   [&](const Point& v) { point(v); },
+                   [&](const RegionVariable& v) {
+                     if (v.value) region(**v.value);
+                   },
+                   [&](const Arc& v) { point(v.center); },
+                   [&](const Triangle& v) {
+                     for (const Point& p : v.points) point(p);
+                   },
+                   [&](const Rectangle& v) {
+                     for (const Point& p : v.points) point(p);
+                   },
+                   [](const auto&) {},
+               },
+               r.value);
+  }
+  void action(const Action& a) {
+    if (a.region) region(**a.region);
+    players(a.players);
+    for (const AttentionObject& o : a.objects)
+      if (o.kind == AttentionObject::Kind::player) player(o.player);
+    for (const Action& sub : a.actions) action(sub);
+  }
+  void condition(const Condition& c) {
+    players(c.players);
+    players(c.to_players);
+    if (c.region) region(**c.region);
+    for (const Condition& sub : c.operands) condition(sub);
+  }
+  void setplay(const Setplay& s) {
+    players(s.players);
+    if (s.abort_condition) condition(*s.abort_condition);
+    for (const Step& step : s.steps) {
+      for (const Participant& p : step.participants) {
+        player(p.player);
+        if (p.at) region(*p.at);
+      }
+      if (step.condition) condition(*step.condition);
+      if (step.lead_player) player(*step.lead_player);
+      for (const Transition& t : step.transitions) {
+        if (t.condition) condition(*t.condition);
+        for (const Directive& d : t.directives) {
+          players(d.players);
+          for (const Action& a : d.actions) action(a);
+        }
+      }
+    }
+  }
+};
+
+// The old library matches a bare role name by prefix (`Player1` finds `Player10`).
+bool some_role_is_prefix_of_another(const Setplay& s) {
+  RoleCollector collector;
+  collector.setplay(s);
+  const std::set<std::string>& names = collector.names;
+  // In sorted order a name's extensions follow it directly.
+  for (auto it = names.begin(); it != names.end(); ++it) {
+    auto next = std::next(it);
+    if (next != names.end() && next->starts_with(*it)) return true;
+  }
+  return false;
+}
+
+// ------------------------------------------------------------------------- the writer
+class Writer {
+ public:
+  explicit Writer(const PrintOptions& options) : options_(options) {}
+
+  std::string take() { return std::move(out_); }
+  void set_roles_as_declarations(bool on) { roles_as_declarations_ = on; }
+
+  // ----------------------------------------------------------------- inline nodes
+  void number(const Number& n) {
+    if (n.is_param())
+      out_ += n.param;
+    else
+      out_ += print_number(n.value);
+  }
+
+  void role_declaration(const std::string& role) {
+    out_ += "(playerRole :roleName ";
+    out_ += role;
+    out_ += ')';
+  }
+
+  void player(const PlayerRef& p) {
+    if (p.is_role()) {
+      if (roles_as_declarations_)
+        role_declaration(p.role);
+      else
+        out_ += p.role;
+      return;
+    }
+    out_ += "(player :team ";
+    out_ += p.team == Team::our ? "our" : "opp";
+    out_ += " :number ";
+    out_ += std::to_string(p.number);
+    out_ += ')';
+  }
+
+  void declaration(const PlayerRef& p) {
+    if (p.is_role())
+      role_declaration(p.role);
+    else
+      player(p);
+  }
+
+  void player_list(const std::vector<PlayerRef>& list) {
+    out_ += "(list";
+    for (const PlayerRef& p : list) {
+      out_ += ' ';
+      player(p);
+    }
+    out_ += ')';
+  }
+
+  void point(const Point& pt) {
+    std::visit(Overloaded{
+                   [&](const PointXY& v) {
+                     out_ += "(pt :x ";
+                     number(v.x);
+                     out_ += " :y ";
+                     number(v.y);
+                     out_ += ')';
+                   },
+                   [&](const PointBall&) { out_ += "(pt ball)"; },
+                   [&](const PointOfPlayer& v) {
+                     out_ += "(pt :player ";
+                     player(v.player);
+                     out_ += ')';
+                   },
+                   [&](const PointRelative& v) {
+                     out_ += "(ptRel :x ";
+                     number(v.x);
+                     out_ += " :y ";
+                     number(v.y);
+                     out_ += " :pt ";
+                     point(*v.origin);
+                     out_ += ')';
+                   },
+                   [&](const PointVariable& v) {
+                     out_ += "(ptVar :name ";
+                     out_ += v.name;
+                     if (v.value) {
+                       out_ += " :value ";
+                       point(**v.value);
+                     }
+                     out_ += ')';
+                   },
+                   [&](const PointParam& v) { out_ += v.name; },
+                   [&](const PointArithmetic& v) {
+                     out_ += '(';
+                     out_ += v.op;
+                     out_ += ' ';
+                     point(*v.lhs);
+                     out_ += ' ';
+                     point(*v.rhs);
+                     out_ += ')';
+                   },
+               },
+               pt.value);
+  }
+
+  // The library's own writer glues `))` in nested point lists so that its parser
+  // cannot read them back; a space before the list's `)` avoids that.
+  void point_list(const std::vector<Point>& points) {
+    out_ += "(list";
+    for (const Point& p : points) {
+      out_ += ' ';
+      point(p);
+    }
+    out_ += " )";
+  }
+
+  void region(const Region& r) {
+    std::visit(Overloaded{
+                   [&](const Point& v) { point(v); },
+                   [&](const RegionNamed& v) {
+                     out_ += "(regNamed :name ";
+                     out_ += v.name;
+                     out_ += ')';
+                   },
+                   [&](const RegionVariable& v) {
+                     out_ += "(regVar :name ";
+                     out_ += v.name;
+                     if (v.value) {
+                       out_ += " :value ";
+                       region(**v.value);
+                     }
+                     out_ += ')';
+                   },
+                   [&](const RegionParam& v) { out_ += v.name; },
+                   [&](const Arc& v) {
+                     // Every field: the library crashes on an arc without :radius_large.
+                     out_ += "(arc :center ";
+                     point(v.center);
+                     out_ += " :radius_small ";
+                     number(v.radius_small);
+                     out_ += " :radius_large ";
+                     number(v.radius_large);
+                     out_ += " :angle_begin ";
+                     number(v.angle_begin);
+                     out_ += " :angle_span ";
+                     number(v.angle_span);
+                     out_ += ')';
+                   },
+                   [&](const Triangle& v) {
+                     out_ += "(triang :points ";
+                     point_list(v.points);
+                     out_ += ')';
+                   },
+                   [&](const Rectangle& v) {
+                     out_ += "(rec :points ";
+                     point_list(v.points);
+                     out_ += ')';
+                   },
+               },
+               r.value);
+  }
+
+  void attention_object(const AttentionObject& o) {
+    switch (o.kind) {
+      case AttentionObject::Kind::ball: out_ += "(ball)"; break;
+      case AttentionObject::Kind::opp_goal: out_ += "(oppGoal)"; break;
+      case AttentionObject::Kind::own_goal: out_ += "(ownGoal)"; break;
+      case AttentionObject::Kind::player: player(o.player); break;
+    }
+  }
+
+  void action(const Action& a) {
+    out_ += '(';
+    out_ += a.kind == ActionKind::extension ? std::string_view(a.name)
+                                            : action_shape(a.kind).name;
+    switch (a.kind) {
+      case ActionKind::seq:
+        for (const Action& sub : a.actions) {
+          out_ += ' ';
+          action(sub);
+        }
+        out_ += ')';
+        return;
+      case ActionKind::htype:
+        if (a.value) {
+          out_ += ' ';
+          number(*a.value);
+        }
+        out_ += ')';
+        return;
+      case ActionKind::moveToOffSideLine:
+        if (a.value) {
+          out_ += " :y ";
+          number(*a.value);
+        }
+        out_ += ')';
+        return;
+      default: break;
+    }
+    // Every other action, extensions included, is keyword arguments.
+    if (a.region) {
+      out_ += " :region ";
+      region(**a.region);
+    }
+    if (!a.players.empty()) {
+      out_ += " :players ";
+      player_list(a.players);
+    }
+    if (!a.objects.empty()) {
+      out_ += " :object ";
+      if (a.objects.size() == 1) {
+        attention_object(a.objects.front());
+      } else {
+        out_ += "(list";
+        for (const AttentionObject& o : a.objects) {
+          out_ += ' ';
+          attention_object(o);
+        }
+        out_ += ')';
+      }
+    }
+    if (a.type) {
+      out_ += " :type ";
+      out_ += *a.type;
+    }
+    out_ += ')';
+  }
+
+  void action_list(const std::vector<Action>& actions) {
+    out_ += "(list";
+    for (const Action& a : actions) {
+      out_ += ' ';
+      action(a);
+    }
+    out_ += ')';
+  }
+
+  void condition(const Condition& c) {
+    out_ += '(';
+    switch (c.kind) {
+      case ConditionKind::compare:
+        out_ += c.subject;
+        out_ += ' ';
+        out_ += compare_op_text(c.op);
+        out_ += ' ';
+        out_ += std::to_string(c.operand);
+        out_ += ')';
+        return;
+      case ConditionKind::and_:
+      case ConditionKind::or_:
+      case ConditionKind::not_:
+        out_ += condition_shape(c.kind).name;
+        for (const Condition& sub : c.operands) {
+          out_ += ' ';
+          condition(sub);
+        }
+        out_ += ')';
+        return;
+      case ConditionKind::playm:
+        out_ += "playm ";
+        out_ += c.play_mode;
+        out_ += ')';
+        return;
+      case ConditionKind::canPassPl:
+      case ConditionKind::canPassReg:
+        out_ += condition_shape(c.kind).name;
+        if (!c.players.empty()) {
+          out_ += " :from ";
+          player_list(c.players);
+        }
+        if (!c.to_players.empty()) {
+          out_ += " :to ";
+          player_list(c.to_players);
+        }
+        if (c.region) {
+          out_ += " :to ";
+          region(**c.region);
+        }
+        out_ += ')';
+        return;
+      case ConditionKind::extension: out_ += c.name; break;
+      default: out_ += condition_shape(c.kind).name; break;
+    }
+    // ppos, bpos, bowner, canShoot, nearOffsideLine, true, false and extensions.
+    if (!c.players.empty()) {
+      out_ += " :players ";
+      player_list(c.players);
+    }
+    if (c.min) {
+      out_ += " :min ";
+      out_ += std::to_string(*c.min);
+    }
+    if (c.max) {
+      out_ += " :max ";
+      out_ += std::to_string(*c.max);
+    }
+    if (c.region) {
+      out_ += " :region ";
+      region(**c.region);
+    }
+    if (c.type) {
+      out_ += " :type ";
+      out_ += *c.type;
+    }
+    out_ += ')';
+  }
+
+  void directive(const Directive& d) {
+    out_ += d.forbid ? "(dont" : "(do";
+    if (!d.players.empty()) {
+      out_ += " :players ";
+      player_list(d.players);
+    }
+    if (!d.actions.empty()) {
+      out_ += " :actions ";
+      action_list(d.actions);
+    }
+    out_ += ')';
+  }
+
+  void participant(const Participant& p) {
+    if (!p.at) {
+      player(p.player);
+      return;
+    }
+    out_ += "(at ";
+    player(p.player);
+    out_ += ' ';
+    region(*p.at);
+    out_ += ')';
+  }
+
+  // ------------------------------------------------------------------ block nodes
+  void transition(const Transition& t, int indent) {
+    switch (t.kind) {
+      case TransitionKind::next_step:
+        out_ += "(nextStep :id ";
+        out_ += std::to_string(t.next_step);
+        break;
+      case TransitionKind::finish: out_ += "(finish"; break;
+      case TransitionKind::abort: out_ += "(abort"; break;
+    }
+    if (t.condition) {
+      out_ += " :condition ";
+      condition(*t.condition);
+    }
+    if (!t.directives.empty()) {
+      line_break(indent + 2);
+      out_ += ":directives (list";
+      for (const Directive& d : t.directives) {
+        line_break(indent + 4);
+        directive(d);
+      }
+      out_ += ')';
+    }
+    out_ += ')';
+  }
+
+  void step(const Step& s, int indent) {
+    out_ += "(step :id ";
+    out_ += std::to_string(s.id);
+    out_ += " :waitTime ";
+    out_ += std::to_string(s.wait_time);
+    out_ += " :abortTime ";
+    out_ += std::to_string(s.abort_time);
+    if (!s.participants.empty()) {
+      line_break(indent + 2);
+      out_ += ":participants (list";
+      for (const Participant& p : s.participants) {
+        out_ += ' ';
+        participant(p);
+      }
+      out_ += ')';
+    }
+    if (s.condition) {
+      line_break(indent + 2);
+      out_ += ":condition ";
+      condition(*s.condition);
+    }
+    if (s.lead_player) {
+      line_break(indent + 2);
+      out_ += ":leadPlayer ";
+      player(*s.lead_player);
+    }
+    if (!s.transitions.empty()) {
+      line_break(indent + 2);
+      out_ += ":transitions (list";
+      for (const Transition& t : s.transitions) {
+        line_break(indent + 4);
+        comments(t.comments, indent + 4);
+        transition(t, indent + 4);
+      }
+      out_ += ')';
+    }
+    out_ += ')';
+  }
+
+  void parameter(const Parameter& p) {
+    // The library's spellings; the BNF's (parameter :name N :type T) it cannot read.
+    switch (p.type) {
+      case ParamType::integer: out_ += "(integer :name "; break;
+      case ParamType::decimal: out_ += "(decimal :name "; break;
+      case ParamType::region: out_ += "(regVar :name "; break;
+      case ParamType::point: out_ += "(ptVar :name "; break;
+    }
+    out_ += p.name;
+    out_ += ')';
+  }
+
+  void setplay(const Setplay& s) {
+    comments(s.comments, 0);
+    set_roles_as_declarations(some_role_is_prefix_of_another(s));
+    out_ += "(setplay :name ";
+    out_ += s.name;
+    if (s.id) {
+      out_ += " :id ";
+      out_ += std::to_string(*s.id);
+    }
+    out_ += s.invertible ? " :invertible true" : " :invertible false";
+    if (!s.version.empty()) {
+      out_ += " :version ";
+      out_ += s.version;
+    }
+    if (s.comment) {
+      line_break(2);
+      out_ += ":comment (";
+      out_ += one_line(*s.comment);
+      out_ += ')';
+    }
+    if (!s.parameters.empty()) {
+      line_break(2);
+      out_ += ":parameters (list";
+      for (const Parameter& p : s.parameters) {
+        out_ += ' ';
+        parameter(p);
+      }
+      out_ += ')';
+    }
+    if (!s.players.empty()) {
+      line_break(2);
+      out_ += ":players (list";
+      for (const PlayerRef& p : s.players) {
+        out_ += ' ';
+        declaration(p);
+      }
+      out_ += ')';
+    }
+    if (s.abort_condition) {
+      line_break(2);
+      out_ += ":abortCond ";
+      condition(*s.abort_condition);
+    }
+    line_break(2);
+    out_ += ":steps (seq";
+    for (const Step& st : s.steps) {
+      line_break(4);
+      comments(st.comments, 4);
+      step(st, 4);
+    }
+    out_ += ')';
+    if (options_.keep_comments && !s.trailing_comments.empty()) {
+      line_break(2);
+      comments(s.trailing_comments, 0);
+    }
+    out_ += ')';
+    set_roles_as_declarations(false);
+  }
+
+  void document(const Document& d) {
+    for (std::size_t i = 0; i < d.setplays.size(); ++i) {
+      if (i > 0) out_ += '\n';  // a blank line between setplays
+      setplay(d.setplays[i]);
+      out_ += '\n';
+    }
+    comments(d.trailing_comments, 0);
+  }
+
+ private:
+  // Ends the line so that the next one cannot glue onto its last token.
+  void line_break(int indent) {
+    if (!out_.empty()) {
+      const char last = out_.back();
+      if (last != ' ' && last != '(' && last != ')' && last != '\n') out_ += ' ';
+    }
+    out_ += '\n';
+    out_.append(static_cast<std::size_t>(indent), ' ');
+  }
+
+  // Each comment on its own line, at the indentation of what it precedes; the cursor is
+  // at the start of that node's line, after its indentation.
+  void comments(const std::vector<Comment>& list, int indent) {
+    if (!options_.keep_comments) return;
+    for (const Comment& c : list) {
+      out_ += ';';
+      out_ += one_line(c.text);
+      out_ += '\n';
+      out_.append(static_cast<std::size_t>(indent), ' ');
+    }
+  }
+
+  // Free text never spans lines in the output (a model from JSON might try).
+  static std::string one_line(std::string_view text) {
+    std::string s(text);
+    std::replace(s.begin(), s.end(), '\n', ' ');
+    std::replace(s.begin(), s.end(), '\r', ' ');
+    return s;
+  }
+
+  PrintOptions options_;
+  bool roles_as_declarations_ = false;
+  std::string out_;
+};
+
+template <class Node, class Method>
+std::string print_inline(const Node& node, Method method) {
+  Writer writer(PrintOptions{});
+  (writer.*method)(node);
+  return writer.take();
+}
+
+}  // namespace
+
+std::string print_number(double value) {
+  if (!std::isfinite(value)) return "0";  // not a number the language can write
+  if (value == 0) return "0";              // also -0
+  // Fixed notation without a precision: the shortest digits that read back exactly.
+  char buffer[400];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value,
+                                    std::chars_format::fixed);
+  return std::string(buffer, result.ptr);
+}
+
+std::string print(const Document& document, const PrintOptions& options) {
+  Writer writer(options);
+  writer.document(document);
+  return writer.take();
+}
+
+std::string print(const Setplay& setplay, const PrintOptions& options) {
+  Writer writer(options);
+  writer.setplay(setplay);
+  return writer.take();
+}
+
+std::string print(const Step& step) {
+  Writer writer(PrintOptions{});
+  writer.step(step, 0);
+  return writer.take();
+}
+
+std::string print(const Transition& transition) {
+  Writer writer(PrintOptions{});
+  writer.transition(transition, 0);
+  return writer.take();
+}
+
+std::string print(const Directive& directive) { return print_inline(directive, &Writer::directive); }
+std::string print(const Participant& participant) {
+  return print_inline(participant, &Writer::participant);
+}
+std::string print(const Action& action) { return print_inline(action, &Writer::action); }
+std::string print(const Condition& condition) { return print_inline(condition, &Writer::condition); }
+std::string print(const Region& region) { return print_inline(region, &Writer::region); }
+std::string print(const Point& point) { return print_inline(point, &Writer::point); }
+std::string print(const PlayerRef& player) { return print_inline(player, &Writer::player); }
+
+}  // namespace setplay
