@@ -156,7 +156,13 @@ std::vector<Vec2> rectangle(double x0, double y0, double x1, double y1) {
   return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
 }
 
+// Also snaps rounding noise (sin 180 degrees) and -0 to a plain 0, so that JSON and
+// printed coordinates read `0`.
 std::vector<Vec2> counter_clockwise(std::vector<Vec2> polygon) {
+  for (Vec2& v : polygon) {
+    if (std::abs(v.x) < 1e-9) v.x = 0;
+    if (std::abs(v.y) < 1e-9) v.y = 0;
+  }
   double twice_area = 0;
   for (std::size_t i = 0; i < polygon.size(); ++i) {
     const Vec2& a = polygon[i];

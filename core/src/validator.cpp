@@ -1,0 +1,594 @@
+// setplay::validate: reference and consistency checks over a parsed document. Every
+// finding is a Diagnostic with a stable code, documented in docs/diagnostics.md; codes
+// are never reused. The walk carries the innermost span seen so far, so a node that was
+// built without a span (C++ or JSON input) still gets the nearest located parent.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <queue>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "setplay/setplay.hpp"
+#include "validator_suggest.hpp"
+
+namespace setplay {
+namespace {
+
+using detail::did_you_mean;
+
+std::string quoted(std::string_view name) { return "`" + std::string(name) + "`"; }
+
+std::string player_text(const PlayerRef& player) {
+  if (player.is_role()) return quoted(player.role);
+  return std::string("(player :team ") + (player.team == Team::our ? "our" : "opp") +
+         " :number " + std::to_string(player.number) + ")";
+}
+
+bool same_player(const PlayerRef& a, const PlayerRef& b) {
+  if (a.is_role() || b.is_role()) return a.role == b.role;
+  return a.team == b.team && a.number == b.number;
+}
+
+Span most_specific(Span node, Span outer) { return node.empty() ? outer : node; }
+
+// Checks one setplay. Holds what the references are resolved against.
+class SetplayChecker {
+ public:
+  SetplayChecker(const Setplay& setplay, const FieldProfile& profile, Diagnostics& out)
+      : setplay_(setplay), profile_(profile), out_(out) {}
+
+  void run() {
+    const Span here = setplay_.span;
+    declare_parameters(here);
+    declare_players(here);
+    if (setplay_.abort_condition) check_condition(*setplay_.abort_condition, here);
+    check_steps(here);
+  }
+
+ private:
+  // ----------------------------------------------------------------------- reporting
+  void report(Severity severity, std::string_view code, Span span, std::string message,
+              std::string hint = {}) {
+    out_.push_back({severity, std::string(code), std::move(message), span, std::move(hint)});
+  }
+  void error(std::string_view code, Span span, std::string message, std::string hint = {}) {
+    report(Severity::error, code, span, std::move(message), std::move(hint));
+  }
+  void warning(std::string_view code, Span span, std::string message, std::string hint = {}) {
+    report(Severity::warning, code, span, std::move(message), std::move(hint));
+  }
+
+  // ---------------------------------------------------------------------- declarations
+  void declare_parameters(Span outer) {
+    for (const Parameter& parameter : setplay_.parameters) {
+      const Span here = most_specific(parameter.span, outer);
+      if (parameters_.count(parameter.name) != 0) {
+        error("E221", here, "parameter " + quoted(parameter.name) + " is declared twice");
+        continue;
+      }
+      parameters_.emplace(parameter.name, parameter.type);
+      parameter_names_.push_back(parameter.name);
+    }
+  }
+
+  void declare_players(Span outer) {
+    std::vector<const PlayerRef*> declared;
+    for (const PlayerRef& player : setplay_.players) {
+      const Span here = most_specific(player.span, outer);
+      const bool duplicate = std::any_of(declared.begin(), declared.end(), [&](const PlayerRef* p) {
+        return same_player(*p, player);
+      });
+      if (duplicate) {
+        error("E202", here, "player " + player_text(player) + " is declared twice");
+        continue;
+      }
+      declared.push_back(&player);
+      if (player.is_role()) {
+        roles_.insert(player.role);
+        role_names_.push_back(player.role);
+      } else {
+        check_explicit_player(player, here);
+      }
+    }
+    // The FC Portugal library resolves a bare role name by prefix: `Player1` would
+    // silently stand for `Player10` there.
+    for (const PlayerRef* a : declared) {
+      if (!a->is_role()) continue;
+      for (const PlayerRef* b : declared) {
+        if (!b->is_role() || a == b || b->role.size() <= a->role.size()) continue;
+        if (b->role.compare(0, a->role.size(), a->role) == 0) {
+          warning("W203", most_specific(a->span, outer),
+                  "role " + quoted(a->role) + " is a prefix of role " + quoted(b->role) +
+                      "; the FC Portugal library matches bare role names by prefix",
+                  "rename one of them so that neither name starts with the other");
+          break;
+        }
+      }
+    }
+  }
+
+  void check_explicit_player(const PlayerRef& player, Span here) {
+    if (player.number > 11) {
+      error("E204", here,
+            "player number " + std::to_string(player.number) + " is out of range",
+            "numbers are 1 to 11, or 0 for all players of the team");
+    } else if (player.number > static_cast<std::uint32_t>(profile_.players_per_team)) {
+      warning("W205", here,
+              "player number " + std::to_string(player.number) + " does not exist in profile " +
+                  quoted(profile_.name),
+              "a team has " + std::to_string(profile_.players_per_team) + " players there");
+    }
+  }
+
+  // ------------------------------------------------------------------------- players
+  void check_player(const PlayerRef& player, Span outer) {
+    const Span here = most_specific(player.span, outer);
+    if (!player.is_role()) {
+      check_explicit_player(player, here);
+      return;
+    }
+    if (roles_.count(player.role) != 0) return;
+    std::string hint = did_you_mean(player.role, role_names_);
+    if (hint.empty()) hint = "declare it in the setplay's :players list";
+    error("E201", here, "role " + quoted(player.role) + " is not declared", std::move(hint));
+  }
+
+  void check_players(const std::vector<PlayerRef>& players, Span outer) {
+    for (const PlayerRef& player : players) check_player(player, outer);
+  }
+
+  // ---------------------------------------------------------------------- parameters
+  // What a bare name must be, where it is used.
+  enum class Use { number, point, region };
+
+  static std::string_view use_text(Use use) {
+    switch (use) {
+      case Use::number: return "a number";
+      case Use::point: return "a point";
+      case Use::region: return "a region";
+    }
+    return "";
+  }
+
+  void check_parameter_use(const std::string& name, Use use, Span here) {
+    const auto found = parameters_.find(name);
+    if (found == parameters_.end()) {
+      std::string hint = did_you_mean(name, parameter_names_);
+      if (hint.empty()) hint = "declare it in the setplay's :parameters list";
+      error("E220", here, "parameter " + quoted(name) + " is not declared", std::move(hint));
+      return;
+    }
+    const ParamType type = found->second;
+    const bool numeric = type == ParamType::integer || type == ParamType::decimal;
+    const bool fits = (use == Use::number && numeric) ||
+                      (use == Use::point && type == ParamType::point) ||
+                      (use == Use::region && (type == ParamType::region || type == ParamType::point));
+    if (!fits) {
+      error("E222", here,
+            std::string(param_type_name(type)) + " parameter " + quoted(name) + " is used as " +
+                std::string(use_text(use)));
+      return;
+    }
+    if (use == Use::region && type == ParamType::point)
+      warning("W223", here,
+              "point parameter " + quoted(name) + " is used as a region; the FC Portugal library "
+              "crashes on a bare point parameter where a region is expected",
+              "write it as a point: (ptVar :name " + name + ")");
+  }
+
+  // A variable without a value refers to a parameter of that name.
+  void check_variable_use(const std::string& name, Use use, Span here) {
+    const auto found = parameters_.find(name);
+    if (found == parameters_.end()) {
+      std::string hint = did_you_mean(name, parameter_names_);
+      if (hint.empty()) hint = "declare it in :parameters or give it a :value";
+      warning("W224", here, "variable " + quoted(name) + " has no value and no parameter of that name",
+              std::move(hint));
+      return;
+    }
+    const ParamType type = found->second;
+    const bool fits = (use == Use::point && type == ParamType::point) ||
+                      (use == Use::region && (type == ParamType::region || type == ParamType::point));
+    if (!fits)
+      error("E222", here,
+            std::string(param_type_name(type)) + " parameter " + quoted(name) + " is used as " +
+                std::string(use_text(use)));
+  }
+
+  void check_number(const Number& number, Span here) {
+    if (number.is_param()) check_parameter_use(number.param, Use::number, here);
+  }
+
+  // -------------------------------------------------------------------------- points
+  // `position`: the point stands for a place on the pitch (not an operand of arithmetic).
+  void check_point(const Point& point, Span outer, bool position) {
+    const Span here = most_specific(point.span, outer);
+    std::visit(
+        [&](const auto& p) {
+          using T = std::decay_t<decltype(p)>;
+          if constexpr (std::is_same_v<T, PointXY>) {
+            check_number(p.x, here);
+            check_number(p.y, here);
+            if (position && !p.x.is_param() && !p.y.is_param()) check_on_field(p.x.value, p.y.value, here);
+          } else if constexpr (std::is_same_v<T, PointOfPlayer>) {
+            check_player(p.player, here);
+          } else if constexpr (std::is_same_v<T, PointRelative>) {
+            check_number(p.x, here);
+            check_number(p.y, here);
+            check_point(*p.origin, here, position);
+          } else if constexpr (std::is_same_v<T, PointVariable>) {
+            if (p.value) check_point(**p.value, here, position);
+            else check_variable_use(p.name, Use::point, here);
+          } else if constexpr (std::is_same_v<T, PointParam>) {
+            check_parameter_use(p.name, Use::point, here);
+          } else if constexpr (std::is_same_v<T, PointArithmetic>) {
+            check_point(*p.lhs, here, false);
+            check_point(*p.rhs, here, false);
+          }
+        },
+        point.value);
+  }
+
+  void check_on_field(double x, double y, Span here) {
+    // Kick-ins and corners are taken on the lines; allow a little beyond them.
+    const double tolerance = std::min(2.0, profile_.length / 36);
+    if (std::abs(x) <= profile_.length / 2 + tolerance && std::abs(y) <= profile_.width / 2 + tolerance)
+      return;
+    warning("W245", here,
+            "point (" + print_coordinate(x) + ", " + print_coordinate(y) + ") is outside the " +
+                std::string(profile_.name) + " field",
+            "the field spans x " + print_coordinate(-profile_.length / 2) + " to " +
+                print_coordinate(profile_.length / 2) + ", y " +
+                print_coordinate(-profile_.width / 2) + " to " + print_coordinate(profile_.width / 2));
+  }
+
+  static std::string print_coordinate(double value) {
+    std::string text = std::to_string(value);  // fixed, 6 decimals
+    while (!text.empty() && text.back() == '0') text.pop_back();
+    if (!text.empty() && text.back() == '.') text.pop_back();
+    return text == "-0" ? "0" : text;
+  }
+
+  // ------------------------------------------------------------------------- regions
+  void check_region(const Region& region, Span outer) {
+    const Span here = most_specific(region.span, outer);
+    std::visit(
+        [&](const auto& r) {
+          using T = std::decay_t<decltype(r)>;
+          if constexpr (std::is_same_v<T, Point>) {
+            check_point(r, here, true);
+          } else if constexpr (std::is_same_v<T, RegionNamed>) {
+            check_named_region(r.name, here);
+          } else if constexpr (std::is_same_v<T, RegionVariable>) {
+            if (r.value) check_region(**r.value, here);
+            else check_variable_use(r.name, Use::region, here);
+          } else if constexpr (std::is_same_v<T, RegionParam>) {
+            check_parameter_use(r.name, Use::region, here);
+          } else if constexpr (std::is_same_v<T, Arc>) {
+            check_arc(r, here);
+          } else if constexpr (std::is_same_v<T, Triangle>) {
+            if (r.points.size() != 3)
+              error("E241", here,
+                    "triang has " + std::to_string(r.points.size()) + " points; it takes exactly 3");
+            for (const Point& p : r.points) check_point(p, here, true);
+          } else if constexpr (std::is_same_v<T, Rectangle>) {
+            if (r.points.size() != 2)
+              error("E240", here,
+                    "rec has " + std::to_string(r.points.size()) +
+                        " points; it takes exactly 2 opposite corners");
+            for (const Point& p : r.points) check_point(p, here, true);
+          }
+        },
+        region.value);
+  }
+
+  void check_named_region(const std::string& name, Span here) {
+    for (const NamedRegionGeometry& region : profile_.named_regions)
+      if (region.name == name) return;
+    for (const RegionAlias& alias : profile_.aliases) {
+      if (alias.alias == name) {
+        warning("W231", here,
+                "region " + quoted(name) + " is SPlanner's name for " + quoted(alias.canonical) +
+                    "; the FC Portugal library does not know it",
+                "write " + quoted(alias.canonical));
+        return;
+      }
+    }
+    std::vector<std::string_view> names;
+    for (const NamedRegionGeometry& region : profile_.named_regions) names.push_back(region.name);
+    std::string hint = did_you_mean(name, names);
+    if (hint.empty()) hint = "docs/profiles.md lists every named region";
+    error("E230", here, "region " + quoted(name) + " is not a named region of profile " +
+                            quoted(profile_.name), std::move(hint));
+  }
+
+  void check_arc(const Arc& arc, Span here) {
+    check_point(arc.center, here, true);
+    for (const Number* n : {&arc.radius_small, &arc.radius_large, &arc.angle_begin, &arc.angle_span})
+      check_number(*n, here);
+    const auto literal = [](const Number& n) { return !n.is_param(); };
+    if ((literal(arc.radius_small) && arc.radius_small.value < 0) ||
+        (literal(arc.radius_large) && arc.radius_large.value < 0))
+      error("E243", here, "arc radius is negative");
+    else if (literal(arc.radius_small) && literal(arc.radius_large) &&
+             arc.radius_small.value > arc.radius_large.value)
+      error("E242", here,
+            "arc :radius_small " + print_coordinate(arc.radius_small.value) +
+                " is larger than :radius_large " + print_coordinate(arc.radius_large.value),
+            "swap the two radii");
+    if (literal(arc.angle_span) && std::abs(arc.angle_span.value) > 360)
+      error("E244", here,
+            "arc :angle_span " + print_coordinate(arc.angle_span.value) +
+                " is outside [-360, 360] degrees");
+  }
+
+  // ------------------------------------------------------------------------- actions
+  void check_action(const Action& action, Span outer) {
+    const Span here = most_specific(action.span, outer);
+    if (action.kind != ActionKind::extension) {
+      const ActionShape& shape = action_shape(action.kind);
+      std::string missing;
+      switch (shape.shape) {
+        case ArgumentShape::region:
+          if (!action.region) missing = ":region";
+          break;
+        case ArgumentShape::players:
+          if (action.players.empty()) missing = ":players";
+          break;
+        case ArgumentShape::region_or_players:
+          if (!action.region && action.players.empty()) missing = ":region or :players";
+          break;
+        case ArgumentShape::objects_or_region:
+          if (!action.region && action.objects.empty()) missing = ":object or :region";
+          break;
+        case ArgumentShape::integer_value:
+          if (!action.value) missing = "a number";
+          break;
+        case ArgumentShape::y_value:
+          if (!action.value) missing = ":y";
+          break;
+        case ArgumentShape::actions:
+          if (action.actions.empty()) missing = "at least one action";
+          break;
+        case ArgumentShape::none: break;
+      }
+      if (!missing.empty())
+        error("E255", here, "action " + quoted(shape.name) + " needs " + missing);
+      if (shape.takes_type && action.type) check_pass_type(*action.type, here);
+    }
+    if (action.region) check_region(**action.region, here);
+    check_players(action.players, here);
+    for (const AttentionObject& object : action.objects)
+      if (object.kind == AttentionObject::Kind::player)
+        check_player(object.player, most_specific(object.span, here));
+    if (action.value) check_number(*action.value, here);
+    for (const Action& inner : action.actions) check_action(inner, here);
+  }
+
+  void check_pass_type(const std::string& type, Span here) {
+    const auto types = pass_types();
+    if (std::find(types.begin(), types.end(), type) != types.end()) return;
+    std::string hint = did_you_mean(type, types);
+    if (hint.empty()) hint = "the library knows normal, fast and slow";
+    warning("W254", here, "pass type " + quoted(type) + " is not normal, fast or slow",
+            std::move(hint));
+  }
+
+  // ---------------------------------------------------------------------- conditions
+  void check_condition(const Condition& condition, Span outer) {
+    const Span here = most_specific(condition.span, outer);
+    const auto need = [&](bool present, std::string_view what) {
+      if (!present)
+        error("E255", here, "condition " + quoted(condition_name(condition)) + " needs " +
+                                std::string(what));
+    };
+    switch (condition.kind) {
+      case ConditionKind::ppos:
+        need(!condition.players.empty(), ":players");
+        need(condition.region.has_value(), ":region");
+        if (condition.min && condition.max && *condition.min > *condition.max)
+          error("E250", here,
+                "ppos :min " + std::to_string(*condition.min) + " is larger than :max " +
+                    std::to_string(*condition.max));
+        break;
+      case ConditionKind::bpos: need(condition.region.has_value(), ":region"); break;
+      case ConditionKind::bowner:
+      case ConditionKind::canShoot:
+      case ConditionKind::nearOffsideLine: need(!condition.players.empty(), ":players"); break;
+      case ConditionKind::canPassPl:
+        need(!condition.players.empty(), ":from");
+        need(!condition.to_players.empty(), ":to");
+        break;
+      case ConditionKind::canPassReg:
+        need(!condition.players.empty(), ":from");
+        need(condition.region.has_value(), ":to");
+        break;
+      case ConditionKind::playm:
+        if (condition.play_mode.empty()) {
+          need(false, "a play mode");
+        } else if (!is_play_mode(condition.play_mode)) {
+          std::string hint = did_you_mean(condition.play_mode, play_modes());
+          if (hint.empty()) hint = "docs/diagnostics.md (E232) lists the play modes";
+          error("E232", here,
+                "play mode " + quoted(condition.play_mode) +
+                    " is unknown; the FC Portugal library crashes on it",
+                std::move(hint));
+        }
+        break;
+      case ConditionKind::and_:
+      case ConditionKind::or_:
+        if (condition.operands.empty())
+          error("E252", here, "condition " + quoted(condition_name(condition)) + " has no operands");
+        break;
+      case ConditionKind::not_:
+        if (condition.operands.size() != 1)
+          error("E251", here,
+                "`not` takes exactly one condition, not " + std::to_string(condition.operands.size()));
+        break;
+      case ConditionKind::compare: {
+        const auto subjects = compare_subjects();
+        if (std::find(subjects.begin(), subjects.end(), condition.subject) == subjects.end()) {
+          std::string hint = did_you_mean(condition.subject, subjects);
+          if (hint.empty()) hint = "compare time, our_goals, opp_goals or goal_diff";
+          error("E253", here, "comparison subject " + quoted(condition.subject) + " is unknown",
+                std::move(hint));
+        }
+        break;
+      }
+      case ConditionKind::true_:
+      case ConditionKind::false_:
+      case ConditionKind::extension: break;
+    }
+    check_players(condition.players, here);
+    check_players(condition.to_players, here);
+    if (condition.region) check_region(**condition.region, here);
+    for (const Condition& operand : condition.operands) check_condition(operand, here);
+  }
+
+  static std::string condition_name(const Condition& condition) {
+    if (!condition.name.empty()) return condition.name;
+    const std::string_view name = condition_shape(condition.kind).name;
+    return name.empty() ? condition.subject : std::string(name);
+  }
+
+  // --------------------------------------------------------------------------- steps
+  void check_steps(Span outer) {
+    std::map<std::uint32_t, const Step*> by_id;
+    for (const Step& step : setplay_.steps) {
+      const Span here = most_specific(step.span, outer);
+      if (!by_id.emplace(step.id, &step).second)
+        error("E213", here, "step " + std::to_string(step.id) + " is defined twice",
+              "give each step its own :id");
+    }
+    if (by_id.count(0) == 0)
+      error("E212", outer, "setplay " + quoted(setplay_.name) + " has no step 0",
+            "execution starts at the step with :id 0");
+
+    for (const Step& step : setplay_.steps) check_step(step, by_id, outer);
+    check_reachability(by_id, outer);
+  }
+
+  void check_step(const Step& step, const std::map<std::uint32_t, const Step*>& by_id, Span outer) {
+    const Span here = most_specific(step.span, outer);
+    const std::string step_name = "step " + std::to_string(step.id);
+    for (const Participant& participant : step.participants) {
+      const Span at = most_specific(participant.span, here);
+      check_player(participant.player, at);
+      if (participant.at) check_region(*participant.at, at);
+    }
+    if (!step.lead_player) {
+      warning("W211", here, step_name + " has no :leadPlayer; the FC Portugal library refuses it",
+              "name the participant who decides the transitions");
+    } else {
+      const PlayerRef& lead = *step.lead_player;
+      const Span lead_span = most_specific(lead.span, here);
+      check_player(lead, here);
+      const bool participates =
+          std::any_of(step.participants.begin(), step.participants.end(),
+                      [&](const Participant& p) { return same_player(p.player, lead); });
+      if (!participates)
+        error("E210", lead_span,
+              "lead player " + player_text(lead) + " is not a participant of " + step_name,
+              "add it to the step's :participants");
+    }
+    if (step.condition) check_condition(*step.condition, here);
+    if (step.abort_time != 0 && step.wait_time > step.abort_time)
+      error("E218", here,
+            step_name + " waits " + std::to_string(step.wait_time) +
+                " cycles but aborts after " + std::to_string(step.abort_time),
+            "make :abortTime larger than :waitTime, or 0 for no timeout");
+    if (step.transitions.empty())
+      warning("W216", here, step_name + " has no transition; the setplay can only time out there",
+              "add a nextStep, finish or abort");
+    for (const Transition& transition : step.transitions) {
+      const Span t = most_specific(transition.span, here);
+      if (transition.kind == TransitionKind::next_step && by_id.count(transition.next_step) == 0) {
+        std::string ids;
+        for (const auto& [id, _] : by_id) ids += (ids.empty() ? "" : ", ") + std::to_string(id);
+        error("E214", t,
+              step_name + " goes to step " + std::to_string(transition.next_step) +
+                  ", which does not exist",
+              ids.empty() ? std::string() : "the steps are " + ids);
+      }
+      if (transition.condition) check_condition(*transition.condition, t);
+      for (const Directive& directive : transition.directives) {
+        const Span d = most_specific(directive.span, t);
+        check_players(directive.players, d);
+        for (const Action& action : directive.actions) check_action(action, d);
+      }
+    }
+  }
+
+  void check_reachability(const std::map<std::uint32_t, const Step*>& by_id, Span outer) {
+    if (by_id.count(0) == 0) return;  // E212 already says it all
+    std::set<std::uint32_t> reached{0};
+    std::queue<std::uint32_t> pending;
+    pending.push(0);
+    bool finish_reached = false;
+    while (!pending.empty()) {
+      const Step& step = *by_id.at(pending.front());
+      pending.pop();
+      for (const Transition& transition : step.transitions) {
+        if (transition.kind == TransitionKind::finish) finish_reached = true;
+        if (transition.kind != TransitionKind::next_step) continue;
+        if (by_id.count(transition.next_step) != 0 && reached.insert(transition.next_step).second)
+          pending.push(transition.next_step);
+      }
+    }
+    for (const auto& [id, step] : by_id)
+      if (reached.count(id) == 0)
+        warning("W215", most_specific(step->span, outer),
+                "step " + std::to_string(id) + " cannot be reached from step 0",
+                "add a nextStep to it, or remove it");
+    if (!finish_reached)
+      warning("W217", outer, "setplay " + quoted(setplay_.name) + " can never finish",
+              "no step reachable from step 0 has a finish transition");
+  }
+
+  const Setplay& setplay_;
+  const FieldProfile& profile_;
+  Diagnostics& out_;
+  std::unordered_map<std::string, ParamType> parameters_;
+  std::vector<std::string> parameter_names_;
+  std::set<std::string> roles_;
+  std::vector<std::string> role_names_;
+};
+
+}  // namespace
+
+Diagnostics validate(const Document& document, const ValidateOptions& options) {
+  Diagnostics out;
+  const FieldProfile* profile = find_profile(options.profile);
+  if (profile == nullptr) {
+    std::vector<std::string_view> names;
+    for (const FieldProfile& p : field_profiles()) names.push_back(p.name);
+    std::string known;
+    for (std::string_view name : names) known += (known.empty() ? "" : ", ") + std::string(name);
+    std::string hint = did_you_mean(options.profile, names);
+    out.push_back({Severity::error, "E260",
+                   "profile " + quoted(options.profile) + " is unknown; checked against " +
+                       quoted(default_profile().name) + " instead",
+                   Span{}, hint.empty() ? "the profiles are " + known : hint});
+    profile = &default_profile();
+  }
+
+  std::map<std::string, const Setplay*> by_name;
+  std::map<std::uint32_t, const Setplay*> by_id;
+  for (const Setplay& setplay : document.setplays) {
+    if (!setplay.name.empty() && !by_name.emplace(setplay.name, &setplay).second)
+      out.push_back({Severity::warning, "W261",
+                     "setplay name " + quoted(setplay.name) + " is used twice in this file",
+                     setplay.span, "the library selects setplays by name; rename one"});
+    if (setplay.id && !by_id.emplace(*setplay.id, &setplay).second)
+      out.push_back({Severity::warning, "W262",
+                     "setplay id " + std::to_string(*setplay.id) + " is used twice in this file",
+                     setplay.span, "team messages name a setplay by its id (S<id>); renumber one"});
+    SetplayChecker(setplay, *profile, out).run();
+  }
+  return out;
+}
+
+}  // namespace setplay
