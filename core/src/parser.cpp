@@ -1,0 +1,32 @@
+// setplay::parse: the X3 token level (parser_lexer.cpp) feeding the model builder
+// (parser_builder.cpp). Only limits that make tokenizing pointless are checked here.
+#include <algorithm>
+#include <limits>
+#include <string>
+
+#include "parser_builder.hpp"
+#include "parser_lexer.hpp"
+#include "setplay/setplay.hpp"
+
+namespace setplay {
+
+ParseResult parse(std::string_view text, const ParseLimits& limits) {
+  ParseResult result;
+  // Spans are 32-bit offsets, whatever the caller allows.
+  const std::size_t max_bytes =
+      std::min<std::size_t>(limits.max_input_bytes, std::numeric_limits<std::uint32_t>::max() - 1);
+  if (text.size() > max_bytes) {
+    const auto at = static_cast<std::uint32_t>(max_bytes);
+    result.diagnostics.push_back(
+        {Severity::error, "E104",
+         "the input is " + std::to_string(text.size()) + " bytes; the limit is " +
+             std::to_string(max_bytes) + " bytes",
+         {at, at}, "split the file: setplay files are a few kilobytes each"});
+    return result;
+  }
+  parser::TokenStream tokens = parser::tokenize(text, limits, result.diagnostics);
+  result.document = parser::build_document(text, tokens, limits, result.diagnostics);
+  return result;
+}
+
+}  // namespace setplay

@@ -1,0 +1,1263 @@
+// The model builder: a recursive descent over the token stream of parser_lexer.cpp.
+// Every construct is `(head :field value ...)` or `(head positional ...)`; fields come in
+// any order. An error throws SyntaxError after it is recorded, and the nearest recovery
+// point (a setplay or step field, a step, a setplay) skips to the next boundary.
+#include "parser_builder.hpp"
+
+#include <array>
+#include <charconv>
+#include <cstdint>
+#include <initializer_list>
+#include <limits>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "setplay/vocabulary.hpp"
+
+namespace setplay::parser {
+namespace {
+
+struct SyntaxError {};  // thrown after the diagnostic is recorded (or knowingly without one)
+
+// One `:key` a construct accepts. Aliases (old spellings) share the id of the canonical key.
+struct FieldSpec {
+  std::string_view key;
+  std::uint8_t id;
+  std::string_view what;  // "the step id", for "expected ... after the step id"
+};
+
+template <std::size_t N>
+using Fields = std::array<FieldSpec, N>;
+
+constexpr std::uint32_t bit(std::uint8_t id) { return 1u << id; }
+constexpr std::uint32_t kAllFields = ~0u;
+
+// ------------------------------------------------------------------------ field tables
+enum SetplayField : std::uint8_t {
+  sp_name, sp_id, sp_invertible, sp_version, sp_comment, sp_parameters, sp_players, sp_abort,
+  sp_steps, sp_invertable
+};
+constexpr Fields<10> kSetplayFields{{
+    {"name", sp_name, "the setplay name"},
+    {"id", sp_id, "the setplay id"},
+    {"invertible", sp_invertible, "`:invertible`"},
+    {"version", sp_version, "the version"},
+    {"comment", sp_comment, "the comment"},
+    {"parameters", sp_parameters, "the parameters"},
+    {"players", sp_players, "the players"},
+    {"abortCond", sp_abort, "the abort condition"},
+    {"steps", sp_steps, "the steps"},
+    {"invertable", sp_invertable, "`:invertable`"},  // SPlanner 1.0
+}};
+
+enum StepField : std::uint8_t {
+  st_id, st_wait, st_abort, st_participants, st_condition, st_lead, st_transitions
+};
+constexpr Fields<8> kStepFields{{
+    {"id", st_id, "the step id"},
+    {"waitTime", st_wait, "the wait time"},
+    {"abortTime", st_abort, "the abort time"},
+    {"participants", st_participants, "the participants"},
+    {"condition", st_condition, "the step condition"},
+    {"leadPlayer", st_lead, "the lead player"},
+    {"transitions", st_transitions, "the transitions"},
+    {"order", st_id, "the step id"},  // thesis BNF
+}};
+
+enum TransitionField : std::uint8_t { tr_id, tr_condition, tr_directives };
+constexpr Fields<4> kTransitionFields{{
+    {"id", tr_id, "the next step id"},
+    {"condition", tr_condition, "the condition"},
+    {"directives", tr_directives, "the directives"},
+    {"nextStepNumber", tr_id, "the next step id"},  // thesis BNF
+}};
+
+enum DirectiveField : std::uint8_t { di_players, di_actions };
+constexpr Fields<2> kDirectiveFields{{
+    {"players", di_players, "the players"},
+    {"actions", di_actions, "the actions"},
+}};
+
+enum ActionField : std::uint8_t { ac_region, ac_players, ac_type, ac_object, ac_y };
+constexpr Fields<5> kActionFields{{
+    {"region", ac_region, "the region"},
+    {"players", ac_players, "the players"},
+    {"type", ac_type, "the type"},
+    {"object", ac_object, "the object"},
+    {"y", ac_y, "`:y`"},
+}};
+
+enum ConditionField : std::uint8_t { co_players, co_min, co_max, co_region, co_from, co_to, co_type };
+constexpr Fields<7> kConditionFields{{
+    {"players", co_players, "the players"},
+    {"min", co_min, "`:min`"},
+    {"max", co_max, "`:max`"},
+    {"region", co_region, "the region"},
+    {"from", co_from, "`:from`"},
+    {"to", co_to, "`:to`"},
+    {"type", co_type, "the type"},
+}};
+
+enum PointField : std::uint8_t { pt_x, pt_y, pt_player, pt_pt, pt_name, pt_value };
+constexpr Fields<6> kPointFields{{
+    {"x", pt_x, "`:x`"},
+    {"y", pt_y, "`:y`"},
+    {"player", pt_player, "the player"},
+    {"pt", pt_pt, "the origin point"},
+    {"name", pt_name, "the name"},
+    {"value", pt_value, "the value"},
+}};
+
+enum RegionField : std::uint8_t {
+  rg_name, rg_value, rg_center, rg_radius_small, rg_radius_large, rg_angle_begin, rg_angle_span,
+  rg_points
+};
+constexpr Fields<8> kRegionFields{{
+    {"name", rg_name, "the name"},
+    {"value", rg_value, "the value"},
+    {"center", rg_center, "the centre"},
+    {"radius_small", rg_radius_small, "`:radius_small`"},
+    {"radius_large", rg_radius_large, "`:radius_large`"},
+    {"angle_begin", rg_angle_begin, "`:angle_begin`"},
+    {"angle_span", rg_angle_span, "`:angle_span`"},
+    {"points", rg_points, "the points"},
+}};
+
+enum PlayerField : std::uint8_t { pl_role, pl_team, pl_number };
+constexpr Fields<4> kPlayerFields{{
+    {"roleName", pl_role, "the role name"},
+    {"team", pl_team, "the team"},
+    {"number", pl_number, "the number"},
+    {"name", pl_role, "the role name"},  // thesis BNF
+}};
+
+enum ParameterField : std::uint8_t { pa_name, pa_type };
+constexpr Fields<2> kParameterFields{{
+    {"name", pa_name, "the name"},
+    {"type", pa_type, "the type"},
+}};
+
+// ---------------------------------------------------------------------- small helpers
+bool is_name_char(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '-';
+}
+
+bool is_identifier(std::string_view text) {
+  if (text.empty()) return false;
+  for (char c : text)
+    if (!is_name_char(c)) return false;
+  return true;
+}
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// Whether a word is meant as a number: it starts like one.
+bool looks_numeric(std::string_view text) {
+  std::size_t i = (text[0] == '+' || text[0] == '-') ? 1 : 0;
+  return i < text.size() && (is_digit(text[i]) || text[i] == '.');
+}
+
+bool to_double(std::string_view text, double& value) {
+  if (!text.empty() && text[0] == '+') text.remove_prefix(1);
+  if (text.empty() || !(is_digit(text[0]) || text[0] == '.' ||
+                        (text[0] == '-' && text.size() > 1 &&
+                         (is_digit(text[1]) || text[1] == '.'))))
+    return false;  // no inf, nan or double signs
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return error == std::errc() && end == text.data() + text.size();
+}
+
+std::string quoted(std::string_view text) {
+  constexpr std::size_t kMaxShown = 40;
+  if (text.size() > kMaxShown) return "`" + std::string(text.substr(0, kMaxShown)) + "...`";
+  return "`" + std::string(text) + "`";
+}
+
+// "`a`, `b` or `c`"
+std::string one_of(std::initializer_list<std::string_view> items) {
+  std::string out;
+  std::size_t i = 0;
+  for (std::string_view item : items) {
+    if (i > 0) out += (i + 1 == items.size()) ? " or " : ", ";
+    out += "`";
+    out += item;
+    out += "`";
+    ++i;
+  }
+  return out;
+}
+
+CompareOp mirrored(CompareOp op) {
+  switch (op) {
+    case CompareOp::lt: return CompareOp::gt;
+    case CompareOp::le: return CompareOp::ge;
+    case CompareOp::ge: return CompareOp::le;
+    case CompareOp::gt: return CompareOp::lt;
+    default: return op;
+  }
+}
+
+bool is_point_head(std::string_view head) {
+  return head == "pt" || head == "ptRel" || head == "ptVar" || head == "+" || head == "-" ||
+         head == "*" || head == "/";
+}
+
+bool is_compare_subject(std::string_view word) {
+  for (std::string_view subject : compare_subjects())
+    if (subject == word) return true;
+  return false;
+}
+
+// ---------------------------------------------------------------------------- builder
+class Builder {
+ public:
+  Builder(std::string_view text, TokenStream& stream, const ParseLimits& limits,
+          Diagnostics& diagnostics)
+      : text_(text), toks_(stream.tokens), stream_(stream), limits_(limits),
+        diagnostics_(diagnostics) {}
+
+  Document document() {
+    Document doc;
+    bool in_junk = false;
+    while (tok().kind != TokenKind::end) {
+      if (tok().kind == TokenKind::open && head_is("setplay")) {
+        in_junk = false;
+        const std::uint32_t open_index = pos_;
+        const std::size_t depth = depth_;
+        try {
+          setplay(doc.setplays.emplace_back());
+        } catch (const SyntaxError&) {
+          depth_ = depth;
+          skip_past(open_index);
+        }
+        continue;
+      }
+      if (!in_junk) {
+        report(Severity::error, "E110",
+               doc.setplays.empty()
+                   ? "expected `(setplay`, found " + describe(pos_)
+                   : "expected `(setplay` or the end of the file after the last setplay, found " +
+                         describe(pos_),
+               token_span(pos_));
+      }
+      in_junk = true;
+      skip_form();
+    }
+    take_comments(static_cast<std::uint32_t>(text_.size()) + 1, doc.trailing_comments);
+    if (doc.setplays.empty() && !has_errors(diagnostics_)) {
+      const auto end = static_cast<std::uint32_t>(text_.size());
+      report(Severity::error, "E111", "the file contains no setplay", {end, end},
+             "a setplay file holds one or more `(setplay :name N ...)`");
+    }
+    if (truncated_ || stream_.truncated) {
+      diagnostics_.push_back({Severity::error, "E199",
+                              "too many problems; only the first " +
+                                  std::to_string(kMaxDiagnostics) + " are reported",
+                              {0, 0}, {}});
+    }
+    return doc;
+  }
+
+ private:
+  // ------------------------------------------------------------------ token access
+  const Token& tok() const { return toks_[pos_]; }
+  const Token& tok_at(std::uint32_t index) const { return toks_[index]; }
+  std::string_view text_of(const Token& t) const { return text_.substr(t.begin, t.end - t.begin); }
+  std::string_view text_of(std::uint32_t index) const { return text_of(toks_[index]); }
+  Span token_span(std::uint32_t index) const { return {toks_[index].begin, toks_[index].end}; }
+  Span form_span(std::uint32_t open_index) const {
+    return {toks_[open_index].begin, toks_[toks_[open_index].match].end};
+  }
+  bool is_word(std::string_view text) const {
+    return tok().kind == TokenKind::word && text_of(tok()) == text;
+  }
+  // Whether the current token opens a form whose head is `head`.
+  bool head_is(std::string_view head) const {
+    return tok().kind == TokenKind::open && text_of(pos_ + 1) == head &&
+           toks_[pos_ + 1].kind != TokenKind::free_text;
+  }
+
+  std::string describe(std::uint32_t index) const {
+    const Token& t = toks_[index];
+    switch (t.kind) {
+      case TokenKind::end: return "the end of the file";
+      case TokenKind::open: {
+        const Token& next = toks_[index + 1];
+        if (next.kind == TokenKind::word || next.kind == TokenKind::op)
+          return quoted("(" + std::string(text_of(next)));
+        return "`(`";
+      }
+      case TokenKind::free_text: return quoted(":comment");
+      default: return quoted(text_of(t));
+    }
+  }
+
+  // ----------------------------------------------------------------------- errors
+  void report(Severity severity, const char* code, std::string message, Span span,
+              std::string hint = {}) {
+    if (diagnostics_.size() >= kMaxDiagnostics) {
+      truncated_ = true;
+      return;
+    }
+    diagnostics_.push_back({severity, code, std::move(message), span, std::move(hint)});
+  }
+  void warn(const char* code, std::string message, Span span, std::string hint = {}) {
+    report(Severity::warning, code, std::move(message), span, std::move(hint));
+  }
+  [[noreturn]] void fail(const char* code, std::string message, Span span, std::string hint = {}) {
+    report(Severity::error, code, std::move(message), span, std::move(hint));
+    throw SyntaxError{};
+  }
+  // At the end token of a truncated file the lexer has already said what is wrong.
+  [[noreturn]] void fail_expected(const char* code, std::string_view what, std::string hint = {}) {
+    if (tok().kind == TokenKind::end && stream_.unclosed) throw SyntaxError{};
+    fail(code, "expected " + std::string(what) + ", found " + describe(pos_), token_span(pos_),
+         std::move(hint));
+  }
+
+  // ------------------------------------------------------------------- navigation
+  std::uint32_t open_form() {
+    if (tok().kind != TokenKind::open) fail_expected("E110", "`(`");
+    if (++depth_ > limits_.max_depth) throw SyntaxError{};  // E105 came from the lexer
+    return pos_++;
+  }
+  // The head word of the form just opened.
+  std::string_view head(std::string_view what) {
+    if (tok().kind != TokenKind::word && tok().kind != TokenKind::op) fail_expected("E110", what);
+    return text_of(toks_[pos_++]);
+  }
+  void close_form(std::uint32_t open_index, std::string_view after) {
+    if (tok().kind != TokenKind::close) {
+      fail_expected("E110", "`)` after " + std::string(after));
+    }
+    (void)open_index;
+    ++pos_;
+    --depth_;
+  }
+  // Moves past the form opened at open_index (or to the end of a truncated file).
+  void skip_past(std::uint32_t open_index) {
+    pos_ = toks_[open_index].match;
+    if (tok().kind == TokenKind::close) ++pos_;
+  }
+  void skip_form() {
+    if (tok().kind == TokenKind::open) return skip_past(pos_);
+    if (tok().kind != TokenKind::end) ++pos_;
+  }
+  // After an error in a field's value: on to the next `:key` or `)` of the same form.
+  void skip_field(std::uint32_t key_index) {
+    pos_ = key_index + 1;
+    while (tok().kind != TokenKind::keyword && tok().kind != TokenKind::free_text &&
+           tok().kind != TokenKind::close && tok().kind != TokenKind::end)
+      skip_form();
+  }
+
+  // ----------------------------------------------------------------------- fields
+  template <std::size_t N>
+  std::string expected_fields(const Fields<N>& specs, std::uint32_t allowed, std::uint32_t seen,
+                              bool with_close) const {
+    std::string out;
+    std::uint32_t listed = 0;
+    std::vector<std::string_view> keys;
+    for (const FieldSpec& spec : specs) {
+      if (!(allowed & bit(spec.id)) || (seen & bit(spec.id)) || (listed & bit(spec.id))) continue;
+      listed |= bit(spec.id);
+      keys.push_back(spec.key);
+    }
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (i > 0) out += (i + 1 == keys.size() && !with_close) ? " or " : ", ";
+      out += "`:";
+      out += keys[i];
+      out += "`";
+    }
+    if (with_close) out += keys.empty() ? "`)`" : " or `)`";
+    return out;
+  }
+
+  // Reads `:key value` pairs up to the `)` of the form opened at open_index (not consumed).
+  // on_field(id, key_index) reads the value. With `recover`, a bad field is reported and
+  // skipped and the loop goes on; otherwise the first error propagates.
+  template <std::size_t N, class OnField>
+  std::uint32_t fields(const Fields<N>& specs, std::string_view construct, bool recover,
+                       OnField&& on_field, std::uint32_t allowed = kAllFields,
+                       const char* unknown_code = "E112") {
+    std::uint32_t seen = 0;
+    std::string after = construct_text(construct);
+    bool in_junk = false;
+    for (;;) {
+      const Token& t = tok();
+      if (t.kind == TokenKind::close) return seen;
+      if (t.kind == TokenKind::end) {
+        if (recover) return seen;
+        fail_expected("E110", "`)`");
+      }
+      if (t.kind == TokenKind::keyword || t.kind == TokenKind::free_text) {
+        in_junk = false;
+        const std::uint32_t key_index = pos_;
+        const std::size_t depth = depth_;
+        std::string_view key = t.kind == TokenKind::free_text ? std::string_view("comment")
+                                                              : text_of(t).substr(1);
+        const FieldSpec* spec = nullptr;
+        for (const FieldSpec& candidate : specs)
+          if (candidate.key == key && (allowed & bit(candidate.id))) spec = &candidate;
+        try {
+          if (spec == nullptr) {
+            fail(unknown_code,
+                 quoted(text_of(t).substr(0, key.size() + 1)) + " is not a field of " +
+                     std::string(construct) + "; expected " +
+                     expected_fields(specs, allowed, seen, true),
+                 token_span(key_index));
+          }
+          if (seen & bit(spec->id)) {
+            report(Severity::error, "E113",
+                   quoted(text_of(t).substr(0, key.size() + 1)) + " is given twice in " +
+                       std::string(construct),
+                   token_span(key_index), "the second one is used");
+          }
+          seen |= bit(spec->id);
+          if (t.kind == TokenKind::keyword) ++pos_;  // free text is key and value in one
+          on_field(spec->id, key_index);
+          after = spec->what;
+        } catch (const SyntaxError&) {
+          if (!recover) throw;
+          depth_ = depth;
+          skip_field(key_index);
+        }
+        continue;
+      }
+      if (!recover) {
+        fail_expected("E110", expected_fields(specs, allowed, seen, true) + " after " + after);
+      }
+      if (!in_junk) {
+        report(Severity::error, "E110",
+               "expected " + expected_fields(specs, allowed, seen, true) + " after " + after +
+                   ", found " + describe(pos_),
+               token_span(pos_));
+      }
+      in_junk = true;
+      skip_form();
+    }
+  }
+  static std::string construct_text(std::string_view construct) { return std::string(construct); }
+
+  void require(bool present, std::string_view construct, std::string_view what,
+               std::uint32_t open_index) {
+    if (!present)
+      fail("E128", std::string(construct) + " needs " + std::string(what), form_span(open_index));
+  }
+
+  // ------------------------------------------------------------------ atoms
+  std::uint32_t unsigned_integer(std::string_view what) {
+    const Token& t = tok();
+    if (t.kind == TokenKind::word) {
+      const std::string_view text = text_of(t);
+      std::uint64_t value = 0;
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+      if (is_digit(text[0]) && error == std::errc() && end == text.data() + text.size() &&
+          value <= std::numeric_limits<std::uint32_t>::max()) {
+        ++pos_;
+        return static_cast<std::uint32_t>(value);
+      }
+      if (is_digit(text[0]) && error == std::errc::result_out_of_range)
+        fail("E114", std::string(what) + " " + quoted(text) + " is too large", token_span(pos_));
+    }
+    fail_expected("E114", std::string(what) + " (an unsigned integer)");
+  }
+
+  std::int64_t signed_integer(std::string_view what) {
+    const Token& t = tok();
+    if (t.kind == TokenKind::word) {
+      std::string_view text = text_of(t);
+      if (text.size() > 1 && text[0] == '+') text.remove_prefix(1);
+      std::int64_t value = 0;
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+      if (error == std::errc() && end == text.data() + text.size()) {
+        ++pos_;
+        return value;
+      }
+    }
+    fail_expected("E114", std::string(what) + " (an integer)");
+  }
+
+  // A real number, or the name of an integer/decimal parameter.
+  Number number(std::string_view what) {
+    const Token& t = tok();
+    if (t.kind == TokenKind::word) {
+      const std::string_view text = text_of(t);
+      Number n;
+      if (looks_numeric(text)) {
+        if (to_double(text, n.value)) {
+          ++pos_;
+          return n;
+        }
+      } else if (is_identifier(text)) {
+        n.param = std::string(text);
+        ++pos_;
+        return n;
+      }
+    }
+    fail_expected("E115", std::string(what) + " (a number or a parameter name)");
+  }
+
+  std::string name(std::string_view what) {
+    const Token& t = tok();
+    if (t.kind == TokenKind::word && is_identifier(text_of(t))) return std::string(text_of(toks_[pos_++]));
+    fail_expected("E116", std::string(what) + " (letters, digits, `_` and `-`)");
+  }
+
+  bool boolean(std::string_view what) {
+    if (is_word("true")) return ++pos_, true;
+    if (is_word("false")) return ++pos_, false;
+    fail_expected("E121", std::string(what) + " (`true` or `false`)");
+  }
+
+  // (list E ...) or a single E. Returns whether the list form was written.
+  template <class OnElement>
+  bool list_or_one(OnElement&& element) {
+    if (head_is("list")) {
+      const std::uint32_t open_index = open_form();
+      ++pos_;
+      while (tok().kind != TokenKind::close) {
+        if (tok().kind == TokenKind::end) fail_expected("E110", "`)`");
+        element();
+      }
+      close_form(open_index, "the list");
+      return true;
+    }
+    element();
+    return false;
+  }
+
+  // --------------------------------------------------------------------- players
+  PlayerRef player(std::string_view what = "a player (a role name or `(player :team T :number N)`)") {
+    PlayerRef ref;
+    const Token& t = tok();
+    if (t.kind == TokenKind::word && is_identifier(text_of(t))) {
+      ref.role = std::string(text_of(t));
+      ref.span = token_span(pos_++);
+      return ref;
+    }
+    if (head_is("playerRole")) {
+      const std::uint32_t open_index = open_form();
+      ++pos_;
+      const std::uint32_t seen = fields(kPlayerFields, "`(playerRole`", false,
+          [&](std::uint8_t, std::uint32_t) { ref.role = name("a role name"); },
+          bit(pl_role));
+      require(seen & bit(pl_role), "`(playerRole`", "`:roleName`", open_index);
+      ref.span = form_span(open_index);
+      close_form(open_index, "the role");
+      return ref;
+    }
+    if (head_is("player")) {
+      const std::uint32_t open_index = open_form();
+      ++pos_;
+      const std::uint32_t seen = fields(kPlayerFields, "`(player`", false,
+          [&](std::uint8_t id, std::uint32_t) {
+            if (id == pl_number) {
+              ref.number = unsigned_integer("a player number");
+            } else if (is_word("our") || is_word("opp")) {
+              ref.team = is_word("our") ? Team::our : Team::opp;
+              ++pos_;
+            } else {
+              fail_expected("E116", "a team (`our` or `opp`)");
+            }
+          },
+          bit(pl_team) | bit(pl_number));
+      require(seen & bit(pl_team), "`(player`", "`:team`", open_index);
+      require(seen & bit(pl_number), "`(player`", "`:number`", open_index);
+      ref.span = form_span(open_index);
+      close_form(open_index, "the player number");
+      return ref;
+    }
+    fail_expected("E120", what);
+  }
+
+  std::vector<PlayerRef> players() {
+    std::vector<PlayerRef> out;
+    list_or_one([&] { out.push_back(player()); });
+    return out;
+  }
+
+  // ---------------------------------------------------------------------- points
+  Point point() {
+    Point p;
+    const Token& t = tok();
+    if (t.kind == TokenKind::word && is_identifier(text_of(t)) && !looks_numeric(text_of(t))) {
+      p.value = PointParam{std::string(text_of(t))};
+      p.span = token_span(pos_++);
+      return p;
+    }
+    if (t.kind != TokenKind::open) fail_expected("E119", "a point such as `(pt :x 10 :y 5)`");
+    const std::uint32_t open_index = open_form();
+    const std::uint32_t head_index = pos_;
+    const std::string_view h = head("a point such as `(pt :x 10 :y 5)`");
+    if (!is_point_head(h)) {
+      fail("E119",
+           quoted("(" + std::string(h)) + " is not a point; expected " +
+               one_of({"(pt", "(ptRel", "(ptVar", "(+"}) + " or a parameter name",
+           token_span(head_index));
+    }
+    point_body(open_index, h, p);
+    return p;
+  }
+
+  // The rest of a point form after its head, up to and including its `)`.
+  void point_body(std::uint32_t open_index, std::string_view h, Point& p) {
+    if (h == "pt") {
+      if (is_word("ball")) {
+        ++pos_;
+        p.value = PointBall{};
+      } else {
+        PointXY xy;
+        PointOfPlayer of;
+        const std::uint32_t seen = fields(kPointFields, "`(pt`", false,
+            [&](std::uint8_t id, std::uint32_t) {
+              if (id == pt_x) xy.x = number("`:x`");
+              else if (id == pt_y) xy.y = number("`:y`");
+              else of.player = player();
+            },
+            bit(pt_x) | bit(pt_y) | bit(pt_player));
+        if (seen & bit(pt_player)) {
+          if (seen & (bit(pt_x) | bit(pt_y)))
+            fail("E128", "`(pt` takes `:player` or `:x` and `:y`, not both", form_span(open_index));
+          p.value = std::move(of);
+        } else {
+          require(seen & bit(pt_x), "`(pt`", "`:x` and `:y` (or `ball`, or `:player P`)", open_index);
+          require(seen & bit(pt_y), "`(pt`", "`:y`", open_index);
+          p.value = std::move(xy);
+        }
+      }
+      p.span = form_span(open_index);
+      close_form(open_index, "the point");
+      return;
+    }
+    if (h == "ptRel") {
+      PointRelative rel;
+      const std::uint32_t seen = fields(kPointFields, "`(ptRel`", false,
+          [&](std::uint8_t id, std::uint32_t) {
+            if (id == pt_x) rel.x = number("`:x`");
+            else if (id == pt_y) rel.y = number("`:y`");
+            else *rel.origin = point();
+          },
+          bit(pt_x) | bit(pt_y) | bit(pt_pt));
+      require(seen & bit(pt_x), "`(ptRel`", "`:x`", open_index);
+      require(seen & bit(pt_y), "`(ptRel`", "`:y`", open_index);
+      require(seen & bit(pt_pt), "`(ptRel`", "`:pt`", open_index);
+      p.value = std::move(rel);
+    } else if (h == "ptVar") {
+      PointVariable var;
+      const std::uint32_t seen = fields(kPointFields, "`(ptVar`", false,
+          [&](std::uint8_t id, std::uint32_t) {
+            if (id == pt_name) var.name = name("a point variable name");
+            else var.value = Box<Point>(point());
+          },
+          bit(pt_name) | bit(pt_value));
+      require(seen & bit(pt_name), "`(ptVar`", "`:name`", open_index);
+      p.value = std::move(var);
+    } else {
+      PointArithmetic arithmetic;
+      arithmetic.op = h[0];
+      *arithmetic.lhs = point();
+      *arithmetic.rhs = point();
+      p.value = std::move(arithmetic);
+    }
+    p.span = form_span(open_index);
+    close_form(open_index, "the point");
+  }
+
+  // --------------------------------------------------------------------- regions
+  Region region() {
+    Region r;
+    const Token& t = tok();
+    if (t.kind == TokenKind::word && is_identifier(text_of(t)) && !looks_numeric(text_of(t))) {
+      r.value = RegionParam{std::string(text_of(t))};
+      r.span = token_span(pos_++);
+      return r;
+    }
+    if (t.kind != TokenKind::open)
+      fail_expected("E119", "a region such as `(regNamed :name field)` or a point");
+    const std::uint32_t open_index = open_form();
+    const std::uint32_t head_index = pos_;
+    const std::string_view h = head("a region such as `(regNamed :name field)` or a point");
+    r.span = form_span(open_index);
+    if (is_point_head(h)) {
+      Point p;
+      point_body(open_index, h, p);
+      r.value = std::move(p);
+      return r;
+    }
+    if (h == "regNamed") {
+      RegionNamed named;
+      const std::uint32_t seen = fields(kRegionFields, "`(regNamed`", false,
+          [&](std::uint8_t, std::uint32_t) { named.name = name("a region name"); }, bit(rg_name));
+      require(seen & bit(rg_name), "`(regNamed`", "`:name`", open_index);
+      r.value = std::move(named);
+    } else if (h == "regVar") {
+      RegionVariable var;
+      const std::uint32_t seen = fields(kRegionFields, "`(regVar`", false,
+          [&](std::uint8_t id, std::uint32_t) {
+            if (id == rg_name) var.name = name("a region variable name");
+            else var.value = Box<Region>(region());
+          },
+          bit(rg_name) | bit(rg_value));
+      require(seen & bit(rg_name), "`(regVar`", "`:name`", open_index);
+      r.value = std::move(var);
+    } else if (h == "arc") {
+      Arc arc;
+      const std::uint32_t seen = fields(kRegionFields, "`(arc`", false,
+          [&](std::uint8_t id, std::uint32_t) {
+            switch (id) {
+              case rg_center: arc.center = point(); break;
+              case rg_radius_small: arc.radius_small = number("`:radius_small`"); break;
+              case rg_radius_large: arc.radius_large = number("`:radius_large`"); break;
+              case rg_angle_begin: arc.angle_begin = number("`:angle_begin`"); break;
+              default: arc.angle_span = number("`:angle_span`"); break;
+            }
+          },
+          bit(rg_center) | bit(rg_radius_small) | bit(rg_radius_large) | bit(rg_angle_begin) |
+              bit(rg_angle_span));
+      const std::uint32_t all = bit(rg_center) | bit(rg_radius_small) | bit(rg_radius_large) |
+                                bit(rg_angle_begin) | bit(rg_angle_span);
+      if ((seen & all) != all) {
+        fail("E128",
+             "`(arc` needs all of " +
+                 expected_fields(kRegionFields, all & ~seen, 0, false),
+             form_span(open_index), "the FC Portugal library crashes on an incomplete arc");
+      }
+      r.value = std::move(arc);
+    } else if (h == "triang" || h == "rec") {
+      std::vector<Point> points;
+      const std::uint32_t seen = fields(kRegionFields, h == "rec" ? "`(rec`" : "`(triang`", false,
+          [&](std::uint8_t, std::uint32_t) { list_or_one([&] { points.push_back(point()); }); },
+          bit(rg_points));
+      require(seen & bit(rg_points), h == "rec" ? "`(rec`" : "`(triang`", "`:points`", open_index);
+      if (h == "rec") r.value = Rectangle{std::move(points)};
+      else r.value = Triangle{std::move(points)};
+    } else {
+      fail("E119",
+           quoted("(" + std::string(h)) + " is not a region; expected " +
+               one_of({"(regNamed", "(regVar", "(arc", "(triang", "(rec"}) +
+               ", a point or a parameter name",
+           token_span(head_index));
+    }
+    close_form(open_index, "the region");
+    return r;
+  }
+
+  // --------------------------------------------------------------------- actions
+  Action action() {
+    Action a;
+    if (tok().kind != TokenKind::open) fail_expected("E117", "an action such as `(pos :region R)`");
+    const std::uint32_t open_index = open_form();
+    const std::uint32_t head_index = pos_;
+    const std::string_view h = head("an action name");
+    a.span = form_span(open_index);
+    const ActionShape* shape = find_action(h);
+    if (shape == nullptr) {
+      extension_action(open_index, head_index, a);
+      return a;
+    }
+    a.kind = shape->kind;
+    a.name = std::string(shape->name);
+    const std::string construct = quoted("(" + std::string(h));
+    switch (shape->shape) {
+      case ArgumentShape::integer_value:
+        a.value = number("the value");
+        break;
+      case ArgumentShape::actions:
+        while (tok().kind != TokenKind::close) {
+          if (tok().kind == TokenKind::end) fail_expected("E110", "`)`");
+          list_or_one([&] { a.actions.push_back(action()); });
+        }
+        break;
+      default: {
+        std::uint32_t allowed = shape->takes_type ? bit(ac_type) : 0;
+        switch (shape->shape) {
+          case ArgumentShape::region: allowed |= bit(ac_region); break;
+          case ArgumentShape::players: allowed |= bit(ac_players); break;
+          case ArgumentShape::region_or_players: allowed |= bit(ac_region) | bit(ac_players); break;
+          case ArgumentShape::objects_or_region: allowed |= bit(ac_object) | bit(ac_region); break;
+          case ArgumentShape::y_value: allowed |= bit(ac_y); break;
+          default: break;
+        }
+        const std::uint32_t seen = fields(kActionFields, construct, false,
+            [&](std::uint8_t id, std::uint32_t) { action_field(id, a); }, allowed);
+        const std::uint32_t choice = bit(ac_region) | bit(ac_players) | bit(ac_object);
+        const std::uint32_t given = seen & choice;
+        const std::uint32_t needed = allowed & (choice | bit(ac_y));
+        if ((given & (given - 1)) != 0) {
+          fail("E128",
+               construct + " takes " + expected_fields(kActionFields, needed, 0, false) +
+                   ", not several",
+               a.span);
+        }
+        if (needed != 0 && (seen & needed) == 0) {
+          fail("E128", construct + " needs " + expected_fields(kActionFields, needed, 0, false),
+               a.span);
+        }
+      }
+    }
+    close_form(open_index, "the action");
+    return a;
+  }
+
+  void action_field(std::uint8_t id, Action& a) {
+    switch (id) {
+      case ac_region: a.region = Box<Region>(region()); break;
+      case ac_players: a.players = players(); break;
+      case ac_type: a.type = name("a type such as `normal`, `fast` or `slow`"); break;
+      case ac_y: a.value = number("`:y`"); break;
+      default:
+        list_or_one([&] { a.objects.push_back(attention_object()); });
+        break;
+    }
+  }
+
+  AttentionObject attention_object() {
+    AttentionObject object;
+    static constexpr std::pair<std::string_view, AttentionObject::Kind> kStatic[] = {
+        {"ball", AttentionObject::Kind::ball},
+        {"oppGoal", AttentionObject::Kind::opp_goal},
+        {"ownGoal", AttentionObject::Kind::own_goal},
+    };
+    for (const auto& [word, kind] : kStatic) {
+      if (head_is(word)) {
+        const std::uint32_t open_index = open_form();
+        ++pos_;
+        object.kind = kind;
+        object.span = form_span(open_index);
+        close_form(open_index, quoted("(" + std::string(word)));
+        return object;
+      }
+    }
+    object.kind = AttentionObject::Kind::player;
+    object.player = player("an object: `(ball)`, `(oppGoal)`, `(ownGoal)` or a player");
+    object.span = object.player.span;
+    return object;
+  }
+
+  // An unknown head of a known shape: (name), (name :region R [:type T]) or
+  // (name :players L [:type T]). Kept, with a warning; anything else is an error.
+  void extension_action(std::uint32_t open_index, std::uint32_t head_index, Action& a) {
+    const std::string_view h = text_of(head_index);
+    const std::string unknown = "unknown action " + quoted(h);
+    if (!is_identifier(h)) fail("E117", unknown, token_span(head_index));
+    a.kind = ActionKind::extension;
+    a.name = std::string(h);
+    const std::string shape_hint =
+        "an unknown action is kept only in the shape `(name)`, `(name :region R [:type T])` or "
+        "`(name :players L [:type T])`";
+    if (tok().kind != TokenKind::close && tok().kind != TokenKind::keyword)
+      fail("E117", unknown + " with " + describe(pos_), token_span(head_index), shape_hint);
+    const std::uint32_t seen = fields(kActionFields, "unknown action " + quoted(h), false,
+        [&](std::uint8_t id, std::uint32_t) { action_field(id, a); },
+        bit(ac_region) | bit(ac_players) | bit(ac_type), "E117");
+    if ((seen & bit(ac_region)) && (seen & bit(ac_players)))
+      fail("E117", unknown + " with both `:region` and `:players`", a.span, shape_hint);
+    if ((seen & bit(ac_type)) && !(seen & (bit(ac_region) | bit(ac_players))))
+      fail("E117", unknown + " with `:type` but no `:region` or `:players`", a.span, shape_hint);
+    close_form(open_index, "the action");
+    warn("W101", unknown + ", kept as a team extension", a.span,
+         "known actions: pos bto mark markl markGoal oline clear hold dribble shoot tackle "
+         "intercept receiveBall stop attentionTo htype seq moveToOffSideLine");
+  }
+
+  // ------------------------------------------------------------------ conditions
+  Condition condition() {
+    Condition c;
+    if (tok().kind != TokenKind::open)
+      fail_expected("E118", "a condition such as `(playm play_on)`");
+    const std::uint32_t open_index = open_form();
+    const std::uint32_t head_index = pos_;
+    const std::string_view h = head("a condition name");
+    c.span = form_span(open_index);
+    if (toks_[head_index].kind == TokenKind::op || is_compare_subject(h)) {
+      comparison(head_index, c);
+      close_form(open_index, "the comparison");
+      return c;
+    }
+    const ConditionShape* shape = find_condition(h);
+    if (shape == nullptr) {
+      extension_condition(open_index, head_index, c);
+      return c;
+    }
+    c.kind = shape->kind;
+    c.name = std::string(shape->name);
+    const std::string construct = quoted("(" + std::string(h));
+    switch (c.kind) {
+      case ConditionKind::true_:
+      case ConditionKind::false_:
+        break;
+      case ConditionKind::playm:
+        c.play_mode = name("a play mode such as `play_on`");
+        break;
+      case ConditionKind::and_:
+      case ConditionKind::or_:
+        while (tok().kind != TokenKind::close) {
+          if (tok().kind == TokenKind::end) fail_expected("E110", "`)`");
+          list_or_one([&] { c.operands.push_back(condition()); });
+        }
+        break;
+      case ConditionKind::not_:
+        c.operands.push_back(condition());
+        break;
+      default: {
+        std::uint32_t allowed = 0, needed = 0;
+        switch (c.kind) {
+          case ConditionKind::ppos:
+            allowed = bit(co_players) | bit(co_min) | bit(co_max) | bit(co_region);
+            needed = bit(co_players) | bit(co_region);
+            break;
+          case ConditionKind::bpos: allowed = needed = bit(co_region); break;
+          case ConditionKind::canPassPl:
+          case ConditionKind::canPassReg: allowed = needed = bit(co_from) | bit(co_to); break;
+          default: allowed = needed = bit(co_players); break;  // bowner canShoot nearOffsideLine
+        }
+        const std::uint32_t seen = fields(kConditionFields, construct, false,
+            [&](std::uint8_t id, std::uint32_t) { condition_field(id, c); }, allowed);
+        if ((seen & needed) != needed) {
+          fail("E128",
+               construct + " needs " + expected_fields(kConditionFields, needed & ~seen, 0, false),
+               c.span);
+        }
+      }
+    }
+    close_form(open_index, "the condition");
+    return c;
+  }
+
+  void condition_field(std::uint8_t id, Condition& c) {
+    switch (id) {
+      case co_players:
+      case co_from: c.players = players(); break;
+      case co_min: c.min = unsigned_integer("`:min`"); break;
+      case co_max: c.max = unsigned_integer("`:max`"); break;
+      case co_region: c.region = Box<Region>(region()); break;
+      case co_type: c.type = name("a type"); break;
+      default:  // co_to
+        if (c.kind == ConditionKind::canPassReg) c.region = Box<Region>(region());
+        else c.to_players = players();
+        break;
+    }
+  }
+
+  // (time > 100), and the BNF's mirrored (< 2 our_goals), read as (our_goals > 2).
+  void comparison(std::uint32_t head_index, Condition& c) {
+    c.kind = ConditionKind::compare;
+    const auto subject = [&] {
+      if (tok().kind == TokenKind::word && is_compare_subject(text_of(tok())))
+        return std::string(text_of(toks_[pos_++]));
+      fail_expected("E126", "a subject: " + one_of({"time", "our_goals", "opp_goals", "goal_diff"}));
+    };
+    const auto op = [&](std::uint32_t index) {
+      const std::optional<CompareOp> parsed =
+          toks_[index].kind == TokenKind::op ? parse_compare_op(text_of(index)) : std::nullopt;
+      if (!parsed)
+        fail("E126",
+             "expected a comparison " + one_of({"<", "<=", "==", "!=", ">=", ">"}) + ", found " +
+                 describe(index),
+             token_span(index));
+      return *parsed;
+    };
+    if (toks_[head_index].kind == TokenKind::op) {
+      const CompareOp written = op(head_index);
+      c.operand = signed_integer("the value compared");
+      c.subject = subject();
+      c.op = mirrored(written);
+    } else {
+      c.subject = std::string(text_of(head_index));
+      c.op = op(pos_);
+      ++pos_;
+      c.operand = signed_integer("the value compared");
+    }
+    c.name = c.subject;
+  }
+
+  void extension_condition(std::uint32_t open_index, std::uint32_t head_index, Condition& c) {
+    const std::string_view h = text_of(head_index);
+    const std::string unknown = "unknown condition " + quoted(h);
+    if (!is_identifier(h)) fail("E118", unknown, token_span(head_index));
+    c.kind = ConditionKind::extension;
+    c.name = std::string(h);
+    const std::string shape_hint =
+        "an unknown condition is kept only in the shape `(name)`, `(name :region R [:type T])` "
+        "or `(name :players L [:type T])`";
+    if (tok().kind != TokenKind::close && tok().kind != TokenKind::keyword)
+      fail("E118", unknown + " with " + describe(pos_), token_span(head_index), shape_hint);
+    const std::uint32_t seen = fields(kConditionFields, "unknown condition " + quoted(h), false,
+        [&](std::uint8_t id, std::uint32_t) { condition_field(id, c); },
+        bit(co_region) | bit(co_players) | bit(co_type), "E118");
+    if ((seen & bit(co_region)) && (seen & bit(co_players)))
+      fail("E118", unknown + " with both `:region` and `:players`", c.span, shape_hint);
+    if ((seen & bit(co_type)) && !(seen & (bit(co_region) | bit(co_players))))
+      fail("E118", unknown + " with `:type` but no `:region` or `:players`", c.span, shape_hint);
+    close_form(open_index, "the condition");
+    warn("W102", unknown + ", kept as a team extension", c.span);
+  }
+
+  // ---------------------------------------------------------- directives, transitions
+  Directive directive() {
+    Directive d;
+    if (head_is("do") || head_is("dont")) {
+      const std::uint32_t open_index = open_form();
+      d.forbid = text_of(toks_[pos_++]) == "dont";
+      d.span = form_span(open_index);
+      const std::string construct = d.forbid ? "`(dont`" : "`(do`";
+      const std::uint32_t seen = fields(kDirectiveFields, construct, false,
+          [&](std::uint8_t id, std::uint32_t) {
+            if (id == di_players) d.players = players();
+            else list_or_one([&] { d.actions.push_back(action()); });
+          });
+      require(seen & bit(di_players), construct, "`:players`", open_index);
+      require(seen & bit(di_actions), construct, "`:actions`", open_index);
+      close_form(open_index, "the directive");
+      return d;
+    }
+    fail_expected("E124", "a directive `(do :players L :actions A)` or `(dont ...)`");
+  }
+
+  Transition transition() {
+    Transition t;
+    take_comments(tok().begin, t.comments);
+    if (head_is("nextStep")) t.kind = TransitionKind::next_step;
+    else if (head_is("finish")) t.kind = TransitionKind::finish;
+    else if (head_is("abort")) t.kind = TransitionKind::abort;
+    else fail_expected("E122", "a transition: " + one_of({"(nextStep", "(finish", "(abort"}));
+    const std::uint32_t open_index = open_form();
+    const std::string construct = quoted("(" + std::string(text_of(toks_[pos_++])));
+    t.span = form_span(open_index);
+    const std::uint32_t allowed = t.kind == TransitionKind::next_step
+                                      ? kAllFields
+                                      : bit(tr_condition) | bit(tr_directives);
+    const std::uint32_t seen = fields(kTransitionFields, construct, false,
+        [&](std::uint8_t id, std::uint32_t key_index) {
+          if (id == tr_id) {
+            t.next_step = unsigned_integer("the next step id");
+          } else if (id == tr_condition) {
+            t.condition = condition();
+          } else {
+            const bool listed = list_or_one([&] { t.directives.push_back(directive()); });
+            if (!listed) {
+              warn("W105", "`:directives` without `(list ...)`", token_span(key_index),
+                   "the FC Portugal library then drops the whole setplay; `setplay fmt` writes "
+                   "`(list ...)`");
+            }
+          }
+        },
+        allowed);
+    if (t.kind == TransitionKind::next_step)
+      require(seen & bit(tr_id), construct, "`:id` (the next step)", open_index);
+    close_form(open_index, "the transition");
+    return t;
+  }
+
+  Participant participant() {
+    Participant p;
+    if (head_is("at")) {
+      const std::uint32_t open_index = open_form();
+      ++pos_;
+      p.span = form_span(open_index);
+      p.player = player();
+      p.at = region();
+      close_form(open_index, "the region of `(at`");
+      return p;
+    }
+    p.player = player("a participant: a role, `(at ROLE REGION)` or `(player ...)`");
+    p.span = p.player.span;
+    return p;
+  }
+
+  // -------------------------------------------------------------------------- steps
+  void step(Setplay& setplay) {
+    if (!head_is("step")) {
+      fail_expected("E123", "a step `(step :id N ...)`");
+    }
+    Step& s = setplay.steps.emplace_back();
+    take_comments(tok().begin, s.comments);
+    const std::uint32_t open_index = open_form();
+    ++pos_;
+    s.span = form_span(open_index);
+    fields(kStepFields, "`(step`", true, [&](std::uint8_t id, std::uint32_t key_index) {
+      switch (id) {
+        case st_id:
+          s.id = unsigned_integer("the step id");
+          if (s.id > 65535) {
+            warn("W103", "step id " + std::to_string(s.id) + " is above 65535",
+                 token_span(key_index + 1), "the FC Portugal library stores step ids in 16 bits");
+          }
+          break;
+        case st_wait: s.wait_time = unsigned_integer("the wait time"); break;
+        case st_abort: s.abort_time = unsigned_integer("the abort time"); break;
+        case st_participants:
+          s.participants.clear();
+          list_or_one([&] { s.participants.push_back(participant()); });
+          break;
+        case st_condition: s.condition = condition(); break;
+        case st_lead: s.lead_player = player(); break;
+        default:
+          s.transitions.clear();
+          list_or_one([&] { s.transitions.push_back(transition()); });
+          break;
+      }
+    });
+    close_form(open_index, "the step");
+  }
+
+  void steps(Setplay& setplay) {
+    if (head_is("seq") || head_is("list")) {
+      const std::uint32_t open_index = open_form();
+      ++pos_;
+      bool in_junk = false;
+      while (tok().kind != TokenKind::close && tok().kind != TokenKind::end) {
+        if (tok().kind != TokenKind::open || !head_is("step")) {
+          if (!in_junk) {
+            report(Severity::error, "E123", "expected a step `(step :id N ...)`, found " + describe(pos_),
+                   token_span(pos_));
+          }
+          in_junk = true;
+          skip_form();
+          continue;
+        }
+        in_junk = false;
+        guarded_step(setplay);
+      }
+      close_form(open_index, "the steps");
+      return;
+    }
+    if (head_is("step")) return guarded_step(setplay);
+    fail_expected("E123", "the steps `(seq (step ...) ...)`");
+  }
+
+  void guarded_step(Setplay& setplay) {
+    const std::uint32_t open_index = pos_;
+    const std::size_t depth = depth_;
+    try {
+      step(setplay);
+    } catch (const SyntaxError&) {
+      depth_ = depth;
+      skip_past(open_index);
+    }
+  }
+
+  // ---------------------------------------------------------------------- setplay
+  Parameter parameter() {
+    Parameter param;
+    static constexpr std::pair<std::string_view, ParamType> kHeads[] = {
+        {"integer", ParamType::integer}, {"decimal", ParamType::decimal},
+        {"regVar", ParamType::region},   {"ptVar", ParamType::point},
+        {"region", ParamType::region},   {"point", ParamType::point},
+        {"parameter", ParamType::integer},
+    };
+    for (const auto& [word, type] : kHeads) {
+      if (!head_is(word)) continue;
+      const std::uint32_t open_index = open_form();
+      ++pos_;
+      param.type = type;
+      param.span = form_span(open_index);
+      const bool generic = word == "parameter";
+      const std::string construct = quoted("(" + std::string(word));
+      const std::uint32_t seen = fields(kParameterFields, construct, false,
+          [&](std::uint8_t id, std::uint32_t) {
+            if (id == pa_name) {
+              param.name = name("a parameter name");
+              return;
+            }
+            static constexpr std::pair<std::string_view, ParamType> kTypes[] = {
+                {"integer", ParamType::integer}, {"decimal", ParamType::decimal},
+                {"region", ParamType::region}, {"point", ParamType::point}};
+            for (const auto& [type_name, type_value] : kTypes) {
+              if (is_word(type_name)) {
+                param.type = type_value;
+                ++pos_;
+                return;
+              }
+            }
+            fail_expected("E125", "a parameter type: " +
+                                      one_of({"integer", "decimal", "region", "point"}));
+          },
+          generic ? bit(pa_name) | bit(pa_type) : bit(pa_name));
+      require(seen & bit(pa_name), construct, "`:name`", open_index);
+      if (generic) require(seen & bit(pa_type), construct, "`:type`", open_index);
+      close_form(open_index, "the parameter");
+      return param;
+    }
+    fail_expected("E125", "a parameter such as `(integer :name N)` or `(ptVar :name P)`");
+  }
+
+  void setplay(Setplay& sp) {
+    take_comments(tok().begin, sp.comments);
+    const std::uint32_t open_index = open_form();
+    ++pos_;
+    sp.span = form_span(open_index);
+    fields(kSetplayFields, "`(setplay`", true, [&](std::uint8_t id, std::uint32_t key_index) {
+      switch (id) {
+        case sp_name: sp.name = name("the setplay name"); break;
+        case sp_id: sp.id = unsigned_integer("the setplay id"); break;
+        case sp_invertable:
+          warn("W104", "`:invertable` is the SPlanner 1.0 spelling of `:invertible`",
+               token_span(key_index), "the FC Portugal library accepts only `:invertible`");
+          [[fallthrough]];
+        case sp_invertible: sp.invertible = boolean("`:invertible`"); break;
+        case sp_version:
+          if (tok().kind != TokenKind::word) fail_expected("E116", "a version such as `splanner_1.5`");
+          sp.version = std::string(text_of(toks_[pos_++]));
+          break;
+        case sp_comment: {
+          if (tok_at(key_index).kind != TokenKind::free_text)
+            fail("E110", "expected `( free text )` after `:comment`, closed by a `)`",
+                 token_span(key_index));
+          std::string_view inner = text_of(key_index);
+          inner = inner.substr(inner.find('(') + 1);
+          inner.remove_suffix(1);
+          const auto first = inner.find_first_not_of(" \t\r\n\v\f");
+          inner = first == std::string_view::npos ? std::string_view()
+                                                  : inner.substr(first, inner.find_last_not_of(" \t\r\n\v\f") - first + 1);
+          sp.comment = std::string(inner);
+          ++pos_;
+          break;
+        }
+        case sp_parameters:
+          sp.parameters.clear();
+          list_or_one([&] { sp.parameters.push_back(parameter()); });
+          break;
+        case sp_players:
+          sp.players.clear();
+          list_or_one([&] { sp.players.push_back(player()); });
+          break;
+        case sp_abort: sp.abort_condition = condition(); break;
+        default: steps(sp); break;
+      }
+    });
+    take_comments(toks_[toks_[open_index].match].begin, sp.trailing_comments);
+    close_form(open_index, "the setplay");
+  }
+
+  // ---------------------------------------------------------------------- comments
+  // Moves every comment that starts before `offset` into `out`.
+  void take_comments(std::uint32_t offset, std::vector<Comment>& out) {
+    auto& comments = stream_.comments;
+    while (next_comment_ < comments.size() && comments[next_comment_].span.begin < offset)
+      out.push_back(std::move(comments[next_comment_++]));
+  }
+
+  std::string_view text_;
+  const std::vector<Token>& toks_;
+  TokenStream& stream_;
+  const ParseLimits& limits_;
+  Diagnostics& diagnostics_;
+  std::uint32_t pos_ = 0;
+  std::size_t depth_ = 0;
+  std::size_t next_comment_ = 0;
+  bool truncated_ = false;
+};
+
+}  // namespace
+
+Document build_document(std::string_view text, TokenStream& tokens, const ParseLimits& limits,
+                        Diagnostics& diagnostics) {
+  return Builder(text, tokens, limits, diagnostics).document();
+}
+
+}  // namespace setplay::parser

@@ -1,0 +1,16 @@
+// Private to core/: the model builder, a recursive descent over the X3 token stream.
+#pragma once
+
+#include <string_view>
+
+#include "parser_lexer.hpp"
+#include "setplay/setplay.hpp"
+
+namespace setplay::parser {
+
+// Builds the document from the tokens, appending every syntax problem to `diagnostics`.
+// Recovers at setplay, step and field boundaries; never throws on bad input.
+Document build_document(std::string_view text, TokenStream& tokens, const ParseLimits& limits,
+                        Diagnostics& diagnostics);
+
+}  // namespace setplay::parser

@@ -1,0 +1,222 @@
+// The token level of the parser, as one Spirit X3 grammar run once over the whole text.
+// Attributes are never built: every token is taken as a pair of iterators from raw[]
+// in a semantic action, so the grammar allocates nothing but the token vector.
+#include "parser_lexer.hpp"
+
+#include <boost/spirit/home/x3.hpp>
+
+#include <string>
+
+namespace setplay::parser {
+namespace {
+
+namespace x3 = boost::spirit::x3;
+
+std::uint32_t width_of_utf8_lead(unsigned char lead) {
+  if (lead < 0x80) return 1;
+  if (lead >= 0xC2 && lead <= 0xDF) return 2;
+  if (lead >= 0xE0 && lead <= 0xEF) return 3;
+  if (lead >= 0xF0 && lead <= 0xF4) return 4;
+  return 0;
+}
+
+// Length of the well-formed UTF-8 sequence at text[i], 0 if there is none.
+std::uint32_t utf8_sequence_at(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char lead = byte(i);
+  const std::uint32_t width = width_of_utf8_lead(lead);
+  if (width <= 1 || i + width > text.size()) return width == 1 ? 1 : 0;
+  for (std::uint32_t k = 1; k < width; ++k)
+    if ((byte(i + k) & 0xC0) != 0x80) return 0;
+  const unsigned char second = byte(i + 1);
+  if (lead == 0xE0 && second < 0xA0) return 0;  // overlong
+  if (lead == 0xED && second > 0x9F) return 0;  // surrogates
+  if (lead == 0xF0 && second < 0x90) return 0;  // overlong
+  if (lead == 0xF4 && second > 0x8F) return 0;  // above U+10FFFF
+  return width;
+}
+
+class Lexer {
+ public:
+  Lexer(std::string_view text, const ParseLimits& limits, Diagnostics& diagnostics)
+      : text_(text), limits_(limits), diagnostics_(diagnostics) {}
+
+  TokenStream run() {
+    out_.tokens.reserve(text_.size() / 3 + 16);
+    const char* first = text_.data();
+    const char* const last = text_.data() + text_.size();
+
+    const auto on_open = [this](auto& ctx) { open(offset(x3::_attr(ctx).begin())); };
+    const auto on_close = [this](auto& ctx) { close(offset(x3::_attr(ctx).begin())); };
+    const auto on_keyword = [this](auto& ctx) { push(TokenKind::keyword, x3::_attr(ctx)); };
+    const auto on_word = [this](auto& ctx) { push(TokenKind::word, x3::_attr(ctx)); };
+    const auto on_op = [this](auto& ctx) { push(TokenKind::op, x3::_attr(ctx)); };
+    const auto on_free_text = [this](auto& ctx) {
+      const auto& range = x3::_attr(ctx);
+      check_text(offset(range.begin()), offset(range.end()));
+      push(TokenKind::free_text, range);
+    };
+    const auto on_comment = [this](auto& ctx) {
+      const auto& range = x3::_attr(ctx);
+      comment(offset(range.begin()), offset(range.end()));
+    };
+    const auto on_bad = [this](auto& ctx) { bad_byte(offset(x3::_attr(ctx).begin())); };
+
+    const auto space = x3::char_(" \t\r\n\v\f");
+    const auto name_char = x3::char_("A-Za-z0-9_");
+    const auto blanks = +space;
+    const auto comment_text = x3::raw[';' >> *~x3::char_('\n')][on_comment];
+    const auto open_paren = x3::raw[x3::lit('(')][on_open];
+    const auto close_paren = x3::raw[x3::lit(')')][on_close];
+    // SPlanner's `:comment ( free text )`: anything but `)` between the parentheses.
+    const auto free_text =
+        x3::raw[x3::lit(":comment") >> !name_char >> *space >> '(' >> *~x3::char_(')') >> ')']
+               [on_free_text];
+    const auto keyword = x3::raw[':' >> +name_char][on_keyword];
+    const auto word = x3::raw[+x3::char_("A-Za-z0-9_.+-")][on_word];
+    const auto op = x3::raw[+x3::char_("<>=!*/")][on_op];
+    const auto bad = x3::raw[x3::char_][on_bad];
+
+    const auto tokens = *(blanks | open_paren | close_paren | word | free_text | keyword |
+                          comment_text | op | bad);
+    x3::parse(first, last, tokens);
+
+    const auto end = static_cast<std::uint32_t>(text_.size());
+    const auto end_index = static_cast<std::uint32_t>(out_.tokens.size());
+    out_.tokens.push_back({end, end, end_index, TokenKind::end});
+    if (!open_stack_.empty()) {
+      out_.unclosed = true;
+      for (std::uint32_t index : open_stack_) out_.tokens[index].match = end_index;
+      const Token& innermost = out_.tokens[open_stack_.back()];
+      const LineColumn where = SourceMap(text_).locate(innermost.begin);
+      report(Severity::error, "E106",
+             "the file ends inside " + std::to_string(open_stack_.size()) +
+                 " unclosed `(`; the innermost opened at line " + std::to_string(where.line) +
+                 ", column " + std::to_string(where.column),
+             {end, end}, "the file looks truncated: add the missing `)`");
+    }
+    return std::move(out_);
+  }
+
+ private:
+  template <class It>
+  std::uint32_t offset(It it) const {
+    return static_cast<std::uint32_t>(&*it - text_.data());
+  }
+  template <class Range>
+  void push(TokenKind kind, const Range& range) {
+    out_.tokens.push_back({offset(range.begin()), offset(range.end()), 0, kind});
+  }
+
+  void open(std::uint32_t at) {
+    open_stack_.push_back(static_cast<std::uint32_t>(out_.tokens.size()));
+    out_.tokens.push_back({at, at + 1, 0, TokenKind::open});
+    if (open_stack_.size() > limits_.max_depth && !depth_reported_) {
+      depth_reported_ = true;
+      out_.too_deep = true;
+      report(Severity::error, "E105",
+             "parentheses nested deeper than " + std::to_string(limits_.max_depth) + " levels",
+             {at, at + 1}, "no setplay needs this depth; is a `)` missing?");
+    }
+  }
+
+  void close(std::uint32_t at) {
+    if (open_stack_.empty()) {
+      report(Severity::error, "E107", "`)` without a matching `(`", {at, at + 1});
+      return;
+    }
+    out_.tokens[open_stack_.back()].match = static_cast<std::uint32_t>(out_.tokens.size());
+    open_stack_.pop_back();
+    out_.tokens.push_back({at, at + 1, 0, TokenKind::close});
+    if (open_stack_.empty()) depth_reported_ = false;
+  }
+
+  void comment(std::uint32_t begin, std::uint32_t end) {
+    if (end > begin + 1 && text_[end - 1] == '\r') --end;  // CRLF files
+    check_text(begin, end);
+    out_.comments.push_back({std::string(text_.substr(begin + 1, end - begin - 1)), {begin, end}});
+  }
+
+  // Comments and free text may hold any UTF-8 text, but no NUL and no broken sequence.
+  void check_text(std::uint32_t begin, std::uint32_t end) {
+    for (std::uint32_t i = begin; i < end;) {
+      const auto byte = static_cast<unsigned char>(text_[i]);
+      if (byte == 0) {
+        report_bad(Severity::error, "E102", "NUL byte in the text", i, 1);
+        ++i;
+      } else if (byte < 0x80) {
+        ++i;
+      } else if (std::uint32_t width = utf8_sequence_at(text_, i)) {
+        i += width;
+      } else {
+        report_bad(Severity::error, "E103", "invalid UTF-8", i, 1);
+        ++i;
+      }
+    }
+  }
+
+  void bad_byte(std::uint32_t at) {
+    if (at < skip_until_) return;  // a continuation byte of a character already reported
+    const auto byte = static_cast<unsigned char>(text_[at]);
+    if (byte == 0) return report_bad(Severity::error, "E102", "NUL byte in the text", at, 1);
+    if (byte >= 0x80) {
+      const std::uint32_t width = utf8_sequence_at(text_, at);
+      if (width == 0) return report_bad(Severity::error, "E103", "invalid UTF-8", at, 1);
+      skip_until_ = at + width;
+      return report_bad(Severity::error, "E101",
+                        "unexpected character `" + std::string(text_.substr(at, width)) + "`",
+                        at, width);
+    }
+    report_bad(Severity::error, "E101", "unexpected character `" + std::string(1, text_[at]) + "`",
+               at, 1);
+  }
+
+  // Adjacent bad bytes of one kind make one diagnostic, so a binary file stays readable.
+  void report_bad(Severity severity, const char* code, std::string message, std::uint32_t at,
+                  std::uint32_t width) {
+    if (!diagnostics_.empty() && diagnostics_.back().code == code &&
+        diagnostics_.back().span.end == at) {
+      diagnostics_.back().span.end = at + width;
+      if (code == std::string_view("E101")) diagnostics_.back().message = "unexpected characters";
+      return;
+    }
+    report(severity, code, std::move(message), {at, at + width});
+  }
+
+  void report(Severity severity, const char* code, std::string message, Span span,
+              std::string hint = {}) {
+    if (diagnostics_.size() >= kMaxDiagnostics) {
+      out_.truncated = true;
+      return;
+    }
+    diagnostics_.push_back({severity, code, std::move(message), span, std::move(hint)});
+  }
+
+  std::string_view text_;
+  const ParseLimits& limits_;
+  Diagnostics& diagnostics_;
+  TokenStream out_;
+  std::vector<std::uint32_t> open_stack_;
+  bool depth_reported_ = false;
+  std::uint32_t skip_until_ = 0;
+};
+
+}  // namespace
+
+TokenStream tokenize(std::string_view text, const ParseLimits& limits, Diagnostics& diagnostics) {
+  return Lexer(text, limits, diagnostics).run();
+}
+
+bool valid_utf8(std::string_view text, std::size_t& bad) {
+  for (std::size_t i = 0; i < text.size();) {
+    const std::uint32_t width = utf8_sequence_at(text, i);
+    if (width == 0) {
+      bad = i;
+      return false;
+    }
+    i += width;
+  }
+  return true;
+}
+
+}  // namespace setplay::parser
