@@ -1,0 +1,254 @@
+#include "language_api.hpp"
+
+#include "api_error.hpp"
+#include "setplay/json.hpp"
+
+namespace setplay::server {
+
+using nlohmann::json;
+
+const std::string& required_string(const json& request, const char* field) {
+  auto it = request.find(field);
+  if (it == request.end()) throw ApiError(400, std::string("missing field \"") + field + "\"");
+  if (!it->is_string()) throw ApiError(400, std::string("field \"") + field + "\" must be a string");
+  return it->get_ref<const std::string&>();
+}
+
+std::string optional_string(const json& request, const char* field, const std::string& fallback) {
+  auto it = request.find(field);
+  if (it == request.end() || it->is_null()) return fallback;
+  if (!it->is_string()) throw ApiError(400, std::string("field \"") + field + "\" must be a string");
+  return it->get<std::string>();
+}
+
+namespace {
+
+bool optional_bool(const json& request, const char* field) {
+  auto it = request.find(field);
+  if (it == request.end() || it->is_null()) return false;
+  if (!it->is_boolean()) throw ApiError(400, std::string("field \"") + field + "\" must be a boolean");
+  return it->get<bool>();
+}
+
+int count(const Diagnostics& diagnostics, Severity severity) {
+  int n = 0;
+  for (const auto& d : diagnostics) n += d.severity == severity;
+  return n;
+}
+
+json with_counts(json body, const Diagnostics& diagnostics) {
+  body["errors"] = count(diagnostics, Severity::error);
+  body["warnings"] = count(diagnostics, Severity::warning);
+  return body;
+}
+
+Diagnostics parse_and_validate(const std::string& text, const std::string& profile,
+                               Document* document_out) {
+  ParseResult result = parse(text);
+  ValidateOptions options;
+  options.profile = profile;
+  Diagnostics found = std::move(result.diagnostics);
+  Diagnostics checks = validate(result.document, options);
+  found.insert(found.end(), std::make_move_iterator(checks.begin()),
+               std::make_move_iterator(checks.end()));
+  if (document_out) *document_out = std::move(result.document);
+  return found;
+}
+
+// Decodes one node of type T and prints it: the fragment route for every kind.
+template <class Node>
+std::string print_node(const json& node_json) {
+  Node node;
+  JsonDecodeError error;
+  if (!from_json(node_json, node, error)) {
+    throw ApiError(400, (error.path.empty() ? "" : error.path + ": ") + error.message,
+                   {{"path", error.path}});
+  }
+  return print(node);
+}
+
+std::string print_fragment(const std::string& kind, const json& node) {
+  if (kind == "setplay") return print_node<Setplay>(node);
+  if (kind == "step") return print_node<Step>(node);
+  if (kind == "transition") return print_node<Transition>(node);
+  if (kind == "directive") return print_node<Directive>(node);
+  if (kind == "participant") return print_node<Participant>(node);
+  if (kind == "action") return print_node<Action>(node);
+  if (kind == "condition") return print_node<Condition>(node);
+  if (kind == "region") return print_node<Region>(node);
+  if (kind == "point") return print_node<Point>(node);
+  if (kind == "player") return print_node<PlayerRef>(node);
+  throw ApiError(400, "unknown node kind \"" + kind +
+                          "\": expected setplay, step, transition, directive, participant, "
+                          "action, condition, region, point or player");
+}
+
+std::string_view shape_name(ArgumentShape shape) {
+  switch (shape) {
+    case ArgumentShape::none: return "none";
+    case ArgumentShape::region: return "region";
+    case ArgumentShape::players: return "players";
+    case ArgumentShape::region_or_players: return "regionOrPlayers";
+    case ArgumentShape::objects_or_region: return "objectsOrRegion";
+    case ArgumentShape::integer_value: return "integerValue";
+    case ArgumentShape::y_value: return "yValue";
+    case ArgumentShape::actions: return "actions";
+  }
+  return "none";
+}
+
+json profile_json(const FieldProfile& profile) {
+  json regions = json::array();
+  for (const auto& region : profile.named_regions) {
+    json polygon = json::array();
+    for (const auto& corner : region.polygon) polygon.push_back({corner.x, corner.y});
+    regions.push_back({{"name", region.name}, {"polygon", polygon}, {"outside", region.outside}});
+  }
+  json aliases = json::array();
+  for (const auto& alias : profile.aliases) {
+    aliases.push_back({{"alias", alias.alias}, {"canonical", alias.canonical}});
+  }
+  return {{"name", profile.name},
+          {"description", profile.description},
+          {"length", profile.length},
+          {"width", profile.width},
+          {"goalWidth", profile.goal_width},
+          {"penaltyAreaLength", profile.penalty_area_length},
+          {"penaltyAreaWidth", profile.penalty_area_width},
+          {"goalAreaLength", profile.goal_area_length},
+          {"goalAreaWidth", profile.goal_area_width},
+          {"centerCircleRadius", profile.center_circle_radius},
+          {"cycleSeconds", profile.cycle_seconds},
+          {"playerSpeedMax", profile.player_speed_max},
+          {"playerRadius", profile.player_radius},
+          {"ballSpeedMax", profile.ball_speed_max},
+          {"ballDecay", profile.ball_decay},
+          {"ballRadius", profile.ball_radius},
+          {"kickableDistance", profile.kickable_distance},
+          {"maxPassDistance", profile.max_pass_distance},
+          {"playersPerTeam", profile.players_per_team},
+          {"namedRegions", regions},
+          {"aliases", aliases}};
+}
+
+json build_profiles_json() {
+  json profiles = json::array();
+  for (const auto& profile : field_profiles()) profiles.push_back(profile_json(profile));
+  json actions = json::array();
+  for (const auto& action : action_shapes()) {
+    actions.push_back({{"name", action.name},
+                       {"shape", shape_name(action.shape)},
+                       {"takesType", action.takes_type},
+                       {"withBall", action.with_ball}});
+  }
+  json conditions = json::array();
+  for (const auto& condition : condition_shapes()) {
+    std::string_view name = condition.name.empty() ? std::string_view("compare") : condition.name;
+    conditions.push_back({{"name", name}, {"arguments", condition.arguments}});
+  }
+  json ops = json::array();
+  for (CompareOp op : {CompareOp::lt, CompareOp::le, CompareOp::eq, CompareOp::ne, CompareOp::ge,
+                       CompareOp::gt}) {
+    ops.push_back(compare_op_text(op));
+  }
+  json param_types = json::array();
+  for (ParamType type : {ParamType::integer, ParamType::decimal, ParamType::region, ParamType::point}) {
+    param_types.push_back(param_type_name(type));
+  }
+  auto strings = [](auto span) {
+    json out = json::array();
+    for (const auto& s : span) out.push_back(s);
+    return out;
+  };
+  return {{"defaultProfile", default_profile().name},
+          {"profiles", profiles},
+          {"playModes", strings(play_modes())},
+          {"actions", actions},
+          {"conditions", conditions},
+          {"compareSubjects", strings(compare_subjects())},
+          {"compareOps", ops},
+          {"passTypes", strings(pass_types())},
+          {"paramTypes", param_types}};
+}
+
+}  // namespace
+
+std::string checked_profile(const json& request) {
+  std::string profile = optional_string(request, "profile", std::string(default_profile().name));
+  if (!find_profile(profile)) {
+    std::string known;
+    for (const auto& p : field_profiles()) known += (known.empty() ? "" : ", ") + std::string(p.name);
+    throw ApiError(400, "unknown profile \"" + profile + "\" (known: " + known + ")");
+  }
+  return profile;
+}
+
+Document decode_document(const json& document_json) {
+  Document document;
+  JsonDecodeError error;
+  if (!from_json(document_json, document, error)) {
+    throw ApiError(400, "document" + error.path + ": " + error.message, {{"path", error.path}});
+  }
+  return document;
+}
+
+json diagnostics_json(const Diagnostics& diagnostics, const std::string& text) {
+  SourceMap source(text);
+  json out = json::array();
+  for (const auto& diagnostic : diagnostics) out.push_back(to_json(diagnostic, source));
+  return out;
+}
+
+ParseResult parse_cleanly(const std::string& text) {
+  ParseResult result = parse(text);
+  if (has_errors(result.diagnostics)) {
+    Diagnostics errors;
+    for (const auto& d : result.diagnostics) {
+      if (d.severity == Severity::error) errors.push_back(d);
+    }
+    SourceMap source(text);
+    std::string first = format_diagnostic(errors.front(), "text", source);
+    throw ApiError(422, "the text does not parse: " + first.substr(0, first.find('\n')),
+                   {{"diagnostics", diagnostics_json(result.diagnostics, text)}});
+  }
+  return result;
+}
+
+json parse_route(const json& request) {
+  const std::string& text = required_string(request, "text");
+  std::string profile = checked_profile(request);
+  Document document;
+  Diagnostics diagnostics = parse_and_validate(text, profile, &document);
+  return with_counts({{"document", to_json(document)}, {"diagnostics", diagnostics_json(diagnostics, text)}},
+                     diagnostics);
+}
+
+json validate_route(const json& request) {
+  const std::string& text = required_string(request, "text");
+  std::string profile = checked_profile(request);
+  Diagnostics diagnostics = parse_and_validate(text, profile, nullptr);
+  return with_counts({{"diagnostics", diagnostics_json(diagnostics, text)}}, diagnostics);
+}
+
+json format_route(const json& request) {
+  PrintOptions options;
+  options.keep_comments = !optional_bool(request, "strict");
+  if (request.contains("node")) {
+    return {{"text", print_fragment(required_string(request, "kind"), request.at("node"))}};
+  }
+  if (request.contains("document")) {
+    return {{"text", print(decode_document(request.at("document")), options)}};
+  }
+  if (request.contains("text")) {
+    ParseResult result = parse_cleanly(required_string(request, "text"));
+    return {{"text", print(result.document, options)}};
+  }
+  throw ApiError(400, "expected one of the fields \"document\", \"text\" or \"node\" with \"kind\"");
+}
+
+const json& profiles_json() {
+  static const json built = build_profiles_json();
+  return built;
+}
+
+}  // namespace setplay::server

@@ -1,0 +1,30 @@
+// The language routes as plain functions, JSON in and JSON out: parse, validate, format
+// and the vocabulary. No HTTP here; problems are thrown as ApiError.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "setplay/setplay.hpp"
+
+namespace setplay::server {
+
+// Helpers shared by the routes: a required or optional field of a request object.
+const std::string& required_string(const nlohmann::json& request, const char* field);
+std::string optional_string(const nlohmann::json& request, const char* field,
+                            const std::string& fallback);
+// A known profile name, or ApiError 400.
+std::string checked_profile(const nlohmann::json& request);
+// The request's "document" field decoded, or ApiError 400 naming the bad field.
+Document decode_document(const nlohmann::json& document_json);
+// Parse errors of a text as a 422 ApiError; returns the parse result when clean.
+ParseResult parse_cleanly(const std::string& text);
+
+nlohmann::json diagnostics_json(const Diagnostics& diagnostics, const std::string& text);
+
+nlohmann::json parse_route(const nlohmann::json& request);
+nlohmann::json validate_route(const nlohmann::json& request);
+nlohmann::json format_route(const nlohmann::json& request);
+const nlohmann::json& profiles_json();  // built once from core's tables
+
+}  // namespace setplay::server

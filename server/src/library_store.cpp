@@ -1,0 +1,373 @@
+#include "library_store.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace setplay::server {
+
+namespace {
+
+constexpr std::string_view extension = ".setplay";
+constexpr std::size_t max_name_length = 100;
+
+bool is_name_char(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '-';
+}
+
+struct FileStat {
+  std::uint64_t size = 0;
+  std::int64_t mtime_ns = 0;
+  std::uint64_t inode = 0;
+  mode_t mode = 0644;
+};
+
+std::optional<FileStat> stat_regular(const std::filesystem::path& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return std::nullopt;
+  FileStat result;
+  result.size = static_cast<std::uint64_t>(st.st_size);
+  result.mtime_ns = static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1'000'000'000 + st.st_mtim.tv_nsec;
+  result.inode = static_cast<std::uint64_t>(st.st_ino);
+  result.mode = st.st_mode & 07777;
+  return result;
+}
+
+std::optional<std::string> read_whole(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream content;
+  content << in.rdbuf();
+  if (in.bad()) return std::nullopt;
+  return std::move(content).str();
+}
+
+bool write_all(int fd, std::string_view data) {
+  while (!data.empty()) {
+    ssize_t written = ::write(fd, data.data(), data.size());
+    if (written < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    data.remove_prefix(static_cast<std::size_t>(written));
+  }
+  return true;
+}
+
+bool fsync_dir(const std::filesystem::path& dir) {
+  int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return false;
+  bool ok = ::fsync(fd) == 0;
+  ::close(fd);
+  return ok;
+}
+
+// An If-Match header is "*" or a comma-separated list of entity tags.
+bool if_match_accepts(const std::string& header, const std::string& etag) {
+  std::size_t pos = 0;
+  while (pos <= header.size()) {
+    std::size_t comma = header.find(',', pos);
+    if (comma == std::string::npos) comma = header.size();
+    std::string tag = header.substr(pos, comma - pos);
+    auto first = tag.find_first_not_of(" \t");
+    auto last = tag.find_last_not_of(" \t");
+    if (first != std::string::npos) {
+      tag = tag.substr(first, last - first + 1);
+      if (tag == "*" || tag == etag) return true;  // weak tags never match: strong comparison
+    }
+    pos = comma + 1;
+  }
+  return false;
+}
+
+std::atomic<std::uint64_t> temp_counter{0};
+
+}  // namespace
+
+std::optional<std::string> library_name(std::string_view requested) {
+  if (requested.size() > extension.size() &&
+      requested.substr(requested.size() - extension.size()) == extension) {
+    requested.remove_suffix(extension.size());
+  }
+  if (requested.empty() || requested.size() > max_name_length) return std::nullopt;
+  for (char c : requested) {
+    if (!is_name_char(c)) return std::nullopt;
+  }
+  return std::string(requested);
+}
+
+std::string content_etag(std::string_view content) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (unsigned char c : content) {
+    hash ^= c;
+    hash *= 1099511628211ull;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return "\"h-" + std::string(hex) + "-" + std::to_string(content.size()) + "\"";
+}
+
+LibraryStore::LibraryStore(std::filesystem::path dir) : dir_(std::move(dir)) {}
+
+std::filesystem::path LibraryStore::path_of(const std::string& name) const {
+  return dir_ / (name + std::string(extension));
+}
+
+std::optional<LibraryFileInfo> LibraryStore::info_of(const std::string& name) const {
+  auto path = path_of(name);
+  auto before = stat_regular(path);
+  if (!before) return std::nullopt;
+  LibraryFileInfo info;
+  info.name = name;
+  info.size = before->size;
+  info.mtime_ms = before->mtime_ns / 1'000'000;
+  {
+    std::lock_guard lock(cache_mutex_);
+    auto it = etag_cache_.find(name);
+    if (it != etag_cache_.end() && it->second.size == before->size &&
+        it->second.mtime_ns == before->mtime_ns && it->second.inode == before->inode) {
+      info.etag = it->second.etag;
+      return info;
+    }
+  }
+  auto content = read_whole(path);
+  if (!content) return std::nullopt;
+  info.etag = content_etag(*content);
+  info.size = content->size();
+  auto after = stat_regular(path);
+  // Cache only what was read from a file that did not move meanwhile.
+  if (after && after->size == before->size && after->mtime_ns == before->mtime_ns &&
+      after->inode == before->inode) {
+    std::lock_guard lock(cache_mutex_);
+    etag_cache_[name] = CachedEtag{before->size, before->mtime_ns, before->inode, info.etag};
+  }
+  return info;
+}
+
+std::vector<LibraryFileInfo> LibraryStore::list() const {
+  std::vector<LibraryFileInfo> files;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_, error)) {
+    const std::string file_name = entry.path().filename().string();
+    if (file_name.size() <= extension.size() ||
+        file_name.compare(file_name.size() - extension.size(), extension.size(), extension) != 0) {
+      continue;
+    }
+    auto name = library_name(file_name);
+    if (!name) continue;
+    if (auto info = info_of(*name)) files.push_back(std::move(*info));
+  }
+  std::sort(files.begin(), files.end(),
+            [](const LibraryFileInfo& a, const LibraryFileInfo& b) { return a.name < b.name; });
+  return files;
+}
+
+std::optional<LibraryFile> LibraryStore::read(const std::string& name) const {
+  auto path = path_of(name);
+  auto st = stat_regular(path);
+  if (!st) return std::nullopt;
+  auto content = read_whole(path);
+  if (!content) return std::nullopt;
+  LibraryFile file;
+  file.info.name = name;
+  file.info.size = content->size();
+  file.info.mtime_ms = st->mtime_ns / 1'000'000;
+  file.info.etag = content_etag(*content);
+  file.text = std::move(*content);
+  return file;
+}
+
+bool LibraryStore::write_atomically(const std::string& name, std::string_view text,
+                                    bool must_not_exist, WriteResult& result) {
+  const auto target = path_of(name);
+  const auto temp = dir_ / ("." + name + std::string(extension) + ".tmp." +
+                            std::to_string(::getpid()) + "." + std::to_string(++temp_counter));
+  auto fail = [&](const std::string& what) {
+    result.status = WriteStatus::io_error;
+    result.error = what + ": " + std::strerror(errno);
+    ::unlink(temp.c_str());
+    return false;
+  };
+  int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) return fail("cannot create a temporary file in " + dir_.string());
+  if (auto existing = stat_regular(target)) ::fchmod(fd, existing->mode);  // keep its mode
+  if (!write_all(fd, text) || ::fsync(fd) != 0) {
+    int saved = errno;
+    ::close(fd);
+    errno = saved;
+    return fail("cannot write " + target.string());
+  }
+  if (::close(fd) != 0) return fail("cannot write " + target.string());
+  if (must_not_exist) {
+    // link() refuses an existing target, so a file created meanwhile is never replaced.
+    if (::link(temp.c_str(), target.c_str()) != 0) {
+      if (errno == EEXIST) {
+        ::unlink(temp.c_str());
+        result.status = WriteStatus::exists;
+        if (auto info = info_of(name)) result.info = *info;
+        return false;
+      }
+      return fail("cannot create " + target.string());
+    }
+    ::unlink(temp.c_str());
+  } else if (::rename(temp.c_str(), target.c_str()) != 0) {
+    return fail("cannot replace " + target.string());
+  }
+  fsync_dir(dir_);
+  result.status = WriteStatus::written;
+  result.info.name = name;
+  result.info.size = text.size();
+  result.info.etag = content_etag(text);
+  if (auto st = stat_regular(target)) result.info.mtime_ms = st->mtime_ns / 1'000'000;
+  return true;
+}
+
+WriteResult LibraryStore::replace(const std::string& name, std::string_view text,
+                                  const std::string& if_match) {
+  std::lock_guard lock(write_mutex_);
+  WriteResult result;
+  auto current = read(name);
+  if (!current) {
+    result.status = WriteStatus::missing;
+    return result;
+  }
+  if (!if_match_accepts(if_match, current->info.etag)) {
+    result.status = WriteStatus::stale;
+    result.info = current->info;
+    return result;
+  }
+  write_atomically(name, text, false, result);
+  return result;
+}
+
+WriteResult LibraryStore::create(const std::string& name, std::string_view text) {
+  std::lock_guard lock(write_mutex_);
+  WriteResult result;
+  if (auto existing = info_of(name)) {
+    result.status = WriteStatus::exists;
+    result.info = *existing;
+    return result;
+  }
+  write_atomically(name, text, true, result);
+  return result;
+}
+
+WriteResult LibraryStore::remove(const std::string& name, const std::string& if_match) {
+  std::lock_guard lock(write_mutex_);
+  WriteResult result;
+  auto current = read(name);
+  if (!current) {
+    result.status = WriteStatus::missing;
+    return result;
+  }
+  result.info = current->info;
+  if (!if_match.empty() && !if_match_accepts(if_match, current->info.etag)) {
+    result.status = WriteStatus::stale;
+    return result;
+  }
+  if (::unlink(path_of(name).c_str()) != 0) {
+    result.status = WriteStatus::io_error;
+    result.error = "cannot delete " + path_of(name).string() + ": " + std::strerror(errno);
+    return result;
+  }
+  fsync_dir(dir_);
+  result.status = WriteStatus::written;
+  return result;
+}
+
+// ------------------------------------------------------------------------------ watcher
+
+LibraryWatcher::LibraryWatcher(const LibraryStore& store, std::chrono::milliseconds interval)
+    : store_(store), interval_(interval) {}
+
+LibraryWatcher::~LibraryWatcher() { stop(); }
+
+void LibraryWatcher::start() {
+  {
+    std::lock_guard scan(scan_mutex_);
+    for (auto& info : store_.list()) known_[info.name] = info;  // the baseline: no events
+  }
+  std::lock_guard lock(mutex_);
+  stopping_ = false;
+  if (!thread_.joinable()) thread_ = std::thread([this] { loop(); });
+}
+
+void LibraryWatcher::stop() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void LibraryWatcher::loop() {
+  std::unique_lock lock(mutex_);
+  while (!stopping_) {
+    changed_.wait_for(lock, interval_, [this] { return stopping_; });
+    if (stopping_) break;
+    lock.unlock();
+    scan_now();
+    lock.lock();
+  }
+}
+
+void LibraryWatcher::scan_now() {
+  std::lock_guard scan(scan_mutex_);
+  std::map<std::string, LibraryFileInfo> now;
+  for (auto& info : store_.list()) now[info.name] = info;
+  std::vector<LibraryEvent> events;
+  for (const auto& [name, info] : now) {
+    auto old = known_.find(name);
+    if (old == known_.end()) {
+      events.push_back({0, "created", info});
+    } else if (old->second.etag != info.etag) {
+      events.push_back({0, "changed", info});
+    }
+  }
+  for (const auto& [name, info] : known_) {
+    if (!now.count(name)) {
+      LibraryEvent deleted{0, "deleted", {}};
+      deleted.info.name = name;
+      events.push_back(std::move(deleted));
+    }
+  }
+  known_ = std::move(now);
+  if (events.empty()) return;
+  {
+    std::lock_guard lock(mutex_);
+    for (auto& event : events) {
+      event.sequence = ++sequence_;
+      recent_.push_back(std::move(event));
+    }
+    while (recent_.size() > 1000) recent_.pop_front();
+  }
+  changed_.notify_all();
+}
+
+std::uint64_t LibraryWatcher::latest_sequence() const {
+  std::lock_guard lock(mutex_);
+  return sequence_;
+}
+
+std::vector<LibraryEvent> LibraryWatcher::wait_for_events(std::uint64_t after,
+                                                          std::chrono::milliseconds timeout) {
+  std::unique_lock lock(mutex_);
+  changed_.wait_for(lock, timeout, [&] { return stopping_ || sequence_ > after; });
+  std::vector<LibraryEvent> events;
+  for (const auto& event : recent_) {
+    if (event.sequence > after) events.push_back(event);
+  }
+  return events;
+}
+
+}  // namespace setplay::server

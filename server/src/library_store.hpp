@@ -1,0 +1,119 @@
+// The setplay library on disk: DIR/NAME.setplay files, strong content ETags, atomic
+// writes, and a poller that turns changes made by anyone (a terminal editor, git, the
+// API) into events for open browsers.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <vector>
+
+namespace setplay::server {
+
+// "corner" or "corner.setplay" -> "corner"; nullopt for anything that is not a plain
+// library name ([A-Za-z0-9_-]{1,100}), which keeps every request inside the folder.
+std::optional<std::string> library_name(std::string_view requested);
+
+// Strong ETag of a content, quotes included: "h-<16 hex of FNV-1a 64>-<size>".
+std::string content_etag(std::string_view content);
+
+struct LibraryFileInfo {
+  std::string name;  // without .setplay
+  std::uint64_t size = 0;
+  std::int64_t mtime_ms = 0;  // since the Unix epoch
+  std::string etag;
+};
+
+struct LibraryFile {
+  LibraryFileInfo info;
+  std::string text;
+};
+
+// Outcomes of a write; the routes map them to status codes.
+enum class WriteStatus { written, missing, exists, stale, io_error };
+
+struct WriteResult {
+  WriteStatus status = WriteStatus::io_error;
+  LibraryFileInfo info;      // the new file when written, else the current one (if any)
+  std::string error;         // for io_error
+};
+
+class LibraryStore {
+ public:
+  explicit LibraryStore(std::filesystem::path dir);
+  const std::filesystem::path& dir() const { return dir_; }
+
+  std::vector<LibraryFileInfo> list() const;
+  std::optional<LibraryFile> read(const std::string& name) const;
+
+  // Replace an existing file if its ETag is `if_match` ("*": any).
+  WriteResult replace(const std::string& name, std::string_view text, const std::string& if_match);
+  // Create a file that must not exist yet.
+  WriteResult create(const std::string& name, std::string_view text);
+  // Delete; `if_match` empty: unconditionally.
+  WriteResult remove(const std::string& name, const std::string& if_match);
+
+ private:
+  std::filesystem::path path_of(const std::string& name) const;
+  bool write_atomically(const std::string& name, std::string_view text, bool must_not_exist,
+                        WriteResult& result);
+
+  std::filesystem::path dir_;
+  std::mutex write_mutex_;  // check-and-write is one step for every writer of this process
+  // ETags of unchanged files are not recomputed for listings: (size, mtime, inode) -> etag.
+  struct CachedEtag {
+    std::uint64_t size = 0;
+    std::int64_t mtime_ns = 0;
+    std::uint64_t inode = 0;
+    std::string etag;
+  };
+  mutable std::mutex cache_mutex_;
+  mutable std::map<std::string, CachedEtag> etag_cache_;
+  friend class LibraryWatcher;
+  std::optional<LibraryFileInfo> info_of(const std::string& name) const;
+};
+
+struct LibraryEvent {
+  std::uint64_t sequence = 0;
+  std::string kind;  // created | changed | deleted
+  LibraryFileInfo info;  // only name for deleted
+};
+
+// Polls the folder and keeps the recent events; streams wait for ones after theirs.
+class LibraryWatcher {
+ public:
+  LibraryWatcher(const LibraryStore& store, std::chrono::milliseconds interval);
+  ~LibraryWatcher();
+  void start();
+  void stop();
+
+  std::uint64_t latest_sequence() const;
+  // Events with a sequence above `after`; waits up to `timeout` for one to come.
+  std::vector<LibraryEvent> wait_for_events(std::uint64_t after, std::chrono::milliseconds timeout);
+  void scan_now();  // one poll, also used by tests
+
+ private:
+  void loop();
+
+  const LibraryStore& store_;
+  std::chrono::milliseconds interval_;
+  std::map<std::string, LibraryFileInfo> known_;
+  std::mutex scan_mutex_;
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<LibraryEvent> recent_;
+  std::uint64_t sequence_ = 0;
+  bool stopping_ = false;
+  std::thread thread_;
+};
+
+}  // namespace setplay::server

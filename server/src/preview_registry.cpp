@@ -1,0 +1,170 @@
+#include "preview_registry.hpp"
+
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "api_error.hpp"
+#include "language_api.hpp"
+#include "setplay/json.hpp"
+#include "setplay/setplay.hpp"
+
+#if SETPLAY_HAVE_PREVIEW
+#include "preview_sim/preview.hpp"
+#endif
+
+namespace setplay::server {
+
+using nlohmann::json;
+
+#if SETPLAY_HAVE_PREVIEW
+struct PreparedPreview {
+  Setplay setplay;
+  preview::Scenario scenario;
+  preview::PreviewOptions options;
+};
+#else
+struct PreparedPreview {};
+#endif
+
+namespace {
+
+std::string new_preview_id() {
+  static std::mutex mutex;
+  static std::mt19937_64 generator{std::random_device{}()};
+  std::lock_guard lock(mutex);
+  char id[20];
+  std::snprintf(id, sizeof id, "p%016llx", static_cast<unsigned long long>(generator()));
+  return id;
+}
+
+#if SETPLAY_HAVE_PREVIEW
+Setplay choose_setplay(Document& document, const json& request) {
+  if (document.setplays.empty()) throw ApiError(422, "the document has no setplay to preview");
+  std::string wanted = optional_string(request, "setplay", "");
+  if (wanted.empty()) return std::move(document.setplays.front());
+  for (auto& setplay : document.setplays) {
+    if (setplay.name == wanted) return std::move(setplay);
+  }
+  throw ApiError(400, "the document has no setplay named \"" + wanted + "\"");
+}
+
+std::shared_ptr<PreparedPreview> prepare(const json& request) {
+  Document document;
+  if (request.contains("document")) {
+    document = decode_document(request.at("document"));
+  } else if (request.contains("text")) {
+    document = parse_cleanly(required_string(request, "text")).document;
+  } else {
+    throw ApiError(400, "expected a field \"text\" or \"document\"");
+  }
+  auto prepared = std::make_shared<PreparedPreview>();
+  prepared->setplay = choose_setplay(document, request);
+  const std::string profile = checked_profile(request);
+  prepared->scenario = preview::default_scenario(prepared->setplay, *find_profile(profile));
+  if (auto scenario = request.find("scenario"); scenario != request.end() && !scenario->is_null()) {
+    if (!scenario->is_object()) throw ApiError(400, "field \"scenario\" must be an object");
+    std::string error;
+    if (!preview::parse_scenario(scenario->dump(), prepared->scenario, error)) {
+      throw ApiError(400, "scenario: " + error);
+    }
+  }
+  if (request.contains("profile")) prepared->options.profile_override = profile;
+  if (auto seed = request.find("seed"); seed != request.end() && !seed->is_null()) {
+    if (!seed->is_number_unsigned()) throw ApiError(400, "field \"seed\" must be an unsigned integer");
+    prepared->options.seed = seed->get<std::uint64_t>();
+  }
+  return prepared;
+}
+#endif
+
+}  // namespace
+
+std::string trace_line_kind(const std::string& line) {
+  // The engine writes "type" first; the fallback parses the line.
+  static constexpr std::string_view key = "\"type\":\"";
+  if (auto at = line.find(key); at != std::string::npos && at < 8) {
+    auto begin = at + key.size();
+    auto end = line.find('"', begin);
+    if (end != std::string::npos) return line.substr(begin, end - begin);
+  }
+  json parsed = json::parse(line, nullptr, false);
+  if (parsed.is_object()) {
+    for (const char* field : {"type", "kind"}) {
+      if (auto it = parsed.find(field); it != parsed.end() && it->is_string()) return it->get<std::string>();
+    }
+  }
+  return "frame";
+}
+
+PreviewRegistry::PreviewRegistry(std::chrono::milliseconds expiry, std::size_t capacity)
+    : expiry_(expiry), capacity_(capacity) {}
+
+PreviewRegistry::~PreviewRegistry() = default;
+
+void PreviewRegistry::expire_locked(std::chrono::steady_clock::time_point now) {
+  for (auto it = entries_.begin(); it != entries_.end();) {
+    it = now - it->second.last_used > expiry_ ? entries_.erase(it) : std::next(it);
+  }
+  while (entries_.size() >= capacity_) {
+    auto oldest = entries_.begin();
+    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+      if (it->second.last_used < oldest->second.last_used) oldest = it;
+    }
+    entries_.erase(oldest);
+  }
+}
+
+std::string PreviewRegistry::create(const json& request) {
+#if SETPLAY_HAVE_PREVIEW
+  std::shared_ptr<const PreparedPreview> prepared = prepare(request);
+  auto now = std::chrono::steady_clock::now();
+  std::lock_guard lock(mutex_);
+  expire_locked(now);
+  std::string id = new_preview_id();
+  entries_[id] = Entry{std::move(prepared), now};
+  return id;
+#else
+  (void)request;
+  throw ApiError(501, "this server was built without the preview engine");
+#endif
+}
+
+std::shared_ptr<const PreparedPreview> PreviewRegistry::find(const std::string& id) {
+  auto now = std::chrono::steady_clock::now();
+  std::lock_guard lock(mutex_);
+  auto it = entries_.find(id);
+  if (it == entries_.end()) return nullptr;
+  if (now - it->second.last_used > expiry_) {
+    entries_.erase(it);
+    return nullptr;
+  }
+  it->second.last_used = now;
+  return it->second.preview;
+}
+
+PreviewRunResult PreviewRegistry::run(const PreparedPreview& preview, const TraceEmitter& emit) {
+  PreviewRunResult result;
+#if SETPLAY_HAVE_PREVIEW
+  auto sink = [&](const std::string& line) {
+    std::string kind = trace_line_kind(line);
+    if (kind == "summary") result.summary_sent = true;
+    if (!emit(kind, line)) {
+      result.stopped = true;
+      return false;
+    }
+    return true;
+  };
+  preview::PreviewSummary summary =
+      preview::run_preview(preview.setplay, preview.scenario, preview.options, sink);
+  if (!result.summary_sent && !result.stopped) {
+    result.error = summary.reason.empty() ? "the preview ended without a summary" : summary.reason;
+  }
+#else
+  (void)preview;
+  (void)emit;
+  result.error = "this server was built without the preview engine";
+#endif
+  return result;
+}
+
+}  // namespace setplay::server

@@ -1,0 +1,423 @@
+#include "routes.hpp"
+
+#include <httplib.h>
+
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "api_error.hpp"
+#include "language_api.hpp"
+
+namespace setplay::server {
+
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+// ---------------------------------------------------------------------------- helpers
+
+std::string dump(const json& body) {
+  // Replace, not throw, on invalid UTF-8 that a text may carry into a message.
+  return body.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+void send_json(httplib::Response& res, const json& body, int status = 200) {
+  res.status = status;
+  res.set_header("Cache-Control", "no-store");
+  res.set_content(dump(body), "application/json");
+}
+
+json request_json(const httplib::Request& req) {
+  json body;
+  try {
+    body = json::parse(req.body);
+  } catch (const json::parse_error& error) {
+    throw ApiError(400, std::string("request body is not JSON: ") + error.what());
+  }
+  if (!body.is_object()) throw ApiError(400, "request body must be a JSON object");
+  return body;
+}
+
+// Shows a rejected name safely: printable ASCII as is, other bytes as \xNN.
+std::string printable(std::string_view text) {
+  std::string out;
+  for (unsigned char c : text.substr(0, 120)) {
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      char escaped[5];
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", c);
+      out += escaped;
+    }
+  }
+  return out;
+}
+
+std::string checked_name(std::string_view requested) {
+  auto name = library_name(requested);
+  if (!name) {
+    throw ApiError(400, "invalid library name \"" + printable(requested) +
+                            "\": use 1-100 of A-Z a-z 0-9 _ -, optionally followed by .setplay");
+  }
+  return *name;
+}
+
+json info_json(const LibraryFileInfo& info) {
+  return {{"name", info.name}, {"size", info.size}, {"mtime", info.mtime_ms}, {"etag", info.etag}};
+}
+
+void send_write_result(httplib::Response& res, const WriteResult& result, int success_status) {
+  switch (result.status) {
+    case WriteStatus::written:
+      res.set_header("ETag", result.info.etag);
+      send_json(res, info_json(result.info), success_status);
+      return;
+    case WriteStatus::missing:
+      throw ApiError(404, "no library file named \"" + result.info.name + "\"");
+    case WriteStatus::exists:
+      throw ApiError(409, "a library file named \"" + result.info.name + "\" already exists",
+                     {{"etag", result.info.etag}});
+    case WriteStatus::stale:
+      throw ApiError(409, "library file changed since it was read", {{"etag", result.info.etag}});
+    case WriteStatus::io_error:
+      throw ApiError(500, result.error);
+  }
+}
+
+std::string sse_event(std::string_view kind, std::uint64_t id, std::string_view data) {
+  std::string out;
+  out.reserve(data.size() + kind.size() + 32);
+  out += "event: ";
+  out += kind;
+  out += "\nid: ";
+  out += std::to_string(id);
+  out += '\n';
+  // A data field ends at a line break: split a (never expected) multi-line payload.
+  std::size_t start = 0;
+  while (true) {
+    std::size_t end = data.find('\n', start);
+    out += "data: ";
+    out += data.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start);
+    out += '\n';
+    if (end == std::string_view::npos) break;
+    start = end + 1;
+  }
+  out += '\n';
+  return out;
+}
+
+bool write(httplib::DataSink& sink, const std::string& text) {
+  return sink.write(text.data(), text.size());
+}
+
+void prepare_stream(httplib::Response& res) {
+  res.set_header("Cache-Control", "no-store");
+  res.set_header("X-Accel-Buffering", "no");
+}
+
+std::string_view mime_type(const std::filesystem::path& path) {
+  static const std::map<std::string, std::string_view> types = {
+      {".html", "text/html; charset=utf-8"},       {".htm", "text/html; charset=utf-8"},
+      {".js", "text/javascript; charset=utf-8"},   {".mjs", "text/javascript; charset=utf-8"},
+      {".css", "text/css; charset=utf-8"},         {".json", "application/json"},
+      {".map", "application/json"},                {".svg", "image/svg+xml"},
+      {".png", "image/png"},                       {".ico", "image/x-icon"},
+      {".txt", "text/plain; charset=utf-8"},       {".md", "text/markdown; charset=utf-8"},
+      {".setplay", "text/plain; charset=utf-8"},   {".woff2", "font/woff2"},
+      {".wasm", "application/wasm"},               {".webmanifest", "application/manifest+json"}};
+  auto it = types.find(path.extension().string());
+  return it == types.end() ? std::string_view("application/octet-stream") : it->second;
+}
+
+bool is_api_path(const std::string& path) { return path == "/api" || path.rfind("/api/", 0) == 0; }
+
+// ------------------------------------------------------------------------ route table
+
+// Keeps every (method, pattern) so that a known path with the wrong method gets 405.
+class RouteTable {
+ public:
+  explicit RouteTable(httplib::Server& server) : server_(server) {}
+
+  void add(const std::string& method, const std::string& pattern, httplib::Server::Handler handler) {
+    routes_.push_back({method, std::regex(pattern), pattern.rfind("/api", 0) == 0});
+    if (method == "GET") server_.Get(pattern, std::move(handler));
+    else if (method == "POST") server_.Post(pattern, std::move(handler));
+    else if (method == "PUT") server_.Put(pattern, std::move(handler));
+    else if (method == "DELETE") server_.Delete(pattern, std::move(handler));
+  }
+
+  // "GET, HEAD" style list of the methods that would serve `path`; empty if none.
+  std::string allowed_methods(const std::string& path) const {
+    std::string allowed;
+    for (const auto& route : routes_) {
+      if (!route.api && is_api_path(path)) continue;  // the static fallback does not own /api
+      if (!std::regex_match(path, route.pattern)) continue;
+      if (allowed.find(route.method) != std::string::npos) continue;
+      allowed += (allowed.empty() ? "" : ", ") + route.method;
+      if (route.method == "GET") allowed += ", HEAD";
+    }
+    return allowed;
+  }
+
+ private:
+  struct Route {
+    std::string method;
+    std::regex pattern;
+    bool api;
+  };
+  httplib::Server& server_;
+  std::vector<Route> routes_;
+};
+
+// --------------------------------------------------------------------- SSE: previews
+
+void stream_preview(httplib::Response& res, ServerContext& context,
+                    std::shared_ptr<const PreparedPreview> preview, int rate, std::int64_t resume_after) {
+  prepare_stream(res);
+  res.set_chunked_content_provider(
+      "text/event-stream", [&context, preview, rate, resume_after](std::size_t, httplib::DataSink& sink) {
+        if (!write(sink, "retry: 2000\n\n")) return false;
+        std::int64_t sequence = -1;
+        const auto period = rate > 0 ? std::chrono::microseconds(1'000'000 / rate) : std::chrono::microseconds(0);
+        auto next_frame = Clock::now();
+        auto emit = [&](std::string_view kind, const std::string& line) {
+          if (context.stopping) return false;
+          if (++sequence <= resume_after) return true;  // the client has these already
+          if (kind == "frame" && rate > 0) {
+            // Pace frames to the display rate; wake often enough to notice a shutdown.
+            while (Clock::now() < next_frame) {
+              if (context.stopping) return false;
+              std::this_thread::sleep_for(
+                  std::min<Clock::duration>(next_frame - Clock::now(), std::chrono::milliseconds(50)));
+            }
+            next_frame = std::max(next_frame, Clock::now() - period) + period;
+          }
+          return write(sink, sse_event(kind, static_cast<std::uint64_t>(sequence), line));
+        };
+        PreviewRunResult result = PreviewRegistry::run(*preview, emit);
+        if (result.stopped) return false;  // the client went away or the server stops
+        if (!result.error.empty()) {
+          write(sink, sse_event("error", static_cast<std::uint64_t>(sequence + 1),
+                                dump(json{{"error", result.error}})));
+        }
+        sink.done();
+        return true;
+      });
+}
+
+// ---------------------------------------------------------------- SSE: library events
+
+void stream_library_events(httplib::Response& res, ServerContext& context) {
+  prepare_stream(res);
+  const std::uint64_t start = context.watcher.latest_sequence();
+  res.set_chunked_content_provider("text/event-stream", [&context, start](std::size_t, httplib::DataSink& sink) {
+    if (!write(sink, "retry: 1000\n\n: connected\n\n")) return false;
+    std::uint64_t seen = start;
+    auto last_write = Clock::now();
+    const auto keep_alive = context.options.keep_alive_interval;
+    while (!context.stopping) {
+      auto wait = std::min<std::chrono::milliseconds>(
+          std::chrono::milliseconds(500),
+          std::max<std::chrono::milliseconds>(std::chrono::milliseconds(1),
+              std::chrono::duration_cast<std::chrono::milliseconds>(keep_alive - (Clock::now() - last_write))));
+      for (const auto& event : context.watcher.wait_for_events(seen, wait)) {
+        json data = event.kind == "deleted" ? json{{"name", event.info.name}} : info_json(event.info);
+        if (!write(sink, sse_event(event.kind, event.sequence, dump(data)))) return false;
+        seen = event.sequence;
+        last_write = Clock::now();
+      }
+      if (Clock::now() - last_write >= keep_alive) {
+        if (!write(sink, ": keep-alive\n\n")) return false;
+        last_write = Clock::now();
+      }
+    }
+    sink.done();
+    return true;
+  });
+}
+
+// ------------------------------------------------------------------------ static files
+
+void serve_static(const httplib::Request& req, httplib::Response& res, const ServerContext& context) {
+  if (is_api_path(req.path)) throw ApiError(404, "no route for " + req.method + " " + printable(req.path));
+  const auto& root = context.options.web_dir;
+  if (root.empty()) throw ApiError(404, "no web folder is served");
+  std::filesystem::path relative;
+  std::stringstream segments(req.path);
+  for (std::string segment; std::getline(segments, segment, '/');) {
+    if (segment.empty() || segment == ".") continue;
+    if (segment == ".." || segment.find('\0') != std::string::npos || segment.find('\\') != std::string::npos) {
+      throw ApiError(404, "not found: " + printable(req.path));
+    }
+    relative /= segment;
+  }
+  std::filesystem::path file = root / relative;
+  std::error_code error;
+  if (std::filesystem::is_directory(file, error)) file /= "index.html";
+  if (!std::filesystem::is_regular_file(file, error)) throw ApiError(404, "not found: " + printable(req.path));
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream content;
+  content << in.rdbuf();
+  std::string body = std::move(content).str();
+  const std::string etag = content_etag(body);
+  res.set_header("Cache-Control", "no-cache");
+  res.set_header("ETag", etag);
+  if (req.get_header_value("If-None-Match") == etag) {
+    res.status = 304;
+    return;
+  }
+  res.set_content(std::move(body), std::string(mime_type(file)));
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------- routes
+
+void register_routes(httplib::Server& server, ServerContext& context) {
+  auto table = std::make_shared<RouteTable>(server);
+
+  table->add("POST", "/api/parse", [](const httplib::Request& req, httplib::Response& res) {
+    send_json(res, parse_route(request_json(req)));
+  });
+  table->add("POST", "/api/validate", [](const httplib::Request& req, httplib::Response& res) {
+    send_json(res, validate_route(request_json(req)));
+  });
+  table->add("POST", "/api/format", [](const httplib::Request& req, httplib::Response& res) {
+    send_json(res, format_route(request_json(req)));
+  });
+  table->add("GET", "/api/profiles", [](const httplib::Request&, httplib::Response& res) {
+    send_json(res, profiles_json());
+  });
+
+  // Library. The events route comes before the {name} routes that would match it.
+  table->add("GET", "/api/library/events", [&context](const httplib::Request&, httplib::Response& res) {
+    stream_library_events(res, context);
+  });
+  table->add("GET", "/api/library", [&context](const httplib::Request&, httplib::Response& res) {
+    json files = json::array();
+    for (const auto& info : context.library.list()) files.push_back(info_json(info));
+    send_json(res, {{"files", files}});
+  });
+  table->add("POST", "/api/library", [&context](const httplib::Request& req, httplib::Response& res) {
+    json body = request_json(req);
+    std::string name = checked_name(required_string(body, "name"));
+    WriteResult result = context.library.create(name, required_string(body, "text"));
+    result.info.name = name;
+    if (result.status == WriteStatus::written) res.set_header("Location", "/api/library/" + name);
+    send_write_result(res, result, 201);
+  });
+  // [\s\S]+ rather than [^/]+: a name with a slash is refused with 400, not routed away.
+  const std::string file_route = R"(/api/library/([\s\S]+))";
+  table->add("GET", file_route, [&context](const httplib::Request& req, httplib::Response& res) {
+    std::string name = checked_name(req.matches[1].str());
+    auto file = context.library.read(name);
+    if (!file) throw ApiError(404, "no library file named \"" + name + "\"");
+    res.set_header("ETag", file->info.etag);
+    res.set_header("Cache-Control", "no-cache");
+    if (req.get_header_value("If-None-Match") == file->info.etag) {
+      res.status = 304;
+      return;
+    }
+    res.set_content(std::move(file->text), "text/plain; charset=utf-8");
+  });
+  table->add("PUT", file_route, [&context](const httplib::Request& req, httplib::Response& res) {
+    std::string name = checked_name(req.matches[1].str());
+    if (!req.has_header("If-Match")) {
+      throw ApiError(428, "PUT needs an If-Match header with the ETag the text was read with");
+    }
+    const bool as_json = req.get_header_value("Content-Type").rfind("application/json", 0) == 0;
+    json body;
+    if (as_json) body = request_json(req);
+    std::string_view text = as_json ? std::string_view(required_string(body, "text")) : std::string_view(req.body);
+    WriteResult result = context.library.replace(name, text, req.get_header_value("If-Match"));
+    result.info.name = name;
+    send_write_result(res, result, 200);
+  });
+  table->add("DELETE", file_route, [&context](const httplib::Request& req, httplib::Response& res) {
+    std::string name = checked_name(req.matches[1].str());
+    WriteResult result = context.library.remove(name, req.get_header_value("If-Match"));
+    result.info.name = name;
+    if (result.status == WriteStatus::stale) {
+      throw ApiError(412, "library file changed since it was read", {{"etag", result.info.etag}});
+    }
+    if (result.status != WriteStatus::written) send_write_result(res, result, 200);
+    else send_json(res, {{"name", name}, {"deleted", true}});
+  });
+
+  // Previews.
+  table->add("POST", "/api/preview", [&context](const httplib::Request& req, httplib::Response& res) {
+    std::string id = context.previews.create(request_json(req));
+    send_json(res, {{"id", id}, {"events", "/api/preview/" + id + "/events"}});
+  });
+  table->add("GET", R"(/api/preview/([^/]+)/events)", [&context](const httplib::Request& req, httplib::Response& res) {
+    auto preview = context.previews.find(req.matches[1].str());
+    if (!preview) throw ApiError(404, "no preview \"" + printable(req.matches[1].str()) + "\" (unknown or expired)");
+    int rate = 25;
+    if (req.has_param("rate")) {
+      const std::string text = req.get_param_value("rate");
+      char* end = nullptr;
+      long value = std::strtol(text.c_str(), &end, 10);
+      if (text.empty() || *end != '\0' || value < 0) throw ApiError(400, "rate must be an integer >= 0");
+      rate = static_cast<int>(std::min<long>(value, 1000));
+    }
+    std::int64_t resume_after = -1;
+    if (req.has_header("Last-Event-ID")) {
+      const std::string text = req.get_header_value("Last-Event-ID");
+      char* end = nullptr;
+      long long value = std::strtoll(text.c_str(), &end, 10);
+      if (!text.empty() && *end == '\0' && value >= 0) resume_after = value;
+    }
+    stream_preview(res, context, std::move(preview), rate, resume_after);
+  });
+
+  // Everything else that is a GET is a static file.
+  table->add("GET", R"(/([\s\S]*))", [&context](const httplib::Request& req, httplib::Response& res) {
+    serve_static(req, res, context);
+  });
+
+  // One envelope for every failure.
+  server.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr failure) {
+    json body;
+    int status = 500;
+    try {
+      std::rethrow_exception(failure);
+    } catch (const ApiError& error) {
+      status = error.status;
+      body = error.extra;
+      body["error"] = error.what();
+    } catch (const std::exception& error) {
+      body = {{"error", std::string("internal error: ") + error.what()}};
+    } catch (...) {
+      body = {{"error", "internal error"}};
+    }
+    res.headers.erase("ETag");
+    send_json(res, body, status);
+  });
+  server.set_error_handler(httplib::Server::HandlerWithResponse(
+      [table, &context](const httplib::Request& req, httplib::Response& res) {
+    if (!res.body.empty() || res.content_provider_) return httplib::Server::HandlerResponse::Unhandled;
+    std::string message;
+    if (res.status == 404) {
+      if (std::string allowed = table->allowed_methods(req.path); !allowed.empty()) {
+        res.status = 405;
+        res.set_header("Allow", allowed);
+        message = "method " + req.method + " is not allowed on " + printable(req.path) + " (allowed: " + allowed + ")";
+      } else {
+        message = "no route for " + req.method + " " + printable(req.path);
+      }
+    } else if (res.status == 413) {
+      message = "request body is larger than " + std::to_string(context.options.max_body_bytes) + " bytes";
+    } else {
+      message = "HTTP error " + std::to_string(res.status);
+    }
+    send_json(res, {{"error", message}}, res.status);
+    return httplib::Server::HandlerResponse::Handled;
+  }));
+}
+
+}  // namespace setplay::server

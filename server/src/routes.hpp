@@ -1,0 +1,33 @@
+// Everything a route needs, and the one function that installs all routes.
+#pragma once
+
+#include <atomic>
+
+#include "library_store.hpp"
+#include "preview_registry.hpp"
+#include "server/server.hpp"
+
+namespace httplib {
+class Server;
+}
+
+namespace setplay::server {
+
+struct ServerContext {
+  explicit ServerContext(ServerOptions server_options)
+      : options(std::move(server_options)),
+        library(options.library_dir),
+        watcher(library, options.library_poll_interval),
+        previews(options.preview_expiry) {}
+
+  ServerOptions options;
+  LibraryStore library;
+  LibraryWatcher watcher;
+  PreviewRegistry previews;
+  std::atomic<bool> stopping{false};  // open streams end when this is set
+};
+
+// The API of docs/api.md, static files, the JSON error envelope and 404/405 handling.
+void register_routes(httplib::Server& server, ServerContext& context);
+
+}  // namespace setplay::server
