@@ -393,6 +393,11 @@ class SetplayChecker {
           error("E250", here,
                 "ppos :min " + std::to_string(*condition.min) + " is larger than :max " +
                     std::to_string(*condition.max));
+        else if (condition.min && *condition.min > listed_players(condition.players))
+          warning("W256", here,
+                  "ppos :min " + std::to_string(*condition.min) + " asks for more players than the " +
+                      std::to_string(listed_players(condition.players)) + " it lists; it can never hold",
+                  "lower :min, or list more players (number 0 stands for a whole team)");
         break;
       case ConditionKind::bpos: need(condition.region.has_value(), ":region"); break;
       case ConditionKind::bowner:
@@ -448,6 +453,14 @@ class SetplayChecker {
     for (const Condition& operand : condition.operands) check_condition(operand, here);
   }
 
+  // How many players a list names, with the `:number 0` wildcard counted as a team.
+  std::uint32_t listed_players(const std::vector<PlayerRef>& players) const {
+    std::uint32_t count = 0;
+    for (const PlayerRef& p : players)
+      count += !p.is_role() && p.number == 0 ? static_cast<std::uint32_t>(profile_.players_per_team) : 1;
+    return count;
+  }
+
   static std::string condition_name(const Condition& condition) {
     if (!condition.name.empty()) return condition.name;
     const std::string_view name = condition_shape(condition.kind).name;
@@ -474,10 +487,18 @@ class SetplayChecker {
   void check_step(const Step& step, const std::map<std::uint32_t, const Step*>& by_id, Span outer) {
     const Span here = most_specific(step.span, outer);
     const std::string step_name = "step " + std::to_string(step.id);
-    for (const Participant& participant : step.participants) {
+    for (std::size_t i = 0; i < step.participants.size(); ++i) {
+      const Participant& participant = step.participants[i];
       const Span at = most_specific(participant.span, here);
       check_player(participant.player, at);
       if (participant.at) check_region(*participant.at, at);
+      const bool repeated = std::any_of(
+          step.participants.begin(), step.participants.begin() + static_cast<std::ptrdiff_t>(i),
+          [&](const Participant& earlier) { return same_player(earlier.player, participant.player); });
+      if (repeated)
+        error("E219", most_specific(participant.player.span, at),
+              player_text(participant.player) + " takes part in " + step_name + " twice",
+              "a player has one place in a step; remove one of them");
     }
     if (!step.lead_player) {
       warning("W211", here, step_name + " has no :leadPlayer; the FC Portugal library refuses it",

@@ -275,6 +275,12 @@ const Row kRows[] = {
      [](Document& d) { first_transition(d, 2).kind = TransitionKind::abort; }},
     {"waitTime above abortTime", "E218", E, 1100,
      [](Document& d) { step(d, 1).wait_time = 80; }},
+    {"participant twice", "E219", E, 841,
+     [](Document& d) {
+       step(d, 1).participants.push_back(at("receiver", pt(30, 20)));
+       step(d, 1).participants.back().player.span = {841, 842};
+     },
+     "remove one"},
     {"undeclared parameter as region", "E220", E, 800,
      [](Document& d) { step(d, 0).participants[0].at = Region{RegionParam{"Corner"}, {800, 801}}; },
      "declare it"},
@@ -383,6 +389,15 @@ const Row kRows[] = {
      [](Document& d) { first_transition(d, 0).directives[1].actions = {act(ActionKind::pos, 839)}; }},
     {"bpos without region", "E255", E, 840,
      [](Document& d) { step(d, 0).condition = cond(ConditionKind::bpos, 840); }},
+    {"ppos min above the players listed", "W256", W, 843,
+     [](Document& d) {
+       Condition c = cond(ConditionKind::ppos, 843);
+       c.players = {role("receiver"), role("shooter")};
+       c.region = named("their_penalty_box");
+       c.min = 3;
+       step(d, 2).condition = c;
+     },
+     "lower :min"},
     {"unknown profile", "E260", E, 0, [](Document&) {}, "did you mean `msl`?", "msll"},
     {"duplicate setplay name", "W261", W, 5001,
      [](Document& d) {
@@ -451,6 +466,21 @@ TEST(ValidateModel, WildcardAndExplicitPlayersNeedNoDeclaration) {
   c.max = 2;
   only(d).abort_condition = c;
   EXPECT_TRUE(validate(d).empty()) << describe(validate(d));
+}
+
+TEST(ValidateModel, PposWildcardCountsAWholeTeam) {
+  Document d = thesis_corner();
+  Condition c = cond(ConditionKind::ppos);
+  c.players = {player(Team::opp, 0)};
+  c.region = named("their_penalty_box");
+  c.min = 6;
+  step(d, 0).condition = c;
+  for (Step& s : only(d).steps)
+    for (Participant& p : s.participants) p.at = region_of(pt(3, 2));
+  EXPECT_TRUE(validate(d).empty()) << describe(validate(d));
+  const Diagnostics msl = validate(d, {"msl"});  // five robots a team there
+  ASSERT_EQ(msl.size(), 1u) << describe(msl);
+  EXPECT_EQ(msl[0].code, "W256");
 }
 
 TEST(ValidateModel, ExtensionsAreNotShapeChecked) {
