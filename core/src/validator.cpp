@@ -103,7 +103,8 @@ class SetplayChecker {
           warning("W203", most_specific(a->span, outer),
                   "role " + quoted(a->role) + " is a prefix of role " + quoted(b->role) +
                       "; the FC Portugal library matches bare role names by prefix",
-                  "rename one of them so that neither name starts with the other");
+                  "rename one of them so that neither name starts with the other (`setplay fmt` "
+                  "then writes every reference as (playerRole :roleName ...), which is safe)");
           break;
         }
       }

@@ -33,12 +33,18 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 namespace {
 template <class Range>
 std::optional<std::string> nearest(std::string_view name, const Range& candidates) {
+  // Nobody mistypes a 200-character name; and a huge token must not cost quadratic time.
+  constexpr std::size_t kLongestName = 128;
+  if (name.size() > kLongestName) return std::nullopt;
   const std::size_t limit = std::max<std::size_t>(1, name.size() / 3);
   std::optional<std::string> best;
   std::size_t best_distance = limit + 1;
   for (const auto& candidate : candidates) {
     const std::string_view text(candidate);
     if (text == name) continue;
+    const std::size_t length_gap =
+        text.size() > name.size() ? text.size() - name.size() : name.size() - text.size();
+    if (length_gap > limit) continue;  // the distance is at least the length difference
     const std::size_t d = edit_distance(name, text);
     if (d < best_distance) {
       best_distance = d;
