@@ -1,5 +1,7 @@
-// Placeholder until the engine lands: keeps the target linkable for its users.
+// run_preview and the names of the public enums.
 #include "preview_sim/preview.hpp"
+
+#include "simulation.hpp"
 
 namespace setplay::preview {
 
@@ -23,22 +25,25 @@ std::string_view outcome_name(Outcome outcome) {
   return "error";
 }
 
-bool parse_scenario(std::string_view, Scenario&, std::string& error) {
-  error = "scenario parsing is not implemented yet";
-  return false;
-}
-std::string scenario_to_json(const Scenario&) { return "{}"; }
-Scenario default_scenario(const Setplay&, const FieldProfile& profile) {
-  Scenario scenario;
-  scenario.profile = std::string(profile.name);
-  return scenario;
-}
-
-PreviewSummary run_preview(const Setplay&, const Scenario&, const PreviewOptions&,
-                           const TraceSink&) {
-  PreviewSummary summary;
-  summary.reason = "the preview engine is not implemented yet";
-  return summary;
+PreviewSummary run_preview(const Setplay& setplay, const Scenario& scenario,
+                           const PreviewOptions& options, const TraceSink& sink) {
+  const std::string& profile_name = options.profile_override.empty() ? scenario.profile : options.profile_override;
+  const FieldProfile* profile = find_profile(profile_name);
+  auto fail = [&](std::string reason) {
+    PreviewSummary summary;
+    summary.outcome = Outcome::error;
+    summary.reason = std::move(reason);
+    JsonLine line;
+    line.begin_object().field("type", "summary").field("outcome", "error").field("reason", summary.reason)
+        .field("cycles", 0).key("steps_visited").begin_array().end_array().end_object();
+    if (sink) sink(line.str());
+    return summary;
+  };
+  if (!profile) return fail("unknown field profile `" + profile_name + "`");
+  Simulation simulation(setplay, scenario, *profile, options, sink);
+  std::string error;
+  if (!simulation.setup(error)) return fail(error);
+  return simulation.run();
 }
 
 }  // namespace setplay::preview

@@ -1,0 +1,186 @@
+// The preview engine's inside: agents in a World, the setplay's step machine, condition
+// evaluation and one skill per action. Public to the tests (they include src/), not to
+// the rest of the project, which sees preview_sim/preview.hpp only.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry.hpp"
+#include "json_line.hpp"
+#include "preview_sim/preview.hpp"
+#include "rng.hpp"
+#include "world.hpp"
+
+namespace setplay::preview {
+
+std::string print_plain(double value);  // 52, -29.5: for messages
+
+// Progress through an action: what "done" needs and what seq has got through.
+struct ActionState {
+  std::size_t seq_index = 0;
+  std::uint32_t cycles = 0;  // cycles the current (sub-)action has run
+  bool kicked = false;       // a with-ball action has released the ball
+  bool reported = false;     // an unsupported or noted action has been reported
+  bool done = false;
+  std::vector<ActionState> sub;  // seq: one per sub-action
+};
+
+struct Agent {
+  Team team = Team::our;
+  std::uint32_t number = 0;
+  int body = -1;                 // index in the World
+  std::string role;              // our participants only
+  OpponentBehaviour behaviour = OpponentBehaviour::static_;
+  Vec2 home;                     // where the scenario put it
+  Vec2 position, velocity;       // refreshed from the World every cycle
+  double heading = 0;            // radians
+  std::optional<Vec2> attention; // a point to face (attentionTo)
+  std::optional<Vec2> move_target;  // where its current skill is taking it
+  // The directive being carried out (`do` actions, performed in order), and what
+  // `dont` forbids until the next step is entered.
+  std::vector<Action> actions;
+  ActionState state;
+  std::vector<Action> forbidden;
+};
+
+// What a skill wants this cycle.
+struct Command {
+  Vec2 velocity{0, 0};
+  std::optional<Vec2> kick;     // ball velocity to give, if the agent can reach the ball
+  bool trap = false;            // stop the ball and keep it at the feet
+  bool keep_ball = false;       // carry the ball along (dribble, hold)
+  std::optional<Vec2> carry_offset;  // where, relative to the agent, the ball is kept
+  std::optional<Vec2> face;     // a point to face
+  std::string kick_event;       // "pass" or "shot" or "clear", for the trace
+  std::string kick_target;      // a readable target for the trace
+  std::optional<std::uint32_t> kick_receiver;
+};
+
+// A condition's value with its sub-conditions, for the trace of a fired transition.
+struct ConditionReport {
+  std::string name;
+  bool value = false;
+  std::vector<ConditionReport> operands;
+};
+
+class Simulation {
+ public:
+  Simulation(const Setplay& setplay, const Scenario& scenario, const FieldProfile& profile,
+             const PreviewOptions& options, TraceSink sink);
+
+  // Assigns roles and places everything; false with `error` when the run is impossible.
+  bool setup(std::string& error);
+  PreviewSummary run();
+
+  // ---- the world as the conditions and the skills see it (also used by the tests)
+  const FieldProfile& profile() const { return profile_; }
+  std::vector<Agent>& agents() { return agents_; }
+  Agent* find_agent(Team team, std::uint32_t number);
+  Agent* find_role(std::string_view role);
+  std::vector<Agent*> resolve_players(const std::vector<PlayerRef>& refs);
+  Vec2 ball() const { return ball_position_; }
+  Vec2 ball_velocity() const { return ball_velocity_; }
+  Agent* ball_owner() { return owner_; }
+  const std::string& play_mode() const { return play_mode_; }
+  std::uint32_t cycle() const { return cycle_; }
+  double dt() const { return profile_.cycle_seconds; }
+  double player_speed() const { return profile_.player_speed_max; }
+
+  Vec2 resolve_point(const Point& point);
+  Shape resolve_region(const Region& region);
+  double resolve_number(const Number& number);
+  bool evaluate(const Condition& condition, ConditionReport* report = nullptr);
+
+  // Give an agent a `do` directive's actions now (the tests drive skills with it).
+  void give_actions(Agent& agent, std::vector<Action> actions);
+  // One cycle of world only: skills, physics, ball out; no step machine, no trace frame.
+  void advance();
+  void refresh();  // re-read positions from the World and recompute the ball owner
+
+  // ---- pass and shot judgement
+  double pass_speed(double distance, std::string_view type) const;  // m/s at the kick
+  // True when no opponent can reach the ball's path from `from` to `to` before the ball,
+  // for a kick of `speed` m/s.
+  bool lane_free(Vec2 from, Vec2 to, double speed);
+  std::optional<Vec2> open_goal_point(Vec2 from);  // the most open point of their goal
+  double shoot_range() const { return profile_.max_pass_distance; }
+  double offside_line_x();
+
+  std::vector<std::string>& messages() { return messages_; }
+  const std::vector<std::string>& trace_events() const { return event_names_; }
+
+ private:
+  // step machine
+  void enter_step(std::uint32_t id);
+  void fire(const Transition& transition, const ConditionReport& report);
+  void apply_directives(const std::vector<Directive>& directives);
+  void end_run(Outcome outcome, std::string reason);
+  const Step* find_step(std::uint32_t id) const;
+  std::uint32_t lead_number() const;
+  bool follow_through_over();
+
+  // skills
+  Command decide(Agent& agent);
+  Command perform(Agent& agent, const Action& action, ActionState& state);
+  Command default_behaviour(Agent& agent);
+  Command opponent_behaviour(Agent& agent);
+  Command go_to_ball(Agent& agent);
+  Command hold_ball(Agent& agent);
+  Command kick_to(Agent& agent, Vec2 target, double speed);
+  Command intercept(Agent& agent, bool stay_on_path);
+  bool is_forbidden(const Agent& agent, ActionKind kind, std::string_view name) const;
+  bool action_done(Agent& agent, const Action& action, ActionState& state, const Command& command);
+  Vec2 own_goal() const { return {-profile_.length / 2, 0}; }
+  Vec2 their_goal() const { return {profile_.length / 2, 0}; }
+  Vec2 step_position(const Agent& agent);
+  std::vector<Vec2> predict_ball(int cycles) const;
+  bool can_reach_ball(const Agent& agent) const;
+  void apply(Agent& agent, const Command& command);
+  void check_ball_out();
+
+  // trace
+  void emit(JsonLine& line);
+  JsonLine event(std::string_view name);
+  void emit_frame();
+  void emit_header();
+  void message(std::string text, std::uint32_t sender);
+  void report_once(Agent& agent, ActionState& state, std::string_view event_name, const Action& action);
+  void write_report(JsonLine& line, const ConditionReport& report);
+
+  const Setplay& setplay_;
+  Scenario scenario_;
+  const FieldProfile& profile_;
+  PreviewOptions options_;
+  TraceSink sink_;
+  std::unique_ptr<World> world_;
+  Random random_;
+  std::vector<Agent> agents_;  // ours first (scenario order), then the opponents
+  Agent* owner_ = nullptr;
+  Vec2 ball_position_, ball_velocity_;
+  std::string play_mode_ = "play_on";
+  Team last_touch_ = Team::our;
+  std::uint32_t cycle_ = 0;
+  int our_goals_ = 0, opp_goals_ = 0;
+  std::vector<std::pair<std::string, std::uint32_t>> roles_;
+
+  // step machine state
+  const Step* current_ = nullptr;           // the step entered last
+  std::optional<std::uint32_t> aiming_;      // the step being reached (0 at the start)
+  std::uint32_t entered_at_ = 0;
+  std::uint32_t lead_ = 0;                   // the lead player's number
+  bool finishing_ = false;                   // a finish fired: its directives play out
+  std::uint32_t finish_cycle_ = 0;
+  bool ended_ = false;
+  bool stopped_ = false;                     // the sink said stop
+  bool ball_event_since_finish_ = false;
+  PreviewSummary summary_;
+  std::vector<std::string> messages_;
+  std::vector<std::string> event_names_;
+  std::vector<std::string> unsupported_conditions_;  // reported once each
+};
+
+}  // namespace setplay::preview
