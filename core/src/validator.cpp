@@ -359,6 +359,10 @@ class SetplayChecker {
       if (!missing.empty())
         error("E255", here, "action " + quoted(shape.name) + " needs " + missing);
       if (shape.takes_type && action.type) check_pass_type(*action.type, here);
+      if (action.kind == ActionKind::clear)
+        warning("W271", here,
+                "the FC Portugal library cannot read `clear`; it rejects the whole setplay",
+                "kick the ball away with (bto :region R) for the old library");
     }
     if (action.region) check_region(**action.region, here);
     check_players(action.players, here);
@@ -476,6 +480,12 @@ class SetplayChecker {
       if (!by_id.emplace(step.id, &step).second)
         error("E213", here, "step " + std::to_string(step.id) + " is defined twice",
               "give each step its own :id");
+      if (step.id > kLibraryLargestStepId)
+        warning("W270", here,
+                "step id " + std::to_string(step.id) +
+                    " is above 65535; the FC Portugal library wraps it to " +
+                    std::to_string(step.id & kLibraryLargestStepId),
+                "number steps from 0 upwards");
     }
     if (by_id.count(0) == 0)
       error("E212", outer, "setplay " + quoted(setplay_.name) + " has no step 0",
@@ -569,6 +579,9 @@ class SetplayChecker {
       warning("W217", outer, "setplay " + quoted(setplay_.name) + " can never finish",
               "no step reachable from step 0 has a finish transition");
   }
+
+  // The library stores step ids in 16 bits.
+  static constexpr std::uint32_t kLibraryLargestStepId = 65535;
 
   const Setplay& setplay_;
   const FieldProfile& profile_;

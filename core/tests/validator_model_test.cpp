@@ -398,6 +398,19 @@ const Row kRows[] = {
        step(d, 2).condition = c;
      },
      "lower :min"},
+    {"step id beyond 16 bits", "W270", W, 1200,
+     [](Document& d) {
+       step(d, 2).id = 65536 + 2;
+       first_transition(d, 1).next_step = 65536 + 2;
+     },
+     "number steps"},
+    {"clear", "W271", W, 844,
+     [](Document& d) {
+       Action a = act(ActionKind::clear, 844);
+       a.region = named("far_left");
+       first_transition(d, 0).directives[0].actions = {a};
+     },
+     "bto"},
     {"unknown profile", "E260", E, 0, [](Document&) {}, "did you mean `msl`?", "msll"},
     {"duplicate setplay name", "W261", W, 5001,
      [](Document& d) {
