@@ -1,0 +1,941 @@
+// The JSON form of the model (docs/json.md). Encoding mirrors the model field for field;
+// decoding is strict and names the JSON path of the first bad field. Variants get an
+// explicit tag ("point": "xy") and enums are strings, so the form stays readable and
+// stable when the C++ enums change.
+#include "setplay/json.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <limits>
+#include <set>
+#include <string_view>
+#include <variant>
+
+#include "setplay/vocabulary.hpp"
+
+namespace setplay {
+
+using nlohmann::json;
+
+namespace {
+
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
+
+// ===================================================================== encoding
+json encode_span(const Span& s) { return json::array({s.begin, s.end}); }
+
+json encode(const Comment& c) { return {{"text", c.text}, {"span", encode_span(c.span)}}; }
+
+json encode_comments(const std::vector<Comment>& list) {
+  json out = json::array();
+  for (const Comment& c : list) out.push_back(encode(c));
+  return out;
+}
+
+json encode(const Number& n) {
+  if (n.is_param()) return {{"param", n.param}};
+  return n.value;
+}
+
+json encode(const PlayerRef& p) {
+  if (p.is_role()) return {{"role", p.role}, {"span", encode_span(p.span)}};
+  return {{"team", p.team == Team::our ? "our" : "opp"},
+          {"number", p.number},
+          {"span", encode_span(p.span)}};
+}
+
+json encode_players(const std::vector<PlayerRef>& list) {
+  json out = json::array();
+  for (const PlayerRef& p : list) out.push_back(encode(p));
+  return out;
+}
+
+json encode(const Point& pt);
+
+json encode_point_value(const Point& pt) {
+  return std::visit(
+      Overloaded{
+          [](const PointXY& v) -> json {
+            return {{"point", "xy"}, {"x", encode(v.x)}, {"y", encode(v.y)}};
+          },
+          [](const PointBall&) -> json { return {{"point", "ball"}}; },
+          [](const PointOfPlayer& v) -> json {
+            return {{"point", "player"}, {"player", encode(v.player)}};
+          },
+          [](const PointRelative& v) -> json {
+            return {{"point", "rel"}, {"x", encode(v.x)}, {"y", encode(v.y)},
+                    {"origin", encode(*v.origin)}};
+          },
+          [](const PointVariable& v) -> json {
+            json out = {{"point", "var"}, {"name", v.name}};
+            if (v.value) out["value"] = encode(**v.value);
+            return out;
+          },
+          [](const PointParam& v) -> json { return {{"point", "param"}, {"name", v.name}}; },
+          [](const PointArithmetic& v) -> json {
+            return {{"point", "arith"}, {"op", std::string(1, v.op)}, {"lhs", encode(*v.lhs)},
+                    {"rhs", encode(*v.rhs)}};
+          },
+      },
+      pt.value);
+}
+
+json encode(const Point& pt) {
+  json out = encode_point_value(pt);
+  out["span"] = encode_span(pt.span);
+  return out;
+}
+
+json encode_points(const std::vector<Point>& list) {
+  json out = json::array();
+  for (const Point& p : list) out.push_back(encode(p));
+  return out;
+}
+
+json encode(const Region& r) {
+  json out = std::visit(
+      Overloaded{
+          [](const Point& v) -> json { return {{"region", "point"}, {"point", encode(v)}}; },
+          [](const RegionNamed& v) -> json { return {{"region", "named"}, {"name", v.name}}; },
+          [](const RegionVariable& v) -> json {
+            json o = {{"region", "var"}, {"name", v.name}};
+            if (v.value) o["value"] = encode(**v.value);
+            return o;
+          },
+          [](const RegionParam& v) -> json { return {{"region", "param"}, {"name", v.name}}; },
+          [](const Arc& v) -> json {
+            return {{"region", "arc"},
+                    {"center", encode(v.center)},
+                    {"radiusSmall", encode(v.radius_small)},
+                    {"radiusLarge", encode(v.radius_large)},
+                    {"angleBegin", encode(v.angle_begin)},
+                    {"angleSpan", encode(v.angle_span)}};
+          },
+          [](const Triangle& v) -> json {
+            return {{"region", "triang"}, {"points", encode_points(v.points)}};
+          },
+          [](const Rectangle& v) -> json {
+            return {{"region", "rec"}, {"points", encode_points(v.points)}};
+          },
+      },
+      r.value);
+  out["span"] = encode_span(r.span);
+  return out;
+}
+
+const char* object_kind_name(AttentionObject::Kind kind) {
+  switch (kind) {
+    case AttentionObject::Kind::ball: return "ball";
+    case AttentionObject::Kind::opp_goal: return "oppGoal";
+    case AttentionObject::Kind::own_goal: return "ownGoal";
+    case AttentionObject::Kind::player: return "player";
+  }
+  return "ball";
+}
+
+json encode(const AttentionObject& o) {
+  json out = {{"object", object_kind_name(o.kind)}};
+  if (o.kind == AttentionObject::Kind::player) out["player"] = encode(o.player);
+  out["span"] = encode_span(o.span);
+  return out;
+}
+
+json encode(const Action& a) {
+  json out;
+  if (a.kind == ActionKind::extension) {
+    out["action"] = a.name;
+    out["extension"] = true;
+  } else {
+    out["action"] = std::string(action_shape(a.kind).name);
+  }
+  if (a.region) out["region"] = encode(**a.region);
+  if (!a.players.empty()) out["players"] = encode_players(a.players);
+  if (a.type) out["type"] = *a.type;
+  if (!a.objects.empty()) {
+    json objects = json::array();
+    for (const AttentionObject& o : a.objects) objects.push_back(encode(o));
+    out["objects"] = std::move(objects);
+  }
+  if (a.value) out["value"] = encode(*a.value);
+  if (!a.actions.empty()) {
+    json actions = json::array();
+    for (const Action& sub : a.actions) actions.push_back(encode(sub));
+    out["actions"] = std::move(actions);
+  }
+  out["span"] = encode_span(a.span);
+  return out;
+}
+
+json encode(const Condition& c) {
+  json out;
+  if (c.kind == ConditionKind::extension) {
+    out["cond"] = c.name;
+    out["extension"] = true;
+  } else if (c.kind == ConditionKind::compare) {
+    out["cond"] = "compare";
+  } else {
+    out["cond"] = std::string(condition_shape(c.kind).name);
+  }
+  if (!c.players.empty()) out["players"] = encode_players(c.players);
+  if (!c.to_players.empty()) out["to"] = encode_players(c.to_players);
+  if (c.region) out["region"] = encode(**c.region);
+  if (c.min) out["min"] = *c.min;
+  if (c.max) out["max"] = *c.max;
+  if (c.kind == ConditionKind::playm || !c.play_mode.empty()) out["playMode"] = c.play_mode;
+  // A comparison's fields; other kinds carry them only if someone set them.
+  if (c.kind == ConditionKind::compare || !c.subject.empty()) out["subject"] = c.subject;
+  if (c.kind == ConditionKind::compare || c.op != CompareOp::eq)
+    out["op"] = std::string(compare_op_text(c.op));
+  if (c.kind == ConditionKind::compare || c.operand != 0) out["value"] = c.operand;
+  if (c.type) out["type"] = *c.type;
+  if (!c.operands.empty()) {
+    json operands = json::array();
+    for (const Condition& sub : c.operands) operands.push_back(encode(sub));
+    out["operands"] = std::move(operands);
+  }
+  out["span"] = encode_span(c.span);
+  return out;
+}
+
+json encode(const Directive& d) {
+  json actions = json::array();
+  for (const Action& a : d.actions) actions.push_back(encode(a));
+  return {{"kind", d.forbid ? "dont" : "do"},
+          {"players", encode_players(d.players)},
+          {"actions", std::move(actions)},
+          {"span", encode_span(d.span)}};
+}
+
+const char* transition_kind_name(TransitionKind kind) {
+  switch (kind) {
+    case TransitionKind::next_step: return "nextStep";
+    case TransitionKind::finish: return "finish";
+    case TransitionKind::abort: return "abort";
+  }
+  return "finish";
+}
+
+json encode(const Transition& t) {
+  json out = {{"kind", transition_kind_name(t.kind)}};
+  if (t.kind == TransitionKind::next_step) out["nextStep"] = t.next_step;
+  if (t.condition) out["condition"] = encode(*t.condition);
+  json directives = json::array();
+  for (const Directive& d : t.directives) directives.push_back(encode(d));
+  out["directives"] = std::move(directives);
+  out["comments"] = encode_comments(t.comments);
+  out["span"] = encode_span(t.span);
+  return out;
+}
+
+json encode(const Participant& p) {
+  json out = {{"player", encode(p.player)}};
+  if (p.at) out["at"] = encode(*p.at);
+  out["span"] = encode_span(p.span);
+  return out;
+}
+
+json encode(const Step& s) {
+  json out = {{"id", s.id}, {"waitTime", s.wait_time}, {"abortTime", s.abort_time}};
+  json participants = json::array();
+  for (const Participant& p : s.participants) participants.push_back(encode(p));
+  out["participants"] = std::move(participants);
+  if (s.condition) out["condition"] = encode(*s.condition);
+  if (s.lead_player) out["leadPlayer"] = encode(*s.lead_player);
+  json transitions = json::array();
+  for (const Transition& t : s.transitions) transitions.push_back(encode(t));
+  out["transitions"] = std::move(transitions);
+  out["comments"] = encode_comments(s.comments);
+  out["span"] = encode_span(s.span);
+  return out;
+}
+
+json encode(const Parameter& p) {
+  return {{"name", p.name},
+          {"type", std::string(param_type_name(p.type))},
+          {"span", encode_span(p.span)}};
+}
+
+json encode(const Setplay& s) {
+  json out = {{"name", s.name}};
+  if (s.id) out["id"] = *s.id;
+  out["invertible"] = s.invertible;
+  if (!s.version.empty()) out["version"] = s.version;
+  if (s.comment) out["comment"] = *s.comment;
+  json parameters = json::array();
+  for (const Parameter& p : s.parameters) parameters.push_back(encode(p));
+  out["parameters"] = std::move(parameters);
+  out["players"] = encode_players(s.players);
+  if (s.abort_condition) out["abortCond"] = encode(*s.abort_condition);
+  json steps = json::array();
+  for (const Step& st : s.steps) steps.push_back(encode(st));
+  out["steps"] = std::move(steps);
+  out["comments"] = encode_comments(s.comments);
+  out["trailingComments"] = encode_comments(s.trailing_comments);
+  out["span"] = encode_span(s.span);
+  return out;
+}
+
+json encode(const Document& d) {
+  json setplays = json::array();
+  for (const Setplay& s : d.setplays) setplays.push_back(encode(s));
+  return {{"setplays", std::move(setplays)},
+          {"trailingComments", encode_comments(d.trailing_comments)}};
+}
+
+// ===================================================================== decoding
+// Thrown inside this file only and turned into a JsonDecodeError at the public boundary.
+struct DecodeFailure {
+  std::string path;
+  std::string message;
+};
+
+[[noreturn]] void fail(std::string path, std::string message) {
+  throw DecodeFailure{std::move(path), std::move(message)};
+}
+
+// JSON Pointer (RFC 6901) escaping of one reference token.
+std::string pointer_token(std::string_view key) {
+  std::string out;
+  for (char c : key) {
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
+  }
+  return out;
+}
+
+std::string child(const std::string& path, std::string_view key) {
+  return path + "/" + pointer_token(key);
+}
+std::string child(const std::string& path, std::size_t index) {
+  return path + "/" + std::to_string(index);
+}
+
+const char* type_name(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::object: return "an object";
+    case json::value_t::array: return "an array";
+    case json::value_t::string: return "a string";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned: return "an integer";
+    case json::value_t::number_float: return "a number with a fraction";
+    default: return "something else";
+  }
+}
+
+[[noreturn]] void fail_type(const std::string& path, const json& j, std::string_view expected) {
+  fail(path, "expected " + std::string(expected) + ", got " + type_name(j));
+}
+
+// Reads one JSON object: every field read is ticked off, and `finish` rejects the rest.
+class ObjectReader {
+ public:
+  ObjectReader(const json& j, std::string path) : json_(j), path_(std::move(path)) {
+    if (!j.is_object()) fail_type(path_, j, "an object");
+  }
+
+  const json* optional(const char* key) {
+    seen_.insert(key);
+    auto it = json_.find(key);
+    return it == json_.end() ? nullptr : &*it;
+  }
+  const json& required(const char* key) {
+    const json* j = optional(key);
+    if (!j) fail(child(path_, key), "missing required field");
+    return *j;
+  }
+  std::string at(const char* key) const { return child(path_, key); }
+  const std::string& path() const { return path_; }
+
+  void finish() const {
+    for (auto it = json_.begin(); it != json_.end(); ++it)
+      if (!seen_.count(it.key())) fail(child(path_, it.key()), "unknown field");
+  }
+
+ private:
+  const json& json_;
+  std::string path_;
+  std::set<std::string, std::less<>> seen_;
+};
+
+std::string read_string(const json& j, const std::string& path) {
+  if (!j.is_string()) fail_type(path, j, "a string");
+  return j.get<std::string>();
+}
+
+bool read_bool(const json& j, const std::string& path) {
+  if (!j.is_boolean()) fail_type(path, j, "a boolean");
+  return j.get<bool>();
+}
+
+std::uint32_t read_uint32(const json& j, const std::string& path) {
+  const bool non_negative_integer =
+      j.is_number_unsigned() || (j.is_number_integer() && j.get<std::int64_t>() >= 0);
+  if (!non_negative_integer) fail_type(path, j, "an unsigned integer");
+  const auto value = j.get<std::uint64_t>();
+  if (value > std::numeric_limits<std::uint32_t>::max())
+    fail(path, "expected an unsigned integer below 2^32, got " + std::to_string(value));
+  return static_cast<std::uint32_t>(value);
+}
+
+std::int64_t read_int64(const json& j, const std::string& path) {
+  if (j.is_number_unsigned()) {
+    if (j.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
+      fail(path, "integer out of range");
+    return static_cast<std::int64_t>(j.get<std::uint64_t>());
+  }
+  if (!j.is_number_integer()) fail_type(path, j, "an integer");
+  return j.get<std::int64_t>();
+}
+
+// What the text can carry: the printer writes these verbatim, so a character the
+// parser would read differently is refused here rather than silently changed there.
+bool is_name_char(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+         c == '_' || c == '-' || c == '.' || c == '+';
+}
+
+// Identifiers: role, parameter, setplay, region and variable names, extension heads.
+std::string read_name(const json& j, const std::string& path) {
+  std::string s = read_string(j, path);
+  const bool starts_well = !s.empty() && ((s[0] >= 'a' && s[0] <= 'z') ||
+                                          (s[0] >= 'A' && s[0] <= 'Z') || s[0] == '_');
+  bool ok = starts_well;
+  for (char c : s) ok = ok && is_name_char(c);
+  if (!ok) fail(path, "`" + s + "` is not an identifier (a letter or _, then letters, digits, _ - . +)");
+  return s;
+}
+
+// Free tokens: version, play mode, pass type.
+std::string read_token(const json& j, const std::string& path) {
+  std::string s = read_string(j, path);
+  bool ok = !s.empty();
+  for (char c : s) ok = ok && is_name_char(c);
+  if (!ok) fail(path, "`" + s + "` is not a single token (letters, digits, _ - . +)");
+  return s;
+}
+
+std::string read_line_text(const json& j, const std::string& path, bool parentheses_allowed) {
+  std::string s = read_string(j, path);
+  for (char c : s) {
+    if (c == '\n' || c == '\r') fail(path, "text must stay on one line");
+    if (!parentheses_allowed && c == ')') fail(path, "text must not contain `)`");
+  }
+  return s;
+}
+
+template <class F>
+void read_array(const json* j, const std::string& path, F each) {
+  if (!j) return;  // an absent list is an empty list
+  if (!j->is_array()) fail_type(path, *j, "an array");
+  for (std::size_t i = 0; i < j->size(); ++i) each((*j)[i], child(path, i));
+}
+
+Span read_span(ObjectReader& r) {
+  const json* j = r.optional("span");
+  if (!j) return {};
+  const std::string path = r.at("span");
+  if (!j->is_array() || j->size() != 2) fail(path, "expected [begin, end]");
+  Span s{read_uint32((*j)[0], child(path, 0)), read_uint32((*j)[1], child(path, 1))};
+  if (s.end < s.begin) fail(path, "end lies before begin");
+  return s;
+}
+
+Comment decode_comment(const json& j, const std::string& path) {
+  ObjectReader r(j, path);
+  Comment c;
+  c.text = read_line_text(r.required("text"), r.at("text"), true);
+  c.span = read_span(r);
+  r.finish();
+  return c;
+}
+
+std::vector<Comment> decode_comments(ObjectReader& r, const char* key) {
+  std::vector<Comment> out;
+  read_array(r.optional(key), r.at(key),
+             [&](const json& j, const std::string& p) { out.push_back(decode_comment(j, p)); });
+  return out;
+}
+
+Number decode_number(const json& j, const std::string& path) {
+  if (j.is_number()) return Number{j.get<double>(), {}};
+  if (!j.is_object()) fail_type(path, j, "a number or {\"param\": NAME}");
+  ObjectReader r(j, path);
+  Number n;
+  n.param = read_name(r.required("param"), r.at("param"));
+  r.finish();
+  return n;
+}
+
+PlayerRef decode_player(const json& j, const std::string& path) {
+  ObjectReader r(j, path);
+  PlayerRef p;
+  if (const json* role = r.optional("role")) {
+    p.role = read_name(*role, r.at("role"));
+  } else {
+    const std::string team = read_string(r.required("team"), r.at("team"));
+    if (team == "our")
+      p.team = Team::our;
+    else if (team == "opp")
+      p.team = Team::opp;
+    else
+      fail(r.at("team"), "expected \"our\" or \"opp\", got \"" + team + "\"");
+    p.number = read_uint32(r.required("number"), r.at("number"));
+  }
+  p.span = read_span(r);
+  r.finish();
+  return p;
+}
+
+std::vector<PlayerRef> decode_players(ObjectReader& r, const char* key) {
+  std::vector<PlayerRef> out;
+  read_array(r.optional(key), r.at(key),
+             [&](const json& j, const std::string& p) { out.push_back(decode_player(j, p)); });
+  return out;
+}
+
+Point decode_point(const json& j, const std::string& path);
+
+Box<Point> decode_point_box(ObjectReader& r, const char* key) {
+  return Box<Point>(decode_point(r.required(key), r.at(key)));
+}
+
+Point decode_point(const json& j, const std::string& path) {
+  ObjectReader r(j, path);
+  const std::string kind = read_string(r.required("point"), r.at("point"));
+  Point pt;
+  if (kind == "xy") {
+    pt.value = PointXY{decode_number(r.required("x"), r.at("x")),
+                       decode_number(r.required("y"), r.at("y"))};
+  } else if (kind == "ball") {
+    pt.value = PointBall{};
+  } else if (kind == "player") {
+    pt.value = PointOfPlayer{decode_player(r.required("player"), r.at("player"))};
+  } else if (kind == "rel") {
+    PointRelative v;
+    v.x = decode_number(r.required("x"), r.at("x"));
+    v.y = decode_number(r.required("y"), r.at("y"));
+    v.origin = decode_point_box(r, "origin");
+    pt.value = std::move(v);
+  } else if (kind == "var") {
+    PointVariable v;
+    v.name = read_name(r.required("name"), r.at("name"));
+    if (const json* value = r.optional("value")) v.value = Box<Point>(decode_point(*value, r.at("value")));
+    pt.value = std::move(v);
+  } else if (kind == "param") {
+    pt.value = PointParam{read_name(r.required("name"), r.at("name"))};
+  } else if (kind == "arith") {
+    PointArithmetic v;
+    const std::string op = read_string(r.required("op"), r.at("op"));
+    if (op != "+" && op != "-" && op != "*" && op != "/")
+      fail(r.at("op"), "expected one of + - * /, got \"" + op + "\"");
+    v.op = op[0];
+    v.lhs = decode_point_box(r, "lhs");
+    v.rhs = decode_point_box(r, "rhs");
+    pt.value = std::move(v);
+  } else {
+    fail(r.at("point"), "unknown point kind \"" + kind + "\" (xy ball player rel var param arith)");
+  }
+  pt.span = read_span(r);
+  r.finish();
+  return pt;
+}
+
+std::vector<Point> decode_points(ObjectReader& r, const char* key) {
+  std::vector<Point> out;
+  read_array(&r.required(key), r.at(key),
+             [&](const json& j, const std::string& p) { out.push_back(decode_point(j, p)); });
+  return out;
+}
+
+Region decode_region(const json& j, const std::string& path) {
+  ObjectReader r(j, path);
+  const std::string kind = read_string(r.required("region"), r.at("region"));
+  Region region;
+  if (kind == "point") {
+    region.value = decode_point(r.required("point"), r.at("point"));
+  } else if (kind == "named") {
+    region.value = RegionNamed{read_name(r.required("name"), r.at("name"))};
+  } else if (kind == "var") {
+    RegionVariable v;
+    v.name = read_name(r.required("name"), r.at("name"));
+    if (const json* value = r.optional("value"))
+      v.value = Box<Region>(decode_region(*value, r.at("value")));
+    region.value = std::move(v);
+  } else if (kind == "param") {
+    region.value = RegionParam{read_name(r.required("name"), r.at("name"))};
+  } else if (kind == "arc") {
+    Arc a;
+    a.center = decode_point(r.required("center"), r.at("center"));
+    a.radius_small = decode_number(r.required("radiusSmall"), r.at("radiusSmall"));
+    a.radius_large = decode_number(r.required("radiusLarge"), r.at("radiusLarge"));
+    a.angle_begin = decode_number(r.required("angleBegin"), r.at("angleBegin"));
+    a.angle_span = decode_number(r.required("angleSpan"), r.at("angleSpan"));
+    region.value = std::move(a);
+  } else if (kind == "triang") {
+    region.value = Triangle{decode_points(r, "points")};
+  } else if (kind == "rec") {
+    region.value = Rectangle{decode_points(r, "points")};
+  } else {
+    fail(r.at("region"),
+         "unknown region kind \"" + kind + "\" (point named var param arc triang rec)");
+  }
+  region.span = read_span(r);
+  r.finish();
+  return region;
+}
+
+AttentionObject decode_object(const json& j, const std::string& path) {
+  ObjectReader r(j, path);
+  const std::string kind = read_string(r.required("object"), r.at("object"));
+  AttentionObject o;
+  if (kind == "ball") {
+    o.kind = AttentionObject::Kind::ball;
+  } else if (kind == "oppGoal") {
+    o.kind = AttentionObject::Kind::opp_goal;
+  } else if (kind == "ownGoal") {
+    o.kind = AttentionObject::Kind::own_goal;
+  } else if (kind == "player") {
+    o.kind = AttentionObject::Kind::player;
+    o.player = decode_player(r.required("player"), r.at("player"));
+  } else {
+    fail(r.at("object"), "unknown object \"" + kind + "\" (ball oppGoal ownGoal player)");
+  }
+  o.span = read_span(r);
+  r.finish();
+  return o;
+}
+
+// The head and the extension flag together decide the kind; an extension may not take
+// a known head, or its text would read back as the known kind.
+template <class Kind, class Find>
+Kind decode_head(ObjectReader& r, const char* key, std::string& name, Kind extension,
+                 const char* what, Find find) {
+  const std::string head_path = r.at(key);
+  bool is_extension = false;
+  if (const json* flag = r.optional("extension")) {
+    is_extension = read_bool(*flag, r.at("extension"));
+    if (!is_extension) fail(r.at("extension"), "write true or leave the field out");
+  }
+  if (is_extension) {
+    name = read_name(r.required(key), head_path);
+    if (find(name))
+      fail(head_path, "`" + name + "` is a known " + what + ", not an extension");
+    return extension;
+  }
+  name = read_string(r.required(key), head_path);
+  auto kind = find(name);
+  if (!kind)
+    fail(head_path, "unknown " + std::string(what) + " \"" + name +
+                        "\" (an extension needs \"extension\": true)");
+  return *kind;
+}
+
+Action decode_action(const json& j, const std::string& path) {
+  ObjectReader r(j, path);
+  Action a;
+  a.kind = decode_head(r, "action", a.name, ActionKind::extension, "action",
+                       [](const std::string& n) -> std::optional<ActionKind> {
+                         if (const ActionShape* s = find_action(n)) return s->kind;
+                         return std::nullopt;
+                       });
+  if (const json* region = r.optional("region"))
+    a.region = Box<Region>(decode_region(*region, r.at("region")));
+  a.players = decode_players(r, "players");
+  if (const json* type = r.optional("type")) a.type = read_token(*type, r.at("type"));
+  read_array(r.optional("objects"), r.at("objects"), [&](const json& o, const std::string& p) {
+    a.objects.push_back(decode_object(o, p));
+  });
+  if (const json* value = r.optional("value")) a.value = decode_number(*value, r.at("value"));
+  read_array(r.optional("actions"), r.at("actions"), [&](const json& sub, const std::string& p) {
+    a.actions.push_back(decode_action(sub, p));
+  });
+  a.span = read_span(r);
+  r.finish();
+  return a;
+}
+
+std::optional<ConditionKind> known_condition(const std::string& name) {
+  if (name == "compare") return ConditionKind::compare;
+  for (const ConditionShape& s : condition_shapes())
+    if (!s.name.empty() && s.name == name) return s.kind;
+  return std::nullopt;
+}
+
+Condition decode_condition(const json& j, const std::string& path) {
+  ObjectReader r(j, path);
+  Condition c;
+  std::string head;
+  c.kind = decode_head(r, "cond", head, ConditionKind::extension, "condition",
+                       [](const std::string& n) -> std::optional<ConditionKind> {
+                         // A compare subject is no extension head either: `(time > 100)`.
+                         if (const auto k = known_condition(n)) return k;
+                         if (find_condition(n)) return ConditionKind::compare;
+                         return std::nullopt;
+                       });
+  if (c.kind == ConditionKind::compare && head != "compare")
+    fail(r.at("cond"), "a comparison is written \"cond\": \"compare\" with \"subject\": \"" +
+                           head + "\"");
+  if (c.kind != ConditionKind::compare) c.name = head;
+  c.players = decode_players(r, "players");
+  c.to_players = decode_players(r, "to");
+  if (const json* region = r.optional("region"))
+    c.region = Box<Region>(decode_region(*region, r.at("region")));
+  if (const json* min = r.optional("min")) c.min = read_uint32(*min, r.at("min"));
+  if (const json* max = r.optional("max")) c.max = read_uint32(*max, r.at("max"));
+  if (const json* mode = r.optional("playMode")) c.play_mode = read_token(*mode, r.at("playMode"));
+  if (c.kind == ConditionKind::playm && c.play_mode.empty())
+    fail(r.at("playMode"), "missing required field");
+  const bool is_compare = c.kind == ConditionKind::compare;
+  const auto read_compare_field = [&](const char* key) -> const json* {
+    return is_compare ? &r.required(key) : r.optional(key);
+  };
+  if (const json* subject = read_compare_field("subject")) {
+    c.subject = read_string(*subject, r.at("subject"));
+    if (is_compare) {
+      const auto subjects = compare_subjects();
+      if (std::find(subjects.begin(), subjects.end(), c.subject) == subjects.end())
+        fail(r.at("subject"), "expected time, our_goals, opp_goals or goal_diff, got \"" +
+                                  c.subject + "\"");
+    }
+  }
+  if (is_compare) c.name = c.subject;  // the head as the text writes it: `(time > 100)`
+  if (const json* op = read_compare_field("op")) {
+    const std::string text = read_string(*op, r.at("op"));
+    const auto parsed = parse_compare_op(text);
+    if (!parsed) fail(r.at("op"), "expected one of < <= == != >= >, got \"" + text + "\"");
+    c.op = *parsed;
+  }
+  if (const json* value = read_compare_field("value")) c.operand = read_int64(*value, r.at("value"));
+  if (const json* type = r.optional("type")) c.type = read_token(*type, r.at("type"));
+  read_array(r.optional("operands"), r.at("operands"),
+             [&](const json& sub, const std::string& p) {
+               c.operands.push_back(decode_condition(sub, p));
+             });
+  c.span = read_span(r);
+  r.finish();
+  return c;
+}
+
+Directive decode_directive(const json& j, const std::string& path) {
+  ObjectReader r(j, path);
+  Directive d;
+  const std::string kind = read_string(r.required("kind"), r.at("kind"));
+  if (kind == "do")
+    d.forbid = false;
+  else if (kind == "dont")
+    d.forbid = true;
+  else
+    fail(r.at("kind"), "expected \"do\" or \"dont\", got \"" + kind + "\"");
+  d.players = decode_players(r, "players");
+  read_array(r.optional("actions"), r.at("actions"), [&](const json& a, const std::string& p) {
+    d.actions.push_back(decode_action(a, p));
+  });
+  d.span = read_span(r);
+  r.finish();
+  return d;
+}
+
+Transition decode_transition(const json& j, const std::string& path) {
+  ObjectReader r(j, path);
+  Transition t;
+  const std::string kind = read_string(r.required("kind"), r.at("kind"));
+  if (kind == "nextStep") {
+    t.kind = TransitionKind::next_step;
+    t.next_step = read_uint32(r.required("nextStep"), r.at("nextStep"));
+  } else if (kind == "finish") {
+    t.kind = TransitionKind::finish;
+  } else if (kind == "abort") {
+    t.kind = TransitionKind::abort;
+  } else {
+    fail(r.at("kind"), "expected \"nextStep\", \"finish\" or \"abort\", got \"" + kind + "\"");
+  }
+  if (const json* c = r.optional("condition")) t.condition = decode_condition(*c, r.at("condition"));
+  read_array(r.optional("directives"), r.at("directives"),
+             [&](const json& d, const std::string& p) {
+               t.directives.push_back(decode_directive(d, p));
+             });
+  t.comments = decode_comments(r, "comments");
+  t.span = read_span(r);
+  r.finish();
+  return t;
+}
+
+Participant decode_participant(const json& j, const std::string& path) {
+  ObjectReader r(j, path);
+  Participant p;
+  p.player = decode_player(r.required("player"), r.at("player"));
+  if (const json* at = r.optional("at")) p.at = decode_region(*at, r.at("at"));
+  p.span = read_span(r);
+  r.finish();
+  return p;
+}
+
+Step decode_step(const json& j, const std::string& path) {
+  ObjectReader r(j, path);
+  Step s;
+  s.id = read_uint32(r.required("id"), r.at("id"));
+  if (const json* w = r.optional("waitTime")) s.wait_time = read_uint32(*w, r.at("waitTime"));
+  if (const json* a = r.optional("abortTime")) s.abort_time = read_uint32(*a, r.at("abortTime"));
+  read_array(r.optional("participants"), r.at("participants"),
+             [&](const json& p, const std::string& at) {
+               s.participants.push_back(decode_participant(p, at));
+             });
+  if (const json* c = r.optional("condition")) s.condition = decode_condition(*c, r.at("condition"));
+  if (const json* lead = r.optional("leadPlayer"))
+    s.lead_player = decode_player(*lead, r.at("leadPlayer"));
+  read_array(r.optional("transitions"), r.at("transitions"),
+             [&](const json& t, const std::string& at) {
+               s.transitions.push_back(decode_transition(t, at));
+             });
+  s.comments = decode_comments(r, "comments");
+  s.span = read_span(r);
+  r.finish();
+  return s;
+}
+
+Parameter decode_parameter(const json& j, const std::string& path) {
+  ObjectReader r(j, path);
+  Parameter p;
+  p.name = read_name(r.required("name"), r.at("name"));
+  const std::string type = read_string(r.required("type"), r.at("type"));
+  bool known = false;
+  for (ParamType t : {ParamType::integer, ParamType::decimal, ParamType::region, ParamType::point})
+    if (param_type_name(t) == type) {
+      p.type = t;
+      known = true;
+    }
+  if (!known)
+    fail(r.at("type"), "expected integer, decimal, region or point, got \"" + type + "\"");
+  p.span = read_span(r);
+  r.finish();
+  return p;
+}
+
+Setplay decode_setplay(const json& j, const std::string& path) {
+  ObjectReader r(j, path);
+  Setplay s;
+  s.name = read_name(r.required("name"), r.at("name"));
+  if (const json* id = r.optional("id")) s.id = read_uint32(*id, r.at("id"));
+  if (const json* inv = r.optional("invertible")) s.invertible = read_bool(*inv, r.at("invertible"));
+  if (const json* v = r.optional("version")) s.version = read_token(*v, r.at("version"));
+  if (const json* c = r.optional("comment")) s.comment = read_line_text(*c, r.at("comment"), false);
+  read_array(r.optional("parameters"), r.at("parameters"),
+             [&](const json& p, const std::string& at) {
+               s.parameters.push_back(decode_parameter(p, at));
+             });
+  s.players = decode_players(r, "players");
+  if (const json* c = r.optional("abortCond"))
+    s.abort_condition = decode_condition(*c, r.at("abortCond"));
+  read_array(r.optional("steps"), r.at("steps"), [&](const json& st, const std::string& at) {
+    s.steps.push_back(decode_step(st, at));
+  });
+  s.comments = decode_comments(r, "comments");
+  s.trailing_comments = decode_comments(r, "trailingComments");
+  s.span = read_span(r);
+  r.finish();
+  return s;
+}
+
+Document decode_document(const json& j, const std::string& path) {
+  ObjectReader r(j, path);
+  Document d;
+  read_array(&r.required("setplays"), r.at("setplays"),
+             [&](const json& s, const std::string& at) {
+               d.setplays.push_back(decode_setplay(s, at));
+             });
+  d.trailing_comments = decode_comments(r, "trailingComments");
+  r.finish();
+  return d;
+}
+
+// All public decoders share this: decode into a fresh value, assign only on success.
+template <class Node, class Decode>
+bool decode_into(const json& j, Node& node, JsonDecodeError& error, Decode decode) {
+  try {
+    node = decode(j, std::string());
+    return true;
+  } catch (const DecodeFailure& failure) {
+    error = {failure.path, failure.message};
+    return false;
+  } catch (const json::exception& e) {  // not expected: every access is checked first
+    error = {"", e.what()};
+    return false;
+  }
+}
+
+}  // namespace
+
+// ===================================================================== public API
+json to_json(const Document& document) { return encode(document); }
+json to_json(const Setplay& setplay) { return encode(setplay); }
+json to_json(const Step& step) { return encode(step); }
+json to_json(const Transition& transition) { return encode(transition); }
+json to_json(const Directive& directive) { return encode(directive); }
+json to_json(const Participant& participant) { return encode(participant); }
+json to_json(const Action& action) { return encode(action); }
+json to_json(const Condition& condition) { return encode(condition); }
+json to_json(const Region& region) { return encode(region); }
+json to_json(const Point& point) { return encode(point); }
+json to_json(const PlayerRef& player) { return encode(player); }
+
+json to_json(const Diagnostic& diagnostic, const SourceMap& source) {
+  const LineColumn begin = source.locate(diagnostic.span.begin);
+  const LineColumn end = source.locate(diagnostic.span.end);
+  json out = {{"severity", diagnostic.severity == Severity::error ? "error" : "warning"},
+              {"code", diagnostic.code},
+              {"message", diagnostic.message}};
+  if (!diagnostic.hint.empty()) out["hint"] = diagnostic.hint;
+  out["span"] = encode_span(diagnostic.span);
+  out["line"] = begin.line;
+  out["column"] = begin.column;
+  out["endLine"] = end.line;
+  out["endColumn"] = end.column;
+  return out;
+}
+
+bool from_json(const json& j, Document& document, JsonDecodeError& error) {
+  return decode_into(j, document, error, decode_document);
+}
+bool from_json(const json& j, Setplay& setplay, JsonDecodeError& error) {
+  return decode_into(j, setplay, error, decode_setplay);
+}
+bool from_json(const json& j, Step& step, JsonDecodeError& error) {
+  return decode_into(j, step, error, decode_step);
+}
+bool from_json(const json& j, Transition& transition, JsonDecodeError& error) {
+  return decode_into(j, transition, error, decode_transition);
+}
+bool from_json(const json& j, Directive& directive, JsonDecodeError& error) {
+  return decode_into(j, directive, error, decode_directive);
+}
+bool from_json(const json& j, Participant& participant, JsonDecodeError& error) {
+  return decode_into(j, participant, error, decode_participant);
+}
+bool from_json(const json& j, Action& action, JsonDecodeError& error) {
+  return decode_into(j, action, error, decode_action);
+}
+bool from_json(const json& j, Condition& condition, JsonDecodeError& error) {
+  return decode_into(j, condition, error, decode_condition);
+}
+bool from_json(const json& j, Region& region, JsonDecodeError& error) {
+  return decode_into(j, region, error, decode_region);
+}
+bool from_json(const json& j, Point& point, JsonDecodeError& error) {
+  return decode_into(j, point, error, decode_point);
+}
+bool from_json(const json& j, PlayerRef& player, JsonDecodeError& error) {
+  return decode_into(j, player, error, decode_player);
+}
+
+}  // namespace setplay
