@@ -623,6 +623,11 @@ Diagnostics validate(const Document& document, const ValidateOptions& options) {
                      setplay.span, "team messages name a setplay by its id (S<id>); renumber one"});
     SetplayChecker(setplay, *profile, out).run();
   }
+  // Source order reads best; checks that look at a whole setplay (E212, W217) point at
+  // its start and so come before its steps.
+  std::stable_sort(out.begin(), out.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    return a.span.begin < b.span.begin;
+  });
   return out;
 }
 

@@ -223,6 +223,18 @@ TEST(ValidateText, DuplicateSetplaysPointAtTheSecond) {
   }
 }
 
+TEST(ValidateText, FindingsComeInSourceOrder) {
+  std::string text(kCorner);
+  text.replace(text.find("(playm ck_our)"), 14, "(playm ck_ours)");  // line 8
+  text.replace(text.find("(at receiver (pt :x 40 :y 25))"), 30, "(at recever (pt :x 40 :y 25))");  // line 7
+  const Diagnostics diagnostics = validate(parse(text).document);
+  ASSERT_GE(diagnostics.size(), 2u);
+  for (std::size_t i = 1; i < diagnostics.size(); ++i)
+    EXPECT_LE(diagnostics[i - 1].span.begin, diagnostics[i].span.begin);
+  EXPECT_EQ(diagnostics[0].code, "E201");
+  EXPECT_EQ(diagnostics[1].code, "E232");
+}
+
 TEST(ValidateText, FormattedDiagnosticNamesFileLineColumnCodeAndHint) {
   TextRow row{"", "(at receiver (pt :x 40 :y 25))", "(at recever (pt :x 40 :y 25))", "E201", 0, 0};
   const std::string text = edited(row);
