@@ -398,30 +398,44 @@ std::int64_t read_int64(const json& j, const std::string& path) {
   return j.get<std::int64_t>();
 }
 
-// What the text can carry: the printer writes these verbatim, so a character the
-// parser would read differently is refused here rather than silently changed there.
+// What the text can carry: the printer writes these verbatim, so a value the parser
+// would read differently is refused here rather than silently changed there.
 bool is_name_char(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-         c == '_' || c == '-' || c == '.' || c == '+';
+         c == '_' || c == '-';
 }
 
-// Identifiers: role, parameter, setplay, region and variable names, extension heads.
+bool is_word(std::string_view s, bool version) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!is_name_char(c) && !(version && (c == '.' || c == '+'))) return false;
+  return true;
+}
+
+bool looks_numeric(std::string_view s) {
+  const std::size_t i = (s[0] == '+' || s[0] == '-') ? 1 : 0;
+  return i < s.size() && s[i] >= '0' && s[i] <= '9';
+}
+
+// Names: roles, parameters, setplays, regions, variables, extension heads. A name that
+// starts like a number would read back as one.
 std::string read_name(const json& j, const std::string& path) {
   std::string s = read_string(j, path);
-  const bool starts_well = !s.empty() && ((s[0] >= 'a' && s[0] <= 'z') ||
-                                          (s[0] >= 'A' && s[0] <= 'Z') || s[0] == '_');
-  bool ok = starts_well;
-  for (char c : s) ok = ok && is_name_char(c);
-  if (!ok) fail(path, "`" + s + "` is not an identifier (a letter or _, then letters, digits, _ - . +)");
+  if (!is_word(s, false) || looks_numeric(s))
+    fail(path, "`" + s + "` is not a name (letters, digits, _ and -, not starting like a number)");
   return s;
 }
 
-// Free tokens: version, play mode, pass type.
-std::string read_token(const json& j, const std::string& path) {
+// Single words: play modes and pass types (letters, digits, _ and -).
+std::string read_word(const json& j, const std::string& path) {
   std::string s = read_string(j, path);
-  bool ok = !s.empty();
-  for (char c : s) ok = ok && is_name_char(c);
-  if (!ok) fail(path, "`" + s + "` is not a single token (letters, digits, _ - . +)");
+  if (!is_word(s, false)) fail(path, "`" + s + "` is not a single word (letters, digits, _ and -)");
+  return s;
+}
+
+std::string read_version(const json& j, const std::string& path) {
+  std::string s = read_string(j, path);
+  if (!is_word(s, true)) fail(path, "`" + s + "` is not a single token (letters, digits, _ - . +)");
   return s;
 }
 
@@ -652,7 +666,7 @@ Action decode_action(const json& j, const std::string& path) {
   if (const json* region = r.optional("region"))
     a.region = Box<Region>(decode_region(*region, r.at("region")));
   a.players = decode_players(r, "players");
-  if (const json* type = r.optional("type")) a.type = read_token(*type, r.at("type"));
+  if (const json* type = r.optional("type")) a.type = read_word(*type, r.at("type"));
   read_array(r.optional("objects"), r.at("objects"), [&](const json& o, const std::string& p) {
     a.objects.push_back(decode_object(o, p));
   });
@@ -693,7 +707,7 @@ Condition decode_condition(const json& j, const std::string& path) {
     c.region = Box<Region>(decode_region(*region, r.at("region")));
   if (const json* min = r.optional("min")) c.min = read_uint32(*min, r.at("min"));
   if (const json* max = r.optional("max")) c.max = read_uint32(*max, r.at("max"));
-  if (const json* mode = r.optional("playMode")) c.play_mode = read_token(*mode, r.at("playMode"));
+  if (const json* mode = r.optional("playMode")) c.play_mode = read_word(*mode, r.at("playMode"));
   if (c.kind == ConditionKind::playm && c.play_mode.empty())
     fail(r.at("playMode"), "missing required field");
   const bool is_compare = c.kind == ConditionKind::compare;
@@ -717,7 +731,7 @@ Condition decode_condition(const json& j, const std::string& path) {
     c.op = *parsed;
   }
   if (const json* value = read_compare_field("value")) c.operand = read_int64(*value, r.at("value"));
-  if (const json* type = r.optional("type")) c.type = read_token(*type, r.at("type"));
+  if (const json* type = r.optional("type")) c.type = read_word(*type, r.at("type"));
   read_array(r.optional("operands"), r.at("operands"),
              [&](const json& sub, const std::string& p) {
                c.operands.push_back(decode_condition(sub, p));
@@ -828,7 +842,7 @@ Setplay decode_setplay(const json& j, const std::string& path) {
   s.name = read_name(r.required("name"), r.at("name"));
   if (const json* id = r.optional("id")) s.id = read_uint32(*id, r.at("id"));
   if (const json* inv = r.optional("invertible")) s.invertible = read_bool(*inv, r.at("invertible"));
-  if (const json* v = r.optional("version")) s.version = read_token(*v, r.at("version"));
+  if (const json* v = r.optional("version")) s.version = read_version(*v, r.at("version"));
   if (const json* c = r.optional("comment")) s.comment = read_line_text(*c, r.at("comment"), false);
   read_array(r.optional("parameters"), r.at("parameters"),
              [&](const json& p, const std::string& at) {

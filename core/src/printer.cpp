@@ -536,8 +536,9 @@ class Writer {
     }
     if (s.comment) {
       line_break(2);
+      // The parser trims the free text; printing it trimmed keeps fmt idempotent.
       out_ += ":comment (";
-      out_ += one_line(*s.comment);
+      out_ += trimmed(one_line(*s.comment));
       out_ += ')';
     }
     if (!s.parameters.empty()) {
@@ -617,6 +618,12 @@ class Writer {
     std::replace(s.begin(), s.end(), '\n', ' ');
     std::replace(s.begin(), s.end(), '\r', ' ');
     return s;
+  }
+
+  static std::string trimmed(std::string s) {
+    const auto first = s.find_first_not_of(" \t");
+    if (first == std::string::npos) return {};
+    return s.substr(first, s.find_last_not_of(" \t") - first + 1);
   }
 
   PrintOptions options_;

@@ -46,7 +46,7 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorRow{"setplay_name_missing", R"js({"setplays":[{"steps":[]}]})js", "/setplays/0/name",
                  "missing required field"},
         ErrorRow{"setplay_name_not_identifier", R"js({"setplays":[{"name":"two words"}]})js",
-                 "/setplays/0/name", "not an identifier"},
+                 "/setplays/0/name", "not a name"},
         ErrorRow{"setplay_unknown_field", R"js({"setplays":[{"name":"a","stepz":[]}]})js",
                  "/setplays/0/stepz", "unknown field"},
         ErrorRow{"invertible_not_bool", R"js({"setplays":[{"name":"a","invertible":"yes"}]})js",
@@ -147,7 +147,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "expected a number or {\"param\": NAME}"},
         ErrorRow{"number_param_not_identifier",
                  R"js({"setplays":[{"name":"a","steps":[{"id":0,"participants":[{"player":{"role":"r"},"at":{"region":"point","point":{"point":"xy","x":{"param":"1x"},"y":2}}}]}]}]})js",
-                 "/setplays/0/steps/0/participants/0/at/point/x/param", "not an identifier"},
+                 "/setplays/0/steps/0/participants/0/at/point/x/param", "not a name"},
         ErrorRow{"arith_bad_op",
                  R"js({"setplays":[{"name":"a","steps":[{"id":0,"participants":[{"player":{"role":"r"},"at":{"region":"point","point":{"point":"arith","op":"%","lhs":{"point":"ball"},"rhs":{"point":"ball"}}}}]}]}]})js",
                  "/setplays/0/steps/0/participants/0/at/point/op", "expected one of + - * /"},
@@ -169,7 +169,7 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorRow{"action_type_not_token",
                  R"js({"setplays":[{"name":"a","steps":[{"id":0,"transitions":[{"kind":"abort","directives":[{"kind":"do","actions":[{"action":"bto","type":"very fast"}]}]}]}]}]})js",
                  "/setplays/0/steps/0/transitions/0/directives/0/actions/0/type",
-                 "not a single token"}),
+                 "not a single word"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 // Single-node decoders report paths relative to the node they were given.

@@ -1,0 +1,137 @@
+// The printer's two promises over many random setplays: the parser reads back exactly
+// the model that was printed (parse(print(x)) == x, node for node), and printing is a
+// fixed point (print(parse(print(x))) == print(x)). A failure shows the seed and the text.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <sstream>
+#include <string>
+
+#include "setplay/json.hpp"
+#include "setplay/setplay.hpp"
+#include "setplay_generator.hpp"
+
+namespace setplay {
+namespace {
+
+constexpr std::uint64_t kSetplays = 10000;
+
+std::string describe_diagnostics(const Diagnostics& diagnostics, const std::string& text) {
+  std::ostringstream out;
+  SourceMap map(text);
+  for (const Diagnostic& d : diagnostics) out << format_diagnostic(d, "generated", map) << '\n';
+  return out.str();
+}
+
+// Where two models first differ, through their JSON forms (readable, and spans are
+// already known to differ, so they are cut out first).
+std::string first_difference(const Document& expected, const Document& actual) {
+  auto strip = [](nlohmann::json j) {
+    nlohmann::json flat = j.flatten();
+    for (auto it = flat.begin(); it != flat.end();) {
+      const std::string& key = it.key();
+      if (key.find("/span/") != std::string::npos || key.ends_with("/span"))
+        it = flat.erase(it);
+      else
+        ++it;
+    }
+    return flat;
+  };
+  const nlohmann::json diff = nlohmann::json::diff(strip(to_json(expected)), strip(to_json(actual)));
+  return diff.dump(1).substr(0, 2000);
+}
+
+void check_round_trip(std::uint64_t seed, const Document& model, const PrintOptions& options) {
+  const std::string text = print(model, options);
+  const ParseResult parsed = parse(text);
+  ASSERT_FALSE(has_errors(parsed.diagnostics))
+      << "seed " << seed << ": the parser rejects the printed text\n"
+      << describe_diagnostics(parsed.diagnostics, text) << "--- text ---\n"
+      << text;
+  ASSERT_TRUE(parsed.document == model)
+      << "seed " << seed << ": parse(print(x)) != x\n"
+      << first_difference(model, parsed.document) << "\n--- text ---\n"
+      << text;
+  ASSERT_EQ(print(parsed.document, options), text)
+      << "seed " << seed << ": print(parse(print(x))) != print(x)";
+}
+
+TEST(RoundTripProperty, ParseOfPrintIsIdentityForTenThousandSetplays) {
+  testgen::GeneratorOptions options;
+  for (std::uint64_t seed = 1; seed <= kSetplays; ++seed) {
+    Document document;
+    document.setplays.push_back(testgen::generate_setplay(seed, options));
+    check_round_trip(seed, document, {});
+    if (testing::Test::HasFatalFailure()) return;
+  }
+}
+
+TEST(RoundTripProperty, WholeDocumentsWithDocumentComments) {
+  testgen::GeneratorOptions options;
+  options.min_setplays = 1;  // the parser reports a file without setplays (E111)
+  options.max_setplays = 4;
+  for (std::uint64_t seed = 1; seed <= 1000; ++seed) {
+    check_round_trip(seed, testgen::generate_document(seed, options), {});
+    if (testing::Test::HasFatalFailure()) return;
+  }
+}
+
+// --strict drops the comments; the rest must still read back unchanged.
+TEST(RoundTripProperty, StrictPrintReadsBackAsTheModelWithoutComments) {
+  testgen::GeneratorOptions options;
+  options.with_comments = false;
+  for (std::uint64_t seed = 1; seed <= 1000; ++seed) {
+    Document document = testgen::generate_document(seed, options);
+    check_round_trip(seed, document, {.keep_comments = false});
+    if (testing::Test::HasFatalFailure()) return;
+  }
+}
+
+// Deeper nesting than the default, fewer samples.
+TEST(RoundTripProperty, DeepNesting) {
+  testgen::GeneratorOptions options;
+  options.max_depth = 7;
+  options.max_steps = 2;
+  for (std::uint64_t seed = 1; seed <= 500; ++seed) {
+    Document document;
+    document.setplays.push_back(testgen::generate_setplay(seed ^ 0xDEE9ull, options));
+    check_round_trip(seed ^ 0xDEE9ull, document, {});
+    if (testing::Test::HasFatalFailure()) return;
+  }
+}
+
+// The JSON form of every parsed document survives decoding and re-encoding, spans too.
+TEST(RoundTripProperty, JsonOfParsedDocumentsIsTheIdentity) {
+  testgen::GeneratorOptions options;
+  for (std::uint64_t seed = 1; seed <= 1000; ++seed) {
+    const std::string text = print(testgen::generate_document(seed, options));
+    const ParseResult parsed = parse(text);
+    const nlohmann::json j = to_json(parsed.document);
+    Document back;
+    JsonDecodeError error;
+    ASSERT_TRUE(from_json(j, back, error))
+        << "seed " << seed << ": " << error.path << ": " << error.message;
+    ASSERT_TRUE(back == parsed.document) << "seed " << seed;
+    ASSERT_EQ(to_json(back), j) << "seed " << seed;
+  }
+}
+
+// The generator itself: the same seed, the same setplay; different seeds, different ones.
+TEST(Generator, IsDeterministic) {
+  EXPECT_EQ(print(testgen::generate_setplay(42)), print(testgen::generate_setplay(42)));
+  EXPECT_NE(print(testgen::generate_setplay(42)), print(testgen::generate_setplay(43)));
+  EXPECT_EQ(testgen::generate_setplay_file(7, 50000), testgen::generate_setplay_file(7, 50000));
+}
+
+TEST(Generator, FileHasRoughlyTheAskedSize) {
+  const std::string file = testgen::generate_setplay_file(3, 200000);
+  EXPECT_GE(file.size(), 200000u);
+  EXPECT_LT(file.size(), 260000u);
+  const ParseResult parsed = parse(file);
+  EXPECT_FALSE(has_errors(parsed.diagnostics));
+  EXPECT_GT(parsed.document.setplays.size(), 10u);
+}
+
+}  // namespace
+}  // namespace setplay
