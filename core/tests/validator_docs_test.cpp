@@ -1,0 +1,52 @@
+// Every validation code is documented, tested, and documented codes are emitted (or
+// marked retired): docs/diagnostics.md and the validator cannot drift apart.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+
+namespace {
+
+std::string read(const std::string& relative) {
+  std::ifstream in(std::string(SETPLAY_SOURCE_DIR) + "/" + relative);
+  EXPECT_TRUE(in.good()) << relative;
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+std::set<std::string> matches(const std::string& text, const std::regex& pattern) {
+  std::set<std::string> found;
+  for (std::sregex_iterator it(text.begin(), text.end(), pattern), end; it != end; ++it)
+    found.insert((*it)[1].str());
+  return found;
+}
+
+const std::regex kCodeLiteral(R"re("([EW]2[0-9][0-9])")re");
+const std::regex kHeading(R"(\n### ([EW]2[0-9][0-9]) )");
+const std::regex kRetired(R"(\n### ([EW]2[0-9][0-9]) [^\n]*retired)");
+
+TEST(DiagnosticDocs, EveryEmittedCodeIsDocumentedAndTested) {
+  const std::set<std::string> emitted = matches(read("core/src/validator.cpp"), kCodeLiteral);
+  const std::set<std::string> documented = matches(read("docs/diagnostics.md"), kHeading);
+  const std::set<std::string> tested = matches(read("core/tests/validator_model_test.cpp"), kCodeLiteral);
+  ASSERT_GT(emitted.size(), 30u);
+  for (const std::string& code : emitted) {
+    EXPECT_TRUE(documented.count(code)) << code << " has no `### " << code << "` in docs/diagnostics.md";
+    EXPECT_TRUE(tested.count(code)) << code << " has no row in validator_model_test.cpp";
+  }
+}
+
+TEST(DiagnosticDocs, EveryDocumentedCodeIsEmittedOrRetired) {
+  const std::string docs = read("docs/diagnostics.md");
+  const std::set<std::string> emitted = matches(read("core/src/validator.cpp"), kCodeLiteral);
+  const std::set<std::string> retired = matches(docs, kRetired);
+  for (const std::string& code : matches(docs, kHeading))
+    EXPECT_TRUE(emitted.count(code) || retired.count(code))
+        << code << " is documented but never emitted; mark it retired, never reuse it";
+}
+
+}  // namespace
