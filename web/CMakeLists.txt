@@ -1,0 +1,28 @@
+# The browser editor: bundled by esbuild into web/dist/ (served by `setplay serve`),
+# unit tests with node --test, browser tests with playwright-core and Debian's Chromium.
+find_program(NODE_EXECUTABLE node)
+if(NOT NODE_EXECUTABLE)
+  message(WARNING "node not found: the web editor is not built or tested (run scripts/setup.sh)")
+  return()
+endif()
+
+file(GLOB WEB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.js ${CMAKE_CURRENT_SOURCE_DIR}/static/*)
+set(WEB_DIST ${CMAKE_CURRENT_SOURCE_DIR}/dist)
+add_custom_command(
+  OUTPUT ${WEB_DIST}/app.js ${WEB_DIST}/index.html ${WEB_DIST}/style.css
+  COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/build.mjs ${WEB_DIST}
+  DEPENDS ${WEB_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/build.mjs ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+  COMMENT "Bundling the web editor into web/dist"
+  VERBATIM)
+add_custom_target(web_bundle ALL DEPENDS ${WEB_DIST}/app.js)
+
+add_test(NAME web_unit COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/tests/unit/)
+
+if(TARGET setplay)
+  add_test(NAME web_browser
+    COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/run.mjs
+      --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST}
+      --artifacts ${CMAKE_SOURCE_DIR}/test-artifacts)
+  set_tests_properties(web_browser PROPERTIES TIMEOUT 300)
+endif()

@@ -1,0 +1,461 @@
+// The field view: an SVG of the profile's pitch in its own metres. Convention (rcss):
+// x grows towards the opponent goal (to the right), y grows downward on screen, so the
+// SVG user space is the field's coordinate space with no flip. It draws the selected
+// step's positions, the regions that step uses, arrows for the actions of the selected
+// transition, and lets the user drag players, region handles and the scenario's ball.
+import { s, h, fmt } from './dom.js';
+import {
+  getAt, regionShape, shapeCenter, playerLabel, samePlayer, roundTo, samePath, isPrefix,
+} from './model.js';
+import {
+  commitEdit, moveParticipant, participantsOf, positionContext, regionHandleEdit, translateRegion, moveBall,
+} from './commands.js';
+
+function coalesce(fn) {
+  let running = false, pending = null;
+  const run = (args) => {
+    if (running) { pending = args; return; }
+    running = true;
+    Promise.resolve().then(() => fn(args)).catch((e) => console.error(e)).finally(() => {
+      running = false;
+      if (pending) { const next = pending; pending = null; run(next); }
+    });
+  };
+  return run;
+}
+
+function arcPath(a) {
+  const rad = (d) => (d * Math.PI) / 180;
+  const p = (r, d) => `${a.cx + r * Math.cos(rad(d))} ${a.cy + r * Math.sin(rad(d))}`;
+  const large = a.span > 180 ? 1 : 0;
+  if (a.span >= 359.99) {
+    return `M ${p(a.r1, 0)} A ${a.r1} ${a.r1} 0 1 1 ${p(a.r1, 180)} A ${a.r1} ${a.r1} 0 1 1 ${p(a.r1, 0)} Z`
+      + (a.r0 > 0 ? ` M ${p(a.r0, 0)} A ${a.r0} ${a.r0} 0 1 0 ${p(a.r0, 180)} A ${a.r0} ${a.r0} 0 1 0 ${p(a.r0, 0)} Z` : '');
+  }
+  const a0 = a.a0, a1 = a.a0 + a.span;
+  return `M ${p(a.r1, a0)} A ${a.r1} ${a.r1} 0 ${large} 1 ${p(a.r1, a1)} L ${p(a.r0, a1)}`
+    + (a.r0 > 0 ? ` A ${a.r0} ${a.r0} 0 ${large} 0 ${p(a.r0, a0)}` : '') + ' Z';
+}
+
+// Every region node inside a value, with its path (named and drawn ones alike).
+function regionsIn(value, path, out) {
+  if (Array.isArray(value)) { value.forEach((v, i) => regionsIn(v, [...path, i], out)); return out; }
+  if (!value || typeof value !== 'object') return out;
+  if (typeof value.region === 'string') {
+    if (value.region !== 'point') out.push({ path, node: value });
+    return out;
+  }
+  for (const key of Object.keys(value)) if (key !== 'span') regionsIn(value[key], [...path, key], out);
+  return out;
+}
+
+const ARROW_STYLE = { pass: 'arrow-pass', run: 'arrow-run', dribble: 'arrow-dribble', shoot: 'arrow-shoot' };
+
+export function createFieldView(container, store, ctx, { getPreviewFrame } = {}) {
+  const coords = h('span', { class: 'coords', 'aria-live': 'off' }, '');
+  const regionsToggle = h('input', { type: 'checkbox', id: 'toggle-regions', onchange: (e) => store.dispatch({ set: { ui: { showRegions: e.target.checked } } }) });
+  const caption = h('span', { class: 'muted convention' }, '');
+  const toolbar = h('div', { class: 'field-toolbar' },
+    h('label', { class: 'toggle' }, regionsToggle, ' Named regions'), caption, coords);
+  const svg = s('svg', { class: 'field', role: 'application', tabindex: 0, 'aria-label': 'Field: drag players, regions and the ball; arrow keys nudge the selection' });
+  const defs = s('defs', {},
+    ...Object.entries({ pass: '#7cc4ff', run: '#e6edf3', dribble: '#f0b76a', shoot: '#ff7b72' }).map(([k, color]) =>
+      s('marker', { id: 'head-' + k, viewBox: '0 0 10 10', refX: 8, refY: 5, markerWidth: 5, markerHeight: 5, orient: 'auto-start-reverse' },
+        s('path', { d: 'M 0 0 L 10 5 L 0 10 z', fill: color }))));
+  const layers = {};
+  for (const name of ['pitch', 'named', 'regions', 'arrows', 'players', 'ball', 'handles']) layers[name] = s('g', { class: 'layer-' + name });
+  svg.append(defs, ...Object.values(layers));
+  container.append(toolbar, svg);
+
+  let profileDrawn = null;
+  let drag = null;
+  let dragCounter = 0;
+  let unit = 1;
+
+  const state = () => store.getState();
+  const profileOf = (st) => st.profiles?.profiles.get(st.profileName) || null;
+
+  function toField(evt) {
+    const m = svg.getScreenCTM();
+    if (!m) return { x: 0, y: 0 };
+    const p = new DOMPoint(evt.clientX, evt.clientY).matrixTransform(m.inverse());
+    return { x: p.x, y: p.y };
+  }
+
+  function drawPitch(profile) {
+    const L = profile.length, W = profile.width;
+    unit = L / 105;
+    const m = 6 * unit;
+    svg.setAttribute('viewBox', `${-L / 2 - m} ${-W / 2 - m} ${L + 2 * m} ${W + 2 * m + 4 * unit}`);
+    const g = layers.pitch;
+    g.replaceChildren();
+    g.append(s('rect', { x: -L / 2 - m, y: -W / 2 - m, width: L + 2 * m, height: W + 2 * m + 4 * unit, class: 'surround' }));
+    const stripes = 12;
+    for (let i = 0; i < stripes; i++) {
+      g.append(s('rect', { x: -L / 2 + (i * L) / stripes, y: -W / 2, width: L / stripes, height: W, class: i % 2 ? 'grass-a' : 'grass-b' }));
+    }
+    const line = { class: 'line', 'vector-effect': 'non-scaling-stroke' };
+    g.append(s('rect', { x: -L / 2, y: -W / 2, width: L, height: W, ...line }));
+    g.append(s('line', { x1: 0, y1: -W / 2, x2: 0, y2: W / 2, ...line }));
+    g.append(s('circle', { cx: 0, cy: 0, r: profile.centerCircleRadius, ...line }));
+    g.append(s('circle', { cx: 0, cy: 0, r: 0.35 * unit, class: 'spot' }));
+    for (const side of [-1, 1]) {
+      const gx = side * L / 2;
+      const box = (len, wid) => s('rect', { x: side < 0 ? gx : gx - len, y: -wid / 2, width: len, height: wid, ...line });
+      g.append(box(profile.penaltyAreaLength, profile.penaltyAreaWidth));
+      g.append(box(profile.goalAreaLength, profile.goalAreaWidth));
+      const depth = 2.2 * unit;
+      g.append(s('rect', { x: side < 0 ? gx - depth : gx, y: -profile.goalWidth / 2, width: depth, height: profile.goalWidth, class: 'goal', 'vector-effect': 'non-scaling-stroke' }));
+    }
+    g.append(s('text', { x: -L / 2 + unit, y: W / 2 + 3.5 * unit, class: 'pitch-label', 'font-size': 2.2 * unit }, 'our goal ←'));
+    g.append(s('text', { x: L / 2 - unit, y: W / 2 + 3.5 * unit, class: 'pitch-label', 'text-anchor': 'end', 'font-size': 2.2 * unit }, '→ opponent goal (+x)'));
+    caption.textContent = `${profile.name}: ${profile.length}×${profile.width} m · x → opponent goal, y ↓ on screen`;
+  }
+
+  function drawNamed(st, profile) {
+    layers.named.replaceChildren();
+    if (!st.ui.showRegions) return;
+    for (const r of profile.namedRegions || []) {
+      if (r.outside) continue;
+      const pts = r.polygon.map(([x, y]) => `${x},${y}`).join(' ');
+      const c = r.polygon.reduce((a, [x, y]) => ({ x: a.x + x / r.polygon.length, y: a.y + y / r.polygon.length }), { x: 0, y: 0 });
+      layers.named.append(s('g', { class: 'named-region' },
+        s('title', {}, r.name),
+        s('polygon', { points: pts, 'vector-effect': 'non-scaling-stroke' }),
+        s('text', { x: c.x, y: c.y, 'font-size': 1.6 * unit, 'text-anchor': 'middle' }, r.name)));
+    }
+  }
+
+  function diagnosticInside(st, span) {
+    if (!span) return null;
+    return st.diagnostics.find((d) => d.span && d.severity === 'error' && d.span[0] >= span[0] && d.span[1] <= span[1] && !(span[0] === 0 && span[1] === 0)) || null;
+  }
+
+  function shapeElement(shape, attrs) {
+    if (shape.shape === 'polygon') return s('polygon', { points: shape.points.map((p) => `${p.x},${p.y}`).join(' '), ...attrs });
+    if (shape.shape === 'arc') return s('path', { d: arcPath(shape), ...attrs });
+    return null;
+  }
+
+  function handle(x, y, name, path, label) {
+    return s('circle', {
+      cx: x, cy: y, r: 0.9 * unit, class: 'handle', tabindex: 0, role: 'button', 'aria-label': label,
+      dataset: { drag: 'handle', handle: name, path: JSON.stringify(path) },
+    });
+  }
+
+  function drawRegions(st, setplay, step, stepIndex) {
+    layers.regions.replaceChildren();
+    layers.handles.replaceChildren();
+    if (!step) return;
+    const base = ['setplays', st.selection.setplay, 'steps', stepIndex];
+    const pctx = positionContext(st, stepIndex);
+    const found = regionsIn(step, base, []);
+    const selected = st.selection.item?.type === 'region' ? st.selection.item.path : null;
+    const transitionPath = st.selection.transition != null ? [...base, 'transitions', st.selection.transition] : null;
+    for (const { path, node } of found) {
+      const inTransition = isPrefix([...base, 'transitions'], path);
+      if (inTransition && transitionPath && !isPrefix(transitionPath, path)) continue;
+      const shape = regionShape(node, pctx);
+      const isSel = samePath(path, selected);
+      const invalid = diagnosticInside(st, node.span);
+      const cls = `region ${node.region === 'named' ? 'region-named' : ''} ${isSel ? 'selected' : ''} ${invalid ? 'invalid' : ''} ${samePath(st.highlight?.path, path) ? 'highlight' : ''}`;
+      const el = shapeElement(shape, { class: cls, 'vector-effect': 'non-scaling-stroke', tabindex: 0, role: 'button',
+        'aria-label': `region ${node.region}${node.name ? ' ' + node.name : ''}`,
+        dataset: { drag: 'region', path: JSON.stringify(path) } });
+      if (!el) continue;
+      layers.regions.append(s('g', {}, s('title', {}, invalid ? invalid.message : `${node.region} region${node.name ? ' ' + node.name : ''}`), el));
+      if (isSel) {
+        if (node.region === 'rec' || node.region === 'triang') {
+          node.points.forEach((p, i) => {
+            const xy = shape.shape === 'polygon' ? (node.region === 'rec' ? shape.points[i * 2] : shape.points[i]) : null;
+            if (xy) layers.handles.append(handle(xy.x, xy.y, 'p' + i, path, `${node.region} point ${i + 1}`));
+          });
+        } else if (node.region === 'arc' && shape.shape === 'arc') {
+          const rad = (d) => (d * Math.PI) / 180;
+          const at = (r, d) => [shape.cx + r * Math.cos(rad(d)), shape.cy + r * Math.sin(rad(d))];
+          const mid = shape.a0 + shape.span / 2;
+          layers.handles.append(handle(shape.cx, shape.cy, 'center', path, 'arc centre'));
+          layers.handles.append(handle(...at(shape.r1, mid), 'r1', path, 'arc outer radius'));
+          if (shape.r0 > 0) layers.handles.append(handle(...at(shape.r0, mid), 'r0', path, 'arc inner radius'));
+          layers.handles.append(handle(...at(shape.r1 + 2 * unit, shape.a0), 'a0', path, 'arc begin angle'));
+          layers.handles.append(handle(...at(shape.r1 + 2 * unit, shape.a0 + shape.span), 'a1', path, 'arc end angle'));
+        }
+      }
+    }
+  }
+
+  function arrowsFor(st, setplay, step, stepIndex, positions) {
+    layers.arrows.replaceChildren();
+    if (!step) return;
+    const transitions = st.selection.transition != null ? [step.transitions[st.selection.transition]].filter(Boolean) : step.transitions;
+    const pctx = positionContext(st, stepIndex);
+    const posOf = (p) => {
+      const found = positions.find((q) => samePlayer(q.player, p));
+      return found ? found.pos : null;
+    };
+    const L = profileOf(st)?.length || 105;
+    const arrow = (from, to, type, label) => {
+      if (!from || !to) return;
+      const d = Math.hypot(to.x - from.x, to.y - from.y);
+      if (d < 0.5) return;
+      const shrink = Math.min(1.6 * unit, d / 3);
+      const ex = to.x - ((to.x - from.x) / d) * shrink, ey = to.y - ((to.y - from.y) / d) * shrink;
+      const sx = from.x + ((to.x - from.x) / d) * 1.3 * unit, sy = from.y + ((to.y - from.y) / d) * 1.3 * unit;
+      let dpath = `M ${sx} ${sy} L ${ex} ${ey}`;
+      if (type === 'dribble') {
+        const n = Math.max(2, Math.round(d / (3 * unit)));
+        const nx = -(ey - sy) / d, ny = (ex - sx) / d;
+        dpath = `M ${sx} ${sy}`;
+        for (let i = 1; i <= n; i++) {
+          const t = i / n, w = (i % 2 ? 1 : -1) * 0.8 * unit;
+          const mx = sx + (ex - sx) * (t - 0.5 / n) + nx * w, my = sy + (ey - sy) * (t - 0.5 / n) + ny * w;
+          dpath += ` Q ${mx} ${my} ${sx + (ex - sx) * t} ${sy + (ey - sy) * t}`;
+        }
+      }
+      layers.arrows.append(s('path', { d: dpath, class: 'arrow ' + ARROW_STYLE[type], 'marker-end': `url(#head-${type})`, 'vector-effect': 'non-scaling-stroke' },
+        s('title', {}, label)));
+    };
+    for (const t of transitions) {
+      for (const dir of t.directives || []) {
+        if (dir.kind !== 'do') continue;
+        for (const actor of dir.players) {
+          const from = posOf(actor);
+          const visit = (action) => {
+            const name = action.action;
+            const target = action.players?.length ? posOf(action.players[0]) : action.region ? shapeCenter(regionShape(action.region, pctx)) : null;
+            const who = playerLabel(actor);
+            if (name === 'bto') arrow(from, target, 'pass', `${who} passes`);
+            else if (name === 'pos' || name === 'oline' || name === 'moveToOffSideLine') arrow(from, target, 'run', `${who} runs`);
+            else if (name === 'dribble') arrow(from, target, 'dribble', `${who} dribbles`);
+            else if (name === 'shoot') arrow(from, { x: L / 2, y: 0 }, 'shoot', `${who} shoots`);
+            for (const inner of action.actions || []) visit(inner);
+          };
+          for (const action of dir.actions) visit(action);
+        }
+      }
+    }
+  }
+
+  function actionTags(step, st) {
+    const tags = new Map();
+    if (!step) return tags;
+    const transitions = st.selection.transition != null ? [step.transitions[st.selection.transition]].filter(Boolean) : step.transitions;
+    for (const t of transitions) for (const d of t.directives || []) for (const p of d.players) {
+      const key = playerLabel(p);
+      const names = d.actions.map((a) => (d.kind === 'dont' ? 'not ' : '') + a.action);
+      tags.set(key, [...(tags.get(key) || []), ...names]);
+    }
+    return tags;
+  }
+
+  function drawPlayers(st, setplay, step, stepIndex) {
+    layers.players.replaceChildren();
+    const parts = participantsOf(st, stepIndex);
+    const profile = profileOf(st);
+    const L = profile?.length || 105, W = profile?.width || 68;
+    let bench = 0;
+    const tags = actionTags(step, st);
+    const selected = st.selection.item?.type === 'participant' ? st.selection.item.index : null;
+    for (const p of parts) {
+      let pos = p.pos;
+      const onBench = !pos;
+      if (onBench) pos = { x: -L / 2 + 4 * unit + bench++ * 7 * unit, y: W / 2 + 4.2 * unit };
+      const path = ['setplays', st.selection.setplay, 'steps', stepIndex, 'participants', p.index];
+      const invalid = diagnosticInside(st, getAt(st.model, path)?.span);
+      const label = playerLabel(p.player);
+      const highlighted = st.highlight?.path && isPrefix(path, st.highlight.path);
+      const cls = `player ${p.player.team === 'opp' ? 'opp' : 'our'} ${p.isLead ? 'lead' : ''} ${selected === p.index ? 'selected' : ''} ${invalid ? 'invalid' : ''} ${onBench ? 'bench' : ''} ${highlighted ? 'highlight' : ''}`;
+      const r = 1.25 * unit;
+      const where = onBench ? 'not placed (drag onto the field)' : `at ${fmt(pos.x)}, ${fmt(pos.y)}`;
+      const g = s('g', {
+        class: cls, transform: `translate(${pos.x} ${pos.y})`, tabindex: 0, role: 'button',
+        'aria-label': `${label}${p.isLead ? ' (lead player)' : ''} ${where}`,
+        dataset: { drag: 'participant', index: p.index, role: label },
+      },
+      s('title', {}, invalid ? `${label}: ${invalid.message}` : `${label} ${where}${p.isLead ? ' · lead player' : ''}`),
+      p.isLead ? s('circle', { r: r * 1.45, class: 'lead-ring', 'vector-effect': 'non-scaling-stroke' }) : null,
+      s('circle', { r, class: 'body', 'vector-effect': 'non-scaling-stroke' }),
+      s('text', { y: r * 2.4, 'font-size': 1.7 * unit, 'text-anchor': 'middle', class: 'name' }, label),
+      tags.has(label) ? s('text', { y: -r * 1.7, 'font-size': 1.3 * unit, 'text-anchor': 'middle', class: 'tag' }, tags.get(label).join(' · ')) : null);
+      layers.players.append(g);
+    }
+    return parts;
+  }
+
+  function drawBall(st) {
+    layers.ball.replaceChildren();
+    const b = st.scenario.ball;
+    if (!b) return;
+    layers.ball.append(s('g', { class: 'ball', transform: `translate(${b.x} ${b.y})`, tabindex: 0, role: 'button',
+      'aria-label': `ball at ${fmt(b.x)}, ${fmt(b.y)} (scenario)`, dataset: { drag: 'ball' } },
+    s('title', {}, 'Scenario ball: where the preview starts it'),
+    s('circle', { r: 0.75 * unit, 'vector-effect': 'non-scaling-stroke' })));
+  }
+
+  function drawFrame(st, frame) {
+    layers.players.replaceChildren();
+    layers.arrows.replaceChildren();
+    layers.regions.replaceChildren();
+    layers.handles.replaceChildren();
+    layers.ball.replaceChildren();
+    const r = 1.25 * unit;
+    for (const p of frame.players) {
+      layers.players.append(s('g', { class: `player ${p.team === 'opp' ? 'opp' : 'our'} ${p.lead ? 'lead' : ''} frame`, transform: `translate(${p.x} ${p.y})` },
+        p.lead ? s('circle', { r: r * 1.45, class: 'lead-ring', 'vector-effect': 'non-scaling-stroke' }) : null,
+        s('circle', { r, class: 'body', 'vector-effect': 'non-scaling-stroke' }),
+        s('text', { y: r * 2.4, 'font-size': 1.6 * unit, 'text-anchor': 'middle', class: 'name' }, p.role || String(p.number ?? ''))));
+    }
+    if (frame.ball) {
+      layers.ball.append(s('g', { class: 'ball frame', transform: `translate(${frame.ball.x} ${frame.ball.y})` },
+        s('circle', { r: 0.75 * unit, 'vector-effect': 'non-scaling-stroke' })));
+    }
+  }
+
+  const focusKey = (el) => [el.dataset.drag, el.dataset.index, el.dataset.path, el.dataset.handle].join('|');
+
+  function render() {
+    const active = document.activeElement;
+    const key = active && active !== svg && svg.contains(active) && active.dataset?.drag ? focusKey(active) : null;
+    renderLayers();
+    if (key) {
+      const again = [...svg.querySelectorAll('[data-drag]')].find((el) => focusKey(el) === key);
+      if (again && again !== document.activeElement) again.focus({ preventScroll: true });
+    }
+  }
+
+  function renderLayers() {
+    const st = state();
+    const profile = profileOf(st);
+    if (!profile) return;
+    if (profileDrawn !== profile) { drawPitch(profile); profileDrawn = profile; drawNamed(st, profile); }
+    regionsToggle.checked = !!st.ui.showRegions;
+    const frame = getPreviewFrame ? getPreviewFrame(st) : null;
+    if (frame) { drawFrame(st, frame); svg.classList.add('previewing'); return; }
+    svg.classList.remove('previewing');
+    const setplay = st.model?.setplays?.[st.selection.setplay];
+    const stepIndex = setplay ? Math.min(st.selection.step, setplay.steps.length - 1) : 0;
+    const step = setplay?.steps?.[stepIndex];
+    drawRegions(st, setplay, step, stepIndex);
+    const parts = drawPlayers(st, setplay, step, stepIndex);
+    arrowsFor(st, setplay, step, stepIndex, parts);
+    drawBall(st);
+  }
+
+  let lastShowRegions = null;
+  store.subscribe((st, prev) => {
+    if (st.ui.showRegions !== lastShowRegions && profileOf(st)) { lastShowRegions = st.ui.showRegions; drawNamed(st, profileOf(st)); }
+    if (st.model !== prev.model || st.selection !== prev.selection || st.diagnostics !== prev.diagnostics || st.profiles !== prev.profiles
+      || st.scenario !== prev.scenario || st.highlight !== prev.highlight || st.preview !== prev.preview || st.ui !== prev.ui) render();
+  });
+
+  // ------------------------------------------------------------------ interaction
+  const snap = (v, e) => roundTo(v, e.altKey ? 0.1 : 0.5);
+  const runMove = coalesce((args) => moveParticipant(ctx, args));
+  const runRegion = coalesce(async ({ path, handle: name, x, y, group, dx, dy }) => {
+    const st = state();
+    const node = getAt(st.model, path);
+    if (!node) return;
+    const pctx = positionContext(st, st.selection.step);
+    const updated = name === 'body' ? translateRegion(node, dx, dy) : regionHandleEdit(node, name, x, y, pctx);
+    if (updated) await commitEdit(ctx, path, updated, { group });
+  });
+
+  svg.addEventListener('pointerdown', (e) => {
+    const target = e.target.closest('[data-drag]');
+    const st = state();
+    if (!target || getPreviewFrame?.(st)) return;
+    e.preventDefault();
+    svg.focus({ preventScroll: true });
+    const kind = target.dataset.drag;
+    const p = toField(e);
+    const stepIndex = st.selection.step;
+    drag = { kind, group: `drag-${++dragCounter}`, last: p, moved: false, pointerId: e.pointerId };
+    if (kind === 'participant') {
+      drag.index = Number(target.dataset.index);
+      ctx.flushParse?.();
+      store.dispatch({ selection: { item: { type: 'participant', index: drag.index, step: stepIndex } },
+        highlight: null });
+    } else if (kind === 'region' || kind === 'handle') {
+      drag.path = JSON.parse(target.dataset.path);
+      drag.handle = kind === 'handle' ? target.dataset.handle : 'body';
+      if (kind === 'region') store.dispatch({ selection: { item: { type: 'region', path: drag.path } } });
+    } else if (kind === 'ball') {
+      store.dispatch({ selection: { item: { type: 'ball' } } });
+    }
+    try { svg.setPointerCapture(e.pointerId); } catch { /* synthetic pointer (benchmark) */ }
+  });
+
+  svg.addEventListener('pointermove', (e) => {
+    const p = toField(e);
+    coords.textContent = `x ${fmt(roundTo(p.x, 0.1))}  y ${fmt(roundTo(p.y, 0.1))}`;
+    if (!drag || e.pointerId !== drag.pointerId) return;
+    drag.moved = true;
+    const x = snap(p.x, e), y = snap(p.y, e);
+    if (drag.kind === 'participant') runMove({ step: state().selection.step, index: drag.index, x, y, group: drag.group });
+    else if (drag.kind === 'ball') moveBall(ctx, x, y);
+    else if (drag.handle === 'body') {
+      const dx = snap(p.x - drag.last.x, e), dy = snap(p.y - drag.last.y, e);
+      if (dx || dy) {
+        drag.last = { x: drag.last.x + dx, y: drag.last.y + dy };
+        runRegion({ path: drag.path, handle: 'body', dx, dy, group: drag.group });
+      }
+    } else runRegion({ path: drag.path, handle: drag.handle, x, y, group: drag.group });
+  });
+
+  const endDrag = (e) => {
+    if (!drag || e.pointerId !== drag.pointerId) return;
+    drag = null;
+    ctx.flushParse?.();
+  };
+  svg.addEventListener('pointerup', endDrag);
+  svg.addEventListener('pointercancel', endDrag);
+  svg.addEventListener('pointerleave', () => { coords.textContent = ''; });
+
+  svg.addEventListener('focusin', (e) => {
+    const target = e.target.closest?.('[data-drag]');
+    if (!target || drag) return;
+    const st = state();
+    if (target.dataset.drag === 'participant') {
+      const index = Number(target.dataset.index);
+      if (st.selection.item?.type !== 'participant' || st.selection.item.index !== index) {
+        store.dispatch({ selection: { item: { type: 'participant', index, step: st.selection.step } } });
+      }
+    } else if (target.dataset.drag === 'region') {
+      const path = JSON.parse(target.dataset.path);
+      if (!samePath(st.selection.item?.path, path)) store.dispatch({ selection: { item: { type: 'region', path } } });
+    } else if (target.dataset.drag === 'ball') store.dispatch({ selection: { item: { type: 'ball' } } });
+  });
+
+  let nudgeCounter = 0;
+  svg.addEventListener('keydown', (e) => {
+    const deltas = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
+    if (e.key === 'Escape') { store.dispatch({ selection: { item: null } }); return; }
+    if (!deltas[e.key]) return;
+    const st = state();
+    const item = st.selection.item;
+    if (!item) return;
+    e.preventDefault();
+    const step = e.shiftKey ? 5 : e.altKey ? 0.1 : 0.5;
+    const [dx, dy] = deltas[e.key].map((v) => v * step);
+    const group = `nudge-${Math.floor(Date.now() / 800)}-${nudgeCounter}`;
+    if (item.type === 'participant') {
+      const part = participantsOf(st, st.selection.step).find((p) => p.index === item.index);
+      if (!part?.pos) return;
+      runMove({ step: st.selection.step, index: item.index, x: roundTo(part.pos.x + dx, 0.1), y: roundTo(part.pos.y + dy, 0.1), group });
+    } else if (item.type === 'region') {
+      runRegion({ path: item.path, handle: 'body', dx, dy, group });
+    } else if (item.type === 'ball' && st.scenario.ball) {
+      moveBall(ctx, st.scenario.ball.x + dx, st.scenario.ball.y + dy);
+    }
+    // Refocus the moved element after the re-render.
+    requestAnimationFrame(() => {
+      const sel = item.type === 'participant' ? `[data-drag="participant"][data-index="${item.index}"]` : item.type === 'ball' ? '[data-drag="ball"]' : null;
+      const el = sel && svg.querySelector(sel);
+      if (el && document.activeElement !== el) el.focus({ preventScroll: true });
+    });
+  });
+
+  render();
+  return { render, svg };
+}

@@ -1,0 +1,108 @@
+// File commands: open, new, duplicate, save, delete, and what to do when a file changed
+// on disk (a 409 on save, or a library event). Nothing the user typed is ever dropped
+// silently: a conflict keeps both versions until the user chooses.
+import { diffText } from './store.js';
+import { ApiError } from './api.js';
+
+const history0 = { done: [], undone: [] };
+
+function loadText(ctx, name, text, etag) {
+  const st = ctx.getState();
+  ctx.dispatch({
+    changes: diffText(st.text, text),
+    model: null, modelVersion: -1, diagnostics: [],
+    history: history0,
+    selection: { setplay: 0, step: 0, transition: null, item: null },
+    set: { file: { name, etag, savedText: text, conflict: null, status: 'opened' }, highlight: null, scenario: { ball: null } },
+    annotations: { origin: 'load', addToHistory: false },
+  });
+}
+
+export async function openFile(ctx, name) {
+  const { text, etag } = await ctx.api.readFile(name);
+  loadText(ctx, name, text, etag);
+  return ctx.getState();
+}
+
+export async function refreshLibrary(ctx) {
+  const files = await ctx.api.listLibrary();
+  ctx.dispatch({ set: { library: { files } } });
+  return files;
+}
+
+// Saves with If-Match. A 409 becomes a conflict the user resolves; nothing is lost.
+export async function saveFile(ctx, { overwrite = false } = {}) {
+  const st = ctx.getState();
+  if (!st.file.name) return null;
+  const text = st.text;
+  const etag = overwrite ? (st.file.conflict?.etag || '*') : st.file.etag;
+  try {
+    const result = await ctx.api.saveFile(st.file.name, text, etag);
+    ctx.dispatch({ set: { file: { etag: result.etag, savedText: text, conflict: null, status: 'saved' } } });
+    return result;
+  } catch (e) {
+    if (e instanceof ApiError && e.status === 409) {
+      ctx.dispatch({ set: { file: { conflict: { reason: 'save', etag: e.body.etag || null }, status: 'conflict' } } });
+      return null;
+    }
+    if (e instanceof ApiError && e.status === 404) {
+      // Deleted on disk meanwhile: create it again from what the user has.
+      const result = await ctx.api.createFile(st.file.name, text);
+      ctx.dispatch({ set: { file: { etag: result.etag, savedText: text, conflict: null, status: 'saved' } } });
+      return result;
+    }
+    throw e;
+  }
+}
+
+// Conflict choices: take the disk version, write mine over it, or keep editing mine.
+export async function resolveConflict(ctx, choice) {
+  const st = ctx.getState();
+  if (choice === 'reload') return openFile(ctx, st.file.name);
+  if (choice === 'overwrite') return saveFile(ctx, { overwrite: true });
+  if (choice === 'keep') {
+    // Keep my text; the next save asks again unless it is an overwrite.
+    ctx.dispatch({ set: { file: { conflict: null, status: 'kept', etag: st.file.conflict?.etag ? st.file.etag : st.file.etag } } });
+  }
+  return ctx.getState();
+}
+
+export async function createFile(ctx, name, text) {
+  const result = await ctx.api.createFile(name, text);
+  await refreshLibrary(ctx);
+  loadText(ctx, result.name || name, text, result.etag);
+  return result;
+}
+
+export async function deleteFile(ctx, name) {
+  const st = ctx.getState();
+  const etag = st.file.name === name ? st.file.etag : undefined;
+  await ctx.api.deleteFile(name, etag);
+  if (st.file.name === name) {
+    ctx.dispatch({ set: { file: { name: null, etag: null, savedText: '', conflict: null, status: 'deleted' } } });
+  }
+  return refreshLibrary(ctx);
+}
+
+// A library event from GET /api/library/events. An open file that changed on disk
+// reloads when the user has no unsaved change, and raises a conflict when they do.
+export async function onLibraryEvent(ctx, kind, data) {
+  const st = ctx.getState();
+  if (kind === 'created' || kind === 'deleted' || kind === 'changed') refreshLibrary(ctx).catch(() => {});
+  if (!st.file.name || data?.name !== st.file.name) return 'ignored';
+  if (kind === 'changed' || kind === 'created') {
+    if (data.etag && data.etag === st.file.etag) return 'own';
+    if (st.text === st.file.savedText) {
+      await openFile(ctx, st.file.name);
+      ctx.dispatch({ set: { file: { status: 'reloaded' } } });
+      return 'reloaded';
+    }
+    ctx.dispatch({ set: { file: { conflict: { reason: 'disk', etag: data.etag || null }, status: 'conflict' } } });
+    return 'conflict';
+  }
+  if (kind === 'deleted') {
+    ctx.dispatch({ set: { file: { status: 'deleted on disk', conflict: { reason: 'deleted', etag: null } } } });
+    return 'deleted';
+  }
+  return 'ignored';
+}

@@ -1,0 +1,347 @@
+// The inspector: forms for the selected setplay, step, transition, directive, action,
+// condition and region. Choices come from GET /api/profiles (play modes, actions and
+// their shapes, conditions, pass types, parameter types, named regions). Every change is
+// one commitEdit of the smallest node, so the printer writes its text.
+import { h, replaceChildrenKeepingFocus, fmt } from './dom.js';
+import { getAt, playerLabel, roleNames, regionShape, shapeCenter } from './model.js';
+import { commitEdit, removeNode, appendToList, positionContext } from './commands.js';
+
+// The JSON fields of each condition kind (docs/json.md), to build a default node.
+const CONDITION_FIELDS = {
+  true: [], false: [], ppos: ['players', 'region'], bpos: ['region'], bowner: ['players'],
+  playm: ['playMode'], canShoot: ['players'], canPassPl: ['players', 'to'], canPassReg: ['players', 'region'],
+  and: ['operands'], or: ['operands'], not: ['operand'], compare: ['compare'], nearOffsideLine: ['players'],
+};
+
+const xy = (x, y) => ({ point: 'xy', x, y });
+
+export function defaultRegion(kind, near = { x: 0, y: 0 }) {
+  const r = (v) => Math.round(v * 2) / 2;
+  const c = { x: r(near.x), y: r(near.y) };
+  switch (kind) {
+    case 'point': return { region: 'point', point: xy(c.x, c.y) };
+    case 'named': return { region: 'named', name: 'field' };
+    case 'rec': return { region: 'rec', points: [xy(c.x - 5, c.y - 5), xy(c.x + 5, c.y + 5)] };
+    case 'triang': return { region: 'triang', points: [xy(c.x, c.y - 5), xy(c.x + 5, c.y + 5), xy(c.x - 5, c.y + 5)] };
+    case 'arc': return { region: 'arc', center: xy(c.x, c.y), radiusSmall: 0, radiusLarge: 5, angleBegin: 0, angleSpan: 360 };
+    default: return null;
+  }
+}
+
+export function defaultCondition(name, vocab, roles) {
+  const role = roles[0] ? [{ role: roles[0] }] : [{ team: 'our', number: 1 }];
+  const fields = CONDITION_FIELDS[name] || [];
+  const cond = { cond: name };
+  for (const f of fields) {
+    if (f === 'players') cond.players = role;
+    if (f === 'to') cond.to = roles[1] ? [{ role: roles[1] }] : role;
+    if (f === 'region') cond.region = { region: 'named', name: 'field' };
+    if (f === 'playMode') cond.playMode = vocab.playModes.includes('play_on') ? 'play_on' : vocab.playModes[0];
+    if (f === 'operands') cond.operands = [{ cond: 'true' }, { cond: 'true' }];
+    if (f === 'operand') cond.operands = [{ cond: 'true' }];
+    if (f === 'compare') Object.assign(cond, { subject: vocab.compareSubjects[0] || 'time', op: vocab.compareOps.includes('>') ? '>' : vocab.compareOps[0], value: 0 });
+  }
+  return cond;
+}
+
+export function defaultAction(shape, roles) {
+  const role = roles[0] ? [{ role: roles[0] }] : [{ team: 'our', number: 1 }];
+  const action = { action: shape.name };
+  switch (shape.shape) {
+    case 'region': action.region = defaultRegion('point'); break;
+    case 'players': action.players = role; break;
+    case 'regionOrPlayers': action.players = role; break;
+    case 'objectsOrRegion': action.objects = [{ object: 'ball' }]; break;
+    case 'integerValue': case 'yValue': action.value = 0; break;
+    case 'actions': action.actions = [{ action: 'hold' }]; break;
+    default: break;
+  }
+  return action;
+}
+
+export function createInspector(container, store, ctx) {
+  let setplayOpen = false;
+  const root = h('div', { class: 'inspector', role: 'form', 'aria-label': 'Inspector' });
+  container.append(root);
+  const commit = (path, value) => commitEdit(ctx, path, value).catch((e) => store.dispatch({ set: { ui: { message: 'Edit failed: ' + e.message } } }));
+  const keyOf = (path, extra = '') => JSON.stringify(path) + extra;
+
+  function vocab(st) {
+    return st.profiles || { playModes: [], actions: [], conditions: [], compareSubjects: [], compareOps: [], passTypes: [], paramTypes: [], profiles: new Map() };
+  }
+
+  const field = (label, control) => h('label', { class: 'field-row' }, h('span', { class: 'label' }, label), control);
+
+  function numberInput(path, value, { integer = false, min } = {}) {
+    const isParam = value && typeof value === 'object' && 'param' in value;
+    const input = h('input', {
+      type: isParam ? 'text' : 'number', value: isParam ? value.param : value ?? '', step: integer ? 1 : 'any', min,
+      dataset: { key: keyOf(path) }, 'aria-label': path[path.length - 1],
+      onchange: (e) => {
+        const raw = e.target.value.trim();
+        if (raw === '') return;
+        const n = Number(raw);
+        if (Number.isFinite(n) && (!integer || (Number.isInteger(n) && n >= 0))) commit(path, n);
+        else if (/^[A-Za-z_][A-Za-z0-9_-]*$/.test(raw) && !integer) commit(path, { param: raw });
+        else e.target.classList.add('bad');
+      },
+    });
+    return input;
+  }
+
+  function select(path, options, value, onchange, label) {
+    return h('select', { dataset: { key: keyOf(path) }, 'aria-label': label || String(path[path.length - 1]), onchange: (e) => onchange(e.target.value) },
+      options.map((o) => {
+        const [v, text] = Array.isArray(o) ? o : [o, o];
+        return h('option', { value: v, selected: v === value }, text);
+      }));
+  }
+
+  function playersPicker(path, players, roles, label) {
+    const chosen = new Set((players || []).map(playerLabel));
+    const box = h('div', { class: 'chips', role: 'group', 'aria-label': label });
+    for (const role of roles) {
+      box.append(h('label', { class: 'chip' + (chosen.has(role) ? ' on' : '') },
+        h('input', { type: 'checkbox', checked: chosen.has(role), dataset: { key: keyOf(path, role) },
+          onchange: (e) => {
+            const others = (players || []).filter((p) => playerLabel(p) !== role);
+            const next = e.target.checked ? [...(players || []), { role }] : others;
+            if (next.length) commit(path, next);
+          } }), role));
+    }
+    for (const p of players || []) if (typeof p.role !== 'string') box.append(h('span', { class: 'chip on' }, playerLabel(p)));
+    return field(label, box);
+  }
+
+  function regionEditor(path, region, st, label = 'Region') {
+    const vocabulary = vocab(st);
+    const profile = vocabulary.profiles.get(st.profileName);
+    const pctx = positionContext(st, st.selection.step);
+    const center = shapeCenter(regionShape(region, pctx)) || { x: 0, y: 0 };
+    const kinds = ['point', 'named', 'rec', 'triang', 'arc'];
+    const rows = [field(label, select([...path, '#kind'], kinds.includes(region.region) ? kinds : [region.region, ...kinds], region.region,
+      (kind) => commit(path, defaultRegion(kind, center)), 'region kind'))];
+    const pointRow = (ppath, p, name) => {
+      if (p?.point !== 'xy') return h('div', { class: 'note' }, `${name}: ${p?.point || '?'} point (edit in the text)`);
+      return h('div', { class: 'xy' }, h('span', { class: 'label' }, name), 'x', numberInput([...ppath, 'x'], p.x), 'y', numberInput([...ppath, 'y'], p.y));
+    };
+    switch (region.region) {
+      case 'point': rows.push(pointRow([...path, 'point'], region.point, 'point')); break;
+      case 'named': rows.push(field('Name', select([...path, 'name'], (profile?.namedRegions || []).map((r) => r.name).concat(
+        (profile?.namedRegions || []).some((r) => r.name === region.name) ? [] : [region.name]), region.name, (v) => commit([...path, 'name'], v), 'named region'))); break;
+      case 'rec': case 'triang': region.points.forEach((p, i) => rows.push(pointRow([...path, 'points', i], p, `corner ${i + 1}`))); break;
+      case 'arc':
+        rows.push(pointRow([...path, 'center'], region.center, 'centre'));
+        rows.push(field('Radius inner', numberInput([...path, 'radiusSmall'], region.radiusSmall)));
+        rows.push(field('Radius outer', numberInput([...path, 'radiusLarge'], region.radiusLarge)));
+        rows.push(field('Angle begin °', numberInput([...path, 'angleBegin'], region.angleBegin)));
+        rows.push(field('Angle span °', numberInput([...path, 'angleSpan'], region.angleSpan)));
+        break;
+      default: rows.push(h('div', { class: 'note' }, `${region.region} region: edit in the text`));
+    }
+    return h('div', { class: 'region-editor' }, rows);
+  }
+
+  function conditionEditor(path, cond, st, roles, depth = 0) {
+    const vocabulary = vocab(st);
+    const names = vocabulary.conditions.map((c) => c.name);
+    const known = names.includes(cond.cond);
+    const row = h('div', { class: 'cond', style: `--depth:${depth}` });
+    const summary = vocabulary.conditions.find((c) => c.name === cond.cond)?.arguments;
+    row.append(h('div', { class: 'cond-head' },
+      select([...path, '#cond'], known ? names : [cond.cond, ...names], cond.cond, (name) => commit(path, defaultCondition(name, vocabulary, roles)), 'condition'),
+      summary ? h('span', { class: 'muted small' }, summary) : null,
+      depth > 0 ? h('button', { class: 'icon', title: 'Remove this condition', 'aria-label': 'Remove condition', onclick: () => removeNode(ctx, path) }, '×') : null));
+    if (cond.players) row.append(playersPicker([...path, 'players'], cond.players, roles, cond.cond.startsWith('canPass') ? 'From' : 'Players'));
+    if (cond.to) row.append(playersPicker([...path, 'to'], cond.to, roles, 'To'));
+    if (cond.cond === 'ppos') {
+      row.append(h('div', { class: 'xy' }, 'min', numberInput([...path, 'min'], cond.min, { integer: true }), 'max', numberInput([...path, 'max'], cond.max, { integer: true })));
+    }
+    if (cond.region) row.append(regionEditor([...path, 'region'], cond.region, st));
+    if ('playMode' in cond) row.append(field('Play mode', select([...path, 'playMode'], vocabulary.playModes, cond.playMode, (v) => commit([...path, 'playMode'], v))));
+    if (cond.cond === 'compare') {
+      row.append(h('div', { class: 'xy' },
+        select([...path, 'subject'], vocabulary.compareSubjects, cond.subject, (v) => commit([...path, 'subject'], v)),
+        select([...path, 'op'], vocabulary.compareOps, cond.op, (v) => commit([...path, 'op'], v)),
+        numberInput([...path, 'value'], cond.value)));
+    }
+    if (cond.operands) {
+      cond.operands.forEach((o, i) => row.append(conditionEditor([...path, 'operands', i], o, st, roles, depth + 1)));
+      if (cond.cond !== 'not') {
+        row.append(h('button', { class: 'small ghost', onclick: () => appendToList(ctx, [...path, 'operands'], { cond: 'true' }) }, '+ operand'));
+      }
+    }
+    return row;
+  }
+
+  function optionalCondition(path, cond, st, roles, label) {
+    if (cond) {
+      return h('fieldset', {}, h('legend', {}, label,
+        h('button', { class: 'icon', title: 'Remove the condition', 'aria-label': `Remove ${label}`, onclick: () => commit(path, undefined) }, '×')),
+      conditionEditor(path, cond, st, roles));
+    }
+    return h('div', { class: 'field-row' }, h('span', { class: 'label' }, label),
+      h('button', { class: 'small ghost', dataset: { key: keyOf(path, '+') }, onclick: () => commit(path, { cond: 'true' }) }, '+ condition'));
+  }
+
+  function actionEditor(path, action, st, roles) {
+    const vocabulary = vocab(st);
+    const shapes = vocabulary.actions;
+    const shape = shapes.find((a) => a.name === action.action);
+    const box = h('div', { class: 'action' });
+    box.append(h('div', { class: 'cond-head' },
+      select([...path, '#action'], shape ? shapes.map((a) => a.name) : [action.action, ...shapes.map((a) => a.name)], action.action,
+        (name) => commit(path, defaultAction(shapes.find((a) => a.name === name), roles)), 'action'),
+      shape?.withBall ? h('span', { class: 'badge' }, 'with ball') : null,
+      h('button', { class: 'icon', title: 'Remove this action', 'aria-label': 'Remove action', onclick: () => removeNode(ctx, path) }, '×')));
+    if (shape?.shape === 'regionOrPlayers') {
+      box.append(field('Target', select([...path, '#target'], [['players', 'players'], ['region', 'region']], action.region ? 'region' : 'players', (v) => {
+        const { players: _p, region: _r, ...rest } = action;
+        commit(path, v === 'region' ? { ...rest, region: defaultRegion('point') } : { ...rest, players: roles[0] ? [{ role: roles[0] }] : [] });
+      })));
+    }
+    if (action.players) box.append(playersPicker([...path, 'players'], action.players, roles, 'Players'));
+    if (action.region) box.append(regionEditor([...path, 'region'], action.region, st));
+    if (shape?.takesType) {
+      box.append(field('Type', select([...path, 'type'], ['', ...vocabulary.passTypes], action.type || '', (v) => commit([...path, 'type'], v || undefined))));
+    }
+    if ('value' in action) box.append(field(shape?.shape === 'yValue' ? 'y' : 'Value', numberInput([...path, 'value'], action.value)));
+    if (action.objects) box.append(h('div', { class: 'note' }, 'Objects: ' + action.objects.map((o) => o.object === 'player' ? playerLabel(o.player) : o.object).join(', ')));
+    if (action.actions) action.actions.forEach((a, i) => box.append(actionEditor([...path, 'actions', i], a, st, roles)));
+    return box;
+  }
+
+  function directiveEditor(path, dir, st, roles) {
+    const vocabulary = vocab(st);
+    return h('fieldset', { class: 'directive' },
+      h('legend', {}, select([...path, 'kind'], [['do', 'do'], ['dont', "don't"]], dir.kind, (v) => commit([...path, 'kind'], v), 'directive kind'),
+        ' directive',
+        h('button', { class: 'icon', title: 'Remove this directive', 'aria-label': 'Remove directive', onclick: () => removeNode(ctx, path) }, '×')),
+      playersPicker([...path, 'players'], dir.players, roles, 'Who'),
+      dir.actions.map((a, i) => actionEditor([...path, 'actions', i], a, st, roles)),
+      vocabulary.actions.length ? h('div', { class: 'add-row' }, select([...path, '#add'], [['', '+ action…'], ...vocabulary.actions.map((a) => [a.name, a.name])], '',
+        (name) => name && appendToList(ctx, [...path, 'actions'], defaultAction(vocabulary.actions.find((a) => a.name === name), roles)), 'add action')) : null);
+  }
+
+  function transitionEditor(path, t, steps, st, roles) {
+    return h('section', { class: 'card' },
+      h('h3', {}, `Transition ${path[path.length - 1] + 1}`,
+        h('button', { class: 'icon', title: 'Remove this transition', 'aria-label': 'Remove transition', onclick: () => removeNode(ctx, path, { selection: { transition: null } }) }, '×')),
+      field('Kind', select([...path, 'kind'], ['nextStep', 'finish', 'abort'], t.kind, (kind) => {
+        const { nextStep: _n, ...rest } = t;
+        commit(path, kind === 'nextStep' ? { ...rest, kind, nextStep: steps[0]?.id ?? 0 } : { ...rest, kind });
+      })),
+      t.kind === 'nextStep' ? field('Next step', select([...path, 'nextStep'], steps.map((s) => [String(s.id), `Step ${s.id}`]).concat(
+        steps.some((s) => s.id === t.nextStep) ? [] : [[String(t.nextStep), `Step ${t.nextStep} (missing)`]]), String(t.nextStep),
+      (v) => commit([...path, 'nextStep'], Number(v)))) : null,
+      optionalCondition([...path, 'condition'], t.condition, st, roles, 'Condition'),
+      (t.directives || []).map((d, i) => directiveEditor([...path, 'directives', i], d, st, roles)),
+      h('button', { class: 'small ghost', onclick: () => appendToList(ctx, [...path, 'directives'], { kind: 'do', players: roles[0] ? [{ role: roles[0] }] : [], actions: [{ action: 'hold' }] }) }, '+ directive'));
+  }
+
+  function stepEditor(path, step, setplay, st, roles) {
+    const pctx = positionContext(st, path[3]);
+    const present = new Set(step.participants.map((p) => playerLabel(p.player)));
+    const missing = roles.filter((r) => !present.has(r));
+    return h('section', { class: 'card' },
+      h('h3', {}, `Step ${step.id}`),
+      h('div', { class: 'grid3' },
+        field('Id', numberInput([...path, 'id'], step.id, { integer: true, min: 0 })),
+        field('Wait', numberInput([...path, 'waitTime'], step.waitTime, { integer: true, min: 0 })),
+        field('Abort', numberInput([...path, 'abortTime'], step.abortTime, { integer: true, min: 0 }))),
+      h('div', { class: 'muted small' }, 'Times in cycles; abort 0 = no timeout.'),
+      field('Lead player', select([...path, 'leadPlayer'], ['', ...roles].map((r) => [r, r || '(none)']), step.leadPlayer ? playerLabel(step.leadPlayer) : '',
+        (v) => commit([...path, 'leadPlayer'], v ? { role: v } : undefined))),
+      h('div', { class: 'sub' }, 'Participants'),
+      h('ul', { class: 'participants' }, step.participants.map((p, i) => {
+        const c = p.at ? shapeCenter(regionShape(p.at, pctx)) : null;
+        const where = !p.at ? 'no position' : c ? `${p.at.region === 'point' ? '' : p.at.region + ' '}${fmt(c.x)}, ${fmt(c.y)}` : p.at.region;
+        const selected = st.selection.item?.type === 'participant' && st.selection.item.index === i;
+        return h('li', { class: selected ? 'selected' : '' },
+          h('button', { class: 'link', onclick: () => store.dispatch({ selection: { item: { type: 'participant', index: i, step: path[3] } } }) }, playerLabel(p.player)),
+          h('span', { class: 'muted' }, where),
+          h('button', { class: 'icon', title: 'Remove from this step', 'aria-label': `Remove ${playerLabel(p.player)} from this step`, onclick: () => removeNode(ctx, [...path, 'participants', i]) }, '×'));
+      })),
+      missing.length ? h('div', { class: 'add-row' }, select([...path, '#addp'], [['', '+ participant…'], ...missing.map((r) => [r, r])], '',
+        (r) => r && appendToList(ctx, [...path, 'participants'], { player: { role: r } }), 'add participant')) : null,
+      selectedParticipantEditor(path, step, st),
+      optionalCondition([...path, 'condition'], step.condition, st, roles, 'Step condition'));
+  }
+
+  function selectedParticipantEditor(path, step, st) {
+    const item = st.selection.item;
+    if (item?.type !== 'participant') return null;
+    const p = step.participants[item.index];
+    if (!p) return null;
+    const ppath = [...path, 'participants', item.index, 'at'];
+    return h('fieldset', {}, h('legend', {}, `${playerLabel(p.player)} position`),
+      p.at ? regionEditor(ppath, p.at, st, 'At') : h('button', { class: 'small ghost', onclick: () => commit(ppath, defaultRegion('point')) }, 'Place on the field'));
+  }
+
+  function setplayEditor(path, setplay, st) {
+    const vocabulary = vocab(st);
+    return h('details', { class: 'card', open: setplayOpen, ontoggle: (e) => { setplayOpen = e.target.open; } },
+      h('summary', {}, h('strong', {}, `Setplay ${setplay.name}`), h('span', { class: 'muted' }, ` · ${setplay.players.length} roles · ${setplay.steps.length} steps`)),
+      h('div', { class: 'grid2' },
+        field('Name', h('input', { value: setplay.name, dataset: { key: keyOf([...path, 'name']) }, onchange: (e) => /^[A-Za-z0-9_-]+$/.test(e.target.value) && commit([...path, 'name'], e.target.value) })),
+        field('Id', numberInput([...path, 'id'], setplay.id, { integer: true }))),
+      h('label', { class: 'toggle' }, h('input', { type: 'checkbox', checked: !!setplay.invertible, dataset: { key: keyOf([...path, 'invertible']) }, onchange: (e) => commit([...path, 'invertible'], e.target.checked) }), ' invertible (may be mirrored)'),
+      h('div', { class: 'sub' }, 'Roles'),
+      h('div', { class: 'chips' }, setplay.players.map((p, i) => h('span', { class: 'chip on' }, playerLabel(p),
+        h('button', { class: 'icon', 'aria-label': `Remove role ${playerLabel(p)}`, onclick: () => removeNode(ctx, [...path, 'players', i]) }, '×')))),
+      h('form', { class: 'add-row', onsubmit: (e) => {
+        e.preventDefault();
+        const name = e.target.elements.role.value.trim();
+        if (/^[A-Za-z][A-Za-z0-9_-]*$/.test(name)) appendToList(ctx, [...path, 'players'], { role: name });
+      } }, h('input', { name: 'role', placeholder: 'new role name', 'aria-label': 'New role name', dataset: { key: 'newrole' } }), h('button', { class: 'small', type: 'submit' }, 'Add role')),
+      h('div', { class: 'sub' }, 'Parameters'),
+      h('ul', { class: 'participants' }, setplay.parameters.map((p, i) => h('li', {}, h('span', {}, p.name), h('span', { class: 'muted' }, p.type),
+        h('button', { class: 'icon', 'aria-label': `Remove parameter ${p.name}`, onclick: () => commit([...path, 'parameters', i], undefined) }, '×')))),
+      h('form', { class: 'add-row', onsubmit: (e) => {
+        e.preventDefault();
+        const name = e.target.elements.pname.value.trim();
+        const type = e.target.elements.ptype.value;
+        if (/^[A-Za-z][A-Za-z0-9_-]*$/.test(name)) commit([...path, 'parameters'], [...setplay.parameters, { name, type }]);
+      } }, h('input', { name: 'pname', placeholder: 'parameter', 'aria-label': 'New parameter name' }),
+      h('select', { name: 'ptype', 'aria-label': 'Parameter type' }, vocabulary.paramTypes.map((t) => h('option', { value: t }, t))),
+      h('button', { class: 'small', type: 'submit' }, 'Add')),
+      optionalCondition([...path, 'abortCond'], setplay.abortCond, st, roleNames(setplay), 'Abort condition'));
+  }
+
+  function render() {
+    const st = store.getState();
+    const sp = st.selection.setplay;
+    const setplay = st.model?.setplays?.[sp];
+    if (!setplay) {
+      replaceChildrenKeepingFocus(root, [h('p', { class: 'muted' }, st.model ? 'No setplay in this file.' : 'Open a setplay from the library.')]);
+      return;
+    }
+    const roles = roleNames(setplay);
+    const stepIndex = Math.min(st.selection.step, setplay.steps.length - 1);
+    const step = setplay.steps[stepIndex];
+    const base = ['setplays', sp];
+    const parts = [setplayEditor(base, setplay, st)];
+    if (step) {
+      const spath = [...base, 'steps', stepIndex];
+      parts.push(stepEditor(spath, step, setplay, st, roles));
+      const t = st.selection.transition != null ? step.transitions[st.selection.transition] : null;
+      if (t) parts.push(transitionEditor([...spath, 'transitions', st.selection.transition], t, setplay.steps, st, roles));
+      else if (step.transitions.length) {
+        parts.push(h('section', { class: 'card' }, h('h3', {}, 'Transitions'),
+          step.transitions.map((tr, k) => h('button', { class: 'link block', onclick: () => store.dispatch({ selection: { transition: k } }) },
+            tr.kind === 'nextStep' ? `→ step ${tr.nextStep}` : tr.kind, tr.condition ? h('span', { class: 'muted' }, ` when ${tr.condition.cond}`) : null))));
+      }
+    }
+    if (st.selection.item?.type === 'region') {
+      const region = getAt(st.model, st.selection.item.path);
+      if (region) parts.push(h('section', { class: 'card' }, h('h3', {}, 'Selected region'), regionEditor(st.selection.item.path, region, st)));
+    }
+    replaceChildrenKeepingFocus(root, parts);
+  }
+
+  store.subscribe((st, prev) => {
+    if (st.model !== prev.model || st.selection !== prev.selection || st.profiles !== prev.profiles) render();
+  });
+  render();
+  return { render };
+}

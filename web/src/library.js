@@ -1,0 +1,81 @@
+// The library panel: the files of the server's library, with open, new, duplicate,
+// save and delete, and the conflict banner.
+import { h } from './dom.js';
+import { isDirty } from './store.js';
+import { openFile, saveFile, createFile, deleteFile, resolveConflict } from './files.js';
+
+const NAME = /^[A-Za-z0-9_-]{1,100}$/;
+
+export function createLibraryPanel(container, banner, store, ctx, { newSetplayText, notify }) {
+  const list = h('ul', { class: 'files', role: 'listbox', 'aria-label': 'Library files' });
+  const guard = (fn) => async (...args) => {
+    try { await fn(...args); } catch (e) { notify('Error: ' + e.message, 'bad'); }
+  };
+  const askName = (question, suggestion) => {
+    const name = (prompt(question, suggestion) || '').trim().replace(/\.setplay$/, '');
+    if (!name) return null;
+    if (!NAME.test(name)) { notify('A name is letters, digits, _ and - (up to 100).', 'bad'); return null; }
+    return name;
+  };
+  const confirmDiscard = () => !isDirty(store.getState()) || confirm('Discard the unsaved changes of ' + store.getState().file.name + '?');
+
+  const actions = {
+    open: guard(async (name) => { if (confirmDiscard()) { await openFile(ctx, name); notify(`Opened ${name}`); } }),
+    create: guard(async () => {
+      const name = askName('Name of the new setplay file:', 'new_setplay');
+      if (!name || !confirmDiscard()) return;
+      await createFile(ctx, name, await newSetplayText(name));
+      notify(`Created ${name}`);
+    }),
+    duplicate: guard(async () => {
+      const st = store.getState();
+      const name = askName('Name of the copy:', (st.file.name || 'setplay') + '_copy');
+      if (!name) return;
+      await createFile(ctx, name, st.text);
+      notify(`Duplicated as ${name}`);
+    }),
+    save: guard(async () => {
+      const r = await saveFile(ctx);
+      if (r) notify(`Saved ${store.getState().file.name}`);
+    }),
+    remove: guard(async (name) => {
+      if (!confirm(`Delete ${name} from the library? This cannot be undone.`)) return;
+      await deleteFile(ctx, name);
+      notify(`Deleted ${name}`);
+    }),
+  };
+
+  container.append(
+    h('div', { class: 'panel-toolbar' },
+      h('button', { class: 'small', onclick: actions.create, title: 'New setplay file' }, '+ New'),
+      h('button', { class: 'small', onclick: actions.duplicate, title: 'Save a copy under a new name' }, 'Duplicate')),
+    list);
+
+  function render() {
+    const st = store.getState();
+    list.replaceChildren(...st.library.files.map((f) => {
+      const open = f.name === st.file.name;
+      return h('li', { class: open ? 'open' : '', role: 'option', 'aria-selected': String(open) },
+        h('button', { class: 'file', onclick: () => actions.open(f.name), title: `Open ${f.name} (${f.size} bytes)`, dataset: { name: f.name } },
+          h('span', { class: 'file-name' }, f.name), open && isDirty(st) ? h('span', { class: 'dot', title: 'unsaved changes' }, '●') : null),
+        h('button', { class: 'icon', title: `Delete ${f.name}`, 'aria-label': `Delete ${f.name}`, onclick: () => actions.remove(f.name) }, '×'));
+    }));
+    const c = st.file.conflict;
+    banner.hidden = !c;
+    if (c) {
+      const why = c.reason === 'save' ? `${st.file.name} changed on disk since you opened it, so it was not saved.`
+        : c.reason === 'deleted' ? `${st.file.name} was deleted on disk. Saving creates it again.`
+          : `${st.file.name} changed on disk while you have unsaved changes.`;
+      banner.replaceChildren(h('span', { class: 'conflict-text' }, '⚠ ', why, ' Your text is kept until you choose.'),
+        c.reason !== 'deleted' ? h('button', { class: 'small', onclick: guard(() => resolveConflict(ctx, 'reload')), title: 'Discard my changes and load the file from disk' }, 'Reload from disk') : null,
+        h('button', { class: 'small danger', onclick: guard(async () => { await resolveConflict(ctx, 'overwrite'); notify('Saved over the disk version'); }), title: 'Write my text over the file on disk' }, 'Overwrite with mine'),
+        h('button', { class: 'small ghost', onclick: guard(() => resolveConflict(ctx, 'keep')), title: 'Keep editing my version' }, 'Keep mine'));
+    }
+  }
+
+  store.subscribe((st, prev) => {
+    if (st.library !== prev.library || st.file !== prev.file || (st.text !== prev.text)) render();
+  });
+  render();
+  return actions;
+}

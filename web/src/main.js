@@ -1,0 +1,162 @@
+// Wires the editor: one store, the API client, the parse sync, and the views. Views
+// render from the store and send commands; they never call each other.
+import { h } from './dom.js';
+import { createStore, initialState, isDirty } from './store.js';
+import { createApi, normalizeProfiles } from './api.js';
+import { startParseSync } from './sync.js';
+import { undo, redo, selectStep } from './commands.js';
+import { nodePathAtByte } from './model.js';
+import { createFieldView } from './field.js';
+import { createStepGraph } from './graph.js';
+import { createInspector } from './inspector.js';
+import { createTextPane } from './textpane.js';
+import { createDiagnosticsPanel } from './diagnostics.js';
+import { createLibraryPanel } from './library.js';
+import { createPreviewPlayer } from './preview.js';
+import { refreshLibrary, openFile, onLibraryEvent } from './files.js';
+import { SHORTCUTS, createHelp } from './help.js';
+
+const $ = (id) => document.getElementById(id);
+
+async function main() {
+  const api = createApi();
+  const store = createStore(initialState());
+  const sync = startParseSync(store, api, { onError: (e) => notify('Parse failed: ' + e.message, 'bad') });
+  const ctx = { getState: store.getState, dispatch: store.dispatch, api, flushParse: () => sync.flush() };
+  window.setplayEditor = { store, ctx, api, sync }; // for tests and the benchmark
+
+  let toastTimer = null;
+  function notify(message, kind = 'ok') {
+    const el = $('toast');
+    el.textContent = message;
+    el.className = 'toast show ' + kind;
+    clearTimeout(toastTimer);
+    toastTimer = setTimeout(() => { el.className = 'toast'; }, 3500);
+  }
+
+  const player = createPreviewPlayer($('preview'), store, api);
+  createFieldView($('field'), store, ctx, { getPreviewFrame: player.getFrame });
+  createStepGraph($('graph'), store, ctx);
+  createInspector($('inspector'), store, ctx);
+  const help = createHelp($('help'), store);
+  const library = createLibraryPanel($('library'), $('conflict'), store, ctx, {
+    notify,
+    // A new file's text comes from the printer, like every other text the editor writes.
+    newSetplayText: async (name) => {
+      const setplay = {
+        name: name.replace(/[^A-Za-z0-9_-]/g, '_'), id: 0, invertible: false, parameters: [],
+        players: [{ role: 'kicker' }, { role: 'receiver' }],
+        steps: [{
+          id: 0, waitTime: 10, abortTime: 100,
+          participants: [{ player: { role: 'kicker' }, at: { region: 'point', point: { point: 'xy', x: 0, y: 0 } } },
+            { player: { role: 'receiver' }, at: { region: 'point', point: { point: 'xy', x: 10, y: 5 } } }],
+          condition: { cond: 'playm', playMode: 'ko_our' }, leadPlayer: { role: 'kicker' },
+          transitions: [{ kind: 'finish', condition: { cond: 'bowner', players: [{ role: 'receiver' }] }, comments: [],
+            directives: [{ kind: 'do', players: [{ role: 'kicker' }], actions: [{ action: 'bto', players: [{ role: 'receiver' }] }] }] }],
+          comments: [],
+        }],
+        comments: [], trailingComments: [],
+      };
+      return (await api.formatNode(setplay, 'setplay')) + '\n';
+    },
+  });
+  const text = createTextPane($('text'), store, {
+    onUndo: () => undo(ctx),
+    onRedo: () => redo(ctx),
+    onSave: () => library.save(),
+    // Moving the cursor in the text selects the step it is in.
+    onCursor: (byte) => {
+      const st = store.getState();
+      const path = st.model ? nodePathAtByte(st.model, byte) : null;
+      if (path && path[2] === 'steps' && typeof path[3] === 'number' && (path[3] !== st.selection.step || path[1] !== st.selection.setplay)) {
+        store.dispatch({ selection: { setplay: path[1], step: path[3], transition: path[4] === 'transitions' ? path[5] : null, item: null } });
+      }
+    },
+  });
+  Object.assign(window.setplayEditor, { text, player });
+  createDiagnosticsPanel($('diagnostics'), store, { reveal: (span) => text.revealSpan(span) });
+
+  // Header: file name, state, and the main actions.
+  const fileLabel = $('file-name');
+  const stateLabel = $('file-state');
+  store.subscribe((st, prev) => {
+    if (st.file === prev.file && st.text === prev.text && st.history === prev.history) return;
+    fileLabel.textContent = st.file.name ? st.file.name + '.setplay' : 'no file';
+    stateLabel.textContent = st.file.conflict ? 'conflict' : isDirty(st) ? 'modified' : st.file.name ? 'saved' : '';
+    stateLabel.className = 'file-state ' + (st.file.conflict ? 'bad' : isDirty(st) ? 'dirty' : 'clean');
+    $('btn-undo').disabled = !st.history.done.length;
+    $('btn-redo').disabled = !st.history.undone.length;
+    document.title = (isDirty(st) ? '● ' : '') + (st.file.name || 'Setplay editor') + ' — Setplay editor';
+  });
+  $('btn-undo').onclick = () => undo(ctx);
+  $('btn-redo').onclick = () => redo(ctx);
+  $('btn-save').onclick = () => library.save();
+  $('btn-help').onclick = () => help.toggle();
+  $('profile').onchange = (e) => store.dispatch({ set: { profileName: e.target.value } });
+
+  // Global shortcuts (the text pane handles its own Ctrl+Z/S while it has focus).
+  document.addEventListener('keydown', (e) => {
+    const mod = e.ctrlKey || e.metaKey;
+    const inText = e.target.closest?.('.cm-editor');
+    const inForm = ['INPUT', 'SELECT', 'TEXTAREA'].includes(e.target.tagName);
+    if (mod && e.key.toLowerCase() === 's') { e.preventDefault(); library.save(); return; }
+    if (inText) return;
+    if (mod && e.key.toLowerCase() === 'z' && !inForm) { e.preventDefault(); if (e.shiftKey) redo(ctx); else undo(ctx); return; }
+    if (mod && e.key.toLowerCase() === 'y' && !inForm) { e.preventDefault(); redo(ctx); return; }
+    if (inForm || mod || e.altKey) return;
+    const st = store.getState();
+    const steps = st.model?.setplays?.[st.selection.setplay]?.steps || [];
+    switch (e.key) {
+      case '?': e.preventDefault(); help.toggle(); break;
+      case 'Escape': if (st.ui.help) help.toggle(false); else if (st.preview?.active) player.close(); break;
+      case '[': if (st.selection.step > 0) selectStep(ctx, st.selection.step - 1); break;
+      case ']': if (st.selection.step < steps.length - 1) selectStep(ctx, st.selection.step + 1); break;
+      case 'p': case 'P': player.run(); break;
+      case ' ': if (e.target === document.body || e.target.closest('#preview')) { e.preventDefault(); player.togglePlay(); } break;
+      case '.': player.step(); break;
+      case 'n': case 'N': player.nextEvent(); break;
+      case 'r': case 'R': store.dispatch({ set: { ui: { showRegions: !st.ui.showRegions } } }); break;
+      case 'f': $('field').querySelector('svg.field')?.focus(); break;
+      case 'g': $('graph').querySelector('.node')?.focus(); break;
+      case 't': e.preventDefault(); text.focus(); break;
+      case 'd': $('diagnostics').querySelector('.diag')?.focus(); break;
+      default: break;
+    }
+  });
+  window.addEventListener('beforeunload', (e) => { if (isDirty(store.getState())) { e.preventDefault(); e.returnValue = ''; } });
+
+  // Vocabulary first: the field and the forms are built from it.
+  try {
+    const profiles = normalizeProfiles(await api.profiles());
+    store.dispatch({ set: { profiles, profileName: profiles.defaultProfile } });
+    $('profile').replaceChildren(...[...profiles.profiles.keys()].map((n) => h('option', { value: n, selected: n === profiles.defaultProfile }, n)));
+  } catch (e) {
+    notify('Cannot reach the server: ' + e.message, 'bad');
+  }
+
+  // Library: list, follow changes on disk, open the file named in the URL or the first.
+  try {
+    const files = await refreshLibrary(ctx);
+    const wanted = new URLSearchParams(location.search).get('file');
+    const first = wanted || files[0]?.name;
+    if (first) await openFile(ctx, first);
+  } catch (e) {
+    notify('Library: ' + e.message, 'bad');
+  }
+  const events = api.libraryEvents();
+  for (const kind of ['created', 'changed', 'deleted']) {
+    events.addEventListener(kind, (ev) => {
+      let data = null;
+      try { data = JSON.parse(ev.data); } catch { return; }
+      onLibraryEvent(ctx, kind, data).then((what) => {
+        if (what === 'reloaded') notify(`${data.name} changed on disk and was reloaded`);
+        if (what === 'conflict') notify(`${data.name} changed on disk — see the banner`, 'bad');
+      }).catch((e) => notify(e.message, 'bad'));
+    });
+  }
+  events.addEventListener('open', () => refreshLibrary(ctx).catch(() => {}));
+  document.body.classList.add('ready');
+  void SHORTCUTS;
+}
+
+main();

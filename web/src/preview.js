@@ -1,0 +1,247 @@
+// The preview player: runs the engine on the current text (POST /api/preview, then the
+// SSE stream of its trace), plays it back on the field at x0.25 to x4, scrubs, steps one
+// cycle, jumps to the next event, shows step, lead player, fired transition, condition
+// truth over time and team messages, and exports the trace as JSONL.
+import { h, s } from './dom.js';
+import { TraceBuffer } from './trace.js';
+
+const SPEEDS = [0.25, 0.5, 1, 2, 4];
+
+export function createPreviewPlayer(container, store, api) {
+  let trace = null;
+  let source = null;
+  let playing = false;
+  let speed = 1;
+  let cursor = 0;      // frame index, fractional while playing
+  let lastTick = 0;
+  let runId = 0;
+
+  const runButton = h('button', { class: 'primary', 'aria-label': 'Run the preview', title: 'Run the engine on the current text (P)', onclick: () => run() }, '▶ Run preview');
+  const playButton = h('button', { 'aria-label': 'Play', title: 'Play / pause (Space)', disabled: true, onclick: () => togglePlay() }, '▶');
+  const stepButton = h('button', { 'aria-label': 'Step one cycle', title: 'One cycle forward (.)', disabled: true, onclick: () => seek(Math.floor(cursor) + 1) }, '⏭ 1');
+  const eventButton = h('button', { 'aria-label': 'Jump to the next event', title: 'Next event (N)', disabled: true, onclick: () => nextEvent() }, '⤼ event');
+  const speedSelect = h('select', { 'aria-label': 'Playback speed', onchange: (e) => { speed = Number(e.target.value); } },
+    SPEEDS.map((v) => h('option', { value: v, selected: v === 1 }, `×${v}`)));
+  const timeline = h('input', { type: 'range', min: 0, max: 0, value: 0, step: 1, disabled: true, 'aria-label': 'Timeline (cycle)', oninput: (e) => { playing = false; seek(Number(e.target.value)); } });
+  const cycleLabel = h('span', { class: 'cycle mono' }, '—');
+  const exportButton = h('button', { class: 'ghost', disabled: true, title: 'Download the trace as JSON lines', onclick: () => exportTrace() }, 'Export JSONL');
+  const closeButton = h('button', { class: 'ghost', disabled: true, title: 'Back to the step positions (Esc)', onclick: () => close() }, 'Edit view');
+  const status = h('div', { class: 'preview-status', 'aria-live': 'polite' }, h('span', { class: 'muted' }, 'Run the preview to watch the setplay execute.'));
+  const strip = s('svg', { class: 'cond-strip', role: 'img', 'aria-label': 'Condition truth over time' });
+  const log = h('ol', { class: 'messages', 'aria-label': 'Team messages' });
+  container.append(
+    h('div', { class: 'player-controls' }, runButton, playButton, stepButton, eventButton, speedSelect, timeline, cycleLabel, exportButton, closeButton),
+    status,
+    h('div', { class: 'player-detail' }, h('div', { class: 'strip-wrap' }, strip), h('div', { class: 'log-wrap' }, h('div', { class: 'sub' }, 'Team messages'), log)),
+  );
+
+  function publish(extra = {}) {
+    store.dispatch({ set: { preview: { active: !!trace && trace.frames.length > 0, cursor: Math.floor(cursor), frames: trace ? trace.frames.length : 0, ...extra } } });
+  }
+
+  async function run() {
+    const st = store.getState();
+    close(false);
+    const id = ++runId;
+    trace = new TraceBuffer();
+    cursor = 0;
+    status.replaceChildren(h('span', { class: 'muted' }, 'Starting the engine…'));
+    const setplay = st.model?.setplays?.[st.selection.setplay];
+    const request = { text: st.text, profile: st.profileName };
+    if (setplay?.name) request.setplay = setplay.name;
+    if (st.scenario.ball) request.scenario = { ball: st.scenario.ball };
+    let started;
+    try {
+      started = await api.startPreview(request);
+    } catch (e) {
+      if (request.scenario && e.status === 400) {
+        delete request.scenario;
+        try { started = await api.startPreview(request); } catch (e2) { return fail(e2); }
+      } else return fail(e);
+    }
+    if (id !== runId) return;
+    source = api.previewEvents(started.events, 0);
+    const onLine = (kind) => (ev) => {
+      if (id !== runId) return;
+      let data;
+      try { data = JSON.parse(ev.data); } catch { return; }
+      trace.add(kind, data);
+      if (kind === 'summary' || kind === 'error') {
+        source.close();
+        source = null;
+      }
+      if (kind === 'frame' && trace.frames.length === 1) { playing = true; lastTick = performance.now(); requestAnimationFrame(tick); }
+      scheduleRender();
+    };
+    for (const kind of ['header', 'frame', 'event', 'summary']) source.addEventListener(kind, onLine(kind));
+    source.addEventListener('error', (ev) => {
+      if (ev.data) { onLine('error')(ev); return; }
+      if (source && source.readyState === 2) { fail(new Error('the preview stream closed')); }
+    });
+    publish({ running: true });
+  }
+
+  function fail(e) {
+    status.replaceChildren(h('span', { class: 'bad-text' }, 'Preview failed: ' + (e.message || e)));
+    if (e.body?.diagnostics?.length) status.append(h('span', { class: 'muted' }, ` (${e.body.diagnostics.length} diagnostics: fix the text first)`));
+  }
+
+  function close(republish = true) {
+    runId++;
+    if (source) { source.close(); source = null; }
+    playing = false;
+    if (republish) { trace = trace || null; store.dispatch({ set: { preview: { active: false } } }); renderControls(); }
+  }
+
+  function togglePlay() {
+    if (!trace || !trace.frames.length) return;
+    if (!store.getState().preview?.active) publish();
+    playing = !playing;
+    if (playing) {
+      if (cursor >= trace.frames.length - 1) cursor = 0;
+      lastTick = performance.now();
+      requestAnimationFrame(tick);
+    }
+    renderControls();
+  }
+
+  function seek(index) {
+    if (!trace || !trace.frames.length) return;
+    cursor = Math.max(0, Math.min(trace.frames.length - 1, index));
+    publish();
+    renderControls();
+  }
+
+  function nextEvent() {
+    if (!trace) return;
+    const i = trace.nextEventIndex(Math.floor(cursor));
+    if (i != null) { playing = false; seek(i); }
+  }
+
+  function tick(now) {
+    if (!playing || !trace) return;
+    const profile = store.getState().profiles?.profiles.get(store.getState().profileName);
+    const cycleSeconds = trace.header?.cycleSeconds || profile?.cycleSeconds || 0.1;
+    cursor += ((now - lastTick) / 1000 / cycleSeconds) * speed;
+    lastTick = now;
+    const last = trace.frames.length - 1;
+    if (cursor >= last) {
+      cursor = last;
+      if (trace.summary || trace.error) playing = false;
+    }
+    publish();
+    renderControls();
+    if (playing) requestAnimationFrame(tick);
+  }
+
+  function exportTrace() {
+    if (!trace) return;
+    const blob = new Blob([trace.toJSONL()], { type: 'application/x-ndjson' });
+    const a = h('a', { href: URL.createObjectURL(blob), download: `${store.getState().file.name || 'setplay'}-trace.jsonl` });
+    document.body.append(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+  }
+
+  let renderQueued = false;
+  function scheduleRender() {
+    if (renderQueued) return;
+    renderQueued = true;
+    requestAnimationFrame(() => { renderQueued = false; publish(); renderControls(); renderDetail(); });
+  }
+
+  function renderControls() {
+    const has = !!trace && trace.frames.length > 0;
+    playButton.disabled = stepButton.disabled = eventButton.disabled = timeline.disabled = !has;
+    exportButton.disabled = !trace || !trace.lines.length;
+    closeButton.disabled = !store.getState().preview?.active;
+    playButton.textContent = playing ? '❚❚' : '▶';
+    playButton.setAttribute('aria-label', playing ? 'Pause' : 'Play');
+    if (has) {
+      timeline.max = String(trace.frames.length - 1);
+      timeline.value = String(Math.floor(cursor));
+      cycleLabel.textContent = `cycle ${trace.cycleOf(Math.floor(cursor))} / ${trace.cycleOf(trace.frames.length - 1)}`;
+    }
+    renderStatus();
+  }
+
+  function renderStatus() {
+    if (!trace) return;
+    const i = Math.floor(cursor);
+    const parts = [];
+    if (trace.error) parts.push(h('span', { class: 'badge bad' }, 'error'), ' ', trace.error.error || '');
+    const step = trace.activeStep(i);
+    const frame = trace.frameView(i);
+    const lead = frame?.players.find((p) => p.lead);
+    const events = trace.eventsUpTo(i);
+    const fired = [...events].reverse().find((e) => e.transition != null || e.what === 'transition' || e.what === 'step');
+    parts.push(h('span', { class: 'kv' }, 'frames ', h('b', { class: 'frames-count' }, String(trace.frames.length))));
+    if (step != null) parts.push(h('span', { class: 'kv' }, 'step ', h('b', {}, String(step))));
+    if (lead) parts.push(h('span', { class: 'kv' }, 'lead ', h('b', {}, lead.role || String(lead.number))));
+    if (fired) parts.push(h('span', { class: 'kv' }, 'last ', h('b', {}, describeEvent(fired))));
+    if (trace.summary) {
+      const outcome = trace.summary.outcome;
+      parts.push(h('span', { class: `badge outcome ${outcome}`, dataset: { outcome } }, outcome),
+        h('span', { class: 'muted' }, ` ${trace.summary.reason || ''} · ${trace.summary.cycles ?? ''} cycles`));
+    } else if (!trace.error) parts.push(h('span', { class: 'muted' }, 'running…'));
+    status.replaceChildren(...parts);
+    log.replaceChildren(...trace.messages(trace.summary ? Infinity : i).map((m) => h('li', {}, m.cycle != null ? h('span', { class: 'mono muted' }, `${m.cycle} `) : null, h('span', { class: 'mono' }, `<${m.text}>`))));
+    markStrip();
+  }
+
+  function describeEvent(e) {
+    if (e.what === 'step' || e.kind === 'step') return `→ step ${e.step ?? e.to ?? ''}`;
+    if (e.transition != null) return `transition ${typeof e.transition === 'object' ? JSON.stringify(e.transition) : e.transition}`;
+    return e.what || e.kind || 'event';
+  }
+
+  // The condition strip: one row per condition (green while true) and event ticks.
+  function renderDetail() {
+    if (!trace) return;
+    const series = trace.conditionSeries();
+    const n = Math.max(1, trace.frames.length);
+    const rowH = 14, labelW = 120, width = 600;
+    const rows = [...series.entries()];
+    const height = Math.max(1, rows.length) * rowH + 18;
+    strip.setAttribute('viewBox', `0 0 ${width} ${height}`);
+    strip.replaceChildren();
+    rows.forEach(([name, values], r) => {
+      const y = r * rowH;
+      strip.append(s('text', { x: 0, y: y + 10, class: 'strip-label' }, name.length > 22 ? name.slice(0, 21) + '…' : name));
+      let start = -1;
+      for (let i = 0; i <= n; i++) {
+        const v = values[i];
+        if (v && start < 0) start = i;
+        if ((!v || i === n) && start >= 0) {
+          strip.append(s('rect', { x: labelW + (start / n) * (width - labelW), y: y + 2, width: Math.max(1, ((i - start) / n) * (width - labelW)), height: rowH - 4, class: 'truth' }));
+          start = -1;
+        }
+      }
+    });
+    const tickY = rows.length * rowH;
+    if (!rows.length) strip.append(s('text', { x: 0, y: 10, class: 'strip-label' }, 'events'));
+    for (const e of trace.events) {
+      const i = trace.frames.findIndex((f, k) => (f.cycle ?? k) >= (e.cycle ?? 0));
+      const x = labelW + ((i < 0 ? n : i) / n) * (width - labelW);
+      strip.append(s('line', { x1: x, x2: x, y1: rows.length ? 0 : 2, y2: tickY + 14, class: 'tick' }, s('title', {}, `${e.cycle}: ${describeEvent(e)}`)));
+    }
+    strip.append(s('line', { x1: labelW, x2: labelW, y1: 0, y2: height, class: 'cursor-line' }));
+    markStrip();
+  }
+
+  function markStrip() {
+    const line = strip.querySelector('.cursor-line');
+    if (!line || !trace) return;
+    const n = Math.max(1, trace.frames.length);
+    const x = 120 + (Math.floor(cursor) / n) * 480;
+    line.setAttribute('x1', x); line.setAttribute('x2', x);
+  }
+
+  return {
+    run, togglePlay, close, nextEvent,
+    step: () => seek(Math.floor(cursor) + 1),
+    getFrame: (st) => (st.preview?.active && trace ? trace.frameView(Math.min(st.preview.cursor, trace.frames.length - 1)) : null),
+    get trace() { return trace; },
+  };
+}

@@ -1,0 +1,129 @@
+// The text pane: CodeMirror 6 over the store's text. Typing dispatches store
+// transactions (origin "input"); text changes from elsewhere (graphical edits, undo,
+// server, loads) are applied to the editor without echoing back. Undo is the store's.
+import { EditorState, StateEffect, StateField, Annotation, Prec } from '@codemirror/state';
+import {
+  EditorView, keymap, lineNumbers, highlightActiveLine, highlightActiveLineGutter,
+  drawSelection, Decoration,
+} from '@codemirror/view';
+import { defaultKeymap, indentWithTab } from '@codemirror/commands';
+import { bracketMatching, indentOnInput } from '@codemirror/language';
+import { searchKeymap, highlightSelectionMatches } from '@codemirror/search';
+import { setplayLanguage, setplayHighlight } from './language.js';
+import { offsetMap } from './utf8.js';
+import { nodePathAtByte } from './model.js';
+
+const fromStore = Annotation.define();
+const setMarks = StateEffect.define();
+
+// Diagnostic underlines and the highlighted span, as decorations replaced wholesale.
+const marksField = StateField.define({
+  create: () => Decoration.none,
+  update(marks, tr) {
+    for (const e of tr.effects) if (e.is(setMarks)) return e.value;
+    return marks.map(tr.changes);
+  },
+  provide: (f) => EditorView.decorations.from(f),
+});
+
+const theme = EditorView.theme({
+  '&': { height: '100%', fontSize: '13px', backgroundColor: 'var(--panel)', color: 'var(--text)' },
+  '.cm-scroller': { fontFamily: 'var(--mono)', lineHeight: '1.55' },
+  '.cm-content': { caretColor: 'var(--accent)' },
+  '.cm-gutters': { backgroundColor: 'var(--panel)', color: 'var(--muted)', border: 'none' },
+  '.cm-activeLine': { backgroundColor: 'rgba(120,160,255,0.06)' },
+  '.cm-activeLineGutter': { backgroundColor: 'rgba(120,160,255,0.08)' },
+  '&.cm-focused .cm-selectionBackground, .cm-selectionBackground, ::selection': { backgroundColor: 'rgba(79,163,255,0.28) !important' },
+  '.cm-cursor': { borderLeftColor: 'var(--accent)' },
+  '.cm-diag-error': { textDecoration: 'underline wavy #ff6b6b', textUnderlineOffset: '3px' },
+  '.cm-diag-warning': { textDecoration: 'underline wavy #f5c542', textUnderlineOffset: '3px' },
+  '.cm-highlight-span': { backgroundColor: 'rgba(245,197,66,0.22)', borderRadius: '2px' },
+  '.cm-matchingBracket': { backgroundColor: 'rgba(79,163,255,0.25)', outline: 'none' },
+}, { dark: true });
+
+export function createTextPane(parent, store, { onUndo, onRedo, onSave, onCursor }) {
+  let view = null;
+  const keys = Prec.highest(keymap.of([
+    { key: 'Mod-z', run: () => { onUndo(); return true; }, preventDefault: true },
+    { key: 'Mod-Shift-z', run: () => { onRedo(); return true; }, preventDefault: true },
+    { key: 'Mod-y', run: () => { onRedo(); return true; }, preventDefault: true },
+    { key: 'Mod-s', run: () => { onSave(); return true; }, preventDefault: true },
+  ]));
+  const listener = EditorView.updateListener.of((update) => {
+    if (update.docChanged && !update.transactions.some((t) => t.annotation(fromStore))) {
+      const changes = [];
+      update.changes.iterChanges((fromA, toA, _fromB, _toB, inserted) => {
+        changes.push({ from: fromA, to: toA, insert: inserted.toString() });
+      });
+      store.dispatch({ changes, annotations: { origin: 'input', group: 'typing', mergeWithin: 1000 } });
+    }
+    if (update.selectionSet && !update.transactions.some((t) => t.annotation(fromStore)) && onCursor) {
+      const head = update.state.selection.main.head;
+      const byte = offsetMap(update.state.doc.toString()).toByte(head);
+      queueMicrotask(() => onCursor(byte));
+    }
+  });
+  view = new EditorView({
+    parent,
+    state: EditorState.create({
+      doc: store.getState().text,
+      extensions: [
+        keys, lineNumbers(), highlightActiveLineGutter(), highlightActiveLine(), drawSelection(),
+        bracketMatching(), indentOnInput(), highlightSelectionMatches(),
+        keymap.of([...searchKeymap, ...defaultKeymap, indentWithTab]),
+        setplayLanguage, setplayHighlight, marksField, theme, listener,
+        EditorView.contentAttributes.of({ 'aria-label': 'Setplay text', 'aria-multiline': 'true' }),
+        EditorState.tabSize.of(2),
+      ],
+    }),
+  });
+
+  let lastDiagnostics = null, lastHighlight = null, lastText = null;
+  function syncMarks(state) {
+    if (state.diagnostics === lastDiagnostics && state.highlight === lastHighlight && state.text === lastText) return;
+    lastDiagnostics = state.diagnostics; lastHighlight = state.highlight; lastText = state.text;
+    const map = offsetMap(state.text);
+    const len = state.text.length;
+    const ranges = [];
+    for (const d of state.diagnostics) {
+      if (!d.span) continue;
+      let from = map.toIndex(d.span[0]), to = map.toIndex(d.span[1]);
+      if (to <= from) { to = Math.min(len, from + 1); if (to <= from) { from = Math.max(0, from - 1); } }
+      if (to > from) ranges.push(Decoration.mark({ class: d.severity === 'warning' ? 'cm-diag-warning' : 'cm-diag-error' }).range(from, to));
+    }
+    if (state.highlight && state.highlight.span) {
+      const from = map.toIndex(state.highlight.span[0]), to = map.toIndex(state.highlight.span[1]);
+      if (to > from) ranges.push(Decoration.mark({ class: 'cm-highlight-span' }).range(from, to));
+    }
+    ranges.sort((a, b) => a.from - b.from || a.to - b.to);
+    view.dispatch({ effects: setMarks.of(Decoration.set(ranges, true)), annotations: fromStore.of(true) });
+  }
+
+  store.subscribe((state, prev, tr) => {
+    if (state.text !== prev.text && tr.annotations?.origin !== 'input') {
+      const current = view.state.doc.toString();
+      if (current !== state.text) {
+        // The store's changes are in the previous text's indices, which is what the editor holds.
+        const changes = current === prev.text && tr.changes ? tr.changes : [{ from: 0, to: current.length, insert: state.text }];
+        view.dispatch({ changes, annotations: fromStore.of(true) });
+      }
+    }
+    // The editor refuses a dispatch while its own update (our typing) is running.
+    if (tr.annotations?.origin === 'input') queueMicrotask(() => syncMarks(store.getState()));
+    else syncMarks(state);
+  });
+  syncMarks(store.getState());
+
+  return {
+    view,
+    focus: () => view.focus(),
+    // Selects and scrolls to a byte span of the text.
+    revealSpan(span) {
+      const map = offsetMap(view.state.doc.toString());
+      const from = map.toIndex(span[0]), to = map.toIndex(span[1]);
+      view.dispatch({ selection: { anchor: from, head: to }, scrollIntoView: true, annotations: fromStore.of(true) });
+    },
+  };
+}
+
+export { nodePathAtByte };

@@ -1,0 +1,122 @@
+// The preview trace as the engine streams it (docs/preview.md): a header, one frame
+// per cycle, events, a summary. The buffer only grows; the player reads it by cycle.
+// Frame readers accept the shapes {x, y} and [x, y] for positions.
+
+const xyOf = (v) => (Array.isArray(v) ? { x: v[0], y: v[1] } : v && typeof v === 'object' ? { x: v.x, y: v.y } : null);
+
+export class TraceBuffer {
+  constructor() {
+    this.lines = [];     // every line in arrival order, as received (for export)
+    this.header = null;
+    this.frames = [];
+    this.events = [];
+    this.summary = null;
+    this.error = null;
+  }
+
+  add(kind, data) {
+    this.lines.push(data);
+    if (kind === 'header') this.header = data;
+    else if (kind === 'frame') this.frames.push(data);
+    else if (kind === 'event') this.events.push(data);
+    else if (kind === 'summary') this.summary = data;
+    else if (kind === 'error') this.error = data;
+  }
+
+  toJSONL() {
+    return this.lines.map((l) => JSON.stringify(l)).join('\n') + (this.lines.length ? '\n' : '');
+  }
+
+  // Role names by our player number, from the header (or the summary when it came).
+  roleByNumber() {
+    const map = new Map();
+    const roles = this.header?.roles || this.summary?.roles;
+    if (Array.isArray(roles)) {
+      for (const r of roles) {
+        if (Array.isArray(r)) map.set(r[1], r[0]);
+        else if (r && typeof r === 'object') map.set(r.number ?? r.player, r.role ?? r.name);
+      }
+    } else if (roles && typeof roles === 'object') {
+      for (const [role, number] of Object.entries(roles)) map.set(number, role);
+    }
+    return map;
+  }
+
+  // The frame as the field draws it: players of both teams and the ball.
+  frameView(index) {
+    const f = this.frames[index];
+    if (!f) return null;
+    const roles = this.roleByNumber();
+    const players = [];
+    const push = (p, team) => {
+      const pos = xyOf(p.pos || p.position || p);
+      if (!pos || typeof pos.x !== 'number') return;
+      const number = p.number ?? p.unum;
+      players.push({ team, number, x: pos.x, y: pos.y, role: p.role || (team === 'our' ? roles.get(number) : undefined), lead: !!p.lead });
+    };
+    if (Array.isArray(f.players)) for (const p of f.players) push(p, p.team === 'opp' || p.side === 'opp' ? 'opp' : 'our');
+    for (const p of f.our || f.ours || []) push(p, 'our');
+    for (const p of f.opp || f.opponents || f.theirs || []) push(p, 'opp');
+    const lead = f.lead ?? f.leadPlayer;
+    if (lead != null) for (const p of players) if (p.team === 'our' && (p.number === lead || p.role === lead)) p.lead = true;
+    return { cycle: f.cycle ?? index, ball: xyOf(f.ball?.pos || f.ball), players, step: f.step, raw: f };
+  }
+
+  cycleOf(index) {
+    const f = this.frames[index];
+    return f ? (f.cycle ?? index) : 0;
+  }
+
+  // Index of the first frame after `index` at or past the next event's cycle.
+  nextEventIndex(index) {
+    const cycle = this.cycleOf(index);
+    const next = this.events.find((e) => (e.cycle ?? 0) > cycle);
+    if (!next) return null;
+    const i = this.frames.findIndex((f, k) => (f.cycle ?? k) >= next.cycle);
+    return i >= 0 ? i : null;
+  }
+
+  eventsUpTo(index) {
+    const cycle = this.cycleOf(index);
+    return this.events.filter((e) => (e.cycle ?? 0) <= cycle);
+  }
+
+  // The step active at a frame: the frame says it, or the last step event before it.
+  activeStep(index) {
+    const f = this.frames[index];
+    if (f && f.step != null) return f.step;
+    let step = null;
+    for (const e of this.eventsUpTo(index)) {
+      if (e.what === 'step' || e.kind === 'step') step = e.step ?? e.to ?? e.id ?? step;
+    }
+    return step;
+  }
+
+  // Truth of each named condition over time, if the frames carry it.
+  conditionSeries() {
+    const series = new Map();
+    this.frames.forEach((f, i) => {
+      const conds = f.conditions || f.conds;
+      if (!conds) return;
+      const entries = Array.isArray(conds) ? conds.map((c) => [c.name ?? c.label ?? c.text, c.value ?? c.truth]) : Object.entries(conds);
+      for (const [name, value] of entries) {
+        if (!series.has(name)) series.set(name, []);
+        series.get(name)[i] = !!value;
+      }
+    });
+    return series;
+  }
+
+  messages(index = Infinity) {
+    const cycle = index === Infinity ? Infinity : this.cycleOf(index);
+    const out = [];
+    for (const e of this.events) {
+      if ((e.cycle ?? 0) > cycle) continue;
+      if (e.what === 'message' || e.kind === 'message' || e.message != null) out.push({ cycle: e.cycle, text: e.message ?? e.text });
+    }
+    if (!out.length && this.summary?.messages && index === Infinity) {
+      for (const m of this.summary.messages) out.push({ cycle: null, text: m });
+    }
+    return out;
+  }
+}

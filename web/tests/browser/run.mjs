@@ -1,0 +1,219 @@
+// Browser tests: `setplay serve` on a temporary copy of the fixtures, Debian's Chromium
+// driven by playwright-core. Usage:
+//   node web/tests/browser/run.mjs --setplay build/bin/setplay [--web web/dist] [--artifacts DIR]
+// Screenshots of the main views go to the artifacts folder (default <repo>/test-artifacts).
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdtempSync, cpSync, readFileSync, writeFileSync, mkdirSync, rmSync, existsSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, dirname, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { startServer, launchBrowser } from './harness.mjs';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const webDir = resolve(here, '..', '..');
+const repo = resolve(webDir, '..');
+
+function arg(name, fallback) {
+  const i = process.argv.indexOf('--' + name);
+  return i > 0 ? process.argv[i + 1] : fallback;
+}
+const setplayBin = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
+const webRoot = resolve(arg('web', join(webDir, 'dist')));
+process.env.SETPLAY_BIN = setplayBin;
+process.env.SETPLAY_WEB = webRoot;
+const artifacts = resolve(arg('artifacts', join(repo, 'test-artifacts')));
+mkdirSync(artifacts, { recursive: true });
+
+const fixture = readFileSync(join(webDir, 'tests', 'fixtures', 'thesis_corner.setplay'), 'utf8');
+
+// The n-th (0-based) occurrence of a needle.
+function nth(text, needle, n) {
+  let at = -1;
+  for (let i = 0; i <= n; i++) { at = text.indexOf(needle, at + 1); if (at < 0) return -1; }
+  return at;
+}
+
+const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !existsSync(join(webRoot, 'app.js')) ? `no bundle in ${webRoot} (run node web/build.mjs)` : null;
+
+test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async (t) => {
+  const library = mkdtempSync(join(tmpdir(), 'setplay-library-'));
+  const file = join(library, 'thesis_corner.setplay');
+  writeFileSync(file, fixture);
+  const server = await startServer(library);
+  const browser = await launchBrowser();
+  const page = browser.context.pages()[0] || await browser.context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  const textOf = () => page.evaluate(() => window.setplayEditor.store.getState().text);
+  const waitModel = () => page.waitForFunction(() => {
+    const s = window.setplayEditor?.store.getState();
+    return s && s.model && s.modelVersion === s.version && !s.parsePending;
+  }, null, { timeout: 10000 });
+  const shot = (name) => page.screenshot({ path: join(artifacts, name + '.png') });
+
+  try {
+    await t.test('opens the thesis corner with its steps and players', async () => {
+      await page.goto(server.url + '?file=thesis_corner');
+      await waitModel();
+      assert.equal(await textOf(), fixture);
+      assert.equal(await page.locator('#file-name').textContent(), 'thesis_corner.setplay');
+      assert.equal(await page.locator('.graph .node').count(), 3);
+      assert.equal(await page.locator('.field .player').count(), 3);
+      await page.waitForTimeout(300);
+      await shot('01-main');
+    });
+
+    let dragged = '';
+    await t.test('dragging the receiver in step 1 changes only its coordinates', async () => {
+      await page.locator('.graph .node[data-step="1"]').click();
+      await page.waitForFunction(() => window.setplayEditor.store.getState().selection.step === 1);
+      const receiver = page.locator('.field .player[data-role="receiver"]');
+      const box = await receiver.boundingBox();
+      const from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+      const to = { x: from.x - 60, y: from.y + 45 };
+      await page.mouse.move(from.x, from.y);
+      await page.mouse.down();
+      for (let i = 1; i <= 8; i++) await page.mouse.move(from.x + ((to.x - from.x) * i) / 8, from.y + ((to.y - from.y) * i) / 8);
+      await page.mouse.up();
+      // Where the pointer ended, in field metres, snapped as the field snaps (0.5 m).
+      const expected = await page.evaluate(({ x, y }) => {
+        const svg = document.querySelector('svg.field');
+        const p = new DOMPoint(x, y).matrixTransform(svg.getScreenCTM().inverse());
+        const snap = (v) => Number((Math.round(v / 0.5) * 0.5).toFixed(6)) + 0;
+        return { x: snap(p.x), y: snap(p.y) };
+      }, to);
+      const newPoint = `(pt :x ${expected.x} :y ${expected.y})`;
+      await page.waitForFunction((np) => window.setplayEditor.store.getState().text.includes(np), newPoint, { timeout: 10000 });
+      await waitModel();
+      const at = nth(fixture, '(at receiver (pt :x 40 :y 25))', 1) + '(at receiver '.length;
+      const want = fixture.slice(0, at) + newPoint + fixture.slice(at + '(pt :x 40 :y 25)'.length);
+      dragged = await textOf();
+      assert.equal(dragged, want);
+      assert.equal(await page.evaluate(() => window.setplayEditor.store.getState().history.done.length), 1, 'the drag is one undo step');
+      await shot('02-drag');
+    });
+
+    await t.test('undo and redo the drag', async () => {
+      await page.locator('body').click({ position: { x: 5, y: 890 } });
+      await page.keyboard.press('Control+z');
+      await page.waitForFunction((f) => window.setplayEditor.store.getState().text === f, fixture);
+      await page.keyboard.press('Control+Shift+z');
+      await page.waitForFunction((d) => window.setplayEditor.store.getState().text === d, dragged);
+      await page.locator('#btn-undo').click();
+      await page.waitForFunction((f) => window.setplayEditor.store.getState().text === f, fixture);
+      await waitModel();
+    });
+
+    await t.test('arrow keys nudge the focused player', async () => {
+      await page.locator('.graph .node[data-step="0"]').click();
+      await page.locator('.field .player[data-role="shooter"]').focus();
+      await page.keyboard.press('ArrowRight');
+      await page.waitForFunction(() => window.setplayEditor.store.getState().text.includes('(at shooter (pt :x 36.5 :y 2))'));
+      await page.locator('#btn-undo').click();
+      await page.waitForFunction((f) => window.setplayEditor.store.getState().text === f, fixture);
+      await waitModel();
+    });
+
+    await t.test('typing in the text moves the player on the field', async () => {
+      await page.locator('.graph .node[data-step="0"]').click();
+      const at = fixture.indexOf('(at shooter (pt :x 36') + '(at shooter (pt :x '.length;
+      await page.evaluate((i) => {
+        const { view } = window.setplayEditor.text;
+        view.focus();
+        view.dispatch({ selection: { anchor: i, head: i + 2 } });
+      }, at);
+      await page.keyboard.type('20');
+      await waitModel();
+      const transform = await page.locator('.field .player[data-role="shooter"]').getAttribute('transform');
+      assert.match(transform, /^translate\(20 2\)$/);
+    });
+
+    await t.test('an undeclared role shows a diagnostic with its line', async () => {
+      const needle = ':leadPlayer cornerP';
+      const at = (await textOf()).indexOf(needle) + ':leadPlayer '.length;
+      await page.evaluate((i) => {
+        const { view } = window.setplayEditor.text;
+        view.focus();
+        view.dispatch({ selection: { anchor: i, head: i + 'cornerP'.length } });
+      }, at);
+      await page.keyboard.type('ghost');
+      await waitModel();
+      const text = await textOf();
+      const line = text.slice(0, text.indexOf(':leadPlayer ghost')).split('\n').length;
+      const item = page.locator('.diagnostics .diag', { hasText: 'ghost' }).first();
+      await item.waitFor({ timeout: 10000 });
+      assert.match(await item.locator('.loc').textContent(), new RegExp(`^${line}:`));
+      await item.click();
+      await page.waitForTimeout(200);
+      await shot('03-diagnostic');
+      // Undo the typing ("20" and "ghost" are one or two undo steps, by their timing).
+      for (let i = 0; i < 3 && (await textOf()) !== fixture; i++) await page.locator('#btn-undo').click();
+      assert.equal(await textOf(), fixture);
+      await waitModel();
+      assert.equal(await page.locator('.diagnostics .diag.error').count(), 0);
+    });
+
+    await t.test('the preview streams frames and shows the outcome', async () => {
+      await page.locator('button', { hasText: 'Run preview' }).click();
+      await page.waitForFunction(() => Number(document.querySelector('.frames-count')?.textContent || 0) > 0, null, { timeout: 20000 });
+      await page.locator('.badge.outcome').waitFor({ timeout: 30000 });
+      const outcome = await page.locator('.badge.outcome').getAttribute('data-outcome');
+      assert.ok(['finished', 'aborted', 'timeout'].includes(outcome), outcome);
+      await page.waitForTimeout(600);
+      await shot('04-preview');
+      await page.locator('button', { hasText: 'Edit view' }).click();
+    });
+
+    await t.test('save writes the file on disk', async () => {
+      await page.locator('.graph .node[data-step="2"]').click();
+      await page.locator('.field .player[data-role="shooter"]').focus();
+      await page.keyboard.press('ArrowUp');
+      await page.waitForFunction(() => { const s = window.setplayEditor.store.getState(); return s.text !== s.file.savedText; });
+      await page.keyboard.press('Control+s');
+      await page.waitForFunction(() => document.querySelector('#file-state').textContent === 'saved', null, { timeout: 10000 });
+      const onDisk = readFileSync(file, 'utf8');
+      assert.equal(onDisk, await textOf());
+      assert.notEqual(onDisk, fixture);
+    });
+
+    await t.test('a stale save is reported as a conflict and loses nothing', async () => {
+      // An unsaved change in the page, and a change on disk behind its back.
+      await page.locator('.field .player[data-role="shooter"]').focus();
+      await page.keyboard.press('ArrowUp');
+      await page.waitForFunction(() => { const s = window.setplayEditor.store.getState(); return s.text !== s.file.savedText; });
+      const mine = await textOf();
+      const theirs = fixture.replace('simpleCorner', 'otherCorner');
+      writeFileSync(file, theirs);
+      await page.locator('#btn-save').click();
+      await page.locator('#conflict').waitFor({ state: 'visible', timeout: 10000 });
+      assert.equal(readFileSync(file, 'utf8'), theirs, 'the disk version is untouched');
+      assert.equal(await textOf(), mine, 'my text is kept');
+      await shot('05-conflict');
+      await page.locator('#conflict button', { hasText: 'Overwrite' }).click();
+      await page.waitForFunction(() => document.querySelector('#file-state').textContent === 'saved', null, { timeout: 10000 });
+      assert.equal(readFileSync(file, 'utf8'), mine);
+    });
+
+    await t.test('an unmodified open file reloads when it changes on disk', async () => {
+      const changed = fixture.replace(':waitTime 15', ':waitTime 16');
+      writeFileSync(file, changed);
+      await page.waitForFunction((c) => window.setplayEditor.store.getState().text === c, changed, { timeout: 5000 });
+    });
+
+    await t.test('the help overlay lists the shortcuts', async () => {
+      await page.locator('body').click({ position: { x: 5, y: 890 } });
+      await page.keyboard.press('?');
+      await page.locator('.help-dialog').waitFor({ state: 'visible' });
+      assert.ok(await page.locator('.help-dialog kbd', { hasText: 'Ctrl+Z' }).count() >= 1);
+      await shot('06-help');
+      await page.keyboard.press('Escape');
+    });
+
+    assert.deepEqual(errors, [], 'no uncaught page errors');
+  } finally {
+    await browser.close();
+    await server.stop();
+    rmSync(library, { recursive: true, force: true });
+  }
+});

@@ -1,0 +1,39 @@
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { TraceBuffer } from '../../src/trace.js';
+
+function sample() {
+  const t = new TraceBuffer();
+  t.add('header', { type: 'header', roles: [['cornerP', 10], ['receiver', 7]] });
+  for (let c = 0; c < 5; c++) {
+    t.add('frame', { type: 'frame', cycle: c, ball: { x: c, y: 0 }, players: [{ team: 'our', number: 10, x: 52, y: 34 }, { team: 'opp', number: 1, pos: [50, 0] }], conditions: { 'canPassPl cornerP receiver': c >= 2 } });
+  }
+  t.add('event', { type: 'event', cycle: 2, what: 'step', step: 1 });
+  t.add('event', { type: 'event', cycle: 3, what: 'message', message: '0 1' });
+  t.add('summary', { type: 'summary', outcome: 'finished', messages: ['S0 10 7', '0 1'] });
+  return t;
+}
+
+test('frames read both position shapes and name our roles', () => {
+  const f = sample().frameView(1);
+  assert.deepEqual(f.ball, { x: 1, y: 0 });
+  assert.deepEqual(f.players.map((p) => [p.team, p.role ?? null, p.x, p.y]), [['our', 'cornerP', 52, 34], ['opp', null, 50, 0]]);
+});
+
+test('events: next event, active step, messages', () => {
+  const t = sample();
+  assert.equal(t.nextEventIndex(0), 2);
+  assert.equal(t.nextEventIndex(2), 3);
+  assert.equal(t.nextEventIndex(4), null);
+  assert.equal(t.activeStep(1), null);
+  assert.equal(t.activeStep(3), 1);
+  assert.deepEqual(t.messages(4).map((m) => m.text), ['0 1']);
+});
+
+test('condition truth over time and JSONL export', () => {
+  const t = sample();
+  assert.deepEqual(t.conditionSeries().get('canPassPl cornerP receiver'), [false, false, true, true, true]);
+  const lines = t.toJSONL().trim().split('\n');
+  assert.equal(lines.length, 9);
+  assert.equal(JSON.parse(lines[8]).outcome, 'finished');
+});
