@@ -221,6 +221,7 @@ class Builder {
 
   Document document() {
     Document doc;
+    doc.setplays.reserve(count_elements(0));
     bool in_junk = false;
     while (tok().kind != TokenKind::end) {
       if (tok().kind == TokenKind::open && head_is("setplay")) {
@@ -380,11 +381,14 @@ class Builder {
   // on_field(id, key_index) reads the value. With `recover`, a bad field is reported and
   // skipped and the loop goes on; otherwise the first error propagates.
   template <std::size_t N, class OnField>
-  std::uint32_t fields(const Fields<N>& specs, std::string_view construct, bool recover,
+  std::uint32_t fields(const Fields<N>& specs, std::uint32_t open_index, bool recover,
                        OnField&& on_field, std::uint32_t allowed = kAllFields,
                        const char* unknown_code = "E112") {
     std::uint32_t seen = 0;
-    std::string after = construct_text(construct);
+    std::string_view after;  // what the last field was; empty: right after the head
+    const auto after_text = [&] {
+      return after.empty() ? construct_of(open_index) : std::string(after);
+    };
     bool in_junk = false;
     for (;;) {
       const Token& t = tok();
@@ -406,14 +410,14 @@ class Builder {
           if (spec == nullptr) {
             fail(unknown_code,
                  quoted(text_of(t).substr(0, key.size() + 1)) + " is not a field of " +
-                     std::string(construct) + "; expected " +
+                     construct_of(open_index) + "; expected " +
                      expected_fields(specs, allowed, seen, true),
                  token_span(key_index));
           }
           if (seen & bit(spec->id)) {
             report(Severity::error, "E113",
                    quoted(text_of(t).substr(0, key.size() + 1)) + " is given twice in " +
-                       std::string(construct),
+                       construct_of(open_index),
                    token_span(key_index), "the second one is used");
           }
           seen |= bit(spec->id);
@@ -428,11 +432,11 @@ class Builder {
         continue;
       }
       if (!recover) {
-        fail_expected("E110", expected_fields(specs, allowed, seen, true) + " after " + after);
+        fail_expected("E110", expected_fields(specs, allowed, seen, true) + " after " + after_text());
       }
       if (!in_junk) {
         report(Severity::error, "E110",
-               "expected " + expected_fields(specs, allowed, seen, true) + " after " + after +
+               "expected " + expected_fields(specs, allowed, seen, true) + " after " + after_text() +
                    ", found " + describe(pos_),
                token_span(pos_));
       }
@@ -440,12 +444,14 @@ class Builder {
       skip_form();
     }
   }
-  static std::string construct_text(std::string_view construct) { return std::string(construct); }
+  // "`(head`" of the form opened at open_index, for messages.
+  std::string construct_of(std::uint32_t open_index) const {
+    return quoted("(" + std::string(text_of(open_index + 1)));
+  }
 
-  void require(bool present, std::string_view construct, std::string_view what,
-               std::uint32_t open_index) {
+  void require(bool present, std::uint32_t open_index, std::string_view what) {
     if (!present)
-      fail("E128", std::string(construct) + " needs " + std::string(what), form_span(open_index));
+      fail("E128", construct_of(open_index) + " needs " + std::string(what), form_span(open_index));
   }
 
   // ------------------------------------------------------------------ atoms
@@ -514,11 +520,22 @@ class Builder {
   }
 
   // (list E ...) or a single E. Returns whether the list form was written.
-  template <class OnElement>
-  bool list_or_one(OnElement&& element) {
+  // How many elements (tokens or whole forms) follow `from` up to the `)` of their form.
+  std::size_t count_elements(std::uint32_t from) const {
+    std::size_t count = 0;
+    for (std::uint32_t i = from; toks_[i].kind != TokenKind::close && toks_[i].kind != TokenKind::end;
+         ++count)
+      i = toks_[i].kind == TokenKind::open ? toks_[i].match + 1 : i + 1;
+    return count;
+  }
+
+  // Sizing a list once spares the model builder most of its reallocations.
+  template <class T, class OnElement>
+  bool list_or_one(std::vector<T>& out, OnElement&& element) {
     if (head_is("list")) {
       const std::uint32_t open_index = open_form();
       ++pos_;
+      out.reserve(out.size() + count_elements(pos_));
       while (tok().kind != TokenKind::close) {
         if (tok().kind == TokenKind::end) fail_expected("E110", "`)`");
         element();
@@ -542,10 +559,10 @@ class Builder {
     if (head_is("playerRole")) {
       const std::uint32_t open_index = open_form();
       ++pos_;
-      const std::uint32_t seen = fields(kPlayerFields, "`(playerRole`", false,
+      const std::uint32_t seen = fields(kPlayerFields, open_index, false,
           [&](std::uint8_t, std::uint32_t) { ref.role = name("a role name"); },
           bit(pl_role));
-      require(seen & bit(pl_role), "`(playerRole`", "`:roleName`", open_index);
+      require(seen & bit(pl_role), open_index, "`:roleName`");
       ref.span = form_span(open_index);
       close_form(open_index, "the role");
       return ref;
@@ -553,7 +570,7 @@ class Builder {
     if (head_is("player")) {
       const std::uint32_t open_index = open_form();
       ++pos_;
-      const std::uint32_t seen = fields(kPlayerFields, "`(player`", false,
+      const std::uint32_t seen = fields(kPlayerFields, open_index, false,
           [&](std::uint8_t id, std::uint32_t) {
             if (id == pl_number) {
               ref.number = unsigned_integer("a player number");
@@ -565,8 +582,8 @@ class Builder {
             }
           },
           bit(pl_team) | bit(pl_number));
-      require(seen & bit(pl_team), "`(player`", "`:team`", open_index);
-      require(seen & bit(pl_number), "`(player`", "`:number`", open_index);
+      require(seen & bit(pl_team), open_index, "`:team`");
+      require(seen & bit(pl_number), open_index, "`:number`");
       ref.span = form_span(open_index);
       close_form(open_index, "the player number");
       return ref;
@@ -576,7 +593,7 @@ class Builder {
 
   std::vector<PlayerRef> players() {
     std::vector<PlayerRef> out;
-    list_or_one([&] { out.push_back(player()); });
+    list_or_one(out, [&] { out.push_back(player()); });
     return out;
   }
 
@@ -612,7 +629,7 @@ class Builder {
       } else {
         PointXY xy;
         PointOfPlayer of;
-        const std::uint32_t seen = fields(kPointFields, "`(pt`", false,
+        const std::uint32_t seen = fields(kPointFields, open_index, false,
             [&](std::uint8_t id, std::uint32_t) {
               if (id == pt_x) xy.x = number("`:x`");
               else if (id == pt_y) xy.y = number("`:y`");
@@ -624,8 +641,8 @@ class Builder {
             fail("E128", "`(pt` takes `:player` or `:x` and `:y`, not both", form_span(open_index));
           p.value = std::move(of);
         } else {
-          require(seen & bit(pt_x), "`(pt`", "`:x` and `:y` (or `ball`, or `:player P`)", open_index);
-          require(seen & bit(pt_y), "`(pt`", "`:y`", open_index);
+          require(seen & bit(pt_x), open_index, "`:x` and `:y` (or `ball`, or `:player P`)");
+          require(seen & bit(pt_y), open_index, "`:y`");
           p.value = std::move(xy);
         }
       }
@@ -635,26 +652,26 @@ class Builder {
     }
     if (h == "ptRel") {
       PointRelative rel;
-      const std::uint32_t seen = fields(kPointFields, "`(ptRel`", false,
+      const std::uint32_t seen = fields(kPointFields, open_index, false,
           [&](std::uint8_t id, std::uint32_t) {
             if (id == pt_x) rel.x = number("`:x`");
             else if (id == pt_y) rel.y = number("`:y`");
             else *rel.origin = point();
           },
           bit(pt_x) | bit(pt_y) | bit(pt_pt));
-      require(seen & bit(pt_x), "`(ptRel`", "`:x`", open_index);
-      require(seen & bit(pt_y), "`(ptRel`", "`:y`", open_index);
-      require(seen & bit(pt_pt), "`(ptRel`", "`:pt`", open_index);
+      require(seen & bit(pt_x), open_index, "`:x`");
+      require(seen & bit(pt_y), open_index, "`:y`");
+      require(seen & bit(pt_pt), open_index, "`:pt`");
       p.value = std::move(rel);
     } else if (h == "ptVar") {
       PointVariable var;
-      const std::uint32_t seen = fields(kPointFields, "`(ptVar`", false,
+      const std::uint32_t seen = fields(kPointFields, open_index, false,
           [&](std::uint8_t id, std::uint32_t) {
             if (id == pt_name) var.name = name("a point variable name");
             else var.value = Box<Point>(point());
           },
           bit(pt_name) | bit(pt_value));
-      require(seen & bit(pt_name), "`(ptVar`", "`:name`", open_index);
+      require(seen & bit(pt_name), open_index, "`:name`");
       p.value = std::move(var);
     } else {
       PointArithmetic arithmetic;
@@ -690,23 +707,23 @@ class Builder {
     }
     if (h == "regNamed") {
       RegionNamed named;
-      const std::uint32_t seen = fields(kRegionFields, "`(regNamed`", false,
+      const std::uint32_t seen = fields(kRegionFields, open_index, false,
           [&](std::uint8_t, std::uint32_t) { named.name = name("a region name"); }, bit(rg_name));
-      require(seen & bit(rg_name), "`(regNamed`", "`:name`", open_index);
+      require(seen & bit(rg_name), open_index, "`:name`");
       r.value = std::move(named);
     } else if (h == "regVar") {
       RegionVariable var;
-      const std::uint32_t seen = fields(kRegionFields, "`(regVar`", false,
+      const std::uint32_t seen = fields(kRegionFields, open_index, false,
           [&](std::uint8_t id, std::uint32_t) {
             if (id == rg_name) var.name = name("a region variable name");
             else var.value = Box<Region>(region());
           },
           bit(rg_name) | bit(rg_value));
-      require(seen & bit(rg_name), "`(regVar`", "`:name`", open_index);
+      require(seen & bit(rg_name), open_index, "`:name`");
       r.value = std::move(var);
     } else if (h == "arc") {
       Arc arc;
-      const std::uint32_t seen = fields(kRegionFields, "`(arc`", false,
+      const std::uint32_t seen = fields(kRegionFields, open_index, false,
           [&](std::uint8_t id, std::uint32_t) {
             switch (id) {
               case rg_center: arc.center = point(); break;
@@ -729,10 +746,10 @@ class Builder {
       r.value = std::move(arc);
     } else if (h == "triang" || h == "rec") {
       std::vector<Point> points;
-      const std::uint32_t seen = fields(kRegionFields, h == "rec" ? "`(rec`" : "`(triang`", false,
-          [&](std::uint8_t, std::uint32_t) { list_or_one([&] { points.push_back(point()); }); },
+      const std::uint32_t seen = fields(kRegionFields, open_index, false,
+          [&](std::uint8_t, std::uint32_t) { list_or_one(points, [&] { points.push_back(point()); }); },
           bit(rg_points));
-      require(seen & bit(rg_points), h == "rec" ? "`(rec`" : "`(triang`", "`:points`", open_index);
+      require(seen & bit(rg_points), open_index, "`:points`");
       if (h == "rec") r.value = Rectangle{std::move(points)};
       else r.value = Triangle{std::move(points)};
     } else {
@@ -761,15 +778,15 @@ class Builder {
     }
     a.kind = shape->kind;
     a.name = std::string(shape->name);
-    const std::string construct = quoted("(" + std::string(h));
     switch (shape->shape) {
       case ArgumentShape::integer_value:
         a.value = number("the value");
         break;
       case ArgumentShape::actions:
+        a.actions.reserve(count_elements(pos_));
         while (tok().kind != TokenKind::close) {
           if (tok().kind == TokenKind::end) fail_expected("E110", "`)`");
-          list_or_one([&] { a.actions.push_back(action()); });
+          list_or_one(a.actions, [&] { a.actions.push_back(action()); });
         }
         break;
       default: {
@@ -782,19 +799,19 @@ class Builder {
           case ArgumentShape::y_value: allowed |= bit(ac_y); break;
           default: break;
         }
-        const std::uint32_t seen = fields(kActionFields, construct, false,
+        const std::uint32_t seen = fields(kActionFields, open_index, false,
             [&](std::uint8_t id, std::uint32_t) { action_field(id, a); }, allowed);
         const std::uint32_t choice = bit(ac_region) | bit(ac_players) | bit(ac_object);
         const std::uint32_t given = seen & choice;
         const std::uint32_t needed = allowed & (choice | bit(ac_y));
         if ((given & (given - 1)) != 0) {
           fail("E128",
-               construct + " takes " + expected_fields(kActionFields, needed, 0, false) +
+               construct_of(open_index) + " takes " + expected_fields(kActionFields, needed, 0, false) +
                    ", not several",
                a.span);
         }
         if (needed != 0 && (seen & needed) == 0) {
-          fail("E128", construct + " needs " + expected_fields(kActionFields, needed, 0, false),
+          fail("E128", construct_of(open_index) + " needs " + expected_fields(kActionFields, needed, 0, false),
                a.span);
         }
       }
@@ -810,7 +827,7 @@ class Builder {
       case ac_type: a.type = name("a type such as `normal`, `fast` or `slow`"); break;
       case ac_y: a.value = number("`:y`"); break;
       default:
-        list_or_one([&] { a.objects.push_back(attention_object()); });
+        list_or_one(a.objects, [&] { a.objects.push_back(attention_object()); });
         break;
     }
   }
@@ -828,7 +845,7 @@ class Builder {
         ++pos_;
         object.kind = kind;
         object.span = form_span(open_index);
-        close_form(open_index, quoted("(" + std::string(word)));
+        close_form(open_index, "the object");
         return object;
       }
     }
@@ -851,7 +868,7 @@ class Builder {
         "`(name :players L [:type T])`";
     if (tok().kind != TokenKind::close && tok().kind != TokenKind::keyword)
       fail("E117", unknown + " with " + describe(pos_), token_span(head_index), shape_hint);
-    const std::uint32_t seen = fields(kActionFields, "unknown action " + quoted(h), false,
+    const std::uint32_t seen = fields(kActionFields, open_index, false,
         [&](std::uint8_t id, std::uint32_t) { action_field(id, a); },
         bit(ac_region) | bit(ac_players) | bit(ac_type), "E117");
     if ((seen & bit(ac_region)) && (seen & bit(ac_players)))
@@ -885,7 +902,6 @@ class Builder {
     }
     c.kind = shape->kind;
     c.name = std::string(shape->name);
-    const std::string construct = quoted("(" + std::string(h));
     switch (c.kind) {
       case ConditionKind::true_:
       case ConditionKind::false_:
@@ -895,9 +911,10 @@ class Builder {
         break;
       case ConditionKind::and_:
       case ConditionKind::or_:
+        c.operands.reserve(count_elements(pos_));
         while (tok().kind != TokenKind::close) {
           if (tok().kind == TokenKind::end) fail_expected("E110", "`)`");
-          list_or_one([&] { c.operands.push_back(condition()); });
+          list_or_one(c.operands, [&] { c.operands.push_back(condition()); });
         }
         break;
       case ConditionKind::not_:
@@ -915,11 +932,11 @@ class Builder {
           case ConditionKind::canPassReg: allowed = needed = bit(co_from) | bit(co_to); break;
           default: allowed = needed = bit(co_players); break;  // bowner canShoot nearOffsideLine
         }
-        const std::uint32_t seen = fields(kConditionFields, construct, false,
+        const std::uint32_t seen = fields(kConditionFields, open_index, false,
             [&](std::uint8_t id, std::uint32_t) { condition_field(id, c); }, allowed);
         if ((seen & needed) != needed) {
           fail("E128",
-               construct + " needs " + expected_fields(kConditionFields, needed & ~seen, 0, false),
+               construct_of(open_index) + " needs " + expected_fields(kConditionFields, needed & ~seen, 0, false),
                c.span);
         }
       }
@@ -986,7 +1003,7 @@ class Builder {
         "or `(name :players L [:type T])`";
     if (tok().kind != TokenKind::close && tok().kind != TokenKind::keyword)
       fail("E118", unknown + " with " + describe(pos_), token_span(head_index), shape_hint);
-    const std::uint32_t seen = fields(kConditionFields, "unknown condition " + quoted(h), false,
+    const std::uint32_t seen = fields(kConditionFields, open_index, false,
         [&](std::uint8_t id, std::uint32_t) { condition_field(id, c); },
         bit(co_region) | bit(co_players) | bit(co_type), "E118");
     if ((seen & bit(co_region)) && (seen & bit(co_players)))
@@ -1004,14 +1021,13 @@ class Builder {
       const std::uint32_t open_index = open_form();
       d.forbid = text_of(toks_[pos_++]) == "dont";
       d.span = form_span(open_index);
-      const std::string construct = d.forbid ? "`(dont`" : "`(do`";
-      const std::uint32_t seen = fields(kDirectiveFields, construct, false,
+      const std::uint32_t seen = fields(kDirectiveFields, open_index, false,
           [&](std::uint8_t id, std::uint32_t) {
             if (id == di_players) d.players = players();
-            else list_or_one([&] { d.actions.push_back(action()); });
+            else list_or_one(d.actions, [&] { d.actions.push_back(action()); });
           });
-      require(seen & bit(di_players), construct, "`:players`", open_index);
-      require(seen & bit(di_actions), construct, "`:actions`", open_index);
+      require(seen & bit(di_players), open_index, "`:players`");
+      require(seen & bit(di_actions), open_index, "`:actions`");
       close_form(open_index, "the directive");
       return d;
     }
@@ -1026,19 +1042,19 @@ class Builder {
     else if (head_is("abort")) t.kind = TransitionKind::abort;
     else fail_expected("E122", "a transition: " + one_of({"(nextStep", "(finish", "(abort"}));
     const std::uint32_t open_index = open_form();
-    const std::string construct = quoted("(" + std::string(text_of(toks_[pos_++])));
+    ++pos_;
     t.span = form_span(open_index);
     const std::uint32_t allowed = t.kind == TransitionKind::next_step
                                       ? kAllFields
                                       : bit(tr_condition) | bit(tr_directives);
-    const std::uint32_t seen = fields(kTransitionFields, construct, false,
+    const std::uint32_t seen = fields(kTransitionFields, open_index, false,
         [&](std::uint8_t id, std::uint32_t key_index) {
           if (id == tr_id) {
             t.next_step = unsigned_integer("the next step id");
           } else if (id == tr_condition) {
             t.condition = condition();
           } else {
-            const bool listed = list_or_one([&] { t.directives.push_back(directive()); });
+            const bool listed = list_or_one(t.directives, [&] { t.directives.push_back(directive()); });
             if (!listed) {
               warn("W105", "`:directives` without `(list ...)`", token_span(key_index),
                    "the FC Portugal library then drops the whole setplay; `setplay fmt` writes "
@@ -1048,7 +1064,7 @@ class Builder {
         },
         allowed);
     if (t.kind == TransitionKind::next_step)
-      require(seen & bit(tr_id), construct, "`:id` (the next step)", open_index);
+      require(seen & bit(tr_id), open_index, "`:id` (the next step)");
     close_form(open_index, "the transition");
     return t;
   }
@@ -1079,7 +1095,7 @@ class Builder {
     const std::uint32_t open_index = open_form();
     ++pos_;
     s.span = form_span(open_index);
-    fields(kStepFields, "`(step`", true, [&](std::uint8_t id, std::uint32_t key_index) {
+    fields(kStepFields, open_index, true, [&](std::uint8_t id, std::uint32_t key_index) {
       switch (id) {
         case st_id:
           s.id = unsigned_integer("the step id");
@@ -1092,13 +1108,13 @@ class Builder {
         case st_abort: s.abort_time = unsigned_integer("the abort time"); break;
         case st_participants:
           s.participants.clear();
-          list_or_one([&] { s.participants.push_back(participant()); });
+          list_or_one(s.participants, [&] { s.participants.push_back(participant()); });
           break;
         case st_condition: s.condition = condition(); break;
         case st_lead: s.lead_player = player(); break;
         default:
           s.transitions.clear();
-          list_or_one([&] { s.transitions.push_back(transition()); });
+          list_or_one(s.transitions, [&] { s.transitions.push_back(transition()); });
           break;
       }
     });
@@ -1109,6 +1125,7 @@ class Builder {
     if (head_is("seq") || head_is("list")) {
       const std::uint32_t open_index = open_form();
       ++pos_;
+      setplay.steps.reserve(count_elements(pos_));
       bool in_junk = false;
       while (tok().kind != TokenKind::close && tok().kind != TokenKind::end) {
         if (tok().kind != TokenKind::open || !head_is("step")) {
@@ -1157,8 +1174,7 @@ class Builder {
       param.type = type;
       param.span = form_span(open_index);
       const bool generic = word == "parameter";
-      const std::string construct = quoted("(" + std::string(word));
-      const std::uint32_t seen = fields(kParameterFields, construct, false,
+      const std::uint32_t seen = fields(kParameterFields, open_index, false,
           [&](std::uint8_t id, std::uint32_t) {
             if (id == pa_name) {
               param.name = name("a parameter name");
@@ -1178,8 +1194,8 @@ class Builder {
                                       one_of({"integer", "decimal", "region", "point"}));
           },
           generic ? bit(pa_name) | bit(pa_type) : bit(pa_name));
-      require(seen & bit(pa_name), construct, "`:name`", open_index);
-      if (generic) require(seen & bit(pa_type), construct, "`:type`", open_index);
+      require(seen & bit(pa_name), open_index, "`:name`");
+      if (generic) require(seen & bit(pa_type), open_index, "`:type`");
       close_form(open_index, "the parameter");
       return param;
     }
@@ -1191,7 +1207,7 @@ class Builder {
     const std::uint32_t open_index = open_form();
     ++pos_;
     sp.span = form_span(open_index);
-    fields(kSetplayFields, "`(setplay`", true, [&](std::uint8_t id, std::uint32_t key_index) {
+    fields(kSetplayFields, open_index, true, [&](std::uint8_t id, std::uint32_t key_index) {
       switch (id) {
         case sp_name: sp.name = name("the setplay name"); break;
         case sp_id: sp.id = unsigned_integer("the setplay id"); break;
@@ -1220,11 +1236,11 @@ class Builder {
         }
         case sp_parameters:
           sp.parameters.clear();
-          list_or_one([&] { sp.parameters.push_back(parameter()); });
+          list_or_one(sp.parameters, [&] { sp.parameters.push_back(parameter()); });
           break;
         case sp_players:
           sp.players.clear();
-          list_or_one([&] { sp.players.push_back(player()); });
+          list_or_one(sp.players, [&] { sp.players.push_back(player()); });
           break;
         case sp_abort: sp.abort_condition = condition(); break;
         default: steps(sp); break;
