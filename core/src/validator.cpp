@@ -158,6 +158,11 @@ class SetplayChecker {
     const auto found = parameters_.find(name);
     if (found == parameters_.end()) {
       std::string hint = did_you_mean(name, parameter_names_);
+      // A bare name that means something else is the likelier mistake.
+      if (use != Use::number && roles_.count(name) != 0)
+        hint = quoted(name) + " is a role; its position is (pt :player " + name + ")";
+      else if (use == Use::region && find_named_region(profile_, name) != nullptr)
+        hint = "a named region is written (regNamed :name " + name + ")";
       if (hint.empty()) hint = "declare it in the setplay's :parameters list";
       error("E220", here, "parameter " + quoted(name) + " is not declared", std::move(hint));
       return;

@@ -290,6 +290,12 @@ const Row kRows[] = {
        step(d, 0).participants[0].at = region_of(Point{PointXY{num_param("Dept"), num(3)}, {802, 803}});
      },
      "did you mean `Depth`?"},
+    {"role written where a region is expected", "E220", E, 845,
+     [](Document& d) { step(d, 0).participants[0].at = Region{RegionParam{"shooter"}, {845, 846}}; },
+     "(pt :player shooter)"},
+    {"bare region name", "E220", E, 846,
+     [](Document& d) { step(d, 0).participants[0].at = Region{RegionParam{"far_left"}, {846, 847}}; },
+     "(regNamed :name far_left)"},
     {"duplicate parameter", "E221", E, 806,
      [](Document& d) {
        only(d).parameters.push_back({"Target", ParamType::region, {805, 806}});
