@@ -137,6 +137,14 @@ class SetplayChecker {
     error("E201", here, "role " + quoted(player.role) + " is not declared", std::move(hint));
   }
 
+  // Only our own players can be told what to do.
+  void check_our_player(const PlayerRef& player, Span outer, std::string_view what) {
+    if (player.is_role() || player.team == Team::our) return;
+    error("E206", most_specific(player.span, outer),
+          "opponent " + player_text(player) + " cannot " + std::string(what),
+          "opponents appear only in conditions and in actions such as mark or tackle");
+  }
+
   void check_players(const std::vector<PlayerRef>& players, Span outer) {
     for (const PlayerRef& player : players) check_player(player, outer);
   }
@@ -507,6 +515,7 @@ class SetplayChecker {
       const Participant& participant = step.participants[i];
       const Span at = most_specific(participant.span, here);
       check_player(participant.player, at);
+      check_our_player(participant.player, at, "take part in a step");
       if (participant.at) check_region(*participant.at, at);
       const bool repeated = std::any_of(
           step.participants.begin(), step.participants.begin() + static_cast<std::ptrdiff_t>(i),
@@ -523,6 +532,7 @@ class SetplayChecker {
       const PlayerRef& lead = *step.lead_player;
       const Span lead_span = most_specific(lead.span, here);
       check_player(lead, here);
+      check_our_player(lead, here, "lead a step");
       const bool participates =
           std::any_of(step.participants.begin(), step.participants.end(),
                       [&](const Participant& p) { return same_player(p.player, lead); });
@@ -554,6 +564,7 @@ class SetplayChecker {
       for (const Directive& directive : transition.directives) {
         const Span d = most_specific(directive.span, t);
         check_players(directive.players, d);
+        for (const PlayerRef& p : directive.players) check_our_player(p, d, "be given directives");
         for (const Action& action : directive.actions) check_action(action, d);
       }
     }

@@ -251,6 +251,9 @@ const Row kRows[] = {
        first_transition(d, 0).directives[0].players.push_back(player(Team::our, 7, 794));
      },
      "5 players", "msl"},
+    {"opponent given a directive", "E206", E, 847,
+     [](Document& d) { first_transition(d, 0).directives[1].players = {player(Team::opp, 4, 847)}; },
+     "opponents appear only"},
     {"lead player not a participant", "E210", E, 795,
      [](Document& d) { step(d, 1).lead_player = role("shooter", 795); step(d, 1).participants.pop_back(); },
      "participants"},
