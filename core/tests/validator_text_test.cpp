@@ -197,6 +197,31 @@ const TextRow kTextRows[] = {
      "E250", 8, 15},
     {"pass type", "(bto :players receiver)", "(bto :players receiver :type fastt)", "W254", 11, 53,
      "did you mean `fast`?"},
+    {"opponent in a directive", "(do :players cornerP", "(do :players (player :team opp :number 4)",
+     "E206", 11, 36, "opponents"},
+    {"participant twice", "(at shooter (pt :x 36 :y 2)))",
+     "(at shooter (pt :x 36 :y 2)) (at receiver (pt :x 30 :y 20)))", "E219", 7, 69},
+    {"variable without parameter", "(at cornerP (pt :x 52 :y 34))",
+     "(at cornerP (regVar :name Somewhere))", "W224", 6, 36},
+    {"triang with two points", "(at cornerP (pt :x 52 :y 34))",
+     "(at cornerP (triang :points (list (pt :x 0 :y 0) (pt :x 1 :y 1) )))", "E241", 6, 36},
+    {"arc negative radius", "(at cornerP (pt :x 52 :y 34))",
+     "(at cornerP (arc :center (pt :x 40 :y 0) :radius_small -1 :radius_large 2 :angle_begin 0 "
+     ":angle_span 90))",
+     "E243", 6, 36},
+    {"arc span beyond a turn", "(at cornerP (pt :x 52 :y 34))",
+     "(at cornerP (arc :center (pt :x 40 :y 0) :radius_small 1 :radius_large 2 :angle_begin 0 "
+     ":angle_span 720))",
+     "E244", 6, 36},
+    {"empty and", "(playm ck_our)", "(and)", "E252", 8, 15},
+    {"ppos min above the list", "(playm ck_our)",
+     "(ppos :players (list receiver shooter) :min 3 :region (regNamed :name field))", "W256", 8, 15},
+    {"step without transitions",
+     ":transitions (list (finish\n    :condition (canShoot :players shooter)\n"
+     "    :directives (list (do :players shooter :actions (shoot)))))",
+     "", "W216", 22, 3},
+    {"clear", "(bto :players receiver)", "(clear :region (regNamed :name far_left))", "W271", 11, 53},
+    {"step id wraps", "(step :id 2 ", "(step :id 65538 ", "W270", 22, 3},
     {"unknown profile", "simpleCorner", "simpleCorner", "E260", 1, 1, "did you mean `msl`?", "msll"},
 };
 
