@@ -311,10 +311,19 @@ class SetplayChecker {
         return;
       }
     }
+    // Aliases are candidates too (SPlanner users type `opp_...`), but the suggestion is
+    // always the canonical name.
     std::vector<std::string_view> names;
     for (const NamedRegionGeometry& region : profile_.named_regions) names.push_back(region.name);
-    std::string hint = did_you_mean(name, names);
-    if (hint.empty()) hint = "docs/profiles.md lists every named region";
+    for (const RegionAlias& alias : profile_.aliases) names.push_back(alias.alias);
+    std::string hint;
+    if (auto nearest = detail::nearest_name(name, names)) {
+      for (const RegionAlias& alias : profile_.aliases)
+        if (alias.alias == *nearest) nearest = std::string(alias.canonical);
+      hint = "did you mean " + quoted(*nearest) + "?";
+    } else {
+      hint = "docs/profiles.md lists every named region";
+    }
     error("E230", here, "region " + quoted(name) + " is not a named region of profile " +
                             quoted(profile_.name), std::move(hint));
   }
