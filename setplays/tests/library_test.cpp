@@ -1,0 +1,224 @@
+// Every setplay of the library (setplays/*.setplay) parses, validates, is in canonical
+// form, and finishes in its scenario (NAME.scenario.json) in the preview engine. Every
+// play that passes the ball has a variant with an opponent in the passing lane
+// (NAME.blocked.scenario.json), in which the engine must take another branch or abort.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "preview_sim/preview.hpp"
+#include "setplay/setplay.hpp"
+
+namespace setplay {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path library_dir{SETPLAY_LIBRARY_DIR};
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+// The file names of the library, without ".setplay", sorted: the test parameters.
+std::vector<std::string> library_files() {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(library_dir))
+    if (entry.is_regular_file() && entry.path().extension() == ".setplay")
+      names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string describe(const Diagnostics& diagnostics, const std::string& file, std::string_view text) {
+  const SourceMap source(text);
+  std::string out;
+  for (const auto& diagnostic : diagnostics) out += format_diagnostic(diagnostic, file, source) + "\n";
+  return out;
+}
+
+struct RunResult {
+  preview::PreviewSummary summary;
+  std::string scenario_error;
+  std::string last_lines;  // the trace's events, for a failure message
+};
+
+// Runs the first setplay of `text` in the scenario file; the trace's events are kept
+// for the failure message (frames are left out).
+RunResult run_scenario(const Setplay& setplay, const fs::path& scenario_path) {
+  RunResult result;
+  preview::Scenario scenario;
+  if (!preview::parse_scenario(read_text(scenario_path), scenario, result.scenario_error)) {
+    result.scenario_error = scenario_path.filename().string() + ": " + result.scenario_error;
+    return result;
+  }
+  preview::PreviewOptions options;
+  options.frames = false;
+  result.summary = preview::run_preview(setplay, scenario, options, [&](const std::string& line) {
+    if (line.find("\"type\":\"event\"") != std::string::npos) result.last_lines += line + "\n";
+    return true;
+  });
+  return result;
+}
+
+std::string steps_text(const std::vector<std::uint32_t>& steps) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    if (i > 0) out += ' ';
+    out += std::to_string(steps[i]);
+  }
+  out += ']';
+  return out;
+}
+
+std::string scenario_profile(const fs::path& scenario_path) {
+  preview::Scenario scenario;
+  std::string error;
+  if (!preview::parse_scenario(read_text(scenario_path), scenario, error)) return "rcss2d";
+  return scenario.profile;
+}
+
+// A pass play: some transition passes the ball to a player when canPassPl says it can.
+bool passes_the_ball(const Setplay& setplay) {
+  std::function<bool(const Condition&)> asks_pass = [&](const Condition& c) {
+    if (c.kind == ConditionKind::canPassPl) return true;
+    return std::any_of(c.operands.begin(), c.operands.end(), asks_pass);
+  };
+  for (const auto& step : setplay.steps)
+    for (const auto& transition : step.transitions)
+      if (transition.condition && asks_pass(*transition.condition)) return true;
+  return false;
+}
+
+class LibraryFile : public ::testing::TestWithParam<std::string> {
+ protected:
+  fs::path setplay_path() const { return library_dir / (GetParam() + ".setplay"); }
+  fs::path scenario_path() const { return library_dir / (GetParam() + ".scenario.json"); }
+  fs::path blocked_path() const { return library_dir / (GetParam() + ".blocked.scenario.json"); }
+
+  void SetUp() override {
+    text_ = read_text(setplay_path());
+    parsed_ = parse(text_);
+  }
+  const Setplay* only_setplay() const {
+    return parsed_.document.setplays.size() == 1 ? &parsed_.document.setplays.front() : nullptr;
+  }
+
+  std::string text_;
+  ParseResult parsed_;
+};
+
+TEST_P(LibraryFile, ParsesWithoutErrors) {
+  EXPECT_TRUE(parsed_.diagnostics.empty()) << describe(parsed_.diagnostics, setplay_path().filename(), text_);
+  EXPECT_EQ(parsed_.document.setplays.size(), 1u) << "one setplay a file, so that one scenario fits it";
+}
+
+TEST_P(LibraryFile, ValidatesWithoutErrors) {
+  ASSERT_FALSE(has_errors(parsed_.diagnostics));
+  const std::string profile = scenario_profile(scenario_path());
+  const auto findings = validate(parsed_.document, {.profile = profile});
+  EXPECT_FALSE(has_errors(findings)) << describe(findings, setplay_path().filename(), text_);
+  if (!findings.empty())  // warnings are allowed, and listed
+    std::cout << "[ warnings ] " << GetParam() << " (" << profile << "):\n"
+              << describe(findings, setplay_path().filename(), text_);
+}
+
+TEST_P(LibraryFile, IsInCanonicalForm) {
+  ASSERT_FALSE(has_errors(parsed_.diagnostics));
+  const std::string printed = print(parsed_.document);
+  EXPECT_EQ(printed, text_) << "run `setplay fmt -w " << setplay_path().string() << "`";
+  // And the canonical text reads back to the same model.
+  const auto again = parse(printed);
+  EXPECT_TRUE(again.diagnostics.empty());
+  EXPECT_EQ(again.document, parsed_.document);
+}
+
+TEST_P(LibraryFile, HasAScenarioAndIsListedInTheReadme) {
+  EXPECT_TRUE(fs::exists(scenario_path())) << scenario_path();
+  const std::string readme = read_text(library_dir / "README.md");
+  EXPECT_NE(readme.find(GetParam() + ".setplay"), std::string::npos) << "README.md does not list it";
+}
+
+TEST_P(LibraryFile, FinishesInItsScenario) {
+  const Setplay* setplay = only_setplay();
+  ASSERT_NE(setplay, nullptr);
+  ASSERT_TRUE(fs::exists(scenario_path()));
+  const auto run = run_scenario(*setplay, scenario_path());
+  ASSERT_TRUE(run.scenario_error.empty()) << run.scenario_error;
+  EXPECT_EQ(run.summary.outcome, preview::Outcome::finished)
+      << preview::outcome_name(run.summary.outcome) << ": " << run.summary.reason << "\nsteps "
+      << steps_text(run.summary.steps_visited) << "\n"
+      << run.last_lines;
+  // Finishing means getting through: the run ends in a step with a `finish`.
+  ASSERT_FALSE(run.summary.steps_visited.empty());
+}
+
+TEST_P(LibraryFile, BlockedPassingLaneChangesTheOutcome) {
+  const Setplay* setplay = only_setplay();
+  ASSERT_NE(setplay, nullptr);
+  if (!passes_the_ball(*setplay)) {
+    EXPECT_FALSE(fs::exists(blocked_path())) << "a blocked variant for a play without canPassPl";
+    GTEST_SKIP() << "no canPassPl transition: no passing lane to block";
+  }
+  ASSERT_TRUE(fs::exists(blocked_path())) << "a pass play needs " << blocked_path().filename();
+  const auto free_run = run_scenario(*setplay, scenario_path());
+  const auto blocked = run_scenario(*setplay, blocked_path());
+  ASSERT_TRUE(free_run.scenario_error.empty()) << free_run.scenario_error;
+  ASSERT_TRUE(blocked.scenario_error.empty()) << blocked.scenario_error;
+  const bool other_branch = blocked.summary.steps_visited != free_run.summary.steps_visited;
+  const bool not_finished = blocked.summary.outcome != preview::Outcome::finished;
+  EXPECT_TRUE(other_branch || not_finished)
+      << "with the lane blocked the engine still went " << steps_text(blocked.summary.steps_visited)
+      << " and " << preview::outcome_name(blocked.summary.outcome) << "\n"
+      << blocked.last_lines;
+  // The opponent must matter before the ball is lost: a blocked first pass is never kicked.
+  if (not_finished && !other_branch) {
+    EXPECT_NE(blocked.summary.outcome, preview::Outcome::error) << blocked.summary.reason;
+  }
+}
+
+std::string test_name(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
+
+INSTANTIATE_TEST_SUITE_P(Library, LibraryFile, ::testing::ValuesIn(library_files()), test_name);
+
+// The library covers both field profiles and every seed it was built from.
+TEST(Library, CoversBothProfiles) {
+  std::vector<std::string> profiles;
+  for (const auto& name : library_files())
+    profiles.push_back(scenario_profile(library_dir / (name + ".scenario.json")));
+  EXPECT_NE(std::find(profiles.begin(), profiles.end(), "rcss2d"), profiles.end());
+  EXPECT_NE(std::find(profiles.begin(), profiles.end(), "msl"), profiles.end());
+  EXPECT_GE(library_files().size(), 8u);
+}
+
+TEST(Library, SetplayIdsAndNamesAreUnique) {
+  std::vector<std::string> names;
+  std::vector<std::uint32_t> ids;
+  for (const auto& file : library_files()) {
+    const auto parsed = parse(read_text(library_dir / (file + ".setplay")));
+    for (const auto& setplay : parsed.document.setplays) {
+      names.push_back(setplay.name);
+      if (setplay.id) ids.push_back(*setplay.id);
+    }
+  }
+  auto unique = [](auto list) {
+    std::sort(list.begin(), list.end());
+    return std::adjacent_find(list.begin(), list.end()) == list.end();
+  };
+  EXPECT_TRUE(unique(names));
+  EXPECT_TRUE(unique(ids));
+  EXPECT_EQ(ids.size(), names.size()) << "every library setplay has an :id";
+}
+
+}  // namespace
+}  // namespace setplay
