@@ -285,9 +285,18 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
 
   function drawBall(st) {
     layers.ball.replaceChildren();
-    const b = st.scenario.ball;
-    if (!b) return;
-    layers.ball.append(s('g', { class: 'ball', transform: `translate(${b.x} ${b.y})`, tabindex: 0, role: 'button',
+    // Until the user places it, the ball is where the engine's default scenario puts it:
+    // at the lead player of the first step.
+    let b = st.scenario.ball;
+    const placed = !!b;
+    if (!b) {
+      const lead = participantsOf(st, 0).find((p) => p.isLead && p.pos)?.pos;
+      if (!lead) return;
+      // Drawn a little towards the centre so that it does not cover the lead player.
+      const d = Math.hypot(lead.x, lead.y) || 1;
+      b = { x: lead.x - (lead.x / d) * 1.8 * unit, y: lead.y - (lead.y / d) * 1.8 * unit };
+    }
+    layers.ball.append(s('g', { class: 'ball' + (placed ? '' : ' default'), transform: `translate(${b.x} ${b.y})`, tabindex: 0, role: 'button',
       'aria-label': `ball at ${fmt(b.x)}, ${fmt(b.y)} (scenario)`, dataset: { drag: 'ball' } },
     s('title', {}, 'Scenario ball: where the preview starts it'),
     s('circle', { r: 0.75 * unit, 'vector-effect': 'non-scaling-stroke' })));

@@ -3,7 +3,7 @@
 // cycle, jumps to the next event, shows step, lead player, fired transition, condition
 // truth over time and team messages, and exports the trace as JSONL.
 import { h, s } from './dom.js';
-import { TraceBuffer } from './trace.js';
+import { TraceBuffer, describeEvent, eventName } from './trace.js';
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4];
 
@@ -174,12 +174,14 @@ export function createPreviewPlayer(container, store, api) {
     const step = trace.activeStep(i);
     const frame = trace.frameView(i);
     const lead = frame?.players.find((p) => p.lead);
-    const events = trace.eventsUpTo(i);
-    const fired = [...events].reverse().find((e) => e.transition != null || e.what === 'transition' || e.what === 'step');
+    const fired = trace.lastFired(i);
     parts.push(h('span', { class: 'kv' }, 'frames ', h('b', { class: 'frames-count' }, String(trace.frames.length))));
     if (step != null) parts.push(h('span', { class: 'kv' }, 'step ', h('b', {}, String(step))));
     if (lead) parts.push(h('span', { class: 'kv' }, 'lead ', h('b', {}, lead.role || String(lead.number))));
-    if (fired) parts.push(h('span', { class: 'kv' }, 'last ', h('b', {}, describeEvent(fired))));
+    if (fired) {
+      parts.push(h('span', { class: 'kv' }, 'fired ', h('b', { class: 'fired' }, describeEvent(fired))));
+      if (fired.condition) parts.push(reportView(fired.condition));
+    }
     if (trace.summary) {
       const outcome = trace.summary.outcome;
       parts.push(h('span', { class: `badge outcome ${outcome}`, dataset: { outcome } }, outcome),
@@ -190,10 +192,11 @@ export function createPreviewPlayer(container, store, api) {
     markStrip();
   }
 
-  function describeEvent(e) {
-    if (e.what === 'step' || e.kind === 'step') return `→ step ${e.step ?? e.to ?? ''}`;
-    if (e.transition != null) return `transition ${typeof e.transition === 'object' ? JSON.stringify(e.transition) : e.transition}`;
-    return e.what || e.kind || 'event';
+  // A fired transition's condition tree with the value of every node.
+  function reportView(report) {
+    const node = (r) => h('span', { class: 'report ' + (r.value ? 'yes' : 'no'), title: r.value ? 'true when it fired' : 'false when it fired' },
+      (r.value ? '✓ ' : '✗ ') + r.cond, r.operands?.length ? h('span', { class: 'muted' }, ' (', r.operands.map((o, k) => [k ? ', ' : '', node(o)]), ')') : null);
+    return h('span', { class: 'kv' }, 'condition ', node(report));
   }
 
   // The condition strip: one row per condition (green while true) and event ticks.
@@ -209,21 +212,17 @@ export function createPreviewPlayer(container, store, api) {
     rows.forEach(([name, values], r) => {
       const y = r * rowH;
       strip.append(s('text', { x: 0, y: y + 10, class: 'strip-label' }, name.length > 22 ? name.slice(0, 21) + '…' : name));
-      let start = -1;
-      for (let i = 0; i <= n; i++) {
-        const v = values[i];
-        if (v && start < 0) start = i;
-        if ((!v || i === n) && start >= 0) {
-          strip.append(s('rect', { x: labelW + (start / n) * (width - labelW), y: y + 2, width: Math.max(1, ((i - start) / n) * (width - labelW)), height: rowH - 4, class: 'truth' }));
-          start = -1;
-        }
-      }
+      values.forEach((v, i) => {
+        if (v === undefined) return;
+        strip.append(s('rect', { x: labelW + (i / n) * (width - labelW) - 2, y: y + 2, width: 4, height: rowH - 4, class: v ? 'truth' : 'untruth' },
+          s('title', {}, `${name}: ${v} at cycle ${trace.cycleOf(i)}`)));
+      });
     });
     const tickY = rows.length * rowH;
     if (!rows.length) strip.append(s('text', { x: 0, y: 10, class: 'strip-label' }, 'events'));
     for (const e of trace.events) {
-      const i = trace.frames.findIndex((f, k) => (f.cycle ?? k) >= (e.cycle ?? 0));
-      const x = labelW + ((i < 0 ? n : i) / n) * (width - labelW);
+      if (eventName(e) === 'message') continue;
+      const x = labelW + (trace.frameIndexAt(e.cycle ?? 0) / n) * (width - labelW);
       strip.append(s('line', { x1: x, x2: x, y1: rows.length ? 0 : 2, y2: tickY + 14, class: 'tick' }, s('title', {}, `${e.cycle}: ${describeEvent(e)}`)));
     }
     strip.append(s('line', { x1: labelW, x2: labelW, y1: 0, y2: height, class: 'cursor-line' }));

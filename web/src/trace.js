@@ -84,27 +84,48 @@ export class TraceBuffer {
   // The step active at a frame: the frame says it, or the last step event before it.
   activeStep(index) {
     const f = this.frames[index];
-    if (f && f.step != null) return f.step;
+    if (f && f.step !== undefined) return f.step;
     let step = null;
-    for (const e of this.eventsUpTo(index)) {
-      if (e.what === 'step' || e.kind === 'step') step = e.step ?? e.to ?? e.id ?? step;
-    }
+    for (const e of this.eventsUpTo(index)) if (eventName(e) === 'step_entered') step = e.step ?? step;
     return step;
   }
 
-  // Truth of each named condition over time, if the frames carry it.
+  lastFired(index) {
+    const events = this.eventsUpTo(index);
+    for (let i = events.length - 1; i >= 0; i--) if (eventName(events[i]) === 'transition_fired') return events[i];
+    return null;
+  }
+
+  // Truth of each condition over time: frames may carry `conditions`; every fired
+  // transition carries the report of its condition tree (name, value, operands).
   conditionSeries() {
     const series = new Map();
+    const put = (name, index, value) => {
+      if (!series.has(name)) series.set(name, []);
+      series.get(name)[index] = !!value;
+    };
     this.frames.forEach((f, i) => {
       const conds = f.conditions || f.conds;
       if (!conds) return;
-      const entries = Array.isArray(conds) ? conds.map((c) => [c.name ?? c.label ?? c.text, c.value ?? c.truth]) : Object.entries(conds);
-      for (const [name, value] of entries) {
-        if (!series.has(name)) series.set(name, []);
-        series.get(name)[i] = !!value;
-      }
+      const entries = Array.isArray(conds) ? conds.map((c) => [c.name ?? c.cond, c.value]) : Object.entries(conds);
+      for (const [name, value] of entries) put(name, i, value);
     });
+    for (const e of this.events) {
+      if (eventName(e) !== 'transition_fired' || !e.condition) continue;
+      const i = this.frameIndexAt(e.cycle ?? 0);
+      const walk = (report, prefix) => {
+        const name = prefix ? `${prefix} › ${report.cond}` : `step ${e.step}: ${report.cond}`;
+        put(name, i, report.value);
+        (report.operands || []).forEach((o) => walk(o, name));
+      };
+      walk(e.condition, '');
+    }
     return series;
+  }
+
+  frameIndexAt(cycle) {
+    const i = this.frames.findIndex((f, k) => (f.cycle ?? k) >= cycle);
+    return i < 0 ? Math.max(0, this.frames.length - 1) : i;
   }
 
   messages(index = Infinity) {
@@ -112,11 +133,27 @@ export class TraceBuffer {
     const out = [];
     for (const e of this.events) {
       if ((e.cycle ?? 0) > cycle) continue;
-      if (e.what === 'message' || e.kind === 'message' || e.message != null) out.push({ cycle: e.cycle, text: e.message ?? e.text });
+      if (eventName(e) === 'message') out.push({ cycle: e.cycle, text: e.text ?? e.message, sender: e.sender });
     }
     if (!out.length && this.summary?.messages && index === Infinity) {
       for (const m of this.summary.messages) out.push({ cycle: null, text: m });
     }
     return out;
+  }
+}
+
+export function eventName(e) {
+  return e.event ?? e.what ?? e.kind;
+}
+
+export function describeEvent(e) {
+  switch (eventName(e)) {
+    case 'step_entered': return `entered step ${e.step}`;
+    case 'transition_fired': return `step ${e.step} → ${e.kind === 'nextStep' ? 'step ' + e.nextStep : e.kind}`;
+    case 'message': return `<${e.text}>`;
+    case 'goal': return `goal (${e.team})`;
+    case 'ball_out': return `ball out → ${e.playMode}`;
+    case 'abort': return `abort: ${e.reason || ''}`;
+    default: return eventName(e) || 'event';
   }
 }

@@ -1,15 +1,16 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { TraceBuffer } from '../../src/trace.js';
+import { TraceBuffer, describeEvent } from '../../src/trace.js';
 
 function sample() {
   const t = new TraceBuffer();
-  t.add('header', { type: 'header', roles: [['cornerP', 10], ['receiver', 7]] });
+  t.add('header', { type: 'header', roles: { cornerP: 10, receiver: 7 } });
   for (let c = 0; c < 5; c++) {
     t.add('frame', { type: 'frame', cycle: c, ball: { x: c, y: 0 }, players: [{ team: 'our', number: 10, x: 52, y: 34 }, { team: 'opp', number: 1, pos: [50, 0] }], conditions: { 'canPassPl cornerP receiver': c >= 2 } });
   }
-  t.add('event', { type: 'event', cycle: 2, what: 'step', step: 1 });
-  t.add('event', { type: 'event', cycle: 3, what: 'message', message: '0 1' });
+  t.add('event', { type: 'event', cycle: 2, event: 'step_entered', step: 1, lead: 7 });
+  t.add('event', { type: 'event', cycle: 2, event: 'transition_fired', step: 0, kind: 'nextStep', nextStep: 1, condition: { cond: 'and', value: true, operands: [{ cond: 'bowner', value: true }] } });
+  t.add('event', { type: 'event', cycle: 3, event: 'message', text: '0 1', sender: 10 });
   t.add('summary', { type: 'summary', outcome: 'finished', messages: ['S0 10 7', '0 1'] });
   return t;
 }
@@ -28,12 +29,15 @@ test('events: next event, active step, messages', () => {
   assert.equal(t.activeStep(1), null);
   assert.equal(t.activeStep(3), 1);
   assert.deepEqual(t.messages(4).map((m) => m.text), ['0 1']);
+  assert.equal(describeEvent(t.lastFired(4)), 'step 0 → step 1');
+  assert.equal(t.lastFired(1), null);
 });
 
 test('condition truth over time and JSONL export', () => {
   const t = sample();
   assert.deepEqual(t.conditionSeries().get('canPassPl cornerP receiver'), [false, false, true, true, true]);
   const lines = t.toJSONL().trim().split('\n');
-  assert.equal(lines.length, 9);
-  assert.equal(JSON.parse(lines[8]).outcome, 'finished');
+  assert.equal(lines.length, 10);
+  assert.equal(JSON.parse(lines[9]).outcome, 'finished');
+  assert.deepEqual(t.conditionSeries().get('step 0: and › bowner'), [, , true]);
 });
