@@ -244,7 +244,10 @@ void stream_library_events(httplib::Response& res, ServerContext& context) {
 // ------------------------------------------------------------------------ static files
 
 void serve_static(const httplib::Request& req, httplib::Response& res, const ServerContext& context) {
-  if (is_api_path(req.path)) throw ApiError(404, "no route for " + req.method + " " + printable(req.path));
+  if (is_api_path(req.path)) {
+    res.status = 404;  // empty: the error handler tells 404 from 405
+    return;
+  }
   const auto& root = context.options.web_dir;
   if (root.empty()) throw ApiError(404, "no web folder is served");
   std::filesystem::path relative;

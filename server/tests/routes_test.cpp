@@ -1,0 +1,314 @@
+// The language routes (parse, validate, format, profiles), the error envelope, 404/405/413,
+// malformed bodies and the static files.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include "server_fixture.hpp"
+
+namespace setplay::server::testing {
+namespace {
+
+class Routes : public ServerTest {};
+
+TEST_F(Routes, ParseReturnsTheDocumentWithSpansAndNoDiagnosticsForTheThesisCorner) {
+  const std::string text = thesis_corner();
+  auto res = post_json("/api/parse", {{"text", text}});
+  ASSERT_TRUE(res);
+  ASSERT_EQ(res->status, 200) << res->body;
+  EXPECT_EQ(res->get_header_value("Content-Type"), "application/json");
+  json body = body_json(res);
+  ASSERT_EQ(body["document"]["setplays"].size(), 1u);
+  const json& setplay = body["document"]["setplays"][0];
+  EXPECT_EQ(setplay["name"], "simpleCorner");
+  EXPECT_EQ(setplay["steps"].size(), 3u);
+  EXPECT_EQ(setplay["steps"][1]["id"], 1);
+  EXPECT_EQ(setplay["steps"][1]["leadPlayer"]["role"], "receiver");
+  // Spans are byte offsets into the text sent: step 1 starts with "(step :id 1".
+  const auto span = setplay["steps"][1]["span"];
+  ASSERT_TRUE(span.is_array());
+  EXPECT_EQ(text.substr(span[0].get<std::size_t>(), 11), "(step :id 1");
+  EXPECT_EQ(text[span[1].get<std::size_t>() - 1], ')');
+  EXPECT_EQ(body["errors"], 0) << body["diagnostics"].dump();
+  EXPECT_TRUE(body["diagnostics"].is_array());
+}
+
+TEST_F(Routes, ParseReportsSyntaxAndValidationDiagnosticsWithLineAndColumn) {
+  // Line 3 refers to an undeclared role; the validator finds it after a clean parse.
+  const std::string text =
+      "(setplay :name s :players (list (playerRole :roleName a))\n"
+      " :steps (seq (step :id 0 :participants (list a) :leadPlayer a\n"
+      "  :transitions (list (finish :directives (list (do :players zz :actions (hold))))))))\n";
+  auto res = post_json("/api/parse", {{"text", text}});
+  ASSERT_TRUE(res);
+  ASSERT_EQ(res->status, 200);
+  json body = body_json(res);
+  ASSERT_GE(body["errors"].get<int>(), 1) << body.dump();
+  bool found = false;
+  for (const auto& d : body["diagnostics"]) {
+    if (d["line"] == 3 && d["column"] == 61) found = true;
+    EXPECT_TRUE(d.contains("code"));
+    EXPECT_TRUE(d.contains("endColumn"));
+  }
+  EXPECT_TRUE(found) << body["diagnostics"].dump();
+
+  auto broken = post_json("/api/parse", {{"text", "(setplay :name s\n  :steps (seq (step :id"}});
+  ASSERT_TRUE(broken);
+  ASSERT_EQ(broken->status, 200);
+  json broken_body = body_json(broken);
+  ASSERT_GE(broken_body["errors"].get<int>(), 1);
+  EXPECT_EQ(broken_body["diagnostics"][0]["severity"], "error");
+  EXPECT_EQ(broken_body["diagnostics"][0]["line"], 2);
+}
+
+TEST_F(Routes, ValidateReturnsTheSameDiagnosticsWithoutTheDocument) {
+  auto parsed = body_json(post_json("/api/parse", {{"text", "(setplay :name x)"}}));
+  auto res = post_json("/api/validate", {{"text", "(setplay :name x)"}});
+  ASSERT_TRUE(res);
+  ASSERT_EQ(res->status, 200);
+  json body = body_json(res);
+  EXPECT_FALSE(body.contains("document"));
+  EXPECT_EQ(body["diagnostics"], parsed["diagnostics"]);
+  EXPECT_EQ(body["errors"], parsed["errors"]);
+}
+
+TEST_F(Routes, UnknownProfileIs400) {
+  auto res = post_json("/api/parse", {{"text", "(setplay :name x)"}, {"profile", "hockey"}});
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 400);
+  EXPECT_NE(body_json(res)["error"].get<std::string>().find("hockey"), std::string::npos);
+  auto msl = post_json("/api/validate", {{"text", "(setplay :name x)"}, {"profile", "msl"}});
+  ASSERT_TRUE(msl);
+  EXPECT_EQ(msl->status, 200);
+}
+
+TEST_F(Routes, FormatPrintsDocumentsTextsAndSingleNodes) {
+  json document = body_json(post_json("/api/parse", {{"text", thesis_corner()}}))["document"];
+  auto from_document = post_json("/api/format", {{"document", document}});
+  ASSERT_TRUE(from_document);
+  ASSERT_EQ(from_document->status, 200) << from_document->body;
+  const std::string canonical = body_json(from_document)["text"];
+  EXPECT_NE(canonical.find("(setplay :name simpleCorner"), std::string::npos);
+
+  auto from_text = post_json("/api/format", {{"text", thesis_corner()}});
+  ASSERT_TRUE(from_text);
+  ASSERT_EQ(from_text->status, 200);
+  EXPECT_EQ(body_json(from_text)["text"], canonical);
+
+  // Canonical text is a fixed point.
+  auto again = post_json("/api/format", {{"text", canonical}});
+  EXPECT_EQ(body_json(again)["text"], canonical);
+
+  const json step = document["setplays"][0]["steps"][2];
+  auto fragment = post_json("/api/format", {{"node", step}, {"kind", "step"}});
+  ASSERT_TRUE(fragment);
+  ASSERT_EQ(fragment->status, 200) << fragment->body;
+  const std::string step_text = body_json(fragment)["text"];
+  EXPECT_EQ(step_text.rfind("(step :id 2", 0), 0u) << step_text;
+  EXPECT_NE(canonical.find(step_text.substr(0, step_text.find('\n'))), std::string::npos);
+
+  const json player = step["leadPlayer"];
+  auto player_text = post_json("/api/format", {{"node", player}, {"kind", "player"}});
+  ASSERT_TRUE(player_text);
+  EXPECT_EQ(player_text->status, 200);
+  EXPECT_NE(body_json(player_text)["text"].get<std::string>().find("shooter"), std::string::npos);
+
+  auto point = post_json("/api/format", {{"node", {{"point", "xy"}, {"x", 52}, {"y", -29.5}}}, {"kind", "point"}});
+  ASSERT_TRUE(point);
+  ASSERT_EQ(point->status, 200) << point->body;
+  EXPECT_EQ(body_json(point)["text"], "(pt :x 52 :y -29.5)");
+}
+
+TEST_F(Routes, FormatRefusesBadNodesTextsAndKinds) {
+  struct Case {
+    json request;
+    int status;
+  };
+  const std::vector<Case> cases = {
+      {{{"node", {{"point", "xy"}, {"x", "far"}, {"y", 0}}}, {"kind", "point"}}, 400},
+      {{{"node", {{"id", 0}}}, {"kind", "goalpost"}}, 400},
+      {{{"node", {{"id", 0}}}}, 400},
+      {{{"document", {{"setplays", 3}}}}, 400},
+      {{{"text", "(setplay :name"}}, 422},
+      {{{"unrelated", true}}, 400},
+  };
+  for (const auto& c : cases) {
+    auto res = post_json("/api/format", c.request);
+    ASSERT_TRUE(res);
+    EXPECT_EQ(res->status, c.status) << c.request.dump() << " -> " << res->body;
+    EXPECT_TRUE(body_json(res).contains("error")) << res->body;
+  }
+  auto unparsable = body_json(post_json("/api/format", {{"text", "(setplay :name"}}));
+  EXPECT_FALSE(unparsable["diagnostics"].empty());
+  auto bad_node = body_json(post_json("/api/format", {{"node", {{"point", "xy"}, {"x", "far"}, {"y", 0}}}, {"kind", "point"}}));
+  EXPECT_NE(bad_node["path"].get<std::string>().find("x"), std::string::npos) << bad_node.dump();
+}
+
+TEST_F(Routes, ProfilesCarryCoreVocabulary) {
+  auto res = client()->Get("/api/profiles");
+  ASSERT_TRUE(res);
+  ASSERT_EQ(res->status, 200);
+  json body = body_json(res);
+  EXPECT_EQ(body["defaultProfile"], "rcss2d");
+  ASSERT_FALSE(body["profiles"].empty());
+  const json* rcss = nullptr;
+  for (const auto& p : body["profiles"]) {
+    if (p["name"] == "rcss2d") rcss = &p;
+  }
+  ASSERT_NE(rcss, nullptr);
+  EXPECT_DOUBLE_EQ((*rcss)["length"].get<double>(), 105.0);
+  EXPECT_DOUBLE_EQ((*rcss)["width"].get<double>(), 68.0);
+  bool has_penalty_box = false;
+  for (const auto& region : (*rcss)["namedRegions"]) {
+    if (region["name"] == "their_penalty_box") has_penalty_box = region["polygon"].size() >= 3;
+  }
+  EXPECT_TRUE(has_penalty_box);
+  EXPECT_FALSE((*rcss)["aliases"].empty());
+  EXPECT_NE(std::find(body["playModes"].begin(), body["playModes"].end(), "ck_our"), body["playModes"].end());
+  bool bto_ok = false;
+  for (const auto& action : body["actions"]) {
+    if (action["name"] == "bto") bto_ok = action["shape"] == "regionOrPlayers" && action["takesType"] == true;
+  }
+  EXPECT_TRUE(bto_ok) << body["actions"].dump();
+  bool has_compare = false;
+  for (const auto& condition : body["conditions"]) has_compare |= condition["name"] == "compare";
+  EXPECT_TRUE(has_compare);
+  EXPECT_EQ(body["compareOps"], json({"<", "<=", "==", "!=", ">=", ">"}));
+  EXPECT_EQ(body["passTypes"], json({"normal", "fast", "slow"}));
+  EXPECT_EQ(body["paramTypes"], json({"integer", "decimal", "region", "point"}));
+  EXPECT_EQ(body["compareSubjects"], json({"time", "our_goals", "opp_goals", "goal_diff"}));
+}
+
+TEST_F(Routes, MalformedBodiesAre400WithTheReason) {
+  struct Case {
+    std::string path, body;
+    std::string reason;
+  };
+  const std::vector<Case> cases = {
+      {"/api/parse", "{\"text\": ", "not JSON"},
+      {"/api/parse", "", "not JSON"},
+      {"/api/parse", "[1, 2]", "JSON object"},
+      {"/api/parse", "{\"text\": 7}", "\"text\""},
+      {"/api/parse", "{}", "missing field \"text\""},
+      {"/api/validate", "\xff\xfe", "not JSON"},
+      {"/api/format", "nul\0l", "not JSON"},
+      {"/api/preview", "{\"text\": [", "not JSON"},
+      {"/api/library", "{\"name\": 1, \"text\": \"x\"}", "\"name\""},
+  };
+  for (const auto& c : cases) {
+    auto res = client()->Post(c.path, c.body, "application/json");
+    ASSERT_TRUE(res) << c.path;
+    EXPECT_EQ(res->status, 400) << c.path << " " << c.body;
+    json body = body_json(res);
+    ASSERT_TRUE(body.contains("error")) << res->body;
+    EXPECT_NE(body["error"].get<std::string>().find(c.reason), std::string::npos) << body.dump();
+  }
+}
+
+TEST_F(Routes, BodiesOver8MiBAre413) {
+  std::string big = "{\"text\": \"" + std::string((8u << 20) + 16, 'x') + "\"}";
+  auto res = client()->Post("/api/parse", big, "application/json");
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 413);
+  EXPECT_TRUE(body_json(res).contains("error")) << res->body.substr(0, 200);
+  // The server is still there.
+  auto after = client()->Get("/api/profiles");
+  ASSERT_TRUE(after);
+  EXPECT_EQ(after->status, 200);
+}
+
+TEST_F(Routes, UnknownRoutesAre404JsonAndWrongMethods405) {
+  auto unknown = client()->Get("/api/nothing");
+  ASSERT_TRUE(unknown);
+  EXPECT_EQ(unknown->status, 404);
+  EXPECT_TRUE(body_json(unknown).contains("error"));
+  auto unknown_post = client()->Post("/api/nothing", "{}", "application/json");
+  ASSERT_TRUE(unknown_post);
+  EXPECT_EQ(unknown_post->status, 404);
+
+  auto wrong = client()->Get("/api/parse");
+  ASSERT_TRUE(wrong);
+  EXPECT_EQ(wrong->status, 405);
+  EXPECT_EQ(wrong->get_header_value("Allow"), "POST");
+  EXPECT_TRUE(body_json(wrong).contains("error"));
+  auto wrong_put = client()->Put("/api/profiles", "x", "text/plain");
+  ASSERT_TRUE(wrong_put);
+  EXPECT_EQ(wrong_put->status, 405);
+  auto patch = client()->Patch("/api/library/corner", "x", "text/plain");
+  ASSERT_TRUE(patch);
+  EXPECT_EQ(patch->status, 405);
+  EXPECT_EQ(patch->get_header_value("Allow"), "GET, HEAD, PUT, DELETE");
+}
+
+TEST_F(Routes, StaticFilesHaveTypesNoCacheAndEtags) {
+  auto index = client()->Get("/");
+  ASSERT_TRUE(index);
+  EXPECT_EQ(index->status, 200);
+  EXPECT_EQ(index->body, "<!doctype html><title>Setplay</title>");
+  EXPECT_EQ(index->get_header_value("Content-Type"), "text/html; charset=utf-8");
+  EXPECT_EQ(index->get_header_value("Cache-Control"), "no-cache");
+
+  auto script = client()->Get("/src/app.js");
+  ASSERT_TRUE(script);
+  EXPECT_EQ(script->status, 200);
+  EXPECT_EQ(script->get_header_value("Content-Type"), "text/javascript; charset=utf-8");
+  const std::string etag = script->get_header_value("ETag");
+  ASSERT_FALSE(etag.empty());
+  auto cached = client()->Get("/src/app.js", {{"If-None-Match", etag}});
+  ASSERT_TRUE(cached);
+  EXPECT_EQ(cached->status, 304);
+
+  auto missing = client()->Get("/nope.js");
+  ASSERT_TRUE(missing);
+  EXPECT_EQ(missing->status, 404);
+
+  write_file(web_.parent_path() / "setplay-secret.txt", "secret");
+  auto c = client();
+  c->set_url_encode(false);
+  for (const std::string path : {"/../setplay-secret.txt", "/src/../../setplay-secret.txt",
+                                 "/%2e%2e/setplay-secret.txt", "/src%2f..%2f..%2fsetplay-secret.txt"}) {
+    auto res = c->Get(path);
+    ASSERT_TRUE(res) << path;
+    EXPECT_EQ(res->status, 404) << path;
+    EXPECT_EQ(res->body.find("secret\""), std::string::npos);
+    EXPECT_NE(res->body, "secret");
+  }
+  std::filesystem::remove(web_.parent_path() / "setplay-secret.txt");
+}
+
+// Raw bytes on a socket: garbage request lines and truncated requests must not hurt.
+TEST_F(Routes, GarbageOnTheSocketNeverBreaksTheServer) {
+  const std::vector<std::string> inputs = {
+      "\x00\x01\x02\r\n\r\n",
+      "GET\r\n\r\n",
+      "GET /api/profiles HTTP/9.9\r\n\r\n",
+      "POST /api/parse HTTP/1.1\r\nContent-Length: 99999999999999999999\r\n\r\n{}",
+      "POST /api/parse HTTP/1.1\r\nContent-Length: 20\r\n\r\n{\"te",  // truncated body
+      "POST /api/parse HTTP/1.1\r\nTransfer-Encoding: chunked\r\n\r\nzz\r\n",
+      std::string(70000, 'A') + "\r\n\r\n",
+  };
+  for (const auto& input : inputs) {
+    int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    ASSERT_GE(fd, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(static_cast<uint16_t>(server_->port()));
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+    ::send(fd, input.data(), input.size(), MSG_NOSIGNAL);
+    ::shutdown(fd, SHUT_WR);
+    char buffer[4096];
+    timeval timeout{5, 0};
+    ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+    while (::recv(fd, buffer, sizeof buffer, 0) > 0) {
+    }
+    ::close(fd);
+  }
+  auto res = client()->Get("/api/profiles");
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 200);
+}
+
+}  // namespace
+}  // namespace setplay::server::testing
