@@ -69,7 +69,8 @@ try {
     await page.goto(server.url + '?file=bench20');
     await page.waitForFunction(() => { const s = window.setplayEditor?.store.getState(); return s?.model && s.modelVersion === s.version; }, null, { timeout: 20000 });
     await page.waitForTimeout(500);
-    results.pageWeight = weights;
+    // Snapshot before the drag, which sends its own API requests.
+    results.pageWeight = { static: weights.static, api: weights.api, files: weights.files.slice() };
 
     const latencies = await page.evaluate(async () => {
       const { store } = window.setplayEditor;

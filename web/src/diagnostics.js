@@ -1,6 +1,6 @@
 // The diagnostics list: every problem at once, with code, line and column. Choosing one
 // highlights its text span, selects the step it is in and marks the item on the field.
-import { h } from './dom.js';
+import { h, frameScheduler } from './dom.js';
 import { nodePathAtByte } from './model.js';
 
 export function locateDiagnostic(state, diagnostic) {
@@ -48,8 +48,9 @@ export function createDiagnosticsPanel(container, store, { reveal }) {
     h('span', { class: 'msg' }, d.message, d.hint ? h('span', { class: 'hint' }, ' — ' + d.hint) : null))));
   }
 
+  const scheduleRender = frameScheduler(render);
   store.subscribe((st, prev) => {
-    if (st.diagnostics !== prev.diagnostics || st.parsePending !== prev.parsePending) render();
+    if (st.diagnostics !== prev.diagnostics || st.parsePending !== prev.parsePending) scheduleRender();
   });
   render();
 }

@@ -54,3 +54,14 @@ export function replaceChildrenKeepingFocus(container, children) {
 export function fmt(n) {
   return Number.isInteger(n) ? String(n) : String(Math.round(n * 100) / 100);
 }
+
+// Coalesces renders to one per animation frame, so a burst of transactions (a drag)
+// costs one render and the dispatch itself stays cheap.
+export function frameScheduler(render) {
+  let queued = false;
+  return () => {
+    if (queued) return;
+    queued = true;
+    requestAnimationFrame(() => { queued = false; render(); });
+  };
+}

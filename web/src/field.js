@@ -3,7 +3,7 @@
 // SVG user space is the field's coordinate space with no flip. It draws the selected
 // step's positions, the regions that step uses, arrows for the actions of the selected
 // transition, and lets the user drag players, region handles and the scenario's ball.
-import { s, h, fmt } from './dom.js';
+import { s, h, fmt, frameScheduler } from './dom.js';
 import {
   getAt, regionShape, shapeCenter, playerLabel, samePlayer, roundTo, samePath, isPrefix,
 } from './model.js';
@@ -266,7 +266,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       const label = playerLabel(p.player);
       const highlighted = st.highlight?.path && isPrefix(path, st.highlight.path);
       const cls = `player ${p.player.team === 'opp' ? 'opp' : 'our'} ${p.isLead ? 'lead' : ''} ${selected === p.index ? 'selected' : ''} ${invalid ? 'invalid' : ''} ${onBench ? 'bench' : ''} ${highlighted ? 'highlight' : ''}`;
-      const r = 1.25 * unit;
+      const r = 1.6 * unit;
       const where = onBench ? 'not placed (drag onto the field)' : `at ${fmt(pos.x)}, ${fmt(pos.y)}`;
       const g = s('g', {
         class: cls, transform: `translate(${pos.x} ${pos.y})`, tabindex: 0, role: 'button',
@@ -276,8 +276,8 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       s('title', {}, invalid ? `${label}: ${invalid.message}` : `${label} ${where}${p.isLead ? ' · lead player' : ''}`),
       p.isLead ? s('circle', { r: r * 1.45, class: 'lead-ring', 'vector-effect': 'non-scaling-stroke' }) : null,
       s('circle', { r, class: 'body', 'vector-effect': 'non-scaling-stroke' }),
-      s('text', { y: r * 2.4, 'font-size': 1.7 * unit, 'text-anchor': 'middle', class: 'name' }, label),
-      tags.has(label) ? s('text', { y: -r * 1.7, 'font-size': 1.3 * unit, 'text-anchor': 'middle', class: 'tag' }, tags.get(label).join(' · ')) : null);
+      s('text', { y: r * 2.3, 'font-size': 2.1 * unit, 'text-anchor': 'middle', class: 'name' }, label),
+      tags.has(label) ? s('text', { y: -r * 1.65, 'font-size': 1.6 * unit, 'text-anchor': 'middle', class: 'tag' }, tags.get(label).join(' · ')) : null);
       layers.players.append(g);
     }
     return parts;
@@ -294,12 +294,12 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       if (!lead) return;
       // Drawn a little towards the centre so that it does not cover the lead player.
       const d = Math.hypot(lead.x, lead.y) || 1;
-      b = { x: lead.x - (lead.x / d) * 1.8 * unit, y: lead.y - (lead.y / d) * 1.8 * unit };
+      b = { x: lead.x - (lead.x / d) * 2.6 * unit, y: lead.y - (lead.y / d) * 2.6 * unit };
     }
     layers.ball.append(s('g', { class: 'ball' + (placed ? '' : ' default'), transform: `translate(${b.x} ${b.y})`, tabindex: 0, role: 'button',
       'aria-label': `ball at ${fmt(b.x)}, ${fmt(b.y)} (scenario)`, dataset: { drag: 'ball' } },
     s('title', {}, 'Scenario ball: where the preview starts it'),
-    s('circle', { r: 0.75 * unit, 'vector-effect': 'non-scaling-stroke' })));
+    s('circle', { r: 0.9 * unit, 'vector-effect': 'non-scaling-stroke' })));
   }
 
   function drawFrame(st, frame) {
@@ -308,16 +308,16 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     layers.regions.replaceChildren();
     layers.handles.replaceChildren();
     layers.ball.replaceChildren();
-    const r = 1.25 * unit;
+    const r = 1.6 * unit;
     for (const p of frame.players) {
       layers.players.append(s('g', { class: `player ${p.team === 'opp' ? 'opp' : 'our'} ${p.lead ? 'lead' : ''} frame`, transform: `translate(${p.x} ${p.y})` },
         p.lead ? s('circle', { r: r * 1.45, class: 'lead-ring', 'vector-effect': 'non-scaling-stroke' }) : null,
         s('circle', { r, class: 'body', 'vector-effect': 'non-scaling-stroke' }),
-        s('text', { y: r * 2.4, 'font-size': 1.6 * unit, 'text-anchor': 'middle', class: 'name' }, p.role || String(p.number ?? ''))));
+        s('text', { y: r * 2.3, 'font-size': 2 * unit, 'text-anchor': 'middle', class: 'name' }, p.role || String(p.number ?? ''))));
     }
     if (frame.ball) {
       layers.ball.append(s('g', { class: 'ball frame', transform: `translate(${frame.ball.x} ${frame.ball.y})` },
-        s('circle', { r: 0.75 * unit, 'vector-effect': 'non-scaling-stroke' })));
+        s('circle', { r: 0.9 * unit, 'vector-effect': 'non-scaling-stroke' })));
     }
   }
 
@@ -352,10 +352,11 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
   }
 
   let lastShowRegions = null;
+  const scheduleRender = frameScheduler(render);
   store.subscribe((st, prev) => {
     if (st.ui.showRegions !== lastShowRegions && profileOf(st)) { lastShowRegions = st.ui.showRegions; drawNamed(st, profileOf(st)); }
     if (st.model !== prev.model || st.selection !== prev.selection || st.diagnostics !== prev.diagnostics || st.profiles !== prev.profiles
-      || st.scenario !== prev.scenario || st.highlight !== prev.highlight || st.preview !== prev.preview || st.ui !== prev.ui) render();
+      || st.scenario !== prev.scenario || st.highlight !== prev.highlight || st.preview !== prev.preview || st.ui !== prev.ui) scheduleRender();
   });
 
   // ------------------------------------------------------------------ interaction

@@ -1,7 +1,7 @@
 // The step graph: steps as nodes, transitions as arrows (nextStep to its step, finish and
 // abort to end markers). Select a step to show its positions; select a transition to
 // edit it. Buttons add, remove and renumber steps and add alternative transitions.
-import { h, s } from './dom.js';
+import { h, s, frameScheduler } from './dom.js';
 import { playerLabel } from './model.js';
 import { addStep, removeStep, renumberSteps, addTransition, selectStep } from './commands.js';
 
@@ -117,13 +117,14 @@ export function createStepGraph(container, store, ctx) {
     });
   }
 
-  store.subscribe((st, prev) => {
-    if (st.model !== prev.model || st.selection !== prev.selection || st.diagnostics !== prev.diagnostics) {
-      const active = document.activeElement;
+  const scheduleRender = frameScheduler(() => {
+    const active = document.activeElement;
       const focused = active && svg.contains(active) ? active.dataset.step : null;
       render();
-      if (focused != null) svg.querySelector(`[data-step="${focused}"]`)?.focus({ preventScroll: true });
-    }
+    if (focused != null) svg.querySelector(`[data-step="${focused}"]`)?.focus({ preventScroll: true });
+  });
+  store.subscribe((st, prev) => {
+    if (st.model !== prev.model || st.selection !== prev.selection || st.diagnostics !== prev.diagnostics) scheduleRender();
   });
   render();
   return { render };

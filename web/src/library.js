@@ -1,6 +1,6 @@
 // The library panel: the files of the server's library, with open, new, duplicate,
 // save and delete, and the conflict banner.
-import { h } from './dom.js';
+import { h, frameScheduler } from './dom.js';
 import { isDirty } from './store.js';
 import { openFile, saveFile, createFile, deleteFile, resolveConflict } from './files.js';
 
@@ -73,8 +73,9 @@ export function createLibraryPanel(container, banner, store, ctx, { newSetplayTe
     }
   }
 
+  const scheduleRender = frameScheduler(render);
   store.subscribe((st, prev) => {
-    if (st.library !== prev.library || st.file !== prev.file || (st.text !== prev.text)) render();
+    if (st.library !== prev.library || st.file !== prev.file || isDirty(st) !== isDirty(prev)) scheduleRender();
   });
   render();
   return actions;

@@ -2,7 +2,7 @@
 // SSE stream of its trace), plays it back on the field at x0.25 to x4, scrubs, steps one
 // cycle, jumps to the next event, shows step, lead player, fired transition, condition
 // truth over time and team messages, and exports the trace as JSONL.
-import { h, s } from './dom.js';
+import { h } from './dom.js';
 import { TraceBuffer, describeEvent, eventName } from './trace.js';
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4];
@@ -18,8 +18,8 @@ export function createPreviewPlayer(container, store, api) {
 
   const runButton = h('button', { class: 'primary', 'aria-label': 'Run the preview', title: 'Run the engine on the current text (P)', onclick: () => run() }, '▶ Run preview');
   const playButton = h('button', { 'aria-label': 'Play', title: 'Play / pause (Space)', disabled: true, onclick: () => togglePlay() }, '▶');
-  const stepButton = h('button', { 'aria-label': 'Step one cycle', title: 'One cycle forward (.)', disabled: true, onclick: () => seek(Math.floor(cursor) + 1) }, '⏭ 1');
-  const eventButton = h('button', { 'aria-label': 'Jump to the next event', title: 'Next event (N)', disabled: true, onclick: () => nextEvent() }, '⤼ event');
+  const stepButton = h('button', { 'aria-label': 'Step one cycle', title: 'One cycle forward (.)', disabled: true, onclick: () => { playing = false; seek(Math.floor(cursor) + 1); } }, '+1 cycle');
+  const eventButton = h('button', { 'aria-label': 'Jump to the next event', title: 'Next event (N)', disabled: true, onclick: () => nextEvent() }, 'Next event');
   const speedSelect = h('select', { 'aria-label': 'Playback speed', onchange: (e) => { speed = Number(e.target.value); } },
     SPEEDS.map((v) => h('option', { value: v, selected: v === 1 }, `×${v}`)));
   const timeline = h('input', { type: 'range', min: 0, max: 0, value: 0, step: 1, disabled: true, 'aria-label': 'Timeline (cycle)', oninput: (e) => { playing = false; seek(Number(e.target.value)); } });
@@ -27,7 +27,7 @@ export function createPreviewPlayer(container, store, api) {
   const exportButton = h('button', { class: 'ghost', disabled: true, title: 'Download the trace as JSON lines', onclick: () => exportTrace() }, 'Export JSONL');
   const closeButton = h('button', { class: 'ghost', disabled: true, title: 'Back to the step positions (Esc)', onclick: () => close() }, 'Edit view');
   const status = h('div', { class: 'preview-status', 'aria-live': 'polite' }, h('span', { class: 'muted' }, 'Run the preview to watch the setplay execute.'));
-  const strip = s('svg', { class: 'cond-strip', role: 'img', 'aria-label': 'Condition truth over time' });
+  const strip = h('div', { class: 'cond-rows', role: 'img', 'aria-label': 'Condition truth over time' });
   const log = h('ol', { class: 'messages', 'aria-label': 'Team messages' });
   container.append(
     h('div', { class: 'player-controls' }, runButton, playButton, stepButton, eventButton, speedSelect, timeline, cycleLabel, exportButton, closeButton),
@@ -199,42 +199,30 @@ export function createPreviewPlayer(container, store, api) {
     return h('span', { class: 'kv' }, 'condition ', node(report));
   }
 
-  // The condition strip: one row per condition (green while true) and event ticks.
+  // The condition rows: one per condition node of a fired transition (green true, red
+  // false, at the cycle it was evaluated), event ticks, and the playback position.
   function renderDetail() {
     if (!trace) return;
-    const series = trace.conditionSeries();
-    const n = Math.max(1, trace.frames.length);
-    const rowH = 14, labelW = 120, width = 600;
-    const rows = [...series.entries()];
-    const height = Math.max(1, rows.length) * rowH + 18;
-    strip.setAttribute('viewBox', `0 0 ${width} ${height}`);
-    strip.replaceChildren();
-    rows.forEach(([name, values], r) => {
-      const y = r * rowH;
-      strip.append(s('text', { x: 0, y: y + 10, class: 'strip-label' }, name.length > 22 ? name.slice(0, 21) + '…' : name));
+    const n = Math.max(1, trace.frames.length - 1);
+    const pct = (i) => `${(100 * i) / n}%`;
+    const ticks = trace.events.filter((e) => eventName(e) !== 'message').map((e) =>
+      h('span', { class: 'tick', style: `left:${pct(trace.frameIndexAt(e.cycle ?? 0))}`, title: `${e.cycle}: ${describeEvent(e)}` }));
+    const rows = [h('div', { class: 'cond-row' }, h('span', { class: 'name' }, 'events'), h('div', { class: 'track' }, ticks, h('span', { class: 'now' })))];
+    for (const [name, values] of trace.conditionSeries()) {
+      const marks = [];
       values.forEach((v, i) => {
-        if (v === undefined) return;
-        strip.append(s('rect', { x: labelW + (i / n) * (width - labelW) - 2, y: y + 2, width: 4, height: rowH - 4, class: v ? 'truth' : 'untruth' },
-          s('title', {}, `${name}: ${v} at cycle ${trace.cycleOf(i)}`)));
+        if (v !== undefined) marks.push(h('span', { class: 'mark ' + (v ? 'yes' : 'no'), style: `left:${pct(i)}`, title: `${name}: ${v} at cycle ${trace.cycleOf(i)}` }));
       });
-    });
-    const tickY = rows.length * rowH;
-    if (!rows.length) strip.append(s('text', { x: 0, y: 10, class: 'strip-label' }, 'events'));
-    for (const e of trace.events) {
-      if (eventName(e) === 'message') continue;
-      const x = labelW + (trace.frameIndexAt(e.cycle ?? 0) / n) * (width - labelW);
-      strip.append(s('line', { x1: x, x2: x, y1: rows.length ? 0 : 2, y2: tickY + 14, class: 'tick' }, s('title', {}, `${e.cycle}: ${describeEvent(e)}`)));
+      rows.push(h('div', { class: 'cond-row' }, h('span', { class: 'name', title: name }, name), h('div', { class: 'track' }, marks, h('span', { class: 'now' }))));
     }
-    strip.append(s('line', { x1: labelW, x2: labelW, y1: 0, y2: height, class: 'cursor-line' }));
+    strip.replaceChildren(...rows);
     markStrip();
   }
 
   function markStrip() {
-    const line = strip.querySelector('.cursor-line');
-    if (!line || !trace) return;
-    const n = Math.max(1, trace.frames.length);
-    const x = 120 + (Math.floor(cursor) / n) * 480;
-    line.setAttribute('x1', x); line.setAttribute('x2', x);
+    if (!trace) return;
+    const n = Math.max(1, trace.frames.length - 1);
+    for (const el of strip.querySelectorAll('.now')) el.style.left = `${(100 * Math.floor(cursor)) / n}%`;
   }
 
   return {

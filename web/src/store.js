@@ -103,6 +103,7 @@ export function reduce(state, tr, now = Date.now()) {
     const inverse = invertChanges(state.text, changes);
     next.text = text;
     next.version = state.version + 1;
+    next.highlight = null; // a highlighted span belongs to the text it was made for
     if (!('model' in tr)) {
       next.model = state.model ? mapSpans(state.model, byteEdits(state.text, changes)) : null;
     }
