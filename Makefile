@@ -19,8 +19,10 @@ build: configure
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
 
+# Starts the editor on loopback and prints its address; PORT=0 picks a free port.
+PORT ?= 8080
 run: build
-	@$(BUILD_DIR)/bin/setplay --help
+	@$(BUILD_DIR)/bin/setplay serve --port $(PORT)
 
 bench: build
 	@scripts/bench.sh
