@@ -26,6 +26,9 @@ ParseResult parse(std::string_view text, const ParseLimits& limits) {
   }
   parser::TokenStream tokens = parser::tokenize(text, limits, result.diagnostics);
   result.document = parser::build_document(text, tokens, limits, result.diagnostics);
+  // The lexer and the builder report in two passes; readers want them in source order.
+  std::stable_sort(result.diagnostics.begin(), result.diagnostics.end(),
+                   [](const Diagnostic& a, const Diagnostic& b) { return a.span.begin < b.span.begin; });
   return result;
 }
 

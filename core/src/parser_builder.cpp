@@ -257,7 +257,9 @@ class Builder {
       diagnostics_.push_back({Severity::error, "E199",
                               "too many problems; only the first " +
                                   std::to_string(kMaxDiagnostics) + " are reported",
-                              {0, 0}, {}});
+                              {static_cast<std::uint32_t>(text_.size()),
+                               static_cast<std::uint32_t>(text_.size())},
+                              {}});
     }
     return doc;
   }
@@ -451,7 +453,7 @@ class Builder {
 
   void require(bool present, std::uint32_t open_index, std::string_view what) {
     if (!present)
-      fail("E128", construct_of(open_index) + " needs " + std::string(what), form_span(open_index));
+      fail("E127", construct_of(open_index) + " needs " + std::string(what), form_span(open_index));
   }
 
   // ------------------------------------------------------------------ atoms
@@ -466,7 +468,8 @@ class Builder {
         ++pos_;
         return static_cast<std::uint32_t>(value);
       }
-      if (is_digit(text[0]) && error == std::errc::result_out_of_range)
+      if (is_digit(text[0]) && end == text.data() + text.size() &&
+          (error == std::errc::result_out_of_range || error == std::errc()))
         fail("E114", std::string(what) + " " + quoted(text) + " is too large", token_span(pos_));
     }
     fail_expected("E114", std::string(what) + " (an unsigned integer)");
@@ -525,7 +528,9 @@ class Builder {
     std::size_t count = 0;
     for (std::uint32_t i = from; toks_[i].kind != TokenKind::close && toks_[i].kind != TokenKind::end;
          ++count)
-      i = toks_[i].kind == TokenKind::open ? toks_[i].match + 1 : i + 1;
+      i = toks_[i].kind != TokenKind::open                  ? i + 1
+          : toks_[toks_[i].match].kind == TokenKind::end ? toks_[i].match  // unclosed
+                                                         : toks_[i].match + 1;
     return count;
   }
 
@@ -638,7 +643,7 @@ class Builder {
             bit(pt_x) | bit(pt_y) | bit(pt_player));
         if (seen & bit(pt_player)) {
           if (seen & (bit(pt_x) | bit(pt_y)))
-            fail("E128", "`(pt` takes `:player` or `:x` and `:y`, not both", form_span(open_index));
+            fail("E127", "`(pt` takes `:player` or `:x` and `:y`, not both", form_span(open_index));
           p.value = std::move(of);
         } else {
           require(seen & bit(pt_x), open_index, "`:x` and `:y` (or `ball`, or `:player P`)");
@@ -738,7 +743,7 @@ class Builder {
       const std::uint32_t all = bit(rg_center) | bit(rg_radius_small) | bit(rg_radius_large) |
                                 bit(rg_angle_begin) | bit(rg_angle_span);
       if ((seen & all) != all) {
-        fail("E128",
+        fail("E127",
              "`(arc` needs all of " +
                  expected_fields(kRegionFields, all & ~seen, 0, false),
              form_span(open_index), "the FC Portugal library crashes on an incomplete arc");
@@ -805,13 +810,13 @@ class Builder {
         const std::uint32_t given = seen & choice;
         const std::uint32_t needed = allowed & (choice | bit(ac_y));
         if ((given & (given - 1)) != 0) {
-          fail("E128",
+          fail("E127",
                construct_of(open_index) + " takes " + expected_fields(kActionFields, needed, 0, false) +
                    ", not several",
                a.span);
         }
         if (needed != 0 && (seen & needed) == 0) {
-          fail("E128", construct_of(open_index) + " needs " + expected_fields(kActionFields, needed, 0, false),
+          fail("E127", construct_of(open_index) + " needs " + expected_fields(kActionFields, needed, 0, false),
                a.span);
         }
       }
@@ -935,7 +940,7 @@ class Builder {
         const std::uint32_t seen = fields(kConditionFields, open_index, false,
             [&](std::uint8_t id, std::uint32_t) { condition_field(id, c); }, allowed);
         if ((seen & needed) != needed) {
-          fail("E128",
+          fail("E127",
                construct_of(open_index) + " needs " + expected_fields(kConditionFields, needed & ~seen, 0, false),
                c.span);
         }
