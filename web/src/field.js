@@ -122,7 +122,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       layers.named.append(s('g', { class: 'named-region' },
         s('title', {}, r.name),
         s('polygon', { points: pts, 'vector-effect': 'non-scaling-stroke' }),
-        s('text', { x: c.x, y: c.y, 'font-size': 1.6 * unit, 'text-anchor': 'middle' }, r.name)));
+        s('text', { x: c.x, y: c.y, 'font-size': 1.25 * unit, 'text-anchor': 'middle' }, r.name)));
     }
   }
 
@@ -151,7 +151,10 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     const base = ['setplays', st.selection.setplay, 'steps', stepIndex];
     const pctx = positionContext(st, stepIndex);
     const found = regionsIn(step, base, []);
-    const selected = st.selection.item?.type === 'region' ? st.selection.item.path : null;
+    // A selected participant standing in a region shows that region's handles.
+    const item = st.selection.item;
+    const selected = item?.type === 'region' ? item.path
+      : item?.type === 'participant' ? [...base, 'participants', item.index, 'at'] : null;
     const transitionPath = st.selection.transition != null ? [...base, 'transitions', st.selection.transition] : null;
     for (const { path, node } of found) {
       const inTransition = isPrefix([...base, 'transitions'], path);
@@ -354,9 +357,9 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
   let lastShowRegions = null;
   const scheduleRender = frameScheduler(render);
   store.subscribe((st, prev) => {
-    if (st.ui.showRegions !== lastShowRegions && profileOf(st)) { lastShowRegions = st.ui.showRegions; drawNamed(st, profileOf(st)); }
+    if ((st.ui.showRegions !== lastShowRegions || st.profileName !== prev.profileName) && profileOf(st)) { lastShowRegions = st.ui.showRegions; drawNamed(st, profileOf(st)); }
     if (st.model !== prev.model || st.selection !== prev.selection || st.diagnostics !== prev.diagnostics || st.profiles !== prev.profiles
-      || st.scenario !== prev.scenario || st.highlight !== prev.highlight || st.preview !== prev.preview || st.ui !== prev.ui) scheduleRender();
+      || st.profileName !== prev.profileName || st.scenario !== prev.scenario || st.highlight !== prev.highlight || st.preview !== prev.preview || st.ui !== prev.ui) scheduleRender();
   });
 
   // ------------------------------------------------------------------ interaction

@@ -92,7 +92,7 @@ async function main() {
   $('btn-redo').onclick = () => redo(ctx);
   $('btn-save').onclick = () => library.save();
   $('btn-help').onclick = () => help.toggle();
-  $('profile').onchange = (e) => store.dispatch({ set: { profileName: e.target.value } });
+  $('profile').onchange = (e) => { store.dispatch({ set: { profileName: e.target.value } }); sync.refresh(); };
 
   // Global shortcuts (the text pane handles its own Ctrl+Z/S while it has focus).
   document.addEventListener('keydown', (e) => {

@@ -225,6 +225,21 @@ export function createPreviewPlayer(container, store, api) {
     for (const el of strip.querySelectorAll('.now')) el.style.left = `${(100 * Math.floor(cursor)) / n}%`;
   }
 
+  // Another file: its trace is not this one's.
+  store.subscribe((st, prev) => {
+    if (st.file.name === prev.file.name) return;
+    close(false);
+    trace = null;
+    cursor = 0;
+    store.dispatch({ set: { preview: { active: false, frames: 0 } } });
+    strip.replaceChildren();
+    log.replaceChildren();
+    status.replaceChildren(h('span', { class: 'muted' }, 'Run the preview to watch the setplay execute.'));
+    cycleLabel.textContent = '—';
+    timeline.value = '0';
+    renderControls();
+  });
+
   return {
     run, togglePlay, close, nextEvent,
     step: () => seek(Math.floor(cursor) + 1),

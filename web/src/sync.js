@@ -58,6 +58,8 @@ export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, o
         run();
       });
     },
+    // Parses again although the text did not change (another profile validates differently).
+    refresh() { schedule(0); },
     stop() { unsubscribe(); if (timer) clearTimeout(timer); },
   };
 }

@@ -26,6 +26,13 @@ const artifacts = resolve(arg('artifacts', join(repo, 'test-artifacts')));
 mkdirSync(artifacts, { recursive: true });
 
 const fixture = readFileSync(join(webDir, 'tests', 'fixtures', 'thesis_corner.setplay'), 'utf8');
+const regionsFixture = readFileSync(join(webDir, 'tests', 'fixtures', 'regions_demo.setplay'), 'utf8');
+
+// Asserts that `after` equals `before` outside one replaced range starting at `from`.
+function onlyOneSpanChanged(before, after, from, oldLength) {
+  assert.equal(after.slice(0, from), before.slice(0, from), 'text before the node is unchanged');
+  assert.equal(after.slice(after.length - (before.length - from - oldLength)), before.slice(from + oldLength), 'text after the node is unchanged');
+}
 
 // The n-th (0-based) occurrence of a needle.
 function nth(text, needle, n) {
@@ -40,6 +47,7 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
   const library = mkdtempSync(join(tmpdir(), 'setplay-library-'));
   const file = join(library, 'thesis_corner.setplay');
   writeFileSync(file, fixture);
+  writeFileSync(join(library, 'regions_demo.setplay'), regionsFixture);
   const server = await startServer(library);
   const browser = await launchBrowser();
   const page = browser.context.pages()[0] || await browser.context.newPage();
@@ -208,6 +216,58 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       assert.ok(await page.locator('.help-dialog kbd', { hasText: 'Ctrl+Z' }).count() >= 1);
       await shot('06-help');
       await page.keyboard.press('Escape');
+    });
+
+    await t.test('dragging a rectangle corner rewrites only that region', async () => {
+      await page.locator('.files button.file[data-name="regions_demo"]').click();
+      await page.waitForFunction((f) => window.setplayEditor.store.getState().text === f, regionsFixture);
+      await waitModel();
+      await page.locator('.graph .node[data-step="0"]').click();
+      await page.locator('.field .region').first().waitFor();
+      assert.ok(await page.locator('.field .region').count() >= 2, 'the rec and the arc are drawn');
+      // Select the runner: a participant standing in a region shows the region's handles.
+      await page.locator('.field .player[data-role="runner"]').click();
+      const handle = page.locator('.field .handle[aria-label="rec point 2"]');
+      await handle.waitFor();
+      const box = await handle.boundingBox();
+      const from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+      await page.mouse.move(from.x, from.y);
+      await page.mouse.down();
+      for (let i = 1; i <= 5; i++) await page.mouse.move(from.x + i * 8, from.y + i * 6);
+      await page.mouse.up();
+      await page.waitForFunction((f) => window.setplayEditor.store.getState().text !== f, regionsFixture);
+      await waitModel();
+      const after = await textOf();
+      const rec = '(rec :points (list (pt :x 20 :y -10) (pt :x 30 :y 0) ))';
+      onlyOneSpanChanged(regionsFixture, after, regionsFixture.indexOf(rec), rec.length);
+      assert.match(after, /\(rec :points \(list \(pt :x 20 :y -10\) \(pt :x 3\d(\.\d+)? :y \d+(\.\d+)?\)/);
+      await page.keyboard.press('r');
+      await page.waitForTimeout(200);
+      await shot('07-regions');
+      await page.keyboard.press('r');
+    });
+
+    await t.test('an inspector edit rewrites only its step', async () => {
+      const before = await textOf();
+      const wait = page.locator('.inspector input[aria-label="waitTime"]');
+      await wait.fill('12');
+      await wait.press('Enter');
+      await page.waitForFunction(() => window.setplayEditor.store.getState().text.includes(':waitTime 12'));
+      await waitModel();
+      const after = await textOf();
+      const start = before.indexOf('(step :id 0');
+      const end = before.indexOf('    (step :id 1');
+      assert.equal(after.slice(0, start), before.slice(0, start));
+      assert.equal(after.slice(after.indexOf('    (step :id 1')), before.slice(end));
+      await page.locator('#btn-undo').click();
+      await page.waitForFunction((b) => window.setplayEditor.store.getState().text === b, before);
+    });
+
+    await t.test('the msl profile redraws the field', async () => {
+      await page.locator('#profile').selectOption('msl');
+      await page.waitForFunction(() => document.querySelector('.convention').textContent.startsWith('msl'));
+      await shot('08-msl');
+      await page.locator('#profile').selectOption('rcss2d');
     });
 
     assert.deepEqual(errors, [], 'no uncaught page errors');

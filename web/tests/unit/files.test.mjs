@@ -1,0 +1,99 @@
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { createStore, initialState } from '../../src/store.js';
+import { ApiError } from '../../src/api.js';
+import { openFile, saveFile, resolveConflict, onLibraryEvent } from '../../src/files.js';
+
+function fakeLibrary(files) {
+  const disk = new Map(Object.entries(files).map(([n, t]) => [n, { text: t, etag: `"e-${t.length}-${n}"` }]));
+  const tag = (n, t) => `"e-${t.length}-${n}-${Math.random().toString(36).slice(2, 6)}"`;
+  return {
+    disk,
+    async readFile(name) { const f = disk.get(name); if (!f) throw new ApiError(404, {}); return { ...f }; },
+    async saveFile(name, text, etag) {
+      const f = disk.get(name);
+      if (!f) throw new ApiError(404, {});
+      if (etag !== '*' && etag !== f.etag) throw new ApiError(409, { error: 'changed', etag: f.etag });
+      const next = { text, etag: tag(name, text) };
+      disk.set(name, next);
+      return { name, etag: next.etag };
+    },
+    async createFile(name, text) { const e = tag(name, text); disk.set(name, { text, etag: e }); return { name, etag: e }; },
+    async listLibrary() { return [...disk.keys()].map((name) => ({ name })); },
+    async parse() { return { document: null, diagnostics: [] }; },
+    writeBehind(name, text) { disk.set(name, { text, etag: tag(name, text) }); return disk.get(name).etag; },
+  };
+}
+
+function setup() {
+  const api = fakeLibrary({ corner: 'one' });
+  const store = createStore(initialState());
+  return { api, store, ctx: { getState: store.getState, dispatch: store.dispatch, api } };
+}
+
+const edit = (store, text) => store.dispatch({ changes: [{ from: 0, to: store.getState().text.length, insert: text }] });
+
+test('open loads text and etag and clears history', async () => {
+  const { store, ctx } = setup();
+  edit(store, 'scratch');
+  await openFile(ctx, 'corner');
+  const st = store.getState();
+  assert.equal(st.text, 'one');
+  assert.equal(st.file.savedText, 'one');
+  assert.equal(st.history.done.length, 0);
+});
+
+test('a stale save becomes a conflict and keeps both versions', async () => {
+  const { api, store, ctx } = setup();
+  await openFile(ctx, 'corner');
+  edit(store, 'mine');
+  api.writeBehind('corner', 'theirs');
+  assert.equal(await saveFile(ctx), null);
+  assert.equal(store.getState().file.conflict.reason, 'save');
+  assert.equal(api.disk.get('corner').text, 'theirs');
+  assert.equal(store.getState().text, 'mine');
+  await resolveConflict(ctx, 'overwrite');
+  assert.equal(api.disk.get('corner').text, 'mine');
+  assert.equal(store.getState().file.conflict, null);
+  assert.equal(store.getState().file.savedText, 'mine');
+});
+
+test('reload takes the disk version; keep goes on with mine', async () => {
+  const { api, store, ctx } = setup();
+  await openFile(ctx, 'corner');
+  edit(store, 'mine');
+  api.writeBehind('corner', 'theirs');
+  await saveFile(ctx);
+  await resolveConflict(ctx, 'keep');
+  assert.equal(store.getState().text, 'mine');
+  assert.equal(store.getState().file.conflict, null);
+  await saveFile(ctx);
+  assert.equal(store.getState().file.conflict.reason, 'save', 'the next save asks again');
+  await resolveConflict(ctx, 'reload');
+  assert.equal(store.getState().text, 'theirs');
+});
+
+test('library events: reload when clean, conflict when modified, ignore own saves', async () => {
+  const { api, store, ctx } = setup();
+  await openFile(ctx, 'corner');
+  const own = store.getState().file.etag;
+  assert.equal(await onLibraryEvent(ctx, 'changed', { name: 'corner', etag: own }), 'own');
+  assert.equal(await onLibraryEvent(ctx, 'changed', { name: 'other', etag: 'x' }), 'ignored');
+  const e1 = api.writeBehind('corner', 'disk v2');
+  assert.equal(await onLibraryEvent(ctx, 'changed', { name: 'corner', etag: e1 }), 'reloaded');
+  assert.equal(store.getState().text, 'disk v2');
+  edit(store, 'my edit');
+  const e2 = api.writeBehind('corner', 'disk v3');
+  assert.equal(await onLibraryEvent(ctx, 'changed', { name: 'corner', etag: e2 }), 'conflict');
+  assert.equal(store.getState().text, 'my edit');
+  assert.equal(await onLibraryEvent(ctx, 'deleted', { name: 'corner' }), 'deleted');
+});
+
+test('saving a file deleted on disk creates it again', async () => {
+  const { api, store, ctx } = setup();
+  await openFile(ctx, 'corner');
+  edit(store, 'kept');
+  api.disk.delete('corner');
+  await saveFile(ctx);
+  assert.equal(api.disk.get('corner').text, 'kept');
+});
