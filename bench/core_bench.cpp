@@ -2,11 +2,15 @@
 // form of the same setplays (the yardstick our parser must beat). Figures, not tests.
 //
 //   build/bin/core_bench --benchmark_repetitions=3
+//   SETPLAY_BENCH_DEFAULT_MALLOC=1 build/bin/core_bench   (see main below)
 //
 // Every case reports bytes/s of its own input and setplays/s, so the text parser and
 // the JSON parser can be compared on the same documents.
 #include <benchmark/benchmark.h>
 
+#include <malloc.h>
+
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -161,4 +165,19 @@ BENCHMARK(BM_nlohmann_parse_same_setplays_as_json)->Unit(benchmark::kMillisecond
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// glibc gives a freed multi-megabyte model back to the kernel after every iteration and
+// the next iteration faults every page in again; on the project's VM one fault costs
+// ~9 us, so with default settings the 5 MB figures mostly measure the kernel. By default
+// we keep freed memory in the process (what a long-running server sees after its first
+// parse); SETPLAY_BENCH_DEFAULT_MALLOC=1 measures the cold-memory case instead.
+int main(int argc, char** argv) {
+  if (std::getenv("SETPLAY_BENCH_DEFAULT_MALLOC") == nullptr) {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
