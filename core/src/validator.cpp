@@ -124,6 +124,31 @@ class SetplayChecker {
     }
   }
 
+  // ------------------------------------------------------------------------- nesting
+  // Text is capped at 256 parentheses by the parser, but a model built in code or
+  // decoded from JSON is not; the walk is recursive, so it stops at a depth no real
+  // setplay reaches and says so once, instead of exhausting the stack.
+  static constexpr int kMaxNesting = 512;
+
+  class NestingGuard {
+   public:
+    NestingGuard(SetplayChecker& checker, Span here) : checker_(checker) {
+      if (++checker_.nesting_ > kMaxNesting && !checker_.nesting_reported_) {
+        checker_.nesting_reported_ = true;
+        checker_.error("E263", here,
+                       "conditions, actions, points or regions are nested more than " +
+                           std::to_string(kMaxNesting) + " levels deep; the rest is not checked");
+      }
+    }
+    ~NestingGuard() { --checker_.nesting_; }
+    NestingGuard(const NestingGuard&) = delete;
+    NestingGuard& operator=(const NestingGuard&) = delete;
+    bool too_deep() const { return checker_.nesting_ > kMaxNesting; }
+
+   private:
+    SetplayChecker& checker_;
+  };
+
   // ------------------------------------------------------------------------- players
   void check_player(const PlayerRef& player, Span outer) {
     const Span here = most_specific(player.span, outer);
@@ -220,6 +245,8 @@ class SetplayChecker {
   // `position`: the point stands for a place on the pitch (not an operand of arithmetic).
   void check_point(const Point& point, Span outer, bool position) {
     const Span here = most_specific(point.span, outer);
+    const NestingGuard nesting(*this, here);
+    if (nesting.too_deep()) return;
     std::visit(
         [&](const auto& p) {
           using T = std::decay_t<decltype(p)>;
@@ -269,6 +296,8 @@ class SetplayChecker {
   // ------------------------------------------------------------------------- regions
   void check_region(const Region& region, Span outer) {
     const Span here = most_specific(region.span, outer);
+    const NestingGuard nesting(*this, here);
+    if (nesting.too_deep()) return;
     std::visit(
         [&](const auto& r) {
           using T = std::decay_t<decltype(r)>;
@@ -351,6 +380,8 @@ class SetplayChecker {
   // ------------------------------------------------------------------------- actions
   void check_action(const Action& action, Span outer) {
     const Span here = most_specific(action.span, outer);
+    const NestingGuard nesting(*this, here);
+    if (nesting.too_deep()) return;
     if (action.kind != ActionKind::extension) {
       const ActionShape& shape = action_shape(action.kind);
       std::string missing;
@@ -407,6 +438,8 @@ class SetplayChecker {
   // ---------------------------------------------------------------------- conditions
   void check_condition(const Condition& condition, Span outer) {
     const Span here = most_specific(condition.span, outer);
+    const NestingGuard nesting(*this, here);
+    if (nesting.too_deep()) return;
     const auto need = [&](bool present, std::string_view what) {
       if (!present)
         error("E255", here, "condition " + quoted(condition_name(condition)) + " needs " +
@@ -615,6 +648,8 @@ class SetplayChecker {
   std::vector<std::string> parameter_names_;
   std::set<std::string> roles_;
   std::vector<std::string> role_names_;
+  int nesting_ = 0;
+  bool nesting_reported_ = false;
 };
 
 }  // namespace

@@ -423,6 +423,17 @@ const Row kRows[] = {
        first_transition(d, 0).directives[0].actions = {a};
      },
      "bto"},
+    {"absurdly deep nesting", "E263", E, 849,
+     [](Document& d) {
+       Condition c = cond(ConditionKind::true_);
+       for (int i = 0; i < 600; ++i) {
+         Condition outer = cond(ConditionKind::not_, i == 599 ? 849 : 0);
+         outer.span = i == 599 ? Span{849, 850} : Span{};
+         outer.operands.push_back(std::move(c));
+         c = std::move(outer);
+       }
+       only(d).abort_condition = std::move(c);
+     }},
     {"unknown profile", "E260", E, 0, [](Document&) {}, "did you mean `msl`?", "msll"},
     {"duplicate setplay name", "W261", W, 5001,
      [](Document& d) {
