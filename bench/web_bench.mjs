@@ -111,6 +111,13 @@ try {
   // --------------------------------------------------------- 2. parse at 50 clients
   const body = JSON.stringify({ text });
   for (let i = 0; i < 20; i++) await fetch(base + '/api/parse', { method: 'POST', body }).then((r) => r.arrayBuffer());
+  const single = [];
+  for (let i = 0; i < 200; i++) {
+    const t0 = performance.now();
+    await fetch(base + '/api/parse', { method: 'POST', body }).then((r) => r.arrayBuffer());
+    single.push(performance.now() - t0);
+  }
+  results.parseSingle = summary(single);
   const clients = 50, perClient = 40, parseTimes = [];
   const started = performance.now();
   await Promise.all(Array.from({ length: clients }, async () => {
@@ -164,6 +171,7 @@ const pw = results.pageWeight;
 console.log('web_bench (loopback, 2-core machine)');
 console.log(`drag-to-text latency, 20-step setplay: p50 ${ms(results.drag.p50)}  p99 ${ms(results.drag.p99)}  mean ${ms(results.drag.mean)}  (n=${results.drag.n}; target <= 16 ms)`);
 console.log(`POST /api/parse, 50 concurrent clients x 40 (${results.parse.bytes} B body): p50 ${ms(results.parse.p50)}  p99 ${ms(results.parse.p99)}  max ${ms(results.parse.max)}  (${(results.parse.n / results.parse.seconds).toFixed(0)} req/s; target p99 <= 5 ms)`);
+console.log(`POST /api/parse, 1 client x 200: p50 ${ms(results.parseSingle.p50)}  p99 ${ms(results.parseSingle.p99)}`);
 for (const rate of [0, 30]) {
   const p = results['preview_rate_' + rate];
   console.log(`preview stream, 20 clients, rate=${rate}: ${p.framesEach} frames each, min ${p.minFps.toFixed(1)} / median ${p.medianFps.toFixed(1)} / max ${p.maxFps.toFixed(1)} frames/s (target >= 30)`);

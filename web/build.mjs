@@ -12,7 +12,7 @@ await build({
   entryPoints: [join(here, 'src', 'main.js')],
   bundle: true,
   format: 'esm',
-  minify: true,
+  minify: process.env.SETPLAY_WEB_MINIFY !== '0',
   target: ['chrome110', 'firefox115', 'safari16'],
   outfile: join(out, 'app.js'),
   legalComments: 'none',

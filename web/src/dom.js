@@ -57,6 +57,15 @@ export function fmt(n) {
 
 // Coalesces renders to one per animation frame, so a burst of transactions (a drag)
 // costs one render and the dispatch itself stays cheap.
+// A trailing debounce for heavy views (forms), so that they stay out of a drag's way.
+export function idleScheduler(render, delay = 90) {
+  let timer = null;
+  return () => {
+    if (timer) clearTimeout(timer);
+    timer = setTimeout(() => { timer = null; render(); }, delay);
+  };
+}
+
 export function frameScheduler(render) {
   let queued = false;
   return () => {

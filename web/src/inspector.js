@@ -2,7 +2,7 @@
 // condition and region. Choices come from GET /api/profiles (play modes, actions and
 // their shapes, conditions, pass types, parameter types, named regions). Every change is
 // one commitEdit of the smallest node, so the printer writes its text.
-import { h, replaceChildrenKeepingFocus, fmt, frameScheduler } from './dom.js';
+import { h, replaceChildrenKeepingFocus, fmt, idleScheduler } from './dom.js';
 import { getAt, playerLabel, roleNames, regionShape, shapeCenter } from './model.js';
 import { commitEdit, removeNode, appendToList, positionContext } from './commands.js';
 
@@ -339,7 +339,7 @@ export function createInspector(container, store, ctx) {
     replaceChildrenKeepingFocus(root, parts);
   }
 
-  const scheduleRender = frameScheduler(render);
+  const scheduleRender = idleScheduler(render);
   store.subscribe((st, prev) => {
     if (st.model !== prev.model || st.selection !== prev.selection || st.profiles !== prev.profiles) scheduleRender();
   });

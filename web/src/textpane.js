@@ -78,10 +78,12 @@ export function createTextPane(parent, store, { onUndo, onRedo, onSave, onCursor
     }),
   });
 
-  let lastDiagnostics = null, lastHighlight = null, lastText = null;
+  // Marks are rebuilt when diagnostics or the highlight change; text edits map them.
+  let lastDiagnostics = null, lastHighlight = null;
   function syncMarks(state) {
-    if (state.diagnostics === lastDiagnostics && state.highlight === lastHighlight && state.text === lastText) return;
-    lastDiagnostics = state.diagnostics; lastHighlight = state.highlight; lastText = state.text;
+    if (state.diagnostics === lastDiagnostics && state.highlight === lastHighlight) return;
+    if (view.state.doc.length !== state.text.length) return; // not in step yet; the next call will be
+    lastDiagnostics = state.diagnostics; lastHighlight = state.highlight;
     const map = offsetMap(state.text);
     const len = state.text.length;
     const ranges = [];
