@@ -170,6 +170,24 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       assert.ok(['finished', 'aborted', 'timeout'].includes(outcome), outcome);
       await page.waitForTimeout(600);
       await shot('04-preview');
+      // Pause, rewind by the timeline, jump to the next event, step one cycle.
+      if ((await page.locator('.player-controls button[aria-label="Pause"]').count()) > 0) await page.locator('.player-controls button[aria-label="Pause"]').click();
+      await page.locator('.player-controls input[type=range]').fill('0');
+      const cycleAt = async () => Number((await page.locator('.cycle').textContent()).match(/cycle (\d+)/)[1]);
+      assert.equal(await cycleAt(), 0);
+      await page.locator('button', { hasText: 'Next event' }).click();
+      const atEvent = await cycleAt();
+      assert.ok(atEvent > 0, 'the next event is later than cycle 0');
+      await page.locator('button', { hasText: '+1 cycle' }).click();
+      assert.equal(await cycleAt(), atEvent + 1);
+      await page.locator('.player-controls select').selectOption('4');
+      const download = page.waitForEvent('download');
+      await page.locator('button', { hasText: 'Export JSONL' }).click();
+      const file = await (await download).path();
+      const lines = readFileSync(file, 'utf8').trim().split('\n').map((l) => JSON.parse(l));
+      assert.equal(lines[0].type, 'header');
+      assert.equal(lines[lines.length - 1].type, 'summary');
+      assert.ok(lines.filter((l) => l.type === 'frame').length > 0);
       await page.locator('button', { hasText: 'Edit view' }).click();
     });
 
