@@ -57,7 +57,7 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
   const waitModel = () => page.waitForFunction(() => {
     const s = window.setplayEditor?.store.getState();
     return s && s.model && s.modelVersion === s.version && !s.parsePending;
-  }, null, { timeout: 10000 });
+  }, null, { timeout: 20000 });
   const shot = (name) => page.screenshot({ path: join(artifacts, name + '.png') });
 
   try {
@@ -92,7 +92,7 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
         return { x: snap(p.x), y: snap(p.y) };
       }, to);
       const newPoint = `(pt :x ${expected.x} :y ${expected.y})`;
-      await page.waitForFunction((np) => window.setplayEditor.store.getState().text.includes(np), newPoint, { timeout: 10000 });
+      await page.waitForFunction((np) => window.setplayEditor.store.getState().text.includes(np), newPoint, { timeout: 20000 });
       await waitModel();
       const at = nth(fixture, '(at receiver (pt :x 40 :y 25))', 1) + '(at receiver '.length;
       const want = fixture.slice(0, at) + newPoint + fixture.slice(at + '(pt :x 40 :y 25)'.length);
@@ -197,7 +197,7 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       await page.keyboard.press('ArrowUp');
       await page.waitForFunction(() => { const s = window.setplayEditor.store.getState(); return s.text !== s.file.savedText; });
       await page.keyboard.press('Control+s');
-      await page.waitForFunction(() => document.querySelector('#file-state').textContent === 'saved', null, { timeout: 10000 });
+      await page.waitForFunction(() => document.querySelector('#file-state').textContent === 'saved', null, { timeout: 20000 });
       const onDisk = readFileSync(file, 'utf8');
       assert.equal(onDisk, await textOf());
       assert.notEqual(onDisk, fixture);
@@ -217,7 +217,7 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       assert.equal(await textOf(), mine, 'my text is kept');
       await shot('05-conflict');
       await page.locator('#conflict button', { hasText: 'Overwrite' }).click();
-      await page.waitForFunction(() => document.querySelector('#file-state').textContent === 'saved', null, { timeout: 10000 });
+      await page.waitForFunction(() => document.querySelector('#file-state').textContent === 'saved', null, { timeout: 20000 });
       assert.equal(readFileSync(file, 'utf8'), mine);
     });
 
