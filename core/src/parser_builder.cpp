@@ -253,10 +253,13 @@ class Builder {
       report(Severity::error, "E111", "the file contains no setplay", {end, end},
              "a setplay file holds one or more `(setplay :name N ...)`");
     }
-    if (truncated_ || stream_.truncated) {
-      diagnostics_.push_back({Severity::error, "E199",
-                              "too many problems; only the first " +
-                                  std::to_string(kMaxDiagnostics) + " are reported",
+    if (dropped_error_ || dropped_warning_ || stream_.truncated) {
+      const bool errors = dropped_error_ || stream_.truncated;
+      diagnostics_.push_back({errors ? Severity::error : Severity::warning,
+                              errors ? "E199" : "W199",
+                              std::string(errors ? "too many problems" : "too many warnings") +
+                                  "; only the first " + std::to_string(kMaxDiagnostics) +
+                                  " are reported",
                               {static_cast<std::uint32_t>(text_.size()),
                                static_cast<std::uint32_t>(text_.size())},
                               {}});
@@ -302,7 +305,7 @@ class Builder {
   void report(Severity severity, const char* code, std::string message, Span span,
               std::string hint = {}) {
     if (diagnostics_.size() >= kMaxDiagnostics) {
-      truncated_ = true;
+      (severity == Severity::error ? dropped_error_ : dropped_warning_) = true;
       return;
     }
     diagnostics_.push_back({severity, code, std::move(message), span, std::move(hint)});
@@ -1271,7 +1274,8 @@ class Builder {
   std::uint32_t pos_ = 0;
   std::size_t depth_ = 0;
   std::size_t next_comment_ = 0;
-  bool truncated_ = false;
+  bool dropped_error_ = false;
+  bool dropped_warning_ = false;
 };
 
 }  // namespace

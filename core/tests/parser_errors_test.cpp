@@ -134,7 +134,7 @@ TEST(ParserCodes, EveryCodeIsDocumentedInDiagnosticsMd) {
   for (const char* code : {"E101", "E102", "E103", "E104", "E105", "E106", "E107", "E110", "E111",
                            "E112", "E113", "E114", "E115", "E116", "E117", "E118", "E119", "E120",
                            "E121", "E122", "E123", "E124", "E125", "E126", "E127", "E199", "W101",
-                           "W102", "W103", "W104", "W105"})
+                           "W102", "W103", "W104", "W105", "W199"})
     EXPECT_NE(doc.find(std::string("### ") + code), std::string::npos) << code;
 }
 
@@ -303,6 +303,16 @@ TEST(ParserLimits, ABinaryFileGivesABoundedNumberOfDiagnostics) {
   const ParseResult result = parse(text);
   EXPECT_LE(result.diagnostics.size(), 1001u);
   EXPECT_EQ(result.diagnostics.back().code, "E199");
+}
+
+TEST(ParserLimits, ManyWarningsAreCappedWithAWarning) {
+  std::string steps;
+  for (int i = 0; i < 1200; ++i) steps += "(step :id " + std::to_string(70000 + i) + ")";
+  const ParseResult result = parse("(setplay :name t :players a :steps (seq " + steps + "))");
+  ASSERT_EQ(result.diagnostics.size(), 1001u);
+  EXPECT_EQ(result.diagnostics.back().code, "W199");
+  EXPECT_FALSE(has_errors(result.diagnostics));
+  EXPECT_EQ(result.document.setplays.at(0).steps.size(), 1200u);
 }
 
 TEST(ParserLimits, TruncatedFileKeepsWhatWasReadAndSaysWhereItEnds) {
