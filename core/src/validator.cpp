@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <queue>
 #include <set>
 #include <string>
@@ -316,16 +317,43 @@ class SetplayChecker {
             if (r.points.size() != 3)
               error("E241", here,
                     "triang has " + std::to_string(r.points.size()) + " points; it takes exactly 3");
+            else if (const auto corners = literal_points(r.points)) {
+              const Vec2 a = (*corners)[0], b = (*corners)[1], c = (*corners)[2];
+              const double twice_area = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+              if (twice_area < kDegenerateArea)
+                warning("W246", here, "triang has no area: its corners lie on one line",
+                        "move one corner off the line through the other two");
+            }
             for (const Point& p : r.points) check_point(p, here, true);
           } else if constexpr (std::is_same_v<T, Rectangle>) {
             if (r.points.size() != 2)
               error("E240", here,
                     "rec has " + std::to_string(r.points.size()) +
                         " points; it takes exactly 2 opposite corners");
+            else if (const auto corners = literal_points(r.points)) {
+              const Vec2 a = (*corners)[0], b = (*corners)[1];
+              if (std::abs((b.x - a.x) * (b.y - a.y)) < kDegenerateArea)
+                warning("W246", here, "rec has no area: its corners share an x or a y",
+                        "the two points are opposite corners; move one diagonally");
+            }
             for (const Point& p : r.points) check_point(p, here, true);
           }
         },
         region.value);
+  }
+
+  // A region smaller than this (m^2) holds nobody: a drag that merged two corners.
+  static constexpr double kDegenerateArea = 1e-6;
+
+  // The coordinates of points written as plain (pt :x X :y Y), or nothing.
+  static std::optional<std::vector<Vec2>> literal_points(const std::vector<Point>& points) {
+    std::vector<Vec2> out;
+    for (const Point& point : points) {
+      const auto* xy = std::get_if<PointXY>(&point.value);
+      if (xy == nullptr || xy->x.is_param() || xy->y.is_param()) return std::nullopt;
+      out.push_back({xy->x.value, xy->y.value});
+    }
+    return out;
   }
 
   void check_named_region(const std::string& name, Span here) {
@@ -608,6 +636,43 @@ class SetplayChecker {
         check_players(directive.players, d);
         for (const PlayerRef& p : directive.players) check_our_player(p, d, "be given directives");
         for (const Action& action : directive.actions) check_action(action, d);
+        check_pass_lengths(step, directive, d);
+      }
+    }
+  }
+
+  // Where a player stands in a step, when it is written as a plain point.
+  static std::optional<Vec2> literal_position(const Step& step, const PlayerRef& player) {
+    for (const Participant& participant : step.participants) {
+      if (!same_player(participant.player, player) || !participant.at) continue;
+      const auto* point = std::get_if<Point>(&participant.at->value);
+      if (point == nullptr) return std::nullopt;
+      if (auto xy = literal_points({*point})) return xy->front();
+      return std::nullopt;
+    }
+    return std::nullopt;
+  }
+
+  // A pass between two players whose places in the step are known: longer than the
+  // league's longest sensible pass, it will not arrive (SPlanner capped passes the same).
+  void check_pass_lengths(const Step& step, const Directive& directive, Span outer) {
+    for (const Action& action : directive.actions) {
+      if (action.kind != ActionKind::bto || directive.forbid) continue;
+      for (const PlayerRef& passer : directive.players) {
+        const auto from = literal_position(step, passer);
+        if (!from) continue;
+        for (const PlayerRef& receiver : action.players) {
+          const auto to = literal_position(step, receiver);
+          if (!to) continue;
+          const double length = std::hypot(to->x - from->x, to->y - from->y);
+          if (length <= profile_.max_pass_distance) continue;
+          warning("W257", most_specific(action.span, outer),
+                  "pass from " + player_text(passer) + " to " + player_text(receiver) + " is " +
+                      print_coordinate(std::round(length * 10) / 10) + " m long; " +
+                      std::string(profile_.name) + " passes reach about " +
+                      print_coordinate(profile_.max_pass_distance) + " m",
+                  "bring the receiver closer, or add a step with an intermediate pass");
+        }
       }
     }
   }

@@ -359,6 +359,17 @@ const Row kRows[] = {
        step(d, 0).participants[0].at =
            Region{Arc{pt(0, 0), num(1), num(2), num(0), num(400)}, {827, 828}};
      }},
+    {"flat rec", "W246", W, 850,
+     [](Document& d) {
+       step(d, 0).participants[0].at = Region{Rectangle{{pt(40, 20), pt(50, 20)}}, {850, 851}};
+     },
+     "diagonally"},
+    {"flat triang", "W246", W, 851,
+     [](Document& d) {
+       step(d, 0).participants[0].at =
+           Region{Triangle{{pt(0, 0), pt(10, 10), pt(20, 20)}}, {851, 852}};
+     },
+     "off the line"},
     {"point off the field", "W245", W, 829,
      [](Document& d) { step(d, 0).participants[2].at = region_of(pt(60, 2, 829)); }, "x -52.5 to 52.5"},
     {"rec corner off the field", "W245", W, 830,
@@ -434,6 +445,12 @@ const Row kRows[] = {
        }
        only(d).abort_condition = std::move(c);
      }},
+    {"pass too long", "W257", W, 852,
+     [](Document& d) {
+       step(d, 0).participants[1].at = region_of(pt(-10, 0));  // receiver 70 m from the corner
+       first_action(d, 0).span = {852, 853};
+     },
+     "closer"},
     {"unknown profile", "E260", E, 0, [](Document&) {}, "did you mean `msl`?", "msll"},
     {"duplicate setplay name", "W261", W, 5001,
      [](Document& d) {
@@ -517,6 +534,23 @@ TEST(ValidateModel, PposWildcardCountsAWholeTeam) {
   const Diagnostics msl = validate(d, {"msl"});  // five robots a team there
   ASSERT_EQ(msl.size(), 1u) << describe(msl);
   EXPECT_EQ(msl[0].code, "W256");
+}
+
+TEST(ValidateModel, ThesisPassesAreWithinReach) {
+  // 15 m and 24 m passes: fine in rcss2d; the same coordinates in msl are off the field.
+  Document d = thesis_corner();
+  const Diagnostics msl = validate(d, {"msl"});
+  EXPECT_EQ(std::count_if(msl.begin(), msl.end(), [](const Diagnostic& x) { return x.code == "W257"; }),
+            2)
+      << describe(msl);
+  EXPECT_TRUE(validate(d).empty());
+}
+
+TEST(ValidateModel, DontPassIsNotMeasured) {
+  Document d = thesis_corner();
+  step(d, 0).participants[1].at = region_of(pt(-10, 0));
+  first_transition(d, 0).directives[0].forbid = true;
+  EXPECT_TRUE(validate(d).empty()) << describe(validate(d));
 }
 
 TEST(ValidateModel, ExtensionsAreNotShapeChecked) {
