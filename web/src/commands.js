@@ -342,6 +342,36 @@ export function selectStep(ctx, step) {
   return ctx.dispatch({ selection: { step, transition: null, item: null } });
 }
 
+// The engine's scenario (docs/preview.md) for the editor's ball and opponents: our
+// players at their step-0 positions, as the engine's default scenario places them.
+export function buildScenario(state) {
+  const { ball, opponents = [] } = state.scenario;
+  if (!ball && !opponents.length) return null;
+  const ours = participantsOf(state, 0).filter((p) => p.pos);
+  const lead = ours.find((p) => p.isLead) || ours[0];
+  const scenario = {
+    profile: state.profileName,
+    ball: ball || (lead ? { x: lead.pos.x, y: lead.pos.y } : { x: 0, y: 0 }),
+    ourPlayers: ours.map((p, i) => ({ number: i + 2, x: p.pos.x, y: p.pos.y })),
+    opponents: opponents.map((o, i) => ({ number: i + 1, x: o.x, y: o.y, behaviour: o.behaviour || 'mark_nearest' })),
+  };
+  const step0 = state.model?.setplays?.[state.selection.setplay]?.steps?.[0];
+  const findMode = (c) => (!c ? null : c.cond === 'playm' ? c.playMode : (c.operands || []).map(findMode).find(Boolean) || null);
+  const mode = findMode(step0?.condition);
+  if (mode) scenario.playMode = mode;
+  return scenario;
+}
+
+export function addOpponent(ctx, x = 30, y = 0) {
+  const opponents = [...(ctx.getState().scenario.opponents || []), { x, y }];
+  return ctx.dispatch({ set: { scenario: { opponents } } });
+}
+
+export function moveOpponent(ctx, index, x, y) {
+  const opponents = (ctx.getState().scenario.opponents || []).map((o, i) => (i === index ? { ...o, x: roundTo(x, 0.1), y: roundTo(y, 0.1) } : o));
+  return ctx.dispatch({ set: { scenario: { opponents } } });
+}
+
 export function moveBall(ctx, x, y) {
   return ctx.dispatch({ set: { scenario: { ball: { x: roundTo(x, 0.1), y: roundTo(y, 0.1) } } } });
 }

@@ -9,6 +9,7 @@ import {
 } from './model.js';
 import {
   commitEdit, moveParticipant, participantsOf, positionContext, regionHandleEdit, translateRegion, moveBall,
+  addOpponent, moveOpponent,
 } from './commands.js';
 
 function coalesce(fn) {
@@ -56,7 +57,10 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
   const regionsToggle = h('input', { type: 'checkbox', id: 'toggle-regions', onchange: (e) => store.dispatch({ set: { ui: { showRegions: e.target.checked } } }) });
   const caption = h('span', { class: 'muted convention' }, '');
   const toolbar = h('div', { class: 'field-toolbar' },
-    h('label', { class: 'toggle' }, regionsToggle, ' Named regions'), caption, coords);
+    h('label', { class: 'toggle' }, regionsToggle, ' Named regions'), caption,
+    h('button', { class: 'small ghost', title: 'Add an opponent to the preview scenario (drag it into place)', onclick: () => addOpponent(ctx) }, '+ Opponent'),
+    h('button', { class: 'small ghost', title: 'Forget the scenario ball and opponents', onclick: () => store.dispatch({ set: { scenario: { ball: null, opponents: [] } } }) }, 'Reset scenario'),
+    coords);
   const svg = s('svg', { class: 'field', role: 'application', tabindex: 0, 'aria-label': 'Field: drag players, regions and the ball; arrow keys nudge the selection' });
   const defs = s('defs', {},
     ...Object.entries({ pass: '#7cc4ff', run: '#e6edf3', dribble: '#f0b76a', shoot: '#ff7b72' }).map(([k, color]) =>
@@ -301,8 +305,19 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     }
     layers.ball.append(s('g', { class: 'ball' + (placed ? '' : ' default'), transform: `translate(${b.x} ${b.y})`, tabindex: 0, role: 'button',
       'aria-label': `ball at ${fmt(b.x)}, ${fmt(b.y)} (scenario)`, dataset: { drag: 'ball' } },
-    s('title', {}, 'Scenario ball: where the preview starts it'),
+    s('title', {}, placed ? 'Scenario ball: where the preview starts it' : 'Ball at the lead player (the default); drag it to set the scenario'),
     s('circle', { r: 0.9 * unit, 'vector-effect': 'non-scaling-stroke' })));
+  }
+
+  function drawOpponents(st) {
+    const r = 1.6 * unit;
+    (st.scenario.opponents || []).forEach((o, i) => {
+      layers.players.append(s('g', { class: 'player opp scenario', transform: `translate(${o.x} ${o.y})`, tabindex: 0, role: 'button',
+        'aria-label': `opponent ${i + 1} at ${fmt(o.x)}, ${fmt(o.y)} (scenario)`, dataset: { drag: 'opponent', index: i } },
+      s('title', {}, `Scenario opponent ${i + 1} (marks the nearest player in the preview)`),
+      s('circle', { r, class: 'body', 'vector-effect': 'non-scaling-stroke' }),
+      s('text', { y: r * 2.3, 'font-size': 2 * unit, 'text-anchor': 'middle', class: 'name' }, `opp ${i + 1}`)));
+    });
   }
 
   function drawFrame(st, frame) {
@@ -351,6 +366,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     drawRegions(st, setplay, step, stepIndex);
     const parts = drawPlayers(st, setplay, step, stepIndex);
     arrowsFor(st, setplay, step, stepIndex, parts);
+    drawOpponents(st);
     drawBall(st);
   }
 
@@ -395,6 +411,9 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       if (kind === 'region') store.dispatch({ selection: { item: { type: 'region', path: drag.path } } });
     } else if (kind === 'ball') {
       store.dispatch({ selection: { item: { type: 'ball' } } });
+    } else if (kind === 'opponent') {
+      drag.index = Number(target.dataset.index);
+      store.dispatch({ selection: { item: { type: 'opponent', index: drag.index } } });
     }
     try { svg.setPointerCapture(e.pointerId); } catch { /* synthetic pointer (benchmark) */ }
   });
@@ -407,6 +426,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     const x = snap(p.x, e), y = snap(p.y, e);
     if (drag.kind === 'participant') runMove({ step: state().selection.step, index: drag.index, x, y, group: drag.group });
     else if (drag.kind === 'ball') moveBall(ctx, x, y);
+    else if (drag.kind === 'opponent') moveOpponent(ctx, drag.index, x, y);
     else if (drag.handle === 'body') {
       const dx = snap(p.x - drag.last.x, e), dy = snap(p.y - drag.last.y, e);
       if (dx || dy) {
@@ -438,6 +458,10 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       const path = JSON.parse(target.dataset.path);
       if (!samePath(st.selection.item?.path, path)) store.dispatch({ selection: { item: { type: 'region', path } } });
     } else if (target.dataset.drag === 'ball') store.dispatch({ selection: { item: { type: 'ball' } } });
+    else if (target.dataset.drag === 'opponent') {
+      const index = Number(target.dataset.index);
+      if (st.selection.item?.type !== 'opponent' || st.selection.item.index !== index) store.dispatch({ selection: { item: { type: 'opponent', index } } });
+    }
   });
 
   let nudgeCounter = 0;
@@ -458,6 +482,9 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       runMove({ step: st.selection.step, index: item.index, x: roundTo(part.pos.x + dx, 0.1), y: roundTo(part.pos.y + dy, 0.1), group });
     } else if (item.type === 'region') {
       runRegion({ path: item.path, handle: 'body', dx, dy, group });
+    } else if (item.type === 'opponent') {
+      const o = st.scenario.opponents[item.index];
+      if (o) moveOpponent(ctx, item.index, o.x + dx, o.y + dy);
     } else if (item.type === 'ball' && st.scenario.ball) {
       moveBall(ctx, st.scenario.ball.x + dx, st.scenario.ball.y + dy);
     }

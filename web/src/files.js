@@ -13,7 +13,7 @@ function loadText(ctx, name, text, etag) {
     model: null, modelVersion: -1, diagnostics: [],
     history: history0,
     selection: { setplay: 0, step: 0, transition: null, item: null },
-    set: { file: { name, etag, savedText: text, conflict: null, status: 'opened' }, highlight: null, scenario: { ball: null } },
+    set: { file: { name, etag, savedText: text, conflict: null, status: 'opened' }, highlight: null, scenario: { ball: null, opponents: [] } },
     annotations: { origin: 'load', addToHistory: false },
   });
 }

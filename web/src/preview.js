@@ -4,6 +4,7 @@
 // truth over time and team messages, and exports the trace as JSONL.
 import { h } from './dom.js';
 import { TraceBuffer, describeEvent, eventName } from './trace.js';
+import { buildScenario } from './commands.js';
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4];
 
@@ -49,7 +50,8 @@ export function createPreviewPlayer(container, store, api) {
     const setplay = st.model?.setplays?.[st.selection.setplay];
     const request = { text: st.text, profile: st.profileName };
     if (setplay?.name) request.setplay = setplay.name;
-    if (st.scenario.ball) request.scenario = { ball: st.scenario.ball };
+    const scenario = buildScenario(st);
+    if (scenario) request.scenario = scenario;
     let started;
     try {
       started = await api.startPreview(request);

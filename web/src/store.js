@@ -66,7 +66,7 @@ export function initialState(overrides = {}) {
     highlight: null,       // {span, path} a diagnostic or hover points at
     file: { name: null, etag: null, savedText: '', conflict: null, status: '' },
     library: { files: [] },
-    scenario: { ball: null },
+    scenario: { ball: null, opponents: [] },
     ui: { showRegions: false, help: false, message: null },
     history: { done: [], undone: [] },
     ...overrides,

@@ -191,6 +191,17 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       await page.locator('button', { hasText: 'Edit view' }).click();
     });
 
+    await t.test('an opponent in the scenario runs in the preview', async () => {
+      await page.locator('button', { hasText: '+ Opponent' }).click();
+      await page.locator('.field .player.opp.scenario').waitFor();
+      await page.locator('button', { hasText: 'Run preview' }).click();
+      await page.locator('.badge.outcome').waitFor({ timeout: 30000 });
+      assert.notEqual(await page.locator('.badge.outcome').getAttribute('data-outcome'), 'error');
+      assert.ok(await page.locator('.field .player.opp.frame').count() >= 1, 'the opponent is drawn in the frames');
+      await page.locator('button', { hasText: 'Edit view' }).click();
+      await page.locator('button', { hasText: 'Reset scenario' }).click();
+    });
+
     await t.test('save writes the file on disk', async () => {
       await page.locator('.graph .node[data-step="2"]').click();
       await page.locator('.field .player[data-role="shooter"]').focus();

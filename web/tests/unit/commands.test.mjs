@@ -3,7 +3,7 @@ import assert from 'node:assert/strict';
 import { createStore, initialState } from '../../src/store.js';
 import {
   commitEdit, moveParticipant, removeNode, removeStep, addStep, renumberSteps, addTransition,
-  participantMove, regionHandleEdit, translateRegion, undo, redo, reindent,
+  participantMove, regionHandleEdit, translateRegion, undo, redo, reindent, buildScenario,
 } from '../../src/commands.js';
 import { getAt } from '../../src/model.js';
 import { spanToRange } from '../../src/utf8.js';
@@ -135,4 +135,17 @@ test('region handles', () => {
 test('reindent shifts nested lines to the node column', () => {
   assert.equal(reindent('(a\n  b)', 'x\n    (old)', 6), '(a\n      b)');
   assert.equal(reindent('(a\n  b)', 'x (old)', 2), '(a\n  b)');
+});
+
+test('the preview scenario places our players at step 0 and keeps the play mode', () => {
+  const { text, model } = smallDocument();
+  const m = structuredClone(model);
+  m.setplays[0].steps[0].condition = { cond: 'and', operands: [{ cond: 'playm', playMode: 'ck_our' }] };
+  assert.equal(buildScenario(initialState({ text, model: m })), null, 'no scenario until the user sets one');
+  const state = initialState({ text, model: m, scenario: { ball: { x: 9, y: 9 }, opponents: [{ x: 20, y: 1 }] } });
+  assert.deepEqual(buildScenario(state), {
+    profile: 'rcss2d', ball: { x: 9, y: 9 }, playMode: 'ck_our',
+    ourPlayers: [{ number: 2, x: 1, y: 2 }, { number: 3, x: 3, y: -4 }],
+    opponents: [{ number: 1, x: 20, y: 1, behaviour: 'mark_nearest' }],
+  });
 });
