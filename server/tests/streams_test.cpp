@@ -46,11 +46,13 @@ class SseReader {
     std::unique_lock lock(mutex_);
     return changed_.wait_for(lock, timeout, [&] { return finished_; });
   }
+  // The reader leaves at the next bytes it receives (a keep-alive at the latest).
+  void request_close() {
+    std::lock_guard lock(mutex_);
+    closing_ = true;
+  }
   void close() {
-    {
-      std::lock_guard lock(mutex_);
-      closing_ = true;
-    }
+    request_close();
     if (thread_.joinable()) thread_.join();
   }
   std::string text() {
@@ -160,6 +162,7 @@ TEST_F(Streams, FiftyStreamsAndOrdinaryRequestsAtOnce) {
 
   write_file(library_ / "shared.setplay", "everyone sees this");
   for (auto& reader : readers) EXPECT_TRUE(reader->wait_for("\"name\":\"shared\""));
+  for (auto& reader : readers) reader->request_close();
   for (auto& reader : readers) reader->close();
 }
 
