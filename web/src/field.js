@@ -283,8 +283,8 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       s('title', {}, invalid ? `${label}: ${invalid.message}` : `${label} ${where}${p.isLead ? ' · lead player' : ''}`),
       p.isLead ? s('circle', { r: r * 1.45, class: 'lead-ring', 'vector-effect': 'non-scaling-stroke' }) : null,
       s('circle', { r, class: 'body', 'vector-effect': 'non-scaling-stroke' }),
-      s('text', { y: r * 2.3, 'font-size': 2.1 * unit, 'text-anchor': 'middle', class: 'name' }, label),
-      tags.has(label) ? s('text', { y: -r * 1.65, 'font-size': 1.6 * unit, 'text-anchor': 'middle', class: 'tag' }, tags.get(label).join(' · ')) : null);
+      s('text', { y: r * 2.3, 'font-size': 2.1 * unit, 'text-anchor': 'middle', class: 'name', 'stroke-width': 0.3 * unit }, label),
+      tags.has(label) ? s('text', { y: -r * 1.65, 'font-size': 1.6 * unit, 'text-anchor': 'middle', class: 'tag', 'stroke-width': 0.25 * unit }, tags.get(label).join(' · ')) : null);
       layers.players.append(g);
     }
     return parts;
@@ -316,7 +316,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
         'aria-label': `opponent ${i + 1} at ${fmt(o.x)}, ${fmt(o.y)} (scenario)`, dataset: { drag: 'opponent', index: i } },
       s('title', {}, `Scenario opponent ${i + 1} (marks the nearest player in the preview)`),
       s('circle', { r, class: 'body', 'vector-effect': 'non-scaling-stroke' }),
-      s('text', { y: r * 2.3, 'font-size': 2 * unit, 'text-anchor': 'middle', class: 'name' }, `opp ${i + 1}`)));
+      s('text', { y: r * 2.3, 'font-size': 2 * unit, 'text-anchor': 'middle', class: 'name', 'stroke-width': 0.3 * unit }, `opp ${i + 1}`)));
     });
   }
 
@@ -331,7 +331,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       layers.players.append(s('g', { class: `player ${p.team === 'opp' ? 'opp' : 'our'} ${p.lead ? 'lead' : ''} frame`, transform: `translate(${p.x} ${p.y})` },
         p.lead ? s('circle', { r: r * 1.45, class: 'lead-ring', 'vector-effect': 'non-scaling-stroke' }) : null,
         s('circle', { r, class: 'body', 'vector-effect': 'non-scaling-stroke' }),
-        s('text', { y: r * 2.3, 'font-size': 2 * unit, 'text-anchor': 'middle', class: 'name' }, p.role || String(p.number ?? ''))));
+        s('text', { y: r * 2.3, 'font-size': 2 * unit, 'text-anchor': 'middle', class: 'name', 'stroke-width': 0.3 * unit }, p.role || String(p.number ?? ''))));
     }
     if (frame.ball) {
       layers.ball.append(s('g', { class: 'ball frame', transform: `translate(${frame.ball.x} ${frame.ball.y})` },

@@ -236,6 +236,8 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       const changed = fixture.replace(':waitTime 15', ':waitTime 16');
       writeFileSync(file, changed);
       await page.waitForFunction((c) => window.setplayEditor.store.getState().text === c, changed, { timeout: 5000 });
+      await waitModel();
+      await page.waitForFunction(() => document.querySelectorAll('.field .player').length === 3 && document.querySelector('.inspector .card'), null, { timeout: 5000 });
     });
 
     await t.test('the help overlay lists the shortcuts', async () => {
