@@ -478,7 +478,9 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     const group = `nudge-${Math.floor(Date.now() / 800)}-${nudgeCounter}`;
     if (item.type === 'participant') {
       const part = participantsOf(st, st.selection.step).find((p) => p.index === item.index);
-      if (!part?.pos) return;
+      if (!part) return;
+      // A player still on the bench enters at the centre spot; further keys move it.
+      if (!part.pos) { runMove({ step: st.selection.step, index: item.index, x: 0, y: 0, group }); return; }
       runMove({ step: st.selection.step, index: item.index, x: roundTo(part.pos.x + dx, 0.1), y: roundTo(part.pos.y + dy, 0.1), group });
     } else if (item.type === 'region') {
       runRegion({ path: item.path, handle: 'body', dx, dy, group });
