@@ -105,6 +105,19 @@ std::optional<std::string> library_name(std::string_view requested) {
   return std::string(requested);
 }
 
+std::optional<std::string> scenario_name(std::string_view requested) {
+  const auto dot = requested.find('.');
+  auto base = library_name(requested.substr(0, dot));
+  if (!base || requested.substr(0, dot).size() != base->size()) return std::nullopt;  // no .setplay here
+  if (dot == std::string_view::npos) return base;
+  const std::string_view variant = requested.substr(dot + 1);
+  if (variant.empty() || variant.size() > max_name_length) return std::nullopt;
+  for (char c : variant) {
+    if (!is_name_char(c)) return std::nullopt;
+  }
+  return std::string(requested);
+}
+
 std::string content_etag(std::string_view content) {
   std::uint64_t hash = 14695981039346656037ull;
   for (unsigned char c : content) {
@@ -154,21 +167,41 @@ std::optional<LibraryFileInfo> LibraryStore::info_of(const std::string& name) co
 }
 
 std::vector<LibraryFileInfo> LibraryStore::list() const {
-  std::vector<LibraryFileInfo> files;
+  std::vector<std::string> names, scenario_files;
   std::error_code error;
+  constexpr std::string_view scenario_suffix = ".scenario.json";
   for (const auto& entry : std::filesystem::directory_iterator(dir_, error)) {
     const std::string file_name = entry.path().filename().string();
-    if (file_name.size() <= extension.size() ||
-        file_name.compare(file_name.size() - extension.size(), extension.size(), extension) != 0) {
-      continue;
+    auto ends_with = [&](std::string_view suffix) {
+      return file_name.size() > suffix.size() &&
+             file_name.compare(file_name.size() - suffix.size(), suffix.size(), suffix) == 0;
+    };
+    if (ends_with(scenario_suffix)) {
+      auto scenario = scenario_name(std::string_view(file_name).substr(0, file_name.size() - scenario_suffix.size()));
+      if (scenario) scenario_files.push_back(*scenario);
+    } else if (ends_with(extension)) {
+      if (auto name = library_name(file_name)) names.push_back(*name);
     }
-    auto name = library_name(file_name);
-    if (!name) continue;
-    if (auto info = info_of(*name)) files.push_back(std::move(*info));
+  }
+  std::sort(scenario_files.begin(), scenario_files.end());
+  std::vector<LibraryFileInfo> files;
+  for (const auto& name : names) {
+    auto info = info_of(name);
+    if (!info) continue;
+    for (const auto& scenario : scenario_files) {
+      if (scenario == name || scenario.rfind(name + ".", 0) == 0) info->scenarios.push_back(scenario);
+    }
+    files.push_back(std::move(*info));
   }
   std::sort(files.begin(), files.end(),
             [](const LibraryFileInfo& a, const LibraryFileInfo& b) { return a.name < b.name; });
   return files;
+}
+
+std::optional<std::string> LibraryStore::read_scenario(const std::string& scenario) const {
+  auto path = dir_ / (scenario + ".scenario.json");
+  if (!stat_regular(path)) return std::nullopt;
+  return read_whole(path);
 }
 
 std::optional<LibraryFile> LibraryStore::read(const std::string& name) const {

@@ -31,7 +31,12 @@ struct LibraryFileInfo {
   std::uint64_t size = 0;
   std::int64_t mtime_ms = 0;  // since the Unix epoch
   std::string etag;
+  // Preview scenarios beside it: NAME.scenario.json -> "NAME", NAME.V.scenario.json -> "NAME.V".
+  std::vector<std::string> scenarios;
 };
+
+// "corner" or "corner.blocked" (a library name and an optional variant); nullopt otherwise.
+std::optional<std::string> scenario_name(std::string_view requested);
 
 struct LibraryFile {
   LibraryFileInfo info;
@@ -54,6 +59,8 @@ class LibraryStore {
 
   std::vector<LibraryFileInfo> list() const;
   std::optional<LibraryFile> read(const std::string& name) const;
+  // The text of DIR/SCENARIO.scenario.json for a checked scenario_name().
+  std::optional<std::string> read_scenario(const std::string& scenario) const;
 
   // Replace an existing file if its ETag is `if_match` ("*": any).
   WriteResult replace(const std::string& name, std::string_view text, const std::string& if_match);

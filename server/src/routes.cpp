@@ -71,6 +71,28 @@ json info_json(const LibraryFileInfo& info) {
   return {{"name", info.name}, {"size", info.size}, {"mtime", info.mtime_ms}, {"etag", info.etag}};
 }
 
+json listing_json(const LibraryFileInfo& info) {
+  json entry = info_json(info);
+  entry["scenarios"] = info.scenarios;
+  return entry;
+}
+
+// "libraryScenario": NAME[.VARIANT] becomes the request's scenario, read from the library.
+void resolve_library_scenario(json& request, const LibraryStore& library) {
+  auto it = request.find("libraryScenario");
+  if (it == request.end() || it->is_null()) return;
+  if (request.contains("scenario")) throw ApiError(400, "give \"scenario\" or \"libraryScenario\", not both");
+  if (!it->is_string()) throw ApiError(400, "field \"libraryScenario\" must be a string");
+  const std::string requested = it->get<std::string>();
+  auto name = scenario_name(requested);
+  if (!name) throw ApiError(400, "invalid library scenario name \"" + printable(requested) + "\"");
+  auto text = library.read_scenario(*name);
+  if (!text) throw ApiError(404, "no library scenario " + *name + ".scenario.json");
+  json scenario = json::parse(*text, nullptr, false);
+  if (scenario.is_discarded()) throw ApiError(422, "library scenario " + *name + ".scenario.json is not JSON");
+  request["scenario"] = std::move(scenario);
+}
+
 void send_write_result(httplib::Response& res, const WriteResult& result, int success_status) {
   switch (result.status) {
     case WriteStatus::written:
@@ -303,7 +325,7 @@ void register_routes(httplib::Server& server, ServerContext& context) {
   });
   table->add("GET", "/api/library", [&context](const httplib::Request&, httplib::Response& res) {
     json files = json::array();
-    for (const auto& info : context.library.list()) files.push_back(info_json(info));
+    for (const auto& info : context.library.list()) files.push_back(listing_json(info));
     send_json(res, {{"files", files}});
   });
   table->add("POST", "/api/library", [&context](const httplib::Request& req, httplib::Response& res) {
@@ -354,7 +376,9 @@ void register_routes(httplib::Server& server, ServerContext& context) {
 
   // Previews.
   table->add("POST", "/api/preview", [&context](const httplib::Request& req, httplib::Response& res) {
-    std::string id = context.previews.create(request_json(req));
+    json request = request_json(req);
+    resolve_library_scenario(request, context.library);
+    std::string id = context.previews.create(request);
     send_json(res, {{"id", id}, {"events", "/api/preview/" + id + "/events"}});
   });
   table->add("GET", R"(/api/preview/([^/]+)/events)", [&context](const httplib::Request& req, httplib::Response& res) {

@@ -43,6 +43,14 @@ TEST(LibraryName, AcceptsPlainNamesOnly) {
   }
 }
 
+TEST(ScenarioName, IsALibraryNameWithAnOptionalVariant) {
+  EXPECT_EQ(scenario_name("corner"), "corner");
+  EXPECT_EQ(scenario_name("corner.blocked"), "corner.blocked");
+  for (const std::string bad : {"", ".", "corner.", ".blocked", "a.b.c", "../x", "a/b.c", "corner.setplay.x"}) {
+    EXPECT_EQ(scenario_name(bad), std::nullopt) << bad;
+  }
+}
+
 TEST(ContentEtag, IsStrongStableAndContentOnly) {
   const std::string etag = content_etag("(setplay)");
   EXPECT_EQ(etag.front(), '"');
@@ -72,6 +80,18 @@ TEST_F(LibraryRoutes, ListsOnlySetplayFilesSortedByName) {
   EXPECT_EQ(files[0]["etag"], content_etag("(aa)"));
   EXPECT_GT(files[0]["mtime"].get<std::int64_t>(), 1'600'000'000'000);
   EXPECT_EQ(files[1]["name"], "b");
+  EXPECT_EQ(files[1]["scenarios"], json::array());
+}
+
+TEST_F(LibraryRoutes, ListsTheScenariosBesideEachFile) {
+  write_file(library_ / "corner.setplay", "(c)");
+  write_file(library_ / "corner.scenario.json", "{}");
+  write_file(library_ / "corner.blocked.scenario.json", "{}");
+  write_file(library_ / "cornerx.scenario.json", "{}");
+  write_file(library_ / "corner.a.b.scenario.json", "{}");
+  json files = body_json(client()->Get("/api/library"))["files"];
+  ASSERT_EQ(files.size(), 1u);
+  EXPECT_EQ(files[0]["scenarios"], json({"corner", "corner.blocked"}));
 }
 
 TEST_F(LibraryRoutes, ReadGivesTextAndStrongEtagAnd304) {

@@ -239,6 +239,33 @@ TEST_F(Streams, PreviewStreamsTheTraceWithConsecutiveIdsEndingInSummary) {
   EXPECT_EQ(bad_rate->status, 400);
 }
 
+TEST_F(Streams, PreviewCanUseALibraryScenario) {
+  write_file(library_ / "corner.blocked.scenario.json",
+             read_file(SETPLAY_SOURCE_DIR "/setplays/thesis_corner.blocked.scenario.json"));
+  write_file(library_ / "broken.scenario.json", "{ nope");
+  auto created = post_json("/api/preview", {{"text", thesis_corner()}, {"libraryScenario", "corner.blocked"}});
+  ASSERT_TRUE(created);
+  ASSERT_EQ(created->status, 200) << created->body;
+  auto res = client()->Get(body_json(created)["events"].get<std::string>() + "?rate=0");
+  ASSERT_TRUE(res);
+  auto events = parse_events(res->body);
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events.back().event, "summary");
+
+  struct Case {
+    json scenario;
+    int status;
+  };
+  for (const auto& c : std::vector<Case>{{"nothing", 404}, {"../etc", 400}, {"broken", 422}, {7, 400}}) {
+    auto refused = post_json("/api/preview", {{"text", thesis_corner()}, {"libraryScenario", c.scenario}});
+    ASSERT_TRUE(refused);
+    EXPECT_EQ(refused->status, c.status) << c.scenario << " " << refused->body;
+  }
+  auto both = post_json("/api/preview", {{"text", thesis_corner()}, {"libraryScenario", "corner.blocked"},
+                                         {"scenario", json::object()}});
+  EXPECT_EQ(both->status, 400);
+}
+
 TEST_F(Streams, PreviewFramesArePacedAndAClosedStreamStopsTheRun) {
   auto created = post_json("/api/preview", {{"text", thesis_corner()}});
   ASSERT_EQ(created->status, 200) << created->body;
