@@ -193,6 +193,7 @@ void Simulation::refresh() {
   owner_ = nullptr;
   double best = profile_.kickable_distance;
   for (Agent& agent : agents_) {
+    if (agent.beaten_until > cycle_) continue;
     const double d = distance(agent.position, ball_position_);
     if (d <= best && (!owner_ || d < distance(owner_->position, ball_position_))) {
       owner_ = &agent;
@@ -221,10 +222,40 @@ void Simulation::advance() {
   commands.reserve(agents_.size());
   for (Agent& agent : agents_) commands.push_back(decide(agent));
   for (std::size_t i = 0; i < agents_.size(); ++i) apply(agents_[i], commands[i]);
+  const Vec2 ball_before = world_->ball_position();
   world_->step();
   ++cycle_;
+  catch_passing_ball(ball_before);
   refresh();
   check_ball_out();
+}
+
+void Simulation::catch_passing_ball(Vec2 before) {
+  // A cycle of ball travel can be longer than a player's reach: a player who is trying
+  // to get the ball (and any opponent) catches it if it passed within reach on the way,
+  // the earliest along the path first.
+  const Vec2 after = world_->ball_position();
+  if (distance(before, after) < profile_.kickable_distance) return;
+  const Agent* catcher = nullptr;
+  double earliest = 2;
+  Vec2 where;
+  for (Agent& agent : agents_) {
+    const bool wants = agent.team == Team::opp ||
+                       (!agent.actions.empty() && !agent.state.done &&
+                        (agent.actions.front().kind == ActionKind::intercept ||
+                         agent.actions.front().kind == ActionKind::receiveBall ||
+                         agent.actions.front().kind == ActionKind::tackle));
+    if (!wants) continue;
+    const Vec2 p = world_->player_position(agent.body);
+    const Vec2 q = closest_on_segment(p, before, after);
+    const double t = distance(before, q) / distance(before, after);
+    if (distance(p, q) <= profile_.kickable_distance && t < earliest && t > 0) {
+      earliest = t;
+      catcher = &agent;
+      where = q;
+    }
+  }
+  if (catcher) world_->set_ball(where, world_->ball_velocity());
 }
 
 void Simulation::check_ball_out() {

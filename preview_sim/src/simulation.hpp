@@ -45,6 +45,7 @@ struct Agent {
   std::vector<Action> actions;
   ActionState state;
   std::vector<Action> forbidden;
+  std::uint32_t beaten_until = 0;  // tackled: cannot control the ball before this cycle
 };
 
 // What a skill wants this cycle.
@@ -53,6 +54,7 @@ struct Command {
   std::optional<Vec2> kick;     // ball velocity to give, if the agent can reach the ball
   bool trap = false;            // stop the ball and keep it at the feet
   bool keep_ball = false;       // carry the ball along (dribble, hold)
+  bool tackle = false;          // take the ball from an opponent within reach
   std::optional<Vec2> carry_offset;  // where, relative to the agent, the ball is kept
   std::optional<Vec2> face;     // a point to face
   std::string kick_event;       // "pass" or "shot" or "clear", for the trace
@@ -141,6 +143,7 @@ class Simulation {
   bool can_reach_ball(const Agent& agent) const;
   void apply(Agent& agent, const Command& command);
   void check_ball_out();
+  void catch_passing_ball(Vec2 ball_before);
 
   // trace
   void emit(JsonLine& line);

@@ -281,10 +281,13 @@ Command Simulation::perform(Agent& agent, const Action& action, ActionState& sta
         return hold_ball(agent);
       }
       command = go_to_ball(agent);
-      if (owner_ && owner_->team != agent.team &&
+      // Against the listed opponents (any, if the list names none of them).
+      const auto targets = resolve_players(action.players);
+      const bool listed = targets.empty() || std::find(targets.begin(), targets.end(), owner_) != targets.end();
+      if (owner_ && owner_->team != agent.team && listed &&
           distance(agent.position, ball_position_) <= profile_.kickable_distance + profile_.player_radius) {
-        command.trap = command.keep_ball = true;  // apply() lets a tackle take the ball
-        command.carry_offset = normalized(ball_position_ - agent.position) * (profile_.player_radius + profile_.ball_radius + 0.02);
+        command.trap = command.keep_ball = command.tackle = true;
+        command.carry_offset = normalized(agent.position - owner_->position) * (profile_.player_radius + profile_.ball_radius + 0.02);
       }
       break;
     }
@@ -371,6 +374,7 @@ Command Simulation::default_behaviour(Agent& agent) {
 }
 
 Command Simulation::opponent_behaviour(Agent& agent) {
+  if (agent.beaten_until > cycle_) return Command{};  // beaten by a tackle: a moment to recover
   if (owner_ == &agent) {  // an opponent with the ball keeps it: the setplay has lost it
     Command command = hold_ball(agent);
     return command;
@@ -454,13 +458,15 @@ void Simulation::apply(Agent& agent, const Command& command) {
   }
 
   // The ball: only its owner kicks or keeps it; a tackle takes it from an opponent.
-  const bool tackle = command.trap && owner_ && owner_->team != agent.team &&
+  if (agent.beaten_until > cycle_) return;
+  const bool tackle = command.tackle && owner_ && owner_->team != agent.team &&
                       distance(agent.position, ball_position_) <= profile_.kickable_distance + profile_.player_radius;
   if (owner_ != &agent && !tackle) return;
   if (tackle) {
     JsonLine line = event("tackle");
     line.field("player", agent.number).field("from", owner_->number).end_object();
     emit(line);
+    owner_->beaten_until = cycle_ + static_cast<std::uint32_t>(std::ceil(1.0 / dt()));
     owner_ = &agent;
   }
   if (command.kick) {

@@ -117,7 +117,7 @@ Vec2 World::ball_velocity() const { return from_b2(ball_->GetLinearVelocity()); 
 
 void World::step() {
   const float h = static_cast<float>(config_.cycle_seconds / config_.substeps);
-  for (int i = 0; i < config_.substeps; ++i) world_->Step(h, 8, 3);
+  for (int i = 0; i < config_.substeps; ++i) world_->Step(h, 4, 2);
 }
 
 }  // namespace setplay::preview

@@ -14,7 +14,8 @@ namespace setplay::preview::support {
 
 inline Setplay parse_one(const std::string& text) {
   ParseResult result = parse(text);
-  for (const Diagnostic& d : result.diagnostics) ADD_FAILURE() << d.code << ": " << d.message;
+  for (const Diagnostic& d : result.diagnostics)
+    if (d.severity == Severity::error) ADD_FAILURE() << d.code << ": " << d.message;
   if (result.document.setplays.empty()) {
     ADD_FAILURE() << "no setplay in the text";
     return {};
@@ -72,6 +73,78 @@ inline Trace run(const Setplay& setplay, const Scenario& scenario, PreviewOption
     return true;
   });
   return result;
+}
+
+}  // namespace setplay::preview::support
+
+#include <memory>
+
+#include "simulation.hpp"
+
+namespace setplay::preview::support {
+
+// A setplay around one directive's action or one transition's condition, for pulling
+// model nodes out of text.
+inline Action action_of(const std::string& text) {
+  const Setplay s = parse_one("(setplay :name t :players (list (playerRole :roleName r)) :steps (seq (step :id 0 "
+                              ":leadPlayer r :transitions (list (finish :directives (list (do :players r :actions " +
+                              text + ")))))))");
+  if (s.steps.empty() || s.steps[0].transitions.empty() || s.steps[0].transitions[0].directives.empty()) return {};
+  return s.steps[0].transitions[0].directives[0].actions.at(0);
+}
+
+inline Condition condition_of(const std::string& text) {
+  const Setplay s = parse_one("(setplay :name t :players (list (playerRole :roleName r)) :steps (seq (step :id 0 "
+                              ":leadPlayer r :transitions (list (finish :condition " + text + ")))))");
+  if (s.steps.empty() || s.steps[0].transitions.empty() || !s.steps[0].transitions[0].condition) return {};
+  return *s.steps[0].transitions[0].condition;
+}
+
+// A world with the scenario's players and no setplay steps to drive them: tests give
+// actions to players and advance the world cycle by cycle.
+class Harness {
+ public:
+  explicit Harness(Scenario scenario, std::string setplay_text = "(setplay :name t :steps (seq (step :id 0)))")
+      : setplay_(parse_one(setplay_text)), scenario_(std::move(scenario)) {
+    sim_ = std::make_unique<Simulation>(setplay_, scenario_, *find_profile(scenario_.profile), PreviewOptions{},
+                                        [this](const std::string& line) {
+                                          lines.push_back(line);
+                                          return true;
+                                        });
+    std::string error;
+    EXPECT_TRUE(sim_->setup(error)) << error;
+  }
+  Simulation& sim() { return *sim_; }
+  Agent& our(std::uint32_t number) { return *sim_->find_agent(Team::our, number); }
+  Agent& opp(std::uint32_t number) { return *sim_->find_agent(Team::opp, number); }
+  void give(std::uint32_t number, const std::string& action_text) {
+    sim_->give_actions(our(number), {action_of(action_text)});
+  }
+  void advance(int cycles) {
+    for (int i = 0; i < cycles; ++i) sim_->advance();
+  }
+  bool holds(const std::string& condition_text) { return sim_->evaluate(condition_of(condition_text)); }
+  int count_events(const std::string& name) const {
+    int n = 0;
+    for (const std::string& line : lines)
+      if (line.find("\"event\":\"" + name + "\"") != std::string::npos) ++n;
+    return n;
+  }
+  std::vector<std::string> lines;
+
+ private:
+  Setplay setplay_;
+  Scenario scenario_;
+  std::unique_ptr<Simulation> sim_;
+};
+
+inline Scenario scenario_with(std::vector<ScenarioPlayer> ours, std::vector<ScenarioOpponent> opponents = {},
+                              Vec2 ball = {0, 0}) {
+  Scenario s;
+  s.our_players = std::move(ours);
+  s.opponents = std::move(opponents);
+  s.ball = ball;
+  return s;
 }
 
 }  // namespace setplay::preview::support

@@ -1,0 +1,247 @@
+// Every action kind does something measurable in the world.
+#include <cmath>
+
+#include "test_support.hpp"
+
+namespace setplay::preview {
+namespace {
+using namespace support;
+
+constexpr OpponentBehaviour kStatic = OpponentBehaviour::static_;
+
+TEST(Skills, PosWalksToThePointAndStops) {
+  Harness h(scenario_with({{7, 0, 0}}, {}, {30, 30}));
+  h.give(7, "(pos :region (pt :x 10 :y -5))");
+  h.advance(30);
+  EXPECT_NEAR(h.our(7).position.x, 10, 0.3);
+  EXPECT_NEAR(h.our(7).position.y, -5, 0.3);
+  EXPECT_TRUE(h.our(7).state.done);
+}
+
+TEST(Skills, PosToARectangleGoesToItsCentre) {
+  Harness h(scenario_with({{7, 0, 0}}, {}, {30, 30}));
+  h.give(7, "(pos :region (rec :points (list (pt :x 10 :y 10) (pt :x 20 :y 20))))");
+  h.advance(40);
+  EXPECT_NEAR(h.our(7).position.x, 15, 0.3);
+  EXPECT_NEAR(h.our(7).position.y, 15, 0.3);
+}
+
+TEST(Skills, PassToAPlayerGetsTheBallToHim) {
+  Harness h(scenario_with({{7, 0, 0}, {9, 20, 0}}, {}, {0.3, 0}));
+  h.give(7, "(bto :players (list (player :team our :number 9)))");
+  h.give(9, "(receiveBall)");
+  h.advance(1);
+  EXPECT_EQ(h.count_events("pass"), 1);
+  EXPECT_GT(h.sim().ball_velocity().x, 5);
+  h.advance(40);
+  EXPECT_EQ(h.sim().ball_owner(), &h.our(9));
+  EXPECT_EQ(h.sim().play_mode(), "play_on");
+}
+
+TEST(Skills, FastPassesAreFasterThanSlowOnes) {
+  double speeds[2];
+  int i = 0;
+  for (const char* type : {"slow", "fast"}) {
+    Harness h(scenario_with({{7, 0, 0}, {9, 20, 0}}, {}, {0.3, 0}));
+    h.give(7, std::string("(bto :players (list (player :team our :number 9)) :type ") + type + ")");
+    h.advance(1);
+    speeds[i++] = h.sim().ball_velocity().x;
+  }
+  EXPECT_LT(speeds[0], speeds[1]);
+}
+
+TEST(Skills, PassToARegionSendsTheBallThere) {
+  Harness h(scenario_with({{7, 0, 0}}, {}, {0.3, 0}));
+  h.give(7, "(bto :region (pt :x 0 :y 15))");
+  h.advance(60);
+  EXPECT_NEAR(h.sim().ball().x, 0.3, 2.0);
+  EXPECT_GT(h.sim().ball().y, 11);
+}
+
+TEST(Skills, DribbleCarriesTheBallIntoTheRegion) {
+  Harness h(scenario_with({{7, 0, 0}}, {}, {0.3, 0}));
+  h.give(7, "(dribble :region (rec :points (list (pt :x 14 :y -2) (pt :x 18 :y 2))))");
+  h.advance(40);
+  EXPECT_GT(h.our(7).position.x, 13.5);
+  EXPECT_LT(distance(h.sim().ball(), h.our(7).position), h.sim().profile().kickable_distance);
+  EXPECT_TRUE(h.our(7).state.done);
+}
+
+TEST(Skills, ShootScoresIntoAnEmptyGoal) {
+  Harness h(scenario_with({{9, 40, 5}}, {}, {40.3, 5}));
+  h.give(9, "(shoot)");
+  h.advance(30);
+  EXPECT_EQ(h.count_events("shot"), 1);
+  EXPECT_EQ(h.count_events("goal"), 1);
+}
+
+TEST(Skills, ShootAimsAwayFromTheKeeper) {
+  Harness h(scenario_with({{9, 40, 0}}, {{1, 52, -2.5, kStatic}}, {40.3, 0}));
+  h.give(9, "(shoot)");
+  h.advance(1);
+  EXPECT_GT(h.sim().ball_velocity().y, 0);  // towards the far side from the keeper
+}
+
+TEST(Skills, HoldKeepsTheBallAwayFromAnOpponent) {
+  Harness h(scenario_with({{7, 0, 0}}, {{4, 1.5, 0, kStatic}}, {0.3, 0}));
+  h.give(7, "(hold)");
+  h.advance(5);
+  EXPECT_EQ(h.sim().ball_owner(), &h.our(7));
+  EXPECT_LT(h.sim().ball().x, h.our(7).position.x);  // shielded: on the far side
+}
+
+TEST(Skills, InterceptRunsToTheBallAndTrapsIt) {
+  Harness h(scenario_with({{7, 10, 8}}, {}, {0, 0}));
+  h.sim().refresh();
+  h.give(7, "(intercept)");
+  h.advance(30);
+  EXPECT_EQ(h.sim().ball_owner(), &h.our(7));
+  EXPECT_LT(length(h.sim().ball_velocity()), 10.6);
+}
+
+TEST(Skills, ReceiveBallStopsARollingBall) {
+  Harness h(scenario_with({{7, 0, 0}, {9, 15, 1}}, {}, {0.3, 0}));
+  h.give(7, "(bto :region (pt :x 25 :y 0) :type fast)");
+  h.give(9, "(receiveBall)");
+  h.advance(25);
+  EXPECT_EQ(h.sim().ball_owner(), &h.our(9));
+  EXPECT_LT(h.sim().ball().x, 17);
+}
+
+TEST(Skills, StopStandsStill) {
+  Harness h(scenario_with({{7, 0, 0}}, {}, {20, 20}));
+  h.give(7, "(pos :region (pt :x 20 :y 0))");
+  h.advance(3);
+  h.give(7, "(stop)");
+  const Vec2 before = h.our(7).position;
+  h.advance(5);
+  EXPECT_LT(distance(before, h.our(7).position), 1.1);  // at most one cycle of coasting
+  EXPECT_LT(length(h.our(7).velocity), 1e-6);
+}
+
+TEST(Skills, MarkStandsBetweenTheOpponentAndOurGoal) {
+  Harness h(scenario_with({{5, 0, 10}}, {{9, -20, 0, kStatic}}, {20, 20}));
+  h.give(5, "(mark :players (list (player :team opp :number 9)))");
+  h.advance(40);
+  const Vec2 p = h.our(5).position;
+  EXPECT_LT(p.x, -20);
+  EXPECT_NEAR(p.y, 0, 0.5);
+  EXPECT_LT(distance(p, {-20, 0}), 2.0);
+}
+
+TEST(Skills, MarkLineBlocksThePassingLane) {
+  Harness h(scenario_with({{5, 0, 10}}, {{9, -20, -20, kStatic}}, {0, -20}));
+  h.give(5, "(markl :players (list (player :team opp :number 9)))");
+  h.advance(40);
+  EXPECT_NEAR(h.our(5).position.y, -20, 0.5);
+  EXPECT_LT(h.our(5).position.x, 0);
+  EXPECT_GT(h.our(5).position.x, -20);
+}
+
+TEST(Skills, MarkLineWithARegionGuardsTheBallsWayToGoal) {
+  Harness h(scenario_with({{5, 0, 10}}, {}, {0, 0}));
+  h.give(5, "(markl :region (pt :x -30 :y 10))");
+  h.advance(60);
+  EXPECT_NEAR(h.our(5).position.y, 0, 0.5);
+  EXPECT_NEAR(h.our(5).position.x, -30, 0.5);
+}
+
+TEST(Skills, MarkGoalStandsOnTheBallToGoalLine) {
+  Harness h(scenario_with({{1, -40, 10}}, {}, {-30, -10}));
+  h.give(1, "(markGoal)");
+  h.advance(30);
+  const Vec2 p = h.our(1).position;
+  const Vec2 goal{-52.5, 0};
+  EXPECT_LT(distance_to_segment(p, goal, h.sim().ball()), 0.3);
+  EXPECT_LT(distance(p, goal), 6);
+}
+
+TEST(Skills, OlineHoldsTheLineOfTheRegion) {
+  Harness h(scenario_with({{4, -30, 12}}, {}, {20, 0}));
+  h.give(4, "(oline :region (rec :points (list (pt :x -20 :y -30) (pt :x -18 :y 30))))");
+  h.advance(30);
+  EXPECT_NEAR(h.our(4).position.x, -19, 0.3);
+  EXPECT_NEAR(h.our(4).position.y, 12, 0.3);
+}
+
+TEST(Skills, ClearKicksTheBallFarUpfield) {
+  Harness h(scenario_with({{4, -40, 0}}, {}, {-39.7, 0}));
+  h.give(4, "(clear :region (regNamed :name their_middle_field))");
+  h.advance(40);
+  EXPECT_EQ(h.count_events("clear"), 1);
+  EXPECT_GT(h.sim().ball().x, -10);
+}
+
+TEST(Skills, TackleTakesTheBallFromAnOpponent) {
+  Harness h(scenario_with({{4, -3, 0}}, {{9, 0, 0, kStatic}}, {0.2, 0}));
+  h.sim().refresh();
+  ASSERT_EQ(h.sim().ball_owner(), &h.opp(9));
+  h.give(4, "(tackle :players (list (player :team opp :number 9)))");
+  h.advance(20);
+  EXPECT_EQ(h.count_events("tackle"), 1);
+  EXPECT_EQ(h.sim().ball_owner(), &h.our(4));
+}
+
+TEST(Skills, AttentionToTurnsTheHeading) {
+  Harness h(scenario_with({{4, 0, 0}}, {}, {20, 20}));
+  h.give(4, "(attentionTo :object (oppGoal))");
+  h.advance(2);
+  EXPECT_NEAR(h.our(4).heading, 0, 1e-6);
+  h.give(4, "(attentionTo :object (ownGoal))");
+  h.advance(2);
+  EXPECT_NEAR(std::fabs(h.our(4).heading), 3.14159265, 1e-6);
+}
+
+TEST(Skills, MoveToOffSideLineStaysJustOnside) {
+  Harness h(scenario_with({{9, 0, 0}}, {{2, 30, 5, kStatic}, {3, 25, -5, kStatic}, {1, 50, 0, kStatic}}, {0, 30}));
+  h.give(9, "(moveToOffSideLine :y -12.5)");
+  h.advance(40);
+  EXPECT_NEAR(h.our(9).position.y, -12.5, 0.3);
+  EXPECT_LT(h.our(9).position.x, 30);  // the second-last opponent's line
+  EXPECT_GT(h.our(9).position.x, 28.5);
+}
+
+TEST(Skills, SeqPerformsItsActionsInOrder) {
+  Harness h(scenario_with({{7, 0, 0}}, {}, {30, 30}));
+  h.give(7, "(seq (pos :region (pt :x 5 :y 0)) (pos :region (pt :x 5 :y 10)))");
+  bool visited_first = false;
+  for (int i = 0; i < 40; ++i) {
+    h.advance(1);
+    if (distance(h.our(7).position, {5, 0}) < 0.4) visited_first = true;
+  }
+  EXPECT_TRUE(visited_first);
+  EXPECT_NEAR(h.our(7).position.y, 10, 0.3);
+}
+
+TEST(Skills, HtypeAndExtensionActionsAreReported) {
+  Harness h(scenario_with({{7, 0, 0}}, {}, {30, 30}));
+  h.give(7, "(htype 3)");
+  h.advance(2);
+  EXPECT_EQ(h.count_events("htype"), 1);
+  h.give(7, "(myTeamsSpecialMove)");
+  h.advance(3);
+  EXPECT_EQ(h.count_events("unsupported_action"), 1);  // once, not every cycle
+  EXPECT_NE(h.lines.back().find("myTeamsSpecialMove"), std::string::npos);
+}
+
+TEST(Opponents, PressBallRunsToTheBallAndKeepsIt) {
+  Harness h(scenario_with({{7, -30, 0}}, {{5, 10, 10, OpponentBehaviour::press_ball}}, {0, 0}));
+  h.advance(30);
+  EXPECT_EQ(h.sim().ball_owner(), &h.opp(5));
+}
+
+TEST(Opponents, MarkNearestShadowsOurPlayer) {
+  Harness h(scenario_with({{7, 20, 0}}, {{5, 0, 10, OpponentBehaviour::mark_nearest}}, {-20, 20}));
+  h.advance(40);
+  EXPECT_LT(distance(h.opp(5).position, {21.4, 0}), 0.5);
+}
+
+TEST(Opponents, KeeperGuardsTheGoal) {
+  Harness h(scenario_with({{7, 30, 10}}, {{1, 40, 0, OpponentBehaviour::keeper}}, {30, 10}));
+  h.advance(40);
+  EXPECT_GT(h.opp(1).position.x, 47);
+  EXPECT_GT(h.opp(1).position.y, 0);
+}
+
+}  // namespace
+}  // namespace setplay::preview
