@@ -190,6 +190,24 @@ std::string one_of(std::initializer_list<std::string_view> items) {
   return out;
 }
 
+// The `:comment ( ... )` text, trimmed, every run of whitespace (line ends too) made one
+// space: the library reads files as one joined line, and printing stays idempotent.
+std::string normalized_free_text(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  bool pending_space = false;
+  for (char c : text) {
+    if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f') {
+      pending_space = !out.empty();
+      continue;
+    }
+    if (pending_space) out += ' ';
+    pending_space = false;
+    out += c;
+  }
+  return out;
+}
+
 CompareOp mirrored(CompareOp op) {
   switch (op) {
     case CompareOp::lt: return CompareOp::gt;
@@ -1235,10 +1253,7 @@ class Builder {
           std::string_view inner = text_of(key_index);
           inner = inner.substr(inner.find('(') + 1);
           inner.remove_suffix(1);
-          const auto first = inner.find_first_not_of(" \t\r\n\v\f");
-          inner = first == std::string_view::npos ? std::string_view()
-                                                  : inner.substr(first, inner.find_last_not_of(" \t\r\n\v\f") - first + 1);
-          sp.comment = std::string(inner);
+          sp.comment = normalized_free_text(inner);
           ++pos_;
           break;
         }

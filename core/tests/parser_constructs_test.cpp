@@ -176,6 +176,13 @@ TEST(ParserDialects, SplannerHeaderWithInvertableVersionAndComment) {
   EXPECT_FALSE(result.document.setplays[1].invertible);
 }
 
+TEST(ParserDialects, CommentTextIsTrimmedAndItsWhitespaceCollapsed) {
+  const ParseResult result = parse_clean(
+      "(setplay :name t :comment (\n  two  lines,\n\tone text ; not a comment\n) :players a :steps (step :id 0))");
+  EXPECT_EQ(result.document.setplays[0].comment, "two lines, one text ; not a comment");
+  EXPECT_EQ(parse(print(result.document)).document, result.document);
+}
+
 TEST(ParserDialects, HeaderFieldsInAnyOrderAndSeveralSetplays) {
   const ParseResult result = parse_clean(
       "(setplay :steps (seq (step :id 0)) :players (list a) :id 3 :invertible true :name late)\n"
