@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include <limits>
+#include <utility>
+#include <vector>
 #include <set>
 #include <string_view>
 #include <variant>
@@ -655,6 +657,122 @@ Kind decode_head(ObjectReader& r, const char* key, std::string& name, Kind exten
   return *kind;
 }
 
+// The argument rules the parser enforces, checked here too, so that every decoded
+// node prints as text the parser reads back. `present` lists the fields given.
+struct ShapeRule {
+  std::vector<const char*> allowed;
+  std::vector<const char*> all_of;      // each needed
+  std::vector<const char*> exactly_one;  // one of these, not several
+  std::vector<const char*> at_most_one;
+};
+
+void check_shape(const ObjectReader& r, const std::string& head,
+                 const std::vector<std::pair<const char*, bool>>& present, const ShapeRule& rule) {
+  const auto has = [&](std::string_view key) {
+    for (const auto& [k, p] : present)
+      if (k == key) return p;
+    return false;
+  };
+  for (const auto& [key, is_present] : present) {
+    if (!is_present) continue;
+    bool ok = false;
+    for (const char* a : rule.allowed) ok = ok || key == std::string_view(a);
+    if (!ok) fail(r.at(key), "`" + head + "` takes no `" + key + "`");
+  }
+  for (const char* key : rule.all_of)
+    if (!has(key)) fail(r.at(key), "`" + head + "` needs `" + key + "`");
+  const auto names = [](const std::vector<const char*>& keys) {
+    std::string out;
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      out += std::string(i == 0 ? "" : " or ") + "`" + keys[i] + "`";
+    return out;
+  };
+  const auto count = [&](const std::vector<const char*>& keys) {
+    int n = 0;
+    for (const char* key : keys) n += has(key) ? 1 : 0;
+    return n;
+  };
+  if (!rule.exactly_one.empty()) {
+    const int n = count(rule.exactly_one);
+    if (n == 0) fail(r.path(), "`" + head + "` needs " + names(rule.exactly_one));
+    if (n > 1) fail(r.path(), "`" + head + "` takes " + names(rule.exactly_one) + ", not several");
+  }
+  if (!rule.at_most_one.empty() && count(rule.at_most_one) > 1)
+    fail(r.path(), "`" + head + "` takes " + names(rule.at_most_one) + ", not several");
+}
+
+void check_action_shape(const ObjectReader& r, const Action& a) {
+  const std::vector<std::pair<const char*, bool>> present = {
+      {"region", a.region.has_value()}, {"players", !a.players.empty()},
+      {"type", a.type.has_value()},     {"objects", !a.objects.empty()},
+      {"value", a.value.has_value()},   {"actions", !a.actions.empty()}};
+  ShapeRule rule;
+  if (a.kind == ActionKind::extension) {
+    // (name), (name :region R [:type T]) or (name :players L [:type T])
+    rule.allowed = {"region", "players", "type"};
+    rule.at_most_one = {"region", "players"};
+    check_shape(r, a.name, present, rule);
+    if (a.type && !a.region && a.players.empty())
+      fail(r.at("type"), "an extension takes `type` only with `region` or `players`");
+    return;
+  }
+  const ActionShape& shape = action_shape(a.kind);
+  switch (shape.shape) {
+    case ArgumentShape::none: break;
+    case ArgumentShape::region: rule.allowed = rule.all_of = {"region"}; break;
+    case ArgumentShape::players: rule.allowed = rule.all_of = {"players"}; break;
+    case ArgumentShape::region_or_players:
+      rule.allowed = rule.exactly_one = {"region", "players"};
+      break;
+    case ArgumentShape::objects_or_region:
+      rule.allowed = rule.exactly_one = {"objects", "region"};
+      break;
+    case ArgumentShape::integer_value:
+    case ArgumentShape::y_value: rule.allowed = rule.all_of = {"value"}; break;
+    case ArgumentShape::actions: rule.allowed = {"actions"}; break;
+  }
+  if (shape.takes_type) rule.allowed.push_back("type");
+  check_shape(r, std::string(shape.name), present, rule);
+}
+
+void check_condition_shape(const ObjectReader& r, const Condition& c, const std::string& head) {
+  const std::vector<std::pair<const char*, bool>> present = {
+      {"players", !c.players.empty()}, {"to", !c.to_players.empty()},
+      {"region", c.region.has_value()}, {"min", c.min.has_value()},
+      {"max", c.max.has_value()},       {"playMode", !c.play_mode.empty()},
+      {"subject", !c.subject.empty()},  {"type", c.type.has_value()},
+      {"operands", !c.operands.empty()}};
+  ShapeRule rule;
+  switch (c.kind) {
+    case ConditionKind::true_:
+    case ConditionKind::false_: break;
+    case ConditionKind::ppos:
+      rule.allowed = {"players", "region", "min", "max"};
+      rule.all_of = {"players", "region"};
+      break;
+    case ConditionKind::bpos: rule.allowed = rule.all_of = {"region"}; break;
+    case ConditionKind::bowner:
+    case ConditionKind::canShoot:
+    case ConditionKind::nearOffsideLine: rule.allowed = rule.all_of = {"players"}; break;
+    case ConditionKind::playm: rule.allowed = rule.all_of = {"playMode"}; break;
+    case ConditionKind::canPassPl: rule.allowed = rule.all_of = {"players", "to"}; break;
+    case ConditionKind::canPassReg: rule.allowed = rule.all_of = {"players", "region"}; break;
+    case ConditionKind::and_:
+    case ConditionKind::or_:
+    case ConditionKind::not_: rule.allowed = {"operands"}; break;
+    case ConditionKind::compare: rule.allowed = {"subject"}; break;
+    case ConditionKind::extension:
+      rule.allowed = {"players", "region", "type"};
+      rule.at_most_one = {"players", "region"};
+      break;
+  }
+  check_shape(r, head, present, rule);
+  if (c.kind == ConditionKind::not_ && c.operands.size() != 1)
+    fail(r.at("operands"), "`not` takes exactly one operand");
+  if (c.kind == ConditionKind::extension && c.type && !c.region && c.players.empty())
+    fail(r.at("type"), "an extension takes `type` only with `region` or `players`");
+}
+
 Action decode_action(const json& j, const std::string& path) {
   ObjectReader r(j, path);
   Action a;
@@ -676,6 +794,7 @@ Action decode_action(const json& j, const std::string& path) {
   });
   a.span = read_span(r);
   r.finish();
+  check_action_shape(r, a);
   return a;
 }
 
@@ -731,6 +850,9 @@ Condition decode_condition(const json& j, const std::string& path) {
     c.op = *parsed;
   }
   if (const json* value = read_compare_field("value")) c.operand = read_int64(*value, r.at("value"));
+  if (!is_compare)
+    for (const char* key : {"op", "value"})
+      if (j.contains(key)) fail(r.at(key), "`" + head + "` takes no `" + key + "`");
   if (const json* type = r.optional("type")) c.type = read_word(*type, r.at("type"));
   read_array(r.optional("operands"), r.at("operands"),
              [&](const json& sub, const std::string& p) {
@@ -738,6 +860,7 @@ Condition decode_condition(const json& j, const std::string& path) {
              });
   c.span = read_span(r);
   r.finish();
+  check_condition_shape(r, c, head);
   return c;
 }
 

@@ -418,16 +418,12 @@ class Writer {
     out_ += ')';
   }
 
+  // Both fields even when empty: the parser (and the library) require them.
   void directive(const Directive& d) {
-    out_ += d.forbid ? "(dont" : "(do";
-    if (!d.players.empty()) {
-      out_ += " :players ";
-      player_list(d.players);
-    }
-    if (!d.actions.empty()) {
-      out_ += " :actions ";
-      action_list(d.actions);
-    }
+    out_ += d.forbid ? "(dont :players " : "(do :players ";
+    player_list(d.players);
+    out_ += " :actions ";
+    action_list(d.actions);
     out_ += ')';
   }
 

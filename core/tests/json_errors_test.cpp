@@ -172,6 +172,100 @@ INSTANTIATE_TEST_SUITE_P(
                  "not a single word"}),
     [](const auto& info) { return std::string(info.param.name); });
 
+// Argument rules per kind, the ones the parser enforces, so that a decoded node always
+// prints as text that parses. Paths are relative to the node decoded.
+struct ShapeErrorRow {
+  const char* name;
+  bool is_action;  // else a condition
+  const char* node;
+  const char* path;
+  const char* message_part;
+};
+
+void PrintTo(const ShapeErrorRow& row, std::ostream* os) { *os << row.name; }
+
+class JsonShapeErrors : public testing::TestWithParam<ShapeErrorRow> {};
+
+TEST_P(JsonShapeErrors, RefusesArgumentsTheTextCannotCarry) {
+  JsonDecodeError error;
+  const json j = json::parse(GetParam().node);
+  bool decoded = true;
+  if (GetParam().is_action) {
+    Action a;
+    decoded = from_json(j, a, error);
+  } else {
+    Condition c;
+    decoded = from_json(j, c, error);
+  }
+  ASSERT_FALSE(decoded);
+  EXPECT_EQ(error.path, GetParam().path) << error.message;
+  EXPECT_NE(error.message.find(GetParam().message_part), std::string::npos) << error.message;
+}
+
+#define ROLE_A R"js({"role":"a"})js"
+#define BALL_REGION R"js({"region":"point","point":{"point":"ball"}})js"
+
+INSTANTIATE_TEST_SUITE_P(
+    Rows, JsonShapeErrors,
+    testing::Values(
+        ShapeErrorRow{"pos_without_region", true, R"js({"action":"pos"})js", "/region",
+                      "`pos` needs `region`"},
+        ShapeErrorRow{"hold_with_region", true, R"js({"action":"hold","region":)js" BALL_REGION "}",
+                      "/region", "`hold` takes no `region`"},
+        ShapeErrorRow{"bto_without_target", true, R"js({"action":"bto","type":"fast"})js", "",
+                      "`bto` needs `region` or `players`"},
+        ShapeErrorRow{"bto_with_both", true,
+                      R"js({"action":"bto","players":[)js" ROLE_A R"js(],"region":)js" BALL_REGION "}",
+                      "", "not several"},
+        ShapeErrorRow{"pos_with_type", true, R"js({"action":"pos","type":"fast","region":)js" BALL_REGION "}",
+                      "/type", "`pos` takes no `type`"},
+        ShapeErrorRow{"mark_with_empty_players", true, R"js({"action":"mark","players":[]})js",
+                      "/players", "`mark` needs `players`"},
+        ShapeErrorRow{"attentionTo_without_target", true, R"js({"action":"attentionTo"})js", "",
+                      "needs `objects` or `region`"},
+        ShapeErrorRow{"htype_without_value", true, R"js({"action":"htype"})js", "/value",
+                      "`htype` needs `value`"},
+        ShapeErrorRow{"seq_with_region", true, R"js({"action":"seq","region":)js" BALL_REGION "}",
+                      "/region", "`seq` takes no `region`"},
+        ShapeErrorRow{"extension_with_both", true,
+                      R"js({"action":"chip","extension":true,"players":[)js" ROLE_A
+                      R"js(],"region":)js" BALL_REGION "}",
+                      "", "not several"},
+        ShapeErrorRow{"extension_type_alone", true,
+                      R"js({"action":"chip","extension":true,"type":"high"})js", "/type",
+                      "only with `region` or `players`"},
+        ShapeErrorRow{"extension_with_value", true,
+                      R"js({"action":"chip","extension":true,"value":1})js", "/value",
+                      "`chip` takes no `value`"},
+        ShapeErrorRow{"ppos_without_region", false, R"js({"cond":"ppos","players":[)js" ROLE_A "]}",
+                      "/region", "`ppos` needs `region`"},
+        ShapeErrorRow{"bowner_without_players", false, R"js({"cond":"bowner"})js", "/players",
+                      "`bowner` needs `players`"},
+        ShapeErrorRow{"true_with_players", false, R"js({"cond":"true","players":[)js" ROLE_A "]}",
+                      "/players", "`true` takes no `players`"},
+        ShapeErrorRow{"canPassPl_without_to", false,
+                      R"js({"cond":"canPassPl","players":[)js" ROLE_A "]}", "/to",
+                      "`canPassPl` needs `to`"},
+        ShapeErrorRow{"canPassReg_with_to_players", false,
+                      R"js({"cond":"canPassReg","players":[)js" ROLE_A R"js(],"to":[)js" ROLE_A
+                      R"js(],"region":)js" BALL_REGION "}",
+                      "/to", "`canPassReg` takes no `to`"},
+        ShapeErrorRow{"not_with_two_operands", false,
+                      R"js({"cond":"not","operands":[{"cond":"true"},{"cond":"false"}]})js",
+                      "/operands", "exactly one operand"},
+        ShapeErrorRow{"not_without_operand", false, R"js({"cond":"not"})js", "/operands",
+                      "exactly one operand"},
+        ShapeErrorRow{"op_on_non_compare", false, R"js({"cond":"true","op":"<"})js", "/op",
+                      "`true` takes no `op`"},
+        ShapeErrorRow{"compare_with_players", false,
+                      R"js({"cond":"compare","subject":"time","op":"<","value":1,"players":[)js" ROLE_A "]}",
+                      "/players", "takes no `players`"},
+        ShapeErrorRow{"extension_condition_both", false,
+                      R"js({"cond":"windy","extension":true,"players":[)js" ROLE_A
+                      R"js(],"region":)js" BALL_REGION "}",
+                      "", "not several"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
 // Single-node decoders report paths relative to the node they were given.
 TEST(JsonDecodeErrors, NodeDecoderPathsStartAtTheNode) {
   Point point;

@@ -198,6 +198,7 @@ std::vector<ShapeRow> condition_rows() {
   Condition both = cond(K::and_, "and");
   both.operands = {cond(K::true_, "true"), playm("play_on")};
   Condition ext = cond(K::extension, "windy");
+  ext.players = {role("a")};
   ext.type = "strong";
   return {
       row("true", cond(K::true_, "true"), json{{"cond", "true"}, {"span", kNoSpan}}),
@@ -225,7 +226,8 @@ std::vector<ShapeRow> condition_rows() {
                  {{"cond", "playm"}, {"playMode", "play_on"}, {"span", kNoSpan}}}},
                {"span", kNoSpan}}),
       row("extension", ext,
-          json{{"cond", "windy"}, {"extension", true}, {"type", "strong"}, {"span", kNoSpan}}),
+          json{{"cond", "windy"}, {"extension", true}, {"players", {role_json("a")}},
+               {"type", "strong"}, {"span", kNoSpan}}),
   };
 }
 INSTANTIATE_TEST_SUITE_P(Conditions, JsonShape, testing::ValuesIn(condition_rows()),

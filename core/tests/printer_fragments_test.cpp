@@ -308,6 +308,8 @@ std::vector<Row> block_rows() {
        of(directive(true, {role("a"), role("b")},
                     {action(K::shoot, "shoot"), action(K::dribble, "dribble")})),
        "(dont :players (list a b) :actions (list (shoot) (dribble)))"},
+      {"empty_directive_keeps_both_fields", of(directive(false, {}, {})),
+       "(do :players (list) :actions (list))"},
       {"participant_bare", of(bare), "receiver"},
       {"participant_at", of(placed), "(at cornerP (pt :x 52 :y 34))"},
       {"participant_explicit", of(explicit_player),
