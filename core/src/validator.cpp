@@ -28,6 +28,13 @@ std::string player_text(const PlayerRef& player) {
          " :number " + std::to_string(player.number) + ")";
 }
 
+// Equal for the same role or the same explicit player. No role collides with an
+// explicit player's key: identifiers never contain '#'.
+std::string player_key(const PlayerRef& player) {
+  if (player.is_role()) return player.role;
+  return std::string(player.team == Team::our ? "#our" : "#opp") + std::to_string(player.number);
+}
+
 bool same_player(const PlayerRef& a, const PlayerRef& b) {
   if (a.is_role() || b.is_role()) return a.role == b.role;
   return a.team == b.team && a.number == b.number;
@@ -76,39 +83,32 @@ class SetplayChecker {
   }
 
   void declare_players(Span outer) {
-    std::vector<const PlayerRef*> declared;
+    std::set<std::string> declared;  // player keys, see player_key()
+    std::map<std::string, const PlayerRef*> roles;  // sorted: a name's extensions follow it
     for (const PlayerRef& player : setplay_.players) {
       const Span here = most_specific(player.span, outer);
-      const bool duplicate = std::any_of(declared.begin(), declared.end(), [&](const PlayerRef* p) {
-        return same_player(*p, player);
-      });
-      if (duplicate) {
+      if (!declared.insert(player_key(player)).second) {
         error("E202", here, "player " + player_text(player) + " is declared twice");
         continue;
       }
-      declared.push_back(&player);
       if (player.is_role()) {
         roles_.insert(player.role);
         role_names_.push_back(player.role);
+        roles.emplace(player.role, &player);
       } else {
         check_explicit_player(player, here);
       }
     }
     // The FC Portugal library resolves a bare role name by prefix: `Player1` would
     // silently stand for `Player10` there.
-    for (const PlayerRef* a : declared) {
-      if (!a->is_role()) continue;
-      for (const PlayerRef* b : declared) {
-        if (!b->is_role() || a == b || b->role.size() <= a->role.size()) continue;
-        if (b->role.compare(0, a->role.size(), a->role) == 0) {
-          warning("W203", most_specific(a->span, outer),
-                  "role " + quoted(a->role) + " is a prefix of role " + quoted(b->role) +
-                      "; the FC Portugal library matches bare role names by prefix",
-                  "rename one of them so that neither name starts with the other (`setplay fmt` "
-                  "then writes every reference as (playerRole :roleName ...), which is safe)");
-          break;
-        }
-      }
+    for (auto it = roles.begin(); it != roles.end(); ++it) {
+      const auto next = std::next(it);
+      if (next == roles.end() || !next->first.starts_with(it->first)) continue;
+      warning("W203", most_specific(it->second->span, outer),
+              "role " + quoted(it->first) + " is a prefix of role " + quoted(next->first) +
+                  "; the FC Portugal library matches bare role names by prefix",
+              "rename one of them so that neither name starts with the other (`setplay fmt` "
+              "then writes every reference as (playerRole :roleName ...), which is safe)");
     }
   }
 
@@ -581,16 +581,13 @@ class SetplayChecker {
   void check_step(const Step& step, const std::map<std::uint32_t, const Step*>& by_id, Span outer) {
     const Span here = most_specific(step.span, outer);
     const std::string step_name = "step " + std::to_string(step.id);
-    for (std::size_t i = 0; i < step.participants.size(); ++i) {
-      const Participant& participant = step.participants[i];
+    std::set<std::string> taking_part;
+    for (const Participant& participant : step.participants) {
       const Span at = most_specific(participant.span, here);
       check_player(participant.player, at);
       check_our_player(participant.player, at, "take part in a step");
       if (participant.at) check_region(*participant.at, at);
-      const bool repeated = std::any_of(
-          step.participants.begin(), step.participants.begin() + static_cast<std::ptrdiff_t>(i),
-          [&](const Participant& earlier) { return same_player(earlier.player, participant.player); });
-      if (repeated)
+      if (!taking_part.insert(player_key(participant.player)).second)
         error("E219", most_specific(participant.player.span, at),
               player_text(participant.player) + " takes part in " + step_name + " twice",
               "a player has one place in a step; remove one of them");
