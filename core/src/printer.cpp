@@ -532,9 +532,10 @@ class Writer {
     }
     if (s.comment) {
       line_break(2);
-      // The parser trims the free text; printing it trimmed keeps fmt idempotent.
+      // Written as the parser reads it back (trimmed, whitespace runs one space), so
+      // that parse(print(x)) == x holds for a comment from any source.
       out_ += ":comment (";
-      out_ += trimmed(one_line(*s.comment));
+      out_ += normalized_free_text(*s.comment);
       out_ += ')';
     }
     if (!s.parameters.empty()) {
@@ -616,10 +617,19 @@ class Writer {
     return s;
   }
 
-  static std::string trimmed(std::string s) {
-    const auto first = s.find_first_not_of(" \t");
-    if (first == std::string::npos) return {};
-    return s.substr(first, s.find_last_not_of(" \t") - first + 1);
+  static std::string normalized_free_text(std::string_view text) {
+    std::string out;
+    bool pending_space = false;
+    for (char c : text) {
+      if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f') {
+        pending_space = !out.empty();
+        continue;
+      }
+      if (pending_space) out += ' ';
+      pending_space = false;
+      out += c;
+    }
+    return out;
   }
 
   PrintOptions options_;

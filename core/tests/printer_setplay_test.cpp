@@ -273,6 +273,13 @@ TEST(PrintComments, CommentTextNeverBreaksTheLine) {
   EXPECT_EQ(print(d), "; two lines\n");
 }
 
+TEST(PrintSetplay, FreeTextCommentIsWrittenTheWayTheParserReadsIt) {
+  Setplay s;
+  s.name = "c";
+  s.comment = "  near \t post\n  run ";
+  EXPECT_EQ(print(s), "(setplay :name c :invertible false \n  :comment (near post run)\n  :steps (seq))");
+}
+
 TEST(PrintDocument, SetplaysAreSeparatedByABlankLine) {
   Document d;
   Setplay a;
