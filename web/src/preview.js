@@ -23,6 +23,9 @@ export function createPreviewPlayer(container, store, api) {
   const eventButton = h('button', { 'aria-label': 'Jump to the next event', title: 'Next event (N)', disabled: true, onclick: () => nextEvent() }, 'Next event');
   const speedSelect = h('select', { 'aria-label': 'Playback speed', onchange: (e) => { speed = Number(e.target.value); } },
     SPEEDS.map((v) => h('option', { value: v, selected: v === 1 }, `×${v}`)));
+  // Which scenario the engine starts from: the editor's (ball and opponents placed on the
+  // field, or the engine's default) or one of the library's scenario files for this file.
+  const scenarioSelect = h('select', { 'aria-label': 'Preview scenario', title: 'Scenario the preview starts from' });
   const timeline = h('input', { type: 'range', min: 0, max: 0, value: 0, step: 1, disabled: true, 'aria-label': 'Timeline (cycle)', oninput: (e) => { playing = false; seek(Number(e.target.value)); } });
   const cycleLabel = h('span', { class: 'cycle mono' }, '—');
   const exportButton = h('button', { class: 'ghost', disabled: true, title: 'Download the trace as JSON lines', onclick: () => exportTrace() }, 'Export JSONL');
@@ -31,7 +34,7 @@ export function createPreviewPlayer(container, store, api) {
   const strip = h('div', { class: 'cond-rows', role: 'img', 'aria-label': 'Condition truth over time' });
   const log = h('ol', { class: 'messages', 'aria-label': 'Team messages' });
   container.append(
-    h('div', { class: 'player-controls' }, runButton, playButton, stepButton, eventButton, speedSelect, timeline, cycleLabel, exportButton, closeButton),
+    h('div', { class: 'player-controls' }, runButton, scenarioSelect, playButton, stepButton, eventButton, speedSelect, timeline, cycleLabel, exportButton, closeButton),
     status,
     h('div', { class: 'player-detail' }, h('div', { class: 'strip-wrap' }, strip), h('div', { class: 'log-wrap' }, h('div', { class: 'sub' }, 'Team messages'), log)),
   );
@@ -50,8 +53,11 @@ export function createPreviewPlayer(container, store, api) {
     const setplay = st.model?.setplays?.[st.selection.setplay];
     const request = { text: st.text, profile: st.profileName };
     if (setplay?.name) request.setplay = setplay.name;
-    const scenario = buildScenario(st);
-    if (scenario) request.scenario = scenario;
+    if (scenarioSelect.value) request.libraryScenario = scenarioSelect.value;
+    else {
+      const scenario = buildScenario(st);
+      if (scenario) request.scenario = scenario;
+    }
     let started;
     try {
       started = await api.startPreview(request);
@@ -226,6 +232,17 @@ export function createPreviewPlayer(container, store, api) {
     const n = Math.max(1, trace.frames.length - 1);
     for (const el of strip.querySelectorAll('.now')) el.style.left = `${(100 * Math.floor(cursor)) / n}%`;
   }
+
+  function renderScenarios(st) {
+    const entry = st.library.files.find((f) => f.name === st.file.name);
+    const names = entry?.scenarios || [];
+    const keep = scenarioSelect.value;
+    scenarioSelect.replaceChildren(h('option', { value: '' }, 'field scenario'),
+      ...names.map((n) => h('option', { value: n, selected: n === keep }, n)));
+    scenarioSelect.hidden = names.length === 0;
+  }
+  renderScenarios(store.getState());
+  store.subscribe((st, prev) => { if (st.library !== prev.library || st.file.name !== prev.file.name) renderScenarios(st); });
 
   // Another file: its trace is not this one's.
   store.subscribe((st, prev) => {

@@ -48,6 +48,10 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
   const file = join(library, 'thesis_corner.setplay');
   writeFileSync(file, fixture);
   writeFileSync(join(library, 'regions_demo.setplay'), regionsFixture);
+  // A library file with preview scenarios beside it, when the library has one.
+  const cambada = join(repo, 'setplays', 'cambada_corner_kick');
+  const withScenarios = existsSync(cambada + '.setplay') && existsSync(cambada + '.scenario.json');
+  if (withScenarios) for (const f of ['.setplay', '.scenario.json']) cpSync(cambada + f, join(library, 'cambada_corner_kick' + f));
   const server = await startServer(library);
   const browser = await launchBrowser();
   const page = browser.context.pages()[0] || await browser.context.newPage();
@@ -180,7 +184,7 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       assert.ok(atEvent > 0, 'the next event is later than cycle 0');
       await page.locator('button', { hasText: '+1 cycle' }).click();
       assert.equal(await cycleAt(), atEvent + 1);
-      await page.locator('.player-controls select').selectOption('4');
+      await page.locator('select[aria-label="Playback speed"]').selectOption('4');
       const download = page.waitForEvent('download');
       await page.locator('button', { hasText: 'Export JSONL' }).click();
       const file = await (await download).path();
@@ -299,6 +303,19 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       await page.waitForFunction(() => document.querySelector('.convention').textContent.startsWith('msl'));
       await shot('08-msl');
       await page.locator('#profile').selectOption('rcss2d');
+    });
+
+    await t.test('a library scenario runs in the preview', { skip: withScenarios ? false : 'no library file with scenarios' }, async (st) => {
+      await page.locator('.files button.file[data-name="cambada_corner_kick"]').click();
+      await waitModel();
+      const select = page.locator('select[aria-label="Preview scenario"]');
+      if (await select.isHidden()) { st.skip('this server does not list scenarios'); return; }
+      await select.selectOption('cambada_corner_kick');
+      await page.locator('button', { hasText: 'Run preview' }).click();
+      await page.locator('.badge.outcome').waitFor({ timeout: 30000 });
+      assert.notEqual(await page.locator('.badge.outcome').getAttribute('data-outcome'), 'error');
+      await page.waitForTimeout(800);
+      await shot('09-library-scenario');
     });
 
     assert.deepEqual(errors, [], 'no uncaught page errors');
