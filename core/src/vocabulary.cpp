@@ -123,7 +123,8 @@ const ConditionShape& condition_shape(ConditionKind kind) {
 std::span<const std::string_view> compare_subjects() { return kCompareSubjects; }
 
 std::string_view compare_op_text(CompareOp op) {
-  return kCompareOps[static_cast<std::size_t>(op)];
+  const auto index = static_cast<std::size_t>(op);
+  return index < kCompareOps.size() ? kCompareOps[index] : "==";  // a cast beyond the enum
 }
 
 std::optional<CompareOp> parse_compare_op(std::string_view text) {
