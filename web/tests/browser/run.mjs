@@ -305,6 +305,30 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       await page.locator('#profile').selectOption('rcss2d');
     });
 
+    await t.test('library: new, duplicate and delete', async () => {
+      const answers = [];
+      const onDialog = (d) => d.accept(d.type() === 'prompt' ? answers.shift() : undefined);
+      page.on('dialog', onDialog);
+      try {
+        answers.push('fresh_play');
+        await page.locator('button', { hasText: '+ New' }).click();
+        await page.waitForFunction(() => window.setplayEditor.store.getState().file.name === 'fresh_play');
+        await waitModel();
+        assert.ok(existsSync(join(library, 'fresh_play.setplay')));
+        assert.equal(readFileSync(join(library, 'fresh_play.setplay'), 'utf8'), await textOf());
+        assert.equal(await page.locator('.diagnostics .diag.error').count(), 0, 'a new setplay is valid');
+        answers.push('fresh_copy');
+        await page.locator('button', { hasText: 'Duplicate' }).click();
+        await page.waitForFunction(() => window.setplayEditor.store.getState().file.name === 'fresh_copy');
+        assert.equal(readFileSync(join(library, 'fresh_copy.setplay'), 'utf8'), readFileSync(join(library, 'fresh_play.setplay'), 'utf8'));
+        await page.locator('.files li', { hasText: 'fresh_copy' }).locator('button[aria-label="Delete fresh_copy"]').click();
+        await page.waitForFunction(() => !window.setplayEditor.store.getState().library.files.some((f) => f.name === 'fresh_copy'));
+        assert.ok(!existsSync(join(library, 'fresh_copy.setplay')));
+      } finally {
+        page.off('dialog', onDialog);
+      }
+    });
+
     await t.test('a library scenario runs in the preview', { skip: withScenarios ? false : 'no library file with scenarios' }, async (st) => {
       await page.locator('.files button.file[data-name="cambada_corner_kick"]').click();
       await waitModel();
