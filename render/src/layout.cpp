@@ -221,6 +221,20 @@ class StepLayout {
     return region_shape(region, board_, profile_).centre;
   }
 
+  // The run a participant makes to the place the next step gives it.
+  void reposition(const Step& next, std::size_t index, Board& after) {
+    const double still = profile_.length * 0.01;
+    for (const auto& participant : next.participants) {
+      if (!participant.at) continue;
+      const auto found = after.players.find(player_key(participant.player));
+      if (found == after.players.end()) continue;
+      const auto to = region_shape(*participant.at, after, profile_).centre;
+      if (!to || distance(*to, found->second) <= still) continue;
+      arrow(MoveKind::run, found->second, *to, index);
+      found->second = *to;
+    }
+  }
+
   // Adds the arrows of one transition and returns the board its target step starts from.
   Board transition(const Transition& transition, std::size_t index) {
     Board after = board_;
@@ -435,8 +449,12 @@ std::vector<StepFigure> layout_setplay(const Setplay& setplay, const FieldProfil
       figure.transitions.push_back(transition_text(transition, i));
       if (transition.condition) layout.add_condition_regions(*transition.condition);
       Board after = layout.transition(transition, i);
-      if (transition.kind == TransitionKind::next_step)
+      if (transition.kind == TransitionKind::next_step) {
+        // Players without a move of their own walk to their place in the next step.
+        for (const auto& next : setplay.steps)
+          if (next.id == transition.next_step) layout.reposition(next, i, after);
         entry_boards.try_emplace(transition.next_step, std::move(after));
+      }
     }
 
     // Everyone the setplay declares, then anyone else the step or the trace placed.

@@ -317,10 +317,6 @@ void draw_panel(SvgWriter& svg, const StepFigure& figure, const FieldProfile& pr
   for (const auto& arrow : figure.arrows) draw_arrow(svg, arrow, t, transitions_with_arrows > 1);
   svg.close();
 
-  const Vec2 ball = t.to_svg(figure.ball);
-  svg.empty("circle", {{"class", "ball"}, {"cx", num(ball.x)}, {"cy", num(ball.y)}, {"r", "5"},
-                       {"fill", "#ffffff"}, {"stroke", "#111111"}, {"stroke-width", "1.5"}});
-
   svg.open("g", {{"class", "players"}});
   double bench_x = panel.left + 24;
   const double bench_y = t.field_top + profile.width * t.pixels_per_metre + panel.margin + 14;
@@ -335,6 +331,10 @@ void draw_panel(SvgWriter& svg, const StepFigure& figure, const FieldProfile& pr
     draw_player(svg, player, at);
   }
   svg.close();
+  // The ball on top: it usually sits at the lead player's feet.
+  const Vec2 ball = t.to_svg(figure.ball);
+  svg.empty("circle", {{"class", "ball"}, {"cx", num(ball.x)}, {"cy", num(ball.y)}, {"r", "5"},
+                       {"fill", "#ffffff"}, {"stroke", "#111111"}, {"stroke-width", "1.5"}});
   if (panel.has_bench)
     svg.text("text", {{"class", "bench-note"}, {"x", num(panel.left + panel.width - 14)},
                       {"y", num(bench_y + 4)}, {"text-anchor", "end"}, {"font-family", sans},
@@ -372,9 +372,12 @@ void draw_legend(SvgWriter& svg, double left, double top, bool with_trace) {
     entries.push_back({"path taken", std::nullopt, "trace"});
     entries.push_back({"ball path", std::nullopt, "ball"});
   }
-  const double entry_px = 112;
+  // Each entry: a 36 px sample, a gap, its label (about 7 px a character at 12 px), a gap.
+  auto entry_px = [](const Entry& entry) { return 36 + 6 + 7.0 * static_cast<double>(entry.label.size()) + 22; };
+  double total = 20;
+  for (const auto& entry : entries) total += entry_px(entry);
   svg.open("g", {{"class", "legend"}});
-  svg.empty("rect", {{"x", num(left)}, {"y", num(top)}, {"width", num(entry_px * entries.size() + 12)},
+  svg.empty("rect", {{"x", num(left)}, {"y", num(top)}, {"width", num(total)},
                      {"height", "26"}, {"rx", "5"}, {"fill", palette::grass}});
   double x = left + 10;
   const double y = top + 13;
@@ -410,7 +413,7 @@ void draw_legend(SvgWriter& svg, double left, double top, bool with_trace) {
     svg.text("text", {{"x", num(x + 42)}, {"y", num(y + 4)}, {"font-family", sans},
                       {"font-size", "12"}, {"fill", "#ffffff"}},
              entry.label);
-    x += entry_px;
+    x += entry_px(entry);
   }
   svg.close();
 }

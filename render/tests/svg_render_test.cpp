@@ -248,6 +248,30 @@ TEST(Layout, UnknownPositionsGoToTheBench) {
   EXPECT_FALSE(bench[0].players[0].known);
 }
 
+TEST(Layout, PlacesOfTheNextStepAreRuns) {
+  // The free-challenge pattern: the passer kicks, then walks to where step 1 puts it.
+  const auto setplay = parse_one(R"((setplay :name giveAndGo :id 3 :invertible false
+    :players (list (playerRole :roleName passer) (playerRole :roleName taker))
+    :steps (seq
+      (step :id 0 :waitTime 0 :abortTime 0
+        :participants (list (at passer (pt :x -6 :y -2)) (at taker (pt :x -3 :y 2)))
+        :leadPlayer passer
+        :transitions (list (nextStep :id 1 :directives (list
+          (do :players (list passer) :actions (list (bto :players (list taker))))))))
+      (step :id 1 :waitTime 0 :abortTime 0
+        :participants (list (at passer (pt :x -1 :y -2)) taker)
+        :leadPlayer taker))))");
+  const auto figures = layout_setplay(setplay, profile("msl"));
+  ASSERT_EQ(figures.size(), 2u);
+  ASSERT_EQ(figures[0].arrows.size(), 2u);
+  EXPECT_EQ(figures[0].arrows[0].kind, MoveKind::pass);
+  EXPECT_EQ(figures[0].arrows[1].kind, MoveKind::run);
+  EXPECT_EQ(figures[0].arrows[1].from, (Vec2{-6, -2}));
+  EXPECT_EQ(figures[0].arrows[1].to, (Vec2{-1, -2}));
+  EXPECT_TRUE(figures[1].arrows.empty());
+  EXPECT_EQ(figures[1].ball, (Vec2{-3, 2}));  // the pass went to the taker
+}
+
 // ------------------------------------------------------------------------ the SVG
 TEST(RenderSvg, ThesisCornerIsWellFormedWithRolesAndArrows) {
   const auto setplay = parse_one(thesis_corner);
