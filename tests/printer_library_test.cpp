@@ -69,8 +69,9 @@ TEST(PrinterLibrary, EveryFileFormatsToAFixedPointWithTheSameMeaning) {
           if (line.empty()) continue;
           EXPECT_TRUE(line.back() == ' ' || line.back() == '(' || line.back() == ')')
               << file << ": [" << line << "]";
-          if (line.find(":comment (") == std::string::npos)  // free text may hold a `;`
+          if (line.find(":comment (") == std::string::npos) {  // free text may hold a `;`
             EXPECT_EQ(line.find(';'), std::string::npos) << file << ": [" << line << "]";
+          }
         }
       }
     }
