@@ -67,7 +67,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       s('marker', { id: 'head-' + k, viewBox: '0 0 10 10', refX: 8, refY: 5, markerWidth: 5, markerHeight: 5, orient: 'auto-start-reverse' },
         s('path', { d: 'M 0 0 L 10 5 L 0 10 z', fill: color }))));
   const layers = {};
-  for (const name of ['pitch', 'named', 'regions', 'arrows', 'players', 'ball', 'handles']) layers[name] = s('g', { class: 'layer-' + name });
+  for (const name of ['pitch', 'named', 'regions', 'arrows', 'players', 'scenario', 'ball', 'handles']) layers[name] = s('g', { class: 'layer-' + name });
   svg.append(defs, ...Object.values(layers));
   container.append(toolbar, svg);
 
@@ -256,15 +256,17 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     return tags;
   }
 
+  // Players are rebuilt only when something other than their positions changed; during
+  // a drag the same elements just move (less DOM churn, less layout work per frame).
+  let playersSignature = '';
   function drawPlayers(st, setplay, step, stepIndex) {
-    layers.players.replaceChildren();
     const parts = participantsOf(st, stepIndex);
     const profile = profileOf(st);
     const L = profile?.length || 105, W = profile?.width || 68;
     let bench = 0;
     const tags = actionTags(step, st);
     const selected = st.selection.item?.type === 'participant' ? st.selection.item.index : null;
-    for (const p of parts) {
+    const items = parts.map((p) => {
       let pos = p.pos;
       const onBench = !pos;
       if (onBench) pos = { x: -L / 2 + 4 * unit + bench++ * 7 * unit, y: W / 2 + 4.2 * unit };
@@ -273,18 +275,36 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       const label = playerLabel(p.player);
       const highlighted = st.highlight?.path && isPrefix(path, st.highlight.path);
       const cls = `player ${p.player.team === 'opp' ? 'opp' : 'our'} ${p.isLead ? 'lead' : ''} ${selected === p.index ? 'selected' : ''} ${invalid ? 'invalid' : ''} ${onBench ? 'bench' : ''} ${highlighted ? 'highlight' : ''}`;
-      const r = 1.6 * unit;
       const where = onBench ? 'not placed (drag onto the field)' : `at ${fmt(pos.x)}, ${fmt(pos.y)}`;
+      return {
+        p, pos, label, cls, invalid, tagText: tags.has(label) ? tags.get(label).join(' · ') : '',
+        aria: `${label}${p.isLead ? ' (lead player)' : ''} ${where}`,
+        title: invalid ? `${label}: ${invalid.message}` : `${label} ${where}${p.isLead ? ' · lead player' : ''}`,
+      };
+    });
+    const signature = unit + '#' + items.map((i) => [i.p.index, i.cls, i.label, i.tagText, i.invalid ? i.invalid.message : ''].join('~')).join('|');
+    if (signature === playersSignature && layers.players.children.length === items.length) {
+      items.forEach((i, k) => {
+        const g = layers.players.children[k];
+        g.setAttribute('transform', `translate(${i.pos.x} ${i.pos.y})`);
+        g.setAttribute('aria-label', i.aria);
+        g.firstChild.textContent = i.title;
+      });
+      return parts;
+    }
+    playersSignature = signature;
+    layers.players.replaceChildren();
+    const r = 1.6 * unit;
+    for (const i of items) {
       const g = s('g', {
-        class: cls, transform: `translate(${pos.x} ${pos.y})`, tabindex: 0, role: 'button',
-        'aria-label': `${label}${p.isLead ? ' (lead player)' : ''} ${where}`,
-        dataset: { drag: 'participant', index: p.index, role: label },
+        class: i.cls, transform: `translate(${i.pos.x} ${i.pos.y})`, tabindex: 0, role: 'button',
+        'aria-label': i.aria, dataset: { drag: 'participant', index: i.p.index, role: i.label },
       },
-      s('title', {}, invalid ? `${label}: ${invalid.message}` : `${label} ${where}${p.isLead ? ' · lead player' : ''}`),
-      p.isLead ? s('circle', { r: r * 1.45, class: 'lead-ring', 'vector-effect': 'non-scaling-stroke' }) : null,
+      s('title', {}, i.title),
+      i.p.isLead ? s('circle', { r: r * 1.45, class: 'lead-ring', 'vector-effect': 'non-scaling-stroke' }) : null,
       s('circle', { r, class: 'body', 'vector-effect': 'non-scaling-stroke' }),
-      s('text', { y: r * 2.3, 'font-size': 2.1 * unit, 'text-anchor': 'middle', class: 'name', 'stroke-width': 0.3 * unit }, label),
-      tags.has(label) ? s('text', { y: -r * 1.65, 'font-size': 1.6 * unit, 'text-anchor': 'middle', class: 'tag', 'stroke-width': 0.25 * unit }, tags.get(label).join(' · ')) : null);
+      s('text', { y: r * 2.3, 'font-size': 2.1 * unit, 'text-anchor': 'middle', class: 'name', 'stroke-width': 0.3 * unit }, i.label),
+      i.tagText ? s('text', { y: -r * 1.65, 'font-size': 1.6 * unit, 'text-anchor': 'middle', class: 'tag', 'stroke-width': 0.25 * unit }, i.tagText) : null);
       layers.players.append(g);
     }
     return parts;
@@ -310,9 +330,10 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
   }
 
   function drawOpponents(st) {
+    layers.scenario.replaceChildren();
     const r = 1.6 * unit;
     (st.scenario.opponents || []).forEach((o, i) => {
-      layers.players.append(s('g', { class: 'player opp scenario', transform: `translate(${o.x} ${o.y})`, tabindex: 0, role: 'button',
+      layers.scenario.append(s('g', { class: 'player opp scenario', transform: `translate(${o.x} ${o.y})`, tabindex: 0, role: 'button',
         'aria-label': `opponent ${i + 1} at ${fmt(o.x)}, ${fmt(o.y)} (scenario)`, dataset: { drag: 'opponent', index: i } },
       s('title', {}, `Scenario opponent ${i + 1} (marks the nearest player in the preview)`),
       s('circle', { r, class: 'body', 'vector-effect': 'non-scaling-stroke' }),
@@ -321,7 +342,9 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
   }
 
   function drawFrame(st, frame) {
+    playersSignature = '';
     layers.players.replaceChildren();
+    layers.scenario.replaceChildren();
     layers.arrows.replaceChildren();
     layers.regions.replaceChildren();
     layers.handles.replaceChildren();
