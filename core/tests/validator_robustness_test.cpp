@@ -1,0 +1,96 @@
+// The validator over whatever the parser recovers from damaged text: every finding is
+// well formed and located inside the text, whatever the damage.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <regex>
+#include <string>
+
+#include "setplay/setplay.hpp"
+
+namespace setplay {
+namespace {
+
+constexpr std::string_view kCorner = R"((setplay :name simpleCorner :id 0
+ :parameters (list (decimal :name Depth) (regVar :name Zone) (ptVar :name Spot))
+ :players (list (playerRole :roleName cornerP)
+  (playerRole :roleName receiver) (playerRole :roleName shooter))
+ :abortCond (or (time > 600) (bowner :players (player :team opp :number 0)))
+ :steps (seq
+  (step :id 0 :waitTime 15 :abortTime 70
+   :participants (list (at cornerP (pt :x 52 :y 34))
+    (at receiver (pt :x Depth :y 25)) (at shooter Zone))
+   :condition (playm ck_our) :leadPlayer cornerP
+   :transitions (list (nextStep :id 1
+    :condition (canPassPl :from cornerP :to receiver)
+    :directives (list (do :players cornerP :actions (bto :players receiver :type fast))
+     (do :players receiver :actions (seq (intercept) (attentionTo :object (ball))))))))
+  (step :id 1 :waitTime 5 :abortTime 70
+   :participants (list (at cornerP (rec :points (list (pt :x 40 :y 20) (pt :x 50 :y 30) )))
+    (at receiver (arc :center (pt ball) :radius_small 1 :radius_large 3 :angle_begin 0 :angle_span 90))
+    (at shooter (triang :points (list (pt :x 30 :y 0) (pt :x 36 :y 5) (ptRel :x 1 :y 1 :pt Spot) ))))
+   :condition (and (bowner :players receiver) (not (playm play_on)))
+   :leadPlayer receiver
+   :transitions (list (finish
+    :condition (canShoot :players shooter)
+    :directives (list (do :players shooter :actions (shoot))))
+    (abort :condition (ppos :players (list receiver) :min 1 :max 1 :region (regNamed :name outside)))))))
+)";
+
+// splitmix64, so that every run damages the text the same way.
+struct Random {
+  std::uint64_t state;
+  std::uint64_t next() {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  std::size_t below(std::size_t n) { return static_cast<std::size_t>(next() % n); }
+};
+
+std::string damage(std::string text, Random& random) {
+  static constexpr std::string_view kPieces[] = {"(", ")", " ", "x", ":id", "9", "-", ":region",
+                                                 "(list", "receiver", "(pt :x 1 :y 2)", "\n"};
+  const std::size_t edits = 1 + random.below(4);
+  for (std::size_t i = 0; i < edits && !text.empty(); ++i) {
+    const std::size_t at = random.below(text.size());
+    switch (random.below(3)) {
+      case 0: text.erase(at, 1 + random.below(12)); break;
+      case 1: text.insert(at, kPieces[random.below(std::size(kPieces))]); break;
+      default: text[at] = "()x :9"[random.below(6)]; break;
+    }
+  }
+  return text;
+}
+
+TEST(ValidateRobustness, TheUndamagedTextIsClean) {
+  const ParseResult parsed = parse(kCorner);
+  ASSERT_TRUE(parsed.diagnostics.empty());
+  const Diagnostics diagnostics = validate(parsed.document);
+  EXPECT_TRUE(diagnostics.empty()) << diagnostics.front().code << " " << diagnostics.front().message;
+}
+
+TEST(ValidateRobustness, DamagedTextGivesWellFormedLocatedFindings) {
+  const std::regex code(R"([EW]2[0-9][0-9])");
+  Random random{20261213};
+  std::size_t with_findings = 0;
+  for (int round = 0; round < 1500; ++round) {
+    const std::string text = damage(std::string(kCorner), random);
+    const ParseResult parsed = parse(text);
+    for (const char* profile : {"rcss2d", "msl"}) {
+      const Diagnostics diagnostics = validate(parsed.document, {profile});
+      with_findings += !diagnostics.empty();
+      for (const Diagnostic& d : diagnostics) {
+        ASSERT_TRUE(std::regex_match(d.code, code)) << d.code << "\n" << text;
+        ASSERT_FALSE(d.message.empty()) << d.code;
+        ASSERT_LE(d.span.begin, d.span.end) << d.code;
+        ASSERT_LE(d.span.end, text.size()) << d.code << "\n" << text;
+      }
+    }
+  }
+  EXPECT_GT(with_findings, 100u);  // the damage does reach the validator
+}
+
+}  // namespace
+}  // namespace setplay
