@@ -34,7 +34,14 @@ async function main() {
     toastTimer = setTimeout(() => { el.className = 'toast'; }, 3500);
   }
 
-  const player = createPreviewPlayer($('preview'), store, api);
+  const player = createPreviewPlayer($('preview'), store, api, {
+    onProfile: (name) => {
+      if (!store.getState().profiles?.profiles.has(name)) return;
+      store.dispatch({ set: { profileName: name } });
+      $('profile').value = name;
+      sync.refresh();
+    },
+  });
   createFieldView($('field'), store, ctx, { getPreviewFrame: player.getFrame });
   createStepGraph($('graph'), store, ctx);
   createInspector($('inspector'), store, ctx);

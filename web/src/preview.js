@@ -8,7 +8,7 @@ import { buildScenario } from './commands.js';
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4];
 
-export function createPreviewPlayer(container, store, api) {
+export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
   let trace = null;
   let source = null;
   let playing = false;
@@ -53,7 +53,8 @@ export function createPreviewPlayer(container, store, api) {
     const setplay = st.model?.setplays?.[st.selection.setplay];
     const request = { text: st.text, profile: st.profileName };
     if (setplay?.name) request.setplay = setplay.name;
-    if (scenarioSelect.value) request.libraryScenario = scenarioSelect.value;
+    // A scenario file names its own field; a request profile would override it.
+    if (scenarioSelect.value) { request.libraryScenario = scenarioSelect.value; delete request.profile; }
     else {
       const scenario = buildScenario(st);
       if (scenario) request.scenario = scenario;
@@ -74,6 +75,8 @@ export function createPreviewPlayer(container, store, api) {
       let data;
       try { data = JSON.parse(ev.data); } catch { return; }
       trace.add(kind, data);
+      // A run on another field (a scenario file for msl, say) shows on that field.
+      if (kind === 'header' && data.profile && data.profile !== store.getState().profileName && onProfile) onProfile(data.profile);
       if (kind === 'summary' || kind === 'error') {
         source.close();
         source = null;
