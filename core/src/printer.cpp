@@ -569,9 +569,13 @@ class Writer {
       step(st, 4);
     }
     out_ += ')';
+    // Trailing comments at the header's indentation, the closing `)` under `(setplay`.
     if (options_.keep_comments && !s.trailing_comments.empty()) {
-      line_break(2);
-      comments(s.trailing_comments, 0);
+      for (const Comment& c : s.trailing_comments) {
+        out_ += "\n  ;";
+        out_ += one_line(c.text);
+      }
+      out_ += '\n';
     }
     out_ += ')';
     set_roles_as_declarations(false);

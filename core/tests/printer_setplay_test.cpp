@@ -236,7 +236,7 @@ Document commented() {
   t.comments = {comment(" before the transition")};
   step.transitions = {t};
   s.steps = {step};
-  s.trailing_comments = {comment(" end of c")};
+  s.trailing_comments = {comment(" end of c"), comment(" really")};
   d.setplays = {s};
   d.trailing_comments = {comment(" end of file")};
   return d;
@@ -254,6 +254,7 @@ TEST(PrintComments, EachCommentOnItsOwnLineBeforeWhatItIsAttachedTo) {
             "        ; before the transition\n"
             "        (abort))))\n"
             "  ; end of c\n"
+            "  ; really\n"
             ")\n"
             "; end of file\n");
 }

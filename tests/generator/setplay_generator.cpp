@@ -96,7 +96,7 @@ class Generator {
     step_ids_ = ids;
     for (std::uint32_t step_id : ids) s.steps.push_back(step(step_id));
     s.comments = comments(2);
-    s.trailing_comments = comments(1);
+    s.trailing_comments = comments(2);
     return s;
   }
 
@@ -108,7 +108,7 @@ class Generator {
     const std::size_t count =
         options_.min_setplays + random_.below(static_cast<std::uint32_t>(span + 1));
     for (std::size_t i = 0; i < count; ++i) d.setplays.push_back(setplay());
-    d.trailing_comments = comments(1);
+    d.trailing_comments = comments(2);
     return d;
   }
 
