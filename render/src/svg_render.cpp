@@ -465,7 +465,7 @@ RenderResult render_svg(const Setplay& setplay, const FieldProfile& profile,
 
   const double field_px = std::clamp(options.field_pixels, 200.0, 4000.0);
   const double scale = field_px / profile.length;
-  const double margin = std::max(26.0, goal_depth_m(profile) * scale + 12);
+  const double margin = std::max(34.0, goal_depth_m(profile) * scale + 12);  // room for labels
   const double panel_width = field_px + 2 * margin;
   const int columns = options.columns > 0 ? options.columns
                                           : (figures.size() == 1 ? 1 : (figures.size() >= 5 && field_px <= 520 ? 3 : 2));
