@@ -158,6 +158,40 @@ TEST(RoundTripProperty, EveryDecodableJsonPrintsAsTextThatReadsBack) {
   EXPECT_GT(accepted, 300);  // the test must exercise the accepting side too
 }
 
+// Layout: a comment sits at the indentation of the line it precedes (a setplay's
+// trailing comments at its header's, above the lone `)` that closes it), and every
+// other line ends so that the old library's line joining glues no tokens.
+TEST(RoundTripProperty, CommentsAreIndentedLikeWhatTheyPrecede) {
+  testgen::GeneratorOptions options;
+  for (std::uint64_t seed = 1; seed <= 1000; ++seed) {
+    const std::string text = print(testgen::generate_document(seed, options));
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    const auto indent = [](const std::string& l) { return l.find_first_not_of(' '); };
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      const std::string& line = lines[i];
+      if (line.empty()) continue;
+      if (line[indent(line)] != ';') {
+        ASSERT_TRUE(line.back() == ' ' || line.back() == '(' || line.back() == ')')
+            << "seed " << seed << " line " << i + 1 << ": [" << line << "]";
+        continue;
+      }
+      std::size_t next = i + 1;
+      while (next < lines.size() && !lines[next].empty() && lines[next][indent(lines[next])] == ';')
+        ++next;
+      if (next == lines.size()) {  // the document's trailing comments
+        ASSERT_EQ(indent(line), 0u) << "seed " << seed << " line " << i + 1;
+      } else if (lines[next] == ")") {
+        ASSERT_EQ(indent(line), 2u) << "seed " << seed << " line " << i + 1;
+      } else {
+        ASSERT_EQ(indent(line), indent(lines[next])) << "seed " << seed << " line " << i + 1
+                                                     << ":\n" << line << "\n" << lines[next];
+      }
+    }
+  }
+}
+
 // The generator itself: the same seed, the same setplay; different seeds, different ones.
 TEST(Generator, IsDeterministic) {
   EXPECT_EQ(print(testgen::generate_setplay(42)), print(testgen::generate_setplay(42)));
