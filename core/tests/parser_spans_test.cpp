@@ -2,6 +2,7 @@
 // replace one node by its printed fragment without touching anything around it.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -41,14 +42,18 @@ class SpanChecker {
     ASSERT_FALSE(t.empty()) << what;
     EXPECT_TRUE(span.begin >= parent.begin && span.end <= parent.end) << what << ": " << t;
     if (t[0] != '(') {  // a bare word
-      for (char c : t) EXPECT_TRUE(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') << what << ": " << t;
+      for (char c : t) {
+        EXPECT_TRUE(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') << what << ": " << t;
+      }
       return;
     }
     EXPECT_EQ(t.back(), ')') << what << ": " << t;
     int depth = 0;
     for (std::size_t i = 0; i < t.size(); ++i) {
       depth += t[i] == '(' ? 1 : t[i] == ')' ? -1 : 0;
-      if (depth == 0) EXPECT_EQ(i + 1, t.size()) << what << " closes early: " << t;
+      if (depth == 0) {
+        EXPECT_EQ(i + 1, t.size()) << what << " closes early: " << t;
+      }
     }
     if (!head.empty()) {
       EXPECT_EQ(t.substr(1, head.size()), head) << what << ": " << t;
