@@ -1,4 +1,5 @@
 #include <httplib.h>
+#include <sys/socket.h>
 
 #include <atomic>
 #include <thread>
@@ -14,6 +15,7 @@ struct EditorServer::Impl {
   ServerContext context;
   httplib::Server http;
   int bound_port = -1;
+  int listen_socket = -1;
   std::atomic<bool> run_entered{false};
   std::atomic<bool> run_exited{false};
   std::mutex stop_mutex;
@@ -28,6 +30,13 @@ EditorServer::EditorServer(ServerOptions options) : impl_(std::make_unique<Impl>
   http.set_tcp_nodelay(true);
   http.set_keep_alive_max_count(10000);
   http.set_keep_alive_timeout(3);
+  // httplib listens with a backlog of 5: a burst of connections (50 browsers reconnecting
+  // their streams) overflows it and clients see failed writes. Note the socket to widen it.
+  http.set_socket_options([impl = impl_.get()](socket_t sock) {
+    int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    impl->listen_socket = sock;
+  });
   register_routes(http, impl_->context);
 }
 
@@ -52,6 +61,7 @@ bool EditorServer::bind(std::string& error) {
     return false;
   }
   impl_->bound_port = port;
+  if (impl_->listen_socket >= 0) ::listen(impl_->listen_socket, 1024);  // Linux: updates the backlog
   return true;
 }
 

@@ -167,7 +167,7 @@ TEST_F(LibraryRoutes, ConcurrentWritersWithTheSameEtagExactlyOneWins) {
   for (int i = 0; i < writers; ++i) {
     threads.emplace_back([&, i] {
       auto res = client()->Put("/api/library/race", {{"If-Match", etag}}, "writer " + std::to_string(i), "text/plain");
-      statuses[i] = res ? res->status : -1;
+      statuses[i] = res ? res->status : -static_cast<int>(res.error());
     });
   }
   for (auto& t : threads) t.join();
@@ -180,7 +180,7 @@ TEST_F(LibraryRoutes, ConcurrentWritersWithTheSameEtagExactlyOneWins) {
     conflicts += statuses[i] == 409;
   }
   EXPECT_EQ(won, 1);
-  EXPECT_EQ(conflicts, writers - 1);
+  EXPECT_EQ(conflicts, writers - 1) << ::testing::PrintToString(statuses);
   EXPECT_EQ(read_file(library_ / "race.setplay"), "writer " + std::to_string(winner));
 }
 

@@ -94,46 +94,52 @@ std::vector<SseEvent> parse_events(const std::string& text) {
 
 class Streams : public ServerTest {};
 
+// The folder is polled; the tests write only after the stream is open, and wait for each
+// event before the next change, so that no two changes fall into one poll.
 TEST_F(Streams, LibraryEventsFollowChangesMadeOnDisk) {
-  write_file(library_ / "kept.setplay", "one");
-  write_file(library_ / "doomed.setplay", "bye");
   SseReader reader(server_->port(), "/api/library/events");
   ASSERT_TRUE(reader.wait_for(": connected"));
+  write_file(library_ / "kept.setplay", "one");
+  ASSERT_TRUE(reader.wait_for("\"name\":\"kept\"")) << reader.text();
+  write_file(library_ / "doomed.setplay", "bye");
+  ASSERT_TRUE(reader.wait_for("\"name\":\"doomed\"")) << reader.text();
 
   write_file(library_ / "kept.setplay", "two, edited in a terminal");
   ASSERT_TRUE(reader.wait_for("event: changed")) << reader.text();
-  write_file(library_ / "new.setplay", "fresh");
-  ASSERT_TRUE(reader.wait_for("event: created")) << reader.text();
   std::filesystem::remove(library_ / "doomed.setplay");
   ASSERT_TRUE(reader.wait_for("event: deleted")) << reader.text();
   ASSERT_TRUE(reader.wait_for(": keep-alive")) << reader.text();
   reader.close();
 
   auto events = parse_events(reader.text());
-  ASSERT_EQ(events.size(), 3u) << reader.text();
-  json changed = json::parse(events[0].data);
-  EXPECT_EQ(events[0].event, "changed");
+  ASSERT_EQ(events.size(), 4u) << reader.text();
+  EXPECT_EQ(events[0].event, "created");
+  EXPECT_EQ(json::parse(events[0].data)["etag"], content_etag("one"));
+  EXPECT_EQ(events[1].event, "created");
+  EXPECT_EQ(json::parse(events[1].data)["name"], "doomed");
+  json changed = json::parse(events[2].data);
+  EXPECT_EQ(events[2].event, "changed");
   EXPECT_EQ(changed["name"], "kept");
   EXPECT_EQ(changed["etag"], content_etag("two, edited in a terminal"));
-  EXPECT_EQ(events[1].event, "created");
-  EXPECT_EQ(json::parse(events[1].data)["name"], "new");
-  EXPECT_EQ(events[2].event, "deleted");
-  EXPECT_EQ(json::parse(events[2].data), json({{"name", "doomed"}}));
-  EXPECT_LT(std::stoi(events[0].id), std::stoi(events[1].id));
+  EXPECT_EQ(changed["size"], 25);
+  EXPECT_EQ(events[3].event, "deleted");
+  EXPECT_EQ(json::parse(events[3].data), json({{"name", "doomed"}}));
+  for (std::size_t i = 1; i < events.size(); ++i) EXPECT_LT(std::stoi(events[i - 1].id), std::stoi(events[i].id));
 }
 
 TEST_F(Streams, SavesThroughTheApiAreAnnouncedWithTheirEtag) {
-  write_file(library_ / "corner.setplay", "v1");
   SseReader reader(server_->port(), "/api/library/events");
   ASSERT_TRUE(reader.wait_for(": connected"));
+  write_file(library_ / "corner.setplay", "v1");
+  ASSERT_TRUE(reader.wait_for("event: created"));
   auto res = client()->Put("/api/library/corner", {{"If-Match", content_etag("v1")}}, "v2", "text/plain");
   ASSERT_TRUE(res);
   ASSERT_EQ(res->status, 200);
   ASSERT_TRUE(reader.wait_for("event: changed"));
   reader.close();
   auto events = parse_events(reader.text());
-  ASSERT_EQ(events.size(), 1u);
-  EXPECT_EQ(json::parse(events[0].data)["etag"], body_json(res)["etag"]);
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(json::parse(events[1].data)["etag"], body_json(res)["etag"]);
 }
 
 TEST_F(Streams, FiftyStreamsAndOrdinaryRequestsAtOnce) {
