@@ -12,6 +12,7 @@ import { searchKeymap, highlightSelectionMatches } from '@codemirror/search';
 import { setplayLanguage, setplayHighlight } from './language.js';
 import { offsetMap } from './utf8.js';
 import { nodePathAtByte } from './model.js';
+import { diffText } from './store.js';
 
 const fromStore = Annotation.define();
 const setMarks = StateEffect.define();
@@ -101,7 +102,24 @@ export function createTextPane(parent, store, { onUndo, onRedo, onSave, onCursor
     view.dispatch({ effects: setMarks.of(Decoration.set(ranges, true)), annotations: fromStore.of(true) });
   }
 
+  // A drag sends a change per pointer move; while the editor is not focused, the text
+  // pane catches up once per frame instead (the store has the text at once).
+  let behind = false;
+  function catchUp() {
+    if (!behind) return;
+    behind = false;
+    const current = view.state.doc.toString();
+    const target = store.getState().text;
+    if (current !== target) view.dispatch({ changes: diffText(current, target), annotations: fromStore.of(true) });
+    syncMarks(store.getState());
+  }
+
   store.subscribe((state, prev, tr) => {
+    if (state.text !== prev.text && tr.annotations?.origin !== 'input' && tr.annotations?.group && !view.hasFocus) {
+      if (!behind) { behind = true; requestAnimationFrame(catchUp); }
+      return;
+    }
+    if (behind) catchUp();
     if (state.text !== prev.text && tr.annotations?.origin !== 'input') {
       const current = view.state.doc.toString();
       if (current !== state.text) {

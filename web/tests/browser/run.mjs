@@ -102,6 +102,8 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       const want = fixture.slice(0, at) + newPoint + fixture.slice(at + '(pt :x 40 :y 25)'.length);
       dragged = await textOf();
       assert.equal(dragged, want);
+      // The text pane shows the same text (it catches up once per frame during a drag).
+      await page.waitForFunction(() => window.setplayEditor.text.view.state.doc.toString() === window.setplayEditor.store.getState().text);
       assert.equal(await page.evaluate(() => window.setplayEditor.store.getState().history.done.length), 1, 'the drag is one undo step');
       await shot('02-drag');
     });
