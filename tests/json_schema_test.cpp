@@ -379,7 +379,22 @@ INSTANTIATE_TEST_SUITE_P(
         Rejected{"finish_with_target", "/$defs/transition", R"({"kind":"finish","nextStep":1})"},
         Rejected{"next_step_without_target", "/$defs/transition", R"({"kind":"nextStep"})"},
         Rejected{"role_and_team", "/$defs/player", R"({"role":"a","team":"our","number":1})"},
-        Rejected{"bad_team", "/$defs/player", R"({"team":"ours","number":1})"}),
+        Rejected{"bad_team", "/$defs/player", R"({"team":"ours","number":1})"},
+        Rejected{"hold_with_region", "/$defs/action",
+                 R"({"action":"hold","region":{"region":"named","name":"field"}})"},
+        Rejected{"pos_without_region", "/$defs/action", R"({"action":"pos"})"},
+        Rejected{"bto_with_both", "/$defs/action",
+                 R"({"action":"bto","players":[{"role":"a"}],"region":{"region":"named","name":"field"}})"},
+        Rejected{"bto_without_target", "/$defs/action", R"({"action":"bto"})"},
+        Rejected{"extension_type_alone", "/$defs/action",
+                 R"({"action":"chip","extension":true,"type":"high"})"},
+        Rejected{"not_with_two", "/$defs/condition",
+                 R"({"cond":"not","operands":[{"cond":"true"},{"cond":"true"}]})"},
+        Rejected{"compare_with_players", "/$defs/condition",
+                 R"({"cond":"compare","subject":"time","op":"<","value":1,"players":[{"role":"a"}]})"},
+        Rejected{"ppos_without_region", "/$defs/condition",
+                 R"({"cond":"ppos","players":[{"role":"a"}]})"},
+        Rejected{"true_with_op", "/$defs/condition", R"({"cond":"true","op":"<"})"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
