@@ -2,6 +2,8 @@
 // change to the thesis corner setplay (Fig. 4.7), which itself must come out clean.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <functional>
 #include <string>
 

@@ -2,6 +2,8 @@
 // expects a code at a line and column (1-based, via SourceMap).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <string>
 
 #include "setplay/setplay.hpp"
