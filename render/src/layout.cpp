@@ -370,6 +370,27 @@ std::string transition_text(const Transition& transition, std::size_t index) {
   return text;
 }
 
+bool plays_the_ball(const Action& action) {
+  if (action.kind == ActionKind::seq)
+    return std::any_of(action.actions.begin(), action.actions.end(), plays_the_ball);
+  return action.kind != ActionKind::extension && action_shape(action.kind).with_ball;
+}
+
+// Whether the step's lead is the one to play the ball (and so stands at it): only then
+// may a drawing without a trace put the ball at the lead's feet.
+bool lead_plays_the_ball(const Step& step) {
+  if (!step.lead_player) return false;
+  for (const auto& transition : step.transitions)
+    for (const auto& directive : transition.directives) {
+      if (directive.forbid) continue;
+      const bool by_lead = std::find(directive.players.begin(), directive.players.end(),
+                                     *step.lead_player) != directive.players.end();
+      if (by_lead && std::any_of(directive.actions.begin(), directive.actions.end(), plays_the_ball))
+        return true;
+    }
+  return false;
+}
+
 const TraceFrame* first_frame_of_step(const Trace* trace, std::uint32_t step) {
   if (trace == nullptr) return nullptr;
   for (const auto& frame : trace->frames)
@@ -423,21 +444,21 @@ std::vector<StepFigure> layout_setplay(const Setplay& setplay, const FieldProfil
     };
     for (const auto& participant : step.participants)
       if (step.lead_player && participant.player == *step.lead_player) place(participant);
-    if (!board.ball && step.lead_player) {
+    const bool ball_at_lead = lead_plays_the_ball(step);
+    auto ball_to_lead = [&] {
+      if (board.ball || !ball_at_lead) return;
       const auto lead = board.players.find(player_key(*step.lead_player));
       if (lead != board.players.end()) board.ball = lead->second;
-    }
+    };
+    ball_to_lead();
     for (const auto& participant : step.participants) place(participant);
-    if (!board.ball && step.lead_player) {
-      const auto lead = board.players.find(player_key(*step.lead_player));
-      if (lead != board.players.end()) board.ball = lead->second;
-    }
+    ball_to_lead();
 
     StepFigure figure;
     figure.step_id = step.id;
     figure.title = step_title(step);
     if (step.condition) figure.condition = one_line(print(*step.condition));
-    figure.ball = board.ball.value_or(Vec2{});
+    figure.ball = board.ball;
 
     StepLayout layout(profile, figure, board);
     for (const auto& participant : step.participants)

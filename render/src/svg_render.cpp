@@ -332,9 +332,11 @@ void draw_panel(SvgWriter& svg, const StepFigure& figure, const FieldProfile& pr
   }
   svg.close();
   // The ball on top: it usually sits at the lead player's feet.
-  const Vec2 ball = t.to_svg(figure.ball);
-  svg.empty("circle", {{"class", "ball"}, {"cx", num(ball.x)}, {"cy", num(ball.y)}, {"r", "5"},
-                       {"fill", "#ffffff"}, {"stroke", "#111111"}, {"stroke-width", "1.5"}});
+  if (figure.ball) {
+    const Vec2 ball = t.to_svg(*figure.ball);
+    svg.empty("circle", {{"class", "ball"}, {"cx", num(ball.x)}, {"cy", num(ball.y)}, {"r", "5"},
+                         {"fill", "#ffffff"}, {"stroke", "#111111"}, {"stroke-width", "1.5"}});
+  }
   if (panel.has_bench)
     svg.text("text", {{"class", "bench-note"}, {"x", num(panel.left + panel.width - 14)},
                       {"y", num(bench_y + 4)}, {"text-anchor", "end"}, {"font-family", sans},

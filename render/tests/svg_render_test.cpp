@@ -269,6 +269,18 @@ TEST(Layout, PlacesOfTheNextStepAreRuns) {
   EXPECT_EQ(figures[0].arrows[1].from, (Vec2{-6, -2}));
   EXPECT_EQ(figures[0].arrows[1].to, (Vec2{-1, -2}));
   EXPECT_TRUE(figures[1].arrows.empty());
+  // A lead that only watches does not stand at the ball: without a trace it is unknown.
+  const auto watcher = parse_one(R"((setplay :name watch :id 4 :invertible false
+    :players (list (playerRole :roleName guard))
+    :steps (seq (step :id 0 :waitTime 0 :abortTime 0
+      :participants (list (at guard (pt :x -4 :y 1)))
+      :leadPlayer guard
+      :transitions (list (finish :directives (list
+        (do :players (list guard) :actions (list (attentionTo :object (ball)))))))))))");
+  const auto watched = layout_setplay(watcher, profile("msl"));
+  ASSERT_EQ(watched.size(), 1u);
+  EXPECT_FALSE(watched[0].ball.has_value());
+  EXPECT_EQ(render_svg(watcher, profile("msl")).svg.find("class=\"ball\""), std::string::npos);
   EXPECT_EQ(figures[1].ball, (Vec2{-3, 2}));  // the pass went to the taker
 }
 

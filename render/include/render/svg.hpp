@@ -91,7 +91,7 @@ struct StepFigure {
   std::string title;                    // "Step 1 · lead receiver · wait 5 · abort 70"
   std::string condition;                // the step's condition as text, may be empty
   std::vector<std::string> transitions;  // "A  → step 2  if (canPassPl …)"
-  Vec2 ball;
+  std::optional<Vec2> ball;  // unknown when no trace says and no lead plays it
   std::vector<FigurePlayer> players;
   std::vector<FigureArrow> arrows;
   std::vector<FigureRegion> regions;
