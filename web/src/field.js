@@ -5,7 +5,7 @@
 // transition, and lets the user drag players, region handles and the scenario's ball.
 import { s, h, fmt, frameScheduler } from './dom.js';
 import {
-  getAt, regionShape, shapeCenter, playerLabel, samePlayer, roundTo, samePath, isPrefix,
+  getAt, regionShape, shapeCenter, playerLabel, samePlayer, roundTo, samePath, isPrefix, kindOfNode,
 } from './model.js';
 import {
   commitEdit, moveParticipant, participantsOf, positionContext, regionHandleEdit, translateRegion, moveBall,
@@ -266,6 +266,9 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     let bench = 0;
     const tags = actionTags(step, st);
     const selected = st.selection.item?.type === 'participant' ? st.selection.item.index : null;
+    // A diagnostic on a player reference (a lead player, a pass target) marks that player.
+    const hlNode = st.highlight?.path ? getAt(st.model, st.highlight.path) : null;
+    const hlLabel = kindOfNode(hlNode) === 'player' ? playerLabel(hlNode) : null;
     const items = parts.map((p) => {
       let pos = p.pos;
       const onBench = !pos;
@@ -273,7 +276,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       const path = ['setplays', st.selection.setplay, 'steps', stepIndex, 'participants', p.index];
       const invalid = diagnosticInside(st, getAt(st.model, path)?.span);
       const label = playerLabel(p.player);
-      const highlighted = st.highlight?.path && isPrefix(path, st.highlight.path);
+      const highlighted = (st.highlight?.path && isPrefix(path, st.highlight.path)) || (hlLabel !== null && hlLabel === label);
       const cls = `player ${p.player.team === 'opp' ? 'opp' : 'our'} ${p.isLead ? 'lead' : ''} ${selected === p.index ? 'selected' : ''} ${invalid ? 'invalid' : ''} ${onBench ? 'bench' : ''} ${highlighted ? 'highlight' : ''}`;
       const where = onBench ? 'not placed (drag onto the field)' : `at ${fmt(pos.x)}, ${fmt(pos.y)}`;
       return {

@@ -107,6 +107,13 @@ export function createStepGraph(container, store, ctx) {
         onkeydown: (e) => {
           if (e.key === 'Enter' || e.key === ' ') { e.preventDefault(); selectStep(ctx, i); }
           if (e.key === 'Delete') { e.preventDefault(); removeStep(ctx, i); }
+          const move = { ArrowDown: 1, ArrowRight: 1, ArrowUp: -1, ArrowLeft: -1 }[e.key];
+          if (move) {
+            e.preventDefault();
+            const next = Math.max(0, Math.min(steps.length - 1, i + move));
+            svg.querySelector(`[data-step="${next}"]`)?.focus();
+            selectStep(ctx, next);
+          }
         },
         dataset: { step: i },
       },
