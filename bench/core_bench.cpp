@@ -12,6 +12,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -101,13 +102,17 @@ void BM_parse_typical_file(benchmark::State& state) {
 }
 BENCHMARK(BM_parse_typical_file);
 
+// Parse and build the model; freeing the 30 MB model is timed apart, below.
 void BM_parse_big_file(benchmark::State& state) {
   const std::string& text = big_text();
   std::size_t setplays = 0;
   for (auto _ : state) {
-    setplay::ParseResult result = setplay::parse(text);
-    setplays = result.document.setplays.size();
-    benchmark::DoNotOptimize(result);
+    std::optional<setplay::ParseResult> result(setplay::parse(text));
+    setplays = result->document.setplays.size();
+    benchmark::DoNotOptimize(*result);
+    state.PauseTiming();
+    result.reset();
+    state.ResumeTiming();
   }
   state.counters["source"] =
 #ifdef SETPLAY_HAVE_GENERATOR
@@ -118,6 +123,19 @@ void BM_parse_big_file(benchmark::State& state) {
   report(state, text.size(), setplays);
 }
 BENCHMARK(BM_parse_big_file)->Unit(benchmark::kMillisecond);
+
+// The same including the destruction of the result, as a one-shot caller pays it.
+void BM_parse_and_free_big_file(benchmark::State& state) {
+  const std::string& text = big_text();
+  std::size_t setplays = 0;
+  for (auto _ : state) {
+    setplay::ParseResult result = setplay::parse(text);
+    setplays = result.document.setplays.size();
+    benchmark::DoNotOptimize(result);
+  }
+  report(state, text.size(), setplays);
+}
+BENCHMARK(BM_parse_and_free_big_file)->Unit(benchmark::kMillisecond);
 
 void BM_validate_big_file(benchmark::State& state) {
   const setplay::Document& document = big_document();
