@@ -394,7 +394,9 @@ INSTANTIATE_TEST_SUITE_P(
                  R"({"cond":"compare","subject":"time","op":"<","value":1,"players":[{"role":"a"}]})"},
         Rejected{"ppos_without_region", "/$defs/condition",
                  R"({"cond":"ppos","players":[{"role":"a"}]})"},
-        Rejected{"true_with_op", "/$defs/condition", R"({"cond":"true","op":"<"})"}),
+        Rejected{"true_with_op", "/$defs/condition", R"({"cond":"true","op":"<"})"},
+        Rejected{"region_point_param", "/$defs/document",
+                 R"({"setplays":[{"name":"a","steps":[{"id":0,"participants":[{"player":{"role":"r"},"at":{"region":"point","point":{"point":"param","name":"P"}}}]}]}]})"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -579,7 +579,11 @@ Region decode_region(const json& j, const std::string& path) {
   const std::string kind = read_string(r.required("region"), r.at("region"));
   Region region;
   if (kind == "point") {
-    region.value = decode_point(r.required("point"), r.at("point"));
+    Point point = decode_point(r.required("point"), r.at("point"));
+    // The text of a parameter point is a bare name, which reads back as a region parameter.
+    if (std::holds_alternative<PointParam>(point.value))
+      fail(r.at("point"), "a parameter name as a region is {\"region\": \"param\", \"name\": ...}");
+    region.value = std::move(point);
   } else if (kind == "named") {
     region.value = RegionNamed{read_name(r.required("name"), r.at("name"))};
   } else if (kind == "var") {
