@@ -14,7 +14,7 @@ enum class Severity : std::uint8_t { error, warning };
 
 struct Diagnostic {
   Severity severity = Severity::error;
-  std::string code;     // stable, documented in docs/language.md, e.g. "E101"
+  std::string code;     // stable, documented in docs/diagnostics.md, e.g. "E201"
   std::string message;  // names the thing: "role `recever` is not declared"
   Span span;            // where; begin == end marks a position
   std::string hint;     // optional: "did you mean `receiver`?"
