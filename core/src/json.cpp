@@ -419,6 +419,23 @@ bool looks_numeric(std::string_view s) {
   return i < s.size() && s[i] >= '0' && s[i] <= '9';
 }
 
+// The `:comment ( ... )` text the way the parser reads it (trimmed, whitespace runs one
+// space), so that a decoded comment prints and reads back unchanged.
+std::string normalized_free_text(std::string_view text) {
+  std::string out;
+  bool pending_space = false;
+  for (char c : text) {
+    if (c == ' ' || c == '\t' || c == '\v' || c == '\f') {
+      pending_space = !out.empty();
+      continue;
+    }
+    if (pending_space) out += ' ';
+    pending_space = false;
+    out += c;
+  }
+  return out;
+}
+
 // Names: roles, parameters, setplays, regions, variables, extension heads. A name that
 // starts like a number would read back as one.
 std::string read_name(const json& j, const std::string& path) {
@@ -444,6 +461,7 @@ std::string read_version(const json& j, const std::string& path) {
 std::string read_line_text(const json& j, const std::string& path, bool parentheses_allowed) {
   std::string s = read_string(j, path);
   for (char c : s) {
+    if (c == '\0') fail(path, "text must not contain NUL");
     if (c == '\n' || c == '\r') fail(path, "text must stay on one line");
     if (!parentheses_allowed && c == ')') fail(path, "text must not contain `)`");
   }
@@ -649,6 +667,8 @@ Kind decode_head(ObjectReader& r, const char* key, std::string& name, Kind exten
   }
   if (is_extension) {
     name = read_name(r.required(key), head_path);
+    if (name == "list")  // `(list)` would read back as a list, not as this extension
+      fail(head_path, "`list` cannot be an extension's name");
     if (find(name))
       fail(head_path, "`" + name + "` is a known " + what + ", not an extension");
     return extension;
@@ -970,7 +990,8 @@ Setplay decode_setplay(const json& j, const std::string& path) {
   if (const json* id = r.optional("id")) s.id = read_uint32(*id, r.at("id"));
   if (const json* inv = r.optional("invertible")) s.invertible = read_bool(*inv, r.at("invertible"));
   if (const json* v = r.optional("version")) s.version = read_version(*v, r.at("version"));
-  if (const json* c = r.optional("comment")) s.comment = read_line_text(*c, r.at("comment"), false);
+  if (const json* c = r.optional("comment"))
+    s.comment = normalized_free_text(read_line_text(*c, r.at("comment"), false));
   read_array(r.optional("parameters"), r.at("parameters"),
              [&](const json& p, const std::string& at) {
                s.parameters.push_back(decode_parameter(p, at));

@@ -63,6 +63,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "/setplays/0/steps/0/id", "missing required field"},
         ErrorRow{"comment_with_paren", R"js({"setplays":[{"name":"a","comment":"x)"}]})js",
                  "/setplays/0/comment", "must not contain `)`"},
+        ErrorRow{"comment_with_nul", R"js({"setplays":[{"name":"a","comment":"x\u0000y"}]})js",
+                 "/setplays/0/comment", "NUL"},
         ErrorRow{"line_comment_two_lines",
                  R"js({"setplays":[],"trailingComments":[{"text":"a\nb"}]})js",
                  "/trailingComments/0/text", "one line"},
@@ -234,6 +236,8 @@ INSTANTIATE_TEST_SUITE_P(
                       R"js({"action":"chip","extension":true,"players":[)js" ROLE_A
                       R"js(],"region":)js" BALL_REGION "}",
                       "", "not several"},
+        ShapeErrorRow{"extension_named_list", true, R"js({"action":"list","extension":true})js",
+                      "/action", "`list` cannot be"},
         ShapeErrorRow{"extension_type_alone", true,
                       R"js({"action":"chip","extension":true,"type":"high"})js", "/type",
                       "only with `region` or `players`"},

@@ -373,6 +373,14 @@ TEST(JsonDecode, SpanIsOptionalOnInputAndMissingListsAreEmpty) {
   EXPECT_TRUE(step.span.empty());
 }
 
+TEST(JsonDecode, SetplayCommentIsNormalizedTheWayTheParserReadsIt) {
+  Setplay s;
+  JsonDecodeError error;
+  ASSERT_TRUE(from_json(json::parse(R"({"name":"a","comment":"  near \t post  "})"), s, error))
+      << error.message;
+  EXPECT_EQ(s.comment, "near post");
+}
+
 TEST(JsonDecode, SignedNonNegativeIntegersAreUnsigned) {
   Step step;
   JsonDecodeError error;
