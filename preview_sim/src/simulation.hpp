@@ -110,6 +110,8 @@ class Simulation {
   bool lane_free(Vec2 from, Vec2 to, double speed);
   std::optional<Vec2> open_goal_point(Vec2 from);  // the most open point of their goal
   double shoot_range() const { return profile_.max_pass_distance; }
+  // A tackle reaches round the opponent who shields the ball.
+  double tackle_reach() const { return profile_.kickable_distance + 2 * profile_.player_radius; }
   double offside_line_x();
 
   std::vector<std::string>& messages() { return messages_; }

@@ -285,7 +285,7 @@ Command Simulation::perform(Agent& agent, const Action& action, ActionState& sta
       const auto targets = resolve_players(action.players);
       const bool listed = targets.empty() || std::find(targets.begin(), targets.end(), owner_) != targets.end();
       if (owner_ && owner_->team != agent.team && listed &&
-          distance(agent.position, ball_position_) <= profile_.kickable_distance + profile_.player_radius) {
+          distance(agent.position, ball_position_) <= tackle_reach()) {
         command.trap = command.keep_ball = command.tackle = true;
         command.carry_offset = normalized(agent.position - owner_->position) * (profile_.player_radius + profile_.ball_radius + 0.02);
       }
@@ -460,7 +460,7 @@ void Simulation::apply(Agent& agent, const Command& command) {
   // The ball: only its owner kicks or keeps it; a tackle takes it from an opponent.
   if (agent.beaten_until > cycle_) return;
   const bool tackle = command.tackle && owner_ && owner_->team != agent.team &&
-                      distance(agent.position, ball_position_) <= profile_.kickable_distance + profile_.player_radius;
+                      distance(agent.position, ball_position_) <= tackle_reach();
   if (owner_ != &agent && !tackle) return;
   if (tackle) {
     JsonLine line = event("tackle");

@@ -14,23 +14,23 @@ constexpr uint16 kPlayerCategory = 0x0001;
 constexpr uint16 kBoundaryCategory = 0x0002;
 constexpr uint16 kBallCategory = 0x0004;
 
-b2Vec2 to_b2(Vec2 v) { return b2Vec2(static_cast<float>(v.x), static_cast<float>(v.y)); }
-Vec2 from_b2(const b2Vec2& v) { return Vec2{v.x, v.y}; }
-
 }  // namespace
 
-int substeps_for(const FieldProfile& profile) {
-  // Box2D caps a body's travel at b2_maxTranslation per step; keep well below it.
-  const double fastest = std::max(profile.ball_speed_max, profile.player_speed_max);
-  const double per_cycle = fastest * profile.cycle_seconds;
-  const double allowed = 0.75 * b2_maxTranslation;
-  return std::max(1, static_cast<int>(std::ceil(per_cycle / allowed)));
+b2Vec2 World::to_b2(Vec2 v) const {
+  return b2Vec2(static_cast<float>(v.x * config_.scale), static_cast<float>(v.y * config_.scale));
 }
+Vec2 World::from_b2(const b2Vec2& v) const { return Vec2{v.x / config_.scale, v.y / config_.scale}; }
 
 WorldConfig world_config_for(const FieldProfile& profile) {
   WorldConfig config;
   config.cycle_seconds = profile.cycle_seconds;
-  config.substeps = substeps_for(profile);
+  // Keep the fastest body under 3/4 of Box2D's per-step travel limit by substeps.
+  // (Shrinking the world instead would save steps, but then a player moves further
+  // than two radii per step and runs through other players: Box2D has no continuous
+  // collision between moving bodies unless they are bullets.)
+  const double per_cycle = std::max(profile.ball_speed_max, profile.player_speed_max) * profile.cycle_seconds;
+  config.scale = 1.0;
+  config.substeps = std::max(1, static_cast<int>(std::ceil(per_cycle / (0.75 * b2_maxTranslation))));
   config.player_radius = profile.player_radius;
   config.ball_radius = profile.ball_radius;
   config.ball_decay = profile.ball_decay;
@@ -46,8 +46,8 @@ World::World(const WorldConfig& config) : config_(config), world_(std::make_uniq
   // wound clockwise to face inwards.
   b2BodyDef boundary_def;
   b2Body* boundary = world_->CreateBody(&boundary_def);
-  const float hl = static_cast<float>(config_.boundary_half_length);
-  const float hw = static_cast<float>(config_.boundary_half_width);
+  const float hl = static_cast<float>(config_.boundary_half_length * config_.scale);
+  const float hw = static_cast<float>(config_.boundary_half_width * config_.scale);
   const b2Vec2 corners[4] = {b2Vec2(-hl, -hw), b2Vec2(-hl, hw), b2Vec2(hl, hw), b2Vec2(hl, -hw)};
   b2ChainShape chain;
   chain.CreateLoop(corners, 4);
@@ -67,7 +67,7 @@ World::World(const WorldConfig& config) : config_(config), world_(std::make_uniq
   ball_def.linearDamping = static_cast<float>((1.0 / per_step - 1.0) / h);
   ball_ = world_->CreateBody(&ball_def);
   b2CircleShape ball_shape;
-  ball_shape.m_radius = static_cast<float>(config_.ball_radius);
+  ball_shape.m_radius = static_cast<float>(config_.ball_radius * config_.scale);
   b2FixtureDef ball_fixture;
   ball_fixture.shape = &ball_shape;
   ball_fixture.density = 1.0f;
@@ -85,7 +85,7 @@ int World::add_player(Vec2 position) {
   def.position = to_b2(position);
   b2Body* body = world_->CreateBody(&def);
   b2CircleShape shape;
-  shape.m_radius = static_cast<float>(config_.player_radius);
+  shape.m_radius = static_cast<float>(config_.player_radius * config_.scale);
   b2FixtureDef fixture;
   fixture.shape = &shape;
   fixture.density = 1.0f;

@@ -10,12 +10,14 @@
 
 class b2World;
 class b2Body;
+struct b2Vec2;
 
 namespace setplay::preview {
 
 struct WorldConfig {
   double cycle_seconds = 0.1;   // one step()
-  int substeps = 1;             // Box2D steps per cycle (keeps fast balls under its per-step limit)
+  int substeps = 1;             // Box2D steps per cycle
+  double scale = 1.0;           // Box2D units per metre
   double player_radius = 0.3;
   double ball_radius = 0.085;
   double ball_decay = 0.94;     // speed factor per cycle, matched by linear damping
@@ -23,8 +25,6 @@ struct WorldConfig {
   double boundary_half_width = 37;
 };
 
-// Substeps needed so that no body moves more than Box2D allows in one of its steps.
-int substeps_for(const FieldProfile& profile);
 WorldConfig world_config_for(const FieldProfile& profile);
 
 class World {
@@ -51,6 +51,9 @@ class World {
   const WorldConfig& config() const { return config_; }
 
  private:
+  b2Vec2 to_b2(Vec2 v) const;  // metres -> Box2D units
+  Vec2 from_b2(const b2Vec2& v) const;
+
   WorldConfig config_;
   std::unique_ptr<b2World> world_;
   std::vector<b2Body*> players_;  // owned by world_
