@@ -1062,11 +1062,11 @@ class Builder {
 
   Transition transition() {
     Transition t;
-    take_comments(tok().begin, t.comments);
     if (head_is("nextStep")) t.kind = TransitionKind::next_step;
     else if (head_is("finish")) t.kind = TransitionKind::finish;
     else if (head_is("abort")) t.kind = TransitionKind::abort;
     else fail_expected("E122", "a transition: " + one_of({"(nextStep", "(finish", "(abort"}));
+    take_comments(tok().begin, t.comments);  // after the check: a bad form keeps none
     const std::uint32_t open_index = open_form();
     ++pos_;
     t.span = form_span(open_index);
