@@ -283,6 +283,27 @@ TEST_F(Streams, PreviewFramesArePacedAndAClosedStreamStopsTheRun) {
   EXPECT_EQ(reader.text().find("event: summary"), std::string::npos);
 }
 
+// With only 4 workers, abandoned slow streams must give their workers back: if a run went
+// on after its client left, the fifth stream and the last request would never be served.
+class FewWorkers : public ServerTest {
+  void customize(ServerOptions& options) override { options.worker_threads = 4; }
+};
+
+TEST_F(FewWorkers, AbandonedPreviewStreamsFreeTheirWorkers) {
+  auto created = post_json("/api/preview", {{"text", thesis_corner()}});
+  ASSERT_EQ(created->status, 200) << created->body;
+  // At 1 frame a second a run lasts 45 s, longer than a reader waits.
+  const std::string events_url = body_json(created)["events"].get<std::string>() + "?rate=1";
+  for (int i = 0; i < 6; ++i) {
+    SseReader reader(server_->port(), events_url);
+    ASSERT_TRUE(reader.wait_for("event: frame")) << "stream " << i << " was never served";
+    reader.close();
+  }
+  auto res = client()->Get("/api/profiles");
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 200);
+}
+
 TEST(PreviewRegistryRun, AnEmitterReturningFalseStopsTheEngine) {
   PreviewRegistry registry(std::chrono::minutes(1));
   const std::string id = registry.create({{"text", thesis_corner()}});
