@@ -1,4 +1,4 @@
-// `setplay render FILE [--setplay NAME] [--step N] [--trace T.jsonl] [--profile P] -o OUT.svg`:
+// `setplay render FILE [--setplay NAME] [--step N] [--trace T.jsonl] [--profile P] [--zoom] -o OUT.svg`:
 // a playbook figure of one setplay, all steps in a grid or one step alone.
 #include <fstream>
 #include <iostream>
@@ -34,6 +34,7 @@ struct RenderArguments {
   std::string profile = "rcss2d";
   std::string output = "-";
   double width = 720;
+  bool zoom = false;
 };
 
 int run_render(const RenderArguments& args) {
@@ -84,6 +85,7 @@ int run_render(const RenderArguments& args) {
 
   render::RenderOptions options;
   options.field_pixels = args.width;
+  options.zoom = args.zoom;
   if (args.step >= 0) options.step = static_cast<std::uint32_t>(args.step);
   render::Trace trace;
   if (!args.trace_file.empty()) {
@@ -132,6 +134,7 @@ const CommandRegistration render_command{Command{
       app.add_option("--width", args->width, "pixels of one field, goal line to goal line")
           ->check(CLI::Range(200.0, 4000.0))
           ->capture_default_str();
+      app.add_flag("--zoom", args->zoom, "show only the part of the field where the setplay happens");
       return [args] { return run_render(*args); };
     }}};
 

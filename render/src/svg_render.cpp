@@ -96,7 +96,8 @@ std::string truncate(const std::string& text, double width_px, double char_px) {
 
 struct PanelGeometry {
   double left = 0, top = 0, width = 0, height = 0;
-  double margin = 0;  // grass around the lines
+  double margin = 0;  // grass around the view
+  double view_width = 0, view_height = 0;  // pixels of field shown (all of it unzoomed)
   FieldTransform transform;
   bool has_bench = false;
 };
@@ -105,12 +106,11 @@ double goal_depth_m(const FieldProfile& profile) {
   return std::max(0.5, profile.length * 0.02);
 }
 
-double panel_height(const StepFigure& figure, const FieldProfile& profile, double scale,
-                    double margin) {
+double panel_height(const StepFigure& figure, double view_height, double margin) {
   const bool bench = std::any_of(figure.players.begin(), figure.players.end(),
                                  [](const FigurePlayer& p) { return !p.known; });
   const double captions = (figure.condition.empty() ? 0 : 1) + figure.transitions.size();
-  return title_px + profile.width * scale + 2 * margin + (bench ? bench_px : 0) +
+  return title_px + view_height + 2 * margin + (bench ? bench_px : 0) +
          captions * caption_line_px + 10;
 }
 
@@ -138,13 +138,13 @@ void draw_field(SvgWriter& svg, const FieldProfile& profile, const PanelGeometry
   // Grass with the margin, then mowing stripes inside the lines.
   svg.empty("rect", {{"x", num(t.field_left - panel.margin)},
                      {"y", num(t.field_top - panel.margin)},
-                     {"width", num(profile.length * s + 2 * panel.margin)},
-                     {"height", num(profile.width * s + 2 * panel.margin)},
+                     {"width", num(panel.view_width + 2 * panel.margin)},
+                     {"height", num(panel.view_height + 2 * panel.margin)},
                      {"rx", "4"}, {"fill", palette::grass}});
   const int stripes = 12;
   for (int i = 1; i < stripes; i += 2) {
     const Vec2 a = t.to_svg({-half_l + profile.length * i / stripes, -half_w});
-    svg.empty("rect", {{"x", num(a.x)}, {"y", num(t.field_top)},
+    svg.empty("rect", {{"x", num(a.x)}, {"y", num(a.y)},
                        {"width", num(profile.length * s / stripes)},
                        {"height", num(profile.width * s)}, {"fill", palette::grass_stripe}});
   }
@@ -285,6 +285,14 @@ void draw_panel(SvgWriter& svg, const StepFigure& figure, const FieldProfile& pr
                     {"font-family", sans}, {"font-size", "15"}, {"font-weight", "bold"},
                     {"fill", palette::text}},
            figure.title);
+  // Everything on the pitch stays inside the grass (a zoomed view cuts the field).
+  const std::string clip = "clip-step-" + std::to_string(figure.step_id);
+  svg.open("clipPath", {{"id", clip}});
+  svg.empty("rect", {{"x", num(t.field_left - panel.margin)}, {"y", num(t.field_top - panel.margin)},
+                     {"width", num(panel.view_width + 2 * panel.margin)},
+                     {"height", num(panel.view_height + 2 * panel.margin)}});
+  svg.close();
+  svg.open("g", {{"clip-path", "url(#" + clip + ")"}});
   draw_field(svg, profile, panel);
 
   svg.open("g", {{"class", "regions"}});
@@ -319,7 +327,7 @@ void draw_panel(SvgWriter& svg, const StepFigure& figure, const FieldProfile& pr
 
   svg.open("g", {{"class", "players"}});
   double bench_x = panel.left + 24;
-  const double bench_y = t.field_top + profile.width * t.pixels_per_metre + panel.margin + 14;
+  const double bench_y = t.field_top + panel.view_height + panel.margin + 14;
   for (const auto& player : figure.players) {
     Vec2 at;
     if (player.known) {
@@ -337,13 +345,14 @@ void draw_panel(SvgWriter& svg, const StepFigure& figure, const FieldProfile& pr
     svg.empty("circle", {{"class", "ball"}, {"cx", num(ball.x)}, {"cy", num(ball.y)}, {"r", "5"},
                          {"fill", "#ffffff"}, {"stroke", "#111111"}, {"stroke-width", "1.5"}});
   }
+  svg.close();  // the clipped pitch
   if (panel.has_bench)
     svg.text("text", {{"class", "bench-note"}, {"x", num(panel.left + panel.width - 14)},
                       {"y", num(bench_y + 4)}, {"text-anchor", "end"}, {"font-family", sans},
                       {"font-size", "11"}, {"fill", palette::muted}},
              "no position stated");
 
-  double caption_y = t.field_top + profile.width * t.pixels_per_metre + panel.margin +
+  double caption_y = t.field_top + panel.view_height + panel.margin +
                      (panel.has_bench ? bench_px : 0) + caption_line_px;
   const double caption_width = panel.width - 28;
   if (!figure.condition.empty()) {
@@ -420,6 +429,47 @@ void draw_legend(SvgWriter& svg, double left, double top, bool with_trace) {
   svg.close();
 }
 
+// The part of the field a figure shows, in field metres (top-left corner and size).
+struct View {
+  double x = 0, y = 0, width = 0, height = 0;
+};
+
+// Fits everything the figures draw, with room around it, in the field's proportions.
+View zoomed_view(const std::vector<StepFigure>& figures, const FieldProfile& profile) {
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  auto add = [&](Vec2 v) {
+    x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
+  };
+  for (const auto& figure : figures) {
+    for (const auto& player : figure.players)
+      if (player.known) add(player.position);
+    for (const auto& arrow : figure.arrows) add(arrow.from), add(arrow.to);
+    for (const auto& region : figure.regions)
+      for (const auto& v : region.polygon) add(v);
+    for (const auto& path : figure.trace_paths)
+      for (const auto& v : path) add(v);
+    for (const auto& v : figure.trace_ball_path) add(v);
+    if (figure.ball) add(*figure.ball);
+  }
+  const double aspect = profile.width / profile.length;
+  const double outer_x = profile.length / 2 + goal_depth_m(profile) + 1;
+  const double outer_y = profile.width / 2 + 1;
+  if (x0 > x1) return {-outer_x, -outer_y, 2 * outer_x, 2 * outer_x * aspect};
+  const double pad = profile.length * 0.06;
+  View view;
+  view.width = std::max({x1 - x0 + 2 * pad, (y1 - y0 + 2 * pad) / aspect, profile.length * 0.3});
+  view.width = std::min(view.width, 2 * outer_x);
+  view.height = view.width * aspect;
+  // Centred on the content, slid back inside the pitch (and its surrounds) where it can be.
+  auto place = [](double centre, double size, double outer) {
+    if (size >= 2 * outer) return -size / 2;
+    return std::clamp(centre - size / 2, -outer, outer - size);
+  };
+  view.x = place((x0 + x1) / 2, view.width, outer_x);
+  view.y = place((y0 + y1) / 2, view.height, std::max(outer_y, view.height / 2));
+  return view;
+}
+
 }  // namespace
 
 // Every profile shares the rcss convention (docs/profiles.md): y grows to the right of a
@@ -436,19 +486,21 @@ FieldTransform make_field_transform(const FieldProfile& profile, double pixels_p
   transform.length = profile.length;
   transform.width = profile.width;
   transform.y_down = draws_y_down(profile);
+  transform.view_x = -profile.length / 2;
+  transform.view_y = -profile.width / 2;
   return transform;
 }
 
 Vec2 FieldTransform::to_svg(Vec2 field) const {
-  const double x = field_left + (field.x + length / 2) * pixels_per_metre;
-  const double down = y_down ? field.y + width / 2 : width / 2 - field.y;
+  const double x = field_left + (field.x - view_x) * pixels_per_metre;
+  const double down = (y_down ? field.y : -field.y) - view_y;
   return {x, field_top + down * pixels_per_metre};
 }
 
 Vec2 FieldTransform::to_field(Vec2 svg) const {
-  const double x = (svg.x - field_left) / pixels_per_metre - length / 2;
-  const double down = (svg.y - field_top) / pixels_per_metre;
-  return {x, y_down ? down - width / 2 : width / 2 - down};
+  const double x = (svg.x - field_left) / pixels_per_metre + view_x;
+  const double down = (svg.y - field_top) / pixels_per_metre + view_y;
+  return {x, y_down ? down : -down};
 }
 
 RenderResult render_svg(const Setplay& setplay, const FieldProfile& profile,
@@ -466,16 +518,19 @@ RenderResult render_svg(const Setplay& setplay, const FieldProfile& profile,
   }
 
   const double field_px = std::clamp(options.field_pixels, 200.0, 4000.0);
-  const double scale = field_px / profile.length;
-  const double margin = std::max(34.0, goal_depth_m(profile) * scale + 12);  // room for labels
+  const View view = options.zoom ? zoomed_view(figures, profile) : View{-profile.length / 2, -profile.width / 2,
+                                                                       profile.length, profile.width};
+  const double scale = field_px / view.width;
+  const double margin = options.zoom ? 14.0 : std::max(34.0, goal_depth_m(profile) * scale + 12);  // room for labels
   const double panel_width = field_px + 2 * margin;
+  const double view_height_px = view.height * scale;
   const int columns = options.columns > 0 ? options.columns
                                           : (figures.size() == 1 ? 1 : (figures.size() >= 5 && field_px <= 520 ? 3 : 2));
   const auto rows = (figures.size() + columns - 1) / columns;
 
   std::vector<double> row_height(rows, 0);
   for (std::size_t i = 0; i < figures.size(); ++i)
-    row_height[i / columns] = std::max(row_height[i / columns], panel_height(figures[i], profile, scale, margin));
+    row_height[i / columns] = std::max(row_height[i / columns], panel_height(figures[i], view_height_px, margin));
   const double used_columns = static_cast<double>(std::min<std::size_t>(columns, figures.size()));
   const double page_width = std::max(gap_px * 2 + used_columns * panel_width + (used_columns - 1) * gap_px, 920.0);
   double page_height = header_px + gap_px;
@@ -514,7 +569,11 @@ RenderResult render_svg(const Setplay& setplay, const FieldProfile& profile,
     panel.width = panel_width;
     panel.height = row_height[row];
     panel.margin = margin;
+    panel.view_width = field_px;
+    panel.view_height = view_height_px;
     panel.transform = make_field_transform(profile, scale, panel.left + margin, panel.top + title_px + margin);
+    panel.transform.view_x = view.x;
+    panel.transform.view_y = view.y;
     panel.has_bench = std::any_of(figures[i].players.begin(), figures[i].players.end(),
                                   [](const FigurePlayer& p) { return !p.known; });
     draw_panel(svg, figures[i], profile, panel);

@@ -356,6 +356,35 @@ TEST(RenderSvg, MslFieldUsesItsOwnGeometry) {
   EXPECT_NE(result.svg.find("18 \u00d7 12 m"), std::string::npos);
 }
 
+TEST(RenderSvg, ZoomShowsThePartOfTheFieldInUse) {
+  const auto setplay = parse_one(thesis_corner);
+  const auto& rcss = profile("rcss2d");
+  const auto full = render_svg(setplay, rcss);
+  RenderOptions options;
+  options.zoom = true;
+  const auto zoomed = render_svg(setplay, rcss, options);
+  ASSERT_TRUE(zoomed.ok()) << zoomed.error;
+  const auto check = check_xml(zoomed.svg);
+  EXPECT_TRUE(check.ok) << check.problem;
+  ASSERT_EQ(zoomed.panels.size(), 3u);
+  const auto& t = zoomed.panels[0];
+  EXPECT_GT(t.pixels_per_metre, 1.3 * full.panels[0].pixels_per_metre);
+  // Every player still lands inside the drawn view, and the transform inverts.
+  for (const Vec2 position : {Vec2{52, 34}, Vec2{40, 25}, Vec2{36, 2}}) {
+    const Vec2 svg = t.to_svg(position);
+    EXPECT_GE(svg.x, t.field_left);
+    EXPECT_LE(svg.x, t.field_left + 720);
+    EXPECT_GE(svg.y, t.field_top);
+    const Vec2 back = t.to_field(svg);
+    EXPECT_NEAR(back.x, position.x, 1e-9);
+    EXPECT_NEAR(back.y, position.y, 1e-9);
+    const std::string circle = "cx=\"" + format_coordinate(svg.x) + "\" cy=\"" + format_coordinate(svg.y) + "\"";
+    EXPECT_NE(zoomed.svg.find(circle), std::string::npos) << circle;
+  }
+  EXPECT_EQ(count(zoomed.svg, "<clipPath"), 3u);
+  EXPECT_EQ(count(zoomed.svg, "class=\"arrow "), 3u);
+}
+
 TEST(RenderSvg, MissingStepIsAnError) {
   const auto setplay = parse_one(thesis_corner);
   const auto result = render_svg(setplay, profile("rcss2d"), {.step = 7u});

@@ -20,10 +20,11 @@ namespace setplay::render {
 // (docs/profiles.md): x towards the opponent goal, drawn rightwards; y drawn downwards.
 struct FieldTransform {
   double pixels_per_metre = 1;
-  double field_left = 0;  // SVG x of the field's x = -length/2
-  double field_top = 0;   // SVG y of the field's top edge line
+  double field_left = 0;  // SVG x of the view's left edge (the field's x = -length/2 unzoomed)
+  double field_top = 0;   // SVG y of the view's top edge (the field's top line unzoomed)
   double length = 0, width = 0;
   bool y_down = true;
+  double view_x = 0, view_y = 0;  // field coordinates drawn at (field_left, field_top)
 
   Vec2 to_svg(Vec2 field) const;
   Vec2 to_field(Vec2 svg) const;  // the inverse, for tests and hit testing
@@ -104,6 +105,7 @@ struct RenderOptions {
   const Trace* trace = nullptr;       // draws the paths taken, and places unknown players
   double field_pixels = 720;          // width of one field drawing (goal line to goal line)
   int columns = 0;                    // grid columns; 0 chooses (2 for several steps)
+  bool zoom = false;  // draw only the part of the field where the setplay happens
 };
 
 // Positions, arrows and regions of every step (or of options.step only), in step order.
