@@ -277,6 +277,35 @@ TEST_F(Routes, StaticFilesHaveTypesNoCacheAndEtags) {
   std::filesystem::remove(web_.parent_path() / "setplay-secret.txt");
 }
 
+// Hostile but well-formed requests: each gets an answer (any status below 500), and the
+// server goes on serving.
+TEST_F(Routes, NastyInputsGetAnswers) {
+  const std::string deep_text = std::string(100000, '(') + std::string(100000, ')');
+  const std::string deep_json = std::string(100000, '[') + std::string(100000, ']');
+  const std::vector<std::pair<std::string, std::string>> requests = {
+      {"/api/parse", json{{"text", deep_text}}.dump()},
+      {"/api/parse", json{{"text", std::string("(setplay :name a\0b)", 20)}}.dump()},
+      {"/api/parse", json{{"text", "(setplay :name x :steps (seq (step :id 99999999999999999999)))"}}.dump()},
+      {"/api/parse", R"({"text": "\ud800"})"},
+      {"/api/parse", deep_json},
+      {"/api/format", json{{"kind", "condition"}, {"node", json::parse("{\"cond\":\"not\",\"operands\":[" +
+                                                                          std::string("{\"cond\":\"not\",\"operands\":[") +
+                                                                          "{\"cond\":\"true\"}]}]}")}}.dump()},
+      {"/api/format", json{{"document", deep_json}}.dump()},
+      {"/api/preview", json{{"text", deep_text}}.dump()},
+      {"/api/validate", json{{"text", std::string(1u << 20, ';')}}.dump()},
+  };
+  for (const auto& [path, body] : requests) {
+    auto res = client()->Post(path, body, "application/json");
+    ASSERT_TRUE(res) << path << " " << body.substr(0, 60);
+    EXPECT_LT(res->status, 500) << path << " " << body.substr(0, 60) << " -> " << res->body.substr(0, 200);
+    EXPECT_TRUE(json::accept(res->body)) << res->body.substr(0, 200);
+  }
+  auto after = client()->Get("/api/profiles");
+  ASSERT_TRUE(after);
+  EXPECT_EQ(after->status, 200);
+}
+
 // Raw bytes on a socket: garbage request lines and truncated requests must not hurt.
 TEST_F(Routes, GarbageOnTheSocketNeverBreaksTheServer) {
   const std::vector<std::string> inputs = {
