@@ -153,7 +153,19 @@ TEST(Conditions, ParametersComeFromTheScenario) {
   Scenario s = scenario_with({{2, 0, 0}}, {}, {20, 5});
   ParameterValue target;
   target.kind = ParameterValue::Kind::region;
-  target.region = Region{Rectangle{{Point{PointXY{{18}, {0}}, {}}, Point{PointXY{{22}, {10}}, {}}}}, {}};
+  auto xy = [](double x, double y) {
+    PointXY v;
+    v.x.value = x;
+    v.y.value = y;
+    Point p;
+    p.value = v;
+    return p;
+  };
+  Rectangle box;
+  box.points = {xy(18, 0), xy(22, 10)};
+  Region region;
+  region.value = box;
+  target.region = region;
   s.parameters["Target"] = target;
   ParameterValue spot;
   spot.kind = ParameterValue::Kind::point;
