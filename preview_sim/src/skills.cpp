@@ -500,9 +500,9 @@ void Simulation::apply(Agent& agent, const Command& command) {
   if (command.trap || command.keep_ball) {
     const Vec2 offset = command.carry_offset.value_or(
         from_angle(agent.heading) * (profile_.player_radius + profile_.ball_radius + 0.02));
-    const Vec2 next = agent.position + velocity * dt();
-    world_->set_ball(next + offset - velocity * dt(), velocity);
-    ball_position_ = next + offset - velocity * dt();
+    // At the feet and moving with the player, so that both arrive together.
+    world_->set_ball(agent.position + offset, velocity);
+    ball_position_ = agent.position + offset;
     ball_velocity_ = velocity;
     last_touch_ = agent.team;
   }
