@@ -1,10 +1,5 @@
 // The library routes: listing, reading with ETags, If-Match writes, creation, deletion,
 // atomic saves and names that must never leave the library folder.
-#include <sys/socket.h>
-#include <netinet/in.h>
-#include <arpa/inet.h>
-#include <unistd.h>
-
 #include <thread>
 
 #include "library_store.hpp"
