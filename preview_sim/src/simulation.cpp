@@ -261,7 +261,10 @@ void Simulation::catch_passing_ball(Vec2 before) {
 void Simulation::check_ball_out() {
   const double hl = profile_.length / 2, hw = profile_.width / 2;
   const Vec2 b = ball_position_;
-  if (std::fabs(b.x) <= hl && std::fabs(b.y) <= hw) return;
+  // As in rcss: out only when wholly beyond the line, so a ball placed on the line (a
+  // corner or kick-in spot) is in play and an exit is reported once.
+  const double r = profile_.ball_radius;
+  if (std::fabs(b.x) <= hl + r && std::fabs(b.y) <= hw + r) return;
   if (std::fabs(b.x) > hl && std::fabs(b.y) <= profile_.goal_width / 2) {
     const bool ours = b.x > 0;
     (ours ? our_goals_ : opp_goals_) += 1;

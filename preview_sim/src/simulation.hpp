@@ -54,6 +54,7 @@ struct Command {
   std::optional<Vec2> kick;     // ball velocity to give, if the agent can reach the ball
   bool trap = false;            // stop the ball and keep it at the feet
   bool keep_ball = false;       // carry the ball along (dribble, hold)
+  bool dribble = false;         // keep_ball that moves the ball on: a touch that restarts play
   bool tackle = false;          // take the ball from an opponent within reach
   std::optional<Vec2> carry_offset;  // where, relative to the agent, the ball is kept
   std::optional<Vec2> face;     // a point to face

@@ -179,6 +179,7 @@ Command Simulation::perform(Agent& agent, const Action& action, ActionState& sta
       command.velocity = velocity_towards(agent.position, target, 0.7 * player_speed(), dt());
       command.trap = true;
       command.keep_ball = true;
+      command.dribble = true;
       command.carry_offset = direction * (profile_.player_radius + profile_.ball_radius + 0.05);
       command.face = target;
       break;
@@ -498,6 +499,13 @@ void Simulation::apply(Agent& agent, const Command& command) {
     return;
   }
   if (command.trap || command.keep_ball) {
+    // Before the kick of a set piece the ball is dead at its spot: holding it does not
+    // move it; a dribble does.
+    if (is_set_piece(play_mode_) && !command.dribble) {
+      world_->set_ball_velocity({0, 0});
+      ball_velocity_ = {0, 0};
+      return;
+    }
     const Vec2 offset = command.carry_offset.value_or(
         from_angle(agent.heading) * (profile_.player_radius + profile_.ball_radius + 0.02));
     // At the feet and moving with the player, so that both arrive together.

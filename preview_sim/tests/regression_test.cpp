@@ -1,0 +1,69 @@
+// Engine defects found while writing the setplay library, each pinned by a test that
+// failed before its fix.
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "test_support.hpp"
+
+namespace setplay::preview {
+namespace {
+using namespace support;
+
+Scenario msl(std::vector<ScenarioPlayer> ours, std::vector<ScenarioOpponent> opponents, Vec2 ball) {
+  Scenario s = scenario_with(std::move(ours), std::move(opponents), ball);
+  s.profile = "msl";
+  return s;
+}
+
+std::string library_file(const std::string& name) {
+  std::ifstream in(std::string(SETPLAY_SOURCE_DIR) + "/setplays/" + name);
+  EXPECT_TRUE(in.good()) << name;
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+Scenario library_scenario(const std::string& name) {
+  Scenario s;
+  std::string error;
+  EXPECT_TRUE(parse_scenario(library_file(name), s, error)) << name << ": " << error;
+  return s;
+}
+
+// ---- 2. a ball on the line at a set piece is placed and in play
+TEST(Regression, ThesisCornerHasNoBallOutBeforeTheCorner) {
+  const Trace t = run(parse_one(library_file("thesis_corner.setplay")), library_scenario("thesis_corner.scenario.json"));
+  EXPECT_EQ(t.summary.outcome, Outcome::finished) << t.summary.reason;
+  EXPECT_TRUE(t.events("ball_out").empty());
+}
+
+TEST(Regression, HoldingTheCornerBallDoesNotPushItOut) {
+  Scenario s = scenario_with({{2, 52, 34}}, {}, {52, 34});
+  s.play_mode = "ck_our";
+  Harness h(s);
+  h.give(2, "(hold)");
+  h.advance(15);
+  EXPECT_EQ(h.count_events("ball_out"), 0);
+  EXPECT_EQ(h.sim().play_mode(), "ck_our");
+  EXPECT_NEAR(h.sim().ball().x, 52, 1e-6);
+  EXPECT_NEAR(h.sim().ball().y, 34, 1e-6);
+}
+
+TEST(Regression, ABallOnTheLineIsInPlay) {
+  Harness h(scenario_with({{2, 0, 0}}, {}, {10, 34.05}));  // less than a ball radius beyond
+  h.advance(3);
+  EXPECT_EQ(h.count_events("ball_out"), 0);
+  EXPECT_EQ(h.sim().play_mode(), "play_on");
+}
+
+TEST(Regression, BallOutFiresOncePerExit) {
+  Harness h(scenario_with({{2, 0, 30}}, {}, {0.4, 30}));
+  h.give(2, "(bto :region (pt :x 0.4 :y 50) :type fast)");
+  h.advance(40);
+  EXPECT_EQ(h.count_events("ball_out"), 1);
+  EXPECT_EQ(h.sim().play_mode(), "ki_opp");
+}
+
+}  // namespace
+}  // namespace setplay::preview
