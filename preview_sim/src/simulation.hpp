@@ -145,6 +145,7 @@ class Simulation {
   std::vector<Vec2> predict_ball(int cycles) const;
   bool can_reach_ball(const Agent& agent) const;
   void apply(Agent& agent, const Command& command);
+  void switch_to_play_on();  // the taker's first touch of a set piece
   void check_ball_out();
   void catch_passing_ball(Vec2 ball_before);
 

@@ -443,6 +443,14 @@ void Simulation::report_once(Agent& agent, ActionState& state, std::string_view 
   emit(line);
 }
 
+void Simulation::switch_to_play_on() {
+  if (!is_set_piece(play_mode_)) return;
+  play_mode_ = "play_on";
+  JsonLine line = event("play_mode");
+  line.field("playMode", play_mode_).end_object();
+  emit(line);
+}
+
 void Simulation::apply(Agent& agent, const Command& command) {
   Vec2 velocity = command.velocity;
   const double speed = length(velocity);
@@ -471,6 +479,7 @@ void Simulation::apply(Agent& agent, const Command& command) {
     owner_ = &agent;
   }
   if (command.kick) {
+    switch_to_play_on();
     Vec2 kick = *command.kick;
     double kick_speed = length(kick);
     double angle = std::atan2(kick.y, kick.x);
@@ -484,12 +493,6 @@ void Simulation::apply(Agent& agent, const Command& command) {
     ball_velocity_ = kick;
     last_touch_ = agent.team;
     owner_ = nullptr;  // released: nobody keeps it this cycle
-    if (is_set_piece(play_mode_)) {
-      play_mode_ = "play_on";
-      JsonLine line = event("play_mode");
-      line.field("playMode", play_mode_).end_object();
-      emit(line);
-    }
     JsonLine line = event(command.kick_event.empty() ? "kick" : command.kick_event);
     line.field("player", agent.number);
     if (command.kick_receiver) line.field("to", *command.kick_receiver);
@@ -500,11 +503,14 @@ void Simulation::apply(Agent& agent, const Command& command) {
   }
   if (command.trap || command.keep_ball) {
     // Before the kick of a set piece the ball is dead at its spot: holding it does not
-    // move it; a dribble does.
-    if (is_set_piece(play_mode_) && !command.dribble) {
-      world_->set_ball_velocity({0, 0});
-      ball_velocity_ = {0, 0};
-      return;
+    // move it; a dribble does, and that touch restarts play.
+    if (is_set_piece(play_mode_)) {
+      if (!command.dribble) {
+        world_->set_ball_velocity({0, 0});
+        ball_velocity_ = {0, 0};
+        return;
+      }
+      switch_to_play_on();
     }
     const Vec2 offset = command.carry_offset.value_or(
         from_angle(agent.heading) * (profile_.player_radius + profile_.ball_radius + 0.02));

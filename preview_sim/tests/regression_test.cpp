@@ -65,5 +65,16 @@ TEST(Regression, BallOutFiresOncePerExit) {
   EXPECT_EQ(h.sim().play_mode(), "ki_opp");
 }
 
+// ---- 6. a dribble by the taker restarts play
+TEST(Regression, ADribbleSwitchesASetPieceToPlayOn) {
+  Scenario s = scenario_with({{2, 0, 0}}, {}, {0.4, 0});
+  s.play_mode = "fk_our";
+  Harness h(s);
+  h.give(2, "(dribble :region (pt :x 10 :y 0))");
+  h.advance(5);
+  EXPECT_EQ(h.sim().play_mode(), "play_on");
+  EXPECT_EQ(h.count_events("play_mode"), 1);
+}
+
 }  // namespace
 }  // namespace setplay::preview
