@@ -193,7 +193,7 @@ void Simulation::refresh() {
   owner_ = nullptr;
   double best = profile_.kickable_distance;
   for (Agent& agent : agents_) {
-    if (agent.beaten_until > cycle_) continue;
+    if (agent.beaten_until > cycle_ || agent.kicked_until > cycle_) continue;
     const double d = distance(agent.position, ball_position_);
     if (d <= best && (!owner_ || d < distance(owner_->position, ball_position_))) {
       owner_ = &agent;

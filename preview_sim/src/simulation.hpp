@@ -46,6 +46,7 @@ struct Agent {
   ActionState state;
   std::vector<Action> forbidden;
   std::uint32_t beaten_until = 0;  // tackled: cannot control the ball before this cycle
+  std::uint32_t kicked_until = 0;  // has just kicked: cannot touch the ball before this cycle
 };
 
 // What a skill wants this cycle.
@@ -170,6 +171,7 @@ class Simulation {
   Vec2 ball_position_, ball_velocity_;
   std::string play_mode_ = "play_on";
   Team last_touch_ = Team::our;
+  bool ball_free_ = false;  // kicked and not kept since: rolling on its own
   std::uint32_t cycle_ = 0;
   int our_goals_ = 0, opp_goals_ = 0;
   std::vector<std::pair<std::string, std::uint32_t>> roles_;

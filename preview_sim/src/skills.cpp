@@ -364,7 +364,11 @@ Command Simulation::perform(Agent& agent, const Action& action, ActionState& sta
 Command Simulation::default_behaviour(Agent& agent) {
   Command command;
   const double idle_trap_speed = 0.35 * profile_.ball_speed_max;
-  if (owner_ == &agent && length(ball_velocity_) <= idle_trap_speed &&
+  // A ball rolling away from the player (a pass it made or a pass past it to a mate)
+  // is left alone; only a ball at rest or coming towards it is kept.
+  const bool rolling_away = ball_free_ && length(ball_velocity_) > 0.02 * profile_.ball_speed_max &&
+                            dot(ball_velocity_, ball_position_ - agent.position) > 0;
+  if (owner_ == &agent && length(ball_velocity_) <= idle_trap_speed && !rolling_away &&
       !is_forbidden(agent, ActionKind::hold, "hold"))
     return hold_ball(agent);
   const Vec2 spot = agent.role.empty() ? agent.home : step_position(agent);
@@ -493,6 +497,9 @@ void Simulation::apply(Agent& agent, const Command& command) {
     ball_velocity_ = kick;
     last_touch_ = agent.team;
     owner_ = nullptr;  // released: nobody keeps it this cycle
+    // As in rcss, a kicker cannot control its own kick at once: 0.2 s without a touch.
+    ball_free_ = true;
+    agent.kicked_until = cycle_ + 1 + static_cast<std::uint32_t>(std::ceil(0.2 / dt()));
     JsonLine line = event(command.kick_event.empty() ? "kick" : command.kick_event);
     line.field("player", agent.number);
     if (command.kick_receiver) line.field("to", *command.kick_receiver);
@@ -515,6 +522,7 @@ void Simulation::apply(Agent& agent, const Command& command) {
     const Vec2 offset = command.carry_offset.value_or(
         from_angle(agent.heading) * (profile_.player_radius + profile_.ball_radius + 0.02));
     // At the feet and moving with the player, so that both arrive together.
+    ball_free_ = false;
     world_->set_ball(agent.position + offset, velocity);
     ball_position_ = agent.position + offset;
     ball_velocity_ = velocity;

@@ -31,6 +31,37 @@ Scenario library_scenario(const std::string& name) {
   return s;
 }
 
+// ---- 1. a kicker does not trap its own slow pass
+TEST(Regression, ThrowInWithASlowPassInsteadOfTheDribbleFinishes) {
+  std::string text = library_file("cambada_throw_in.setplay");
+  const std::string dribble = "(dribble :region (pt :player replacer))";
+  const std::size_t at = text.find(dribble);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, dribble.size(), "(bto :players (list replacer) :type slow)");
+  const Trace t = run(parse_one(text), library_scenario("cambada_throw_in.scenario.json"));
+  EXPECT_EQ(t.summary.outcome, Outcome::finished) << t.summary.reason;
+  EXPECT_EQ(t.summary.steps_visited, (std::vector<std::uint32_t>{0, 1, 2}));
+}
+
+TEST(Regression, KickerLetsItsSlowPassRollToTheReceiver) {
+  Harness h(msl({{2, 0, 0}, {3, 1.7, 0}}, {}, {0.37, 0}));
+  h.give(2, "(bto :players (list (player :team our :number 3)) :type slow)");
+  h.advance(60);
+  ASSERT_EQ(h.count_events("pass"), 1);
+  EXPECT_GT(distance(h.sim().ball(), h.our(2).position), 1.0);
+  ASSERT_NE(h.sim().ball_owner(), nullptr);
+  EXPECT_EQ(h.sim().ball_owner()->number, 3u);
+}
+
+TEST(Regression, AKickerCannotTouchTheBallAtOnce) {
+  Harness h(msl({{2, 0, 0}, {3, 1.7, 0}}, {}, {0.37, 0}));
+  h.give(2, "(bto :players (list (player :team our :number 3)) :type slow)");
+  h.advance(2);  // the kick goes in the first cycle
+  ASSERT_EQ(h.count_events("pass"), 1);
+  const Agent* owner = h.sim().ball_owner();
+  EXPECT_TRUE(owner == nullptr || owner->number != 2u);
+}
+
 // ---- 2. a ball on the line at a set piece is placed and in play
 TEST(Regression, ThesisCornerHasNoBallOutBeforeTheCorner) {
   const Trace t = run(parse_one(library_file("thesis_corner.setplay")), library_scenario("thesis_corner.scenario.json"));
