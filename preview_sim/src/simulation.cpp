@@ -194,6 +194,7 @@ void Simulation::refresh() {
   double best = profile_.kickable_distance;
   for (Agent& agent : agents_) {
     if (agent.beaten_until > cycle_ || agent.kicked_until > cycle_) continue;
+    if (agent.team == Team::our && opponents_restart()) continue;
     const double d = distance(agent.position, ball_position_);
     if (d <= best && (!owner_ || d < distance(owner_->position, ball_position_))) {
       owner_ = &agent;
@@ -245,7 +246,7 @@ void Simulation::catch_passing_ball(Vec2 before) {
                         (agent.actions.front().kind == ActionKind::intercept ||
                          agent.actions.front().kind == ActionKind::receiveBall ||
                          agent.actions.front().kind == ActionKind::tackle));
-    if (!wants) continue;
+    if (!wants || (agent.team == Team::our && opponents_restart())) continue;
     const Vec2 p = world_->player_position(agent.body);
     const Vec2 q = closest_on_segment(p, before, after);
     const double t = distance(before, q) / distance(before, after);

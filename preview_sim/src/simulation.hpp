@@ -147,6 +147,9 @@ class Simulation {
   bool can_reach_ball(const Agent& agent) const;
   void apply(Agent& agent, const Command& command);
   void switch_to_play_on();  // the taker's first touch of a set piece
+  // The opponents' set piece before its kick: our players keep off the ball.
+  bool opponents_restart() const;
+  Vec2 keep_off_ball(const Agent& agent, Vec2 velocity) const;
   void check_ball_out();
   void catch_passing_ball(Vec2 ball_before);
 

@@ -455,10 +455,35 @@ void Simulation::switch_to_play_on() {
   emit(line);
 }
 
+bool Simulation::opponents_restart() const {
+  return play_mode_.size() > 4 && play_mode_.compare(play_mode_.size() - 4, 4, "_opp") == 0;
+}
+
+Vec2 Simulation::keep_off_ball(const Agent& agent, Vec2 velocity) const {
+  // rcss: 9.15 m from the ball at the opponents' restart; the centre circle's radius is
+  // that distance in every league (2 m in MSL).
+  const double keep = profile_.center_circle_radius;
+  const Vec2 out = agent.position - ball_position_;
+  const double d = length(out);
+  const Vec2 radial = d > 1e-9 ? out * (1.0 / d) : Vec2{-1, 0};
+  if (d < keep) return radial * player_speed();  // inside: leave by the shortest way
+  const Vec2 next = agent.position + velocity * dt();
+  if (distance(next, ball_position_) >= keep) return velocity;
+  // On the edge: drop the inward part and go round the circle.
+  const double inward = dot(velocity, radial);
+  if (inward >= 0) return velocity;
+  const Vec2 round = velocity - radial * inward;
+  if (length(round) >= 0.3 * length(velocity)) return round;
+  // Heading straight through the ball: go round it on one side at full pace.
+  const Vec2 side{-radial.y, radial.x};
+  return side * (dot(round, side) < 0 ? -length(velocity) : length(velocity));
+}
+
 void Simulation::apply(Agent& agent, const Command& command) {
   Vec2 velocity = command.velocity;
   const double speed = length(velocity);
   if (speed > player_speed()) velocity = velocity * (player_speed() / speed);
+  if (agent.team == Team::our && opponents_restart()) velocity = keep_off_ball(agent, velocity);
   world_->set_player_velocity(agent.body, velocity);
 
   // Heading: what the skill looks at, else where it runs, else the ball.

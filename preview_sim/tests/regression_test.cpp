@@ -96,6 +96,41 @@ TEST(Regression, BallOutFiresOncePerExit) {
   EXPECT_EQ(h.sim().play_mode(), "ki_opp");
 }
 
+// ---- 3. the opponents' set piece: our players keep off the ball
+TEST(Regression, BarrierFinishesWhenAPlayerStartsBeyondTheBall) {
+  const Trace t = run(parse_one(library_file("cambada_barrier.setplay")),
+                      library_scenario("cambada_barrier.regression.scenario.json"));
+  EXPECT_EQ(t.summary.outcome, Outcome::finished) << t.summary.reason;
+}
+
+TEST(Regression, OurPlayersGoRoundTheOpponentsSetPieceBall) {
+  Scenario s = msl({{4, 0.5, 3.5}}, {{2, -1.6, 2.8, OpponentBehaviour::static_}}, {-2, 2.5});
+  s.play_mode = "fk_opp";
+  Harness h(s);
+  const double keep = h.sim().profile().center_circle_radius;
+  h.give(4, "(pos :region (pt :x -4.8 :y 1.5))");
+  double closest = 1e9;
+  for (int i = 0; i < 300; ++i) {
+    h.advance(1);
+    closest = std::min(closest, distance(h.our(4).position, h.sim().ball()));
+    const Agent* owner = h.sim().ball_owner();
+    EXPECT_TRUE(owner == nullptr || owner->team == Team::opp);
+  }
+  EXPECT_GT(closest, keep - 0.1);
+  EXPECT_NEAR(h.sim().ball().x, -2, 1e-6);
+  EXPECT_NEAR(h.sim().ball().y, 2.5, 1e-6);
+  EXPECT_LT(distance(h.our(4).position, Vec2{-4.8, 1.5}), 0.5);
+  EXPECT_EQ(h.sim().play_mode(), "fk_opp");
+}
+
+TEST(Regression, OurPlayerInsideTheDistanceStepsBack) {
+  Scenario s = msl({{4, -2.5, 2.5}}, {}, {-2, 2.5});
+  s.play_mode = "ki_opp";
+  Harness h(s);
+  h.advance(60);
+  EXPECT_GT(distance(h.our(4).position, h.sim().ball()), h.sim().profile().center_circle_radius - 0.1);
+}
+
 // ---- 6. a dribble by the taker restarts play
 TEST(Regression, ADribbleSwitchesASetPieceToPlayOn) {
   Scenario s = scenario_with({{2, 0, 0}}, {}, {0.4, 0});
