@@ -172,22 +172,34 @@ double cycles_to_travel(double s, double v0, double decay) {
 }
 }  // namespace
 
-bool Simulation::lane_free(Vec2 from, Vec2 to, double speed) {
+bool Simulation::lane_free(Vec2 from, Vec2 to, double speed, bool to_receiver) {
   const double total = distance(from, to);
   if (total < 1e-6) return true;
   // Opponents need a moment to read a kick: 0.3 s, as a human-like reaction.
   const double reaction = 0.3 / dt();
+  // Ties go to the passer: an opponent must be a cycle ahead of the ball and the receiver.
+  // (A shot has no receiver to win ties for, and the keeper is as quick as the reaction.)
+  const double margin = to_receiver ? 1.0 : 0.0;
   const double run_per_cycle = profile_.player_speed_max * dt();
-  const int samples = std::clamp(static_cast<int>(std::ceil(total)), 4, 64);
+  const double reach = profile_.kickable_distance;
+  // Points within the receiver's control range are the receiver's.
+  const double end = to_receiver ? total - reach : total;
+  if (end <= 0) return true;
+  const int samples = std::clamp(static_cast<int>(std::ceil(end)), 4, 64);
   for (int i = 1; i <= samples; ++i) {
-    const double s = total * i / samples;
+    const double s = end * i / samples;
     const Vec2 q = from + (to - from) * (s / total);
     const double ball_cycles = cycles_to_travel(s, speed * dt(), profile_.ball_decay);
     if (!std::isfinite(ball_cycles)) return false;  // the kick dies before it gets there
+    const double receiver_cycles = to_receiver ? std::max(0.0, distance(to, q) - reach) / run_per_cycle
+                                               : std::numeric_limits<double>::infinity();
     for (const Agent& agent : agents_) {
       if (agent.team != Team::opp) continue;
-      const double reach = std::max(0.0, distance(agent.position, q) - profile_.kickable_distance);
-      if (reach / run_per_cycle + reaction <= ball_cycles) return false;
+      const double gap = distance(agent.position, q) - reach;
+      // Standing on the path: the ball runs into its reach (and the engine lets it take it).
+      if (gap <= 0 && receiver_cycles > 0) return false;
+      const double opp_cycles = gap / run_per_cycle + reaction;
+      if (opp_cycles + margin <= ball_cycles && opp_cycles + margin <= receiver_cycles) return false;
     }
   }
   return true;
@@ -203,7 +215,7 @@ std::optional<Vec2> Simulation::open_goal_point(Vec2 from) {
     const int k = (i + 1) / 2 * (i % 2 == 1 ? 1 : -1);
     const Vec2 g{x, half * k / 7.0};
     if (distance(from, g) > shoot_range()) continue;
-    if (!lane_free(from, g, profile_.ball_speed_max)) continue;
+    if (!lane_free(from, g, profile_.ball_speed_max, false)) continue;
     double clearance = std::numeric_limits<double>::infinity();
     for (const Agent& agent : agents_)
       if (agent.team == Team::opp) clearance = std::min(clearance, distance_to_segment(agent.position, from, g));

@@ -108,8 +108,9 @@ class Simulation {
   // ---- pass and shot judgement
   double pass_speed(double distance, std::string_view type) const;  // m/s at the kick
   // True when no opponent can reach the ball's path from `from` to `to` before the ball,
-  // for a kick of `speed` m/s.
-  bool lane_free(Vec2 from, Vec2 to, double speed);
+  // for a kick of `speed` m/s. With `to_receiver`, a mate stands at `to`: the last
+  // kickable distance of the path is its own, and it wins any point it reaches first.
+  bool lane_free(Vec2 from, Vec2 to, double speed, bool to_receiver = true);
   std::optional<Vec2> open_goal_point(Vec2 from);  // the most open point of their goal
   double shoot_range() const { return profile_.max_pass_distance; }
   // A tackle reaches round the opponent who shields the ball.
@@ -146,10 +147,10 @@ class Simulation {
   std::vector<Vec2> predict_ball(int cycles) const;
   bool can_reach_ball(const Agent& agent) const;
   void apply(Agent& agent, const Command& command);
-  void switch_to_play_on();  // the taker's first touch of a set piece
+  void switch_to_play_on();
   // The opponents' set piece before its kick: our players keep off the ball.
   bool opponents_restart() const;
-  Vec2 keep_off_ball(const Agent& agent, Vec2 velocity) const;
+  Vec2 keep_off_ball(const Agent& agent, Vec2 velocity) const;  // the taker's first touch of a set piece
   void check_ball_out();
   void catch_passing_ball(Vec2 ball_before);
 

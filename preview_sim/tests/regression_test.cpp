@@ -131,6 +131,26 @@ TEST(Regression, OurPlayerInsideTheDistanceStepsBack) {
   EXPECT_GT(distance(h.our(4).position, h.sim().ball()), h.sim().profile().center_circle_radius - 0.1);
 }
 
+// ---- 4. the pass lane: the receiver's own spot is the receiver's
+TEST(Regression, CornerKickPassesPastAnOpponentNearTheReplacer) {
+  const Trace t = run(parse_one(library_file("cambada_corner_kick.setplay")),
+                      library_scenario("cambada_corner_kick.regression.scenario.json"));
+  EXPECT_EQ(t.summary.outcome, Outcome::finished) << t.summary.reason;
+  EXPECT_EQ(t.events("pass").size(), 1u);
+}
+
+const char* kPass = "(canPassPl :from (player :team our :number 2) :to (player :team our :number 3))";
+
+TEST(Regression, AnOpponentBesideTheReceiverDoesNotBlockThePass) {
+  Harness h(scenario_with({{2, 0, 0}, {3, 20, 0}}, {{2, 20.8, 0.5, OpponentBehaviour::static_}}, {0.5, 0}));
+  EXPECT_TRUE(h.holds(kPass));
+}
+
+TEST(Regression, AnOpponentInTheLaneStillBlocksThePass) {
+  Harness h(scenario_with({{2, 0, 0}, {3, 20, 0}}, {{2, 10, 0.3, OpponentBehaviour::static_}}, {0.5, 0}));
+  EXPECT_FALSE(h.holds(kPass));
+}
+
 // ---- 6. a dribble by the taker restarts play
 TEST(Regression, ADribbleSwitchesASetPieceToPlayOn) {
   Scenario s = scenario_with({{2, 0, 0}}, {}, {0.4, 0});
