@@ -163,7 +163,7 @@ bool parse_scenario(std::string_view json_text, Scenario& out, std::string& erro
   Decoder d(error);
   Scenario s;
   if (!d.object(j, "scenario", {"profile", "playMode", "ball", "ourPlayers", "opponents", "seed", "noise",
-                                "timeLimit", "score", "parameters"}))
+                                "timeLimit", "score", "parameters", "goalkeeper"}))
     return false;
   if (j.contains("profile") && !d.string(j["profile"], "profile", s.profile)) return false;
   const FieldProfile* profile = find_profile(s.profile);
@@ -225,6 +225,15 @@ bool parse_scenario(std::string_view json_text, Scenario& out, std::string& erro
     return true;
   };
   if (!players("ourPlayers", false) || !players("opponents", true)) return false;
+  if (j.contains("goalkeeper")) {
+    std::uint64_t keeper = 0;
+    if (!d.unsigned_integer(j["goalkeeper"], "goalkeeper", keeper, 99)) return false;
+    const bool ours = std::any_of(s.our_players.begin(), s.our_players.end(),
+                                  [&](const ScenarioPlayer& p) { return p.number == keeper; });
+    if (!ours)
+      return d.fail("goalkeeper", "our player " + std::to_string(keeper) + " is not in ourPlayers");
+    s.goalkeeper = static_cast<std::uint32_t>(keeper);
+  }
   if (j.contains("seed") && !d.unsigned_integer(j["seed"], "seed", s.seed, UINT64_MAX)) return false;
   if (j.contains("noise")) {
     const json& n = j["noise"];
@@ -331,6 +340,7 @@ std::string scenario_to_json(const Scenario& s) {
   j["seed"] = s.seed;
   j["noise"] = {{"kickDirectionDeg", s.noise.direction_deg_stddev}, {"kickSpeedFraction", s.noise.speed_fraction_stddev}};
   j["timeLimit"] = s.time_limit;
+  if (s.goalkeeper) j["goalkeeper"] = *s.goalkeeper;
   j["score"] = {{"our", s.our_goals}, {"opp", s.opp_goals}};
   j["parameters"] = json::object();
   for (const auto& [name, value] : s.parameters) {

@@ -124,11 +124,13 @@ bool Simulation::setup(std::string& error) {
 
   std::vector<Agent*> free_players;
   for (Agent& agent : agents_)
-    if (agent.team == Team::our && std::find(bound.begin(), bound.end(), &agent) == bound.end())
+    if (agent.team == Team::our && std::find(bound.begin(), bound.end(), &agent) == bound.end() &&
+        agent.number != scenario_.goalkeeper.value_or(0))
       free_players.push_back(&agent);
   if (roles.size() > free_players.size()) {
     error = "the setplay has " + std::to_string(roles.size()) + " roles but the scenario has only " +
-            std::to_string(free_players.size()) + " free players of ours";
+            std::to_string(free_players.size()) + " free players of ours" +
+            (scenario_.goalkeeper ? " besides the goalkeeper" : "");
     return false;
   }
 

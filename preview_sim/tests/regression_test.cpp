@@ -151,6 +151,35 @@ TEST(Regression, AnOpponentInTheLaneStillBlocksThePass) {
   EXPECT_FALSE(h.holds(kPass));
 }
 
+// ---- 5. the goalkeeper takes no role
+TEST(Regression, TheGoalkeeperIsNotGivenARole) {
+  const Setplay s = parse_one(
+      "(setplay :name t :players (list (playerRole :roleName back)) :steps (seq (step :id 0 "
+      ":participants (list (at back (pt :x -50 :y 0))) :leadPlayer back :transitions (list (finish)))))");
+  Scenario scenario = scenario_with({{1, -52, 0}, {5, 0, 0}}, {}, {0, 0});
+  scenario.goalkeeper = 1;
+  const Trace t = run(s, scenario);
+  ASSERT_EQ(t.summary.roles.size(), 1u);
+  EXPECT_EQ(t.summary.roles[0].second, 5u);
+  scenario.goalkeeper.reset();
+  EXPECT_EQ(run(s, scenario).summary.roles[0].second, 1u);
+}
+
+TEST(Regression, TheGoalkeeperFieldIsReadAndChecked) {
+  Scenario s;
+  std::string error;
+  ASSERT_TRUE(parse_scenario(R"({"ourPlayers": [{"number": 1, "x": -50, "y": 0}], "goalkeeper": 1})", s, error)) << error;
+  ASSERT_TRUE(s.goalkeeper.has_value());
+  EXPECT_EQ(*s.goalkeeper, 1u);
+  Scenario again;
+  ASSERT_TRUE(parse_scenario(scenario_to_json(s), again, error)) << error;
+  EXPECT_EQ(again.goalkeeper, s.goalkeeper);
+  EXPECT_FALSE(parse_scenario(R"({"ourPlayers": [{"number": 1, "x": -50, "y": 0}], "goalkeeper": 7})", s, error));
+  EXPECT_EQ(error, "goalkeeper: our player 7 is not in ourPlayers");
+  EXPECT_FALSE(parse_scenario(R"({"goalkeeper": "one"})", s, error));
+  EXPECT_EQ(error.rfind("goalkeeper: ", 0), 0u) << error;
+}
+
 // ---- 6. a dribble by the taker restarts play
 TEST(Regression, ADribbleSwitchesASetPieceToPlayOn) {
   Scenario s = scenario_with({{2, 0, 0}}, {}, {0.4, 0});

@@ -56,6 +56,8 @@ struct Scenario {
   std::uint32_t time_limit = 600;  // cycles of the profile; the run ends as timeout after it
   int our_goals = 0, opp_goals = 0;  // the score at the start (for goal_diff conditions)
   std::map<std::string, ParameterValue> parameters;  // by parameter name
+  // Our keeper's number: never given a role unless the setplay names that player.
+  std::optional<std::uint32_t> goalkeeper;
 };
 
 // Strict: an unknown field, a wrong type or a bad value fails, and `error` names the
