@@ -52,8 +52,14 @@ class Cli : public ::testing::Test {
   // Runs `setplay ARGS` in the temp folder, with `input` on stdin.
   Outcome run(const std::vector<std::string>& args, const std::string& input = "") const {
     spit(dir_ / "stdin.txt", input);
-    std::string command = "cd " + quote(dir_.string()) + " && " + quote(SETPLAY_BIN);
-    for (const auto& arg : args) command += " " + quote(arg);
+    std::string command = "cd ";
+    command += quote(dir_.string());
+    command += " && ";
+    command += quote(SETPLAY_BIN);
+    for (const auto& arg : args) {
+      command += ' ';
+      command += quote(arg);
+    }
     command += " <stdin.txt >stdout.txt 2>stderr.txt";
     const int status = std::system(command.c_str());
     Outcome outcome;
@@ -67,8 +73,9 @@ class Cli : public ::testing::Test {
 };
 
 TEST_F(Cli, HelpAndVersionOnEveryCommand) {
-  for (const std::vector<std::string> args :
-       {std::vector<std::string>{"--help"}, {"check", "--help"}, {"fmt", "--help"}, {"convert", "--help"}}) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--help"}, {"check", "--help"}, {"fmt", "--help"}, {"convert", "--help"},
+        {"preview", "--help"}, {"render", "--help"}, {"serve", "--help"}}) {
     const Outcome outcome = run(args);
     EXPECT_EQ(outcome.exit_code, 0) << args[0];
     EXPECT_NE(outcome.out.find("Usage"), std::string::npos) << outcome.out;
@@ -189,6 +196,56 @@ TEST_F(Cli, ConvertWritesAnOutputFile) {
   const Outcome outcome = run({"convert", "--to", "json", "-o", "out.json", "thesis_corner_fig47.setplay"});
   EXPECT_EQ(outcome.exit_code, 0) << outcome.err;
   EXPECT_NE(slurp(file("out.json")).find("simpleCorner"), std::string::npos);
+}
+
+// The library's thesis corner and its scenario, as a user would pass them.
+std::string library(const std::string& name) { return std::string(SETPLAY_SOURCE_DIR) + "/setplays/" + name; }
+
+TEST_F(Cli, PreviewSummaryTellsTheStoryOfTheRun) {
+  const Outcome outcome = run({"preview", library("thesis_corner.setplay"), "--scenario",
+                               library("thesis_corner.scenario.json"), "--format", "summary"});
+  EXPECT_EQ(outcome.exit_code, 0) << outcome.err;
+  EXPECT_TRUE(std::regex_search(outcome.out, std::regex(R"(message <S0 \d+ \d+ \d+>)"))) << outcome.out;
+  EXPECT_TRUE(std::regex_search(outcome.out, std::regex(R"(message <0 1>)"))) << outcome.out;
+  EXPECT_NE(outcome.out.find("outcome: finished"), std::string::npos) << outcome.out;
+}
+
+TEST_F(Cli, PreviewTraceIsJsonLinesAndDeterministic) {
+  const std::vector<std::string> args = {"preview", library("thesis_corner.setplay"), "--scenario",
+                                         library("thesis_corner.scenario.json"), "--seed", "7"};
+  const Outcome first = run(args);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_EQ(first.out.rfind("{\"type\":\"header\"", 0), 0u) << first.out.substr(0, 200);
+  const auto last_line = first.out.substr(first.out.rfind('\n', first.out.size() - 2) + 1);
+  EXPECT_NE(last_line.find("\"type\":\"summary\""), std::string::npos) << last_line;
+  EXPECT_NE(first.out.find("\"type\":\"frame\""), std::string::npos);
+  EXPECT_EQ(run(args).out, first.out) << "same file, scenario and seed must give the same bytes";
+}
+
+TEST_F(Cli, PreviewRefusesABadScenarioNamingTheField) {
+  spit(file("bad.scenario.json"), R"({"opponents": [{"number": 1, "x": 0, "y": 0, "behaviour": "dance"}]})");
+  const Outcome outcome = run({"preview", library("thesis_corner.setplay"), "--scenario", "bad.scenario.json"});
+  EXPECT_EQ(outcome.exit_code, 1);
+  EXPECT_NE(outcome.err.find("behaviour"), std::string::npos) << outcome.err;
+}
+
+TEST_F(Cli, PreviewOfAFileWithErrorsShowsThem) {
+  const Outcome outcome = run({"preview", "syntax_errors.setplay"});
+  EXPECT_EQ(outcome.exit_code, 1);
+  EXPECT_NE(outcome.err.find("syntax_errors.setplay:4:25: error:"), std::string::npos) << outcome.err;
+}
+
+TEST_F(Cli, RenderWritesAnSvgFigure) {
+  const Outcome outcome = run({"render", library("thesis_corner.setplay"), "--step", "1", "-o", "corner.svg"});
+  EXPECT_EQ(outcome.exit_code, 0) << outcome.err;
+  const std::string svg = slurp(file("corner.svg"));
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("receiver"), std::string::npos);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  const Outcome to_stdout = run({"render", library("thesis_corner.setplay"), "--step", "1"});
+  EXPECT_EQ(to_stdout.exit_code, 0);
+  EXPECT_EQ(to_stdout.out, svg) << "without -o the figure goes to stdout";
+  EXPECT_EQ(run({"render", library("thesis_corner.setplay"), "--step", "9"}).exit_code, 1) << "no step 9";
 }
 
 }  // namespace
