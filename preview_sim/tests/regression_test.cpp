@@ -41,10 +41,24 @@ TEST(Regression, ThrowInWithASlowPassInsteadOfTheDribbleFinishes) {
   const Trace t = run(parse_one(text), library_scenario("cambada_throw_in.scenario.json"));
   EXPECT_EQ(t.summary.outcome, Outcome::finished) << t.summary.reason;
   EXPECT_EQ(t.summary.steps_visited, (std::vector<std::uint32_t>{0, 1, 2}));
+  // The pass leaves the kicker: a few cycles on, the ball rolls on, away from its feet.
+  const auto passes = t.events("pass");
+  ASSERT_FALSE(passes.empty());
+  const std::uint32_t kicker = passes[0]["player"], kicked = passes[0]["cycle"];
+  for (const std::string& line : t.lines) {
+    const nlohmann::json frame = nlohmann::json::parse(line);
+    if (frame["type"] != "frame" || frame["cycle"] != kicked + 3) continue;
+    const Vec2 ball{frame["ball"]["x"], frame["ball"]["y"]};
+    for (const auto& player : frame["players"])
+      if (player["team"] == "our" && player["number"] == kicker) {
+        EXPECT_GT(distance(ball, Vec2{player["x"], player["y"]}), 0.25 + 0.3);
+      }
+    EXPECT_GT(length(Vec2{frame["ball"]["vx"], frame["ball"]["vy"]}), 0.5);
+  }
 }
 
 TEST(Regression, KickerLetsItsSlowPassRollToTheReceiver) {
-  Harness h(msl({{2, 0, 0}, {3, 1.7, 0}}, {}, {0.37, 0}));
+  Harness h(msl({{2, 0, 0}, {3, 1.7, 0}}, {}, {0.3, 0}));
   h.give(2, "(bto :players (list (player :team our :number 3)) :type slow)");
   h.advance(60);
   ASSERT_EQ(h.count_events("pass"), 1);
@@ -54,7 +68,7 @@ TEST(Regression, KickerLetsItsSlowPassRollToTheReceiver) {
 }
 
 TEST(Regression, AKickerCannotTouchTheBallAtOnce) {
-  Harness h(msl({{2, 0, 0}, {3, 1.7, 0}}, {}, {0.37, 0}));
+  Harness h(msl({{2, 0, 0}, {3, 1.7, 0}}, {}, {0.3, 0}));
   h.give(2, "(bto :players (list (player :team our :number 3)) :type slow)");
   h.advance(2);  // the kick goes in the first cycle
   ASSERT_EQ(h.count_events("pass"), 1);
