@@ -14,6 +14,7 @@
 #include <variant>
 
 #include "setplay/vocabulary.hpp"
+#include "text_rules.hpp"
 
 namespace setplay {
 
@@ -21,12 +22,7 @@ using nlohmann::json;
 
 namespace {
 
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
+using text_rules::Overloaded;
 
 // ===================================================================== encoding
 json encode_span(const Span& s) { return json::array({s.begin, s.end}); }
@@ -402,10 +398,7 @@ std::int64_t read_int64(const json& j, const std::string& path) {
 
 // What the text can carry: the printer writes these verbatim, so a value the parser
 // would read differently is refused here rather than silently changed there.
-bool is_name_char(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-         c == '_' || c == '-';
-}
+using text_rules::is_name_char;
 
 bool is_word(std::string_view s, bool version) {
   if (s.empty()) return false;
@@ -421,20 +414,7 @@ bool looks_numeric(std::string_view s) {
 
 // The `:comment ( ... )` text the way the parser reads it (trimmed, whitespace runs one
 // space), so that a decoded comment prints and reads back unchanged.
-std::string normalized_free_text(std::string_view text) {
-  std::string out;
-  bool pending_space = false;
-  for (char c : text) {
-    if (c == ' ' || c == '\t' || c == '\v' || c == '\f') {
-      pending_space = !out.empty();
-      continue;
-    }
-    if (pending_space) out += ' ';
-    pending_space = false;
-    out += c;
-  }
-  return out;
-}
+using text_rules::normalized_free_text;
 
 // Names: roles, parameters, setplays, regions, variables, extension heads. A name that
 // starts like a number would read back as one.

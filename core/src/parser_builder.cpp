@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "setplay/vocabulary.hpp"
+#include "text_rules.hpp"
 
 namespace setplay::parser {
 namespace {
@@ -140,10 +141,7 @@ constexpr Fields<2> kParameterFields{{
 }};
 
 // ---------------------------------------------------------------------- small helpers
-bool is_name_char(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-         c == '-';
-}
+using text_rules::is_name_char;
 
 bool is_identifier(std::string_view text) {
   if (text.empty()) return false;
@@ -192,21 +190,7 @@ std::string one_of(std::initializer_list<std::string_view> items) {
 
 // The `:comment ( ... )` text, trimmed, every run of whitespace (line ends too) made one
 // space: the library reads files as one joined line, and printing stays idempotent.
-std::string normalized_free_text(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  bool pending_space = false;
-  for (char c : text) {
-    if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f') {
-      pending_space = !out.empty();
-      continue;
-    }
-    if (pending_space) out += ' ';
-    pending_space = false;
-    out += c;
-  }
-  return out;
-}
+using text_rules::normalized_free_text;
 
 CompareOp mirrored(CompareOp op) {
   switch (op) {

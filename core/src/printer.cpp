@@ -14,16 +14,12 @@
 #include <variant>
 
 #include "setplay/setplay.hpp"
+#include "text_rules.hpp"
 
 namespace setplay {
 namespace {
 
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
+using text_rules::Overloaded;
 
 // ------------------------------------------------------------ role names of a setplay
 // Every role name written anywhere in a setplay, to decide whether bare names are safe.
@@ -535,7 +531,7 @@ class Writer {
       // Written as the parser reads it back (trimmed, whitespace runs one space), so
       // that parse(print(x)) == x holds for a comment from any source.
       out_ += ":comment (";
-      out_ += normalized_free_text(*s.comment);
+      out_ += text_rules::normalized_free_text(*s.comment);
       out_ += ')';
     }
     if (!s.parameters.empty()) {
@@ -619,21 +615,6 @@ class Writer {
     std::replace(s.begin(), s.end(), '\n', ' ');
     std::replace(s.begin(), s.end(), '\r', ' ');
     return s;
-  }
-
-  static std::string normalized_free_text(std::string_view text) {
-    std::string out;
-    bool pending_space = false;
-    for (char c : text) {
-      if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f') {
-        pending_space = !out.empty();
-        continue;
-      }
-      if (pending_space) out += ' ';
-      pending_space = false;
-      out += c;
-    }
-    return out;
   }
 
   PrintOptions options_;
