@@ -43,6 +43,7 @@ int run_check(const CheckOptions& options) {
     report["warnings"] = warnings;
     std::cout << report.dump(2) << '\n';
   } else if (errors + warnings > 0) {
+    std::cout.flush();  // the findings come before their count, also when both go to one terminal
     std::cerr << errors << " error(s), " << warnings << " warning(s)\n";
   }
   return errors > 0 || unreadable ? exit_findings : exit_ok;
