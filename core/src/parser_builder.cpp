@@ -1105,14 +1105,10 @@ class Builder {
     const std::uint32_t open_index = open_form();
     ++pos_;
     s.span = form_span(open_index);
-    fields(kStepFields, open_index, true, [&](std::uint8_t id, std::uint32_t key_index) {
+    fields(kStepFields, open_index, true, [&](std::uint8_t id, std::uint32_t /*key_index*/) {
       switch (id) {
         case st_id:
-          s.id = unsigned_integer("the step id");
-          if (s.id > 65535) {
-            warn("W103", "step id " + std::to_string(s.id) + " is above 65535",
-                 token_span(key_index + 1), "the FC Portugal library stores step ids in 16 bits");
-          }
+          s.id = unsigned_integer("the step id");  // ids above 65535: the validator's W270
           break;
         case st_wait: s.wait_time = unsigned_integer("the wait time"); break;
         case st_abort: s.abort_time = unsigned_integer("the abort time"); break;

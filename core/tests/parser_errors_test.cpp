@@ -116,7 +116,6 @@ INSTANTIATE_TEST_SUITE_P(
                                   ":actions (chip :players b))))))"),
                 2, 76, "unknown action `chip`, kept"},
         CodeRow{"W102", with_step("(step :id 0 :condition (windy))"), 2, 24, "unknown condition `windy`, kept"},
-        CodeRow{"W103", with_step("(step :id 70000)"), 2, 11, "above 65535"},
         CodeRow{"W104", "(setplay :name t\n :invertable true :players a :steps (step :id 0))", 2, 2,
                 "`:invertable`"},
         CodeRow{"W105", with_step("(step :id 0 :transitions (finish :directives (do :players a :actions (hold))))"),
@@ -307,7 +306,7 @@ TEST(ParserLimits, ABinaryFileGivesABoundedNumberOfDiagnostics) {
 
 TEST(ParserLimits, ManyWarningsAreCappedWithAWarning) {
   std::string steps;
-  for (int i = 0; i < 1200; ++i) steps += "(step :id " + std::to_string(70000 + i) + ")";
+  for (int i = 0; i < 1200; ++i) steps += "(step :id " + std::to_string(i) + " :condition (windy))";
   const ParseResult result = parse("(setplay :name t :players a :steps (seq " + steps + "))");
   ASSERT_EQ(result.diagnostics.size(), 1001u);
   EXPECT_EQ(result.diagnostics.back().code, "W199");
