@@ -7,6 +7,8 @@
 // >= 50,000 world steps/s. `x_realtime` is simulated seconds per wall-clock second.
 #include <benchmark/benchmark.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "preview_sim/preview.hpp"
@@ -16,25 +18,13 @@
 namespace {
 using namespace setplay;
 
-// The thesis corner (seed 001, Fig. 4.7).
-const char* kThesisCorner = R"((setplay :name simpleCorner :id 0
- :players (list (playerRole :roleName cornerP) (playerRole :roleName receiver) (playerRole :roleName shooter))
- :steps (seq
-  (step :id 0 :waitTime 15 :abortTime 70
-   :participants (list (at cornerP (pt :x 52 :y 34)) (at receiver (pt :x 40 :y 25)) (at shooter (pt :x 36 :y 2)))
-   :condition (playm ck_our) :leadPlayer cornerP
-   :transitions (list (nextStep :id 1 :condition (canPassPl :from cornerP :to receiver)
-     :directives (list (do :players cornerP :actions (bto :players receiver)) (do :players receiver :actions (intercept))))))
-  (step :id 1 :waitTime 5 :abortTime 70
-   :participants (list (at cornerP (pt :x 52 :y 34)) (at receiver (pt :x 40 :y 25)) (at shooter (pt :x 36 :y 2)))
-   :condition (and (bowner :players receiver) (playm play_on)) :leadPlayer receiver
-   :transitions (list (nextStep :id 2 :condition (canPassPl :from receiver :to shooter)
-     :directives (list (do :players receiver :actions (bto :players shooter)) (do :players shooter :actions (intercept))))))
-  (step :id 2 :abortTime 70
-   :participants (list (at cornerP (pt :x 52 :y 34)) (at receiver (pt :x 40 :y 25)) (at shooter (pt :x 36 :y 2)))
-   :condition (and (bowner :players shooter) (playm play_on)) :leadPlayer shooter
-   :transitions (list (finish :condition (canShoot :players shooter) :directives (list (do :players shooter :actions (shoot))))))))
-)";
+// The library's thesis corner (seed 001, Fig. 4.7), as a user runs it.
+std::string read_library_file(const std::string& name) {
+  std::ifstream in(std::string(SETPLAY_SOURCE_DIR) + "/setplays/" + name, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
 
 // A step that keeps everyone busy for the whole time limit: passes that wait on a
 // condition which never holds, 11 against 11 with every opponent behaviour.
@@ -102,7 +92,7 @@ void run_and_count(benchmark::State& state, const Setplay& setplay, const previe
 }
 
 void BM_Preview_ThesisCorner(benchmark::State& state) {
-  const Setplay corner = parse_setplay(kThesisCorner);
+  const Setplay corner = parse_setplay(read_library_file("thesis_corner.setplay").c_str());
   const auto scenario = preview::default_scenario(corner, default_profile());
   run_and_count(state, corner, scenario, true);
 }
