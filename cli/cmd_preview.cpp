@@ -77,30 +77,9 @@ int run_preview_command(const PreviewArguments& args) {
     print_diagnostics(std::cerr, source->name, source->text, source->parsed.diagnostics);
     return exit_findings;
   }
-  const auto& setplays = source->parsed.document.setplays;
-  const Setplay* chosen = nullptr;
-  if (setplays.empty()) {
-    std::cerr << source->name << ": no setplay to preview\n";
-    return exit_findings;
-  }
-  if (args.setplay_name.empty()) {
-    if (setplays.size() > 1) {
-      std::cerr << source->name << " holds " << setplays.size() << " setplays; choose one with --setplay:";
-      for (const auto& s : setplays) std::cerr << ' ' << s.name;
-      std::cerr << '\n';
-      return exit_usage;
-    }
-    chosen = &setplays.front();
-  } else {
-    for (const auto& s : setplays)
-      if (s.name == args.setplay_name) chosen = &s;
-    if (!chosen) {
-      std::cerr << source->name << ": no setplay named `" << args.setplay_name << "` (there are:";
-      for (const auto& s : setplays) std::cerr << ' ' << s.name;
-      std::cerr << ")\n";
-      return exit_findings;
-    }
-  }
+  int status = exit_ok;
+  const Setplay* chosen = choose_setplay(*source, args.setplay_name, status, std::cerr);
+  if (!chosen) return status;
 
   preview::Scenario scenario;
   if (!args.scenario_file.empty()) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <ostream>
 
+#include "command.hpp"
 #include "io.hpp"
 
 namespace setplay::cli {
@@ -25,6 +26,33 @@ void print_diagnostics(std::ostream& out, const std::string& name, const std::st
                    [](const Diagnostic& a, const Diagnostic& b) { return a.span.begin < b.span.begin; });
   const SourceMap source(text);
   for (const auto& diagnostic : diagnostics) out << format_diagnostic(diagnostic, name, source) << '\n';
+}
+
+const Setplay* choose_setplay(const SourceFile& file, const std::string& name, int& status,
+                              std::ostream& errors) {
+  const auto& setplays = file.parsed.document.setplays;
+  const auto list_names = [&] {
+    for (const auto& setplay : setplays) errors << ' ' << setplay.name;
+  };
+  status = exit_findings;
+  if (setplays.empty()) {
+    errors << file.name << ": holds no setplay\n";
+    return nullptr;
+  }
+  if (name.empty()) {
+    if (setplays.size() == 1) return &setplays.front();
+    errors << file.name << " holds " << setplays.size() << " setplays; choose one with --setplay:";
+    list_names();
+    errors << '\n';
+    status = exit_usage;
+    return nullptr;
+  }
+  for (const auto& setplay : setplays)
+    if (setplay.name == name) return &setplay;
+  errors << file.name << ": no setplay named `" << name << "` (there are:";
+  list_names();
+  errors << ")\n";
+  return nullptr;
 }
 
 CLI::Option* add_profile_option(CLI::App& app, std::string& profile) {

@@ -25,6 +25,12 @@ std::optional<SourceFile> load_source(const std::string& path, std::ostream& err
 void print_diagnostics(std::ostream& out, const std::string& name, const std::string& text,
                        Diagnostics diagnostics);
 
+// The setplay a command works on: the file's only one, or the one named by `name`.
+// Otherwise prints why and returns nullptr with `status` set (exit_usage when the file
+// holds several and none was named).
+const Setplay* choose_setplay(const SourceFile& file, const std::string& name, int& status,
+                              std::ostream& errors);
+
 // Adds `--profile` limited to the names in core's profile table.
 CLI::Option* add_profile_option(CLI::App& app, std::string& profile);
 

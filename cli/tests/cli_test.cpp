@@ -248,4 +248,18 @@ TEST_F(Cli, RenderWritesAnSvgFigure) {
   EXPECT_EQ(run({"render", library("thesis_corner.setplay"), "--step", "9"}).exit_code, 1) << "no step 9";
 }
 
+TEST_F(Cli, PreviewAndRenderAskWhichSetplayOfSeveral) {
+  spit(file("two.setplay"), slurp(library("thesis_corner.setplay")) + slurp(library("fivedpo_free_kick.setplay")));
+  for (const std::string command : {"preview", "render"}) {
+    const Outcome unnamed = run({command, "two.setplay"});
+    EXPECT_EQ(unnamed.exit_code, 2) << command;
+    EXPECT_NE(unnamed.err.find("choose one with --setplay: simpleCorner fivedpoFreeKick"), std::string::npos)
+        << unnamed.err;
+    const Outcome unknown = run({command, "two.setplay", "--setplay", "nope"});
+    EXPECT_EQ(unknown.exit_code, 1) << command;
+    EXPECT_NE(unknown.err.find("no setplay named `nope`"), std::string::npos) << unknown.err;
+    EXPECT_NE(run({command, "two.setplay", "--setplay", "fivedpoFreeKick"}).exit_code, 2) << command;
+  }
+}
+
 }  // namespace
