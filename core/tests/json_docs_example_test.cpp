@@ -3,11 +3,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <fstream>
 #include <regex>
-#include <sstream>
 #include <string>
 
+#include "repository_files.hpp"
 #include "setplay/json.hpp"
 #include "setplay/setplay.hpp"
 
@@ -15,13 +14,6 @@ namespace setplay {
 namespace {
 
 using nlohmann::json;
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
 
 // The code blocks after a heading, in order.
 std::vector<std::string> code_blocks_after(const std::string& doc, const std::string& heading) {
@@ -49,7 +41,7 @@ void drop_spans(json& j) {
 }
 
 TEST(JsonDocsExample, TextConvertsToTheDocumentedJson) {
-  const std::string doc = read_file(std::string(SETPLAY_SOURCE_DIR) + "/docs/json.md");
+  const std::string doc = test_support::read_repository_file("docs/json.md");
   const auto blocks = code_blocks_after(doc, "## Example");
   ASSERT_EQ(blocks.size(), 2u);
   const ParseResult parsed = parse(blocks[0]);

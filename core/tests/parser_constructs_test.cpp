@@ -2,21 +2,17 @@
 // Constructs are parsed inside a minimal setplay and the model fields are checked.
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <functional>
-#include <sstream>
 #include <string>
 
+#include "repository_files.hpp"
 #include "setplay/setplay.hpp"
 
 namespace setplay {
 namespace {
 
 std::string read_fixture(const std::string& name) {
-  std::ifstream in(std::string(SETPLAY_SOURCE_DIR) + "/tests/fixtures/" + name, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
+  return test_support::read_repository_file("tests/fixtures/" + name);
 }
 
 std::string codes_of(const Diagnostics& diagnostics) {

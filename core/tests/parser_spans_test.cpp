@@ -3,20 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
-#include <fstream>
-#include <sstream>
 #include <string>
 
+#include "repository_files.hpp"
 #include "setplay/setplay.hpp"
 
 namespace setplay {
 namespace {
 
 std::string read_fixture(const std::string& name) {
-  std::ifstream in(std::string(SETPLAY_SOURCE_DIR) + "/tests/fixtures/" + name, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
+  return test_support::read_repository_file("tests/fixtures/" + name);
 }
 
 std::string_view text_of(std::string_view text, Span span) {
