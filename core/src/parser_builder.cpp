@@ -757,7 +757,11 @@ class Builder {
     } else if (h == "triang" || h == "rec") {
       std::vector<Point> points;
       const std::uint32_t seen = fields(kRegionFields, open_index, false,
-          [&](std::uint8_t, std::uint32_t) { list_or_one(points, [&] { points.push_back(point()); }); },
+          [&](std::uint8_t, std::uint32_t) {
+            const std::uint32_t list_index = pos_;
+            list_or_one(points, [&] { points.push_back(point()); });
+            warn_spaced_point_list_close(list_index);
+          },
           bit(rg_points));
       require(seen & bit(rg_points), open_index, "`:points`");
       if (h == "rec") r.value = Rectangle{std::move(points)};
@@ -771,6 +775,23 @@ class Builder {
     }
     close_form(open_index, "the region");
     return r;
+  }
+
+  // The FC Portugal library rejects a rec/triang whose point list has anything between
+  // its last point and the `)` closing the list (`(pt :x 3 :y 4) ))`), although it
+  // writes that spacing itself (docs/language.md).
+  void warn_spaced_point_list_close(std::uint32_t list_index) {
+    const Token& open = toks_[list_index];
+    if (open.kind != TokenKind::open || text_of(list_index + 1) != "list") return;
+    const std::uint32_t close_index = open.match;
+    if (close_index != pos_ - 1 || close_index < list_index + 3) return;  // an empty list
+    const std::uint32_t gap_begin = toks_[close_index - 1].end;
+    const std::uint32_t gap_end = toks_[close_index].begin;
+    if (gap_begin == gap_end) return;
+    warn("W106", "space before the `)` that closes a rec/triang point list",
+         Span{gap_begin, toks_[close_index].end},
+         "the FC Portugal library rejects the setplay; write the last point and `))` "
+         "together, e.g. `(pt :x 3 :y 4)))` (`setplay fmt` does)");
   }
 
   // --------------------------------------------------------------------- actions

@@ -14,6 +14,7 @@
 #include <variant>
 
 #include "setplay/setplay.hpp"
+#include "model_walk.hpp"
 #include "text_rules.hpp"
 
 namespace setplay {
@@ -21,89 +22,12 @@ namespace {
 
 using text_rules::Overloaded;
 
-// ------------------------------------------------------------ role names of a setplay
-// Every role name written anywhere in a setplay, to decide whether bare names are safe.
-class RoleCollector {
- public:
-  std::set<std::string> names;
-
-  void player(const PlayerRef& p) {
-    if (p.is_role()) names.insert(p.role);
-  }
-  void players(const std::vector<PlayerRef>& list) {
-    for (const PlayerRef& p : list) player(p);
-  }
-  void point(const Point& pt) {
-    std::visit(Overloaded{
-                   [&](const PointOfPlayer& v) { player(v.player); },
-                   [&](const PointRelative& v) { point(*v.origin); },
-                   [&](const PointVariable& v) {
-                     if (v.value) point(**v.value);
-                   },
-                   [&](const PointArithmetic& v) {
-                     point(*v.lhs);
-                     point(*v.rhs);
-                   },
-                   [](const auto&) {},
-               },
-               pt.value);
-  }
-  void region(const Region& r) {
-    std::visit(Overloaded{
-                   [&](const Point& v) { point(v); },
-                   [&](const RegionVariable& v) {
-                     if (v.value) region(**v.value);
-                   },
-                   [&](const Arc& v) { point(v.center); },
-                   [&](const Triangle& v) {
-                     for (const Point& p : v.points) point(p);
-                   },
-                   [&](const Rectangle& v) {
-                     for (const Point& p : v.points) point(p);
-                   },
-                   [](const auto&) {},
-               },
-               r.value);
-  }
-  void action(const Action& a) {
-    if (a.region) region(**a.region);
-    players(a.players);
-    for (const AttentionObject& o : a.objects)
-      if (o.kind == AttentionObject::Kind::player) player(o.player);
-    for (const Action& sub : a.actions) action(sub);
-  }
-  void condition(const Condition& c) {
-    players(c.players);
-    players(c.to_players);
-    if (c.region) region(**c.region);
-    for (const Condition& sub : c.operands) condition(sub);
-  }
-  void setplay(const Setplay& s) {
-    players(s.players);
-    if (s.abort_condition) condition(*s.abort_condition);
-    for (const Step& step : s.steps) {
-      for (const Participant& p : step.participants) {
-        player(p.player);
-        if (p.at) region(*p.at);
-      }
-      if (step.condition) condition(*step.condition);
-      if (step.lead_player) player(*step.lead_player);
-      for (const Transition& t : step.transitions) {
-        if (t.condition) condition(*t.condition);
-        for (const Directive& d : t.directives) {
-          players(d.players);
-          for (const Action& a : d.actions) action(a);
-        }
-      }
-    }
-  }
-};
-
 // The old library matches a bare role name by prefix (`Player1` finds `Player10`).
 bool some_role_is_prefix_of_another(const Setplay& s) {
-  RoleCollector collector;
-  collector.setplay(s);
-  const std::set<std::string>& names = collector.names;
+  std::set<std::string> names;
+  walk::players(s, [&](const PlayerRef& p) {
+    if (p.is_role()) names.insert(p.role);
+  });
   // In sorted order a name's extensions follow it directly.
   for (auto it = names.begin(); it != names.end(); ++it) {
     auto next = std::next(it);
@@ -212,15 +136,15 @@ class Writer {
                pt.value);
   }
 
-  // The library's own writer glues `))` in nested point lists so that its parser
-  // cannot read them back; a space before the list's `)` avoids that.
+  // Nothing between the last point and the list's `)`: the FC Portugal library rejects
+  // `(pt :x 3 :y 4) ))` (W106), although its own writer puts that space there.
   void point_list(const std::vector<Point>& points) {
     out_ += "(list";
     for (const Point& p : points) {
       out_ += ' ';
       point(p);
     }
-    out_ += " )";
+    out_ += ')';
   }
 
   void region(const Region& r) {

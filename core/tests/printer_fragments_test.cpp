@@ -76,12 +76,13 @@ std::vector<Row> region_rows() {
       {"arc_fractions", of(arc(xy(1, 2), 0.5, 2.25, -45, 90)),
        "(arc :center (pt :x 1 :y 2) :radius_small 0.5 :radius_large 2.25 :angle_begin -45 "
        ":angle_span 90)"},
-      {"triangle_space_before_list_close", of(triangle({xy(0, 0), xy(10, 0), xy(0, 10)})),
-       "(triang :points (list (pt :x 0 :y 0) (pt :x 10 :y 0) (pt :x 0 :y 10) ))"},
-      {"rectangle_space_before_list_close", of(rectangle({xy(-1, -2), xy(3, 4)})),
-       "(rec :points (list (pt :x -1 :y -2) (pt :x 3 :y 4) ))"},
+      // The FC Portugal library rejects anything between the last point and `))` (W106).
+      {"triangle_list_closes_on_its_last_point", of(triangle({xy(0, 0), xy(10, 0), xy(0, 10)})),
+       "(triang :points (list (pt :x 0 :y 0) (pt :x 10 :y 0) (pt :x 0 :y 10)))"},
+      {"rectangle_list_closes_on_its_last_point", of(rectangle({xy(-1, -2), xy(3, 4)})),
+       "(rec :points (list (pt :x -1 :y -2) (pt :x 3 :y 4)))"},
       {"rectangle_of_parameters", of(rectangle({point_param("A"), point_param("B")})),
-       "(rec :points (list A B ))"},
+       "(rec :points (list A B))"},
   };
 }
 INSTANTIATE_TEST_SUITE_P(Regions, PrinterFragment, testing::ValuesIn(region_rows()),

@@ -26,9 +26,9 @@ constexpr std::string_view kCorner = R"((setplay :name simpleCorner :id 0
     :directives (list (do :players cornerP :actions (bto :players receiver :type fast))
      (do :players receiver :actions (seq (intercept) (attentionTo :object (ball))))))))
   (step :id 1 :waitTime 5 :abortTime 70
-   :participants (list (at cornerP (rec :points (list (pt :x 40 :y 20) (pt :x 50 :y 30) )))
+   :participants (list (at cornerP (rec :points (list (pt :x 40 :y 20) (pt :x 50 :y 30))))
     (at receiver (arc :center (pt ball) :radius_small 1 :radius_large 3 :angle_begin 0 :angle_span 90))
-    (at shooter (triang :points (list (pt :x 30 :y 0) (pt :x 36 :y 5) (ptRel :x 1 :y 1 :pt Spot) ))))
+    (at shooter (triang :points (list (pt :x 30 :y 0) (pt :x 36 :y 5) (ptRel :x 1 :y 1 :pt Spot)))))
    :condition (and (bowner :players receiver) (not (playm play_on)))
    :leadPlayer receiver
    :transitions (list (finish
@@ -68,11 +68,13 @@ TEST(ValidateRobustness, TheUndamagedTextIsClean) {
   const ParseResult parsed = parse(kCorner);
   ASSERT_TRUE(parsed.diagnostics.empty());
   const Diagnostics diagnostics = validate(parsed.document);
-  EXPECT_TRUE(diagnostics.empty()) << diagnostics.front().code << " " << diagnostics.front().message;
+  // The point parameter is ours to use; the FC Portugal library cannot (W301).
+  ASSERT_EQ(diagnostics.size(), 1u) << diagnostics.front().code << " " << diagnostics.front().message;
+  EXPECT_EQ(diagnostics.front().code, "W301");
 }
 
 TEST(ValidateRobustness, DamagedTextGivesWellFormedLocatedFindings) {
-  const std::regex code(R"([EW]2[0-9][0-9])");
+  const std::regex code(R"([EW][23][0-9][0-9])");
   Random random{20261213};
   std::size_t with_findings = 0;
   for (int round = 0; round < 1500; ++round) {

@@ -1,0 +1,91 @@
+// Private to core/: visits every player reference below a node, wherever the grammar
+// allows one (lists, points of players, regions built from such points, sub-actions
+// and sub-conditions). One walk, so that the printer's prefix-role rule and the
+// validator's step-0 rule see the same references.
+#pragma once
+
+#include <variant>
+
+#include "setplay/model.hpp"
+#include "text_rules.hpp"
+
+namespace setplay::walk {
+
+template <class Visit>
+void players(const Point& point, Visit&& visit);
+
+template <class Visit>
+void players(const Region& region, Visit&& visit) {
+  std::visit(text_rules::Overloaded{
+                 [&](const Point& v) { players(v, visit); },
+                 [&](const RegionVariable& v) {
+                   if (v.value) players(**v.value, visit);
+                 },
+                 [&](const Arc& v) { players(v.center, visit); },
+                 [&](const Triangle& v) {
+                   for (const Point& p : v.points) players(p, visit);
+                 },
+                 [&](const Rectangle& v) {
+                   for (const Point& p : v.points) players(p, visit);
+                 },
+                 [](const auto&) {},
+             },
+             region.value);
+}
+
+template <class Visit>
+void players(const Point& point, Visit&& visit) {
+  std::visit(text_rules::Overloaded{
+                 [&](const PointOfPlayer& v) { visit(v.player); },
+                 [&](const PointRelative& v) { players(*v.origin, visit); },
+                 [&](const PointVariable& v) {
+                   if (v.value) players(**v.value, visit);
+                 },
+                 [&](const PointArithmetic& v) {
+                   players(*v.lhs, visit);
+                   players(*v.rhs, visit);
+                 },
+                 [](const auto&) {},
+             },
+             point.value);
+}
+
+template <class Visit>
+void players(const Action& action, Visit&& visit) {
+  if (action.region) players(**action.region, visit);
+  for (const PlayerRef& p : action.players) visit(p);
+  for (const AttentionObject& o : action.objects)
+    if (o.kind == AttentionObject::Kind::player) visit(o.player);
+  for (const Action& sub : action.actions) players(sub, visit);
+}
+
+template <class Visit>
+void players(const Condition& condition, Visit&& visit) {
+  for (const PlayerRef& p : condition.players) visit(p);
+  for (const PlayerRef& p : condition.to_players) visit(p);
+  if (condition.region) players(**condition.region, visit);
+  for (const Condition& sub : condition.operands) players(sub, visit);
+}
+
+template <class Visit>
+void players(const Setplay& setplay, Visit&& visit) {
+  for (const PlayerRef& p : setplay.players) visit(p);
+  if (setplay.abort_condition) players(*setplay.abort_condition, visit);
+  for (const Step& step : setplay.steps) {
+    for (const Participant& p : step.participants) {
+      visit(p.player);
+      if (p.at) players(*p.at, visit);
+    }
+    if (step.condition) players(*step.condition, visit);
+    if (step.lead_player) visit(*step.lead_player);
+    for (const Transition& t : step.transitions) {
+      if (t.condition) players(*t.condition, visit);
+      for (const Directive& d : t.directives) {
+        for (const PlayerRef& p : d.players) visit(p);
+        for (const Action& a : d.actions) players(a, visit);
+      }
+    }
+  }
+}
+
+}  // namespace setplay::walk
