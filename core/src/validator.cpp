@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "setplay/setplay.hpp"
+#include "model_walk.hpp"
 #include "validator_suggest.hpp"
 
 namespace setplay {
@@ -79,6 +80,13 @@ class SetplayChecker {
       }
       parameters_.emplace(parameter.name, parameter.type);
       parameter_names_.push_back(parameter.name);
+      if (parameter.type == ParamType::point)
+        warning("W301", here,
+                "point parameter " + quoted(parameter.name) +
+                    " (ptVar): the FC Portugal library builds it wrongly, and throws "
+                    "std::bad_alloc when it is not the first parameter",
+                "write the points themselves, or make it a region parameter "
+                "(regVar :name " + parameter.name + ")");
     }
   }
 
@@ -440,6 +448,12 @@ class SetplayChecker {
       if (!missing.empty())
         error("E255", here, "action " + quoted(shape.name) + " needs " + missing);
       if (shape.takes_type && action.type) check_pass_type(*action.type, here);
+      if (action.kind == ActionKind::attentionTo && action.objects.size() > 1)
+        warning("W302", here,
+                "`attentionTo` with a list of " + std::to_string(action.objects.size()) +
+                    " objects; the FC Portugal library reads one object only and rejects "
+                    "the setplay",
+                "write one (attentionTo :object O) action per object");
       if (action.kind == ActionKind::clear)
         warning("W271", here,
                 "the FC Portugal library cannot read `clear`; it rejects the whole setplay",
@@ -532,7 +546,18 @@ class SetplayChecker {
         break;
       }
       case ConditionKind::true_:
+        warning("W303", here,
+                "constant condition `(true)`; the FC Portugal library has none and rejects the "
+                "setplay",
+                "drop it from its `and`, or leave out the `:condition`: a transition without "
+                "one is unconditional");
+        break;
       case ConditionKind::false_:
+        warning("W303", here,
+                "constant condition `(false)`; the FC Portugal library has none and rejects the "
+                "setplay",
+                "drop it from its `or`, or remove what it guards: it never holds");
+        break;
       case ConditionKind::extension: break;
     }
     check_players(condition.players, here);
@@ -608,7 +633,10 @@ class SetplayChecker {
               "lead player " + player_text(lead) + " is not a participant of " + step_name,
               "add it to the step's :participants");
     }
-    if (step.condition) check_condition(*step.condition, here);
+    if (step.condition) {
+      check_condition(*step.condition, here);
+      if (step.id == 0) check_step_zero_roles(*step.condition, here);
+    }
     if (step.abort_time != 0 && step.wait_time > step.abort_time)
       error("E218", here,
             step_name + " waits " + std::to_string(step.wait_time) +
@@ -636,6 +664,21 @@ class SetplayChecker {
         check_pass_lengths(step, directive, d);
       }
     }
+  }
+
+  // The FC Portugal team agent evaluates step 0's condition to decide whether the setplay
+  // can start, before any player is bound to a role: a role there kills the agent.
+  void check_step_zero_roles(const Condition& condition, Span outer) {
+    std::set<std::string> reported;
+    walk::players(condition, [&](const PlayerRef& player) {
+      if (!player.is_role() || !reported.insert(player.role).second) return;
+      warning("W306", most_specific(player.span, outer),
+              "role " + quoted(player.role) +
+                  " in step 0's condition; the FC Portugal agent evaluates it before roles are "
+                  "bound and dies",
+              "condition step 0 on the play mode or on (player :team our :number N), or move "
+              "the test to step 1");
+    });
   }
 
   // Where a player stands in a step, when it is written as a plain point.
@@ -714,6 +757,32 @@ class SetplayChecker {
   bool nesting_reported_ = false;
 };
 
+// The FC Portugal library joins lines and has no comment syntax: one `;` anywhere and
+// the file does not load. Reported once, at the first comment.
+void report_comments(const Document& document, Diagnostics& out) {
+  std::vector<Span> spans;
+  const auto add = [&](const std::vector<Comment>& comments) {
+    for (const Comment& c : comments) spans.push_back(c.span);
+  };
+  for (const Setplay& setplay : document.setplays) {
+    add(setplay.comments);
+    add(setplay.trailing_comments);
+    for (const Step& step : setplay.steps) {
+      add(step.comments);
+      for (const Transition& t : step.transitions) add(t.comments);
+    }
+  }
+  add(document.trailing_comments);
+  if (spans.empty()) return;
+  const Span first = *std::min_element(spans.begin(), spans.end(), [](Span a, Span b) {
+    return a.begin < b.begin;
+  });
+  out.push_back({Severity::warning, "W305",
+                 std::to_string(spans.size()) + " `;` comment(s); the FC Portugal library has no "
+                 "comment syntax and rejects the file",
+                 first, "`setplay export --to fcportugal` (or `fmt --strict`) drops them"});
+}
+
 }  // namespace
 
 Diagnostics validate(const Document& document, const ValidateOptions& options) {
@@ -739,12 +808,20 @@ Diagnostics validate(const Document& document, const ValidateOptions& options) {
       out.push_back({Severity::warning, "W261",
                      "setplay name " + quoted(setplay.name) + " is used twice in this file",
                      setplay.span, "the library selects setplays by name; rename one"});
+    if (!setplay.id)
+      out.push_back({Severity::warning, "W304",
+                     "setplay " + quoted(setplay.name) +
+                         " has no `:id`; the FC Portugal library refuses its header",
+                     setplay.span,
+                     "add `:id N` after `:name` (`setplay export --to fcportugal` chooses a free one)"});
     if (setplay.id && !by_id.emplace(*setplay.id, &setplay).second)
       out.push_back({Severity::warning, "W262",
                      "setplay id " + std::to_string(*setplay.id) + " is used twice in this file",
                      setplay.span, "team messages name a setplay by its id (S<id>); renumber one"});
     SetplayChecker(setplay, *profile, out).run();
   }
+  if (options.target == Target::fcportugal) report_comments(document, out);
+  apply_target(out, options.target);
   // Source order reads best; checks that look at a whole setplay (E212, W217) point at
   // its start and so come before its steps.
   std::stable_sort(out.begin(), out.end(), [](const Diagnostic& a, const Diagnostic& b) {

@@ -25,24 +25,32 @@ std::set<std::string> matches(const std::string& text, const std::regex& pattern
   return found;
 }
 
-const std::regex kCodeLiteral(R"re("([EW]2[0-9][0-9])")re");
-const std::regex kHeading(R"(\n### ([EW]2[0-9][0-9]) )");
-const std::regex kRetired(R"(\n### ([EW]2[0-9][0-9]) [^\n]*retired)");
+// Validation (2xx) and target (3xx) codes.
+const std::regex kCodeLiteral(R"re("([EW][23][0-9][0-9])")re");
+const std::regex kHeading(R"(\n### ([EW][23][0-9][0-9]) )");
+const std::regex kRetired(R"(\n### ([EW][23][0-9][0-9]) [^\n]*retired)");
+
+std::set<std::string> emitted_codes() {
+  std::set<std::string> codes = matches(read("core/src/validator.cpp"), kCodeLiteral);
+  codes.merge(matches(read("core/src/target.cpp"), kCodeLiteral));
+  return codes;
+}
 
 TEST(DiagnosticDocs, EveryEmittedCodeIsDocumentedAndTested) {
-  const std::set<std::string> emitted = matches(read("core/src/validator.cpp"), kCodeLiteral);
+  const std::set<std::string> emitted = emitted_codes();
   const std::set<std::string> documented = matches(read("docs/diagnostics.md"), kHeading);
-  const std::set<std::string> tested = matches(read("core/tests/validator_model_test.cpp"), kCodeLiteral);
+  std::set<std::string> tested = matches(read("core/tests/validator_model_test.cpp"), kCodeLiteral);
+  tested.merge(matches(read("core/tests/target_fcportugal_test.cpp"), kCodeLiteral));
   ASSERT_GT(emitted.size(), 30u);
   for (const std::string& code : emitted) {
     EXPECT_TRUE(documented.count(code)) << code << " has no `### " << code << "` in docs/diagnostics.md";
-    EXPECT_TRUE(tested.count(code)) << code << " has no row in validator_model_test.cpp";
+    EXPECT_TRUE(tested.count(code)) << code << " has no row in validator_model_test.cpp or target_fcportugal_test.cpp";
   }
 }
 
 TEST(DiagnosticDocs, EveryDocumentedCodeIsEmittedOrRetired) {
   const std::string docs = read("docs/diagnostics.md");
-  const std::set<std::string> emitted = matches(read("core/src/validator.cpp"), kCodeLiteral);
+  const std::set<std::string> emitted = emitted_codes();
   const std::set<std::string> retired = matches(docs, kRetired);
   for (const std::string& code : matches(docs, kHeading))
     EXPECT_TRUE(emitted.count(code) || retired.count(code))

@@ -510,7 +510,10 @@ TEST(ValidateModel, DeclaredParametersOfTheRightTypeAreFine) {
   step(d, 0).participants[0].at = Region{RegionParam{"Zone"}, {}};
   step(d, 0).participants[1].at = region_of(Point{PointXY{num_param("Depth"), num(3)}, {}});
   step(d, 0).participants[2].at = region_of(Point{PointParam{"Spot"}, {}});
-  EXPECT_TRUE(validate(d).empty()) << describe(validate(d));
+  // Only the FC Portugal library's limit: it cannot hold a point parameter.
+  const Diagnostics found = validate(d);
+  ASSERT_EQ(found.size(), 1u) << describe(found);
+  EXPECT_EQ(found.front().code, "W301");
 }
 
 TEST(ValidateModel, WildcardAndExplicitPlayersNeedNoDeclaration) {

@@ -98,8 +98,10 @@ TEST(ValidateText, ThesisFigureAsPrintedValidatesClean) {
   const ParseResult parsed = parse(figure);
   const SourceMap map(figure);
   ASSERT_FALSE(has_errors(parsed.diagnostics)) << describe(parsed.diagnostics, map);
+  // The figure has no `:id`, which only the FC Portugal library needs (W304).
   const Diagnostics diagnostics = validate(parsed.document);
-  EXPECT_TRUE(diagnostics.empty()) << describe(diagnostics, map);
+  ASSERT_EQ(diagnostics.size(), 1u) << describe(diagnostics, map);
+  EXPECT_EQ(diagnostics.front().code, "W304");
 }
 
 struct TextRow {

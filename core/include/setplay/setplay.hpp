@@ -3,6 +3,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -28,13 +31,49 @@ struct ParseResult {
 ParseResult parse(std::string_view text, const ParseLimits& limits = {});
 
 // -------------------------------------------------------------------------- checking
+// A program that loads setplay files, and so refuses some constructs (docs/language.md,
+// "What the FC Portugal library loads").
+enum class Target : std::uint8_t { none, fcportugal };
+
 struct ValidateOptions {
   std::string_view profile = "rcss2d";
+  // fcportugal: every construct that library refuses is an error, comments and
+  // `:invertable` included. none: the ones that crash it or drop a setplay are warnings.
+  Target target = Target::none;
 };
 
 // Reference and consistency checks over a parsed document (roles, steps, parameters,
 // regions, play modes, geometry). Appends to nothing: returns its own findings.
 Diagnostics validate(const Document& document, const ValidateOptions& options = {});
+
+// "fcportugal" -> Target::fcportugal; "none" -> Target::none; otherwise nullopt.
+std::optional<Target> find_target(std::string_view name);
+std::string_view target_name(Target target);
+// One row per finding a target cannot load as written (docs/language.md lists the same).
+struct TargetRule {
+  std::string_view code;       // the finding's code, e.g. "W301"
+  char construct;              // its letter in docs/language.md's table; '-' for older rules
+  bool export_rewrites;        // true: export_document() writes a form that loads; false: refused
+  std::string_view construct_name;
+};
+std::span<const TargetRule> target_rules(Target target);
+// Makes an error of every finding `target` refuses (the parser's W104 and W106 too):
+// a file with any of them does not load there.
+void apply_target(Diagnostics& diagnostics, Target target);
+
+// ------------------------------------------------------------------------- exporting
+struct ExportResult {
+  std::string text;         // what the target loads; empty when the export is refused
+  Diagnostics diagnostics;  // errors: why it was refused; warnings: what was rewritten
+  bool ok() const { return !has_errors(diagnostics); }
+};
+
+// Writes `document` so that `target` loads it: no comments, a unique `:id` for every
+// setplay (free ids are chosen), and the printer's canonical spelling. Refuses, with a
+// located error that names the rewrite that would load, what the target cannot express
+// and what does not validate. The caller reports parse errors first.
+ExportResult export_document(const Document& document, Target target,
+                             std::string_view profile = "rcss2d");
 
 // -------------------------------------------------------------------------- printing
 struct PrintOptions {
