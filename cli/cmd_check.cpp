@@ -13,6 +13,7 @@ struct CheckOptions {
   std::vector<std::string> files;
   std::string profile = "rcss2d";
   std::string format = "text";
+  std::string target = "none";
 };
 
 int run_check(const CheckOptions& options) {
@@ -25,8 +26,11 @@ int run_check(const CheckOptions& options) {
       unreadable = true;
       continue;
     }
+    const Target target = *find_target(options.target);
     Diagnostics diagnostics = file->parsed.diagnostics;
-    const Diagnostics findings = validate(file->parsed.document, {options.profile});
+    apply_target(diagnostics, target);
+    const Diagnostics findings =
+        validate(file->parsed.document, {.profile = options.profile, .target = target});
     diagnostics.insert(diagnostics.end(), findings.begin(), findings.end());
     for (const auto& d : diagnostics) (d.severity == Severity::error ? errors : warnings)++;
     if (options.format == "json") {
@@ -57,6 +61,10 @@ const CommandRegistration registration{{
       add_profile_option(app, options->profile);
       app.add_option("--format", options->format, "output format")
           ->check(CLI::IsMember({"text", "json"}))
+          ->capture_default_str();
+      app.add_option("--target", options->target,
+                     "also report, as errors, what this program refuses to load")
+          ->check(CLI::IsMember({"none", "fcportugal"}))
           ->capture_default_str();
       app.footer("Exit status: 0 clean or warnings only, 1 errors, 2 usage.");
       return [options] { return run_check(*options); };

@@ -74,7 +74,7 @@ class Cli : public ::testing::Test {
 
 TEST_F(Cli, HelpAndVersionOnEveryCommand) {
   for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"--help"}, {"check", "--help"}, {"fmt", "--help"}, {"convert", "--help"},
+       {std::vector<std::string>{"--help"}, {"check", "--help"}, {"fmt", "--help"}, {"convert", "--help"}, {"export", "--help"},
         {"preview", "--help"}, {"render", "--help"}, {"serve", "--help"}}) {
     const Outcome outcome = run(args);
     EXPECT_EQ(outcome.exit_code, 0) << args[0];
@@ -260,6 +260,59 @@ TEST_F(Cli, PreviewAndRenderAskWhichSetplayOfSeveral) {
     EXPECT_NE(unknown.err.find("no setplay named `nope`"), std::string::npos) << unknown.err;
     EXPECT_NE(run({command, "two.setplay", "--setplay", "fivedpoFreeKick"}).exit_code, 2) << command;
   }
+}
+
+// ----------------------------------------------------------------- export and --target
+TEST_F(Cli, ExportWritesWhatTheLibraryLoadsAndSaysWhatItRewrote) {
+  spit(file("commented.setplay"), "; a coach's note\n" + slurp(file("thesis_corner_fig47.setplay")));
+  const Outcome exported = run({"export", "--to", "fcportugal", "commented.setplay"});
+  ASSERT_EQ(exported.exit_code, 0) << exported.err;
+  EXPECT_EQ(exported.out.find(';'), std::string::npos) << exported.out;
+  EXPECT_NE(exported.out.find("(setplay :name simpleCorner :id 0 :invertible false"), std::string::npos)
+      << exported.out;
+  EXPECT_TRUE(std::regex_search(exported.err,
+                                std::regex(R"(commented\.setplay:2:1: warning: [^\n]*:id 0[^\n]*\[W304\])")))
+      << exported.err;
+  spit(file("exported.setplay"), exported.out);
+  const Outcome checked = run({"check", "--target", "fcportugal", "exported.setplay"});
+  EXPECT_EQ(checked.exit_code, 0) << checked.out << checked.err;
+  EXPECT_EQ(checked.out.find("error:"), std::string::npos) << checked.out;
+}
+
+TEST_F(Cli, ExportToAFileIsAtomicAndStdinWorks) {
+  const Outcome outcome = run({"export", "-o", "out.setplay", "-"}, slurp(file("thesis_corner_fig47.setplay")));
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  EXPECT_TRUE(outcome.out.empty());
+  EXPECT_NE(slurp(file("out.setplay")).find(":id 0"), std::string::npos);
+  EXPECT_NE(outcome.err.find("<stdin>:"), std::string::npos) << outcome.err;
+}
+
+TEST_F(Cli, ExportRefusesWhatTheLibraryCannotExpressAndWritesNothing) {
+  std::string text = slurp(file("thesis_corner_fig47.setplay"));
+  const std::string from = ":condition (playm ck_our)";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), ":condition (bowner :players (list cornerP))");
+  spit(file("step0_role.setplay"), text);
+  const Outcome outcome = run({"export", "--to", "fcportugal", "-o", "out.setplay", "step0_role.setplay"});
+  EXPECT_EQ(outcome.exit_code, 1);
+  EXPECT_TRUE(std::regex_search(outcome.err,
+                                std::regex(R"(step0_role\.setplay:\d+:\d+: error: role `cornerP` in step 0's condition[^\n]*\[W306\])")))
+      << outcome.err;
+  EXPECT_NE(outcome.err.find("note: condition step 0 on the play mode"), std::string::npos) << outcome.err;
+  EXPECT_FALSE(fs::exists(file("out.setplay")));
+  EXPECT_EQ(run({"export", "--to", "splanner", "step0_role.setplay"}).exit_code, 2);
+}
+
+TEST_F(Cli, CheckTargetMakesErrorsOfWhatTheLibraryRefuses) {
+  spit(file("commented.setplay"), "; a coach's note\n" + slurp(file("thesis_corner_fig47.setplay")));
+  const Outcome plain = run({"check", "commented.setplay"});
+  EXPECT_EQ(plain.exit_code, 0) << plain.out;
+  EXPECT_NE(plain.out.find("warning: setplay `simpleCorner` has no `:id`"), std::string::npos) << plain.out;
+  const Outcome target = run({"check", "--target", "fcportugal", "commented.setplay"});
+  EXPECT_EQ(target.exit_code, 1);
+  EXPECT_NE(target.out.find("commented.setplay:1:1: error: 1 `;` comment(s)"), std::string::npos) << target.out;
+  EXPECT_NE(target.out.find("error: setplay `simpleCorner` has no `:id`"), std::string::npos) << target.out;
+  EXPECT_EQ(run({"check", "--target", "splanner", "commented.setplay"}).exit_code, 2);
 }
 
 }  // namespace
