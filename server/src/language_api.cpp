@@ -1,5 +1,8 @@
 #include "language_api.hpp"
 
+#include <map>
+#include <mutex>
+
 #include "api_error.hpp"
 #include "setplay/json.hpp"
 
@@ -43,11 +46,13 @@ json with_counts(json body, const Diagnostics& diagnostics) {
 }
 
 Diagnostics parse_and_validate(const std::string& text, const std::string& profile,
-                               Document* document_out) {
+                               Target target, Document* document_out) {
   ParseResult result = parse(text);
   ValidateOptions options;
   options.profile = profile;
+  options.target = target;
   Diagnostics found = std::move(result.diagnostics);
+  apply_target(found, target);
   Diagnostics checks = validate(result.document, options);
   found.insert(found.end(), std::make_move_iterator(checks.begin()),
                std::make_move_iterator(checks.end()));
@@ -160,7 +165,19 @@ json build_profiles_json() {
     for (const auto& s : span) out.push_back(s);
     return out;
   };
+  json targets = json::array();
+  json rules = json::array();
+  for (const TargetRule& rule : target_rules(Target::fcportugal)) {
+    rules.push_back({{"code", rule.code},
+                     {"construct", std::string(1, rule.construct)},
+                     {"exportRewrites", rule.export_rewrites},
+                     {"name", rule.construct_name}});
+  }
+  targets.push_back({{"name", target_name(Target::fcportugal)},
+                     {"description", "the FC Portugal library (and SPlanner 1.5)"},
+                     {"rules", rules}});
   return {{"defaultProfile", default_profile().name},
+          {"targets", targets},
           {"profiles", profiles},
           {"playModes", strings(play_modes())},
           {"actions", actions},
@@ -218,15 +235,56 @@ json parse_route(const json& request) {
   const std::string& text = required_string(request, "text");
   std::string profile = checked_profile(request);
   Document document;
-  Diagnostics diagnostics = parse_and_validate(text, profile, &document);
+  Diagnostics diagnostics = parse_and_validate(text, profile, checked_target(request), &document);
   return with_counts({{"document", to_json(document)}, {"diagnostics", diagnostics_json(diagnostics, text)}},
                      diagnostics);
+}
+
+json export_route(const json& request) {
+  const std::string& text = required_string(request, "text");
+  const std::string profile = checked_profile(request);
+  const std::string target_field = optional_string(request, "target", "fcportugal");
+  const auto target = find_target(target_field);
+  if (!target || *target == Target::none)
+    throw ApiError(400, "unknown export target \"" + target_field + "\" (known: fcportugal)");
+  ParseResult parsed = parse_cleanly(text);
+  ExportResult exported = export_document(parsed.document, *target, profile);
+  json diagnostics = diagnostics_json(exported.diagnostics, text);
+  if (!exported.ok()) {
+    throw ApiError(422, "the text cannot be exported for " + target_field + ": " +
+                            exported.diagnostics.front().message,
+                   {{"diagnostics", diagnostics}});
+  }
+  return {{"text", exported.text}, {"target", target_field}, {"diagnostics", diagnostics}};
+}
+
+Target checked_target(const json& request) {
+  const std::string name = optional_string(request, "target", "none");
+  const auto target = find_target(name);
+  if (!target) throw ApiError(400, "unknown target \"" + name + "\" (known: none, fcportugal)");
+  return *target;
+}
+
+bool exports_cleanly(const std::string& etag, const std::string& text, Target target) {
+  static std::mutex mutex;
+  static std::map<std::pair<std::string, Target>, bool> known;
+  const auto key = std::make_pair(etag, target);
+  {
+    std::lock_guard lock(mutex);
+    if (auto it = known.find(key); it != known.end()) return it->second;
+  }
+  const ParseResult parsed = parse(text);
+  const bool ok = !has_errors(parsed.diagnostics) && export_document(parsed.document, target).ok();
+  std::lock_guard lock(mutex);
+  if (known.size() > 4096) known.clear();  // a bound, not a policy: libraries are small
+  known[key] = ok;
+  return ok;
 }
 
 json validate_route(const json& request) {
   const std::string& text = required_string(request, "text");
   std::string profile = checked_profile(request);
-  Diagnostics diagnostics = parse_and_validate(text, profile, nullptr);
+  Diagnostics diagnostics = parse_and_validate(text, profile, checked_target(request), nullptr);
   return with_counts({{"diagnostics", diagnostics_json(diagnostics, text)}}, diagnostics);
 }
 

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 #include "setplay/setplay.hpp"
 
@@ -22,7 +23,13 @@ ParseResult parse_cleanly(const std::string& text);
 
 nlohmann::json diagnostics_json(const Diagnostics& diagnostics, const std::string& text);
 
+// The request's optional "target" ("none" or "fcportugal"), or ApiError 400.
+Target checked_target(const nlohmann::json& request);
+// Whether a text exports for `target`; remembered by the text's strong ETag.
+bool exports_cleanly(const std::string& etag, const std::string& text, Target target);
+
 nlohmann::json parse_route(const nlohmann::json& request);
+nlohmann::json export_route(const nlohmann::json& request);
 nlohmann::json validate_route(const nlohmann::json& request);
 nlohmann::json format_route(const nlohmann::json& request);
 const nlohmann::json& profiles_json();  // built once from core's tables

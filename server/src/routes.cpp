@@ -315,6 +315,9 @@ void register_routes(httplib::Server& server, ServerContext& context) {
   table->add("POST", "/api/format", [](const httplib::Request& req, httplib::Response& res) {
     send_json(res, format_route(request_json(req)));
   });
+  table->add("POST", "/api/export", [](const httplib::Request& req, httplib::Response& res) {
+    send_json(res, export_route(request_json(req)));
+  });
   table->add("GET", "/api/profiles", [](const httplib::Request&, httplib::Response& res) {
     send_json(res, profiles_json());
   });
@@ -325,7 +328,12 @@ void register_routes(httplib::Server& server, ServerContext& context) {
   });
   table->add("GET", "/api/library", [&context](const httplib::Request&, httplib::Response& res) {
     json files = json::array();
-    for (const auto& info : context.library.list()) files.push_back(listing_json(info));
+    for (const auto& info : context.library.list()) {
+      json entry = listing_json(info);
+      if (auto file = context.library.read(info.name))
+        entry["exports"] = {{"fcportugal", exports_cleanly(file->info.etag, file->text, Target::fcportugal)}};
+      files.push_back(std::move(entry));
+    }
     send_json(res, {{"files", files}});
   });
   table->add("POST", "/api/library", [&context](const httplib::Request& req, httplib::Response& res) {
