@@ -34,7 +34,14 @@ export function createApi({ fetch: fetchImpl = globalThis.fetch?.bind(globalThis
   }
 
   return {
-    parse: (text, profile) => request('POST', '/api/parse', { json: profile ? { text, profile } : { text } }),
+    // `target` ("fcportugal") adds, as errors, what that program refuses to load.
+    parse: (text, profile, target) => request('POST', '/api/parse', {
+      json: { text, ...(profile ? { profile } : {}), ...(target && target !== 'none' ? { target } : {}) },
+    }),
+    // The text the target loads, or ApiError 422 whose body.diagnostics say why not.
+    exportText: (text, { target = 'fcportugal', profile } = {}) => request('POST', '/api/export', {
+      json: { text, target, ...(profile ? { profile } : {}) },
+    }),
     validate: (text, profile) => request('POST', '/api/validate', { json: profile ? { text, profile } : { text } }),
     formatNode: async (node, kind) => (await request('POST', '/api/format', { json: { node, kind } })).text,
     formatText: async (text, strict = false) => (await request('POST', '/api/format', { json: { text, strict } })).text,
@@ -78,5 +85,9 @@ export function normalizeProfiles(raw) {
     compareOps: (raw && raw.compareOps) || [],
     passTypes: (raw && raw.passTypes) || [],
     paramTypes: (raw && raw.paramTypes) || [],
+    // name -> { description, rules: Map code -> { construct, exportRewrites, name } }
+    targets: new Map(((raw && raw.targets) || []).map((t) => [t.name, {
+      description: t.description, rules: new Map((t.rules || []).map((r) => [r.code, r])),
+    }])),
   };
 }

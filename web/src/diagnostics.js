@@ -17,6 +17,20 @@ export function locateDiagnostic(state, diagnostic) {
   return { path, selection };
 }
 
+// The findings of the chosen target (its rules come from GET /api/profiles) apart from
+// the rest: [diagnostic, index, rule] triples.
+export function splitDiagnostics(state) {
+  const rules = state.target && state.target !== 'none' ? state.profiles?.targets?.get(state.target)?.rules : null;
+  const own = [];
+  const target = [];
+  state.diagnostics.forEach((d, i) => {
+    const rule = rules?.get(d.code);
+    if (rule) target.push([d, i, rule]); else own.push([d, i, null]);
+  });
+  const label = state.profiles?.targets?.get(state.target)?.description || state.target;
+  return { own, target, rules, label };
+}
+
 export function createDiagnosticsPanel(container, store, { reveal }) {
   const summary = h('div', { class: 'diag-summary', 'aria-live': 'polite' });
   const list = h('ul', { class: 'diagnostics', role: 'list', 'aria-label': 'Diagnostics' });
@@ -29,28 +43,40 @@ export function createDiagnosticsPanel(container, store, { reveal }) {
     if (d.span) reveal(d.span);
   }
 
+  const item = (d, i, rule) => h('li', {
+    class: `diag ${d.severity}${rule ? ' target' : ''}`, tabindex: 0, role: 'button', dataset: { index: i, code: d.code },
+    'aria-label': `${d.severity} ${d.code} at line ${d.line}, column ${d.column}: ${d.message}`,
+    onclick: () => choose(d),
+    onkeydown: (e) => { if (e.key === 'Enter' || e.key === ' ') { e.preventDefault(); choose(d); } },
+  },
+  h('span', { class: 'sev', 'aria-hidden': 'true' }, d.severity === 'error' ? '●' : '▲'),
+  h('span', { class: 'code' }, d.code),
+  h('span', { class: 'loc' }, `${d.line}:${d.column}`),
+  h('span', { class: 'msg' }, d.message, d.hint ? h('span', { class: 'hint' }, ' — ' + d.hint) : null),
+  rule ? h('span', { class: 'tag ' + (rule.exportRewrites ? 'rewritten' : 'refused'), title: rule.name },
+    rule.exportRewrites ? 'export rewrites' : 'export refuses') : null);
+
   function render() {
     const st = store.getState();
-    const errors = st.diagnostics.filter((d) => d.severity === 'error').length;
-    const warnings = st.diagnostics.length - errors;
+    const { own, target, rules, label } = splitDiagnostics(st);
+    const errors = own.filter(([d]) => d.severity === 'error').length;
+    const warnings = own.length - errors;
     summary.className = 'diag-summary ' + (errors ? 'has-errors' : warnings ? 'has-warnings' : 'clean');
+    const refused = target.filter(([, , r]) => !r.exportRewrites).length;
     summary.textContent = st.parsePending ? 'Checking…'
-      : errors || warnings ? `${errors} error${errors === 1 ? '' : 's'}, ${warnings} warning${warnings === 1 ? '' : 's'}` : 'No problems';
-    list.replaceChildren(...st.diagnostics.map((d, i) => h('li', {
-      class: `diag ${d.severity}`, tabindex: 0, role: 'button', dataset: { index: i, code: d.code },
-      'aria-label': `${d.severity} ${d.code} at line ${d.line}, column ${d.column}: ${d.message}`,
-      onclick: () => choose(d),
-      onkeydown: (e) => { if (e.key === 'Enter' || e.key === ' ') { e.preventDefault(); choose(d); } },
-    },
-    h('span', { class: 'sev', 'aria-hidden': 'true' }, d.severity === 'error' ? '●' : '▲'),
-    h('span', { class: 'code' }, d.code),
-    h('span', { class: 'loc' }, `${d.line}:${d.column}`),
-    h('span', { class: 'msg' }, d.message, d.hint ? h('span', { class: 'hint' }, ' — ' + d.hint) : null))));
+      : (errors || warnings ? `${errors} error${errors === 1 ? '' : 's'}, ${warnings} warning${warnings === 1 ? '' : 's'}` : 'No problems')
+        + (rules ? ` · ${label}: ${target.length ? `${refused} refused, ${target.length - refused} rewritten by the export` : 'loads'}` : '');
+    const children = own.map(([d, i]) => item(d, i, null));
+    if (target.length) {
+      children.push(h('li', { class: 'diag-group', role: 'presentation' }, `For ${label}`));
+      children.push(...target.map(([d, i, r]) => item(d, i, r)));
+    }
+    list.replaceChildren(...children);
   }
 
   const scheduleRender = frameScheduler(render);
   store.subscribe((st, prev) => {
-    if (st.diagnostics !== prev.diagnostics || st.parsePending !== prev.parsePending) scheduleRender();
+    if (st.diagnostics !== prev.diagnostics || st.parsePending !== prev.parsePending || st.target !== prev.target || st.profiles !== prev.profiles) scheduleRender();
   });
   render();
 }

@@ -74,3 +74,13 @@ export function frameScheduler(render) {
     requestAnimationFrame(() => { queued = false; render(); });
   };
 }
+
+// Hands `text` to the browser as a file download.
+export function downloadText(name, text, type = 'text/plain') {
+  const url = URL.createObjectURL(new Blob([text], { type }));
+  const a = h('a', { href: url, download: name, hidden: true });
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}

@@ -106,3 +106,23 @@ export async function onLibraryEvent(ctx, kind, data) {
   }
   return 'ignored';
 }
+
+// The text the FC Portugal library loads, handed to `download`. A refusal is not an
+// error of the editor: its reasons are the target's findings in the diagnostics list.
+export async function exportForLibrary(ctx, { download, notify }) {
+  const st = ctx.getState();
+  try {
+    const result = await ctx.api.exportText(st.text, { target: 'fcportugal', profile: st.profileName });
+    const name = `${st.file.name || 'setplay'}.fcportugal.setplay`;
+    download(name, result.text);
+    const rewrites = (result.diagnostics || []).length;
+    notify(`Exported ${name}` + (rewrites ? ` (${rewrites} rewrite${rewrites === 1 ? '' : 's'}: ${result.diagnostics[0].message})` : ''));
+    return result;
+  } catch (e) {
+    if (!(e instanceof ApiError) || e.status !== 422) throw e;
+    if (st.target !== 'fcportugal') ctx.dispatch({ set: { target: 'fcportugal' } });
+    const first = e.body?.diagnostics?.find((d) => d.severity === 'error');
+    notify('Not exported: ' + (first ? `${first.line}:${first.column} ${first.message}` : e.message), 'bad');
+    return null;
+  }
+}

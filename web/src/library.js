@@ -6,6 +6,16 @@ import { openFile, saveFile, createFile, deleteFile, resolveConflict } from './f
 
 const NAME = /^[A-Za-z0-9_-]{1,100}$/;
 
+// Whether the file as saved exports for the FC Portugal library (the listing says).
+function exportBadge(file) {
+  const ok = file.exports?.fcportugal;
+  if (ok === undefined) return null;
+  return h('span', {
+    class: 'badge ' + (ok ? 'exports' : 'no-export'), dataset: { exports: String(ok) },
+    title: ok ? 'Exports for the FC Portugal library' : 'Does not export for the FC Portugal library: open it to see why',
+  }, ok ? 'FCP ✓' : 'FCP ✗');
+}
+
 export function createLibraryPanel(container, banner, store, ctx, { newSetplayText, notify }) {
   const list = h('ul', { class: 'files', role: 'listbox', 'aria-label': 'Library files' });
   const guard = (fn) => async (...args) => {
@@ -57,7 +67,8 @@ export function createLibraryPanel(container, banner, store, ctx, { newSetplayTe
       const open = f.name === st.file.name;
       return h('li', { class: open ? 'open' : '', role: 'option', 'aria-selected': String(open) },
         h('button', { class: 'file', onclick: () => actions.open(f.name), title: `Open ${f.name} (${f.size} bytes)`, dataset: { name: f.name } },
-          h('span', { class: 'file-name' }, f.name), open && isDirty(st) ? h('span', { class: 'dot', title: 'unsaved changes' }, '●') : null),
+          h('span', { class: 'file-name' }, f.name), open && isDirty(st) ? h('span', { class: 'dot', title: 'unsaved changes' }, '●') : null,
+          exportBadge(f)),
         h('button', { class: 'icon', title: `Delete ${f.name}`, 'aria-label': `Delete ${f.name}`, onclick: () => actions.remove(f.name) }, '×'));
     }));
     const c = st.file.conflict;

@@ -1,6 +1,6 @@
 // Wires the editor: one store, the API client, the parse sync, and the views. Views
 // render from the store and send commands; they never call each other.
-import { h } from './dom.js';
+import { h, downloadText } from './dom.js';
 import { createStore, initialState, isDirty } from './store.js';
 import { createApi, normalizeProfiles } from './api.js';
 import { startParseSync } from './sync.js';
@@ -13,7 +13,7 @@ import { createTextPane } from './textpane.js';
 import { createDiagnosticsPanel } from './diagnostics.js';
 import { createLibraryPanel } from './library.js';
 import { createPreviewPlayer } from './preview.js';
-import { refreshLibrary, openFile, onLibraryEvent } from './files.js';
+import { refreshLibrary, openFile, onLibraryEvent, exportForLibrary } from './files.js';
 import { SHORTCUTS, createHelp } from './help.js';
 
 const $ = (id) => document.getElementById(id);
@@ -100,6 +100,9 @@ async function main() {
   $('btn-save').onclick = () => library.save();
   $('btn-help').onclick = () => help.toggle();
   $('profile').onchange = (e) => { store.dispatch({ set: { profileName: e.target.value } }); sync.refresh(); };
+  $('target').onchange = (e) => store.dispatch({ set: { target: e.target.value } });
+  $('btn-export').onclick = () => exportForLibrary(ctx, { download: downloadText, notify }).catch((e) => notify('Export: ' + e.message, 'bad'));
+  store.subscribe((st, prev) => { if (st.target !== prev.target) { $('target').value = st.target; sync.refresh(); } });
 
   // Global shortcuts (the text pane handles its own Ctrl+Z/S while it has focus).
   document.addEventListener('keydown', (e) => {

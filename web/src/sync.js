@@ -11,7 +11,7 @@ export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, o
     const state = store.getState();
     const version = state.version;
     const text = state.text;
-    const request = api.parse(text, state.profileName).then(
+    const request = api.parse(text, state.profileName, state.target).then(
       (result) => {
         if (store.getState().version !== version) return;
         store.dispatch({
@@ -58,7 +58,7 @@ export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, o
         run();
       });
     },
-    // Parses again although the text did not change (another profile validates differently).
+    // Parses again although the text did not change (another profile or target validates differently).
     refresh() { schedule(0); },
     stop() { unsubscribe(); if (timer) clearTimeout(timer); },
   };

@@ -48,6 +48,10 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
   const file = join(library, 'thesis_corner.setplay');
   writeFileSync(file, fixture);
   writeFileSync(join(library, 'regions_demo.setplay'), regionsFixture);
+  // The corner with a role in step 0's condition: it crashes the FC Portugal agent.
+  const step0Role = fixture.replace(':condition (playm ck_our)', ':condition (bowner :players (list cornerP))');
+  assert.notEqual(step0Role, fixture);
+  writeFileSync(join(library, 'step0_role.setplay'), step0Role);
   // A library file with preview scenarios beside it, when the library has one.
   const cambada = join(repo, 'setplays', 'cambada_corner_kick');
   const withScenarios = existsSync(cambada + '.setplay') && existsSync(cambada + '.scenario.json');
@@ -165,7 +169,7 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       for (let i = 0; i < 3 && (await textOf()) !== fixture; i++) await page.locator('#btn-undo').click();
       assert.equal(await textOf(), fixture);
       await waitModel();
-      assert.equal(await page.locator('.diagnostics .diag.error').count(), 0);
+      assert.equal(await page.locator('.diagnostics .diag.error:not(.target)').count(), 0);
     });
 
     await t.test('the preview streams frames and shows the outcome', async () => {
@@ -329,6 +333,47 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       } finally {
         page.off('dialog', onDialog);
       }
+    });
+
+    await t.test('the FC Portugal library: findings, library badges and the export', async () => {
+      await page.locator('.files button.file[data-name="thesis_corner"]').click();
+      await page.waitForFunction(() => window.setplayEditor.store.getState().file.name === 'thesis_corner');
+      await waitModel();
+      // The fixture's comments are the target's only finding, which the export rewrites.
+      await page.locator('.diagnostics .diag-group', { hasText: 'FC Portugal' }).waitFor({ timeout: 10000 });
+      const comment = page.locator('.diagnostics .diag.target[data-code="W305"]');
+      assert.equal(await comment.count(), 1);
+      assert.equal(await comment.locator('.tag').textContent(), 'export rewrites');
+      assert.match(await page.locator('.diag-summary').textContent(), /FC Portugal library[^:]*: 0 refused, 1 rewritten by the export/);
+      assert.equal(await page.locator('.files button.file[data-name="thesis_corner"] .badge').getAttribute('data-exports'), 'true');
+      assert.equal(await page.locator('.files button.file[data-name="step0_role"] .badge').getAttribute('data-exports'), 'false');
+      const download = page.waitForEvent('download');
+      await page.locator('#btn-export').click();
+      const saved = await download;
+      assert.equal(saved.suggestedFilename(), 'thesis_corner.fcportugal.setplay');
+      const exported = readFileSync(await saved.path(), 'utf8');
+      assert.ok(!exported.includes(';'), 'no comments');
+      assert.match(exported, /^\(setplay :name simpleCorner :id 0 :invertible false /);
+      await shot('10-target-findings');
+
+      // A play the library cannot run: the export refuses and says where and why.
+      await page.locator('.files button.file[data-name="step0_role"]').click();
+      await page.waitForFunction(() => window.setplayEditor.store.getState().file.name === 'step0_role');
+      await waitModel();
+      const refusal = page.locator('.diagnostics .diag.target[data-code="W306"]');
+      await refusal.waitFor({ timeout: 10000 });
+      assert.equal(await refusal.locator('.tag').textContent(), 'export refuses');
+      await page.locator('#btn-export').click();
+      await page.waitForFunction(() => document.querySelector('#toast').textContent.startsWith('Not exported'));
+      assert.match(await page.locator('#toast').textContent(), /^Not exported: \d+:\d+ role `cornerP` in step 0's condition/);
+
+      // Checking for this editor only hides the target's findings.
+      await page.locator('#target').selectOption('none');
+      await waitModel();
+      await page.waitForFunction(() => !document.querySelector('.diagnostics .diag-group'));
+      assert.equal(await page.locator('.diagnostics .diag.target').count(), 0);
+      await page.locator('#target').selectOption('fcportugal');
+      await waitModel();
     });
 
     await t.test('a library scenario runs in the preview', { skip: withScenarios ? false : 'no library file with scenarios' }, async (st) => {
