@@ -11,7 +11,7 @@ namespace {
 
 struct CheckOptions {
   std::vector<std::string> files;
-  std::string profile = "rcss2d";
+  std::string profile;  // empty: choose_profile()
   std::string format = "text";
   std::string target = "none";
 };
@@ -30,7 +30,8 @@ int run_check(const CheckOptions& options) {
     Diagnostics diagnostics = file->parsed.diagnostics;
     apply_target(diagnostics, target);
     const Diagnostics findings =
-        validate(file->parsed.document, {.profile = options.profile, .target = target});
+        validate(file->parsed.document,
+                 {.profile = choose_profile(*file, path, options.profile).name, .target = target});
     diagnostics.insert(diagnostics.end(), findings.begin(), findings.end());
     for (const auto& d : diagnostics) (d.severity == Severity::error ? errors : warnings)++;
     if (options.format == "json") {

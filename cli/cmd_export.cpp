@@ -13,7 +13,7 @@ struct ExportOptions {
   std::string file;
   std::string to = "fcportugal";
   std::string output;
-  std::string profile = "rcss2d";
+  std::string profile;  // empty: choose_profile()
 };
 
 int run_export(const ExportOptions& options) {
@@ -27,7 +27,8 @@ int run_export(const ExportOptions& options) {
     return exit_findings;
   }
   const Target target = *find_target(options.to);
-  const ExportResult exported = export_document(file->parsed.document, target, options.profile);
+  const std::string profile = choose_profile(*file, options.file, options.profile).name;
+  const ExportResult exported = export_document(file->parsed.document, target, profile);
   // Refusals and rewrites are about the input, so they are located in it.
   print_diagnostics(std::cerr, file->name, file->text, exported.diagnostics);
   if (!exported.ok()) {

@@ -94,7 +94,8 @@ int run_preview_command(const PreviewArguments& args) {
       return exit_findings;
     }
   } else {
-    const FieldProfile* profile = find_profile(args.profile.empty() ? "rcss2d" : args.profile);
+    // No scenario file given: the default scenario on the field the file belongs to.
+    const FieldProfile* profile = find_profile(choose_profile(*source, args.file, args.profile).name);
     scenario = preview::default_scenario(*chosen, *profile);
   }
 

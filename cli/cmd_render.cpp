@@ -15,16 +15,16 @@ struct RenderArguments {
   std::string setplay_name;
   int step = -1;
   std::string trace_file;
-  std::string profile = "rcss2d";
+  std::string profile;  // empty: choose_profile()
   std::string output = "-";
   double width = 720;
   bool zoom = false;
 };
 
 int run_render(const RenderArguments& args) {
-  const FieldProfile* profile = find_profile(args.profile);  // the option checks the name
   auto source = load_source(args.file, std::cerr);
   if (!source) return exit_findings;
+  const FieldProfile* profile = find_profile(choose_profile(*source, args.file, args.profile).name);
   if (has_errors(source->parsed.diagnostics)) {
     print_diagnostics(std::cerr, source->name, source->text, source->parsed.diagnostics);
     return exit_findings;

@@ -1,6 +1,8 @@
 #include "source_file.hpp"
 
 #include <algorithm>
+#include <filesystem>
+#include <nlohmann/json.hpp>
 #include <ostream>
 
 #include "command.hpp"
@@ -58,9 +60,28 @@ const Setplay* choose_setplay(const SourceFile& file, const std::string& name, i
 CLI::Option* add_profile_option(CLI::App& app, std::string& profile) {
   std::vector<std::string> names;
   for (const auto& known : field_profiles()) names.emplace_back(known.name);
-  return app.add_option("--profile", profile, "field profile for named regions and geometry")
-      ->check(CLI::IsMember(names))
-      ->capture_default_str();
+  return app.add_option("--profile", profile,
+                        "field profile for named regions and geometry (default: the sibling "
+                        "scenario's, else the one the coordinates fit)")
+      ->check(CLI::IsMember(names));
+}
+
+ProfileChoice choose_profile(const SourceFile& file, const std::string& path, const std::string& option) {
+  if (!option.empty()) return {option, "option"};
+  if (path != "-") {
+    std::filesystem::path scenario(path);
+    if (scenario.extension() == ".setplay") {
+      scenario.replace_extension(".scenario.json");
+      std::string error;
+      if (auto text = read_input(scenario.string(), error)) {
+        const auto json = nlohmann::json::parse(*text, nullptr, false);
+        if (json.is_object() && json.contains("profile") && json["profile"].is_string() &&
+            find_profile(json["profile"].get<std::string>()) != nullptr)
+          return {json["profile"].get<std::string>(), "scenario"};
+      }
+    }
+  }
+  return {std::string(infer_profile(file.parsed.document).name), "coordinates"};
 }
 
 }  // namespace setplay::cli

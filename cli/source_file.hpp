@@ -31,7 +31,16 @@ void print_diagnostics(std::ostream& out, const std::string& name, const std::st
 const Setplay* choose_setplay(const SourceFile& file, const std::string& name, int& status,
                               std::ostream& errors);
 
-// Adds `--profile` limited to the names in core's profile table.
+// Adds `--profile` limited to the names in core's profile table; empty means "choose".
 CLI::Option* add_profile_option(CLI::App& app, std::string& profile);
+
+// The profile a command uses for a file, and why (docs/profiles.md): `--profile` when
+// given; else the "profile" of the scenario beside the file (NAME.scenario.json); else
+// the one its coordinates fit (infer_profile).
+struct ProfileChoice {
+  std::string name;
+  std::string source;  // "option", "scenario" or "coordinates"
+};
+ProfileChoice choose_profile(const SourceFile& file, const std::string& path, const std::string& option);
 
 }  // namespace setplay::cli

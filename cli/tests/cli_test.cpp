@@ -315,4 +315,25 @@ TEST_F(Cli, CheckTargetMakesErrorsOfWhatTheLibraryRefuses) {
   EXPECT_EQ(run({"check", "--target", "splanner", "commented.setplay"}).exit_code, 2);
 }
 
+TEST_F(Cli, TheProfileComesFromTheOptionTheSiblingScenarioOrTheCoordinates) {
+  const fs::path library = fs::path(SETPLAY_SOURCE_DIR) / "setplays";
+  fs::copy(library / "cambada_corner_kick.setplay", file("mid.setplay"));
+  const auto field_of = [&](const std::vector<std::string>& args) {
+    const Outcome outcome = run(args);
+    const std::size_t at = outcome.out.find(" on ");
+    return at == std::string::npos ? outcome.err : outcome.out.substr(at + 4, outcome.out.find(' ', at + 4) - at - 4);
+  };
+  // A Middle-Size play without a scenario: its coordinates say msl.
+  EXPECT_EQ(field_of({"preview", "--format", "summary", "mid.setplay"}), "msl");
+  EXPECT_EQ(field_of({"preview", "--format", "summary", "--profile", "rcss2d", "mid.setplay"}), "rcss2d");
+  // A scenario beside the file names the field, whatever the coordinates.
+  spit(file("mid.scenario.json"), R"({"profile": "rcss2d"})");
+  EXPECT_EQ(field_of({"preview", "--format", "summary", "mid.setplay"}), "rcss2d");
+  fs::remove(file("mid.scenario.json"));
+  // check validates named regions and geometry on the chosen field.
+  const Outcome chosen = run({"check", "mid.setplay"});
+  EXPECT_EQ(chosen.exit_code, 0) << chosen.out;
+  EXPECT_EQ(chosen.out.find("W245"), std::string::npos) << "no point outside the msl field: " << chosen.out;
+}
+
 }  // namespace

@@ -88,4 +88,70 @@ void players(const Setplay& setplay, Visit&& visit) {
   }
 }
 
+// Every region written in a setplay: participants' places, conditions' and actions'
+// regions (nested ones are the visitor's to descend into).
+template <class Visit>
+void regions(const Condition& condition, Visit&& visit) {
+  if (condition.region) visit(**condition.region);
+  for (const Condition& sub : condition.operands) regions(sub, visit);
+}
+
+template <class Visit>
+void regions(const Action& action, Visit&& visit) {
+  if (action.region) visit(**action.region);
+  for (const Action& sub : action.actions) regions(sub, visit);
+}
+
+template <class Visit>
+void regions(const Setplay& setplay, Visit&& visit) {
+  if (setplay.abort_condition) regions(*setplay.abort_condition, visit);
+  for (const Step& step : setplay.steps) {
+    for (const Participant& p : step.participants)
+      if (p.at) visit(*p.at);
+    if (step.condition) regions(*step.condition, visit);
+    for (const Transition& t : step.transitions) {
+      if (t.condition) regions(*t.condition, visit);
+      for (const Directive& d : t.directives)
+        for (const Action& a : d.actions) regions(a, visit);
+    }
+  }
+}
+
+// The literal (x, y) points of a region, wherever they are nested.
+template <class Visit>
+void literal_points(const Point& point, Visit&& visit);
+
+template <class Visit>
+void literal_points(const Region& region, Visit&& visit) {
+  std::visit(text_rules::Overloaded{
+                 [&](const Point& v) { literal_points(v, visit); },
+                 [&](const RegionVariable& v) {
+                   if (v.value) literal_points(**v.value, visit);
+                 },
+                 [&](const Arc& v) { literal_points(v.center, visit); },
+                 [&](const Triangle& v) {
+                   for (const Point& p : v.points) literal_points(p, visit);
+                 },
+                 [&](const Rectangle& v) {
+                   for (const Point& p : v.points) literal_points(p, visit);
+                 },
+                 [](const auto&) {},
+             },
+             region.value);
+}
+
+template <class Visit>
+void literal_points(const Point& point, Visit&& visit) {
+  std::visit(text_rules::Overloaded{
+                 [&](const PointXY& v) {
+                   if (!v.x.is_param() && !v.y.is_param()) visit(v.x.value, v.y.value);
+                 },
+                 [&](const PointVariable& v) {
+                   if (v.value) literal_points(**v.value, visit);
+                 },
+                 [](const auto&) {},
+             },
+             point.value);
+}
+
 }  // namespace setplay::walk

@@ -236,7 +236,9 @@ json parse_route(const json& request) {
   std::string profile = checked_profile(request);
   Document document;
   Diagnostics diagnostics = parse_and_validate(text, profile, checked_target(request), &document);
-  return with_counts({{"document", to_json(document)}, {"diagnostics", diagnostics_json(diagnostics, text)}},
+  return with_counts({{"document", to_json(document)},
+                      {"diagnostics", diagnostics_json(diagnostics, text)},
+                      {"inferredProfile", infer_profile(document).name}},
                      diagnostics);
 }
 
@@ -265,20 +267,22 @@ Target checked_target(const json& request) {
   return *target;
 }
 
-bool exports_cleanly(const std::string& etag, const std::string& text, Target target) {
+LibraryFileFacts library_file_facts(const std::string& etag, const std::string& text) {
   static std::mutex mutex;
-  static std::map<std::pair<std::string, Target>, bool> known;
-  const auto key = std::make_pair(etag, target);
+  static std::map<std::string, LibraryFileFacts> known;
   {
     std::lock_guard lock(mutex);
-    if (auto it = known.find(key); it != known.end()) return it->second;
+    if (auto it = known.find(etag); it != known.end()) return it->second;
   }
   const ParseResult parsed = parse(text);
-  const bool ok = !has_errors(parsed.diagnostics) && export_document(parsed.document, target).ok();
+  LibraryFileFacts facts;
+  facts.exports_fcportugal = !has_errors(parsed.diagnostics) &&
+                             export_document(parsed.document, Target::fcportugal).ok();
+  facts.inferred_profile = std::string(infer_profile(parsed.document).name);
   std::lock_guard lock(mutex);
   if (known.size() > 4096) known.clear();  // a bound, not a policy: libraries are small
-  known[key] = ok;
-  return ok;
+  known[etag] = facts;
+  return facts;
 }
 
 json validate_route(const json& request) {

@@ -25,8 +25,13 @@ nlohmann::json diagnostics_json(const Diagnostics& diagnostics, const std::strin
 
 // The request's optional "target" ("none" or "fcportugal"), or ApiError 400.
 Target checked_target(const nlohmann::json& request);
-// Whether a text exports for `target`; remembered by the text's strong ETag.
-bool exports_cleanly(const std::string& etag, const std::string& text, Target target);
+// What the library listing tells of a file, remembered by the text's strong ETag: whether
+// it exports for the FC Portugal library, and the profile its coordinates fit.
+struct LibraryFileFacts {
+  bool exports_fcportugal = false;
+  std::string inferred_profile;
+};
+LibraryFileFacts library_file_facts(const std::string& etag, const std::string& text);
 
 nlohmann::json parse_route(const nlohmann::json& request);
 nlohmann::json export_route(const nlohmann::json& request);

@@ -330,8 +330,18 @@ void register_routes(httplib::Server& server, ServerContext& context) {
     json files = json::array();
     for (const auto& info : context.library.list()) {
       json entry = listing_json(info);
-      if (auto file = context.library.read(info.name))
-        entry["exports"] = {{"fcportugal", exports_cleanly(file->info.etag, file->text, Target::fcportugal)}};
+      if (auto file = context.library.read(info.name)) {
+        const LibraryFileFacts facts = library_file_facts(file->info.etag, file->text);
+        entry["exports"] = {{"fcportugal", facts.exports_fcportugal}};
+        entry["profile"] = {{"name", facts.inferred_profile}, {"source", "coordinates"}};
+        // The scenario beside the file names its field; that wins (docs/profiles.md).
+        if (auto scenario = context.library.read_scenario(info.name)) {
+          const json parsed = json::parse(*scenario, nullptr, false);
+          if (parsed.is_object() && parsed.contains("profile") && parsed["profile"].is_string() &&
+              find_profile(parsed["profile"].get<std::string>()) != nullptr)
+            entry["profile"] = {{"name", parsed["profile"]}, {"source", "scenario"}};
+        }
+      }
       files.push_back(std::move(entry));
     }
     send_json(res, {{"files", files}});

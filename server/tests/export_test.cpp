@@ -89,6 +89,20 @@ TEST_F(ExportRoutes, TheLibraryListingSaysWhichFilesExport) {
     }
 }
 
+TEST_F(ExportRoutes, TheListingNamesEachFilesProfileAndWhereItComesFrom) {
+  write_file(library_ / "corner.setplay", thesis_corner());
+  write_file(library_ / "small.setplay", "(setplay :name s :id 0 :players (list k) :steps (step :id 0 "
+                                         ":leadPlayer k :participants (list (at k (pt :x 3 :y -2)))))");
+  write_file(library_ / "named.setplay", thesis_corner());
+  write_file(library_ / "named.scenario.json", R"({"profile": "msl"})");
+  std::map<std::string, json> profiles;
+  for (const json& f : body_json(client()->Get("/api/library"))["files"]) profiles[f["name"]] = f["profile"];
+  EXPECT_EQ(profiles["corner"], json({{"name", "rcss2d"}, {"source", "coordinates"}}));
+  EXPECT_EQ(profiles["small"], json({{"name", "msl"}, {"source", "coordinates"}}));
+  EXPECT_EQ(profiles["named"], json({{"name", "msl"}, {"source", "scenario"}}));
+  EXPECT_EQ(body_json(post_json("/api/parse", {{"text", thesis_corner()}}))["inferredProfile"], "rcss2d");
+}
+
 TEST_F(ExportRoutes, ProfilesListTheTargetAndItsRules) {
   json profiles = body_json(client()->Get("/api/profiles"));
   ASSERT_EQ(profiles["targets"].size(), 1u);

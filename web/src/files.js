@@ -18,10 +18,32 @@ function loadText(ctx, name, text, etag) {
   });
 }
 
+// The field a file is drawn on (docs/profiles.md): the scenario beside it names one;
+// failing that, the user's earlier choice for that file; failing that, the one its
+// coordinates fit (the listing's `profile`, computed by core).
+export function chooseProfile(entry, remembered, known) {
+  const ok = (name) => name && (!known || known.has(name));
+  if (entry?.profile?.source === 'scenario' && ok(entry.profile.name)) return { name: entry.profile.name, source: 'scenario' };
+  if (ok(remembered)) return { name: remembered, source: 'choice' };
+  if (ok(entry?.profile?.name)) return { name: entry.profile.name, source: 'coordinates' };
+  return null;
+}
+
 export async function openFile(ctx, name) {
   const { text, etag } = await ctx.api.readFile(name);
   loadText(ctx, name, text, etag);
+  const st = ctx.getState();
+  const entry = st.library.files.find((f) => f.name === name);
+  const profile = chooseProfile(entry, ctx.profileMemory?.get(name), st.profiles?.profiles);
+  if (profile) ctx.dispatch({ set: { profileName: profile.name, profileSource: profile.source } });
   return ctx.getState();
+}
+
+// The user picked a field for the open file: remembered for that file.
+export function setProfile(ctx, name) {
+  const st = ctx.getState();
+  if (st.file.name) ctx.profileMemory?.set(st.file.name, name);
+  ctx.dispatch({ set: { profileName: name, profileSource: 'choice' } });
 }
 
 export async function refreshLibrary(ctx) {

@@ -13,16 +13,27 @@ import { createTextPane } from './textpane.js';
 import { createDiagnosticsPanel } from './diagnostics.js';
 import { createLibraryPanel } from './library.js';
 import { createPreviewPlayer } from './preview.js';
-import { refreshLibrary, openFile, onLibraryEvent, exportForLibrary } from './files.js';
+import { refreshLibrary, openFile, onLibraryEvent, exportForLibrary, setProfile } from './files.js';
 import { SHORTCUTS, createHelp } from './help.js';
 
 const $ = (id) => document.getElementById(id);
+
+const PROFILE_SOURCE = { scenario: 'from the scenario', choice: 'your choice', coordinates: 'from the coordinates', default: '' };
+
+// The user's field choice per file, kept in the browser (a choice, not part of the file).
+function profileMemory() {
+  const key = (name) => 'setplay.profile.' + name;
+  return {
+    get: (name) => { try { return localStorage.getItem(key(name)); } catch { return null; } },
+    set: (name, profile) => { try { localStorage.setItem(key(name), profile); } catch { /* private mode */ } },
+  };
+}
 
 async function main() {
   const api = createApi();
   const store = createStore(initialState());
   const sync = startParseSync(store, api, { onError: (e) => notify('Parse failed: ' + e.message, 'bad') });
-  const ctx = { getState: store.getState, dispatch: store.dispatch, api, flushParse: () => sync.flush() };
+  const ctx = { getState: store.getState, dispatch: store.dispatch, api, flushParse: () => sync.flush(), profileMemory: profileMemory() };
   window.setplayEditor = { store, ctx, api, sync }; // for tests and the benchmark
 
   let toastTimer = null;
@@ -37,9 +48,7 @@ async function main() {
   const player = createPreviewPlayer($('preview'), store, api, {
     onProfile: (name) => {
       if (!store.getState().profiles?.profiles.has(name)) return;
-      store.dispatch({ set: { profileName: name } });
-      $('profile').value = name;
-      sync.refresh();
+      store.dispatch({ set: { profileName: name, profileSource: 'scenario' } });
     },
   });
   createFieldView($('field'), store, ctx, { getPreviewFrame: player.getFrame });
@@ -99,7 +108,13 @@ async function main() {
   $('btn-redo').onclick = () => redo(ctx);
   $('btn-save').onclick = () => library.save();
   $('btn-help').onclick = () => help.toggle();
-  $('profile').onchange = (e) => { store.dispatch({ set: { profileName: e.target.value } }); sync.refresh(); };
+  $('profile').onchange = (e) => setProfile(ctx, e.target.value);
+  store.subscribe((st, prev) => {
+    if (st.profileName === prev.profileName && st.profileSource === prev.profileSource) return;
+    $('profile').value = st.profileName;
+    $('profile-source').textContent = PROFILE_SOURCE[st.profileSource] || '';
+    if (st.profileName !== prev.profileName) sync.refresh();
+  });
   $('target').onchange = (e) => store.dispatch({ set: { target: e.target.value } });
   $('btn-export').onclick = () => exportForLibrary(ctx, { download: downloadText, notify }).catch((e) => notify('Export: ' + e.message, 'bad'));
   store.subscribe((st, prev) => { if (st.target !== prev.target) { $('target').value = st.target; sync.refresh(); } });

@@ -62,6 +62,7 @@ export function initialState(overrides = {}) {
     parsePending: false,
     profiles: null,        // GET /api/profiles, normalised
     profileName: 'rcss2d',
+    profileSource: 'default',  // why that field: scenario | choice | coordinates | default
     target: 'fcportugal',  // what the diagnostics also check for: a program that loads the file
     selection: { setplay: 0, step: 0, transition: null, item: null },
     highlight: null,       // {span, path} a diagnostic or hover points at

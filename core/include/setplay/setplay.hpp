@@ -61,6 +61,12 @@ std::span<const TargetRule> target_rules(Target target);
 // a file with any of them does not load there.
 void apply_target(Diagnostics& diagnostics, Target target);
 
+// -------------------------------------------------------------------------- profiles
+// The field a file was written for, when nothing says so: the smallest profile whose
+// field, with a margin of a tenth of its length past the lines, holds every literal point
+// of the document; the default profile when it has none (docs/profiles.md).
+const FieldProfile& infer_profile(const Document& document);
+
 // ------------------------------------------------------------------------- exporting
 struct ExportResult {
   std::string text;         // what the target loads; empty when the export is refused

@@ -56,6 +56,8 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
   const cambada = join(repo, 'setplays', 'cambada_corner_kick');
   const withScenarios = existsSync(cambada + '.setplay') && existsSync(cambada + '.scenario.json');
   if (withScenarios) for (const f of ['.setplay', '.scenario.json']) cpSync(cambada + f, join(library, 'cambada_corner_kick' + f));
+  // A Middle-Size play with no scenario beside it: only its coordinates tell the field.
+  cpSync(join(repo, 'setplays', 'cambada_kick_off.setplay'), join(library, 'mid_size_kick_off.setplay'));
   const server = await startServer(library);
   const browser = await launchBrowser();
   const page = browser.context.pages()[0] || await browser.context.newPage();
@@ -374,6 +376,31 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       assert.equal(await page.locator('.diagnostics .diag.target').count(), 0);
       await page.locator('#target').selectOption('fcportugal');
       await waitModel();
+    });
+
+    await t.test('the pitch comes from the play: scenario, then the user, then the coordinates', async () => {
+      const fieldOf = async () => [await page.locator('#profile').inputValue(), await page.locator('#profile-source').textContent()];
+      const open = async (name) => {
+        await page.locator(`.files button.file[data-name="${name}"]`).click();
+        await page.waitForFunction((n) => window.setplayEditor.store.getState().file.name === n, name);
+        await waitModel();
+      };
+      await open('mid_size_kick_off');
+      assert.deepEqual(await fieldOf(), ['msl', 'from the coordinates']);
+      await page.waitForFunction(() => document.querySelector('.convention').textContent.startsWith('msl'));
+      // Robots spread over the 18 x 12 m pitch, not clumped at the centre of a 2D one.
+      const xs = await page.locator('.field .player').evaluateAll((els) => els.map((e) => e.getBoundingClientRect().x));
+      assert.ok(Math.max(...xs) - Math.min(...xs) > 100, `players spread out: ${xs}`);
+      await page.locator('#profile').selectOption('rcss2d');
+      assert.deepEqual(await fieldOf(), ['rcss2d', 'your choice']);
+      await open('thesis_corner');
+      await open('mid_size_kick_off');
+      assert.deepEqual(await fieldOf(), ['rcss2d', 'your choice'], 'the choice is remembered for that file');
+      if (withScenarios) {
+        await open('cambada_corner_kick');
+        assert.deepEqual(await fieldOf(), ['msl', 'from the scenario']);
+      }
+      await open('thesis_corner');
     });
 
     await t.test('a library scenario runs in the preview', { skip: withScenarios ? false : 'no library file with scenarios' }, async (st) => {
