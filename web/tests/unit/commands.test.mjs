@@ -149,3 +149,50 @@ test('the preview scenario places our players at step 0 and keeps the play mode'
     opponents: [{ number: 1, x: 20, y: 1, behaviour: 'mark_nearest' }],
   });
 });
+
+// Issue 11: the second move of a bench -> field drag spliced the point's text over the
+// whole participant, because the just-printed participant's children had its span.
+test('a drag from the bench keeps the participant through every move', async () => {
+  const { text, store, ctx } = setup();
+  const at = text.indexOf(' s) :leadPlayer') + 1;
+  for (let i = 1; i <= 4; i++) await moveParticipant(ctx, { step: 1, index: 1, x: i, y: -i, group: 'drag-b' });
+  const after = store.getState().text;
+  onlyRangeDiffers(text, after, at, at + 1, '(at s (pt :x 4 :y -4))');
+  assert.equal(store.getState().history.done.length, 1);
+});
+
+test('spans inside a reprinted node are unknown until the next parse', async () => {
+  const { store, ctx } = setup();
+  await moveParticipant(ctx, { step: 1, index: 1, x: 1, y: 2 });
+  const part = getAt(store.getState().model, ['setplays', 0, 'steps', 1, 'participants', 1]);
+  const r = spanToRange(store.getState().text, part.span);
+  assert.equal(store.getState().text.slice(r.from, r.to), '(at s (pt :x 1 :y 2))');
+  assert.deepEqual(part.player.span, [0, 0]);
+  assert.deepEqual(part.at.span, [0, 0]);
+  assert.deepEqual(part.at.point.span, [0, 0]);
+});
+
+test('a move right after adding a step edits only the new step', async () => {
+  const { text, store, ctx } = setup();
+  await addStep(ctx);
+  const added = store.getState().text;
+  await moveParticipant(ctx, { step: 2, index: 0, x: 7, y: 8 });
+  const after = store.getState().text;
+  const start = added.indexOf('(step :id 2');
+  assert.equal(after.slice(0, start), added.slice(0, start));
+  assert.ok(after.endsWith(added.slice(added.lastIndexOf(')))'))));
+  assert.match(after.slice(start), /^\(step :id 2 [^]*\(at r \(pt :x 7 :y 8\)\) s\)/);
+  assert.ok(after.startsWith(text.slice(0, text.indexOf(':leadPlayer s)'))));
+});
+
+test('a move right after renumbering edits only its step', async () => {
+  const { store, ctx } = setup();
+  await commitEdit(ctx, ['setplays', 0, 'steps', 1, 'id'], 5);
+  await commitEdit(ctx, ['setplays', 0, 'steps', 0, 'transitions', 0, 'nextStep'], 5);
+  await renumberSteps(ctx);
+  const renumbered = store.getState();
+  assert.equal(renumbered.model.setplays[0].steps[1].id, 1, 'the model carries the new ids');
+  await moveParticipant(ctx, { step: 1, index: 0, x: 9, y: 9 });
+  const after = store.getState().text;
+  assert.equal(after, renumbered.text.replace('(at r (pt :x 5 :y 6))', '(at r (pt :x 9 :y 9))'));
+});
