@@ -3,13 +3,14 @@
 // A graphical edit replaces only the text of the smallest node it changed, and the new
 // text of that node comes from the C++ printer (POST /api/format).
 import {
-  getAt, setAt, kindOfNode, mapSpans, flattenSpans, pointXY, regionShape, shapeCenter,
-  stepPositions, positionKey, roundTo, samePlayer,
+  getAt, setAt, kindOfNode, mapSpans, reprintedNode, hasKnownSpan, pointXY, regionShape, shapeCenter,
+  stepPositions, positionKey, roundTo, samePlayer, samePath,
 } from './model.js';
 import { offsetMap, byteLength } from './utf8.js';
 import { undoTransaction, redoTransaction } from './store.js';
 
-const hasSpan = (node) => node && Array.isArray(node.span) && !(node.span[0] === 0 && node.span[1] === 0);
+// Only a span known to be exact may be spliced at (see UNKNOWN_SPAN in model.js).
+const hasSpan = hasKnownSpan;
 
 // Sets (or, with undefined, removes) a value inside a plain JSON tree, immutably.
 export function updateIn(root, path, value) {
@@ -54,43 +55,52 @@ function modelAfterEdit(state, edits, update) {
 }
 
 // Replaces the value at `path` (a node, a field or a list element; undefined removes it)
-// by reprinting the smallest enclosing node. Returns the dispatched state, or null.
+// by reprinting the smallest enclosing node whose span is exact. Returns the dispatched
+// state, or null.
 export async function commitEdit(ctx, path, value, { group, selection, origin = 'edit' } = {}) {
-  const before = ctx.getState();
-  if (!before.model) return null;
-  const anchor = anchorFor(before.model, path, value);
-  if (!anchor) return null;
-  const anchorNode = getAt(before.model, anchor);
-  const newNode = updateIn(anchorNode, path.slice(anchor.length), value);
-  const kind = kindOfNode(newNode);
-  const fragment = await ctx.api.formatNode(newNode, kind);
+  // The model may change while the printer answers (another edit, a parse); if the node
+  // to splice at is then another one, print again for it. Twice is already rare.
+  for (let attempt = 0; attempt < 3; attempt++) {
+    const before = ctx.getState();
+    if (!before.model) return null;
+    const anchor = anchorFor(before.model, path, value);
+    if (!anchor) return null;
+    const anchorNode = getAt(before.model, anchor);
+    const newNode = updateIn(anchorNode, path.slice(anchor.length), value);
+    const kind = kindOfNode(newNode);
+    const fragment = await ctx.api.formatNode(newNode, kind);
 
-  // The text may have moved while the printer answered: take the span from now.
-  const state = ctx.getState();
-  const current = getAt(state.model, anchor);
-  if (!hasSpan(current) || kindOfNode(current) !== kind) return null;
-  const map = offsetMap(state.text);
-  const from = map.toIndex(current.span[0]);
-  const to = map.toIndex(current.span[1]);
-  const insert = reindent(fragment, state.text, from);
-  if (state.text.slice(from, to) === insert) {
-    if (selection) ctx.dispatch({ selection });
-    return state;
+    const state = ctx.getState();
+    if (state.model !== before.model && !samePath(anchorFor(state.model, path, value), anchor)) continue;
+    // The text may have moved while the printer answered: take the span from now.
+    const current = getAt(state.model, anchor);
+    if (!hasSpan(current) || kindOfNode(current) !== kind) continue;
+    const map = offsetMap(state.text);
+    const from = map.toIndex(current.span[0]);
+    const to = map.toIndex(current.span[1]);
+    const insert = reindent(fragment, state.text, from);
+    if (state.text.slice(from, to) === insert) {
+      if (selection) ctx.dispatch({ selection });
+      return state;
+    }
+    const length = byteLength(insert);
+    const edits = [{ from: current.span[0], to: current.span[1], length }];
+    const span = [current.span[0], current.span[0] + length];
+    const model = modelAfterEdit(state, edits, (m) => setAt(m, anchor, reprintedNode(newNode, span)));
+    return ctx.dispatch({
+      changes: [{ from, to, insert }], model, modelVersion: state.modelVersion,
+      selection, annotations: { origin, group },
+    });
   }
-  const length = byteLength(insert);
-  const edits = [{ from: current.span[0], to: current.span[1], length }];
-  const span = [current.span[0], current.span[0] + length];
-  const model = modelAfterEdit(state, edits, (m) => setAt(m, anchor, flattenSpans(newNode, span)));
-  return ctx.dispatch({
-    changes: [{ from, to, insert }], model, modelVersion: state.modelVersion,
-    selection, annotations: { origin, group },
-  });
+  return null;
 }
 
 // Deletes a list element's text (and the blanks before it), leaving everything else.
 export function removeNode(ctx, path, { selection } = {}) {
   const state = ctx.getState();
   const node = getAt(state.model, path);
+  // Inside a node printed since the last parse: reprint the nearest exact ancestor.
+  if (node && !hasSpan(node)) return commitEdit(ctx, path, undefined, { selection });
   if (!hasSpan(node)) return null;
   const map = offsetMap(state.text);
   let from = map.toIndex(node.span[0]);
@@ -126,7 +136,7 @@ export async function insertAfter(ctx, siblingPath, node, { selection } = {}) {
   const span = [sibling.span[1] + 1 + byteLength(lead), sibling.span[1] + length];
   const model = modelAfterEdit(state, edits, (m) => {
     const list = getAt(m, listPath).slice();
-    list.splice(index, 0, flattenSpans(node, span));
+    list.splice(index, 0, reprintedNode(node, span));
     return setAt(m, listPath, list);
   });
   return ctx.dispatch({ changes: [{ from: at, to: at, insert }], model, modelVersion: state.modelVersion, selection });
@@ -305,7 +315,12 @@ export async function renumberSteps(ctx) {
     changes.push({ from, to: map.toIndex(span[1]), insert });
     edits.push({ from: span[0], to: span[1], length: byteLength(insert) });
   });
-  const model = mapSpans(now.model, edits);
+  // The model takes the new ids at once; each reprinted step's inner spans are unknown.
+  let model = mapSpans(now.model, edits);
+  targets.forEach((i, k) => {
+    const begin = getAt(model, [...path, i]).span[0];
+    model = setAt(model, [...path, i], reprintedNode(renumbered[i], [begin, begin + edits[k].length]));
+  });
   return ctx.dispatch({ changes, model, modelVersion: now.modelVersion });
 }
 

@@ -85,7 +85,26 @@ export function mapBytePosition(pos, edits, side) {
   return pos + delta;
 }
 
-// Deep copy of a model value with every `span` mapped through the edits.
+// A span the editor cannot vouch for: [0, 0], the form's "never text". No graphical edit
+// splices at it; an edit inside such a node reprints its nearest ancestor with a known span.
+export const UNKNOWN_SPAN = Object.freeze([0, 0]);
+
+export function hasKnownSpan(node) {
+  return !!node && Array.isArray(node.span) && node.span.length === 2 && !(node.span[0] === 0 && node.span[1] === 0);
+}
+
+// True when a byte position lies strictly inside text an edit replaced: what stood there
+// is gone, so no offset in the new text belongs to it.
+function insideReplaced(pos, edits) {
+  for (const e of edits) {
+    if (pos <= e.from) return false;
+    if (pos < e.to) return true;
+  }
+  return false;
+}
+
+// Deep copy of a model value with every `span` mapped through the edits. A span with an
+// end inside replaced text becomes unknown (a node the edit rewrote or cut through).
 export function mapSpans(value, edits) {
   if (edits.length === 0) return value;
   if (Array.isArray(value)) return value.map((v) => mapSpans(v, edits));
@@ -94,7 +113,8 @@ export function mapSpans(value, edits) {
     for (const key of Object.keys(value)) {
       const v = value[key];
       if (key === 'span' && Array.isArray(v) && v.length === 2) {
-        if (v[0] === 0 && v[1] === 0) { out.span = v; continue; } // never text
+        if (v[0] === 0 && v[1] === 0) { out.span = v; continue; } // never text, or unknown
+        if (insideReplaced(v[0], edits) || insideReplaced(v[1], edits)) { out.span = UNKNOWN_SPAN; continue; }
         const begin = mapBytePosition(v[0], edits, -1);
         const end = Math.max(begin, mapBytePosition(v[1], edits, 1));
         out.span = [begin, end];
@@ -107,17 +127,20 @@ export function mapSpans(value, edits) {
   return value;
 }
 
-// Gives every span inside `node` the same span: used for a node whose text was just
-// replaced, until the next parse tells the exact inner spans.
-export function flattenSpans(node, span) {
-  if (Array.isArray(node)) return node.map((n) => flattenSpans(n, span));
-  if (node && typeof node === 'object') {
+// A node whose text was just printed: its own span is exact (the printed fragment), but
+// where each child sits inside the fragment is known only after the next parse, so every
+// node inside gets UNKNOWN_SPAN. (Giving the children the parent's span made the next
+// edit of a child overwrite the whole parent: issue 11.)
+export function reprintedNode(node, span) {
+  const inner = (value) => {
+    if (Array.isArray(value)) return value.map(inner);
+    if (!value || typeof value !== 'object') return value;
     const out = {};
-    for (const key of Object.keys(node)) out[key] = key === 'span' ? span : flattenSpans(node[key], span);
-    if (kindOfNode(node) && !out.span) out.span = span;
+    for (const key of Object.keys(value)) out[key] = key === 'span' ? UNKNOWN_SPAN : inner(value[key]);
+    if (kindOfNode(value) && !out.span) out.span = UNKNOWN_SPAN;
     return out;
-  }
-  return node;
+  };
+  return { ...inner(node), span };
 }
 
 // ------------------------------------------------------------------------ lookups

@@ -181,7 +181,7 @@ test('a move right after adding a step edits only the new step', async () => {
   const start = added.indexOf('(step :id 2');
   assert.equal(after.slice(0, start), added.slice(0, start));
   assert.ok(after.endsWith(added.slice(added.lastIndexOf(')))'))));
-  assert.match(after.slice(start), /^\(step :id 2 [^]*\(at r \(pt :x 7 :y 8\)\) s\)/);
+  assert.match(after.slice(start), /^\(step :id 2 [^]*:participants \(list \(at r \(pt :x 7 :y 8\)\) \(at s \(pt :x 3 :y -4\)\)\)/);
   assert.ok(after.startsWith(text.slice(0, text.indexOf(':leadPlayer s)'))));
 });
 
@@ -195,4 +195,11 @@ test('a move right after renumbering edits only its step', async () => {
   await moveParticipant(ctx, { step: 1, index: 0, x: 9, y: 9 });
   const after = store.getState().text;
   assert.equal(after, renumbered.text.replace('(at r (pt :x 5 :y 6))', '(at r (pt :x 9 :y 9))'));
+});
+
+test('removing a node inside a just-printed one reprints the printed node', async () => {
+  const { text, store, ctx } = setup();
+  await commitEdit(ctx, ['setplays', 0, 'steps', 0, 'transitions', 0, 'condition'], { cond: 'true' });
+  await removeNode(ctx, ['setplays', 0, 'steps', 0, 'transitions', 0, 'condition']);
+  assert.equal(store.getState().text, text);
 });

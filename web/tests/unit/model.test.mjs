@@ -63,3 +63,13 @@ test('setAt shares untouched branches', () => {
   assert.deepEqual(getAt(out, ['c']), [1, 5]);
   assert.deepEqual(root.c, [1, 2]);
 });
+
+test('mapSpans: a span cut by replaced text becomes unknown, its ancestors map exactly', () => {
+  const model = { span: [0, 30], a: { span: [5, 10], b: { span: [6, 8] } }, c: { span: [8, 20] }, d: { span: [22, 25] } };
+  const out = mapSpans(model, [{ from: 5, to: 10, length: 3 }]);
+  assert.deepEqual(out.span, [0, 28]);
+  assert.deepEqual(out.a.span, [5, 8], 'the replaced node covers its new text');
+  assert.deepEqual(out.a.b.span, [0, 0], 'a node inside the replaced text is unknown');
+  assert.deepEqual(out.c.span, [0, 0], 'a node cut through is unknown');
+  assert.deepEqual(out.d.span, [20, 23]);
+});
