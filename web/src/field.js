@@ -406,8 +406,12 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
 
   // ------------------------------------------------------------------ interaction
   const snap = (v, e) => roundTo(v, e.altKey ? 0.1 : 0.5);
-  const runMove = coalesce((args) => moveParticipant(ctx, args));
-  const runRegion = coalesce(async ({ path, handle: name, x, y, group, dx, dy }) => {
+  // A drag edits from a model parsed from the current text (typing may be unparsed yet),
+  // so its first edit waits for the parse started at pointerdown, at most a second.
+  const parsed = () => Promise.race([ctx.flushParse?.(), new Promise((r) => setTimeout(r, 1000))]);
+  const runMove = coalesce(async (args) => { await args.ready; return moveParticipant(ctx, args); });
+  const runRegion = coalesce(async ({ path, handle: name, x, y, group, dx, dy, ready }) => {
+    await ready;
     const st = state();
     const node = getAt(st.model, path);
     if (!node) return;
@@ -426,9 +430,9 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     const p = toField(e);
     const stepIndex = st.selection.step;
     drag = { kind, group: `drag-${++dragCounter}`, last: p, moved: false, pointerId: e.pointerId };
+    if (kind === 'participant' || kind === 'region' || kind === 'handle') drag.ready = parsed();
     if (kind === 'participant') {
       drag.index = Number(target.dataset.index);
-      ctx.flushParse?.();
       store.dispatch({ selection: { item: { type: 'participant', index: drag.index, step: stepIndex } },
         highlight: null });
     } else if (kind === 'region' || kind === 'handle') {
@@ -450,16 +454,16 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     if (!drag || e.pointerId !== drag.pointerId) return;
     drag.moved = true;
     const x = snap(p.x, e), y = snap(p.y, e);
-    if (drag.kind === 'participant') runMove({ step: state().selection.step, index: drag.index, x, y, group: drag.group });
+    if (drag.kind === 'participant') runMove({ step: state().selection.step, index: drag.index, x, y, group: drag.group, ready: drag.ready });
     else if (drag.kind === 'ball') moveBall(ctx, x, y);
     else if (drag.kind === 'opponent') moveOpponent(ctx, drag.index, x, y);
     else if (drag.handle === 'body') {
       const dx = snap(p.x - drag.last.x, e), dy = snap(p.y - drag.last.y, e);
       if (dx || dy) {
         drag.last = { x: drag.last.x + dx, y: drag.last.y + dy };
-        runRegion({ path: drag.path, handle: 'body', dx, dy, group: drag.group });
+        runRegion({ path: drag.path, handle: 'body', dx, dy, group: drag.group, ready: drag.ready });
       }
-    } else runRegion({ path: drag.path, handle: drag.handle, x, y, group: drag.group });
+    } else runRegion({ path: drag.path, handle: drag.handle, x, y, group: drag.group, ready: drag.ready });
   });
 
   const endDrag = (e) => {
