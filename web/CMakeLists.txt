@@ -25,4 +25,9 @@ if(TARGET setplay)
       --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST}
       --artifacts ${CMAKE_SOURCE_DIR}/test-artifacts)
   set_tests_properties(web_browser PROPERTIES TIMEOUT 300)
+  # Every draggable thing at realistic mouse event rates (issue 11).
+  add_test(NAME web_drag
+    COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/drag.mjs
+      --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST})
+  set_tests_properties(web_drag PROPERTIES TIMEOUT 600)
 endif()
