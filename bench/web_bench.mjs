@@ -1,8 +1,11 @@
 // Web benchmark (prints figures; not a test). Needs a built `setplay` and web/dist:
-//   node bench/web_bench.mjs [--setplay build/bin/setplay] [--web web/dist]
+//   node bench/web_bench.mjs [--setplay build/bin/setplay] [--web web/dist] [--drag-only]
 // Measures, all against loopback:
 //  1. drag-to-text latency in Chromium on a 20-step setplay (pointermove -> new text in
-//     the store and the text pane), target <= 16 ms;
+//     the store), target <= 16 ms: a placed player and a player dragged from the bench,
+//     with synthetic pointer events (one per frame), and a placed player with real mouse
+//     events from Playwright, one every 16 ms (a move superseded by a later one before
+//     its text was written counts as skipped);
 //  2. POST /api/parse latency with 50 concurrent clients (p50, p99), target p99 <= 5 ms;
 //  3. preview stream delivery to 20 concurrent clients, frames/s each, target >= 30;
 //  4. total page weight before compression, target <= 600 KB.
@@ -29,14 +32,15 @@ const summary = (values) => {
 };
 const ms = (v) => v.toFixed(2) + ' ms';
 
-// A 20-step setplay: a chain of passes between four roles, each step with positions.
+// A 20-step setplay: a chain of passes between four roles, each step with positions,
+// and a fifth role (sub) that every step lists without a position (on the bench).
 function twentySteps() {
   const roles = ['taker', 'wing', 'pivot', 'striker'];
   let out = '; benchmark setplay: 20 steps\n(setplay :name bench20 :id 9 :invertible false\n  :players (list '
-    + roles.map((r) => `(playerRole :roleName ${r})`).join(' ') + ')\n  :steps (seq\n';
+    + [...roles, 'sub'].map((r) => `(playerRole :roleName ${r})`).join(' ') + ')\n  :steps (seq\n';
   for (let i = 0; i < 20; i++) {
     const from = roles[i % 4], to = roles[(i + 1) % 4];
-    const parts = roles.map((r, k) => `(at ${r} (pt :x ${10 + k * 8 + (i % 5)} :y ${-20 + k * 12 + (i % 3)}))`).join('\n                          ');
+    const parts = roles.map((r, k) => `(at ${r} (pt :x ${10 + k * 8 + (i % 5)} :y ${-20 + k * 12 + (i % 3)}))`).concat('sub').join('\n                          ');
     const next = i < 19 ? `(nextStep :id ${i + 1}\n          :condition (canPassPl :from ${from} :to ${to})\n          :directives (list (do :players ${from} :actions (bto :players ${to}))))`
       : `(finish :condition (canShoot :players ${from})\n          :directives (list (do :players ${from} :actions (shoot))))`;
     out += `    (step :id ${i} :waitTime 5 :abortTime 60\n      :participants (list ${parts})\n      :leadPlayer ${from}\n      :transitions (list\n        ${next}))\n`;
@@ -72,12 +76,21 @@ try {
     // Snapshot before the drag, which sends its own API requests.
     results.pageWeight = { static: weights.static, api: weights.api, files: weights.files.slice() };
 
-    const latencies = await page.evaluate(async () => {
+    const settled = () => page.waitForFunction(() => { const s = window.setplayEditor.store.getState(); return s.model && s.modelVersion === s.version && !s.parsePending; }, null, { timeout: 20000 });
+    const undoAll = async () => {
+      await page.evaluate(async () => {
+        const { store } = window.setplayEditor;
+        while (store.getState().history.done.length) { document.getElementById('btn-undo').click(); await new Promise((r) => setTimeout(r, 0)); }
+      });
+      await settled();
+    };
+    // Synthetic pointer events, one per frame; latency = pointermove -> text in the store.
+    const syntheticDrag = (role) => page.evaluate(async (role) => {
       const { store } = window.setplayEditor;
       store.dispatch({ selection: { step: 10, transition: null, item: null } });
       await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
       const svg = document.querySelector('svg.field');
-      const target = svg.querySelector('.player[data-role="pivot"]');
+      const target = svg.querySelector(`.player[data-role="${role}"]`);
       const m = svg.getScreenCTM();
       const toScreen = (x, y) => new DOMPoint(x, y).matrixTransform(m);
       const box = target.getBoundingClientRect();
@@ -102,12 +115,62 @@ try {
       }
       svg.dispatchEvent(new PointerEvent('pointerup', opts(start)));
       return out;
+    }, role);
+    results.drag = summary(await syntheticDrag('pivot'));
+    await undoAll();
+    results.dragBench = summary(await syntheticDrag('sub'));
+    results.dragBenchText = await page.evaluate(() => window.setplayEditor.store.getState().text);
+    await undoAll();
+
+    // Real mouse events, one every 16 ms, through points with .5 coordinates (the file has
+    // none, so a point's text tells which move it came from).
+    const path = await page.evaluate(async () => {
+      const { store } = window.setplayEditor;
+      store.dispatch({ selection: { step: 10, transition: null, item: null } });
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      const svg = document.querySelector('svg.field');
+      const m = svg.getScreenCTM();
+      const box = svg.querySelector('.player[data-role="pivot"] circle.body').getBoundingClientRect();
+      const field = Array.from({ length: 200 }, (_, i) => ({ x: -20.5 + (i % 40), y: -9.5 + ((i * 7) % 19) }));
+      window.__moves = [];
+      window.__texts = [];
+      // Chromium may merge moves within a frame, so each event records its own point.
+      const snap = (v) => Number((Math.round(v / 0.5) * 0.5).toFixed(6)) + 0;
+      svg.addEventListener('pointermove', (e) => {
+        if (!e.buttons) return;
+        const q = new DOMPoint(e.clientX, e.clientY).matrixTransform(svg.getScreenCTM().inverse());
+        window.__moves.push([e.timeStamp, `(pt :x ${snap(q.x)} :y ${snap(q.y)})`]);
+      }, { capture: true });
+      store.subscribe((s, prev) => { if (s.text !== prev.text) window.__texts.push([performance.now(), s.text]); });
+      return { start: { x: box.x + box.width / 2, y: box.y + box.height / 2 }, field,
+        screen: field.map((p) => { const q = new DOMPoint(p.x, p.y).matrixTransform(m); return { x: q.x, y: q.y }; }) };
     });
-    results.drag = summary(latencies);
+    await page.mouse.move(path.start.x, path.start.y);
+    await page.mouse.down();
+    const t0 = Date.now();
+    for (let i = 0; i < path.screen.length; i++) {
+      const due = t0 + (i + 1) * 16;
+      if (due > Date.now()) await page.waitForTimeout(due - Date.now());
+      await page.mouse.move(path.screen[i].x, path.screen[i].y);
+    }
+    await page.mouse.up();
+    await page.waitForTimeout(300);
+    const mouse = await page.evaluate(() => {
+      const out = [];
+      let skipped = 0;
+      window.__moves.forEach(([t, needle]) => {
+        const hit = window.__texts.find(([tt, text]) => tt >= t && text.includes(needle));
+        if (hit) out.push(hit[0] - t); else skipped++;
+      });
+      return { latencies: out, skipped, moves: window.__moves.length };
+    });
+    results.dragMouse = { ...summary(mouse.latencies), skipped: mouse.skipped, moves: mouse.moves };
+    await undoAll();
   } finally {
     await browser.close();
   }
 
+  if (process.argv.includes('--drag-only')) throw Object.assign(new Error('drag only'), { dragOnly: true });
   // --------------------------------------------------------- 2. parse at 50 clients
   const body = JSON.stringify({ text });
   for (let i = 0; i < 20; i++) await fetch(base + '/api/parse', { method: 'POST', body }).then((r) => r.arrayBuffer());
@@ -162,6 +225,8 @@ try {
     const fps = runs.map((r) => r.fps).sort((a, b) => a - b);
     results['preview_rate_' + rate] = { clients: 20, framesEach: runs[0].frames, minFps: fps[0], medianFps: fps[10], maxFps: fps[19] };
   }
+} catch (e) {
+  if (!e.dragOnly) throw e;
 } finally {
   await server.stop();
   rmSync(library, { recursive: true, force: true });
@@ -170,6 +235,9 @@ try {
 const pw = results.pageWeight;
 console.log('web_bench (loopback, 2-core machine)');
 console.log(`drag-to-text latency, 20-step setplay: p50 ${ms(results.drag.p50)}  p99 ${ms(results.drag.p99)}  mean ${ms(results.drag.mean)}  (n=${results.drag.n}; target <= 16 ms)`);
+console.log(`  from the bench (synthetic): p50 ${ms(results.dragBench.p50)}  p99 ${ms(results.dragBench.p99)}  mean ${ms(results.dragBench.mean)}  (n=${results.dragBench.n}; participant kept: ${/\(at sub \(pt /.test(results.dragBenchText) ? 'yes' : 'NO'})`);
+console.log(`  mouse events every 16 ms: p50 ${ms(results.dragMouse.p50)}  p99 ${ms(results.dragMouse.p99)}  mean ${ms(results.dragMouse.mean)}  (n=${results.dragMouse.n} of ${results.dragMouse.moves} pointermove events, ${results.dragMouse.skipped} superseded)`);
+if (process.argv.includes('--drag-only')) process.exit(0);
 console.log(`POST /api/parse, 50 concurrent clients x 40 (${results.parse.bytes} B body): p50 ${ms(results.parse.p50)}  p99 ${ms(results.parse.p99)}  max ${ms(results.parse.max)}  (${(results.parse.n / results.parse.seconds).toFixed(0)} req/s; target p99 <= 5 ms)`);
 console.log(`POST /api/parse, 1 client x 200: p50 ${ms(results.parseSingle.p50)}  p99 ${ms(results.parseSingle.p99)}`);
 for (const rate of [0, 30]) {
