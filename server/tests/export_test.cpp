@@ -96,7 +96,8 @@ TEST_F(ExportRoutes, TheListingNamesEachFilesProfileAndWhereItComesFrom) {
   write_file(library_ / "named.setplay", thesis_corner());
   write_file(library_ / "named.scenario.json", R"({"profile": "msl"})");
   std::map<std::string, json> profiles;
-  for (const json& f : body_json(client()->Get("/api/library"))["files"]) profiles[f["name"]] = f["profile"];
+  const json files = body_json(client()->Get("/api/library"))["files"];
+  for (const json& f : files) profiles[f["name"].get<std::string>()] = f["profile"];
   EXPECT_EQ(profiles["corner"], json({{"name", "rcss2d"}, {"source", "coordinates"}}));
   EXPECT_EQ(profiles["small"], json({{"name", "msl"}, {"source", "coordinates"}}));
   EXPECT_EQ(profiles["named"], json({{"name", "msl"}, {"source", "scenario"}}));

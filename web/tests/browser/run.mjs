@@ -388,11 +388,17 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       await open('mid_size_kick_off');
       assert.deepEqual(await fieldOf(), ['msl', 'from the coordinates']);
       await page.waitForFunction(() => document.querySelector('.convention').textContent.startsWith('msl'));
-      // Robots spread over the 18 x 12 m pitch, not clumped at the centre of a 2D one.
-      const xs = await page.locator('.field .player').evaluateAll((els) => els.map((e) => e.getBoundingClientRect().x));
-      assert.ok(Math.max(...xs) - Math.min(...xs) > 100, `players spread out: ${xs}`);
+      // On the 18 x 12 m pitch the robots stand apart; on the 2D pitch they would clump.
+      const spread = async () => {
+        const xs = await page.locator('.field .player').evaluateAll((els) => els.map((e) => e.getBoundingClientRect().x));
+        return Math.max(...xs) - Math.min(...xs);
+      };
+      const onMsl = await spread();
       await page.locator('#profile').selectOption('rcss2d');
       assert.deepEqual(await fieldOf(), ['rcss2d', 'your choice']);
+      await page.waitForFunction(() => document.querySelector('.convention').textContent.startsWith('rcss2d'));
+      const on2d = await spread();
+      assert.ok(onMsl > 3 * on2d, `players spread out on msl (${onMsl} px) and clump on rcss2d (${on2d} px)`);
       await open('thesis_corner');
       await open('mid_size_kick_off');
       assert.deepEqual(await fieldOf(), ['rcss2d', 'your choice'], 'the choice is remembered for that file');
