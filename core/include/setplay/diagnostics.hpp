@@ -31,14 +31,19 @@ struct LineColumn {
 };
 
 // Turns byte offsets into line:column on demand (the parser stores offsets only).
+// Each locate costs a binary search and at most one chunk of bytes, whatever the line
+// length, so thousands of diagnostics on one long line stay linear in the text.
 class SourceMap {
  public:
   explicit SourceMap(std::string_view text);
   LineColumn locate(std::uint32_t offset) const;
 
  private:
+  std::uint32_t code_points_before(std::uint32_t offset) const;
+
   std::string_view text_;
   std::vector<std::uint32_t> line_starts_;
+  std::vector<std::uint32_t> chunk_code_points_;  // code points before each chunk start
 };
 
 // "FILE:LINE:COL: error|warning: message [code]" and, when there is one, a hint line.

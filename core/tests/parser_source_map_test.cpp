@@ -1,0 +1,71 @@
+// SourceMap: line and column (in code points) of any byte offset, the same as counting
+// from the start of the line, and cheap on very long lines (issue 12, D6).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "setplay/setplay.hpp"
+
+namespace setplay {
+namespace {
+
+// The obvious way: count lines, then code points since the line start.
+LineColumn naive_locate(std::string_view text, std::uint32_t offset) {
+  LineColumn at;
+  for (std::uint32_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++at.line;
+      at.column = 1;
+    } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
+      ++at.column;
+    }
+  }
+  return at;
+}
+
+TEST(SourceMap, AgreesWithCountingOnEveryOffset) {
+  // Multi-byte characters straddle the internal chunk boundaries; lines long and short.
+  std::string text;
+  for (int i = 0; i < 2000; ++i) {
+    text += (i % 7 == 0) ? "é" : (i % 11 == 0) ? "→" : (i % 13 == 0) ? "\xF0\x9F\x98\x80" : "a";
+    if (i % 397 == 0) text += '\n';
+  }
+  const SourceMap map(text);
+  for (std::uint32_t offset = 0; offset <= text.size() + 2; ++offset) {
+    const LineColumn expected = naive_locate(text, offset);
+    const LineColumn got = map.locate(offset);
+    ASSERT_EQ(got.line, expected.line) << offset;
+    ASSERT_EQ(got.column, expected.column) << offset;
+  }
+}
+
+TEST(SourceMap, EmptyTextAndEndOfText) {
+  const SourceMap empty("");
+  EXPECT_EQ(empty.locate(0).line, 1u);
+  EXPECT_EQ(empty.locate(5).column, 1u);
+  const std::string exact(512, 'x');  // the end offset falls on a chunk boundary
+  EXPECT_EQ(SourceMap(exact).locate(512).column, 513u);
+}
+
+// 40,000 steps on one line, each with two findings: every one located where it is.
+TEST(SourceMap, ManyDiagnosticsOnOneLongLineAreLocatedExactly) {
+  std::string text = "(setplay :name a :players (list k) :steps (seq";
+  for (int i = 0; i < 40000; ++i)
+    text += " (step :id " + std::to_string(i) + " :participants (list q) :leadPlayer q "
+            ":transitions (list (nextStep :id " + std::to_string(i + 1) + ")))";
+  text += " (step :id 40000 :participants (list k) :leadPlayer k :transitions (list (finish)))))";
+  const ParseResult parsed = parse(text);
+  ASSERT_FALSE(has_errors(parsed.diagnostics));
+  const Diagnostics found = validate(parsed.document);
+  ASSERT_GE(found.size(), 80000u);
+  const SourceMap map(text);
+  for (std::size_t i = 0; i < found.size(); i += 997) {
+    const LineColumn at = map.locate(found[i].span.begin);
+    EXPECT_EQ(at.line, 1u);
+    EXPECT_EQ(at.column, found[i].span.begin + 1);  // ASCII: column = offset + 1
+    EXPECT_EQ(text.substr(found[i].span.begin, 1), "q");
+  }
+}
+
+}  // namespace
+}  // namespace setplay
