@@ -143,20 +143,11 @@ constexpr Fields<2> kParameterFields{{
 // ---------------------------------------------------------------------- small helpers
 using text_rules::is_name_char;
 
-bool is_identifier(std::string_view text) {
-  if (text.empty()) return false;
-  for (char c : text)
-    if (!is_name_char(c)) return false;
-  return true;
-}
+// The JSON decoder shares these rules, so both read the same names.
+bool is_identifier(std::string_view text) { return text_rules::is_name(text); }
+using text_rules::looks_numeric;
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
-
-// Whether a word is meant as a number: it starts like one.
-bool looks_numeric(std::string_view text) {
-  std::size_t i = (text[0] == '+' || text[0] == '-') ? 1 : 0;
-  return i < text.size() && (is_digit(text[i]) || text[i] == '.');
-}
 
 bool to_double(std::string_view text, double& value) {
   if (!text.empty() && text[0] == '+') text.remove_prefix(1);

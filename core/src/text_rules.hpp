@@ -13,6 +13,23 @@ inline bool is_name_char(char c) {
          c == '-';
 }
 
+// A name (role, setplay, parameter, region, variable, play mode, extension head): one or
+// more name characters. Parser and JSON decoder both use this, so text -> JSON -> text
+// keeps every name the parser accepts, `3x` and `-` too.
+inline bool is_name(std::string_view text) {
+  if (text.empty()) return false;
+  for (char c : text)
+    if (!is_name_char(c)) return false;
+  return true;
+}
+
+// Whether a word is meant as a number: it starts like one. Where a number may stand,
+// such a word is read as a number, never as a parameter name.
+inline bool looks_numeric(std::string_view text) {
+  const std::size_t i = !text.empty() && (text[0] == '+' || text[0] == '-') ? 1 : 0;
+  return i < text.size() && ((text[i] >= '0' && text[i] <= '9') || text[i] == '.');
+}
+
 // `:comment ( ... )` text as the model keeps it: trimmed, each whitespace run one space,
 // so that printing and reading it back is a fixed point whatever the line breaks were.
 inline std::string normalized_free_text(std::string_view text) {
