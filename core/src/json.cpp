@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -292,13 +294,8 @@ struct DecodeFailure {
   std::string message;
 };
 
-[[noreturn]] void fail(std::string path, std::string message) {
-  throw DecodeFailure{std::move(path), std::move(message)};
-}
-
 // JSON Pointer (RFC 6901) escaping of one reference token.
-std::string pointer_token(std::string_view key) {
-  std::string out;
+void append_pointer_token(std::string& out, std::string_view key) {
   for (char c : key) {
     if (c == '~')
       out += "~0";
@@ -307,15 +304,54 @@ std::string pointer_token(std::string_view key) {
     else
       out += c;
   }
-  return out;
 }
 
-std::string child(const std::string& path, std::string_view key) {
-  return path + "/" + pointer_token(key);
+// Where the decoder is, as a chain of segments on the stack: a child costs no string
+// work, and the JSON Pointer text is built only when an error is reported. (Copying the
+// parent's text into every child made deep documents quadratic.) A Path must not outlive
+// the Path it was made from; every one here lives for one call.
+class Path {
+ public:
+  Path() = default;
+  Path child(std::string_view key) const { return Path(this, key, 0, false); }
+  Path child(std::size_t index) const { return Path(this, {}, index, true); }
+
+  // Objects entered on the way here, counted by ObjectReader against kMaxJsonObjectDepth.
+  std::size_t objects() const { return objects_; }
+  void enter_object() { ++objects_; }
+
+  std::string str() const {
+    std::vector<const Path*> chain;
+    for (const Path* p = this; p && p->parent_; p = p->parent_) chain.push_back(p);
+    std::string out;
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      out += '/';
+      if ((*it)->is_index_)
+        out += std::to_string((*it)->index_);
+      else
+        append_pointer_token(out, (*it)->key_);
+    }
+    return out;
+  }
+
+ private:
+  Path(const Path* parent, std::string_view key, std::size_t index, bool is_index)
+      : parent_(parent), key_(key), index_(index), is_index_(is_index),
+        objects_(parent->objects_) {}
+
+  const Path* parent_ = nullptr;
+  std::string_view key_;
+  std::size_t index_ = 0;
+  bool is_index_ = false;
+  std::size_t objects_ = 0;
+};
+
+[[noreturn]] void fail(const Path& path, std::string message) {
+  throw DecodeFailure{path.str(), std::move(message)};
 }
-std::string child(const std::string& path, std::size_t index) {
-  return path + "/" + std::to_string(index);
-}
+
+Path child(const Path& path, std::string_view key) { return path.child(key); }
+Path child(const Path& path, std::size_t index) { return path.child(index); }
 
 const char* type_name(const json& j) {
   switch (j.type()) {
@@ -331,19 +367,23 @@ const char* type_name(const json& j) {
   }
 }
 
-[[noreturn]] void fail_type(const std::string& path, const json& j, std::string_view expected) {
+[[noreturn]] void fail_type(const Path& path, const json& j, std::string_view expected) {
   fail(path, "expected " + std::string(expected) + ", got " + type_name(j));
 }
 
 // Reads one JSON object: every field read is ticked off, and `finish` rejects the rest.
 class ObjectReader {
  public:
-  ObjectReader(const json& j, std::string path) : json_(j), path_(std::move(path)) {
+  ObjectReader(const json& j, const Path& path) : json_(j), path_(path) {
     if (!j.is_object()) fail_type(path_, j, "an object");
+    // Decoding recurses once per object: bounded like the parser's parentheses.
+    path_.enter_object();
+    if (path_.objects() > kMaxJsonObjectDepth)
+      fail(path_, "nested deeper than " + std::to_string(kMaxJsonObjectDepth) + " objects");
   }
 
   const json* optional(const char* key) {
-    seen_.insert(key);
+    seen_.push_back(key);
     auto it = json_.find(key);
     return it == json_.end() ? nullptr : &*it;
   }
@@ -352,31 +392,32 @@ class ObjectReader {
     if (!j) fail(child(path_, key), "missing required field");
     return *j;
   }
-  std::string at(const char* key) const { return child(path_, key); }
-  const std::string& path() const { return path_; }
+  Path at(const char* key) const { return child(path_, key); }
+  const Path& path() const { return path_; }
 
   void finish() const {
     for (auto it = json_.begin(); it != json_.end(); ++it)
-      if (!seen_.count(it.key())) fail(child(path_, it.key()), "unknown field");
+      if (std::find(seen_.begin(), seen_.end(), it.key()) == seen_.end())
+        fail(child(path_, it.key()), "unknown field");
   }
 
  private:
   const json& json_;
-  std::string path_;
-  std::set<std::string, std::less<>> seen_;
+  Path path_;
+  std::vector<std::string_view> seen_;  // the keys asked for: literals, a dozen at most
 };
 
-std::string read_string(const json& j, const std::string& path) {
+std::string read_string(const json& j, const Path& path) {
   if (!j.is_string()) fail_type(path, j, "a string");
   return j.get<std::string>();
 }
 
-bool read_bool(const json& j, const std::string& path) {
+bool read_bool(const json& j, const Path& path) {
   if (!j.is_boolean()) fail_type(path, j, "a boolean");
   return j.get<bool>();
 }
 
-std::uint32_t read_uint32(const json& j, const std::string& path) {
+std::uint32_t read_uint32(const json& j, const Path& path) {
   const bool non_negative_integer =
       j.is_number_unsigned() || (j.is_number_integer() && j.get<std::int64_t>() >= 0);
   if (!non_negative_integer) fail_type(path, j, "an unsigned integer");
@@ -386,7 +427,7 @@ std::uint32_t read_uint32(const json& j, const std::string& path) {
   return static_cast<std::uint32_t>(value);
 }
 
-std::int64_t read_int64(const json& j, const std::string& path) {
+std::int64_t read_int64(const json& j, const Path& path) {
   if (j.is_number_unsigned()) {
     if (j.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
       fail(path, "integer out of range");
@@ -407,38 +448,42 @@ bool is_word(std::string_view s, bool version) {
   return true;
 }
 
-bool looks_numeric(std::string_view s) {
-  const std::size_t i = (s[0] == '+' || s[0] == '-') ? 1 : 0;
-  return i < s.size() && s[i] >= '0' && s[i] <= '9';
-}
-
 // The `:comment ( ... )` text the way the parser reads it (trimmed, whitespace runs one
 // space), so that a decoded comment prints and reads back unchanged.
 using text_rules::normalized_free_text;
 
-// Names: roles, parameters, setplays, regions, variables, extension heads. A name that
-// starts like a number would read back as one.
-std::string read_name(const json& j, const std::string& path) {
+// Names: roles, parameters, setplays, regions, variables, extension heads; the parser
+// reads every one with text_rules::is_name, `3x` and `-` included.
+std::string read_name(const json& j, const Path& path) {
   std::string s = read_string(j, path);
-  if (!is_word(s, false) || looks_numeric(s))
-    fail(path, "`" + s + "` is not a name (letters, digits, _ and -, not starting like a number)");
+  if (!text_rules::is_name(s))
+    fail(path, "`" + s + "` is not a name (letters, digits, _ and -)");
+  return s;
+}
+
+// A parameter named where a number or a point may stand is written bare, so it must not
+// start like a number (`3x` there reads as a bad number).
+std::string read_reference_name(const json& j, const Path& path) {
+  std::string s = read_name(j, path);
+  if (text_rules::looks_numeric(s))
+    fail(path, "`" + s + "` starts like a number, so it cannot stand for a parameter here");
   return s;
 }
 
 // Single words: play modes and pass types (letters, digits, _ and -).
-std::string read_word(const json& j, const std::string& path) {
+std::string read_word(const json& j, const Path& path) {
   std::string s = read_string(j, path);
   if (!is_word(s, false)) fail(path, "`" + s + "` is not a single word (letters, digits, _ and -)");
   return s;
 }
 
-std::string read_version(const json& j, const std::string& path) {
+std::string read_version(const json& j, const Path& path) {
   std::string s = read_string(j, path);
   if (!is_word(s, true)) fail(path, "`" + s + "` is not a single token (letters, digits, _ - . +)");
   return s;
 }
 
-std::string read_line_text(const json& j, const std::string& path, bool parentheses_allowed) {
+std::string read_line_text(const json& j, const Path& path, bool parentheses_allowed) {
   std::string s = read_string(j, path);
   for (char c : s) {
     if (c == '\0') fail(path, "text must not contain NUL");
@@ -449,7 +494,7 @@ std::string read_line_text(const json& j, const std::string& path, bool parenthe
 }
 
 template <class F>
-void read_array(const json* j, const std::string& path, F each) {
+void read_array(const json* j, const Path& path, F each) {
   if (!j) return;  // an absent list is an empty list
   if (!j->is_array()) fail_type(path, *j, "an array");
   for (std::size_t i = 0; i < j->size(); ++i) each((*j)[i], child(path, i));
@@ -458,14 +503,14 @@ void read_array(const json* j, const std::string& path, F each) {
 Span read_span(ObjectReader& r) {
   const json* j = r.optional("span");
   if (!j) return {};
-  const std::string path = r.at("span");
+  const Path path = r.at("span");
   if (!j->is_array() || j->size() != 2) fail(path, "expected [begin, end]");
   Span s{read_uint32((*j)[0], child(path, 0)), read_uint32((*j)[1], child(path, 1))};
   if (s.end < s.begin) fail(path, "end lies before begin");
   return s;
 }
 
-Comment decode_comment(const json& j, const std::string& path) {
+Comment decode_comment(const json& j, const Path& path) {
   ObjectReader r(j, path);
   Comment c;
   c.text = read_line_text(r.required("text"), r.at("text"), true);
@@ -477,21 +522,26 @@ Comment decode_comment(const json& j, const std::string& path) {
 std::vector<Comment> decode_comments(ObjectReader& r, const char* key) {
   std::vector<Comment> out;
   read_array(r.optional(key), r.at(key),
-             [&](const json& j, const std::string& p) { out.push_back(decode_comment(j, p)); });
+             [&](const json& j, const Path& p) { out.push_back(decode_comment(j, p)); });
   return out;
 }
 
-Number decode_number(const json& j, const std::string& path) {
-  if (j.is_number()) return Number{j.get<double>(), {}};
+Number decode_number(const json& j, const Path& path) {
+  if (j.is_number()) {
+    const double value = j.get<double>();
+    // A tree built in memory can hold inf or NaN, which no text can carry.
+    if (!std::isfinite(value)) fail(path, "expected a finite number");
+    return Number{value, {}};
+  }
   if (!j.is_object()) fail_type(path, j, "a number or {\"param\": NAME}");
   ObjectReader r(j, path);
   Number n;
-  n.param = read_name(r.required("param"), r.at("param"));
+  n.param = read_reference_name(r.required("param"), r.at("param"));
   r.finish();
   return n;
 }
 
-PlayerRef decode_player(const json& j, const std::string& path) {
+PlayerRef decode_player(const json& j, const Path& path) {
   ObjectReader r(j, path);
   PlayerRef p;
   if (const json* role = r.optional("role")) {
@@ -514,17 +564,17 @@ PlayerRef decode_player(const json& j, const std::string& path) {
 std::vector<PlayerRef> decode_players(ObjectReader& r, const char* key) {
   std::vector<PlayerRef> out;
   read_array(r.optional(key), r.at(key),
-             [&](const json& j, const std::string& p) { out.push_back(decode_player(j, p)); });
+             [&](const json& j, const Path& p) { out.push_back(decode_player(j, p)); });
   return out;
 }
 
-Point decode_point(const json& j, const std::string& path);
+Point decode_point(const json& j, const Path& path);
 
 Box<Point> decode_point_box(ObjectReader& r, const char* key) {
   return Box<Point>(decode_point(r.required(key), r.at(key)));
 }
 
-Point decode_point(const json& j, const std::string& path) {
+Point decode_point(const json& j, const Path& path) {
   ObjectReader r(j, path);
   const std::string kind = read_string(r.required("point"), r.at("point"));
   Point pt;
@@ -547,7 +597,7 @@ Point decode_point(const json& j, const std::string& path) {
     if (const json* value = r.optional("value")) v.value = Box<Point>(decode_point(*value, r.at("value")));
     pt.value = std::move(v);
   } else if (kind == "param") {
-    pt.value = PointParam{read_name(r.required("name"), r.at("name"))};
+    pt.value = PointParam{read_reference_name(r.required("name"), r.at("name"))};
   } else if (kind == "arith") {
     PointArithmetic v;
     const std::string op = read_string(r.required("op"), r.at("op"));
@@ -568,11 +618,11 @@ Point decode_point(const json& j, const std::string& path) {
 std::vector<Point> decode_points(ObjectReader& r, const char* key) {
   std::vector<Point> out;
   read_array(&r.required(key), r.at(key),
-             [&](const json& j, const std::string& p) { out.push_back(decode_point(j, p)); });
+             [&](const json& j, const Path& p) { out.push_back(decode_point(j, p)); });
   return out;
 }
 
-Region decode_region(const json& j, const std::string& path) {
+Region decode_region(const json& j, const Path& path) {
   ObjectReader r(j, path);
   const std::string kind = read_string(r.required("region"), r.at("region"));
   Region region;
@@ -591,7 +641,7 @@ Region decode_region(const json& j, const std::string& path) {
       v.value = Box<Region>(decode_region(*value, r.at("value")));
     region.value = std::move(v);
   } else if (kind == "param") {
-    region.value = RegionParam{read_name(r.required("name"), r.at("name"))};
+    region.value = RegionParam{read_reference_name(r.required("name"), r.at("name"))};
   } else if (kind == "arc") {
     Arc a;
     a.center = decode_point(r.required("center"), r.at("center"));
@@ -613,7 +663,7 @@ Region decode_region(const json& j, const std::string& path) {
   return region;
 }
 
-AttentionObject decode_object(const json& j, const std::string& path) {
+AttentionObject decode_object(const json& j, const Path& path) {
   ObjectReader r(j, path);
   const std::string kind = read_string(r.required("object"), r.at("object"));
   AttentionObject o;
@@ -639,7 +689,7 @@ AttentionObject decode_object(const json& j, const std::string& path) {
 template <class Kind, class Find>
 Kind decode_head(ObjectReader& r, const char* key, std::string& name, Kind extension,
                  const char* what, Find find) {
-  const std::string head_path = r.at(key);
+  const Path head_path = r.at(key);
   bool is_extension = false;
   if (const json* flag = r.optional("extension")) {
     is_extension = read_bool(*flag, r.at("extension"));
@@ -777,7 +827,7 @@ void check_condition_shape(const ObjectReader& r, const Condition& c, const std:
     fail(r.at("type"), "an extension takes `type` only with `region` or `players`");
 }
 
-Action decode_action(const json& j, const std::string& path) {
+Action decode_action(const json& j, const Path& path) {
   ObjectReader r(j, path);
   Action a;
   a.kind = decode_head(r, "action", a.name, ActionKind::extension, "action",
@@ -789,11 +839,11 @@ Action decode_action(const json& j, const std::string& path) {
     a.region = Box<Region>(decode_region(*region, r.at("region")));
   a.players = decode_players(r, "players");
   if (const json* type = r.optional("type")) a.type = read_word(*type, r.at("type"));
-  read_array(r.optional("objects"), r.at("objects"), [&](const json& o, const std::string& p) {
+  read_array(r.optional("objects"), r.at("objects"), [&](const json& o, const Path& p) {
     a.objects.push_back(decode_object(o, p));
   });
   if (const json* value = r.optional("value")) a.value = decode_number(*value, r.at("value"));
-  read_array(r.optional("actions"), r.at("actions"), [&](const json& sub, const std::string& p) {
+  read_array(r.optional("actions"), r.at("actions"), [&](const json& sub, const Path& p) {
     a.actions.push_back(decode_action(sub, p));
   });
   a.span = read_span(r);
@@ -809,7 +859,7 @@ std::optional<ConditionKind> known_condition(const std::string& name) {
   return std::nullopt;
 }
 
-Condition decode_condition(const json& j, const std::string& path) {
+Condition decode_condition(const json& j, const Path& path) {
   ObjectReader r(j, path);
   Condition c;
   std::string head;
@@ -859,7 +909,7 @@ Condition decode_condition(const json& j, const std::string& path) {
       if (j.contains(key)) fail(r.at(key), "`" + head + "` takes no `" + key + "`");
   if (const json* type = r.optional("type")) c.type = read_word(*type, r.at("type"));
   read_array(r.optional("operands"), r.at("operands"),
-             [&](const json& sub, const std::string& p) {
+             [&](const json& sub, const Path& p) {
                c.operands.push_back(decode_condition(sub, p));
              });
   c.span = read_span(r);
@@ -868,7 +918,7 @@ Condition decode_condition(const json& j, const std::string& path) {
   return c;
 }
 
-Directive decode_directive(const json& j, const std::string& path) {
+Directive decode_directive(const json& j, const Path& path) {
   ObjectReader r(j, path);
   Directive d;
   const std::string kind = read_string(r.required("kind"), r.at("kind"));
@@ -879,7 +929,7 @@ Directive decode_directive(const json& j, const std::string& path) {
   else
     fail(r.at("kind"), "expected \"do\" or \"dont\", got \"" + kind + "\"");
   d.players = decode_players(r, "players");
-  read_array(r.optional("actions"), r.at("actions"), [&](const json& a, const std::string& p) {
+  read_array(r.optional("actions"), r.at("actions"), [&](const json& a, const Path& p) {
     d.actions.push_back(decode_action(a, p));
   });
   d.span = read_span(r);
@@ -887,7 +937,7 @@ Directive decode_directive(const json& j, const std::string& path) {
   return d;
 }
 
-Transition decode_transition(const json& j, const std::string& path) {
+Transition decode_transition(const json& j, const Path& path) {
   ObjectReader r(j, path);
   Transition t;
   const std::string kind = read_string(r.required("kind"), r.at("kind"));
@@ -903,7 +953,7 @@ Transition decode_transition(const json& j, const std::string& path) {
   }
   if (const json* c = r.optional("condition")) t.condition = decode_condition(*c, r.at("condition"));
   read_array(r.optional("directives"), r.at("directives"),
-             [&](const json& d, const std::string& p) {
+             [&](const json& d, const Path& p) {
                t.directives.push_back(decode_directive(d, p));
              });
   t.comments = decode_comments(r, "comments");
@@ -912,7 +962,7 @@ Transition decode_transition(const json& j, const std::string& path) {
   return t;
 }
 
-Participant decode_participant(const json& j, const std::string& path) {
+Participant decode_participant(const json& j, const Path& path) {
   ObjectReader r(j, path);
   Participant p;
   p.player = decode_player(r.required("player"), r.at("player"));
@@ -922,21 +972,21 @@ Participant decode_participant(const json& j, const std::string& path) {
   return p;
 }
 
-Step decode_step(const json& j, const std::string& path) {
+Step decode_step(const json& j, const Path& path) {
   ObjectReader r(j, path);
   Step s;
   s.id = read_uint32(r.required("id"), r.at("id"));
   if (const json* w = r.optional("waitTime")) s.wait_time = read_uint32(*w, r.at("waitTime"));
   if (const json* a = r.optional("abortTime")) s.abort_time = read_uint32(*a, r.at("abortTime"));
   read_array(r.optional("participants"), r.at("participants"),
-             [&](const json& p, const std::string& at) {
+             [&](const json& p, const Path& at) {
                s.participants.push_back(decode_participant(p, at));
              });
   if (const json* c = r.optional("condition")) s.condition = decode_condition(*c, r.at("condition"));
   if (const json* lead = r.optional("leadPlayer"))
     s.lead_player = decode_player(*lead, r.at("leadPlayer"));
   read_array(r.optional("transitions"), r.at("transitions"),
-             [&](const json& t, const std::string& at) {
+             [&](const json& t, const Path& at) {
                s.transitions.push_back(decode_transition(t, at));
              });
   s.comments = decode_comments(r, "comments");
@@ -945,7 +995,7 @@ Step decode_step(const json& j, const std::string& path) {
   return s;
 }
 
-Parameter decode_parameter(const json& j, const std::string& path) {
+Parameter decode_parameter(const json& j, const Path& path) {
   ObjectReader r(j, path);
   Parameter p;
   p.name = read_name(r.required("name"), r.at("name"));
@@ -963,7 +1013,7 @@ Parameter decode_parameter(const json& j, const std::string& path) {
   return p;
 }
 
-Setplay decode_setplay(const json& j, const std::string& path) {
+Setplay decode_setplay(const json& j, const Path& path) {
   ObjectReader r(j, path);
   Setplay s;
   s.name = read_name(r.required("name"), r.at("name"));
@@ -973,13 +1023,13 @@ Setplay decode_setplay(const json& j, const std::string& path) {
   if (const json* c = r.optional("comment"))
     s.comment = normalized_free_text(read_line_text(*c, r.at("comment"), false));
   read_array(r.optional("parameters"), r.at("parameters"),
-             [&](const json& p, const std::string& at) {
+             [&](const json& p, const Path& at) {
                s.parameters.push_back(decode_parameter(p, at));
              });
   s.players = decode_players(r, "players");
   if (const json* c = r.optional("abortCond"))
     s.abort_condition = decode_condition(*c, r.at("abortCond"));
-  read_array(r.optional("steps"), r.at("steps"), [&](const json& st, const std::string& at) {
+  read_array(r.optional("steps"), r.at("steps"), [&](const json& st, const Path& at) {
     s.steps.push_back(decode_step(st, at));
   });
   s.comments = decode_comments(r, "comments");
@@ -989,11 +1039,11 @@ Setplay decode_setplay(const json& j, const std::string& path) {
   return s;
 }
 
-Document decode_document(const json& j, const std::string& path) {
+Document decode_document(const json& j, const Path& path) {
   ObjectReader r(j, path);
   Document d;
   read_array(&r.required("setplays"), r.at("setplays"),
-             [&](const json& s, const std::string& at) {
+             [&](const json& s, const Path& at) {
                d.setplays.push_back(decode_setplay(s, at));
              });
   d.trailing_comments = decode_comments(r, "trailingComments");
@@ -1005,7 +1055,7 @@ Document decode_document(const json& j, const std::string& path) {
 template <class Node, class Decode>
 bool decode_into(const json& j, Node& node, JsonDecodeError& error, Decode decode) {
   try {
-    node = decode(j, std::string());
+    node = decode(j, Path());
     return true;
   } catch (const DecodeFailure& failure) {
     error = {failure.path, failure.message};
@@ -1015,6 +1065,98 @@ bool decode_into(const json& j, Node& node, JsonDecodeError& error, Decode decod
     return false;
   }
 }
+
+// ================================================================ JSON text
+// Builds the tree the way nlohmann's own DOM parser does, from its (iterative) SAX
+// events, but stops at the first bracket past the depth bound: a 20,000-deep input must
+// be an error, not a tree that the next recursive walk overflows the stack on.
+class BoundedTreeBuilder {
+ public:
+  BoundedTreeBuilder(json& root, std::size_t max_depth, JsonDecodeError& error)
+      : root_(root), max_depth_(max_depth), error_(error) {}
+
+  bool null() { return place(json(nullptr)); }
+  bool boolean(bool v) { return place(json(v)); }
+  bool number_integer(json::number_integer_t v) { return place(json(v)); }
+  bool number_unsigned(json::number_unsigned_t v) { return place(json(v)); }
+  bool number_float(json::number_float_t v, const json::string_t&) { return place(json(v)); }
+  bool string(json::string_t& v) { return place(json(std::move(v))); }
+  bool binary(json::binary_t& v) { return place(json(std::move(v))); }
+
+  bool start_object(std::size_t) { return open(json::object()); }
+  bool start_array(std::size_t) { return open(json::array()); }
+  bool key(json::string_t& k) {
+    keys_.back() = k;
+    slot_ = &(*stack_.back())[k];
+    return true;
+  }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+
+  bool parse_error(std::size_t, const std::string& token, const json::exception& e) {
+    if (e.id == 406) {  // nlohmann's "number overflow": 1e999 and the like
+      error_ = {path(), "the number " + token + " does not fit in a double"};
+      return false;
+    }
+    // nlohmann's message says where: "parse error at line 3, column 7: ..."
+    const std::string what = e.what();
+    const auto at = what.find("parse error");
+    error_ = {"", "not valid JSON: " + (at == std::string::npos ? what : what.substr(at))};
+    return false;
+  }
+
+ private:
+  bool place(json&& value) {
+    if (stack_.empty()) {
+      root_ = std::move(value);
+      last_ = &root_;
+    } else if (stack_.back()->is_array()) {
+      stack_.back()->push_back(std::move(value));
+      last_ = &stack_.back()->back();
+    } else {
+      *slot_ = std::move(value);
+      last_ = slot_;
+    }
+    return true;
+  }
+  bool open(json&& container) {
+    if (stack_.size() >= max_depth_) {
+      error_ = {path(), "JSON nested deeper than " + std::to_string(max_depth_) + " levels"};
+      return false;
+    }
+    place(std::move(container));
+    stack_.push_back(last_);
+    keys_.emplace_back();
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    keys_.pop_back();
+    return true;
+  }
+  // The JSON Pointer of the value being read now (not yet placed in its parent).
+  std::string path() const {
+    std::string out;
+    for (std::size_t i = 0; i < stack_.size(); ++i) {
+      out += '/';
+      if (stack_[i]->is_array()) {
+        const std::size_t size = stack_[i]->size();
+        out += std::to_string(i + 1 < stack_.size() ? size - 1 : size);
+      } else {
+        append_pointer_token(out, keys_[i]);
+      }
+    }
+    return out;
+  }
+
+  json& root_;
+  std::size_t max_depth_;
+  JsonDecodeError& error_;
+  std::vector<json*> stack_;        // the open containers, outermost first
+  std::vector<std::string> keys_;   // the current key of each open object
+  json* slot_ = nullptr;            // where the value after a key goes
+  json* last_ = nullptr;
+};
 
 }  // namespace
 
@@ -1044,6 +1186,15 @@ json to_json(const Diagnostic& diagnostic, const SourceMap& source) {
   out["endLine"] = end.line;
   out["endColumn"] = end.column;
   return out;
+}
+
+bool parse_json_text(std::string_view text, json& out, JsonDecodeError& error,
+                     std::size_t max_depth) {
+  json tree;
+  BoundedTreeBuilder builder(tree, max_depth, error);
+  if (!json::sax_parse(text.begin(), text.end(), &builder)) return false;
+  out = std::move(tree);
+  return true;
 }
 
 bool from_json(const json& j, Document& document, JsonDecodeError& error) {

@@ -149,7 +149,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "expected a number or {\"param\": NAME}"},
         ErrorRow{"number_param_not_identifier",
                  R"js({"setplays":[{"name":"a","steps":[{"id":0,"participants":[{"player":{"role":"r"},"at":{"region":"point","point":{"point":"xy","x":{"param":"1x"},"y":2}}}]}]}]})js",
-                 "/setplays/0/steps/0/participants/0/at/point/x/param", "not a name"},
+                 "/setplays/0/steps/0/participants/0/at/point/x/param", "starts like a number"},
         ErrorRow{"arith_bad_op",
                  R"js({"setplays":[{"name":"a","steps":[{"id":0,"participants":[{"player":{"role":"r"},"at":{"region":"point","point":{"point":"arith","op":"%","lhs":{"point":"ball"},"rhs":{"point":"ball"}}}}]}]}]})js",
                  "/setplays/0/steps/0/participants/0/at/point/op", "expected one of + - * /"},

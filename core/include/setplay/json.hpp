@@ -3,7 +3,9 @@
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>
+#include <cstddef>
 #include <string>
+#include <string_view>
 
 #include "setplay/diagnostics.hpp"
 #include "setplay/model.hpp"
@@ -30,6 +32,19 @@ struct JsonDecodeError {
   std::string path;
   std::string message;
 };
+
+// Nesting bounds (docs/json.md). The decoder recurses once per JSON object and refuses
+// more than kMaxJsonObjectDepth objects nested in each other, the same bound as the text
+// parser's ParseLimits::max_depth; a valid document never needs more than twice as many
+// brackets, so parse_json_text refuses text nested deeper than kMaxJsonTextDepth.
+inline constexpr std::size_t kMaxJsonObjectDepth = 256;
+inline constexpr std::size_t kMaxJsonTextDepth = 2 * kMaxJsonObjectDepth + 2;
+
+// Parses JSON text into `json` without ever building a tree deeper than `max_depth`
+// brackets and without throwing: too deep, a number that does not fit a double (`1e999`)
+// or bad syntax fill `error` (the path of the value, when there is one) and return false.
+bool parse_json_text(std::string_view text, nlohmann::json& json, JsonDecodeError& error,
+                     std::size_t max_depth = kMaxJsonTextDepth);
 
 // Returns false and fills `error` when the JSON is not a valid document.
 bool from_json(const nlohmann::json& json, Document& document, JsonDecodeError& error);
