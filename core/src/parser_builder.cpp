@@ -1204,7 +1204,8 @@ class Builder {
     const std::uint32_t open_index = open_form();
     ++pos_;
     sp.span = form_span(open_index);
-    fields(kSetplayFields, open_index, true, [&](std::uint8_t id, std::uint32_t key_index) {
+    const std::uint32_t seen =
+        fields(kSetplayFields, open_index, true, [&](std::uint8_t id, std::uint32_t key_index) {
       switch (id) {
         case sp_name: sp.name = name("the setplay name"); break;
         case sp_id: sp.id = unsigned_integer("the setplay id"); break;
@@ -1240,6 +1241,8 @@ class Builder {
         default: steps(sp); break;
       }
     });
+    // Without a name the printed `(setplay :name  ...` would not read back.
+    require(seen & bit(sp_name), open_index, "`:name`");
     take_comments(toks_[toks_[open_index].match].begin, sp.trailing_comments);
     close_form(open_index, "the setplay");
   }

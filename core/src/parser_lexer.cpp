@@ -65,7 +65,9 @@ class Lexer {
     const auto space = x3::char_(" \t\r\n\v\f");
     const auto name_char = x3::char_("A-Za-z0-9_");
     const auto blanks = +space;
-    const auto comment_text = x3::raw[';' >> *~x3::char_('\n')][on_comment];
+    // A comment ends at a line end, LF or CR alike: a lone CR (old Mac files) ends it
+    // too, so its text never holds a CR that the printer would have to turn into a space.
+    const auto comment_text = x3::raw[';' >> *~x3::char_("\r\n")][on_comment];
     const auto open_paren = x3::raw[x3::lit('(')][on_open];
     const auto close_paren = x3::raw[x3::lit(')')][on_close];
     // SPlanner's `:comment ( free text )`: anything but `)` between the parentheses.
@@ -132,7 +134,6 @@ class Lexer {
   }
 
   void comment(std::uint32_t begin, std::uint32_t end) {
-    if (end > begin + 1 && text_[end - 1] == '\r') --end;  // CRLF files
     check_text(begin, end);
     out_.comments.push_back({std::string(text_.substr(begin + 1, end - begin - 1)), {begin, end}});
   }

@@ -44,6 +44,10 @@ struct PrintOptions {
 // The canonical form, loadable by the FC Portugal library and SPlanner 1.5.
 std::string print(const Document& document, const PrintOptions& options = {});
 std::string print(const Setplay& setplay, const PrintOptions& options = {});
+// Whether `text`, print(document, options)'s output, parses without errors back into
+// `document` (less its comments when options drop them). fmt and /api/format hand out
+// no text for which this fails: a printer bug must not become a file that cannot load.
+bool reads_back(const Document& document, std::string_view text, const PrintOptions& options = {});
 // Fragments, for an editor that replaces the text of exactly one node.
 std::string print(const Step& step);
 std::string print(const Transition& transition);
