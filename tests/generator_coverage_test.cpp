@@ -3,6 +3,7 @@
 // proves less than it claims.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <set>
 #include <string>
 #include <variant>
@@ -22,6 +23,9 @@ class Census {
   void player(const PlayerRef& p) {
     if (p.is_role()) {
       seen.insert("player:role");
+      if (std::isdigit(static_cast<unsigned char>(p.role[0]))) seen.insert("role:digit-first");
+      if (p.role[0] == '-') seen.insert("role:dash-first");
+      if (p.role[0] == '_') seen.insert("role:underscore-first");
     } else {
       seen.insert(p.team == Team::our ? "player:our" : "player:opp");
       if (p.number == 0) seen.insert("player:wildcard");
@@ -167,6 +171,7 @@ TEST(GeneratorCoverage, EveryConstructAppearsOverAFewThousandSeeds) {
       "setplay:not_invertible", "setplay:version", "setplay:comment", "comments:setplay",
       "comments:trailing", "comments:step", "comments:transition", "comments:document",
       "param:integer", "param:decimal", "param:region", "param:point", "roles:prefix",
+      "role:digit-first", "role:dash-first", "role:underscore-first",
       "step:no_lead", "step:no_timeout", "participant:at", "participant:bare", "transition:0",
       "transition:1", "transition:2", "directive:do", "directive:dont"};
   for (const ActionShape& shape : action_shapes()) expected.insert("action:" + std::string(shape.name));

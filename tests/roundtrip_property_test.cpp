@@ -158,6 +158,27 @@ TEST(RoundTripProperty, EveryDecodableJsonPrintsAsTextThatReadsBack) {
   EXPECT_GT(accepted, 300);  // the test must exercise the accepting side too
 }
 
+// Every line end may be LF, CRLF or a lone CR (old Mac files): the same document either
+// way. A lone CR inside a `;` comment was kept in its text and printed as a space.
+TEST(RoundTripProperty, AnyLineEndReadsAsTheSameDocument) {
+  testgen::GeneratorOptions options;
+  for (std::uint64_t seed = 1; seed <= 1000; ++seed) {
+    const Document model = testgen::generate_document(seed, options);
+    const std::string text = print(model);
+    for (const char* line_end : {"\r", "\r\n"}) {
+      std::string variant;
+      for (char c : text) variant += c == '\n' ? std::string(line_end) : std::string(1, c);
+      const ParseResult parsed = parse(variant);
+      ASSERT_FALSE(has_errors(parsed.diagnostics))
+          << "seed " << seed << "\n" << describe_diagnostics(parsed.diagnostics, variant);
+      ASSERT_TRUE(parsed.document == model)
+          << "seed " << seed << ": line ends " << (line_end[1] ? "CRLF" : "CR") << "\n"
+          << first_difference(model, parsed.document);
+      ASSERT_EQ(print(parsed.document), text) << "seed " << seed;
+    }
+  }
+}
+
 // Layout: a comment sits at the indentation of the line it precedes (a setplay's
 // trailing comments at its header's, above the lone `)` that closes it), and every
 // other line ends so that the old library's line joining glues no tokens.

@@ -50,14 +50,18 @@ constexpr std::array<std::string_view, 12> kRoleNames = {
 // Roles of which some are prefixes of others, as in real files (`Player1`, `Player10`).
 constexpr std::array<std::string_view, 5> kPrefixRoleNames = {"Player1", "Player10", "Player2",
                                                               "Player11", "Player"};
-constexpr std::array<std::string_view, 8> kParamStems = {"Depth", "Spot", "Zone", "Count",
-                                                         "Target", "Lane", "Gap", "Angle"};
-constexpr std::array<std::string_view, 5> kSetplayStems = {"corner", "freeKick", "kickIn",
-                                                           "goalKick", "throughBall"};
-constexpr std::array<std::string_view, 4> kExtensionActions = {"chipPass", "screenRun", "feint",
-                                                               "celebrate"};
-constexpr std::array<std::string_view, 3> kExtensionConditions = {"windy", "tiredDefence",
-                                                                  "ballFast"};
+// Names the parser reads as names although they look odd: a leading digit, `-` or `_`
+// (text -> JSON -> text once lost some of them).
+constexpr std::array<std::string_view, 8> kUnusualRoleNames = {"3x", "9", "-", "_", "2nd-runner",
+                                                               "_wide_", "-7", "a-"};
+constexpr std::array<std::string_view, 10> kParamStems = {"Depth", "Spot", "Zone", "Count", "Target",
+                                                          "Lane", "Gap", "Angle", "_gap", "lane-"};
+constexpr std::array<std::string_view, 7> kSetplayStems = {"corner", "freeKick", "kickIn", "goalKick",
+                                                           "throughBall", "3on2-", "_drill"};
+constexpr std::array<std::string_view, 5> kExtensionActions = {"chipPass", "screenRun", "feint",
+                                                               "celebrate", "3dRun"};
+constexpr std::array<std::string_view, 4> kExtensionConditions = {"windy", "tiredDefence",
+                                                                  "ballFast", "1v1"};
 constexpr std::array<std::string_view, 4> kCustomTypes = {"high", "curved", "lob", "driven"};
 constexpr std::array<std::string_view, 14> kCommentWords = {
     "near", "post", "run", "(late)", "keep", "wide", "-", "step", "2:", "ok;", "look", "at",
@@ -139,8 +143,9 @@ class Generator {
     const bool prefixed = random_.percent(20);
     const std::uint32_t count = 1 + random_.below(prefixed ? 5 : 6);
     for (std::uint32_t i = 0; i < count; ++i) {
-      std::string name(prefixed ? kPrefixRoleNames[i % kPrefixRoleNames.size()]
-                                : kRoleNames[random_.below(kRoleNames.size())]);
+      std::string name(prefixed            ? kPrefixRoleNames[i % kPrefixRoleNames.size()]
+                       : random_.percent(20) ? random_.pick(kUnusualRoleNames)
+                                             : kRoleNames[random_.below(kRoleNames.size())]);
       if (std::find(roles_.begin(), roles_.end(), name) == roles_.end()) roles_.push_back(name);
     }
     for (const std::string& r : roles_) s.players.push_back(role(r));
