@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 
+#include "setplay/json.hpp"
 #include "simulation.hpp"
 
 namespace setplay::preview {
@@ -141,6 +142,23 @@ bool position_on_pitch(Decoder& d, const FieldProfile& profile, const std::strin
   return true;
 }
 
+// "/ourPlayers/0/x" as this decoder writes paths: "ourPlayers[0].x".
+std::string dotted_path(const std::string& pointer) {
+  std::string out;
+  std::size_t at = 0;
+  while (at < pointer.size()) {
+    const std::size_t next = std::min(pointer.find('/', at + 1), pointer.size());
+    const std::string segment = pointer.substr(at + 1, next - at - 1);
+    const bool index = !segment.empty() && segment.find_first_not_of("0123456789") == std::string::npos;
+    if (index)
+      out += (out.empty() ? "scenario[" : "[") + segment + "]";
+    else
+      out += (out.empty() ? "" : ".") + segment;
+    at = next;
+  }
+  return out.empty() ? "scenario" : out;
+}
+
 }  // namespace
 
 std::string print_plain(double value) {
@@ -150,14 +168,13 @@ std::string print_plain(double value) {
 }
 
 bool parse_scenario(std::string_view json_text, Scenario& out, std::string& error) {
+  // Core's bounded parse: no exception escapes (1e999 is out_of_range, not a parse_error,
+  // and once aborted the CLI), and no tree deeper than a scenario can be is built.
   json j;
-  try {
-    j = json::parse(json_text.begin(), json_text.end());
-  } catch (const json::parse_error& e) {
-    // nlohmann's message says where: "... at line 3, column 7: ..."
-    std::string what = e.what();
-    const auto at = what.find("parse error");
-    error = "scenario is not valid JSON: " + (at == std::string::npos ? what : what.substr(at));
+  JsonDecodeError parse_error;
+  if (!parse_json_text(json_text, j, parse_error)) {
+    error = parse_error.path.empty() ? "scenario is " + parse_error.message  // "not valid JSON: ..."
+                                     : dotted_path(parse_error.path) + ": " + parse_error.message;
     return false;
   }
   Decoder d(error);

@@ -85,7 +85,22 @@ INSTANTIATE_TEST_SUITE_P(
         BadScenario{R"({"parameters": {"R": "box"}})", "parameters.R: expected a number, a point or a region"},
         BadScenario{R"({"seed": 1.5})", "seed: expected a non-negative integer"},
         BadScenario{R"([1, 2])", "scenario: expected an object"},
-        BadScenario{R"({"ball": )", "scenario is not valid JSON: parse error"}));
+        BadScenario{R"({"ball": )", "scenario is not valid JSON: parse error"},
+        // Numbers that fit no double were an uncaught exception (rc 134 in the CLI).
+        BadScenario{R"({"ball": {"x": 1e999, "y": 0}})", "ball.x: the number 1e999 does not fit"},
+        BadScenario{R"({"ourPlayers": [{"number": 2, "x": 0, "y": -1e400}]})",
+                    "ourPlayers[0].y: the number -1e400 does not fit"},
+        BadScenario{R"({"ball": [0, 1e999]})", "ball[1]: the number 1e999 does not fit"}));
+
+// A deep document is refused while it is read, before any tree is built that deep.
+TEST(Scenario, DeepNestingIsRefusedCleanly) {
+  Scenario s;
+  std::string error;
+  const std::string deep = "{\"parameters\": " + std::string(20000, '[') + std::string(20000, ']') + "}";
+  EXPECT_FALSE(parse_scenario(deep, s, error));
+  EXPECT_EQ(error.rfind("parameters[0][0]", 0), 0u) << error.substr(0, 200);
+  EXPECT_NE(error.find("nested deeper than"), std::string::npos) << error.substr(0, 200);
+}
 
 TEST(Scenario, TooManyPlayersForTheLeague) {
   std::string players;
