@@ -1,18 +1,32 @@
 // File access shared by the subcommands: `-` is stdin, writes are atomic.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
 
 namespace setplay::cli {
 
-// Reads a whole file, or stdin for "-". On failure returns nullopt and sets `error`.
-std::optional<std::string> read_input(const std::string& path, std::string& error);
+// The most any input may hold: the parser's own limit (ParseLimits::max_input_bytes).
+inline constexpr std::size_t kMaxInputBytes = 64u << 20;
+
+// Reads a whole file, or stdin for "-", stopping after max_bytes + 1 bytes: a larger
+// input (or /dev/zero) fails with "FILE: input larger than 64 MiB" without being read in
+// full. On failure returns nullopt and sets `error`.
+std::optional<std::string> read_input(const std::string& path, std::string& error,
+                                      std::size_t max_bytes = kMaxInputBytes);
 
 // Replaces `path` with `content` so that a reader sees the old or the new file, never a
 // mix: temp file beside it, fsync, rename, fsync of the folder. Keeps the file mode.
+// A symlink is followed (its target is replaced, the link stays); a file without write
+// permission is refused. Temp files are named `.NAME.tmp-PID-XXXXXX`; stale ones of
+// NAME (their writer gone, or an hour old) are removed first.
 bool write_file_atomically(const std::string& path, std::string_view content, std::string& error);
+
+// Flushes stdout and tells whether everything written to it arrived: a full disk or a
+// closed pipe must not end in exit status 0. On failure prints why to stderr.
+bool flush_stdout();
 
 // The name diagnostics show for an input: "<stdin>" for "-".
 std::string display_name(const std::string& path);

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "io.hpp"
 
 namespace setplay::cli {
 std::vector<Command>& command_registry() {
@@ -12,7 +13,9 @@ std::vector<Command>& command_registry() {
 }
 }  // namespace setplay::cli
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_command_line(int argc, char** argv) {
   using namespace setplay::cli;
   CLI::App app{"setplay: check, format, convert, preview and serve RoboCup Setplays", "setplay"};
   app.set_version_flag("--version", std::string("setplay ") + SETPLAY_VERSION);
@@ -47,4 +50,12 @@ int main(int argc, char** argv) {
     return argc > 1 ? exit_usage : exit_ok;
   }
   return run();
+}
+
+}  // namespace
+
+// Every command's output goes through stdout; it counts only once it is flushed.
+int main(int argc, char** argv) {
+  const int status = run_command_line(argc, argv);
+  return setplay::cli::flush_stdout() ? status : setplay::cli::exit_findings;
 }
