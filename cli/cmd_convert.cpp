@@ -41,14 +41,13 @@ bool read_document(const ConvertOptions& options, Document& document) {
     document = std::move(parsed.document);
     return true;
   }
-  const auto json = nlohmann::json::parse(*text, nullptr, /*allow_exceptions=*/false);
-  if (json.is_discarded()) {
-    std::cerr << name << ": error: not valid JSON\n";
-    return false;
-  }
+  // Depth-checked while the tree is built: a 20,000-deep input is an error, not a crash.
+  nlohmann::json json;
   JsonDecodeError decode_error;
-  if (!from_json(json, document, decode_error)) {
-    std::cerr << name << ": error: " << decode_error.path << ": " << decode_error.message << '\n';
+  if (!parse_json_text(*text, json, decode_error) || !from_json(json, document, decode_error)) {
+    std::cerr << name << ": error: "
+              << (decode_error.path.empty() ? "" : decode_error.path + ": ") << decode_error.message
+              << '\n';
     return false;
   }
   return true;
@@ -58,6 +57,12 @@ int run_convert(const ConvertOptions& options) {
   Document document;
   if (!read_document(options, document)) return exit_findings;
   const std::string result = options.to == "json" ? to_json(document).dump(2) + "\n" : print(document);
+  if (options.to == "setplay" && !reads_back(document, result)) {
+    std::cerr << display_name(options.file)
+              << ": error: the setplay text would not read back as the same document; "
+                 "nothing written (please report this as a bug)\n";
+    return exit_findings;
+  }
   if (options.output.empty() || options.output == "-") {
     std::cout << result;
     return exit_ok;

@@ -38,7 +38,15 @@ int run_format(const FormatOptions& options) {
       status = exit_findings;
       continue;
     }
-    const std::string formatted = print(file->parsed.document, {.keep_comments = !options.strict});
+    const PrintOptions print_options{.keep_comments = !options.strict};
+    const std::string formatted = print(file->parsed.document, print_options);
+    if (!reads_back(file->parsed.document, formatted, print_options)) {
+      // Never hand out text the next run could not read: that would lose the file.
+      std::cerr << file->name << ": error: the formatted text would not read back as the same "
+                                 "setplay; left unchanged (please report this as a bug)\n";
+      status = exit_findings;
+      continue;
+    }
     if (options.check) {
       if (formatted != file->text) {
         std::cerr << file->name << ": not in canonical form\n";

@@ -1,8 +1,10 @@
 // The `setplay` command tested as a process: exit codes, stdout, stderr, files.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -52,6 +54,13 @@ class Cli : public ::testing::Test {
   // Runs `setplay ARGS` in the temp folder, with `input` on stdin.
   Outcome run(const std::vector<std::string>& args, const std::string& input = "") const {
     spit(dir_ / "stdin.txt", input);
+    return run_redirected(args, "<stdin.txt >stdout.txt 2>stderr.txt");
+  }
+
+  // As run, with the shell redirections given (stdout.txt and stderr.txt are read back).
+  Outcome run_redirected(const std::vector<std::string>& args, const std::string& redirections) const {
+    spit(dir_ / "stdout.txt", "");
+    spit(dir_ / "stderr.txt", "");
     std::string command = "cd ";
     command += quote(dir_.string());
     command += " && ";
@@ -60,7 +69,8 @@ class Cli : public ::testing::Test {
       command += ' ';
       command += quote(arg);
     }
-    command += " <stdin.txt >stdout.txt 2>stderr.txt";
+    command += ' ';
+    command += redirections;
     const int status = std::system(command.c_str());
     Outcome outcome;
     outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -260,6 +270,142 @@ TEST_F(Cli, PreviewAndRenderAskWhichSetplayOfSeveral) {
     EXPECT_NE(unknown.err.find("no setplay named `nope`"), std::string::npos) << unknown.err;
     EXPECT_NE(run({command, "two.setplay", "--setplay", "fivedpoFreeKick"}).exit_code, 2) << command;
   }
+}
+
+// ---------------------------------------------------------------- issue 12 regressions
+
+// D12: a full disk must not end in success (a truncated file and exit 0).
+TEST_F(Cli, WriteErrorsOnStdoutExitOne) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full here";
+  const std::vector<std::vector<std::string>> commands = {
+      {"fmt", "thesis_corner_fig47.setplay"},
+      {"convert", "--to", "json", "thesis_corner_fig47.setplay"},
+      {"check", "--format", "json", "thesis_corner_fig47.setplay"},
+      {"render", library("thesis_corner.setplay"), "--step", "1"},
+      {"preview", library("thesis_corner.setplay"), "--scenario", library("thesis_corner.scenario.json")},
+      {"--help"}};
+  for (const auto& args : commands) {
+    ASSERT_EQ(run(args).exit_code, 0) << args[0] << " must succeed into a file";
+    const Outcome full = run_redirected(args, "</dev/null >/dev/full 2>stderr.txt");
+    EXPECT_EQ(full.exit_code, 1) << args[0];
+    EXPECT_NE(full.err.find("writing the output failed"), std::string::npos) << args[0] << ": " << full.err;
+  }
+}
+
+// D10: the 64 MiB limit holds while reading; /dev/zero grew to 1.4 GB and aborted.
+TEST_F(Cli, AnEndlessInputStopsAtTheSizeLimit) {
+  const Outcome zero = run({"check", "/dev/zero"});
+  EXPECT_EQ(zero.exit_code, 1);
+  EXPECT_NE(zero.err.find("/dev/zero: input larger than 64 MiB"), std::string::npos) << zero.err;
+  const Outcome piped = run_redirected({"check", "-"}, "</dev/zero >stdout.txt 2>stderr.txt");
+  EXPECT_EQ(piped.exit_code, 1);
+  EXPECT_NE(piped.err.find("<stdin>: input larger than 64 MiB"), std::string::npos) << piped.err;
+  {
+    std::ofstream big(file("big.setplay"), std::ios::binary);
+    big.seekp((64 << 20) + 1);  // sparse: refused by its size, never read
+    big.put(' ');
+  }
+  const Outcome big = run({"fmt", "big.setplay"});
+  EXPECT_EQ(big.exit_code, 1);
+  EXPECT_NE(big.err.find("big.setplay: input larger than 64 MiB"), std::string::npos) << big.err;
+}
+
+// D8: `(setplay)` was printed as `(setplay :name  ...`, which does not parse.
+TEST_F(Cli, FmtNeverWritesTextItCannotReadBack) {
+  spit(file("nameless.setplay"), "(setplay)\n");
+  const Outcome outcome = run({"fmt", "-w", "nameless.setplay"});
+  EXPECT_EQ(outcome.exit_code, 1);
+  EXPECT_NE(outcome.err.find("E127"), std::string::npos) << outcome.err;
+  EXPECT_EQ(slurp(file("nameless.setplay")), "(setplay)\n");
+  EXPECT_EQ(run({"fmt", "nameless.setplay"}).out, "");
+}
+
+// D13: the link stays a link and its target gets the new text.
+TEST_F(Cli, FmtWriteFollowsASymlink) {
+  fs::create_directories(file("elsewhere"));
+  fs::copy(file("thesis_corner_fig47.setplay"), file("elsewhere/real.setplay"));
+  fs::create_symlink("elsewhere/real.setplay", file("link.setplay"));
+  const std::string canonical = run({"fmt", "thesis_corner_fig47.setplay"}).out;
+  const Outcome outcome = run({"fmt", "-w", "link.setplay"});
+  EXPECT_EQ(outcome.exit_code, 0) << outcome.err;
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(file("link.setplay"))));
+  EXPECT_EQ(slurp(file("elsewhere/real.setplay")), canonical);
+  for (const auto& entry : fs::directory_iterator(dir_))
+    EXPECT_NE(entry.path().filename().string().rfind(".link", 0), 0u) << "temp file left: " << entry.path();
+}
+
+// D13: like an editor, fmt -w leaves a file without write permission alone (root too).
+TEST_F(Cli, FmtWriteRefusesAReadOnlyFile) {
+  const fs::path path = file("thesis_corner_fig47.setplay");
+  const std::string before = slurp(path);
+  fs::permissions(path, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  const Outcome outcome = run({"fmt", "-w", "thesis_corner_fig47.setplay"});
+  EXPECT_EQ(outcome.exit_code, 1);
+  EXPECT_NE(outcome.err.find("thesis_corner_fig47.setplay: is read-only"), std::string::npos) << outcome.err;
+  EXPECT_EQ(slurp(path), before);
+  EXPECT_EQ(fs::status(path).permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+}
+
+// D15: temp files of a killed writer are removed by the next write of that file, and
+// nothing that merely looks alike.
+TEST_F(Cli, FmtWriteRemovesStaleTempFilesOfThatFileOnly) {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);  // `child` is now a PID no process has
+  const std::string dead = std::to_string(child), alive = std::to_string(::getpid());
+  const std::string base = ".thesis_corner_fig47.setplay.tmp-";
+  const std::vector<std::string> stale = {base + dead + "-a1B2c3", base + alive + "-0ld0ne"};
+  const std::vector<std::string> kept = {base + alive + "-fresh1", ".other.setplay.tmp-" + dead + "-a1B2c3",
+                                         base + dead + "-toolong7", ".thesis_corner_fig47.setplay.AbC123"};
+  for (const auto& name : stale) spit(file(name), "partial");
+  for (const auto& name : kept) spit(file(name), "partial");
+  const auto two_hours_ago = fs::file_time_type::clock::now() - std::chrono::hours(2);
+  fs::last_write_time(file(base + alive + "-0ld0ne"), two_hours_ago);
+  const Outcome outcome = run({"fmt", "-w", "thesis_corner_fig47.setplay"});
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  for (const auto& name : stale) EXPECT_FALSE(fs::exists(file(name))) << name;
+  for (const auto& name : kept) EXPECT_TRUE(fs::exists(file(name))) << name;
+}
+
+// D9: a role the parser accepts survives text -> JSON -> text.
+TEST_F(Cli, ConvertKeepsARoleNamedWithALeadingDigit) {
+  spit(file("digit.setplay"),
+       "(setplay :name a :players (list 3x) :steps (seq (step :id 0 :participants (list 3x) "
+       ":leadPlayer 3x :transitions (list (finish)))))\n");
+  const Outcome json = run({"convert", "--to", "json", "digit.setplay"});
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  spit(file("digit.json"), json.out);
+  const Outcome back = run({"convert", "--to", "setplay", "digit.json"});
+  ASSERT_EQ(back.exit_code, 0) << back.err;
+  EXPECT_EQ(back.out, run({"fmt", "digit.setplay"}).out);
+}
+
+// D1 and D11: deep or unfit JSON is a clean error (was SIGSEGV at 20,000 levels, and
+// 1e999 an uncaught exception, rc 134).
+TEST_F(Cli, HostileJsonGivesCleanErrors) {
+  std::string deep = R"({"setplays":[{"name":"a","abortCond":)";
+  for (int i = 0; i < 20000; ++i) deep += R"({"cond":"not","operands":[)";
+  deep += R"({"cond":"true"})";
+  for (int i = 0; i < 20000; ++i) deep += "]}";
+  deep += "}]}";
+  spit(file("deep.json"), deep);
+  const Outcome nested = run({"convert", "--to", "setplay", "deep.json"});
+  EXPECT_EQ(nested.exit_code, 1);
+  EXPECT_NE(nested.err.find("deep.json: error: /setplays/0/abortCond/operands/0/"), std::string::npos)
+      << nested.err.substr(0, 300);
+  EXPECT_NE(nested.err.find("nested deeper than"), std::string::npos) << nested.err.substr(0, 300);
+
+  spit(file("huge.json"), R"({"setplays":[{"name":"a","id":1e999}]})");
+  const Outcome huge = run({"convert", "--to", "setplay", "huge.json"});
+  EXPECT_EQ(huge.exit_code, 1);
+  EXPECT_NE(huge.err.find("/setplays/0/id: the number 1e999 does not fit"), std::string::npos) << huge.err;
+
+  spit(file("huge.scenario.json"), R"({"ball":{"x":1e999,"y":0}})");
+  const Outcome scenario =
+      run({"preview", library("thesis_corner.setplay"), "--scenario", "huge.scenario.json"});
+  EXPECT_EQ(scenario.exit_code, 1);
+  EXPECT_NE(scenario.err.find("ball.x: the number 1e999 does not fit"), std::string::npos) << scenario.err;
 }
 
 }  // namespace
