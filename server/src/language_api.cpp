@@ -236,12 +236,19 @@ json format_route(const json& request) {
   if (request.contains("node")) {
     return {{"text", print_fragment(required_string(request, "kind"), request.at("node"))}};
   }
+  // As `setplay fmt`: never hand out text that would not read back as the document.
+  const auto checked_print = [&](const Document& document) {
+    std::string text = print(document, options);
+    if (!reads_back(document, text, options))
+      throw ApiError(422, "the document has no text form that reads back as the same document");
+    return text;
+  };
   if (request.contains("document")) {
-    return {{"text", print(decode_document(request.at("document")), options)}};
+    return {{"text", checked_print(decode_document(request.at("document")))}};
   }
   if (request.contains("text")) {
     ParseResult result = parse_cleanly(required_string(request, "text"));
-    return {{"text", print(result.document, options)}};
+    return {{"text", checked_print(result.document)}};
   }
   throw ApiError(400, "expected one of the fields \"document\", \"text\" or \"node\" with \"kind\"");
 }

@@ -145,6 +145,27 @@ TEST_F(Routes, FormatRefusesBadNodesTextsAndKinds) {
   EXPECT_NE(bad_node["path"].get<std::string>().find("x"), std::string::npos) << bad_node.dump();
 }
 
+// Issue 12, D8 and D9: /api/format hands out only text that reads back, and takes the
+// document /api/parse gives for any name the parser accepts.
+TEST_F(Routes, FormatOnlyHandsOutTextThatReadsBack) {
+  const std::string odd = "(setplay :name a :players (list 3x) :steps (seq (step :id 0 :participants "
+                          "(list 3x) :leadPlayer 3x :transitions (list (finish)))))";
+  json parsed = body_json(post_json("/api/parse", {{"text", odd}}))["document"];
+  auto formatted = post_json("/api/format", {{"document", parsed}});
+  ASSERT_TRUE(formatted);
+  EXPECT_EQ(formatted->status, 200) << formatted->body;
+
+  // 251 nested `not`s decode (256 objects) but print 257 parentheses deep.
+  json condition = {{"cond", "true"}};
+  for (int i = 0; i < 251; ++i) condition = {{"cond", "not"}, {"operands", json::array({condition})}};
+  const json document = {{"setplays", json::array({{{"name", "a"}, {"steps", json::array({{
+      {"id", 0}, {"transitions", json::array({{{"kind", "finish"}, {"condition", condition}}})}}})}}})}};
+  auto too_deep = post_json("/api/format", {{"document", document}});
+  ASSERT_TRUE(too_deep);
+  EXPECT_EQ(too_deep->status, 422) << too_deep->body.substr(0, 200);
+  EXPECT_NE(body_json(too_deep)["error"].get<std::string>().find("reads back"), std::string::npos);
+}
+
 TEST_F(Routes, ProfilesCarryCoreVocabulary) {
   auto res = client()->Get("/api/profiles");
   ASSERT_TRUE(res);
