@@ -58,12 +58,15 @@ TEST(SourceMap, ManyDiagnosticsOnOneLongLineAreLocatedExactly) {
   ASSERT_FALSE(has_errors(parsed.diagnostics));
   const Diagnostics found = validate(parsed.document);
   ASSERT_GE(found.size(), 80000u);
+  // Every one of them, begin and end, as `check --format json` does: this took about a
+  // minute when each locate rescanned the line (not asserted; the figures are in issue 12).
   const SourceMap map(text);
-  for (std::size_t i = 0; i < found.size(); i += 997) {
-    const LineColumn at = map.locate(found[i].span.begin);
-    EXPECT_EQ(at.line, 1u);
-    EXPECT_EQ(at.column, found[i].span.begin + 1);  // ASCII: column = offset + 1
-    EXPECT_EQ(text.substr(found[i].span.begin, 1), "q");
+  for (const Diagnostic& d : found) {
+    const LineColumn begin = map.locate(d.span.begin), end = map.locate(d.span.end);
+    ASSERT_EQ(begin.line, 1u);
+    ASSERT_EQ(begin.column, d.span.begin + 1);  // ASCII: column = offset + 1
+    ASSERT_EQ(end.column, d.span.end + 1);
+    ASSERT_EQ(text[d.span.begin], 'q');
   }
 }
 
