@@ -362,7 +362,8 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(
         Rejected{"unknown_field", "/$defs/document", R"({"setplays":[],"x":1})"},
         Rejected{"missing_setplays", "/$defs/document", R"({})"},
-        Rejected{"bad_name", "/$defs/document", R"({"setplays":[{"name":"9lives"}]})"},
+        Rejected{"bad_name", "/$defs/document", R"({"setplays":[{"name":"two words"}]})"},
+        Rejected{"reference_like_a_number", "/$defs/point", R"({"point":"param","name":"9lives"})"},
         Rejected{"negative_wait", "/$defs/document",
                  R"({"setplays":[{"name":"a","steps":[{"id":0,"waitTime":-1}]}]})"},
         Rejected{"ball_with_x", "/$defs/point", R"({"point":"ball","x":1})"},
