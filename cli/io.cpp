@@ -79,6 +79,11 @@ std::optional<std::string> read_input(const std::string& path, std::string& erro
       return std::nullopt;
     }
     if (got == 0) break;
+    // Grow by doubling, but never past the limit: /dev/zero costs 64 MiB, not 128.
+    if (content.size() + static_cast<std::size_t>(got) > content.capacity()) {
+      const std::size_t doubled = std::max<std::size_t>(2 * content.capacity(), 1 << 16);
+      content.reserve(doubled >= max_bytes ? max_bytes + 1 : doubled);
+    }
     content.append(buffer, static_cast<std::size_t>(got));
   }
   if (content.size() > max_bytes) {
