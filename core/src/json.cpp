@@ -417,7 +417,16 @@ bool read_bool(const json& j, const Path& path) {
   return j.get<bool>();
 }
 
+// nlohmann reads an integer beyond 64 bits (99999999999999999999) as a double: say it is
+// too large rather than "a number with a fraction".
+bool is_huge_integer(const json& j) {
+  if (!j.is_number_float()) return false;
+  const double v = j.get<double>();
+  return std::isfinite(v) && v == std::floor(v) && std::fabs(v) >= 9.2e18;
+}
+
 std::uint32_t read_uint32(const json& j, const Path& path) {
+  if (is_huge_integer(j)) fail(path, "expected an unsigned integer below 2^32, got a larger one");
   const bool non_negative_integer =
       j.is_number_unsigned() || (j.is_number_integer() && j.get<std::int64_t>() >= 0);
   if (!non_negative_integer) fail_type(path, j, "an unsigned integer");
@@ -428,6 +437,7 @@ std::uint32_t read_uint32(const json& j, const Path& path) {
 }
 
 std::int64_t read_int64(const json& j, const Path& path) {
+  if (is_huge_integer(j)) fail(path, "integer out of range");
   if (j.is_number_unsigned()) {
     if (j.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
       fail(path, "integer out of range");

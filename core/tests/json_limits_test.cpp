@@ -107,6 +107,21 @@ TEST(JsonLimits, NumbersThatFitNoDoubleNameTheirField) {
   EXPECT_EQ(error.path, "/points/1");
 }
 
+TEST(JsonLimits, IntegersBeyondSixtyFourBitsAreTooLargeNotFractions) {
+  json j;
+  JsonDecodeError error;
+  ASSERT_TRUE(parse_json_text(R"({"id": 0, "waitTime": 99999999999999999999})", j, error));
+  Step step;
+  ASSERT_FALSE(from_json(j, step, error));
+  EXPECT_EQ(error.path, "/waitTime");
+  EXPECT_NE(error.message.find("larger"), std::string::npos) << error.message;
+  Condition compare;
+  ASSERT_FALSE(from_json(json{{"cond", "compare"}, {"subject", "time"}, {"op", "<"}, {"value", -1e30}},
+                         compare, error));
+  EXPECT_EQ(error.path, "/value");
+  EXPECT_NE(error.message.find("out of range"), std::string::npos) << error.message;
+}
+
 TEST(JsonLimits, NonFiniteNumbersInATreeAreRefused) {
   for (double bad : {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
                      std::numeric_limits<double>::quiet_NaN()}) {
