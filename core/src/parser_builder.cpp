@@ -143,20 +143,11 @@ constexpr Fields<2> kParameterFields{{
 // ---------------------------------------------------------------------- small helpers
 using text_rules::is_name_char;
 
-bool is_identifier(std::string_view text) {
-  if (text.empty()) return false;
-  for (char c : text)
-    if (!is_name_char(c)) return false;
-  return true;
-}
+// The JSON decoder shares these rules, so both read the same names.
+bool is_identifier(std::string_view text) { return text_rules::is_name(text); }
+using text_rules::looks_numeric;
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
-
-// Whether a word is meant as a number: it starts like one.
-bool looks_numeric(std::string_view text) {
-  std::size_t i = (text[0] == '+' || text[0] == '-') ? 1 : 0;
-  return i < text.size() && (is_digit(text[i]) || text[i] == '.');
-}
 
 bool to_double(std::string_view text, double& value) {
   if (!text.empty() && text[0] == '+') text.remove_prefix(1);
@@ -1234,7 +1225,8 @@ class Builder {
     const std::uint32_t open_index = open_form();
     ++pos_;
     sp.span = form_span(open_index);
-    fields(kSetplayFields, open_index, true, [&](std::uint8_t id, std::uint32_t key_index) {
+    const std::uint32_t seen =
+        fields(kSetplayFields, open_index, true, [&](std::uint8_t id, std::uint32_t key_index) {
       switch (id) {
         case sp_name: sp.name = name("the setplay name"); break;
         case sp_id: sp.id = unsigned_integer("the setplay id"); break;
@@ -1270,6 +1262,8 @@ class Builder {
         default: steps(sp); break;
       }
     });
+    // Without a name the printed `(setplay :name  ...` would not read back.
+    require(seen & bit(sp_name), open_index, "`:name`");
     take_comments(toks_[toks_[open_index].match].begin, sp.trailing_comments);
     close_form(open_index, "the setplay");
   }
