@@ -1,5 +1,6 @@
 #include "preview_registry.hpp"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -96,32 +97,49 @@ std::string trace_line_kind(const std::string& line) {
   return "frame";
 }
 
-PreviewRegistry::PreviewRegistry(std::chrono::milliseconds expiry, std::size_t capacity)
-    : expiry_(expiry), capacity_(capacity) {}
+PreviewRegistry::PreviewRegistry(std::chrono::milliseconds expiry, std::size_t capacity, std::size_t max_bytes)
+    : expiry_(expiry), capacity_(std::max<std::size_t>(capacity, 1)), max_bytes_(max_bytes) {}
 
 PreviewRegistry::~PreviewRegistry() = default;
 
-void PreviewRegistry::expire_locked(std::chrono::steady_clock::time_point now) {
+void PreviewRegistry::expire_locked(std::chrono::steady_clock::time_point now, std::size_t incoming) {
   for (auto it = entries_.begin(); it != entries_.end();) {
-    it = now - it->second.last_used > expiry_ ? entries_.erase(it) : std::next(it);
+    if (now - it->second.last_used > expiry_) {
+      bytes_ -= it->second.request.size();
+      it = entries_.erase(it);
+    } else {
+      ++it;
+    }
   }
-  while (entries_.size() >= capacity_) {
+  while (!entries_.empty() && (entries_.size() >= capacity_ || bytes_ + incoming > max_bytes_)) {
     auto oldest = entries_.begin();
     for (auto it = entries_.begin(); it != entries_.end(); ++it) {
       if (it->second.last_used < oldest->second.last_used) oldest = it;
     }
+    bytes_ -= oldest->second.request.size();
     entries_.erase(oldest);
   }
 }
 
+std::size_t PreviewRegistry::kept_bytes() {
+  std::lock_guard lock(mutex_);
+  return bytes_;
+}
+
 std::string PreviewRegistry::create(const json& request) {
 #if SETPLAY_HAVE_PREVIEW
-  std::shared_ptr<const PreparedPreview> prepared = prepare(request);
+  prepare(request);  // refuses a bad request now, not when its stream opens
+  std::string kept = request.dump(-1, ' ', false, json::error_handler_t::replace);
+  if (kept.size() > max_bytes_) {
+    throw ApiError(413, "preview request of " + std::to_string(kept.size()) + " bytes is larger than the " +
+                            std::to_string(max_bytes_) + " bytes kept for previews");
+  }
   auto now = std::chrono::steady_clock::now();
   std::lock_guard lock(mutex_);
-  expire_locked(now);
+  expire_locked(now, kept.size());
   std::string id = new_preview_id();
-  entries_[id] = Entry{std::move(prepared), now};
+  bytes_ += kept.size();
+  entries_[id] = Entry{std::move(kept), now};
   return id;
 #else
   (void)request;
@@ -131,15 +149,24 @@ std::string PreviewRegistry::create(const json& request) {
 
 std::shared_ptr<const PreparedPreview> PreviewRegistry::find(const std::string& id) {
   auto now = std::chrono::steady_clock::now();
-  std::lock_guard lock(mutex_);
-  auto it = entries_.find(id);
-  if (it == entries_.end()) return nullptr;
-  if (now - it->second.last_used > expiry_) {
-    entries_.erase(it);
-    return nullptr;
+  std::string request;
+  {
+    std::lock_guard lock(mutex_);
+    auto it = entries_.find(id);
+    if (it == entries_.end()) return nullptr;
+    if (now - it->second.last_used > expiry_) {
+      bytes_ -= it->second.request.size();
+      entries_.erase(it);
+      return nullptr;
+    }
+    it->second.last_used = now;
+    request = it->second.request;
   }
-  it->second.last_used = now;
-  return it->second.preview;
+#if SETPLAY_HAVE_PREVIEW
+  return prepare(json::parse(request));  // outside the lock: a big text takes a while
+#else
+  return nullptr;
+#endif
 }
 
 PreviewRunResult PreviewRegistry::run(const PreparedPreview& preview, const TraceEmitter& emit) {

@@ -1,6 +1,8 @@
 // Prepared previews: POST /api/preview checks a request and keeps it under an id;
 // GET /api/preview/{id}/events runs the engine on it (again on every request: the
 // engine is deterministic, so a reconnect can resume by sequence number).
+// What is kept is the checked request as compact JSON, not the parsed setplay: a parsed
+// 8 MB text took about 125 MB, its request takes 8 MB. Each run prepares it again.
 #pragma once
 
 #include <chrono>
@@ -28,25 +30,34 @@ struct PreviewRunResult {
 
 class PreviewRegistry {
  public:
-  PreviewRegistry(std::chrono::milliseconds expiry, std::size_t capacity = 256);
+  PreviewRegistry(std::chrono::milliseconds expiry, std::size_t capacity = 256,
+                  std::size_t max_bytes = 32u << 20);
   ~PreviewRegistry();
 
   // Checks the request (text or document, setplay, scenario, seed, profile) and keeps it;
   // throws ApiError for a bad one. Returns the new id.
   std::string create(const nlohmann::json& request);
   // The prepared preview, or null when unknown or expired; refreshes its expiry.
+  // Throws ApiError if it no longer prepares (it did when created: it should not).
   std::shared_ptr<const PreparedPreview> find(const std::string& id);
   static PreviewRunResult run(const PreparedPreview& preview, const TraceEmitter& emit);
 
+  // Bytes of the kept requests, for tests and the docs' figures.
+  std::size_t kept_bytes();
+
  private:
-  void expire_locked(std::chrono::steady_clock::time_point now);
+  // Drops expired entries, then the least recently used until `incoming` more bytes and
+  // one more entry fit.
+  void expire_locked(std::chrono::steady_clock::time_point now, std::size_t incoming);
 
   struct Entry {
-    std::shared_ptr<const PreparedPreview> preview;
+    std::string request;  // the checked request, compact JSON
     std::chrono::steady_clock::time_point last_used;
   };
   std::chrono::milliseconds expiry_;
   std::size_t capacity_;
+  std::size_t max_bytes_;
+  std::size_t bytes_ = 0;
   std::mutex mutex_;
   std::map<std::string, Entry> entries_;
 };

@@ -18,7 +18,7 @@ struct ServerContext {
       : options(std::move(server_options)),
         library(options.library_dir),
         watcher(library, options.library_poll_interval),
-        previews(options.preview_expiry) {}
+        previews(options.preview_expiry, 256, options.max_preview_bytes) {}
 
   ServerOptions options;
   LibraryStore library;
