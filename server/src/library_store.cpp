@@ -1,6 +1,10 @@
 #include "library_store.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/eventfd.h>
+#include <sys/inotify.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -90,6 +94,26 @@ bool if_match_accepts(const std::string& header, const std::string& etag) {
 }
 
 std::atomic<std::uint64_t> temp_counter{0};
+
+// ".NAME.setplay.tmp.PID.N" (write_atomically's names): the PID, or nullopt for other names.
+std::optional<long> temporary_writer(std::string_view file_name) {
+  constexpr std::string_view marker = ".setplay.tmp.";
+  if (file_name.size() < 2 || file_name.front() != '.') return std::nullopt;
+  auto at = file_name.find(marker);
+  if (at == std::string_view::npos || at < 2) return std::nullopt;
+  std::string_view rest = file_name.substr(at + marker.size());
+  auto dot = rest.find('.');
+  if (dot == std::string_view::npos || dot == 0 || dot + 1 == rest.size()) return std::nullopt;
+  long pid = 0;
+  for (char c : rest.substr(0, dot)) {
+    if (c < '0' || c > '9' || pid > 100'000'000) return std::nullopt;
+    pid = pid * 10 + (c - '0');
+  }
+  for (char c : rest.substr(dot + 1)) {
+    if (c < '0' || c > '9') return std::nullopt;
+  }
+  return pid;
+}
 
 }  // namespace
 
@@ -264,6 +288,23 @@ bool LibraryStore::write_atomically(const std::string& name, std::string_view te
   return true;
 }
 
+std::size_t LibraryStore::remove_stale_temporaries(std::chrono::seconds max_age) {
+  std::size_t removed = 0;
+  std::error_code error;
+  const auto now = std::filesystem::file_time_type::clock::now();
+  for (const auto& entry : std::filesystem::directory_iterator(dir_, error)) {
+    auto pid = temporary_writer(entry.path().filename().string());
+    if (!pid || !entry.is_regular_file(error)) continue;
+    // A live writer's file stays (another server on the same folder may be saving now);
+    // kill(pid, 0) fails with ESRCH only for a process that does not exist.
+    const bool writer_gone = *pid == ::getpid() || *pid <= 0 || (::kill(static_cast<pid_t>(*pid), 0) != 0 && errno == ESRCH);
+    auto modified = std::filesystem::last_write_time(entry.path(), error);
+    const bool old = !error && now - modified > max_age;
+    if ((writer_gone || old) && std::filesystem::remove(entry.path(), error)) ++removed;
+  }
+  return removed;
+}
+
 WriteResult LibraryStore::replace(const std::string& name, std::string_view text,
                                   const std::string& if_match) {
   std::lock_guard lock(write_mutex_);
@@ -325,25 +366,95 @@ LibraryWatcher::LibraryWatcher(const LibraryStore& store, std::chrono::milliseco
 LibraryWatcher::~LibraryWatcher() { stop(); }
 
 void LibraryWatcher::start() {
+  std::lock_guard lock(mutex_);
+  if (thread_.joinable()) return;
+  // Watch before the baseline scan, so that nothing changed in between goes unseen.
+  inotify_fd_ = ::inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+  if (inotify_fd_ >= 0) {
+    constexpr std::uint32_t mask = IN_CREATE | IN_DELETE | IN_MODIFY | IN_CLOSE_WRITE | IN_MOVED_FROM |
+                                   IN_MOVED_TO | IN_ATTRIB | IN_DELETE_SELF | IN_MOVE_SELF;
+    wake_fd_ = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
+    if (wake_fd_ < 0 || ::inotify_add_watch(inotify_fd_, store_.dir().c_str(), mask) < 0) {
+      ::close(inotify_fd_);
+      inotify_fd_ = -1;
+      if (wake_fd_ >= 0) ::close(wake_fd_);
+      wake_fd_ = -1;
+    }
+  }
+  inotify_active_ = inotify_fd_ >= 0;
   {
     std::lock_guard scan(scan_mutex_);
+    known_.clear();
     for (auto& info : store_.list()) known_[info.name] = info;  // the baseline: no events
   }
-  std::lock_guard lock(mutex_);
   stopping_ = false;
-  if (!thread_.joinable()) thread_ = std::thread([this] { loop(); });
+  thread_ = std::thread([this] { loop(); });
 }
+
+bool LibraryWatcher::uses_inotify() const { return inotify_active_; }
 
 void LibraryWatcher::stop() {
   {
     std::lock_guard lock(mutex_);
     stopping_ = true;
+    if (wake_fd_ >= 0) {
+      std::uint64_t one = 1;
+      [[maybe_unused]] auto ignored = ::write(wake_fd_, &one, sizeof one);
+    }
   }
   changed_.notify_all();
   if (thread_.joinable()) thread_.join();
+  std::lock_guard lock(mutex_);
+  if (inotify_fd_ >= 0) ::close(inotify_fd_);
+  if (wake_fd_ >= 0) ::close(wake_fd_);
+  inotify_fd_ = wake_fd_ = -1;
+  inotify_active_ = false;
 }
 
 void LibraryWatcher::loop() {
+  if (inotify_active_) inotify_loop();
+  else poll_loop();
+}
+
+void LibraryWatcher::inotify_loop() {
+  alignas(inotify_event) char buffer[16 * 1024];
+  // Reads what is queued; true if any event may concern a listed file.
+  auto drain = [&] {
+    bool relevant = false;
+    while (true) {
+      ssize_t n = ::read(inotify_fd_, buffer, sizeof buffer);
+      if (n <= 0) break;
+      for (ssize_t at = 0; at < n;) {
+        const auto* event = reinterpret_cast<const inotify_event*>(buffer + at);
+        // Dot files are our own (and editors') temporaries; their rename to the real name counts.
+        if ((event->mask & (IN_Q_OVERFLOW | IN_DELETE_SELF | IN_MOVE_SELF | IN_IGNORED)) || event->len == 0 ||
+            event->name[0] != '.') {
+          relevant = true;
+        }
+        at += static_cast<ssize_t>(sizeof(inotify_event) + event->len);
+      }
+    }
+    return relevant;
+  };
+  while (true) {
+    pollfd fds[2] = {{inotify_fd_, POLLIN, 0}, {wake_fd_, POLLIN, 0}};
+    // A slow rescan as well, in case the folder was replaced (the watch then ends).
+    int ready = ::poll(fds, 2, 10'000);
+    {
+      std::lock_guard lock(mutex_);
+      if (stopping_) return;
+    }
+    if (ready < 0 && errno != EINTR) return;
+    if (ready > 0 && !(fds[0].revents & POLLIN)) continue;
+    if (ready > 0 && !drain()) continue;
+    // A save is often several events (create, write, rename): let them settle into one scan.
+    std::this_thread::sleep_for(std::chrono::milliseconds(15));
+    drain();
+    scan_now();
+  }
+}
+
+void LibraryWatcher::poll_loop() {
   std::unique_lock lock(mutex_);
   while (!stopping_) {
     changed_.wait_for(lock, interval_, [this] { return stopping_; });

@@ -1,6 +1,6 @@
 // The setplay library on disk: DIR/NAME.setplay files, strong content ETags, atomic
-// writes, and a poller that turns changes made by anyone (a terminal editor, git, the
-// API) into events for open browsers.
+// writes, and a watcher (inotify; polling where that is unavailable) that turns changes
+// made by anyone (a terminal editor, git, the API) into events for open browsers.
 #pragma once
 
 #include <atomic>
@@ -69,6 +69,11 @@ class LibraryStore {
   // Delete; `if_match` empty: unconditionally.
   WriteResult remove(const std::string& name, const std::string& if_match);
 
+  // Deletes the temporary files (".NAME.setplay.tmp.PID.N") that a killed writer left:
+  // those of a process that is gone, of this process id (an earlier owner), or older
+  // than `max_age`. Returns how many were removed. The listing never shows them.
+  std::size_t remove_stale_temporaries(std::chrono::seconds max_age = std::chrono::hours(1));
+
  private:
   std::filesystem::path path_of(const std::string& name) const;
   bool write_atomically(const std::string& name, std::string_view text, bool must_not_exist,
@@ -95,7 +100,9 @@ struct LibraryEvent {
   LibraryFileInfo info;  // only name for deleted
 };
 
-// Polls the folder and keeps the recent events; streams wait for ones after theirs.
+// Watches the folder and keeps the recent events; streams wait for ones after theirs.
+// inotify reports the folder's changes (editors save by rename, so the folder is watched,
+// not the files); a change triggers one scan. Without inotify the folder is polled.
 class LibraryWatcher {
  public:
   LibraryWatcher(const LibraryStore& store, std::chrono::milliseconds interval);
@@ -107,9 +114,12 @@ class LibraryWatcher {
   // Events with a sequence above `after`; waits up to `timeout` for one to come.
   std::vector<LibraryEvent> wait_for_events(std::uint64_t after, std::chrono::milliseconds timeout);
   void scan_now();  // one poll, also used by tests
+  bool uses_inotify() const;  // after start()
 
  private:
   void loop();
+  void poll_loop();
+  void inotify_loop();
 
   const LibraryStore& store_;
   std::chrono::milliseconds interval_;
@@ -120,6 +130,9 @@ class LibraryWatcher {
   std::deque<LibraryEvent> recent_;
   std::uint64_t sequence_ = 0;
   bool stopping_ = false;
+  int inotify_fd_ = -1;
+  int wake_fd_ = -1;  // an eventfd that stop() signals to end the inotify wait
+  std::atomic<bool> inotify_active_{false};
   std::thread thread_;
 };
 
