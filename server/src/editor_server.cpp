@@ -2,17 +2,48 @@
 #include <sys/socket.h>
 
 #include <atomic>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
+#include "connection_guard.hpp"
+#include "request_guard.hpp"
 #include "routes.hpp"
 #include "server/server.hpp"
 
 namespace setplay::server {
 
+namespace {
+
+// httplib's task queue over our WorkerPool (threads on demand, up to a maximum).
+class PoolTaskQueue : public httplib::TaskQueue {
+ public:
+  explicit PoolTaskQueue(std::size_t max_threads) : pool_(max_threads) {}
+  void enqueue(std::function<void()> fn) override { pool_.enqueue(std::move(fn)); }
+  void shutdown() override { pool_.shutdown(); }
+
+ private:
+  WorkerPool pool_;
+};
+
+std::optional<std::string_view> header(const httplib::Request& req, const char* name) {
+  auto it = req.headers.find(name);
+  if (it == req.headers.end()) return std::nullopt;
+  return std::string_view(it->second);
+}
+
+std::string peer_of(const httplib::Request& req) { return req.remote_addr + ":" + std::to_string(req.remote_port); }
+
+}  // namespace
+
 struct EditorServer::Impl {
-  explicit Impl(ServerOptions options) : context(std::move(options)) {}
+  explicit Impl(ServerOptions options)
+      : context(std::move(options)),
+        watchdog(ConnectionLimits{context.options.header_timeout, context.options.max_connections}) {}
 
   ServerContext context;
+  ConnectionWatchdog watchdog;
+  std::optional<RequestGuard> guard;  // set by bind(), which knows the port
   httplib::Server http;
   int bound_port = -1;
   int listen_socket = -1;
@@ -24,12 +55,40 @@ struct EditorServer::Impl {
 
 EditorServer::EditorServer(ServerOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {
   auto& http = impl_->http;
-  const std::size_t workers = std::max<std::size_t>(impl_->context.options.worker_threads, 4);
-  http.new_task_queue = [workers] { return new httplib::ThreadPool(workers); };
-  http.set_payload_max_length(impl_->context.options.max_body_bytes);
+  const auto& settings = impl_->context.options;
+  const std::size_t workers = std::max<std::size_t>(settings.worker_threads, 4);
+  http.new_task_queue = [workers] { return new PoolTaskQueue(workers); };
+  http.set_payload_max_length(settings.max_body_bytes);
   http.set_tcp_nodelay(true);
   http.set_keep_alive_max_count(10000);
   http.set_keep_alive_timeout(3);
+  http.set_read_timeout(settings.io_timeout.count(), 0);
+  http.set_write_timeout(settings.io_timeout.count(), 0);
+  // Before any route and before the body is read: Host, Origin, content type, size.
+  http.set_pre_routing_handler([impl = impl_.get()](const httplib::Request& req, httplib::Response& res) {
+    impl->watchdog.headers_read(peer_of(req));
+    // httplib would cut every response to the Range header's ranges, as many as asked
+    // (2,000 ranges of "0-" made an 800 MB answer). Static files serve one range themselves.
+    const_cast<httplib::Request&>(req).ranges.clear();
+    RequestFacts facts{req.method, req.path, header(req, "Host"), header(req, "Origin"),
+                       header(req, "Sec-Fetch-Site"), header(req, "Content-Type"),
+                       header(req, "Content-Encoding"), header(req, "Content-Length")};
+    auto rejection = impl->guard ? impl->guard->check(facts) : std::nullopt;
+    if (!rejection) return httplib::Server::HandlerResponse::Unhandled;
+    res.status = rejection->status;
+    res.set_header("Cache-Control", "no-store");
+    // The body (if any) is left unread: the connection cannot carry another request.
+    res.set_header("Connection", "close");
+    res.set_content(nlohmann::json{{"error", rejection->message}}.dump(-1, ' ', false,
+                                                                      nlohmann::json::error_handler_t::replace),
+                    "application/json");
+    return httplib::Server::HandlerResponse::Handled;
+  });
+  http.set_logger([impl = impl_.get()](const httplib::Request& req, const httplib::Response& res) {
+    impl->watchdog.response_written(peer_of(req));
+    // Our rejections say "Connection: close" when a body may be left on the wire.
+    if (res.get_header_value("Connection") == "close") impl->watchdog.close_connection(peer_of(req));
+  });
   // httplib listens with a backlog of 5: a burst of connections (50 browsers reconnecting
   // their streams) overflows it and clients see failed writes. Note the socket to widen it.
   http.set_socket_options([impl = impl_.get()](socket_t sock) {
@@ -49,6 +108,7 @@ bool EditorServer::bind(std::string& error) {
     error = "library folder " + options.library_dir.string() + " does not exist";
     return false;
   }
+  impl_->context.library.remove_stale_temporaries();  // a killed writer's leftovers
   int port = options.port;
   if (port == 0) {
     port = impl_->http.bind_to_any_port(options.host);
@@ -61,6 +121,7 @@ bool EditorServer::bind(std::string& error) {
     return false;
   }
   impl_->bound_port = port;
+  impl_->guard.emplace(options.host, port, options.max_body_bytes);
   if (impl_->listen_socket >= 0) ::listen(impl_->listen_socket, 1024);  // Linux: updates the backlog
   return true;
 }
@@ -75,7 +136,9 @@ void EditorServer::run() {
     return;
   }
   impl_->context.watcher.start();
+  impl_->watchdog.start(impl_->bound_port);
   impl_->http.listen_after_bind();
+  impl_->watchdog.stop();
   impl_->context.watcher.stop();
   impl_->run_exited = true;
 }

@@ -11,6 +11,7 @@
 
 #include "api_error.hpp"
 #include "language_api.hpp"
+#include "request_guard.hpp"
 
 namespace setplay::server {
 
@@ -33,11 +34,18 @@ void send_json(httplib::Response& res, const json& body, int status = 200) {
 }
 
 json request_json(const httplib::Request& req) {
+  // Checked before the DOM is built: what consumes it (dump(), core's decoders) recurses.
+  if (json_nesting_exceeds(req.body, max_json_depth)) {
+    throw ApiError(400, "request body nests arrays/objects deeper than " + std::to_string(max_json_depth) +
+                            " levels (the limit)");
+  }
   json body;
   try {
     body = json::parse(req.body);
   } catch (const json::parse_error& error) {
     throw ApiError(400, std::string("request body is not JSON: ") + error.what());
+  } catch (const json::exception& error) {  // e.g. out_of_range.406 for 1e999
+    throw ApiError(400, std::string("request body is not usable JSON: ") + error.what());
   }
   if (!body.is_object()) throw ApiError(400, "request body must be a JSON object");
   return body;
@@ -88,6 +96,10 @@ void resolve_library_scenario(json& request, const LibraryStore& library) {
   if (!name) throw ApiError(400, "invalid library scenario name \"" + printable(requested) + "\"");
   auto text = library.read_scenario(*name);
   if (!text) throw ApiError(404, "no library scenario " + *name + ".scenario.json");
+  if (json_nesting_exceeds(*text, max_json_depth)) {
+    throw ApiError(422, "library scenario " + *name + ".scenario.json nests deeper than " +
+                            std::to_string(max_json_depth) + " levels");
+  }
   json scenario = json::parse(*text, nullptr, false);
   if (scenario.is_discarded()) throw ApiError(422, "library scenario " + *name + ".scenario.json is not JSON");
   request["scenario"] = std::move(scenario);
@@ -163,13 +175,13 @@ bool is_api_path(const std::string& path) { return path == "/api" || path.rfind(
 // Keeps every (method, pattern) so that a known path with the wrong method gets 405.
 class RouteTable {
  public:
-  explicit RouteTable(httplib::Server& server) : server_(server) {}
+  RouteTable(httplib::Server& server, const ServerOptions& options) : server_(server), options_(options) {}
 
   void add(const std::string& method, const std::string& pattern, httplib::Server::Handler handler) {
     routes_.push_back({method, std::regex(pattern), pattern.rfind("/api", 0) == 0});
     if (method == "GET") server_.Get(pattern, std::move(handler));
-    else if (method == "POST") server_.Post(pattern, std::move(handler));
-    else if (method == "PUT") server_.Put(pattern, std::move(handler));
+    else if (method == "POST") server_.Post(pattern, with_capped_body(std::move(handler)));
+    else if (method == "PUT") server_.Put(pattern, with_capped_body(std::move(handler)));
     else if (method == "DELETE") server_.Delete(pattern, std::move(handler));
   }
 
@@ -192,7 +204,37 @@ class RouteTable {
     std::regex pattern;
     bool api;
   };
+  // httplib's own limit covers Content-Length bodies only: a chunked one was read whole
+  // (64 MiB and more). Read every body here, stopping at the limit and at the deadline.
+  httplib::Server::HandlerWithContentReader with_capped_body(httplib::Server::Handler handler) const {
+    const std::size_t limit = options_.max_body_bytes;
+    const auto timeout = options_.body_timeout;
+    return [handler = std::move(handler), limit, timeout](const httplib::Request& req, httplib::Response& res,
+                                                         const httplib::ContentReader& reader) {
+      std::string body;
+      bool too_large = false, too_slow = false;
+      const auto deadline = Clock::now() + timeout;
+      const bool complete = reader([&](const char* data, std::size_t size) {
+        if (body.size() + size > limit) return !(too_large = true);
+        if (Clock::now() > deadline) return !(too_slow = true);  // a slow sender holds a worker
+        body.append(data, size);
+        return true;
+      });
+      if (!complete) {
+        res.set_header("Connection", "close");  // the rest of the body is still on the wire
+        // httplib itself refuses (413) a declared Content-Length above the limit.
+        if (too_large || res.status == 413) throw ApiError(413, "request body is larger than " + std::to_string(limit) + " bytes");
+        if (too_slow) throw ApiError(408, "request body took longer than " + std::to_string(timeout.count()) + " ms");
+        throw ApiError(400, "request body is incomplete or malformed");
+      }
+      // The handlers read req.body, as they would without a content reader.
+      const_cast<httplib::Request&>(req).body = std::move(body);
+      handler(req, res);
+    };
+  }
+
   httplib::Server& server_;
+  const ServerOptions& options_;
   std::vector<Route> routes_;
 };
 
@@ -292,9 +334,24 @@ void serve_static(const httplib::Request& req, httplib::Response& res, const Ser
   const std::string etag = content_etag(body);
   res.set_header("Cache-Control", "no-cache");
   res.set_header("ETag", etag);
+  res.set_header("Accept-Ranges", "bytes");
   if (req.get_header_value("If-None-Match") == etag) {
     res.status = 304;
     return;
+  }
+  // One range at most; several, or an If-Range for another version, get the whole file.
+  const bool range_applies = req.has_header("Range") &&
+                             (!req.has_header("If-Range") || req.get_header_value("If-Range") == etag);
+  if (auto range = range_applies ? single_byte_range(req.get_header_value("Range"), body.size()) : std::nullopt) {
+    if (range->unsatisfiable) {
+      res.set_header("Content-Range", "bytes */" + std::to_string(body.size()));
+      throw ApiError(416, "range not satisfiable: the file has " + std::to_string(body.size()) + " bytes");
+    }
+    res.status = 206;
+    res.set_header("Content-Range", "bytes " + std::to_string(range->offset) + "-" +
+                                        std::to_string(range->offset + range->length - 1) + "/" +
+                                        std::to_string(body.size()));
+    body = body.substr(range->offset, range->length);
   }
   res.set_content(std::move(body), std::string(mime_type(file)));
 }
@@ -304,7 +361,7 @@ void serve_static(const httplib::Request& req, httplib::Response& res, const Ser
 // ---------------------------------------------------------------------------- routes
 
 void register_routes(httplib::Server& server, ServerContext& context) {
-  auto table = std::make_shared<RouteTable>(server);
+  auto table = std::make_shared<RouteTable>(server, context.options);
 
   table->add("POST", "/api/parse", [](const httplib::Request& req, httplib::Response& res) {
     send_json(res, parse_route(request_json(req)));

@@ -16,12 +16,25 @@ struct ServerOptions {
   int port = 8080;                  // 0: any free port (see EditorServer::port())
   std::filesystem::path library_dir;  // the *.setplay files GET/PUT /api/library serve
   std::filesystem::path web_dir;      // static files; empty: none
+  // Only used where inotify is unavailable: the library watcher polls then.
   std::chrono::milliseconds library_poll_interval{250};
   std::chrono::milliseconds keep_alive_interval{15000};  // SSE comment lines
-  std::chrono::milliseconds preview_expiry{10 * 60 * 1000};
-  // Every open SSE stream holds a worker: 50 streams plus ordinary requests need room.
-  std::size_t worker_threads = 128;
+  // Prepared previews (docs/api.md): dropped this long after their last use, and the
+  // oldest go first once the kept requests exceed max_preview_bytes.
+  std::chrono::milliseconds preview_expiry{2 * 60 * 1000};
+  std::size_t max_preview_bytes = 32u << 20;
+  // Every connection and every open SSE stream holds a worker; workers start on demand up
+  // to this many, above max_connections so that slow clients never take the last one.
+  std::size_t worker_threads = 512;
+  // Connections waiting for a request beyond this are cut, the longest-waiting first.
+  std::size_t max_connections = 448;
   std::size_t max_body_bytes = 8u << 20;
+  // A request's headers must arrive within header_timeout of the connection's accept (or
+  // of its previous response), its body within body_timeout; a single read or write
+  // waits at most io_timeout.
+  std::chrono::milliseconds header_timeout{10000};
+  std::chrono::milliseconds body_timeout{30000};
+  std::chrono::seconds io_timeout{5};
 };
 
 class EditorServer {

@@ -1,0 +1,71 @@
+// The checks every request passes before a route sees it (docs/api.md, "Security"):
+// Host against the names this server answers to (DNS rebinding), Origin and
+// Sec-Fetch-Site on requests that change state or start work (cross-site writes), the
+// content type of JSON bodies, and the declared body size. No HTTP library here: the
+// caller hands in the few header values, so the rules are testable on their own.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace setplay::server {
+
+struct RequestFacts {
+  std::string_view method, path;
+  std::optional<std::string_view> host, origin, sec_fetch_site, content_type, content_encoding,
+      content_length;
+};
+
+struct Rejection {
+  int status = 400;
+  std::string message;
+};
+
+class RequestGuard {
+ public:
+  // `bound_host` is what the server listens on (ServerOptions::host): loopback addresses
+  // allow the loopback names, a wildcard address also any IP literal, and any other name
+  // or address is allowed as itself (plus the loopback names).
+  RequestGuard(std::string_view bound_host, int port, std::size_t max_body_bytes);
+
+  std::optional<Rejection> check(const RequestFacts& request) const;
+
+  // "host[:port]" accepted as the Host of a request (or the authority of an Origin).
+  bool authority_allowed(std::string_view authority) const;
+  bool origin_allowed(std::string_view origin) const;
+  // The Host values accepted, for messages: "127.0.0.1:8080, localhost:8080, ...".
+  std::string allowed_list() const;
+
+ private:
+  std::vector<std::string> names_;  // lower case; IPv6 with brackets
+  bool any_ip_literal_ = false;
+  int port_;
+  std::size_t max_body_bytes_;
+};
+
+// True for the requests that change state or start work: every method other than GET,
+// HEAD and OPTIONS, and the GETs that open an event stream (a preview run, library events).
+bool changes_state_or_starts_work(std::string_view method, std::string_view path);
+
+// True when `json` nests arrays/objects deeper than `limit`; a linear scan with no
+// recursion and no allocation, meant to run before a DOM is built. Malformed input is
+// left to the real parser (this only counts brackets outside strings).
+bool json_nesting_exceeds(std::string_view json, std::size_t limit);
+
+// The largest nesting of a JSON request body (docs/api.md): deep enough for any real
+// document (conditions nest a few levels), far below what recursive code can take.
+constexpr std::size_t max_json_depth = 256;
+
+// One byte range of a static file, from a Range header. nullopt: serve the whole file
+// (no header, not "bytes=", several ranges, or a malformed one: RFC 9110 lets a server
+// ignore Range). `unsatisfiable` when the one range lies beyond the end.
+struct ByteRange {
+  std::size_t offset = 0, length = 0;
+  bool unsatisfiable = false;
+};
+std::optional<ByteRange> single_byte_range(std::string_view header, std::size_t size);
+
+}  // namespace setplay::server
