@@ -7,6 +7,11 @@ for program in build/bin/*_bench; do
   echo "== $program"
   "$program" --benchmark_counters_tabular=true
 done
+# The server under a mixed load on loopback for LOAD_SECONDS (default 300; 0 skips it).
+if [ -x build/bin/server_load ] && [ "${LOAD_SECONDS:-300}" != 0 ]; then
+  echo "== build/bin/server_load --seconds ${LOAD_SECONDS:-300}"
+  build/bin/server_load --seconds "${LOAD_SECONDS:-300}"
+fi
 for script in bench/*.sh bench/*.mjs; do
   [ -f "$script" ] || continue
   echo "== $script"

@@ -31,3 +31,14 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/server_bench.cpp)
   target_link_libraries(server_bench PRIVATE setplay_server PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
   target_compile_definitions(server_bench PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
 endif()
+
+# A bounded mixed load against a real `setplay serve` child on loopback, with the server's
+# RSS and p50/p99 latencies (issue 12). Not named *_bench: scripts/bench.sh runs it with
+# its own duration (LOAD_SECONDS, default 300).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/server_load.cpp)
+  add_executable(server_load ${CMAKE_CURRENT_SOURCE_DIR}/bench/server_load.cpp)
+  target_link_libraries(server_load PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
+  target_compile_definitions(server_load PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}"
+                                                 SETPLAY_BIN="$<TARGET_FILE:setplay>")
+  add_dependencies(server_load setplay)
+endif()
