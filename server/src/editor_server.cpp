@@ -58,7 +58,10 @@ EditorServer::EditorServer(ServerOptions options) : impl_(std::make_unique<Impl>
   const auto& settings = impl_->context.options;
   const std::size_t workers = std::max<std::size_t>(settings.worker_threads, 4);
   http.new_task_queue = [workers] { return new PoolTaskQueue(workers); };
-  http.set_payload_max_length(settings.max_body_bytes);
+  // Bodies are read through the routes' capped reader (which drops what is over the limit
+  // and answers 413); past 4x the limit the guard refuses before reading, so httplib's
+  // own skip-the-body path, which has no deadline, is never taken.
+  http.set_payload_max_length(4 * settings.max_body_bytes);
   http.set_tcp_nodelay(true);
   http.set_keep_alive_max_count(10000);
   http.set_keep_alive_timeout(3);

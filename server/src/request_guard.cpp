@@ -174,9 +174,8 @@ std::optional<Rejection> RequestGuard::check(const RequestFacts& request) const 
     std::string_view text = trim(*request.content_length);
     std::uint64_t length = 0;
     auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), length);
-    // Up to 4x the limit, httplib reads and discards the body and answers 413, which every
-    // client sees; beyond that, refuse before reading (a client that is still sending may
-    // then see the connection reset instead of the answer).
+    // Up to 4x the limit the body is read and dropped, then 413, which every client sees;
+    // beyond that, refuse before reading (a client still sending may see a reset instead).
     if ((error == std::errc::result_out_of_range) ||
         (error == std::errc() && end == text.data() + text.size() && length / 4 > max_body_bytes_)) {
       return Rejection{413, "request body is larger than " + std::to_string(max_body_bytes_) + " bytes"};

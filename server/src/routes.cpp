@@ -212,19 +212,26 @@ class RouteTable {
     return [handler = std::move(handler), limit, timeout](const httplib::Request& req, httplib::Response& res,
                                                          const httplib::ContentReader& reader) {
       std::string body;
+      std::size_t received = 0;
       bool too_large = false, too_slow = false;
       const auto deadline = Clock::now() + timeout;
       const bool complete = reader([&](const char* data, std::size_t size) {
-        if (body.size() + size > limit) return !(too_large = true);
         if (Clock::now() > deadline) return !(too_slow = true);  // a slow sender holds a worker
+        received += size;
+        if (received > limit) {
+          // Read on and drop, up to 4x the limit, so that a client still sending sees the
+          // 413 instead of a reset connection; past that, stop reading.
+          too_large = true;
+          std::string().swap(body);
+          return received <= 4 * limit;
+        }
         body.append(data, size);
         return true;
       });
-      if (!complete) {
-        res.set_header("Connection", "close");  // the rest of the body is still on the wire
-        // httplib itself refuses (413) a declared Content-Length above the limit.
-        if (too_large || res.status == 413) throw ApiError(413, "request body is larger than " + std::to_string(limit) + " bytes");
+      if (too_large || too_slow || !complete) {
+        res.set_header("Connection", "close");  // the rest of the body may still be on the wire
         if (too_slow) throw ApiError(408, "request body took longer than " + std::to_string(timeout.count()) + " ms");
+        if (too_large) throw ApiError(413, "request body is larger than " + std::to_string(limit) + " bytes");
         throw ApiError(400, "request body is incomplete or malformed");
       }
       // The handlers read req.body, as they would without a content reader.

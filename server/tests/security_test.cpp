@@ -293,6 +293,18 @@ TEST_F(Security, AChunkedBodyOverTheLimitIs413WithoutReadingItAll) {
   EXPECT_EQ(after->status, 200);
 }
 
+// httplib read and dropped a declared body of any size before answering 413.
+TEST_F(Security, AHugeDeclaredBodyIsRefusedBeforeAnyOfItIsRead) {
+  int fd = connect_raw(server_->port());
+  ASSERT_GE(fd, 0);
+  ASSERT_TRUE(send_all(fd, "POST /api/parse HTTP/1.1\r\nHost: " + authority() +
+                               "\r\nContent-Type: application/json\r\nContent-Length: 1073741824\r\n\r\n{"));
+  const std::string head = read_response_head(fd, std::chrono::seconds(2));
+  EXPECT_EQ(head.rfind("HTTP/1.1 413", 0), 0u) << head;
+  EXPECT_TRUE(closed_by_peer(fd, std::chrono::seconds(2)));
+  ::close(fd);
+}
+
 TEST_F(Security, ASmallChunkedBodyIsStillRead) {
   int fd = connect_raw(server_->port());
   ASSERT_GE(fd, 0);
