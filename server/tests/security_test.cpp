@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <mutex>
 #include <thread>
 
 #include "library_store.hpp"
@@ -626,16 +627,25 @@ TEST_F(NoPolling, AnExternalWriteIsAnnouncedThroughInotify) {
 
   // The server's own watcher, through the event stream.
   httplib::Client c("127.0.0.1", server_->port());
+  std::mutex mutex;
   std::string received;
   std::thread reader([&] {
     c.set_read_timeout(10, 0);
     const auto until = Clock::now() + std::chrono::seconds(5);
     c.Get("/api/library/events", [&](const char* data, std::size_t size) {
+      std::lock_guard lock(mutex);
       received.append(data, size);
       return received.find("\"name\":\"outside\"") == std::string::npos && Clock::now() < until;
     });
   });
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // Written once the stream is listening: changes before that are not announced.
+  for (int i = 0; i < 100; ++i) {
+    {
+      std::lock_guard lock(mutex);
+      if (received.find(": connected") != std::string::npos) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   write_file(library_ / "outside.setplay", "x");
   reader.join();
   EXPECT_NE(received.find("event: created"), std::string::npos) << received;
