@@ -75,6 +75,17 @@ bool closed_by_peer(int fd, std::chrono::milliseconds timeout) {
 
 class Security : public ServerTest {
  protected:
+  // A GET that gives up as soon as it sees an event stream (which would never end).
+  httplib::Result get_unless_stream(const std::string& path, const httplib::Headers& headers) const {
+    auto body = std::make_shared<std::string>();
+    auto res = client()->Get(path, headers, [body](const char* data, std::size_t size) {
+      body->append(data, size);
+      return body->find("retry:") == std::string::npos;
+    });
+    if (res) res->body = *body;
+    return res;
+  }
+
   std::string authority() const { return "127.0.0.1:" + std::to_string(server_->port()); }
   std::string own_origin() const { return "http://" + authority(); }
 
@@ -182,7 +193,7 @@ TEST_F(Security, AForeignHostIs421OnEveryMethodIncludingReads) {
   write_file(library_ / "corner.setplay", "old");
   const httplib::Headers rebound = {{"Host", "attacker.example:" + std::to_string(server_->port())}};
   for (const std::string path : {"/api/library", "/api/library/corner", "/", "/api/profiles", "/api/library/events"}) {
-    auto res = client()->Get(path, rebound);
+    auto res = get_unless_stream(path, rebound);
     ASSERT_TRUE(res) << path;
     EXPECT_EQ(res->status, 421) << path;
     EXPECT_NE(body_json(res)["error"].get<std::string>().find("attacker.example"), std::string::npos);
@@ -214,12 +225,12 @@ TEST_F(Security, LoopbackNamesWithOurPortAreAllowedAndOtherPortsAreNot) {
 }
 
 TEST_F(Security, EventStreamsAreNotStartedForOtherSites) {
-  auto library = client()->Get("/api/library/events", {{"Sec-Fetch-Site", "cross-site"}});
+  auto library = get_unless_stream("/api/library/events", {{"Sec-Fetch-Site", "cross-site"}});
   ASSERT_TRUE(library);
   EXPECT_EQ(library->status, 403);
   auto created = post_json("/api/preview", {{"text", thesis_corner()}});
   ASSERT_EQ(created->status, 200) << created->body;
-  auto preview = client()->Get(body_json(created)["events"].get<std::string>(), {{"Origin", "http://evil.example"}});
+  auto preview = get_unless_stream(body_json(created)["events"].get<std::string>(), {{"Origin", "http://evil.example"}});
   ASSERT_TRUE(preview);
   EXPECT_EQ(preview->status, 403);
 }
