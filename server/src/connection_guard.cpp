@@ -168,7 +168,11 @@ void ConnectionWatchdog::loop() {
   }
 }
 
-void ConnectionWatchdog::scan_now() {
+void ConnectionWatchdog::scan_now() { scan(false); }
+
+void ConnectionWatchdog::cut_all_waiting() { scan(true); }
+
+void ConnectionWatchdog::scan(bool cut_all_waiting) {
   const auto now = std::chrono::steady_clock::now();
   int port;
   {
@@ -223,7 +227,7 @@ void ConnectionWatchdog::scan_now() {
     std::sort(waiting.begin(), waiting.end(), [](const Waiting& a, const Waiting& b) { return a.since < b.since; });
     std::size_t open = connections_.size();
     for (const auto& w : waiting) {
-      const bool too_slow = now - w.since > limits_.header_timeout;
+      const bool too_slow = cut_all_waiting || now - w.since > limits_.header_timeout;
       const bool over_cap = open > limits_.max_connections;
       if (!too_slow && !over_cap) continue;
       to_cut.push_back({w.fd, w.inode});

@@ -71,6 +71,9 @@ class ConnectionWatchdog {
   void close_connection(const std::string& peer);
 
   void scan_now();  // one look at the sockets (the thread calls it; tests may too)
+  // Shuts down every connection that is not inside a handler: on stop, so that the
+  // workers waiting for slow or idle clients return at once instead of at their timeout.
+  void cut_all_waiting();
   std::size_t open_connections() const;
   std::uint64_t connections_cut() const;
 
@@ -85,6 +88,7 @@ class ConnectionWatchdog {
     std::chrono::steady_clock::time_point since;
   };
   void loop();
+  void scan(bool cut_all_waiting);
 
   ConnectionLimits limits_;
   int port_ = -1;

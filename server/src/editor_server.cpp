@@ -161,6 +161,7 @@ void EditorServer::stop() {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     impl_->http.stop();
+    impl_->watchdog.cut_all_waiting();  // workers waiting on slow or idle clients return now
   }
   if (impl_->thread.joinable() && impl_->thread.get_id() != std::this_thread::get_id()) impl_->thread.join();
 }

@@ -501,6 +501,23 @@ TEST_F(Security, TwoHundredSlowHeaderClientsAndOpenStreamsDoNotStopService) {
   for (int fd : streams) ::close(fd);
 }
 
+// Workers waiting for a slow client's headers used to keep stop() waiting for their
+// read timeout (5 s), and Ctrl-C with them.
+TEST_F(Security, StopDoesNotWaitForSlowClients) {
+  std::vector<int> slow;
+  for (int i = 0; i < 50; ++i) {
+    int fd = connect_raw(server_->port());
+    ASSERT_GE(fd, 0);
+    ASSERT_TRUE(send_all(fd, "GET /api/profiles HTTP/1.1\r\nHost: " + authority() + "\r\nX-Slow: "));
+    slow.push_back(fd);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // each has a worker reading
+  const auto begin = Clock::now();
+  server_->stop();
+  EXPECT_LT(Clock::now() - begin, std::chrono::seconds(2));
+  for (int fd : slow) ::close(fd);
+}
+
 class ShortTimeouts : public ServerTest {
   void customize(ServerOptions& options) override {
     options.header_timeout = std::chrono::milliseconds(600);
