@@ -205,7 +205,8 @@ class RouteTable {
     bool api;
   };
   // httplib's own limit covers Content-Length bodies only: a chunked one was read whole
-  // (64 MiB and more). Read every body here, stopping at the limit and at the deadline.
+  // (64 MiB and more). Every body is read here: nothing is kept past the limit, and a
+  // body that takes longer than the body timeout is cut off.
   httplib::Server::HandlerWithContentReader with_capped_body(httplib::Server::Handler handler) const {
     const std::size_t limit = options_.max_body_bytes;
     const auto timeout = options_.body_timeout;
