@@ -49,7 +49,7 @@ TEST(SourceMap, EmptyTextAndEndOfText) {
 
 // 40,000 steps on one line, each with two findings: every one located where it is.
 TEST(SourceMap, ManyDiagnosticsOnOneLongLineAreLocatedExactly) {
-  std::string text = "(setplay :name a :players (list k) :steps (seq";
+  std::string text = "(setplay :name a :id 0 :players (list k) :steps (seq";
   for (int i = 0; i < 40000; ++i)
     text += " (step :id " + std::to_string(i) + " :participants (list q) :leadPlayer q "
             ":transitions (list (nextStep :id " + std::to_string(i + 1) + ")))";

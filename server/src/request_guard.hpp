@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "setplay/json.hpp"
+
 namespace setplay::server {
 
 struct RequestFacts {
@@ -55,9 +57,10 @@ bool changes_state_or_starts_work(std::string_view method, std::string_view path
 // left to the real parser (this only counts brackets outside strings).
 bool json_nesting_exceeds(std::string_view json, std::size_t limit);
 
-// The largest nesting of a JSON request body (docs/api.md): deep enough for any real
-// document (conditions nest a few levels), far below what recursive code can take.
-constexpr std::size_t max_json_depth = 256;
+// The largest nesting of a JSON request body (docs/api.md): core's bound on JSON text
+// (kMaxJsonTextDepth, two brackets per nested node) plus the request's own object, so
+// the server refuses nothing core's decoder accepts; far below what recursive code can take.
+constexpr std::size_t max_json_depth = setplay::kMaxJsonTextDepth + 1;
 
 // One byte range of a static file, from a Range header. nullopt: serve the whole file
 // (no header, not "bytes=", several ranges, or a malformed one: RFC 9110 lets a server
