@@ -13,3 +13,6 @@ foreach(source ${SETPLAY_CROSS_TEST_SOURCES})
   target_compile_definitions(${test_name} PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# The libFuzzer targets, and the replay of their corpora as tests in every build.
+add_subdirectory(fuzz)

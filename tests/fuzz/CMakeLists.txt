@@ -1,0 +1,31 @@
+# tests/fuzz/: one libFuzzer target per fuzz_<name>.cpp, seeds in corpus/<name>/.
+# SETPLAY_FUZZ=ON (clang): fuzz_<name> executables for `make fuzz` (target `fuzzers`).
+# Any other build: fuzz_<name>_replay runs each committed seed once, as a ctest test, so
+# the crash inputs kept as regression seeds are checked by `make test` and `make test-asan`.
+set(fuzz_targets text json scenario preview)
+set(fuzz_needs_preview scenario preview)
+
+if(SETPLAY_FUZZ)
+  add_custom_target(fuzzers)
+endif()
+foreach(name ${fuzz_targets})
+  if(name IN_LIST fuzz_needs_preview AND NOT TARGET setplay_preview)
+    continue()
+  endif()
+  if(SETPLAY_FUZZ)
+    set(exe fuzz_${name})
+    add_executable(${exe} fuzz_${name}.cpp)
+    target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
+    add_dependencies(fuzzers ${exe})
+  else()
+    set(exe fuzz_${name}_replay)
+    add_executable(${exe} fuzz_${name}.cpp replay_main.cpp)
+    add_test(NAME fuzz_replay_${name} COMMAND ${exe} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+    set_tests_properties(fuzz_replay_${name} PROPERTIES LABELS fuzz-replay)
+  endif()
+  target_link_libraries(${exe} PRIVATE setplay_core)
+  if(name IN_LIST fuzz_needs_preview)
+    target_link_libraries(${exe} PRIVATE setplay_preview)
+  endif()
+  target_compile_definitions(${exe} PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
+endforeach()

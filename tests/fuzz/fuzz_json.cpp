@@ -1,0 +1,64 @@
+// The JSON form's strict decoder (core/include/setplay/json.hpp): any text, decoded as a
+// document and as each single node kind. What decodes must encode to JSON that decodes
+// to the same model, and a decoded document must survive the text printer and parser.
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "fuzz_support.hpp"
+#include "setplay/json.hpp"
+#include "setplay/setplay.hpp"
+
+namespace {
+
+// D1 and D2 (issue 12, being fixed on branch sec-core): the decoder recurses without a bound and costs
+// the square of the depth. Until that lands, deeper inputs are skipped: they only find D1.
+constexpr std::size_t kMaxDepth = 200;
+
+template <class Node>
+void check_node(const nlohmann::json& json) {
+  Node node;
+  setplay::JsonDecodeError error;
+  if (!setplay::from_json(json, node, error)) return;
+  const nlohmann::json encoded = setplay::to_json(node);
+  Node again;
+  setplay::fuzz::check(setplay::from_json(encoded, again, error), "to_json output does not decode",
+                       encoded.dump() + "\n" + error.path + ": " + error.message);
+  setplay::fuzz::check(again == node, "from_json(to_json(x)) != x", encoded.dump());
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  if (setplay::fuzz::json_nesting_depth(text) > kMaxDepth) return 0;
+  // Not throwing: a number out of range (1e999) is a parse failure here, as it should be.
+  const nlohmann::json json = nlohmann::json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
+  if (json.is_discarded()) return 0;
+
+  check_node<setplay::Document>(json);
+  check_node<setplay::Setplay>(json);
+  check_node<setplay::Step>(json);
+  check_node<setplay::Transition>(json);
+  check_node<setplay::Directive>(json);
+  check_node<setplay::Participant>(json);
+  check_node<setplay::Action>(json);
+  check_node<setplay::Condition>(json);
+  check_node<setplay::Region>(json);
+  check_node<setplay::Point>(json);
+  check_node<setplay::PlayerRef>(json);
+
+  setplay::Document document;
+  setplay::JsonDecodeError error;
+  if (!setplay::from_json(json, document, error)) return 0;
+  (void)setplay::validate(document);
+  const std::string printed = setplay::print(document);
+  const setplay::ParseResult parsed = setplay::parse(printed);
+  setplay::fuzz::check(!setplay::has_errors(parsed.diagnostics), "a decoded document prints to text the parser rejects",
+                       printed);
+  setplay::fuzz::check(parsed.document == document, "parse(print(from_json(j))) != from_json(j)", printed);
+  return 0;
+}
