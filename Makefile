@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 BUILD_TYPE ?= Release
 JOBS ?= 2
 
-.PHONY: all setup configure build test run bench clean
+.PHONY: all setup configure build test test-asan fuzz run bench clean
 
 all: build
 
@@ -19,6 +19,29 @@ build: configure
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
 
+# The C++ suite under ASan + UBSan (g++, no recovery), in its own build folder; run by
+# .ci/run after `make test`. ASAN_CTEST_ARGS: what it leaves out and why, docs/testing.md.
+ASAN_DIR ?= build-asan
+ASAN_CTEST_ARGS ?= -LE web
+test-asan: setup
+	@cmake -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=Asan -DSETPLAY_SANITIZE=ON >/dev/null
+	@cmake --build $(ASAN_DIR) -j$(JOBS)
+	@cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j$(JOBS) $(ASAN_CTEST_ARGS)
+
+# libFuzzer targets (tests/fuzz/, clang), each run for FUZZ_SECONDS on one core and at most
+# FUZZ_RUNS executions when set; not part of `make test`. FUZZ_TARGETS picks some.
+FUZZ_DIR ?= build-fuzz
+FUZZ_CXX ?= clang++-14
+FUZZ_SECONDS ?= 60
+FUZZ_RUNS ?=
+FUZZ_TARGETS ?= text json scenario preview
+fuzz:
+	@scripts/setup.sh --fuzz
+	@cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=$(FUZZ_CXX) -DSETPLAY_FUZZ=ON >/dev/null
+	@cmake --build $(FUZZ_DIR) --target fuzzers -j$(JOBS)
+	@FUZZ_DIR=$(FUZZ_DIR) FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_RUNS=$(FUZZ_RUNS) scripts/fuzz.sh $(FUZZ_TARGETS)
+
 # Starts the editor on loopback and prints its address; PORT=0 picks a free port.
 PORT ?= 8080
 run: build
@@ -28,4 +51,4 @@ bench: build
 	@scripts/bench.sh
 
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) $(ASAN_DIR) $(FUZZ_DIR)

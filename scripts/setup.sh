@@ -1,8 +1,18 @@
 #!/usr/bin/env bash
 # Installs what the build and the tests need, only when it is missing.
 # Debian packages through apt-get; npm packages from web/package-lock.json through `npm ci`.
+# `--fuzz` (from `make fuzz`) adds clang and its runtimes for libFuzzer; `make test` and
+# `make test-asan` (g++'s own ASan/UBSan) need neither.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+fuzz=false
+for arg in "$@"; do
+  case "$arg" in
+    --fuzz) fuzz=true ;;
+    *) echo "setup: unknown option $arg" >&2; exit 2 ;;
+  esac
+done
 
 debian_packages=(
   g++ cmake make pkg-config
@@ -10,6 +20,9 @@ debian_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   nodejs npm chromium
 )
+# clang-14 only recommends libclang-rt-14-dev, which holds libFuzzer and the sanitizer
+# runtimes; --no-install-recommends would leave it out, so it is named here.
+$fuzz && debian_packages+=(clang-14 libclang-rt-14-dev)
 
 missing=()
 for pkg in "${debian_packages[@]}"; do

@@ -18,11 +18,13 @@ add_custom_command(
 add_custom_target(web_bundle ALL DEPENDS ${WEB_DIST}/app.js)
 
 add_test(NAME web_unit COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/tests/unit/)
+# Label `web`: JavaScript and browser tests, which `make test-asan` leaves out (docs/testing.md).
+set_tests_properties(web_unit PROPERTIES LABELS web)
 
 if(TARGET setplay)
   add_test(NAME web_browser
     COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/run.mjs
       --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST}
       --artifacts ${CMAKE_SOURCE_DIR}/test-artifacts)
-  set_tests_properties(web_browser PROPERTIES TIMEOUT 300)
+  set_tests_properties(web_browser PROPERTIES TIMEOUT 300 LABELS web)
 endif()
