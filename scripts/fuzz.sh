@@ -32,7 +32,8 @@ for t in "${targets[@]}"; do
   cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.1f", u + s }')
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log")
-  if [ $rc -eq 0 ]; then result=clean; else result="FAILED (rc $rc)"; failed=1; grep -m3 -E 'ERROR|fuzz check failed|SUMMARY' "$log"; fi
+  # libFuzzer exits 72 when interrupted (SIGINT, SIGTERM): nothing found up to then.
+  if [ $rc -eq 0 ]; then result=clean; elif [ $rc -eq 72 ]; then result="interrupted, clean"; else result="FAILED (rc $rc)"; failed=1; grep -m3 -E 'ERROR|fuzz check failed|SUMMARY' "$log"; fi
   per_cpu=$(awk -v e="${execs:-0}" -v c="$cpu" 'BEGIN { printf "%.0f", (c > 0 ? e / c : 0) }')
   summary+=("$(printf '%-9s %12s %9s %9s %9s %11s  %s' "$t" "${execs:-?}" "${rate:-?}" "$seconds" "$cpu" \
                 "$per_cpu" "$result")")
