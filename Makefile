@@ -20,9 +20,10 @@ test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
 
 # The C++ suite under ASan + UBSan (g++, no recovery), in its own build folder; run by
-# .ci/run after `make test`. ASAN_CTEST_ARGS: what it leaves out and why, docs/testing.md.
+# .ci/run after `make test`. Everything runs (the browser tests too: 33 s here);
+# ASAN_CTEST_ARGS="-LE web" leaves out the ctest label web (docs/testing.md).
 ASAN_DIR ?= build-asan
-ASAN_CTEST_ARGS ?= -LE web
+ASAN_CTEST_ARGS ?=
 test-asan: setup
 	@cmake -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=Asan -DSETPLAY_SANITIZE=ON >/dev/null
 	@cmake --build $(ASAN_DIR) -j$(JOBS)

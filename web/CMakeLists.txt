@@ -18,7 +18,7 @@ add_custom_command(
 add_custom_target(web_bundle ALL DEPENDS ${WEB_DIST}/app.js)
 
 add_test(NAME web_unit COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/tests/unit/)
-# Label `web`: JavaScript and browser tests, which `make test-asan` leaves out (docs/testing.md).
+# Label `web`: JavaScript and browser tests, to leave out by label (docs/testing.md).
 set_tests_properties(web_unit PROPERTIES LABELS web)
 
 if(TARGET setplay)
