@@ -14,10 +14,6 @@
 
 namespace {
 
-// D1 and D2 (issue 12, being fixed on branch sec-core): the decoder recurses without a bound and costs
-// the square of the depth. Until that lands, deeper inputs are skipped: they only find D1.
-constexpr std::size_t kMaxDepth = 200;
-
 template <class Node>
 void check_node(const nlohmann::json& json) {
   Node node;
@@ -34,10 +30,10 @@ void check_node(const nlohmann::json& json) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  if (setplay::fuzz::json_nesting_depth(text) > kMaxDepth) return 0;
-  // Not throwing: a number out of range (1e999) is a parse failure here, as it should be.
-  const nlohmann::json json = nlohmann::json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
-  if (json.is_discarded()) return 0;
+  // Core's bounded reader, as `convert` uses it: any depth, any number, never a crash.
+  nlohmann::json json;
+  setplay::JsonDecodeError parse_error;
+  if (!setplay::parse_json_text(text, json, parse_error)) return 0;
 
   check_node<setplay::Document>(json);
   check_node<setplay::Setplay>(json);

@@ -15,7 +15,6 @@
 
 #include "fuzz_support.hpp"
 #include "preview_sim/preview.hpp"
-#include "scenario_guard.hpp"
 #include "setplay/setplay.hpp"
 
 namespace {
@@ -54,7 +53,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data + 1), size - 1);
   setplay::preview::Scenario scenario;
   std::string error;
-  if (!setplay::fuzz::decode_scenario(text, scenario, error)) return 0;
+  if (!setplay::preview::parse_scenario(text, scenario, error)) return 0;
 
   const auto& setplays = library();
   const setplay::Setplay& chosen = setplays[(choice & 0x0f) % setplays.size()];

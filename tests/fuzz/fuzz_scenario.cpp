@@ -10,13 +10,12 @@
 
 #include "fuzz_support.hpp"
 #include "preview_sim/preview.hpp"
-#include "scenario_guard.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   setplay::preview::Scenario scenario;
   std::string error;
-  if (!setplay::fuzz::decode_scenario(text, scenario, error)) return 0;
+  if (!setplay::preview::parse_scenario(text, scenario, error)) return 0;
 
   const std::string written = setplay::preview::scenario_to_json(scenario);
   setplay::preview::Scenario again;

@@ -11,22 +11,6 @@
 
 namespace {
 
-// D14 (issue 12, being fixed on branch sec-core): a lone CR inside a `;` comment prints as a space.
-// Until that lands the round trip is not checked for texts holding a lone CR.
-bool has_lone_cr(std::string_view text) {
-  for (std::size_t i = 0; i < text.size(); ++i)
-    if (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n')) return true;
-  return false;
-}
-
-// D8 (issue 12, being fixed on branch sec-core): a setplay without a name, e.g. `(setplay)`, parses
-// (only the validator objects) but prints as `:name  :invertible`, which does not parse.
-bool has_unnamed_setplay(const setplay::Document& document) {
-  for (const setplay::Setplay& s : document.setplays)
-    if (s.name.empty()) return true;
-  return false;
-}
-
 void check_round_trip(const setplay::Document& model, const setplay::PrintOptions& options) {
   const std::string printed = setplay::print(model, options);
   const setplay::ParseResult again = setplay::parse(printed);
@@ -54,7 +38,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)setplay::format_diagnostic(d, "fuzz", map);
   }
   // Recovered documents must print too; only error-free ones must read back.
-  if (setplay::has_errors(parsed.diagnostics) || has_lone_cr(text) || has_unnamed_setplay(parsed.document)) {
+  if (setplay::has_errors(parsed.diagnostics)) {
     (void)setplay::print(parsed.document);
     return 0;
   }
