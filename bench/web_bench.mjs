@@ -173,11 +173,11 @@ try {
   if (process.argv.includes('--drag-only')) throw Object.assign(new Error('drag only'), { dragOnly: true });
   // --------------------------------------------------------- 2. parse at 50 clients
   const body = JSON.stringify({ text });
-  for (let i = 0; i < 20; i++) await fetch(base + '/api/parse', { method: 'POST', body }).then((r) => r.arrayBuffer());
+  for (let i = 0; i < 20; i++) await fetch(base + '/api/parse', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body }).then((r) => r.arrayBuffer());
   const single = [];
   for (let i = 0; i < 200; i++) {
     const t0 = performance.now();
-    await fetch(base + '/api/parse', { method: 'POST', body }).then((r) => r.arrayBuffer());
+    await fetch(base + '/api/parse', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body }).then((r) => r.arrayBuffer());
     single.push(performance.now() - t0);
   }
   results.parseSingle = summary(single);
@@ -196,7 +196,7 @@ try {
 
   // ------------------------------------------------ 3. preview stream to 20 clients
   async function streamFrames(rate) {
-    const r = await fetch(base + '/api/preview', { method: 'POST', body: JSON.stringify({ text }) });
+    const r = await fetch(base + '/api/preview', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify({ text }) });
     if (!r.ok) throw new Error('preview failed ' + r.status + ' ' + (await r.text()));
     const { events } = await r.json();
     const t0 = performance.now();

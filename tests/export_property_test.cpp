@@ -30,19 +30,6 @@ struct Tally {
   std::map<std::string, int> by_code;
 };
 
-Document without_comments(Document document) {
-  for (Setplay& s : document.setplays) {
-    s.comments.clear();
-    s.trailing_comments.clear();
-    for (Step& step : s.steps) {
-      step.comments.clear();
-      for (Transition& t : step.transitions) t.comments.clear();
-    }
-  }
-  document.trailing_comments.clear();
-  return document;
-}
-
 std::string listing(const Diagnostics& diagnostics, const std::string& text) {
   const SourceMap map(text);
   std::string out;

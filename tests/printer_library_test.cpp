@@ -48,18 +48,7 @@ TEST(PrinterLibrary, EveryFileFormatsToAFixedPointWithTheSameMeaning) {
       const std::string once = print(original.document, {.keep_comments = keep_comments});
       const ParseResult again = parse(once);
       ASSERT_FALSE(has_errors(again.diagnostics)) << file << "\n" << once;
-      Document expected = original.document;
-      if (!keep_comments) {
-        expected.trailing_comments.clear();
-        for (Setplay& s : expected.setplays) {
-          s.comments.clear();
-          s.trailing_comments.clear();
-          for (Step& step : s.steps) {
-            step.comments.clear();
-            for (Transition& t : step.transitions) t.comments.clear();
-          }
-        }
-      }
+      const Document expected = keep_comments ? original.document : without_comments(original.document);
       EXPECT_TRUE(again.document == expected) << file << " keep_comments=" << keep_comments;
       EXPECT_EQ(print(again.document, {.keep_comments = keep_comments}), once) << file;
       if (!keep_comments) {

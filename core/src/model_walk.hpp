@@ -11,22 +11,38 @@
 
 namespace setplay::walk {
 
+// Every point node of a region or point, the nested ones included (a ptRel's origin, a
+// variable's value, arithmetic operands, arc centres, polygon corners).
 template <class Visit>
-void players(const Point& point, Visit&& visit);
+void points(const Point& point, Visit&& visit) {
+  visit(point);
+  std::visit(text_rules::Overloaded{
+                 [&](const PointRelative& v) { points(*v.origin, visit); },
+                 [&](const PointVariable& v) {
+                   if (v.value) points(**v.value, visit);
+                 },
+                 [&](const PointArithmetic& v) {
+                   points(*v.lhs, visit);
+                   points(*v.rhs, visit);
+                 },
+                 [](const auto&) {},
+             },
+             point.value);
+}
 
 template <class Visit>
-void players(const Region& region, Visit&& visit) {
+void points(const Region& region, Visit&& visit) {
   std::visit(text_rules::Overloaded{
-                 [&](const Point& v) { players(v, visit); },
+                 [&](const Point& v) { points(v, visit); },
                  [&](const RegionVariable& v) {
-                   if (v.value) players(**v.value, visit);
+                   if (v.value) points(**v.value, visit);
                  },
-                 [&](const Arc& v) { players(v.center, visit); },
+                 [&](const Arc& v) { points(v.center, visit); },
                  [&](const Triangle& v) {
-                   for (const Point& p : v.points) players(p, visit);
+                   for (const Point& p : v.points) points(p, visit);
                  },
                  [&](const Rectangle& v) {
-                   for (const Point& p : v.points) players(p, visit);
+                   for (const Point& p : v.points) points(p, visit);
                  },
                  [](const auto&) {},
              },
@@ -34,20 +50,10 @@ void players(const Region& region, Visit&& visit) {
 }
 
 template <class Visit>
-void players(const Point& point, Visit&& visit) {
-  std::visit(text_rules::Overloaded{
-                 [&](const PointOfPlayer& v) { visit(v.player); },
-                 [&](const PointRelative& v) { players(*v.origin, visit); },
-                 [&](const PointVariable& v) {
-                   if (v.value) players(**v.value, visit);
-                 },
-                 [&](const PointArithmetic& v) {
-                   players(*v.lhs, visit);
-                   players(*v.rhs, visit);
-                 },
-                 [](const auto&) {},
-             },
-             point.value);
+void players(const Region& region, Visit&& visit) {
+  points(region, [&](const Point& p) {
+    if (const auto* of = std::get_if<PointOfPlayer>(&p.value)) visit(of->player);
+  });
 }
 
 template <class Visit>
@@ -119,39 +125,11 @@ void regions(const Setplay& setplay, Visit&& visit) {
 
 // The literal (x, y) points of a region, wherever they are nested.
 template <class Visit>
-void literal_points(const Point& point, Visit&& visit);
-
-template <class Visit>
 void literal_points(const Region& region, Visit&& visit) {
-  std::visit(text_rules::Overloaded{
-                 [&](const Point& v) { literal_points(v, visit); },
-                 [&](const RegionVariable& v) {
-                   if (v.value) literal_points(**v.value, visit);
-                 },
-                 [&](const Arc& v) { literal_points(v.center, visit); },
-                 [&](const Triangle& v) {
-                   for (const Point& p : v.points) literal_points(p, visit);
-                 },
-                 [&](const Rectangle& v) {
-                   for (const Point& p : v.points) literal_points(p, visit);
-                 },
-                 [](const auto&) {},
-             },
-             region.value);
-}
-
-template <class Visit>
-void literal_points(const Point& point, Visit&& visit) {
-  std::visit(text_rules::Overloaded{
-                 [&](const PointXY& v) {
-                   if (!v.x.is_param() && !v.y.is_param()) visit(v.x.value, v.y.value);
-                 },
-                 [&](const PointVariable& v) {
-                   if (v.value) literal_points(**v.value, visit);
-                 },
-                 [](const auto&) {},
-             },
-             point.value);
+  points(region, [&](const Point& p) {
+    const auto* xy = std::get_if<PointXY>(&p.value);
+    if (xy != nullptr && !xy->x.is_param() && !xy->y.is_param()) visit(xy->x.value, xy->y.value);
+  });
 }
 
 }  // namespace setplay::walk

@@ -3,9 +3,6 @@
 #include "setplay/setplay.hpp"
 
 namespace setplay {
-namespace {
-
-// The document as the parser reads print(document, {.keep_comments = false}).
 Document without_comments(Document document) {
   document.trailing_comments.clear();
   for (Setplay& setplay : document.setplays) {
@@ -18,8 +15,6 @@ Document without_comments(Document document) {
   }
   return document;
 }
-
-}  // namespace
 
 bool reads_back(const Document& document, std::string_view text, const PrintOptions& options) {
   const ParseResult parsed = parse(text);

@@ -34,19 +34,6 @@ const TargetRule* find_rule(Target target, std::string_view code) {
   return nullptr;
 }
 
-template <class Visit>
-void for_each_comment_list(Document& document, Visit&& visit) {
-  for (Setplay& setplay : document.setplays) {
-    visit(setplay.comments);
-    visit(setplay.trailing_comments);
-    for (Step& step : setplay.steps) {
-      visit(step.comments);
-      for (Transition& t : step.transitions) visit(t.comments);
-    }
-  }
-  visit(document.trailing_comments);
-}
-
 // Every setplay keeps the first claim to its :id; one without an id, or with an id an
 // earlier setplay holds, gets the smallest id no setplay of the file names.
 void assign_free_ids(Document& document, Diagnostics& notes) {
@@ -105,11 +92,8 @@ ExportResult export_document(const Document& document, Target target, std::strin
   }
   if (!result.ok()) return result;
 
-  Document exported = document;
-  if (target == Target::fcportugal) {
-    for_each_comment_list(exported, [](std::vector<Comment>& comments) { comments.clear(); });
-    assign_free_ids(exported, result.diagnostics);
-  }
+  Document exported = without_comments(document);
+  if (target == Target::fcportugal) assign_free_ids(exported, result.diagnostics);
   std::string text = print(exported, {.keep_comments = false});
 
   // The promise is that the target loads what we write: read it back as the target

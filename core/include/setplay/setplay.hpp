@@ -93,6 +93,8 @@ std::string print(const Setplay& setplay, const PrintOptions& options = {});
 // `document` (less its comments when options drop them). fmt and /api/format hand out
 // no text for which this fails: a printer bug must not become a file that cannot load.
 bool reads_back(const Document& document, std::string_view text, const PrintOptions& options = {});
+// The document as print(document, {.keep_comments = false}) reads back: no `;` comments.
+Document without_comments(Document document);
 // Fragments, for an editor that replaces the text of exactly one node.
 std::string print(const Step& step);
 std::string print(const Transition& transition);

@@ -134,7 +134,7 @@ test('every draggable thing survives a drag at realistic event rates', { skip: r
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
   const parse = async (text) => {
-    const res = await fetch(server.url + 'api/parse', { method: 'POST', body: JSON.stringify({ text }) });
+    const res = await fetch(server.url + 'api/parse', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify({ text }) });
     assert.equal(res.status, 200);
     return res.json();
   };
