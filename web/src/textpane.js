@@ -1,7 +1,7 @@
 // The text pane: CodeMirror 6 over the store's text. Typing dispatches store
 // transactions (origin "input"); text changes from elsewhere (graphical edits, undo,
 // server, loads) are applied to the editor without echoing back. Undo is the store's.
-import { EditorState, StateEffect, StateField, Annotation, Prec } from '@codemirror/state';
+import { EditorState, StateEffect, StateField, Annotation, Prec, Compartment } from '@codemirror/state';
 import {
   EditorView, keymap, lineNumbers, highlightActiveLine, highlightActiveLineGutter,
   drawSelection, Decoration,
@@ -13,6 +13,7 @@ import { setplayLanguage, setplayHighlight } from './language.js';
 import { offsetMap } from './utf8.js';
 import { nodePathAtByte } from './model.js';
 import { diffText } from './store.js';
+import { h } from './dom.js';
 
 const fromStore = Annotation.define();
 const setMarks = StateEffect.define();
@@ -27,6 +28,20 @@ const marksField = StateField.define({
   provide: (f) => EditorView.decorations.from(f),
 });
 
+// The span the last graphical edit (or undo) rewrote, lit for a moment so the eye finds
+// it after a drag on the field.
+const setFlash = StateEffect.define();
+const flashField = StateField.define({
+  create: () => Decoration.none,
+  update(flash, tr) {
+    for (const e of tr.effects) if (e.is(setFlash)) return e.value;
+    return flash.map(tr.changes);
+  },
+  provide: (f) => EditorView.decorations.from(f),
+});
+const FLASH_MS = 1200;
+const WRAP_KEY = 'setplay.textWrap';
+
 const theme = EditorView.theme({
   '&': { height: '100%', fontSize: '13px', backgroundColor: 'var(--panel)', color: 'var(--text)' },
   '.cm-scroller': { fontFamily: 'var(--mono)', lineHeight: '1.55' },
@@ -40,10 +55,25 @@ const theme = EditorView.theme({
   '.cm-diag-warning': { textDecoration: 'underline wavy #f5c542', textUnderlineOffset: '3px' },
   '.cm-highlight-span': { backgroundColor: 'rgba(245,197,66,0.22)', borderRadius: '2px' },
   '.cm-matchingBracket': { backgroundColor: 'rgba(79,163,255,0.25)', outline: 'none' },
+  '.cm-edit-flash': { backgroundColor: 'rgba(91,201,138,0.30)', borderRadius: '2px', transition: 'background-color .4s' },
 }, { dark: true });
 
 export function createTextPane(parent, store, { onUndo, onRedo, onSave, onCursor }) {
   let view = null;
+  const wrapping = new Compartment();
+  let wrap = false;
+  try { wrap = localStorage.getItem(WRAP_KEY) === '1'; } catch { /* no storage */ }
+  const wrapButton = h('button', {
+    class: 'small ghost', 'aria-pressed': String(wrap), title: 'Soft-wrap long lines',
+    onclick: () => setWrap(!wrap),
+  }, 'Wrap');
+  parent.append(h('div', { class: 'panel-toolbar text-toolbar' }, wrapButton));
+  function setWrap(on) {
+    wrap = on;
+    wrapButton.setAttribute('aria-pressed', String(on));
+    try { localStorage.setItem(WRAP_KEY, on ? '1' : '0'); } catch { /* no storage */ }
+    view.dispatch({ effects: wrapping.reconfigure(on ? EditorView.lineWrapping : []) });
+  }
   const keys = Prec.highest(keymap.of([
     { key: 'Mod-z', run: () => { onUndo(); return true; }, preventDefault: true },
     { key: 'Mod-Shift-z', run: () => { onRedo(); return true; }, preventDefault: true },
@@ -72,7 +102,8 @@ export function createTextPane(parent, store, { onUndo, onRedo, onSave, onCursor
         keys, lineNumbers(), highlightActiveLineGutter(), highlightActiveLine(), drawSelection(),
         bracketMatching(), indentOnInput(), highlightSelectionMatches(),
         keymap.of([...searchKeymap, ...defaultKeymap, indentWithTab]),
-        setplayLanguage, setplayHighlight, marksField, theme, listener,
+        setplayLanguage, setplayHighlight, marksField, flashField, theme, listener,
+        wrapping.of(wrap ? EditorView.lineWrapping : []),
         EditorView.contentAttributes.of({ 'aria-label': 'Setplay text', 'aria-multiline': 'true' }),
         EditorState.tabSize.of(2),
       ],
@@ -102,6 +133,30 @@ export function createTextPane(parent, store, { onUndo, onRedo, onSave, onCursor
     view.dispatch({ effects: setMarks.of(Decoration.set(ranges, true)), annotations: fromStore.of(true) });
   }
 
+  // Scrolls a graphical edit's text into sight and lights it briefly. `changes` are in
+  // the editor's text before the edit (the store's form); the lit range is after it.
+  let flashTimer = null;
+  function showEdit(changes) {
+    if (!changes.length) return;
+    let shift = 0, from = Infinity, to = -Infinity;
+    for (const c of changes) {
+      from = Math.min(from, c.from + shift);
+      to = Math.max(to, c.from + shift + c.insert.length);
+      shift += c.insert.length - (c.to - c.from);
+    }
+    const length = view.state.doc.length;
+    from = Math.min(from, length);
+    to = Math.min(Math.max(to, from), length);
+    const mark = to > from ? Decoration.set([Decoration.mark({ class: 'cm-edit-flash' }).range(from, to)]) : Decoration.none;
+    view.dispatch({
+      effects: [setFlash.of(mark), EditorView.scrollIntoView(from, { y: 'nearest', yMargin: 40 })],
+      annotations: fromStore.of(true),
+    });
+    clearTimeout(flashTimer);
+    flashTimer = setTimeout(() => view.dispatch({ effects: setFlash.of(Decoration.none), annotations: fromStore.of(true) }), FLASH_MS);
+  }
+  const shownOrigins = new Set(['edit', 'undo', 'redo']);
+
   // A drag sends a change per pointer move; while the editor is not focused, the text
   // pane catches up once per frame instead (the store has the text at once).
   let behind = false;
@@ -110,7 +165,11 @@ export function createTextPane(parent, store, { onUndo, onRedo, onSave, onCursor
     behind = false;
     const current = view.state.doc.toString();
     const target = store.getState().text;
-    if (current !== target) view.dispatch({ changes: diffText(current, target), annotations: fromStore.of(true) });
+    if (current !== target) {
+      const changes = diffText(current, target);
+      view.dispatch({ changes, annotations: fromStore.of(true) });
+      showEdit(changes);
+    }
     syncMarks(store.getState());
   }
 
@@ -126,6 +185,7 @@ export function createTextPane(parent, store, { onUndo, onRedo, onSave, onCursor
         // The store's changes are in the previous text's indices, which is what the editor holds.
         const changes = current === prev.text && tr.changes ? tr.changes : [{ from: 0, to: current.length, insert: state.text }];
         view.dispatch({ changes, annotations: fromStore.of(true) });
+        if (changes === tr.changes && shownOrigins.has(tr.annotations?.origin)) showEdit(changes);
       }
     }
     // The editor refuses a dispatch while its own update (our typing) is running.
@@ -136,6 +196,7 @@ export function createTextPane(parent, store, { onUndo, onRedo, onSave, onCursor
 
   return {
     view,
+    setWrap,
     focus: () => view.focus(),
     // Selects and scrolls to a byte span of the text.
     revealSpan(span) {

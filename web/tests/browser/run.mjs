@@ -135,6 +135,34 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       await waitModel();
     });
 
+    await t.test('a graphical edit scrolls its text into sight and lights it', async () => {
+      // Scroll the text to its top, then move a player whose text is near the bottom.
+      await page.evaluate(() => { window.setplayEditor.text.view.scrollDOM.scrollTop = 0; });
+      await page.locator('.graph .node[data-step="2"]').click();
+      await page.locator('.field .player[data-role="shooter"]').focus();
+      await page.keyboard.press('ArrowUp');
+      const flash = page.locator('#text .cm-edit-flash');
+      await flash.first().waitFor({ timeout: 5000 });
+      assert.match(await flash.first().textContent(), /\d/, 'the lit text is the new coordinates');
+      const inSight = await page.evaluate(() => {
+        const el = document.querySelector('#text .cm-edit-flash');
+        const box = el.getBoundingClientRect(), pane = window.setplayEditor.text.view.scrollDOM.getBoundingClientRect();
+        return box.top >= pane.top && box.bottom <= pane.bottom;
+      });
+      assert.ok(inSight, 'the changed span is inside the visible text');
+      await page.waitForFunction(() => !document.querySelector('#text .cm-edit-flash'), null, { timeout: 5000 });
+      await page.locator('#btn-undo').click();
+      await page.waitForFunction((f) => window.setplayEditor.store.getState().text === f, fixture);
+      await waitModel();
+      // Long lines soft-wrap on demand, and the choice is kept.
+      const wrap = page.locator('#text .text-toolbar button', { hasText: 'Wrap' });
+      await wrap.click();
+      assert.equal(await wrap.getAttribute('aria-pressed'), 'true');
+      assert.equal(await page.locator('#text .cm-content.cm-lineWrapping').count(), 1);
+      await wrap.click();
+      assert.equal(await page.locator('#text .cm-content.cm-lineWrapping').count(), 0);
+    });
+
     await t.test('typing in the text moves the player on the field', async () => {
       await page.locator('.graph .node[data-step="0"]').click();
       const at = fixture.indexOf('(at shooter (pt :x 36') + '(at shooter (pt :x '.length;
