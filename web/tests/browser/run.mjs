@@ -141,14 +141,15 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       await page.locator('.graph .node[data-step="2"]').click();
       await page.locator('.field .player[data-role="shooter"]').focus();
       await page.keyboard.press('ArrowUp');
-      const flash = page.locator('#text .cm-edit-flash');
-      await flash.first().waitFor({ timeout: 5000 });
-      assert.match(await flash.first().textContent(), /\d/, 'the lit text is the new coordinates');
-      const inSight = await page.evaluate(() => {
+      // Read the lit span in the same frame it is found: it fades after a second.
+      const seen = await page.waitForFunction(() => {
         const el = document.querySelector('#text .cm-edit-flash');
+        if (!el) return null;
         const box = el.getBoundingClientRect(), pane = window.setplayEditor.text.view.scrollDOM.getBoundingClientRect();
-        return box.top >= pane.top && box.bottom <= pane.bottom;
-      });
+        return { text: el.textContent, inSight: box.top >= pane.top && box.bottom <= pane.bottom };
+      }, null, { timeout: 5000, polling: 'raf' });
+      const { text: lit, inSight } = await seen.jsonValue();
+      assert.match(lit, /\d/, 'the lit text is the new coordinates');
       assert.ok(inSight, 'the changed span is inside the visible text');
       await page.waitForFunction(() => !document.querySelector('#text .cm-edit-flash'), null, { timeout: 5000 });
       await page.locator('#btn-undo').click();
