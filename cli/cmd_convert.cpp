@@ -63,16 +63,7 @@ int run_convert(const ConvertOptions& options) {
                  "nothing written (please report this as a bug)\n";
     return exit_findings;
   }
-  if (options.output.empty() || options.output == "-") {
-    std::cout << result;
-    return exit_ok;
-  }
-  std::string error;
-  if (!write_file_atomically(options.output, result, error)) {
-    std::cerr << "setplay convert: " << error << '\n';
-    return exit_findings;
-  }
-  return exit_ok;
+  return write_output(options.output, result, "convert") ? exit_ok : exit_findings;
 }
 
 const CommandRegistration registration{{

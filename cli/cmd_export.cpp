@@ -36,16 +36,7 @@ int run_export(const ExportOptions& options) {
               << "; nothing written\n";
     return exit_findings;
   }
-  if (options.output.empty() || options.output == "-") {
-    std::cout << exported.text;
-    return exit_ok;
-  }
-  std::string error;
-  if (!write_file_atomically(options.output, exported.text, error)) {
-    std::cerr << "setplay export: " << error << '\n';
-    return exit_findings;
-  }
-  return exit_ok;
+  return write_output(options.output, exported.text, "export") ? exit_ok : exit_findings;
 }
 
 const CommandRegistration registration{{

@@ -57,16 +57,7 @@ int run_render(const RenderArguments& args) {
     std::cerr << source->name << ": " << rendered.error << "\n";
     return exit_findings;
   }
-  if (args.output == "-") {
-    std::cout << rendered.svg;
-    return exit_ok;
-  }
-  std::string error;
-  if (!write_file_atomically(args.output, rendered.svg, error)) {
-    std::cerr << "setplay render: " << error << "\n";
-    return exit_findings;
-  }
-  return exit_ok;
+  return write_output(args.output, rendered.svg, "render") ? exit_ok : exit_findings;
 }
 
 const CommandRegistration render_command{Command{

@@ -215,4 +215,15 @@ bool flush_stdout() {
   return false;
 }
 
+bool write_output(const std::string& path, std::string_view text, std::string_view command) {
+  if (path.empty() || path == "-") {
+    std::cout << text;
+    return true;
+  }
+  std::string error;
+  if (write_file_atomically(path, text, error)) return true;
+  std::cerr << "setplay " << command << ": " << error << '\n';
+  return false;
+}
+
 }  // namespace setplay::cli

@@ -24,6 +24,10 @@ std::optional<std::string> read_input(const std::string& path, std::string& erro
 // NAME (their writer gone, or an hour old) are removed first.
 bool write_file_atomically(const std::string& path, std::string_view content, std::string& error);
 
+// A command's result: to stdout when `path` is empty or "-", else written atomically.
+// On failure prints "setplay COMMAND: why" to stderr and returns false.
+bool write_output(const std::string& path, std::string_view text, std::string_view command);
+
 // Flushes stdout and tells whether everything written to it arrived: a full disk or a
 // closed pipe must not end in exit status 0. On failure prints why to stderr.
 bool flush_stdout();
