@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <ostream>
 
 #include "command.hpp"
 #include "io.hpp"
+#include "preview_sim/preview.hpp"
 
 namespace setplay::cli {
 
@@ -72,13 +72,12 @@ ProfileChoice choose_profile(const SourceFile& file, const std::string& path, co
     std::filesystem::path scenario(path);
     if (scenario.extension() == ".setplay") {
       scenario.replace_extension(".scenario.json");
+      // Read as the preview reads it: a scenario that does not decode names no field.
       std::string error;
-      if (auto text = read_input(scenario.string(), error)) {
-        const auto json = nlohmann::json::parse(*text, nullptr, false);
-        if (json.is_object() && json.contains("profile") && json["profile"].is_string() &&
-            find_profile(json["profile"].get<std::string>()) != nullptr)
-          return {json["profile"].get<std::string>(), "scenario"};
-      }
+      preview::Scenario decoded;
+      if (auto text = read_input(scenario.string(), error);
+          text && preview::parse_scenario(*text, decoded, error) && find_profile(decoded.profile) != nullptr)
+        return {decoded.profile, "scenario"};
     }
   }
   return {std::string(infer_profile(file.parsed.document).name), "coordinates"};

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "api_error.hpp"
+#include "preview_sim/preview.hpp"
 #include "language_api.hpp"
 #include "request_guard.hpp"
 
@@ -400,12 +401,12 @@ void register_routes(httplib::Server& server, ServerContext& context) {
         entry["exports"] = {{"fcportugal", facts.exports_fcportugal}};
         entry["profile"] = {{"name", facts.inferred_profile}, {"source", "coordinates"}};
         // The scenario beside the file names its field; that wins (docs/profiles.md).
-        if (auto scenario = context.library.read_scenario(info.name)) {
-          const json parsed = json::parse(*scenario, nullptr, false);
-          if (parsed.is_object() && parsed.contains("profile") && parsed["profile"].is_string() &&
-              find_profile(parsed["profile"].get<std::string>()) != nullptr)
-            entry["profile"] = {{"name", parsed["profile"]}, {"source", "scenario"}};
-        }
+        // Read as the preview reads it: a scenario that does not decode names no field.
+        preview::Scenario decoded;
+        std::string error;
+        if (auto scenario = context.library.read_scenario(info.name);
+            scenario && preview::parse_scenario(*scenario, decoded, error) && find_profile(decoded.profile))
+          entry["profile"] = {{"name", decoded.profile}, {"source", "scenario"}};
       }
       files.push_back(std::move(entry));
     }
