@@ -18,27 +18,25 @@ import { h } from './dom.js';
 const fromStore = Annotation.define();
 const setMarks = StateEffect.define();
 
-// Diagnostic underlines and the highlighted span, as decorations replaced wholesale.
-const marksField = StateField.define({
-  create: () => Decoration.none,
-  update(marks, tr) {
-    for (const e of tr.effects) if (e.is(setMarks)) return e.value;
-    return marks.map(tr.changes);
-  },
-  provide: (f) => EditorView.decorations.from(f),
-});
+// Decorations replaced wholesale by `effect` and mapped through text changes otherwise.
+function decorationField(effect) {
+  return StateField.define({
+    create: () => Decoration.none,
+    update(marks, tr) {
+      for (const e of tr.effects) if (e.is(effect)) return e.value;
+      return marks.map(tr.changes);
+    },
+    provide: (f) => EditorView.decorations.from(f),
+  });
+}
+
+// Diagnostic underlines and the highlighted span.
+const marksField = decorationField(setMarks);
 
 // The span the last graphical edit (or undo) rewrote, lit for a moment so the eye finds
 // it after a drag on the field.
 const setFlash = StateEffect.define();
-const flashField = StateField.define({
-  create: () => Decoration.none,
-  update(flash, tr) {
-    for (const e of tr.effects) if (e.is(setFlash)) return e.value;
-    return flash.map(tr.changes);
-  },
-  provide: (f) => EditorView.decorations.from(f),
-});
+const flashField = decorationField(setFlash);
 const FLASH_MS = 1200;
 const WRAP_KEY = 'setplay.textWrap';
 
