@@ -1,9 +1,12 @@
-# bench/: Google Benchmark programs, one per *_bench.cpp. Figures, never tests.
-file(GLOB SETPLAY_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
-foreach(source ${SETPLAY_BENCH_SOURCES})
-  get_filename_component(bench_name ${source} NAME_WE)
-  add_executable(${bench_name} ${source})
-  target_link_libraries(${bench_name} PRIVATE setplay_core benchmark::benchmark)
+# bench/: Google Benchmark programs and the whole-process benchmark's helpers. Figures,
+# never tests (scripts/bench.sh runs them all: `make bench`).
+set(SETPLAY_BENCHMARKS core_bench preview_bench)
+foreach(bench_name ${SETPLAY_BENCHMARKS})
+  if(bench_name STREQUAL preview_bench AND NOT TARGET setplay_preview)
+    continue()
+  endif()
+  add_executable(${bench_name} ${bench_name}.cpp)
+  target_link_libraries(${bench_name} PRIVATE setplay_core benchmark::benchmark nlohmann_json::nlohmann_json)
   foreach(optional_layer setplay_preview setplay_test_generator)
     if(TARGET ${optional_layer})
       target_link_libraries(${bench_name} PRIVATE ${optional_layer})
@@ -11,3 +14,11 @@ foreach(source ${SETPLAY_BENCH_SOURCES})
   endforeach()
   target_compile_definitions(${bench_name} PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
 endforeach()
+
+# bench/check_process.sh: its inputs, and nlohmann's JSON parse as a process of its own.
+if(TARGET setplay_test_generator)
+  add_executable(make_bench_inputs process/make_inputs.cpp)
+  target_link_libraries(make_bench_inputs PRIVATE setplay_core setplay_test_generator nlohmann_json::nlohmann_json)
+endif()
+add_executable(json_parse_process process/json_parse.cpp)
+target_link_libraries(json_parse_process PRIVATE nlohmann_json::nlohmann_json)

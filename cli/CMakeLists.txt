@@ -3,7 +3,7 @@ file(GLOB SETPLAY_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 add_executable(setplay ${SETPLAY_CLI_SOURCES})
 target_compile_definitions(setplay PRIVATE SETPLAY_VERSION="${PROJECT_VERSION}"
                                            SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
-target_link_libraries(setplay PRIVATE setplay_core CLI11::CLI11)
+target_link_libraries(setplay PRIVATE setplay_core setplay_support CLI11::CLI11)
 foreach(optional_layer setplay_preview setplay_render setplay_server)
   if(TARGET ${optional_layer})
     target_link_libraries(setplay PRIVATE ${optional_layer})

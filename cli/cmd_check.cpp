@@ -1,9 +1,11 @@
 // setplay check FILE...: syntax and reference checks with located diagnostics.
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
 #include "setplay/json.hpp"
+#include "setplay/support/memory.hpp"
 #include "source_file.hpp"
 
 namespace setplay::cli {
@@ -20,6 +22,7 @@ int run_check(const CheckOptions& options) {
   int errors = 0, warnings = 0;
   bool unreadable = false;
   nlohmann::json report = {{"files", nlohmann::json::array()}};
+  std::unique_ptr<SourceFile> previous;  // freed while the next file is read
   for (const auto& path : options.files) {
     auto file = load_source(path, std::cerr);
     if (!file) {
@@ -27,12 +30,13 @@ int run_check(const CheckOptions& options) {
       continue;
     }
     const Target target = *find_target(options.target);
-    Diagnostics diagnostics = file->parsed.diagnostics;
+    Diagnostics diagnostics = std::move(file->parsed.diagnostics);
     apply_target(diagnostics, target);
-    const Diagnostics findings =
+    Diagnostics findings =
         validate(file->parsed.document,
                  {.profile = choose_profile(*file, path, options.profile).name, .target = target});
-    diagnostics.insert(diagnostics.end(), findings.begin(), findings.end());
+    diagnostics.insert(diagnostics.end(), std::make_move_iterator(findings.begin()),
+                       std::make_move_iterator(findings.end()));
     for (const auto& d : diagnostics) (d.severity == Severity::error ? errors : warnings)++;
     if (options.format == "json") {
       const SourceMap source(file->text);
@@ -40,9 +44,13 @@ int run_check(const CheckOptions& options) {
       for (const auto& d : diagnostics) entries.push_back(to_json(d, source));
       report["files"].push_back({{"file", file->name}, {"diagnostics", entries}});
     } else {
-      print_diagnostics(std::cout, file->name, file->text, diagnostics);
+      print_diagnostics(std::cout, file->name, file->text, std::move(diagnostics));
     }
+    previous = std::make_unique<SourceFile>(std::move(*file));
   }
+  // The last model goes with the process: freeing it node by node costs as much as a
+  // tenth of the whole check of a large file.
+  if (previous) support::keep_until_exit(std::move(previous));
   if (options.format == "json") {
     report["errors"] = errors;
     report["warnings"] = warnings;

@@ -58,38 +58,37 @@ std::optional<std::string> read_input(const std::string& path, std::string& erro
     input.owned = true;
   }
   const std::string too_large = name + ": input larger than " + size_text(max_bytes);
-  std::string content;
+  // One read into the final buffer for a regular file (its size + 1, to see the end);
+  // a device or a pipe grows it by doubling. The limit holds while reading: a device or
+  // a pipe without end (/dev/zero) stops one byte past it instead of filling memory.
+  std::size_t expected = 1 << 16;
   struct stat info {};
   if (::fstat(input.fd, &info) == 0 && S_ISREG(info.st_mode)) {
     if (static_cast<std::uint64_t>(info.st_size) > max_bytes) {
       error = too_large;
       return std::nullopt;
     }
-    content.reserve(static_cast<std::size_t>(info.st_size));
+    expected = static_cast<std::size_t>(info.st_size) + 1;
   }
-  // The limit holds while reading: a device or a pipe without end (/dev/zero) stops
-  // one byte past it instead of growing until memory runs out.
-  char buffer[1 << 16];
-  while (content.size() <= max_bytes) {
-    const std::size_t want = std::min(sizeof buffer, max_bytes + 1 - content.size());
-    const ssize_t got = ::read(input.fd, buffer, want);
+  std::string content(std::min(expected, max_bytes + 1), '\0');
+  std::size_t used = 0;
+  while (used <= max_bytes) {
+    if (used == content.size())
+      content.resize(std::min(std::max<std::size_t>(2 * content.size(), 1 << 16), max_bytes + 1));
+    const ssize_t got = ::read(input.fd, content.data() + used, content.size() - used);
     if (got < 0) {
       if (errno == EINTR) continue;
       error = name + ": read failed: " + std::strerror(errno);
       return std::nullopt;
     }
     if (got == 0) break;
-    // Grow by doubling, but never past the limit: /dev/zero costs 64 MiB, not 128.
-    if (content.size() + static_cast<std::size_t>(got) > content.capacity()) {
-      const std::size_t doubled = std::max<std::size_t>(2 * content.capacity(), 1 << 16);
-      content.reserve(doubled >= max_bytes ? max_bytes + 1 : doubled);
-    }
-    content.append(buffer, static_cast<std::size_t>(got));
+    used += static_cast<std::size_t>(got);
   }
-  if (content.size() > max_bytes) {
+  if (used > max_bytes) {
     error = too_large;
     return std::nullopt;
   }
+  content.resize(used);
   return content;
 }
 

@@ -7,10 +7,17 @@
 #include "command.hpp"
 #include "io.hpp"
 #include "preview_sim/preview.hpp"
+#include "setplay/support/memory.hpp"
 
 namespace setplay::cli {
 
 std::optional<SourceFile> load_source(const std::string& path, std::ostream& errors) {
+  // The text, its tokens and its model in one huge-page heap: a 5 MB file's model is
+  // built without 10,000 page faults. Reserving is virtual; untouched pages cost nothing.
+  std::error_code size_error;
+  const std::uintmax_t size = path == "-" ? 0 : std::filesystem::file_size(path, size_error);
+  if (!size_error && size <= kMaxInputBytes)
+    support::reserve_heap(static_cast<std::size_t>(size) * 24 + (16u << 20));
   std::string error;
   auto text = read_input(path, error);
   if (!text) {

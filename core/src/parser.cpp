@@ -12,9 +12,10 @@ namespace setplay {
 
 ParseResult parse(std::string_view text, const ParseLimits& limits) {
   ParseResult result;
-  // Spans are 32-bit offsets, whatever the caller allows.
+  // Tokens hold lengths and indices in 29 bits (parser_lexer.hpp), whatever the caller
+  // allows: at most 512 MiB.
   const std::size_t max_bytes =
-      std::min<std::size_t>(limits.max_input_bytes, std::numeric_limits<std::uint32_t>::max() - 1);
+      std::min<std::size_t>(limits.max_input_bytes, parser::Token::kFieldLimit - 1);
   if (text.size() > max_bytes) {
     const auto at = static_cast<std::uint32_t>(max_bytes);
     result.diagnostics.push_back(

@@ -216,8 +216,8 @@ class Builder {
     Document doc;
     doc.setplays.reserve(count_elements(0));
     bool in_junk = false;
-    while (tok().kind != TokenKind::end) {
-      if (tok().kind == TokenKind::open && head_is("setplay")) {
+    while (tok().kind() != TokenKind::end) {
+      if (tok().kind() == TokenKind::open && head_is("setplay")) {
         in_junk = false;
         const std::uint32_t open_index = pos_;
         const std::size_t depth = depth_;
@@ -264,28 +264,28 @@ class Builder {
   // ------------------------------------------------------------------ token access
   const Token& tok() const { return toks_[pos_]; }
   const Token& tok_at(std::uint32_t index) const { return toks_[index]; }
-  std::string_view text_of(const Token& t) const { return text_.substr(t.begin, t.end - t.begin); }
+  std::string_view text_of(const Token& t) const { return text_.substr(t.begin, t.end() - t.begin); }
   std::string_view text_of(std::uint32_t index) const { return text_of(toks_[index]); }
-  Span token_span(std::uint32_t index) const { return {toks_[index].begin, toks_[index].end}; }
+  Span token_span(std::uint32_t index) const { return {toks_[index].begin, toks_[index].end()}; }
   Span form_span(std::uint32_t open_index) const {
-    return {toks_[open_index].begin, toks_[toks_[open_index].match].end};
+    return {toks_[open_index].begin, toks_[toks_[open_index].match()].end()};
   }
   bool is_word(std::string_view text) const {
-    return tok().kind == TokenKind::word && text_of(tok()) == text;
+    return tok().kind() == TokenKind::word && text_of(tok()) == text;
   }
   // Whether the current token opens a form whose head is `head`.
   bool head_is(std::string_view head) const {
-    return tok().kind == TokenKind::open && text_of(pos_ + 1) == head &&
-           toks_[pos_ + 1].kind != TokenKind::free_text;
+    return tok().kind() == TokenKind::open && text_of(pos_ + 1) == head &&
+           toks_[pos_ + 1].kind() != TokenKind::free_text;
   }
 
   std::string describe(std::uint32_t index) const {
     const Token& t = toks_[index];
-    switch (t.kind) {
+    switch (t.kind()) {
       case TokenKind::end: return "the end of the file";
       case TokenKind::open: {
         const Token& next = toks_[index + 1];
-        if (next.kind == TokenKind::word || next.kind == TokenKind::op)
+        if (next.kind() == TokenKind::word || next.kind() == TokenKind::op)
           return quoted("(" + std::string(text_of(next)));
         return "`(`";
       }
@@ -312,24 +312,24 @@ class Builder {
   }
   // At the end token of a truncated file the lexer has already said what is wrong.
   [[noreturn]] void fail_expected(const char* code, std::string_view what, std::string hint = {}) {
-    if (tok().kind == TokenKind::end && stream_.unclosed) throw SyntaxError{};
+    if (tok().kind() == TokenKind::end && stream_.unclosed) throw SyntaxError{};
     fail(code, "expected " + std::string(what) + ", found " + describe(pos_), token_span(pos_),
          std::move(hint));
   }
 
   // ------------------------------------------------------------------- navigation
   std::uint32_t open_form() {
-    if (tok().kind != TokenKind::open) fail_expected("E110", "`(`");
+    if (tok().kind() != TokenKind::open) fail_expected("E110", "`(`");
     if (++depth_ > limits_.max_depth) throw SyntaxError{};  // E105 came from the lexer
     return pos_++;
   }
   // The head word of the form just opened.
   std::string_view head(std::string_view what) {
-    if (tok().kind != TokenKind::word && tok().kind != TokenKind::op) fail_expected("E110", what);
+    if (tok().kind() != TokenKind::word && tok().kind() != TokenKind::op) fail_expected("E110", what);
     return text_of(toks_[pos_++]);
   }
   void close_form(std::uint32_t open_index, std::string_view after) {
-    if (tok().kind != TokenKind::close) {
+    if (tok().kind() != TokenKind::close) {
       fail_expected("E110", "`)` after " + std::string(after));
     }
     (void)open_index;
@@ -338,18 +338,18 @@ class Builder {
   }
   // Moves past the form opened at open_index (or to the end of a truncated file).
   void skip_past(std::uint32_t open_index) {
-    pos_ = toks_[open_index].match;
-    if (tok().kind == TokenKind::close) ++pos_;
+    pos_ = toks_[open_index].match();
+    if (tok().kind() == TokenKind::close) ++pos_;
   }
   void skip_form() {
-    if (tok().kind == TokenKind::open) return skip_past(pos_);
-    if (tok().kind != TokenKind::end) ++pos_;
+    if (tok().kind() == TokenKind::open) return skip_past(pos_);
+    if (tok().kind() != TokenKind::end) ++pos_;
   }
   // After an error in a field's value: on to the next `:key` or `)` of the same form.
   void skip_field(std::uint32_t key_index) {
     pos_ = key_index + 1;
-    while (tok().kind != TokenKind::keyword && tok().kind != TokenKind::free_text &&
-           tok().kind != TokenKind::close && tok().kind != TokenKind::end)
+    while (tok().kind() != TokenKind::keyword && tok().kind() != TokenKind::free_text &&
+           tok().kind() != TokenKind::close && tok().kind() != TokenKind::end)
       skip_form();
   }
 
@@ -390,16 +390,16 @@ class Builder {
     bool in_junk = false;
     for (;;) {
       const Token& t = tok();
-      if (t.kind == TokenKind::close) return seen;
-      if (t.kind == TokenKind::end) {
+      if (t.kind() == TokenKind::close) return seen;
+      if (t.kind() == TokenKind::end) {
         if (recover) return seen;
         fail_expected("E110", "`)`");
       }
-      if (t.kind == TokenKind::keyword || t.kind == TokenKind::free_text) {
+      if (t.kind() == TokenKind::keyword || t.kind() == TokenKind::free_text) {
         in_junk = false;
         const std::uint32_t key_index = pos_;
         const std::size_t depth = depth_;
-        std::string_view key = t.kind == TokenKind::free_text ? std::string_view("comment")
+        std::string_view key = t.kind() == TokenKind::free_text ? std::string_view("comment")
                                                               : text_of(t).substr(1);
         const FieldSpec* spec = nullptr;
         for (const FieldSpec& candidate : specs)
@@ -419,7 +419,7 @@ class Builder {
                    token_span(key_index), "the second one is used");
           }
           seen |= bit(spec->id);
-          if (t.kind == TokenKind::keyword) ++pos_;  // free text is key and value in one
+          if (t.kind() == TokenKind::keyword) ++pos_;  // free text is key and value in one
           on_field(spec->id, key_index);
           after = spec->what;
         } catch (const SyntaxError&) {
@@ -455,7 +455,7 @@ class Builder {
   // ------------------------------------------------------------------ atoms
   std::uint32_t unsigned_integer(std::string_view what) {
     const Token& t = tok();
-    if (t.kind == TokenKind::word) {
+    if (t.kind() == TokenKind::word) {
       const std::string_view text = text_of(t);
       std::uint64_t value = 0;
       const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -473,7 +473,7 @@ class Builder {
 
   std::int64_t signed_integer(std::string_view what) {
     const Token& t = tok();
-    if (t.kind == TokenKind::word) {
+    if (t.kind() == TokenKind::word) {
       std::string_view text = text_of(t);
       if (text.size() > 1 && text[0] == '+') text.remove_prefix(1);
       std::int64_t value = 0;
@@ -489,7 +489,7 @@ class Builder {
   // A real number, or the name of an integer/decimal parameter.
   Number number(std::string_view what) {
     const Token& t = tok();
-    if (t.kind == TokenKind::word) {
+    if (t.kind() == TokenKind::word) {
       const std::string_view text = text_of(t);
       Number n;
       if (looks_numeric(text)) {
@@ -508,7 +508,7 @@ class Builder {
 
   std::string name(std::string_view what) {
     const Token& t = tok();
-    if (t.kind == TokenKind::word && is_identifier(text_of(t))) return std::string(text_of(toks_[pos_++]));
+    if (t.kind() == TokenKind::word && is_identifier(text_of(t))) return std::string(text_of(toks_[pos_++]));
     fail_expected("E116", std::string(what) + " (letters, digits, `_` and `-`)");
   }
 
@@ -522,11 +522,11 @@ class Builder {
   // How many elements (tokens or whole forms) follow `from` up to the `)` of their form.
   std::size_t count_elements(std::uint32_t from) const {
     std::size_t count = 0;
-    for (std::uint32_t i = from; toks_[i].kind != TokenKind::close && toks_[i].kind != TokenKind::end;
+    for (std::uint32_t i = from; toks_[i].kind() != TokenKind::close && toks_[i].kind() != TokenKind::end;
          ++count)
-      i = toks_[i].kind != TokenKind::open                  ? i + 1
-          : toks_[toks_[i].match].kind == TokenKind::end ? toks_[i].match  // unclosed
-                                                         : toks_[i].match + 1;
+      i = toks_[i].kind() != TokenKind::open                  ? i + 1
+          : toks_[toks_[i].match()].kind() == TokenKind::end ? toks_[i].match()  // unclosed
+                                                         : toks_[i].match() + 1;
     return count;
   }
 
@@ -537,8 +537,8 @@ class Builder {
       const std::uint32_t open_index = open_form();
       ++pos_;
       out.reserve(out.size() + count_elements(pos_));
-      while (tok().kind != TokenKind::close) {
-        if (tok().kind == TokenKind::end) fail_expected("E110", "`)`");
+      while (tok().kind() != TokenKind::close) {
+        if (tok().kind() == TokenKind::end) fail_expected("E110", "`)`");
         element();
       }
       close_form(open_index, "the list");
@@ -552,7 +552,7 @@ class Builder {
   PlayerRef player(std::string_view what = "a player (a role name or `(player :team T :number N)`)") {
     PlayerRef ref;
     const Token& t = tok();
-    if (t.kind == TokenKind::word && is_identifier(text_of(t))) {
+    if (t.kind() == TokenKind::word && is_identifier(text_of(t))) {
       ref.role = std::string(text_of(t));
       ref.span = token_span(pos_++);
       return ref;
@@ -602,12 +602,12 @@ class Builder {
   Point point() {
     Point p;
     const Token& t = tok();
-    if (t.kind == TokenKind::word && is_identifier(text_of(t)) && !looks_numeric(text_of(t))) {
+    if (t.kind() == TokenKind::word && is_identifier(text_of(t)) && !looks_numeric(text_of(t))) {
       p.value = PointParam{std::string(text_of(t))};
       p.span = token_span(pos_++);
       return p;
     }
-    if (t.kind != TokenKind::open) fail_expected("E119", "a point such as `(pt :x 10 :y 5)`");
+    if (t.kind() != TokenKind::open) fail_expected("E119", "a point such as `(pt :x 10 :y 5)`");
     const std::uint32_t open_index = open_form();
     const std::uint32_t head_index = pos_;
     const std::string_view h = head("a point such as `(pt :x 10 :y 5)`");
@@ -689,12 +689,12 @@ class Builder {
   Region region() {
     Region r;
     const Token& t = tok();
-    if (t.kind == TokenKind::word && is_identifier(text_of(t)) && !looks_numeric(text_of(t))) {
+    if (t.kind() == TokenKind::word && is_identifier(text_of(t)) && !looks_numeric(text_of(t))) {
       r.value = RegionParam{std::string(text_of(t))};
       r.span = token_span(pos_++);
       return r;
     }
-    if (t.kind != TokenKind::open)
+    if (t.kind() != TokenKind::open)
       fail_expected("E119", "a region such as `(regNamed :name field)` or a point");
     const std::uint32_t open_index = open_form();
     const std::uint32_t head_index = pos_;
@@ -773,14 +773,14 @@ class Builder {
   // writes that spacing itself (docs/language.md).
   void warn_spaced_point_list_close(std::uint32_t list_index) {
     const Token& open = toks_[list_index];
-    if (open.kind != TokenKind::open || text_of(list_index + 1) != "list") return;
-    const std::uint32_t close_index = open.match;
+    if (open.kind() != TokenKind::open || text_of(list_index + 1) != "list") return;
+    const std::uint32_t close_index = open.match();
     if (close_index != pos_ - 1 || close_index < list_index + 3) return;  // an empty list
-    const std::uint32_t gap_begin = toks_[close_index - 1].end;
+    const std::uint32_t gap_begin = toks_[close_index - 1].end();
     const std::uint32_t gap_end = toks_[close_index].begin;
     if (gap_begin == gap_end) return;
     warn("W106", "space before the `)` that closes a rec/triang point list",
-         Span{gap_begin, toks_[close_index].end},
+         Span{gap_begin, toks_[close_index].end()},
          "the FC Portugal library rejects the setplay; write the last point and `))` "
          "together, e.g. `(pt :x 3 :y 4)))` (`setplay fmt` does)");
   }
@@ -788,7 +788,7 @@ class Builder {
   // --------------------------------------------------------------------- actions
   Action action() {
     Action a;
-    if (tok().kind != TokenKind::open) fail_expected("E117", "an action such as `(pos :region R)`");
+    if (tok().kind() != TokenKind::open) fail_expected("E117", "an action such as `(pos :region R)`");
     const std::uint32_t open_index = open_form();
     const std::uint32_t head_index = pos_;
     const std::string_view h = head("an action name");
@@ -806,8 +806,8 @@ class Builder {
         break;
       case ArgumentShape::actions:
         a.actions.reserve(count_elements(pos_));
-        while (tok().kind != TokenKind::close) {
-          if (tok().kind == TokenKind::end) fail_expected("E110", "`)`");
+        while (tok().kind() != TokenKind::close) {
+          if (tok().kind() == TokenKind::end) fail_expected("E110", "`)`");
           list_or_one(a.actions, [&] { a.actions.push_back(action()); });
         }
         break;
@@ -888,7 +888,7 @@ class Builder {
     const std::string shape_hint =
         "an unknown action is kept only in the shape `(name)`, `(name :region R [:type T])` or "
         "`(name :players L [:type T])`";
-    if (tok().kind != TokenKind::close && tok().kind != TokenKind::keyword)
+    if (tok().kind() != TokenKind::close && tok().kind() != TokenKind::keyword)
       fail("E117", unknown + " with " + describe(pos_), token_span(head_index), shape_hint);
     const std::uint32_t seen = fields(kActionFields, open_index, false,
         [&](std::uint8_t id, std::uint32_t) { action_field(id, a); },
@@ -906,13 +906,13 @@ class Builder {
   // ------------------------------------------------------------------ conditions
   Condition condition() {
     Condition c;
-    if (tok().kind != TokenKind::open)
+    if (tok().kind() != TokenKind::open)
       fail_expected("E118", "a condition such as `(playm play_on)`");
     const std::uint32_t open_index = open_form();
     const std::uint32_t head_index = pos_;
     const std::string_view h = head("a condition name");
     c.span = form_span(open_index);
-    if (toks_[head_index].kind == TokenKind::op || is_compare_subject(h)) {
+    if (toks_[head_index].kind() == TokenKind::op || is_compare_subject(h)) {
       comparison(head_index, c);
       close_form(open_index, "the comparison");
       return c;
@@ -934,8 +934,8 @@ class Builder {
       case ConditionKind::and_:
       case ConditionKind::or_:
         c.operands.reserve(count_elements(pos_));
-        while (tok().kind != TokenKind::close) {
-          if (tok().kind == TokenKind::end) fail_expected("E110", "`)`");
+        while (tok().kind() != TokenKind::close) {
+          if (tok().kind() == TokenKind::end) fail_expected("E110", "`)`");
           list_or_one(c.operands, [&] { c.operands.push_back(condition()); });
         }
         break;
@@ -986,13 +986,13 @@ class Builder {
   void comparison(std::uint32_t head_index, Condition& c) {
     c.kind = ConditionKind::compare;
     const auto subject = [&] {
-      if (tok().kind == TokenKind::word && is_compare_subject(text_of(tok())))
+      if (tok().kind() == TokenKind::word && is_compare_subject(text_of(tok())))
         return std::string(text_of(toks_[pos_++]));
       fail_expected("E126", "a subject: " + one_of({"time", "our_goals", "opp_goals", "goal_diff"}));
     };
     const auto op = [&](std::uint32_t index) {
       const std::optional<CompareOp> parsed =
-          toks_[index].kind == TokenKind::op ? parse_compare_op(text_of(index)) : std::nullopt;
+          toks_[index].kind() == TokenKind::op ? parse_compare_op(text_of(index)) : std::nullopt;
       if (!parsed)
         fail("E126",
              "expected a comparison " + one_of({"<", "<=", "==", "!=", ">=", ">"}) + ", found " +
@@ -1000,7 +1000,7 @@ class Builder {
              token_span(index));
       return *parsed;
     };
-    if (toks_[head_index].kind == TokenKind::op) {
+    if (toks_[head_index].kind() == TokenKind::op) {
       const CompareOp written = op(head_index);
       c.operand = signed_integer("the value compared");
       c.subject = subject();
@@ -1023,7 +1023,7 @@ class Builder {
     const std::string shape_hint =
         "an unknown condition is kept only in the shape `(name)`, `(name :region R [:type T])` "
         "or `(name :players L [:type T])`";
-    if (tok().kind != TokenKind::close && tok().kind != TokenKind::keyword)
+    if (tok().kind() != TokenKind::close && tok().kind() != TokenKind::keyword)
       fail("E118", unknown + " with " + describe(pos_), token_span(head_index), shape_hint);
     const std::uint32_t seen = fields(kConditionFields, open_index, false,
         [&](std::uint8_t id, std::uint32_t) { condition_field(id, c); },
@@ -1145,8 +1145,8 @@ class Builder {
       ++pos_;
       setplay.steps.reserve(count_elements(pos_));
       bool in_junk = false;
-      while (tok().kind != TokenKind::close && tok().kind != TokenKind::end) {
-        if (tok().kind != TokenKind::open || !head_is("step")) {
+      while (tok().kind() != TokenKind::close && tok().kind() != TokenKind::end) {
+        if (tok().kind() != TokenKind::open || !head_is("step")) {
           if (!in_junk) {
             report(Severity::error, "E123", "expected a step `(step :id N ...)`, found " + describe(pos_),
                    token_span(pos_));
@@ -1236,11 +1236,11 @@ class Builder {
           [[fallthrough]];
         case sp_invertible: sp.invertible = boolean("`:invertible`"); break;
         case sp_version:
-          if (tok().kind != TokenKind::word) fail_expected("E116", "a version such as `splanner_1.5`");
+          if (tok().kind() != TokenKind::word) fail_expected("E116", "a version such as `splanner_1.5`");
           sp.version = std::string(text_of(toks_[pos_++]));
           break;
         case sp_comment: {
-          if (tok_at(key_index).kind != TokenKind::free_text)
+          if (tok_at(key_index).kind() != TokenKind::free_text)
             fail("E110", "expected `( free text )` after `:comment`, closed by a `)`",
                  token_span(key_index));
           std::string_view inner = text_of(key_index);
@@ -1264,7 +1264,7 @@ class Builder {
     });
     // Without a name the printed `(setplay :name  ...` would not read back.
     require(seen & bit(sp_name), open_index, "`:name`");
-    take_comments(toks_[toks_[open_index].match].begin, sp.trailing_comments);
+    take_comments(toks_[toks_[open_index].match()].begin, sp.trailing_comments);
     close_form(open_index, "the setplay");
   }
 

@@ -42,7 +42,9 @@ class Lexer {
       : text_(text), limits_(limits), diagnostics_(diagnostics) {}
 
   TokenStream run() {
-    out_.tokens.reserve(text_.size() / 3 + 16);
+    // No token is empty but the end token: this bound is never passed, so the vector is
+    // never copied while it grows. Pages it does not reach are never touched.
+    out_.tokens.reserve(text_.size() + 1);
     const char* first = text_.data();
     const char* const last = text_.data() + text_.size();
 
@@ -85,10 +87,10 @@ class Lexer {
 
     const auto end = static_cast<std::uint32_t>(text_.size());
     const auto end_index = static_cast<std::uint32_t>(out_.tokens.size());
-    out_.tokens.push_back({end, end, end_index, TokenKind::end});
+    out_.tokens.emplace_back(TokenKind::end, end, end);
     if (!open_stack_.empty()) {
       out_.unclosed = true;
-      for (std::uint32_t index : open_stack_) out_.tokens[index].match = end_index;
+      for (std::uint32_t index : open_stack_) out_.tokens[index].set_match(end_index);
       const Token& innermost = out_.tokens[open_stack_.back()];
       const LineColumn where = SourceMap(text_).locate(innermost.begin);
       report(Severity::error, "E106",
@@ -107,12 +109,12 @@ class Lexer {
   }
   template <class Range>
   void push(TokenKind kind, const Range& range) {
-    out_.tokens.push_back({offset(range.begin()), offset(range.end()), 0, kind});
+    out_.tokens.emplace_back(kind, offset(range.begin()), offset(range.end()));
   }
 
   void open(std::uint32_t at) {
     open_stack_.push_back(static_cast<std::uint32_t>(out_.tokens.size()));
-    out_.tokens.push_back({at, at + 1, 0, TokenKind::open});
+    out_.tokens.emplace_back(TokenKind::open, at, at + 1);
     if (open_stack_.size() > limits_.max_depth && !depth_reported_) {
       depth_reported_ = true;
       out_.too_deep = true;
@@ -127,9 +129,9 @@ class Lexer {
       report(Severity::error, "E107", "`)` without a matching `(`", {at, at + 1});
       return;
     }
-    out_.tokens[open_stack_.back()].match = static_cast<std::uint32_t>(out_.tokens.size());
+    out_.tokens[open_stack_.back()].set_match(static_cast<std::uint32_t>(out_.tokens.size()));
     open_stack_.pop_back();
-    out_.tokens.push_back({at, at + 1, 0, TokenKind::close});
+    out_.tokens.emplace_back(TokenKind::close, at, at + 1);
     if (open_stack_.empty()) depth_reported_ = false;
   }
 

@@ -22,12 +22,28 @@ enum class TokenKind : std::uint8_t {
   end,        // the end of the input; always the last token
 };
 
-struct Token {
+// 8 bytes, for a file of `(a) ` has three tokens in four bytes: the kind in the top
+// three bits and, below them, the length of the token, or for `open` (always one byte
+// long) the index of its matching close, or of the end token when it is never closed.
+class Token {
+ public:
+  static constexpr std::uint32_t kFieldLimit = (1u << 29) - 1;  // lengths and indices
+
+  Token() = default;
+  Token(TokenKind kind, std::uint32_t begin, std::uint32_t end)
+      : begin(begin), packed_(static_cast<std::uint32_t>(kind) << 29 |
+                              (kind == TokenKind::open ? 0 : end - begin)) {}
+
   std::uint32_t begin = 0;
-  std::uint32_t end = 0;
-  std::uint32_t match = 0;  // open: index of the matching close (or of the end token)
-  TokenKind kind = TokenKind::end;
+  TokenKind kind() const { return static_cast<TokenKind>(packed_ >> 29); }
+  std::uint32_t end() const { return begin + (kind() == TokenKind::open ? 1 : packed_ & kFieldLimit); }
+  std::uint32_t match() const { return packed_ & kFieldLimit; }  // open only
+  void set_match(std::uint32_t index) { packed_ = (packed_ & ~kFieldLimit) | index; }
+
+ private:
+  std::uint32_t packed_ = static_cast<std::uint32_t>(TokenKind::end) << 29;
 };
+static_assert(sizeof(Token) == 8);
 
 struct TokenStream {
   std::vector<Token> tokens;

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# `setplay check` as a whole process (start-up, reading, parsing, validating, exit), beside
+# nlohmann parsing the JSON form of the same setplays in the same run (issue 13). Figures,
+# never a test: nothing fails on a slow machine. Run by `make bench` (scripts/bench.sh).
+#
+#   BUILD_DIR=build RUNS=5 bash bench/check_process.sh
+#
+# Wall time is the best of RUNS; CPU time is perf's task-clock (mean of RUNS) when perf
+# works, else user+sys from /usr/bin/time; peak memory is the maximum resident set size.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${BUILD_DIR:-build}
+runs=${RUNS:-5}
+setplay=$build/bin/setplay
+for program in "$setplay" "$build/bin/make_bench_inputs" "$build/bin/json_parse_process"; do
+  [ -x "$program" ] || { echo "check_process.sh: $program is not built; skipped"; exit 0; }
+done
+[ -x /usr/bin/time ] || { echo "check_process.sh: needs /usr/bin/time (GNU time); skipped"; exit 0; }
+inputs=$(mktemp -d)
+trap 'rm -rf "$inputs"' EXIT
+"$build/bin/make_bench_inputs" "$inputs"
+have_perf=0
+perf stat -x, -e task-clock true >/dev/null 2>&1 && have_perf=1
+
+# measure CMD...: sets wall (best, s), cpu (ms) and peak (KiB); the exit status 1 of a
+# check with findings is a result, not a failure.
+measure() {
+  local best="" peak=0 line elapsed rss cpu_sum=0
+  for _ in $(seq "$runs"); do
+    line=$( { /usr/bin/time -f '%e %U %S %M' "$@" >/dev/null 2>/dev/null; } 2>&1 | tail -1 )
+    read -r elapsed user sys rss <<<"$line"
+    cpu_sum=$(awk -v a="$cpu_sum" -v u="$user" -v s="$sys" 'BEGIN { print a + 1000 * (u + s) }')
+    if [ -z "$best" ] || awk -v a="$elapsed" -v b="$best" 'BEGIN { exit !(a < b) }'; then best=$elapsed; fi
+    [ "$rss" -gt "$peak" ] && peak=$rss
+  done
+  wall=$best
+  peak_kib=$peak
+  if [ "$have_perf" = 1 ]; then
+    cpu=$(perf stat -x, -e task-clock -r "$runs" "$@" 2>&1 >/dev/null | awk -F, '/task-clock/ { print $1 }' | tail -1)
+  else
+    cpu=$(awk -v s="$cpu_sum" -v n="$runs" 'BEGIN { printf "%.1f", s / n }')
+  fi
+}
+
+size() { stat -c %s "$1"; }
+mbps() { awk -v b="$1" -v s="$2" 'BEGIN { if (s <= 0) s = 0.005; printf "%.0f", b / 1e6 / s }'; }
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", a / b }'; }
+
+printf '%-44s %10s %8s %10s %9s %10s\n' case bytes wall_s MB/s cpu_ms peak/input
+row() {  # name file
+  local bytes
+  bytes=$(size "$2")
+  printf '%-44s %10d %8s %10s %9.1f %9.1fx\n' "$1" "$bytes" "$wall" "$(mbps "$bytes" "$wall")" "$cpu" \
+    "$(awk -v p="$peak_kib" -v b="$bytes" 'BEGIN { print p * 1024 / b }')"
+}
+
+measure "$setplay" check "$inputs/big.setplay"
+ours_wall=$wall; row "setplay check big.setplay" "$inputs/big.setplay"
+measure "$build/bin/json_parse_process" "$inputs/big.json"
+json_wall=$wall; row "nlohmann parse of the same setplays as JSON" "$inputs/big.json"
+measure "$setplay" check tests/fixtures/library_freekick.setplay
+row "setplay check library_freekick.setplay" tests/fixtures/library_freekick.setplay
+measure "$setplay" check "$inputs/many.setplay"
+row "setplay check many.setplay (1 M setplays)" "$inputs/many.setplay"
+measure "$setplay" check "$inputs/parens.setplay"
+row "setplay check parens.setplay (60 MB of (a))" "$inputs/parens.setplay"
+# The same setplays, whole process against whole process: seconds per setplay file.
+echo "setplays per second, ours / nlohmann's JSON DOM: $(ratio "$json_wall" "$ours_wall")x" \
+     "(targets: >= 100 MB/s, >= 1.5x, ~7 ms CPU for one small file, peak <= 8x input)"

@@ -1,0 +1,5 @@
+# support/: the lowest layer, below core: process and file services (atomic writes,
+# memory policy) shared by cli/ and server/. core/ does not use it: core does no I/O.
+add_library(setplay_support STATIC
+  src/memory.cpp)
+target_include_directories(setplay_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
