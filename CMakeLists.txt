@@ -9,8 +9,28 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+include(GNUInstallDirs)
+
+option(SETPLAY_BUILD_TESTS "Build the tests (needs GTest)" ON)
+option(SETPLAY_BUILD_BENCHMARKS "Build the benchmarks of make bench (needs Google Benchmark)" ON)
+# Warnings are errors in CI (.ci/run sets CI=true), so that none enters main.
+if(DEFINED ENV{CI})
+  set(SETPLAY_WERROR_DEFAULT ON)
+else()
+  set(SETPLAY_WERROR_DEFAULT OFF)
+endif()
+option(SETPLAY_WERROR "Treat compiler warnings as errors" ${SETPLAY_WERROR_DEFAULT})
+
 # Deterministic floating point: no FMA contraction, no -march=native (see docs/architecture.md).
-add_compile_options(-Wall -Wextra -ffp-contract=off)
+add_compile_options(-ffp-contract=off)
+
+# The warnings every target of ours links (PRIVATE, so they do not leak into users'
+# flags). setplay_warnings_basic is for code not yet clean under -Wshadow -Wconversion.
+add_library(setplay_warnings_basic INTERFACE)
+target_compile_options(setplay_warnings_basic INTERFACE -Wall -Wextra $<$<BOOL:${SETPLAY_WERROR}>:-Werror>)
+add_library(setplay_warnings INTERFACE)
+target_compile_options(setplay_warnings INTERFACE -Wshadow -Wconversion)
+target_link_libraries(setplay_warnings INTERFACE setplay_warnings_basic)
 
 # Sanitizer builds, each in its own build folder (docs/testing.md): SETPLAY_SANITIZE for
 # `make test-asan`, SETPLAY_FUZZ (clang) for the libFuzzer targets of `make fuzz`.
@@ -32,27 +52,49 @@ elseif(SETPLAY_SANITIZE)
   add_link_options(${SETPLAY_SANITIZER_FLAGS})
 endif()
 
+# The build tree has the install layout: bin/, share/setplay/{web,setplays}, so that the
+# program finds its data beside itself in both (cli/install_layout.hpp). Nothing is
+# written into the source tree: a read-only checkout builds (tests/source_tree_test.sh).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(SETPLAY_DATA_DIR ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/setplay)
+# For tests and benchmarks only (fixtures); never compiled into the programs.
 set(SETPLAY_SOURCE_DIR ${CMAKE_SOURCE_DIR})
 
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.11 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
-find_package(GTest CONFIG REQUIRED)
-find_package(benchmark REQUIRED)
+if(SETPLAY_BUILD_TESTS)
+  find_package(GTest CONFIG REQUIRED)
+endif()
+if(SETPLAY_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
 find_package(box2d 2.4 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 
-enable_testing()
-include(GoogleTest)
+if(SETPLAY_BUILD_TESTS)
+  enable_testing()
+  include(GoogleTest)
+endif()
 
 # Layers, lowest first; each folder owns its CMakeLists.txt and its tests.
-foreach(layer support core preview_sim render setplays server tests cli bench web)
-  if(layer STREQUAL bench AND (SETPLAY_SANITIZE OR SETPLAY_FUZZ))
-    continue()  # figures, not tests: not worth a sanitizer build's time
-  endif()
-  if(EXISTS ${CMAKE_SOURCE_DIR}/${layer}/CMakeLists.txt)
-    add_subdirectory(${layer})
-  endif()
-endforeach()
+add_subdirectory(support)
+add_subdirectory(core)
+add_subdirectory(preview_sim)
+add_subdirectory(render)
+add_subdirectory(server)
+add_subdirectory(cli)
+add_subdirectory(setplays)
+add_subdirectory(web)
+if(SETPLAY_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+# Figures, not tests: not worth a sanitizer build's time.
+if(SETPLAY_BUILD_BENCHMARKS AND NOT (SETPLAY_SANITIZE OR SETPLAY_FUZZ))
+  add_subdirectory(bench)
+endif()
+
+# The docs beside the program: PREFIX/share/doc/setplay.
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/setplay)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/setplay)

@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 BUILD_TYPE ?= Release
 JOBS ?= 2
 
-.PHONY: all setup configure build test test-asan fuzz run bench clean
+.PHONY: all setup configure build test test-asan fuzz run bench clean install
 
 all: build
 
@@ -53,3 +53,8 @@ bench: build
 
 clean:
 	rm -rf $(BUILD_DIR) $(ASAN_DIR) $(FUZZ_DIR)
+
+# Installs the program, its web editor, library and docs under PREFIX (relocatable).
+PREFIX ?= /usr/local
+install: build
+	@cmake --install $(BUILD_DIR) --prefix $(PREFIX)

@@ -1,19 +1,38 @@
-# cli/: the `setplay` command. Each cmd_*.cpp registers one subcommand.
-file(GLOB SETPLAY_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(setplay ${SETPLAY_CLI_SOURCES})
-target_compile_definitions(setplay PRIVATE SETPLAY_VERSION="${PROJECT_VERSION}"
-                                           SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
-target_link_libraries(setplay PRIVATE setplay_core setplay_support CLI11::CLI11)
-foreach(optional_layer setplay_preview setplay_render setplay_server)
-  if(TARGET ${optional_layer})
-    target_link_libraries(setplay PRIVATE ${optional_layer})
-  endif()
-endforeach()
+# cli/: the `setplay` command (each cmd_*.cpp registers one subcommand) and setplay-serve,
+# the server program `setplay serve` executes: the command itself never loads httplib.
+add_executable(setplay
+  main.cpp
+  io.cpp
+  install_layout.cpp
+  source_file.cpp
+  cmd_check.cpp
+  cmd_fmt.cpp
+  cmd_convert.cpp
+  cmd_export.cpp
+  cmd_preview.cpp
+  cmd_render.cpp
+  cmd_serve.cpp)
+target_compile_definitions(setplay PRIVATE SETPLAY_VERSION="${PROJECT_VERSION}")
+target_link_libraries(setplay PRIVATE setplay_core setplay_support setplay_preview setplay_render
+                                      CLI11::CLI11 nlohmann_json::nlohmann_json setplay_warnings)
 
-file(GLOB SETPLAY_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
-if(SETPLAY_CLI_TEST_SOURCES)
-  add_executable(cli_tests ${SETPLAY_CLI_TEST_SOURCES})
-  target_link_libraries(cli_tests PRIVATE GTest::gtest_main)
+# Start-up is most of a small check (issue 13): with libstdc++ linked in, the loader has
+# no C++ symbols to look up (2.5 ms of 8). Only the command: setplay-serve shares
+# libstdc++.so with cpp-httplib. Sanitizer runtimes want the shared one.
+if(NOT (SETPLAY_SANITIZE OR SETPLAY_FUZZ))
+  target_link_options(setplay PRIVATE -static-libstdc++ -static-libgcc)
+endif()
+
+add_executable(setplay-serve serve/serve_main.cpp)
+target_link_libraries(setplay-serve PRIVATE setplay_server CLI11::CLI11 setplay_warnings)
+add_dependencies(setplay setplay-serve)  # `setplay serve` needs it beside itself
+
+install(TARGETS setplay RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS setplay-serve RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/setplay)
+
+if(SETPLAY_BUILD_TESTS)
+  add_executable(cli_tests tests/cli_test.cpp)
+  target_link_libraries(cli_tests PRIVATE GTest::gtest_main setplay_warnings)
   target_compile_definitions(cli_tests PRIVATE SETPLAY_BIN="$<TARGET_FILE:setplay>"
                                                SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
   add_dependencies(cli_tests setplay)

@@ -1,16 +1,15 @@
 #include "io.hpp"
 
+#include "setplay/support/files.hpp"
+
 #include <fcntl.h>
-#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
 #include <iostream>
 
@@ -92,114 +91,8 @@ std::optional<std::string> read_input(const std::string& path, std::string& erro
   return content;
 }
 
-namespace {
-
-bool write_all(int fd, std::string_view content) {
-  while (!content.empty()) {
-    const ssize_t written = ::write(fd, content.data(), content.size());
-    if (written < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    content.remove_prefix(static_cast<std::size_t>(written));
-  }
-  return true;
-}
-
-// Our temp files: ".NAME.tmp-PID-XXXXXX", where XXXXXX are mkstemp's six characters.
-std::string temp_prefix(const std::string& file_name) { return "." + file_name + ".tmp-"; }
-
-// The writer's PID when `entry` is one of our temp files for `file_name`, else 0.
-pid_t temp_writer(const std::string& entry, const std::string& file_name) {
-  const std::string prefix = temp_prefix(file_name);
-  if (entry.size() <= prefix.size() || entry.compare(0, prefix.size(), prefix) != 0) return 0;
-  const std::string_view rest = std::string_view(entry).substr(prefix.size());
-  const std::size_t dash = rest.find('-');
-  if (dash == 0 || dash == std::string_view::npos || dash > 9 || rest.size() != dash + 7) return 0;
-  pid_t pid = 0;
-  for (char c : rest.substr(0, dash)) {
-    if (c < '0' || c > '9') return 0;
-    pid = pid * 10 + (c - '0');
-  }
-  for (char c : rest.substr(dash + 1))
-    if (!std::isalnum(static_cast<unsigned char>(c))) return 0;
-  return pid;
-}
-
-// A writer killed between mkstemp and rename leaves its temp file behind. Remove those
-// of this file whose writer is no longer running, or that are over an hour old (a PID
-// can be reused; no write takes that long). Nothing else is touched.
-void remove_stale_temps(const fs::path& folder, const std::string& file_name) {
-  std::error_code ec;
-  const std::time_t now = std::time(nullptr);
-  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string entry = it->path().filename().string();
-    const pid_t writer = temp_writer(entry, file_name);
-    if (writer <= 0) continue;
-    struct stat info {};
-    if (::lstat(it->path().c_str(), &info) != 0 || !S_ISREG(info.st_mode)) continue;
-    const bool writer_gone =
-        writer == ::getpid() || (::kill(writer, 0) != 0 && errno == ESRCH);
-    const bool old = now - info.st_mtime > 3600;
-    if (writer_gone || old) ::unlink(it->path().c_str());
-  }
-}
-
-}  // namespace
-
 bool write_file_atomically(const std::string& path, std::string_view content, std::string& error) {
-  fs::path target(path);
-  std::error_code ec;
-  // Replacing a symlink by a regular file would cut the link and leave its target old.
-  if (fs::is_symlink(fs::symlink_status(target, ec))) {
-    fs::path resolved = fs::canonical(target, ec);
-    if (ec) {
-      error = path + ": cannot follow the symbolic link: " + ec.message();
-      return false;
-    }
-    target = std::move(resolved);
-  }
-  struct stat existing {};
-  const bool exists = ::stat(target.c_str(), &existing) == 0;
-  if (exists) {
-    if (!S_ISREG(existing.st_mode)) {
-      error = path + ": not a regular file";
-      return false;
-    }
-    // As editors do: a file without write permission is not replaced behind the
-    // owner's back (root passes access(), so the mode bits are checked too).
-    if ((existing.st_mode & 0222) == 0 || ::access(target.c_str(), W_OK) != 0) {
-      error = path + ": is read-only (no write permission); not rewritten";
-      return false;
-    }
-  }
-  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  const std::string file_name = target.filename().string();
-  remove_stale_temps(folder, file_name);
-  std::string temp_name = temp_prefix(file_name);
-  temp_name += std::to_string(::getpid());
-  temp_name += "-XXXXXX";
-  std::string temp = (folder / temp_name).string();
-  const int fd = ::mkstemp(temp.data());
-  if (fd < 0) {
-    error = path + ": cannot create a temporary file: " + std::strerror(errno);
-    return false;
-  }
-  const mode_t mode = exists ? (existing.st_mode & 07777) : 0644;
-  const bool ok = write_all(fd, content) && ::fchmod(fd, mode) == 0 && ::fsync(fd) == 0;
-  const int saved_errno = errno;
-  ::close(fd);
-  if (!ok || ::rename(temp.c_str(), target.c_str()) != 0) {
-    error = path + ": write failed: " + std::strerror(ok ? errno : saved_errno);
-    ::unlink(temp.c_str());
-    return false;
-  }
-  const int folder_fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY);
-  if (folder_fd >= 0) {
-    ::fsync(folder_fd);
-    ::close(folder_fd);
-  }
-  return true;
+  return support::write_file_atomically(path, content, error) == support::WriteStatus::written;
 }
 
 bool flush_stdout() {

@@ -17,11 +17,7 @@ inline constexpr std::size_t kMaxInputBytes = 64u << 20;
 std::optional<std::string> read_input(const std::string& path, std::string& error,
                                       std::size_t max_bytes = kMaxInputBytes);
 
-// Replaces `path` with `content` so that a reader sees the old or the new file, never a
-// mix: temp file beside it, fsync, rename, fsync of the folder. Keeps the file mode.
-// A symlink is followed (its target is replaced, the link stays); a file without write
-// permission is refused. Temp files are named `.NAME.tmp-PID-XXXXXX`; stale ones of
-// NAME (their writer gone, or an hour old) are removed first.
+// support::write_file_atomically (setplay/support/files.hpp), the one the server uses too.
 bool write_file_atomically(const std::string& path, std::string_view content, std::string& error);
 
 // A command's result: to stdout when `path` is empty or "-", else written atomically.

@@ -1,23 +1,43 @@
-# core/: the language. Depends on Boost (Spirit X3, private) and nlohmann-json (json.cpp only).
-file(GLOB SETPLAY_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(setplay_core STATIC ${SETPLAY_CORE_SOURCES})
+# core/: the language. Depends on Boost (Spirit X3, private) and nlohmann-json (json.cpp
+# only; the users of setplay/json.hpp link it themselves).
+add_library(setplay_core STATIC
+  src/diagnostics.cpp
+  src/json.cpp
+  src/parser.cpp
+  src/parser_builder.cpp
+  src/parser_lexer.cpp
+  src/print_check.cpp
+  src/printer.cpp
+  src/profile_inference.cpp
+  src/target.cpp
+  src/validator.cpp
+  src/validator_suggest.cpp
+  src/vocabulary.cpp)
 target_include_directories(setplay_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(setplay_core PUBLIC nlohmann_json::nlohmann_json PRIVATE Boost::headers)
+target_link_libraries(setplay_core PRIVATE nlohmann_json::nlohmann_json Boost::headers setplay_warnings)
 
-# One test binary per area (core/tests/<area>_*.cpp), so areas build and fail apart.
-file(GLOB SETPLAY_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
-set(core_test_areas "")
-foreach(source ${SETPLAY_CORE_TEST_SOURCES})
-  get_filename_component(file_name ${source} NAME)
-  string(REGEX REPLACE "_.*" "" area ${file_name})
-  list(APPEND core_test_areas ${area})
-endforeach()
-list(REMOVE_DUPLICATES core_test_areas)
-foreach(area ${core_test_areas})
-  file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${area}_*.cpp)
-  add_executable(core_${area}_tests ${area_sources})
-  target_link_libraries(core_${area}_tests PRIVATE setplay_core GTest::gtest_main GTest::gmock)
-  target_compile_definitions(core_${area}_tests PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
-  gtest_discover_tests(core_${area}_tests DISCOVERY_TIMEOUT 60)
+if(NOT SETPLAY_BUILD_TESTS)
+  return()
+endif()
+# One test binary per area (core/tests/<area>_*_test.cpp), so areas build and fail apart.
+set(core_json_tests_sources json_docs_example_test.cpp json_errors_test.cpp json_limits_test.cpp
+    json_nodes_test.cpp)
+set(core_parser_tests_sources parser_constructs_test.cpp parser_errors_test.cpp
+    parser_round_trip_guards_test.cpp parser_source_map_test.cpp parser_spans_test.cpp)
+set(core_printer_tests_sources printer_fragments_test.cpp printer_numbers_test.cpp
+    printer_setplay_test.cpp)
+set(core_target_tests_sources target_fcportugal_test.cpp)
+set(core_validator_tests_sources validator_docs_test.cpp validator_model_test.cpp
+    validator_robustness_test.cpp validator_suggest_test.cpp validator_text_test.cpp)
+set(core_vocabulary_tests_sources vocabulary_inference_test.cpp vocabulary_profiles_test.cpp
+    vocabulary_tables_test.cpp)
+foreach(area json parser printer target validator vocabulary)
+  set(test_binary core_${area}_tests)
+  list(TRANSFORM ${test_binary}_sources PREPEND tests/)
+  add_executable(${test_binary} ${${test_binary}_sources})
+  target_link_libraries(${test_binary} PRIVATE setplay_core nlohmann_json::nlohmann_json
+                                              GTest::gtest_main GTest::gmock setplay_warnings)
+  target_compile_definitions(${test_binary} PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
+  gtest_discover_tests(${test_binary} DISCOVERY_TIMEOUT 60)
 endforeach()

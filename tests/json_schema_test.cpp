@@ -398,7 +398,7 @@ INSTANTIATE_TEST_SUITE_P(
         Rejected{"true_with_op", "/$defs/condition", R"({"cond":"true","op":"<"})"},
         Rejected{"region_point_param", "/$defs/document",
                  R"({"setplays":[{"name":"a","steps":[{"id":0,"participants":[{"player":{"role":"r"},"at":{"region":"point","point":{"point":"param","name":"P"}}}]}]}]})"}),
-    [](const auto& info) { return std::string(info.param.name); });
+    [](const auto& test_info) { return std::string(test_info.param.name); });
 
 }  // namespace
 }  // namespace setplay

@@ -1,4 +1,5 @@
-# The browser editor: bundled by esbuild into web/dist/ (served by `setplay serve`),
+# The browser editor: bundled by esbuild into the build tree's share/setplay/web (served
+# by `setplay serve`, installed as PREFIX/share/setplay/web),
 # unit tests with node --test, browser tests with playwright-core and Debian's Chromium.
 find_program(NODE_EXECUTABLE node)
 if(NOT NODE_EXECUTABLE)
@@ -6,16 +7,23 @@ if(NOT NODE_EXECUTABLE)
   return()
 endif()
 
-file(GLOB WEB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.js ${CMAKE_CURRENT_SOURCE_DIR}/static/*)
-set(WEB_DIST ${CMAKE_CURRENT_SOURCE_DIR}/dist)
+# The modules the bundle read come back from esbuild as a depfile: no source list to keep.
+set(WEB_DIST ${SETPLAY_DATA_DIR}/web)
 add_custom_command(
   OUTPUT ${WEB_DIST}/app.js ${WEB_DIST}/index.html ${WEB_DIST}/style.css
-  COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/build.mjs ${WEB_DIST}
-  DEPENDS ${WEB_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/build.mjs ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json
+  COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/build.mjs ${WEB_DIST} ${CMAKE_CURRENT_BINARY_DIR}/web_bundle.d
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/build.mjs ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json
+          ${CMAKE_CURRENT_SOURCE_DIR}/src/main.js
+  DEPFILE ${CMAKE_CURRENT_BINARY_DIR}/web_bundle.d
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-  COMMENT "Bundling the web editor into web/dist"
+  COMMENT "Bundling the web editor into ${WEB_DIST}"
   VERBATIM)
 add_custom_target(web_bundle ALL DEPENDS ${WEB_DIST}/app.js)
+install(DIRECTORY ${WEB_DIST}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/setplay/web)
+
+if(NOT SETPLAY_BUILD_TESTS)
+  return()
+endif()
 
 add_test(NAME web_unit COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/tests/unit/)
 # Label `web`: JavaScript and browser tests, to leave out by label (docs/testing.md).
@@ -25,7 +33,7 @@ if(TARGET setplay)
   add_test(NAME web_browser
     COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/run.mjs
       --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST}
-      --artifacts ${CMAKE_SOURCE_DIR}/test-artifacts)
+      --artifacts ${CMAKE_BINARY_DIR}/test-artifacts)
   set_tests_properties(web_browser PROPERTIES TIMEOUT 300 LABELS web)
   # Every draggable thing at realistic mouse event rates (issue 11).
   add_test(NAME web_drag

@@ -1,14 +1,19 @@
-// Bundles the editor into dist/ (the folder `setplay serve` serves when it has an
-// index.html): app.js (our modules + CodeMirror, minified), index.html, style.css.
+// Bundles the editor into OUT (the build tree's share/setplay/web, which `setplay serve`
+// serves): app.js (our modules + CodeMirror, minified), index.html, style.css.
+//   node web/build.mjs OUT [DEPFILE]
+// DEPFILE (Make syntax) lists every module the bundle read, so that the build reruns
+// the bundler when one changes without a list of sources to keep.
 import { build } from 'esbuild';
-import { mkdirSync, copyFileSync } from 'node:fs';
-import { dirname, join } from 'node:path';
+import { mkdirSync, copyFileSync, writeFileSync } from 'node:fs';
+import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const here = dirname(fileURLToPath(import.meta.url));
-const out = process.argv[2] || join(here, 'dist');
+const out = resolve(process.argv[2] || 'dist');
+const depfile = process.argv[3];
 mkdirSync(out, { recursive: true });
-await build({
+const result = await build({
+  metafile: Boolean(depfile),
   entryPoints: [join(here, 'src', 'main.js')],
   bundle: true,
   format: 'esm',
@@ -18,5 +23,11 @@ await build({
   legalComments: 'none',
   logLevel: 'warning',
 });
-for (const f of ['index.html', 'style.css']) copyFileSync(join(here, 'static', f), join(out, f));
+const statics = ['index.html', 'style.css'].map((f) => join(here, 'static', f));
+for (const f of statics) copyFileSync(f, join(out, f.slice(f.lastIndexOf('/') + 1)));
+if (depfile) {
+  const inputs = Object.keys(result.metafile.inputs).map((f) => resolve(f)).concat(statics);
+  const escape = (f) => f.replace(/ /g, '\\ ');
+  writeFileSync(depfile, `${escape(join(out, 'app.js'))}: ${inputs.map(escape).join(' \\\n  ')}\n`);
+}
 console.log('web bundle written to ' + out);

@@ -214,7 +214,7 @@ class Builder {
 
   Document document() {
     Document doc;
-    doc.setplays.reserve(count_elements(0));
+    doc.setplays.reserve(count_setplays());
     bool in_junk = false;
     while (tok().kind() != TokenKind::end) {
       if (tok().kind() == TokenKind::open && head_is("setplay")) {
@@ -527,6 +527,21 @@ class Builder {
       i = toks_[i].kind() != TokenKind::open                  ? i + 1
           : toks_[toks_[i].match()].kind() == TokenKind::end ? toks_[i].match()  // unclosed
                                                          : toks_[i].match() + 1;
+    return count;
+  }
+
+  // The top-level forms that are setplays: junk such as 16 M of `(a) ` reserves nothing.
+  std::size_t count_setplays() const {
+    std::size_t count = 0;
+    for (std::uint32_t i = 0; toks_[i].kind() != TokenKind::end;) {
+      if (toks_[i].kind() != TokenKind::open) {
+        ++i;
+        continue;
+      }
+      if (toks_[i + 1].kind() == TokenKind::word && text_of(i + 1) == "setplay") ++count;
+      const std::uint32_t close = toks_[i].match();
+      i = toks_[close].kind() == TokenKind::end ? close : close + 1;
+    }
     return count;
   }
 

@@ -30,9 +30,9 @@ class Token {
   static constexpr std::uint32_t kFieldLimit = (1u << 29) - 1;  // lengths and indices
 
   Token() = default;
-  Token(TokenKind kind, std::uint32_t begin, std::uint32_t end)
-      : begin(begin), packed_(static_cast<std::uint32_t>(kind) << 29 |
-                              (kind == TokenKind::open ? 0 : end - begin)) {}
+  Token(TokenKind kind, std::uint32_t first, std::uint32_t last)
+      : begin(first), packed_(static_cast<std::uint32_t>(kind) << 29 |
+                              (kind == TokenKind::open ? 0 : last - first)) {}
 
   std::uint32_t begin = 0;
   TokenKind kind() const { return static_cast<TokenKind>(packed_ >> 29); }

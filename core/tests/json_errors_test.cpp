@@ -175,7 +175,7 @@ INSTANTIATE_TEST_SUITE_P(
                  R"js({"setplays":[{"name":"a","steps":[{"id":0,"transitions":[{"kind":"abort","directives":[{"kind":"do","actions":[{"action":"bto","type":"very fast"}]}]}]}]}]})js",
                  "/setplays/0/steps/0/transitions/0/directives/0/actions/0/type",
                  "not a single word"}),
-    [](const auto& info) { return std::string(info.param.name); });
+    [](const auto& test_info) { return std::string(test_info.param.name); });
 
 // Argument rules per kind, the ones the parser enforces, so that a decoded node always
 // prints as text that parses. Paths are relative to the node decoded.
@@ -271,7 +271,7 @@ INSTANTIATE_TEST_SUITE_P(
                       R"js({"cond":"windy","extension":true,"players":[)js" ROLE_A
                       R"js(],"region":)js" BALL_REGION "}",
                       "", "not several"}),
-    [](const auto& info) { return std::string(info.param.name); });
+    [](const auto& test_info) { return std::string(test_info.param.name); });
 
 // Single-node decoders report paths relative to the node they were given.
 TEST(JsonDecodeErrors, NodeDecoderPathsStartAtTheNode) {

@@ -90,7 +90,7 @@ std::vector<ShapeRow> player_and_point_rows() {
   };
 }
 INSTANTIATE_TEST_SUITE_P(PlayersAndPoints, JsonShape, testing::ValuesIn(player_and_point_rows()),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& test_info) { return test_info.param.name; });
 
 json ball_json() { return {{"point", "ball"}, {"span", kNoSpan}}; }
 
@@ -125,7 +125,7 @@ std::vector<ShapeRow> region_rows() {
   };
 }
 INSTANTIATE_TEST_SUITE_P(Regions, JsonShape, testing::ValuesIn(region_rows()),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& test_info) { return test_info.param.name; });
 
 json role_json(const char* name) { return {{"role", name}, {"span", kNoSpan}}; }
 
@@ -179,7 +179,7 @@ std::vector<ShapeRow> action_rows() {
   };
 }
 INSTANTIATE_TEST_SUITE_P(Actions, JsonShape, testing::ValuesIn(action_rows()),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& test_info) { return test_info.param.name; });
 
 std::vector<ShapeRow> condition_rows() {
   using K = ConditionKind;
@@ -231,7 +231,7 @@ std::vector<ShapeRow> condition_rows() {
   };
 }
 INSTANTIATE_TEST_SUITE_P(Conditions, JsonShape, testing::ValuesIn(condition_rows()),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& test_info) { return test_info.param.name; });
 
 std::vector<ShapeRow> block_rows() {
   Transition next;
@@ -295,7 +295,7 @@ std::vector<ShapeRow> block_rows() {
   };
 }
 INSTANTIATE_TEST_SUITE_P(Blocks, JsonShape, testing::ValuesIn(block_rows()),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& test_info) { return test_info.param.name; });
 
 // ------------------------------------------------------------ setplay and document
 Setplay full_setplay() {

@@ -140,9 +140,9 @@ class SpanChecker {
     } else if (const Arc* arc = std::get_if<Arc>(&r.value)) {
       point(arc->center, r.span);
     } else if (const Triangle* t = std::get_if<Triangle>(&r.value)) {
-      for (const Point& p : t->points) point(p, r.span);
+      for (const Point& corner : t->points) point(corner, r.span);
     } else if (const Rectangle* rec = std::get_if<Rectangle>(&r.value)) {
-      for (const Point& p : rec->points) point(p, r.span);
+      for (const Point& corner : rec->points) point(corner, r.span);
     } else if (const RegionVariable* var = std::get_if<RegionVariable>(&r.value)) {
       if (var->value) region(**var->value, r.span);
     }

@@ -58,7 +58,7 @@ std::vector<Row> point_rows() {
   };
 }
 INSTANTIATE_TEST_SUITE_P(Points, PrinterFragment, testing::ValuesIn(point_rows()),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& test_info) { return test_info.param.name; });
 
 // ----------------------------------------------------------------------------- regions
 std::vector<Row> region_rows() {
@@ -86,7 +86,7 @@ std::vector<Row> region_rows() {
   };
 }
 INSTANTIATE_TEST_SUITE_P(Regions, PrinterFragment, testing::ValuesIn(region_rows()),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& test_info) { return test_info.param.name; });
 
 // ----------------------------------------------------------------------------- players
 std::vector<Row> player_rows() {
@@ -97,7 +97,7 @@ std::vector<Row> player_rows() {
   };
 }
 INSTANTIATE_TEST_SUITE_P(Players, PrinterFragment, testing::ValuesIn(player_rows()),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& test_info) { return test_info.param.name; });
 
 // ----------------------------------------------------------------------------- actions
 Action attention_to(std::vector<AttentionObject> objects) {
@@ -183,7 +183,7 @@ std::vector<Row> action_rows() {
   };
 }
 INSTANTIATE_TEST_SUITE_P(Actions, PrinterFragment, testing::ValuesIn(action_rows()),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& test_info) { return test_info.param.name; });
 
 // -------------------------------------------------------------------------- conditions
 Condition compare(std::string subject, CompareOp op, std::int64_t operand) {
@@ -280,7 +280,7 @@ std::vector<Row> condition_rows() {
   };
 }
 INSTANTIATE_TEST_SUITE_P(Conditions, PrinterFragment, testing::ValuesIn(condition_rows()),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& test_info) { return test_info.param.name; });
 
 // ---------------------------------------------- directives, participants, transitions
 Transition transition(TransitionKind kind, std::uint32_t next, std::optional<Condition> c,
@@ -332,7 +332,7 @@ std::vector<Row> block_rows() {
   };
 }
 INSTANTIATE_TEST_SUITE_P(Blocks, PrinterFragment, testing::ValuesIn(block_rows()),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& test_info) { return test_info.param.name; });
 
 }  // namespace
 }  // namespace setplay

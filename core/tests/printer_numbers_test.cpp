@@ -44,7 +44,7 @@ INSTANTIATE_TEST_SUITE_P(
                               "0"},
                     NumberRow{"infinity_falls_back_to_zero",
                               std::numeric_limits<double>::infinity(), "0"}),
-    [](const auto& info) { return std::string(info.param.name); });
+    [](const auto& test_info) { return std::string(test_info.param.name); });
 
 // Deterministic spread of doubles over many magnitudes: every one must read back exactly
 // and look like [-]digits[.digits].

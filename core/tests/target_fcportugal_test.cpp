@@ -149,7 +149,7 @@ TEST_P(TargetConstruct, ExportRewritesItOrRefusesWithALocatedError) {
 }
 
 INSTANTIATE_TEST_SUITE_P(FcPortugal, TargetConstruct, ::testing::ValuesIn(kRows),
-                         [](const auto& info) { return std::string(1, info.param.construct); });
+                         [](const auto& test_info) { return std::string(1, test_info.param.construct); });
 
 TEST(TargetFcPortugal, TheBaseSetplayLoadsAsItIs) {
   const std::string text(kBase);

@@ -471,9 +471,9 @@ const Row kRows[] = {
 };
 
 INSTANTIATE_TEST_SUITE_P(EveryCode, ValidateRows, ::testing::ValuesIn(kRows),
-                         [](const ::testing::TestParamInfo<Row>& info) {
-                           std::string name = std::string(info.param.code) + "_";
-                           for (const char* c = info.param.name; *c; ++c)
+                         [](const ::testing::TestParamInfo<Row>& test_info) {
+                           std::string name = std::string(test_info.param.code) + "_";
+                           for (const char* c = test_info.param.name; *c; ++c)
                              name += std::isalnum(static_cast<unsigned char>(*c)) ? *c : '_';
                            return name;
                          });

@@ -230,9 +230,9 @@ const TextRow kTextRows[] = {
 };
 
 INSTANTIATE_TEST_SUITE_P(Corner, ValidateTextRows, ::testing::ValuesIn(kTextRows),
-                         [](const ::testing::TestParamInfo<TextRow>& info) {
-                           std::string name = std::string(info.param.code) + "_";
-                           for (const char* c = info.param.name; *c; ++c)
+                         [](const ::testing::TestParamInfo<TextRow>& test_info) {
+                           std::string name = std::string(test_info.param.code) + "_";
+                           for (const char* c = test_info.param.name; *c; ++c)
                              name += std::isalnum(static_cast<unsigned char>(*c)) ? *c : '_';
                            return name;
                          });

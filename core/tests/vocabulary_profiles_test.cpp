@@ -101,8 +101,8 @@ TEST_P(Profiles, EveryRegionOverlapsTheFieldAndStaysNearIt) {
     for (const Vec2& v : region.polygon) {
       EXPECT_LE(std::abs(v.x), p.length / 2 + tolerance) << region.name;
       EXPECT_LE(std::abs(v.y), p.width / 2 + tolerance) << region.name;
-      cx += v.x / region.polygon.size();
-      cy += v.y / region.polygon.size();
+      cx += v.x / static_cast<double>(region.polygon.size());
+      cy += v.y / static_cast<double>(region.polygon.size());
     }
     EXPECT_LT(std::abs(cx), p.length / 2) << region.name;  // centroid on the field
     EXPECT_LT(std::abs(cy), p.width / 2) << region.name;

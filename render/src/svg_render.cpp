@@ -109,7 +109,8 @@ double goal_depth_m(const FieldProfile& profile) {
 double panel_height(const StepFigure& figure, double view_height, double margin) {
   const bool bench = std::any_of(figure.players.begin(), figure.players.end(),
                                  [](const FigurePlayer& p) { return !p.known; });
-  const double captions = (figure.condition.empty() ? 0 : 1) + figure.transitions.size();
+  const double captions =
+      (figure.condition.empty() ? 0 : 1) + static_cast<double>(figure.transitions.size());
   return title_px + view_height + 2 * margin + (bench ? bench_px : 0) +
          captions * caption_line_px + 10;
 }

@@ -28,6 +28,9 @@
 
 namespace {
 
+// RSS in KiB as megabytes for the report (a KiB count fits a double exactly).
+double megabytes(long kib) { return static_cast<double>(kib) / 1024.0; }
+
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 
@@ -71,7 +74,7 @@ Server start_server(const std::filesystem::path& library) {
     ::close(out[1]);
     const std::string lib = library.string();
     ::execl(SETPLAY_BIN, SETPLAY_BIN, "serve", "--host", "127.0.0.1", "--port", "0", "--library", lib.c_str(),
-            "--web", SETPLAY_SOURCE_DIR "/web", static_cast<char*>(nullptr));
+            "--web", SETPLAY_WEB_DIR, static_cast<char*>(nullptr));
     ::_exit(127);
   }
   ::close(out[1]);
@@ -291,8 +294,8 @@ int main(int argc, char** argv) {
   latencies.print();
   std::printf("  server RSS: before %.1f MB, during median %.1f MB / peak %.1f MB, end of load %.1f MB, "
               "after %.1f MB\n",
-              rss_before / 1024.0, during.empty() ? 0.0 : during[during.size() / 2] / 1024.0, rss_peak / 1024.0,
-              rss_end_of_load / 1024.0, rss_after / 1024.0);
+              megabytes(rss_before), during.empty() ? 0.0 : megabytes(during[during.size() / 2]),
+              megabytes(rss_peak), megabytes(rss_end_of_load), megabytes(rss_after));
   std::printf("  slow-header connections cut by the server: %ld; server exit status %d\n", slow_cut.load(),
               WIFEXITED(status) ? WEXITSTATUS(status) : -1);
   return latencies.failures() == 0 ? 0 : 1;

@@ -9,8 +9,8 @@
 namespace setplay::server {
 
 struct ApiError : std::runtime_error {
-  ApiError(int status, const std::string& message, nlohmann::json extra = nlohmann::json::object())
-      : std::runtime_error(message), status(status), extra(std::move(extra)) {}
+  ApiError(int status_code, const std::string& message, nlohmann::json extra_fields = nlohmann::json::object())
+      : std::runtime_error(message), status(status_code), extra(std::move(extra_fields)) {}
   int status;
   nlohmann::json extra;  // merged into the envelope: "etag", "path", "diagnostics", ...
 };

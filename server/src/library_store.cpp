@@ -1,5 +1,7 @@
 #include "library_store.hpp"
 
+#include "setplay/support/files.hpp"
+
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -9,7 +11,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -55,18 +56,6 @@ std::optional<std::string> read_whole(const std::filesystem::path& path) {
   return std::move(content).str();
 }
 
-bool write_all(int fd, std::string_view data) {
-  while (!data.empty()) {
-    ssize_t written = ::write(fd, data.data(), data.size());
-    if (written < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    data.remove_prefix(static_cast<std::size_t>(written));
-  }
-  return true;
-}
-
 bool fsync_dir(const std::filesystem::path& dir) {
   int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return false;
@@ -91,28 +80,6 @@ bool if_match_accepts(const std::string& header, const std::string& etag) {
     pos = comma + 1;
   }
   return false;
-}
-
-std::atomic<std::uint64_t> temp_counter{0};
-
-// ".NAME.setplay.tmp.PID.N" (write_atomically's names): the PID, or nullopt for other names.
-std::optional<long> temporary_writer(std::string_view file_name) {
-  constexpr std::string_view marker = ".setplay.tmp.";
-  if (file_name.size() < 2 || file_name.front() != '.') return std::nullopt;
-  auto at = file_name.find(marker);
-  if (at == std::string_view::npos || at < 2) return std::nullopt;
-  std::string_view rest = file_name.substr(at + marker.size());
-  auto dot = rest.find('.');
-  if (dot == std::string_view::npos || dot == 0 || dot + 1 == rest.size()) return std::nullopt;
-  long pid = 0;
-  for (char c : rest.substr(0, dot)) {
-    if (c < '0' || c > '9' || pid > 100'000'000) return std::nullopt;
-    pid = pid * 10 + (c - '0');
-  }
-  for (char c : rest.substr(dot + 1)) {
-    if (c < '0' || c > '9') return std::nullopt;
-  }
-  return pid;
 }
 
 }  // namespace
@@ -243,43 +210,23 @@ std::optional<LibraryFile> LibraryStore::read(const std::string& name) const {
   return file;
 }
 
+// support::write_file_atomically, the same as `setplay fmt -w`: a new file is created
+// with link(2), so a file created meanwhile is never replaced.
 bool LibraryStore::write_atomically(const std::string& name, std::string_view text,
                                     bool must_not_exist, WriteResult& result) {
   const auto target = path_of(name);
-  const auto temp = dir_ / ("." + name + std::string(extension) + ".tmp." +
-                            std::to_string(::getpid()) + "." + std::to_string(++temp_counter));
-  auto fail = [&](const std::string& what) {
-    result.status = WriteStatus::io_error;
-    result.error = what + ": " + std::strerror(errno);
-    ::unlink(temp.c_str());
+  std::string error;
+  const auto status = support::write_file_atomically(target, text, error, {.create_only = must_not_exist});
+  if (status == support::WriteStatus::exists) {
+    result.status = WriteStatus::exists;
+    if (auto info = info_of(name)) result.info = *info;
     return false;
-  };
-  int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) return fail("cannot create a temporary file in " + dir_.string());
-  if (auto existing = stat_regular(target)) ::fchmod(fd, existing->mode);  // keep its mode
-  if (!write_all(fd, text) || ::fsync(fd) != 0) {
-    int saved = errno;
-    ::close(fd);
-    errno = saved;
-    return fail("cannot write " + target.string());
   }
-  if (::close(fd) != 0) return fail("cannot write " + target.string());
-  if (must_not_exist) {
-    // link() refuses an existing target, so a file created meanwhile is never replaced.
-    if (::link(temp.c_str(), target.c_str()) != 0) {
-      if (errno == EEXIST) {
-        ::unlink(temp.c_str());
-        result.status = WriteStatus::exists;
-        if (auto info = info_of(name)) result.info = *info;
-        return false;
-      }
-      return fail("cannot create " + target.string());
-    }
-    ::unlink(temp.c_str());
-  } else if (::rename(temp.c_str(), target.c_str()) != 0) {
-    return fail("cannot replace " + target.string());
+  if (status == support::WriteStatus::failed) {
+    result.status = WriteStatus::io_error;
+    result.error = error;
+    return false;
   }
-  fsync_dir(dir_);
   result.status = WriteStatus::written;
   result.info.name = name;
   result.info.size = text.size();
@@ -289,20 +236,7 @@ bool LibraryStore::write_atomically(const std::string& name, std::string_view te
 }
 
 std::size_t LibraryStore::remove_stale_temporaries(std::chrono::seconds max_age) {
-  std::size_t removed = 0;
-  std::error_code error;
-  const auto now = std::filesystem::file_time_type::clock::now();
-  for (const auto& entry : std::filesystem::directory_iterator(dir_, error)) {
-    auto pid = temporary_writer(entry.path().filename().string());
-    if (!pid || !entry.is_regular_file(error)) continue;
-    // A live writer's file stays (another server on the same folder may be saving now);
-    // kill(pid, 0) fails with ESRCH only for a process that does not exist.
-    const bool writer_gone = *pid == ::getpid() || *pid <= 0 || (::kill(static_cast<pid_t>(*pid), 0) != 0 && errno == ESRCH);
-    auto modified = std::filesystem::last_write_time(entry.path(), error);
-    const bool old = !error && now - modified > max_age;
-    if ((writer_gone || old) && std::filesystem::remove(entry.path(), error)) ++removed;
-  }
-  return removed;
+  return support::remove_stale_temporaries(dir_, max_age);
 }
 
 WriteResult LibraryStore::replace(const std::string& name, std::string_view text,

@@ -69,7 +69,7 @@ class LibraryStore {
   // Delete; `if_match` empty: unconditionally.
   WriteResult remove(const std::string& name, const std::string& if_match);
 
-  // Deletes the temporary files (".NAME.setplay.tmp.PID.N") that a killed writer left:
+  // Deletes the temporary files (".NAME.setplay.tmp-PID-XXXXXX") that a killed writer left:
   // those of a process that is gone, of this process id (an earlier owner), or older
   // than `max_age`. Returns how many were removed. The listing never shows them.
   std::size_t remove_stale_temporaries(std::chrono::seconds max_age = std::chrono::hours(1));

@@ -9,23 +9,17 @@
 #include "setplay/json.hpp"
 #include "setplay/setplay.hpp"
 
-#if SETPLAY_HAVE_PREVIEW
 #include "preview_sim/preview.hpp"
-#endif
 
 namespace setplay::server {
 
 using nlohmann::json;
 
-#if SETPLAY_HAVE_PREVIEW
 struct PreparedPreview {
   Setplay setplay;
   preview::Scenario scenario;
   preview::PreviewOptions options;
 };
-#else
-struct PreparedPreview {};
-#endif
 
 namespace {
 
@@ -38,7 +32,6 @@ std::string new_preview_id() {
   return id;
 }
 
-#if SETPLAY_HAVE_PREVIEW
 Setplay choose_setplay(Document& document, const json& request) {
   if (document.setplays.empty()) throw ApiError(422, "the document has no setplay to preview");
   std::string wanted = optional_string(request, "setplay", "");
@@ -76,7 +69,6 @@ std::shared_ptr<PreparedPreview> prepare(const json& request) {
   }
   return prepared;
 }
-#endif
 
 }  // namespace
 
@@ -127,7 +119,6 @@ std::size_t PreviewRegistry::kept_bytes() {
 }
 
 std::string PreviewRegistry::create(const json& request) {
-#if SETPLAY_HAVE_PREVIEW
   prepare(request);  // refuses a bad request now, not when its stream opens
   std::string kept = request.dump(-1, ' ', false, json::error_handler_t::replace);
   if (kept.size() > max_bytes_) {
@@ -141,10 +132,6 @@ std::string PreviewRegistry::create(const json& request) {
   bytes_ += kept.size();
   entries_[id] = Entry{std::move(kept), now};
   return id;
-#else
-  (void)request;
-  throw ApiError(501, "this server was built without the preview engine");
-#endif
 }
 
 std::shared_ptr<const PreparedPreview> PreviewRegistry::find(const std::string& id) {
@@ -162,16 +149,11 @@ std::shared_ptr<const PreparedPreview> PreviewRegistry::find(const std::string& 
     it->second.last_used = now;
     request = it->second.request;
   }
-#if SETPLAY_HAVE_PREVIEW
   return prepare(json::parse(request));  // outside the lock: a big text takes a while
-#else
-  return nullptr;
-#endif
 }
 
 PreviewRunResult PreviewRegistry::run(const PreparedPreview& preview, const TraceEmitter& emit) {
   PreviewRunResult result;
-#if SETPLAY_HAVE_PREVIEW
   auto sink = [&](const std::string& line) {
     std::string kind = trace_line_kind(line);
     if (kind == "summary") result.summary_sent = true;
@@ -186,11 +168,6 @@ PreviewRunResult PreviewRegistry::run(const PreparedPreview& preview, const Trac
   if (!result.summary_sent && !result.stopped) {
     result.error = summary.reason.empty() ? "the preview ended without a summary" : summary.reason;
   }
-#else
-  (void)preview;
-  (void)emit;
-  result.error = "this server was built without the preview engine";
-#endif
   return result;
 }
 

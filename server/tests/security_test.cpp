@@ -594,18 +594,18 @@ TEST(StaleTemporaries, AreRemovedOnStartAndNeverListed) {
   write_file(library / "corner.setplay", "x");
   // A PID that cannot exist (above pid_max), one of a live process (ours: an earlier owner
   // of this PID, so stale as well), and one of a live other process, fresh: kept.
-  write_file(library / ".corner.setplay.tmp.999999999.1", "partial");
-  write_file(library / (".corner.setplay.tmp." + std::to_string(::getpid()) + ".7"), "partial");
-  write_file(library / ".corner.setplay.tmp.1.3", "a live writer (pid 1)");
+  write_file(library / ".corner.setplay.tmp-999999999-abc123", "partial");
+  write_file(library / (".corner.setplay.tmp-" + std::to_string(::getpid()) + "-abc127"), "partial");
+  write_file(library / ".corner.setplay.tmp-1-abc103", "a live writer (pid 1)");
   write_file(library / ".notes.txt", "not ours");
   LibraryStore store(library);
   ASSERT_EQ(store.list().size(), 1u);
   EXPECT_EQ(store.remove_stale_temporaries(), 2u);
-  EXPECT_FALSE(std::filesystem::exists(library / ".corner.setplay.tmp.999999999.1"));
-  EXPECT_TRUE(std::filesystem::exists(library / ".corner.setplay.tmp.1.3"));
+  EXPECT_FALSE(std::filesystem::exists(library / ".corner.setplay.tmp-999999999-abc123"));
+  EXPECT_TRUE(std::filesystem::exists(library / ".corner.setplay.tmp-1-abc103"));
   EXPECT_TRUE(std::filesystem::exists(library / ".notes.txt"));
   // Old enough, a live writer's file goes too.
-  std::filesystem::last_write_time(library / ".corner.setplay.tmp.1.3",
+  std::filesystem::last_write_time(library / ".corner.setplay.tmp-1-abc103",
                                    std::filesystem::file_time_type::clock::now() - std::chrono::hours(2));
   EXPECT_EQ(store.remove_stale_temporaries(), 1u);
   std::filesystem::remove_all(library);
@@ -613,14 +613,14 @@ TEST(StaleTemporaries, AreRemovedOnStartAndNeverListed) {
 
 TEST_F(Security, TheServerCleansStaleTemporariesWhenItStarts) {
   server_->stop();
-  write_file(library_ / ".corner.setplay.tmp.999999999.1", "partial");
+  write_file(library_ / ".corner.setplay.tmp-999999999-abc123", "partial");
   ServerOptions options;
   options.port = 0;
   options.library_dir = library_;
   EditorServer again(options);
   std::string error;
   ASSERT_TRUE(again.bind(error)) << error;
-  EXPECT_FALSE(std::filesystem::exists(library_ / ".corner.setplay.tmp.999999999.1"));
+  EXPECT_FALSE(std::filesystem::exists(library_ / ".corner.setplay.tmp-999999999-abc123"));
 }
 
 // --------------------------------------------------------------- the inotify watcher

@@ -2,7 +2,7 @@
 // produces (a move every 16 ms and every 30 ms), three times each (issue 11: a bench
 // player dragged at 16 ms lost its role). After each drag the text must parse to the
 // expected node, only that node's text may differ, and one undo restores the text.
-// Usage: node web/tests/browser/drag.mjs --setplay build/bin/setplay [--web web/dist]
+// Usage: node web/tests/browser/drag.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
 //          [--rates 16,30] [--repeats 3] [--only 'bench player']
 import test from 'node:test';
 import assert from 'node:assert/strict';
@@ -17,7 +17,7 @@ const webDir = resolve(here, '..', '..');
 const repo = resolve(webDir, '..');
 const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
 const setplayBin = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
-const webRoot = resolve(arg('web', join(webDir, 'dist')));
+const webRoot = resolve(arg('web', join(webDir, '..', 'build', 'share', 'setplay', 'web')));
 process.env.SETPLAY_BIN = setplayBin;
 process.env.SETPLAY_WEB = webRoot;
 const RATES = (arg('rates', '16,30')).split(',').map(Number);

@@ -1,7 +1,7 @@
 // Browser tests: `setplay serve` on a temporary copy of the fixtures, Debian's Chromium
 // driven by playwright-core. Usage:
-//   node web/tests/browser/run.mjs --setplay build/bin/setplay [--web web/dist] [--artifacts DIR]
-// Screenshots of the main views go to the artifacts folder (default <repo>/test-artifacts).
+//   node web/tests/browser/run.mjs --setplay build/bin/setplay [--web build/share/setplay/web] [--artifacts DIR]
+// Screenshots of the main views go to the artifacts folder (default <repo>/build/test-artifacts).
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdtempSync, cpSync, readFileSync, writeFileSync, mkdirSync, rmSync, existsSync } from 'node:fs';
@@ -19,10 +19,10 @@ function arg(name, fallback) {
   return i > 0 ? process.argv[i + 1] : fallback;
 }
 const setplayBin = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
-const webRoot = resolve(arg('web', join(webDir, 'dist')));
+const webRoot = resolve(arg('web', join(webDir, '..', 'build', 'share', 'setplay', 'web')));
 process.env.SETPLAY_BIN = setplayBin;
 process.env.SETPLAY_WEB = webRoot;
-const artifacts = resolve(arg('artifacts', join(repo, 'test-artifacts')));
+const artifacts = resolve(arg('artifacts', join(repo, 'build', 'test-artifacts')));
 mkdirSync(artifacts, { recursive: true });
 
 const fixture = readFileSync(join(webDir, 'tests', 'fixtures', 'thesis_corner.setplay'), 'utf8');
