@@ -25,10 +25,10 @@ perf stat -x, -e task-clock true >/dev/null 2>&1 && have_perf=1
 # measure CMD...: sets wall (best, s), cpu (ms) and peak (KiB); the exit status 1 of a
 # check with findings is a result, not a failure.
 measure() {
-  local best="" peak=0 line elapsed rss cpu_sum=0
+  local best="" peak=0 elapsed user sys rss cpu_sum=0
   for _ in $(seq "$runs"); do
-    line=$( { /usr/bin/time -f '%e %U %S %M' "$@" >/dev/null 2>/dev/null; } 2>&1 | tail -1 )
-    read -r elapsed user sys rss <<<"$line"
+    /usr/bin/time -o "$inputs/time" -f '%e %U %S %M' "$@" >/dev/null 2>&1 || true
+    read -r elapsed user sys rss < <(tail -1 "$inputs/time")
     cpu_sum=$(awk -v a="$cpu_sum" -v u="$user" -v s="$sys" 'BEGIN { print a + 1000 * (u + s) }')
     if [ -z "$best" ] || awk -v a="$elapsed" -v b="$best" 'BEGIN { exit !(a < b) }'; then best=$elapsed; fi
     [ "$rss" -gt "$peak" ] && peak=$rss
@@ -36,7 +36,7 @@ measure() {
   wall=$best
   peak_kib=$peak
   if [ "$have_perf" = 1 ]; then
-    cpu=$(perf stat -x, -e task-clock -r "$runs" "$@" 2>&1 >/dev/null | awk -F, '/task-clock/ { print $1 }' | tail -1)
+    cpu=$( { perf stat -x, -e task-clock -r "$runs" "$@" 2>&1 >/dev/null || true; } | awk -F, '/task-clock/ { print $1 }' | tail -1)
   else
     cpu=$(awk -v s="$cpu_sum" -v n="$runs" 'BEGIN { printf "%.1f", s / n }')
   fi

@@ -30,11 +30,22 @@ std::optional<SourceFile> load_source(const std::string& path, std::ostream& err
 }
 
 void print_diagnostics(std::ostream& out, const std::string& name, const std::string& text,
-                       Diagnostics diagnostics) {
-  std::stable_sort(diagnostics.begin(), diagnostics.end(),
-                   [](const Diagnostic& a, const Diagnostic& b) { return a.span.begin < b.span.begin; });
+                       const Diagnostics& diagnostics) {
+  // Sorted by reference and written in one piece: a generated 5 MB file has 33,000
+  // findings, and moving them about or writing them line by line cost a fifth of a check.
+  std::vector<const Diagnostic*> order;
+  order.reserve(diagnostics.size());
+  for (const Diagnostic& diagnostic : diagnostics) order.push_back(&diagnostic);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const Diagnostic* a, const Diagnostic* b) { return a->span.begin < b->span.begin; });
   const SourceMap source(text);
-  for (const auto& diagnostic : diagnostics) out << format_diagnostic(diagnostic, name, source) << '\n';
+  std::string report;
+  report.reserve(diagnostics.size() * (name.size() + 160));
+  for (const Diagnostic* diagnostic : order) {
+    report += format_diagnostic(*diagnostic, name, source);
+    report += '\n';
+  }
+  out.write(report.data(), static_cast<std::streamsize>(report.size()));
 }
 
 const Setplay* choose_setplay(const SourceFile& file, const std::string& name, int& status,

@@ -23,7 +23,7 @@ std::optional<SourceFile> load_source(const std::string& path, std::ostream& err
 
 // Prints each diagnostic as FILE:LINE:COL: severity: message [code], in source order.
 void print_diagnostics(std::ostream& out, const std::string& name, const std::string& text,
-                       Diagnostics diagnostics);
+                       const Diagnostics& diagnostics);
 
 // The setplay a command works on: the file's only one, or the one named by `name`.
 // Otherwise prints why and returns nullptr with `status` set (exit_usage when the file
