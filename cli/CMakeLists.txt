@@ -16,13 +16,6 @@ target_compile_definitions(setplay PRIVATE SETPLAY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(setplay PRIVATE setplay_core setplay_support setplay_preview setplay_render
                                       CLI11::CLI11 nlohmann_json::nlohmann_json setplay_warnings)
 
-# Start-up is most of a small check (issue 13): with libstdc++ linked in, the loader has
-# no C++ symbols to look up (2.5 ms of 8). Only the command: setplay-serve shares
-# libstdc++.so with cpp-httplib. Sanitizer runtimes want the shared one.
-if(NOT (SETPLAY_SANITIZE OR SETPLAY_FUZZ))
-  target_link_options(setplay PRIVATE -static-libstdc++ -static-libgcc)
-endif()
-
 add_executable(setplay-serve serve/serve_main.cpp)
 target_link_libraries(setplay-serve PRIVATE setplay_server CLI11::CLI11 setplay_warnings)
 add_dependencies(setplay setplay-serve)  # `setplay serve` needs it beside itself

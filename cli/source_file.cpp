@@ -31,7 +31,7 @@ std::optional<SourceFile> load_source(const std::string& path, std::ostream& err
 
 void print_diagnostics(std::ostream& out, const std::string& name, const std::string& text,
                        const Diagnostics& diagnostics) {
-  // Sorted by reference and written in one piece: a generated 5 MB file has 33,000
+  // Sorted by reference and written in large pieces: a generated 5 MB file has 33,000
   // findings, and moving them about or writing them line by line cost a fifth of a check.
   std::vector<const Diagnostic*> order;
   order.reserve(diagnostics.size());
@@ -39,11 +39,16 @@ void print_diagnostics(std::ostream& out, const std::string& name, const std::st
   std::stable_sort(order.begin(), order.end(),
                    [](const Diagnostic* a, const Diagnostic* b) { return a->span.begin < b->span.begin; });
   const SourceMap source(text);
-  std::string report;
-  report.reserve(diagnostics.size() * (name.size() + 160));
+  std::string report;  // written out every 1 MiB: 4 M findings must not become 1 GB of text
+  constexpr std::size_t kChunk = 1u << 20;
+  report.reserve(kChunk + 4096);
   for (const Diagnostic* diagnostic : order) {
     report += format_diagnostic(*diagnostic, name, source);
     report += '\n';
+    if (report.size() >= kChunk) {
+      out.write(report.data(), static_cast<std::streamsize>(report.size()));
+      report.clear();
+    }
   }
   out.write(report.data(), static_cast<std::streamsize>(report.size()));
 }

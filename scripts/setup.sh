@@ -19,6 +19,7 @@ debian_packages=(
   libboost-dev nlohmann-json3-dev libbox2d-dev libcpp-httplib-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   nodejs npm chromium
+  time  # GNU time: peak memory and whole-process timings in `make bench` (bench/check_process.sh)
 )
 # clang-14 only recommends libclang-rt-14-dev, which holds libFuzzer and the sanitizer
 # runtimes; --no-install-recommends would leave it out, so it is named here.

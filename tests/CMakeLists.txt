@@ -17,7 +17,9 @@ endforeach()
 # The build keeps to its tree, and the install is relocatable: both as the user does it.
 add_test(NAME source_tree_stays_clean
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/source_tree_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-set_tests_properties(source_tree_stays_clean PROPERTIES TIMEOUT 60 LABELS build)
+# Last, so that it sees what the other tests wrote (DEPENDS orders, it does not require).
+set_tests_properties(source_tree_stays_clean PROPERTIES TIMEOUT 60 LABELS build
+                     DEPENDS "web_browser;web_drag;install_runs_anywhere")
 add_test(NAME install_runs_anywhere
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_COMMAND})
 set_tests_properties(install_runs_anywhere PROPERTIES TIMEOUT 120 LABELS build)
