@@ -4,7 +4,7 @@ add_executable(setplay ${SETPLAY_CLI_SOURCES})
 target_compile_definitions(setplay PRIVATE SETPLAY_VERSION="${PROJECT_VERSION}"
                                            SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
 target_link_libraries(setplay PRIVATE setplay_core CLI11::CLI11)
-foreach(optional_layer setplay_preview setplay_render setplay_server)
+foreach(optional_layer setplay_preview setplay_render setplay_server setplay_tui)
   if(TARGET ${optional_layer})
     target_link_libraries(setplay PRIVATE ${optional_layer})
   endif()

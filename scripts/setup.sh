@@ -18,6 +18,7 @@ debian_packages=(
   g++ cmake make pkg-config
   libboost-dev nlohmann-json3-dev libbox2d-dev libcpp-httplib-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libncurses-dev tmux
   nodejs npm chromium
 )
 # clang-14 only recommends libclang-rt-14-dev, which holds libFuzzer and the sanitizer

@@ -1,0 +1,51 @@
+// `setplay tui [FILE|DIR] [--ascii] [--profile P]`: the full-screen terminal editor
+// (docs/tui.md). The CLI lends it its reader, its atomic writer and its profile rule.
+#include <iostream>
+
+#include "command.hpp"
+#include "io.hpp"
+#include "source_file.hpp"
+#include "tui/tui.hpp"
+
+namespace setplay::cli {
+namespace {
+
+struct TuiArguments {
+  std::string path = ".";
+  bool ascii = false;
+  std::string profile;
+};
+
+int run_tui_command(const TuiArguments& args) {
+  tui::TuiOptions options;
+  options.path = args.path;
+  options.ascii = args.ascii;
+  options.profile = args.profile;
+  options.read_file = [](const std::string& path, std::string& error) { return read_input(path, error); };
+  options.write_atomically = [](const std::string& path, std::string_view text, std::string& error) {
+    return write_file_atomically(path, text, error);
+  };
+  options.choose_profile = [](const ParseResult& parsed, const std::string& path, const std::string& option,
+                              std::string& source) {
+    SourceFile file{display_name(path), {}, parsed};
+    ProfileChoice choice = choose_profile(file, path.empty() ? "-" : path, option);
+    source = choice.source;
+    return choice.name;
+  };
+  return tui::run_tui(options, std::cerr);
+}
+
+const CommandRegistration registration{{
+    "tui", "edit setplays in a full-screen terminal editor (a file, or a library folder)", 55,
+    [](CLI::App& app) {
+      auto args = std::make_shared<TuiArguments>();
+      app.add_option("path", args->path, "a .setplay file, or a folder of them (library mode); default: .");
+      app.add_flag("--ascii", args->ascii, "draw with ASCII only (also when the locale is not UTF-8)");
+      add_profile_option(app, args->profile);
+      app.footer("Keys: ? in the editor shows them all (docs/tui.md). NO_COLOR turns colours off.\n"
+                 "Exit status: 0 after quitting, 1 when the path cannot be opened or there is no terminal.");
+      return [args] { return run_tui_command(*args); };
+    }}};
+
+}  // namespace
+}  // namespace setplay::cli

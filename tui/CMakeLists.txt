@@ -1,0 +1,19 @@
+# tui/: `setplay tui`, the full-screen terminal editor. The editor and its screen are
+# pure (a character grid, tested without a terminal); src/terminal.cpp alone knows curses.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NCURSESW REQUIRED IMPORTED_TARGET ncursesw)
+
+add_library(setplay_tui STATIC src/grid.cpp src/field_view.cpp src/editor.cpp src/screen.cpp
+                               src/preview_player.cpp src/terminal.cpp)
+target_include_directories(setplay_tui PUBLIC include)
+target_link_libraries(setplay_tui PUBLIC setplay_core setplay_preview setplay_render
+                                  PRIVATE nlohmann_json::nlohmann_json PkgConfig::NCURSESW)
+target_compile_options(setplay_tui PRIVATE -Wshadow -Wconversion)
+
+file(GLOB SETPLAY_TUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
+if(SETPLAY_TUI_TEST_SOURCES)
+  add_executable(tui_tests ${SETPLAY_TUI_TEST_SOURCES})
+  target_link_libraries(tui_tests PRIVATE setplay_tui GTest::gtest_main)
+  target_compile_definitions(tui_tests PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
+  gtest_discover_tests(tui_tests DISCOVERY_TIMEOUT 60)
+endif()

@@ -1,0 +1,52 @@
+// The preview as the terminal plays it: the engine's trace read once into frames and
+// readable events, then shown at a chosen speed. All trace reading of the terminal
+// editor is here (the trace is JSON Lines today, docs/preview.md).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "preview_sim/preview.hpp"
+#include "setplay/model.hpp"
+
+namespace setplay::tui {
+
+struct PreviewPlayerState {
+  Team team = Team::our;
+  std::uint32_t number = 0;
+  std::string role;  // empty for players without a role
+  Vec2 position;
+};
+
+struct PreviewFrame {
+  std::uint32_t cycle = 0;
+  Vec2 ball;
+  std::vector<PreviewPlayerState> players;
+  std::optional<std::uint32_t> step;  // the step being executed
+  std::uint32_t lead = 0;
+  std::string play_mode;
+};
+
+struct PreviewEvent {
+  std::uint32_t cycle = 0;
+  std::string text;  // "message <0 1> from player 10", "pass by player 10 to player 7"
+  bool message = false;  // a team message
+};
+
+struct PreviewRun {
+  std::string header;  // "simpleCorner on rcss2d, seed 1, roles cornerP=10 ..."
+  std::vector<PreviewFrame> frames;
+  std::vector<PreviewEvent> events;
+  std::string outcome;  // "finished (step 2 finished) after 44 cycles"; empty: none
+  double cycle_seconds = 0.1;
+  std::string error;  // the run could not be made
+};
+
+// Runs the engine with frames on, exactly as `setplay preview` does for the same
+// setplay, scenario and options.
+PreviewRun record_preview(const Setplay& setplay, const preview::Scenario& scenario,
+                          const preview::PreviewOptions& options = {});
+
+}  // namespace setplay::tui

@@ -1,0 +1,30 @@
+// `setplay tui`: the full-screen terminal editor (docs/tui.md). The command supplies
+// what belongs to the CLI (the atomic writer, the profile rule); this layer does the rest.
+#pragma once
+
+#include <functional>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "setplay/setplay.hpp"
+
+namespace setplay::tui {
+
+struct TuiOptions {
+  std::string path;     // a .setplay file or a library folder
+  bool ascii = false;   // --ascii; also when the locale is not UTF-8
+  std::string profile;  // --profile
+  std::function<std::optional<std::string>(const std::string& path, std::string& error)> read_file;
+  std::function<bool(const std::string& path, std::string_view text, std::string& error)> write_atomically;
+  std::function<std::string(const ParseResult& parsed, const std::string& path, const std::string& option,
+                            std::string& source)>
+      choose_profile;
+};
+
+// Runs the editor on the terminal until the user quits; 0 then. A path that cannot be
+// opened, or no terminal, gives a message on `errors` and 1, before the screen changes.
+int run_tui(const TuiOptions& options, std::ostream& errors);
+
+}  // namespace setplay::tui
