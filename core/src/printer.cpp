@@ -15,6 +15,7 @@
 
 #include "setplay/setplay.hpp"
 #include "model_walk.hpp"
+#include "printer_fragment.hpp"
 #include "text_rules.hpp"
 
 namespace setplay {
@@ -547,9 +548,19 @@ class Writer {
 };
 
 template <class Node, class Method>
-std::string print_inline(const Node& node, Method method) {
+std::string print_inline(const Node& node, Method method, bool roles_as_declarations = false) {
   Writer writer(PrintOptions{});
+  writer.set_roles_as_declarations(roles_as_declarations);
   (writer.*method)(node);
+  return writer.take();
+}
+
+template <class Node>
+std::string print_block(const Node& node, void (Writer::*method)(const Node&, int),
+                        bool roles_as_declarations) {
+  Writer writer(PrintOptions{});
+  writer.set_roles_as_declarations(roles_as_declarations);
+  (writer.*method)(node, 0);
   return writer.take();
 }
 
@@ -600,3 +611,40 @@ std::string print(const Point& point) { return print_inline(point, &Writer::poin
 std::string print(const PlayerRef& player) { return print_inline(player, &Writer::player); }
 
 }  // namespace setplay
+
+namespace setplay::fragment {
+
+bool some_role_is_prefix_of_another(const Setplay& setplay) {
+  return setplay::some_role_is_prefix_of_another(setplay);
+}
+
+std::string print(const Step& step, bool roles) { return print_block(step, &Writer::step, roles); }
+std::string print(const Transition& transition, bool roles) {
+  return print_block(transition, &Writer::transition, roles);
+}
+std::string print(const Directive& directive, bool roles) {
+  return print_inline(directive, &Writer::directive, roles);
+}
+std::string print(const Participant& participant, bool roles) {
+  return print_inline(participant, &Writer::participant, roles);
+}
+std::string print(const Action& action, bool roles) { return print_inline(action, &Writer::action, roles); }
+std::string print(const Condition& condition, bool roles) {
+  return print_inline(condition, &Writer::condition, roles);
+}
+std::string print(const Region& region, bool roles) { return print_inline(region, &Writer::region, roles); }
+std::string print(const Point& point, bool roles) { return print_inline(point, &Writer::point, roles); }
+std::string print(const PlayerRef& player, bool roles) {
+  return print_inline(player, &Writer::player, roles);
+}
+std::string print_declaration(const PlayerRef& player) {
+  return print_inline(player, &Writer::declaration);
+}
+std::string print_setplay_body(const Setplay& setplay) {
+  if (setplay.comments.empty()) return setplay::print(setplay);
+  Setplay copy = setplay;
+  copy.comments.clear();
+  return setplay::print(copy);
+}
+
+}  // namespace setplay::fragment

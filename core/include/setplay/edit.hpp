@@ -199,6 +199,7 @@ struct Result {
   Patch undo;         // the inverse patch: turns the new text back into `text`
   // The new text is apply_patch(text, patch); the changed bytes in it are
   // [patch.begin, patch.begin + patch.replacement.size()).
+  Document document;  // when ok: the new text parsed (the engine checks it reads back)
 };
 
 // Applies `command` to `text`. The text must parse without errors; otherwise the result

@@ -1,0 +1,989 @@
+// The edit engine (setplay/edit.hpp): each command changes a copy of one setplay; the
+// splicer (edit_splice.hpp) writes the difference as the smallest reprinted nodes; the
+// result is checked by parsing it back before anyone sees it.
+#include "setplay/edit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include "edit_splice.hpp"
+#include "printer_fragment.hpp"
+#include "setplay/setplay.hpp"
+#include "text_rules.hpp"
+
+namespace setplay::edit {
+namespace {
+
+using text_rules::Overloaded;
+
+// A failed command: the message travels back as Result::error.
+struct Failure {
+  std::string message;
+};
+template <class T>
+using Outcome = std::variant<T, Failure>;
+
+std::string num(std::uint32_t n) { return std::to_string(n); }
+
+// Edited coordinates are kept to a micrometre, so that 0.1 + 0.2 is written 0.3.
+double tidy(double v) {
+  const double r = std::round(v * 1e6) / 1e6;
+  return r == 0 ? 0 : r;
+}
+// Radii and angles a drag computes are kept to a tenth (of a metre, of a degree).
+double tenth(double v) {
+  const double r = std::round(v * 10) / 10;
+  return r == 0 ? 0 : r;
+}
+
+Number literal(double v) { return Number{tidy(v), {}}; }
+
+Point xy_point(double x, double y) {
+  Point p;
+  p.value = PointXY{literal(x), literal(y)};
+  return p;
+}
+
+// ------------------------------------------------------------------- addressing
+Outcome<Step*> find_step(Setplay& s, std::uint32_t index) {
+  if (index >= s.steps.size())
+    return Failure{"step " + num(index) + " does not exist in setplay `" + s.name + "` (it has " +
+                   num(static_cast<std::uint32_t>(s.steps.size())) + " steps)"};
+  return &s.steps[index];
+}
+
+Outcome<Participant*> find_participant(Step& step, std::uint32_t index) {
+  if (index >= step.participants.size())
+    return Failure{"participant " + num(index) + " does not exist in step " + num(step.id)};
+  return &step.participants[index];
+}
+
+Outcome<Transition*> find_transition(Step& step, std::uint32_t index) {
+  if (index >= step.transitions.size())
+    return Failure{"transition " + num(index) + " does not exist in step " + num(step.id)};
+  return &step.transitions[index];
+}
+
+bool has_step_id(const Setplay& s, std::uint32_t id) {
+  return std::any_of(s.steps.begin(), s.steps.end(), [&](const Step& st) { return st.id == id; });
+}
+
+// ---------------------------------------------------------------- mutable walks
+template <class Visit>
+void each_point(Point& p, Visit&& visit) {
+  visit(p);
+  std::visit(Overloaded{
+                 [&](PointRelative& v) { each_point(*v.origin, visit); },
+                 [&](PointVariable& v) {
+                   if (v.value) each_point(**v.value, visit);
+                 },
+                 [&](PointArithmetic& v) {
+                   each_point(*v.lhs, visit);
+                   each_point(*v.rhs, visit);
+                 },
+                 [](auto&) {},
+             },
+             p.value);
+}
+
+// Every region below a region, itself first (regVar values).
+template <class Visit>
+void each_region_in(Region& r, Visit&& visit) {
+  visit(r);
+  if (auto* v = std::get_if<RegionVariable>(&r.value); v != nullptr && v->value)
+    each_region_in(**v->value, visit);
+}
+
+template <class Visit>
+void each_region(Condition& c, Visit&& visit) {
+  if (c.region) each_region_in(**c.region, visit);
+  for (Condition& sub : c.operands) each_region(sub, visit);
+}
+template <class Visit>
+void each_region(Action& a, Visit&& visit) {
+  if (a.region) each_region_in(**a.region, visit);
+  for (Action& sub : a.actions) each_region(sub, visit);
+}
+template <class Visit>
+void each_region(Setplay& s, Visit&& visit) {
+  if (s.abort_condition) each_region(*s.abort_condition, visit);
+  for (Step& step : s.steps) {
+    for (Participant& p : step.participants)
+      if (p.at) each_region_in(*p.at, visit);
+    if (step.condition) each_region(*step.condition, visit);
+    for (Transition& t : step.transitions) {
+      if (t.condition) each_region(*t.condition, visit);
+      for (Directive& d : t.directives)
+        for (Action& a : d.actions) each_region(a, visit);
+    }
+  }
+}
+
+// Every point written directly in a region (not inside a nested region).
+template <class Visit>
+void each_point_of(Region& r, Visit&& visit) {
+  std::visit(Overloaded{
+                 [&](Point& p) { each_point(p, visit); },
+                 [&](Arc& a) { each_point(a.center, visit); },
+                 [&](Triangle& t) {
+                   for (Point& p : t.points) each_point(p, visit);
+                 },
+                 [&](Rectangle& t) {
+                   for (Point& p : t.points) each_point(p, visit);
+                 },
+                 [](auto&) {},
+             },
+             r.value);
+}
+
+template <class Visit>
+void each_player(Region& r, Visit&& visit) {
+  each_region_in(r, [&](Region& sub) {
+    each_point_of(sub, [&](Point& p) {
+      if (auto* of = std::get_if<PointOfPlayer>(&p.value)) visit(of->player);
+    });
+  });
+}
+template <class Visit>
+void each_player(Action& a, Visit&& visit) {
+  if (a.region) each_player(**a.region, visit);
+  for (PlayerRef& p : a.players) visit(p);
+  for (AttentionObject& o : a.objects)
+    if (o.kind == AttentionObject::Kind::player) visit(o.player);
+  for (Action& sub : a.actions) each_player(sub, visit);
+}
+template <class Visit>
+void each_player(Condition& c, Visit&& visit) {
+  for (PlayerRef& p : c.players) visit(p);
+  for (PlayerRef& p : c.to_players) visit(p);
+  if (c.region) each_player(**c.region, visit);
+  for (Condition& sub : c.operands) each_player(sub, visit);
+}
+template <class Visit>
+void each_player(Setplay& s, Visit&& visit) {
+  for (PlayerRef& p : s.players) visit(p);
+  if (s.abort_condition) each_player(*s.abort_condition, visit);
+  for (Step& step : s.steps) {
+    for (Participant& p : step.participants) {
+      visit(p.player);
+      if (p.at) each_player(*p.at, visit);
+    }
+    if (step.condition) each_player(*step.condition, visit);
+    if (step.lead_player) visit(*step.lead_player);
+    for (Transition& t : step.transitions) {
+      if (t.condition) each_player(*t.condition, visit);
+      for (Directive& d : t.directives) {
+        for (PlayerRef& p : d.players) visit(p);
+        for (Action& a : d.actions) each_player(a, visit);
+      }
+    }
+  }
+}
+
+// ------------------------------------------------------------------ geometry
+bool literal_xy(const Point& p, double& x, double& y) {
+  const auto* v = std::get_if<PointXY>(&p.value);
+  if (v == nullptr || v->x.is_param() || v->y.is_param()) return false;
+  x = v->x.value;
+  y = v->y.value;
+  return true;
+}
+
+// Shifts a point by (dx, dy): a literal point or a ptRel's offset. False: it cannot.
+bool shift_point(Point& p, double dx, double dy) {
+  if (auto* v = std::get_if<PointXY>(&p.value)) {
+    if (v->x.is_param() || v->y.is_param()) return false;
+    v->x = literal(v->x.value + dx);
+    v->y = literal(v->y.value + dy);
+    return true;
+  }
+  if (auto* v = std::get_if<PointRelative>(&p.value)) {
+    if (v->x.is_param() || v->y.is_param()) return false;
+    v->x = literal(v->x.value + dx);
+    v->y = literal(v->y.value + dy);
+    return true;
+  }
+  return false;
+}
+
+std::optional<Failure> shift_region(Region& r, double dx, double dy) {
+  const Failure cannot{"this region cannot be moved: it is not made of literal points or "
+                       "ptRel offsets"};
+  return std::visit(
+      Overloaded{
+          [&](Point& p) -> std::optional<Failure> {
+            if (!shift_point(p, dx, dy)) return cannot;
+            return std::nullopt;
+          },
+          [&](Arc& a) -> std::optional<Failure> {
+            if (!shift_point(a.center, dx, dy)) return cannot;
+            return std::nullopt;
+          },
+          [&](Triangle& t) -> std::optional<Failure> {
+            for (Point& p : t.points)
+              if (!shift_point(p, dx, dy)) return cannot;
+            return std::nullopt;
+          },
+          [&](Rectangle& t) -> std::optional<Failure> {
+            for (Point& p : t.points)
+              if (!shift_point(p, dx, dy)) return cannot;
+            return std::nullopt;
+          },
+          [&](auto&) -> std::optional<Failure> {
+            return Failure{"a named, variable or parameter region cannot be moved"};
+          },
+      },
+      r.value);
+}
+
+// Where a region made of literal points sits: its point, rec middle, triang centroid,
+// arc centre.
+std::optional<std::pair<double, double>> literal_centre(const Region& r) {
+  double x = 0, y = 0;
+  if (const auto* p = std::get_if<Point>(&r.value)) {
+    if (literal_xy(*p, x, y)) return std::pair{x, y};
+    return std::nullopt;
+  }
+  if (const auto* a = std::get_if<Arc>(&r.value)) {
+    if (literal_xy(a->center, x, y)) return std::pair{x, y};
+    return std::nullopt;
+  }
+  const std::vector<Point>* points = nullptr;
+  if (const auto* t = std::get_if<Triangle>(&r.value)) points = &t->points;
+  if (const auto* t = std::get_if<Rectangle>(&r.value)) points = &t->points;
+  if (points == nullptr || points->empty()) return std::nullopt;
+  double sx = 0, sy = 0;
+  for (const Point& p : *points) {
+    if (!literal_xy(p, x, y)) return std::nullopt;
+    sx += x;
+    sy += y;
+  }
+  const double n = static_cast<double>(points->size());
+  return std::pair{sx / n, sy / n};
+}
+
+// --------------------------------------------------------------- fragments
+// A fragment is parsed inside a minimal setplay; its own span must then be the whole
+// fragment, so that text like `(true)) (x` cannot reach outside the node.
+constexpr std::string_view kStepHead =
+    "(setplay :name fragment :invertible false :steps (seq (step :id 0 :waitTime 0 "
+    ":abortTime 0 ";
+
+std::string_view trimmed(std::string_view s) {
+  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  while (!s.empty() && blank(s.front())) s.remove_prefix(1);
+  while (!s.empty() && blank(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+Outcome<Document> parse_wrapped(std::string_view what, std::string_view fragment,
+                                const std::string& prefix, std::string_view suffix) {
+  std::string text = prefix;
+  text += fragment;
+  text += suffix;
+  ParseResult parsed = parse(text);
+  for (const Diagnostic& d : parsed.diagnostics) {
+    if (d.severity != Severity::error) continue;
+    const std::uint32_t at = d.span.begin > prefix.size()
+                                 ? d.span.begin - static_cast<std::uint32_t>(prefix.size())
+                                 : 0;
+    return Failure{std::string(what) + " fragment, column " +
+                   num(std::min<std::uint32_t>(at, static_cast<std::uint32_t>(fragment.size())) +
+                       1) +
+                   ": " + d.message};
+  }
+  return std::move(parsed.document);
+}
+
+Outcome<Condition> parse_condition(std::string_view source) {
+  const std::string_view fragment = trimmed(source);
+  if (fragment.empty()) return Failure{"the condition fragment is empty"};
+  const std::string prefix = std::string(kStepHead) + ":condition ";
+  auto doc = parse_wrapped("condition", fragment, prefix, ")))");
+  if (auto* f = std::get_if<Failure>(&doc)) return *f;
+  Document& d = std::get<Document>(doc);
+  if (d.setplays.size() != 1 || d.setplays[0].steps.size() != 1 ||
+      !d.setplays[0].steps[0].condition)
+    return Failure{"the condition fragment is not one condition"};
+  Condition c = *d.setplays[0].steps[0].condition;
+  if (c.span.begin != prefix.size() || c.span.end != prefix.size() + fragment.size())
+    return Failure{"the condition fragment must be exactly one condition, `(...)`"};
+  return c;
+}
+
+Outcome<Directive> parse_directive(std::string_view source) {
+  const std::string_view fragment = trimmed(source);
+  if (fragment.empty()) return Failure{"the directive fragment is empty"};
+  const std::string prefix = std::string(kStepHead) + ":transitions (list (finish :directives (list ";
+  auto doc = parse_wrapped("directive", fragment, prefix, "))))))");
+  if (auto* f = std::get_if<Failure>(&doc)) return *f;
+  Document& d = std::get<Document>(doc);
+  if (d.setplays.size() != 1 || d.setplays[0].steps.size() != 1 ||
+      d.setplays[0].steps[0].transitions.size() != 1 ||
+      d.setplays[0].steps[0].transitions[0].directives.size() != 1)
+    return Failure{"the directive fragment is not one directive"};
+  Directive r = d.setplays[0].steps[0].transitions[0].directives[0];
+  if (r.span.begin != prefix.size() || r.span.end != prefix.size() + fragment.size())
+    return Failure{"the directive fragment must be exactly one `(do ...)` or `(dont ...)`"};
+  return r;
+}
+
+// A structured node is taken as the parser would read its print: what the text will say.
+Outcome<Condition> resolve(const Source<Condition>& source) {
+  if (const auto* text = std::get_if<std::string>(&source)) return parse_condition(*text);
+  return parse_condition(print(std::get<Condition>(source)));
+}
+Outcome<Directive> resolve(const Source<Directive>& source) {
+  if (const auto* text = std::get_if<std::string>(&source)) return parse_directive(*text);
+  return parse_directive(print(std::get<Directive>(source)));
+}
+
+Condition true_condition() { return std::get<Condition>(parse_condition("(true)")); }
+
+// --------------------------------------------------------------------- commands
+// Each changes `s` (a copy) or fails; `doc` is the whole document (copy) for context.
+using Change = std::optional<Failure>;
+
+#define TRY_ASSIGN(var, expr)                                   \
+  auto var##_outcome = (expr);                                  \
+  if (auto* f = std::get_if<Failure>(&var##_outcome)) return *f; \
+  auto var = std::get<0>(var##_outcome)
+
+Change locate_participant(Setplay& s, const ParticipantAddress& at, Participant*& out) {
+  TRY_ASSIGN(step, find_step(s, at.step));
+  TRY_ASSIGN(participant, find_participant(*step, at.participant));
+  out = participant;
+  return std::nullopt;
+}
+
+Change run(Setplay& s, const MoveParticipant& c) {
+  Participant* p = nullptr;
+  if (auto f = locate_participant(s, c.at, p)) return f;
+  if (!std::isfinite(c.x) || !std::isfinite(c.y)) return Failure{"x and y must be finite numbers"};
+  if (!p->at) {
+    Region r;
+    r.value = xy_point(c.x, c.y);
+    p->at = std::move(r);
+    return std::nullopt;
+  }
+  if (auto* point = std::get_if<Point>(&p->at->value);
+      point != nullptr && std::holds_alternative<PointXY>(point->value)) {
+    double x = 0, y = 0;
+    if (!literal_xy(*point, x, y)) return Failure{"the participant's point is given by a parameter"};
+    *point = xy_point(c.x, c.y);
+    return std::nullopt;
+  }
+  const auto centre = literal_centre(*p->at);
+  if (!centre)
+    return Failure{"the participant's position is not made of literal points; move it by an "
+                   "offset (translateParticipant)"};
+  return shift_region(*p->at, c.x - centre->first, c.y - centre->second);
+}
+
+Change run(Setplay& s, const TranslateParticipant& c) {
+  Participant* p = nullptr;
+  if (auto f = locate_participant(s, c.at, p)) return f;
+  if (!std::isfinite(c.dx) || !std::isfinite(c.dy)) return Failure{"dx and dy must be finite"};
+  if (!p->at) return Failure{"the participant has no position to move; place it first"};
+  return shift_region(*p->at, c.dx, c.dy);
+}
+
+Change run(Setplay& s, const MoveRegionHandle& c) {
+  if (!std::isfinite(c.x) || !std::isfinite(c.y)) return Failure{"x and y must be finite numbers"};
+  Region* region = nullptr;
+  each_region(s, [&](Region& r) {
+    if (region == nullptr && r.span.begin == c.region_offset) region = &r;
+  });
+  if (region == nullptr)
+    return Failure{"no region starts at byte " + num(c.region_offset) + " of setplay `" + s.name +
+                   "`"};
+  if (c.handle == RegionHandle::body) return shift_region(*region, c.x, c.y);
+  if (c.handle == RegionHandle::point) {
+    std::vector<Point>* points = nullptr;
+    if (auto* t = std::get_if<Triangle>(&region->value)) points = &t->points;
+    if (auto* t = std::get_if<Rectangle>(&region->value)) points = &t->points;
+    if (points == nullptr) return Failure{"only a rec or triang has corner handles"};
+    if (c.index >= points->size())
+      return Failure{"the region has no corner " + num(c.index)};
+    Point& p = (*points)[c.index];
+    if (std::holds_alternative<PointXY>(p.value)) {
+      double x = 0, y = 0;
+      if (!literal_xy(p, x, y)) return Failure{"that corner is given by a parameter"};
+      p = xy_point(c.x, c.y);
+      return std::nullopt;
+    }
+    return Failure{"that corner is not a literal point"};
+  }
+  auto* arc = std::get_if<Arc>(&region->value);
+  if (arc == nullptr) return Failure{"only an arc has centre, radius and angle handles"};
+  double cx = 0, cy = 0;
+  const bool literal_centre_point = literal_xy(arc->center, cx, cy);
+  if (c.handle == RegionHandle::center) {
+    if (!literal_centre_point) return Failure{"the arc's centre is not a literal point"};
+    arc->center = xy_point(c.x, c.y);
+    return std::nullopt;
+  }
+  if (!literal_centre_point) return Failure{"the arc's centre is not a literal point"};
+  const double dist = std::hypot(c.x - cx, c.y - cy);
+  const double angle = std::atan2(c.y - cy, c.x - cx) * 180 / std::numbers::pi;
+  const auto modulo360 = [](double a) { return std::fmod(std::fmod(a, 360) + 360, 360); };
+  switch (c.handle) {
+    case RegionHandle::radius_small:
+      if (arc->radius_large.is_param()) return Failure{"the arc's radii are parameters"};
+      arc->radius_small = Number{tenth(std::min(dist, arc->radius_large.value)), {}};
+      return std::nullopt;
+    case RegionHandle::radius_large:
+      if (arc->radius_small.is_param()) return Failure{"the arc's radii are parameters"};
+      arc->radius_large = Number{tenth(std::max(dist, arc->radius_small.value)), {}};
+      return std::nullopt;
+    case RegionHandle::angle_begin: {
+      if (arc->angle_begin.is_param() || arc->angle_span.is_param())
+        return Failure{"the arc's angles are parameters"};
+      const double end = arc->angle_begin.value + arc->angle_span.value;
+      const double begin = tenth(angle);
+      arc->angle_begin = Number{begin, {}};
+      arc->angle_span = Number{tenth(modulo360(end - begin)), {}};
+      return std::nullopt;
+    }
+    case RegionHandle::angle_end:
+      if (arc->angle_begin.is_param()) return Failure{"the arc's angles are parameters"};
+      arc->angle_span = Number{tenth(modulo360(angle - arc->angle_begin.value)), {}};
+      return std::nullopt;
+    default: return Failure{"unknown region handle"};
+  }
+}
+
+// nextStep transitions to `from` lead to `to` instead.
+void retarget(Setplay& s, std::uint32_t from, std::uint32_t to) {
+  for (Step& st : s.steps)
+    for (Transition& t : st.transitions)
+      if (t.kind == TransitionKind::next_step && t.next_step == from) t.next_step = to;
+}
+
+Change run(Setplay& s, const SetStepNumber& c) {
+  TRY_ASSIGN(step, find_step(s, c.at.step));
+  switch (c.field) {
+    case StepField::id:
+      if (step->id == c.value) return std::nullopt;
+      if (has_step_id(s, c.value))
+        return Failure{"step id " + num(c.value) + " is already used in setplay `" + s.name + "`"};
+      retarget(s, step->id, c.value);
+      step->id = c.value;
+      return std::nullopt;
+    case StepField::wait_time: step->wait_time = c.value; return std::nullopt;
+    case StepField::abort_time: step->abort_time = c.value; return std::nullopt;
+  }
+  return Failure{"unknown step field"};
+}
+
+Change check_player(const PlayerRef& p) {
+  if (p.is_role() && !text_rules::is_name(p.role))
+    return Failure{"`" + p.role + "` is not a role name (letters, digits, `_` and `-`)"};
+  return std::nullopt;
+}
+
+Change run(Setplay& s, const SetLeadPlayer& c) {
+  TRY_ASSIGN(step, find_step(s, c.at.step));
+  if (c.player) {
+    if (auto f = check_player(*c.player)) return f;
+    PlayerRef p = *c.player;
+    p.span = {};
+    step->lead_player = p;
+  } else {
+    step->lead_player.reset();
+  }
+  return std::nullopt;
+}
+
+Change run(Setplay& s, const AddStep& c) {
+  Step step;
+  std::uint32_t id = 0;
+  for (const Step& st : s.steps) id = std::max(id, st.id + 1);
+  step.id = id;
+  if (c.copy_from) {
+    TRY_ASSIGN(from, find_step(s, *c.copy_from));
+    for (const Participant& p : from->participants) {
+      Participant q;
+      q.player = p.player;
+      q.at = p.at;
+      step.participants.push_back(std::move(q));
+    }
+    step.lead_player = from->lead_player;
+  }
+  s.steps.push_back(std::move(step));
+  return std::nullopt;
+}
+
+Change run(Setplay& s, const RemoveStep& c) {
+  TRY_ASSIGN(step, find_step(s, c.at.step));
+  if (s.steps.size() == 1) return Failure{"a setplay needs at least one step"};
+  const std::uint32_t id = step->id;
+  s.steps.erase(s.steps.begin() + c.at.step);
+  if (!has_step_id(s, id)) {
+    for (Step& st : s.steps)
+      std::erase_if(st.transitions, [&](const Transition& t) {
+        return t.kind == TransitionKind::next_step && t.next_step == id;
+      });
+  }
+  return std::nullopt;
+}
+
+Change run(Setplay& s, const RenumberSteps&) {
+  // The first step of each id gives that id its new number.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> renames;
+  for (std::uint32_t i = 0; i < s.steps.size(); ++i) {
+    const std::uint32_t old = s.steps[i].id;
+    if (std::none_of(renames.begin(), renames.end(), [&](const auto& r) { return r.first == old; }))
+      renames.emplace_back(old, i);
+  }
+  for (Step& st : s.steps)
+    for (Transition& t : st.transitions)
+      if (t.kind == TransitionKind::next_step)
+        for (const auto& [from, to] : renames)
+          if (t.next_step == from) {
+            t.next_step = to;
+            break;
+          }
+  for (std::uint32_t i = 0; i < s.steps.size(); ++i) s.steps[i].id = i;
+  return std::nullopt;
+}
+
+bool same_player(const PlayerRef& a, const PlayerRef& b) {
+  if (a.is_role() || b.is_role()) return a.role == b.role;
+  return a.team == b.team && a.number == b.number;
+}
+
+Change run(Setplay& s, const AddParticipant& c) {
+  TRY_ASSIGN(step, find_step(s, c.at.step));
+  if (auto f = check_player(c.player)) return f;
+  if (c.x.has_value() != c.y.has_value()) return Failure{"give both x and y, or neither"};
+  for (const Participant& p : step->participants)
+    if (same_player(p.player, c.player))
+      return Failure{"`" + print(c.player) + "` already takes part in step " + num(step->id)};
+  Participant p;
+  p.player = c.player;
+  p.player.span = {};
+  if (c.x) {
+    if (!std::isfinite(*c.x) || !std::isfinite(*c.y)) return Failure{"x and y must be finite"};
+    Region r;
+    r.value = xy_point(*c.x, *c.y);
+    p.at = std::move(r);
+  }
+  step->participants.push_back(std::move(p));
+  if (c.player.is_role() && std::none_of(s.players.begin(), s.players.end(), [&](const PlayerRef& d) {
+        return d.role == c.player.role;
+      })) {
+    PlayerRef d;
+    d.role = c.player.role;
+    s.players.push_back(d);
+  }
+  return std::nullopt;
+}
+
+Change run(Setplay& s, const RemoveParticipant& c) {
+  TRY_ASSIGN(step, find_step(s, c.at.step));
+  TRY_ASSIGN(p, find_participant(*step, c.at.participant));
+  (void)p;
+  step->participants.erase(step->participants.begin() + c.at.participant);
+  return std::nullopt;
+}
+
+Change run(Setplay& s, const AddTransition& c) {
+  TRY_ASSIGN(step, find_step(s, c.at.step));
+  Transition t;
+  t.kind = c.kind;
+  if (c.kind == TransitionKind::next_step) t.next_step = c.next_step;
+  t.condition = true_condition();
+  step->transitions.push_back(std::move(t));
+  return std::nullopt;
+}
+
+Change run(Setplay& s, const RemoveTransition& c) {
+  TRY_ASSIGN(step, find_step(s, c.at.step));
+  TRY_ASSIGN(t, find_transition(*step, c.at.transition));
+  (void)t;
+  step->transitions.erase(step->transitions.begin() + c.at.transition);
+  return std::nullopt;
+}
+
+Change run(Setplay& s, const MoveTransition& c) {
+  TRY_ASSIGN(step, find_step(s, c.at.step));
+  TRY_ASSIGN(t, find_transition(*step, c.at.transition));
+  (void)t;
+  if (c.to >= step->transitions.size())
+    return Failure{"position " + num(c.to) + " is past the last transition of step " + num(step->id)};
+  auto& list = step->transitions;
+  Transition moved = std::move(list[c.at.transition]);
+  list.erase(list.begin() + c.at.transition);
+  list.insert(list.begin() + c.to, std::move(moved));
+  return std::nullopt;
+}
+
+Change run(Setplay& s, const SetTransitionTarget& c) {
+  TRY_ASSIGN(step, find_step(s, c.at.step));
+  TRY_ASSIGN(t, find_transition(*step, c.at.transition));
+  t->kind = c.kind;
+  t->next_step = c.kind == TransitionKind::next_step ? c.next_step : 0;
+  return std::nullopt;
+}
+
+Change run(Setplay& s, const SetCondition& c) {
+  std::optional<Condition>* slot = nullptr;
+  if (c.place == ConditionPlace::abort) {
+    slot = &s.abort_condition;
+  } else {
+    TRY_ASSIGN(step, find_step(s, c.at.step));
+    if (c.place == ConditionPlace::step) {
+      slot = &step->condition;
+    } else {
+      TRY_ASSIGN(t, find_transition(*step, c.at.transition));
+      slot = &t->condition;
+    }
+  }
+  if (!c.condition) {
+    if (c.place == ConditionPlace::step) return Failure{"a step's condition cannot be removed; set (true)"};
+    slot->reset();
+    return std::nullopt;
+  }
+  TRY_ASSIGN(condition, resolve(*c.condition));
+  *slot = std::move(condition);
+  return std::nullopt;
+}
+
+Change run(Setplay& s, const SetDirective& c) {
+  TRY_ASSIGN(step, find_step(s, c.at.step));
+  TRY_ASSIGN(t, find_transition(*step, c.at.transition));
+  if (c.directive > t->directives.size())
+    return Failure{"directive " + num(c.directive) + " does not exist in that transition"};
+  TRY_ASSIGN(directive, resolve(c.value));
+  if (c.directive == t->directives.size())
+    t->directives.push_back(std::move(directive));
+  else
+    t->directives[c.directive] = std::move(directive);
+  return std::nullopt;
+}
+
+Change run(Setplay& s, const RemoveDirective& c) {
+  TRY_ASSIGN(step, find_step(s, c.at.step));
+  TRY_ASSIGN(t, find_transition(*step, c.at.transition));
+  if (c.directive >= t->directives.size())
+    return Failure{"directive " + num(c.directive) + " does not exist in that transition"};
+  t->directives.erase(t->directives.begin() + c.directive);
+  return std::nullopt;
+}
+
+Change run(Setplay& s, const RenameRole& c) {
+  if (!text_rules::is_name(c.to) || text_rules::looks_numeric(c.to))
+    return Failure{"`" + c.to + "` is not a role name (letters, digits, `_` and `-`)"};
+  bool found = false, taken = false;
+  each_player(s, [&](PlayerRef& p) {
+    if (!p.is_role()) return;
+    found = found || p.role == c.from;
+    taken = taken || p.role == c.to;
+  });
+  if (!found) return Failure{"role `" + c.from + "` does not occur in setplay `" + s.name + "`"};
+  if (c.from == c.to) return std::nullopt;
+  if (taken) return Failure{"role `" + c.to + "` is already used in setplay `" + s.name + "`"};
+  each_player(s, [&](PlayerRef& p) {
+    if (p.is_role() && p.role == c.from) p.role = c.to;
+  });
+  return std::nullopt;
+}
+
+// --------------------------------------------------------------------- mirror
+// left <-> right inside a named region's name: far_left <-> far_right, our_leftwing_back
+// <-> our_rightwing_back, left_box <-> right_box.
+std::string swap_sides(std::string_view name) {
+  std::string out;
+  for (std::size_t i = 0; i < name.size();) {
+    if (name.substr(i, 4) == "left") {
+      out += "right";
+      i += 4;
+    } else if (name.substr(i, 5) == "right") {
+      out += "left";
+      i += 5;
+    } else {
+      out += name[i++];
+    }
+  }
+  return out;
+}
+
+std::optional<Failure> mirror_point(Point& p) {
+  std::optional<Failure> failure;
+  each_point(p, [&](Point& q) {
+    if (failure) return;
+    if (auto* v = std::get_if<PointXY>(&q.value)) {
+      if (v->y.is_param()) {
+        failure = Failure{"cannot mirror: a y given by the parameter `" + v->y.param + "`"};
+        return;
+      }
+      v->y = literal(-v->y.value);
+    } else if (auto* r = std::get_if<PointRelative>(&q.value)) {
+      if (r->y.is_param()) {
+        failure = Failure{"cannot mirror: a ptRel offset given by the parameter `" + r->y.param + "`"};
+        return;
+      }
+      r->y = literal(-r->y.value);
+    } else if (auto* a = std::get_if<PointArithmetic>(&q.value)) {
+      if (a->op == '*' || a->op == '/')
+        failure = Failure{std::string("cannot mirror point arithmetic `") + a->op + "`"};
+    }
+  });
+  return failure;
+}
+
+std::optional<Failure> mirror_region(Region& r) {
+  std::optional<Failure> failure;
+  each_region_in(r, [&](Region& sub) {
+    if (failure) return;
+    if (auto* n = std::get_if<RegionNamed>(&sub.value)) {
+      n->name = swap_sides(n->name);
+      return;
+    }
+    if (auto* a = std::get_if<Arc>(&sub.value)) {
+      if (a->angle_begin.is_param() || a->angle_span.is_param()) {
+        failure = Failure{"cannot mirror an arc whose angles are parameters"};
+        return;
+      }
+      // The angles [b, b + s] become [-(b + s), -b].
+      a->angle_begin = literal(-(a->angle_begin.value + a->angle_span.value));
+    }
+    std::visit(Overloaded{
+                   [&](Point& p) { failure = mirror_point(p); },
+                   [&](Arc& a) { failure = mirror_point(a.center); },
+                   [&](Triangle& t) {
+                     for (Point& p : t.points)
+                       if (!failure) failure = mirror_point(p);
+                   },
+                   [&](Rectangle& t) {
+                     for (Point& p : t.points)
+                       if (!failure) failure = mirror_point(p);
+                   },
+                   [](auto&) {},
+               },
+               sub.value);
+  });
+  return failure;
+}
+
+Change run(Setplay& s, const Mirror&) {
+  if (!s.invertible)
+    return Failure{"setplay `" + s.name + "` is not `:invertible true`; the library mirrors only "
+                   "invertible setplays"};
+  // The outermost regions; mirror_region descends into regVar values.
+  std::optional<Failure> failure;
+  auto visit_top = [&](Region& r) {
+    if (!failure) failure = mirror_region(r);
+  };
+  auto conditions = [&](auto&& self, Condition& c) -> void {
+    if (c.region) visit_top(**c.region);
+    for (Condition& sub : c.operands) self(self, sub);
+  };
+  auto actions = [&](auto&& self, Action& a) -> void {
+    if (a.region) visit_top(**a.region);
+    for (Action& sub : a.actions) self(self, sub);
+  };
+  if (s.abort_condition) conditions(conditions, *s.abort_condition);
+  for (Step& st : s.steps) {
+    for (Participant& p : st.participants)
+      if (p.at) visit_top(*p.at);
+    if (st.condition) conditions(conditions, *st.condition);
+    for (Transition& t : st.transitions) {
+      if (t.condition) conditions(conditions, *t.condition);
+      for (Directive& d : t.directives)
+        for (Action& a : d.actions) actions(actions, a);
+    }
+  }
+  return failure;
+}
+
+Change run_command(Setplay& s, const Command& command) {
+  return std::visit([&](const auto& c) { return run(s, c); }, command);
+}
+
+std::uint32_t setplay_of(const Command& command) {
+  return std::visit(
+      Overloaded{
+          [](const MoveParticipant& c) { return c.at.setplay; },
+          [](const TranslateParticipant& c) { return c.at.setplay; },
+          [](const RemoveParticipant& c) { return c.at.setplay; },
+          [](const MoveRegionHandle& c) { return c.setplay; },
+          [](const AddStep& c) { return c.setplay; },
+          [](const RenumberSteps& c) { return c.setplay; },
+          [](const RenameRole& c) { return c.setplay; },
+          [](const Mirror& c) { return c.setplay; },
+          [](const auto& c) { return c.at.setplay; },
+      },
+      command);
+}
+
+// ------------------------------------------------------------------ assembling
+Patch merge(std::string_view text, std::vector<edit_detail::Splice> splices) {
+  std::sort(splices.begin(), splices.end(),
+            [](const auto& a, const auto& b) { return a.begin < b.begin || (a.begin == b.begin && a.end < b.end); });
+  Patch patch;
+  if (splices.empty()) return patch;
+  patch.begin = splices.front().begin;
+  std::uint32_t at = patch.begin;
+  for (const auto& s : splices) {
+    patch.replacement.append(text.substr(at, s.begin - at));
+    patch.replacement += s.text;
+    at = std::max(at, s.end);
+  }
+  patch.end = at;
+  return patch;
+}
+
+bool disjoint(const std::vector<edit_detail::Splice>& splices) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> spans;
+  for (const auto& s : splices) spans.emplace_back(s.begin, s.end);
+  std::sort(spans.begin(), spans.end());
+  for (std::size_t i = 1; i < spans.size(); ++i)
+    if (spans[i].first < spans[i - 1].second) return false;
+  return true;
+}
+
+// The patch's text parses without errors into `expected`.
+bool reads_as(std::string_view text, const Patch& patch, const Document& expected, Document& got) {
+  const std::string after = apply_patch(text, patch);
+  ParseResult parsed = parse(after);
+  if (has_errors(parsed.diagnostics)) return false;
+  if (!(parsed.document == expected)) return false;
+  got = std::move(parsed.document);
+  return true;
+}
+
+Result failed(std::string message) {
+  Result r;
+  r.error = std::move(message);
+  return r;
+}
+
+}  // namespace
+
+std::string apply_patch(std::string_view text, const Patch& patch) {
+  const std::size_t begin = std::min<std::size_t>(patch.begin, text.size());
+  const std::size_t end = std::clamp<std::size_t>(patch.end, begin, text.size());
+  std::string out;
+  out.reserve(text.size() - (end - begin) + patch.replacement.size());
+  out.append(text.substr(0, begin));
+  out += patch.replacement;
+  out.append(text.substr(end));
+  return out;
+}
+
+Patch inverse(std::string_view text, const Patch& patch) {
+  const std::size_t begin = std::min<std::size_t>(patch.begin, text.size());
+  const std::size_t end = std::clamp<std::size_t>(patch.end, begin, text.size());
+  Patch back;
+  back.begin = static_cast<std::uint32_t>(begin);
+  back.end = static_cast<std::uint32_t>(begin + patch.replacement.size());
+  back.replacement = std::string(text.substr(begin, end - begin));
+  return back;
+}
+
+std::string_view command_name(const Command& command) {
+  return std::visit(Overloaded{
+                        [](const MoveParticipant&) { return "moveParticipant"; },
+                        [](const TranslateParticipant&) { return "translateParticipant"; },
+                        [](const MoveRegionHandle&) { return "moveRegionHandle"; },
+                        [](const SetStepNumber&) { return "setStepNumber"; },
+                        [](const SetLeadPlayer&) { return "setLeadPlayer"; },
+                        [](const AddStep&) { return "addStep"; },
+                        [](const RemoveStep&) { return "removeStep"; },
+                        [](const RenumberSteps&) { return "renumberSteps"; },
+                        [](const AddParticipant&) { return "addParticipant"; },
+                        [](const RemoveParticipant&) { return "removeParticipant"; },
+                        [](const AddTransition&) { return "addTransition"; },
+                        [](const RemoveTransition&) { return "removeTransition"; },
+                        [](const MoveTransition&) { return "moveTransition"; },
+                        [](const SetTransitionTarget&) { return "setTransitionTarget"; },
+                        [](const SetCondition&) { return "setCondition"; },
+                        [](const SetDirective&) { return "setDirective"; },
+                        [](const RemoveDirective&) { return "removeDirective"; },
+                        [](const RenameRole&) { return "renameRole"; },
+                        [](const Mirror&) { return "mirror"; },
+                    },
+                    command);
+}
+
+Result apply(std::string_view text, const Command& command) {
+  if (text.size() > 0xFFFFFFF0u) return failed("the text is too large to edit");
+  ParseResult parsed = parse(text);
+  if (has_errors(parsed.diagnostics)) {
+    const Diagnostic& first =
+        *std::find_if(parsed.diagnostics.begin(), parsed.diagnostics.end(),
+                      [](const Diagnostic& d) { return d.severity == Severity::error; });
+    const LineColumn at = SourceMap(text).locate(first.span.begin);
+    return failed("the text does not parse (" + num(at.line) + ":" + num(at.column) + ": " +
+                  first.message + "); fix it before a graphical edit");
+  }
+  return apply(text, parsed.document, command);
+}
+
+Result apply(std::string_view text, const Document& document, const Command& command) {
+  const std::uint32_t index = setplay_of(command);
+  if (index >= document.setplays.size())
+    return failed("setplay " + num(index) + " does not exist (the file has " +
+                  num(static_cast<std::uint32_t>(document.setplays.size())) + ")");
+  const Setplay& before = document.setplays[index];
+  Setplay after = before;
+  if (auto failure = run_command(after, command)) return failed(std::move(failure->message));
+
+  Result result;
+  result.ok = true;
+  if (after == before) {
+    result.document = document;
+    return result;
+  }
+  Document expected = document;
+  expected.setplays[index] = after;
+
+  const bool roles_before = fragment::some_role_is_prefix_of_another(before);
+  const bool roles_after = fragment::some_role_is_prefix_of_another(after);
+  Document got;
+  // The smallest splices, unless the prefix-role rule flips: then every role reference
+  // in the setplay changes its spelling, and the setplay is written whole.
+  if (roles_before == roles_after) {
+    auto splices = edit_detail::diff_setplay(text, before, after, roles_after);
+    if (disjoint(splices)) {
+      Patch patch = merge(text, std::move(splices));
+      if (reads_as(text, patch, expected, got)) {
+        result.undo = inverse(text, patch);
+        result.patch = std::move(patch);
+        result.document = std::move(got);
+        return result;
+      }
+    }
+  }
+  Patch whole{before.span.begin, before.span.end,
+              edit_detail::reindent(fragment::print_setplay_body(after), text, before.span.begin)};
+  if (reads_as(text, whole, expected, got)) {
+    result.undo = inverse(text, whole);
+    result.patch = std::move(whole);
+    result.document = std::move(got);
+    return result;
+  }
+  return failed("the edited setplay does not read back as the edit describes (a printer "
+                "limit); nothing was changed");
+}
+
+std::string new_setplay_text(std::string_view name) {
+  std::string id;
+  for (char c : name) id += text_rules::is_name_char(c) ? c : '_';
+  if (id.empty() || text_rules::looks_numeric(id)) id = "setplay_" + id;
+  const std::string text = "(setplay :name " + id +
+                           " :id 0 :invertible false"
+                           " :players (list kicker receiver)"
+                           " :steps (seq (step :id 0 :waitTime 10 :abortTime 100"
+                           " :participants (list (at kicker (pt :x 0 :y 0)) (at receiver (pt :x 10 :y 5)))"
+                           " :condition (playm ko_our) :leadPlayer kicker"
+                           " :transitions (list (finish :condition (bowner :players (list receiver))"
+                           " :directives (list (do :players (list kicker) :actions (list (bto :players (list receiver))))))))))";
+  return print(parse(text).document);
+}
+
+}  // namespace setplay::edit
