@@ -48,8 +48,7 @@ Editor::Editor(Host& host, EditorOptions options) : host_(host), options_(std::m
 }
 
 bool Editor::open(const std::string& path, std::string& error) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
+  if (host_.is_directory(path)) {
     library_dir_ = path;
     refresh_library();
     if (library_files_.empty()) {

@@ -242,7 +242,8 @@ void Editor::render_steps(Grid& grid, const Rect& rect) const {
     const std::size_t index = static_cast<std::size_t>(first + row);
     if (index >= play->steps.size()) break;
     const Step& s = play->steps[index];
-    std::string line = (index == step_ ? (ascii ? "> " : "▸ ") : "  ") + std::to_string(s.id) + ":";
+    std::string line = index == step_ ? (ascii ? "> " : "▸ ") : "  ";
+    line.append(std::to_string(s.id)).append(":");
     for (const auto& t : s.transitions) line += " " + transition_summary(t) + ";";
     if (s.transitions.empty()) line += " (no transitions)";
     grid.text(rect.x + 1, rect.y + 1 + row, fit(line, rect.width - 2, ascii), index == step_ ? Style::selected : Style::normal,

@@ -230,6 +230,10 @@ class PosixHost : public Host {
     struct stat info {};
     return ::stat(path.c_str(), &info) == 0;
   }
+  bool is_directory(const std::string& path) override {
+    struct stat info {};
+    return ::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode);
+  }
   std::vector<std::string> list_setplays(const std::string& dir) override {
     std::vector<std::string> names;
     std::error_code ec;

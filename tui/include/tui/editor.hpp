@@ -55,6 +55,7 @@ class Host {
   virtual bool remove_file(const std::string& path, std::string& error) = 0;
   virtual std::optional<FileStamp> stamp(const std::string& path) = 0;
   virtual bool exists(const std::string& path) = 0;
+  virtual bool is_directory(const std::string& path) = 0;
   virtual std::vector<std::string> list_setplays(const std::string& dir) = 0;  // file names, sorted
   // The profile for a file (docs/profiles.md): the option, the sibling scenario, the coordinates.
   virtual std::string choose_profile(const ParseResult& parsed, const std::string& path,

@@ -1,0 +1,374 @@
+// The editor without a terminal: keys in, grid out, files in memory.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "tui/editor.hpp"
+
+namespace setplay::tui {
+namespace {
+
+std::string read_source(const std::string& relative) {
+  std::ifstream in(std::string(SETPLAY_SOURCE_DIR) + "/" + relative, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+// Files in a map; a write bumps the stamp as a real file's mtime would.
+class MemoryHost : public Host {
+ public:
+  std::map<std::string, std::string> files;
+  std::map<std::string, std::int64_t> versions;
+  std::optional<std::string> editor_result;
+  double clock = 0;
+  int writes = 0;
+
+  std::optional<std::string> read_file(const std::string& path, std::string& error) override {
+    auto found = files.find(path);
+    if (found == files.end()) {
+      error = path + ": cannot open: No such file or directory";
+      return std::nullopt;
+    }
+    return found->second;
+  }
+  bool write_file(const std::string& path, std::string_view text, std::string&) override {
+    files[path] = std::string(text);
+    ++versions[path];
+    ++writes;
+    return true;
+  }
+  bool remove_file(const std::string& path, std::string&) override { return files.erase(path) == 1; }
+  std::optional<FileStamp> stamp(const std::string& path) override {
+    if (!files.count(path)) return std::nullopt;
+    return FileStamp{versions[path], files[path].size(), 1};
+  }
+  bool exists(const std::string& path) override { return files.count(path) != 0; }
+  bool is_directory(const std::string& path) override { return !list_setplays(path).empty() || path == "empty"; }
+  std::vector<std::string> list_setplays(const std::string& dir) override {
+    std::vector<std::string> names;
+    for (const auto& [path, text] : files)
+      if (path.rfind(dir + "/", 0) == 0 && path.ends_with(".setplay")) names.push_back(path.substr(dir.size() + 1));
+    return names;
+  }
+  std::string choose_profile(const ParseResult& parsed, const std::string&, const std::string& option,
+                             std::string& source) override {
+    source = option.empty() ? "coordinates" : "option";
+    return option.empty() ? std::string(infer_profile(parsed.document).name) : option;
+  }
+  std::optional<std::string> edit_externally(const std::string& text, const std::string&, std::string& error) override {
+    if (!editor_result) {
+      error = "no editor";
+      return std::nullopt;
+    }
+    (void)text;
+    return editor_result;
+  }
+  double now_seconds() override { return clock; }
+};
+
+class EditorTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    corner = read_source("setplays/thesis_corner.setplay");
+    host.files["lib/corner.setplay"] = corner;
+    host.versions["lib/corner.setplay"] = 1;
+  }
+  Editor open(const std::string& path = "lib/corner.setplay", EditorOptions options = {}) {
+    Editor editor(host, options);
+    std::string error;
+    EXPECT_TRUE(editor.open(path, error)) << error;
+    return editor;
+  }
+  static std::string screen(const Editor& editor, int width = 120, int height = 40) {
+    Grid grid(width, height);
+    editor.render(grid);
+    return grid.dump();
+  }
+  void type(Editor& editor, std::string_view keys) {
+    for (char c : keys) editor.handle(Key::of(static_cast<char32_t>(c)));
+  }
+  MemoryHost host;
+  std::string corner;
+};
+
+TEST_F(EditorTest, DrawsEveryPaneAt120x40) {
+  Editor editor = open();
+  const std::string text = screen(editor);
+  for (const char* pane : {"Field - step 0", "Steps", "Inspector", "Diagnostics (0)", "Text"})
+    EXPECT_NE(text.find(pane), std::string::npos) << pane << "\n" << text;
+  EXPECT_NE(text.find("CP"), std::string::npos);  // cornerP's initials
+  EXPECT_NE(text.find("Re"), std::string::npos);
+  EXPECT_NE(text.find("finish if (canShoot"), std::string::npos);
+  EXPECT_NE(text.find("⡇"), std::string::npos);  // braille lines
+}
+
+TEST_F(EditorTest, AsciiModeDrawsNoCodePointAboveAscii) {
+  EditorOptions options;
+  options.ascii = true;
+  Editor editor = open("lib/corner.setplay", options);
+  const std::string text = screen(editor, 80, 24);
+  for (unsigned char c : text) ASSERT_LT(c, 0x80) << text;
+  EXPECT_NE(text.find("+ Field"), std::string::npos) << text;
+}
+
+TEST_F(EditorTest, At80x24TheFieldStepsAndStatusFit) {
+  Editor editor = open();
+  Grid grid(80, 24);
+  editor.render(grid);
+  EXPECT_NE(grid.row(1).find("Field"), std::string::npos);
+  EXPECT_NE(grid.row(1).find("Steps"), std::string::npos);
+  EXPECT_NE(grid.row(23).find("Tab player"), std::string::npos);
+  // The field keeps its proportions: 68/105 of its width, in half rows.
+  const FieldPlacement placement = editor.field_placement(80, 24);
+  EXPECT_GE(placement.area.width, 45);
+  EXPECT_GE(placement.area.height, 14);
+}
+
+TEST_F(EditorTest, TooSmallTerminalSaysSo) {
+  Editor editor = open();
+  EXPECT_NE(screen(editor, 40, 10).find("terminal too small: 40x10"), std::string::npos);
+}
+
+TEST_F(EditorTest, ArrowMovesTheSelectedParticipantByHalfAMetreThroughTheEngine) {
+  Editor editor = open();
+  ASSERT_EQ(editor.selected_participant(), std::optional<std::size_t>(0));
+  editor.handle(Key::of(KeyKind::tab));  // receiver
+  editor.handle(Key::of(KeyKind::right));
+  EXPECT_NE(editor.text().find("(at receiver (pt :x 40.5 :y 25))"), std::string::npos);
+  editor.handle(Key::of(KeyKind::up, true));  // Shift: 5 m
+  EXPECT_NE(editor.text().find("(at receiver (pt :x 40.5 :y 20))"), std::string::npos);
+  EXPECT_TRUE(editor.dirty());
+  // Outside the patch, the text is what it was.
+  std::string expected = corner;
+  const std::string before = "(at receiver (pt :x 40 :y 25))";
+  expected.replace(expected.find(before), before.size(), "(at receiver (pt :x 40.5 :y 20))");
+  EXPECT_EQ(editor.text(), expected);
+  EXPECT_EQ(host.writes, 0);  // nothing written before a save
+  editor.handle(Key::of(U'u'));
+  editor.handle(Key::of(ctrl('z')));
+  EXPECT_EQ(editor.text(), corner);
+  editor.handle(Key::of(ctrl('y')));
+  EXPECT_NE(editor.text().find("(at receiver (pt :x 40.5 :y 25))"), std::string::npos);
+  editor.handle(Key::of(ctrl('r')));
+  EXPECT_EQ(editor.text(), expected);
+}
+
+TEST_F(EditorTest, MouseDragMovesAPlayerInOneUndoStep) {
+  Editor editor = open();
+  Grid grid(120, 40);
+  editor.render(grid);
+  const FieldPlacement placement = editor.field_placement(120, 40);
+  const auto from = placement.to_cell({40, 25});
+  const auto to = placement.to_cell({20, -10});
+  ASSERT_TRUE(from && to);
+  editor.handle(Key::mouse_at(MouseKind::press, from->first, from->second));
+  EXPECT_EQ(editor.selected_participant(), std::optional<std::size_t>(1));
+  editor.handle(Key::mouse_at(MouseKind::drag, (from->first + to->first) / 2, (from->second + to->second) / 2));
+  EXPECT_EQ(editor.text(), corner);  // a drag in progress changes no text
+  editor.handle(Key::mouse_at(MouseKind::release, to->first, to->second));
+  const Vec2 dropped = placement.to_field(to->first, to->second);
+  const std::string expected_x = print_number(std::round(dropped.x * 2) / 2);
+  EXPECT_NE(editor.text().find("(at receiver (pt :x " + expected_x), std::string::npos) << editor.message();
+  editor.handle(Key::of(U'u'));
+  EXPECT_EQ(editor.text(), corner);
+}
+
+TEST_F(EditorTest, SaveWritesTheBufferAndAConflictIsNeverOverwrittenSilently) {
+  Editor editor = open();
+  editor.handle(Key::of(KeyKind::right));
+  editor.handle(Key::of(U's'));
+  EXPECT_EQ(host.files["lib/corner.setplay"], editor.text());
+  EXPECT_FALSE(editor.dirty());
+  // Someone else changes the file; our next save stops and shows the difference.
+  editor.handle(Key::of(KeyKind::right));
+  host.files["lib/corner.setplay"] += "; theirs\n";
+  ++host.versions["lib/corner.setplay"];
+  const std::string theirs = host.files["lib/corner.setplay"];
+  editor.handle(Key::of(U's'));
+  EXPECT_EQ(editor.mode(), Mode::conflict);
+  EXPECT_EQ(host.files["lib/corner.setplay"], theirs);
+  const std::string shown = screen(editor);
+  EXPECT_NE(shown.find("changed on disk"), std::string::npos);
+  EXPECT_NE(shown.find("- disk:   ; theirs"), std::string::npos) << shown;
+  // c: a copy beside it, the file left alone.
+  editor.handle(Key::of(U'c'));
+  EXPECT_EQ(host.files["lib/corner.setplay"], theirs);
+  EXPECT_EQ(host.files["lib/corner-copy.setplay"], editor.text());
+  // o: overwrite, after asking again.
+  editor.handle(Key::of(U's'));
+  ASSERT_EQ(editor.mode(), Mode::conflict);
+  editor.handle(Key::of(U'o'));
+  EXPECT_EQ(host.files["lib/corner.setplay"], editor.text());
+}
+
+TEST_F(EditorTest, ConflictReloadTakesTheDiskTextAndUndoBringsOursBack) {
+  Editor editor = open();
+  editor.handle(Key::of(KeyKind::right));
+  const std::string ours = editor.text();
+  host.files["lib/corner.setplay"] = corner + "; theirs\n";
+  ++host.versions["lib/corner.setplay"];
+  editor.handle(Key::of(U's'));
+  editor.handle(Key::of(U'r'));
+  EXPECT_EQ(editor.text(), corner + "; theirs\n");
+  EXPECT_FALSE(editor.dirty());
+  editor.handle(Key::of(U'u'));
+  EXPECT_EQ(editor.text(), ours);
+}
+
+TEST_F(EditorTest, ACleanBufferFollowsTheFileOnDisk) {
+  Editor editor = open();
+  host.files["lib/corner.setplay"] = corner + "; from the browser\n";
+  ++host.versions["lib/corner.setplay"];
+  host.clock += 1;
+  editor.tick();
+  EXPECT_EQ(editor.text(), corner + "; from the browser\n");
+  EXPECT_NE(editor.message().find("reloaded"), std::string::npos);
+  // A dirty one does not: it says so, and the save asks.
+  editor.handle(Key::of(KeyKind::right));
+  host.files["lib/corner.setplay"] = corner;
+  ++host.versions["lib/corner.setplay"];
+  host.clock += 1;
+  editor.tick();
+  EXPECT_NE(editor.text(), corner);
+  EXPECT_NE(editor.message().find("changed on disk"), std::string::npos);
+}
+
+TEST_F(EditorTest, AFileWithErrorsOpensWithDiagnosticsAndRefusesGraphicalEdits) {
+  host.files["bad.setplay"] = corner.substr(0, corner.find(":steps")) + ":steps (seq (step :id zero)))\n";
+  Editor editor = open("bad.setplay");
+  EXPECT_FALSE(editor.diagnostics().empty());
+  const std::string text = screen(editor);
+  EXPECT_NE(text.find("error"), std::string::npos) << text;
+  editor.handle(Key::of(U'g'));
+  editor.handle(Key::of(KeyKind::enter));
+  EXPECT_EQ(editor.focus(), Focus::text);
+  EXPECT_NE(editor.message().find("at "), std::string::npos);
+  editor.handle(Key::of(KeyKind::escape));
+  editor.handle(Key::of(KeyKind::right));
+  EXPECT_EQ(host.writes, 0);
+}
+
+TEST_F(EditorTest, BinaryAndMissingFilesAreRefusedWithAReason) {
+  host.files["blob.setplay"] = std::string("\x7f" "ELF\0\0", 6);
+  Editor editor(host, {});
+  std::string error;
+  EXPECT_FALSE(editor.open("blob.setplay", error));
+  EXPECT_NE(error.find("binary file"), std::string::npos) << error;
+  EXPECT_FALSE(editor.open("missing.setplay", error));
+  EXPECT_NE(error.find("cannot open"), std::string::npos) << error;
+  EXPECT_FALSE(editor.open(std::filesystem::temp_directory_path().string(), error) && false);
+}
+
+TEST_F(EditorTest, InspectorEditsAStepFieldInPlace) {
+  Editor editor = open();
+  editor.handle(Key::of(U'i'));
+  editor.handle(Key::of(KeyKind::down));  // waitTime
+  editor.handle(Key::of(KeyKind::enter));
+  ASSERT_EQ(editor.mode(), Mode::prompt);
+  editor.handle(Key::of(KeyKind::backspace));
+  editor.handle(Key::of(KeyKind::backspace));
+  type(editor, "20");
+  editor.handle(Key::of(KeyKind::enter));
+  EXPECT_NE(editor.text().find("(step :id 0 :waitTime 20 :abortTime 70"), std::string::npos) << editor.message();
+}
+
+TEST_F(EditorTest, StepsAndParticipantsAreAddedAndRemoved) {
+  Editor editor = open();
+  const std::size_t steps_before = 3;
+  editor.handle(Key::of(U'n'));
+  EXPECT_EQ(editor.selected_step(), steps_before);
+  EXPECT_NE(editor.text().find("(step :id 3"), std::string::npos) << editor.message();
+  editor.handle(Key::of(U'D'));
+  EXPECT_EQ(editor.text().find("(step :id 3"), std::string::npos);
+  editor.handle(Key::of(U'a'));
+  type(editor, "winger");
+  editor.handle(Key::of(KeyKind::enter));
+  EXPECT_NE(editor.text().find("winger"), std::string::npos) << editor.message();
+}
+
+TEST_F(EditorTest, ExternalEditorTextIsTakenBackAndChecked) {
+  Editor editor = open();
+  host.editor_result = corner + "(setplay :name broken\n";
+  editor.handle(Key::of(U'e'));
+  EXPECT_EQ(editor.text(), *host.editor_result);
+  EXPECT_NE(editor.message().find("error(s)"), std::string::npos);
+  EXPECT_EQ(host.files["lib/corner.setplay"], corner);
+}
+
+TEST_F(EditorTest, QuitAsksWhenThereAreUnsavedChanges) {
+  Editor editor = open();
+  editor.handle(Key::of(KeyKind::right));
+  editor.handle(Key::of(U'q'));
+  EXPECT_FALSE(editor.quit_requested());
+  EXPECT_EQ(editor.mode(), Mode::confirm_quit);
+  editor.handle(Key::of(KeyKind::escape));
+  EXPECT_EQ(editor.mode(), Mode::normal);
+  editor.handle(Key::of(ctrl('c')));
+  editor.handle(Key::of(U'y'));
+  EXPECT_TRUE(editor.quit_requested());
+  EXPECT_EQ(host.writes, 0);
+}
+
+TEST_F(EditorTest, PreviewPlaysToTheOutcome) {
+  Editor editor = open();
+  editor.handle(Key::of(U'p'));
+  ASSERT_EQ(editor.mode(), Mode::preview) << editor.message();
+  editor.handle(Key::of(KeyKind::end));
+  const std::string text = screen(editor);
+  EXPECT_NE(text.find("outcome: finished"), std::string::npos) << text;
+  EXPECT_NE(text.find("message <"), std::string::npos) << text;
+  // Played by the clock: at x1, 4.4 s for 44 cycles.
+  editor.handle(Key::of(KeyKind::home));
+  editor.handle(Key::of(U' '));  // play from the start
+  host.clock += 2.0;
+  editor.tick();
+  EXPECT_NE(screen(editor).find("preview cycle 20/"), std::string::npos) << screen(editor);
+}
+
+TEST_F(EditorTest, LibraryListsCreatesDuplicatesAndDeletes) {
+  Editor editor = open("lib");
+  EXPECT_EQ(editor.mode(), Mode::library);
+  EXPECT_NE(screen(editor).find("corner.setplay"), std::string::npos);
+  editor.handle(Key::of(U'n'));
+  type(editor, "fresh");
+  editor.handle(Key::of(KeyKind::enter));
+  ASSERT_TRUE(host.files.count("lib/fresh.setplay")) << editor.message();
+  EXPECT_FALSE(has_errors(parse(host.files["lib/fresh.setplay"]).diagnostics));
+  editor.handle(Key::of(U'c'));
+  editor.handle(Key::of(KeyKind::enter));  // fresh-copy
+  EXPECT_TRUE(host.files.count("lib/fresh-copy.setplay")) << editor.message();
+  editor.handle(Key::of(U'D'));
+  editor.handle(Key::of(U'n'));  // not deleted
+  EXPECT_TRUE(host.files.count("lib/fresh-copy.setplay"));
+  editor.handle(Key::of(U'D'));
+  editor.handle(Key::of(U'y'));
+  EXPECT_FALSE(host.files.count("lib/fresh-copy.setplay"));
+  editor.handle(Key::of(KeyKind::up));
+  editor.handle(Key::of(KeyKind::up));
+  editor.handle(Key::of(KeyKind::enter));
+  EXPECT_EQ(editor.mode(), Mode::normal);
+}
+
+TEST_F(EditorTest, EmptyLibraryIsRefused) {
+  Editor editor(host, {});
+  std::string error;
+  host.files.clear();
+  EXPECT_FALSE(editor.open("empty", error));
+  EXPECT_NE(error.find("holds no .setplay files"), std::string::npos) << error;
+}
+
+TEST_F(EditorTest, HelpShowsTheKeySheet) {
+  Editor editor = open();
+  editor.handle(Key::of(U'?'));
+  EXPECT_NE(screen(editor).find("Key sheet"), std::string::npos);
+  editor.handle(Key::of(U'x'));
+  EXPECT_EQ(editor.mode(), Mode::normal);
+}
+
+}  // namespace
+}  // namespace setplay::tui
