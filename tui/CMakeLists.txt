@@ -17,3 +17,13 @@ if(SETPLAY_TUI_TEST_SOURCES)
   target_compile_definitions(tui_tests PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
   gtest_discover_tests(tui_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# End to end in real tmux (node drives tmux; both installed by scripts/setup.sh).
+find_program(TMUX_EXECUTABLE tmux)
+find_program(NODE_FOR_TUI_TESTS node)
+if(TMUX_EXECUTABLE AND NODE_FOR_TUI_TESTS)
+  add_test(NAME tui_tmux COMMAND ${NODE_FOR_TUI_TESTS} --test ${CMAKE_CURRENT_SOURCE_DIR}/tests/tmux/)
+  set_tests_properties(tui_tmux PROPERTIES
+    ENVIRONMENT "SETPLAY_BIN=$<TARGET_FILE:setplay>;SETPLAY_SOURCE_DIR=${SETPLAY_SOURCE_DIR}"
+    TIMEOUT 180 RESOURCE_LOCK tmux)
+endif()

@@ -1,0 +1,292 @@
+// `setplay tui` end to end in a real terminal: tmux runs it in a detached session on a
+// private socket, keys and mouse bytes go in with send-keys, the screen comes back with
+// capture-pane. SETPLAY_BIN and SETPLAY_SOURCE_DIR come from ctest.
+import { test, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync, spawn } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+
+const BIN = process.env.SETPLAY_BIN;
+const SOURCE = process.env.SETPLAY_SOURCE_DIR;
+const corner = fs.readFileSync(path.join(SOURCE, 'setplays/thesis_corner.setplay'), 'utf8');
+const scenario = fs.readFileSync(path.join(SOURCE, 'setplays/thesis_corner.scenario.json'), 'utf8');
+const sockets = [];
+const folders = [];
+let counter = 0;
+
+after(() => {
+  for (const socket of sockets) {
+    try { execFileSync('tmux', ['-L', socket, 'kill-server'], { stdio: 'ignore' }); } catch { /* already gone */ }
+  }
+  for (const folder of folders) fs.rmSync(folder, { recursive: true, force: true });
+});
+
+function library() {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'setplay-tui-test-'));
+  folders.push(dir);
+  fs.writeFileSync(path.join(dir, 'corner.setplay'), corner);
+  fs.writeFileSync(path.join(dir, 'corner.scenario.json'), scenario);
+  return dir;
+}
+
+// Starts `setplay tui ARGS` in a fresh tmux server; returns its handle.
+function start(args, { cols = 120, rows = 40, env = {} } = {}) {
+  const socket = `setplay-tui-${process.pid}-${++counter}`;
+  sockets.push(socket);
+  const environment = { LC_ALL: 'C.UTF-8', ...env };
+  const envArgs = Object.entries(environment).map(([k, v]) => `${k}=${v}`);
+  execFileSync('tmux', ['-L', socket, '-f', '/dev/null', 'new-session', '-d', '-s', 't', '-x', String(cols), '-y', String(rows),
+    'env', '-u', 'NO_COLOR', ...envArgs, BIN, 'tui', ...args]);
+  execFileSync('tmux', ['-L', socket, 'set-option', '-t', 't', 'remain-on-exit', 'on']);
+  const session = {
+    socket,
+    capture: () => execFileSync('tmux', ['-L', socket, 'capture-pane', '-p', '-t', 't'], { encoding: 'utf8' }),
+    keys: (...keys) => execFileSync('tmux', ['-L', socket, 'send-keys', '-t', 't', ...keys]),
+    bytes: (bytes) => execFileSync('tmux', ['-L', socket, 'send-keys', '-t', 't', '-H', ...bytes.map((b) => b.toString(16))]),
+    dead: () => execFileSync('tmux', ['-L', socket, 'display-message', '-p', '-t', 't', '#{pane_dead}'], { encoding: 'utf8' }).trim() === '1',
+    async waitFor(pattern, timeout = 5000) {
+      const end = Date.now() + timeout;
+      let screen = '';
+      while (Date.now() < end) {
+        screen = session.capture();
+        if (typeof pattern === 'string' ? screen.includes(pattern) : pattern.test(screen)) return screen;
+        await new Promise((resolve) => setTimeout(resolve, 50));
+      }
+      assert.fail(`timed out waiting for ${pattern}; the screen:\n${screen}`);
+    },
+    stop: () => execFileSync('tmux', ['-L', socket, 'kill-server']),
+  };
+  return session;
+}
+
+// The screen cell of a text on the screen (0-based), for mouse events.
+function cellOf(screen, text) {
+  const lines = screen.split('\n');
+  for (let y = 0; y < lines.length; ++y) {
+    const x = [...lines[y]].join('').indexOf(text);
+    if (x >= 0) return { x: [...lines[y].slice(0, x)].length, y };
+  }
+  assert.fail(`${text} not on the screen:\n${screen}`);
+}
+
+// An X10 mouse report (what ncurses reads after enabling the mouse).
+const mouse = (button, x, y) => [0x1b, 0x5b, 0x4d, 32 + button, 32 + x + 1, 32 + y + 1];
+
+function changedLines(before, after) {
+  const a = before.split('\n'), b = after.split('\n');
+  assert.equal(a.length, b.length, 'the number of lines changed');
+  return a.map((line, i) => [line, b[i]]).filter(([x, y]) => x !== y);
+}
+
+test('panes are drawn, a player moved with the keys is saved as that one coordinate', async () => {
+  const dir = library();
+  const file = path.join(dir, 'corner.setplay');
+  const tui = start([file]);
+  const screen = await tui.waitFor('Diagnostics (0)');
+  for (const pane of ['Field - step 0', 'Steps', 'Inspector', 'Text', 'CP', 'Re', 'Sh', '⡇']) assert.ok(screen.includes(pane), pane);
+  assert.match(screen, /field rcss2d \(scenario\)/);
+  tui.keys('Tab', 'Right');
+  await tui.waitFor('receiver to (40.5, 25)');
+  tui.keys('S-Up');
+  await tui.waitFor('receiver to (40.5, 20)');
+  assert.equal(fs.readFileSync(file, 'utf8'), corner, 'nothing written before the save');
+  tui.keys('s');
+  await tui.waitFor('saved ');
+  const changes = changedLines(corner, fs.readFileSync(file, 'utf8'));
+  assert.equal(changes.length, 1);
+  assert.equal(changes[0][1], changes[0][0].replace('(at receiver (pt :x 40 :y 25))', '(at receiver (pt :x 40.5 :y 20))'));
+  tui.keys('q');
+  await new Promise((resolve) => setTimeout(resolve, 300));
+  assert.ok(tui.dead(), 'a clean buffer quits at once');
+});
+
+test('a mouse drag moves a player, and it is one undo step', async () => {
+  const dir = library();
+  const file = path.join(dir, 'corner.setplay');
+  const tui = start([file]);
+  const screen = await tui.waitFor('Diagnostics (0)');
+  const at = cellOf(screen, 'Re');
+  tui.bytes(mouse(0, at.x, at.y));
+  tui.bytes(mouse(32, at.x - 10, at.y - 5));
+  tui.bytes(mouse(3, at.x - 20, at.y - 10));
+  await tui.waitFor(/receiver dragged to \(-?\d+(\.5)?, -?\d+(\.5)?\)/);
+  const moved = tui.capture();
+  assert.ok(!moved.includes('(at receiver (pt :x 40 :y 25))'));
+  tui.keys('s');
+  await tui.waitFor('saved ');
+  const changes = changedLines(corner, fs.readFileSync(file, 'utf8'));
+  assert.equal(changes.length, 1);
+  assert.match(changes[0][1], /\(at receiver \(pt :x [-\d.]+ :y [-\d.]+\)\)/);
+  tui.keys('u');
+  await tui.waitFor('undone');
+  tui.keys('s');
+  await tui.waitFor('saved ');
+  assert.equal(fs.readFileSync(file, 'utf8'), corner);
+  tui.stop();
+});
+
+test('a file changed on disk is never overwritten silently', async () => {
+  const dir = library();
+  const file = path.join(dir, 'corner.setplay');
+  const tui = start([file]);
+  await tui.waitFor('Diagnostics (0)');
+  tui.keys('Tab', 'Right');
+  await tui.waitFor('receiver to (40.5, 25)');
+  const theirs = corner.replace(':waitTime 15', ':waitTime 16');
+  fs.writeFileSync(file, theirs);
+  await tui.waitFor('changed on disk');
+  tui.keys('s');
+  const screen = await tui.waitFor('The file changed on disk since it was read');
+  assert.match(screen, /- disk: .*:waitTime 16/);
+  assert.match(screen, /\+ buffer: .*:waitTime 15/);
+  assert.equal(fs.readFileSync(file, 'utf8'), theirs);
+  tui.keys('c');
+  await tui.waitFor('saved a copy as');
+  assert.equal(fs.readFileSync(file, 'utf8'), theirs);
+  assert.ok(fs.readFileSync(path.join(dir, 'corner-copy.setplay'), 'utf8').includes('(at receiver (pt :x 40.5 :y 25))'));
+  tui.keys('s');
+  await tui.waitFor('The file changed on disk');
+  tui.keys('o');
+  await tui.waitFor('saved ');
+  assert.ok(fs.readFileSync(file, 'utf8').includes('(at receiver (pt :x 40.5 :y 25))'));
+  tui.stop();
+});
+
+test('the preview plays at x1 to the outcome', async () => {
+  const dir = library();
+  const tui = start([path.join(dir, 'corner.setplay')]);
+  await tui.waitFor('Diagnostics (0)');
+  tui.keys('p');
+  await tui.waitFor('preview with corner.scenario.json');
+  const screen = await tui.waitFor('outcome: finished', 15000);
+  assert.match(screen, /preview cycle 44\/44/);
+  assert.match(screen, /message <2 -1> from 11/);
+  assert.match(screen, /shot by 11/);
+  tui.keys('Home');
+  await tui.waitFor('preview cycle 0/44');
+  tui.keys('.');
+  await tui.waitFor('preview cycle 1/44');
+  tui.keys('Escape');
+  await tui.waitFor('preview closed');
+  tui.stop();
+});
+
+test('$EDITOR round trip: the text comes back, re-read and checked', async () => {
+  const dir = library();
+  const file = path.join(dir, 'corner.setplay');
+  const script = path.join(dir, 'editor.sh');
+  fs.writeFileSync(script, '#!/bin/sh\nsed -i "s/:waitTime 15/:waitTime 17/" "$1"\n');
+  fs.chmodSync(script, 0o755);
+  const tui = start([file], { env: { EDITOR: script, VISUAL: '' } });
+  await tui.waitFor('Diagnostics (0)');
+  tui.keys('e');
+  const screen = await tui.waitFor('$EDITOR: text taken back, 0 error(s)');
+  assert.match(screen, /waitTime\s+17/);
+  assert.match(screen, /\[modified\]/);
+  assert.equal(fs.readFileSync(file, 'utf8'), corner, 'nothing saved');
+  tui.keys('q');
+  await tui.waitFor('unsaved changes: y discard');
+  tui.keys('y');
+  await new Promise((resolve) => setTimeout(resolve, 300));
+  assert.ok(tui.dead());
+  assert.equal(fs.readFileSync(file, 'utf8'), corner);
+});
+
+test('80x24: every pane and the status line fit', async () => {
+  const dir = library();
+  const tui = start([path.join(dir, 'corner.setplay')], { cols: 80, rows: 24 });
+  const screen = await tui.waitFor('Diagnostics (0)');
+  const lines = screen.split('\n');
+  assert.match(lines[1], /Field - step 0.*Steps/);
+  assert.match(lines[23], /Tab player/);
+  assert.ok(screen.includes('CP') && screen.includes('Inspector'));
+  tui.stop();
+});
+
+test('ASCII fallback: --ascii and a non-UTF-8 locale draw ASCII only', async () => {
+  const dir = library();
+  for (const [args, env] of [[['--ascii'], {}], [[], { LC_ALL: 'C' }]]) {
+    const tui = start([...args, path.join(dir, 'corner.setplay')], { env });
+    const screen = await tui.waitFor('Diagnostics (0)');
+    assert.ok(/^[\x00-\x7f]*$/.test(screen), screen);
+    assert.match(screen, /\+ Field - step 0 -+/);
+    tui.stop();
+  }
+});
+
+test('bad input gets a clear message and nothing is written', () => {
+  const dir = library();
+  const blob = path.join(dir, 'blob.setplay');
+  fs.writeFileSync(blob, Buffer.from([0x7f, 0x45, 0x4c, 0x46, 0, 0, 1]));
+  const empty = fs.mkdtempSync(path.join(dir, 'empty-'));
+  for (const [target, message] of [[blob, 'binary file (NUL byte at offset 4); not opened'],
+    [empty, 'holds no .setplay files'], [path.join(dir, 'missing.setplay'), 'cannot open']]) {
+    let failure;
+    try {
+      execFileSync(BIN, ['tui', target], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+    } catch (error) { failure = error; }
+    assert.ok(failure, target);
+    assert.equal(failure.status, 1);
+    assert.ok(failure.stderr.includes(message), failure.stderr);
+  }
+});
+
+test('a file with errors opens with its diagnostics and the field of what could be read', async () => {
+  const dir = library();
+  const file = path.join(dir, 'corner.setplay');
+  fs.writeFileSync(file, corner.replace('(at shooter (pt :x 36 :y 2))', '(at shooter (pt :x 36 :y))'));
+  const tui = start([file]);
+  const screen = await tui.waitFor(/Diagnostics \([1-9]/);
+  assert.match(screen, /error\(s\): showing what could be read/);
+  assert.ok(screen.includes('Field'));
+  tui.keys('g', 'Enter');
+  await tui.waitFor(/at \d+:\d+: /);
+  tui.stop();
+});
+
+test('too small a terminal says so', async () => {
+  const dir = library();
+  const tui = start([path.join(dir, 'corner.setplay')], { cols: 50, rows: 15 });
+  await tui.waitFor('terminal too small: 50x15');
+  execFileSync('tmux', ['-L', tui.socket, 'resize-window', '-t', 't', '-x', '100', '-y', '30']);
+  await tui.waitFor('Diagnostics (0)');
+  tui.stop();
+});
+
+test('library mode: a browser save through the HTTP API shows in a clean tui within 1 s', async () => {
+  const dir = library();
+  const server = spawn(BIN, ['serve', '--port', '0', '--library', dir], { stdio: ['ignore', 'pipe', 'inherit'] });
+  try {
+    const address = await new Promise((resolve, reject) => {
+      let out = '';
+      server.stdout.on('data', (chunk) => {
+        out += chunk;
+        const found = /http:\/\/[\d.]+:\d+\//.exec(out);
+        if (found) resolve(found[0]);
+      });
+      server.on('exit', () => reject(new Error('serve exited: ' + out)));
+    });
+    const tui = start([dir]);
+    await tui.waitFor('corner.setplay');
+    tui.keys('Enter');
+    await tui.waitFor('Diagnostics (0)');
+    const current = await fetch(`${address}api/library/corner`);
+    const etag = current.headers.get('etag');
+    const saved = Date.now();
+    const response = await fetch(`${address}api/library/corner`, {
+      method: 'PUT',
+      headers: { 'Content-Type': 'application/json', 'If-Match': etag },
+      body: JSON.stringify({ text: corner.replace(':waitTime 15', ':waitTime 19') }),
+    });
+    assert.equal(response.status, 200, await response.text());
+    const screen = await tui.waitFor(/waitTime\s+19/, 1000);
+    assert.ok(Date.now() - saved <= 1000);
+    assert.match(screen, /reloaded: .* changed on disk/);
+    assert.doesNotMatch(screen, /\[modified\]/);
+    tui.stop();
+  } finally {
+    server.kill('SIGTERM');
+  }
+});
