@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "tui/editor.hpp"
+#include "tui/memory_host.hpp"
 
 namespace setplay::tui {
 namespace {
@@ -18,58 +19,6 @@ std::string read_source(const std::string& relative) {
   buffer << in.rdbuf();
   return buffer.str();
 }
-
-// Files in a map; a write bumps the stamp as a real file's mtime would.
-class MemoryHost : public Host {
- public:
-  std::map<std::string, std::string> files;
-  std::map<std::string, std::int64_t> versions;
-  std::optional<std::string> editor_result;
-  double clock = 0;
-  int writes = 0;
-
-  std::optional<std::string> read_file(const std::string& path, std::string& error) override {
-    auto found = files.find(path);
-    if (found == files.end()) {
-      error = path + ": cannot open: No such file or directory";
-      return std::nullopt;
-    }
-    return found->second;
-  }
-  bool write_file(const std::string& path, std::string_view text, std::string&) override {
-    files[path] = std::string(text);
-    ++versions[path];
-    ++writes;
-    return true;
-  }
-  bool remove_file(const std::string& path, std::string&) override { return files.erase(path) == 1; }
-  std::optional<FileStamp> stamp(const std::string& path) override {
-    if (!files.count(path)) return std::nullopt;
-    return FileStamp{versions[path], files[path].size(), 1};
-  }
-  bool exists(const std::string& path) override { return files.count(path) != 0; }
-  bool is_directory(const std::string& path) override { return !list_setplays(path).empty() || path == "empty"; }
-  std::vector<std::string> list_setplays(const std::string& dir) override {
-    std::vector<std::string> names;
-    for (const auto& [path, text] : files)
-      if (path.rfind(dir + "/", 0) == 0 && path.ends_with(".setplay")) names.push_back(path.substr(dir.size() + 1));
-    return names;
-  }
-  std::string choose_profile(const ParseResult& parsed, const std::string&, const std::string& option,
-                             std::string& source) override {
-    source = option.empty() ? "coordinates" : "option";
-    return option.empty() ? std::string(infer_profile(parsed.document).name) : option;
-  }
-  std::optional<std::string> edit_externally(const std::string& text, const std::string&, std::string& error) override {
-    if (!editor_result) {
-      error = "no editor";
-      return std::nullopt;
-    }
-    (void)text;
-    return editor_result;
-  }
-  double now_seconds() override { return clock; }
-};
 
 class EditorTest : public ::testing::Test {
  protected:

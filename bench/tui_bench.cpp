@@ -1,0 +1,96 @@
+// The terminal editor's budgets (issue 8): a key press to an updated screen within 16 ms
+// for a 20-step setplay, start-up to the first screen within 100 ms. In-process, on the
+// same Editor the terminal runs, with the files in memory; bench/tui_terminal.sh measures
+// the whole program in tmux (start-up, and the CPU share of the preview at x1).
+#include <benchmark/benchmark.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "setplay/edit.hpp"
+#include "tui/editor.hpp"
+#include "tui/memory_host.hpp"
+
+namespace {
+
+using namespace setplay;
+
+std::string corner_text() {
+  std::ifstream in(std::string(SETPLAY_SOURCE_DIR) + "/setplays/thesis_corner.setplay", std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+// The thesis corner grown to 20 steps by the edit engine (copies of its last step).
+std::string twenty_steps() {
+  std::string text = corner_text();
+  while (parse(text).document.setplays.front().steps.size() < 20) {
+    const edit::Result result = edit::apply(text, edit::AddStep{0, 2});
+    if (!result.ok) throw std::runtime_error(result.error);
+    text = edit::apply_patch(text, result.patch);
+  }
+  return text;
+}
+
+void BM_KeyPressToScreen(benchmark::State& state) {
+  tui::MemoryHost host;
+  host.files["lib/twenty.setplay"] = twenty_steps();
+  tui::Editor editor(host, {});
+  std::string error;
+  if (!editor.open("lib/twenty.setplay", error)) state.SkipWithError(error.c_str());
+  editor.handle(tui::Key::of(U']'));  // step 1: a middle step
+  tui::Grid previous(120, 40), next(120, 40);
+  editor.render(previous);
+  // The key must really edit: Right moves the participant, Left brings the text back.
+  const std::string before = editor.text();
+  editor.handle(tui::Key::of(tui::KeyKind::right));
+  const bool moved = editor.text() != before;
+  editor.handle(tui::Key::of(tui::KeyKind::left));
+  if (!moved || editor.text() != before) state.SkipWithError("the arrow key did not move the participant");
+  bool right = true;
+  std::size_t changed = 0;
+  for (auto _ : state) {
+    // An arrow key: the engine's patch, re-parse, re-check, layout, render, diff.
+    editor.handle(tui::Key::of(right ? tui::KeyKind::right : tui::KeyKind::left));
+    right = !right;
+    editor.render(next);
+    changed += tui::diff(previous, next).size();
+    std::swap(previous, next);
+  }
+  state.counters["steps"] = 20;
+  state.counters["changed_runs"] = benchmark::Counter(static_cast<double>(changed), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_KeyPressToScreen)->Unit(benchmark::kMillisecond);
+
+void BM_RenderOnly(benchmark::State& state) {
+  tui::MemoryHost host;
+  host.files["lib/twenty.setplay"] = twenty_steps();
+  tui::Editor editor(host, {});
+  std::string error;
+  editor.open("lib/twenty.setplay", error);
+  tui::Grid grid(120, 40);
+  for (auto _ : state) {
+    editor.render(grid);
+    benchmark::DoNotOptimize(grid.at(0, 0));
+  }
+}
+BENCHMARK(BM_RenderOnly)->Unit(benchmark::kMillisecond);
+
+void BM_StartupToFirstScreen(benchmark::State& state) {
+  tui::MemoryHost host;
+  host.files["lib/twenty.setplay"] = twenty_steps();
+  for (auto _ : state) {
+    tui::Editor editor(host, {});
+    std::string error;
+    editor.open("lib/twenty.setplay", error);
+    tui::Grid grid(120, 40);
+    editor.render(grid);
+    benchmark::DoNotOptimize(grid.at(0, 0));
+  }
+}
+BENCHMARK(BM_StartupToFirstScreen)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
