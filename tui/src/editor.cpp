@@ -69,6 +69,7 @@ bool Editor::load_file(const std::string& path, std::string& error) {
     return false;
   }
   path_ = path;
+  load_scenario();
   disk_text_ = *text;
   disk_stamp_ = host_.stamp(path);
   disk_changed_ = false;
@@ -722,6 +723,24 @@ void Editor::handle_mouse(const Key& key) {
 }
 
 // ------------------------------------------------------------------- preview
+void Editor::load_scenario() {
+  scenario_.reset();
+  scenario_error_.clear();
+  std::filesystem::path sibling(path_);
+  if (path_.empty() || sibling.extension() != ".setplay") return;
+  sibling.replace_extension(".scenario.json");
+  scenario_path_ = sibling.string();
+  if (!host_.exists(scenario_path_)) return;
+  std::string error;
+  preview::Scenario decoded;
+  auto text = host_.read_file(scenario_path_, error);
+  if (!text || !preview::parse_scenario(*text, decoded, error)) {
+    scenario_error_ = scenario_path_ + ": " + error;
+    return;
+  }
+  scenario_ = std::move(decoded);
+}
+
 void Editor::start_preview() {
   const Setplay* play = setplay();
   if (!play || has_errors(parsed_.diagnostics)) {
@@ -729,22 +748,14 @@ void Editor::start_preview() {
     message_is_error_ = true;
     return;
   }
-  preview::Scenario scenario;
-  bool from_file = false;
-  std::filesystem::path sibling(path_);
-  if (!path_.empty() && sibling.extension() == ".setplay") {
-    sibling.replace_extension(".scenario.json");
-    std::string error;
-    if (host_.exists(sibling.string())) {
-      auto text = host_.read_file(sibling.string(), error);
-      if (!text || !preview::parse_scenario(*text, scenario, error)) {
-        message_ = "preview: " + sibling.string() + ": " + error;
-        message_is_error_ = true;
-        return;
-      }
-      from_file = true;
-    }
+  load_scenario();  // it may have changed since the file was opened
+  if (!scenario_error_.empty()) {
+    message_ = "preview: " + scenario_error_;
+    message_is_error_ = true;
+    return;
   }
+  const bool from_file = scenario_.has_value();
+  preview::Scenario scenario = from_file ? *scenario_ : preview::Scenario{};
   if (!from_file) scenario = preview::default_scenario(*play, *profile_);
   preview::PreviewOptions options;
   options.profile_override = options_.profile_option;
@@ -759,7 +770,8 @@ void Editor::start_preview() {
   preview_frame_ = 0;
   preview_playing_ = true;
   preview_clock_ = host_.now_seconds();
-  message_ = std::string("preview with ") + (from_file ? sibling.filename().string() : "the default scenario");
+  message_ = std::string("preview with ") +
+             (from_file ? std::filesystem::path(scenario_path_).filename().string() : "the default scenario");
   message_is_error_ = false;
 }
 

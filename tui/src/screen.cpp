@@ -133,6 +133,12 @@ FieldScene Editor::field_scene() const {
     if (drag_ && player.label == selected_label) marker.position = drag_->position;
     scene.players.push_back(marker);
   }
+  // The scenario's opponents (and its ball when the step places none).
+  if (scenario_) {
+    for (const auto& opponent : scenario_->opponents)
+      scene.players.push_back({std::to_string(opponent.number), {opponent.x, opponent.y}, Style::opponent});
+    if (!scene.ball) scene.ball = scenario_->ball;
+  }
   // The selected participant is drawn last, on top of any neighbour.
   std::stable_partition(scene.players.begin(), scene.players.end(), [](const FieldMarker& m) { return m.style != Style::our_selected; });
   return scene;

@@ -311,6 +311,22 @@ TEST_F(EditorTest, EmptyLibraryIsRefused) {
   EXPECT_NE(error.find("holds no .setplay files"), std::string::npos) << error;
 }
 
+TEST_F(EditorTest, TheSiblingScenarioPutsItsOpponentsOnTheField) {
+  host.files["lib/corner.scenario.json"] = read_source("setplays/thesis_corner.blocked.scenario.json");
+  Editor editor = open();
+  preview::Scenario scenario;
+  std::string error;
+  ASSERT_TRUE(preview::parse_scenario(host.files["lib/corner.scenario.json"], scenario, error)) << error;
+  ASSERT_FALSE(scenario.opponents.empty());
+  Grid grid(120, 40);
+  editor.render(grid);
+  const auto& first = scenario.opponents.front();
+  const auto cell = editor.field_placement(120, 40).to_cell({first.x, first.y});
+  ASSERT_TRUE(cell);
+  EXPECT_EQ(grid.at(cell->first, cell->second).style, Style::opponent);
+  EXPECT_EQ(grid.at(cell->first, cell->second).glyph, static_cast<char32_t>(std::to_string(first.number)[0]));
+}
+
 TEST_F(EditorTest, HelpShowsTheKeySheet) {
   Editor editor = open();
   editor.handle(Key::of(U'?'));

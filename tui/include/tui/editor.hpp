@@ -215,6 +215,11 @@ class Editor {
   // conflict
   std::string conflict_disk_;
 
+  // the sibling scenario (NAME.scenario.json): its opponents and ball show on the field
+  std::optional<preview::Scenario> scenario_;
+  std::string scenario_path_, scenario_error_;
+  void load_scenario();
+
   // preview
   std::optional<PreviewRun> preview_;
   std::size_t preview_frame_ = 0;
