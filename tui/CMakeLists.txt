@@ -4,7 +4,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(NCURSESW REQUIRED IMPORTED_TARGET ncursesw)
 
 add_library(setplay_tui STATIC src/grid.cpp src/field_view.cpp src/editor.cpp src/screen.cpp
-                               src/preview_player.cpp src/terminal.cpp)
+                               src/preview_player.cpp src/line_diff.cpp src/terminal.cpp)
 target_include_directories(setplay_tui PUBLIC include)
 target_link_libraries(setplay_tui PUBLIC setplay_core setplay_preview setplay_render
                                   PRIVATE nlohmann_json::nlohmann_json PkgConfig::NCURSESW)

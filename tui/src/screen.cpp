@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "tui/editor.hpp"
+#include "tui/line_diff.hpp"
 
 namespace setplay::tui {
 
@@ -25,8 +26,8 @@ namespace {
 constexpr int kMinWidth = 60, kMinHeight = 20;
 
 std::string transition_summary(const Transition& t) {
-  std::string out = t.kind == TransitionKind::next_step ? "-> " + std::to_string(t.next_step)
-                    : t.kind == TransitionKind::finish ? "finish" : "abort";
+  std::string out = t.kind == TransitionKind::next_step ? "-> " : t.kind == TransitionKind::finish ? "finish" : "abort";
+  if (t.kind == TransitionKind::next_step) out.append(std::to_string(t.next_step));
   if (t.condition) out += " if " + print(*t.condition);
   return out;
 }
@@ -250,7 +251,7 @@ void Editor::render_steps(Grid& grid, const Rect& rect) const {
     const Step& s = play->steps[index];
     std::string line = index == step_ ? (ascii ? "> " : "▸ ") : "  ";
     line.append(std::to_string(s.id)).append(":");
-    for (const auto& t : s.transitions) line += " " + transition_summary(t) + ";";
+    for (const auto& t : s.transitions) line.append(" ").append(transition_summary(t)).append(";");
     if (s.transitions.empty()) line += " (no transitions)";
     grid.text(rect.x + 1, rect.y + 1 + row, fit(line, rect.width - 2, ascii), index == step_ ? Style::selected : Style::normal,
               rect.width - 2);
@@ -372,31 +373,18 @@ void Editor::render_preview_log(Grid& grid, const Rect& rect) const {
 
 void Editor::render_conflict(Grid& grid) const {
   const bool ascii = options_.ascii;
-  // The lines that differ: what both texts share at the start and the end is left out.
-  const auto split = [](const std::string& text) {
-    std::vector<std::string> lines;
-    std::size_t pos = 0;
-    while (pos <= text.size()) {
-      const std::size_t nl = std::min(text.find('\n', pos), text.size());
-      lines.push_back(text.substr(pos, nl - pos));
-      pos = nl + 1;
-    }
-    return lines;
-  };
-  const auto disk = split(conflict_disk_), mine = split(text_);
-  std::size_t head = 0;
-  while (head < disk.size() && head < mine.size() && disk[head] == mine[head]) ++head;
-  std::size_t tail = 0;
-  while (tail + head < disk.size() && tail + head < mine.size() && disk[disk.size() - 1 - tail] == mine[mine.size() - 1 - tail]) ++tail;
   const Rect box{2, 3, grid.width() - 4, grid.height() - 7};
   grid.fill(box, U' ', Style::normal);
   grid.frame(box, "The file changed on disk since it was read", Style::error, ascii);
   std::vector<std::pair<std::string, Style>> lines;
-  lines.push_back({path_ + ": lines " + std::to_string(head + 1) + "-" + std::to_string(disk.size() - tail) +
-                       " on disk differ from lines " + std::to_string(head + 1) + "-" + std::to_string(mine.size() - tail) +
-                       " of this buffer:", Style::normal});
-  for (std::size_t i = head; i < disk.size() - tail; ++i) lines.push_back({"- disk:   " + disk[i], Style::error});
-  for (std::size_t i = head; i < mine.size() - tail; ++i) lines.push_back({"+ buffer: " + mine[i], Style::our});
+  lines.push_back({path_ + ": what differs between the disk (-) and this buffer (+):", Style::normal});
+  for (const DiffLine& line : diff_lines(conflict_disk_, text_)) {
+    const char* mark = line.kind == DiffLine::Kind::removed ? "- " : line.kind == DiffLine::Kind::added ? "+ " : "  ";
+    std::string number = std::to_string(line.line);
+    number.insert(0, number.size() < 4 ? 4 - number.size() : 0, ' ');
+    lines.push_back({mark + number + " " + line.text, line.kind == DiffLine::Kind::removed ? Style::error
+                                                      : line.kind == DiffLine::Kind::added ? Style::our : Style::dim});
+  }
   lines.push_back({"", Style::normal});
   lines.push_back({"r reload from disk (u undoes)   c save as a copy   o overwrite   Esc cancel", Style::key});
   const int rows = box.height - 2;

@@ -143,7 +143,10 @@ TEST_F(EditorTest, SaveWritesTheBufferAndAConflictIsNeverOverwrittenSilently) {
   EXPECT_EQ(host.files["lib/corner.setplay"], theirs);
   const std::string shown = screen(editor);
   EXPECT_NE(shown.find("changed on disk"), std::string::npos);
-  EXPECT_NE(shown.find("- disk:   ; theirs"), std::string::npos) << shown;
+  // The one added line, numbered as on disk.
+  std::string number = std::to_string(std::count(theirs.begin(), theirs.end(), '\n'));
+  number.insert(0, 4 - number.size(), ' ');
+  EXPECT_NE(shown.find("- " + number + " ; theirs"), std::string::npos) << shown;
   // c: a copy beside it, the file left alone.
   editor.handle(Key::of(U'c'));
   EXPECT_EQ(host.files["lib/corner.setplay"], theirs);

@@ -92,3 +92,31 @@ TEST(FieldView, RoleInitials) {
 
 }  // namespace
 }  // namespace setplay::tui
+
+#include "tui/line_diff.hpp"
+
+namespace setplay::tui {
+namespace {
+
+TEST(LineDiff, ShowsOnlyTheChangedLinesWithContext) {
+  const std::string before = "a\nb\nc\nd\ne\nf\ng\n";
+  const std::string after = "a\nb\nC\nd\ne\nf\ng\nh\n";
+  const auto lines = diff_lines(before, after, 1);
+  std::string shown;
+  for (const auto& line : lines)
+    shown += (line.kind == DiffLine::Kind::same ? " " : line.kind == DiffLine::Kind::removed ? "-" : "+") +
+             std::to_string(line.line) + line.text + "\n";
+  EXPECT_EQ(shown, " 2b\n-3c\n+3C\n 4d\n 7g\n+8h\n");
+}
+
+TEST(LineDiff, LargeMiddlesBecomeOneReplacedBlock) {
+  std::string before, after;
+  for (int i = 0; i < 50; ++i) before += "x" + std::to_string(i) + "\n", after += "y" + std::to_string(i) + "\n";
+  const auto lines = diff_lines(before, after, 0, 10);
+  ASSERT_EQ(lines.size(), 100u);
+  EXPECT_EQ(lines.front().kind, DiffLine::Kind::removed);
+  EXPECT_EQ(lines.back().kind, DiffLine::Kind::added);
+}
+
+}  // namespace
+}  // namespace setplay::tui
