@@ -56,6 +56,10 @@ function start(args, { cols = 120, rows = 40, env = {} } = {}) {
       }
       assert.fail(`timed out waiting for ${pattern}; the screen:\n${screen}`);
     },
+    // The terminal state tmux tracks for the pane: alternate screen, cursor, mouse reporting.
+    modes: () => execFileSync('tmux', ['-L', socket, 'display-message', '-p', '-t', 't',
+      '#{alternate_on} #{cursor_flag} #{mouse_button_flag} #{mouse_standard_flag}'], { encoding: 'utf8' }).trim(),
+    pid: () => Number(execFileSync('tmux', ['-L', socket, 'display-message', '-p', '-t', 't', '#{pane_pid}'], { encoding: 'utf8' })),
     stop: () => execFileSync('tmux', ['-L', socket, 'kill-server']),
   };
   return session;
@@ -246,6 +250,33 @@ test('a file with errors opens with its diagnostics and the field of what could 
   tui.keys('g', 'Enter');
   await tui.waitFor(/at \d+:\d+: /);
   tui.stop();
+});
+
+test('the terminal is restored after quitting and after a fatal signal', async () => {
+  const dir = library();
+  for (const way of ['q', 'SIGTERM', 'SIGHUP']) {
+    const tui = start([path.join(dir, 'corner.setplay')]);
+    const output = path.join(dir, `output-${way}.bin`);
+    execFileSync('tmux', ['-L', tui.socket, 'pipe-pane', '-t', 't', '-o', `cat > ${output}`]);
+    await tui.waitFor('Diagnostics (0)');
+    assert.equal(tui.modes(), '1 0 1 0', 'alternate screen, no cursor, button-event mouse reports');
+    tui.keys('Tab', 'Right');  // something to draw after the pipe started
+    await tui.waitFor('receiver to');
+    if (way === 'q') tui.keys('q', 'y');
+    else process.kill(tui.pid(), way);
+    const end = Date.now() + 3000;
+    while (!tui.dead() && Date.now() < end) await new Promise((resolve) => setTimeout(resolve, 50));
+    assert.ok(tui.dead(), way);
+    const settled = Date.now() + 1000;
+    while (tui.modes().slice(0, 1) !== '0' && Date.now() < settled) await new Promise((resolve) => setTimeout(resolve, 50));
+    // (A dead pane's cursor flag is tmux's own, so the cursor is checked in the bytes.)
+    const [alternate, , buttons, standard] = tui.modes().split(' ');
+    assert.deepEqual([alternate, buttons, standard], ['0', '0', '0'], `${way}: normal screen, mouse reports off`);
+    tui.stop();
+    const bytes = fs.readFileSync(output, 'latin1');
+    assert.ok(bytes.lastIndexOf('\x1b[?25h') > bytes.lastIndexOf('\x1b[?25l'), `${way}: the cursor is shown again`);
+    assert.ok(bytes.lastIndexOf('\x1b[?1049l') >= 0, `${way}: the alternate screen is left`);
+  }
 });
 
 test('too small a terminal says so', async () => {
