@@ -285,6 +285,16 @@ std::vector<InspectorRow> Editor::inspector_rows() const {
   return rows;
 }
 
+std::string Editor::position_text(std::size_t participant) const {
+  const Step* current = step();
+  const render::StepFigure* fig = figure();
+  if (!current || !fig || participant >= current->participants.size()) return {};
+  const std::string label = player_label(current->participants[participant].player);
+  for (const auto& player : fig->players)
+    if (player.label == label && player.known) return print_number(player.position.x) + " " + print_number(player.position.y);
+  return {};
+}
+
 void Editor::edit_inspector_row() {
   const auto rows = inspector_rows();
   if (inspector_row_ >= rows.size()) return;
@@ -327,7 +337,7 @@ void Editor::edit_inspector_row() {
       break;
     case Kind::participant:
       participant_ = row.index;
-      prompt("position of " + row.label + " (x y)", "", [this, index, row](const std::string& value) {
+      prompt("position of " + row.label + " (x y)", position_text(row.index), [this, index, row](const std::string& value) {
         double x = 0, y = 0;
         char extra = 0;
         if (std::sscanf(value.c_str(), "%lf %lf %c", &x, &y, &extra) != 2) {

@@ -158,7 +158,8 @@ std::string Editor::keys_hint() const {
   }
   switch (focus_) {
     case Focus::field:
-      return "Tab player  arrows move (Shift x10)  [ ] step  n/D step  a/d player  T transition  u undo  s save  p preview  e $EDITOR  i g t panes  ? keys  q quit";
+      // The most used first: at 80 columns the end is cut.
+      return "Tab player  arrows move (Shift x10)  [ ] step  u undo  s save  p preview  ? keys  q quit  e $EDITOR  n/D step  a/d player  T transition  i g t panes";
     case Focus::inspector: return "Up/Down field  Enter edit  X remove transition  Esc field  u undo  s save  ? keys";
     case Focus::diagnostics: return "Up/Down choose  Enter jump to the place  Esc field  e $EDITOR  ? keys";
     case Focus::text: return "Up/Down PgUp/PgDn scroll  Home top  Esc field  e $EDITOR  ? keys";

@@ -229,6 +229,22 @@ TEST_F(EditorTest, InspectorEditsAStepFieldInPlace) {
   EXPECT_NE(editor.text().find("(step :id 0 :waitTime 20 :abortTime 70"), std::string::npos) << editor.message();
 }
 
+TEST_F(EditorTest, InspectorPlacesAParticipantAtTypedCoordinates) {
+  Editor editor = open();
+  editor.handle(Key::of(U'i'));
+  for (int i = 0; i < 6; ++i) editor.handle(Key::of(KeyKind::down));  // cornerP, receiver
+  ASSERT_EQ(editor.selected_participant(), std::optional<std::size_t>(1));
+  editor.handle(Key::of(KeyKind::enter));
+  ASSERT_EQ(editor.mode(), Mode::prompt);
+  Grid grid(120, 40);
+  editor.render(grid);
+  EXPECT_NE(grid.row(38).find("position of receiver (x y): 40 25"), std::string::npos) << grid.row(38);
+  for (int i = 0; i < 5; ++i) editor.handle(Key::of(KeyKind::backspace));
+  type(editor, "-3 7.25");
+  editor.handle(Key::of(KeyKind::enter));
+  EXPECT_NE(editor.text().find("(at receiver (pt :x -3 :y 7.25))"), std::string::npos) << editor.message();
+}
+
 TEST_F(EditorTest, StepsAndParticipantsAreAddedAndRemoved) {
   Editor editor = open();
   const std::size_t steps_before = 3;
