@@ -109,29 +109,53 @@ class Differ {
     return sep;
   }
 
+  // Elements a[i] and b[j] paired in order, skipping a[skip_a] and b[skip_b] (npos:
+  // none): each changed pair is spliced (or reprinted) where a[i] stands.
+  template <class T, class Print>
+  bool pairs(const std::vector<T>& a, const std::vector<T>& b, std::size_t skip_a,
+             std::size_t skip_b, Print& print_one, bool descend_elements) {
+    for (std::size_t i = 0, j = 0; i < a.size() && j < b.size(); ++i, ++j) {
+      if (i == skip_a) ++i;
+      if (j == skip_b) ++j;
+      if (i >= a.size() || j >= b.size()) break;
+      if (a[i] == b[j]) continue;
+      const auto* ca = comments_of(a[i]);
+      if (ca != nullptr && *ca != *comments_of(b[j])) return false;
+      if (descend_elements)
+        element(a[i], b[j]);
+      else
+        replace(a[i].span, print_one(b[j]));
+    }
+    return true;
+  }
+
+  // Where one element was added to (or cut from) `longer` to give `shorter`: the index
+  // that leaves the most elements equal in order.
+  template <class T>
+  static std::size_t odd_one_out(const std::vector<T>& longer, const std::vector<T>& shorter) {
+    const std::size_t n = longer.size();
+    std::vector<std::size_t> before(n + 1, 0), after(n + 1, 0);
+    for (std::size_t k = 0; k < shorter.size(); ++k)
+      before[k + 1] = before[k] + (longer[k] == shorter[k] ? 1 : 0);
+    for (std::size_t k = n; k-- > 1;)
+      after[k - 1] = after[k] + (longer[k] == shorter[k - 1] ? 1 : 0);
+    std::size_t best = 0, best_score = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t score = before[k] + after[k];
+      if (k == 0 || score > best_score) best = k, best_score = score;
+    }
+    return best;
+  }
+
   // Lists: the same length (element by element), or one element more or fewer.
   template <class T, class Print>
   bool list_with(const std::vector<T>& a, const std::vector<T>& b, Layout layout, Print&& print_one,
                  bool descend_elements) {
-    if (a.size() == b.size()) {
-      for (std::size_t i = 0; i < a.size(); ++i) {
-        if (a[i] == b[i]) continue;
-        const auto* ca = comments_of(a[i]);
-        if (ca != nullptr && *ca != *comments_of(b[i])) return false;
-        if (descend_elements) {
-          element(a[i], b[i]);
-        } else {
-          replace(a[i].span, print_one(b[i]));
-        }
-      }
-      return true;
-    }
+    constexpr std::size_t none = static_cast<std::size_t>(-1);
+    if (a.size() == b.size()) return pairs(a, b, none, none, print_one, descend_elements);
     if (b.empty() || a.empty()) return false;  // the parent writes or drops the list
     if (b.size() == a.size() + 1) {
-      std::size_t k = 0;
-      while (k < a.size() && a[k] == b[k]) ++k;
-      for (std::size_t i = k; i < a.size(); ++i)
-        if (!(a[i] == b[i + 1])) return false;
+      const std::size_t k = odd_one_out(b, a);
       const T& added = b[k];
       if (has_comments(added)) return false;
       if (k > 0) {
@@ -145,16 +169,19 @@ class Differ {
         out_.push_back(
             {before.begin, before.begin, reindent(print_one(added), text_, before.begin) + sep});
       }
-      return true;
+      return pairs(a, b, none, k, print_one, descend_elements);
     }
     if (a.size() == b.size() + 1) {
-      std::size_t k = 0;
-      while (k < b.size() && a[k] == b[k]) ++k;
-      for (std::size_t i = k; i < b.size(); ++i)
-        if (!(a[i + 1] == b[i])) return false;
-      if (has_comments(a[k])) return false;
-      out_.push_back({cut_start(a[k].span.begin), a[k].span.end, {}});
-      return true;
+      const std::size_t k = odd_one_out(a, b);
+      std::uint32_t start = a[k].span.begin;
+      if (has_comments(a[k])) {
+        // Its comments go with it, when they lie between it and the element before.
+        const std::uint32_t first = comments_of(a[k])->front().span.begin;
+        if (k == 0 || first < a[k - 1].span.end) return false;
+        start = first;
+      }
+      out_.push_back({cut_start(start), a[k].span.end, {}});
+      return pairs(a, b, k, none, print_one, descend_elements);
     }
     return false;
   }
