@@ -74,7 +74,14 @@ edit::Command random_command(Random& rng, const Document& doc) {
   const std::uint32_t pa = rng.below(participants + 1);
   const std::uint32_t tr = rng.below(transitions + (rng.chance(10) ? 1 : 0));
   const std::vector<std::string> roles = roles_of(s);
-  switch (rng.below(19)) {
+  switch (rng.below(21)) {
+    case 19: {  // the inspector's form edit: a step with another waitTime and one participant fewer
+      if (step == nullptr) return edit::RenumberSteps{sp};
+      Step changed = *step;
+      changed.wait_time += 3;
+      if (!changed.participants.empty() && rng.chance(50)) changed.participants.pop_back();
+      return edit::ReplaceNode{sp, step->span.begin, changed};
+    }
     case 0: return edit::MoveParticipant{{sp, st, pa}, rng.coordinate(), rng.coordinate()};
     case 1: return edit::TranslateParticipant{{sp, st, pa}, rng.coordinate() / 10, rng.coordinate() / 10};
     case 2: {
@@ -183,16 +190,16 @@ Span addressed_span(const Document& doc, const edit::Command& command) {
   if (const auto* c = std::get_if<edit::AddTransition>(&command)) return step_span(c->at.setplay, c->at.step);
   if (const auto* c = std::get_if<edit::SetDirective>(&command)) return step_span(c->at.setplay, c->at.step);
   if (const auto* c = std::get_if<edit::RemoveDirective>(&command)) return step_span(c->at.setplay, c->at.step);
+  if (const auto* c = std::get_if<edit::ReplaceNode>(&command)) {
+    for (const Step& st : doc.setplays.at(c->setplay).steps)
+      if (st.span.begin == c->offset) return st.span;
+  }
   std::uint32_t sp = 0;
   std::visit([&](const auto& c) {
     if constexpr (requires { c.at.setplay; }) sp = c.at.setplay;
     else sp = c.setplay;
   }, command);
   return setplay_span(sp);
-}
-
-bool is_participant_move(const edit::Command& c) {
-  return std::holds_alternative<edit::MoveParticipant>(c);
 }
 
 // What the command says about the new model, checked apart from the engine's own check.
@@ -242,6 +249,11 @@ void check_described(const Document& before, const Document& after, const edit::
     new_after = count(after.setplays[c->setplay], c->to);
     EXPECT_EQ(old_after, 0u) << where;
     EXPECT_EQ(new_after, old_before) << where;
+  } else if (const auto* c = std::get_if<edit::ReplaceNode>(&command)) {
+    const Step& wanted = std::get<Step>(c->node);
+    bool found = false;
+    for (const Step& st : after.setplays[c->setplay].steps) found = found || st == wanted;
+    EXPECT_TRUE(found) << where << ": the replaced step is not in the new text";
   } else if (const auto* c = std::get_if<edit::AddParticipant>(&command)) {
     EXPECT_EQ(after.setplays[c->at.setplay].steps[c->at.step].participants.size(),
               before.setplays[c->at.setplay].steps[c->at.step].participants.size() + 1) << where;
@@ -253,8 +265,9 @@ void check_described(const Document& before, const Document& after, const edit::
     else sp = c.setplay;
   }, command);
   for (std::size_t i = 0; i < before.setplays.size(); ++i)
-    if (i != sp) EXPECT_TRUE(before.setplays[i] == after.setplays[i]) << where << ": setplay " << i << " changed";
-  (void)is_participant_move;
+    if (i != sp) {
+      EXPECT_TRUE(before.setplays[i] == after.setplays[i]) << where << ": setplay " << i << " changed";
+    }
 }
 
 struct Tally {

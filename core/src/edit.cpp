@@ -342,6 +342,107 @@ Outcome<Directive> resolve(const Source<Directive>& source) {
 
 Condition true_condition() { return std::get<Condition>(parse_condition("(true)")); }
 
+
+// ----------------------------------------------------------- every node, mutable
+// Calls visit(node) for every node with a span below (and including) the argument.
+template <class Visit>
+void every_node(PlayerRef& p, Visit&& visit) {
+  visit(p);
+}
+template <class Visit>
+void every_node(Point& p, Visit&& visit) {
+  visit(p);
+  std::visit(Overloaded{
+                 [&](PointOfPlayer& v) { every_node(v.player, visit); },
+                 [&](PointRelative& v) { every_node(*v.origin, visit); },
+                 [&](PointVariable& v) {
+                   if (v.value) every_node(**v.value, visit);
+                 },
+                 [&](PointArithmetic& v) {
+                   every_node(*v.lhs, visit);
+                   every_node(*v.rhs, visit);
+                 },
+                 [](auto&) {},
+             },
+             p.value);
+}
+template <class Visit>
+void every_node(Region& r, Visit&& visit) {
+  visit(r);
+  std::visit(Overloaded{
+                 [&](Point& p) { every_node(p, visit); },
+                 [&](RegionVariable& v) {
+                   if (v.value) every_node(**v.value, visit);
+                 },
+                 [&](Arc& a) { every_node(a.center, visit); },
+                 [&](Triangle& t) {
+                   for (Point& p : t.points) every_node(p, visit);
+                 },
+                 [&](Rectangle& t) {
+                   for (Point& p : t.points) every_node(p, visit);
+                 },
+                 [](auto&) {},
+             },
+             r.value);
+}
+template <class Visit>
+void every_node(Action& a, Visit&& visit) {
+  visit(a);
+  if (a.region) every_node(**a.region, visit);
+  for (PlayerRef& p : a.players) every_node(p, visit);
+  for (AttentionObject& o : a.objects)
+    if (o.kind == AttentionObject::Kind::player) every_node(o.player, visit);
+  for (Action& sub : a.actions) every_node(sub, visit);
+}
+template <class Visit>
+void every_node(Condition& c, Visit&& visit) {
+  visit(c);
+  for (PlayerRef& p : c.players) every_node(p, visit);
+  for (PlayerRef& p : c.to_players) every_node(p, visit);
+  if (c.region) every_node(**c.region, visit);
+  for (Condition& sub : c.operands) every_node(sub, visit);
+}
+template <class Visit>
+void every_node(Directive& d, Visit&& visit) {
+  visit(d);
+  for (PlayerRef& p : d.players) every_node(p, visit);
+  for (Action& a : d.actions) every_node(a, visit);
+}
+template <class Visit>
+void every_node(Participant& p, Visit&& visit) {
+  visit(p);
+  every_node(p.player, visit);
+  if (p.at) every_node(*p.at, visit);
+}
+template <class Visit>
+void every_node(Transition& t, Visit&& visit) {
+  visit(t);
+  if (t.condition) every_node(*t.condition, visit);
+  for (Directive& d : t.directives) every_node(d, visit);
+}
+template <class Visit>
+void every_node(Step& s, Visit&& visit) {
+  visit(s);
+  for (Participant& p : s.participants) every_node(p, visit);
+  if (s.condition) every_node(*s.condition, visit);
+  if (s.lead_player) every_node(*s.lead_player, visit);
+  for (Transition& t : s.transitions) every_node(t, visit);
+}
+template <class Visit>
+void every_node(Setplay& s, Visit&& visit) {
+  visit(s);
+  for (PlayerRef& p : s.players) every_node(p, visit);
+  if (s.abort_condition) every_node(*s.abort_condition, visit);
+  for (Step& st : s.steps) every_node(st, visit);
+}
+
+std::string_view node_kind_name(const AnyNode& node) {
+  static constexpr std::string_view kNames[] = {"setplay", "step", "transition", "directive",
+                                                "participant", "action", "condition", "region",
+                                                "point", "player"};
+  return kNames[node.index()];
+}
+
 // --------------------------------------------------------------------- commands
 // Each changes `s` (a copy) or fails; `doc` is the whole document (copy) for context.
 using Change = std::optional<Failure>;
@@ -800,6 +901,37 @@ Change run(Setplay& s, const Mirror&) {
   return failure;
 }
 
+
+Change run(Setplay& s, const ReplaceNode& c) {
+  bool found = false;
+  std::visit(
+      [&](const auto& replacement) {
+        using Node = std::decay_t<decltype(replacement)>;
+        every_node(s, [&](auto& n) {
+          if constexpr (std::is_same_v<std::decay_t<decltype(n)>, Node>) {
+            if (!found && n.span.begin == c.offset) {
+              found = true;
+              const Span keep = n.span;
+              if constexpr (std::is_same_v<Node, Setplay>) {
+                // The comments before a setplay lie outside its text: they stay.
+                auto comments = std::move(n.comments);
+                n = replacement;
+                n.comments = std::move(comments);
+              } else {
+                n = replacement;
+              }
+              n.span = keep;
+            }
+          }
+        });
+      },
+      c.node);
+  if (!found)
+    return Failure{"no " + std::string(node_kind_name(c.node)) + " starts at byte " +
+                   num(c.offset) + " of setplay `" + s.name + "`"};
+  return std::nullopt;
+}
+
 Change run_command(Setplay& s, const Command& command) {
   return std::visit([&](const auto& c) { return run(s, c); }, command);
 }
@@ -815,6 +947,7 @@ std::uint32_t setplay_of(const Command& command) {
           [](const RenumberSteps& c) { return c.setplay; },
           [](const RenameRole& c) { return c.setplay; },
           [](const Mirror& c) { return c.setplay; },
+          [](const ReplaceNode& c) { return c.setplay; },
           [](const auto& c) { return c.at.setplay; },
       },
       command);
@@ -847,12 +980,12 @@ bool disjoint(const std::vector<edit_detail::Splice>& splices) {
 }
 
 // The patch's text parses without errors into `expected`.
-bool reads_as(std::string_view text, const Patch& patch, const Document& expected, Document& got) {
+bool reads_as(std::string_view text, const Patch& patch, const Document& expected, ParseResult& got) {
   const std::string after = apply_patch(text, patch);
   ParseResult parsed = parse(after);
   if (has_errors(parsed.diagnostics)) return false;
   if (!(parsed.document == expected)) return false;
-  got = std::move(parsed.document);
+  got = std::move(parsed);
   return true;
 }
 
@@ -906,6 +1039,7 @@ std::string_view command_name(const Command& command) {
                         [](const RemoveDirective&) { return "removeDirective"; },
                         [](const RenameRole&) { return "renameRole"; },
                         [](const Mirror&) { return "mirror"; },
+                        [](const ReplaceNode&) { return "replaceNode"; },
                     },
                     command);
 }
@@ -921,7 +1055,9 @@ Result apply(std::string_view text, const Command& command) {
     return failed("the text does not parse (" + num(at.line) + ":" + num(at.column) + ": " +
                   first.message + "); fix it before a graphical edit");
   }
-  return apply(text, parsed.document, command);
+  Result result = apply(text, parsed.document, command);
+  if (result.ok && result.patch.empty()) result.diagnostics = std::move(parsed.diagnostics);
+  return result;
 }
 
 Result apply(std::string_view text, const Document& document, const Command& command) {
@@ -944,7 +1080,7 @@ Result apply(std::string_view text, const Document& document, const Command& com
 
   const bool roles_before = fragment::some_role_is_prefix_of_another(before);
   const bool roles_after = fragment::some_role_is_prefix_of_another(after);
-  Document got;
+  ParseResult got;
   // The smallest splices, unless the prefix-role rule flips: then every role reference
   // in the setplay changes its spelling, and the setplay is written whole.
   if (roles_before == roles_after) {
@@ -954,7 +1090,8 @@ Result apply(std::string_view text, const Document& document, const Command& com
       if (reads_as(text, patch, expected, got)) {
         result.undo = inverse(text, patch);
         result.patch = std::move(patch);
-        result.document = std::move(got);
+        result.document = std::move(got.document);
+        result.diagnostics = std::move(got.diagnostics);
         return result;
       }
     }
@@ -964,7 +1101,8 @@ Result apply(std::string_view text, const Document& document, const Command& com
   if (reads_as(text, whole, expected, got)) {
     result.undo = inverse(text, whole);
     result.patch = std::move(whole);
-    result.document = std::move(got);
+    result.document = std::move(got.document);
+    result.diagnostics = std::move(got.diagnostics);
     return result;
   }
   return failed("the edited setplay does not read back as the edit describes (a printer "

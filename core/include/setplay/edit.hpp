@@ -16,6 +16,7 @@
 #include <variant>
 #include <vector>
 
+#include "setplay/diagnostics.hpp"
 #include "setplay/model.hpp"
 
 namespace setplay::edit {
@@ -181,12 +182,24 @@ struct Mirror {
   std::uint32_t setplay = 0;
 };
 
+// Replaces the node of `node`'s type whose text begins at byte `offset` (its span.begin)
+// by `node`, in structured form: the general edit of a form-based inspector. The engine
+// still writes only what differs (a changed name inside a whole new step is one token's
+// node). For a setplay, `offset` is the setplay's own span.begin.
+using AnyNode = std::variant<Setplay, Step, Transition, Directive, Participant, Action, Condition,
+                             Region, Point, PlayerRef>;
+struct ReplaceNode {
+  std::uint32_t setplay = 0;
+  std::uint32_t offset = 0;
+  AnyNode node;
+};
+
 using Command =
     std::variant<MoveParticipant, TranslateParticipant, MoveRegionHandle, SetStepNumber,
                  SetLeadPlayer, AddStep, RemoveStep, RenumberSteps, AddParticipant,
                  RemoveParticipant, AddTransition, RemoveTransition, MoveTransition,
                  SetTransitionTarget, SetCondition, SetDirective, RemoveDirective, RenameRole,
-                 Mirror>;
+                 Mirror, ReplaceNode>;
 
 // The command's name as the server's JSON spells it ("moveParticipant" ...).
 std::string_view command_name(const Command& command);
@@ -200,6 +213,7 @@ struct Result {
   // The new text is apply_patch(text, patch); the changed bytes in it are
   // [patch.begin, patch.begin + patch.replacement.size()).
   Document document;  // when ok: the new text parsed (the engine checks it reads back)
+  Diagnostics diagnostics;  // when ok: the parser's warnings on the new text (no errors)
 };
 
 // Applies `command` to `text`. The text must parse without errors; otherwise the result

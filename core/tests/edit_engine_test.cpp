@@ -1,0 +1,215 @@
+// The edit engine on small texts whose exact results are known: what each command
+// writes, that nothing else moves, and the errors it returns as values.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "setplay/edit.hpp"
+#include "setplay/setplay.hpp"
+
+namespace setplay {
+namespace {
+
+// Hand-written layout (not the printer's) and a comment: both must survive every edit.
+const std::string kText =
+    "; a hand-laid-out play\n"
+    "(setplay :name demo :id 3 :invertible true\n"
+    "  :players (list kicker receiver)\n"
+    "  :steps (seq\n"
+    "    (step :id 0 :waitTime 5 :abortTime 50\n"
+    "      :participants (list (at kicker (pt :x 1 :y 2)) receiver)\n"
+    "      :condition (playm ko_our)   ; kick-off\n"
+    "      :leadPlayer kicker\n"
+    "      :transitions (list\n"
+    "        (nextStep :id 1 :condition (true))))\n"
+    "    (step :id 1 :waitTime 0 :abortTime 50\n"
+    "      :participants (list (at kicker (regNamed :name far_left)) (at receiver (arc :center (pt :x 0 :y 0) :radius_small 1 :radius_large 3 :angle_begin 10 :angle_span 90)))\n"
+    "      :condition (bpos :region (rec :points (list (pt :x 0 :y -5) (pt :x 10 :y 5))))\n"
+    "      :leadPlayer receiver\n"
+    "      :transitions (list\n"
+    "        (finish :condition (bowner :players (list receiver)))))))\n";
+
+std::string after(const std::string& text, const edit::Result& r) {
+  EXPECT_TRUE(r.ok) << r.error;
+  return edit::apply_patch(text, r.patch);
+}
+
+std::string replace_once(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(EditEngine, MovingAPlacedParticipantRewritesOnlyItsPoint) {
+  const auto r = edit::apply(kText, edit::MoveParticipant{{0, 0, 0}, 10.5, -3});
+  EXPECT_EQ(after(kText, r), replace_once(kText, "(pt :x 1 :y 2)", "(pt :x 10.5 :y -3)"));
+  EXPECT_EQ(r.patch.replacement, "(pt :x 10.5 :y -3)");
+  EXPECT_EQ(edit::apply_patch(after(kText, r), r.undo), kText);
+}
+
+TEST(EditEngine, PlacingABareParticipantWritesItsAt) {
+  const auto r = edit::apply(kText, edit::MoveParticipant{{0, 0, 1}, 4, 5});
+  EXPECT_EQ(after(kText, r),
+            replace_once(kText, "(pt :x 1 :y 2)) receiver)", "(pt :x 1 :y 2)) (at receiver (pt :x 4 :y 5)))"));
+}
+
+TEST(EditEngine, MovingAnArcParticipantMovesItsCentre) {
+  const auto r = edit::apply(kText, edit::MoveParticipant{{0, 1, 1}, 2, 3});
+  EXPECT_EQ(r.patch.replacement, "(pt :x 2 :y 3)");
+}
+
+TEST(EditEngine, ANamedRegionCannotBeDragged) {
+  const auto r = edit::apply(kText, edit::MoveParticipant{{0, 1, 0}, 2, 3});
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("literal"), std::string::npos) << r.error;
+}
+
+TEST(EditEngine, RegionHandles) {
+  const auto rec = kText.find("(rec :points");
+  const auto r = edit::apply(kText, edit::MoveRegionHandle{0, static_cast<std::uint32_t>(rec),
+                                                          edit::RegionHandle::point, 1, 12, 7});
+  EXPECT_EQ(r.patch.replacement, "(pt :x 12 :y 7)");
+  const auto arc = kText.find("(arc");
+  const auto big = edit::apply(kText, edit::MoveRegionHandle{0, static_cast<std::uint32_t>(arc),
+                                                            edit::RegionHandle::radius_large, 0, 0, 8});
+  EXPECT_NE(after(kText, big).find(":radius_large 8 "), std::string::npos);
+  const auto none = edit::apply(kText, edit::MoveRegionHandle{0, 3, edit::RegionHandle::center, 0, 0, 0});
+  EXPECT_FALSE(none.ok);
+  EXPECT_NE(none.error.find("no region starts at byte 3"), std::string::npos) << none.error;
+}
+
+TEST(EditEngine, StepIdFollowedByItsReferences) {
+  const auto r = edit::apply(kText, edit::SetStepNumber{{0, 1}, edit::StepField::id, 7});
+  const std::string text = after(kText, r);
+  EXPECT_NE(text.find("(nextStep :id 7 :condition (true))"), std::string::npos) << text;
+  EXPECT_NE(text.find("(step :id 7 :waitTime 0"), std::string::npos) << text;
+  EXPECT_NE(text.find("(playm ko_our)   ; kick-off"), std::string::npos) << "the comment stays";
+  const auto clash = edit::apply(kText, edit::SetStepNumber{{0, 1}, edit::StepField::id, 0});
+  EXPECT_FALSE(clash.ok);
+  EXPECT_EQ(clash.error, "step id 0 is already used in setplay `demo`");
+}
+
+TEST(EditEngine, AddAndRemoveTransitionsKeepTheirSiblings) {
+  const auto added = edit::apply(kText, edit::AddTransition{{0, 0}, TransitionKind::abort, 0});
+  const std::string text = after(kText, added);
+  EXPECT_NE(text.find("        (nextStep :id 1 :condition (true))\n        (abort :condition (true))))"),
+            std::string::npos)
+      << text;
+  const auto removed = edit::apply(text, edit::RemoveTransition{{0, 0, 1}});
+  EXPECT_EQ(after(text, removed), kText);
+}
+
+TEST(EditEngine, RemovingAStepDropsTheTransitionsToIt) {
+  const auto r = edit::apply(kText, edit::RemoveStep{{0, 1}});
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_TRUE(r.document.setplays[0].steps[0].transitions.empty());
+  EXPECT_EQ(r.document.setplays[0].steps.size(), 1u);
+  EXPECT_EQ(edit::apply_patch(edit::apply_patch(kText, r.patch), r.undo), kText);
+}
+
+TEST(EditEngine, RenameRoleEverywhereAndNowhereElse) {
+  const auto r = edit::apply(kText, edit::RenameRole{0, "receiver", "target"});
+  const std::string text = after(kText, r);
+  EXPECT_EQ(text.find("receiver"), std::string::npos) << text;
+  // A declaration is written in the canonical form the library reads.
+  EXPECT_NE(text.find(":players (list kicker (playerRole :roleName target))"), std::string::npos) << text;
+  EXPECT_NE(text.find("(pt :x 1 :y 2)) target)"), std::string::npos) << text;
+  EXPECT_NE(text.find(":leadPlayer target"), std::string::npos) << text;
+  EXPECT_NE(text.find("(bowner :players (list target))"), std::string::npos) << text;
+  EXPECT_FALSE(edit::apply(kText, edit::RenameRole{0, "receiver", "kicker"}).ok);
+  EXPECT_FALSE(edit::apply(kText, edit::RenameRole{0, "nobody", "x"}).ok);
+}
+
+TEST(EditEngine, PrefixRolesAreWrittenAsDeclarationsInSplicedText) {
+  // `kick` is a prefix of `kicker`: the old library would confuse them written bare.
+  const auto r = edit::apply(kText, edit::AddParticipant{{0, 0}, PlayerRef{"kick", Team::our, 0, {}}, 3, 4});
+  const std::string text = after(kText, r);
+  EXPECT_NE(text.find("(at (playerRole :roleName kick) (pt :x 3 :y 4))"), std::string::npos) << text;
+  EXPECT_NE(text.find(":leadPlayer (playerRole :roleName kicker)"), std::string::npos)
+      << "every reference follows the rule\n" << text;
+}
+
+TEST(EditEngine, ConditionsFromTextAndFromStructure) {
+  edit::SetCondition c;
+  c.place = edit::ConditionPlace::transition;
+  c.at = {0, 0, 0};
+  c.condition = std::string("(and (playm play_on) (time > 20))");
+  const auto r = edit::apply(kText, c);
+  EXPECT_EQ(r.patch.replacement, "(and (playm play_on) (time > 20))");
+
+  c.condition = std::string("(and (playm play_on)");
+  const auto bad = edit::apply(kText, c);
+  EXPECT_FALSE(bad.ok);
+  EXPECT_NE(bad.error.find("condition fragment"), std::string::npos) << bad.error;
+
+  c.condition = std::string("(true)) (x");
+  EXPECT_FALSE(edit::apply(kText, c).ok) << "a fragment cannot reach outside its node";
+
+  Condition structured;
+  structured.kind = ConditionKind::false_;
+  structured.name = "false";
+  c.condition = structured;
+  EXPECT_EQ(edit::apply(kText, c).patch.replacement, "(false)");
+}
+
+TEST(EditEngine, MirrorNegatesYAndSwapsSides) {
+  const auto r = edit::apply(kText, edit::Mirror{0});
+  const std::string text = after(kText, r);
+  EXPECT_NE(text.find("(pt :x 1 :y -2)"), std::string::npos) << text;
+  EXPECT_NE(text.find("(regNamed :name far_right)"), std::string::npos) << text;
+  EXPECT_NE(text.find(":angle_begin -100 :angle_span 90"), std::string::npos) << text;
+  EXPECT_NE(text.find("(pt :x 0 :y 5) (pt :x 10 :y -5)"), std::string::npos) << text;
+  // Twice is the identity.
+  EXPECT_EQ(after(text, edit::apply(text, edit::Mirror{0})), kText);
+  const std::string fixed = replace_once(kText, ":invertible true", ":invertible false");
+  EXPECT_FALSE(edit::apply(fixed, edit::Mirror{0}).ok);
+}
+
+TEST(EditEngine, ReplaceNodeWritesOnlyWhatDiffers) {
+  const ParseResult parsed = parse(kText);
+  Step step = parsed.document.setplays[0].steps[1];
+  step.wait_time = 9;
+  const auto r = edit::apply(kText, edit::ReplaceNode{0, step.span.begin, step});
+  // A step's own field: that step is written anew, nothing before or after it.
+  EXPECT_EQ(r.patch.begin, step.span.begin);
+  EXPECT_EQ(r.patch.end, step.span.end);
+  EXPECT_EQ(r.document.setplays[0].steps[1].wait_time, 9u);
+  // A point inside it: only the point.
+  Step moved = parsed.document.setplays[0].steps[1];
+  auto& rec = std::get<Rectangle>((*moved.condition->region)->value);
+  rec.points[0] = std::get<Point>(parse("(setplay :name a :invertible false :steps (seq (step :id 0 :waitTime 0 :abortTime 0 :participants (list (at a (pt :x 4 :y 4))))))")
+                                      .document.setplays[0].steps[0].participants[0].at->value);
+  const auto p = edit::apply(kText, edit::ReplaceNode{0, moved.span.begin, moved});
+  EXPECT_EQ(after(kText, p), replace_once(kText, "(pt :x 0 :y -5)", "(pt :x 4 :y 4)"));
+}
+
+TEST(EditEngine, ErrorsAreValues) {
+  EXPECT_EQ(edit::apply(kText, edit::MoveParticipant{{0, 5, 0}, 0, 0}).error,
+            "step 5 does not exist in setplay `demo` (it has 2 steps)");
+  EXPECT_EQ(edit::apply(kText, edit::RenumberSteps{2}).error,
+            "setplay 2 does not exist (the file has 1)");
+  const auto broken = edit::apply("(setplay :name x", edit::RenumberSteps{0});
+  EXPECT_FALSE(broken.ok);
+  EXPECT_NE(broken.error.find("does not parse (1:"), std::string::npos) << broken.error;
+  EXPECT_FALSE(edit::apply(kText, edit::MoveParticipant{{0, 0, 0}, std::nan(""), 0}).ok);
+}
+
+TEST(EditEngine, NothingToChangeIsAnEmptyPatch) {
+  const auto r = edit::apply(kText, edit::MoveParticipant{{0, 0, 0}, 1, 2});
+  EXPECT_TRUE(r.ok);
+  EXPECT_TRUE(r.patch.empty());
+}
+
+TEST(EditEngine, TheNewSetplayTemplateIsCanonicalAndValid) {
+  const std::string text = edit::new_setplay_text("my corner!");
+  const ParseResult parsed = parse(text);
+  ASSERT_FALSE(has_errors(parsed.diagnostics)) << text;
+  EXPECT_EQ(parsed.document.setplays.at(0).name, "my_corner_");
+  EXPECT_FALSE(has_errors(validate(parsed.document))) << text;
+  EXPECT_EQ(print(parsed.document), text);
+}
+
+}  // namespace
+}  // namespace setplay
