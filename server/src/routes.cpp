@@ -11,6 +11,7 @@
 
 #include "api_error.hpp"
 #include "preview_sim/preview.hpp"
+#include "edit_api.hpp"
 #include "language_api.hpp"
 #include "request_guard.hpp"
 
@@ -380,6 +381,12 @@ void register_routes(httplib::Server& server, ServerContext& context) {
   });
   table->add("POST", "/api/format", [](const httplib::Request& req, httplib::Response& res) {
     send_json(res, format_route(request_json(req)));
+  });
+  table->add("POST", "/api/edit", [](const httplib::Request& req, httplib::Response& res) {
+    send_json(res, edit_route(request_json(req)));
+  });
+  table->add("POST", "/api/template", [](const httplib::Request& req, httplib::Response& res) {
+    send_json(res, template_route(request_json(req)));
   });
   table->add("POST", "/api/export", [](const httplib::Request& req, httplib::Response& res) {
     send_json(res, export_route(request_json(req)));

@@ -1,0 +1,297 @@
+// POST /api/edit and POST /api/template: core's edit engine over JSON (docs/api.md).
+// The command's JSON is decoded strictly here; the engine itself knows no JSON.
+#include "edit_api.hpp"
+
+#include <cmath>
+#include <initializer_list>
+#include <limits>
+
+#include "api_error.hpp"
+#include "language_api.hpp"
+#include "setplay/edit.hpp"
+#include "setplay/json.hpp"
+
+namespace setplay::server {
+
+using nlohmann::json;
+
+namespace {
+
+// One command object: its fields are read through this, and any left unread is an error.
+class CommandReader {
+ public:
+  explicit CommandReader(const json& object) : object_(object) {}
+
+  const json* find(const char* field) {
+    read_.push_back(field);
+    auto it = object_.find(field);
+    return it == object_.end() || it->is_null() ? nullptr : &*it;
+  }
+  const json& require(const char* field) {
+    const json* v = find(field);
+    if (v == nullptr) throw error(field, "is missing");
+    return *v;
+  }
+  std::uint32_t index(const char* field) {
+    const json& v = require(field);
+    if (!v.is_number_unsigned() || v.get<std::uint64_t>() > std::numeric_limits<std::uint32_t>::max())
+      throw error(field, "must be an unsigned integer");
+    return v.get<std::uint32_t>();
+  }
+  std::optional<std::uint32_t> optional_index(const char* field) {
+    if (find(field) == nullptr) return std::nullopt;
+    return index(field);
+  }
+  double number(const char* field) {
+    const json& v = require(field);
+    if (!v.is_number() || !std::isfinite(v.get<double>())) throw error(field, "must be a finite number");
+    return v.get<double>();
+  }
+  std::optional<double> optional_number(const char* field) {
+    if (find(field) == nullptr) return std::nullopt;
+    return number(field);
+  }
+  std::string string(const char* field) {
+    const json& v = require(field);
+    if (!v.is_string()) throw error(field, "must be a string");
+    return v.get<std::string>();
+  }
+  std::string choice(const char* field, std::initializer_list<const char*> names) {
+    const std::string value = string(field);
+    std::string known;
+    for (const char* n : names) {
+      if (value == n) return value;
+      known += known.empty() ? n : std::string(", ") + n;
+    }
+    throw error(field, "must be one of " + known);
+  }
+  template <class Node>
+  Node node(const char* field) {
+    Node n;
+    JsonDecodeError decode;
+    if (!from_json(require(field), n, decode))
+      throw ApiError(400, std::string("command.") + field + (decode.path.empty() ? "" : decode.path) +
+                              ": " + decode.message,
+                     {{"path", std::string("/command/") + field + decode.path}});
+    return n;
+  }
+  template <class Node>
+  edit::Source<Node> source(const char* field) {
+    if (require(field).is_string()) return string(field);
+    return node<Node>(field);
+  }
+
+  // Refuses the fields no command reads: a typo must not be a silent no-op.
+  void finish() const {
+    for (auto it = object_.begin(); it != object_.end(); ++it) {
+      if (it.key() == "type") continue;
+      if (std::find(read_.begin(), read_.end(), it.key()) == read_.end())
+        throw ApiError(400, "command." + it.key() + ": unknown field for a " +
+                                object_.at("type").get<std::string>() + " command",
+                       {{"path", "/command/" + it.key()}});
+    }
+  }
+
+ private:
+  static ApiError error(const char* field, const std::string& what) {
+    return ApiError(400, std::string("command.") + field + " " + what,
+                    {{"path", std::string("/command/") + field}});
+  }
+
+  const json& object_;
+  std::vector<std::string> read_;
+};
+
+TransitionKind transition_kind(CommandReader& r) {
+  const std::string kind = r.choice("to", {"nextStep", "finish", "abort"});
+  return kind == "nextStep" ? TransitionKind::next_step
+         : kind == "finish" ? TransitionKind::finish
+                            : TransitionKind::abort;
+}
+
+edit::ParticipantAddress participant_address(CommandReader& r) {
+  return {r.index("setplay"), r.index("step"), r.index("participant")};
+}
+edit::StepAddress step_address(CommandReader& r) { return {r.index("setplay"), r.index("step")}; }
+edit::TransitionAddress transition_address(CommandReader& r) {
+  return {r.index("setplay"), r.index("step"), r.index("transition")};
+}
+
+edit::Command read_command(CommandReader& r, const std::string& type) {
+  if (type == "moveParticipant") {
+    auto at = participant_address(r);
+    return edit::MoveParticipant{at, r.number("x"), r.number("y")};
+  }
+  if (type == "translateParticipant") {
+    auto at = participant_address(r);
+    return edit::TranslateParticipant{at, r.number("dx"), r.number("dy")};
+  }
+  if (type == "moveRegionHandle") {
+    edit::MoveRegionHandle c;
+    c.setplay = r.index("setplay");
+    c.region_offset = r.index("region");
+    const std::string handle = r.choice(
+        "handle", {"point", "center", "radiusSmall", "radiusLarge", "angleBegin", "angleEnd", "body"});
+    using H = edit::RegionHandle;
+    c.handle = handle == "point"         ? H::point
+               : handle == "center"      ? H::center
+               : handle == "radiusSmall" ? H::radius_small
+               : handle == "radiusLarge" ? H::radius_large
+               : handle == "angleBegin"  ? H::angle_begin
+               : handle == "angleEnd"    ? H::angle_end
+                                         : H::body;
+    c.index = r.optional_index("index").value_or(0);
+    c.x = r.number("x");
+    c.y = r.number("y");
+    return c;
+  }
+  if (type == "setStepNumber") {
+    auto at = step_address(r);
+    const std::string field = r.choice("field", {"id", "waitTime", "abortTime"});
+    const auto f = field == "id" ? edit::StepField::id
+                   : field == "waitTime" ? edit::StepField::wait_time
+                                         : edit::StepField::abort_time;
+    return edit::SetStepNumber{at, f, r.index("value")};
+  }
+  if (type == "setLeadPlayer") {
+    edit::SetLeadPlayer c{step_address(r), std::nullopt};
+    if (r.find("player") != nullptr) c.player = r.node<PlayerRef>("player");
+    return c;
+  }
+  if (type == "addStep") {
+    edit::AddStep c{r.index("setplay"), r.optional_index("copyFrom")};
+    return c;
+  }
+  if (type == "removeStep") return edit::RemoveStep{step_address(r)};
+  if (type == "renumberSteps") return edit::RenumberSteps{r.index("setplay")};
+  if (type == "addParticipant") {
+    edit::AddParticipant c{step_address(r), r.node<PlayerRef>("player"), std::nullopt, std::nullopt};
+    c.x = r.optional_number("x");
+    c.y = r.optional_number("y");
+    return c;
+  }
+  if (type == "removeParticipant") return edit::RemoveParticipant{participant_address(r)};
+  if (type == "addTransition") {
+    auto at = step_address(r);
+    const TransitionKind kind = transition_kind(r);
+    return edit::AddTransition{at, kind, r.optional_index("nextStep").value_or(0)};
+  }
+  if (type == "removeTransition") return edit::RemoveTransition{transition_address(r)};
+  if (type == "moveTransition") {
+    auto at = transition_address(r);
+    return edit::MoveTransition{at, r.index("position")};
+  }
+  if (type == "setTransitionTarget") {
+    auto at = transition_address(r);
+    const TransitionKind kind = transition_kind(r);
+    return edit::SetTransitionTarget{at, kind, r.optional_index("nextStep").value_or(0)};
+  }
+  if (type == "setCondition") {
+    edit::SetCondition c;
+    const std::string place = r.choice("place", {"step", "transition", "abort"});
+    c.place = place == "step" ? edit::ConditionPlace::step
+              : place == "transition" ? edit::ConditionPlace::transition
+                                      : edit::ConditionPlace::abort;
+    c.at.setplay = r.index("setplay");
+    if (c.place != edit::ConditionPlace::abort) c.at.step = r.index("step");
+    if (c.place == edit::ConditionPlace::transition) c.at.transition = r.index("transition");
+    if (r.find("condition") != nullptr) c.condition = r.source<Condition>("condition");
+    return c;
+  }
+  if (type == "setDirective") {
+    auto at = transition_address(r);
+    const std::uint32_t directive = r.index("directive");
+    return edit::SetDirective{at, directive, r.source<Directive>("value")};
+  }
+  if (type == "removeDirective") {
+    auto at = transition_address(r);
+    return edit::RemoveDirective{at, r.index("directive")};
+  }
+  if (type == "renameRole") {
+    edit::RenameRole c;
+    c.setplay = r.index("setplay");
+    c.from = r.string("from");
+    c.to = r.string("to");
+    return c;
+  }
+  if (type == "mirror") return edit::Mirror{r.index("setplay")};
+  if (type == "replaceNode") {
+    edit::ReplaceNode c;
+    c.setplay = r.index("setplay");
+    c.offset = r.index("at");
+    const std::string kind = r.choice("kind", {"setplay", "step", "transition", "directive",
+                                               "participant", "action", "condition", "region",
+                                               "point", "player"});
+    if (kind == "setplay") c.node = r.node<Setplay>("node");
+    else if (kind == "step") c.node = r.node<Step>("node");
+    else if (kind == "transition") c.node = r.node<Transition>("node");
+    else if (kind == "directive") c.node = r.node<Directive>("node");
+    else if (kind == "participant") c.node = r.node<Participant>("node");
+    else if (kind == "action") c.node = r.node<Action>("node");
+    else if (kind == "condition") c.node = r.node<Condition>("node");
+    else if (kind == "region") c.node = r.node<Region>("node");
+    else if (kind == "point") c.node = r.node<Point>("node");
+    else c.node = r.node<PlayerRef>("node");
+    return c;
+  }
+  throw ApiError(400, "unknown command type \"" + type +
+                          "\" (docs/api.md, POST /api/edit, lists the commands)",
+                 {{"path", "/command/type"}});
+}
+
+json patch_json(const edit::Patch& patch) {
+  return {{"from", patch.begin}, {"to", patch.end}, {"text", patch.replacement}};
+}
+
+}  // namespace
+
+edit::Command decode_command(const json& command) {
+  if (!command.is_object()) throw ApiError(400, "field \"command\" must be an object");
+  auto type = command.find("type");
+  if (type == command.end() || !type->is_string())
+    throw ApiError(400, "command.type must be a string naming the command", {{"path", "/command/type"}});
+  CommandReader reader(command);
+  edit::Command decoded = read_command(reader, type->get<std::string>());
+  reader.finish();
+  return decoded;
+}
+
+json edit_route(const json& request) {
+  const std::string& text = required_string(request, "text");
+  auto command_it = request.find("command");
+  if (command_it == request.end()) throw ApiError(400, "missing field \"command\"");
+  const edit::Command command = decode_command(*command_it);
+  const std::string profile = checked_profile(request);
+  const Target target = checked_target(request);
+
+  edit::Result result = edit::apply(text, command);
+  if (!result.ok) throw ApiError(422, result.error, {{"command", std::string(edit::command_name(command))}});
+
+  // The reply holds what the browser would otherwise ask /api/parse for next.
+  const std::string after = edit::apply_patch(text, result.patch);
+  Diagnostics diagnostics = std::move(result.diagnostics);
+  apply_target(diagnostics, target);
+  ValidateOptions options;
+  options.profile = profile;
+  options.target = target;
+  Diagnostics checks = validate(result.document, options);
+  diagnostics.insert(diagnostics.end(), std::make_move_iterator(checks.begin()),
+                     std::make_move_iterator(checks.end()));
+  int errors = 0, warnings = 0;
+  for (const auto& d : diagnostics) (d.severity == Severity::error ? errors : warnings)++;
+  return {{"changed", !result.patch.empty()},
+          {"patch", patch_json(result.patch)},
+          {"undo", patch_json(result.undo)},
+          {"document", to_json(result.document)},
+          {"diagnostics", diagnostics_json(diagnostics, after)},
+          {"inferredProfile", infer_profile(result.document).name},
+          {"errors", errors},
+          {"warnings", warnings}};
+}
+
+json template_route(const json& request) {
+  const std::string name = optional_string(request, "name", "new_setplay");
+  return {{"text", edit::new_setplay_text(name)}};
+}
+
+}  // namespace setplay::server

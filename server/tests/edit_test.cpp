@@ -1,0 +1,105 @@
+// POST /api/edit and POST /api/template: commands as JSON, the patch and the new model in
+// one reply, and the errors a client can make.
+#include "server_fixture.hpp"
+
+namespace setplay::server::testing {
+namespace {
+
+class Edit : public ServerTest {};
+
+std::string applied(const std::string& text, const json& patch) {
+  std::string out = text;
+  out.replace(patch["from"].get<std::size_t>(),
+              patch["to"].get<std::size_t>() - patch["from"].get<std::size_t>(),
+              patch["text"].get<std::string>());
+  return out;
+}
+
+TEST_F(Edit, MoveParticipantReturnsThePatchTheUndoAndTheNewModel) {
+  const std::string text = thesis_corner();
+  auto res = post_json("/api/edit", {{"text", text},
+                                     {"command", {{"type", "moveParticipant"}, {"setplay", 0}, {"step", 1},
+                                                  {"participant", 2}, {"x", 30.5}, {"y", -4}}}});
+  ASSERT_TRUE(res);
+  ASSERT_EQ(res->status, 200) << res->body;
+  const json body = body_json(res);
+  EXPECT_TRUE(body["changed"].get<bool>());
+  EXPECT_EQ(body["patch"]["text"], "(pt :x 30.5 :y -4)");
+  const std::string after = applied(text, body["patch"]);
+  EXPECT_EQ(applied(after, body["undo"]), text);
+  const json& shooter = body["document"]["setplays"][0]["steps"][1]["participants"][2];
+  EXPECT_EQ(shooter["at"]["point"]["x"], 30.5);
+  // The spans in the reply are those of the new text.
+  const auto span = shooter["at"]["span"];
+  EXPECT_EQ(after.substr(span[0].get<std::size_t>(), span[1].get<std::size_t>() - span[0].get<std::size_t>()),
+            "(pt :x 30.5 :y -4)");
+  EXPECT_EQ(body["errors"], 0) << body["diagnostics"].dump();
+  EXPECT_TRUE(body["diagnostics"].is_array());
+}
+
+TEST_F(Edit, ConditionFromTextAndAStructuredNode) {
+  const std::string text = thesis_corner();
+  auto res = post_json("/api/edit", {{"text", text},
+                                     {"command", {{"type", "setCondition"}, {"place", "transition"}, {"setplay", 0},
+                                                  {"step", 0}, {"transition", 0}, {"condition", "(playm play_on)"}}}});
+  ASSERT_EQ(res->status, 200) << res->body;
+  EXPECT_EQ(body_json(res)["patch"]["text"], "(playm play_on)");
+  auto structured = post_json("/api/edit", {{"text", text},
+                                            {"command", {{"type", "setCondition"}, {"place", "step"}, {"setplay", 0},
+                                                         {"step", 2}, {"condition", {{"cond", "true"}}}}}});
+  ASSERT_EQ(structured->status, 200) << structured->body;
+  EXPECT_EQ(body_json(structured)["patch"]["text"], "(true)");
+}
+
+TEST_F(Edit, ReplaceNodeWritesOnlyWhatDiffers) {
+  const std::string text = thesis_corner();
+  auto parsed = body_json(post_json("/api/parse", {{"text", text}}));
+  json step = parsed["document"]["setplays"][0]["steps"][2];
+  step["participants"][0]["at"]["point"]["x"] = 50;
+  auto res = post_json("/api/edit", {{"text", text},
+                                     {"command", {{"type", "replaceNode"}, {"setplay", 0}, {"kind", "step"},
+                                                  {"at", step["span"][0]}, {"node", step}}}});
+  ASSERT_EQ(res->status, 200) << res->body;
+  EXPECT_EQ(body_json(res)["patch"]["text"], "(pt :x 50 :y 34)");
+}
+
+TEST_F(Edit, ErrorsNameTheCommandOrTheField) {
+  const std::string text = thesis_corner();
+  auto missing = post_json("/api/edit", {{"text", text},
+                                         {"command", {{"type", "removeStep"}, {"setplay", 0}, {"step", 9}}}});
+  ASSERT_EQ(missing->status, 422) << missing->body;
+  EXPECT_EQ(body_json(missing)["error"], "step 9 does not exist in setplay `simpleCorner` (it has 3 steps)");
+
+  auto unknown = post_json("/api/edit", {{"text", text}, {"command", {{"type", "teleport"}}}});
+  ASSERT_EQ(unknown->status, 400);
+  EXPECT_NE(body_json(unknown)["error"].get<std::string>().find("unknown command type \"teleport\""), std::string::npos);
+
+  auto typo = post_json("/api/edit", {{"text", text},
+                                      {"command", {{"type", "renumberSteps"}, {"setplay", 0}, {"stpe", 1}}}});
+  ASSERT_EQ(typo->status, 400);
+  EXPECT_EQ(body_json(typo)["path"], "/command/stpe");
+
+  auto bad_number = post_json("/api/edit", {{"text", text},
+                                            {"command", {{"type", "moveParticipant"}, {"setplay", 0}, {"step", 0},
+                                                         {"participant", 0}, {"x", "far"}, {"y", 0}}}});
+  ASSERT_EQ(bad_number->status, 400);
+  EXPECT_EQ(body_json(bad_number)["error"], "command.x must be a finite number");
+
+  auto broken = post_json("/api/edit", {{"text", "(setplay :name"}, {"command", {{"type", "renumberSteps"}, {"setplay", 0}}}});
+  ASSERT_EQ(broken->status, 422);
+  EXPECT_NE(body_json(broken)["error"].get<std::string>().find("does not parse"), std::string::npos);
+}
+
+TEST_F(Edit, TemplateIsCanonicalTextThatParsesClean) {
+  auto res = post_json("/api/template", {{"name", "corner 2"}});
+  ASSERT_EQ(res->status, 200) << res->body;
+  const std::string text = body_json(res)["text"];
+  EXPECT_NE(text.find("(setplay :name corner_2 :id 0 :invertible false"), std::string::npos) << text;
+  auto parsed = body_json(post_json("/api/parse", {{"text", text}}));
+  EXPECT_EQ(parsed["errors"], 0) << parsed["diagnostics"].dump();
+  auto formatted = body_json(post_json("/api/format", {{"text", text}}));
+  EXPECT_EQ(formatted["text"], text);
+}
+
+}  // namespace
+}  // namespace setplay::server::testing
