@@ -43,6 +43,12 @@ export function createApi({ fetch: fetchImpl = globalThis.fetch?.bind(globalThis
       json: { text, target, ...(profile ? { profile } : {}) },
     }),
     validate: (text, profile) => request('POST', '/api/validate', { json: profile ? { text, profile } : { text } }),
+    // One command of core's edit engine on `text`: {changed, patch, undo, document, diagnostics}.
+    edit: (text, command, profile, target) => request('POST', '/api/edit', {
+      json: { text, command, ...(profile ? { profile } : {}), ...(target && target !== 'none' ? { target } : {}) },
+    }),
+    // The text of a new file, written by the printer.
+    template: async (name) => (await request('POST', '/api/template', { json: { name } })).text,
     formatNode: async (node, kind) => (await request('POST', '/api/format', { json: { node, kind } })).text,
     formatText: async (text, strict = false) => (await request('POST', '/api/format', { json: { text, strict } })).text,
     profiles: () => request('GET', '/api/profiles'),

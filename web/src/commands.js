@@ -1,16 +1,13 @@
-// Editing commands. Each takes a context {getState, dispatch, api} and describes its edit
-// as a transaction; none touches the DOM, so all of them run under node --test.
-// A graphical edit replaces only the text of the smallest node it changed, and the new
-// text of that node comes from the C++ printer (POST /api/format).
+// Editing commands. Each takes a context {getState, dispatch, api} and asks core's edit
+// engine (POST /api/edit, docs/api.md) for its edit; none touches the DOM, so all of them
+// run under node --test. The engine answers with a text patch written by the C++ printer
+// (only the nodes that change; every other byte stays) and the new text's model and
+// diagnostics, so no JavaScript here produces setplay text or model.
 import {
-  getAt, setAt, kindOfNode, mapSpans, reprintedNode, hasKnownSpan, pointXY, regionShape, shapeCenter,
-  stepPositions, positionKey, roundTo, samePlayer, samePath,
+  getAt, setAt, kindOfNode, regionShape, shapeCenter, stepPositions, positionKey, roundTo, samePlayer,
 } from './model.js';
-import { offsetMap, byteLength } from './utf8.js';
+import { offsetMap } from './utf8.js';
 import { undoTransaction, redoTransaction } from './store.js';
-
-// Only a span known to be exact may be spliced at (see UNKNOWN_SPAN in model.js).
-const hasSpan = hasKnownSpan;
 
 // Sets (or, with undefined, removes) a value inside a plain JSON tree, immutably.
 export function updateIn(root, path, value) {
@@ -24,130 +21,85 @@ export function updateIn(root, path, value) {
   return setAt(root, [key], updateIn(root[key], rest, value));
 }
 
-// The text before `index` on its line, if it is all blanks: the node's indentation.
-function indentationAt(text, index) {
-  const lineStart = text.lastIndexOf('\n', index - 1) + 1;
-  const m = /^[ \t]*/.exec(text.slice(lineStart, index));
-  return m ? m[0] : '';
+// The engine's patch ({from, to, text} in UTF-8 bytes of `text`) as a store change.
+export function patchToChange(text, patch) {
+  const map = offsetMap(text);
+  return { from: map.toIndex(patch.from), to: map.toIndex(patch.to), insert: patch.text };
 }
 
-// The printer indents nested lines from column 0; shift them to where the node sits.
-export function reindent(fragment, text, index) {
-  const lineStart = text.lastIndexOf('\n', index - 1) + 1;
-  const lead = /^[ \t]*/.exec(text.slice(lineStart, index))[0];
-  return lead ? fragment.replace(/\n/g, '\n' + lead) : fragment;
-}
-
-// The smallest node on the way from `path` to the root that exists in the text.
-export function anchorFor(model, path, value) {
-  const own = getAt(model, path);
-  if (value !== undefined && kindOfNode(value) && hasSpan(own)) return path;
-  for (let n = path.length - 1; n >= 0; n--) {
-    const prefix = path.slice(0, n);
-    const node = getAt(model, prefix);
-    if (kindOfNode(node) && hasSpan(node)) return prefix;
-  }
-  return null;
-}
-
-function modelAfterEdit(state, edits, update) {
-  return update(mapSpans(state.model, edits));
-}
-
-// Replaces the value at `path` (a node, a field or a list element; undefined removes it)
-// by reprinting the smallest enclosing node whose span is exact. Returns the dispatched
-// state, or null.
-export async function commitEdit(ctx, path, value, { group, selection, origin = 'edit' } = {}) {
-  // The model may change while the printer answers (another edit, a parse); if the node
-  // to splice at is then another one, print again for it. Twice is already rare.
+// Sends one command for the current text and applies the answer. If the text changed
+// while the engine answered (typing, another edit), the command is sent again for the
+// text as it is now; indices and offsets are the caller's to keep meaningful (`command`
+// may be a function of the state). Returns the dispatched state, or null.
+export async function runEdit(ctx, command, { group, selection, origin = 'edit' } = {}) {
   for (let attempt = 0; attempt < 3; attempt++) {
+    // Indices and offsets are read from the model: it must be the current text's.
+    if (ctx.getState().modelVersion !== ctx.getState().version && ctx.flushParse) {
+      await Promise.race([ctx.flushParse(), new Promise((resolve) => setTimeout(resolve, 1000))]);
+    }
     const before = ctx.getState();
-    if (!before.model) return null;
-    const anchor = anchorFor(before.model, path, value);
-    if (!anchor) return null;
-    const anchorNode = getAt(before.model, anchor);
-    const newNode = updateIn(anchorNode, path.slice(anchor.length), value);
-    const kind = kindOfNode(newNode);
-    const fragment = await ctx.api.formatNode(newNode, kind);
-
+    const cmd = typeof command === 'function' ? command(before) : command;
+    if (!cmd) return null;
+    const reply = await ctx.api.edit(before.text, cmd, before.profileName, before.target);
     const state = ctx.getState();
-    if (state.model !== before.model && !samePath(anchorFor(state.model, path, value), anchor)) continue;
-    // The text may have moved while the printer answered: take the span from now.
-    const current = getAt(state.model, anchor);
-    if (!hasSpan(current) || kindOfNode(current) !== kind) continue;
-    const map = offsetMap(state.text);
-    const from = map.toIndex(current.span[0]);
-    const to = map.toIndex(current.span[1]);
-    const insert = reindent(fragment, state.text, from);
-    if (state.text.slice(from, to) === insert) {
+    if (state.version !== before.version) continue;
+    if (!reply.changed) {
       if (selection) ctx.dispatch({ selection });
       return state;
     }
-    const length = byteLength(insert);
-    const edits = [{ from: current.span[0], to: current.span[1], length }];
-    const span = [current.span[0], current.span[0] + length];
-    const model = modelAfterEdit(state, edits, (m) => setAt(m, anchor, reprintedNode(newNode, span)));
     return ctx.dispatch({
-      changes: [{ from, to, insert }], model, modelVersion: state.modelVersion,
-      selection, annotations: { origin, group },
+      changes: [patchToChange(state.text, reply.patch)],
+      model: reply.document,
+      diagnostics: reply.diagnostics || [],
+      selection,
+      // `parsed`: the model above is this text's parse; no need to ask /api/parse again.
+      annotations: { origin, group, parsed: true },
     });
   }
   return null;
 }
 
-// Deletes a list element's text (and the blanks before it), leaving everything else.
+// Reports a refused edit on the status line instead of throwing into an event handler.
+export function reportEditError(ctx, error) {
+  ctx.dispatch({ set: { ui: { message: 'Edit failed: ' + (error?.message || error) } } });
+  return null;
+}
+
+// The smallest node on the way from `path` to the root (a setplay or below); the model
+// always comes from the parser, so every span in it is exact.
+export function anchorFor(model, path, value) {
+  const own = getAt(model, path);
+  if (value !== undefined && kindOfNode(value) && kindOfNode(own) && path.length >= 2) return path;
+  for (let n = path.length - 1; n >= 2; n--) {
+    const prefix = path.slice(0, n);
+    if (kindOfNode(getAt(model, prefix))) return prefix;
+  }
+  return null;
+}
+
+// Replaces the value at `path` (a node, a field or a list element; undefined removes it)
+// in structured form: the engine writes only what differs (replaceNode).
+export function commitEdit(ctx, path, value, { group, selection, origin = 'edit' } = {}) {
+  return runEdit(ctx, (state) => {
+    if (!state.model) return null;
+    const anchor = anchorFor(state.model, path, value);
+    if (!anchor) return null;
+    const node = getAt(state.model, anchor);
+    return {
+      type: 'replaceNode', setplay: anchor[1], kind: kindOfNode(node), at: node.span[0],
+      node: updateIn(node, path.slice(anchor.length), value),
+    };
+  }, { group, selection, origin });
+}
+
+// Removes a list element (its text and the blanks before it).
 export function removeNode(ctx, path, { selection } = {}) {
-  const state = ctx.getState();
-  const node = getAt(state.model, path);
-  // Inside a node printed since the last parse: reprint the nearest exact ancestor.
-  if (node && !hasSpan(node)) return commitEdit(ctx, path, undefined, { selection });
-  if (!hasSpan(node)) return null;
-  const map = offsetMap(state.text);
-  let from = map.toIndex(node.span[0]);
-  const to = map.toIndex(node.span[1]);
-  while (from > 0 && (state.text[from - 1] === ' ' || state.text[from - 1] === '\t')) from--;
-  if (from > 0 && state.text[from - 1] === '\n') {
-    // The element had its own line: drop the line break too.
-    from--;
-    if (from > 0 && state.text[from - 1] === '\r') from--;
-  }
-  const fromByte = map.toByte(from);
-  const edits = [{ from: fromByte, to: node.span[1], length: 0 }];
-  const model = modelAfterEdit(state, edits, (m) => updateIn(m, path, undefined));
-  return ctx.dispatch({ changes: [{ from, to, insert: '' }], model, modelVersion: state.modelVersion, selection });
+  return commitEdit(ctx, path, undefined, { selection });
 }
 
-// Inserts a new list element after an existing sibling, on its own line.
-export async function insertAfter(ctx, siblingPath, node, { selection } = {}) {
-  const kind = kindOfNode(node);
-  const fragment = await ctx.api.formatNode(node, kind);
-  const state = ctx.getState();
-  const sibling = getAt(state.model, siblingPath);
-  if (!hasSpan(sibling)) return null;
-  const map = offsetMap(state.text);
-  const at = map.toIndex(sibling.span[1]);
-  const siblingStart = map.toIndex(sibling.span[0]);
-  const lead = indentationAt(state.text, siblingStart);
-  const insert = '\n' + lead + (lead ? fragment.replace(/\n/g, '\n' + lead) : fragment);
-  const length = byteLength(insert);
-  const edits = [{ from: sibling.span[1], to: sibling.span[1], length }];
-  const index = siblingPath[siblingPath.length - 1] + 1;
-  const listPath = siblingPath.slice(0, -1);
-  const span = [sibling.span[1] + 1 + byteLength(lead), sibling.span[1] + length];
-  const model = modelAfterEdit(state, edits, (m) => {
-    const list = getAt(m, listPath).slice();
-    list.splice(index, 0, reprintedNode(node, span));
-    return setAt(m, listPath, list);
-  });
-  return ctx.dispatch({ changes: [{ from: at, to: at, insert }], model, modelVersion: state.modelVersion, selection });
-}
-
-// Adds an element to a list: after its last element if there is one, else by reprinting.
-export async function appendToList(ctx, listPath, node, opts = {}) {
+// Adds an element at the end of a list (the engine places it after its last sibling).
+export function appendToList(ctx, listPath, node, opts = {}) {
   const list = getAt(ctx.getState().model, listPath) || [];
-  if (list.length && hasSpan(list[list.length - 1])) {
-    return insertAfter(ctx, [...listPath, list.length - 1], node, opts);
-  }
   return commitEdit(ctx, listPath, [...list, node], opts);
 }
 
@@ -163,185 +115,96 @@ export function positionContext(state, stepIndex) {
   return { ...ctx, positionOf: (p) => positions.get(positionKey(p)) || null, positions };
 }
 
-function translatePoint(point, dx, dy) {
-  if (!point) return point;
-  if (point.point === 'xy' && typeof point.x === 'number' && typeof point.y === 'number') {
-    return { ...point, x: roundTo(point.x + dx, 0.01), y: roundTo(point.y + dy, 0.01) };
-  }
-  if (point.point === 'rel' && typeof point.x === 'number' && typeof point.y === 'number') {
-    return { ...point, x: roundTo(point.x + dx, 0.01), y: roundTo(point.y + dy, 0.01) };
-  }
-  return null;
-}
-
-// Moves a region by (dx, dy), keeping its kind; null when it cannot be moved (named,
-// parameter, or built from points the editor cannot shift).
-export function translateRegion(region, dx, dy) {
-  switch (region?.region) {
-    case 'point': {
-      const p = translatePoint(region.point, dx, dy);
-      return p ? { ...region, point: p } : null;
-    }
-    case 'rec':
-    case 'triang': {
-      const points = region.points.map((p) => translatePoint(p, dx, dy));
-      return points.every(Boolean) ? { ...region, points } : null;
-    }
-    case 'arc': {
-      const center = translatePoint(region.center, dx, dy);
-      return center ? { ...region, center } : null;
-    }
-    default: return null;
+// Whether a participant's place is made of literal points only: then the engine moves it
+// to a point; otherwise (ptRel, a player's point) it shifts it by an offset.
+function literalPlace(at) {
+  const xy = (p) => p?.point === 'xy' && typeof p.x === 'number' && typeof p.y === 'number';
+  switch (at?.region) {
+    case undefined: return true;
+    case 'point': return xy(at.point);
+    case 'rec': case 'triang': return at.points.every(xy);
+    case 'arc': return xy(at.center);
+    default: return false;
   }
 }
 
-// Sets a participant's position in a step to (x, y). For a point given relative to
-// something (ptRel), the offset changes and the reference stays.
+// The engine command that puts a participant of a step at (x, y), or null.
 export function participantMove(state, stepIndex, participantIndex, x, y) {
   const sp = state.selection.setplay;
-  const path = ['setplays', sp, 'steps', stepIndex, 'participants', participantIndex];
-  const participant = getAt(state.model, path);
+  const participant = getAt(state.model, ['setplays', sp, 'steps', stepIndex, 'participants', participantIndex]);
   if (!participant) return null;
-  const at = participant.at;
-  if (!at) return { path: [...path, 'at'], value: pointRegion(x, y) };
-  const ctx = positionContext(state, stepIndex);
-  if (at.region === 'point' && at.point?.point === 'xy') {
-    return { path: [...path, 'at', 'point'], value: xyPoint(x, y) };
-  }
-  const center = shapeCenter(regionShape(at, ctx));
+  const where = { setplay: sp, step: stepIndex, participant: participantIndex };
+  if (literalPlace(participant.at)) return { type: 'moveParticipant', ...where, x, y };
+  const center = shapeCenter(regionShape(participant.at, positionContext(state, stepIndex)));
   if (!center) return null;
-  const moved = translateRegion(at, x - center.x, y - center.y);
-  if (moved && at.region === 'point') return { path: [...path, 'at', 'point'], value: moved.point };
-  return moved ? { path: [...path, 'at'], value: moved } : null;
+  return { type: 'translateParticipant', ...where, dx: roundTo(x - center.x, 0.01), dy: roundTo(y - center.y, 0.01) };
 }
 
-export async function moveParticipant(ctx, { step, index, x, y, group }) {
-  const edit = participantMove(ctx.getState(), step, index, x, y);
-  if (!edit) return null;
-  return commitEdit(ctx, edit.path, edit.value, { group });
+export function moveParticipant(ctx, { step, index, x, y, group }) {
+  return runEdit(ctx, (state) => participantMove(state, step, index, x, y), { group });
 }
 
-// Drags one handle of a region: rec corners p0 p1, triangle vertices p0 p1 p2, arc
-// centre, inner and outer radius (r0, r1), begin and end angle (a0, a1), or the body.
-export function regionHandleEdit(region, handle, x, y, ctx) {
-  const r = (v) => roundTo(v, 0.1);
-  switch (region.region) {
-    case 'rec':
-    case 'triang': {
-      const i = Number(handle.slice(1));
-      if (!(i >= 0 && i < region.points.length)) return null;
-      const p = region.points[i];
-      if (p.point === 'xy') return { ...region, points: region.points.map((q, k) => (k === i ? xyPoint(r(x), r(y)) : q)) };
-      const now = pointXY(p, ctx);
-      const moved = now && translatePoint(p, x - now.x, y - now.y);
-      return moved ? { ...region, points: region.points.map((q, k) => (k === i ? moved : q)) } : null;
-    }
-    case 'arc': {
-      const c = pointXY(region.center, ctx);
-      if (!c) return null;
-      const dist = Math.hypot(x - c.x, y - c.y);
-      const angle = (Math.atan2(y - c.y, x - c.x) * 180) / Math.PI;
-      if (handle === 'center') {
-        const moved = translatePoint(region.center, x - c.x, y - c.y);
-        return moved ? { ...region, center: moved } : null;
-      }
-      if (handle === 'r0') return { ...region, radiusSmall: r(Math.min(dist, region.radiusLarge)) };
-      if (handle === 'r1') return { ...region, radiusLarge: r(Math.max(dist, region.radiusSmall)) };
-      if (handle === 'a0') {
-        const end = region.angleBegin + region.angleSpan;
-        const begin = r(angle);
-        return { ...region, angleBegin: begin, angleSpan: r((((end - begin) % 360) + 360) % 360) };
-      }
-      if (handle === 'a1') return { ...region, angleSpan: r((((angle - region.angleBegin) % 360) + 360) % 360) };
-      return null;
-    }
-    default: return null;
-  }
+// A region handle of the field (rec corners p0 p1, triangle vertices p0 p1 p2, arc
+// centre, inner and outer radius r0 r1, begin and end angle a0 a1, or the body) as the
+// engine's moveRegionHandle for the region at `path`; for the body (x, y) is (dx, dy).
+const HANDLES = { center: 'center', r0: 'radiusSmall', r1: 'radiusLarge', a0: 'angleBegin', a1: 'angleEnd', body: 'body' };
+export function regionHandleCommand(state, path, handle, x, y) {
+  const region = getAt(state.model, path);
+  if (!region?.span) return null;
+  const command = { type: 'moveRegionHandle', setplay: path[1], region: region.span[0], x, y };
+  if (/^p\d$/.test(handle)) return { ...command, handle: 'point', index: Number(handle.slice(1)) };
+  return HANDLES[handle] ? { ...command, handle: HANDLES[handle] } : null;
+}
+
+export function moveRegionHandle(ctx, { path, handle, x, y, group }) {
+  return runEdit(ctx, (state) => regionHandleCommand(state, path, handle, x, y), { group });
 }
 
 // ------------------------------------------------------------------------ steps
-const stepsPath = (state) => ['setplays', state.selection.setplay, 'steps'];
+const setplayIndex = (state) => state.selection.setplay;
+const stepsOf = (state) => getAt(state.model, ['setplays', setplayIndex(state), 'steps']);
 
-export function newStepFrom(previous, id) {
-  const participants = (previous?.participants || []).map((p) => ({ player: p.player, ...(p.at ? { at: p.at } : {}) }));
-  const step = { id, waitTime: 0, abortTime: 0, participants, transitions: [], comments: [] };
-  if (previous?.leadPlayer) step.leadPlayer = previous.leadPlayer;
-  return step;
-}
-
-export async function addStep(ctx) {
-  const state = ctx.getState();
-  const path = stepsPath(state);
-  const steps = getAt(state.model, path);
+// A step after the others, a copy of the selected step's positions and lead player.
+export function addStep(ctx) {
+  const steps = stepsOf(ctx.getState());
   if (!steps) return null;
-  const id = steps.reduce((m, s) => Math.max(m, s.id), -1) + 1;
-  const from = steps[state.selection.step] || steps[steps.length - 1];
-  return appendToList(ctx, path, newStepFrom(from, id), { selection: { step: steps.length, transition: null, item: null } });
+  const from = Math.min(ctx.getState().selection.step, steps.length - 1);
+  return runEdit(ctx, { type: 'addStep', setplay: setplayIndex(ctx.getState()), copyFrom: from },
+    { selection: { step: steps.length, transition: null, item: null } });
 }
 
+// Removes a step and the nextSteps that led to it.
 export function removeStep(ctx, index) {
-  const state = ctx.getState();
-  const steps = getAt(state.model, stepsPath(state));
+  const steps = stepsOf(ctx.getState());
   if (!steps || !steps[index]) return null;
   const step = Math.max(0, Math.min(index, steps.length - 2));
-  return removeNode(ctx, [...stepsPath(state), index], { selection: { step, transition: null, item: null } });
+  return runEdit(ctx, { type: 'removeStep', setplay: setplayIndex(ctx.getState()), step: index },
+    { selection: { step, transition: null, item: null } });
 }
 
 // Gives the steps ids 0, 1, 2 ... in file order and follows every nextStep.
-export async function renumberSteps(ctx) {
-  const state = ctx.getState();
-  const path = stepsPath(state);
-  const steps = getAt(state.model, path);
-  if (!steps) return null;
-  const newId = new Map(steps.map((s, i) => [s.id, i]));
-  const renumbered = steps.map((s, i) => ({
-    ...s,
-    id: i,
-    transitions: s.transitions.map((t) => (t.kind === 'nextStep' && newId.has(t.nextStep) ? { ...t, nextStep: newId.get(t.nextStep) } : t)),
-  }));
-  const changed = renumbered.map((s, i) => s.id !== steps[i].id || s.transitions.some((t, k) => t !== steps[i].transitions[k]));
-  const targets = renumbered.map((s, i) => (changed[i] ? i : -1)).filter((i) => i >= 0);
-  if (!targets.length) return state;
-  const fragments = await Promise.all(targets.map((i) => ctx.api.formatNode(renumbered[i], 'step')));
-  const now = ctx.getState();
-  const map = offsetMap(now.text);
-  const currentSteps = getAt(now.model, path);
-  const changes = [];
-  const edits = [];
-  targets.forEach((i, k) => {
-    const span = currentSteps[i].span;
-    const from = map.toIndex(span[0]);
-    const insert = reindent(fragments[k], now.text, from);
-    changes.push({ from, to: map.toIndex(span[1]), insert });
-    edits.push({ from: span[0], to: span[1], length: byteLength(insert) });
-  });
-  // The model takes the new ids at once; each reprinted step's inner spans are unknown.
-  let model = mapSpans(now.model, edits);
-  targets.forEach((i, k) => {
-    const begin = getAt(model, [...path, i]).span[0];
-    model = setAt(model, [...path, i], reprintedNode(renumbered[i], [begin, begin + edits[k].length]));
-  });
-  return ctx.dispatch({ changes, model, modelVersion: now.modelVersion });
+export function renumberSteps(ctx) {
+  if (!stepsOf(ctx.getState())) return null;
+  return runEdit(ctx, { type: 'renumberSteps', setplay: setplayIndex(ctx.getState()) });
 }
 
-export async function addTransition(ctx, stepIndex, kind = 'nextStep', nextStep) {
+export function addTransition(ctx, stepIndex, kind = 'nextStep', nextStep) {
   const state = ctx.getState();
-  const steps = getAt(state.model, stepsPath(state));
+  const steps = stepsOf(state);
   const step = steps?.[stepIndex];
   if (!step) return null;
-  const transition = { kind, condition: { cond: 'true' }, directives: [], comments: [] };
+  const command = { type: 'addTransition', setplay: setplayIndex(state), step: stepIndex, to: kind };
   if (kind === 'nextStep') {
     const later = steps.find((s) => s.id > step.id);
-    transition.nextStep = nextStep ?? (later ? later.id : step.id);
+    command.nextStep = nextStep ?? (later ? later.id : step.id);
   }
-  return appendToList(ctx, [...stepsPath(state), stepIndex, 'transitions'], transition, {
-    selection: { step: stepIndex, transition: step.transitions.length, item: null },
-  });
+  return runEdit(ctx, command, { selection: { step: stepIndex, transition: step.transitions.length, item: null } });
 }
 
 export function removeTransition(ctx, stepIndex, index) {
   const state = ctx.getState();
-  return removeNode(ctx, [...stepsPath(state), stepIndex, 'transitions', index], { selection: { transition: null } });
+  return runEdit(ctx, { type: 'removeTransition', setplay: setplayIndex(state), step: stepIndex, transition: index },
+    { selection: { transition: null } });
 }
 
 // --------------------------------------------------------------------- history, misc

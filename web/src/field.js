@@ -8,8 +8,7 @@ import {
   getAt, regionShape, shapeCenter, playerLabel, samePlayer, roundTo, samePath, isPrefix, kindOfNode,
 } from './model.js';
 import {
-  commitEdit, moveParticipant, participantsOf, positionContext, regionHandleEdit, translateRegion, moveBall,
-  addOpponent, moveOpponent,
+  moveParticipant, moveRegionHandle, participantsOf, positionContext, moveBall, addOpponent, moveOpponent,
 } from './commands.js';
 
 function coalesce(fn) {
@@ -410,14 +409,10 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
   // so its first edit waits for the parse started at pointerdown, at most a second.
   const parsed = () => Promise.race([ctx.flushParse?.(), new Promise((r) => setTimeout(r, 1000))]);
   const runMove = coalesce(async (args) => { await args.ready; return moveParticipant(ctx, args); });
-  const runRegion = coalesce(async ({ path, handle: name, x, y, group, dx, dy, ready }) => {
+  const runRegion = coalesce(async ({ path, handle, x, y, group, dx, dy, ready }) => {
     await ready;
-    const st = state();
-    const node = getAt(st.model, path);
-    if (!node) return;
-    const pctx = positionContext(st, st.selection.step);
-    const updated = name === 'body' ? translateRegion(node, dx, dy) : regionHandleEdit(node, name, x, y, pctx);
-    if (updated) await commitEdit(ctx, path, updated, { group });
+    if (handle === 'body') await moveRegionHandle(ctx, { path, handle, x: dx, y: dy, group });
+    else await moveRegionHandle(ctx, { path, handle, x, y, group });
   });
 
   svg.addEventListener('pointerdown', (e) => {

@@ -57,24 +57,8 @@ async function main() {
   const help = createHelp($('help'), store);
   const library = createLibraryPanel($('library'), $('conflict'), store, ctx, {
     notify,
-    // A new file's text comes from the printer, like every other text the editor writes.
-    newSetplayText: async (name) => {
-      const setplay = {
-        name: name.replace(/[^A-Za-z0-9_-]/g, '_'), id: 0, invertible: false, parameters: [],
-        players: [{ role: 'kicker' }, { role: 'receiver' }],
-        steps: [{
-          id: 0, waitTime: 10, abortTime: 100,
-          participants: [{ player: { role: 'kicker' }, at: { region: 'point', point: { point: 'xy', x: 0, y: 0 } } },
-            { player: { role: 'receiver' }, at: { region: 'point', point: { point: 'xy', x: 10, y: 5 } } }],
-          condition: { cond: 'playm', playMode: 'ko_our' }, leadPlayer: { role: 'kicker' },
-          transitions: [{ kind: 'finish', condition: { cond: 'bowner', players: [{ role: 'receiver' }] }, comments: [],
-            directives: [{ kind: 'do', players: [{ role: 'kicker' }], actions: [{ action: 'bto', players: [{ role: 'receiver' }] }] }] }],
-          comments: [],
-        }],
-        comments: [], trailingComments: [],
-      };
-      return (await api.formatNode(setplay, 'setplay')) + '\n';
-    },
+    // A new file's text is core's template (POST /api/template), written by the printer.
+    newSetplayText: (name) => api.template(name),
   });
   const text = createTextPane($('text'), store, {
     onUndo: () => undo(ctx),

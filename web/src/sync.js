@@ -43,7 +43,8 @@ export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, o
   const unsubscribe = store.subscribe((state, prev, tr) => {
     if (state.version === prev.version) return;
     const origin = tr.annotations?.origin;
-    if (origin === 'server') return;
+    // An edit whose answer carried this text's model needs no parse.
+    if (origin === 'server' || tr.annotations?.parsed) return;
     schedule(origin === 'input' ? inputDelay : editDelay);
   });
 

@@ -1,5 +1,4 @@
-// Test helpers: a tiny hand-built model with real byte spans, and a fake API whose
-// printer only knows the node kinds these tests format.
+// Test helpers: a tiny hand-built model with real byte spans.
 import { byteLength } from '../../src/utf8.js';
 
 export function spanOf(text, needle, from = 0) {
@@ -58,47 +57,4 @@ export function smallDocument() {
     trailingComments: [],
   };
   return { text, model };
-}
-
-const n = (v) => (typeof v === 'number' ? String(v) : v.param);
-function printPlayer(p) { return p.role ?? `(player :team ${p.team} :number ${p.number})`; }
-function printPoint(p) {
-  if (p.point === 'xy') return `(pt :x ${n(p.x)} :y ${n(p.y)})`;
-  if (p.point === 'ball') return '(pt ball)';
-  return `(pt ${p.point})`;
-}
-function printRegion(r) {
-  if (r.region === 'point') return printPoint(r.point);
-  if (r.region === 'named') return `(regNamed :name ${r.name})`;
-  return `(${r.region})`;
-}
-function printTransition(t) {
-  const head = t.kind === 'nextStep' ? `(nextStep :id ${t.nextStep}` : `(${t.kind}`;
-  return head + (t.condition ? ` :condition (${t.condition.cond})` : '') + ')';
-}
-function printStep(s) {
-  const parts = s.participants.map((p) => (p.at ? `(at ${printPlayer(p.player)} ${printRegion(p.at)})` : printPlayer(p.player)));
-  let out = `(step :id ${s.id} :waitTime ${s.waitTime} :abortTime ${s.abortTime}\n  :participants (list ${parts.join(' ')})`;
-  if (s.leadPlayer) out += `\n  :leadPlayer ${printPlayer(s.leadPlayer)}`;
-  if (s.transitions.length) out += `\n  :transitions (list ${s.transitions.map(printTransition).join(' ')})`;
-  return out + ')';
-}
-
-export function fakeApi({ log = [] } = {}) {
-  return {
-    log,
-    async formatNode(node, kind) {
-      log.push({ kind, node });
-      switch (kind) {
-        case 'point': return printPoint(node);
-        case 'region': return printRegion(node);
-        case 'player': return printPlayer(node);
-        case 'participant': return node.at ? `(at ${printPlayer(node.player)} ${printRegion(node.at)})` : printPlayer(node.player);
-        case 'transition': return printTransition(node);
-        case 'step': return printStep(node);
-        default: throw new Error('fake printer cannot print ' + kind);
-      }
-    },
-    async parse() { return { document: null, diagnostics: [] }; },
-  };
 }
