@@ -60,7 +60,9 @@ Editor::Layout Editor::layout(int width, int height) const {
   const int left = width - right;
   // The field keeps its proportions: rows = columns * (width / length) / 2.
   const double ratio = (profile_->width + 4) / (profile_->length + 4);
-  const int field_rows = std::min(content - 2, static_cast<int>(std::lround((left - 2) * ratio / 2)));
+  int field_rows = std::min(content - 2, static_cast<int>(std::lround((left - 2) * ratio / 2)));
+  // A tall terminal keeps ten rows for the text view below the field.
+  if (content >= 30) field_rows = std::min(field_rows, content - 12);
   const int rest = content - (field_rows + 2);
   if (focus_ == Focus::text && rest < 10) {
     out.text = {0, top, left, content};

@@ -49,7 +49,8 @@ class Terminal {
       return false;
     }
     set_escdelay(25);
-    if (!newterm(nullptr, stdout, stdin)) {
+    screen_ = newterm(nullptr, stdout, stdin);
+    if (!screen_) {
       error = "cannot start the terminal (TERM=" + std::string(std::getenv("TERM") ? std::getenv("TERM") : "") + ")";
       return false;
     }
@@ -90,6 +91,8 @@ class Terminal {
     std::fputs("\033[?1002l", stdout);
     endwin();
     g_curses_active = 0;
+    delscreen(screen_);
+    screen_ = nullptr;
   }
 
   void suspend() {
@@ -201,6 +204,7 @@ class Terminal {
   }
 
   bool color_wanted_, color_ = false, ascii_;
+  SCREEN* screen_ = nullptr;
   Grid previous_;
 };
 

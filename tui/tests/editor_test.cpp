@@ -78,6 +78,13 @@ TEST_F(EditorTest, At80x24TheFieldStepsAndStatusFit) {
   EXPECT_GE(placement.area.height, 14);
 }
 
+TEST_F(EditorTest, ALargeTerminalGivesTheFieldMoreRoomAndKeepsTheTextView) {
+  Editor editor = open();
+  const FieldPlacement small = editor.field_placement(120, 40), large = editor.field_placement(200, 60);
+  EXPECT_LT(large.metres_per_dot, small.metres_per_dot * 0.8);
+  EXPECT_NE(screen(editor, 200, 60).find("Text"), std::string::npos);
+}
+
 TEST_F(EditorTest, TooSmallTerminalSaysSo) {
   Editor editor = open();
   EXPECT_NE(screen(editor, 40, 10).find("terminal too small: 40x10"), std::string::npos);
