@@ -285,6 +285,31 @@ std::vector<InspectorRow> Editor::inspector_rows() const {
   return rows;
 }
 
+// Asks where the chosen transition leads: a step id, finish or abort.
+void Editor::retarget_transition() {
+  const auto rows = inspector_rows();
+  if (inspector_row_ >= rows.size() || rows[inspector_row_].kind != InspectorRow::Kind::transition) {
+    message_ = "choose a transition in the inspector first";
+    return;
+  }
+  const InspectorRow row = rows[inspector_row_];
+  const auto index = static_cast<std::uint32_t>(step_);
+  std::string current = row.label.rfind("-> ", 0) == 0 ? row.label.substr(3) : row.label;
+  prompt("transition leads to (step id, finish or abort)", current, [this, index, row](const std::string& value) {
+    edit::SetTransitionTarget command{{0, index, row.index}, TransitionKind::next_step, 0};
+    if (value == "finish") command.kind = TransitionKind::finish;
+    else if (value == "abort") command.kind = TransitionKind::abort;
+    else if (!value.empty() && value.find_first_not_of("0123456789") == std::string::npos && value.size() < 10)
+      command.next_step = static_cast<std::uint32_t>(std::stoul(value));
+    else {
+      message_ = "transition: `" + value + "` is not a step id, finish or abort";
+      message_is_error_ = true;
+      return;
+    }
+    run_command(command, "transition now leads to " + value);
+  });
+}
+
 std::string Editor::position_text(std::size_t participant) const {
   const Step* current = step();
   const render::StepFigure* fig = figure();
@@ -671,6 +696,7 @@ void Editor::handle_normal(const Key& key) {
       if (key.kind == KeyKind::up && inspector_row_ > 0) --inspector_row_;
       else if (key.kind == KeyKind::down && inspector_row_ + 1 < rows) ++inspector_row_;
       else if (key.kind == KeyKind::enter) edit_inspector_row();
+      else if (key.kind == KeyKind::character && key.ch == U'R') retarget_transition();
       const auto all = inspector_rows();
       if (inspector_row_ < all.size() && all[inspector_row_].kind == InspectorRow::Kind::participant)
         participant_ = all[inspector_row_].index;

@@ -162,7 +162,7 @@ std::string Editor::keys_hint() const {
     case Focus::field:
       // The most used first: at 80 columns the end is cut.
       return "Tab player  arrows move (Shift x10)  [ ] step  u undo  s save  p preview  ? keys  q quit  e $EDITOR  n/D step  a/d player  T transition  i g t panes";
-    case Focus::inspector: return "Up/Down field  Enter edit  X remove transition  Esc field  u undo  s save  ? keys";
+    case Focus::inspector: return "Up/Down field  Enter edit  R retarget transition  X remove transition  Esc field  u undo  s save  ? keys";
     case Focus::diagnostics: return "Up/Down choose  Enter jump to the place  Esc field  e $EDITOR  ? keys";
     case Focus::text: return "Up/Down PgUp/PgDn scroll  Home top  Esc field  e $EDITOR  ? keys";
   }
@@ -427,7 +427,7 @@ void Editor::render_help(Grid& grid) const {
       "Moving            arrows  0.5 m     Shift+arrows  5 m",
       "Steps             n  add a step (copy of this one)    D  remove this step (nextSteps to it go too)",
       "Participants      a  add (asks the role)    d  remove the selected one",
-      "Transitions       T  add (asks: step id, finish or abort)    X  remove the one chosen in the inspector",
+      "Transitions       T  add (asks: step id, finish or abort)    in the inspector: R retarget, X remove",
       "Undo              u Ctrl-Z  undo     Ctrl-R Ctrl-Y  redo",
       "Panes             i inspector (Enter edits the field)   g diagnostics (Enter jumps)   t text   Esc field",
       "Files             s Ctrl-S  save (atomic; a file changed on disk is never overwritten silently)",

@@ -252,6 +252,28 @@ TEST_F(EditorTest, InspectorPlacesAParticipantAtTypedCoordinates) {
   EXPECT_NE(editor.text().find("(at receiver (pt :x -3 :y 7.25))"), std::string::npos) << editor.message();
 }
 
+TEST_F(EditorTest, TransitionsAreAddedRetargetedAndRemovedFromTheInspector) {
+  Editor editor = open();
+  editor.handle(Key::of(U'T'));
+  type(editor, "finish");
+  editor.handle(Key::of(KeyKind::enter));
+  const Setplay before = parse(editor.text()).document.setplays.front();
+  ASSERT_EQ(before.steps[0].transitions.size(), 2u) << editor.message();
+  EXPECT_EQ(before.steps[0].transitions[1].kind, TransitionKind::finish);
+  editor.handle(Key::of(U'i'));
+  const auto rows = editor.inspector_rows();
+  for (std::size_t i = 0; i + 1 < rows.size(); ++i) editor.handle(Key::of(KeyKind::down));  // the new one, last
+  editor.handle(Key::of(U'R'));
+  for (int i = 0; i < 6; ++i) editor.handle(Key::of(KeyKind::backspace));
+  type(editor, "2");
+  editor.handle(Key::of(KeyKind::enter));
+  const Setplay retargeted = parse(editor.text()).document.setplays.front();
+  EXPECT_EQ(retargeted.steps[0].transitions[1].kind, TransitionKind::next_step) << editor.message();
+  EXPECT_EQ(retargeted.steps[0].transitions[1].next_step, 2u);
+  editor.handle(Key::of(U'X'));
+  EXPECT_EQ(parse(editor.text()).document.setplays.front().steps[0].transitions.size(), 1u) << editor.message();
+}
+
 TEST_F(EditorTest, StepsAndParticipantsAreAddedAndRemoved) {
   Editor editor = open();
   const std::size_t steps_before = 3;

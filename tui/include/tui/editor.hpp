@@ -144,6 +144,7 @@ class Editor {
   void jump_to_diagnostic();
   void scroll_text_to(std::uint32_t offset);
   void edit_inspector_row();
+  void retarget_transition();
   std::string position_text(std::size_t participant) const;  // "40 25": where the field shows it
   FieldScene field_scene() const;
 
