@@ -722,6 +722,14 @@ void Editor::handle_mouse(const Key& key) {
   if (!current || !fig) return;
   if (key.mouse == MouseKind::press) {
     drag_.reset();
+    // A click in the step list selects that step.
+    const Rect steps = layout(last_width_, last_height_).steps;
+    if (steps.contains(key.x, key.y) && key.y > steps.y && key.y < steps.y + steps.height - 1) {
+      const int rows = steps.height - 2;
+      const int first = std::max(0, static_cast<int>(step_) - rows + 1);
+      select_step(static_cast<std::size_t>(first + key.y - steps.y - 1));
+      return;
+    }
     if (!placement.area.contains(key.x, key.y)) return;
     // The participant whose label covers the cell, else the nearest within 2 cells.
     std::optional<std::size_t> best;

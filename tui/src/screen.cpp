@@ -16,11 +16,6 @@ std::string player_label(const PlayerRef& ref) {
   return label;
 }
 
-struct Editor::Layout {
-  Rect title, field, text, steps, inspector, diagnostics, message, status;
-  bool text_shown = false;
-};
-
 namespace {
 
 constexpr int kMinWidth = 60, kMinHeight = 20;
@@ -423,7 +418,7 @@ void Editor::render_help(Grid& grid) const {
       "",
       "Everywhere        ?  this sheet         q Ctrl-C  quit (asks when there are unsaved changes)",
       "Selection         Tab Shift-Tab  next / previous participant      [ ] PgUp PgDn  previous / next step",
-      "                  mouse click  select a player     mouse drag  move it (one undo step)",
+      "                  mouse click  select a player or a step    mouse drag  move a player (one undo step)",
       "Moving            arrows  0.5 m     Shift+arrows  5 m",
       "Steps             n  add a step (copy of this one)    D  remove this step (nextSteps to it go too)",
       "Participants      a  add (asks the role)    d  remove the selected one",

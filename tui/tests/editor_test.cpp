@@ -134,6 +134,20 @@ TEST_F(EditorTest, MouseDragMovesAPlayerInOneUndoStep) {
   EXPECT_EQ(editor.text(), corner);
 }
 
+TEST_F(EditorTest, AClickInTheStepListSelectsThatStep) {
+  Editor editor = open();
+  Grid grid(120, 40);
+  editor.render(grid);
+  int row = -1;
+  for (int y = 0; y < 40; ++y)
+    if (grid.row(y).find("  2: finish if") != std::string::npos) row = y;
+  ASSERT_GE(row, 0) << grid.dump();
+  editor.handle(Key::mouse_at(MouseKind::press, 100, row));
+  EXPECT_EQ(editor.selected_step(), 2u);
+  editor.render(grid);
+  EXPECT_NE(grid.dump().find("Field - step 2"), std::string::npos);
+}
+
 TEST_F(EditorTest, SaveWritesTheBufferAndAConflictIsNeverOverwrittenSilently) {
   Editor editor = open();
   editor.handle(Key::of(KeyKind::right));

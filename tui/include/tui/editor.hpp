@@ -117,7 +117,11 @@ class Editor {
   FieldPlacement field_placement(int width, int height) const;
 
  private:
-  struct Layout;
+  // Where each pane goes for a terminal size (screen.cpp).
+  struct Layout {
+    Rect title, field, text, steps, inspector, diagnostics, message, status;
+    bool text_shown = false;
+  };
   Layout layout(int width, int height) const;
 
   // buffer
