@@ -239,6 +239,57 @@ edit::Command read_command(CommandReader& r, const std::string& type) {
                  {{"path", "/command/type"}});
 }
 
+// The JSON path (docs/json.md) and value of the smallest node of `setplay` (JSON form)
+// whose span holds the new text's bytes [begin, end): what a client swaps into its model
+// instead of taking the whole new document. An empty range (a cut) needs a node around it.
+bool smallest_node(const json& value, json& path, std::uint32_t begin, std::uint32_t end,
+                   json& best_path, const json*& best) {
+  if (value.is_object()) {
+    auto span = value.find("span");
+    if (span != value.end() && span->is_array() && span->size() == 2) {
+      const auto b = (*span)[0].get<std::uint32_t>(), e = (*span)[1].get<std::uint32_t>();
+      const bool holds = begin == end ? (b < begin && end < e) : (b <= begin && end <= e);
+      if (!holds) return false;
+      best_path = path;
+      best = &value;
+    }
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      if (it.key() == "span" || !it->is_structured()) continue;
+      path.push_back(it.key());
+      const bool found = smallest_node(*it, path, begin, end, best_path, best);
+      path.erase(path.size() - 1);
+      if (found) return true;
+    }
+    return best == &value;
+  }
+  if (value.is_array()) {
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      if (!value[i].is_structured()) continue;
+      path.push_back(i);
+      const bool found = smallest_node(value[i], path, begin, end, best_path, best);
+      path.erase(path.size() - 1);
+      if (found) return true;
+    }
+  }
+  return false;
+}
+
+json changed_node(const Document& document, const edit::Patch& patch) {
+  const auto begin = patch.begin;
+  const auto end = static_cast<std::uint32_t>(patch.begin + patch.replacement.size());
+  for (std::size_t i = 0; i < document.setplays.size(); ++i) {
+    const Span span = document.setplays[i].span;
+    if (!(span.begin <= begin && end <= span.end)) continue;
+    const json setplay = to_json(document.setplays[i]);
+    json path = json::array({"setplays", i});
+    json best_path;
+    const json* best = nullptr;
+    smallest_node(setplay, path, begin, end, best_path, best);
+    if (best != nullptr) return {{"path", best_path}, {"value", *best}};
+  }
+  return nullptr;  // outside every setplay: the client takes a full reply instead
+}
+
 json patch_json(const edit::Patch& patch) {
   return {{"from", patch.begin}, {"to", patch.end}, {"text", patch.replacement}};
 }
@@ -264,8 +315,19 @@ json edit_route(const json& request) {
   const std::string profile = checked_profile(request);
   const Target target = checked_target(request);
 
+  const std::string reply = optional_string(request, "reply", "full");
+  if (reply != "full" && reply != "patch")
+    throw ApiError(400, "field \"reply\" must be \"full\" or \"patch\"");
+
   edit::Result result = edit::apply(text, command);
   if (!result.ok) throw ApiError(422, result.error, {{"command", std::string(edit::command_name(command))}});
+  if (reply == "patch") {
+    // A drag's reply: the patch and the one node that changed; the client parses later.
+    return {{"changed", !result.patch.empty()},
+            {"patch", patch_json(result.patch)},
+            {"undo", patch_json(result.undo)},
+            {"node", result.patch.empty() ? json(nullptr) : changed_node(result.document, result.patch)}};
+  }
 
   // The reply holds what the browser would otherwise ask /api/parse for next.
   const std::string after = edit::apply_patch(text, result.patch);

@@ -37,6 +37,29 @@ TEST_F(Edit, MoveParticipantReturnsThePatchTheUndoAndTheNewModel) {
   EXPECT_TRUE(body["diagnostics"].is_array());
 }
 
+TEST_F(Edit, APatchReplyCarriesOnlyTheChangedNodeAndItsPath) {
+  const std::string text = thesis_corner();
+  auto res = post_json("/api/edit", {{"text", text}, {"reply", "patch"},
+                                     {"command", {{"type", "moveParticipant"}, {"setplay", 0}, {"step", 1},
+                                                  {"participant", 2}, {"x", 30.5}, {"y", -4}}}});
+  ASSERT_EQ(res->status, 200) << res->body;
+  const json body = body_json(res);
+  EXPECT_FALSE(body.contains("document"));
+  EXPECT_EQ(body["node"]["path"], json::parse(R"(["setplays",0,"steps",1,"participants",2,"at","point"])"));
+  EXPECT_EQ(body["node"]["value"]["x"], 30.5);
+  // The same node as a full reply's document holds there.
+  auto full = body_json(post_json("/api/edit", {{"text", text},
+                                                {"command", {{"type", "moveParticipant"}, {"setplay", 0}, {"step", 1},
+                                                             {"participant", 2}, {"x", 30.5}, {"y", -4}}}}));
+  EXPECT_EQ(full["document"]["setplays"][0]["steps"][1]["participants"][2]["at"]["point"], body["node"]["value"]);
+  // A cut: the node around it.
+  auto cut = body_json(post_json("/api/edit", {{"text", text}, {"reply", "patch"},
+                                               {"command", {{"type", "removeParticipant"}, {"setplay", 0}, {"step", 0},
+                                                            {"participant", 1}}}}));
+  EXPECT_EQ(cut["node"]["path"], json::parse(R"(["setplays",0,"steps",0])")) << cut.dump();
+  EXPECT_EQ(cut["node"]["value"]["participants"].size(), 2u);
+}
+
 TEST_F(Edit, ConditionFromTextAndAStructuredNode) {
   const std::string text = thesis_corner();
   auto res = post_json("/api/edit", {{"text", text},

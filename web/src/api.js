@@ -43,9 +43,13 @@ export function createApi({ fetch: fetchImpl = globalThis.fetch?.bind(globalThis
       json: { text, target, ...(profile ? { profile } : {}) },
     }),
     validate: (text, profile) => request('POST', '/api/validate', { json: profile ? { text, profile } : { text } }),
-    // One command of core's edit engine on `text`: {changed, patch, undo, document, diagnostics}.
-    edit: (text, command, profile, target) => request('POST', '/api/edit', {
-      json: { text, command, ...(profile ? { profile } : {}), ...(target && target !== 'none' ? { target } : {}) },
+    // One command of core's edit engine on `text`: {changed, patch, undo, document,
+    // diagnostics}; with reply "patch" {changed, patch, undo, node: {path, value}}.
+    edit: (text, command, profile, target, reply) => request('POST', '/api/edit', {
+      json: {
+        text, command, ...(profile ? { profile } : {}), ...(target && target !== 'none' ? { target } : {}),
+        ...(reply ? { reply } : {}),
+      },
     }),
     // The text of a new file, written by the printer.
     template: async (name) => (await request('POST', '/api/template', { json: { name } })).text,

@@ -4,9 +4,9 @@
 // (only the nodes that change; every other byte stays) and the new text's model and
 // diagnostics, so no JavaScript here produces setplay text or model.
 import {
-  getAt, setAt, kindOfNode, regionShape, shapeCenter, stepPositions, positionKey, roundTo, samePlayer,
+  getAt, setAt, kindOfNode, mapSpans, regionShape, shapeCenter, stepPositions, positionKey, roundTo, samePlayer,
 } from './model.js';
-import { offsetMap } from './utf8.js';
+import { offsetMap, byteLength } from './utf8.js';
 import { undoTransaction, redoTransaction } from './store.js';
 
 // Sets (or, with undefined, removes) a value inside a plain JSON tree, immutably.
@@ -27,11 +27,21 @@ export function patchToChange(text, patch) {
   return { from: map.toIndex(patch.from), to: map.toIndex(patch.to), insert: patch.text };
 }
 
+// The model after a `reply: "patch"` answer: the engine's node (the new text's parse of
+// the smallest node holding the patch) put at its path, every other span moved past the
+// patch. Null when the answer names no node (then a full reply is needed).
+export function modelAfterPatch(model, patch, node) {
+  if (!model || !node || !Array.isArray(node.path)) return null;
+  const moved = mapSpans(model, [{ from: patch.from, to: patch.to, length: byteLength(patch.text) }]);
+  return setAt(moved, node.path, node.value);
+}
+
 // Sends one command for the current text and applies the answer. If the text changed
 // while the engine answered (typing, another edit), the command is sent again for the
-// text as it is now; indices and offsets are the caller's to keep meaningful (`command`
-// may be a function of the state). Returns the dispatched state, or null.
-export async function runEdit(ctx, command, { group, selection, origin = 'edit' } = {}) {
+// text as it is now (`command` may be a function of the state). `light`: the answer
+// carries only the changed node (a drag's many moves); the diagnostics then come from
+// the parse the text change schedules. Returns the dispatched state, or null.
+export async function runEdit(ctx, command, { group, selection, origin = 'edit', light = false } = {}) {
   for (let attempt = 0; attempt < 3; attempt++) {
     // Indices and offsets are read from the model: it must be the current text's.
     if (ctx.getState().modelVersion !== ctx.getState().version && ctx.flushParse) {
@@ -40,15 +50,21 @@ export async function runEdit(ctx, command, { group, selection, origin = 'edit' 
     const before = ctx.getState();
     const cmd = typeof command === 'function' ? command(before) : command;
     if (!cmd) return null;
-    const reply = await ctx.api.edit(before.text, cmd, before.profileName, before.target);
+    const reply = await ctx.api.edit(before.text, cmd, before.profileName, before.target, light ? 'patch' : undefined);
     const state = ctx.getState();
     if (state.version !== before.version) continue;
     if (!reply.changed) {
       if (selection) ctx.dispatch({ selection });
       return state;
     }
+    const changes = [patchToChange(state.text, reply.patch)];
+    if (light) {
+      const model = modelAfterPatch(state.model, reply.patch, reply.node);
+      if (!model) { light = false; attempt--; continue; }
+      return ctx.dispatch({ changes, model, selection, annotations: { origin, group } });
+    }
     return ctx.dispatch({
-      changes: [patchToChange(state.text, reply.patch)],
+      changes,
       model: reply.document,
       diagnostics: reply.diagnostics || [],
       selection,
@@ -141,7 +157,7 @@ export function participantMove(state, stepIndex, participantIndex, x, y) {
 }
 
 export function moveParticipant(ctx, { step, index, x, y, group }) {
-  return runEdit(ctx, (state) => participantMove(state, step, index, x, y), { group });
+  return runEdit(ctx, (state) => participantMove(state, step, index, x, y), { group, light: true });
 }
 
 // A region handle of the field (rec corners p0 p1, triangle vertices p0 p1 p2, arc
@@ -157,7 +173,7 @@ export function regionHandleCommand(state, path, handle, x, y) {
 }
 
 export function moveRegionHandle(ctx, { path, handle, x, y, group }) {
-  return runEdit(ctx, (state) => regionHandleCommand(state, path, handle, x, y), { group });
+  return runEdit(ctx, (state) => regionHandleCommand(state, path, handle, x, y), { group, light: true });
 }
 
 // ------------------------------------------------------------------------ steps

@@ -3,7 +3,7 @@ import assert from 'node:assert/strict';
 import { createStore, initialState } from '../../src/store.js';
 import {
   commitEdit, moveParticipant, moveRegionHandle, removeNode, removeStep, addStep, renumberSteps, addTransition,
-  participantMove, regionHandleCommand, patchToChange, runEdit, undo, redo, buildScenario, appendToList,
+  participantMove, regionHandleCommand, patchToChange, runEdit, undo, redo, buildScenario, appendToList, modelAfterPatch,
 } from '../../src/commands.js';
 import { byteLength } from '../../src/utf8.js';
 import { smallDocument, spanOf } from './helpers.mjs';
@@ -14,10 +14,11 @@ function fakeEngine(answer, model) {
   const log = [];
   return {
     log,
-    async edit(text, command, profile, target) {
-      log.push({ text, command, profile, target });
+    async edit(text, command, profile, target, reply) {
+      log.push({ text, command, profile, target, reply });
       const patch = answer(text, command, log.length);
       if (!patch) return { changed: false, patch: { from: 0, to: 0, text: '' }, document: null, diagnostics: [] };
+      if (reply === 'patch') return { changed: true, patch, node: { path: ['setplays', 0], value: { ...model.setplays[0], fromEngine: log.length } } };
       return { changed: true, patch, undo: null, document: { ...model, fromEngine: log.length }, diagnostics: [{ code: 'W1' }] };
     },
   };
@@ -45,15 +46,34 @@ test('a patch in UTF-8 bytes lands on the right characters after non-ASCII text'
 });
 
 test('moving a participant sends the engine command and applies its patch, model and diagnostics', async () => {
-  const { text, store, ctx, api } = setup(replacing('(pt :x 1 :y 2)', '(pt :x 10.5 :y -3)'));
+  const { text, store, ctx, api } = setup((t, c) => (c.type === 'moveParticipant' ? replacing('(pt :x 1 :y 2)', '(pt :x 10.5 :y -3)')(t) : { from: 0, to: 0, text: ';' }));
   await moveParticipant(ctx, { step: 0, index: 0, x: 10.5, y: -3, group: 'drag' });
   assert.deepEqual(api.log[0].command, { type: 'moveParticipant', setplay: 0, step: 0, participant: 0, x: 10.5, y: -3 });
   assert.equal(api.log[0].text, text);
   const state = store.getState();
   assert.equal(state.text, text.replace('(pt :x 1 :y 2)', '(pt :x 10.5 :y -3)'));
-  assert.equal(state.model.fromEngine, 1, 'the model is the engine\'s parse of the new text');
+  assert.ok(text.length > 0);
+  assert.equal(api.log[0].reply, 'patch', 'a drag asks for the light answer');
+  assert.equal(state.model.setplays[0].fromEngine, 1, 'the model holds the engine\'s node');
   assert.equal(state.modelVersion, state.version);
-  assert.deepEqual(state.diagnostics, [{ code: 'W1' }]);
+  // A form edit takes the full answer: the new model and diagnostics at once.
+  await renumberSteps(ctx);
+  assert.equal(api.log[1].reply, undefined);
+  assert.equal(store.getState().model.fromEngine, 2);
+  assert.deepEqual(store.getState().diagnostics, [{ code: 'W1' }]);
+});
+
+test('a drag\'s light answer puts the engine\'s node at its path and moves the other spans', () => {
+  const { text, model } = smallDocument();
+  const [from, to] = spanOf(text, '(pt :x 1 :y 2)');
+  const patch = { from, to, text: '(pt :x 10.5 :y -3)' };
+  const path = ['setplays', 0, 'steps', 0, 'participants', 0, 'at', 'point'];
+  const value = { point: 'xy', x: 10.5, y: -3, span: [from, from + 18] };
+  const m = modelAfterPatch(model, patch, { path, value });
+  assert.deepEqual(m.setplays[0].steps[0].participants[0].at.point, value);
+  assert.deepEqual(m.setplays[0].steps[1].span, model.setplays[0].steps[1].span.map((b) => b + 4), 'later spans move by the growth');
+  assert.deepEqual(m.setplays[0].steps[0].span, [model.setplays[0].steps[0].span[0], model.setplays[0].steps[0].span[1] + 4]);
+  assert.equal(modelAfterPatch(model, patch, null), null);
 });
 
 test('a whole drag is one undo step', async () => {
