@@ -4,7 +4,7 @@
 // Screenshots of the main views go to the artifacts folder (default <repo>/test-artifacts).
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, cpSync, readFileSync, writeFileSync, mkdirSync, rmSync, existsSync } from 'node:fs';
+import { mkdtempSync, cpSync, readFileSync, writeFileSync, mkdirSync, rmSync, existsSync, renameSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -279,6 +279,30 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       await page.waitForFunction((c) => window.setplayEditor.store.getState().text === c, changed, { timeout: 5000 });
       await waitModel();
       await page.waitForFunction(() => document.querySelectorAll('.field .player').length === 3 && document.querySelector('.inspector .card'), null, { timeout: 5000 });
+    });
+
+    // Issue 8, part 3: another program (the terminal editor) saves the way the server's
+    // store does, a temporary file renamed over the old one; a clean page shows it, its
+    // text, field and step list, within a second.
+    await t.test('a clean page follows a file saved atomically by another program within 1 s', async () => {
+      await page.locator('.graph .node[data-step="0"]').click();
+      for (const [round, x] of [[1, 44], [2, 45.5]]) {
+        const current = readFileSync(file, 'utf8');
+        const moved = current.replace(/\(at cornerP \(pt :x [-0-9.]+ :y 34\)\)/, `(at cornerP (pt :x ${x} :y 34))`);
+        assert.notEqual(moved, current, `round ${round}: the fixture has the point to move`);
+        const temp = join(library, `.thesis_corner.setplay.tmp-${round}`);
+        writeFileSync(temp, moved);
+        const start = Date.now();
+        renameSync(temp, file);
+        await page.waitForFunction((c) => window.setplayEditor.store.getState().text === c, moved, { timeout: 1000 });
+        await page.waitForFunction((c) => document.querySelector('#text .cm-content').innerText.includes(c), `(pt :x ${x} :y 34)`, { timeout: 1000 });
+        const elapsed = Date.now() - start;
+        assert.ok(elapsed <= 1000, `round ${round}: shown after ${elapsed} ms`);
+        await waitModel();
+        const drawn = await page.evaluate(() => window.setplayEditor.store.getState().model.setplays[0].steps[0].participants[0].at.point.x);
+        assert.equal(drawn, x);
+        assert.equal(await page.evaluate(() => window.setplayEditor.store.getState().history.done.length), 0, 'a reload is no edit to undo');
+      }
     });
 
     await t.test('the help overlay lists the shortcuts', async () => {
