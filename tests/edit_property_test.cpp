@@ -214,19 +214,24 @@ void check_described(const Document& before, const Document& after, const edit::
         EXPECT_NEAR(xy->y.value, c->y, 1e-6) << where;
       }
     }
-  } else if (const auto* c = std::get_if<edit::SetStepNumber>(&command)) {
+  }
+  if (const auto* c = std::get_if<edit::SetStepNumber>(&command)) {
     const Step& st = after.setplays[c->at.setplay].steps[c->at.step];
     const std::uint32_t got = c->field == edit::StepField::id ? st.id
                               : c->field == edit::StepField::wait_time ? st.wait_time : st.abort_time;
     EXPECT_EQ(got, c->value) << where;
-  } else if (const auto* c = std::get_if<edit::AddStep>(&command)) {
+  }
+  if (const auto* c = std::get_if<edit::AddStep>(&command)) {
     EXPECT_EQ(after.setplays[c->setplay].steps.size(), before.setplays[c->setplay].steps.size() + 1) << where;
-  } else if (const auto* c = std::get_if<edit::RemoveStep>(&command)) {
+  }
+  if (const auto* c = std::get_if<edit::RemoveStep>(&command)) {
     EXPECT_EQ(after.setplays[c->at.setplay].steps.size() + 1, before.setplays[c->at.setplay].steps.size()) << where;
-  } else if (const auto* c = std::get_if<edit::RenumberSteps>(&command)) {
+  }
+  if (const auto* c = std::get_if<edit::RenumberSteps>(&command)) {
     const auto& steps = after.setplays[c->setplay].steps;
     for (std::uint32_t i = 0; i < steps.size(); ++i) EXPECT_EQ(steps[i].id, i) << where;
-  } else if (const auto* c = std::get_if<edit::RenameRole>(&command)) {
+  }
+  if (const auto* c = std::get_if<edit::RenameRole>(&command)) {
     std::size_t old_before = 0, old_after = 0, new_after = 0;
     // Role references, through the JSON form: every "role" field.
     auto count = [](const Setplay& s, const std::string& role) {
@@ -249,12 +254,14 @@ void check_described(const Document& before, const Document& after, const edit::
     new_after = count(after.setplays[c->setplay], c->to);
     EXPECT_EQ(old_after, 0u) << where;
     EXPECT_EQ(new_after, old_before) << where;
-  } else if (const auto* c = std::get_if<edit::ReplaceNode>(&command)) {
+  }
+  if (const auto* c = std::get_if<edit::ReplaceNode>(&command)) {
     const Step& wanted = std::get<Step>(c->node);
     bool found = false;
     for (const Step& st : after.setplays[c->setplay].steps) found = found || st == wanted;
     EXPECT_TRUE(found) << where << ": the replaced step is not in the new text";
-  } else if (const auto* c = std::get_if<edit::AddParticipant>(&command)) {
+  }
+  if (const auto* c = std::get_if<edit::AddParticipant>(&command)) {
     EXPECT_EQ(after.setplays[c->at.setplay].steps[c->at.step].participants.size(),
               before.setplays[c->at.setplay].steps[c->at.step].participants.size() + 1) << where;
   }

@@ -1,7 +1,7 @@
 // The edit engine: every graphical edit as a typed command on a document's text, whose
 // result is one text patch written by core's printer. Text outside the patch stays byte
 // for byte what it was; undo is the inverse patch. Used by the terminal editor and, via
-// POST /api/edit, by the browser (docs/api.md, docs/editing.md).
+// POST /api/edit, by the browser (docs/editing.md, docs/api.md).
 //
 // Addressing: setplays, steps, participants, transitions and directives by their index
 // in the document's lists (file order, 0-based); a transition's target by step id; a
