@@ -2,6 +2,8 @@
 # only; the users of setplay/json.hpp link it themselves).
 add_library(setplay_core STATIC
   src/diagnostics.cpp
+  src/edit.cpp
+  src/edit_splice.cpp
   src/json.cpp
   src/parser.cpp
   src/parser_builder.cpp
@@ -21,6 +23,7 @@ if(NOT SETPLAY_BUILD_TESTS)
   return()
 endif()
 # One test binary per area (core/tests/<area>_*_test.cpp), so areas build and fail apart.
+set(core_edit_tests_sources edit_engine_test.cpp)
 set(core_json_tests_sources json_docs_example_test.cpp json_errors_test.cpp json_limits_test.cpp
     json_nodes_test.cpp)
 set(core_parser_tests_sources parser_constructs_test.cpp parser_errors_test.cpp
@@ -32,7 +35,7 @@ set(core_validator_tests_sources validator_docs_test.cpp validator_model_test.cp
     validator_robustness_test.cpp validator_suggest_test.cpp validator_text_test.cpp)
 set(core_vocabulary_tests_sources vocabulary_inference_test.cpp vocabulary_profiles_test.cpp
     vocabulary_tables_test.cpp)
-foreach(area json parser printer target validator vocabulary)
+foreach(area edit json parser printer target validator vocabulary)
   set(test_binary core_${area}_tests)
   list(TRANSFORM ${test_binary}_sources PREPEND tests/)
   add_executable(${test_binary} ${${test_binary}_sources})

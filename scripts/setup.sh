@@ -18,6 +18,7 @@ debian_packages=(
   g++ cmake make pkg-config
   libboost-dev nlohmann-json3-dev libbox2d-dev libcpp-httplib-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libncurses-dev tmux
   nodejs npm chromium
   time  # GNU time: peak memory and whole-process timings in `make bench` (bench/check_process.sh)
 )

@@ -2,6 +2,7 @@
 # httplib.h costs ~1.5 s per TU: only src/routes.cpp and src/editor_server.cpp include it.
 add_library(setplay_server STATIC
   src/connection_guard.cpp
+  src/edit_api.cpp
   src/editor_server.cpp
   src/language_api.cpp
   src/library_store.cpp
@@ -17,6 +18,7 @@ target_link_libraries(setplay_server PUBLIC setplay_core Threads::Threads
 
 if(SETPLAY_BUILD_TESTS)
   add_executable(server_tests
+    tests/edit_test.cpp
     tests/export_test.cpp
     tests/library_test.cpp
     tests/routes_test.cpp
