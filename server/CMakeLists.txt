@@ -4,7 +4,7 @@ file(GLOB SETPLAY_SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/s
 add_library(setplay_server STATIC ${SETPLAY_SERVER_SOURCES})
 target_include_directories(setplay_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(setplay_server PUBLIC setplay_core PRIVATE PkgConfig::HTTPLIB
+target_link_libraries(setplay_server PUBLIC setplay_core PRIVATE setplay_render PkgConfig::HTTPLIB
                                      nlohmann_json::nlohmann_json)
 if(TARGET setplay_preview)
   target_link_libraries(setplay_server PRIVATE setplay_preview)

@@ -9,7 +9,7 @@ endif()
 file(GLOB WEB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.js ${CMAKE_CURRENT_SOURCE_DIR}/static/*)
 set(WEB_DIST ${CMAKE_CURRENT_SOURCE_DIR}/dist)
 add_custom_command(
-  OUTPUT ${WEB_DIST}/app.js ${WEB_DIST}/index.html ${WEB_DIST}/style.css
+  OUTPUT ${WEB_DIST}/app.js ${WEB_DIST}/index.html ${WEB_DIST}/style.css ${WEB_DIST}/app.js.gz
   COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/build.mjs ${WEB_DIST}
   DEPENDS ${WEB_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/build.mjs ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
@@ -32,4 +32,9 @@ if(TARGET setplay)
     COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/drag.mjs
       --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST})
   set_tests_properties(web_drag PROPERTIES TIMEOUT 600 LABELS web)
+  # Smaller windows, the step graph, conflicts, downloads, a server that goes away (issue 11).
+  add_test(NAME web_ui
+    COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/ui.mjs
+      --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST})
+  set_tests_properties(web_ui PROPERTIES TIMEOUT 300 LABELS web)
 endif()

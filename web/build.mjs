@@ -1,7 +1,9 @@
 // Bundles the editor into dist/ (the folder `setplay serve` serves when it has an
-// index.html): app.js (our modules + CodeMirror, minified), index.html, style.css.
+// index.html): app.js (our modules + CodeMirror, minified), index.html, style.css, and a
+// brotli and a gzip copy of each (`app.js.br`, `app.js.gz`…).
 import { build } from 'esbuild';
-import { mkdirSync, copyFileSync } from 'node:fs';
+import { mkdirSync, copyFileSync, readFileSync, writeFileSync } from 'node:fs';
+import { gzipSync, brotliCompressSync, constants } from 'node:zlib';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -19,4 +21,11 @@ await build({
   logLevel: 'warning',
 });
 for (const f of ['index.html', 'style.css']) copyFileSync(join(here, 'static', f), join(out, f));
+// Compressed once, here: the server sends a copy to a browser that accepts its coding.
+for (const f of ['app.js', 'index.html', 'style.css']) {
+  const file = join(out, f);
+  const bytes = readFileSync(file);
+  writeFileSync(file + '.br', brotliCompressSync(bytes, { params: { [constants.BROTLI_PARAM_QUALITY]: constants.BROTLI_MAX_QUALITY } }));
+  writeFileSync(file + '.gz', gzipSync(bytes, { level: constants.Z_BEST_COMPRESSION }));
+}
 console.log('web bundle written to ' + out);

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "api_error.hpp"
+#include "figure_api.hpp"
 #include "preview_sim/preview.hpp"
 #include "language_api.hpp"
 #include "request_guard.hpp"
@@ -169,6 +170,23 @@ std::string_view mime_type(const std::filesystem::path& path) {
   return it == types.end() ? std::string_view("application/octet-stream") : it->second;
 }
 
+// Whether an Accept-Encoding value takes `wanted`: listed, or `*`, without `;q=0`
+// (RFC 9110 12.5.3).
+bool accepts_coding(const std::string& accept_encoding, std::string_view wanted) {
+  std::stringstream items(accept_encoding);
+  for (std::string item; std::getline(items, item, ',');) {
+    std::string coding = item.substr(0, item.find(';'));
+    coding.erase(0, coding.find_first_not_of(" \t"));
+    coding.erase(coding.find_last_not_of(" \t") + 1);
+    for (char& c : coding) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (coding != wanted && coding != "*" && !(wanted == "gzip" && coding == "x-gzip")) continue;
+    const auto q = item.find(";q=");
+    if (q != std::string::npos && std::strtod(item.c_str() + q + 3, nullptr) <= 0.0) return false;
+    return true;
+  }
+  return false;
+}
+
 bool is_api_path(const std::string& path) { return path == "/api" || path.rfind("/api/", 0) == 0; }
 
 // ------------------------------------------------------------------------ route table
@@ -316,6 +334,17 @@ void stream_library_events(httplib::Response& res, ServerContext& context) {
 
 // ------------------------------------------------------------------------ static files
 
+// A body of known length from a content provider: httplib neither copies it nor
+// compresses it again on every request (it does both to a set_content() body).
+// `bytes` lies in `file`, which the provider keeps alive until the response is sent.
+void send_cached(httplib::Response& res, std::shared_ptr<const StaticFile> file, std::string_view bytes,
+                 const std::string& type) {
+  res.set_content_provider(bytes.size(), type, [file = std::move(file), bytes](std::size_t offset, std::size_t length,
+                                                                               httplib::DataSink& sink) {
+    return sink.write(bytes.data() + offset, std::min(length, bytes.size() - offset));
+  });
+}
+
 void serve_static(const httplib::Request& req, httplib::Response& res, const ServerContext& context) {
   if (is_api_path(req.path)) {
     res.status = 404;  // empty: the error handler tells 404 from 405
@@ -332,22 +361,33 @@ void serve_static(const httplib::Request& req, httplib::Response& res, const Ser
     }
     relative /= segment;
   }
-  std::filesystem::path file = root / relative;
-  std::error_code error;
-  if (std::filesystem::is_directory(file, error)) file /= "index.html";
-  if (!std::filesystem::is_regular_file(file, error)) throw ApiError(404, "not found: " + printable(req.path));
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream content;
-  content << in.rdbuf();
-  std::string body = std::move(content).str();
-  const std::string etag = content_etag(body);
+  auto file = context.web_files.get(relative);
+  if (!file) throw ApiError(404, "not found: " + printable(req.path));
+  const std::string type(mime_type(file->path));
   res.set_header("Cache-Control", "no-cache");
-  res.set_header("ETag", etag);
   res.set_header("Accept-Ranges", "bytes");
+  res.set_header("Vary", "Accept-Encoding");
+  // A compressed copy for a whole-file GET from a browser that takes its coding; a range
+  // counts bytes of the plain file, so it gets that.
+  const std::string accept_encoding = req.get_header_value("Accept-Encoding");
+  for (const auto& copy : file->encoded) {
+    if (req.has_header("Range") || !accepts_coding(accept_encoding, copy.coding)) continue;
+    res.set_header("ETag", copy.etag);
+    if (req.get_header_value("If-None-Match") == copy.etag) {
+      res.status = 304;
+      return;
+    }
+    res.set_header("Content-Encoding", std::string(copy.coding));
+    send_cached(res, file, copy.body, type);
+    return;
+  }
+  const std::string& etag = file->etag;
+  res.set_header("ETag", etag);
   if (req.get_header_value("If-None-Match") == etag) {
     res.status = 304;
     return;
   }
+  const std::string& body = file->body;
   // One range at most; several, or an If-Range for another version, get the whole file.
   const bool range_applies = req.has_header("Range") &&
                              (!req.has_header("If-Range") || req.get_header_value("If-Range") == etag);
@@ -360,9 +400,10 @@ void serve_static(const httplib::Request& req, httplib::Response& res, const Ser
     res.set_header("Content-Range", "bytes " + std::to_string(range->offset) + "-" +
                                         std::to_string(range->offset + range->length - 1) + "/" +
                                         std::to_string(body.size()));
-    body = body.substr(range->offset, range->length);
+    send_cached(res, file, std::string_view(body).substr(range->offset, range->length), type);
+    return;
   }
-  res.set_content(std::move(body), std::string(mime_type(file)));
+  send_cached(res, file, body, type);
 }
 
 }  // namespace
@@ -383,6 +424,9 @@ void register_routes(httplib::Server& server, ServerContext& context) {
   });
   table->add("POST", "/api/export", [](const httplib::Request& req, httplib::Response& res) {
     send_json(res, export_route(request_json(req)));
+  });
+  table->add("POST", "/api/render", [](const httplib::Request& req, httplib::Response& res) {
+    send_json(res, render_route(request_json(req)));
   });
   table->add("GET", "/api/profiles", [](const httplib::Request&, httplib::Response& res) {
     send_json(res, profiles_json());

@@ -5,6 +5,7 @@
 
 #include "library_store.hpp"
 #include "preview_registry.hpp"
+#include "static_files.hpp"
 #include "server/server.hpp"
 
 namespace httplib {
@@ -18,12 +19,14 @@ struct ServerContext {
       : options(std::move(server_options)),
         library(options.library_dir),
         watcher(library, options.library_poll_interval),
-        previews(options.preview_expiry, 256, options.max_preview_bytes) {}
+        previews(options.preview_expiry, 256, options.max_preview_bytes),
+        web_files(options.web_dir) {}
 
   ServerOptions options;
   LibraryStore library;
   LibraryWatcher watcher;
   PreviewRegistry previews;
+  StaticFiles web_files;  // web/dist, cached with ETags and gzip copies
   std::atomic<bool> stopping{false};  // open streams end when this is set
 };
 

@@ -262,6 +262,52 @@ TEST_F(Routes, UnknownRoutesAre404JsonAndWrongMethods405) {
   EXPECT_EQ(patch->get_header_value("Allow"), "GET, HEAD, PUT, DELETE");
 }
 
+TEST_F(Routes, StaticFilesComeGzippedFromTheBundlersCopyAndFollowTheDisk) {
+  // The bundler's copy (web/build.mjs writes app.js.gz); its bytes are sent as they are.
+  write_file(web_ / "src" / "app.js.gz", "GZIP-BYTES");
+  auto c = client();
+  c->set_decompress(false);  // the bytes as sent
+  auto gz = c->Get("/src/app.js", {{"Accept-Encoding", "br, gzip;q=0.8"}});
+  ASSERT_TRUE(gz);
+  EXPECT_EQ(gz->status, 200);
+  EXPECT_EQ(gz->body, "GZIP-BYTES");
+  EXPECT_EQ(gz->get_header_value("Content-Encoding"), "gzip");
+  EXPECT_EQ(gz->get_header_value("Content-Type"), "text/javascript; charset=utf-8");
+  EXPECT_EQ(gz->get_header_value("Vary"), "Accept-Encoding");
+  const std::string gz_etag = gz->get_header_value("ETag");
+  EXPECT_NE(gz_etag.find("-gzip\""), std::string::npos) << gz_etag;
+  auto gz_cached = c->Get("/src/app.js", {{"Accept-Encoding", "gzip"}, {"If-None-Match", gz_etag}});
+  ASSERT_TRUE(gz_cached);
+  EXPECT_EQ(gz_cached->status, 304);
+  // With a brotli copy too, a browser that takes both gets the smaller one.
+  write_file(web_ / "src" / "app.js.br", "BROTLI-BYTES");
+  auto br = c->Get("/src/app.js", {{"Accept-Encoding", "gzip, deflate, br"}});
+  ASSERT_TRUE(br);
+  EXPECT_EQ(br->body, "BROTLI-BYTES");
+  EXPECT_EQ(br->get_header_value("Content-Encoding"), "br");
+  EXPECT_NE(br->get_header_value("ETag"), gz_etag);
+
+  // Not for a client that refuses gzip, nor for a range (it counts the plain file's bytes).
+  for (const httplib::Headers& headers : {httplib::Headers{}, httplib::Headers{{"Accept-Encoding", "gzip;q=0, identity"}},
+                                          httplib::Headers{{"Accept-Encoding", "gzip"}, {"Range", "bytes=0-3"}}}) {
+    auto plain = c->Get("/src/app.js", headers);
+    ASSERT_TRUE(plain);
+    EXPECT_TRUE(plain->get_header_value("Content-Encoding").empty());
+    EXPECT_NE(plain->body, "GZIP-BYTES");
+    EXPECT_NE(plain->body, "BROTLI-BYTES");
+    EXPECT_NE(plain->get_header_value("ETag"), gz_etag);
+  }
+
+  // A copy older than its file is stale; a file changed on disk is read again.
+  const auto gz_time = std::filesystem::last_write_time(web_ / "src" / "app.js.gz");
+  write_file(web_ / "src" / "app.js", "export const changed = 1;");
+  std::filesystem::last_write_time(web_ / "src" / "app.js", gz_time + std::chrono::seconds(5));
+  auto fresh = c->Get("/src/app.js", {{"Accept-Encoding", "gzip, br"}});
+  ASSERT_TRUE(fresh);
+  EXPECT_EQ(fresh->body, "export const changed = 1;");
+  EXPECT_TRUE(fresh->get_header_value("Content-Encoding").empty());
+}
+
 TEST_F(Routes, StaticFilesHaveTypesNoCacheAndEtags) {
   auto index = client()->Get("/");
   ASSERT_TRUE(index);

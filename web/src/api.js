@@ -13,7 +13,32 @@ function libraryPath(name) {
   return '/api/library/' + encodeURIComponent(String(name).replace(/\.setplay$/, ''));
 }
 
+// A request that never reached the server (refused, reset, offline): not an HTTP error.
+export class UnreachableError extends Error {
+  constructor(cause) {
+    super('the server is unreachable (' + (cause?.message || cause) + ')');
+    this.unreachable = true;
+  }
+}
+
 export function createApi({ fetch: fetchImpl = globalThis.fetch?.bind(globalThis), EventSource: ES = globalThis.EventSource, base = '' } = {}) {
+  // Told of every request's fate: reachable(true) after an answer, (false) after a failure
+  // to connect, so that the page can show that state and retry.
+  const reachabilityListeners = new Set();
+  const tell = (reachable) => { for (const fn of reachabilityListeners) fn(reachable); };
+  async function send(url, init) {
+    let res;
+    try {
+      res = await fetchImpl(url, init);
+    } catch (e) {
+      if (e?.name === 'AbortError') throw e;
+      tell(false);
+      throw new UnreachableError(e);
+    }
+    tell(true);
+    return res;
+  }
+
   async function request(method, path, { json, body, headers = {}, raw = false } = {}) {
     const init = { method, headers: { ...headers } };
     if (json !== undefined) {
@@ -22,7 +47,7 @@ export function createApi({ fetch: fetchImpl = globalThis.fetch?.bind(globalThis
     } else if (body !== undefined) {
       init.body = body;
     }
-    const res = await fetchImpl(base + path, init);
+    const res = await send(base + path, init);
     if (raw) return res;
     const text = await res.text();
     let data = null;
@@ -34,6 +59,9 @@ export function createApi({ fetch: fetchImpl = globalThis.fetch?.bind(globalThis
   }
 
   return {
+    onReachability: (fn) => { reachabilityListeners.add(fn); return () => reachabilityListeners.delete(fn); },
+    // A cheap request to learn whether the server is back.
+    ping: () => request('GET', '/api/profiles').then(() => true, (e) => { if (e instanceof UnreachableError) return false; return true; }),
     // `target` ("fcportugal") adds, as errors, what that program refuses to load.
     parse: (text, profile, target) => request('POST', '/api/parse', {
       json: { text, ...(profile ? { profile } : {}), ...(target && target !== 'none' ? { target } : {}) },
@@ -41,6 +69,10 @@ export function createApi({ fetch: fetchImpl = globalThis.fetch?.bind(globalThis
     // The text the target loads, or ApiError 422 whose body.diagnostics say why not.
     exportText: (text, { target = 'fcportugal', profile } = {}) => request('POST', '/api/export', {
       json: { text, target, ...(profile ? { profile } : {}) },
+    }),
+    // The playbook figure of `setplay render` (all steps, or `step` alone) as SVG text.
+    renderFigure: (text, { profile, setplay = 0, step, zoom = false } = {}) => request('POST', '/api/render', {
+      json: { text, setplay, zoom, ...(profile ? { profile } : {}), ...(step != null ? { step } : {}) },
     }),
     validate: (text, profile) => request('POST', '/api/validate', { json: profile ? { text, profile } : { text } }),
     formatNode: async (node, kind) => (await request('POST', '/api/format', { json: { node, kind } })).text,

@@ -77,7 +77,11 @@ export function frameScheduler(render) {
 
 // Hands `text` to the browser as a file download.
 export function downloadText(name, text, type = 'text/plain') {
-  const url = URL.createObjectURL(new Blob([text], { type }));
+  downloadBlob(name, new Blob([text], { type }));
+}
+
+export function downloadBlob(name, blob) {
+  const url = URL.createObjectURL(blob);
   const a = h('a', { href: url, download: name, hidden: true });
   document.body.append(a);
   a.click();

@@ -29,8 +29,9 @@ export function chooseProfile(entry, remembered, known) {
   return null;
 }
 
-export async function openFile(ctx, name) {
-  const { text, etag } = await ctx.api.readFile(name);
+// `read` is the file's {text, etag} when already fetched (the first open, in parallel).
+export async function openFile(ctx, name, read = null) {
+  const { text, etag } = read || await ctx.api.readFile(name);
   loadText(ctx, name, text, etag);
   const st = ctx.getState();
   const entry = st.library.files.find((f) => f.name === name);
@@ -46,8 +47,14 @@ export function setProfile(ctx, name) {
   ctx.dispatch({ set: { profileName: name, profileSource: 'choice' } });
 }
 
-export async function refreshLibrary(ctx) {
-  const files = await ctx.api.listLibrary();
+// The file a link names: `#file=NAME` (what the editor writes), or `?file=NAME`.
+export function fileFromLocation(location) {
+  const hash = new URLSearchParams(String(location.hash || '').replace(/^#/, '')).get('file');
+  return hash || new URLSearchParams(location.search || '').get('file') || null;
+}
+
+export async function refreshLibrary(ctx, listed = null) {
+  const files = listed || await ctx.api.listLibrary();
   ctx.dispatch({ set: { library: { files } } });
   return files;
 }
@@ -64,7 +71,8 @@ export async function saveFile(ctx, { overwrite = false } = {}) {
     return result;
   } catch (e) {
     if (e instanceof ApiError && e.status === 409) {
-      ctx.dispatch({ set: { file: { conflict: { reason: 'save', etag: e.body.etag || null }, status: 'conflict' } } });
+      ctx.dispatch({ set: { file: { conflict: { reason: 'save', etag: e.body.etag || null, disk: null }, status: 'conflict' } } });
+      await loadDiskVersion(ctx);
       return null;
     }
     if (e instanceof ApiError && e.status === 404) {
@@ -77,14 +85,57 @@ export async function saveFile(ctx, { overwrite = false } = {}) {
   }
 }
 
-// Conflict choices: take the disk version, write mine over it, or keep editing mine.
+// The disk's version of the open file, for the conflict view: {text, etag}, or
+// {deleted: true}. Kept in the conflict until the user chooses.
+export async function loadDiskVersion(ctx) {
+  const name = ctx.getState().file.name;
+  let disk;
+  try {
+    disk = await ctx.api.readFile(name);
+  } catch (e) {
+    if (!(e instanceof ApiError) || e.status !== 404) throw e;
+    disk = { deleted: true };
+  }
+  const st = ctx.getState();
+  if (st.file.name !== name || !st.file.conflict) return null;
+  const conflict = { ...st.file.conflict, disk, etag: disk.etag || st.file.conflict.etag };
+  if (disk.deleted) conflict.reason = 'deleted';
+  ctx.dispatch({ set: { file: { conflict } } });
+  return disk;
+}
+
+// A name for a copy that no library file has: NAME_mine, NAME_mine2, …
+export function copyName(name, files) {
+  const taken = new Set(files.map((f) => f.name));
+  for (let n = 1; ; n++) {
+    const candidate = `${name}_mine${n === 1 ? '' : n}`.slice(-100);
+    if (!taken.has(candidate)) return candidate;
+  }
+}
+
+// Conflict choices (docs/api.md has the save rules):
+//  overwrite: write my text over the disk's version;
+//  disk:      take the disk's version; my text stays one undo away;
+//  copy:      save my text as a new file and open it; the disk's version stays as it is.
 export async function resolveConflict(ctx, choice) {
   const st = ctx.getState();
-  if (choice === 'reload') return openFile(ctx, st.file.name);
+  const conflict = st.file.conflict;
   if (choice === 'overwrite') return saveFile(ctx, { overwrite: true });
-  if (choice === 'keep') {
-    // Keep my text; the next save asks again unless it is an overwrite.
-    ctx.dispatch({ set: { file: { conflict: null, status: 'kept', etag: st.file.conflict?.etag ? st.file.etag : st.file.etag } } });
+  if (choice === 'disk') {
+    const disk = conflict?.disk && !conflict.disk.deleted ? conflict.disk : await ctx.api.readFile(st.file.name);
+    ctx.dispatch({
+      changes: diffText(st.text, disk.text),
+      set: { file: { etag: disk.etag, savedText: disk.text, conflict: null, status: 'reloaded' } },
+      annotations: { origin: 'reload' },  // in the history: undo brings my text back
+    });
+    return ctx.getState();
+  }
+  if (choice === 'copy') {
+    const name = copyName(st.file.name, await ctx.api.listLibrary());
+    const history = st.history;
+    const result = await createFile(ctx, name, st.text);
+    ctx.dispatch({ history });  // the copy carries on the same edits
+    return result;
   }
   return ctx.getState();
 }
@@ -119,11 +170,12 @@ export async function onLibraryEvent(ctx, kind, data) {
       ctx.dispatch({ set: { file: { status: 'reloaded' } } });
       return 'reloaded';
     }
-    ctx.dispatch({ set: { file: { conflict: { reason: 'disk', etag: data.etag || null }, status: 'conflict' } } });
+    ctx.dispatch({ set: { file: { conflict: { reason: 'disk', etag: data.etag || null, disk: null }, status: 'conflict' } } });
+    await loadDiskVersion(ctx);
     return 'conflict';
   }
   if (kind === 'deleted') {
-    ctx.dispatch({ set: { file: { status: 'deleted on disk', conflict: { reason: 'deleted', etag: null } } } });
+    ctx.dispatch({ set: { file: { status: 'deleted on disk', conflict: { reason: 'deleted', etag: null, disk: { deleted: true } } } } });
     return 'deleted';
   }
   return 'ignored';

@@ -34,7 +34,51 @@ export function layoutSteps(steps) {
   return { pos, rows: rows.length };
 }
 
-export function createStepGraph(container, store, ctx) {
+// A syntax error (E1xx) in the text: the model is what the parser recovered, often far
+// less than the file has, so the graph keeps the last good one, dimmed.
+export function hasSyntaxErrors(diagnostics) {
+  return (diagnostics || []).some((d) => d.severity === 'error' && /^E1/.test(d.code || ''));
+}
+
+// A transition's condition as its own text, in one line, at most `max` characters.
+export function conditionSummary(text, condition, max = 16) {
+  if (!condition) return 'always';
+  const [from, to] = condition.span || [];
+  let summary = typeof from === 'number' && to > from ? textOfBytes(text, from, to) : condition.cond || '';
+  summary = summary.replace(/\s+/g, ' ').replace(/^\((.*)\)$/, '$1').replace(/:(players|player|from|to|region) /g, '');
+  return summary.length > max ? summary.slice(0, max - 1) + '…' : summary;
+}
+
+// Spans count UTF-8 bytes; the text is a JS string.
+function textOfBytes(text, from, to) {
+  const bytes = new TextEncoder().encode(text);
+  return new TextDecoder().decode(bytes.subarray(from, to));
+}
+
+// Geometry of the graph (SVG units). Every transition owns a port below its step: a pill
+// with its label (a terminal for finish and abort), so pills never overlap each other or
+// the next row, and arrows run from the pill to the step they lead to.
+const NODE_W = 176, NODE_H = 40, PILL_W = 96, PILL_H = 16, PILL_GAP = 14, ROW_H = 108, TOP = 14;
+
+export function graphGeometry(steps) {
+  const { pos, rows } = layoutSteps(steps);
+  const ports = Math.max(1, ...steps.map((st) => st.transitions.length));
+  const colW = Math.max(180, ports * (PILL_W + 6) + 16);
+  const maxCols = Math.max(1, ...[...pos.values()].map((p) => p.cols));
+  const W = colW * maxCols;
+  const place = (i) => {
+    const p = pos.get(i);
+    return { x: (W / (p.cols + 1)) * (p.col + 1), y: TOP + p.row * ROW_H };
+  };
+  const pill = (i, k) => {
+    const { x, y } = place(i);
+    const n = steps[i].transitions.length;
+    return { x: x + (k - (n - 1) / 2) * (PILL_W + 6), y: y + NODE_H + PILL_GAP };
+  };
+  return { W, height: TOP + rows * ROW_H + 10, place, pill };
+}
+
+export function createStepGraph(container, store, ctx, { getPreviewFrame = () => null } = {}) {
   const toolbar = h('div', { class: 'panel-toolbar' },
     h('button', { class: 'small', title: 'Add a step after the last one', onclick: () => addStep(ctx) }, '+ Step'),
     h('button', { class: 'small', title: 'Add an alternative transition to the selected step', onclick: () => addTransition(ctx, store.getState().selection.step, 'nextStep') }, '+ Next'),
@@ -43,66 +87,75 @@ export function createStepGraph(container, store, ctx) {
     h('button', { class: 'small', title: 'Renumber steps 0, 1, 2 … in file order', onclick: () => renumberSteps(ctx) }, 'Renumber'),
     h('button', { class: 'small danger', title: 'Remove the selected step', 'aria-label': 'Remove the selected step', onclick: () => removeStep(ctx, store.getState().selection.step) }, '− Step'));
   const svg = s('svg', { class: 'graph', role: 'tree', 'aria-label': 'Step graph' });
+  const note = h('div', { class: 'graph-note small', hidden: true }, 'The text has a syntax error: this is the last graph that parsed.');
   const list = h('div', { class: 'graph-wrap' }, svg);
-  container.append(toolbar, list);
+  container.append(toolbar, note, list);
+  let lastGood = null;  // {setplay, text}: what the graph shows while the text does not parse
 
   function render() {
     const st = store.getState();
-    const setplay = st.model?.setplays?.[st.selection.setplay];
+    const broken = hasSyntaxErrors(st.diagnostics);
+    const current = st.model?.setplays?.[st.selection.setplay];
+    if (current && !broken) lastGood = { setplay: current, text: st.text };
+    const shown = broken && lastGood ? lastGood : current ? { setplay: current, text: st.text } : null;
+    note.hidden = !(broken && lastGood);
+    svg.classList.toggle('stale', !!(broken && lastGood));
     svg.replaceChildren();
-    if (!setplay) return;
+    if (!shown) return;
+    const { setplay, text } = shown;
     const steps = setplay.steps;
-    const { pos, rows } = layoutSteps(steps);
-    const maxCols = Math.max(1, ...[...pos.values()].map((p) => p.cols));
-    const W = Math.max(250, 175 * maxCols), nodeW = 160, nodeH = 40, rowH = 78, top = 14;
-    const xOf = (p) => (W / (p.cols + 1)) * (p.col + 1);
-    const yOf = (p) => top + p.row * rowH;
-    const height = top + rows * rowH + 30;
+    const frame = getPreviewFrame(st);
+    const activeStep = frame && frame.step != null ? frame.step : null;
+    const { W, height, place, pill } = graphGeometry(steps);
     svg.setAttribute('viewBox', `0 0 ${W} ${height}`);
     svg.setAttribute('height', String(Math.round(height * Math.min(1, 250 / W))));
     svg.append(s('defs', {}, s('marker', { id: 'g-head', viewBox: '0 0 10 10', refX: 9, refY: 5, markerWidth: 6, markerHeight: 6, orient: 'auto' },
       s('path', { d: 'M0 0 L10 5 L0 10 z', class: 'g-head' }))));
     const edges = s('g', {});
+    const pills = s('g', {});
     const nodes = s('g', {});
-    svg.append(edges, nodes);
+    svg.append(edges, nodes, pills);
     steps.forEach((step, i) => {
-      const p = pos.get(i);
-      const x = xOf(p), y = yOf(p);
+      const { x, y } = place(i);
       step.transitions.forEach((t, k) => {
         const selected = i === st.selection.step && k === st.selection.transition;
         const onclick = (e) => { e.stopPropagation(); store.dispatch({ selection: { step: i, transition: k, item: null } }); };
-        const label = t.kind === 'nextStep' ? `→ ${t.nextStep}` : t.kind;
-        const cls = `edge ${t.kind} ${selected ? 'selected' : ''}`;
-        const spread = (k - (step.transitions.length - 1) / 2) * 22;
         const targetIndex = t.kind === 'nextStep' ? steps.findIndex((x2) => x2.id === t.nextStep) : -1;
-        let d, endX, endY;
-        if (targetIndex >= 0) {
-          const q = pos.get(targetIndex);
-          endX = xOf(q); endY = yOf(q);
-          if (targetIndex === i) {
-            d = `M ${x + nodeW / 2} ${y + 10} C ${x + nodeW / 2 + 30} ${y} ${x + nodeW / 2 + 30} ${y + nodeH} ${x + nodeW / 2} ${y + nodeH - 10}`;
-          } else if (endY > y) {
-            d = `M ${x + spread} ${y + nodeH} C ${x + spread} ${y + nodeH + 20} ${endX} ${endY - 20} ${endX} ${endY - 2}`;
+        const terminal = targetIndex < 0;
+        const summary = conditionSummary(text, t.condition);
+        const label = terminal ? (t.kind === 'nextStep' ? `? ${t.nextStep}` : t.kind) + ' · ' + summary : summary;
+        const cls = `edge ${t.kind} ${selected ? 'selected' : ''}`;
+        const p = pill(i, k);
+        const stem = `M ${x + (p.x - x) * 0.3} ${y + NODE_H} L ${p.x} ${p.y - 1}`;
+        let d = null;
+        if (!terminal) {
+          const q = place(targetIndex);
+          const startY = p.y + PILL_H;
+          if (q.y > y) {
+            d = `M ${p.x} ${startY} C ${p.x} ${startY + 24} ${q.x} ${q.y - 24} ${q.x} ${q.y - 2}`;
           } else {
-            const side = x + nodeW / 2;
-            d = `M ${side} ${y + nodeH / 2} C ${side + 40} ${y} ${side + 40} ${endY + nodeH} ${endX + nodeW / 2} ${endY + nodeH / 2}`;
+            // Back to this row or an earlier one: round the right side of the target.
+            const side = Math.max(p.x + PILL_W / 2, q.x + NODE_W / 2) + 18;
+            d = `M ${p.x + PILL_W / 2} ${p.y + PILL_H / 2} C ${side} ${p.y + PILL_H / 2} ${side} ${q.y + NODE_H / 2} ${q.x + NODE_W / 2 + 2} ${q.y + NODE_H / 2}`;
           }
-        } else {
-          endX = x + spread * 2.2; endY = y + nodeH + 26;
-          d = `M ${x + spread} ${y + nodeH} L ${endX} ${endY - 8}`;
-          const cls2 = `terminal ${t.kind === 'nextStep' ? 'dangling' : t.kind}`;
-          edges.append(s('g', { class: cls2 + (selected ? ' selected' : ''), onclick },
-            s('rect', { x: endX - 24, y: endY - 8, width: 48, height: 16, rx: 8 }),
-            s('text', { x: endX, y: endY + 4, 'text-anchor': 'middle' }, t.kind === 'nextStep' ? `? ${t.nextStep}` : t.kind)));
         }
-        edges.append(s('path', { d, class: cls, 'marker-end': 'url(#g-head)', onclick }, s('title', {}, `${label}${t.condition ? ' when ' + t.condition.cond : ''} (click to edit)`)));
-        edges.append(s('path', { d, class: 'edge-hit', onclick }));
+        const title = s('title', {}, `${t.kind === 'nextStep' ? '→ step ' + t.nextStep : t.kind}${t.condition ? ' when ' + conditionSummary(text, t.condition, 200) : ''} (click to edit)`);
+        edges.append(s('path', { d: stem, class: cls + (terminal ? '' : ' stem') }));
+        if (d) {
+          edges.append(s('path', { d, class: cls, 'marker-end': 'url(#g-head)', onclick }, title.cloneNode(true)));
+          edges.append(s('path', { d, class: 'edge-hit', onclick }));
+        }
+        pills.append(s('g', { class: `pill ${terminal ? 'terminal ' + (t.kind === 'nextStep' ? 'dangling' : t.kind) : 'label ' + t.kind}${selected ? ' selected' : ''}`, onclick, dataset: { step: i, transition: k } },
+          title,
+          s('rect', { x: p.x - PILL_W / 2, y: p.y, width: PILL_W, height: PILL_H, rx: 8 }),
+          s('text', { x: p.x, y: p.y + 11.5, 'text-anchor': 'middle' }, label.length > 18 ? label.slice(0, 17) + '…' : label)));
       });
       const selected = i === st.selection.step;
-      const invalid = st.diagnostics.some((d) => d.severity === 'error' && d.span && step.span && d.span[0] >= step.span[0] && d.span[1] <= step.span[1]);
+      const active = activeStep !== null && step.id === activeStep;
+      const invalid = !broken && st.diagnostics.some((d) => d.severity === 'error' && d.span && step.span && d.span[0] >= step.span[0] && d.span[1] <= step.span[1]);
       const g = s('g', {
-        class: `node ${selected ? 'selected' : ''} ${invalid ? 'invalid' : ''}`, tabindex: 0, role: 'treeitem',
-        'aria-selected': String(selected), 'aria-label': `Step ${step.id}, lead ${playerLabel(step.leadPlayer)}, ${step.transitions.length} transitions`,
+        class: `node ${selected ? 'selected' : ''} ${invalid ? 'invalid' : ''} ${active ? 'active' : ''}`, tabindex: 0, role: 'treeitem',
+        'aria-selected': String(selected), 'aria-label': `Step ${step.id}, lead ${playerLabel(step.leadPlayer)}, ${step.transitions.length} transitions${active ? ', running in the preview' : ''}`,
         onclick: () => selectStep(ctx, i),
         onkeydown: (e) => {
           if (e.key === 'Enter' || e.key === ' ') { e.preventDefault(); selectStep(ctx, i); }
@@ -111,27 +164,27 @@ export function createStepGraph(container, store, ctx) {
           if (move) {
             e.preventDefault();
             const next = Math.max(0, Math.min(steps.length - 1, i + move));
-            svg.querySelector(`[data-step="${next}"]`)?.focus();
+            svg.querySelector(`.node[data-step="${next}"]`)?.focus();
             selectStep(ctx, next);
           }
         },
         dataset: { step: i },
       },
-      s('rect', { x: x - nodeW / 2, y, width: nodeW, height: nodeH, rx: 8 }),
-      s('text', { x: x - nodeW / 2 + 10, y: y + 17, class: 'node-title' }, `Step ${step.id}`),
-      s('text', { x: x - nodeW / 2 + 10, y: y + 32, class: 'node-sub' }, `lead ${playerLabel(step.leadPlayer)} · wait ${step.waitTime} · abort ${step.abortTime}`));
+      s('rect', { x: x - NODE_W / 2, y, width: NODE_W, height: NODE_H, rx: 8 }),
+      s('text', { x: x - NODE_W / 2 + 10, y: y + 17, class: 'node-title' }, `Step ${step.id}`),
+      s('text', { x: x - NODE_W / 2 + 10, y: y + 32, class: 'node-sub' }, `lead ${playerLabel(step.leadPlayer)} · wait ${step.waitTime} · abort ${step.abortTime}`));
       nodes.append(g);
     });
   }
 
   const scheduleRender = frameScheduler(() => {
     const active = document.activeElement;
-      const focused = active && svg.contains(active) ? active.dataset.step : null;
-      render();
-    if (focused != null) svg.querySelector(`[data-step="${focused}"]`)?.focus({ preventScroll: true });
+    const focused = active && svg.contains(active) ? active.dataset.step : null;
+    render();
+    if (focused != null) svg.querySelector(`.node[data-step="${focused}"]`)?.focus({ preventScroll: true });
   });
   store.subscribe((st, prev) => {
-    if (st.model !== prev.model || st.selection !== prev.selection || st.diagnostics !== prev.diagnostics) scheduleRender();
+    if (st.model !== prev.model || st.selection !== prev.selection || st.diagnostics !== prev.diagnostics || st.preview !== prev.preview) scheduleRender();
   });
   render();
   return { render };

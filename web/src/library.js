@@ -1,8 +1,8 @@
 // The library panel: the files of the server's library, with open, new, duplicate,
-// save and delete, and the conflict banner.
+// save and delete (the conflict banner is conflict.js).
 import { h, frameScheduler } from './dom.js';
 import { isDirty } from './store.js';
-import { openFile, saveFile, createFile, deleteFile, resolveConflict } from './files.js';
+import { openFile, saveFile, createFile, deleteFile } from './files.js';
 
 const NAME = /^[A-Za-z0-9_-]{1,100}$/;
 
@@ -16,7 +16,7 @@ function exportBadge(file) {
   }, ok ? 'FCP ✓' : 'FCP ✗');
 }
 
-export function createLibraryPanel(container, banner, store, ctx, { newSetplayText, notify }) {
+export function createLibraryPanel(container, store, ctx, { newSetplayText, notify }) {
   const list = h('ul', { class: 'files', role: 'listbox', 'aria-label': 'Library files' });
   const guard = (fn) => async (...args) => {
     try { await fn(...args); } catch (e) { notify('Error: ' + e.message, 'bad'); }
@@ -71,17 +71,6 @@ export function createLibraryPanel(container, banner, store, ctx, { newSetplayTe
           exportBadge(f)),
         h('button', { class: 'icon', title: `Delete ${f.name}`, 'aria-label': `Delete ${f.name}`, onclick: () => actions.remove(f.name) }, '×'));
     }));
-    const c = st.file.conflict;
-    banner.hidden = !c;
-    if (c) {
-      const why = c.reason === 'save' ? `${st.file.name} changed on disk since you opened it, so it was not saved.`
-        : c.reason === 'deleted' ? `${st.file.name} was deleted on disk. Saving creates it again.`
-          : `${st.file.name} changed on disk while you have unsaved changes.`;
-      banner.replaceChildren(h('span', { class: 'conflict-text' }, '⚠ ', why, ' Your text is kept until you choose.'),
-        c.reason !== 'deleted' ? h('button', { class: 'small', onclick: guard(() => resolveConflict(ctx, 'reload')), title: 'Discard my changes and load the file from disk' }, 'Reload from disk') : null,
-        h('button', { class: 'small danger', onclick: guard(async () => { await resolveConflict(ctx, 'overwrite'); notify('Saved over the disk version'); }), title: 'Write my text over the file on disk' }, 'Overwrite with mine'),
-        h('button', { class: 'small ghost', onclick: guard(() => resolveConflict(ctx, 'keep')), title: 'Keep editing my version' }, 'Keep mine'));
-    }
   }
 
   const scheduleRender = frameScheduler(render);

@@ -12,9 +12,11 @@ import { createInspector } from './inspector.js';
 import { createTextPane } from './textpane.js';
 import { createDiagnosticsPanel } from './diagnostics.js';
 import { createLibraryPanel } from './library.js';
+import { createConflictBanner } from './conflict.js';
 import { createPreviewPlayer } from './preview.js';
-import { refreshLibrary, openFile, onLibraryEvent, exportForLibrary, setProfile } from './files.js';
+import { refreshLibrary, openFile, onLibraryEvent, exportForLibrary, setProfile, fileFromLocation } from './files.js';
 import { SHORTCUTS, createHelp } from './help.js';
+import { downloadSetplayText, copySetplayText, downloadFigureSvg, downloadFigurePng } from './downloads.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -27,6 +29,38 @@ function profileMemory() {
     get: (name) => { try { return localStorage.getItem(key(name)); } catch { return null; } },
     set: (name, profile) => { try { localStorage.setItem(key(name), profile); } catch { /* private mode */ } },
   };
+}
+
+// Shows `banner` while the server cannot be reached and pings it every `every` ms until
+// it answers. Requests that fail meanwhile fail visibly (their callers say so); the
+// text in the page is kept.
+function watchServer(api, banner, { onBack, every = 2000 }) {
+  let timer = null;
+  let down = false;
+  const show = () => {
+    banner.replaceChildren(h('strong', {}, 'Server unreachable. '),
+      `The editor's server at ${location.host} does not answer; retrying every ${every / 1000} s. Your text stays in this page; save once it is back.`);
+    banner.hidden = false;
+  };
+  const retry = async () => {
+    timer = null;
+    if (!(await api.ping()) && down && !timer) timer = setTimeout(retry, every);
+  };
+  api.onReachability((reachable) => {
+    if (!reachable && !down) {
+      down = true;
+      document.body.classList.add('server-down');
+      show();
+      if (!timer) timer = setTimeout(retry, every);
+    } else if (reachable && down) {
+      down = false;
+      document.body.classList.remove('server-down');
+      banner.hidden = true;
+      clearTimeout(timer);
+      timer = null;
+      onBack();
+    }
+  });
 }
 
 async function main() {
@@ -52,10 +86,11 @@ async function main() {
     },
   });
   createFieldView($('field'), store, ctx, { getPreviewFrame: player.getFrame });
-  createStepGraph($('graph'), store, ctx);
+  createStepGraph($('graph'), store, ctx, { getPreviewFrame: player.getFrame });
   createInspector($('inspector'), store, ctx);
   const help = createHelp($('help'), store);
-  const library = createLibraryPanel($('library'), $('conflict'), store, ctx, {
+  createConflictBanner($('conflict'), store, ctx, { notify });
+  const library = createLibraryPanel($('library'), store, ctx, {
     notify,
     // A new file's text comes from the printer, like every other text the editor writes.
     newSetplayText: async (name) => {
@@ -118,6 +153,22 @@ async function main() {
   $('target').onchange = (e) => store.dispatch({ set: { target: e.target.value } });
   $('btn-export').onclick = () => exportForLibrary(ctx, { download: downloadText, notify }).catch((e) => notify('Export: ' + e.message, 'bad'));
   store.subscribe((st, prev) => { if (st.target !== prev.target) { $('target').value = st.target; sync.refresh(); } });
+  const menuAction = (fn, done) => async () => {
+    $('download-menu').open = false;
+    try { notify(done(await fn())); } catch (e) { notify(e.message, 'bad'); }
+  };
+  $('btn-download-text').onclick = menuAction(() => downloadSetplayText(store.getState()), (name) => `Downloaded ${name}`);
+  $('btn-copy-text').onclick = menuAction(() => copySetplayText(store.getState()), () => 'The text is on the clipboard');
+  $('btn-download-svg').onclick = menuAction(() => downloadFigureSvg(ctx), (name) => `Downloaded ${name}`);
+  $('btn-download-png').onclick = menuAction(() => downloadFigurePng(ctx), (name) => `Downloaded ${name}`);
+
+  // Narrow windows show one pane at a time (style.css); the tabs choose which.
+  const showPane = (pane) => {
+    document.body.dataset.pane = pane;
+    for (const b of $('pane-tabs').querySelectorAll('button')) b.setAttribute('aria-pressed', String(b.dataset.pane === pane));
+  };
+  for (const b of $('pane-tabs').querySelectorAll('button')) b.onclick = () => showPane(b.dataset.pane);
+  showPane('center');
 
   // Global shortcuts (the text pane handles its own Ctrl+Z/S while it has focus).
   document.addEventListener('keydown', (e) => {
@@ -150,24 +201,51 @@ async function main() {
   });
   window.addEventListener('beforeunload', (e) => { if (isDirty(store.getState())) { e.preventDefault(); e.returnValue = ''; } });
 
-  // Vocabulary first: the field and the forms are built from it.
-  try {
-    const profiles = normalizeProfiles(await api.profiles());
+  // The server's state: a banner while it cannot be reached, and a retry every 2 s.
+  watchServer(api, $('server-status'), { onBack: () => { notify('The server is back'); refreshLibrary(ctx).catch(() => {}); } });
+
+  // The vocabulary, the library listing and the file the link names, all at once; the
+  // field and the forms are built from the vocabulary, so it is applied first.
+  const wanted = fileFromLocation(location);
+  const [vocabulary, listing, wantedRead] = await Promise.allSettled([
+    api.profiles(), api.listLibrary(), wanted ? api.readFile(wanted) : Promise.resolve(null)]);
+  if (vocabulary.status === 'fulfilled') {
+    const profiles = normalizeProfiles(vocabulary.value);
     store.dispatch({ set: { profiles, profileName: profiles.defaultProfile } });
     $('profile').replaceChildren(...[...profiles.profiles.keys()].map((n) => h('option', { value: n, selected: n === profiles.defaultProfile }, n)));
-  } catch (e) {
-    notify('Cannot reach the server: ' + e.message, 'bad');
+  } else {
+    notify('Cannot reach the server: ' + vocabulary.reason.message, 'bad');
   }
 
   // Library: list, follow changes on disk, open the file named in the URL or the first.
   try {
-    const files = await refreshLibrary(ctx);
-    const wanted = new URLSearchParams(location.search).get('file');
-    const first = wanted || files[0]?.name;
-    if (first) await openFile(ctx, first);
+    if (listing.status === 'rejected') throw listing.reason;
+    const files = await refreshLibrary(ctx, listing.value);
+    if (wanted && wantedRead.status === 'fulfilled') await openFile(ctx, wanted, wantedRead.value);
+    else {
+      if (wanted) notify(`Cannot open ${wanted}: ${wantedRead.reason.message}`, 'bad');
+      if (files[0]) await openFile(ctx, files[0].name);
+    }
   } catch (e) {
     notify('Library: ' + e.message, 'bad');
   }
+  // The address names the open file (`#file=NAME`): a reload or a shared link opens it.
+  const nameInAddress = (st) => {
+    const hash = st.file.name ? '#file=' + encodeURIComponent(st.file.name) : '';
+    if (location.hash !== hash || location.search) history.replaceState(null, '', location.pathname + hash);
+  };
+  store.subscribe((st, prev) => { if (st.file.name !== prev.file.name) nameInAddress(st); });
+  nameInAddress(store.getState());
+  window.addEventListener('hashchange', () => {
+    const name = fileFromLocation(location);
+    const st = store.getState();
+    if (!name || name === st.file.name) return;
+    if (isDirty(st) && !confirm('Discard the unsaved changes of ' + st.file.name + '?')) {
+      nameInAddress(st);
+      return;
+    }
+    openFile(ctx, name).catch((e) => notify(`Cannot open ${name}: ${e.message}`, 'bad'));
+  });
   const events = api.libraryEvents();
   for (const kind of ['created', 'changed', 'deleted']) {
     events.addEventListener(kind, (ev) => {
@@ -180,6 +258,8 @@ async function main() {
     });
   }
   events.addEventListener('open', () => refreshLibrary(ctx).catch(() => {}));
+  // The stream reconnects by itself; a failure may mean the server is gone: ask.
+  events.addEventListener('error', () => { api.ping(); });
   document.body.classList.add('ready');
   void SHORTCUTS;
 }

@@ -1,6 +1,6 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { createStore, initialState } from '../../src/store.js';
+import { createStore, initialState, undoTransaction } from '../../src/store.js';
 import { ApiError } from '../../src/api.js';
 import { openFile, saveFile, resolveConflict, onLibraryEvent } from '../../src/files.js';
 
@@ -58,19 +58,51 @@ test('a stale save becomes a conflict and keeps both versions', async () => {
   assert.equal(store.getState().file.savedText, 'mine');
 });
 
-test('reload takes the disk version; keep goes on with mine', async () => {
+test('a conflict holds the disk version; taking it keeps mine one undo away', async () => {
   const { api, store, ctx } = setup();
   await openFile(ctx, 'corner');
   edit(store, 'mine');
   api.writeBehind('corner', 'theirs');
   await saveFile(ctx);
-  await resolveConflict(ctx, 'keep');
-  assert.equal(store.getState().text, 'mine');
-  assert.equal(store.getState().file.conflict, null);
+  assert.equal(store.getState().file.conflict.disk.text, 'theirs', 'the disk version, for the diff');
+  await resolveConflict(ctx, 'disk');
+  let st = store.getState();
+  assert.equal(st.text, 'theirs');
+  assert.equal(st.file.conflict, null);
+  assert.equal(st.file.savedText, 'theirs');
+  assert.equal(st.file.etag, api.disk.get('corner').etag, 'the next save is not a conflict');
+  store.dispatch(undoTransaction(store.getState()));
+  st = store.getState();
+  assert.equal(st.text, 'mine', 'undo brings my version back');
   await saveFile(ctx);
-  assert.equal(store.getState().file.conflict.reason, 'save', 'the next save asks again');
-  await resolveConflict(ctx, 'reload');
-  assert.equal(store.getState().text, 'theirs');
+  assert.equal(api.disk.get('corner').text, 'mine');
+});
+
+test('save mine as a copy: a new file with my text, the disk version untouched', async () => {
+  const { api, store, ctx } = setup();
+  await openFile(ctx, 'corner');
+  api.disk.set('corner_mine', { text: 'an older copy', etag: '"x"' });
+  edit(store, 'mine');
+  api.writeBehind('corner', 'theirs');
+  await saveFile(ctx);
+  await resolveConflict(ctx, 'copy');
+  const st = store.getState();
+  assert.equal(st.file.name, 'corner_mine2', 'a name no file has');
+  assert.equal(api.disk.get('corner_mine2').text, 'mine');
+  assert.equal(api.disk.get('corner').text, 'theirs');
+  assert.equal(api.disk.get('corner_mine').text, 'an older copy');
+  assert.equal(st.file.conflict, null);
+  assert.equal(st.history.done.length, 1, 'the edits stay undoable in the copy');
+});
+
+test('a file deleted on disk is a conflict of its own kind', async () => {
+  const { api, store, ctx } = setup();
+  await openFile(ctx, 'corner');
+  edit(store, 'mine');
+  api.disk.delete('corner');
+  assert.equal(await onLibraryEvent(ctx, 'deleted', { name: 'corner' }), 'deleted');
+  assert.equal(store.getState().file.conflict.reason, 'deleted');
+  assert.equal(store.getState().file.name, 'corner');
 });
 
 test('library events: reload when clean, conflict when modified, ignore own saves', async () => {
