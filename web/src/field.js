@@ -11,6 +11,7 @@ import {
   commitEdit, moveParticipant, participantsOf, positionContext, regionHandleEdit, translateRegion, moveBall,
   addOpponent, moveOpponent,
 } from './commands.js';
+import { freeSpot, createPicker } from './placement.js';
 
 function coalesce(fn) {
   let running = false, pending = null;
@@ -58,7 +59,11 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
   const caption = h('span', { class: 'muted convention' }, '');
   const toolbar = h('div', { class: 'field-toolbar' },
     h('label', { class: 'toggle' }, regionsToggle, ' Named regions'), caption,
-    h('button', { class: 'small ghost', title: 'Add an opponent to the preview scenario (drag it into place)', onclick: () => addOpponent(ctx) }, '+ Opponent'),
+    h('button', { class: 'small ghost', title: 'Add an opponent to the preview scenario (drag it into place)', onclick: () => {
+      const st = state();
+      const spot = freeSpotOnField(st, { x: 0.3 * (profileOf(st)?.length || 105), y: 0 });
+      addOpponent(ctx, spot.x, spot.y);
+    } }, '+ Opponent'),
     h('button', { class: 'small ghost', title: 'Forget the scenario ball and opponents', onclick: () => store.dispatch({ set: { scenario: { ball: null, opponents: [] } } }) }, 'Reset scenario'),
     coords);
   const svg = s('svg', { class: 'field', role: 'application', tabindex: 0, 'aria-label': 'Field: drag players, regions and the ball; arrow keys nudge the selection' });
@@ -78,6 +83,31 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
 
   const state = () => store.getState();
   const profileOf = (st) => st.profiles?.profiles.get(st.profileName) || null;
+
+  // Where the ball is drawn: the scenario's, or (until the user places it) where the
+  // engine's default scenario puts it, at the lead player of the first step, drawn a
+  // little towards the centre so that it does not cover that player.
+  function ballPosition(st) {
+    if (st.scenario.ball) return { at: st.scenario.ball, placed: true };
+    const lead = participantsOf(st, 0).find((p) => p.isLead && p.pos)?.pos;
+    if (!lead) return null;
+    const d = Math.hypot(lead.x, lead.y);
+    // On the centre spot itself (a kick-off), towards our own goal.
+    const [ux, uy] = d > 1e-6 ? [lead.x / d, lead.y / d] : [1, 0];
+    return { at: { x: lead.x - ux * 2.6 * unit, y: lead.y - uy * 2.6 * unit }, placed: false };
+  }
+
+  // A spot for something new near `preferred`, off the step's players, the ball and the
+  // opponents: two player diameters from each.
+  function freeSpotOnField(st, preferred) {
+    const profile = profileOf(st);
+    const L = profile?.length || 105, W = profile?.width || 68;
+    const occupied = participantsOf(st, st.selection.step).filter((p) => p.pos).map((p) => p.pos);
+    const ball = ballPosition(st);
+    if (ball) occupied.push(ball.at);
+    occupied.push(...(st.scenario.opponents || []));
+    return freeSpot(preferred, occupied, { gap: 4 * 1.6 * unit, halfLength: L / 2, halfWidth: W / 2 });
+  }
 
   function toField(evt) {
     const m = svg.getScreenCTM();
@@ -315,17 +345,9 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
 
   function drawBall(st) {
     layers.ball.replaceChildren();
-    // Until the user places it, the ball is where the engine's default scenario puts it:
-    // at the lead player of the first step.
-    let b = st.scenario.ball;
-    const placed = !!b;
-    if (!b) {
-      const lead = participantsOf(st, 0).find((p) => p.isLead && p.pos)?.pos;
-      if (!lead) return;
-      // Drawn a little towards the centre so that it does not cover the lead player.
-      const d = Math.hypot(lead.x, lead.y) || 1;
-      b = { x: lead.x - (lead.x / d) * 2.6 * unit, y: lead.y - (lead.y / d) * 2.6 * unit };
-    }
+    const ball = ballPosition(st);
+    if (!ball) return;
+    const { at: b, placed } = ball;
     layers.ball.append(s('g', { class: 'ball' + (placed ? '' : ' default'), transform: `translate(${b.x} ${b.y})`, tabindex: 0, role: 'button',
       'aria-label': `ball at ${fmt(b.x)}, ${fmt(b.y)} (scenario)`, dataset: { drag: 'ball' } },
     s('title', {}, placed ? 'Scenario ball: where the preview starts it' : 'Ball at the lead player (the default); drag it to set the scenario'),
@@ -420,10 +442,28 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     if (updated) await commitEdit(ctx, path, updated, { group });
   });
 
+  // Everything draggable under the pointer, for the picker (placement.js): players before
+  // the ball, and a repeated click at one place cycles through what overlaps there.
+  const pick = createPicker();
+  const draggablesAt = (e) => {
+    const seen = new Set();
+    const under = typeof document.elementsFromPoint === 'function' ? document.elementsFromPoint(e.clientX, e.clientY) : [e.target];
+    if (!under.includes(e.target)) under.unshift(e.target);  // a synthetic event on an element
+    const out = [];
+    for (const el of under) {
+      const d = el.closest?.('[data-drag]');
+      if (!d || seen.has(d) || !svg.contains(d)) continue;
+      seen.add(d);
+      out.push({ kind: d.dataset.drag, key: d.dataset.drag + ':' + (d.dataset.index ?? '') + ':' + (d.dataset.path ?? '') + ':' + (d.dataset.handle ?? ''), el: d });
+    }
+    return out;
+  };
+
   svg.addEventListener('pointerdown', (e) => {
-    const target = e.target.closest('[data-drag]');
     const st = state();
-    if (!target || getPreviewFrame?.(st)) return;
+    if (getPreviewFrame?.(st)) return;
+    const target = pick(e.clientX, e.clientY, draggablesAt(e))?.el;
+    if (!target) return;
     e.preventDefault();
     svg.focus({ preventScroll: true });
     const kind = target.dataset.drag;
@@ -509,8 +549,12 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     if (item.type === 'participant') {
       const part = participantsOf(st, st.selection.step).find((p) => p.index === item.index);
       if (!part) return;
-      // A player still on the bench enters at the centre spot; further keys move it.
-      if (!part.pos) { runMove({ step: st.selection.step, index: item.index, x: 0, y: 0, group }); return; }
+      // A player still on the bench enters at the free spot nearest the centre spot.
+      if (!part.pos) {
+        const spot = freeSpotOnField(st, { x: 0, y: 0 });
+        runMove({ step: st.selection.step, index: item.index, x: spot.x, y: spot.y, group });
+        return;
+      }
       runMove({ step: st.selection.step, index: item.index, x: roundTo(part.pos.x + dx, 0.1), y: roundTo(part.pos.y + dy, 0.1), group });
     } else if (item.type === 'region') {
       runRegion({ path: item.path, handle: 'body', dx, dy, group });

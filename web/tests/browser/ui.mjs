@@ -232,6 +232,64 @@ test('the editor page: windows, graph, conflicts, downloads, server state', { sk
       assert.equal(readFileSync(join(library, 'thesis_corner_mine.setplay'), 'utf8'), await textOf());
     });
 
+    await t.test('placing and picking: free spots, players before the ball, repeated clicks cycle', async () => {
+      // A kick-off: the kicker on the centre spot, the ball beside it, a second role on the bench.
+      writeFileSync(join(library, 'kickoff_bench.setplay'), `(setplay :name kickoffBench :id 3 :invertible false
+  :players (list (playerRole :roleName kicker) (playerRole :roleName mate))
+  :steps (seq
+    (step :id 0 :waitTime 5 :abortTime 60
+      :participants (list (at kicker (pt :x 0 :y 0)) mate)
+      :condition (playm ko_our) :leadPlayer kicker
+      :transitions (list (finish :condition (bowner :players mate)
+        :directives (list (do :players kicker :actions (bto :players mate))))))))
+`);
+      await page.goto('about:blank');
+      await page.goto(url + '#file=kickoff_bench');
+      await waitModel();
+      const spotOf = (role) => page.evaluate((r) => {
+        const st = window.setplayEditor.store.getState();
+        const part = st.model.setplays[0].steps[0].participants.find((p) => p.player.role === r);
+        return part.at ? part.at.point || part.at : null;
+      }, role);
+      // The bench player enters by an arrow key: not on the kicker, not on the ball.
+      await page.locator('.field .player[data-role="mate"]').focus();
+      await page.keyboard.press('ArrowRight');
+      await page.waitForFunction(() => /at mate \(pt/.test(window.setplayEditor.store.getState().text), null, { timeout: 10000 });
+      await waitModel();
+      const mate = await spotOf('mate');
+      // Two player diameters of this field (an MSL pitch here: the coordinates fit it).
+      const gap = await state(() => { const st = window.setplayEditor.store.getState(); return 4 * 1.6 * st.profiles.profiles.get(st.profileName).length / 105; });
+      assert.ok(Math.hypot(mate.x, mate.y) >= gap - 1e-9, `the new player keeps ${gap} m off the kicker: ` + JSON.stringify(mate));
+      // Two opponents: each on a spot of its own.
+      await page.locator('button', { hasText: '+ Opponent' }).click();
+      await page.locator('button', { hasText: '+ Opponent' }).click();
+      const opponents = await state(() => window.setplayEditor.store.getState().scenario.opponents);
+      assert.equal(opponents.length, 2);
+      assert.ok(Math.hypot(opponents[0].x - opponents[1].x, opponents[0].y - opponents[1].y) >= gap - 1e-9, JSON.stringify(opponents));
+      // The ball dragged onto the kicker: a click there picks the kicker, the next the ball.
+      const center = async (sel) => { const b = await page.locator(sel).boundingBox(); return { x: b.x + b.width / 2, y: b.y + b.height / 2 }; };
+      const ball = await center('.field .ball');
+      const kicker = await center('.field .player[data-role="kicker"] circle.body');
+      await page.mouse.move(ball.x, ball.y);
+      await page.mouse.down();
+      for (let i = 1; i <= 10; i++) { await page.mouse.move(ball.x + (kicker.x - ball.x) * i / 10, ball.y + (kicker.y - ball.y) * i / 10); await page.waitForTimeout(16); }
+      await page.mouse.up();
+      const placedBall = await state(() => window.setplayEditor.store.getState().scenario.ball);
+      assert.ok(placedBall && Math.hypot(placedBall.x, placedBall.y) < 1, 'the ball is on the kicker: ' + JSON.stringify(placedBall));
+      const picked = () => state(() => window.setplayEditor.store.getState().selection.item);
+      await page.mouse.move(kicker.x + 8, kicker.y + 8);
+      await page.mouse.click(kicker.x, kicker.y);
+      assert.equal((await picked()).type, 'participant', 'a player before the ball');
+      await page.mouse.click(kicker.x, kicker.y);
+      assert.equal((await picked()).type, 'ball', 'the second click, the ball under it');
+      await page.mouse.click(kicker.x, kicker.y);
+      assert.equal((await picked()).type, 'participant', 'and round again');
+      assert.equal(await state(() => window.setplayEditor.store.getState().scenario.ball.x), placedBall.x, 'clicks move nothing');
+      await page.goto('about:blank');
+      await page.goto(url + '#file=thesis_corner');
+      await waitModel();
+    });
+
     await t.test('with the server down the page says so, keeps the text, and recovers', async () => {
       await waitModel();
       await server.stop();
