@@ -59,11 +59,35 @@ export async function refreshLibrary(ctx, listed = null) {
   return files;
 }
 
+// The canonical form of `text` when it parses, else null (docs/api.md, POST /api/format).
+async function canonical(ctx, text) {
+  try {
+    return await ctx.api.formatText(text);
+  } catch (e) {
+    if (e instanceof ApiError && e.status === 422) return null;
+    throw e;
+  }
+}
+
+// A file that was in the printer's canonical form when it was read (every file the editor
+// creates is) is saved in that form, so that it always passes `setplay fmt --check`; the
+// change is one undo step. A file laid out by hand keeps its layout.
+async function keepCanonical(ctx) {
+  const st = ctx.getState();
+  const wasCanonical = (await canonical(ctx, st.file.savedText)) === st.file.savedText;
+  if (!wasCanonical) return st.text;
+  const formatted = await canonical(ctx, st.text);
+  const now = ctx.getState();
+  if (formatted === null || formatted === now.text || now.text !== st.text) return now.text;
+  ctx.dispatch({ changes: diffText(now.text, formatted), annotations: { origin: 'format' } });
+  return formatted;
+}
+
 // Saves with If-Match. A 409 becomes a conflict the user resolves; nothing is lost.
 export async function saveFile(ctx, { overwrite = false } = {}) {
+  if (!ctx.getState().file.name) return null;
+  const text = await keepCanonical(ctx);
   const st = ctx.getState();
-  if (!st.file.name) return null;
-  const text = st.text;
   const etag = overwrite ? (st.file.conflict?.etag || '*') : st.file.etag;
   try {
     const result = await ctx.api.saveFile(st.file.name, text, etag);

@@ -21,6 +21,12 @@ function fakeLibrary(files) {
     async createFile(name, text) { const e = tag(name, text); disk.set(name, { text, etag: e }); return { name, etag: e }; },
     async listLibrary() { return [...disk.keys()].map((name) => ({ name })); },
     async parse() { return { document: null, diagnostics: [] }; },
+    // A stand-in printer: the canonical form is the trimmed text and one newline; a text
+    // with "(" unclosed does not parse.
+    async formatText(text) {
+      if ((text.match(/\(/g) || []).length !== (text.match(/\)/g) || []).length) throw new ApiError(422, { error: 'does not parse' });
+      return text.trim() + '\n';
+    },
     writeBehind(name, text) { disk.set(name, { text, etag: tag(name, text) }); return disk.get(name).etag; },
   };
 }
@@ -128,4 +134,27 @@ test('saving a file deleted on disk creates it again', async () => {
   api.disk.delete('corner');
   await saveFile(ctx);
   assert.equal(api.disk.get('corner').text, 'kept');
+});
+
+test('a file read in canonical form is saved in canonical form; a hand-laid one is not touched', async () => {
+  const { api, store, ctx } = setup();
+  api.disk.set('made', { text: 'canon\n', etag: '"m"' });
+  await openFile(ctx, 'made');
+  edit(store, '  mine  ');
+  await saveFile(ctx);
+  assert.equal(api.disk.get('made').text, 'mine\n');
+  assert.equal(store.getState().text, 'mine\n');
+  store.dispatch(undoTransaction(store.getState()));
+  assert.equal(store.getState().text, '  mine  ', 'the formatting is one undo step');
+
+  await openFile(ctx, 'corner');  // "one": not canonical (no newline)
+  edit(store, '  by hand  ');
+  await saveFile(ctx);
+  assert.equal(api.disk.get('corner').text, '  by hand  ');
+
+  api.disk.set('made', { text: 'canon\n', etag: '"m2"' });
+  await openFile(ctx, 'made');
+  edit(store, 'broken (');
+  await saveFile(ctx);
+  assert.equal(api.disk.get('made').text, 'broken (', 'a text that does not parse is saved as it is');
 });
