@@ -1,10 +1,11 @@
 // Cold open of the editor (prints figures; not a test), run by `make bench`:
 //   node bench/web_open_bench.mjs [--setplay build/bin/setplay] [--web web/dist] [--runs 5]
+//                                 [--baseline OLD/bin/setplay]
 // A fresh Chromium profile (empty cache) opens the page on loopback until the editor is
 // ready with the first file parsed. Two servers in the same run: one with the bundler's
 // compressed copies (app.js.br, .gz: what `setplay serve` ships), and one on a copy of the
-// bundle without them, where the HTTP library compresses app.js again on every request
-// (the server before issue 11). Target: <= 1 s; page weight <= 600 KB.
+// bundle without them (the plain files). With --baseline, a third row: an older `setplay` binary on
+// the same bundle, in the same run. Target: <= 1 s; page weight <= 600 KB.
 import { mkdtempSync, cpSync, rmSync, readdirSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, dirname, resolve } from 'node:path';
@@ -50,8 +51,12 @@ async function coldOpen(url) {
 
 const median = (values) => values.slice().sort((a, b) => a - b)[Math.floor(values.length / 2)];
 try {
-  for (const [label, web] of [['compressed once (the bundle copies)', webDir], ['compressed per request (no copies)', plainWeb]]) {
+  const ours = process.env.SETPLAY_BIN;
+  const rows = [['compressed once (the bundle copies)', webDir, ours], ['no compressed copies', plainWeb, ours]];
+  if (arg('baseline')) rows.push([`baseline ${arg('baseline')}`, webDir, resolve(arg('baseline'))]);
+  for (const [label, web, bin] of rows) {
     process.env.SETPLAY_WEB = web;
+    process.env.SETPLAY_BIN = bin;
     const server = await startServer(library);
     try {
       const samples = [];
