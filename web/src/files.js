@@ -6,16 +6,21 @@ import { ApiError } from './api.js';
 
 const history0 = { done: [], undone: [] };
 
-function loadText(ctx, name, text, etag) {
+function loadText(ctx, name, text, etag, { isNew = false } = {}) {
   const st = ctx.getState();
   ctx.dispatch({
     changes: diffText(st.text, text),
     model: null, modelVersion: -1, diagnostics: [],
     history: history0,
     selection: { setplay: 0, step: 0, transition: null, item: null },
-    set: { file: { name, etag, savedText: text, conflict: null, status: 'opened' }, highlight: null, scenario: { ball: null, opponents: [] } },
+    set: { file: { name, etag, savedText: isNew ? '' : text, conflict: null, status: isNew ? 'new' : 'opened', isNew }, highlight: null, scenario: { ball: null, opponents: [] } },
     annotations: { origin: 'load', addToHistory: false },
   });
+}
+
+// A new file: in the page only, unsaved, until saveFile() creates it in the library.
+export function startNewFile(ctx, name, text) {
+  loadText(ctx, name, text, null, { isNew: true });
 }
 
 // The field a file is drawn on (docs/profiles.md): the scenario beside it names one;
@@ -74,7 +79,7 @@ async function canonical(ctx, text) {
 // change is one undo step. A file laid out by hand keeps its layout.
 async function keepCanonical(ctx) {
   const st = ctx.getState();
-  const wasCanonical = (await canonical(ctx, st.file.savedText)) === st.file.savedText;
+  const wasCanonical = st.file.isNew || (await canonical(ctx, st.file.savedText)) === st.file.savedText;
   if (!wasCanonical) return st.text;
   const formatted = await canonical(ctx, st.text);
   const now = ctx.getState();
@@ -88,6 +93,13 @@ export async function saveFile(ctx, { overwrite = false } = {}) {
   if (!ctx.getState().file.name) return null;
   const text = await keepCanonical(ctx);
   const st = ctx.getState();
+  if (st.file.isNew) {
+    // POST refuses a name that exists meanwhile (409): nothing is overwritten.
+    const result = await ctx.api.createFile(st.file.name, text);
+    ctx.dispatch({ set: { file: { name: result.name || st.file.name, etag: result.etag, savedText: text, conflict: null, status: 'saved', isNew: false } } });
+    await refreshLibrary(ctx);
+    return result;
+  }
   const etag = overwrite ? (st.file.conflict?.etag || '*') : st.file.etag;
   try {
     const result = await ctx.api.saveFile(st.file.name, text, etag);

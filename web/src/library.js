@@ -2,9 +2,14 @@
 // save and delete (the conflict banner is conflict.js).
 import { h, frameScheduler } from './dom.js';
 import { isDirty } from './store.js';
-import { openFile, saveFile, createFile, deleteFile } from './files.js';
+import { openFile, saveFile, createFile, deleteFile, startNewFile } from './files.js';
+import { askName } from './name_dialog.js';
 
-const NAME = /^[A-Za-z0-9_-]{1,100}$/;
+// `base`, or base2, base3 … when a file has that name.
+function freeName(base, taken) {
+  if (!taken.has(base)) return base;
+  for (let n = 2; ; n++) if (!taken.has(base + n)) return base + n;
+}
 
 // Whether the file as saved exports for the FC Portugal library (the listing says).
 function exportBadge(file) {
@@ -21,25 +26,22 @@ export function createLibraryPanel(container, store, ctx, { newSetplayText, noti
   const guard = (fn) => async (...args) => {
     try { await fn(...args); } catch (e) { notify('Error: ' + e.message, 'bad'); }
   };
-  const askName = (question, suggestion) => {
-    const name = (prompt(question, suggestion) || '').trim().replace(/\.setplay$/, '');
-    if (!name) return null;
-    if (!NAME.test(name)) { notify('A name is letters, digits, _ and - (up to 100).', 'bad'); return null; }
-    return name;
-  };
+  const taken = () => new Set(store.getState().library.files.map((f) => f.name));
   const confirmDiscard = () => !isDirty(store.getState()) || confirm('Discard the unsaved changes of ' + store.getState().file.name + '?');
 
   const actions = {
     open: guard(async (name) => { if (confirmDiscard()) { await openFile(ctx, name); notify(`Opened ${name}`); } }),
+    // A new file lives in the page until it is saved: nothing is written before Save.
     create: guard(async () => {
-      const name = askName('Name of the new setplay file:', 'new_setplay');
-      if (!name || !confirmDiscard()) return;
-      await createFile(ctx, name, await newSetplayText(name));
-      notify(`Created ${name}`);
+      if (!confirmDiscard()) return;
+      const name = await askName(document.body, { title: 'New setplay', suggestion: freeName('new_setplay', taken()), taken: taken() });
+      if (!name) return;
+      startNewFile(ctx, name, await newSetplayText(name));
+      notify(`New ${name}: Save writes it to the library`);
     }),
     duplicate: guard(async () => {
       const st = store.getState();
-      const name = askName('Name of the copy:', (st.file.name || 'setplay') + '_copy');
+      const name = await askName(document.body, { title: 'Save a copy as', confirmLabel: 'Save the copy', suggestion: freeName((st.file.name || 'setplay') + '_copy', taken()), taken: taken() });
       if (!name) return;
       await createFile(ctx, name, st.text);
       notify(`Duplicated as ${name}`);
@@ -63,7 +65,9 @@ export function createLibraryPanel(container, store, ctx, { newSetplayText, noti
 
   function render() {
     const st = store.getState();
-    list.replaceChildren(...st.library.files.map((f) => {
+    const unsaved = st.file.isNew ? [h('li', { class: 'open', role: 'option', 'aria-selected': 'true' },
+      h('span', { class: 'file new-file', title: 'Not in the library until you save it' }, h('span', { class: 'file-name' }, st.file.name), h('span', { class: 'badge' }, 'new, unsaved')))] : [];
+    list.replaceChildren(...unsaved, ...st.library.files.map((f) => {
       const open = f.name === st.file.name;
       return h('li', { class: open ? 'open' : '', role: 'option', 'aria-selected': String(open) },
         h('button', { class: 'file', onclick: () => actions.open(f.name), title: `Open ${f.name} (${f.size} bytes)`, dataset: { name: f.name } },

@@ -343,27 +343,36 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
     });
 
     await t.test('library: new, duplicate and delete', async () => {
-      const answers = [];
-      const onDialog = (d) => d.accept(d.type() === 'prompt' ? answers.shift() : undefined);
-      page.on('dialog', onDialog);
-      try {
-        answers.push('fresh_play');
-        await page.locator('button', { hasText: '+ New' }).click();
-        await page.waitForFunction(() => window.setplayEditor.store.getState().file.name === 'fresh_play');
-        await waitModel();
-        assert.ok(existsSync(join(library, 'fresh_play.setplay')));
-        assert.equal(readFileSync(join(library, 'fresh_play.setplay'), 'utf8'), await textOf());
-        assert.equal(await page.locator('.diagnostics .diag.error').count(), 0, 'a new setplay is valid');
-        answers.push('fresh_copy');
-        await page.locator('button', { hasText: 'Duplicate' }).click();
-        await page.waitForFunction(() => window.setplayEditor.store.getState().file.name === 'fresh_copy');
-        assert.equal(readFileSync(join(library, 'fresh_copy.setplay'), 'utf8'), readFileSync(join(library, 'fresh_play.setplay'), 'utf8'));
-        await page.locator('.files li', { hasText: 'fresh_copy' }).locator('button[aria-label="Delete fresh_copy"]').click();
-        await page.waitForFunction(() => !window.setplayEditor.store.getState().library.files.some((f) => f.name === 'fresh_copy'));
-        assert.ok(!existsSync(join(library, 'fresh_copy.setplay')));
-      } finally {
-        page.off('dialog', onDialog);
-      }
+      // The name comes from an in-page dialog, checked as it is typed.
+      const answer = async (name) => {
+        const dialog = page.locator('dialog.name-dialog');
+        await dialog.waitFor();
+        await dialog.locator('input').fill('thesis_corner');
+        assert.match(await dialog.locator('.dialog-problem').textContent(), /already exists/);
+        assert.ok(await dialog.locator('button[type=submit]').isDisabled());
+        await dialog.locator('input').fill(name);
+        await dialog.locator('button[type=submit]').click();
+        await dialog.waitFor({ state: 'detached' });
+      };
+      const acceptConfirm = (d) => d.accept();  // "Discard the unsaved changes of …?"
+      page.on('dialog', acceptConfirm);
+      await page.locator('button', { hasText: '+ New' }).click();
+      await answer('fresh_play');
+      await page.waitForFunction(() => window.setplayEditor.store.getState().file.name === 'fresh_play');
+      await waitModel();
+      assert.ok(!existsSync(join(library, 'fresh_play.setplay')), 'nothing is written before Save');
+      assert.equal(await page.locator('.diagnostics .diag.error').count(), 0, 'a new setplay is valid');
+      await page.keyboard.press('Control+s');
+      await page.waitForFunction(() => document.querySelector('#file-state').textContent === 'saved', null, { timeout: 10000 });
+      assert.equal(readFileSync(join(library, 'fresh_play.setplay'), 'utf8'), await textOf());
+      await page.locator('button', { hasText: 'Duplicate' }).click();
+      await answer('fresh_copy');
+      await page.waitForFunction(() => window.setplayEditor.store.getState().file.name === 'fresh_copy');
+      assert.equal(readFileSync(join(library, 'fresh_copy.setplay'), 'utf8'), readFileSync(join(library, 'fresh_play.setplay'), 'utf8'));
+      await page.locator('.files li', { hasText: 'fresh_copy' }).locator('button[aria-label="Delete fresh_copy"]').click();
+      await page.waitForFunction(() => !window.setplayEditor.store.getState().library.files.some((f) => f.name === 'fresh_copy'));
+      assert.ok(!existsSync(join(library, 'fresh_copy.setplay')));
+      page.off('dialog', acceptConfirm);
     });
 
     await t.test('the FC Portugal library: findings, library badges and the export', async () => {

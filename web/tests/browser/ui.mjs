@@ -291,8 +291,9 @@ test('the editor page: windows, graph, conflicts, downloads, server state', { sk
     });
 
     await t.test('a file built in the editor passes setplay fmt --check', async () => {
-      page.once('dialog', (d) => d.accept('built_here'));
       await page.locator('button', { hasText: '+ New' }).click();
+      await page.locator('dialog.name-dialog input').fill('built_here');
+      await page.locator('dialog.name-dialog button[type=submit]').click();
       await page.waitForFunction(() => window.setplayEditor.store.getState().file.name === 'built_here', null, { timeout: 10000 });
       await waitModel();
       await page.locator('#graph button', { hasText: '+ Step' }).click();
