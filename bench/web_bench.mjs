@@ -18,7 +18,7 @@ const here = dirname(fileURLToPath(import.meta.url));
 const repo = resolve(here, '..');
 const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
 process.env.SETPLAY_BIN = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
-process.env.SETPLAY_WEB = resolve(arg('web', join(repo, 'web', 'dist')));
+process.env.SETPLAY_WEB = resolve(arg('web', join(repo, 'build', 'share', 'setplay', 'web')));
 if (!existsSync(process.env.SETPLAY_BIN) || !existsSync(join(process.env.SETPLAY_WEB, 'app.js'))) {
   console.error('web_bench: needs build/bin/setplay and web/dist (run make)');
   process.exit(1);

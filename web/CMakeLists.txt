@@ -10,7 +10,8 @@ endif()
 # The modules the bundle read come back from esbuild as a depfile: no source list to keep.
 set(WEB_DIST ${SETPLAY_DATA_DIR}/web)
 add_custom_command(
-  OUTPUT ${WEB_DIST}/app.js ${WEB_DIST}/index.html ${WEB_DIST}/style.css
+  OUTPUT ${WEB_DIST}/app.js ${WEB_DIST}/index.html ${WEB_DIST}/style.css ${WEB_DIST}/app.js.gz
+         ${WEB_DIST}/app.js.br
   COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/build.mjs ${WEB_DIST} ${CMAKE_CURRENT_BINARY_DIR}/web_bundle.d
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/build.mjs ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json
           ${CMAKE_CURRENT_SOURCE_DIR}/src/main.js
@@ -40,4 +41,9 @@ if(TARGET setplay)
     COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/drag.mjs
       --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST})
   set_tests_properties(web_drag PROPERTIES TIMEOUT 600 LABELS web)
+  # Smaller windows, the step graph, conflicts, downloads, a server that goes away (issue 11).
+  add_test(NAME web_ui
+    COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/ui.mjs
+      --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST})
+  set_tests_properties(web_ui PROPERTIES TIMEOUT 300 LABELS web)
 endif()

@@ -1,6 +1,6 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { createStore, initialState } from '../../src/store.js';
+import { createStore, initialState, undoTransaction } from '../../src/store.js';
 import { ApiError } from '../../src/api.js';
 import { openFile, saveFile, resolveConflict, onLibraryEvent } from '../../src/files.js';
 
@@ -21,6 +21,12 @@ function fakeLibrary(files) {
     async createFile(name, text) { const e = tag(name, text); disk.set(name, { text, etag: e }); return { name, etag: e }; },
     async listLibrary() { return [...disk.keys()].map((name) => ({ name })); },
     async parse() { return { document: null, diagnostics: [] }; },
+    // A stand-in printer: the canonical form is the trimmed text and one newline; a text
+    // with "(" unclosed does not parse.
+    async formatText(text) {
+      if ((text.match(/\(/g) || []).length !== (text.match(/\)/g) || []).length) throw new ApiError(422, { error: 'does not parse' });
+      return text.trim() + '\n';
+    },
     writeBehind(name, text) { disk.set(name, { text, etag: tag(name, text) }); return disk.get(name).etag; },
   };
 }
@@ -58,19 +64,51 @@ test('a stale save becomes a conflict and keeps both versions', async () => {
   assert.equal(store.getState().file.savedText, 'mine');
 });
 
-test('reload takes the disk version; keep goes on with mine', async () => {
+test('a conflict holds the disk version; taking it keeps mine one undo away', async () => {
   const { api, store, ctx } = setup();
   await openFile(ctx, 'corner');
   edit(store, 'mine');
   api.writeBehind('corner', 'theirs');
   await saveFile(ctx);
-  await resolveConflict(ctx, 'keep');
-  assert.equal(store.getState().text, 'mine');
-  assert.equal(store.getState().file.conflict, null);
+  assert.equal(store.getState().file.conflict.disk.text, 'theirs', 'the disk version, for the diff');
+  await resolveConflict(ctx, 'disk');
+  let st = store.getState();
+  assert.equal(st.text, 'theirs');
+  assert.equal(st.file.conflict, null);
+  assert.equal(st.file.savedText, 'theirs');
+  assert.equal(st.file.etag, api.disk.get('corner').etag, 'the next save is not a conflict');
+  store.dispatch(undoTransaction(store.getState()));
+  st = store.getState();
+  assert.equal(st.text, 'mine', 'undo brings my version back');
   await saveFile(ctx);
-  assert.equal(store.getState().file.conflict.reason, 'save', 'the next save asks again');
-  await resolveConflict(ctx, 'reload');
-  assert.equal(store.getState().text, 'theirs');
+  assert.equal(api.disk.get('corner').text, 'mine');
+});
+
+test('save mine as a copy: a new file with my text, the disk version untouched', async () => {
+  const { api, store, ctx } = setup();
+  await openFile(ctx, 'corner');
+  api.disk.set('corner_mine', { text: 'an older copy', etag: '"x"' });
+  edit(store, 'mine');
+  api.writeBehind('corner', 'theirs');
+  await saveFile(ctx);
+  await resolveConflict(ctx, 'copy');
+  const st = store.getState();
+  assert.equal(st.file.name, 'corner_mine2', 'a name no file has');
+  assert.equal(api.disk.get('corner_mine2').text, 'mine');
+  assert.equal(api.disk.get('corner').text, 'theirs');
+  assert.equal(api.disk.get('corner_mine').text, 'an older copy');
+  assert.equal(st.file.conflict, null);
+  assert.equal(st.history.done.length, 1, 'the edits stay undoable in the copy');
+});
+
+test('a file deleted on disk is a conflict of its own kind', async () => {
+  const { api, store, ctx } = setup();
+  await openFile(ctx, 'corner');
+  edit(store, 'mine');
+  api.disk.delete('corner');
+  assert.equal(await onLibraryEvent(ctx, 'deleted', { name: 'corner' }), 'deleted');
+  assert.equal(store.getState().file.conflict.reason, 'deleted');
+  assert.equal(store.getState().file.name, 'corner');
 });
 
 test('library events: reload when clean, conflict when modified, ignore own saves', async () => {
@@ -96,4 +134,27 @@ test('saving a file deleted on disk creates it again', async () => {
   api.disk.delete('corner');
   await saveFile(ctx);
   assert.equal(api.disk.get('corner').text, 'kept');
+});
+
+test('a file read in canonical form is saved in canonical form; a hand-laid one is not touched', async () => {
+  const { api, store, ctx } = setup();
+  api.disk.set('made', { text: 'canon\n', etag: '"m"' });
+  await openFile(ctx, 'made');
+  edit(store, '  mine  ');
+  await saveFile(ctx);
+  assert.equal(api.disk.get('made').text, 'mine\n');
+  assert.equal(store.getState().text, 'mine\n');
+  store.dispatch(undoTransaction(store.getState()));
+  assert.equal(store.getState().text, '  mine  ', 'the formatting is one undo step');
+
+  await openFile(ctx, 'corner');  // "one": not canonical (no newline)
+  edit(store, '  by hand  ');
+  await saveFile(ctx);
+  assert.equal(api.disk.get('corner').text, '  by hand  ');
+
+  api.disk.set('made', { text: 'canon\n', etag: '"m2"' });
+  await openFile(ctx, 'made');
+  edit(store, 'broken (');
+  await saveFile(ctx);
+  assert.equal(api.disk.get('made').text, 'broken (', 'a text that does not parse is saved as it is');
 });
