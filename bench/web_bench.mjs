@@ -1,5 +1,5 @@
-// Web benchmark (prints figures; not a test). Needs a built `setplay` and web/dist:
-//   node bench/web_bench.mjs [--setplay build/bin/setplay] [--web web/dist] [--drag-only]
+// Web benchmark (prints figures; not a test). Needs a built `setplay` and its web bundle:
+//   node bench/web_bench.mjs [--setplay build/bin/setplay] [--web build/share/setplay/web] [--drag-only]
 // Measures, all against loopback:
 //  1. drag-to-text latency in Chromium on a 20-step setplay (pointermove -> new text in
 //     the store), target <= 16 ms: a placed player and a player dragged from the bench,
@@ -20,7 +20,7 @@ const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); r
 process.env.SETPLAY_BIN = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
 process.env.SETPLAY_WEB = resolve(arg('web', join(repo, 'build', 'share', 'setplay', 'web')));
 if (!existsSync(process.env.SETPLAY_BIN) || !existsSync(join(process.env.SETPLAY_WEB, 'app.js'))) {
-  console.error('web_bench: needs build/bin/setplay and web/dist (run make)');
+  console.error('web_bench: needs build/bin/setplay and build/share/setplay/web (run make)');
   process.exit(1);
 }
 const { startServer, launchBrowser } = await import(join(repo, 'web', 'tests', 'browser', 'harness.mjs'));
