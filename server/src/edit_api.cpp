@@ -274,17 +274,43 @@ bool smallest_node(const json& value, json& path, std::uint32_t begin, std::uint
   return false;
 }
 
+bool holds(Span span, std::uint32_t begin, std::uint32_t end) {
+  return begin == end ? (span.begin < begin && end < span.end) : (span.begin <= begin && end <= span.end);
+}
+
+// The model is descended first (setplay, step, participant or transition) so that only
+// a small node is turned into JSON: a 20-step setplay's JSON costs milliseconds.
 json changed_node(const Document& document, const edit::Patch& patch) {
   const auto begin = patch.begin;
   const auto end = static_cast<std::uint32_t>(patch.begin + patch.replacement.size());
   for (std::size_t i = 0; i < document.setplays.size(); ++i) {
-    const Span span = document.setplays[i].span;
-    if (!(span.begin <= begin && end <= span.end)) continue;
-    const json setplay = to_json(document.setplays[i]);
+    const Setplay& setplay = document.setplays[i];
+    if (!holds(setplay.span, begin, end)) continue;
     json path = json::array({"setplays", i});
+    json coarse;
+    for (std::size_t j = 0; j < setplay.steps.size() && coarse.is_null(); ++j) {
+      const Step& step = setplay.steps[j];
+      if (!holds(step.span, begin, end)) continue;
+      path.push_back("steps");
+      path.push_back(j);
+      for (std::size_t k = 0; k < step.participants.size() && coarse.is_null(); ++k) {
+        if (!holds(step.participants[k].span, begin, end)) continue;
+        path.push_back("participants");
+        path.push_back(k);
+        coarse = to_json(step.participants[k]);
+      }
+      for (std::size_t k = 0; k < step.transitions.size() && coarse.is_null(); ++k) {
+        if (!holds(step.transitions[k].span, begin, end)) continue;
+        path.push_back("transitions");
+        path.push_back(k);
+        coarse = to_json(step.transitions[k]);
+      }
+      if (coarse.is_null()) coarse = to_json(step);
+    }
+    if (coarse.is_null()) coarse = to_json(setplay);
     json best_path;
     const json* best = nullptr;
-    smallest_node(setplay, path, begin, end, best_path, best);
+    smallest_node(coarse, path, begin, end, best_path, best);
     if (best != nullptr) return {{"path", best_path}, {"value", *best}};
   }
   return nullptr;  // outside every setplay: the client takes a full reply instead
