@@ -1,0 +1,179 @@
+// At zero loss and zero delay the preview with one executor per robot gives the results
+// the single, omniscient step machine gave before issue 10: the same header, events,
+// frames (hashed) and summary, on every library play in each of its scenarios, in the
+// default scenario and with the greedy assignment. The golden file was recorded from the
+// engine before the change (SETPLAY_RECORD_GOLDEN=FILE writes it anew). Fields and event
+// kinds added since (beliefs, message_sent/heard/lost) are left out of the comparison.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "preview_sim/preview.hpp"
+#include "setplay/setplay.hpp"
+
+namespace setplay::preview {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const fs::path library_dir = fs::path(SETPLAY_SOURCE_DIR) / "setplays";
+const fs::path golden_path = fs::path(SETPLAY_SOURCE_DIR) / "preview_sim/tests/golden/equivalence.jsonl";
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+// The trace as it was before issue 10: these keys and event kinds only.
+json project(const json& line) {
+  static const std::set<std::string> old_events = {
+      "message", "step_entered", "transition_fired", "pass", "shot", "clear", "play_mode", "goal",
+      "ball_out", "tackle", "abort", "unsupported_action", "unsupported_condition", "htype",
+      "no_receiver", "nothing_to_mark"};
+  auto keep = [](const json& object, std::initializer_list<const char*> keys) {
+    json out = json::object();
+    for (const char* key : keys)
+      if (object.contains(key)) out[key] = object[key];
+    return out;
+  };
+  const std::string type = line.value("type", "");
+  if (type == "frame") {
+    json out = keep(line, {"type", "cycle", "ball", "step", "lead", "playMode"});
+    out["players"] = json::array();
+    for (const json& player : line["players"])
+      out["players"].push_back(keep(player, {"team", "number", "role", "x", "y", "heading"}));
+    return out;
+  }
+  if (type == "event") return old_events.count(line.value("event", "")) ? line : json();
+  if (type == "summary")
+    return keep(line, {"type", "outcome", "reason", "cycles", "steps_visited", "roles", "messages"});
+  if (type == "header")
+    return keep(line, {"type", "profile", "setplay", "setplayId", "roles", "field", "cycleSeconds",
+                       "playerRadius", "ballRadius", "seed", "assignment", "playMode", "timeLimit"});
+  return json();
+}
+
+std::uint64_t fnv1a(std::uint64_t hash, const std::string& text) {
+  for (unsigned char c : text) {
+    hash ^= c;
+    hash *= 1099511628211ull;
+  }
+  return hash;
+}
+
+struct Case {
+  std::string name;  // "thesis_corner.blocked", "thesis_corner.default", ...
+  std::string setplay_file;
+  std::string scenario_file;  // empty: the default scenario
+  Assignment assignment = Assignment::optimal;
+};
+
+std::vector<Case> library_cases() {
+  std::vector<std::string> plays;
+  for (const auto& entry : fs::directory_iterator(library_dir))
+    if (entry.path().extension() == ".setplay") plays.push_back(entry.path().stem().string());
+  std::sort(plays.begin(), plays.end());
+  std::vector<Case> cases;
+  for (const std::string& play : plays) {
+    std::vector<std::string> scenarios;
+    for (const auto& entry : fs::directory_iterator(library_dir)) {
+      const std::string file = entry.path().filename().string();
+      if (file.rfind(play + ".", 0) == 0 && file.size() > 14 && file.ends_with(".scenario.json"))
+        scenarios.push_back(file);
+    }
+    std::sort(scenarios.begin(), scenarios.end());
+    for (const std::string& scenario : scenarios)
+      cases.push_back({scenario.substr(0, scenario.size() - 14), play + ".setplay", scenario});
+    cases.push_back({play + ".default", play + ".setplay", ""});
+    cases.push_back({play + ".greedy", play + ".setplay", play + ".scenario.json", Assignment::greedy});
+  }
+  return cases;
+}
+
+json run_case(const Case& c) {
+  ParseResult parsed = parse(read_text(library_dir / c.setplay_file));
+  EXPECT_FALSE(parsed.document.setplays.empty()) << c.setplay_file;
+  if (parsed.document.setplays.empty()) return json();
+  const Setplay& setplay = parsed.document.setplays.front();
+  Scenario scenario;
+  if (c.scenario_file.empty()) {
+    // The default scenario on the profile of the play's own scenario.
+    Scenario own;
+    std::string error;
+    parse_scenario(read_text(library_dir / (c.setplay_file.substr(0, c.setplay_file.size() - 8) + ".scenario.json")),
+                   own, error);
+    scenario = default_scenario(setplay, *find_profile(own.profile));
+  } else {
+    std::string error;
+    EXPECT_TRUE(parse_scenario(read_text(library_dir / c.scenario_file), scenario, error)) << error;
+  }
+  PreviewOptions options;
+  options.assignment = c.assignment;
+  json record = {{"case", c.name}, {"events", json::array()}};
+  std::uint64_t frames_hash = 14695981039346656037ull;
+  std::size_t frame_count = 0;
+  run_preview(setplay, scenario, options, [&](const std::string& text) {
+    const json projected = project(json::parse(text));
+    if (projected.is_null()) return true;
+    const std::string type = projected["type"];
+    if (type == "frame") {
+      frames_hash = fnv1a(frames_hash, projected.dump() + "\n");
+      ++frame_count;
+    } else if (type == "event") {
+      record["events"].push_back(projected);
+    } else {
+      record[type] = projected;
+    }
+    return true;
+  });
+  std::ostringstream hex;
+  hex << std::hex << frames_hash;
+  record["frames"] = {{"count", frame_count}, {"fnv1a", hex.str()}};
+  return record;
+}
+
+TEST(Equivalence, ZeroLossZeroDelayGivesTheSingleStepMachineResultsOnTheLibrary) {
+  const std::vector<Case> cases = library_cases();
+  ASSERT_GE(cases.size(), 27u);
+  if (const char* record_to = std::getenv("SETPLAY_RECORD_GOLDEN")) {
+    std::ofstream out(record_to, std::ios::binary);
+    for (const Case& c : cases) out << run_case(c).dump() << '\n';
+    GTEST_SKIP() << "recorded " << cases.size() << " cases to " << record_to;
+  }
+  std::ifstream in(golden_path);
+  ASSERT_TRUE(in.good()) << golden_path;
+  std::vector<json> golden;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) golden.push_back(json::parse(line));
+  ASSERT_EQ(golden.size(), cases.size()) << "the library changed: record the golden file anew";
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const json now = run_case(cases[i]);
+    ASSERT_EQ(golden[i]["case"], now["case"]);
+    EXPECT_EQ(golden[i]["header"], now["header"]) << cases[i].name;
+    EXPECT_EQ(golden[i]["summary"], now["summary"]) << cases[i].name;
+    const json& before = golden[i]["events"];
+    const json& after = now["events"];
+    for (std::size_t e = 0; e < std::max(before.size(), after.size()); ++e) {
+      const json a = e < before.size() ? before[e] : json(), b = e < after.size() ? after[e] : json();
+      if (a != b) {
+        ADD_FAILURE() << cases[i].name << ": event " << e << " was\n  " << a.dump() << "\nis\n  " << b.dump();
+        break;
+      }
+    }
+    EXPECT_EQ(golden[i]["frames"], now["frames"]) << cases[i].name;
+  }
+}
+
+}  // namespace
+}  // namespace setplay::preview
