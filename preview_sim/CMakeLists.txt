@@ -3,7 +3,7 @@ file(GLOB SETPLAY_PREVIEW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(setplay_preview STATIC ${SETPLAY_PREVIEW_SOURCES})
 target_include_directories(setplay_preview PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(setplay_preview PUBLIC setplay_core PRIVATE box2d::box2d nlohmann_json::nlohmann_json)
+target_link_libraries(setplay_preview PUBLIC setplay_core setplay_exec PRIVATE box2d::box2d nlohmann_json::nlohmann_json)
 
 file(GLOB SETPLAY_PREVIEW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
 if(SETPLAY_PREVIEW_TEST_SOURCES)

@@ -180,7 +180,7 @@ bool parse_scenario(std::string_view json_text, Scenario& out, std::string& erro
   Decoder d(error);
   Scenario s;
   if (!d.object(j, "scenario", {"profile", "playMode", "ball", "ourPlayers", "opponents", "seed", "noise",
-                                "timeLimit", "score", "parameters", "goalkeeper"}))
+                                "timeLimit", "score", "parameters", "goalkeeper", "comms"}))
     return false;
   if (j.contains("profile") && !d.string(j["profile"], "profile", s.profile)) return false;
   const FieldProfile* profile = find_profile(s.profile);
@@ -265,6 +265,26 @@ bool parse_scenario(std::string_view json_text, Scenario& out, std::string& erro
       if (s.noise.speed_fraction_stddev < 0 || s.noise.speed_fraction_stddev > 1)
         return d.fail("noise.kickSpeedFraction", "expected a fraction between 0 and 1");
     }
+  }
+  if (j.contains("comms")) {
+    const json& c = j["comms"];
+    if (!d.object(c, "comms", {"loss", "delayCycles", "perCycle"})) return false;
+    Comms comms;
+    if (c.contains("loss")) {
+      if (!d.number(c["loss"], "comms.loss", comms.loss)) return false;
+      if (comms.loss < 0 || comms.loss > 1) return d.fail("comms.loss", "expected a probability between 0 and 1");
+    }
+    if (c.contains("delayCycles")) {
+      std::uint64_t delay = 0;
+      if (!d.unsigned_integer(c["delayCycles"], "comms.delayCycles", delay, 1000)) return false;
+      comms.delay_cycles = static_cast<std::uint32_t>(delay);
+    }
+    if (c.contains("perCycle")) {
+      std::uint64_t per_cycle = 0;
+      if (!d.unsigned_integer(c["perCycle"], "comms.perCycle", per_cycle, 1000)) return false;
+      comms.per_cycle = static_cast<std::uint32_t>(per_cycle);
+    }
+    s.comms = comms;
   }
   if (j.contains("timeLimit")) {
     std::uint64_t limit = 0;
@@ -358,6 +378,8 @@ std::string scenario_to_json(const Scenario& s) {
   j["noise"] = {{"kickDirectionDeg", s.noise.direction_deg_stddev}, {"kickSpeedFraction", s.noise.speed_fraction_stddev}};
   j["timeLimit"] = s.time_limit;
   if (s.goalkeeper) j["goalkeeper"] = *s.goalkeeper;
+  if (s.comms)
+    j["comms"] = {{"loss", s.comms->loss}, {"delayCycles", s.comms->delay_cycles}, {"perCycle", s.comms->per_cycle}};
   j["score"] = {{"our", s.our_goals}, {"opp", s.opp_goals}};
   j["parameters"] = json::object();
   for (const auto& [name, value] : s.parameters) {

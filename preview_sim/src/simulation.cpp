@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "assignment.hpp"
 
 namespace setplay::preview {
 namespace {
@@ -35,9 +34,8 @@ Agent* Simulation::find_agent(Team team, std::uint32_t number) {
 }
 
 Agent* Simulation::find_role(std::string_view role) {
-  for (Agent& agent : agents_)
-    if (agent.team == Team::our && agent.role == role) return &agent;
-  return nullptr;
+  const auto number = exec::number_of(roles_, role);
+  return number ? find_agent(Team::our, *number) : nullptr;
 }
 
 const Step* Simulation::find_step(std::uint32_t id) const {
@@ -98,96 +96,41 @@ bool Simulation::setup(std::string& error) {
   ball_position_ = scenario_.ball;
   world_->set_ball(ball_position_, {0, 0});
 
-  // ---- participants: explicit players bind directly; roles by distance.
-  std::vector<std::string> roles;
-  auto add_role = [&](const std::string& role) {
-    if (std::find(roles.begin(), roles.end(), role) == roles.end()) roles.push_back(role);
-  };
-  std::vector<Agent*> bound;
-  for (const PlayerRef& ref : setplay_.players) {
-    if (ref.is_role()) {
-      add_role(ref.role);
-    } else if (ref.team == Team::our && ref.number != 0) {
+  refresh();
+
+  // ---- participants: the initiator's choice (setplay::exec), which its S message tells.
+  exec::SelectionOptions selection;
+  selection.assignment = options_.assignment;
+  selection.goalkeeper = scenario_.goalkeeper;
+  auto roles = exec::select_participants(setplay_, view_, selection, error);
+  if (!roles) return false;
+  roles_ = std::move(*roles);
+  for (const auto& [role, number] : roles_) find_agent(Team::our, number)->role = role;
+  for (const PlayerRef& ref : setplay_.players)
+    if (!ref.is_role() && ref.team == Team::our && ref.number != 0) {
       Agent* agent = find_agent(Team::our, ref.number);
-      if (!agent) {
-        error = "the setplay names our player " + std::to_string(ref.number) + ", who is not in the scenario";
-        return false;
-      }
-      bound.push_back(agent);
+      if (agent->role.empty()) agent->role = "player " + std::to_string(agent->number);
     }
-  }
-  for (const Step& step : setplay_.steps)  // roles used but not declared still need players
-    for (const Participant& participant : step.participants)
-      if (participant.player.is_role()) add_role(participant.player.role);
-  for (const Step& step : setplay_.steps)
-    if (step.lead_player && step.lead_player->is_role()) add_role(step.lead_player->role);
 
-  std::vector<Agent*> free_players;
-  for (Agent& agent : agents_)
-    if (agent.team == Team::our && std::find(bound.begin(), bound.end(), &agent) == bound.end() &&
-        agent.number != scenario_.goalkeeper.value_or(0))
-      free_players.push_back(&agent);
-  if (roles.size() > free_players.size()) {
-    error = "the setplay has " + std::to_string(roles.size()) + " roles but the scenario has only " +
-            std::to_string(free_players.size()) + " free players of ours" +
-            (scenario_.goalkeeper ? " besides the goalkeeper" : "");
-    return false;
+  // ---- one executor per robot of ours, on the simulated channel
+  const Comms comms = scenario_.comms.value_or(default_comms(profile_.name));
+  channel_ = std::make_unique<SimulatedChannel>(comms, scenario_.seed);
+  for (Agent& agent : agents_) {
+    if (agent.team != Team::our) continue;
+    executors_.push_back(std::make_unique<exec::Executor>(setplay_, agent.number, channel_->join(agent.number)));
+    agent.executor = executors_.back().get();
   }
-
-  const Step& first = find_step(0) ? *find_step(0) : setplay_.steps.front();
-  std::vector<std::string> positioned;
-  std::vector<Vec2> targets;
-  for (const std::string& role : roles) {
-    for (const Participant& participant : first.participants) {
-      if (participant.player.is_role() && participant.player.role == role && participant.at) {
-        positioned.push_back(role);
-        targets.push_back(centre(resolve_region(*participant.at), ball_position_));
-        break;
-      }
-    }
-  }
-  std::vector<std::vector<double>> cost(positioned.size(), std::vector<double>(free_players.size()));
-  std::vector<std::size_t> order(positioned.size());
-  for (std::size_t r = 0; r < positioned.size(); ++r) order[r] = r;
-  if (options_.assignment == Assignment::greedy) {
-    // CAMBADA's priority: the position nearest the ball first (declaration order on ties).
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return distance(targets[a], ball_position_) < distance(targets[b], ball_position_);
-    });
-  }
-  for (std::size_t r = 0; r < positioned.size(); ++r)
-    for (std::size_t p = 0; p < free_players.size(); ++p)
-      cost[r][p] = distance(free_players[p]->position, targets[order[r]]);
-  const std::vector<std::size_t> chosen =
-      options_.assignment == Assignment::greedy ? assign_greedy(cost) : assign_optimal(cost);
-  std::vector<bool> taken(free_players.size(), false);
-  for (std::size_t r = 0; r < chosen.size(); ++r) {
-    free_players[chosen[r]]->role = positioned[order[r]];
-    taken[chosen[r]] = true;
-  }
-  // Roles without a place in step 0: the nearest remaining player to the ball.
-  for (const std::string& role : roles) {
-    if (std::find(positioned.begin(), positioned.end(), role) != positioned.end()) continue;
-    std::size_t best = free_players.size();
-    for (std::size_t p = 0; p < free_players.size(); ++p)
-      if (!taken[p] && (best == free_players.size() ||
-                        distance(free_players[p]->position, ball_position_) <
-                            distance(free_players[best]->position, ball_position_)))
-        best = p;
-    free_players[best]->role = role;
-    taken[best] = true;
-  }
-  for (const std::string& role : roles) roles_.emplace_back(role, find_role(role)->number);
-  for (Agent* agent : bound)
-    if (agent->role.empty()) agent->role = "player " + std::to_string(agent->number);
   refresh();
   return true;
 }
 
 void Simulation::refresh() {
-  for (Agent& agent : agents_) {
+  states_.resize(agents_.size());
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    Agent& agent = agents_[i];
     agent.position = world_->player_position(agent.body);
     agent.velocity = world_->player_velocity(agent.body);
+    states_[i] = {agent.team, agent.number, agent.position, agent.velocity};
   }
   ball_position_ = world_->ball_position();
   ball_velocity_ = world_->ball_velocity();
@@ -296,31 +239,6 @@ void Simulation::check_ball_out() {
   refresh();
 }
 
-std::uint32_t Simulation::lead_number() const { return lead_; }
-
-void Simulation::enter_step(std::uint32_t id) {
-  const Step* step = find_step(id);
-  current_ = step;
-  aiming_.reset();
-  entered_at_ = cycle_;
-  summary_.steps_visited.push_back(id);
-  if (step->lead_player) {
-    auto found = resolve_players({*step->lead_player});
-    if (!found.empty()) lead_ = found.front()->number;
-  } else if (owner_ && owner_->team == Team::our) {
-    lead_ = owner_->number;  // no lead named: the ball owner leads, else the last lead
-  }
-  // The directives belonged to the transition that led here.
-  for (Agent& agent : agents_) {
-    agent.actions.clear();
-    agent.state = ActionState{};
-    agent.forbidden.clear();
-  }
-  JsonLine line = event("step_entered");
-  line.field("step", id).field("lead", lead_).end_object();
-  emit(line);
-}
-
 void Simulation::write_report(JsonLine& line, const ConditionReport& report) {
   line.begin_object().field("cond", report.name).field("value", report.value);
   if (!report.operands.empty()) {
@@ -329,55 +247,6 @@ void Simulation::write_report(JsonLine& line, const ConditionReport& report) {
     line.end_array();
   }
   line.end_object();
-}
-
-void Simulation::apply_directives(const std::vector<Directive>& directives) {
-  for (const Directive& directive : directives) {
-    for (Agent* agent : resolve_players(directive.players)) {
-      if (agent->team != Team::our) continue;
-      if (directive.forbid) {
-        for (const Action& action : directive.actions) agent->forbidden.push_back(action);
-      } else {
-        give_actions(*agent, directive.actions);
-      }
-    }
-  }
-}
-
-void Simulation::fire(const Transition& transition, const ConditionReport& report) {
-  const std::uint32_t from = current_->id;
-  JsonLine line = event("transition_fired");
-  line.field("step", from);
-  switch (transition.kind) {
-    case TransitionKind::next_step: line.field("kind", "nextStep").field("nextStep", transition.next_step); break;
-    case TransitionKind::finish: line.field("kind", "finish"); break;
-    case TransitionKind::abort: line.field("kind", "abort"); break;
-  }
-  line.key("condition");
-  if (transition.condition) write_report(line, report);
-  else line.null();
-  line.end_object();
-  emit(line);
-
-  const bool next = transition.kind == TransitionKind::next_step;
-  message(std::to_string(from) + " " + (next ? std::to_string(transition.next_step) : "-1"), lead_);
-  apply_directives(transition.directives);
-  if (next) {
-    if (!find_step(transition.next_step)) {
-      end_run(Outcome::aborted, "step " + std::to_string(from) + " leads to step " +
-                                    std::to_string(transition.next_step) + ", which does not exist");
-      return;
-    }
-    aiming_ = transition.next_step;
-  } else if (transition.kind == TransitionKind::finish) {
-    finishing_ = true;
-    finish_cycle_ = cycle_;
-    ball_event_since_finish_ = false;
-    summary_.outcome = Outcome::finished;
-    summary_.reason = "step " + std::to_string(from) + " finished";
-  } else {
-    end_run(Outcome::aborted, "step " + std::to_string(from) + " took its abort transition");
-  }
 }
 
 bool Simulation::follow_through_over() {
@@ -400,9 +269,6 @@ void Simulation::end_run(Outcome outcome, std::string reason) {
     JsonLine line = event("abort");
     line.field("reason", summary_.reason).end_object();
     emit(line);
-    // Only an abort after the start leaves a step to report (the thesis: "<step> -1").
-    if (current_ && (messages_.empty() || messages_.back().find(" -1") == std::string::npos))
-      message(std::to_string(current_->id) + " -1", lead_);
   }
 }
 
@@ -455,62 +321,200 @@ void Simulation::emit_frame() {
     line.begin_object().field("team", team_name(agent.team)).field("number", agent.number);
     if (!agent.role.empty() && agent.team == Team::our) line.field("role", agent.role);
     line.field("x", agent.position.x).field("y", agent.position.y)
-        .field("heading", agent.heading * 180.0 / kPi, 1).end_object();
+        .field("heading", agent.heading * 180.0 / kPi, 1);
+    if (agent.executor && agent.executor->phase() != exec::Phase::outside) {
+      line.key("belief");
+      write_belief(line, *agent.executor);
+    }
+    line.end_object();
   }
   line.end_array();
   line.key("step");
-  if (current_) line.value(current_->id);
+  if (team_step_) line.value(*team_step_);
   else line.null();
-  line.field("lead", lead_).field("playMode", play_mode_).end_object();
+  line.field("lead", team_lead_).field("playMode", play_mode_).end_object();
   emit(line);
+}
+
+void Simulation::run_executors() {
+  // Messages due now are heard first; each robot then applies its rules to the world of
+  // this cycle; what they sent goes out at the end of the cycle and, without delay, is
+  // heard at once (so that a directive is carried out from the cycle it was given in).
+  channel_->deliver(cycle_);
+  for (auto& executor : executors_) {
+    executor->update(view_);
+    take_events(*executor);
+    if (stopped_) return;
+  }
+  report_losses(channel_->dispatch(cycle_));
+  for (auto& executor : executors_) {
+    executor->listen(view_);
+    take_events(*executor);
+  }
+  sync_agents();
+  // Every robot has left the setplay, none of them as its lead: it is over.
+  if (!ended_ && !finishing_ && started_ &&
+      std::none_of(executors_.begin(), executors_.end(), [](const auto& e) { return e->active(); })) {
+    std::string reason = "no player of ours follows the setplay any more";
+    for (const auto& executor : executors_)
+      if (!executor->end_reason().empty()) reason = executor->end_reason();
+    end_run(Outcome::aborted, reason);
+  }
+}
+
+void Simulation::take_events(exec::Executor& executor) {
+  using Kind = exec::ExecEvent::Kind;
+  bool belief_changed = false;
+  for (exec::ExecEvent& e : executor.take_events()) {
+    switch (e.kind) {
+      case Kind::sent: message(e.text, e.sender); break;
+      case Kind::resent: {
+        JsonLine line = event("message_resent");
+        line.field("text", e.text).field("sender", e.sender).end_object();
+        emit(line);
+        break;
+      }
+      case Kind::heard:
+      case Kind::ignored: {
+        // Copies of what a robot already knows (the re-sends) are not worth a line each.
+        if (e.kind == Kind::ignored && (e.reason == "already started" || e.reason == "already known")) break;
+        JsonLine line = event("message_heard");
+        line.field("text", e.text).field("sender", e.sender).field("player", executor.number());
+        if (e.kind == Kind::ignored) line.field("ignored", e.reason);
+        line.end_object();
+        emit(line);
+        belief_changed = belief_changed || e.kind == Kind::heard;
+        break;
+      }
+      case Kind::step_entered:
+        belief_changed = true;
+        // The team's step: the furthest a robot has got (the others catch up by messages).
+        if (executor.steps_entered() > team_progress_) {
+          team_progress_ = executor.steps_entered();
+          team_step_ = e.step;
+          team_lead_ = e.lead;
+          summary_.steps_visited.push_back(e.step);
+          JsonLine line = event("step_entered");
+          line.field("step", e.step).field("lead", e.lead).end_object();
+          emit(line);
+        }
+        break;
+      case Kind::transition_fired: {
+        JsonLine line = event("transition_fired");
+        line.field("step", e.step);
+        switch (e.transition) {
+          case TransitionKind::next_step: line.field("kind", "nextStep").field("nextStep", e.next); break;
+          case TransitionKind::finish: line.field("kind", "finish"); break;
+          case TransitionKind::abort: line.field("kind", "abort"); break;
+        }
+        line.key("condition");
+        if (e.report) write_report(line, *e.report);
+        else line.null();
+        line.end_object();
+        emit(line);
+        break;
+      }
+      case Kind::finished:
+        belief_changed = true;
+        if (e.leads && !finishing_ && !ended_) {
+          // The finish's directives (the shot) still play out.
+          finishing_ = true;
+          finish_cycle_ = cycle_;
+          ball_event_since_finish_ = false;
+          summary_.outcome = Outcome::finished;
+          summary_.reason = e.reason;
+        }
+        break;
+      case Kind::aborted:
+        belief_changed = true;
+        if (e.leads && !finishing_) end_run(Outcome::aborted, e.reason);
+        break;
+      case Kind::unsupported_condition: report_unsupported(e.text); break;
+    }
+    if (stopped_) return;
+  }
+  if (belief_changed && executor.number() != 0) {
+    JsonLine line = event("belief");
+    line.field("player", executor.number()).key("belief");
+    write_belief(line, executor);
+    line.end_object();
+    emit(line);
+  }
+}
+
+void Simulation::write_belief(JsonLine& line, const exec::Executor& executor) {
+  line.begin_object().key("step");
+  if (executor.step()) line.value(*executor.step());
+  else line.null();
+  line.key("awaited");
+  if (executor.awaited()) line.value(*executor.awaited());
+  else line.null();
+  line.field("lead", executor.lead()).field("role", executor.role())
+      .field("phase", exec::phase_name(executor.phase())).end_object();
+}
+
+void Simulation::report_losses(const std::vector<SimulatedChannel::Loss>& losses) {
+  for (const SimulatedChannel::Loss& loss : losses) {
+    JsonLine line = event("message_lost");
+    line.field("text", loss.text).field("sender", loss.sender).key("player");
+    if (loss.listener) line.value(*loss.listener);
+    else line.null();
+    line.field("reason", loss.reason).end_object();
+    emit(line);
+  }
+}
+
+void Simulation::sync_agents() {
+  // Each robot of ours does what its own executor tells it.
+  for (Agent& agent : agents_) {
+    if (!agent.executor) continue;
+    const exec::Executor& executor = *agent.executor;
+    agent.role = executor.role();
+    const exec::Directives& directives = executor.directives();
+    if (directives.actions_serial != agent.actions_serial) {
+      agent.actions_serial = directives.actions_serial;
+      give_actions(agent, directives.actions);
+    }
+    if (directives.forbidden_serial != agent.forbidden_serial) {
+      agent.forbidden_serial = directives.forbidden_serial;
+      agent.forbidden = directives.forbidden;
+    }
+  }
 }
 
 PreviewSummary Simulation::run() {
   summary_.roles = roles_;
+  // The initiator: step 0's lead player, else the first role's player; a coach (no
+  // robot) when that is no player of ours.
   const Step& first = find_step(0) ? *find_step(0) : setplay_.steps.front();
+  std::uint32_t initiator = 0;
   if (first.lead_player) {
     auto found = resolve_players({*first.lead_player});
-    if (!found.empty()) lead_ = found.front()->number;
+    if (!found.empty()) initiator = found.front()->number;
   }
-  if (lead_ == 0 && !roles_.empty()) lead_ = roles_.front().second;
+  if (initiator == 0 && !roles_.empty()) initiator = roles_.front().second;
+  exec::Executor* starter = nullptr;
+  if (Agent* agent = find_agent(Team::our, initiator)) starter = agent->executor;
+  if (!starter) {
+    executors_.push_back(std::make_unique<exec::Executor>(setplay_, initiator, channel_->join(initiator)));
+    starter = executors_.back().get();
+  }
+  team_lead_ = initiator;
   emit_header();
-  // The start: "S<id> <participants>", in the order the setplay declares its players.
-  std::string start = "S" + std::to_string(setplay_.id.value_or(0));
-  for (const PlayerRef& ref : setplay_.players) {
-    auto found = resolve_players({ref});
-    for (const Agent* agent : found)
-      if (agent->team == Team::our) start += " " + std::to_string(agent->number);
+  starter->start(roles_, view_);
+  take_events(*starter);
+  started_ = true;
+  report_losses(channel_->dispatch(cycle_));
+  for (auto& executor : executors_) {
+    executor->listen(view_);
+    take_events(*executor);
   }
-  message(start, lead_);
-  aiming_ = first.id;
+  sync_agents();
 
   while (!stopped_) {
-    if (!finishing_) {
-      if (setplay_.abort_condition && evaluate(*setplay_.abort_condition)) {
-        end_run(Outcome::aborted, "abortCond holds");
-      }
-      if (!ended_ && aiming_) {
-        const Step* target = find_step(*aiming_);
-        if (!target->condition || evaluate(*target->condition)) enter_step(*aiming_);
-      }
-      if (!ended_ && current_) {
-        const std::uint32_t in_step = cycle_ - entered_at_;
-        if (current_->abort_time > 0 && in_step >= current_->abort_time) {
-          end_run(Outcome::aborted, "step " + std::to_string(current_->id) + " outlived its abortTime of " +
-                                        std::to_string(current_->abort_time) + " cycles");
-        } else if (!aiming_ && in_step >= current_->wait_time) {
-          for (const Transition& transition : current_->transitions) {
-            ConditionReport report;
-            if (!transition.condition || evaluate(*transition.condition, &report)) {
-              fire(transition, report);
-              break;
-            }
-          }
-        }
-      }
-    } else if (follow_through_over()) {
-      ended_ = true;
-    }
+    const bool was_finishing = finishing_;
+    run_executors();
+    if (was_finishing && !ended_ && follow_through_over()) ended_ = true;
     if (!ended_ && cycle_ >= scenario_.time_limit) {
       if (finishing_) {
         ended_ = true;

@@ -6,11 +6,14 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "channel.hpp"
 #include "geometry.hpp"
 #include "json_line.hpp"
+#include "setplay/exec/executor.hpp"
 #include "preview_sim/preview.hpp"
 #include "rng.hpp"
 #include "world.hpp"
@@ -45,6 +48,10 @@ struct Agent {
   std::vector<Action> actions;
   ActionState state;
   std::vector<Action> forbidden;
+  // Our players: the robot's own executor (its belief and directives), and the
+  // directive serials last taken from it.
+  exec::Executor* executor = nullptr;
+  std::uint64_t actions_serial = 0, forbidden_serial = 0;
   std::uint32_t beaten_until = 0;  // tackled: cannot control the ball before this cycle
   std::uint32_t kicked_until = 0;  // has just kicked: cannot touch the ball before this cycle
 };
@@ -64,12 +71,7 @@ struct Command {
   std::optional<std::uint32_t> kick_receiver;
 };
 
-// A condition's value with its sub-conditions, for the trace of a fired transition.
-struct ConditionReport {
-  std::string name;
-  bool value = false;
-  std::vector<ConditionReport> operands;
-};
+using exec::ConditionReport;
 
 class Simulation {
  public:
@@ -97,7 +99,10 @@ class Simulation {
   Vec2 resolve_point(const Point& point);
   Shape resolve_region(const Region& region);
   double resolve_number(const Number& number);
+  // On the team's staffing (the initiator's); extension conditions are reported once.
   bool evaluate(const Condition& condition, ConditionReport* report = nullptr);
+  const exec::WorldView& view() const { return view_; }
+  exec::Situation situation() const { return exec::Situation(view_, roles_); }
 
   // Give an agent a `do` directive's actions now (the tests drive skills with it).
   void give_actions(Agent& agent, std::vector<Action> actions);
@@ -110,25 +115,26 @@ class Simulation {
   // True when no opponent can reach the ball's path from `from` to `to` before the ball,
   // for a kick of `speed` m/s. With `to_receiver`, a mate stands at `to`: the last
   // kickable distance of the path is its own, and it wins any point it reaches first.
-  bool lane_free(Vec2 from, Vec2 to, double speed, bool to_receiver = true);
-  std::optional<Vec2> open_goal_point(Vec2 from);  // the most open point of their goal
+  bool lane_free(Vec2 from, Vec2 to, double speed, bool to_receiver = true) const;
+  std::optional<Vec2> open_goal_point(Vec2 from) const;  // the most open point of their goal
   double shoot_range() const { return profile_.max_pass_distance; }
   // A tackle reaches round the opponent who shields the ball.
   double tackle_reach() const { return profile_.kickable_distance + 2 * profile_.player_radius; }
-  double offside_line_x();
+  double offside_line_x() const;
 
   std::vector<std::string>& messages() { return messages_; }
   const std::vector<std::string>& trace_events() const { return event_names_; }
 
  private:
-  // step machine
-  void enter_step(std::uint32_t id);
-  void fire(const Transition& transition, const ConditionReport& report);
-  void apply_directives(const std::vector<Directive>& directives);
+  // the executors, one per robot of ours (docs/preview.md, "Steps, transitions and timing")
+  void run_executors();
+  void take_events(exec::Executor& executor);
+  void report_losses(const std::vector<SimulatedChannel::Loss>& losses);
+  void sync_agents();
   void end_run(Outcome outcome, std::string reason);
   const Step* find_step(std::uint32_t id) const;
-  std::uint32_t lead_number() const;
   bool follow_through_over();
+  void report_unsupported(const std::string& name);
 
   // skills
   Command decide(Agent& agent);
@@ -160,6 +166,7 @@ class Simulation {
   void emit_frame();
   void emit_header();
   void message(std::string text, std::uint32_t sender);
+  void write_belief(JsonLine& line, const exec::Executor& executor);
   void report_once(Agent& agent, ActionState& state, std::string_view event_name, const Action& action);
   void write_report(JsonLine& line, const ConditionReport& report);
 
@@ -178,13 +185,41 @@ class Simulation {
   bool ball_free_ = false;  // kicked and not kept since: rolling on its own
   std::uint32_t cycle_ = 0;
   int our_goals_ = 0, opp_goals_ = 0;
-  std::vector<std::pair<std::string, std::uint32_t>> roles_;
+  exec::RoleTable roles_;  // the initiator's staffing
 
-  // step machine state
-  const Step* current_ = nullptr;           // the step entered last
-  std::optional<std::uint32_t> aiming_;      // the step being reached (0 at the start)
-  std::uint32_t entered_at_ = 0;
-  std::uint32_t lead_ = 0;                   // the lead player's number
+  // The world as the executors see it.
+  class View final : public exec::WorldView {
+   public:
+    explicit View(const Simulation& simulation) : simulation_(simulation) {}
+    const FieldProfile& profile() const override { return simulation_.profile_; }
+    Vec2 ball() const override { return simulation_.ball_position_; }
+    Vec2 ball_velocity() const override { return simulation_.ball_velocity_; }
+    std::span<const exec::PlayerState> players() const override { return simulation_.states_; }
+    std::optional<exec::PlayerId> ball_owner() const override {
+      if (!simulation_.owner_) return std::nullopt;
+      return exec::PlayerId{simulation_.owner_->team, simulation_.owner_->number};
+    }
+    std::string_view play_mode() const override { return simulation_.play_mode_; }
+    std::uint32_t time() const override { return simulation_.cycle_; }
+    exec::Score score() const override { return {simulation_.our_goals_, simulation_.opp_goals_}; }
+    const ParameterValue* parameter(std::string_view name) const override {
+      auto it = simulation_.scenario_.parameters.find(std::string(name));
+      return it == simulation_.scenario_.parameters.end() ? nullptr : &it->second;
+    }
+
+   private:
+    const Simulation& simulation_;
+  };
+  View view_{*this};
+  std::vector<exec::PlayerState> states_;  // agents_' positions, refreshed every cycle
+  std::unique_ptr<SimulatedChannel> channel_;
+  std::vector<std::unique_ptr<exec::Executor>> executors_;  // ours in agent order, then a coach if needed
+
+  // the team's step, as the furthest-advanced executor believes it
+  std::optional<std::uint32_t> team_step_;
+  std::uint32_t team_lead_ = 0;
+  std::size_t team_progress_ = 0;  // steps entered
+  bool started_ = false;
   bool finishing_ = false;                   // a finish fired: its directives play out
   std::uint32_t finish_cycle_ = 0;
   bool ended_ = false;

@@ -39,18 +39,10 @@ bool Simulation::is_forbidden(const Agent& agent, ActionKind kind, std::string_v
 }
 
 Vec2 Simulation::step_position(const Agent& agent) {
-  // Participants take their place in the step being reached, else in the current one.
-  const Step* step = aiming_ ? find_step(*aiming_) : current_;
-  for (const Step* s : {step, current_}) {
-    if (!s) continue;
-    for (const Participant& participant : s->participants) {
-      if (!participant.at) continue;
-      const PlayerRef& ref = participant.player;
-      const bool match = ref.is_role() ? ref.role == agent.role
-                                       : ref.team == Team::our && ref.number == agent.number;
-      if (match) return centre(resolve_region(*participant.at), agent.position);
-    }
-  }
+  // Participants take their place in the step being reached, else in the current one,
+  // as the robot's own executor believes them.
+  const Region* place = agent.executor ? agent.executor->place() : nullptr;
+  if (place) return centre(resolve_region(*place), agent.position);
   return agent.home;
 }
 

@@ -4,12 +4,15 @@
 #include <numeric>
 #include <random>
 
-#include "assignment.hpp"
+#include "setplay/exec/assignment.hpp"
 #include "test_support.hpp"
 
 namespace setplay::preview {
 namespace {
 using namespace support;
+using exec::assign_optimal;
+using exec::assign_greedy;
+using exec::assignment_cost;
 
 double brute_force_minimum(const std::vector<std::vector<double>>& cost) {
   const std::size_t rows = cost.size(), cols = cost[0].size();

@@ -12,7 +12,9 @@
 #include <utility>
 #include <vector>
 
+#include "setplay/exec/executor.hpp"
 #include "setplay/model.hpp"
+#include "setplay/resolve.hpp"
 #include "setplay/vocabulary.hpp"
 
 namespace setplay::preview {
@@ -32,13 +34,20 @@ struct ScenarioOpponent {
   OpponentBehaviour behaviour = OpponentBehaviour::static_;
 };
 
-// A value for a setplay parameter: (integer|decimal) number, (ptVar) point, (regVar) region.
-struct ParameterValue {
-  enum class Kind : std::uint8_t { number, point, region } kind = Kind::number;
-  double number = 0;
-  Vec2 point;
-  std::optional<Region> region;  // for Kind::region, in the model's own form
+// A value for a setplay parameter (core's setplay/resolve.hpp).
+using setplay::ParameterValue;
+
+// The simulated team channel (docs/preview.md, "Team messages"): each message reaches
+// each team mate with probability 1 - loss, `delay_cycles` after it was sent; at most
+// `per_cycle` messages a cycle go out (0: no limit), first sends before re-sends.
+struct Comms {
+  double loss = 0;
+  std::uint32_t delay_cycles = 0;
+  std::uint32_t per_cycle = 0;
 };
+// The league's defaults: rcss2d one message a cycle (thesis 4.6.3), msl no limit (CAMBADA's
+// shared RTDB); no loss and no delay in either, so that a preview shows the setplay itself.
+Comms default_comms(std::string_view profile);
 
 struct KickNoise {
   double direction_deg_stddev = 0;   // Gaussian error added to every kick's direction
@@ -58,6 +67,7 @@ struct Scenario {
   std::map<std::string, ParameterValue> parameters;  // by parameter name
   // Our keeper's number: never given a role unless the setplay names that player.
   std::optional<std::uint32_t> goalkeeper;
+  std::optional<Comms> comms;  // none: default_comms(profile)
 };
 
 // Strict: an unknown field, a wrong type or a bad value fails, and `error` names the
@@ -71,10 +81,7 @@ std::string scenario_to_json(const Scenario& scenario);  // parse_scenario reads
 Scenario default_scenario(const Setplay& setplay, const FieldProfile& profile);
 
 // ----------------------------------------------------------------------------- running
-enum class Assignment : std::uint8_t {
-  optimal,  // minimum total distance of roles to step-0 positions (Hungarian method)
-  greedy    // CAMBADA: roles in priority order, each takes the closest free player
-};
+using Assignment = exec::Assignment;  // optimal (Hungarian method) or greedy (CAMBADA)
 
 struct PreviewOptions {
   std::string profile_override;        // non-empty: replaces Scenario::profile

@@ -1,10 +1,10 @@
-// Who takes which role: cost-matrix assignment, written for the preview engine.
+// Who takes which role: cost-matrix assignment, for participant selection.
 #pragma once
 
 #include <cstddef>
 #include <vector>
 
-namespace setplay::preview {
+namespace setplay::exec {
 
 // cost[r][p]: cost of giving role r to player p; rows <= columns. Returns, for each row,
 // the chosen column, minimising the total (the Hungarian method, O(n^2 m)). Ties go
@@ -19,4 +19,4 @@ std::vector<std::size_t> assign_greedy(const std::vector<std::vector<double>>& c
 double assignment_cost(const std::vector<std::vector<double>>& cost,
                        const std::vector<std::size_t>& assignment);
 
-}  // namespace setplay::preview
+}  // namespace setplay::exec

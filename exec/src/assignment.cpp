@@ -1,8 +1,8 @@
-#include "assignment.hpp"
+#include "setplay/exec/assignment.hpp"
 
 #include <limits>
 
-namespace setplay::preview {
+namespace setplay::exec {
 
 std::vector<std::size_t> assign_optimal(const std::vector<std::vector<double>>& cost) {
   const std::size_t rows = cost.size();
@@ -78,4 +78,4 @@ double assignment_cost(const std::vector<std::vector<double>>& cost,
   return total;
 }
 
-}  // namespace setplay::preview
+}  // namespace setplay::exec

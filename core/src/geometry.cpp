@@ -1,8 +1,10 @@
-#include "geometry.hpp"
+#include "setplay/geometry.hpp"
+
+#include <cmath>
 
 #include <algorithm>
 
-namespace setplay::preview {
+namespace setplay {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
@@ -139,4 +141,4 @@ Vec2 nearest_point(const Shape& shape, Vec2 from) {
   return from;
 }
 
-}  // namespace setplay::preview
+}  // namespace setplay

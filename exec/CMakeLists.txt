@@ -1,0 +1,16 @@
+# exec/: setplay::exec, one step machine per robot (docs/engine.md). Depends on core only:
+# no Box2D, no I/O, so that a team can put it into its own agent.
+file(GLOB SETPLAY_EXEC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(setplay_exec STATIC ${SETPLAY_EXEC_SOURCES})
+add_library(setplay::exec ALIAS setplay_exec)
+target_include_directories(setplay_exec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(setplay_exec PUBLIC setplay_core)
+
+file(GLOB SETPLAY_EXEC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
+if(SETPLAY_EXEC_TEST_SOURCES)
+  add_executable(exec_tests ${SETPLAY_EXEC_TEST_SOURCES})
+  target_link_libraries(exec_tests PRIVATE setplay_exec GTest::gtest_main GTest::gmock)
+  target_compile_definitions(exec_tests PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
+  gtest_discover_tests(exec_tests DISCOVERY_TIMEOUT 60)
+endif()

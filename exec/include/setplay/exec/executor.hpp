@@ -1,0 +1,173 @@
+// One robot's execution of a setplay (thesis sections 4.2-4.5): its belief of the
+// team's step and lead, its role, and its directives, kept in step with the team only
+// through the team messages. Rules and API: docs/engine.md.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "setplay/exec/messages.hpp"
+#include "setplay/exec/world.hpp"
+#include "setplay/model.hpp"
+
+namespace setplay::exec {
+
+// ----------------------------------------------------------------------------- channel
+struct Heard {
+  std::string text;
+  std::uint32_t sender = 0;
+};
+
+// One robot's end of the team's message channel: one-way broadcasts that may be
+// delayed, reordered, duplicated or lost. The executor sends only the thesis forms.
+class TeamChannel {
+ public:
+  virtual ~TeamChannel() = default;
+  virtual void send(std::string_view text) = 0;  // to every team mate
+  virtual std::optional<Heard> receive() = 0;    // the next message heard, if any
+};
+
+// ----------------------------------------------------------------------------- participants
+enum class Assignment : std::uint8_t {
+  optimal,  // minimum total distance of roles to step-0 positions (Hungarian method)
+  greedy    // CAMBADA: roles in priority order, each takes the closest free player
+};
+
+struct SelectionOptions {
+  Assignment assignment = Assignment::optimal;
+  std::optional<std::uint32_t> goalkeeper;  // never given a role
+};
+
+// Every role the setplay uses: declared ones first (in :players order), then those only
+// named in steps' participants and lead players.
+std::vector<std::string> setplay_roles(const Setplay& setplay);
+
+// The initiator's choice of participants (docs/preview.md, "Participants"): explicit
+// players bind directly, roles go by distance to their step-0 positions. Our players are
+// the world's, in its order. nullopt with `error` when the setplay cannot be staffed.
+std::optional<RoleTable> select_participants(const Setplay& setplay, const WorldView& world,
+                                             const SelectionOptions& options, std::string& error);
+
+// The S message of a staffing, and back (nullopt: it does not fit the setplay).
+TeamMessage start_message(const Setplay& setplay, const RoleTable& roles);
+std::optional<RoleTable> roles_from_start(const Setplay& setplay, const TeamMessage& start);
+
+// ----------------------------------------------------------------------------- executor
+enum class Phase : std::uint8_t {
+  outside,   // no S message heard: no setplay
+  waiting,   // S heard, step 0 not entered yet
+  running,   // in a step (maybe awaiting the next)
+  finished,  // a finish transition fired (or was heard of)
+  aborted    // abortCond, abortTime, an abort transition, or the lead's `<step> -1`
+};
+std::string_view phase_name(Phase phase);
+
+// What the robot must do now.
+struct Directives {
+  std::vector<Action> actions;    // a `do`: carry them out in order
+  std::vector<Action> forbidden;  // a `dont`: these kinds not, until the next step
+  std::uint64_t actions_serial = 0;    // changes whenever `actions` are given anew
+  std::uint64_t forbidden_serial = 0;  // changes whenever `forbidden` changes
+};
+
+// What happened inside an update, for a trace or a log.
+struct ExecEvent {
+  enum class Kind : std::uint8_t {
+    sent,              // text (a first send)
+    resent,            // text (the re-send rule)
+    heard,             // text, sender: changed this robot's belief
+    ignored,           // text, sender, reason: duplicate, stale, other setplay, not a message
+    step_entered,      // step, lead
+    transition_fired,  // step, transition, next, report (if the transition has a condition)
+    finished,          // step, reason
+    aborted,           // reason; `leads`: this robot was the lead and ended the setplay
+    unsupported_condition  // text: the condition's name
+  } kind = Kind::sent;
+  std::uint32_t step = 0, next = 0, lead = 0, sender = 0;
+  TransitionKind transition = TransitionKind::next_step;
+  bool leads = false;
+  std::string text, reason;
+  std::optional<ConditionReport> report;
+};
+
+struct ExecutorOptions {
+  std::uint32_t resend_every = 1;  // cycles between re-sends of an unacknowledged message
+  std::uint32_t end_resends = 10;  // how often `<step> -1` is re-sent
+};
+
+class Executor {
+ public:
+  // `number` 0 is a coach: it can start and lead, but is no player.
+  Executor(const Setplay& setplay, std::uint32_t number, TeamChannel& channel, ExecutorOptions options = {});
+
+  // The initiator: takes the staffing (select_participants) and sends `S<id> <players>`.
+  void start(const RoleTable& roles, const WorldView& world);
+  // Reads the channel only (a host that delivers messages sent in the same cycle).
+  void listen(const WorldView& world);
+  // One cycle: reads the channel, then the rules: abortCond, step entry, abortTime,
+  // the lead's transition, the re-send rule.
+  void update(const WorldView& world);
+
+  std::uint32_t number() const { return number_; }
+  Phase phase() const { return phase_; }
+  bool active() const { return phase_ == Phase::waiting || phase_ == Phase::running; }
+  std::optional<std::uint32_t> step() const;  // the step believed entered
+  std::optional<std::uint32_t> awaited() const { return awaited_; }
+  std::uint32_t lead() const { return lead_; }
+  bool leads() const { return active() && lead_ == number_; }
+  const std::string& role() const { return role_; }  // empty: not a participant
+  const RoleTable& roles() const { return roles_; }
+  std::size_t steps_entered() const { return visited_.size(); }
+  const std::string& end_reason() const { return end_reason_; }
+  const Directives& directives() const { return directives_; }
+  // Where to stand while no directive says otherwise: this robot's `at` in the awaited
+  // step, else in the current one; nullptr if neither places it.
+  const Region* place() const;
+
+  // The events since the last call, oldest first.
+  std::vector<ExecEvent> take_events();
+
+ private:
+  void drain(const WorldView& world);
+  void handle(const Heard& heard, const WorldView& world);
+  void enter(std::uint32_t id, const WorldView& world);
+  void fire(const Transition& transition, ConditionReport report, const WorldView& world);
+  void follow(const Transition* transition, const WorldView& world);  // a transition heard of
+  void apply_directives(const std::vector<Directive>& directives, const Situation& situation);
+  void end(Phase phase, std::string reason, const WorldView& world);
+  void send(const TeamMessage& message, std::uint32_t now);
+  void resend_if_due(std::uint32_t now);
+  const Transition* heard_transition(std::uint32_t from, std::optional<std::uint32_t> next,
+                                     const WorldView& world);
+  bool evaluate(const Condition& condition, const WorldView& world, ConditionReport* report = nullptr);
+  void ignore(const Heard& heard, std::string reason);
+
+  const Setplay& setplay_;
+  std::uint32_t number_;
+  TeamChannel& channel_;
+  ExecutorOptions options_;
+
+  Phase phase_ = Phase::outside;
+  RoleTable roles_;
+  std::string role_;
+  const Step* current_ = nullptr;
+  std::optional<std::uint32_t> awaited_;
+  std::uint32_t entered_at_ = 0;
+  std::uint32_t lead_ = 0;
+  std::vector<std::uint32_t> visited_;
+  std::string end_reason_;
+  Directives directives_;
+
+  // The re-send rule: the last message sent, until acknowledged.
+  std::optional<TeamMessage> last_sent_;
+  std::uint32_t last_sent_at_ = 0;
+  std::uint32_t end_resends_left_ = 0;
+
+  std::vector<ExecEvent> events_;
+  std::vector<std::string> unsupported_;  // extension conditions reported once each
+};
+
+}  // namespace setplay::exec

@@ -1,0 +1,376 @@
+// One robot's step machine (docs/engine.md): the rules of docs/preview.md, "Steps,
+// transitions and timing", applied to what this robot sees and hears.
+#include "setplay/exec/executor.hpp"
+
+#include <algorithm>
+
+namespace setplay::exec {
+
+std::string_view phase_name(Phase phase) {
+  switch (phase) {
+    case Phase::outside: return "outside";
+    case Phase::waiting: return "waiting";
+    case Phase::running: return "running";
+    case Phase::finished: return "finished";
+    case Phase::aborted: return "aborted";
+  }
+  return "outside";
+}
+
+namespace {
+const Step* find_step(const Setplay& setplay, std::uint32_t id) {
+  for (const Step& step : setplay.steps)
+    if (step.id == id) return &step;
+  return nullptr;
+}
+
+std::uint32_t first_step_id(const Setplay& setplay) {
+  if (find_step(setplay, 0)) return 0;
+  return setplay.steps.empty() ? 0 : setplay.steps.front().id;
+}
+
+// The step a message announces as the next (the one whose lead answers it).
+std::optional<std::uint32_t> announced_step(const TeamMessage& message, const Setplay& setplay) {
+  switch (message.kind) {
+    case TeamMessage::Kind::start: return first_step_id(setplay);
+    case TeamMessage::Kind::transition: return message.next;
+    case TeamMessage::Kind::end: return std::nullopt;
+  }
+  return std::nullopt;
+}
+}  // namespace
+
+Executor::Executor(const Setplay& setplay, std::uint32_t number, TeamChannel& channel, ExecutorOptions options)
+    : setplay_(setplay), number_(number), channel_(channel), options_(options) {}
+
+std::optional<std::uint32_t> Executor::step() const {
+  if (!current_) return std::nullopt;
+  return current_->id;
+}
+
+std::vector<ExecEvent> Executor::take_events() {
+  std::vector<ExecEvent> out;
+  out.swap(events_);
+  return out;
+}
+
+const Region* Executor::place() const {
+  if (role_.empty() || phase_ == Phase::outside) return nullptr;
+  const Step* awaited = awaited_ ? find_step(setplay_, *awaited_) : nullptr;
+  for (const Step* s : {awaited ? awaited : current_, current_}) {
+    if (!s) continue;
+    for (const Participant& participant : s->participants) {
+      if (!participant.at) continue;
+      const PlayerRef& ref = participant.player;
+      const bool me = ref.is_role() ? ref.role == role_ : ref.team == Team::our && ref.number == number_;
+      if (me) return &*participant.at;
+    }
+  }
+  return nullptr;
+}
+
+bool Executor::evaluate(const Condition& condition, const WorldView& world, ConditionReport* report) {
+  std::vector<std::string> unsupported;
+  const bool value = Situation(world, roles_).evaluate(condition, report, &unsupported);
+  for (std::string& name : unsupported) {
+    if (std::find(unsupported_.begin(), unsupported_.end(), name) != unsupported_.end()) continue;
+    unsupported_.push_back(name);
+    ExecEvent event;
+    event.kind = ExecEvent::Kind::unsupported_condition;
+    event.text = std::move(name);
+    events_.push_back(std::move(event));
+  }
+  return value;
+}
+
+void Executor::start(const RoleTable& roles, const WorldView& world) {
+  roles_ = roles;
+  role_.clear();
+  for (const auto& [role, number] : roles_)
+    if (number == number_) role_ = role;
+  for (const PlayerRef& ref : setplay_.players)
+    if (!ref.is_role() && ref.team == Team::our && ref.number == number_ && number_ != 0)
+      role_ = "player " + std::to_string(number_);
+  phase_ = Phase::waiting;
+  awaited_ = first_step_id(setplay_);
+  // Until step 0 is entered, its lead player leads (else the first role): the initiator.
+  lead_ = number_;
+  send(start_message(setplay_, roles_), world.time());
+}
+
+void Executor::send(const TeamMessage& message, std::uint32_t now) {
+  const std::string text = encode_message(message);
+  channel_.send(text);
+  last_sent_ = message;
+  last_sent_at_ = now;
+  end_resends_left_ = message.kind == TeamMessage::Kind::end ? options_.end_resends : 0;
+  ExecEvent event;
+  event.kind = ExecEvent::Kind::sent;
+  event.text = text;
+  event.sender = number_;
+  events_.push_back(std::move(event));
+}
+
+void Executor::resend_if_due(std::uint32_t now) {
+  // The re-send rule: the last message goes out again every `resend_every` cycles until
+  // it is acknowledged (the lead of the step it announced is heard from) or superseded
+  // by this robot's next message; `<step> -1` goes out `end_resends` more times.
+  if (!last_sent_ || now < last_sent_at_ + options_.resend_every) return;
+  if (!active() && last_sent_->kind != TeamMessage::Kind::end) return;
+  if (last_sent_->kind == TeamMessage::Kind::end) {
+    if (end_resends_left_ == 0) return;
+    --end_resends_left_;
+  }
+  const std::string text = encode_message(*last_sent_);
+  channel_.send(text);
+  last_sent_at_ = now;
+  ExecEvent event;
+  event.kind = ExecEvent::Kind::resent;
+  event.text = text;
+  event.sender = number_;
+  events_.push_back(std::move(event));
+}
+
+void Executor::ignore(const Heard& heard, std::string reason) {
+  ExecEvent event;
+  event.kind = ExecEvent::Kind::ignored;
+  event.text = heard.text;
+  event.sender = heard.sender;
+  event.reason = std::move(reason);
+  events_.push_back(std::move(event));
+}
+
+void Executor::drain(const WorldView& world) {
+  while (auto heard = channel_.receive()) handle(*heard, world);
+}
+
+void Executor::listen(const WorldView& world) { drain(world); }
+
+void Executor::handle(const Heard& heard, const WorldView& world) {
+  if (heard.sender == number_) return;  // our own broadcast
+  const auto message = decode_message(heard.text);
+  if (!message) return ignore(heard, "not a team message");
+  // Acknowledgement: the lead of the step this robot announced has spoken.
+  if (last_sent_ && message->kind != TeamMessage::Kind::start && last_sent_->kind != TeamMessage::Kind::end) {
+    const auto announced = announced_step(*last_sent_, setplay_);
+    if ((announced && message->step == *announced) || message->kind == TeamMessage::Kind::end) last_sent_.reset();
+  }
+  auto heard_event = [&] {
+    ExecEvent event;
+    event.kind = ExecEvent::Kind::heard;
+    event.text = heard.text;
+    event.sender = heard.sender;
+    events_.push_back(std::move(event));
+  };
+
+  if (message->kind == TeamMessage::Kind::start) {
+    if (message->setplay_id != setplay_.id.value_or(0)) return ignore(heard, "another setplay");
+    if (phase_ != Phase::outside) return ignore(heard, "already started");
+    const auto roles = roles_from_start(setplay_, *message);
+    if (!roles) return ignore(heard, "does not fit the setplay's players");
+    roles_ = *roles;
+    role_.clear();
+    for (const auto& [role, number] : roles_)
+      if (number == number_) role_ = role;
+    for (const PlayerRef& ref : setplay_.players)
+      if (!ref.is_role() && ref.team == Team::our && ref.number == number_) role_ = "player " + std::to_string(number_);
+    phase_ = Phase::waiting;
+    awaited_ = first_step_id(setplay_);
+    lead_ = heard.sender;
+    heard_event();
+    return;
+  }
+  if (phase_ == Phase::outside) return ignore(heard, "no S message heard");
+  if (!active()) return ignore(heard, "the setplay is over for this robot");
+
+  const std::uint32_t s = message->step;
+  const bool in_s = current_ && current_->id == s;
+  const bool visited = std::find(visited_.begin(), visited_.end(), s) != visited_.end();
+  if (message->kind == TeamMessage::Kind::transition) {
+    const std::uint32_t n = message->next;
+    const bool applies = in_s && awaited_ != n;
+    const bool missed_entry = !in_s && awaited_ == s;
+    if (!applies && !missed_entry) {
+      if ((current_ && current_->id == n) || awaited_ == n) return ignore(heard, "already known");
+      if (visited) return ignore(heard, "about a step this robot has left");
+    }
+    if (!in_s) enter(s, world);  // the lead is further on: catch up
+    lead_ = heard.sender;
+    heard_event();
+    follow(heard_transition(s, n, world), world);
+    awaited_ = n;
+    return;
+  }
+  // `<s> -1`: the lead ended the setplay from step s.
+  if (!in_s && awaited_ != s && visited) return ignore(heard, "about a step this robot has left");
+  heard_event();
+  if (!in_s) enter(s, world);
+  lead_ = heard.sender;
+  if (!current_) return end(Phase::aborted, "the lead ended step " + std::to_string(s), world);
+  // Finish or abort? As the lead would have judged it on this robot's view: its own
+  // abortCond or abortTime mean abort; else the first transition of s that holds.
+  const std::uint32_t now = world.time();
+  if ((setplay_.abort_condition && evaluate(*setplay_.abort_condition, world)) ||
+      (current_->abort_time > 0 && now - entered_at_ >= current_->abort_time))
+    return end(Phase::aborted, "the lead ended step " + std::to_string(s), world);
+  const Transition* transition = heard_transition(s, std::nullopt, world);
+  if (transition && transition->kind == TransitionKind::finish) {
+    apply_directives(transition->directives, Situation(world, roles_));
+    return end(Phase::finished, "step " + std::to_string(s) + " finished", world);
+  }
+  end(Phase::aborted, "the lead ended step " + std::to_string(s), world);
+}
+
+const Transition* Executor::heard_transition(std::uint32_t from, std::optional<std::uint32_t> next,
+                                             const WorldView& world) {
+  // The transition the lead fired: of those that fit the message, the first whose
+  // condition holds on this robot's view, else the first that fits.
+  const Step* step = find_step(setplay_, from);
+  if (!step) return nullptr;
+  const Transition* fallback = nullptr;
+  for (const Transition& transition : step->transitions) {
+    const bool fits = next ? transition.kind == TransitionKind::next_step && transition.next_step == *next
+                           : transition.kind != TransitionKind::next_step;
+    if (!next) {  // an end: the first transition that holds, whatever its kind
+      if (!transition.condition || evaluate(*transition.condition, world)) return &transition;
+      continue;
+    }
+    if (!fits) continue;
+    if (!fallback) fallback = &transition;
+    if (!transition.condition || evaluate(*transition.condition, world)) return &transition;
+  }
+  return fallback;
+}
+
+void Executor::follow(const Transition* transition, const WorldView& world) {
+  if (transition) apply_directives(transition->directives, Situation(world, roles_));
+}
+
+void Executor::enter(std::uint32_t id, const WorldView& world) {
+  const Step* step = find_step(setplay_, id);
+  if (!step) return;
+  current_ = step;
+  awaited_.reset();
+  entered_at_ = world.time();
+  visited_.push_back(id);
+  phase_ = Phase::running;
+  const Situation situation(world, roles_);
+  if (step->lead_player) {
+    const auto found = situation.resolve_players({*step->lead_player});
+    if (!found.empty()) lead_ = found.front()->number;
+  } else if (const auto owner = world.ball_owner(); owner && owner->team == Team::our) {
+    lead_ = owner->number;  // no lead named: the ball owner leads, else the last lead
+  }
+  // The directives belonged to the transition that led here.
+  directives_.actions.clear();
+  directives_.forbidden.clear();
+  ++directives_.actions_serial;
+  ++directives_.forbidden_serial;
+  ExecEvent event;
+  event.kind = ExecEvent::Kind::step_entered;
+  event.step = id;
+  event.lead = lead_;
+  events_.push_back(std::move(event));
+}
+
+void Executor::apply_directives(const std::vector<Directive>& directives, const Situation& situation) {
+  for (const Directive& directive : directives) {
+    for (const PlayerState* player : situation.resolve_players(directive.players)) {
+      if (player->team != Team::our || player->number != number_) continue;
+      if (directive.forbid) {
+        for (const Action& action : directive.actions) directives_.forbidden.push_back(action);
+        ++directives_.forbidden_serial;
+      } else {
+        directives_.actions = directive.actions;
+        ++directives_.actions_serial;
+      }
+    }
+  }
+}
+
+void Executor::fire(const Transition& transition, ConditionReport report, const WorldView& world) {
+  const std::uint32_t from = current_->id;
+  ExecEvent event;
+  event.kind = ExecEvent::Kind::transition_fired;
+  event.step = from;
+  event.transition = transition.kind;
+  event.next = transition.next_step;
+  if (transition.condition) event.report = std::move(report);
+  events_.push_back(std::move(event));
+
+  const bool next = transition.kind == TransitionKind::next_step;
+  TeamMessage message;
+  message.kind = next ? TeamMessage::Kind::transition : TeamMessage::Kind::end;
+  message.step = from;
+  message.next = transition.next_step;
+  send(message, world.time());
+  apply_directives(transition.directives, Situation(world, roles_));
+  if (next) {
+    if (!find_step(setplay_, transition.next_step)) {
+      end(Phase::aborted, "step " + std::to_string(from) + " leads to step " + std::to_string(transition.next_step) +
+                              ", which does not exist", world);
+      return;
+    }
+    awaited_ = transition.next_step;
+  } else if (transition.kind == TransitionKind::finish) {
+    end(Phase::finished, "step " + std::to_string(from) + " finished", world);
+  } else {
+    end(Phase::aborted, "step " + std::to_string(from) + " took its abort transition", world);
+  }
+}
+
+void Executor::end(Phase phase, std::string reason, const WorldView& world) {
+  const bool leading = leads();
+  phase_ = phase;
+  end_reason_ = reason;
+  ExecEvent event;
+  event.kind = phase == Phase::finished ? ExecEvent::Kind::finished : ExecEvent::Kind::aborted;
+  event.step = current_ ? current_->id : 0;
+  event.reason = std::move(reason);
+  event.leads = leading;
+  events_.push_back(std::move(event));
+  if (phase == Phase::aborted) {
+    directives_.actions.clear();
+    directives_.forbidden.clear();
+    ++directives_.actions_serial;
+    ++directives_.forbidden_serial;
+    // Only the lead announces, and only an abort after the start leaves a step to report.
+    if (leading && current_ && (!last_sent_ || last_sent_->kind != TeamMessage::Kind::end)) {
+      TeamMessage message;
+      message.kind = TeamMessage::Kind::end;
+      message.step = current_->id;
+      send(message, world.time());
+    }
+  }
+}
+
+void Executor::update(const WorldView& world) {
+  drain(world);
+  const std::uint32_t now = world.time();
+  if (active()) {
+    if (setplay_.abort_condition && evaluate(*setplay_.abort_condition, world))
+      end(Phase::aborted, "abortCond holds", world);
+    if (active() && awaited_) {
+      const Step* target = find_step(setplay_, *awaited_);
+      if (target && (!target->condition || evaluate(*target->condition, world))) enter(*awaited_, world);
+    }
+    if (active() && current_) {
+      const std::uint32_t in_step = now - entered_at_;
+      if (current_->abort_time > 0 && in_step >= current_->abort_time) {
+        end(Phase::aborted, "step " + std::to_string(current_->id) + " outlived its abortTime of " +
+                                std::to_string(current_->abort_time) + " cycles", world);
+      } else if (leads() && !awaited_ && in_step >= current_->wait_time) {
+        for (const Transition& transition : current_->transitions) {
+          ConditionReport report;
+          if (!transition.condition || evaluate(*transition.condition, world, &report)) {
+            fire(transition, std::move(report), world);
+            break;
+          }
+        }
+      }
+    }
+  }
+  resend_if_due(now);
+}
+
+}  // namespace setplay::exec

@@ -1,0 +1,285 @@
+// Conditions on a robot's view of the world, and the pass and shot judgement they use
+// (docs/preview.md, "Conditions on the simulated world"). Moved here from the preview so
+// that the preview and a team's agent evaluate them with one implementation.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "setplay/exec/world.hpp"
+
+namespace setplay::exec {
+namespace {
+
+double compare_value(std::string_view subject, std::uint32_t cycle, Score score) {
+  if (subject == "time") return cycle;
+  if (subject == "our_goals") return score.our;
+  if (subject == "opp_goals") return score.opp;
+  return score.our - score.opp;  // goal_diff
+}
+
+bool compare(double lhs, CompareOp op, double rhs) {
+  switch (op) {
+    case CompareOp::lt: return lhs < rhs;
+    case CompareOp::le: return lhs <= rhs;
+    case CompareOp::eq: return lhs == rhs;
+    case CompareOp::ne: return lhs != rhs;
+    case CompareOp::ge: return lhs >= rhs;
+    case CompareOp::gt: return lhs > rhs;
+  }
+  return false;
+}
+
+std::string condition_name(const Condition& c) {
+  if (c.kind == ConditionKind::compare)
+    return c.subject + " " + std::string(compare_op_text(c.op)) + " " + std::to_string(c.operand);
+  if (!c.name.empty()) return c.name;
+  return std::string(condition_shape(c.kind).name);
+}
+
+// Cycles a ball kicked at v0 (m per cycle) needs to cover s metres; infinity if it stops first.
+double cycles_to_travel(double s, double v0, double decay) {
+  if (s <= 0) return 0;
+  if (v0 <= 0) return std::numeric_limits<double>::infinity();
+  if (decay >= 1) return s / v0;
+  const double remaining = 1 - s * (1 - decay) / (decay * v0);
+  if (remaining <= 0) return std::numeric_limits<double>::infinity();
+  return std::log(remaining) / std::log(decay);
+}
+
+}  // namespace
+
+std::optional<std::uint32_t> number_of(const RoleTable& roles, std::string_view role) {
+  for (const auto& [name, number] : roles)
+    if (name == role) return number;
+  return std::nullopt;
+}
+
+const PlayerState* Situation::find(Team team, std::uint32_t number) const {
+  for (const PlayerState& player : world_.players())
+    if (player.team == team && player.number == number) return &player;
+  return nullptr;
+}
+
+const PlayerState* Situation::find_role(std::string_view role) const {
+  const auto number = number_of(roles_, role);
+  return number ? find(Team::our, *number) : nullptr;
+}
+
+std::vector<const PlayerState*> Situation::resolve_players(const std::vector<PlayerRef>& refs) const {
+  std::vector<const PlayerState*> result;
+  auto add = [&](const PlayerState* player) {
+    if (player && std::find(result.begin(), result.end(), player) == result.end()) result.push_back(player);
+  };
+  for (const PlayerRef& ref : refs) {
+    if (ref.is_role()) {
+      add(find_role(ref.role));
+    } else if (ref.number == 0) {  // the wildcard: every player of that team
+      for (const PlayerState& player : world_.players())
+        if (player.team == ref.team) add(&player);
+    } else {
+      add(find(ref.team, ref.number));
+    }
+  }
+  return result;
+}
+
+bool Situation::owns(const PlayerState* player) const {
+  const auto owner = world_.ball_owner();
+  return player && owner && owner->team == player->team && owner->number == player->number;
+}
+
+std::optional<Vec2> Situation::player_position(const PlayerRef& player) const {
+  const PlayerState* found = player.is_role() ? find_role(player.role) : find(player.team, player.number);
+  if (!found) return std::nullopt;
+  return found->position;
+}
+
+double Situation::pass_speed(double distance, std::string_view type) const {
+  // The ball should arrive with a speed that depends on the type; from the decay
+  // d per cycle, a kick of v0 (per cycle) covers d (v0 - v_end) / (1 - d) until it has
+  // slowed to v_end.
+  const FieldProfile& profile = world_.profile();
+  const double dt = profile.cycle_seconds;
+  const double max_per_cycle = profile.ball_speed_max * dt;
+  const double arrive = max_per_cycle * (type == "fast" ? 0.5 : type == "slow" ? 0.1 : 0.25);
+  const double d = profile.ball_decay;
+  const double v0 = d < 1 ? arrive + distance * (1 - d) / d : arrive;
+  return std::min(v0, max_per_cycle) / dt;
+}
+
+bool Situation::lane_free(Vec2 from, Vec2 to, double speed, bool to_receiver) const {
+  const FieldProfile& profile = world_.profile();
+  const double dt = profile.cycle_seconds;
+  const double total = distance(from, to);
+  if (total < 1e-6) return true;
+  // Opponents need a moment to read a kick: 0.3 s, as a human-like reaction.
+  const double reaction = 0.3 / dt;
+  // Ties go to the passer: an opponent must be a cycle ahead of the ball and the receiver.
+  // (A shot has no receiver to win ties for, and the keeper is as quick as the reaction.)
+  const double margin = to_receiver ? 1.0 : 0.0;
+  const double run_per_cycle = profile.player_speed_max * dt;
+  const double reach = profile.kickable_distance;
+  // Points within the receiver's control range are the receiver's.
+  const double end = to_receiver ? total - reach : total;
+  if (end <= 0) return true;
+  const int samples = std::clamp(static_cast<int>(std::ceil(end)), 4, 64);
+  for (int i = 1; i <= samples; ++i) {
+    const double s = end * i / samples;
+    const Vec2 q = from + (to - from) * (s / total);
+    const double ball_cycles = cycles_to_travel(s, speed * dt, profile.ball_decay);
+    if (!std::isfinite(ball_cycles)) return false;  // the kick dies before it gets there
+    const double receiver_cycles = to_receiver ? std::max(0.0, distance(to, q) - reach) / run_per_cycle
+                                               : std::numeric_limits<double>::infinity();
+    for (const PlayerState& player : world_.players()) {
+      if (player.team != Team::opp) continue;
+      const double gap = distance(player.position, q) - reach;
+      // Standing on the path: the ball runs into its reach (and the engine lets it take it).
+      if (gap <= 0 && receiver_cycles > 0) return false;
+      const double opp_cycles = gap / run_per_cycle + reaction;
+      if (opp_cycles + margin <= ball_cycles && opp_cycles + margin <= receiver_cycles) return false;
+    }
+  }
+  return true;
+}
+
+std::optional<Vec2> Situation::open_goal_point(Vec2 from) const {
+  const FieldProfile& profile = world_.profile();
+  const double x = profile.length / 2;
+  const double half = profile.goal_width / 2 - 2 * profile.ball_radius;
+  std::optional<Vec2> best;
+  double best_clearance = -1;
+  // From the centre outwards, so that ties go to the middle of the goal.
+  for (int i = 0; i <= 14; ++i) {
+    const int k = (i + 1) / 2 * (i % 2 == 1 ? 1 : -1);
+    const Vec2 g{x, half * k / 7.0};
+    if (distance(from, g) > shoot_range()) continue;
+    if (!lane_free(from, g, profile.ball_speed_max, false)) continue;
+    double clearance = std::numeric_limits<double>::infinity();
+    for (const PlayerState& player : world_.players())
+      if (player.team == Team::opp) clearance = std::min(clearance, distance_to_segment(player.position, from, g));
+    if (!best || clearance > best_clearance + 1e-9) {
+      best = g;
+      best_clearance = clearance;
+    }
+  }
+  return best;
+}
+
+double Situation::offside_line_x() const {
+  std::vector<double> xs;
+  for (const PlayerState& player : world_.players())
+    if (player.team == Team::opp) xs.push_back(player.position.x);
+  std::sort(xs.begin(), xs.end(), std::greater<>());
+  // Missing defenders count as standing on their goal line.
+  while (xs.size() < 2) xs.push_back(world_.profile().length / 2);
+  return std::max({xs[1], world_.ball().x, 0.0});
+}
+
+bool Situation::evaluate(const Condition& c, ConditionReport* report, std::vector<std::string>* unsupported) const {
+  auto sub = [&](const Condition& operand) -> bool {
+    if (!report) return evaluate(operand, nullptr, unsupported);
+    report->operands.emplace_back();
+    return evaluate(operand, &report->operands.back(), unsupported);
+  };
+  const FieldProfile& profile = world_.profile();
+  const double point_tolerance = std::max(profile.kickable_distance, 2 * profile.player_radius);
+  const Vec2 ball = world_.ball();
+  bool value = false;
+  switch (c.kind) {
+    case ConditionKind::true_: value = true; break;
+    case ConditionKind::false_: value = false; break;
+    case ConditionKind::ppos: {
+      const auto players = resolve_players(c.players);
+      const Shape shape = c.region ? resolve_region(**c.region, *this) : Shape{};
+      std::uint32_t inside = 0;
+      for (const PlayerState* player : players)
+        if (contains(shape, player->position, point_tolerance)) ++inside;
+      bool wildcard = false;
+      for (const PlayerRef& ref : c.players) wildcard = wildcard || (!ref.is_role() && ref.number == 0);
+      const std::uint32_t min = c.min.value_or(wildcard ? 1u : static_cast<std::uint32_t>(players.size()));
+      const std::uint32_t max = c.max.value_or(std::numeric_limits<std::uint32_t>::max());
+      value = !players.empty() && inside >= min && inside <= max;
+      break;
+    }
+    case ConditionKind::bpos: {
+      const Shape shape = c.region ? resolve_region(**c.region, *this) : Shape{};
+      value = contains(shape, ball, profile.kickable_distance);
+      break;
+    }
+    case ConditionKind::bowner: {
+      for (const PlayerState* player : resolve_players(c.players))
+        if (owns(player)) value = true;
+      break;
+    }
+    case ConditionKind::playm: value = world_.play_mode() == c.play_mode; break;
+    case ConditionKind::canShoot: {
+      const Vec2 goal{profile.length / 2, 0};
+      for (const PlayerState* player : resolve_players(c.players)) {
+        const Vec2 from = owns(player) ? ball : player->position;
+        if (distance(from, goal) <= shoot_range() + profile.goal_width / 2 && open_goal_point(from)) {
+          value = true;
+          break;
+        }
+      }
+      break;
+    }
+    case ConditionKind::canPassPl:
+    case ConditionKind::canPassReg: {
+      std::vector<Vec2> targets;
+      if (c.kind == ConditionKind::canPassPl) {
+        for (const PlayerState* to : resolve_players(c.to_players)) targets.push_back(to->position);
+      } else if (c.region) {
+        targets.push_back(centre(resolve_region(**c.region, *this), ball));
+      }
+      for (const PlayerState* from : resolve_players(c.players)) {
+        const Vec2 origin = owns(from) ? ball : from->position;
+        for (Vec2 target : targets) {
+          const double d = distance(origin, target);
+          if (d < 1e-6 || d > profile.max_pass_distance) continue;
+          if (lane_free(origin, target, pass_speed(d, "normal"))) value = true;
+        }
+        if (value) break;
+      }
+      break;
+    }
+    case ConditionKind::and_: {
+      value = true;
+      for (const Condition& operand : c.operands) {
+        const bool v = sub(operand);
+        value = value && v;
+        if (!value && !report) break;
+      }
+      break;
+    }
+    case ConditionKind::or_: {
+      for (const Condition& operand : c.operands) {
+        const bool v = sub(operand);
+        value = value || v;
+        if (value && !report) break;
+      }
+      break;
+    }
+    case ConditionKind::not_: value = c.operands.empty() ? true : !sub(c.operands[0]); break;
+    case ConditionKind::compare:
+      value = compare(compare_value(c.subject, world_.time(), world_.score()), c.op, static_cast<double>(c.operand));
+      break;
+    case ConditionKind::nearOffsideLine: {
+      const double line = offside_line_x();
+      const double tolerance = 4 * profile.player_radius;
+      for (const PlayerState* player : resolve_players(c.players))
+        if (std::fabs(player->position.x - line) <= tolerance) value = true;
+      break;
+    }
+    case ConditionKind::extension:
+      if (unsupported) unsupported->push_back(c.name);
+      value = false;
+      break;
+  }
+  if (report) {
+    report->name = condition_name(c);
+    report->value = value;
+  }
+  return value;
+}
+
+}  // namespace setplay::exec
