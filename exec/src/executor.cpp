@@ -191,8 +191,9 @@ void Executor::handle(const Heard& heard, const WorldView& world) {
     const bool applies = in_s && awaited_ != n;
     const bool missed_entry = !in_s && awaited_ == s;
     if (!applies && !missed_entry) {
-      if ((current_ && current_->id == n) || awaited_ == n) return ignore(heard, "already known");
+      if (in_s || awaited_ == n) return ignore(heard, "already known");
       if (visited) return ignore(heard, "about a step this robot has left");
+      if (current_ && current_->id == n) return ignore(heard, "already known");
     }
     if (!in_s) enter(s, world);  // the lead is further on: catch up
     lead_ = heard.sender;
