@@ -48,7 +48,7 @@ enable_testing()
 include(GoogleTest)
 
 # Layers, lowest first; each folder owns its CMakeLists.txt and its tests.
-foreach(layer core exec preview_sim render setplays server tests cli bench web)
+foreach(layer core exec preview_sim render setplays server tests cli examples bench web)
   if(layer STREQUAL bench AND (SETPLAY_SANITIZE OR SETPLAY_FUZZ))
     continue()  # figures, not tests: not worth a sanitizer build's time
   endif()

@@ -94,9 +94,11 @@ void run_and_count(benchmark::State& state, const Setplay& setplay, const previe
 void BM_Preview_ThesisCorner(benchmark::State& state) {
   const Setplay corner = parse_setplay(read_library_file("thesis_corner.setplay").c_str());
   const auto scenario = preview::default_scenario(corner, default_profile());
-  run_and_count(state, corner, scenario, true);
+  run_and_count(state, corner, scenario, state.range(0) != 0);
 }
-BENCHMARK(BM_Preview_ThesisCorner)->Unit(benchmark::kMillisecond);
+// frames:1 is the figure before issue 10 was measured with; frames:0 is the issue's
+// target (>= 20,000x with one executor per robot). Both in one run, for the note.
+BENCHMARK(BM_Preview_ThesisCorner)->Arg(1)->Arg(0)->ArgName("frames")->Unit(benchmark::kMillisecond);
 
 void BM_Preview_TwentySeconds_22Players(benchmark::State& state) {
   const Setplay busy = parse_setplay(kTwentySeconds);

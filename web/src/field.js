@@ -354,8 +354,10 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     layers.ball.replaceChildren();
     const r = 1.6 * unit;
     for (const p of frame.players) {
-      layers.players.append(s('g', { class: `player ${p.team === 'opp' ? 'opp' : 'our'} ${p.lead ? 'lead' : ''} frame`, transform: `translate(${p.x} ${p.y})` },
+      layers.players.append(s('g', { class: `player ${p.team === 'opp' ? 'opp' : 'our'} ${p.lead ? 'lead' : ''} ${p.astray ? 'astray' : ''} frame`, transform: `translate(${p.x} ${p.y})` },
         p.lead ? s('circle', { r: r * 1.45, class: 'lead-ring', 'vector-effect': 'non-scaling-stroke' }) : null,
+        p.astray ? s('circle', { r: r * 1.45, class: 'astray-ring', 'vector-effect': 'non-scaling-stroke' },
+          s('title', {}, `believes step ${p.belief?.step ?? '–'}, lead ${p.belief?.lead ?? '–'}`)) : null,
         s('circle', { r, class: 'body', 'vector-effect': 'non-scaling-stroke' }),
         s('text', { y: r * 2.3, 'font-size': 2 * unit, 'text-anchor': 'middle', class: 'name', 'stroke-width': 0.3 * unit }, p.role || String(p.number ?? ''))));
     }

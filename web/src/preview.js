@@ -189,6 +189,11 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
     parts.push(h('span', { class: 'kv' }, 'frames ', h('b', { class: 'frames-count' }, String(trace.frames.length))));
     if (step != null) parts.push(h('span', { class: 'kv' }, 'step ', h('b', {}, String(step))));
     if (lead) parts.push(h('span', { class: 'kv' }, 'lead ', h('b', {}, lead.role || String(lead.number))));
+    const astray = frame ? frame.players.filter((p) => p.astray) : [];
+    if (astray.length) {
+      parts.push(h('span', { class: 'kv astray' }, 'out of step ',
+        h('b', { class: 'astray-players' }, astray.map((p) => `${p.role || p.number} (step ${p.belief?.step ?? '–'})`).join(', '))));
+    }
     if (fired) {
       parts.push(h('span', { class: 'kv' }, 'fired ', h('b', { class: 'fired' }, describeEvent(fired))));
       if (fired.condition) parts.push(reportView(fired.condition));

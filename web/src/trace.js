@@ -52,13 +52,17 @@ export class TraceBuffer {
       const pos = xyOf(p.pos || p.position || p);
       if (!pos || typeof pos.x !== 'number') return;
       const number = p.number ?? p.unum;
-      players.push({ team, number, x: pos.x, y: pos.y, role: p.role || (team === 'our' ? roles.get(number) : undefined), lead: !!p.lead });
+      players.push({ team, number, x: pos.x, y: pos.y, role: p.role || (team === 'our' ? roles.get(number) : undefined), lead: !!p.lead, belief: p.belief || null });
     };
     if (Array.isArray(f.players)) for (const p of f.players) push(p, p.team === 'opp' || p.side === 'opp' ? 'opp' : 'our');
     for (const p of f.our || f.ours || []) push(p, 'our');
     for (const p of f.opp || f.opponents || f.theirs || []) push(p, 'opp');
     const lead = f.lead ?? f.leadPlayer;
     if (lead != null) for (const p of players) if (p.team === 'our' && (p.number === lead || p.role === lead)) p.lead = true;
+    // A robot of ours whose belief (step, awaited step, lead) is not the lead player's:
+    // it missed or has not yet heard a team message (docs/preview.md, "Team messages").
+    const leader = players.find((p) => p.lead && p.belief);
+    for (const p of players) p.astray = !!(leader && p.belief && p !== leader && beliefDiffers(p.belief, leader.belief));
     return { cycle: f.cycle ?? index, ball: xyOf(f.ball?.pos || f.ball), players, step: f.step, raw: f };
   }
 
@@ -142,6 +146,11 @@ export class TraceBuffer {
   }
 }
 
+function beliefDiffers(a, b) {
+  return (a.step ?? null) !== (b.step ?? null) || (a.awaited ?? null) !== (b.awaited ?? null) ||
+    a.lead !== b.lead || a.phase !== b.phase;
+}
+
 export function eventName(e) {
   return e.event ?? e.what ?? e.kind;
 }
@@ -154,6 +163,10 @@ export function describeEvent(e) {
     case 'goal': return `goal (${e.team})`;
     case 'ball_out': return `ball out → ${e.playMode}`;
     case 'abort': return `abort: ${e.reason || ''}`;
+    case 'message_lost': return `<${e.text}> lost${e.player != null ? ' for ' + e.player : ''}`;
+    case 'message_heard': return `${e.player} heard <${e.text}>${e.ignored ? ' (' + e.ignored + ')' : ''}`;
+    case 'message_resent': return `<${e.text}> again`;
+    case 'belief': return `${e.player} believes step ${e.belief?.step ?? '–'}${e.belief?.awaited != null ? ' → ' + e.belief.awaited : ''}`;
     default: return eventName(e) || 'event';
   }
 }

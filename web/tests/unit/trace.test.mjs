@@ -41,3 +41,18 @@ test('condition truth over time and JSONL export', () => {
   assert.equal(JSON.parse(lines[9]).outcome, 'finished');
   assert.deepEqual(t.conditionSeries().get('step 0: and › bowner'), [, , true]);
 });
+
+test('a robot whose belief is not the lead player\'s is astray', () => {
+  const t = new TraceBuffer();
+  t.add('header', { type: 'header', roles: { cornerP: 10, receiver: 7, shooter: 11 } });
+  const belief = (step, awaited, lead) => ({ step, awaited, lead, role: '', phase: 'running' });
+  t.add('frame', { type: 'frame', cycle: 0, step: 1, lead: 7, players: [
+    { team: 'our', number: 10, x: 0, y: 0, belief: belief(1, null, 7) },
+    { team: 'our', number: 7, x: 1, y: 0, belief: belief(1, null, 7) },
+    { team: 'our', number: 11, x: 2, y: 0, belief: belief(0, 1, 10) },
+    { team: 'opp', number: 1, x: 3, y: 0 }] });
+  t.add('frame', { type: 'frame', cycle: 1, step: 1, lead: 7, players: [{ team: 'our', number: 7, x: 1, y: 0 }] });
+  const f = t.frameView(0);
+  assert.deepEqual(f.players.map((p) => [p.number, p.astray]), [[10, false], [7, false], [11, true], [1, false]]);
+  assert.deepEqual(t.frameView(1).players.map((p) => p.astray), [false]);
+});
