@@ -122,14 +122,14 @@ std::map<ActionKind, Skill> skill_table() {
     Body body;
     const auto to = s.resolve_players(a.players);
     if (to.empty()) return body;
-    if (!s.owns(&me)) return Body{run_to(me.position, m.ball, m.profile)};
+    if (!s.owns(&me)) return Body{run_to(me.position, m.ball, m.profile), std::nullopt, false, false};
     const double d = distance(m.ball, to.front()->position);
     body.kick = normalized(to.front()->position - m.ball) * s.pass_speed(d, a.type.value_or("normal"));
     body.done = true;
     return body;
   };
   auto get_ball = [](const Action&, exec::PlayerState& me, Model& m, const exec::Situation&) {
-    Body body{run_to(me.position, m.ball, m.profile)};
+    Body body{run_to(me.position, m.ball, m.profile), std::nullopt, false, false};
     body.trap = true;
     return body;
   };
@@ -137,7 +137,7 @@ std::map<ActionKind, Skill> skill_table() {
   skills[ActionKind::receiveBall] = get_ball;
   skills[ActionKind::shoot] = [](const Action&, exec::PlayerState& me, Model& m, const exec::Situation& s) {
     Body body;
-    if (!s.owns(&me)) return Body{run_to(me.position, m.ball, m.profile)};
+    if (!s.owns(&me)) return Body{run_to(me.position, m.ball, m.profile), std::nullopt, false, false};
     const Vec2 target = s.open_goal_point(m.ball).value_or(Vec2{m.profile.length / 2, 0});
     body.kick = normalized(target - m.ball) * m.profile.ball_speed_max;
     body.done = true;
@@ -189,7 +189,7 @@ int main(int argc, char** argv) {
   Air air;
   std::vector<Robot> robots;
   for (const auto& p : model.players) {
-    Robot robot{p.number, std::make_unique<RobotView>(model), nullptr};
+    Robot robot{p.number, std::make_unique<RobotView>(model), nullptr, 0, 0, ""};
     robot.executor = std::make_unique<exec::Executor>(setplay, p.number, air.radio(p.number));
     robots.push_back(std::move(robot));
   }
@@ -205,7 +205,6 @@ int main(int argc, char** argv) {
   robots[0].executor->start(*roles, *robots[0].view);
   air.end_of_cycle();
 
-  bool finished = false;
   for (; model.cycle < 300; ++model.cycle) {
     std::vector<Body> bodies;
     for (Robot& robot : robots) {
@@ -219,8 +218,6 @@ int main(int argc, char** argv) {
                                  std::to_string(executor.lead()) + " role " + executor.role();
       if (belief != robot.said) std::printf("%3u  robot %2u: %s\n", model.cycle, robot.number, belief.c_str());
       robot.said = belief;
-      finished = finished || (executor.phase() == exec::Phase::finished && executor.leads() == false &&
-                              executor.end_reason().find("finished") != std::string::npos);
 
       // The directive, action by action, through the skill table; else go to the place.
       exec::PlayerState& me = *model.player(robot.number);
@@ -270,6 +267,5 @@ int main(int argc, char** argv) {
   for (const Robot& robot : robots) lead_finished = lead_finished || robot.executor->phase() == exec::Phase::finished;
   std::printf("%s after %u cycles; the ball at (%.1f, %.1f)\n", lead_finished ? "finished" : "not finished",
               model.cycle, model.ball.x, model.ball.y);
-  (void)finished;
   return lead_finished ? 0 : 1;
 }

@@ -36,9 +36,9 @@ void Simulation::report_unsupported(const std::string& name) {
       unsupported_conditions_.end())
     return;
   unsupported_conditions_.push_back(name);
-  JsonLine line = event("unsupported_condition");
-  line.field("condition", name).field("value", false).end_object();
-  emit(line);
+  TraceEvent e = event("unsupported_condition");
+  e.condition_name = name;
+  emit(e);
 }
 
 }  // namespace setplay::preview

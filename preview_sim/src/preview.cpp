@@ -25,18 +25,16 @@ std::string_view outcome_name(Outcome outcome) {
   return "error";
 }
 
-PreviewSummary run_preview(const Setplay& setplay, const Scenario& scenario,
-                           const PreviewOptions& options, const TraceSink& sink) {
+PreviewSummary run_preview_records(const Setplay& setplay, const Scenario& scenario,
+                                   const PreviewOptions& options, const TraceRecordSink& sink) {
   const std::string& profile_name = options.profile_override.empty() ? scenario.profile : options.profile_override;
   const FieldProfile* profile = find_profile(profile_name);
   auto fail = [&](std::string reason) {
     PreviewSummary summary;
     summary.outcome = Outcome::error;
     summary.reason = std::move(reason);
-    JsonLine line;
-    line.begin_object().field("type", "summary").field("outcome", "error").field("reason", summary.reason)
-        .field("cycles", 0).key("steps_visited").begin_array().end_array().end_object();
-    if (sink) sink(line.str());
+    const TraceRecord record(summary);
+    if (sink) sink(record, encode_trace_record(record));
     return summary;
   };
   if (!profile) return fail("unknown field profile `" + profile_name + "`");
@@ -44,6 +42,13 @@ PreviewSummary run_preview(const Setplay& setplay, const Scenario& scenario,
   std::string error;
   if (!simulation.setup(error)) return fail(error);
   return simulation.run();
+}
+
+PreviewSummary run_preview(const Setplay& setplay, const Scenario& scenario,
+                           const PreviewOptions& options, const TraceSink& sink) {
+  return run_preview_records(setplay, scenario, options, [&](const TraceRecord&, const std::string& line) {
+    return !sink || sink(line);
+  });
 }
 
 }  // namespace setplay::preview

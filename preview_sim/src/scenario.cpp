@@ -430,7 +430,7 @@ Scenario default_scenario(const Setplay& setplay, const FieldProfile& profile) {
 
   // Resolve step-0 places with an empty world (no players, ball at the centre).
   PreviewOptions options;
-  Simulation probe(setplay, s, profile, options, nullptr);
+  Simulation probe(setplay, s, profile, options, TraceRecordSink{});
   std::vector<std::string> roles;
   std::set<std::uint32_t> used;
   for (const PlayerRef& ref : setplay.players) {

@@ -9,11 +9,10 @@ namespace setplay::preview {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-std::string team_name(Team team) { return team == Team::our ? "our" : "opp"; }
 }  // namespace
 
 Simulation::Simulation(const Setplay& setplay, const Scenario& scenario, const FieldProfile& profile,
-                       const PreviewOptions& options, TraceSink sink)
+                       const PreviewOptions& options, TraceRecordSink sink)
     : setplay_(setplay),
       scenario_(scenario),
       profile_(profile),
@@ -26,6 +25,13 @@ Simulation::Simulation(const Setplay& setplay, const Scenario& scenario, const F
   opp_goals_ = scenario_.opp_goals;
   play_mode_ = scenario_.play_mode.empty() ? "play_on" : scenario_.play_mode;
 }
+
+Simulation::Simulation(const Setplay& setplay, const Scenario& scenario, const FieldProfile& profile,
+                       const PreviewOptions& options, TraceSink sink)
+    : Simulation(setplay, scenario, profile, options,
+                 TraceRecordSink([line_sink = std::move(sink)](const TraceRecord&, const std::string& line) {
+                   return !line_sink || line_sink(line);
+                 })) {}
 
 Agent* Simulation::find_agent(Team team, std::uint32_t number) {
   for (Agent& agent : agents_)
@@ -215,9 +221,11 @@ void Simulation::check_ball_out() {
     const bool ours = b.x > 0;
     (ours ? our_goals_ : opp_goals_) += 1;
     play_mode_ = ours ? "ko_opp" : "ko_our";
-    JsonLine line = event("goal");
-    line.field("team", ours ? "our" : "opp").field("our_goals", our_goals_).field("opp_goals", opp_goals_).end_object();
-    emit(line);
+    TraceEvent e = event("goal");
+    e.team = ours ? "our" : "opp";
+    e.our_goals = our_goals_;
+    e.opp_goals = opp_goals_;
+    emit(e);
     world_->set_ball({0, 0}, {0, 0});
   } else {
     std::string mode;
@@ -230,23 +238,15 @@ void Simulation::check_ball_out() {
     }
     play_mode_ = mode;
     const Vec2 spot{std::clamp(b.x, -hl, hl), std::clamp(b.y, -hw, hw)};
-    JsonLine line = event("ball_out");
-    line.field("x", spot.x).field("y", spot.y).field("playMode", mode).end_object();
-    emit(line);
+    TraceEvent e = event("ball_out");
+    e.x = spot.x;
+    e.y = spot.y;
+    e.play_mode = mode;
+    emit(e);
     world_->set_ball(spot, {0, 0});
   }
   ball_event_since_finish_ = true;
   refresh();
-}
-
-void Simulation::write_report(JsonLine& line, const ConditionReport& report) {
-  line.begin_object().field("cond", report.name).field("value", report.value);
-  if (!report.operands.empty()) {
-    line.key("operands").begin_array();
-    for (const ConditionReport& operand : report.operands) write_report(line, operand);
-    line.end_array();
-  }
-  line.end_object();
 }
 
 bool Simulation::follow_through_over() {
@@ -266,74 +266,77 @@ void Simulation::end_run(Outcome outcome, std::string reason) {
   summary_.outcome = outcome;
   summary_.reason = std::move(reason);
   if (outcome == Outcome::aborted) {
-    JsonLine line = event("abort");
-    line.field("reason", summary_.reason).end_object();
-    emit(line);
+    TraceEvent e = event("abort");
+    e.reason = summary_.reason;
+    emit(e);
   }
 }
 
 void Simulation::message(std::string text, std::uint32_t sender) {
   messages_.push_back(text);
-  JsonLine line = event("message");
-  line.field("text", text).field("sender", sender).end_object();
-  emit(line);
+  TraceEvent e = event("message");
+  e.text = std::move(text);
+  e.sender = sender;
+  emit(e);
 }
 
-JsonLine Simulation::event(std::string_view name) {
+TraceEvent Simulation::event(std::string_view name) {
   event_names_.emplace_back(name);
-  JsonLine line;
-  line.begin_object().field("type", "event").field("cycle", cycle_).field("event", name);
-  return line;
+  TraceEvent e;
+  e.cycle = cycle_;
+  e.event = std::string(name);
+  return e;
 }
 
-void Simulation::emit(JsonLine& line) {
-  if (stopped_) return;
-  if (sink_ && !sink_(line.str())) stopped_ = true;
+void Simulation::emit(const TraceRecord& record) {
+  if (stopped_ || !sink_) return;
+  if (!sink_(record, encode_trace_record(record))) stopped_ = true;
 }
 
 void Simulation::emit_header() {
-  JsonLine line;
-  line.begin_object().field("type", "header").field("profile", profile_.name).field("setplay", setplay_.name);
-  if (setplay_.id) line.field("setplayId", *setplay_.id);
-  line.key("roles").begin_object();
-  for (const auto& [role, number] : roles_) line.field(role, number);
-  line.end_object();
-  line.key("field").begin_object().field("length", profile_.length).field("width", profile_.width)
-      .field("goalWidth", profile_.goal_width).end_object();
-  line.field("cycleSeconds", profile_.cycle_seconds)
-      .field("playerRadius", profile_.player_radius)
-      .field("ballRadius", profile_.ball_radius)
-      .field("seed", static_cast<std::int64_t>(scenario_.seed))
-      .field("assignment", options_.assignment == Assignment::greedy ? "greedy" : "optimal")
-      .field("playMode", play_mode_)
-      .field("timeLimit", scenario_.time_limit)
-      .end_object();
-  emit(line);
+  TraceHeader h;
+  h.profile = profile_.name;
+  h.setplay = setplay_.name;
+  h.setplay_id = setplay_.id;
+  h.roles = roles_;
+  h.length = profile_.length;
+  h.width = profile_.width;
+  h.goal_width = profile_.goal_width;
+  h.cycle_seconds = profile_.cycle_seconds;
+  h.player_radius = profile_.player_radius;
+  h.ball_radius = profile_.ball_radius;
+  h.seed = scenario_.seed;
+  h.assignment = options_.assignment == Assignment::greedy ? "greedy" : "optimal";
+  h.play_mode = play_mode_;
+  h.time_limit = scenario_.time_limit;
+  emit(h);
 }
 
 void Simulation::emit_frame() {
-  JsonLine line;
-  line.begin_object().field("type", "frame").field("cycle", cycle_);
-  line.key("ball").begin_object().field("x", ball_position_.x).field("y", ball_position_.y)
-      .field("vx", ball_velocity_.x).field("vy", ball_velocity_.y).end_object();
-  line.key("players").begin_array();
-  for (const Agent& agent : agents_) {
-    line.begin_object().field("team", team_name(agent.team)).field("number", agent.number);
-    if (!agent.role.empty() && agent.team == Team::our) line.field("role", agent.role);
-    line.field("x", agent.position.x).field("y", agent.position.y)
-        .field("heading", agent.heading * 180.0 / kPi, 1);
-    if (agent.executor && agent.executor->phase() != exec::Phase::outside) {
-      line.key("belief");
-      write_belief(line, *agent.executor);
-    }
-    line.end_object();
+  TraceFrame& f = frame_;
+  f.cycle = cycle_;
+  f.ball = ball_position_;
+  f.ball_velocity = ball_velocity_;
+  f.players.resize(agents_.size());
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    const Agent& agent = agents_[i];
+    TracePlayer& p = f.players[i];
+    p.team = agent.team;
+    p.number = agent.number;
+    if (agent.team == Team::our) p.role = agent.role;
+    else p.role.clear();
+    p.position = agent.position;
+    p.heading_deg = agent.heading * 180.0 / kPi;
+    if (agent.executor && agent.executor->phase() != exec::Phase::outside) p.belief = belief_of(*agent.executor);
+    else p.belief.reset();
   }
-  line.end_array();
-  line.key("step");
-  if (team_step_) line.value(*team_step_);
-  else line.null();
-  line.field("lead", team_lead_).field("playMode", play_mode_).end_object();
-  emit(line);
+  f.step = team_step_;
+  f.lead = team_lead_;
+  f.play_mode = play_mode_;
+  if (stopped_ || !sink_) return;
+  TraceRecord record(std::move(frame_));
+  if (!sink_(record, encode_trace_record(record))) stopped_ = true;
+  frame_ = std::move(std::get<TraceFrame>(record));
 }
 
 void Simulation::run_executors() {
@@ -369,20 +372,25 @@ void Simulation::take_events(exec::Executor& executor) {
     switch (e.kind) {
       case Kind::sent: message(e.text, e.sender); break;
       case Kind::resent: {
-        JsonLine line = event("message_resent");
-        line.field("text", e.text).field("sender", e.sender).end_object();
-        emit(line);
+        TraceEvent t = event("message_resent");
+        t.text = e.text;
+        t.sender = e.sender;
+        emit(t);
         break;
       }
       case Kind::heard:
       case Kind::ignored: {
         // Copies of what a robot already knows (the re-sends) are not worth a line each.
-        if (e.kind == Kind::ignored && (e.reason == "already started" || e.reason == "already known")) break;
-        JsonLine line = event("message_heard");
-        line.field("text", e.text).field("sender", e.sender).field("player", executor.number());
-        if (e.kind == Kind::ignored) line.field("ignored", e.reason);
-        line.end_object();
-        emit(line);
+        if (e.kind == Kind::ignored && (e.reason == "already started" || e.reason == "already known" ||
+                                        e.reason == "about a step this robot has left" ||
+                                        e.reason == "the setplay is over for this robot"))
+          break;
+        TraceEvent t = event("message_heard");
+        t.text = e.text;
+        t.sender = e.sender;
+        t.player = executor.number();
+        if (e.kind == Kind::ignored) t.ignored = e.reason;
+        emit(t);
         belief_changed = belief_changed || e.kind == Kind::heard;
         break;
       }
@@ -394,24 +402,25 @@ void Simulation::take_events(exec::Executor& executor) {
           team_step_ = e.step;
           team_lead_ = e.lead;
           summary_.steps_visited.push_back(e.step);
-          JsonLine line = event("step_entered");
-          line.field("step", e.step).field("lead", e.lead).end_object();
-          emit(line);
+          TraceEvent t = event("step_entered");
+          t.step = e.step;
+          t.lead = e.lead;
+          emit(t);
         }
         break;
       case Kind::transition_fired: {
-        JsonLine line = event("transition_fired");
-        line.field("step", e.step);
+        TraceEvent t = event("transition_fired");
+        t.step = e.step;
         switch (e.transition) {
-          case TransitionKind::next_step: line.field("kind", "nextStep").field("nextStep", e.next); break;
-          case TransitionKind::finish: line.field("kind", "finish"); break;
-          case TransitionKind::abort: line.field("kind", "abort"); break;
+          case TransitionKind::next_step:
+            t.kind = "nextStep";
+            t.next_step = e.next;
+            break;
+          case TransitionKind::finish: t.kind = "finish"; break;
+          case TransitionKind::abort: t.kind = "abort"; break;
         }
-        line.key("condition");
-        if (e.report) write_report(line, *e.report);
-        else line.null();
-        line.end_object();
-        emit(line);
+        t.condition = std::move(e.report);
+        emit(t);
         break;
       }
       case Kind::finished:
@@ -434,33 +443,31 @@ void Simulation::take_events(exec::Executor& executor) {
     if (stopped_) return;
   }
   if (belief_changed && executor.number() != 0) {
-    JsonLine line = event("belief");
-    line.field("player", executor.number()).key("belief");
-    write_belief(line, executor);
-    line.end_object();
-    emit(line);
+    TraceEvent t = event("belief");
+    t.player = executor.number();
+    t.belief = belief_of(executor);
+    emit(t);
   }
 }
 
-void Simulation::write_belief(JsonLine& line, const exec::Executor& executor) {
-  line.begin_object().key("step");
-  if (executor.step()) line.value(*executor.step());
-  else line.null();
-  line.key("awaited");
-  if (executor.awaited()) line.value(*executor.awaited());
-  else line.null();
-  line.field("lead", executor.lead()).field("role", executor.role())
-      .field("phase", exec::phase_name(executor.phase())).end_object();
+TraceBelief Simulation::belief_of(const exec::Executor& executor) {
+  TraceBelief belief;
+  belief.step = executor.step();
+  belief.awaited = executor.awaited();
+  belief.lead = executor.lead();
+  belief.role = executor.role();
+  belief.phase = std::string(exec::phase_name(executor.phase()));
+  return belief;
 }
 
 void Simulation::report_losses(const std::vector<SimulatedChannel::Loss>& losses) {
   for (const SimulatedChannel::Loss& loss : losses) {
-    JsonLine line = event("message_lost");
-    line.field("text", loss.text).field("sender", loss.sender).key("player");
-    if (loss.listener) line.value(*loss.listener);
-    else line.null();
-    line.field("reason", loss.reason).end_object();
-    emit(line);
+    TraceEvent t = event("message_lost");
+    t.text = loss.text;
+    t.sender = loss.sender;
+    t.player = loss.listener;  // none: nobody heard it (the channel was full)
+    t.reason = loss.reason;
+    emit(t);
   }
 }
 
@@ -536,22 +543,7 @@ PreviewSummary Simulation::run() {
     summary_.outcome = Outcome::aborted;
     summary_.reason = "the trace's reader went away";
   }
-  if (!stopped_) {
-    JsonLine line;
-    line.begin_object().field("type", "summary").field("outcome", outcome_name(summary_.outcome))
-        .field("reason", summary_.reason).field("cycles", summary_.cycles);
-    line.key("steps_visited").begin_array();
-    for (std::uint32_t id : summary_.steps_visited) line.value(id);
-    line.end_array();
-    line.key("roles").begin_object();
-    for (const auto& [role, number] : roles_) line.field(role, number);
-    line.end_object();
-    line.key("messages").begin_array();
-    for (const std::string& text : messages_) line.value(text);
-    line.end_array();
-    line.end_object();
-    emit(line);
-  }
+  if (!stopped_) emit(summary_);
   return summary_;
 }
 

@@ -77,6 +77,8 @@ class Simulation {
  public:
   Simulation(const Setplay& setplay, const Scenario& scenario, const FieldProfile& profile,
              const PreviewOptions& options, TraceSink sink);
+  Simulation(const Setplay& setplay, const Scenario& scenario, const FieldProfile& profile,
+             const PreviewOptions& options, TraceRecordSink sink);
 
   // Assigns roles and places everything; false with `error` when the run is impossible.
   bool setup(std::string& error);
@@ -161,20 +163,21 @@ class Simulation {
   void catch_passing_ball(Vec2 ball_before);
 
   // trace
-  void emit(JsonLine& line);
-  JsonLine event(std::string_view name);
+  void emit(const TraceRecord& record);
+  TraceEvent event(std::string_view name);
   void emit_frame();
   void emit_header();
   void message(std::string text, std::uint32_t sender);
-  void write_belief(JsonLine& line, const exec::Executor& executor);
+  static TraceBelief belief_of(const exec::Executor& executor);
   void report_once(Agent& agent, ActionState& state, std::string_view event_name, const Action& action);
-  void write_report(JsonLine& line, const ConditionReport& report);
+
 
   const Setplay& setplay_;
   Scenario scenario_;
   const FieldProfile& profile_;
   PreviewOptions options_;
-  TraceSink sink_;
+  TraceRecordSink sink_;
+  TraceFrame frame_;  // reused: its vectors keep their capacity
   std::unique_ptr<World> world_;
   Random random_;
   std::vector<Agent> agents_;  // ours first (scenario order), then the opponents

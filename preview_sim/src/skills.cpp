@@ -430,21 +430,21 @@ Command Simulation::decide(Agent& agent) {
 void Simulation::report_once(Agent& agent, ActionState& state, std::string_view event_name, const Action& action) {
   if (state.reported) return;
   state.reported = true;
-  JsonLine line = event(event_name);
-  line.field("player", agent.number).field("action", action.name.empty() ? std::string(action_shape(action.kind).name) : action.name);
-  if (action.kind == ActionKind::htype && action.value) line.field("value", resolve_number(*action.value));
+  TraceEvent e = event(event_name);
+  e.player = agent.number;
+  e.action = action.name.empty() ? std::string(action_shape(action.kind).name) : action.name;
+  if (action.kind == ActionKind::htype && action.value) e.value = resolve_number(*action.value);
   if (event_name == "unsupported_action")
-    line.field("text", "unsupported action " + action.name + " by player " + std::to_string(agent.number));
-  line.end_object();
-  emit(line);
+    e.text = "unsupported action " + action.name + " by player " + std::to_string(agent.number);
+  emit(e);
 }
 
 void Simulation::switch_to_play_on() {
   if (!is_set_piece(play_mode_)) return;
   play_mode_ = "play_on";
-  JsonLine line = event("play_mode");
-  line.field("playMode", play_mode_).end_object();
-  emit(line);
+  TraceEvent e = event("play_mode");
+  e.play_mode = play_mode_;
+  emit(e);
 }
 
 bool Simulation::opponents_restart() const {
@@ -493,9 +493,10 @@ void Simulation::apply(Agent& agent, const Command& command) {
                       distance(agent.position, ball_position_) <= tackle_reach();
   if (owner_ != &agent && !tackle) return;
   if (tackle) {
-    JsonLine line = event("tackle");
-    line.field("player", agent.number).field("from", owner_->number).end_object();
-    emit(line);
+    TraceEvent e = event("tackle");
+    e.player = agent.number;
+    e.from = owner_->number;
+    emit(e);
     owner_->beaten_until = cycle_ + static_cast<std::uint32_t>(std::ceil(1.0 / dt()));
     owner_ = &agent;
   }
@@ -517,12 +518,12 @@ void Simulation::apply(Agent& agent, const Command& command) {
     // As in rcss, a kicker cannot control its own kick at once: 0.2 s without a touch.
     ball_free_ = true;
     agent.kicked_until = cycle_ + 1 + static_cast<std::uint32_t>(std::ceil(0.2 / dt()));
-    JsonLine line = event(command.kick_event.empty() ? "kick" : command.kick_event);
-    line.field("player", agent.number);
-    if (command.kick_receiver) line.field("to", *command.kick_receiver);
-    if (!command.kick_target.empty()) line.field("target", command.kick_target);
-    line.field("speed", kick_speed, 2).end_object();
-    emit(line);
+    TraceEvent e = event(command.kick_event.empty() ? "kick" : command.kick_event);
+    e.player = agent.number;
+    e.to = command.kick_receiver;
+    if (!command.kick_target.empty()) e.target = command.kick_target;
+    e.speed = kick_speed;
+    emit(e);
     return;
   }
   if (command.trap || command.keep_ball) {

@@ -131,10 +131,14 @@ TEST(CommsLoss, WhenEveryMessageIsLostNobodyJoinsAndTheLeadGivesUpAtTheAbortTime
   for (const json& line : parsed(t)) {
     if (line["type"] == "event" && line["event"] == "message_heard") ++heard;
     if (line["type"] == "event" && line["event"] == "message_lost") ++lost;
-    if (line["type"] == "event" && line["event"] == "belief") EXPECT_EQ(line["player"], cornerP) << line.dump();
+    if (line["type"] == "event" && line["event"] == "belief") {
+      EXPECT_EQ(line["player"], cornerP) << line.dump();
+    }
     if (line["type"] == "frame")
       for (const json& player : line["players"])
-        if (player["team"] == "our" && player["number"] != cornerP) EXPECT_FALSE(player.contains("belief"));
+        if (player["team"] == "our" && player["number"] != cornerP) {
+          EXPECT_FALSE(player.contains("belief"));
+        }
   }
   EXPECT_EQ(heard, 0);
   EXPECT_GT(lost, 10);

@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "setplay/exec/executor.hpp"
@@ -109,11 +110,81 @@ struct PreviewSummary {
   bool stopped_by_sink = false;           // the sink returned false
 };
 
+// ----------------------------------------------------------------------------- the trace
+// The trace's records as types (docs/preview.md, "The trace"), with one encoder and one
+// decoder: the engine, the server's SSE stream, `setplay preview --format summary` and
+// `setplay render --trace` all go through them.
+
+// One robot's belief: the step it believes entered, the step it awaits, its lead, role
+// and phase (setplay::exec's).
+struct TraceBelief {
+  std::optional<std::uint32_t> step, awaited;
+  std::uint32_t lead = 0;
+  std::string role;
+  std::string phase;  // outside | waiting | running | finished | aborted
+  bool operator==(const TraceBelief&) const = default;
+};
+
+struct TraceHeader {
+  std::string profile, setplay;
+  std::optional<std::uint32_t> setplay_id;
+  std::vector<std::pair<std::string, std::uint32_t>> roles;  // role -> our number
+  double length = 0, width = 0, goal_width = 0;
+  double cycle_seconds = 0, player_radius = 0, ball_radius = 0;
+  std::uint64_t seed = 0;
+  std::string assignment;  // optimal | greedy
+  std::string play_mode;
+  std::uint32_t time_limit = 0;
+};
+
+struct TracePlayer {
+  Team team = Team::our;
+  std::uint32_t number = 0;
+  std::string role;            // our participants only
+  Vec2 position;
+  double heading_deg = 0;      // counter-clockwise from +x
+  std::optional<TraceBelief> belief;  // robots of ours that follow the setplay
+};
+
+struct TraceFrame {
+  std::uint32_t cycle = 0;
+  Vec2 ball, ball_velocity;    // m, m/s
+  std::vector<TracePlayer> players;
+  std::optional<std::uint32_t> step;  // the team's step (none before step 0)
+  std::uint32_t lead = 0;
+  std::string play_mode;
+};
+
+// An event: `event` names its kind; the fields that kind has are set (docs/preview.md).
+struct TraceEvent {
+  std::uint32_t cycle = 0;
+  std::string event;
+  std::optional<std::string> text, kind, target, reason, play_mode, team, action, ignored;
+  std::optional<std::uint32_t> sender, step, next_step, lead, player, to, from;
+  std::optional<double> speed, x, y, value;
+  std::optional<int> our_goals, opp_goals;
+  std::optional<exec::ConditionReport> condition;  // transition_fired (none: null)
+  std::optional<std::string> condition_name;       // unsupported_condition
+  std::optional<TraceBelief> belief;               // belief
+};
+
+// The last record is the summary (PreviewSummary above).
+using TraceRecord = std::variant<TraceHeader, TraceFrame, TraceEvent, PreviewSummary>;
+std::string_view trace_record_type(const TraceRecord& record);  // "header", "frame", "event", "summary"
+std::string encode_trace_record(const TraceRecord& record);     // one JSON object, no newline
+// The record of one trace line; nullopt with `error` (naming the field) for anything else.
+std::optional<TraceRecord> decode_trace_record(std::string_view json_line, std::string& error);
+
 // Each trace line (one JSON object, no newline) goes to `sink` as soon as it is made;
 // a sink returning false stops the run (the summary line is then not sent).
 using TraceSink = std::function<bool(const std::string& json_line)>;
 
 PreviewSummary run_preview(const Setplay& setplay, const Scenario& scenario,
                            const PreviewOptions& options, const TraceSink& sink);
+
+// The same run, each record given as its type and its encoded line.
+using TraceRecordSink = std::function<bool(const TraceRecord& record, const std::string& json_line)>;
+PreviewSummary run_preview_records(const Setplay& setplay, const Scenario& scenario,
+                                   const PreviewOptions& options, const TraceRecordSink& sink);
 
 }  // namespace setplay::preview
