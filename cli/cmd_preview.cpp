@@ -2,8 +2,8 @@
 //  [--assignment optimal|greedy] [--format jsonl|summary]`: run a setplay in the preview
 // engine and print its trace (JSON Lines) or a readable account of it.
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <sstream>
+#include <variant>
 
 #include "command.hpp"
 #include "io.hpp"
@@ -23,52 +23,83 @@ struct PreviewArguments {
   std::string format = "jsonl";
 };
 
-// The readable account: who took which role, steps, messages, passes, the outcome.
-void describe(std::ostream& out, const nlohmann::json& line) {
-  const std::string type = line.value("type", "");
-  if (type == "header") {
-    out << "setplay " << line.value("setplay", "") << " on " << line.value("profile", "") << " (seed "
-        << line.value("seed", 0) << ", " << line.value("assignment", "") << " assignment, play mode "
-        << line.value("playMode", "") << ")\n";
+// The readable account, from the typed trace records: who took which role, steps,
+// messages (sent, lost, heard), passes, beliefs, the outcome.
+struct Describer {
+  std::ostream& out;
+
+  void operator()(const preview::TraceHeader& h) const {
+    out << "setplay " << h.setplay << " on " << h.profile << " (seed " << h.seed << ", " << h.assignment
+        << " assignment, play mode " << h.play_mode << ")\n";
     out << "roles:";
-    for (auto it = line["roles"].begin(); it != line["roles"].end(); ++it)
-      out << ' ' << it.key() << "=" << it.value().get<int>();
+    for (const auto& [role, number] : h.roles) out << ' ' << role << "=" << number;
     out << '\n';
-    return;
   }
-  if (type == "summary") {
-    out << "outcome: " << line.value("outcome", "") << " (" << line.value("reason", "") << ") after "
-        << line.value("cycles", 0) << " cycles; steps visited:";
-    for (const auto& id : line["steps_visited"]) out << ' ' << id.get<int>();
+  void operator()(const preview::TraceFrame&) const {}
+  void operator()(const preview::PreviewSummary& s) const {
+    out << "outcome: " << preview::outcome_name(s.outcome) << " (" << s.reason << ") after " << s.cycles
+        << " cycles; steps visited:";
+    for (std::uint32_t id : s.steps_visited) out << ' ' << id;
     out << '\n';
-    return;
   }
-  if (type != "event") return;
-  const std::string event = line.value("event", "");
-  out << "cycle " << line.value("cycle", 0) << ": ";
-  if (event == "message") {
-    out << "message <" << line.value("text", "") << "> from player " << line.value("sender", 0);
-  } else if (event == "step_entered") {
-    out << "entered step " << line.value("step", 0) << ", lead player " << line.value("lead", 0);
-  } else if (event == "transition_fired") {
-    out << "step " << line.value("step", 0) << " fired " << line.value("kind", "");
-    if (line.contains("nextStep")) out << ' ' << line["nextStep"].get<int>();
-    if (line["condition"].is_object())
-      out << " (" << line["condition"].value("cond", "") << " = " << (line["condition"].value("value", false) ? "true" : "false") << ")";
-  } else if (event == "pass" || event == "shot" || event == "clear" || event == "kick") {
-    out << event << " by player " << line.value("player", 0);
-    if (line.contains("to")) out << " to player " << line["to"].get<int>();
-    else if (line.contains("target")) out << " to " << line["target"].get<std::string>();
-    out << " at " << line.value("speed", 0.0) << " m/s";
-  } else if (event == "abort") {
-    out << "abort: " << line.value("reason", "");
-  } else {
-    out << event;
-    for (auto it = line.begin(); it != line.end(); ++it)
-      if (it.key() != "type" && it.key() != "cycle" && it.key() != "event") out << ' ' << it.key() << "=" << it.value().dump();
+  void operator()(const preview::TraceEvent& e) const {
+    out << "cycle " << e.cycle << ": ";
+    if (e.event == "message") {
+      out << "message <" << e.text.value_or("") << "> from player " << e.sender.value_or(0);
+    } else if (e.event == "message_resent") {
+      out << "message <" << e.text.value_or("") << "> again from player " << e.sender.value_or(0);
+    } else if (e.event == "message_lost") {
+      out << "message <" << e.text.value_or("") << "> from player " << e.sender.value_or(0) << " lost";
+      if (e.player) out << " for player " << *e.player;
+      if (e.reason && *e.reason != "lost") out << " (" << *e.reason << ")";
+    } else if (e.event == "message_heard") {
+      out << "player " << e.player.value_or(0) << " heard <" << e.text.value_or("") << "> from player "
+          << e.sender.value_or(0);
+      if (e.ignored) out << " and ignored it (" << *e.ignored << ")";
+    } else if (e.event == "belief" && e.belief) {
+      out << "player " << e.player.value_or(0) << " believes: " << e.belief->phase;
+      if (e.belief->step) out << ", step " << *e.belief->step;
+      if (e.belief->awaited) out << ", awaiting step " << *e.belief->awaited;
+      out << ", lead player " << e.belief->lead;
+      if (!e.belief->role.empty()) out << ", role " << e.belief->role;
+    } else if (e.event == "step_entered") {
+      out << "entered step " << e.step.value_or(0) << ", lead player " << e.lead.value_or(0);
+    } else if (e.event == "transition_fired") {
+      out << "step " << e.step.value_or(0) << " fired " << e.kind.value_or("");
+      if (e.next_step) out << ' ' << *e.next_step;
+      if (e.condition) out << " (" << e.condition->name << " = " << (e.condition->value ? "true" : "false") << ")";
+    } else if (e.event == "pass" || e.event == "shot" || e.event == "clear" || e.event == "kick") {
+      out << e.event << " by player " << e.player.value_or(0);
+      if (e.to) out << " to player " << *e.to;
+      else if (e.target) out << " to " << *e.target;
+      out << " at " << e.speed.value_or(0) << " m/s";
+    } else if (e.event == "abort") {
+      out << "abort: " << e.reason.value_or("");
+    } else {
+      out << e.event;
+      auto text = [&](const char* key, const std::optional<std::string>& v) {
+        if (v) out << ' ' << key << "=\"" << *v << '"';
+      };
+      auto number = [&](const char* key, const auto& v) {
+        if (v) out << ' ' << key << "=" << *v;
+      };
+      text("action", e.action);
+      text("condition", e.condition_name);
+      number("from", e.from);
+      number("opp_goals", e.opp_goals);
+      number("our_goals", e.our_goals);
+      number("player", e.player);
+      text("playMode", e.play_mode);
+      text("reason", e.reason);
+      text("team", e.team);
+      text("text", e.text);
+      number("value", e.value);
+      number("x", e.x);
+      number("y", e.y);
+    }
+    out << '\n';
   }
-  out << '\n';
-}
+};
 
 int run_preview_command(const PreviewArguments& args) {
   auto source = load_source(args.file, std::cerr);
@@ -106,11 +137,12 @@ int run_preview_command(const PreviewArguments& args) {
   const bool summary_only = args.format == "summary";
   options.frames = !summary_only;
   const preview::PreviewSummary summary =
-      preview::run_preview(*chosen, scenario, options, [&](const std::string& line) {
-        if (summary_only) describe(std::cout, nlohmann::json::parse(line));
-        else std::cout << line << '\n';
-        return static_cast<bool>(std::cout);
-      });
+      preview::run_preview_records(*chosen, scenario, options,
+                                   [&](const preview::TraceRecord& record, const std::string& line) {
+                                     if (summary_only) std::visit(Describer{std::cout}, record);
+                                     else std::cout << line << '\n';
+                                     return static_cast<bool>(std::cout);
+                                   });
   std::cout.flush();
   if (summary.outcome == preview::Outcome::error) std::cerr << source->name << ": error: " << summary.reason << '\n';
   return summary.outcome == preview::Outcome::finished ? exit_ok : exit_findings;

@@ -177,6 +177,10 @@ bool parse_scenario(std::string_view json_text, Scenario& out, std::string& erro
                                      : dotted_path(parse_error.path) + ": " + parse_error.message;
     return false;
   }
+  return decode_scenario(j, out, error);
+}
+
+bool decode_scenario(const nlohmann::json& j, Scenario& out, std::string& error) {
   Decoder d(error);
   Scenario s;
   if (!d.object(j, "scenario", {"profile", "playMode", "ball", "ourPlayers", "opponents", "seed", "noise",

@@ -65,7 +65,7 @@ std::shared_ptr<PreparedPreview> prepare(const json& request) {
   if (auto scenario = request.find("scenario"); scenario != request.end() && !scenario->is_null()) {
     if (!scenario->is_object()) throw ApiError(400, "field \"scenario\" must be an object");
     std::string error;
-    if (!preview::parse_scenario(scenario->dump(), prepared->scenario, error)) {
+    if (!preview::decode_scenario(*scenario, prepared->scenario, error)) {
       throw ApiError(400, "scenario: " + error);
     }
   }
@@ -79,23 +79,6 @@ std::shared_ptr<PreparedPreview> prepare(const json& request) {
 #endif
 
 }  // namespace
-
-std::string trace_line_kind(const std::string& line) {
-  // The engine writes "type" first; the fallback parses the line.
-  static constexpr std::string_view key = "\"type\":\"";
-  if (auto at = line.find(key); at != std::string::npos && at < 8) {
-    auto begin = at + key.size();
-    auto end = line.find('"', begin);
-    if (end != std::string::npos) return line.substr(begin, end - begin);
-  }
-  json parsed = json::parse(line, nullptr, false);
-  if (parsed.is_object()) {
-    for (const char* field : {"type", "kind"}) {
-      if (auto it = parsed.find(field); it != parsed.end() && it->is_string()) return it->get<std::string>();
-    }
-  }
-  return "frame";
-}
 
 PreviewRegistry::PreviewRegistry(std::chrono::milliseconds expiry, std::size_t capacity, std::size_t max_bytes)
     : expiry_(expiry), capacity_(std::max<std::size_t>(capacity, 1)), max_bytes_(max_bytes) {}
@@ -172,8 +155,9 @@ std::shared_ptr<const PreparedPreview> PreviewRegistry::find(const std::string& 
 PreviewRunResult PreviewRegistry::run(const PreparedPreview& preview, const TraceEmitter& emit) {
   PreviewRunResult result;
 #if SETPLAY_HAVE_PREVIEW
-  auto sink = [&](const std::string& line) {
-    std::string kind = trace_line_kind(line);
+  // The SSE event name is the record's type; the data is the engine's own encoding.
+  auto sink = [&](const preview::TraceRecord& record, const std::string& line) {
+    const std::string kind(preview::trace_record_type(record));
     if (kind == "summary") result.summary_sent = true;
     if (!emit(kind, line)) {
       result.stopped = true;
@@ -182,7 +166,7 @@ PreviewRunResult PreviewRegistry::run(const PreparedPreview& preview, const Trac
     return true;
   };
   preview::PreviewSummary summary =
-      preview::run_preview(preview.setplay, preview.scenario, preview.options, sink);
+      preview::run_preview_records(preview.setplay, preview.scenario, preview.options, sink);
   if (!result.summary_sent && !result.stopped) {
     result.error = summary.reason.empty() ? "the preview ended without a summary" : summary.reason;
   }

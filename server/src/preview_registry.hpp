@@ -62,7 +62,5 @@ class PreviewRegistry {
   std::map<std::string, Entry> entries_;
 };
 
-// The kind of a trace line: its "type" field ("frame" when it has none).
-std::string trace_line_kind(const std::string& line);
 
 }  // namespace setplay::server

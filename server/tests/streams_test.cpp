@@ -326,11 +326,6 @@ TEST(PreviewRegistryExpiry, ExpiredPreviewsAreGone) {
   EXPECT_EQ(registry.find(id), nullptr);
 }
 
-TEST(TraceLineKind, ReadsTheTypeField) {
-  EXPECT_EQ(trace_line_kind(R"({"type":"header","v":1})"), "header");
-  EXPECT_EQ(trace_line_kind(R"({ "cycle": 3, "type": "event" })"), "event");
-  EXPECT_EQ(trace_line_kind(R"({"cycle":3})"), "frame");
-}
 
 // ------------------------------------------------------------- the real process
 

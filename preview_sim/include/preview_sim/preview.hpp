@@ -13,6 +13,8 @@
 #include <variant>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "setplay/exec/executor.hpp"
 #include "setplay/model.hpp"
 #include "setplay/resolve.hpp"
@@ -75,6 +77,8 @@ struct Scenario {
 // field ("opponents[1].behaviour: expected one of static, mark_nearest, press_ball, keeper").
 // Fields left out keep the defaults above.
 bool parse_scenario(std::string_view json_text, Scenario& out, std::string& error);
+// The same from JSON already parsed (the server's request body), without a dump and re-parse.
+bool decode_scenario(const nlohmann::json& scenario, Scenario& out, std::string& error);
 std::string scenario_to_json(const Scenario& scenario);  // parse_scenario reads it back
 
 // Our players at the step-0 positions, the ball at the lead player, the play mode that
