@@ -43,25 +43,16 @@ struct Describer {
     out << '\n';
   }
   void operator()(const preview::TraceEvent& e) const {
+    // Each robot's hearing and belief, and the re-sends, are the trace's detail: the
+    // account shows the team's story, and the messages lost.
+    if (e.event == "message_heard" || e.event == "message_resent" || e.event == "belief") return;
     out << "cycle " << e.cycle << ": ";
     if (e.event == "message") {
       out << "message <" << e.text.value_or("") << "> from player " << e.sender.value_or(0);
-    } else if (e.event == "message_resent") {
-      out << "message <" << e.text.value_or("") << "> again from player " << e.sender.value_or(0);
     } else if (e.event == "message_lost") {
       out << "message <" << e.text.value_or("") << "> from player " << e.sender.value_or(0) << " lost";
       if (e.player) out << " for player " << *e.player;
       if (e.reason && *e.reason != "lost") out << " (" << *e.reason << ")";
-    } else if (e.event == "message_heard") {
-      out << "player " << e.player.value_or(0) << " heard <" << e.text.value_or("") << "> from player "
-          << e.sender.value_or(0);
-      if (e.ignored) out << " and ignored it (" << *e.ignored << ")";
-    } else if (e.event == "belief" && e.belief) {
-      out << "player " << e.player.value_or(0) << " believes: " << e.belief->phase;
-      if (e.belief->step) out << ", step " << *e.belief->step;
-      if (e.belief->awaited) out << ", awaiting step " << *e.belief->awaited;
-      out << ", lead player " << e.belief->lead;
-      if (!e.belief->role.empty()) out << ", role " << e.belief->role;
     } else if (e.event == "step_entered") {
       out << "entered step " << e.step.value_or(0) << ", lead player " << e.lead.value_or(0);
     } else if (e.event == "transition_fired") {

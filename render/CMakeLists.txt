@@ -3,7 +3,8 @@ file(GLOB SETPLAY_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/s
 add_library(setplay_render STATIC ${SETPLAY_RENDER_SOURCES})
 target_include_directories(setplay_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(setplay_render PUBLIC setplay_core)
+# The trace is read through the preview engine's typed decoder (no Box2D in its header).
+target_link_libraries(setplay_render PUBLIC setplay_core PRIVATE setplay_preview)
 
 file(GLOB SETPLAY_RENDER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
 if(SETPLAY_RENDER_TEST_SOURCES)

@@ -131,7 +131,8 @@ void Executor::resend_if_due(std::uint32_t now) {
   events_.push_back(std::move(event));
 }
 
-void Executor::ignore(const Heard& heard, std::string reason) {
+void Executor::ignore(const Heard& heard, std::string reason, bool copy) {
+  if (copy && !options_.report_copies) return;
   ExecEvent event;
   event.kind = ExecEvent::Kind::ignored;
   event.text = heard.text;
@@ -165,7 +166,7 @@ void Executor::handle(const Heard& heard, const WorldView& world) {
 
   if (message->kind == TeamMessage::Kind::start) {
     if (message->setplay_id != setplay_.id.value_or(0)) return ignore(heard, "another setplay");
-    if (phase_ != Phase::outside) return ignore(heard, "already started");
+    if (phase_ != Phase::outside) return ignore(heard, "already started", true);
     const auto roles = roles_from_start(setplay_, *message);
     if (!roles) return ignore(heard, "does not fit the setplay's players");
     roles_ = *roles;
@@ -181,7 +182,7 @@ void Executor::handle(const Heard& heard, const WorldView& world) {
     return;
   }
   if (phase_ == Phase::outside) return ignore(heard, "no S message heard");
-  if (!active()) return ignore(heard, "the setplay is over for this robot");
+  if (!active()) return ignore(heard, "the setplay is over for this robot", true);
 
   const std::uint32_t s = message->step;
   const bool in_s = current_ && current_->id == s;
@@ -191,9 +192,9 @@ void Executor::handle(const Heard& heard, const WorldView& world) {
     const bool applies = in_s && awaited_ != n;
     const bool missed_entry = !in_s && awaited_ == s;
     if (!applies && !missed_entry) {
-      if (in_s || awaited_ == n) return ignore(heard, "already known");
-      if (visited) return ignore(heard, "about a step this robot has left");
-      if (current_ && current_->id == n) return ignore(heard, "already known");
+      if (in_s || awaited_ == n) return ignore(heard, "already known", true);
+      if (visited) return ignore(heard, "about a step this robot has left", true);
+      if (current_ && current_->id == n) return ignore(heard, "already known", true);
     }
     if (!in_s) enter(s, world);  // the lead is further on: catch up
     lead_ = heard.sender;
@@ -203,7 +204,7 @@ void Executor::handle(const Heard& heard, const WorldView& world) {
     return;
   }
   // `<s> -1`: the lead ended the setplay from step s.
-  if (!in_s && awaited_ != s && visited) return ignore(heard, "about a step this robot has left");
+  if (!in_s && awaited_ != s && visited) return ignore(heard, "about a step this robot has left", true);
   heard_event();
   if (!in_s) enter(s, world);
   lead_ = heard.sender;

@@ -99,7 +99,9 @@ class Bus {
 class Team3 : public ::testing::Test {
  protected:
   Team3() : setplay(parse_one(kPlay)) {
-    for (std::uint32_t n : {2u, 3u, 4u}) robots[n] = std::make_unique<Executor>(setplay, n, bus.join(n));
+    ExecutorOptions options;
+    options.report_copies = true;  // the tests look at why a message was ignored
+    for (std::uint32_t n : {2u, 3u, 4u}) robots[n] = std::make_unique<Executor>(setplay, n, bus.join(n), options);
   }
   Executor& r(std::uint32_t n) { return *robots[n]; }
   // One cycle: everyone updates, then hears what was sent (except the deaf), then time moves.

@@ -36,7 +36,9 @@ std::vector<SimulatedChannel::Loss> SimulatedChannel::dispatch(std::uint32_t now
   for (std::size_t i = 0; i < pending_.size(); ++i) {
     const Pending& message = pending_[i];
     if (comms_.per_cycle > 0 && i >= comms_.per_cycle) {
-      losses.push_back({message.text, message.sender, std::nullopt, "channel full"});
+      // A re-send that does not fit is simply not sent (its robot tries again); a first
+      // send that does not fit is lost for the whole team.
+      if (!message.resend) losses.push_back({message.text, message.sender, std::nullopt, "channel full"});
       continue;
     }
     ++sent_;

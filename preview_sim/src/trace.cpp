@@ -220,7 +220,10 @@ struct Reader {
   bool point(const json& j, const char* key, Vec2& out) {
     auto it = j.find(key);
     if (it == j.end() || !it->is_object()) return fail(key, "an object {x, y}");
-    return number(*it, "x", out.x) && number(*it, "y", out.y);
+    auto x = it->find("x"), y = it->find("y");
+    if (x == it->end() || y == it->end() || !x->is_number() || !y->is_number()) return fail(key, "an object {x, y}");
+    out = {x->get<double>(), y->get<double>()};
+    return true;
   }
 };
 
@@ -235,19 +238,22 @@ std::optional<TraceRecord> decode(const json& j, std::string& error) {
   if (type == "header") {
     TraceHeader h;
     auto field = j.find("field");
+    // Only the names are required: traces written by hand or by older engines say less.
     if (!r.string(j, "profile", h.profile) || !r.string(j, "setplay", h.setplay) ||
-        !r.unsigned_(j, "setplayId", h.setplay_id) || !r.roles(j, "roles", h.roles, true))
+        !r.unsigned_(j, "setplayId", h.setplay_id) || !r.roles(j, "roles", h.roles, false))
       return std::nullopt;
-    if (field == j.end() || !field->is_object()) {
+    static const json no_field = json::object();
+    if (field != j.end() && !field->is_object()) {
       r.fail("field", "an object {length, width, goalWidth}");
       return std::nullopt;
     }
+    const json& sizes = field == j.end() ? no_field : *field;
     double seed = 0;
-    if (!r.number(*field, "length", h.length) || !r.number(*field, "width", h.width) ||
-        !r.number(*field, "goalWidth", h.goal_width) || !r.number(j, "cycleSeconds", h.cycle_seconds) ||
-        !r.number(j, "playerRadius", h.player_radius) || !r.number(j, "ballRadius", h.ball_radius) ||
-        !r.number(j, "seed", seed) || !r.string(j, "assignment", h.assignment) ||
-        !r.string(j, "playMode", h.play_mode) || !r.unsigned_(j, "timeLimit", h.time_limit))
+    if (!r.number(sizes, "length", h.length, false) || !r.number(sizes, "width", h.width, false) ||
+        !r.number(sizes, "goalWidth", h.goal_width, false) || !r.number(j, "cycleSeconds", h.cycle_seconds, false) ||
+        !r.number(j, "playerRadius", h.player_radius, false) || !r.number(j, "ballRadius", h.ball_radius, false) ||
+        !r.number(j, "seed", seed, false) || !r.string(j, "assignment", h.assignment, false) ||
+        !r.string(j, "playMode", h.play_mode, false) || !r.unsigned_(j, "timeLimit", h.time_limit, false))
       return std::nullopt;
     h.seed = static_cast<std::uint64_t>(seed);
     return h;
@@ -384,8 +390,8 @@ std::string encode_trace_record(const TraceRecord& record) {
 std::optional<TraceRecord> decode_trace_record(std::string_view json_line, std::string& error) {
   error.clear();
   const json j = json::parse(json_line, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) {
-    error = "line: not JSON";
+  if (j.is_discarded() || !j.is_object()) {
+    error = "not a JSON object";
     return std::nullopt;
   }
   return decode(j, error);

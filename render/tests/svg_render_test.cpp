@@ -405,12 +405,12 @@ TEST(RenderSvg, TextIsEscaped) {
 // ------------------------------------------------------------------------ traces
 constexpr std::string_view sample_trace =
     R"({"type":"header","setplay":"simpleCorner","profile":"rcss2d"}
-{"type":"frame","cycle":0,"ball":{"x":52,"y":34,"vx":0,"vy":0},"players":[{"team":"our","number":10,"role":"cornerP","x":52.4,"y":34.2,"heading":0},{"team":"our","number":7,"role":"receiver","x":41,"y":25,"heading":0},{"team":"opp","number":1,"role":"","x":50,"y":0,"heading":180}],"step":0,"lead":"cornerP"}
-{"type":"frame","cycle":1,"ball":{"x":51,"y":33,"vx":-1,"vy":-1},"players":[{"team":"our","number":10,"role":"cornerP","x":52.3,"y":34.1,"heading":0},{"team":"our","number":7,"role":"receiver","x":40.5,"y":25,"heading":0},{"team":"opp","number":1,"role":"","x":50,"y":0.5,"heading":180}],"step":0,"lead":"cornerP"}
+{"type":"frame","cycle":0,"ball":{"x":52,"y":34,"vx":0,"vy":0},"players":[{"team":"our","number":10,"role":"cornerP","x":52.4,"y":34.2,"heading":0},{"team":"our","number":7,"role":"receiver","x":41,"y":25,"heading":0},{"team":"opp","number":1,"role":"","x":50,"y":0,"heading":180}],"step":0,"lead":10}
+{"type":"frame","cycle":1,"ball":{"x":51,"y":33,"vx":-1,"vy":-1},"players":[{"team":"our","number":10,"role":"cornerP","x":52.3,"y":34.1,"heading":0},{"team":"our","number":7,"role":"receiver","x":40.5,"y":25,"heading":0},{"team":"opp","number":1,"role":"","x":50,"y":0.5,"heading":180}],"step":0,"lead":10}
 {"type":"event","cycle":1,"event":"kick"}
 
-{"type":"frame","cycle":2,"ball":{"x":41,"y":26,"vx":0,"vy":0},"players":[{"team":"our","number":10,"role":"cornerP","x":52.3,"y":34.1,"heading":0},{"team":"our","number":7,"role":"receiver","x":40.2,"y":25,"heading":0}],"step":1,"lead":"receiver"}
-{"type":"summary","outcome":"finished","cycles":3}
+{"type":"frame","cycle":2,"ball":{"x":41,"y":26,"vx":0,"vy":0},"players":[{"team":"our","number":10,"role":"cornerP","x":52.3,"y":34.1,"heading":0},{"team":"our","number":7,"role":"receiver","x":40.2,"y":25,"heading":0}],"step":1,"lead":7}
+{"type":"summary","outcome":"finished","reason":"step 2 finished","cycles":3,"steps_visited":[0,1]}
 )";
 
 TEST(Trace, ReadsFramesAndSummary) {
@@ -429,10 +429,11 @@ TEST(Trace, ReadsFramesAndSummary) {
 
 TEST(Trace, BadLinesAreLocated) {
   const std::pair<std::string_view, std::string_view> cases[] = {
-      {"{\"cycle\":0,\"ball\":{\"x\":1,\"y\":2},\"players\":[]}\nnot json\n", "line 2: not a JSON object"},
-      {"{\"cycle\":0,\"ball\":{\"x\":1},\"players\":[]}\n", "line 1: frame without `ball` {x, y}"},
-      {"\n{\"cycle\":0,\"ball\":{\"x\":1,\"y\":1}}\n", "line 2: frame without a `players` list"},
-      {"{\"cycle\":\"a\",\"ball\":{\"x\":1,\"y\":1},\"players\":[]}", "line 1: `cycle` is not an integer"},
+      {"{\"type\":\"frame\",\"cycle\":0,\"ball\":{\"x\":1,\"y\":2},\"players\":[]}\nnot json\n", "line 2: not a JSON object"},
+      {"{\"type\":\"frame\",\"cycle\":0,\"ball\":{\"x\":1},\"players\":[]}\n", "line 1: ball: expected an object {x, y}"},
+      {"\n{\"type\":\"frame\",\"cycle\":0,\"ball\":{\"x\":1,\"y\":1}}\n", "line 2: players: expected an array"},
+      {"{\"type\":\"frame\",\"cycle\":\"a\",\"ball\":{\"x\":1,\"y\":1},\"players\":[]}", "line 1: cycle: expected a whole number"},
+      {"{\"cycle\":0,\"ball\":{\"x\":1,\"y\":1},\"players\":[]}", "line 1: type: expected a string"},
   };
   for (const auto& [text, message] : cases) {
     Trace trace;

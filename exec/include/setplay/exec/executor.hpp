@@ -96,6 +96,9 @@ struct ExecEvent {
 struct ExecutorOptions {
   std::uint32_t resend_every = 1;  // cycles between re-sends of an unacknowledged message
   std::uint32_t end_resends = 10;  // how often `<step> -1` is re-sent
+  // Also report copies of what the robot already knows (re-sends, duplicates, late
+  // messages) as `ignored` events; off, only odd messages are reported.
+  bool report_copies = false;
 };
 
 class Executor {
@@ -143,7 +146,7 @@ class Executor {
   const Transition* heard_transition(std::uint32_t from, std::optional<std::uint32_t> next,
                                      const WorldView& world);
   bool evaluate(const Condition& condition, const WorldView& world, ConditionReport* report = nullptr);
-  void ignore(const Heard& heard, std::string reason);
+  void ignore(const Heard& heard, std::string reason, bool copy = false);
 
   const Setplay& setplay_;
   std::uint32_t number_;
