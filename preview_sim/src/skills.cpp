@@ -522,7 +522,7 @@ void Simulation::apply(Agent& agent, const Command& command) {
     e.player = agent.number;
     e.to = command.kick_receiver;
     if (!command.kick_target.empty()) e.target = command.kick_target;
-    e.speed = kick_speed;
+    e.speed = std::round(kick_speed * 100) / 100;  // as the trace prints it (cm/s)
     emit(e);
     return;
   }
