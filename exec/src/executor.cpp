@@ -103,6 +103,7 @@ void Executor::send(const TeamMessage& message, std::uint32_t now) {
   channel_.send(text);
   last_sent_ = message;
   last_sent_at_ = now;
+  resend_gap_ = std::max<std::uint32_t>(options_.resend_every, 1);
   end_resends_left_ = message.kind == TeamMessage::Kind::end ? options_.end_resends : 0;
   ExecEvent event;
   event.kind = ExecEvent::Kind::sent;
@@ -112,10 +113,10 @@ void Executor::send(const TeamMessage& message, std::uint32_t now) {
 }
 
 void Executor::resend_if_due(std::uint32_t now) {
-  // The re-send rule: the last message goes out again every `resend_every` cycles until
+  // The re-send rule: the last message goes out again (1, 2, 4, 8, 8, ... cycles apart) until
   // it is acknowledged (the lead of the step it announced is heard from) or superseded
   // by this robot's next message; `<step> -1` goes out `end_resends` more times.
-  if (!last_sent_ || now < last_sent_at_ + options_.resend_every) return;
+  if (!last_sent_ || now < last_sent_at_ + resend_gap_) return;
   if (!active() && last_sent_->kind != TeamMessage::Kind::end) return;
   if (last_sent_->kind == TeamMessage::Kind::end) {
     if (end_resends_left_ == 0) return;
@@ -124,6 +125,7 @@ void Executor::resend_if_due(std::uint32_t now) {
   const std::string text = encode_message(*last_sent_);
   channel_.send(text);
   last_sent_at_ = now;
+  resend_gap_ = std::min(resend_gap_ * 2, std::max(options_.resend_at_most, resend_gap_));
   ExecEvent event;
   event.kind = ExecEvent::Kind::resent;
   event.text = text;

@@ -317,7 +317,7 @@ TEST_F(Team3, TheLeadReSendsUntilTheNextLeadIsHeardAndTheEndAFewTimes) {
   cycle();
   EXPECT_FALSE(has(r(2).take_events(), ExecEvent::Kind::resent));
   int end_resends = 0;
-  for (int i = 0; i < 20; ++i) {
+  for (int i = 0; i < 100; ++i) {  // 1, 2, 4, 8, then every 8 cycles
     cycle();
     for (const ExecEvent& e : r(3).take_events()) end_resends += e.kind == ExecEvent::Kind::resent;
   }

@@ -94,7 +94,10 @@ struct ExecEvent {
 };
 
 struct ExecutorOptions {
-  std::uint32_t resend_every = 1;  // cycles between re-sends of an unacknowledged message
+  // Re-sends of an unacknowledged message: the first `resend_every` cycles after the send,
+  // then twice as far apart each time, at most `resend_at_most` cycles apart.
+  std::uint32_t resend_every = 1;
+  std::uint32_t resend_at_most = 8;
   std::uint32_t end_resends = 10;  // how often `<step> -1` is re-sent
   // Also report copies of what the robot already knows (re-sends, duplicates, late
   // messages) as `ignored` events; off, only odd messages are reported.
@@ -167,6 +170,7 @@ class Executor {
   // The re-send rule: the last message sent, until acknowledged.
   std::optional<TeamMessage> last_sent_;
   std::uint32_t last_sent_at_ = 0;
+  std::uint32_t resend_gap_ = 1;  // cycles until the next re-send
   std::uint32_t end_resends_left_ = 0;
 
   std::vector<ExecEvent> events_;
