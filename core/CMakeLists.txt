@@ -4,6 +4,7 @@ add_library(setplay_core STATIC
   src/diagnostics.cpp
   src/edit.cpp
   src/edit_splice.cpp
+  src/geometry.cpp
   src/json.cpp
   src/parser.cpp
   src/parser_builder.cpp
@@ -11,6 +12,7 @@ add_library(setplay_core STATIC
   src/print_check.cpp
   src/printer.cpp
   src/profile_inference.cpp
+  src/resolve.cpp
   src/target.cpp
   src/validator.cpp
   src/validator_suggest.cpp

@@ -6,7 +6,8 @@ add_library(setplay_render STATIC
   src/trace.cpp)
 target_include_directories(setplay_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(setplay_render PUBLIC setplay_core PRIVATE nlohmann_json::nlohmann_json setplay_warnings)
+# The trace is read through the preview engine's typed decoder (no Box2D in its header).
+target_link_libraries(setplay_render PUBLIC setplay_core PRIVATE setplay_preview nlohmann_json::nlohmann_json setplay_warnings)
 
 if(SETPLAY_BUILD_TESTS)
   add_executable(render_tests tests/library_render_test.cpp tests/svg_render_test.cpp)

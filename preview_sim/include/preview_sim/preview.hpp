@@ -10,9 +10,14 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <variant>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
+#include "setplay/exec/executor.hpp"
 #include "setplay/model.hpp"
+#include "setplay/resolve.hpp"
 #include "setplay/vocabulary.hpp"
 
 namespace setplay::preview {
@@ -32,13 +37,20 @@ struct ScenarioOpponent {
   OpponentBehaviour behaviour = OpponentBehaviour::static_;
 };
 
-// A value for a setplay parameter: (integer|decimal) number, (ptVar) point, (regVar) region.
-struct ParameterValue {
-  enum class Kind : std::uint8_t { number, point, region } kind = Kind::number;
-  double number = 0;
-  Vec2 point;
-  std::optional<Region> region;  // for Kind::region, in the model's own form
+// A value for a setplay parameter (core's setplay/resolve.hpp).
+using setplay::ParameterValue;
+
+// The simulated team channel (docs/preview.md, "Team messages"): each message reaches
+// each team mate with probability 1 - loss, `delay_cycles` after it was sent; at most
+// `per_cycle` messages a cycle go out (0: no limit), first sends before re-sends.
+struct Comms {
+  double loss = 0;
+  std::uint32_t delay_cycles = 0;
+  std::uint32_t per_cycle = 0;
 };
+// The league's defaults: rcss2d one message a cycle (thesis 4.6.3), msl no limit (CAMBADA's
+// shared RTDB); no loss and no delay in either, so that a preview shows the setplay itself.
+Comms default_comms(std::string_view profile);
 
 struct KickNoise {
   double direction_deg_stddev = 0;   // Gaussian error added to every kick's direction
@@ -58,12 +70,15 @@ struct Scenario {
   std::map<std::string, ParameterValue> parameters;  // by parameter name
   // Our keeper's number: never given a role unless the setplay names that player.
   std::optional<std::uint32_t> goalkeeper;
+  std::optional<Comms> comms;  // none: default_comms(profile)
 };
 
 // Strict: an unknown field, a wrong type or a bad value fails, and `error` names the
 // field ("opponents[1].behaviour: expected one of static, mark_nearest, press_ball, keeper").
 // Fields left out keep the defaults above.
 bool parse_scenario(std::string_view json_text, Scenario& out, std::string& error);
+// The same from JSON already parsed (the server's request body), without a dump and re-parse.
+bool decode_scenario(const nlohmann::json& scenario, Scenario& out, std::string& error);
 std::string scenario_to_json(const Scenario& scenario);  // parse_scenario reads it back
 
 // Our players at the step-0 positions, the ball at the lead player, the play mode that
@@ -71,10 +86,7 @@ std::string scenario_to_json(const Scenario& scenario);  // parse_scenario reads
 Scenario default_scenario(const Setplay& setplay, const FieldProfile& profile);
 
 // ----------------------------------------------------------------------------- running
-enum class Assignment : std::uint8_t {
-  optimal,  // minimum total distance of roles to step-0 positions (Hungarian method)
-  greedy    // CAMBADA: roles in priority order, each takes the closest free player
-};
+using Assignment = exec::Assignment;  // optimal (Hungarian method) or greedy (CAMBADA)
 
 struct PreviewOptions {
   std::string profile_override;        // non-empty: replaces Scenario::profile
@@ -102,11 +114,81 @@ struct PreviewSummary {
   bool stopped_by_sink = false;           // the sink returned false
 };
 
+// ----------------------------------------------------------------------------- the trace
+// The trace's records as types (docs/preview.md, "The trace"), with one encoder and one
+// decoder: the engine, the server's SSE stream, `setplay preview --format summary` and
+// `setplay render --trace` all go through them.
+
+// One robot's belief: the step it believes entered, the step it awaits, its lead, role
+// and phase (setplay::exec's).
+struct TraceBelief {
+  std::optional<std::uint32_t> step, awaited;
+  std::uint32_t lead = 0;
+  std::string role;
+  std::string phase;  // outside | waiting | running | finished | aborted
+  bool operator==(const TraceBelief&) const = default;
+};
+
+struct TraceHeader {
+  std::string profile, setplay;
+  std::optional<std::uint32_t> setplay_id;
+  std::vector<std::pair<std::string, std::uint32_t>> roles;  // role -> our number
+  double length = 0, width = 0, goal_width = 0;
+  double cycle_seconds = 0, player_radius = 0, ball_radius = 0;
+  std::uint64_t seed = 0;
+  std::string assignment;  // optimal | greedy
+  std::string play_mode;
+  std::uint32_t time_limit = 0;
+};
+
+struct TracePlayer {
+  Team team = Team::our;
+  std::uint32_t number = 0;
+  std::string role;            // our participants only
+  Vec2 position;
+  double heading_deg = 0;      // counter-clockwise from +x
+  std::optional<TraceBelief> belief;  // robots of ours that follow the setplay
+};
+
+struct TraceFrame {
+  std::uint32_t cycle = 0;
+  Vec2 ball, ball_velocity;    // m, m/s
+  std::vector<TracePlayer> players;
+  std::optional<std::uint32_t> step;  // the team's step (none before step 0)
+  std::uint32_t lead = 0;
+  std::string play_mode;
+};
+
+// An event: `event` names its kind; the fields that kind has are set (docs/preview.md).
+struct TraceEvent {
+  std::uint32_t cycle = 0;
+  std::string event;
+  std::optional<std::string> text, kind, target, reason, play_mode, team, action, ignored;
+  std::optional<std::uint32_t> sender, step, next_step, lead, player, to, from;
+  std::optional<double> speed, x, y, value;
+  std::optional<int> our_goals, opp_goals;
+  std::optional<exec::ConditionReport> condition;  // transition_fired (none: null)
+  std::optional<std::string> condition_name;       // unsupported_condition
+  std::optional<TraceBelief> belief;               // belief
+};
+
+// The last record is the summary (PreviewSummary above).
+using TraceRecord = std::variant<TraceHeader, TraceFrame, TraceEvent, PreviewSummary>;
+std::string_view trace_record_type(const TraceRecord& record);  // "header", "frame", "event", "summary"
+std::string encode_trace_record(const TraceRecord& record);     // one JSON object, no newline
+// The record of one trace line; nullopt with `error` (naming the field) for anything else.
+std::optional<TraceRecord> decode_trace_record(std::string_view json_line, std::string& error);
+
 // Each trace line (one JSON object, no newline) goes to `sink` as soon as it is made;
 // a sink returning false stops the run (the summary line is then not sent).
 using TraceSink = std::function<bool(const std::string& json_line)>;
 
 PreviewSummary run_preview(const Setplay& setplay, const Scenario& scenario,
                            const PreviewOptions& options, const TraceSink& sink);
+
+// The same run, each record given as its type and its encoded line.
+using TraceRecordSink = std::function<bool(const TraceRecord& record, const std::string& json_line)>;
+PreviewSummary run_preview_records(const Setplay& setplay, const Scenario& scenario,
+                                   const PreviewOptions& options, const TraceRecordSink& sink);
 
 }  // namespace setplay::preview
