@@ -28,6 +28,11 @@ add_compile_options(-ffp-contract=off)
 # flags). setplay_warnings_basic is for code not yet clean under -Wshadow -Wconversion.
 add_library(setplay_warnings_basic INTERFACE)
 target_compile_options(setplay_warnings_basic INTERFACE -Wall -Wextra $<$<BOOL:${SETPLAY_WERROR}>:-Werror>)
+# GCC 12 reports -Wrestrict inside libstdc++'s own string concatenation at -O2 (GCC bug
+# 105651, fixed in GCC 13): shown, never an error.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(setplay_warnings_basic INTERFACE -Wno-error=restrict)
+endif()
 add_library(setplay_warnings INTERFACE)
 target_compile_options(setplay_warnings INTERFACE -Wshadow -Wconversion)
 target_link_libraries(setplay_warnings INTERFACE setplay_warnings_basic)
