@@ -74,6 +74,10 @@ PreviewRun record_preview(const Setplay& setplay, const preview::Scenario& scena
           frame.play_mode = line.value("playMode", "");
           run.frames.push_back(std::move(frame));
         } else if (type == "event") {
+          // Each robot's belief, and the hearings and re-sends of the team channel, are per
+          // robot and per cycle: the log keeps the team's events and the messages sent.
+          const std::string event = line.value("event", "");
+          if (event == "belief" || event == "message_heard" || event == "message_resent") return true;
           run.events.push_back({line.value("cycle", 0u), describe_event(line), line.value("event", "") == "message"});
         }
         return true;
