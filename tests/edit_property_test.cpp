@@ -20,6 +20,7 @@
 #include "setplay/json.hpp"
 #include "setplay/setplay.hpp"
 #include "setplay_generator.hpp"
+#include "test_random.hpp"
 #include "valid_setplay.hpp"
 
 namespace setplay {
@@ -28,25 +29,10 @@ namespace {
 constexpr std::uint64_t kGenerated = 1200;
 constexpr int kCommandsPerText = 6;
 
-// A small deterministic PRNG (splitmix64), so a failure names a reproducible seed.
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  std::uint32_t below(std::size_t n) {
-    return n == 0 ? 0 : static_cast<std::uint32_t>(next() % n);
-  }
-  double coordinate() { return static_cast<double>(below(2001)) / 20.0 - 50.0; }  // -50 .. 50 step 0.05
-  bool chance(int percent) { return below(100) < static_cast<std::uint32_t>(percent); }
+using testgen::Random;
 
- private:
-  std::uint64_t state_;
-};
+// A coordinate from -50 to 50 in steps of 0.05.
+double coordinate(Random& rng) { return static_cast<double>(rng.below(2001)) / 20.0 - 50.0; }
 
 std::vector<std::string> roles_of(const Setplay& s) {
   std::vector<std::string> roles;
@@ -67,23 +53,23 @@ std::vector<std::uint32_t> region_offsets(const Setplay& s) {
 edit::Command random_command(Random& rng, const Document& doc) {
   const std::uint32_t sp = rng.below(doc.setplays.size());
   const Setplay& s = doc.setplays[sp];
-  const std::uint32_t st = rng.chance(95) ? rng.below(s.steps.size()) : 99;
+  const std::uint32_t st = rng.percent(95) ? rng.below(s.steps.size()) : 99;
   const Step* step = st < s.steps.size() ? &s.steps[st] : nullptr;
   const std::uint32_t participants = step ? static_cast<std::uint32_t>(step->participants.size()) : 1;
   const std::uint32_t transitions = step ? static_cast<std::uint32_t>(step->transitions.size()) : 1;
   const std::uint32_t pa = rng.below(participants + 1);
-  const std::uint32_t tr = rng.below(transitions + (rng.chance(10) ? 1 : 0));
+  const std::uint32_t tr = rng.below(transitions + (rng.percent(10) ? 1 : 0));
   const std::vector<std::string> roles = roles_of(s);
   switch (rng.below(21)) {
     case 19: {  // the inspector's form edit: a step with another waitTime and one participant fewer
       if (step == nullptr) return edit::RenumberSteps{sp};
       Step changed = *step;
       changed.wait_time += 3;
-      if (!changed.participants.empty() && rng.chance(50)) changed.participants.pop_back();
+      if (!changed.participants.empty() && rng.percent(50)) changed.participants.pop_back();
       return edit::ReplaceNode{sp, step->span.begin, changed};
     }
-    case 0: return edit::MoveParticipant{{sp, st, pa}, rng.coordinate(), rng.coordinate()};
-    case 1: return edit::TranslateParticipant{{sp, st, pa}, rng.coordinate() / 10, rng.coordinate() / 10};
+    case 0: return edit::MoveParticipant{{sp, st, pa}, coordinate(rng), coordinate(rng)};
+    case 1: return edit::TranslateParticipant{{sp, st, pa}, coordinate(rng) / 10, coordinate(rng) / 10};
     case 2: {
       const auto offsets = region_offsets(s);
       edit::MoveRegionHandle c;
@@ -91,8 +77,8 @@ edit::Command random_command(Random& rng, const Document& doc) {
       c.region_offset = offsets.empty() ? 0 : offsets[rng.below(offsets.size())];
       c.handle = static_cast<edit::RegionHandle>(rng.below(7));
       c.index = rng.below(3);
-      c.x = rng.coordinate();
-      c.y = rng.coordinate();
+      c.x = coordinate(rng);
+      c.y = coordinate(rng);
       if (c.handle == edit::RegionHandle::body) c.x /= 10, c.y /= 10;
       return c;
     }
@@ -100,7 +86,7 @@ edit::Command random_command(Random& rng, const Document& doc) {
       return edit::SetStepNumber{{sp, st}, static_cast<edit::StepField>(rng.below(3)), rng.below(40)};
     case 4: {
       edit::SetLeadPlayer c{{sp, st}, std::nullopt};
-      if (!roles.empty() && rng.chance(80)) {
+      if (!roles.empty() && rng.percent(80)) {
         c.player = PlayerRef{};
         c.player->role = roles[rng.below(roles.size())];
       }
@@ -108,16 +94,16 @@ edit::Command random_command(Random& rng, const Document& doc) {
     }
     case 5: {
       edit::AddStep c{sp, std::nullopt};
-      if (rng.chance(70)) c.copy_from = st;
+      if (rng.percent(70)) c.copy_from = st;
       return c;
     }
     case 6: return edit::RemoveStep{{sp, st}};
     case 7: return edit::RenumberSteps{sp};
     case 8: {
       edit::AddParticipant c{{sp, st}, PlayerRef{}, std::nullopt, std::nullopt};
-      c.player.role = rng.chance(50) && !roles.empty() ? roles[rng.below(roles.size())]
+      c.player.role = rng.percent(50) && !roles.empty() ? roles[rng.below(roles.size())]
                                                        : "newRole" + std::to_string(rng.below(5));
-      if (rng.chance(60)) c.x = rng.coordinate(), c.y = rng.coordinate();
+      if (rng.percent(60)) c.x = coordinate(rng), c.y = coordinate(rng);
       return c;
     }
     case 9: return edit::RemoveParticipant{{sp, st, pa}};
@@ -138,7 +124,7 @@ edit::Command random_command(Random& rng, const Document& doc) {
       edit::SetCondition c;
       c.place = static_cast<edit::ConditionPlace>(rng.below(3));
       c.at = {sp, st, tr};
-      if (rng.chance(90)) c.condition = std::string(kConditions[rng.below(std::size(kConditions))]);
+      if (rng.percent(90)) c.condition = std::string(kConditions[rng.below(std::size(kConditions))]);
       return c;
     }
     case 15: {
@@ -154,8 +140,8 @@ edit::Command random_command(Random& rng, const Document& doc) {
     case 16: return edit::RemoveDirective{{sp, st, tr}, rng.below(3)};
     case 17: {
       edit::RenameRole c{sp, roles.empty() ? "nobody" : roles[rng.below(roles.size())], ""};
-      c.to = rng.chance(15) && !roles.empty() ? roles[rng.below(roles.size())]
-             : rng.chance(20) && !c.from.empty() ? c.from + "x"
+      c.to = rng.percent(15) && !roles.empty() ? roles[rng.below(roles.size())]
+             : rng.percent(20) && !c.from.empty() ? c.from + "x"
                                                  : "renamed" + std::to_string(rng.below(9));
       return c;
     }
