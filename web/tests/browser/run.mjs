@@ -68,6 +68,15 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
     const s = window.setplayEditor?.store.getState();
     return s && s.model && s.modelVersion === s.version && !s.parsePending;
   }, null, { timeout: 20000 });
+  // The problems panel redraws on the next animation frame after the model arrives: wait
+  // for it to show none, and say what it shows if it never does.
+  const noErrorsShown = async (selector, what) => {
+    try {
+      await page.waitForFunction((sel) => document.querySelectorAll(sel).length === 0, selector, { timeout: 5000 });
+    } catch {
+      assert.fail(`${what}: ${await page.locator(selector).allTextContents()}`);
+    }
+  };
   const shot = (name) => page.screenshot({ path: join(artifacts, name + '.png') });
 
   try {
@@ -200,7 +209,7 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       for (let i = 0; i < 3 && (await textOf()) !== fixture; i++) await page.locator('#btn-undo').click();
       assert.equal(await textOf(), fixture);
       await waitModel();
-      assert.equal(await page.locator('.diagnostics .diag.error:not(.target)').count(), 0);
+      await noErrorsShown('.diagnostics .diag.error:not(.target)', 'undone: no error left');
     });
 
     await t.test('the preview streams frames and shows the outcome', async () => {
@@ -385,7 +394,7 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       await page.waitForFunction(() => window.setplayEditor.store.getState().file.name === 'fresh_play');
       await waitModel();
       assert.ok(!existsSync(join(library, 'fresh_play.setplay')), 'nothing is written before Save');
-      assert.equal(await page.locator('.diagnostics .diag.error').count(), 0, 'a new setplay is valid');
+      await noErrorsShown('.diagnostics .diag.error', 'a new setplay is valid');
       await page.keyboard.press('Control+s');
       await page.waitForFunction(() => document.querySelector('#file-state').textContent === 'saved', null, { timeout: 10000 });
       assert.equal(readFileSync(join(library, 'fresh_play.setplay'), 'utf8'), await textOf());
