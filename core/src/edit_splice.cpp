@@ -174,9 +174,11 @@ class Differ {
     if (a.size() == b.size() + 1) {
       const std::size_t k = odd_one_out(a, b);
       std::uint32_t start = a[k].span.begin;
-      if (has_comments(a[k])) {
+      // Tested here, not through has_comments(): for a node kind without comments the
+      // compiler then sees the branch is dead (GCC's -Wnonnull, under ASan's -O1).
+      if (const auto* comments = comments_of(a[k]); comments != nullptr && !comments->empty()) {
         // Its comments go with it, when they lie between it and the element before.
-        const std::uint32_t first = comments_of(a[k])->front().span.begin;
+        const std::uint32_t first = comments->front().span.begin;
         if (k == 0 || first < a[k - 1].span.end) return false;
         start = first;
       }
