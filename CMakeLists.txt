@@ -20,6 +20,12 @@ else()
   set(SETPLAY_WERROR_DEFAULT OFF)
 endif()
 option(SETPLAY_WERROR "Treat compiler warnings as errors" ${SETPLAY_WERROR_DEFAULT})
+# Not in the sanitizer builds (SETPLAY_SANITIZE, SETPLAY_FUZZ: given with -D, so known here): at their -O1, GCC 12 reports -Wmaybe-uninitialized and
+# -Wnonnull inside libstdc++ (std::regex, std::function) that the Release build does not.
+# The Release build of `make test` is the one that keeps warnings out of main.
+if(SETPLAY_SANITIZE OR SETPLAY_FUZZ)
+  set(SETPLAY_WERROR OFF)
+endif()
 
 # Deterministic floating point: no FMA contraction, no -march=native (see docs/architecture.md).
 add_compile_options(-ffp-contract=off)
