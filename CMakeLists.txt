@@ -20,9 +20,10 @@ else()
   set(SETPLAY_WERROR_DEFAULT OFF)
 endif()
 option(SETPLAY_WERROR "Treat compiler warnings as errors" ${SETPLAY_WERROR_DEFAULT})
-# Not in the sanitizer builds (SETPLAY_SANITIZE, SETPLAY_FUZZ: given with -D, so known here): at their -O1, GCC 12 reports -Wmaybe-uninitialized and
-# -Wnonnull inside libstdc++ (std::regex, std::function) that the Release build does not.
-# The Release build of `make test` is the one that keeps warnings out of main.
+# Not in the sanitizer builds (SETPLAY_SANITIZE and SETPLAY_FUZZ come with -D, so they
+# are known here): at their -O1, GCC 12 reports -Wmaybe-uninitialized and -Wnonnull
+# inside libstdc++ (std::regex, std::function) that the Release build does not. The
+# Release build of `make test` is the one that keeps warnings out of main.
 if(SETPLAY_SANITIZE OR SETPLAY_FUZZ)
   set(SETPLAY_WERROR OFF)
 endif()
