@@ -267,7 +267,16 @@ test('the editor page: windows, graph, conflicts, downloads, server state', { sk
       assert.equal(opponents.length, 2);
       assert.ok(Math.hypot(opponents[0].x - opponents[1].x, opponents[0].y - opponents[1].y) >= gap - 1e-9, JSON.stringify(opponents));
       // The ball dragged onto the kicker: a click there picks the kicker, the next the ball.
-      const center = async (sel) => { const b = await page.locator(sel).boundingBox(); return { x: b.x + b.width / 2, y: b.y + b.height / 2 }; };
+      // The field redraws after each change: wait until the element is there and drawn.
+      const center = async (sel) => {
+        for (let i = 0; i < 50; i++) {
+          const b = await page.locator(sel).first().boundingBox().catch(() => null);
+          if (b) return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
+          await page.waitForTimeout(100);
+        }
+        throw new Error(`${sel} is not drawn`);
+      };
+      await waitModel();
       const ball = await center('.field .ball');
       const kicker = await center('.field .player[data-role="kicker"] circle.body');
       await page.mouse.move(ball.x, ball.y);
@@ -290,7 +299,15 @@ test('the editor page: windows, graph, conflicts, downloads, server state', { sk
       await waitModel();
     });
 
+    // Each of the following starts from a fresh page, whatever the one before left.
+    const freshPage = async () => {
+      await page.goto('about:blank');
+      await page.goto(url + '#file=thesis_corner');
+      await waitModel();
+    };
+
     await t.test('a file built in the editor passes setplay fmt --check', async () => {
+      await freshPage();
       await page.locator('button', { hasText: '+ New' }).click();
       await page.locator('dialog.name-dialog input').fill('built_here');
       await page.locator('dialog.name-dialog button[type=submit]').click();
@@ -328,7 +345,7 @@ test('the editor page: windows, graph, conflicts, downloads, server state', { sk
     });
 
     await t.test('with the server down the page says so, keeps the text, and recovers', async () => {
-      await waitModel();
+      await freshPage();
       await server.stop();
       const before = await textOf();
       await page.locator('.graph .node[data-step="1"]').click();
