@@ -23,6 +23,9 @@ set_tests_properties(source_tree_stays_clean PROPERTIES TIMEOUT 60 LABELS build
 add_test(NAME install_runs_anywhere
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_COMMAND})
 set_tests_properties(install_runs_anywhere PROPERTIES TIMEOUT 120 LABELS build)
+if(SETPLAY_SANITIZE OR SETPLAY_FUZZ)
+  set_tests_properties(install_runs_anywhere PROPERTIES ENVIRONMENT SETPLAY_SANITIZER_BUILD=1)
+endif()
 
 # The libFuzzer targets, and the replay of their corpora as tests in every build.
 add_subdirectory(fuzz)

@@ -22,7 +22,9 @@ for f in bin/setplay libexec/setplay/setplay-serve share/setplay/web/index.html 
          share/doc/setplay/README.md share/doc/setplay/architecture.md; do
   [ -e "$prefix/$f" ] || fail "missing $prefix/$f"
 done
+# A sanitizer build carries its source file names for its own reports: not checked there.
 for program in bin/setplay libexec/setplay/setplay-serve; do
+  [ -n "${SETPLAY_SANITIZER_BUILD:-}" ] && continue
   if grep -q -a -F -e "$source_dir" -e "$build" "$prefix/$program"; then
     fail "$program has a source or build tree path compiled in"
   fi
