@@ -3,6 +3,7 @@
 // edit it. Buttons add, remove and renumber steps and add alternative transitions.
 import { h, s, frameScheduler } from './dom.js';
 import { playerLabel } from './model.js';
+import { spanToRange } from './utf8.js';
 import { addStep, removeStep, renumberSteps, addTransition, selectStep } from './commands.js';
 
 // Layers by breadth-first distance from the first step; unreachable steps go last.
@@ -44,15 +45,15 @@ export function hasSyntaxErrors(diagnostics) {
 export function conditionSummary(text, condition, max = 16) {
   if (!condition) return 'always';
   const [from, to] = condition.span || [];
-  let summary = typeof from === 'number' && to > from ? textOfBytes(text, from, to) : condition.cond || '';
+  let summary = typeof from === 'number' && to > from ? sliceSpan(text, condition.span) : condition.cond || '';
   summary = summary.replace(/\s+/g, ' ').replace(/^\((.*)\)$/, '$1').replace(/:(players|player|from|to|region) /g, '');
   return summary.length > max ? summary.slice(0, max - 1) + '…' : summary;
 }
 
 // Spans count UTF-8 bytes; the text is a JS string.
-function textOfBytes(text, from, to) {
-  const bytes = new TextEncoder().encode(text);
-  return new TextDecoder().decode(bytes.subarray(from, to));
+function sliceSpan(text, span) {
+  const { from, to } = spanToRange(text, span);
+  return text.slice(from, to);
 }
 
 // Geometry of the graph (SVG units). Every transition owns a port below its step: a pill

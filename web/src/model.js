@@ -85,13 +85,9 @@ export function mapBytePosition(pos, edits, side) {
   return pos + delta;
 }
 
-// A span the editor cannot vouch for: [0, 0], the form's "never text". No graphical edit
-// splices at it; an edit inside such a node reprints its nearest ancestor with a known span.
+// A span the editor cannot vouch for: [0, 0], the form's "never text" (an edit cut
+// through it); the next parse gives it back.
 export const UNKNOWN_SPAN = Object.freeze([0, 0]);
-
-export function hasKnownSpan(node) {
-  return !!node && Array.isArray(node.span) && node.span.length === 2 && !(node.span[0] === 0 && node.span[1] === 0);
-}
 
 // True when a byte position lies strictly inside text an edit replaced: what stood there
 // is gone, so no offset in the new text belongs to it.
@@ -125,22 +121,6 @@ export function mapSpans(value, edits) {
     return out;
   }
   return value;
-}
-
-// A node whose text was just printed: its own span is exact (the printed fragment), but
-// where each child sits inside the fragment is known only after the next parse, so every
-// node inside gets UNKNOWN_SPAN. (Giving the children the parent's span made the next
-// edit of a child overwrite the whole parent: issue 11.)
-export function reprintedNode(node, span) {
-  const inner = (value) => {
-    if (Array.isArray(value)) return value.map(inner);
-    if (!value || typeof value !== 'object') return value;
-    const out = {};
-    for (const key of Object.keys(value)) out[key] = key === 'span' ? UNKNOWN_SPAN : inner(value[key]);
-    if (kindOfNode(value) && !out.span) out.span = UNKNOWN_SPAN;
-    return out;
-  };
-  return { ...inner(node), span };
 }
 
 // ------------------------------------------------------------------------ lookups
