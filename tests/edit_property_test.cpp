@@ -60,7 +60,15 @@ edit::Command random_command(Random& rng, const Document& doc) {
   const std::uint32_t pa = rng.below(participants + 1);
   const std::uint32_t tr = rng.below(transitions + (rng.percent(10) ? 1 : 0));
   const std::vector<std::string> roles = roles_of(s);
-  switch (rng.below(21)) {
+  switch (rng.below(22)) {
+    case 20: {  // an arrow drawn on the field: one more action for a player
+      static const char* const kActions[] = {
+          "(bto :players (list a))", "(pos :region (pt :x 12 :y -3.5))", "(shoot)",
+          "(bto :region (pt :x 20 :y 4))", "(dribble :region (pt", "(hold) (shoot)"};
+      edit::AddAction c{{sp, st, tr}, PlayerRef{}, std::string(kActions[rng.below(std::size(kActions))])};
+      c.player.role = !roles.empty() && rng.percent(90) ? roles[rng.below(roles.size())] : "a";
+      return c;
+    }
     case 19: {  // the inspector's form edit: a step with another waitTime and one participant fewer
       if (step == nullptr) return edit::RenumberSteps{sp};
       Step changed = *step;
@@ -176,6 +184,7 @@ Span addressed_span(const Document& doc, const edit::Command& command) {
   if (const auto* c = std::get_if<edit::AddTransition>(&command)) return step_span(c->at.setplay, c->at.step);
   if (const auto* c = std::get_if<edit::SetDirective>(&command)) return step_span(c->at.setplay, c->at.step);
   if (const auto* c = std::get_if<edit::RemoveDirective>(&command)) return step_span(c->at.setplay, c->at.step);
+  if (const auto* c = std::get_if<edit::AddAction>(&command)) return step_span(c->at.setplay, c->at.step);
   if (const auto* c = std::get_if<edit::ReplaceNode>(&command)) {
     for (const Step& st : doc.setplays.at(c->setplay).steps)
       if (st.span.begin == c->offset) return st.span;
@@ -209,6 +218,26 @@ void check_described(const Document& before, const Document& after, const edit::
   }
   if (const auto* c = std::get_if<edit::AddStep>(&command)) {
     EXPECT_EQ(after.setplays[c->setplay].steps.size(), before.setplays[c->setplay].steps.size() + 1) << where;
+    if (c->copy_from) {
+      // The context defaults: the copied step's positions; the pass's receiver leads.
+      const Step& from = before.setplays[c->setplay].steps[*c->copy_from];
+      const Step& added = after.setplays[c->setplay].steps.back();
+      ASSERT_EQ(added.participants.size(), from.participants.size()) << where;
+      for (std::size_t i = 0; i < from.participants.size(); ++i)
+        EXPECT_TRUE(added.participants[i].at == from.participants[i].at) << where;
+      std::optional<PlayerRef> receiver;
+      auto find = [&](auto&& self, const Action& a) -> void {
+        if (receiver) return;
+        if (a.kind == ActionKind::bto && !a.players.empty()) receiver = a.players[0];
+        for (const Action& sub : a.actions) self(self, sub);
+      };
+      for (const Transition& t : from.transitions)
+        for (const Directive& d : t.directives)
+          if (!d.forbid)
+            for (const Action& a : d.actions) find(find, a);
+      EXPECT_TRUE(added.lead_player == (receiver ? receiver : from.lead_player)) << where;
+      EXPECT_EQ(added.condition.has_value(), receiver.has_value()) << where;
+    }
   }
   if (const auto* c = std::get_if<edit::RemoveStep>(&command)) {
     EXPECT_EQ(after.setplays[c->at.setplay].steps.size() + 1, before.setplays[c->at.setplay].steps.size()) << where;
@@ -246,6 +275,18 @@ void check_described(const Document& before, const Document& after, const edit::
     bool found = false;
     for (const Step& st : after.setplays[c->setplay].steps) found = found || st == wanted;
     EXPECT_TRUE(found) << where << ": the replaced step is not in the new text";
+  }
+  if (const auto* c = std::get_if<edit::AddAction>(&command)) {
+    // One action more in the transition, and it is the player's.
+    auto actions_of = [&](const Document& d, bool player_only) {
+      std::size_t n = 0;
+      for (const Directive& dir : d.setplays[c->at.setplay].steps[c->at.step].transitions[c->at.transition].directives)
+        if (!player_only || (!dir.forbid && dir.players.size() == 1 && dir.players[0].role == c->player.role))
+          n += dir.actions.size();
+      return n;
+    };
+    EXPECT_EQ(actions_of(after, false), actions_of(before, false) + 1) << where;
+    EXPECT_EQ(actions_of(after, true), actions_of(before, true) + 1) << where;
   }
   if (const auto* c = std::get_if<edit::AddParticipant>(&command)) {
     EXPECT_EQ(after.setplays[c->at.setplay].steps[c->at.step].participants.size(),

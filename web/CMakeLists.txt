@@ -46,4 +46,9 @@ if(TARGET setplay)
     COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/ui.mjs
       --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST})
   set_tests_properties(web_ui PROPERTIES TIMEOUT 300 LABELS web)
+  # A pass-then-shoot drawn in at most 12 user actions, previewed to finished (issue 11).
+  add_test(NAME web_authoring
+    COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/authoring.mjs
+      --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST})
+  set_tests_properties(web_authoring PROPERTIES TIMEOUT 300 LABELS web)
 endif()

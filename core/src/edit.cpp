@@ -342,6 +342,62 @@ Outcome<Directive> resolve(const Source<Directive>& source) {
 
 Condition true_condition() { return std::get<Condition>(parse_condition("(true)")); }
 
+// An action fragment, parsed inside a directive as the directive's one action.
+Outcome<Action> parse_action(std::string_view source) {
+  const std::string_view fragment = trimmed(source);
+  if (fragment.empty()) return Failure{"the action fragment is empty"};
+  const std::string prefix = std::string(kStepHead) +
+                             ":transitions (list (finish :directives (list (do :players (list p) "
+                             ":actions (list ";
+  auto doc = parse_wrapped("action", fragment, prefix, "))))))))");
+  if (auto* f = std::get_if<Failure>(&doc)) return *f;
+  const Document& d = std::get<Document>(doc);
+  if (d.setplays.size() != 1 || d.setplays[0].steps.size() != 1 ||
+      d.setplays[0].steps[0].transitions.size() != 1 ||
+      d.setplays[0].steps[0].transitions[0].directives.size() != 1 ||
+      d.setplays[0].steps[0].transitions[0].directives[0].actions.size() != 1)
+    return Failure{"the action fragment is not one action"};
+  Action a = d.setplays[0].steps[0].transitions[0].directives[0].actions[0];
+  if (a.span.begin != prefix.size() || a.span.end != prefix.size() + fragment.size())
+    return Failure{"the action fragment must be exactly one action, `(...)`"};
+  return a;
+}
+Outcome<Action> resolve(const Source<Action>& source) {
+  if (const auto* text = std::get_if<std::string>(&source)) return parse_action(*text);
+  return parse_action(print(std::get<Action>(source)));
+}
+
+// ------------------------------------------------------------ context defaults
+// The player a `do` directive of the step passes to (`bto :players`, first listed, also
+// inside a seq), in file order: who has the ball once the step's transition has fired.
+std::optional<PlayerRef> pass_receiver(const Action& a) {
+  if (a.kind == ActionKind::bto && !a.players.empty()) return a.players.front();
+  for (const Action& sub : a.actions)
+    if (auto p = pass_receiver(sub)) return p;
+  return std::nullopt;
+}
+std::optional<PlayerRef> pass_receiver(const Step& step) {
+  for (const Transition& t : step.transitions)
+    for (const Directive& d : t.directives) {
+      if (d.forbid) continue;
+      for (const Action& a : d.actions)
+        if (auto p = pass_receiver(a)) {
+          p->span = {};
+          return p;
+        }
+    }
+  return std::nullopt;
+}
+
+// (bowner :players (list P)): the step begins once P has the ball.
+Outcome<Condition> ball_owned_by(const PlayerRef& player) {
+  Condition c;
+  c.kind = ConditionKind::bowner;
+  c.name = "bowner";
+  c.players.push_back(player);
+  return resolve(Source<Condition>(c));
+}
+
 
 // ----------------------------------------------------------- every node, mutable
 // Calls visit(node) for every node with a span below (and including) the argument.
@@ -612,6 +668,11 @@ Change run(Setplay& s, const AddStep& c) {
       step.participants.push_back(std::move(q));
     }
     step.lead_player = from->lead_player;
+    if (auto receiver = pass_receiver(*from)) {
+      TRY_ASSIGN(condition, ball_owned_by(*receiver));
+      step.lead_player = *receiver;
+      step.condition = std::move(condition);
+    }
   }
   s.steps.push_back(std::move(step));
   return std::nullopt;
@@ -772,6 +833,26 @@ Change run(Setplay& s, const RemoveDirective& c) {
   if (c.directive >= t->directives.size())
     return Failure{"directive " + num(c.directive) + " does not exist in that transition"};
   t->directives.erase(t->directives.begin() + c.directive);
+  return std::nullopt;
+}
+
+Change run(Setplay& s, const AddAction& c) {
+  TRY_ASSIGN(step, find_step(s, c.at.step));
+  TRY_ASSIGN(t, find_transition(*step, c.at.transition));
+  if (auto f = check_player(c.player)) return f;
+  TRY_ASSIGN(action, resolve(c.action));
+  PlayerRef player = c.player;
+  player.span = {};
+  for (auto d = t->directives.rbegin(); d != t->directives.rend(); ++d) {
+    if (!d->forbid && d->players.size() == 1 && same_player(d->players.front(), player)) {
+      d->actions.push_back(std::move(action));
+      return std::nullopt;
+    }
+  }
+  Directive directive;
+  directive.players.push_back(std::move(player));
+  directive.actions.push_back(std::move(action));
+  t->directives.push_back(std::move(directive));
   return std::nullopt;
 }
 
@@ -1040,6 +1121,7 @@ std::string_view command_name(const Command& command) {
                         [](const RenameRole&) { return "renameRole"; },
                         [](const Mirror&) { return "mirror"; },
                         [](const ReplaceNode&) { return "replaceNode"; },
+                        [](const AddAction&) { return "addAction"; },
                     },
                     command);
 }
@@ -1117,9 +1199,9 @@ std::string new_setplay_text(std::string_view name) {
                            " :id 0 :invertible false"
                            " :players (list kicker receiver)"
                            " :steps (seq (step :id 0 :waitTime 10 :abortTime 100"
-                           " :participants (list (at kicker (pt :x 0 :y 0)) (at receiver (pt :x 10 :y 5)))"
+                           " :participants (list (at kicker (pt :x 0 :y 0)) (at receiver (pt :x 15 :y 8)))"
                            " :condition (playm ko_our) :leadPlayer kicker"
-                           " :transitions (list (finish :condition (bowner :players (list receiver))"
+                           " :transitions (list (finish :condition (true)"
                            " :directives (list (do :players (list kicker) :actions (list (bto :players (list receiver))))))))))";
   return print(parse(text).document);
 }

@@ -209,6 +209,94 @@ TEST(EditEngine, TheNewSetplayTemplateIsCanonicalAndValid) {
   EXPECT_EQ(parsed.document.setplays.at(0).name, "my_corner_");
   EXPECT_FALSE(has_errors(validate(parsed.document))) << text;
   EXPECT_EQ(print(parsed.document), text);
+  // Its pitch is the default one: the receiver stands inside it, not off a smaller one.
+  EXPECT_EQ(infer_profile(parsed.document).name, default_profile().name);
+  const Transition& finish = parsed.document.setplays[0].steps.at(0).transitions.at(0);
+  EXPECT_EQ(finish.kind, TransitionKind::finish);
+  EXPECT_EQ(finish.condition->kind, ConditionKind::true_) << "the pass is played, then the setplay finishes";
+}
+
+// ------------------------------------------------------------ authoring: arrows, steps
+PlayerRef role(const char* name) {
+  PlayerRef p;
+  p.role = name;
+  return p;
+}
+
+TEST(EditEngine, AddActionStartsAPlayersDirectiveAndThenJoinsIt) {
+  const auto pass = edit::apply(kText, edit::AddAction{{0, 0, 0}, role("kicker"),
+                                                      std::string("(bto :players (list receiver))")});
+  const std::string one = after(kText, pass);
+  EXPECT_EQ(one, replace_once(kText, "(nextStep :id 1 :condition (true))",
+                              "(nextStep :id 1 :condition (true)\n"
+                              "          :directives (list \n"
+                              "            (do :players (list kicker) :actions (list (bto :players (list receiver))))))"));
+  // A second arrow of the same player: one more action of the same directive.
+  Action run;
+  run.kind = ActionKind::pos;
+  run.name = "pos";
+  Region point;
+  Point pt;
+  pt.value = PointXY{Number{5, {}}, Number{-2.5, {}}};
+  point.value = pt;
+  run.region = point;
+  const auto then = edit::apply(one, edit::AddAction{{0, 0, 0}, role("kicker"), run});
+  const std::string two = after(one, then);
+  EXPECT_EQ(two, replace_once(one, "(bto :players (list receiver)))", "(bto :players (list receiver)) (pos :region (pt :x 5 :y -2.5)))"));
+  // Another player: a directive of its own, after the first.
+  const auto other = edit::apply(two, edit::AddAction{{0, 0, 0}, role("receiver"), std::string(" (shoot) ")});
+  ASSERT_TRUE(other.ok) << other.error;
+  const auto& directives = other.document.setplays[0].steps[0].transitions[0].directives;
+  ASSERT_EQ(directives.size(), 2u);
+  EXPECT_EQ(directives[0].actions.size(), 2u);
+  EXPECT_EQ(directives[1].players.at(0).role, "receiver");
+  EXPECT_EQ(directives[1].actions.at(0).kind, ActionKind::shoot);
+  EXPECT_EQ(edit::apply_patch(after(two, other), other.undo), two);
+  EXPECT_NE(after(two, other).find("(playm ko_our)   ; kick-off"), std::string::npos) << "the comment stays";
+}
+
+TEST(EditEngine, AddActionRefusesWhatIsNotOneActionForAPlayer) {
+  const PlayerRef kicker = role("kicker");
+  EXPECT_EQ(edit::apply(kText, edit::AddAction{{0, 0, 4}, kicker, std::string("(shoot)")}).error,
+            "transition 4 does not exist in step 0");
+  const auto open = edit::apply(kText, edit::AddAction{{0, 0, 0}, kicker, std::string("(bto :players")});
+  EXPECT_FALSE(open.ok);
+  EXPECT_EQ(open.error.rfind("action fragment, column ", 0), 0u) << open.error;
+  EXPECT_EQ(edit::apply(kText, edit::AddAction{{0, 0, 0}, kicker, std::string("(shoot) (hold)")}).error,
+            "the action fragment is not one action");
+  EXPECT_FALSE(edit::apply(kText, edit::AddAction{{0, 0, 0}, role("a b"), std::string("(shoot)")}).ok);
+}
+
+TEST(EditEngine, ANewStepFollowsTheBallOfTheStepItCopies) {
+  // Without a pass: the positions and the lead player of step 0.
+  const auto plain = edit::apply(kText, edit::AddStep{0, 0u});
+  ASSERT_TRUE(plain.ok) << plain.error;
+  const Step& copy = plain.document.setplays[0].steps.at(2);
+  EXPECT_EQ(copy.id, 2u);
+  EXPECT_EQ(copy.lead_player->role, "kicker");
+  EXPECT_FALSE(copy.condition.has_value());
+  ASSERT_EQ(copy.participants.size(), 2u);
+  EXPECT_TRUE(copy.participants[0].at == plain.document.setplays[0].steps[0].participants[0].at);
+  EXPECT_FALSE(copy.participants[1].at.has_value()) << "the receiver stays on the bench";
+  // Step 0 passes to the receiver: the new step is the receiver's, begun when it has the ball.
+  const std::string passing = after(kText, edit::apply(kText, edit::AddAction{{0, 0, 0}, role("kicker"),
+                                                                              std::string("(bto :players (list receiver))")}));
+  const auto next = edit::apply(passing, edit::AddStep{0, 0u});
+  ASSERT_TRUE(next.ok) << next.error;
+  const Step& followed = next.document.setplays[0].steps.at(2);
+  EXPECT_EQ(followed.lead_player->role, "receiver");
+  ASSERT_TRUE(followed.condition.has_value());
+  EXPECT_EQ(followed.condition->kind, ConditionKind::bowner);
+  EXPECT_EQ(followed.condition->players.at(0).role, "receiver");
+  const Step& from = next.document.setplays[0].steps.at(0);
+  EXPECT_TRUE(followed.participants[0].at == from.participants[0].at) << "the kicker stands where it stood";
+  EXPECT_NE(after(passing, next).find("(step :id 2 :waitTime 0 :abortTime 0 \n"), std::string::npos) << after(passing, next);
+  EXPECT_NE(after(passing, next).find(":condition (bowner :players (list receiver))"), std::string::npos);
+  // A forbidden pass (`dont`) gives no one the ball.
+  const std::string forbidding = replace_once(passing, "(do :players", "(dont :players");
+  const auto dont = edit::apply(forbidding, edit::AddStep{0, 0u});
+  ASSERT_TRUE(dont.ok) << dont.error;
+  EXPECT_EQ(dont.document.setplays[0].steps.at(2).lead_player->role, "kicker");
 }
 
 }  // namespace

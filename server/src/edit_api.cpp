@@ -207,6 +207,11 @@ edit::Command read_command(CommandReader& r, const std::string& type) {
     auto at = transition_address(r);
     return edit::RemoveDirective{at, r.index("directive")};
   }
+  if (type == "addAction") {
+    auto at = transition_address(r);
+    auto player = r.node<PlayerRef>("player");
+    return edit::AddAction{at, std::move(player), r.source<Action>("action")};
+  }
   if (type == "renameRole") {
     edit::RenameRole c;
     c.setplay = r.index("setplay");

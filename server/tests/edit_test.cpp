@@ -113,6 +113,28 @@ TEST_F(Edit, ErrorsNameTheCommandOrTheField) {
   EXPECT_NE(body_json(broken)["error"].get<std::string>().find("does not parse"), std::string::npos);
 }
 
+TEST_F(Edit, AddActionTakesThePlayerAsJsonAndTheActionAsTextOrJson) {
+  const std::string text = thesis_corner();
+  auto res = post_json("/api/edit", {{"text", text},
+                                     {"command", {{"type", "addAction"}, {"setplay", 0}, {"step", 2}, {"transition", 0},
+                                                  {"player", {{"role", "shooter"}}}, {"action", "(hold)"}}}});
+  ASSERT_EQ(res->status, 200) << res->body;
+  const json body = body_json(res);
+  const json& directives = body["document"]["setplays"][0]["steps"][2]["transitions"][0]["directives"];
+  const json& last = directives.back();
+  EXPECT_EQ(last["players"][0]["role"], "shooter") << directives.dump();
+  EXPECT_EQ(last["actions"].back()["action"], "hold") << directives.dump();
+  auto structured = post_json("/api/edit", {{"text", text},
+                                            {"command", {{"type", "addAction"}, {"setplay", 0}, {"step", 2}, {"transition", 0},
+                                                         {"player", {{"role", "shooter"}}}, {"action", {{"action", "shoot"}}}}}});
+  ASSERT_EQ(structured->status, 200) << structured->body;
+  auto bad = post_json("/api/edit", {{"text", text},
+                                     {"command", {{"type", "addAction"}, {"setplay", 0}, {"step", 2}, {"transition", 0},
+                                                  {"player", {{"role", "shooter"}}}, {"action", "(shoot"}}}});
+  ASSERT_EQ(bad->status, 422) << bad->body;
+  EXPECT_EQ(body_json(bad)["command"], "addAction");
+}
+
 TEST_F(Edit, TemplateIsCanonicalTextThatParsesClean) {
   auto res = post_json("/api/template", {{"name", "corner 2"}});
   ASSERT_EQ(res->status, 200) << res->body;

@@ -11,6 +11,7 @@ import {
   moveParticipant, moveRegionHandle, participantsOf, positionContext, moveBall, addOpponent, moveOpponent,
 } from './commands.js';
 import { freeSpot, createPicker } from './placement.js';
+import { createArrowTool } from './arrow_tool.js';
 
 function coalesce(fn) {
   let running = false, pending = null;
@@ -569,6 +570,10 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     });
   });
 
+  // Arrows drawn from a player add passes, moves and shots (arrow_tool.js).
+  const arrowTool = createArrowTool({ svg, toolbar, store, ctx, toField, unit: () => unit,
+    profile: () => profileOf(state()), previewing: () => !!getPreviewFrame?.(state()) });
+
   render();
-  return { render, svg };
+  return { render, svg, arrowTool };
 }

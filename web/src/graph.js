@@ -4,7 +4,8 @@
 import { h, s, frameScheduler } from './dom.js';
 import { playerLabel } from './model.js';
 import { spanToRange } from './utf8.js';
-import { addStep, removeStep, renumberSteps, addTransition, selectStep } from './commands.js';
+import { addStep, removeStep, renumberSteps, addTransition, selectStep, reportEditError } from './commands.js';
+import { connectSteps, retargetTransition } from './authoring.js';
 
 // Layers by breadth-first distance from the first step; unreachable steps go last.
 export function layoutSteps(steps) {
@@ -79,6 +80,69 @@ export function graphGeometry(steps) {
   return { W, height: TOP + rows * ROW_H + 10, place, pill };
 }
 
+// A drag from one step to another adds a nextStep transition to it (connectSteps); a
+// drag from a transition's pill onto a step makes that transition a nextStep to it
+// (retargetTransition). Past a few pixels a dashed arrow follows the pointer and the
+// step under it is marked; a release elsewhere changes nothing. A press without a drag
+// stays a click (selects).
+function installConnectDrag(svg, ctx) {
+  const line = s('path', { class: 'connect-draft', 'marker-end': 'url(#g-head)' });
+  let drag = null;
+  const toSvg = (e) => {
+    const m = svg.getScreenCTM();
+    return m ? new DOMPoint(e.clientX, e.clientY).matrixTransform(m.inverse()) : { x: 0, y: 0 };
+  };
+  const nodeAt = (e) => {
+    for (const el of document.elementsFromPoint(e.clientX, e.clientY)) {
+      const g = el.closest?.('.node[data-step]');
+      if (g && svg.contains(g)) return g;
+    }
+    return null;
+  };
+  const mark = (node) => {
+    for (const el of svg.querySelectorAll('.node.drop-target')) if (el !== node) el.classList.remove('drop-target');
+    node?.classList.add('drop-target');
+  };
+  const end = () => {
+    drag = null;
+    line.remove();
+    mark(null);
+    svg.classList.remove('connecting');
+  };
+  svg.addEventListener('pointerdown', (e) => {
+    if (e.button !== 0 || svg.classList.contains('stale')) return;
+    const node = e.target.closest?.('.node[data-step], .pill[data-transition]');
+    if (!node) return;
+    const transition = node.dataset.transition === undefined ? null : Number(node.dataset.transition);
+    drag = { from: Number(node.dataset.step), transition, pointerId: e.pointerId, x: e.clientX, y: e.clientY, active: false, box: node.querySelector('rect').getBBox() };
+  });
+  svg.addEventListener('pointermove', (e) => {
+    if (!drag || e.pointerId !== drag.pointerId) return;
+    if (!drag.active) {
+      if (Math.hypot(e.clientX - drag.x, e.clientY - drag.y) < 6) return;
+      drag.active = true;
+      svg.classList.add('connecting');
+      try { svg.setPointerCapture(e.pointerId); } catch { /* a synthetic pointer */ }
+    }
+    const p = toSvg(e), b = drag.box;
+    line.setAttribute('d', `M ${b.x + b.width / 2} ${b.y + b.height} L ${p.x} ${p.y}`);
+    if (!svg.contains(line)) svg.append(line);
+    const over = nodeAt(e);
+    mark(over && (drag.transition !== null || Number(over.dataset.step) !== drag.from) ? over : null);
+  });
+  svg.addEventListener('pointerup', (e) => {
+    if (!drag || e.pointerId !== drag.pointerId) return;
+    const { from, transition, active } = drag;
+    const over = active ? nodeAt(e) : null;
+    end();
+    if (!over) return;
+    const to = Number(over.dataset.step);
+    const done = transition !== null ? retargetTransition(ctx, from, transition, to) : connectSteps(ctx, from, to);
+    done?.catch((err) => reportEditError(ctx, err));
+  });
+  svg.addEventListener('pointercancel', end);
+}
+
 export function createStepGraph(container, store, ctx, { getPreviewFrame = () => null } = {}) {
   const toolbar = h('div', { class: 'panel-toolbar' },
     h('button', { class: 'small', title: 'Add a step after the last one', onclick: () => addStep(ctx) }, '+ Step'),
@@ -91,6 +155,7 @@ export function createStepGraph(container, store, ctx, { getPreviewFrame = () =>
   const note = h('div', { class: 'graph-note small', hidden: true }, 'The text has a syntax error: this is the last graph that parsed.');
   const list = h('div', { class: 'graph-wrap' }, svg);
   container.append(toolbar, note, list);
+  installConnectDrag(svg, ctx);
   let lastGood = null;  // {setplay, text}: what the graph shows while the text does not parse
 
   function render() {

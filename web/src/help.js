@@ -11,6 +11,8 @@ export const SHORTCUTS = [
   ['Tab', 'Move between players, regions and controls'],
   ['Arrow keys', 'Nudge the selected player, region or ball by 0.5 m (Shift: 5 m, Alt: 0.1 m)'],
   ['Drag', 'Move a player, a region or a region handle (snaps to 0.5 m; Alt: 0.1 m)'],
+  ['a, or Shift+drag from a player', 'Arrow tool: draw a pass, run or shot into the selected transition'],
+  ['Drag from step to step', 'In the step graph: add a nextStep transition'],
   ['Enter on a step', 'Select the step; Delete removes it; arrow keys move between steps'],
   ['r', 'Show or hide the named regions'],
   ['p', 'Run the preview'],

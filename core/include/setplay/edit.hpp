@@ -96,8 +96,11 @@ struct SetLeadPlayer {
   std::optional<PlayerRef> player;  // nullopt removes :leadPlayer
 };
 
-// Appends a step with a free id (one more than the largest), its participants and lead
-// player copied from step `copy_from` when given, waitTime 0 and abortTime 0.
+// Appends a step with a free id (one more than the largest), waitTime 0 and abortTime 0.
+// With `copy_from` the new step follows from that step (docs/editing.md, "Context
+// defaults"): its participants stand where they stood there; when a `do` directive of
+// that step passes to a player (`bto :players`), that player is the new step's lead and
+// its condition is `(bowner :players (list P))`; otherwise the lead is copied.
 struct AddStep {
   std::uint32_t setplay = 0;
   std::optional<std::uint32_t> copy_from;  // a step index
@@ -167,6 +170,15 @@ struct RemoveDirective {
   std::uint32_t directive = 0;
 };
 
+// Gives `player` one more action in a transition (an arrow drawn on the field): the
+// action ends the actions of the transition's last `do` directive for that player alone,
+// or a new `(do :players (list P) :actions (list A))` ends its directives.
+struct AddAction {
+  TransitionAddress at;
+  PlayerRef player;
+  Source<Action> action;
+};
+
 // Renames a role in the setplay's declarations and every reference to it; nothing else
 // (another setplay, a parameter or a region of the same spelling) changes. A new name
 // already in use is an error.
@@ -199,7 +211,8 @@ using Command =
                  SetLeadPlayer, AddStep, RemoveStep, RenumberSteps, AddParticipant,
                  RemoveParticipant, AddTransition, RemoveTransition, MoveTransition,
                  SetTransitionTarget, SetCondition, SetDirective, RemoveDirective, RenameRole,
-                 Mirror, ReplaceNode>;
+                 Mirror, ReplaceNode,
+                 AddAction>;
 
 // The command's name as the server's JSON spells it ("moveParticipant" ...).
 std::string_view command_name(const Command& command);
@@ -223,7 +236,9 @@ Result apply(std::string_view text, const Document& document, const Command& com
 
 // ------------------------------------------------------------------------ templates
 // The text of a new file holding one setplay called `name` (made a valid identifier),
-// written by the printer: two roles, one step at kick-off, a pass and finish.
+// written by the printer: two roles, one step at kick-off, a pass and finish (condition
+// `(true)`: the pass is played and the setplay finishes), at coordinates of the default
+// pitch (rcss2d), which profile inference picks for it.
 std::string new_setplay_text(std::string_view name);
 
 }  // namespace setplay::edit
