@@ -340,7 +340,6 @@ Outcome<Directive> resolve(const Source<Directive>& source) {
   return parse_directive(print(std::get<Directive>(source)));
 }
 
-Condition true_condition() { return std::get<Condition>(parse_condition("(true)")); }
 
 // An action fragment, parsed inside a directive as the directive's one action.
 Outcome<Action> parse_action(std::string_view source) {
@@ -757,7 +756,8 @@ Change run(Setplay& s, const AddTransition& c) {
   Transition t;
   t.kind = c.kind;
   if (c.kind == TransitionKind::next_step) t.next_step = c.next_step;
-  t.condition = true_condition();
+  // No :condition: unconditional. `(true)` says the same, but the FC Portugal library
+  // rejects a constant condition (W303).
   step->transitions.push_back(std::move(t));
   return std::nullopt;
 }
@@ -1201,7 +1201,7 @@ std::string new_setplay_text(std::string_view name) {
                            " :steps (seq (step :id 0 :waitTime 10 :abortTime 100"
                            " :participants (list (at kicker (pt :x 0 :y 0)) (at receiver (pt :x 15 :y 8)))"
                            " :condition (playm ko_our) :leadPlayer kicker"
-                           " :transitions (list (finish :condition (true)"
+                           " :transitions (list (finish"
                            " :directives (list (do :players (list kicker) :actions (list (bto :players (list receiver))))))))))";
   return print(parse(text).document);
 }

@@ -94,7 +94,7 @@ TEST(EditEngine, StepIdFollowedByItsReferences) {
 TEST(EditEngine, AddAndRemoveTransitionsKeepTheirSiblings) {
   const auto added = edit::apply(kText, edit::AddTransition{{0, 0}, TransitionKind::abort, 0});
   const std::string text = after(kText, added);
-  EXPECT_NE(text.find("        (nextStep :id 1 :condition (true))\n        (abort :condition (true))))"),
+  EXPECT_NE(text.find("        (nextStep :id 1 :condition (true))\n        (abort)))"),
             std::string::npos)
       << text;
   const auto removed = edit::apply(text, edit::RemoveTransition{{0, 0, 1}});
@@ -213,7 +213,10 @@ TEST(EditEngine, TheNewSetplayTemplateIsCanonicalAndValid) {
   EXPECT_EQ(infer_profile(parsed.document).name, default_profile().name);
   const Transition& finish = parsed.document.setplays[0].steps.at(0).transitions.at(0);
   EXPECT_EQ(finish.kind, TransitionKind::finish);
-  EXPECT_EQ(finish.condition->kind, ConditionKind::true_) << "the pass is played, then the setplay finishes";
+  EXPECT_FALSE(finish.condition.has_value()) << "the pass is played, then the setplay finishes";
+  ValidateOptions fcportugal;
+  fcportugal.target = Target::fcportugal;
+  EXPECT_FALSE(has_errors(validate(parsed.document, fcportugal))) << "the library reads it as it is";
 }
 
 // ------------------------------------------------------------ authoring: arrows, steps

@@ -125,7 +125,8 @@ struct RemoveParticipant {
   ParticipantAddress at;
 };
 
-// Adds a transition at the end of a step's list, condition (true), no directives.
+// Adds a transition at the end of a step's list, without a condition (it always holds:
+// `(true)` would say the same, but the FC Portugal library rejects it) or directives.
 struct AddTransition {
   StepAddress at;
   TransitionKind kind = TransitionKind::next_step;
@@ -236,8 +237,8 @@ Result apply(std::string_view text, const Document& document, const Command& com
 
 // ------------------------------------------------------------------------ templates
 // The text of a new file holding one setplay called `name` (made a valid identifier),
-// written by the printer: two roles, one step at kick-off, a pass and finish (condition
-// `(true)`: the pass is played and the setplay finishes), at coordinates of the default
+// written by the printer: two roles, one step at kick-off, a pass and finish (without a
+// condition: the pass is played and the setplay finishes), at coordinates of the default
 // pitch (rcss2d), which profile inference picks for it.
 std::string new_setplay_text(std::string_view name);
 

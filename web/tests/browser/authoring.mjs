@@ -135,7 +135,8 @@ test('a pass-then-shoot in at most 12 actions, by drawing', { skip: ready || fal
         ['nextStep', 1, 'bto', 'receiver'], 'the pass now leads to step 1');
       const shot = m.setplays[0].steps[1].transitions[0];
       assert.deepEqual([shot.kind, shot.directives[0].players[0].role, shot.directives[0].actions[0].action], ['finish', 'receiver', 'shoot']);
-      assert.equal(await state(() => window.setplayEditor.store.getState().diagnostics.filter((d) => d.severity === 'error').length), 0);
+      const problems = await state(() => window.setplayEditor.store.getState().diagnostics.filter((d) => d.severity === 'error'));
+      assert.deepEqual(problems, [], 'no errors in the built play');
 
       await act('click Run preview', () => page.locator('button', { hasText: 'Run preview' }).click());
       await page.locator('.badge.outcome').waitFor({ timeout: 60000 });
