@@ -92,11 +92,18 @@ void BM_SetConditionFromText(benchmark::State& s) {
   run(s, c);
 }
 void BM_RenameRole(benchmark::State& s) { run(s, edit::RenameRole{0, "pivot", "centre"}); }
+// An arrow drawn on the field: a run for a player of step 10's transition.
+void BM_AddAction(benchmark::State& s) {
+  PlayerRef striker;
+  striker.role = "striker";
+  run(s, edit::AddAction{{0, 10, 0}, striker, std::string("(pos :region (pt :x 30 :y -6))")});
+}
 void BM_Mirror(benchmark::State& s) { run(s, edit::Mirror{0}); }
 BENCHMARK(BM_MoveParticipant);
 BENCHMARK(BM_PlaceBenchPlayer);
 BENCHMARK(BM_SetWaitTime);
 BENCHMARK(BM_AddStep);
+BENCHMARK(BM_AddAction);
 BENCHMARK(BM_RemoveStep);
 BENCHMARK(BM_RenumberSteps);
 BENCHMARK(BM_AddTransition);
