@@ -340,7 +340,6 @@ Outcome<Directive> resolve(const Source<Directive>& source) {
   return parse_directive(print(std::get<Directive>(source)));
 }
 
-
 // An action fragment, parsed inside a directive as the directive's one action.
 Outcome<Action> parse_action(std::string_view source) {
   const std::string_view fragment = trimmed(source);
