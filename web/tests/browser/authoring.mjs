@@ -199,6 +199,15 @@ test('a pass-then-shoot in at most 12 actions, by drawing', { skip: ready || fal
       await page.waitForTimeout(300);
       assert.equal(await textOf(), before);
       assert.equal(await state(() => window.setplayEditor.store.getState().selection.step), 0, 'a click still selects');
+      // A step without transitions: the arrow says where it would go and adds nothing.
+      await page.locator('.graph .node[data-step="2"]').click();
+      await page.waitForTimeout(200);
+      await page.keyboard.down('Shift');
+      await drag(await center('.field .player[data-role="receiver"] circle.body'), await center('.field .player[data-role="kicker"] circle.body'));
+      await page.keyboard.up('Shift');
+      await page.waitForTimeout(300);
+      assert.match(await page.locator('.field-toolbar .arrow-hint').textContent(), /Select a transition/);
+      assert.equal(await textOf(), before);
     });
 
     assert.deepEqual(errors, [], 'no page errors');
