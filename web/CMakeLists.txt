@@ -46,4 +46,10 @@ if(TARGET setplay)
     COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/ui.mjs
       --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST})
   set_tests_properties(web_ui PROPERTIES TIMEOUT 300 LABELS web)
+  # The preview player: condition bands, the outcome at its cycle, the ball's trail, the
+  # out-of-step ring (issues 10 and 11).
+  add_test(NAME web_player
+    COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/player.mjs
+      --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST})
+  set_tests_properties(web_player PROPERTIES TIMEOUT 300 LABELS web)
 endif()

@@ -83,6 +83,16 @@ bool Executor::evaluate(const Condition& condition, const WorldView& world, Cond
   return value;
 }
 
+bool Executor::evaluate_rule(const Condition& condition, const WorldView& world,
+                             EvaluatedCondition::Source source, std::uint32_t step, std::uint32_t transition) {
+  if (!options_.record_conditions) return evaluate(condition, world);
+  EvaluatedCondition& record = evaluated_.emplace_back();
+  record.source = source;
+  record.step = step;
+  record.transition = transition;
+  return evaluate(condition, world, &record.report);
+}
+
 void Executor::start(const RoleTable& roles, const WorldView& world) {
   roles_ = roles;
   role_.clear();
@@ -349,14 +359,17 @@ void Executor::end(Phase phase, std::string reason, const WorldView& world) {
 }
 
 void Executor::update(const WorldView& world) {
+  evaluated_.clear();
   drain(world);
   const std::uint32_t now = world.time();
+  using Source = EvaluatedCondition::Source;
   if (active()) {
-    if (setplay_.abort_condition && evaluate(*setplay_.abort_condition, world))
+    if (setplay_.abort_condition && evaluate_rule(*setplay_.abort_condition, world, Source::abort_condition, 0))
       end(Phase::aborted, "abortCond holds", world);
     if (active() && awaited_) {
       const Step* target = find_step(setplay_, *awaited_);
-      if (target && (!target->condition || evaluate(*target->condition, world))) enter(*awaited_, world);
+      if (target && (!target->condition || evaluate_rule(*target->condition, world, Source::step_condition, target->id)))
+        enter(*awaited_, world);
     }
     if (active() && current_) {
       const std::uint32_t in_step = now - entered_at_;
@@ -364,9 +377,19 @@ void Executor::update(const WorldView& world) {
         end(Phase::aborted, "step " + std::to_string(current_->id) + " outlived its abortTime of " +
                                 std::to_string(current_->abort_time) + " cycles", world);
       } else if (leads() && !awaited_ && in_step >= current_->wait_time) {
-        for (const Transition& transition : current_->transitions) {
+        for (std::size_t i = 0; i < current_->transitions.size(); ++i) {
+          const Transition& transition = current_->transitions[i];
           ConditionReport report;
-          if (!transition.condition || evaluate(*transition.condition, world, &report)) {
+          bool holds = !transition.condition;
+          if (transition.condition && options_.record_conditions) {
+            // The recorded evaluation is the one that fires: the condition is evaluated once.
+            holds = evaluate_rule(*transition.condition, world, Source::transition, current_->id,
+                                  static_cast<std::uint32_t>(i));
+            report = evaluated_.back().report;
+          } else if (transition.condition) {
+            holds = evaluate(*transition.condition, world, &report);
+          }
+          if (holds) {
             fire(transition, std::move(report), world);
             break;
           }

@@ -336,5 +336,94 @@ TEST_F(Team3, TheInitiatorChoosesParticipantsByDistanceAndTheGoalkeeperNever) {
   EXPECT_EQ(*roles, (RoleTable{{"a", 2}, {"b", 4}}));
 }
 
+// What the rules evaluate, node by node: abortCond every cycle, the awaited step's
+// condition until it holds, the lead's transitions in order up to the one that fires.
+TEST(EvaluatedConditions, TheRulesOfAnUpdateAreRecordedWithEveryNode) {
+  const Setplay play = parse_one(R"((setplay :name w :id 1
+ :players (list (playerRole :roleName a) (playerRole :roleName b))
+ :abortCond (playm ki_opp)
+ :steps (seq
+  (step :id 0 :waitTime 1 :condition (playm ck_our) :leadPlayer a
+   :participants (list (at a (pt :x 1 :y 0)) (at b (pt :x 10 :y 0)))
+   :transitions (list (abort :condition (and (playm gk_our) (not (bowner :players b))))
+                      (nextStep :id 1 :condition (or (bowner :players b) (bowner :players a)))))
+  (step :id 1 :condition (bowner :players b) :leadPlayer b
+   :participants (list (at a (pt :x 2 :y 0)) (at b (pt :x 11 :y 0))))))
+)");
+  FakeWorld world;
+  Bus bus;
+  ExecutorOptions options;
+  options.record_conditions = true;
+  Executor a(play, 2, bus.join(2), options);
+  Executor quiet(play, 2, bus.join(5));  // the same robot without recording
+  std::string error;
+  const auto roles = select_participants(play, world, {}, error);
+  ASSERT_TRUE(roles) << error;
+  a.start(*roles, world);
+  quiet.start(*roles, world);
+  using Source = EvaluatedCondition::Source;
+  auto sources = [&] {
+    std::vector<std::pair<Source, std::uint32_t>> out;
+    for (const EvaluatedCondition& c : a.evaluated()) out.emplace_back(c.source, c.step * 10 + c.transition);
+    return out;
+  };
+
+  // Cycle 0: abortCond, then step 0's condition (it holds: entered); waitTime 1 not over.
+  a.update(world);
+  quiet.update(world);
+  EXPECT_EQ(sources(), (std::vector<std::pair<Source, std::uint32_t>>{{Source::abort_condition, 0},
+                                                                      {Source::step_condition, 0}}));
+  EXPECT_FALSE(a.evaluated()[0].report.value);
+  EXPECT_TRUE(a.evaluated()[1].report.value);
+  EXPECT_TRUE(quiet.evaluated().empty());
+
+  // Cycle 1: the lead's transitions, every operand of and/or/not evaluated, none holds.
+  world.now = 1;
+  a.update(world);
+  quiet.update(world);
+  ASSERT_EQ(sources(), (std::vector<std::pair<Source, std::uint32_t>>{{Source::abort_condition, 0},
+                                                                      {Source::transition, 0},
+                                                                      {Source::transition, 1}}));
+  const ConditionReport& abort = a.evaluated()[1].report;
+  EXPECT_EQ(abort.name, "and");
+  EXPECT_FALSE(abort.value);
+  ASSERT_EQ(abort.operands.size(), 2u);  // (playm gk_our) is false; (not ...) is still evaluated
+  EXPECT_FALSE(abort.operands[0].value);
+  EXPECT_TRUE(abort.operands[1].value);
+  ASSERT_EQ(abort.operands[1].operands.size(), 1u);
+  EXPECT_FALSE(abort.operands[1].operands[0].value);
+  EXPECT_FALSE(a.evaluated()[2].report.value);
+  EXPECT_EQ(a.evaluated()[2].report.operands.size(), 2u);
+
+  // Cycle 2: b owns the ball; the second transition fires, and its event carries the
+  // very report that was recorded. Recording changes no decision.
+  world.now = 2;
+  world.owner = PlayerId{Team::our, 3};
+  a.update(world);
+  quiet.update(world);
+  EXPECT_EQ(a.awaited(), std::optional<std::uint32_t>(1));
+  EXPECT_EQ(quiet.awaited(), a.awaited());
+  ASSERT_EQ(a.evaluated().size(), 3u);
+  EXPECT_TRUE(a.evaluated()[2].report.value);
+  EXPECT_TRUE(a.evaluated()[2].report.operands[0].value);
+  EXPECT_FALSE(a.evaluated()[2].report.operands[1].value);
+  bool fired = false;
+  for (const ExecEvent& e : a.take_events())
+    if (e.kind == ExecEvent::Kind::transition_fired) {
+      fired = true;
+      ASSERT_TRUE(e.report);
+      EXPECT_TRUE(e.report->value);
+      EXPECT_EQ(e.report->operands.size(), 2u);
+    }
+  EXPECT_TRUE(fired);
+
+  // Cycle 3: awaiting step 1: abortCond and step 1's condition, then its entry.
+  world.now = 3;
+  a.update(world);
+  EXPECT_EQ(sources(), (std::vector<std::pair<Source, std::uint32_t>>{{Source::abort_condition, 0},
+                                                                      {Source::step_condition, 10}}));
+  EXPECT_EQ(a.step(), std::optional<std::uint32_t>(1));
+}
+
 }  // namespace
 }  // namespace setplay::exec

@@ -123,7 +123,8 @@ bool Simulation::setup(std::string& error) {
   channel_ = std::make_unique<SimulatedChannel>(comms, scenario_.seed);
   for (Agent& agent : agents_) {
     if (agent.team != Team::our) continue;
-    executors_.push_back(std::make_unique<exec::Executor>(setplay_, agent.number, channel_->join(agent.number)));
+    executors_.push_back(
+        std::make_unique<exec::Executor>(setplay_, agent.number, channel_->join(agent.number), executor_options()));
     agent.executor = executors_.back().get();
   }
   refresh();
@@ -333,10 +334,23 @@ void Simulation::emit_frame() {
   f.step = team_step_;
   f.lead = team_lead_;
   f.play_mode = play_mode_;
+  // What the lead player's executor evaluated this cycle: why the team does what it does.
+  f.conditions.clear();
+  for (const auto& executor : executors_)
+    if (executor->number() == team_lead_) {
+      condition_truths(executor->evaluated(), f.conditions);
+      break;
+    }
   if (stopped_ || !sink_) return;
   TraceRecord record(std::move(frame_));
   if (!sink_(record, encode_trace_record(record))) stopped_ = true;
   frame_ = std::move(std::get<TraceFrame>(record));
+}
+
+exec::ExecutorOptions Simulation::executor_options() const {
+  exec::ExecutorOptions options;
+  options.record_conditions = options_.frames;  // only frames carry the conditions' truth
+  return options;
 }
 
 void Simulation::run_executors() {
@@ -503,7 +517,8 @@ PreviewSummary Simulation::run() {
   exec::Executor* starter = nullptr;
   if (Agent* agent = find_agent(Team::our, initiator)) starter = agent->executor;
   if (!starter) {
-    executors_.push_back(std::make_unique<exec::Executor>(setplay_, initiator, channel_->join(initiator)));
+    executors_.push_back(
+        std::make_unique<exec::Executor>(setplay_, initiator, channel_->join(initiator), executor_options()));
     starter = executors_.back().get();
   }
   team_lead_ = initiator;

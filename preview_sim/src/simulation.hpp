@@ -130,6 +130,7 @@ class Simulation {
  private:
   // the executors, one per robot of ours (docs/preview.md, "Steps, transitions and timing")
   void run_executors();
+  exec::ExecutorOptions executor_options() const;
   void take_events(exec::Executor& executor);
   void report_losses(const std::vector<SimulatedChannel::Loss>& losses);
   void sync_agents();

@@ -1,4 +1,6 @@
 // The trace records' one encoder and one decoder (docs/preview.md, "The trace").
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "json_line.hpp"
@@ -65,7 +67,13 @@ void encode(JsonLine& line, const TraceFrame& f) {
   line.end_array();
   line.key("step");
   write_optional(line, f.step);
-  line.field("lead", f.lead).field("playMode", f.play_mode).end_object();
+  line.field("lead", f.lead).field("playMode", f.play_mode);
+  if (!f.conditions.empty()) {
+    line.key("conditions").begin_object();
+    for (const TraceTruth& truth : f.conditions) line.field(truth.path, truth.value);
+    line.end_object();
+  }
+  line.end_object();
 }
 
 void encode(JsonLine& line, const TraceEvent& e) {
@@ -125,6 +133,44 @@ void encode(JsonLine& line, const PreviewSummary& s) {
     line.end_array();
   }
   line.end_object();
+}
+
+// ---- condition paths: abortCond | step<N> | step<N>.t<K>, then .<K> per operand.
+void append_truths(const exec::ConditionReport& report, std::string& path, std::vector<TraceTruth>& out) {
+  out.push_back({path, report.value});
+  const std::size_t length = path.size();
+  for (std::size_t k = 0; k < report.operands.size(); ++k) {
+    path += '.';
+    path += std::to_string(k);
+    append_truths(report.operands[k], path, out);
+    path.resize(length);
+  }
+}
+
+bool digits(std::string_view text, std::size_t& at) {
+  const std::size_t start = at;
+  while (at < text.size() && text[at] >= '0' && text[at] <= '9') ++at;
+  return at > start && at - start <= 9;
+}
+
+bool valid_condition_path(std::string_view path) {
+  std::size_t at = 0;
+  if (path.starts_with("abortCond")) {
+    at = 9;
+  } else if (path.starts_with("step")) {
+    at = 4;
+    if (!digits(path, at)) return false;
+    if (path.substr(at).starts_with(".t")) {
+      at += 2;
+      if (!digits(path, at)) return false;
+    }
+  } else {
+    return false;
+  }
+  while (at < path.size()) {
+    if (path[at++] != '.' || !digits(path, at)) return false;
+  }
+  return true;
 }
 
 // ---- decoding: every field checked, the first problem named.
@@ -296,6 +342,23 @@ std::optional<TraceRecord> decode(const json& j, std::string& error) {
     if (!r.unsigned_(j, "step", f.step, true) || !r.unsigned_(j, "lead", f.lead, false) ||
         !r.string(j, "playMode", f.play_mode, false))
       return std::nullopt;
+    if (auto conditions = j.find("conditions"); conditions != j.end()) {
+      if (!conditions->is_object()) {
+        r.fail("conditions", "an object of condition path: true or false");
+        return std::nullopt;
+      }
+      for (auto truth = conditions->begin(); truth != conditions->end(); ++truth) {
+        if (!valid_condition_path(truth.key())) {
+          r.fail("conditions." + truth.key(), "a condition path (abortCond, stepN or stepN.tK, then .K per operand)");
+          return std::nullopt;
+        }
+        if (!truth->is_boolean()) {
+          r.fail("conditions." + truth.key(), "true or false");
+          return std::nullopt;
+        }
+        f.conditions.push_back({truth.key(), truth->get<bool>()});
+      }
+    }
     return f;
   }
   if (type == "event") {
@@ -375,6 +438,24 @@ std::optional<TraceRecord> decode(const json& j, std::string& error) {
 }
 
 }  // namespace
+
+void condition_truths(const std::vector<exec::EvaluatedCondition>& evaluated, std::vector<TraceTruth>& out) {
+  using Source = exec::EvaluatedCondition::Source;
+  out.clear();
+  std::string path;
+  for (const exec::EvaluatedCondition& condition : evaluated) {
+    switch (condition.source) {
+      case Source::abort_condition: path = "abortCond"; break;
+      case Source::step_condition: path = "step" + std::to_string(condition.step); break;
+      case Source::transition:
+        path = "step" + std::to_string(condition.step) + ".t" + std::to_string(condition.transition);
+        break;
+    }
+    append_truths(condition.report, path, out);
+  }
+  // Each path is evaluated at most once a cycle; sorted, the line decodes to the same order.
+  std::sort(out.begin(), out.end(), [](const TraceTruth& a, const TraceTruth& b) { return a.path < b.path; });
+}
 
 std::string_view trace_record_type(const TraceRecord& record) {
   static constexpr std::string_view names[] = {"header", "frame", "event", "summary"};

@@ -1,7 +1,9 @@
 // The typed trace: every line the engine writes decodes to its record and encodes back to
 // the same bytes; records sent to a record sink are the ones the line sink sees; bad
 // lines are refused with the field named.
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <set>
 #include <variant>
@@ -22,7 +24,7 @@ std::string library_file(const std::string& name) {
 TEST(TypedTrace, EveryLineRoundTripsThroughTheDecoderAndTheEncoder) {
   const Setplay corner = parse_one(library_file("thesis_corner.setplay"));
   std::set<std::string> kinds;
-  std::size_t lines = 0;
+  std::size_t lines = 0, frames_with_conditions = 0;
   for (const char* file : {"thesis_corner.scenario.json", "thesis_corner.blocked.scenario.json"}) {
     Scenario scenario;
     std::string error;
@@ -38,14 +40,58 @@ TEST(TypedTrace, EveryLineRoundTripsThroughTheDecoderAndTheEncoder) {
         EXPECT_EQ(decoded->index(), record.index());
         EXPECT_EQ(encode_trace_record(*decoded), line);
         if (const auto* e = std::get_if<TraceEvent>(&*decoded)) kinds.insert(e->event);
+        if (const auto* f = std::get_if<TraceFrame>(&*decoded); f && !f->conditions.empty()) ++frames_with_conditions;
       }
       return true;
     });
   }
   EXPECT_GT(lines, 50u);
+  EXPECT_GT(frames_with_conditions, 20u);
   for (const char* kind : {"message", "message_resent", "message_heard", "message_lost", "belief", "step_entered",
                            "transition_fired", "pass", "play_mode", "abort"})
     EXPECT_TRUE(kinds.count(kind)) << kind;
+}
+
+// Frames carry the truth of what the lead's executor evaluated: in the blocked corner the
+// opponent stands in the lane, so step 0's only transition is false from its waitTime
+// (15) to its abortTime (70); in the open corner it holds in the cycle it fires.
+TEST(TypedTrace, FramesCarryTheTruthOfEveryConditionTheLeadEvaluated) {
+  const Setplay corner = parse_one(library_file("thesis_corner.setplay"));
+  for (const char* file : {"thesis_corner.blocked.scenario.json", "thesis_corner.scenario.json"}) {
+    SCOPED_TRACE(file);
+    const bool blocked = std::string(file).find("blocked") != std::string::npos;
+    Scenario scenario;
+    std::string error;
+    ASSERT_TRUE(parse_scenario(library_file(file), scenario, error)) << error;
+    std::map<std::uint32_t, std::map<std::string, bool>> truth;  // cycle -> path -> value
+    std::optional<std::uint32_t> fired_at;
+    const PreviewSummary summary = run_preview_records(corner, scenario, {}, [&](const TraceRecord& record, const std::string&) {
+      if (const auto* f = std::get_if<TraceFrame>(&record)) {
+        EXPECT_TRUE(std::is_sorted(f->conditions.begin(), f->conditions.end(),
+                                   [](const TraceTruth& a, const TraceTruth& b) { return a.path < b.path; }));
+        for (const TraceTruth& t : f->conditions) truth[f->cycle][t.path] = t.value;
+      }
+      if (const auto* e = std::get_if<TraceEvent>(&record); e && e->event == "transition_fired" && !fired_at)
+        fired_at = e->cycle;
+      return true;
+    });
+    EXPECT_EQ(truth[0], (std::map<std::string, bool>{{"step0", true}}));  // entered at once
+    for (std::uint32_t cycle = 1; cycle < 15; ++cycle) EXPECT_TRUE(truth[cycle].empty()) << cycle;
+    if (blocked) {
+      EXPECT_EQ(summary.outcome, Outcome::aborted);
+      EXPECT_FALSE(fired_at);
+      for (std::uint32_t cycle = 15; cycle < 70; ++cycle)
+        EXPECT_EQ(truth[cycle], (std::map<std::string, bool>{{"step0.t0", false}})) << cycle;
+    } else {
+      EXPECT_EQ(summary.outcome, Outcome::finished);
+      ASSERT_TRUE(fired_at);
+      EXPECT_EQ(truth[*fired_at]["step0.t0"], true);
+      // Then step 1 is awaited: its and-condition, node by node, until the receiver has the ball.
+      const auto& next = truth[*fired_at + 1];
+      EXPECT_TRUE(next.count("step1") && next.count("step1.0") && next.count("step1.1"));
+      EXPECT_FALSE(next.at("step1"));
+    }
+  }
 }
 
 TEST(TypedTrace, BadLinesNameTheField) {
@@ -58,6 +104,17 @@ TEST(TypedTrace, BadLinesNameTheField) {
   EXPECT_EQ(error, "outcome: expected finished, aborted, timeout or error");
   EXPECT_FALSE(decode_trace_record(R"({"type":"event","cycle":1,"event":"belief","belief":{"step":"x"}})", error));
   EXPECT_EQ(error, "step: expected a whole number");
+  const std::string frame = R"({"type":"frame","cycle":1,"ball":{"x":0,"y":0},"players":[],"step":0,"conditions":)";
+  EXPECT_FALSE(decode_trace_record(frame + R"({"step0.t0":1}})", error));
+  EXPECT_EQ(error, "conditions.step0.t0: expected true or false");
+  EXPECT_FALSE(decode_trace_record(frame + R"({"step0.x":true}})", error));
+  EXPECT_EQ(error, "conditions.step0.x: expected a condition path (abortCond, stepN or stepN.tK, then .K per operand)");
+  EXPECT_FALSE(decode_trace_record(frame + R"([true]})", error));
+  EXPECT_EQ(error, "conditions: expected an object of condition path: true or false");
+  const auto good = decode_trace_record(frame + R"({"step0.t0.1":false,"abortCond":true,"step0.t0":false}})", error);
+  ASSERT_TRUE(good) << error;
+  EXPECT_EQ(std::get<TraceFrame>(*good).conditions,
+            (std::vector<TraceTruth>{{"abortCond", true}, {"step0.t0", false}, {"step0.t0.1", false}}));
   EXPECT_FALSE(decode_trace_record(R"({"type":"gossip"})", error));
   EXPECT_EQ(error, "type: expected header, frame, event or summary");
 }

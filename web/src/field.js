@@ -382,10 +382,18 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
         s('circle', { r, class: 'body', 'vector-effect': 'non-scaling-stroke' }),
         s('text', { y: r * 2.3, 'font-size': 2 * unit, 'text-anchor': 'middle', class: 'name', 'stroke-width': 0.3 * unit }, p.role || String(p.number ?? ''))));
     }
+    drawBallTrail(frame.trail);
     if (frame.ball) {
       layers.ball.append(s('g', { class: 'ball frame', transform: `translate(${frame.ball.x} ${frame.ball.y})` },
         s('circle', { r: 0.9 * unit, 'vector-effect': 'non-scaling-stroke' })));
     }
+  }
+
+  // The ball's path in a preview, from the first frame to the one shown (under the ball).
+  function drawBallTrail(trail) {
+    if (!trail || trail.length < 2) return;
+    layers.ball.append(s('polyline', { class: 'ball-trail', points: trail.map((p) => `${p.x},${p.y}`).join(' '),
+      'vector-effect': 'non-scaling-stroke' }));
   }
 
   const focusKey = (el) => [el.dataset.drag, el.dataset.index, el.dataset.path, el.dataset.handle].join('|');

@@ -3,8 +3,9 @@
 // cycle, jumps to the next event, shows step, lead player, fired transition, condition
 // truth over time and team messages, and exports the trace as JSONL.
 import { h } from './dom.js';
-import { TraceBuffer, describeEvent, eventName } from './trace.js';
+import { TraceBuffer, describeEvent, eventName, truthBands, conditionAt } from './trace.js';
 import { buildScenario } from './commands.js';
+import { conditionSummary } from './graph.js';
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4];
 
@@ -16,6 +17,8 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
   let cursor = 0;      // frame index, fractional while playing
   let lastTick = 0;
   let runId = 0;
+  // The setplay and text the running trace was made from: they label its conditions.
+  let ran = { setplay: null, text: '' };
 
   const runButton = h('button', { class: 'primary', 'aria-label': 'Run the preview', title: 'Run the engine on the current text (P)', onclick: () => run() }, '▶ Run preview');
   const playButton = h('button', { 'aria-label': 'Play', title: 'Play / pause (Space)', disabled: true, onclick: () => togglePlay() }, '▶');
@@ -51,6 +54,7 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
     cursor = 0;
     status.replaceChildren(h('span', { class: 'muted' }, 'Starting the engine…'));
     const setplay = st.model?.setplays?.[st.selection.setplay];
+    ran = { setplay, text: st.text };
     const request = { text: st.text, profile: st.profileName };
     if (setplay?.name) request.setplay = setplay.name;
     // A scenario file names its own field; a request profile would override it.
@@ -198,11 +202,13 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
       parts.push(h('span', { class: 'kv' }, 'fired ', h('b', { class: 'fired' }, describeEvent(fired))));
       if (fired.condition) parts.push(reportView(fired.condition));
     }
-    if (trace.summary) {
+    // The outcome shows from the cycle it was decided in (the abort, the finish), not before.
+    const decided = trace.outcomeCycle();
+    if (trace.summary && (trace.error || !trace.frames.length || trace.cycleOf(i) >= decided)) {
       const outcome = trace.summary.outcome;
-      parts.push(h('span', { class: `badge outcome ${outcome}`, dataset: { outcome } }, outcome),
-        h('span', { class: 'muted' }, ` ${trace.summary.reason || ''} · ${trace.summary.cycles ?? ''} cycles`));
-    } else if (!trace.error) parts.push(h('span', { class: 'muted' }, 'running…'));
+      parts.push(h('span', { class: `badge outcome ${outcome}`, dataset: { outcome, cycle: decided } }, outcome),
+        h('span', { class: 'muted' }, ` ${trace.summary.reason || ''} · cycle ${decided} of ${trace.summary.cycles ?? ''}`));
+    } else if (!trace.error) parts.push(h('span', { class: 'muted' }, trace.summary ? 'playing…' : 'running…'));
     status.replaceChildren(...parts);
     log.replaceChildren(...trace.messages(trace.summary ? Infinity : i).map((m) => h('li', {}, m.cycle != null ? h('span', { class: 'mono muted' }, `${m.cycle} `) : null, h('span', { class: 'mono' }, `<${m.text}>`))));
     markStrip();
@@ -215,30 +221,56 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
     return h('span', { class: 'kv' }, 'condition ', node(report));
   }
 
-  // The condition rows: one per condition node of a fired transition (green true, red
-  // false, at the cycle it was evaluated), event ticks, and the playback position.
+  // The condition rows: one per condition node the lead player's executor evaluated
+  // (frames' `conditions`), as bands of true (green) and false (red) over the frames it
+  // was evaluated in, labelled with the condition's own text; a row whose condition was
+  // never true says so. Above them the event ticks; on all of them the playback position.
   function renderDetail() {
     if (!trace) return;
-    const n = Math.max(1, trace.frames.length - 1);
-    const pct = (i) => `${(100 * i) / n}%`;
+    const slot = 100 / Math.max(1, trace.frames.length);
+    const at = (i) => `${slot * (i + 0.5)}%`;
     const ticks = trace.events.filter((e) => eventName(e) !== 'message').map((e) =>
-      h('span', { class: 'tick', style: `left:${pct(trace.frameIndexAt(e.cycle ?? 0))}`, title: `${e.cycle}: ${describeEvent(e)}` }));
-    const rows = [h('div', { class: 'cond-row' }, h('span', { class: 'name' }, 'events'), h('div', { class: 'track' }, ticks, h('span', { class: 'now' })))];
-    for (const [name, values] of trace.conditionSeries()) {
-      const marks = [];
-      values.forEach((v, i) => {
-        if (v !== undefined) marks.push(h('span', { class: 'mark ' + (v ? 'yes' : 'no'), style: `left:${pct(i)}`, title: `${name}: ${v} at cycle ${trace.cycleOf(i)}` }));
-      });
-      rows.push(h('div', { class: 'cond-row' }, h('span', { class: 'name', title: name }, name), h('div', { class: 'track' }, marks, h('span', { class: 'now' }))));
+      h('span', { class: 'tick', style: `left:${at(trace.frameIndexAt(e.cycle ?? 0))}`, title: `${e.cycle}: ${describeEvent(e)}` }));
+    const rows = [h('div', { class: 'cond-row events' }, h('span', { class: 'name' }, 'events'), h('div', { class: 'track' }, ticks, h('span', { class: 'now' })))];
+    for (const [path, values] of trace.conditionSeries()) {
+      const { label, title, depth } = conditionLabel(path);
+      const bands = truthBands(values);
+      const never = bands.length > 0 && !bands.some((b) => b.value);
+      const marks = bands.map((b) => h('span', {
+        class: 'band ' + (b.value ? 'yes' : 'no'), style: `left:${slot * b.from}%;width:${slot * (b.to - b.from + 1)}%`,
+        title: `${label}: ${b.value} in cycles ${trace.cycleOf(b.from)}-${trace.cycleOf(b.to)}`,
+      }));
+      rows.push(h('div', { class: 'cond-row' + (never ? ' never-true' : ''), dataset: { path, never: String(never) } },
+        h('span', { class: 'name', title: title + (never ? ' (never true)' : ''), style: `padding-left:${depth * 10}px` }, label),
+        h('div', { class: 'track' }, marks, h('span', { class: 'now' }))));
     }
     strip.replaceChildren(...rows);
     markStrip();
   }
 
+  // A condition path's label: the condition's text from the previewed setplay, after
+  // what it decides (abortCond, entering a step, a transition); the path if it is unknown.
+  function conditionLabel(path) {
+    const found = conditionAt(ran.setplay, path);
+    if (!found) return { label: path, title: path, depth: 0 };
+    let text = conditionSummary(ran.text, found.node, 200).replace(/\(list ([^()]*)\)/g, '$1');
+    if (text.length > 40) text = text.slice(0, 39) + '…';
+    if (found.depth > 0) return { label: text, title: `${path}: ${text}`, depth: found.depth };
+    const parts = path.split('.');
+    let what = 'abortCond';
+    if (parts[0] !== 'abortCond') {
+      const step = parts[0].slice(4);
+      const t = /^t(\d+)$/.exec(parts[1] || '');
+      const transition = t && ran.setplay.steps.find((s) => String(s.id) === step)?.transitions?.[Number(t[1])];
+      what = !t ? `enter ${step}` : `${step}→${transition?.kind === 'nextStep' ? transition.nextStep : transition?.kind || '?'}`;
+    }
+    return { label: `${what}: ${text}`, title: `${path}: ${text}`, depth: 0 };
+  }
+
   function markStrip() {
     if (!trace) return;
-    const n = Math.max(1, trace.frames.length - 1);
-    for (const el of strip.querySelectorAll('.now')) el.style.left = `${(100 * Math.floor(cursor)) / n}%`;
+    const slot = 100 / Math.max(1, trace.frames.length);
+    for (const el of strip.querySelectorAll('.now')) el.style.left = `${slot * (Math.floor(cursor) + 0.5)}%`;
   }
 
   function renderScenarios(st) {
@@ -270,7 +302,13 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
   return {
     run, togglePlay, close, nextEvent,
     step: () => seek(Math.floor(cursor) + 1),
-    getFrame: (st) => (st.preview?.active && trace ? trace.frameView(Math.min(st.preview.cursor, trace.frames.length - 1)) : null),
+    getFrame: (st) => {
+      if (!st.preview?.active || !trace) return null;
+      const index = Math.min(st.preview.cursor, trace.frames.length - 1);
+      const frame = trace.frameView(index);
+      if (frame) frame.trail = trace.ballTrail(index);
+      return frame;
+    },
     get trace() { return trace; },
   };
 }

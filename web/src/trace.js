@@ -100,8 +100,12 @@ export class TraceBuffer {
     return null;
   }
 
-  // Truth of each condition over time: frames may carry `conditions`; every fired
-  // transition carries the report of its condition tree (name, value, operands).
+  // Truth of each condition over time, by its path (docs/preview.md, "The trace"):
+  // path -> one entry per frame, true, false, or undefined where the engine did not
+  // evaluate it that cycle. Paths come in the setplay's order (abortCond, then each
+  // step: its own condition, then its transitions, every node before its operands).
+  // A trace without condition truth in its frames falls back to the fired transitions'
+  // reports, each at its firing cycle.
   conditionSeries() {
     const series = new Map();
     const put = (name, index, value) => {
@@ -109,11 +113,10 @@ export class TraceBuffer {
       series.get(name)[index] = !!value;
     };
     this.frames.forEach((f, i) => {
-      const conds = f.conditions || f.conds;
-      if (!conds) return;
-      const entries = Array.isArray(conds) ? conds.map((c) => [c.name ?? c.cond, c.value]) : Object.entries(conds);
-      for (const [name, value] of entries) put(name, i, value);
+      const conds = f.conditions;
+      if (conds && typeof conds === 'object') for (const [path, value] of Object.entries(conds)) put(path, i, value);
     });
+    if (series.size) return new Map([...series].sort((a, b) => comparePaths(a[0], b[0])));
     for (const e of this.events) {
       if (eventName(e) !== 'transition_fired' || !e.condition) continue;
       const i = this.frameIndexAt(e.cycle ?? 0);
@@ -125,6 +128,32 @@ export class TraceBuffer {
       walk(e.condition, '');
     }
     return series;
+  }
+
+  // The cycle the outcome was decided in: the abort, the finish transition, else the
+  // last cycle (a timeout); null before the summary came.
+  outcomeCycle() {
+    if (!this.summary) return null;
+    const decisive = this.events.find((e) => eventName(e) === 'abort' || (eventName(e) === 'transition_fired' && e.kind === 'finish'));
+    if (decisive && this.summary.outcome !== 'error') return decisive.cycle ?? 0;
+    return this.summary.cycles ?? this.cycleOf(this.frames.length - 1);
+  }
+
+  // The ball's path from the first frame up to frame `index`, at most `limit` points
+  // (evenly thinned, the last one always kept).
+  ballTrail(index, limit = 400) {
+    const last = Math.min(index, this.frames.length - 1);
+    const every = Math.max(1, Math.ceil((last + 1) / limit));
+    const out = [];
+    for (let i = 0; i <= last; i += every) {
+      const b = xyOf(this.frames[i].ball?.pos || this.frames[i].ball);
+      if (b && typeof b.x === 'number') out.push(b);
+    }
+    if (last >= 0 && last % every !== 0) {
+      const b = xyOf(this.frames[last].ball?.pos || this.frames[last].ball);
+      if (b && typeof b.x === 'number') out.push(b);
+    }
+    return out;
   }
 
   frameIndexAt(cycle) {
@@ -144,6 +173,60 @@ export class TraceBuffer {
     }
     return out;
   }
+}
+
+// Runs of equal values: [{from, to, value}] over frame indices (to inclusive);
+// undefined entries (not evaluated) end a run and start none.
+export function truthBands(values) {
+  const bands = [];
+  for (let i = 0; i < values.length; i++) {
+    const v = values[i];
+    if (v === undefined) continue;
+    const last = bands[bands.length - 1];
+    if (last && last.value === v && last.to === i - 1) last.to = i;
+    else bands.push({ from: i, to: i, value: v });
+  }
+  return bands;
+}
+
+// Condition paths in the setplay's order: abortCond first, then by step, the step's own
+// condition before its transitions, a node before its operands, numbers as numbers.
+export function comparePaths(a, b) {
+  // abortCond -> [-1, ...]; stepN -> [N, -1, ...] (its own condition); stepN.tK -> [N, K, ...].
+  const key = (p) => {
+    const parts = p.split('.');
+    const head = parts[0] === 'abortCond' ? [-1] : [Number(/^step(\d+)$/.exec(parts[0])?.[1] ?? 0)];
+    if (parts[0] !== 'abortCond' && !/^t\d+$/.test(parts[1] || '')) head.push(-1);
+    return head.concat(parts.slice(1).map((part) => Number(part.replace(/^t/, ''))));
+  };
+  const ka = key(a), kb = key(b);
+  for (let i = 0; i < Math.max(ka.length, kb.length); i++) {
+    if (ka[i] === undefined) return -1;
+    if (kb[i] === undefined) return 1;
+    if (ka[i] !== kb[i]) return ka[i] - kb[i];
+  }
+  return 0;
+}
+
+// The condition node a path names in a setplay of the model (GET/POST /api/parse's
+// JSON): { node, depth } or null.
+export function conditionAt(setplay, path) {
+  if (!setplay) return null;
+  const parts = path.split('.');
+  let node = null;
+  let rest;
+  if (parts[0] === 'abortCond') { node = setplay.abortCond; rest = parts.slice(1); }
+  else {
+    const m = /^step(\d+)$/.exec(parts[0]);
+    if (!m) return null;
+    const step = (setplay.steps || []).find((s) => s.id === Number(m[1]));
+    if (!step) return null;
+    const t = /^t(\d+)$/.exec(parts[1] || '');
+    if (t) { node = step.transitions?.[Number(t[1])]?.condition; rest = parts.slice(2); }
+    else { node = step.condition; rest = parts.slice(1); }
+  }
+  for (const k of rest) node = node?.operands?.[Number(k)];
+  return node ? { node, depth: rest.length } : null;
 }
 
 function beliefDiffers(a, b) {

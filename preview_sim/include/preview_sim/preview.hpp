@@ -150,6 +150,19 @@ struct TracePlayer {
   std::optional<TraceBelief> belief;  // robots of ours that follow the setplay
 };
 
+// The truth of one condition node that the lead player's executor evaluated in a frame's
+// cycle (docs/preview.md, "The trace"), addressed by its path in the setplay: `abortCond`,
+// `step1` (step 1's own condition, while step 1 is awaited), `step0.t2` (the condition of
+// transition 2 of step 0); `.k` appended: the k-th operand of that and/or/not node.
+struct TraceTruth {
+  std::string path;
+  bool value = false;
+  bool operator==(const TraceTruth&) const = default;
+};
+// The truths of an executor's evaluations (Executor::evaluated()), every node of each
+// tree, put into `out` sorted by path (the order a JSON object decodes in).
+void condition_truths(const std::vector<exec::EvaluatedCondition>& evaluated, std::vector<TraceTruth>& out);
+
 struct TraceFrame {
   std::uint32_t cycle = 0;
   Vec2 ball, ball_velocity;    // m, m/s
@@ -157,6 +170,7 @@ struct TraceFrame {
   std::optional<std::uint32_t> step;  // the team's step (none before step 0)
   std::uint32_t lead = 0;
   std::string play_mode;
+  std::vector<TraceTruth> conditions;  // sorted by path; none: nothing evaluated (or an older trace)
 };
 
 // An event: `event` names its kind; the fields that kind has are set (docs/preview.md).

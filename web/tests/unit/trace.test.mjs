@@ -1,12 +1,12 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { TraceBuffer, describeEvent } from '../../src/trace.js';
+import { TraceBuffer, describeEvent, truthBands, comparePaths, conditionAt } from '../../src/trace.js';
 
 function sample() {
   const t = new TraceBuffer();
   t.add('header', { type: 'header', roles: { cornerP: 10, receiver: 7 } });
   for (let c = 0; c < 5; c++) {
-    t.add('frame', { type: 'frame', cycle: c, ball: { x: c, y: 0 }, players: [{ team: 'our', number: 10, x: 52, y: 34 }, { team: 'opp', number: 1, pos: [50, 0] }], conditions: { 'canPassPl cornerP receiver': c >= 2 } });
+    t.add('frame', { type: 'frame', cycle: c, ball: { x: c, y: 0 }, players: [{ team: 'our', number: 10, x: 52, y: 34 }, { team: 'opp', number: 1, pos: [50, 0] }], conditions: c >= 1 ? { 'step0.t0': c >= 2, 'step0.t0.1': c === 4, abortCond: false } : { step0: true } });
   }
   t.add('event', { type: 'event', cycle: 2, event: 'step_entered', step: 1, lead: 7 });
   t.add('event', { type: 'event', cycle: 2, event: 'transition_fired', step: 0, kind: 'nextStep', nextStep: 1, condition: { cond: 'and', value: true, operands: [{ cond: 'bowner', value: true }] } });
@@ -35,11 +35,53 @@ test('events: next event, active step, messages', () => {
 
 test('condition truth over time and JSONL export', () => {
   const t = sample();
-  assert.deepEqual(t.conditionSeries().get('canPassPl cornerP receiver'), [false, false, true, true, true]);
+  const series = t.conditionSeries();
+  assert.deepEqual([...series.keys()], ['abortCond', 'step0', 'step0.t0', 'step0.t0.1']);
+  assert.deepEqual(series.get('step0.t0'), [, false, true, true, true]);
+  assert.deepEqual(series.get('step0'), [true]);
+  assert.deepEqual(truthBands(series.get('step0.t0')), [{ from: 1, to: 1, value: false }, { from: 2, to: 4, value: true }]);
+  assert.deepEqual(truthBands(series.get('step0.t0.1')), [{ from: 1, to: 3, value: false }, { from: 4, to: 4, value: true }]);
   const lines = t.toJSONL().trim().split('\n');
   assert.equal(lines.length, 10);
   assert.equal(JSON.parse(lines[9]).outcome, 'finished');
-  assert.deepEqual(t.conditionSeries().get('step 0: and › bowner'), [, , true]);
+  // An older trace, without truth in its frames: the fired transitions' reports.
+  const old = new TraceBuffer();
+  for (let c = 0; c < 3; c++) old.add('frame', { type: 'frame', cycle: c, ball: { x: 0, y: 0 }, players: [] });
+  old.add('event', { type: 'event', cycle: 2, event: 'transition_fired', step: 0, kind: 'nextStep', nextStep: 1, condition: { cond: 'and', value: true, operands: [{ cond: 'bowner', value: true }] } });
+  assert.deepEqual(old.conditionSeries().get('step 0: and › bowner'), [, , true]);
+});
+
+test('bands split where a condition was not evaluated', () => {
+  assert.deepEqual(truthBands([true, true, , true, false]), [{ from: 0, to: 1, value: true }, { from: 3, to: 3, value: true }, { from: 4, to: 4, value: false }]);
+  assert.deepEqual(truthBands([]), []);
+});
+
+test('condition paths sort in the setplay\'s order and name model nodes', () => {
+  const paths = ['step1.t0', 'step10', 'step1.1', 'step0.t10', 'step0.t2', 'step1', 'abortCond', 'step1.0', 'step0'];
+  assert.deepEqual(paths.sort(comparePaths), ['abortCond', 'step0', 'step0.t2', 'step0.t10', 'step1', 'step1.0', 'step1.1', 'step1.t0', 'step10']);
+  const bowner = { cond: 'bowner' }, playm = { cond: 'playm' };
+  const setplay = { abortCond: { cond: 'not', operands: [playm] }, steps: [{ id: 0, transitions: [{ kind: 'finish', condition: { cond: 'and', operands: [bowner, playm] } }] }, { id: 3, condition: bowner }] };
+  assert.equal(conditionAt(setplay, 'step0.t0.1').node, playm);
+  assert.equal(conditionAt(setplay, 'step0.t0.1').depth, 1);
+  assert.equal(conditionAt(setplay, 'step3').node, bowner);
+  assert.equal(conditionAt(setplay, 'abortCond.0').node, playm);
+  assert.equal(conditionAt(setplay, 'step1'), null);
+  assert.equal(conditionAt(setplay, 'step0.t1'), null);
+});
+
+test('the outcome is decided at the abort or the finish, the ball trail grows', () => {
+  const t = sample();
+  assert.equal(t.outcomeCycle(), 4, 'no finish transition: the last cycle');
+  t.summary.cycles = 4;
+  t.events.push({ type: 'event', cycle: 3, event: 'transition_fired', step: 1, kind: 'finish' });
+  assert.equal(t.outcomeCycle(), 3);
+  const a = new TraceBuffer();
+  a.add('event', { type: 'event', cycle: 7, event: 'abort', reason: 'x' });
+  assert.equal(a.outcomeCycle(), null, 'no summary yet');
+  a.add('summary', { type: 'summary', outcome: 'aborted', cycles: 7 });
+  assert.equal(a.outcomeCycle(), 7);
+  assert.deepEqual(t.ballTrail(2), [{ x: 0, y: 0 }, { x: 1, y: 0 }, { x: 2, y: 0 }]);
+  assert.deepEqual(t.ballTrail(4, 2), [{ x: 0, y: 0 }, { x: 3, y: 0 }, { x: 4, y: 0 }]);
 });
 
 test('a robot whose belief is not the lead player\'s is astray', () => {

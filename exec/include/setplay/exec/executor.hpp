@@ -93,6 +93,20 @@ struct ExecEvent {
   std::optional<ConditionReport> report;
 };
 
+// A condition this robot evaluated by the rules of its last `update` (abortCond, the
+// awaited step's condition, the current step's transitions), with the value of every
+// node of its tree: why a step was or was not entered, why a transition did not fire.
+struct EvaluatedCondition {
+  enum class Source : std::uint8_t {
+    abort_condition,  // the setplay's abortCond
+    step_condition,   // the condition of `step`, the step awaited
+    transition        // the condition of transition `transition` of `step`, the current step
+  } source = Source::abort_condition;
+  std::uint32_t step = 0;
+  std::uint32_t transition = 0;  // index in the step's :transitions
+  ConditionReport report;        // and/or/not evaluate every operand here
+};
+
 struct ExecutorOptions {
   // Re-sends of an unacknowledged message: the first `resend_every` cycles after the send,
   // then twice as far apart each time, at most `resend_at_most` cycles apart.
@@ -102,6 +116,9 @@ struct ExecutorOptions {
   // Also report copies of what the robot already knows (re-sends, duplicates, late
   // messages) as `ignored` events; off, only odd messages are reported.
   bool report_copies = false;
+  // Keep every condition the rules evaluate, with its sub-conditions (evaluated()); off,
+  // and/or stop at the first operand that decides, as a team's agent wants.
+  bool record_conditions = false;
 };
 
 class Executor {
@@ -135,6 +152,10 @@ class Executor {
 
   // The events since the last call, oldest first.
   std::vector<ExecEvent> take_events();
+  // The conditions the rules of the last `update` evaluated, in the order they were
+  // evaluated (with ExecutorOptions::record_conditions; else empty). Messages heard are
+  // judged on conditions too; those evaluations are not listed.
+  const std::vector<EvaluatedCondition>& evaluated() const { return evaluated_; }
 
  private:
   void drain(const WorldView& world);
@@ -149,6 +170,9 @@ class Executor {
   const Transition* heard_transition(std::uint32_t from, std::optional<std::uint32_t> next,
                                      const WorldView& world);
   bool evaluate(const Condition& condition, const WorldView& world, ConditionReport* report = nullptr);
+  // A rule's evaluation: recorded in evaluated_ when the options ask for it.
+  bool evaluate_rule(const Condition& condition, const WorldView& world, EvaluatedCondition::Source source,
+                     std::uint32_t step, std::uint32_t transition = 0);
   void ignore(const Heard& heard, std::string reason, bool copy = false);
 
   const Setplay& setplay_;
@@ -174,6 +198,7 @@ class Executor {
   std::uint32_t end_resends_left_ = 0;
 
   std::vector<ExecEvent> events_;
+  std::vector<EvaluatedCondition> evaluated_;  // the last update's (record_conditions)
   std::vector<std::string> unsupported_;  // extension conditions reported once each
 };
 

@@ -1,0 +1,199 @@
+// Browser tests of the preview player (issue 11 item 9, "Why it failed", and issue 10's
+// out-of-step ring): condition truth as bands under the scrubber, the outcome shown from
+// the cycle it was decided in, the ball's trail, and a robot out of step with the lead
+// ringed in the other colour. The timeline is scrubbed with real mouse events, a move
+// every 16 ms. Usage:
+//   node web/tests/browser/player.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdtempSync, readFileSync, writeFileSync, existsSync, rmSync, cpSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, dirname, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { startServer, launchBrowser } from './harness.mjs';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const repo = resolve(here, '..', '..', '..');
+const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
+const setplayBin = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
+const webRoot = resolve(arg('web', join(repo, 'build', 'share', 'setplay', 'web')));
+process.env.SETPLAY_BIN = setplayBin;
+process.env.SETPLAY_WEB = webRoot;
+const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !existsSync(join(webRoot, 'app.js')) ? `no bundle in ${webRoot}` : null;
+
+test('the preview player explains a run', { skip: ready || false, timeout: 240000 }, async (t) => {
+  const library = mkdtempSync(join(tmpdir(), 'setplay-player-'));
+  const setplays = join(repo, 'setplays');
+  for (const f of ['thesis_corner.setplay', 'thesis_corner.scenario.json', 'thesis_corner.blocked.scenario.json'])
+    cpSync(join(setplays, f), join(library, f));
+  // The open corner on a team channel heard 3 cycles late: the others learn of each
+  // transition after the lead has acted on it.
+  const delayed = JSON.parse(readFileSync(join(setplays, 'thesis_corner.scenario.json'), 'utf8'));
+  delayed.comms = { loss: 0, delayCycles: 3, perCycle: 0 };
+  writeFileSync(join(library, 'thesis_corner.delayed.scenario.json'), JSON.stringify(delayed, null, 2));
+
+  const server = await startServer(library);
+  const browser = await launchBrowser();
+  const page = browser.context.pages()[0] || await browser.context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  const cycleShown = async () => Number((await page.locator('.player-controls .cycle').textContent()).match(/cycle (\d+)/)[1]);
+  const timeline = page.locator('.player-controls input[type=range]');
+
+  // Runs the preview from one of the file's library scenarios, waits for the whole trace
+  // and pauses the playback at once.
+  async function runScenario(name) {
+    await page.locator('select[aria-label="Preview scenario"]').selectOption(name);
+    await page.locator('button', { hasText: 'Run preview' }).click();
+    await page.waitForFunction(() => window.setplayEditor.player.trace?.summary, null, { timeout: 30000 });
+    const pause = page.locator('.player-controls button[aria-label="Pause"]');
+    if (await pause.count()) await pause.click();
+    return page.evaluate(() => {
+      const trace = window.setplayEditor.player.trace;
+      return { frames: trace.frames.length, outcome: trace.summary.outcome, decided: trace.outcomeCycle() };
+    });
+  }
+
+  // Drags the timeline's thumb to frame `index` as a hand does, a move every 16 ms, then
+  // settles on the frame with the arrow keys (the thumb lands within a frame or two).
+  async function scrubTo(index, frames) {
+    const box = await timeline.boundingBox();
+    const thumb = 8;  // half of Chromium's thumb: the track starts and ends that far in
+    const xOf = (i) => box.x + thumb + ((box.width - 2 * thumb) * i) / Math.max(1, frames - 1);
+    const y = box.y + box.height / 2;
+    const from = xOf(Number(await timeline.inputValue()));
+    const to = xOf(index);
+    await page.mouse.move(from, y);
+    await page.mouse.down();
+    const steps = 20;
+    const start = Date.now();
+    for (let i = 1; i <= steps; i++) {
+      const due = start + i * 16;
+      if (due > Date.now()) await page.waitForTimeout(due - Date.now());
+      await page.mouse.move(from + ((to - from) * i) / steps, y);
+    }
+    await page.mouse.up();
+    for (let guard = 0; guard < 20; guard++) {
+      const at = Number(await timeline.inputValue());
+      if (at === index) break;
+      await page.keyboard.press(at < index ? 'ArrowRight' : 'ArrowLeft');
+    }
+    assert.equal(Number(await timeline.inputValue()), index, 'the timeline is at the frame');
+    // The field and the status redraw on the next animation frame.
+    await page.waitForFunction((i) => window.setplayEditor.store.getState().preview?.cursor === i, index);
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  }
+
+  try {
+    await page.goto(server.url + '#file=thesis_corner');
+    await page.waitForFunction(() => {
+      const s = window.setplayEditor?.store.getState();
+      return s && s.model && s.modelVersion === s.version && !s.parsePending;
+    }, null, { timeout: 20000 });
+
+    await t.test('the blocked corner: which condition never became true, and the outcome at its cycle', async () => {
+      const run = await runScenario('thesis_corner.blocked');
+      assert.equal(run.outcome, 'aborted');
+      assert.ok(run.decided > 20, `decided at cycle ${run.decided}`);
+      // Rows of bands, one per condition the lead evaluated, labelled with its text.
+      const rows = await page.locator('.cond-row[data-path]').evaluateAll((els) => els.map((e) => ({
+        path: e.dataset.path, never: e.dataset.never === 'true', label: e.querySelector('.name').textContent,
+        yes: e.querySelectorAll('.band.yes').length, no: e.querySelectorAll('.band.no').length,
+      })));
+      const pass = rows.find((r) => r.path === 'step0.t0');
+      assert.ok(pass, 'step 0\'s transition has a row: ' + JSON.stringify(rows));
+      assert.ok(pass.never && pass.yes === 0 && pass.no >= 1, 'its condition was never true: ' + JSON.stringify(pass));
+      assert.match(pass.label, /canPassPl/);
+      assert.match(pass.label, /0→1/);
+      const entry = rows.find((r) => r.path === 'step0');
+      assert.ok(entry && !entry.never && entry.yes >= 1, 'step 0 was entered: ' + JSON.stringify(entry));
+      assert.ok(await page.locator('.cond-row.never-true').count() >= 1);
+      // The bands span the frames the lead evaluated them in: from step 0's waitTime on.
+      const band = await page.locator('.cond-row[data-path="step0.t0"] .band.no').first().boundingBox();
+      const track = await page.locator('.cond-row[data-path="step0.t0"] .track').boundingBox();
+      assert.ok(band.x > track.x + 0.1 * track.width, 'the band starts after the waitTime');
+      assert.ok(band.width > 0.5 * track.width, 'and covers most of the run');
+
+      // Before the abort the outcome is not shown; from its cycle on it is.
+      await scrubTo(Math.floor(run.frames / 2), run.frames);
+      assert.ok(await cycleShown() < run.decided);
+      assert.equal(await page.locator('.badge.outcome').count(), 0, 'no outcome before it happens');
+      await scrubTo(run.frames - 1, run.frames);
+      assert.ok(await cycleShown() >= run.decided);
+      await page.locator('.badge.outcome').waitFor({ timeout: 5000 });
+      assert.equal(await page.locator('.badge.outcome').getAttribute('data-outcome'), 'aborted');
+      assert.equal(Number(await page.locator('.badge.outcome').getAttribute('data-cycle')), run.decided);
+      await page.locator('button', { hasText: 'Edit view' }).click();
+    });
+
+    await t.test('the ball leaves a trail on the field', async () => {
+      const run = await runScenario('thesis_corner');
+      assert.equal(run.outcome, 'finished');
+      const trail = () => page.evaluate(() => {
+        const line = document.querySelector('.field polyline.ball-trail');
+        if (!line) return null;
+        const points = [...line.points].map((p) => ({ x: p.x, y: p.y }));
+        let length = 0;
+        for (let i = 1; i < points.length; i++) length += Math.hypot(points[i].x - points[i - 1].x, points[i].y - points[i - 1].y);
+        return { count: points.length, length, last: points[points.length - 1] };
+      });
+      await scrubTo(Math.floor(run.frames / 3), run.frames);
+      const early = await trail();
+      await scrubTo(run.frames - 1, run.frames);
+      const late = await trail();
+      assert.ok(early && late, 'a trail is drawn');
+      assert.ok(late.count > early.count && late.length > early.length + 5, `the trail grows: ${JSON.stringify({ early, late })}`);
+      // It ends at the ball.
+      const ball = await page.evaluate(() => {
+        const f = window.setplayEditor.player.trace.frameView(window.setplayEditor.store.getState().preview.cursor);
+        return f.ball;
+      });
+      assert.ok(Math.hypot(late.last.x - ball.x, late.last.y - ball.y) < 0.01, 'the trail ends at the ball');
+      await page.locator('button', { hasText: 'Edit view' }).click();
+    });
+
+    await t.test('a robot out of step with the lead is ringed in the other colour', async () => {
+      const run = await runScenario('thesis_corner.delayed');
+      assert.notEqual(run.outcome, 'error');
+      // A frame in which a robot's belief is not the lead's (the delay makes some).
+      const astray = await page.evaluate(() => {
+        const trace = window.setplayEditor.player.trace;
+        const out = [];
+        for (let i = 0; i < trace.frames.length; i++) if (trace.frameView(i).players.some((p) => p.astray)) out.push(i);
+        return out;
+      });
+      assert.ok(astray.length > 0, 'the delayed channel leaves a robot out of step');
+      const index = astray[Math.floor(astray.length / 2)];
+      await scrubTo(index, run.frames);
+      const rings = await page.evaluate(() => {
+        const stroke = (sel) => { const el = document.querySelector(sel); return el ? getComputedStyle(el).stroke : null; };
+        return { astray: stroke('.field .player.frame.astray .astray-ring'), lead: stroke('.field .player.frame.lead .lead-ring'),
+          dashed: document.querySelector('.field .player.frame.astray .astray-ring') ? getComputedStyle(document.querySelector('.field .player.frame.astray .astray-ring')).strokeDasharray : null };
+      });
+      assert.ok(rings.astray, 'the out-of-step robot has its ring');
+      assert.ok(rings.lead, 'the lead has its ring');
+      assert.notEqual(rings.astray, rings.lead, 'in another colour than the lead\'s');
+      assert.ok(rings.dashed && rings.dashed !== 'none', 'dashed');
+      const listed = await page.locator('.preview-status .astray-players').textContent();
+      assert.match(listed, /step/);
+      // A frame where all agree shows no ring.
+      const agreed = await page.evaluate(() => {
+        const trace = window.setplayEditor.player.trace;
+        for (let i = 0; i < trace.frames.length; i++) {
+          const players = trace.frameView(i).players;
+          if (players.some((p) => p.belief) && !players.some((p) => p.astray)) return i;
+        }
+        return null;
+      });
+      assert.notEqual(agreed, null);
+      await scrubTo(agreed, run.frames);
+      assert.equal(await page.locator('.field .astray-ring').count(), 0);
+    });
+
+    assert.deepEqual(errors, [], 'no uncaught page errors');
+  } finally {
+    await browser.close();
+    await server.stop();
+    rmSync(library, { recursive: true, force: true });
+  }
+});
