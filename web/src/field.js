@@ -389,11 +389,14 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     }
   }
 
-  // The ball's path in a preview, from the first frame to the one shown (under the ball).
-  function drawBallTrail(trail) {
-    if (!trail || trail.length < 2) return;
-    layers.ball.append(s('polyline', { class: 'ball-trail', points: trail.map((p) => `${p.x},${p.y}`).join(' '),
-      'vector-effect': 'non-scaling-stroke' }));
+  // The ball's path in a preview, from the first frame to the one shown (under the ball):
+  // one line per run of the ball, broken where it was put on a spot (a goal, a ball out).
+  function drawBallTrail(runs) {
+    for (const run of runs || []) {
+      if (run.length < 2) continue;
+      layers.ball.append(s('polyline', { class: 'ball-trail', points: run.map((p) => `${p.x},${p.y}`).join(' '),
+        'vector-effect': 'non-scaling-stroke' }));
+    }
   }
 
   const focusKey = (el) => [el.dataset.drag, el.dataset.index, el.dataset.path, el.dataset.handle].join('|');

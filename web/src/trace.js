@@ -139,21 +139,30 @@ export class TraceBuffer {
     return this.summary.cycles ?? this.cycleOf(this.frames.length - 1);
   }
 
-  // The ball's path from the first frame up to frame `index`, at most `limit` points
-  // (evenly thinned, the last one always kept).
-  ballTrail(index, limit = 400) {
+  // The ball's path from the first frame up to frame `index`, as runs of points (at most
+  // `limit` points in all, evenly thinned, the last one always kept): a run ends where the
+  // ball was put somewhere (a goal, a ball out), more than `jump` metres a cycle.
+  ballTrail(index, limit = 400, jump = 5) {
     const last = Math.min(index, this.frames.length - 1);
     const every = Math.max(1, Math.ceil((last + 1) / limit));
-    const out = [];
-    for (let i = 0; i <= last; i += every) {
+    const runs = [];
+    let run = [];
+    let previous = null;
+    const take = (i) => {
       const b = xyOf(this.frames[i].ball?.pos || this.frames[i].ball);
-      if (b && typeof b.x === 'number') out.push(b);
-    }
-    if (last >= 0 && last % every !== 0) {
-      const b = xyOf(this.frames[last].ball?.pos || this.frames[last].ball);
-      if (b && typeof b.x === 'number') out.push(b);
-    }
-    return out;
+      if (!b || typeof b.x !== 'number') return;
+      const cycles = previous ? Math.max(1, this.cycleOf(i) - this.cycleOf(previous.i)) : 1;
+      if (previous && Math.hypot(b.x - previous.b.x, b.y - previous.b.y) > jump * cycles) {
+        if (run.length > 1) runs.push(run);
+        run = [];
+      }
+      run.push({ x: b.x, y: b.y });
+      previous = { i, b };
+    };
+    for (let i = 0; i <= last; i += every) take(i);
+    if (last >= 0 && last % every !== 0) take(last);
+    if (run.length) runs.push(run);
+    return runs;
   }
 
   frameIndexAt(cycle) {

@@ -130,25 +130,35 @@ test('the preview player explains a run', { skip: ready || false, timeout: 24000
       const run = await runScenario('thesis_corner');
       assert.equal(run.outcome, 'finished');
       const trail = () => page.evaluate(() => {
-        const line = document.querySelector('.field polyline.ball-trail');
-        if (!line) return null;
-        const points = [...line.points].map((p) => ({ x: p.x, y: p.y }));
-        let length = 0;
-        for (let i = 1; i < points.length; i++) length += Math.hypot(points[i].x - points[i - 1].x, points[i].y - points[i - 1].y);
-        return { count: points.length, length, last: points[points.length - 1] };
+        const runs = [...document.querySelectorAll('.field polyline.ball-trail')].map((line) => [...line.points].map((p) => ({ x: p.x, y: p.y })));
+        let length = 0, count = 0, longest = 0;
+        for (const points of runs) {
+          count += points.length;
+          for (let i = 1; i < points.length; i++) {
+            const d = Math.hypot(points[i].x - points[i - 1].x, points[i].y - points[i - 1].y);
+            length += d;
+            longest = Math.max(longest, d);
+          }
+        }
+        const last = runs.length ? runs[runs.length - 1].at(-1) : null;
+        return { runs: runs.length, count, length, longest, last };
       });
-      await scrubTo(Math.floor(run.frames / 3), run.frames);
+      // The cycles of the passes and the shot: the ball is rolling just after each.
+      const kicks = await page.evaluate(() => window.setplayEditor.player.trace.events
+        .filter((e) => e.event === 'pass' || e.event === 'shot').map((e) => window.setplayEditor.player.trace.frameIndexAt(e.cycle)));
+      assert.ok(kicks.length >= 3, 'two passes and a shot: ' + kicks);
+      await scrubTo(kicks[0] + 2, run.frames);
       const early = await trail();
-      await scrubTo(run.frames - 1, run.frames);
+      await scrubTo(kicks[2] + 2, run.frames);
       const late = await trail();
-      assert.ok(early && late, 'a trail is drawn');
+      assert.ok(early.runs >= 1 && late.runs >= 1, 'a trail is drawn: ' + JSON.stringify({ early, late }));
       assert.ok(late.count > early.count && late.length > early.length + 5, `the trail grows: ${JSON.stringify({ early, late })}`);
-      // It ends at the ball.
-      const ball = await page.evaluate(() => {
-        const f = window.setplayEditor.player.trace.frameView(window.setplayEditor.store.getState().preview.cursor);
-        return f.ball;
-      });
+      const ball = await page.evaluate(() => window.setplayEditor.player.trace.frameView(window.setplayEditor.store.getState().preview.cursor).ball);
       assert.ok(Math.hypot(late.last.x - ball.x, late.last.y - ball.y) < 0.01, 'the trail ends at the ball');
+      // After the goal the ball is on the centre spot: no line from the goal to it.
+      await scrubTo(run.frames - 1, run.frames);
+      const end = await trail();
+      assert.ok(end.runs >= 1 && end.longest < 5, 'the trail breaks where the ball was placed: ' + JSON.stringify(end));
       await page.locator('button', { hasText: 'Edit view' }).click();
     });
 

@@ -80,8 +80,13 @@ test('the outcome is decided at the abort or the finish, the ball trail grows', 
   assert.equal(a.outcomeCycle(), null, 'no summary yet');
   a.add('summary', { type: 'summary', outcome: 'aborted', cycles: 7 });
   assert.equal(a.outcomeCycle(), 7);
-  assert.deepEqual(t.ballTrail(2), [{ x: 0, y: 0 }, { x: 1, y: 0 }, { x: 2, y: 0 }]);
-  assert.deepEqual(t.ballTrail(4, 2), [{ x: 0, y: 0 }, { x: 3, y: 0 }, { x: 4, y: 0 }]);
+  assert.deepEqual(t.ballTrail(2), [[{ x: 0, y: 0 }, { x: 1, y: 0 }, { x: 2, y: 0 }]]);
+  assert.deepEqual(t.ballTrail(4, 2), [[{ x: 0, y: 0 }, { x: 3, y: 0 }, { x: 4, y: 0 }]]);
+  // A goal puts the ball on the centre spot: the trail breaks there.
+  t.add('frame', { type: 'frame', cycle: 5, ball: { x: 52, y: 0 }, players: [] });
+  t.add('frame', { type: 'frame', cycle: 6, ball: { x: 0, y: 0 }, players: [] });
+  t.add('frame', { type: 'frame', cycle: 7, ball: { x: 0.5, y: 0 }, players: [] });
+  assert.deepEqual(t.ballTrail(7).map((run) => run.length), [5, 2]);
 });
 
 test('a robot whose belief is not the lead player\'s is astray', () => {
