@@ -232,18 +232,22 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
     const ticks = trace.events.filter((e) => eventName(e) !== 'message').map((e) =>
       h('span', { class: 'tick', style: `left:${at(trace.frameIndexAt(e.cycle ?? 0))}`, title: `${e.cycle}: ${describeEvent(e)}` }));
     const rows = [h('div', { class: 'cond-row events' }, h('span', { class: 'name' }, 'events'), h('div', { class: 'track' }, ticks, h('span', { class: 'now' })))];
+    const never = [];
     for (const [path, values] of trace.conditionSeries()) {
       const { label, title, depth } = conditionLabel(path);
       const bands = truthBands(values);
-      const never = bands.length > 0 && !bands.some((b) => b.value);
+      const neverTrue = bands.length > 0 && !bands.some((b) => b.value);
+      if (neverTrue && depth === 0) never.push(label);
       const marks = bands.map((b) => h('span', {
         class: 'band ' + (b.value ? 'yes' : 'no'), style: `left:${slot * b.from}%;width:${slot * (b.to - b.from + 1)}%`,
         title: `${label}: ${b.value} in cycles ${trace.cycleOf(b.from)}-${trace.cycleOf(b.to)}`,
       }));
-      rows.push(h('div', { class: 'cond-row' + (never ? ' never-true' : ''), dataset: { path, never: String(never) } },
-        h('span', { class: 'name', title: title + (never ? ' (never true)' : ''), style: `padding-left:${depth * 10}px` }, label),
+      rows.push(h('div', { class: 'cond-row' + (neverTrue ? ' never-true' : ''), dataset: { path, never: String(neverTrue) } },
+        h('span', { class: 'name', title: title + (neverTrue ? ' (never true)' : ''), style: `padding-left:${depth * 10}px` }, label),
         h('div', { class: 'track' }, marks, h('span', { class: 'now' }))));
     }
+    // Once the run is over: the conditions that never held, the likely reason it failed.
+    if (trace.summary && never.length) rows.unshift(h('div', { class: 'cond-never bad-text' }, 'never true: ', never.join(' · ')));
     strip.replaceChildren(...rows);
     markStrip();
   }

@@ -108,6 +108,7 @@ test('the preview player explains a run', { skip: ready || false, timeout: 24000
       const entry = rows.find((r) => r.path === 'step0');
       assert.ok(entry && !entry.never && entry.yes >= 1, 'step 0 was entered: ' + JSON.stringify(entry));
       assert.ok(await page.locator('.cond-row.never-true').count() >= 1);
+      assert.match(await page.locator('.cond-never').textContent(), /never true: 0→1: canPassPl/);
       // The bands span the frames the lead evaluated them in: from step 0's waitTime on.
       const band = await page.locator('.cond-row[data-path="step0.t0"] .band.no').first().boundingBox();
       const track = await page.locator('.cond-row[data-path="step0.t0"] .track').boundingBox();
