@@ -46,8 +46,8 @@ test('the preview player explains a run', { skip: ready || false, timeout: 24000
     await page.locator('select[aria-label="Preview scenario"]').selectOption(name);
     await page.locator('button', { hasText: 'Run preview' }).click();
     await page.waitForFunction(() => window.setplayEditor.player.trace?.summary, null, { timeout: 30000 });
-    const pause = page.locator('.player-controls button[aria-label="Pause"]');
-    if (await pause.count()) await pause.click();
+    // Paused at once (it may already have played to its end: then there is no Pause).
+    await page.locator('.player-controls button[aria-label="Pause"]').click({ timeout: 1000 }).catch(() => {});
     return page.evaluate(() => {
       const trace = window.setplayEditor.player.trace;
       return { frames: trace.frames.length, outcome: trace.summary.outcome, decided: trace.outcomeCycle() };

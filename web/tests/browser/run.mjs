@@ -221,7 +221,9 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       await page.waitForTimeout(600);
       await shot('04-preview');
       // Pause, rewind by the timeline, jump to the next event, step one cycle.
-      if ((await page.locator('.player-controls button[aria-label="Pause"]').count()) > 0) await page.locator('.player-controls button[aria-label="Pause"]').click();
+      // Pause if it still plays: since the outcome shows from its cycle on, the playback may
+      // reach its end between a look at the button and a click on it.
+      await page.locator('.player-controls button[aria-label="Pause"]').click({ timeout: 1000 }).catch(() => {});
       await page.locator('.player-controls input[type=range]').fill('0');
       const cycleAt = async () => Number((await page.locator('.cycle').textContent()).match(/cycle (\d+)/)[1]);
       assert.equal(await cycleAt(), 0);

@@ -140,7 +140,9 @@ test('the editor page: windows, graph, conflicts, downloads, server state', { sk
       // During a preview, the step the frame is in is marked.
       await page.locator('button', { hasText: 'Run preview' }).click();
       await page.locator('.badge.outcome').waitFor({ timeout: 30000 });
-      if ((await page.locator('.player-controls button[aria-label="Pause"]').count()) > 0) await page.locator('.player-controls button[aria-label="Pause"]').click();
+      // Pause if it still plays: since the outcome shows from its cycle on, the playback may
+      // reach its end between a look at the button and a click on it.
+      await page.locator('.player-controls button[aria-label="Pause"]').click({ timeout: 1000 }).catch(() => {});
       const stepOfFrame = () => state(() => { const st = window.setplayEditor.store.getState(); return window.setplayEditor.player.getFrame(st)?.step ?? null; });
       const last = await state(() => window.setplayEditor.store.getState().preview.frames - 1);
       for (const at of [1, Math.floor(last / 2), last]) {
