@@ -383,9 +383,20 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
         s('circle', { r, class: 'body', 'vector-effect': 'non-scaling-stroke' }),
         s('text', { y: r * 2.3, 'font-size': 2 * unit, 'text-anchor': 'middle', class: 'name', 'stroke-width': 0.3 * unit }, p.role || String(p.number ?? ''))));
     }
+    drawBallTrail(frame.trail);
     if (frame.ball) {
       layers.ball.append(s('g', { class: 'ball frame', transform: `translate(${frame.ball.x} ${frame.ball.y})` },
         s('circle', { r: 0.9 * unit, 'vector-effect': 'non-scaling-stroke' })));
+    }
+  }
+
+  // The ball's path in a preview, from the first frame to the one shown (under the ball):
+  // one line per run of the ball, broken where it was put on a spot (a goal, a ball out).
+  function drawBallTrail(runs) {
+    for (const run of runs || []) {
+      if (run.length < 2) continue;
+      layers.ball.append(s('polyline', { class: 'ball-trail', points: run.map((p) => `${p.x},${p.y}`).join(' '),
+        'vector-effect': 'non-scaling-stroke' }));
     }
   }
 
