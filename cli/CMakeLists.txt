@@ -10,11 +10,12 @@ add_executable(setplay
   cmd_convert.cpp
   cmd_export.cpp
   cmd_preview.cpp
+  cmd_eval.cpp
   cmd_render.cpp
   cmd_serve.cpp
   cmd_tui.cpp)
 target_compile_definitions(setplay PRIVATE SETPLAY_VERSION="${PROJECT_VERSION}")
-target_link_libraries(setplay PRIVATE setplay_core setplay_support setplay_preview setplay_render setplay_tui
+target_link_libraries(setplay PRIVATE setplay_core setplay_support setplay_preview setplay_eval setplay_render setplay_tui
                                       CLI11::CLI11 nlohmann_json::nlohmann_json setplay_warnings)
 
 add_executable(setplay-serve serve/serve_main.cpp)

@@ -1,4 +1,4 @@
-// `setplay preview FILE [--setplay NAME] [--scenario S.json] [--seed N] [--profile P]
+// `setplay preview FILE [--setplay NAME] [--scenario S.json] [--seed N] [--trial I] [--profile P]
 //  [--assignment optimal|greedy] [--format jsonl|summary]`: run a setplay in the preview
 // engine and print its trace (JSON Lines) or a readable account of it.
 #include <iostream>
@@ -8,6 +8,7 @@
 #include "command.hpp"
 #include "io.hpp"
 #include "preview_sim/preview.hpp"
+#include "setplay/eval/variations.hpp"
 #include "source_file.hpp"
 
 namespace setplay::cli {
@@ -21,6 +22,7 @@ struct PreviewArguments {
   std::string profile;
   std::string assignment = "optimal";
   std::string format = "jsonl";
+  std::optional<std::uint64_t> trial;  // setplay eval's trial i of the scenario's variations
 };
 
 // The readable account, from the typed trace records: who took which role, steps,
@@ -104,6 +106,7 @@ int run_preview_command(const PreviewArguments& args) {
   if (!chosen) return status;
 
   preview::Scenario scenario;
+  eval::Variations variations;
   if (!args.scenario_file.empty()) {
     std::string error;
     auto text = read_input(args.scenario_file, error);
@@ -111,10 +114,13 @@ int run_preview_command(const PreviewArguments& args) {
       std::cerr << "setplay: " << error << '\n';
       return exit_findings;
     }
-    if (!preview::parse_scenario(*text, scenario, error)) {
+    eval::ScenarioFile file;
+    if (!eval::parse_scenario_file(*text, file, error)) {
       std::cerr << display_name(args.scenario_file) << ": error: " << error << '\n';
       return exit_findings;
     }
+    scenario = std::move(file.scenario);
+    variations = std::move(file.variations);
   } else {
     // No scenario file given: the default scenario on the field the file belongs to.
     const FieldProfile* profile = find_profile(choose_profile(*source, args.file, args.profile).name);
@@ -123,7 +129,12 @@ int run_preview_command(const PreviewArguments& args) {
 
   preview::PreviewOptions options;
   options.profile_override = args.profile;
-  options.seed = args.seed;
+  if (args.trial) {
+    // Exactly trial i of `setplay eval` with the same --seed (docs/eval.md).
+    scenario = eval::trial_scenario(scenario, variations, args.seed.value_or(scenario.seed), *args.trial);
+  } else {
+    options.seed = args.seed;
+  }
   options.assignment = args.assignment == "greedy" ? preview::Assignment::greedy : preview::Assignment::optimal;
   const bool summary_only = args.format == "summary";
   options.frames = !summary_only;
@@ -146,7 +157,9 @@ const CommandRegistration registration{{
       app.add_option("file", args->file, "setplay file ('-' reads stdin)")->required();
       app.add_option("--setplay", args->setplay_name, "which setplay of the file");
       app.add_option("--scenario", args->scenario_file, "scenario JSON (docs/preview.md); default: the step-0 positions");
-      app.add_option("--seed", args->seed, "random seed for kick noise (replaces the scenario's)");
+      app.add_option("--seed", args->seed, "random seed for kick noise (replaces the scenario's); with --trial, "
+                                           "setplay eval's base seed");
+      app.add_option("--trial", args->trial, "run trial i of setplay eval: the scenario's variations drawn from seed + i");
       std::vector<std::string> names;
       for (const auto& known : field_profiles()) names.emplace_back(known.name);
       app.add_option("--profile", args->profile, "field profile (replaces the scenario's)")->check(CLI::IsMember(names));

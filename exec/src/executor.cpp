@@ -6,6 +6,19 @@
 
 namespace setplay::exec {
 
+std::string_view end_cause_name(EndCause cause) {
+  switch (cause) {
+    case EndCause::none: return "none";
+    case EndCause::finished: return "finished";
+    case EndCause::abort_condition: return "abortCond";
+    case EndCause::abort_time: return "abortTime";
+    case EndCause::abort_transition: return "abortTransition";
+    case EndCause::lead_ended: return "leadEnded";
+    case EndCause::missing_step: return "missingStep";
+  }
+  return "none";
+}
+
 std::string_view phase_name(Phase phase) {
   switch (phase) {
     case Phase::outside: return "outside";
@@ -210,19 +223,19 @@ void Executor::handle(const Heard& heard, const WorldView& world) {
   heard_event();
   if (!in_s) enter(s, world);
   lead_ = heard.sender;
-  if (!current_) return end(Phase::aborted, "the lead ended step " + std::to_string(s), world);
+  if (!current_) return end(Phase::aborted, EndCause::lead_ended, "the lead ended step " + std::to_string(s), world);
   // Finish or abort? As the lead would have judged it on this robot's view: its own
   // abortCond or abortTime mean abort; else the first transition of s that holds.
   const std::uint32_t now = world.time();
   if ((setplay_.abort_condition && evaluate(*setplay_.abort_condition, world)) ||
       (current_->abort_time > 0 && now - entered_at_ >= current_->abort_time))
-    return end(Phase::aborted, "the lead ended step " + std::to_string(s), world);
+    return end(Phase::aborted, EndCause::lead_ended, "the lead ended step " + std::to_string(s), world);
   const Transition* transition = heard_transition(s, std::nullopt, world);
   if (transition && transition->kind == TransitionKind::finish) {
     apply_directives(transition->directives, Situation(world, roles_));
-    return end(Phase::finished, "step " + std::to_string(s) + " finished", world);
+    return end(Phase::finished, EndCause::finished, "step " + std::to_string(s) + " finished", world);
   }
-  end(Phase::aborted, "the lead ended step " + std::to_string(s), world);
+  end(Phase::aborted, EndCause::lead_ended, "the lead ended step " + std::to_string(s), world);
 }
 
 const Transition* Executor::heard_transition(std::uint32_t from, std::optional<std::uint32_t> next,
@@ -311,26 +324,28 @@ void Executor::fire(const Transition& transition, ConditionReport report, const 
   apply_directives(transition.directives, Situation(world, roles_));
   if (next) {
     if (!find_step(setplay_, transition.next_step)) {
-      end(Phase::aborted, "step " + std::to_string(from) + " leads to step " + std::to_string(transition.next_step) +
+      end(Phase::aborted, EndCause::missing_step, "step " + std::to_string(from) + " leads to step " + std::to_string(transition.next_step) +
                               ", which does not exist", world);
       return;
     }
     awaited_ = transition.next_step;
   } else if (transition.kind == TransitionKind::finish) {
-    end(Phase::finished, "step " + std::to_string(from) + " finished", world);
+    end(Phase::finished, EndCause::finished, "step " + std::to_string(from) + " finished", world);
   } else {
-    end(Phase::aborted, "step " + std::to_string(from) + " took its abort transition", world);
+    end(Phase::aborted, EndCause::abort_transition, "step " + std::to_string(from) + " took its abort transition", world);
   }
 }
 
-void Executor::end(Phase phase, std::string reason, const WorldView& world) {
+void Executor::end(Phase phase, EndCause cause, std::string reason, const WorldView& world) {
   const bool leading = leads();
   phase_ = phase;
+  end_cause_ = cause;
   end_reason_ = reason;
   ExecEvent event;
   event.kind = phase == Phase::finished ? ExecEvent::Kind::finished : ExecEvent::Kind::aborted;
   event.step = current_ ? current_->id : 0;
   event.reason = std::move(reason);
+  event.cause = cause;
   event.leads = leading;
   events_.push_back(std::move(event));
   if (phase == Phase::aborted) {
@@ -353,7 +368,7 @@ void Executor::update(const WorldView& world) {
   const std::uint32_t now = world.time();
   if (active()) {
     if (setplay_.abort_condition && evaluate(*setplay_.abort_condition, world))
-      end(Phase::aborted, "abortCond holds", world);
+      end(Phase::aborted, EndCause::abort_condition, "abortCond holds", world);
     if (active() && awaited_) {
       const Step* target = find_step(setplay_, *awaited_);
       if (target && (!target->condition || evaluate(*target->condition, world))) enter(*awaited_, world);
@@ -361,7 +376,7 @@ void Executor::update(const WorldView& world) {
     if (active() && current_) {
       const std::uint32_t in_step = now - entered_at_;
       if (current_->abort_time > 0 && in_step >= current_->abort_time) {
-        end(Phase::aborted, "step " + std::to_string(current_->id) + " outlived its abortTime of " +
+        end(Phase::aborted, EndCause::abort_time, "step " + std::to_string(current_->id) + " outlived its abortTime of " +
                                 std::to_string(current_->abort_time) + " cycles", world);
       } else if (leads() && !awaited_ && in_step >= current_->wait_time) {
         for (const Transition& transition : current_->transitions) {

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "preview_sim/preview.hpp"
-#include "rng.hpp"
+#include "setplay/random.hpp"
 
 namespace setplay::preview {
 

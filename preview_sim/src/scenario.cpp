@@ -183,8 +183,10 @@ bool parse_scenario(std::string_view json_text, Scenario& out, std::string& erro
 bool decode_scenario(const nlohmann::json& j, Scenario& out, std::string& error) {
   Decoder d(error);
   Scenario s;
+  // `variations` belongs to setplay eval (eval/, docs/eval.md), which decodes it; a
+  // single preview runs the scenario as written.
   if (!d.object(j, "scenario", {"profile", "playMode", "ball", "ourPlayers", "opponents", "seed", "noise",
-                                "timeLimit", "score", "parameters", "goalkeeper", "comms"}))
+                                "timeLimit", "score", "parameters", "goalkeeper", "comms", "variations"}))
     return false;
   if (j.contains("profile") && !d.string(j["profile"], "profile", s.profile)) return false;
   const FieldProfile* profile = find_profile(s.profile);

@@ -94,6 +94,7 @@ bool Simulation::setup(std::string& error) {
     agent.team = Team::opp;
     agent.number = p.number;
     agent.behaviour = p.behaviour;
+    agent.reaction_cycles = p.reaction_cycles;
     agent.home = agent.position = {p.x, p.y};
     agent.heading = kPi;  // facing our goal
     agent.body = world_->add_player(agent.home);
@@ -152,6 +153,23 @@ void Simulation::refresh() {
       best = d;
     }
   }
+  note_ball_loss();
+}
+
+// The moment an opponent first owns the ball while the setplay runs: how it was lost
+// (setplay eval counts it as the trial's failure cause, docs/eval.md).
+void Simulation::note_ball_loss() {
+  const Agent* previous = previous_owner_;
+  previous_owner_ = owner_;
+  if (!owner_ || owner_->team != Team::opp || (previous && previous->team == Team::opp)) return;
+  if (!started_ || ended_ || finishing_) return;
+  TraceEvent e = event("ball_lost");
+  e.player = owner_->number;
+  if (owner_->behaviour == OpponentBehaviour::keeper) e.kind = "keeper";
+  else if (previous && previous->team == Team::our) e.kind = "tackle";
+  else e.kind = "interception";
+  if (previous) e.from = previous->number;
+  emit(e);
 }
 
 void Simulation::give_actions(Agent& agent, std::vector<Action> actions) {
@@ -260,7 +278,7 @@ bool Simulation::follow_through_over() {
   return length(ball_velocity_) < 0.05 * profile_.ball_speed_max;
 }
 
-void Simulation::end_run(Outcome outcome, std::string reason) {
+void Simulation::end_run(Outcome outcome, std::string reason, exec::EndCause cause) {
   if (ended_) return;
   ended_ = true;
   summary_.outcome = outcome;
@@ -268,6 +286,7 @@ void Simulation::end_run(Outcome outcome, std::string reason) {
   if (outcome == Outcome::aborted) {
     TraceEvent e = event("abort");
     e.reason = summary_.reason;
+    if (cause != exec::EndCause::none) e.kind = std::string(exec::end_cause_name(cause));
     emit(e);
   }
 }
@@ -290,7 +309,7 @@ TraceEvent Simulation::event(std::string_view name) {
 
 void Simulation::emit(const TraceRecord& record) {
   if (stopped_ || !sink_) return;
-  if (!sink_(record, encode_trace_record(record))) stopped_ = true;
+  if (!sink_(record, options_.lines ? encode_trace_record(record) : std::string())) stopped_ = true;
 }
 
 void Simulation::emit_header() {
@@ -335,7 +354,7 @@ void Simulation::emit_frame() {
   f.play_mode = play_mode_;
   if (stopped_ || !sink_) return;
   TraceRecord record(std::move(frame_));
-  if (!sink_(record, encode_trace_record(record))) stopped_ = true;
+  if (!sink_(record, options_.lines ? encode_trace_record(record) : std::string())) stopped_ = true;
   frame_ = std::move(std::get<TraceFrame>(record));
 }
 
@@ -359,9 +378,13 @@ void Simulation::run_executors() {
   if (!ended_ && !finishing_ && started_ &&
       std::none_of(executors_.begin(), executors_.end(), [](const auto& e) { return e->active(); })) {
     std::string reason = "no player of ours follows the setplay any more";
+    exec::EndCause cause = exec::EndCause::none;
     for (const auto& executor : executors_)
-      if (!executor->end_reason().empty()) reason = executor->end_reason();
-    end_run(Outcome::aborted, reason);
+      if (!executor->end_reason().empty()) {
+        reason = executor->end_reason();
+        cause = executor->end_cause();
+      }
+    end_run(Outcome::aborted, reason, cause);
   }
 }
 
@@ -436,7 +459,7 @@ void Simulation::take_events(exec::Executor& executor) {
         break;
       case Kind::aborted:
         belief_changed = true;
-        if (e.leads && !finishing_) end_run(Outcome::aborted, e.reason);
+        if (e.leads && !finishing_) end_run(Outcome::aborted, e.reason, e.cause);
         break;
       case Kind::unsupported_condition: report_unsupported(e.text); break;
     }

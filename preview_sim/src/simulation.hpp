@@ -15,7 +15,7 @@
 #include "json_line.hpp"
 #include "setplay/exec/executor.hpp"
 #include "preview_sim/preview.hpp"
-#include "rng.hpp"
+#include "setplay/random.hpp"
 #include "world.hpp"
 
 namespace setplay::preview {
@@ -38,6 +38,7 @@ struct Agent {
   int body = -1;                 // index in the World
   std::string role;              // our participants only
   OpponentBehaviour behaviour = OpponentBehaviour::static_;
+  std::uint32_t reaction_cycles = 0;  // opponents: static until this cycle
   Vec2 home;                     // where the scenario put it
   Vec2 position, velocity;       // refreshed from the World every cycle
   double heading = 0;            // radians
@@ -133,7 +134,8 @@ class Simulation {
   void take_events(exec::Executor& executor);
   void report_losses(const std::vector<SimulatedChannel::Loss>& losses);
   void sync_agents();
-  void end_run(Outcome outcome, std::string reason);
+  void end_run(Outcome outcome, std::string reason, exec::EndCause cause = exec::EndCause::none);
+  void note_ball_loss();
   const Step* find_step(std::uint32_t id) const;
   bool follow_through_over();
   void report_unsupported(const std::string& name);
@@ -182,6 +184,7 @@ class Simulation {
   Random random_;
   std::vector<Agent> agents_;  // ours first (scenario order), then the opponents
   Agent* owner_ = nullptr;
+  const Agent* previous_owner_ = nullptr;  // last cycle's, for the ball_lost event
   Vec2 ball_position_, ball_velocity_;
   std::string play_mode_ = "play_on";
   Team last_touch_ = Team::our;

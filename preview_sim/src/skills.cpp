@@ -378,7 +378,9 @@ Command Simulation::opponent_behaviour(Agent& agent) {
   }
   Command command;
   command.face = ball_position_;
-  switch (agent.behaviour) {
+  // Until its reaction delay has passed (setplay eval's variations) it keeps its place.
+  const OpponentBehaviour behaviour = cycle_ < agent.reaction_cycles ? OpponentBehaviour::static_ : agent.behaviour;
+  switch (behaviour) {
     case OpponentBehaviour::static_:
       command.velocity = velocity_towards(agent.position, agent.home, player_speed(), dt());
       break;

@@ -35,6 +35,9 @@ struct ScenarioOpponent {
   std::uint32_t number = 0;
   double x = 0, y = 0;
   OpponentBehaviour behaviour = OpponentBehaviour::static_;
+  // Cycles before it starts its behaviour (static until then). Set by setplay eval's
+  // variations (docs/eval.md); not a scenario file field.
+  std::uint32_t reaction_cycles = 0;
 };
 
 // A value for a setplay parameter (core's setplay/resolve.hpp).
@@ -94,6 +97,7 @@ struct PreviewOptions {
   Assignment assignment = Assignment::optimal;
   std::optional<std::uint32_t> time_limit;  // replaces Scenario::time_limit
   bool frames = true;                  // false: events and summary only (faster)
+  bool lines = true;                   // false: records reach a record sink unencoded (empty line)
 };
 
 enum class Outcome : std::uint8_t {

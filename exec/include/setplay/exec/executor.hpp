@@ -65,6 +65,18 @@ enum class Phase : std::uint8_t {
 };
 std::string_view phase_name(Phase phase);
 
+// Why a robot's setplay ended, for statistics (setplay eval) and the trace's `abort` event.
+enum class EndCause : std::uint8_t {
+  none,              // not ended
+  finished,          // a finish transition fired (or was heard of)
+  abort_condition,   // the setplay's abortCond held
+  abort_time,        // the step outlived its abortTime
+  abort_transition,  // the lead took an abort transition
+  lead_ended,        // the lead's `<step> -1` was heard and the robot judged it an abort
+  missing_step       // a nextStep names a step the setplay does not have
+};
+std::string_view end_cause_name(EndCause cause);  // "abortTime", "abortCond", ...
+
 // What the robot must do now.
 struct Directives {
   std::vector<Action> actions;    // a `do`: carry them out in order
@@ -88,6 +100,7 @@ struct ExecEvent {
   } kind = Kind::sent;
   std::uint32_t step = 0, next = 0, lead = 0, sender = 0;
   TransitionKind transition = TransitionKind::next_step;
+  EndCause cause = EndCause::none;  // finished, aborted
   bool leads = false;
   std::string text, reason;
   std::optional<ConditionReport> report;
@@ -128,6 +141,7 @@ class Executor {
   const RoleTable& roles() const { return roles_; }
   std::size_t steps_entered() const { return visited_.size(); }
   const std::string& end_reason() const { return end_reason_; }
+  EndCause end_cause() const { return end_cause_; }
   const Directives& directives() const { return directives_; }
   // Where to stand while no directive says otherwise: this robot's `at` in the awaited
   // step, else in the current one; nullptr if neither places it.
@@ -143,7 +157,7 @@ class Executor {
   void fire(const Transition& transition, ConditionReport report, const WorldView& world);
   void follow(const Transition* transition, const WorldView& world);  // a transition heard of
   void apply_directives(const std::vector<Directive>& directives, const Situation& situation);
-  void end(Phase phase, std::string reason, const WorldView& world);
+  void end(Phase phase, EndCause cause, std::string reason, const WorldView& world);
   void send(const TeamMessage& message, std::uint32_t now);
   void resend_if_due(std::uint32_t now);
   const Transition* heard_transition(std::uint32_t from, std::optional<std::uint32_t> next,
@@ -165,6 +179,7 @@ class Executor {
   std::uint32_t lead_ = 0;
   std::vector<std::uint32_t> visited_;
   std::string end_reason_;
+  EndCause end_cause_ = EndCause::none;
   Directives directives_;
 
   // The re-send rule: the last message sent, until acknowledged.

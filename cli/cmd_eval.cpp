@@ -1,0 +1,276 @@
+// `setplay eval FILE|DIR [--scenario S] [--trials N] [--jobs J] [--seed B] [--shard K/N]
+//  [--format table|json|csv] [-o OUT]` and `setplay eval merge A.json B.json ...`:
+// how often setplays work in the preview, and why they fail (docs/eval.md).
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <thread>
+#include <unistd.h>
+
+#include "command.hpp"
+#include "io.hpp"
+#include "setplay/eval/eval.hpp"
+#include "setplay/json.hpp"
+#include "source_file.hpp"
+
+namespace setplay::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct EvalArguments {
+  std::string path;
+  std::string scenario_file;
+  std::uint64_t trials = 1000;
+  std::uint32_t jobs = 0;  // 0: one per core
+  std::optional<std::uint64_t> seed;
+  std::string shard;
+  std::string format = "table";
+  std::string output;
+  std::vector<std::string> merge_inputs;
+};
+
+std::atomic<bool> interrupted{false};
+extern "C" void on_interrupt(int) { interrupted.store(true); }
+
+// A file's setplays with their scenarios, kept alive for the run.
+struct LoadedFile {
+  std::string path;
+  SourceFile source;
+};
+
+std::string sibling_scenario(const fs::path& file) {
+  fs::path scenario = file;
+  scenario.replace_extension(".scenario.json");
+  return fs::exists(scenario) ? scenario.string() : std::string();
+}
+
+bool load_scenario(const std::string& path, eval::ScenarioFile& out) {
+  std::string error;
+  auto text = read_input(path, error);
+  if (!text) {
+    std::cerr << "setplay eval: " << error << '\n';
+    return false;
+  }
+  if (!eval::parse_scenario_file(*text, out, error)) {
+    std::cerr << display_name(path) << ": error: " << error << '\n';
+    return false;
+  }
+  return true;
+}
+
+std::string format_result(const eval::EvalResult& result, const std::string& format) {
+  if (format == "json") return eval::to_json(result).dump(2) + "\n";
+  if (format == "csv") return eval::format_csv(result);
+  return eval::format_table(result);
+}
+
+// "K/N" with 0 <= K < N.
+bool parse_shard(const std::string& text, std::uint32_t& index, std::uint32_t& count) {
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) return false;
+  try {
+    std::size_t used = 0;
+    const unsigned long k = std::stoul(text.substr(0, slash), &used);
+    if (used != slash) return false;
+    const std::string rest = text.substr(slash + 1);
+    const unsigned long n = std::stoul(rest, &used);
+    if (used != rest.size() || n == 0 || k >= n || n > 1'000'000) return false;
+    index = static_cast<std::uint32_t>(k);
+    count = static_cast<std::uint32_t>(n);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// The progress line on a terminal: done/total, trials per second, time left.
+class ProgressBar {
+ public:
+  ProgressBar() : start_(std::chrono::steady_clock::now()) {}
+  void operator()(std::uint64_t done, std::uint64_t total) {
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double rate = seconds > 0 ? static_cast<double>(done) / seconds : 0;
+    const double left = rate > 0 ? static_cast<double>(total - std::min(done, total)) / rate : 0;
+    constexpr int width = 30;
+    const int filled = total ? static_cast<int>(static_cast<double>(done) / static_cast<double>(total) * width) : width;
+    std::string bar(static_cast<std::size_t>(filled), '#');
+    bar.resize(width, '.');
+    std::fprintf(stderr, "\r[%s] %llu/%llu trials  %.0f/s  %.0f s left ", bar.c_str(),
+                 static_cast<unsigned long long>(done), static_cast<unsigned long long>(total), rate, left);
+    std::fflush(stderr);
+  }
+  ~ProgressBar() { std::fputs("\n", stderr); }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+};
+
+int run_merge(const EvalArguments& args) {
+  std::vector<eval::EvalResult> shards;
+  for (const std::string& path : args.merge_inputs) {
+    std::string error;
+    auto text = read_input(path, error);
+    if (!text) {
+      std::cerr << "setplay eval merge: " << error << '\n';
+      return exit_findings;
+    }
+    nlohmann::json j;
+    JsonDecodeError json_error;
+    eval::EvalResult result;
+    if (!parse_json_text(*text, j, json_error)) {
+      std::cerr << display_name(path) << ": error: " << (json_error.path.empty() ? "" : json_error.path + ": ")
+                << json_error.message << '\n';
+      return exit_findings;
+    }
+    if (!eval::from_json(j, result, error)) {
+      std::cerr << display_name(path) << ": error: " << error << '\n';
+      return exit_findings;
+    }
+    shards.push_back(std::move(result));
+  }
+  std::string error;
+  auto merged = eval::merge(shards, error);
+  if (!merged) {
+    std::cerr << "setplay eval merge: " << error << '\n';
+    return exit_findings;
+  }
+  return write_output(args.output, format_result(*merged, args.format), "eval merge") ? exit_ok : exit_findings;
+}
+
+int run_eval(const EvalArguments& args) {
+  if (args.path.empty()) {
+    std::cerr << "setplay eval: a FILE or DIR is required (or `setplay eval merge A.json ...`)\n";
+    return exit_usage;
+  }
+  eval::EvalOptions options;
+  options.trials = args.trials;
+  options.seed = args.seed;
+  options.jobs = args.jobs ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
+  if (!args.shard.empty() && !parse_shard(args.shard, options.shard_index, options.shard_count)) {
+    std::cerr << "setplay eval: --shard " << args.shard << ": expected K/N with 0 <= K < N\n";
+    return exit_usage;
+  }
+
+  // The files: FILE itself, or DIR's *.setplay in name order.
+  std::vector<std::string> paths;
+  std::error_code ec;
+  if (args.path != "-" && fs::is_directory(args.path, ec)) {
+    for (const auto& entry : fs::directory_iterator(args.path, ec))
+      if (entry.path().extension() == ".setplay") paths.push_back(entry.path().string());
+    std::sort(paths.begin(), paths.end());
+    if (paths.empty()) {
+      std::cerr << "setplay eval: " << args.path << ": no .setplay files in this folder\n";
+      return exit_findings;
+    }
+  } else {
+    paths.push_back(args.path);
+  }
+
+  std::optional<eval::ScenarioFile> shared;
+  if (!args.scenario_file.empty()) {
+    shared.emplace();
+    if (!load_scenario(args.scenario_file, *shared)) return exit_findings;
+  }
+  std::vector<LoadedFile> files;
+  files.reserve(paths.size());
+  std::vector<eval::EvalCase> cases;
+  for (const std::string& path : paths) {
+    auto source = load_source(path, std::cerr);
+    if (!source) return exit_findings;
+    if (has_errors(source->parsed.diagnostics)) {
+      print_diagnostics(std::cerr, source->name, source->text, source->parsed.diagnostics);
+      return exit_findings;
+    }
+    files.push_back({path, std::move(*source)});
+  }
+  for (const LoadedFile& file : files) {
+    std::optional<eval::ScenarioFile> own;
+    std::string scenario_name = "default";
+    if (shared) {
+      scenario_name = fs::path(args.scenario_file).filename().string();
+    } else if (file.path != "-") {
+      const std::string sibling = sibling_scenario(file.path);
+      if (!sibling.empty()) {
+        own.emplace();
+        if (!load_scenario(sibling, *own)) return exit_findings;
+        scenario_name = fs::path(sibling).filename().string();
+      }
+    }
+    for (const Setplay& setplay : file.source.parsed.document.setplays) {
+      eval::EvalCase c;
+      c.file = file.source.name;
+      c.setplay = &setplay;
+      c.scenario_name = scenario_name;
+      if (shared || own) {
+        const eval::ScenarioFile& scenario = shared ? *shared : *own;
+        c.scenario = scenario.scenario;
+        c.variations = scenario.variations;
+      } else {
+        const FieldProfile* profile = find_profile(choose_profile(file.source, file.path, "").name);
+        c.scenario = preview::default_scenario(setplay, *profile);
+      }
+      cases.push_back(std::move(c));
+    }
+  }
+
+  interrupted.store(false);
+  options.cancel = &interrupted;
+  auto previous_int = std::signal(SIGINT, on_interrupt);
+  auto previous_term = std::signal(SIGTERM, on_interrupt);
+  std::optional<eval::EvalResult> result;
+  if (isatty(STDERR_FILENO)) {
+    ProgressBar bar;
+    options.progress = [&bar](std::uint64_t done, std::uint64_t total) { bar(done, total); };
+    result = eval::evaluate(cases, options);
+  } else {
+    result = eval::evaluate(cases, options);
+  }
+  std::signal(SIGINT, previous_int);
+  std::signal(SIGTERM, previous_term);
+  if (!result) {
+    std::cerr << "setplay eval: interrupted; nothing written\n";
+    return exit_findings;
+  }
+  if (!write_output(args.output, format_result(*result, args.format), "eval")) return exit_findings;
+  return flush_stdout() ? exit_ok : exit_findings;
+}
+
+const CommandRegistration registration{{
+    "eval", "how often setplays work in the preview, and why they fail (Monte Carlo)", 45,
+    [](CLI::App& app) {
+      auto args = std::make_shared<EvalArguments>();
+      app.add_option("path", args->path, "setplay file ('-' reads stdin) or folder of them");
+      app.add_option("--scenario", args->scenario_file,
+                     "scenario JSON with its variations (docs/eval.md); default: each file's NAME.scenario.json, "
+                     "else the default scenario");
+      app.add_option("--trials", args->trials, "trials per setplay")
+          ->check(CLI::Range(std::uint64_t{1}, eval::kMaxTrials))
+          ->capture_default_str();
+      app.add_option("--jobs", args->jobs, "threads (default: one per core); results do not depend on it")
+          ->check(CLI::Range(1u, 256u));
+      app.add_option("--seed", args->seed, "base seed: trial i uses seed + i (default: the scenario's seed)");
+      app.add_option("--shard", args->shard, "K/N: run only the trials i with i % N == K, for `eval merge`");
+      app.add_option("--format", args->format, "table (CAMBADA's form), json or csv")
+          ->check(CLI::IsMember({"table", "json", "csv"}))
+          ->capture_default_str();
+      app.add_option("-o,--output", args->output, "write the result here (atomically) instead of stdout");
+      CLI::App* merge = app.add_subcommand("merge", "sum the JSON results of --shard runs into the single run's result");
+      merge->add_option("results", args->merge_inputs, "the shards' JSON results (every K of K/N once)")->required();
+      merge->add_option("--format", args->format, "table, json or csv")
+          ->check(CLI::IsMember({"table", "json", "csv"}))
+          ->capture_default_str();
+      merge->add_option("-o,--output", args->output, "write the result here (atomically) instead of stdout");
+      app.footer("Exit status: 0 evaluated, 1 bad input or interrupted, 2 usage. The trials of a setplay are the "
+                 "same for any --jobs and --shard: trial i draws from seed + i.");
+      return [args, merge] { return merge->parsed() ? run_merge(*args) : run_eval(*args); };
+    }}};
+
+}  // namespace
+}  // namespace setplay::cli

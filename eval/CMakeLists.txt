@@ -1,0 +1,16 @@
+# eval/: Monte Carlo evaluation of setplays on the preview engine (docs/eval.md).
+add_library(setplay_eval STATIC
+  src/variations.cpp
+  src/eval.cpp
+  src/report.cpp)
+target_include_directories(setplay_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(setplay_eval PUBLIC setplay_preview setplay_core PRIVATE nlohmann_json::nlohmann_json setplay_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(setplay_eval PRIVATE Threads::Threads)
+
+if(SETPLAY_BUILD_TESTS)
+  add_executable(eval_tests tests/eval_test.cpp)
+  target_link_libraries(eval_tests PRIVATE setplay_eval nlohmann_json::nlohmann_json GTest::gtest_main setplay_warnings)
+  target_compile_definitions(eval_tests PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
+  gtest_discover_tests(eval_tests DISCOVERY_TIMEOUT 60)
+endif()

@@ -1,0 +1,124 @@
+// Monte Carlo evaluation of setplays (docs/eval.md): many trials of the preview, each
+// with its own draw of the scenario's variations, summed into counts that do not depend
+// on the order the trials ran in, so any number of threads or shards gives the same result.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "preview_sim/preview.hpp"
+#include "setplay/eval/variations.hpp"
+#include "setplay/model.hpp"
+
+namespace setplay::eval {
+
+inline constexpr std::uint64_t kMaxTrials = 100'000'000;  // per setplay, for the CLI
+
+// Why a trial that did not finish failed, and where: the cause's name (below), the step
+// the team was in (none before step 0) and a detail (how the ball was lost).
+//   abortTime, abortCond, abortTransition, leadEnded, missingStep: the setplay aborted so
+//   ballLost: an opponent took the ball (detail interception, tackle or keeper) and the
+//     setplay did not finish after it
+//   ballOut: the ball left the field and the setplay did not finish after it
+//   timeout: the time limit passed; error: the trial could not run
+struct FailureKey {
+  std::string cause;
+  std::optional<std::uint32_t> step;
+  std::string detail;
+  auto operator<=>(const FailureKey&) const = default;
+};
+
+struct TransitionKey {
+  std::uint32_t step = 0;
+  std::string kind;                     // nextStep, finish, abort
+  std::optional<std::uint32_t> next;    // nextStep's target
+  auto operator<=>(const TransitionKey&) const = default;
+};
+
+// One trial, classified.
+struct TrialResult {
+  preview::Outcome outcome = preview::Outcome::error;
+  std::uint32_t cycles = 0;
+  std::uint32_t our_goals = 0;
+  std::optional<FailureKey> failure;       // none when it finished
+  std::vector<std::uint32_t> steps_reached;
+  std::vector<TransitionKey> transitions;  // in the order they fired
+};
+
+// The sums over the trials of one setplay with one scenario.
+struct PlayResult {
+  std::string file, setplay, scenario;     // scenario: its file, or "default"
+  std::uint64_t seed = 0;                  // trial i ran with seed + i
+  std::uint64_t trials = 0, finished = 0, with_goal = 0;
+  std::map<FailureKey, std::uint64_t> failures;
+  std::map<std::uint32_t, std::uint64_t> reached;           // step -> trials that entered it
+  std::map<TransitionKey, std::uint64_t> transitions;       // -> trials that took it
+  std::map<std::uint32_t, std::uint64_t> cycles_to_finish;  // cycles -> finished trials
+  void add(const TrialResult& trial);
+  void add(const PlayResult& other);  // the same play's other trials
+};
+
+struct EvalResult {
+  std::uint64_t trials = 0;  // asked for, per setplay (a shard runs its part of them)
+  std::optional<std::pair<std::uint32_t, std::uint32_t>> shard;  // (K, N) of a partial result
+  std::vector<PlayResult> plays;
+};
+
+// What to evaluate: a setplay and its scenario (with its variations).
+struct EvalCase {
+  std::string file, scenario_name;
+  const Setplay* setplay = nullptr;
+  preview::Scenario scenario;
+  Variations variations;
+};
+
+struct EvalOptions {
+  std::uint64_t trials = 1000;
+  std::optional<std::uint64_t> seed;  // base seed; none: each scenario's own seed
+  std::uint32_t jobs = 1;
+  std::uint32_t shard_index = 0, shard_count = 1;  // trials i with i % count == index
+  // Called on the calling thread about every 100 ms with the trials done and to do.
+  std::function<void(std::uint64_t done, std::uint64_t total)> progress;
+  const std::atomic<bool>* cancel = nullptr;  // set: stop soon; evaluate returns nullopt
+};
+
+// One trial of a case: the scenario of `trial_scenario(..., trial)`, frames off.
+TrialResult run_trial(const EvalCase& c, std::uint64_t base_seed, std::uint64_t trial);
+// The base seed a case uses under `options`.
+std::uint64_t base_seed(const EvalCase& c, const EvalOptions& options);
+
+std::optional<EvalResult> evaluate(const std::vector<EvalCase>& cases, const EvalOptions& options);
+
+// Shards of one run (the same trials, seed and plays, every shard 0..N-1 once) summed
+// into the single run's result; nullopt with `error` saying what does not fit.
+std::optional<EvalResult> merge(const std::vector<EvalResult>& shards, std::string& error);
+
+// The Wilson score interval of `successes` in `n` (z 1.96: 95 %); [0, 1] when n is 0.
+struct Interval {
+  double low = 0, high = 1;
+};
+Interval wilson_interval(std::uint64_t successes, std::uint64_t n, double z = 1.959963984540054);
+
+// Readings of a play's sums.
+double success_rate(const PlayResult& play);            // finished / trials
+std::optional<double> mean_cycles(const PlayResult& play);
+std::optional<std::uint32_t> p90_cycles(const PlayResult& play);
+std::optional<FailureKey> most_common_failure(const PlayResult& play);
+std::string describe(const FailureKey& failure);       // "abortTime in step 0"
+
+// The result as JSON (keys sorted, so equal results give equal bytes) and back (strict,
+// errors with JSON Pointers), a table in the shape of CAMBADA's set-piece tables, CSV.
+nlohmann::json to_json(const EvalResult& result);
+bool from_json(const nlohmann::json& json, EvalResult& result, std::string& error);
+std::string format_table(const EvalResult& result);
+std::string format_csv(const EvalResult& result);
+
+}  // namespace setplay::eval

@@ -1,0 +1,266 @@
+// Running the trials, summing them, and merging shards.
+#include "setplay/eval/eval.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+namespace setplay::eval {
+
+void PlayResult::add(const TrialResult& trial) {
+  ++trials;
+  if (trial.outcome == preview::Outcome::finished) {
+    ++finished;
+    ++cycles_to_finish[trial.cycles];
+  }
+  if (trial.our_goals > 0) ++with_goal;
+  if (trial.failure) ++failures[*trial.failure];
+  for (std::uint32_t step : trial.steps_reached) ++reached[step];
+  for (const TransitionKey& transition : trial.transitions) ++transitions[transition];
+}
+
+void PlayResult::add(const PlayResult& other) {
+  trials += other.trials;
+  finished += other.finished;
+  with_goal += other.with_goal;
+  for (const auto& [key, n] : other.failures) failures[key] += n;
+  for (const auto& [key, n] : other.reached) reached[key] += n;
+  for (const auto& [key, n] : other.transitions) transitions[key] += n;
+  for (const auto& [key, n] : other.cycles_to_finish) cycles_to_finish[key] += n;
+}
+
+std::uint64_t base_seed(const EvalCase& c, const EvalOptions& options) {
+  return options.seed.value_or(c.scenario.seed);
+}
+
+TrialResult run_trial(const EvalCase& c, std::uint64_t seed, std::uint64_t trial) {
+  const preview::Scenario scenario = trial_scenario(c.scenario, c.variations, seed, trial);
+  preview::PreviewOptions options;
+  options.frames = false;
+  options.lines = false;
+  TrialResult result;
+  std::optional<std::uint32_t> step;  // the team's, as the events tell it
+  std::optional<FailureKey> ball_lost, ball_out, abort;
+  const preview::PreviewSummary summary = preview::run_preview_records(
+      *c.setplay, scenario, options, [&](const preview::TraceRecord& record, const std::string&) {
+        const auto* e = std::get_if<preview::TraceEvent>(&record);
+        if (!e) return true;
+        const std::string& name = e->event;
+        if (name == "step_entered") {
+          step = e->step;
+        } else if (name == "transition_fired") {
+          result.transitions.push_back({e->step.value_or(0), e->kind.value_or(""), e->next_step});
+        } else if (name == "ball_lost") {
+          if (!ball_lost) ball_lost = FailureKey{"ballLost", step, e->kind.value_or("")};
+        } else if (name == "ball_out") {
+          if (!ball_out) ball_out = FailureKey{"ballOut", step, ""};
+        } else if (name == "goal") {
+          if (e->team && *e->team == "our") ++result.our_goals;
+        } else if (name == "abort") {
+          abort = FailureKey{e->kind.value_or("aborted"), step, ""};
+        }
+        return true;
+      });
+  result.outcome = summary.outcome;
+  result.cycles = summary.cycles;
+  result.steps_reached = summary.steps_visited;
+  std::sort(result.steps_reached.begin(), result.steps_reached.end());
+  result.steps_reached.erase(std::unique(result.steps_reached.begin(), result.steps_reached.end()),
+                             result.steps_reached.end());
+  switch (summary.outcome) {
+    case preview::Outcome::finished: break;
+    case preview::Outcome::error: result.failure = FailureKey{"error", std::nullopt, summary.reason}; break;
+    case preview::Outcome::aborted:
+    case preview::Outcome::timeout:
+      if (ball_lost) result.failure = ball_lost;
+      else if (ball_out) result.failure = ball_out;
+      else if (summary.outcome == preview::Outcome::aborted) result.failure = abort.value_or(FailureKey{"aborted", step, ""});
+      else result.failure = FailureKey{"timeout", step, ""};
+      break;
+  }
+  return result;
+}
+
+namespace {
+
+// The trial numbers of a shard: index, index + count, ... below trials.
+std::uint64_t shard_trials(const EvalOptions& options) {
+  if (options.shard_index >= options.trials) return 0;
+  return (options.trials - options.shard_index + options.shard_count - 1) / options.shard_count;
+}
+
+}  // namespace
+
+std::optional<EvalResult> evaluate(const std::vector<EvalCase>& cases, const EvalOptions& options) {
+  EvalResult result;
+  result.trials = options.trials;
+  if (options.shard_count > 1) result.shard = {options.shard_index, options.shard_count};
+  const std::uint64_t per_case = shard_trials(options);
+  const std::uint64_t total = per_case * cases.size();
+  std::atomic<std::uint64_t> done{0};
+  const std::uint32_t jobs = std::max<std::uint32_t>(1, options.jobs);
+  auto cancelled = [&] { return options.cancel && options.cancel->load(std::memory_order_relaxed); };
+
+  for (const EvalCase& c : cases) {
+    const std::uint64_t seed = base_seed(c, options);
+    std::atomic<std::uint64_t> next{0};
+    std::vector<PlayResult> partial(jobs);
+    auto work = [&](PlayResult& sums) {
+      constexpr std::uint64_t chunk = 8;  // fewer atomic operations, still balanced
+      for (;;) {
+        const std::uint64_t begin = next.fetch_add(chunk, std::memory_order_relaxed);
+        if (begin >= per_case) return;
+        const std::uint64_t end = std::min(per_case, begin + chunk);
+        for (std::uint64_t j = begin; j < end; ++j) {
+          if (cancelled()) return;
+          sums.add(run_trial(c, seed, options.shard_index + j * options.shard_count));
+          done.fetch_add(1, std::memory_order_relaxed);
+        }
+      }
+    };
+    // The workers tell the calling thread when the last of them is done; until then it
+    // reports progress about every 100 ms.
+    std::mutex mutex;
+    std::condition_variable all_done;
+    std::uint32_t running = jobs;
+    std::vector<std::thread> workers;
+    for (std::uint32_t k = 0; k < jobs; ++k)
+      workers.emplace_back([&, k] {
+        work(partial[k]);
+        const std::lock_guard lock(mutex);
+        if (--running == 0) all_done.notify_one();
+      });
+    {
+      std::unique_lock lock(mutex);
+      while (running > 0) {
+        if (options.progress) {
+          lock.unlock();
+          options.progress(done.load(std::memory_order_relaxed), total);
+          lock.lock();
+        }
+        all_done.wait_for(lock, std::chrono::milliseconds(100), [&] { return running == 0; });
+      }
+    }
+    for (auto& worker : workers) worker.join();
+    if (cancelled()) return std::nullopt;
+    PlayResult play;
+    play.file = c.file;
+    play.setplay = c.setplay->name;
+    play.scenario = c.scenario_name;
+    play.seed = seed;
+    for (const PlayResult& sums : partial) play.add(sums);
+    result.plays.push_back(std::move(play));
+  }
+  if (options.progress) options.progress(done.load(), total);
+  return result;
+}
+
+std::optional<EvalResult> merge(const std::vector<EvalResult>& shards, std::string& error) {
+  if (shards.empty()) {
+    error = "no results to merge";
+    return std::nullopt;
+  }
+  const EvalResult& first = shards.front();
+  const std::uint32_t count = first.shard ? first.shard->second : 1;
+  std::vector<bool> seen(count, false);
+  EvalResult merged;
+  merged.trials = first.trials;
+  for (const PlayResult& play : first.plays) {
+    PlayResult empty;
+    empty.file = play.file, empty.setplay = play.setplay, empty.scenario = play.scenario, empty.seed = play.seed;
+    merged.plays.push_back(std::move(empty));
+  }
+  for (std::size_t n = 0; n < shards.size(); ++n) {
+    const EvalResult& shard = shards[n];
+    const std::string which = "result " + std::to_string(n + 1);
+    if (!shard.shard || shard.shard->second != count) {
+      error = which + ": not a shard of " + std::to_string(count) + " (run with --shard K/" + std::to_string(count) + ")";
+      return std::nullopt;
+    }
+    if (shard.trials != first.trials) {
+      error = which + ": " + std::to_string(shard.trials) + " trials, the first has " + std::to_string(first.trials);
+      return std::nullopt;
+    }
+    if (seen[shard.shard->first]) {
+      error = which + ": shard " + std::to_string(shard.shard->first) + " given twice";
+      return std::nullopt;
+    }
+    seen[shard.shard->first] = true;
+    if (shard.plays.size() != merged.plays.size()) {
+      error = which + ": other setplays than the first result";
+      return std::nullopt;
+    }
+    for (std::size_t k = 0; k < shard.plays.size(); ++k) {
+      const PlayResult& play = shard.plays[k];
+      PlayResult& into = merged.plays[k];
+      if (play.file != into.file || play.setplay != into.setplay || play.scenario != into.scenario ||
+          play.seed != into.seed) {
+        error = which + ": setplay " + std::to_string(k + 1) + " (" + play.setplay + ") differs from the first result's";
+        return std::nullopt;
+      }
+      into.add(play);
+    }
+  }
+  for (std::uint32_t k = 0; k < count; ++k)
+    if (!seen[k]) {
+      error = "shard " + std::to_string(k) + "/" + std::to_string(count) + " is missing";
+      return std::nullopt;
+    }
+  return merged;
+}
+
+Interval wilson_interval(std::uint64_t successes, std::uint64_t n, double z) {
+  if (n == 0) return {};
+  const double nn = static_cast<double>(n);
+  const double p = static_cast<double>(successes) / nn;
+  const double z2 = z * z;
+  const double centre = (p + z2 / (2 * nn)) / (1 + z2 / nn);
+  const double half = z / (1 + z2 / nn) * std::sqrt(p * (1 - p) / nn + z2 / (4 * nn * nn));
+  // The ends are exact where they must be: none or all of the trials worked.
+  return {successes == 0 ? 0.0 : std::max(0.0, centre - half), successes == n ? 1.0 : std::min(1.0, centre + half)};
+}
+
+double success_rate(const PlayResult& play) {
+  return play.trials == 0 ? 0 : static_cast<double>(play.finished) / static_cast<double>(play.trials);
+}
+
+std::optional<double> mean_cycles(const PlayResult& play) {
+  if (play.finished == 0) return std::nullopt;
+  std::uint64_t sum = 0;  // integers: the same in any order
+  for (const auto& [cycles, n] : play.cycles_to_finish) sum += cycles * n;
+  return static_cast<double>(sum) / static_cast<double>(play.finished);
+}
+
+std::optional<std::uint32_t> p90_cycles(const PlayResult& play) {
+  if (play.finished == 0) return std::nullopt;
+  // The smallest value with at least 90 % of the finished trials at or below it.
+  const std::uint64_t rank = (play.finished * 9 + 9) / 10;
+  std::uint64_t seen = 0;
+  for (const auto& [cycles, n] : play.cycles_to_finish) {
+    seen += n;
+    if (seen >= rank) return cycles;
+  }
+  return play.cycles_to_finish.rbegin()->first;
+}
+
+std::optional<FailureKey> most_common_failure(const PlayResult& play) {
+  std::optional<FailureKey> best;
+  std::uint64_t best_n = 0;
+  for (const auto& [key, n] : play.failures)  // ties: the first in key order
+    if (n > best_n) best = key, best_n = n;
+  return best;
+}
+
+std::string describe(const FailureKey& failure) {
+  std::string text = failure.cause;
+  if (!failure.detail.empty() && failure.cause != "error") text += " (" + failure.detail + ")";
+  if (failure.step) text += " in step " + std::to_string(*failure.step);
+  else if (failure.cause != "error") text += " before step 0";
+  if (failure.cause == "error") text += ": " + failure.detail;
+  return text;
+}
+
+}  // namespace setplay::eval

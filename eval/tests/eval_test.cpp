@@ -1,0 +1,275 @@
+// setplay eval's statistics, trials, determinism and shards.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "setplay/eval/eval.hpp"
+#include "setplay/setplay.hpp"
+
+namespace setplay::eval {
+namespace {
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+struct Loaded {
+  Document document;
+  ScenarioFile scenario;
+};
+
+Loaded load(const std::string& setplay_file, const std::string& scenario_file) {
+  Loaded loaded;
+  ParseResult parsed = parse(read(std::string(SETPLAY_SOURCE_DIR) + "/setplays/" + setplay_file));
+  EXPECT_FALSE(has_errors(parsed.diagnostics));
+  loaded.document = std::move(parsed.document);
+  std::string error;
+  EXPECT_TRUE(parse_scenario_file(read(std::string(SETPLAY_SOURCE_DIR) + "/setplays/" + scenario_file),
+                                  loaded.scenario, error))
+      << error;
+  return loaded;
+}
+
+EvalCase case_of(const Loaded& loaded, const std::string& name = "thesis") {
+  EvalCase c;
+  c.file = name;
+  c.scenario_name = name;
+  c.setplay = &loaded.document.setplays.front();
+  c.scenario = loaded.scenario.scenario;
+  c.variations = loaded.scenario.variations;
+  return c;
+}
+
+TEST(Wilson, MatchesNewcombesPublishedIntervals) {
+  // Newcombe (1998), Statistics in Medicine 17, Table I, method 3 (score, no correction).
+  const Interval a = wilson_interval(81, 263);
+  EXPECT_NEAR(a.low, 0.2553, 5e-5);
+  EXPECT_NEAR(a.high, 0.3662, 5e-5);
+  const Interval b = wilson_interval(15, 148);
+  EXPECT_NEAR(b.low, 0.0624, 5e-5);
+  EXPECT_NEAR(b.high, 0.1605, 5e-5);
+  const Interval c = wilson_interval(0, 10);
+  EXPECT_EQ(c.low, 0);
+  EXPECT_NEAR(c.high, 0.2775, 5e-5);
+  const Interval d = wilson_interval(10, 10);
+  EXPECT_NEAR(d.low, 0.7225, 5e-5);
+  EXPECT_EQ(d.high, 1);
+  const Interval none = wilson_interval(0, 0);
+  EXPECT_EQ(none.low, 0);
+  EXPECT_EQ(none.high, 1);
+}
+
+TEST(Variations, DecodingNamesTheFieldByPointer) {
+  auto error_of = [](const char* text) {
+    Variations v;
+    std::string error;
+    EXPECT_FALSE(decode_variations(nlohmann::json::parse(text), v, error)) << text;
+    return error;
+  };
+  EXPECT_EQ(error_of(R"({"ourJiter": 1})").substr(0, 22), "/variations/ourJiter: ");
+  EXPECT_EQ(error_of(R"({"ourJitter": -1})"), "/variations/ourJitter: expected a number from 0 to 10");
+  EXPECT_EQ(error_of(R"({"behaviourMix": {"static": 0.5}})").substr(0, 25), "/variations/behaviourMix:");
+  EXPECT_EQ(error_of(R"({"extraDefenders": {"count": 2}})"),
+            "/variations/extraDefenders/region: missing (where to place them, core's region form)");
+  EXPECT_NE(error_of(R"({"extraDefenders": {"count": 2, "region": {"region": "nowhere"}}})").find(
+                "/variations/extraDefenders/region"),
+            std::string::npos);
+  EXPECT_EQ(error_of(R"({"reactionDelayCycles": 1.5})"),
+            "/variations/reactionDelayCycles: expected an integer from 0 to 1000");
+}
+
+TEST(Variations, EachTrialIsReproducibleAndTrialsDiffer) {
+  const Loaded loaded = load("thesis_corner.setplay", "thesis_corner.scenario.json");
+  Variations v;
+  v.our_jitter = 0.5;
+  v.opponent_jitter = 0.5;
+  v.behaviour_mix = BehaviourMix{0, 0, 1, 0};
+  const preview::Scenario a = trial_scenario(loaded.scenario.scenario, v, 7, 3);
+  const preview::Scenario b = trial_scenario(loaded.scenario.scenario, v, 7, 3);
+  const preview::Scenario c = trial_scenario(loaded.scenario.scenario, v, 7, 4);
+  EXPECT_EQ(preview::scenario_to_json(a), preview::scenario_to_json(b));
+  EXPECT_NE(preview::scenario_to_json(a), preview::scenario_to_json(c));
+  EXPECT_NE(a.our_players.front().x, loaded.scenario.scenario.our_players.front().x);
+  for (const auto& opponent : a.opponents) {
+    if (opponent.behaviour != preview::OpponentBehaviour::keeper) {
+      EXPECT_EQ(opponent.behaviour, preview::OpponentBehaviour::press_ball);
+    }
+  }
+  EXPECT_EQ(trial_scenario(loaded.scenario.scenario, v, 7, 3).seed, trial_scenario(loaded.scenario.scenario, v, 6, 4).seed)
+      << "trial i of base b is trial i+1 of base b-1";
+}
+
+TEST(Variations, ExtraDefendersStandInTheirRegion) {
+  const Loaded loaded = load("thesis_corner.setplay", "thesis_corner.scenario.json");
+  Variations v;
+  std::string error;
+  ASSERT_TRUE(decode_variations(nlohmann::json::parse(R"({"extraDefenders": {"count": 3, "region":
+      {"region": "rec", "points": [{"point": "xy", "x": 30, "y": 10}, {"point": "xy", "x": 40, "y": 20}]}}})"),
+                                v, error))
+      << error;
+  const std::size_t before = loaded.scenario.scenario.opponents.size();
+  for (std::uint64_t trial = 0; trial < 20; ++trial) {
+    const preview::Scenario s = trial_scenario(loaded.scenario.scenario, v, 1, trial);
+    ASSERT_EQ(s.opponents.size(), before + 3);
+    for (std::size_t k = before; k < s.opponents.size(); ++k) {
+      EXPECT_GE(s.opponents[k].x, 30);
+      EXPECT_LE(s.opponents[k].x, 40);
+      EXPECT_GE(s.opponents[k].y, 10);
+      EXPECT_LE(s.opponents[k].y, 20);
+    }
+  }
+}
+
+TEST(Evaluate, APlayThatNeverWorksGivesZeroOfN) {
+  ParseResult parsed = parse(R"((setplay :name never :id 9
+    :steps (seq (step :id 0 :waitTime 1 :abortTime 20
+      :participants (list (at (playerRole :roleName kicker) (pt :x 0 :y 0)))
+      :transitions (list (finish :condition (false)))))))");
+  ASSERT_FALSE(has_errors(parsed.diagnostics));
+  EvalCase c;
+  c.file = "never";
+  c.scenario_name = "default";
+  c.setplay = &parsed.document.setplays.front();
+  c.scenario = preview::default_scenario(*c.setplay, default_profile());
+  EvalOptions options;
+  options.trials = 25;
+  const auto result = evaluate({c}, options);
+  ASSERT_TRUE(result);
+  const PlayResult& play = result->plays.front();
+  EXPECT_EQ(play.trials, 25u);
+  EXPECT_EQ(play.finished, 0u);
+  EXPECT_EQ(success_rate(play), 0);
+  ASSERT_EQ(play.failures.size(), 1u);
+  EXPECT_EQ(play.failures.begin()->first.cause, "abortTime");
+  EXPECT_EQ(play.failures.begin()->first.step, 0u);
+  EXPECT_EQ(play.failures.begin()->second, 25u);
+  EXPECT_EQ(wilson_interval(0, 25).low, 0);
+}
+
+TEST(Evaluate, TheBlockedCornerWorksLessOften) {
+  const Loaded open = load("thesis_corner.setplay", "thesis_corner.scenario.json");
+  const Loaded blocked = load("thesis_corner.setplay", "thesis_corner.blocked.scenario.json");
+  EvalOptions options;
+  options.trials = 40;
+  const auto a = evaluate({case_of(open)}, options);
+  const auto b = evaluate({case_of(blocked)}, options);
+  ASSERT_TRUE(a && b);
+  EXPECT_GT(success_rate(a->plays.front()), 0.5);
+  EXPECT_LT(success_rate(b->plays.front()), success_rate(a->plays.front()));
+  // Every trial is counted once: finished plus the failures.
+  for (const auto& r : {*a, *b}) {
+    std::uint64_t sum = r.plays.front().finished;
+    for (const auto& [key, n] : r.plays.front().failures) sum += n;
+    EXPECT_EQ(sum, 40u);
+    EXPECT_EQ(r.plays.front().reached.at(0), 40u);
+  }
+}
+
+TEST(Evaluate, PressingOpponentsTakeTheBallAndItIsCounted) {
+  Loaded loaded = load("thesis_corner.setplay", "thesis_corner.scenario.json");
+  std::string error;
+  ASSERT_TRUE(decode_variations(nlohmann::json::parse(R"({"behaviourMix": {"press_ball": 1}, "extraDefenders":
+      {"count": 3, "region": {"region": "rec", "points": [{"point": "xy", "x": 36, "y": 10},
+                                                       {"point": "xy", "x": 46, "y": 30}]}}})"),
+                                loaded.scenario.variations, error))
+      << error;
+  EvalOptions options;
+  options.trials = 30;
+  const auto result = evaluate({case_of(loaded)}, options);
+  ASSERT_TRUE(result);
+  std::uint64_t lost = 0;
+  for (const auto& [key, n] : result->plays.front().failures)
+    if (key.cause == "ballLost") {
+      lost += n;
+      EXPECT_TRUE(key.detail == "interception" || key.detail == "tackle" || key.detail == "keeper") << key.detail;
+    }
+  EXPECT_GT(lost, 0u);
+}
+
+TEST(Evaluate, ResultsDoNotDependOnJobsOrShards) {
+  const Loaded loaded = load("thesis_corner.setplay", "thesis_corner.scenario.json");
+  EvalOptions options;
+  options.trials = 37;  // not a multiple of the shard count
+  const auto one = evaluate({case_of(loaded)}, options);
+  options.jobs = 2;
+  const auto two = evaluate({case_of(loaded)}, options);
+  ASSERT_TRUE(one && two);
+  const std::string single = to_json(*one).dump(2);
+  EXPECT_EQ(single, to_json(*two).dump(2));
+
+  std::vector<EvalResult> shards;
+  for (std::uint32_t k = 0; k < 4; ++k) {
+    options.shard_index = k;
+    options.shard_count = 4;
+    auto part = evaluate({case_of(loaded)}, options);
+    ASSERT_TRUE(part);
+    // Through JSON, as the shards travel between machines.
+    EvalResult decoded;
+    std::string error;
+    ASSERT_TRUE(from_json(nlohmann::json::parse(to_json(*part).dump()), decoded, error)) << error;
+    shards.push_back(decoded);
+  }
+  std::string error;
+  std::swap(shards[0], shards[2]);  // any order
+  auto merged = merge(shards, error);
+  ASSERT_TRUE(merged) << error;
+  EXPECT_EQ(to_json(*merged).dump(2), single);
+
+  shards.pop_back();
+  EXPECT_FALSE(merge(shards, error));
+  EXPECT_NE(error.find("is missing"), std::string::npos) << error;
+  shards.push_back(shards.front());
+  EXPECT_FALSE(merge(shards, error));
+  EXPECT_NE(error.find("given twice"), std::string::npos) << error;
+}
+
+TEST(Evaluate, TrialIIsTheSameRunInsideAndOutside) {
+  const Loaded loaded = load("thesis_corner.setplay", "thesis_corner.scenario.json");
+  const EvalCase c = case_of(loaded);
+  for (std::uint64_t i : {0u, 5u, 11u}) {
+    const TrialResult inside = run_trial(c, 100, i);
+    preview::PreviewOptions options;
+    const preview::PreviewSummary outside =
+        preview::run_preview(*c.setplay, trial_scenario(c.scenario, c.variations, 100, i), options, nullptr);
+    EXPECT_EQ(inside.outcome, outside.outcome);
+    EXPECT_EQ(inside.cycles, outside.cycles);
+  }
+}
+
+TEST(Evaluate, CancellingStopsWithoutAResult) {
+  const Loaded loaded = load("thesis_corner.setplay", "thesis_corner.scenario.json");
+  std::atomic<bool> cancel{true};
+  EvalOptions options;
+  options.trials = 100000;
+  options.cancel = &cancel;
+  EXPECT_FALSE(evaluate({case_of(loaded)}, options));
+}
+
+TEST(Report, JsonRoundTripsAndBadJsonIsLocated) {
+  const Loaded loaded = load("thesis_corner.setplay", "thesis_corner.scenario.json");
+  EvalOptions options;
+  options.trials = 5;
+  const auto result = evaluate({case_of(loaded)}, options);
+  ASSERT_TRUE(result);
+  const nlohmann::json j = to_json(*result);
+  EvalResult back;
+  std::string error;
+  ASSERT_TRUE(from_json(j, back, error)) << error;
+  EXPECT_EQ(to_json(back), j);
+  nlohmann::json broken = j;
+  broken["plays"][0]["failures"] = 3;
+  EXPECT_FALSE(from_json(broken, back, error));
+  EXPECT_EQ(error, "/plays/0/failures: expected an array");
+  const std::string table = format_table(*result);
+  EXPECT_NE(table.find("occurrences"), std::string::npos);
+  EXPECT_NE(table.find("% correct"), std::string::npos);
+  EXPECT_EQ(format_csv(*result).substr(0, 21), "file,setplay,scenario");
+}
+
+}  // namespace
+}  // namespace setplay::eval
