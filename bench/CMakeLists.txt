@@ -1,15 +1,16 @@
 # bench/: Google Benchmark programs and the whole-process benchmark's helpers. Figures,
 # never tests (scripts/bench.sh runs them all: `make bench`).
-set(SETPLAY_BENCHMARKS core_bench preview_bench edit_bench tui_bench)
+set(SETPLAY_BENCHMARKS core_bench preview_bench edit_bench tui_bench eval_bench)
 foreach(bench_name ${SETPLAY_BENCHMARKS})
   if((bench_name STREQUAL preview_bench AND NOT TARGET setplay_preview) OR
+     (bench_name STREQUAL eval_bench AND NOT TARGET setplay_eval) OR
      (bench_name STREQUAL tui_bench AND NOT TARGET setplay_tui))
     continue()
   endif()
   add_executable(${bench_name} ${bench_name}.cpp)
   target_link_libraries(${bench_name} PRIVATE setplay_core benchmark::benchmark nlohmann_json::nlohmann_json
                                               setplay_warnings)
-  foreach(optional_layer setplay_preview setplay_test_generator setplay_tui)
+  foreach(optional_layer setplay_preview setplay_eval setplay_test_generator setplay_tui)
     if(TARGET ${optional_layer})
       target_link_libraries(${bench_name} PRIVATE ${optional_layer})
     endif()

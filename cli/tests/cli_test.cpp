@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -85,7 +86,7 @@ class Cli : public ::testing::Test {
 TEST_F(Cli, HelpAndVersionOnEveryCommand) {
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"--help"}, {"check", "--help"}, {"fmt", "--help"}, {"convert", "--help"}, {"export", "--help"},
-        {"preview", "--help"}, {"render", "--help"}, {"serve", "--help"}}) {
+        {"preview", "--help"}, {"render", "--help"}, {"serve", "--help"}, {"eval", "--help"}, {"eval", "merge", "--help"}}) {
     const Outcome outcome = run(args);
     EXPECT_EQ(outcome.exit_code, 0) << args[0];
     EXPECT_NE(outcome.out.find("Usage"), std::string::npos) << outcome.out;
@@ -480,6 +481,103 @@ TEST_F(Cli, HostileJsonGivesCleanErrors) {
       run({"preview", library("thesis_corner.setplay"), "--scenario", "huge.scenario.json"});
   EXPECT_EQ(scenario.exit_code, 1);
   EXPECT_NE(scenario.err.find("ball.x: the number 1e999 does not fit"), std::string::npos) << scenario.err;
+}
+
+
+// ----------------------------------------------------------------------------- setplay eval
+
+TEST_F(Cli, EvalGivesTheSameBytesForAnyJobsAndForMergedShards) {
+  const std::string corner = library("thesis_corner.setplay");
+  const Outcome one = run({"eval", corner, "--trials", "60", "--jobs", "1", "--format", "json"});
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_TRUE(one.err.empty()) << "no progress bar when stderr is not a terminal: " << one.err;
+  const Outcome two = run({"eval", corner, "--trials", "60", "--jobs", "2", "--format", "json"});
+  EXPECT_EQ(two.out, one.out);
+  std::vector<std::string> merge_args{"eval", "merge"};
+  for (int k = 0; k < 4; ++k) {
+    const std::string part = "part" + std::to_string(k) + ".json";
+    const Outcome shard = run({"eval", corner, "--trials", "60", "--shard", std::to_string(k) + "/4", "--format",
+                               "json", "-o", part});
+    ASSERT_EQ(shard.exit_code, 0) << shard.err;
+    merge_args.push_back(part);
+  }
+  merge_args.insert(merge_args.end(), {"--format", "json"});
+  const Outcome merged = run(merge_args);
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  EXPECT_EQ(merged.out, one.out);
+  merge_args.erase(merge_args.begin() + 3);  // part1.json left out
+  const Outcome missing = run(merge_args);
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("shard 1/4 is missing"), std::string::npos) << missing.err;
+}
+
+TEST_F(Cli, EvalTrialIIsPreviewTrialI) {
+  const std::string corner = library("thesis_corner.setplay");
+  const std::string scenario = library("thesis_corner.scenario.json");
+  for (const char* trial : {"0", "7"}) {
+    // Trial i of base seed b is the first trial of base seed b + i.
+    const Outcome alone = run({"preview", corner, "--scenario", scenario, "--seed", "40", "--trial", trial,
+                               "--format", "summary"});
+    const Outcome inside = run({"eval", corner, "--scenario", scenario, "--trials", "1", "--seed",
+                                std::to_string(40 + std::stoi(trial)), "--format", "json"});
+    ASSERT_EQ(inside.exit_code, 0) << inside.err;
+    const std::regex cycles("after ([0-9]+) cycles");
+    std::smatch match;
+    ASSERT_TRUE(std::regex_search(alone.out, match, cycles)) << alone.out;
+    EXPECT_NE(inside.out.find("\"mean\": " + match[1].str() + ".0,"), std::string::npos)
+        << "trial " << trial << " took " << match[1] << " cycles alone:\n" << inside.out;
+  }
+}
+
+TEST_F(Cli, EvalTableHasCambadasColumnsForAFolder) {
+  fs::create_directories(file("plays"));
+  for (const char* name : {"thesis_corner.setplay", "thesis_corner.scenario.json", "fivedpo_free_kick.setplay",
+                           "fivedpo_free_kick.scenario.json"})
+    fs::copy(library(name), file("plays") / name);
+  const Outcome table = run({"eval", "plays", "--trials", "20"});
+  ASSERT_EQ(table.exit_code, 0) << table.err;
+  EXPECT_EQ(table.out.rfind("set piece", 0), 0u) << table.out;
+  for (const char* column : {"occurrences", "correct", "% correct", "95 % interval", "most common failure"})
+    EXPECT_NE(table.out.find(column), std::string::npos) << column;
+  EXPECT_NE(table.out.find("fivedpoFreeKick"), std::string::npos);
+  EXPECT_NE(table.out.find("simpleCorner"), std::string::npos);
+  EXPECT_NE(table.out.find("step funnel"), std::string::npos);
+  const Outcome csv = run({"eval", "plays", "--trials", "20", "--format", "csv"});
+  EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 3) << csv.out;
+}
+
+TEST_F(Cli, EvalRefusesBadInputClearly) {
+  const std::string corner = library("thesis_corner.setplay");
+  EXPECT_EQ(run({"eval", corner, "--trials", "0"}).exit_code, 2);
+  EXPECT_EQ(run({"eval", corner, "--trials", "100000001"}).exit_code, 2);
+  const Outcome shard = run({"eval", corner, "--shard", "4/4"});
+  EXPECT_EQ(shard.exit_code, 2);
+  EXPECT_NE(shard.err.find("K/N"), std::string::npos) << shard.err;
+  EXPECT_EQ(run({"eval"}).exit_code, 2);
+  spit(file("bad.scenario.json"), R"({"profile": "rcss2d", "variations": {"ourJitter": "lots"}})");
+  const Outcome bad = run({"eval", corner, "--scenario", "bad.scenario.json"});
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("bad.scenario.json: error: /variations/ourJitter: expected a number"), std::string::npos)
+      << bad.err;
+  fs::create_directories(file("empty"));
+  const Outcome empty = run({"eval", "empty"});
+  EXPECT_EQ(empty.exit_code, 1);
+  EXPECT_NE(empty.err.find("no .setplay files"), std::string::npos) << empty.err;
+  spit(file("junk.json"), "{\"trials\": 3}");
+  const Outcome junk = run({"eval", "merge", "junk.json"});
+  EXPECT_EQ(junk.exit_code, 1);
+  EXPECT_NE(junk.err.find("junk.json: error: /plays: missing"), std::string::npos) << junk.err;
+}
+
+TEST_F(Cli, AnInterruptedEvalStopsPromptlyAndWritesNothing) {
+  const std::string command = "cd " + quote(dir_.string()) + " || exit 1; " + quote(SETPLAY_BIN) + " eval " +
+                              quote(library("thesis_corner.setplay")) +
+                              " --trials 100000000 --jobs 2 -o out.json 2>stderr.txt & pid=$!; sleep 1; kill -INT $pid; "
+                              "wait $pid; echo $? > status.txt";
+  ASSERT_EQ(std::system(command.c_str()), 0);  // 1e8 trials: only the signal ends it in time
+  EXPECT_EQ(slurp(file("status.txt")), "1\n");
+  EXPECT_FALSE(fs::exists(file("out.json")));
+  EXPECT_NE(slurp(file("stderr.txt")).find("interrupted; nothing written"), std::string::npos);
 }
 
 }  // namespace

@@ -1,0 +1,76 @@
+// setplay eval's speed (docs/eval.md, "Speed"): trials per second of the thesis corner
+// with its scenario's variations on 1 and 2 threads (frames off, as eval runs them), and
+// 10,000 trials of the whole library folder.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "setplay/eval/eval.hpp"
+#include "setplay/setplay.hpp"
+
+namespace {
+
+using namespace setplay;
+
+std::string read(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The library's setplays with their sibling scenarios, parsed once.
+struct Library {
+  std::vector<Document> documents;
+  std::vector<eval::EvalCase> cases;
+  explicit Library(const std::string& only) {
+    std::vector<std::filesystem::path> files;
+    for (const auto& entry : std::filesystem::directory_iterator(std::string(SETPLAY_SOURCE_DIR) + "/setplays"))
+      if (entry.path().extension() == ".setplay" && (only.empty() || entry.path().stem() == only))
+        files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    documents.reserve(files.size());
+    for (const auto& file : files) {
+      documents.push_back(parse(read(file)).document);
+      std::filesystem::path scenario_path = file;
+      scenario_path.replace_extension(".scenario.json");
+      eval::ScenarioFile scenario;
+      std::string error;
+      if (!eval::parse_scenario_file(read(scenario_path), scenario, error)) throw std::runtime_error(error);
+      eval::EvalCase c;
+      c.file = file.filename().string();
+      c.scenario_name = scenario_path.filename().string();
+      c.setplay = &documents.back().setplays.front();
+      c.scenario = scenario.scenario;
+      c.variations = scenario.variations;
+      cases.push_back(std::move(c));
+    }
+  }
+};
+
+void BM_Eval_ThesisCorner(benchmark::State& state) {
+  static const Library corner("thesis_corner");
+  eval::EvalOptions options;
+  options.trials = 2000;
+  options.jobs = static_cast<std::uint32_t>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(eval::evaluate(corner.cases, options));
+  state.counters["trials_per_s"] =
+      benchmark::Counter(static_cast<double>(options.trials), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_Eval_ThesisCorner)->ArgName("jobs")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+void BM_Eval_Library10k(benchmark::State& state) {
+  static const Library library("");
+  eval::EvalOptions options;
+  options.trials = 10000 / library.cases.size();  // 10,000 trials in all, shared by the plays
+  options.jobs = 2;
+  for (auto _ : state) benchmark::DoNotOptimize(eval::evaluate(library.cases, options));
+  state.counters["trials"] = static_cast<double>(options.trials * library.cases.size());
+}
+BENCHMARK(BM_Eval_Library10k)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();
