@@ -11,6 +11,8 @@ add_executable(setplay
   cmd_export.cpp
   cmd_preview.cpp
   cmd_eval.cpp
+  cmd_select.cpp
+  eval_inputs.cpp
   cmd_render.cpp
   cmd_serve.cpp
   cmd_tui.cpp)

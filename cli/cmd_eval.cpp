@@ -14,8 +14,10 @@
 
 #include "command.hpp"
 #include "io.hpp"
+#include "setplay/eval/cases.hpp"
 #include "setplay/eval/eval.hpp"
 #include "setplay/json.hpp"
+#include "eval_inputs.hpp"
 #include "source_file.hpp"
 
 namespace setplay::cli {
@@ -33,36 +35,12 @@ struct EvalArguments {
   std::string format = "table";
   std::string output;
   std::vector<std::string> merge_inputs;
+  std::string update_cases;  // a cbr.conf to record the outcomes in
+  std::string adversary;
 };
 
 std::atomic<bool> interrupted{false};
 extern "C" void on_interrupt(int) { interrupted.store(true); }
-
-// A file's setplays with their scenarios, kept alive for the run.
-struct LoadedFile {
-  std::string path;
-  SourceFile source;
-};
-
-std::string sibling_scenario(const fs::path& file) {
-  fs::path scenario = file;
-  scenario.replace_extension(".scenario.json");
-  return fs::exists(scenario) ? scenario.string() : std::string();
-}
-
-bool load_scenario(const std::string& path, eval::ScenarioFile& out) {
-  std::string error;
-  auto text = read_input(path, error);
-  if (!text) {
-    std::cerr << "setplay eval: " << error << '\n';
-    return false;
-  }
-  if (!eval::parse_scenario_file(*text, out, error)) {
-    std::cerr << display_name(path) << ": error: " << error << '\n';
-    return false;
-  }
-  return true;
-}
 
 std::string format_result(const eval::EvalResult& result, const std::string& format) {
   if (format == "json") return eval::to_json(result).dump(2) + "\n";
@@ -112,6 +90,45 @@ class ProgressBar {
   std::chrono::steady_clock::time_point start_;
 };
 
+// Each setplay's trials as one case under its scenario's features (docs/eval.md). A base
+// that does not read is left alone: nothing is written then.
+bool update_case_base(const EvalArguments& args, const std::vector<eval::EvalCase>& cases,
+                      const eval::EvalResult& result) {
+  eval::CaseBase base;
+  std::error_code ec;
+  if (fs::exists(args.update_cases, ec)) {
+    std::string error;
+    auto text = read_input(args.update_cases, error);
+    if (!text) {
+      std::cerr << "setplay eval: " << error << '\n';
+      return false;
+    }
+    eval::CaseError case_error;
+    auto parsed = eval::parse_case_base(*text, case_error);
+    if (!parsed) {
+      std::cerr << display_name(args.update_cases) << ':' << case_error.line << ':' << case_error.column
+                << ": error: " << case_error.message << '\n';
+      return false;
+    }
+    base = std::move(*parsed);
+  }
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const eval::EvalCase& c = cases[k];
+    const FieldProfile* profile = find_profile(c.scenario.profile);
+    if (!profile) continue;
+    const eval::PlayResult& play = result.plays[k];
+    eval::record_trials(base, c.setplay->name,
+                        eval::features_at(*profile, c.scenario.ball, c.scenario.play_mode, args.adversary), play.trials,
+                        play.trials - play.finished);
+  }
+  std::string error;
+  if (!write_file_atomically(args.update_cases, eval::print_case_base(base), error)) {
+    std::cerr << "setplay eval: " << error << '\n';
+    return false;
+  }
+  return true;
+}
+
 int run_merge(const EvalArguments& args) {
   std::vector<eval::EvalResult> shards;
   for (const std::string& path : args.merge_inputs) {
@@ -158,67 +175,9 @@ int run_eval(const EvalArguments& args) {
     return exit_usage;
   }
 
-  // The files: FILE itself, or DIR's *.setplay in name order.
-  std::vector<std::string> paths;
-  std::error_code ec;
-  if (args.path != "-" && fs::is_directory(args.path, ec)) {
-    for (const auto& entry : fs::directory_iterator(args.path, ec))
-      if (entry.path().extension() == ".setplay") paths.push_back(entry.path().string());
-    std::sort(paths.begin(), paths.end());
-    if (paths.empty()) {
-      std::cerr << "setplay eval: " << args.path << ": no .setplay files in this folder\n";
-      return exit_findings;
-    }
-  } else {
-    paths.push_back(args.path);
-  }
-
-  std::optional<eval::ScenarioFile> shared;
-  if (!args.scenario_file.empty()) {
-    shared.emplace();
-    if (!load_scenario(args.scenario_file, *shared)) return exit_findings;
-  }
-  std::vector<LoadedFile> files;
-  files.reserve(paths.size());
-  std::vector<eval::EvalCase> cases;
-  for (const std::string& path : paths) {
-    auto source = load_source(path, std::cerr);
-    if (!source) return exit_findings;
-    if (has_errors(source->parsed.diagnostics)) {
-      print_diagnostics(std::cerr, source->name, source->text, source->parsed.diagnostics);
-      return exit_findings;
-    }
-    files.push_back({path, std::move(*source)});
-  }
-  for (const LoadedFile& file : files) {
-    std::optional<eval::ScenarioFile> own;
-    std::string scenario_name = "default";
-    if (shared) {
-      scenario_name = fs::path(args.scenario_file).filename().string();
-    } else if (file.path != "-") {
-      const std::string sibling = sibling_scenario(file.path);
-      if (!sibling.empty()) {
-        own.emplace();
-        if (!load_scenario(sibling, *own)) return exit_findings;
-        scenario_name = fs::path(sibling).filename().string();
-      }
-    }
-    for (const Setplay& setplay : file.source.parsed.document.setplays) {
-      eval::EvalCase c;
-      c.file = file.source.name;
-      c.setplay = &setplay;
-      c.scenario_name = scenario_name;
-      if (shared || own) {
-        const eval::ScenarioFile& scenario = shared ? *shared : *own;
-        c.scenario = scenario.scenario;
-        c.variations = scenario.variations;
-      } else {
-        const FieldProfile* profile = find_profile(choose_profile(file.source, file.path, "").name);
-        c.scenario = preview::default_scenario(setplay, *profile);
-      }
-      cases.push_back(std::move(c));
-    }
-  }
+  EvalInputs inputs;
+  if (!load_eval_inputs(args.path, args.scenario_file, inputs)) return exit_findings;
+  const std::vector<eval::EvalCase>& cases = inputs.cases;
 
   interrupted.store(false);
   options.cancel = &interrupted;
@@ -238,6 +197,7 @@ int run_eval(const EvalArguments& args) {
     std::cerr << "setplay eval: interrupted; nothing written\n";
     return exit_findings;
   }
+  if (!args.update_cases.empty() && !update_case_base(args, cases, *result)) return exit_findings;
   if (!write_output(args.output, format_result(*result, args.format), "eval")) return exit_findings;
   return flush_stdout() ? exit_ok : exit_findings;
 }
@@ -261,6 +221,10 @@ const CommandRegistration registration{{
           ->check(CLI::IsMember({"table", "json", "csv"}))
           ->capture_default_str();
       app.add_option("-o,--output", args->output, "write the result here (atomically) instead of stdout");
+      app.add_option("--update-cases", args->update_cases,
+                     "add each setplay's trials to this cbr.conf case base (made if missing), under its scenario's "
+                     "situation");
+      app.add_option("--adversary", args->adversary, "the opponent's name for --update-cases (default: any)");
       CLI::App* merge = app.add_subcommand("merge", "sum the JSON results of --shard runs into the single run's result");
       merge->add_option("results", args->merge_inputs, "the shards' JSON results (every K of K/N once)")->required();
       merge->add_option("--format", args->format, "table, json or csv")

@@ -2,9 +2,11 @@
 add_library(setplay_eval STATIC
   src/variations.cpp
   src/eval.cpp
-  src/report.cpp)
+  src/report.cpp
+  src/cases.cpp
+  src/select.cpp)
 target_include_directories(setplay_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(setplay_eval PUBLIC setplay_preview setplay_core PRIVATE nlohmann_json::nlohmann_json setplay_warnings)
+target_link_libraries(setplay_eval PUBLIC setplay_preview setplay_exec setplay_core PRIVATE nlohmann_json::nlohmann_json setplay_warnings)
 find_package(Threads REQUIRED)
 target_link_libraries(setplay_eval PRIVATE Threads::Threads)
 

@@ -86,7 +86,7 @@ class Cli : public ::testing::Test {
 TEST_F(Cli, HelpAndVersionOnEveryCommand) {
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"--help"}, {"check", "--help"}, {"fmt", "--help"}, {"convert", "--help"}, {"export", "--help"},
-        {"preview", "--help"}, {"render", "--help"}, {"serve", "--help"}, {"eval", "--help"}, {"eval", "merge", "--help"}}) {
+        {"preview", "--help"}, {"render", "--help"}, {"serve", "--help"}, {"eval", "--help"}, {"eval", "merge", "--help"}, {"select", "--help"}}) {
     const Outcome outcome = run(args);
     EXPECT_EQ(outcome.exit_code, 0) << args[0];
     EXPECT_NE(outcome.out.find("Usage"), std::string::npos) << outcome.out;
@@ -578,6 +578,50 @@ TEST_F(Cli, AnInterruptedEvalStopsPromptlyAndWritesNothing) {
   EXPECT_EQ(slurp(file("status.txt")), "1\n");
   EXPECT_FALSE(fs::exists(file("out.json")));
   EXPECT_NE(slurp(file("stderr.txt")).find("interrupted; nothing written"), std::string::npos);
+}
+
+TEST_F(Cli, EvalRecordsCasesAndSelectRanksTheBetterPlayFirst) {
+  fs::create_directories(file("plays"));
+  for (const char* name : {"thesis_corner.setplay", "thesis_corner.scenario.json"})
+    fs::copy(library(name), file("plays") / name);
+  // A second corner that aborts at once in the same situation.
+  spit(file("plays/dud.setplay"), R"((setplay :name dudCorner :id 5
+  :players (list (playerRole :roleName taker))
+  :steps (seq (step :id 0 :waitTime 1 :abortTime 10
+    :condition (playm ck_our)
+    :participants (list (at (playerRole :roleName taker) (pt :x 51.5 :y 33.5)))
+    :transitions (list (finish :condition (false)))))))
+)");
+  fs::copy(file("plays/thesis_corner.scenario.json"), file("plays/dud.scenario.json"));
+  const Outcome eval = run({"eval", "plays", "--trials", "30", "--update-cases", "cbr.conf", "--adversary", "helios"});
+  ASSERT_EQ(eval.exit_code, 0) << eval.err;
+  const std::string cases = slurp(file("cbr.conf"));
+  EXPECT_NE(cases.find("(case :setplayName dudCorner :transverse rightwing :longitudinal their_back :radial mid "
+                       ":gameMode ck_our :adversary helios :numTries 30 :numFail 30"),
+            std::string::npos)
+      << cases;
+  EXPECT_NE(cases.find("(case :setplayName simpleCorner"), std::string::npos) << cases;
+
+  const Outcome select = run({"select", "plays", "--cases", "cbr.conf", "--scenario", "plays/thesis_corner.scenario.json",
+                              "--adversary", "helios"});
+  ASSERT_EQ(select.exit_code, 0) << select.err;
+  const auto first = select.out.find("1. "), second = select.out.find("2. ");
+  ASSERT_NE(second, std::string::npos) << select.out;
+  EXPECT_EQ(select.out.substr(first, 15), "1. simpleCorner") << select.out;
+  EXPECT_NE(select.out.find("2. dudCorner"), std::string::npos) << select.out;
+
+  const Outcome kick_off = run({"select", "plays", "--cases", "cbr.conf", "--situation",
+                                "transverse=middle,longitudinal=our_front,radial=far,gameMode=ko_our"});
+  ASSERT_EQ(kick_off.exit_code, 0) << kick_off.err;
+  EXPECT_NE(kick_off.out.find("-  dudCorner does not apply"), std::string::npos) << kick_off.out;
+
+  spit(file("broken.conf"), cases + "(case :setplayName x :numTries many)\n");
+  const Outcome broken = run({"select", "plays", "--cases", "broken.conf", "--scenario", "plays/dud.scenario.json"});
+  EXPECT_EQ(broken.exit_code, 1);
+  EXPECT_NE(broken.err.find("broken.conf:3:"), std::string::npos) << broken.err;
+  EXPECT_NE(broken.err.find("expected a non-negative integer after `:numTries`"), std::string::npos) << broken.err;
+  EXPECT_EQ(run({"select", "plays", "--cases", "cbr.conf"}).exit_code, 2) << "a situation is needed";
+  EXPECT_EQ(run({"select", "plays", "--cases", "cbr.conf", "--situation", "transverse=sideways"}).exit_code, 2);
 }
 
 }  // namespace

@@ -17,7 +17,19 @@ void PlayResult::add(const TrialResult& trial) {
     ++cycles_to_finish[trial.cycles];
   }
   if (trial.our_goals > 0) ++with_goal;
-  if (trial.failure) ++failures[*trial.failure];
+  if (trial.failure) {
+    ++failures[*trial.failure];
+    auto [it, fresh] = example_trial.try_emplace(*trial.failure, trial.trial);
+    if (!fresh) it->second = std::min(it->second, trial.trial);
+  }
+  if (trial.failure_ball) {
+    const FieldProfile* profile = find_profile(field);
+    if (profile) {
+      const double cell = profile->length * kHeatCell;
+      ++failure_cells[{static_cast<std::int32_t>(std::floor((trial.failure_ball->x + profile->length / 2) / cell)),
+                       static_cast<std::int32_t>(std::floor((trial.failure_ball->y + profile->width / 2) / cell))}];
+    }
+  }
   for (std::uint32_t step : trial.steps_reached) ++reached[step];
   for (const TransitionKey& transition : trial.transitions) ++transitions[transition];
 }
@@ -30,6 +42,11 @@ void PlayResult::add(const PlayResult& other) {
   for (const auto& [key, n] : other.reached) reached[key] += n;
   for (const auto& [key, n] : other.transitions) transitions[key] += n;
   for (const auto& [key, n] : other.cycles_to_finish) cycles_to_finish[key] += n;
+  for (const auto& [key, n] : other.failure_cells) failure_cells[key] += n;
+  for (const auto& [key, trial] : other.example_trial) {
+    auto [it, fresh] = example_trial.try_emplace(key, trial);
+    if (!fresh) it->second = std::min(it->second, trial);
+  }
 }
 
 std::uint64_t base_seed(const EvalCase& c, const EvalOptions& options) {
@@ -44,6 +61,11 @@ TrialResult run_trial(const EvalCase& c, std::uint64_t seed, std::uint64_t trial
   TrialResult result;
   std::optional<std::uint32_t> step;  // the team's, as the events tell it
   std::optional<FailureKey> ball_lost, ball_out, abort;
+  std::optional<Vec2> lost_at, out_at, abort_at;
+  auto where = [](const preview::TraceEvent& e) {
+    return e.x && e.y ? std::optional<Vec2>(Vec2{*e.x, *e.y}) : std::nullopt;
+  };
+  result.trial = trial;
   const preview::PreviewSummary summary = preview::run_preview_records(
       *c.setplay, scenario, options, [&](const preview::TraceRecord& record, const std::string&) {
         const auto* e = std::get_if<preview::TraceEvent>(&record);
@@ -54,13 +76,13 @@ TrialResult run_trial(const EvalCase& c, std::uint64_t seed, std::uint64_t trial
         } else if (name == "transition_fired") {
           result.transitions.push_back({e->step.value_or(0), e->kind.value_or(""), e->next_step});
         } else if (name == "ball_lost") {
-          if (!ball_lost) ball_lost = FailureKey{"ballLost", step, e->kind.value_or("")};
+          if (!ball_lost) ball_lost = FailureKey{"ballLost", step, e->kind.value_or("")}, lost_at = where(*e);
         } else if (name == "ball_out") {
-          if (!ball_out) ball_out = FailureKey{"ballOut", step, ""};
+          if (!ball_out) ball_out = FailureKey{"ballOut", step, ""}, out_at = where(*e);
         } else if (name == "goal") {
           if (e->team && *e->team == "our") ++result.our_goals;
         } else if (name == "abort") {
-          abort = FailureKey{e->kind.value_or("aborted"), step, ""};
+          abort = FailureKey{e->kind.value_or("aborted"), step, ""}, abort_at = where(*e);
         }
         return true;
       });
@@ -75,9 +97,10 @@ TrialResult run_trial(const EvalCase& c, std::uint64_t seed, std::uint64_t trial
     case preview::Outcome::error: result.failure = FailureKey{"error", std::nullopt, summary.reason}; break;
     case preview::Outcome::aborted:
     case preview::Outcome::timeout:
-      if (ball_lost) result.failure = ball_lost;
-      else if (ball_out) result.failure = ball_out;
-      else if (summary.outcome == preview::Outcome::aborted) result.failure = abort.value_or(FailureKey{"aborted", step, ""});
+      if (ball_lost) result.failure = ball_lost, result.failure_ball = lost_at;
+      else if (ball_out) result.failure = ball_out, result.failure_ball = out_at;
+      else if (summary.outcome == preview::Outcome::aborted)
+        result.failure = abort.value_or(FailureKey{"aborted", step, ""}), result.failure_ball = abort_at;
       else result.failure = FailureKey{"timeout", step, ""};
       break;
   }
@@ -108,6 +131,7 @@ std::optional<EvalResult> evaluate(const std::vector<EvalCase>& cases, const Eva
     const std::uint64_t seed = base_seed(c, options);
     std::atomic<std::uint64_t> next{0};
     std::vector<PlayResult> partial(jobs);
+    for (PlayResult& sums : partial) sums.field = c.scenario.profile;
     auto work = [&](PlayResult& sums) {
       constexpr std::uint64_t chunk = 8;  // fewer atomic operations, still balanced
       for (;;) {
@@ -151,6 +175,7 @@ std::optional<EvalResult> evaluate(const std::vector<EvalCase>& cases, const Eva
     play.setplay = c.setplay->name;
     play.scenario = c.scenario_name;
     play.seed = seed;
+    play.field = c.scenario.profile;
     for (const PlayResult& sums : partial) play.add(sums);
     result.plays.push_back(std::move(play));
   }
@@ -171,6 +196,7 @@ std::optional<EvalResult> merge(const std::vector<EvalResult>& shards, std::stri
   for (const PlayResult& play : first.plays) {
     PlayResult empty;
     empty.file = play.file, empty.setplay = play.setplay, empty.scenario = play.scenario, empty.seed = play.seed;
+    empty.field = play.field;
     merged.plays.push_back(std::move(empty));
   }
   for (std::size_t n = 0; n < shards.size(); ++n) {
@@ -197,7 +223,7 @@ std::optional<EvalResult> merge(const std::vector<EvalResult>& shards, std::stri
       const PlayResult& play = shard.plays[k];
       PlayResult& into = merged.plays[k];
       if (play.file != into.file || play.setplay != into.setplay || play.scenario != into.scenario ||
-          play.seed != into.seed) {
+          play.seed != into.seed || play.field != into.field) {
         error = which + ": setplay " + std::to_string(k + 1) + " (" + play.setplay + ") differs from the first result's";
         return std::nullopt;
       }

@@ -1,5 +1,6 @@
 // An evaluation's result as JSON (and back), as a table and as CSV.
 #include <cstdio>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 
 #include "setplay/eval/eval.hpp"
@@ -78,6 +79,7 @@ json to_json(const EvalResult& result) {
     p["setplay"] = play.setplay;
     p["scenario"] = play.scenario;
     p["seed"] = play.seed;
+    p["field"] = play.field;
     p["trials"] = play.trials;
     p["finished"] = play.finished;
     p["withGoal"] = play.with_goal;
@@ -86,8 +88,15 @@ json to_json(const EvalResult& result) {
     p["interval95"] = {interval.low, interval.high};
     json failures = json::array();
     for (const auto& [key, n] : play.failures)
-      failures.push_back({{"cause", key.cause}, {"step", optional_step(key.step)}, {"detail", key.detail}, {"trials", n}});
+      failures.push_back({{"cause", key.cause},
+                          {"step", optional_step(key.step)},
+                          {"detail", key.detail},
+                          {"trials", n},
+                          {"exampleTrial", play.example_trial.count(key) ? play.example_trial.at(key) : 0}});
     p["failures"] = failures;
+    json cells = json::array();
+    for (const auto& [cell, n] : play.failure_cells) cells.push_back({cell.first, cell.second, n});
+    p["failureCells"] = {{"cellOfLength", kHeatCell}, {"cells", cells}};
     const auto common = most_common_failure(play);
     p["mostCommonFailure"] = common ? json(describe(*common)) : json(nullptr);
     json reached = json::array();
@@ -127,6 +136,7 @@ bool from_json(const json& j, EvalResult& result, std::string& error) {
     PlayResult play;
     if (!r.text(p, at, "file", play.file) || !r.text(p, at, "setplay", play.setplay) ||
         !r.text(p, at, "scenario", play.scenario) || !r.count(p, at, "seed", play.seed) ||
+        !r.text(p, at, "field", play.field) ||
         !r.count(p, at, "trials", play.trials) || !r.count(p, at, "finished", play.finished) ||
         !r.count(p, at, "withGoal", play.with_goal))
       return false;
@@ -135,11 +145,13 @@ bool from_json(const json& j, EvalResult& result, std::string& error) {
     for (std::size_t f = 0; f < failures->size(); ++f) {
       const std::string here = at + "/failures/" + std::to_string(f);
       FailureKey key;
-      std::uint64_t n = 0;
+      std::uint64_t n = 0, example = 0;
       if (!r.text((*failures)[f], here, "cause", key.cause) || !r.step((*failures)[f], here, "step", key.step) ||
-          !r.text((*failures)[f], here, "detail", key.detail) || !r.count((*failures)[f], here, "trials", n))
+          !r.text((*failures)[f], here, "detail", key.detail) || !r.count((*failures)[f], here, "trials", n) ||
+          !r.count((*failures)[f], here, "exampleTrial", example))
         return false;
       play.failures[key] += n;
+      play.example_trial[key] = example;
     }
     const json* funnel = r.field(p, at, "funnel");
     if (!funnel) return false;
@@ -165,6 +177,18 @@ bool from_json(const json& j, EvalResult& result, std::string& error) {
       if (!step) return r.fail(here + "/step", "expected a step number");
       key.step = *step;
       play.transitions[key] += n;
+    }
+    const json* heat = r.field(p, at, "failureCells");
+    const json* cells = heat ? r.array(*heat, at + "/failureCells", "cells") : nullptr;
+    if (!cells) return false;
+    for (std::size_t f = 0; f < cells->size(); ++f) {
+      const json& cell = (*cells)[f];
+      if (!cell.is_array() || cell.size() != 3 || !cell[0].is_number_integer() || !cell[1].is_number_integer() ||
+          !cell[2].is_number_unsigned() || std::abs(cell[0].get<std::int64_t>()) > 1000 ||
+          std::abs(cell[1].get<std::int64_t>()) > 1000)
+        return r.fail(at + "/failureCells/cells/" + std::to_string(f), "expected [column, row, trials]");
+      play.failure_cells[{static_cast<std::int32_t>(cell[0].get<std::int64_t>()),
+                          static_cast<std::int32_t>(cell[1].get<std::int64_t>())}] += cell[2].get<std::uint64_t>();
     }
     const json* cycles = r.field(p, at, "cyclesToFinish");
     const json* histogram = cycles ? r.array(*cycles, at + "/cyclesToFinish", "histogram") : nullptr;
@@ -207,14 +231,17 @@ std::string format_table(const EvalResult& result) {
   for (const PlayResult& play : result.plays) {
     out += "\n" + play.setplay + " (" + play.file + ", scenario " + play.scenario + ", seed " +
            std::to_string(play.seed) + ")\n  outcome by cause:\n";
-    auto row = [&](const std::string& what, std::uint64_t n) {
+    auto row = [&](const std::string& what, std::uint64_t n, std::optional<std::uint64_t> example) {
       const double share = play.trials ? static_cast<double>(n) / static_cast<double>(play.trials) : 0;
-      std::snprintf(line, sizeof line, "    %-44s %9llu %6s %%\n", what.c_str(), static_cast<unsigned long long>(n),
+      std::snprintf(line, sizeof line, "    %-44s %9llu %6s %%", what.c_str(), static_cast<unsigned long long>(n),
                     percent(share).c_str());
       out += line;
+      if (example) out += "  e.g. trial " + std::to_string(*example);
+      out += "\n";
     };
-    row("finished", play.finished);
-    for (const auto& [key, n] : play.failures) row(describe(key), n);
+    row("finished", play.finished, std::nullopt);
+    for (const auto& [key, n] : play.failures)
+      row(describe(key), n, play.example_trial.count(key) ? std::optional(play.example_trial.at(key)) : std::nullopt);
     out += "  step funnel:\n";
     for (const auto& [step, n] : play.reached) {
       std::snprintf(line, sizeof line, "    step %-5u reached %9llu\n", step, static_cast<unsigned long long>(n));

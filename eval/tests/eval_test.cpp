@@ -5,7 +5,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "setplay/eval/cases.hpp"
 #include "setplay/eval/eval.hpp"
+#include "setplay/eval/select.hpp"
 #include "setplay/setplay.hpp"
 
 namespace setplay::eval {
@@ -269,6 +271,83 @@ TEST(Report, JsonRoundTripsAndBadJsonIsLocated) {
   EXPECT_NE(table.find("occurrences"), std::string::npos);
   EXPECT_NE(table.find("% correct"), std::string::npos);
   EXPECT_EQ(format_csv(*result).substr(0, 21), "file,setplay,scenario");
+}
+
+TEST(CaseBase, RoundTripsByteForByteAndRecordsTrials) {
+  const std::string text =
+      "(case :setplayName simpleCorner :transverse rightwing :longitudinal their_back :radial near :gameMode ck_our "
+      ":adversary helios :numTries 10 :numFail 3 :numTriesThisGame 2 :numFailThisGame 1)\n"
+      "\n"
+      "(case   :setplayName other :transverse middle :longitudinal our_back :radial far :gameMode fk_our :adversary any "
+      ":numTries 1 :numFail 0 :numTriesThisGame 0 :numFailThisGame 0)\n";
+  CaseError error;
+  auto base = parse_case_base(text, error);
+  ASSERT_TRUE(base) << error.line << ":" << error.column << ": " << error.message;
+  EXPECT_EQ(print_case_base(*base), text);
+  ASSERT_TRUE(base->lines[0].value);
+  EXPECT_EQ(base->lines[0].value->num_fail, 3u);
+  record_trials(*base, "simpleCorner", base->lines[0].value->features, 5, 1);
+  Features elsewhere = base->lines[0].value->features;
+  elsewhere.radial = "mid";
+  record_trials(*base, "simpleCorner", elsewhere, 4, 4);
+  const std::string printed = print_case_base(*base);
+  EXPECT_NE(printed.find(":numTries 15 :numFail 4 :numTriesThisGame 2 :numFailThisGame 1)"), std::string::npos);
+  EXPECT_NE(printed.find("(case   :setplayName other"), std::string::npos) << "untouched lines stay as written";
+  EXPECT_NE(printed.find(":radial mid :gameMode ck_our :adversary helios :numTries 4 :numFail 4"), std::string::npos);
+  auto again = parse_case_base(printed, error);
+  ASSERT_TRUE(again);
+  EXPECT_EQ(print_case_base(*again), printed);
+}
+
+TEST(CaseBase, BadLinesAreLocated) {
+  auto error_of = [](const std::string& text) {
+    CaseError error;
+    EXPECT_FALSE(parse_case_base(text, error)) << text;
+    return std::to_string(error.line) + ":" + std::to_string(error.column) + ": " + error.message;
+  };
+  const std::string good =
+      "(case :setplayName a :transverse middle :longitudinal our_back :radial far :gameMode ck_our :adversary any "
+      ":numTries 1 :numFail 0 :numTriesThisGame 0 :numFailThisGame 0)\n";
+  EXPECT_EQ(error_of(good + "(case :setplayName a :numTries x)\n"), "2:32: expected a non-negative integer after `:numTries`");
+  EXPECT_EQ(error_of(good + "(caso)\n"), "2:2: expected `case` after `(`");
+  EXPECT_EQ(error_of("(case :setplayName a :colour red)"), "1:22: `:colour` is not a field of a case");
+  EXPECT_EQ(error_of("(case :setplayName a"), "1:21: expected `)` to close the case");
+  EXPECT_EQ(error_of("(case :setplayName a)"), "1:21: the case has no `:transverse`");
+  std::string swapped = good;
+  swapped.replace(swapped.find("middle"), 6, "centre");
+  EXPECT_EQ(error_of(swapped).substr(0, 17), "1:1: transverse `");
+}
+
+TEST(Selection, AClearlyBetterPlayRanksFirstAndOnlyPlaysThatApply) {
+  const Loaded corner = load("thesis_corner.setplay", "thesis_corner.scenario.json");
+  const FieldProfile& profile = *find_profile("rcss2d");
+  const Features here = features_at(profile, corner.scenario.scenario.ball, "ck_our", "any");
+  EXPECT_EQ(here.transverse, "rightwing");
+  EXPECT_EQ(here.longitudinal, "their_back");
+  EXPECT_EQ(here.radial, "mid");
+  EXPECT_TRUE(applies_in_scenario(corner.document.setplays.front(), corner.scenario.scenario).applies);
+  EXPECT_TRUE(applies_in_situation(corner.document.setplays.front(), profile, here).applies);
+  Features kick_off = here;
+  kick_off.game_mode = "ko_our";
+  EXPECT_FALSE(applies_in_situation(corner.document.setplays.front(), profile, kick_off).applies)
+      << applies_in_situation(corner.document.setplays.front(), profile, kick_off).why;
+
+  CaseBase base;
+  record_trials(base, "good", here, 100, 10);
+  record_trials(base, "poor", here, 100, 70);
+  Features other_wing = here;
+  other_wing.transverse = "leftwing";
+  record_trials(base, "poor", other_wing, 1000, 0);  // elsewhere: it counts for less
+  const double total = weighted_tries(base, "good", here) + weighted_tries(base, "poor", here);
+  const Ranking good = rank_setplay(base, "good", here, total);
+  const Ranking poor = rank_setplay(base, "poor", here, total);
+  EXPECT_GT(good.score, poor.score);
+  EXPECT_NEAR(good.estimate, 91.0 / 102.0, 1e-12);
+  EXPECT_EQ(poor.reasons.size(), 2u);
+  // A play never tried gets the prior and the largest exploration bonus.
+  const Ranking untried = rank_setplay(base, "new", here, total);
+  EXPECT_EQ(untried.estimate, 0.5);
+  EXPECT_GT(untried.score - untried.estimate, good.score - good.estimate);
 }
 
 }  // namespace

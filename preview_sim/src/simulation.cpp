@@ -169,6 +169,8 @@ void Simulation::note_ball_loss() {
   else if (previous && previous->team == Team::our) e.kind = "tackle";
   else e.kind = "interception";
   if (previous) e.from = previous->number;
+  e.x = ball_position_.x;
+  e.y = ball_position_.y;
   emit(e);
 }
 
@@ -287,6 +289,8 @@ void Simulation::end_run(Outcome outcome, std::string reason, exec::EndCause cau
     TraceEvent e = event("abort");
     e.reason = summary_.reason;
     if (cause != exec::EndCause::none) e.kind = std::string(exec::end_cause_name(cause));
+    e.x = ball_position_.x;  // where the ball was when it ended (setplay eval's heat map)
+    e.y = ball_position_.y;
     emit(e);
   }
 }

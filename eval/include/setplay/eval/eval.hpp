@@ -21,6 +21,7 @@
 namespace setplay::eval {
 
 inline constexpr std::uint64_t kMaxTrials = 100'000'000;  // per setplay, for the CLI
+inline constexpr double kHeatCell = 1.0 / 21;              // a heat-map cell, of the field length
 
 // Why a trial that did not finish failed, and where: the cause's name (below), the step
 // the team was in (none before step 0) and a detail (how the ball was lost).
@@ -49,6 +50,8 @@ struct TrialResult {
   std::uint32_t cycles = 0;
   std::uint32_t our_goals = 0;
   std::optional<FailureKey> failure;       // none when it finished
+  std::optional<Vec2> failure_ball;        // the ball when it failed (none: a timeout)
+  std::uint64_t trial = 0;                 // its number
   std::vector<std::uint32_t> steps_reached;
   std::vector<TransitionKey> transitions;  // in the order they fired
 };
@@ -57,11 +60,16 @@ struct TrialResult {
 struct PlayResult {
   std::string file, setplay, scenario;     // scenario: its file, or "default"
   std::uint64_t seed = 0;                  // trial i ran with seed + i
+  std::string field = "rcss2d";            // the field profile (the heat map's cells)
   std::uint64_t trials = 0, finished = 0, with_goal = 0;
   std::map<FailureKey, std::uint64_t> failures;
   std::map<std::uint32_t, std::uint64_t> reached;           // step -> trials that entered it
   std::map<TransitionKey, std::uint64_t> transitions;       // -> trials that took it
   std::map<std::uint32_t, std::uint64_t> cycles_to_finish;  // cycles -> finished trials
+  std::map<FailureKey, std::uint64_t> example_trial;        // the lowest trial number of each
+  // Where trials failed: the ball in cells of kHeatCell of the field length, by
+  // (column, row) from the (-length/2, -width/2) corner.
+  std::map<std::pair<std::int32_t, std::int32_t>, std::uint64_t> failure_cells;
   void add(const TrialResult& trial);
   void add(const PlayResult& other);  // the same play's other trials
 };

@@ -1,0 +1,105 @@
+// Loading the setplays and scenarios of an evaluation.
+#include "eval_inputs.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+
+#include "command.hpp"
+#include "io.hpp"
+
+namespace setplay::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string sibling_scenario(const fs::path& file) {
+  fs::path scenario = file;
+  scenario.replace_extension(".scenario.json");
+  return fs::exists(scenario) ? scenario.string() : std::string();
+}
+
+}  // namespace
+
+bool load_scenario_file(const std::string& path, eval::ScenarioFile& out) {
+  std::string error;
+  auto text = read_input(path, error);
+  if (!text) {
+    std::cerr << "setplay: " << error << '\n';
+    return false;
+  }
+  if (!eval::parse_scenario_file(*text, out, error)) {
+    std::cerr << display_name(path) << ": error: " << error << '\n';
+    return false;
+  }
+  return true;
+}
+
+bool load_eval_inputs(const std::string& path, const std::string& scenario_file, EvalInputs& inputs) {
+  // The files: FILE itself, or DIR's *.setplay in name order.
+  std::vector<std::string> paths;
+  std::error_code ec;
+  if (path != "-" && fs::is_directory(path, ec)) {
+    for (const auto& entry : fs::directory_iterator(path, ec))
+      if (entry.path().extension() == ".setplay") paths.push_back(entry.path().string());
+    std::sort(paths.begin(), paths.end());
+    if (paths.empty()) {
+      std::cerr << "setplay: " << path << ": no .setplay files in this folder\n";
+      return false;
+    }
+  } else {
+    paths.push_back(path);
+  }
+
+  std::optional<eval::ScenarioFile> shared;
+  if (!scenario_file.empty()) {
+    shared.emplace();
+    if (!load_scenario_file(scenario_file, *shared)) return false;
+  }
+  std::vector<std::string> loaded_paths;
+  for (const std::string& file_path : paths) {
+    auto source = load_source(file_path, std::cerr);
+    if (!source) return false;
+    if (has_errors(source->parsed.diagnostics)) {
+      print_diagnostics(std::cerr, source->name, source->text, source->parsed.diagnostics);
+      return false;
+    }
+    inputs.sources.push_back(std::move(*source));
+    loaded_paths.push_back(file_path);
+  }
+  for (std::size_t k = 0; k < inputs.sources.size(); ++k) {
+    const SourceFile& source = inputs.sources[k];
+    const std::string& file_path = loaded_paths[k];
+    std::optional<eval::ScenarioFile> own;
+    std::string scenario_name = "default";
+    if (shared) {
+      scenario_name = fs::path(scenario_file).filename().string();
+    } else if (file_path != "-") {
+      const std::string sibling = sibling_scenario(file_path);
+      if (!sibling.empty()) {
+        own.emplace();
+        if (!load_scenario_file(sibling, *own)) return false;
+        scenario_name = fs::path(sibling).filename().string();
+      }
+    }
+    for (const Setplay& setplay : source.parsed.document.setplays) {
+      eval::EvalCase c;
+      c.file = source.name;
+      c.setplay = &setplay;
+      c.scenario_name = scenario_name;
+      if (shared || own) {
+        const eval::ScenarioFile& scenario = shared ? *shared : *own;
+        c.scenario = scenario.scenario;
+        c.variations = scenario.variations;
+      } else {
+        const FieldProfile* profile = find_profile(choose_profile(source, file_path, "").name);
+        c.scenario = preview::default_scenario(setplay, *profile);
+      }
+      inputs.cases.push_back(std::move(c));
+    }
+  }
+
+  return true;
+}
+
+}  // namespace setplay::cli

@@ -1,0 +1,25 @@
+// What `setplay eval` and `setplay select` work on: a file or a folder of setplays, each
+// with its sibling NAME.scenario.json (or one scenario for all, or the default one).
+#pragma once
+
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "setplay/eval/eval.hpp"
+#include "source_file.hpp"
+
+namespace setplay::cli {
+
+struct EvalInputs {
+  std::deque<SourceFile> sources;     // kept in place: the cases point into them
+  std::vector<eval::EvalCase> cases;  // one per setplay, in file and then setplay order
+};
+
+// Prints what is wrong (located) to stderr and returns false on bad input.
+bool load_eval_inputs(const std::string& path, const std::string& scenario_file, EvalInputs& inputs);
+
+// A scenario file with its variations; prints what is wrong and returns false.
+bool load_scenario_file(const std::string& path, eval::ScenarioFile& out);
+
+}  // namespace setplay::cli

@@ -1,0 +1,27 @@
+// Whether a setplay applies in a situation: its step-0 condition holds there
+// (setplay select, docs/eval.md).
+#pragma once
+
+#include <string>
+
+#include "preview_sim/preview.hpp"
+#include "setplay/eval/cases.hpp"
+#include "setplay/model.hpp"
+
+namespace setplay::eval {
+
+struct Applicability {
+  bool applies = false;
+  std::string why;  // for people: the condition's value, or what could not be judged
+};
+
+// On the scenario's world at cycle 0: our players and the opponents where it puts them,
+// the roles given as the initiator would give them, the scenario's play mode.
+Applicability applies_in_scenario(const Setplay& setplay, const preview::Scenario& scenario);
+
+// On features alone: the ball at the centre of its bands and the play mode. Conditions
+// about players cannot be judged there and do not exclude the setplay (an `and` is
+// false only when a part that can be judged is false).
+Applicability applies_in_situation(const Setplay& setplay, const FieldProfile& profile, const Features& situation);
+
+}  // namespace setplay::eval
