@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 BUILD_TYPE ?= Release
 JOBS ?= 2
 
-.PHONY: all setup configure build test test-asan fuzz run bench clean install
+.PHONY: all setup configure build test test-asan test-slurm fuzz run bench clean install
 
 all: build
 
@@ -29,6 +29,12 @@ test-asan: setup
 	@cmake --build $(ASAN_DIR) -j$(JOBS)
 	@cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j$(JOBS) $(ASAN_CTEST_ARGS)
+
+# `setplay eval --shard` on a private single-node Slurm (slurm-wlm and munge, installed when
+# missing; run as root): a 4-task array of the thesis corner merged equals one run, byte for
+# byte, and so do the Kubernetes job files' commands. Not part of `make test` (docs/cluster.md).
+test-slurm: build
+	@SETPLAY=$(BUILD_DIR)/bin/setplay scripts/test_slurm.sh
 
 # libFuzzer targets (tests/fuzz/, clang), each run for FUZZ_SECONDS on one core and at most
 # FUZZ_RUNS executions when set; not part of `make test`. FUZZ_TARGETS picks some.

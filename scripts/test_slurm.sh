@@ -28,7 +28,7 @@ fail() { echo "test-slurm: FAIL: $*" >&2; exit 1; }
 [ "$(id -u)" -eq 0 ] || fail "run as root: slurmd starts the jobs as the submitting user and needs root"
 
 # --- packages --------------------------------------------------------------------------
-packages=(slurm-wlm munge)
+packages=(slurm-wlm munge python3-yaml)  # python3-yaml reads deploy/k8s
 missing=()
 for pkg in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed' || missing+=("$pkg")
@@ -177,14 +177,22 @@ timeout "$TIMEOUT" sbatch --parsable --wait --dependency=afterok:"$array" \
 elapsed=$(python3 -c "import time; print(f'{time.time() - $started:.1f}')")
 merge_job=$(head -n 1 "$tmp/merge.id" 2>/dev/null || true)
 
+job_state() { scontrol -o show job "$1" 2>/dev/null | grep -o 'JobState=[A-Z_]*' | head -n 1 | cut -d= -f2; }
+bad_tasks=0
 for k in $(seq 0 $((SHARDS - 1))); do
-  st=$(scontrol -o show job "${array}_$k" 2>/dev/null | grep -o 'JobState=[A-Z_]*' | head -n 1 || true)
-  node_of=$(scontrol -o show job "${array}_$k" 2>/dev/null | grep -o ' NodeList=[^ ]*' | head -n 1 || true)
-  say "  task ${array}_$k: ${st#JobState=} on ${node_of#* NodeList=}: $(grep -c . "$tmp/job/eval-${array}_$k.out" 2>/dev/null || echo 0) log line(s), part-$k.json $(stat -c %s "$out/part-$k.json" 2>/dev/null || echo missing) bytes"
+  st=$(job_state "${array}_$k")
+  [ "$st" = COMPLETED ] || bad_tasks=$((bad_tasks + 1))
+  part=$out/part-$k.json
+  say "  task ${array}_$k: ${st:-unknown}, part-$k.json $([ -f "$part" ] && echo "$(stat -c %s "$part") bytes" || echo missing)"
 done
 for f in "$tmp"/job/*.out; do sed "s|^|test-slurm:   $(basename "$f"): |" "$f"; done
-[ $merge_rc -eq 0 ] || fail "merge job ${merge_job:-?} did not succeed (sbatch --wait exit $merge_rc)"
-say "merge job $merge_job done, ${elapsed} s after submitting"
+merge_state=$(job_state "$merge_job")
+# sbatch --wait exits 0 for a job cancelled because its dependency failed, so the states
+# decide.
+[ $bad_tasks -eq 0 ] || fail "$bad_tasks of $SHARDS array tasks did not complete"
+[ $merge_rc -eq 0 ] && [ "$merge_state" = COMPLETED ] \
+  || fail "merge job ${merge_job:-?} ${merge_state:-did not run} (sbatch --wait exit $merge_rc)"
+say "merge job $merge_job COMPLETED, ${elapsed} s after submitting"
 
 "$SETPLAY" eval "$PLAY" --scenario "$SCENARIO" --trials "$TRIALS" --format json -o "$tmp/single.json"
 if cmp -s "$out/result.json" "$tmp/single.json"; then
@@ -199,4 +207,43 @@ play = json.load(open(sys.argv[1]))["plays"][0]
 keys = [k for k in ("setplay", "trials", "finished", "withGoal", "successRate", "interval95") if k in play]
 print("test-slurm:   " + ", ".join(f"{k} {play[k]}" for k in keys))
 PY
+
+# --- the Kubernetes job files: well formed, and their pods' commands give the same bytes --
+# No cluster here, so each pod's shell line runs as a process with JOB_COMPLETION_INDEX
+# set, its /eval/out in the temporary folder and `setplay` on PATH.
+k8s=$tmp/k8s
+mkdir -p "$k8s/bin" "$k8s/out"
+ln -s "$SETPLAY" "$k8s/bin/setplay"
+python3 - "$repo/deploy/k8s" "$k8s" <<'PY' || fail "deploy/k8s: the job files are not as expected"
+import json, os, sys
+import yaml  # python3-yaml
+folder, work = sys.argv[1], sys.argv[2]
+def jobs(name):
+    docs = [d for d in yaml.safe_load_all(open(os.path.join(folder, name))) if d]
+    return [d for d in docs if d["kind"] == "Job"]
+def pod(job):
+    c = job["spec"]["template"]["spec"]["containers"][0]
+    assert c["command"] == ["/bin/sh", "-c"], "the container runs /bin/sh -c LINE"
+    env = {e["name"]: e["value"] for e in c.get("env", [])}
+    return env, " ".join(c["args"]).replace("/eval/out", work + "/out")
+[shard_job], [merge_job] = jobs("eval-job.yaml"), jobs("eval-merge-job.yaml")
+spec = shard_job["spec"]
+assert spec["completionMode"] == "Indexed", spec["completionMode"]
+env, line = pod(shard_job)
+assert int(env["SHARDS"]) == spec["completions"], "SHARDS must equal completions"
+for name, text in (("completions", str(spec["completions"])), ("shard", line), ("merge", pod(merge_job)[1])):
+    open(os.path.join(work, name), "w").write(text)
+print(f"test-slurm: k8s: eval-job.yaml: PersistentVolumeClaim + Indexed Job, completions "
+      f"{spec['completions']}, parallelism {spec['parallelism']}; eval-merge-job.yaml: Job")
+PY
+completions=$(cat "$k8s/completions")
+for k in $(seq 0 $((completions - 1))); do
+  (cd "$repo" && env PATH="$k8s/bin:$PATH" JOB_COMPLETION_INDEX=$k SHARDS="$completions" \
+     PLAY="$PLAY" SCENARIO="$SCENARIO" TRIALS="$TRIALS" /bin/sh -c "$(cat "$k8s/shard")") \
+    || fail "k8s: pod $k's command failed"
+done
+env PATH="$k8s/bin:$PATH" /bin/sh -c "$(cat "$k8s/merge")" >"$k8s/merge.out" || fail "k8s: the merge command failed"
+cmp -s "$k8s/out/result.json" "$tmp/single.json" \
+  || fail "k8s: the pods' merged result differs from the single run"
+say "k8s: the $completions pods' commands and the merge's, run as processes here, equal the single run byte for byte"
 say "PASS"
