@@ -2,11 +2,12 @@
 # `make test-slurm` (docs/cluster.md): proves the Slurm path of `setplay eval --shard` on
 # this machine. Installs Debian's slurm-wlm and munge when missing, starts a private
 # single-node Slurm (munged with a generated key, slurmctld and slurmd with a generated
-# slurm.conf, all in a temporary folder, reached on localhost), submits
-# deploy/slurm/eval-array.sbatch as a 4-task array of the thesis corner and
-# deploy/slurm/eval-merge.sbatch after it (afterok), and checks that the merged JSON is
-# byte for byte a single run's. The daemons are stopped and the folder removed on every
-# exit. Not part of `make test`: it installs packages and runs as root.
+# slurm.conf, all in a temporary folder, in a network namespace of their own with only
+# loopback), submits deploy/slurm/eval-array.sbatch as a 4-task array of the thesis corner
+# and deploy/slurm/eval-merge.sbatch after it (afterok), and checks that the merged JSON is
+# byte for byte a single run's. Then it reads deploy/k8s/*.yaml and runs their pods' shell
+# lines as processes, which must give the same bytes. The daemons are stopped and the
+# folder removed on every exit. Not part of `make test`: it installs packages, runs as root.
 #
 # Environment: SETPLAY (default build/bin/setplay), TRIALS (2000), SHARDS (4),
 # TIMEOUT seconds for the jobs (300), KEEP=1 keeps the temporary folder.
@@ -14,7 +15,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$PWD
 
-SETPLAY=$(realpath "${SETPLAY:-build/bin/setplay}")
+SETPLAY=$(realpath -m "${SETPLAY:-build/bin/setplay}")
 TRIALS=${TRIALS:-2000}
 SHARDS=${SHARDS:-4}
 TIMEOUT=${TIMEOUT:-300}
