@@ -1,9 +1,13 @@
 // cbr.conf: reading (strict, located), writing, recording trials, and ranking.
 #include "setplay/eval/cases.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+
+#include "setplay/geometry.hpp"
 
 namespace setplay::eval {
 namespace {

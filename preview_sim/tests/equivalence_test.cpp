@@ -55,7 +55,13 @@ json project(const json& line) {
       out["players"].push_back(keep(player, {"team", "number", "role", "x", "y", "heading"}));
     return out;
   }
-  if (type == "event") return old_events.count(line.value("event", "")) ? line : json();
+  if (type == "event") {
+    if (!old_events.count(line.value("event", ""))) return json();
+    if (line.value("event", "") != "abort") return line;
+    json out = line;  // later additions to the abort event: its cause and the ball (setplay eval)
+    for (const char* key : {"kind", "x", "y"}) out.erase(key);
+    return out;
+  }
   if (type == "summary")
     return keep(line, {"type", "outcome", "reason", "cycles", "steps_visited", "roles", "messages"});
   if (type == "header")
