@@ -4,6 +4,7 @@
 # never a test: nothing fails on a slow machine. Run by `make bench` (scripts/bench.sh).
 #
 #   BUILD_DIR=build RUNS=5 bash bench/check_process.sh
+#   BASELINE=/path/to/other/bin/setplay bash bench/check_process.sh   # both, same run
 #
 # Wall time is the best of RUNS; CPU time is perf's task-clock (mean of RUNS) when perf
 # works, else user+sys from /usr/bin/time; peak memory is the maximum resident set size.
@@ -54,16 +55,24 @@ row() {  # name file
     "$(awk -v p="$peak_kib" -v b="$bytes" 'BEGIN { print p * 1024 / b }')"
 }
 
-measure "$setplay" check "$inputs/big.setplay"
-ours_wall=$wall; row "setplay check big.setplay" "$inputs/big.setplay"
 measure "$build/bin/json_parse_process" "$inputs/big.json"
 json_wall=$wall; row "nlohmann parse of the same setplays as JSON" "$inputs/big.json"
-measure "$setplay" check tests/fixtures/library_freekick.setplay
-row "setplay check library_freekick.setplay" tests/fixtures/library_freekick.setplay
-measure "$setplay" check "$inputs/many.setplay"
-row "setplay check many.setplay (1 M setplays)" "$inputs/many.setplay"
-measure "$setplay" check "$inputs/parens.setplay"
-row "setplay check parens.setplay (60 MB of (a))" "$inputs/parens.setplay"
+# cases PROGRAM LABEL: the check rows for one binary; sets ours_wall (big.setplay).
+cases() {
+  measure "$1" check "$inputs/big.setplay"
+  ours_wall=$wall; row "$2check big.setplay" "$inputs/big.setplay"
+  measure "$1" check tests/fixtures/library_freekick.setplay
+  row "$2check library_freekick.setplay" tests/fixtures/library_freekick.setplay
+  measure "$1" check "$inputs/many.setplay"
+  row "$2check many.setplay (1 M setplays)" "$inputs/many.setplay"
+  measure "$1" check "$inputs/parens.setplay"
+  row "$2check parens.setplay (60 MB of (a))" "$inputs/parens.setplay"
+}
+if [ -n "${BASELINE:-}" ]; then
+  cases "$BASELINE" "baseline "
+  echo "baseline: setplays per second, ours / nlohmann's JSON DOM: $(ratio "$json_wall" "$ours_wall")x"
+fi
+cases "$setplay" "setplay "
 # The same setplays, whole process against whole process: seconds per setplay file.
 echo "setplays per second, ours / nlohmann's JSON DOM: $(ratio "$json_wall" "$ours_wall")x" \
      "(targets: >= 100 MB/s, >= 1.5x, ~7 ms CPU for one small file, peak <= 8x input)"

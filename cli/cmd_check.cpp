@@ -1,6 +1,7 @@
 // setplay check FILE...: syntax and reference checks with located diagnostics.
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
@@ -30,22 +31,35 @@ int run_check(const CheckOptions& options) {
       continue;
     }
     const Target target = *find_target(options.target);
-    Diagnostics diagnostics = std::move(file->parsed.diagnostics);
-    apply_target(diagnostics, target);
-    Diagnostics findings =
-        validate(file->parsed.document,
-                 {.profile = choose_profile(*file, path, options.profile).name, .target = target});
-    diagnostics.insert(diagnostics.end(), std::make_move_iterator(findings.begin()),
-                       std::make_move_iterator(findings.end()));
-    for (const auto& d : diagnostics) (d.severity == Severity::error ? errors : warnings)++;
-    if (options.format == "json") {
-      const SourceMap source(file->text);
-      nlohmann::json entries = nlohmann::json::array();
-      for (const auto& d : diagnostics) entries.push_back(to_json(d, source));
-      report["files"].push_back({{"file", file->name}, {"diagnostics", entries}});
-    } else {
-      print_diagnostics(std::cout, file->name, file->text, std::move(diagnostics));
-    }
+    Diagnostics syntax = std::move(file->parsed.diagnostics);  // in source order
+    apply_target(syntax, target);
+    // The validator's findings are written as each setplay's batch comes, merged with the
+    // parser's in source order (the parser's first at one place): a large file's findings
+    // are never all held.
+    const bool as_json = options.format == "json";
+    std::optional<SourceMap> json_source;
+    std::optional<DiagnosticWriter> writer;
+    nlohmann::json entries = nlohmann::json::array();
+    if (as_json) json_source.emplace(file->text);
+    else writer.emplace(std::cout, file->name, file->text);
+    const auto emit = [&](const Diagnostic& d) {
+      (d.severity == Severity::error ? errors : warnings)++;
+      if (as_json) entries.push_back(to_json(d, *json_source));
+      else writer->add(d);
+    };
+    std::size_t next_syntax = 0;
+    validate(file->parsed.document,
+             {.profile = choose_profile(*file, path, options.profile).name, .target = target},
+             [&](Diagnostics& batch) {
+               for (const Diagnostic& d : batch) {
+                 while (next_syntax < syntax.size() && syntax[next_syntax].span.begin <= d.span.begin)
+                   emit(syntax[next_syntax++]);
+                 emit(d);
+               }
+             });
+    while (next_syntax < syntax.size()) emit(syntax[next_syntax++]);
+    writer.reset();  // written before the next file's
+    if (as_json) report["files"].push_back({{"file", file->name}, {"diagnostics", std::move(entries)}});
     previous = std::make_unique<SourceFile>(std::move(*file));
   }
   // The last model goes with the process: freeing it node by node costs as much as a

@@ -24,10 +24,9 @@ bool looks_like_json(const std::string& text) {
 }
 
 bool read_document(const ConvertOptions& options, Document& document) {
-  std::string error;
-  auto text = read_input(options.file, error);
+  const Result<std::string> text = read_input(options.file);
   if (!text) {
-    std::cerr << "setplay: " << error << '\n';
+    std::cerr << "setplay: " << text.error().message << '\n';
     return false;
   }
   const std::string name = display_name(options.file);
@@ -42,14 +41,13 @@ bool read_document(const ConvertOptions& options, Document& document) {
     return true;
   }
   // Depth-checked while the tree is built: a 20,000-deep input is an error, not a crash.
-  nlohmann::json json;
-  JsonDecodeError decode_error;
-  if (!parse_json_text(*text, json, decode_error) || !from_json(json, document, decode_error)) {
-    std::cerr << name << ": error: "
-              << (decode_error.path.empty() ? "" : decode_error.path + ": ") << decode_error.message
-              << '\n';
+  Result<nlohmann::json> json = parse_json_text(*text);
+  Result<Document> decoded = json ? from_json<Document>(*json) : Result<Document>(json.error());
+  if (!decoded) {
+    std::cerr << name << ": error: " << describe(decoded.error()) << '\n';
     return false;
   }
+  document = std::move(decoded).value();
   return true;
 }
 

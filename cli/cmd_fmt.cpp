@@ -53,10 +53,11 @@ int run_format(const FormatOptions& options) {
         status = exit_findings;
       }
     } else if (options.write) {
-      std::string error;
-      if (formatted != file->text && !write_file_atomically(path, formatted, error)) {
-        std::cerr << "setplay fmt: " << error << '\n';
-        status = exit_findings;
+      if (formatted != file->text) {
+        if (const Result<void> written = write_file_atomically(path, formatted); !written) {
+          std::cerr << "setplay fmt: " << written.error().message << '\n';
+          status = exit_findings;
+        }
       }
     } else {
       std::cout << formatted;

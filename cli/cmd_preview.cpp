@@ -105,12 +105,12 @@ int run_preview_command(const PreviewArguments& args) {
 
   preview::Scenario scenario;
   if (!args.scenario_file.empty()) {
-    std::string error;
-    auto text = read_input(args.scenario_file, error);
+    const Result<std::string> text = read_input(args.scenario_file);
     if (!text) {
-      std::cerr << "setplay: " << error << '\n';
+      std::cerr << "setplay: " << text.error().message << '\n';
       return exit_findings;
     }
+    std::string error;
     if (!preview::parse_scenario(*text, scenario, error)) {
       std::cerr << display_name(args.scenario_file) << ": error: " << error << '\n';
       return exit_findings;

@@ -39,12 +39,12 @@ int run_render(const RenderArguments& args) {
   if (args.step >= 0) options.step = static_cast<std::uint32_t>(args.step);
   render::Trace trace;
   if (!args.trace_file.empty()) {
-    std::string error;
-    const auto trace_text = read_input(args.trace_file, error);
+    const Result<std::string> trace_text = read_input(args.trace_file);
     if (!trace_text) {
-      std::cerr << "setplay render: " << error << "\n";
+      std::cerr << "setplay render: " << trace_text.error().message << "\n";
       return exit_findings;
     }
+    std::string error;
     if (!render::parse_trace(*trace_text, trace, error)) {
       std::cerr << args.trace_file << ": " << error << "\n";
       return exit_findings;

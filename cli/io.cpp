@@ -37,8 +37,7 @@ struct Descriptor {
 
 }  // namespace
 
-std::optional<std::string> read_input(const std::string& path, std::string& error,
-                                      std::size_t max_bytes) {
+Result<std::string> read_input(const std::string& path, std::size_t max_bytes) {
   const std::string name = display_name(path);
   Descriptor input;
   if (path == "-") {
@@ -46,13 +45,11 @@ std::optional<std::string> read_input(const std::string& path, std::string& erro
   } else {
     std::error_code ec;
     if (fs::is_directory(path, ec)) {
-      error = path + ": is a directory";
-      return std::nullopt;
+      return Failure{path + ": is a directory", name};
     }
     input.fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (input.fd < 0) {
-      error = path + ": cannot open: " + std::strerror(errno);
-      return std::nullopt;
+      return Failure{path + ": cannot open: " + std::strerror(errno), name};
     }
     input.owned = true;
   }
@@ -64,8 +61,7 @@ std::optional<std::string> read_input(const std::string& path, std::string& erro
   struct stat info {};
   if (::fstat(input.fd, &info) == 0 && S_ISREG(info.st_mode)) {
     if (static_cast<std::uint64_t>(info.st_size) > max_bytes) {
-      error = too_large;
-      return std::nullopt;
+      return Failure{too_large, name};
     }
     expected = static_cast<std::size_t>(info.st_size) + 1;
   }
@@ -77,22 +73,22 @@ std::optional<std::string> read_input(const std::string& path, std::string& erro
     const ssize_t got = ::read(input.fd, content.data() + used, content.size() - used);
     if (got < 0) {
       if (errno == EINTR) continue;
-      error = name + ": read failed: " + std::strerror(errno);
-      return std::nullopt;
+      return Failure{name + ": read failed: " + std::strerror(errno), name};
     }
     if (got == 0) break;
     used += static_cast<std::size_t>(got);
   }
   if (used > max_bytes) {
-    error = too_large;
-    return std::nullopt;
+    return Failure{too_large, name};
   }
   content.resize(used);
   return content;
 }
 
-bool write_file_atomically(const std::string& path, std::string_view content, std::string& error) {
-  return support::write_file_atomically(path, content, error) == support::WriteStatus::written;
+Result<void> write_file_atomically(const std::string& path, std::string_view content) {
+  const auto written = support::write_file_atomically(path, content);
+  if (!written) return written.error();
+  return {};
 }
 
 bool flush_stdout() {
@@ -112,9 +108,9 @@ bool write_output(const std::string& path, std::string_view text, std::string_vi
     std::cout << text;
     return true;
   }
-  std::string error;
-  if (write_file_atomically(path, text, error)) return true;
-  std::cerr << "setplay " << command << ": " << error << '\n';
+  const Result<void> written = write_file_atomically(path, text);
+  if (written) return true;
+  std::cerr << "setplay " << command << ": " << written.error().message << '\n';
   return false;
 }
 

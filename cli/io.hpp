@@ -6,6 +6,8 @@
 #include <string>
 #include <string_view>
 
+#include "setplay/support/result.hpp"
+
 namespace setplay::cli {
 
 // The most any input may hold: the parser's own limit (ParseLimits::max_input_bytes).
@@ -13,12 +15,11 @@ inline constexpr std::size_t kMaxInputBytes = 64u << 20;
 
 // Reads a whole file, or stdin for "-", stopping after max_bytes + 1 bytes: a larger
 // input (or /dev/zero) fails with "FILE: input larger than 64 MiB" without being read in
-// full. On failure returns nullopt and sets `error`.
-std::optional<std::string> read_input(const std::string& path, std::string& error,
-                                      std::size_t max_bytes = kMaxInputBytes);
+// full. A Failure's message is "FILE: what failed".
+Result<std::string> read_input(const std::string& path, std::size_t max_bytes = kMaxInputBytes);
 
 // support::write_file_atomically (setplay/support/files.hpp), the one the server uses too.
-bool write_file_atomically(const std::string& path, std::string_view content, std::string& error);
+Result<void> write_file_atomically(const std::string& path, std::string_view content);
 
 // A command's result: to stdout when `path` is empty or "-", else written atomically.
 // On failure prints "setplay COMMAND: why" to stderr and returns false.

@@ -18,39 +18,48 @@ std::optional<SourceFile> load_source(const std::string& path, std::ostream& err
   const std::uintmax_t size = path == "-" ? 0 : std::filesystem::file_size(path, size_error);
   if (!size_error && size <= kMaxInputBytes)
     support::reserve_heap(static_cast<std::size_t>(size) * 24 + (16u << 20));
-  std::string error;
-  auto text = read_input(path, error);
+  Result<std::string> text = read_input(path);
   if (!text) {
-    errors << "setplay: " << error << '\n';
+    errors << "setplay: " << text.error().message << '\n';
     return std::nullopt;
   }
-  SourceFile file{display_name(path), std::move(*text), {}};
+  SourceFile file{display_name(path), std::move(text).value(), {}};
   file.parsed = parse(file.text);
   return file;
 }
 
 void print_diagnostics(std::ostream& out, const std::string& name, const std::string& text,
                        const Diagnostics& diagnostics) {
-  // Sorted by reference and written in large pieces: a generated 5 MB file has 33,000
-  // findings, and moving them about or writing them line by line cost a fifth of a check.
+  // Sorted by reference: moving the findings about cost as much as writing them.
   std::vector<const Diagnostic*> order;
   order.reserve(diagnostics.size());
   for (const Diagnostic& diagnostic : diagnostics) order.push_back(&diagnostic);
   std::stable_sort(order.begin(), order.end(),
                    [](const Diagnostic* a, const Diagnostic* b) { return a->span.begin < b->span.begin; });
-  const SourceMap source(text);
-  std::string report;  // written out every 1 MiB: 4 M findings must not become 1 GB of text
-  constexpr std::size_t kChunk = 1u << 20;
-  report.reserve(kChunk + 4096);
-  for (const Diagnostic* diagnostic : order) {
-    report += format_diagnostic(*diagnostic, name, source);
-    report += '\n';
-    if (report.size() >= kChunk) {
-      out.write(report.data(), static_cast<std::streamsize>(report.size()));
-      report.clear();
-    }
-  }
-  out.write(report.data(), static_cast<std::streamsize>(report.size()));
+  DiagnosticWriter writer(out, name, text);
+  for (const Diagnostic* diagnostic : order) writer.add(*diagnostic);
+}
+
+namespace {
+constexpr std::size_t kReportChunk = 1u << 20;
+}
+
+DiagnosticWriter::DiagnosticWriter(std::ostream& out, std::string name, std::string_view text)
+    : out_(out), name_(std::move(name)), source_(text) {
+  report_.reserve(kReportChunk + 4096);
+}
+
+DiagnosticWriter::~DiagnosticWriter() { flush(); }
+
+void DiagnosticWriter::add(const Diagnostic& diagnostic) {
+  append_diagnostic(report_, diagnostic, name_, source_);
+  report_ += '\n';
+  if (report_.size() >= kReportChunk) flush();
+}
+
+void DiagnosticWriter::flush() {
+  out_.write(report_.data(), static_cast<std::streamsize>(report_.size()));
+  report_.clear();
 }
 
 const Setplay* choose_setplay(const SourceFile& file, const std::string& name, int& status,
@@ -98,7 +107,7 @@ ProfileChoice choose_profile(const SourceFile& file, const std::string& path, co
       // Read as the preview reads it: a scenario that does not decode names no field.
       std::string error;
       preview::Scenario decoded;
-      if (auto text = read_input(scenario.string(), error);
+      if (const auto text = read_input(scenario.string());
           text && preview::parse_scenario(*text, decoded, error) && find_profile(decoded.profile) != nullptr)
         return {decoded.profile, "scenario"};
     }

@@ -4,6 +4,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -24,6 +25,24 @@ std::optional<SourceFile> load_source(const std::string& path, std::ostream& err
 // Prints each diagnostic as FILE:LINE:COL: severity: message [code], in source order.
 void print_diagnostics(std::ostream& out, const std::string& name, const std::string& text,
                        const Diagnostics& diagnostics);
+
+// Writes diagnostics as they come, in the order given, in large pieces: a generated 5 MB
+// file has 33,000 findings, and writing them line by line cost a fifth of a check.
+class DiagnosticWriter {
+ public:
+  DiagnosticWriter(std::ostream& out, std::string name, std::string_view text);
+  ~DiagnosticWriter();  // writes what is left
+  DiagnosticWriter(const DiagnosticWriter&) = delete;
+  DiagnosticWriter& operator=(const DiagnosticWriter&) = delete;
+  void add(const Diagnostic& diagnostic);
+
+ private:
+  void flush();
+  std::ostream& out_;
+  std::string name_;
+  SourceMap source_;
+  std::string report_;  // written out every 1 MiB: 4 M findings must not become 1 GB of text
+};
 
 // The setplay a command works on: the file's only one, or the one named by `name`.
 // Otherwise prints why and returns nullptr with `status` set (exit_usage when the file

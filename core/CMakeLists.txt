@@ -19,7 +19,8 @@ add_library(setplay_core STATIC
   src/vocabulary.cpp)
 target_include_directories(setplay_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(setplay_core PRIVATE nlohmann_json::nlohmann_json Boost::headers setplay_warnings)
+target_link_libraries(setplay_core PUBLIC setplay_result
+                                   PRIVATE nlohmann_json::nlohmann_json Boost::headers setplay_warnings)
 
 if(NOT SETPLAY_BUILD_TESTS)
   return()
@@ -35,7 +36,8 @@ set(core_printer_tests_sources printer_fragments_test.cpp printer_numbers_test.c
 set(core_target_tests_sources target_fcportugal_test.cpp)
 set(core_validator_tests_sources validator_docs_test.cpp validator_model_test.cpp
     validator_robustness_test.cpp validator_suggest_test.cpp validator_text_test.cpp)
-set(core_vocabulary_tests_sources vocabulary_inference_test.cpp vocabulary_profiles_test.cpp
+set(core_vocabulary_tests_sources vocabulary_condition_shapes_test.cpp vocabulary_inference_test.cpp
+    vocabulary_profiles_test.cpp
     vocabulary_tables_test.cpp)
 foreach(area edit json parser printer target validator vocabulary)
   set(test_binary core_${area}_tests)

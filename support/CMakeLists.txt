@@ -1,7 +1,12 @@
 # support/: the lowest layer, below core: process and file services (atomic writes,
-# memory policy) shared by cli/ and server/. core/ does not use it: core does no I/O.
+# memory policy) shared by cli/ and server/. core/ uses only its result type (no I/O).
 add_library(setplay_support STATIC
   src/files.cpp
   src/memory.cpp)
 target_include_directories(setplay_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(setplay_support PRIVATE setplay_warnings)
+target_link_libraries(setplay_support PUBLIC setplay_result PRIVATE setplay_warnings)
+
+# The header-only result type (setplay/support/result.hpp), the one layer below core
+# that core uses: failures that are not diagnostics share one shape in every layer.
+add_library(setplay_result INTERFACE)
+target_include_directories(setplay_result INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)

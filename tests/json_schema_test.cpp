@@ -332,28 +332,14 @@ TEST_P(JsonSchemaRejects, AsDoesTheDecoder) {
   std::set<std::string> used;
   std::string error;
   EXPECT_FALSE(validator.validate(j, GetParam().pointer, error, used)) << "schema accepts it";
-  JsonDecodeError decode_error;
   const std::string def = GetParam().pointer;
   bool decoded = true;
-  if (def == "/$defs/document") {
-    Document d;
-    decoded = from_json(j, d, decode_error);
-  } else if (def == "/$defs/point") {
-    Point p;
-    decoded = from_json(j, p, decode_error);
-  } else if (def == "/$defs/condition") {
-    Condition c;
-    decoded = from_json(j, c, decode_error);
-  } else if (def == "/$defs/action") {
-    Action a;
-    decoded = from_json(j, a, decode_error);
-  } else if (def == "/$defs/transition") {
-    Transition t;
-    decoded = from_json(j, t, decode_error);
-  } else if (def == "/$defs/player") {
-    PlayerRef p;
-    decoded = from_json(j, p, decode_error);
-  }
+  if (def == "/$defs/document") decoded = from_json<Document>(j).ok();
+  else if (def == "/$defs/point") decoded = from_json<Point>(j).ok();
+  else if (def == "/$defs/condition") decoded = from_json<Condition>(j).ok();
+  else if (def == "/$defs/action") decoded = from_json<Action>(j).ok();
+  else if (def == "/$defs/transition") decoded = from_json<Transition>(j).ok();
+  else if (def == "/$defs/player") decoded = from_json<PlayerRef>(j).ok();
   EXPECT_FALSE(decoded) << "decoder accepts it";
 }
 

@@ -109,10 +109,9 @@ TEST(RoundTripProperty, JsonOfParsedDocumentsIsTheIdentity) {
     const std::string text = print(testgen::generate_document(seed, options));
     const ParseResult parsed = parse(text);
     const nlohmann::json j = to_json(parsed.document);
-    Document back;
-    JsonDecodeError error;
-    ASSERT_TRUE(from_json(j, back, error))
-        << "seed " << seed << ": " << error.path << ": " << error.message;
+    const Result<Document> decoded = from_json<Document>(j);
+    ASSERT_TRUE(decoded) << "seed " << seed << ": " << describe(decoded.error());
+    const Document& back = *decoded;
     ASSERT_TRUE(back == parsed.document) << "seed " << seed;
     ASSERT_EQ(to_json(back), j) << "seed " << seed;
   }
@@ -147,9 +146,9 @@ TEST(RoundTripProperty, EveryDecodableJsonPrintsAsTextThatReadsBack) {
       victim[key] = nlohmann::json::array();
     else
       victim.erase(key);
-    Document model;
-    JsonDecodeError error;
-    if (!from_json(j, model, error)) continue;
+    const Result<Document> decoded = from_json<Document>(j);
+    if (!decoded) continue;
+    const Document& model = *decoded;
     if (model.setplays.empty()) continue;  // the parser reports a file without setplays (E111)
     ++accepted;
     check_round_trip(seed, model, {});

@@ -1,6 +1,8 @@
 #include "setplay/diagnostics.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <limits>
 
 namespace setplay {
 
@@ -48,21 +50,46 @@ LineColumn SourceMap::locate(std::uint32_t offset) const {
   return {line_index + 1, column};
 }
 
-std::string format_diagnostic(const Diagnostic& diagnostic, std::string_view file_name,
-                              const SourceMap& source) {
-  const LineColumn where = source.locate(diagnostic.span.begin);
-  std::string out;
+namespace {
+
+// "FILE:LINE:COL: " without temporaries: a large check writes tens of thousands.
+void append_number(std::string& out, std::uint32_t value) {
+  char digits[std::numeric_limits<std::uint32_t>::digits10 + 2];
+  out.append(digits, std::to_chars(digits, digits + sizeof digits, value).ptr);
+}
+
+void append_location(std::string& out, std::string_view file_name, LineColumn where) {
   out.append(file_name);
-  out += ':' + std::to_string(where.line) + ':' + std::to_string(where.column) + ": ";
+  out += ':';
+  append_number(out, where.line);
+  out += ':';
+  append_number(out, where.column);
+  out += ": ";
+}
+
+}  // namespace
+
+void append_diagnostic(std::string& out, const Diagnostic& diagnostic, std::string_view file_name,
+                       const SourceMap& source) {
+  const LineColumn where = source.locate(diagnostic.span.begin);
+  append_location(out, file_name, where);
   out += diagnostic.severity == Severity::error ? "error: " : "warning: ";
   out += diagnostic.message;
-  out += " [" + diagnostic.code + "]";
+  out += " [";
+  out += diagnostic.code;
+  out += ']';
   if (!diagnostic.hint.empty()) {
     out += '\n';
-    out.append(file_name);
-    out += ':' + std::to_string(where.line) + ':' + std::to_string(where.column) + ": note: ";
+    append_location(out, file_name, where);
+    out += "note: ";
     out += diagnostic.hint;
   }
+}
+
+std::string format_diagnostic(const Diagnostic& diagnostic, std::string_view file_name,
+                              const SourceMap& source) {
+  std::string out;
+  append_diagnostic(out, diagnostic, file_name, source);
   return out;
 }
 

@@ -731,7 +731,7 @@ Change run(Setplay& s, const SetTransitionTarget& c) {
 }
 
 Change run(Setplay& s, const SetCondition& c) {
-  std::optional<Condition>* slot = nullptr;
+  OptionalBox<Condition>* slot = nullptr;
   if (c.place == ConditionPlace::abort) {
     slot = &s.abort_condition;
   } else {

@@ -64,8 +64,8 @@ class Differ {
     replace(a.span, print(b));
   }
 
-  template <class T>
-  bool optional_node(const std::optional<T>& a, const std::optional<T>& b) {
+  template <class Optional>  // std::optional or OptionalBox
+  bool optional_node(const Optional& a, const Optional& b) {
     if (a.has_value() != b.has_value()) return false;
     if (a) node(*a, *b);
     return true;

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 #include <set>
+#include <span>
+#include <string>
 #include <string_view>
 #include <variant>
 
@@ -23,6 +25,17 @@ namespace setplay {
 using nlohmann::json;
 
 namespace {
+
+// "a, b or c" from a vocabulary list, for messages.
+std::string joined(std::span<const std::string_view> items, std::string_view separator,
+                   std::string_view last_separator) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) out += i + 1 == items.size() ? last_separator : separator;
+    out += items[i];
+  }
+  return out;
+}
 
 using text_rules::Overloaded;
 
@@ -288,7 +301,7 @@ json encode(const Document& d) {
 }
 
 // ===================================================================== decoding
-// Thrown inside this file only and turned into a JsonDecodeError at the public boundary.
+// Thrown inside this file only and turned into a Failure at the public boundary.
 struct DecodeFailure {
   std::string path;
   std::string message;
@@ -724,36 +737,39 @@ Kind decode_head(ObjectReader& r, const char* key, std::string& name, Kind exten
 // The argument rules the parser enforces, checked here too, so that every decoded
 // node prints as text the parser reads back. `present` lists the fields given.
 struct ShapeRule {
-  std::vector<const char*> allowed;
-  std::vector<const char*> all_of;      // each needed
-  std::vector<const char*> exactly_one;  // one of these, not several
-  std::vector<const char*> at_most_one;
+  std::vector<std::string_view> allowed;
+  std::vector<std::string_view> all_of;      // each needed
+  std::vector<std::string_view> exactly_one;  // one of these, not several
+  std::vector<std::string_view> at_most_one;
 };
 
-void check_shape(const ObjectReader& r, const std::string& head,
-                 const std::vector<std::pair<const char*, bool>>& present, const ShapeRule& rule) {
+using Presence = std::vector<std::pair<std::string_view, bool>>;
+
+void check_shape(const ObjectReader& r, const std::string& head, const Presence& present,
+                 const ShapeRule& rule) {
   const auto has = [&](std::string_view key) {
     for (const auto& [k, p] : present)
       if (k == key) return p;
     return false;
   };
+  const auto at = [&](std::string_view key) { return r.at(std::string(key).c_str()); };
   for (const auto& [key, is_present] : present) {
     if (!is_present) continue;
     bool ok = false;
-    for (const char* a : rule.allowed) ok = ok || key == std::string_view(a);
-    if (!ok) fail(r.at(key), "`" + head + "` takes no `" + key + "`");
+    for (std::string_view a : rule.allowed) ok = ok || key == a;
+    if (!ok) fail(at(key), "`" + head + "` takes no `" + std::string(key) + "`");
   }
-  for (const char* key : rule.all_of)
-    if (!has(key)) fail(r.at(key), "`" + head + "` needs `" + key + "`");
-  const auto names = [](const std::vector<const char*>& keys) {
+  for (std::string_view key : rule.all_of)
+    if (!has(key)) fail(at(key), "`" + head + "` needs `" + std::string(key) + "`");
+  const auto names = [](const std::vector<std::string_view>& keys) {
     std::string out;
     for (std::size_t i = 0; i < keys.size(); ++i)
-      out += std::string(i == 0 ? "" : " or ") + "`" + keys[i] + "`";
+      out += std::string(i == 0 ? "" : " or ") + "`" + std::string(keys[i]) + "`";
     return out;
   };
-  const auto count = [&](const std::vector<const char*>& keys) {
+  const auto count = [&](const std::vector<std::string_view>& keys) {
     int n = 0;
-    for (const char* key : keys) n += has(key) ? 1 : 0;
+    for (std::string_view key : keys) n += has(key) ? 1 : 0;
     return n;
   };
   if (!rule.exactly_one.empty()) {
@@ -766,7 +782,7 @@ void check_shape(const ObjectReader& r, const std::string& head,
 }
 
 void check_action_shape(const ObjectReader& r, const Action& a) {
-  const std::vector<std::pair<const char*, bool>> present = {
+  const Presence present = {
       {"region", a.region.has_value()}, {"players", !a.players.empty()},
       {"type", a.type.has_value()},     {"objects", !a.objects.empty()},
       {"value", a.value.has_value()},   {"actions", !a.actions.empty()}};
@@ -799,40 +815,31 @@ void check_action_shape(const ObjectReader& r, const Action& a) {
   check_shape(r, std::string(shape.name), present, rule);
 }
 
+// The rule comes from the kind's row in vocabulary.hpp. A `not`'s one operand and a
+// comparison's subject are checked where they are read, with their own messages.
 void check_condition_shape(const ObjectReader& r, const Condition& c, const std::string& head) {
-  const std::vector<std::pair<const char*, bool>> present = {
-      {"players", !c.players.empty()}, {"to", !c.to_players.empty()},
-      {"region", c.region.has_value()}, {"min", c.min.has_value()},
-      {"max", c.max.has_value()},       {"playMode", !c.play_mode.empty()},
-      {"subject", !c.subject.empty()},  {"type", c.type.has_value()},
-      {"operands", !c.operands.empty()}};
+  Presence present;
+  for (const ConditionArgumentInfo& info : condition_arguments()) {
+    const bool given = has_argument(c, info.argument);
+    auto same_key = std::find_if(present.begin(), present.end(),
+                                 [&](const auto& entry) { return entry.first == info.json_key; });
+    if (same_key == present.end()) present.emplace_back(info.json_key, given);
+    else same_key->second = same_key->second || given;
+  }
   ShapeRule rule;
-  switch (c.kind) {
-    case ConditionKind::true_:
-    case ConditionKind::false_: break;
-    case ConditionKind::ppos:
-      rule.allowed = {"players", "region", "min", "max"};
-      rule.all_of = {"players", "region"};
-      break;
-    case ConditionKind::bpos: rule.allowed = rule.all_of = {"region"}; break;
-    case ConditionKind::bowner:
-    case ConditionKind::canShoot:
-    case ConditionKind::nearOffsideLine: rule.allowed = rule.all_of = {"players"}; break;
-    case ConditionKind::playm: rule.allowed = rule.all_of = {"playMode"}; break;
-    case ConditionKind::canPassPl: rule.allowed = rule.all_of = {"players", "to"}; break;
-    case ConditionKind::canPassReg: rule.allowed = rule.all_of = {"players", "region"}; break;
-    case ConditionKind::and_:
-    case ConditionKind::or_:
-    case ConditionKind::not_: rule.allowed = {"operands"}; break;
-    case ConditionKind::compare: rule.allowed = {"subject"}; break;
-    case ConditionKind::extension:
-      rule.allowed = {"players", "region", "type"};
-      rule.at_most_one = {"players", "region"};
-      break;
+  for (const ConditionParameter& p : condition_shape(c.kind).arguments()) {
+    const ConditionArgumentInfo& info = condition_argument(p.argument);
+    rule.allowed.push_back(info.json_key);
+    if (p.required && info.value != ArgumentValue::condition && info.value != ArgumentValue::comparison)
+      rule.all_of.push_back(info.json_key);
+  }
+  if (c.kind == ConditionKind::extension) {
+    rule.all_of.clear();
+    rule.at_most_one = {"players", "region"};
   }
   check_shape(r, head, present, rule);
-  if (c.kind == ConditionKind::not_ && c.operands.size() != 1)
-    fail(r.at("operands"), "`not` takes exactly one operand");
+  if (condition_shape(c.kind).takes(ConditionArgument::operand) && c.operands.size() != 1)
+    fail(r.at("operands"), "`" + head + "` takes exactly one operand");
   if (c.kind == ConditionKind::extension && c.type && !c.region && c.players.empty())
     fail(r.at("type"), "an extension takes `type` only with `region` or `players`");
 }
@@ -862,21 +869,14 @@ Action decode_action(const json& j, const Path& path) {
   return a;
 }
 
-std::optional<ConditionKind> known_condition(const std::string& name) {
-  if (name == "compare") return ConditionKind::compare;
-  for (const ConditionShape& s : condition_shapes())
-    if (!s.name.empty() && s.name == name) return s.kind;
-  return std::nullopt;
-}
-
 Condition decode_condition(const json& j, const Path& path) {
   ObjectReader r(j, path);
   Condition c;
   std::string head;
   c.kind = decode_head(r, "cond", head, ConditionKind::extension, "condition",
                        [](const std::string& n) -> std::optional<ConditionKind> {
+                         if (const ConditionShape* s = find_condition_json(n)) return s->kind;
                          // A compare subject is no extension head either: `(time > 100)`.
-                         if (const auto k = known_condition(n)) return k;
                          if (find_condition(n)) return ConditionKind::compare;
                          return std::nullopt;
                        });
@@ -902,7 +902,7 @@ Condition decode_condition(const json& j, const Path& path) {
     if (is_compare) {
       const auto subjects = compare_subjects();
       if (std::find(subjects.begin(), subjects.end(), c.subject) == subjects.end())
-        fail(r.at("subject"), "expected time, our_goals, opp_goals or goal_diff, got \"" +
+        fail(r.at("subject"), "expected " + joined(subjects, ", ", " or ") + ", got \"" +
                                   c.subject + "\"");
     }
   }
@@ -910,7 +910,8 @@ Condition decode_condition(const json& j, const Path& path) {
   if (const json* op = read_compare_field("op")) {
     const std::string text = read_string(*op, r.at("op"));
     const auto parsed = parse_compare_op(text);
-    if (!parsed) fail(r.at("op"), "expected one of < <= == != >= >, got \"" + text + "\"");
+    if (!parsed)
+      fail(r.at("op"), "expected one of " + joined(compare_ops(), " ", " ") + ", got \"" + text + "\"");
     c.op = *parsed;
   }
   if (const json* value = read_compare_field("value")) c.operand = read_int64(*value, r.at("value"));
@@ -1061,18 +1062,15 @@ Document decode_document(const json& j, const Path& path) {
   return d;
 }
 
-// All public decoders share this: decode into a fresh value, assign only on success.
+// All public decoders share this.
 template <class Node, class Decode>
-bool decode_into(const json& j, Node& node, JsonDecodeError& error, Decode decode) {
+Result<Node> decode_node(const json& j, Decode decode) {
   try {
-    node = decode(j, Path());
-    return true;
+    return decode(j, Path());
   } catch (const DecodeFailure& failure) {
-    error = {failure.path, failure.message};
-    return false;
+    return Failure{failure.message, failure.path};
   } catch (const json::exception& e) {  // not expected: every access is checked first
-    error = {"", e.what()};
-    return false;
+    return Failure{e.what(), ""};
   }
 }
 
@@ -1082,7 +1080,7 @@ bool decode_into(const json& j, Node& node, JsonDecodeError& error, Decode decod
 // be an error, not a tree that the next recursive walk overflows the stack on.
 class BoundedTreeBuilder {
  public:
-  BoundedTreeBuilder(json& root, std::size_t max_depth, JsonDecodeError& error)
+  BoundedTreeBuilder(json& root, std::size_t max_depth, Failure& error)
       : root_(root), max_depth_(max_depth), error_(error) {}
 
   bool null() { return place(json(nullptr)); }
@@ -1105,13 +1103,13 @@ class BoundedTreeBuilder {
 
   bool parse_error(std::size_t, const std::string& token, const json::exception& e) {
     if (e.id == 406) {  // nlohmann's "number overflow": 1e999 and the like
-      error_ = {path(), "the number " + token + " does not fit in a double"};
+      error_ = {"the number " + token + " does not fit in a double", path()};
       return false;
     }
     // nlohmann's message says where: "parse error at line 3, column 7: ..."
     const std::string what = e.what();
     const auto at = what.find("parse error");
-    error_ = {"", "not valid JSON: " + (at == std::string::npos ? what : what.substr(at))};
+    error_ = {"not valid JSON: " + (at == std::string::npos ? what : what.substr(at)), ""};
     return false;
   }
 
@@ -1131,7 +1129,7 @@ class BoundedTreeBuilder {
   }
   bool open(json&& container) {
     if (stack_.size() >= max_depth_) {
-      error_ = {path(), "JSON nested deeper than " + std::to_string(max_depth_) + " levels"};
+      error_ = {"JSON nested deeper than " + std::to_string(max_depth_) + " levels", path()};
       return false;
     }
     place(std::move(container));
@@ -1161,7 +1159,7 @@ class BoundedTreeBuilder {
 
   json& root_;
   std::size_t max_depth_;
-  JsonDecodeError& error_;
+  Failure& error_;
   std::vector<json*> stack_;        // the open containers, outermost first
   std::vector<std::string> keys_;   // the current key of each open object
   json* slot_ = nullptr;            // where the value after a key goes
@@ -1198,47 +1196,36 @@ json to_json(const Diagnostic& diagnostic, const SourceMap& source) {
   return out;
 }
 
-bool parse_json_text(std::string_view text, json& out, JsonDecodeError& error,
-                     std::size_t max_depth) {
+Result<json> parse_json_text(std::string_view text, std::size_t max_depth) {
   json tree;
+  Failure error;
   BoundedTreeBuilder builder(tree, max_depth, error);
-  if (!json::sax_parse(text.begin(), text.end(), &builder)) return false;
-  out = std::move(tree);
-  return true;
+  if (!json::sax_parse(text.begin(), text.end(), &builder)) return error;
+  return tree;
 }
 
-bool from_json(const json& j, Document& document, JsonDecodeError& error) {
-  return decode_into(j, document, error, decode_document);
+std::string describe(const Failure& failure) {
+  return failure.where.empty() ? failure.message : failure.where + ": " + failure.message;
 }
-bool from_json(const json& j, Setplay& setplay, JsonDecodeError& error) {
-  return decode_into(j, setplay, error, decode_setplay);
+
+template <> Result<Document> from_json<Document>(const json& j) { return decode_node<Document>(j, decode_document); }
+template <> Result<Setplay> from_json<Setplay>(const json& j) { return decode_node<Setplay>(j, decode_setplay); }
+template <> Result<Step> from_json<Step>(const json& j) { return decode_node<Step>(j, decode_step); }
+template <> Result<Transition> from_json<Transition>(const json& j) {
+  return decode_node<Transition>(j, decode_transition);
 }
-bool from_json(const json& j, Step& step, JsonDecodeError& error) {
-  return decode_into(j, step, error, decode_step);
+template <> Result<Directive> from_json<Directive>(const json& j) {
+  return decode_node<Directive>(j, decode_directive);
 }
-bool from_json(const json& j, Transition& transition, JsonDecodeError& error) {
-  return decode_into(j, transition, error, decode_transition);
+template <> Result<Participant> from_json<Participant>(const json& j) {
+  return decode_node<Participant>(j, decode_participant);
 }
-bool from_json(const json& j, Directive& directive, JsonDecodeError& error) {
-  return decode_into(j, directive, error, decode_directive);
+template <> Result<Action> from_json<Action>(const json& j) { return decode_node<Action>(j, decode_action); }
+template <> Result<Condition> from_json<Condition>(const json& j) {
+  return decode_node<Condition>(j, decode_condition);
 }
-bool from_json(const json& j, Participant& participant, JsonDecodeError& error) {
-  return decode_into(j, participant, error, decode_participant);
-}
-bool from_json(const json& j, Action& action, JsonDecodeError& error) {
-  return decode_into(j, action, error, decode_action);
-}
-bool from_json(const json& j, Condition& condition, JsonDecodeError& error) {
-  return decode_into(j, condition, error, decode_condition);
-}
-bool from_json(const json& j, Region& region, JsonDecodeError& error) {
-  return decode_into(j, region, error, decode_region);
-}
-bool from_json(const json& j, Point& point, JsonDecodeError& error) {
-  return decode_into(j, point, error, decode_point);
-}
-bool from_json(const json& j, PlayerRef& player, JsonDecodeError& error) {
-  return decode_into(j, player, error, decode_player);
-}
+template <> Result<Region> from_json<Region>(const json& j) { return decode_node<Region>(j, decode_region); }
+template <> Result<Point> from_json<Point>(const json& j) { return decode_node<Point>(j, decode_point); }
+template <> Result<PlayerRef> from_json<PlayerRef>(const json& j) { return decode_node<PlayerRef>(j, decode_player); }
 
 }  // namespace setplay

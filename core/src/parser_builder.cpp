@@ -10,6 +10,7 @@
 #include <initializer_list>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -90,16 +91,33 @@ constexpr Fields<5> kActionFields{{
     {"y", ac_y, "`:y`"},
 }};
 
-enum ConditionField : std::uint8_t { co_players, co_min, co_max, co_region, co_from, co_to, co_type };
-constexpr Fields<7> kConditionFields{{
-    {"players", co_players, "the players"},
-    {"min", co_min, "`:min`"},
-    {"max", co_max, "`:max`"},
-    {"region", co_region, "the region"},
-    {"from", co_from, "`:from`"},
-    {"to", co_to, "`:to`"},
-    {"type", co_type, "the type"},
-}};
+// A condition's keyword arguments come from vocabulary.hpp's table: the field id is the
+// ConditionArgument, so a shape's row gives the allowed and needed masks directly.
+constexpr std::uint8_t field_id(ConditionArgument argument) { return static_cast<std::uint8_t>(argument); }
+
+const Fields<kConditionArgumentCount>& condition_fields() {
+  static const Fields<kConditionArgumentCount> table = [] {
+    Fields<kConditionArgumentCount> specs{};
+    for (const ConditionArgumentInfo& info : condition_arguments())
+      specs[field_id(info.argument)] = {info.keyword, field_id(info.argument), info.what};
+    return specs;
+  }();
+  return table;
+}
+
+// The keyword arguments of a shape, as field masks; positional ones are read apart.
+struct ConditionMasks {
+  std::uint32_t allowed = 0, needed = 0;
+};
+ConditionMasks keyword_masks(const ConditionShape& shape) {
+  ConditionMasks masks;
+  for (const ConditionParameter& p : shape.arguments()) {
+    if (condition_argument(p.argument).keyword.empty()) continue;
+    masks.allowed |= bit(field_id(p.argument));
+    if (p.required) masks.needed |= bit(field_id(p.argument));
+  }
+  return masks;
+}
 
 enum PointField : std::uint8_t { pt_x, pt_y, pt_player, pt_pt, pt_name, pt_value };
 constexpr Fields<6> kPointFields{{
@@ -166,7 +184,7 @@ std::string quoted(std::string_view text) {
 }
 
 // "`a`, `b` or `c`"
-std::string one_of(std::initializer_list<std::string_view> items) {
+std::string one_of(std::span<const std::string_view> items) {
   std::string out;
   std::size_t i = 0;
   for (std::string_view item : items) {
@@ -177,6 +195,9 @@ std::string one_of(std::initializer_list<std::string_view> items) {
     ++i;
   }
   return out;
+}
+std::string one_of(std::initializer_list<std::string_view> items) {
+  return one_of(std::span<const std::string_view>(items.begin(), items.size()));
 }
 
 // The `:comment ( ... )` text, trimmed, every run of whitespace (line ends too) made one
@@ -199,9 +220,8 @@ bool is_point_head(std::string_view head) {
 }
 
 bool is_compare_subject(std::string_view word) {
-  for (std::string_view subject : compare_subjects())
-    if (subject == word) return true;
-  return false;
+  const ConditionShape* shape = find_condition(word);
+  return shape != nullptr && shape->kind == ConditionKind::compare;
 }
 
 // ---------------------------------------------------------------------------- builder
@@ -939,43 +959,31 @@ class Builder {
     }
     c.kind = shape->kind;
     c.name = std::string(shape->name);
-    switch (c.kind) {
-      case ConditionKind::true_:
-      case ConditionKind::false_:
-        break;
-      case ConditionKind::playm:
-        c.play_mode = name("a play mode such as `play_on`");
-        break;
-      case ConditionKind::and_:
-      case ConditionKind::or_:
-        c.operands.reserve(count_elements(pos_));
-        while (tok().kind() != TokenKind::close) {
-          if (tok().kind() == TokenKind::end) fail_expected("E110", "`)`");
-          list_or_one(c.operands, [&] { c.operands.push_back(condition()); });
-        }
-        break;
-      case ConditionKind::not_:
-        c.operands.push_back(condition());
-        break;
-      default: {
-        std::uint32_t allowed = 0, needed = 0;
-        switch (c.kind) {
-          case ConditionKind::ppos:
-            allowed = bit(co_players) | bit(co_min) | bit(co_max) | bit(co_region);
-            needed = bit(co_players) | bit(co_region);
-            break;
-          case ConditionKind::bpos: allowed = needed = bit(co_region); break;
-          case ConditionKind::canPassPl:
-          case ConditionKind::canPassReg: allowed = needed = bit(co_from) | bit(co_to); break;
-          default: allowed = needed = bit(co_players); break;  // bowner canShoot nearOffsideLine
-        }
-        const std::uint32_t seen = fields(kConditionFields, open_index, false,
-            [&](std::uint8_t id, std::uint32_t) { condition_field(id, c); }, allowed);
-        if ((seen & needed) != needed) {
-          fail("E127",
-               construct_of(open_index) + " needs " + expected_fields(kConditionFields, needed & ~seen, 0, false),
-               c.span);
-        }
+    for (const ConditionParameter& p : shape->arguments()) {
+      switch (p.argument) {
+        case ConditionArgument::play_mode:
+          c.play_mode = name("a play mode such as `play_on`");
+          break;
+        case ConditionArgument::operands:
+          c.operands.reserve(count_elements(pos_));
+          while (tok().kind() != TokenKind::close) {
+            if (tok().kind() == TokenKind::end) fail_expected("E110", "`)`");
+            list_or_one(c.operands, [&] { c.operands.push_back(condition()); });
+          }
+          break;
+        case ConditionArgument::operand: c.operands.push_back(condition()); break;
+        default: break;  // keyword arguments, read below
+      }
+    }
+    const ConditionMasks masks = keyword_masks(*shape);
+    if (masks.allowed != 0) {
+      const std::uint32_t seen = fields(condition_fields(), open_index, false,
+          [&](std::uint8_t id, std::uint32_t) { condition_field(id, c); }, masks.allowed);
+      if ((seen & masks.needed) != masks.needed) {
+        fail("E127",
+             construct_of(open_index) + " needs " +
+                 expected_fields(condition_fields(), masks.needed & ~seen, 0, false),
+             c.span);
       }
     }
     close_form(open_index, "the condition");
@@ -983,17 +991,16 @@ class Builder {
   }
 
   void condition_field(std::uint8_t id, Condition& c) {
-    switch (id) {
-      case co_players:
-      case co_from: c.players = players(); break;
-      case co_min: c.min = unsigned_integer("`:min`"); break;
-      case co_max: c.max = unsigned_integer("`:max`"); break;
-      case co_region: c.region = Box<Region>(region()); break;
-      case co_type: c.type = name("a type"); break;
-      default:  // co_to
-        if (c.kind == ConditionKind::canPassReg) c.region = Box<Region>(region());
-        else c.to_players = players();
-        break;
+    switch (static_cast<ConditionArgument>(id)) {
+      case ConditionArgument::players:
+      case ConditionArgument::from: c.players = players(); break;
+      case ConditionArgument::to_players: c.to_players = players(); break;
+      case ConditionArgument::min: c.min = unsigned_integer("`:min`"); break;
+      case ConditionArgument::max: c.max = unsigned_integer("`:max`"); break;
+      case ConditionArgument::region:
+      case ConditionArgument::to_region: c.region = Box<Region>(region()); break;
+      case ConditionArgument::type: c.type = name("a type"); break;
+      default: break;  // positional arguments have no keyword
     }
   }
 
@@ -1003,14 +1010,14 @@ class Builder {
     const auto subject = [&] {
       if (tok().kind() == TokenKind::word && is_compare_subject(text_of(tok())))
         return std::string(text_of(toks_[pos_++]));
-      fail_expected("E126", "a subject: " + one_of({"time", "our_goals", "opp_goals", "goal_diff"}));
+      fail_expected("E126", "a subject: " + one_of(compare_subjects()));
     };
     const auto op = [&](std::uint32_t index) {
       const std::optional<CompareOp> parsed =
           toks_[index].kind() == TokenKind::op ? parse_compare_op(text_of(index)) : std::nullopt;
       if (!parsed)
         fail("E126",
-             "expected a comparison " + one_of({"<", "<=", "==", "!=", ">=", ">"}) + ", found " +
+             "expected a comparison " + one_of(compare_ops()) + ", found " +
                  describe(index),
              token_span(index));
       return *parsed;
@@ -1040,12 +1047,14 @@ class Builder {
         "or `(name :players L [:type T])`";
     if (tok().kind() != TokenKind::close && tok().kind() != TokenKind::keyword)
       fail("E118", unknown + " with " + describe(pos_), token_span(head_index), shape_hint);
-    const std::uint32_t seen = fields(kConditionFields, open_index, false,
+    const std::uint32_t seen = fields(condition_fields(), open_index, false,
         [&](std::uint8_t id, std::uint32_t) { condition_field(id, c); },
-        bit(co_region) | bit(co_players) | bit(co_type), "E118");
-    if ((seen & bit(co_region)) && (seen & bit(co_players)))
+        keyword_masks(condition_shape(ConditionKind::extension)).allowed, "E118");
+    const std::uint32_t region_bit = bit(field_id(ConditionArgument::region));
+    const std::uint32_t players_bit = bit(field_id(ConditionArgument::players));
+    if ((seen & region_bit) && (seen & players_bit))
       fail("E118", unknown + " with both `:region` and `:players`", c.span, shape_hint);
-    if ((seen & bit(co_type)) && !(seen & (bit(co_region) | bit(co_players))))
+    if ((seen & bit(field_id(ConditionArgument::type))) && !(seen & (region_bit | players_bit)))
       fail("E118", unknown + " with `:type` but no `:region` or `:players`", c.span, shape_hint);
     close_form(open_index, "the condition");
     warn("W102", unknown + ", kept as a team extension", c.span);

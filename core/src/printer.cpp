@@ -269,72 +269,48 @@ class Writer {
     out_ += ')';
   }
 
+  // The arguments in the order of the kind's row in vocabulary.hpp.
   void condition(const Condition& c) {
     out_ += '(';
-    switch (c.kind) {
-      case ConditionKind::compare:
-        out_ += c.subject;
+    if (c.kind == ConditionKind::compare) {
+      out_ += c.subject;
+      out_ += ' ';
+      out_ += compare_op_text(c.op);
+      out_ += ' ';
+      out_ += std::to_string(c.operand);
+      out_ += ')';
+      return;
+    }
+    const ConditionShape& shape = condition_shape(c.kind);
+    out_ += c.kind == ConditionKind::extension ? std::string_view(c.name) : shape.name;
+    for (const ConditionParameter& p : shape.arguments()) {
+      if (!has_argument(c, p.argument)) continue;
+      const std::string_view keyword = condition_argument(p.argument).keyword;
+      out_ += ' ';
+      if (!keyword.empty()) {
+        out_ += ':';
+        out_ += keyword;
         out_ += ' ';
-        out_ += compare_op_text(c.op);
-        out_ += ' ';
-        out_ += std::to_string(c.operand);
-        out_ += ')';
-        return;
-      case ConditionKind::and_:
-      case ConditionKind::or_:
-      case ConditionKind::not_:
-        out_ += condition_shape(c.kind).name;
-        for (const Condition& sub : c.operands) {
-          out_ += ' ';
-          condition(sub);
-        }
-        out_ += ')';
-        return;
-      case ConditionKind::playm:
-        out_ += "playm ";
-        out_ += c.play_mode;
-        out_ += ')';
-        return;
-      case ConditionKind::canPassPl:
-      case ConditionKind::canPassReg:
-        out_ += condition_shape(c.kind).name;
-        if (!c.players.empty()) {
-          out_ += " :from ";
-          player_list(c.players);
-        }
-        if (!c.to_players.empty()) {
-          out_ += " :to ";
-          player_list(c.to_players);
-        }
-        if (c.region) {
-          out_ += " :to ";
-          region(**c.region);
-        }
-        out_ += ')';
-        return;
-      case ConditionKind::extension: out_ += c.name; break;
-      default: out_ += condition_shape(c.kind).name; break;
-    }
-    // ppos, bpos, bowner, canShoot, nearOffsideLine, true, false and extensions.
-    if (!c.players.empty()) {
-      out_ += " :players ";
-      player_list(c.players);
-    }
-    if (c.min) {
-      out_ += " :min ";
-      out_ += std::to_string(*c.min);
-    }
-    if (c.max) {
-      out_ += " :max ";
-      out_ += std::to_string(*c.max);
-    }
-    if (c.region) {
-      out_ += " :region ";
-      region(**c.region);
-    }
-    if (c.type) {
-      out_ += " :type ";
-      out_ += *c.type;
+      }
+      switch (p.argument) {
+        case ConditionArgument::players:
+        case ConditionArgument::from: player_list(c.players); break;
+        case ConditionArgument::to_players: player_list(c.to_players); break;
+        case ConditionArgument::region:
+        case ConditionArgument::to_region: region(**c.region); break;
+        case ConditionArgument::min: out_ += std::to_string(*c.min); break;
+        case ConditionArgument::max: out_ += std::to_string(*c.max); break;
+        case ConditionArgument::type: out_ += *c.type; break;
+        case ConditionArgument::play_mode: out_ += c.play_mode; break;
+        case ConditionArgument::operands:
+        case ConditionArgument::operand:
+          for (std::size_t i = 0; i < c.operands.size(); ++i) {
+            if (i > 0) out_ += ' ';
+            condition(c.operands[i]);
+          }
+          break;
+        case ConditionArgument::comparison: break;  // written as the head, above
+      }
     }
     out_ += ')';
   }

@@ -487,10 +487,18 @@ class SetplayChecker {
         error("E255", here, "condition " + quoted(condition_name(condition)) + " needs " +
                                 std::string(what));
     };
+    // The arguments the kind's row in vocabulary.hpp requires; a `not`'s operand and a
+    // comparison are checked below with their own codes.
+    for (const ConditionParameter& p : condition_shape(condition.kind).arguments()) {
+      const ConditionArgumentInfo& info = condition_argument(p.argument);
+      if (!p.required || info.value == ArgumentValue::condition ||
+          info.value == ArgumentValue::comparison)
+        continue;
+      need(has_argument(condition, p.argument),
+           info.keyword.empty() ? std::string(info.what) : ":" + std::string(info.keyword));
+    }
     switch (condition.kind) {
       case ConditionKind::ppos:
-        need(!condition.players.empty(), ":players");
-        need(condition.region.has_value(), ":region");
         if (condition.min && condition.max && *condition.min > *condition.max)
           error("E250", here,
                 "ppos :min " + std::to_string(*condition.min) + " is larger than :max " +
@@ -501,22 +509,14 @@ class SetplayChecker {
                       std::to_string(listed_players(condition.players)) + " it lists; it can never hold",
                   "lower :min, or list more players (number 0 stands for a whole team)");
         break;
-      case ConditionKind::bpos: need(condition.region.has_value(), ":region"); break;
+      case ConditionKind::bpos:
       case ConditionKind::bowner:
       case ConditionKind::canShoot:
-      case ConditionKind::nearOffsideLine: need(!condition.players.empty(), ":players"); break;
+      case ConditionKind::nearOffsideLine:
       case ConditionKind::canPassPl:
-        need(!condition.players.empty(), ":from");
-        need(!condition.to_players.empty(), ":to");
-        break;
-      case ConditionKind::canPassReg:
-        need(!condition.players.empty(), ":from");
-        need(condition.region.has_value(), ":to");
-        break;
+      case ConditionKind::canPassReg: break;  // their arguments: the loop above
       case ConditionKind::playm:
-        if (condition.play_mode.empty()) {
-          need(false, "a play mode");
-        } else if (!is_play_mode(condition.play_mode)) {
+        if (!condition.play_mode.empty() && !is_play_mode(condition.play_mode)) {
           std::string hint = did_you_mean(condition.play_mode, play_modes());
           if (hint.empty()) hint = "docs/diagnostics.md (E232) lists the play modes";
           error("E232", here,
@@ -539,7 +539,12 @@ class SetplayChecker {
         const auto subjects = compare_subjects();
         if (std::find(subjects.begin(), subjects.end(), condition.subject) == subjects.end()) {
           std::string hint = did_you_mean(condition.subject, subjects);
-          if (hint.empty()) hint = "compare time, our_goals, opp_goals or goal_diff";
+          if (hint.empty()) {
+            hint = "compare";
+            for (std::size_t i = 0; i < subjects.size(); ++i)
+              hint += std::string(i == 0 ? " " : i + 1 == subjects.size() ? " or " : ", ") +
+                      std::string(subjects[i]);
+          }
           error("E253", here, "comparison subject " + quoted(condition.subject) + " is unknown",
                 std::move(hint));
         }
@@ -785,8 +790,46 @@ void report_comments(const Document& document, Diagnostics& out) {
 
 }  // namespace
 
-Diagnostics validate(const Document& document, const ValidateOptions& options) {
+namespace {
+
+// Source order reads best; checks that look at a whole setplay (E212, W217) point at its
+// start and so come before its steps.
+void sort_by_position(Diagnostics& findings) {
+  std::stable_sort(findings.begin(), findings.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    return a.span.begin < b.span.begin;
+  });
+}
+
+// Which setplays repeat a key (name, id) of an earlier one: a sort of indices, not a map
+// of every key, so that a file of a million setplays does not hold a million map nodes.
+template <class Key>
+std::vector<bool> repeated(const std::vector<Setplay>& setplays, Key key) {
+  std::vector<std::uint32_t> order;
+  order.reserve(setplays.size());
+  for (std::uint32_t i = 0; i < setplays.size(); ++i)
+    if (key(setplays[i])) order.push_back(i);
+  // Stable: among equal keys the first in the file comes first and is not a repeat.
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return *key(setplays[a]) < *key(setplays[b]);
+  });
+  std::vector<bool> out(setplays.size(), false);
+  for (std::size_t i = 1; i < order.size(); ++i)
+    if (*key(setplays[order[i]]) == *key(setplays[order[i - 1]])) out[order[i]] = true;
+  return out;
+}
+
+}  // namespace
+
+void validate(const Document& document, const ValidateOptions& options, const FindingSink& sink) {
   Diagnostics out;
+  // The comment findings of the fcportugal target lie between setplays: one batch then.
+  const bool per_setplay = options.target != Target::fcportugal;
+  const auto hand_over = [&] {
+    apply_target(out, options.target);
+    sort_by_position(out);
+    if (!out.empty()) sink(out);
+    out.clear();
+  };
   const FieldProfile* profile = find_profile(options.profile);
   if (profile == nullptr) {
     std::vector<std::string_view> names;
@@ -801,10 +844,13 @@ Diagnostics validate(const Document& document, const ValidateOptions& options) {
     profile = &default_profile();
   }
 
-  std::map<std::string, const Setplay*> by_name;
-  std::map<std::uint32_t, const Setplay*> by_id;
-  for (const Setplay& setplay : document.setplays) {
-    if (!setplay.name.empty() && !by_name.emplace(setplay.name, &setplay).second)
+  const std::vector<bool> name_repeated = repeated(document.setplays, [](const Setplay& s) {
+    return s.name.empty() ? std::nullopt : std::optional<std::string_view>(s.name);
+  });
+  const std::vector<bool> id_repeated = repeated(document.setplays, [](const Setplay& s) { return s.id; });
+  for (std::size_t index = 0; index < document.setplays.size(); ++index) {
+    const Setplay& setplay = document.setplays[index];
+    if (name_repeated[index])
       out.push_back({Severity::warning, "W261",
                      "setplay name " + quoted(setplay.name) + " is used twice in this file",
                      setplay.span, "the library selects setplays by name; rename one"});
@@ -814,20 +860,25 @@ Diagnostics validate(const Document& document, const ValidateOptions& options) {
                          " has no `:id`; the FC Portugal library refuses its header",
                      setplay.span,
                      "add `:id N` after `:name` (`setplay export --to fcportugal` chooses a free one)"});
-    if (setplay.id && !by_id.emplace(*setplay.id, &setplay).second)
+    if (id_repeated[index])
       out.push_back({Severity::warning, "W262",
                      "setplay id " + std::to_string(*setplay.id) + " is used twice in this file",
                      setplay.span, "team messages name a setplay by its id (S<id>); renumber one"});
     SetplayChecker(setplay, *profile, out).run();
+    if (per_setplay) hand_over();
   }
   if (options.target == Target::fcportugal) report_comments(document, out);
-  apply_target(out, options.target);
-  // Source order reads best; checks that look at a whole setplay (E212, W217) point at
-  // its start and so come before its steps.
-  std::stable_sort(out.begin(), out.end(), [](const Diagnostic& a, const Diagnostic& b) {
-    return a.span.begin < b.span.begin;
+  hand_over();
+}
+
+Diagnostics validate(const Document& document, const ValidateOptions& options) {
+  Diagnostics all;
+  validate(document, options, [&](Diagnostics& batch) {
+    all.insert(all.end(), std::make_move_iterator(batch.begin()), std::make_move_iterator(batch.end()));
   });
-  return out;
+  // A model from JSON may carry any spans: the whole list in source order, as ever.
+  sort_by_position(all);
+  return all;
 }
 
 }  // namespace setplay

@@ -61,25 +61,48 @@ constexpr std::array<ActionShape, 18> kActionShapes = {{
 // An extension's shape depends on what was written; callers look at the node itself.
 constexpr ActionShape kExtensionAction = {ActionKind::extension, "", AS::none, true, false};
 
-constexpr std::array<ConditionShape, 14> kConditionShapes = {{
-    {ConditionKind::true_, "true", ""},
-    {ConditionKind::false_, "false", ""},
-    {ConditionKind::ppos, "ppos", ":players L [:min N] [:max N] :region R"},
-    {ConditionKind::bpos, "bpos", ":region R"},
-    {ConditionKind::bowner, "bowner", ":players L"},
-    {ConditionKind::playm, "playm", "PLAY_MODE"},
-    {ConditionKind::canShoot, "canShoot", ":players L"},
-    {ConditionKind::canPassPl, "canPassPl", ":from L :to L"},
-    {ConditionKind::canPassReg, "canPassReg", ":from L :to R"},
-    {ConditionKind::and_, "and", "C C ..."},
-    {ConditionKind::or_, "or", "C C ..."},
-    {ConditionKind::not_, "not", "C"},
-    {ConditionKind::compare, "", "SUBJECT OP N, SUBJECT one of time our_goals opp_goals goal_diff"},
-    {ConditionKind::nearOffsideLine, "nearOffsideLine", ":players L"},
+using CA = ConditionArgument;
+using AV = ArgumentValue;
+constexpr std::array<ConditionArgumentInfo, kConditionArgumentCount> kConditionArguments = {{
+    {CA::players, "players", "players", "players", AV::players, "L", "the players"},
+    {CA::from, "from", "from", "players", AV::players, "L", "`:from`"},
+    {CA::to_players, "toPlayers", "to", "to", AV::players, "L", "`:to`"},
+    {CA::to_region, "toRegion", "to", "region", AV::region, "R", "`:to`"},
+    {CA::region, "region", "region", "region", AV::region, "R", "the region"},
+    {CA::min, "min", "min", "min", AV::count, "N", "`:min`"},
+    {CA::max, "max", "max", "max", AV::count, "N", "`:max`"},
+    {CA::type, "type", "type", "type", AV::word, "T", "the type"},
+    {CA::play_mode, "playMode", "", "playMode", AV::play_mode, "PLAY_MODE", "a play mode"},
+    {CA::operands, "operands", "", "operands", AV::conditions, "C C ...", "the conditions"},
+    {CA::operand, "operand", "", "operands", AV::condition, "C", "the condition"},
+    {CA::comparison, "comparison", "", "subject", AV::comparison, "SUBJECT OP N", "the comparison"},
 }};
 
-constexpr ConditionShape kExtensionCondition = {ConditionKind::extension, "",
-                                                "[:players L] [:region R] [:type T]"};
+constexpr ConditionParameter req(CA argument) { return {argument, true}; }
+constexpr ConditionParameter opt(CA argument) { return {argument, false}; }
+
+constexpr std::array<ConditionShape, 14> kConditionShapes = {{
+    {ConditionKind::true_, "true", {}, 0},
+    {ConditionKind::false_, "false", {}, 0},
+    {ConditionKind::ppos, "ppos", {req(CA::players), opt(CA::min), opt(CA::max), req(CA::region)}, 4},
+    {ConditionKind::bpos, "bpos", {req(CA::region)}, 1},
+    {ConditionKind::bowner, "bowner", {req(CA::players)}, 1},
+    {ConditionKind::playm, "playm", {req(CA::play_mode)}, 1},
+    {ConditionKind::canShoot, "canShoot", {req(CA::players)}, 1},
+    {ConditionKind::canPassPl, "canPassPl", {req(CA::from), req(CA::to_players)}, 2},
+    {ConditionKind::canPassReg, "canPassReg", {req(CA::from), req(CA::to_region)}, 2},
+    {ConditionKind::and_, "and", {opt(CA::operands)}, 1},
+    {ConditionKind::or_, "or", {opt(CA::operands)}, 1},
+    {ConditionKind::not_, "not", {req(CA::operand)}, 1},
+    {ConditionKind::compare, "", {req(CA::comparison)}, 1},
+    {ConditionKind::nearOffsideLine, "nearOffsideLine", {req(CA::players)}, 1},
+}};
+
+// (name), (name :players L [:type T]) or (name :region R [:type T]): at most one of
+// players and region, and the type only with one of them (the parser and the JSON
+// decoder check that pairing themselves).
+constexpr ConditionShape kExtensionCondition = {
+    ConditionKind::extension, "", {opt(CA::players), opt(CA::region), opt(CA::type)}, 3};
 
 constexpr std::array<std::string_view, 4> kCompareSubjects = {"time", "our_goals", "opp_goals",
                                                              "goal_diff"};
@@ -104,6 +127,63 @@ const ActionShape& action_shape(ActionKind kind) {
 
 std::span<const ConditionShape> condition_shapes() { return kConditionShapes; }
 
+std::span<const ConditionArgumentInfo> condition_arguments() { return kConditionArguments; }
+
+const ConditionArgumentInfo& condition_argument(ConditionArgument argument) {
+  return kConditionArguments[static_cast<std::size_t>(argument)];
+}
+
+std::string_view argument_value_name(ArgumentValue value) {
+  switch (value) {
+    case AV::players: return "players";
+    case AV::region: return "region";
+    case AV::count: return "count";
+    case AV::word: return "word";
+    case AV::play_mode: return "playMode";
+    case AV::conditions: return "conditions";
+    case AV::condition: return "condition";
+    case AV::comparison: return "comparison";
+  }
+  return "word";
+}
+
+const ConditionShape* find_condition_json(std::string_view cond) {
+  for (const ConditionShape& shape : kConditionShapes)
+    if (shape.json_name() == cond) return &shape;
+  return nullptr;
+}
+
+std::string condition_summary(const ConditionShape& shape) {
+  std::string out;
+  for (const ConditionParameter& p : shape.arguments()) {
+    const ConditionArgumentInfo& info = condition_argument(p.argument);
+    std::string part = info.keyword.empty()
+                           ? std::string(info.placeholder)
+                           : ":" + std::string(info.keyword) + " " + std::string(info.placeholder);
+    if (!out.empty()) out += ' ';
+    out += p.required ? part : "[" + part + "]";
+  }
+  return out;
+}
+
+bool has_argument(const Condition& c, ConditionArgument argument) {
+  switch (argument) {
+    case CA::players:
+    case CA::from: return !c.players.empty();
+    case CA::to_players: return !c.to_players.empty();
+    case CA::to_region:
+    case CA::region: return c.region.has_value();
+    case CA::min: return c.min.has_value();
+    case CA::max: return c.max.has_value();
+    case CA::type: return c.type.has_value();
+    case CA::play_mode: return !c.play_mode.empty();
+    case CA::operands:
+    case CA::operand: return !c.operands.empty();
+    case CA::comparison: return c.kind == ConditionKind::compare || !c.subject.empty();
+  }
+  return false;
+}
+
 const ConditionShape* find_condition(std::string_view name) {
   if (name.empty()) return nullptr;
   for (const ConditionShape& shape : kConditionShapes)
@@ -121,6 +201,8 @@ const ConditionShape& condition_shape(ConditionKind kind) {
 }
 
 std::span<const std::string_view> compare_subjects() { return kCompareSubjects; }
+
+std::span<const std::string_view> compare_ops() { return kCompareOps; }
 
 std::string_view compare_op_text(CompareOp op) {
   const auto index = static_cast<std::size_t>(op);

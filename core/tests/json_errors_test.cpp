@@ -24,10 +24,10 @@ void PrintTo(const ErrorRow& row, std::ostream* os) { *os << row.name; }
 class JsonDecodeErrors : public testing::TestWithParam<ErrorRow> {};
 
 TEST_P(JsonDecodeErrors, NamesThePathOfTheBadField) {
-  Document d;
-  JsonDecodeError error;
-  ASSERT_FALSE(from_json(json::parse(GetParam().document), d, error));
-  EXPECT_EQ(error.path, GetParam().path) << error.message;
+  const auto d = from_json<Document>(json::parse(GetParam().document));
+  ASSERT_FALSE(d);
+  const Failure& error = d.error();
+  EXPECT_EQ(error.where, GetParam().path) << error.message;
   EXPECT_NE(error.message.find(GetParam().message_part), std::string::npos) << error.message;
 }
 
@@ -192,18 +192,18 @@ void PrintTo(const ShapeErrorRow& row, std::ostream* os) { *os << row.name; }
 class JsonShapeErrors : public testing::TestWithParam<ShapeErrorRow> {};
 
 TEST_P(JsonShapeErrors, RefusesArgumentsTheTextCannotCarry) {
-  JsonDecodeError error;
   const json j = json::parse(GetParam().node);
-  bool decoded = true;
+  Failure error;
   if (GetParam().is_action) {
-    Action a;
-    decoded = from_json(j, a, error);
+    const auto a = from_json<Action>(j);
+    ASSERT_FALSE(a);
+    error = a.error();
   } else {
-    Condition c;
-    decoded = from_json(j, c, error);
+    const auto c = from_json<Condition>(j);
+    ASSERT_FALSE(c);
+    error = c.error();
   }
-  ASSERT_FALSE(decoded);
-  EXPECT_EQ(error.path, GetParam().path) << error.message;
+  EXPECT_EQ(error.where, GetParam().path) << error.message;
   EXPECT_NE(error.message.find(GetParam().message_part), std::string::npos) << error.message;
 }
 
@@ -275,15 +275,13 @@ INSTANTIATE_TEST_SUITE_P(
 
 // Single-node decoders report paths relative to the node they were given.
 TEST(JsonDecodeErrors, NodeDecoderPathsStartAtTheNode) {
-  Point point;
-  JsonDecodeError error;
-  ASSERT_FALSE(from_json(json::parse(R"js({"point":"rel","x":1,"y":2,"origin":{"point":"var"}})js"),
-                         point, error));
-  EXPECT_EQ(error.path, "/origin/name");
-  Condition condition;
-  ASSERT_FALSE(from_json(json::parse(R"js({"cond":"bowner","players":[{"role":""}]})js"), condition,
-                         error));
-  EXPECT_EQ(error.path, "/players/0/role");
+  const auto point =
+      from_json<Point>(json::parse(R"js({"point":"rel","x":1,"y":2,"origin":{"point":"var"}})js"));
+  ASSERT_FALSE(point);
+  EXPECT_EQ(point.error().where, "/origin/name");
+  const auto condition = from_json<Condition>(json::parse(R"js({"cond":"bowner","players":[{"role":""}]})js"));
+  ASSERT_FALSE(condition);
+  EXPECT_EQ(condition.error().where, "/players/0/role");
 }
 
 }  // namespace

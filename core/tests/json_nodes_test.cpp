@@ -19,10 +19,9 @@ using nlohmann::json;
 // Decodes `j` as a Node, re-encodes it, and checks both directions.
 template <class Node>
 void expect_identity(const json& j) {
-  Node node;
-  JsonDecodeError error;
-  ASSERT_TRUE(from_json(j, node, error)) << error.path << ": " << error.message << "\n"
-                                         << j.dump(2);
+  const Result<Node> decoded = from_json<Node>(j);
+  ASSERT_TRUE(decoded) << describe(decoded.error()) << "\n" << j.dump(2);
+  const Node& node = *decoded;
   EXPECT_EQ(to_json(node), j) << "re-encoded:\n" << to_json(node).dump(2);
 }
 
@@ -334,9 +333,9 @@ TEST(JsonSetplay, EncodesEveryHeaderField) {
   EXPECT_EQ(j.at("comments"), json::parse(R"([{"text":" first","span":[0,7]}])"));
   EXPECT_EQ(j.at("trailingComments"), json::parse(R"([{"text":" last","span":[90,96]}])"));
   EXPECT_EQ(j.at("span"), json::array({8, 120}));
-  Setplay back;
-  JsonDecodeError error;
-  ASSERT_TRUE(from_json(j, back, error)) << error.path << ": " << error.message;
+  const auto decoded = from_json<Setplay>(j);
+  ASSERT_TRUE(decoded) << describe(decoded.error());
+  const Setplay& back = *decoded;
   EXPECT_EQ(back, full_setplay());
   EXPECT_EQ(back.span.begin, 8u);
   EXPECT_EQ(back.span.end, 120u);
@@ -357,45 +356,40 @@ TEST(JsonDocument, RoundTripsWithTrailingComments) {
   d.trailing_comments = {Comment{" eof", {200, 205}}};
   const json j = to_json(d);
   EXPECT_EQ(j.at("trailingComments").at(0).at("text"), " eof");
-  Document back;
-  JsonDecodeError error;
-  ASSERT_TRUE(from_json(j, back, error)) << error.path << ": " << error.message;
+  const auto decoded = from_json<Document>(j);
+  ASSERT_TRUE(decoded) << describe(decoded.error());
+  const Document& back = *decoded;
   EXPECT_EQ(back, d);
   EXPECT_EQ(to_json(back), j);
 }
 
 TEST(JsonDecode, SpanIsOptionalOnInputAndMissingListsAreEmpty) {
-  Step step;
-  JsonDecodeError error;
-  ASSERT_TRUE(from_json(json::parse(R"({"id": 3})"), step, error)) << error.message;
-  EXPECT_EQ(step.id, 3u);
-  EXPECT_TRUE(step.participants.empty());
-  EXPECT_TRUE(step.span.empty());
+  const auto step = from_json<Step>(json::parse(R"({"id": 3})"));
+  ASSERT_TRUE(step) << step.error().message;
+  EXPECT_EQ(step->id, 3u);
+  EXPECT_TRUE(step->participants.empty());
+  EXPECT_TRUE(step->span.empty());
 }
 
 TEST(JsonDecode, SetplayCommentIsNormalizedTheWayTheParserReadsIt) {
-  Setplay s;
-  JsonDecodeError error;
-  ASSERT_TRUE(from_json(json::parse(R"({"name":"a","comment":"  near \t post  "})"), s, error))
-      << error.message;
-  EXPECT_EQ(s.comment, "near post");
+  const auto s = from_json<Setplay>(json::parse(R"({"name":"a","comment":"  near \t post  "})"));
+  ASSERT_TRUE(s) << s.error().message;
+  EXPECT_EQ(s->comment, "near post");
 }
 
 TEST(JsonDecode, SignedNonNegativeIntegersAreUnsigned) {
-  Step step;
-  JsonDecodeError error;
   json j = json::object();
   j["id"] = static_cast<int>(2);  // built in C++ rather than parsed: a signed integer
-  ASSERT_TRUE(from_json(j, step, error)) << error.message;
-  EXPECT_EQ(step.id, 2u);
+  const auto step = from_json<Step>(j);
+  ASSERT_TRUE(step) << step.error().message;
+  EXPECT_EQ(step->id, 2u);
 }
 
-TEST(JsonDecode, FailureLeavesTheTargetUntouched) {
-  Step step;
-  step.id = 9;
-  JsonDecodeError error;
-  EXPECT_FALSE(from_json(json::parse(R"({"id": -1})"), step, error));
-  EXPECT_EQ(step.id, 9u);
+TEST(JsonDecode, AFailureCarriesNoNode) {
+  const auto step = from_json<Step>(json::parse(R"({"id": -1})"));
+  ASSERT_FALSE(step);
+  EXPECT_EQ(step.error().where, "/id");
+  EXPECT_THROW((void)step.value(), std::bad_variant_access);
 }
 
 // ------------------------------------------------------------------------ diagnostics

@@ -283,7 +283,7 @@ INSTANTIATE_TEST_SUITE_P(Conditions, PrinterFragment, testing::ValuesIn(conditio
                          [](const auto& test_info) { return test_info.param.name; });
 
 // ---------------------------------------------- directives, participants, transitions
-Transition transition(TransitionKind kind, std::uint32_t next, std::optional<Condition> c,
+Transition transition(TransitionKind kind, std::uint32_t next, OptionalBox<Condition> c,
                       std::vector<Directive> directives) {
   Transition t;
   t.kind = kind;

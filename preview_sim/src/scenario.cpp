@@ -170,14 +170,14 @@ std::string print_plain(double value) {
 bool parse_scenario(std::string_view json_text, Scenario& out, std::string& error) {
   // Core's bounded parse: no exception escapes (1e999 is out_of_range, not a parse_error,
   // and once aborted the CLI), and no tree deeper than a scenario can be is built.
-  json j;
-  JsonDecodeError parse_error;
-  if (!parse_json_text(json_text, j, parse_error)) {
-    error = parse_error.path.empty() ? "scenario is " + parse_error.message  // "not valid JSON: ..."
-                                     : dotted_path(parse_error.path) + ": " + parse_error.message;
+  const Result<json> j = parse_json_text(json_text);
+  if (!j) {
+    const Failure& failure = j.error();
+    error = failure.where.empty() ? "scenario is " + failure.message  // "not valid JSON: ..."
+                                  : dotted_path(failure.where) + ": " + failure.message;
     return false;
   }
-  return decode_scenario(j, out, error);
+  return decode_scenario(*j, out, error);
 }
 
 bool decode_scenario(const nlohmann::json& j, Scenario& out, std::string& error) {

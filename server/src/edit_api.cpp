@@ -67,13 +67,9 @@ class CommandReader {
   }
   template <class Node>
   Node node(const char* field) {
-    Node n;
-    JsonDecodeError decode;
-    if (!from_json(require(field), n, decode))
-      throw ApiError(400, std::string("command.") + field + (decode.path.empty() ? "" : decode.path) +
-                              ": " + decode.message,
-                     {{"path", std::string("/command/") + field + decode.path}});
-    return n;
+    Result<Node> decoded = from_json<Node>(require(field));
+    if (!decoded) throw ApiError(400, decoded.error(), std::string("/command/") + field, std::string("command.") + field);
+    return std::move(decoded).value();
   }
   template <class Node>
   edit::Source<Node> source(const char* field) {

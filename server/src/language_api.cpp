@@ -63,13 +63,9 @@ Diagnostics parse_and_validate(const std::string& text, const std::string& profi
 // Decodes one node of type T and prints it: the fragment route for every kind.
 template <class Node>
 std::string print_node(const json& node_json) {
-  Node node;
-  JsonDecodeError error;
-  if (!from_json(node_json, node, error)) {
-    throw ApiError(400, (error.path.empty() ? "" : error.path + ": ") + error.message,
-                   {{"path", error.path}});
-  }
-  return print(node);
+  const Result<Node> node = from_json<Node>(node_json);
+  if (!node) throw ApiError(400, node.error());
+  return print(*node);
 }
 
 std::string print_fragment(const std::string& kind, const json& node) {
@@ -146,16 +142,24 @@ json build_profiles_json() {
                        {"takesType", action.takes_type},
                        {"withBall", action.with_ball}});
   }
+  const auto condition_json = [](const ConditionShape& condition) {
+    json arguments = json::array();
+    for (const ConditionParameter& p : condition.arguments()) {
+      const ConditionArgumentInfo& info = condition_argument(p.argument);
+      arguments.push_back({{"name", info.name},
+                           {"keyword", info.keyword},
+                           {"json", info.json_key},
+                           {"value", argument_value_name(info.value)},
+                           {"required", p.required}});
+    }
+    return json{{"name", condition.json_name()},
+                {"summary", condition_summary(condition)},
+                {"arguments", std::move(arguments)}};
+  };
   json conditions = json::array();
-  for (const auto& condition : condition_shapes()) {
-    std::string_view name = condition.name.empty() ? std::string_view("compare") : condition.name;
-    conditions.push_back({{"name", name}, {"arguments", condition.arguments}});
-  }
-  json ops = json::array();
-  for (CompareOp op : {CompareOp::lt, CompareOp::le, CompareOp::eq, CompareOp::ne, CompareOp::ge,
-                       CompareOp::gt}) {
-    ops.push_back(compare_op_text(op));
-  }
+  for (const auto& condition : condition_shapes()) conditions.push_back(condition_json(condition));
+  json extension = condition_json(condition_shape(ConditionKind::extension));
+  extension.erase("name");
   json param_types = json::array();
   for (ParamType type : {ParamType::integer, ParamType::decimal, ParamType::region, ParamType::point}) {
     param_types.push_back(param_type_name(type));
@@ -182,8 +186,9 @@ json build_profiles_json() {
           {"playModes", strings(play_modes())},
           {"actions", actions},
           {"conditions", conditions},
+          {"conditionExtension", extension},
           {"compareSubjects", strings(compare_subjects())},
-          {"compareOps", ops},
+          {"compareOps", strings(compare_ops())},
           {"passTypes", strings(pass_types())},
           {"paramTypes", param_types}};
 }
@@ -201,12 +206,9 @@ std::string checked_profile(const json& request) {
 }
 
 Document decode_document(const json& document_json) {
-  Document document;
-  JsonDecodeError error;
-  if (!from_json(document_json, document, error)) {
-    throw ApiError(400, "document" + error.path + ": " + error.message, {{"path", error.path}});
-  }
-  return document;
+  Result<Document> document = from_json<Document>(document_json);
+  if (!document) throw ApiError(400, document.error(), "", "document");
+  return std::move(document).value();
 }
 
 json diagnostics_json(const Diagnostics& diagnostics, const std::string& text) {

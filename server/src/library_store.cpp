@@ -212,27 +212,23 @@ std::optional<LibraryFile> LibraryStore::read(const std::string& name) const {
 
 // support::write_file_atomically, the same as `setplay fmt -w`: a new file is created
 // with link(2), so a file created meanwhile is never replaced.
-bool LibraryStore::write_atomically(const std::string& name, std::string_view text,
-                                    bool must_not_exist, WriteResult& result) {
+WriteResult LibraryStore::write_atomically(const std::string& name, std::string_view text,
+                                           bool must_not_exist) {
   const auto target = path_of(name);
-  std::string error;
-  const auto status = support::write_file_atomically(target, text, error, {.create_only = must_not_exist});
-  if (status == support::WriteStatus::exists) {
+  const auto status = support::write_file_atomically(target, text, {.create_only = must_not_exist});
+  if (!status) return status.error();
+  WriteOutcome result;
+  if (*status == support::WriteStatus::exists) {
     result.status = WriteStatus::exists;
     if (auto info = info_of(name)) result.info = *info;
-    return false;
-  }
-  if (status == support::WriteStatus::failed) {
-    result.status = WriteStatus::io_error;
-    result.error = error;
-    return false;
+    return result;
   }
   result.status = WriteStatus::written;
   result.info.name = name;
   result.info.size = text.size();
   result.info.etag = content_etag(text);
   if (auto st = stat_regular(target)) result.info.mtime_ms = st->mtime_ns / 1'000'000;
-  return true;
+  return result;
 }
 
 std::size_t LibraryStore::remove_stale_temporaries(std::chrono::seconds max_age) {
@@ -242,54 +238,29 @@ std::size_t LibraryStore::remove_stale_temporaries(std::chrono::seconds max_age)
 WriteResult LibraryStore::replace(const std::string& name, std::string_view text,
                                   const std::string& if_match) {
   std::lock_guard lock(write_mutex_);
-  WriteResult result;
   auto current = read(name);
-  if (!current) {
-    result.status = WriteStatus::missing;
-    return result;
-  }
-  if (!if_match_accepts(if_match, current->info.etag)) {
-    result.status = WriteStatus::stale;
-    result.info = current->info;
-    return result;
-  }
-  write_atomically(name, text, false, result);
-  return result;
+  if (!current) return WriteOutcome{WriteStatus::missing, {}};
+  if (!if_match_accepts(if_match, current->info.etag)) return WriteOutcome{WriteStatus::stale, current->info};
+  return write_atomically(name, text, false);
 }
 
 WriteResult LibraryStore::create(const std::string& name, std::string_view text) {
   std::lock_guard lock(write_mutex_);
-  WriteResult result;
-  if (auto existing = info_of(name)) {
-    result.status = WriteStatus::exists;
-    result.info = *existing;
-    return result;
-  }
-  write_atomically(name, text, true, result);
-  return result;
+  if (auto existing = info_of(name)) return WriteOutcome{WriteStatus::exists, *existing};
+  return write_atomically(name, text, true);
 }
 
 WriteResult LibraryStore::remove(const std::string& name, const std::string& if_match) {
   std::lock_guard lock(write_mutex_);
-  WriteResult result;
   auto current = read(name);
-  if (!current) {
-    result.status = WriteStatus::missing;
-    return result;
-  }
-  result.info = current->info;
-  if (!if_match.empty() && !if_match_accepts(if_match, current->info.etag)) {
-    result.status = WriteStatus::stale;
-    return result;
-  }
-  if (::unlink(path_of(name).c_str()) != 0) {
-    result.status = WriteStatus::io_error;
-    result.error = "cannot delete " + path_of(name).string() + ": " + std::strerror(errno);
-    return result;
-  }
+  if (!current) return WriteOutcome{WriteStatus::missing, {}};
+  if (!if_match.empty() && !if_match_accepts(if_match, current->info.etag))
+    return WriteOutcome{WriteStatus::stale, current->info};
+  const std::string path = path_of(name).string();
+  if (::unlink(path.c_str()) != 0)
+    return Failure{"cannot delete " + path + ": " + std::strerror(errno), path};
   fsync_dir(dir_);
-  result.status = WriteStatus::written;
-  return result;
+  return WriteOutcome{WriteStatus::written, current->info};
 }
 
 // ------------------------------------------------------------------------------ watcher

@@ -17,6 +17,8 @@
 #include <thread>
 #include <vector>
 
+#include "setplay/support/result.hpp"
+
 namespace setplay::server {
 
 // "corner" or "corner.setplay" -> "corner"; nullopt for anything that is not a plain
@@ -43,14 +45,15 @@ struct LibraryFile {
   std::string text;
 };
 
-// Outcomes of a write; the routes map them to status codes.
-enum class WriteStatus { written, missing, exists, stale, io_error };
+// Outcomes of a write that did not fail; the routes map them to status codes. A failed
+// write (the disk, the permissions) is a Failure of the Result instead.
+enum class WriteStatus { written, missing, exists, stale };
 
-struct WriteResult {
-  WriteStatus status = WriteStatus::io_error;
-  LibraryFileInfo info;      // the new file when written, else the current one (if any)
-  std::string error;         // for io_error
+struct WriteOutcome {
+  WriteStatus status = WriteStatus::written;
+  LibraryFileInfo info;  // the new file when written, else the current one (if any)
 };
+using WriteResult = Result<WriteOutcome>;
 
 class LibraryStore {
  public:
@@ -76,8 +79,7 @@ class LibraryStore {
 
  private:
   std::filesystem::path path_of(const std::string& name) const;
-  bool write_atomically(const std::string& name, std::string_view text, bool must_not_exist,
-                        WriteResult& result);
+  WriteResult write_atomically(const std::string& name, std::string_view text, bool must_not_exist);
 
   std::filesystem::path dir_;
   std::mutex write_mutex_;  // check-and-write is one step for every writer of this process

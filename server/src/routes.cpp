@@ -108,7 +108,10 @@ void resolve_library_scenario(json& request, const LibraryStore& library) {
   request["scenario"] = std::move(scenario);
 }
 
-void send_write_result(httplib::Response& res, const WriteResult& result, int success_status) {
+// A failed write is a 500 with the Failure's message; the outcomes map to their statuses.
+void send_write_result(httplib::Response& res, const WriteResult& written, int success_status) {
+  if (!written) throw ApiError(500, written.error().message);
+  const WriteOutcome& result = *written;
   switch (result.status) {
     case WriteStatus::written:
       res.set_header("ETag", result.info.etag);
@@ -121,8 +124,6 @@ void send_write_result(httplib::Response& res, const WriteResult& result, int su
                      {{"etag", result.info.etag}});
     case WriteStatus::stale:
       throw ApiError(409, "library file changed since it was read", {{"etag", result.info.etag}});
-    case WriteStatus::io_error:
-      throw ApiError(500, result.error);
   }
 }
 
@@ -467,8 +468,8 @@ void register_routes(httplib::Server& server, ServerContext& context) {
     json body = request_json(req);
     std::string name = checked_name(required_string(body, "name"));
     WriteResult result = context.library.create(name, required_string(body, "text"));
-    result.info.name = name;
-    if (result.status == WriteStatus::written) res.set_header("Location", "/api/library/" + name);
+    if (result) result->info.name = name;
+    if (result && result->status == WriteStatus::written) res.set_header("Location", "/api/library/" + name);
     send_write_result(res, result, 201);
   });
   // [\s\S]+ rather than [^/]+: a name with a slash is refused with 400, not routed away.
@@ -495,17 +496,17 @@ void register_routes(httplib::Server& server, ServerContext& context) {
     if (as_json) body = request_json(req);
     std::string_view text = as_json ? std::string_view(required_string(body, "text")) : std::string_view(req.body);
     WriteResult result = context.library.replace(name, text, req.get_header_value("If-Match"));
-    result.info.name = name;
+    if (result) result->info.name = name;
     send_write_result(res, result, 200);
   });
   table->add("DELETE", file_route, [&context](const httplib::Request& req, httplib::Response& res) {
     std::string name = checked_name(req.matches[1].str());
     WriteResult result = context.library.remove(name, req.get_header_value("If-Match"));
-    result.info.name = name;
-    if (result.status == WriteStatus::stale) {
-      throw ApiError(412, "library file changed since it was read", {{"etag", result.info.etag}});
+    if (result) result->info.name = name;
+    if (result && result->status == WriteStatus::stale) {
+      throw ApiError(412, "library file changed since it was read", {{"etag", result->info.etag}});
     }
-    if (result.status != WriteStatus::written) send_write_result(res, result, 200);
+    if (!result || result->status != WriteStatus::written) send_write_result(res, result, 200);
     else send_json(res, {{"name", name}, {"deleted", true}});
   });
 

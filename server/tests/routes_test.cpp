@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "server_fixture.hpp"
+#include "setplay/vocabulary.hpp"
 
 namespace setplay::server::testing {
 namespace {
@@ -195,6 +196,28 @@ TEST_F(Routes, ProfilesCarryCoreVocabulary) {
   bool has_compare = false;
   for (const auto& condition : body["conditions"]) has_compare |= condition["name"] == "compare";
   EXPECT_TRUE(has_compare);
+  // Every condition row is core's shape table: the JSON fields the browser's forms fill.
+  ASSERT_EQ(body["conditions"].size(), condition_shapes().size());
+  for (const auto& condition : body["conditions"]) {
+    const ConditionShape* shape = find_condition_json(condition["name"].get<std::string>());
+    ASSERT_NE(shape, nullptr) << condition.dump();
+    EXPECT_EQ(condition["summary"], condition_summary(*shape));
+    ASSERT_EQ(condition["arguments"].size(), shape->arguments().size()) << condition.dump();
+    for (std::size_t i = 0; i < shape->arguments().size(); ++i) {
+      const ConditionArgumentInfo& info = condition_argument(shape->arguments()[i].argument);
+      EXPECT_EQ(condition["arguments"][i]["json"], info.json_key);
+      EXPECT_EQ(condition["arguments"][i]["keyword"], info.keyword);
+      EXPECT_EQ(condition["arguments"][i]["required"], shape->arguments()[i].required);
+    }
+  }
+  bool from_to = false;
+  for (const auto& condition : body["conditions"])
+    if (condition["name"] == "canPassReg")
+      from_to = condition["arguments"] == json::parse(R"([
+          {"name":"from","keyword":"from","json":"players","value":"players","required":true},
+          {"name":"toRegion","keyword":"to","json":"region","value":"region","required":true}])");
+  EXPECT_TRUE(from_to);
+  EXPECT_EQ(body["conditionExtension"]["summary"], "[:players L] [:region R] [:type T]");
   EXPECT_EQ(body["compareOps"], json({"<", "<=", "==", "!=", ">=", ">"}));
   EXPECT_EQ(body["passTypes"], json({"normal", "fast", "slow"}));
   EXPECT_EQ(body["paramTypes"], json({"integer", "decimal", "region", "point"}));

@@ -80,8 +80,8 @@ std::size_t remove_stale_temporaries(const fs::path& folder, std::chrono::second
   return removed;
 }
 
-WriteStatus write_file_atomically(const fs::path& path, std::string_view content, std::string& error,
-                                  const AtomicWriteOptions& options) {
+Result<WriteStatus> write_file_atomically(const fs::path& path, std::string_view content,
+                                          const AtomicWriteOptions& options) {
   const std::string shown = path.string();
   fs::path target = path;
   std::error_code ec;
@@ -89,8 +89,7 @@ WriteStatus write_file_atomically(const fs::path& path, std::string_view content
   if (fs::is_symlink(fs::symlink_status(target, ec))) {
     fs::path resolved = fs::canonical(target, ec);
     if (ec) {
-      error = shown + ": cannot follow the symbolic link: " + ec.message();
-      return WriteStatus::failed;
+      return Failure{shown + ": cannot follow the symbolic link: " + ec.message(), shown};
     }
     target = std::move(resolved);
   }
@@ -99,14 +98,12 @@ WriteStatus write_file_atomically(const fs::path& path, std::string_view content
   if (exists) {
     if (options.create_only) return WriteStatus::exists;
     if (!S_ISREG(existing.st_mode)) {
-      error = shown + ": not a regular file";
-      return WriteStatus::failed;
+      return Failure{shown + ": not a regular file", shown};
     }
     // As editors do: a file without write permission is not replaced behind the
     // owner's back (root passes access(), so the mode bits are checked too).
     if ((existing.st_mode & 0222) == 0 || ::access(target.c_str(), W_OK) != 0) {
-      error = shown + ": is read-only (no write permission); not rewritten";
-      return WriteStatus::failed;
+      return Failure{shown + ": is read-only (no write permission); not rewritten", shown};
     }
   }
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
@@ -115,8 +112,7 @@ WriteStatus write_file_atomically(const fs::path& path, std::string_view content
   std::string temp = (folder / ("." + file_name + ".tmp-" + std::to_string(::getpid()) + "-XXXXXX")).string();
   const int fd = ::mkostemp(temp.data(), O_CLOEXEC);
   if (fd < 0) {
-    error = shown + ": cannot create a temporary file: " + why(errno);
-    return WriteStatus::failed;
+    return Failure{shown + ": cannot create a temporary file: " + why(errno), shown};
   }
   const mode_t mode = exists ? (existing.st_mode & 07777) : 0644;
   bool ok = write_all(fd, content) && ::fchmod(fd, mode) == 0 && ::fsync(fd) == 0;
@@ -127,9 +123,8 @@ WriteStatus write_file_atomically(const fs::path& path, std::string_view content
     saved_errno = errno;
   }
   if (!ok) {
-    error = shown + ": write failed: " + why(saved_errno);
     ::unlink(temp.c_str());
-    return WriteStatus::failed;
+    return Failure{shown + ": write failed: " + why(saved_errno), shown};
   }
   if (options.create_only) {
     const int linked = ::link(temp.c_str(), target.c_str());
@@ -137,13 +132,12 @@ WriteStatus write_file_atomically(const fs::path& path, std::string_view content
     ::unlink(temp.c_str());
     if (linked != 0) {
       if (saved_errno == EEXIST) return WriteStatus::exists;
-      error = shown + ": cannot create: " + why(saved_errno);
-      return WriteStatus::failed;
+      return Failure{shown + ": cannot create: " + why(saved_errno), shown};
     }
   } else if (::rename(temp.c_str(), target.c_str()) != 0) {
-    error = shown + ": write failed: " + why(errno);
+    Failure failure{shown + ": write failed: " + why(errno), shown};
     ::unlink(temp.c_str());
-    return WriteStatus::failed;
+    return failure;
   }
   fsync_folder(folder);
   return WriteStatus::written;

@@ -16,14 +16,13 @@ namespace {
 
 template <class Node>
 void check_node(const nlohmann::json& json) {
-  Node node;
-  setplay::JsonDecodeError error;
-  if (!setplay::from_json(json, node, error)) return;
-  const nlohmann::json encoded = setplay::to_json(node);
-  Node again;
-  setplay::fuzz::check(setplay::from_json(encoded, again, error), "to_json output does not decode",
-                       encoded.dump() + "\n" + error.path + ": " + error.message);
-  setplay::fuzz::check(again == node, "from_json(to_json(x)) != x", encoded.dump());
+  const setplay::Result<Node> node = setplay::from_json<Node>(json);
+  if (!node) return;
+  const nlohmann::json encoded = setplay::to_json(*node);
+  const setplay::Result<Node> again = setplay::from_json<Node>(encoded);
+  setplay::fuzz::check(again.ok(), "to_json output does not decode",
+                       encoded.dump() + "\n" + (again ? "" : setplay::describe(again.error())));
+  setplay::fuzz::check(again && *again == *node, "from_json(to_json(x)) != x", encoded.dump());
 }
 
 }  // namespace
@@ -31,9 +30,9 @@ void check_node(const nlohmann::json& json) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   // Core's bounded reader, as `convert` uses it: any depth, any number, never a crash.
-  nlohmann::json json;
-  setplay::JsonDecodeError parse_error;
-  if (!setplay::parse_json_text(text, json, parse_error)) return 0;
+  const setplay::Result<nlohmann::json> parsed_json = setplay::parse_json_text(text);
+  if (!parsed_json) return 0;
+  const nlohmann::json& json = *parsed_json;
 
   check_node<setplay::Document>(json);
   check_node<setplay::Setplay>(json);
@@ -47,9 +46,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   check_node<setplay::Point>(json);
   check_node<setplay::PlayerRef>(json);
 
-  setplay::Document document;
-  setplay::JsonDecodeError error;
-  if (!setplay::from_json(json, document, error)) return 0;
+  const setplay::Result<setplay::Document> decoded = setplay::from_json<setplay::Document>(json);
+  if (!decoded) return 0;
+  const setplay::Document& document = *decoded;
   (void)setplay::validate(document);
   const std::string printed = setplay::print(document);
   const setplay::ParseResult parsed = setplay::parse(printed);

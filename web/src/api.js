@@ -123,6 +123,7 @@ export function normalizeProfiles(raw) {
     playModes: (raw && raw.playModes) || [],
     actions: (raw && raw.actions) || [],
     conditions: (raw && raw.conditions) || [],
+    conditionExtension: (raw && raw.conditionExtension) || null,
     compareSubjects: (raw && raw.compareSubjects) || [],
     compareOps: (raw && raw.compareOps) || [],
     passTypes: (raw && raw.passTypes) || [],

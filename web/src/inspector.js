@@ -6,13 +6,6 @@ import { h, replaceChildrenKeepingFocus, fmt, idleScheduler } from './dom.js';
 import { getAt, playerLabel, roleNames, regionShape, shapeCenter } from './model.js';
 import { commitEdit, removeNode, appendToList, positionContext } from './commands.js';
 
-// The JSON fields of each condition kind (docs/json.md), to build a default node.
-const CONDITION_FIELDS = {
-  true: [], false: [], ppos: ['players', 'region'], bpos: ['region'], bowner: ['players'],
-  playm: ['playMode'], canShoot: ['players'], canPassPl: ['players', 'to'], canPassReg: ['players', 'region'],
-  and: ['operands'], or: ['operands'], not: ['operand'], compare: ['compare'], nearOffsideLine: ['players'],
-};
-
 const xy = (x, y) => ({ point: 'xy', x, y });
 
 export function defaultRegion(kind, near = { x: 0, y: 0 }) {
@@ -28,18 +21,31 @@ export function defaultRegion(kind, near = { x: 0, y: 0 }) {
   }
 }
 
+// The arguments of a condition kind, from core's table (GET /api/profiles `conditions`;
+// an unknown head takes the extension row's arguments).
+export function conditionArguments(name, vocab) {
+  const shape = vocab.conditions.find((c) => c.name === name);
+  return shape ? shape.arguments || [] : vocab.conditionExtension?.arguments || [];
+}
+
+// A new node of a kind: its required arguments filled in, `and`/`or` with two operands.
 export function defaultCondition(name, vocab, roles) {
   const role = roles[0] ? [{ role: roles[0] }] : [{ team: 'our', number: 1 }];
-  const fields = CONDITION_FIELDS[name] || [];
   const cond = { cond: name };
-  for (const f of fields) {
-    if (f === 'players') cond.players = role;
-    if (f === 'to') cond.to = roles[1] ? [{ role: roles[1] }] : role;
-    if (f === 'region') cond.region = { region: 'named', name: 'field' };
-    if (f === 'playMode') cond.playMode = vocab.playModes.includes('play_on') ? 'play_on' : vocab.playModes[0];
-    if (f === 'operands') cond.operands = [{ cond: 'true' }, { cond: 'true' }];
-    if (f === 'operand') cond.operands = [{ cond: 'true' }];
-    if (f === 'compare') Object.assign(cond, { subject: vocab.compareSubjects[0] || 'time', op: vocab.compareOps.includes('>') ? '>' : vocab.compareOps[0], value: 0 });
+  for (const arg of conditionArguments(name, vocab)) {
+    if (!arg.required && arg.value !== 'conditions') continue;
+    switch (arg.value) {
+      case 'players': cond[arg.json] = arg.name === 'toPlayers' && roles[1] ? [{ role: roles[1] }] : role; break;
+      case 'region': cond[arg.json] = { region: 'named', name: 'field' }; break;
+      case 'count': cond[arg.json] = 0; break;
+      case 'playMode': cond[arg.json] = vocab.playModes.includes('play_on') ? 'play_on' : vocab.playModes[0]; break;
+      case 'conditions': cond[arg.json] = [{ cond: 'true' }, { cond: 'true' }]; break;
+      case 'condition': cond[arg.json] = [{ cond: 'true' }]; break;
+      case 'comparison':
+        Object.assign(cond, { subject: vocab.compareSubjects[0] || 'time', op: vocab.compareOps.includes('>') ? '>' : vocab.compareOps[0], value: 0 });
+        break;
+      default: break;
+    }
   }
   return cond;
 }
@@ -142,33 +148,42 @@ export function createInspector(container, store, ctx) {
     return h('div', { class: 'region-editor' }, rows);
   }
 
+  // One control per argument of the kind's row in core's table, in the table's order.
   function conditionEditor(path, cond, st, roles, depth = 0) {
     const vocabulary = vocab(st);
     const names = vocabulary.conditions.map((c) => c.name);
     const known = names.includes(cond.cond);
     const row = h('div', { class: 'cond', style: `--depth:${depth}` });
-    const summary = vocabulary.conditions.find((c) => c.name === cond.cond)?.arguments;
+    const summary = vocabulary.conditions.find((c) => c.name === cond.cond)?.summary;
     row.append(h('div', { class: 'cond-head' },
       select([...path, '#cond'], known ? names : [cond.cond, ...names], cond.cond, (name) => commit(path, defaultCondition(name, vocabulary, roles)), 'condition'),
       summary ? h('span', { class: 'muted small' }, summary) : null,
       depth > 0 ? h('button', { class: 'icon', title: 'Remove this condition', 'aria-label': 'Remove condition', onclick: () => removeNode(ctx, path) }, '×') : null));
-    if (cond.players) row.append(playersPicker([...path, 'players'], cond.players, roles, cond.cond.startsWith('canPass') ? 'From' : 'Players'));
-    if (cond.to) row.append(playersPicker([...path, 'to'], cond.to, roles, 'To'));
-    if (cond.cond === 'ppos') {
-      row.append(h('div', { class: 'xy' }, 'min', numberInput([...path, 'min'], cond.min, { integer: true }), 'max', numberInput([...path, 'max'], cond.max, { integer: true })));
-    }
-    if (cond.region) row.append(regionEditor([...path, 'region'], cond.region, st));
-    if ('playMode' in cond) row.append(field('Play mode', select([...path, 'playMode'], vocabulary.playModes, cond.playMode, (v) => commit([...path, 'playMode'], v))));
-    if (cond.cond === 'compare') {
-      row.append(h('div', { class: 'xy' },
-        select([...path, 'subject'], vocabulary.compareSubjects, cond.subject, (v) => commit([...path, 'subject'], v)),
-        select([...path, 'op'], vocabulary.compareOps, cond.op, (v) => commit([...path, 'op'], v)),
-        numberInput([...path, 'value'], cond.value)));
-    }
-    if (cond.operands) {
-      cond.operands.forEach((o, i) => row.append(conditionEditor([...path, 'operands', i], o, st, roles, depth + 1)));
-      if (cond.cond !== 'not') {
-        row.append(h('button', { class: 'small ghost', onclick: () => appendToList(ctx, [...path, 'operands'], { cond: 'true' }) }, '+ operand'));
+    const label = (arg) => (arg.keyword ? arg.keyword[0].toUpperCase() + arg.keyword.slice(1) : arg.name);
+    const args = conditionArguments(cond.cond, vocabulary);
+    const counts = args.filter((a) => a.value === 'count');
+    for (const arg of args) {
+      const at = [...path, arg.json];
+      switch (arg.value) {
+        case 'players': if (cond[arg.json]) row.append(playersPicker(at, cond[arg.json], roles, label(arg))); break;
+        case 'region': if (cond[arg.json]) row.append(regionEditor(at, cond[arg.json], st, label(arg))); break;
+        case 'count':
+          if (arg === counts[0]) row.append(h('div', { class: 'xy' }, counts.flatMap((c) => [c.keyword, numberInput([...path, c.json], cond[c.json], { integer: true })])));
+          break;
+        case 'playMode': row.append(field('Play mode', select(at, vocabulary.playModes, cond[arg.json], (v) => commit(at, v)))); break;
+        case 'comparison':
+          row.append(h('div', { class: 'xy' },
+            select([...path, 'subject'], vocabulary.compareSubjects, cond.subject, (v) => commit([...path, 'subject'], v)),
+            select([...path, 'op'], vocabulary.compareOps, cond.op, (v) => commit([...path, 'op'], v)),
+            numberInput([...path, 'value'], cond.value)));
+          break;
+        case 'conditions': case 'condition':
+          (cond[arg.json] || []).forEach((o, i) => row.append(conditionEditor([...at, i], o, st, roles, depth + 1)));
+          if (arg.value === 'conditions') {
+            row.append(h('button', { class: 'small ghost', onclick: () => appendToList(ctx, at, { cond: 'true' }) }, '+ operand'));
+          }
+          break;
+        default: break;  // a type word: edit in the text
       }
     }
     return row;

@@ -49,5 +49,8 @@ class SourceMap {
 // "FILE:LINE:COL: error|warning: message [code]" and, when there is one, a hint line.
 std::string format_diagnostic(const Diagnostic& diagnostic, std::string_view file_name,
                               const SourceMap& source);
+// The same, appended to `out` (no line end).
+void append_diagnostic(std::string& out, const Diagnostic& diagnostic, std::string_view file_name,
+                       const SourceMap& source);
 
 }  // namespace setplay

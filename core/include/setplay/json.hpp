@@ -9,6 +9,7 @@
 
 #include "setplay/diagnostics.hpp"
 #include "setplay/model.hpp"
+#include "setplay/support/result.hpp"
 
 namespace setplay {
 
@@ -26,12 +27,9 @@ nlohmann::json to_json(const Region& region);
 nlohmann::json to_json(const Point& point);
 nlohmann::json to_json(const PlayerRef& player);
 
-// Strict decoding: an unknown field, a wrong type or a bad enum value is an error whose
-// message names the JSON path of the field ("/setplays/0/steps/2/waitTime: ...").
-struct JsonDecodeError {
-  std::string path;
-  std::string message;
-};
+// Strict decoding: an unknown field, a wrong type or a bad enum value is a Failure whose
+// `where` is the JSON pointer of the field ("/setplays/0/steps/2/waitTime") and whose
+// message says what is wrong with it.
 
 // Nesting bounds (docs/json.md). The decoder recurses once per JSON object and refuses
 // more than kMaxJsonObjectDepth objects nested in each other, the same bound as the text
@@ -40,23 +38,29 @@ struct JsonDecodeError {
 inline constexpr std::size_t kMaxJsonObjectDepth = 256;
 inline constexpr std::size_t kMaxJsonTextDepth = 2 * kMaxJsonObjectDepth + 2;
 
-// Parses JSON text into `json` without ever building a tree deeper than `max_depth`
-// brackets and without throwing: too deep, a number that does not fit a double (`1e999`)
-// or bad syntax fill `error` (the path of the value, when there is one) and return false.
-bool parse_json_text(std::string_view text, nlohmann::json& json, JsonDecodeError& error,
-                     std::size_t max_depth = kMaxJsonTextDepth);
+// Parses JSON text without ever building a tree deeper than `max_depth` brackets and
+// without throwing: too deep, a number that does not fit a double (`1e999`) or bad
+// syntax is a Failure (`where`: the path of the value, when there is one).
+Result<nlohmann::json> parse_json_text(std::string_view text,
+                                       std::size_t max_depth = kMaxJsonTextDepth);
 
-// Returns false and fills `error` when the JSON is not a valid document.
-bool from_json(const nlohmann::json& json, Document& document, JsonDecodeError& error);
-bool from_json(const nlohmann::json& json, Setplay& setplay, JsonDecodeError& error);
-bool from_json(const nlohmann::json& json, Step& step, JsonDecodeError& error);
-bool from_json(const nlohmann::json& json, Transition& transition, JsonDecodeError& error);
-bool from_json(const nlohmann::json& json, Directive& directive, JsonDecodeError& error);
-bool from_json(const nlohmann::json& json, Participant& participant, JsonDecodeError& error);
-bool from_json(const nlohmann::json& json, Action& action, JsonDecodeError& error);
-bool from_json(const nlohmann::json& json, Condition& condition, JsonDecodeError& error);
-bool from_json(const nlohmann::json& json, Region& region, JsonDecodeError& error);
-bool from_json(const nlohmann::json& json, Point& point, JsonDecodeError& error);
-bool from_json(const nlohmann::json& json, PlayerRef& player, JsonDecodeError& error);
+// The node the JSON describes, or a Failure. Defined for Document, Setplay, Step,
+// Transition, Directive, Participant, Action, Condition, Region, Point and PlayerRef.
+template <class Node>
+Result<Node> from_json(const nlohmann::json& json);
+template <> Result<Document> from_json<Document>(const nlohmann::json& json);
+template <> Result<Setplay> from_json<Setplay>(const nlohmann::json& json);
+template <> Result<Step> from_json<Step>(const nlohmann::json& json);
+template <> Result<Transition> from_json<Transition>(const nlohmann::json& json);
+template <> Result<Directive> from_json<Directive>(const nlohmann::json& json);
+template <> Result<Participant> from_json<Participant>(const nlohmann::json& json);
+template <> Result<Action> from_json<Action>(const nlohmann::json& json);
+template <> Result<Condition> from_json<Condition>(const nlohmann::json& json);
+template <> Result<Region> from_json<Region>(const nlohmann::json& json);
+template <> Result<Point> from_json<Point>(const nlohmann::json& json);
+template <> Result<PlayerRef> from_json<PlayerRef>(const nlohmann::json& json);
+
+// "WHERE: MESSAGE", or the message alone when it is about no field.
+std::string describe(const Failure& failure);
 
 }  // namespace setplay

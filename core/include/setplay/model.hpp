@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <type_traits>
+#include <utility>
 #include <string>
 #include <variant>
 #include <vector>
@@ -42,6 +44,66 @@ class Box {
 
  private:
   std::unique_ptr<T> ptr_;  // never null, except after a move
+};
+
+// An optional value kept on the heap: 8 bytes in its parent where std::optional<Condition>
+// takes 280, for the large parts that many nodes leave out (a transition's condition, a
+// participant's position). The subset of std::optional's interface the layers use, so
+// `if (s.condition) use(*s.condition)` and `s.condition = c` read the same.
+template <class T>
+class OptionalBox {
+ public:
+  OptionalBox() = default;
+  OptionalBox(std::nullopt_t) {}
+  OptionalBox(T value) : ptr_(std::make_unique<T>(std::move(value))) {}
+  OptionalBox(const OptionalBox& other) : ptr_(other.ptr_ ? std::make_unique<T>(*other.ptr_) : nullptr) {}
+  OptionalBox(OptionalBox&&) noexcept = default;
+  OptionalBox& operator=(const OptionalBox& other) {
+    if (this != &other) ptr_ = other.ptr_ ? std::make_unique<T>(*other.ptr_) : nullptr;
+    return *this;
+  }
+  OptionalBox& operator=(OptionalBox&&) noexcept = default;
+  OptionalBox& operator=(std::nullopt_t) {
+    ptr_.reset();
+    return *this;
+  }
+  // A template, so that `box = {}` picks the (non-template) move assignment: empty.
+  template <class U = T>
+    requires std::is_constructible_v<T, U&&> && (!std::is_same_v<std::remove_cvref_t<U>, OptionalBox>)
+  OptionalBox& operator=(U&& value) {
+    if (ptr_) *ptr_ = T(std::forward<U>(value));
+    else ptr_ = std::make_unique<T>(std::forward<U>(value));
+    return *this;
+  }
+
+  bool has_value() const { return ptr_ != nullptr; }
+  explicit operator bool() const { return has_value(); }
+  T& operator*() { return *ptr_; }
+  const T& operator*() const { return *ptr_; }
+  T* operator->() { return ptr_.get(); }
+  const T* operator->() const { return ptr_.get(); }
+  T& value() {
+    if (!ptr_) throw std::bad_optional_access();
+    return *ptr_;
+  }
+  const T& value() const {
+    if (!ptr_) throw std::bad_optional_access();
+    return *ptr_;
+  }
+  void reset() { ptr_.reset(); }
+  template <class... Args>
+  T& emplace(Args&&... args) {
+    ptr_ = std::make_unique<T>(std::forward<Args>(args)...);
+    return *ptr_;
+  }
+  friend bool operator==(const OptionalBox& a, const OptionalBox& b) {
+    if (!a.ptr_ || !b.ptr_) return !a.ptr_ && !b.ptr_;
+    return *a.ptr_ == *b.ptr_;
+  }
+  friend bool operator==(const OptionalBox& a, std::nullopt_t) { return !a.ptr_; }
+
+ private:
+  std::unique_ptr<T> ptr_;  // null: no value
 };
 
 // A `;` line comment (our extension). Kept so that a format does not lose it.
@@ -221,7 +283,7 @@ enum class TransitionKind : std::uint8_t { next_step, finish, abort };
 struct Transition {
   TransitionKind kind = TransitionKind::next_step;
   std::uint32_t next_step = 0;  // for next_step
-  std::optional<Condition> condition;
+  OptionalBox<Condition> condition;
   std::vector<Directive> directives;
   std::vector<Comment> comments;  // written before this transition
   Span span;
@@ -230,7 +292,7 @@ struct Transition {
 
 struct Participant {  // ROLE, or (at ROLE REGION)
   PlayerRef player;
-  std::optional<Region> at;
+  OptionalBox<Region> at;
   Span span;
   bool operator==(const Participant&) const = default;
 };
@@ -240,7 +302,7 @@ struct Step {
   std::uint32_t wait_time = 0;   // cycles
   std::uint32_t abort_time = 0;  // cycles; 0 means no timeout
   std::vector<Participant> participants;
-  std::optional<Condition> condition;
+  OptionalBox<Condition> condition;
   std::optional<PlayerRef> lead_player;
   std::vector<Transition> transitions;
   std::vector<Comment> comments;  // written before this step
@@ -265,7 +327,7 @@ struct Setplay {
   std::optional<std::string> comment;  // :comment ( free text ), without the parentheses
   std::vector<Parameter> parameters;
   std::vector<PlayerRef> players;      // declared roles and explicit players
-  std::optional<Condition> abort_condition;
+  OptionalBox<Condition> abort_condition;
   std::vector<Step> steps;
   std::vector<Comment> comments;          // written before this setplay
   std::vector<Comment> trailing_comments;  // after its last step, inside it

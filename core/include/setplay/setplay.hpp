@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -43,8 +44,18 @@ struct ValidateOptions {
 };
 
 // Reference and consistency checks over a parsed document (roles, steps, parameters,
-// regions, play modes, geometry). Appends to nothing: returns its own findings.
+// regions, play modes, geometry). Appends to nothing: returns its own findings, in
+// source order.
 Diagnostics validate(const Document& document, const ValidateOptions& options = {});
+
+// The same findings handed over a batch at a time, so that a caller printing them need
+// not hold a large file's findings all at once (`setplay check`). One batch per setplay,
+// in document order, each in source order; for a parsed text every batch's findings
+// come after those of the batches before it. With Target::fcportugal (its comment
+// findings lie between setplays) everything comes in one batch. The sink may move the
+// findings out of the batch.
+using FindingSink = std::function<void(Diagnostics& batch)>;
+void validate(const Document& document, const ValidateOptions& options, const FindingSink& sink);
 
 // "fcportugal" -> Target::fcportugal; "none" -> Target::none; otherwise nullopt.
 std::optional<Target> find_target(std::string_view name);

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -44,17 +45,72 @@ std::span<const ActionShape> action_shapes();  // every known action, extension 
 const ActionShape* find_action(std::string_view name);
 const ActionShape& action_shape(ActionKind kind);
 
+// One argument a condition takes: how the text writes it, where the JSON form keeps it
+// and which model field it fills. Parser, JSON decoder, printer, validator and (through
+// GET /api/profiles) the browser's condition forms read these rows.
+enum class ConditionArgument : std::uint8_t {
+  players,     // :players L                 -> Condition::players     JSON "players"
+  from,        // :from L                    -> Condition::players     JSON "players"
+  to_players,  // :to L                      -> Condition::to_players  JSON "to"
+  to_region,   // :to R                      -> Condition::region      JSON "region"
+  region,      // :region R                  -> Condition::region      JSON "region"
+  min,         // :min N                     -> Condition::min         JSON "min"
+  max,         // :max N                     -> Condition::max         JSON "max"
+  type,        // :type T                    -> Condition::type        JSON "type"
+  play_mode,   // PLAY_MODE (no keyword)     -> Condition::play_mode   JSON "playMode"
+  operands,    // C C ... (no keyword)       -> Condition::operands    JSON "operands"
+  operand,     // C, exactly one             -> Condition::operands    JSON "operands"
+  comparison,  // SUBJECT OP N, as the head  -> subject, op, operand   JSON "subject" "op" "value"
+};
+inline constexpr std::size_t kConditionArgumentCount = 12;
+
+// What an argument's value is, so that a form knows which control to show.
+enum class ArgumentValue : std::uint8_t { players, region, count, word, play_mode, conditions, condition, comparison };
+
+struct ConditionArgumentInfo {
+  ConditionArgument argument;
+  std::string_view name;         // API name: players from toPlayers toRegion region ...
+  std::string_view keyword;      // text `:keyword` without the colon; empty: positional
+  std::string_view json_key;     // comparison: "subject" (with "op" and "value")
+  ArgumentValue value;
+  std::string_view placeholder;  // in summaries: L R N T PLAY_MODE C ...
+  std::string_view what;         // in messages: "the players", "`:min`"
+};
+std::span<const ConditionArgumentInfo> condition_arguments();  // in enum order
+const ConditionArgumentInfo& condition_argument(ConditionArgument argument);
+std::string_view argument_value_name(ArgumentValue value);  // players region count ...
+
+struct ConditionParameter {
+  ConditionArgument argument;
+  bool required;
+};
+
 struct ConditionShape {
   ConditionKind kind;
-  std::string_view name;  // for compare: empty (the subjects are in compare_subjects())
-  std::string_view arguments;  // human summary, e.g. ":players L [:min N] [:max N] :region R"
+  std::string_view name;  // the text head; for compare: empty (the head is the subject)
+  std::array<ConditionParameter, 4> slots;  // the first `count`, in printing order
+  std::uint8_t count;
+
+  std::span<const ConditionParameter> arguments() const { return {slots.data(), count}; }
+  const ConditionParameter* find(ConditionArgument argument) const {
+    for (const ConditionParameter& p : arguments())
+      if (p.argument == argument) return &p;
+    return nullptr;
+  }
+  bool takes(ConditionArgument argument) const { return find(argument) != nullptr; }
+  std::string_view json_name() const { return name.empty() ? std::string_view("compare") : name; }
 };
-std::span<const ConditionShape> condition_shapes();
-const ConditionShape* find_condition(std::string_view name);
-const ConditionShape& condition_shape(ConditionKind kind);
+std::span<const ConditionShape> condition_shapes();  // every known condition, extension excluded
+const ConditionShape* find_condition(std::string_view name);  // a text head; subjects find compare
+const ConditionShape* find_condition_json(std::string_view cond);  // a JSON "cond" value
+const ConditionShape& condition_shape(ConditionKind kind);  // extension: its optional fields
+std::string condition_summary(const ConditionShape& shape);  // ":players L [:min N] ... :region R"
+// Whether the node carries the argument (comparison: always, for a compare).
+bool has_argument(const Condition& condition, ConditionArgument argument);
 
 std::span<const std::string_view> compare_subjects();  // time our_goals opp_goals goal_diff
-std::string_view compare_op_text(CompareOp op);       // "<", "<=", "==", "!=", ">=", ">"
+std::span<const std::string_view> compare_ops();       // "<", "<=", "==", "!=", ">=", ">"
+std::string_view compare_op_text(CompareOp op);
 std::optional<CompareOp> parse_compare_op(std::string_view text);
 
 std::span<const std::string_view> pass_types();  // normal fast slow

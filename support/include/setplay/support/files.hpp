@@ -9,12 +9,13 @@
 #include <string>
 #include <string_view>
 
+#include "setplay/support/result.hpp"
+
 namespace setplay::support {
 
 enum class WriteStatus : std::uint8_t {
   written,
   exists,  // create_only and the target exists: nothing written
-  failed,  // `error` says why
 };
 
 struct AtomicWriteOptions {
@@ -28,9 +29,11 @@ struct AtomicWriteOptions {
 // fsync of the folder. Keeps the file's mode (0644 for a new file). A symlink is
 // followed: its target is replaced and the link stays. A file without write permission
 // is refused, as editors do. Stale temp files of the same name (their writer gone, or an
-// hour old) are removed first. On failure `error` is "PATH: what failed: why".
-WriteStatus write_file_atomically(const std::filesystem::path& path, std::string_view content,
-                                  std::string& error, const AtomicWriteOptions& options = {});
+// hour old) are removed first. A Failure's message is "PATH: what failed: why", its
+// `where` the path.
+Result<WriteStatus> write_file_atomically(const std::filesystem::path& path,
+                                          std::string_view content,
+                                          const AtomicWriteOptions& options = {});
 
 // Temp files are ".NAME.tmp-PID-XXXXXX" (XXXXXX from mkostemp). For a folder entry of
 // that shape, the writer's PID and NAME; otherwise nullopt.

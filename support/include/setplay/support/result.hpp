@@ -1,0 +1,58 @@
+// The one shape of a failure that is not a diagnostic: reading a file, decoding JSON,
+// writing a library file. A value or a Failure; callers test it and read one or the
+// other (like C++23's std::expected, which GCC 12 lacks). Header-only, so core, which
+// does no I/O, can use it too. Diagnostics (FILE:LINE:COL ... [code]) stay Diagnostics.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+
+namespace setplay {
+
+struct Failure {
+  std::string message;  // for people; names what failed and why
+  std::string where;    // optional: the JSON pointer ("/setplays/0/name") or file it is about
+};
+
+template <class T>
+class [[nodiscard]] Result {
+ public:
+  Result(T value) : state_(std::in_place_index<0>, std::move(value)) {}
+  Result(Failure failure) : state_(std::in_place_index<1>, std::move(failure)) {}
+
+  bool ok() const { return state_.index() == 0; }
+  explicit operator bool() const { return ok(); }
+
+  // Only when ok() (std::get throws std::bad_variant_access otherwise).
+  T& value() & { return std::get<0>(state_); }
+  const T& value() const& { return std::get<0>(state_); }
+  T&& value() && { return std::get<0>(std::move(state_)); }
+  T& operator*() & { return value(); }
+  const T& operator*() const& { return value(); }
+  T* operator->() { return &value(); }
+  const T* operator->() const { return &value(); }
+
+  // Only when !ok().
+  const Failure& error() const { return std::get<1>(state_); }
+
+ private:
+  std::variant<T, Failure> state_;
+};
+
+template <>
+class [[nodiscard]] Result<void> {
+ public:
+  Result() = default;  // success
+  Result(Failure failure) : failure_(std::move(failure)) {}
+
+  bool ok() const { return !failure_.has_value(); }
+  explicit operator bool() const { return ok(); }
+  const Failure& error() const { return *failure_; }  // only when !ok()
+
+ private:
+  std::optional<Failure> failure_;
+};
+
+}  // namespace setplay
