@@ -30,9 +30,8 @@ int run_server(const std::string& host, int port, const std::string& library, co
   server_options.library_dir = library;
   server_options.web_dir = web;
   setplay::server::EditorServer editor(server_options);
-  std::string error;
-  if (!editor.bind(error)) {
-    std::cerr << "setplay serve: " << error << '\n';
+  if (const auto bound = editor.bind(); !bound) {
+    std::cerr << "setplay serve: " << bound.error().message << '\n';
     return 1;
   }
   std::cout << "Setplay editor: http://" << host << ':' << editor.port() << "/" << std::endl;

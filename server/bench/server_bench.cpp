@@ -58,9 +58,8 @@ int main(int argc, char** argv) {
   options.port = 0;
   options.library_dir = library;
   setplay::server::EditorServer server(options);
-  std::string error;
-  if (!server.bind(error)) {
-    std::cerr << error << '\n';
+  if (const auto bound = server.bind(); !bound) {
+    std::cerr << bound.error().message << '\n';
     return 1;
   }
   server.start();

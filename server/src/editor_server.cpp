@@ -104,13 +104,12 @@ EditorServer::EditorServer(ServerOptions options) : impl_(std::make_unique<Impl>
 
 EditorServer::~EditorServer() { stop(); }
 
-bool EditorServer::bind(std::string& error) {
+Result<void> EditorServer::bind() {
   const auto& options = impl_->context.options;
   std::error_code fs_error;
-  if (!std::filesystem::is_directory(options.library_dir, fs_error)) {
-    error = "library folder " + options.library_dir.string() + " does not exist";
-    return false;
-  }
+  if (!std::filesystem::is_directory(options.library_dir, fs_error))
+    return Failure{"library folder " + options.library_dir.string() + " does not exist",
+                   options.library_dir.string()};
   impl_->context.library.remove_stale_temporaries();  // a killed writer's leftovers
   int port = options.port;
   if (port == 0) {
@@ -119,14 +118,14 @@ bool EditorServer::bind(std::string& error) {
     port = -1;
   }
   if (port <= 0) {
-    error = "cannot listen on " + options.host + ":" + std::to_string(options.port) +
-            " (address in use, or not a local address?)";
-    return false;
+    return Failure{"cannot listen on " + options.host + ":" + std::to_string(options.port) +
+                       " (address in use, or not a local address?)",
+                   ""};
   }
   impl_->bound_port = port;
   impl_->guard.emplace(options.host, port, options.max_body_bytes);
   if (impl_->listen_socket >= 0) ::listen(impl_->listen_socket, 1024);  // Linux: updates the backlog
-  return true;
+  return {};
 }
 
 int EditorServer::port() const { return impl_->bound_port; }

@@ -618,8 +618,8 @@ TEST_F(Security, TheServerCleansStaleTemporariesWhenItStarts) {
   options.port = 0;
   options.library_dir = library_;
   EditorServer again(options);
-  std::string error;
-  ASSERT_TRUE(again.bind(error)) << error;
+  const Result<void> bound = again.bind();
+  ASSERT_TRUE(bound) << bound.error().message;
   EXPECT_FALSE(std::filesystem::exists(library_ / ".corner.setplay.tmp-999999999-abc123"));
 }
 

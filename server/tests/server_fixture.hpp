@@ -61,8 +61,8 @@ class ServerTest : public ::testing::Test {
     options.keep_alive_interval = std::chrono::milliseconds(300);
     customize(options);
     server_ = std::make_unique<EditorServer>(options);
-    std::string error;
-    ASSERT_TRUE(server_->bind(error)) << error;
+    const Result<void> bound = server_->bind();
+    ASSERT_TRUE(bound) << bound.error().message;
     server_->start();
   }
 

@@ -9,6 +9,8 @@
 #include <memory>
 #include <string>
 
+#include "setplay/support/result.hpp"
+
 namespace setplay::server {
 
 struct ServerOptions {
@@ -44,8 +46,8 @@ class EditorServer {
   EditorServer(const EditorServer&) = delete;
   EditorServer& operator=(const EditorServer&) = delete;
 
-  // Binds the listening socket; false with a reason in `error`.
-  bool bind(std::string& error);
+  // Binds the listening socket; a Failure says why not.
+  Result<void> bind();
   int port() const;  // the bound port, once bind() succeeded
 
   void run();    // serves until stop(); bind() first
