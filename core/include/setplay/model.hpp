@@ -90,6 +90,10 @@ class OptionalBox {
     if (!ptr_) throw std::bad_optional_access();
     return *ptr_;
   }
+  template <class U>
+  T value_or(U&& fallback) const {
+    return ptr_ ? *ptr_ : static_cast<T>(std::forward<U>(fallback));
+  }
   void reset() { ptr_.reset(); }
   template <class... Args>
   T& emplace(Args&&... args) {
@@ -101,6 +105,13 @@ class OptionalBox {
     return *a.ptr_ == *b.ptr_;
   }
   friend bool operator==(const OptionalBox& a, std::nullopt_t) { return !a.ptr_; }
+  // As std::optional: equal to a value when it holds an equal one.
+  template <class U>
+    requires(!std::is_same_v<std::remove_cvref_t<U>, OptionalBox> &&
+             !std::is_same_v<std::remove_cvref_t<U>, std::nullopt_t>)
+  friend bool operator==(const OptionalBox& a, const U& value) {
+    return a.ptr_ && *a.ptr_ == value;
+  }
 
  private:
   std::unique_ptr<T> ptr_;  // null: no value
@@ -234,9 +245,9 @@ struct Action {
   std::string name;                      // the head as written; canonical for known kinds
   std::optional<Box<Region>> region;     // :region
   std::vector<PlayerRef> players;        // :players
-  std::optional<std::string> type;       // :type normal|fast|slow (or a team's own)
+  OptionalBox<std::string> type;         // :type normal|fast|slow (or a team's own)
   std::vector<AttentionObject> objects;  // attentionTo :object
-  std::optional<Number> value;           // htype N, moveToOffSideLine :y D
+  OptionalBox<Number> value;             // htype N, moveToOffSideLine :y D
   std::vector<Action> actions;           // seq
   Span span;
   bool operator==(const Action&) const = default;
@@ -263,7 +274,7 @@ struct Condition {
   std::string subject;                 // compare: time | our_goals | opp_goals | goal_diff
   CompareOp op = CompareOp::eq;        // compare
   std::int64_t operand = 0;            // compare
-  std::optional<std::string> type;     // extension :type
+  OptionalBox<std::string> type;       // extension :type
   std::vector<Condition> operands;     // and, or (any count), not (one)
   Span span;
   bool operator==(const Condition&) const = default;
@@ -324,7 +335,7 @@ struct Setplay {
   std::optional<std::uint32_t> id;
   bool invertible = false;
   std::string version;                 // free token, e.g. splanner_1.5; empty: absent
-  std::optional<std::string> comment;  // :comment ( free text ), without the parentheses
+  OptionalBox<std::string> comment;    // :comment ( free text ), without the parentheses
   std::vector<Parameter> parameters;
   std::vector<PlayerRef> players;      // declared roles and explicit players
   OptionalBox<Condition> abort_condition;
