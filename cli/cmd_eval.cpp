@@ -97,10 +97,9 @@ bool update_case_base(const EvalArguments& args, const std::vector<eval::EvalCas
   eval::CaseBase base;
   std::error_code ec;
   if (fs::exists(args.update_cases, ec)) {
-    std::string error;
-    auto text = read_input(args.update_cases, error);
+    const Result<std::string> text = read_input(args.update_cases);
     if (!text) {
-      std::cerr << "setplay eval: " << error << '\n';
+      std::cerr << "setplay eval: " << text.error().message << '\n';
       return false;
     }
     eval::CaseError case_error;
@@ -121,9 +120,9 @@ bool update_case_base(const EvalArguments& args, const std::vector<eval::EvalCas
                         eval::features_at(*profile, c.scenario.ball, c.scenario.play_mode, args.adversary), play.trials,
                         play.trials - play.finished);
   }
-  std::string error;
-  if (!write_file_atomically(args.update_cases, eval::print_case_base(base), error)) {
-    std::cerr << "setplay eval: " << error << '\n';
+  const Result<void> written = write_file_atomically(args.update_cases, eval::print_case_base(base));
+  if (!written) {
+    std::cerr << "setplay eval: " << written.error().message << '\n';
     return false;
   }
   return true;
@@ -132,21 +131,19 @@ bool update_case_base(const EvalArguments& args, const std::vector<eval::EvalCas
 int run_merge(const EvalArguments& args) {
   std::vector<eval::EvalResult> shards;
   for (const std::string& path : args.merge_inputs) {
-    std::string error;
-    auto text = read_input(path, error);
+    const Result<std::string> text = read_input(path);
     if (!text) {
-      std::cerr << "setplay eval merge: " << error << '\n';
+      std::cerr << "setplay eval merge: " << text.error().message << '\n';
       return exit_findings;
     }
-    nlohmann::json j;
-    JsonDecodeError json_error;
+    const Result<nlohmann::json> j = parse_json_text(*text);
+    if (!j) {
+      std::cerr << display_name(path) << ": error: " << describe(j.error()) << '\n';
+      return exit_findings;
+    }
+    std::string error;
     eval::EvalResult result;
-    if (!parse_json_text(*text, j, json_error)) {
-      std::cerr << display_name(path) << ": error: " << (json_error.path.empty() ? "" : json_error.path + ": ")
-                << json_error.message << '\n';
-      return exit_findings;
-    }
-    if (!eval::from_json(j, result, error)) {
+    if (!eval::from_json(*j, result, error)) {
       std::cerr << display_name(path) << ": error: " << error << '\n';
       return exit_findings;
     }

@@ -108,12 +108,12 @@ int run_preview_command(const PreviewArguments& args) {
   preview::Scenario scenario;
   eval::Variations variations;
   if (!args.scenario_file.empty()) {
-    std::string error;
-    auto text = read_input(args.scenario_file, error);
+    const Result<std::string> text = read_input(args.scenario_file);
     if (!text) {
-      std::cerr << "setplay: " << error << '\n';
+      std::cerr << "setplay: " << text.error().message << '\n';
       return exit_findings;
     }
+    std::string error;
     eval::ScenarioFile file;
     if (!eval::parse_scenario_file(*text, file, error)) {
       std::cerr << display_name(args.scenario_file) << ": error: " << error << '\n';

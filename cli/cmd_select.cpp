@@ -54,9 +54,9 @@ int run_select(const SelectArguments& args) {
     return exit_usage;
   }
   std::string error;
-  auto text = read_input(args.cases_file, error);
+  const Result<std::string> text = read_input(args.cases_file);
   if (!text) {
-    std::cerr << "setplay select: " << error << '\n';
+    std::cerr << "setplay select: " << text.error().message << '\n';
     return exit_findings;
   }
   eval::CaseError case_error;

@@ -22,12 +22,12 @@ std::string sibling_scenario(const fs::path& file) {
 }  // namespace
 
 bool load_scenario_file(const std::string& path, eval::ScenarioFile& out) {
-  std::string error;
-  auto text = read_input(path, error);
+  const Result<std::string> text = read_input(path);
   if (!text) {
-    std::cerr << "setplay: " << error << '\n';
+    std::cerr << "setplay: " << text.error().message << '\n';
     return false;
   }
+  std::string error;
   if (!eval::parse_scenario_file(*text, out, error)) {
     std::cerr << display_name(path) << ": error: " << error << '\n';
     return false;

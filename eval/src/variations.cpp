@@ -175,9 +175,9 @@ bool decode_variations(const json& j, Variations& out, std::string& error) {
     if (!e.contains("count")) return d.fail(here + "/count", "missing (how many defenders to add)");
     if (!d.count(e["count"], here + "/count", kMaxExtraDefenders, extra.count)) return false;
     if (!e.contains("region")) return d.fail(here + "/region", "missing (where to place them, core's region form)");
-    JsonDecodeError region_error;
-    if (!from_json(e["region"], extra.region, region_error))
-      return d.fail(here + "/region" + region_error.path, region_error.message);
+    Result<Region> region = setplay::from_json<Region>(e["region"]);
+    if (!region) return d.fail(here + "/region" + region.error().where, region.error().message);
+    extra.region = std::move(*region);
     v.extra_defenders = std::move(extra);
   }
   if (j.contains("reactionDelayCycles") &&
@@ -188,12 +188,12 @@ bool decode_variations(const json& j, Variations& out, std::string& error) {
 }
 
 bool parse_scenario_file(std::string_view json_text, ScenarioFile& out, std::string& error) {
-  json j;
-  JsonDecodeError json_error;
-  if (!parse_json_text(json_text, j, json_error)) {
-    error = (json_error.path.empty() ? std::string() : json_error.path + ": ") + json_error.message;
+  Result<json> parsed = parse_json_text(json_text);
+  if (!parsed) {
+    error = describe(parsed.error());
     return false;
   }
+  const json& j = *parsed;
   ScenarioFile file;
   if (!preview::decode_scenario(j, file.scenario, error)) return false;
   if (j.is_object() && j.contains("variations") && !decode_variations(j["variations"], file.variations, error))

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <type_traits>
+#include <utility>
 #include <string>
 #include <variant>
 #include <vector>
@@ -42,6 +44,77 @@ class Box {
 
  private:
   std::unique_ptr<T> ptr_;  // never null, except after a move
+};
+
+// An optional value kept on the heap: 8 bytes in its parent where std::optional<Condition>
+// takes 280, for the large parts that many nodes leave out (a transition's condition, a
+// participant's position). The subset of std::optional's interface the layers use, so
+// `if (s.condition) use(*s.condition)` and `s.condition = c` read the same.
+template <class T>
+class OptionalBox {
+ public:
+  OptionalBox() = default;
+  OptionalBox(std::nullopt_t) {}
+  OptionalBox(T value) : ptr_(std::make_unique<T>(std::move(value))) {}
+  OptionalBox(const OptionalBox& other) : ptr_(other.ptr_ ? std::make_unique<T>(*other.ptr_) : nullptr) {}
+  OptionalBox(OptionalBox&&) noexcept = default;
+  OptionalBox& operator=(const OptionalBox& other) {
+    if (this != &other) ptr_ = other.ptr_ ? std::make_unique<T>(*other.ptr_) : nullptr;
+    return *this;
+  }
+  OptionalBox& operator=(OptionalBox&&) noexcept = default;
+  OptionalBox& operator=(std::nullopt_t) {
+    ptr_.reset();
+    return *this;
+  }
+  // A template, so that `box = {}` picks the (non-template) move assignment: empty.
+  template <class U = T>
+    requires std::is_constructible_v<T, U&&> && (!std::is_same_v<std::remove_cvref_t<U>, OptionalBox>)
+  OptionalBox& operator=(U&& value) {
+    if (ptr_) *ptr_ = T(std::forward<U>(value));
+    else ptr_ = std::make_unique<T>(std::forward<U>(value));
+    return *this;
+  }
+
+  bool has_value() const { return ptr_ != nullptr; }
+  explicit operator bool() const { return has_value(); }
+  T& operator*() { return *ptr_; }
+  const T& operator*() const { return *ptr_; }
+  T* operator->() { return ptr_.get(); }
+  const T* operator->() const { return ptr_.get(); }
+  T& value() {
+    if (!ptr_) throw std::bad_optional_access();
+    return *ptr_;
+  }
+  const T& value() const {
+    if (!ptr_) throw std::bad_optional_access();
+    return *ptr_;
+  }
+  template <class U>
+  T value_or(U&& fallback) const {
+    return ptr_ ? *ptr_ : static_cast<T>(std::forward<U>(fallback));
+  }
+  void reset() { ptr_.reset(); }
+  template <class... Args>
+  T& emplace(Args&&... args) {
+    ptr_ = std::make_unique<T>(std::forward<Args>(args)...);
+    return *ptr_;
+  }
+  friend bool operator==(const OptionalBox& a, const OptionalBox& b) {
+    if (!a.ptr_ || !b.ptr_) return !a.ptr_ && !b.ptr_;
+    return *a.ptr_ == *b.ptr_;
+  }
+  friend bool operator==(const OptionalBox& a, std::nullopt_t) { return !a.ptr_; }
+  // As std::optional: equal to a value when it holds an equal one.
+  template <class U>
+    requires(!std::is_same_v<std::remove_cvref_t<U>, OptionalBox> &&
+             !std::is_same_v<std::remove_cvref_t<U>, std::nullopt_t>)
+  friend bool operator==(const OptionalBox& a, const U& value) {
+    return a.ptr_ && *a.ptr_ == value;
+  }
+
+ private:
+  std::unique_ptr<T> ptr_;  // null: no value
 };
 
 // A `;` line comment (our extension). Kept so that a format does not lose it.
@@ -172,9 +245,9 @@ struct Action {
   std::string name;                      // the head as written; canonical for known kinds
   std::optional<Box<Region>> region;     // :region
   std::vector<PlayerRef> players;        // :players
-  std::optional<std::string> type;       // :type normal|fast|slow (or a team's own)
+  OptionalBox<std::string> type;         // :type normal|fast|slow (or a team's own)
   std::vector<AttentionObject> objects;  // attentionTo :object
-  std::optional<Number> value;           // htype N, moveToOffSideLine :y D
+  OptionalBox<Number> value;             // htype N, moveToOffSideLine :y D
   std::vector<Action> actions;           // seq
   Span span;
   bool operator==(const Action&) const = default;
@@ -201,7 +274,7 @@ struct Condition {
   std::string subject;                 // compare: time | our_goals | opp_goals | goal_diff
   CompareOp op = CompareOp::eq;        // compare
   std::int64_t operand = 0;            // compare
-  std::optional<std::string> type;     // extension :type
+  OptionalBox<std::string> type;       // extension :type
   std::vector<Condition> operands;     // and, or (any count), not (one)
   Span span;
   bool operator==(const Condition&) const = default;
@@ -221,7 +294,7 @@ enum class TransitionKind : std::uint8_t { next_step, finish, abort };
 struct Transition {
   TransitionKind kind = TransitionKind::next_step;
   std::uint32_t next_step = 0;  // for next_step
-  std::optional<Condition> condition;
+  OptionalBox<Condition> condition;
   std::vector<Directive> directives;
   std::vector<Comment> comments;  // written before this transition
   Span span;
@@ -230,7 +303,7 @@ struct Transition {
 
 struct Participant {  // ROLE, or (at ROLE REGION)
   PlayerRef player;
-  std::optional<Region> at;
+  OptionalBox<Region> at;
   Span span;
   bool operator==(const Participant&) const = default;
 };
@@ -240,7 +313,7 @@ struct Step {
   std::uint32_t wait_time = 0;   // cycles
   std::uint32_t abort_time = 0;  // cycles; 0 means no timeout
   std::vector<Participant> participants;
-  std::optional<Condition> condition;
+  OptionalBox<Condition> condition;
   std::optional<PlayerRef> lead_player;
   std::vector<Transition> transitions;
   std::vector<Comment> comments;  // written before this step
@@ -262,10 +335,10 @@ struct Setplay {
   std::optional<std::uint32_t> id;
   bool invertible = false;
   std::string version;                 // free token, e.g. splanner_1.5; empty: absent
-  std::optional<std::string> comment;  // :comment ( free text ), without the parentheses
+  OptionalBox<std::string> comment;    // :comment ( free text ), without the parentheses
   std::vector<Parameter> parameters;
   std::vector<PlayerRef> players;      // declared roles and explicit players
-  std::optional<Condition> abort_condition;
+  OptionalBox<Condition> abort_condition;
   std::vector<Step> steps;
   std::vector<Comment> comments;          // written before this setplay
   std::vector<Comment> trailing_comments;  // after its last step, inside it
