@@ -36,9 +36,9 @@ struct Library {
       documents.push_back(parse(read(file)).document);
       std::filesystem::path scenario_path = file;
       scenario_path.replace_extension(".scenario.json");
-      eval::ScenarioFile scenario;
-      std::string error;
-      if (!eval::parse_scenario_file(read(scenario_path), scenario, error)) throw std::runtime_error(error);
+      Result<eval::ScenarioFile> parsed = eval::parse_scenario_file(read(scenario_path));
+      if (!parsed) throw std::runtime_error(parsed.error().message);
+      const eval::ScenarioFile& scenario = *parsed;
       eval::EvalCase c;
       c.file = file.filename().string();
       c.scenario_name = scenario_path.filename().string();

@@ -141,18 +141,16 @@ int run_merge(const EvalArguments& args) {
       std::cerr << display_name(path) << ": error: " << describe(j.error()) << '\n';
       return exit_findings;
     }
-    std::string error;
-    eval::EvalResult result;
-    if (!eval::from_json(*j, result, error)) {
-      std::cerr << display_name(path) << ": error: " << error << '\n';
+    Result<eval::EvalResult> result = eval::decode_result(*j);
+    if (!result) {
+      std::cerr << display_name(path) << ": error: " << describe(result.error()) << '\n';
       return exit_findings;
     }
-    shards.push_back(std::move(result));
+    shards.push_back(std::move(*result));
   }
-  std::string error;
-  auto merged = eval::merge(shards, error);
+  const Result<eval::EvalResult> merged = eval::merge(shards);
   if (!merged) {
-    std::cerr << "setplay eval merge: " << error << '\n';
+    std::cerr << "setplay eval merge: " << merged.error().message << '\n';
     return exit_findings;
   }
   return write_output(args.output, format_result(*merged, args.format), "eval merge") ? exit_ok : exit_findings;

@@ -9,6 +9,7 @@
 #include "io.hpp"
 #include "preview_sim/preview.hpp"
 #include "setplay/eval/variations.hpp"
+#include "setplay/json.hpp"
 #include "source_file.hpp"
 
 namespace setplay::cli {
@@ -113,14 +114,13 @@ int run_preview_command(const PreviewArguments& args) {
       std::cerr << "setplay: " << text.error().message << '\n';
       return exit_findings;
     }
-    std::string error;
-    eval::ScenarioFile file;
-    if (!eval::parse_scenario_file(*text, file, error)) {
-      std::cerr << display_name(args.scenario_file) << ": error: " << error << '\n';
+    Result<eval::ScenarioFile> file = eval::parse_scenario_file(*text);
+    if (!file) {
+      std::cerr << display_name(args.scenario_file) << ": error: " << describe(file.error()) << '\n';
       return exit_findings;
     }
-    scenario = std::move(file.scenario);
-    variations = std::move(file.variations);
+    scenario = std::move(file->scenario);
+    variations = std::move(file->variations);
   } else {
     // No scenario file given: the default scenario on the field the file belongs to.
     const FieldProfile* profile = find_profile(choose_profile(*source, args.file, args.profile).name);

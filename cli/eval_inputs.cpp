@@ -7,6 +7,7 @@
 
 #include "command.hpp"
 #include "io.hpp"
+#include "setplay/json.hpp"
 
 namespace setplay::cli {
 namespace {
@@ -27,11 +28,12 @@ bool load_scenario_file(const std::string& path, eval::ScenarioFile& out) {
     std::cerr << "setplay: " << text.error().message << '\n';
     return false;
   }
-  std::string error;
-  if (!eval::parse_scenario_file(*text, out, error)) {
-    std::cerr << display_name(path) << ": error: " << error << '\n';
+  Result<eval::ScenarioFile> file = eval::parse_scenario_file(*text);
+  if (!file) {
+    std::cerr << display_name(path) << ": error: " << describe(file.error()) << '\n';
     return false;
   }
+  out = std::move(*file);
   return true;
 }
 

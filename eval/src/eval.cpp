@@ -183,11 +183,8 @@ std::optional<EvalResult> evaluate(const std::vector<EvalCase>& cases, const Eva
   return result;
 }
 
-std::optional<EvalResult> merge(const std::vector<EvalResult>& shards, std::string& error) {
-  if (shards.empty()) {
-    error = "no results to merge";
-    return std::nullopt;
-  }
+Result<EvalResult> merge(const std::vector<EvalResult>& shards) {
+  if (shards.empty()) return Failure{"no results to merge", ""};
   const EvalResult& first = shards.front();
   const std::uint32_t count = first.shard ? first.shard->second : 1;
   std::vector<bool> seen(count, false);
@@ -203,37 +200,34 @@ std::optional<EvalResult> merge(const std::vector<EvalResult>& shards, std::stri
     const EvalResult& shard = shards[n];
     const std::string which = "result " + std::to_string(n + 1);
     if (!shard.shard || shard.shard->second != count) {
-      error = which + ": not a shard of " + std::to_string(count) + " (run with --shard K/" + std::to_string(count) + ")";
-      return std::nullopt;
+      const std::string n = std::to_string(count);
+      return Failure{which + ": not a shard of " + n + " (run with --shard K/" + n + ")", ""};
     }
     if (shard.trials != first.trials) {
-      error = which + ": " + std::to_string(shard.trials) + " trials, the first has " + std::to_string(first.trials);
-      return std::nullopt;
+      return Failure{
+          which + ": " + std::to_string(shard.trials) + " trials, the first has " + std::to_string(first.trials), ""};
     }
     if (seen[shard.shard->first]) {
-      error = which + ": shard " + std::to_string(shard.shard->first) + " given twice";
-      return std::nullopt;
+      return Failure{which + ": shard " + std::to_string(shard.shard->first) + " given twice", ""};
     }
     seen[shard.shard->first] = true;
     if (shard.plays.size() != merged.plays.size()) {
-      error = which + ": other setplays than the first result";
-      return std::nullopt;
+      return Failure{which + ": other setplays than the first result", ""};
     }
     for (std::size_t k = 0; k < shard.plays.size(); ++k) {
       const PlayResult& play = shard.plays[k];
       PlayResult& into = merged.plays[k];
       if (play.file != into.file || play.setplay != into.setplay || play.scenario != into.scenario ||
           play.seed != into.seed || play.field != into.field) {
-        error = which + ": setplay " + std::to_string(k + 1) + " (" + play.setplay + ") differs from the first result's";
-        return std::nullopt;
+        return Failure{
+            which + ": setplay " + std::to_string(k + 1) + " (" + play.setplay + ") differs from the first result's", ""};
       }
       into.add(play);
     }
   }
   for (std::uint32_t k = 0; k < count; ++k)
     if (!seen[k]) {
-      error = "shard " + std::to_string(k) + "/" + std::to_string(count) + " is missing";
-      return std::nullopt;
+      return Failure{"shard " + std::to_string(k) + "/" + std::to_string(count) + " is missing", ""};
     }
   return merged;
 }

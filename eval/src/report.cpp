@@ -118,7 +118,9 @@ json to_json(const EvalResult& result) {
   return out;
 }
 
-bool from_json(const json& j, EvalResult& result, std::string& error) {
+namespace {
+
+bool decode(const json& j, EvalResult& result, std::string& error) {
   Reader r(error);
   EvalResult out;
   if (!r.count(j, "", "trials", out.trials)) return false;
@@ -204,6 +206,15 @@ bool from_json(const json& j, EvalResult& result, std::string& error) {
   }
   result = std::move(out);
   return true;
+}
+
+}  // namespace
+
+Result<EvalResult> decode_result(const json& j) {
+  std::string error;
+  if (EvalResult result; decode(j, result, error)) return result;
+  const auto colon = error.find(": ");  // the Reader's "pointer: message"
+  return Failure{error.substr(colon + 2), error.substr(0, colon)};
 }
 
 std::string format_table(const EvalResult& result) {

@@ -17,10 +17,10 @@ constexpr std::string_view kBehaviourNames[] = {"static", "mark_nearest", "press
 
 class Decoder {
  public:
-  explicit Decoder(std::string& error) : error_(error) {}
+  explicit Decoder(Failure& failure) : failure_(failure) {}
 
   bool fail(const std::string& pointer, const std::string& message) {
-    error_ = pointer + ": " + message;
+    failure_ = {message, pointer};
     return false;
   }
   bool object(const json& j, const std::string& pointer, std::initializer_list<std::string_view> allowed) {
@@ -57,7 +57,7 @@ class Decoder {
     if (text.back() == '.') text.pop_back();
     return text;
   }
-  std::string& error_;
+  Failure& failure_;
 };
 
 // The bounds: beyond them a trial is no longer the same play.
@@ -136,10 +136,20 @@ std::uint64_t mix64(std::uint64_t x) {  // splitmix64's finaliser: a seed from a
   return x ^ (x >> 31);
 }
 
+bool decode(const json& j, Variations& out, Failure& failure);
+
 }  // namespace
 
-bool decode_variations(const json& j, Variations& out, std::string& error) {
-  Decoder d(error);
+Result<Variations> decode_variations(const json& j) {
+  Failure failure;
+  if (Variations v; decode(j, v, failure)) return v;
+  return failure;
+}
+
+namespace {
+
+bool decode(const json& j, Variations& out, Failure& failure) {
+  Decoder d(failure);
   const std::string at = "/variations";
   Variations v;
   if (!d.object(j, at, {"kickNoise", "ourJitter", "opponentJitter", "behaviourMix", "extraDefenders",
@@ -187,19 +197,21 @@ bool decode_variations(const json& j, Variations& out, std::string& error) {
   return true;
 }
 
-bool parse_scenario_file(std::string_view json_text, ScenarioFile& out, std::string& error) {
+}  // namespace
+
+Result<ScenarioFile> parse_scenario_file(std::string_view json_text) {
   Result<json> parsed = parse_json_text(json_text);
-  if (!parsed) {
-    error = describe(parsed.error());
-    return false;
-  }
+  if (!parsed) return parsed.error();
   const json& j = *parsed;
   ScenarioFile file;
-  if (!preview::decode_scenario(j, file.scenario, error)) return false;
-  if (j.is_object() && j.contains("variations") && !decode_variations(j["variations"], file.variations, error))
-    return false;
-  out = std::move(file);
-  return true;
+  std::string error;
+  if (!preview::decode_scenario(j, file.scenario, error)) return Failure{error, ""};
+  if (j.is_object() && j.contains("variations")) {
+    Result<Variations> variations = decode_variations(j["variations"]);
+    if (!variations) return variations.error();
+    file.variations = std::move(*variations);
+  }
+  return file;
 }
 
 preview::Scenario trial_scenario(const preview::Scenario& base, const Variations& variations,

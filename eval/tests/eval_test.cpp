@@ -8,6 +8,7 @@
 #include "setplay/eval/cases.hpp"
 #include "setplay/eval/eval.hpp"
 #include "setplay/eval/select.hpp"
+#include "setplay/json.hpp"
 #include "setplay/setplay.hpp"
 
 namespace setplay::eval {
@@ -30,10 +31,9 @@ Loaded load(const std::string& setplay_file, const std::string& scenario_file) {
   ParseResult parsed = parse(read(std::string(SETPLAY_SOURCE_DIR) + "/setplays/" + setplay_file));
   EXPECT_FALSE(has_errors(parsed.diagnostics));
   loaded.document = std::move(parsed.document);
-  std::string error;
-  EXPECT_TRUE(parse_scenario_file(read(std::string(SETPLAY_SOURCE_DIR) + "/setplays/" + scenario_file),
-                                  loaded.scenario, error))
-      << error;
+  Result<ScenarioFile> scenario = parse_scenario_file(read(std::string(SETPLAY_SOURCE_DIR) + "/setplays/" + scenario_file));
+  EXPECT_TRUE(scenario) << describe(scenario.error());
+  if (scenario) loaded.scenario = std::move(*scenario);
   return loaded;
 }
 
@@ -68,10 +68,9 @@ TEST(Wilson, MatchesNewcombesPublishedIntervals) {
 
 TEST(Variations, DecodingNamesTheFieldByPointer) {
   auto error_of = [](const char* text) {
-    Variations v;
-    std::string error;
-    EXPECT_FALSE(decode_variations(nlohmann::json::parse(text), v, error)) << text;
-    return error;
+    const Result<Variations> v = decode_variations(nlohmann::json::parse(text));
+    EXPECT_FALSE(v) << text;
+    return v ? std::string() : describe(v.error());
   };
   EXPECT_EQ(error_of(R"({"ourJiter": 1})").substr(0, 22), "/variations/ourJiter: ");
   EXPECT_EQ(error_of(R"({"ourJitter": -1})"), "/variations/ourJitter: expected a number from 0 to 10");
@@ -108,12 +107,10 @@ TEST(Variations, EachTrialIsReproducibleAndTrialsDiffer) {
 
 TEST(Variations, ExtraDefendersStandInTheirRegion) {
   const Loaded loaded = load("thesis_corner.setplay", "thesis_corner.scenario.json");
-  Variations v;
-  std::string error;
-  ASSERT_TRUE(decode_variations(nlohmann::json::parse(R"({"extraDefenders": {"count": 3, "region":
-      {"region": "rec", "points": [{"point": "xy", "x": 30, "y": 10}, {"point": "xy", "x": 40, "y": 20}]}}})"),
-                                v, error))
-      << error;
+  const Result<Variations> decoded = decode_variations(nlohmann::json::parse(R"({"extraDefenders": {"count": 3,
+      "region": {"region": "rec", "points": [{"point": "xy", "x": 30, "y": 10}, {"point": "xy", "x": 40, "y": 20}]}}})"));
+  ASSERT_TRUE(decoded) << describe(decoded.error());
+  const Variations& v = *decoded;
   const std::size_t before = loaded.scenario.scenario.opponents.size();
   for (std::uint64_t trial = 0; trial < 20; ++trial) {
     const preview::Scenario s = trial_scenario(loaded.scenario.scenario, v, 1, trial);
@@ -174,12 +171,11 @@ TEST(Evaluate, TheBlockedCornerWorksLessOften) {
 
 TEST(Evaluate, PressingOpponentsTakeTheBallAndItIsCounted) {
   Loaded loaded = load("thesis_corner.setplay", "thesis_corner.scenario.json");
-  std::string error;
-  ASSERT_TRUE(decode_variations(nlohmann::json::parse(R"({"behaviourMix": {"press_ball": 1}, "extraDefenders":
-      {"count": 3, "region": {"region": "rec", "points": [{"point": "xy", "x": 36, "y": 10},
-                                                       {"point": "xy", "x": 46, "y": 30}]}}})"),
-                                loaded.scenario.variations, error))
-      << error;
+  const Result<Variations> pressing = decode_variations(nlohmann::json::parse(R"({"behaviourMix": {"press_ball": 1},
+      "extraDefenders": {"count": 3, "region": {"region": "rec", "points": [{"point": "xy", "x": 36, "y": 10},
+                                                                         {"point": "xy", "x": 46, "y": 30}]}}})"));
+  ASSERT_TRUE(pressing) << describe(pressing.error());
+  loaded.scenario.variations = *pressing;
   EvalOptions options;
   options.trials = 30;
   const auto result = evaluate({case_of(loaded)}, options);
@@ -211,23 +207,23 @@ TEST(Evaluate, ResultsDoNotDependOnJobsOrShards) {
     auto part = evaluate({case_of(loaded)}, options);
     ASSERT_TRUE(part);
     // Through JSON, as the shards travel between machines.
-    EvalResult decoded;
-    std::string error;
-    ASSERT_TRUE(from_json(nlohmann::json::parse(to_json(*part).dump()), decoded, error)) << error;
-    shards.push_back(decoded);
+    const Result<EvalResult> decoded = decode_result(nlohmann::json::parse(to_json(*part).dump()));
+    ASSERT_TRUE(decoded) << describe(decoded.error());
+    shards.push_back(*decoded);
   }
-  std::string error;
   std::swap(shards[0], shards[2]);  // any order
-  auto merged = merge(shards, error);
-  ASSERT_TRUE(merged) << error;
+  const Result<EvalResult> merged = merge(shards);
+  ASSERT_TRUE(merged) << merged.error().message;
   EXPECT_EQ(to_json(*merged).dump(2), single);
 
   shards.pop_back();
-  EXPECT_FALSE(merge(shards, error));
-  EXPECT_NE(error.find("is missing"), std::string::npos) << error;
+  const Result<EvalResult> missing = merge(shards);
+  ASSERT_FALSE(missing);
+  EXPECT_NE(missing.error().message.find("is missing"), std::string::npos) << missing.error().message;
   shards.push_back(shards.front());
-  EXPECT_FALSE(merge(shards, error));
-  EXPECT_NE(error.find("given twice"), std::string::npos) << error;
+  const Result<EvalResult> twice = merge(shards);
+  ASSERT_FALSE(twice);
+  EXPECT_NE(twice.error().message.find("given twice"), std::string::npos) << twice.error().message;
 }
 
 TEST(Evaluate, TrialIIsTheSameRunInsideAndOutside) {
@@ -259,14 +255,14 @@ TEST(Report, JsonRoundTripsAndBadJsonIsLocated) {
   const auto result = evaluate({case_of(loaded)}, options);
   ASSERT_TRUE(result);
   const nlohmann::json j = to_json(*result);
-  EvalResult back;
-  std::string error;
-  ASSERT_TRUE(from_json(j, back, error)) << error;
-  EXPECT_EQ(to_json(back), j);
+  const Result<EvalResult> back = decode_result(j);
+  ASSERT_TRUE(back) << describe(back.error());
+  EXPECT_EQ(to_json(*back), j);
   nlohmann::json broken = j;
   broken["plays"][0]["failures"] = 3;
-  EXPECT_FALSE(from_json(broken, back, error));
-  EXPECT_EQ(error, "/plays/0/failures: expected an array");
+  const Result<EvalResult> refused = decode_result(broken);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(describe(refused.error()), "/plays/0/failures: expected an array");
   const std::string table = format_table(*result);
   EXPECT_NE(table.find("occurrences"), std::string::npos);
   EXPECT_NE(table.find("% correct"), std::string::npos);

@@ -106,8 +106,8 @@ std::uint64_t base_seed(const EvalCase& c, const EvalOptions& options);
 std::optional<EvalResult> evaluate(const std::vector<EvalCase>& cases, const EvalOptions& options);
 
 // Shards of one run (the same trials, seed and plays, every shard 0..N-1 once) summed
-// into the single run's result; nullopt with `error` saying what does not fit.
-std::optional<EvalResult> merge(const std::vector<EvalResult>& shards, std::string& error);
+// into the single run's result, or a failure saying what does not fit.
+Result<EvalResult> merge(const std::vector<EvalResult>& shards);
 
 // The Wilson score interval of `successes` in `n` (z 1.96: 95 %); [0, 1] when n is 0.
 struct Interval {
@@ -125,7 +125,7 @@ std::string describe(const FailureKey& failure);       // "abortTime in step 0"
 // The result as JSON (keys sorted, so equal results give equal bytes) and back (strict,
 // errors with JSON Pointers), a table in the shape of CAMBADA's set-piece tables, CSV.
 nlohmann::json to_json(const EvalResult& result);
-bool from_json(const nlohmann::json& json, EvalResult& result, std::string& error);
+Result<EvalResult> decode_result(const nlohmann::json& json);
 std::string format_table(const EvalResult& result);
 std::string format_csv(const EvalResult& result);
 

@@ -12,6 +12,7 @@
 
 #include "preview_sim/preview.hpp"
 #include "setplay/model.hpp"
+#include "setplay/support/result.hpp"
 
 namespace setplay::eval {
 
@@ -35,8 +36,8 @@ struct Variations {
 };
 
 // Strict, like the scenario decoder: an unknown field, a wrong type or a bad value fails
-// and `error` names the field by its JSON Pointer ("/variations/ourJitter: ...").
-bool decode_variations(const nlohmann::json& variations, Variations& out, std::string& error);
+// and the failure names the field by its JSON Pointer (`where`: "/variations/ourJitter").
+Result<Variations> decode_variations(const nlohmann::json& variations);
 
 // The scenario file's own fields, and its `variations` (none: every trial is the same
 // scenario but for the seed).
@@ -44,7 +45,7 @@ struct ScenarioFile {
   preview::Scenario scenario;
   Variations variations;
 };
-bool parse_scenario_file(std::string_view json_text, ScenarioFile& out, std::string& error);
+Result<ScenarioFile> parse_scenario_file(std::string_view json_text);
 
 // The scenario of trial `trial`: positions jittered, behaviours drawn, extra defenders
 // placed, and its own kick-noise seed, all drawn from a generator seeded with
