@@ -5,6 +5,10 @@
 #include <cmath>
 #include <initializer_list>
 #include <limits>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
 
 #include "api_error.hpp"
 #include "language_api.hpp"
@@ -316,6 +320,41 @@ json changed_node(const Document& document, const edit::Patch& patch) {
   return nullptr;  // outside every setplay: the client takes a full reply instead
 }
 
+// The parse of the texts the last drag moves produced. A drag sends, move after move,
+// the text the previous move made; remembering that text's model spares the engine one
+// of its two parses per move. Small and bounded: a few recent texts of at most 1 MiB.
+class RecentParses {
+ public:
+  std::shared_ptr<const Document> find(const std::string& text) {
+    std::lock_guard lock(mutex_);
+    for (const auto& entry : entries_)
+      if (entry.text == text) return entry.document;
+    return nullptr;
+  }
+  void remember(std::string text, Document document) {
+    if (text.size() > kMaxText) return;
+    auto shared = std::make_shared<const Document>(std::move(document));
+    std::lock_guard lock(mutex_);
+    if (entries_.size() == kEntries) entries_.erase(entries_.begin());
+    entries_.push_back({std::move(text), std::move(shared)});
+  }
+
+ private:
+  static constexpr std::size_t kEntries = 4;
+  static constexpr std::size_t kMaxText = std::size_t{1} << 20;
+  struct Entry {
+    std::string text;
+    std::shared_ptr<const Document> document;
+  };
+  std::mutex mutex_;
+  std::vector<Entry> entries_;
+};
+
+RecentParses& recent_parses() {
+  static RecentParses parses;
+  return parses;
+}
+
 json patch_json(const edit::Patch& patch) {
   return {{"from", patch.begin}, {"to", patch.end}, {"text", patch.replacement}};
 }
@@ -345,10 +384,15 @@ json edit_route(const json& request) {
   if (reply != "full" && reply != "patch")
     throw ApiError(400, "field \"reply\" must be \"full\" or \"patch\"");
 
-  edit::Result result = edit::apply(text, command);
+  // A drag's reply: the patch and the one node that changed; the client parses later.
+  // Its moves chain (each sends the text the last one made), so the parse is remembered.
+  const std::shared_ptr<const Document> known =
+      reply == "patch" ? recent_parses().find(text) : nullptr;
+  edit::Result result = known ? edit::apply(text, *known, command) : edit::apply(text, command);
   if (!result.ok) throw ApiError(422, result.error, {{"command", std::string(edit::command_name(command))}});
   if (reply == "patch") {
-    // A drag's reply: the patch and the one node that changed; the client parses later.
+    if (!result.patch.empty())
+      recent_parses().remember(edit::apply_patch(text, result.patch), result.document);
     return {{"changed", !result.patch.empty()},
             {"patch", patch_json(result.patch)},
             {"undo", patch_json(result.undo)},

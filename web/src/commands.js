@@ -7,7 +7,7 @@ import {
   getAt, setAt, kindOfNode, mapSpans, regionShape, shapeCenter, stepPositions, positionKey, roundTo, samePlayer,
 } from './model.js';
 import { offsetMap, byteLength } from './utf8.js';
-import { undoTransaction, redoTransaction } from './store.js';
+import { undoTransaction, redoTransaction, diffText } from './store.js';
 
 // Sets (or, with undefined, removes) a value inside a plain JSON tree, immutably.
 export function updateIn(root, path, value) {
@@ -158,6 +158,77 @@ export function participantMove(state, stepIndex, participantIndex, x, y) {
 
 export function moveParticipant(ctx, { step, index, x, y, group }) {
   return runEdit(ctx, (state) => participantMove(state, step, index, x, y), { group, light: true });
+}
+
+// ------------------------------------------------------------- a drag shown at once
+// A drag must show in the text within a frame, faster than a round trip to the engine.
+// For a participant at a literal point, the engine's patch is known in advance: the
+// point's own span becomes `(pt :x X :y Y)`. The page writes that prediction at once and
+// sends the command for the text before it; the engine's answer confirms it or, if its
+// text differs, replaces it (same undo group, so a drag stays one undo step).
+
+// The shortest decimal that reads back as `v`, as core's printer writes coordinates
+// (print_number: fixed notation, no exponent, -0 as 0); null when JavaScript would use
+// an exponent (then there is no prediction and the engine's answer is awaited).
+function coordinateText(v) {
+  if (!Number.isFinite(v)) return null;
+  if (v === 0) return '0';
+  const s = String(v);
+  return /^-?\d+(\.\d+)?$/.test(s) ? s : null;
+}
+
+// The predicted transaction of moving participant `index` of step `stepIndex` to (x, y),
+// or null when the engine's patch cannot be known in advance (no position yet, a region,
+// a point given by a parameter, a model older than the text).
+export function predictMove(state, stepIndex, index, x, y) {
+  if (!state.model || state.modelVersion !== state.version) return null;
+  const sp = state.selection.setplay;
+  const path = ['setplays', sp, 'steps', stepIndex, 'participants', index, 'at', 'point'];
+  const point = getAt(state.model, path);
+  const region = getAt(state.model, path.slice(0, -1));
+  if (region?.region !== 'point' || point?.point !== 'xy' || typeof point.x !== 'number' || typeof point.y !== 'number') return null;
+  if (!Array.isArray(point.span) || point.span[1] <= point.span[0]) return null;
+  const tx = coordinateText(x), ty = coordinateText(y);
+  if (tx === null || ty === null) return null;
+  if (point.x === x && point.y === y) return null;  // the engine changes nothing either
+  const insert = `(pt :x ${tx} :y ${ty})`;
+  const map = offsetMap(state.text);
+  const from = map.toIndex(point.span[0]), to = map.toIndex(point.span[1]);
+  if (!state.text.slice(from, to).startsWith('(pt')) return null;
+  const length = byteLength(insert);
+  const moved = mapSpans(state.model, [{ from: point.span[0], to: point.span[1], length }]);
+  const model = setAt(moved, path, { point: 'xy', x, y, span: [point.span[0], point.span[0] + length] });
+  return { changes: [{ from, to, insert }], model, text: state.text.slice(0, from) + insert + state.text.slice(to) };
+}
+
+// Shows the predicted move now; the returned record goes to confirmMove. Null when
+// there is no prediction (send the command with moveParticipant as before).
+export function showPredictedMove(ctx, { step, index, x, y, group }) {
+  const before = ctx.getState();
+  const prediction = predictMove(before, step, index, x, y);
+  if (!prediction) return null;
+  const command = participantMove(before, step, index, x, y);
+  if (!command) return null;
+  const after = ctx.dispatch({ changes: prediction.changes, model: prediction.model, annotations: { origin: 'edit', group, predicted: true } });
+  return { base: before.text, baseModel: before.model, text: prediction.text, version: after.version, command, group };
+}
+
+// Sends a shown prediction's command for the text it was made from, and reconciles:
+// the engine's text wins where it differs. If the text changed since (a later move of
+// the same drag, typing), the answer is stale and dropped; the later move reconciles.
+export async function confirmMove(ctx, record) {
+  if (ctx.getState().version !== record.version) return null;
+  const reply = await ctx.api.edit(record.base, record.command, ctx.getState().profileName, ctx.getState().target, 'patch');
+  const state = ctx.getState();
+  if (state.version !== record.version) return null;
+  const patch = reply.changed ? reply.patch : { from: 0, to: 0, text: '' };
+  const change = patchToChange(record.base, patch);
+  const engineText = record.base.slice(0, change.from) + change.insert + record.base.slice(change.to);
+  if (engineText === state.text) return state;  // the prediction was the engine's text
+  const model = reply.changed ? modelAfterPatch(record.baseModel, reply.patch, reply.node) : record.baseModel;
+  const changes = diffText(state.text, engineText);
+  if (model) return ctx.dispatch({ changes, model, annotations: { origin: 'edit', group: record.group } });
+  return ctx.dispatch({ changes, annotations: { origin: 'edit', group: record.group } });
 }
 
 // A region handle of the field (rec corners p0 p1, triangle vertices p0 p1 p2, arc

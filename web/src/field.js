@@ -8,7 +8,7 @@ import {
   getAt, regionShape, shapeCenter, playerLabel, samePlayer, roundTo, samePath, isPrefix, kindOfNode,
 } from './model.js';
 import {
-  moveParticipant, moveRegionHandle, participantsOf, positionContext, moveBall, addOpponent, moveOpponent,
+  moveParticipant, showPredictedMove, confirmMove, moveRegionHandle, participantsOf, positionContext, moveBall, addOpponent, moveOpponent,
 } from './commands.js';
 import { freeSpot, createPicker } from './placement.js';
 
@@ -432,7 +432,17 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
   // A drag edits from a model parsed from the current text (typing may be unparsed yet),
   // so its first edit waits for the parse started at pointerdown, at most a second.
   const parsed = () => Promise.race([ctx.flushParse?.(), new Promise((r) => setTimeout(r, 1000))]);
-  const runMove = coalesce(async (args) => { await args.ready; return moveParticipant(ctx, args); });
+  const runMove = coalesce(async (args) => {
+    await args.ready;
+    return args.shown ? confirmMove(ctx, args.shown) : moveParticipant(ctx, args);
+  });
+  // A drag's move: shown in the text at once when the engine's patch is predictable
+  // (commands.js, showPredictedMove), confirmed by the engine in the background.
+  const dragMove = (args) => {
+    const st = state();
+    const shown = st.modelVersion === st.version ? showPredictedMove(ctx, args) : null;
+    runMove({ ...args, shown });
+  };
   const runRegion = coalesce(async ({ path, handle, x, y, group, dx, dy, ready }) => {
     await ready;
     if (handle === 'body') await moveRegionHandle(ctx, { path, handle, x: dx, y: dy, group });
@@ -491,7 +501,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     if (!drag || e.pointerId !== drag.pointerId) return;
     drag.moved = true;
     const x = snap(p.x, e), y = snap(p.y, e);
-    if (drag.kind === 'participant') runMove({ step: state().selection.step, index: drag.index, x, y, group: drag.group, ready: drag.ready });
+    if (drag.kind === 'participant') dragMove({ step: state().selection.step, index: drag.index, x, y, group: drag.group, ready: drag.ready });
     else if (drag.kind === 'ball') moveBall(ctx, x, y);
     else if (drag.kind === 'opponent') moveOpponent(ctx, drag.index, x, y);
     else if (drag.handle === 'body') {

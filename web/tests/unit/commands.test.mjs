@@ -4,6 +4,7 @@ import { createStore, initialState } from '../../src/store.js';
 import {
   commitEdit, moveParticipant, moveRegionHandle, removeNode, removeStep, addStep, renumberSteps, addTransition,
   participantMove, regionHandleCommand, patchToChange, runEdit, undo, redo, buildScenario, appendToList, modelAfterPatch,
+  predictMove, showPredictedMove, confirmMove,
 } from '../../src/commands.js';
 import { byteLength } from '../../src/utf8.js';
 import { smallDocument, spanOf } from './helpers.mjs';
@@ -204,4 +205,77 @@ test('the preview scenario places our players at step 0 and keeps the play mode'
 
 test('byteLength agrees with the spans of the helpers', () => {
   assert.equal(byteLength('é'), 2);
+});
+
+// The engine for a drag: s's or r's point of step 0, whatever it is now, becomes
+// (x, y) printed with `print` (the real engine's spelling by default).
+const movingEngine = (print = (v) => String(v)) => (t, command) => {
+  const role = command.participant === 0 ? 'r' : 's';
+  const m = new RegExp(`\\(at ${role} (\\(pt :x [-\\d.]+ :y [-\\d.]+\\))\\)`).exec(t);
+  const from = byteLength(t.slice(0, m.index + 6));
+  return { from, to: from + byteLength(m[1]), text: `(pt :x ${print(command.x)} :y ${print(command.y)})` };
+};
+
+test('a predicted move is the engine\'s patch: the point\'s span, its model and every later span', () => {
+  const { text, model } = smallDocument();
+  const state = initialState({ text, model, modelVersion: 0 });
+  const p = predictMove(state, 0, 1, 10.5, -0);
+  assert.equal(p.text, text.replace('(pt :x 3 :y -4)', '(pt :x 10.5 :y 0)'), '-0 is written 0, as the printer does');
+  const [from] = spanOf(text, '(pt :x 3 :y -4)');
+  assert.deepEqual(p.model.setplays[0].steps[0].participants[1].at.point, { point: 'xy', x: 10.5, y: -0, span: [from, from + 17] });
+  assert.deepEqual(p.model.setplays[0].steps[1].span, model.setplays[0].steps[1].span.map((b) => b + 2));
+  assert.equal(predictMove(state, 1, 1, 2, 3), null, 'a bench player has no known span: the engine answers');
+  assert.equal(predictMove(state, 0, 1, 3, -4), null, 'no move, no prediction');
+  assert.equal(predictMove(state, 0, 1, 1e-7, 2), null, 'a number JavaScript writes with an exponent');
+  assert.equal(predictMove({ ...state, version: 1 }, 0, 1, 2, 3), null, 'a model older than the text');
+});
+
+test('a predicted drag shows before the engine answers, and the engine confirms it', async () => {
+  const { text, store, ctx, api } = setup(movingEngine());
+  let release;
+  const gate = new Promise((r) => { release = r; });
+  const original = api.edit;
+  api.edit = async (...args) => { await gate; return original(...args); };
+  const shown = showPredictedMove(ctx, { step: 0, index: 1, x: 7.5, y: 2, group: 'drag-1' });
+  assert.match(store.getState().text, /\(at s \(pt :x 7\.5 :y 2\)\)/, 'the text changed before any answer');
+  const predicted = store.getState().text;
+  const done = confirmMove(ctx, shown);
+  release();
+  await done;
+  assert.equal(api.log[0].text, text, 'the command goes for the text before the prediction');
+  assert.equal(api.log[0].reply, 'patch');
+  assert.equal(store.getState().text, predicted, 'the engine agreed: nothing more');
+  assert.equal(store.getState().history.done.length, 1);
+});
+
+test('when the engine writes other text than predicted, its text wins and the drag is one undo step', async () => {
+  const { text, store, ctx } = setup(movingEngine((v) => v.toFixed(1)));
+  for (let i = 1; i <= 3; i++) {
+    const shown = showPredictedMove(ctx, { step: 0, index: 1, x: i, y: -i, group: 'drag-2' });
+    assert.ok(shown);
+    await confirmMove(ctx, shown);
+  }
+  assert.match(store.getState().text, /\(at s \(pt :x 3\.0 :y -3\.0\)\)/, 'the engine\'s spelling, not the prediction\'s');
+  assert.equal(store.getState().model.setplays[0].fromEngine, 3, 'the model of the engine\'s answer');
+  assert.equal(store.getState().history.done.length, 1);
+  undo(ctx);
+  assert.equal(store.getState().text, text);
+});
+
+test('an answer to a superseded prediction is dropped; the latest move reconciles', async () => {
+  const { store, ctx, api } = setup(movingEngine());
+  const first = showPredictedMove(ctx, { step: 0, index: 0, x: 4, y: 4, group: 'drag-3' });
+  const pending = confirmMove(ctx, first);
+  const second = showPredictedMove(ctx, { step: 0, index: 0, x: 5, y: 5, group: 'drag-3' });
+  assert.equal(await pending, null, 'stale');
+  await confirmMove(ctx, second);
+  assert.match(store.getState().text, /\(at r \(pt :x 5 :y 5\)\)/);
+  assert.equal(api.log.length, 2);
+  // Typing after the last move: the answer is stale and the typed text stays.
+  const third = showPredictedMove(ctx, { step: 0, index: 0, x: 6, y: 6, group: 'drag-3' });
+  const late = confirmMove(ctx, third);
+  store.dispatch({ changes: [{ from: 0, to: 0, insert: 'x' }], annotations: { origin: 'input' } });
+  assert.equal(await late, null);
+  assert.match(store.getState().text, /^x; commentaire/);
+  assert.match(store.getState().text, /\(at r \(pt :x 6 :y 6\)\)/);
 });
