@@ -495,11 +495,12 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     try { svg.setPointerCapture(e.pointerId); } catch { /* synthetic pointer (benchmark) */ }
   });
 
-  svg.addEventListener('pointermove', (e) => {
-    const p = toField(e);
-    coords.textContent = `x ${fmt(roundTo(p.x, 0.1))}  y ${fmt(roundTo(p.y, 0.1))}`;
-    if (!drag || e.pointerId !== drag.pointerId) return;
+  // Chromium hands pointermove to the page once a frame, up to 16 ms after the mouse
+  // moved; pointerrawupdate comes as soon as it moves. A drag follows the raw events where
+  // the browser sends them and pointermove otherwise (synthetic events, other browsers).
+  const dragTo = (e) => {
     drag.moved = true;
+    const p = toField(e);
     const x = snap(p.x, e), y = snap(p.y, e);
     if (drag.kind === 'participant') dragMove({ step: state().selection.step, index: drag.index, x, y, group: drag.group, ready: drag.ready });
     else if (drag.kind === 'ball') moveBall(ctx, x, y);
@@ -511,6 +512,17 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
         runRegion({ path: drag.path, handle: 'body', dx, dy, group: drag.group, ready: drag.ready });
       }
     } else runRegion({ path: drag.path, handle: drag.handle, x, y, group: drag.group, ready: drag.ready });
+  };
+  svg.addEventListener('pointerrawupdate', (e) => {
+    if (!drag || e.pointerId !== drag.pointerId) return;
+    drag.raw = true;
+    dragTo(e);
+  });
+  svg.addEventListener('pointermove', (e) => {
+    const p = toField(e);
+    coords.textContent = `x ${fmt(roundTo(p.x, 0.1))}  y ${fmt(roundTo(p.y, 0.1))}`;
+    if (!drag || e.pointerId !== drag.pointerId || drag.raw) return;
+    dragTo(e);
   });
 
   const endDrag = (e) => {
