@@ -10,6 +10,7 @@ add_library(setplay_server STATIC
   src/preview_registry.cpp
   src/request_guard.cpp
   src/routes.cpp
+  src/scenario_api.cpp
   src/static_files.cpp)
 target_include_directories(setplay_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

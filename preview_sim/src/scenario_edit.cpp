@@ -283,6 +283,10 @@ std::string_view scenario_command_name(const ScenarioCommand& command) {
   return names[command.index()];
 }
 
+std::string empty_scenario_text(std::string_view profile) {
+  return "{\n  \"profile\": \"" + std::string(profile) + "\"\n}\n";
+}
+
 ScenarioEditResult apply_scenario_edit(std::string_view json_text, const ScenarioCommand& command) {
   if (json_text.size() > 0xFFFFFFF0u) return failed("the scenario is too large to edit");
   Scenario before;

@@ -13,6 +13,7 @@
 #include "figure_api.hpp"
 #include "preview_sim/preview.hpp"
 #include "edit_api.hpp"
+#include "scenario_api.hpp"
 #include "language_api.hpp"
 #include "request_guard.hpp"
 
@@ -425,6 +426,9 @@ void register_routes(httplib::Server& server, ServerContext& context) {
   });
   table->add("POST", "/api/edit", [](const httplib::Request& req, httplib::Response& res) {
     send_json(res, edit_route(request_json(req)));
+  });
+  table->add("POST", "/api/scenario/edit", [](const httplib::Request& req, httplib::Response& res) {
+    send_json(res, scenario_edit_route(request_json(req)));
   });
   table->add("POST", "/api/template", [](const httplib::Request& req, httplib::Response& res) {
     send_json(res, template_route(request_json(req)));

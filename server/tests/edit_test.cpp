@@ -113,6 +113,63 @@ TEST_F(Edit, ErrorsNameTheCommandOrTheField) {
   EXPECT_NE(body_json(broken)["error"].get<std::string>().find("does not parse"), std::string::npos);
 }
 
+TEST_F(Edit, ADragChainOfPatchRepliesGivesWhatFullRepliesGive) {
+  // The server remembers the parse of a drag reply's text; the next move must answer
+  // exactly as if it parsed again.
+  std::string text = thesis_corner();
+  std::string full_text = text;
+  for (int i = 0; i < 4; ++i) {
+    const json command = {{"type", "moveParticipant"}, {"setplay", 0}, {"step", 1},
+                          {"participant", 2}, {"x", 10 + i}, {"y", -i}};
+    auto light = post_json("/api/edit", {{"text", text}, {"command", command}, {"reply", "patch"}});
+    auto full = post_json("/api/edit", {{"text", full_text}, {"command", command}});
+    ASSERT_TRUE(light && full);
+    ASSERT_EQ(light->status, 200) << light->body;
+    EXPECT_EQ(body_json(light)["patch"], body_json(full)["patch"]);
+    text = applied(text, body_json(light)["patch"]);
+    full_text = applied(full_text, body_json(full)["patch"]);
+  }
+  EXPECT_EQ(text, full_text);
+}
+
+class ScenarioEdit : public ServerTest {};
+
+TEST_F(ScenarioEdit, TheBallAndOpponentsAreNumberPatchesOfTheScenarioText) {
+  auto res = post_json("/api/scenario/edit", {{"profile", "msl"}, {"command", {{"type", "moveBall"}, {"x", 1.5}, {"y", -2}}}});
+  ASSERT_TRUE(res);
+  ASSERT_EQ(res->status, 200) << res->body;
+  json body = body_json(res);
+  EXPECT_EQ(body["base"], "{\n  \"profile\": \"msl\"\n}\n");
+  std::string text = body["text"];
+  EXPECT_EQ(applied(body["base"], body["patch"]), text);
+  EXPECT_EQ(applied(text, body["undo"]), body["base"]);
+  EXPECT_EQ(body["scenario"]["ball"]["x"], 1.5);
+
+  res = post_json("/api/scenario/edit", {{"scenario", text}, {"command", {{"type", "addOpponent"}, {"x", 3}, {"y", 1}}}});
+  ASSERT_EQ(res->status, 200) << res->body;
+  text = body_json(res)["text"];
+  res = post_json("/api/scenario/edit", {{"scenario", text}, {"command", {{"type", "moveOpponent"}, {"index", 0}, {"x", 4}, {"y", 1}}}});
+  ASSERT_EQ(res->status, 200) << res->body;
+  body = body_json(res);
+  EXPECT_EQ(body["patch"]["text"], "4");
+  EXPECT_EQ(body["scenario"]["opponents"][0]["x"], 4);
+  EXPECT_EQ(body["scenario"]["opponents"][0]["behaviour"], "mark_nearest");
+}
+
+TEST_F(ScenarioEdit, ErrorsNameTheFieldOrTheCommand) {
+  auto res = post_json("/api/scenario/edit", {{"command", {{"type", "moveBall"}, {"x", "left"}, {"y", 0}}}});
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 400);
+  EXPECT_EQ(body_json(res)["path"], "/command/x");
+  res = post_json("/api/scenario/edit", {{"command", {{"type", "moveParticipant"}}}});
+  EXPECT_EQ(res->status, 400);
+  res = post_json("/api/scenario/edit", {{"command", {{"type", "moveOpponent"}, {"index", 3}, {"x", 0}, {"y", 0}}}});
+  EXPECT_EQ(res->status, 422);
+  EXPECT_EQ(body_json(res)["command"], "moveOpponent");
+  res = post_json("/api/scenario/edit", {{"scenario", "{\"ball\": "}, {"command", {{"type", "moveBall"}, {"x", 0}, {"y", 0}}}});
+  EXPECT_EQ(res->status, 422);
+}
+
 TEST_F(Edit, TemplateIsCanonicalTextThatParsesClean) {
   auto res = post_json("/api/template", {{"name", "corner 2"}});
   ASSERT_EQ(res->status, 200) << res->body;

@@ -49,6 +49,10 @@ struct ScenarioEditResult {
   Scenario scenario;   // when ok: the new text decoded (the edit checks it reads back)
 };
 
+// The text of a scenario that only names its field: {"profile": P}. What it leaves out the
+// preview takes from the setplay (default_scenario); the editor's edits add to it.
+std::string empty_scenario_text(std::string_view profile);
+
 // Applies `command` to a scenario's JSON text. The text must decode as a scenario
 // (parse_scenario); the result must decode too, to the scenario the command describes.
 ScenarioEditResult apply_scenario_edit(std::string_view json_text, const ScenarioCommand& command);
