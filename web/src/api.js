@@ -83,6 +83,12 @@ export function createApi({ fetch: fetchImpl = globalThis.fetch?.bind(globalThis
         ...(reply ? { reply } : {}),
       },
     }),
+    // One scenario-side command (moveBall, moveOpponent, addOpponent, removeOpponent) on
+    // a scenario's JSON text (null: the one naming only `profile`): {changed, base, patch,
+    // undo, text, scenario}.
+    editScenario: (scenario, command, profile) => request('POST', '/api/scenario/edit', {
+      json: { scenario, command, ...(profile ? { profile } : {}) },
+    }),
     // The text of a new file, written by the printer.
     template: async (name) => (await request('POST', '/api/template', { json: { name } })).text,
     formatNode: async (node, kind) => (await request('POST', '/api/format', { json: { node, kind } })).text,

@@ -307,38 +307,39 @@ export function selectStep(ctx, step) {
   return ctx.dispatch({ selection: { step, transition: null, item: null } });
 }
 
-// The engine's scenario (docs/preview.md) for the editor's ball and opponents: our
-// players at their step-0 positions, as the engine's default scenario places them.
-export function buildScenario(state) {
-  const { ball, opponents = [] } = state.scenario;
-  if (!ball && !opponents.length) return null;
-  const ours = participantsOf(state, 0).filter((p) => p.pos);
-  const lead = ours.find((p) => p.isLead) || ours[0];
-  const scenario = {
-    profile: state.profileName,
-    ball: ball || (lead ? { x: lead.pos.x, y: lead.pos.y } : { x: 0, y: 0 }),
-    ourPlayers: ours.map((p, i) => ({ number: i + 2, x: p.pos.x, y: p.pos.y })),
-    opponents: opponents.map((o, i) => ({ number: i + 1, x: o.x, y: o.y, behaviour: o.behaviour || 'mark_nearest' })),
-  };
-  const step0 = state.model?.setplays?.[state.selection.setplay]?.steps?.[0];
-  const findMode = (c) => (!c ? null : c.cond === 'playm' ? c.playMode : (c.operands || []).map(findMode).find(Boolean) || null);
-  const mode = findMode(step0?.condition);
-  if (mode) scenario.playMode = mode;
-  return scenario;
+// The editor's preview scenario is a JSON text (docs/preview.md) changed only by the
+// engine's scenario commands (POST /api/scenario/edit); the ball and opponents drawn on
+// the field are read from the engine's answer. The text holds what the user set (the
+// ball, opponents); the preview takes the rest from the setplay (the engine's default
+// scenario: our players at step 0, the play mode step 0 asks for).
+export async function runScenarioEdit(ctx, command) {
+  const before = ctx.getState();
+  const reply = await ctx.api.editScenario(before.scenario.text ?? null, command, before.profileName);
+  if (ctx.getState().scenario.text !== before.scenario.text) return null;  // a newer edit won
+  if (!reply.changed && before.scenario.text != null) return ctx.getState();
+  const own = JSON.parse(reply.text);
+  return ctx.dispatch({ set: { scenario: {
+    text: reply.text,
+    ball: own.ball !== undefined ? reply.scenario.ball : null,
+    opponents: reply.scenario.opponents,
+  } } });
+}
+
+// The scenario for POST /api/preview, or null (then the engine's default scenario).
+export function previewScenario(state) {
+  return state.scenario.text ? JSON.parse(state.scenario.text) : null;
 }
 
 export function addOpponent(ctx, x = 30, y = 0) {
-  const opponents = [...(ctx.getState().scenario.opponents || []), { x, y }];
-  return ctx.dispatch({ set: { scenario: { opponents } } });
+  return runScenarioEdit(ctx, { type: 'addOpponent', x, y });
 }
 
 export function moveOpponent(ctx, index, x, y) {
-  const opponents = (ctx.getState().scenario.opponents || []).map((o, i) => (i === index ? { ...o, x: roundTo(x, 0.1), y: roundTo(y, 0.1) } : o));
-  return ctx.dispatch({ set: { scenario: { opponents } } });
+  return runScenarioEdit(ctx, { type: 'moveOpponent', index, x: roundTo(x, 0.1), y: roundTo(y, 0.1) });
 }
 
 export function moveBall(ctx, x, y) {
-  return ctx.dispatch({ set: { scenario: { ball: { x: roundTo(x, 0.1), y: roundTo(y, 0.1) } } } });
+  return runScenarioEdit(ctx, { type: 'moveBall', x: roundTo(x, 0.1), y: roundTo(y, 0.1) });
 }
 
 // Where a participant of a step is drawn and whether it may be dragged.

@@ -9,6 +9,7 @@ import {
 } from './model.js';
 import {
   moveParticipant, showPredictedMove, confirmMove, moveRegionHandle, participantsOf, positionContext, moveBall, addOpponent, moveOpponent,
+  reportEditError,
 } from './commands.js';
 import { freeSpot, createPicker } from './placement.js';
 
@@ -61,9 +62,9 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     h('button', { class: 'small ghost', title: 'Add an opponent to the preview scenario (drag it into place)', onclick: () => {
       const st = state();
       const spot = freeSpotOnField(st, { x: 0.3 * (profileOf(st)?.length || 105), y: 0 });
-      addOpponent(ctx, spot.x, spot.y);
+      addOpponent(ctx, spot.x, spot.y).catch((e) => reportEditError(ctx, e));
     } }, '+ Opponent'),
-    h('button', { class: 'small ghost', title: 'Forget the scenario ball and opponents', onclick: () => store.dispatch({ set: { scenario: { ball: null, opponents: [] } } }) }, 'Reset scenario'),
+    h('button', { class: 'small ghost', title: 'Forget the scenario ball and opponents', onclick: () => store.dispatch({ set: { scenario: { text: null, ball: null, opponents: [] } } }) }, 'Reset scenario'),
     coords);
   const svg = s('svg', { class: 'field', role: 'application', tabindex: 0, 'aria-label': 'Field: drag players, regions and the ball; arrow keys nudge the selection' });
   const defs = s('defs', {},
@@ -436,6 +437,10 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     await args.ready;
     return args.shown ? confirmMove(ctx, args.shown) : moveParticipant(ctx, args);
   });
+  // The ball and opponents are the scenario text's, changed by the engine one command
+  // at a time; a refused move (off the pitch) is reported, not thrown.
+  const runScenarioMove = coalesce(({ kind, index, x, y }) =>
+    (kind === 'ball' ? moveBall(ctx, x, y) : moveOpponent(ctx, index, x, y)).catch((e) => reportEditError(ctx, e)));
   // A drag's move: shown in the text at once when the engine's patch is predictable
   // (commands.js, showPredictedMove), confirmed by the engine in the background.
   const dragMove = (args) => {
@@ -503,8 +508,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     const p = toField(e);
     const x = snap(p.x, e), y = snap(p.y, e);
     if (drag.kind === 'participant') dragMove({ step: state().selection.step, index: drag.index, x, y, group: drag.group, ready: drag.ready });
-    else if (drag.kind === 'ball') moveBall(ctx, x, y);
-    else if (drag.kind === 'opponent') moveOpponent(ctx, drag.index, x, y);
+    else if (drag.kind === 'ball' || drag.kind === 'opponent') runScenarioMove({ kind: drag.kind, index: drag.index, x, y });
     else if (drag.handle === 'body') {
       const dx = snap(p.x - drag.last.x, e), dy = snap(p.y - drag.last.y, e);
       if (dx || dy) {
@@ -579,9 +583,9 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       runRegion({ path: item.path, handle: 'body', dx, dy, group });
     } else if (item.type === 'opponent') {
       const o = st.scenario.opponents[item.index];
-      if (o) moveOpponent(ctx, item.index, o.x + dx, o.y + dy);
+      if (o) runScenarioMove({ kind: 'opponent', index: item.index, x: o.x + dx, y: o.y + dy });
     } else if (item.type === 'ball' && st.scenario.ball) {
-      moveBall(ctx, st.scenario.ball.x + dx, st.scenario.ball.y + dy);
+      runScenarioMove({ kind: 'ball', x: st.scenario.ball.x + dx, y: st.scenario.ball.y + dy });
     }
     // Refocus the moved element after the re-render.
     requestAnimationFrame(() => {

@@ -13,7 +13,7 @@ function loadText(ctx, name, text, etag, { isNew = false } = {}) {
     model: null, modelVersion: -1, diagnostics: [],
     history: history0,
     selection: { setplay: 0, step: 0, transition: null, item: null },
-    set: { file: { name, etag, savedText: isNew ? '' : text, conflict: null, status: isNew ? 'new' : 'opened', isNew }, highlight: null, scenario: { ball: null, opponents: [] } },
+    set: { file: { name, etag, savedText: isNew ? '' : text, conflict: null, status: isNew ? 'new' : 'opened', isNew }, highlight: null, scenario: { text: null, ball: null, opponents: [] } },
     annotations: { origin: 'load', addToHistory: false },
   });
 }

@@ -4,7 +4,7 @@
 // truth over time and team messages, and exports the trace as JSONL.
 import { h } from './dom.js';
 import { TraceBuffer, describeEvent, eventName } from './trace.js';
-import { buildScenario } from './commands.js';
+import { previewScenario } from './commands.js';
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4];
 
@@ -56,7 +56,7 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
     // A scenario file names its own field; a request profile would override it.
     if (scenarioSelect.value) { request.libraryScenario = scenarioSelect.value; delete request.profile; }
     else {
-      const scenario = buildScenario(st);
+      const scenario = previewScenario(st);
       if (scenario) request.scenario = scenario;
     }
     let started;

@@ -68,7 +68,7 @@ export function initialState(overrides = {}) {
     highlight: null,       // {span, path} a diagnostic or hover points at
     file: { name: null, etag: null, savedText: '', conflict: null, status: '' },
     library: { files: [] },
-    scenario: { ball: null, opponents: [] },
+    scenario: { text: null, ball: null, opponents: [] },  // the preview scenario's JSON text, and what it places
     ui: { showRegions: false, help: false, message: null },
     history: { done: [], undone: [] },
     ...overrides,

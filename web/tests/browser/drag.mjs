@@ -233,7 +233,14 @@ test('every draggable thing survives a drag at realistic event rates', { skip: r
 
             if (!spec.node) {
               assert.equal(after, before, `${label}: the text is untouched`);
-              spec.scenario(await state(() => window.setplayEditor.store.getState().scenario), drop);
+              // The scenario is the engine's text: its last answer may still be on the way.
+              for (let wait = 0; ; wait += 50) {
+                try { spec.scenario(await state(() => window.setplayEditor.store.getState().scenario), drop); break; } catch (e) {
+                  if (wait > 3000) throw e;
+                  await page.waitForTimeout(50);
+                }
+              }
+              assert.ok(await state(() => window.setplayEditor.store.getState().scenario.text), `${label}: the scenario is a text`);
               continue;
             }
             // Only the node's text changed (the fixture is ASCII: bytes are characters).

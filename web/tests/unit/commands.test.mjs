@@ -3,8 +3,8 @@ import assert from 'node:assert/strict';
 import { createStore, initialState } from '../../src/store.js';
 import {
   commitEdit, moveParticipant, moveRegionHandle, removeNode, removeStep, addStep, renumberSteps, addTransition,
-  participantMove, regionHandleCommand, patchToChange, runEdit, undo, redo, buildScenario, appendToList, modelAfterPatch,
-  predictMove, showPredictedMove, confirmMove,
+  participantMove, regionHandleCommand, patchToChange, runEdit, undo, redo, appendToList, modelAfterPatch,
+  predictMove, showPredictedMove, confirmMove, addOpponent, moveBall, previewScenario,
 } from '../../src/commands.js';
 import { byteLength } from '../../src/utf8.js';
 import { smallDocument, spanOf } from './helpers.mjs';
@@ -190,17 +190,27 @@ test('an edit that changes nothing dispatches no text change', async () => {
   assert.equal(store.getState().selection.step, 1);
 });
 
-test('the preview scenario places our players at step 0 and keeps the play mode', () => {
-  const { text, model } = smallDocument();
-  const m = structuredClone(model);
-  m.setplays[0].steps[0].condition = { cond: 'and', operands: [{ cond: 'playm', playMode: 'ck_our' }] };
-  assert.equal(buildScenario(initialState({ text, model: m })), null, 'no scenario until the user sets one');
-  const state = initialState({ text, model: m, scenario: { ball: { x: 9, y: 9 }, opponents: [{ x: 20, y: 1 }] } });
-  assert.deepEqual(buildScenario(state), {
-    profile: 'rcss2d', ball: { x: 9, y: 9 }, playMode: 'ck_our',
-    ourPlayers: [{ number: 2, x: 1, y: 2 }, { number: 3, x: 3, y: -4 }],
-    opponents: [{ number: 1, x: 20, y: 1, behaviour: 'mark_nearest' }],
-  });
+test('the ball and opponents are engine commands on the scenario text', async () => {
+  const { store, ctx } = setup();
+  const log = [];
+  ctx.api.editScenario = async (scenario, command, profile) => {
+    log.push({ scenario, command, profile });
+    const own = scenario ? JSON.parse(scenario) : { profile };
+    if (command.type === 'moveBall') own.ball = { x: command.x, y: command.y };
+    if (command.type === 'addOpponent') own.opponents = [...(own.opponents || []), { number: 1, x: command.x, y: command.y }];
+    const text = JSON.stringify(own);
+    return { changed: true, text, scenario: { ball: own.ball || { x: 0, y: 0 }, opponents: (own.opponents || []).map((o) => ({ ...o, behaviour: 'mark_nearest' })) } };
+  };
+  assert.equal(previewScenario(store.getState()), null, 'no scenario until the user sets one: the engine\'s default');
+  await addOpponent(ctx, 20, 1);
+  assert.deepEqual(log[0], { scenario: null, command: { type: 'addOpponent', x: 20, y: 1 }, profile: 'rcss2d' });
+  assert.equal(store.getState().scenario.ball, null, 'the text places no ball: drawn at the default place');
+  assert.equal(store.getState().scenario.opponents[0].behaviour, 'mark_nearest', 'what is drawn is the engine\'s reading');
+  await moveBall(ctx, 9.04, 9);
+  assert.deepEqual(log[1].command, { type: 'moveBall', x: 9, y: 9 });
+  assert.equal(log[1].scenario, JSON.stringify({ profile: 'rcss2d', opponents: [{ number: 1, x: 20, y: 1 }] }), 'sent for the text the last answer gave');
+  assert.deepEqual(store.getState().scenario.ball, { x: 9, y: 9 });
+  assert.deepEqual(previewScenario(store.getState()), { profile: 'rcss2d', opponents: [{ number: 1, x: 20, y: 1 }], ball: { x: 9, y: 9 } });
 });
 
 test('byteLength agrees with the spans of the helpers', () => {
