@@ -42,6 +42,24 @@ Setplay choose_setplay(Document& document, const json& request) {
   throw ApiError(400, "the document has no setplay named \"" + wanted + "\"");
 }
 
+// "editorScenario": the browser's scenario text (POST /api/scenario/edit), holding only
+// what the user placed: its ball, when it has one, and its opponents replace the default
+// scenario's; our players and the play mode stay the setplay's.
+void apply_editor_scenario(const json& request, preview::Scenario& scenario) {
+  auto it = request.find("editorScenario");
+  if (it == request.end() || it->is_null()) return;
+  if (request.contains("scenario") && !request.at("scenario").is_null())
+    throw ApiError(400, "give \"scenario\" or \"editorScenario\", not both");
+  if (!it->is_string()) throw ApiError(400, "field \"editorScenario\" must be the scenario's JSON text");
+  const std::string& text = it->get_ref<const std::string&>();
+  preview::Scenario own;
+  std::string error;
+  if (!preview::parse_scenario(text, own, error)) throw ApiError(400, "editorScenario: " + error);
+  // It decoded, so it is a bounded JSON object.
+  if (json::parse(text).contains("ball")) scenario.ball = own.ball;
+  scenario.opponents = std::move(own.opponents);
+}
+
 std::shared_ptr<PreparedPreview> prepare(const json& request) {
   Document document;
   if (request.contains("document")) {
@@ -62,6 +80,7 @@ std::shared_ptr<PreparedPreview> prepare(const json& request) {
       throw ApiError(400, "scenario: " + error);
     }
   }
+  apply_editor_scenario(request, prepared->scenario);
   if (request.contains("profile")) prepared->options.profile_override = profile;
   if (auto seed = request.find("seed"); seed != request.end() && !seed->is_null()) {
     if (!seed->is_number_unsigned()) throw ApiError(400, "field \"seed\" must be an unsigned integer");

@@ -156,6 +156,19 @@ TEST_F(ScenarioEdit, TheBallAndOpponentsAreNumberPatchesOfTheScenarioText) {
   EXPECT_EQ(body["scenario"]["opponents"][0]["behaviour"], "mark_nearest");
 }
 
+TEST_F(ScenarioEdit, ThePreviewTakesTheEditorsBallAndOpponentsOnTheDefaultScenario) {
+  auto res = post_json("/api/scenario/edit", {{"command", {{"type", "addOpponent"}, {"x", 30}, {"y", 5}}}});
+  ASSERT_TRUE(res);
+  const std::string editor = body_json(res)["text"];
+  res = post_json("/api/preview", {{"text", thesis_corner()}, {"editorScenario", editor}});
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 200) << res->body;
+  res = post_json("/api/preview", {{"text", thesis_corner()}, {"editorScenario", editor}, {"scenario", json::object()}});
+  EXPECT_EQ(res->status, 400);
+  res = post_json("/api/preview", {{"text", thesis_corner()}, {"editorScenario", "{\"ball\": 1}"}});
+  EXPECT_EQ(res->status, 400);
+}
+
 TEST_F(ScenarioEdit, ErrorsNameTheFieldOrTheCommand) {
   auto res = post_json("/api/scenario/edit", {{"command", {{"type", "moveBall"}, {"x", "left"}, {"y", 0}}}});
   ASSERT_TRUE(res);

@@ -275,6 +275,18 @@ export function renumberSteps(ctx) {
   return runEdit(ctx, { type: 'renumberSteps', setplay: setplayIndex(ctx.getState()) });
 }
 
+// Renames a role everywhere the setplay refers to it, and nowhere else (the engine).
+export function renameRole(ctx, from, to) {
+  if (!stepsOf(ctx.getState()) || !from || !to || from === to) return null;
+  return runEdit(ctx, { type: 'renameRole', setplay: setplayIndex(ctx.getState()), from, to });
+}
+
+// Mirrors an invertible setplay left <-> right (docs/language.md, "Mirroring").
+export function mirrorSetplay(ctx) {
+  if (!stepsOf(ctx.getState())) return null;
+  return runEdit(ctx, { type: 'mirror', setplay: setplayIndex(ctx.getState()) });
+}
+
 export function addTransition(ctx, stepIndex, kind = 'nextStep', nextStep) {
   const state = ctx.getState();
   const steps = stepsOf(state);
@@ -325,9 +337,10 @@ export async function runScenarioEdit(ctx, command) {
   } } });
 }
 
-// The scenario for POST /api/preview, or null (then the engine's default scenario).
+// The editor's scenario text for POST /api/preview (`editorScenario`: its ball and
+// opponents on the engine's default scenario), or null (the default scenario alone).
 export function previewScenario(state) {
-  return state.scenario.text ? JSON.parse(state.scenario.text) : null;
+  return state.scenario.text || null;
 }
 
 export function addOpponent(ctx, x = 30, y = 0) {

@@ -4,7 +4,7 @@
 // one commitEdit of the smallest node, so the printer writes its text.
 import { h, replaceChildrenKeepingFocus, fmt, idleScheduler } from './dom.js';
 import { getAt, playerLabel, roleNames, regionShape, shapeCenter } from './model.js';
-import { commitEdit, removeNode, appendToList, positionContext } from './commands.js';
+import { commitEdit, removeNode, appendToList, positionContext, renameRole, mirrorSetplay, reportEditError } from './commands.js';
 
 // The JSON fields of each condition kind (docs/json.md), to build a default node.
 const CONDITION_FIELDS = {
@@ -278,6 +278,20 @@ export function createInspector(container, store, ctx) {
       p.at ? regionEditor(ppath, p.at, st, 'At') : h('button', { class: 'small ghost', onclick: () => commit(ppath, defaultRegion('point')) }, 'Place on the field'));
   }
 
+  // Renames a role in every reference of the setplay (the engine's renameRole).
+  function renameRoleForm(setplay) {
+    const roles = roleNames(setplay);
+    if (!roles.length) return null;
+    return h('form', { class: 'add-row', onsubmit: (e) => {
+      e.preventDefault();
+      const from = e.target.elements.from.value;
+      const to = e.target.elements.to.value.trim();
+      if (/^[A-Za-z][A-Za-z0-9_-]*$/.test(to)) renameRole(ctx, from, to)?.catch((err) => reportEditError(ctx, err));
+    } }, h('select', { name: 'from', 'aria-label': 'Role to rename' }, roles.map((r) => h('option', { value: r }, r))),
+    h('input', { name: 'to', placeholder: 'new name', 'aria-label': 'New name of the role', dataset: { key: 'renamerole' } }),
+    h('button', { class: 'small', type: 'submit' }, 'Rename'));
+  }
+
   function setplayEditor(path, setplay, st) {
     const vocabulary = vocab(st);
     return h('details', { class: 'card', open: setplayOpen, ontoggle: (e) => { setplayOpen = e.target.open; } },
@@ -294,6 +308,10 @@ export function createInspector(container, store, ctx) {
         const name = e.target.elements.role.value.trim();
         if (/^[A-Za-z][A-Za-z0-9_-]*$/.test(name)) appendToList(ctx, [...path, 'players'], { role: name });
       } }, h('input', { name: 'role', placeholder: 'new role name', 'aria-label': 'New role name', dataset: { key: 'newrole' } }), h('button', { class: 'small', type: 'submit' }, 'Add role')),
+      renameRoleForm(setplay),
+      h('button', { class: 'small', disabled: !setplay.invertible, 'aria-label': 'Mirror the setplay left and right',
+        title: setplay.invertible ? 'Mirror left <-> right: y negated, left and right regions swapped' : 'Only an invertible setplay may be mirrored',
+        onclick: () => mirrorSetplay(ctx)?.catch((e) => reportEditError(ctx, e)) }, 'Mirror ↔'),
       h('div', { class: 'sub' }, 'Parameters'),
       h('ul', { class: 'participants' }, setplay.parameters.map((p, i) => h('li', {}, h('span', {}, p.name), h('span', { class: 'muted' }, p.type),
         h('button', { class: 'icon', 'aria-label': `Remove parameter ${p.name}`, onclick: () => commit([...path, 'parameters', i], undefined) }, '×')))),

@@ -57,14 +57,15 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
     if (scenarioSelect.value) { request.libraryScenario = scenarioSelect.value; delete request.profile; }
     else {
       const scenario = previewScenario(st);
-      if (scenario) request.scenario = scenario;
+      if (scenario) request.editorScenario = scenario;
     }
     let started;
     try {
       started = await api.startPreview(request);
     } catch (e) {
-      if (request.scenario && e.status === 400) {
+      if ((request.scenario || request.editorScenario) && e.status === 400) {
         delete request.scenario;
+        delete request.editorScenario;
         try { started = await api.startPreview(request); } catch (e2) { return fail(e2); }
       } else return fail(e);
     }

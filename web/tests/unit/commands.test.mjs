@@ -4,7 +4,7 @@ import { createStore, initialState } from '../../src/store.js';
 import {
   commitEdit, moveParticipant, moveRegionHandle, removeNode, removeStep, addStep, renumberSteps, addTransition,
   participantMove, regionHandleCommand, patchToChange, runEdit, undo, redo, appendToList, modelAfterPatch,
-  predictMove, showPredictedMove, confirmMove, addOpponent, moveBall, previewScenario,
+  predictMove, showPredictedMove, confirmMove, addOpponent, moveBall, previewScenario, renameRole, mirrorSetplay,
 } from '../../src/commands.js';
 import { byteLength } from '../../src/utf8.js';
 import { smallDocument, spanOf } from './helpers.mjs';
@@ -210,7 +210,7 @@ test('the ball and opponents are engine commands on the scenario text', async ()
   assert.deepEqual(log[1].command, { type: 'moveBall', x: 9, y: 9 });
   assert.equal(log[1].scenario, JSON.stringify({ profile: 'rcss2d', opponents: [{ number: 1, x: 20, y: 1 }] }), 'sent for the text the last answer gave');
   assert.deepEqual(store.getState().scenario.ball, { x: 9, y: 9 });
-  assert.deepEqual(previewScenario(store.getState()), { profile: 'rcss2d', opponents: [{ number: 1, x: 20, y: 1 }], ball: { x: 9, y: 9 } });
+  assert.deepEqual(JSON.parse(previewScenario(store.getState())), { profile: 'rcss2d', opponents: [{ number: 1, x: 20, y: 1 }], ball: { x: 9, y: 9 } });
 });
 
 test('byteLength agrees with the spans of the helpers', () => {
@@ -288,4 +288,13 @@ test('an answer to a superseded prediction is dropped; the latest move reconcile
   assert.equal(await late, null);
   assert.match(store.getState().text, /^x; commentaire/);
   assert.match(store.getState().text, /\(at r \(pt :x 6 :y 6\)\)/);
+});
+
+test('rename and mirror are the engine\'s commands for the selected setplay', async () => {
+  const { ctx, api } = setup(() => ({ from: 0, to: 0, text: ';' }));
+  await renameRole(ctx, 'r', 'runner');
+  assert.deepEqual(api.log[0].command, { type: 'renameRole', setplay: 0, from: 'r', to: 'runner' });
+  assert.equal(renameRole(ctx, 'r', 'r'), null, 'the same name is no edit');
+  await mirrorSetplay(ctx);
+  assert.deepEqual(api.log[1].command, { type: 'mirror', setplay: 0 });
 });
