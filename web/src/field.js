@@ -8,7 +8,8 @@ import {
   getAt, regionShape, shapeCenter, playerLabel, samePlayer, roundTo, samePath, isPrefix, kindOfNode,
 } from './model.js';
 import {
-  moveParticipant, moveRegionHandle, participantsOf, positionContext, moveBall, addOpponent, moveOpponent,
+  moveParticipant, showPredictedMove, confirmMove, moveRegionHandle, participantsOf, positionContext, moveBall, addOpponent, moveOpponent,
+  reportEditError,
 } from './commands.js';
 import { freeSpot, createPicker } from './placement.js';
 import { createArrowTool } from './arrow_tool.js';
@@ -62,9 +63,9 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     h('button', { class: 'small ghost', title: 'Add an opponent to the preview scenario (drag it into place)', onclick: () => {
       const st = state();
       const spot = freeSpotOnField(st, { x: 0.3 * (profileOf(st)?.length || 105), y: 0 });
-      addOpponent(ctx, spot.x, spot.y);
+      addOpponent(ctx, spot.x, spot.y).catch((e) => reportEditError(ctx, e));
     } }, '+ Opponent'),
-    h('button', { class: 'small ghost', title: 'Forget the scenario ball and opponents', onclick: () => store.dispatch({ set: { scenario: { ball: null, opponents: [] } } }) }, 'Reset scenario'),
+    h('button', { class: 'small ghost', title: 'Forget the scenario ball and opponents', onclick: () => store.dispatch({ set: { scenario: { text: null, ball: null, opponents: [] } } }) }, 'Reset scenario'),
     coords);
   const svg = s('svg', { class: 'field', role: 'application', tabindex: 0, 'aria-label': 'Field: drag players, regions and the ball; arrow keys nudge the selection' });
   const defs = s('defs', {},
@@ -444,7 +445,21 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
   // A drag edits from a model parsed from the current text (typing may be unparsed yet),
   // so its first edit waits for the parse started at pointerdown, at most a second.
   const parsed = () => Promise.race([ctx.flushParse?.(), new Promise((r) => setTimeout(r, 1000))]);
-  const runMove = coalesce(async (args) => { await args.ready; return moveParticipant(ctx, args); });
+  const runMove = coalesce(async (args) => {
+    await args.ready;
+    return args.shown ? confirmMove(ctx, args.shown) : moveParticipant(ctx, args);
+  });
+  // The ball and opponents are the scenario text's, changed by the engine one command
+  // at a time; a refused move (off the pitch) is reported, not thrown.
+  const runScenarioMove = coalesce(({ kind, index, x, y }) =>
+    (kind === 'ball' ? moveBall(ctx, x, y) : moveOpponent(ctx, index, x, y)).catch((e) => reportEditError(ctx, e)));
+  // A drag's move: shown in the text at once when the engine's patch is predictable
+  // (commands.js, showPredictedMove), confirmed by the engine in the background.
+  const dragMove = (args) => {
+    const st = state();
+    const shown = st.modelVersion === st.version ? showPredictedMove(ctx, args) : null;
+    runMove({ ...args, shown });
+  };
   const runRegion = coalesce(async ({ path, handle, x, y, group, dx, dy, ready }) => {
     await ready;
     if (handle === 'body') await moveRegionHandle(ctx, { path, handle, x: dx, y: dy, group });
@@ -497,15 +512,15 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     try { svg.setPointerCapture(e.pointerId); } catch { /* synthetic pointer (benchmark) */ }
   });
 
-  svg.addEventListener('pointermove', (e) => {
-    const p = toField(e);
-    coords.textContent = `x ${fmt(roundTo(p.x, 0.1))}  y ${fmt(roundTo(p.y, 0.1))}`;
-    if (!drag || e.pointerId !== drag.pointerId) return;
+  // Chromium hands pointermove to the page once a frame, up to 16 ms after the mouse
+  // moved; pointerrawupdate comes as soon as it moves. A drag follows the raw events where
+  // the browser sends them and pointermove otherwise (synthetic events, other browsers).
+  const dragTo = (e) => {
     drag.moved = true;
+    const p = toField(e);
     const x = snap(p.x, e), y = snap(p.y, e);
-    if (drag.kind === 'participant') runMove({ step: state().selection.step, index: drag.index, x, y, group: drag.group, ready: drag.ready });
-    else if (drag.kind === 'ball') moveBall(ctx, x, y);
-    else if (drag.kind === 'opponent') moveOpponent(ctx, drag.index, x, y);
+    if (drag.kind === 'participant') dragMove({ step: state().selection.step, index: drag.index, x, y, group: drag.group, ready: drag.ready });
+    else if (drag.kind === 'ball' || drag.kind === 'opponent') runScenarioMove({ kind: drag.kind, index: drag.index, x, y });
     else if (drag.handle === 'body') {
       const dx = snap(p.x - drag.last.x, e), dy = snap(p.y - drag.last.y, e);
       if (dx || dy) {
@@ -513,6 +528,17 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
         runRegion({ path: drag.path, handle: 'body', dx, dy, group: drag.group, ready: drag.ready });
       }
     } else runRegion({ path: drag.path, handle: drag.handle, x, y, group: drag.group, ready: drag.ready });
+  };
+  svg.addEventListener('pointerrawupdate', (e) => {
+    if (!drag || e.pointerId !== drag.pointerId) return;
+    drag.raw = true;
+    dragTo(e);
+  });
+  svg.addEventListener('pointermove', (e) => {
+    const p = toField(e);
+    coords.textContent = `x ${fmt(roundTo(p.x, 0.1))}  y ${fmt(roundTo(p.y, 0.1))}`;
+    if (!drag || e.pointerId !== drag.pointerId || drag.raw) return;
+    dragTo(e);
   });
 
   const endDrag = (e) => {
@@ -569,9 +595,9 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       runRegion({ path: item.path, handle: 'body', dx, dy, group });
     } else if (item.type === 'opponent') {
       const o = st.scenario.opponents[item.index];
-      if (o) moveOpponent(ctx, item.index, o.x + dx, o.y + dy);
+      if (o) runScenarioMove({ kind: 'opponent', index: item.index, x: o.x + dx, y: o.y + dy });
     } else if (item.type === 'ball' && st.scenario.ball) {
-      moveBall(ctx, st.scenario.ball.x + dx, st.scenario.ball.y + dy);
+      runScenarioMove({ kind: 'ball', x: st.scenario.ball.x + dx, y: st.scenario.ball.y + dy });
     }
     // Refocus the moved element after the re-render.
     requestAnimationFrame(() => {

@@ -4,7 +4,7 @@
 // truth over time and team messages, and exports the trace as JSONL.
 import { h } from './dom.js';
 import { TraceBuffer, describeEvent, eventName, truthBands, conditionAt } from './trace.js';
-import { buildScenario } from './commands.js';
+import { previewScenario } from './commands.js';
 import { conditionSummary } from './graph.js';
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4];
@@ -60,15 +60,16 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
     // A scenario file names its own field; a request profile would override it.
     if (scenarioSelect.value) { request.libraryScenario = scenarioSelect.value; delete request.profile; }
     else {
-      const scenario = buildScenario(st);
-      if (scenario) request.scenario = scenario;
+      const scenario = previewScenario(st);
+      if (scenario) request.editorScenario = scenario;
     }
     let started;
     try {
       started = await api.startPreview(request);
     } catch (e) {
-      if (request.scenario && e.status === 400) {
+      if ((request.scenario || request.editorScenario) && e.status === 400) {
         delete request.scenario;
+        delete request.editorScenario;
         try { started = await api.startPreview(request); } catch (e2) { return fail(e2); }
       } else return fail(e);
     }
