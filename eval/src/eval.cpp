@@ -200,8 +200,8 @@ Result<EvalResult> merge(const std::vector<EvalResult>& shards) {
     const EvalResult& shard = shards[n];
     const std::string which = "result " + std::to_string(n + 1);
     if (!shard.shard || shard.shard->second != count) {
-      const std::string n = std::to_string(count);
-      return Failure{which + ": not a shard of " + n + " (run with --shard K/" + n + ")", ""};
+      const std::string of = std::to_string(count);
+      return Failure{which + ": not a shard of " + of + " (run with --shard K/" + of + ")", ""};
     }
     if (shard.trials != first.trials) {
       return Failure{
