@@ -7,6 +7,7 @@
 #include <set>
 
 #include "setplay/json.hpp"
+#include "json_line.hpp"
 #include "simulation.hpp"
 
 namespace setplay::preview {
@@ -433,8 +434,7 @@ Scenario default_scenario(const Setplay& setplay, const FieldProfile& profile) {
     if (auto mode = wanted_play_mode(*first->condition)) s.play_mode = *mode;
 
   // Resolve step-0 places with an empty world (no players, ball at the centre).
-  PreviewOptions options;
-  Simulation probe(setplay, s, profile, options, TraceRecordSink{});
+  const WorldState probe(s, profile, s.seed);
   std::vector<std::string> roles;
   std::set<std::uint32_t> used;
   for (const PlayerRef& ref : setplay.players) {

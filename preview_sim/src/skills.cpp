@@ -1,551 +1,557 @@
 // One skill per action kind, the default behaviour of players without a directive, and
-// the opponents' behaviours. A skill returns a Command; apply() carries it out.
+// the opponents' behaviours.
+#include "skills.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include <iterator>
 
-#include "simulation.hpp"
+#include "trace_writer.hpp"
+#include "world_state.hpp"
 
 namespace setplay::preview {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 bool is_one_shot(ActionKind kind) {
   return kind == ActionKind::bto || kind == ActionKind::shoot || kind == ActionKind::clear;
 }
 
-bool is_set_piece(const std::string& mode) { return mode != "play_on"; }
-}  // namespace
-
-std::vector<Vec2> Simulation::predict_ball(int cycles) const {
-  std::vector<Vec2> path;
-  path.reserve(static_cast<std::size_t>(cycles) + 1);
-  Vec2 p = ball_position_, v = ball_velocity_ * dt();
-  path.push_back(p);
-  for (int k = 0; k < cycles; ++k) {
-    v = v * profile_.ball_decay;
-    p = p + v;
-    path.push_back(p);
-  }
-  return path;
-}
-
-bool Simulation::can_reach_ball(const Agent& agent) const { return owner_ == &agent; }
-
-bool Simulation::is_forbidden(const Agent& agent, ActionKind kind, std::string_view name) const {
+bool is_forbidden(const Agent& agent, ActionKind kind, std::string_view name) {
   for (const Action& f : agent.forbidden)
     if (f.kind == kind && (kind != ActionKind::extension || f.name == name)) return true;
   return false;
 }
 
-Vec2 Simulation::step_position(const Agent& agent) {
+// ---------------------------------------------------------------- shared behaviours
+
+Vec2 step_position(const WorldState& world, const Agent& agent) {
   // Participants take their place in the step being reached, else in the current one,
   // as the robot's own executor believes them.
   const Region* place = agent.executor ? agent.executor->place() : nullptr;
-  if (place) return centre(resolve_region(*place), agent.position);
+  if (place) return centre(world.resolve_region(*place), agent.position);
   return agent.home;
 }
 
-Command Simulation::go_to_ball(Agent& agent) {
+Command go_to_ball(const WorldState& world, const Agent& agent) {
   Command command;
   // Run to where the ball will be when we can get there.
-  const auto path = predict_ball(static_cast<int>(std::ceil(3.0 / dt())));
-  const double run = player_speed() * dt();
+  const double dt = world.dt();
+  const auto path = world.predict_ball(static_cast<int>(std::ceil(3.0 / dt)));
+  const double run = world.player_speed() * dt;
   Vec2 target = path.back();
   for (std::size_t k = 0; k < path.size(); ++k) {
-    if (distance(agent.position, path[k]) - profile_.kickable_distance * 0.5 <= run * static_cast<double>(k)) {
+    if (distance(agent.position, path[k]) - world.profile().kickable_distance * 0.5 <= run * static_cast<double>(k)) {
       target = path[k];
       break;
     }
   }
-  command.velocity = velocity_towards(agent.position, target, player_speed(), dt());
-  command.face = ball_position_;
+  command.velocity = velocity_towards(agent.position, target, world.player_speed(), dt);
+  command.face = world.ball_position;
   return command;
 }
 
-Command Simulation::hold_ball(Agent& agent) {
-  if (!can_reach_ball(agent)) return go_to_ball(agent);
+Command hold_ball(const WorldState& world, const Agent& agent) {
+  if (!world.can_reach_ball(agent)) return go_to_ball(world, agent);
+  const FieldProfile& profile = world.profile();
   Command command;
   command.trap = true;
   command.keep_ball = true;
   // Shield: keep the ball on the side away from the nearest opponent.
   const Agent* nearest = nullptr;
-  for (const Agent& other : agents_)
+  for (const Agent& other : world.agents)
     if (other.team != agent.team &&
         (!nearest || distance(other.position, agent.position) < distance(nearest->position, agent.position)))
       nearest = &other;
   Vec2 side = from_angle(agent.heading);
-  if (nearest && distance(nearest->position, agent.position) < 5 * profile_.kickable_distance + 2)
+  if (nearest && distance(nearest->position, agent.position) < 5 * profile.kickable_distance + 2)
     side = normalized(agent.position - nearest->position);
-  command.carry_offset = side * (profile_.player_radius + profile_.ball_radius + 0.02);
+  command.carry_offset = side * (profile.player_radius + profile.ball_radius + 0.02);
   return command;
 }
 
-Command Simulation::kick_to(Agent& agent, Vec2 target, double speed) {
+Command kick_to(const WorldState& world, const Agent& agent, Vec2 target, double speed) {
   Command command;
-  if (!can_reach_ball(agent)) return go_to_ball(agent);
-  command.kick = normalized(target - ball_position_) * std::min(speed, profile_.ball_speed_max);
+  if (!world.can_reach_ball(agent)) return go_to_ball(world, agent);
+  command.kick = normalized(target - world.ball_position) * std::min(speed, world.profile().ball_speed_max);
   command.face = target;
   return command;
 }
 
-Command Simulation::intercept(Agent& agent, bool stay_on_path) {
-  if (can_reach_ball(agent)) return hold_ball(agent);
-  const double slow = 0.02 * profile_.ball_speed_max;
-  if (!stay_on_path || length(ball_velocity_) < slow) return go_to_ball(agent);
+Command intercept(const WorldState& world, const Agent& agent, bool stay_on_path) {
+  if (world.can_reach_ball(agent)) return hold_ball(world, agent);
+  const double slow = 0.02 * world.profile().ball_speed_max;
+  if (!stay_on_path || length(world.ball_velocity) < slow) return go_to_ball(world, agent);
   // receiveBall: step onto the ball's line, nearest point, and let it come.
-  const auto path = predict_ball(static_cast<int>(std::ceil(3.0 / dt())));
+  const auto path = world.predict_ball(static_cast<int>(std::ceil(3.0 / world.dt())));
   Command command;
   const Vec2 target = closest_on_segment(agent.position, path.front(), path.back());
-  command.velocity = velocity_towards(agent.position, target, player_speed(), dt());
-  command.face = ball_position_;
+  command.velocity = velocity_towards(agent.position, target, world.player_speed(), world.dt());
+  command.face = world.ball_position;
   return command;
 }
 
-Command Simulation::perform(Agent& agent, const Action& action, ActionState& state) {
-  ++state.cycles;
-  const auto continuous_done = [&] {
-    // Actions without an end of their own (hold, mark, ...) count as done after 1 s,
-    // which is what lets a seq move on.
-    if (state.cycles >= static_cast<std::uint32_t>(std::ceil(1.0 / dt()))) state.done = true;
-  };
-  const double arrive = std::max(profile_.player_radius, 0.5 * profile_.kickable_distance);
+Command default_behaviour(const WorldState& world, Agent& agent) {
   Command command;
-  switch (action.kind) {
-    case ActionKind::pos: {
-      const Shape shape = action.region ? resolve_region(**action.region) : Shape{};
-      const Vec2 target = centre(shape, agent.position);
-      command.velocity = velocity_towards(agent.position, target, player_speed(), dt());
-      if (distance(agent.position, target) <= arrive ||
-          (shape.kind != Shape::Kind::point && contains(shape, agent.position, 0)))
-        state.done = true;
-      break;
-    }
-    case ActionKind::bto: {
-      if (state.kicked) return default_behaviour(agent);
-      if (!can_reach_ball(agent)) return go_to_ball(agent);
-      const std::string type = action.type.value_or("normal");
-      if (!action.players.empty()) {
-        Agent* receiver = nullptr;
-        for (Agent* candidate : resolve_players(action.players)) {
-          if (candidate == &agent) continue;
-          if (!receiver) receiver = candidate;
-          const double d = distance(ball_position_, candidate->position);
-          if (d <= profile_.max_pass_distance && lane_free(ball_position_, candidate->position, pass_speed(d, type))) {
-            receiver = candidate;
-            break;
-          }
-        }
-        if (!receiver) {
-          report_once(agent, state, "no_receiver", action);
-          return hold_ball(agent);
-        }
-        // Lead the receiver: aim where it is going, as far as it gets while the ball travels.
-        Vec2 target = receiver->position;
-        if (receiver->move_target) {
-          const double d = distance(ball_position_, receiver->position);
-          const double travel = d / std::max(1e-6, pass_speed(d, type) * 0.6);
-          const double run = std::min(player_speed() * travel, distance(receiver->position, *receiver->move_target));
-          target = receiver->position + normalized(*receiver->move_target - receiver->position) * run;
-        }
-        command = kick_to(agent, target, pass_speed(distance(ball_position_, target), type));
-        command.kick_event = "pass";
-        command.kick_receiver = receiver->number;
-        command.kick_target = "player " + std::to_string(receiver->number);
-      } else {
-        const Shape shape = action.region ? resolve_region(**action.region) : Shape{};
-        const Vec2 target = centre(shape, ball_position_);
-        command = kick_to(agent, target, pass_speed(distance(ball_position_, target), type));
-        command.kick_event = "pass";
-        command.kick_target = "region";
-      }
-      state.kicked = state.done = true;
-      break;
-    }
-    case ActionKind::dribble: {
-      const Shape shape = action.region ? resolve_region(**action.region) : Shape{};
-      if (contains(shape, agent.position, arrive)) state.done = true;
-      if (!can_reach_ball(agent)) return go_to_ball(agent);
-      const Vec2 target = centre(shape, agent.position);
-      const Vec2 direction = normalized(target - agent.position);
-      command.velocity = velocity_towards(agent.position, target, 0.7 * player_speed(), dt());
-      command.trap = true;
-      command.keep_ball = true;
-      command.dribble = true;
-      command.carry_offset = direction * (profile_.player_radius + profile_.ball_radius + 0.05);
-      command.face = target;
-      break;
-    }
-    case ActionKind::shoot: {
-      if (state.kicked) return default_behaviour(agent);
-      if (!can_reach_ball(agent)) return go_to_ball(agent);
-      const Vec2 target = open_goal_point(ball_position_).value_or(their_goal());
-      command = kick_to(agent, target, profile_.ball_speed_max);
-      command.kick_event = "shot";
-      command.kick_target = "goal";
-      state.kicked = state.done = true;
-      break;
-    }
-    case ActionKind::clear: {
-      if (state.kicked) return default_behaviour(agent);
-      if (!can_reach_ball(agent)) return go_to_ball(agent);
-      Vec2 target;
-      if (action.region) {
-        target = centre(resolve_region(**action.region), ball_position_);
-      } else {  // away from our goal, upfield along the ball's own lane
-        target = {profile_.length / 2, ball_position_.y * 0.5};
-      }
-      command = kick_to(agent, target, profile_.ball_speed_max);
-      command.kick_event = "clear";
-      command.kick_target = action.region ? "region" : "upfield";
-      state.kicked = state.done = true;
-      break;
-    }
-    case ActionKind::hold:
-      command = hold_ball(agent);
-      continuous_done();
-      break;
-    case ActionKind::intercept:
-    case ActionKind::receiveBall:
-      command = intercept(agent, action.kind == ActionKind::receiveBall);
-      if (can_reach_ball(agent)) state.done = true;
-      break;
-    case ActionKind::stop:
-      command.velocity = {0, 0};
-      if (can_reach_ball(agent)) command.trap = command.keep_ball = true;
-      continuous_done();
-      break;
-    case ActionKind::mark: {
-      const Agent* target = nullptr;
-      for (Agent* candidate : resolve_players(action.players))
-        if (candidate->team != agent.team &&
-            (!target || distance(candidate->position, agent.position) < distance(target->position, agent.position)))
-          target = candidate;
-      if (!target) {
-        report_once(agent, state, "nothing_to_mark", action);
-        command.velocity = {0, 0};
-        break;
-      }
-      // Between the opponent and our goal, close enough to reach a pass first.
-      const Vec2 spot = target->position + normalized(own_goal() - target->position) * (2 * profile_.kickable_distance);
-      command.velocity = velocity_towards(agent.position, spot, player_speed(), dt());
-      command.face = ball_position_;
-      continuous_done();
-      break;
-    }
-    case ActionKind::markl: {
-      Vec2 spot = agent.position;
-      if (action.region) {
-        // Guard the region on the ball's way to our goal.
-        spot = closest_on_segment(centre(resolve_region(**action.region), agent.position), ball_position_, own_goal());
-      } else {
-        const Agent* target = nullptr;
-        for (Agent* candidate : resolve_players(action.players))
-          if (candidate->team != agent.team) { target = candidate; break; }
-        if (target) spot = ball_position_ + (target->position - ball_position_) * 0.6;  // in the passing lane
-        else report_once(agent, state, "nothing_to_mark", action);
-      }
-      command.velocity = velocity_towards(agent.position, spot, player_speed(), dt());
-      command.face = ball_position_;
-      continuous_done();
-      break;
-    }
-    case ActionKind::markGoal: {
-      const double depth = std::min(profile_.goal_area_length, distance(ball_position_, own_goal()) / 2);
-      const Vec2 spot = own_goal() + normalized(ball_position_ - own_goal()) * depth;
-      command.velocity = velocity_towards(agent.position, spot, player_speed(), dt());
-      command.face = ball_position_;
-      continuous_done();
-      break;
-    }
-    case ActionKind::oline: {
-      // Hold the (offside) line at the region: its centre's x, our own y kept inside it.
-      const Shape shape = action.region ? resolve_region(**action.region) : Shape{};
-      const Vec2 c = centre(shape, agent.position);
-      const Vec2 spot = nearest_point(shape, Vec2{c.x, agent.position.y});
-      command.velocity = velocity_towards(agent.position, Vec2{c.x, spot.y}, player_speed(), dt());
-      command.face = ball_position_;
-      continuous_done();
-      break;
-    }
-    case ActionKind::tackle: {
-      if (owner_ == &agent) {
-        state.done = true;
-        return hold_ball(agent);
-      }
-      command = go_to_ball(agent);
-      // Against the listed opponents (any, if the list names none of them).
-      const auto targets = resolve_players(action.players);
-      const bool listed = targets.empty() || std::find(targets.begin(), targets.end(), owner_) != targets.end();
-      if (owner_ && owner_->team != agent.team && listed &&
-          distance(agent.position, ball_position_) <= tackle_reach()) {
-        command.trap = command.keep_ball = command.tackle = true;
-        command.carry_offset = normalized(agent.position - owner_->position) * (profile_.player_radius + profile_.ball_radius + 0.02);
-      }
-      break;
-    }
-    case ActionKind::attentionTo: {
-      Vec2 look = ball_position_;
-      if (!action.objects.empty()) {
-        const AttentionObject& object = action.objects.front();
-        switch (object.kind) {
-          case AttentionObject::Kind::ball: look = ball_position_; break;
-          case AttentionObject::Kind::opp_goal: look = their_goal(); break;
-          case AttentionObject::Kind::own_goal: look = own_goal(); break;
-          case AttentionObject::Kind::player: {
-            auto found = resolve_players({object.player});
-            if (!found.empty()) look = found.front()->position;
-            break;
-          }
-        }
-      } else if (action.region) {
-        look = centre(resolve_region(**action.region), agent.position);
-      }
-      agent.attention = look;
-      command.face = look;
-      command.velocity = {0, 0};
-      if (can_reach_ball(agent)) command.trap = command.keep_ball = true;
-      continuous_done();
-      break;
-    }
-    case ActionKind::moveToOffSideLine: {
-      const double y = action.value ? resolve_number(*action.value) : agent.position.y;
-      // Just onside: half a player behind the line.
-      const Vec2 spot{offside_line_x() - 2 * profile_.player_radius, y};
-      command.velocity = velocity_towards(agent.position, spot, player_speed(), dt());
-      command.face = ball_position_;
-      if (distance(agent.position, spot) <= arrive) state.done = true;
-      break;
-    }
-    case ActionKind::seq: {
-      if (state.sub.size() != action.actions.size()) state.sub.assign(action.actions.size(), ActionState{});
-      while (state.seq_index < action.actions.size() && state.sub[state.seq_index].done) ++state.seq_index;
-      if (action.actions.empty()) {
-        state.done = true;
-        return default_behaviour(agent);
-      }
-      if (state.seq_index >= action.actions.size()) {
-        state.done = true;
-        const std::size_t last = action.actions.size() - 1;
-        return perform(agent, action.actions[last], state.sub[last]);
-      }
-      const Action& current = action.actions[state.seq_index];
-      if (is_forbidden(agent, current.kind, current.name)) {
-        state.sub[state.seq_index].done = true;  // skipped: a `dont` forbids it
-        return default_behaviour(agent);
-      }
-      command = perform(agent, current, state.sub[state.seq_index]);
-      break;
-    }
-    case ActionKind::htype:
-      report_once(agent, state, "htype", action);
-      state.done = true;
-      return default_behaviour(agent);
-    case ActionKind::extension:
-      report_once(agent, state, "unsupported_action", action);
-      state.done = true;
-      return default_behaviour(agent);
-  }
-  if (command.velocity.x != 0 || command.velocity.y != 0) {
-    const double l = length(command.velocity);
-    agent.move_target = agent.position + command.velocity * (l > 0 ? dt() : 0);
-  }
-  return command;
-}
-
-Command Simulation::default_behaviour(Agent& agent) {
-  Command command;
-  const double idle_trap_speed = 0.35 * profile_.ball_speed_max;
+  const double ball_speed_max = world.profile().ball_speed_max;
+  const double idle_trap_speed = 0.35 * ball_speed_max;
   // A ball rolling away from the player (a pass it made or a pass past it to a mate)
   // is left alone; only a ball at rest or coming towards it is kept.
-  const bool rolling_away = ball_free_ && length(ball_velocity_) > 0.02 * profile_.ball_speed_max &&
-                            dot(ball_velocity_, ball_position_ - agent.position) > 0;
-  if (owner_ == &agent && length(ball_velocity_) <= idle_trap_speed && !rolling_away &&
+  const bool rolling_away = world.ball_free && length(world.ball_velocity) > 0.02 * ball_speed_max &&
+                            dot(world.ball_velocity, world.ball_position - agent.position) > 0;
+  if (world.owner == &agent && length(world.ball_velocity) <= idle_trap_speed && !rolling_away &&
       !is_forbidden(agent, ActionKind::hold, "hold"))
-    return hold_ball(agent);
-  const Vec2 spot = agent.role.empty() ? agent.home : step_position(agent);
-  command.velocity = velocity_towards(agent.position, spot, player_speed(), dt());
-  command.face = ball_position_;
+    return hold_ball(world, agent);
+  const Vec2 spot = agent.role.empty() ? agent.home : step_position(world, agent);
+  command.velocity = velocity_towards(agent.position, spot, world.player_speed(), world.dt());
+  command.face = world.ball_position;
   agent.move_target = spot;
   return command;
 }
 
-Command Simulation::opponent_behaviour(Agent& agent) {
-  if (agent.beaten_until > cycle_) return Command{};  // beaten by a tackle: a moment to recover
-  if (owner_ == &agent) {  // an opponent with the ball keeps it: the setplay has lost it
-    Command command = hold_ball(agent);
-    return command;
-  }
+Command opponent_behaviour(WorldState& world, Agent& agent) {
+  if (agent.beaten_until > world.cycle) return Command{};  // beaten by a tackle: a moment to recover
+  // An opponent with the ball keeps it: the setplay has lost it.
+  if (world.owner == &agent) return hold_ball(world, agent);
+  const FieldProfile& profile = world.profile();
+  const double speed = world.player_speed(), dt = world.dt();
   Command command;
-  command.face = ball_position_;
+  command.face = world.ball_position;
   switch (agent.behaviour) {
     case OpponentBehaviour::static_:
-      command.velocity = velocity_towards(agent.position, agent.home, player_speed(), dt());
+      command.velocity = velocity_towards(agent.position, agent.home, speed, dt);
       break;
     case OpponentBehaviour::mark_nearest: {
       const Agent* nearest = nullptr;
-      for (const Agent& other : agents_)
+      for (const Agent& other : world.agents)
         if (other.team == Team::our &&
             (!nearest || distance(other.position, agent.position) < distance(nearest->position, agent.position)))
           nearest = &other;
       if (nearest) {
-        const Vec2 spot = nearest->position + normalized(their_goal() - nearest->position) * (2 * profile_.kickable_distance);
-        command.velocity = velocity_towards(agent.position, spot, player_speed(), dt());
+        const Vec2 spot = nearest->position +
+                          normalized(world.their_goal() - nearest->position) * (2 * profile.kickable_distance);
+        command.velocity = velocity_towards(agent.position, spot, speed, dt);
       }
       break;
     }
-    case OpponentBehaviour::press_ball: command = go_to_ball(agent); break;
+    case OpponentBehaviour::press_ball: command = go_to_ball(world, agent); break;
     case OpponentBehaviour::keeper: {
       // On the line from the goal centre to the ball, inside the goal area; onto the
       // ball's path when a shot is coming.
-      const Vec2 goal = their_goal();
-      const Vec2 v = ball_velocity_;
-      if (v.x > 0.2 * profile_.ball_speed_max) {
-        const double t = (goal.x - ball_position_.x) / v.x;
-        const double y = ball_position_.y + v.y * t;
-        if (t > 0 && std::fabs(y) <= profile_.goal_width) {
-          command = intercept(agent, true);
+      const Vec2 goal = world.their_goal();
+      const Vec2 ball = world.ball_position, v = world.ball_velocity;
+      if (v.x > 0.2 * profile.ball_speed_max) {
+        const double t = (goal.x - ball.x) / v.x;
+        const double y = ball.y + v.y * t;
+        if (t > 0 && std::fabs(y) <= profile.goal_width) {
+          command = intercept(world, agent, true);
           break;
         }
       }
-      const double depth = std::min(profile_.goal_area_length * 0.5, distance(ball_position_, goal) / 2);
-      const Vec2 spot = goal + normalized(ball_position_ - goal) * depth;
-      command.velocity = velocity_towards(agent.position, spot, player_speed(), dt());
+      const double depth = std::min(profile.goal_area_length * 0.5, distance(ball, goal) / 2);
+      const Vec2 spot = goal + normalized(ball - goal) * depth;
+      command.velocity = velocity_towards(agent.position, spot, speed, dt);
       break;
     }
   }
   return command;
 }
 
-Command Simulation::decide(Agent& agent) {
-  agent.attention.reset();
-  if (agent.team == Team::opp) return opponent_behaviour(agent);
-  if (agent.actions.empty()) return default_behaviour(agent);
-  const Action& action = agent.actions.front();
-  if (is_forbidden(agent, action.kind, action.name)) return default_behaviour(agent);
-  if (agent.state.done && is_one_shot(action.kind)) return default_behaviour(agent);
-  return perform(agent, action, agent.state);
-}
-
-void Simulation::report_once(Agent& agent, ActionState& state, std::string_view event_name, const Action& action) {
-  if (state.reported) return;
-  state.reported = true;
-  TraceEvent e = event(event_name);
-  e.player = agent.number;
+// A note about the action (no receiver, nothing to mark, unsupported): once per action.
+void report_once(SkillCall& call, std::string_view event_name) {
+  if (call.state.reported) return;
+  call.state.reported = true;
+  const Action& action = call.action;
+  TraceEvent e = call.trace.event(event_name);
+  e.player = call.agent.number;
   e.action = action.name.empty() ? std::string(action_shape(action.kind).name) : action.name;
-  if (action.kind == ActionKind::htype && action.value) e.value = resolve_number(*action.value);
+  if (action.kind == ActionKind::htype && action.value) e.value = call.world.resolve_number(*action.value);
   if (event_name == "unsupported_action")
-    e.text = "unsupported action " + action.name + " by player " + std::to_string(agent.number);
-  emit(e);
+    e.text = "unsupported action " + action.name + " by player " + std::to_string(call.agent.number);
+  call.trace.emit(e);
 }
 
-void Simulation::switch_to_play_on() {
-  if (!is_set_piece(play_mode_)) return;
-  play_mode_ = "play_on";
-  TraceEvent e = event("play_mode");
-  e.play_mode = play_mode_;
-  emit(e);
+// Actions without an end of their own (hold, mark, ...) count as done after 1 s, which
+// is what lets a seq move on.
+void done_after_a_second(SkillCall& call) {
+  if (call.state.cycles >= static_cast<std::uint32_t>(std::ceil(1.0 / call.world.dt()))) call.state.done = true;
 }
 
-bool Simulation::opponents_restart() const {
-  return play_mode_.size() > 4 && play_mode_.compare(play_mode_.size() - 4, 4, "_opp") == 0;
+// Close enough to a place to count as there.
+double arrival_distance(const WorldState& world) {
+  return std::max(world.profile().player_radius, 0.5 * world.profile().kickable_distance);
 }
 
-Vec2 Simulation::keep_off_ball(const Agent& agent, Vec2 velocity) const {
-  // rcss: 9.15 m from the ball at the opponents' restart; the centre circle's radius is
-  // that distance in every league (2 m in MSL).
-  const double keep = profile_.center_circle_radius;
-  const Vec2 out = agent.position - ball_position_;
-  const double d = length(out);
-  const Vec2 radial = d > 1e-9 ? out * (1.0 / d) : Vec2{-1, 0};
-  if (d < keep) return radial * player_speed();  // inside: leave by the shortest way
-  const Vec2 next = agent.position + velocity * dt();
-  if (distance(next, ball_position_) >= keep) return velocity;
-  // On the edge: drop the inward part and go round the circle.
-  const double inward = dot(velocity, radial);
-  if (inward >= 0) return velocity;
-  const Vec2 round = velocity - radial * inward;
-  if (length(round) >= 0.3 * length(velocity)) return round;
-  // Heading straight through the ball: go round it on one side at full pace.
-  const Vec2 side{-radial.y, radial.x};
-  return side * (dot(round, side) < 0 ? -length(velocity) : length(velocity));
+Shape region_of(const SkillCall& call) {
+  return call.action.region ? call.world.resolve_region(**call.action.region) : Shape{};
 }
 
-void Simulation::apply(Agent& agent, const Command& command) {
-  Vec2 velocity = command.velocity;
-  const double speed = length(velocity);
-  if (speed > player_speed()) velocity = velocity * (player_speed() / speed);
-  if (agent.team == Team::our && opponents_restart()) velocity = keep_off_ball(agent, velocity);
-  world_->set_player_velocity(agent.body, velocity);
+Command face_ball_and_go(const SkillCall& call, Vec2 spot) {
+  Command command;
+  command.velocity = velocity_towards(call.agent.position, spot, call.world.player_speed(), call.world.dt());
+  command.face = call.world.ball_position;
+  return command;
+}
 
-  // Heading: what the skill looks at, else where it runs, else the ball.
-  std::optional<Vec2> face = agent.attention ? agent.attention : command.face;
-  if (length(velocity) > 0.1 * player_speed() && !agent.attention && !command.kick) {
-    agent.heading = std::atan2(velocity.y, velocity.x);
-  } else if (face && distance(*face, agent.position) > 1e-6) {
-    const Vec2 d = *face - agent.position;
-    agent.heading = std::atan2(d.y, d.x);
-  }
+// ---------------------------------------------------------------- one skill per kind
 
-  // The ball: only its owner kicks or keeps it; a tackle takes it from an opponent.
-  if (agent.beaten_until > cycle_) return;
-  const bool tackle = command.tackle && owner_ && owner_->team != agent.team &&
-                      distance(agent.position, ball_position_) <= tackle_reach();
-  if (owner_ != &agent && !tackle) return;
-  if (tackle) {
-    TraceEvent e = event("tackle");
-    e.player = agent.number;
-    e.from = owner_->number;
-    emit(e);
-    owner_->beaten_until = cycle_ + static_cast<std::uint32_t>(std::ceil(1.0 / dt()));
-    owner_ = &agent;
-  }
-  if (command.kick) {
-    switch_to_play_on();
-    Vec2 kick = *command.kick;
-    double kick_speed = length(kick);
-    double angle = std::atan2(kick.y, kick.x);
-    if (scenario_.noise.direction_deg_stddev > 0)
-      angle += random_.gaussian() * scenario_.noise.direction_deg_stddev * kPi / 180.0;
-    if (scenario_.noise.speed_fraction_stddev > 0)
-      kick_speed *= std::max(0.0, 1.0 + random_.gaussian() * scenario_.noise.speed_fraction_stddev);
-    kick_speed = std::min(kick_speed, profile_.ball_speed_max);
-    kick = from_angle(angle) * kick_speed;
-    world_->set_ball_velocity(kick);
-    ball_velocity_ = kick;
-    last_touch_ = agent.team;
-    owner_ = nullptr;  // released: nobody keeps it this cycle
-    // As in rcss, a kicker cannot control its own kick at once: 0.2 s without a touch.
-    ball_free_ = true;
-    agent.kicked_until = cycle_ + 1 + static_cast<std::uint32_t>(std::ceil(0.2 / dt()));
-    TraceEvent e = event(command.kick_event.empty() ? "kick" : command.kick_event);
-    e.player = agent.number;
-    e.to = command.kick_receiver;
-    if (!command.kick_target.empty()) e.target = command.kick_target;
-    e.speed = std::round(kick_speed * 100) / 100;  // as the trace prints it (cm/s)
-    emit(e);
-    return;
-  }
-  if (command.trap || command.keep_ball) {
-    // Before the kick of a set piece the ball is dead at its spot: holding it does not
-    // move it; a dribble does, and that touch restarts play.
-    if (is_set_piece(play_mode_)) {
-      if (!command.dribble) {
-        world_->set_ball_velocity({0, 0});
-        ball_velocity_ = {0, 0};
-        return;
+Command position(SkillCall& call) {
+  const Shape shape = region_of(call);
+  const Vec2 target = centre(shape, call.agent.position);
+  Command command;
+  command.velocity = velocity_towards(call.agent.position, target, call.world.player_speed(), call.world.dt());
+  if (distance(call.agent.position, target) <= arrival_distance(call.world) ||
+      (shape.kind != Shape::Kind::point && contains(shape, call.agent.position, 0)))
+    call.state.done = true;
+  return command;
+}
+
+Command pass_ball(SkillCall& call) {
+  WorldState& world = call.world;
+  Agent& agent = call.agent;
+  const Action& action = call.action;
+  if (call.state.kicked) return call.hand_over(default_behaviour(world, agent));
+  if (!world.can_reach_ball(agent)) return call.hand_over(go_to_ball(world, agent));
+  const Vec2 ball = world.ball_position;
+  const std::string type = action.type.value_or("normal");
+  Command command;
+  if (!action.players.empty()) {
+    Agent* receiver = nullptr;
+    for (Agent* candidate : world.resolve_players(action.players)) {
+      if (candidate == &agent) continue;
+      if (!receiver) receiver = candidate;
+      const double d = distance(ball, candidate->position);
+      if (d <= world.profile().max_pass_distance &&
+          world.lane_free(ball, candidate->position, world.pass_speed(d, type))) {
+        receiver = candidate;
+        break;
       }
-      switch_to_play_on();
     }
-    const Vec2 offset = command.carry_offset.value_or(
-        from_angle(agent.heading) * (profile_.player_radius + profile_.ball_radius + 0.02));
-    // At the feet and moving with the player, so that both arrive together.
-    ball_free_ = false;
-    world_->set_ball(agent.position + offset, velocity);
-    ball_position_ = agent.position + offset;
-    ball_velocity_ = velocity;
-    last_touch_ = agent.team;
+    if (!receiver) {
+      report_once(call, "no_receiver");
+      return call.hand_over(hold_ball(world, agent));
+    }
+    // Lead the receiver: aim where it is going, as far as it gets while the ball travels.
+    Vec2 target = receiver->position;
+    if (receiver->move_target) {
+      const double d = distance(ball, receiver->position);
+      const double travel = d / std::max(1e-6, world.pass_speed(d, type) * 0.6);
+      const double run =
+          std::min(world.player_speed() * travel, distance(receiver->position, *receiver->move_target));
+      target = receiver->position + normalized(*receiver->move_target - receiver->position) * run;
+    }
+    command = kick_to(world, agent, target, world.pass_speed(distance(ball, target), type));
+    command.kick_event = "pass";
+    command.kick_receiver = receiver->number;
+    command.kick_target = "player " + std::to_string(receiver->number);
+  } else {
+    const Vec2 target = centre(region_of(call), ball);
+    command = kick_to(world, agent, target, world.pass_speed(distance(ball, target), type));
+    command.kick_event = "pass";
+    command.kick_target = "region";
   }
+  call.state.kicked = call.state.done = true;
+  return command;
+}
+
+Command dribble(SkillCall& call) {
+  const WorldState& world = call.world;
+  const Agent& agent = call.agent;
+  const FieldProfile& profile = world.profile();
+  const Shape shape = region_of(call);
+  if (contains(shape, agent.position, arrival_distance(world))) call.state.done = true;
+  if (!world.can_reach_ball(agent)) return call.hand_over(go_to_ball(world, agent));
+  const Vec2 target = centre(shape, agent.position);
+  const Vec2 direction = normalized(target - agent.position);
+  Command command;
+  command.velocity = velocity_towards(agent.position, target, 0.7 * world.player_speed(), world.dt());
+  command.trap = true;
+  command.keep_ball = true;
+  command.dribble = true;
+  command.carry_offset = direction * (profile.player_radius + profile.ball_radius + 0.05);
+  command.face = target;
+  return command;
+}
+
+Command shoot(SkillCall& call) {
+  WorldState& world = call.world;
+  if (call.state.kicked) return call.hand_over(default_behaviour(world, call.agent));
+  if (!world.can_reach_ball(call.agent)) return call.hand_over(go_to_ball(world, call.agent));
+  const Vec2 target = world.open_goal_point(world.ball_position).value_or(world.their_goal());
+  Command command = kick_to(world, call.agent, target, world.profile().ball_speed_max);
+  command.kick_event = "shot";
+  command.kick_target = "goal";
+  call.state.kicked = call.state.done = true;
+  return command;
+}
+
+Command clear_ball(SkillCall& call) {
+  WorldState& world = call.world;
+  if (call.state.kicked) return call.hand_over(default_behaviour(world, call.agent));
+  if (!world.can_reach_ball(call.agent)) return call.hand_over(go_to_ball(world, call.agent));
+  const Vec2 ball = world.ball_position;
+  // Without a region: away from our goal, upfield along the ball's own lane.
+  const Vec2 target = call.action.region ? centre(region_of(call), ball)
+                                         : Vec2{world.profile().length / 2, ball.y * 0.5};
+  Command command = kick_to(world, call.agent, target, world.profile().ball_speed_max);
+  command.kick_event = "clear";
+  command.kick_target = call.action.region ? "region" : "upfield";
+  call.state.kicked = call.state.done = true;
+  return command;
+}
+
+Command hold(SkillCall& call) {
+  Command command = hold_ball(call.world, call.agent);
+  done_after_a_second(call);
+  return command;
+}
+
+Command intercept_ball(SkillCall& call) {
+  Command command = intercept(call.world, call.agent, false);
+  if (call.world.can_reach_ball(call.agent)) call.state.done = true;
+  return command;
+}
+
+Command receive_ball(SkillCall& call) {
+  Command command = intercept(call.world, call.agent, true);
+  if (call.world.can_reach_ball(call.agent)) call.state.done = true;
+  return command;
+}
+
+Command stop(SkillCall& call) {
+  Command command;
+  if (call.world.can_reach_ball(call.agent)) command.trap = command.keep_ball = true;
+  done_after_a_second(call);
+  return command;
+}
+
+Command mark(SkillCall& call) {
+  WorldState& world = call.world;
+  const Agent& agent = call.agent;
+  const Agent* target = nullptr;
+  for (Agent* candidate : world.resolve_players(call.action.players))
+    if (candidate->team != agent.team &&
+        (!target || distance(candidate->position, agent.position) < distance(target->position, agent.position)))
+      target = candidate;
+  if (!target) {
+    report_once(call, "nothing_to_mark");
+    return Command{};
+  }
+  // Between the opponent and our goal, close enough to reach a pass first.
+  const Vec2 spot = target->position +
+                    normalized(world.own_goal() - target->position) * (2 * world.profile().kickable_distance);
+  Command command = face_ball_and_go(call, spot);
+  done_after_a_second(call);
+  return command;
+}
+
+Command mark_lane(SkillCall& call) {
+  WorldState& world = call.world;
+  const Agent& agent = call.agent;
+  Vec2 spot = agent.position;
+  if (call.action.region) {
+    // Guard the region on the ball's way to our goal.
+    spot = closest_on_segment(centre(region_of(call), agent.position), world.ball_position, world.own_goal());
+  } else {
+    const Agent* target = nullptr;
+    for (Agent* candidate : world.resolve_players(call.action.players))
+      if (candidate->team != agent.team) {
+        target = candidate;
+        break;
+      }
+    if (target) spot = world.ball_position + (target->position - world.ball_position) * 0.6;  // in the passing lane
+    else report_once(call, "nothing_to_mark");
+  }
+  Command command = face_ball_and_go(call, spot);
+  done_after_a_second(call);
+  return command;
+}
+
+Command mark_goal(SkillCall& call) {
+  const WorldState& world = call.world;
+  const Vec2 goal = world.own_goal(), ball = world.ball_position;
+  const double depth = std::min(world.profile().goal_area_length, distance(ball, goal) / 2);
+  Command command = face_ball_and_go(call, goal + normalized(ball - goal) * depth);
+  done_after_a_second(call);
+  return command;
+}
+
+Command offside_line(SkillCall& call) {
+  // Hold the (offside) line at the region: its centre's x, our own y kept inside it.
+  const Agent& agent = call.agent;
+  const Shape shape = region_of(call);
+  const Vec2 c = centre(shape, agent.position);
+  const Vec2 spot = nearest_point(shape, Vec2{c.x, agent.position.y});
+  Command command = face_ball_and_go(call, Vec2{c.x, spot.y});
+  done_after_a_second(call);
+  return command;
+}
+
+Command tackle(SkillCall& call) {
+  WorldState& world = call.world;
+  const Agent& agent = call.agent;
+  const Agent* owner = world.owner;
+  if (owner == &agent) {
+    call.state.done = true;
+    return call.hand_over(hold_ball(world, agent));
+  }
+  Command command = go_to_ball(world, agent);
+  // Against the listed opponents (any, if the list names none of them).
+  const auto targets = world.resolve_players(call.action.players);
+  const bool listed = targets.empty() || std::find(targets.begin(), targets.end(), owner) != targets.end();
+  if (owner && owner->team != agent.team && listed &&
+      distance(agent.position, world.ball_position) <= world.tackle_reach()) {
+    const FieldProfile& profile = world.profile();
+    command.trap = command.keep_ball = command.tackle = true;
+    command.carry_offset =
+        normalized(agent.position - owner->position) * (profile.player_radius + profile.ball_radius + 0.02);
+  }
+  return command;
+}
+
+Command attention_to(SkillCall& call) {
+  WorldState& world = call.world;
+  Agent& agent = call.agent;
+  const Action& action = call.action;
+  Vec2 look = world.ball_position;
+  if (!action.objects.empty()) {
+    const AttentionObject& object = action.objects.front();
+    switch (object.kind) {
+      case AttentionObject::Kind::ball: look = world.ball_position; break;
+      case AttentionObject::Kind::opp_goal: look = world.their_goal(); break;
+      case AttentionObject::Kind::own_goal: look = world.own_goal(); break;
+      case AttentionObject::Kind::player: {
+        auto found = world.resolve_players({object.player});
+        if (!found.empty()) look = found.front()->position;
+        break;
+      }
+    }
+  } else if (action.region) {
+    look = centre(region_of(call), agent.position);
+  }
+  agent.attention = look;
+  Command command;
+  command.face = look;
+  if (world.can_reach_ball(agent)) command.trap = command.keep_ball = true;
+  done_after_a_second(call);
+  return command;
+}
+
+Command move_to_offside_line(SkillCall& call) {
+  const WorldState& world = call.world;
+  const Agent& agent = call.agent;
+  const double y = call.action.value ? world.resolve_number(*call.action.value) : agent.position.y;
+  // Just onside: half a player behind the line.
+  const Vec2 spot{world.offside_line_x() - 2 * world.profile().player_radius, y};
+  Command command = face_ball_and_go(call, spot);
+  if (distance(agent.position, spot) <= arrival_distance(world)) call.state.done = true;
+  return command;
+}
+
+Command sequence(SkillCall& call) {
+  const Action& action = call.action;
+  ActionState& state = call.state;
+  if (state.sub.size() != action.actions.size()) state.sub.assign(action.actions.size(), ActionState{});
+  while (state.seq_index < action.actions.size() && state.sub[state.seq_index].done) ++state.seq_index;
+  if (action.actions.empty()) {
+    state.done = true;
+    return call.hand_over(default_behaviour(call.world, call.agent));
+  }
+  if (state.seq_index >= action.actions.size()) {
+    state.done = true;
+    const std::size_t last = action.actions.size() - 1;
+    return call.hand_over(perform(call.world, call.trace, call.agent, action.actions[last], state.sub[last]));
+  }
+  const Action& current = action.actions[state.seq_index];
+  if (is_forbidden(call.agent, current.kind, current.name)) {
+    state.sub[state.seq_index].done = true;  // skipped: a `dont` forbids it
+    return call.hand_over(default_behaviour(call.world, call.agent));
+  }
+  return perform(call.world, call.trace, call.agent, current, state.sub[state.seq_index]);
+}
+
+Command hand_type(SkillCall& call) {
+  report_once(call, "htype");
+  call.state.done = true;
+  return call.hand_over(default_behaviour(call.world, call.agent));
+}
+
+Command unsupported(SkillCall& call) {
+  report_once(call, "unsupported_action");
+  call.state.done = true;
+  return call.hand_over(default_behaviour(call.world, call.agent));
+}
+
+// ---------------------------------------------------------------- the table
+
+struct SkillEntry {
+  ActionKind kind;
+  Skill skill;
+};
+
+constexpr SkillEntry kSkills[] = {
+    {ActionKind::pos, position},
+    {ActionKind::bto, pass_ball},
+    {ActionKind::mark, mark},
+    {ActionKind::markl, mark_lane},
+    {ActionKind::markGoal, mark_goal},
+    {ActionKind::oline, offside_line},
+    {ActionKind::clear, clear_ball},
+    {ActionKind::hold, hold},
+    {ActionKind::dribble, dribble},
+    {ActionKind::shoot, shoot},
+    {ActionKind::tackle, tackle},
+    {ActionKind::intercept, intercept_ball},
+    {ActionKind::receiveBall, receive_ball},
+    {ActionKind::stop, stop},
+    {ActionKind::attentionTo, attention_to},
+    {ActionKind::htype, hand_type},
+    {ActionKind::seq, sequence},
+    {ActionKind::moveToOffSideLine, move_to_offside_line},
+    {ActionKind::extension, unsupported},
+};
+
+constexpr std::array<Skill, kActionKindCount> build_skill_table() {
+  std::array<Skill, kActionKindCount> table{};
+  for (const SkillEntry& entry : kSkills) table[static_cast<std::size_t>(entry.kind)] = entry.skill;
+  return table;
+}
+
+constexpr std::array<Skill, kActionKindCount> kSkillTable = build_skill_table();
+
+constexpr bool every_kind_has_one_skill() {
+  if (std::size(kSkills) != kActionKindCount) return false;  // a kind twice, or one missing
+  for (Skill skill : kSkillTable)
+    if (skill == nullptr) return false;
+  return true;
+}
+static_assert(every_kind_has_one_skill(), "every ActionKind needs exactly one entry in kSkills");
+
+}  // namespace
+
+Skill skill_for(ActionKind kind) {
+  const auto index = static_cast<std::size_t>(kind);
+  return index < kSkillTable.size() ? kSkillTable[index] : nullptr;
+}
+
+Command perform(WorldState& world, TraceWriter& trace, Agent& agent, const Action& action, ActionState& state) {
+  ++state.cycles;
+  SkillCall call{world, trace, agent, action, state};
+  const Command command = skill_for(action.kind)(call);
+  if (call.own_command && (command.velocity.x != 0 || command.velocity.y != 0)) {
+    const double speed = length(command.velocity);
+    agent.move_target = agent.position + command.velocity * (speed > 0 ? world.dt() : 0);
+  }
+  return command;
+}
+
+Command decide(WorldState& world, TraceWriter& trace, Agent& agent) {
+  agent.attention.reset();
+  if (agent.team == Team::opp) return opponent_behaviour(world, agent);
+  if (agent.actions.empty()) return default_behaviour(world, agent);
+  const Action& action = agent.actions.front();
+  if (is_forbidden(agent, action.kind, action.name)) return default_behaviour(world, agent);
+  if (agent.state.done && is_one_shot(action.kind)) return default_behaviour(world, agent);
+  return perform(world, trace, agent, action, agent.state);
 }
 
 }  // namespace setplay::preview

@@ -9,6 +9,15 @@ using namespace support;
 
 constexpr OpponentBehaviour kStatic = OpponentBehaviour::static_;
 
+// The table of skills is keyed by the kind; a kind added to the vocabulary without a skill
+// fails here (one after `extension`, which the table's own static_assert cannot see).
+TEST(Skills, EveryActionKindOfTheVocabularyHasASkill) {
+  EXPECT_EQ(action_shapes().size() + 1, kActionKindCount) << "ActionKind::extension must stay the last kind";
+  for (const ActionShape& shape : action_shapes()) EXPECT_NE(skill_for(shape.kind), nullptr) << shape.name;
+  EXPECT_NE(skill_for(ActionKind::extension), nullptr);
+  EXPECT_EQ(skill_for(static_cast<ActionKind>(kActionKindCount)), nullptr);
+}
+
 TEST(Skills, PosWalksToThePointAndStops) {
   Harness h(scenario_with({{7, 0, 0}}, {}, {30, 30}));
   h.give(7, "(pos :region (pt :x 10 :y -5))");

@@ -1,0 +1,122 @@
+#include "control.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "referee.hpp"
+#include "skills.hpp"
+#include "trace_writer.hpp"
+#include "world_state.hpp"
+
+namespace setplay::preview {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace
+
+void carry_out(WorldState& world, Referee& referee, TraceWriter& trace, Agent& agent, const Command& command) {
+  const FieldProfile& profile = world.profile();
+  const double max_speed = world.player_speed();
+  Vec2 velocity = command.velocity;
+  const double speed = length(velocity);
+  if (speed > max_speed) velocity = velocity * (max_speed / speed);
+  if (agent.team == Team::our && world.opponents_restart()) velocity = referee.keep_off_ball(agent, velocity);
+  world.world->set_player_velocity(agent.body, velocity);
+
+  // Heading: what the skill looks at, else where it runs, else the ball.
+  std::optional<Vec2> face = agent.attention ? agent.attention : command.face;
+  if (length(velocity) > 0.1 * max_speed && !agent.attention && !command.kick) {
+    agent.heading = std::atan2(velocity.y, velocity.x);
+  } else if (face && distance(*face, agent.position) > 1e-6) {
+    const Vec2 d = *face - agent.position;
+    agent.heading = std::atan2(d.y, d.x);
+  }
+
+  // The ball: only its owner kicks or keeps it; a tackle takes it from an opponent.
+  if (agent.beaten_until > world.cycle) return;
+  Agent*& owner = world.owner;
+  const bool tackle = command.tackle && owner && owner->team != agent.team &&
+                      distance(agent.position, world.ball_position) <= world.tackle_reach();
+  if (owner != &agent && !tackle) return;
+  if (tackle) {
+    TraceEvent e = trace.event("tackle");
+    e.player = agent.number;
+    e.from = owner->number;
+    trace.emit(e);
+    owner->beaten_until = world.cycle + static_cast<std::uint32_t>(std::ceil(1.0 / world.dt()));
+    owner = &agent;
+  }
+  if (command.kick) {
+    referee.restart_play();
+    const KickNoise& noise = world.scenario().noise;
+    Vec2 kick = *command.kick;
+    double kick_speed = length(kick);
+    double angle = std::atan2(kick.y, kick.x);
+    if (noise.direction_deg_stddev > 0) angle += world.random.gaussian() * noise.direction_deg_stddev * kPi / 180.0;
+    if (noise.speed_fraction_stddev > 0)
+      kick_speed *= std::max(0.0, 1.0 + world.random.gaussian() * noise.speed_fraction_stddev);
+    kick_speed = std::min(kick_speed, profile.ball_speed_max);
+    kick = from_angle(angle) * kick_speed;
+    world.world->set_ball_velocity(kick);
+    world.ball_velocity = kick;
+    world.last_touch = agent.team;
+    owner = nullptr;  // released: nobody keeps it this cycle
+    // As in rcss, a kicker cannot control its own kick at once: 0.2 s without a touch.
+    world.ball_free = true;
+    agent.kicked_until = world.cycle + 1 + static_cast<std::uint32_t>(std::ceil(0.2 / world.dt()));
+    TraceEvent e = trace.event(command.kick_event.empty() ? "kick" : command.kick_event);
+    e.player = agent.number;
+    e.to = command.kick_receiver;
+    if (!command.kick_target.empty()) e.target = command.kick_target;
+    e.speed = std::round(kick_speed * 100) / 100;  // as the trace prints it (cm/s)
+    trace.emit(e);
+    return;
+  }
+  if (command.trap || command.keep_ball) {
+    // Before the kick of a set piece the ball is dead at its spot: holding it does not
+    // move it; a dribble does, and that touch restarts play.
+    if (is_set_piece(world.play_mode)) {
+      if (!command.dribble) {
+        world.world->set_ball_velocity({0, 0});
+        world.ball_velocity = {0, 0};
+        return;
+      }
+      referee.restart_play();
+    }
+    const Vec2 offset = command.carry_offset.value_or(
+        from_angle(agent.heading) * (profile.player_radius + profile.ball_radius + 0.02));
+    // At the feet and moving with the player, so that both arrive together.
+    world.ball_free = false;
+    world.world->set_ball(agent.position + offset, velocity);
+    world.ball_position = agent.position + offset;
+    world.ball_velocity = velocity;
+    world.last_touch = agent.team;
+  }
+}
+
+void catch_passing_ball(WorldState& world, Vec2 before) {
+  const double reach = world.profile().kickable_distance;
+  const Vec2 after = world.world->ball_position();
+  if (distance(before, after) < reach) return;
+  const Agent* catcher = nullptr;
+  double earliest = 2;
+  Vec2 where;
+  for (const Agent& agent : world.agents) {
+    const bool wants = agent.team == Team::opp ||
+                       (!agent.actions.empty() && !agent.state.done &&
+                        (agent.actions.front().kind == ActionKind::intercept ||
+                         agent.actions.front().kind == ActionKind::receiveBall ||
+                         agent.actions.front().kind == ActionKind::tackle));
+    if (!wants || (agent.team == Team::our && world.opponents_restart())) continue;
+    const Vec2 p = world.world->player_position(agent.body);
+    const Vec2 q = closest_on_segment(p, before, after);
+    const double t = distance(before, q) / distance(before, after);
+    if (distance(p, q) <= reach && t < earliest && t > 0) {
+      earliest = t;
+      catcher = &agent;
+      where = q;
+    }
+  }
+  if (catcher) world.world->set_ball(where, world.world->ball_velocity());
+}
+
+}  // namespace setplay::preview

@@ -1,0 +1,80 @@
+#include "referee.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "trace_writer.hpp"
+#include "world_state.hpp"
+
+namespace setplay::preview {
+
+bool Referee::check_ball_out() {
+  const FieldProfile& profile = world_.profile();
+  const double hl = profile.length / 2, hw = profile.width / 2;
+  const Vec2 b = world_.ball_position;
+  // As in rcss: out only when wholly beyond the line, so a ball placed on the line (a
+  // corner or kick-in spot) is in play and an exit is reported once.
+  const double r = profile.ball_radius;
+  if (std::fabs(b.x) <= hl + r && std::fabs(b.y) <= hw + r) return false;
+  if (std::fabs(b.x) > hl && std::fabs(b.y) <= profile.goal_width / 2) {
+    const bool ours = b.x > 0;
+    (ours ? world_.our_goals : world_.opp_goals) += 1;
+    world_.play_mode = ours ? "ko_opp" : "ko_our";
+    TraceEvent e = trace_.event("goal");
+    e.team = ours ? "our" : "opp";
+    e.our_goals = world_.our_goals;
+    e.opp_goals = world_.opp_goals;
+    trace_.emit(e);
+    world_.world->set_ball({0, 0}, {0, 0});
+  } else {
+    const Team last = world_.last_touch;
+    std::string mode;
+    if (std::fabs(b.y) > hw) {
+      mode = last == Team::our ? "ki_opp" : "ki_our";
+    } else if (b.x > 0) {
+      mode = last == Team::our ? "gk_opp" : "ck_our";
+    } else {
+      mode = last == Team::our ? "ck_opp" : "gk_our";
+    }
+    world_.play_mode = mode;
+    const Vec2 spot{std::clamp(b.x, -hl, hl), std::clamp(b.y, -hw, hw)};
+    TraceEvent e = trace_.event("ball_out");
+    e.x = spot.x;
+    e.y = spot.y;
+    e.play_mode = mode;
+    trace_.emit(e);
+    world_.world->set_ball(spot, {0, 0});
+  }
+  world_.refresh();
+  return true;
+}
+
+void Referee::restart_play() {
+  if (!is_set_piece(world_.play_mode)) return;
+  world_.play_mode = "play_on";
+  TraceEvent e = trace_.event("play_mode");
+  e.play_mode = world_.play_mode;
+  trace_.emit(e);
+}
+
+Vec2 Referee::keep_off_ball(const Agent& agent, Vec2 velocity) const {
+  const double keep = world_.profile().center_circle_radius;
+  const Vec2 ball = world_.ball_position;
+  const double speed = world_.player_speed(), dt = world_.dt();
+  const Vec2 out = agent.position - ball;
+  const double d = length(out);
+  const Vec2 radial = d > 1e-9 ? out * (1.0 / d) : Vec2{-1, 0};
+  if (d < keep) return radial * speed;  // inside: leave by the shortest way
+  const Vec2 next = agent.position + velocity * dt;
+  if (distance(next, ball) >= keep) return velocity;
+  // On the edge: drop the inward part and go round the circle.
+  const double inward = dot(velocity, radial);
+  if (inward >= 0) return velocity;
+  const Vec2 round = velocity - radial * inward;
+  if (length(round) >= 0.3 * length(velocity)) return round;
+  // Heading straight through the ball: go round it on one side at full pace.
+  const Vec2 side{-radial.y, radial.x};
+  return side * (dot(round, side) < 0 ? -length(velocity) : length(velocity));
+}
+
+}  // namespace setplay::preview

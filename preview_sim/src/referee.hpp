@@ -1,0 +1,41 @@
+// The referee and the play-mode rules (docs/preview.md, "Play modes"): the ball out of
+// the field or in a goal, the play mode that follows, play on at the first touch of a
+// set piece, and our players kept off the ball at the opponents' restart.
+#pragma once
+
+#include <string_view>
+
+#include "geometry.hpp"
+
+namespace setplay::preview {
+
+class WorldState;
+class TraceWriter;
+struct Agent;
+
+// Anything but play_on: a set piece whose kick (or dribble) restarts play.
+inline bool is_set_piece(std::string_view mode) { return mode != "play_on"; }
+// The opponents' set piece (ck_opp, ki_opp, ...).
+inline bool is_opponents_restart(std::string_view mode) {
+  return mode.size() > 4 && mode.substr(mode.size() - 4) == "_opp";
+}
+
+class Referee {
+ public:
+  Referee(WorldState& world, TraceWriter& trace) : world_(world), trace_(trace) {}
+
+  // After the cycle's physics: a ball wholly beyond a line is a goal, a kick-in, a corner
+  // or a goal kick, placed for it. True when the ball went out.
+  bool check_ball_out();
+  // A set piece's kick or dribble: the play mode becomes play_on.
+  void restart_play();
+  // At the opponents' restart, the velocity that keeps `agent` outside the distance
+  // (rcss' 9.15 m; the centre circle's radius in every league).
+  Vec2 keep_off_ball(const Agent& agent, Vec2 velocity) const;
+
+ private:
+  WorldState& world_;
+  TraceWriter& trace_;
+};
+
+}  // namespace setplay::preview
