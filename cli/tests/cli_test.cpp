@@ -479,7 +479,7 @@ TEST_F(Cli, HostileJsonGivesCleanErrors) {
   const Outcome scenario =
       run({"preview", library("thesis_corner.setplay"), "--scenario", "huge.scenario.json"});
   EXPECT_EQ(scenario.exit_code, 1);
-  EXPECT_NE(scenario.err.find("ball.x: the number 1e999 does not fit"), std::string::npos) << scenario.err;
+  EXPECT_NE(scenario.err.find("/ball/x: the number 1e999 does not fit"), std::string::npos) << scenario.err;
 }
 
 }  // namespace

@@ -15,13 +15,14 @@ namespace {
 
 using nlohmann::json;
 
-// Decoding stops at the first problem; `error` then holds "path: message".
+// Decoding stops at the first problem; `error` then holds "path: message", the path a
+// JSON Pointer (RFC 6901) as core's decoder writes it: "/opponents/1/behaviour".
 class Decoder {
  public:
   explicit Decoder(std::string& error) : error_(error) {}
 
   bool fail(const std::string& path, const std::string& message) {
-    error_ = path + ": " + message;
+    error_ = path.empty() ? message : path + ": " + message;
     return false;
   }
 
@@ -31,7 +32,7 @@ class Decoder {
       if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end()) {
         std::string known;
         for (std::string_view name : allowed) known += (known.empty() ? "" : ", ") + std::string(name);
-        return fail(join(path, it.key()), "unknown field (expected one of " + known + ")");
+        return fail(child(path, it.key()), "unknown field (expected one of " + known + ")");
       }
     }
     return true;
@@ -62,102 +63,43 @@ class Decoder {
   bool point(const json& j, const std::string& path, Vec2& out) {
     if (j.is_array()) {
       if (j.size() != 2) return fail(path, "expected [x, y]");
-      return number(j[0], path + "[0]", out.x) && number(j[1], path + "[1]", out.y);
+      return number(j[0], child(path, 0), out.x) && number(j[1], child(path, 1), out.y);
     }
     if (!object(j, path, {"x", "y"})) return fail(path, "expected a point {\"x\": X, \"y\": Y} or [X, Y]");
-    if (!j.contains("x")) return fail(path + ".x", "missing");
-    if (!j.contains("y")) return fail(path + ".y", "missing");
-    return number(j["x"], path + ".x", out.x) && number(j["y"], path + ".y", out.y);
+    if (!j.contains("x")) return fail(child(path, "x"), "missing");
+    if (!j.contains("y")) return fail(child(path, "y"), "missing");
+    return number(j["x"], child(path, "x"), out.x) && number(j["y"], child(path, "y"), out.y);
   }
 
-  static std::string join(const std::string& path, std::string_view key) {
-    return path.empty() ? std::string(key) : path + "." + std::string(key);
+  // A region in core's JSON form (docs/json.md), its errors placed under `path`.
+  bool region(const json& j, const std::string& path, Region& out) {
+    JsonDecodeError decode;
+    if (from_json(j, out, decode)) return true;
+    return fail(path + decode.path, decode.message);
   }
+
+  static std::string child(const std::string& path, std::string_view key) {
+    std::string out = path + "/";
+    for (char c : key) {  // RFC 6901: ~ and / are escaped
+      if (c == '~') out += "~0";
+      else if (c == '/') out += "~1";
+      else out += c;
+    }
+    return out;
+  }
+  static std::string child(const std::string& path, std::size_t index) { return path + "/" + std::to_string(index); }
 
  private:
   std::string& error_;
 };
 
-Point xy_point(Vec2 v) {
-  Point p;
-  PointXY xy;
-  xy.x.value = v.x;
-  xy.y.value = v.y;
-  p.value = xy;
-  return p;
-}
-
-// Regions in a scenario: {"named": N}, {"point": P}, {"rec": [P, P]}, {"triang": [P, P, P]},
-// {"arc": {"center": P, "radiusSmall": R, "radiusLarge": R, "angleBegin": A, "angleSpan": A}}.
-bool decode_region(Decoder& d, const json& j, const std::string& path, Region& out) {
-  if (!d.object(j, path, {"named", "point", "rec", "triang", "arc"}) || j.size() != 1)
-    return d.fail(path, "expected a region: one of {\"named\": N}, {\"point\": P}, {\"rec\": [P, P]}, "
-                        "{\"triang\": [P, P, P]}, {\"arc\": {...}}");
-  const std::string key = j.begin().key();
-  const json& v = j.begin().value();
-  const std::string sub = path + "." + key;
-  if (key == "named") {
-    std::string name;
-    if (!d.string(v, sub, name)) return false;
-    out.value = RegionNamed{name};
-  } else if (key == "point") {
-    Vec2 p;
-    if (!d.point(v, sub, p)) return false;
-    out.value = xy_point(p);
-  } else if (key == "rec" || key == "triang") {
-    const std::size_t count = key == "rec" ? 2 : 3;
-    if (!v.is_array() || v.size() != count)
-      return d.fail(sub, "expected a list of " + std::to_string(count) + " points");
-    std::vector<Point> points;
-    for (std::size_t i = 0; i < count; ++i) {
-      Vec2 p;
-      if (!d.point(v[i], sub + "[" + std::to_string(i) + "]", p)) return false;
-      points.push_back(xy_point(p));
-    }
-    if (key == "rec") out.value = Rectangle{points};
-    else out.value = Triangle{points};
-  } else {
-    if (!d.object(v, sub, {"center", "radiusSmall", "radiusLarge", "angleBegin", "angleSpan"})) return false;
-    Arc arc;
-    Vec2 c;
-    for (std::string_view field : {"center", "radiusSmall", "radiusLarge", "angleBegin", "angleSpan"})
-      if (!v.contains(field)) return d.fail(sub + "." + std::string(field), "missing");
-    if (!d.point(v["center"], sub + ".center", c)) return false;
-    arc.center = xy_point(c);
-    if (!d.number(v["radiusSmall"], sub + ".radiusSmall", arc.radius_small.value) ||
-        !d.number(v["radiusLarge"], sub + ".radiusLarge", arc.radius_large.value) ||
-        !d.number(v["angleBegin"], sub + ".angleBegin", arc.angle_begin.value) ||
-        !d.number(v["angleSpan"], sub + ".angleSpan", arc.angle_span.value))
-      return false;
-    out.value = std::move(arc);
-  }
-  return true;
-}
-
 bool position_on_pitch(Decoder& d, const FieldProfile& profile, const std::string& path, double x, double y) {
   const double hl = profile.length / 2 + 5, hw = profile.width / 2 + 5;
   if (std::fabs(x) > hl)
-    return d.fail(path + ".x", print_plain(x) + " is off the pitch (x within +-" + print_plain(hl) + ")");
+    return d.fail(path + "/x", print_plain(x) + " is off the pitch (x within +-" + print_plain(hl) + ")");
   if (std::fabs(y) > hw)
-    return d.fail(path + ".y", print_plain(y) + " is off the pitch (y within +-" + print_plain(hw) + ")");
+    return d.fail(path + "/y", print_plain(y) + " is off the pitch (y within +-" + print_plain(hw) + ")");
   return true;
-}
-
-// "/ourPlayers/0/x" as this decoder writes paths: "ourPlayers[0].x".
-std::string dotted_path(const std::string& pointer) {
-  std::string out;
-  std::size_t at = 0;
-  while (at < pointer.size()) {
-    const std::size_t next = std::min(pointer.find('/', at + 1), pointer.size());
-    const std::string segment = pointer.substr(at + 1, next - at - 1);
-    const bool index = !segment.empty() && segment.find_first_not_of("0123456789") == std::string::npos;
-    if (index)
-      out += (out.empty() ? "scenario[" : "[") + segment + "]";
-    else
-      out += (out.empty() ? "" : ".") + segment;
-    at = next;
-  }
-  return out.empty() ? "scenario" : out;
 }
 
 }  // namespace
@@ -175,7 +117,7 @@ bool parse_scenario(std::string_view json_text, Scenario& out, std::string& erro
   JsonDecodeError parse_error;
   if (!parse_json_text(json_text, j, parse_error)) {
     error = parse_error.path.empty() ? "scenario is " + parse_error.message  // "not valid JSON: ..."
-                                     : dotted_path(parse_error.path) + ": " + parse_error.message;
+                                     : parse_error.path + ": " + parse_error.message;
     return false;
   }
   return decode_scenario(j, out, error);
@@ -184,48 +126,49 @@ bool parse_scenario(std::string_view json_text, Scenario& out, std::string& erro
 bool decode_scenario(const nlohmann::json& j, Scenario& out, std::string& error) {
   Decoder d(error);
   Scenario s;
-  if (!d.object(j, "scenario", {"profile", "playMode", "ball", "ourPlayers", "opponents", "seed", "noise",
-                                "timeLimit", "score", "parameters", "goalkeeper", "comms"}))
+  if (!j.is_object()) return d.fail("", "expected a scenario object");
+  if (!d.object(j, "", {"profile", "playMode", "ball", "ourPlayers", "opponents", "seed", "noise", "timeLimit",
+                        "score", "parameters", "goalkeeper", "comms"}))
     return false;
-  if (j.contains("profile") && !d.string(j["profile"], "profile", s.profile)) return false;
+  if (j.contains("profile") && !d.string(j["profile"], "/profile", s.profile)) return false;
   const FieldProfile* profile = find_profile(s.profile);
   if (!profile) {
     std::string known;
     for (const FieldProfile& p : field_profiles()) known += (known.empty() ? "" : ", ") + std::string(p.name);
-    return d.fail("profile", "unknown field profile `" + s.profile + "` (known: " + known + ")");
+    return d.fail("/profile", "unknown field profile `" + s.profile + "` (known: " + known + ")");
   }
   if (j.contains("playMode")) {
-    if (!d.string(j["playMode"], "playMode", s.play_mode)) return false;
-    if (!is_play_mode(s.play_mode)) return d.fail("playMode", "`" + s.play_mode + "` is not a play mode");
+    if (!d.string(j["playMode"], "/playMode", s.play_mode)) return false;
+    if (!is_play_mode(s.play_mode)) return d.fail("/playMode", "`" + s.play_mode + "` is not a play mode");
   }
   if (j.contains("ball")) {
-    if (!d.point(j["ball"], "ball", s.ball)) return false;
-    if (!position_on_pitch(d, *profile, "ball", s.ball.x, s.ball.y)) return false;
+    if (!d.point(j["ball"], "/ball", s.ball)) return false;
+    if (!position_on_pitch(d, *profile, "/ball", s.ball.x, s.ball.y)) return false;
   }
   auto players = [&](const char* field, bool opponents) -> bool {
     if (!j.contains(field)) return true;
     const json& list = j[field];
-    if (!list.is_array()) return d.fail(field, "expected a list of players");
+    if (!list.is_array()) return d.fail("/" + std::string(field), "expected a list of players");
     std::set<std::uint64_t> numbers;
     for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string path = std::string(field) + "[" + std::to_string(i) + "]";
+      const std::string path = Decoder::child("/" + std::string(field), i);
       const json& p = list[i];
       if (opponents ? !d.object(p, path, {"number", "x", "y", "behaviour"}) : !d.object(p, path, {"number", "x", "y"}))
         return false;
       for (const char* required : {"number", "x", "y"})
-        if (!p.contains(required)) return d.fail(path + "." + required, "missing");
+        if (!p.contains(required)) return d.fail(Decoder::child(path, required), "missing");
       std::uint64_t number = 0;
       double x = 0, y = 0;
-      if (!d.unsigned_integer(p["number"], path + ".number", number, 99)) return false;
-      if (number == 0) return d.fail(path + ".number", "player numbers start at 1");
-      if (!numbers.insert(number).second) return d.fail(path + ".number", std::to_string(number) + " appears twice");
-      if (!d.number(p["x"], path + ".x", x) || !d.number(p["y"], path + ".y", y)) return false;
+      if (!d.unsigned_integer(p["number"], path + "/number", number, 99)) return false;
+      if (number == 0) return d.fail(path + "/number", "player numbers start at 1");
+      if (!numbers.insert(number).second) return d.fail(path + "/number", std::to_string(number) + " appears twice");
+      if (!d.number(p["x"], path + "/x", x) || !d.number(p["y"], path + "/y", y)) return false;
       if (!position_on_pitch(d, *profile, path, x, y)) return false;
       if (opponents) {
         ScenarioOpponent o{static_cast<std::uint32_t>(number), x, y, OpponentBehaviour::static_};
         if (p.contains("behaviour")) {
           std::string name;
-          if (!d.string(p["behaviour"], path + ".behaviour", name)) return false;
+          if (!d.string(p["behaviour"], path + "/behaviour", name)) return false;
           bool known = false;
           for (auto b : {OpponentBehaviour::static_, OpponentBehaviour::mark_nearest, OpponentBehaviour::press_ball,
                          OpponentBehaviour::keeper})
@@ -234,7 +177,7 @@ bool decode_scenario(const nlohmann::json& j, Scenario& out, std::string& error)
               known = true;
             }
           if (!known)
-            return d.fail(path + ".behaviour", "expected one of static, mark_nearest, press_ball, keeper");
+            return d.fail(path + "/behaviour", "expected one of static, mark_nearest, press_ball, keeper");
         }
         s.opponents.push_back(o);
       } else {
@@ -242,79 +185,79 @@ bool decode_scenario(const nlohmann::json& j, Scenario& out, std::string& error)
       }
     }
     if (list.size() > static_cast<std::size_t>(profile->players_per_team))
-      return d.fail(field, std::to_string(list.size()) + " players, but a " + std::string(profile->name) +
+      return d.fail("/" + std::string(field), std::to_string(list.size()) + " players, but a " + std::string(profile->name) +
                                " team has at most " + std::to_string(profile->players_per_team));
     return true;
   };
   if (!players("ourPlayers", false) || !players("opponents", true)) return false;
   if (j.contains("goalkeeper")) {
     std::uint64_t keeper = 0;
-    if (!d.unsigned_integer(j["goalkeeper"], "goalkeeper", keeper, 99)) return false;
+    if (!d.unsigned_integer(j["goalkeeper"], "/goalkeeper", keeper, 99)) return false;
     const bool ours = std::any_of(s.our_players.begin(), s.our_players.end(),
                                   [&](const ScenarioPlayer& p) { return p.number == keeper; });
     if (!ours)
-      return d.fail("goalkeeper", "our player " + std::to_string(keeper) + " is not in ourPlayers");
+      return d.fail("/goalkeeper", "our player " + std::to_string(keeper) + " is not in ourPlayers");
     s.goalkeeper = static_cast<std::uint32_t>(keeper);
   }
-  if (j.contains("seed") && !d.unsigned_integer(j["seed"], "seed", s.seed, UINT64_MAX)) return false;
+  if (j.contains("seed") && !d.unsigned_integer(j["seed"], "/seed", s.seed, UINT64_MAX)) return false;
   if (j.contains("noise")) {
     const json& n = j["noise"];
-    if (!d.object(n, "noise", {"kickDirectionDeg", "kickSpeedFraction"})) return false;
+    if (!d.object(n, "/noise", {"kickDirectionDeg", "kickSpeedFraction"})) return false;
     if (n.contains("kickDirectionDeg")) {
-      if (!d.number(n["kickDirectionDeg"], "noise.kickDirectionDeg", s.noise.direction_deg_stddev)) return false;
+      if (!d.number(n["kickDirectionDeg"], "/noise/kickDirectionDeg", s.noise.direction_deg_stddev)) return false;
       if (s.noise.direction_deg_stddev < 0 || s.noise.direction_deg_stddev > 90)
-        return d.fail("noise.kickDirectionDeg", "expected a standard deviation in degrees between 0 and 90");
+        return d.fail("/noise/kickDirectionDeg", "expected a standard deviation in degrees between 0 and 90");
     }
     if (n.contains("kickSpeedFraction")) {
-      if (!d.number(n["kickSpeedFraction"], "noise.kickSpeedFraction", s.noise.speed_fraction_stddev)) return false;
+      if (!d.number(n["kickSpeedFraction"], "/noise/kickSpeedFraction", s.noise.speed_fraction_stddev)) return false;
       if (s.noise.speed_fraction_stddev < 0 || s.noise.speed_fraction_stddev > 1)
-        return d.fail("noise.kickSpeedFraction", "expected a fraction between 0 and 1");
+        return d.fail("/noise/kickSpeedFraction", "expected a fraction between 0 and 1");
     }
   }
   if (j.contains("comms")) {
     const json& c = j["comms"];
-    if (!d.object(c, "comms", {"loss", "delayCycles", "perCycle"})) return false;
+    if (!d.object(c, "/comms", {"loss", "delayCycles", "perCycle"})) return false;
     Comms comms;
     if (c.contains("loss")) {
-      if (!d.number(c["loss"], "comms.loss", comms.loss)) return false;
-      if (comms.loss < 0 || comms.loss > 1) return d.fail("comms.loss", "expected a probability between 0 and 1");
+      if (!d.number(c["loss"], "/comms/loss", comms.loss)) return false;
+      if (comms.loss < 0 || comms.loss > 1) return d.fail("/comms/loss", "expected a probability between 0 and 1");
     }
     if (c.contains("delayCycles")) {
       std::uint64_t delay = 0;
-      if (!d.unsigned_integer(c["delayCycles"], "comms.delayCycles", delay, 1000)) return false;
+      if (!d.unsigned_integer(c["delayCycles"], "/comms/delayCycles", delay, 1000)) return false;
       comms.delay_cycles = static_cast<std::uint32_t>(delay);
     }
     if (c.contains("perCycle")) {
       std::uint64_t per_cycle = 0;
-      if (!d.unsigned_integer(c["perCycle"], "comms.perCycle", per_cycle, 1000)) return false;
+      if (!d.unsigned_integer(c["perCycle"], "/comms/perCycle", per_cycle, 1000)) return false;
       comms.per_cycle = static_cast<std::uint32_t>(per_cycle);
     }
     s.comms = comms;
   }
   if (j.contains("timeLimit")) {
     std::uint64_t limit = 0;
-    if (!d.unsigned_integer(j["timeLimit"], "timeLimit", limit, 100000)) return false;
-    if (limit == 0) return d.fail("timeLimit", "expected at least 1 cycle");
+    if (!d.unsigned_integer(j["timeLimit"], "/timeLimit", limit, 100000)) return false;
+    if (limit == 0) return d.fail("/timeLimit", "expected at least 1 cycle");
     s.time_limit = static_cast<std::uint32_t>(limit);
   }
   if (j.contains("score")) {
     const json& sc = j["score"];
-    if (!d.object(sc, "score", {"our", "opp"})) return false;
+    if (!d.object(sc, "/score", {"our", "opp"})) return false;
     std::uint64_t v = 0;
     if (sc.contains("our")) {
-      if (!d.unsigned_integer(sc["our"], "score.our", v, 1000)) return false;
+      if (!d.unsigned_integer(sc["our"], "/score/our", v, 1000)) return false;
       s.our_goals = static_cast<int>(v);
     }
     if (sc.contains("opp")) {
-      if (!d.unsigned_integer(sc["opp"], "score.opp", v, 1000)) return false;
+      if (!d.unsigned_integer(sc["opp"], "/score/opp", v, 1000)) return false;
       s.opp_goals = static_cast<int>(v);
     }
   }
   if (j.contains("parameters")) {
     const json& ps = j["parameters"];
-    if (!ps.is_object()) return d.fail("parameters", "expected an object of name: value");
+    if (!ps.is_object()) return d.fail("/parameters", "expected an object of name: value");
     for (auto it = ps.begin(); it != ps.end(); ++it) {
-      const std::string path = "parameters." + it.key();
+      const std::string path = Decoder::child("/parameters", it.key());
       ParameterValue value;
       const json& v = it.value();
       if (v.is_number()) {
@@ -326,7 +269,7 @@ bool decode_scenario(const nlohmann::json& j, Scenario& out, std::string& error)
       } else if (v.is_object()) {
         value.kind = ParameterValue::Kind::region;
         Region region;
-        if (!decode_region(d, v, path, region)) return false;
+        if (!d.region(v, path, region)) return false;
         value.region = std::move(region);
       } else {
         return d.fail(path, "expected a number, a point or a region");
@@ -341,32 +284,18 @@ bool decode_scenario(const nlohmann::json& j, Scenario& out, std::string& error)
 namespace {
 json point_json(Vec2 v) { return json::array({v.x, v.y}); }
 
-json region_json(const Region& region) {
-  if (const auto* named = std::get_if<RegionNamed>(&region.value)) return {{"named", named->name}};
-  auto plain = [](const Point& p) {
-    if (const auto* xy = std::get_if<PointXY>(&p.value)) return point_json({xy->x.value, xy->y.value});
-    return point_json({0, 0});
-  };
-  if (const auto* p = std::get_if<Point>(&region.value)) return {{"point", plain(*p)}};
-  if (const auto* r = std::get_if<Rectangle>(&region.value)) {
-    json points = json::array();
-    for (const Point& p : r->points) points.push_back(plain(p));
-    return {{"rec", points}};
+// Core's JSON form of the region without its source spans, which a scenario has no text for.
+json without_spans(json j) {
+  if (j.is_object()) {
+    j.erase("span");
+    for (auto& [key, value] : j.items()) value = without_spans(std::move(value));
+  } else if (j.is_array()) {
+    for (json& item : j) item = without_spans(std::move(item));
   }
-  if (const auto* t = std::get_if<Triangle>(&region.value)) {
-    json points = json::array();
-    for (const Point& p : t->points) points.push_back(plain(p));
-    return {{"triang", points}};
-  }
-  if (const auto* a = std::get_if<Arc>(&region.value))
-    return {{"arc",
-             {{"center", plain(a->center)},
-              {"radiusSmall", a->radius_small.value},
-              {"radiusLarge", a->radius_large.value},
-              {"angleBegin", a->angle_begin.value},
-              {"angleSpan", a->angle_span.value}}}};
-  return {{"named", "field"}};
+  return j;
 }
+
+json region_json(const Region& region) { return without_spans(to_json(region)); }
 }  // namespace
 
 std::string scenario_to_json(const Scenario& s) {
@@ -392,7 +321,7 @@ std::string scenario_to_json(const Scenario& s) {
       case ParameterValue::Kind::number: j["parameters"][name] = value.number; break;
       case ParameterValue::Kind::point: j["parameters"][name] = point_json(value.point); break;
       case ParameterValue::Kind::region:
-        j["parameters"][name] = value.region ? region_json(*value.region) : json{{"named", "field"}};
+        j["parameters"][name] = region_json(value.region.value_or(Region{RegionNamed{"field"}, {}}));
         break;
     }
   }

@@ -536,7 +536,7 @@ Skill skill_for(ActionKind kind) {
 Command perform(WorldState& world, TraceWriter& trace, Agent& agent, const Action& action, ActionState& state) {
   ++state.cycles;
   SkillCall call{world, trace, agent, action, state};
-  const Command command = skill_for(action.kind)(call);
+  Command command = skill_for(action.kind)(call);
   if (call.own_command && (command.velocity.x != 0 || command.velocity.y != 0)) {
     const double speed = length(command.velocity);
     agent.move_target = agent.position + command.velocity * (speed > 0 ? world.dt() : 0);

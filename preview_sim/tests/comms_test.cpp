@@ -47,11 +47,11 @@ TEST(CommsScenario, DecodesChecksAndWritesBack) {
   ASSERT_TRUE(back.comms);
   EXPECT_EQ(back.comms->delay_cycles, 2u);
   EXPECT_FALSE(parse_scenario(R"({"comms": {"loss": 1.5}})", s, error));
-  EXPECT_NE(error.find("comms.loss"), std::string::npos) << error;
+  EXPECT_NE(error.find("/comms/loss"), std::string::npos) << error;
   EXPECT_FALSE(parse_scenario(R"({"comms": {"lag": 1}})", s, error));
   EXPECT_NE(error.find("lag"), std::string::npos) << error;
   EXPECT_FALSE(parse_scenario(R"({"comms": {"delayCycles": -1}})", s, error));
-  EXPECT_NE(error.find("comms.delayCycles"), std::string::npos) << error;
+  EXPECT_NE(error.find("/comms/delayCycles"), std::string::npos) << error;
   EXPECT_EQ(default_comms("rcss2d").per_cycle, 1u);
   EXPECT_EQ(default_comms("msl").per_cycle, 0u);
   EXPECT_EQ(default_comms("msl").loss, 0.0);

@@ -189,9 +189,9 @@ TEST(Regression, TheGoalkeeperFieldIsReadAndChecked) {
   ASSERT_TRUE(parse_scenario(scenario_to_json(s), again, error)) << error;
   EXPECT_EQ(again.goalkeeper, s.goalkeeper);
   EXPECT_FALSE(parse_scenario(R"({"ourPlayers": [{"number": 1, "x": -50, "y": 0}], "goalkeeper": 7})", s, error));
-  EXPECT_EQ(error, "goalkeeper: our player 7 is not in ourPlayers");
+  EXPECT_EQ(error, "/goalkeeper: our player 7 is not in ourPlayers");
   EXPECT_FALSE(parse_scenario(R"({"goalkeeper": "one"})", s, error));
-  EXPECT_EQ(error.rfind("goalkeeper: ", 0), 0u) << error;
+  EXPECT_EQ(error.rfind("/goalkeeper: ", 0), 0u) << error;
 }
 
 // ---- 6. a dribble by the taker restarts play

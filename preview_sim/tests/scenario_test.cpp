@@ -14,9 +14,10 @@ TEST(Scenario, ReadsEveryField) {
     "opponents": [{"number": 1, "x": 50, "y": 0, "behaviour": "keeper"}, {"number": 4, "x": 40, "y": 20}],
     "seed": 42, "noise": {"kickDirectionDeg": 2.5, "kickSpeedFraction": 0.05}, "timeLimit": 300,
     "score": {"our": 1, "opp": 2},
-    "parameters": {"N": 3, "P": [1, 2], "Q": {"x": 3, "y": 4}, "R": {"rec": [[0, 0], [10, 10]]},
-                   "Box": {"named": "their_penalty_box"},
-                   "Fan": {"arc": {"center": [0, 0], "radiusSmall": 0, "radiusLarge": 5, "angleBegin": 0, "angleSpan": 90}}}
+    "parameters": {"N": 3, "P": [1, 2], "Q": {"x": 3, "y": 4}, "R": {"region": "rec", "points": [{"point": "xy", "x": 0, "y": 0}, {"point": "xy", "x": 10, "y": 10}]},
+                   "Box": {"region": "named", "name": "their_penalty_box"},
+                   "Fan": {"region": "arc", "center": {"point": "xy", "x": 0, "y": 0}, "radiusSmall": 0, "radiusLarge": 5,
+                           "angleBegin": 0, "angleSpan": 90}}
   })", s, error)) << error;
   EXPECT_EQ(s.play_mode, "ck_our");
   EXPECT_EQ(s.ball, (Vec2{52, 34}));
@@ -42,7 +43,8 @@ TEST(Scenario, WritesWhatItReads) {
   std::string error;
   ASSERT_TRUE(parse_scenario(R"({"ball": [1, 2], "ourPlayers": [{"number": 3, "x": 4, "y": 5}],
     "opponents": [{"number": 6, "x": 7, "y": 8, "behaviour": "press_ball"}],
-    "parameters": {"R": {"triang": [[0, 0], [1, 0], [0, 1]]}, "N": 2}})", s, error)) << error;
+    "parameters": {"R": {"region": "triang", "points": [{"point": "xy", "x": 0, "y": 0},
+      {"point": "xy", "x": 1, "y": 0}, {"point": "ball"}]}, "N": 2}})", s, error)) << error;
   Scenario again;
   ASSERT_TRUE(parse_scenario(scenario_to_json(s), again, error)) << error;
   EXPECT_EQ(scenario_to_json(again), scenario_to_json(s));
@@ -67,30 +69,35 @@ INSTANTIATE_TEST_SUITE_P(
     Errors, BadScenarios,
     ::testing::Values(
         BadScenario{R"({"opponents": [{"number": 1, "x": 0, "y": 0}, {"number": 2, "x": 0, "y": 0, "behaviour": "chase"}]})",
-                    "opponents[1].behaviour: expected one of static, mark_nearest, press_ball, keeper"},
-        BadScenario{R"({"ourPlayer": []})", "scenario.ourPlayer: unknown field"},
-        BadScenario{R"({"ourPlayers": [{"x": 0, "y": 0}]})", "ourPlayers[0].number: missing"},
+                    "/opponents/1/behaviour: expected one of static, mark_nearest, press_ball, keeper"},
+        BadScenario{R"({"ourPlayer": []})", "/ourPlayer: unknown field"},
+        BadScenario{R"({"ourPlayers": [{"x": 0, "y": 0}]})", "/ourPlayers/0/number: missing"},
         BadScenario{R"({"ourPlayers": [{"number": 2, "x": 0, "y": 0}, {"number": 2, "x": 1, "y": 0}]})",
-                    "ourPlayers[1].number: 2 appears twice"},
-        BadScenario{R"({"ourPlayers": [{"number": -3, "x": 0, "y": 0}]})", "ourPlayers[0].number: expected a non-negative integer"},
-        BadScenario{R"({"ourPlayers": [{"number": 3, "x": "left", "y": 0}]})", "ourPlayers[0].x: expected a number"},
-        BadScenario{R"({"ourPlayers": [{"number": 3, "x": 300, "y": 0}]})", "ourPlayers[0].x: 300 is off the pitch"},
-        BadScenario{R"({"ball": [1]})", "ball: expected [x, y]"},
-        BadScenario{R"({"playMode": "corner"})", "playMode: `corner` is not a play mode"},
-        BadScenario{R"({"profile": "spl"})", "profile: unknown field profile `spl`"},
-        BadScenario{R"({"timeLimit": 0})", "timeLimit: expected at least 1 cycle"},
-        BadScenario{R"({"timeLimit": 5000000})", "timeLimit: 5000000 is too large"},
-        BadScenario{R"({"noise": {"kickDirectionDeg": -1}})", "noise.kickDirectionDeg: expected a standard deviation"},
-        BadScenario{R"({"parameters": {"R": {"rec": [[0, 0]]}}})", "parameters.R.rec: expected a list of 2 points"},
-        BadScenario{R"({"parameters": {"R": "box"}})", "parameters.R: expected a number, a point or a region"},
-        BadScenario{R"({"seed": 1.5})", "seed: expected a non-negative integer"},
-        BadScenario{R"([1, 2])", "scenario: expected an object"},
+                    "/ourPlayers/1/number: 2 appears twice"},
+        BadScenario{R"({"ourPlayers": [{"number": -3, "x": 0, "y": 0}]})", "/ourPlayers/0/number: expected a non-negative integer"},
+        BadScenario{R"({"ourPlayers": [{"number": 3, "x": "left", "y": 0}]})", "/ourPlayers/0/x: expected a number"},
+        BadScenario{R"({"ourPlayers": [{"number": 3, "x": 300, "y": 0}]})", "/ourPlayers/0/x: 300 is off the pitch"},
+        BadScenario{R"({"ball": [1]})", "/ball: expected [x, y]"},
+        BadScenario{R"({"playMode": "corner"})", "/playMode: `corner` is not a play mode"},
+        BadScenario{R"({"profile": "spl"})", "/profile: unknown field profile `spl`"},
+        BadScenario{R"({"timeLimit": 0})", "/timeLimit: expected at least 1 cycle"},
+        BadScenario{R"({"timeLimit": 5000000})", "/timeLimit: 5000000 is too large"},
+        BadScenario{R"({"noise": {"kickDirectionDeg": -1}})", "/noise/kickDirectionDeg: expected a standard deviation"},
+        // Regions are core's JSON form, and core's decoder names the place inside them.
+        BadScenario{R"({"parameters": {"R": {"rec": [[0, 0], [1, 1]]}}})", "/parameters/R/region: "},
+        BadScenario{R"({"parameters": {"R": {"region": "rec", "points": [{"point": "xy", "x": 0, "y": "a"},
+                       {"point": "xy", "x": 1, "y": 1}]}}})", "/parameters/R/points/0/y: "},
+        BadScenario{R"({"parameters": {"R": {"region": "circle"}}})", "/parameters/R/region: unknown region kind"},
+        BadScenario{R"({"parameters": {"a/b": {"region": "circle"}}})", "/parameters/a~1b/region: "},
+        BadScenario{R"({"parameters": {"R": "box"}})", "/parameters/R: expected a number, a point or a region"},
+        BadScenario{R"({"seed": 1.5})", "/seed: expected a non-negative integer"},
+        BadScenario{R"([1, 2])", "expected a scenario object"},
         BadScenario{R"({"ball": )", "scenario is not valid JSON: parse error"},
         // Numbers that fit no double were an uncaught exception (rc 134 in the CLI).
-        BadScenario{R"({"ball": {"x": 1e999, "y": 0}})", "ball.x: the number 1e999 does not fit"},
+        BadScenario{R"({"ball": {"x": 1e999, "y": 0}})", "/ball/x: the number 1e999 does not fit"},
         BadScenario{R"({"ourPlayers": [{"number": 2, "x": 0, "y": -1e400}]})",
-                    "ourPlayers[0].y: the number -1e400 does not fit"},
-        BadScenario{R"({"ball": [0, 1e999]})", "ball[1]: the number 1e999 does not fit"}));
+                    "/ourPlayers/0/y: the number -1e400 does not fit"},
+        BadScenario{R"({"ball": [0, 1e999]})", "/ball/1: the number 1e999 does not fit"}));
 
 // A deep document is refused while it is read, before any tree is built that deep.
 TEST(Scenario, DeepNestingIsRefusedCleanly) {
@@ -98,7 +105,7 @@ TEST(Scenario, DeepNestingIsRefusedCleanly) {
   std::string error;
   const std::string deep = "{\"parameters\": " + std::string(20000, '[') + std::string(20000, ']') + "}";
   EXPECT_FALSE(parse_scenario(deep, s, error));
-  EXPECT_EQ(error.rfind("parameters[0][0]", 0), 0u) << error.substr(0, 200);
+  EXPECT_EQ(error.rfind("/parameters/0/0", 0), 0u) << error.substr(0, 200);
   EXPECT_NE(error.find("nested deeper than"), std::string::npos) << error.substr(0, 200);
 }
 
