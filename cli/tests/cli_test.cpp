@@ -590,7 +590,7 @@ TEST_F(Cli, EvalRecordsCasesAndSelectRanksTheBetterPlayFirst) {
   :steps (seq (step :id 0 :waitTime 1 :abortTime 10
     :condition (playm ck_our)
     :participants (list (at (playerRole :roleName taker) (pt :x 51.5 :y 33.5)))
-    :transitions (list (finish :condition (false)))))))
+    :transitions (list (finish :condition (false))))))
 )");
   fs::copy(file("plays/thesis_corner.scenario.json"), file("plays/dud.scenario.json"));
   const Outcome eval = run({"eval", "plays", "--trials", "30", "--update-cases", "cbr.conf", "--adversary", "helios"});

@@ -324,7 +324,38 @@ export function selectStep(ctx, step) {
 // the field are read from the engine's answer. The text holds what the user set (the
 // ball, opponents); the preview takes the rest from the setplay (the engine's default
 // scenario: our players at step 0, the play mode step 0 asks for).
-export async function runScenarioEdit(ctx, command) {
+//
+// Scenario edits go one at a time, each on the text the previous one left, so that two
+// quick clicks on "+ Opponent" add two. A move still waiting for its turn is replaced by
+// a newer move of the same thing: a drag sends only its latest position.
+const scenarioQueues = new WeakMap();
+
+function sameMove(a, b) {
+  if (a.type !== b.type) return false;
+  return a.type === 'moveBall' || (a.type === 'moveOpponent' && a.index === b.index);
+}
+
+export function runScenarioEdit(ctx, command) {
+  let queue = scenarioQueues.get(ctx);
+  if (!queue) {
+    queue = { tail: Promise.resolve(), waiting: null };
+    scenarioQueues.set(ctx, queue);
+  }
+  if (queue.waiting && sameMove(queue.waiting.command, command)) {
+    queue.waiting.command = command;
+    return queue.waiting.promise;
+  }
+  const entry = { command, promise: null };
+  entry.promise = queue.tail.then(() => {
+    if (queue.waiting === entry) queue.waiting = null;
+    return applyScenarioEdit(ctx, entry.command);
+  });
+  queue.waiting = entry;
+  queue.tail = entry.promise.catch(() => {});
+  return entry.promise;
+}
+
+async function applyScenarioEdit(ctx, command) {
   const before = ctx.getState();
   const reply = await ctx.api.editScenario(before.scenario.text ?? null, command, before.profileName);
   if (ctx.getState().scenario.text !== before.scenario.text) return null;  // a newer edit won

@@ -263,8 +263,10 @@ test('the editor page: windows, graph, conflicts, downloads, server state', { sk
       const gap = await state(() => { const st = window.setplayEditor.store.getState(); return 4 * 1.6 * st.profiles.profiles.get(st.profileName).length / 105; });
       assert.ok(Math.hypot(mate.x, mate.y) >= gap - 1e-9, `the new player keeps ${gap} m off the kicker: ` + JSON.stringify(mate));
       // Two opponents: each on a spot of its own.
+      // Two quick clicks: both count (scenario edits go one after the other).
       await page.locator('button', { hasText: '+ Opponent' }).click();
       await page.locator('button', { hasText: '+ Opponent' }).click();
+      await page.waitForFunction(() => window.setplayEditor.store.getState().scenario.opponents.length >= 2, null, { timeout: 10000 });
       const opponents = await state(() => window.setplayEditor.store.getState().scenario.opponents);
       assert.equal(opponents.length, 2);
       assert.ok(Math.hypot(opponents[0].x - opponents[1].x, opponents[0].y - opponents[1].y) >= gap - 1e-9, JSON.stringify(opponents));
