@@ -4,6 +4,7 @@ add_library(setplay_server STATIC
   src/connection_guard.cpp
   src/edit_api.cpp
   src/editor_server.cpp
+  src/eval_api.cpp
   src/figure_api.cpp
   src/language_api.cpp
   src/library_store.cpp
@@ -15,12 +16,13 @@ target_include_directories(setplay_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 find_package(Threads REQUIRED)
 target_link_libraries(setplay_server PUBLIC setplay_core Threads::Threads
-                                     PRIVATE setplay_preview setplay_render setplay_support PkgConfig::HTTPLIB
+                                     PRIVATE setplay_eval setplay_preview setplay_render setplay_support PkgConfig::HTTPLIB
                                              nlohmann_json::nlohmann_json setplay_warnings)
 
 if(SETPLAY_BUILD_TESTS)
   add_executable(server_tests
     tests/edit_test.cpp
+    tests/eval_test.cpp
     tests/export_test.cpp
     tests/figure_test.cpp
     tests/library_test.cpp

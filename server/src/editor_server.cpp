@@ -155,6 +155,7 @@ void EditorServer::stop() {
   std::lock_guard lock(impl_->stop_mutex);
   impl_->context.stopping = true;
   impl_->context.watcher.stop();  // wakes the library streams, which see `stopping`
+  impl_->context.evals.stop();    // the running evaluation ends within a trial
   if (impl_->run_entered) {
     // listen_after_bind() may not have set is_running yet, and a stop() before that is lost.
     while (!impl_->run_exited && !impl_->http.is_running()) {

@@ -10,6 +10,7 @@
 #include "setplay/setplay.hpp"
 
 #include "preview_sim/preview.hpp"
+#include "setplay/eval/variations.hpp"
 
 namespace setplay::server {
 
@@ -42,6 +43,21 @@ Setplay choose_setplay(Document& document, const json& request) {
   throw ApiError(400, "the document has no setplay named \"" + wanted + "\"");
 }
 
+// Trial i of `setplay eval` (docs/eval.md): the scenario's variations drawn from
+// seed + i, the seed the request's or the scenario's, as `setplay preview --trial` does.
+void use_trial(PreparedPreview& prepared, const json& request, std::uint64_t trial) {
+  eval::Variations variations;
+  if (auto scenario = request.find("scenario"); scenario != request.end() && scenario->is_object()) {
+    if (auto found = scenario->find("variations"); found != scenario->end()) {
+      std::string error;
+      if (!eval::decode_variations(*found, variations, error)) throw ApiError(400, "scenario: " + error);
+    }
+  }
+  const std::uint64_t base = prepared.options.seed.value_or(prepared.scenario.seed);
+  prepared.scenario = eval::trial_scenario(prepared.scenario, variations, base, trial);
+  prepared.options.seed.reset();  // the trial's kick-noise seed is part of its scenario
+}
+
 std::shared_ptr<PreparedPreview> prepare(const json& request) {
   Document document;
   if (request.contains("document")) {
@@ -66,6 +82,10 @@ std::shared_ptr<PreparedPreview> prepare(const json& request) {
   if (auto seed = request.find("seed"); seed != request.end() && !seed->is_null()) {
     if (!seed->is_number_unsigned()) throw ApiError(400, "field \"seed\" must be an unsigned integer");
     prepared->options.seed = seed->get<std::uint64_t>();
+  }
+  if (auto trial = request.find("trial"); trial != request.end() && !trial->is_null()) {
+    if (!trial->is_number_unsigned()) throw ApiError(400, "field \"trial\" must be an unsigned integer");
+    use_trial(*prepared, request, trial->get<std::uint64_t>());
   }
   return prepared;
 }

@@ -125,11 +125,15 @@ std::string RequestGuard::allowed_list() const {
 bool changes_state_or_starts_work(std::string_view method, std::string_view path) {
   if (method != "GET" && method != "HEAD" && method != "OPTIONS") return true;
   if (path == "/api/library/events") return true;
-  constexpr std::string_view preview = "/api/preview/", events = "/events";
-  return starts_with(path, preview) && path.size() > preview.size() + events.size() &&
-         path.substr(path.size() - events.size()) == events &&
-         path.substr(preview.size(), path.size() - preview.size() - events.size()).find('/') ==
-             std::string_view::npos;
+  constexpr std::string_view events = "/events";
+  // /api/preview/ID/events runs the engine, /api/eval/ID/events follows an evaluation.
+  for (std::string_view prefix : {std::string_view("/api/preview/"), std::string_view("/api/eval/")}) {
+    if (starts_with(path, prefix) && path.size() > prefix.size() + events.size() &&
+        path.substr(path.size() - events.size()) == events &&
+        path.substr(prefix.size(), path.size() - prefix.size() - events.size()).find('/') == std::string_view::npos)
+      return true;
+  }
+  return false;
 }
 
 std::optional<Rejection> RequestGuard::check(const RequestFacts& request) const {

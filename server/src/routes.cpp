@@ -302,6 +302,84 @@ void stream_preview(httplib::Response& res, ServerContext& context,
       });
 }
 
+// --------------------------------------------------------------- SSE: evaluations
+
+json eval_progress_json(const EvalSnapshot& s) {
+  const double rate = s.seconds > 0 ? static_cast<double>(s.done) / s.seconds : 0;
+  json out = {{"done", s.done}, {"total", s.total}, {"seconds", s.seconds}, {"trialsPerSecond", rate}};
+  out["secondsLeft"] = rate > 0 ? json(static_cast<double>(s.total - std::min(s.done, s.total)) / rate) : json(nullptr);
+  return out;
+}
+
+json eval_status_json(const std::string& id, const EvalSnapshot& s) {
+  json out = eval_progress_json(s);
+  out["id"] = id;
+  out["state"] = eval_state_name(s.state);
+  if (s.state == EvalState::queued) out["queuePosition"] = s.queue_position;
+  if (s.state == EvalState::done) out["result"] = json::parse(s.result);
+  if (s.state == EvalState::failed) out["error"] = s.error;
+  return out;
+}
+
+// queued {position} while it waits, progress {done, total, ...} while it runs, then
+// result (the eval JSON form), cancelled or error, and the stream ends. The stream's
+// end before the evaluation's (a closed tab) cancels it.
+void stream_eval(httplib::Response& res, ServerContext& context, std::string id) {
+  prepare_stream(res);
+  res.set_chunked_content_provider("text/event-stream", [&context, id](std::size_t, httplib::DataSink& sink) {
+    context.evals.watch(id);
+    struct Unwatch {
+      ServerContext& context;
+      const std::string& id;
+      ~Unwatch() { context.evals.unwatch(id); }
+    } unwatch{context, id};
+    if (!write(sink, "retry: 2000\n\n")) return false;
+    std::uint64_t seen = 0, sequence = 0;
+    std::optional<std::size_t> position;
+    while (!context.stopping) {
+      auto s = context.evals.wait(id, seen, std::chrono::milliseconds(1000));
+      if (!s) {
+        write(sink, sse_event("error", sequence, dump(json{{"error", "the evaluation expired"}})));
+        break;
+      }
+      if (s->version == seen) {  // nothing new: a closed client shows only when written to
+        if (!write(sink, ": keep-alive\n\n")) return false;
+        continue;
+      }
+      seen = s->version;
+      bool ok = true, over = true;
+      switch (s->state) {
+        case EvalState::queued:
+          over = false;
+          if (position != s->queue_position) {
+            position = s->queue_position;
+            ok = write(sink, sse_event("queued", sequence++, dump(json{{"position", *position}})));
+          }
+          break;
+        case EvalState::running:
+          over = false;
+          ok = write(sink, sse_event("progress", sequence++, dump(eval_progress_json(*s))));
+          break;
+        case EvalState::done:
+          ok = write(sink, sse_event("progress", sequence++, dump(eval_progress_json(*s)))) &&
+               write(sink, sse_event("result", sequence++, s->result));
+          break;
+        case EvalState::cancelled:
+          ok = write(sink, sse_event("cancelled", sequence++, dump(json{{"done", s->done}, {"total", s->total}})));
+          break;
+        case EvalState::failed:
+          ok = write(sink, sse_event("error", sequence++, dump(json{{"error", s->error}})));
+          break;
+      }
+      if (!ok) return false;
+      if (over) break;
+    }
+    if (context.stopping) return false;
+    sink.done();
+    return true;
+  });
+}
+
 // ---------------------------------------------------------------- SSE: library events
 
 void stream_library_events(httplib::Response& res, ServerContext& context) {
@@ -535,6 +613,32 @@ void register_routes(httplib::Server& server, ServerContext& context) {
       if (!text.empty() && *end == '\0' && value >= 0) resume_after = value;
     }
     stream_preview(res, context, std::move(preview), rate, resume_after);
+  });
+
+  // Evaluations (docs/api.md, "Evaluation").
+  table->add("POST", "/api/eval", [&context](const httplib::Request& req, httplib::Response& res) {
+    std::string id = context.evals.submit(request_json(req), context.library);
+    send_json(res, {{"id", id}, {"events", "/api/eval/" + id + "/events"}}, 202);
+  });
+  const auto known_eval = [&context](const httplib::Request& req) {
+    std::string id = req.matches[1].str();
+    if (!context.evals.exists(id)) throw ApiError(404, "no evaluation \"" + printable(id) + "\" (unknown or expired)");
+    return id;
+  };
+  table->add("GET", R"(/api/eval/([^/]+)/events)", [&context, known_eval](const httplib::Request& req, httplib::Response& res) {
+    stream_eval(res, context, known_eval(req));
+  });
+  table->add("GET", R"(/api/eval/([^/]+))", [&context, known_eval](const httplib::Request& req, httplib::Response& res) {
+    std::string id = known_eval(req);
+    auto s = context.evals.wait(id, ~std::uint64_t{0}, std::chrono::milliseconds(0));
+    if (!s) throw ApiError(404, "no evaluation \"" + printable(id) + "\" (unknown or expired)");
+    send_json(res, eval_status_json(id, *s));
+  });
+  table->add("DELETE", R"(/api/eval/([^/]+))", [&context, known_eval](const httplib::Request& req, httplib::Response& res) {
+    std::string id = known_eval(req);
+    auto state = context.evals.cancel(id);
+    if (!state) throw ApiError(404, "no evaluation \"" + printable(id) + "\" (unknown or expired)");
+    send_json(res, {{"id", id}, {"state", eval_state_name(*state)}});
   });
 
   // Everything else that is a GET is a static file.

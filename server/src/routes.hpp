@@ -3,6 +3,7 @@
 
 #include <atomic>
 
+#include "eval_api.hpp"
 #include "library_store.hpp"
 #include "preview_registry.hpp"
 #include "static_files.hpp"
@@ -20,12 +21,14 @@ struct ServerContext {
         library(options.library_dir),
         watcher(library, options.library_poll_interval),
         previews(options.preview_expiry, 256, options.max_preview_bytes),
+        evals(options.max_waiting_evals, options.preview_expiry),
         web_files(options.web_dir) {}
 
   ServerOptions options;
   LibraryStore library;
   LibraryWatcher watcher;
   PreviewRegistry previews;
+  EvalQueue evals;  // one runner thread below the HTTP workers' priority
   StaticFiles web_files;  // web/dist, cached with ETags and gzip copies
   std::atomic<bool> stopping{false};  // open streams end when this is set
 };

@@ -23,6 +23,8 @@ struct ServerOptions {
   // oldest go first once the kept requests exceed max_preview_bytes.
   std::chrono::milliseconds preview_expiry{2 * 60 * 1000};
   std::size_t max_preview_bytes = 32u << 20;
+  // Evaluations (POST /api/eval) run one at a time; beyond this many waiting: 429.
+  std::size_t max_waiting_evals = 4;
   // Every connection and every open SSE stream holds a worker; workers start on demand up
   // to this many, above max_connections so that slow clients never take the last one.
   std::size_t worker_threads = 512;

@@ -1,0 +1,298 @@
+// POST /api/eval, its event stream, cancelling, the queue's bounds, and the preview of
+// one eval trial; results compared with the `setplay eval` / `setplay preview --trial`
+// processes on the same inputs.
+#include <stdio.h>
+#include <sys/wait.h>
+
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+#include "server_fixture.hpp"
+
+namespace setplay::server::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Reads one SSE stream on its own thread; close() leaves at the next bytes received.
+class StreamReader {
+ public:
+  StreamReader(int port, std::string path, httplib::Headers headers = {}) {
+    thread_ = std::thread([this, port, path = std::move(path), headers = std::move(headers)] {
+      httplib::Client client("127.0.0.1", port);
+      client.set_read_timeout(60, 0);
+      auto result = client.Get(path, headers, [this](const char* data, std::size_t size) {
+        std::lock_guard lock(mutex_);
+        text_.append(data, size);
+        changed_.notify_all();
+        return !closing_;
+      });
+      std::lock_guard lock(mutex_);
+      status_ = result ? result->status : -1;
+      finished_ = true;
+      changed_.notify_all();
+    });
+  }
+  ~StreamReader() { close(); }
+  bool wait_for(const std::string& needle, std::chrono::seconds timeout = std::chrono::seconds(60)) {
+    std::unique_lock lock(mutex_);
+    return changed_.wait_for(lock, timeout, [&] { return text_.find(needle) != std::string::npos; });
+  }
+  bool wait_finished(std::chrono::seconds timeout = std::chrono::seconds(60)) {
+    std::unique_lock lock(mutex_);
+    return changed_.wait_for(lock, timeout, [&] { return finished_; });
+  }
+  void close() {
+    {
+      std::lock_guard lock(mutex_);
+      closing_ = true;
+    }
+    if (thread_.joinable()) thread_.join();
+  }
+  std::string text() {
+    std::lock_guard lock(mutex_);
+    return text_;
+  }
+  int status() {
+    std::lock_guard lock(mutex_);
+    return status_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::string text_;
+  bool closing_ = false, finished_ = false;
+  int status_ = 0;
+  std::thread thread_;
+};
+
+struct Event {
+  std::string name, data;
+};
+
+std::vector<Event> events_of(const std::string& text) {
+  std::vector<Event> events;
+  Event current;
+  std::stringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty()) {
+      if (!current.name.empty()) events.push_back(current);
+      current = {};
+    } else if (line.rfind("event: ", 0) == 0) {
+      current.name = line.substr(7);
+    } else if (line.rfind("data: ", 0) == 0) {
+      current.data += line.substr(6);
+    }
+  }
+  return events;
+}
+
+// The standard output of `setplay ARGS...` run in `dir`.
+std::string run_setplay(const fs::path& dir, const std::string& args) {
+  const std::string command = "cd '" + dir.string() + "' && '" SETPLAY_BIN "' " + args + " 2>/dev/null";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return "";
+  std::string out;
+  char buffer[65536];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+  ::pclose(pipe);
+  return out;
+}
+
+class Evaluations : public ServerTest {
+ protected:
+  void copy_from_library(const std::string& name) {
+    const fs::path source = fs::path(SETPLAY_SOURCE_DIR) / "setplays";
+    for (const auto& entry : fs::directory_iterator(source)) {
+      const std::string file = entry.path().filename().string();
+      if (file == name + ".setplay" || (file.rfind(name + ".", 0) == 0 && file.find(".scenario.json") != std::string::npos))
+        fs::copy_file(entry.path(), library_ / file);
+    }
+  }
+  // POST /api/eval; the id (or "" with the response in `failed`).
+  // POST /api/eval; the id, or "" with the status and body of the refusal in `failed`.
+  std::string start(const json& request, std::pair<int, json>* failed = nullptr) {
+    auto res = post_json("/api/eval", request);
+    if (!res || res->status != 202) {
+      if (failed) *failed = {res ? res->status : -1, body_json(res)};
+      return "";
+    }
+    return body_json(res)["id"];
+  }
+  std::string state_of(const std::string& id) {
+    auto res = client()->Get(("/api/eval/" + id).c_str());
+    return res && res->status == 200 ? body_json(res)["state"].get<std::string>() : "";
+  }
+  bool wait_state(const std::string& id, const std::string& state) {
+    for (int k = 0; k < 200; ++k) {
+      if (state_of(id) == state) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return false;
+  }
+};
+
+TEST_F(Evaluations, TrialsOutsideTheBoundsAreRefusedNamingTheField) {
+  const std::string text = thesis_corner();
+  for (const json& trials : {json(0), json(100'001), json(-5), json("ten"), json(2.5)}) {
+    auto res = post_json("/api/eval", {{"text", text}, {"trials", trials}});
+    ASSERT_TRUE(res);
+    EXPECT_EQ(res->status, 400) << trials;
+    EXPECT_EQ(body_json(res)["error"], "field \"trials\" must be an integer from 1 to 100000") << trials;
+  }
+  auto missing = post_json("/api/eval", {{"text", text}});
+  ASSERT_TRUE(missing);
+  EXPECT_EQ(missing->status, 400);
+  EXPECT_EQ(body_json(missing)["error"], "missing field \"trials\"");
+  auto jobs = post_json("/api/eval", {{"text", text}, {"trials", 10}, {"jobs", 0}});
+  ASSERT_TRUE(jobs);
+  EXPECT_EQ(jobs->status, 400);
+  EXPECT_EQ(body_json(jobs)["error"], "field \"jobs\" must be an integer from 1 to 256");
+  auto both = post_json("/api/eval", {{"text", text}, {"file", "x"}, {"trials", 10}});
+  ASSERT_TRUE(both);
+  EXPECT_EQ(both->status, 400);
+  auto unknown = post_json("/api/eval", {{"file", "nowhere"}, {"trials", 10}});
+  ASSERT_TRUE(unknown);
+  EXPECT_EQ(unknown->status, 404);
+  auto broken = post_json("/api/eval", {{"text", "(setplay :name"}, {"trials", 10}});
+  ASSERT_TRUE(broken);
+  EXPECT_EQ(broken->status, 422);
+  EXPECT_TRUE(body_json(broken)["diagnostics"].is_array());
+  auto bad_scenario = post_json("/api/eval", {{"text", text}, {"trials", 10},
+                                              {"scenario", {{"variations", {{"ourJitter", 50}}}}}});
+  ASSERT_TRUE(bad_scenario);
+  EXPECT_EQ(bad_scenario->status, 400);
+  EXPECT_NE(body_json(bad_scenario)["error"].get<std::string>().find("/variations/ourJitter"), std::string::npos)
+      << bad_scenario->body;
+}
+
+TEST_F(Evaluations, TheResultEqualsSetplayEvalOnTheSameInputs) {
+  copy_from_library("fivedpo_free_kick");
+  const std::string id = start({{"file", "fivedpo_free_kick"}, {"trials", 300}, {"jobs", 2}});
+  ASSERT_FALSE(id.empty());
+  StreamReader reader(server_->port(), "/api/eval/" + id + "/events");
+  ASSERT_TRUE(reader.wait_finished()) << reader.text();
+  auto events = events_of(reader.text());
+  ASSERT_GE(events.size(), 2u) << reader.text();
+  EXPECT_EQ(events.back().name, "result");
+  const Event& last_progress = events[events.size() - 2];
+  EXPECT_EQ(last_progress.name, "progress");
+  EXPECT_EQ(json::parse(last_progress.data)["done"], 300);
+  EXPECT_EQ(json::parse(last_progress.data)["total"], 300);
+
+  const json expected = json::parse(
+      run_setplay(library_, "eval fivedpo_free_kick.setplay --trials 300 --format json"), nullptr, false);
+  ASSERT_FALSE(expected.is_discarded());
+  EXPECT_EQ(json::parse(events.back().data), expected);
+  // The play fails sometimes: there is something to show.
+  EXPECT_FALSE(expected["plays"][0]["failures"].empty());
+
+  // The text form with the library's scenario and a seed gives what the CLI gives.
+  const std::string text = read_file(library_ / "fivedpo_free_kick.setplay");
+  const std::string again = start({{"text", text}, {"name", "fivedpo_free_kick.setplay"},
+                                   {"libraryScenario", "fivedpo_free_kick.blocked"}, {"trials", 50}, {"seed", 9}});
+  ASSERT_FALSE(again.empty());
+  ASSERT_TRUE(wait_state(again, "done"));
+  auto status = client()->Get(("/api/eval/" + again).c_str());
+  const json blocked = json::parse(run_setplay(
+      library_, "eval fivedpo_free_kick.setplay --scenario fivedpo_free_kick.blocked.scenario.json --trials 50 "
+                "--seed 9 --format json"), nullptr, false);
+  EXPECT_EQ(body_json(status)["result"], blocked);
+}
+
+TEST_F(Evaluations, DeleteCancelsARunningEvaluationAndTheStreamSaysSo) {
+  const std::string id = start({{"text", thesis_corner()}, {"trials", 100'000}});
+  ASSERT_FALSE(id.empty());
+  StreamReader reader(server_->port(), "/api/eval/" + id + "/events");
+  ASSERT_TRUE(reader.wait_for("event: progress")) << reader.text();
+  auto res = client()->Delete(("/api/eval/" + id).c_str());
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 200);
+  EXPECT_EQ(body_json(res)["state"], "cancelled");
+  ASSERT_TRUE(reader.wait_finished()) << reader.text();
+  auto events = events_of(reader.text());
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events.back().name, "cancelled");
+  EXPECT_LT(json::parse(events.back().data)["done"].get<int>(), 100'000);
+  EXPECT_EQ(reader.text().find("event: result"), std::string::npos);
+  auto unknown = client()->Delete("/api/eval/e0000000000000000");
+  ASSERT_TRUE(unknown);
+  EXPECT_EQ(unknown->status, 404);
+}
+
+TEST_F(Evaluations, ClosingTheStreamCancels) {
+  const std::string id = start({{"text", thesis_corner()}, {"trials", 100'000}});
+  ASSERT_FALSE(id.empty());
+  {
+    StreamReader reader(server_->port(), "/api/eval/" + id + "/events");
+    ASSERT_TRUE(reader.wait_for("event: progress")) << reader.text();
+    reader.close();
+  }
+  EXPECT_TRUE(wait_state(id, "cancelled")) << state_of(id);
+}
+
+TEST_F(Evaluations, AFullQueueAnswers429AndTheNextWaitsItsTurn) {
+  const json long_run = {{"text", thesis_corner()}, {"trials", 100'000}};
+  const std::string running = start(long_run);
+  ASSERT_FALSE(running.empty());
+  ASSERT_TRUE(wait_state(running, "running"));
+  std::vector<std::string> waiting;
+  for (int k = 0; k < 4; ++k) waiting.push_back(start(long_run));
+  for (const auto& id : waiting) ASSERT_FALSE(id.empty());
+  EXPECT_EQ(state_of(waiting[0]), "queued");
+  auto status = client()->Get(("/api/eval/" + waiting[3]).c_str());
+  EXPECT_EQ(body_json(status)["queuePosition"], 3);
+  std::pair<int, json> refused;
+  EXPECT_TRUE(start(long_run, &refused).empty());
+  EXPECT_EQ(refused.first, 429);
+  EXPECT_TRUE(refused.second["error"].is_string());
+  // A parse is answered at once meanwhile: the evaluation has its own thread.
+  auto parse = post_json("/api/parse", {{"text", thesis_corner()}});
+  ASSERT_TRUE(parse);
+  EXPECT_EQ(parse->status, 200);
+  // Cancelling the running one starts the next.
+  ASSERT_TRUE(client()->Delete(("/api/eval/" + running).c_str()));
+  EXPECT_TRUE(wait_state(waiting[0], "running"));
+  for (const auto& id : waiting) client()->Delete(("/api/eval/" + id).c_str());
+  for (const auto& id : waiting) EXPECT_EQ(state_of(id), "cancelled");
+}
+
+TEST_F(Evaluations, TheStreamChecksTheOriginLikeThePreviewStream) {
+  const std::string id = start({{"text", thesis_corner()}, {"trials", 10}});
+  ASSERT_FALSE(id.empty());
+  auto res = client()->Get(("/api/eval/" + id + "/events").c_str(), {{"Origin", "http://evil.example"}});
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 403);
+  auto typed = client()->Post("/api/eval", json({{"text", thesis_corner()}, {"trials", 10}}).dump(), "text/plain");
+  ASSERT_TRUE(typed);
+  EXPECT_EQ(typed->status, 415);
+}
+
+// Trial i of an evaluation in the preview player: the same trace as `setplay preview --trial i`.
+TEST_F(Evaluations, ThePreviewRunsOneTrialAsTheCliDoes) {
+  copy_from_library("fivedpo_free_kick");
+  const std::string text = read_file(library_ / "fivedpo_free_kick.setplay");
+  auto res = post_json("/api/preview", {{"text", text}, {"libraryScenario", "fivedpo_free_kick"}, {"trial", 4}});
+  ASSERT_TRUE(res);
+  ASSERT_EQ(res->status, 200) << res->body;
+  StreamReader reader(server_->port(), body_json(res)["events"].get<std::string>() + "?rate=0");
+  ASSERT_TRUE(reader.wait_finished()) << reader.text();
+  std::string streamed;
+  for (const Event& e : events_of(reader.text())) streamed += e.data + "\n";
+  const std::string expected = run_setplay(
+      library_, "preview fivedpo_free_kick.setplay --scenario fivedpo_free_kick.scenario.json --trial 4");
+  ASSERT_FALSE(expected.empty());
+  EXPECT_EQ(streamed, expected);
+  // ... and not the scenario as written (trial 4 is a lost ball, docs/eval.md).
+  EXPECT_NE(streamed, run_setplay(library_, "preview fivedpo_free_kick.setplay --scenario fivedpo_free_kick.scenario.json"));
+
+  auto bad = post_json("/api/preview", {{"text", text}, {"trial", -1}});
+  ASSERT_TRUE(bad);
+  EXPECT_EQ(bad->status, 400);
+  EXPECT_EQ(body_json(bad)["error"], "field \"trial\" must be an unsigned integer");
+}
+
+}  // namespace
+}  // namespace setplay::server::testing
