@@ -46,4 +46,9 @@ if(TARGET setplay)
     COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/ui.mjs
       --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST})
   set_tests_properties(web_ui PROPERTIES TIMEOUT 300 LABELS web)
+  # The Evaluate panel: run with progress, cancel, chart and funnel, a failed trial in the preview (issue 9).
+  add_test(NAME web_eval
+    COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/eval.mjs
+      --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST} --artifacts ${CMAKE_BINARY_DIR}/test-artifacts)
+  set_tests_properties(web_eval PROPERTIES TIMEOUT 300 LABELS web)
 endif()

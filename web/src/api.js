@@ -110,6 +110,11 @@ export function createApi({ fetch: fetchImpl = globalThis.fetch?.bind(globalThis
 
     startPreview: (request_) => request('POST', '/api/preview', { json: request_ }),
     previewEvents: (events, rate) => new ES(base + events + (rate != null ? `?rate=${rate}` : '')),
+
+    // An evaluation (docs/api.md, "Evaluation"): {id, events}; its stream; cancelling it.
+    startEval: (request_) => request('POST', '/api/eval', { json: request_ }),
+    evalEvents: (events) => new ES(base + events),
+    cancelEval: (id) => request('DELETE', '/api/eval/' + encodeURIComponent(id)),
   };
 }
 

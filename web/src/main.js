@@ -14,6 +14,7 @@ import { createDiagnosticsPanel } from './diagnostics.js';
 import { createLibraryPanel } from './library.js';
 import { createConflictBanner } from './conflict.js';
 import { createPreviewPlayer } from './preview.js';
+import { createEvaluatePanel } from './evaluate.js';
 import { refreshLibrary, openFile, onLibraryEvent, exportForLibrary, setProfile, fileFromLocation } from './files.js';
 import { SHORTCUTS, createHelp } from './help.js';
 import { downloadSetplayText, copySetplayText, downloadFigureSvg, downloadFigurePng } from './downloads.js';
@@ -109,6 +110,12 @@ async function main() {
     },
   });
   Object.assign(window.setplayEditor, { text, player });
+  // Clicking a cause plays its first trial in the preview player, above the panel.
+  const evaluate = createEvaluatePanel($('evaluate'), store, api, {
+    notify,
+    openTrial: (trial) => { player.run(trial); $('preview').scrollIntoView({ block: 'nearest' }); },
+  });
+  window.setplayEditor.evaluate = evaluate;
   createDiagnosticsPanel($('diagnostics'), store, { reveal: (span) => text.revealSpan(span) });
 
   // Header: file name, state, and the main actions.

@@ -43,7 +43,9 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
     store.dispatch({ set: { preview: { active: !!trace && trace.frames.length > 0, cursor: Math.floor(cursor), frames: trace ? trace.frames.length : 0, ...extra } } });
   }
 
-  async function run() {
+  // `trial` (from the Evaluate panel): {trial, seed, setplay, libraryScenario?}, one
+  // trial of an evaluation with its scenario's variations (docs/api.md).
+  async function run(trial = null) {
     const st = store.getState();
     close(false);
     const id = ++runId;
@@ -58,6 +60,11 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
     else {
       const scenario = buildScenario(st);
       if (scenario) request.scenario = scenario;
+    }
+    if (trial) {
+      delete request.scenario;
+      if (trial.libraryScenario) delete request.profile;
+      Object.assign(request, trial);
     }
     let started;
     try {

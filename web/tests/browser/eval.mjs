@@ -1,0 +1,126 @@
+// The Evaluate panel (issue 9): run an evaluation with a live progress bar, cancel one,
+// see the success rate, the outcome chart, the funnel and the heat map, and click a
+// failure cause to watch that trial in the preview player. Real mouse clicks. Usage:
+//   node web/tests/browser/eval.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdtempSync, mkdirSync, existsSync, rmSync, cpSync, readdirSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, dirname, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { launchBrowser, startServer } from './harness.mjs';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const repo = resolve(here, '..', '..', '..');
+const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
+process.env.SETPLAY_BIN = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
+process.env.SETPLAY_WEB = resolve(arg('web', join(repo, 'build', 'share', 'setplay', 'web')));
+const artifacts = resolve(arg('artifacts', tmpdir()));
+const ready = !existsSync(process.env.SETPLAY_BIN) ? 'no setplay binary' : !existsSync(join(process.env.SETPLAY_WEB, 'app.js')) ? 'no bundle' : null;
+
+test('the Evaluate panel', { skip: ready || false, timeout: 240000 }, async (t) => {
+  const library = mkdtempSync(join(tmpdir(), 'setplay-eval-'));
+  for (const name of readdirSync(join(repo, 'setplays'))) {
+    if (/^(thesis_corner|fivedpo_free_kick)\.(setplay|scenario\.json|blocked\.scenario\.json)$/.test(name)) cpSync(join(repo, 'setplays', name), join(library, name));
+  }
+  mkdirSync(artifacts, { recursive: true });
+  const server = await startServer(library);
+  const browser = await launchBrowser();
+  const page = browser.context.pages()[0] || await browser.context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  const previews = [];
+  page.on('request', (r) => { if (r.method() === 'POST' && new URL(r.url()).pathname === '/api/preview') previews.push(JSON.parse(r.postData())); });
+  const waitModel = () => page.waitForFunction(() => {
+    const s = window.setplayEditor?.store.getState();
+    return s && s.model && s.modelVersion === s.version && !s.parsePending;
+  }, null, { timeout: 20000 });
+  const panel = page.locator('#evaluate');
+  // Every progress text the panel shows, in order.
+  const progressSeen = () => page.evaluate(() => window.__progress || []);
+
+  try {
+    await page.goto(server.url + '#file=thesis_corner');
+    await waitModel();
+    await page.locator('#evaluate-panel > summary').click();
+    await page.evaluate(() => {
+      window.__progress = [];
+      new MutationObserver(() => window.__progress.push(document.querySelector('.eval-progress-text').textContent))
+        .observe(document.querySelector('.eval-progress-text'), { childList: true, characterData: true, subtree: true });
+    });
+    assert.equal(await panel.getByLabel('Evaluation scenario').inputValue(), 'thesis_corner', 'the sibling scenario is chosen');
+
+    await t.test('a long run shows its progress live and can be cancelled', async () => {
+      await panel.getByLabel('Trials per setplay').fill('100000');
+      await panel.getByLabel('Run the evaluation').click();
+      await page.waitForFunction(() => {
+        const bar = document.querySelector('.eval-progress');
+        return bar.hasAttribute('value') && bar.value > 0 && bar.value < bar.max;
+      }, null, { timeout: 30000 });
+      assert.match(await panel.locator('.eval-progress-text').textContent(), /^\d+ \/ 100000 trials · \d+ trials\/s/);
+      assert.equal(await panel.getByLabel('Run the evaluation').isDisabled(), true);
+      await panel.getByLabel('Cancel the evaluation').click();
+      await page.waitForFunction(() => /cancelled after/.test(document.querySelector('.eval-progress-text').textContent), null, { timeout: 10000 });
+      assert.equal(await panel.locator('.eval-play').count(), 0, 'no result from a cancelled run');
+      assert.equal(await panel.getByLabel('Run the evaluation').isDisabled(), false);
+    });
+
+    await t.test('300 trials of the thesis corner: rate, interval, chart, funnel', async () => {
+      await page.evaluate(() => { window.__progress = []; });
+      await panel.getByLabel('Trials per setplay').fill('300');
+      await panel.getByLabel('Run the evaluation').click();
+      await panel.locator('.eval-play').waitFor({ timeout: 30000 });
+      assert.ok((await progressSeen()).some((p) => /^300 \/ 300 trials/.test(p)), 'the progress reached 300 / 300: ' + (await progressSeen()).join(' | '));
+      const bar = await page.evaluate(() => { const b = document.querySelector('.eval-progress'); return [b.value, b.max]; });
+      assert.deepEqual(bar, [300, 300]);
+      const head = await panel.locator('.eval-head').textContent();
+      assert.match(head, /simpleCorner \d+\.\d % \(95 % interval \d+\.\d % – \d+\.\d %\) · \d+ of 300 finished/);
+      assert.equal(await panel.locator('.eval-interval').count(), 1);
+      const bars = await panel.locator('.eval-causes .cause').count();
+      assert.ok(bars >= 1);
+      assert.equal(await panel.locator('.eval-causes .cause.finished').getAttribute('data-cause'), 'finished');
+      const steps = await panel.locator('.eval-funnel .fstep').count();
+      assert.equal(steps, 3, 'the corner has three steps, each reached by some trials');
+      const reached0 = await panel.locator('.eval-funnel .fstep[data-step="0"] .fnum').first().textContent();
+      assert.equal(reached0, '300');
+      assert.equal(await panel.locator('.eval-heat').count(), 1);
+      await page.screenshot({ path: join(artifacts, "eval-panel.png") });
+    });
+
+    await t.test('a failure cause of the free kick opens that trial in the preview', async () => {
+      await page.locator('.files button.file[data-name="fivedpo_free_kick"]').click();
+      await page.waitForFunction(() => window.setplayEditor.store.getState().file.name === 'fivedpo_free_kick');
+      await waitModel();
+      assert.equal(await panel.getByLabel('Evaluation scenario').inputValue(), 'fivedpo_free_kick');
+      await panel.getByLabel('Trials per setplay').fill('300');
+      await panel.getByLabel('Run the evaluation').click();
+      await panel.locator('.eval-play').waitFor({ timeout: 30000 });
+      const failures = panel.locator('.eval-causes .cause.failure');
+      assert.ok(await failures.count() >= 1, 'the free kick fails sometimes');
+      const heat = await panel.locator('.eval-heat rect.heat').count();
+      assert.ok(heat >= 1, 'failed trials are placed on the field');
+      const first = failures.first();
+      const trial = Number(await first.getAttribute('data-trial'));
+      const cause = await first.getAttribute('data-cause');
+      previews.length = 0;
+      await first.click();
+      await page.waitForFunction(() => window.setplayEditor.player.trace?.summary, null, { timeout: 30000 });
+      assert.equal(previews.length, 1);
+      assert.equal(previews[0].trial, trial);
+      assert.equal(previews[0].libraryScenario, 'fivedpo_free_kick');
+      assert.equal(previews[0].setplay, 'fivedpoFreeKick');
+      const outcome = await page.locator('#preview .badge.outcome').getAttribute('data-outcome');
+      assert.notEqual(outcome, 'finished', `trial ${trial} is a failure (${cause}), and the preview shows it so`);
+      if (/^ballLost/.test(cause)) {
+        const lost = await page.evaluate(() => window.setplayEditor.player.trace.events.some((e) => e.event === 'ball_lost'));
+        assert.ok(lost, 'the trial loses the ball in the preview too');
+      }
+      assert.match(await panel.locator('.eval-progress-text').textContent(), new RegExp(`playing trial ${trial}`));
+    });
+    assert.deepEqual(errors, []);
+  } finally {
+    await browser.close();
+    await server.stop();
+    rmSync(library, { recursive: true, force: true });
+  }
+});
