@@ -60,8 +60,7 @@ std::string new_eval_id() {
 
 std::uint64_t bounded_count(const json& request, const char* field, std::uint64_t low, std::uint64_t high) {
   const json& value = request.at(field);
-  if (!value.is_number_integer() || (value.is_number_integer() && !value.is_number_unsigned()) ||
-      value.get<std::uint64_t>() < low || value.get<std::uint64_t>() > high) {
+  if (!value.is_number_unsigned() || value.get<std::uint64_t>() < low || value.get<std::uint64_t>() > high) {
     throw ApiError(400, std::string("field \"") + field + "\" must be an integer from " + std::to_string(low) +
                             " to " + std::to_string(high));
   }

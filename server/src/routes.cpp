@@ -334,7 +334,7 @@ void stream_eval(httplib::Response& res, ServerContext& context, std::string id)
       ~Unwatch() { context.evals.unwatch(id); }
     } unwatch{context, id};
     if (!write(sink, "retry: 2000\n\n")) return false;
-    std::uint64_t seen = 0, sequence = 0;
+    std::uint64_t seen = ~std::uint64_t{0}, sequence = 0;  // no version yet: the first wait returns at once
     std::optional<std::size_t> position;
     while (!context.stopping) {
       auto s = context.evals.wait(id, seen, std::chrono::milliseconds(1000));

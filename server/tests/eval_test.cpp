@@ -242,6 +242,15 @@ TEST_F(Evaluations, AFullQueueAnswers429AndTheNextWaitsItsTurn) {
   for (int k = 0; k < 4; ++k) waiting.push_back(start(long_run));
   for (const auto& id : waiting) ASSERT_FALSE(id.empty());
   EXPECT_EQ(state_of(waiting[0]), "queued");
+  {
+    // A stream on a waiting evaluation says where it is in the queue at once.
+    StreamReader watcher(server_->port(), "/api/eval/" + waiting[1] + "/events");
+    EXPECT_TRUE(watcher.wait_for("event: queued\nid: 0\ndata: {\"position\":1}", std::chrono::seconds(5)))
+        << watcher.text();
+    watcher.close();
+  }
+  // Closing that stream cancelled it.
+  EXPECT_TRUE(wait_state(waiting[1], "cancelled"));
   auto status = client()->Get(("/api/eval/" + waiting[3]).c_str());
   EXPECT_EQ(body_json(status)["queuePosition"], 3);
   std::pair<int, json> refused;
