@@ -242,15 +242,7 @@ TEST_F(Evaluations, AFullQueueAnswers429AndTheNextWaitsItsTurn) {
   for (int k = 0; k < 4; ++k) waiting.push_back(start(long_run));
   for (const auto& id : waiting) ASSERT_FALSE(id.empty());
   EXPECT_EQ(state_of(waiting[0]), "queued");
-  {
-    // A stream on a waiting evaluation says where it is in the queue at once.
-    StreamReader watcher(server_->port(), "/api/eval/" + waiting[1] + "/events");
-    EXPECT_TRUE(watcher.wait_for("event: queued\nid: 0\ndata: {\"position\":1}", std::chrono::seconds(5)))
-        << watcher.text();
-    watcher.close();
-  }
-  // Closing that stream cancelled it.
-  EXPECT_TRUE(wait_state(waiting[1], "cancelled"));
+
   auto status = client()->Get(("/api/eval/" + waiting[3]).c_str());
   EXPECT_EQ(body_json(status)["queuePosition"], 3);
   std::pair<int, json> refused;
@@ -261,6 +253,15 @@ TEST_F(Evaluations, AFullQueueAnswers429AndTheNextWaitsItsTurn) {
   auto parse = post_json("/api/parse", {{"text", thesis_corner()}});
   ASSERT_TRUE(parse);
   EXPECT_EQ(parse->status, 200);
+  {
+    // A stream on a waiting evaluation says where it is in the queue at once.
+    StreamReader watcher(server_->port(), "/api/eval/" + waiting[1] + "/events");
+    EXPECT_TRUE(watcher.wait_for("event: queued\nid: 0\ndata: {\"position\":1}", std::chrono::seconds(5)))
+        << watcher.text();
+    watcher.close();
+  }
+  // Closing that stream cancelled it.
+  EXPECT_TRUE(wait_state(waiting[1], "cancelled"));
   // Cancelling the running one starts the next.
   ASSERT_TRUE(client()->Delete(("/api/eval/" + running).c_str()));
   EXPECT_TRUE(wait_state(waiting[0], "running"));
