@@ -76,6 +76,7 @@ bool Editor::load_file(const std::string& path, std::string& error) {
   undo_.clear();
   redo_.clear();
   flash_.reset();
+  setplay_ = 0;
   step_ = 0;
   participant_.reset();
   text_top_ = 0;
@@ -86,8 +87,7 @@ bool Editor::load_file(const std::string& path, std::string& error) {
       std::count_if(diagnostics_.begin(), diagnostics_.end(), [](const Diagnostic& d) { return d.severity == Severity::error; }));
   message_ = errors ? std::to_string(errors) + " error(s): showing what could be read; g lists them" : "opened " + path;
   message_is_error_ = errors != 0;
-  if (!parsed_.document.setplays.empty() && !parsed_.document.setplays.front().steps.empty() &&
-      !parsed_.document.setplays.front().steps.front().participants.empty())
+  if (setplay() && !setplay()->steps.empty() && !setplay()->steps.front().participants.empty())
     participant_ = 0;
   return true;
 }
@@ -107,6 +107,9 @@ void Editor::set_text(std::string text) {
   }
   std::stable_sort(diagnostics_.begin(), diagnostics_.end(),
                    [](const Diagnostic& a, const Diagnostic& b) { return a.span.begin < b.span.begin; });
+  // An edit (or $EDITOR, or a reload) may leave fewer setplays than the one shown.
+  const std::size_t plays = parsed_.document.setplays.size();
+  if (setplay_ >= plays) setplay_ = plays ? plays - 1 : 0;
   figures_.clear();
   if (const Setplay* play = setplay()) figures_ = render::layout_setplay(*play, *profile_);
   const Setplay* play = setplay();
@@ -120,13 +123,94 @@ void Editor::set_text(std::string text) {
 }
 
 const Setplay* Editor::setplay() const {
-  return parsed_.document.setplays.empty() ? nullptr : &parsed_.document.setplays.front();
+  return setplay_ < parsed_.document.setplays.size() ? &parsed_.document.setplays[setplay_] : nullptr;
 }
 const Step* Editor::step() const {
   const Setplay* play = setplay();
   return play && step_ < play->steps.size() ? &play->steps[step_] : nullptr;
 }
 const render::StepFigure* Editor::figure() const { return step_ < figures_.size() ? &figures_[step_] : nullptr; }
+
+void Editor::select_setplay(std::size_t index) {
+  const std::size_t count = setplay_count();
+  if (count == 0) return;
+  setplay_ = index % count;
+  step_ = 0;
+  inspector_row_ = 0;
+  participant_.reset();
+  drag_.reset();
+  set_text(std::string(text_));  // the figures of the chosen setplay
+  const Setplay* play = setplay();
+  if (!play->steps.empty() && !play->steps.front().participants.empty()) participant_ = 0;
+  scroll_text_to(play->span.begin);
+  message_ = "setplay " + play->name + " (" + std::to_string(setplay_ + 1) + " of " + std::to_string(count) + ")";
+  message_is_error_ = false;
+}
+
+void Editor::choose_setplay() {
+  const std::size_t count = setplay_count();
+  if (count < 2) {
+    message_ = count ? "this file holds one setplay" : "this file holds no setplay";
+    message_is_error_ = false;
+    return;
+  }
+  std::string names;
+  for (std::size_t i = 0; i < count && names.size() < 60; ++i)
+    names += (i ? " " : "") + std::to_string(i + 1) + ":" + parsed_.document.setplays[i].name;
+  prompt("setplay (number or name; " + names + ")", "", [this, count](const std::string& value) {
+    for (std::size_t i = 0; i < count; ++i)
+      if (parsed_.document.setplays[i].name == value || std::to_string(i + 1) == value) {
+        select_setplay(i);
+        return;
+      }
+    message_ = "setplay: no setplay `" + value + "` in this file (1 to " + std::to_string(count) + " or a name)";
+    message_is_error_ = true;
+  });
+}
+
+void Editor::mirror() {
+  const Setplay* play = setplay();
+  if (!play) return;
+  if (!play->invertible) {
+    message_ = "mirror: setplay " + play->name + " is not :invertible, so it is not mirrored (the library only inverts invertible setplays)";
+    message_is_error_ = true;
+    return;
+  }
+  run_command(edit::Mirror{play_index()}, "mirrored " + play->name + " left <-> right (y negated)");
+}
+
+// A directive from a text fragment, appended to the chosen transition's list.
+void Editor::add_directive() {
+  const auto rows = inspector_rows();
+  if (focus_ != Focus::inspector || inspector_row_ >= rows.size() ||
+      (rows[inspector_row_].kind != InspectorRow::Kind::transition && rows[inspector_row_].kind != InspectorRow::Kind::directive)) {
+    message_ = "choose a transition in the inspector (i) first";
+    message_is_error_ = true;
+    return;
+  }
+  const InspectorRow row = rows[inspector_row_];
+  const auto index = static_cast<std::uint32_t>(step_);
+  const auto count = static_cast<std::uint32_t>(step()->transitions[row.index].directives.size());
+  prompt("add directive, e.g. (do :players (list R) :actions (list (mark :players (list S))))", "",
+         [this, index, row, count](const std::string& value) {
+           if (value.empty()) return;
+           if (run_command(edit::SetDirective{{play_index(), index, row.index}, count, edit::Source<Directive>{value}}, "directive added"))
+             for (std::size_t i = 0; const auto& candidate : inspector_rows()) {
+               if (candidate.kind == InspectorRow::Kind::directive && candidate.index == row.index && candidate.directive == count)
+                 inspector_row_ = i;
+               ++i;
+             }
+         });
+}
+
+void Editor::remove_directive() {
+  const auto rows = inspector_rows();
+  const InspectorRow row = rows[inspector_row_];
+  run_command(edit::RemoveDirective{{play_index(), static_cast<std::uint32_t>(step_), row.index}, row.directive},
+              "directive " + std::to_string(row.directive + 1) + " removed");
+  const std::size_t now = inspector_rows().size();
+  if (inspector_row_ >= now) inspector_row_ = now ? now - 1 : 0;
+}
 
 // ------------------------------------------------------------------------ editing
 bool Editor::run_command(const edit::Command& command, std::string_view what) {
@@ -222,7 +306,7 @@ void Editor::move_selected(double dx, double dy) {
   const std::string label = player_label(chosen.player);
   for (const auto& player : fig->players)
     if (player.label == label && player.known) from = player.position;
-  edit::ParticipantAddress at{0, static_cast<std::uint32_t>(step_), static_cast<std::uint32_t>(*participant_)};
+  edit::ParticipantAddress at{play_index(), static_cast<std::uint32_t>(step_), static_cast<std::uint32_t>(*participant_)};
   if (from) {
     const double x = round_half(from->x + dx), y = round_half(from->y + dy);
     run_command(edit::MoveParticipant{at, x, y}, label + " to (" + print_number(x) + ", " + print_number(y) + ")");
@@ -264,23 +348,27 @@ std::vector<InspectorRow> Editor::inspector_rows() const {
   const Step* current = step();
   if (!current) return rows;
   using Kind = InspectorRow::Kind;
-  rows.push_back({Kind::step_id, 0, "id", std::to_string(current->id)});
-  rows.push_back({Kind::wait_time, 0, "waitTime", std::to_string(current->wait_time)});
-  rows.push_back({Kind::abort_time, 0, "abortTime", std::to_string(current->abort_time)});
-  rows.push_back({Kind::lead, 0, "leadPlayer", current->lead_player ? print(*current->lead_player) : "-"});
-  rows.push_back({Kind::condition, 0, "condition", current->condition ? print(*current->condition) : "-"});
+  rows.push_back({Kind::step_id, 0, "id", std::to_string(current->id), 0});
+  rows.push_back({Kind::wait_time, 0, "waitTime", std::to_string(current->wait_time), 0});
+  rows.push_back({Kind::abort_time, 0, "abortTime", std::to_string(current->abort_time), 0});
+  rows.push_back({Kind::lead, 0, "leadPlayer", current->lead_player ? print(*current->lead_player) : "-", 0});
+  rows.push_back({Kind::condition, 0, "condition", current->condition ? print(*current->condition) : "-", 0});
   const render::StepFigure* fig = figure();
   for (std::size_t i = 0; i < current->participants.size(); ++i) {
     const Participant& p = current->participants[i];
     std::string value = p.at ? print(*p.at) : "(no position)";
-    rows.push_back({Kind::participant, static_cast<std::uint32_t>(i), print(p.player), value});
+    rows.push_back({Kind::participant, static_cast<std::uint32_t>(i), print(p.player), value, 0});
     (void)fig;
   }
   for (std::size_t i = 0; i < current->transitions.size(); ++i) {
     const Transition& t = current->transitions[i];
     std::string label = t.kind == TransitionKind::next_step ? "-> " + std::to_string(t.next_step)
                         : t.kind == TransitionKind::finish ? "finish" : "abort";
-    rows.push_back({Kind::transition, static_cast<std::uint32_t>(i), label, t.condition ? print(*t.condition) : "(true)"});
+    rows.push_back({Kind::transition, static_cast<std::uint32_t>(i), label, t.condition ? print(*t.condition) : "(true)", 0});
+    // Its directives, one row each under it (Enter edits, X removes, A adds one).
+    for (std::size_t d = 0; d < t.directives.size(); ++d)
+      rows.push_back({Kind::directive, static_cast<std::uint32_t>(i), "  dir " + std::to_string(d + 1),
+                      print(t.directives[d]), static_cast<std::uint32_t>(d)});
   }
   return rows;
 }
@@ -296,7 +384,7 @@ void Editor::retarget_transition() {
   const auto index = static_cast<std::uint32_t>(step_);
   std::string current = row.label.rfind("-> ", 0) == 0 ? row.label.substr(3) : row.label;
   prompt("transition leads to (step id, finish or abort)", current, [this, index, row](const std::string& value) {
-    edit::SetTransitionTarget command{{0, index, row.index}, TransitionKind::next_step, 0};
+    edit::SetTransitionTarget command{{play_index(), index, row.index}, TransitionKind::next_step, 0};
     if (value == "finish") command.kind = TransitionKind::finish;
     else if (value == "abort") command.kind = TransitionKind::abort;
     else if (!value.empty() && value.find_first_not_of("0123456789") == std::string::npos && value.size() < 10)
@@ -325,7 +413,7 @@ void Editor::edit_inspector_row() {
   if (inspector_row_ >= rows.size()) return;
   const InspectorRow row = rows[inspector_row_];
   const std::uint32_t index = static_cast<std::uint32_t>(step_);
-  const edit::StepAddress at{0, index};
+  const edit::StepAddress at{play_index(), index};
   using Kind = InspectorRow::Kind;
   const auto number_field = [this, at](edit::StepField field, std::string name) {
     return [this, at, field, name](const std::string& value) {
@@ -356,7 +444,7 @@ void Editor::edit_inspector_row() {
       break;
     case Kind::condition:
       prompt("condition", row.value == "-" ? "" : row.value, [this, at](const std::string& value) {
-        edit::SetCondition command{edit::ConditionPlace::step, {0, at.step, 0}, edit::Source<Condition>{value}};
+        edit::SetCondition command{edit::ConditionPlace::step, {at.setplay, at.step, 0}, edit::Source<Condition>{value}};
         run_command(command, "step condition set");
       });
       break;
@@ -370,12 +458,23 @@ void Editor::edit_inspector_row() {
           message_is_error_ = true;
           return;
         }
-        run_command(edit::MoveParticipant{{0, index, row.index}, x, y}, row.label + " placed");
+        run_command(edit::MoveParticipant{{play_index(), index, row.index}, x, y}, row.label + " placed");
+      });
+      break;
+    case Kind::directive:
+      prompt("directive " + std::to_string(row.directive + 1) + " of the transition", row.value, [this, index, row](const std::string& value) {
+        if (value.empty()) {
+          message_ = "directive: empty text (X removes a directive)";
+          message_is_error_ = true;
+          return;
+        }
+        run_command(edit::SetDirective{{play_index(), index, row.index}, row.directive, edit::Source<Directive>{value}},
+                    "directive " + std::to_string(row.directive + 1) + " set");
       });
       break;
     case Kind::transition:
       prompt("condition of " + row.label, row.value, [this, index, row](const std::string& value) {
-        edit::SetCondition command{edit::ConditionPlace::transition, {0, index, row.index}, edit::Source<Condition>{value}};
+        edit::SetCondition command{edit::ConditionPlace::transition, {play_index(), index, row.index}, edit::Source<Condition>{value}};
         run_command(command, "transition condition set");
       });
       break;
@@ -619,28 +718,28 @@ void Editor::handle_normal(const Key& key) {
         }
         return;
       case U'n':
-        if (play) run_command(edit::AddStep{0, play->steps.empty() ? std::nullopt : std::optional<std::uint32_t>(step_index)}, "step added");
+        if (play) run_command(edit::AddStep{play_index(), play->steps.empty() ? std::nullopt : std::optional<std::uint32_t>(step_index)}, "step added");
         if (play && !has_errors(parsed_.diagnostics)) select_step(setplay()->steps.size() - 1);
         return;
       case U'D':
-        if (step()) run_command(edit::RemoveStep{{0, step_index}}, "step " + std::to_string(step()->id) + " removed");
+        if (step()) run_command(edit::RemoveStep{{play_index(), step_index}}, "step " + std::to_string(step()->id) + " removed");
         return;
       case U'a':
         if (step())
           prompt("add participant (role)", "", [this, step_index](const std::string& role) {
             if (role.empty()) return;
             const Vec2 centre{0, 0};
-            run_command(edit::AddParticipant{{0, step_index}, role_ref(role), centre.x, centre.y}, role + " added");
+            run_command(edit::AddParticipant{{play_index(), step_index}, role_ref(role), centre.x, centre.y}, role + " added");
           });
         return;
       case U'd':
         if (step() && participant_)
-          run_command(edit::RemoveParticipant{{0, step_index, static_cast<std::uint32_t>(*participant_)}}, "participant removed");
+          run_command(edit::RemoveParticipant{{play_index(), step_index, static_cast<std::uint32_t>(*participant_)}}, "participant removed");
         return;
       case U'T':
         if (step())
           prompt("add transition (step id, finish or abort)", "", [this, step_index](const std::string& value) {
-            edit::AddTransition command{{0, step_index}, TransitionKind::next_step, 0};
+            edit::AddTransition command{{play_index(), step_index}, TransitionKind::next_step, 0};
             if (value == "finish") command.kind = TransitionKind::finish;
             else if (value == "abort") command.kind = TransitionKind::abort;
             else {
@@ -657,11 +756,19 @@ void Editor::handle_normal(const Key& key) {
         return;
       case U'X': {
         const auto rows = inspector_rows();
-        if (focus_ == Focus::inspector && inspector_row_ < rows.size() && rows[inspector_row_].kind == InspectorRow::Kind::transition)
-          run_command(edit::RemoveTransition{{0, step_index, rows[inspector_row_].index}}, "transition removed");
-        else message_ = "select a transition in the inspector (i) first";
+        if (focus_ == Focus::inspector && inspector_row_ < rows.size() && rows[inspector_row_].kind == InspectorRow::Kind::directive)
+          remove_directive();
+        else if (focus_ == Focus::inspector && inspector_row_ < rows.size() && rows[inspector_row_].kind == InspectorRow::Kind::transition)
+          run_command(edit::RemoveTransition{{play_index(), step_index, rows[inspector_row_].index}}, "transition removed");
+        else message_ = "select a transition or a directive in the inspector (i) first";
         return;
       }
+      case U'A': add_directive(); return;
+      case U'{': if (setplay_count() > 1) select_setplay(setplay_ + setplay_count() - 1); else choose_setplay(); return;
+      case U'}': if (setplay_count() > 1) select_setplay(setplay_ + 1); else choose_setplay(); return;
+      case U'S': choose_setplay(); return;
+      case U'N': if (play) run_command(edit::RenumberSteps{play_index()}, "steps renumbered 0, 1, 2 ... (nextSteps follow)"); return;
+      case U'M': mirror(); return;
       default: break;
     }
   }
@@ -760,7 +867,7 @@ void Editor::handle_mouse(const Key& key) {
     const Drag done = *drag_;
     drag_.reset();
     const std::string label = print(current->participants[done.participant].player);
-    run_command(edit::MoveParticipant{{0, static_cast<std::uint32_t>(step_), static_cast<std::uint32_t>(done.participant)},
+    run_command(edit::MoveParticipant{{play_index(), static_cast<std::uint32_t>(step_), static_cast<std::uint32_t>(done.participant)},
                                       done.position.x, done.position.y},
                 label + " dragged to (" + print_number(done.position.x) + ", " + print_number(done.position.y) + ")");
   }

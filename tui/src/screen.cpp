@@ -153,11 +153,21 @@ std::string Editor::keys_hint() const {
     case Mode::preview: return "Space play/pause  . , one cycle  Left/Right scrub  +/- speed  Home/End  p/Esc close";
     case Mode::normal: break;
   }
+  // A file of several setplays: which one, and how to change it, comes first.
+  const std::string several = setplay_count() > 1 ? "{ } setplay " + std::to_string(setplay_ + 1) + "/" +
+                                                        std::to_string(setplay_count()) + "  " : std::string();
   switch (focus_) {
     case Focus::field:
       // The most used first: at 80 columns the end is cut.
-      return "Tab player  arrows move (Shift x10)  [ ] step  u undo  s save  p preview  ? keys  q quit  e $EDITOR  n/D step  a/d player  T transition  i g t panes";
-    case Focus::inspector: return "Up/Down field  Enter edit  R retarget transition  X remove transition  Esc field  u undo  s save  ? keys";
+      return several + "Tab player  arrows move (Shift x10)  [ ] step  u undo  s save  p preview  ? keys  q quit  e $EDITOR  n/D step  a/d player  T transition  N renumber  M mirror  i g t panes";
+    case Focus::inspector: {
+      const auto rows = inspector_rows();
+      const bool on_directive = inspector_row_ < rows.size() && rows[inspector_row_].kind == InspectorRow::Kind::directive;
+      const bool on_transition = inspector_row_ < rows.size() && rows[inspector_row_].kind == InspectorRow::Kind::transition;
+      if (on_directive) return several + "Up/Down field  Enter edit directive  X remove directive  A add directive  Esc field  u undo  s save  ? keys";
+      if (on_transition) return several + "Up/Down field  Enter edit condition  A add directive  R retarget  X remove transition  Esc field  u undo  ? keys";
+      return several + "Up/Down field  Enter edit  Esc field  u undo  s save  ? keys";
+    }
     case Focus::diagnostics: return "Up/Down choose  Enter jump to the place  Esc field  e $EDITOR  ? keys";
     case Focus::text: return "Up/Down PgUp/PgDn scroll  Home top  Esc field  e $EDITOR  ? keys";
   }
@@ -193,6 +203,7 @@ void Editor::render(Grid& grid) const {
   std::string title = " setplay tui  " + (path_.empty() ? std::string("(no file)") : path_) + (dirty() ? " [modified]" : "");
   if (disk_changed_) title += " [changed on disk]";
   if (play) title += "  setplay " + play->name;
+  if (play && setplay_count() > 1) title += " (" + std::to_string(setplay_ + 1) + " of " + std::to_string(setplay_count()) + ")";
   title += "  field " + profile_name_ + " (" + profile_source_ + ")";
   grid.fill(l.title, U' ', Style::title);
   grid.text(0, 0, title, Style::title);
@@ -420,9 +431,12 @@ void Editor::render_help(Grid& grid) const {
       "Selection         Tab Shift-Tab  next / previous participant      [ ] PgUp PgDn  previous / next step",
       "                  mouse click  select a player or a step    mouse drag  move a player (one undo step)",
       "Moving            arrows  0.5 m     Shift+arrows  5 m",
+      "Setplays          { }  previous / next setplay of the file    S  choose one by number or name",
       "Steps             n  add a step (copy of this one)    D  remove this step (nextSteps to it go too)",
+      "                  N  renumber the steps 0, 1, 2 ... (nextSteps follow)    M  mirror left <-> right (:invertible only)",
       "Participants      a  add (asks the role)    d  remove the selected one",
       "Transitions       T  add (asks: step id, finish or abort)    in the inspector: R retarget, X remove",
+      "Directives        in the inspector, on a transition or a directive: A add one (text);  on a directive: Enter edit, X remove",
       "Undo              u Ctrl-Z  undo     Ctrl-R Ctrl-Y  redo",
       "Panes             i inspector (Enter edits the field)   g diagnostics (Enter jumps)   t text   Esc field",
       "Files             s Ctrl-S  save (atomic; a file changed on disk is never overwritten silently)",

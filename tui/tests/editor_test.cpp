@@ -389,6 +389,155 @@ TEST_F(EditorTest, TheSiblingScenarioPutsItsOpponentsOnTheField) {
   EXPECT_EQ(grid.at(cell->first, cell->second).glyph, static_cast<char32_t>(std::to_string(first.number)[0]));
 }
 
+// The thesis corner, then a second, invertible setplay of the same plays whose last step
+// has id 7: a file of two setplays for the chooser, renumber and mirror.
+std::string two_setplays(const std::string& corner) {
+  std::string second = corner.substr(corner.find("(setplay "));
+  const auto swap = [&second](const std::string& from, const std::string& to) {
+    for (std::size_t at = second.find(from); at != std::string::npos; at = second.find(from, at + to.size()))
+      second.replace(at, from.size(), to);
+  };
+  swap("simpleCorner :id 0 :invertible false", "mirrorCorner :id 1 :invertible true");
+  swap("(step :id 2 ", "(step :id 7 ");
+  swap("(nextStep :id 2 ", "(nextStep :id 7 ");
+  return corner + "\n" + second;
+}
+
+TEST_F(EditorTest, AFileOfSeveralSetplaysHasAChooser) {
+  host.files["lib/two.setplay"] = two_setplays(corner);
+  Editor editor = open("lib/two.setplay");
+  std::string shown = screen(editor);
+  EXPECT_NE(shown.find("setplay simpleCorner (1 of 2)"), std::string::npos) << shown;
+  Grid grid(120, 40);
+  editor.render(grid);
+  EXPECT_EQ(grid.row(39).rfind("{ } setplay 1/2", 0), 0u) << grid.row(39);
+  EXPECT_NE(grid.row(1).find("Field - step 0"), std::string::npos);
+  editor.handle(Key::of(U'}'));
+  EXPECT_EQ(editor.selected_setplay(), 1u);
+  shown = screen(editor);
+  EXPECT_NE(shown.find("setplay mirrorCorner (2 of 2)"), std::string::npos) << shown;
+  EXPECT_NE(shown.find("1: -> 7 if"), std::string::npos) << shown;  // its own steps
+  EXPECT_NE(shown.find("7: finish if"), std::string::npos) << shown;
+  // An edit goes to the setplay shown, not to the first one.
+  const std::string before = editor.text();
+  editor.handle(Key::of(KeyKind::right));
+  const std::size_t second = before.find("(setplay :name mirrorCorner");
+  EXPECT_EQ(editor.text().substr(0, second), before.substr(0, second));
+  EXPECT_NE(editor.text().substr(second).find("(pt :x 52.5 :y 34)"), std::string::npos);
+  // { wraps round; S picks by number or by name.
+  editor.handle(Key::of(U'{'));
+  EXPECT_EQ(editor.selected_setplay(), 0u);
+  editor.handle(Key::of(U'{'));
+  EXPECT_EQ(editor.selected_setplay(), 1u);
+  editor.handle(Key::of(U'S'));
+  ASSERT_EQ(editor.mode(), Mode::prompt);
+  type(editor, "simpleCorner");
+  editor.handle(Key::of(KeyKind::enter));
+  EXPECT_EQ(editor.selected_setplay(), 0u);
+  EXPECT_NE(editor.message().find("(1 of 2)"), std::string::npos) << editor.message();
+  editor.handle(Key::of(U'S'));
+  type(editor, "3");
+  editor.handle(Key::of(KeyKind::enter));
+  EXPECT_EQ(editor.selected_setplay(), 0u);
+  EXPECT_NE(editor.message().find("no setplay `3`"), std::string::npos) << editor.message();
+  // One setplay: no chooser in the title or the status line.
+  Editor single = open();
+  shown = screen(single);
+  EXPECT_EQ(shown.find("(1 of 1)"), std::string::npos);
+  EXPECT_EQ(shown.find("{ } setplay"), std::string::npos);
+}
+
+TEST_F(EditorTest, RenumberAndMirrorGoThroughTheEngineAndUndo) {
+  host.files["lib/two.setplay"] = two_setplays(corner);
+  Editor editor = open("lib/two.setplay");
+  // The first setplay is not invertible: refused, nothing changed.
+  const std::string original = editor.text();
+  editor.handle(Key::of(U'M'));
+  EXPECT_EQ(editor.text(), original);
+  EXPECT_NE(editor.message().find("not :invertible"), std::string::npos) << editor.message();
+  EXPECT_NE(screen(editor).find("simpleCorner is not :invertible"), std::string::npos);
+  // N on the first changes nothing (0, 1, 2 already).
+  editor.handle(Key::of(U'N'));
+  EXPECT_EQ(editor.text(), original);
+  editor.handle(Key::of(U'}'));
+  editor.handle(Key::of(U'N'));
+  std::string shown = screen(editor);
+  EXPECT_NE(shown.find("1: -> 2 if"), std::string::npos) << shown;
+  EXPECT_NE(shown.find("2: finish if"), std::string::npos) << shown;
+  const std::size_t second = original.find("(setplay :name mirrorCorner");
+  EXPECT_EQ(editor.text().substr(0, second), original.substr(0, second));
+  EXPECT_EQ(editor.text().find("(step :id 7"), std::string::npos);
+  // Mirror: every y negated in the second setplay only.
+  const std::string renumbered = editor.text();
+  editor.handle(Key::of(U'M'));
+  EXPECT_EQ(editor.text().substr(0, second), original.substr(0, second));
+  EXPECT_NE(editor.text().substr(second).find("(at cornerP (pt :x 52 :y -34))"), std::string::npos) << editor.text();
+  EXPECT_NE(editor.message().find("mirrored mirrorCorner"), std::string::npos);
+  shown = screen(editor);
+  EXPECT_NE(shown.find("cornerP    (pt :x 52 :y -34)"), std::string::npos) << shown;
+  editor.handle(Key::of(U'u'));
+  EXPECT_EQ(editor.text(), renumbered);
+  editor.handle(Key::of(U'u'));
+  EXPECT_EQ(editor.text(), original);
+}
+
+TEST_F(EditorTest, DirectivesAreAddedEditedAndRemovedInTheInspector) {
+  Editor editor = open();
+  editor.handle(Key::of(U'i'));
+  auto rows = editor.inspector_rows();
+  // Step 0: id waitTime abortTime leadPlayer condition, 3 participants, -> 1 and its 2 directives.
+  ASSERT_EQ(rows.size(), 11u);
+  EXPECT_EQ(rows[9].kind, InspectorRow::Kind::directive);
+  EXPECT_EQ(rows[9].value, "(do :players (list cornerP) :actions (list (bto :players (list receiver))))");
+  std::string shown = screen(editor);
+  EXPECT_NE(shown.find("  dir 2    (do :players (list receiver)"), std::string::npos) << shown;
+  // Edit directive 2 in place: the prompt starts with its text.
+  for (int i = 0; i < 10; ++i) editor.handle(Key::of(KeyKind::down));
+  EXPECT_NE(editor.keys_hint().find("Enter edit directive"), std::string::npos);
+  editor.handle(Key::of(KeyKind::enter));
+  ASSERT_EQ(editor.mode(), Mode::prompt);
+  EXPECT_NE(screen(editor).find("directive 2 of the transition: (do :players (list receiver) :actions (list (intercept)))"),
+            std::string::npos);
+  for (int i = 0; i < 13; ++i) editor.handle(Key::of(KeyKind::backspace));  // "(intercept)))"
+  type(editor, "(receiveBall)))");
+  editor.handle(Key::of(KeyKind::enter));
+  EXPECT_NE(editor.text().find("(do :players (list receiver) :actions (list (receiveBall)))"), std::string::npos)
+      << editor.message();
+  const std::string edited = editor.text();
+  // Add one from a fragment, on the transition row.
+  editor.handle(Key::of(KeyKind::up));
+  editor.handle(Key::of(KeyKind::up));
+  ASSERT_EQ(editor.inspector_rows()[8].kind, InspectorRow::Kind::transition);
+  editor.handle(Key::of(U'A'));
+  ASSERT_EQ(editor.mode(), Mode::prompt);
+  type(editor, "(do :players (list shooter) :actions (list (pos :region (pt :x 40 :y 5))))");
+  editor.handle(Key::of(KeyKind::enter));
+  rows = editor.inspector_rows();
+  ASSERT_EQ(rows.size(), 12u) << editor.message();
+  EXPECT_EQ(rows[11].value, "(do :players (list shooter) :actions (list (pos :region (pt :x 40 :y 5))))");
+  shown = screen(editor);
+  EXPECT_NE(shown.find("  dir 3    (do :players (list shooter)"), std::string::npos) << shown;
+  // A fragment that is not a directive is refused with the engine's reason.
+  editor.handle(Key::of(U'A'));
+  type(editor, "(do :players");
+  editor.handle(Key::of(KeyKind::enter));
+  EXPECT_EQ(editor.inspector_rows().size(), 12u);
+  EXPECT_EQ(editor.message().rfind("directive added: ", 0), 0u) << editor.message();
+  // Remove directive 1 (the pass; the new directive is chosen, two rows below), then undo the three edits.
+  editor.handle(Key::of(KeyKind::up));
+  editor.handle(Key::of(KeyKind::up));
+  EXPECT_NE(editor.keys_hint().find("X remove directive"), std::string::npos);
+  editor.handle(Key::of(U'X'));
+  EXPECT_EQ(editor.text().find("(bto :players (list receiver))"), std::string::npos);
+  EXPECT_EQ(editor.inspector_rows().size(), 11u);
+  EXPECT_NE(editor.message().find("directive 1 removed"), std::string::npos) << editor.message();
+  editor.handle(Key::of(U'u'));
+  editor.handle(Key::of(U'u'));
+  EXPECT_EQ(editor.text(), edited);
+  editor.handle(Key::of(U'u'));
+  EXPECT_EQ(editor.text(), corner);
+}
+
 TEST_F(EditorTest, HelpShowsTheKeySheet) {
   Editor editor = open();
   editor.handle(Key::of(U'?'));

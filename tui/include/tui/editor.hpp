@@ -80,9 +80,10 @@ enum class Mode : std::uint8_t {
 
 // One row of the inspector: a field of the step, a participant or a transition.
 struct InspectorRow {
-  enum class Kind : std::uint8_t { step_id, wait_time, abort_time, lead, condition, participant, transition } kind;
-  std::uint32_t index = 0;  // participant or transition index
+  enum class Kind : std::uint8_t { step_id, wait_time, abort_time, lead, condition, participant, transition, directive } kind;
+  std::uint32_t index = 0;  // participant or transition index (a directive's transition)
   std::string label, value;
+  std::uint32_t directive = 0;  // for a directive row: its index in the transition's list
 };
 
 class Editor {
@@ -109,6 +110,8 @@ class Editor {
   const Diagnostics& diagnostics() const { return diagnostics_; }
   std::optional<std::size_t> selected_participant() const { return participant_; }
   std::size_t selected_step() const { return step_; }
+  std::size_t selected_setplay() const { return setplay_; }  // index in the file
+  std::size_t setplay_count() const { return parsed_.document.setplays.size(); }
   const std::string& profile_name() const { return profile_name_; }
   std::vector<InspectorRow> inspector_rows() const;
   std::string keys_hint() const;  // the keys that apply now
@@ -139,6 +142,12 @@ class Editor {
 
   // selection and views
   const Setplay* setplay() const;
+  std::uint32_t play_index() const { return static_cast<std::uint32_t>(setplay_); }
+  void select_setplay(std::size_t index);
+  void choose_setplay();  // asks a number or a name
+  void mirror();
+  void add_directive();
+  void remove_directive();
   const Step* step() const;
   const render::StepFigure* figure() const;
   void select_step(std::size_t index);
@@ -202,6 +211,7 @@ class Editor {
   std::optional<std::pair<std::uint32_t, std::uint32_t>> flash_;  // the last edit's bytes
 
   // selection
+  std::size_t setplay_ = 0;  // which setplay of the file the panes show
   std::size_t step_ = 0;
   std::optional<std::size_t> participant_;
   std::size_t inspector_row_ = 0;

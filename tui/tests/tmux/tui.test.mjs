@@ -44,6 +44,7 @@ function start(args, { cols = 120, rows = 40, env = {} } = {}) {
     socket,
     capture: () => execFileSync('tmux', ['-L', socket, 'capture-pane', '-p', '-t', 't'], { encoding: 'utf8' }),
     keys: (...keys) => execFileSync('tmux', ['-L', socket, 'send-keys', '-t', 't', ...keys]),
+    type: (text) => execFileSync('tmux', ['-L', socket, 'send-keys', '-t', 't', '-l', text]),
     bytes: (bytes) => execFileSync('tmux', ['-L', socket, 'send-keys', '-t', 't', '-H', ...bytes.map((b) => b.toString(16))]),
     dead: () => execFileSync('tmux', ['-L', socket, 'display-message', '-p', '-t', 't', '#{pane_dead}'], { encoding: 'utf8' }).trim() === '1',
     async waitFor(pattern, timeout = 5000) {
@@ -322,4 +323,95 @@ test('library mode: a browser save through the HTTP API shows in a clean tui wit
   } finally {
     server.kill('SIGTERM');
   }
+});
+
+// The corner, then a second, invertible setplay whose last step has id 7 (as in tui_tests).
+function twoSetplays() {
+  const second = corner.slice(corner.indexOf('(setplay '))
+    .replace('simpleCorner :id 0 :invertible false', 'mirrorCorner :id 1 :invertible true')
+    .replaceAll('(step :id 2 ', '(step :id 7 ')
+    .replaceAll('(nextStep :id 2 ', '(nextStep :id 7 ');
+  return `${corner}\n${second}`;
+}
+
+test('a file of several setplays: the chooser shows which one, and } { S change it', async () => {
+  const dir = library();
+  const file = path.join(dir, 'two.setplay');
+  fs.writeFileSync(file, twoSetplays());
+  const tui = start([file]);
+  let screen = await tui.waitFor('setplay simpleCorner (1 of 2)');
+  assert.match(screen.split('\n').at(-2), /^\{ \} setplay 1\/2 /, 'the status line names it');
+  tui.keys('}');
+  screen = await tui.waitFor('setplay mirrorCorner (2 of 2)');
+  assert.ok(screen.includes('7: finish if'), screen);
+  assert.match(screen.split('\n').at(-2), /^\{ \} setplay 2\/2 /);
+  tui.keys('S');
+  await tui.waitFor('setplay (number or name; 1:simpleCorner 2:mirrorCorner)');
+  tui.type('1');
+  tui.keys('Enter');
+  screen = await tui.waitFor('setplay simpleCorner (1 of 2)');
+  assert.ok(screen.includes('2: finish if'), screen);
+  tui.stop();
+});
+
+test('renumber and mirror keys: through the engine, mirror refused without :invertible', async () => {
+  const dir = library();
+  const file = path.join(dir, 'two.setplay');
+  const original = twoSetplays();
+  fs.writeFileSync(file, original);
+  const tui = start([file]);
+  await tui.waitFor('setplay simpleCorner (1 of 2)');
+  tui.keys('M');
+  await tui.waitFor('mirror: setplay simpleCorner is not :invertible');
+  assert.doesNotMatch(tui.capture(), /\[modified\]/);
+  tui.keys('}', 'N');
+  let screen = await tui.waitFor('steps renumbered');
+  assert.ok(screen.includes('2: finish if'), screen);
+  tui.keys('M');
+  screen = await tui.waitFor('mirrored mirrorCorner');
+  assert.match(screen, /cornerP\s+\(pt :x 52 :y -34\)/);
+  tui.keys('s');
+  await tui.waitFor('saved ');
+  const saved = fs.readFileSync(file, 'utf8');
+  const second = original.indexOf('(setplay :name mirrorCorner');
+  assert.equal(saved.slice(0, second), original.slice(0, second), 'the first setplay is untouched');
+  assert.ok(!saved.includes('(step :id 7'));
+  assert.ok(saved.slice(second).includes('(at cornerP (pt :x 52 :y -34))'));
+  assert.ok(!saved.slice(second).includes(':y 34)'));
+  tui.stop();
+});
+
+test('directives of a transition are added, edited and removed in the inspector', async () => {
+  const dir = library();
+  const file = path.join(dir, 'corner.setplay');
+  const tui = start([file]);
+  await tui.waitFor('Diagnostics (0)');
+  tui.keys('i');
+  for (let i = 0; i < 10; ++i) tui.keys('Down');
+  await tui.waitFor('Enter edit directive');
+  tui.keys('Enter');
+  await tui.waitFor('directive 2 of the transition: (do :players (list receiver) :actions (list (intercept)))');
+  for (let i = 0; i < 13; ++i) tui.keys('BSpace');
+  tui.type('(receiveBall)))');
+  tui.keys('Enter');
+  await tui.waitFor('directive 2 set');
+  tui.keys('Up', 'Up', 'A');
+  await tui.waitFor('add directive, e.g.');
+  tui.type('(do :players (list shooter) :actions (list (pos :region (pt :x 40 :y 5))))');
+  tui.keys('Enter');
+  await tui.waitFor('directive added');
+  await tui.waitFor(/dir 3 +\(do :players \(list shooter\)/);
+  tui.keys('Up', 'Up', 'X');
+  await tui.waitFor('directive 1 removed');
+  tui.keys('s');
+  await tui.waitFor('saved ');
+  const saved = fs.readFileSync(file, 'utf8');
+  assert.ok(!saved.includes('(bto :players (list receiver))'));
+  assert.ok(saved.includes('(do :players (list receiver) :actions (list (receiveBall)))'));
+  assert.ok(saved.includes('(do :players (list shooter) :actions (list (pos :region (pt :x 40 :y 5))))'));
+  // Only step 0's transition changed: the rest of the file is as it was.
+  const start0 = corner.indexOf('(nextStep :id 1'), end0 = corner.indexOf('(step :id 1');
+  assert.equal(saved.slice(0, start0), corner.slice(0, start0));
+  assert.equal(saved.slice(saved.indexOf('(step :id 1')), corner.slice(end0));
+  tui.stop();
 });
