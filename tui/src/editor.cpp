@@ -323,7 +323,12 @@ void Editor::scroll_text_to(std::uint32_t offset) {
 
 void Editor::jump_to_diagnostic() {
   if (diagnostics_.empty()) return;
-  const Diagnostic& chosen = diagnostics_[diagnostic_];
+  const Diagnostic chosen = diagnostics_[diagnostic_];
+  // A place in another setplay of the file shows that setplay first.
+  for (std::size_t i = 0; i < setplay_count(); ++i) {
+    const Span& span = parsed_.document.setplays[i].span;
+    if (i != setplay_ && chosen.span.begin >= span.begin && chosen.span.begin < span.end) select_setplay(i);
+  }
   scroll_text_to(chosen.span.begin);
   flash_ = std::pair{chosen.span.begin, std::max(chosen.span.end, chosen.span.begin + 1)};
   // Select the step (and the participant) whose text holds the place.

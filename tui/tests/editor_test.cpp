@@ -447,6 +447,21 @@ TEST_F(EditorTest, AFileOfSeveralSetplaysHasAChooser) {
   EXPECT_EQ(shown.find("{ } setplay"), std::string::npos);
 }
 
+TEST_F(EditorTest, ADiagnosticInTheSecondSetplayShowsThatSetplay) {
+  std::string text = two_setplays(corner);
+  text.replace(text.rfind("(nextStep :id 7 "), 16, "(nextStep :id 9 ");
+  host.files["lib/two.setplay"] = text;
+  Editor editor = open("lib/two.setplay");
+  ASSERT_FALSE(editor.diagnostics().empty());
+  EXPECT_GE(editor.diagnostics().back().span.begin, text.find("(setplay :name mirrorCorner"));
+  editor.handle(Key::of(U'g'));
+  for (std::size_t i = 0; i < editor.diagnostics().size(); ++i) editor.handle(Key::of(KeyKind::down));
+  editor.handle(Key::of(KeyKind::enter));
+  EXPECT_EQ(editor.selected_setplay(), 1u);
+  EXPECT_EQ(editor.selected_step(), 1u);
+  EXPECT_NE(screen(editor).find("setplay mirrorCorner (2 of 2)"), std::string::npos);
+}
+
 TEST_F(EditorTest, RenumberAndMirrorGoThroughTheEngineAndUndo) {
   host.files["lib/two.setplay"] = two_setplays(corner);
   Editor editor = open("lib/two.setplay");
