@@ -458,7 +458,14 @@ TEST_F(EditorTest, ADiagnosticInTheSecondSetplayShowsThatSetplay) {
   for (std::size_t i = 0; i < editor.diagnostics().size(); ++i) editor.handle(Key::of(KeyKind::down));
   editor.handle(Key::of(KeyKind::enter));
   EXPECT_EQ(editor.selected_setplay(), 1u);
-  EXPECT_EQ(editor.selected_step(), 1u);
+  // The step of the second setplay whose text holds the place.
+  const std::uint32_t place = editor.diagnostics().back().span.begin;
+  const auto& steps = parse(text).document.setplays[1].steps;
+  std::size_t holder = steps.size();
+  for (std::size_t i = 0; i < steps.size(); ++i)
+    if (place >= steps[i].span.begin && place < steps[i].span.end) holder = i;
+  ASSERT_LT(holder, steps.size());
+  EXPECT_EQ(editor.selected_step(), holder);
   EXPECT_NE(screen(editor).find("setplay mirrorCorner (2 of 2)"), std::string::npos);
 }
 
