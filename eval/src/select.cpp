@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "ball_only_places.hpp"
 #include "setplay/exec/executor.hpp"
 #include "setplay/geometry.hpp"
 #include "setplay/resolve.hpp"
@@ -58,22 +59,8 @@ std::string report_text(const exec::ConditionReport& report) {
   return text + ")";
 }
 
-// Points that name players resolve to the ball: only the ball's own place is known.
-class BallOnly final : public PlaceContext {
- public:
-  BallOnly(const FieldProfile& field, Vec2 ball) : field_(field), ball_(ball) {}
-  const FieldProfile& field() const override { return field_; }
-  Vec2 ball_position() const override { return ball_; }
-  std::optional<Vec2> player_position(const PlayerRef&) const override { return std::nullopt; }
-  const ParameterValue* parameter(std::string_view) const override { return nullptr; }
-
- private:
-  const FieldProfile& field_;
-  Vec2 ball_;
-};
-
 // Three values: true, false, or nullopt (not judged without players).
-std::optional<bool> judge(const Condition& c, const BallOnly& places, const Features& situation,
+std::optional<bool> judge(const Condition& c, const BallOnlyPlaces& places, const Features& situation,
                           std::vector<std::string>& unjudged) {
   switch (c.kind) {
     case ConditionKind::true_: return true;
@@ -130,7 +117,7 @@ Applicability applies_in_situation(const Setplay& setplay, const FieldProfile& p
   const auto ball = band_centre(profile, situation);
   if (!ball) return {false, "unknown bands"};
   std::vector<std::string> unjudged;
-  const auto value = judge(*zero->condition, BallOnly(profile, *ball), situation, unjudged);
+  const auto value = judge(*zero->condition, BallOnlyPlaces(profile, *ball), situation, unjudged);
   if (value) return {*value, std::string("step 0's condition is ") + (*value ? "true" : "false") + " there"};
   std::string names;
   for (const auto& name : unjudged) names += (names.empty() ? "" : ", ") + name;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "ball_only_places.hpp"
 #include "setplay/json.hpp"
 #include "setplay/random.hpp"
 #include "setplay/resolve.hpp"
@@ -102,20 +103,6 @@ Vec2 random_point_in(const Shape& shape, Random& random) {
   }
   return p;
 }
-
-// Points of the region that name the ball or players resolve to the scenario's ball.
-class ScenarioPlaces final : public PlaceContext {
- public:
-  ScenarioPlaces(const FieldProfile& field, Vec2 ball) : field_(field), ball_(ball) {}
-  const FieldProfile& field() const override { return field_; }
-  Vec2 ball_position() const override { return ball_; }
-  std::optional<Vec2> player_position(const PlayerRef&) const override { return std::nullopt; }
-  const ParameterValue* parameter(std::string_view) const override { return nullptr; }
-
- private:
-  const FieldProfile& field_;
-  Vec2 ball_;
-};
 
 preview::OpponentBehaviour draw_behaviour(const BehaviourMix& mix, Random& random) {
   const double u = random.uniform();
@@ -242,7 +229,7 @@ preview::Scenario trial_scenario(const preview::Scenario& base, const Variations
   if (variations.extra_defenders && variations.extra_defenders->count > 0) {
     const FieldProfile* field = find_profile(s.profile);
     if (!field) field = &default_profile();
-    const Shape shape = resolve_region(variations.extra_defenders->region, ScenarioPlaces(*field, s.ball));
+    const Shape shape = resolve_region(variations.extra_defenders->region, BallOnlyPlaces(*field, s.ball));
     std::uint32_t number = 0;
     for (const auto& opponent : s.opponents) number = std::max(number, opponent.number);
     for (std::uint32_t k = 0; k < variations.extra_defenders->count; ++k) {

@@ -9,64 +9,12 @@
 #include <thread>
 
 #include "server_fixture.hpp"
+#include "sse_reader.hpp"
 
 namespace setplay::server::testing {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Reads one SSE stream on its own thread; close() leaves at the next bytes received.
-class StreamReader {
- public:
-  StreamReader(int port, std::string path, httplib::Headers headers = {}) {
-    thread_ = std::thread([this, port, path = std::move(path), headers = std::move(headers)] {
-      httplib::Client client("127.0.0.1", port);
-      client.set_read_timeout(60, 0);
-      auto result = client.Get(path, headers, [this](const char* data, std::size_t size) {
-        std::lock_guard lock(mutex_);
-        text_.append(data, size);
-        changed_.notify_all();
-        return !closing_;
-      });
-      std::lock_guard lock(mutex_);
-      status_ = result ? result->status : -1;
-      finished_ = true;
-      changed_.notify_all();
-    });
-  }
-  ~StreamReader() { close(); }
-  bool wait_for(const std::string& needle, std::chrono::seconds timeout = std::chrono::seconds(60)) {
-    std::unique_lock lock(mutex_);
-    return changed_.wait_for(lock, timeout, [&] { return text_.find(needle) != std::string::npos; });
-  }
-  bool wait_finished(std::chrono::seconds timeout = std::chrono::seconds(60)) {
-    std::unique_lock lock(mutex_);
-    return changed_.wait_for(lock, timeout, [&] { return finished_; });
-  }
-  void close() {
-    {
-      std::lock_guard lock(mutex_);
-      closing_ = true;
-    }
-    if (thread_.joinable()) thread_.join();
-  }
-  std::string text() {
-    std::lock_guard lock(mutex_);
-    return text_;
-  }
-  int status() {
-    std::lock_guard lock(mutex_);
-    return status_;
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable changed_;
-  std::string text_;
-  bool closing_ = false, finished_ = false;
-  int status_ = 0;
-  std::thread thread_;
-};
 
 struct Event {
   std::string name, data;
@@ -172,7 +120,7 @@ TEST_F(Evaluations, TheResultEqualsSetplayEvalOnTheSameInputs) {
   copy_from_library("fivedpo_free_kick");
   const std::string id = start({{"file", "fivedpo_free_kick"}, {"trials", 300}, {"jobs", 2}});
   ASSERT_FALSE(id.empty());
-  StreamReader reader(server_->port(), "/api/eval/" + id + "/events");
+  SseReader reader(server_->port(), "/api/eval/" + id + "/events");
   ASSERT_TRUE(reader.wait_finished()) << reader.text();
   auto events = events_of(reader.text());
   ASSERT_GE(events.size(), 2u) << reader.text();
@@ -205,7 +153,7 @@ TEST_F(Evaluations, TheResultEqualsSetplayEvalOnTheSameInputs) {
 TEST_F(Evaluations, DeleteCancelsARunningEvaluationAndTheStreamSaysSo) {
   const std::string id = start({{"text", thesis_corner()}, {"trials", 100'000}});
   ASSERT_FALSE(id.empty());
-  StreamReader reader(server_->port(), "/api/eval/" + id + "/events");
+  SseReader reader(server_->port(), "/api/eval/" + id + "/events");
   ASSERT_TRUE(reader.wait_for("event: progress")) << reader.text();
   auto res = client()->Delete(("/api/eval/" + id).c_str());
   ASSERT_TRUE(res);
@@ -226,7 +174,7 @@ TEST_F(Evaluations, ClosingTheStreamCancels) {
   const std::string id = start({{"text", thesis_corner()}, {"trials", 100'000}});
   ASSERT_FALSE(id.empty());
   {
-    StreamReader reader(server_->port(), "/api/eval/" + id + "/events");
+    SseReader reader(server_->port(), "/api/eval/" + id + "/events");
     ASSERT_TRUE(reader.wait_for("event: progress")) << reader.text();
     reader.close();
   }
@@ -255,7 +203,7 @@ TEST_F(Evaluations, AFullQueueAnswers429AndTheNextWaitsItsTurn) {
   EXPECT_EQ(parse->status, 200);
   {
     // A stream on a waiting evaluation says where it is in the queue at once.
-    StreamReader watcher(server_->port(), "/api/eval/" + waiting[1] + "/events");
+    SseReader watcher(server_->port(), "/api/eval/" + waiting[1] + "/events");
     EXPECT_TRUE(watcher.wait_for("event: queued\nid: 0\ndata: {\"position\":1}", std::chrono::seconds(5)))
         << watcher.text();
     watcher.close();
@@ -287,7 +235,7 @@ TEST_F(Evaluations, ThePreviewRunsOneTrialAsTheCliDoes) {
   auto res = post_json("/api/preview", {{"text", text}, {"libraryScenario", "fivedpo_free_kick"}, {"trial", 4}});
   ASSERT_TRUE(res);
   ASSERT_EQ(res->status, 200) << res->body;
-  StreamReader reader(server_->port(), body_json(res)["events"].get<std::string>() + "?rate=0");
+  SseReader reader(server_->port(), body_json(res)["events"].get<std::string>() + "?rate=0");
   ASSERT_TRUE(reader.wait_finished()) << reader.text();
   std::string streamed;
   for (const Event& e : events_of(reader.text())) streamed += e.data + "\n";
