@@ -624,4 +624,21 @@ TEST_F(Cli, EvalRecordsCasesAndSelectRanksTheBetterPlayFirst) {
   EXPECT_EQ(run({"select", "plays", "--cases", "cbr.conf", "--situation", "transverse=sideways"}).exit_code, 2);
 }
 
+TEST_F(Cli, TheReadmesEvalExampleIsWhatTheProgramPrints) {
+  // The README tour shows `setplay eval` with its output: it must stay true.
+  const std::string readme = slurp(fs::path(SETPLAY_SOURCE_DIR) / "README.md");
+  const std::string prompt = "$ build/bin/setplay eval setplays/fivedpo_free_kick.setplay --trials 2000 | head -2\n";
+  const auto at = readme.find(prompt);
+  ASSERT_NE(at, std::string::npos) << "the README's eval example moved; update this test";
+  const auto start = at + prompt.size();
+  const std::string shown = readme.substr(start, readme.find("```", start) - start);
+  const Outcome run_now = run({"eval", library("fivedpo_free_kick.setplay"), "--trials", "2000"});
+  ASSERT_EQ(run_now.exit_code, 0) << run_now.err;
+  std::istringstream lines(run_now.out);
+  std::string first, second;
+  std::getline(lines, first);
+  std::getline(lines, second);
+  EXPECT_EQ(first + "\n" + second + "\n", shown);
+}
+
 }  // namespace
