@@ -460,7 +460,8 @@ TEST_F(EditorTest, ADiagnosticInTheSecondSetplayShowsThatSetplay) {
   EXPECT_EQ(editor.selected_setplay(), 1u);
   // The step of the second setplay whose text holds the place.
   const std::uint32_t place = editor.diagnostics().back().span.begin;
-  const auto& steps = parse(text).document.setplays[1].steps;
+  const ParseResult parsed = parse(text);  // kept: `steps` refers into it
+  const auto& steps = parsed.document.setplays[1].steps;
   std::size_t holder = steps.size();
   for (std::size_t i = 0; i < steps.size(); ++i)
     if (place >= steps[i].span.begin && place < steps[i].span.end) holder = i;
