@@ -9,7 +9,7 @@ import { mkdtempSync, readFileSync, writeFileSync, rmSync, existsSync } from 'no
 import { tmpdir } from 'node:os';
 import { join, dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { startServer, launchBrowser } from './harness.mjs';
+import { startServer, launchBrowser, centerOf } from './harness.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const webDir = resolve(here, '..', '..');
@@ -40,15 +40,7 @@ test('a pass-then-shoot in at most 12 actions, by drawing', { skip: ready || fal
     const s = window.setplayEditor?.store.getState();
     return s && s.model && s.modelVersion === s.version && !s.parsePending;
   }, null, { timeout: 20000 });
-  // The centre of what `selector` draws, once it is drawn.
-  const center = async (selector) => {
-    for (let i = 0; i < 50; i++) {
-      const b = await page.locator(selector).first().boundingBox().catch(() => null);
-      if (b) return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
-      await page.waitForTimeout(100);
-    }
-    throw new Error(`${selector} is not drawn`);
-  };
+  const center = (selector) => centerOf(page, selector);
   // A field point (metres) on the screen.
   const onScreen = (p) => state((q) => {
     const m = document.querySelector('svg.field').getScreenCTM();

@@ -34,3 +34,14 @@ export async function launchBrowser() {
   return { context, close: async () => { await context.close(); rmSync(profile, { recursive: true, force: true }); } };
 }
 
+
+// The centre of what `selector` draws on `page`, once it is drawn (the field and the graph
+// redraw after each change).
+export async function centerOf(page, selector) {
+  for (let i = 0; i < 50; i++) {
+    const b = await page.locator(selector).first().boundingBox().catch(() => null);
+    if (b) return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
+    await page.waitForTimeout(100);
+  }
+  throw new Error(`${selector} is not drawn`);
+}

@@ -9,7 +9,7 @@ import { spawn, spawnSync } from 'node:child_process';
 import { tmpdir } from 'node:os';
 import { join, dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launchBrowser } from './harness.mjs';
+import { launchBrowser, centerOf } from './harness.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const webDir = resolve(here, '..', '..');
@@ -272,14 +272,7 @@ test('the editor page: windows, graph, conflicts, downloads, server state', { sk
       assert.ok(Math.hypot(opponents[0].x - opponents[1].x, opponents[0].y - opponents[1].y) >= gap - 1e-9, JSON.stringify(opponents));
       // The ball dragged onto the kicker: a click there picks the kicker, the next the ball.
       // The field redraws after each change: wait until the element is there and drawn.
-      const center = async (sel) => {
-        for (let i = 0; i < 50; i++) {
-          const b = await page.locator(sel).first().boundingBox().catch(() => null);
-          if (b) return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
-          await page.waitForTimeout(100);
-        }
-        throw new Error(`${sel} is not drawn`);
-      };
+      const center = (sel) => centerOf(page, sel);
       await waitModel();
       const ball = await center('.field .ball');
       const kicker = await center('.field .player[data-role="kicker"] circle.body');
