@@ -31,35 +31,24 @@ add_test(NAME web_unit COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_
 set_tests_properties(web_unit PROPERTIES LABELS web)
 
 if(TARGET setplay)
-  add_test(NAME web_browser
-    COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/run.mjs
-      --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST}
-      --artifacts ${CMAKE_BINARY_DIR}/test-artifacts)
-  set_tests_properties(web_browser PROPERTIES TIMEOUT 300 LABELS web)
+  # One browser test: NAME, its script in tests/browser/, its timeout in seconds. Each
+  # starts `setplay serve` on loopback and drives Chromium (docs/testing.md).
+  function(setplay_browser_test name script timeout)
+    add_test(NAME ${name}
+      COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/${script}
+        --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST} --artifacts ${CMAKE_BINARY_DIR}/test-artifacts)
+    set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS web)
+  endfunction()
+  setplay_browser_test(web_browser run.mjs 300)
   # Every draggable thing at realistic mouse event rates (issue 11).
-  add_test(NAME web_drag
-    COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/drag.mjs
-      --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST})
-  set_tests_properties(web_drag PROPERTIES TIMEOUT 600 LABELS web)
+  setplay_browser_test(web_drag drag.mjs 600)
   # Smaller windows, the step graph, conflicts, downloads, a server that goes away (issue 11).
-  add_test(NAME web_ui
-    COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/ui.mjs
-      --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST})
-  set_tests_properties(web_ui PROPERTIES TIMEOUT 300 LABELS web)
+  setplay_browser_test(web_ui ui.mjs 300)
   # A pass-then-shoot drawn in at most 12 user actions, previewed to finished (issue 11).
-  add_test(NAME web_authoring
-    COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/authoring.mjs
-      --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST})
-  set_tests_properties(web_authoring PROPERTIES TIMEOUT 300 LABELS web)
+  setplay_browser_test(web_authoring authoring.mjs 300)
   # The preview player: condition bands, the outcome at its cycle, the ball's trail, the
   # out-of-step ring (issues 10 and 11).
-  add_test(NAME web_player
-    COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/player.mjs
-      --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST})
-  set_tests_properties(web_player PROPERTIES TIMEOUT 300 LABELS web)
+  setplay_browser_test(web_player player.mjs 300)
   # The Evaluate panel: run with progress, cancel, chart and funnel, a failed trial in the preview (issue 9).
-  add_test(NAME web_eval
-    COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/eval.mjs
-      --setplay $<TARGET_FILE:setplay> --web ${WEB_DIST} --artifacts ${CMAKE_BINARY_DIR}/test-artifacts)
-  set_tests_properties(web_eval PROPERTIES TIMEOUT 300 LABELS web)
+  setplay_browser_test(web_eval eval.mjs 300)
 endif()
