@@ -7,7 +7,7 @@ import {
   getAt, setAt, kindOfNode, mapSpans, regionShape, shapeCenter, stepPositions, positionKey, roundTo, samePlayer,
 } from './model.js';
 import { offsetMap, byteLength } from './utf8.js';
-import { undoTransaction, redoTransaction, diffText } from './store.js';
+import { undoTransaction, redoTransaction, diffText, applyBytePatch } from './store.js';
 
 // Sets (or, with undefined, removes) a value inside a plain JSON tree, immutably.
 export function updateIn(root, path, value) {
@@ -41,7 +41,11 @@ export function modelAfterPatch(model, patch, node) {
 // text as it is now (`command` may be a function of the state). `light`: the answer
 // carries only the changed node (a drag's many moves); the diagnostics then come from
 // the parse the text change schedules. Returns the dispatched state, or null.
-export async function runEdit(ctx, command, { group, selection, origin = 'edit', light = false } = {}) {
+export function runEdit(ctx, command, options = {}) {
+  return trackEdit(ctx, sendEdit(ctx, command, options));
+}
+
+async function sendEdit(ctx, command, { group, selection, origin = 'edit', light = false } = {}) {
   for (let attempt = 0; attempt < 3; attempt++) {
     // Indices and offsets are read from the model: it must be the current text's.
     if (ctx.getState().modelVersion !== ctx.getState().version && ctx.flushParse) {
@@ -307,12 +311,61 @@ export function removeTransition(ctx, stepIndex, index) {
 }
 
 // --------------------------------------------------------------------- history, misc
+// Edits still waiting for the engine, per context. Undo and redo wait for them, so that
+// undo takes back the last edit the user made, not the last one the engine answered
+// (two quick clicks on "+ Opponent" and Undo: the second opponent goes).
+const pendingEdits = new WeakMap();
+
+// Marks `promise` (an edit on its way) as pending until it settles; returns it.
+export function trackEdit(ctx, promise) {
+  let pending = pendingEdits.get(ctx);
+  if (!pending) pendingEdits.set(ctx, (pending = new Set()));
+  pending.add(promise);
+  const settled = () => pending.delete(promise);
+  promise.then(settled, settled);
+  return promise;
+}
+
+export function hasPendingEdits(ctx) {
+  return (pendingEdits.get(ctx)?.size || 0) > 0;
+}
+
+// Waits until no edit is pending: an edit that settles may start the next (a drag's
+// latest move waits for the answer to the one before), so look again, a few rounds at most.
+async function pendingSettled(ctx) {
+  for (let round = 0; round < 8 && hasPendingEdits(ctx); round++) {
+    await Promise.allSettled([...pendingEdits.get(ctx)]);
+    await new Promise((resolve) => setTimeout(resolve, 0));
+  }
+}
+
+const historyQueues = new WeakMap();
+
+// Undo and redo go in the order pressed. With nothing pending (the usual case) they are
+// dispatched at once and return the new state; otherwise they return a promise of it.
+function historyStep(ctx, makeTransaction) {
+  const apply = () => {
+    try {
+      return ctx.dispatch(makeTransaction(ctx.getState()));
+    } catch (error) {
+      return reportEditError(ctx, error);
+    }
+  };
+  let queue = historyQueues.get(ctx);
+  if (!queue) historyQueues.set(ctx, (queue = { busy: 0, tail: Promise.resolve() }));
+  if (!queue.busy && !hasPendingEdits(ctx)) return apply();
+  queue.busy++;
+  const result = queue.tail.then(() => pendingSettled(ctx)).then(apply).finally(() => { queue.busy--; });
+  queue.tail = result.catch(() => {});
+  return result;
+}
+
 export function undo(ctx) {
-  return ctx.dispatch(undoTransaction(ctx.getState()));
+  return historyStep(ctx, undoTransaction);
 }
 
 export function redo(ctx) {
-  return ctx.dispatch(redoTransaction(ctx.getState()));
+  return historyStep(ctx, redoTransaction);
 }
 
 export function selectStep(ctx, step) {
@@ -323,49 +376,58 @@ export function selectStep(ctx, step) {
 // engine's scenario commands (POST /api/scenario/edit); the ball and opponents drawn on
 // the field are read from the engine's answer. The text holds what the user set (the
 // ball, opponents); the preview takes the rest from the setplay (the engine's default
-// scenario: our players at step 0, the play mode step 0 asks for).
+// scenario: our players at step 0, the play mode step 0 asks for). Each answer's patch
+// and inverse go into the store's one history, with the setplay's edits.
 //
 // Scenario edits go one at a time, each on the text the previous one left, so that two
 // quick clicks on "+ Opponent" add two. A move still waiting for its turn is replaced by
-// a newer move of the same thing: a drag sends only its latest position.
+// a newer move of the same thing in the same group: a drag sends only its latest position.
 const scenarioQueues = new WeakMap();
 
 function sameMove(a, b) {
-  if (a.type !== b.type) return false;
-  return a.type === 'moveBall' || (a.type === 'moveOpponent' && a.index === b.index);
+  if (a.group !== b.group || a.command.type !== b.command.type) return false;
+  return a.command.type === 'moveBall' || (a.command.type === 'moveOpponent' && a.command.index === b.command.index);
 }
 
-export function runScenarioEdit(ctx, command) {
+export function runScenarioEdit(ctx, command, { group } = {}) {
   let queue = scenarioQueues.get(ctx);
   if (!queue) {
     queue = { tail: Promise.resolve(), waiting: null };
     scenarioQueues.set(ctx, queue);
   }
-  if (queue.waiting && sameMove(queue.waiting.command, command)) {
-    queue.waiting.command = command;
+  const request = { command, group };
+  if (queue.waiting && sameMove(queue.waiting.request, request)) {
+    queue.waiting.request = request;
     return queue.waiting.promise;
   }
-  const entry = { command, promise: null };
+  const entry = { request, promise: null };
   entry.promise = queue.tail.then(() => {
     if (queue.waiting === entry) queue.waiting = null;
-    return applyScenarioEdit(ctx, entry.command);
+    return applyScenarioEdit(ctx, entry.request);
   });
   queue.waiting = entry;
   queue.tail = entry.promise.catch(() => {});
-  return entry.promise;
+  return trackEdit(ctx, entry.promise);
 }
 
-async function applyScenarioEdit(ctx, command) {
+async function applyScenarioEdit(ctx, { command, group }) {
   const before = ctx.getState();
   const reply = await ctx.api.editScenario(before.scenario.text ?? null, command, before.profileName);
-  if (ctx.getState().scenario.text !== before.scenario.text) return null;  // a newer edit won
-  if (!reply.changed && before.scenario.text != null) return ctx.getState();
+  if (ctx.getState().scenario.text !== before.scenario.text) return null;  // undone, reset or reloaded meanwhile
+  if (!reply.changed) return ctx.getState();
+  // The store applies the patch; it must give the engine's text, or undo would not restore it.
+  if (applyBytePatch(before.scenario.text ?? reply.base, reply.patch) !== reply.text) {
+    throw new Error('the scenario patch does not give the engine\'s text');
+  }
   const own = JSON.parse(reply.text);
-  return ctx.dispatch({ set: { scenario: {
-    text: reply.text,
-    ball: own.ball !== undefined ? reply.scenario.ball : null,
-    opponents: reply.scenario.opponents,
-  } } });
+  return ctx.dispatch({
+    scenarioEdit: {
+      base: reply.base, patch: reply.patch, undo: reply.undo,
+      ball: own.ball !== undefined ? reply.scenario.ball : null,
+      opponents: reply.scenario.opponents,
+    },
+    annotations: { origin: 'edit', group },
+  });
 }
 
 // The editor's scenario text for POST /api/preview (`editorScenario`: its ball and
@@ -378,12 +440,30 @@ export function addOpponent(ctx, x = 30, y = 0) {
   return runScenarioEdit(ctx, { type: 'addOpponent', x, y });
 }
 
-export function moveOpponent(ctx, index, x, y) {
-  return runScenarioEdit(ctx, { type: 'moveOpponent', index, x: roundTo(x, 0.1), y: roundTo(y, 0.1) });
+export function removeOpponent(ctx, index) {
+  return runScenarioEdit(ctx, { type: 'removeOpponent', index });
 }
 
-export function moveBall(ctx, x, y) {
-  return runScenarioEdit(ctx, { type: 'moveBall', x: roundTo(x, 0.1), y: roundTo(y, 0.1) });
+export function moveOpponent(ctx, index, x, y, { group } = {}) {
+  return runScenarioEdit(ctx, { type: 'moveOpponent', index, x: roundTo(x, 0.1), y: roundTo(y, 0.1) }, { group });
+}
+
+export function moveBall(ctx, x, y, { group } = {}) {
+  return runScenarioEdit(ctx, { type: 'moveBall', x: roundTo(x, 0.1), y: roundTo(y, 0.1) }, { group });
+}
+
+// Forgets the scenario's ball and opponents (the engine's default scenario again); one
+// undo step, which brings the text back as it was. It waits for the edits before it.
+export function resetScenario(ctx) {
+  let queue = scenarioQueues.get(ctx);
+  if (!queue) scenarioQueues.set(ctx, (queue = { tail: Promise.resolve(), waiting: null }));
+  const promise = queue.tail.then(() => {
+    if (ctx.getState().scenario.text == null) return ctx.getState();
+    return ctx.dispatch({ scenarioEdit: { reset: true }, annotations: { origin: 'edit' } });
+  });
+  queue.waiting = null;
+  queue.tail = promise.catch(() => {});
+  return trackEdit(ctx, promise);
 }
 
 // Where a participant of a step is drawn and whether it may be dragged.

@@ -9,19 +9,31 @@ import {
 } from './model.js';
 import {
   moveParticipant, showPredictedMove, confirmMove, moveRegionHandle, participantsOf, positionContext, moveBall, addOpponent, moveOpponent,
-  reportEditError,
+  removeOpponent, resetScenario, reportEditError, trackEdit,
 } from './commands.js';
 import { freeSpot, createPicker } from './placement.js';
 import { createArrowTool } from './arrow_tool.js';
 
-function coalesce(fn) {
-  let running = false, pending = null;
+// Runs `fn` one call at a time; a call made while one runs replaces any call waiting.
+// From the first call until the last one ends, the burst counts as an edit pending in
+// `ctx` (commands.js, trackEdit), so that an undo waits for the drag's last move.
+function coalesce(ctx, fn) {
+  let running = false, pending = null, idle = null;
   const run = (args) => {
     if (running) { pending = args; return; }
     running = true;
+    if (!idle) {
+      let resolve;
+      idle = new Promise((r) => { resolve = r; });
+      idle.resolve = resolve;
+      trackEdit(ctx, idle);
+    }
     Promise.resolve().then(() => fn(args)).catch((e) => console.error(e)).finally(() => {
       running = false;
-      if (pending) { const next = pending; pending = null; run(next); }
+      if (pending) { const next = pending; pending = null; run(next); return; }
+      const done = idle;
+      idle = null;
+      done.resolve();
     });
   };
   return run;
@@ -65,7 +77,9 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       const spot = freeSpotOnField(st, { x: 0.3 * (profileOf(st)?.length || 105), y: 0 });
       addOpponent(ctx, spot.x, spot.y).catch((e) => reportEditError(ctx, e));
     } }, '+ Opponent'),
-    h('button', { class: 'small ghost', title: 'Forget the scenario ball and opponents', onclick: () => store.dispatch({ set: { scenario: { text: null, ball: null, opponents: [] } } }) }, 'Reset scenario'),
+    h('button', { class: 'small ghost', title: 'Forget the scenario ball and opponents (undo brings them back)', onclick: () => {
+      resetScenario(ctx).catch((e) => reportEditError(ctx, e));
+    } }, 'Reset scenario'),
     coords);
   const svg = s('svg', { class: 'field', role: 'application', tabindex: 0, 'aria-label': 'Field: drag players, regions and the ball; arrow keys nudge the selection' });
   const defs = s('defs', {},
@@ -445,14 +459,16 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
   // A drag edits from a model parsed from the current text (typing may be unparsed yet),
   // so its first edit waits for the parse started at pointerdown, at most a second.
   const parsed = () => Promise.race([ctx.flushParse?.(), new Promise((r) => setTimeout(r, 1000))]);
-  const runMove = coalesce(async (args) => {
+  const runMove = coalesce(ctx, async (args) => {
     await args.ready;
     return args.shown ? confirmMove(ctx, args.shown) : moveParticipant(ctx, args);
   });
   // The ball and opponents are the scenario text's, changed by the engine one command
-  // at a time; a refused move (off the pitch) is reported, not thrown.
-  const runScenarioMove = coalesce(({ kind, index, x, y }) =>
-    (kind === 'ball' ? moveBall(ctx, x, y) : moveOpponent(ctx, index, x, y)).catch((e) => reportEditError(ctx, e)));
+  // at a time (the scenario queue of commands.js keeps only a drag's latest waiting
+  // move); a drag's moves share its group, one undo step. A refused move (off the
+  // pitch) is reported, not thrown.
+  const runScenarioMove = ({ kind, index, x, y, group }) =>
+    (kind === 'ball' ? moveBall(ctx, x, y, { group }) : moveOpponent(ctx, index, x, y, { group })).catch((e) => reportEditError(ctx, e));
   // A drag's move: shown in the text at once when the engine's patch is predictable
   // (commands.js, showPredictedMove), confirmed by the engine in the background.
   const dragMove = (args) => {
@@ -460,7 +476,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     const shown = st.modelVersion === st.version ? showPredictedMove(ctx, args) : null;
     runMove({ ...args, shown });
   };
-  const runRegion = coalesce(async ({ path, handle, x, y, group, dx, dy, ready }) => {
+  const runRegion = coalesce(ctx, async ({ path, handle, x, y, group, dx, dy, ready }) => {
     await ready;
     if (handle === 'body') await moveRegionHandle(ctx, { path, handle, x: dx, y: dy, group });
     else await moveRegionHandle(ctx, { path, handle, x, y, group });
@@ -520,7 +536,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     const p = toField(e);
     const x = snap(p.x, e), y = snap(p.y, e);
     if (drag.kind === 'participant') dragMove({ step: state().selection.step, index: drag.index, x, y, group: drag.group, ready: drag.ready });
-    else if (drag.kind === 'ball' || drag.kind === 'opponent') runScenarioMove({ kind: drag.kind, index: drag.index, x, y });
+    else if (drag.kind === 'ball' || drag.kind === 'opponent') runScenarioMove({ kind: drag.kind, index: drag.index, x, y, group: drag.group });
     else if (drag.handle === 'body') {
       const dx = snap(p.x - drag.last.x, e), dy = snap(p.y - drag.last.y, e);
       if (dx || dy) {
@@ -573,9 +589,16 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
   svg.addEventListener('keydown', (e) => {
     const deltas = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
     if (e.key === 'Escape') { store.dispatch({ selection: { item: null } }); return; }
-    if (!deltas[e.key]) return;
     const st = state();
     const item = st.selection.item;
+    // Delete takes a selected opponent out of the scenario (one undo step).
+    if ((e.key === 'Delete' || e.key === 'Backspace') && item?.type === 'opponent' && st.scenario.opponents[item.index]) {
+      e.preventDefault();
+      store.dispatch({ selection: { item: null } });
+      removeOpponent(ctx, item.index).catch((error) => reportEditError(ctx, error));
+      return;
+    }
+    if (!deltas[e.key]) return;
     if (!item) return;
     e.preventDefault();
     const step = e.shiftKey ? 5 : e.altKey ? 0.1 : 0.5;
@@ -595,9 +618,9 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       runRegion({ path: item.path, handle: 'body', dx, dy, group });
     } else if (item.type === 'opponent') {
       const o = st.scenario.opponents[item.index];
-      if (o) runScenarioMove({ kind: 'opponent', index: item.index, x: o.x + dx, y: o.y + dy });
+      if (o) runScenarioMove({ kind: 'opponent', index: item.index, x: o.x + dx, y: o.y + dy, group });
     } else if (item.type === 'ball' && st.scenario.ball) {
-      runScenarioMove({ kind: 'ball', x: st.scenario.ball.x + dx, y: st.scenario.ball.y + dy });
+      runScenarioMove({ kind: 'ball', x: st.scenario.ball.x + dx, y: st.scenario.ball.y + dy, group });
     }
     // Refocus the moved element after the re-render.
     requestAnimationFrame(() => {

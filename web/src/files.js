@@ -13,7 +13,8 @@ function loadText(ctx, name, text, etag, { isNew = false } = {}) {
     model: null, modelVersion: -1, diagnostics: [],
     history: history0,
     selection: { setplay: 0, step: 0, transition: null, item: null },
-    set: { file: { name, etag, savedText: isNew ? '' : text, conflict: null, status: isNew ? 'new' : 'opened', isNew }, highlight: null, scenario: { text: null, ball: null, opponents: [] } },
+    scenario: { text: null, ball: null, opponents: [] },
+    set: { file: { name, etag, savedText: isNew ? '' : text, conflict: null, status: isNew ? 'new' : 'opened', isNew }, highlight: null },
     annotations: { origin: 'load', addToHistory: false },
   });
 }
@@ -168,9 +169,9 @@ export async function resolveConflict(ctx, choice) {
   }
   if (choice === 'copy') {
     const name = copyName(st.file.name, await ctx.api.listLibrary());
-    const history = st.history;
+    const { history, scenario } = st;
     const result = await createFile(ctx, name, st.text);
-    ctx.dispatch({ history });  // the copy carries on the same edits
+    ctx.dispatch({ history, scenario });  // the copy carries on the same edits, the scenario's too
     return result;
   }
   return ctx.getState();

@@ -1,9 +1,14 @@
 // The document store: the single source of truth of the editor. State is immutable;
-// it changes only through dispatch(transaction). A transaction may change the text
-// (changes are invertible), replace the model, and set other fields. Annotations decide
-// how it enters the undo history: `addToHistory: false` (server echoes, loads) stays out,
-// and transactions that share a `group` (one drag, one burst of typing) are one undo step.
+// it changes only through dispatch(transaction). It holds two documents: the setplay
+// text and the preview scenario's JSON text. A transaction may change the setplay text
+// (changes are invertible), apply one engine patch to the scenario text (the engine's
+// answer carries its inverse), replace the model, and set other fields. Both documents
+// share one undo history, so undo takes edits back in the order they were made, whichever
+// document each touched. Annotations decide how a transaction enters it:
+// `addToHistory: false` (server echoes, loads) stays out, and transactions of one
+// document that share a `group` (one drag, one burst of typing) are one undo step.
 import { byteEdits, mapSpans } from './model.js';
+import { offsetMap } from './utf8.js';
 
 // ---------------------------------------------------------------------- text changes
 // A change is {from, to, insert} in string indices of the text before the transaction.
@@ -51,6 +56,43 @@ export function diffText(a, b) {
   return [{ from: start, to: endA, insert: b.slice(start, endB) }];
 }
 
+// ----------------------------------------------------------------- scenario changes
+// The scenario text changes only by the engine's patches (POST /api/scenario/edit): a
+// patch {from, to, text} replaces UTF-8 bytes [from, to) of the text. No JavaScript
+// writes scenario text; undo applies the engine's inverse patch.
+export function applyBytePatch(text, patch) {
+  const map = offsetMap(text);
+  if (!(patch.from >= 0 && patch.to >= patch.from && patch.to <= map.totalBytes)) throw new Error('scenario patch beyond the end of the text');
+  return text.slice(0, map.toIndex(patch.from)) + patch.text + text.slice(map.toIndex(patch.to));
+}
+
+// One scenario step of the history, from an engine answer ({base, patch, undo}) or a
+// reset (the scenario forgotten). The engine edits a missing scenario (null) as `base`,
+// the text that only names the field; undoing that edit gives null again.
+function scenarioStep(text, edit) {
+  if (edit.reset) return { reset: true, before: text };
+  const step = { patch: edit.patch, undo: edit.undo };
+  if (text == null) step.base = edit.base;
+  return step;
+}
+
+function applyScenarioStep(text, step) {
+  if (step.reset) return null;
+  const from = text ?? step.base;
+  if (from == null) throw new Error('a scenario patch without a text to apply it to');
+  return applyBytePatch(from, step.patch);
+}
+
+function revertScenarioStep(text, step) {
+  if (step.reset) return step.before;
+  const before = applyBytePatch(text, step.undo);
+  return 'base' in step ? null : before;
+}
+
+// What the field draws of a scenario: the engine's reading of its text, kept with the
+// history so that undo and redo need no round trip (the text itself comes from the patches).
+const scenarioView = (scenario) => ({ ball: scenario.ball, opponents: scenario.opponents });
+
 // --------------------------------------------------------------------------- state
 export function initialState(overrides = {}) {
   return {
@@ -82,7 +124,7 @@ function pushHistory(history, entry, tr, now) {
   const last = done[done.length - 1];
   const group = tr.annotations.group;
   const within = tr.annotations.mergeWithin;
-  if (last && group && last.group === group && (within == null || now - last.time <= within)) {
+  if (last && group && last.group === group && last.doc === entry.doc && (within == null || now - last.time <= within)) {
     const merged = {
       ...last,
       steps: [...last.steps, ...entry.steps],
@@ -111,6 +153,7 @@ export function reduce(state, tr, now = Date.now()) {
     }
     if (annotations.addToHistory !== false) {
       const entry = {
+        doc: 'setplay',
         steps: [{ changes, inverse }],
         modelBefore: state.model,
         selectionBefore: state.selection,
@@ -120,6 +163,27 @@ export function reduce(state, tr, now = Date.now()) {
       next.history = pushHistory(state.history, entry, { annotations }, now);
     }
   }
+  // An engine answer for the scenario: {base, patch, undo, ball, opponents} (ball and
+  // opponents as the engine decoded the new text), or {reset: true}.
+  if (tr.scenarioEdit) {
+    const step = scenarioStep(state.scenario.text, tr.scenarioEdit);
+    const text = applyScenarioStep(state.scenario.text, step);
+    next.scenario = text == null ? { text: null, ball: null, opponents: [] }
+      : { text, ball: tr.scenarioEdit.ball ?? null, opponents: tr.scenarioEdit.opponents || [] };
+    if (annotations.addToHistory !== false) {
+      const entry = {
+        doc: 'scenario',
+        steps: [step],
+        scenarioBefore: scenarioView(state.scenario),
+        selectionBefore: state.selection,
+        group: annotations.group || null,
+        time: now,
+      };
+      next.history = pushHistory(next.history, entry, { annotations }, now);
+    }
+  }
+  // The whole scenario as it is (a load, undo, redo): no history of its own.
+  if (tr.scenario) next.scenario = tr.scenario;
   if ('model' in tr) {
     next.model = tr.model;
     next.modelVersion = 'modelVersion' in tr ? tr.modelVersion : next.version;
@@ -148,10 +212,33 @@ function replaySteps(text, steps, inverse) {
   return out;
 }
 
+function replayScenario(text, steps, inverse) {
+  let out = text;
+  if (inverse) {
+    for (let i = steps.length - 1; i >= 0; i--) out = revertScenarioStep(out, steps[i]);
+  } else {
+    for (const step of steps) out = applyScenarioStep(out, step);
+  }
+  return out;
+}
+
+// The undo of the last history entry, whichever document it changed, as a transaction
+// (null when there is nothing to undo). It stays out of the history itself.
 export function undoTransaction(state) {
   const { done, undone } = state.history;
   if (!done.length) return null;
   const entry = done[done.length - 1];
+  const annotations = { origin: 'undo', addToHistory: false };
+  if (entry.doc === 'scenario') {
+    const text = replayScenario(state.scenario.text, entry.steps, true);
+    const redoEntry = { ...entry, scenarioAfter: scenarioView(state.scenario), selectionAfter: state.selection };
+    return {
+      scenario: text == null ? { text: null, ball: null, opponents: [] } : { text, ...entry.scenarioBefore },
+      selection: entry.selectionBefore,
+      history: { done: done.slice(0, -1), undone: [...undone, redoEntry] },
+      annotations,
+    };
+  }
   const target = replaySteps(state.text, entry.steps, true);
   const redoEntry = { ...entry, modelAfter: state.model, selectionAfter: state.selection };
   return {
@@ -160,7 +247,7 @@ export function undoTransaction(state) {
     modelVersion: entry.modelBefore ? state.version + 1 : -1,
     selection: entry.selectionBefore,
     history: { done: done.slice(0, -1), undone: [...undone, redoEntry] },
-    annotations: { origin: 'undo', addToHistory: false },
+    annotations,
   };
 }
 
@@ -168,6 +255,15 @@ export function redoTransaction(state) {
   const { done, undone } = state.history;
   if (!undone.length) return null;
   const entry = undone[undone.length - 1];
+  if (entry.doc === 'scenario') {
+    const text = replayScenario(state.scenario.text, entry.steps, false);
+    return {
+      scenario: text == null ? { text: null, ball: null, opponents: [] } : { text, ...entry.scenarioAfter },
+      selection: entry.selectionAfter || state.selection,
+      history: { done: [...done, { ...entry, scenarioBefore: scenarioView(state.scenario) }], undone: undone.slice(0, -1) },
+      annotations: { origin: 'redo', addToHistory: false },
+    };
+  }
   const target = replaySteps(state.text, entry.steps, false);
   return {
     changes: diffText(state.text, target),

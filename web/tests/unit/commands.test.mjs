@@ -5,9 +5,10 @@ import {
   commitEdit, moveParticipant, moveRegionHandle, removeNode, removeStep, addStep, renumberSteps, addTransition,
   participantMove, regionHandleCommand, patchToChange, runEdit, undo, redo, appendToList, modelAfterPatch,
   predictMove, showPredictedMove, confirmMove, addOpponent, moveBall, previewScenario, renameRole, mirrorSetplay,
+  moveOpponent, removeOpponent, resetScenario,
 } from '../../src/commands.js';
 import { byteLength } from '../../src/utf8.js';
-import { smallDocument, spanOf } from './helpers.mjs';
+import { smallDocument, spanOf, fakeScenarioEngine } from './helpers.mjs';
 
 // A stand-in for POST /api/edit: it records the commands and answers with the patch the
 // test gives (UTF-8 byte offsets, as the engine does) and the test's model, marked.
@@ -192,25 +193,142 @@ test('an edit that changes nothing dispatches no text change', async () => {
 
 test('the ball and opponents are engine commands on the scenario text', async () => {
   const { store, ctx } = setup();
-  const log = [];
-  ctx.api.editScenario = async (scenario, command, profile) => {
-    log.push({ scenario, command, profile });
-    const own = scenario ? JSON.parse(scenario) : { profile };
-    if (command.type === 'moveBall') own.ball = { x: command.x, y: command.y };
-    if (command.type === 'addOpponent') own.opponents = [...(own.opponents || []), { number: 1, x: command.x, y: command.y }];
-    const text = JSON.stringify(own);
-    return { changed: true, text, scenario: { ball: own.ball || { x: 0, y: 0 }, opponents: (own.opponents || []).map((o) => ({ ...o, behaviour: 'mark_nearest' })) } };
-  };
+  const engine = fakeScenarioEngine();
+  ctx.api.editScenario = engine.editScenario;
+  const { log } = engine;
   assert.equal(previewScenario(store.getState()), null, 'no scenario until the user sets one: the engine\'s default');
   await addOpponent(ctx, 20, 1);
   assert.deepEqual(log[0], { scenario: null, command: { type: 'addOpponent', x: 20, y: 1 }, profile: 'rcss2d' });
   assert.equal(store.getState().scenario.ball, null, 'the text places no ball: drawn at the default place');
   assert.equal(store.getState().scenario.opponents[0].behaviour, 'mark_nearest', 'what is drawn is the engine\'s reading');
+  const afterAdd = store.getState().scenario.text;
   await moveBall(ctx, 9.04, 9);
   assert.deepEqual(log[1].command, { type: 'moveBall', x: 9, y: 9 });
-  assert.equal(log[1].scenario, JSON.stringify({ profile: 'rcss2d', opponents: [{ number: 1, x: 20, y: 1 }] }), 'sent for the text the last answer gave');
+  assert.equal(log[1].scenario, afterAdd, 'sent for the text the last answer gave');
   assert.deepEqual(store.getState().scenario.ball, { x: 9, y: 9 });
   assert.deepEqual(JSON.parse(previewScenario(store.getState())), { profile: 'rcss2d', opponents: [{ number: 1, x: 20, y: 1 }], ball: { x: 9, y: 9 } });
+});
+
+test('an answer whose patch does not give its text is refused, not half applied', async () => {
+  const { store, ctx } = setup();
+  const engine = fakeScenarioEngine();
+  ctx.api.editScenario = async (...args) => ({ ...(await engine.editScenario(...args)), text: '{}' });
+  await assert.rejects(addOpponent(ctx, 1, 2), /does not give the engine's text/);
+  assert.equal(store.getState().scenario.text, null);
+  assert.equal(store.getState().history.done.length, 0);
+});
+
+// Undo of scenario edits: the engine's inverse patches, in one history with the text's.
+test('undo takes back setplay and scenario edits in the reverse order they were made, and redo makes them again', async () => {
+  const { text, store, ctx, api } = setup(movingEngine());
+  Object.assign(api, fakeScenarioEngine());
+  const snap = () => ({ text: store.getState().text, scenario: store.getState().scenario.text });
+  const states = [snap()];
+  for (let i = 1; i <= 4; i++) await moveBall(ctx, i, -i, { group: 'drag-ball' });  // one drag
+  states.push(snap());
+  await moveParticipant(ctx, { step: 0, index: 1, x: 7, y: 7, group: 'drag-player' });
+  states.push(snap());
+  await addOpponent(ctx, 30, 5);
+  states.push(snap());
+  for (let i = 1; i <= 3; i++) await moveOpponent(ctx, 0, 30 - i, 5 + i, { group: 'drag-opp' });
+  states.push(snap());
+  assert.equal(store.getState().history.done.length, 4, 'a drag is one step, whichever document it moves');
+  assert.deepEqual(states[0], { text, scenario: null });
+  for (let i = states.length - 2; i >= 0; i--) {
+    await undo(ctx);
+    assert.deepEqual(snap(), states[i], `undo ${states.length - 1 - i}: both texts as they were, byte for byte`);
+  }
+  assert.deepEqual(store.getState().scenario, { text: null, ball: null, opponents: [] }, 'the field is the default scenario again');
+  for (let i = 1; i < states.length; i++) {
+    await redo(ctx);
+    assert.deepEqual(snap(), states[i], `redo ${i}`);
+  }
+  assert.deepEqual(store.getState().scenario.opponents.map((o) => [o.x, o.y]), [[27, 8]], 'the view follows the text');
+  assert.deepEqual(store.getState().scenario.ball, { x: 4, y: -4 });
+});
+
+test('two quick clicks on + Opponent add two, and an undo pressed before the answers removes the second', async () => {
+  const { store, ctx, api } = setup();
+  let open;
+  const gate = new Promise((r) => { open = r; });
+  Object.assign(api, fakeScenarioEngine({ gate: () => gate }));
+  const first = addOpponent(ctx, 10, 0);
+  const second = addOpponent(ctx, 20, 0);
+  const undone = undo(ctx);
+  assert.ok(undone instanceof Promise, 'the undo waits for the edits made before it');
+  open();
+  await Promise.all([first, second, undone]);
+  assert.deepEqual(store.getState().scenario.opponents.map((o) => o.x), [10]);
+  assert.equal(api.log.length, 2, 'the second went for the text the first left');
+  assert.equal(api.log[1].scenario, JSON.stringify({ profile: 'rcss2d', opponents: [{ number: 1, x: 10, y: 0 }] }, null, 2) + '\n');
+  assert.equal(store.getState().scenario.text, api.log[1].scenario, 'the text after the first add, byte for byte');
+  await undo(ctx);
+  assert.equal(store.getState().scenario.text, null);
+  await redo(ctx);
+  await redo(ctx);
+  assert.deepEqual(store.getState().scenario.opponents.map((o) => o.x), [10, 20]);
+});
+
+test('a drag of the ball sends only its latest waiting move and is one undo step', async () => {
+  const { store, ctx, api } = setup();
+  let open;
+  let gate = new Promise((r) => { open = r; });
+  Object.assign(api, fakeScenarioEngine({ gate: () => gate }));
+  const moves = [moveBall(ctx, 1, 0, { group: 'drag-9' })];
+  await new Promise((r) => setTimeout(r, 0));  // the first move is with the engine
+  for (let i = 2; i <= 5; i++) moves.push(moveBall(ctx, i, 0, { group: 'drag-9' }));
+  open();
+  gate = null;
+  await Promise.all(moves);
+  assert.deepEqual(api.log.map((l) => l.command.x), [1, 5], 'the first move, then the latest');
+  assert.deepEqual(store.getState().scenario.ball, { x: 5, y: 0 });
+  assert.equal(store.getState().history.done.length, 1);
+  await undo(ctx);
+  assert.equal(store.getState().scenario.text, null);
+  assert.equal(store.getState().scenario.ball, null);
+});
+
+test('a scenario edit after an undo drops the redo branch', async () => {
+  const { store, ctx, api } = setup(movingEngine());
+  Object.assign(api, fakeScenarioEngine());
+  await moveParticipant(ctx, { step: 0, index: 0, x: 2, y: 2, group: 'drag-1' });
+  await addOpponent(ctx, 10, 0);
+  const afterAdd = store.getState().scenario.text;
+  await moveOpponent(ctx, 0, 12, 3, { group: 'drag-2' });
+  await undo(ctx);
+  assert.equal(store.getState().scenario.text, afterAdd);
+  assert.equal(store.getState().history.undone.length, 1);
+  await moveBall(ctx, -5, 5, { group: 'drag-3' });
+  assert.equal(store.getState().history.undone.length, 0, 'nothing to redo');
+  const before = store.getState().scenario.text;
+  await redo(ctx);
+  assert.equal(store.getState().scenario.text, before, 'redo does nothing');
+  assert.deepEqual(store.getState().scenario.opponents.map((o) => [o.x, o.y]), [[10, 0]], 'the undone move stays undone');
+  await undo(ctx);
+  assert.equal(store.getState().scenario.text, afterAdd);
+  await undo(ctx);
+  await undo(ctx);
+  assert.equal(store.getState().scenario.text, null);
+  assert.equal(store.getState().text, smallDocument().text);
+});
+
+test('reset scenario is one undo step; undo brings the text back as it was', async () => {
+  const { store, ctx, api } = setup();
+  Object.assign(api, fakeScenarioEngine());
+  await addOpponent(ctx, 10, 0);
+  await moveBall(ctx, 3, 4);
+  const before = store.getState().scenario;
+  await resetScenario(ctx);
+  assert.deepEqual(store.getState().scenario, { text: null, ball: null, opponents: [] });
+  await undo(ctx);
+  assert.deepEqual(store.getState().scenario, before);
+  await redo(ctx);
+  assert.equal(store.getState().scenario.text, null);
+  await undo(ctx);
+  await removeOpponent(ctx, 0);
+  assert.deepEqual(store.getState().scenario.opponents, []);
+  await undo(ctx);
+  assert.deepEqual(store.getState().scenario, before, 'the removed opponent is back, with its number');
 });
 
 test('byteLength agrees with the spans of the helpers', () => {

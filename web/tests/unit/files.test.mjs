@@ -89,6 +89,8 @@ test('save mine as a copy: a new file with my text, the disk version untouched',
   await openFile(ctx, 'corner');
   api.disk.set('corner_mine', { text: 'an older copy', etag: '"x"' });
   edit(store, 'mine');
+  const scenario = { text: '{"profile": "rcss2d", "ball": {"x": 1, "y": 2}}', ball: { x: 1, y: 2 }, opponents: [] };
+  store.dispatch({ scenario });
   api.writeBehind('corner', 'theirs');
   await saveFile(ctx);
   await resolveConflict(ctx, 'copy');
@@ -99,6 +101,7 @@ test('save mine as a copy: a new file with my text, the disk version untouched',
   assert.equal(api.disk.get('corner_mine').text, 'an older copy');
   assert.equal(st.file.conflict, null);
   assert.equal(st.history.done.length, 1, 'the edits stay undoable in the copy');
+  assert.deepEqual(st.scenario, scenario, 'with the scenario they were made with');
 });
 
 test('a file deleted on disk is a conflict of its own kind', async () => {

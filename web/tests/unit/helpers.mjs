@@ -58,3 +58,41 @@ export function smallDocument() {
   };
   return { text, model };
 }
+
+// A stand-in for POST /api/scenario/edit that answers as the engine does: `base` (the text
+// edited, `{"profile": P}` for none), the patch and its inverse in UTF-8 bytes of the
+// common prefix and suffix, the new `text` and its decoded `scenario`. `gate`, when given,
+// is awaited before each answer (an engine that is slow to answer).
+export function fakeScenarioEngine({ gate = null } = {}) {
+  const log = [];
+  const engine = {
+    log,
+    async editScenario(scenario, command, profile) {
+      log.push({ scenario, command, profile });
+      if (gate) await gate();
+      const base = scenario ?? `{"profile": "${profile || 'rcss2d'}"}\n`;
+      const own = JSON.parse(base);
+      const opponents = own.opponents || [];
+      if (command.type === 'moveBall') own.ball = { x: command.x, y: command.y };
+      else if (command.type === 'addOpponent') own.opponents = [...opponents, { number: opponents.length + 1, x: command.x, y: command.y }];
+      else if (command.type === 'moveOpponent' || command.type === 'removeOpponent') {
+        if (!opponents[command.index]) throw new Error(`no opponent ${command.index}`);
+        own.opponents = command.type === 'removeOpponent' ? opponents.filter((_, i) => i !== command.index)
+          : opponents.map((o, i) => (i === command.index ? { ...o, x: command.x, y: command.y } : o));
+      }
+      const text = JSON.stringify(own, null, 2) + '\n';
+      let start = 0;
+      while (start < base.length && start < text.length && base[start] === text[start]) start++;
+      let endBase = base.length, endText = text.length;
+      while (endBase > start && endText > start && base[endBase - 1] === text[endText - 1]) { endBase--; endText--; }
+      const from = byteLength(base.slice(0, start));
+      const patch = { from, to: from + byteLength(base.slice(start, endBase)), text: text.slice(start, endText) };
+      const undo = { from, to: from + byteLength(patch.text), text: base.slice(start, endBase) };
+      return {
+        changed: base !== text, base, patch, undo, text,
+        scenario: { profile: own.profile, ball: own.ball || { x: 0, y: 0 }, opponents: (own.opponents || []).map((o) => ({ ...o, behaviour: 'mark_nearest' })) },
+      };
+    },
+  };
+  return engine;
+}

@@ -2,7 +2,7 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import {
   applyChanges, invertChanges, diffText, normalizeChanges, createStore, initialState,
-  undoTransaction, redoTransaction, reduce, isDirty,
+  undoTransaction, redoTransaction, reduce, isDirty, applyBytePatch,
 } from '../../src/store.js';
 
 test('changes apply and invert', () => {
@@ -88,4 +88,76 @@ test('text changes map model spans; set merges objects', () => {
   assert.equal(next.file.name, 'f');
   assert.equal(next.file.etag, null);
   assert.equal(isDirty(next), true);
+});
+
+// A scenario answer as the engine gives it: the bytes [from, to) of `text` (null: `base`)
+// replaced by `insert`, with the inverse patch.
+function scenarioAnswer(text, base, from, to, insert, view = {}) {
+  const enc = (t) => new TextEncoder().encode(t);
+  const dec = (b) => new TextDecoder().decode(b);
+  const old = dec(enc(text ?? base).slice(from, to));
+  return { base, patch: { from, to, text: insert }, undo: { from, to: from + enc(insert).length, text: old }, ball: null, opponents: [], ...view };
+}
+
+test('a scenario patch is in UTF-8 bytes', () => {
+  // "é" is two bytes: the 1 is byte 17, character 16.
+  assert.equal(applyBytePatch('{"n": "é", "x": 1}', { from: 17, to: 18, text: '25' }), '{"n": "é", "x": 25}');
+  assert.throws(() => applyBytePatch('{}', { from: 1, to: 9, text: '' }), /beyond the end/);
+});
+
+test('one history over the setplay and the scenario, undone in the reverse order', () => {
+  const base = '{"profile": "rcss2d"}';
+  const store = createStore(initialState({ text: 'x=0' }));
+  const snap = () => [store.getState().text, store.getState().scenario.text];
+  const states = [snap()];
+  store.dispatch({ changes: [{ from: 2, to: 3, insert: '1' }], annotations: { group: 'g' } });
+  states.push(snap());
+  // Same group, other document: a step of its own.
+  store.dispatch({ scenarioEdit: scenarioAnswer(null, base, 20, 20, ', "ball": {"x": 1, "y": 2}', { ball: { x: 1, y: 2 } }), annotations: { group: 'g' } });
+  states.push(snap());
+  const x = store.getState().scenario.text.indexOf('1');
+  store.dispatch({ scenarioEdit: scenarioAnswer(store.getState().scenario.text, base, x, x + 1, '7', { ball: { x: 7, y: 2 } }), annotations: { group: 'drag' } });
+  store.dispatch({ scenarioEdit: scenarioAnswer(store.getState().scenario.text, base, x, x + 1, '8', { ball: { x: 8, y: 2 } }), annotations: { group: 'drag' } });
+  states.push(snap());
+  assert.equal(store.getState().scenario.text, '{"profile": "rcss2d", "ball": {"x": 8, "y": 2}}');
+  store.dispatch({ changes: [{ from: 0, to: 0, insert: '!' }] });
+  states.push(snap());
+  assert.deepEqual(store.getState().history.done.map((e) => e.doc), ['setplay', 'scenario', 'scenario', 'setplay']);
+  for (let i = states.length - 2; i >= 0; i--) {
+    store.dispatch(undoTransaction(store.getState()));
+    assert.deepEqual(snap(), states[i]);
+  }
+  assert.equal(store.getState().scenario.ball, null);
+  assert.equal(undoTransaction(store.getState()), null);
+  for (let i = 1; i < states.length; i++) {
+    store.dispatch(redoTransaction(store.getState()));
+    assert.deepEqual(snap(), states[i]);
+  }
+  assert.deepEqual(store.getState().scenario.ball, { x: 8, y: 2 }, 'the engine\'s reading comes back with the text');
+});
+
+test('a scenario edit clears redo, and undo restores the selection', () => {
+  const store = createStore(initialState({ text: 'a' }));
+  store.dispatch({ changes: [{ from: 1, to: 1, insert: 'b' }] });
+  store.dispatch(undoTransaction(store.getState()));
+  store.dispatch({ selection: { item: { type: 'ball' } } });
+  store.dispatch({ scenarioEdit: scenarioAnswer(null, '{}', 1, 1, '"ball": {"x": 1, "y": 1}', { ball: { x: 1, y: 1 } }) });
+  assert.equal(redoTransaction(store.getState()), null);
+  store.dispatch({ selection: { item: null, step: 3 } });
+  store.dispatch(undoTransaction(store.getState()));
+  assert.deepEqual(store.getState().selection.item, { type: 'ball' });
+  assert.equal(store.getState().selection.step, 0);
+  assert.equal(store.getState().text, 'a');
+});
+
+test('a reset scenario comes back by undo', () => {
+  const text = '{"profile": "msl", "opponents": [{"number": 1, "x": 2, "y": 3}]}';
+  const opponents = [{ number: 1, x: 2, y: 3, behaviour: 'static' }];
+  const store = createStore(initialState({ scenario: { text, ball: null, opponents } }));
+  store.dispatch({ scenarioEdit: { reset: true } });
+  assert.deepEqual(store.getState().scenario, { text: null, ball: null, opponents: [] });
+  store.dispatch(undoTransaction(store.getState()));
+  assert.deepEqual(store.getState().scenario, { text, ball: null, opponents });
+  store.dispatch({ scenarioEdit: { reset: true }, annotations: { addToHistory: false } });
+  assert.equal(store.getState().history.done.length, 0, 'out of the history when asked');
 });
