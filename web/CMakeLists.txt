@@ -49,6 +49,8 @@ if(TARGET setplay)
   # The preview player: condition bands, the outcome at its cycle, the ball's trail, the
   # out-of-step ring (issues 10 and 11).
   setplay_browser_test(web_player player.mjs 300)
+  # One undo history over the setplay and the scenario: drags, adds, undo and redo in order (issue 8).
+  setplay_browser_test(web_undo undo.mjs 300)
   # The Evaluate panel: run with progress, cancel, chart and funnel, a failed trial in the preview (issue 9).
   setplay_browser_test(web_eval eval.mjs 300)
 endif()

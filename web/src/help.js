@@ -3,7 +3,7 @@ import { h } from './dom.js';
 
 export const SHORTCUTS = [
   ['?', 'Show or hide this help'],
-  ['Ctrl+Z', 'Undo (text and graphical edits alike)'],
+  ['Ctrl+Z', 'Undo (text, graphical and scenario edits alike)'],
   ['Ctrl+Shift+Z, Ctrl+Y', 'Redo'],
   ['Ctrl+S', 'Save to the library'],
   ['[ and ]', 'Previous / next step'],
@@ -14,6 +14,7 @@ export const SHORTCUTS = [
   ['a, or Shift+drag from a player', 'Arrow tool: draw a pass, run or shot into the selected transition'],
   ['Drag from step to step', 'In the step graph: add a nextStep transition'],
   ['Enter on a step', 'Select the step; Delete removes it; arrow keys move between steps'],
+  ['Delete on a scenario opponent', 'Remove it from the scenario'],
   ['r', 'Show or hide the named regions'],
   ['p', 'Run the preview'],
   ['Space', 'Play / pause the preview'],

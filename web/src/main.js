@@ -4,7 +4,7 @@ import { h, downloadText } from './dom.js';
 import { createStore, initialState, isDirty } from './store.js';
 import { createApi, normalizeProfiles } from './api.js';
 import { startParseSync } from './sync.js';
-import { undo, redo, selectStep } from './commands.js';
+import { undo, redo, selectStep, hasPendingEdits } from './commands.js';
 import { nodePathAtByte } from './model.js';
 import { createFieldView } from './field.js';
 import { createStepGraph } from './graph.js';
@@ -69,7 +69,8 @@ async function main() {
   const store = createStore(initialState());
   const sync = startParseSync(store, api, { onError: (e) => notify('Parse failed: ' + e.message, 'bad') });
   const ctx = { getState: store.getState, dispatch: store.dispatch, api, flushParse: () => sync.flush(), profileMemory: profileMemory() };
-  window.setplayEditor = { store, ctx, api, sync }; // for tests and the benchmark
+  // For tests and the benchmark; `pendingEdits()`: an edit is still waiting for the engine.
+  window.setplayEditor = { store, ctx, api, sync, pendingEdits: () => hasPendingEdits(ctx) };
 
   let toastTimer = null;
   function notify(message, kind = 'ok') {

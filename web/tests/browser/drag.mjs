@@ -1,7 +1,8 @@
 // Every draggable thing on the field, dragged with real mouse events at the rates a user
 // produces (a move every 16 ms and every 30 ms), three times each (issue 11: a bench
 // player dragged at 16 ms lost its role). After each drag the text must parse to the
-// expected node, only that node's text may differ, and one undo restores the text.
+// expected node, only that node's text may differ, and one undo restores the text (the
+// scenario's text, for the ball and an opponent).
 // Usage: node web/tests/browser/drag.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
 //          [--rates 16,30] [--repeats 3] [--only 'bench player']
 import test from 'node:test';
@@ -223,9 +224,8 @@ test('every draggable thing survives a drag at realistic event rates', { skip: r
             const before = await textOf();
             const beforeModel = await state(() => window.setplayEditor.store.getState().model);
             const undoDepth = await state(() => window.setplayEditor.store.getState().history.done.length);
-            // The scenario has no undo: go back and forth so that it stays on the field.
-            const sign = !spec.node && (spec.runs = (spec.runs || 0) + 1) % 2 === 0 ? -1 : 1;
-            const end = await drag(await centreOf(spec.grab), spec.by.map((v) => sign * v), interval);
+            const scenarioBefore = await state(() => window.setplayEditor.store.getState().scenario.text);
+            const end = await drag(await centreOf(spec.grab), spec.by, interval);
             const drop = await toField(end);
             await settle();
             const after = await textOf();
@@ -241,6 +241,11 @@ test('every draggable thing survives a drag at realistic event rates', { skip: r
                 }
               }
               assert.ok(await state(() => window.setplayEditor.store.getState().scenario.text), `${label}: the scenario is a text`);
+              // The drag is one undo step, and undo gives the scenario text back byte for byte.
+              await page.waitForFunction(() => !window.setplayEditor.pendingEdits());
+              assert.equal(await state(() => window.setplayEditor.store.getState().history.done.length), undoDepth + 1, `${label}: one undo step`);
+              await page.locator('#btn-undo').click();
+              await page.waitForFunction((b) => window.setplayEditor.store.getState().scenario.text === b, scenarioBefore);
               continue;
             }
             // Only the node's text changed (the fixture is ASCII: bytes are characters).
