@@ -413,7 +413,7 @@ export function runScenarioEdit(ctx, command, { group } = {}) {
 async function applyScenarioEdit(ctx, { command, group }) {
   const before = ctx.getState();
   const reply = await ctx.api.editScenario(before.scenario.text ?? null, command, before.profileName);
-  if (ctx.getState().scenario.text !== before.scenario.text) return null;  // undone, reset or reloaded meanwhile
+  if (ctx.getState().scenario !== before.scenario) return null;  // undone, reset or another file opened meanwhile
   if (!reply.changed) return ctx.getState();
   // The store applies the patch; it must give the engine's text, or undo would not restore it.
   if (applyBytePatch(before.scenario.text ?? reply.base, reply.patch) !== reply.text) {

@@ -312,6 +312,21 @@ test('a scenario edit after an undo drops the redo branch', async () => {
   assert.equal(store.getState().text, smallDocument().text);
 });
 
+test('an answer that comes after another file was opened is dropped', async () => {
+  const { store, ctx, api } = setup();
+  let open;
+  const gate = new Promise((r) => { open = r; });
+  Object.assign(api, fakeScenarioEngine({ gate: () => gate }));
+  const adding = addOpponent(ctx, 10, 0);
+  await new Promise((r) => setTimeout(r, 0));
+  // What files.js does on open: a new scenario (none) and a new history.
+  store.dispatch({ scenario: { text: null, ball: null, opponents: [] }, history: { done: [], undone: [] }, annotations: { addToHistory: false } });
+  open();
+  assert.equal(await adding, null);
+  assert.equal(store.getState().scenario.text, null);
+  assert.equal(store.getState().history.done.length, 0);
+});
+
 test('reset scenario is one undo step; undo brings the text back as it was', async () => {
   const { store, ctx, api } = setup();
   Object.assign(api, fakeScenarioEngine());
