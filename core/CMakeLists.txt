@@ -33,13 +33,14 @@ set(core_parser_tests_sources parser_constructs_test.cpp parser_errors_test.cpp
     parser_round_trip_guards_test.cpp parser_source_map_test.cpp parser_spans_test.cpp)
 set(core_printer_tests_sources printer_fragments_test.cpp printer_numbers_test.cpp
     printer_setplay_test.cpp)
+set(core_resolve_tests_sources resolve_strict_test.cpp)
 set(core_target_tests_sources target_fcportugal_test.cpp)
 set(core_validator_tests_sources validator_docs_test.cpp validator_model_test.cpp
     validator_robustness_test.cpp validator_suggest_test.cpp validator_text_test.cpp)
 set(core_vocabulary_tests_sources vocabulary_condition_shapes_test.cpp vocabulary_inference_test.cpp
     vocabulary_profiles_test.cpp
     vocabulary_tables_test.cpp)
-foreach(area edit json parser printer target validator vocabulary)
+foreach(area edit json parser printer resolve target validator vocabulary)
   set(test_binary core_${area}_tests)
   list(TRANSFORM ${test_binary}_sources PREPEND tests/)
   add_executable(${test_binary} ${${test_binary}_sources})

@@ -101,6 +101,9 @@ Vec2 centre(const Shape& shape, Vec2 from) {
       return shape.polygon.empty() ? from : sum * (1.0 / static_cast<double>(shape.polygon.size()));
     }
     case Shape::Kind::arc: {
+      // A whole disc's centre is its centre, not a point halfway out at some angle.
+      if (std::fabs(shape.angle_span) >= 360.0 && std::min(shape.radius_small, shape.radius_large) <= 0)
+        return shape.point;
       const double r = (shape.radius_small + shape.radius_large) / 2;
       return arc_point(shape, r, shape.angle_begin + shape.angle_span / 2);
     }

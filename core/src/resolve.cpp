@@ -1,102 +1,285 @@
-// Points and regions in metres (docs/preview.md, "Regions").
+// Points and regions in metres (docs/preview.md, "Regions"). One resolver serves both
+// modes: the lenient one (the executor, the preview) puts a default where something is
+// unknown, the strict one (render, the editor's field) says "unknown" there instead.
 #include "setplay/resolve.hpp"
 
 #include <algorithm>
+#include <map>
+#include <string>
 #include <type_traits>
 #include <variant>
 
 namespace setplay {
+namespace {
+
+class Resolver {
+ public:
+  Resolver(const PlaceContext& context, bool strict) : context_(context), strict_(strict) {}
+
+  std::optional<double> number(const Number& number) const {
+    if (!number.is_param()) return number.value;
+    const ParameterValue* value = context_.parameter(number.param);
+    if (strict_ && (!value || value->kind != ParameterValue::Kind::number)) return std::nullopt;
+    return value ? value->number : 0;
+  }
+
+  std::optional<Vec2> ball() const {
+    if (strict_ && !context_.knows_ball()) return std::nullopt;
+    return context_.ball_position();
+  }
+
+  std::optional<Vec2> point(const Point& point) const {
+    return std::visit([&](const auto& p) { return point_of(p); }, point.value);
+  }
+
+  std::optional<Shape> region(const Region& region) const {
+    return std::visit([&](const auto& r) { return region_of(r); }, region.value);
+  }
+
+ private:
+  std::optional<Vec2> xy(const Number& x, const Number& y) const {
+    const auto a = number(x), b = number(y);
+    if (!a || !b) return std::nullopt;
+    return Vec2{*a, *b};
+  }
+
+  std::optional<Vec2> point_of(const PointXY& p) const { return xy(p.x, p.y); }
+  std::optional<Vec2> point_of(const PointBall&) const { return ball(); }
+  std::optional<Vec2> point_of(const PointOfPlayer& p) const {
+    if (auto at = context_.player_position(p.player)) return at;
+    if (strict_) return std::nullopt;
+    return context_.ball_position();  // a player who is not there stands at the ball
+  }
+  std::optional<Vec2> point_of(const PointRelative& p) const {
+    const auto origin = point(*p.origin);
+    const auto offset = xy(p.x, p.y);
+    if (!origin || !offset) return std::nullopt;
+    return *origin + *offset;
+  }
+  std::optional<Vec2> point_of(const PointVariable& p) const {
+    if (p.value) return point(**p.value);
+    return parameter_point(p.name);
+  }
+  std::optional<Vec2> point_of(const PointParam& p) const { return parameter_point(p.name); }
+  std::optional<Vec2> point_of(const PointArithmetic& p) const {  // component by component
+    const auto a = point(*p.lhs), b = point(*p.rhs);
+    if (!a || !b) return std::nullopt;
+    switch (p.op) {
+      case '-': return *a - *b;
+      case '*': return Vec2{a->x * b->x, a->y * b->y};
+      case '/':
+        // A zero component leaves the other side's as it is; strictly, it is unknown.
+        if (strict_ && (b->x == 0 || b->y == 0)) return std::nullopt;
+        return Vec2{b->x != 0 ? a->x / b->x : a->x, b->y != 0 ? a->y / b->y : a->y};
+      default: return *a + *b;
+    }
+  }
+
+  std::optional<Vec2> parameter_point(std::string_view name) const {
+    const ParameterValue* value = context_.parameter(name);
+    if (!value) return strict_ ? std::nullopt : std::optional<Vec2>(context_.ball_position());
+    if (value->kind == ParameterValue::Kind::region && value->region) {
+      const auto shape = region(*value->region);
+      if (!shape) return std::nullopt;
+      if (strict_) return shape_centre(*shape);
+      return centre(*shape, context_.ball_position());
+    }
+    if (strict_ && value->kind != ParameterValue::Kind::point) return std::nullopt;
+    return value->point;
+  }
+
+  std::optional<Shape> region_of(const Point& p) const {
+    const auto at = point(p);
+    if (!at) return std::nullopt;
+    Shape shape;
+    shape.kind = Shape::Kind::point;
+    shape.point = *at;
+    return shape;
+  }
+  std::optional<Shape> region_of(const RegionNamed& r) const {
+    Shape shape;
+    if (const NamedRegionGeometry* named = find_named_region(context_.field(), r.name)) {  // aliases too
+      shape.kind = named->outside ? Shape::Kind::outside : Shape::Kind::polygon;
+      shape.polygon = named->polygon;
+    } else if (strict_) {
+      return std::nullopt;
+    }
+    return shape;
+  }
+  std::optional<Shape> region_of(const RegionVariable& r) const {
+    if (r.value) return region(**r.value);
+    return parameter_region(r.name);
+  }
+  std::optional<Shape> region_of(const RegionParam& r) const { return parameter_region(r.name); }
+  std::optional<Shape> region_of(const Arc& r) const {
+    const auto at = point(r.center);
+    const auto small = number(r.radius_small), large = number(r.radius_large);
+    const auto begin = number(r.angle_begin), span = number(r.angle_span);
+    if (!at || !small || !large || !begin || !span) return std::nullopt;
+    Shape shape;
+    shape.kind = Shape::Kind::arc;
+    shape.point = *at;
+    shape.radius_small = *small;
+    shape.radius_large = *large;
+    shape.angle_begin = *begin;
+    shape.angle_span = *span;
+    return shape;
+  }
+  std::optional<Shape> region_of(const Triangle& r) const {
+    Shape shape;
+    shape.kind = Shape::Kind::polygon;
+    for (const Point& p : r.points) {
+      const auto corner = point(p);
+      if (!corner) return std::nullopt;
+      shape.polygon.push_back(*corner);
+    }
+    return shape;
+  }
+  std::optional<Shape> region_of(const Rectangle& r) const {  // two opposite corners
+    if (r.points.size() < 2) return strict_ ? std::nullopt : std::optional<Shape>(Shape{});
+    const auto a = point(r.points[0]), b = point(r.points[1]);
+    if (!a || !b) return std::nullopt;
+    // Counter-clockwise from the lowest corner, whatever order the corners were written in.
+    const double x0 = std::min(a->x, b->x), x1 = std::max(a->x, b->x);
+    const double y0 = std::min(a->y, b->y), y1 = std::max(a->y, b->y);
+    Shape shape;
+    shape.kind = Shape::Kind::polygon;
+    shape.polygon = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    return shape;
+  }
+
+  std::optional<Shape> parameter_region(std::string_view name) const {
+    const ParameterValue* value = context_.parameter(name);
+    if (!value) return strict_ ? std::nullopt : std::optional<Shape>(Shape{});
+    if (value->kind == ParameterValue::Kind::region && value->region) return region(*value->region);
+    if (strict_ && value->kind != ParameterValue::Kind::point) return std::nullopt;
+    Shape shape;
+    shape.kind = Shape::Kind::point;
+    shape.point = value->point;
+    return shape;
+  }
+
+  const PlaceContext& context_;
+  bool strict_;
+};
+
+std::string place_key(const PlayerRef& player) {
+  if (player.is_role()) return "r:" + player.role;
+  return (player.team == Team::our ? "o:" : "t:") + std::to_string(player.number);
+}
+
+// The places known so far while an editor's steps are laid out.
+class StepPlaces final : public PlaceContext {
+ public:
+  StepPlaces(const FieldProfile& field, std::optional<Vec2> ball) : field_(field), ball_(ball) {}
+  const FieldProfile& field() const override { return field_; }
+  Vec2 ball_position() const override { return ball_.value_or(Vec2{}); }
+  bool knows_ball() const override { return ball_.has_value(); }
+  std::optional<Vec2> player_position(const PlayerRef& player) const override {
+    const auto found = places_.find(place_key(player));
+    if (found == places_.end()) return std::nullopt;
+    return found->second;
+  }
+  const ParameterValue* parameter(std::string_view) const override { return nullptr; }
+  void place(const PlayerRef& player, Vec2 at) { places_[place_key(player)] = at; }
+
+ private:
+  const FieldProfile& field_;
+  std::optional<Vec2> ball_;
+  std::map<std::string, Vec2> places_;
+};
+
+void add_region(const Region& region, const PlaceContext& context, StepGeometry& out) {
+  out.regions.push_back({region.span.begin, resolve_region_strict(region, context),
+                         resolve_region_points(region, context)});
+}
+
+void add_regions(const Condition& condition, const PlaceContext& context, StepGeometry& out) {
+  if (condition.region) add_region(**condition.region, context, out);
+  for (const Condition& operand : condition.operands) add_regions(operand, context, out);
+}
+
+void add_regions(const Action& action, const PlaceContext& context, StepGeometry& out) {
+  if (action.region) add_region(**action.region, context, out);
+  for (const Action& inner : action.actions) add_regions(inner, context, out);
+}
+
+}  // namespace
 
 double resolve_number(const Number& number, const PlaceContext& context) {
-  if (!number.is_param()) return number.value;
-  const ParameterValue* value = context.parameter(number.param);
-  return value ? value->number : 0;
+  return *Resolver(context, false).number(number);
 }
 
 Vec2 resolve_point(const Point& point, const PlaceContext& context) {
-  return std::visit(
-      [&](const auto& p) -> Vec2 {
-        using T = std::decay_t<decltype(p)>;
-        if constexpr (std::is_same_v<T, PointXY>) {
-          return {resolve_number(p.x, context), resolve_number(p.y, context)};
-        } else if constexpr (std::is_same_v<T, PointBall>) {
-          return context.ball_position();
-        } else if constexpr (std::is_same_v<T, PointOfPlayer>) {
-          return context.player_position(p.player).value_or(context.ball_position());
-        } else if constexpr (std::is_same_v<T, PointRelative>) {
-          return resolve_point(*p.origin, context) +
-                 Vec2{resolve_number(p.x, context), resolve_number(p.y, context)};
-        } else if constexpr (std::is_same_v<T, PointVariable> || std::is_same_v<T, PointParam>) {
-          if constexpr (std::is_same_v<T, PointVariable>) {
-            if (p.value) return resolve_point(**p.value, context);
-          }
-          const ParameterValue* value = context.parameter(p.name);
-          if (!value) return context.ball_position();
-          if (value->kind == ParameterValue::Kind::region && value->region)
-            return centre(resolve_region(*value->region, context), context.ball_position());
-          return value->point;
-        } else {  // PointArithmetic: component by component
-          const Vec2 a = resolve_point(*p.lhs, context), b = resolve_point(*p.rhs, context);
-          switch (p.op) {
-            case '-': return a - b;
-            case '*': return {a.x * b.x, a.y * b.y};
-            case '/': return {b.x != 0 ? a.x / b.x : a.x, b.y != 0 ? a.y / b.y : a.y};
-            default: return a + b;
-          }
-        }
-      },
-      point.value);
+  return *Resolver(context, false).point(point);
 }
 
 Shape resolve_region(const Region& region, const PlaceContext& context) {
-  Shape shape;
+  return *Resolver(context, false).region(region);
+}
+
+std::optional<double> resolve_number_strict(const Number& number, const PlaceContext& context) {
+  return Resolver(context, true).number(number);
+}
+
+std::optional<Vec2> resolve_point_strict(const Point& point, const PlaceContext& context) {
+  return Resolver(context, true).point(point);
+}
+
+std::optional<Shape> resolve_region_strict(const Region& region, const PlaceContext& context) {
+  return Resolver(context, true).region(region);
+}
+
+std::optional<Vec2> shape_centre(const Shape& shape) {
+  if (shape.kind == Shape::Kind::outside || shape.kind == Shape::Kind::nothing) return std::nullopt;
+  if (shape.kind == Shape::Kind::polygon && shape.polygon.empty()) return std::nullopt;
+  return centre(shape, Vec2{});
+}
+
+std::vector<std::optional<Vec2>> resolve_region_points(const Region& region, const PlaceContext& context) {
+  const Resolver strict(context, true);
+  std::vector<std::optional<Vec2>> points;
   std::visit(
       [&](const auto& r) {
         using T = std::decay_t<decltype(r)>;
-        if constexpr (std::is_same_v<T, Point>) {
-          shape.kind = Shape::Kind::point;
-          shape.point = resolve_point(r, context);
-        } else if constexpr (std::is_same_v<T, RegionNamed>) {
-          if (const NamedRegionGeometry* named = find_named_region(context.field(), r.name)) {
-            shape.kind = named->outside ? Shape::Kind::outside : Shape::Kind::polygon;
-            shape.polygon = named->polygon;
-          }
-        } else if constexpr (std::is_same_v<T, RegionVariable> || std::is_same_v<T, RegionParam>) {
-          if constexpr (std::is_same_v<T, RegionVariable>) {
-            if (r.value) {
-              shape = resolve_region(**r.value, context);
-              return;
-            }
-          }
-          const ParameterValue* value = context.parameter(r.name);
-          if (!value) return;
-          if (value->kind == ParameterValue::Kind::region && value->region) {
-            shape = resolve_region(*value->region, context);
-          } else {
-            shape.kind = Shape::Kind::point;
-            shape.point = value->point;
-          }
+        if constexpr (std::is_same_v<T, Triangle> || std::is_same_v<T, Rectangle>) {
+          for (const Point& p : r.points) points.push_back(strict.point(p));
         } else if constexpr (std::is_same_v<T, Arc>) {
-          shape.kind = Shape::Kind::arc;
-          shape.point = resolve_point(r.center, context);
-          shape.radius_small = resolve_number(r.radius_small, context);
-          shape.radius_large = resolve_number(r.radius_large, context);
-          shape.angle_begin = resolve_number(r.angle_begin, context);
-          shape.angle_span = resolve_number(r.angle_span, context);
-        } else if constexpr (std::is_same_v<T, Triangle>) {
-          shape.kind = Shape::Kind::polygon;
-          for (const Point& p : r.points) shape.polygon.push_back(resolve_point(p, context));
-        } else {  // Rectangle: two opposite corners
-          if (r.points.size() < 2) return;
-          const Vec2 a = resolve_point(r.points[0], context), b = resolve_point(r.points[1], context);
-          const double x0 = std::min(a.x, b.x), x1 = std::max(a.x, b.x);
-          const double y0 = std::min(a.y, b.y), y1 = std::max(a.y, b.y);
-          shape.kind = Shape::Kind::polygon;
-          shape.polygon = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+          points.push_back(strict.point(r.center));
+        } else if constexpr (std::is_same_v<T, RegionVariable>) {
+          if (r.value) points = resolve_region_points(**r.value, context);
         }
       },
       region.value);
-  return shape;
+  return points;
+}
+
+std::vector<StepGeometry> editor_step_geometry(const Setplay& setplay, const FieldProfile& field,
+                                               std::optional<Vec2> ball) {
+  std::vector<StepGeometry> steps;
+  steps.reserve(setplay.steps.size());
+  StepPlaces places(field, ball);
+  for (const Step& step : setplay.steps) {
+    // In the participants' order, each seeing the places given before it.
+    for (const Participant& participant : step.participants) {
+      if (!participant.at) continue;
+      const auto shape = resolve_region_strict(*participant.at, places);
+      if (const auto at = shape ? shape_centre(*shape) : std::nullopt) places.place(participant.player, *at);
+    }
+    StepGeometry out;
+    for (const Participant& participant : step.participants)
+      out.participants.push_back(places.player_position(participant.player));
+    for (const Participant& participant : step.participants)
+      if (participant.at) add_region(*participant.at, places, out);
+    if (step.condition) add_regions(*step.condition, places, out);
+    for (const Transition& transition : step.transitions) {
+      if (transition.condition) add_regions(*transition.condition, places, out);
+      for (const Directive& directive : transition.directives)
+        for (const Action& action : directive.actions) add_regions(action, places, out);
+    }
+    steps.push_back(std::move(out));
+  }
+  return steps;
 }
 
 }  // namespace setplay

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "render/svg.hpp"
+#include "setplay/resolve.hpp"
 #include "setplay/setplay.hpp"
 
 namespace setplay::render {
@@ -25,68 +26,26 @@ std::string player_key(const PlayerRef& player) {
   return (player.team == Team::our ? "#" : "opp #") + std::to_string(player.number);
 }
 
-Vec2 add(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
-double distance(Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
-std::optional<double> number_value(const Number& number) {
-  if (number.is_param()) return std::nullopt;
-  return number.value;
-}
-
-std::optional<Vec2> resolve_point(const Point& point, const Board& board);
-
-struct PointResolver {
-  const Board& board;
-  std::optional<Vec2> operator()(const PointXY& p) const {
-    const auto x = number_value(p.x);
-    const auto y = number_value(p.y);
-    if (!x || !y) return std::nullopt;
-    return Vec2{*x, *y};
-  }
-  std::optional<Vec2> operator()(const PointBall&) const { return board.ball; }
-  std::optional<Vec2> operator()(const PointOfPlayer& p) const {
-    const auto found = board.players.find(player_key(p.player));
-    if (found == board.players.end()) return std::nullopt;
+// What a figure knows at one moment, for core's strict resolution: the players placed so
+// far and the ball if it is known; no parameter has a value in a figure.
+class BoardPlaces final : public PlaceContext {
+ public:
+  BoardPlaces(const FieldProfile& profile, const Board& board) : profile_(profile), board_(board) {}
+  const FieldProfile& field() const override { return profile_; }
+  Vec2 ball_position() const override { return board_.ball.value_or(Vec2{}); }
+  bool knows_ball() const override { return board_.ball.has_value(); }
+  std::optional<Vec2> player_position(const PlayerRef& player) const override {
+    const auto found = board_.players.find(player_key(player));
+    if (found == board_.players.end()) return std::nullopt;
     return found->second;
   }
-  std::optional<Vec2> operator()(const PointRelative& p) const {
-    const auto origin = resolve_point(*p.origin, board);
-    const auto x = number_value(p.x);
-    const auto y = number_value(p.y);
-    if (!origin || !x || !y) return std::nullopt;
-    return add(*origin, {*x, *y});
-  }
-  std::optional<Vec2> operator()(const PointVariable& p) const {
-    if (!p.value) return std::nullopt;
-    return resolve_point(**p.value, board);
-  }
-  std::optional<Vec2> operator()(const PointParam&) const { return std::nullopt; }
-  std::optional<Vec2> operator()(const PointArithmetic& p) const {
-    const auto a = resolve_point(*p.lhs, board);
-    const auto b = resolve_point(*p.rhs, board);
-    if (!a || !b) return std::nullopt;
-    switch (p.op) {
-      case '+': return Vec2{a->x + b->x, a->y + b->y};
-      case '-': return Vec2{a->x - b->x, a->y - b->y};
-      case '*': return Vec2{a->x * b->x, a->y * b->y};
-      case '/':
-        if (b->x == 0 || b->y == 0) return std::nullopt;
-        return Vec2{a->x / b->x, a->y / b->y};
-      default: return std::nullopt;
-    }
-  }
+  const ParameterValue* parameter(std::string_view) const override { return nullptr; }
+
+ private:
+  const FieldProfile& profile_;
+  const Board& board_;
 };
-
-std::optional<Vec2> resolve_point(const Point& point, const Board& board) {
-  return std::visit(PointResolver{board}, point.value);
-}
-
-const NamedRegionGeometry* named_region(const FieldProfile& profile, std::string_view name) {
-  if (const auto* found = find_named_region(profile, name)) return found;
-  for (const auto& alias : profile.aliases)
-    if (alias.alias == name) return find_named_region(profile, alias.canonical);
-  return nullptr;
-}
 
 // The outline and the representative point of a region, when they can be known.
 struct RegionShape {
@@ -96,91 +55,55 @@ struct RegionShape {
   std::string label;
 };
 
-Vec2 polygon_centre(const std::vector<Vec2>& polygon) {
-  Vec2 sum;
-  for (const auto& v : polygon) sum = add(sum, v);
-  const double n = polygon.empty() ? 1.0 : static_cast<double>(polygon.size());
-  return {sum.x / n, sum.y / n};
+// The name a region is drawn with: a named region's, or the variable's that holds it.
+std::string region_label(const Region& region) {
+  if (const auto* named = std::get_if<RegionNamed>(&region.value)) return named->name;
+  if (const auto* variable = std::get_if<RegionVariable>(&region.value)) {
+    std::string inner = variable->value ? region_label(**variable->value) : std::string();
+    return inner.empty() ? variable->name : inner;
+  }
+  return {};
 }
 
-RegionShape region_shape(const Region& region, const Board& board, const FieldProfile& profile);
+// An arc's outline, sampled every 6 degrees at most: the outer edge, then the inner one
+// back (or the centre, for a sector of a disc).
+std::vector<Vec2> arc_outline(const Shape& arc) {
+  std::vector<Vec2> outline;
+  const double radians = std::numbers::pi / 180.0;
+  const double sweep = std::clamp(arc.angle_span, -360.0, 360.0);
+  const int samples = std::max(8, static_cast<int>(std::abs(sweep) / 6.0));
+  auto at = [&](double radius, double degrees) {
+    return Vec2{arc.point.x + radius * std::cos(degrees * radians),
+                arc.point.y + radius * std::sin(degrees * radians)};
+  };
+  for (int i = 0; i <= samples; ++i) outline.push_back(at(arc.radius_large, arc.angle_begin + sweep * i / samples));
+  if (arc.radius_small > 0) {
+    for (int i = samples; i >= 0; --i) outline.push_back(at(arc.radius_small, arc.angle_begin + sweep * i / samples));
+  } else if (std::abs(sweep) < 360) {
+    outline.push_back(arc.point);
+  }
+  return outline;
+}
 
-struct RegionShaper {
-  const Board& board;
-  const FieldProfile& profile;
-
-  RegionShape operator()(const Point& point) const {
-    RegionShape shape;
-    shape.point = true;
-    shape.centre = resolve_point(point, board);
-    if (shape.centre) shape.outline = {*shape.centre};
-    return shape;
-  }
-  RegionShape operator()(const RegionNamed& named) const {
-    RegionShape shape;
-    shape.label = named.name;
-    const auto* geometry = named_region(profile, named.name);
-    if (geometry == nullptr || geometry->outside || geometry->polygon.empty()) return shape;
-    shape.outline = geometry->polygon;
-    shape.centre = polygon_centre(shape.outline);
-    return shape;
-  }
-  RegionShape operator()(const RegionVariable& variable) const {
-    if (!variable.value) return {};
-    auto shape = region_shape(**variable.value, board, profile);
-    if (shape.label.empty()) shape.label = variable.name;
-    return shape;
-  }
-  RegionShape operator()(const RegionParam&) const { return {}; }
-  RegionShape operator()(const Arc& arc) const {
-    RegionShape shape;
-    const auto centre = resolve_point(arc.center, board);
-    const auto inner = number_value(arc.radius_small);
-    const auto outer = number_value(arc.radius_large);
-    const auto begin = number_value(arc.angle_begin);
-    const auto span = number_value(arc.angle_span);
-    if (!centre || !inner || !outer || !begin || !span) return shape;
-    const double radians = std::numbers::pi / 180.0;
-    const double sweep = std::clamp(*span, -360.0, 360.0);
-    const int samples = std::max(8, static_cast<int>(std::abs(sweep) / 6.0));
-    auto at = [&](double radius, double degrees) {
-      return Vec2{centre->x + radius * std::cos(degrees * radians),
-                  centre->y + radius * std::sin(degrees * radians)};
-    };
-    for (int i = 0; i <= samples; ++i) shape.outline.push_back(at(*outer, *begin + sweep * i / samples));
-    if (*inner > 0) {
-      for (int i = samples; i >= 0; --i) shape.outline.push_back(at(*inner, *begin + sweep * i / samples));
-    } else if (std::abs(sweep) < 360) {
-      shape.outline.push_back(*centre);
-    }
-    const bool whole_disc = std::abs(sweep) >= 360 && *inner <= 0;
-    shape.centre = whole_disc ? *centre : at((*inner + *outer) / 2.0, *begin + sweep / 2.0);
-    return shape;
-  }
-  RegionShape operator()(const Triangle& triangle) const {
-    RegionShape shape;
-    for (const auto& point : triangle.points) {
-      const auto corner = resolve_point(point, board);
-      if (!corner) return {};
-      shape.outline.push_back(*corner);
-    }
-    if (!shape.outline.empty()) shape.centre = polygon_centre(shape.outline);
-    return shape;
-  }
-  RegionShape operator()(const Rectangle& rectangle) const {
-    RegionShape shape;
-    if (rectangle.points.size() != 2) return shape;
-    const auto a = resolve_point(rectangle.points[0], board);
-    const auto b = resolve_point(rectangle.points[1], board);
-    if (!a || !b) return shape;
-    shape.outline = {{a->x, a->y}, {b->x, a->y}, {b->x, b->y}, {a->x, b->y}};
-    shape.centre = polygon_centre(shape.outline);
-    return shape;
-  }
-};
-
+// Core resolves the region strictly; an unknown one, `outside` (the whole world beyond
+// the lines) and an empty polygon have no outline and no centre.
 RegionShape region_shape(const Region& region, const Board& board, const FieldProfile& profile) {
-  return std::visit(RegionShaper{board, profile}, region.value);
+  RegionShape shape;
+  shape.label = region_label(region);
+  const auto resolved = resolve_region_strict(region, BoardPlaces(profile, board));
+  if (!resolved) return shape;
+  switch (resolved->kind) {
+    case Shape::Kind::point:
+      shape.point = true;
+      shape.outline = {resolved->point};
+      break;
+    case Shape::Kind::polygon: shape.outline = resolved->polygon; break;
+    case Shape::Kind::arc: shape.outline = arc_outline(*resolved); break;
+    case Shape::Kind::outside:
+    case Shape::Kind::nothing: return shape;
+  }
+  if (!shape.outline.empty()) shape.centre = shape_centre(*resolved);
+  return shape;
 }
 
 std::string one_line(std::string text) {

@@ -39,8 +39,9 @@ struct Shape {
 
 // `point_tolerance`: how near a point region counts as "in" it.
 bool contains(const Shape& shape, Vec2 p, double point_tolerance);
-// Where a player sent to the region goes: its centre (a point: itself; outside: the
-// nearest point just beyond the field from `from`).
+// Where a player sent to the region goes: its centre (a point: itself; a polygon: the
+// mean of its vertices; an arc: halfway between its radii at its middle angle, a whole
+// disc: its centre; outside: the nearest point just beyond the field from `from`).
 Vec2 centre(const Shape& shape, Vec2 from);
 // The point of the region nearest `from` (itself when inside).
 Vec2 nearest_point(const Shape& shape, Vec2 from);
