@@ -6,6 +6,7 @@ add_library(setplay_server STATIC
   src/editor_server.cpp
   src/eval_api.cpp
   src/figure_api.cpp
+  src/geometry_api.cpp
   src/language_api.cpp
   src/library_store.cpp
   src/preview_registry.cpp
@@ -26,6 +27,7 @@ if(SETPLAY_BUILD_TESTS)
     tests/eval_test.cpp
     tests/export_test.cpp
     tests/figure_test.cpp
+    tests/geometry_test.cpp
     tests/library_test.cpp
     tests/routes_test.cpp
     tests/security_test.cpp

@@ -189,19 +189,23 @@ class StepPlaces final : public PlaceContext {
   std::map<std::string, Vec2> places_;
 };
 
-void add_region(const Region& region, const PlaceContext& context, StepGeometry& out) {
-  out.regions.push_back({region.span.begin, resolve_region_strict(region, context),
+void add_region(const Region& region, std::string path, const PlaceContext& context, StepGeometry& out) {
+  out.regions.push_back({region.span.begin, std::move(path), resolve_region_strict(region, context),
                          resolve_region_points(region, context)});
 }
 
-void add_regions(const Condition& condition, const PlaceContext& context, StepGeometry& out) {
-  if (condition.region) add_region(**condition.region, context, out);
-  for (const Condition& operand : condition.operands) add_regions(operand, context, out);
+// The JSON form's field names (docs/json.md), so that a client finds the region's node.
+void add_regions(const Condition& condition, const std::string& path, const PlaceContext& context,
+                 StepGeometry& out) {
+  if (condition.region) add_region(**condition.region, path + "/region", context, out);
+  for (std::size_t i = 0; i < condition.operands.size(); ++i)
+    add_regions(condition.operands[i], path + "/operands/" + std::to_string(i), context, out);
 }
 
-void add_regions(const Action& action, const PlaceContext& context, StepGeometry& out) {
-  if (action.region) add_region(**action.region, context, out);
-  for (const Action& inner : action.actions) add_regions(inner, context, out);
+void add_regions(const Action& action, const std::string& path, const PlaceContext& context, StepGeometry& out) {
+  if (action.region) add_region(**action.region, path + "/region", context, out);
+  for (std::size_t i = 0; i < action.actions.size(); ++i)
+    add_regions(action.actions[i], path + "/actions/" + std::to_string(i), context, out);
 }
 
 }  // namespace
@@ -269,13 +273,18 @@ std::vector<StepGeometry> editor_step_geometry(const Setplay& setplay, const Fie
     StepGeometry out;
     for (const Participant& participant : step.participants)
       out.participants.push_back(places.player_position(participant.player));
-    for (const Participant& participant : step.participants)
-      if (participant.at) add_region(*participant.at, places, out);
-    if (step.condition) add_regions(*step.condition, places, out);
-    for (const Transition& transition : step.transitions) {
-      if (transition.condition) add_regions(*transition.condition, places, out);
-      for (const Directive& directive : transition.directives)
-        for (const Action& action : directive.actions) add_regions(action, places, out);
+    for (std::size_t p = 0; p < step.participants.size(); ++p)
+      if (step.participants[p].at)
+        add_region(*step.participants[p].at, "participants/" + std::to_string(p) + "/at", places, out);
+    if (step.condition) add_regions(*step.condition, "condition", places, out);
+    for (std::size_t t = 0; t < step.transitions.size(); ++t) {
+      const Transition& transition = step.transitions[t];
+      const std::string at = "transitions/" + std::to_string(t);
+      if (transition.condition) add_regions(*transition.condition, at + "/condition", places, out);
+      for (std::size_t d = 0; d < transition.directives.size(); ++d)
+        for (std::size_t a = 0; a < transition.directives[d].actions.size(); ++a)
+          add_regions(transition.directives[d].actions[a],
+                      at + "/directives/" + std::to_string(d) + "/actions/" + std::to_string(a), places, out);
     }
     steps.push_back(std::move(out));
   }

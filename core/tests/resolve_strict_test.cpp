@@ -244,6 +244,9 @@ TEST(EditorStepGeometry, PlacesCarryOverAndFollowEarlierParticipants) {
   ASSERT_EQ(steps[0].regions.size(), 5u);
   const auto& transition = setplay.steps[0].transitions[0];
   EXPECT_EQ(steps[0].regions[3].at, (*transition.condition).region.value()->span.begin);
+  EXPECT_EQ(steps[0].regions[0].path, "participants/0/at");
+  EXPECT_EQ(steps[0].regions[3].path, "transitions/0/condition/region");
+  EXPECT_EQ(steps[0].regions[4].path, "transitions/0/directives/0/actions/0/region");
   EXPECT_EQ(steps[0].regions[2].shape, std::nullopt);
   EXPECT_EQ(steps[0].regions[4].points.size(), 2u);
   // Step 1: a keeps its place, b's ball is unknown until the editor has a ball.

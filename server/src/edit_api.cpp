@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "api_error.hpp"
+#include "geometry_api.hpp"
 #include "language_api.hpp"
 #include "setplay/edit.hpp"
 #include "setplay/json.hpp"
@@ -381,6 +382,7 @@ json edit_route(const json& request) {
   const std::string profile = checked_profile(request);
   const Target target = checked_target(request);
 
+  const std::optional<Vec2> ball = checked_ball(request);
   const std::string reply = optional_string(request, "reply", "full");
   if (reply != "full" && reply != "patch")
     throw ApiError(400, "field \"reply\" must be \"full\" or \"patch\"");
@@ -397,7 +399,8 @@ json edit_route(const json& request) {
     return {{"changed", !result.patch.empty()},
             {"patch", patch_json(result.patch)},
             {"undo", patch_json(result.undo)},
-            {"node", result.patch.empty() ? json(nullptr) : changed_node(result.document, result.patch)}};
+            {"node", result.patch.empty() ? json(nullptr) : changed_node(result.document, result.patch)},
+            {"geometry", result.patch.empty() ? json(nullptr) : geometry_json(result.document, profile, ball)}};
   }
 
   // The reply holds what the browser would otherwise ask /api/parse for next.
@@ -416,6 +419,7 @@ json edit_route(const json& request) {
           {"patch", patch_json(result.patch)},
           {"undo", patch_json(result.undo)},
           {"document", to_json(result.document)},
+          {"geometry", geometry_json(result.document, profile, ball)},
           {"diagnostics", diagnostics_json(diagnostics, after)},
           {"inferredProfile", infer_profile(result.document).name},
           {"errors", errors},

@@ -4,6 +4,7 @@
 #include <mutex>
 
 #include "api_error.hpp"
+#include "geometry_api.hpp"
 #include "setplay/json.hpp"
 
 namespace setplay::server {
@@ -236,9 +237,11 @@ ParseResult parse_cleanly(const std::string& text) {
 json parse_route(const json& request) {
   const std::string& text = required_string(request, "text");
   std::string profile = checked_profile(request);
+  const std::optional<Vec2> ball = checked_ball(request);
   Document document;
   Diagnostics diagnostics = parse_and_validate(text, profile, checked_target(request), &document);
   return with_counts({{"document", to_json(document)},
+                      {"geometry", geometry_json(document, profile, ball)},
                       {"diagnostics", diagnostics_json(diagnostics, text)},
                       {"inferredProfile", infer_profile(document).name}},
                      diagnostics);

@@ -63,8 +63,9 @@ export function createApi({ fetch: fetchImpl = globalThis.fetch?.bind(globalThis
     // A cheap request to learn whether the server is back.
     ping: () => request('GET', '/api/profiles').then(() => true, (e) => { if (e instanceof UnreachableError) return false; return true; }),
     // `target` ("fcportugal") adds, as errors, what that program refuses to load.
-    parse: (text, profile, target) => request('POST', '/api/parse', {
-      json: { text, ...(profile ? { profile } : {}), ...(target && target !== 'none' ? { target } : {}) },
+    // `ball`: the scenario's ball {x, y}, for the geometry of `(pt ball)` (docs/api.md).
+    parse: (text, profile, target, ball) => request('POST', '/api/parse', {
+      json: { text, ...(profile ? { profile } : {}), ...(target && target !== 'none' ? { target } : {}), ...(ball ? { ball } : {}) },
     }),
     // The text the target loads, or ApiError 422 whose body.diagnostics say why not.
     exportText: (text, { target = 'fcportugal', profile } = {}) => request('POST', '/api/export', {
@@ -76,11 +77,11 @@ export function createApi({ fetch: fetchImpl = globalThis.fetch?.bind(globalThis
     }),
     validate: (text, profile) => request('POST', '/api/validate', { json: profile ? { text, profile } : { text } }),
     // One command of core's edit engine on `text`: {changed, patch, undo, document,
-    // diagnostics}; with reply "patch" {changed, patch, undo, node: {path, value}}.
-    edit: (text, command, profile, target, reply) => request('POST', '/api/edit', {
+    // diagnostics, geometry}; with reply "patch" {changed, patch, undo, node: {path, value}, geometry}.
+    edit: (text, command, profile, target, reply, ball) => request('POST', '/api/edit', {
       json: {
         text, command, ...(profile ? { profile } : {}), ...(target && target !== 'none' ? { target } : {}),
-        ...(reply ? { reply } : {}),
+        ...(reply ? { reply } : {}), ...(ball ? { ball: { x: ball.x, y: ball.y } } : {}),
       },
     }),
     // One scenario-side command (moveBall, moveOpponent, addOpponent, removeOpponent) on

@@ -4,8 +4,9 @@
 // (only the nodes that change; every other byte stays) and the new text's model and
 // diagnostics, so no JavaScript here produces setplay text or model.
 import {
-  getAt, setAt, kindOfNode, mapSpans, regionShape, shapeCenter, stepPositions, positionKey, roundTo, samePlayer,
+  getAt, setAt, kindOfNode, mapSpans, roundTo, samePlayer,
 } from './model.js';
+import { geometryChange, geometryAfterMove, participantPlace, regionAt } from './geometry.js';
 import { offsetMap, byteLength } from './utf8.js';
 import { undoTransaction, redoTransaction, diffText } from './store.js';
 
@@ -50,7 +51,8 @@ export async function runEdit(ctx, command, { group, selection, origin = 'edit',
     const before = ctx.getState();
     const cmd = typeof command === 'function' ? command(before) : command;
     if (!cmd) return null;
-    const reply = await ctx.api.edit(before.text, cmd, before.profileName, before.target, light ? 'patch' : undefined);
+    const reply = await ctx.api.edit(before.text, cmd, before.profileName, before.target, light ? 'patch' : undefined,
+      before.scenario?.ball);
     const state = ctx.getState();
     if (state.version !== before.version) continue;
     if (!reply.changed) {
@@ -61,12 +63,13 @@ export async function runEdit(ctx, command, { group, selection, origin = 'edit',
     if (light) {
       const model = modelAfterPatch(state.model, reply.patch, reply.node);
       if (!model) { light = false; attempt--; continue; }
-      return ctx.dispatch({ changes, model, selection, annotations: { origin, group } });
+      return ctx.dispatch({ changes, model, selection, set: geometryChange(model, reply.geometry), annotations: { origin, group } });
     }
     return ctx.dispatch({
       changes,
       model: reply.document,
       diagnostics: reply.diagnostics || [],
+      set: geometryChange(reply.document, reply.geometry),
       selection,
       // `parsed`: the model above is this text's parse; no need to ask /api/parse again.
       annotations: { origin, group, parsed: true },
@@ -123,14 +126,6 @@ export function appendToList(ctx, listPath, node, opts = {}) {
 const xyPoint = (x, y) => ({ point: 'xy', x, y });
 const pointRegion = (x, y) => ({ region: 'point', point: xyPoint(x, y) });
 
-export function positionContext(state, stepIndex) {
-  const setplay = state.model?.setplays?.[state.selection.setplay];
-  const profile = state.profiles?.profiles.get(state.profileName) || null;
-  const ctx = { profile, ball: state.scenario.ball };
-  const positions = stepPositions(setplay, stepIndex, ctx);
-  return { ...ctx, positionOf: (p) => positions.get(positionKey(p)) || null, positions };
-}
-
 // Whether a participant's place is made of literal points only: then the engine moves it
 // to a point; otherwise (ptRel, a player's point) it shifts it by an offset.
 function literalPlace(at) {
@@ -151,7 +146,7 @@ export function participantMove(state, stepIndex, participantIndex, x, y) {
   if (!participant) return null;
   const where = { setplay: sp, step: stepIndex, participant: participantIndex };
   if (literalPlace(participant.at)) return { type: 'moveParticipant', ...where, x, y };
-  const center = shapeCenter(regionShape(participant.at, positionContext(state, stepIndex)));
+  const center = regionAt(state, ['setplays', sp, 'steps', stepIndex, 'participants', participantIndex, 'at']).center;
   if (!center) return null;
   return { type: 'translateParticipant', ...where, dx: roundTo(x - center.x, 0.01), dy: roundTo(y - center.y, 0.01) };
 }
@@ -209,7 +204,8 @@ export function showPredictedMove(ctx, { step, index, x, y, group }) {
   if (!prediction) return null;
   const command = participantMove(before, step, index, x, y);
   if (!command) return null;
-  const after = ctx.dispatch({ changes: prediction.changes, model: prediction.model, annotations: { origin: 'edit', group, predicted: true } });
+  const geometry = geometryChange(prediction.model, geometryAfterMove(before, step, index, x, y));
+  const after = ctx.dispatch({ changes: prediction.changes, model: prediction.model, set: geometry, annotations: { origin: 'edit', group, predicted: true } });
   return { base: before.text, baseModel: before.model, text: prediction.text, version: after.version, command, group };
 }
 
@@ -218,7 +214,8 @@ export function showPredictedMove(ctx, { step, index, x, y, group }) {
 // the same drag, typing), the answer is stale and dropped; the later move reconciles.
 export async function confirmMove(ctx, record) {
   if (ctx.getState().version !== record.version) return null;
-  const reply = await ctx.api.edit(record.base, record.command, ctx.getState().profileName, ctx.getState().target, 'patch');
+  const reply = await ctx.api.edit(record.base, record.command, ctx.getState().profileName, ctx.getState().target, 'patch',
+    ctx.getState().scenario?.ball);
   const state = ctx.getState();
   if (state.version !== record.version) return null;
   const patch = reply.changed ? reply.patch : { from: 0, to: 0, text: '' };
@@ -227,7 +224,7 @@ export async function confirmMove(ctx, record) {
   if (engineText === state.text) return state;  // the prediction was the engine's text
   const model = reply.changed ? modelAfterPatch(record.baseModel, reply.patch, reply.node) : record.baseModel;
   const changes = diffText(state.text, engineText);
-  if (model) return ctx.dispatch({ changes, model, annotations: { origin: 'edit', group: record.group } });
+  if (model) return ctx.dispatch({ changes, model, set: geometryChange(model, reply.geometry), annotations: { origin: 'edit', group: record.group } });
   return ctx.dispatch({ changes, annotations: { origin: 'edit', group: record.group } });
 }
 
@@ -386,15 +383,15 @@ export function moveBall(ctx, x, y) {
   return runScenarioEdit(ctx, { type: 'moveBall', x: roundTo(x, 0.1), y: roundTo(y, 0.1) });
 }
 
-// Where a participant of a step is drawn and whether it may be dragged.
+// Where a participant of a step is drawn (the server's geometry) and whether it may be dragged.
 export function participantsOf(state, stepIndex) {
   const setplay = state.model?.setplays?.[state.selection.setplay];
   const step = setplay?.steps?.[stepIndex];
   if (!step) return [];
-  const ctx = positionContext(state, stepIndex);
   return step.participants.map((p, index) => {
-    const shape = p.at ? regionShape(p.at, ctx) : null;
-    const pos = ctx.positions.get(positionKey(p.player)) || null;
+    const path = ['setplays', state.selection.setplay, 'steps', stepIndex, 'participants', index, 'at'];
+    const shape = p.at ? regionAt(state, path) : null;
+    const pos = participantPlace(state, stepIndex, index);
     const isLead = step.leadPlayer ? samePlayer(step.leadPlayer, p.player) : false;
     return { index, player: p.player, at: p.at, shape, pos, isLead, placed: !!p.at };
   });

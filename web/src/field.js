@@ -5,10 +5,11 @@
 // transition, and lets the user drag players, region handles and the scenario's ball.
 import { s, h, fmt, frameScheduler } from './dom.js';
 import {
-  getAt, regionShape, shapeCenter, playerLabel, samePlayer, roundTo, samePath, isPrefix, kindOfNode,
+  getAt, playerLabel, samePlayer, roundTo, samePath, isPrefix, kindOfNode,
 } from './model.js';
+import { regionAt } from './geometry.js';
 import {
-  moveParticipant, showPredictedMove, confirmMove, moveRegionHandle, participantsOf, positionContext, moveBall, addOpponent, moveOpponent,
+  moveParticipant, showPredictedMove, confirmMove, moveRegionHandle, participantsOf, moveBall, addOpponent, moveOpponent,
   reportEditError,
 } from './commands.js';
 import { freeSpot, createPicker } from './placement.js';
@@ -184,7 +185,6 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     layers.handles.replaceChildren();
     if (!step) return;
     const base = ['setplays', st.selection.setplay, 'steps', stepIndex];
-    const pctx = positionContext(st, stepIndex);
     const found = regionsIn(step, base, []);
     // A selected participant standing in a region shows that region's handles.
     const item = st.selection.item;
@@ -194,7 +194,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     for (const { path, node } of found) {
       const inTransition = isPrefix([...base, 'transitions'], path);
       if (inTransition && transitionPath && !isPrefix(transitionPath, path)) continue;
-      const shape = regionShape(node, pctx);
+      const shape = regionAt(st, path);
       const isSel = samePath(path, selected);
       const invalid = diagnosticInside(st, node.span);
       const cls = `region ${node.region === 'named' ? 'region-named' : ''} ${isSel ? 'selected' : ''} ${invalid ? 'invalid' : ''} ${samePath(st.highlight?.path, path) ? 'highlight' : ''}`;
@@ -206,7 +206,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       if (isSel) {
         if (node.region === 'rec' || node.region === 'triang') {
           node.points.forEach((p, i) => {
-            const xy = shape.shape === 'polygon' ? (node.region === 'rec' ? shape.points[i * 2] : shape.points[i]) : null;
+            const xy = shape.corners?.[i] || null;
             if (xy) layers.handles.append(handle(xy.x, xy.y, 'p' + i, path, `${node.region} point ${i + 1}`));
           });
         } else if (node.region === 'arc' && shape.shape === 'arc') {
@@ -226,8 +226,9 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
   function arrowsFor(st, setplay, step, stepIndex, positions) {
     layers.arrows.replaceChildren();
     if (!step) return;
-    const transitions = st.selection.transition != null ? [step.transitions[st.selection.transition]].filter(Boolean) : step.transitions;
-    const pctx = positionContext(st, stepIndex);
+    const transitionIndices = st.selection.transition != null
+      ? [st.selection.transition].filter((i) => step.transitions[i]) : step.transitions.map((_, i) => i);
+    const base = ['setplays', st.selection.setplay, 'steps', stepIndex, 'transitions'];
     const posOf = (p) => {
       const found = positions.find((q) => samePlayer(q.player, p));
       return found ? found.pos : null;
@@ -254,24 +255,24 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       layers.arrows.append(s('path', { d: dpath, class: 'arrow ' + ARROW_STYLE[type], 'marker-end': `url(#head-${type})`, 'vector-effect': 'non-scaling-stroke' },
         s('title', {}, label)));
     };
-    for (const t of transitions) {
-      for (const dir of t.directives || []) {
-        if (dir.kind !== 'do') continue;
+    for (const ti of transitionIndices) {
+      (step.transitions[ti].directives || []).forEach((dir, di) => {
+        if (dir.kind !== 'do') return;
         for (const actor of dir.players) {
           const from = posOf(actor);
-          const visit = (action) => {
+          const visit = (action, path) => {
             const name = action.action;
-            const target = action.players?.length ? posOf(action.players[0]) : action.region ? shapeCenter(regionShape(action.region, pctx)) : null;
+            const target = action.players?.length ? posOf(action.players[0]) : action.region ? regionAt(st, [...path, 'region']).center : null;
             const who = playerLabel(actor);
             if (name === 'bto') arrow(from, target, 'pass', `${who} passes`);
             else if (name === 'pos' || name === 'oline' || name === 'moveToOffSideLine') arrow(from, target, 'run', `${who} runs`);
             else if (name === 'dribble') arrow(from, target, 'dribble', `${who} dribbles`);
             else if (name === 'shoot') arrow(from, { x: L / 2, y: 0 }, 'shoot', `${who} shoots`);
-            for (const inner of action.actions || []) visit(inner);
+            (action.actions || []).forEach((inner, k) => visit(inner, [...path, 'actions', k]));
           };
-          for (const action of dir.actions) visit(action);
+          dir.actions.forEach((action, ai) => visit(action, [...base, ti, 'directives', di, 'actions', ai]));
         }
-      }
+      });
     }
   }
 

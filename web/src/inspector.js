@@ -3,8 +3,9 @@
 // their shapes, conditions, pass types, parameter types, named regions). Every change is
 // one commitEdit of the smallest node, so the printer writes its text.
 import { h, replaceChildrenKeepingFocus, fmt, idleScheduler } from './dom.js';
-import { getAt, playerLabel, roleNames, regionShape, shapeCenter } from './model.js';
-import { commitEdit, removeNode, appendToList, positionContext, renameRole, mirrorSetplay, reportEditError } from './commands.js';
+import { getAt, playerLabel, roleNames } from './model.js';
+import { regionAt } from './geometry.js';
+import { commitEdit, removeNode, appendToList, renameRole, mirrorSetplay, reportEditError } from './commands.js';
 
 const xy = (x, y) => ({ point: 'xy', x, y });
 
@@ -122,8 +123,7 @@ export function createInspector(container, store, ctx) {
   function regionEditor(path, region, st, label = 'Region') {
     const vocabulary = vocab(st);
     const profile = vocabulary.profiles.get(st.profileName);
-    const pctx = positionContext(st, st.selection.step);
-    const center = shapeCenter(regionShape(region, pctx)) || { x: 0, y: 0 };
+    const center = regionAt(st, path).center || { x: 0, y: 0 };
     const kinds = ['point', 'named', 'rec', 'triang', 'arc'];
     const rows = [field(label, select([...path, '#kind'], kinds.includes(region.region) ? kinds : [region.region, ...kinds], region.region,
       (kind) => commit(path, defaultRegion(kind, center)), 'region kind'))];
@@ -255,7 +255,6 @@ export function createInspector(container, store, ctx) {
   }
 
   function stepEditor(path, step, setplay, st, roles) {
-    const pctx = positionContext(st, path[3]);
     const present = new Set(step.participants.map((p) => playerLabel(p.player)));
     const missing = roles.filter((r) => !present.has(r));
     return h('section', { class: 'card' },
@@ -269,7 +268,7 @@ export function createInspector(container, store, ctx) {
         (v) => commit([...path, 'leadPlayer'], v ? { role: v } : undefined))),
       h('div', { class: 'sub' }, 'Participants'),
       h('ul', { class: 'participants' }, step.participants.map((p, i) => {
-        const c = p.at ? shapeCenter(regionShape(p.at, pctx)) : null;
+        const c = p.at ? regionAt(st, [...path, 'participants', i, 'at']).center : null;
         const where = !p.at ? 'no position' : c ? `${p.at.region === 'point' ? '' : p.at.region + ' '}${fmt(c.x)}, ${fmt(c.y)}` : p.at.region;
         const selected = st.selection.item?.type === 'participant' && st.selection.item.index === i;
         return h('li', { class: selected ? 'selected' : '' },

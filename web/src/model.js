@@ -1,5 +1,5 @@
 // Helpers over the JSON form of the model (docs/json.md): paths, immutable updates,
-// span mapping, node kinds, and the geometry the field view draws.
+// span mapping, node kinds.
 import { offsetMap, byteLength } from './utf8.js';
 
 // ------------------------------------------------------------------ paths and updates
@@ -166,123 +166,8 @@ export function nodePathAtByte(doc, byte) {
   return best;
 }
 
-// ------------------------------------------------------------------------ geometry
-export function num(value) {
-  return typeof value === 'number' ? value : null;
-}
-
-// Resolves a point to {x, y} in field metres, or null when it depends on a value the
-// editor does not know (a parameter without a value).
-export function pointXY(point, ctx, depth = 0) {
-  if (!point || depth > 32) return null;
-  switch (point.point) {
-    case 'xy': {
-      const x = num(point.x), y = num(point.y);
-      return x === null || y === null ? null : { x, y };
-    }
-    case 'ball': return ctx.ball || null;
-    case 'player': return ctx.positionOf ? ctx.positionOf(point.player, depth + 1) : null;
-    case 'rel': {
-      const o = pointXY(point.origin, ctx, depth + 1);
-      const x = num(point.x), y = num(point.y);
-      return o && x !== null && y !== null ? { x: o.x + x, y: o.y + y } : null;
-    }
-    case 'var': return point.value ? pointXY(point.value, ctx, depth + 1) : null;
-    case 'arith': {
-      const a = pointXY(point.lhs, ctx, depth + 1), b = pointXY(point.rhs, ctx, depth + 1);
-      if (!a || !b) return null;
-      switch (point.op) {
-        case '+': return { x: a.x + b.x, y: a.y + b.y };
-        case '-': return { x: a.x - b.x, y: a.y - b.y };
-        case '*': return { x: a.x * b.x, y: a.y * b.y };
-        case '/': return { x: b.x ? a.x / b.x : 0, y: b.y ? a.y / b.y : 0 };
-        default: return null;
-      }
-    }
-    default: return null;
-  }
-}
-
-export function namedRegion(profile, name) {
-  if (!profile) return null;
-  const alias = (profile.aliases || []).find((a) => a.alias === name);
-  const canonical = alias ? alias.canonical : name;
-  return (profile.namedRegions || []).find((r) => r.name === canonical) || null;
-}
-
-// A drawable shape for a region: point | polygon | arc | unknown.
-export function regionShape(region, ctx, depth = 0) {
-  if (!region || depth > 32) return { shape: 'unknown' };
-  switch (region.region) {
-    case 'point': {
-      const p = pointXY(region.point, ctx, depth + 1);
-      return p ? { shape: 'point', x: p.x, y: p.y } : { shape: 'unknown' };
-    }
-    case 'named': {
-      const geo = namedRegion(ctx.profile, region.name);
-      if (!geo) return { shape: 'unknown', name: region.name };
-      return { shape: 'polygon', points: geo.polygon.map(([x, y]) => ({ x, y })), name: region.name };
-    }
-    case 'var': return region.value ? regionShape(region.value, ctx, depth + 1) : { shape: 'unknown', name: region.name };
-    case 'rec': {
-      const [a, b] = (region.points || []).map((p) => pointXY(p, ctx, depth + 1));
-      if (!a || !b) return { shape: 'unknown' };
-      return { shape: 'polygon', rect: true, points: [
-        { x: a.x, y: a.y }, { x: b.x, y: a.y }, { x: b.x, y: b.y }, { x: a.x, y: b.y }] };
-    }
-    case 'triang': {
-      const pts = (region.points || []).map((p) => pointXY(p, ctx, depth + 1));
-      if (pts.length !== 3 || pts.some((p) => !p)) return { shape: 'unknown' };
-      return { shape: 'polygon', points: pts };
-    }
-    case 'arc': {
-      const c = pointXY(region.center, ctx, depth + 1);
-      const r0 = num(region.radiusSmall), r1 = num(region.radiusLarge);
-      const a0 = num(region.angleBegin), span = num(region.angleSpan);
-      if (!c || r0 === null || r1 === null || a0 === null || span === null) return { shape: 'unknown' };
-      return { shape: 'arc', cx: c.x, cy: c.y, r0, r1, a0, span };
-    }
-    default: return { shape: 'unknown', name: region.name };
-  }
-}
-
-export function shapeCenter(shape) {
-  if (!shape) return null;
-  if (shape.shape === 'point') return { x: shape.x, y: shape.y };
-  if (shape.shape === 'polygon') {
-    const n = shape.points.length;
-    return { x: shape.points.reduce((s, p) => s + p.x, 0) / n, y: shape.points.reduce((s, p) => s + p.y, 0) / n };
-  }
-  if (shape.shape === 'arc') {
-    const r = (shape.r0 + shape.r1) / 2, a = ((shape.a0 + shape.span / 2) * Math.PI) / 180;
-    return { x: shape.cx + r * Math.cos(a), y: shape.cy + r * Math.sin(a) };
-  }
-  return null;
-}
-
-// Positions of the setplay's players in one step: a participant's `at`, or where the
-// player stood in the nearest earlier step that placed it.
-export function stepPositions(setplay, stepIndex, ctx) {
-  const positions = new Map();
-  if (!setplay) return positions;
-  const order = [];
-  for (let i = 0; i <= stepIndex && i < setplay.steps.length; i++) order.push(i);
-  const keyOf = (p) => (typeof p.role === 'string' ? 'role:' + p.role : `${p.team}:${p.number}`);
-  const local = { ...ctx, positionOf: (player) => positions.get(keyOf(player)) || null };
-  for (const i of order) {
-    for (const part of setplay.steps[i].participants) {
-      if (!part.at) continue;
-      const c = shapeCenter(regionShape(part.at, local));
-      if (c) positions.set(keyOf(part.player), c);
-    }
-  }
-  return positions;
-}
-
-export function positionKey(player) {
-  return typeof player.role === 'string' ? 'role:' + player.role : `${player.team}:${player.number}`;
-}
-
+// ------------------------------------------------------------------------ numbers
+// Points and regions are resolved by core on the server (geometry.js), never here.
 export function roundTo(value, step) {
   const r = Math.round(value / step) * step;
   return Number(r.toFixed(6)) + 0; // no -0, no binary tails

@@ -1,6 +1,10 @@
 // Keeps the model and diagnostics in step with the text: every text change that did not
 // come from the server schedules POST /api/parse (debounced while typing); an answer is
 // applied only if the text has not changed since, and never enters the undo history.
+// The reply's geometry (core's resolution of the points and regions the field draws)
+// comes with the model; a new scenario ball asks for it again.
+import { geometryChange } from './geometry.js';
+
 export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, onError } = {}) {
   let timer = null;
   let inFlight = null;
@@ -11,14 +15,15 @@ export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, o
     const state = store.getState();
     const version = state.version;
     const text = state.text;
-    const request = api.parse(text, state.profileName, state.target).then(
+    const ball = state.scenario?.ball;
+    const request = api.parse(text, state.profileName, state.target, ball ? { x: ball.x, y: ball.y } : undefined).then(
       (result) => {
         if (store.getState().version !== version) return;
         store.dispatch({
           model: result.document,
           modelVersion: version,
           diagnostics: result.diagnostics || [],
-          set: { parsePending: false },
+          set: { parsePending: false, ...geometryChange(result.document, result.geometry) },
           annotations: { origin: 'server', addToHistory: false },
         });
       },
@@ -41,6 +46,9 @@ export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, o
   }
 
   const unsubscribe = store.subscribe((state, prev, tr) => {
+    const ball = state.scenario?.ball, before = prev.scenario?.ball;
+    const ballMoved = ball !== before && (!ball || !before || ball.x !== before.x || ball.y !== before.y);
+    if (ballMoved && state.version === prev.version) { schedule(editDelay); return; }
     if (state.version === prev.version) return;
     const origin = tr.annotations?.origin;
     // An edit whose answer carried this text's model needs no parse.

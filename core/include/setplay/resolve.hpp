@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -63,9 +64,12 @@ std::optional<Vec2> shape_centre(const Shape& shape);
 std::vector<std::optional<Vec2>> resolve_region_points(const Region& region, const PlaceContext& context);
 
 // ---------------------------------------------------------------- the editor's field
-// A region of a step, named by the byte offset where its text begins (Region::span).
+// A region of a step: where its text begins (Region::span) and its JSON path below the
+// step in the model's JSON form (docs/json.md), e.g. "participants/0/at" or
+// "transitions/1/directives/0/actions/0/region".
 struct PlacedRegion {
   std::uint32_t at = 0;
+  std::string path;
   std::optional<Shape> shape;                // strict; nullopt: unknown
   std::vector<std::optional<Vec2>> points;   // resolve_region_points
 };
@@ -77,10 +81,10 @@ struct StepGeometry {
   std::vector<PlacedRegion> regions;
 };
 
-// What the browser's field view draws, by step in file order (docs/editing.md): each
-// participant stands at the shape_centre() of its `at`, resolved with the places given
-// before it (earlier participants of the step, earlier steps in file order); one
-// without `at` keeps its place of the nearest earlier step. The regions are resolved
+// What the browser's field view draws, by step in file order (docs/api.md, "The
+// field's geometry"): each participant stands at the shape_centre() of its `at`,
+// resolved with the places given before it (earlier participants of the step, earlier
+// steps in file order); one without `at` keeps its place of the nearest earlier step. The regions are resolved
 // with the step's final places. `ball`: the scenario's ball, if the editor has one.
 std::vector<StepGeometry> editor_step_geometry(const Setplay& setplay, const FieldProfile& field,
                                                std::optional<Vec2> ball);

@@ -97,11 +97,15 @@ test('a participant placed relative to something moves by an offset', () => {
   const { text, model } = smallDocument();
   const m = structuredClone(model);
   m.setplays[0].steps[0].participants[1].at = { region: 'point', point: { point: 'rel', x: 1, y: 1, origin: { point: 'xy', x: 10, y: 10 } }, span: [0, 1] };
-  const state = initialState({ text, model: m });
+  // Where it stands comes from the server's geometry (core's resolve), not from here.
+  const geometry = { setplays: [{ steps: [{ participants: [{ x: 1, y: 2 }, { x: 11, y: 11 }],
+    regions: { 'participants/1/at': { shape: 'point', x: 11, y: 11, center: { x: 11, y: 11 } } } }, { participants: [], regions: {} }] }] };
+  const state = initialState({ text, model: m, geometry });
   assert.deepEqual(participantMove(state, 0, 1, 15, 12), { type: 'translateParticipant', setplay: 0, step: 0, participant: 1, dx: 4, dy: 1 });
   assert.equal(participantMove(state, 0, 1, 15, 12).type, 'translateParticipant');
   assert.equal(participantMove(state, 1, 1, 2, 3).type, 'moveParticipant', 'a bench player is placed at a point');
   assert.equal(participantMove(state, 0, 9, 2, 3), null);
+  assert.equal(participantMove(initialState({ text, model: m }), 0, 1, 15, 12), null, 'no geometry: the offset is unknown');
 });
 
 test('an answer for a text that changed meanwhile is not applied; the command goes again', async () => {

@@ -1,7 +1,7 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  mapBytePosition, mapSpans, kindOfNode, nodePathAtByte, regionShape, shapeCenter, stepPositions, getAt, setAt,
+  mapBytePosition, mapSpans, kindOfNode, nodePathAtByte, getAt, setAt,
 } from '../../src/model.js';
 import { smallDocument } from './helpers.mjs';
 
@@ -35,25 +35,6 @@ test('nodePathAtByte finds the innermost node', () => {
   const { text, model } = smallDocument();
   const at = Buffer.byteLength(text.slice(0, text.indexOf(':x 3'))) + 1;
   assert.deepEqual(nodePathAtByte(model, at), ['setplays', 0, 'steps', 0, 'participants', 1, 'at', 'point']);
-});
-
-test('region shapes and centres', () => {
-  const ctx = { ball: { x: 1, y: 1 }, profile: { namedRegions: [{ name: 'box', polygon: [[0, 0], [2, 0], [2, 2], [0, 2]] }], aliases: [{ alias: 'b', canonical: 'box' }] } };
-  const xy = (x, y) => ({ point: 'xy', x, y });
-  assert.deepEqual(shapeCenter(regionShape({ region: 'rec', points: [xy(0, 0), xy(4, 2)] }, ctx)), { x: 2, y: 1 });
-  assert.deepEqual(shapeCenter(regionShape({ region: 'named', name: 'b' }, ctx)), { x: 1, y: 1 });
-  assert.deepEqual(regionShape({ region: 'point', point: { point: 'rel', x: 2, y: -1, origin: { point: 'ball' } } }, ctx), { shape: 'point', x: 3, y: 0 });
-  assert.equal(regionShape({ region: 'point', point: xy({ param: 'X' }, 0) }, ctx).shape, 'unknown');
-  const arc = regionShape({ region: 'arc', center: xy(0, 0), radiusSmall: 0, radiusLarge: 2, angleBegin: 0, angleSpan: 180 }, ctx);
-  const c = shapeCenter(arc);
-  assert.ok(Math.abs(c.x) < 1e-9 && Math.abs(c.y - 1) < 1e-9);
-});
-
-test('step positions inherit from earlier steps', () => {
-  const { model } = smallDocument();
-  const pos = stepPositions(model.setplays[0], 1, {});
-  assert.deepEqual(pos.get('role:r'), { x: 5, y: 6 });
-  assert.deepEqual(pos.get('role:s'), { x: 3, y: -4 });
 });
 
 test('setAt shares untouched branches', () => {
