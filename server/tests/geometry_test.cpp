@@ -164,9 +164,11 @@ TEST_F(Geometry, ParseRepliesResolveEveryLibraryStepAsCoreDoes) {
               }
             } else if (k > 0) {
               const auto& before = setplay.steps[k - 1].participants;
-              for (std::size_t q = 0; q < before.size(); ++q)
-                if (before[q].player == participant.player)
+              for (std::size_t q = 0; q < before.size(); ++q) {
+                if (before[q].player == participant.player) {
                   EXPECT_EQ(places[p], steps[k - 1]["participants"][q]) << where << " participant " << p;
+                }
+              }
             }
           }
           // Every region the step writes is in the reply, resolved as core resolves it.
