@@ -123,6 +123,11 @@ bool Situation::lane_free(Vec2 from, Vec2 to, double speed, bool to_receiver) co
   const double end = to_receiver ? total - reach : total;
   if (end <= 0) return true;
   const int samples = std::clamp(static_cast<int>(std::ceil(end)), 4, 64);
+  // Without opponents only the kick's reach can close the lane, and the ball that gets to
+  // the last sample got to every one before it: one sample instead of up to 64 logarithms.
+  const bool any_opponent = std::any_of(world_.players().begin(), world_.players().end(),
+                                        [](const PlayerState& player) { return player.team == Team::opp; });
+  if (!any_opponent) return std::isfinite(cycles_to_travel(end * samples / samples, speed * dt, profile.ball_decay));
   for (int i = 1; i <= samples; ++i) {
     const double s = end * i / samples;
     const Vec2 q = from + (to - from) * (s / total);

@@ -15,6 +15,21 @@ constexpr uint16 kBoundaryCategory = 0x0002;
 constexpr uint16 kBallCategory = 0x0004;
 
 }  // namespace
+}  // namespace setplay::preview
+
+// ---- Box2D's profiling clock, switched off.
+// Box2D 2.4 times every Step, and every island inside it, with b2Timer (gettimeofday, some
+// thirty reads a Step) only to fill b2World::GetProfile, which nothing here reads. On a VM
+// whose clock is kvm-clock those reads cost a third of a trial of `setplay eval`
+// (docs/eval.md, "Speed"), and Debian's libbox2d has no switch for them. The library calls
+// the timer through its PLT, so these definitions, linked into every program that has a
+// World (this file), take the place of the library's: the profile reads 0 ms, the physics
+// is the same (world_test checks both).
+b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0) {}
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const { return 0.0f; }
+
+namespace setplay::preview {
 
 b2Vec2 World::to_b2(Vec2 v) const {
   return b2Vec2(static_cast<float>(v.x * config_.scale), static_cast<float>(v.y * config_.scale));

@@ -2,6 +2,10 @@
 // through each other, and a boundary that holds.
 #include <gtest/gtest.h>
 
+#include <box2d/box2d.h>
+
+#include <vector>
+
 #include "geometry.hpp"
 #include "world.hpp"
 
@@ -56,6 +60,33 @@ TEST(World, NoBodyOutrunsBox2dsStepLimit) {
     world.step();
     EXPECT_NEAR(world.ball_position().x, profile.ball_speed_max * profile.cycle_seconds * profile.ball_decay, 0.05 * profile.ball_speed_max * profile.cycle_seconds);
   }
+}
+
+// world.cpp replaces Box2D's profiling clock (it read the time some thirty times a Step):
+// libbox2d's own Step must see that clock, so its profile reads 0 ms even for a Step that
+// takes a good while, and the bodies still move.
+TEST(World, Box2dsStepNoLongerReadsTheClock) {
+  World linked(world_config_for(default_profile()));  // this test links world.cpp's timer
+  b2World world(b2Vec2(0, 0));
+  std::vector<b2Body*> bodies;
+  for (int i = 0; i < 400; ++i) {  // a heap of overlapping discs: a slow Step
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.position.Set(static_cast<float>(i % 20) * 0.1f, static_cast<float>(i / 20) * 0.1f);
+    b2Body* body = world.CreateBody(&def);
+    b2CircleShape shape;
+    shape.m_radius = 0.3f;
+    body->CreateFixture(&shape, 1.0f);
+    bodies.push_back(body);
+  }
+  const b2Vec2 before = bodies.front()->GetPosition();
+  float profiled = 0;
+  for (int k = 0; k < 20; ++k) {
+    world.Step(0.1f, 8, 3);
+    profiled += world.GetProfile().step + world.GetProfile().solve + world.GetProfile().collide;
+  }
+  EXPECT_EQ(profiled, 0.0f);
+  EXPECT_GT(b2Distance(before, bodies.front()->GetPosition()), 0.01f);  // the heap spread
 }
 
 }  // namespace
