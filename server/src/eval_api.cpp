@@ -36,6 +36,8 @@ struct EvalQueue::Job {
   Clock::time_point started, finished;
   std::string result, error;
   int watchers = 0;
+  bool streamed = false;             // a stream was opened on it once
+  Clock::time_point last_followed;   // its POST, or the last GET of its state
 };
 
 const char* eval_state_name(EvalState state) {
@@ -168,8 +170,9 @@ std::unique_ptr<PreparedEval> prepare_eval(const json& request, const LibrarySto
 
 }  // namespace
 
-EvalQueue::EvalQueue(std::size_t max_waiting, std::chrono::milliseconds keep_finished)
-    : max_waiting_(max_waiting), keep_finished_(keep_finished) {
+EvalQueue::EvalQueue(std::size_t max_waiting, std::chrono::milliseconds keep_finished,
+                     std::chrono::milliseconds follow_timeout)
+    : max_waiting_(max_waiting), keep_finished_(keep_finished), follow_timeout_(follow_timeout) {
   runner_ = std::thread([this] { run_loop(); });
 }
 
@@ -196,6 +199,8 @@ void EvalQueue::run_loop() {
       std::unique_lock lock(mutex_);
       changed_.wait(lock, [&] { return stopping_ || !waiting_.empty(); });
       if (stopping_) return;
+      cancel_unfollowed_locked(Clock::now());  // the next one may have waited unfollowed
+      if (waiting_.empty()) continue;
       job = waiting_.front();
       waiting_.pop_front();
       job->state = EvalState::running;
@@ -212,6 +217,7 @@ void EvalQueue::run_loop() {
         job->done = done;
         job->total = total;
         ++job->version;
+        cancel_unfollowed_locked(Clock::now());  // about every 100 ms while one runs
       }
       changed_.notify_all();
     };
@@ -253,10 +259,37 @@ void EvalQueue::expire_locked(Clock::time_point now) {
   for (std::size_t k = 0; k + kept < finished.size(); ++k) jobs_.erase(finished[k]->id);
 }
 
+// An evaluation whose client went before it opened the stream (a POST and nothing more)
+// would otherwise run to its end and hold the queue: past follow_timeout_ without a stream
+// or a GET it is cancelled. Once a stream was opened, closing the last one cancels
+// (unwatch).
+void EvalQueue::cancel_unfollowed_locked(Clock::time_point now) {
+  auto unfollowed = [&](const Job& job) {
+    return !job.streamed && job.watchers == 0 && now - job.last_followed > follow_timeout_;
+  };
+  std::vector<std::shared_ptr<Job>> dropped;
+  for (const auto& job : waiting_)
+    if (unfollowed(*job)) dropped.push_back(job);
+  for (const auto& job : dropped) cancel_queued_locked(job);
+  for (auto& [id, job] : jobs_)
+    if (job->state == EvalState::running && unfollowed(*job)) job->cancel = true;  // ends within a trial
+  if (!dropped.empty()) changed_.notify_all();
+}
+
+void EvalQueue::cancel_queued_locked(const std::shared_ptr<Job>& job) {
+  waiting_.erase(std::find(waiting_.begin(), waiting_.end(), job));
+  job->state = EvalState::cancelled;
+  job->finished = Clock::now();
+  job->prepared.reset();
+  ++job->version;
+  for (auto& other : waiting_) ++other->version;  // their place in the queue moved
+}
+
 std::string EvalQueue::submit(const json& request, const LibraryStore& library) {
   auto prepared = prepare_eval(request, library);  // outside the lock: parsing takes a while
   std::unique_lock lock(mutex_);
   expire_locked(Clock::now());
+  cancel_unfollowed_locked(Clock::now());
   if (stopping_) throw ApiError(503, "the server is stopping");
   if (waiting_.size() >= max_waiting_) {
     throw ApiError(429, std::to_string(waiting_.size()) + " evaluations are waiting already (the limit); " +
@@ -266,6 +299,7 @@ std::string EvalQueue::submit(const json& request, const LibraryStore& library) 
   job->id = new_eval_id();
   job->prepared = std::move(prepared);
   job->total = job->prepared->options.trials * job->prepared->cases.size();
+  job->last_followed = Clock::now();
   jobs_[job->id] = job;
   waiting_.push_back(job);
   lock.unlock();
@@ -304,6 +338,7 @@ std::optional<EvalSnapshot> EvalQueue::wait(const std::string& id, std::uint64_t
   auto it = jobs_.find(id);
   if (it == jobs_.end()) return std::nullopt;
   std::shared_ptr<Job> job = it->second;
+  job->last_followed = Clock::now();
   changed_.wait_for(lock, timeout, [&] { return stopping_ || job->version != seen_version; });
   return snapshot_locked(*job);
 }
@@ -314,12 +349,7 @@ std::optional<EvalState> EvalQueue::cancel(const std::string& id) {
   if (it == jobs_.end()) return std::nullopt;
   std::shared_ptr<Job> job = it->second;
   if (job->state == EvalState::queued) {
-    waiting_.erase(std::find(waiting_.begin(), waiting_.end(), job));
-    job->state = EvalState::cancelled;
-    job->finished = Clock::now();
-    job->prepared.reset();
-    ++job->version;
-    for (auto& other : waiting_) ++other->version;
+    cancel_queued_locked(job);
   } else if (job->state == EvalState::running) {
     job->cancel = true;
     // Each trial thread stops after its current trial: a few milliseconds.
@@ -333,7 +363,10 @@ std::optional<EvalState> EvalQueue::cancel(const std::string& id) {
 
 void EvalQueue::watch(const std::string& id) {
   std::lock_guard lock(mutex_);
-  if (auto it = jobs_.find(id); it != jobs_.end()) ++it->second->watchers;
+  if (auto it = jobs_.find(id); it != jobs_.end()) {
+    ++it->second->watchers;
+    it->second->streamed = true;
+  }
 }
 
 void EvalQueue::unwatch(const std::string& id) {

@@ -43,8 +43,11 @@ struct EvalSnapshot {
 class EvalQueue {
  public:
   // At most `max_waiting` evaluations queued beside the one running; finished ones are
-  // kept `keep_finished` for a late stream, at most 16 of them.
-  EvalQueue(std::size_t max_waiting, std::chrono::milliseconds keep_finished);
+  // kept `keep_finished` for a late stream, at most 16 of them. One that nobody follows
+  // (no stream opened, no state fetched) for `follow_timeout` after its POST or its last
+  // GET is cancelled, so that a client that never opens its stream frees the queue.
+  EvalQueue(std::size_t max_waiting, std::chrono::milliseconds keep_finished,
+            std::chrono::milliseconds follow_timeout);
   ~EvalQueue();  // cancels everything and joins the runner
 
   // Checks the request (text or library file, scenario, trials, jobs, seed) and queues
@@ -53,7 +56,8 @@ class EvalQueue {
   std::string submit(const nlohmann::json& request, const LibraryStore& library);
 
   bool exists(const std::string& id);
-  // Waits until the evaluation changed past `seen_version` or `timeout` passed.
+  // Waits until the evaluation changed past `seen_version` or `timeout` passed; counts
+  // as following it (see the constructor).
   std::optional<EvalSnapshot> wait(const std::string& id, std::uint64_t seen_version,
                                    std::chrono::milliseconds timeout);
   // Cancels a queued or running evaluation; its state afterwards (nullopt: unknown id).
@@ -67,10 +71,13 @@ class EvalQueue {
   struct Job;
   void run_loop();
   void expire_locked(std::chrono::steady_clock::time_point now);
+  void cancel_unfollowed_locked(std::chrono::steady_clock::time_point now);
+  void cancel_queued_locked(const std::shared_ptr<Job>& job);
   EvalSnapshot snapshot_locked(const Job& job) const;
 
   std::size_t max_waiting_;
   std::chrono::milliseconds keep_finished_;
+  std::chrono::milliseconds follow_timeout_;
   std::mutex mutex_;
   std::condition_variable changed_;  // any job changed, or the queue grew
   std::map<std::string, std::shared_ptr<Job>> jobs_;

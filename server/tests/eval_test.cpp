@@ -252,5 +252,49 @@ TEST_F(Evaluations, ThePreviewRunsOneTrialAsTheCliDoes) {
   EXPECT_EQ(body_json(bad)["error"], "field \"trial\" must be an unsigned integer");
 }
 
+// POST /api/eval and nothing more (a client gone before it opened the stream): cancelled
+// after eval_follow_timeout, and its place in the queue is free again. A stream or GETs
+// of the state keep an evaluation going.
+class UnfollowedEvaluations : public Evaluations {
+ protected:
+  void customize(ServerOptions& options) override { options.eval_follow_timeout = std::chrono::milliseconds(1000); }
+};
+
+TEST_F(UnfollowedEvaluations, AnEvaluationWhoseStreamIsNeverOpenedIsCancelledAndFreesTheQueue) {
+  const json long_run = {{"text", thesis_corner()}, {"trials", 100'000}};
+  std::vector<std::string> ids;
+  for (int k = 0; k < 5; ++k) ids.push_back(start(long_run));  // one running, four waiting: the queue is full
+  for (const auto& id : ids) ASSERT_FALSE(id.empty());
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));  // no stream, no GET
+  for (const auto& id : ids) EXPECT_EQ(state_of(id), "cancelled") << id;
+  // A stream opened late gets the end at once.
+  SseReader late(server_->port(), "/api/eval/" + ids[2] + "/events");
+  ASSERT_TRUE(late.wait_finished()) << late.text();
+  EXPECT_NE(late.text().find("event: cancelled"), std::string::npos) << late.text();
+  // The queue has room for five again.
+  std::vector<std::string> again;
+  for (int k = 0; k < 5; ++k) again.push_back(start(long_run));
+  for (const auto& id : again) EXPECT_FALSE(id.empty());
+  for (const auto& id : again) client()->Delete(("/api/eval/" + id).c_str());
+}
+
+TEST_F(UnfollowedEvaluations, AStreamOrGetsOfTheStateKeepItGoing) {
+  const json long_run = {{"text", thesis_corner()}, {"trials", 100'000}};
+  const std::string streamed = start(long_run);
+  ASSERT_FALSE(streamed.empty());
+  SseReader reader(server_->port(), "/api/eval/" + streamed + "/events");
+  const std::string polled = start(long_run);  // waits behind the streamed one
+  ASSERT_FALSE(polled.empty());
+  for (int k = 0; k < 25; ++k) {  // 2.5 s: more than twice the timeout
+    EXPECT_EQ(state_of(polled), "queued");
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  auto status = client()->Get(("/api/eval/" + streamed).c_str());
+  EXPECT_EQ(body_json(status)["state"], "running");
+  EXPECT_EQ(reader.text().find("event: cancelled"), std::string::npos) << reader.text();
+  client()->Delete(("/api/eval/" + streamed).c_str());
+  client()->Delete(("/api/eval/" + polled).c_str());
+}
+
 }  // namespace
 }  // namespace setplay::server::testing

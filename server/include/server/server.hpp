@@ -27,6 +27,9 @@ struct ServerOptions {
   std::size_t max_preview_bytes = 32u << 20;
   // Evaluations (POST /api/eval) run one at a time; beyond this many waiting: 429.
   std::size_t max_waiting_evals = 4;
+  // An evaluation nobody follows (no stream opened on it, no GET of its state) this long
+  // after its POST or its last GET is cancelled.
+  std::chrono::milliseconds eval_follow_timeout{5000};
   // Every connection and every open SSE stream holds a worker; workers start on demand up
   // to this many, above max_connections so that slow clients never take the last one.
   std::size_t worker_threads = 512;
