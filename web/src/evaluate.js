@@ -104,6 +104,9 @@ export function createEvaluatePanel(container, store, api, { openTrial, notify =
 
   const scenarioSelect = h('select', { 'aria-label': 'Evaluation scenario', title: 'The scenario the trials vary (its variations, docs/eval.md)' });
   const trialsInput = h('input', { type: 'number', min: 1, max: 100000, step: 100, value: 1000, class: 'trials', 'aria-label': 'Trials per setplay' });
+  // Empty: the scenario's own seed. Trial i draws from seed + i, as `setplay eval --seed`.
+  const seedInput = h('input', { type: 'number', min: 0, step: 1, placeholder: 'scenario\'s', class: 'seed', 'aria-label': 'Base seed',
+    title: 'The base seed: trial i draws its variations from seed + i (empty: the scenario\'s seed)' });
   const jobsSelect = h('select', { 'aria-label': 'Threads', title: 'Threads on the server (the result does not depend on it)' },
     Array.from({ length: cores }, (_, k) => h('option', { value: k + 1, selected: k + 1 === Math.min(2, cores) }, `${k + 1} thread${k ? 's' : ''}`)));
   const runButton = h('button', { class: 'primary', 'aria-label': 'Run the evaluation', onclick: () => run() }, '▶ Evaluate');
@@ -112,7 +115,8 @@ export function createEvaluatePanel(container, store, api, { openTrial, notify =
   const progressText = h('span', { class: 'eval-progress-text mono muted', 'aria-live': 'polite' }, '');
   const results = h('div', { class: 'eval-results' }, h('span', { class: 'muted' }, 'Evaluate runs the setplay many times with the scenario\'s variations and shows how often it works and why it fails.'));
   container.append(
-    h('div', { class: 'panel-toolbar eval-controls' }, scenarioSelect, h('label', { class: 'muted small' }, 'trials ', trialsInput), jobsSelect, runButton, cancelButton),
+    h('div', { class: 'panel-toolbar eval-controls' }, scenarioSelect, h('label', { class: 'muted small' }, 'trials ', trialsInput),
+      h('label', { class: 'muted small' }, 'seed ', seedInput), jobsSelect, runButton, cancelButton),
     h('div', { class: 'eval-progress-row' }, bar, progressText),
     results);
 
@@ -151,6 +155,12 @@ export function createEvaluatePanel(container, store, api, { openTrial, notify =
     const id = ++runId;
     const trials = Math.round(Number(trialsInput.value));
     const request = { text: st.text, trials, jobs: Number(jobsSelect.value) };
+    const seed = baseSeed();
+    if (seed === undefined) {
+      results.replaceChildren(h('span', { class: 'bad-text' }, 'The seed must be a whole number from 0 (or empty for the scenario\'s).'));
+      return;
+    }
+    if (seed !== null) request.seed = seed;
     if (st.file.name) request.name = st.file.name + '.setplay';
     if (scenarioSelect.value) request.libraryScenario = scenarioSelect.value;
     else request.profile = st.profileName;
@@ -185,13 +195,21 @@ export function createEvaluatePanel(container, store, api, { openTrial, notify =
       const left = d.secondsLeft != null && d.done < d.total ? ` · ${Math.ceil(d.secondsLeft)} s left` : '';
       progressText.textContent = `${d.done} / ${d.total} trials · ${Math.round(d.trialsPerSecond)} trials/s${left}`;
     });
-    on('result', (d) => { finish(); showResult(d, scenario); });
+    on('result', (d) => { finish(); showResult(d, scenario, seed); });
     on('cancelled', (d) => { finish(); progressText.textContent = `cancelled after ${d.done} of ${d.total} trials`; });
     on('error', (d) => {
       if (!d) { if (source?.readyState === 2) { finish(); progressText.textContent = 'the evaluation stream closed'; } return; }
       finish();
       results.replaceChildren(h('span', { class: 'bad-text' }, 'Evaluation failed: ' + d.error));
     });
+  }
+
+  // The seed field's number; null when empty, undefined when it is no whole number >= 0.
+  function baseSeed() {
+    const text = seedInput.value.trim();
+    if (text === '') return null;
+    const n = Number(text);
+    return Number.isSafeInteger(n) && n >= 0 ? n : undefined;
   }
 
   function finish() {
@@ -213,7 +231,7 @@ export function createEvaluatePanel(container, store, api, { openTrial, notify =
     }
   }
 
-  function showResult(result, scenario) {
+  function showResult(result, scenario, seed) {
     const st = store.getState();
     const plays = result.plays.map((play) => {
       const profile = st.profiles?.profiles.get(play.field);
@@ -231,7 +249,7 @@ export function createEvaluatePanel(container, store, api, { openTrial, notify =
             h('div', { class: 'sub' }, 'Step funnel'), funnel(play)),
           h('div', {}, h('div', { class: 'sub' }, 'Where trials failed'), heatMap(play, profile))));
     });
-    results.replaceChildren(...plays, h('div', { class: 'muted small' }, `scenario ${result.plays[0]?.scenario ?? ''}, seed ${result.plays[0]?.seed ?? ''}: trial i draws from seed + i; the CLI twin is setplay eval --trials ${result.trials}`));
+    results.replaceChildren(...plays, h('div', { class: 'muted small eval-seed' }, `scenario ${result.plays[0]?.scenario ?? ''}, seed ${result.plays[0]?.seed ?? ''}: trial i draws from seed + i; the CLI twin is setplay eval --trials ${result.trials}${seed !== null ? ' --seed ' + seed : ''}`));
   }
 
   function openCause(play, failure, scenario) {

@@ -31,6 +31,8 @@ test('the Evaluate panel', { skip: ready || false, timeout: 240000 }, async (t) 
   page.on('pageerror', (e) => errors.push(String(e)));
   const previews = [];
   page.on('request', (r) => { if (r.method() === 'POST' && new URL(r.url()).pathname === '/api/preview') previews.push(JSON.parse(r.postData())); });
+  const evals = [];
+  page.on('request', (r) => { if (r.method() === 'POST' && new URL(r.url()).pathname === '/api/eval') evals.push(JSON.parse(r.postData())); });
   const waitModel = () => page.waitForFunction(() => {
     const s = window.setplayEditor?.store.getState();
     return s && s.model && s.modelVersion === s.version && !s.parsePending;
@@ -85,6 +87,45 @@ test('the Evaluate panel', { skip: ready || false, timeout: 240000 }, async (t) 
       assert.equal(reached0, '300');
       assert.equal(await panel.locator('.eval-heat').count(), 1);
       await page.screenshot({ path: join(artifacts, "eval-panel.png") });
+    });
+
+    await t.test('the seed field is the base seed: the same seed gives the same result', async () => {
+      // The result of one run, as the panel shows it: every figure and bar.
+      const runWith = async (seed) => {
+        await panel.getByLabel('Base seed').fill(seed);
+        evals.length = 0;
+        await page.evaluate(() => document.querySelector('.eval-results').replaceChildren());
+        await panel.getByLabel('Run the evaluation').click();
+        await panel.locator('.eval-play').waitFor({ timeout: 30000 });
+        assert.equal(evals.length, 1);
+        return { request: evals[0], shown: await panel.locator('.eval-results').textContent() };
+      };
+      await panel.getByLabel('Trials per setplay').fill('200');
+      const first = await runWith('41');
+      assert.equal(first.request.seed, 41, 'the request carries the seed');
+      assert.match(first.shown, /seed 41: trial i draws from seed \+ i; the CLI twin is setplay eval --trials 200 --seed 41/);
+      const again = await runWith('41');
+      assert.equal(again.shown, first.shown, 'the same seed gives the same result');
+      const other = await runWith('977');
+      assert.equal(other.request.seed, 977);
+      assert.match(other.shown, /seed 977:/);
+      const own = await runWith('');
+      assert.equal('seed' in own.request, false, 'an empty field sends no seed');
+      assert.match(own.shown, /seed 1: trial i draws/, "the scenario's own seed (thesis_corner.scenario.json: 1)");
+      // Trial i of base B is trial 0 of base B + i (docs/eval.md): the shown failures of
+      // seed 41 are those the server gives for that seed, not the scenario's.
+      const direct = await page.evaluate(async (request) => {
+        const res = await fetch('/api/eval', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(request) });
+        const { id } = await res.json();
+        for (;;) {
+          const state = await (await fetch('/api/eval/' + id)).json();
+          if (state.state === 'done') return state.result.plays[0];
+          if (state.state !== 'queued' && state.state !== 'running') return state;
+          await new Promise((r) => setTimeout(r, 100));
+        }
+      }, { ...first.request });
+      assert.equal(direct.seed, 41);
+      assert.match(first.shown, new RegExp(`${direct.finished} of 200 finished`));
     });
 
     await t.test('a failure cause of the free kick opens that trial in the preview', async () => {
