@@ -3,6 +3,8 @@
 // 10,000 trials of the whole library folder.
 #include <benchmark/benchmark.h>
 
+#include <time.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -50,14 +52,28 @@ struct Library {
   }
 };
 
+// The CPU time of every thread of this process, in seconds.
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
 void BM_Eval_ThesisCorner(benchmark::State& state) {
   static const Library corner("thesis_corner");
   eval::EvalOptions options;
   options.trials = 2000;
   options.jobs = static_cast<std::uint32_t>(state.range(0));
+  const double cpu_before = process_cpu_seconds();
   for (auto _ : state) benchmark::DoNotOptimize(eval::evaluate(corner.cases, options));
+  const double cpu = process_cpu_seconds() - cpu_before;
   state.counters["trials_per_s"] =
       benchmark::Counter(static_cast<double>(options.trials), benchmark::Counter::kIsIterationInvariantRate);
+  // Trials per second of CPU time, summed over the threads: the figure per core, which
+  // other programs on a shared machine disturb far less than the wall-clock rate.
+  if (cpu > 0)
+    state.counters["trials_per_cpu_s"] =
+        static_cast<double>(options.trials) * static_cast<double>(state.iterations()) / cpu;
 }
 BENCHMARK(BM_Eval_ThesisCorner)->ArgName("jobs")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
