@@ -127,6 +127,8 @@ bool Situation::lane_free(Vec2 from, Vec2 to, double speed, bool to_receiver) co
   // the last sample got to every one before it: one sample instead of up to 64 logarithms.
   const bool any_opponent = std::any_of(world_.players().begin(), world_.players().end(),
                                         [](const PlayerState& player) { return player.team == Team::opp; });
+  // (The loop's last sample, end * i / samples at i = samples, written the same way so the
+  // answer is bit for bit the loop's.)
   if (!any_opponent) return std::isfinite(cycles_to_travel(end * samples / samples, speed * dt, profile.ball_decay));
   for (int i = 1; i <= samples; ++i) {
     const double s = end * i / samples;
