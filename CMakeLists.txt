@@ -92,6 +92,7 @@ endif()
 
 # Layers, lowest first; each folder owns its CMakeLists.txt and its tests.
 add_subdirectory(support)
+add_subdirectory(team)
 add_subdirectory(core)
 add_subdirectory(exec)
 add_subdirectory(preview_sim)
