@@ -2,6 +2,7 @@
 # and the coach's priority assignment. Pure functions: support's Result and nlohmann only,
 # no core, no Box2D, no I/O.
 add_library(setplay_team STATIC
+  src/roles.cpp
   src/strategy.cpp)
 target_include_directories(setplay_team PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(setplay_team PUBLIC setplay_result
@@ -10,6 +11,7 @@ target_link_libraries(setplay_team PUBLIC setplay_result
 if(SETPLAY_BUILD_TESTS)
   add_executable(team_tests
     tests/assignment_test.cpp
+    tests/roles_test.cpp
     tests/strategy_test.cpp)
   target_link_libraries(team_tests PRIVATE setplay_team GTest::gtest_main setplay_warnings)
   target_compile_definitions(team_tests PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
