@@ -106,6 +106,19 @@ void BM_Preview_TwentySeconds_22Players(benchmark::State& state) {
 }
 BENCHMARK(BM_Preview_TwentySeconds_22Players)->Arg(1)->Arg(0)->ArgName("frames")->Unit(benchmark::kMillisecond);
 
+// The same 20 s, 11 v 11, with the rest of both teams under the rcss2d default strategy
+// (the 4-4-2 of docs/formations.md): 8 of ours and 10 of theirs follow the formation,
+// with the coach, roles every cycle and per-robot beliefs. Beside the setplay-only run
+// above, for the note (target >= 2,000x real time).
+void BM_Preview_TwentySeconds_22Players_Formations(benchmark::State& state) {
+  const Setplay busy = parse_setplay(kTwentySeconds);
+  preview::Scenario scenario = eleven_a_side();
+  scenario.goalkeeper = 1;
+  scenario.strategy = preview::default_strategy("rcss2d");
+  run_and_count(state, busy, scenario, state.range(0) != 0);
+}
+BENCHMARK(BM_Preview_TwentySeconds_22Players_Formations)->Arg(1)->Arg(0)->ArgName("frames")->Unit(benchmark::kMillisecond);
+
 // Raw physics: 22 players driven every cycle and a rolling ball, rcss2d's world
 // (one cycle = `substeps` Box2D steps).
 void BM_WorldCycle_22Players(benchmark::State& state) {

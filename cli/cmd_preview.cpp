@@ -6,7 +6,9 @@
 #include <variant>
 
 #include "command.hpp"
+#include "eval_inputs.hpp"
 #include "io.hpp"
+#include "preview_sim/measures.hpp"
 #include "preview_sim/preview.hpp"
 #include "setplay/eval/variations.hpp"
 #include "setplay/json.hpp"
@@ -109,22 +111,16 @@ int run_preview_command(const PreviewArguments& args) {
   preview::Scenario scenario;
   eval::Variations variations;
   if (!args.scenario_file.empty()) {
-    const Result<std::string> text = read_input(args.scenario_file);
-    if (!text) {
-      std::cerr << "setplay: " << text.error().message << '\n';
-      return exit_findings;
-    }
-    Result<eval::ScenarioFile> file = eval::parse_scenario_file(*text);
-    if (!file) {
-      std::cerr << display_name(args.scenario_file) << ": error: " << describe(file.error()) << '\n';
-      return exit_findings;
-    }
-    scenario = std::move(file->scenario);
-    variations = std::move(file->variations);
+    eval::ScenarioFile file;
+    if (!load_scenario_file(args.scenario_file, file)) return exit_findings;
+    scenario = std::move(file.scenario);
+    variations = std::move(file.variations);
   } else {
     // No scenario file given: the default scenario on the field the file belongs to.
     const FieldProfile* profile = find_profile(choose_profile(*source, args.file, args.profile).name);
     scenario = preview::default_scenario(*chosen, *profile);
+    // The rest of the team plays the profile's default strategy (docs/formations.md).
+    scenario.strategy = preview::default_strategy(profile->name);
   }
 
   preview::PreviewOptions options;
@@ -137,14 +133,24 @@ int run_preview_command(const PreviewArguments& args) {
   }
   options.assignment = args.assignment == "greedy" ? preview::Assignment::greedy : preview::Assignment::optimal;
   const bool summary_only = args.format == "summary";
+  // measures: CAMBADA's Tables 5-8 from the frames of a run with formations (docs/formations.md).
+  const bool measures = args.format == "measures" || args.format == "measures-json";
   options.frames = !summary_only;
+  options.lines = !measures;
+  preview::MeasuresCollector collector;
   const preview::PreviewSummary summary =
       preview::run_preview_records(*chosen, scenario, options,
                                    [&](const preview::TraceRecord& record, const std::string& line) {
+                                     if (measures) {
+                                       collector.add(record);
+                                       return true;
+                                     }
                                      if (summary_only) std::visit(Describer{std::cout}, record);
                                      else std::cout << line << '\n';
                                      return static_cast<bool>(std::cout);
                                    });
+  if (args.format == "measures") std::cout << preview::measures_text(collector.measures());
+  if (args.format == "measures-json") std::cout << preview::measures_json(collector.measures()) << '\n';
   std::cout.flush();
   if (summary.outcome == preview::Outcome::error) std::cerr << source->name << ": error: " << summary.reason << '\n';
   return summary.outcome == preview::Outcome::finished ? exit_ok : exit_findings;
@@ -166,8 +172,10 @@ const CommandRegistration registration{{
       app.add_option("--assignment", args->assignment, "role assignment")
           ->check(CLI::IsMember({"optimal", "greedy"}))
           ->capture_default_str();
-      app.add_option("--format", args->format, "jsonl: the trace; summary: a readable account")
-          ->check(CLI::IsMember({"jsonl", "summary"}))
+      app.add_option("--format", args->format,
+                     "jsonl: the trace; summary: a readable account; measures, measures-json: the coordination "
+                     "measures of the formations (docs/formations.md)")
+          ->check(CLI::IsMember({"jsonl", "summary", "measures", "measures-json"}))
           ->capture_default_str();
       app.footer("Exit status: 0 the setplay finished, 1 aborted, timed out or failed, 2 usage.");
       return [args] { return run_preview_command(*args); };

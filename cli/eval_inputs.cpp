@@ -33,6 +33,10 @@ bool load_scenario_file(const std::string& path, eval::ScenarioFile& out) {
     std::cerr << display_name(path) << ": error: " << describe(file.error()) << '\n';
     return false;
   }
+  if (Result<void> strategy = preview::load_strategy(file->scenario, path); !strategy) {
+    std::cerr << display_name(path) << ": error: " << strategy.error().message << '\n';
+    return false;
+  }
   out = std::move(*file);
   return true;
 }

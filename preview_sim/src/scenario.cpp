@@ -131,7 +131,7 @@ bool decode_scenario(const nlohmann::json& j, Scenario& out, std::string& error)
   // `variations` belongs to setplay eval (eval/, docs/eval.md), which decodes it; a
   // single preview runs the scenario as written.
   if (!d.object(j, "", {"profile", "playMode", "ball", "ourPlayers", "opponents", "seed", "noise", "timeLimit",
-                        "score", "parameters", "goalkeeper", "comms", "variations"}))
+                        "score", "parameters", "goalkeeper", "comms", "strategy", "variations"}))
     return false;
   if (j.contains("profile") && !d.string(j["profile"], "/profile", s.profile)) return false;
   const FieldProfile* profile = find_profile(s.profile);
@@ -201,6 +201,10 @@ bool decode_scenario(const nlohmann::json& j, Scenario& out, std::string& error)
     if (!ours)
       return d.fail("/goalkeeper", "our player " + std::to_string(keeper) + " is not in ourPlayers");
     s.goalkeeper = static_cast<std::uint32_t>(keeper);
+  }
+  if (j.contains("strategy")) {
+    if (!d.string(j["strategy"], "/strategy", s.strategy_file)) return false;
+    if (s.strategy_file.empty()) return d.fail("/strategy", "expected the name of a strategy file");
   }
   if (j.contains("seed") && !d.unsigned_integer(j["seed"], "/seed", s.seed, UINT64_MAX)) return false;
   if (j.contains("noise")) {
@@ -315,6 +319,7 @@ std::string scenario_to_json(const Scenario& s) {
   j["noise"] = {{"kickDirectionDeg", s.noise.direction_deg_stddev}, {"kickSpeedFraction", s.noise.speed_fraction_stddev}};
   j["timeLimit"] = s.time_limit;
   if (s.goalkeeper) j["goalkeeper"] = *s.goalkeeper;
+  if (!s.strategy_file.empty()) j["strategy"] = s.strategy_file;
   if (s.comms)
     j["comms"] = {{"loss", s.comms->loss}, {"delayCycles", s.comms->delay_cycles}, {"perCycle", s.comms->per_cycle}};
   j["score"] = {{"our", s.our_goals}, {"opp", s.opp_goals}};

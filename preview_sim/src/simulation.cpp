@@ -70,8 +70,11 @@ bool Simulation::setup(std::string& error) {
   // ---- one executor per robot of ours, on the simulated channel
   exec::ExecutorOptions executor_options;
   executor_options.record_conditions = options_.frames;  // only frames carry the conditions' truth
-  executors_.join(scenario_.comms.value_or(default_comms(world_.profile().name)), scenario_.seed, executor_options);
+  const Comms comms = scenario_.comms.value_or(default_comms(world_.profile().name));
+  executors_.join(comms, scenario_.seed, executor_options);
   world_.refresh();
+  if (scenario_.strategy)
+    formation_ = std::make_unique<FormationPlayers>(world_, trace_, *scenario_.strategy, comms, scenario_.seed);
   return true;
 }
 
@@ -84,7 +87,10 @@ bool Simulation::evaluate(const Condition& condition, ConditionReport* report) {
 
 void Simulation::advance() {
   commands_.clear();
-  for (Agent& agent : world_.agents) commands_.push_back(decide(world_, trace_, agent));
+  if (formation_) formation_->update(progress_.ended);
+  for (Agent& agent : world_.agents)
+    commands_.push_back(formation_ && formation_->controls(agent) ? formation_->command(agent)
+                                                                  : decide(world_, trace_, agent));
   for (std::size_t i = 0; i < world_.agents.size(); ++i)
     carry_out(world_, referee_, trace_, world_.agents[i], commands_[i]);
   const Vec2 ball_before = world_.world->ball_position();
@@ -172,25 +178,32 @@ PreviewSummary Simulation::run() {
   executors_.start(first);
   commands_.reserve(world_.agents.size());
 
+  // With a strategy, play goes on under the formations after the setplay, to the time
+  // limit; the summary stays the setplay's (its outcome, its end cycle).
+  const bool play_on = formation_ && options_.play_on_after_end;
+  std::uint32_t end_cycle = 0;
   while (!trace_.stopped()) {
-    const bool was_finishing = progress_.finishing;
-    executors_.run_cycle();
-    if (was_finishing && !progress_.ended && follow_through_over()) progress_.ended = true;
-    if (!progress_.ended && world_.cycle >= scenario_.time_limit) {
-      progress_.ended = true;
-      if (!progress_.finishing) {
-        summary.outcome = Outcome::timeout;
-        summary.reason = "the time limit of " + std::to_string(scenario_.time_limit) + " cycles passed";
+    if (!progress_.ended) {
+      const bool was_finishing = progress_.finishing;
+      executors_.run_cycle();
+      if (was_finishing && !progress_.ended && follow_through_over()) progress_.ended = true;
+      if (!progress_.ended && world_.cycle >= scenario_.time_limit) {
+        progress_.ended = true;
+        if (!progress_.finishing) {
+          summary.outcome = Outcome::timeout;
+          summary.reason = "the time limit of " + std::to_string(scenario_.time_limit) + " cycles passed";
+        }
       }
+      end_cycle = world_.cycle;
     }
     if (options_.frames)
       trace_.frame(world_, executors_.team_step(), executors_.team_lead(),
                    executors_.executor_of(executors_.team_lead()));
-    if (progress_.ended) break;
+    if (progress_.ended && !(play_on && world_.cycle < scenario_.time_limit)) break;
     advance();
   }
 
-  summary.cycles = world_.cycle;
+  summary.cycles = play_on ? end_cycle : world_.cycle;
   summary.messages = trace_.messages();
   summary.stopped_by_sink = trace_.stopped();
   if (trace_.stopped() && !progress_.ended) {

@@ -6,9 +6,11 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "formation_players.hpp"
 #include "preview_sim/preview.hpp"
 #include "referee.hpp"
 #include "skills.hpp"
@@ -65,6 +67,7 @@ class Simulation {
   TeamExecutors executors_{setplay_, world_, trace_, progress_};
   std::vector<Command> commands_;  // one per agent, reused every cycle
   const Agent* previous_owner_ = nullptr;  // last cycle's, for the ball_lost event
+  std::unique_ptr<FormationPlayers> formation_;  // with a strategy only
 };
 
 }  // namespace setplay::preview

@@ -62,6 +62,10 @@ void encode(JsonLine& line, const TraceFrame& f) {
       line.key("belief");
       write_belief(line, *p.belief);
     }
+    if (!p.team_role.empty()) line.field("teamRole", p.team_role);
+    if (!p.positioning.empty()) line.field("positioning", p.positioning);
+    if (p.target) line.key("target").begin_object().field("x", p.target->x).field("y", p.target->y).end_object();
+    if (!p.behaviour.empty()) line.field("behaviour", p.behaviour);
     line.end_object();
   }
   line.end_array();
@@ -336,6 +340,16 @@ std::optional<TraceRecord> decode(const json& j, std::string& error) {
       if (auto belief = p.find("belief"); belief != p.end()) {
         player.belief.emplace();
         if (!r.belief(*belief, where + ".belief", *player.belief)) return std::nullopt;
+      }
+      if (!r.string(p, "teamRole", player.team_role, false) || !r.string(p, "positioning", player.positioning, false) ||
+          !r.string(p, "behaviour", player.behaviour, false))
+        return std::nullopt;
+      if (auto target = p.find("target"); target != p.end()) {
+        player.target.emplace();
+        if (!target->is_object() || !r.number(*target, "x", player.target->x) || !r.number(*target, "y", player.target->y)) {
+          r.fail(where + ".target", "an object {x, y}");
+          return std::nullopt;
+        }
       }
       f.players.push_back(std::move(player));
     }

@@ -68,6 +68,10 @@ void TraceWriter::frame(const WorldState& world, std::optional<std::uint32_t> te
     p.heading_deg = agent.heading * 180.0 / kPi;
     if (agent.executor && agent.executor->phase() != exec::Phase::outside) p.belief = belief_of(*agent.executor);
     else p.belief.reset();
+    p.team_role = agent.team_role;
+    p.positioning = agent.positioning;
+    p.behaviour = agent.formation_behaviour;
+    p.target = agent.formation_target;
   }
   f.step = team_step;
   f.lead = team_lead;

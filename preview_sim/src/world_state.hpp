@@ -52,6 +52,9 @@ struct Agent {
   std::uint32_t beaten_until = 0;  // tackled: cannot control the ball before this cycle
   std::uint32_t reaction_cycles = 0;  // opponents: static until this cycle (setplay eval's variations)
   std::uint32_t kicked_until = 0;  // has just kicked: cannot touch the ball before this cycle
+  // Under a strategy (formation_players.hpp): what the frames show of its formation play.
+  std::string team_role, positioning, formation_behaviour;
+  std::optional<Vec2> formation_target;
 };
 
 // Gives an agent a `do` directive's actions from now on; several are performed in

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -18,6 +19,8 @@
 #include "setplay/exec/executor.hpp"
 #include "setplay/model.hpp"
 #include "setplay/resolve.hpp"
+#include "setplay/support/result.hpp"
+#include "setplay/team/strategy.hpp"
 #include "setplay/vocabulary.hpp"
 
 namespace setplay::preview {
@@ -74,7 +77,24 @@ struct Scenario {
   // Our keeper's number: never given a role unless the setplay names that player.
   std::optional<std::uint32_t> goalkeeper;
   std::optional<Comms> comms;  // none: default_comms(profile)
+  // "strategy": a strategy file (docs/formations.md), as written: relative to the
+  // scenario file. load_strategy reads it into `strategy`.
+  std::string strategy_file;
+  // With a strategy, our players outside the setplay and the opponents follow its
+  // formations, and play goes on after the setplay to the time limit (docs/preview.md).
+  // None: they hold their places or keep their behaviours, as before.
+  std::shared_ptr<const team::Strategy> strategy;
 };
+
+// Reads the scenario's `strategy_file` (relative to the folder of `scenario_path`; "-" or
+// "" for a scenario from stdin: the working folder), decodes it against core's profiles
+// and checks that it is for the scenario's profile. Nothing to do without a file.
+Result<void> load_strategy(Scenario& scenario, const std::string& scenario_path);
+// A strategy's text decoded against core's profile table (the server's and editors' way).
+Result<team::Strategy> decode_strategy_text(std::string_view json_text);
+// The profile's default strategy, compiled into the program from setplays/
+// (msl: cambada_2008, rcss2d: rcss2d_442).
+std::shared_ptr<const team::Strategy> default_strategy(std::string_view profile);
 
 // Strict: an unknown field, a wrong type or a bad value fails, and `error` names the
 // field ("opponents[1].behaviour: expected one of static, mark_nearest, press_ball, keeper").
@@ -98,6 +118,9 @@ struct PreviewOptions {
   std::optional<std::uint32_t> time_limit;  // replaces Scenario::time_limit
   bool frames = true;                  // false: events and summary only (faster)
   bool lines = true;                   // false: records reach a record sink unencoded (empty line)
+  // With a strategy: after the setplay ends, play goes on under the formations to the
+  // time limit (false: the run stops with the setplay, as without a strategy).
+  bool play_on_after_end = true;
 };
 
 enum class Outcome : std::uint8_t {
@@ -152,6 +175,12 @@ struct TracePlayer {
   Vec2 position;
   double heading_deg = 0;      // counter-clockwise from +x
   std::optional<TraceBelief> belief;  // robots of ours that follow the setplay
+  // Under a strategy (docs/formations.md): the robot's own open-play or set-piece role
+  // (goalie, striker, supporter, backupStriker; toucher ... for setplay roles), its
+  // positioning and target, and the behaviour it runs (move, moveToAbs, dribble, kick,
+  // catchBall, goalieDefend, setplay). Empty without a strategy.
+  std::string team_role, positioning, behaviour;
+  std::optional<Vec2> target;
 };
 
 // The truth of one condition node that the lead player's executor evaluated in a frame's

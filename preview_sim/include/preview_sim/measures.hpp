@@ -1,0 +1,45 @@
+// CAMBADA's coordination measures (seed 000, section 6, Tables 5-8) taken from a preview
+// trace with formations (docs/formations.md): our field robots' time in each role,
+// overall and per game-state class, time in each behaviour overall and as striker, role
+// and positioning changes per minute, the striker inconsistency (two robots that both
+// believe they are striker) and the mean distance of supporters to their targets.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "preview_sim/preview.hpp"
+
+namespace setplay::preview {
+
+struct Measures {
+  double cycle_seconds = 0;
+  std::uint64_t cycles = 0;        // frames seen
+  std::uint64_t robot_cycles = 0;  // field robots of ours with a role, summed over frames
+  std::map<std::string, std::uint64_t> role_cycles;  // role -> robot-cycles
+  // "openPlay", "setPieceFor", "setPieceAgainst" -> role -> robot-cycles
+  std::map<std::string, std::map<std::string, std::uint64_t>> role_cycles_by_state;
+  std::map<std::string, std::uint64_t> behaviour_cycles, striker_behaviour_cycles;
+  std::uint64_t role_changes = 0, positioning_changes = 0;
+  std::uint64_t inconsistent_cycles = 0;  // two or more robots of ours striker at once
+  double target_distance_sum = 0;         // supporters', metres
+  std::uint64_t target_samples = 0;
+};
+
+// Feeds on trace records one by one (a record sink can call it as the run goes).
+class MeasuresCollector {
+ public:
+  void add(const TraceRecord& record);
+  const Measures& measures() const { return measures_; }
+
+ private:
+  Measures measures_;
+  std::map<std::uint32_t, std::string> last_role_, last_positioning_;
+};
+
+// The paper's tables, as text (percentages of robot time, per minute figures) and JSON.
+std::string measures_text(const Measures& measures);
+std::string measures_json(const Measures& measures);
+
+}  // namespace setplay::preview

@@ -1,0 +1,139 @@
+// The coordination measures of a trace (preview_sim/measures.hpp, docs/formations.md).
+#include "preview_sim/measures.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+
+namespace setplay::preview {
+namespace {
+
+// The paper's three classes of game state (Table 2).
+const char* state_class(const std::string& play_mode) {
+  if (play_mode == "play_on") return "openPlay";
+  if (play_mode.find("_our") != std::string::npos) return "setPieceFor";
+  if (play_mode.find("_opp") != std::string::npos) return "setPieceAgainst";
+  return "openPlay";
+}
+
+double percent(std::uint64_t part, std::uint64_t whole) {
+  return whole == 0 ? 0.0 : 100.0 * static_cast<double>(part) / static_cast<double>(whole);
+}
+
+std::string fixed(double value, int digits = 1) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
+  return buffer;
+}
+
+double minutes(const Measures& m) { return static_cast<double>(m.robot_cycles) * m.cycle_seconds / 60.0; }
+
+}  // namespace
+
+void MeasuresCollector::add(const TraceRecord& record) {
+  if (const auto* header = std::get_if<TraceHeader>(&record)) {
+    measures_.cycle_seconds = header->cycle_seconds;
+    return;
+  }
+  const auto* frame = std::get_if<TraceFrame>(&record);
+  if (!frame) return;
+  ++measures_.cycles;
+  const char* state = state_class(frame->play_mode);
+  int strikers = 0;
+  for (const TracePlayer& p : frame->players) {
+    if (p.team != Team::our || p.team_role.empty() || p.team_role == "goalie") continue;
+    ++measures_.robot_cycles;
+    ++measures_.role_cycles[p.team_role];
+    ++measures_.role_cycles_by_state[state][p.team_role];
+    if (!p.behaviour.empty()) {
+      ++measures_.behaviour_cycles[p.behaviour];
+      if (p.team_role == "striker") ++measures_.striker_behaviour_cycles[p.behaviour];
+    }
+    if (p.team_role == "striker") ++strikers;
+    if (p.team_role == "supporter" && p.target) {
+      measures_.target_distance_sum += distance(p.position, *p.target);
+      ++measures_.target_samples;
+    }
+    auto [role, first] = last_role_.try_emplace(p.number, p.team_role);
+    if (!first && role->second != p.team_role) {
+      ++measures_.role_changes;
+      role->second = p.team_role;
+    }
+    auto [positioning, new_robot] = last_positioning_.try_emplace(p.number, p.positioning);
+    if (!new_robot && positioning->second != p.positioning) {
+      if (!positioning->second.empty() && !p.positioning.empty()) ++measures_.positioning_changes;
+      positioning->second = p.positioning;
+    }
+  }
+  if (strikers >= 2) ++measures_.inconsistent_cycles;
+}
+
+std::string measures_text(const Measures& m) {
+  std::string out;
+  const double seconds = static_cast<double>(m.cycles) * m.cycle_seconds;
+  out += "measures over " + fixed(seconds) + " s of play, " + fixed(static_cast<double>(m.robot_cycles) * m.cycle_seconds) +
+         " robot-seconds of our field robots (seed 000, Tables 5-8)\n";
+  out += "\nrole            % time";
+  for (const char* state : {"openPlay", "setPieceFor", "setPieceAgainst"}) out += "  " + std::string(state);
+  out += "\n";
+  for (const auto& [role, cycles] : m.role_cycles) {
+    std::string line = role;
+    line.resize(16, ' ');
+    line += fixed(percent(cycles, m.robot_cycles));
+    for (const char* state : {"openPlay", "setPieceFor", "setPieceAgainst"}) {
+      std::uint64_t in_state = 0, total = 0;
+      if (auto it = m.role_cycles_by_state.find(state); it != m.role_cycles_by_state.end()) {
+        for (const auto& [r, c] : it->second) total += c;
+        if (auto r = it->second.find(role); r != it->second.end()) in_state = r->second;
+      }
+      line += "  " + (total ? fixed(percent(in_state, total)) : std::string("-"));
+    }
+    out += line + "\n";
+  }
+  std::uint64_t striker_cycles = m.role_cycles.count("striker") ? m.role_cycles.at("striker") : 0;
+  out += "\nbehaviour       % time (any role)  % time (striker)\n";
+  for (const auto& [behaviour, cycles] : m.behaviour_cycles) {
+    std::string line = behaviour;
+    line.resize(16, ' ');
+    const auto as_striker = m.striker_behaviour_cycles.count(behaviour) ? m.striker_behaviour_cycles.at(behaviour) : 0;
+    out += line + fixed(percent(cycles, m.robot_cycles)) + "  " + fixed(percent(as_striker, striker_cycles)) + "\n";
+  }
+  const double robot_minutes = minutes(m);
+  out += "\nrole changes per minute          " + fixed(robot_minutes > 0 ? static_cast<double>(m.role_changes) / robot_minutes : 0, 2) + "\n";
+  out += "positioning changes per minute   " +
+         fixed(robot_minutes > 0 ? static_cast<double>(m.positioning_changes) / robot_minutes : 0, 2) + "\n";
+  out += "striker inconsistency            " + fixed(static_cast<double>(m.inconsistent_cycles) * m.cycle_seconds) + " s (" +
+         fixed(percent(m.inconsistent_cycles, m.cycles)) + "% of the time)\n";
+  out += "mean distance to target          " +
+         fixed(m.target_samples ? m.target_distance_sum / static_cast<double>(m.target_samples) : 0, 2) + " m\n";
+  return out;
+}
+
+std::string measures_json(const Measures& m) {
+  nlohmann::json j;
+  j["seconds"] = static_cast<double>(m.cycles) * m.cycle_seconds;
+  j["robotSeconds"] = static_cast<double>(m.robot_cycles) * m.cycle_seconds;
+  j["rolePercent"] = nlohmann::json::object();
+  for (const auto& [role, cycles] : m.role_cycles) j["rolePercent"][role] = percent(cycles, m.robot_cycles);
+  j["rolePercentByState"] = nlohmann::json::object();
+  for (const auto& [state, roles] : m.role_cycles_by_state) {
+    std::uint64_t total = 0;
+    for (const auto& [role, cycles] : roles) total += cycles;
+    for (const auto& [role, cycles] : roles) j["rolePercentByState"][state][role] = percent(cycles, total);
+  }
+  const std::uint64_t striker_cycles = m.role_cycles.count("striker") ? m.role_cycles.at("striker") : 0;
+  j["behaviourPercent"] = nlohmann::json::object();
+  j["strikerBehaviourPercent"] = nlohmann::json::object();
+  for (const auto& [behaviour, cycles] : m.behaviour_cycles) j["behaviourPercent"][behaviour] = percent(cycles, m.robot_cycles);
+  for (const auto& [behaviour, cycles] : m.striker_behaviour_cycles)
+    j["strikerBehaviourPercent"][behaviour] = percent(cycles, striker_cycles);
+  const double robot_minutes = minutes(m);
+  j["roleChangesPerMinute"] = robot_minutes > 0 ? static_cast<double>(m.role_changes) / robot_minutes : 0.0;
+  j["positioningChangesPerMinute"] = robot_minutes > 0 ? static_cast<double>(m.positioning_changes) / robot_minutes : 0.0;
+  j["strikerInconsistencySeconds"] = static_cast<double>(m.inconsistent_cycles) * m.cycle_seconds;
+  j["strikerInconsistencyPercent"] = percent(m.inconsistent_cycles, m.cycles);
+  j["meanDistanceToTarget"] = m.target_samples ? m.target_distance_sum / static_cast<double>(m.target_samples) : 0.0;
+  return j.dump();
+}
+
+}  // namespace setplay::preview

@@ -1,0 +1,54 @@
+// A scenario's strategy file (docs/preview.md, docs/formations.md): read relative to the
+// scenario, decoded against core's profiles; and the profiles' compiled-in defaults.
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+
+#include "default_strategies.hpp"
+#include "preview_sim/preview.hpp"
+
+namespace setplay::preview {
+
+Result<team::Strategy> decode_strategy_text(std::string_view json_text) {
+  std::vector<std::string_view> names;
+  for (const FieldProfile& profile : field_profiles()) names.push_back(profile.name);
+  return team::decode_strategy(json_text, names);
+}
+
+Result<void> load_strategy(Scenario& scenario, const std::string& scenario_path) {
+  if (scenario.strategy_file.empty()) return {};
+  namespace fs = std::filesystem;
+  const fs::path folder = scenario_path.empty() || scenario_path == "-" ? fs::path(".") : fs::path(scenario_path).parent_path();
+  const fs::path file = fs::path(scenario.strategy_file).is_absolute() ? fs::path(scenario.strategy_file)
+                                                                      : folder / scenario.strategy_file;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return Failure{"/strategy: cannot read the strategy file " + file.string(), "/strategy"};
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  Result<team::Strategy> strategy = decode_strategy_text(buffer.str());
+  if (!strategy) return Failure{file.string() + ": " + strategy.error().message, strategy.error().where};
+  if (strategy->profile != scenario.profile)
+    return Failure{"/strategy: " + file.string() + " is for the " + strategy->profile + " profile, the scenario for " +
+                       scenario.profile,
+                   "/strategy"};
+  scenario.strategy = std::make_shared<const team::Strategy>(std::move(*strategy));
+  return {};
+}
+
+std::shared_ptr<const team::Strategy> default_strategy(std::string_view profile) {
+  // Decoded once per profile; the shipped files are tested to decode (team_tests).
+  static std::mutex mutex;
+  static std::vector<std::pair<std::string, std::shared_ptr<const team::Strategy>>> cache;
+  const std::lock_guard lock(mutex);
+  for (const auto& [name, strategy] : cache)
+    if (name == profile) return strategy;
+  std::shared_ptr<const team::Strategy> decoded;
+  if (const std::string_view text = default_strategy_text(profile); !text.empty())
+    if (Result<team::Strategy> strategy = decode_strategy_text(text); strategy)
+      decoded = std::make_shared<const team::Strategy>(std::move(*strategy));
+  cache.emplace_back(std::string(profile), decoded);
+  return decoded;
+}
+
+}  // namespace setplay::preview
