@@ -34,6 +34,11 @@ done
 cd "$prefix/share"
 "$prefix/bin/setplay" check "$prefix/share/setplay/setplays/thesis_corner.setplay" >/dev/null ||
   fail "the installed setplay cannot check the installed library"
+# The default scenario plays the profile's default strategy, compiled in (docs/formations.md):
+# an installed preview shows formation roles with no data file to find.
+formation_trace=$("$prefix/bin/setplay" preview "$prefix/share/setplay/setplays/cambada_free_kick.setplay" || true)
+grep -q '"teamRole":"supporter"' <<<"$formation_trace" || fail "the installed setplay preview plays no formation"
+[ -f "$prefix/share/setplay/setplays/cambada_2008.strategy.json" ] || fail "the strategy files are not installed"
 banner=$(mktemp -p "$prefix")
 "$prefix/bin/setplay" serve --host 127.0.0.1 --port 0 >"$banner" 2>/dev/null &
 server_pid=$!
