@@ -5,6 +5,7 @@ add_library(setplay_core STATIC
   src/edit.cpp
   src/edit_splice.cpp
   src/geometry.cpp
+  src/json_spans.cpp
   src/json.cpp
   src/parser.cpp
   src/parser_builder.cpp

@@ -1,0 +1,55 @@
+// JSON text with the byte span of every value, for edits that rewrite only what changed:
+// the scenario edits (preview_sim/scenario_edit.hpp) and the strategy edits
+// (strategy_edit/) read a text that their strict decoder has already accepted, find the
+// values a command changes, and splice new text over exactly those bytes.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "setplay/edit.hpp"
+
+namespace setplay::json_spans {
+
+struct Span {
+  std::uint32_t begin = 0, end = 0;
+};
+
+struct Node {
+  char kind = 0;  // '{' object, '[' array, '"' string, '0' number, 'l' literal
+  Span span;
+  std::vector<std::pair<std::string, Node>> members;  // raw key text (escapes as written), value
+  std::vector<Node> elements;
+
+  const Node* member(std::string_view key) const {
+    for (const auto& [name, value] : members)
+      if (name == key) return &value;
+    return nullptr;
+  }
+};
+
+// The tree of `text`, which a strict decoder accepted first (this reader checks only the
+// structure it walks); nullopt when it is not one JSON value or nests deeper than 600.
+std::optional<Node> scan(std::string_view text);
+
+// Replace the bytes [begin, end) by `text`; splices of one edit never overlap.
+struct Splice {
+  std::uint32_t begin = 0, end = 0;
+  std::string text;
+};
+
+// The splices as one patch (the bytes between them copied), sorted by position.
+edit::Patch merge(std::string_view text, std::vector<Splice> splices);
+
+// The blanks a member or element of `container` starts with (its indentation), so that
+// an inserted one lines up with its siblings; a single space when it has none.
+std::string leading_blanks(std::string_view text, const Node& container);
+
+// Appends `item` (a member `"key": value` of an object, or an element of an array).
+Splice append_item(std::string_view text, const Node& container, const std::string& item);
+
+}  // namespace setplay::json_spans
