@@ -12,12 +12,14 @@ add_library(setplay_server STATIC
   src/request_guard.cpp
   src/routes.cpp
   src/scenario_api.cpp
-  src/static_files.cpp)
+  src/static_files.cpp
+  src/strategy_api.cpp)
 target_include_directories(setplay_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 find_package(Threads REQUIRED)
 target_link_libraries(setplay_server PUBLIC setplay_core Threads::Threads
-                                     PRIVATE setplay_eval setplay_preview setplay_render setplay_support PkgConfig::HTTPLIB
+                                     PRIVATE setplay_eval setplay_preview setplay_render setplay_strategy_edit setplay_team
+                                             setplay_support PkgConfig::HTTPLIB
                                              nlohmann_json::nlohmann_json setplay_warnings)
 
 if(SETPLAY_BUILD_TESTS)
@@ -29,9 +31,10 @@ if(SETPLAY_BUILD_TESTS)
     tests/library_test.cpp
     tests/routes_test.cpp
     tests/security_test.cpp
-    tests/streams_test.cpp)
+    tests/streams_test.cpp
+    tests/strategy_test.cpp)
   target_include_directories(server_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_link_libraries(server_tests PRIVATE setplay_server PkgConfig::HTTPLIB
+  target_link_libraries(server_tests PRIVATE setplay_server setplay_team PkgConfig::HTTPLIB
                                      nlohmann_json::nlohmann_json GTest::gtest_main GTest::gmock
                                      setplay_warnings)
   target_compile_definitions(server_tests PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}"

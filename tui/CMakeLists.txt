@@ -4,14 +4,15 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(NCURSESW REQUIRED IMPORTED_TARGET ncursesw)
 
 add_library(setplay_tui STATIC src/grid.cpp src/field_view.cpp src/editor.cpp src/screen.cpp
-                               src/preview_player.cpp src/line_diff.cpp src/terminal.cpp)
+                               src/preview_player.cpp src/line_diff.cpp src/terminal.cpp
+                               src/formation_editor.cpp)
 target_include_directories(setplay_tui PUBLIC include)
-target_link_libraries(setplay_tui PUBLIC setplay_core setplay_preview setplay_render
+target_link_libraries(setplay_tui PUBLIC setplay_core setplay_preview setplay_render setplay_team setplay_strategy_edit
                                   PRIVATE nlohmann_json::nlohmann_json PkgConfig::NCURSESW)
 target_link_libraries(setplay_tui PRIVATE setplay_warnings)
 
 if(SETPLAY_BUILD_TESTS)
-  add_executable(tui_tests tests/editor_test.cpp tests/grid_test.cpp)
+  add_executable(tui_tests tests/editor_test.cpp tests/formation_test.cpp tests/grid_test.cpp)
   target_link_libraries(tui_tests PRIVATE setplay_tui GTest::gtest_main setplay_warnings)
   target_compile_definitions(tui_tests PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
   gtest_discover_tests(tui_tests DISCOVERY_TIMEOUT 60)

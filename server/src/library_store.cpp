@@ -22,6 +22,9 @@ namespace setplay::server {
 namespace {
 
 constexpr std::string_view extension = ".setplay";
+// A strategy file DIR/NAME.strategy.json is the library file "NAME.strategy".
+constexpr std::string_view strategy_kind = ".strategy";
+constexpr std::string_view strategy_extension = ".strategy.json";
 constexpr std::size_t max_name_length = 100;
 
 bool is_name_char(char c) {
@@ -85,15 +88,22 @@ bool if_match_accepts(const std::string& header, const std::string& etag) {
 }  // namespace
 
 std::optional<std::string> library_name(std::string_view requested) {
-  if (requested.size() > extension.size() &&
-      requested.substr(requested.size() - extension.size()) == extension) {
-    requested.remove_suffix(extension.size());
-  }
+  auto strip = [&](std::string_view suffix) {
+    const bool has = requested.size() > suffix.size() && requested.substr(requested.size() - suffix.size()) == suffix;
+    if (has) requested.remove_suffix(suffix.size());
+    return has;
+  };
+  const bool strategy = strip(strategy_extension) || strip(strategy_kind);
+  if (!strategy) strip(extension);
   if (requested.empty() || requested.size() > max_name_length) return std::nullopt;
   for (char c : requested) {
     if (!is_name_char(c)) return std::nullopt;
   }
-  return std::string(requested);
+  return std::string(requested) + (strategy ? std::string(strategy_kind) : std::string());
+}
+
+bool is_strategy_name(std::string_view name) {
+  return name.size() > strategy_kind.size() && name.substr(name.size() - strategy_kind.size()) == strategy_kind;
 }
 
 std::optional<std::string> scenario_name(std::string_view requested) {
@@ -123,6 +133,7 @@ std::string content_etag(std::string_view content) {
 LibraryStore::LibraryStore(std::filesystem::path dir) : dir_(std::move(dir)) {}
 
 std::filesystem::path LibraryStore::path_of(const std::string& name) const {
+  if (is_strategy_name(name)) return dir_ / (name + ".json");
   return dir_ / (name + std::string(extension));
 }
 
@@ -132,6 +143,7 @@ std::optional<LibraryFileInfo> LibraryStore::info_of(const std::string& name) co
   if (!before) return std::nullopt;
   LibraryFileInfo info;
   info.name = name;
+  info.kind = is_strategy_name(name) ? "strategy" : "setplay";
   info.size = before->size;
   info.mtime_ms = before->mtime_ns / 1'000'000;
   {
@@ -170,7 +182,7 @@ std::vector<LibraryFileInfo> LibraryStore::list() const {
     if (ends_with(scenario_suffix)) {
       auto scenario = scenario_name(std::string_view(file_name).substr(0, file_name.size() - scenario_suffix.size()));
       if (scenario) scenario_files.push_back(*scenario);
-    } else if (ends_with(extension)) {
+    } else if (ends_with(extension) || ends_with(strategy_extension)) {
       if (auto name = library_name(file_name)) names.push_back(*name);
     }
   }
@@ -179,6 +191,10 @@ std::vector<LibraryFileInfo> LibraryStore::list() const {
   for (const auto& name : names) {
     auto info = info_of(name);
     if (!info) continue;
+    if (info->kind == "strategy") {
+      files.push_back(std::move(*info));
+      continue;
+    }
     for (const auto& scenario : scenario_files) {
       if (scenario == name || scenario.rfind(name + ".", 0) == 0) info->scenarios.push_back(scenario);
     }
@@ -203,6 +219,7 @@ std::optional<LibraryFile> LibraryStore::read(const std::string& name) const {
   if (!content) return std::nullopt;
   LibraryFile file;
   file.info.name = name;
+  file.info.kind = is_strategy_name(name) ? "strategy" : "setplay";
   file.info.size = content->size();
   file.info.mtime_ms = st->mtime_ns / 1'000'000;
   file.info.etag = content_etag(*content);

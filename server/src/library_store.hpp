@@ -1,4 +1,4 @@
-// The setplay library on disk: DIR/NAME.setplay files, strong content ETags, atomic
+// The setplay library on disk: DIR/NAME.setplay files (and NAME.strategy.json, docs/formations.md), strong content ETags, atomic
 // writes, and a watcher (inotify; polling where that is unavailable) that turns changes
 // made by anyone (a terminal editor, git, the API) into events for open browsers.
 #pragma once
@@ -21,15 +21,20 @@
 
 namespace setplay::server {
 
-// "corner" or "corner.setplay" -> "corner"; nullopt for anything that is not a plain
-// library name ([A-Za-z0-9_-]{1,100}), which keeps every request inside the folder.
+// "corner" or "corner.setplay" -> "corner"; a strategy file (docs/formations.md):
+// "cambada", ".strategy" or ".strategy.json" after it -> "cambada.strategy". nullopt for
+// anything that is not a plain library name ([A-Za-z0-9_-]{1,100}) with one of those
+// suffixes, which keeps every request inside the folder.
 std::optional<std::string> library_name(std::string_view requested);
+// Whether a checked library name is a strategy file's ("NAME.strategy": DIR/NAME.strategy.json).
+bool is_strategy_name(std::string_view name);
 
 // Strong ETag of a content, quotes included: "h-<16 hex of FNV-1a 64>-<size>".
 std::string content_etag(std::string_view content);
 
 struct LibraryFileInfo {
-  std::string name;  // without .setplay
+  std::string name;  // without .setplay; a strategy file's is NAME.strategy
+  std::string kind = "setplay";  // or "strategy"
   std::uint64_t size = 0;
   std::int64_t mtime_ms = 0;  // since the Unix epoch
   std::string etag;

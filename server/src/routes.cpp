@@ -14,6 +14,7 @@
 #include "preview_sim/preview.hpp"
 #include "edit_api.hpp"
 #include "scenario_api.hpp"
+#include "strategy_api.hpp"
 #include "language_api.hpp"
 #include "request_guard.hpp"
 
@@ -85,7 +86,8 @@ json info_json(const LibraryFileInfo& info) {
 
 json listing_json(const LibraryFileInfo& info) {
   json entry = info_json(info);
-  entry["scenarios"] = info.scenarios;
+  entry["kind"] = info.kind;
+  if (info.kind == "setplay") entry["scenarios"] = info.scenarios;
   return entry;
 }
 
@@ -509,6 +511,12 @@ void register_routes(httplib::Server& server, ServerContext& context) {
   table->add("POST", "/api/scenario/edit", [](const httplib::Request& req, httplib::Response& res) {
     send_json(res, scenario_edit_route(request_json(req)));
   });
+  table->add("POST", "/api/strategy/edit", [](const httplib::Request& req, httplib::Response& res) {
+    send_json(res, strategy_edit_route(request_json(req)));
+  });
+  table->add("POST", "/api/strategy/targets", [](const httplib::Request& req, httplib::Response& res) {
+    send_json(res, strategy_targets_route(request_json(req)));
+  });
   table->add("POST", "/api/template", [](const httplib::Request& req, httplib::Response& res) {
     send_json(res, template_route(request_json(req)));
   });
@@ -530,7 +538,10 @@ void register_routes(httplib::Server& server, ServerContext& context) {
     json files = json::array();
     for (const auto& info : context.library.list()) {
       json entry = listing_json(info);
-      if (auto file = context.library.read(info.name)) {
+      if (info.kind == "strategy") {
+        // A strategy file names its field; one that does not decode names none.
+        if (auto file = context.library.read(info.name)) entry.update(strategy_listing_facts(file->text));
+      } else if (auto file = context.library.read(info.name)) {
         const LibraryFileFacts facts = library_file_facts(file->info.etag, file->text);
         entry["exports"] = {{"fcportugal", facts.exports_fcportugal}};
         entry["profile"] = {{"name", facts.inferred_profile}, {"source", "coordinates"}};

@@ -6,6 +6,7 @@
 
 #include "preview_sim/preview.hpp"
 #include "tui/editor.hpp"
+#include "tui/formation_editor.hpp"
 
 namespace setplay::tui {
 
@@ -47,12 +48,20 @@ Editor::Editor(Host& host, EditorOptions options) : host_(host), options_(std::m
   profile_name_ = std::string(profile_->name);
 }
 
+Editor::Editor(Editor&&) = default;
+Editor::~Editor() = default;
+
+bool Editor::dirty() const {
+  if (mode_ == Mode::formation && formation_) return formation_->dirty();
+  return text_ != disk_text_;
+}
+
 bool Editor::open(const std::string& path, std::string& error) {
   if (host_.is_directory(path)) {
     library_dir_ = path;
     refresh_library();
     if (library_files_.empty()) {
-      error = path + ": holds no .setplay files (library mode lists NAME.setplay files)";
+      error = path + ": holds no .setplay or .strategy.json files (library mode lists NAME.setplay and NAME.strategy.json files)";
       return false;
     }
     mode_ = Mode::library;
@@ -62,6 +71,14 @@ bool Editor::open(const std::string& path, std::string& error) {
 }
 
 bool Editor::load_file(const std::string& path, std::string& error) {
+  if (path.ends_with(".strategy.json")) {
+    auto formation = std::make_unique<FormationEditor>(host_, options_.ascii);
+    if (!formation->open(path, error)) return false;
+    formation_ = std::move(formation);
+    mode_ = Mode::formation;
+    return true;
+  }
+  formation_.reset();
   auto text = host_.read_file(path, error);
   if (!text) return false;
   if (auto reason = binary_reason(*text)) {
@@ -599,6 +616,20 @@ void Editor::request_quit() {
 void Editor::handle(const Key& key) {
   redraw_ = true;
   if (key.kind == KeyKind::resize) return;
+  if (mode_ == Mode::formation && formation_) {
+    switch (formation_->handle(key)) {
+      case FormationEditor::Outcome::quit: quit_ = true; break;
+      case FormationEditor::Outcome::library:
+        if (!library_dir_.empty()) {
+          formation_.reset();
+          refresh_library();
+          mode_ = Mode::library;
+        }
+        break;
+      case FormationEditor::Outcome::stay: break;
+    }
+    return;
+  }
   if (mode_ != Mode::prompt && mode_ != Mode::help && key.kind == KeyKind::character && key.ch == U'?') {
     mode_before_prompt_ = mode_;
     mode_ = Mode::help;
@@ -649,6 +680,7 @@ void Editor::handle(const Key& key) {
     case Mode::library: handle_library(key); return;
     case Mode::preview: handle_preview(key); return;
     case Mode::normal: handle_normal(key); return;
+    case Mode::formation: return;
   }
 }
 
@@ -966,6 +998,11 @@ void Editor::handle_preview(const Key& key) {
 }
 
 void Editor::tick() {
+  if (mode_ == Mode::formation && formation_) {
+    formation_->tick();
+    redraw_ = true;
+    return;
+  }
   const double now = host_.now_seconds();
   if (now - last_disk_check_ >= kDiskPollSeconds) {
     last_disk_check_ = now;

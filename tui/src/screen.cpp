@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "tui/editor.hpp"
+#include "tui/formation_editor.hpp"
 #include "tui/line_diff.hpp"
 
 namespace setplay::tui {
@@ -151,6 +152,7 @@ std::string Editor::keys_hint() const {
     case Mode::confirm_delete: return "delete " + pending_delete_ + "? y delete  any other key keeps it";
     case Mode::conflict: return "changed on disk: r reload  c save as a copy  o overwrite  Esc cancel";
     case Mode::preview: return "Space play/pause  . , one cycle  Left/Right scrub  +/- speed  Home/End  p/Esc close";
+    case Mode::formation: return "the formation editor's keys are on its status line";
     case Mode::normal: break;
   }
   // A file of several setplays: which one, and how to change it, comes first.
@@ -185,6 +187,10 @@ void Editor::render(Grid& grid) const {
                                  "setplay tui needs at least " + std::to_string(kMinWidth) + "x" + std::to_string(kMinHeight),
                                  "(80x24 or more is best); q quits"};
     for (int i = 0; i < 3; ++i) grid.text(0, i, lines[i], i == 0 ? Style::error : Style::normal);
+    return;
+  }
+  if (mode_ == Mode::formation && formation_) {
+    formation_->render(grid);
     return;
   }
   if (mode_ == Mode::help) {

@@ -243,7 +243,8 @@ class PosixHost : public Host {
     std::error_code ec;
     for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
       const std::string name = it->path().filename().string();
-      if (name.size() > 8 && name.ends_with(".setplay") && name[0] != '.' && it->is_regular_file(ec)) names.push_back(name);
+      const bool listed = (name.size() > 8 && name.ends_with(".setplay")) || (name.size() > 14 && name.ends_with(".strategy.json"));
+      if (listed && name[0] != '.' && it->is_regular_file(ec)) names.push_back(name);
     }
     std::sort(names.begin(), names.end());
     return names;

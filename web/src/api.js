@@ -13,6 +13,9 @@ function libraryPath(name) {
   return '/api/library/' + encodeURIComponent(String(name).replace(/\.setplay$/, ''));
 }
 
+// A library name of a strategy file (docs/formations.md): NAME.strategy, DIR/NAME.strategy.json.
+export const isStrategyName = (name) => typeof name === 'string' && name.endsWith('.strategy');
+
 // A request that never reached the server (refused, reset, offline): not an HTTP error.
 export class UnreachableError extends Error {
   constructor(cause) {
@@ -88,6 +91,14 @@ export function createApi({ fetch: fetchImpl = globalThis.fetch?.bind(globalThis
     // undo, text, scenario}.
     editScenario: (scenario, command, profile) => request('POST', '/api/scenario/edit', {
       json: { scenario, command, ...(profile ? { profile } : {}) },
+    }),
+    // One formation-editor command (setHome, setRegionCorner, setAttraction, movePriority)
+    // on a strategy file's text: {changed, patch, undo, text}; the patch is written in C++.
+    editStrategy: (text, command) => request('POST', '/api/strategy/edit', { json: { text, command } }),
+    // team/'s targets of every positioning for `ball` ([x, y]) and the coach's assignment:
+    // {profile, formations, formation, positionings, targets, priority, robots}.
+    strategyTargets: (text, ball, { formation, robots } = {}) => request('POST', '/api/strategy/targets', {
+      json: { text, ball, ...(formation ? { formation } : {}), ...(robots ? { robots } : {}) },
     }),
     // The text of a new file, written by the printer.
     template: async (name) => (await request('POST', '/api/template', { json: { name } })).text,

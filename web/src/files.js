@@ -2,7 +2,7 @@
 // on disk (a 409 on save, or a library event). Nothing the user typed is ever dropped
 // silently: a conflict keeps both versions until the user chooses.
 import { diffText } from './store.js';
-import { ApiError } from './api.js';
+import { ApiError, isStrategyName } from './api.js';
 
 const history0 = { done: [], undone: [] };
 
@@ -79,6 +79,7 @@ async function canonical(ctx, text) {
 // change is one undo step. A file laid out by hand keeps its layout.
 async function keepCanonical(ctx) {
   const st = ctx.getState();
+  if (isStrategyName(st.file.name)) return st.text;  // JSON: kept as laid out, edits patch it
   const wasCanonical = st.file.isNew || (await canonical(ctx, st.file.savedText)) === st.file.savedText;
   if (!wasCanonical) return st.text;
   const formatted = await canonical(ctx, st.text);
@@ -143,8 +144,11 @@ export async function loadDiskVersion(ctx) {
 // A name for a copy that no library file has: NAME_mine, NAME_mine2, …
 export function copyName(name, files) {
   const taken = new Set(files.map((f) => f.name));
+  // A strategy file's name keeps its kind: NAME_mine.strategy.
+  const suffix = isStrategyName(name) ? '.strategy' : '';
+  const base = suffix ? name.slice(0, -suffix.length) : name;
   for (let n = 1; ; n++) {
-    const candidate = `${name}_mine${n === 1 ? '' : n}`.slice(-100);
+    const candidate = `${base}_mine${n === 1 ? '' : n}`.slice(-100) + suffix;
     if (!taken.has(candidate)) return candidate;
   }
 }

@@ -13,6 +13,9 @@ function freeName(base, taken) {
 
 // Whether the file as saved exports for the FC Portugal library (the listing says).
 function exportBadge(file) {
+  if (file.kind === 'strategy') {
+    return h('span', { class: 'badge strategy' + (file.error ? ' no-export' : ''), title: file.error ? 'Does not decode: ' + file.error : 'A strategy file: formations for ' + (file.profile?.name || '?') }, file.error ? 'formation ✗' : 'formation');
+  }
   const ok = file.exports?.fcportugal;
   if (ok === undefined) return null;
   return h('span', {

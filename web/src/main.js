@@ -15,6 +15,8 @@ import { createLibraryPanel } from './library.js';
 import { createConflictBanner } from './conflict.js';
 import { createPreviewPlayer } from './preview.js';
 import { createEvaluatePanel } from './evaluate.js';
+import { createFormationEditor } from './formation.js';
+import { isStrategyName } from './api.js';
 import { refreshLibrary, openFile, onLibraryEvent, exportForLibrary, setProfile, fileFromLocation } from './files.js';
 import { SHORTCUTS, createHelp } from './help.js';
 import { downloadSetplayText, copySetplayText, downloadFigureSvg, downloadFigurePng } from './downloads.js';
@@ -117,13 +119,15 @@ async function main() {
   });
   window.setplayEditor.evaluate = evaluate;
   createDiagnosticsPanel($('diagnostics'), store, { reveal: (span) => text.revealSpan(span) });
+  // A strategy file opens in the formation editor instead of the setplay views.
+  window.setplayEditor.formation = createFormationEditor($('formation'), store, ctx, { notify });
 
   // Header: file name, state, and the main actions.
   const fileLabel = $('file-name');
   const stateLabel = $('file-state');
   store.subscribe((st, prev) => {
     if (st.file === prev.file && st.text === prev.text && st.history === prev.history) return;
-    fileLabel.textContent = st.file.name ? st.file.name + '.setplay' : 'no file';
+    fileLabel.textContent = !st.file.name ? 'no file' : isStrategyName(st.file.name) ? st.file.name + '.json' : st.file.name + '.setplay';
     stateLabel.textContent = st.file.conflict ? 'conflict' : isDirty(st) ? 'modified' : st.file.name ? 'saved' : '';
     stateLabel.className = 'file-state ' + (st.file.conflict ? 'bad' : isDirty(st) ? 'dirty' : 'clean');
     $('btn-undo').disabled = !st.history.done.length;

@@ -69,6 +69,9 @@ export function initialState(overrides = {}) {
     file: { name: null, etag: null, savedText: '', conflict: null, status: '' },
     library: { files: [] },
     scenario: { text: null, ball: null, opponents: [] },  // the preview scenario's JSON text, and what it places
+    // The formation editor's view of an open strategy file (formation.js): the ball it shows
+    // targets for, the formation, how many robots, and the server's last answer.
+    formationView: { ball: { x: 0, y: 0 }, formation: null, robots: null, selected: 0, view: null, error: null, forText: null, forBall: null },
     ui: { showRegions: false, help: false, message: null },
     history: { done: [], undone: [] },
     ...overrides,

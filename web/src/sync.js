@@ -1,6 +1,8 @@
 // Keeps the model and diagnostics in step with the text: every text change that did not
 // come from the server schedules POST /api/parse (debounced while typing); an answer is
 // applied only if the text has not changed since, and never enters the undo history.
+import { isStrategyName } from './api.js';
+
 export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, onError } = {}) {
   let timer = null;
   let inFlight = null;
@@ -42,6 +44,8 @@ export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, o
 
   const unsubscribe = store.subscribe((state, prev, tr) => {
     if (state.version === prev.version) return;
+    // A strategy file is JSON (docs/formations.md), not a setplay: nothing to parse.
+    if (isStrategyName(state.file?.name)) return;
     const origin = tr.annotations?.origin;
     // An edit whose answer carried this text's model needs no parse.
     if (origin === 'server' || tr.annotations?.parsed) return;
@@ -52,7 +56,7 @@ export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, o
     // Parses now, and resolves when the model matches the current text.
     flush() {
       const state = store.getState();
-      if (state.modelVersion === state.version && !timer) return Promise.resolve();
+      if ((state.modelVersion === state.version || isStrategyName(state.file?.name)) && !timer) return Promise.resolve();
       return new Promise((resolve) => {
         waiters.push(resolve);
         if (timer) { clearTimeout(timer); timer = null; }
@@ -60,7 +64,7 @@ export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, o
       });
     },
     // Parses again although the text did not change (another profile or target validates differently).
-    refresh() { schedule(0); },
+    refresh() { if (!isStrategyName(store.getState().file?.name)) schedule(0); },
     stop() { unsubscribe(); if (timer) clearTimeout(timer); },
   };
 }

@@ -20,6 +20,8 @@
 
 namespace setplay::tui {
 
+class FormationEditor;
+
 // ------------------------------------------------------------------------ input
 enum class KeyKind : std::uint8_t {
   character, up, down, left, right, page_up, page_down, home, end, enter, escape, tab,
@@ -75,7 +77,8 @@ struct EditorOptions {
 // ------------------------------------------------------------------------ editor
 enum class Focus : std::uint8_t { field, inspector, diagnostics, text };
 enum class Mode : std::uint8_t {
-  library, normal, help, prompt, confirm_quit, confirm_delete, conflict, preview
+  library, normal, help, prompt, confirm_quit, confirm_delete, conflict, preview,
+  formation  // a strategy file in the FormationEditor (tui/formation_editor.hpp)
 };
 
 // One row of the inspector: a field of the step, a participant or a transition.
@@ -89,6 +92,8 @@ struct InspectorRow {
 class Editor {
  public:
   Editor(Host& host, EditorOptions options);
+  Editor(Editor&&);
+  ~Editor();
 
   // Opens a file or a folder; false with `error` set when it cannot be (unreadable,
   // binary, a folder without setplays): the caller prints it and starts no screen.
@@ -105,7 +110,7 @@ class Editor {
   Mode mode() const { return mode_; }
   Focus focus() const { return focus_; }
   const std::string& text() const { return text_; }
-  bool dirty() const { return text_ != disk_text_; }
+  bool dirty() const;
   const std::string& message() const { return message_; }
   const Diagnostics& diagnostics() const { return diagnostics_; }
   std::optional<std::size_t> selected_participant() const { return participant_; }
@@ -248,6 +253,12 @@ class Editor {
   std::vector<std::string> library_files_;
   std::size_t library_selected_ = 0;
   std::string pending_delete_;
+
+  // a strategy file (NAME.strategy.json) opened: it has the screen and the keys
+  std::unique_ptr<FormationEditor> formation_;
+
+ public:
+  const FormationEditor* formation_editor() const { return formation_.get(); }
 };
 
 }  // namespace setplay::tui

@@ -43,7 +43,8 @@ class MemoryHost : public Host {
   std::vector<std::string> list_setplays(const std::string& dir) override {
     std::vector<std::string> names;
     for (const auto& [path, text] : files)
-      if (path.rfind(dir + "/", 0) == 0 && path.ends_with(".setplay")) names.push_back(path.substr(dir.size() + 1));
+      if (path.rfind(dir + "/", 0) == 0 && (path.ends_with(".setplay") || path.ends_with(".strategy.json")))
+        names.push_back(path.substr(dir.size() + 1));
     return names;
   }
   std::string choose_profile(const ParseResult& parsed, const std::string&, const std::string& option,

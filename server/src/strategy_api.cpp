@@ -1,0 +1,234 @@
+// POST /api/strategy/edit and POST /api/strategy/targets (docs/api.md): the command is
+// decoded strictly here and carried out by strategy_edit/; targets and assignments are
+// team/'s functions, never recomputed by the browser.
+#include "strategy_api.hpp"
+
+#include <cmath>
+#include <initializer_list>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "api_error.hpp"
+#include "setplay/strategy_edit/strategy_edit.hpp"
+#include "setplay/team/strategy.hpp"
+#include "setplay/vocabulary.hpp"
+
+namespace setplay::server {
+
+using nlohmann::json;
+
+namespace {
+
+ApiError bad_field(const std::string& pointer, const std::string& what) {
+  return ApiError(400, pointer.substr(1) + " " + what, {{"path", pointer}});
+}
+
+double finite(const json& object, const char* field, const std::string& at) {
+  auto it = object.find(field);
+  if (it == object.end() || !it->is_number() || !std::isfinite(it->get<double>()))
+    throw bad_field(at + "/" + field, "must be a finite number");
+  return it->get<double>();
+}
+
+std::uint32_t index_field(const json& command, const char* field) {
+  auto it = command.find(field);
+  if (it == command.end() || !it->is_number_unsigned() ||
+      it->get<std::uint64_t>() > std::numeric_limits<std::uint32_t>::max())
+    throw bad_field(std::string("/command/") + field, "must be an unsigned integer");
+  return it->get<std::uint32_t>();
+}
+
+std::string formation_field(const json& command) {
+  auto it = command.find("formation");
+  if (it == command.end() || !it->is_string() || it->get<std::string>().empty())
+    throw bad_field("/command/formation", "must be a formation's name");
+  return it->get<std::string>();
+}
+
+void only_fields(const json& command, std::initializer_list<const char*> fields) {
+  for (const auto& [key, value] : command.items()) {
+    bool known = key == "type";
+    for (const char* f : fields) known = known || key == f;
+    if (!known) throw bad_field("/command/" + key, "is not a field of this command");
+  }
+}
+
+strategy_edit::PositioningAddress positioning_address(const json& command) {
+  return {formation_field(command), index_field(command, "positioning")};
+}
+
+strategy_edit::Bound bound(const json& corner, std::size_t i) {
+  const std::string at = "/command/corner/" + std::to_string(i);
+  if (!corner[i].is_string()) throw bad_field(at, "must be \"min\" or \"max\"");
+  const std::string b = corner[i].get<std::string>();
+  if (b == "min") return strategy_edit::Bound::min;
+  if (b == "max") return strategy_edit::Bound::max;
+  throw bad_field(at, "must be \"min\" or \"max\"");
+}
+
+strategy_edit::StrategyCommand decode_strategy_command(const json& command) {
+  if (!command.is_object()) throw ApiError(400, "field \"command\" must be an object", {{"path", "/command"}});
+  auto type = command.find("type");
+  if (type == command.end() || !type->is_string())
+    throw ApiError(400, "command.type must be a string naming the command", {{"path", "/command/type"}});
+  const std::string name = type->get<std::string>();
+  if (name == "setHome" || name == "setAttraction") {
+    only_fields(command, {"formation", "positioning", "x", "y"});
+    const auto at = positioning_address(command);
+    const double x = finite(command, "x", "/command"), y = finite(command, "y", "/command");
+    if (name == "setHome") return strategy_edit::SetHome{at, x, y};
+    return strategy_edit::SetAttraction{at, x, y};
+  }
+  if (name == "setRegionCorner") {
+    only_fields(command, {"formation", "positioning", "corner", "x", "y"});
+    const auto at = positioning_address(command);
+    auto corner = command.find("corner");
+    if (corner == command.end() || !corner->is_array() || corner->size() != 2)
+      throw bad_field("/command/corner", "must be [xBound, yBound], each \"min\" or \"max\"");
+    return strategy_edit::SetRegionCorner{at, bound(*corner, 0), bound(*corner, 1), finite(command, "x", "/command"),
+                                          finite(command, "y", "/command")};
+  }
+  if (name == "movePriority") {
+    only_fields(command, {"formation", "from", "to"});
+    return strategy_edit::MovePriority{formation_field(command), index_field(command, "from"), index_field(command, "to")};
+  }
+  throw ApiError(400, "command.type \"" + name +
+                          "\" is not a strategy command (setHome, setRegionCorner, setAttraction, movePriority)",
+                 {{"path", "/command/type"}});
+}
+
+json patch_json(const edit::Patch& patch) {
+  return {{"from", patch.begin}, {"to", patch.end}, {"text", patch.replacement}};
+}
+
+std::vector<std::string_view> known_profiles() {
+  std::vector<std::string_view> names;
+  for (const FieldProfile& p : field_profiles()) names.push_back(p.name);
+  return names;
+}
+
+// The strategy of the request's "text"; a text that does not decode is 422 at its field.
+team::Strategy decoded_strategy(const std::string& text) {
+  const auto profiles = known_profiles();
+  auto strategy = team::decode_strategy(text, profiles);
+  // team's messages start with the pointer they are about.
+  if (!strategy) throw ApiError(422, "strategy " + strategy.error().message, {{"path", strategy.error().where}});
+  return std::move(strategy).value();
+}
+
+team::Vec point_field(const json& value, const std::string& at) {
+  if (!value.is_array() || value.size() != 2 || !value[0].is_number() || !value[1].is_number() ||
+      !std::isfinite(value[0].get<double>()) || !std::isfinite(value[1].get<double>()))
+    throw bad_field(at, "must be [x, y], two finite numbers (metres)");
+  return {value[0].get<double>(), value[1].get<double>()};
+}
+
+const std::string& text_field(const json& request) {
+  auto it = request.find("text");
+  if (it == request.end() || !it->is_string()) throw bad_field("/text", "must be the strategy file's text");
+  return it->get_ref<const std::string&>();
+}
+
+}  // namespace
+
+json strategy_edit_route(const json& request) {
+  for (const auto& [key, value] : request.items())
+    if (key != "text" && key != "command") throw bad_field("/" + key, "is not a field of this request");
+  const std::string& text = text_field(request);
+  auto command_it = request.find("command");
+  if (command_it == request.end()) throw ApiError(400, "missing field \"command\"", {{"path", "/command"}});
+  const strategy_edit::StrategyCommand command = decode_strategy_command(*command_it);
+  decoded_strategy(text);  // the profile is checked against core's table too
+  const strategy_edit::StrategyEditResult result = strategy_edit::apply_strategy_edit(text, command);
+  if (!result.ok)
+    throw ApiError(422, result.error,
+                   {{"path", result.where}, {"command", std::string(strategy_edit::strategy_command_name(command))}});
+  return {{"changed", !result.patch.empty()},
+          {"patch", patch_json(result.patch)},
+          {"undo", patch_json(result.undo)},
+          {"text", edit::apply_patch(text, result.patch)}};
+}
+
+json strategy_targets_route(const json& request) {
+  for (const auto& [key, value] : request.items())
+    if (key != "text" && key != "ball" && key != "formation" && key != "side" && key != "robots")
+      throw bad_field("/" + key, "is not a field of this request");
+  const std::string& text = text_field(request);
+  auto ball_it = request.find("ball");
+  if (ball_it == request.end()) throw ApiError(400, "missing field \"ball\"", {{"path", "/ball"}});
+  const team::Vec ball = point_field(*ball_it, "/ball");
+  team::Side side = team::Side::ours;
+  if (auto it = request.find("side"); it != request.end()) {
+    if (*it == "theirs") side = team::Side::theirs;
+    else if (*it != "ours") throw bad_field("/side", "must be \"ours\" or \"theirs\"");
+  }
+  const team::Strategy strategy = decoded_strategy(text);
+  const team::Formation* formation = &strategy.our_formation();
+  if (side == team::Side::theirs) formation = &strategy.opponent_formation();
+  if (auto it = request.find("formation"); it != request.end()) {
+    if (!it->is_string()) throw bad_field("/formation", "must be a formation's name");
+    formation = strategy.find(it->get<std::string>());
+    if (formation == nullptr) throw ApiError(404, "no formation named \"" + it->get<std::string>() + "\"", {{"path", "/formation"}});
+  }
+  // The robots the coach assigns: as given, or one per positioning standing at its home
+  // (uniform numbers from 2: number 1 is the goalie, who takes no part).
+  std::vector<team::Robot> robots;
+  if (auto it = request.find("robots"); it != request.end()) {
+    if (!it->is_array() || it->size() > 64) throw bad_field("/robots", "must be a list of at most 64 robots");
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      const json& r = (*it)[i];
+      const std::string at = "/robots/" + std::to_string(i);
+      if (!r.is_object()) throw bad_field(at, "must be {number, x, y[, goalie]}");
+      for (const auto& [key, value] : r.items())
+        if (key != "number" && key != "x" && key != "y" && key != "goalie") throw bad_field(at + "/" + key, "is not a field of a robot");
+      auto number = r.find("number");
+      if (number == r.end() || !number->is_number_unsigned() || number->get<std::uint64_t>() > 99)
+        throw bad_field(at + "/number", "must be a uniform number 0-99");
+      auto goalie = r.find("goalie");
+      if (goalie != r.end() && !goalie->is_boolean()) throw bad_field(at + "/goalie", "must be true or false");
+      robots.push_back({number->get<int>(), {finite(r, "x", at), finite(r, "y", at)}, goalie != r.end() && goalie->get<bool>()});
+    }
+  } else {
+    for (std::size_t i = 0; i < formation->positionings.size(); ++i) {
+      team::Vec home = formation->positionings[i].home;
+      if (side == team::Side::theirs) home = team::half_turn(home);
+      robots.push_back({static_cast<int>(i) + 2, home, false});
+    }
+  }
+  // The positionings as decoded (what the editor draws) and their targets for the ball.
+  auto pair = [](team::Vec v) { return json::array({v.x, v.y}); };
+  json targets = json::array(), positionings = json::array();
+  for (const team::Positioning& p : formation->positionings) {
+    const team::Vec t = team::target_of(p, ball, side);
+    targets.push_back({{"name", p.name}, {"x", t.x}, {"y", t.y}});
+    positionings.push_back({{"name", p.name}, {"home", pair(p.home)},
+                            {"region", {{"min", pair(p.region.min)}, {"max", pair(p.region.max)}}},
+                            {"attraction", pair(p.attraction)}});
+  }
+  json formations = json::array();
+  for (const team::Formation& f : strategy.formations) formations.push_back(f.name);
+  json priority = json::array();
+  for (int index : formation->priority) priority.push_back(formation->positionings[static_cast<std::size_t>(index)].name);
+  json robots_json = json::array();
+  const std::vector<int> assignment = team::assign_positionings(*formation, ball, robots, side);
+  for (std::size_t i = 0; i < robots.size(); ++i)
+    robots_json.push_back({{"number", robots[i].number}, {"x", robots[i].position.x}, {"y", robots[i].position.y},
+                           {"goalie", robots[i].goalie}, {"positioning", assignment[i]}});
+  return {{"profile", strategy.profile},     {"formations", formations}, {"formation", formation->name},
+          {"positionings", positionings},   {"targets", targets},       {"priority", priority},
+          {"robots", robots_json}};
+}
+
+json strategy_listing_facts(std::string_view text) {
+  const auto profiles = known_profiles();
+  const auto strategy = team::decode_strategy(text, profiles);
+  if (!strategy) {
+    return {{"error", strategy.error().message}};
+  }
+  json formations = json::array();
+  for (const team::Formation& f : strategy->formations) formations.push_back(f.name);
+  return {{"profile", {{"name", strategy->profile}, {"source", "strategy"}}}, {"formations", formations}};
+}
+
+}  // namespace setplay::server

@@ -1,0 +1,66 @@
+// Edits of a strategy file's JSON text (docs/formations.md), the formation editor's side
+// of the edit engine (core/include/setplay/edit.hpp): a dragged home, region corner or
+// attraction handle, and a reordered priority, are commands whose result is one text
+// patch. Only the changed values are rewritten; every other byte (the layout, the other
+// formations) stays. Undo is the inverse patch. Errors are values and carry the JSON
+// Pointer of the field they are about.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "setplay/edit.hpp"
+
+namespace setplay::strategy_edit {
+
+// A positioning: its formation (by name) and its index in `positionings`.
+struct PositioningAddress {
+  std::string formation;
+  std::uint32_t positioning = 0;
+};
+
+// The home position to (x, y), metres.
+struct SetHome {
+  PositioningAddress at;
+  double x = 0, y = 0;
+};
+// Which bound of the region each coordinate of a dragged corner sets.
+enum class Bound { min, max };
+// One corner of the region to (x, y): x sets the `corner_x` bound's x, y the `corner_y`
+// bound's y (the corner at max x, min y is {max, min}).
+struct SetRegionCorner {
+  PositioningAddress at;
+  Bound corner_x = Bound::min, corner_y = Bound::min;
+  double x = 0, y = 0;
+};
+// The attraction to (ax, ay), each in [0, 1].
+struct SetAttraction {
+  PositioningAddress at;
+  double x = 0, y = 0;
+};
+// The priority entry at index `from` moved to index `to` (the others keep their order).
+struct MovePriority {
+  std::string formation;
+  std::uint32_t from = 0, to = 0;
+};
+
+using StrategyCommand = std::variant<SetHome, SetRegionCorner, SetAttraction, MovePriority>;
+
+// The command's name as the server's JSON spells it ("setHome" ...).
+std::string_view strategy_command_name(const StrategyCommand& command);
+
+struct StrategyEditResult {
+  bool ok = false;
+  std::string error;  // when !ok: what went wrong
+  std::string where;  // when !ok: the JSON Pointer of the field (empty: the whole text or the command)
+  edit::Patch patch;  // empty when the command changes nothing
+  edit::Patch undo;   // turns the new text back into the old, byte for byte
+};
+
+// Applies `command` to a strategy file's text. The text must decode as a strategy
+// (team::decode_strategy); so must the result, with the values the command sets.
+StrategyEditResult apply_strategy_edit(std::string_view json_text, const StrategyCommand& command);
+
+}  // namespace setplay::strategy_edit

@@ -1,0 +1,274 @@
+// Strategy-side edits (setplay/strategy_edit/strategy_edit.hpp). The text is decoded by
+// team's strict decoder first, so the span reader only ever walks valid JSON; the new
+// text is decoded again (its errors name the field) and read back, value by value.
+#include "setplay/strategy_edit/strategy_edit.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "setplay/json_spans.hpp"
+#include "setplay/setplay.hpp"
+#include "setplay/team/strategy.hpp"
+
+namespace setplay::strategy_edit {
+
+namespace {
+
+using json_spans::Node;
+using json_spans::Splice;
+
+struct Refusal {
+  std::string message;
+  std::string where;
+};
+
+// A JSON Pointer token: "~" and "/" escaped (RFC 6901).
+std::string pointer_token(std::string_view name) {
+  std::string out;
+  for (char c : name) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+
+std::optional<double> number_at(std::string_view text, const Node& node) {
+  if (node.kind != '0') return std::nullopt;
+  double value = 0;
+  const char* first = text.data() + node.span.begin;
+  const char* last = text.data() + node.span.end;
+  const auto [end, error] = std::from_chars(first, last, value);
+  if (error != std::errc() || end != last) return std::nullopt;
+  return value;
+}
+
+// What one edit changes: the splices, and the values the new text must read back.
+struct Plan {
+  std::vector<Splice> splices;
+  struct Expectation {
+    std::vector<std::string> path;  // member names and element indices, from the root
+    std::string raw;                // the text the value must be
+  };
+  std::vector<Expectation> expected;
+};
+
+class Planner {
+ public:
+  Planner(std::string_view text, const Node& root) : text_(text), root_(root) {}
+
+  const Node* formation(const std::string& name, Refusal& refusal) const {
+    const Node* formations = root_.member("formations");
+    const Node* f = formations != nullptr ? formations->member(name) : nullptr;
+    if (f == nullptr || f->kind != '{') {
+      refusal = {"no formation named \"" + name + "\"", "/formations/" + pointer_token(name)};
+      return nullptr;
+    }
+    return f;
+  }
+
+  const Node* positioning(const PositioningAddress& at, Refusal& refusal) const {
+    const Node* f = formation(at.formation, refusal);
+    if (f == nullptr) return nullptr;
+    const Node* list = f->member("positionings");
+    const std::string where = "/formations/" + pointer_token(at.formation) + "/positionings";
+    if (list == nullptr || list->kind != '[' || at.positioning >= list->elements.size()) {
+      const std::size_t count = list != nullptr ? list->elements.size() : 0;
+      refusal = {"positioning " + std::to_string(at.positioning) + " does not exist (the formation has " +
+                     std::to_string(count) + ")",
+                 where + "/" + std::to_string(at.positioning)};
+      return nullptr;
+    }
+    return &list->elements[at.positioning];
+  }
+
+  // Sets the number at `node` (a pair's element `index`) to `value`, unless it reads so.
+  bool set_number(const Node& pair, std::size_t index, double value, std::vector<std::string> path,
+                  Plan& plan, Refusal& refusal) const {
+    if (pair.kind != '[' || pair.elements.size() != 2) {
+      refusal = {"is not a pair of numbers", pointer(path)};
+      return false;
+    }
+    const Node& node = pair.elements[index];
+    path.push_back(std::to_string(index));
+    const std::optional<double> old = number_at(text_, node);
+    if (!old) {
+      refusal = {"is not a number", pointer(path)};
+      return false;
+    }
+    const std::string raw = print_number(value);
+    if (*old != value) plan.splices.push_back({node.span.begin, node.span.end, raw});
+    plan.expected.push_back({std::move(path), *old != value ? raw : std::string(text_.substr(node.span.begin, node.span.end - node.span.begin))});
+    return true;
+  }
+
+  static std::string pointer(const std::vector<std::string>& path) {
+    std::string out;
+    for (const auto& token : path) {
+      out += '/';
+      out += pointer_token(token);
+    }
+    return out;
+  }
+
+ private:
+  std::string_view text_;
+  const Node& root_;
+};
+
+std::vector<std::string> positioning_path(const PositioningAddress& at, std::string_view field) {
+  return {"formations", at.formation, "positionings", std::to_string(at.positioning), std::string(field)};
+}
+
+using Planned = std::variant<Plan, Refusal>;
+
+Planned plan_pair(const Planner& planner, const PositioningAddress& at, const char* field, double x, double y) {
+  Refusal refusal;
+  const Node* p = planner.positioning(at, refusal);
+  if (p == nullptr) return refusal;
+  const Node* pair = p->member(field);
+  const auto path = positioning_path(at, field);
+  if (pair == nullptr) return Refusal{"is missing", Planner::pointer(path)};
+  Plan plan;
+  if (!planner.set_number(*pair, 0, x, path, plan, refusal) || !planner.set_number(*pair, 1, y, path, plan, refusal))
+    return refusal;
+  return plan;
+}
+
+Planned plan(std::string_view, const Planner& planner, const SetHome& c) {
+  return plan_pair(planner, c.at, "home", c.x, c.y);
+}
+
+Planned plan(std::string_view, const Planner& planner, const SetAttraction& c) {
+  return plan_pair(planner, c.at, "attraction", c.x, c.y);
+}
+
+Planned plan(std::string_view, const Planner& planner, const SetRegionCorner& c) {
+  Refusal refusal;
+  const Node* p = planner.positioning(c.at, refusal);
+  if (p == nullptr) return refusal;
+  const Node* region = p->member("region");
+  auto path = positioning_path(c.at, "region");
+  if (region == nullptr || region->kind != '{') return Refusal{"is not an object", Planner::pointer(path)};
+  Plan plan;
+  const char* x_bound = c.corner_x == Bound::min ? "min" : "max";
+  const char* y_bound = c.corner_y == Bound::min ? "min" : "max";
+  const Node* nx = region->member(x_bound);
+  const Node* ny = region->member(y_bound);
+  auto x_path = path, y_path = path;
+  x_path.emplace_back(x_bound);
+  y_path.emplace_back(y_bound);
+  if (nx == nullptr) return Refusal{"is missing", Planner::pointer(x_path)};
+  if (ny == nullptr) return Refusal{"is missing", Planner::pointer(y_path)};
+  if (!planner.set_number(*nx, 0, c.x, x_path, plan, refusal) || !planner.set_number(*ny, 1, c.y, y_path, plan, refusal))
+    return refusal;
+  return plan;
+}
+
+Planned plan(std::string_view text, const Planner& planner, const MovePriority& c) {
+  Refusal refusal;
+  const Node* f = planner.formation(c.formation, refusal);
+  if (f == nullptr) return refusal;
+  const Node* list = f->member("priority");
+  const std::vector<std::string> path{"formations", c.formation, "priority"};
+  if (list == nullptr || list->kind != '[') return Refusal{"is not a list", Planner::pointer(path)};
+  const std::size_t n = list->elements.size();
+  if (c.from >= n || c.to >= n)
+    return Refusal{"priority index " + std::to_string(c.from >= n ? c.from : c.to) + " does not exist (the list has " +
+                       std::to_string(n) + ")",
+                   Planner::pointer(path)};
+  // The entries' texts in their new order; each slot whose entry changed is rewritten.
+  std::vector<std::string> entries;
+  for (const Node& e : list->elements) entries.emplace_back(text.substr(e.span.begin, e.span.end - e.span.begin));
+  std::vector<std::string> reordered = entries;
+  std::string moved = reordered[c.from];
+  reordered.erase(reordered.begin() + c.from);
+  reordered.insert(reordered.begin() + c.to, std::move(moved));
+  Plan plan;
+  for (std::size_t i = 0; i < n; ++i) {
+    auto entry_path = path;
+    entry_path.push_back(std::to_string(i));
+    if (reordered[i] != entries[i]) plan.splices.push_back({list->elements[i].span.begin, list->elements[i].span.end, reordered[i]});
+    plan.expected.push_back({std::move(entry_path), reordered[i]});
+  }
+  return plan;
+}
+
+// The value at `path` in the tree, or null.
+const Node* find(const Node& root, const std::vector<std::string>& path) {
+  const Node* at = &root;
+  for (const std::string& token : path) {
+    if (at->kind == '{') {
+      at = at->member(token);
+    } else if (at->kind == '[') {
+      std::size_t index = 0;
+      const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), index);
+      if (error != std::errc() || end != token.data() + token.size() || index >= at->elements.size()) return nullptr;
+      at = &at->elements[index];
+    } else {
+      return nullptr;
+    }
+    if (at == nullptr) return nullptr;
+  }
+  return at;
+}
+
+StrategyEditResult refused(std::string message, std::string where = {}) {
+  StrategyEditResult result;
+  result.error = std::move(message);
+  result.where = std::move(where);
+  return result;
+}
+
+bool finite_values(const StrategyCommand& command) {
+  return std::visit(
+      [](const auto& c) {
+        if constexpr (requires { c.x; }) return std::isfinite(c.x) && std::isfinite(c.y);
+        else return true;
+      },
+      command);
+}
+
+}  // namespace
+
+std::string_view strategy_command_name(const StrategyCommand& command) {
+  static constexpr std::string_view names[] = {"setHome", "setRegionCorner", "setAttraction", "movePriority"};
+  return names[command.index()];
+}
+
+StrategyEditResult apply_strategy_edit(std::string_view json_text, const StrategyCommand& command) {
+  if (json_text.size() > 0xFFFFFFF0u) return refused("the strategy is too large to edit");
+  if (const auto before = team::decode_strategy(json_text); !before)
+    return refused("the strategy does not decode: " + before.error().message, before.error().where);
+  if (!finite_values(command)) return refused("x and y must be finite numbers");
+  const std::optional<Node> root = json_spans::scan(json_text);
+  if (!root || root->kind != '{') return refused("the strategy is not a JSON object");
+
+  const Planner planner(json_text, *root);
+  Planned planned = std::visit([&](const auto& c) { return plan(json_text, planner, c); }, command);
+  if (auto* refusal = std::get_if<Refusal>(&planned)) return refused(std::move(refusal->message), std::move(refusal->where));
+  Plan& p = std::get<Plan>(planned);
+
+  StrategyEditResult result;
+  result.patch = json_spans::merge(json_text, std::move(p.splices));
+  const std::string after = edit::apply_patch(json_text, result.patch);
+  const std::string name(strategy_command_name(command));
+  // The new text must decode (an attraction above 1, a region turned inside out are refused
+  // here, at their field) and hold exactly the values the command set.
+  if (const auto decoded = team::decode_strategy(after); !decoded)
+    return refused(name + ": " + decoded.error().message, decoded.error().where);
+  const std::optional<Node> new_root = json_spans::scan(after);
+  for (const auto& e : p.expected) {
+    const Node* node = new_root ? find(*new_root, e.path) : nullptr;
+    if (node == nullptr || after.substr(node->span.begin, node->span.end - node->span.begin) != e.raw)
+      return refused(name + ": the edited strategy does not read back as intended", Planner::pointer(e.path));
+  }
+  result.undo = edit::inverse(json_text, result.patch);
+  result.ok = true;
+  return result;
+}
+
+}  // namespace setplay::strategy_edit

@@ -1,0 +1,79 @@
+// The terminal's formation editor (docs/tui.md, "Strategy files"): a strategy file
+// (docs/formations.md) shown on the field with every positioning's home, region and
+// target for the ball; the ball and the selected home move with the keys. Edits are
+// strategy_edit's patches (only the changed numbers), undone by their inverse; saving
+// follows the editor's rule: a file changed on disk since it was read is never
+// overwritten without the user's choice. Pure like Editor: keys in, a Grid out, files
+// through the Host.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "setplay/edit.hpp"
+#include "setplay/strategy_edit/strategy_edit.hpp"
+#include "setplay/team/strategy.hpp"
+#include "setplay/vocabulary.hpp"
+#include "tui/editor.hpp"
+#include "tui/grid.hpp"
+
+namespace setplay::tui {
+
+class FormationEditor {
+ public:
+  FormationEditor(Host& host, bool ascii);
+
+  // Reads and decodes the file; false with `error` ("FILE: /pointer: why") otherwise.
+  bool open(const std::string& path, std::string& error);
+
+  enum class Outcome { stay, quit, library };
+  Outcome handle(const Key& key);
+  void tick();  // follows the file on disk
+  void render(Grid& grid) const;
+
+  // For tests and the status line.
+  const std::string& text() const { return text_; }
+  bool dirty() const { return text_ != disk_text_; }
+  const std::string& message() const { return message_; }
+  team::Vec ball() const { return ball_; }
+  std::size_t selected() const { return selected_; }
+  const team::Strategy& strategy() const { return strategy_; }
+  const team::Formation& formation() const { return strategy_.formations[formation_]; }
+
+ private:
+  void set_text(std::string text);  // decodes; keeps the selection in range
+  bool run(const strategy_edit::StrategyCommand& command, const std::string& what);
+  void move_home(double dx, double dy);
+  void move_ball(double dx, double dy);
+  void move_priority(int delta);
+  void undo();
+  void redo();
+  void save();
+  void write_now();
+  void reload(const std::string& disk);
+  void check_disk();
+  double step_metres() const;
+
+  Host& host_;
+  bool ascii_ = false;
+  std::string path_, text_, disk_text_;
+  std::optional<FileStamp> disk_stamp_;
+  bool disk_changed_ = false;
+  std::optional<std::string> conflict_disk_;  // a save found this on disk: r reload, w overwrite
+  bool confirm_quit_ = false;
+  team::Strategy strategy_;
+  const FieldProfile* profile_ = nullptr;
+  std::size_t formation_ = 0, selected_ = 0;
+  bool ball_mode_ = false;  // the arrows move the ball instead of the home
+  team::Vec ball_;
+  struct Edit {
+    edit::Patch forward, backward;
+  };
+  std::vector<Edit> undo_, redo_;
+  std::string message_;
+  bool message_is_error_ = false;
+  double last_disk_check_ = 0;
+};
+
+}  // namespace setplay::tui

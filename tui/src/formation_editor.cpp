@@ -1,0 +1,370 @@
+// The terminal's formation editor (tui/formation_editor.hpp).
+#include "tui/formation_editor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "setplay/setplay.hpp"
+#include "tui/field_view.hpp"
+
+namespace setplay::tui {
+
+namespace {
+
+constexpr double kDiskPollSeconds = 0.5;
+
+std::vector<std::string_view> known_profiles() {
+  std::vector<std::string_view> names;
+  for (const FieldProfile& p : field_profiles()) names.push_back(p.name);
+  return names;
+}
+
+std::string metres(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.2f", v);
+  std::string out = buffer;
+  while (out.back() == '0') out.pop_back();
+  if (out.back() == '.') out.pop_back();
+  return out == "-0" ? "0" : out;
+}
+
+std::string pair_text(team::Vec v) { return "(" + metres(v.x) + ", " + metres(v.y) + ")"; }
+
+std::vector<Vec2> rectangle(const team::Rect& r) {
+  return {{r.min.x, r.min.y}, {r.max.x, r.min.y}, {r.max.x, r.max.y}, {r.min.x, r.max.y}};
+}
+
+}  // namespace
+
+FormationEditor::FormationEditor(Host& host, bool ascii) : host_(host), ascii_(ascii) {}
+
+bool FormationEditor::open(const std::string& path, std::string& error) {
+  auto text = host_.read_file(path, error);
+  if (!text) return false;
+  const auto profiles = known_profiles();
+  auto decoded = team::decode_strategy(*text, profiles);
+  if (!decoded) {
+    error = path + ": " + decoded.error().message + "; not opened";
+    return false;
+  }
+  path_ = path;
+  disk_text_ = *text;
+  disk_stamp_ = host_.stamp(path);
+  disk_changed_ = false;
+  undo_.clear();
+  redo_.clear();
+  formation_ = static_cast<std::size_t>(decoded->our);
+  selected_ = 0;
+  ball_ = {};
+  set_text(std::move(*text));
+  message_ = "opened " + path + ": Tab picks a positioning, arrows move its home, b moves the ball";
+  message_is_error_ = false;
+  return true;
+}
+
+void FormationEditor::set_text(std::string text) {
+  text_ = std::move(text);
+  const auto profiles = known_profiles();
+  auto decoded = team::decode_strategy(text_, profiles);
+  if (!decoded) {  // only a reload from disk can bring this; the edits check their result
+    message_ = "does not decode: " + decoded.error().message;
+    message_is_error_ = true;
+    return;
+  }
+  strategy_ = std::move(decoded).value();
+  profile_ = find_profile(strategy_.profile);
+  if (profile_ == nullptr) profile_ = &default_profile();
+  formation_ = std::min(formation_, strategy_.formations.size() - 1);
+  selected_ = std::min(selected_, formation().positionings.size() - 1);
+}
+
+bool FormationEditor::run(const strategy_edit::StrategyCommand& command, const std::string& what) {
+  const auto result = strategy_edit::apply_strategy_edit(text_, command);
+  if (!result.ok) {
+    message_ = what + ": " + (result.where.empty() ? "" : result.where + ": ") + result.error;
+    message_is_error_ = true;
+    return false;
+  }
+  if (!result.patch.empty()) {
+    undo_.push_back({result.patch, result.undo});
+    redo_.clear();
+    set_text(edit::apply_patch(text_, result.patch));
+  }
+  message_ = what;
+  message_is_error_ = false;
+  return true;
+}
+
+double FormationEditor::step_metres() const { return profile_ != nullptr && profile_->length < 50 ? 0.1 : 0.5; }
+
+void FormationEditor::move_home(double dx, double dy) {
+  const team::Positioning& p = formation().positionings[selected_];
+  // To the step's grid, so that repeated keys give round numbers in the file.
+  const double s = step_metres();
+  const double x = std::round((p.home.x + dx) / s) * s, y = std::round((p.home.y + dy) / s) * s;
+  const double half_l = profile_->length / 2, half_w = profile_->width / 2;
+  const double cx = std::round(std::clamp(x, -half_l, half_l) * 100) / 100, cy = std::round(std::clamp(y, -half_w, half_w) * 100) / 100;
+  run(strategy_edit::SetHome{{formation().name, static_cast<std::uint32_t>(selected_)}, cx, cy},
+      p.name + " home to " + pair_text({cx, cy}));
+}
+
+void FormationEditor::move_ball(double dx, double dy) {
+  const double half_l = profile_->length / 2, half_w = profile_->width / 2;
+  ball_.x = std::round(std::clamp(ball_.x + dx, -half_l, half_l) * 100) / 100;
+  ball_.y = std::round(std::clamp(ball_.y + dy, -half_w, half_w) * 100) / 100;
+  message_ = "ball at " + pair_text(ball_);
+  message_is_error_ = false;
+}
+
+void FormationEditor::move_priority(int delta) {
+  const auto& priority = formation().priority;
+  const auto at = std::find(priority.begin(), priority.end(), static_cast<int>(selected_));
+  if (at == priority.end()) return;
+  const auto from = static_cast<std::size_t>(at - priority.begin());
+  if ((delta < 0 && from == 0) || (delta > 0 && from + 1 >= priority.size())) return;
+  const std::size_t to = delta < 0 ? from - 1 : from + 1;
+  run(strategy_edit::MovePriority{formation().name, static_cast<std::uint32_t>(from), static_cast<std::uint32_t>(to)},
+      formation().positionings[selected_].name + " to priority " + std::to_string(to + 1));
+}
+
+void FormationEditor::undo() {
+  if (undo_.empty()) {
+    message_ = "nothing to undo";
+    return;
+  }
+  Edit e = undo_.back();
+  undo_.pop_back();
+  set_text(edit::apply_patch(text_, e.backward));
+  redo_.push_back(e);
+  message_ = "undone";
+  message_is_error_ = false;
+}
+
+void FormationEditor::redo() {
+  if (redo_.empty()) {
+    message_ = "nothing to redo";
+    return;
+  }
+  Edit e = redo_.back();
+  redo_.pop_back();
+  set_text(edit::apply_patch(text_, e.forward));
+  undo_.push_back(e);
+  message_ = "redone";
+  message_is_error_ = false;
+}
+
+// The editor's save rule: the disk must still hold what was read, else the user chooses.
+void FormationEditor::save() {
+  std::string error;
+  auto disk = host_.read_file(path_, error);
+  if (host_.exists(path_) && !disk) {
+    message_ = "save: " + error;
+    message_is_error_ = true;
+    return;
+  }
+  if (host_.exists(path_) && *disk != disk_text_) {
+    conflict_disk_ = *disk;
+    message_ = path_ + " changed on disk since it was read: r takes the disk's version (u brings yours back), "
+               "w writes yours over it, Esc keeps both as they are";
+    message_is_error_ = true;
+    return;
+  }
+  write_now();
+}
+
+void FormationEditor::write_now() {
+  std::string error;
+  if (!host_.write_file(path_, text_, error)) {
+    message_ = "save: " + error;
+    message_is_error_ = true;
+    return;
+  }
+  disk_text_ = text_;
+  disk_stamp_ = host_.stamp(path_);
+  disk_changed_ = false;
+  message_ = "saved " + path_;
+  message_is_error_ = false;
+}
+
+void FormationEditor::reload(const std::string& disk) {
+  if (disk != text_) {
+    const edit::Patch whole{0, static_cast<std::uint32_t>(text_.size()), disk};
+    undo_.push_back({whole, edit::inverse(text_, whole)});
+    redo_.clear();
+    set_text(disk);
+  }
+  disk_text_ = disk;
+  disk_stamp_ = host_.stamp(path_);
+  disk_changed_ = false;
+}
+
+void FormationEditor::check_disk() {
+  const auto now = host_.stamp(path_);
+  if (now == disk_stamp_) return;
+  disk_stamp_ = now;
+  std::string error;
+  auto disk = now ? host_.read_file(path_, error) : std::optional<std::string>();
+  if (!disk) {
+    message_ = path_ + " is gone from disk; s writes it again";
+    message_is_error_ = true;
+    return;
+  }
+  if (*disk == disk_text_) return;
+  const auto profiles = known_profiles();
+  if (!dirty() && team::decode_strategy(*disk, profiles)) {
+    reload(*disk);
+    message_ = "reloaded: " + path_ + " changed on disk";
+    message_is_error_ = false;
+  } else {
+    disk_changed_ = true;
+    message_ = path_ + " changed on disk; s asks what to do";
+    message_is_error_ = true;
+  }
+}
+
+void FormationEditor::tick() {
+  const double now = host_.now_seconds();
+  if (now - last_disk_check_ < kDiskPollSeconds) return;
+  last_disk_check_ = now;
+  if (!conflict_disk_) check_disk();
+}
+
+FormationEditor::Outcome FormationEditor::handle(const Key& key) {
+  if (key.kind == KeyKind::resize) return Outcome::stay;
+  if (conflict_disk_) {
+    if (key.kind == KeyKind::escape) {
+      conflict_disk_.reset();
+      message_ = "not saved";
+      message_is_error_ = false;
+    } else if (key.kind == KeyKind::character && key.ch == U'r') {
+      const auto profiles = known_profiles();
+      if (!team::decode_strategy(*conflict_disk_, profiles)) {
+        message_ = "the disk's version does not decode; w writes yours, Esc keeps both";
+        return Outcome::stay;
+      }
+      reload(*conflict_disk_);
+      conflict_disk_.reset();
+      message_ = "took the disk's version; u brings yours back";
+      message_is_error_ = false;
+    } else if (key.kind == KeyKind::character && key.ch == U'w') {
+      conflict_disk_.reset();
+      write_now();
+    }
+    return Outcome::stay;
+  }
+  if (confirm_quit_) {
+    confirm_quit_ = false;
+    if (key.kind == KeyKind::character && key.ch == U'y') return Outcome::quit;
+    if (key.kind == KeyKind::character && key.ch == U's') {
+      save();
+      return dirty() ? Outcome::stay : Outcome::quit;
+    }
+    message_ = "not quit";
+    return Outcome::stay;
+  }
+  const double step = step_metres() * (key.shift ? 10 : 1);
+  const std::size_t count = formation().positionings.size();
+  switch (key.kind) {
+    case KeyKind::tab: selected_ = (selected_ + 1) % count; ball_mode_ = false; break;
+    case KeyKind::backtab: selected_ = (selected_ + count - 1) % count; ball_mode_ = false; break;
+    case KeyKind::left: ball_mode_ ? move_ball(-step, 0) : move_home(-step, 0); break;
+    case KeyKind::right: ball_mode_ ? move_ball(step, 0) : move_home(step, 0); break;
+    // y grows downward on screen (the field's convention, docs/tui.md).
+    case KeyKind::up: ball_mode_ ? move_ball(0, -step) : move_home(0, -step); break;
+    case KeyKind::down: ball_mode_ ? move_ball(0, step) : move_home(0, step); break;
+    case KeyKind::character:
+      switch (key.ch) {
+        case U'b':
+          ball_mode_ = !ball_mode_;
+          message_ = ball_mode_ ? "the arrows move the ball" : "the arrows move the home of " + formation().positionings[selected_].name;
+          message_is_error_ = false;
+          break;
+        case U'u': undo(); break;
+        case U'U': case ctrl('r'): redo(); break;
+        case U's': save(); break;
+        case U'+': move_priority(-1); break;
+        case U'-': move_priority(1); break;
+        case U'f':
+          formation_ = (formation_ + 1) % strategy_.formations.size();
+          selected_ = 0;
+          message_ = "formation " + formation().name;
+          break;
+        case U'l':
+          if (dirty()) {
+            message_ = "unsaved changes: s saves first";
+            message_is_error_ = true;
+            break;
+          }
+          return Outcome::library;
+        case U'q': case ctrl('c'):
+          if (!dirty()) return Outcome::quit;
+          confirm_quit_ = true;
+          message_ = "unsaved changes: y quits without saving, s saves and quits, any other key stays";
+          message_is_error_ = true;
+          break;
+        default: break;
+      }
+      break;
+    default: break;
+  }
+  return Outcome::stay;
+}
+
+void FormationEditor::render(Grid& grid) const {
+  grid.clear();
+  const int w = grid.width(), h = grid.height();
+  const team::Formation& f = formation();
+  std::string title = " setplay tui  " + path_ + (dirty() ? " [modified]" : "") + (disk_changed_ ? " [changed on disk]" : "") +
+                      "  formation " + f.name + "  field " + std::string(profile_->name);
+  grid.fill({0, 0, w, 1}, U' ', Style::title);
+  grid.text(0, 0, title, Style::title);
+
+  const int side = std::clamp(w / 3, 30, 48);
+  const Rect field{0, 1, w - side, h - 3};
+  const Rect list{w - side, 1, side, h - 3};
+  grid.frame(field, "Formation - ball " + pair_text(ball_), Style::focus_frame, ascii_);
+  const FieldPlacement placement =
+      place_field(*profile_, {field.x + 1, field.y + 1, std::max(0, field.width - 2), std::max(0, field.height - 2)}, ascii_);
+  FieldScene scene;
+  scene.ball = Vec2{ball_.x, ball_.y};
+  // Targets (team::target_of for the ball) as crosses first, so that the homes, by their
+  // positioning's initials, stay readable where the two meet.
+  for (const team::Positioning& p : f.positionings) {
+    const team::Vec t = team::target_of(p, ball_);
+    scene.players.push_back({ascii_ ? "x" : "✕", {t.x, t.y}, Style::arrow});
+  }
+  for (std::size_t i = 0; i < f.positionings.size(); ++i) {
+    const team::Positioning& p = f.positionings[i];
+    if (i == selected_) scene.regions.push_back({rectangle(p.region), false, p.name});
+    scene.players.push_back({role_initials(p.name), {p.home.x, p.home.y}, i == selected_ ? Style::our_selected : Style::our});
+  }
+  draw_field(grid, placement, *profile_, scene, ascii_);
+
+  grid.frame(list, "Priority", Style::frame, ascii_);
+  int y = list.y + 1;
+  const int inner = list.width - 2;
+  for (std::size_t k = 0; k < f.priority.size() && y < list.y + list.height - 1; ++k) {
+    const auto i = static_cast<std::size_t>(f.priority[k]);
+    const team::Positioning& p = f.positionings[i];
+    const bool sel = i == selected_;
+    const std::string head = std::string(sel ? (ascii_ ? "> " : "▸ ") : "  ") + std::to_string(k + 1) + " " + p.name + " (" +
+                             role_initials(p.name) + ")";
+    grid.text(list.x + 1, y++, head, sel ? Style::selected : Style::normal, inner);
+    if (y >= list.y + list.height - 1) break;
+    grid.text(list.x + 1, y++, "    home " + pair_text(p.home) + " -> " + pair_text(team::target_of(p, ball_)), Style::normal, inner);
+    if (sel && y + 1 < list.y + list.height - 1) {
+      grid.text(list.x + 1, y++, "    region " + pair_text(p.region.min) + " " + pair_text(p.region.max), Style::dim, inner);
+      grid.text(list.x + 1, y++, "    attraction " + pair_text(p.attraction), Style::dim, inner);
+    }
+  }
+
+  grid.text(0, h - 2, message_, message_is_error_ ? Style::error : Style::normal);
+  grid.fill({0, h - 1, w, 1}, U' ', Style::status);
+  const std::string keys = conflict_disk_ ? "r take the disk's version  w overwrite  Esc cancel"
+                           : std::string("Tab positioning  arrows move ") + (ball_mode_ ? "ball" : "home") +
+                                 " (Shift x10)  b ball/home  +/- priority  u undo  U redo  s save  f formation  l library  q quit";
+  grid.text(0, h - 1, keys, Style::status);
+}
+
+}  // namespace setplay::tui

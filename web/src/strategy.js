@@ -1,0 +1,95 @@
+// The formation editor's commands (docs/formations.md). Like commands.js they touch no
+// DOM: every edit of a strategy file is a command to POST /api/strategy/edit, whose text
+// patch (written in C++, only the changed values) enters the store as one change, so
+// saving, conflicts and undo are those of any library file. The targets drawn for a ball
+// position come from POST /api/strategy/targets (team/), never from JavaScript.
+import { patchToChange } from './commands.js';
+import { isStrategyName } from './api.js';
+
+export { isStrategyName };
+
+export const isStrategyOpen = (state) => isStrategyName(state.file?.name);
+
+// Edits go one at a time, each on the text the previous one left; a move still waiting
+// for its turn is replaced by a newer move of the same handle, so a drag sends only its
+// latest position (the mouse moves every 16 ms; the server answers in about 1 ms).
+const queues = new WeakMap();
+
+function sameHandle(a, b) {
+  return a.type === b.type && a.formation === b.formation && a.positioning === b.positioning &&
+    JSON.stringify(a.corner) === JSON.stringify(b.corner) && a.type !== 'movePriority';
+}
+
+export function runStrategyEdit(ctx, command, { group } = {}) {
+  let queue = queues.get(ctx);
+  if (!queue) {
+    queue = { tail: Promise.resolve(), waiting: null };
+    queues.set(ctx, queue);
+  }
+  if (queue.waiting && sameHandle(queue.waiting.command, command)) {
+    queue.waiting.command = command;
+    return queue.waiting.promise;
+  }
+  const entry = { command, promise: null };
+  entry.promise = queue.tail.then(() => {
+    if (queue.waiting === entry) queue.waiting = null;
+    return applyStrategyEdit(ctx, entry.command, group);
+  });
+  queue.waiting = entry;
+  queue.tail = entry.promise.catch(() => {});
+  return entry.promise;
+}
+
+async function applyStrategyEdit(ctx, command, group) {
+  for (let attempt = 0; attempt < 3; attempt++) {
+    const before = ctx.getState();
+    if (!isStrategyOpen(before)) return null;
+    const reply = await ctx.api.editStrategy(before.text, command);
+    const state = ctx.getState();
+    if (state.version !== before.version) continue;  // typed meanwhile: again on the new text
+    if (!reply.changed) return state;
+    return ctx.dispatch({ changes: [patchToChange(state.text, reply.patch)], annotations: { origin: 'strategy', group } });
+  }
+  return null;
+}
+
+export const setHome = (ctx, formation, positioning, x, y, opts) =>
+  runStrategyEdit(ctx, { type: 'setHome', formation, positioning, x, y }, opts);
+export const setAttraction = (ctx, formation, positioning, x, y, opts) =>
+  runStrategyEdit(ctx, { type: 'setAttraction', formation, positioning, x, y }, opts);
+// `corner`: [xBound, yBound], each 'min' or 'max'.
+export const setRegionCorner = (ctx, formation, positioning, corner, x, y, opts) =>
+  runStrategyEdit(ctx, { type: 'setRegionCorner', formation, positioning, corner, x, y }, opts);
+export const movePriority = (ctx, formation, from, to) =>
+  runStrategyEdit(ctx, { type: 'movePriority', formation, from, to });
+
+// The robots the coach assigns in the view: the first `count` of one robot per
+// positioning, each standing at its positioning's home (uniform numbers from 2).
+export function robotsAtHomes(view, count) {
+  if (!view) return undefined;
+  const all = view.positionings.map((p, i) => ({ number: i + 2, x: p.home[0], y: p.home[1] }));
+  return count == null || count >= all.length ? undefined : all.slice(0, Math.max(0, count));
+}
+
+// Asks for the targets of the current text and ball; answers that arrive after a newer
+// request are dropped. Returns the reply, or null when it was superseded.
+export function createTargetsFetcher(ctx) {
+  let latest = 0;
+  return async function fetchTargets() {
+    const id = ++latest;
+    const st = ctx.getState();
+    const fv = st.formationView;
+    try {
+      const reply = await ctx.api.strategyTargets(st.text, [fv.ball.x, fv.ball.y], {
+        formation: fv.formation || undefined, robots: robotsAtHomes(fv.view, fv.robots),
+      });
+      if (id !== latest) return null;
+      ctx.dispatch({ set: { formationView: { view: reply, formation: reply.formation, error: null, forText: st.text, forBall: fv.ball } } });
+      return reply;
+    } catch (e) {
+      if (id !== latest) return null;
+      ctx.dispatch({ set: { formationView: { error: e.body?.path ? `${e.message}` : e.message, forText: st.text } } });
+      return null;
+    }
+  };
+}

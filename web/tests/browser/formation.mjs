@@ -1,0 +1,191 @@
+// The formation editor (issue 14): a strategy file opened from the library panel, its
+// homes dragged with real mouse events (a move every 16 ms), the ball dragged with the
+// targets following (checked against the server's team/ targets), the priority
+// reordered, undo, save, and a change on disk that is never overwritten silently.
+// Usage: node web/tests/browser/formation.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdtempSync, readFileSync, writeFileSync, rmSync, existsSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, dirname, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { startServer, launchBrowser, centerOf } from './harness.mjs';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const webDir = resolve(here, '..', '..');
+const repo = resolve(webDir, '..');
+const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
+const setplayBin = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
+const webRoot = resolve(arg('web', join(webDir, '..', 'build', 'share', 'setplay', 'web')));
+const artifacts = resolve(arg('artifacts', join(repo, 'build', 'test-artifacts')));
+process.env.SETPLAY_BIN = setplayBin;
+process.env.SETPLAY_WEB = webRoot;
+const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !existsSync(join(webRoot, 'app.js')) ? `no bundle in ${webRoot}` : null;
+
+const strategy = readFileSync(join(repo, 'setplays', 'cambada_2008.strategy.json'), 'utf8');
+const corner = readFileSync(join(repo, 'setplays', 'thesis_corner.setplay'), 'utf8');
+const STEPS = 20;
+const near = (a, b, tol, what) => assert.ok(Math.abs(a - b) <= tol, `${what}: ${a} is not within ${tol} of ${b}`);
+
+test('the formation editor edits a strategy file through the server', { skip: ready || false, timeout: 240000 }, async (t) => {
+  const library = mkdtempSync(join(tmpdir(), 'setplay-formation-'));
+  const file = join(library, 'cambada.strategy.json');
+  writeFileSync(file, strategy);
+  writeFileSync(join(library, 'corner.setplay'), corner);
+  const server = await startServer(library);
+  const browser = await launchBrowser();
+  const page = browser.context.pages()[0] || await browser.context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  page.on('dialog', (d) => d.accept());
+  const api = async (path, body) => {
+    const res = await fetch(server.url + path.replace(/^\//, ''), { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(body) });
+    return { status: res.status, body: await res.json() };
+  };
+  const state = (fn, arg2) => page.evaluate(fn, arg2);
+  const textOf = () => state(() => window.setplayEditor.store.getState().text);
+  // Settled: the drawn view is the server's answer for the current text and ball, and
+  // the text stays put for a while (a move may still be on its way at the release).
+  async function settle() {
+    for (;;) {
+      await page.waitForFunction(() => {
+        const s = window.setplayEditor?.store.getState();
+        const fv = s?.formationView;
+        return fv && fv.view && fv.forText === s.text && fv.forBall === fv.ball;
+      }, null, { timeout: 20000 });
+      const v = await state(() => window.setplayEditor.store.getState().version);
+      await page.waitForTimeout(200);
+      const again = await state(() => { const s = window.setplayEditor.store.getState(); return s.formationView.forText === s.text ? s.version : -1; });
+      if (v === again) return;
+    }
+  }
+  // A drag as a hand makes it: press, then STEPS moves, one every 16 ms.
+  async function drag(from, by, interval = 16) {
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    const start = Date.now();
+    let to = from;
+    for (let i = 1; i <= STEPS; i++) {
+      to = { x: from.x + (by[0] * i) / STEPS, y: from.y + (by[1] * i) / STEPS };
+      const due = start + i * interval;
+      if (due > Date.now()) await page.waitForTimeout(due - Date.now());
+      await page.mouse.move(to.x, to.y);
+    }
+    await page.mouse.up();
+    return to;
+  }
+  const toField = (p, step) => page.evaluate(({ x, y, step: s }) => {
+    const svg = document.querySelector('svg.formation-field');
+    const q = new DOMPoint(x, y).matrixTransform(svg.getScreenCTM().inverse());
+    const snap = (v) => Number((Math.round(v / s) * s).toFixed(6)) + 0;
+    return { x: snap(q.x), y: snap(q.y) };
+  }, { ...p, step });
+  const decoded = async (text) => {
+    const r = await api('/api/strategy/targets', { text, ball: [0, 0] });
+    assert.equal(r.status, 200, JSON.stringify(r.body));
+    return r.body;
+  };
+
+  try {
+    await page.goto(server.url);
+    await page.locator('#library button.file[data-name="cambada.strategy"]').click();
+    await settle();
+    assert.equal(await textOf(), strategy);
+    assert.ok(await page.locator('.formation-panel').isVisible(), 'the formation editor shows');
+    assert.ok(!(await page.locator('#field').isVisible()), 'the setplay field does not');
+    assert.equal(await page.locator('.formation-field .home').count(), 5);
+    const original = await decoded(strategy);
+
+    await t.test('a dragged home changes only that value in the file', async () => {
+      const undoDepth = await state(() => window.setplayEditor.store.getState().history.done.length);
+      const end = await drag(await centerOf(page, '.formation-field .home[data-positioning="1"] circle'), [70, 40]);
+      const drop = await toField(end, 0.1);
+      await settle();
+      const after = await textOf();
+      const view = await decoded(after);
+      near(view.positionings[1].home[0], drop.x, 0.051, 'home x');
+      near(view.positionings[1].home[1], drop.y, 0.051, 'home y');
+      for (const i of [0, 2, 3, 4]) assert.deepEqual(view.positionings[i], original.positionings[i], `positioning ${i} is untouched`);
+      assert.deepEqual(view.positionings[1].region, original.positionings[1].region);
+      // Byte for byte: everything outside the defender's home array is the old text.
+      const home = '"home": [-6.0,  0.0]';
+      const at = strategy.indexOf(home);
+      const tail = strategy.length - (at + home.length);
+      assert.equal(after.slice(0, at + 9), strategy.slice(0, at + 9), 'the text before the numbers');
+      assert.equal(after.slice(after.length - tail - 1), strategy.slice(strategy.length - tail - 1), 'the text after the numbers');
+      assert.match(after.slice(at, after.length - tail), /^"home": \[-?[\d.]+, +-?[\d.]+\]$/);
+      assert.equal(await state(() => window.setplayEditor.store.getState().history.done.length), undoDepth + 1, 'one drag, one undo step');
+      await page.locator('#btn-undo').click();
+      await settle();
+      assert.equal(await textOf(), strategy, 'undo gives the file back byte for byte');
+    });
+
+    await t.test('moving the ball moves every target, as the server computes them', async () => {
+      const before = await state(() => window.setplayEditor.store.getState().formationView.view.targets);
+      const end = await drag(await centerOf(page, '.formation-field .ball'), [150, -60]);
+      const drop = await toField(end, 0.1);
+      await settle();
+      const fv = await state(() => window.setplayEditor.store.getState().formationView);
+      near(fv.ball.x, drop.x, 0.051, 'ball x');
+      near(fv.ball.y, drop.y, 0.051, 'ball y');
+      assert.notDeepEqual(fv.view.targets, before, 'the targets moved');
+      assert.equal(await textOf(), strategy, 'the ball is not in the file');
+      const server_ = await api('/api/strategy/targets', { text: strategy, ball: [fv.ball.x, fv.ball.y] });
+      assert.deepEqual(fv.view.targets, server_.body.targets, 'the targets are the server\'s');
+      // What is drawn is those targets.
+      for (let i = 0; i < server_.body.targets.length; i++) {
+        const g = page.locator(`.formation-field .target[data-positioning="${i}"]`);
+        near(Number(await g.getAttribute('data-x')), server_.body.targets[i].x, 1e-9, `drawn target ${i} x`);
+        near(Number(await g.getAttribute('data-y')), server_.body.targets[i].y, 1e-9, `drawn target ${i} y`);
+      }
+      const moved = server_.body.targets.filter((p, i) => p.x !== before[i].x || p.y !== before[i].y).length;
+      assert.ok(moved >= 4, `most targets follow the ball (${moved} of 5 moved)`);
+    });
+
+    await t.test('priorities reorder, one undo step each', async () => {
+      await page.locator('.priority-list button[aria-label="lower striker"]').click();
+      await settle();
+      let view = await decoded(await textOf());
+      assert.deepEqual(view.priority.slice(0, 2), [original.priority[1], 'striker']);
+      assert.deepEqual(view.positionings, original.positionings, 'only the order changed');
+      const list = await page.locator('.priority-list li').evaluateAll((lis) => lis.map((li) => li.dataset.name));
+      assert.deepEqual(list, view.priority, 'the panel shows the new order');
+      await page.locator('#btn-undo').click();
+      await settle();
+      view = await decoded(await textOf());
+      assert.deepEqual(view.priority, original.priority);
+      await page.locator('#btn-redo').click();
+      await settle();
+    });
+
+    await t.test('save writes the file; a change on disk is never overwritten silently', async () => {
+      await page.locator('#btn-save').click();
+      await page.waitForFunction(() => window.setplayEditor.store.getState().file.status === 'saved', null, { timeout: 10000 });
+      assert.equal(readFileSync(file, 'utf8'), await textOf(), 'saved as edited');
+      // An unsaved drag, then someone else writes the file.
+      await drag(await centerOf(page, '.formation-field .home[data-positioning="2"] circle'), [-40, 20]);
+      await settle();
+      const mine = await textOf();
+      const theirs = strategy.replace('"timing": {"coachPeriod": 1.0', '"timing": {"coachPeriod": 2.0');
+      assert.notEqual(theirs, strategy);
+      writeFileSync(file, theirs);
+      await page.waitForFunction(() => window.setplayEditor.store.getState().file.conflict, null, { timeout: 10000 });
+      assert.equal(await textOf(), mine, 'my text stays in the page');
+      await page.locator('#btn-save').click();
+      await page.waitForTimeout(500);
+      assert.equal(readFileSync(file, 'utf8'), theirs, 'Save did not overwrite the disk');
+      await page.locator('#conflict button', { hasText: 'Keep mine (overwrite)' }).click();
+      await page.waitForFunction(() => !window.setplayEditor.store.getState().file.conflict, null, { timeout: 10000 });
+      assert.equal(readFileSync(file, 'utf8'), mine, 'overwritten only when chosen');
+    });
+
+    assert.deepEqual(errors, [], 'no page errors');
+  } catch (e) {
+    await page.screenshot({ path: join(artifacts, 'formation-failure.png') }).catch(() => {});
+    throw e;
+  } finally {
+    await browser.close();
+    await server.stop();
+    rmSync(library, { recursive: true, force: true });
+  }
+});
