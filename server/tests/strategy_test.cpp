@@ -1,6 +1,8 @@
 // The formation editor's routes: strategy files in the library, POST /api/strategy/edit
 // (one patch, the rest of the text byte for byte, refusals at the field) and
 // POST /api/strategy/targets (team/'s targets and priority assignment).
+#include <algorithm>
+
 #include "library_store.hpp"
 #include "server_fixture.hpp"
 #include "setplay/team/strategy.hpp"
@@ -135,7 +137,9 @@ TEST_F(Strategy, EditErrorsAreLocated) {
     EXPECT_EQ(res->status, c.status) << c.request.dump() << " " << res->body;
     json body = body_json(res);
     EXPECT_TRUE(body["error"].is_string()) << res->body;
-    if (!c.path.empty()) EXPECT_EQ(body["path"], c.path) << res->body;
+    if (!c.path.empty()) {
+      EXPECT_EQ(body["path"], c.path) << res->body;
+    }
   }
 }
 

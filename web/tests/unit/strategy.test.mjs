@@ -1,0 +1,60 @@
+// The formation editor's commands against a fake server: the server's patch enters the
+// store as one change, a drag's moves are one undo step, a move waiting for its turn is
+// replaced by the newer one, and a strategy file's copy keeps its kind.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { createStore, initialState, undoTransaction } from '../../src/store.js';
+import { setHome, movePriority, isStrategyOpen, robotsAtHomes } from '../../src/strategy.js';
+import { copyName } from '../../src/files.js';
+
+const text = '{"home": [1.0, 0.0]}';
+
+function fakeContext() {
+  const store = createStore(initialState({ text, file: { name: 'c.strategy', etag: '"e"', savedText: text, conflict: null, status: '' } }));
+  const sent = [];
+  const api = {
+    async editStrategy(current, command) {
+      sent.push(command);
+      await new Promise((r) => setTimeout(r, 5));
+      // A patch of the two numbers, as the server writes it (byte offsets; ASCII here).
+      const from = current.indexOf('[') + 1, to = current.indexOf(']');
+      return { changed: true, patch: { from, to, text: `${command.x}, ${command.y}` } };
+    },
+  };
+  return { store, sent, ctx: { getState: store.getState, dispatch: store.dispatch, api } };
+}
+
+test('a strategy file is recognised by its library name', () => {
+  assert.equal(isStrategyOpen({ file: { name: 'cambada.strategy' } }), true);
+  assert.equal(isStrategyOpen({ file: { name: 'corner' } }), false);
+});
+
+test("a drag's moves are one undo step, and a waiting move is replaced by the newest", async () => {
+  const { store, sent, ctx } = fakeContext();
+  const group = 'drag-1';
+  const moves = [setHome(ctx, 'f', 0, 1.5, 0, { group }), setHome(ctx, 'f', 0, 2, 0, { group }), setHome(ctx, 'f', 0, 2.5, 1, { group })];
+  await Promise.all(moves);
+  assert.deepEqual(sent.map((c) => c.x), [2.5], 'moves that waited for their turn never went out');
+  assert.equal(store.getState().text, '{"home": [2.5, 1]}');
+  assert.equal(store.getState().history.done.length, 1);
+  store.dispatch(undoTransaction(store.getState()));
+  assert.equal(store.getState().text, text);
+});
+
+test('a priority move is its own command, never merged', async () => {
+  const { sent, ctx } = fakeContext();
+  ctx.api.editStrategy = async (current, command) => { sent.push(command); return { changed: false }; };
+  await Promise.all([movePriority(ctx, 'f', 0, 1), movePriority(ctx, 'f', 1, 0)]);
+  assert.equal(sent.length, 2);
+});
+
+test('robots at the homes: all (the server default) or the first few', () => {
+  const view = { positionings: [{ home: [1, 0] }, { home: [-6, 0] }, { home: [3, 1] }] };
+  assert.equal(robotsAtHomes(view, null), undefined);
+  assert.deepEqual(robotsAtHomes(view, 2), [{ number: 2, x: 1, y: 0 }, { number: 3, x: -6, y: 0 }]);
+});
+
+test("a conflict's copy of a strategy file keeps its kind", () => {
+  assert.equal(copyName('cambada.strategy', [{ name: 'cambada.strategy' }]), 'cambada_mine.strategy');
+  assert.equal(copyName('corner', [{ name: 'corner_mine' }]), 'corner_mine2');
+});
