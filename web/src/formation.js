@@ -59,7 +59,8 @@ export function createFormationEditor(container, store, ctx, { notify = () => {}
 
   const profileOf = (st) => st.profiles?.profiles.get(st.formationView.view?.profile) || st.profiles?.profiles.get(st.profileName) || null;
   const snapStep = (profile) => (profile && profile.length < 50 ? 0.1 : 0.5);
-  const snap = (v, step) => Math.round(v / step) * step;
+  // To the step, written with at most two decimals (0.30000000000000004 would reach the file).
+  const snap = (v, step) => Number((Math.round(v / step) * step).toFixed(2)) + 0;
 
   function toField(evt) {
     const m = svg.getScreenCTM();
