@@ -108,7 +108,7 @@ TEST_F(Strategy, EditErrorsAreLocated) {
   const std::string text = cambada();
   auto command = [](json fields) {
     json c = {{"type", "setHome"}, {"formation", "cambada_2008"}, {"positioning", 0}, {"x", 1}, {"y", 1}};
-    c.update(fields);
+    if (fields.is_object()) c.update(fields);
     return c;
   };
   struct Case {

@@ -61,7 +61,7 @@ bool Editor::open(const std::string& path, std::string& error) {
     library_dir_ = path;
     refresh_library();
     if (library_files_.empty()) {
-      error = path + ": holds no .setplay or .strategy.json files (library mode lists NAME.setplay and NAME.strategy.json files)";
+      error = path + ": holds no .setplay files, nor .strategy.json (library mode lists NAME.setplay and NAME.strategy.json files)";
       return false;
     }
     mode_ = Mode::library;

@@ -29,7 +29,14 @@ std::string metres(double v) {
   return out == "-0" ? "0" : out;
 }
 
-std::string pair_text(team::Vec v) { return "(" + metres(v.x) + ", " + metres(v.y) + ")"; }
+std::string pair_text(team::Vec v) {
+  std::string out = "(";
+  out += metres(v.x);
+  out += ", ";
+  out += metres(v.y);
+  out += ')';
+  return out;
+}
 
 std::vector<Vec2> rectangle(const team::Rect& r) {
   return {{r.min.x, r.min.y}, {r.max.x, r.min.y}, {r.max.x, r.max.y}, {r.min.x, r.max.y}};

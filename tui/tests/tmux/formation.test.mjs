@@ -61,12 +61,14 @@ test('a strategy file from library mode: the ball moves the targets, a home move
   await tui.waitFor('cambada.strategy.json');
   tui.keys('Enter');  // the first by name
   let screen = await tui.waitFor('formation cambada_2008');
-  for (const part of ['Priority', '1 striker (St)', 'home (1, 0) -> (1, 0)', 'field msl', 'De', '✕']) assert.ok(screen.includes(part), part);
+  // With the ball on the centre spot every target is its home: the initials cover the crosses.
+  for (const part of ['Priority', '1 striker (St)', 'home (1, 0) -> (1, 0)', 'field msl', 'De']) assert.ok(screen.includes(part), part);
   // The ball 2 m towards the opponent goal and 1 m down: the striker's target follows by 0.6.
   tui.keys('b', 'S-Right', 'S-Right', 'S-Down');
   screen = await tui.waitFor('ball at (2, 1)');
   assert.ok(screen.includes('home (1, 0) -> (2.2, 0.6)'), screen);
   assert.ok(screen.includes('Formation - ball (2, 1)'), screen);
+  assert.ok(screen.includes('✕'), 'the targets off their homes show as crosses');
   assert.equal(fs.readFileSync(file, 'utf8'), strategy, 'the ball is not in the file');
   // The defender's home 0.3 m to the right, then saved: only that number changes.
   tui.keys('b', 'Tab', 'Right', 'Right', 'Right');
