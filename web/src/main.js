@@ -219,7 +219,9 @@ async function main() {
     if (wanted && wantedRead.status === 'fulfilled') await openFile(ctx, wanted, wantedRead.value);
     else {
       if (wanted) notify(`Cannot open ${wanted}: ${wantedRead.reason.message}`, 'bad');
-      if (files[0]) await openFile(ctx, files[0].name);
+      // The first setplay; a library of strategy files alone opens its first one.
+      const first = files.find((f) => f.kind !== 'strategy') || files[0];
+      if (first) await openFile(ctx, first.name);
     }
   } catch (e) {
     notify('Library: ' + e.message, 'bad');
