@@ -34,7 +34,7 @@ export function createFormationEditor(container, store, ctx, { notify = () => {}
   });
   const ballLabel = h('span', { class: 'coords', 'aria-live': 'off' }, '');
   const status = h('div', { class: 'formation-status muted small', role: 'status' }, '');
-  const svg = s('svg', { class: 'field formation-field', role: 'application', tabindex: 0, 'aria-label': 'Formation: drag homes, region corners, attraction handles and the ball' });
+  const svg = s('svg', { class: 'formation-field', role: 'application', tabindex: 0, 'aria-label': 'Formation: drag homes, region corners, attraction handles and the ball' });
   const layers = {};
   for (const name of ['pitch', 'regions', 'links', 'targets', 'homes', 'handles', 'ball']) layers[name] = s('g', { class: 'layer-' + name });
   svg.append(...Object.values(layers));

@@ -88,7 +88,9 @@ test('the formation editor edits a strategy file through the server', { skip: re
 
   try {
     await page.goto(server.url);
+    await page.waitForFunction(() => document.body.classList.contains('ready') && window.setplayEditor.store.getState().file.name === 'corner', null, { timeout: 20000 });
     await page.locator('#library button.file[data-name="cambada.strategy"]').click();
+    await page.waitForFunction(() => window.setplayEditor.store.getState().file.name === 'cambada.strategy', null, { timeout: 20000 });
     await settle();
     assert.equal(await textOf(), strategy);
     assert.ok(await page.locator('.formation-panel').isVisible(), 'the formation editor shows');
