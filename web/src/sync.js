@@ -4,6 +4,7 @@
 // The reply's geometry (core's resolution of the points and regions the field draws)
 // comes with the model; a new scenario ball asks for it again.
 import { geometryChange } from './geometry.js';
+import { isStrategyName } from './api.js';
 
 export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, onError } = {}) {
   let timer = null;
@@ -46,6 +47,8 @@ export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, o
   }
 
   const unsubscribe = store.subscribe((state, prev, tr) => {
+    // A strategy file is JSON (docs/formations.md), not a setplay: nothing to parse.
+    if (isStrategyName(state.file?.name)) return;
     const ball = state.scenario?.ball, before = prev.scenario?.ball;
     const ballMoved = ball !== before && (!ball || !before || ball.x !== before.x || ball.y !== before.y);
     if (ballMoved && state.version === prev.version) { schedule(editDelay); return; }
@@ -60,7 +63,7 @@ export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, o
     // Parses now, and resolves when the model matches the current text.
     flush() {
       const state = store.getState();
-      if (state.modelVersion === state.version && !timer) return Promise.resolve();
+      if ((state.modelVersion === state.version || isStrategyName(state.file?.name)) && !timer) return Promise.resolve();
       return new Promise((resolve) => {
         waiters.push(resolve);
         if (timer) { clearTimeout(timer); timer = null; }
@@ -68,7 +71,7 @@ export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, o
       });
     },
     // Parses again although the text did not change (another profile or target validates differently).
-    refresh() { schedule(0); },
+    refresh() { if (!isStrategyName(store.getState().file?.name)) schedule(0); },
     stop() { unsubscribe(); if (timer) clearTimeout(timer); },
   };
 }
