@@ -9,6 +9,7 @@
 
 #include "api_error.hpp"
 #include "language_api.hpp"
+#include "strategy_api.hpp"
 #include "library_store.hpp"
 #include "setplay/eval/eval.hpp"
 #include "setplay/json.hpp"
@@ -151,6 +152,7 @@ std::unique_ptr<PreparedEval> prepare_eval(const json& request, const LibrarySto
     if (scenario) {
       c.scenario = scenario->scenario;
       c.variations = scenario->variations;
+      attach_library_strategy(c.scenario, library);
     } else {
       c.scenario = preview::default_scenario(setplay, *profile);
     }

@@ -6,6 +6,7 @@
 
 #include "api_error.hpp"
 #include "language_api.hpp"
+#include "strategy_api.hpp"
 #include "setplay/json.hpp"
 #include "setplay/setplay.hpp"
 
@@ -77,7 +78,7 @@ void use_trial(PreparedPreview& prepared, const json& request, std::uint64_t tri
   prepared.options.seed.reset();  // the trial's kick-noise seed is part of its scenario
 }
 
-std::shared_ptr<PreparedPreview> prepare(const json& request) {
+std::shared_ptr<PreparedPreview> prepare(const json& request, const LibraryStore* library) {
   Document document;
   if (request.contains("document")) {
     document = decode_document(request.at("document"));
@@ -98,6 +99,10 @@ std::shared_ptr<PreparedPreview> prepare(const json& request) {
     }
   }
   apply_editor_scenario(request, prepared->scenario);
+  if (!prepared->scenario.strategy_file.empty()) {
+    if (!library) throw ApiError(400, "scenario: /strategy: strategy files are read from a library");
+    attach_library_strategy(prepared->scenario, *library);
+  }
   if (request.contains("profile")) prepared->options.profile_override = profile;
   if (auto seed = request.find("seed"); seed != request.end() && !seed->is_null()) {
     if (!seed->is_number_unsigned()) throw ApiError(400, "field \"seed\" must be an unsigned integer");
@@ -112,8 +117,9 @@ std::shared_ptr<PreparedPreview> prepare(const json& request) {
 
 }  // namespace
 
-PreviewRegistry::PreviewRegistry(std::chrono::milliseconds expiry, std::size_t capacity, std::size_t max_bytes)
-    : expiry_(expiry), capacity_(std::max<std::size_t>(capacity, 1)), max_bytes_(max_bytes) {}
+PreviewRegistry::PreviewRegistry(std::chrono::milliseconds expiry, std::size_t capacity, std::size_t max_bytes,
+                                 const LibraryStore* library)
+    : expiry_(expiry), capacity_(std::max<std::size_t>(capacity, 1)), max_bytes_(max_bytes), library_(library) {}
 
 PreviewRegistry::~PreviewRegistry() = default;
 
@@ -142,7 +148,7 @@ std::size_t PreviewRegistry::kept_bytes() {
 }
 
 std::string PreviewRegistry::create(const json& request) {
-  prepare(request);  // refuses a bad request now, not when its stream opens
+  prepare(request, library_);  // refuses a bad request now, not when its stream opens
   std::string kept = request.dump(-1, ' ', false, json::error_handler_t::replace);
   if (kept.size() > max_bytes_) {
     throw ApiError(413, "preview request of " + std::to_string(kept.size()) + " bytes is larger than the " +
@@ -172,7 +178,7 @@ std::shared_ptr<const PreparedPreview> PreviewRegistry::find(const std::string& 
     it->second.last_used = now;
     request = it->second.request;
   }
-  return prepare(json::parse(request));  // outside the lock: a big text takes a while
+  return prepare(json::parse(request), library_);  // outside the lock: a big text takes a while
 }
 
 PreviewRunResult PreviewRegistry::run(const PreparedPreview& preview, const TraceEmitter& emit) {

@@ -18,6 +18,7 @@
 namespace setplay::server {
 
 struct PreparedPreview;  // the setplay, scenario and options, ready to run
+class LibraryStore;
 
 // One trace line for the stream: its kind (header|frame|event|summary) and the JSON line.
 using TraceEmitter = std::function<bool(std::string_view kind, const std::string& line)>;
@@ -30,8 +31,10 @@ struct PreviewRunResult {
 
 class PreviewRegistry {
  public:
+  // `library`: where a scenario's "strategy" file is read (none: a scenario that names one
+  // is refused).
   PreviewRegistry(std::chrono::milliseconds expiry, std::size_t capacity = 256,
-                  std::size_t max_bytes = 32u << 20);
+                  std::size_t max_bytes = 32u << 20, const LibraryStore* library = nullptr);
   ~PreviewRegistry();
 
   // Checks the request (text or document, setplay, scenario, seed, profile) and keeps it;
@@ -58,6 +61,7 @@ class PreviewRegistry {
   std::size_t capacity_;
   std::size_t max_bytes_;
   std::size_t bytes_ = 0;
+  const LibraryStore* library_;
   std::mutex mutex_;
   std::map<std::string, Entry> entries_;
 };

@@ -20,7 +20,7 @@ struct ServerContext {
       : options(std::move(server_options)),
         library(options.library_dir),
         watcher(library, options.library_poll_interval),
-        previews(options.preview_expiry, 256, options.max_preview_bytes),
+        previews(options.preview_expiry, 256, options.max_preview_bytes, &library),
         evals(options.max_waiting_evals, options.preview_expiry, options.eval_follow_timeout),
         web_files(options.web_dir) {}
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "api_error.hpp"
+#include "library_store.hpp"
 #include "setplay/strategy_edit/strategy_edit.hpp"
 #include "setplay/team/strategy.hpp"
 #include "setplay/vocabulary.hpp"
@@ -229,6 +230,30 @@ json strategy_listing_facts(std::string_view text) {
   json formations = json::array();
   for (const team::Formation& f : strategy->formations) formations.push_back(f.name);
   return {{"profile", {{"name", strategy->profile}, {"source", "strategy"}}}, {"formations", formations}};
+}
+
+void attach_library_strategy(preview::Scenario& scenario, const LibraryStore& library) {
+  const std::string& file = scenario.strategy_file;
+  if (file.empty()) return;
+  constexpr std::string_view suffix = ".strategy.json";
+  const auto name = library_name(file);
+  if (file.find_first_of("/\\") != std::string::npos || file.size() <= suffix.size() ||
+      file.compare(file.size() - suffix.size(), suffix.size(), suffix) != 0 || !name || !is_strategy_name(*name)) {
+    throw ApiError(400, "scenario: /strategy: \"" + file + "\" is not a strategy file of the library (NAME.strategy.json)",
+                   {{"path", "/strategy"}});
+  }
+  auto found = library.read(*name);
+  if (!found) throw ApiError(404, "scenario: /strategy: no library file " + file, {{"path", "/strategy"}});
+  Result<team::Strategy> strategy = preview::decode_strategy_text(found->text);
+  if (!strategy) {
+    throw ApiError(422, "scenario: " + file + ": " + strategy.error().message, {{"path", strategy.error().where}});
+  }
+  if (strategy->profile != scenario.profile) {
+    throw ApiError(422, "scenario: /strategy: " + file + " is for the " + strategy->profile + " profile, the scenario for " +
+                            scenario.profile,
+                   {{"path", "/strategy"}});
+  }
+  scenario.strategy = std::make_shared<const team::Strategy>(std::move(*strategy));
 }
 
 }  // namespace setplay::server

@@ -252,6 +252,55 @@ TEST_F(Evaluations, ThePreviewRunsOneTrialAsTheCliDoes) {
   EXPECT_EQ(body_json(bad)["error"], "field \"trial\" must be an unsigned integer");
 }
 
+// A scenario's "strategy" (docs/formations.md) names a strategy file of the library: the
+// preview and the evaluation read it there, as the CLI reads it beside the scenario, and
+// a name that leaves the library or a file that is not there is refused at the field.
+TEST_F(Evaluations, AScenarioStrategyIsReadFromTheLibraryAsTheCliReadsIt) {
+  copy_from_library("cambada_free_kick");
+  fs::copy_file(fs::path(SETPLAY_SOURCE_DIR) / "setplays/cambada_2008.strategy.json", library_ / "cambada_2008.strategy.json");
+  json scenario = json::parse(read_file(library_ / "cambada_free_kick.scenario.json"));
+  scenario["strategy"] = "cambada_2008.strategy.json";
+  scenario["timeLimit"] = 200;
+  write_file(library_ / "cambada_free_kick.scenario.json", scenario.dump(2));
+  const std::string text = read_file(library_ / "cambada_free_kick.setplay");
+
+  auto res = post_json("/api/preview", {{"text", text}, {"libraryScenario", "cambada_free_kick"}});
+  ASSERT_TRUE(res);
+  ASSERT_EQ(res->status, 200) << res->body;
+  SseReader reader(server_->port(), body_json(res)["events"].get<std::string>() + "?rate=0");
+  ASSERT_TRUE(reader.wait_finished()) << reader.text();
+  std::string streamed;
+  for (const Event& e : events_of(reader.text())) streamed += e.data + "\n";
+  const std::string expected =
+      run_setplay(library_, "preview cambada_free_kick.setplay --scenario cambada_free_kick.scenario.json");
+  ASSERT_FALSE(expected.empty());
+  EXPECT_EQ(streamed, expected);
+  EXPECT_NE(streamed.find("\"teamRole\""), std::string::npos) << "no formation roles in the trace";
+
+  std::pair<int, json> refusal;
+  const std::string id = start({{"file", "cambada_free_kick"}, {"trials", 20}}, &refusal);
+  ASSERT_FALSE(id.empty()) << refusal.first << " " << refusal.second.dump();
+  SseReader eval_reader(server_->port(), "/api/eval/" + id + "/events");
+  ASSERT_TRUE(eval_reader.wait_finished()) << eval_reader.text();
+  const json cli = json::parse(run_setplay(library_, "eval cambada_free_kick.setplay --trials 20 --format json"), nullptr, false);
+  ASSERT_FALSE(cli.is_discarded());
+  EXPECT_EQ(json::parse(events_of(eval_reader.text()).back().data), cli);
+
+  for (const auto& [file, status] : std::vector<std::pair<std::string, int>>{
+           {"../cambada_2008.strategy.json", 400}, {"/etc/passwd", 400}, {"cambada_2008.json", 400},
+           {"missing.strategy.json", 404}}) {
+    json named = scenario;
+    named["strategy"] = file;
+    auto refused = post_json("/api/preview", {{"text", text}, {"scenario", named}});
+    ASSERT_TRUE(refused);
+    EXPECT_EQ(refused->status, status) << file << ": " << refused->body;
+    EXPECT_EQ(body_json(refused)["path"], "/strategy") << refused->body;
+    std::pair<int, json> failed;
+    EXPECT_EQ(start({{"text", text}, {"trials", 5}, {"scenario", named}}, &failed), "");
+    EXPECT_EQ(failed.first, status) << file;
+  }
+}
+
 // POST /api/eval and nothing more (a client gone before it opened the stream): cancelled
 // after eval_follow_timeout, and its place in the queue is free again. A stream or GETs
 // of the state keep an evaluation going.
