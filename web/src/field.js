@@ -8,6 +8,7 @@ import {
   getAt, playerLabel, samePlayer, roundTo, samePath, isPrefix, kindOfNode,
 } from './model.js';
 import { regionAt } from './geometry.js';
+import { drawPitch as drawPitchOf, fieldPoint } from './pitch.js';
 import {
   moveParticipant, showPredictedMove, confirmMove, moveRegionHandle, participantsOf, moveBall, addOpponent, moveOpponent,
   removeOpponent, resetScenario, reportEditError, trackEdit,
@@ -125,38 +126,12 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     return freeSpot(preferred, occupied, { gap: 4 * 1.6 * unit, halfLength: L / 2, halfWidth: W / 2 });
   }
 
-  function toField(evt) {
-    const m = svg.getScreenCTM();
-    if (!m) return { x: 0, y: 0 };
-    const p = new DOMPoint(evt.clientX, evt.clientY).matrixTransform(m.inverse());
-    return { x: p.x, y: p.y };
-  }
+  const toField = (evt) => fieldPoint(svg, evt);
 
   function drawPitch(profile) {
     const L = profile.length, W = profile.width;
-    unit = L / 105;
-    const m = 6 * unit;
-    svg.setAttribute('viewBox', `${-L / 2 - m} ${-W / 2 - m} ${L + 2 * m} ${W + 2 * m + 4 * unit}`);
+    unit = drawPitchOf(svg, layers.pitch, profile, { bench: 4 });
     const g = layers.pitch;
-    g.replaceChildren();
-    g.append(s('rect', { x: -L / 2 - m, y: -W / 2 - m, width: L + 2 * m, height: W + 2 * m + 4 * unit, class: 'surround' }));
-    const stripes = 12;
-    for (let i = 0; i < stripes; i++) {
-      g.append(s('rect', { x: -L / 2 + (i * L) / stripes, y: -W / 2, width: L / stripes, height: W, class: i % 2 ? 'grass-a' : 'grass-b' }));
-    }
-    const line = { class: 'line', 'vector-effect': 'non-scaling-stroke' };
-    g.append(s('rect', { x: -L / 2, y: -W / 2, width: L, height: W, ...line }));
-    g.append(s('line', { x1: 0, y1: -W / 2, x2: 0, y2: W / 2, ...line }));
-    g.append(s('circle', { cx: 0, cy: 0, r: profile.centerCircleRadius, ...line }));
-    g.append(s('circle', { cx: 0, cy: 0, r: 0.35 * unit, class: 'spot' }));
-    for (const side of [-1, 1]) {
-      const gx = side * L / 2;
-      const box = (len, wid) => s('rect', { x: side < 0 ? gx : gx - len, y: -wid / 2, width: len, height: wid, ...line });
-      g.append(box(profile.penaltyAreaLength, profile.penaltyAreaWidth));
-      g.append(box(profile.goalAreaLength, profile.goalAreaWidth));
-      const depth = 2.2 * unit;
-      g.append(s('rect', { x: side < 0 ? gx - depth : gx, y: -profile.goalWidth / 2, width: depth, height: profile.goalWidth, class: 'goal', 'vector-effect': 'non-scaling-stroke' }));
-    }
     g.append(s('text', { x: -L / 2 + unit, y: W / 2 + 3.5 * unit, class: 'pitch-label', 'font-size': 2.2 * unit }, 'our goal ←'));
     g.append(s('text', { x: L / 2 - unit, y: W / 2 + 3.5 * unit, class: 'pitch-label', 'text-anchor': 'end', 'font-size': 2.2 * unit }, '→ opponent goal (+x)'));
     caption.textContent = `${profile.name}: ${profile.length}×${profile.width} m · x → opponent goal, y ↓ on screen`;

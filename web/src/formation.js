@@ -4,6 +4,7 @@
 // what is drawn comes from the server's answer (POST /api/strategy/targets), so this
 // module is view code only: it neither writes the file's JSON nor computes a target.
 import { s, h, fmt, frameScheduler } from './dom.js';
+import { drawPitch as drawPitchOf, fieldPoint } from './pitch.js';
 import {
   isStrategyOpen, setHome, setAttraction, setRegionCorner, movePriority, createTargetsFetcher,
 } from './strategy.js';
@@ -62,29 +63,10 @@ export function createFormationEditor(container, store, ctx, { notify = () => {}
   // To the step, written with at most two decimals (0.30000000000000004 would reach the file).
   const snap = (v, step) => Number((Math.round(v / step) * step).toFixed(2)) + 0;
 
-  function toField(evt) {
-    const m = svg.getScreenCTM();
-    if (!m) return { x: 0, y: 0 };
-    const p = new DOMPoint(evt.clientX, evt.clientY).matrixTransform(m.inverse());
-    return { x: p.x, y: p.y };
-  }
+  const toField = (evt) => fieldPoint(svg, evt);
 
   function drawPitch(profile) {
-    const L = profile.length, W = profile.width;
-    unit = L / 105;
-    const m = 6 * unit;
-    svg.setAttribute('viewBox', `${-L / 2 - m} ${-W / 2 - m} ${L + 2 * m} ${W + 2 * m}`);
-    const g = layers.pitch;
-    g.replaceChildren(s('rect', { x: -L / 2 - m, y: -W / 2 - m, width: L + 2 * m, height: W + 2 * m, class: 'surround' }));
-    for (let i = 0; i < 12; i++) g.append(s('rect', { x: -L / 2 + (i * L) / 12, y: -W / 2, width: L / 12, height: W, class: i % 2 ? 'grass-a' : 'grass-b' }));
-    const line = { class: 'line', 'vector-effect': 'non-scaling-stroke' };
-    g.append(s('rect', { x: -L / 2, y: -W / 2, width: L, height: W, ...line }),
-      s('line', { x1: 0, y1: -W / 2, x2: 0, y2: W / 2, ...line }),
-      s('circle', { cx: 0, cy: 0, r: profile.centerCircleRadius, ...line }));
-    for (const side of [-1, 1]) {
-      const gx = side * L / 2;
-      g.append(s('rect', { x: side < 0 ? gx : gx - profile.penaltyAreaLength, y: -profile.penaltyAreaWidth / 2, width: profile.penaltyAreaLength, height: profile.penaltyAreaWidth, ...line }));
-    }
+    unit = drawPitchOf(svg, layers.pitch, profile);
     pitchFor = profile.name;
   }
 
