@@ -57,6 +57,20 @@ function start(args, { cols = 120, rows = 40, env = {} } = {}) {
       }
       assert.fail(`timed out waiting for ${pattern}; the screen:\n${screen}`);
     },
+    // The screen once it stops changing (two captures 100 ms apart alike) and the pane
+    // reports mouse buttons: what a user sees before reaching for the mouse. On a loaded
+    // machine the first capture can hold a screen still being drawn.
+    async settled(timeout = 5000) {
+      const end = Date.now() + timeout;
+      let before = session.capture();
+      while (Date.now() < end) {
+        await new Promise((resolve) => setTimeout(resolve, 100));
+        const now = session.capture();
+        if (now === before && session.modes().split(' ')[2] === '1') return now;
+        before = now;
+      }
+      assert.fail(`the screen did not settle:\n${before}`);
+    },
     // The terminal state tmux tracks for the pane: alternate screen, cursor, mouse reporting.
     modes: () => execFileSync('tmux', ['-L', socket, 'display-message', '-p', '-t', 't',
       '#{alternate_on} #{cursor_flag} #{mouse_button_flag} #{mouse_standard_flag}'], { encoding: 'utf8' }).trim(),
@@ -111,12 +125,12 @@ test('a mouse drag moves a player, and it is one undo step', async () => {
   const dir = library();
   const file = path.join(dir, 'corner.setplay');
   const tui = start([file]);
-  const screen = await tui.waitFor('Diagnostics (0)');
-  const at = cellOf(screen, 'Re');
+  await tui.waitFor('Diagnostics (0)');
+  const at = cellOf(await tui.settled(), 'Re');
   tui.bytes(mouse(0, at.x, at.y));
   tui.bytes(mouse(32, at.x - 10, at.y - 5));
   tui.bytes(mouse(3, at.x - 20, at.y - 10));
-  await tui.waitFor(/receiver dragged to \(-?\d+(\.5)?, -?\d+(\.5)?\)/);
+  await tui.waitFor(/receiver dragged to \(-?\d+(\.5)?, -?\d+(\.5)?\)/, 10000);
   const moved = tui.capture();
   assert.ok(!moved.includes('(at receiver (pt :x 40 :y 25))'));
   tui.keys('s');
