@@ -5,54 +5,16 @@ import { test, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
+import { cleanUp, scratchFolder, start } from './session.mjs';
 
 const BIN = process.env.SETPLAY_BIN;
 const SOURCE = process.env.SETPLAY_SOURCE_DIR;
 const strategy = fs.readFileSync(path.join(SOURCE, 'setplays/cambada_2008.strategy.json'), 'utf8');
 const corner = fs.readFileSync(path.join(SOURCE, 'setplays/thesis_corner.setplay'), 'utf8');
-const sockets = [];
-const folders = [];
+after(cleanUp);
 
-after(() => {
-  for (const socket of sockets) {
-    try { execFileSync('tmux', ['-L', socket, 'kill-server'], { stdio: 'ignore' }); } catch { /* already gone */ }
-  }
-  for (const folder of folders) fs.rmSync(folder, { recursive: true, force: true });
-});
-
-function start(args, { cols = 120, rows = 40 } = {}) {
-  const socket = `setplay-formation-${process.pid}-${sockets.length + 1}`;
-  sockets.push(socket);
-  execFileSync('tmux', ['-L', socket, '-f', '/dev/null', 'new-session', '-d', '-s', 't', '-x', String(cols), '-y', String(rows),
-    'env', '-u', 'NO_COLOR', 'LC_ALL=C.UTF-8', BIN, 'tui', ...args]);
-  execFileSync('tmux', ['-L', socket, 'set-option', '-t', 't', 'remain-on-exit', 'on']);
-  const session = {
-    capture: () => execFileSync('tmux', ['-L', socket, 'capture-pane', '-p', '-t', 't'], { encoding: 'utf8' }),
-    keys: (...keys) => execFileSync('tmux', ['-L', socket, 'send-keys', '-t', 't', ...keys]),
-    dead: () => execFileSync('tmux', ['-L', socket, 'display-message', '-p', '-t', 't', '#{pane_dead}'], { encoding: 'utf8' }).trim() === '1',
-    async waitFor(pattern, timeout = 5000) {
-      const end = Date.now() + timeout;
-      let screen = '';
-      while (Date.now() < end) {
-        screen = session.capture();
-        if (typeof pattern === 'string' ? screen.includes(pattern) : pattern.test(screen)) return screen;
-        await new Promise((resolve) => setTimeout(resolve, 50));
-      }
-      assert.fail(`timed out waiting for ${pattern}; the screen:\n${screen}`);
-    },
-  };
-  return session;
-}
-
-function library() {
-  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'setplay-formation-tui-'));
-  folders.push(dir);
-  fs.writeFileSync(path.join(dir, 'cambada.strategy.json'), strategy);
-  fs.writeFileSync(path.join(dir, 'corner.setplay'), corner);
-  return dir;
-}
+const library = () => scratchFolder('setplay-formation-tui-', { 'cambada.strategy.json': strategy, 'corner.setplay': corner });
 
 test('a strategy file from library mode: the ball moves the targets, a home moved is saved as that number', async () => {
   const dir = library();

@@ -1,84 +1,19 @@
-// `setplay tui` end to end in a real terminal: tmux runs it in a detached session on a
-// private socket, keys and mouse bytes go in with send-keys, the screen comes back with
-// capture-pane. SETPLAY_BIN and SETPLAY_SOURCE_DIR come from ctest.
+// `setplay tui` end to end in a real terminal, through the tmux harness of session.mjs.
+// SETPLAY_BIN and SETPLAY_SOURCE_DIR come from ctest.
 import { test, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync, spawn } from 'node:child_process';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
+import { cleanUp, scratchFolder, start } from './session.mjs';
 
 const BIN = process.env.SETPLAY_BIN;
 const SOURCE = process.env.SETPLAY_SOURCE_DIR;
 const corner = fs.readFileSync(path.join(SOURCE, 'setplays/thesis_corner.setplay'), 'utf8');
 const scenario = fs.readFileSync(path.join(SOURCE, 'setplays/thesis_corner.scenario.json'), 'utf8');
-const sockets = [];
-const folders = [];
-let counter = 0;
+after(cleanUp);
 
-after(() => {
-  for (const socket of sockets) {
-    try { execFileSync('tmux', ['-L', socket, 'kill-server'], { stdio: 'ignore' }); } catch { /* already gone */ }
-  }
-  for (const folder of folders) fs.rmSync(folder, { recursive: true, force: true });
-});
-
-function library() {
-  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'setplay-tui-test-'));
-  folders.push(dir);
-  fs.writeFileSync(path.join(dir, 'corner.setplay'), corner);
-  fs.writeFileSync(path.join(dir, 'corner.scenario.json'), scenario);
-  return dir;
-}
-
-// Starts `setplay tui ARGS` in a fresh tmux server; returns its handle.
-function start(args, { cols = 120, rows = 40, env = {} } = {}) {
-  const socket = `setplay-tui-${process.pid}-${++counter}`;
-  sockets.push(socket);
-  const environment = { LC_ALL: 'C.UTF-8', ...env };
-  const envArgs = Object.entries(environment).map(([k, v]) => `${k}=${v}`);
-  execFileSync('tmux', ['-L', socket, '-f', '/dev/null', 'new-session', '-d', '-s', 't', '-x', String(cols), '-y', String(rows),
-    'env', '-u', 'NO_COLOR', ...envArgs, BIN, 'tui', ...args]);
-  execFileSync('tmux', ['-L', socket, 'set-option', '-t', 't', 'remain-on-exit', 'on']);
-  const session = {
-    socket,
-    capture: () => execFileSync('tmux', ['-L', socket, 'capture-pane', '-p', '-t', 't'], { encoding: 'utf8' }),
-    keys: (...keys) => execFileSync('tmux', ['-L', socket, 'send-keys', '-t', 't', ...keys]),
-    type: (text) => execFileSync('tmux', ['-L', socket, 'send-keys', '-t', 't', '-l', text]),
-    bytes: (bytes) => execFileSync('tmux', ['-L', socket, 'send-keys', '-t', 't', '-H', ...bytes.map((b) => b.toString(16))]),
-    dead: () => execFileSync('tmux', ['-L', socket, 'display-message', '-p', '-t', 't', '#{pane_dead}'], { encoding: 'utf8' }).trim() === '1',
-    async waitFor(pattern, timeout = 5000) {
-      const end = Date.now() + timeout;
-      let screen = '';
-      while (Date.now() < end) {
-        screen = session.capture();
-        if (typeof pattern === 'string' ? screen.includes(pattern) : pattern.test(screen)) return screen;
-        await new Promise((resolve) => setTimeout(resolve, 50));
-      }
-      assert.fail(`timed out waiting for ${pattern}; the screen:\n${screen}`);
-    },
-    // The screen once it stops changing (two captures 100 ms apart alike) and the pane
-    // reports mouse buttons: what a user sees before reaching for the mouse. On a loaded
-    // machine the first capture can hold a screen still being drawn.
-    async settled(timeout = 5000) {
-      const end = Date.now() + timeout;
-      let before = session.capture();
-      while (Date.now() < end) {
-        await new Promise((resolve) => setTimeout(resolve, 100));
-        const now = session.capture();
-        if (now === before && session.modes().split(' ')[2] === '1') return now;
-        before = now;
-      }
-      assert.fail(`the screen did not settle:\n${before}`);
-    },
-    // The terminal state tmux tracks for the pane: alternate screen, cursor, mouse reporting.
-    modes: () => execFileSync('tmux', ['-L', socket, 'display-message', '-p', '-t', 't',
-      '#{alternate_on} #{cursor_flag} #{mouse_button_flag} #{mouse_standard_flag}'], { encoding: 'utf8' }).trim(),
-    pid: () => Number(execFileSync('tmux', ['-L', socket, 'display-message', '-p', '-t', 't', '#{pane_pid}'], { encoding: 'utf8' })),
-    stop: () => execFileSync('tmux', ['-L', socket, 'kill-server']),
-  };
-  return session;
-}
+const library = () => scratchFolder('setplay-tui-test-', { 'corner.setplay': corner, 'corner.scenario.json': scenario });
 
 // The screen cell of a text on the screen (0-based), for mouse events.
 function cellOf(screen, text) {
