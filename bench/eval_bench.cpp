@@ -1,6 +1,7 @@
 // setplay eval's speed (docs/eval.md, "Speed"): trials per second of the thesis corner
 // with its scenario's variations on 1 and 2 threads (frames off, as eval runs them), and
-// 10,000 trials of the whole library folder.
+// 10,000 trials of the whole library folder; and the thesis corner in the default scenario
+// (a play without a scenario file, as `setplay eval FILE` runs it).
 #include <benchmark/benchmark.h>
 
 #include <time.h>
@@ -76,6 +77,26 @@ void BM_Eval_ThesisCorner(benchmark::State& state) {
         static_cast<double>(options.trials) * static_cast<double>(state.iterations()) / cpu;
 }
 BENCHMARK(BM_Eval_ThesisCorner)->ArgName("jobs")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// No scenario file: default_scenario on the play's field (docs/preview.md, "The default
+// scenario"), no variations, so every trial differs only by its kick-noise seed.
+void BM_Eval_ThesisCornerDefaultScenario(benchmark::State& state) {
+  static const Library corner("thesis_corner");
+  static const std::vector<eval::EvalCase> cases = [] {
+    eval::EvalCase c = corner.cases.front();
+    c.scenario_name = "default";
+    c.scenario = preview::default_scenario(*c.setplay, *find_profile(corner.cases.front().scenario.profile));
+    c.variations = {};
+    return std::vector<eval::EvalCase>{c};
+  }();
+  eval::EvalOptions options;
+  options.trials = 2000;
+  options.jobs = 1;
+  for (auto _ : state) benchmark::DoNotOptimize(eval::evaluate(cases, options));
+  state.counters["trials_per_s"] =
+      benchmark::Counter(static_cast<double>(options.trials), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_Eval_ThesisCornerDefaultScenario)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 void BM_Eval_Library10k(benchmark::State& state) {
   static const Library library("");

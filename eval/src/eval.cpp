@@ -58,6 +58,10 @@ TrialResult run_trial(const EvalCase& c, std::uint64_t seed, std::uint64_t trial
   preview::PreviewOptions options;
   options.frames = false;
   options.lines = false;
+  // A trial is the setplay's: it ends at the outcome. Under a strategy (the default
+  // scenario has one) the preview would play on to timeLimit, which costs time and whose
+  // events (a later goal, a ball lost after an abort) are no part of the result.
+  options.play_on_after_end = false;
   TrialResult result;
   std::optional<std::uint32_t> step;  // the team's, as the events tell it
   std::optional<FailureKey> ball_lost, ball_out, abort;
