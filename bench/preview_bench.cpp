@@ -93,7 +93,10 @@ void run_and_count(benchmark::State& state, const Setplay& setplay, const previe
 
 void BM_Preview_ThesisCorner(benchmark::State& state) {
   const Setplay corner = parse_setplay(read_library_file("thesis_corner.setplay").c_str());
-  const auto scenario = preview::default_scenario(corner, default_profile());
+  auto scenario = preview::default_scenario(corner, default_profile());
+  // The setplay alone, as the figures of docs/preview.md were taken: without the default
+  // strategy's play after the setplay to the time limit.
+  scenario.strategy.reset();
   run_and_count(state, corner, scenario, state.range(0) != 0);
 }
 // frames:1 is the figure before issue 10 was measured with; frames:0 is the issue's

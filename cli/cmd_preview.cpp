@@ -118,9 +118,7 @@ int run_preview_command(const PreviewArguments& args) {
   } else {
     // No scenario file given: the default scenario on the field the file belongs to.
     const FieldProfile* profile = find_profile(choose_profile(*source, args.file, args.profile).name);
-    scenario = preview::default_scenario(*chosen, *profile);
-    // The rest of the team plays the profile's default strategy (docs/formations.md).
-    scenario.strategy = preview::default_strategy(profile->name);
+    scenario = preview::default_scenario(*chosen, *profile);  // with the profile's default strategy
   }
 
   preview::PreviewOptions options;

@@ -239,6 +239,50 @@ TEST(Evaluate, TrialIIsTheSameRunInsideAndOutside) {
   }
 }
 
+// A play without a scenario runs in the default scenario, which has the profile's default
+// strategy: a preview plays on after the setplay, a trial stops at the outcome. The goal
+// kick's shot goes in only after its follow-through (3 s) is over, during the after-play,
+// so a trial that played on would count the goal.
+TEST(Evaluate, APlayWithoutAScenarioStopsAtTheOutcomeUnderTheDefaultStrategy) {
+  ParseResult parsed = parse(read(std::string(SETPLAY_SOURCE_DIR) + "/setplays/cambada_goal_kick.setplay"));
+  ASSERT_FALSE(has_errors(parsed.diagnostics));
+  EvalCase c;
+  c.file = "cambada_goal_kick.setplay";
+  c.scenario_name = "default";
+  c.setplay = &parsed.document.setplays.front();
+  c.scenario = preview::default_scenario(*c.setplay, *find_profile("msl"));
+  ASSERT_NE(c.scenario.strategy, nullptr);
+
+  std::uint32_t goal_cycle = 0, last_frame = 0;
+  preview::PreviewOptions options;
+  const preview::PreviewSummary alone = preview::run_preview_records(
+      *c.setplay, c.scenario, options, [&](const preview::TraceRecord& record, const std::string&) {
+        if (const auto* e = std::get_if<preview::TraceEvent>(&record); e && e->event == "goal") goal_cycle = e->cycle;
+        if (const auto* f = std::get_if<preview::TraceFrame>(&record)) last_frame = f->cycle;
+        return true;
+      });
+  ASSERT_EQ(alone.outcome, preview::Outcome::finished) << alone.reason;
+  EXPECT_EQ(last_frame, c.scenario.time_limit);  // the preview plays on to the time limit
+  EXPECT_GT(goal_cycle, alone.cycles);           // and the ball goes in after the outcome
+
+  const TrialResult trial = run_trial(c, c.scenario.seed, 0);
+  EXPECT_EQ(trial.outcome, preview::Outcome::finished);
+  EXPECT_EQ(trial.cycles, alone.cycles);
+  EXPECT_EQ(trial.our_goals, 0u);
+
+  EvalOptions eval_options;
+  eval_options.trials = 24;
+  const auto one = evaluate({c}, eval_options);
+  eval_options.jobs = 2;
+  const auto two = evaluate({c}, eval_options);
+  ASSERT_TRUE(one && two);
+  EXPECT_EQ(to_json(*one).dump(2), to_json(*two).dump(2));
+  const PlayResult& play = one->plays.front();
+  EXPECT_EQ(play.finished, 24u);
+  EXPECT_EQ(play.with_goal, 0u);
+  EXPECT_EQ(play.cycles_to_finish.begin()->first, alone.cycles);
+}
+
 TEST(Evaluate, CancellingStopsWithoutAResult) {
   const Loaded loaded = load("thesis_corner.setplay", "thesis_corner.scenario.json");
   std::atomic<bool> cancel{true};

@@ -350,6 +350,9 @@ std::optional<std::string> wanted_play_mode(const Condition& c) {
 Scenario default_scenario(const Setplay& setplay, const FieldProfile& profile) {
   Scenario s;
   s.profile = std::string(profile.name);
+  // The rest of the team plays the profile's default strategy (docs/formations.md), for
+  // every caller: the CLI, the browser's and the terminal's previews and eval alike.
+  s.strategy = default_strategy(profile.name);
   for (const Parameter& parameter : setplay.parameters) {
     ParameterValue value;
     switch (parameter.type) {

@@ -46,12 +46,31 @@ TEST(ThesisCorner, RunsToTheShotWithTheThesisMessages) {
   // waitTime 15 of step 0: the first pass goes at cycle 15.
   EXPECT_EQ(cycle_of(t, "pass"), 15u);
   EXPECT_EQ(t.events("goal").size(), 1u);
-  // The header and the summary frame the trace; a frame per cycle in between.
+  // The header and the summary frame the trace; a frame per cycle in between. The default
+  // scenario has the profile's default strategy: after the setplay (43 cycles) play goes
+  // on under the formation to the time limit, and the summary stays the setplay's.
   EXPECT_NE(t.lines.front().find("\"type\":\"header\""), std::string::npos);
   EXPECT_NE(t.lines.back().find("\"type\":\"summary\""), std::string::npos);
-  int frames = 0;
-  for (const auto& line : t.lines) frames += line.find("\"type\":\"frame\"") != std::string::npos;
-  EXPECT_EQ(frames, static_cast<int>(t.summary.cycles) + 1);
+  EXPECT_EQ(t.summary.cycles, 43u);
+  int frames = 0, striker_after = 0;
+  for (const auto& line : t.lines) {
+    if (line.find("\"type\":\"frame\"") == std::string::npos) continue;
+    const auto frame = nlohmann::json::parse(line);
+    ++frames;
+    if (frame["cycle"].get<std::uint32_t>() > t.summary.cycles)
+      for (const auto& player : frame["players"]) striker_after += player.value("teamRole", "") == "striker";
+  }
+  EXPECT_EQ(frames, 601);
+  EXPECT_EQ(striker_after, 600 - 43);  // one striker of ours in every frame after the setplay
+  // Without the strategy the run ends with the setplay, a frame per cycle.
+  Scenario alone = default_scenario(corner, default_profile());
+  alone.strategy.reset();
+  const Trace u = run(corner, alone);
+  EXPECT_EQ(u.summary.cycles, 43u);
+  EXPECT_EQ(u.text().find("teamRole"), std::string::npos);
+  frames = 0;
+  for (const auto& line : u.lines) frames += line.find("\"type\":\"frame\"") != std::string::npos;
+  EXPECT_EQ(frames, 44);
 }
 
 TEST(Engine, TransitionsWaitForWaitTime) {

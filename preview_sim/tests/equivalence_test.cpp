@@ -3,7 +3,10 @@
 // frames (hashed) and summary, on every library play in each of its scenarios, in the
 // default scenario and with the greedy assignment. The golden file was recorded from the
 // engine before the change (SETPLAY_RECORD_GOLDEN=FILE writes it anew). Fields and event
-// kinds added since (beliefs, message_sent/heard/lost) are left out of the comparison.
+// kinds added since (beliefs, message_sent/heard/lost) are left out of the comparison, and
+// so is the play after the setplay (frames and events after the summary's cycle): the
+// default scenario has the profile's default strategy since, under which a preview goes
+// on to the time limit (docs/preview.md), while the setplay itself runs as before.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -107,7 +110,8 @@ std::vector<Case> library_cases() {
   return cases;
 }
 
-json run_case(const Case& c) {
+// `after_frames`: the frames after the setplay's end (play under a strategy).
+json run_case(const Case& c, std::size_t* after_frames = nullptr) {
   ParseResult parsed = parse(read_text(library_dir / c.setplay_file));
   EXPECT_FALSE(parsed.document.setplays.empty()) << c.setplay_file;
   if (parsed.document.setplays.empty()) return json();
@@ -127,22 +131,27 @@ json run_case(const Case& c) {
   PreviewOptions options;
   options.assignment = c.assignment;
   json record = {{"case", c.name}, {"events", json::array()}};
-  std::uint64_t frames_hash = 14695981039346656037ull;
-  std::size_t frame_count = 0;
-  run_preview(setplay, scenario, options, [&](const std::string& text) {
+  std::vector<json> frames, events;
+  const PreviewSummary summary = run_preview(setplay, scenario, options, [&](const std::string& text) {
     const json projected = project(json::parse(text));
     if (projected.is_null()) return true;
     const std::string type = projected["type"];
-    if (type == "frame") {
-      frames_hash = fnv1a(frames_hash, projected.dump() + "\n");
-      ++frame_count;
-    } else if (type == "event") {
-      record["events"].push_back(projected);
-    } else {
-      record[type] = projected;
-    }
+    if (type == "frame") frames.push_back(projected);
+    else if (type == "event") events.push_back(projected);
+    else record[type] = projected;
     return true;
   });
+  // The setplay's part: up to the cycle it ended at.
+  std::uint64_t frames_hash = 14695981039346656037ull;
+  std::size_t frame_count = 0;
+  for (const json& frame : frames) {
+    if (frame["cycle"].get<std::uint32_t>() > summary.cycles) break;
+    frames_hash = fnv1a(frames_hash, frame.dump() + "\n");
+    ++frame_count;
+  }
+  if (after_frames) *after_frames = frames.size() - frame_count;
+  for (const json& event : events)
+    if (event["cycle"].get<std::uint32_t>() <= summary.cycles) record["events"].push_back(event);
   std::ostringstream hex;
   hex << std::hex << frames_hash;
   record["frames"] = {{"count", frame_count}, {"fnv1a", hex.str()}};
@@ -164,7 +173,14 @@ TEST(Equivalence, ZeroLossZeroDelayGivesTheSingleStepMachineResultsOnTheLibrary)
     if (!line.empty()) golden.push_back(json::parse(line));
   ASSERT_EQ(golden.size(), cases.size()) << "the library changed: record the golden file anew";
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    const json now = run_case(cases[i]);
+    std::size_t played_on = 0;
+    const json now = run_case(cases[i], &played_on);
+    // The library's scenarios name no strategy: the run ends with the setplay. The default
+    // scenario's strategy plays on to the time limit (600 cycles, one frame each).
+    if (cases[i].scenario_file.empty())
+      EXPECT_EQ(played_on + now["frames"]["count"].get<std::size_t>(), 601u) << cases[i].name;
+    else
+      EXPECT_EQ(played_on, 0u) << cases[i].name;
     ASSERT_EQ(golden[i]["case"], now["case"]);
     EXPECT_EQ(golden[i]["header"], now["header"]) << cases[i].name;
     EXPECT_EQ(golden[i]["summary"], now["summary"]) << cases[i].name;

@@ -132,6 +132,24 @@ TEST(Scenario, DefaultPutsTheRolesOnTheirStepZeroPlaces) {
   EXPECT_TRUE(s.opponents.empty());
 }
 
+TEST(Scenario, DefaultCarriesTheProfilesDefaultStrategy) {
+  const Setplay corner = parse_one(thesis_corner());
+  for (const FieldProfile& profile : field_profiles()) {
+    const Scenario s = default_scenario(corner, profile);
+    ASSERT_NE(s.strategy, nullptr) << profile.name;
+    EXPECT_EQ(s.strategy, default_strategy(profile.name)) << profile.name;
+    EXPECT_EQ(s.strategy->profile, profile.name);
+    EXPECT_TRUE(s.strategy_file.empty());  // compiled in, no file
+  }
+  EXPECT_EQ(default_scenario(corner, *find_profile("msl")).strategy->our_formation().name, "cambada_2008");
+  EXPECT_EQ(default_scenario(corner, *find_profile("rcss2d")).strategy->our_formation().name, "442");
+  // A scenario file that names no strategy has none.
+  Scenario parsed;
+  std::string error;
+  ASSERT_TRUE(parse_scenario(R"({"profile": "msl", "ourPlayers": [{"number": 2, "x": 0, "y": 0}]})", parsed, error)) << error;
+  EXPECT_EQ(parsed.strategy, nullptr);
+}
+
 TEST(Scenario, MissingParameterStopsTheRunWithItsName) {
   const Setplay setplay = parse_one(R"((setplay :name p :parameters (list (decimal :name Depth))
  :players (list (playerRole :roleName a))

@@ -194,6 +194,44 @@ TEST_F(Streams, PreviewStreamsTheTraceWithConsecutiveIdsEndingInSummary) {
   EXPECT_EQ(bad_rate->status, 400);
 }
 
+// Without a scenario the preview runs the default scenario, with the profile's default
+// strategy: the frames carry the formation (teamRole, positioning) and go on after the
+// setplay's outcome to the time limit; the editor's scenario keeps it.
+TEST_F(Streams, PreviewWithoutAScenarioPlaysTheDefaultStrategy) {
+  for (const json& extra : {json::object(), json{{"editorScenario", R"({"profile": "rcss2d", "ball": [52, 34]})"}}}) {
+    json request = {{"text", thesis_corner()}};
+    request.update(extra);
+    auto created = post_json("/api/preview", request);
+    ASSERT_TRUE(created);
+    ASSERT_EQ(created->status, 200) << created->body;
+    auto res = client()->Get(body_json(created)["events"].get<std::string>() + "?rate=0");
+    ASSERT_TRUE(res);
+    ASSERT_EQ(res->status, 200);
+    const auto events = parse_events(res->body);
+    ASSERT_FALSE(events.empty());
+    ASSERT_EQ(events.back().event, "summary");
+    const json summary = json::parse(events.back().data);
+    EXPECT_EQ(summary["outcome"], "finished") << extra.dump();
+    const std::uint32_t outcome_cycle = summary["cycles"];
+    std::uint32_t last_frame = 0;
+    int with_role = 0, positioned_after = 0;
+    for (const auto& event : events) {
+      if (event.event != "frame") continue;
+      const json frame = json::parse(event.data);
+      last_frame = frame["cycle"];
+      for (const json& player : frame["players"]) {
+        with_role += player.contains("teamRole");
+        positioned_after += frame["cycle"].get<std::uint32_t>() > outcome_cycle && player.contains("positioning");
+      }
+    }
+    EXPECT_EQ(last_frame, 600u) << extra.dump();  // the default timeLimit
+    EXPECT_GT(outcome_cycle, 0u);
+    EXPECT_LT(outcome_cycle, last_frame);
+    EXPECT_GT(with_role, 0) << extra.dump();
+    EXPECT_GT(positioned_after, 0) << extra.dump();
+  }
+}
+
 TEST_F(Streams, PreviewCanUseALibraryScenario) {
   write_file(library_ / "corner.blocked.scenario.json",
              read_file(SETPLAY_SOURCE_DIR "/setplays/thesis_corner.blocked.scenario.json"));

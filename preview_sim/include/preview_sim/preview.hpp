@@ -105,7 +105,8 @@ bool decode_scenario(const nlohmann::json& scenario, Scenario& out, std::string&
 std::string scenario_to_json(const Scenario& scenario);  // parse_scenario reads it back
 
 // Our players at the step-0 positions, the ball at the lead player, the play mode that
-// step 0's condition asks for, no opponents.
+// step 0's condition asks for, no opponents, and the profile's default strategy (none for
+// a profile without one).
 Scenario default_scenario(const Setplay& setplay, const FieldProfile& profile);
 
 // ----------------------------------------------------------------------------- running
