@@ -32,6 +32,8 @@ std::string describe_event(const nlohmann::json& line) {
   if (event == "goal") return "goal " + line.value("team", "") + " " + std::to_string(line.value("our_goals", 0)) + ":" +
                               std::to_string(line.value("opp_goals", 0));
   if (event == "play_mode") return "play mode " + line.value("playMode", "");
+  if (event == "role_changed")  // under a strategy (docs/formations.md)
+    return line.value("team", "") + " " + std::to_string(line.value("player", 0)) + " is " + line.value("kind", "");
   out = event;
   for (auto it = line.begin(); it != line.end(); ++it)
     if (it.key() != "type" && it.key() != "cycle" && it.key() != "event") out += " " + it.key() + "=" + it.value().dump();
@@ -67,6 +69,7 @@ PreviewRun record_preview(const Setplay& setplay, const preview::Scenario& scena
             state.number = player.value("number", 0u);
             if (player.contains("role") && player["role"].is_string()) state.role = player["role"];
             state.position = read_vec(player);
+            if (player.contains("teamRole") && player["teamRole"].is_string()) state.team_role = player["teamRole"];
             frame.players.push_back(std::move(state));
           }
           if (line.contains("step") && line["step"].is_number()) frame.step = line["step"].get<std::uint32_t>();
@@ -85,6 +88,7 @@ PreviewRun record_preview(const Setplay& setplay, const preview::Scenario& scena
   if (summary.outcome == preview::Outcome::error) run.error = summary.reason;
   run.outcome = std::string(preview::outcome_name(summary.outcome)) + " (" + summary.reason + ") after " +
                 std::to_string(summary.cycles) + " cycles";
+  run.outcome_cycle = summary.cycles;
   return run;
 }
 

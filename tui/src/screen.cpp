@@ -281,7 +281,15 @@ void Editor::render_inspector(Grid& grid, const Rect& rect) const {
     const PreviewFrame* frame = preview_frame_ < preview_->frames.size() ? &preview_->frames[preview_frame_] : nullptr;
     std::vector<std::string> lines = {preview_->header, std::string(preview_playing_ ? "playing" : "paused") + " at x" + print_number(preview_speed_)};
     if (frame) lines.push_back("cycle " + std::to_string(frame->cycle) + ", play mode " + frame->play_mode);
-    if (preview_frame_ + 1 >= preview_->frames.size()) lines.push_back("outcome: " + preview_->outcome);
+    // The outcome from the cycle it was decided in; under a strategy play goes on after it.
+    if (frame ? frame->cycle >= preview_->outcome_cycle : preview_frame_ + 1 >= preview_->frames.size())
+      lines.push_back("outcome: " + preview_->outcome);
+    if (frame && frame->cycle > preview_->outcome_cycle) {
+      std::string striker = "none";
+      for (const PreviewPlayerState& player : frame->players)
+        if (player.team == Team::our && player.team_role == "striker") striker = std::to_string(player.number);
+      lines.push_back("formation play, our striker " + striker);
+    }
     int y = rect.y + 1;
     for (const auto& line : lines) {
       if (y >= rect.y + rect.height - 1) break;

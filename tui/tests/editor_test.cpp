@@ -329,16 +329,31 @@ TEST_F(EditorTest, PreviewPlaysToTheOutcome) {
   Editor editor = open();
   editor.handle(Key::of(U'p'));
   ASSERT_EQ(editor.mode(), Mode::preview) << editor.message();
+  // No sibling scenario: the default one, with the profile's default strategy, so play
+  // goes on after the outcome (43 cycles) to the time limit under the formation.
   editor.handle(Key::of(KeyKind::end));
+  const std::string end = screen(editor);
+  EXPECT_NE(end.find("preview cycle 600/600"), std::string::npos) << end;
+  EXPECT_NE(end.find("outcome: finished"), std::string::npos) << end;
+  EXPECT_NE(end.find("formation play, our striker "), std::string::npos) << end;
+  EXPECT_EQ(end.find("our striker none"), std::string::npos) << end;
+  EXPECT_NE(end.find(" is striker"), std::string::npos) << end;  // role_changed, read
+  // At the outcome's cycle: the outcome and the setplay's messages, no formation play yet.
+  editor.handle(Key::of(KeyKind::home));
+  for (int i = 0; i < 4; ++i) editor.handle(Key::of(KeyKind::right, true));
+  for (int i = 0; i < 3; ++i) editor.handle(Key::of(KeyKind::right));
   const std::string text = screen(editor);
+  EXPECT_NE(text.find("preview cycle 43/600"), std::string::npos) << text;
   EXPECT_NE(text.find("outcome: finished"), std::string::npos) << text;
   EXPECT_NE(text.find("message <"), std::string::npos) << text;
+  EXPECT_EQ(text.find("formation play"), std::string::npos) << text;
   // Played by the clock: at x1, 4.4 s for 44 cycles.
   editor.handle(Key::of(KeyKind::home));
   editor.handle(Key::of(U' '));  // play from the start
   host.clock += 2.0;
   editor.tick();
   EXPECT_NE(screen(editor).find("preview cycle 20/"), std::string::npos) << screen(editor);
+  EXPECT_EQ(screen(editor).find("outcome:"), std::string::npos) << "not before it is decided";
 }
 
 TEST_F(EditorTest, LibraryListsCreatesDuplicatesAndDeletes) {

@@ -18,6 +18,7 @@ struct PreviewPlayerState {
   std::uint32_t number = 0;
   std::string role;  // empty for players without a role
   Vec2 position;
+  std::string team_role;  // under a strategy: striker, supporter, goalie, ... (docs/formations.md)
 };
 
 struct PreviewFrame {
@@ -40,6 +41,8 @@ struct PreviewRun {
   std::vector<PreviewFrame> frames;
   std::vector<PreviewEvent> events;
   std::string outcome;  // "finished (step 2 finished) after 44 cycles"; empty: none
+  // The cycle the setplay ended at; under a strategy the frames go on after it.
+  std::uint32_t outcome_cycle = 0;
   double cycle_seconds = 0.1;
   std::string error;  // the run could not be made
 };
