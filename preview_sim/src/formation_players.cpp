@@ -57,6 +57,9 @@ FormationPlayers::FormationPlayers(WorldState& world, TraceWriter& trace, const 
       if (!agent.role.empty()) robot.participant = true;  // named by number in the setplay
     } else {
       robot.goalie = agent.behaviour == OpponentBehaviour::keeper;
+      // Someone chose this opponent's behaviour (the editor's "+ Opponent" marks): keep it.
+      robot.own_behaviour = agent.behaviour == OpponentBehaviour::mark_nearest ||
+                            agent.behaviour == OpponentBehaviour::press_ball;
     }
   }
   for (std::size_t i : ours_) robots_[i].heard.resize(ours_.size());
@@ -96,6 +99,7 @@ void FormationPlayers::assign_positionings() {
     for (std::size_t i = 0; i < robots_.size(); ++i) {
       if (robots_[i].ours != ours) continue;
       if (ours && !robots_[i].controlled) continue;
+      if (robots_[i].own_behaviour) continue;
       const Agent& agent = world_.agents[i];
       team_robots.push_back({static_cast<int>(agent.number), to_team(agent.position), robots_[i].goalie});
       indices.push_back(i);
@@ -106,7 +110,7 @@ void FormationPlayers::assign_positionings() {
     for (std::size_t k = 0; k < indices.size(); ++k) robots_[indices[k]].positioning = assignment[k];
   }
   for (std::size_t i = 0; i < robots_.size(); ++i)
-    if (robots_[i].ours && !robots_[i].controlled) robots_[i].positioning = -1;
+    if ((robots_[i].ours && !robots_[i].controlled) || robots_[i].own_behaviour) robots_[i].positioning = -1;
 }
 
 void FormationPlayers::choose_roles(bool setplay_over) {
@@ -158,7 +162,7 @@ void FormationPlayers::choose_roles(bool setplay_over) {
   // Theirs: one consistent view (we model no beliefs of theirs); behind is nearer +x.
   std::size_t striker = robots_.size();
   for (std::size_t i = 0; i < robots_.size(); ++i) {
-    if (robots_[i].ours || robots_[i].goalie) continue;
+    if (robots_[i].ours || robots_[i].goalie || robots_[i].own_behaviour) continue;
     const Agent& a = world_.agents[i];
     if (striker == robots_.size() || nearer(a.position, a.number, world_.agents[striker].position, world_.agents[striker].number))
       striker = i;
@@ -167,7 +171,8 @@ void FormationPlayers::choose_roles(bool setplay_over) {
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& robot = robots_[i];
     if (robot.ours) continue;
-    robot.controlled = !robot.goalie;  // their keeper keeps its keeper behaviour
+    robot.controlled = !robot.goalie && !robot.own_behaviour;  // their keeper keeps its keeper behaviour
+    if (robot.own_behaviour) continue;
     if (robot.goalie) {
       robot.role = team::OpenPlayRole::goalie;
       continue;
@@ -202,7 +207,7 @@ void FormationPlayers::describe(bool setplay_over) {
       else if (world_.play_mode.find("_opp") != std::string::npos) role = "barrier";
       else role = "setplay";
       agent.formation_behaviour = behaviour_of_action(agent);
-    } else {
+    } else if (!robot.own_behaviour) {
       role = std::string(team::open_play_role_name(robot.role));
       if (!robot.controlled) agent.formation_behaviour = "goalieDefend";  // their keeper, on its own behaviour
     }

@@ -41,6 +41,9 @@ class FormationPlayers {
     bool goalie = false;
     bool participant = false;  // of ours: staffed by the setplay
     bool controlled = false;
+    // Theirs: a scenario behaviour that moves (mark_nearest, press_ball), which the
+    // formation leaves alone, as it leaves their keeper.
+    bool own_behaviour = false;
     int positioning = -1;
     team::OpenPlayRole role = team::OpenPlayRole::supporter;
     std::uint32_t behind_cycles = 0;  // the ball behind the striker this robot believes in

@@ -165,6 +165,40 @@ TEST(Formation, WithoutAStrategyNothingChanges) {
   EXPECT_EQ(plain.summary.cycles, std::get<TraceFrame>(*last_frame).cycle);
 }
 
+TEST(Formation, AnOpponentGivenAMovingBehaviourKeepsItUnderTheStrategy) {
+  // The editor's "+ Opponent" marks (mark_nearest): a default scenario plays the profile's
+  // strategy, and that must not take away the behaviour the user chose. A static opponent
+  // (the file's default) plays the formation.
+  Scenario scenario = library_scenario("cambada_free_kick");
+  scenario.strategy = msl_strategy();
+  ASSERT_GE(scenario.opponents.size(), 3u);
+  ASSERT_EQ(scenario.opponents[1].behaviour, OpponentBehaviour::static_);
+  scenario.opponents[2].behaviour = OpponentBehaviour::mark_nearest;
+  const std::uint32_t follower = scenario.opponents[1].number, marker = scenario.opponents[2].number;
+  PreviewOptions options;
+  options.time_limit = 300;
+  const Trace trace = run(library_setplay("cambada_free_kick"), scenario, options);
+  bool follower_had_positioning = false;
+  for (const std::string& line : trace.lines) {
+    std::string error;
+    auto record = decode_trace_record(line, error);
+    ASSERT_TRUE(record) << error;
+    const auto* frame = std::get_if<TraceFrame>(&*record);
+    if (!frame || frame->cycle == 0) continue;
+    for (const TracePlayer& p : frame->players) {
+      if (p.team != Team::opp) continue;
+      if (p.number == marker) {
+        EXPECT_TRUE(p.positioning.empty()) << frame->cycle;
+        EXPECT_TRUE(p.team_role.empty()) << frame->cycle;
+        EXPECT_FALSE(p.target) << frame->cycle;
+      }
+      if (p.number == follower && !p.positioning.empty()) follower_had_positioning = true;
+    }
+  }
+  EXPECT_TRUE(follower_had_positioning);
+  for (const auto& e : trace.events("role_changed")) EXPECT_FALSE(e["team"] == "opp" && e["player"] == marker);
+}
+
 TEST(Formation, TracesWithFormationsAreDeterministic) {
   Scenario scenario = library_scenario("cambada_free_kick");
   scenario.strategy = msl_strategy();
