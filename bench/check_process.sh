@@ -3,15 +3,17 @@
 # nlohmann parsing the JSON form of the same setplays in the same run (issue 13). Figures,
 # never a test: nothing fails on a slow machine. Run by `make bench` (scripts/bench.sh).
 #
-#   BUILD_DIR=build RUNS=5 bash bench/check_process.sh
+#   BUILD_DIR=build RUNS=5 SMALL_RUNS=50 bash bench/check_process.sh
 #   BASELINE=/path/to/other/bin/setplay bash bench/check_process.sh   # both, same run
 #
-# Wall time is the best of RUNS; CPU time is perf's task-clock (mean of RUNS) when perf
+# Wall time is the best of RUNS (SMALL_RUNS for the small file); CPU time is perf's task-clock (mean of RUNS) when perf
 # works, else user+sys from /usr/bin/time; peak memory is the maximum resident set size.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${BUILD_DIR:-build}
 runs=${RUNS:-5}
+# A small check takes milliseconds: many runs, or the load of a shared machine decides.
+small_runs=${SMALL_RUNS:-50}
 setplay=$build/bin/setplay
 for program in "$setplay" "$build/bin/make_bench_inputs" "$build/bin/json_parse_process"; do
   [ -x "$program" ] || { echo "check_process.sh: $program is not built; skipped"; exit 0; }
@@ -61,7 +63,7 @@ json_wall=$wall; row "nlohmann parse of the same setplays as JSON" "$inputs/big.
 cases() {
   measure "$1" check "$inputs/big.setplay"
   ours_wall=$wall; row "$2check big.setplay" "$inputs/big.setplay"
-  measure "$1" check tests/fixtures/library_freekick.setplay
+  runs=$small_runs measure "$1" check tests/fixtures/library_freekick.setplay
   row "$2check library_freekick.setplay" tests/fixtures/library_freekick.setplay
   measure "$1" check "$inputs/many.setplay"
   row "$2check many.setplay (1 M setplays)" "$inputs/many.setplay"

@@ -24,15 +24,18 @@ int run_check(const CheckOptions& options) {
   bool unreadable = false;
   nlohmann::json report = {{"files", nlohmann::json::array()}};
   std::unique_ptr<SourceFile> previous;  // freed while the next file is read
+  const Target target = *find_target(options.target);
   for (const auto& path : options.files) {
-    auto file = load_source(path, std::cerr);
+    const std::optional<ProfileChoice> given = given_profile(path, options.profile);
+    const FieldProfile* given_field = given ? find_profile(given->name) : nullptr;
+    // fcportugal's comment finding lies between setplays and counts all of them: that
+    // check takes the whole model.
+    const bool streamed = target == Target::none && (!given || given_field != nullptr);
+    auto file = streamed ? load_text(path, std::cerr) : load_source(path, std::cerr);
     if (!file) {
       unreadable = true;
       continue;
     }
-    const Target target = *find_target(options.target);
-    Diagnostics syntax = std::move(file->parsed.diagnostics);  // in source order
-    apply_target(syntax, target);
     // The validator's findings are written as each setplay's batch comes, merged with the
     // parser's in source order (the parser's first at one place): a large file's findings
     // are never all held.
@@ -42,22 +45,28 @@ int run_check(const CheckOptions& options) {
     nlohmann::json entries = nlohmann::json::array();
     if (as_json) json_source.emplace(file->text);
     else writer.emplace(std::cout, file->name, file->text);
-    const auto emit = [&](const Diagnostic& d) {
+    const FindingEmitter emit = [&](const Diagnostic& d) {
       (d.severity == Severity::error ? errors : warnings)++;
       if (as_json) entries.push_back(to_json(d, *json_source));
       else writer->add(d);
     };
-    std::size_t next_syntax = 0;
-    validate(file->parsed.document,
-             {.profile = choose_profile(*file, path, options.profile).name, .target = target},
-             [&](Diagnostics& batch) {
-               for (const Diagnostic& d : batch) {
-                 while (next_syntax < syntax.size() && syntax[next_syntax].span.begin <= d.span.begin)
-                   emit(syntax[next_syntax++]);
-                 emit(d);
-               }
-             });
-    while (next_syntax < syntax.size()) emit(syntax[next_syntax++]);
+    if (streamed) {
+      check_each(file->text, given_field, emit);
+    } else {
+      Diagnostics syntax = std::move(file->parsed.diagnostics);  // in source order
+      apply_target(syntax, target);
+      std::size_t next_syntax = 0;
+      const std::string profile =
+          given ? given->name : std::string(infer_profile(file->parsed.document).name);
+      validate(file->parsed.document, {.profile = profile, .target = target}, [&](Diagnostics& batch) {
+        for (const Diagnostic& d : batch) {
+          while (next_syntax < syntax.size() && syntax[next_syntax].span.begin <= d.span.begin)
+            emit(syntax[next_syntax++]);
+          emit(d);
+        }
+      });
+      while (next_syntax < syntax.size()) emit(syntax[next_syntax++]);
+    }
     writer.reset();  // written before the next file's
     if (as_json) report["files"].push_back({{"file", file->name}, {"diagnostics", std::move(entries)}});
     previous = std::make_unique<SourceFile>(std::move(*file));

@@ -11,7 +11,7 @@
 
 namespace setplay::cli {
 
-std::optional<SourceFile> load_source(const std::string& path, std::ostream& errors) {
+std::optional<SourceFile> load_text(const std::string& path, std::ostream& errors) {
   // The text, its tokens and its model in one huge-page heap: a 5 MB file's model is
   // built without 10,000 page faults. Reserving is virtual; untouched pages cost nothing.
   std::error_code size_error;
@@ -23,8 +23,12 @@ std::optional<SourceFile> load_source(const std::string& path, std::ostream& err
     errors << "setplay: " << text.error().message << '\n';
     return std::nullopt;
   }
-  SourceFile file{display_name(path), std::move(text).value(), {}};
-  file.parsed = parse(file.text);
+  return SourceFile{display_name(path), std::move(text).value(), {}};
+}
+
+std::optional<SourceFile> load_source(const std::string& path, std::ostream& errors) {
+  std::optional<SourceFile> file = load_text(path, errors);
+  if (file) file->parsed = parse(file->text);
   return file;
 }
 
@@ -98,8 +102,8 @@ CLI::Option* add_profile_option(CLI::App& app, std::string& profile) {
       ->check(CLI::IsMember(names));
 }
 
-ProfileChoice choose_profile(const SourceFile& file, const std::string& path, const std::string& option) {
-  if (!option.empty()) return {option, "option"};
+std::optional<ProfileChoice> given_profile(const std::string& path, const std::string& option) {
+  if (!option.empty()) return ProfileChoice{option, "option"};
   if (path != "-") {
     std::filesystem::path scenario(path);
     if (scenario.extension() == ".setplay") {
@@ -109,9 +113,14 @@ ProfileChoice choose_profile(const SourceFile& file, const std::string& path, co
       preview::Scenario decoded;
       if (const auto text = read_input(scenario.string());
           text && preview::parse_scenario(*text, decoded, error) && find_profile(decoded.profile) != nullptr)
-        return {decoded.profile, "scenario"};
+        return ProfileChoice{decoded.profile, "scenario"};
     }
   }
+  return std::nullopt;
+}
+
+ProfileChoice choose_profile(const SourceFile& file, const std::string& path, const std::string& option) {
+  if (auto given = given_profile(path, option)) return *std::move(given);
   return {std::string(infer_profile(file.parsed.document).name), "coordinates"};
 }
 

@@ -21,6 +21,8 @@ struct SourceFile {
 
 // Reads and parses `path` ("-" for stdin). On a read failure prints why and returns nullopt.
 std::optional<SourceFile> load_source(const std::string& path, std::ostream& errors);
+// The same without parsing: `parsed` stays empty (`check` parses a setplay at a time).
+std::optional<SourceFile> load_text(const std::string& path, std::ostream& errors);
 
 // Prints each diagnostic as FILE:LINE:COL: severity: message [code], in source order.
 void print_diagnostics(std::ostream& out, const std::string& name, const std::string& text,
@@ -61,5 +63,7 @@ struct ProfileChoice {
   std::string source;  // "option", "scenario" or "coordinates"
 };
 ProfileChoice choose_profile(const SourceFile& file, const std::string& path, const std::string& option);
+// The first two of those: nullopt when the coordinates decide.
+std::optional<ProfileChoice> given_profile(const std::string& path, const std::string& option);
 
 }  // namespace setplay::cli

@@ -4,7 +4,7 @@ target_include_directories(setplay_test_generator PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(setplay_test_generator PUBLIC setplay_core PRIVATE setplay_warnings)
 
 # One binary per test file.
-set(SETPLAY_CROSS_TESTS edit_property_test export_property_test generator_coverage_test json_schema_test
+set(SETPLAY_CROSS_TESTS check_stream_property_test edit_property_test export_property_test generator_coverage_test json_schema_test
     printer_library_test roundtrip_property_test)
 foreach(test_name ${SETPLAY_CROSS_TESTS})
   add_executable(${test_name} ${test_name}.cpp)

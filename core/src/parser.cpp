@@ -10,21 +10,39 @@
 
 namespace setplay {
 
-ParseResult parse(std::string_view text, const ParseLimits& limits) {
-  ParseResult result;
-  // Tokens hold lengths and indices in 29 bits (parser_lexer.hpp), whatever the caller
-  // allows: at most 512 MiB.
+namespace {
+
+// Tokens hold lengths and indices in 29 bits (parser_lexer.hpp), whatever the caller
+// allows: at most 512 MiB. False (and E104) for a larger text.
+bool within_limit(std::string_view text, const ParseLimits& limits, Diagnostics& diagnostics) {
   const std::size_t max_bytes =
       std::min<std::size_t>(limits.max_input_bytes, parser::Token::kFieldLimit - 1);
-  if (text.size() > max_bytes) {
-    const auto at = static_cast<std::uint32_t>(max_bytes);
-    result.diagnostics.push_back(
-        {Severity::error, "E104",
-         "the input is " + std::to_string(text.size()) + " bytes; the limit is " +
-             std::to_string(max_bytes) + " bytes",
-         {at, at}, "split the file: setplay files are a few kilobytes each"});
-    return result;
+  if (text.size() <= max_bytes) return true;
+  const auto at = static_cast<std::uint32_t>(max_bytes);
+  diagnostics.push_back({Severity::error, "E104",
+                         "the input is " + std::to_string(text.size()) + " bytes; the limit is " +
+                             std::to_string(max_bytes) + " bytes",
+                         {at, at}, "split the file: setplay files are a few kilobytes each"});
+  return false;
+}
+
+}  // namespace
+
+void parse_each(std::string_view text, const ParseLimits& limits, Diagnostics& diagnostics,
+                std::size_t& tokenizer_count, const SetplayHandler& each) {
+  tokenizer_count = diagnostics.size();
+  if (!within_limit(text, limits, diagnostics)) {
+    tokenizer_count = diagnostics.size();
+    return;
   }
+  parser::TokenStream tokens = parser::tokenize(text, limits, diagnostics);
+  tokenizer_count = diagnostics.size();
+  parser::build_each(text, tokens, limits, diagnostics, each);
+}
+
+ParseResult parse(std::string_view text, const ParseLimits& limits) {
+  ParseResult result;
+  if (!within_limit(text, limits, result.diagnostics)) return result;
   parser::TokenStream tokens = parser::tokenize(text, limits, result.diagnostics);
   result.document = parser::build_document(text, tokens, limits, result.diagnostics);
   // The lexer and the builder report in two passes; readers want them in source order.

@@ -232,26 +232,33 @@ class Builder {
       : text_(text), toks_(stream.tokens), stream_(stream), limits_(limits),
         diagnostics_(diagnostics) {}
 
-  Document document() {
+  // `each`: hands every setplay over once built (recovered ones too) and keeps none.
+  Document document(const SetplayHandler* each = nullptr) {
     Document doc;
-    doc.setplays.reserve(count_setplays());
+    if (each == nullptr) doc.setplays.reserve(count_setplays());
+    std::size_t built = 0;
     bool in_junk = false;
     while (tok().kind() != TokenKind::end) {
       if (tok().kind() == TokenKind::open && head_is("setplay")) {
         in_junk = false;
         const std::uint32_t open_index = pos_;
         const std::size_t depth = depth_;
+        ++built;
         try {
           setplay(doc.setplays.emplace_back());
         } catch (const SyntaxError&) {
           depth_ = depth;
           skip_past(open_index);
         }
+        if (each != nullptr) {
+          (*each)(doc.setplays.back(), tok().begin);
+          doc.setplays.pop_back();
+        }
         continue;
       }
       if (!in_junk) {
         report(Severity::error, "E110",
-               doc.setplays.empty()
+               built == 0
                    ? "expected `(setplay`, found " + describe(pos_)
                    : "expected `(setplay` or the end of the file after the last setplay, found " +
                          describe(pos_),
@@ -261,7 +268,7 @@ class Builder {
       skip_form();
     }
     take_comments(static_cast<std::uint32_t>(text_.size()) + 1, doc.trailing_comments);
-    if (doc.setplays.empty() && !has_errors(diagnostics_)) {
+    if (built == 0 && !has_errors(diagnostics_)) {
       const auto end = static_cast<std::uint32_t>(text_.size());
       report(Severity::error, "E111", "the file contains no setplay", {end, end},
              "a setplay file holds one or more `(setplay :name N ...)`");
@@ -1317,6 +1324,11 @@ class Builder {
 Document build_document(std::string_view text, TokenStream& tokens, const ParseLimits& limits,
                         Diagnostics& diagnostics) {
   return Builder(text, tokens, limits, diagnostics).document();
+}
+
+void build_each(std::string_view text, TokenStream& tokens, const ParseLimits& limits,
+                Diagnostics& diagnostics, const SetplayHandler& each) {
+  Builder(text, tokens, limits, diagnostics).document(&each);
 }
 
 }  // namespace setplay::parser

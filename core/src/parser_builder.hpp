@@ -12,5 +12,9 @@ namespace setplay::parser {
 // Recovers at setplay, step and field boundaries; never throws on bad input.
 Document build_document(std::string_view text, TokenStream& tokens, const ParseLimits& limits,
                         Diagnostics& diagnostics);
+// The same walk, handing each setplay to `each` as soon as it is built instead of keeping
+// it (parse_each()); the document's trailing comments are dropped.
+void build_each(std::string_view text, TokenStream& tokens, const ParseLimits& limits,
+                Diagnostics& diagnostics, const SetplayHandler& each);
 
 }  // namespace setplay::parser

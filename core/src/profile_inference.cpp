@@ -8,26 +8,48 @@
 
 namespace setplay {
 
-const FieldProfile& infer_profile(const Document& document) {
-  double far_x = 0, far_y = 0;
-  bool any = false;
-  for (const Setplay& setplay : document.setplays) {
-    walk::regions(setplay, [&](const Region& region) {
-      walk::literal_points(region, [&](double x, double y) {
-        any = true;
-        far_x = std::max(far_x, std::abs(x));
-        far_y = std::max(far_y, std::abs(y));
-      });
+namespace {
+
+bool holds(const FieldProfile& profile, double far_x, double far_y) {
+  const double margin = profile.length / 10;
+  return far_x <= profile.length / 2 + margin && far_y <= profile.width / 2 + margin;
+}
+
+}  // namespace
+
+void ProfileInference::add(const Setplay& setplay) {
+  walk::regions(setplay, [&](const Region& region) {
+    walk::literal_points(region, [&](double x, double y) {
+      any_ = true;
+      far_x_ = std::max(far_x_, std::abs(x));
+      far_y_ = std::max(far_y_, std::abs(y));
     });
-  }
-  if (!any) return default_profile();
+  });
+}
+
+const FieldProfile& ProfileInference::result() const {
+  if (!any_) return default_profile();
   const FieldProfile* best = nullptr;
-  for (const FieldProfile& profile : field_profiles()) {
-    const double margin = profile.length / 10;
-    const bool holds = far_x <= profile.length / 2 + margin && far_y <= profile.width / 2 + margin;
-    if (holds && (best == nullptr || profile.length < best->length)) best = &profile;
-  }
+  for (const FieldProfile& profile : field_profiles())
+    if (holds(profile, far_x_, far_y_) && (best == nullptr || profile.length < best->length)) best = &profile;
   return best != nullptr ? *best : default_profile();
+}
+
+std::vector<const FieldProfile*> ProfileInference::candidates() const {
+  // Points only push the extent out: a profile that does not hold it now never will, and
+  // one past every profile's field gives the default.
+  std::vector<const FieldProfile*> out{&default_profile()};
+  for (const FieldProfile& profile : field_profiles())
+    if (&profile != &default_profile() && holds(profile, far_x_, far_y_)) out.push_back(&profile);
+  std::stable_sort(out.begin(), out.end(),
+                   [](const FieldProfile* a, const FieldProfile* b) { return a->length < b->length; });
+  return out;
+}
+
+const FieldProfile& infer_profile(const Document& document) {
+  ProfileInference inference;
+  for (const Setplay& setplay : document.setplays) inference.add(setplay);
+  return inference.result();
 }
 
 }  // namespace setplay

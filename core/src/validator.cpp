@@ -47,7 +47,9 @@ Span most_specific(Span node, Span outer) { return node.empty() ? outer : node; 
 class SetplayChecker {
  public:
   SetplayChecker(const Setplay& setplay, const FieldProfile& profile, Diagnostics& out)
-      : setplay_(setplay), profile_(profile), out_(out) {}
+      : setplay_(setplay), field_(profile), out_(out) {}
+
+  bool read_profile() const { return profile_read_; }
 
   void run() {
     const Span here = setplay_.span;
@@ -125,11 +127,11 @@ class SetplayChecker {
       error("E204", here,
             "player number " + std::to_string(player.number) + " is out of range",
             "numbers are 1 to 11, or 0 for all players of the team");
-    } else if (player.number > static_cast<std::uint32_t>(profile_.players_per_team)) {
+    } else if (player.number > static_cast<std::uint32_t>(profile().players_per_team)) {
       warning("W205", here,
               "player number " + std::to_string(player.number) + " does not exist in profile " +
-                  quoted(profile_.name),
-              "a team has " + std::to_string(profile_.players_per_team) + " players there");
+                  quoted(profile().name),
+              "a team has " + std::to_string(profile().players_per_team) + " players there");
     }
   }
 
@@ -203,7 +205,7 @@ class SetplayChecker {
       // A bare name that means something else is the likelier mistake.
       if (use != Use::number && roles_.count(name) != 0)
         hint = quoted(name) + " is a role; its position is (pt :player " + name + ")";
-      else if (use == Use::region && find_named_region(profile_, name) != nullptr)
+      else if (use == Use::region && find_named_region(profile(), name) != nullptr)
         hint = "a named region is written (regNamed :name " + name + ")";
       if (hint.empty()) hint = "declare it in the setplay's :parameters list";
       error("E220", here, "parameter " + quoted(name) + " is not declared", std::move(hint));
@@ -284,15 +286,15 @@ class SetplayChecker {
 
   void check_on_field(double x, double y, Span here) {
     // Kick-ins and corners are taken on the lines; allow a little beyond them.
-    const double tolerance = std::min(2.0, profile_.length / 36);
-    if (std::abs(x) <= profile_.length / 2 + tolerance && std::abs(y) <= profile_.width / 2 + tolerance)
+    const double tolerance = std::min(2.0, profile().length / 36);
+    if (std::abs(x) <= profile().length / 2 + tolerance && std::abs(y) <= profile().width / 2 + tolerance)
       return;
     warning("W245", here,
             "point (" + print_coordinate(x) + ", " + print_coordinate(y) + ") is outside the " +
-                std::string(profile_.name) + " field",
-            "the field spans x " + print_coordinate(-profile_.length / 2) + " to " +
-                print_coordinate(profile_.length / 2) + ", y " +
-                print_coordinate(-profile_.width / 2) + " to " + print_coordinate(profile_.width / 2));
+                std::string(profile().name) + " field",
+            "the field spans x " + print_coordinate(-profile().length / 2) + " to " +
+                print_coordinate(profile().length / 2) + ", y " +
+                print_coordinate(-profile().width / 2) + " to " + print_coordinate(profile().width / 2));
   }
 
   static std::string print_coordinate(double value) {
@@ -365,9 +367,9 @@ class SetplayChecker {
   }
 
   void check_named_region(const std::string& name, Span here) {
-    for (const NamedRegionGeometry& region : profile_.named_regions)
+    for (const NamedRegionGeometry& region : profile().named_regions)
       if (region.name == name) return;
-    for (const RegionAlias& alias : profile_.aliases) {
+    for (const RegionAlias& alias : profile().aliases) {
       if (alias.alias == name) {
         warning("W231", here,
                 "region " + quoted(name) + " is SPlanner's name for " + quoted(alias.canonical) +
@@ -379,18 +381,18 @@ class SetplayChecker {
     // Aliases are candidates too (SPlanner users type `opp_...`), but the suggestion is
     // always the canonical name.
     std::vector<std::string_view> names;
-    for (const NamedRegionGeometry& region : profile_.named_regions) names.push_back(region.name);
-    for (const RegionAlias& alias : profile_.aliases) names.push_back(alias.alias);
+    for (const NamedRegionGeometry& region : profile().named_regions) names.push_back(region.name);
+    for (const RegionAlias& alias : profile().aliases) names.push_back(alias.alias);
     std::string hint;
     if (auto nearest = detail::nearest_name(name, names)) {
-      for (const RegionAlias& alias : profile_.aliases)
+      for (const RegionAlias& alias : profile().aliases)
         if (alias.alias == *nearest) nearest = std::string(alias.canonical);
       hint = "did you mean " + quoted(*nearest) + "?";
     } else {
       hint = "docs/profiles.md lists every named region";
     }
     error("E230", here, "region " + quoted(name) + " is not a named region of profile " +
-                            quoted(profile_.name), std::move(hint));
+                            quoted(profile().name), std::move(hint));
   }
 
   void check_arc(const Arc& arc, Span here) {
@@ -572,10 +574,10 @@ class SetplayChecker {
   }
 
   // How many players a list names, with the `:number 0` wildcard counted as a team.
-  std::uint32_t listed_players(const std::vector<PlayerRef>& players) const {
+  std::uint32_t listed_players(const std::vector<PlayerRef>& players) {
     std::uint32_t count = 0;
     for (const PlayerRef& p : players)
-      count += !p.is_role() && p.number == 0 ? static_cast<std::uint32_t>(profile_.players_per_team) : 1;
+      count += !p.is_role() && p.number == 0 ? static_cast<std::uint32_t>(profile().players_per_team) : 1;
     return count;
   }
 
@@ -710,12 +712,12 @@ class SetplayChecker {
           const auto to = literal_position(step, receiver);
           if (!to) continue;
           const double length = std::hypot(to->x - from->x, to->y - from->y);
-          if (length <= profile_.max_pass_distance) continue;
+          if (length <= profile().max_pass_distance) continue;
           warning("W257", most_specific(action.span, outer),
                   "pass from " + player_text(passer) + " to " + player_text(receiver) + " is " +
                       print_coordinate(std::round(length * 10) / 10) + " m long; " +
-                      std::string(profile_.name) + " passes reach about " +
-                      print_coordinate(profile_.max_pass_distance) + " m",
+                      std::string(profile().name) + " passes reach about " +
+                      print_coordinate(profile().max_pass_distance) + " m",
                   "bring the receiver closer, or add a step with an intermediate pass");
         }
       }
@@ -752,7 +754,14 @@ class SetplayChecker {
   static constexpr std::uint32_t kLibraryLargestStepId = 65535;
 
   const Setplay& setplay_;
-  const FieldProfile& profile_;
+  const FieldProfile& profile() {
+    profile_read_ = true;
+    return field_;
+  }
+  // Read only through profile(): a setplay that never asks has the same findings under
+  // every profile (check_each() then checks it once).
+  const FieldProfile& field_;
+  bool profile_read_ = false;
   Diagnostics& out_;
   std::unordered_map<std::string, ParamType> parameters_;
   std::vector<std::string> parameter_names_;
@@ -800,25 +809,79 @@ void sort_by_position(Diagnostics& findings) {
   });
 }
 
-// Which setplays repeat a key (name, id) of an earlier one: a sort of indices, not a map
-// of every key, so that a file of a million setplays does not hold a million map nodes.
-template <class Key>
-std::vector<bool> repeated(const std::vector<Setplay>& setplays, Key key) {
-  std::vector<std::uint32_t> order;
-  order.reserve(setplays.size());
-  for (std::uint32_t i = 0; i < setplays.size(); ++i)
-    if (key(setplays[i])) order.push_back(i);
-  // Stable: among equal keys the first in the file comes first and is not a repeat.
-  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return *key(setplays[a]) < *key(setplays[b]);
-  });
-  std::vector<bool> out(setplays.size(), false);
-  for (std::size_t i = 1; i < order.size(); ++i)
-    if (*key(setplays[order[i]]) == *key(setplays[order[i - 1]])) out[order[i]] = true;
-  return out;
+}  // namespace
+
+namespace detail {
+
+std::string_view SeenKeys::key(std::uint32_t index) const {
+  const std::uint32_t begin = index == 0 ? 0 : ends_[index - 1];
+  return std::string_view(text_).substr(begin, ends_[index] - begin);
 }
 
-}  // namespace
+void SeenKeys::grow() {
+  slots_.assign(std::max<std::size_t>(64, 2 * slots_.size()), 0);
+  const std::size_t mask = slots_.size() - 1;
+  for (std::uint32_t index = 0; index < ends_.size(); ++index) {
+    std::size_t slot = std::hash<std::string_view>{}(key(index)) & mask;
+    while (slots_[slot] != 0) slot = (slot + 1) & mask;
+    slots_[slot] = index + 1;
+  }
+}
+
+bool SeenKeys::insert(std::string_view candidate) {
+  if (2 * (ends_.size() + 1) > slots_.size()) grow();  // at most half full
+  const std::size_t mask = slots_.size() - 1;
+  std::size_t slot = std::hash<std::string_view>{}(candidate) & mask;
+  for (; slots_[slot] != 0; slot = (slot + 1) & mask)
+    if (key(slots_[slot] - 1) == candidate) return false;
+  text_.append(candidate);
+  ends_.push_back(static_cast<std::uint32_t>(text_.size()));
+  slots_[slot] = static_cast<std::uint32_t>(ends_.size());
+  return true;
+}
+
+}  // namespace detail
+
+void SetplayValidator::header(const Setplay& setplay, Diagnostics& out) {
+  // The first setplay of a name or an id is no repeat; the ones after it are.
+  if (!setplay.name.empty() && !names_.insert(setplay.name))
+    out.push_back({Severity::warning, "W261",
+                   "setplay name " + quoted(setplay.name) + " is used twice in this file",
+                   setplay.span, "the library selects setplays by name; rename one"});
+  if (!setplay.id)
+    out.push_back({Severity::warning, "W304",
+                   "setplay " + quoted(setplay.name) +
+                       " has no `:id`; the FC Portugal library refuses its header",
+                   setplay.span,
+                   "add `:id N` after `:name` (`setplay export --to fcportugal` chooses a free one)"});
+  else if (const std::uint32_t id = *setplay.id;
+           !ids_.insert(std::string_view(reinterpret_cast<const char*>(&id), sizeof id)))
+    out.push_back({Severity::warning, "W262",
+                   "setplay id " + std::to_string(*setplay.id) + " is used twice in this file",
+                   setplay.span, "team messages name a setplay by its id (S<id>); renumber one"});
+}
+
+void SetplayValidator::check_unsorted(const Setplay& setplay, const FieldProfile& profile,
+                                      Diagnostics& out) {
+  header(setplay, out);
+  SetplayChecker(setplay, profile, out).run();
+}
+
+bool SetplayValidator::check(const Setplay& setplay, std::span<const FieldProfile* const> profiles,
+                             std::span<Diagnostics> batches) {
+  Diagnostics common;
+  header(setplay, common);
+  for (std::size_t i = 0; i < profiles.size(); ++i) {
+    Diagnostics& batch = batches[i];
+    if (i + 1 == profiles.size()) batch = std::move(common);
+    else batch = common;
+    SetplayChecker checker(setplay, *profiles[i], batch);
+    checker.run();
+    sort_by_position(batch);
+    if (!checker.read_profile()) return true;  // the same under the others
+  }
+  return profiles.size() == 1;
+}
 
 void validate(const Document& document, const ValidateOptions& options, const FindingSink& sink) {
   Diagnostics out;
@@ -844,27 +907,9 @@ void validate(const Document& document, const ValidateOptions& options, const Fi
     profile = &default_profile();
   }
 
-  const std::vector<bool> name_repeated = repeated(document.setplays, [](const Setplay& s) {
-    return s.name.empty() ? std::nullopt : std::optional<std::string_view>(s.name);
-  });
-  const std::vector<bool> id_repeated = repeated(document.setplays, [](const Setplay& s) { return s.id; });
-  for (std::size_t index = 0; index < document.setplays.size(); ++index) {
-    const Setplay& setplay = document.setplays[index];
-    if (name_repeated[index])
-      out.push_back({Severity::warning, "W261",
-                     "setplay name " + quoted(setplay.name) + " is used twice in this file",
-                     setplay.span, "the library selects setplays by name; rename one"});
-    if (!setplay.id)
-      out.push_back({Severity::warning, "W304",
-                     "setplay " + quoted(setplay.name) +
-                         " has no `:id`; the FC Portugal library refuses its header",
-                     setplay.span,
-                     "add `:id N` after `:name` (`setplay export --to fcportugal` chooses a free one)"});
-    if (id_repeated[index])
-      out.push_back({Severity::warning, "W262",
-                     "setplay id " + std::to_string(*setplay.id) + " is used twice in this file",
-                     setplay.span, "team messages name a setplay by its id (S<id>); renumber one"});
-    SetplayChecker(setplay, *profile, out).run();
+  SetplayValidator validator;
+  for (const Setplay& setplay : document.setplays) {
+    validator.check_unsorted(setplay, *profile, out);
     if (per_setplay) hand_over();
   }
   if (options.target == Target::fcportugal) report_comments(document, out);

@@ -1,0 +1,133 @@
+// check_each: what `setplay check` reports for a text, a setplay at a time (setplay.hpp).
+#include <algorithm>
+#include <cstdint>
+#include <deque>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "setplay/setplay.hpp"
+
+namespace setplay {
+namespace {
+
+// One file's findings in the order `check` writes them: the parser's (sorted stably by
+// position) merged with the validator's, the parser's first at one place. The parser's
+// come as it goes (parse_each), so a finding of the validator waits until the parser is
+// past its position.
+class FindingMerger {
+ public:
+  FindingMerger(Diagnostics& syntax, const std::size_t& tokenizer_count, FindingEmitter emit)
+      : syntax_(syntax), tokenizer_count_(tokenizer_count), emit_(std::move(emit)) {}
+
+  void add(Diagnostics& batch) {
+    for (Diagnostic& d : batch) ready_.push_back(std::move(d));
+  }
+  // Every syntax problem still to come lies at or past `offset`.
+  void parser_at(std::uint32_t offset) { drain(offset); }
+  void finish() {
+    drain(std::numeric_limits<std::uint64_t>::max());
+    emit_syntax_through(std::numeric_limits<std::uint32_t>::max());
+  }
+
+ private:
+  void drain(std::uint64_t bound) {
+    while (head_ < ready_.size() && ready_[head_].span.begin < bound) {
+      emit_syntax_through(ready_[head_].span.begin);
+      emit_(ready_[head_++]);
+    }
+    if (head_ == ready_.size()) {
+      ready_.clear();
+      head_ = 0;
+    }
+  }
+  void emit_syntax_through(std::uint32_t limit) {
+    const auto by_position = [](const Diagnostic& a, const Diagnostic& b) {
+      return a.span.begin < b.span.begin;
+    };
+    if (!lexer_sorted_) {  // the tokenizer's are all there before the first setplay
+      std::stable_sort(syntax_.begin(), syntax_.begin() + static_cast<std::ptrdiff_t>(tokenizer_count_),
+                       by_position);
+      lexer_ = 0;
+      builder_ = sorted_to_ = tokenizer_count_;
+      lexer_sorted_ = true;
+    }
+    if (sorted_to_ != syntax_.size()) {  // the builder found more: few, at most 1,000
+      std::stable_sort(syntax_.begin() + static_cast<std::ptrdiff_t>(builder_), syntax_.end(), by_position);
+      sorted_to_ = syntax_.size();
+    }
+    for (;;) {
+      const bool from_lexer = lexer_ < tokenizer_count_ && syntax_[lexer_].span.begin <= limit;
+      const bool from_builder = builder_ < syntax_.size() && syntax_[builder_].span.begin <= limit;
+      if (from_lexer && (!from_builder || syntax_[lexer_].span.begin <= syntax_[builder_].span.begin))
+        emit_(syntax_[lexer_++]);
+      else if (from_builder)
+        emit_(syntax_[builder_++]);
+      else
+        break;
+    }
+  }
+
+  Diagnostics& syntax_;
+  const std::size_t& tokenizer_count_;
+  FindingEmitter emit_;
+  bool lexer_sorted_ = false;
+  std::size_t lexer_ = 0, builder_ = 0, sorted_to_ = 0;
+  Diagnostics ready_;  // the validator's, in order, not yet written
+  std::size_t head_ = 0;
+};
+
+bool same_findings(const Diagnostics& a, const Diagnostics& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const Diagnostic& x, const Diagnostic& y) {
+    return x.severity == y.severity && x.span.begin == y.span.begin && x.span.end == y.span.end &&
+           x.code == y.code && x.message == y.message && x.hint == y.hint;
+  });
+}
+
+}  // namespace
+
+void check_each(std::string_view text, const FieldProfile* given, const FindingEmitter& emit) {
+  Diagnostics syntax;
+  std::size_t tokenizer_count = 0;
+  FindingMerger merger(syntax, tokenizer_count, emit);
+  SetplayValidator validator;
+  ProfileInference inference;
+  std::vector<const FieldProfile*> candidates =
+      given != nullptr ? std::vector<const FieldProfile*>{given} : inference.candidates();
+  std::vector<Diagnostics> batches;
+  // Setplays checked while the profile was open whose findings depend on it, in order:
+  // one batch per profile then, or one (profile nullptr) that holds under all.
+  std::deque<std::vector<std::pair<const FieldProfile*, Diagnostics>>> waiting;
+  const auto settle = [&](const FieldProfile& profile) {
+    for (auto& entry : waiting)
+      for (auto& [for_profile, batch] : entry)
+        if (for_profile == nullptr || for_profile == &profile) merger.add(batch);
+    waiting.clear();
+  };
+  parse_each(text, {}, syntax, tokenizer_count, [&](Setplay& setplay, std::uint32_t next_offset) {
+    if (candidates.size() > 1) {
+      inference.add(setplay);
+      candidates = inference.candidates();
+    }
+    batches.resize(candidates.size());
+    const bool same = validator.check(setplay, candidates, batches) ||
+                      std::all_of(batches.begin() + 1, batches.end(),
+                                  [&](const Diagnostics& b) { return same_findings(b, batches.front()); });
+    if (candidates.size() == 1) {
+      settle(*candidates.front());
+      merger.add(batches.front());
+    } else if (same && waiting.empty()) {
+      merger.add(batches.front());
+    } else {
+      auto& entry = waiting.emplace_back();
+      if (same) entry.emplace_back(nullptr, std::move(batches.front()));
+      else
+        for (std::size_t i = 0; i < candidates.size(); ++i) entry.emplace_back(candidates[i], std::move(batches[i]));
+    }
+    merger.parser_at(next_offset);
+  });
+  settle(inference.result());
+  merger.finish();
+}
+
+}  // namespace setplay
