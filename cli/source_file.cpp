@@ -16,7 +16,8 @@ std::optional<SourceFile> load_text(const std::string& path, std::ostream& error
   // built without 10,000 page faults. Reserving is virtual; untouched pages cost nothing.
   std::error_code size_error;
   const std::uintmax_t size = path == "-" ? 0 : std::filesystem::file_size(path, size_error);
-  if (!size_error && size <= kMaxInputBytes)
+  // A small file is not worth it: every huge page touched is 2 MiB the kernel zeroes.
+  if (!size_error && size >= (1u << 20) && size <= kMaxInputBytes)
     support::reserve_heap(static_cast<std::size_t>(size) * 24 + (16u << 20));
   Result<std::string> text = read_input(path);
   if (!text) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstring>
 #include <limits>
 
 namespace setplay {
@@ -15,16 +16,40 @@ namespace {
 constexpr std::uint32_t kChunkBytes = 256;
 
 bool starts_code_point(char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }
+
+// Bytes of text[begin, end) that are not UTF-8 continuation bytes (10xxxxxx), eight at
+// a time: a continuation byte has its top bit set and the next one clear.
+std::uint32_t count_code_points(std::string_view text, std::size_t begin, std::size_t end) {
+  std::uint32_t count = 0;
+  std::size_t i = begin;
+  for (; i + 8 <= end; i += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, text.data() + i, 8);
+    // One bit per continuation byte at its bottom; the multiply sums the eight bytes.
+    const std::uint64_t continuation = (word & ~(word << 1) & 0x8080808080808080ull) >> 7;
+    count += 8 - static_cast<std::uint32_t>((continuation * 0x0101010101010101ull) >> 56);
+  }
+  for (; i < end; ++i) count += starts_code_point(text[i]) ? 1 : 0;
+  return count;
+}
 }  // namespace
 
 SourceMap::SourceMap(std::string_view text) : text_(text) {
+  // A chunk at a time, the line ends by memchr: `check` maps a 5 MB file.
   line_starts_.push_back(0);
   chunk_code_points_.reserve(text.size() / kChunkBytes + 1);
   std::uint32_t code_points = 0;
-  for (std::uint32_t i = 0; i < text.size(); ++i) {
-    if (i % kChunkBytes == 0) chunk_code_points_.push_back(code_points);
-    if (text[i] == '\n') line_starts_.push_back(i + 1);
-    if (starts_code_point(text[i])) ++code_points;
+  for (std::size_t chunk = 0; chunk < text.size(); chunk += kChunkBytes) {
+    chunk_code_points_.push_back(code_points);
+    code_points += count_code_points(text, chunk, std::min<std::size_t>(chunk + kChunkBytes, text.size()));
+  }
+  const char* const begin = text.data();
+  const char* const end = begin + text.size();
+  for (const char* at = begin; at < end;) {
+    const void* newline = std::memchr(at, '\n', static_cast<std::size_t>(end - at));
+    if (newline == nullptr) break;
+    at = static_cast<const char*>(newline) + 1;
+    line_starts_.push_back(static_cast<std::uint32_t>(at - begin));
   }
 }
 
@@ -34,19 +59,20 @@ std::uint32_t SourceMap::code_points_before(std::uint32_t offset) const {
   // offset may be the end of the text, one past the last chunk
   const auto chunk = std::min<std::uint32_t>(
       offset / kChunkBytes, static_cast<std::uint32_t>(chunk_code_points_.size() - 1));
-  std::uint32_t count = chunk_code_points_[chunk];
-  for (std::uint32_t i = chunk * kChunkBytes; i < offset; ++i)
-    if (starts_code_point(text_[i])) ++count;
-  return count;
+  return chunk_code_points_[chunk] + count_code_points(text_, std::size_t{chunk} * kChunkBytes, offset);
 }
 
 LineColumn SourceMap::locate(std::uint32_t offset) const {
   offset = std::min<std::uint32_t>(offset, static_cast<std::uint32_t>(text_.size()));
   auto next_line = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
   const auto line_index = static_cast<std::uint32_t>(next_line - line_starts_.begin() - 1);
-  // Columns count code points: every byte that is not a UTF-8 continuation byte.
+  // Columns count code points: every byte that is not a UTF-8 continuation byte. A line
+  // shorter than a chunk is counted directly.
+  const std::uint32_t line_start = line_starts_[line_index];
   const std::uint32_t column =
-      code_points_before(offset) - code_points_before(line_starts_[line_index]) + 1;
+      (offset - line_start < kChunkBytes ? count_code_points(text_, line_start, offset)
+                                         : code_points_before(offset) - code_points_before(line_start)) +
+      1;
   return {line_index + 1, column};
 }
 

@@ -39,6 +39,26 @@ TEST(SourceMap, AgreesWithCountingOnEveryOffset) {
   }
 }
 
+TEST(SourceMap, AgreesWithCountingOnArbitraryBytes) {
+  // Any byte, valid UTF-8 or not (the map counts eight bytes at a time), many lengths.
+  std::uint64_t state = 2026;
+  for (std::size_t length = 0; length < 600; length += 37) {
+    std::string text;
+    for (std::size_t i = 0; i < length; ++i) {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      const auto byte = static_cast<unsigned char>(state >> 56);
+      text += byte % 17 == 0 ? '\n' : static_cast<char>(byte);
+    }
+    const SourceMap map(text);
+    for (std::uint32_t offset = 0; offset <= text.size() + 1; ++offset) {
+      const LineColumn expected = naive_locate(text, offset);
+      const LineColumn got = map.locate(offset);
+      ASSERT_EQ(got.line, expected.line) << length << " " << offset;
+      ASSERT_EQ(got.column, expected.column) << length << " " << offset;
+    }
+  }
+}
+
 TEST(SourceMap, EmptyTextAndEndOfText) {
   const SourceMap empty("");
   EXPECT_EQ(empty.locate(0).line, 1u);
