@@ -26,7 +26,13 @@ int run_command_line(int argc, char** argv) {
   std::stable_sort(commands.begin(), commands.end(),
                    [](const Command& a, const Command& b) { return a.order < b.order; });
   std::function<int()> run;
+  // When the first argument names a command, only that one defines its options: the
+  // others' (eleven commands, their validators and help texts) were a good part of a
+  // small check's start-up. Help, version and anything else see every command.
+  const auto named = [&](const Command& command) { return argc > 1 && command.name == argv[1]; };
+  const bool only_named = std::any_of(commands.begin(), commands.end(), named);
   for (auto& command : commands) {
+    if (only_named && !named(command)) continue;
     CLI::App* sub = app.add_subcommand(command.name, command.description);
     sub->set_version_flag("--version", std::string("setplay ") + SETPLAY_VERSION);
     auto action = std::make_shared<std::function<int()>>(command.define(*sub));
