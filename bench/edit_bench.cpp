@@ -5,6 +5,7 @@
 //   build/bin/edit_bench
 #include <benchmark/benchmark.h>
 
+#include <stdexcept>
 #include <string>
 
 #include "setplay/edit.hpp"
@@ -49,12 +50,12 @@ const std::string& text() {
 void run(benchmark::State& state, const edit::Command& command) {
   const std::string& t = text();
   for (auto _ : state) {
-    edit::Result r = edit::apply(t, command);
-    if (!r.ok) {
-      state.SkipWithError(r.error.c_str());
+    Result<edit::Edited> r = edit::apply(t, command);
+    if (!r) {
+      state.SkipWithError(r.error().message.c_str());
       return;
     }
-    benchmark::DoNotOptimize(r.patch);
+    benchmark::DoNotOptimize(r->patch);
   }
   state.counters["us_per_command"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
@@ -76,8 +77,9 @@ void BM_RemoveStep(benchmark::State& s) { run(s, edit::RemoveStep{{0, 10}}); }
 void BM_RenumberSteps(benchmark::State& s) {
   // Renumbering an already numbered file changes nothing: start from ids shifted by one.
   static const std::string shifted = [] {
-    edit::Result r = edit::apply(text(), edit::SetStepNumber{{0, 0}, edit::StepField::id, 100});
-    return edit::apply_patch(text(), r.patch);
+    const Result<edit::Edited> r = edit::apply(text(), edit::SetStepNumber{{0, 0}, edit::StepField::id, 100});
+    if (!r) throw std::runtime_error(r.error().message);
+    return edit::apply_patch(text(), r->patch);
   }();
   for (auto _ : s) benchmark::DoNotOptimize(edit::apply(shifted, edit::RenumberSteps{0}));
   s.counters["us_per_command"] = benchmark::Counter(static_cast<double>(s.iterations()) * 1e-6,

@@ -26,9 +26,9 @@ std::string corner_text() {
 std::string twenty_steps() {
   std::string text = corner_text();
   while (parse(text).document.setplays.front().steps.size() < 20) {
-    const edit::Result result = edit::apply(text, edit::AddStep{0, 2});
-    if (!result.ok) throw std::runtime_error(result.error);
-    text = edit::apply_patch(text, result.patch);
+    const Result<edit::Edited> result = edit::apply(text, edit::AddStep{0, 2});
+    if (!result) throw std::runtime_error(result.error().message);
+    text = edit::apply_patch(text, result->patch);
   }
   return text;
 }

@@ -318,13 +318,14 @@ void exercise(const std::string& name, std::string text, std::uint64_t seed, Tal
     const edit::Command command = random_command(rng, parsed.document);
     const std::string where = name + " seed " + std::to_string(seed) + " command " + std::to_string(i) +
                               " (" + std::string(edit::command_name(command)) + ")";
-    const edit::Result result = edit::apply(text, command);
-    if (!result.ok) {
-      ASSERT_FALSE(result.error.empty()) << where;
+    const Result<edit::Edited> applied = edit::apply(text, command);
+    if (!applied) {
+      ASSERT_FALSE(applied.error().message.empty()) << where;
       ++tally.refused;
       ++tally.refused_by[std::string(edit::command_name(command))];
       continue;
     }
+    const edit::Edited& result = *applied;
     if (result.patch.empty()) {
       ++tally.unchanged;
       continue;

@@ -18,10 +18,7 @@ namespace {
 
 using text_rules::Overloaded;
 
-// A failed command: the message travels back as Result::error.
-struct Failure {
-  std::string message;
-};
+// A step of a command gives a value or the command's Failure (setplay/support/result.hpp).
 template <class T>
 using Outcome = std::variant<T, Failure>;
 
@@ -1069,11 +1066,7 @@ bool reads_as(std::string_view text, const Patch& patch, const Document& expecte
   return true;
 }
 
-Result failed(std::string message) {
-  Result r;
-  r.error = std::move(message);
-  return r;
-}
+Failure failed(std::string message) { return Failure{std::move(message), {}}; }
 
 }  // namespace
 
@@ -1125,7 +1118,7 @@ std::string_view command_name(const Command& command) {
                     command);
 }
 
-Result apply(std::string_view text, const Command& command) {
+Result<Edited> apply(std::string_view text, const Command& command) {
   if (text.size() > 0xFFFFFFF0u) return failed("the text is too large to edit");
   ParseResult parsed = parse(text);
   if (has_errors(parsed.diagnostics)) {
@@ -1136,12 +1129,12 @@ Result apply(std::string_view text, const Command& command) {
     return failed("the text does not parse (" + num(at.line) + ":" + num(at.column) + ": " +
                   first.message + "); fix it before a graphical edit");
   }
-  Result result = apply(text, parsed.document, command);
-  if (result.ok && result.patch.empty()) result.diagnostics = std::move(parsed.diagnostics);
+  Result<Edited> result = apply(text, parsed.document, command);
+  if (result && result->patch.empty()) result->diagnostics = std::move(parsed.diagnostics);
   return result;
 }
 
-Result apply(std::string_view text, const Document& document, const Command& command) {
+Result<Edited> apply(std::string_view text, const Document& document, const Command& command) {
   const std::uint32_t index = setplay_of(command);
   if (index >= document.setplays.size())
     return failed("setplay " + num(index) + " does not exist (the file has " +
@@ -1150,8 +1143,7 @@ Result apply(std::string_view text, const Document& document, const Command& com
   Setplay after = before;
   if (auto failure = run_command(after, command)) return failed(std::move(failure->message));
 
-  Result result;
-  result.ok = true;
+  Edited result;
   if (after == before) {
     result.document = document;
     return result;

@@ -30,9 +30,9 @@ const std::string kText =
     "      :transitions (list\n"
     "        (finish :condition (bowner :players (list receiver)))))))\n";
 
-std::string after(const std::string& text, const edit::Result& r) {
-  EXPECT_TRUE(r.ok) << r.error;
-  return edit::apply_patch(text, r.patch);
+std::string after(const std::string& text, const Result<edit::Edited>& r) {
+  EXPECT_TRUE(r.ok()) << r.error().message;
+  return r ? edit::apply_patch(text, r->patch) : text;
 }
 
 std::string replace_once(std::string text, const std::string& from, const std::string& to) {
@@ -45,8 +45,8 @@ std::string replace_once(std::string text, const std::string& from, const std::s
 TEST(EditEngine, MovingAPlacedParticipantRewritesOnlyItsPoint) {
   const auto r = edit::apply(kText, edit::MoveParticipant{{0, 0, 0}, 10.5, -3});
   EXPECT_EQ(after(kText, r), replace_once(kText, "(pt :x 1 :y 2)", "(pt :x 10.5 :y -3)"));
-  EXPECT_EQ(r.patch.replacement, "(pt :x 10.5 :y -3)");
-  EXPECT_EQ(edit::apply_patch(after(kText, r), r.undo), kText);
+  EXPECT_EQ(r->patch.replacement, "(pt :x 10.5 :y -3)");
+  EXPECT_EQ(edit::apply_patch(after(kText, r), r->undo), kText);
 }
 
 TEST(EditEngine, PlacingABareParticipantWritesItsAt) {
@@ -57,27 +57,27 @@ TEST(EditEngine, PlacingABareParticipantWritesItsAt) {
 
 TEST(EditEngine, MovingAnArcParticipantMovesItsCentre) {
   const auto r = edit::apply(kText, edit::MoveParticipant{{0, 1, 1}, 2, 3});
-  EXPECT_EQ(r.patch.replacement, "(pt :x 2 :y 3)");
+  EXPECT_EQ(r->patch.replacement, "(pt :x 2 :y 3)");
 }
 
 TEST(EditEngine, ANamedRegionCannotBeDragged) {
   const auto r = edit::apply(kText, edit::MoveParticipant{{0, 1, 0}, 2, 3});
-  EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.error.find("literal"), std::string::npos) << r.error;
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("literal"), std::string::npos) << r.error().message;
 }
 
 TEST(EditEngine, RegionHandles) {
   const auto rec = kText.find("(rec :points");
   const auto r = edit::apply(kText, edit::MoveRegionHandle{0, static_cast<std::uint32_t>(rec),
                                                           edit::RegionHandle::point, 1, 12, 7});
-  EXPECT_EQ(r.patch.replacement, "(pt :x 12 :y 7)");
+  EXPECT_EQ(r->patch.replacement, "(pt :x 12 :y 7)");
   const auto arc = kText.find("(arc");
   const auto big = edit::apply(kText, edit::MoveRegionHandle{0, static_cast<std::uint32_t>(arc),
                                                             edit::RegionHandle::radius_large, 0, 0, 8});
   EXPECT_NE(after(kText, big).find(":radius_large 8 "), std::string::npos);
   const auto none = edit::apply(kText, edit::MoveRegionHandle{0, 3, edit::RegionHandle::center, 0, 0, 0});
-  EXPECT_FALSE(none.ok);
-  EXPECT_NE(none.error.find("no region starts at byte 3"), std::string::npos) << none.error;
+  EXPECT_FALSE(none.ok());
+  EXPECT_NE(none.error().message.find("no region starts at byte 3"), std::string::npos) << none.error().message;
 }
 
 TEST(EditEngine, StepIdFollowedByItsReferences) {
@@ -87,8 +87,8 @@ TEST(EditEngine, StepIdFollowedByItsReferences) {
   EXPECT_NE(text.find("(step :id 7 :waitTime 0"), std::string::npos) << text;
   EXPECT_NE(text.find("(playm ko_our)   ; kick-off"), std::string::npos) << "the comment stays";
   const auto clash = edit::apply(kText, edit::SetStepNumber{{0, 1}, edit::StepField::id, 0});
-  EXPECT_FALSE(clash.ok);
-  EXPECT_EQ(clash.error, "step id 0 is already used in setplay `demo`");
+  EXPECT_FALSE(clash.ok());
+  EXPECT_EQ(clash.error().message, "step id 0 is already used in setplay `demo`");
 }
 
 TEST(EditEngine, AddAndRemoveTransitionsKeepTheirSiblings) {
@@ -103,10 +103,10 @@ TEST(EditEngine, AddAndRemoveTransitionsKeepTheirSiblings) {
 
 TEST(EditEngine, RemovingAStepDropsTheTransitionsToIt) {
   const auto r = edit::apply(kText, edit::RemoveStep{{0, 1}});
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_TRUE(r.document.setplays[0].steps[0].transitions.empty());
-  EXPECT_EQ(r.document.setplays[0].steps.size(), 1u);
-  EXPECT_EQ(edit::apply_patch(edit::apply_patch(kText, r.patch), r.undo), kText);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_TRUE(r->document.setplays[0].steps[0].transitions.empty());
+  EXPECT_EQ(r->document.setplays[0].steps.size(), 1u);
+  EXPECT_EQ(edit::apply_patch(edit::apply_patch(kText, r->patch), r->undo), kText);
 }
 
 TEST(EditEngine, RenameRoleEverywhereAndNowhereElse) {
@@ -118,8 +118,8 @@ TEST(EditEngine, RenameRoleEverywhereAndNowhereElse) {
   EXPECT_NE(text.find("(pt :x 1 :y 2)) target)"), std::string::npos) << text;
   EXPECT_NE(text.find(":leadPlayer target"), std::string::npos) << text;
   EXPECT_NE(text.find("(bowner :players (list target))"), std::string::npos) << text;
-  EXPECT_FALSE(edit::apply(kText, edit::RenameRole{0, "receiver", "kicker"}).ok);
-  EXPECT_FALSE(edit::apply(kText, edit::RenameRole{0, "nobody", "x"}).ok);
+  EXPECT_FALSE(edit::apply(kText, edit::RenameRole{0, "receiver", "kicker"}).ok());
+  EXPECT_FALSE(edit::apply(kText, edit::RenameRole{0, "nobody", "x"}).ok());
 }
 
 TEST(EditEngine, PrefixRolesAreWrittenAsDeclarationsInSplicedText) {
@@ -137,21 +137,21 @@ TEST(EditEngine, ConditionsFromTextAndFromStructure) {
   c.at = {0, 0, 0};
   c.condition = std::string("(and (playm play_on) (time > 20))");
   const auto r = edit::apply(kText, c);
-  EXPECT_EQ(r.patch.replacement, "(and (playm play_on) (time > 20))");
+  EXPECT_EQ(r->patch.replacement, "(and (playm play_on) (time > 20))");
 
   c.condition = std::string("(and (playm play_on)");
   const auto bad = edit::apply(kText, c);
-  EXPECT_FALSE(bad.ok);
-  EXPECT_NE(bad.error.find("condition fragment"), std::string::npos) << bad.error;
+  EXPECT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("condition fragment"), std::string::npos) << bad.error().message;
 
   c.condition = std::string("(true)) (x");
-  EXPECT_FALSE(edit::apply(kText, c).ok) << "a fragment cannot reach outside its node";
+  EXPECT_FALSE(edit::apply(kText, c).ok()) << "a fragment cannot reach outside its node";
 
   Condition structured;
   structured.kind = ConditionKind::false_;
   structured.name = "false";
   c.condition = structured;
-  EXPECT_EQ(edit::apply(kText, c).patch.replacement, "(false)");
+  EXPECT_EQ(edit::apply(kText, c)->patch.replacement, "(false)");
 }
 
 TEST(EditEngine, MirrorNegatesYAndSwapsSides) {
@@ -164,7 +164,7 @@ TEST(EditEngine, MirrorNegatesYAndSwapsSides) {
   // Twice is the identity.
   EXPECT_EQ(after(text, edit::apply(text, edit::Mirror{0})), kText);
   const std::string fixed = replace_once(kText, ":invertible true", ":invertible false");
-  EXPECT_FALSE(edit::apply(fixed, edit::Mirror{0}).ok);
+  EXPECT_FALSE(edit::apply(fixed, edit::Mirror{0}).ok());
 }
 
 TEST(EditEngine, ReplaceNodeWritesOnlyWhatDiffers) {
@@ -173,9 +173,9 @@ TEST(EditEngine, ReplaceNodeWritesOnlyWhatDiffers) {
   step.wait_time = 9;
   const auto r = edit::apply(kText, edit::ReplaceNode{0, step.span.begin, step});
   // A step's own field: that step is written anew, nothing before or after it.
-  EXPECT_EQ(r.patch.begin, step.span.begin);
-  EXPECT_EQ(r.patch.end, step.span.end);
-  EXPECT_EQ(r.document.setplays[0].steps[1].wait_time, 9u);
+  EXPECT_EQ(r->patch.begin, step.span.begin);
+  EXPECT_EQ(r->patch.end, step.span.end);
+  EXPECT_EQ(r->document.setplays[0].steps[1].wait_time, 9u);
   // A point inside it: only the point.
   Step moved = parsed.document.setplays[0].steps[1];
   auto& rec = std::get<Rectangle>((*moved.condition->region)->value);
@@ -186,20 +186,20 @@ TEST(EditEngine, ReplaceNodeWritesOnlyWhatDiffers) {
 }
 
 TEST(EditEngine, ErrorsAreValues) {
-  EXPECT_EQ(edit::apply(kText, edit::MoveParticipant{{0, 5, 0}, 0, 0}).error,
+  EXPECT_EQ(edit::apply(kText, edit::MoveParticipant{{0, 5, 0}, 0, 0}).error().message,
             "step 5 does not exist in setplay `demo` (it has 2 steps)");
-  EXPECT_EQ(edit::apply(kText, edit::RenumberSteps{2}).error,
+  EXPECT_EQ(edit::apply(kText, edit::RenumberSteps{2}).error().message,
             "setplay 2 does not exist (the file has 1)");
   const auto broken = edit::apply("(setplay :name x", edit::RenumberSteps{0});
-  EXPECT_FALSE(broken.ok);
-  EXPECT_NE(broken.error.find("does not parse (1:"), std::string::npos) << broken.error;
-  EXPECT_FALSE(edit::apply(kText, edit::MoveParticipant{{0, 0, 0}, std::nan(""), 0}).ok);
+  EXPECT_FALSE(broken.ok());
+  EXPECT_NE(broken.error().message.find("does not parse (1:"), std::string::npos) << broken.error().message;
+  EXPECT_FALSE(edit::apply(kText, edit::MoveParticipant{{0, 0, 0}, std::nan(""), 0}).ok());
 }
 
 TEST(EditEngine, NothingToChangeIsAnEmptyPatch) {
   const auto r = edit::apply(kText, edit::MoveParticipant{{0, 0, 0}, 1, 2});
-  EXPECT_TRUE(r.ok);
-  EXPECT_TRUE(r.patch.empty());
+  EXPECT_TRUE(r.ok());
+  EXPECT_TRUE(r->patch.empty());
 }
 
 TEST(EditEngine, TheNewSetplayTemplateIsCanonicalAndValid) {
@@ -248,58 +248,58 @@ TEST(EditEngine, AddActionStartsAPlayersDirectiveAndThenJoinsIt) {
   EXPECT_EQ(two, replace_once(one, "(bto :players (list receiver)))", "(bto :players (list receiver)) (pos :region (pt :x 5 :y -2.5)))"));
   // Another player: a directive of its own, after the first.
   const auto other = edit::apply(two, edit::AddAction{{0, 0, 0}, role("receiver"), std::string(" (shoot) ")});
-  ASSERT_TRUE(other.ok) << other.error;
-  const auto& directives = other.document.setplays[0].steps[0].transitions[0].directives;
+  ASSERT_TRUE(other.ok()) << other.error().message;
+  const auto& directives = other->document.setplays[0].steps[0].transitions[0].directives;
   ASSERT_EQ(directives.size(), 2u);
   EXPECT_EQ(directives[0].actions.size(), 2u);
   EXPECT_EQ(directives[1].players.at(0).role, "receiver");
   EXPECT_EQ(directives[1].actions.at(0).kind, ActionKind::shoot);
-  EXPECT_EQ(edit::apply_patch(after(two, other), other.undo), two);
+  EXPECT_EQ(edit::apply_patch(after(two, other), other->undo), two);
   EXPECT_NE(after(two, other).find("(playm ko_our)   ; kick-off"), std::string::npos) << "the comment stays";
 }
 
 TEST(EditEngine, AddActionRefusesWhatIsNotOneActionForAPlayer) {
   const PlayerRef kicker = role("kicker");
-  EXPECT_EQ(edit::apply(kText, edit::AddAction{{0, 0, 4}, kicker, std::string("(shoot)")}).error,
+  EXPECT_EQ(edit::apply(kText, edit::AddAction{{0, 0, 4}, kicker, std::string("(shoot)")}).error().message,
             "transition 4 does not exist in step 0");
   const auto open = edit::apply(kText, edit::AddAction{{0, 0, 0}, kicker, std::string("(bto :players")});
-  EXPECT_FALSE(open.ok);
-  EXPECT_EQ(open.error.rfind("action fragment, column ", 0), 0u) << open.error;
-  EXPECT_EQ(edit::apply(kText, edit::AddAction{{0, 0, 0}, kicker, std::string("(shoot) (hold)")}).error,
+  EXPECT_FALSE(open.ok());
+  EXPECT_EQ(open.error().message.rfind("action fragment, column ", 0), 0u) << open.error().message;
+  EXPECT_EQ(edit::apply(kText, edit::AddAction{{0, 0, 0}, kicker, std::string("(shoot) (hold)")}).error().message,
             "the action fragment is not one action");
-  EXPECT_FALSE(edit::apply(kText, edit::AddAction{{0, 0, 0}, role("a b"), std::string("(shoot)")}).ok);
+  EXPECT_FALSE(edit::apply(kText, edit::AddAction{{0, 0, 0}, role("a b"), std::string("(shoot)")}).ok());
 }
 
 TEST(EditEngine, ANewStepFollowsTheBallOfTheStepItCopies) {
   // Without a pass: the positions and the lead player of step 0.
   const auto plain = edit::apply(kText, edit::AddStep{0, 0u});
-  ASSERT_TRUE(plain.ok) << plain.error;
-  const Step& copy = plain.document.setplays[0].steps.at(2);
+  ASSERT_TRUE(plain.ok()) << plain.error().message;
+  const Step& copy = plain->document.setplays[0].steps.at(2);
   EXPECT_EQ(copy.id, 2u);
   EXPECT_EQ(copy.lead_player->role, "kicker");
   EXPECT_FALSE(copy.condition.has_value());
   ASSERT_EQ(copy.participants.size(), 2u);
-  EXPECT_TRUE(copy.participants[0].at == plain.document.setplays[0].steps[0].participants[0].at);
+  EXPECT_TRUE(copy.participants[0].at == plain->document.setplays[0].steps[0].participants[0].at);
   EXPECT_FALSE(copy.participants[1].at.has_value()) << "the receiver stays on the bench";
   // Step 0 passes to the receiver: the new step is the receiver's, begun when it has the ball.
   const std::string passing = after(kText, edit::apply(kText, edit::AddAction{{0, 0, 0}, role("kicker"),
                                                                               std::string("(bto :players (list receiver))")}));
   const auto next = edit::apply(passing, edit::AddStep{0, 0u});
-  ASSERT_TRUE(next.ok) << next.error;
-  const Step& followed = next.document.setplays[0].steps.at(2);
+  ASSERT_TRUE(next.ok()) << next.error().message;
+  const Step& followed = next->document.setplays[0].steps.at(2);
   EXPECT_EQ(followed.lead_player->role, "receiver");
   ASSERT_TRUE(followed.condition.has_value());
   EXPECT_EQ(followed.condition->kind, ConditionKind::bowner);
   EXPECT_EQ(followed.condition->players.at(0).role, "receiver");
-  const Step& from = next.document.setplays[0].steps.at(0);
+  const Step& from = next->document.setplays[0].steps.at(0);
   EXPECT_TRUE(followed.participants[0].at == from.participants[0].at) << "the kicker stands where it stood";
   EXPECT_NE(after(passing, next).find("(step :id 2 :waitTime 0 :abortTime 0 \n"), std::string::npos) << after(passing, next);
   EXPECT_NE(after(passing, next).find(":condition (bowner :players (list receiver))"), std::string::npos);
   // A forbidden pass (`dont`) gives no one the ball.
   const std::string forbidding = replace_once(passing, "(do :players", "(dont :players");
   const auto dont = edit::apply(forbidding, edit::AddStep{0, 0u});
-  ASSERT_TRUE(dont.ok) << dont.error;
-  EXPECT_EQ(dont.document.setplays[0].steps.at(2).lead_player->role, "kicker");
+  ASSERT_TRUE(dont.ok()) << dont.error().message;
+  EXPECT_EQ(dont->document.setplays[0].steps.at(2).lead_player->role, "kicker");
 }
 
 }  // namespace

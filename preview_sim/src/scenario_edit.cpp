@@ -20,9 +20,6 @@ using JsonNode = json_spans::Node;
 using json_spans::Splice;
 using json_spans::append_item;
 
-struct Failure {
-  std::string message;
-};
 using Planned = std::variant<std::vector<Splice>, Failure>;
 
 std::string number_text(double v) { return print_number(v); }
@@ -117,11 +114,7 @@ Scenario expected(Scenario s, const ScenarioCommand& command) {
   return s;
 }
 
-ScenarioEditResult failed(std::string message) {
-  ScenarioEditResult result;
-  result.error = std::move(message);
-  return result;
-}
+Failure failed(std::string message) { return Failure{std::move(message), {}}; }
 
 }  // namespace
 
@@ -134,7 +127,7 @@ std::string empty_scenario_text(std::string_view profile) {
   return "{\n  \"profile\": \"" + std::string(profile) + "\"\n}\n";
 }
 
-ScenarioEditResult apply_scenario_edit(std::string_view json_text, const ScenarioCommand& command) {
+Result<ScenarioEdit> apply_scenario_edit(std::string_view json_text, const ScenarioCommand& command) {
   if (json_text.size() > 0xFFFFFFF0u) return failed("the scenario is too large to edit");
   Scenario before;
   std::string error;
@@ -151,9 +144,9 @@ ScenarioEditResult apply_scenario_edit(std::string_view json_text, const Scenari
   if (!scanned || scanned->kind != '{') return failed("the scenario is not a JSON object");
   const JsonNode& root = *scanned;
   Planned planned = std::visit([&](const auto& c) { return plan(json_text, root, before, c); }, command);
-  if (auto* failure = std::get_if<Failure>(&planned)) return failed(std::move(failure->message));
+  if (auto* failure = std::get_if<Failure>(&planned)) return std::move(*failure);
 
-  ScenarioEditResult result;
+  ScenarioEdit result;
   result.patch = json_spans::merge(json_text, std::move(std::get<std::vector<Splice>>(planned)));
   const std::string after = edit::apply_patch(json_text, result.patch);
   if (!parse_scenario(after, result.scenario, error))
@@ -162,7 +155,6 @@ ScenarioEditResult apply_scenario_edit(std::string_view json_text, const Scenari
   if (scenario_to_json(result.scenario) != scenario_to_json(expected(before, command)))
     return failed(std::string(scenario_command_name(command)) + ": the edited scenario does not read back as intended");
   result.undo = edit::inverse(json_text, result.patch);
-  result.ok = true;
   return result;
 }
 

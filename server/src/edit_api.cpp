@@ -391,8 +391,9 @@ json edit_route(const json& request) {
   // Its moves chain (each sends the text the last one made), so the parse is remembered.
   const std::shared_ptr<const Document> known =
       reply == "patch" ? recent_parses().find(text) : nullptr;
-  edit::Result result = known ? edit::apply(text, *known, command) : edit::apply(text, command);
-  if (!result.ok) throw ApiError(422, result.error, {{"command", std::string(edit::command_name(command))}});
+  Result<edit::Edited> applied = known ? edit::apply(text, *known, command) : edit::apply(text, command);
+  if (!applied) throw ApiError(422, applied.error().message, {{"command", std::string(edit::command_name(command))}});
+  edit::Edited& result = *applied;
   if (reply == "patch") {
     if (!result.patch.empty())
       recent_parses().remember(edit::apply_patch(text, result.patch), result.document);

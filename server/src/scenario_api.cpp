@@ -98,15 +98,15 @@ json scenario_edit_route(const json& request) {
   } else {
     text = preview::empty_scenario_text(checked_profile(request));
   }
-  preview::ScenarioEditResult result = preview::apply_scenario_edit(text, command);
-  if (!result.ok)
-    throw ApiError(422, result.error, {{"command", std::string(preview::scenario_command_name(command))}});
-  return {{"changed", !result.patch.empty()},
+  const Result<preview::ScenarioEdit> result = preview::apply_scenario_edit(text, command);
+  if (!result)
+    throw ApiError(422, result.error().message, {{"command", std::string(preview::scenario_command_name(command))}});
+  return {{"changed", !result->patch.empty()},
           {"base", text},
-          {"patch", patch_json(result.patch)},
-          {"undo", patch_json(result.undo)},
-          {"text", edit::apply_patch(text, result.patch)},
-          {"scenario", json::parse(preview::scenario_to_json(result.scenario))}};
+          {"patch", patch_json(result->patch)},
+          {"undo", patch_json(result->undo)},
+          {"text", edit::apply_patch(text, result->patch)},
+          {"scenario", json::parse(preview::scenario_to_json(result->scenario))}};
 }
 
 }  // namespace setplay::server

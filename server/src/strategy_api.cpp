@@ -141,14 +141,14 @@ json strategy_edit_route(const json& request) {
   if (command_it == request.end()) throw ApiError(400, "missing field \"command\"", {{"path", "/command"}});
   const strategy_edit::StrategyCommand command = decode_strategy_command(*command_it);
   decoded_strategy(text);  // the profile is checked against core's table too
-  const strategy_edit::StrategyEditResult result = strategy_edit::apply_strategy_edit(text, command);
-  if (!result.ok)
-    throw ApiError(422, result.error,
-                   {{"path", result.where}, {"command", std::string(strategy_edit::strategy_command_name(command))}});
-  return {{"changed", !result.patch.empty()},
-          {"patch", patch_json(result.patch)},
-          {"undo", patch_json(result.undo)},
-          {"text", edit::apply_patch(text, result.patch)}};
+  const Result<strategy_edit::StrategyEdit> result = strategy_edit::apply_strategy_edit(text, command);
+  if (!result)
+    throw ApiError(422, result.error().message,
+                   {{"path", result.error().where}, {"command", std::string(strategy_edit::strategy_command_name(command))}});
+  return {{"changed", !result->patch.empty()},
+          {"patch", patch_json(result->patch)},
+          {"undo", patch_json(result->undo)},
+          {"text", edit::apply_patch(text, result->patch)}};
 }
 
 json strategy_targets_route(const json& request) {

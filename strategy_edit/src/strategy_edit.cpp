@@ -20,11 +20,6 @@ namespace {
 using json_spans::Node;
 using json_spans::Splice;
 
-struct Refusal {
-  std::string message;
-  std::string where;
-};
-
 // A JSON Pointer token: "~" and "/" escaped (RFC 6901).
 std::string pointer_token(std::string_view name) {
   std::string out;
@@ -60,7 +55,7 @@ class Planner {
  public:
   Planner(std::string_view text, const Node& root) : text_(text), root_(root) {}
 
-  const Node* formation(const std::string& name, Refusal& refusal) const {
+  const Node* formation(const std::string& name, Failure& refusal) const {
     const Node* formations = root_.member("formations");
     const Node* f = formations != nullptr ? formations->member(name) : nullptr;
     if (f == nullptr || f->kind != '{') {
@@ -70,7 +65,7 @@ class Planner {
     return f;
   }
 
-  const Node* positioning(const PositioningAddress& at, Refusal& refusal) const {
+  const Node* positioning(const PositioningAddress& at, Failure& refusal) const {
     const Node* f = formation(at.formation, refusal);
     if (f == nullptr) return nullptr;
     const Node* list = f->member("positionings");
@@ -87,7 +82,7 @@ class Planner {
 
   // Sets the number at `node` (a pair's element `index`) to `value`, unless it reads so.
   bool set_number(const Node& pair, std::size_t index, double value, std::vector<std::string> path,
-                  Plan& plan, Refusal& refusal) const {
+                  Plan& plan, Failure& refusal) const {
     if (pair.kind != '[' || pair.elements.size() != 2) {
       refusal = {"is not a pair of numbers", pointer(path)};
       return false;
@@ -123,15 +118,15 @@ std::vector<std::string> positioning_path(const PositioningAddress& at, std::str
   return {"formations", at.formation, "positionings", std::to_string(at.positioning), std::string(field)};
 }
 
-using Planned = std::variant<Plan, Refusal>;
+using Planned = std::variant<Plan, Failure>;
 
 Planned plan_pair(const Planner& planner, const PositioningAddress& at, const char* field, double x, double y) {
-  Refusal refusal;
+  Failure refusal;
   const Node* p = planner.positioning(at, refusal);
   if (p == nullptr) return refusal;
   const Node* pair = p->member(field);
   const auto path = positioning_path(at, field);
-  if (pair == nullptr) return Refusal{"is missing", Planner::pointer(path)};
+  if (pair == nullptr) return Failure{"is missing", Planner::pointer(path)};
   Plan plan;
   if (!planner.set_number(*pair, 0, x, path, plan, refusal) || !planner.set_number(*pair, 1, y, path, plan, refusal))
     return refusal;
@@ -147,12 +142,12 @@ Planned plan(std::string_view, const Planner& planner, const SetAttraction& c) {
 }
 
 Planned plan(std::string_view, const Planner& planner, const SetRegionCorner& c) {
-  Refusal refusal;
+  Failure refusal;
   const Node* p = planner.positioning(c.at, refusal);
   if (p == nullptr) return refusal;
   const Node* region = p->member("region");
   auto path = positioning_path(c.at, "region");
-  if (region == nullptr || region->kind != '{') return Refusal{"is not an object", Planner::pointer(path)};
+  if (region == nullptr || region->kind != '{') return Failure{"is not an object", Planner::pointer(path)};
   Plan plan;
   const char* x_bound = c.corner_x == Bound::min ? "min" : "max";
   const char* y_bound = c.corner_y == Bound::min ? "min" : "max";
@@ -161,23 +156,23 @@ Planned plan(std::string_view, const Planner& planner, const SetRegionCorner& c)
   auto x_path = path, y_path = path;
   x_path.emplace_back(x_bound);
   y_path.emplace_back(y_bound);
-  if (nx == nullptr) return Refusal{"is missing", Planner::pointer(x_path)};
-  if (ny == nullptr) return Refusal{"is missing", Planner::pointer(y_path)};
+  if (nx == nullptr) return Failure{"is missing", Planner::pointer(x_path)};
+  if (ny == nullptr) return Failure{"is missing", Planner::pointer(y_path)};
   if (!planner.set_number(*nx, 0, c.x, x_path, plan, refusal) || !planner.set_number(*ny, 1, c.y, y_path, plan, refusal))
     return refusal;
   return plan;
 }
 
 Planned plan(std::string_view text, const Planner& planner, const MovePriority& c) {
-  Refusal refusal;
+  Failure refusal;
   const Node* f = planner.formation(c.formation, refusal);
   if (f == nullptr) return refusal;
   const Node* list = f->member("priority");
   const std::vector<std::string> path{"formations", c.formation, "priority"};
-  if (list == nullptr || list->kind != '[') return Refusal{"is not a list", Planner::pointer(path)};
+  if (list == nullptr || list->kind != '[') return Failure{"is not a list", Planner::pointer(path)};
   const std::size_t n = list->elements.size();
   if (c.from >= n || c.to >= n)
-    return Refusal{"priority index " + std::to_string(c.from >= n ? c.from : c.to) + " does not exist (the list has " +
+    return Failure{"priority index " + std::to_string(c.from >= n ? c.from : c.to) + " does not exist (the list has " +
                        std::to_string(n) + ")",
                    Planner::pointer(path)};
   // The entries' texts in their new order; each slot whose entry changed is rewritten.
@@ -216,12 +211,7 @@ const Node* find(const Node& root, const std::vector<std::string>& path) {
   return at;
 }
 
-StrategyEditResult refused(std::string message, std::string where = {}) {
-  StrategyEditResult result;
-  result.error = std::move(message);
-  result.where = std::move(where);
-  return result;
-}
+Failure refused(std::string message, std::string where = {}) { return Failure{std::move(message), std::move(where)}; }
 
 bool finite_values(const StrategyCommand& command) {
   return std::visit(
@@ -239,7 +229,7 @@ std::string_view strategy_command_name(const StrategyCommand& command) {
   return names[command.index()];
 }
 
-StrategyEditResult apply_strategy_edit(std::string_view json_text, const StrategyCommand& command) {
+Result<StrategyEdit> apply_strategy_edit(std::string_view json_text, const StrategyCommand& command) {
   if (json_text.size() > 0xFFFFFFF0u) return refused("the strategy is too large to edit");
   if (const auto before = team::decode_strategy(json_text); !before)
     return refused("the strategy does not decode: " + before.error().message, before.error().where);
@@ -249,10 +239,10 @@ StrategyEditResult apply_strategy_edit(std::string_view json_text, const Strateg
 
   const Planner planner(json_text, *root);
   Planned planned = std::visit([&](const auto& c) { return plan(json_text, planner, c); }, command);
-  if (auto* refusal = std::get_if<Refusal>(&planned)) return refused(std::move(refusal->message), std::move(refusal->where));
+  if (auto* refusal = std::get_if<Failure>(&planned)) return std::move(*refusal);
   Plan& p = std::get<Plan>(planned);
 
-  StrategyEditResult result;
+  StrategyEdit result;
   result.patch = json_spans::merge(json_text, std::move(p.splices));
   const std::string after = edit::apply_patch(json_text, result.patch);
   const std::string name(strategy_command_name(command));
@@ -267,7 +257,6 @@ StrategyEditResult apply_strategy_edit(std::string_view json_text, const Strateg
       return refused(name + ": the edited strategy does not read back as intended", Planner::pointer(e.path));
   }
   result.undo = edit::inverse(json_text, result.patch);
-  result.ok = true;
   return result;
 }
 

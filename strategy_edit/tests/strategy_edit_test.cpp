@@ -28,20 +28,20 @@ const std::string kStrategy =
     "  \"opponents\": \"f\"\n"
     "}\n";
 
-std::string edited(const StrategyEditResult& r) { return edit::apply_patch(kStrategy, r.patch); }
+std::string edited(const Result<StrategyEdit>& r) { return edit::apply_patch(kStrategy, r->patch); }
 
 // Everything outside the patch is the old text, and undo gives the old text back.
-void expect_only_patch_changed(const StrategyEditResult& r) {
+void expect_only_patch_changed(const Result<StrategyEdit>& r) {
   const std::string after = edited(r);
-  EXPECT_EQ(kStrategy.substr(0, r.patch.begin), after.substr(0, r.patch.begin));
-  EXPECT_EQ(kStrategy.substr(r.patch.end), after.substr(r.patch.begin + r.patch.replacement.size()));
-  EXPECT_EQ(edit::apply_patch(after, r.undo), kStrategy);
+  EXPECT_EQ(kStrategy.substr(0, r->patch.begin), after.substr(0, r->patch.begin));
+  EXPECT_EQ(kStrategy.substr(r->patch.end), after.substr(r->patch.begin + r->patch.replacement.size()));
+  EXPECT_EQ(edit::apply_patch(after, r->undo), kStrategy);
 }
 
 TEST(StrategyEdit, SetHomeRewritesOnlyTheChangedNumber) {
   const auto r = apply_strategy_edit(kStrategy, SetHome{{"f", 1}, -5.25, 0});
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.patch.replacement, "-5.25");  // y reads as 0 already: "0.0" stays
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->patch.replacement, "-5.25");  // y reads as 0 already: "0.0" stays
   expect_only_patch_changed(r);
   const auto decoded = team::decode_strategy(edited(r));
   ASSERT_TRUE(decoded.ok());
@@ -51,21 +51,21 @@ TEST(StrategyEdit, SetHomeRewritesOnlyTheChangedNumber) {
 
 TEST(StrategyEdit, BothCoordinatesAreOnePatchWithTheTextBetweenKept) {
   const auto r = apply_strategy_edit(kStrategy, SetHome{{"f", 2}, -1.5, 3});
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.patch.replacement, "-1.5,  3");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->patch.replacement, "-1.5,  3");
   expect_only_patch_changed(r);
 }
 
 TEST(StrategyEdit, UnchangedValuesGiveAnEmptyPatch) {
   const auto r = apply_strategy_edit(kStrategy, SetAttraction{{"f", 0}, 0.6, 0.6});
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_TRUE(r.patch.empty());
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_TRUE(r->patch.empty());
 }
 
 TEST(StrategyEdit, ARegionCornerSetsOneBoundPerAxis) {
   // The corner at max x, min y of positioning b.
   const auto r = apply_strategy_edit(kStrategy, SetRegionCorner{{"f", 1}, Bound::max, Bound::min, 0.5, -3.5});
-  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_TRUE(r.ok()) << r.error().message;
   expect_only_patch_changed(r);
   const auto s = team::decode_strategy(edited(r));
   ASSERT_TRUE(s.ok());
@@ -74,43 +74,43 @@ TEST(StrategyEdit, ARegionCornerSetsOneBoundPerAxis) {
 
 TEST(StrategyEdit, AttractionOutsideItsRangeIsRefusedAtTheField) {
   const auto r = apply_strategy_edit(kStrategy, SetAttraction{{"f", 2}, 1.5, 0.3});
-  ASSERT_FALSE(r.ok);
-  EXPECT_EQ(r.where, "/formations/f/positionings/2/attraction/0");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().where, "/formations/f/positionings/2/attraction/0");
 }
 
 TEST(StrategyEdit, ARegionTurnedInsideOutIsRefused) {
   const auto r = apply_strategy_edit(kStrategy, SetRegionCorner{{"f", 1}, Bound::min, Bound::min, 0, -3});
-  ASSERT_FALSE(r.ok);
-  EXPECT_NE(r.where.find("/formations/f/positionings/1/region"), std::string::npos) << r.where;
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().where.find("/formations/f/positionings/1/region"), std::string::npos) << r.error().where;
 }
 
 TEST(StrategyEdit, MovePriorityRewritesTheEntriesThatMoved) {
   const auto r = apply_strategy_edit(kStrategy, MovePriority{"f", 2, 0});
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.patch.replacement, "\"c\", \"a\",  \"b\"");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->patch.replacement, "\"c\", \"a\",  \"b\"");
   expect_only_patch_changed(r);
   const auto s = team::decode_strategy(edited(r));
   ASSERT_TRUE(s.ok());
   EXPECT_EQ(s->formations[0].priority, (std::vector<int>{2, 0, 1}));
   const auto back = apply_strategy_edit(edited(r), MovePriority{"f", 0, 2});
-  ASSERT_TRUE(back.ok);
-  EXPECT_EQ(edit::apply_patch(edited(r), back.patch), kStrategy);
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(edit::apply_patch(edited(r), back->patch), kStrategy);
 }
 
 TEST(StrategyEdit, UnknownAddressesAndBadTextsAreRefused) {
   auto r = apply_strategy_edit(kStrategy, SetHome{{"g", 0}, 1, 1});
-  EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.where, "/formations/g");
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.error().where, "/formations/g");
   r = apply_strategy_edit(kStrategy, SetHome{{"f", 3}, 1, 1});
-  EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.where, "/formations/f/positionings/3");
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.error().where, "/formations/f/positionings/3");
   r = apply_strategy_edit(kStrategy, MovePriority{"f", 0, 3});
-  EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.where, "/formations/f/priority");
-  EXPECT_FALSE(apply_strategy_edit(kStrategy, SetHome{{"f", 0}, std::nan(""), 1}).ok);
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.error().where, "/formations/f/priority");
+  EXPECT_FALSE(apply_strategy_edit(kStrategy, SetHome{{"f", 0}, std::nan(""), 1}).ok());
   r = apply_strategy_edit("{\"profile\": ", SetHome{{"f", 0}, 1, 1});
-  EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.error.find("does not decode"), std::string::npos);
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("does not decode"), std::string::npos);
 }
 
 }  // namespace

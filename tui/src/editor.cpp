@@ -236,12 +236,13 @@ bool Editor::run_command(const edit::Command& command, std::string_view what) {
     message_is_error_ = true;
     return false;
   }
-  const edit::Result result = edit::apply(text_, parsed_.document, command);
-  if (!result.ok) {
-    message_ = std::string(what) + ": " + result.error;
+  const Result<edit::Edited> applied = edit::apply(text_, parsed_.document, command);
+  if (!applied) {
+    message_ = std::string(what) + ": " + applied.error().message;
     message_is_error_ = true;
     return false;
   }
+  const edit::Edited& result = *applied;
   if (result.patch.empty()) {
     message_ = std::string(what) + ": nothing to change";
     message_is_error_ = false;

@@ -87,12 +87,14 @@ void FormationEditor::set_text(std::string text) {
 }
 
 bool FormationEditor::run(const strategy_edit::StrategyCommand& command, const std::string& what) {
-  const auto result = strategy_edit::apply_strategy_edit(text_, command);
-  if (!result.ok) {
-    message_ = what + ": " + (result.where.empty() ? "" : result.where + ": ") + result.error;
+  const auto applied = strategy_edit::apply_strategy_edit(text_, command);
+  if (!applied) {
+    const Failure& failure = applied.error();
+    message_ = what + ": " + (failure.where.empty() ? "" : failure.where + ": ") + failure.message;
     message_is_error_ = true;
     return false;
   }
+  const strategy_edit::StrategyEdit& result = *applied;
   if (!result.patch.empty()) {
     undo_.push_back({result.patch, result.undo});
     redo_.clear();

@@ -6,7 +6,7 @@
 // Addressing: setplays, steps, participants, transitions and directives by their index
 // in the document's lists (file order, 0-based); a transition's target by step id; a
 // region anywhere in a setplay by the byte offset where its text begins (the `span.begin`
-// of the model's Region node). Errors are values, never exceptions.
+// of the model's Region node). Errors are values (a Failure), never exceptions.
 #pragma once
 
 #include <cstdint>
@@ -18,6 +18,7 @@
 
 #include "setplay/diagnostics.hpp"
 #include "setplay/model.hpp"
+#include "setplay/support/result.hpp"
 
 namespace setplay::edit {
 
@@ -219,21 +220,21 @@ using Command =
 std::string_view command_name(const Command& command);
 
 // -------------------------------------------------------------------------- results
-struct Result {
-  bool ok = false;
-  std::string error;  // when !ok: what and where ("step 7 does not exist in setplay 0")
-  Patch patch;        // when ok; empty when the command changes nothing
-  Patch undo;         // the inverse patch: turns the new text back into `text`
+// A command that applied. When it fails, apply's Result holds a Failure whose message
+// says what and where ("step 7 does not exist in setplay 0").
+struct Edited {
+  Patch patch;  // empty when the command changes nothing
+  Patch undo;   // the inverse patch: turns the new text back into `text`
   // The new text is apply_patch(text, patch); the changed bytes in it are
   // [patch.begin, patch.begin + patch.replacement.size()).
-  Document document;  // when ok: the new text parsed (the engine checks it reads back)
-  Diagnostics diagnostics;  // when ok: the parser's warnings on the new text (no errors)
+  Document document;        // the new text parsed (the engine checks it reads back)
+  Diagnostics diagnostics;  // the parser's warnings on the new text (no errors)
 };
 
 // Applies `command` to `text`. The text must parse without errors; otherwise the result
 // says so. `document`, when given, must be parse(text).document (saves a parse).
-Result apply(std::string_view text, const Command& command);
-Result apply(std::string_view text, const Document& document, const Command& command);
+Result<Edited> apply(std::string_view text, const Command& command);
+Result<Edited> apply(std::string_view text, const Document& document, const Command& command);
 
 // ------------------------------------------------------------------------ templates
 // The text of a new file holding one setplay called `name` (made a valid identifier),

@@ -2,7 +2,7 @@
 // engine (core/include/setplay/edit.hpp): the browser's dragged ball and opponents are
 // commands whose result is one text patch. Only the changed numbers are rewritten; every
 // other byte of the text (its layout, the fields this code does not know) stays. Undo is
-// the inverse patch. Errors are values.
+// the inverse patch. Errors are values (a Failure).
 #pragma once
 
 #include <cstdint>
@@ -41,12 +41,11 @@ using ScenarioCommand =
 // The command's name as the server's JSON spells it ("moveBall" ...).
 std::string_view scenario_command_name(const ScenarioCommand& command);
 
-struct ScenarioEditResult {
-  bool ok = false;
-  std::string error;   // when !ok: what and where
+// A command that applied. A refused one is a Failure that says what and where.
+struct ScenarioEdit {
   edit::Patch patch;   // empty when the command changes nothing
   edit::Patch undo;    // turns the new text back into the old, byte for byte
-  Scenario scenario;   // when ok: the new text decoded (the edit checks it reads back)
+  Scenario scenario;   // the new text decoded (the edit checks it reads back)
 };
 
 // The text of a scenario that only names its field: {"profile": P}. What it leaves out the
@@ -55,6 +54,6 @@ std::string empty_scenario_text(std::string_view profile);
 
 // Applies `command` to a scenario's JSON text. The text must decode as a scenario
 // (parse_scenario); the result must decode too, to the scenario the command describes.
-ScenarioEditResult apply_scenario_edit(std::string_view json_text, const ScenarioCommand& command);
+Result<ScenarioEdit> apply_scenario_edit(std::string_view json_text, const ScenarioCommand& command);
 
 }  // namespace setplay::preview

@@ -2,8 +2,8 @@
 // of the edit engine (core/include/setplay/edit.hpp): a dragged home, region corner or
 // attraction handle, and a reordered priority, are commands whose result is one text
 // patch. Only the changed values are rewritten; every other byte (the layout, the other
-// formations) stays. Undo is the inverse patch. Errors are values and carry the JSON
-// Pointer of the field they are about.
+// formations) stays. Undo is the inverse patch. Errors are values (a Failure) and carry
+// the JSON Pointer of the field they are about.
 #pragma once
 
 #include <cstdint>
@@ -51,16 +51,15 @@ using StrategyCommand = std::variant<SetHome, SetRegionCorner, SetAttraction, Mo
 // The command's name as the server's JSON spells it ("setHome" ...).
 std::string_view strategy_command_name(const StrategyCommand& command);
 
-struct StrategyEditResult {
-  bool ok = false;
-  std::string error;  // when !ok: what went wrong
-  std::string where;  // when !ok: the JSON Pointer of the field (empty: the whole text or the command)
+// A command that applied. A refused one is a Failure: what went wrong, and where the
+// JSON Pointer of the field (empty: the whole text or the command).
+struct StrategyEdit {
   edit::Patch patch;  // empty when the command changes nothing
   edit::Patch undo;   // turns the new text back into the old, byte for byte
 };
 
 // Applies `command` to a strategy file's text. The text must decode as a strategy
 // (team::decode_strategy); so must the result, with the values the command sets.
-StrategyEditResult apply_strategy_edit(std::string_view json_text, const StrategyCommand& command);
+Result<StrategyEdit> apply_strategy_edit(std::string_view json_text, const StrategyCommand& command);
 
 }  // namespace setplay::strategy_edit

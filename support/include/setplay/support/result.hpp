@@ -13,7 +13,7 @@ namespace setplay {
 
 struct Failure {
   std::string message;  // for people; names what failed and why
-  std::string where;    // optional: the JSON pointer ("/setplays/0/name") or file it is about
+  std::string where = {};  // optional: the JSON pointer ("/setplays/0/name") or file it is about
 };
 
 template <class T>
