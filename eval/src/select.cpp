@@ -101,9 +101,8 @@ Applicability applies_in_scenario(const Setplay& setplay, const preview::Scenari
   const ScenarioWorld world(scenario, *profile);
   exec::SelectionOptions options;
   options.goalkeeper = scenario.goalkeeper;
-  std::string error;
-  const auto roles = exec::select_participants(setplay, world, options, error);
-  if (!roles) return {false, "cannot be staffed: " + error};
+  const auto roles = exec::select_participants(setplay, world, options);
+  if (!roles) return {false, "cannot be staffed: " + roles.error().message};
   if (!zero->condition) return {true, "step 0 has no condition"};
   exec::ConditionReport report;
   const bool holds = exec::Situation(world, *roles).evaluate(*zero->condition, &report);

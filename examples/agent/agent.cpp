@@ -196,10 +196,9 @@ int main(int argc, char** argv) {
   const auto skills = skill_table();
 
   // The robot at the ball starts the setplay: it picks the participants and sends S.
-  std::string error;
-  const auto roles = exec::select_participants(setplay, *robots[0].view, {}, error);
+  const auto roles = exec::select_participants(setplay, *robots[0].view, {});
   if (!roles) {
-    std::fprintf(stderr, "cannot staff %s: %s\n", setplay.name.c_str(), error.c_str());
+    std::fprintf(stderr, "cannot staff %s: %s\n", setplay.name.c_str(), roles.error().message.c_str());
     return 1;
   }
   robots[0].executor->start(*roles, *robots[0].view);

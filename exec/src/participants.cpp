@@ -29,16 +29,15 @@ const Step& first_step(const Setplay& setplay) {
 }
 }  // namespace
 
-std::optional<RoleTable> select_participants(const Setplay& setplay, const WorldView& world,
-                                             const SelectionOptions& options, std::string& error) {
+Result<RoleTable> select_participants(const Setplay& setplay, const WorldView& world,
+                                      const SelectionOptions& options) {
   const RoleTable none;
   const Situation situation(world, none);
   std::vector<std::uint32_t> bound;
   for (const PlayerRef& ref : setplay.players) {
     if (ref.is_role() || ref.team != Team::our || ref.number == 0) continue;
     if (!situation.find(Team::our, ref.number)) {
-      error = "the setplay names our player " + std::to_string(ref.number) + ", who is not in the scenario";
-      return std::nullopt;
+      return Failure{"the setplay names our player " + std::to_string(ref.number) + ", who is not in the scenario", {}};
     }
     bound.push_back(ref.number);
   }
@@ -49,14 +48,13 @@ std::optional<RoleTable> select_participants(const Setplay& setplay, const World
         player.number != options.goalkeeper.value_or(0))
       free_players.push_back(&player);
   if (roles.size() > free_players.size()) {
-    error = "the setplay has " + std::to_string(roles.size()) + " roles but the scenario has only " +
-            std::to_string(free_players.size()) + " free players of ours" +
-            (options.goalkeeper ? " besides the goalkeeper" : "");
-    return std::nullopt;
+    return Failure{"the setplay has " + std::to_string(roles.size()) + " roles but the scenario has only " +
+                       std::to_string(free_players.size()) + " free players of ours" +
+                       (options.goalkeeper ? " besides the goalkeeper" : ""),
+                   {}};
   }
   if (setplay.steps.empty()) {
-    error = "setplay `" + setplay.name + "` has no steps";
-    return std::nullopt;
+    return Failure{"setplay `" + setplay.name + "` has no steps", {}};
   }
 
   const Vec2 ball = world.ball();

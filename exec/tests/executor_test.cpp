@@ -112,9 +112,8 @@ class Team3 : public ::testing::Test {
     ++world.now;
   }
   void start() {
-    std::string error;
-    const auto roles = select_participants(setplay, world, {}, error);
-    ASSERT_TRUE(roles) << error;
+    const auto roles = select_participants(setplay, world, {});
+    ASSERT_TRUE(roles) << roles.error().message;
     r(2).start(*roles, world);
   }
   static bool has(const std::vector<ExecEvent>& events, ExecEvent::Kind kind, const std::string& text = "") {
@@ -325,14 +324,13 @@ TEST_F(Team3, TheLeadReSendsUntilTheNextLeadIsHeardAndTheEndAFewTimes) {
 }
 
 TEST_F(Team3, TheInitiatorChoosesParticipantsByDistanceAndTheGoalkeeperNever) {
-  std::string error;
   SelectionOptions options;
-  auto roles = select_participants(setplay, world, options, error);
-  ASSERT_TRUE(roles) << error;
+  auto roles = select_participants(setplay, world, options);
+  ASSERT_TRUE(roles) << roles.error().message;
   EXPECT_EQ(*roles, (RoleTable{{"a", 2}, {"b", 3}}));
   options.goalkeeper = 3;
-  roles = select_participants(setplay, world, options, error);
-  ASSERT_TRUE(roles) << error;
+  roles = select_participants(setplay, world, options);
+  ASSERT_TRUE(roles) << roles.error().message;
   EXPECT_EQ(*roles, (RoleTable{{"a", 2}, {"b", 4}}));
 }
 
@@ -356,9 +354,8 @@ TEST(EvaluatedConditions, TheRulesOfAnUpdateAreRecordedWithEveryNode) {
   options.record_conditions = true;
   Executor a(play, 2, bus.join(2), options);
   Executor quiet(play, 2, bus.join(5));  // the same robot without recording
-  std::string error;
-  const auto roles = select_participants(play, world, {}, error);
-  ASSERT_TRUE(roles) << error;
+  const auto roles = select_participants(play, world, {});
+  ASSERT_TRUE(roles) << roles.error().message;
   a.start(*roles, world);
   quiet.start(*roles, world);
   using Source = EvaluatedCondition::Source;

@@ -57,8 +57,11 @@ bool Simulation::setup(std::string& error) {
   exec::SelectionOptions selection;
   selection.assignment = options_.assignment;
   selection.goalkeeper = scenario_.goalkeeper;
-  auto roles = exec::select_participants(setplay_, world_.view(), selection, error);
-  if (!roles) return false;
+  auto roles = exec::select_participants(setplay_, world_.view(), selection);
+  if (!roles) {
+    error = roles.error().message;
+    return false;
+  }
   world_.roles = std::move(*roles);
   for (const auto& [role, number] : world_.roles) world_.find_agent(Team::our, number)->role = role;
   for (const PlayerRef& ref : setplay_.players)

@@ -12,6 +12,7 @@
 #include "setplay/exec/messages.hpp"
 #include "setplay/exec/world.hpp"
 #include "setplay/model.hpp"
+#include "setplay/support/result.hpp"
 
 namespace setplay::exec {
 
@@ -47,9 +48,9 @@ std::vector<std::string> setplay_roles(const Setplay& setplay);
 
 // The initiator's choice of participants (docs/preview.md, "Participants"): explicit
 // players bind directly, roles go by distance to their step-0 positions. Our players are
-// the world's, in its order. nullopt with `error` when the setplay cannot be staffed.
-std::optional<RoleTable> select_participants(const Setplay& setplay, const WorldView& world,
-                                             const SelectionOptions& options, std::string& error);
+// the world's, in its order. A Failure saying why when the setplay cannot be staffed.
+Result<RoleTable> select_participants(const Setplay& setplay, const WorldView& world,
+                                      const SelectionOptions& options);
 
 // The S message of a staffing, and back (nullopt: it does not fit the setplay).
 TeamMessage start_message(const Setplay& setplay, const RoleTable& roles);
