@@ -1,6 +1,8 @@
 // `setplay render FILE [--setplay NAME] [--step N] [--trace T.jsonl] [--profile P] [--zoom] -o OUT.svg`:
 // a playbook figure of one setplay, all steps in a grid or one step alone.
 #include <iostream>
+#include <optional>
+#include <utility>
 
 #include "command.hpp"
 #include "io.hpp"
@@ -37,19 +39,20 @@ int run_render(const RenderArguments& args) {
   options.field_pixels = args.width;
   options.zoom = args.zoom;
   if (args.step >= 0) options.step = static_cast<std::uint32_t>(args.step);
-  render::Trace trace;
+  std::optional<render::Trace> trace;
   if (!args.trace_file.empty()) {
     const Result<std::string> trace_text = read_input(args.trace_file);
     if (!trace_text) {
       std::cerr << "setplay render: " << trace_text.error().message << "\n";
       return exit_findings;
     }
-    std::string error;
-    if (!render::parse_trace(*trace_text, trace, error)) {
-      std::cerr << args.trace_file << ": " << error << "\n";
+    Result<render::Trace> parsed = render::parse_trace(*trace_text);
+    if (!parsed) {
+      std::cerr << args.trace_file << ": " << parsed.error().message << "\n";
       return exit_findings;
     }
-    options.trace = &trace;
+    trace = std::move(parsed).value();
+    options.trace = &*trace;
   }
 
   const auto rendered = render::render_svg(*chosen, *profile, options);

@@ -482,14 +482,22 @@ std::string encode_trace_record(const TraceRecord& record) {
   return line.take();
 }
 
-std::optional<TraceRecord> decode_trace_record(std::string_view json_line, std::string& error) {
-  error.clear();
+// GCC 12 at -O2 takes the moved record's PreviewSummary::outcome (initialised in its
+// declaration) for "maybe uninitialized" once it is moved into the Result: a false report.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+Result<TraceRecord> decode_trace_record(std::string_view json_line) {
   const json j = json::parse(json_line, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded() || !j.is_object()) {
-    error = "not a JSON object";
-    return std::nullopt;
-  }
-  return decode(j, error);
+  if (j.is_discarded() || !j.is_object()) return Failure{"not a JSON object", {}};
+  std::string error;
+  std::optional<TraceRecord> record = decode(j, error);
+  if (!record) return Failure{std::move(error), {}};
+  return std::move(*record);
 }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 }  // namespace setplay::preview

@@ -100,9 +100,8 @@ TEST(Formation, DuringTheSetplayTheOthersAreSupportersAtTheirTargetsClearOfTheBa
   bool saw_supporter = false, saw_opponent_target = false, saw_open_play_striker = false;
   std::uint32_t last_cycle = 0;
   for (const std::string& line : trace.lines) {
-    std::string error;
-    auto record = decode_trace_record(line, error);
-    ASSERT_TRUE(record) << error;
+    auto record = decode_trace_record(line);
+    ASSERT_TRUE(record) << record.error().message;
     const auto* frame = std::get_if<TraceFrame>(&*record);
     if (!frame) continue;
     last_cycle = frame->cycle;
@@ -159,9 +158,8 @@ TEST(Formation, WithoutAStrategyNothingChanges) {
   EXPECT_TRUE(plain.events("role_changed").empty());
   EXPECT_TRUE(plain.events("set_piece_role").empty());
   EXPECT_EQ(plain.text().find("teamRole"), std::string::npos);
-  std::string error;
-  const auto last_frame = decode_trace_record(plain.lines[plain.lines.size() - 2], error);
-  ASSERT_TRUE(last_frame) << error;
+  const auto last_frame = decode_trace_record(plain.lines[plain.lines.size() - 2]);
+  ASSERT_TRUE(last_frame) << last_frame.error().message;
   EXPECT_EQ(plain.summary.cycles, std::get<TraceFrame>(*last_frame).cycle);
 }
 

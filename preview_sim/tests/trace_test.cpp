@@ -33,9 +33,8 @@ TEST(TypedTrace, EveryLineRoundTripsThroughTheDecoderAndTheEncoder) {
     run_preview_records(corner, scenario, {}, [&](const TraceRecord& record, const std::string& line) {
       ++lines;
       EXPECT_EQ(encode_trace_record(record), line);
-      std::string problem;
-      const auto decoded = decode_trace_record(line, problem);
-      EXPECT_TRUE(decoded) << problem << "\n" << line;
+      const auto decoded = decode_trace_record(line);
+      EXPECT_TRUE(decoded) << decoded.error().message << "\n" << line;
       if (decoded) {
         EXPECT_EQ(decoded->index(), record.index());
         EXPECT_EQ(encode_trace_record(*decoded), line);
@@ -95,28 +94,23 @@ TEST(TypedTrace, FramesCarryTheTruthOfEveryConditionTheLeadEvaluated) {
 }
 
 TEST(TypedTrace, BadLinesNameTheField) {
-  std::string error;
-  EXPECT_FALSE(decode_trace_record("[1]", error));
-  EXPECT_EQ(error, "not a JSON object");
-  EXPECT_FALSE(decode_trace_record(R"({"type":"frame","cycle":-1})", error));
-  EXPECT_EQ(error, "cycle: expected a whole number");
-  EXPECT_FALSE(decode_trace_record(R"({"type":"summary","outcome":"won"})", error));
-  EXPECT_EQ(error, "outcome: expected finished, aborted, timeout or error");
-  EXPECT_FALSE(decode_trace_record(R"({"type":"event","cycle":1,"event":"belief","belief":{"step":"x"}})", error));
-  EXPECT_EQ(error, "step: expected a whole number");
+  const auto message = [](std::string_view line) {
+    const auto record = decode_trace_record(line);
+    return record ? std::string("(decoded)") : record.error().message;
+  };
+  EXPECT_EQ(message("[1]"), "not a JSON object");
+  EXPECT_EQ(message(R"({"type":"frame","cycle":-1})"), "cycle: expected a whole number");
+  EXPECT_EQ(message(R"({"type":"summary","outcome":"won"})"), "outcome: expected finished, aborted, timeout or error");
+  EXPECT_EQ(message(R"({"type":"event","cycle":1,"event":"belief","belief":{"step":"x"}})"), "step: expected a whole number");
   const std::string frame = R"({"type":"frame","cycle":1,"ball":{"x":0,"y":0},"players":[],"step":0,"conditions":)";
-  EXPECT_FALSE(decode_trace_record(frame + R"({"step0.t0":1}})", error));
-  EXPECT_EQ(error, "conditions.step0.t0: expected true or false");
-  EXPECT_FALSE(decode_trace_record(frame + R"({"step0.x":true}})", error));
-  EXPECT_EQ(error, "conditions.step0.x: expected a condition path (abortCond, stepN or stepN.tK, then .K per operand)");
-  EXPECT_FALSE(decode_trace_record(frame + R"([true]})", error));
-  EXPECT_EQ(error, "conditions: expected an object of condition path: true or false");
-  const auto good = decode_trace_record(frame + R"({"step0.t0.1":false,"abortCond":true,"step0.t0":false}})", error);
-  ASSERT_TRUE(good) << error;
+  EXPECT_EQ(message(frame + R"({"step0.t0":1}})"), "conditions.step0.t0: expected true or false");
+  EXPECT_EQ(message(frame + R"({"step0.x":true}})"), "conditions.step0.x: expected a condition path (abortCond, stepN or stepN.tK, then .K per operand)");
+  EXPECT_EQ(message(frame + R"([true]})"), "conditions: expected an object of condition path: true or false");
+  const auto good = decode_trace_record(frame + R"({"step0.t0.1":false,"abortCond":true,"step0.t0":false}})");
+  ASSERT_TRUE(good) << good.error().message;
   EXPECT_EQ(std::get<TraceFrame>(*good).conditions,
             (std::vector<TraceTruth>{{"abortCond", true}, {"step0.t0", false}, {"step0.t0.1", false}}));
-  EXPECT_FALSE(decode_trace_record(R"({"type":"gossip"})", error));
-  EXPECT_EQ(error, "type: expected header, frame, event or summary");
+  EXPECT_EQ(message(R"({"type":"gossip"})"), "type: expected header, frame, event or summary");
 }
 
 }  // namespace

@@ -7,8 +7,8 @@
 
 namespace setplay::render {
 
-bool parse_trace(std::string_view jsonl, Trace& trace, std::string& error) {
-  trace = {};
+Result<Trace> parse_trace(std::string_view jsonl) {
+  Trace trace;
   std::size_t line_number = 0;
   std::size_t begin = 0;
   while (begin < jsonl.size()) {
@@ -19,12 +19,8 @@ bool parse_trace(std::string_view jsonl, Trace& trace, std::string& error) {
     ++line_number;
     while (!text.empty() && (text.back() == '\r' || text.back() == ' ')) text.remove_suffix(1);
     if (text.empty()) continue;
-    std::string problem;
-    const auto record = preview::decode_trace_record(text, problem);
-    if (!record) {
-      error = "line " + std::to_string(line_number) + ": " + problem;
-      return false;
-    }
+    const auto record = preview::decode_trace_record(text);
+    if (!record) return Failure{"line " + std::to_string(line_number) + ": " + record.error().message, {}};
     if (const auto* frame = std::get_if<preview::TraceFrame>(&*record)) {
       TraceFrame drawn;
       drawn.cycle = frame->cycle;
@@ -37,7 +33,7 @@ bool parse_trace(std::string_view jsonl, Trace& trace, std::string& error) {
       trace.outcome = std::string(preview::outcome_name(summary->outcome));
     }
   }
-  return true;
+  return trace;
 }
 
 }  // namespace setplay::render

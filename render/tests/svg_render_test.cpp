@@ -414,9 +414,9 @@ constexpr std::string_view sample_trace =
 )";
 
 TEST(Trace, ReadsFramesAndSummary) {
-  Trace trace;
-  std::string error;
-  ASSERT_TRUE(parse_trace(sample_trace, trace, error)) << error;
+  const Result<Trace> parsed = parse_trace(sample_trace);
+  ASSERT_TRUE(parsed) << parsed.error().message;
+  const Trace& trace = *parsed;
   ASSERT_EQ(trace.frames.size(), 3u);
   EXPECT_EQ(trace.outcome, "finished");
   EXPECT_EQ(trace.frames[1].cycle, 1u);
@@ -436,18 +436,17 @@ TEST(Trace, BadLinesAreLocated) {
       {"{\"cycle\":0,\"ball\":{\"x\":1,\"y\":1},\"players\":[]}", "line 1: type: expected a string"},
   };
   for (const auto& [text, message] : cases) {
-    Trace trace;
-    std::string error;
-    EXPECT_FALSE(parse_trace(text, trace, error)) << text;
-    EXPECT_EQ(error, message);
+    const Result<Trace> parsed = parse_trace(text);
+    ASSERT_FALSE(parsed) << text;
+    EXPECT_EQ(parsed.error().message, message);
   }
 }
 
 TEST(RenderSvg, TracePathsAreDrawnPerStep) {
   const auto setplay = parse_one(thesis_corner);
-  Trace trace;
-  std::string error;
-  ASSERT_TRUE(parse_trace(sample_trace, trace, error)) << error;
+  const Result<Trace> parsed = parse_trace(sample_trace);
+  ASSERT_TRUE(parsed) << parsed.error().message;
+  const Trace& trace = *parsed;
   const auto figures = layout_setplay(setplay, profile("rcss2d"), {.step = std::nullopt, .trace = &trace});
   ASSERT_EQ(figures.size(), 3u);
   EXPECT_EQ(figures[0].trace_paths.size(), 3u);  // two of ours and the opponent, two frames each

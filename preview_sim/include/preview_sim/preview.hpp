@@ -223,8 +223,8 @@ struct TraceEvent {
 using TraceRecord = std::variant<TraceHeader, TraceFrame, TraceEvent, PreviewSummary>;
 std::string_view trace_record_type(const TraceRecord& record);  // "header", "frame", "event", "summary"
 std::string encode_trace_record(const TraceRecord& record);     // one JSON object, no newline
-// The record of one trace line; nullopt with `error` (naming the field) for anything else.
-std::optional<TraceRecord> decode_trace_record(std::string_view json_line, std::string& error);
+// The record of one trace line; for anything else a Failure whose message names the field.
+Result<TraceRecord> decode_trace_record(std::string_view json_line);
 
 // Each trace line (one JSON object, no newline) goes to `sink` as soon as it is made;
 // a sink returning false stops the run (the summary line is then not sent).

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "setplay/model.hpp"
+#include "setplay/support/result.hpp"
 #include "setplay/vocabulary.hpp"
 
 namespace setplay::render {
@@ -57,9 +58,9 @@ struct Trace {
   std::string outcome;  // from the summary line: finished | aborted | timeout; empty if none
 };
 
-// Reads frames and the summary; header and event lines are skipped. On bad input returns
-// false with `error` naming the line ("line 4: frame without `ball`").
-bool parse_trace(std::string_view jsonl, Trace& trace, std::string& error);
+// Reads frames and the summary; header and event lines are skipped. Bad input is a
+// Failure whose message names the line ("line 4: ball: expected an object {x, y}").
+Result<Trace> parse_trace(std::string_view jsonl);
 
 // ---------------------------------------------------------------------- step figures
 // What a step's drawing shows, in field metres, before any pixel is placed. Exposed so
