@@ -105,11 +105,10 @@ ProfileChoice choose_profile(const SourceFile& file, const std::string& path, co
     if (scenario.extension() == ".setplay") {
       scenario.replace_extension(".scenario.json");
       // Read as the preview reads it: a scenario that does not decode names no field.
-      std::string error;
-      preview::Scenario decoded;
-      if (const auto text = read_input(scenario.string());
-          text && preview::parse_scenario(*text, decoded, error) && find_profile(decoded.profile) != nullptr)
-        return {decoded.profile, "scenario"};
+      if (const auto text = read_input(scenario.string())) {
+        const Result<preview::Scenario> decoded = preview::parse_scenario(*text);
+        if (decoded && find_profile(decoded->profile) != nullptr) return {decoded->profile, "scenario"};
+      }
     }
   }
   return {std::string(infer_profile(file.parsed.document).name), "coordinates"};

@@ -191,8 +191,9 @@ Result<ScenarioFile> parse_scenario_file(std::string_view json_text) {
   if (!parsed) return parsed.error();
   const json& j = *parsed;
   ScenarioFile file;
-  std::string error;
-  if (!preview::decode_scenario(j, file.scenario, error)) return Failure{error, ""};
+  Result<preview::Scenario> scenario = preview::decode_scenario(j);
+  if (!scenario) return scenario.error();
+  file.scenario = std::move(scenario).value();
   if (j.is_object() && j.contains("variations")) {
     Result<Variations> variations = decode_variations(j["variations"]);
     if (!variations) return variations.error();

@@ -15,14 +15,14 @@ namespace {
 
 using nlohmann::json;
 
-// Decoding stops at the first problem; `error` then holds "path: message", the path a
-// JSON Pointer (RFC 6901) as core's decoder writes it: "/opponents/1/behaviour".
+// Decoding stops at the first problem; `failure` then holds it: the message, and where
+// the path, a JSON Pointer (RFC 6901) as core's decoder writes it: "/opponents/1/behaviour".
 class Decoder {
  public:
-  explicit Decoder(std::string& error) : error_(error) {}
+  explicit Decoder(Failure& failure) : failure_(failure) {}
 
   bool fail(const std::string& path, const std::string& message) {
-    error_ = path.empty() ? message : path + ": " + message;
+    failure_ = Failure{message, path};
     return false;
   }
 
@@ -91,7 +91,7 @@ class Decoder {
   static std::string child(const std::string& path, std::size_t index) { return path + "/" + std::to_string(index); }
 
  private:
-  std::string& error_;
+  Failure& failure_;
 };
 
 bool position_on_pitch(Decoder& d, const FieldProfile& profile, const std::string& path, double x, double y) {
@@ -111,21 +111,11 @@ std::string print_plain(double value) {
   return out;
 }
 
-bool parse_scenario(std::string_view json_text, Scenario& out, std::string& error) {
-  // Core's bounded parse: no exception escapes (1e999 is out_of_range, not a parse_error,
-  // and once aborted the CLI), and no tree deeper than a scenario can be is built.
-  const Result<json> j = parse_json_text(json_text);
-  if (!j) {
-    const Failure& failure = j.error();
-    error = failure.where.empty() ? "scenario is " + failure.message  // "not valid JSON: ..."
-                                  : failure.where + ": " + failure.message;
-    return false;
-  }
-  return decode_scenario(*j, out, error);
-}
+namespace {
 
-bool decode_scenario(const nlohmann::json& j, Scenario& out, std::string& error) {
-  Decoder d(error);
+// The scenario's fields into `out`, or false with `failure` set.
+bool decode_fields(const nlohmann::json& j, Scenario& out, Failure& failure) {
+  Decoder d(failure);
   Scenario s;
   if (!j.is_object()) return d.fail("", "expected a scenario object");
   // `variations` belongs to setplay eval (eval/, docs/eval.md), which decodes it; a
@@ -286,6 +276,27 @@ bool decode_scenario(const nlohmann::json& j, Scenario& out, std::string& error)
   }
   out = std::move(s);
   return true;
+}
+
+}  // namespace
+
+Result<Scenario> parse_scenario(std::string_view json_text) {
+  // Core's bounded parse: no exception escapes (1e999 is out_of_range, not a parse_error,
+  // and once aborted the CLI), and no tree deeper than a scenario can be is built.
+  const Result<json> j = parse_json_text(json_text);
+  if (!j) {
+    const Failure& failure = j.error();
+    if (failure.where.empty()) return Failure{"scenario is " + failure.message, {}};  // "not valid JSON: ..."
+    return failure;
+  }
+  return decode_scenario(*j);
+}
+
+Result<Scenario> decode_scenario(const nlohmann::json& j) {
+  Scenario scenario;
+  Failure failure;
+  if (!decode_fields(j, scenario, failure)) return failure;
+  return scenario;
 }
 
 namespace {

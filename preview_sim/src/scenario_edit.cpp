@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "setplay/json.hpp"
 #include "setplay/json_spans.hpp"
 #include "setplay/setplay.hpp"
 
@@ -129,9 +130,9 @@ std::string empty_scenario_text(std::string_view profile) {
 
 Result<ScenarioEdit> apply_scenario_edit(std::string_view json_text, const ScenarioCommand& command) {
   if (json_text.size() > 0xFFFFFFF0u) return failed("the scenario is too large to edit");
-  Scenario before;
-  std::string error;
-  if (!parse_scenario(json_text, before, error)) return failed("the scenario does not decode: " + error);
+  const Result<Scenario> decoded = parse_scenario(json_text);
+  if (!decoded) return failed("the scenario does not decode: " + describe(decoded.error()));
+  const Scenario& before = *decoded;
   const bool finite = std::visit(
       [](const auto& c) {
         if constexpr (requires { c.x; }) return std::isfinite(c.x) && std::isfinite(c.y);
@@ -149,8 +150,9 @@ Result<ScenarioEdit> apply_scenario_edit(std::string_view json_text, const Scena
   ScenarioEdit result;
   result.patch = json_spans::merge(json_text, std::move(std::get<std::vector<Splice>>(planned)));
   const std::string after = edit::apply_patch(json_text, result.patch);
-  if (!parse_scenario(after, result.scenario, error))
-    return failed(std::string(scenario_command_name(command)) + ": " + error);
+  Result<Scenario> edited = parse_scenario(after);
+  if (!edited) return failed(std::string(scenario_command_name(command)) + ": " + describe(edited.error()));
+  result.scenario = std::move(edited).value();
   // The new text must be exactly the scenario the command describes.
   if (scenario_to_json(result.scenario) != scenario_to_json(expected(before, command)))
     return failed(std::string(scenario_command_name(command)) + ": the edited scenario does not read back as intended");

@@ -20,9 +20,7 @@ std::string library_file(const std::string& name) {
 }
 
 Scenario corner_scenario(double loss, std::uint32_t delay = 0, std::uint64_t seed = 1) {
-  Scenario s;
-  std::string error;
-  EXPECT_TRUE(parse_scenario(library_file("thesis_corner.scenario.json"), s, error)) << error;
+  Scenario s = decoded_scenario(library_file("thesis_corner.scenario.json"));
   s.comms = Comms{loss, delay, 1};
   s.seed = seed;
   return s;
@@ -35,23 +33,21 @@ std::vector<json> parsed(const Trace& t) {
 }
 
 TEST(CommsScenario, DecodesChecksAndWritesBack) {
-  Scenario s;
-  std::string error;
-  ASSERT_TRUE(parse_scenario(R"({"comms": {"loss": 0.3, "delayCycles": 2, "perCycle": 1}})", s, error)) << error;
+  const Scenario s = decoded_scenario(R"({"comms": {"loss": 0.3, "delayCycles": 2, "perCycle": 1}})");
   ASSERT_TRUE(s.comms);
   EXPECT_EQ(s.comms->loss, 0.3);
   EXPECT_EQ(s.comms->delay_cycles, 2u);
   EXPECT_EQ(s.comms->per_cycle, 1u);
-  Scenario back;
-  ASSERT_TRUE(parse_scenario(scenario_to_json(s), back, error)) << error;
+  const Scenario back = decoded_scenario(scenario_to_json(s));
   ASSERT_TRUE(back.comms);
   EXPECT_EQ(back.comms->delay_cycles, 2u);
-  EXPECT_FALSE(parse_scenario(R"({"comms": {"loss": 1.5}})", s, error));
-  EXPECT_NE(error.find("/comms/loss"), std::string::npos) << error;
-  EXPECT_FALSE(parse_scenario(R"({"comms": {"lag": 1}})", s, error));
-  EXPECT_NE(error.find("lag"), std::string::npos) << error;
-  EXPECT_FALSE(parse_scenario(R"({"comms": {"delayCycles": -1}})", s, error));
-  EXPECT_NE(error.find("/comms/delayCycles"), std::string::npos) << error;
+  const auto where = [](std::string_view text) {
+    const Result<Scenario> refused = parse_scenario(text);
+    return refused ? std::string("(decoded)") : refused.error().where;
+  };
+  EXPECT_EQ(where(R"({"comms": {"loss": 1.5}})"), "/comms/loss");
+  EXPECT_EQ(where(R"({"comms": {"lag": 1}})"), "/comms/lag");
+  EXPECT_EQ(where(R"({"comms": {"delayCycles": -1}})"), "/comms/delayCycles");
   EXPECT_EQ(default_comms("rcss2d").per_cycle, 1u);
   EXPECT_EQ(default_comms("msl").per_cycle, 0u);
   EXPECT_EQ(default_comms("msl").loss, 0.0);

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "preview_sim/preview.hpp"
+#include "setplay/json.hpp"
 #include "setplay/setplay.hpp"
 
 namespace setplay::preview {
@@ -115,14 +116,13 @@ json run_case(const Case& c) {
   Scenario scenario;
   if (c.scenario_file.empty()) {
     // The default scenario on the profile of the play's own scenario.
-    Scenario own;
-    std::string error;
-    parse_scenario(read_text(library_dir / (c.setplay_file.substr(0, c.setplay_file.size() - 8) + ".scenario.json")),
-                   own, error);
-    scenario = default_scenario(setplay, *find_profile(own.profile));
+    const Result<Scenario> own =
+        parse_scenario(read_text(library_dir / (c.setplay_file.substr(0, c.setplay_file.size() - 8) + ".scenario.json")));
+    scenario = default_scenario(setplay, *find_profile(own ? own->profile : Scenario{}.profile));
   } else {
-    std::string error;
-    EXPECT_TRUE(parse_scenario(read_text(library_dir / c.scenario_file), scenario, error)) << error;
+    Result<Scenario> decoded = parse_scenario(read_text(library_dir / c.scenario_file));
+    EXPECT_TRUE(decoded) << describe(decoded.error());
+    if (decoded) scenario = std::move(decoded).value();
   }
   PreviewOptions options;
   options.assignment = c.assignment;

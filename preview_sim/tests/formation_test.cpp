@@ -29,10 +29,8 @@ std::shared_ptr<const team::Strategy> msl_strategy() {
 }
 
 Scenario library_scenario(const std::string& name) {
-  Scenario scenario;
-  std::string error;
-  EXPECT_TRUE(parse_scenario(read_text(library_dir / (name + ".scenario.json")), scenario, error)) << error;
-  return scenario;
+  SCOPED_TRACE(name);
+  return decoded_scenario(read_text(library_dir / (name + ".scenario.json")));
 }
 
 Setplay library_setplay(const std::string& name) { return parse_one(read_text(library_dir / (name + ".setplay"))); }
@@ -181,36 +179,32 @@ TEST(Formation, TheScenarioNamesItsStrategyFileRelativeToItself) {
   const fs::path dir = fs::temp_directory_path() / ("formation_test_" + std::to_string(::getpid()));
   fs::create_directories(dir / "plays");
   fs::copy_file(library_dir / "cambada_2008.strategy.json", dir / "team.strategy.json", fs::copy_options::overwrite_existing);
-  Scenario scenario;
-  std::string error;
-  ASSERT_TRUE(parse_scenario(R"({"profile": "msl", "strategy": "../team.strategy.json"})", scenario, error)) << error;
+  Scenario scenario = decoded_scenario(R"({"profile": "msl", "strategy": "../team.strategy.json"})");
   EXPECT_EQ(scenario.strategy_file, "../team.strategy.json");
   EXPECT_EQ(nlohmann::json::parse(scenario_to_json(scenario))["strategy"], "../team.strategy.json");
   ASSERT_TRUE(load_strategy(scenario, (dir / "plays" / "x.scenario.json").string()).ok());
   ASSERT_NE(scenario.strategy, nullptr);
   EXPECT_EQ(scenario.strategy->our_formation().name, "cambada_2008");
 
-  Scenario wrong_profile;
-  ASSERT_TRUE(parse_scenario(R"({"profile": "rcss2d", "strategy": "team.strategy.json"})", wrong_profile, error));
+  Scenario wrong_profile = decoded_scenario(R"({"profile": "rcss2d", "strategy": "team.strategy.json"})");
   auto refused = load_strategy(wrong_profile, (dir / "x.scenario.json").string());
   ASSERT_FALSE(refused.ok());
   EXPECT_NE(refused.error().message.find("is for the msl profile"), std::string::npos);
 
-  Scenario missing;
-  ASSERT_TRUE(parse_scenario(R"({"profile": "msl", "strategy": "none.strategy.json"})", missing, error));
+  Scenario missing = decoded_scenario(R"({"profile": "msl", "strategy": "none.strategy.json"})");
   auto unread = load_strategy(missing, (dir / "x.scenario.json").string());
   ASSERT_FALSE(unread.ok());
   EXPECT_EQ(unread.error().where, "/strategy");
 
   std::ofstream(dir / "bad.strategy.json") << R"({"profile": "msl", "formations": {}, "our": "a", "opponents": "a"})";
-  Scenario bad;
-  ASSERT_TRUE(parse_scenario(R"({"profile": "msl", "strategy": "bad.strategy.json"})", bad, error));
+  Scenario bad = decoded_scenario(R"({"profile": "msl", "strategy": "bad.strategy.json"})");
   auto undecoded = load_strategy(bad, (dir / "x.scenario.json").string());
   ASSERT_FALSE(undecoded.ok());
   EXPECT_EQ(undecoded.error().where, "/formations");
 
-  EXPECT_FALSE(parse_scenario(R"({"profile": "msl", "strategy": 3})", bad, error));
-  EXPECT_NE(error.find("/strategy"), std::string::npos);
+  const auto not_a_name = parse_scenario(R"({"profile": "msl", "strategy": 3})");
+  ASSERT_FALSE(not_a_name);
+  EXPECT_EQ(not_a_name.error().where, "/strategy");
   fs::remove_all(dir);
 }
 

@@ -25,10 +25,8 @@ std::string library_file(const std::string& name) {
 }
 
 Scenario library_scenario(const std::string& name) {
-  Scenario s;
-  std::string error;
-  EXPECT_TRUE(parse_scenario(library_file(name), s, error)) << name << ": " << error;
-  return s;
+  SCOPED_TRACE(name);
+  return decoded_scenario(library_file(name));
 }
 
 // ---- 1. a kicker does not trap its own slow pass
@@ -180,18 +178,17 @@ TEST(Regression, TheGoalkeeperIsNotGivenARole) {
 }
 
 TEST(Regression, TheGoalkeeperFieldIsReadAndChecked) {
-  Scenario s;
-  std::string error;
-  ASSERT_TRUE(parse_scenario(R"({"ourPlayers": [{"number": 1, "x": -50, "y": 0}], "goalkeeper": 1})", s, error)) << error;
+  const Scenario s = decoded_scenario(R"({"ourPlayers": [{"number": 1, "x": -50, "y": 0}], "goalkeeper": 1})");
   ASSERT_TRUE(s.goalkeeper.has_value());
   EXPECT_EQ(*s.goalkeeper, 1u);
-  Scenario again;
-  ASSERT_TRUE(parse_scenario(scenario_to_json(s), again, error)) << error;
+  const Scenario again = decoded_scenario(scenario_to_json(s));
   EXPECT_EQ(again.goalkeeper, s.goalkeeper);
-  EXPECT_FALSE(parse_scenario(R"({"ourPlayers": [{"number": 1, "x": -50, "y": 0}], "goalkeeper": 7})", s, error));
-  EXPECT_EQ(error, "/goalkeeper: our player 7 is not in ourPlayers");
-  EXPECT_FALSE(parse_scenario(R"({"goalkeeper": "one"})", s, error));
-  EXPECT_EQ(error.rfind("/goalkeeper: ", 0), 0u) << error;
+  const auto absent = parse_scenario(R"({"ourPlayers": [{"number": 1, "x": -50, "y": 0}], "goalkeeper": 7})");
+  ASSERT_FALSE(absent);
+  EXPECT_EQ(describe(absent.error()), "/goalkeeper: our player 7 is not in ourPlayers");
+  const auto wrong = parse_scenario(R"({"goalkeeper": "one"})");
+  ASSERT_FALSE(wrong);
+  EXPECT_EQ(wrong.error().where, "/goalkeeper") << describe(wrong.error());
 }
 
 // ---- 6. a dribble by the taker restarts play

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "setplay/json.hpp"
+
 namespace setplay::preview {
 namespace {
 
@@ -107,9 +109,9 @@ TEST(ScenarioEdit, EveryLibraryScenarioTakesEachCommandAndUndoes) {
     buffer << in.rdbuf();
     const std::string text = buffer.str();
     ASSERT_FALSE(text.empty()) << name;
-    Scenario s;
-    std::string error;
-    ASSERT_TRUE(parse_scenario(text, s, error)) << error;
+    const Result<Scenario> decoded = parse_scenario(text);
+    ASSERT_TRUE(decoded) << describe(decoded.error());
+    const Scenario& s = *decoded;
     const std::vector<ScenarioCommand> commands = {
         MoveScenarioBall{s.ball.x + 0.5, s.ball.y - 0.5}, AddScenarioOpponent{0, 0, OpponentBehaviour::press_ball}};
     for (const auto& command : commands) {

@@ -6,9 +6,7 @@ namespace {
 using namespace support;
 
 TEST(Scenario, ReadsEveryField) {
-  Scenario s;
-  std::string error;
-  ASSERT_TRUE(parse_scenario(R"({
+  const Result<Scenario> decoded = parse_scenario(R"({
     "profile": "rcss2d", "playMode": "ck_our", "ball": {"x": 52, "y": 34},
     "ourPlayers": [{"number": 10, "x": 52, "y": 34}, {"number": 7, "x": 40, "y": 25}],
     "opponents": [{"number": 1, "x": 50, "y": 0, "behaviour": "keeper"}, {"number": 4, "x": 40, "y": 20}],
@@ -18,7 +16,9 @@ TEST(Scenario, ReadsEveryField) {
                    "Box": {"region": "named", "name": "their_penalty_box"},
                    "Fan": {"region": "arc", "center": {"point": "xy", "x": 0, "y": 0}, "radiusSmall": 0, "radiusLarge": 5,
                            "angleBegin": 0, "angleSpan": 90}}
-  })", s, error)) << error;
+  })");
+  ASSERT_TRUE(decoded) << describe(decoded.error());
+  const Scenario& s = *decoded;
   EXPECT_EQ(s.play_mode, "ck_our");
   EXPECT_EQ(s.ball, (Vec2{52, 34}));
   ASSERT_EQ(s.our_players.size(), 2u);
@@ -39,14 +39,15 @@ TEST(Scenario, ReadsEveryField) {
 }
 
 TEST(Scenario, WritesWhatItReads) {
-  Scenario s;
-  std::string error;
-  ASSERT_TRUE(parse_scenario(R"({"ball": [1, 2], "ourPlayers": [{"number": 3, "x": 4, "y": 5}],
+  const Result<Scenario> decoded = parse_scenario(R"({"ball": [1, 2], "ourPlayers": [{"number": 3, "x": 4, "y": 5}],
     "opponents": [{"number": 6, "x": 7, "y": 8, "behaviour": "press_ball"}],
     "parameters": {"R": {"region": "triang", "points": [{"point": "xy", "x": 0, "y": 0},
-      {"point": "xy", "x": 1, "y": 0}, {"point": "ball"}]}, "N": 2}})", s, error)) << error;
-  Scenario again;
-  ASSERT_TRUE(parse_scenario(scenario_to_json(s), again, error)) << error;
+      {"point": "xy", "x": 1, "y": 0}, {"point": "ball"}]}, "N": 2}})");
+  ASSERT_TRUE(decoded) << describe(decoded.error());
+  const Scenario& s = *decoded;
+  const Result<Scenario> read_back = parse_scenario(scenario_to_json(s));
+  ASSERT_TRUE(read_back) << describe(read_back.error());
+  const Scenario& again = *read_back;
   EXPECT_EQ(scenario_to_json(again), scenario_to_json(s));
   EXPECT_EQ(again.opponents.at(0).behaviour, OpponentBehaviour::press_ball);
 }
@@ -59,9 +60,9 @@ struct BadScenario {
 class BadScenarios : public ::testing::TestWithParam<BadScenario> {};
 
 TEST_P(BadScenarios, NameTheField) {
-  Scenario s;
-  std::string error;
-  EXPECT_FALSE(parse_scenario(GetParam().json, s, error));
+  const Result<Scenario> s = parse_scenario(GetParam().json);
+  ASSERT_FALSE(s);
+  const std::string error = describe(s.error());
   EXPECT_EQ(error.rfind(GetParam().message_start, 0), 0u) << error;
 }
 
@@ -101,10 +102,11 @@ INSTANTIATE_TEST_SUITE_P(
 
 // A deep document is refused while it is read, before any tree is built that deep.
 TEST(Scenario, DeepNestingIsRefusedCleanly) {
-  Scenario s;
-  std::string error;
   const std::string deep = "{\"parameters\": " + std::string(20000, '[') + std::string(20000, ']') + "}";
-  EXPECT_FALSE(parse_scenario(deep, s, error));
+  const Result<Scenario> s = parse_scenario(deep);
+  ASSERT_FALSE(s);
+  EXPECT_EQ(s.error().where.rfind("/parameters/0/0", 0), 0u) << s.error().where.substr(0, 200);
+  const std::string error = describe(s.error());
   EXPECT_EQ(error.rfind("/parameters/0/0", 0), 0u) << error.substr(0, 200);
   EXPECT_NE(error.find("nested deeper than"), std::string::npos) << error.substr(0, 200);
 }
@@ -112,12 +114,10 @@ TEST(Scenario, DeepNestingIsRefusedCleanly) {
 TEST(Scenario, TooManyPlayersForTheLeague) {
   std::string players;
   for (int n = 1; n <= 6; ++n) players += std::string(n > 1 ? "," : "") + "{\"number\": " + std::to_string(n) + ", \"x\": 0, \"y\": 0}";
-  Scenario s;
-  std::string error;
   const FieldProfile* msl = find_profile("msl");
   ASSERT_NE(msl, nullptr);
-  const bool ok = parse_scenario("{\"profile\": \"msl\", \"ourPlayers\": [" + players + "]}", s, error);
-  EXPECT_EQ(ok, msl->players_per_team >= 6) << error;
+  const Result<Scenario> s = parse_scenario("{\"profile\": \"msl\", \"ourPlayers\": [" + players + "]}");
+  EXPECT_EQ(s.ok(), msl->players_per_team >= 6) << (s ? "" : describe(s.error()));
 }
 
 TEST(Scenario, DefaultPutsTheRolesOnTheirStepZeroPlaces) {

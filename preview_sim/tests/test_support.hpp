@@ -8,9 +8,20 @@
 #include <vector>
 
 #include "preview_sim/preview.hpp"
+#include "setplay/json.hpp"
 #include "setplay/setplay.hpp"
 
 namespace setplay::preview::support {
+
+// The scenario `json_text` decodes to; a test failure (and the default scenario) if none.
+inline Scenario decoded_scenario(std::string_view json_text) {
+  Result<Scenario> decoded = parse_scenario(json_text);
+  if (!decoded) {
+    ADD_FAILURE() << describe(decoded.error());
+    return {};
+  }
+  return std::move(decoded).value();
+}
 
 inline Setplay parse_one(const std::string& text) {
   ParseResult result = parse(text);

@@ -26,9 +26,7 @@ TEST(TypedTrace, EveryLineRoundTripsThroughTheDecoderAndTheEncoder) {
   std::set<std::string> kinds;
   std::size_t lines = 0, frames_with_conditions = 0;
   for (const char* file : {"thesis_corner.scenario.json", "thesis_corner.blocked.scenario.json"}) {
-    Scenario scenario;
-    std::string error;
-    ASSERT_TRUE(parse_scenario(library_file(file), scenario, error)) << error;
+    Scenario scenario = decoded_scenario(library_file(file));
     scenario.comms = Comms{0.3, 1, 1};
     run_preview_records(corner, scenario, {}, [&](const TraceRecord& record, const std::string& line) {
       ++lines;
@@ -59,9 +57,7 @@ TEST(TypedTrace, FramesCarryTheTruthOfEveryConditionTheLeadEvaluated) {
   for (const char* file : {"thesis_corner.blocked.scenario.json", "thesis_corner.scenario.json"}) {
     SCOPED_TRACE(file);
     const bool blocked = std::string(file).find("blocked") != std::string::npos;
-    Scenario scenario;
-    std::string error;
-    ASSERT_TRUE(parse_scenario(library_file(file), scenario, error)) << error;
+    Scenario scenario = decoded_scenario(library_file(file));
     std::map<std::uint32_t, std::map<std::string, bool>> truth;  // cycle -> path -> value
     std::optional<std::uint32_t> fired_at;
     const PreviewSummary summary = run_preview_records(corner, scenario, {}, [&](const TraceRecord& record, const std::string&) {

@@ -54,9 +54,9 @@ void apply_editor_scenario(const json& request, preview::Scenario& scenario) {
     throw ApiError(400, "give \"scenario\" or \"editorScenario\", not both");
   if (!it->is_string()) throw ApiError(400, "field \"editorScenario\" must be the scenario's JSON text");
   const std::string& text = it->get_ref<const std::string&>();
-  preview::Scenario own;
-  std::string error;
-  if (!preview::parse_scenario(text, own, error)) throw ApiError(400, "editorScenario: " + error);
+  Result<preview::Scenario> decoded = preview::parse_scenario(text);
+  if (!decoded) throw ApiError(400, "editorScenario: " + describe(decoded.error()));
+  preview::Scenario own = std::move(decoded).value();
   // It decoded, so it is a bounded JSON object.
   if (json::parse(text).contains("ball")) scenario.ball = own.ball;
   scenario.opponents = std::move(own.opponents);
@@ -93,10 +93,9 @@ std::shared_ptr<PreparedPreview> prepare(const json& request, const LibraryStore
   prepared->scenario = preview::default_scenario(prepared->setplay, *find_profile(profile));
   if (auto scenario = request.find("scenario"); scenario != request.end() && !scenario->is_null()) {
     if (!scenario->is_object()) throw ApiError(400, "field \"scenario\" must be an object");
-    std::string error;
-    if (!preview::decode_scenario(*scenario, prepared->scenario, error)) {
-      throw ApiError(400, "scenario: " + error);
-    }
+    Result<preview::Scenario> decoded = preview::decode_scenario(*scenario);
+    if (!decoded) throw ApiError(400, "scenario: " + describe(decoded.error()));
+    prepared->scenario = std::move(decoded).value();
   }
   apply_editor_scenario(request, prepared->scenario);
   if (!prepared->scenario.strategy_file.empty()) {

@@ -547,11 +547,11 @@ void register_routes(httplib::Server& server, ServerContext& context) {
         entry["profile"] = {{"name", facts.inferred_profile}, {"source", "coordinates"}};
         // The scenario beside the file names its field; that wins (docs/profiles.md).
         // Read as the preview reads it: a scenario that does not decode names no field.
-        preview::Scenario decoded;
-        std::string error;
-        if (auto scenario = context.library.read_scenario(info.name);
-            scenario && preview::parse_scenario(*scenario, decoded, error) && find_profile(decoded.profile))
-          entry["profile"] = {{"name", decoded.profile}, {"source", "scenario"}};
+        if (auto scenario = context.library.read_scenario(info.name)) {
+          const Result<preview::Scenario> decoded = preview::parse_scenario(*scenario);
+          if (decoded && find_profile(decoded->profile))
+            entry["profile"] = {{"name", decoded->profile}, {"source", "scenario"}};
+        }
       }
       files.push_back(std::move(entry));
     }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "preview_sim/preview.hpp"
+#include "setplay/json.hpp"
 #include "setplay/setplay.hpp"
 
 namespace setplay {
@@ -57,11 +58,12 @@ struct RunResult {
 // for the failure message (frames are left out).
 RunResult run_scenario(const Setplay& setplay, const fs::path& scenario_path) {
   RunResult result;
-  preview::Scenario scenario;
-  if (!preview::parse_scenario(read_text(scenario_path), scenario, result.scenario_error)) {
-    result.scenario_error = scenario_path.filename().string() + ": " + result.scenario_error;
+  const Result<preview::Scenario> decoded = preview::parse_scenario(read_text(scenario_path));
+  if (!decoded) {
+    result.scenario_error = scenario_path.filename().string() + ": " + describe(decoded.error());
     return result;
   }
+  const preview::Scenario& scenario = *decoded;
   preview::PreviewOptions options;
   options.frames = false;
   result.summary = preview::run_preview(setplay, scenario, options, [&](const std::string& line) {
@@ -82,10 +84,8 @@ std::string steps_text(const std::vector<std::uint32_t>& steps) {
 }
 
 std::string scenario_profile(const fs::path& scenario_path) {
-  preview::Scenario scenario;
-  std::string error;
-  if (!preview::parse_scenario(read_text(scenario_path), scenario, error)) return "rcss2d";
-  return scenario.profile;
+  const Result<preview::Scenario> scenario = preview::parse_scenario(read_text(scenario_path));
+  return scenario ? scenario->profile : "rcss2d";
 }
 
 // A pass play: some transition passes the ball to a player when canPassPl says it can.

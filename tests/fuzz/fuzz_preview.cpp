@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "fuzz_support.hpp"
@@ -51,9 +52,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size == 0) return 0;
   const std::uint8_t choice = data[0];
   const std::string_view text(reinterpret_cast<const char*>(data + 1), size - 1);
-  setplay::preview::Scenario scenario;
-  std::string error;
-  if (!setplay::preview::parse_scenario(text, scenario, error)) return 0;
+  setplay::Result<setplay::preview::Scenario> decoded = setplay::preview::parse_scenario(text);
+  if (!decoded) return 0;
+  const setplay::preview::Scenario scenario = std::move(decoded).value();
 
   const auto& setplays = library();
   const setplay::Setplay& chosen = setplays[(choice & 0x0f) % setplays.size()];

@@ -13,15 +13,14 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  setplay::preview::Scenario scenario;
-  std::string error;
-  if (!setplay::preview::parse_scenario(text, scenario, error)) return 0;
+  const setplay::Result<setplay::preview::Scenario> scenario = setplay::preview::parse_scenario(text);
+  if (!scenario) return 0;
 
-  const std::string written = setplay::preview::scenario_to_json(scenario);
-  setplay::preview::Scenario again;
-  setplay::fuzz::check(setplay::preview::parse_scenario(written, again, error),
-                       "scenario_to_json output does not decode", written + "\n" + error);
-  setplay::fuzz::check(setplay::preview::scenario_to_json(again) == written, "scenario round trip changed it",
+  const std::string written = setplay::preview::scenario_to_json(*scenario);
+  const setplay::Result<setplay::preview::Scenario> again = setplay::preview::parse_scenario(written);
+  setplay::fuzz::check(again.ok(), "scenario_to_json output does not decode",
+                       written + "\n" + (again ? "" : again.error().message));
+  setplay::fuzz::check(again && setplay::preview::scenario_to_json(*again) == written, "scenario round trip changed it",
                        written);
   return 0;
 }

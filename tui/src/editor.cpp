@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "preview_sim/preview.hpp"
+#include "setplay/json.hpp"
 #include "tui/editor.hpp"
 #include "tui/formation_editor.hpp"
 
@@ -921,13 +922,17 @@ void Editor::load_scenario() {
   scenario_path_ = sibling.string();
   if (!host_.exists(scenario_path_)) return;
   std::string error;
-  preview::Scenario decoded;
   auto text = host_.read_file(scenario_path_, error);
-  if (!text || !preview::parse_scenario(*text, decoded, error)) {
+  if (!text) {
     scenario_error_ = scenario_path_ + ": " + error;
     return;
   }
-  scenario_ = std::move(decoded);
+  Result<preview::Scenario> decoded = preview::parse_scenario(*text);
+  if (!decoded) {
+    scenario_error_ = scenario_path_ + ": " + describe(decoded.error());
+    return;
+  }
+  scenario_ = std::move(decoded).value();
 }
 
 void Editor::start_preview() {

@@ -376,9 +376,9 @@ TEST_F(EditorTest, EmptyLibraryIsRefused) {
 TEST_F(EditorTest, TheSiblingScenarioPutsItsOpponentsOnTheField) {
   host.files["lib/corner.scenario.json"] = read_source("setplays/thesis_corner.blocked.scenario.json");
   Editor editor = open();
-  preview::Scenario scenario;
-  std::string error;
-  ASSERT_TRUE(preview::parse_scenario(host.files["lib/corner.scenario.json"], scenario, error)) << error;
+  const Result<preview::Scenario> decoded = preview::parse_scenario(host.files["lib/corner.scenario.json"]);
+  ASSERT_TRUE(decoded) << decoded.error().message;
+  const preview::Scenario& scenario = *decoded;
   ASSERT_FALSE(scenario.opponents.empty());
   Grid grid(120, 40);
   editor.render(grid);

@@ -96,12 +96,13 @@ Result<team::Strategy> decode_strategy_text(std::string_view json_text);
 // (msl: cambada_2008, rcss2d: rcss2d_442).
 std::shared_ptr<const team::Strategy> default_strategy(std::string_view profile);
 
-// Strict: an unknown field, a wrong type or a bad value fails, and `error` names the
-// field ("opponents[1].behaviour: expected one of static, mark_nearest, press_ball, keeper").
+// Strict: an unknown field, a wrong type or a bad value is a Failure whose `where` is the
+// field's JSON Pointer ("/opponents/1/behaviour", message "expected one of static,
+// mark_nearest, press_ball, keeper"); describe() (setplay/json.hpp) joins the two.
 // Fields left out keep the defaults above.
-bool parse_scenario(std::string_view json_text, Scenario& out, std::string& error);
+Result<Scenario> parse_scenario(std::string_view json_text);
 // The same from JSON already parsed (the server's request body), without a dump and re-parse.
-bool decode_scenario(const nlohmann::json& scenario, Scenario& out, std::string& error);
+Result<Scenario> decode_scenario(const nlohmann::json& scenario);
 std::string scenario_to_json(const Scenario& scenario);  // parse_scenario reads it back
 
 // Our players at the step-0 positions, the ball at the lead player, the play mode that
