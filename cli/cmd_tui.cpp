@@ -21,17 +21,9 @@ int run_tui_command(const TuiArguments& args) {
   options.path = args.path;
   options.ascii = args.ascii;
   options.profile = args.profile;
-  // The terminal editor's host interface keeps its own (value, message) shape.
-  options.read_file = [](const std::string& path, std::string& error) -> std::optional<std::string> {
-    Result<std::string> text = read_input(path);
-    if (text) return std::move(text).value();
-    error = text.error().message;
-    return std::nullopt;
-  };
-  options.write_atomically = [](const std::string& path, std::string_view text, std::string& error) {
-    const Result<void> written = write_file_atomically(path, text);
-    if (!written) error = written.error().message;
-    return written.ok();
+  options.read_file = [](const std::string& path) { return read_input(path); };
+  options.write_atomically = [](const std::string& path, std::string_view text) {
+    return write_file_atomically(path, text);
   };
   options.choose_profile = [](const ParseResult& parsed, const std::string& path, const std::string& option,
                               std::string& source) {

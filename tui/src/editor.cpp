@@ -80,8 +80,11 @@ bool Editor::load_file(const std::string& path, std::string& error) {
     return true;
   }
   formation_.reset();
-  auto text = host_.read_file(path, error);
-  if (!text) return false;
+  auto text = host_.read_file(path);
+  if (!text) {
+    error = text.error().message;
+    return false;
+  }
   if (auto reason = binary_reason(*text)) {
     error = path + ": " + *reason + "; not opened";
     return false;
@@ -508,11 +511,10 @@ void Editor::edit_inspector_row() {
 // ------------------------------------------------------------------- files
 void Editor::save() {
   if (path_.empty()) return;
-  std::string error;
-  auto disk = host_.read_file(path_, error);
+  auto disk = host_.read_file(path_);
   if (!host_.exists(path_)) disk = std::string();  // deleted meanwhile: writing recreates it
   else if (!disk) {
-    message_ = "save: " + error;
+    message_ = "save: " + disk.error().message;
     message_is_error_ = true;
     return;
   }
@@ -525,9 +527,8 @@ void Editor::save() {
 }
 
 void Editor::write_now(const std::string& path) {
-  std::string error;
-  if (!host_.write_file(path, text_, error)) {
-    message_ = "save: " + error;
+  if (const Result<void> written = host_.write_file(path, text_); !written) {
+    message_ = "save: " + written.error().message;
     message_is_error_ = true;
     return;
   }
@@ -556,8 +557,7 @@ void Editor::check_disk() {
   const auto now = host_.stamp(path_);
   if (now == disk_stamp_) return;
   disk_stamp_ = now;
-  std::string error;
-  auto disk = now ? host_.read_file(path_, error) : std::optional<std::string>();
+  const auto disk = now ? host_.read_file(path_) : Result<std::string>(Failure{path_ + " is gone", path_});
   if (!disk) {
     message_ = path_ + " is gone from disk; s writes it again";
     message_is_error_ = true;
@@ -578,12 +578,11 @@ void Editor::check_disk() {
 }
 
 void Editor::open_external_editor() {
-  std::string error;
   const std::string name = path_.empty() ? "setplay.setplay" : std::filesystem::path(path_).filename().string();
-  auto edited = host_.edit_externally(text_, name, error);
+  auto edited = host_.edit_externally(text_, name);
   redraw_ = true;
   if (!edited) {
-    message_ = "$EDITOR: " + error;
+    message_ = "$EDITOR: " + edited.error().message;
     message_is_error_ = true;
     return;
   }
@@ -669,9 +668,9 @@ void Editor::handle(const Key& key) {
       return;
     case Mode::confirm_delete:
       if (key.kind == KeyKind::character && key.ch == U'y') {
-        std::string error;
-        if (host_.remove_file(library_path(pending_delete_), error)) message_ = "deleted " + pending_delete_;
-        else message_ = "delete: " + error, message_is_error_ = true;
+        if (const Result<void> removed = host_.remove_file(library_path(pending_delete_)))
+          message_ = "deleted " + pending_delete_;
+        else message_ = "delete: " + removed.error().message, message_is_error_ = true;
         refresh_library();
       } else {
         message_ = "not deleted";
@@ -921,10 +920,9 @@ void Editor::load_scenario() {
   sibling.replace_extension(".scenario.json");
   scenario_path_ = sibling.string();
   if (!host_.exists(scenario_path_)) return;
-  std::string error;
-  auto text = host_.read_file(scenario_path_, error);
+  auto text = host_.read_file(scenario_path_);
   if (!text) {
-    scenario_error_ = scenario_path_ + ": " + error;
+    scenario_error_ = scenario_path_ + ": " + text.error().message;
     return;
   }
   Result<preview::Scenario> decoded = preview::parse_scenario(*text);
@@ -1062,9 +1060,8 @@ void Editor::handle_library(const Key& key) {
       message_is_error_ = true;
       return;
     }
-    std::string error;
-    if (!host_.write_file(path, text, error)) {
-      message_ = error;
+    if (const Result<void> written = host_.write_file(path, text); !written) {
+      message_ = written.error().message;
       message_is_error_ = true;
       return;
     }
@@ -1093,10 +1090,9 @@ void Editor::handle_library(const Key& key) {
         if (library_selected_ < library_files_.size()) {
           const std::string source = library_files_[library_selected_];
           prompt("duplicate " + source + " as", file_stem(source) + "-copy", [this, create, source](const std::string& name) {
-            std::string error;
-            auto text = host_.read_file(library_path(source), error);
+            auto text = host_.read_file(library_path(source));
             if (!text) {
-              message_ = error;
+              message_ = text.error().message;
               message_is_error_ = true;
               return;
             }

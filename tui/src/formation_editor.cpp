@@ -47,8 +47,11 @@ std::vector<Vec2> rectangle(const team::Rect& r) {
 FormationEditor::FormationEditor(Host& host, bool ascii) : host_(host), ascii_(ascii) {}
 
 bool FormationEditor::open(const std::string& path, std::string& error) {
-  auto text = host_.read_file(path, error);
-  if (!text) return false;
+  auto text = host_.read_file(path);
+  if (!text) {
+    error = text.error().message;
+    return false;
+  }
   const auto profiles = known_profiles();
   auto decoded = team::decode_strategy(*text, profiles);
   if (!decoded) {
@@ -165,10 +168,9 @@ void FormationEditor::redo() {
 
 // The editor's save rule: the disk must still hold what was read, else the user chooses.
 void FormationEditor::save() {
-  std::string error;
-  auto disk = host_.read_file(path_, error);
+  auto disk = host_.read_file(path_);
   if (host_.exists(path_) && !disk) {
-    message_ = "save: " + error;
+    message_ = "save: " + disk.error().message;
     message_is_error_ = true;
     return;
   }
@@ -183,9 +185,8 @@ void FormationEditor::save() {
 }
 
 void FormationEditor::write_now() {
-  std::string error;
-  if (!host_.write_file(path_, text_, error)) {
-    message_ = "save: " + error;
+  if (const Result<void> written = host_.write_file(path_, text_); !written) {
+    message_ = "save: " + written.error().message;
     message_is_error_ = true;
     return;
   }
@@ -212,8 +213,7 @@ void FormationEditor::check_disk() {
   const auto now = host_.stamp(path_);
   if (now == disk_stamp_) return;
   disk_stamp_ = now;
-  std::string error;
-  auto disk = now ? host_.read_file(path_, error) : std::optional<std::string>();
+  const auto disk = now ? host_.read_file(path_) : Result<std::string>(Failure{path_ + " is gone", path_});
   if (!disk) {
     message_ = path_ + " is gone from disk; s writes it again";
     message_is_error_ = true;

@@ -213,16 +213,13 @@ class PosixHost : public Host {
  public:
   PosixHost(const TuiOptions& options, Terminal* terminal) : options_(options), terminal_(terminal) {}
 
-  std::optional<std::string> read_file(const std::string& path, std::string& error) override {
-    return options_.read_file(path, error);
+  Result<std::string> read_file(const std::string& path) override { return options_.read_file(path); }
+  Result<void> write_file(const std::string& path, std::string_view text) override {
+    return options_.write_atomically(path, text);
   }
-  bool write_file(const std::string& path, std::string_view text, std::string& error) override {
-    return options_.write_atomically(path, text, error);
-  }
-  bool remove_file(const std::string& path, std::string& error) override {
-    if (::unlink(path.c_str()) == 0) return true;
-    error = path + ": " + std::strerror(errno);
-    return false;
+  Result<void> remove_file(const std::string& path) override {
+    if (::unlink(path.c_str()) == 0) return {};
+    return Failure{path + ": " + std::strerror(errno), path};
   }
   std::optional<FileStamp> stamp(const std::string& path) override {
     struct stat info {};
@@ -253,21 +250,16 @@ class PosixHost : public Host {
                              std::string& source) override {
     return options_.choose_profile(parsed, path, option, source);
   }
-  std::optional<std::string> edit_externally(const std::string& text, const std::string& file_name,
-                                             std::string& error) override {
+  Result<std::string> edit_externally(const std::string& text, const std::string& file_name) override {
     const char* editor = std::getenv("VISUAL");
     if (!editor || !*editor) editor = std::getenv("EDITOR");
     if (!editor || !*editor) editor = "vi";
     char folder[] = "/tmp/setplay-tui-XXXXXX";
-    if (!::mkdtemp(folder)) {
-      error = std::string("cannot make a temporary folder: ") + std::strerror(errno);
-      return std::nullopt;
-    }
+    if (!::mkdtemp(folder)) return Failure{std::string("cannot make a temporary folder: ") + std::strerror(errno), {}};
     const std::string path = std::string(folder) + "/" + file_name;
-    std::optional<std::string> result;
-    if (!options_.write_atomically(path, text, error)) {
+    if (Result<void> written = options_.write_atomically(path, text); !written) {
       ::rmdir(folder);
-      return std::nullopt;
+      return written.error();
     }
     if (terminal_) terminal_->suspend();
     const pid_t child = ::fork();
@@ -281,11 +273,14 @@ class PosixHost : public Host {
       while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
       }
     if (terminal_) terminal_->resume();
-    if (child < 0) error = std::string("cannot start ") + editor + ": " + std::strerror(errno);
-    else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-      error = std::string(editor) + " failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-              "); the text is unchanged";
-    else result = options_.read_file(path, error);
+    Result<std::string> result = [&]() -> Result<std::string> {
+      if (child < 0) return Failure{std::string("cannot start ") + editor + ": " + std::strerror(errno), {}};
+      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        return Failure{std::string(editor) + " failed (exit status " +
+                           std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + "); the text is unchanged",
+                       {}};
+      return options_.read_file(path);
+    }();
     std::error_code ec;
     std::filesystem::remove_all(folder, ec);
     return result;

@@ -14,6 +14,7 @@
 #include "render/svg.hpp"
 #include "setplay/edit.hpp"
 #include "setplay/setplay.hpp"
+#include "setplay/support/result.hpp"
 #include "tui/field_view.hpp"
 #include "tui/grid.hpp"
 #include "tui/preview_player.hpp"
@@ -51,10 +52,10 @@ struct FileStamp {
 class Host {
  public:
   virtual ~Host() = default;
-  virtual std::optional<std::string> read_file(const std::string& path, std::string& error) = 0;
+  virtual Result<std::string> read_file(const std::string& path) = 0;
   // Atomic, as every writer of this project writes (cli/io.cpp).
-  virtual bool write_file(const std::string& path, std::string_view text, std::string& error) = 0;
-  virtual bool remove_file(const std::string& path, std::string& error) = 0;
+  virtual Result<void> write_file(const std::string& path, std::string_view text) = 0;
+  virtual Result<void> remove_file(const std::string& path) = 0;
   virtual std::optional<FileStamp> stamp(const std::string& path) = 0;
   virtual bool exists(const std::string& path) = 0;
   virtual bool is_directory(const std::string& path) = 0;
@@ -62,10 +63,9 @@ class Host {
   // The profile for a file (docs/profiles.md): the option, the sibling scenario, the coordinates.
   virtual std::string choose_profile(const ParseResult& parsed, const std::string& path,
                                      const std::string& option, std::string& source) = 0;
-  // Lets the user edit `text` in $EDITOR (the terminal handed over meanwhile); nullopt
-  // when that failed, with `error` saying why.
-  virtual std::optional<std::string> edit_externally(const std::string& text, const std::string& file_name,
-                                                     std::string& error) = 0;
+  // Lets the user edit `text` in $EDITOR (the terminal handed over meanwhile); the
+  // edited text, or a Failure saying why that failed.
+  virtual Result<std::string> edit_externally(const std::string& text, const std::string& file_name) = 0;
   virtual double now_seconds() = 0;
 };
 

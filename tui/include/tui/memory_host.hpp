@@ -19,21 +19,21 @@ class MemoryHost : public Host {
   double clock = 0;
   int writes = 0;
 
-  std::optional<std::string> read_file(const std::string& path, std::string& error) override {
+  Result<std::string> read_file(const std::string& path) override {
     auto found = files.find(path);
-    if (found == files.end()) {
-      error = path + ": cannot open: No such file or directory";
-      return std::nullopt;
-    }
+    if (found == files.end()) return Failure{path + ": cannot open: No such file or directory", path};
     return found->second;
   }
-  bool write_file(const std::string& path, std::string_view text, std::string&) override {
+  Result<void> write_file(const std::string& path, std::string_view text) override {
     files[path] = std::string(text);
     ++versions[path];
     ++writes;
-    return true;
+    return {};
   }
-  bool remove_file(const std::string& path, std::string&) override { return files.erase(path) == 1; }
+  Result<void> remove_file(const std::string& path) override {
+    if (files.erase(path) == 1) return {};
+    return Failure{path + ": No such file or directory", path};
+  }
   std::optional<FileStamp> stamp(const std::string& path) override {
     if (!files.count(path)) return std::nullopt;
     return FileStamp{versions[path], files[path].size(), 1};
@@ -52,13 +52,10 @@ class MemoryHost : public Host {
     source = option.empty() ? "coordinates" : "option";
     return option.empty() ? std::string(infer_profile(parsed.document).name) : option;
   }
-  std::optional<std::string> edit_externally(const std::string& text, const std::string&, std::string& error) override {
-    if (!editor_result) {
-      error = "no editor";
-      return std::nullopt;
-    }
+  Result<std::string> edit_externally(const std::string& text, const std::string&) override {
+    if (!editor_result) return Failure{"no editor", {}};
     (void)text;
-    return editor_result;
+    return *editor_result;
   }
   double now_seconds() override { return clock; }
 };

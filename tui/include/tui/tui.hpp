@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "setplay/setplay.hpp"
+#include "setplay/support/result.hpp"
 
 namespace setplay::tui {
 
@@ -16,8 +17,8 @@ struct TuiOptions {
   std::string path;     // a .setplay file or a library folder
   bool ascii = false;   // --ascii; also when the locale is not UTF-8
   std::string profile;  // --profile
-  std::function<std::optional<std::string>(const std::string& path, std::string& error)> read_file;
-  std::function<bool(const std::string& path, std::string_view text, std::string& error)> write_atomically;
+  std::function<Result<std::string>(const std::string& path)> read_file;
+  std::function<Result<void>(const std::string& path, std::string_view text)> write_atomically;
   std::function<std::string(const ParseResult& parsed, const std::string& path, const std::string& option,
                             std::string& source)>
       choose_profile;
