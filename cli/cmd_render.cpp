@@ -57,10 +57,10 @@ int run_render(const RenderArguments& args) {
 
   const auto rendered = render::render_svg(*chosen, *profile, options);
   if (!rendered.ok()) {
-    std::cerr << source->name << ": " << rendered.error << "\n";
+    std::cerr << source->name << ": " << rendered.error().message << "\n";
     return exit_findings;
   }
-  return write_output(args.output, rendered.svg, "render") ? exit_ok : exit_findings;
+  return write_output(args.output, rendered->svg, "render") ? exit_ok : exit_findings;
 }
 
 const CommandRegistration render_command{Command{

@@ -504,19 +504,16 @@ Vec2 FieldTransform::to_field(Vec2 svg) const {
   return {x, y_down ? down : -down};
 }
 
-RenderResult render_svg(const Setplay& setplay, const FieldProfile& profile,
-                        const RenderOptions& options) {
-  RenderResult result;
-  if (profile.length <= 0 || profile.width <= 0) {
-    result.error = "profile `" + std::string(profile.name) + "` has no field size";
-    return result;
-  }
+Result<Rendered> render_svg(const Setplay& setplay, const FieldProfile& profile,
+                            const RenderOptions& options) {
+  if (profile.length <= 0 || profile.width <= 0)
+    return Failure{"profile `" + std::string(profile.name) + "` has no field size", {}};
   const auto figures = layout_setplay(setplay, profile, options);
-  if (figures.empty()) {
-    result.error = options.step ? "setplay `" + setplay.name + "` has no step " + std::to_string(*options.step)
-                                : "setplay `" + setplay.name + "` has no steps";
-    return result;
-  }
+  if (figures.empty())
+    return Failure{options.step ? "setplay `" + setplay.name + "` has no step " + std::to_string(*options.step)
+                                : "setplay `" + setplay.name + "` has no steps",
+                   {}};
+  Rendered result;
 
   const double field_px = std::clamp(options.field_pixels, 200.0, 4000.0);
   const View view = options.zoom ? zoomed_view(figures, profile) : View{-profile.length / 2, -profile.width / 2,

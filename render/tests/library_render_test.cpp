@@ -58,21 +58,21 @@ TEST(LibraryRender, EveryLibrarySetplayDraws) {
     ASSERT_NE(profile, nullptr);
     for (const auto& setplay : parsed.document.setplays) {
       const auto result = render_svg(setplay, *profile);
-      ASSERT_TRUE(result.ok()) << result.error;
-      const auto check = testing::check_xml(result.svg);
+      ASSERT_TRUE(result.ok()) << result.error().message;
+      const auto check = testing::check_xml(result->svg);
       EXPECT_TRUE(check.ok) << check.problem;
-      EXPECT_EQ(count(result.svg, "class=\"step\""), setplay.steps.size());
-      EXPECT_EQ(result.panels.size(), setplay.steps.size());
+      EXPECT_EQ(count(result->svg, "class=\"step\""), setplay.steps.size());
+      EXPECT_EQ(result->panels.size(), setplay.steps.size());
       for (const auto& player : setplay.players) {
         if (!player.is_role()) continue;
-        EXPECT_GE(count(result.svg, ">" + player.role + "<"), setplay.steps.size()) << player.role;
+        EXPECT_GE(count(result->svg, ">" + player.role + "<"), setplay.steps.size()) << player.role;
       }
       std::size_t arrows = 0;
       for (const auto& figure : layout_setplay(setplay, *profile)) {
         arrows += figure.arrows.size();
         for (const auto& player : figure.players) EXPECT_TRUE(player.known) << player.label;
       }
-      EXPECT_EQ(count(result.svg, "class=\"arrow "), arrows);
+      EXPECT_EQ(count(result->svg, "class=\"arrow "), arrows);
       // Counted from the directives themselves: one shot arrow per (shoot) and one pass
       // arrow per player a (bto :players ...) names.
       std::size_t shots = 0, passes = 0;
@@ -84,8 +84,8 @@ TEST(LibraryRender, EveryLibrarySetplayDraws) {
               if (action.kind == ActionKind::shoot) shots += directive.players.size();
               if (action.kind == ActionKind::bto) passes += directive.players.size() * action.players.size();
             }
-      EXPECT_EQ(count(result.svg, "class=\"arrow shot\""), shots);
-      EXPECT_EQ(count(result.svg, "class=\"arrow pass\""), passes);
+      EXPECT_EQ(count(result->svg, "class=\"arrow shot\""), shots);
+      EXPECT_EQ(count(result->svg, "class=\"arrow pass\""), passes);
     }
   }
 }

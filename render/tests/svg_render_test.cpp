@@ -280,7 +280,7 @@ TEST(Layout, PlacesOfTheNextStepAreRuns) {
   const auto watched = layout_setplay(watcher, profile("msl"));
   ASSERT_EQ(watched.size(), 1u);
   EXPECT_FALSE(watched[0].ball.has_value());
-  EXPECT_EQ(render_svg(watcher, profile("msl")).svg.find("class=\"ball\""), std::string::npos);
+  EXPECT_EQ(render_svg(watcher, profile("msl"))->svg.find("class=\"ball\""), std::string::npos);
   EXPECT_EQ(figures[1].ball, (Vec2{-3, 2}));  // the pass went to the taker
 }
 
@@ -288,50 +288,50 @@ TEST(Layout, PlacesOfTheNextStepAreRuns) {
 TEST(RenderSvg, ThesisCornerIsWellFormedWithRolesAndArrows) {
   const auto setplay = parse_one(thesis_corner);
   const auto result = render_svg(setplay, profile("rcss2d"));
-  ASSERT_TRUE(result.ok()) << result.error;
-  const auto check = check_xml(result.svg);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  const auto check = check_xml(result->svg);
   EXPECT_TRUE(check.ok) << check.problem;
   for (const char* role : {"cornerP", "receiver", "shooter"})
-    EXPECT_EQ(count(result.svg, std::string(">") + role + "<"), 3u) << role;  // one label a step
-  EXPECT_EQ(count(result.svg, "class=\"arrow "), 3u);
-  EXPECT_EQ(count(result.svg, "class=\"arrow pass\""), 2u);
-  EXPECT_EQ(count(result.svg, "class=\"arrow shot\""), 1u);
-  EXPECT_EQ(count(result.svg, "class=\"step\""), 3u);
-  EXPECT_EQ(count(result.svg, "class=\"legend-"), 4u);  // pass, run, dribble, shot
-  EXPECT_NE(result.svg.find("Step 2 \u00b7 lead shooter"), std::string::npos);
+    EXPECT_EQ(count(result->svg, std::string(">") + role + "<"), 3u) << role;  // one label a step
+  EXPECT_EQ(count(result->svg, "class=\"arrow "), 3u);
+  EXPECT_EQ(count(result->svg, "class=\"arrow pass\""), 2u);
+  EXPECT_EQ(count(result->svg, "class=\"arrow shot\""), 1u);
+  EXPECT_EQ(count(result->svg, "class=\"step\""), 3u);
+  EXPECT_EQ(count(result->svg, "class=\"legend-"), 4u);  // pass, run, dribble, shot
+  EXPECT_NE(result->svg.find("Step 2 \u00b7 lead shooter"), std::string::npos);
 }
 
 TEST(RenderSvg, PlayersAreDrawnWhereTheTransformPutsThem) {
   const auto setplay = parse_one(thesis_corner);
   const auto result = render_svg(setplay, profile("rcss2d"), {.step = 0u});
-  ASSERT_TRUE(result.ok()) << result.error;
-  ASSERT_EQ(result.panels.size(), 1u);
-  const auto& t = result.panels[0];
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  ASSERT_EQ(result->panels.size(), 1u);
+  const auto& t = result->panels[0];
   EXPECT_NEAR(t.pixels_per_metre, 720.0 / 105.0, 1e-12);
   for (const Vec2 position : {Vec2{52, 34}, Vec2{40, 25}, Vec2{36, 2}}) {
     const Vec2 svg = t.to_svg(position);
     const std::string circle = "cx=\"" + format_coordinate(svg.x) + "\" cy=\"" + format_coordinate(svg.y) +
                                "\" r=\"10\"";
-    EXPECT_NE(result.svg.find(circle), std::string::npos) << circle;
+    EXPECT_NE(result->svg.find(circle), std::string::npos) << circle;
   }
   // The field's outer line is the rectangle from (-52.5, -34) to (52.5, 34).
   const Vec2 top_left = t.to_svg({-52.5, -34});
   const std::string line = "x=\"" + format_coordinate(top_left.x) + "\" y=\"" + format_coordinate(top_left.y) +
                            "\" width=\"720\" height=\"" + format_coordinate(68 * 720.0 / 105.0) + "\"";
-  EXPECT_NE(result.svg.find(line), std::string::npos) << line;
+  EXPECT_NE(result->svg.find(line), std::string::npos) << line;
 }
 
 TEST(RenderSvg, ArrowCountFollowsTheDirectives) {
   const auto setplay = parse_one(every_move);
   const auto result = render_svg(setplay, profile("rcss2d"), {.step = 0u});
-  ASSERT_TRUE(result.ok()) << result.error;
-  EXPECT_TRUE(check_xml(result.svg).ok);
-  EXPECT_EQ(count(result.svg, "class=\"arrow "), 5u);
-  EXPECT_EQ(count(result.svg, "class=\"arrow run\""), 1u);
-  EXPECT_EQ(count(result.svg, "class=\"arrow dribble\""), 1u);
-  EXPECT_EQ(count(result.svg, "class=\"arrow-tag\""), 5u);  // two alternatives: each arrow says which
-  EXPECT_NE(result.svg.find("stroke-dasharray=\"7 5\""), std::string::npos);  // runs are dashed
-  EXPECT_GE(count(result.svg, "class=\"region\""), 3u);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  EXPECT_TRUE(check_xml(result->svg).ok);
+  EXPECT_EQ(count(result->svg, "class=\"arrow "), 5u);
+  EXPECT_EQ(count(result->svg, "class=\"arrow run\""), 1u);
+  EXPECT_EQ(count(result->svg, "class=\"arrow dribble\""), 1u);
+  EXPECT_EQ(count(result->svg, "class=\"arrow-tag\""), 5u);  // two alternatives: each arrow says which
+  EXPECT_NE(result->svg.find("stroke-dasharray=\"7 5\""), std::string::npos);  // runs are dashed
+  EXPECT_GE(count(result->svg, "class=\"region\""), 3u);
 }
 
 TEST(RenderSvg, MslFieldUsesItsOwnGeometry) {
@@ -344,16 +344,16 @@ TEST(RenderSvg, MslFieldUsesItsOwnGeometry) {
   )");
   const auto& msl = profile("msl");
   const auto result = render_svg(setplay, msl);
-  ASSERT_TRUE(result.ok()) << result.error;
-  EXPECT_TRUE(check_xml(result.svg).ok);
-  ASSERT_EQ(result.panels.size(), 1u);
-  const auto& t = result.panels[0];
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  EXPECT_TRUE(check_xml(result->svg).ok);
+  ASSERT_EQ(result->panels.size(), 1u);
+  const auto& t = result->panels[0];
   EXPECT_NEAR(t.pixels_per_metre, 40, 1e-12);  // 720 px for 18 m
   const Vec2 centre = t.to_svg({0, 0});
   const std::string circle = "cx=\"" + format_coordinate(centre.x) + "\" cy=\"" + format_coordinate(centre.y) +
                              "\" r=\"80\"";  // the 2 m centre circle
-  EXPECT_NE(result.svg.find(circle), std::string::npos);
-  EXPECT_NE(result.svg.find("18 \u00d7 12 m"), std::string::npos);
+  EXPECT_NE(result->svg.find(circle), std::string::npos);
+  EXPECT_NE(result->svg.find("18 \u00d7 12 m"), std::string::npos);
 }
 
 TEST(RenderSvg, ZoomShowsThePartOfTheFieldInUse) {
@@ -363,12 +363,12 @@ TEST(RenderSvg, ZoomShowsThePartOfTheFieldInUse) {
   RenderOptions options;
   options.zoom = true;
   const auto zoomed = render_svg(setplay, rcss, options);
-  ASSERT_TRUE(zoomed.ok()) << zoomed.error;
-  const auto check = check_xml(zoomed.svg);
+  ASSERT_TRUE(zoomed.ok()) << zoomed.error().message;
+  const auto check = check_xml(zoomed->svg);
   EXPECT_TRUE(check.ok) << check.problem;
-  ASSERT_EQ(zoomed.panels.size(), 3u);
-  const auto& t = zoomed.panels[0];
-  EXPECT_GT(t.pixels_per_metre, 1.3 * full.panels[0].pixels_per_metre);
+  ASSERT_EQ(zoomed->panels.size(), 3u);
+  const auto& t = zoomed->panels[0];
+  EXPECT_GT(t.pixels_per_metre, 1.3 * full->panels[0].pixels_per_metre);
   // Every player still lands inside the drawn view, and the transform inverts.
   for (const Vec2 position : {Vec2{52, 34}, Vec2{40, 25}, Vec2{36, 2}}) {
     const Vec2 svg = t.to_svg(position);
@@ -379,17 +379,17 @@ TEST(RenderSvg, ZoomShowsThePartOfTheFieldInUse) {
     EXPECT_NEAR(back.x, position.x, 1e-9);
     EXPECT_NEAR(back.y, position.y, 1e-9);
     const std::string circle = "cx=\"" + format_coordinate(svg.x) + "\" cy=\"" + format_coordinate(svg.y) + "\"";
-    EXPECT_NE(zoomed.svg.find(circle), std::string::npos) << circle;
+    EXPECT_NE(zoomed->svg.find(circle), std::string::npos) << circle;
   }
-  EXPECT_EQ(count(zoomed.svg, "<clipPath"), 3u);
-  EXPECT_EQ(count(zoomed.svg, "class=\"arrow "), 3u);
+  EXPECT_EQ(count(zoomed->svg, "<clipPath"), 3u);
+  EXPECT_EQ(count(zoomed->svg, "class=\"arrow "), 3u);
 }
 
 TEST(RenderSvg, MissingStepIsAnError) {
   const auto setplay = parse_one(thesis_corner);
   const auto result = render_svg(setplay, profile("rcss2d"), {.step = 7u});
   EXPECT_FALSE(result.ok());
-  EXPECT_EQ(result.error, "setplay `simpleCorner` has no step 7");
+  EXPECT_EQ(result.error().message, "setplay `simpleCorner` has no step 7");
 }
 
 TEST(RenderSvg, TextIsEscaped) {
@@ -397,9 +397,9 @@ TEST(RenderSvg, TextIsEscaped) {
   setplay.comment = "corner <left> & \"right\"";
   const auto result = render_svg(setplay, profile("rcss2d"));
   ASSERT_TRUE(result.ok());
-  const auto check = check_xml(result.svg);
+  const auto check = check_xml(result->svg);
   EXPECT_TRUE(check.ok) << check.problem;
-  EXPECT_NE(result.svg.find("corner &lt;left&gt; &amp; &quot;right&quot;"), std::string::npos);
+  EXPECT_NE(result->svg.find("corner &lt;left&gt; &amp; &quot;right&quot;"), std::string::npos);
 }
 
 // ------------------------------------------------------------------------ traces
@@ -459,10 +459,10 @@ TEST(RenderSvg, TracePathsAreDrawnPerStep) {
 
   const auto result = render_svg(setplay, profile("rcss2d"), {.step = std::nullopt, .trace = &trace});
   ASSERT_TRUE(result.ok());
-  EXPECT_TRUE(check_xml(result.svg).ok);
-  EXPECT_EQ(count(result.svg, "class=\"trace-path\""), 3u);
-  EXPECT_EQ(count(result.svg, "class=\"trace-ball\""), 1u);
-  EXPECT_NE(result.svg.find("preview: finished"), std::string::npos);
+  EXPECT_TRUE(check_xml(result->svg).ok);
+  EXPECT_EQ(count(result->svg, "class=\"trace-path\""), 3u);
+  EXPECT_EQ(count(result->svg, "class=\"trace-ball\""), 1u);
+  EXPECT_NE(result->svg.find("preview: finished"), std::string::npos);
 }
 
 }  // namespace

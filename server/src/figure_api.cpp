@@ -38,8 +38,8 @@ json render_route(const json& request) {
   options.zoom = request.contains("zoom") && request.at("zoom").is_boolean() && request.at("zoom").get<bool>();
   if (auto width = optional_index(request, "width", 4000)) options.field_pixels = std::max<std::uint32_t>(*width, 200);
   const auto rendered = render::render_svg(setplays[index], profile, options);
-  if (!rendered.ok()) throw ApiError(422, rendered.error);
-  return {{"svg", rendered.svg}, {"setplay", setplays[index].name}, {"profile", profile.name}};
+  if (!rendered.ok()) throw ApiError(422, rendered.error().message);
+  return {{"svg", rendered->svg}, {"setplay", setplays[index].name}, {"profile", profile.name}};
 }
 
 }  // namespace setplay::server

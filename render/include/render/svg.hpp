@@ -113,14 +113,13 @@ struct RenderOptions {
 std::vector<StepFigure> layout_setplay(const Setplay& setplay, const FieldProfile& profile,
                                        const RenderOptions& options = {});
 
-struct RenderResult {
+struct Rendered {
   std::string svg;
-  std::string error;  // non-empty: nothing rendered (e.g. "step 7 does not exist")
   std::vector<FieldTransform> panels;  // where each step's field was drawn, in step order
-  bool ok() const { return error.empty(); }
 };
 
-RenderResult render_svg(const Setplay& setplay, const FieldProfile& profile,
+// The drawing, or a Failure when there is nothing to draw ("setplay `x` has no step 7").
+Result<Rendered> render_svg(const Setplay& setplay, const FieldProfile& profile,
                         const RenderOptions& options = {});
 
 // The class names the SVG gives to arrows, one per MoveKind ("arrow pass", ...).
