@@ -110,11 +110,10 @@ std::optional<ProfileChoice> given_profile(const std::string& path, const std::s
     if (scenario.extension() == ".setplay") {
       scenario.replace_extension(".scenario.json");
       // Read as the preview reads it: a scenario that does not decode names no field.
-      std::string error;
-      preview::Scenario decoded;
-      if (const auto text = read_input(scenario.string());
-          text && preview::parse_scenario(*text, decoded, error) && find_profile(decoded.profile) != nullptr)
-        return ProfileChoice{decoded.profile, "scenario"};
+      if (const auto text = read_input(scenario.string())) {
+        const Result<preview::Scenario> decoded = preview::parse_scenario(*text);
+        if (decoded && find_profile(decoded->profile) != nullptr) return ProfileChoice{decoded->profile, "scenario"};
+      }
     }
   }
   return std::nullopt;

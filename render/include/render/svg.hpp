@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "setplay/model.hpp"
+#include "setplay/support/result.hpp"
 #include "setplay/vocabulary.hpp"
 
 namespace setplay::render {
@@ -57,9 +58,9 @@ struct Trace {
   std::string outcome;  // from the summary line: finished | aborted | timeout; empty if none
 };
 
-// Reads frames and the summary; header and event lines are skipped. On bad input returns
-// false with `error` naming the line ("line 4: frame without `ball`").
-bool parse_trace(std::string_view jsonl, Trace& trace, std::string& error);
+// Reads frames and the summary; header and event lines are skipped. Bad input is a
+// Failure whose message names the line ("line 4: ball: expected an object {x, y}").
+Result<Trace> parse_trace(std::string_view jsonl);
 
 // ---------------------------------------------------------------------- step figures
 // What a step's drawing shows, in field metres, before any pixel is placed. Exposed so
@@ -112,14 +113,13 @@ struct RenderOptions {
 std::vector<StepFigure> layout_setplay(const Setplay& setplay, const FieldProfile& profile,
                                        const RenderOptions& options = {});
 
-struct RenderResult {
+struct Rendered {
   std::string svg;
-  std::string error;  // non-empty: nothing rendered (e.g. "step 7 does not exist")
   std::vector<FieldTransform> panels;  // where each step's field was drawn, in step order
-  bool ok() const { return error.empty(); }
 };
 
-RenderResult render_svg(const Setplay& setplay, const FieldProfile& profile,
+// The drawing, or a Failure when there is nothing to draw ("setplay `x` has no step 7").
+Result<Rendered> render_svg(const Setplay& setplay, const FieldProfile& profile,
                         const RenderOptions& options = {});
 
 // The class names the SVG gives to arrows, one per MoveKind ("arrow pass", ...).
