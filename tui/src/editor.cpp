@@ -90,8 +90,7 @@ bool Editor::load_file(const std::string& path, std::string& error) {
   disk_text_ = *text;
   disk_stamp_ = host_.stamp(path);
   disk_changed_ = false;
-  undo_.clear();
-  redo_.clear();
+  history_.clear();
   flash_.reset();
   setplay_ = 0;
   step_ = 0;
@@ -247,44 +246,41 @@ bool Editor::run_command(const edit::Command& command, std::string_view what) {
     message_is_error_ = false;
     return true;
   }
-  apply_patch(result.patch, result.undo, true);
+  record_patch(result.patch, result.undo);
   message_ = std::string(what);
   message_is_error_ = false;
   return true;
 }
 
-void Editor::apply_patch(const edit::Patch& patch, const edit::Patch& undo, bool record) {
-  if (record) {
-    undo_.push_back({patch, undo});
-    redo_.clear();
-  }
+void Editor::record_patch(const edit::Patch& patch, const edit::Patch& undo) {
+  history_.record(patch, undo);
+  apply_patch(patch);
+}
+
+void Editor::apply_patch(const edit::Patch& patch) {
   flash_ = std::pair{patch.begin, static_cast<std::uint32_t>(patch.begin + patch.replacement.size())};
   set_text(edit::apply_patch(text_, patch));
   scroll_text_to(patch.begin);
 }
 
 void Editor::undo() {
-  if (undo_.empty()) {
+  const auto patch = history_.undo();
+  if (!patch) {
     message_ = "nothing to undo";
     return;
   }
-  Edit last = undo_.back();
-  undo_.pop_back();
-  apply_patch(last.backward, last.forward, false);
-  redo_.push_back(last);
+  apply_patch(*patch);
   message_ = "undone";
   message_is_error_ = false;
 }
 
 void Editor::redo() {
-  if (redo_.empty()) {
+  const auto patch = history_.redo();
+  if (!patch) {
     message_ = "nothing to redo";
     return;
   }
-  Edit next = redo_.back();
-  redo_.pop_back();
-  apply_patch(next.forward, next.backward, false);
-  undo_.push_back(next);
+  apply_patch(*patch);
   message_ = "redone";
   message_is_error_ = false;
 }
@@ -542,7 +538,7 @@ void Editor::write_now(const std::string& path) {
 void Editor::reload_from_disk(const std::string& disk) {
   if (disk != text_) {
     const edit::Patch whole{0, static_cast<std::uint32_t>(text_.size()), disk};
-    apply_patch(whole, edit::inverse(text_, whole), true);
+    record_patch(whole, edit::inverse(text_, whole));
   }
   disk_text_ = disk;
   disk_stamp_ = host_.stamp(path_);
@@ -591,7 +587,7 @@ void Editor::open_external_editor() {
     return;
   }
   const edit::Patch whole{0, static_cast<std::uint32_t>(text_.size()), *edited};
-  apply_patch(whole, edit::inverse(text_, whole), true);
+  record_patch(whole, edit::inverse(text_, whole));
   const std::size_t errors = static_cast<std::size_t>(
       std::count_if(diagnostics_.begin(), diagnostics_.end(), [](const Diagnostic& d) { return d.severity == Severity::error; }));
   message_ = "$EDITOR: text taken back, " + std::to_string(errors) + " error(s), " +
@@ -617,6 +613,12 @@ void Editor::handle(const Key& key) {
   redraw_ = true;
   if (key.kind == KeyKind::resize) return;
   if (mode_ == Mode::formation && formation_) {
+    // The one key sheet (its "Strategy files" lines), as from the setplay panes.
+    if (key.kind == KeyKind::character && key.ch == U'?' && !formation_->dragging()) {
+      mode_before_prompt_ = mode_;
+      mode_ = Mode::help;
+      return;
+    }
     switch (formation_->handle(key)) {
       case FormationEditor::Outcome::quit: quit_ = true; break;
       case FormationEditor::Outcome::library:

@@ -59,13 +59,13 @@ bool FormationEditor::open(const std::string& path, std::string& error) {
   disk_text_ = *text;
   disk_stamp_ = host_.stamp(path);
   disk_changed_ = false;
-  undo_.clear();
-  redo_.clear();
+  history_.clear();
+  drag_.reset();
   formation_ = static_cast<std::size_t>(decoded->our);
   selected_ = 0;
   ball_ = {};
   set_text(std::move(*text));
-  message_ = "opened " + path + ": Tab picks a positioning, arrows move its home, b moves the ball";
+  message_ = "opened " + path + ": Tab picks a positioning, arrows move its home, b moves the ball; the mouse drags them";
   message_is_error_ = false;
   return true;
 }
@@ -94,8 +94,7 @@ bool FormationEditor::run(const strategy_edit::StrategyCommand& command, const s
     return false;
   }
   if (!result.patch.empty()) {
-    undo_.push_back({result.patch, result.undo});
-    redo_.clear();
+    history_.record(result.patch, result.undo);
     set_text(edit::apply_patch(text_, result.patch));
   }
   message_ = what;
@@ -136,29 +135,138 @@ void FormationEditor::move_priority(int delta) {
 }
 
 void FormationEditor::undo() {
-  if (undo_.empty()) {
+  const auto patch = history_.undo();
+  if (!patch) {
     message_ = "nothing to undo";
     return;
   }
-  Edit e = undo_.back();
-  undo_.pop_back();
-  set_text(edit::apply_patch(text_, e.backward));
-  redo_.push_back(e);
+  set_text(edit::apply_patch(text_, *patch));
   message_ = "undone";
   message_is_error_ = false;
 }
 
 void FormationEditor::redo() {
-  if (redo_.empty()) {
+  const auto patch = history_.redo();
+  if (!patch) {
     message_ = "nothing to redo";
     return;
   }
-  Edit e = redo_.back();
-  redo_.pop_back();
-  set_text(edit::apply_patch(text_, e.forward));
-  undo_.push_back(e);
+  set_text(edit::apply_patch(text_, *patch));
   message_ = "redone";
   message_is_error_ = false;
+}
+
+FieldPlacement FormationEditor::field_placement(int width, int height) const {
+  const int side = std::clamp(width / 3, 30, 48);
+  const Rect field{0, 1, width - side, height - 3};
+  return place_field(*profile_, {field.x + 1, field.y + 1, std::max(0, field.width - 2), std::max(0, field.height - 2)}, ascii_);
+}
+
+// A press takes the home under the pointer (its two initials), else the nearest home, a
+// corner of the selected region or the ball within 2 cells (rows count double: a cell is
+// about twice as tall as wide); motions move it, the release ends the drag.
+void FormationEditor::handle_mouse(const Key& key) {
+  const FieldPlacement placement = field_placement(last_width_, last_height_);
+  if (key.mouse == MouseKind::press) {
+    if (drag_) end_drag();
+    if (!placement.area.contains(key.x, key.y)) return;
+    const team::Formation& f = formation();
+    std::optional<Drag> best;
+    double best_distance = 3;
+    const auto consider = [&](team::Vec at, bool two_cells, Drag candidate) {
+      const auto cell = placement.to_cell({at.x, at.y});
+      if (!cell) return;
+      const bool on = key.y == cell->second && (key.x == cell->first || (two_cells && key.x == cell->first + 1));
+      const double d = on ? 0 : std::hypot(key.x - cell->first, 2.0 * (key.y - cell->second));
+      if (d < best_distance) best_distance = d, best = std::move(candidate);
+    };
+    const auto holding = [](Drag::What what, std::size_t positioning, strategy_edit::Bound bx, strategy_edit::Bound by) {
+      Drag d;
+      d.what = what;
+      d.positioning = positioning;
+      d.corner_x = bx;
+      d.corner_y = by;
+      return d;
+    };
+    using strategy_edit::Bound;
+    for (std::size_t i = 0; i < f.positionings.size(); ++i) {
+      consider(f.positionings[i].home, true, holding(Drag::What::home, i, Bound::min, Bound::min));
+    }
+    const team::Rect& r = f.positionings[selected_].region;
+    const std::pair<Bound, Bound> corners[] = {{Bound::min, Bound::min}, {Bound::max, Bound::min}, {Bound::max, Bound::max}, {Bound::min, Bound::max}};
+    for (const auto& [bx, by] : corners) {
+      consider({bx == Bound::min ? r.min.x : r.max.x, by == Bound::min ? r.min.y : r.max.y}, false,
+               holding(Drag::What::corner, selected_, bx, by));
+    }
+    consider(ball_, false, holding(Drag::What::ball, selected_, Bound::min, Bound::min));
+    if (!best) return;
+    if (best->what == Drag::What::home) selected_ = best->positioning;
+    ball_mode_ = best->what == Drag::What::ball;
+    best->base = text_;
+    drag_ = std::move(best);
+    const team::Positioning& p = formation().positionings[drag_->positioning];
+    message_ = drag_->what == Drag::What::ball ? "dragging the ball"
+               : drag_->what == Drag::What::home ? "dragging the home of " + p.name
+                                                 : "dragging a corner of the region of " + p.name;
+    message_is_error_ = false;
+    return;
+  }
+  if (!drag_) return;
+  const Rect& a = placement.area;
+  drag_to(placement.to_field(std::clamp(key.x, a.x, a.x + a.width - 1), std::clamp(key.y, a.y, a.y + a.height - 1)));
+  if (key.mouse == MouseKind::release) end_drag();
+}
+
+void FormationEditor::drag_to(Vec2 at) {
+  const double s = step_metres(), half_l = profile_->length / 2, half_w = profile_->width / 2;
+  // To the step's grid and two decimals, as the keys move things.
+  const auto snap = [s](double v, double lo, double hi) { return std::round(std::round(std::clamp(v, lo, hi) / s) * s * 100) / 100; };
+  if (drag_->what == Drag::What::ball) {
+    ball_ = {snap(at.x, -half_l, half_l), snap(at.y, -half_w, half_w)};
+    message_ = "ball at " + pair_text(ball_);
+    message_is_error_ = false;
+    return;
+  }
+  const team::Positioning& p = formation().positionings[drag_->positioning];
+  const strategy_edit::PositioningAddress address{formation().name, static_cast<std::uint32_t>(drag_->positioning)};
+  strategy_edit::StrategyCommand command;
+  std::string what, value;
+  if (drag_->what == Drag::What::home) {
+    const team::Vec home{snap(at.x, -half_l, half_l), snap(at.y, -half_w, half_w)};
+    command = strategy_edit::SetHome{address, home.x, home.y};
+    what = p.name + " home";
+    value = pair_text(home);
+  } else {
+    // A corner stays on its side of the opposite one: the region's min is at most its max.
+    using strategy_edit::Bound;
+    const bool min_x = drag_->corner_x == Bound::min, min_y = drag_->corner_y == Bound::min;
+    const team::Vec corner{snap(at.x, min_x ? -half_l : p.region.min.x, min_x ? p.region.max.x : half_l),
+                           snap(at.y, min_y ? -half_w : p.region.min.y, min_y ? p.region.max.y : half_w)};
+    command = strategy_edit::SetRegionCorner{address, drag_->corner_x, drag_->corner_y, corner.x, corner.y};
+    what = p.name + " region corner";
+    value = pair_text(corner);
+  }
+  const auto result = strategy_edit::apply_strategy_edit(drag_->base, command);
+  if (!result.ok) {
+    message_ = what + " to " + value + ": " + (result.where.empty() ? "" : result.where + ": ") + result.error;
+    message_is_error_ = true;
+    return;
+  }
+  drag_->patch = result.patch;
+  drag_->undo = result.undo;
+  drag_->done = what + " dragged to " + value;
+  set_text(edit::apply_patch(drag_->base, result.patch));
+  message_ = what + " to " + value;
+  message_is_error_ = false;
+}
+
+void FormationEditor::end_drag() {
+  Drag done = std::move(*drag_);
+  drag_.reset();
+  if (done.what == Drag::What::ball) return;
+  if (done.patch.empty()) return;  // back where it was (or never moved): no step
+  history_.record(std::move(done.patch), std::move(done.undo));
+  message_ = done.done;
 }
 
 // The editor's save rule: the disk must still hold what was read, else the user chooses.
@@ -197,8 +305,7 @@ void FormationEditor::write_now() {
 void FormationEditor::reload(const std::string& disk) {
   if (disk != text_) {
     const edit::Patch whole{0, static_cast<std::uint32_t>(text_.size()), disk};
-    undo_.push_back({whole, edit::inverse(text_, whole)});
-    redo_.clear();
+    history_.record(whole, edit::inverse(text_, whole));
     set_text(disk);
   }
   disk_text_ = disk;
@@ -234,11 +341,17 @@ void FormationEditor::tick() {
   const double now = host_.now_seconds();
   if (now - last_disk_check_ < kDiskPollSeconds) return;
   last_disk_check_ = now;
-  if (!conflict_disk_) check_disk();
+  // Not during a drag: its base text must stay the buffer's.
+  if (!conflict_disk_ && !drag_) check_disk();
 }
 
 FormationEditor::Outcome FormationEditor::handle(const Key& key) {
   if (key.kind == KeyKind::resize) return Outcome::stay;
+  if (key.kind == KeyKind::mouse) {
+    if (!conflict_disk_ && !confirm_quit_) handle_mouse(key);
+    return Outcome::stay;
+  }
+  if (drag_) end_drag();  // a key during a drag keeps what was dragged, as one step
   if (conflict_disk_) {
     if (key.kind == KeyKind::escape) {
       conflict_disk_.reset();
@@ -327,12 +440,13 @@ void FormationEditor::render(Grid& grid) const {
   grid.fill({0, 0, w, 1}, U' ', Style::title);
   grid.text(0, 0, title, Style::title);
 
+  last_width_ = w;
+  last_height_ = h;
   const int side = std::clamp(w / 3, 30, 48);
   const Rect field{0, 1, w - side, h - 3};
   const Rect list{w - side, 1, side, h - 3};
   grid.frame(field, "Formation - ball " + pair_text(ball_), Style::focus_frame, ascii_);
-  const FieldPlacement placement =
-      place_field(*profile_, {field.x + 1, field.y + 1, std::max(0, field.width - 2), std::max(0, field.height - 2)}, ascii_);
+  const FieldPlacement placement = field_placement(w, h);
   FieldScene scene;
   scene.ball = Vec2{ball_.x, ball_.y};
   // Targets (team::target_of for the ball) as crosses first, so that the homes, by their
@@ -370,7 +484,7 @@ void FormationEditor::render(Grid& grid) const {
   grid.fill({0, h - 1, w, 1}, U' ', Style::status);
   const std::string keys = conflict_disk_ ? "r take the disk's version  w overwrite  Esc cancel"
                            : std::string("Tab positioning  arrows move ") + (ball_mode_ ? "ball" : "home") +
-                                 " (Shift x10)  b ball/home  +/- priority  u undo  U redo  s save  f formation  l library  q quit";
+                                 "  b ball/home  drag home/corner/ball  +/- priority  u/U undo/redo  s save  ? keys  q quit";
   grid.text(0, h - 1, keys, Style::status);
 }
 

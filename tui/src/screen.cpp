@@ -449,6 +449,9 @@ void Editor::render_help(Grid& grid) const {
       "                  e  edit the text in $EDITOR, re-read on return     l  back to the library",
       "Preview           p  run it: Space play/pause  . , one cycle  Left/Right scrub (Shift 10)  + - speed  Home End",
       "Library           Up/Down  Enter open  n new from the template  c duplicate  D delete (asks)",
+      "Strategy files    Tab Shift-Tab  positioning   arrows  its home (Shift x10)   b  the arrows move the ball   + -  priority",
+      "                  mouse drag  a home, a corner of the selected region or the ball (one undo step)   f  formation",
+      "                  u  undo   U Ctrl-R  redo   s  save   l  library",
   };
   int y = 0;
   for (const char* line : sheet) {

@@ -1,8 +1,10 @@
 // The terminal's formation editor without a terminal: a strategy file opened directly and
 // from library mode, the selected home moved with the keys (only that number changes),
-// the ball moving the targets, priority, undo, save and the conflict rule.
+// the ball moving the targets, priority, undo, save and the conflict rule; mouse drags of
+// a home, a region corner and the ball (one undo step each), and the shared PatchHistory.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -10,6 +12,7 @@
 #include "tui/editor.hpp"
 #include "tui/formation_editor.hpp"
 #include "tui/memory_host.hpp"
+#include "tui/patch_history.hpp"
 
 namespace setplay::tui {
 namespace {
@@ -112,6 +115,175 @@ TEST_F(FormationTest, PriorityMovesAndAChangeOnDiskIsNeverOverwrittenSilently) {
   EXPECT_EQ(f->formation().priority.front(), 1);
   editor.handle(Key::of(U's'));
   EXPECT_EQ(host.files["lib/cambada.strategy.json"], f->text());
+}
+
+// `after` is `before` with only the numbers inside the array `needle` (once in `before`)
+// rewritten: every byte outside the brackets is the old one.
+::testing::AssertionResult only_array_changed(const std::string& before, const std::string& after, const std::string& needle) {
+  const auto at = before.find(needle);
+  if (at == std::string::npos || before.find(needle, at + 1) != std::string::npos) {
+    return ::testing::AssertionFailure() << needle << " is not once in the text";
+  }
+  const std::size_t head = at + needle.find('[') + 1, tail = before.size() - (at + needle.size() - 1);
+  if (after.size() < head + tail || after.compare(0, head, before, 0, head) != 0 ||
+      after.compare(after.size() - tail, tail, before, before.size() - tail, tail) != 0) {
+    return ::testing::AssertionFailure() << "more than " << needle << " changed:\n" << after;
+  }
+  if (after == before) return ::testing::AssertionFailure() << needle << " did not change";
+  return ::testing::AssertionSuccess();
+}
+
+// Within the snapping step (0.1 m on the msl field) of where the pointer was released.
+void expect_near(team::Vec got, Vec2 want, const char* what) {
+  EXPECT_NEAR(got.x, want.x, 0.051) << what;
+  EXPECT_NEAR(got.y, want.y, 0.051) << what;
+}
+
+TEST_F(FormationTest, AMouseDragOfAHomeChangesOnlyThatNumberAndIsOneUndoStep) {
+  Editor editor(host, {});
+  std::string error;
+  ASSERT_TRUE(editor.open("lib/cambada.strategy.json", error)) << error;
+  screen(editor);  // the mouse hits what the last render drew
+  const FormationEditor* f = editor.formation_editor();
+  const FieldPlacement placement = f->field_placement(120, 40);
+  const auto from = placement.to_cell({-6, 0});  // the defender's home
+  const auto mid = placement.to_cell({-5, 1});
+  const auto to = placement.to_cell({-4, 2});
+  ASSERT_TRUE(from && mid && to);
+  editor.handle(Key::mouse_at(MouseKind::press, from->first + 1, from->second));  // the second initial
+  EXPECT_EQ(f->selected(), 1u) << f->message();
+  EXPECT_TRUE(f->dragging());
+  editor.handle(Key::mouse_at(MouseKind::drag, mid->first, mid->second));
+  // While dragging the home (and so its target) follows the pointer.
+  expect_near(f->formation().positionings[1].home, placement.to_field(mid->first, mid->second), "home during the drag");
+  editor.handle(Key::mouse_at(MouseKind::release, to->first, to->second));
+  EXPECT_FALSE(f->dragging());
+  expect_near(f->formation().positionings[1].home, placement.to_field(to->first, to->second), "home dropped");
+  EXPECT_NE(f->message().find("defender home dragged to ("), std::string::npos) << f->message();
+  EXPECT_TRUE(only_array_changed(strategy, f->text(), "\"home\": [-6.0,  0.0]"));
+  const std::string dragged = f->text();
+  editor.handle(Key::of(U'u'));  // the whole drag is one step
+  EXPECT_EQ(f->text(), strategy);
+  editor.handle(Key::of(U'u'));
+  EXPECT_EQ(f->message(), "nothing to undo");
+  editor.handle(Key::of(U'U'));
+  EXPECT_EQ(f->text(), dragged);
+}
+
+TEST_F(FormationTest, AMouseDragOfARegionCornerChangesOnlyThatCorner) {
+  Editor editor(host, {});
+  std::string error;
+  ASSERT_TRUE(editor.open("lib/cambada.strategy.json", error)) << error;
+  screen(editor);
+  const FormationEditor* f = editor.formation_editor();
+  ASSERT_EQ(f->selected(), 0u);  // the striker: its region min (-7, -5.5), max (8.5, 5.5)
+  const team::Positioning before = f->formation().positionings[0];
+  const FieldPlacement placement = f->field_placement(120, 40);
+  const auto from = placement.to_cell({8.5, 5.5});
+  const auto to = placement.to_cell({6.5, 4});
+  ASSERT_TRUE(from && to);
+  editor.handle(Key::mouse_at(MouseKind::press, from->first, from->second));
+  editor.handle(Key::mouse_at(MouseKind::drag, to->first, to->second));
+  editor.handle(Key::mouse_at(MouseKind::release, to->first, to->second));
+  const team::Positioning& p = f->formation().positionings[0];
+  expect_near(p.region.max, placement.to_field(to->first, to->second), "the dragged corner");
+  EXPECT_EQ(p.region.min, before.region.min);
+  EXPECT_EQ(p.home, before.home);
+  EXPECT_EQ(p.attraction, before.attraction);
+  EXPECT_TRUE(only_array_changed(strategy, f->text(), "\"max\": [8.5,  5.5]"));
+  editor.handle(Key::of(U'u'));
+  EXPECT_EQ(f->text(), strategy);
+
+  // A corner dragged past the opposite one stops at it: the min stays at most the max.
+  const auto corner = placement.to_cell({-7, -5.5});
+  ASSERT_TRUE(corner);
+  editor.handle(Key::mouse_at(MouseKind::press, corner->first, corner->second));
+  editor.handle(Key::mouse_at(MouseKind::release, placement.area.x + placement.area.width - 1, placement.area.y + placement.area.height - 1));
+  const team::Rect& r = f->formation().positionings[0].region;
+  EXPECT_LE(r.min.x, r.max.x) << f->message();
+  EXPECT_LE(r.min.y, r.max.y) << f->message();
+  EXPECT_EQ(r.max, before.region.max);
+}
+
+TEST_F(FormationTest, AMouseDragOfTheBallMovesEveryTargetAndNotTheFile) {
+  Editor editor(host, {});
+  std::string error;
+  ASSERT_TRUE(editor.open("lib/cambada.strategy.json", error)) << error;
+  screen(editor);
+  const FormationEditor* f = editor.formation_editor();
+  std::vector<team::Vec> targets;
+  for (const team::Positioning& p : f->formation().positionings) targets.push_back(team::target_of(p, f->ball()));
+  const FieldPlacement placement = f->field_placement(120, 40);
+  const auto from = placement.to_cell({0, 0});
+  const auto to = placement.to_cell({5, -3});
+  ASSERT_TRUE(from && to);
+  editor.handle(Key::mouse_at(MouseKind::press, from->first, from->second));
+  editor.handle(Key::mouse_at(MouseKind::drag, to->first, to->second));
+  editor.handle(Key::mouse_at(MouseKind::release, to->first, to->second));
+  expect_near(f->ball(), placement.to_field(to->first, to->second), "the ball");
+  const auto& positionings = f->formation().positionings;
+  for (std::size_t i = 0; i < positionings.size(); ++i) {
+    EXPECT_NE(team::target_of(positionings[i], f->ball()), targets[i]) << positionings[i].name << "'s target follows the ball";
+  }
+  EXPECT_EQ(f->text(), strategy);
+  editor.handle(Key::of(U'u'));
+  EXPECT_EQ(f->message(), "nothing to undo");
+  // A press on empty grass holds nothing, and moves nothing.
+  editor.handle(Key::mouse_at(MouseKind::press, placement.area.x, placement.area.y));
+  EXPECT_FALSE(f->dragging());
+}
+
+TEST_F(FormationTest, AKeyDuringADragKeepsItAsOneStepAndTheKeySheetOpens) {
+  Editor editor(host, {});
+  std::string error;
+  ASSERT_TRUE(editor.open("lib/cambada.strategy.json", error)) << error;
+  screen(editor);
+  const FormationEditor* f = editor.formation_editor();
+  const FieldPlacement placement = f->field_placement(120, 40);
+  const auto from = placement.to_cell({3.5, 0});  // the forward's home
+  const auto to = placement.to_cell({5, -2});
+  ASSERT_TRUE(from && to);
+  editor.handle(Key::mouse_at(MouseKind::press, from->first, from->second));
+  editor.handle(Key::mouse_at(MouseKind::drag, to->first, to->second));
+  editor.handle(Key::of(U'u'));  // ends the drag (kept, one step), then undoes it
+  EXPECT_FALSE(f->dragging());
+  EXPECT_EQ(f->text(), strategy);
+  editor.handle(Key::of(U'U'));
+  EXPECT_TRUE(only_array_changed(strategy, f->text(), "\"home\": [ 3.5,  0.0]"));
+  editor.handle(Key::of(U'?'));
+  EXPECT_EQ(editor.mode(), Mode::help);
+  const std::string sheet = screen(editor);
+  EXPECT_NE(sheet.find("Strategy files"), std::string::npos) << sheet;
+  EXPECT_NE(sheet.find("a corner of the selected region or the ball (one undo step)"), std::string::npos) << sheet;
+  editor.handle(Key::of(U'x'));
+  EXPECT_EQ(editor.mode(), Mode::formation);
+  EXPECT_NE(screen(editor).find("formation cambada_2008"), std::string::npos);
+}
+
+TEST(PatchHistory, UndoAndRedoGiveThePatchesBackInOrder) {
+  std::string text = "home 1 0";
+  PatchHistory history;
+  EXPECT_FALSE(history.undo());
+  const auto edit = [&](edit::Patch p) {
+    history.record(p, edit::inverse(text, p));
+    text = edit::apply_patch(text, p);
+  };
+  edit({5, 6, "2.5"});
+  edit({9, 10, "-1"});
+  ASSERT_EQ(text, "home 2.5 -1");
+  text = edit::apply_patch(text, *history.undo());
+  EXPECT_EQ(text, "home 2.5 0");
+  text = edit::apply_patch(text, *history.undo());
+  EXPECT_EQ(text, "home 1 0");
+  EXPECT_FALSE(history.undo());
+  text = edit::apply_patch(text, *history.redo());
+  EXPECT_EQ(text, "home 2.5 0");
+  EXPECT_EQ(history.redo_depth(), 1u);
+  edit({0, 4, "away"});  // a new edit: the undone one cannot be redone
+  EXPECT_FALSE(history.redo());
+  EXPECT_EQ(history.undo_depth(), 2u);
+  history.clear();
+  EXPECT_FALSE(history.undo());
 }
 
 TEST_F(FormationTest, LibraryModeListsStrategyFilesAndBadOnesAreRefusedAtTheirField) {

@@ -16,6 +16,7 @@
 #include "setplay/setplay.hpp"
 #include "tui/field_view.hpp"
 #include "tui/grid.hpp"
+#include "tui/patch_history.hpp"
 #include "tui/preview_player.hpp"
 
 namespace setplay::tui {
@@ -136,7 +137,8 @@ class Editor {
   bool load_file(const std::string& path, std::string& error);
   void set_text(std::string text);  // re-parse, re-check, keep the selection in range
   bool run_command(const edit::Command& command, std::string_view what);
-  void apply_patch(const edit::Patch& patch, const edit::Patch& undo, bool record);
+  void apply_patch(const edit::Patch& patch);
+  void record_patch(const edit::Patch& patch, const edit::Patch& undo);  // applies it as an undo step
   void undo();
   void redo();
   void save();
@@ -209,10 +211,7 @@ class Editor {
   std::string profile_name_, profile_source_;
   const FieldProfile* profile_ = nullptr;
   std::vector<render::StepFigure> figures_;  // one per step, in step order
-  struct Edit {
-    edit::Patch forward, backward;
-  };
-  std::vector<Edit> undo_, redo_;
+  PatchHistory history_;
   std::optional<std::pair<std::uint32_t, std::uint32_t>> flash_;  // the last edit's bytes
 
   // selection

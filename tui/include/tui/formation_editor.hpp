@@ -1,12 +1,14 @@
 // The terminal's formation editor (docs/tui.md, "Strategy files"): a strategy file
 // (docs/formations.md) shown on the field with every positioning's home, region and
-// target for the ball; the ball and the selected home move with the keys. Edits are
-// strategy_edit's patches (only the changed numbers), undone by their inverse; saving
+// target for the ball; the ball and the selected home move with the keys, and the mouse
+// drags a home, a corner of the selected region or the ball. Edits are strategy_edit's
+// patches (only the changed numbers), undone by their inverse (a drag is one); saving
 // follows the editor's rule: a file changed on disk since it was read is never
 // overwritten without the user's choice. Pure like Editor: keys in, a Grid out, files
 // through the Host.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,7 +18,9 @@
 #include "setplay/team/strategy.hpp"
 #include "setplay/vocabulary.hpp"
 #include "tui/editor.hpp"
+#include "tui/field_view.hpp"
 #include "tui/grid.hpp"
+#include "tui/patch_history.hpp"
 
 namespace setplay::tui {
 
@@ -40,6 +44,9 @@ class FormationEditor {
   std::size_t selected() const { return selected_; }
   const team::Strategy& strategy() const { return strategy_; }
   const team::Formation& formation() const { return strategy_.formations[formation_]; }
+  bool dragging() const { return drag_.has_value(); }
+  // The field pane's cells <-> metres for a screen this size (hit testing of the mouse).
+  FieldPlacement field_placement(int width, int height) const;
 
  private:
   void set_text(std::string text);  // decodes; keeps the selection in range
@@ -47,6 +54,9 @@ class FormationEditor {
   void move_home(double dx, double dy);
   void move_ball(double dx, double dy);
   void move_priority(int delta);
+  void handle_mouse(const Key& key);
+  void drag_to(Vec2 at);   // applies the drag at `at` (metres), from its base text
+  void end_drag();         // records the drag as one undo step
   void undo();
   void redo();
   void save();
@@ -67,10 +77,20 @@ class FormationEditor {
   std::size_t formation_ = 0, selected_ = 0;
   bool ball_mode_ = false;  // the arrows move the ball instead of the home
   team::Vec ball_;
-  struct Edit {
-    edit::Patch forward, backward;
+  PatchHistory history_;
+  // A mouse drag: what it holds, and the text when the button went down. Each motion
+  // applies the command to that text (so the targets follow), and the release records
+  // the last patch as one undo step.
+  struct Drag {
+    enum class What : std::uint8_t { home, corner, ball } what = What::ball;
+    std::size_t positioning = 0;
+    strategy_edit::Bound corner_x = strategy_edit::Bound::min, corner_y = strategy_edit::Bound::min;
+    std::string base;
+    edit::Patch patch, undo;  // base -> text_ and back; empty before a motion changed it
+    std::string done;         // the message of the release
   };
-  std::vector<Edit> undo_, redo_;
+  std::optional<Drag> drag_;
+  mutable int last_width_ = 0, last_height_ = 0;  // the last render's size, for the mouse
   std::string message_;
   bool message_is_error_ = false;
   double last_disk_check_ = 0;
