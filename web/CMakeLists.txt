@@ -53,6 +53,6 @@ if(TARGET setplay)
   setplay_browser_test(web_undo undo.mjs 300)
   # The Evaluate panel: run with progress, cancel, chart and funnel, a failed trial in the preview (issue 9).
   setplay_browser_test(web_eval eval.mjs 300)
-  # The formation editor: homes dragged at 16 ms, the ball and its targets, priority, save, undo, conflicts (issue 14).
+  # The formation editor: a home, region corners and an attraction handle dragged at 16 ms, the ball and its targets, priority, save, undo, conflicts (issue 14).
   setplay_browser_test(web_formation formation.mjs 300)
 endif()

@@ -6,11 +6,10 @@
 import { s, h, fmt, frameScheduler } from './dom.js';
 import { drawPitch as drawPitchOf, fieldPoint } from './pitch.js';
 import {
-  isStrategyOpen, setHome, setAttraction, setRegionCorner, movePriority, createTargetsFetcher,
+  isStrategyOpen, setHome, setAttraction, setRegionCorner, movePriority, createTargetsFetcher, handleValue,
 } from './strategy.js';
 
 const CORNERS = [['min', 'min'], ['max', 'min'], ['max', 'max'], ['min', 'max']];
-const clamp = (v, lo, hi) => Math.min(hi, Math.max(lo, v));
 
 // Runs `fn` with the latest arguments, one call at a time.
 function coalesce(fn) {
@@ -59,9 +58,6 @@ export function createFormationEditor(container, store, ctx, { notify = () => {}
   let unit = 1;
 
   const profileOf = (st) => st.profiles?.profiles.get(st.formationView.view?.profile) || st.profiles?.profiles.get(st.profileName) || null;
-  const snapStep = (profile) => (profile && profile.length < 50 ? 0.1 : 0.5);
-  // To the step, written with at most two decimals (0.30000000000000004 would reach the file).
-  const snap = (v, step) => Number((Math.round(v / step) * step).toFixed(2)) + 0;
 
   const toField = (evt) => fieldPoint(svg, evt);
 
@@ -159,26 +155,11 @@ export function createFormationEditor(container, store, ctx, { notify = () => {}
     movePriority(ctx, view.formation, from, to).catch((e) => notify('Edit failed: ' + e.message, 'bad'));
   }
 
-  // A drag sends the new value of what it holds; the view clamps it so that it stays a
-  // value the file accepts (attraction in [0, 1], a region's min at most its max).
+  // A drag sends the new value of what it holds (strategy.js: on the grid, and a value
+  // the file accepts).
   function valueAt(pt) {
     const st = state();
-    const profile = profileOf(st);
-    const view = st.formationView.view;
-    const step = snapStep(profile);
-    const L = profile.length, W = profile.width;
-    const p = view.positionings[drag.positioning];
-    if (drag.kind === 'ball' || drag.kind === 'home') {
-      return [snap(clamp(pt.x, -L / 2, L / 2), step), snap(clamp(pt.y, -W / 2, W / 2), step)];
-    }
-    if (drag.kind === 'attraction') {
-      return [snap(clamp((pt.x - p.home[0]) / (L / 2), 0, 1), 0.05), snap(clamp((pt.y - p.home[1]) / (W / 2), 0, 1), 0.05)]
-        .map((v) => Math.round(v * 100) / 100);
-    }
-    const [bx, by] = drag.corner;
-    const x = snap(clamp(pt.x, bx === 'min' ? -L / 2 : p.region.min[0], bx === 'min' ? p.region.max[0] : L / 2), step);
-    const y = snap(clamp(pt.y, by === 'min' ? -W / 2 : p.region.min[1], by === 'min' ? p.region.max[1] : W / 2), step);
-    return [Math.round(x * 100) / 100, Math.round(y * 100) / 100];
+    return handleValue(drag, pt, st.formationView.view.positionings[drag.positioning], profileOf(st));
   }
 
   function send(value) {

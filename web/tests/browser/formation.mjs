@@ -1,7 +1,8 @@
-// The formation editor (issue 14): a strategy file opened from the library panel, its
-// homes dragged with real mouse events (a move every 16 ms), the ball dragged with the
-// targets following (checked against the server's team/ targets), the priority
-// reordered, undo, save, and a change on disk that is never overwritten silently.
+// The formation editor (issue 14): a strategy file opened from the library panel, a home,
+// two region corners and an attraction handle dragged with real mouse events (a move
+// every 16 ms), each changing only its numbers in the file and undone byte for byte; the
+// ball dragged with the targets following (checked against the server's team/ targets),
+// the priority reordered, undo, save, and a change on disk never overwritten silently.
 // Usage: node web/tests/browser/formation.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
 import test from 'node:test';
 import assert from 'node:assert/strict';
@@ -74,10 +75,11 @@ test('the formation editor edits a strategy file through the server', { skip: re
     await page.mouse.up();
     return to;
   }
+  // A pixel's place in field metres, snapped to `step` (0: as it is).
   const toField = (p, step) => page.evaluate(({ x, y, step: s }) => {
     const svg = document.querySelector('svg.formation-field');
     const q = new DOMPoint(x, y).matrixTransform(svg.getScreenCTM().inverse());
-    const snap = (v) => Number((Math.round(v / s) * s).toFixed(6)) + 0;
+    const snap = (v) => (s ? Number((Math.round(v / s) * s).toFixed(6)) + 0 : v);
     return { x: snap(q.x), y: snap(q.y) };
   }, { ...p, step });
   const decoded = async (text) => {
@@ -98,28 +100,83 @@ test('the formation editor edits a strategy file through the server', { skip: re
     assert.equal(await page.locator('.formation-field .home').count(), 5);
     const original = await decoded(strategy);
 
-    await t.test('a dragged home changes only that value in the file', async () => {
+    // One drag of a handle: the text after it is the old text with only the numbers of
+    // the array `needle` (its only occurrence) rewritten, byte for byte elsewhere; the
+    // decoded values are `expect(drop)` (the pointer's last place in field metres); the
+    // drag is one undo step, and undo gives the file back byte for byte.
+    async function dragChangesOnly({ grab, by, needle, value, expect, positioning, others }) {
+      const before = await textOf();
+      assert.equal(before, strategy, 'each drag starts from the file as read');
+      const open = needle.indexOf('[');
+      const at = before.indexOf(needle);
+      assert.ok(at >= 0 && before.indexOf(needle, at + 1) < 0, `${needle} is once in the file`);
       const undoDepth = await state(() => window.setplayEditor.store.getState().history.done.length);
-      const end = await drag(await centerOf(page, '.formation-field .home[data-positioning="1"] circle'), [70, 40]);
-      const drop = await toField(end, 0.1);
+      const end = await drag(await centerOf(page, grab), by);
+      const drop = await toField(end, 0);
       await settle();
       const after = await textOf();
+      assert.notEqual(after, before, 'the drag changed the file');
+      const head = at + open + 1, tail = before.length - (at + needle.length - 1);
+      assert.equal(after.slice(0, head), before.slice(0, head), 'the text before the numbers');
+      assert.equal(after.slice(after.length - tail), before.slice(before.length - tail), 'the text after the numbers');
+      assert.match(after.slice(head, after.length - tail), /^-?\d+(\.\d+)?, +-?\d+(\.\d+)?$/, 'two numbers in their place');
       const view = await decoded(after);
-      near(view.positionings[1].home[0], drop.x, 0.051, 'home x');
-      near(view.positionings[1].home[1], drop.y, 0.051, 'home y');
-      for (const i of [0, 2, 3, 4]) assert.deepEqual(view.positionings[i], original.positionings[i], `positioning ${i} is untouched`);
-      assert.deepEqual(view.positionings[1].region, original.positionings[1].region);
-      // Byte for byte: everything outside the defender's home array is the old text.
-      const home = '"home": [-6.0,  0.0]';
-      const at = strategy.indexOf(home);
-      const tail = strategy.length - (at + home.length);
-      assert.equal(after.slice(0, at + 9), strategy.slice(0, at + 9), 'the text before the numbers');
-      assert.equal(after.slice(after.length - tail - 1), strategy.slice(strategy.length - tail - 1), 'the text after the numbers');
-      assert.match(after.slice(at, after.length - tail), /^"home": \[-?[\d.]+, +-?[\d.]+\]$/);
+      const got = value(view.positionings[positioning]);
+      const want = expect(drop);
+      near(got[0], want[0], 0.051, `${needle} x`);
+      near(got[1], want[1], 0.051, `${needle} y`);
+      for (let i = 0; i < original.positionings.length; i++) {
+        if (i !== positioning) assert.deepEqual(view.positionings[i], original.positionings[i], `positioning ${i} is untouched`);
+      }
+      for (const key of others) assert.deepEqual(view.positionings[positioning][key], original.positionings[positioning][key], `${key} is untouched`);
+      assert.deepEqual(view.priority, original.priority, 'the priority is untouched');
       assert.equal(await state(() => window.setplayEditor.store.getState().history.done.length), undoDepth + 1, 'one drag, one undo step');
       await page.locator('#btn-undo').click();
       await settle();
       assert.equal(await textOf(), strategy, 'undo gives the file back byte for byte');
+    }
+    const profile = await state(() => window.setplayEditor.store.getState().profiles.profiles.get('msl'));
+    const L = profile.length, W = profile.width;
+    const snapTo = (v, step) => Math.round(v / step) * step;
+    const clamp = (v, lo, hi) => Math.min(hi, Math.max(lo, v));
+    const defender = original.positionings[1];
+    const selectDefender = async () => {
+      await page.locator('.priority-list li[data-name="defender"] button.name').click();
+      await page.locator('.formation-field .handle.attraction[data-positioning="1"]').waitFor({ timeout: 5000 });
+    };
+
+    await t.test('a dragged home changes only that value in the file', () => dragChangesOnly({
+      grab: '.formation-field .home[data-positioning="1"] circle', by: [70, 40], needle: '"home": [-6.0,  0.0]',
+      positioning: 1, value: (p) => p.home, expect: (d) => [snapTo(d.x, 0.1), snapTo(d.y, 0.1)], others: ['region', 'attraction'],
+    }));
+
+    await t.test('a dragged region corner changes only that corner in the file', async () => {
+      await selectDefender();
+      // The corner at max x, max y: both numbers are the region's max (-1.0, 3.0).
+      await dragChangesOnly({
+        grab: '.formation-field .handle.corner[data-positioning="1"][data-corner="max,max"]', by: [45, 30], needle: '"max": [-1.0, 3.0]',
+        positioning: 1, value: (p) => p.region.max, expect: (d) => [snapTo(d.x, 0.1), snapTo(d.y, 0.1)], others: ['home', 'attraction'],
+      });
+      // The other corner of that bound pair moves the min: x of min, y of min.
+      await selectDefender();
+      await dragChangesOnly({
+        grab: '.formation-field .handle.corner[data-positioning="1"][data-corner="min,min"]', by: [30, 25], needle: '"min": [-8.0, -3.0]',
+        positioning: 1, value: (p) => p.region.min, expect: (d) => [snapTo(d.x, 0.1), snapTo(d.y, 0.1)], others: ['home', 'attraction'],
+      });
+    });
+
+    await t.test('a dragged attraction handle changes only the attraction in the file', async () => {
+      await selectDefender();
+      // The handle stands at home + attraction * (L/2, W/2); the pointer's place gives the
+      // attraction back, to 0.05 and within [0, 1].
+      const attraction = (d) => [
+        clamp(snapTo((d.x - defender.home[0]) / (L / 2), 0.05), 0, 1),
+        clamp(snapTo((d.y - defender.home[1]) / (W / 2), 0.05), 0, 1),
+      ];
+      await dragChangesOnly({
+        grab: '.formation-field .handle.attraction[data-positioning="1"]', by: [60, 35], needle: '"attraction": [0.3, 0.4]',
+        positioning: 1, value: (p) => p.attraction, expect: attraction, others: ['home', 'region'],
+      });
     });
 
     await t.test('moving the ball moves every target, as the server computes them', async () => {

@@ -1,10 +1,11 @@
 // The formation editor's commands against a fake server: the server's patch enters the
 // store as one change, a drag's moves are one undo step, a move waiting for its turn is
-// replaced by the newer one, and a strategy file's copy keeps its kind.
+// replaced by the newer one, a strategy file's copy keeps its kind, and the values a
+// dragged handle sends.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { createStore, initialState, undoTransaction } from '../../src/store.js';
-import { setHome, movePriority, isStrategyOpen, robotsAtHomes } from '../../src/strategy.js';
+import { setHome, movePriority, isStrategyOpen, robotsAtHomes, handleValue } from '../../src/strategy.js';
 import { copyName } from '../../src/files.js';
 
 const text = '{"home": [1.0, 0.0]}';
@@ -57,4 +58,26 @@ test('robots at the homes: all (the server default) or the first few', () => {
 test("a conflict's copy of a strategy file keeps its kind", () => {
   assert.equal(copyName('cambada.strategy', [{ name: 'cambada.strategy' }]), 'cambada_mine.strategy');
   assert.equal(copyName('corner', [{ name: 'corner_mine' }]), 'corner_mine2');
+});
+
+test('a dragged handle sends a value on the grid that the file accepts', () => {
+  const msl = { length: 18, width: 12 };
+  const rcss = { length: 105, width: 68 };
+  // The defender of cambada_2008, its region's max off the 0.1 grid (a hand-written 3.25).
+  const p = { home: [-6, 0], region: { min: [-8, -3], max: [-1, 3.25] }, attraction: [0.3, 0.4] };
+  assert.deepEqual(handleValue({ kind: 'home' }, { x: -4.04, y: 1.96 }, p, msl), [-4, 2]);
+  assert.deepEqual(handleValue({ kind: 'home' }, { x: 30.3, y: -0.26 }, p, rcss), [30.5, -0.5]);
+  assert.deepEqual(handleValue({ kind: 'ball' }, { x: 12, y: -7 }, p, msl), [9, -6], 'the ball stays on the field');
+  // home + attraction * (L/2, W/2) is where the handle stands: (-6 + 0.5 * 9, 0 + 0.25 * 6).
+  assert.deepEqual(handleValue({ kind: 'attraction' }, { x: -1.5, y: 1.5 }, p, msl), [0.5, 0.25]);
+  assert.deepEqual(handleValue({ kind: 'attraction' }, { x: -20, y: 40 }, p, msl), [0, 1], 'within [0, 1]');
+  assert.deepEqual(handleValue({ kind: 'corner', corner: ['max', 'max'] }, { x: 0.52, y: 4.01 }, p, msl), [0.5, 4]);
+  // The min corner dragged past the max stops at it, even off the grid: 3.3 would exceed it.
+  const [x, y] = handleValue({ kind: 'corner', corner: ['min', 'min'] }, { x: 5, y: 3.27 }, p, msl);
+  assert.deepEqual([x, y], [-1, 3.25]);
+  assert.deepEqual(handleValue({ kind: 'corner', corner: ['max', 'min'] }, { x: -9, y: 5 }, p, msl), [-8, 3.25]);
+  // Two decimals at most, and no -0 in the file.
+  const [hx, hy] = handleValue({ kind: 'home' }, { x: 0.30000000000000004, y: -0.01 }, p, msl);
+  assert.equal(String(hx), '0.3');
+  assert.ok(Object.is(hy, 0), `${hy} is not 0`);
 });
