@@ -219,8 +219,9 @@ void FormationEditor::handle_mouse(const Key& key) {
 
 void FormationEditor::drag_to(Vec2 at) {
   const double s = step_metres(), half_l = profile_->length / 2, half_w = profile_->width / 2;
-  // To the step's grid and two decimals, as the keys move things.
-  const auto snap = [s](double v, double lo, double hi) { return std::round(std::round(std::clamp(v, lo, hi) / s) * s * 100) / 100; };
+  // To the step's grid and two decimals, as the keys move things, then within the bounds:
+  // a bound off the grid (a corner at 3.25) is reached rather than passed.
+  const auto snap = [s](double v, double lo, double hi) { return std::clamp(std::round(std::round(v / s) * s * 100) / 100, lo, hi); };
   if (drag_->what == Drag::What::ball) {
     ball_ = {snap(at.x, -half_l, half_l), snap(at.y, -half_w, half_w)};
     message_ = "ball at " + pair_text(ball_);

@@ -205,6 +205,28 @@ TEST_F(FormationTest, AMouseDragOfARegionCornerChangesOnlyThatCorner) {
   EXPECT_EQ(r.max, before.region.max);
 }
 
+TEST_F(FormationTest, ACornerDraggedPastAnOffGridBoundStopsAtIt) {
+  // The defender's region max y written by hand off the 0.1 grid.
+  std::string text = strategy;
+  const std::string max = "\"max\": [-1.0, 3.0]";
+  text.replace(text.find(max), max.size(), "\"max\": [-1.0, 3.25]");
+  host.files["lib/cambada.strategy.json"] = text;
+  Editor editor(host, {});
+  std::string error;
+  ASSERT_TRUE(editor.open("lib/cambada.strategy.json", error)) << error;
+  editor.handle(Key::of(KeyKind::tab));  // the defender
+  screen(editor);
+  const FormationEditor* f = editor.formation_editor();
+  const FieldPlacement placement = f->field_placement(120, 40);
+  const auto corner = placement.to_cell({-8, -3});
+  const auto past = placement.to_cell({2, 5});
+  ASSERT_TRUE(corner && past);
+  editor.handle(Key::mouse_at(MouseKind::press, corner->first, corner->second));
+  editor.handle(Key::mouse_at(MouseKind::release, past->first, past->second));
+  EXPECT_EQ(f->formation().positionings[1].region.min, (team::Vec{-1, 3.25})) << f->message();
+  EXPECT_NE(f->message().find("defender region corner dragged to (-1, 3.25)"), std::string::npos) << f->message();
+}
+
 TEST_F(FormationTest, AMouseDragOfTheBallMovesEveryTargetAndNotTheFile) {
   Editor editor(host, {});
   std::string error;
