@@ -1,12 +1,13 @@
 // `setplay tui` on a strategy file, end to end in real tmux: opened from library mode, the
 // ball moved with the keys moves the targets, the selected home moved and saved as that
-// one number, and a change on disk not overwritten by a save.
+// one number, a home dragged with the mouse saved as that one number and undone in one
+// step, and a change on disk not overwritten by a save.
 import { test, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
-import { cleanUp, scratchFolder, start } from './session.mjs';
+import { cellOf, cleanUp, mouse, scratchFolder, start } from './session.mjs';
 
 const BIN = process.env.SETPLAY_BIN;
 const SOURCE = process.env.SETPLAY_SOURCE_DIR;
@@ -41,6 +42,41 @@ test('a strategy file from library mode: the ball moves the targets, a home move
   tui.keys('q');
   await new Promise((resolve) => setTimeout(resolve, 300));
   assert.ok(tui.dead(), 'a clean buffer quits at once');
+});
+
+test('a home dragged with the mouse is saved as that one number, and undone in one step', async () => {
+  const dir = library();
+  const file = path.join(dir, 'cambada.strategy.json');
+  const tui = start([file]);
+  await tui.waitFor('formation cambada_2008');
+  // The defender's initials on the field (the left 80 columns; the priority list names it too).
+  const at = cellOf(await tui.settled(), 'De', 80);
+  tui.bytes(mouse(0, at.x, at.y));
+  tui.bytes(mouse(32, at.x + 5, at.y + 2));
+  tui.bytes(mouse(32, at.x + 10, at.y + 3));
+  tui.bytes(mouse(3, at.x + 12, at.y + 4));
+  const screen = await tui.waitFor(/defender home dragged to \(-?[\d.]+, -?[\d.]+\)/, 10000);
+  const [, x, y] = screen.match(/defender home dragged to \((-?[\d.]+), (-?[\d.]+)\)/);
+  assert.ok(Number(x) > -6 && Number(y) > 0, `dragged right and down: (${x}, ${y})`);
+  // The home's target follows it (the ball is on the centre spot: the target is the home).
+  assert.ok(screen.includes(`home (${x}, ${y}) -> (${x}, ${y})`), screen);
+  tui.keys('s');
+  await tui.waitFor('saved ');
+  // Byte for byte the file as it was, but for the numbers of that home.
+  const saved = fs.readFileSync(file, 'utf8');
+  const home = '"home": [-6.0,  0.0]';
+  const head = strategy.indexOf(home) + '"home": ['.length;
+  const tail = strategy.length - (strategy.indexOf(home) + home.length - 1);
+  assert.equal(saved.slice(0, head), strategy.slice(0, head));
+  assert.equal(saved.slice(saved.length - tail), strategy.slice(strategy.length - tail));
+  assert.match(saved.slice(head, saved.length - tail), /^-?[\d.]+, +-?[\d.]+$/);
+  assert.notEqual(saved, strategy);
+  tui.keys('u');
+  await tui.waitFor('undone');
+  tui.keys('s');
+  await tui.waitFor('saved ');
+  assert.equal(fs.readFileSync(file, 'utf8'), strategy, 'one undo takes the whole drag back');
+  tui.keys('q');
 });
 
 test('a strategy file changed on disk is never overwritten by a save', async () => {

@@ -12,6 +12,21 @@ const sockets = [];
 const folders = [];
 let counter = 0;
 
+// The screen cell of a text on the screen (0-based), for mouse events; `columns` limits
+// the search to each line's first columns (one pane of several).
+export function cellOf(screen, text, columns = Infinity) {
+  const lines = screen.split('\n');
+  for (let y = 0; y < lines.length; ++y) {
+    const x = [...lines[y]].slice(0, columns).join('').indexOf(text);
+    if (x >= 0) return { x: [...lines[y].slice(0, x)].length, y };
+  }
+  assert.fail(`${text} not on the screen:\n${screen}`);
+}
+
+// An X10 mouse report (what ncurses reads after enabling the mouse): button 0 pressed,
+// 32 a motion with it held, 3 the release.
+export const mouse = (button, x, y) => [0x1b, 0x5b, 0x4d, 32 + button, 32 + x + 1, 32 + y + 1];
+
 // Kills every tmux server started and removes every scratch folder (call it in `after`).
 export function cleanUp() {
   for (const socket of sockets.splice(0)) {

@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { execFileSync, spawn } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
-import { cleanUp, scratchFolder, start } from './session.mjs';
+import { cellOf, cleanUp, mouse, scratchFolder, start } from './session.mjs';
 
 const BIN = process.env.SETPLAY_BIN;
 const SOURCE = process.env.SETPLAY_SOURCE_DIR;
@@ -14,19 +14,6 @@ const scenario = fs.readFileSync(path.join(SOURCE, 'setplays/thesis_corner.scena
 after(cleanUp);
 
 const library = () => scratchFolder('setplay-tui-test-', { 'corner.setplay': corner, 'corner.scenario.json': scenario });
-
-// The screen cell of a text on the screen (0-based), for mouse events.
-function cellOf(screen, text) {
-  const lines = screen.split('\n');
-  for (let y = 0; y < lines.length; ++y) {
-    const x = [...lines[y]].join('').indexOf(text);
-    if (x >= 0) return { x: [...lines[y].slice(0, x)].length, y };
-  }
-  assert.fail(`${text} not on the screen:\n${screen}`);
-}
-
-// An X10 mouse report (what ncurses reads after enabling the mouse).
-const mouse = (button, x, y) => [0x1b, 0x5b, 0x4d, 32 + button, 32 + x + 1, 32 + y + 1];
 
 function changedLines(before, after) {
   const a = before.split('\n'), b = after.split('\n');
