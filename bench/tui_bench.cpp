@@ -1,7 +1,9 @@
 // The terminal editor's budgets (issue 8): a key press to an updated screen within 16 ms
 // for a 20-step setplay, start-up to the first screen within 100 ms. In-process, on the
 // same Editor the terminal runs, with the files in memory; bench/tui_terminal.sh measures
-// the whole program in tmux (start-up, and the CPU share of the preview at x1).
+// the whole program in tmux (start-up, and the CPU share of the preview at x1). The
+// formation editor's mouse drag: one motion (the strategy edit from the drag's base text,
+// the decode, render, diff) against an arrow key moving the same home.
 #include <benchmark/benchmark.h>
 
 #include <fstream>
@@ -9,14 +11,15 @@
 
 #include "setplay/edit.hpp"
 #include "tui/editor.hpp"
+#include "tui/formation_editor.hpp"
 #include "tui/memory_host.hpp"
 
 namespace {
 
 using namespace setplay;
 
-std::string corner_text() {
-  std::ifstream in(std::string(SETPLAY_SOURCE_DIR) + "/setplays/thesis_corner.setplay", std::ios::binary);
+std::string source_file(const std::string& name) {
+  std::ifstream in(std::string(SETPLAY_SOURCE_DIR) + "/setplays/" + name, std::ios::binary);
   std::stringstream buffer;
   buffer << in.rdbuf();
   return buffer.str();
@@ -24,7 +27,7 @@ std::string corner_text() {
 
 // The thesis corner grown to 20 steps by the edit engine (copies of its last step).
 std::string twenty_steps() {
-  std::string text = corner_text();
+  std::string text = source_file("thesis_corner.setplay");
   while (parse(text).document.setplays.front().steps.size() < 20) {
     const edit::Result result = edit::apply(text, edit::AddStep{0, 2});
     if (!result.ok) throw std::runtime_error(result.error);
@@ -90,6 +93,51 @@ void BM_StartupToFirstScreen(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_StartupToFirstScreen)->Unit(benchmark::kMillisecond);
+
+// The defender's home of cambada_2008 moved to and fro, by `arrow` keys or by drag motions.
+void formation_moves(benchmark::State& state, bool drag) {
+  tui::MemoryHost host;
+  host.files["lib/cambada.strategy.json"] = source_file("cambada_2008.strategy.json");
+  tui::Editor editor(host, {});
+  std::string error;
+  if (!editor.open("lib/cambada.strategy.json", error)) state.SkipWithError(error.c_str());
+  tui::Grid previous(120, 40), next(120, 40);
+  editor.render(previous);
+  const tui::FormationEditor* f = editor.formation_editor();
+  const tui::FieldPlacement placement = f->field_placement(120, 40);
+  const auto home = placement.to_cell({-6, 0}), away = placement.to_cell({-4, 2});
+  if (!home || !away) state.SkipWithError("the defender's home is off the field");
+  editor.handle(tui::Key::of(tui::KeyKind::tab));
+  if (drag) editor.handle(tui::Key::mouse_at(tui::MouseKind::press, home->first, home->second));
+  bool there = true;
+  const auto move = [&] {
+    if (drag) {
+      const auto& cell = there ? *away : *home;
+      editor.handle(tui::Key::mouse_at(tui::MouseKind::drag, cell.first, cell.second));
+    } else {
+      editor.handle(tui::Key::of(there ? tui::KeyKind::right : tui::KeyKind::left));
+    }
+    there = !there;
+  };
+  // The move must really edit the file's text.
+  const std::string before = f->text();
+  move();
+  if (f->text() == before) state.SkipWithError("the home did not move");
+  move();
+  std::size_t changed = 0;
+  for (auto _ : state) {
+    move();
+    editor.render(next);
+    changed += tui::diff(previous, next).size();
+    std::swap(previous, next);
+  }
+  state.counters["changed_runs"] = benchmark::Counter(static_cast<double>(changed), benchmark::Counter::kAvgIterations);
+}
+
+void BM_FormationKeyToScreen(benchmark::State& state) { formation_moves(state, false); }
+BENCHMARK(BM_FormationKeyToScreen)->Unit(benchmark::kMillisecond);
+void BM_FormationDragMotionToScreen(benchmark::State& state) { formation_moves(state, true); }
+BENCHMARK(BM_FormationDragMotionToScreen)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
