@@ -1204,10 +1204,6 @@ Result<json> parse_json_text(std::string_view text, std::size_t max_depth) {
   return tree;
 }
 
-std::string describe(const Failure& failure) {
-  return failure.where.empty() ? failure.message : failure.where + ": " + failure.message;
-}
-
 template <> Result<Document> from_json<Document>(const json& j) { return decode_node<Document>(j, decode_document); }
 template <> Result<Setplay> from_json<Setplay>(const json& j) { return decode_node<Setplay>(j, decode_setplay); }
 template <> Result<Step> from_json<Step>(const json& j) { return decode_node<Step>(j, decode_step); }

@@ -176,9 +176,8 @@ TEST(Formation, AnOpponentGivenAMovingBehaviourKeepsItUnderTheStrategy) {
   const Trace trace = run(library_setplay("cambada_free_kick"), scenario, options);
   bool follower_had_positioning = false;
   for (const std::string& line : trace.lines) {
-    std::string error;
-    auto record = decode_trace_record(line, error);
-    ASSERT_TRUE(record) << error;
+    auto record = decode_trace_record(line);
+    ASSERT_TRUE(record) << record.error().message;
     const auto* frame = std::get_if<TraceFrame>(&*record);
     if (!frame || frame->cycle == 0) continue;
     for (const TracePlayer& p : frame->players) {

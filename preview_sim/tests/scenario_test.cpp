@@ -144,9 +144,7 @@ TEST(Scenario, DefaultCarriesTheProfilesDefaultStrategy) {
   EXPECT_EQ(default_scenario(corner, *find_profile("msl")).strategy->our_formation().name, "cambada_2008");
   EXPECT_EQ(default_scenario(corner, *find_profile("rcss2d")).strategy->our_formation().name, "442");
   // A scenario file that names no strategy has none.
-  Scenario parsed;
-  std::string error;
-  ASSERT_TRUE(parse_scenario(R"({"profile": "msl", "ourPlayers": [{"number": 2, "x": 0, "y": 0}]})", parsed, error)) << error;
+  const Scenario parsed = decoded_scenario(R"({"profile": "msl", "ourPlayers": [{"number": 2, "x": 0, "y": 0}]})");
   EXPECT_EQ(parsed.strategy, nullptr);
 }
 

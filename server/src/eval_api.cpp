@@ -340,6 +340,10 @@ std::optional<EvalSnapshot> EvalQueue::wait(const std::string& id, std::uint64_t
   auto it = jobs_.find(id);
   if (it == jobs_.end()) return std::nullopt;
   std::shared_ptr<Job> job = it->second;
+  // A follower that comes back after the timeout finds the evaluation cancelled: the sweep
+  // runs here too, so it does not wait on the running evaluation's next progress report
+  // (which a loaded machine can hold up for seconds: the evaluation runs niced).
+  cancel_unfollowed_locked(Clock::now());
   job->last_followed = Clock::now();
   changed_.wait_for(lock, timeout, [&] { return stopping_ || job->version != seen_version; });
   return snapshot_locked(*job);

@@ -315,7 +315,9 @@ TEST_F(UnfollowedEvaluations, AnEvaluationWhoseStreamIsNeverOpenedIsCancelledAnd
   for (int k = 0; k < 5; ++k) ids.push_back(start(long_run));  // one running, four waiting: the queue is full
   for (const auto& id : ids) ASSERT_FALSE(id.empty());
   std::this_thread::sleep_for(std::chrono::milliseconds(2500));  // no stream, no GET
-  for (const auto& id : ids) EXPECT_EQ(state_of(id), "cancelled") << id;
+  // The first GET finds all five past the timeout: the waiting ones are cancelled at once,
+  // the running one ends within its trial (GETs from now on do not save it).
+  for (const auto& id : ids) EXPECT_TRUE(wait_state(id, "cancelled")) << id << ": " << state_of(id);
   // A stream opened late gets the end at once.
   SseReader late(server_->port(), "/api/eval/" + ids[2] + "/events");
   ASSERT_TRUE(late.wait_finished()) << late.text();

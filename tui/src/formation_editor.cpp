@@ -92,8 +92,7 @@ void FormationEditor::set_text(std::string text) {
 bool FormationEditor::run(const strategy_edit::StrategyCommand& command, const std::string& what) {
   const auto applied = strategy_edit::apply_strategy_edit(text_, command);
   if (!applied) {
-    const Failure& failure = applied.error();
-    message_ = what + ": " + (failure.where.empty() ? "" : failure.where + ": ") + failure.message;
+    message_ = what + ": " + describe(applied.error());
     message_is_error_ = true;
     return false;
   }
@@ -252,12 +251,13 @@ void FormationEditor::drag_to(Vec2 at) {
     what = p.name + " region corner";
     value = pair_text(corner);
   }
-  const auto result = strategy_edit::apply_strategy_edit(drag_->base, command);
-  if (!result.ok) {
-    message_ = what + " to " + value + ": " + (result.where.empty() ? "" : result.where + ": ") + result.error;
+  const auto applied = strategy_edit::apply_strategy_edit(drag_->base, command);
+  if (!applied) {
+    message_ = what + " to " + value + ": " + describe(applied.error());
     message_is_error_ = true;
     return;
   }
+  const strategy_edit::StrategyEdit& result = *applied;
   drag_->patch = result.patch;
   drag_->undo = result.undo;
   drag_->done = what + " dragged to " + value;

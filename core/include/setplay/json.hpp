@@ -60,7 +60,4 @@ template <> Result<Region> from_json<Region>(const nlohmann::json& json);
 template <> Result<Point> from_json<Point>(const nlohmann::json& json);
 template <> Result<PlayerRef> from_json<PlayerRef>(const nlohmann::json& json);
 
-// "WHERE: MESSAGE", or the message alone when it is about no field.
-std::string describe(const Failure& failure);
-
 }  // namespace setplay

@@ -12,9 +12,14 @@
 namespace setplay {
 
 struct Failure {
-  std::string message;  // for people; names what failed and why
+  std::string message;     // for people; names what failed and why
   std::string where = {};  // optional: the JSON pointer ("/setplays/0/name") or file it is about
 };
+
+// "WHERE: MESSAGE", or the message alone when it is about no field.
+inline std::string describe(const Failure& failure) {
+  return failure.where.empty() ? failure.message : failure.where + ": " + failure.message;
+}
 
 template <class T>
 class [[nodiscard]] Result {
