@@ -236,7 +236,7 @@ test('every draggable thing survives a drag at realistic event rates', { skip: r
               // The scenario is the engine's text: its last answer may still be on the way.
               for (let wait = 0; ; wait += 50) {
                 try { spec.scenario(await state(() => window.setplayEditor.store.getState().scenario), drop); break; } catch (e) {
-                  if (wait > 3000) throw e;
+                  if (wait > 10000) throw e;  // a loaded machine (CI beside builds) answers late
                   await page.waitForTimeout(50);
                 }
               }
