@@ -119,6 +119,15 @@ void FormationEditor::move_home(double dx, double dy) {
       p.name + " home to " + pair_text({cx, cy}));
 }
 
+void FormationEditor::change_attraction(double dx, double dy) {
+  const team::Positioning& p = formation().positionings[selected_];
+  // To the browser's grid for an attraction (0.05), then within [0, 1], as drags are.
+  auto next = [](double a, double d) { return std::clamp(std::round((a + d) * 20) / 20, 0.0, 1.0); };
+  const team::Vec a{next(p.attraction.x, dx), next(p.attraction.y, dy)};
+  run(strategy_edit::SetAttraction{{formation().name, static_cast<std::uint32_t>(selected_)}, a.x, a.y},
+      p.name + " attraction " + pair_text(a));
+}
+
 void FormationEditor::move_ball(double dx, double dy) {
   const double half_l = profile_->length / 2, half_w = profile_->width / 2;
   ball_.x = std::round(std::clamp(ball_.x + dx, -half_l, half_l) * 100) / 100;
@@ -408,6 +417,10 @@ FormationEditor::Outcome FormationEditor::handle(const Key& key) {
         case U's': save(); break;
         case U'+': move_priority(-1); break;
         case U'-': move_priority(1); break;
+        case U'x': change_attraction(-0.1, 0); break;
+        case U'X': change_attraction(0.1, 0); break;
+        case U'y': change_attraction(0, -0.1); break;
+        case U'Y': change_attraction(0, 0.1); break;
         case U'f':
           formation_ = (formation_ + 1) % strategy_.formations.size();
           selected_ = 0;
@@ -487,7 +500,7 @@ void FormationEditor::render(Grid& grid) const {
   grid.fill({0, h - 1, w, 1}, U' ', Style::status);
   const std::string keys = conflict_disk_ ? "r take the disk's version  w overwrite  Esc cancel"
                            : std::string("Tab positioning  arrows move ") + (ball_mode_ ? "ball" : "home") +
-                                 "  b ball/home  drag home/corner/ball  +/- priority  u/U undo/redo  s save  ? keys  q quit";
+                                 "  b ball/home  drag home/corner/ball  xXyY attraction  +/- priority  u/U undo/redo  s save  ? keys  q quit";
   grid.text(0, h - 1, keys, Style::status);
 }
 

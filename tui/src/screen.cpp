@@ -459,6 +459,7 @@ void Editor::render_help(Grid& grid) const {
       "Library           Up/Down  Enter open  n new from the template  c duplicate  D delete (asks)",
       "Strategy files    Tab Shift-Tab  positioning   arrows  its home (Shift x10)   b  the arrows move the ball   + -  priority",
       "                  mouse drag  a home, a corner of the selected region or the ball (one undo step)   f  formation",
+      "                  x X  y Y  the selected attraction -/+ 0.1 on x, on y",
       "                  u  undo   U Ctrl-R  redo   s  save   l  library",
   };
   int y = 0;

@@ -94,6 +94,37 @@ TEST_F(FormationTest, TheBallMovesTheTargets) {
   EXPECT_NE(screen(editor).find("home (1, 0) -> (2.8, 0)"), std::string::npos) << screen(editor);
 }
 
+TEST_F(FormationTest, XAndYKeysSetTheAttractionKeptInZeroToOne) {
+  Editor editor(host, {});
+  std::string error;
+  ASSERT_TRUE(editor.open("lib/cambada.strategy.json", error)) << error;
+  editor.handle(Key::of(KeyKind::tab));  // the defender: attraction [0.3, 0.4]
+  editor.handle(Key::of(U'X'));
+  editor.handle(Key::of(U'y'));
+  const FormationEditor* f = editor.formation_editor();
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(f->formation().positionings[1].attraction, (team::Vec{0.4, 0.3})) << f->message();
+  std::string want = strategy;
+  const std::string old_attraction = "\"attraction\": [0.3, 0.4]}";
+  const auto at = want.find(old_attraction);
+  ASSERT_NE(at, std::string::npos);
+  ASSERT_NE(want.find("\"defender\""), std::string::npos);
+  ASSERT_LT(want.find("\"defender\""), at);  // the defender's is the first [0.3, 0.4]
+  want.replace(at, old_attraction.size(), "\"attraction\": [0.4, 0.3]}");
+  EXPECT_EQ(f->text(), want);
+  // The targets follow: the ball at (3, 0) pulls the defender 0.4 * 3 on x.
+  editor.handle(Key::of(U'b'));
+  for (int i = 0; i < 3; ++i) editor.handle(Key::of(KeyKind::right, true));
+  EXPECT_DOUBLE_EQ(team::target_of(f->formation().positionings[1], f->ball()).x, -6.0 + 0.4 * 3);
+  // Kept in [0, 1]: eight more X stop at 1; each key that changes the file is one undo
+  // step (6 here, and the 2 above).
+  editor.handle(Key::of(U'b'));
+  for (int i = 0; i < 8; ++i) editor.handle(Key::of(U'X'));
+  EXPECT_EQ(f->formation().positionings[1].attraction.x, 1.0);
+  for (int i = 0; i < 8; ++i) editor.handle(Key::of(U'u'));
+  EXPECT_EQ(f->text(), strategy);
+}
+
 TEST_F(FormationTest, PriorityMovesAndAChangeOnDiskIsNeverOverwrittenSilently) {
   Editor editor(host, {});
   std::string error;

@@ -53,6 +53,7 @@ class FormationEditor {
   bool run(const strategy_edit::StrategyCommand& command, const std::string& what);
   void move_home(double dx, double dy);
   void move_ball(double dx, double dy);
+  void change_attraction(double dx, double dy);
   void move_priority(int delta);
   void handle_mouse(const Key& key);
   void drag_to(Vec2 at);   // applies the drag at `at` (metres), from its base text
