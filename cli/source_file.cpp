@@ -57,7 +57,7 @@ DiagnosticWriter::DiagnosticWriter(std::ostream& out, std::string name, std::str
 DiagnosticWriter::~DiagnosticWriter() { flush(); }
 
 void DiagnosticWriter::add(const Diagnostic& diagnostic) {
-  append_diagnostic(report_, diagnostic, name_, source_);
+  append_diagnostic(report_, diagnostic, name_, source_, &line_hint_);
   report_ += '\n';
   if (report_.size() >= kReportChunk) flush();
 }

@@ -43,6 +43,7 @@ class DiagnosticWriter {
   std::ostream& out_;
   std::string name_;
   SourceMap source_;
+  std::uint32_t line_hint_ = 0;  // the line of the last finding written
   std::string report_;  // written out every 1 MiB: 4 M findings must not become 1 GB of text
 };
 

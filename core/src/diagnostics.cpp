@@ -63,9 +63,23 @@ std::uint32_t SourceMap::code_points_before(std::uint32_t offset) const {
 }
 
 LineColumn SourceMap::locate(std::uint32_t offset) const {
+  std::uint32_t line_hint = 0;
+  return locate(offset, line_hint);
+}
+
+LineColumn SourceMap::locate(std::uint32_t offset, std::uint32_t& line_hint) const {
   offset = std::min<std::uint32_t>(offset, static_cast<std::uint32_t>(text_.size()));
-  auto next_line = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
-  const auto line_index = static_cast<std::uint32_t>(next_line - line_starts_.begin() - 1);
+  const auto lines = static_cast<std::uint32_t>(line_starts_.size());
+  std::uint32_t line_index;
+  if (line_hint < lines && line_starts_[line_hint] <= offset &&
+      (line_hint + 1 == lines || offset < line_starts_[line_hint + 1])) {
+    line_index = line_hint;  // on the hinted line
+  } else {
+    const auto from = line_hint < lines && line_starts_[line_hint] <= offset ? line_hint : 0u;
+    auto next_line = std::upper_bound(line_starts_.begin() + from, line_starts_.end(), offset);
+    line_index = static_cast<std::uint32_t>(next_line - line_starts_.begin() - 1);
+  }
+  line_hint = line_index;
   // Columns count code points: every byte that is not a UTF-8 continuation byte. A line
   // shorter than a chunk is counted directly.
   const std::uint32_t line_start = line_starts_[line_index];
@@ -96,8 +110,9 @@ void append_location(std::string& out, std::string_view file_name, LineColumn wh
 }  // namespace
 
 void append_diagnostic(std::string& out, const Diagnostic& diagnostic, std::string_view file_name,
-                       const SourceMap& source) {
-  const LineColumn where = source.locate(diagnostic.span.begin);
+                       const SourceMap& source, std::uint32_t* line_hint) {
+  std::uint32_t no_hint = 0;
+  const LineColumn where = source.locate(diagnostic.span.begin, line_hint != nullptr ? *line_hint : no_hint);
   append_location(out, file_name, where);
   out += diagnostic.severity == Severity::error ? "error: " : "warning: ";
   out += diagnostic.message;

@@ -3,6 +3,7 @@
 // are never reused. The walk carries the innermost span seen so far, so a node that was
 // built without a span (C++ or JSON input) still gets the nearest located parent.
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -298,7 +299,13 @@ class SetplayChecker {
   }
 
   static std::string print_coordinate(double value) {
-    std::string text = std::to_string(value);  // fixed, 6 decimals
+    // Fixed, 6 decimals: std::to_string's "%f" without its vsnprintf (33,000 findings of
+    // a large file hold many coordinates).
+    char digits[64];
+    const auto [end, error] = std::isfinite(value)
+                                  ? std::to_chars(digits, digits + sizeof digits, value, std::chars_format::fixed, 6)
+                                  : std::to_chars_result{digits, std::errc::value_too_large};
+    std::string text = error == std::errc() ? std::string(digits, end) : std::to_string(value);
     while (!text.empty() && text.back() == '0') text.pop_back();
     if (!text.empty() && text.back() == '.') text.pop_back();
     return text == "-0" ? "0" : text;

@@ -37,6 +37,9 @@ class SourceMap {
  public:
   explicit SourceMap(std::string_view text);
   LineColumn locate(std::uint32_t offset) const;
+  // The same, starting the line search at line index `line_hint` (updated): a writer of
+  // findings in source order finds each one's line at or just past the previous one's.
+  LineColumn locate(std::uint32_t offset, std::uint32_t& line_hint) const;
 
  private:
   std::uint32_t code_points_before(std::uint32_t offset) const;
@@ -49,8 +52,8 @@ class SourceMap {
 // "FILE:LINE:COL: error|warning: message [code]" and, when there is one, a hint line.
 std::string format_diagnostic(const Diagnostic& diagnostic, std::string_view file_name,
                               const SourceMap& source);
-// The same, appended to `out` (no line end).
+// The same, appended to `out` (no line end); `line_hint` as for SourceMap::locate.
 void append_diagnostic(std::string& out, const Diagnostic& diagnostic, std::string_view file_name,
-                       const SourceMap& source);
+                       const SourceMap& source, std::uint32_t* line_hint = nullptr);
 
 }  // namespace setplay
