@@ -113,7 +113,9 @@ void append_diagnostic(std::string& out, const Diagnostic& diagnostic, std::stri
                        const SourceMap& source, std::uint32_t* line_hint) {
   std::uint32_t no_hint = 0;
   const LineColumn where = source.locate(diagnostic.span.begin, line_hint != nullptr ? *line_hint : no_hint);
+  const std::size_t location_at = out.size();
   append_location(out, file_name, where);
+  const std::size_t location_size = out.size() - location_at;
   out += diagnostic.severity == Severity::error ? "error: " : "warning: ";
   out += diagnostic.message;
   out += " [";
@@ -121,7 +123,7 @@ void append_diagnostic(std::string& out, const Diagnostic& diagnostic, std::stri
   out += ']';
   if (!diagnostic.hint.empty()) {
     out += '\n';
-    append_location(out, file_name, where);
+    out.append(out, location_at, location_size);  // the same "FILE:LINE:COL: " again
     out += "note: ";
     out += diagnostic.hint;
   }

@@ -876,12 +876,13 @@ void SetplayValidator::check_unsorted(const Setplay& setplay, const FieldProfile
 
 bool SetplayValidator::check(const Setplay& setplay, std::span<const FieldProfile* const> profiles,
                              std::span<Diagnostics> batches) {
-  Diagnostics common;
-  header(setplay, common);
+  // Filled in place: a batch keeps its capacity from one setplay to the next, so that
+  // the ~20 findings of each do not grow a new vector every time.
+  batches[0].clear();
+  header(setplay, batches[0]);
+  for (std::size_t i = 1; i < profiles.size(); ++i) batches[i] = batches[0];
   for (std::size_t i = 0; i < profiles.size(); ++i) {
     Diagnostics& batch = batches[i];
-    if (i + 1 == profiles.size()) batch = std::move(common);
-    else batch = common;
     SetplayChecker checker(setplay, *profiles[i], batch);
     checker.run();
     sort_by_position(batch);

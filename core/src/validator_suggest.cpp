@@ -2,32 +2,38 @@
 
 #include <algorithm>
 #include <cctype>
+#include <string>
+#include <vector>
 
 namespace setplay::detail {
-
-namespace {
-bool same_letter(char a, char b) {
-  return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
-}
-}  // namespace
 
 // Optimal string alignment: insertions, deletions, substitutions and swaps of two
 // neighbours (`fsat` for `fast`) each cost one.
 std::size_t edit_distance(std::string_view a, std::string_view b) {
+  // Three rows of the table (the swap looks two rows back), and each letter folded once:
+  // the validator asks this for every unknown name of a large file.
   const std::size_t columns = b.size() + 1;
-  std::vector<std::size_t> d((a.size() + 1) * columns);
-  const auto at = [&](std::size_t i, std::size_t j) -> std::size_t& { return d[i * columns + j]; };
-  for (std::size_t i = 0; i <= a.size(); ++i) at(i, 0) = i;
-  for (std::size_t j = 0; j <= b.size(); ++j) at(0, j) = j;
+  std::vector<std::size_t> rows(3 * columns);
+  std::size_t* before = rows.data();            // row i - 2
+  std::size_t* previous = before + columns;     // row i - 1
+  std::size_t* current = previous + columns;    // row i
+  std::string lower_a(a.size(), '\0'), lower_b(b.size(), '\0');
+  const auto fold = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
+  std::transform(a.begin(), a.end(), lower_a.begin(), fold);
+  std::transform(b.begin(), b.end(), lower_b.begin(), fold);
+  for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
+    current[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t cost = same_letter(a[i - 1], b[j - 1]) ? 0 : 1;
-      at(i, j) = std::min({at(i - 1, j) + 1, at(i, j - 1) + 1, at(i - 1, j - 1) + cost});
-      if (i > 1 && j > 1 && same_letter(a[i - 1], b[j - 2]) && same_letter(a[i - 2], b[j - 1]))
-        at(i, j) = std::min(at(i, j), at(i - 2, j - 2) + 1);
+      const std::size_t cost = lower_a[i - 1] == lower_b[j - 1] ? 0 : 1;
+      current[j] = std::min({previous[j] + 1, current[j - 1] + 1, previous[j - 1] + cost});
+      if (i > 1 && j > 1 && lower_a[i - 1] == lower_b[j - 2] && lower_a[i - 2] == lower_b[j - 1])
+        current[j] = std::min(current[j], before[j - 2] + 1);
     }
+    std::swap(before, previous);  // row i - 1 becomes the one two back
+    std::swap(previous, current);
   }
-  return at(a.size(), b.size());
+  return previous[b.size()];
 }
 
 namespace {
