@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "check_stream.hpp"
 #include "setplay/setplay.hpp"
 
 namespace setplay {

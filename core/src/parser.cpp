@@ -6,6 +6,7 @@
 
 #include "parser_builder.hpp"
 #include "parser_lexer.hpp"
+#include "check_stream.hpp"
 #include "setplay/setplay.hpp"
 
 namespace setplay {

@@ -3,6 +3,7 @@
 
 #include <string_view>
 
+#include "check_stream.hpp"
 #include "parser_lexer.hpp"
 #include "setplay/setplay.hpp"
 

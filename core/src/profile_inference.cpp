@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "model_walk.hpp"
+#include "check_stream.hpp"
 #include "setplay/setplay.hpp"
 
 namespace setplay {

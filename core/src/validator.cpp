@@ -13,6 +13,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "check_stream.hpp"
 #include "setplay/setplay.hpp"
 #include "model_walk.hpp"
 #include "validator_suggest.hpp"
