@@ -38,6 +38,13 @@ std::string pair_text(team::Vec v) {
   return out;
 }
 
+// To the grid `step` at two decimals, then within [lo, hi], in that order: a bound off the
+// grid (a corner at 3.25) is reached rather than passed. Keys and drags alike, and the
+// browser's rule too (handleValue, web/src/strategy.js).
+double snapped(double v, double step, double lo, double hi) {
+  return std::clamp(std::round(std::round(v / step) * step * 100) / 100, lo, hi);
+}
+
 std::vector<Vec2> rectangle(const team::Rect& r) {
   return {{r.min.x, r.min.y}, {r.max.x, r.min.y}, {r.max.x, r.max.y}, {r.min.x, r.max.y}};
 }
@@ -111,19 +118,16 @@ double FormationEditor::step_metres() const { return profile_ != nullptr && prof
 void FormationEditor::move_home(double dx, double dy) {
   const team::Positioning& p = formation().positionings[selected_];
   // To the step's grid, so that repeated keys give round numbers in the file.
-  const double s = step_metres();
-  const double x = std::round((p.home.x + dx) / s) * s, y = std::round((p.home.y + dy) / s) * s;
-  const double half_l = profile_->length / 2, half_w = profile_->width / 2;
-  const double cx = std::round(std::clamp(x, -half_l, half_l) * 100) / 100, cy = std::round(std::clamp(y, -half_w, half_w) * 100) / 100;
+  const double s = step_metres(), half_l = profile_->length / 2, half_w = profile_->width / 2;
+  const double cx = snapped(p.home.x + dx, s, -half_l, half_l), cy = snapped(p.home.y + dy, s, -half_w, half_w);
   run(strategy_edit::SetHome{{formation().name, static_cast<std::uint32_t>(selected_)}, cx, cy},
       p.name + " home to " + pair_text({cx, cy}));
 }
 
 void FormationEditor::change_attraction(double dx, double dy) {
   const team::Positioning& p = formation().positionings[selected_];
-  // To the browser's grid for an attraction (0.05), then within [0, 1], as drags are.
-  auto next = [](double a, double d) { return std::clamp(std::round((a + d) * 20) / 20, 0.0, 1.0); };
-  const team::Vec a{next(p.attraction.x, dx), next(p.attraction.y, dy)};
+  // The browser's grid for an attraction (0.05), within [0, 1].
+  const team::Vec a{snapped(p.attraction.x + dx, 0.05, 0, 1), snapped(p.attraction.y + dy, 0.05, 0, 1)};
   run(strategy_edit::SetAttraction{{formation().name, static_cast<std::uint32_t>(selected_)}, a.x, a.y},
       p.name + " attraction " + pair_text(a));
 }
@@ -232,9 +236,7 @@ void FormationEditor::handle_mouse(const Key& key) {
 
 void FormationEditor::drag_to(Vec2 at) {
   const double s = step_metres(), half_l = profile_->length / 2, half_w = profile_->width / 2;
-  // To the step's grid and two decimals, as the keys move things, then within the bounds:
-  // a bound off the grid (a corner at 3.25) is reached rather than passed.
-  const auto snap = [s](double v, double lo, double hi) { return std::clamp(std::round(std::round(v / s) * s * 100) / 100, lo, hi); };
+  const auto snap = [s](double v, double lo, double hi) { return snapped(v, s, lo, hi); };
   if (drag_->what == Drag::What::ball) {
     ball_ = {snap(at.x, -half_l, half_l), snap(at.y, -half_w, half_w)};
     message_ = "ball at " + pair_text(ball_);
