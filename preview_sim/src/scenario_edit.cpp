@@ -9,7 +9,6 @@
 #include <utility>
 #include <vector>
 
-#include "setplay/json.hpp"
 #include "setplay/json_spans.hpp"
 #include "setplay/setplay.hpp"
 

@@ -20,7 +20,6 @@
 #include <vector>
 
 #include "preview_sim/preview.hpp"
-#include "setplay/json.hpp"
 #include "setplay/setplay.hpp"
 
 namespace setplay::preview {

@@ -7,7 +7,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "setplay/json.hpp"
 
 namespace setplay::preview {
 namespace {

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "preview_sim/preview.hpp"
-#include "setplay/json.hpp"
 #include "setplay/setplay.hpp"
 
 namespace setplay::preview::support {

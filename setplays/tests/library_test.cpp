@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "preview_sim/preview.hpp"
-#include "setplay/json.hpp"
 #include "setplay/setplay.hpp"
 
 namespace setplay {

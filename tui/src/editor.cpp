@@ -5,7 +5,6 @@
 #include <filesystem>
 
 #include "preview_sim/preview.hpp"
-#include "setplay/json.hpp"
 #include "tui/editor.hpp"
 #include "tui/formation_editor.hpp"
 
