@@ -18,8 +18,7 @@ namespace {
 // past its position.
 class FindingMerger {
  public:
-  FindingMerger(Diagnostics& syntax, const std::size_t& tokenizer_count, FindingEmitter emit)
-      : syntax_(syntax), tokenizer_count_(tokenizer_count), emit_(std::move(emit)) {}
+  FindingMerger(Diagnostics& syntax, FindingEmitter emit) : syntax_(syntax), emit_(std::move(emit)) {}
 
   void add(Diagnostics& batch) {
     for (Diagnostic& d : batch) ready_.push_back(std::move(d));
@@ -42,38 +41,25 @@ class FindingMerger {
       head_ = 0;
     }
   }
+  // The syntax problems not yet written are kept in parse()'s order: those that came
+  // since are sorted and merged behind the waiting ones, which came first. Every one
+  // written lies before every one still to come, so this is parse()'s stable sort.
   void emit_syntax_through(std::uint32_t limit) {
     const auto by_position = [](const Diagnostic& a, const Diagnostic& b) {
       return a.span.begin < b.span.begin;
     };
-    if (!lexer_sorted_) {  // the tokenizer's are all there before the first setplay
-      std::stable_sort(syntax_.begin(), syntax_.begin() + static_cast<std::ptrdiff_t>(tokenizer_count_),
-                       by_position);
-      lexer_ = 0;
-      builder_ = sorted_to_ = tokenizer_count_;
-      lexer_sorted_ = true;
-    }
-    if (sorted_to_ != syntax_.size()) {  // the builder found more: few, at most 1,000
-      std::stable_sort(syntax_.begin() + static_cast<std::ptrdiff_t>(builder_), syntax_.end(), by_position);
+    if (sorted_to_ != syntax_.size()) {  // few: the parser reports at most 1,000
+      const auto at = [&](std::size_t i) { return syntax_.begin() + static_cast<std::ptrdiff_t>(i); };
+      std::stable_sort(at(sorted_to_), syntax_.end(), by_position);
+      std::inplace_merge(at(written_), at(sorted_to_), syntax_.end(), by_position);
       sorted_to_ = syntax_.size();
     }
-    for (;;) {
-      const bool from_lexer = lexer_ < tokenizer_count_ && syntax_[lexer_].span.begin <= limit;
-      const bool from_builder = builder_ < syntax_.size() && syntax_[builder_].span.begin <= limit;
-      if (from_lexer && (!from_builder || syntax_[lexer_].span.begin <= syntax_[builder_].span.begin))
-        emit_(syntax_[lexer_++]);
-      else if (from_builder)
-        emit_(syntax_[builder_++]);
-      else
-        break;
-    }
+    while (written_ < syntax_.size() && syntax_[written_].span.begin <= limit) emit_(syntax_[written_++]);
   }
 
   Diagnostics& syntax_;
-  const std::size_t& tokenizer_count_;
   FindingEmitter emit_;
-  bool lexer_sorted_ = false;
-  std::size_t lexer_ = 0, builder_ = 0, sorted_to_ = 0;
+  std::size_t written_ = 0, sorted_to_ = 0;
   Diagnostics ready_;  // the validator's, in order, not yet written
   std::size_t head_ = 0;
 };
@@ -89,8 +75,7 @@ bool same_findings(const Diagnostics& a, const Diagnostics& b) {
 
 void check_each(std::string_view text, const FieldProfile* given, const FindingEmitter& emit) {
   Diagnostics syntax;
-  std::size_t tokenizer_count = 0;
-  FindingMerger merger(syntax, tokenizer_count, emit);
+  FindingMerger merger(syntax, emit);
   SetplayValidator validator;
   ProfileInference inference;
   std::vector<const FieldProfile*> candidates =
@@ -105,7 +90,7 @@ void check_each(std::string_view text, const FieldProfile* given, const FindingE
         if (for_profile == nullptr || for_profile == &profile) merger.add(batch);
     waiting.clear();
   };
-  parse_each(text, {}, syntax, tokenizer_count, [&](Setplay& setplay, std::uint32_t next_offset) {
+  parse_each(text, {}, syntax, [&](Setplay& setplay, std::uint32_t next_offset) {
     if (candidates.size() > 1) {
       inference.add(setplay);
       candidates = inference.candidates();

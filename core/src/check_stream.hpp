@@ -20,12 +20,11 @@ namespace setplay {
 // not kept afterwards (`each` may move from it); the document's trailing comments are
 // not collected. `next_offset` is where the text after that setplay begins: every syntax
 // problem found later lies at or past it. Syntax problems are appended to `diagnostics`
-// as found, not sorted: first the tokenizer's (`tokenizer_count` of them, set before the
-// first setplay is handed over), then the builder's. Sorted stably by position, the whole
-// list is parse()'s.
+// as found, not sorted (a batch's tokenizer's, then the builder's); sorted stably by
+// position, the whole list is parse()'s.
 using SetplayHandler = std::function<void(Setplay& setplay, std::uint32_t next_offset)>;
 void parse_each(std::string_view text, const ParseLimits& limits, Diagnostics& diagnostics,
-                std::size_t& tokenizer_count, const SetplayHandler& each);
+                const SetplayHandler& each);
 
 namespace detail {
 // A set of byte strings in one block of text and an open-addressed table of their

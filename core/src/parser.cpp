@@ -1,5 +1,6 @@
 // setplay::parse: the X3 token level (parser_lexer.cpp) feeding the model builder
-// (parser_builder.cpp). Only limits that make tokenizing pointless are checked here.
+// (parser_builder.cpp), batch by batch. Only limits that make tokenizing pointless are
+// checked here.
 #include <algorithm>
 #include <limits>
 #include <string>
@@ -30,23 +31,16 @@ bool within_limit(std::string_view text, const ParseLimits& limits, Diagnostics&
 }  // namespace
 
 void parse_each(std::string_view text, const ParseLimits& limits, Diagnostics& diagnostics,
-                std::size_t& tokenizer_count, const SetplayHandler& each) {
-  tokenizer_count = diagnostics.size();
-  if (!within_limit(text, limits, diagnostics)) {
-    tokenizer_count = diagnostics.size();
-    return;
-  }
-  parser::TokenStream tokens = parser::tokenize(text, limits, diagnostics);
-  tokenizer_count = diagnostics.size();
-  parser::build_each(text, tokens, limits, diagnostics, each);
+                const SetplayHandler& each) {
+  if (!within_limit(text, limits, diagnostics)) return;
+  parser::build_each(text, limits, diagnostics, each);
 }
 
 ParseResult parse(std::string_view text, const ParseLimits& limits) {
   ParseResult result;
   if (!within_limit(text, limits, result.diagnostics)) return result;
-  parser::TokenStream tokens = parser::tokenize(text, limits, result.diagnostics);
-  result.document = parser::build_document(text, tokens, limits, result.diagnostics);
-  // The lexer and the builder report in two passes; readers want them in source order.
+  result.document = parser::build_document(text, limits, result.diagnostics);
+  // The lexer and the builder report batch by batch; readers want them in source order.
   std::stable_sort(result.diagnostics.begin(), result.diagnostics.end(),
                    [](const Diagnostic& a, const Diagnostic& b) { return a.span.begin < b.span.begin; });
   return result;

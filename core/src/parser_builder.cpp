@@ -4,6 +4,7 @@
 // point (a setplay or step field, a step, a setplay) skips to the next boundary.
 #include "parser_builder.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cstdint>
@@ -227,18 +228,23 @@ bool is_compare_subject(std::string_view word) {
 // ---------------------------------------------------------------------------- builder
 class Builder {
  public:
-  Builder(std::string_view text, TokenStream& stream, const ParseLimits& limits,
-          Diagnostics& diagnostics)
-      : text_(text), toks_(stream.tokens), stream_(stream), limits_(limits),
-        diagnostics_(diagnostics) {}
+  Builder(std::string_view text, const ParseLimits& limits, Diagnostics& diagnostics)
+      : text_(text), tokenizer_(text, limits, diagnostics), limits_(limits),
+        diagnostics_(diagnostics) {
+    tokenizer_.next(stream_);
+  }
 
   // `each`: hands every setplay over once built (recovered ones too) and keeps none.
   Document document(const SetplayHandler* each = nullptr) {
     Document doc;
-    if (each == nullptr) doc.setplays.reserve(count_setplays());
     std::size_t built = 0;
     bool in_junk = false;
-    while (tok().kind() != TokenKind::end) {
+    for (;;) {
+      if (tok().kind() == TokenKind::end) {
+        if (!next_batch()) break;
+        if (each == nullptr) reserve_setplays(doc.setplays);
+        continue;
+      }
       if (tok().kind() == TokenKind::open && head_is("setplay")) {
         in_junk = false;
         const std::uint32_t open_index = pos_;
@@ -289,6 +295,24 @@ class Builder {
 
  private:
   // ------------------------------------------------------------------ token access
+  // At the end token of a batch (only ever met between top-level forms): false at the
+  // end of the text, else on to the first token of the next batch. Comments not yet
+  // taken are kept: they come before the next batch's tokens.
+  bool next_batch() {
+    if (stream_.last_batch) return false;
+    stream_.comments.erase(stream_.comments.begin(),
+                           stream_.comments.begin() + static_cast<std::ptrdiff_t>(next_comment_));
+    next_comment_ = 0;
+    tokenizer_.next(stream_);
+    pos_ = 0;
+    return true;
+  }
+  // Room for the batch's setplays, growing geometrically: batches are small.
+  void reserve_setplays(std::vector<Setplay>& setplays) const {
+    const std::size_t needed = setplays.size() + count_setplays();
+    if (needed > setplays.capacity()) setplays.reserve(std::max(needed, 2 * setplays.capacity()));
+  }
+
   const Token& tok() const { return toks_[pos_]; }
   const Token& tok_at(std::uint32_t index) const { return toks_[index]; }
   std::string_view text_of(const Token& t) const { return text_.substr(t.begin, t.end() - t.begin); }
@@ -557,7 +581,7 @@ class Builder {
     return count;
   }
 
-  // The top-level forms that are setplays: junk such as 16 M of `(a) ` reserves nothing.
+  // The batch's top-level forms that are setplays: junk such as `(a) ` reserves nothing.
   std::size_t count_setplays() const {
     std::size_t count = 0;
     for (std::uint32_t i = 0; toks_[i].kind() != TokenKind::end;) {
@@ -1308,8 +1332,9 @@ class Builder {
   }
 
   std::string_view text_;
-  const std::vector<Token>& toks_;
-  TokenStream& stream_;
+  Tokenizer tokenizer_;
+  TokenStream stream_;
+  const std::vector<Token>& toks_ = stream_.tokens;
   const ParseLimits& limits_;
   Diagnostics& diagnostics_;
   std::uint32_t pos_ = 0;
@@ -1321,14 +1346,13 @@ class Builder {
 
 }  // namespace
 
-Document build_document(std::string_view text, TokenStream& tokens, const ParseLimits& limits,
-                        Diagnostics& diagnostics) {
-  return Builder(text, tokens, limits, diagnostics).document();
+Document build_document(std::string_view text, const ParseLimits& limits, Diagnostics& diagnostics) {
+  return Builder(text, limits, diagnostics).document();
 }
 
-void build_each(std::string_view text, TokenStream& tokens, const ParseLimits& limits,
-                Diagnostics& diagnostics, const SetplayHandler& each) {
-  Builder(text, tokens, limits, diagnostics).document(&each);
+void build_each(std::string_view text, const ParseLimits& limits, Diagnostics& diagnostics,
+                const SetplayHandler& each) {
+  Builder(text, limits, diagnostics).document(&each);
 }
 
 }  // namespace setplay::parser

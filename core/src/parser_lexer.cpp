@@ -1,10 +1,12 @@
-// The token level of the parser, as one Spirit X3 grammar run once over the whole text.
-// Attributes are never built: every token is taken as a pair of iterators from raw[]
-// in a semantic action, so the grammar allocates nothing but the token vector.
+// The token level of the parser: one Spirit X3 grammar for a token, run token after token
+// until a batch is full. Attributes are never built: every token is taken as a pair of
+// iterators from raw[] in a semantic action, so the grammar allocates nothing but the
+// token vector, which every batch reuses.
 #include "parser_lexer.hpp"
 
 #include <boost/spirit/home/x3.hpp>
 
+#include <array>
 #include <string>
 
 namespace setplay::parser {
@@ -36,18 +38,88 @@ std::uint32_t utf8_sequence_at(std::string_view text, std::size_t i) {
   return width;
 }
 
-class Lexer {
+// A class of bytes as a 256-entry table: one load per byte, where x3::char_("a-z...")
+// tests a bitset with a range check.
+struct ByteClass {
+  std::array<bool, 256> member{};
+  constexpr explicit ByteClass(std::string_view ranges) {
+    for (std::size_t i = 0; i < ranges.size(); ++i) {
+      if (i + 2 < ranges.size() && ranges[i + 1] == '-') {
+        for (int c = static_cast<unsigned char>(ranges[i]); c <= static_cast<unsigned char>(ranges[i + 2]); ++c)
+          member[static_cast<std::size_t>(c)] = true;
+        i += 2;
+      } else {
+        member[static_cast<unsigned char>(ranges[i])] = true;
+      }
+    }
+  }
+  constexpr bool operator()(char c) const { return member[static_cast<unsigned char>(c)]; }
+};
+
+inline constexpr ByteClass kSpace(" \t\r\n\v\f");
+inline constexpr ByteClass kNameChar("A-Za-z0-9_");
+inline constexpr ByteClass kWordChar("A-Za-z0-9_.+-");
+inline constexpr ByteClass kOpChar("<>=!*/");
+
+// An X3 primitive: one or more bytes of a class, without an attribute (the lexer takes
+// tokens through raw[]). The lexer's innermost loop.
+struct RunOf : x3::parser<RunOf> {
+  using attribute_type = x3::unused_type;
+  static constexpr bool has_attribute = false;
+  const ByteClass* bytes;
+  constexpr explicit RunOf(const ByteClass& of) : bytes(&of) {}
+  template <class It, class Context, class RContext, class Attribute>
+  bool parse(It& first, const It& last, const Context&, RContext&, Attribute&) const {
+    It it = first;
+    while (it != last && (*bytes)(*it)) ++it;
+    if (it == first) return false;
+    first = it;
+    return true;
+  }
+};
+
+}  // namespace
+
+class Tokenizer::Lexer {
  public:
   Lexer(std::string_view text, const ParseLimits& limits, Diagnostics& diagnostics)
-      : text_(text), limits_(limits), diagnostics_(diagnostics) {}
+      : text_(text), limits_(limits), diagnostics_(diagnostics), first_(text.data()) {}
 
-  TokenStream run() {
-    // No token is empty but the end token: this bound is never passed, so the vector is
-    // never copied while it grows. Pages it does not reach are never touched.
-    out_.tokens.reserve(text_.size() + 1);
-    const char* first = text_.data();
+  bool next(TokenStream& stream) {
+    if (done_) return false;
+    out_ = &stream;
+    stream.tokens.clear();
+    // A batch of one giant form holds up to a token per byte: reserved once (virtual
+    // memory until touched), the vector is never copied while it grows.
+    if (first_ == text_.data()) stream.tokens.reserve(text_.size() + 1);
+    lex_batch();
+    const bool at_end = first_ == text_.data() + text_.size();
+    const auto end = offset(first_);
+    const auto end_index = static_cast<std::uint32_t>(stream.tokens.size());
+    stream.tokens.emplace_back(TokenKind::end, end, end);
+    if (!at_end) return true;
+    done_ = true;
+    stream.last_batch = true;
+    if (!open_stack_.empty()) {  // a batch ends inside a form only at the end of the text
+      stream.unclosed = true;
+      for (std::uint32_t index : open_stack_) stream.tokens[index].set_match(end_index);
+      const Token& innermost = stream.tokens[open_stack_.back()];
+      const LineColumn where = SourceMap(text_).locate(innermost.begin);
+      report(Severity::error, "E106",
+             "the file ends inside " + std::to_string(open_stack_.size()) +
+                 " unclosed `(`; the innermost opened at line " + std::to_string(where.line) +
+                 ", column " + std::to_string(where.column),
+             {end, end}, "the file looks truncated: add the missing `)`");
+    }
+    return true;
+  }
+
+ private:
+  // Enough tokens that a batch is worth its call, few enough that they stay in cache.
+  static constexpr std::size_t kBatchTokens = 4096;
+
+  void lex_batch() {
     const char* const last = text_.data() + text_.size();
-
     const auto on_open = [this](auto& ctx) { open(offset(x3::_attr(ctx).begin())); };
     const auto on_close = [this](auto& ctx) { close(offset(x3::_attr(ctx).begin())); };
     const auto on_keyword = [this](auto& ctx) { push(TokenKind::keyword, x3::_attr(ctx)); };
@@ -64,9 +136,7 @@ class Lexer {
     };
     const auto on_bad = [this](auto& ctx) { bad_byte(offset(x3::_attr(ctx).begin())); };
 
-    const auto space = x3::char_(" \t\r\n\v\f");
-    const auto name_char = x3::char_("A-Za-z0-9_");
-    const auto blanks = +space;
+    const auto space = RunOf(kSpace);
     // A comment ends at a line end, LF or CR alike: a lone CR (old Mac files) ends it
     // too, so its text never holds a CR that the printer would have to turn into a space.
     const auto comment_text = x3::raw[';' >> *~x3::char_("\r\n")][on_comment];
@@ -74,50 +144,38 @@ class Lexer {
     const auto close_paren = x3::raw[x3::lit(')')][on_close];
     // SPlanner's `:comment ( free text )`: anything but `)` between the parentheses.
     const auto free_text =
-        x3::raw[x3::lit(":comment") >> !name_char >> *space >> '(' >> *~x3::char_(')') >> ')']
+        x3::raw[x3::lit(":comment") >> !RunOf(kNameChar) >> -space >> '(' >> *~x3::char_(')') >> ')']
                [on_free_text];
-    const auto keyword = x3::raw[':' >> +name_char][on_keyword];
-    const auto word = x3::raw[+x3::char_("A-Za-z0-9_.+-")][on_word];
-    const auto op = x3::raw[+x3::char_("<>=!*/")][on_op];
+    const auto keyword = x3::raw[':' >> RunOf(kNameChar)][on_keyword];
+    const auto word = x3::raw[RunOf(kWordChar)][on_word];
+    const auto op = x3::raw[RunOf(kOpChar)][on_op];
     const auto bad = x3::raw[x3::char_][on_bad];
 
-    const auto tokens = *(blanks | open_paren | close_paren | word | free_text | keyword |
-                          comment_text | op | bad);
-    x3::parse(first, last, tokens);
-
-    const auto end = static_cast<std::uint32_t>(text_.size());
-    const auto end_index = static_cast<std::uint32_t>(out_.tokens.size());
-    out_.tokens.emplace_back(TokenKind::end, end, end);
-    if (!open_stack_.empty()) {
-      out_.unclosed = true;
-      for (std::uint32_t index : open_stack_) out_.tokens[index].set_match(end_index);
-      const Token& innermost = out_.tokens[open_stack_.back()];
-      const LineColumn where = SourceMap(text_).locate(innermost.begin);
-      report(Severity::error, "E106",
-             "the file ends inside " + std::to_string(open_stack_.size()) +
-                 " unclosed `(`; the innermost opened at line " + std::to_string(where.line) +
-                 ", column " + std::to_string(where.column),
-             {end, end}, "the file looks truncated: add the missing `)`");
+    // Blanks, then one token: `bad` takes any byte, so only blanks at the end of the text
+    // fail. The most frequent tokens come first; `:comment` before any other keyword.
+    const auto token =
+        -space >> (word | open_paren | close_paren | free_text | keyword | comment_text | op | bad);
+    while (first_ != last) {
+      if (!x3::parse(first_, last, token)) first_ = last;  // nothing but blanks was left
+      if (open_stack_.empty() && out_->tokens.size() >= kBatchTokens) return;
     }
-    return std::move(out_);
   }
 
- private:
   template <class It>
   std::uint32_t offset(It it) const {
     return static_cast<std::uint32_t>(&*it - text_.data());
   }
   template <class Range>
   void push(TokenKind kind, const Range& range) {
-    out_.tokens.emplace_back(kind, offset(range.begin()), offset(range.end()));
+    out_->tokens.emplace_back(kind, offset(range.begin()), offset(range.end()));
   }
 
   void open(std::uint32_t at) {
-    open_stack_.push_back(static_cast<std::uint32_t>(out_.tokens.size()));
-    out_.tokens.emplace_back(TokenKind::open, at, at + 1);
+    open_stack_.push_back(static_cast<std::uint32_t>(out_->tokens.size()));
+    out_->tokens.emplace_back(TokenKind::open, at, at + 1);
     if (open_stack_.size() > limits_.max_depth && !depth_reported_) {
       depth_reported_ = true;
-      out_.too_deep = true;
+      out_->too_deep = true;
       report(Severity::error, "E105",
              "parentheses nested deeper than " + std::to_string(limits_.max_depth) + " levels",
              {at, at + 1}, "no setplay needs this depth; is a `)` missing?");
@@ -129,15 +187,15 @@ class Lexer {
       report(Severity::error, "E107", "`)` without a matching `(`", {at, at + 1});
       return;
     }
-    out_.tokens[open_stack_.back()].set_match(static_cast<std::uint32_t>(out_.tokens.size()));
+    out_->tokens[open_stack_.back()].set_match(static_cast<std::uint32_t>(out_->tokens.size()));
     open_stack_.pop_back();
-    out_.tokens.emplace_back(TokenKind::close, at, at + 1);
+    out_->tokens.emplace_back(TokenKind::close, at, at + 1);
     if (open_stack_.empty()) depth_reported_ = false;
   }
 
   void comment(std::uint32_t begin, std::uint32_t end) {
     check_text(begin, end);
-    out_.comments.push_back({std::string(text_.substr(begin + 1, end - begin - 1)), {begin, end}});
+    out_->comments.push_back({std::string(text_.substr(begin + 1, end - begin - 1)), {begin, end}});
   }
 
   // Comments and free text may hold any UTF-8 text, but no NUL and no broken sequence.
@@ -189,7 +247,7 @@ class Lexer {
   void report(Severity severity, const char* code, std::string message, Span span,
               std::string hint = {}) {
     if (diagnostics_.size() >= kMaxDiagnostics) {
-      out_.truncated = true;
+      out_->truncated = true;
       return;
     }
     diagnostics_.push_back({severity, code, std::move(message), span, std::move(hint)});
@@ -198,17 +256,18 @@ class Lexer {
   std::string_view text_;
   const ParseLimits& limits_;
   Diagnostics& diagnostics_;
-  TokenStream out_;
-  std::vector<std::uint32_t> open_stack_;
+  const char* first_;             // where the next batch begins
+  TokenStream* out_ = nullptr;    // the stream the current batch goes to
+  std::vector<std::uint32_t> open_stack_;  // indices into the current batch
+  bool done_ = false;
   bool depth_reported_ = false;
   std::uint32_t skip_until_ = 0;
 };
 
-}  // namespace
-
-TokenStream tokenize(std::string_view text, const ParseLimits& limits, Diagnostics& diagnostics) {
-  return Lexer(text, limits, diagnostics).run();
-}
+Tokenizer::Tokenizer(std::string_view text, const ParseLimits& limits, Diagnostics& diagnostics)
+    : lexer_(std::make_unique<Lexer>(text, limits, diagnostics)) {}
+Tokenizer::~Tokenizer() = default;
+bool Tokenizer::next(TokenStream& stream) { return lexer_->next(stream); }
 
 bool valid_utf8(std::string_view text, std::size_t& bad) {
   for (std::size_t i = 0; i < text.size();) {

@@ -1,8 +1,10 @@
 // Private to core/: the token level of the parser. A Spirit X3 grammar cuts the text
-// into flat tokens (byte offsets only, no strings); the model builder walks them.
+// into flat tokens (byte offsets only, no strings), a batch of whole top-level forms at a
+// time; the model builder walks each batch before the next is cut.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string_view>
 #include <vector>
 
@@ -19,7 +21,7 @@ enum class TokenKind : std::uint8_t {
   word,       // letters, digits and _ . + - : identifiers, numbers, `+`, `-`
   op,         // a run of < > = ! * /
   free_text,  // `:comment ( ... )` as one token, parentheses included
-  end,        // the end of the input; always the last token
+  end,        // the end of the batch (of the input, in the last one); always the last token
 };
 
 // 8 bytes, for a file of `(a) ` has three tokens in four bytes: the kind in the top
@@ -46,8 +48,9 @@ class Token {
 static_assert(sizeof(Token) == 8);
 
 struct TokenStream {
-  std::vector<Token> tokens;
+  std::vector<Token> tokens;      // the current batch's, indices from 0
   std::vector<Comment> comments;  // `;` comments in source order, kept out of the tokens
+  bool last_batch = false;        // its end token is the end of the input
   bool unclosed = false;          // the input ended inside an open parenthesis (reported)
   bool too_deep = false;          // some nesting crossed the limit (reported)
   bool truncated = false;         // more problems than kMaxDiagnostics; the rest were dropped
@@ -56,9 +59,29 @@ struct TokenStream {
 // A binary file must not turn into millions of diagnostics.
 inline constexpr std::size_t kMaxDiagnostics = 1000;
 
-// Never fails: bad bytes, stray `)` and unclosed `(` become diagnostics, and the tokens
-// around them are still delivered.
-TokenStream tokenize(std::string_view text, const ParseLimits& limits, Diagnostics& diagnostics);
+// Cuts a text into batches of tokens. A batch ends only between top-level forms, so
+// every form lies whole in one batch and an `open`'s match indexes the same batch: the
+// builder never sees a batch's end token inside a form, only at the top level (and at
+// the real end of a truncated input). Batches are small (a few setplays), so the tokens
+// of a 50 MB file never exist at once: the pages the next batch fills are hot.
+//
+// Never fails: bad bytes, stray `)` and unclosed `(` become diagnostics, appended to
+// `diagnostics` as each batch is cut, and the tokens around them are still delivered.
+class Tokenizer {
+ public:
+  Tokenizer(std::string_view text, const ParseLimits& limits, Diagnostics& diagnostics);
+  ~Tokenizer();
+  Tokenizer(const Tokenizer&) = delete;
+  Tokenizer& operator=(const Tokenizer&) = delete;
+
+  // The next batch into `stream`: its tokens replace the last batch's and its comments
+  // are appended. False, and `stream` untouched, once the last batch was delivered.
+  bool next(TokenStream& stream);
+
+ private:
+  class Lexer;
+  std::unique_ptr<Lexer> lexer_;
+};
 
 // True when [begin, end) is well-formed UTF-8; otherwise `bad` is the offending offset.
 bool valid_utf8(std::string_view text, std::size_t& bad);

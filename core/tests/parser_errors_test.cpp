@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "setplay/setplay.hpp"
 
@@ -312,6 +313,67 @@ TEST(ParserLimits, ManyWarningsAreCappedWithAWarning) {
   EXPECT_EQ(result.diagnostics.back().code, "W199");
   EXPECT_FALSE(has_errors(result.diagnostics));
   EXPECT_EQ(result.document.setplays.at(0).steps.size(), 1200u);
+}
+
+// The tokenizer cuts a file into batches of whole top-level forms (a few thousand tokens
+// each): a file of many setplays, comments and junk between them, reads as its setplays
+// read one by one, whatever batch each falls in.
+TEST(ParserBatches, ManySetplaysReadAsEachReadsAlone) {
+  std::string text;
+  std::vector<std::string> alone;
+  int junk_runs = 0;
+  for (int i = 0; i < 400; ++i) {
+    text += "; before " + std::to_string(i) + "\n";
+    if (i % 97 == 50) {  // junk between setplays: one E110 for the run
+      text += "(junk 1 2) stray words\n";
+      ++junk_runs;
+    }
+    std::string one = "(setplay :name s" + std::to_string(i) + " :players (list a b) :steps (seq";
+    for (int k = 0; k < 6; ++k)
+      one += " (step :id " + std::to_string(k) + " :leadPlayer a :participants (list a (at b (pt :x 1 :y " +
+             std::to_string(k) + "))) ; in " + std::to_string(k) + "\n" +
+             " :transitions (list (nextStep :id " + std::to_string(k + 1) + ")))";
+    one += " (step :id 6 :leadPlayer a :transitions (list (finish)))))";
+    alone.push_back(one);
+    text += one + "\n";
+  }
+  text += "; the end\n";
+  const ParseResult result = parse(text);
+  ASSERT_EQ(result.document.setplays.size(), alone.size());
+  std::size_t e110 = 0;
+  for (const Diagnostic& d : result.diagnostics) e110 += d.code == "E110";
+  EXPECT_EQ(e110, static_cast<std::size_t>(junk_runs));
+  EXPECT_EQ(e110, result.diagnostics.size()) << listing(result.diagnostics, text);
+  for (std::size_t i = 0; i < alone.size(); ++i) {
+    const Setplay& setplay = result.document.setplays[i];
+    const ParseResult one = parse(alone[i]);
+    ASSERT_EQ(one.document.setplays.size(), 1u);
+    EXPECT_EQ(print(setplay, {.keep_comments = false}), print(one.document.setplays[0], {.keep_comments = false}));
+    ASSERT_EQ(setplay.comments.size(), 1u) << i;
+    EXPECT_EQ(setplay.comments[0].text, " before " + std::to_string(i));
+    EXPECT_EQ(text.substr(setplay.span.begin, setplay.span.end - setplay.span.begin), alone[i]);
+  }
+  ASSERT_EQ(result.document.trailing_comments.size(), 1u);
+  EXPECT_EQ(result.document.trailing_comments[0].text, " the end");
+}
+
+// With more problems than the cap, the first ones reported are those nearest the start of
+// the file, the tokenizer's and the builder's alike: a file full of bad bytes still shows
+// the misspelt fields of its first setplays.
+TEST(ParserLimits, TheCapKeepsTheBuildersProblemsNearTheStart) {
+  std::string text;
+  for (int i = 0; i < 1500; ++i)
+    text += "(setplay :name s" + std::to_string(i) + " :players a :steps (step :id 0 :bogus 1)) # \n";
+  const ParseResult result = parse(text);
+  ASSERT_EQ(result.diagnostics.size(), 1001u);
+  EXPECT_EQ(result.diagnostics.back().code, "E199");
+  const auto first_of = [&](std::string_view code) {
+    for (const Diagnostic& d : result.diagnostics)
+      if (d.code == code) return d.span.begin;
+    return std::uint32_t{0};
+  };
+  EXPECT_NE(first_of("E101"), 0u);
+  EXPECT_LT(first_of("E112"), text.find("s1 "));  // the first setplay's `:bogus`
 }
 
 TEST(ParserLimits, TruncatedFileKeepsWhatWasReadAndSaysWhereItEnds) {
