@@ -3,6 +3,7 @@
 // are never reused. The walk carries the innermost span seen so far, so a node that was
 // built without a span (C++ or JSON input) still gets the nearest located parent.
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <map>
@@ -811,10 +812,37 @@ namespace {
 
 // Source order reads best; checks that look at a whole setplay (E212, W217) point at its
 // start and so come before its steps.
+// A setplay's batch is a few findings: their order is found on (position, index) pairs
+// on the stack, and each finding is then moved once, along the permutation's cycles.
+// std::stable_sort would move every finding into a buffer it allocates, and back.
 void sort_by_position(Diagnostics& findings) {
-  std::stable_sort(findings.begin(), findings.end(), [](const Diagnostic& a, const Diagnostic& b) {
-    return a.span.begin < b.span.begin;
-  });
+  const auto by_position = [](const Diagnostic& a, const Diagnostic& b) { return a.span.begin < b.span.begin; };
+  constexpr std::size_t kSmall = 64;
+  if (findings.size() > kSmall) return std::stable_sort(findings.begin(), findings.end(), by_position);
+  std::array<std::uint64_t, kSmall> keys;  // position << 32 | index: unique, so sorting them is stable
+  const std::size_t n = findings.size();
+  for (std::size_t i = 0; i < n; ++i) keys[i] = std::uint64_t{findings[i].span.begin} << 32 | i;
+  std::sort(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(n));
+  std::array<std::uint32_t, kSmall> from;  // position k takes the finding at from[k]
+  bool moved = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    from[k] = static_cast<std::uint32_t>(keys[k] & 0xFFFFFFFFu);
+    moved = moved || from[k] != k;
+  }
+  if (!moved) return;
+  for (std::size_t start = 0; start < n; ++start) {
+    if (from[start] == start) continue;
+    Diagnostic held = std::move(findings[start]);
+    std::size_t k = start;
+    while (from[k] != start) {
+      const std::size_t next = from[k];
+      findings[k] = std::move(findings[next]);
+      from[k] = static_cast<std::uint32_t>(k);
+      k = next;
+    }
+    findings[k] = std::move(held);
+    from[k] = static_cast<std::uint32_t>(k);
+  }
 }
 
 }  // namespace
