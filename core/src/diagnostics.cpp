@@ -35,31 +35,31 @@ std::uint32_t count_code_points(std::string_view text, std::size_t begin, std::s
 }  // namespace
 
 SourceMap::SourceMap(std::string_view text) : text_(text) {
-  // A chunk at a time, the line ends by memchr: `check` maps a 5 MB file.
+  // The line ends by memchr: `check` maps a 5 MB file.
   line_starts_.push_back(0);
-  chunk_code_points_.reserve(text.size() / kChunkBytes + 1);
-  std::uint32_t code_points = 0;
-  for (std::size_t chunk = 0; chunk < text.size(); chunk += kChunkBytes) {
-    chunk_code_points_.push_back(code_points);
-    code_points += count_code_points(text, chunk, std::min<std::size_t>(chunk + kChunkBytes, text.size()));
-  }
   const char* const begin = text.data();
   const char* const end = begin + text.size();
-  for (const char* at = begin; at < end;) {
+  for (const char* at = begin;;) {
     const void* newline = std::memchr(at, '\n', static_cast<std::size_t>(end - at));
+    const char* const line_end = newline == nullptr ? end : static_cast<const char*>(newline);
+    if (line_end - at >= kChunkBytes) add_long_line(static_cast<std::uint32_t>(at - begin),
+                                                    static_cast<std::uint32_t>(line_end - begin));
     if (newline == nullptr) break;
-    at = static_cast<const char*>(newline) + 1;
+    at = line_end + 1;
     line_starts_.push_back(static_cast<std::uint32_t>(at - begin));
   }
 }
 
-// Code points in text[0, offset): the chunk's count plus the bytes since its start.
-std::uint32_t SourceMap::code_points_before(std::uint32_t offset) const {
-  if (chunk_code_points_.empty()) return 0;  // empty text
-  // offset may be the end of the text, one past the last chunk
-  const auto chunk = std::min<std::uint32_t>(
-      offset / kChunkBytes, static_cast<std::uint32_t>(chunk_code_points_.size() - 1));
-  return chunk_code_points_[chunk] + count_code_points(text_, std::size_t{chunk} * kChunkBytes, offset);
+// A column on a line shorter than a chunk is counted from the line's start; on a longer
+// one (a minified file) from the chunk it falls in, whose code points are counted here.
+void SourceMap::add_long_line(std::uint32_t line_start, std::uint32_t line_end) {
+  long_lines_.push_back({static_cast<std::uint32_t>(line_starts_.size() - 1),
+                         static_cast<std::uint32_t>(chunk_code_points_.size())});
+  std::uint32_t code_points = 0;
+  for (std::uint32_t chunk = line_start; chunk <= line_end; chunk += kChunkBytes) {
+    chunk_code_points_.push_back(code_points);
+    code_points += count_code_points(text_, chunk, std::min(chunk + kChunkBytes, line_end));
+  }
 }
 
 LineColumn SourceMap::locate(std::uint32_t offset) const {
@@ -80,13 +80,18 @@ LineColumn SourceMap::locate(std::uint32_t offset, std::uint32_t& line_hint) con
     line_index = static_cast<std::uint32_t>(next_line - line_starts_.begin() - 1);
   }
   line_hint = line_index;
-  // Columns count code points: every byte that is not a UTF-8 continuation byte. A line
-  // shorter than a chunk is counted directly.
+  // Columns count code points: every byte that is not a UTF-8 continuation byte.
   const std::uint32_t line_start = line_starts_[line_index];
-  const std::uint32_t column =
-      (offset - line_start < kChunkBytes ? count_code_points(text_, line_start, offset)
-                                         : code_points_before(offset) - code_points_before(line_start)) +
-      1;
+  std::uint32_t column = 1;
+  if (offset - line_start < kChunkBytes) {
+    column += count_code_points(text_, line_start, offset);
+  } else {
+    const auto long_line = std::lower_bound(long_lines_.begin(), long_lines_.end(), line_index,
+                                            [](const LongLine& l, std::uint32_t line) { return l.line < line; });
+    const std::uint32_t chunk = (offset - line_start) / kChunkBytes;
+    column += chunk_code_points_[long_line->first_chunk + chunk] +
+              count_code_points(text_, line_start + chunk * kChunkBytes, offset);
+  }
   return {line_index + 1, column};
 }
 

@@ -48,6 +48,19 @@ inline std::string normalized_free_text(std::string_view text) {
   return out;
 }
 
+// A message of several pieces in one allocation: each `+` of `a + b + c` past the first
+// piece's capacity reallocates and copies (a third of `check`'s allocations were these).
+template <class... Pieces>
+std::string concat(const Pieces&... pieces) {
+  const std::string_view views[] = {std::string_view(pieces)...};
+  std::size_t size = 0;
+  for (std::string_view view : views) size += view.size();
+  std::string out;
+  out.reserve(size);
+  for (std::string_view view : views) out.append(view);
+  return out;
+}
+
 // std::visit over several lambdas.
 template <class... F>
 struct Overloaded : F... {

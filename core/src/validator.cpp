@@ -17,19 +17,21 @@
 #include "check_stream.hpp"
 #include "setplay/setplay.hpp"
 #include "model_walk.hpp"
+#include "text_rules.hpp"
 #include "validator_suggest.hpp"
 
 namespace setplay {
 namespace {
 
 using detail::did_you_mean;
+using text_rules::concat;
 
-std::string quoted(std::string_view name) { return "`" + std::string(name) + "`"; }
+std::string quoted(std::string_view name) { return concat("`", name, "`"); }
 
 std::string player_text(const PlayerRef& player) {
   if (player.is_role()) return quoted(player.role);
-  return std::string("(player :team ") + (player.team == Team::our ? "our" : "opp") +
-         " :number " + std::to_string(player.number) + ")";
+  return concat("(player :team ", player.team == Team::our ? "our" : "opp", " :number ",
+                std::to_string(player.number), ")");
 }
 
 // Equal for the same role or the same explicit player. No role collides with an
@@ -180,7 +182,7 @@ class SetplayChecker {
   void check_our_player(const PlayerRef& player, Span outer, std::string_view what) {
     if (player.is_role() || player.team == Team::our) return;
     error("E206", most_specific(player.span, outer),
-          "opponent " + player_text(player) + " cannot " + std::string(what),
+          concat("opponent ", player_text(player), " cannot ", what),
           "opponents appear only in conditions and in actions such as mark or tackle");
   }
 
@@ -238,7 +240,7 @@ class SetplayChecker {
     if (found == parameters_.end()) {
       std::string hint = did_you_mean(name, parameter_names_);
       if (hint.empty()) hint = "declare it in :parameters or give it a :value";
-      warning("W224", here, "variable " + quoted(name) + " has no value and no parameter of that name",
+      warning("W224", here, concat("variable `", name, "` has no value and no parameter of that name"),
               std::move(hint));
       return;
     }
@@ -293,11 +295,11 @@ class SetplayChecker {
     if (std::abs(x) <= profile().length / 2 + tolerance && std::abs(y) <= profile().width / 2 + tolerance)
       return;
     warning("W245", here,
-            "point (" + print_coordinate(x) + ", " + print_coordinate(y) + ") is outside the " +
-                std::string(profile().name) + " field",
-            "the field spans x " + print_coordinate(-profile().length / 2) + " to " +
-                print_coordinate(profile().length / 2) + ", y " +
-                print_coordinate(-profile().width / 2) + " to " + print_coordinate(profile().width / 2));
+            concat("point (", print_coordinate(x), ", ", print_coordinate(y), ") is outside the ",
+                   profile().name, " field"),
+            concat("the field spans x ", print_coordinate(-profile().length / 2), " to ",
+                   print_coordinate(profile().length / 2), ", y ", print_coordinate(-profile().width / 2),
+                   " to ", print_coordinate(profile().width / 2)));
   }
 
   static std::string print_coordinate(double value) {
@@ -415,8 +417,8 @@ class SetplayChecker {
     else if (literal(arc.radius_small) && literal(arc.radius_large) &&
              arc.radius_small.value > arc.radius_large.value)
       error("E242", here,
-            "arc :radius_small " + print_coordinate(arc.radius_small.value) +
-                " is larger than :radius_large " + print_coordinate(arc.radius_large.value),
+            concat("arc :radius_small ", print_coordinate(arc.radius_small.value),
+                   " is larger than :radius_large ", print_coordinate(arc.radius_large.value)),
             "swap the two radii");
     if (literal(arc.angle_span) && std::abs(arc.angle_span.value) > 360)
       error("E244", here,
@@ -621,7 +623,7 @@ class SetplayChecker {
 
   void check_step(const Step& step, const std::map<std::uint32_t, const Step*>& by_id, Span outer) {
     const Span here = most_specific(step.span, outer);
-    const std::string step_name = "step " + std::to_string(step.id);
+    const std::string step_name = concat("step ", std::to_string(step.id));
     std::set<std::string> taking_part;
     for (const Participant& participant : step.participants) {
       const Span at = most_specific(participant.span, here);
@@ -630,7 +632,7 @@ class SetplayChecker {
       if (participant.at) check_region(*participant.at, at);
       if (!taking_part.insert(player_key(participant.player)).second)
         error("E219", most_specific(participant.player.span, at),
-              player_text(participant.player) + " takes part in " + step_name + " twice",
+              concat(player_text(participant.player), " takes part in ", step_name, " twice"),
               "a player has one place in a step; remove one of them");
     }
     if (!step.lead_player) {
@@ -646,7 +648,7 @@ class SetplayChecker {
                       [&](const Participant& p) { return same_player(p.player, lead); });
       if (!participates)
         error("E210", lead_span,
-              "lead player " + player_text(lead) + " is not a participant of " + step_name,
+              concat("lead player ", player_text(lead), " is not a participant of ", step_name),
               "add it to the step's :participants");
     }
     if (step.condition) {
@@ -659,7 +661,7 @@ class SetplayChecker {
                 " cycles but aborts after " + std::to_string(step.abort_time),
             "make :abortTime larger than :waitTime, or 0 for no timeout");
     if (step.transitions.empty())
-      warning("W216", here, step_name + " has no transition; the setplay can only time out there",
+      warning("W216", here, concat(step_name, " has no transition; the setplay can only time out there"),
               "add a nextStep, finish or abort");
     for (const Transition& transition : step.transitions) {
       const Span t = most_specific(transition.span, here);
@@ -752,7 +754,7 @@ class SetplayChecker {
     for (const auto& [id, step] : by_id)
       if (reached.count(id) == 0)
         warning("W215", most_specific(step->span, outer),
-                "step " + std::to_string(id) + " cannot be reached from step 0",
+                concat("step ", std::to_string(id), " cannot be reached from step 0"),
                 "add a nextStep to it, or remove it");
     if (!finish_reached)
       warning("W217", outer, "setplay " + quoted(setplay_.name) + " can never finish",
@@ -886,8 +888,7 @@ void SetplayValidator::header(const Setplay& setplay, Diagnostics& out) {
                    setplay.span, "the library selects setplays by name; rename one"});
   if (!setplay.id)
     out.push_back({Severity::warning, "W304",
-                   "setplay " + quoted(setplay.name) +
-                       " has no `:id`; the FC Portugal library refuses its header",
+                   concat("setplay `", setplay.name, "` has no `:id`; the FC Portugal library refuses its header"),
                    setplay.span,
                    "add `:id N` after `:name` (`setplay export --to fcportugal` chooses a free one)"});
   else if (const std::uint32_t id = *setplay.id;

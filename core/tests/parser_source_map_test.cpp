@@ -29,6 +29,7 @@ TEST(SourceMap, AgreesWithCountingOnEveryOffset) {
   for (int i = 0; i < 2000; ++i) {
     text += (i % 7 == 0) ? "é" : (i % 11 == 0) ? "→" : (i % 13 == 0) ? "\xF0\x9F\x98\x80" : "a";
     if (i % 397 == 0) text += '\n';
+    if (i % 600 == 300) text += "\nshort\n\n";  // short lines between the long ones
   }
   const SourceMap map(text);
   for (std::uint32_t offset = 0; offset <= text.size() + 2; ++offset) {

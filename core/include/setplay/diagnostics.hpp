@@ -42,11 +42,16 @@ class SourceMap {
   LineColumn locate(std::uint32_t offset, std::uint32_t& line_hint) const;
 
  private:
-  std::uint32_t code_points_before(std::uint32_t offset) const;
+  void add_long_line(std::uint32_t line_start, std::uint32_t line_end);
 
+  struct LongLine {
+    std::uint32_t line;         // its index
+    std::uint32_t first_chunk;  // its first entry in chunk_code_points_
+  };
   std::string_view text_;
   std::vector<std::uint32_t> line_starts_;
-  std::vector<std::uint32_t> chunk_code_points_;  // code points before each chunk start
+  std::vector<LongLine> long_lines_;              // the lines a chunk long or longer, in order
+  std::vector<std::uint32_t> chunk_code_points_;  // code points from their start to each chunk
 };
 
 // "FILE:LINE:COL: error|warning: message [code]" and, when there is one, a hint line.
