@@ -216,8 +216,9 @@ CompareOp mirrored(CompareOp op) {
 }
 
 bool is_point_head(std::string_view head) {
-  return head == "pt" || head == "ptRel" || head == "ptVar" || head == "+" || head == "-" ||
-         head == "*" || head == "/";
+  using text_rules::same_text;
+  return same_text(head, "pt") || same_text(head, "ptRel") || same_text(head, "ptVar") ||
+         same_text(head, "+") || same_text(head, "-") || same_text(head, "*") || same_text(head, "/");
 }
 
 bool is_compare_subject(std::string_view word) {
@@ -315,19 +316,30 @@ class Builder {
 
   const Token& tok() const { return toks_[pos_]; }
   const Token& tok_at(std::uint32_t index) const { return toks_[index]; }
-  std::string_view text_of(const Token& t) const { return text_.substr(t.begin, t.end() - t.begin); }
+  // Tokens lie inside the text: no bounds check (substr's would throw).
+  std::string_view text_of(const Token& t) const { return {text_.data() + t.begin, t.end() - t.begin}; }
   std::string_view text_of(std::uint32_t index) const { return text_of(toks_[index]); }
   Span token_span(std::uint32_t index) const { return {toks_[index].begin, toks_[index].end()}; }
   Span form_span(std::uint32_t open_index) const {
     return {toks_[open_index].begin, toks_[toks_[open_index].match()].end()};
   }
-  bool is_word(std::string_view text) const {
-    return tok().kind() == TokenKind::word && text_of(tok()) == text;
+  // Inlined, and for a literal of known length, so that the compiler compares the bytes
+  // in place: the builder asks these of nearly every token (a call to memcmp each, before).
+  [[gnu::always_inline]] bool is_word(std::string_view text) const {
+    return tok().kind() == TokenKind::word && text_rules::same_text(text_of(tok()), text);
+  }
+  template <std::size_t N>
+  [[gnu::always_inline]] bool is_word(const char (&text)[N]) const {
+    return is_word(std::string_view(text, N - 1));
   }
   // Whether the current token opens a form whose head is `head`.
-  bool head_is(std::string_view head) const {
-    return tok().kind() == TokenKind::open && text_of(pos_ + 1) == head &&
+  [[gnu::always_inline]] bool head_is(std::string_view head) const {
+    return tok().kind() == TokenKind::open && text_rules::same_text(text_of(pos_ + 1), head) &&
            toks_[pos_ + 1].kind() != TokenKind::free_text;
+  }
+  template <std::size_t N>
+  [[gnu::always_inline]] bool head_is(const char (&head)[N]) const {
+    return head_is(std::string_view(head, N - 1));
   }
 
   std::string describe(std::uint32_t index) const {
@@ -454,7 +466,7 @@ class Builder {
                                                               : text_of(t).substr(1);
         const FieldSpec* spec = nullptr;
         for (const FieldSpec& candidate : specs)
-          if (candidate.key == key && (allowed & bit(candidate.id))) spec = &candidate;
+          if (text_rules::same_text(candidate.key, key) && (allowed & bit(candidate.id))) spec = &candidate;
         try {
           if (spec == nullptr) {
             fail(unknown_code,

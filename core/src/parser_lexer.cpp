@@ -6,6 +6,7 @@
 
 #include <boost/spirit/home/x3.hpp>
 
+#include <algorithm>
 #include <array>
 #include <string>
 
@@ -89,9 +90,10 @@ class Tokenizer::Lexer {
     if (done_) return false;
     out_ = &stream;
     stream.tokens.clear();
-    // A batch of one giant form holds up to a token per byte: reserved once (virtual
-    // memory until touched), the vector is never copied while it grows.
-    if (first_ == text_.data()) stream.tokens.reserve(text_.size() + 1);
+    // Room for a batch and the form that ends it; a giant form grows the vector. Not
+    // the whole text's worth: on this project's VMs every fresh 2 MiB huge page the heap
+    // touches (the block's far end included) costs ~2 ms of the kernel's zeroing.
+    if (first_ == text_.data()) stream.tokens.reserve(std::min<std::size_t>(text_.size() + 1, 4 * kBatchTokens));
     lex_batch();
     const bool at_end = first_ == text_.data() + text_.size();
     const auto end = offset(first_);
@@ -155,10 +157,11 @@ class Tokenizer::Lexer {
     // fail. The most frequent tokens come first; `:comment` before any other keyword.
     const auto token =
         -space >> (word | open_paren | close_paren | free_text | keyword | comment_text | op | bad);
-    while (first_ != last) {
+    // A batch ends after the top-level form that fills it (top-level words, which only
+    // junk has, never end one).
+    batch_full_ = false;
+    while (first_ != last && !batch_full_)
       if (!x3::parse(first_, last, token)) first_ = last;  // nothing but blanks was left
-      if (open_stack_.empty() && out_->tokens.size() >= kBatchTokens) return;
-    }
   }
 
   template <class It>
@@ -170,27 +173,31 @@ class Tokenizer::Lexer {
     out_->tokens.emplace_back(kind, offset(range.begin()), offset(range.end()));
   }
 
-  void open(std::uint32_t at) {
+  [[gnu::always_inline]] void open(std::uint32_t at) {
     open_stack_.push_back(static_cast<std::uint32_t>(out_->tokens.size()));
     out_->tokens.emplace_back(TokenKind::open, at, at + 1);
-    if (open_stack_.size() > limits_.max_depth && !depth_reported_) {
-      depth_reported_ = true;
-      out_->too_deep = true;
-      report(Severity::error, "E105",
-             "parentheses nested deeper than " + std::to_string(limits_.max_depth) + " levels",
-             {at, at + 1}, "no setplay needs this depth; is a `)` missing?");
-    }
+    if (open_stack_.size() > limits_.max_depth && !depth_reported_) too_deep(at);
+  }
+  [[gnu::cold]] void too_deep(std::uint32_t at) {
+    depth_reported_ = true;
+    out_->too_deep = true;
+    report(Severity::error, "E105",
+           "parentheses nested deeper than " + std::to_string(limits_.max_depth) + " levels",
+           {at, at + 1}, "no setplay needs this depth; is a `)` missing?");
   }
 
-  void close(std::uint32_t at) {
-    if (open_stack_.empty()) {
-      report(Severity::error, "E107", "`)` without a matching `(`", {at, at + 1});
-      return;
-    }
+  [[gnu::always_inline]] void close(std::uint32_t at) {
+    if (open_stack_.empty()) return stray_close(at);
     out_->tokens[open_stack_.back()].set_match(static_cast<std::uint32_t>(out_->tokens.size()));
     open_stack_.pop_back();
     out_->tokens.emplace_back(TokenKind::close, at, at + 1);
-    if (open_stack_.empty()) depth_reported_ = false;
+    if (open_stack_.empty()) {  // a top-level form ends: the batch may end after it
+      depth_reported_ = false;
+      batch_full_ = out_->tokens.size() >= kBatchTokens;
+    }
+  }
+  [[gnu::cold]] void stray_close(std::uint32_t at) {
+    report(Severity::error, "E107", "`)` without a matching `(`", {at, at + 1});
   }
 
   void comment(std::uint32_t begin, std::uint32_t end) {
@@ -260,6 +267,7 @@ class Tokenizer::Lexer {
   TokenStream* out_ = nullptr;    // the stream the current batch goes to
   std::vector<std::uint32_t> open_stack_;  // indices into the current batch
   bool done_ = false;
+  bool batch_full_ = false;
   bool depth_reported_ = false;
   std::uint32_t skip_until_ = 0;
 };

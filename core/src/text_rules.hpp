@@ -2,6 +2,7 @@
 // must agree on, written once so that what one accepts the others write and read back.
 #pragma once
 
+#include <cstring>
 #include <string>
 #include <string_view>
 
@@ -46,6 +47,14 @@ inline std::string normalized_free_text(std::string_view text) {
     out += c;
   }
   return out;
+}
+
+// Byte equality, inlined: `a == b` on string_views calls compare() out of line, and the
+// parser and the vocabulary lookups ask it of nearly every token. Most words of equal
+// length differ in their first byte.
+[[gnu::always_inline]] inline bool same_text(std::string_view a, std::string_view b) {
+  return a.size() == b.size() &&
+         (b.empty() || (a[0] == b[0] && std::memcmp(a.data(), b.data(), b.size()) == 0));
 }
 
 // A message of several pieces in one allocation: each `+` of `a + b + c` past the first

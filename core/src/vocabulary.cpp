@@ -2,6 +2,7 @@
 // geometry of a profile is computed from its own dimensions so that rcss2d and msl
 // never drift apart. docs/profiles.md describes every region and the convention.
 #include "setplay/vocabulary.hpp"
+#include "text_rules.hpp"
 
 #include <algorithm>
 #include <array>
@@ -115,7 +116,7 @@ std::span<const ActionShape> action_shapes() { return kActionShapes; }
 
 const ActionShape* find_action(std::string_view name) {
   for (const ActionShape& shape : kActionShapes)
-    if (shape.name == name) return &shape;
+    if (text_rules::same_text(shape.name, name)) return &shape;
   return nullptr;
 }
 
@@ -187,7 +188,7 @@ bool has_argument(const Condition& c, ConditionArgument argument) {
 const ConditionShape* find_condition(std::string_view name) {
   if (name.empty()) return nullptr;
   for (const ConditionShape& shape : kConditionShapes)
-    if (shape.name == name) return &shape;
+    if (text_rules::same_text(shape.name, name)) return &shape;
   // A comparison's head is its subject: `(time > 100)`.
   if (std::find(kCompareSubjects.begin(), kCompareSubjects.end(), name) != kCompareSubjects.end())
     return &condition_shape(ConditionKind::compare);
@@ -457,7 +458,7 @@ std::span<const FieldProfile> field_profiles() { return profiles_table(); }
 
 const FieldProfile* find_profile(std::string_view name) {
   for (const FieldProfile& profile : profiles_table())
-    if (profile.name == name) return &profile;
+    if (text_rules::same_text(profile.name, name)) return &profile;
   return nullptr;
 }
 
@@ -467,9 +468,9 @@ const FieldProfile& default_profile() { return profiles_table().front(); }
 // finds `opp_penalty_box`; the validator warns about the alias separately.
 const NamedRegionGeometry* find_named_region(const FieldProfile& profile, std::string_view name) {
   for (const NamedRegionGeometry& region : profile.named_regions)
-    if (region.name == name) return &region;
+    if (text_rules::same_text(region.name, name)) return &region;
   for (const RegionAlias& alias : profile.aliases)
-    if (alias.alias == name) return find_named_region(profile, alias.canonical);
+    if (text_rules::same_text(alias.alias, name)) return find_named_region(profile, alias.canonical);
   return nullptr;
 }
 
