@@ -31,11 +31,16 @@ int run_check(const CheckOptions& options) {
     // fcportugal's comment finding lies between setplays and counts all of them: that
     // check takes the whole model.
     const bool streamed = target == Target::none && (!given || given_field != nullptr);
-    auto file = streamed ? load_text(path, std::cerr) : load_source(path, std::cerr);
-    if (!file) {
+    std::optional<SourceText> bytes;  // streamed: the text only
+    std::optional<SourceFile> file;   // else the text and its model
+    if (streamed) bytes = load_text(path, std::cerr);
+    else file = load_source(path, std::cerr);
+    if (!bytes && !file) {
       unreadable = true;
       continue;
     }
+    const std::string& name = bytes ? bytes->name : file->name;
+    const std::string_view text = bytes ? bytes->text() : std::string_view(file->text);
     // The validator's findings are written as each setplay's batch comes, merged with the
     // parser's in source order (the parser's first at one place): a large file's findings
     // are never all held.
@@ -43,15 +48,15 @@ int run_check(const CheckOptions& options) {
     std::optional<SourceMap> json_source;
     std::optional<DiagnosticWriter> writer;
     nlohmann::json entries = nlohmann::json::array();
-    if (as_json) json_source.emplace(file->text);
-    else writer.emplace(std::cout, file->name, file->text);
+    if (as_json) json_source.emplace(text);
+    else writer.emplace(std::cout, name, text);
     const FindingEmitter emit = [&](const Diagnostic& d) {
       (d.severity == Severity::error ? errors : warnings)++;
       if (as_json) entries.push_back(to_json(d, *json_source));
       else writer->add(d);
     };
     if (streamed) {
-      check_each(file->text, given_field, emit);
+      check_each(text, given_field, emit);
     } else {
       Diagnostics syntax = std::move(file->parsed.diagnostics);  // in source order
       apply_target(syntax, target);
@@ -68,8 +73,8 @@ int run_check(const CheckOptions& options) {
       while (next_syntax < syntax.size()) emit(syntax[next_syntax++]);
     }
     writer.reset();  // written before the next file's
-    if (as_json) report["files"].push_back({{"file", file->name}, {"diagnostics", std::move(entries)}});
-    previous = std::make_unique<SourceFile>(std::move(*file));
+    if (as_json) report["files"].push_back({{"file", name}, {"diagnostics", std::move(entries)}});
+    if (file) previous = std::make_unique<SourceFile>(std::move(*file));
   }
   // The last model goes with the process: freeing it node by node costs as much as a
   // tenth of the whole check of a large file.

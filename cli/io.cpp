@@ -37,7 +37,12 @@ struct Descriptor {
 
 }  // namespace
 
-Result<std::string> read_input(const std::string& path, std::size_t max_bytes) {
+namespace {
+
+// Reads all of `path` into a buffer that `grow(size)` enlarges (keeping what it holds)
+// and returns the start of; the number of bytes read.
+template <class Grow>
+Result<std::size_t> read_all(const std::string& path, std::size_t max_bytes, Grow grow) {
   const std::string name = display_name(path);
   Descriptor input;
   if (path == "-") {
@@ -65,12 +70,15 @@ Result<std::string> read_input(const std::string& path, std::size_t max_bytes) {
     }
     expected = static_cast<std::size_t>(info.st_size) + 1;
   }
-  std::string content(std::min(expected, max_bytes + 1), '\0');
+  std::size_t capacity = std::min(expected, max_bytes + 1);
+  char* buffer = grow(capacity);
   std::size_t used = 0;
   while (used <= max_bytes) {
-    if (used == content.size())
-      content.resize(std::min(std::max<std::size_t>(2 * content.size(), 1 << 16), max_bytes + 1));
-    const ssize_t got = ::read(input.fd, content.data() + used, content.size() - used);
+    if (used == capacity) {
+      capacity = std::min(std::max<std::size_t>(2 * capacity, 1 << 16), max_bytes + 1);
+      buffer = grow(capacity);
+    }
+    const ssize_t got = ::read(input.fd, buffer + used, capacity - used);
     if (got < 0) {
       if (errno == EINTR) continue;
       return Failure{name + ": read failed: " + std::strerror(errno), name};
@@ -81,8 +89,34 @@ Result<std::string> read_input(const std::string& path, std::size_t max_bytes) {
   if (used > max_bytes) {
     return Failure{too_large, name};
   }
-  content.resize(used);
+  return used;
+}
+
+}  // namespace
+
+Result<std::string> read_input(const std::string& path, std::size_t max_bytes) {
+  std::string content;
+  const Result<std::size_t> used = read_all(path, max_bytes, [&](std::size_t size) {
+    content.resize(size);
+    return content.data();
+  });
+  if (!used) return used.error();
+  content.resize(*used);
   return content;
+}
+
+Result<InputBytes> read_input_bytes(const std::string& path, std::size_t max_bytes) {
+  InputBytes bytes;
+  const Result<std::size_t> used = read_all(path, max_bytes, [&](std::size_t size) {
+    auto larger = std::make_unique_for_overwrite<char[]>(size);
+    if (bytes.size_ > 0) std::memcpy(larger.get(), bytes.data_.get(), bytes.size_);
+    bytes.data_ = std::move(larger);
+    bytes.size_ = size;  // what it holds is only `used` bytes of it; read_all keeps count
+    return bytes.data_.get();
+  });
+  if (!used) return used.error();
+  bytes.size_ = *used;
+  return bytes;
 }
 
 Result<void> write_file_atomically(const std::string& path, std::string_view content) {

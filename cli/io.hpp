@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -17,6 +18,20 @@ inline constexpr std::size_t kMaxInputBytes = 64u << 20;
 // input (or /dev/zero) fails with "FILE: input larger than 64 MiB" without being read in
 // full. A Failure's message is "FILE: what failed".
 Result<std::string> read_input(const std::string& path, std::size_t max_bytes = kMaxInputBytes);
+
+// A whole input's bytes in a buffer that is never zero-filled first, as a std::string's
+// is: `check` reads a 5 MB file without writing its memory twice.
+class InputBytes {
+ public:
+  std::string_view view() const { return {data_.get(), size_}; }
+
+ private:
+  friend Result<InputBytes> read_input_bytes(const std::string& path, std::size_t max_bytes);
+  std::unique_ptr<char[]> data_;
+  std::size_t size_ = 0;
+};
+// read_input() into InputBytes.
+Result<InputBytes> read_input_bytes(const std::string& path, std::size_t max_bytes = kMaxInputBytes);
 
 // support::write_file_atomically (setplay/support/files.hpp), the one the server uses too.
 Result<void> write_file_atomically(const std::string& path, std::string_view content);

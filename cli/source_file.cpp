@@ -11,25 +11,40 @@
 
 namespace setplay::cli {
 
-std::optional<SourceFile> load_text(const std::string& path, std::ostream& errors) {
-  // The text, its tokens and its model in one huge-page heap: a 5 MB file's model is
-  // built without 10,000 page faults. Reserving is virtual; untouched pages cost nothing.
+namespace {
+
+// The text, a batch of tokens and the model in one huge-page heap: a 5 MB file is read
+// and checked without thousands of page faults. Reserving is virtual; untouched pages
+// cost nothing. A small file is not worth it: every huge page touched is 2 MiB the
+// kernel zeroes.
+void reserve_heap_for(const std::string& path) {
   std::error_code size_error;
   const std::uintmax_t size = path == "-" ? 0 : std::filesystem::file_size(path, size_error);
-  // A small file is not worth it: every huge page touched is 2 MiB the kernel zeroes.
   if (!size_error && size >= (1u << 20) && size <= kMaxInputBytes)
     support::reserve_heap(static_cast<std::size_t>(size) * 24 + (16u << 20));
+}
+
+}  // namespace
+
+std::optional<SourceText> load_text(const std::string& path, std::ostream& errors) {
+  reserve_heap_for(path);
+  Result<InputBytes> bytes = read_input_bytes(path);
+  if (!bytes) {
+    errors << "setplay: " << bytes.error().message << '\n';
+    return std::nullopt;
+  }
+  return SourceText{display_name(path), std::move(bytes).value()};
+}
+
+std::optional<SourceFile> load_source(const std::string& path, std::ostream& errors) {
+  reserve_heap_for(path);
   Result<std::string> text = read_input(path);
   if (!text) {
     errors << "setplay: " << text.error().message << '\n';
     return std::nullopt;
   }
-  return SourceFile{display_name(path), std::move(text).value(), {}};
-}
-
-std::optional<SourceFile> load_source(const std::string& path, std::ostream& errors) {
-  std::optional<SourceFile> file = load_text(path, errors);
-  if (file) file->parsed = parse(file->text);
+  SourceFile file{display_name(path), std::move(text).value(), {}};
+  file.parsed = parse(file.text);
   return file;
 }
 
@@ -46,7 +61,9 @@ void print_diagnostics(std::ostream& out, const std::string& name, const std::st
 }
 
 namespace {
-constexpr std::size_t kReportChunk = 1u << 20;
+// Large enough that writes are few, small enough to stay in cache: fresh memory is
+// expensive here (see reserve_heap_for).
+constexpr std::size_t kReportChunk = 64u << 10;
 }
 
 DiagnosticWriter::DiagnosticWriter(std::ostream& out, std::string name, std::string_view text)

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "io.hpp"
 #include "setplay/setplay.hpp"
 
 namespace setplay::cli {
@@ -21,8 +22,14 @@ struct SourceFile {
 
 // Reads and parses `path` ("-" for stdin). On a read failure prints why and returns nullopt.
 std::optional<SourceFile> load_source(const std::string& path, std::ostream& errors);
-// The same without parsing: `parsed` stays empty (`check` parses a setplay at a time).
-std::optional<SourceFile> load_text(const std::string& path, std::ostream& errors);
+
+// A file's bytes only, for `check`, which parses a setplay at a time.
+struct SourceText {
+  std::string name;  // as diagnostics show it
+  InputBytes bytes;
+  std::string_view text() const { return bytes.view(); }
+};
+std::optional<SourceText> load_text(const std::string& path, std::ostream& errors);
 
 // Prints each diagnostic as FILE:LINE:COL: severity: message [code], in source order.
 void print_diagnostics(std::ostream& out, const std::string& name, const std::string& text,
