@@ -40,8 +40,7 @@ void BM_KeyPressToScreen(benchmark::State& state) {
   tui::MemoryHost host;
   host.files["lib/twenty.setplay"] = twenty_steps();
   tui::Editor editor(host, {});
-  std::string error;
-  if (!editor.open("lib/twenty.setplay", error)) state.SkipWithError(error.c_str());
+  if (const auto opened = editor.open("lib/twenty.setplay"); !opened) state.SkipWithError(opened.error().message.c_str());
   editor.handle(tui::Key::of(U']'));  // step 1: a middle step
   tui::Grid previous(120, 40), next(120, 40);
   editor.render(previous);
@@ -70,8 +69,7 @@ void BM_RenderOnly(benchmark::State& state) {
   tui::MemoryHost host;
   host.files["lib/twenty.setplay"] = twenty_steps();
   tui::Editor editor(host, {});
-  std::string error;
-  editor.open("lib/twenty.setplay", error);
+  if (!editor.open("lib/twenty.setplay")) state.SkipWithError("cannot open " "lib/twenty.setplay");
   tui::Grid grid(120, 40);
   for (auto _ : state) {
     editor.render(grid);
@@ -85,8 +83,7 @@ void BM_StartupToFirstScreen(benchmark::State& state) {
   host.files["lib/twenty.setplay"] = twenty_steps();
   for (auto _ : state) {
     tui::Editor editor(host, {});
-    std::string error;
-    editor.open("lib/twenty.setplay", error);
+    if (!editor.open("lib/twenty.setplay")) state.SkipWithError("cannot open " "lib/twenty.setplay");
     tui::Grid grid(120, 40);
     editor.render(grid);
     benchmark::DoNotOptimize(grid.at(0, 0));
@@ -99,8 +96,7 @@ void formation_moves(benchmark::State& state, bool drag) {
   tui::MemoryHost host;
   host.files["lib/cambada.strategy.json"] = source_file("cambada_2008.strategy.json");
   tui::Editor editor(host, {});
-  std::string error;
-  if (!editor.open("lib/cambada.strategy.json", error)) state.SkipWithError(error.c_str());
+  if (const auto opened = editor.open("lib/cambada.strategy.json"); !opened) state.SkipWithError(opened.error().message.c_str());
   tui::Grid previous(120, 40), next(120, 40);
   editor.render(previous);
   const tui::FormationEditor* f = editor.formation_editor();

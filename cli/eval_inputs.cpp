@@ -34,7 +34,7 @@ bool load_scenario_file(const std::string& path, eval::ScenarioFile& out) {
     return false;
   }
   if (Result<void> strategy = preview::load_strategy(file->scenario, path); !strategy) {
-    std::cerr << display_name(path) << ": error: " << strategy.error().message << '\n';
+    std::cerr << display_name(path) << ": error: " << describe(strategy.error()) << '\n';
     return false;
   }
   out = std::move(*file);

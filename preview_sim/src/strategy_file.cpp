@@ -23,14 +23,14 @@ Result<void> load_strategy(Scenario& scenario, const std::string& scenario_path)
   const fs::path file = fs::path(scenario.strategy_file).is_absolute() ? fs::path(scenario.strategy_file)
                                                                       : folder / scenario.strategy_file;
   std::ifstream in(file, std::ios::binary);
-  if (!in) return Failure{"/strategy: cannot read the strategy file " + file.string(), "/strategy"};
+  if (!in) return Failure{"cannot read the strategy file " + file.string(), "/strategy"};
   std::stringstream buffer;
   buffer << in.rdbuf();
   Result<team::Strategy> strategy = decode_strategy_text(buffer.str());
-  if (!strategy) return Failure{file.string() + ": " + strategy.error().message, strategy.error().where};
+  // About the strategy file (where: the file), its field's pointer in the message.
+  if (!strategy) return Failure{describe(strategy.error()), file.string()};
   if (strategy->profile != scenario.profile)
-    return Failure{"/strategy: " + file.string() + " is for the " + strategy->profile + " profile, the scenario for " +
-                       scenario.profile,
+    return Failure{file.string() + " is for the " + strategy->profile + " profile, the scenario for " + scenario.profile,
                    "/strategy"};
   scenario.strategy = std::make_shared<const team::Strategy>(std::move(*strategy));
   return {};

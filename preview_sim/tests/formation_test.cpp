@@ -233,7 +233,8 @@ TEST(Formation, TheScenarioNamesItsStrategyFileRelativeToItself) {
   Scenario bad = decoded_scenario(R"({"profile": "msl", "strategy": "bad.strategy.json"})");
   auto undecoded = load_strategy(bad, (dir / "x.scenario.json").string());
   ASSERT_FALSE(undecoded.ok());
-  EXPECT_EQ(undecoded.error().where, "/formations");
+  EXPECT_EQ(undecoded.error().where, (dir / "bad.strategy.json").string());
+  EXPECT_EQ(describe(undecoded.error()), (dir / "bad.strategy.json").string() + ": /formations: needs at least one formation");
 
   const auto not_a_name = parse_scenario(R"({"profile": "msl", "strategy": 3})");
   ASSERT_FALSE(not_a_name);

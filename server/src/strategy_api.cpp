@@ -113,8 +113,11 @@ std::vector<std::string_view> known_profiles() {
 team::Strategy decoded_strategy(const std::string& text) {
   const auto profiles = known_profiles();
   auto strategy = team::decode_strategy(text, profiles);
-  // team's messages start with the pointer they are about.
-  if (!strategy) throw ApiError(422, "strategy " + strategy.error().message, {{"path", strategy.error().where}});
+  // "strategy /our: ..." at a field, "strategy: not JSON: ..." for the whole text.
+  if (!strategy) {
+    const Failure& failure = strategy.error();
+    throw ApiError(422, (failure.where.empty() ? "strategy: " : "strategy ") + describe(failure), {{"path", failure.where}});
+  }
   return std::move(strategy).value();
 }
 
@@ -142,9 +145,10 @@ json strategy_edit_route(const json& request) {
   const strategy_edit::StrategyCommand command = decode_strategy_command(*command_it);
   decoded_strategy(text);  // the profile is checked against core's table too
   const Result<strategy_edit::StrategyEdit> result = strategy_edit::apply_strategy_edit(text, command);
-  if (!result)
-    throw ApiError(422, result.error().message,
-                   {{"path", result.error().where}, {"command", std::string(strategy_edit::strategy_command_name(command))}});
+  if (!result) {
+    const std::string name(strategy_edit::strategy_command_name(command));
+    throw ApiError(422, name + ": " + describe(result.error()), {{"path", result.error().where}, {"command", name}});
+  }
   return {{"changed", !result->patch.empty()},
           {"patch", patch_json(result->patch)},
           {"undo", patch_json(result->undo)},
@@ -225,7 +229,7 @@ json strategy_listing_facts(std::string_view text) {
   const auto profiles = known_profiles();
   const auto strategy = team::decode_strategy(text, profiles);
   if (!strategy) {
-    return {{"error", strategy.error().message}};
+    return {{"error", describe(strategy.error())}};
   }
   json formations = json::array();
   for (const team::Formation& f : strategy->formations) formations.push_back(f.name);
@@ -246,7 +250,7 @@ void attach_library_strategy(preview::Scenario& scenario, const LibraryStore& li
   if (!found) throw ApiError(404, "scenario: /strategy: no library file " + file, {{"path", "/strategy"}});
   Result<team::Strategy> strategy = preview::decode_strategy_text(found->text);
   if (!strategy) {
-    throw ApiError(422, "scenario: " + file + ": " + strategy.error().message, {{"path", strategy.error().where}});
+    throw ApiError(422, "scenario: " + file + ": " + describe(strategy.error()), {{"path", strategy.error().where}});
   }
   if (strategy->profile != scenario.profile) {
     throw ApiError(422, "scenario: /strategy: " + file + " is for the " + strategy->profile + " profile, the scenario for " +

@@ -143,6 +143,23 @@ TEST_F(Strategy, EditErrorsAreLocated) {
   }
 }
 
+// The error's text: the command, the pointer once, why (docs/api.md).
+TEST_F(Strategy, EditErrorsNameTheCommandAndTheFieldOnce) {
+  const std::string text = cambada();
+  auto error_of = [&](const std::string& body_text, json command) {
+    auto res = post_json("/api/strategy/edit", {{"text", body_text}, {"command", std::move(command)}});
+    return res ? body_json(res)["error"].get<std::string>() : std::string("no answer");
+  };
+  EXPECT_EQ(error_of(text, {{"type", "setAttraction"}, {"formation", "cambada_2008"}, {"positioning", 0}, {"x", 2}, {"y", 0}}),
+            "setAttraction: /formations/cambada_2008/positionings/0/attraction/0: must be in [0, 1]");
+  EXPECT_EQ(error_of(text, {{"type", "movePriority"}, {"formation", "cambada_2008"}, {"from", 0}, {"to", 9}}),
+            "movePriority: /formations/cambada_2008/priority: priority index 9 does not exist (the list has 5)");
+  const json home = {{"type", "setHome"}, {"formation", "cambada_2008"}, {"positioning", 0}, {"x", 1}, {"y", 1}};
+  EXPECT_EQ(error_of("{\"profile\": \"hockey\"}", home).rfind("strategy /profile: unknown profile `hockey`", 0), 0u);
+  EXPECT_EQ(error_of("[]", home), "strategy: expected an object");
+  EXPECT_EQ(error_of("{", home).rfind("strategy: not JSON: ", 0), 0u);
+}
+
 TEST_F(Strategy, TargetsAreTeamsForTheBallAndMoveWithIt) {
   const std::string text = cambada();
   const auto strategy = team::decode_strategy(text);

@@ -245,16 +245,15 @@ Result<StrategyEdit> apply_strategy_edit(std::string_view json_text, const Strat
   StrategyEdit result;
   result.patch = json_spans::merge(json_text, std::move(p.splices));
   const std::string after = edit::apply_patch(json_text, result.patch);
-  const std::string name(strategy_command_name(command));
   // The new text must decode (an attraction above 1, a region turned inside out are refused
-  // here, at their field) and hold exactly the values the command set.
-  if (const auto decoded = team::decode_strategy(after); !decoded)
-    return refused(name + ": " + decoded.error().message, decoded.error().where);
+  // here, at their field) and hold exactly the values the command set. The callers name
+  // the command; the Failure says what and where.
+  if (const auto decoded = team::decode_strategy(after); !decoded) return decoded.error();
   const std::optional<Node> new_root = json_spans::scan(after);
   for (const auto& e : p.expected) {
     const Node* node = new_root ? find(*new_root, e.path) : nullptr;
     if (node == nullptr || after.substr(node->span.begin, node->span.end - node->span.begin) != e.raw)
-      return refused(name + ": the edited strategy does not read back as intended", Planner::pointer(e.path));
+      return refused("the edited strategy does not read back as intended", Planner::pointer(e.path));
   }
   result.undo = edit::inverse(json_text, result.patch);
   return result;

@@ -35,8 +35,10 @@ struct DecodeError {
   Failure failure;
 };
 
+// The pointer stays in Failure::where (the whole file: empty), as in every other decoder;
+// describe() joins the two.
 [[noreturn]] void fail(const std::string& path, const std::string& message) {
-  throw DecodeError{Failure{(path.empty() ? std::string("/") : path) + ": " + message, path}};
+  throw DecodeError{Failure{message, path}};
 }
 
 // Tracks where the parser is, so that a repeated key and too deep a nesting name their
@@ -234,7 +236,7 @@ Result<Strategy> decode_strategy(std::string_view json_text, std::span<const std
     try {
       root = Json::parse(json_text.begin(), json_text.end(), KeyGuard{});
     } catch (const Json::parse_error& e) {
-      return Failure{std::string("/: not JSON: ") + e.what(), ""};
+      return Failure{std::string("not JSON: ") + e.what(), ""};
     }
     return strategy(root, known_profiles);
   } catch (const DecodeError& e) {

@@ -115,7 +115,9 @@ TEST(StrategyFile, EveryErrorNamesTheField) {
     auto s = decode_strategy(replace(kSmall, c.from, c.to));
     ASSERT_FALSE(s.ok()) << c.where;
     EXPECT_EQ(s.error().where, c.where) << s.error().message;
-    EXPECT_EQ(s.error().message.rfind(c.where + ": ", 0), 0u) << s.error().message;
+    // The pointer is in where only; describe() puts it first.
+    EXPECT_EQ(s.error().message.find(c.where), std::string::npos) << s.error().message;
+    EXPECT_EQ(describe(s.error()).rfind(c.where + ": ", 0), 0u) << describe(s.error());
     EXPECT_NE(s.error().message.find(c.message), std::string::npos) << s.error().message;
   }
 }
@@ -129,11 +131,13 @@ TEST(StrategyFile, RefusesAProfileOutsideTheGivenTableAndTextThatIsNoStrategy) {
 
   auto syntax = decode_strategy("{\"profile\": ");
   ASSERT_FALSE(syntax.ok());
-  EXPECT_NE(syntax.error().message.find("not JSON"), std::string::npos);
+  EXPECT_EQ(syntax.error().where, "");
+  EXPECT_EQ(syntax.error().message.rfind("not JSON: ", 0), 0u) << syntax.error().message;
 
   auto array = decode_strategy("[]");
   ASSERT_FALSE(array.ok());
-  EXPECT_EQ(array.error().message, "/: expected an object");
+  EXPECT_EQ(array.error().where, "");
+  EXPECT_EQ(describe(array.error()), "expected an object");
 
   const std::string deep = std::string(100000, '[') + std::string(100000, ']');
   auto too_deep = decode_strategy(deep);

@@ -56,38 +56,30 @@ bool Editor::dirty() const {
   return text_ != disk_text_;
 }
 
-bool Editor::open(const std::string& path, std::string& error) {
+Result<void> Editor::open(const std::string& path) {
   if (host_.is_directory(path)) {
     library_dir_ = path;
     refresh_library();
-    if (library_files_.empty()) {
-      error = path + ": holds no .setplay files, nor .strategy.json (library mode lists NAME.setplay and NAME.strategy.json files)";
-      return false;
-    }
+    if (library_files_.empty())
+      return Failure{path + ": holds no .setplay files, nor .strategy.json (library mode lists NAME.setplay and NAME.strategy.json files)", path};
     mode_ = Mode::library;
-    return true;
+    return {};
   }
-  return load_file(path, error);
+  return load_file(path);
 }
 
-bool Editor::load_file(const std::string& path, std::string& error) {
+Result<void> Editor::load_file(const std::string& path) {
   if (path.ends_with(".strategy.json")) {
     auto formation = std::make_unique<FormationEditor>(host_, options_.ascii);
-    if (!formation->open(path, error)) return false;
+    if (auto opened = formation->open(path); !opened) return opened;
     formation_ = std::move(formation);
     mode_ = Mode::formation;
-    return true;
+    return {};
   }
   formation_.reset();
   auto text = host_.read_file(path);
-  if (!text) {
-    error = text.error().message;
-    return false;
-  }
-  if (auto reason = binary_reason(*text)) {
-    error = path + ": " + *reason + "; not opened";
-    return false;
-  }
+  if (!text) return text.error();
+  if (auto reason = binary_reason(*text)) return Failure{path + ": " + *reason + "; not opened", path};
   path_ = path;
   load_scenario();
   disk_text_ = *text;
@@ -108,7 +100,7 @@ bool Editor::load_file(const std::string& path, std::string& error) {
   message_is_error_ = errors != 0;
   if (setplay() && !setplay()->steps.empty() && !setplay()->steps.front().participants.empty())
     participant_ = 0;
-  return true;
+  return {};
 }
 
 void Editor::set_text(std::string text) {
@@ -1074,9 +1066,8 @@ void Editor::handle_library(const Key& key) {
   if (key.kind == KeyKind::up && library_selected_ > 0) --library_selected_;
   else if (key.kind == KeyKind::down && library_selected_ + 1 < library_files_.size()) ++library_selected_;
   else if (key.kind == KeyKind::enter && library_selected_ < library_files_.size()) {
-    std::string error;
-    if (!load_file(library_path(library_files_[library_selected_]), error)) {
-      message_ = error;
+    if (const auto opened = load_file(library_path(library_files_[library_selected_])); !opened) {
+      message_ = opened.error().message;
       message_is_error_ = true;
     }
   } else if (key.kind == KeyKind::character) {

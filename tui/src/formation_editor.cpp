@@ -53,18 +53,12 @@ std::vector<Vec2> rectangle(const team::Rect& r) {
 
 FormationEditor::FormationEditor(Host& host, bool ascii) : host_(host), ascii_(ascii) {}
 
-bool FormationEditor::open(const std::string& path, std::string& error) {
+Result<void> FormationEditor::open(const std::string& path) {
   auto text = host_.read_file(path);
-  if (!text) {
-    error = text.error().message;
-    return false;
-  }
+  if (!text) return text.error();
   const auto profiles = known_profiles();
   auto decoded = team::decode_strategy(*text, profiles);
-  if (!decoded) {
-    error = path + ": " + decoded.error().message + "; not opened";
-    return false;
-  }
+  if (!decoded) return Failure{path + ": " + describe(decoded.error()) + "; not opened", path};
   path_ = path;
   disk_text_ = *text;
   disk_stamp_ = host_.stamp(path);
@@ -77,7 +71,7 @@ bool FormationEditor::open(const std::string& path, std::string& error) {
   set_text(std::move(*text));
   message_ = "opened " + path + ": Tab picks a positioning, arrows move its home, b moves the ball; the mouse drags them";
   message_is_error_ = false;
-  return true;
+  return {};
 }
 
 void FormationEditor::set_text(std::string text) {
@@ -85,7 +79,7 @@ void FormationEditor::set_text(std::string text) {
   const auto profiles = known_profiles();
   auto decoded = team::decode_strategy(text_, profiles);
   if (!decoded) {  // only a reload from disk can bring this; the edits check their result
-    message_ = "does not decode: " + decoded.error().message;
+    message_ = "does not decode: " + describe(decoded.error());
     message_is_error_ = true;
     return;
   }

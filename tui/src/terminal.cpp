@@ -43,17 +43,13 @@ class Terminal {
   Terminal(bool color, bool ascii) : color_wanted_(color), ascii_(ascii) {}
   ~Terminal() { stop(); }
 
-  bool start(std::string& error) {
-    if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO)) {
-      error = "setplay tui needs a terminal (stdin and stdout are not one)";
-      return false;
-    }
+  Result<void> start() {
+    if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO))
+      return Failure{"setplay tui needs a terminal (stdin and stdout are not one)"};
     set_escdelay(25);
     screen_ = newterm(nullptr, stdout, stdin);
-    if (!screen_) {
-      error = "cannot start the terminal (TERM=" + std::string(std::getenv("TERM") ? std::getenv("TERM") : "") + ")";
-      return false;
-    }
+    if (!screen_)
+      return Failure{"cannot start the terminal (TERM=" + std::string(std::getenv("TERM") ? std::getenv("TERM") : "") + ")"};
     g_curses_active = 1;
     for (int signal_number : {SIGTERM, SIGHUP, SIGQUIT, SIGABRT, SIGSEGV}) std::signal(signal_number, restore_and_reraise);
     raw();
@@ -83,7 +79,7 @@ class Terminal {
       init_pair(7, COLOR_BLACK, COLOR_CYAN);  // selection, title, status
       init_pair(8, COLOR_BLACK, COLOR_YELLOW);  // the last edit
     }
-    return true;
+    return {};
   }
 
   void stop() {
@@ -309,13 +305,13 @@ int run_tui(const TuiOptions& options, std::ostream& errors) {
   editor_options.ascii = ascii;
   editor_options.profile_option = options.profile;
   Editor editor(host, editor_options);
-  std::string error;
-  if (!editor.open(options.path, error)) {
-    errors << "setplay tui: " << error << '\n';
+  // Both messages name what failed (a file's name is in it), as the Host's do.
+  if (const auto opened = editor.open(options.path); !opened) {
+    errors << "setplay tui: " << opened.error().message << '\n';
     return 1;
   }
-  if (!terminal.start(error)) {
-    errors << "setplay tui: " << error << '\n';
+  if (const auto started = terminal.start(); !started) {
+    errors << "setplay tui: " << started.error().message << '\n';
     return 1;
   }
   try {

@@ -29,8 +29,8 @@ class EditorTest : public ::testing::Test {
   }
   Editor open(const std::string& path = "lib/corner.setplay", EditorOptions options = {}) {
     Editor editor(host, options);
-    std::string error;
-    EXPECT_TRUE(editor.open(path, error)) << error;
+    const auto opened = editor.open(path);
+    EXPECT_TRUE(opened) << opened.error().message;
     return editor;
   }
   static std::string screen(const Editor& editor, int width = 120, int height = 40) {
@@ -229,12 +229,13 @@ TEST_F(EditorTest, AFileWithErrorsOpensWithDiagnosticsAndRefusesGraphicalEdits) 
 TEST_F(EditorTest, BinaryAndMissingFilesAreRefusedWithAReason) {
   host.files["blob.setplay"] = std::string("\x7f" "ELF\0\0", 6);
   Editor editor(host, {});
-  std::string error;
-  EXPECT_FALSE(editor.open("blob.setplay", error));
-  EXPECT_NE(error.find("binary file"), std::string::npos) << error;
-  EXPECT_FALSE(editor.open("missing.setplay", error));
-  EXPECT_NE(error.find("cannot open"), std::string::npos) << error;
-  EXPECT_FALSE(editor.open(std::filesystem::temp_directory_path().string(), error) && false);
+  const auto binary = editor.open("blob.setplay");
+  ASSERT_FALSE(binary);
+  EXPECT_NE(binary.error().message.find("binary file"), std::string::npos) << binary.error().message;
+  EXPECT_EQ(binary.error().where, "blob.setplay");
+  const auto missing = editor.open("missing.setplay");
+  ASSERT_FALSE(missing);
+  EXPECT_NE(missing.error().message.find("cannot open"), std::string::npos) << missing.error().message;
 }
 
 TEST_F(EditorTest, InspectorEditsAStepFieldInPlace) {
@@ -382,10 +383,10 @@ TEST_F(EditorTest, LibraryListsCreatesDuplicatesAndDeletes) {
 
 TEST_F(EditorTest, EmptyLibraryIsRefused) {
   Editor editor(host, {});
-  std::string error;
   host.files.clear();
-  EXPECT_FALSE(editor.open("empty", error));
-  EXPECT_NE(error.find("holds no .setplay files"), std::string::npos) << error;
+  const auto refused = editor.open("empty");
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("holds no .setplay files"), std::string::npos) << refused.error().message;
 }
 
 TEST_F(EditorTest, TheSiblingScenarioPutsItsOpponentsOnTheField) {

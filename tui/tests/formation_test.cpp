@@ -43,8 +43,8 @@ class FormationTest : public ::testing::Test {
 
 TEST_F(FormationTest, OpensAStrategyFileWithHomesTargetsAndPriority) {
   Editor editor(host, {});
-  std::string error;
-  ASSERT_TRUE(editor.open("lib/cambada.strategy.json", error)) << error;
+  const auto opened = editor.open("lib/cambada.strategy.json");
+  ASSERT_TRUE(opened) << opened.error().message;
   EXPECT_EQ(editor.mode(), Mode::formation);
   const std::string text = screen(editor);
   EXPECT_NE(text.find("formation cambada_2008"), std::string::npos) << text;
@@ -55,8 +55,8 @@ TEST_F(FormationTest, OpensAStrategyFileWithHomesTargetsAndPriority) {
 
 TEST_F(FormationTest, ArrowsMoveTheSelectedHomeAndOnlyThatNumberChanges) {
   Editor editor(host, {});
-  std::string error;
-  ASSERT_TRUE(editor.open("lib/cambada.strategy.json", error)) << error;
+  const auto opened = editor.open("lib/cambada.strategy.json");
+  ASSERT_TRUE(opened) << opened.error().message;
   editor.handle(Key::of(KeyKind::tab));  // the defender
   editor.handle(Key::of(KeyKind::right));
   editor.handle(Key::of(KeyKind::right));
@@ -82,8 +82,8 @@ TEST_F(FormationTest, ArrowsMoveTheSelectedHomeAndOnlyThatNumberChanges) {
 
 TEST_F(FormationTest, TheBallMovesTheTargets) {
   Editor editor(host, {});
-  std::string error;
-  ASSERT_TRUE(editor.open("lib/cambada.strategy.json", error)) << error;
+  const auto opened = editor.open("lib/cambada.strategy.json");
+  ASSERT_TRUE(opened) << opened.error().message;
   editor.handle(Key::of(U'b'));
   for (int i = 0; i < 3; ++i) editor.handle(Key::of(KeyKind::right, true));  // 3 m
   const FormationEditor* f = editor.formation_editor();
@@ -96,8 +96,8 @@ TEST_F(FormationTest, TheBallMovesTheTargets) {
 
 TEST_F(FormationTest, XAndYKeysSetTheAttractionKeptInZeroToOne) {
   Editor editor(host, {});
-  std::string error;
-  ASSERT_TRUE(editor.open("lib/cambada.strategy.json", error)) << error;
+  const auto opened = editor.open("lib/cambada.strategy.json");
+  ASSERT_TRUE(opened) << opened.error().message;
   editor.handle(Key::of(KeyKind::tab));  // the defender: attraction [0.3, 0.4]
   editor.handle(Key::of(U'X'));
   editor.handle(Key::of(U'y'));
@@ -127,8 +127,8 @@ TEST_F(FormationTest, XAndYKeysSetTheAttractionKeptInZeroToOne) {
 
 TEST_F(FormationTest, PriorityMovesAndAChangeOnDiskIsNeverOverwrittenSilently) {
   Editor editor(host, {});
-  std::string error;
-  ASSERT_TRUE(editor.open("lib/cambada.strategy.json", error)) << error;
+  const auto opened = editor.open("lib/cambada.strategy.json");
+  ASSERT_TRUE(opened) << opened.error().message;
   editor.handle(Key::of(KeyKind::tab));
   editor.handle(Key::of(U'+'));  // the defender before the striker
   const FormationEditor* f = editor.formation_editor();
@@ -172,8 +172,8 @@ void expect_near(team::Vec got, Vec2 want, const char* what) {
 
 TEST_F(FormationTest, AMouseDragOfAHomeChangesOnlyThatNumberAndIsOneUndoStep) {
   Editor editor(host, {});
-  std::string error;
-  ASSERT_TRUE(editor.open("lib/cambada.strategy.json", error)) << error;
+  const auto opened = editor.open("lib/cambada.strategy.json");
+  ASSERT_TRUE(opened) << opened.error().message;
   screen(editor);  // the mouse hits what the last render drew
   const FormationEditor* f = editor.formation_editor();
   const FieldPlacement placement = f->field_placement(120, 40);
@@ -203,8 +203,8 @@ TEST_F(FormationTest, AMouseDragOfAHomeChangesOnlyThatNumberAndIsOneUndoStep) {
 
 TEST_F(FormationTest, AMouseDragOfARegionCornerChangesOnlyThatCorner) {
   Editor editor(host, {});
-  std::string error;
-  ASSERT_TRUE(editor.open("lib/cambada.strategy.json", error)) << error;
+  const auto opened = editor.open("lib/cambada.strategy.json");
+  ASSERT_TRUE(opened) << opened.error().message;
   screen(editor);
   const FormationEditor* f = editor.formation_editor();
   ASSERT_EQ(f->selected(), 0u);  // the striker: its region min (-7, -5.5), max (8.5, 5.5)
@@ -243,8 +243,8 @@ TEST_F(FormationTest, ACornerDraggedPastAnOffGridBoundStopsAtIt) {
   text.replace(text.find(max), max.size(), "\"max\": [-1.0, 3.25]");
   host.files["lib/cambada.strategy.json"] = text;
   Editor editor(host, {});
-  std::string error;
-  ASSERT_TRUE(editor.open("lib/cambada.strategy.json", error)) << error;
+  const auto opened = editor.open("lib/cambada.strategy.json");
+  ASSERT_TRUE(opened) << opened.error().message;
   editor.handle(Key::of(KeyKind::tab));  // the defender
   screen(editor);
   const FormationEditor* f = editor.formation_editor();
@@ -260,8 +260,8 @@ TEST_F(FormationTest, ACornerDraggedPastAnOffGridBoundStopsAtIt) {
 
 TEST_F(FormationTest, AMouseDragOfTheBallMovesEveryTargetAndNotTheFile) {
   Editor editor(host, {});
-  std::string error;
-  ASSERT_TRUE(editor.open("lib/cambada.strategy.json", error)) << error;
+  const auto opened = editor.open("lib/cambada.strategy.json");
+  ASSERT_TRUE(opened) << opened.error().message;
   screen(editor);
   const FormationEditor* f = editor.formation_editor();
   std::vector<team::Vec> targets;
@@ -288,8 +288,8 @@ TEST_F(FormationTest, AMouseDragOfTheBallMovesEveryTargetAndNotTheFile) {
 
 TEST_F(FormationTest, AKeyDuringADragKeepsItAsOneStepAndTheKeySheetOpens) {
   Editor editor(host, {});
-  std::string error;
-  ASSERT_TRUE(editor.open("lib/cambada.strategy.json", error)) << error;
+  const auto opened = editor.open("lib/cambada.strategy.json");
+  ASSERT_TRUE(opened) << opened.error().message;
   screen(editor);
   const FormationEditor* f = editor.formation_editor();
   const FieldPlacement placement = f->field_placement(120, 40);
@@ -342,8 +342,8 @@ TEST(PatchHistory, UndoAndRedoGiveThePatchesBackInOrder) {
 TEST_F(FormationTest, LibraryModeListsStrategyFilesAndBadOnesAreRefusedAtTheirField) {
   host.files["lib/broken.strategy.json"] = "{\"profile\": \"msl\", \"formations\": {}}";
   Editor editor(host, {});
-  std::string error;
-  ASSERT_TRUE(editor.open("lib", error)) << error;
+  const auto opened = editor.open("lib");
+  ASSERT_TRUE(opened) << opened.error().message;
   const std::string list = screen(editor);
   EXPECT_NE(list.find("cambada.strategy.json"), std::string::npos) << list;
   EXPECT_NE(list.find("corner.setplay"), std::string::npos) << list;
@@ -356,8 +356,10 @@ TEST_F(FormationTest, LibraryModeListsStrategyFilesAndBadOnesAreRefusedAtTheirFi
   editor.handle(Key::of(U'l'));
   EXPECT_EQ(editor.mode(), Mode::library);
   Editor direct(host, {});
-  EXPECT_FALSE(direct.open("lib/broken.strategy.json", error));
-  EXPECT_NE(error.find("lib/broken.strategy.json: /"), std::string::npos) << error;
+  const auto refused = direct.open("lib/broken.strategy.json");
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().message, "lib/broken.strategy.json: /formations: needs at least one formation; not opened");
+  EXPECT_EQ(refused.error().where, "lib/broken.strategy.json");
 }
 
 }  // namespace

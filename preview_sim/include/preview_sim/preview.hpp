@@ -88,7 +88,9 @@ struct Scenario {
 
 // Reads the scenario's `strategy_file` (relative to the folder of `scenario_path`; "-" or
 // "" for a scenario from stdin: the working folder), decodes it against core's profiles
-// and checks that it is for the scenario's profile. Nothing to do without a file.
+// and checks that it is for the scenario's profile. Nothing to do without a file. A
+// Failure is at "/strategy" (unreadable, another profile) or, when the file does not
+// decode, at the file with the field's pointer in the message: describe() prints either.
 Result<void> load_strategy(Scenario& scenario, const std::string& scenario_path);
 // A strategy's text decoded against core's profile table (the server's and editors' way).
 Result<team::Strategy> decode_strategy_text(std::string_view json_text);

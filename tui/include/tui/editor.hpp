@@ -96,9 +96,10 @@ class Editor {
   Editor(Editor&&);
   ~Editor();
 
-  // Opens a file or a folder; false with `error` set when it cannot be (unreadable,
-  // binary, a folder without setplays): the caller prints it and starts no screen.
-  bool open(const std::string& path, std::string& error);
+  // Opens a file or a folder; a Failure when it cannot be (unreadable, binary, a folder
+  // without setplays), whose message names the file: the caller prints it and starts no
+  // screen.
+  Result<void> open(const std::string& path);
 
   void handle(const Key& key);
   void tick();                      // polls the file on disk, advances the preview
@@ -134,7 +135,7 @@ class Editor {
   Layout layout(int width, int height) const;
 
   // buffer
-  bool load_file(const std::string& path, std::string& error);
+  Result<void> load_file(const std::string& path);
   void set_text(std::string text);  // re-parse, re-check, keep the selection in range
   bool run_command(const edit::Command& command, std::string_view what);
   void apply_patch(const edit::Patch& patch);

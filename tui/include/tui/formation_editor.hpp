@@ -28,8 +28,9 @@ class FormationEditor {
  public:
   FormationEditor(Host& host, bool ascii);
 
-  // Reads and decodes the file; false with `error` ("FILE: /pointer: why") otherwise.
-  bool open(const std::string& path, std::string& error);
+  // Reads and decodes the file; a Failure whose message is "FILE: /pointer: why; not
+  // opened" (where: FILE) otherwise.
+  Result<void> open(const std::string& path);
 
   enum class Outcome { stay, quit, library };
   Outcome handle(const Key& key);

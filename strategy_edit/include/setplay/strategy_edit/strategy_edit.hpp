@@ -52,7 +52,8 @@ using StrategyCommand = std::variant<SetHome, SetRegionCorner, SetAttraction, Mo
 std::string_view strategy_command_name(const StrategyCommand& command);
 
 // A command that applied. A refused one is a Failure: what went wrong, and where the
-// JSON Pointer of the field (empty: the whole text or the command).
+// JSON Pointer of the field (empty: the whole text or the command); the callers name the
+// command ("setAttraction: " + describe(failure)).
 struct StrategyEdit {
   edit::Patch patch;  // empty when the command changes nothing
   edit::Patch undo;   // turns the new text back into the old, byte for byte

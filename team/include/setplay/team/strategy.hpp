@@ -68,8 +68,9 @@ struct Robot {
 
 // Strict: an unknown field, a missing one, a wrong type, a repeated key or name, a
 // priority that is not a permutation, an attraction outside [0, 1] or a region whose min
-// exceeds its max is a Failure whose `where` is the JSON Pointer of the field and whose
-// message starts with it. `known_profiles`, when not empty, is the list `profile` must
+// exceeds its max is a Failure whose `where` is the JSON Pointer of the field (empty for
+// the whole text) and whose message says why; describe() gives "/our: no formation ...".
+// `known_profiles`, when not empty, is the list `profile` must
 // be in (the caller passes core's table; this layer does not know it).
 Result<Strategy> decode_strategy(std::string_view json_text);
 Result<Strategy> decode_strategy(std::string_view json_text, std::span<const std::string_view> known_profiles);
