@@ -6,6 +6,7 @@
 #include "api_error.hpp"
 #include "geometry_api.hpp"
 #include "setplay/json.hpp"
+#include "setplay/strategy_edit/strategy_edit.hpp"
 
 namespace setplay::server {
 
@@ -110,6 +111,8 @@ json profile_json(const FieldProfile& profile) {
   for (const auto& alias : profile.aliases) {
     aliases.push_back({{"alias", alias.alias}, {"canonical", alias.canonical}});
   }
+  // The formation editors' grid (strategy_edit/), which the browser's drags snap to.
+  const strategy_edit::FormationGrid grid = strategy_edit::formation_grid(profile);
   return {{"name", profile.name},
           {"description", profile.description},
           {"length", profile.length},
@@ -130,7 +133,8 @@ json profile_json(const FieldProfile& profile) {
           {"maxPassDistance", profile.max_pass_distance},
           {"playersPerTeam", profile.players_per_team},
           {"namedRegions", regions},
-          {"aliases", aliases}};
+          {"aliases", aliases},
+          {"formationGrid", {{"metres", grid.metres}, {"attraction", grid.attraction}}}};
 }
 
 json build_profiles_json() {

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "server_fixture.hpp"
+#include "setplay/strategy_edit/strategy_edit.hpp"
 #include "setplay/vocabulary.hpp"
 
 namespace setplay::server::testing {
@@ -165,6 +166,21 @@ TEST_F(Routes, FormatOnlyHandsOutTextThatReadsBack) {
   ASSERT_TRUE(too_deep);
   EXPECT_EQ(too_deep->status, 422) << too_deep->body.substr(0, 200);
   EXPECT_NE(body_json(too_deep)["error"].get<std::string>().find("reads back"), std::string::npos);
+}
+
+// The formation editors' grid: the browser snaps its drags to what this exports, the
+// terminal to strategy_edit's function itself; both must be the one rule.
+TEST_F(Routes, ProfilesExportTheFormationGridTheTerminalUses) {
+  json body = body_json(client()->Get("/api/profiles"));
+  ASSERT_EQ(body["profiles"].size(), field_profiles().size());
+  for (const FieldProfile& profile : field_profiles()) {
+    const json* exported = nullptr;
+    for (const auto& p : body["profiles"])
+      if (p["name"] == profile.name) exported = &p;
+    ASSERT_NE(exported, nullptr) << profile.name;
+    const strategy_edit::FormationGrid grid = strategy_edit::formation_grid(profile);
+    EXPECT_EQ((*exported)["formationGrid"], json({{"metres", grid.metres}, {"attraction", grid.attraction}})) << profile.name;
+  }
 }
 
 TEST_F(Routes, ProfilesCarryCoreVocabulary) {

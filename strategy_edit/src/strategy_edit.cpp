@@ -3,6 +3,7 @@
 // text is decoded again (its errors name the field) and read back, value by value.
 #include "setplay/strategy_edit/strategy_edit.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <optional>
@@ -223,6 +224,15 @@ bool finite_values(const StrategyCommand& command) {
 }
 
 }  // namespace
+
+FormationGrid formation_grid(const FieldProfile& profile) {
+  return {profile.length < 50 ? 0.1 : 0.5, 0.05};
+}
+
+double snap_to_grid(double value, double step, double lo, double hi) {
+  // The second rounding keeps 0.30000000000000004 out of the file (the browser: toFixed(2)).
+  return std::clamp(std::round(std::round(value / step) * step * 100) / 100, lo, hi);
+}
 
 std::string_view strategy_command_name(const StrategyCommand& command) {
   static constexpr std::string_view names[] = {"setHome", "setRegionCorner", "setAttraction", "movePriority"};

@@ -113,5 +113,34 @@ TEST(StrategyEdit, UnknownAddressesAndBadTextsAreRefused) {
   EXPECT_NE(r.error().message.find("does not decode"), std::string::npos);
 }
 
+// The editors' grid: the browser's unit test (web/tests/unit/strategy.test.mjs, "a dragged
+// handle sends a value on the grid") checks its handleValue on the same values.
+TEST(FormationGrid, IsATenthOfAMetreUnderFiftyMetresElseHalfAMetreAndAttractionsTwentieths) {
+  for (const FieldProfile& profile : field_profiles()) {
+    const FormationGrid grid = formation_grid(profile);
+    EXPECT_DOUBLE_EQ(grid.metres, profile.length < 50 ? 0.1 : 0.5) << profile.name;
+    EXPECT_DOUBLE_EQ(grid.attraction, 0.05) << profile.name;
+  }
+  ASSERT_NE(find_profile("msl"), nullptr);
+  ASSERT_NE(find_profile("rcss2d"), nullptr);
+  EXPECT_DOUBLE_EQ(formation_grid(*find_profile("msl")).metres, 0.1);
+  EXPECT_DOUBLE_EQ(formation_grid(*find_profile("rcss2d")).metres, 0.5);
+}
+
+TEST(FormationGrid, SnapsToTheGridThenClampsToTheBounds) {
+  EXPECT_DOUBLE_EQ(snap_to_grid(-4.04, 0.1, -9, 9), -4);
+  EXPECT_DOUBLE_EQ(snap_to_grid(30.3, 0.5, -52.5, 52.5), 30.5);
+  EXPECT_DOUBLE_EQ(snap_to_grid(-0.26, 0.5, -34, 34), -0.5);
+  EXPECT_DOUBLE_EQ(snap_to_grid(12, 0.1, -9, 9), 9);
+  EXPECT_DOUBLE_EQ(snap_to_grid(0.52, 0.1, -1, 9), 0.5);
+  // A bound off the grid is reached, not passed: 3.27 would snap to 3.3, past 3.25.
+  EXPECT_DOUBLE_EQ(snap_to_grid(3.27, 0.1, -6, 3.25), 3.25);
+  EXPECT_DOUBLE_EQ(snap_to_grid(0.26, 0.05, 0, 1), 0.25);
+  EXPECT_DOUBLE_EQ(snap_to_grid(1.3, 0.05, 0, 1), 1);
+  // Two decimals at most: the printed number is 0.3, not 0.30000000000000004.
+  EXPECT_EQ(snap_to_grid(0.30000000000000004, 0.1, -9, 9), 0.3);
+  EXPECT_EQ(snap_to_grid(0.7, 0.1, -9, 9), 0.7);  // 7 * 0.1 is 0.7000000000000001
+}
+
 }  // namespace
 }  // namespace setplay::strategy_edit

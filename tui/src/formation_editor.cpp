@@ -38,12 +38,9 @@ std::string pair_text(team::Vec v) {
   return out;
 }
 
-// To the grid `step` at two decimals, then within [lo, hi], in that order: a bound off the
-// grid (a corner at 3.25) is reached rather than passed. Keys and drags alike, and the
-// browser's rule too (handleValue, web/src/strategy.js).
-double snapped(double v, double step, double lo, double hi) {
-  return std::clamp(std::round(std::round(v / step) * step * 100) / 100, lo, hi);
-}
+// Keys and drags alike go to strategy_edit's grid, the browser's too (handleValue,
+// web/src/strategy.js, reads it from GET /api/profiles).
+using strategy_edit::snap_to_grid;
 
 std::vector<Vec2> rectangle(const team::Rect& r) {
   return {{r.min.x, r.min.y}, {r.max.x, r.min.y}, {r.max.x, r.max.y}, {r.min.x, r.max.y}};
@@ -107,21 +104,24 @@ bool FormationEditor::run(const strategy_edit::StrategyCommand& command, const s
   return true;
 }
 
-double FormationEditor::step_metres() const { return profile_ != nullptr && profile_->length < 50 ? 0.1 : 0.5; }
+strategy_edit::FormationGrid FormationEditor::grid() const {
+  return strategy_edit::formation_grid(profile_ != nullptr ? *profile_ : default_profile());
+}
 
 void FormationEditor::move_home(double dx, double dy) {
   const team::Positioning& p = formation().positionings[selected_];
   // To the step's grid, so that repeated keys give round numbers in the file.
-  const double s = step_metres(), half_l = profile_->length / 2, half_w = profile_->width / 2;
-  const double cx = snapped(p.home.x + dx, s, -half_l, half_l), cy = snapped(p.home.y + dy, s, -half_w, half_w);
+  const double s = grid().metres, half_l = profile_->length / 2, half_w = profile_->width / 2;
+  const double cx = snap_to_grid(p.home.x + dx, s, -half_l, half_l), cy = snap_to_grid(p.home.y + dy, s, -half_w, half_w);
   run(strategy_edit::SetHome{{formation().name, static_cast<std::uint32_t>(selected_)}, cx, cy},
       p.name + " home to " + pair_text({cx, cy}));
 }
 
 void FormationEditor::change_attraction(double dx, double dy) {
   const team::Positioning& p = formation().positionings[selected_];
-  // The browser's grid for an attraction (0.05), within [0, 1].
-  const team::Vec a{snapped(p.attraction.x + dx, 0.05, 0, 1), snapped(p.attraction.y + dy, 0.05, 0, 1)};
+  // To the attraction's grid, within [0, 1].
+  const double s = grid().attraction;
+  const team::Vec a{snap_to_grid(p.attraction.x + dx, s, 0, 1), snap_to_grid(p.attraction.y + dy, s, 0, 1)};
   run(strategy_edit::SetAttraction{{formation().name, static_cast<std::uint32_t>(selected_)}, a.x, a.y},
       p.name + " attraction " + pair_text(a));
 }
@@ -229,8 +229,8 @@ void FormationEditor::handle_mouse(const Key& key) {
 }
 
 void FormationEditor::drag_to(Vec2 at) {
-  const double s = step_metres(), half_l = profile_->length / 2, half_w = profile_->width / 2;
-  const auto snap = [s](double v, double lo, double hi) { return snapped(v, s, lo, hi); };
+  const double s = grid().metres, half_l = profile_->length / 2, half_w = profile_->width / 2;
+  const auto snap = [s](double v, double lo, double hi) { return snap_to_grid(v, s, lo, hi); };
   if (drag_->what == Drag::What::ball) {
     ball_ = {snap(at.x, -half_l, half_l), snap(at.y, -half_w, half_w)};
     message_ = "ball at " + pair_text(ball_);
@@ -391,7 +391,7 @@ FormationEditor::Outcome FormationEditor::handle(const Key& key) {
     message_ = "not quit";
     return Outcome::stay;
   }
-  const double step = step_metres() * (key.shift ? 10 : 1);
+  const double step = grid().metres * (key.shift ? 10 : 1);
   const std::size_t count = formation().positionings.size();
   switch (key.kind) {
     case KeyKind::tab: selected_ = (selected_ + 1) % count; ball_mode_ = false; break;

@@ -63,27 +63,30 @@ export const setRegionCorner = (ctx, formation, positioning, corner, x, y, opts)
 export const movePriority = (ctx, formation, from, to) =>
   runStrategyEdit(ctx, { type: 'movePriority', formation, from, to });
 
-// The value a dragged handle sends for the pointer at `pt` (field metres): to the step's
-// grid (0.1 m on a field under 50 m long, else 0.5 m; 0.05 for an attraction), then
-// within what the file accepts: the field for a home or the ball, [0, 1] for an
-// attraction, a region's min at most its max. The grid comes first, so that a bound off
-// the grid (a corner at 3.25) is reached rather than passed. `handle`: {kind, corner},
-// kind 'ball', 'home', 'attraction' or 'corner' (corner: [xBound, yBound]).
+// The value a dragged handle sends for the pointer at `pt` (field metres): to the
+// profile's formation grid (GET /api/profiles `formationGrid`, strategy_edit's
+// formation_grid: `metres` for a home, a corner or the ball, `attraction` for an
+// attraction), then within what the file accepts: the field for a home or the ball,
+// [0, 1] for an attraction, a region's min at most its max. The grid comes first, so that
+// a bound off the grid (a corner at 3.25) is reached rather than passed: the rule of
+// strategy_edit::snap_to_grid, which the terminal uses. `handle`: {kind, corner}, kind
+// 'ball', 'home', 'attraction' or 'corner' (corner: [xBound, yBound]).
 const clamp = (v, lo, hi) => Math.min(hi, Math.max(lo, v));
 // Written with at most two decimals (0.30000000000000004 would reach the file); +0: no -0.
 const snap = (v, step) => Number((Math.round(v / step) * step).toFixed(2)) + 0;
 
-export const snapStep = (profile) => (profile && profile.length < 50 ? 0.1 : 0.5);
-
 export function handleValue(handle, pt, positioning, profile) {
-  const step = snapStep(profile);
+  const grid = profile.formationGrid;
+  if (!grid) throw new Error(`profile ${profile.name} has no formationGrid (GET /api/profiles)`);
+  const step = grid.metres;
   const L = profile.length, W = profile.width;
   const p = positioning;
   if (handle.kind === 'ball' || handle.kind === 'home') {
     return [clamp(snap(pt.x, step), -L / 2, L / 2), clamp(snap(pt.y, step), -W / 2, W / 2)];
   }
   if (handle.kind === 'attraction') {
-    return [clamp(snap((pt.x - p.home[0]) / (L / 2), 0.05), 0, 1), clamp(snap((pt.y - p.home[1]) / (W / 2), 0.05), 0, 1)];
+    return [clamp(snap((pt.x - p.home[0]) / (L / 2), grid.attraction), 0, 1),
+      clamp(snap((pt.y - p.home[1]) / (W / 2), grid.attraction), 0, 1)];
   }
   const [bx, by] = handle.corner;
   const x = clamp(snap(pt.x, step), bx === 'min' ? -L / 2 : p.region.min[0], bx === 'min' ? p.region.max[0] : L / 2);

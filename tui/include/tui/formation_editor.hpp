@@ -65,7 +65,7 @@ class FormationEditor {
   void write_now();
   void reload(const std::string& disk);
   void check_disk();
-  double step_metres() const;
+  strategy_edit::FormationGrid grid() const;  // of the file's profile
 
   Host& host_;
   bool ascii_ = false;

@@ -137,6 +137,11 @@ test('the formation editor edits a strategy file through the server', { skip: re
     }
     const profile = await state(() => window.setplayEditor.store.getState().profiles.profiles.get('msl'));
     const L = profile.length, W = profile.width;
+    // The grid the drags must land on: the server's export (strategy_edit's formation_grid,
+    // which the terminal snaps with; server_tests checks the export against it).
+    const exported = (await (await fetch(server.url + 'api/profiles')).json()).profiles.find((p) => p.name === 'msl');
+    const grid = exported.formationGrid;
+    assert.deepEqual(grid, { metres: 0.1, attraction: 0.05 }, 'the msl grid (docs/formations.md)');
     const snapTo = (v, step) => Math.round(v / step) * step;
     const clamp = (v, lo, hi) => Math.min(hi, Math.max(lo, v));
     const defender = original.positionings[1];
@@ -147,7 +152,7 @@ test('the formation editor edits a strategy file through the server', { skip: re
 
     await t.test('a dragged home changes only that value in the file', () => dragChangesOnly({
       grab: '.formation-field .home[data-positioning="1"] circle', by: [70, 40], needle: '"home": [-6.0,  0.0]',
-      positioning: 1, value: (p) => p.home, expect: (d) => [snapTo(d.x, 0.1), snapTo(d.y, 0.1)], others: ['region', 'attraction'],
+      positioning: 1, value: (p) => p.home, expect: (d) => [snapTo(d.x, grid.metres), snapTo(d.y, grid.metres)], others: ['region', 'attraction'],
     }));
 
     await t.test('a dragged region corner changes only that corner in the file', async () => {
@@ -155,23 +160,23 @@ test('the formation editor edits a strategy file through the server', { skip: re
       // The corner at max x, max y: both numbers are the region's max (-1.0, 3.0).
       await dragChangesOnly({
         grab: '.formation-field .handle.corner[data-positioning="1"][data-corner="max,max"]', by: [45, 30], needle: '"max": [-1.0, 3.0]',
-        positioning: 1, value: (p) => p.region.max, expect: (d) => [snapTo(d.x, 0.1), snapTo(d.y, 0.1)], others: ['home', 'attraction'],
+        positioning: 1, value: (p) => p.region.max, expect: (d) => [snapTo(d.x, grid.metres), snapTo(d.y, grid.metres)], others: ['home', 'attraction'],
       });
       // The other corner of that bound pair moves the min: x of min, y of min.
       await selectDefender();
       await dragChangesOnly({
         grab: '.formation-field .handle.corner[data-positioning="1"][data-corner="min,min"]', by: [30, 25], needle: '"min": [-8.0, -3.0]',
-        positioning: 1, value: (p) => p.region.min, expect: (d) => [snapTo(d.x, 0.1), snapTo(d.y, 0.1)], others: ['home', 'attraction'],
+        positioning: 1, value: (p) => p.region.min, expect: (d) => [snapTo(d.x, grid.metres), snapTo(d.y, grid.metres)], others: ['home', 'attraction'],
       });
     });
 
     await t.test('a dragged attraction handle changes only the attraction in the file', async () => {
       await selectDefender();
       // The handle stands at home + attraction * (L/2, W/2); the pointer's place gives the
-      // attraction back, to 0.05 and within [0, 1].
+      // attraction back, to the attraction's grid and within [0, 1].
       const attraction = (d) => [
-        clamp(snapTo((d.x - defender.home[0]) / (L / 2), 0.05), 0, 1),
-        clamp(snapTo((d.y - defender.home[1]) / (W / 2), 0.05), 0, 1),
+        clamp(snapTo((d.x - defender.home[0]) / (L / 2), grid.attraction), 0, 1),
+        clamp(snapTo((d.y - defender.home[1]) / (W / 2), grid.attraction), 0, 1),
       ];
       await dragChangesOnly({
         grab: '.formation-field .handle.attraction[data-positioning="1"]', by: [60, 35], needle: '"attraction": [0.3, 0.4]',
@@ -182,7 +187,7 @@ test('the formation editor edits a strategy file through the server', { skip: re
     await t.test('moving the ball moves every target, as the server computes them', async () => {
       const before = await state(() => window.setplayEditor.store.getState().formationView.view.targets);
       const end = await drag(await centerOf(page, '.formation-field .ball'), [150, -60]);
-      const drop = await toField(end, 0.1);
+      const drop = await toField(end, grid.metres);
       await settle();
       const fv = await state(() => window.setplayEditor.store.getState().formationView);
       near(fv.ball.x, drop.x, 0.051, 'ball x');

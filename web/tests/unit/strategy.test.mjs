@@ -61,8 +61,10 @@ test("a conflict's copy of a strategy file keeps its kind", () => {
 });
 
 test('a dragged handle sends a value on the grid that the file accepts', () => {
-  const msl = { length: 18, width: 12 };
-  const rcss = { length: 105, width: 68 };
+  // The profiles as GET /api/profiles exports them (server_tests checks the export against
+  // strategy_edit::formation_grid, and strategy_edit_tests its snap_to_grid on these values).
+  const msl = { name: 'msl', length: 18, width: 12, formationGrid: { metres: 0.1, attraction: 0.05 } };
+  const rcss = { name: 'rcss2d', length: 105, width: 68, formationGrid: { metres: 0.5, attraction: 0.05 } };
   // The defender of cambada_2008, its region's max off the 0.1 grid (a hand-written 3.25).
   const p = { home: [-6, 0], region: { min: [-8, -3], max: [-1, 3.25] }, attraction: [0.3, 0.4] };
   assert.deepEqual(handleValue({ kind: 'home' }, { x: -4.04, y: 1.96 }, p, msl), [-4, 2]);
@@ -80,4 +82,14 @@ test('a dragged handle sends a value on the grid that the file accepts', () => {
   const [hx, hy] = handleValue({ kind: 'home' }, { x: 0.30000000000000004, y: -0.01 }, p, msl);
   assert.equal(String(hx), '0.3');
   assert.ok(Object.is(hy, 0), `${hy} is not 0`);
+});
+
+test("the grid is the profile's exported one, not a constant of the browser", () => {
+  const p = { home: [0, 0], region: { min: [-4, -4], max: [4, 4] }, attraction: [0.5, 0.5] };
+  const coarse = { name: 'x', length: 40, width: 20, formationGrid: { metres: 0.25, attraction: 0.2 } };
+  assert.deepEqual(handleValue({ kind: 'home' }, { x: 1.13, y: -2.6 }, p, coarse), [1.25, -2.5]);
+  assert.deepEqual(handleValue({ kind: 'ball' }, { x: 0.12, y: 0.13 }, p, coarse), [0, 0.25]);
+  // (0.45 * 20, 0.29 * 10) from the home: 0.45 and 0.29, to the 0.2 grid.
+  assert.deepEqual(handleValue({ kind: 'attraction' }, { x: 9, y: 2.9 }, p, coarse), [0.4, 0.2]);
+  assert.throws(() => handleValue({ kind: 'home' }, { x: 0, y: 0 }, p, { name: 'old', length: 18, width: 12 }), /formationGrid/);
 });

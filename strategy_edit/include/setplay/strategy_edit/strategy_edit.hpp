@@ -12,6 +12,7 @@
 #include <variant>
 
 #include "setplay/edit.hpp"
+#include "setplay/vocabulary.hpp"
 
 namespace setplay::strategy_edit {
 
@@ -58,6 +59,21 @@ struct StrategyEdit {
   edit::Patch patch;  // empty when the command changes nothing
   edit::Patch undo;   // turns the new text back into the old, byte for byte
 };
+
+// The grid a dragged or keyed value goes to (docs/formations.md): `metres` for a home, a
+// region's corner and the ball (0.1 m on a field under 50 m long, else 0.5 m: round
+// numbers in the file at a useful precision), `attraction` for an attraction. One rule
+// for both editors: the terminal snaps with snap_to_grid, the browser reads these numbers
+// from GET /api/profiles (each profile's "formationGrid") and applies the same rule.
+struct FormationGrid {
+  double metres = 0.5;
+  double attraction = 0.05;
+};
+FormationGrid formation_grid(const FieldProfile& profile);
+
+// `value` to the grid `step` at two decimals at most, then within [lo, hi], in that order,
+// so that a bound off the grid (a corner at 3.25) is reached rather than passed.
+double snap_to_grid(double value, double step, double lo, double hi);
 
 // Applies `command` to a strategy file's text. The text must decode as a strategy
 // (team::decode_strategy); so must the result, with the values the command sets.
