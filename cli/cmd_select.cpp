@@ -21,25 +21,26 @@ struct SelectArguments {
 };
 
 // "transverse=middle,longitudinal=their_front,radial=mid,gameMode=ck_our"
-bool parse_situation(const std::string& text, eval::Features& features, std::string& error) {
+Result<eval::Features> parse_situation(const std::string& text) {
+  eval::Features features;
   std::size_t start = 0;
   while (start <= text.size()) {
     const std::size_t comma = std::min(text.find(',', start), text.size());
     const std::string item = text.substr(start, comma - start);
     const std::size_t equals = item.find('=');
-    if (equals == std::string::npos) return error = "`" + item + "`: expected KEY=VALUE", false;
+    if (equals == std::string::npos) return Failure{"`" + item + "`: expected KEY=VALUE"};
     const std::string key = item.substr(0, equals), value = item.substr(equals + 1);
     if (key == "transverse") features.transverse = value;
     else if (key == "longitudinal") features.longitudinal = value;
     else if (key == "radial") features.radial = value;
     else if (key == "gameMode") features.game_mode = value;
     else if (key == "adversary") features.adversary = value;
-    else return error = "`" + key + "`: expected transverse, longitudinal, radial, gameMode or adversary", false;
+    else return Failure{"`" + key + "`: expected transverse, longitudinal, radial, gameMode or adversary"};
     start = comma + 1;
   }
   if (features.adversary.empty()) features.adversary = "any";
-  error = eval::check_features(features);
-  return error.empty();
+  if (auto checked = eval::check_features(features); !checked) return checked.error();
+  return features;
 }
 
 struct Candidate {
@@ -53,7 +54,6 @@ int run_select(const SelectArguments& args) {
     std::cerr << "setplay select: give either --scenario S or --situation K=V,...\n";
     return exit_usage;
   }
-  std::string error;
   const Result<std::string> text = read_input(args.cases_file);
   if (!text) {
     std::cerr << "setplay select: " << text.error().message << '\n';
@@ -71,10 +71,12 @@ int run_select(const SelectArguments& args) {
 
   eval::Features situation;
   if (!args.situation.empty()) {
-    if (!parse_situation(args.situation, situation, error)) {
-      std::cerr << "setplay select: --situation: " << error << '\n';
+    Result<eval::Features> parsed = parse_situation(args.situation);
+    if (!parsed) {
+      std::cerr << "setplay select: --situation: " << parsed.error().message << '\n';
       return exit_usage;
     }
+    situation = std::move(*parsed);
     if (!args.adversary.empty()) situation.adversary = args.adversary;
   }
   std::vector<Candidate> candidates;

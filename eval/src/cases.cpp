@@ -87,14 +87,15 @@ std::optional<Vec2> band_centre(const FieldProfile& profile, const Features& fea
   return std::nullopt;
 }
 
-std::string check_features(const Features& f) {
-  if (!one_of(kTransverse, f.transverse)) return "transverse `" + f.transverse + "`: expected " + listed(kTransverse);
+Result<void> check_features(const Features& f) {
+  if (!one_of(kTransverse, f.transverse))
+    return Failure{"transverse `" + f.transverse + "`: expected " + listed(kTransverse)};
   if (!one_of(kLongitudinal, f.longitudinal))
-    return "longitudinal `" + f.longitudinal + "`: expected " + listed(kLongitudinal);
-  if (!one_of(kRadial, f.radial)) return "radial `" + f.radial + "`: expected " + listed(kRadial);
-  if (!is_play_mode(f.game_mode)) return "gameMode `" + f.game_mode + "`: not a play mode";
-  if (f.adversary.empty()) return "adversary: empty";
-  return "";
+    return Failure{"longitudinal `" + f.longitudinal + "`: expected " + listed(kLongitudinal)};
+  if (!one_of(kRadial, f.radial)) return Failure{"radial `" + f.radial + "`: expected " + listed(kRadial)};
+  if (!is_play_mode(f.game_mode)) return Failure{"gameMode `" + f.game_mode + "`: not a play mode"};
+  if (f.adversary.empty()) return Failure{"adversary: empty"};
+  return {};
 }
 
 std::optional<CaseBase> parse_case_base(std::string_view text, CaseError& error) {
@@ -161,8 +162,7 @@ std::optional<CaseBase> parse_case_base(std::string_view text, CaseError& error)
     for (const Field& field : fields)
       if (!field.seen) return fail(tokens[i].column, "the case has no `" + std::string(field.key) + "`");
     if (c.num_fail > c.num_tries) return fail(tokens[0].column, "numFail is larger than numTries");
-    if (const std::string problem = check_features(c.features); !problem.empty())
-      return fail(tokens[0].column, problem);
+    if (const auto checked = check_features(c.features); !checked) return fail(tokens[0].column, checked.error().message);
     base.lines.push_back({std::move(c), std::string(line)});
     if (text.empty()) break;
   }

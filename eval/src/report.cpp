@@ -19,12 +19,13 @@ std::string percent(double fraction) {
 }
 
 // Strict decoding of what to_json writes; the derived figures (rate, interval, mean)
-// are not read back: they follow from the counts.
+// are not read back: they follow from the counts. The first problem goes to `failure`,
+// its JSON Pointer in where (empty: the whole document).
 class Reader {
  public:
-  explicit Reader(std::string& error) : error_(error) {}
+  explicit Reader(Failure& failure) : failure_(failure) {}
   bool fail(const std::string& pointer, const std::string& message) {
-    error_ = (pointer.empty() ? "/" : pointer) + ": " + message;
+    failure_ = Failure{message, pointer};
     return false;
   }
   const json* field(const json& j, const std::string& pointer, const char* name) {
@@ -63,7 +64,7 @@ class Reader {
   }
 
  private:
-  std::string& error_;
+  Failure& failure_;
 };
 
 }  // namespace
@@ -120,8 +121,8 @@ json to_json(const EvalResult& result) {
 
 namespace {
 
-bool decode(const json& j, EvalResult& result, std::string& error) {
-  Reader r(error);
+bool decode(const json& j, EvalResult& result, Failure& failure) {
+  Reader r(failure);
   EvalResult out;
   if (!r.count(j, "", "trials", out.trials)) return false;
   if (j.contains("shard")) {
@@ -211,10 +212,9 @@ bool decode(const json& j, EvalResult& result, std::string& error) {
 }  // namespace
 
 Result<EvalResult> decode_result(const json& j) {
-  std::string error;
-  if (EvalResult result; decode(j, result, error)) return result;
-  const auto colon = error.find(": ");  // the Reader's "pointer: message"
-  return Failure{error.substr(colon + 2), error.substr(0, colon)};
+  Failure failure;
+  if (EvalResult result; decode(j, result, failure)) return result;
+  return failure;
 }
 
 std::string format_table(const EvalResult& result) {

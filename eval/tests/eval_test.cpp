@@ -307,6 +307,12 @@ TEST(Report, JsonRoundTripsAndBadJsonIsLocated) {
   const Result<EvalResult> refused = decode_result(broken);
   ASSERT_FALSE(refused);
   EXPECT_EQ(describe(refused.error()), "/plays/0/failures: expected an array");
+  // The pointer only in where, as every decoder: the whole document's is empty.
+  EXPECT_EQ(refused.error().where, "/plays/0/failures");
+  const Result<EvalResult> not_object = decode_result(nlohmann::json::array());
+  ASSERT_FALSE(not_object);
+  EXPECT_EQ(not_object.error().where, "");
+  EXPECT_EQ(describe(not_object.error()), "expected an object");
   const std::string table = format_table(*result);
   EXPECT_NE(table.find("occurrences"), std::string::npos);
   EXPECT_NE(table.find("% correct"), std::string::npos);

@@ -39,8 +39,7 @@ PreviewSummary run_preview_records(const Setplay& setplay, const Scenario& scena
   };
   if (!profile) return fail("unknown field profile `" + profile_name + "`");
   Simulation simulation(setplay, scenario, *profile, options, sink);
-  std::string error;
-  if (!simulation.setup(error)) return fail(error);
+  if (const auto ready = simulation.setup(); !ready) return fail(ready.error().message);
   return simulation.run();
 }
 

@@ -30,38 +30,28 @@ Simulation::Simulation(const Setplay& setplay, const Scenario& scenario, const F
                    return !line_sink || line_sink(line);
                  })) {}
 
-bool Simulation::setup(std::string& error) {
-  if (setplay_.steps.empty()) {
-    error = "setplay `" + setplay_.name + "` has no steps";
-    return false;
-  }
+Result<void> Simulation::setup() {
+  if (setplay_.steps.empty()) return Failure{"setplay `" + setplay_.name + "` has no steps"};
   for (const Parameter& parameter : setplay_.parameters) {
     auto it = scenario_.parameters.find(parameter.name);
-    if (it == scenario_.parameters.end()) {
-      error = "parameter `" + parameter.name + "` has no value: give it in the scenario's \"parameters\"";
-      return false;
-    }
+    if (it == scenario_.parameters.end())
+      return Failure{"parameter `" + parameter.name + "` has no value: give it in the scenario's \"parameters\""};
     const auto kind = it->second.kind;
     const bool numeric = parameter.type == ParamType::integer || parameter.type == ParamType::decimal;
     if (numeric != (kind == ParameterValue::Kind::number) ||
-        (parameter.type == ParamType::point && kind != ParameterValue::Kind::point)) {
-      error = "parameter `" + parameter.name + "` is " + std::string(param_type_name(parameter.type)) +
-              " but the scenario gives it a " +
-              (kind == ParameterValue::Kind::number ? "number" : kind == ParameterValue::Kind::point ? "point" : "region");
-      return false;
-    }
+        (parameter.type == ParamType::point && kind != ParameterValue::Kind::point))
+      return Failure{"parameter `" + parameter.name + "` is " + std::string(param_type_name(parameter.type)) +
+                     " but the scenario gives it a " +
+                     (kind == ParameterValue::Kind::number ? "number" : kind == ParameterValue::Kind::point ? "point" : "region")};
   }
-  if (!world_.place(error)) return false;
+  if (auto placed = world_.place(); !placed) return placed;
 
   // ---- participants: the initiator's choice (setplay::exec), which its S message tells.
   exec::SelectionOptions selection;
   selection.assignment = options_.assignment;
   selection.goalkeeper = scenario_.goalkeeper;
   auto roles = exec::select_participants(setplay_, world_.view(), selection);
-  if (!roles) {
-    error = roles.error().message;
-    return false;
-  }
+  if (!roles) return roles.error();
   world_.roles = std::move(*roles);
   for (const auto& [role, number] : world_.roles) world_.find_agent(Team::our, number)->role = role;
   for (const PlayerRef& ref : setplay_.players)
@@ -78,7 +68,7 @@ bool Simulation::setup(std::string& error) {
   world_.refresh();
   if (scenario_.strategy)
     formation_ = std::make_unique<FormationPlayers>(world_, trace_, *scenario_.strategy, comms, scenario_.seed);
-  return true;
+  return {};
 }
 
 bool Simulation::evaluate(const Condition& condition, ConditionReport* report) {

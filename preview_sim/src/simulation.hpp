@@ -31,8 +31,8 @@ class Simulation {
   Simulation(const Setplay& setplay, const Scenario& scenario, const FieldProfile& profile,
              const PreviewOptions& options, TraceRecordSink sink);
 
-  // Assigns roles and places everything; false with `error` when the run is impossible.
-  bool setup(std::string& error);
+  // Assigns roles and places everything; a Failure (why) when the run is impossible.
+  Result<void> setup();
   PreviewSummary run();
 
   // ---- for the tests: the world, a directive given by hand, one cycle of world only

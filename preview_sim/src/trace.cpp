@@ -177,11 +177,11 @@ bool valid_condition_path(std::string_view path) {
   return true;
 }
 
-// ---- decoding: every field checked, the first problem named.
+// ---- decoding: every field checked, the first problem named (a later one keeps it).
 struct Reader {
-  std::string& error;
+  std::optional<Failure>& failure;
   bool fail(const std::string& field, const std::string& expected) {
-    if (error.empty()) error = field + ": expected " + expected;
+    if (!failure) failure = Failure{field + ": expected " + expected, {}};
     return false;
   }
   bool string(const json& j, const char* key, std::string& out, bool required = true) {
@@ -277,8 +277,8 @@ struct Reader {
   }
 };
 
-std::optional<TraceRecord> decode(const json& j, std::string& error) {
-  Reader r{error};
+std::optional<TraceRecord> decode(const json& j, std::optional<Failure>& failure) {
+  Reader r{failure};
   if (!j.is_object()) {
     r.fail("line", "a JSON object");
     return std::nullopt;
@@ -491,9 +491,9 @@ std::string encode_trace_record(const TraceRecord& record) {
 Result<TraceRecord> decode_trace_record(std::string_view json_line) {
   const json j = json::parse(json_line, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded() || !j.is_object()) return Failure{"not a JSON object", {}};
-  std::string error;
-  std::optional<TraceRecord> record = decode(j, error);
-  if (!record) return Failure{std::move(error), {}};
+  std::optional<Failure> failure;
+  std::optional<TraceRecord> record = decode(j, failure);
+  if (!record) return failure.value_or(Failure{"not a trace record"});
   return std::move(*record);
 }
 #if defined(__GNUC__) && !defined(__clang__)

@@ -19,13 +19,11 @@ const ParameterValue* WorldState::View::parameter(std::string_view name) const {
   return it == state_.scenario_.parameters.end() ? nullptr : &it->second;
 }
 
-bool WorldState::place(std::string& error) {
+Result<void> WorldState::place() {
   world = std::make_unique<World>(world_config_for(profile_));
   for (const ScenarioPlayer& p : scenario_.our_players) {
-    if (find_agent(Team::our, p.number)) {
-      error = "our player " + std::to_string(p.number) + " appears twice in the scenario";
-      return false;
-    }
+    if (find_agent(Team::our, p.number))
+      return Failure{"our player " + std::to_string(p.number) + " appears twice in the scenario"};
     Agent agent;
     agent.team = Team::our;
     agent.number = p.number;
@@ -34,10 +32,8 @@ bool WorldState::place(std::string& error) {
     agents.push_back(std::move(agent));
   }
   for (const ScenarioOpponent& p : scenario_.opponents) {
-    if (find_agent(Team::opp, p.number)) {
-      error = "opponent " + std::to_string(p.number) + " appears twice in the scenario";
-      return false;
-    }
+    if (find_agent(Team::opp, p.number))
+      return Failure{"opponent " + std::to_string(p.number) + " appears twice in the scenario"};
     Agent agent;
     agent.team = Team::opp;
     agent.number = p.number;
@@ -51,7 +47,7 @@ bool WorldState::place(std::string& error) {
   ball_position = scenario_.ball;
   world->set_ball(ball_position, {0, 0});
   refresh();
-  return true;
+  return {};
 }
 
 void WorldState::refresh() {

@@ -69,9 +69,9 @@ class WorldState {
   WorldState(const WorldState&) = delete;
   WorldState& operator=(const WorldState&) = delete;
 
-  // Places the scenario's players and the ball in a new World; false with `error` when a
-  // number appears twice.
-  bool place(std::string& error);
+  // Places the scenario's players and the ball in a new World; a Failure when a number
+  // appears twice.
+  Result<void> place();
   // Re-reads positions from the World and recomputes the ball owner.
   void refresh();
 

@@ -121,8 +121,8 @@ class Harness {
                                           lines.push_back(line);
                                           return true;
                                         });
-    std::string error;
-    EXPECT_TRUE(sim_->setup(error)) << error;
+    const auto ready = sim_->setup();
+    EXPECT_TRUE(ready) << ready.error().message;
   }
   Simulation& sim() { return *sim_; }
   Agent& our(std::uint32_t number) { return *sim_->find_agent(Team::our, number); }

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "setplay/support/result.hpp"
 #include "setplay/vocabulary.hpp"
 
 namespace setplay::eval {
@@ -28,8 +29,8 @@ struct Features {
 Features features_at(const FieldProfile& profile, Vec2 ball, std::string_view play_mode, std::string_view adversary);
 // The centre of the transverse and longitudinal bands (for --situation).
 std::optional<Vec2> band_centre(const FieldProfile& profile, const Features& features);
-// Checks each band name; an empty string when all are known, else what is wrong.
-std::string check_features(const Features& features);
+// Checks each band name: a Failure says which is unknown and what it may be.
+Result<void> check_features(const Features& features);
 
 struct Case {
   std::string setplay_name;
