@@ -3,6 +3,7 @@
 // text is decoded again (its errors name the field) and read back, value by value.
 #include "setplay/strategy_edit/strategy_edit.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <optional>
@@ -224,6 +225,15 @@ bool finite_values(const StrategyCommand& command) {
 
 }  // namespace
 
+FormationGrid formation_grid(const FieldProfile& profile) {
+  return {profile.length < 50 ? 0.1 : 0.5, 0.05};
+}
+
+double snap_to_grid(double value, double step, double lo, double hi) {
+  // The second rounding keeps 0.30000000000000004 out of the file (the browser: toFixed(2)).
+  return std::clamp(std::round(std::round(value / step) * step * 100) / 100, lo, hi);
+}
+
 std::string_view strategy_command_name(const StrategyCommand& command) {
   static constexpr std::string_view names[] = {"setHome", "setRegionCorner", "setAttraction", "movePriority"};
   return names[command.index()];
@@ -245,16 +255,15 @@ Result<StrategyEdit> apply_strategy_edit(std::string_view json_text, const Strat
   StrategyEdit result;
   result.patch = json_spans::merge(json_text, std::move(p.splices));
   const std::string after = edit::apply_patch(json_text, result.patch);
-  const std::string name(strategy_command_name(command));
   // The new text must decode (an attraction above 1, a region turned inside out are refused
-  // here, at their field) and hold exactly the values the command set.
-  if (const auto decoded = team::decode_strategy(after); !decoded)
-    return refused(name + ": " + decoded.error().message, decoded.error().where);
+  // here, at their field) and hold exactly the values the command set. The callers name
+  // the command; the Failure says what and where.
+  if (const auto decoded = team::decode_strategy(after); !decoded) return decoded.error();
   const std::optional<Node> new_root = json_spans::scan(after);
   for (const auto& e : p.expected) {
     const Node* node = new_root ? find(*new_root, e.path) : nullptr;
     if (node == nullptr || after.substr(node->span.begin, node->span.end - node->span.begin) != e.raw)
-      return refused(name + ": the edited strategy does not read back as intended", Planner::pointer(e.path));
+      return refused("the edited strategy does not read back as intended", Planner::pointer(e.path));
   }
   result.undo = edit::inverse(json_text, result.patch);
   return result;

@@ -28,8 +28,9 @@ class FormationEditor {
  public:
   FormationEditor(Host& host, bool ascii);
 
-  // Reads and decodes the file; false with `error` ("FILE: /pointer: why") otherwise.
-  bool open(const std::string& path, std::string& error);
+  // Reads and decodes the file; a Failure whose message is "FILE: /pointer: why; not
+  // opened" (where: FILE) otherwise.
+  Result<void> open(const std::string& path);
 
   enum class Outcome { stay, quit, library };
   Outcome handle(const Key& key);
@@ -64,7 +65,7 @@ class FormationEditor {
   void write_now();
   void reload(const std::string& disk);
   void check_disk();
-  double step_metres() const;
+  strategy_edit::FormationGrid grid() const;  // of the file's profile
 
   Host& host_;
   bool ascii_ = false;
