@@ -6,12 +6,9 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <map>
 #include <optional>
-#include <queue>
 #include <set>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "check_stream.hpp"
@@ -34,11 +31,48 @@ std::string player_text(const PlayerRef& player) {
                 std::to_string(player.number), ")");
 }
 
-// Equal for the same role or the same explicit player. No role collides with an
-// explicit player's key: identifiers never contain '#'.
-std::string player_key(const PlayerRef& player) {
-  if (player.is_role()) return player.role;
-  return std::string(player.team == Team::our ? "#our" : "#opp") + std::to_string(player.number);
+// Equal for the same role or the same explicit player.
+struct PlayerKey {
+  std::string_view role;  // empty for an explicit player
+  Team team = Team::our;
+  std::uint32_t number = 0;
+  auto operator<=>(const PlayerKey&) const = default;
+};
+PlayerKey player_key(const PlayerRef& player) {
+  if (player.is_role()) return {player.role};
+  return {{}, player.team, player.number};
+}
+
+// For each of `keys`, in order, whether it repeats an earlier one. Sorted with their
+// indices rather than inserted into a node-based set: a setplay's players or steps cost
+// one allocation, not one each.
+template <class Key>
+std::vector<bool> repeats(std::vector<std::pair<Key, std::uint32_t>>& keys) {
+  std::sort(keys.begin(), keys.end());
+  std::vector<bool> repeated(keys.size(), false);
+  for (std::size_t i = 1; i < keys.size(); ++i)
+    if (keys[i].first == keys[i - 1].first) repeated[keys[i].second] = true;
+  return repeated;
+}
+template <class Item, class KeyOf>
+std::vector<bool> repeats(const std::vector<Item>& items, KeyOf key_of) {
+  std::vector<std::pair<decltype(key_of(items.front())), std::uint32_t>> keys;
+  keys.reserve(items.size());
+  for (std::size_t i = 0; i < items.size(); ++i) keys.emplace_back(key_of(items[i]), static_cast<std::uint32_t>(i));
+  return repeats(keys);
+}
+
+// A setplay's steps by id (the first of each id), sorted.
+using StepIds = std::vector<std::pair<std::uint32_t, const Step*>>;
+const Step* step_with(const StepIds& by_id, std::uint32_t id) {
+  const auto at = std::lower_bound(by_id.begin(), by_id.end(), id,
+                                   [](const auto& entry, std::uint32_t wanted) { return entry.first < wanted; });
+  return at != by_id.end() && at->first == id ? at->second : nullptr;
+}
+
+// Sorted names, looked up by binary search.
+bool contains(const std::vector<std::string_view>& sorted, std::string_view name) {
+  return std::binary_search(sorted.begin(), sorted.end(), name);
 }
 
 bool same_player(const PlayerRef& a, const PlayerRef& b) {
@@ -79,13 +113,17 @@ class SetplayChecker {
 
   // ---------------------------------------------------------------------- declarations
   void declare_parameters(Span outer) {
-    for (const Parameter& parameter : setplay_.parameters) {
+    const auto& declared = setplay_.parameters;
+    const std::vector<bool> repeated =
+        repeats(declared, [](const Parameter& p) { return std::string_view(p.name); });
+    for (std::size_t i = 0; i < declared.size(); ++i) {
+      const Parameter& parameter = declared[i];
       const Span here = most_specific(parameter.span, outer);
-      if (parameters_.count(parameter.name) != 0) {
+      if (repeated[i]) {
         error("E221", here, "parameter " + quoted(parameter.name) + " is declared twice");
         continue;
       }
-      parameters_.emplace(parameter.name, parameter.type);
+      parameters_.emplace_back(parameter.name, parameter.type);
       parameter_names_.push_back(parameter.name);
       if (parameter.type == ParamType::point)
         warning("W301", here,
@@ -95,25 +133,36 @@ class SetplayChecker {
                 "write the points themselves, or make it a region parameter "
                 "(regVar :name " + parameter.name + ")");
     }
+    std::sort(parameters_.begin(), parameters_.end());
+  }
+
+  const ParamType* parameter_type(std::string_view name) const {
+    const auto at = std::lower_bound(parameters_.begin(), parameters_.end(), name,
+                                     [](const auto& entry, std::string_view wanted) { return entry.first < wanted; });
+    return at != parameters_.end() && at->first == name ? &at->second : nullptr;
   }
 
   void declare_players(Span outer) {
-    std::set<std::string> declared;  // player keys, see player_key()
-    std::map<std::string, const PlayerRef*> roles;  // sorted: a name's extensions follow it
-    for (const PlayerRef& player : setplay_.players) {
+    const auto& declared = setplay_.players;
+    const std::vector<bool> repeated = repeats(declared, player_key);
+    std::vector<std::pair<std::string_view, const PlayerRef*>> roles;  // sorted below
+    for (std::size_t i = 0; i < declared.size(); ++i) {
+      const PlayerRef& player = declared[i];
       const Span here = most_specific(player.span, outer);
-      if (!declared.insert(player_key(player)).second) {
+      if (repeated[i]) {
         error("E202", here, "player " + player_text(player) + " is declared twice");
         continue;
       }
       if (player.is_role()) {
-        roles_.insert(player.role);
         role_names_.push_back(player.role);
-        roles.emplace(player.role, &player);
+        roles.emplace_back(player.role, &player);
       } else {
         check_explicit_player(player, here);
       }
     }
+    std::sort(roles.begin(), roles.end());  // a name's extensions follow it
+    roles_.reserve(roles.size());
+    for (const auto& [role, _] : roles) roles_.push_back(role);
     // The FC Portugal library resolves a bare role name by prefix: `Player1` would
     // silently stand for `Player10` there.
     for (auto it = roles.begin(); it != roles.end(); ++it) {
@@ -172,7 +221,7 @@ class SetplayChecker {
       check_explicit_player(player, here);
       return;
     }
-    if (roles_.count(player.role) != 0) return;
+    if (contains(roles_, player.role)) return;
     std::string hint = did_you_mean(player.role, role_names_);
     if (hint.empty()) hint = "declare it in the setplay's :players list";
     error("E201", here, "role " + quoted(player.role) + " is not declared", std::move(hint));
@@ -204,11 +253,11 @@ class SetplayChecker {
   }
 
   void check_parameter_use(const std::string& name, Use use, Span here) {
-    const auto found = parameters_.find(name);
-    if (found == parameters_.end()) {
+    const ParamType* found = parameter_type(name);
+    if (found == nullptr) {
       std::string hint = did_you_mean(name, parameter_names_);
       // A bare name that means something else is the likelier mistake.
-      if (use != Use::number && roles_.count(name) != 0)
+      if (use != Use::number && contains(roles_, name))
         hint = quoted(name) + " is a role; its position is (pt :player " + name + ")";
       else if (use == Use::region && find_named_region(profile(), name) != nullptr)
         hint = "a named region is written (regNamed :name " + name + ")";
@@ -216,7 +265,7 @@ class SetplayChecker {
       error("E220", here, "parameter " + quoted(name) + " is not declared", std::move(hint));
       return;
     }
-    const ParamType type = found->second;
+    const ParamType type = *found;
     const bool numeric = type == ParamType::integer || type == ParamType::decimal;
     const bool fits = (use == Use::number && numeric) ||
                       (use == Use::point && type == ParamType::point) ||
@@ -236,15 +285,15 @@ class SetplayChecker {
 
   // A variable without a value refers to a parameter of that name.
   void check_variable_use(const std::string& name, Use use, Span here) {
-    const auto found = parameters_.find(name);
-    if (found == parameters_.end()) {
+    const ParamType* found = parameter_type(name);
+    if (found == nullptr) {
       std::string hint = did_you_mean(name, parameter_names_);
       if (hint.empty()) hint = "declare it in :parameters or give it a :value";
       warning("W224", here, concat("variable `", name, "` has no value and no parameter of that name"),
               std::move(hint));
       return;
     }
-    const ParamType type = found->second;
+    const ParamType type = *found;
     const bool fits = (use == Use::point && type == ParamType::point) ||
                       (use == Use::region && (type == ParamType::region || type == ParamType::point));
     if (!fits)
@@ -600,10 +649,19 @@ class SetplayChecker {
 
   // --------------------------------------------------------------------------- steps
   void check_steps(Span outer) {
-    std::map<std::uint32_t, const Step*> by_id;
-    for (const Step& step : setplay_.steps) {
+    const auto& steps = setplay_.steps;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> ids;  // (id, index)
+    ids.reserve(steps.size());
+    for (std::size_t i = 0; i < steps.size(); ++i) ids.emplace_back(steps[i].id, static_cast<std::uint32_t>(i));
+    const std::vector<bool> repeated = repeats(ids);  // sorts `ids`
+    StepIds by_id;
+    by_id.reserve(ids.size());
+    for (const auto& [id, index] : ids)
+      if (!repeated[index]) by_id.emplace_back(id, &steps[index]);
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      const Step& step = steps[i];
       const Span here = most_specific(step.span, outer);
-      if (!by_id.emplace(step.id, &step).second)
+      if (repeated[i])
         error("E213", here, "step " + std::to_string(step.id) + " is defined twice",
               "give each step its own :id");
       if (step.id > kLibraryLargestStepId)
@@ -613,7 +671,7 @@ class SetplayChecker {
                     std::to_string(step.id & kLibraryLargestStepId),
                 "number steps from 0 upwards");
     }
-    if (by_id.count(0) == 0)
+    if (step_with(by_id, 0) == nullptr)
       error("E212", outer, "setplay " + quoted(setplay_.name) + " has no step 0",
             "execution starts at the step with :id 0");
 
@@ -621,16 +679,18 @@ class SetplayChecker {
     check_reachability(by_id, outer);
   }
 
-  void check_step(const Step& step, const std::map<std::uint32_t, const Step*>& by_id, Span outer) {
+  void check_step(const Step& step, const StepIds& by_id, Span outer) {
     const Span here = most_specific(step.span, outer);
     const std::string step_name = concat("step ", std::to_string(step.id));
-    std::set<std::string> taking_part;
-    for (const Participant& participant : step.participants) {
+    const std::vector<bool> again =
+        repeats(step.participants, [](const Participant& p) { return player_key(p.player); });
+    for (std::size_t i = 0; i < step.participants.size(); ++i) {
+      const Participant& participant = step.participants[i];
       const Span at = most_specific(participant.span, here);
       check_player(participant.player, at);
       check_our_player(participant.player, at, "take part in a step");
       if (participant.at) check_region(*participant.at, at);
-      if (!taking_part.insert(player_key(participant.player)).second)
+      if (again[i])
         error("E219", most_specific(participant.player.span, at),
               concat(player_text(participant.player), " takes part in ", step_name, " twice"),
               "a player has one place in a step; remove one of them");
@@ -665,7 +725,7 @@ class SetplayChecker {
               "add a nextStep, finish or abort");
     for (const Transition& transition : step.transitions) {
       const Span t = most_specific(transition.span, here);
-      if (transition.kind == TransitionKind::next_step && by_id.count(transition.next_step) == 0) {
+      if (transition.kind == TransitionKind::next_step && step_with(by_id, transition.next_step) == nullptr) {
         std::string ids;
         for (const auto& [id, _] : by_id) ids += (ids.empty() ? "" : ", ") + std::to_string(id);
         error("E214", t,
@@ -687,7 +747,7 @@ class SetplayChecker {
   // The FC Portugal team agent evaluates step 0's condition to decide whether the setplay
   // can start, before any player is bound to a role: a role there kills the agent.
   void check_step_zero_roles(const Condition& condition, Span outer) {
-    std::set<std::string> reported;
+    std::set<std::string_view> reported;
     walk::players(condition, [&](const PlayerRef& player) {
       if (!player.is_role() || !reported.insert(player.role).second) return;
       warning("W306", most_specific(player.span, outer),
@@ -735,24 +795,32 @@ class SetplayChecker {
     }
   }
 
-  void check_reachability(const std::map<std::uint32_t, const Step*>& by_id, Span outer) {
-    if (by_id.count(0) == 0) return;  // E212 already says it all
-    std::set<std::uint32_t> reached{0};
-    std::queue<std::uint32_t> pending;
-    pending.push(0);
+  void check_reachability(const StepIds& by_id, Span outer) {
+    if (step_with(by_id, 0) == nullptr) return;  // E212 already says it all
+    const auto position = [&](std::uint32_t id) -> std::size_t {
+      const auto at = std::lower_bound(by_id.begin(), by_id.end(), id,
+                                       [](const auto& entry, std::uint32_t wanted) { return entry.first < wanted; });
+      return at != by_id.end() && at->first == id ? static_cast<std::size_t>(at - by_id.begin()) : by_id.size();
+    };
+    std::vector<bool> reached(by_id.size(), false);  // by position in by_id
+    std::vector<std::size_t> pending{position(0)};
+    reached[pending.front()] = true;
     bool finish_reached = false;
     while (!pending.empty()) {
-      const Step& step = *by_id.at(pending.front());
-      pending.pop();
+      const Step& step = *by_id[pending.back()].second;
+      pending.pop_back();
       for (const Transition& transition : step.transitions) {
         if (transition.kind == TransitionKind::finish) finish_reached = true;
         if (transition.kind != TransitionKind::next_step) continue;
-        if (by_id.count(transition.next_step) != 0 && reached.insert(transition.next_step).second)
-          pending.push(transition.next_step);
+        const std::size_t next = position(transition.next_step);
+        if (next < by_id.size() && !reached[next]) {
+          reached[next] = true;
+          pending.push_back(next);
+        }
       }
     }
-    for (const auto& [id, step] : by_id)
-      if (reached.count(id) == 0)
+    for (std::size_t i = 0; i < by_id.size(); ++i)
+      if (const auto& [id, step] = by_id[i]; !reached[i])
         warning("W215", most_specific(step->span, outer),
                 concat("step ", std::to_string(id), " cannot be reached from step 0"),
                 "add a nextStep to it, or remove it");
@@ -774,10 +842,11 @@ class SetplayChecker {
   const FieldProfile& field_;
   bool profile_read_ = false;
   Diagnostics& out_;
-  std::unordered_map<std::string, ParamType> parameters_;
-  std::vector<std::string> parameter_names_;
-  std::set<std::string> roles_;
-  std::vector<std::string> role_names_;
+  // Views into setplay_, which outlives the checker.
+  std::vector<std::pair<std::string_view, ParamType>> parameters_;  // sorted by name
+  std::vector<std::string_view> parameter_names_;                   // as declared
+  std::vector<std::string_view> roles_;                             // sorted
+  std::vector<std::string_view> role_names_;                        // as declared
   int nesting_ = 0;
   bool nesting_reported_ = false;
 };
