@@ -322,9 +322,17 @@ TEST_F(UnfollowedEvaluations, AnEvaluationWhoseStreamIsNeverOpenedIsCancelledAnd
   SseReader late(server_->port(), "/api/eval/" + ids[2] + "/events");
   ASSERT_TRUE(late.wait_finished()) << late.text();
   EXPECT_NE(late.text().find("event: cancelled"), std::string::npos) << late.text();
-  // The queue has room for five again.
+  // The queue has room for five again, once the running one has finished its trial: a
+  // cancelled evaluation keeps its place until its worker stops (under load, a while).
   std::vector<std::string> again;
-  for (int k = 0; k < 5; ++k) again.push_back(start(long_run));
+  for (int k = 0; k < 5; ++k) {
+    std::string id = start(long_run);
+    for (int wait = 0; id.empty() && wait < 200; ++wait) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      id = start(long_run);
+    }
+    again.push_back(id);
+  }
   for (const auto& id : again) EXPECT_FALSE(id.empty());
   for (const auto& id : again) client()->Delete(("/api/eval/" + id).c_str());
 }
