@@ -74,9 +74,19 @@ LineColumn SourceMap::locate(std::uint32_t offset, std::uint32_t& line_hint) con
   if (line_hint < lines && line_starts_[line_hint] <= offset &&
       (line_hint + 1 == lines || offset < line_starts_[line_hint + 1])) {
     line_index = line_hint;  // on the hinted line
+  } else if (line_hint < lines && line_starts_[line_hint] <= offset) {
+    // Further on: gallop from the hint (the next finding is mostly a few lines on), then
+    // search the last stride.
+    std::uint32_t low = line_hint, step = 1;
+    while (low + step < lines && line_starts_[low + step] <= offset) {
+      low += step;
+      step *= 2;
+    }
+    const std::uint32_t high = std::min(lines, low + step);
+    const auto next_line = std::upper_bound(line_starts_.begin() + low, line_starts_.begin() + high, offset);
+    line_index = static_cast<std::uint32_t>(next_line - line_starts_.begin() - 1);
   } else {
-    const auto from = line_hint < lines && line_starts_[line_hint] <= offset ? line_hint : 0u;
-    auto next_line = std::upper_bound(line_starts_.begin() + from, line_starts_.end(), offset);
+    const auto next_line = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
     line_index = static_cast<std::uint32_t>(next_line - line_starts_.begin() - 1);
   }
   line_hint = line_index;
@@ -95,42 +105,45 @@ LineColumn SourceMap::locate(std::uint32_t offset, std::uint32_t& line_hint) con
   return {line_index + 1, column};
 }
 
-namespace {
-
-// "FILE:LINE:COL: " without temporaries: a large check writes tens of thousands.
-void append_number(std::string& out, std::uint32_t value) {
-  char digits[std::numeric_limits<std::uint32_t>::digits10 + 2];
-  out.append(digits, std::to_chars(digits, digits + sizeof digits, value).ptr);
-}
-
-void append_location(std::string& out, std::string_view file_name, LineColumn where) {
-  out.append(file_name);
-  out += ':';
-  append_number(out, where.line);
-  out += ':';
-  append_number(out, where.column);
-  out += ": ";
-}
-
-}  // namespace
-
 void append_diagnostic(std::string& out, const Diagnostic& diagnostic, std::string_view file_name,
                        const SourceMap& source, std::uint32_t* line_hint) {
   std::uint32_t no_hint = 0;
   const LineColumn where = source.locate(diagnostic.span.begin, line_hint != nullptr ? *line_hint : no_hint);
-  const std::size_t location_at = out.size();
-  append_location(out, file_name, where);
-  const std::size_t location_size = out.size() - location_at;
-  out += diagnostic.severity == Severity::error ? "error: " : "warning: ";
-  out += diagnostic.message;
-  out += " [";
-  out += diagnostic.code;
-  out += ']';
+  // Sized once and copied piece by piece: a large check writes tens of thousands, and
+  // an append per piece checked the capacity each time.
+  char line[std::numeric_limits<std::uint32_t>::digits10 + 2];
+  char column[std::numeric_limits<std::uint32_t>::digits10 + 2];
+  const std::string_view line_text(line, static_cast<std::size_t>(std::to_chars(line, line + sizeof line, where.line).ptr - line));
+  const std::string_view column_text(
+      column, static_cast<std::size_t>(std::to_chars(column, column + sizeof column, where.column).ptr - column));
+  const std::string_view severity = diagnostic.severity == Severity::error ? "error: " : "warning: ";
+  const std::string_view note = "note: ";
+  const std::size_t location = file_name.size() + 1 + line_text.size() + 1 + column_text.size() + 2;
+  std::size_t size = location + severity.size() + diagnostic.message.size() + 2 + diagnostic.code.size() + 1;
+  if (!diagnostic.hint.empty()) size += 1 + location + note.size() + diagnostic.hint.size();
+  const std::size_t at = out.size();
+  out.resize(at + size);
+  char* cursor = out.data() + at;
+  const auto put = [&](std::string_view piece) {
+    std::memcpy(cursor, piece.data(), piece.size());
+    cursor += piece.size();
+  };
+  put(file_name);
+  *cursor++ = ':';
+  put(line_text);
+  *cursor++ = ':';
+  put(column_text);
+  put(": ");
+  put(severity);
+  put(diagnostic.message);
+  put(" [");
+  put(diagnostic.code);
+  *cursor++ = ']';
   if (!diagnostic.hint.empty()) {
-    out += '\n';
-    out.append(out, location_at, location_size);  // the same "FILE:LINE:COL: " again
-    out += "note: ";
-    out += diagnostic.hint;
+    *cursor++ = '\n';
+    put(std::string_view(out.data() + at, location));  // the same "FILE:LINE:COL: " again
+    put(note);
+    put(diagnostic.hint);
   }
 }
 

@@ -40,6 +40,26 @@ TEST(SourceMap, AgreesWithCountingOnEveryOffset) {
   }
 }
 
+// The writer of findings passes the last one's line as a hint: offsets further on,
+// just behind, far behind, on the same line and past the end all land on the right line.
+TEST(SourceMap, AHintedLineGivesTheSameAnswerWhereverTheOffsetIs) {
+  std::string text;
+  for (int i = 0; i < 3000; ++i) text += std::string(static_cast<std::size_t>(i % 9), 'x') + (i % 5 ? "\n" : "\n\n");
+  const SourceMap map(text);
+  std::uint64_t state = 7;
+  std::uint32_t hint = 0, offset = 0;
+  for (int k = 0; k < 20000; ++k) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    const std::uint32_t step = static_cast<std::uint32_t>(state >> 40) % 64;
+    offset = (k % 7 == 0) ? static_cast<std::uint32_t>(state >> 33) % static_cast<std::uint32_t>(text.size() + 3)
+                          : std::min<std::uint32_t>(offset + step, static_cast<std::uint32_t>(text.size() + 2));
+    const LineColumn expected = naive_locate(text, offset);
+    const LineColumn got = map.locate(offset, hint);
+    ASSERT_EQ(got.line, expected.line) << offset;
+    ASSERT_EQ(got.column, expected.column) << offset;
+  }
+}
+
 TEST(SourceMap, AgreesWithCountingOnArbitraryBytes) {
   // Any byte, valid UTF-8 or not (the map counts eight bytes at a time), many lengths.
   std::uint64_t state = 2026;
