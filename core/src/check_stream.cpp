@@ -25,6 +25,20 @@ class FindingMerger {
   }
   // Every syntax problem still to come lies at or past `offset`.
   void parser_at(std::uint32_t offset) { drain(offset); }
+  // add(batch) then parser_at(offset), writing what it can straight from the batch: a
+  // setplay's findings mostly lie before the parser and go out at once, unmoved.
+  void add_then_parser_at(Diagnostics& batch, std::uint32_t offset) {
+    if (head_ != ready_.size()) {
+      add(batch);
+      return drain(offset);
+    }
+    std::size_t i = 0;
+    for (; i < batch.size() && batch[i].span.begin < offset; ++i) {
+      emit_syntax_through(batch[i].span.begin);
+      emit_(batch[i]);
+    }
+    for (; i < batch.size(); ++i) ready_.push_back(std::move(batch[i]));
+  }
   void finish() {
     drain(std::numeric_limits<std::uint64_t>::max());
     emit_syntax_through(std::numeric_limits<std::uint32_t>::max());
@@ -101,16 +115,16 @@ void check_each(std::string_view text, const FieldProfile* given, const FindingE
                                   [&](const Diagnostics& b) { return same_findings(b, batches.front()); });
     if (candidates.size() == 1) {
       settle(*candidates.front());
-      merger.add(batches.front());
+      merger.add_then_parser_at(batches.front(), next_offset);
     } else if (same && waiting.empty()) {
-      merger.add(batches.front());
+      merger.add_then_parser_at(batches.front(), next_offset);
     } else {
       auto& entry = waiting.emplace_back();
       if (same) entry.emplace_back(nullptr, std::move(batches.front()));
       else
         for (std::size_t i = 0; i < candidates.size(); ++i) entry.emplace_back(candidates[i], std::move(batches[i]));
+      merger.parser_at(next_offset);
     }
-    merger.parser_at(next_offset);
   });
   settle(inference.result());
   merger.finish();

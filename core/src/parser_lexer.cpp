@@ -160,8 +160,10 @@ class Tokenizer::Lexer {
     // A batch ends after the top-level form that fills it (top-level words, which only
     // junk has, never end one).
     batch_full_ = false;
-    while (first_ != last && !batch_full_)
-      if (!x3::parse(first_, last, token)) first_ = last;  // nothing but blanks was left
+    const char* at = first_;  // a local, which the grammar's loops keep in a register
+    while (at != last && !batch_full_)
+      if (!x3::parse(at, last, token)) at = last;  // nothing but blanks was left
+    first_ = at;
   }
 
   template <class It>

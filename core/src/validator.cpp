@@ -102,7 +102,7 @@ class SetplayChecker {
   // ----------------------------------------------------------------------- reporting
   void report(Severity severity, std::string_view code, Span span, std::string message,
               std::string hint = {}) {
-    out_.push_back({severity, std::string(code), std::move(message), span, std::move(hint)});
+    out_.emplace_back(severity, std::string(code), std::move(message), span, std::move(hint));
   }
   void error(std::string_view code, Span span, std::string message, std::string hint = {}) {
     report(Severity::error, code, span, std::move(message), std::move(hint));
