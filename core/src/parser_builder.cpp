@@ -601,7 +601,7 @@ class Builder {
         ++i;
         continue;
       }
-      if (toks_[i + 1].kind() == TokenKind::word && text_of(i + 1) == "setplay") ++count;
+      if (toks_[i + 1].kind() == TokenKind::word && text_rules::same_text(text_of(i + 1), "setplay")) ++count;
       const std::uint32_t close = toks_[i].match();
       i = toks_[close].kind() == TokenKind::end ? close : close + 1;
     }
@@ -701,7 +701,7 @@ class Builder {
 
   // The rest of a point form after its head, up to and including its `)`.
   void point_body(std::uint32_t open_index, std::string_view h, Point& p) {
-    if (h == "pt") {
+    if (text_rules::same_text(h, "pt")) {
       if (is_word("ball")) {
         ++pos_;
         p.value = PointBall{};
@@ -729,7 +729,7 @@ class Builder {
       close_form(open_index, "the point");
       return;
     }
-    if (h == "ptRel") {
+    if (text_rules::same_text(h, "ptRel")) {
       PointRelative rel;
       const std::uint32_t seen = fields(kPointFields, open_index, false,
           [&](std::uint8_t id, std::uint32_t) {
@@ -742,7 +742,7 @@ class Builder {
       require(seen & bit(pt_y), open_index, "`:y`");
       require(seen & bit(pt_pt), open_index, "`:pt`");
       p.value = std::move(rel);
-    } else if (h == "ptVar") {
+    } else if (text_rules::same_text(h, "ptVar")) {
       PointVariable var;
       const std::uint32_t seen = fields(kPointFields, open_index, false,
           [&](std::uint8_t id, std::uint32_t) {
@@ -784,13 +784,13 @@ class Builder {
       r.value = std::move(p);
       return r;
     }
-    if (h == "regNamed") {
+    if (text_rules::same_text(h, "regNamed")) {
       RegionNamed named;
       const std::uint32_t seen = fields(kRegionFields, open_index, false,
           [&](std::uint8_t, std::uint32_t) { named.name = name("a region name"); }, bit(rg_name));
       require(seen & bit(rg_name), open_index, "`:name`");
       r.value = std::move(named);
-    } else if (h == "regVar") {
+    } else if (text_rules::same_text(h, "regVar")) {
       RegionVariable var;
       const std::uint32_t seen = fields(kRegionFields, open_index, false,
           [&](std::uint8_t id, std::uint32_t) {
@@ -800,7 +800,7 @@ class Builder {
           bit(rg_name) | bit(rg_value));
       require(seen & bit(rg_name), open_index, "`:name`");
       r.value = std::move(var);
-    } else if (h == "arc") {
+    } else if (text_rules::same_text(h, "arc")) {
       Arc arc;
       const std::uint32_t seen = fields(kRegionFields, open_index, false,
           [&](std::uint8_t id, std::uint32_t) {
@@ -823,7 +823,7 @@ class Builder {
              form_span(open_index), "the FC Portugal library crashes on an incomplete arc");
       }
       r.value = std::move(arc);
-    } else if (h == "triang" || h == "rec") {
+    } else if (text_rules::same_text(h, "triang") || text_rules::same_text(h, "rec")) {
       std::vector<Point> points;
       const std::uint32_t seen = fields(kRegionFields, open_index, false,
           [&](std::uint8_t, std::uint32_t) {
@@ -833,7 +833,7 @@ class Builder {
           },
           bit(rg_points));
       require(seen & bit(rg_points), open_index, "`:points`");
-      if (h == "rec") r.value = Rectangle{std::move(points)};
+      if (text_rules::same_text(h, "rec")) r.value = Rectangle{std::move(points)};
       else r.value = Triangle{std::move(points)};
     } else {
       fail("E119",
@@ -851,7 +851,7 @@ class Builder {
   // writes that spacing itself (docs/language.md).
   void warn_spaced_point_list_close(std::uint32_t list_index) {
     const Token& open = toks_[list_index];
-    if (open.kind() != TokenKind::open || text_of(list_index + 1) != "list") return;
+    if (open.kind() != TokenKind::open || !text_rules::same_text(text_of(list_index + 1), "list")) return;
     const std::uint32_t close_index = open.match();
     if (close_index != pos_ - 1 || close_index < list_index + 3) return;  // an empty list
     const std::uint32_t gap_begin = toks_[close_index - 1].end();
@@ -1108,7 +1108,7 @@ class Builder {
     Directive d;
     if (head_is("do") || head_is("dont")) {
       const std::uint32_t open_index = open_form();
-      d.forbid = text_of(toks_[pos_++]) == "dont";
+      d.forbid = text_rules::same_text(text_of(toks_[pos_++]), "dont");
       d.span = form_span(open_index);
       const std::uint32_t seen = fields(kDirectiveFields, open_index, false,
           [&](std::uint8_t id, std::uint32_t) {

@@ -70,8 +70,11 @@ const Step* step_with(const StepIds& by_id, std::uint32_t id) {
   return at != by_id.end() && at->first == id ? at->second : nullptr;
 }
 
-// Sorted names, looked up by binary search.
+// Sorted names: a few are scanned (same_text mostly stops at the length), more are
+// searched.
 bool contains(const std::vector<std::string_view>& sorted, std::string_view name) {
+  if (sorted.size() <= 16)
+    return std::any_of(sorted.begin(), sorted.end(), [&](std::string_view s) { return text_rules::same_text(s, name); });
   return std::binary_search(sorted.begin(), sorted.end(), name);
 }
 
@@ -428,9 +431,9 @@ class SetplayChecker {
 
   void check_named_region(const std::string& name, Span here) {
     for (const NamedRegionGeometry& region : profile().named_regions)
-      if (region.name == name) return;
+      if (text_rules::same_text(region.name, name)) return;
     for (const RegionAlias& alias : profile().aliases) {
-      if (alias.alias == name) {
+      if (text_rules::same_text(alias.alias, name)) {
         warning("W231", here,
                 "region " + quoted(name) + " is SPlanner's name for " + quoted(alias.canonical) +
                     "; the FC Portugal library does not know it",

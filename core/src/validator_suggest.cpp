@@ -1,6 +1,7 @@
 #include "validator_suggest.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <string>
 #include <vector>
@@ -11,16 +12,27 @@ namespace setplay::detail {
 // neighbours (`fsat` for `fast`) each cost one.
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   // Three rows of the table (the swap looks two rows back), and each letter folded once:
-  // the validator asks this for every unknown name of a large file.
+  // the validator asks this for every unknown name of a large file. Names are short: on
+  // the stack then, which spares three allocations a call.
+  constexpr std::size_t kOnStack = 256;
   const std::size_t columns = b.size() + 1;
-  std::vector<std::size_t> rows(3 * columns);
-  std::size_t* before = rows.data();            // row i - 2
-  std::size_t* previous = before + columns;     // row i - 1
-  std::size_t* current = previous + columns;    // row i
-  std::string lower_a(a.size(), '\0'), lower_b(b.size(), '\0');
+  std::array<std::size_t, 3 * kOnStack> stack_rows;
+  std::array<char, 2 * kOnStack> stack_letters;
+  std::vector<std::size_t> heap_rows;
+  std::string heap_letters;
+  const bool small = a.size() < kOnStack && b.size() < kOnStack;
+  if (!small) {
+    heap_rows.resize(3 * columns);
+    heap_letters.resize(a.size() + b.size());
+  }
+  std::size_t* before = small ? stack_rows.data() : heap_rows.data();  // row i - 2
+  std::size_t* previous = before + columns;                            // row i - 1
+  std::size_t* current = previous + columns;                           // row i
+  char* const lower_a = small ? stack_letters.data() : heap_letters.data();
+  char* const lower_b = lower_a + a.size();
   const auto fold = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
-  std::transform(a.begin(), a.end(), lower_a.begin(), fold);
-  std::transform(b.begin(), b.end(), lower_b.begin(), fold);
+  std::transform(a.begin(), a.end(), lower_a, fold);
+  std::transform(b.begin(), b.end(), lower_b, fold);
   for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
     current[0] = i;
