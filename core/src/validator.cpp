@@ -103,14 +103,16 @@ class SetplayChecker {
 
  private:
   // ----------------------------------------------------------------------- reporting
-  void report(Severity severity, std::string_view code, Span span, std::string message,
-              std::string hint = {}) {
+  // By reference down to the one move into the finding: tens of thousands of findings,
+  // each passed through two calls.
+  void report(Severity severity, std::string_view code, Span span, std::string&& message,
+              std::string&& hint = {}) {
     out_.emplace_back(severity, std::string(code), std::move(message), span, std::move(hint));
   }
-  void error(std::string_view code, Span span, std::string message, std::string hint = {}) {
+  void error(std::string_view code, Span span, std::string&& message, std::string&& hint = {}) {
     report(Severity::error, code, span, std::move(message), std::move(hint));
   }
-  void warning(std::string_view code, Span span, std::string message, std::string hint = {}) {
+  void warning(std::string_view code, Span span, std::string&& message, std::string&& hint = {}) {
     report(Severity::warning, code, span, std::move(message), std::move(hint));
   }
 
