@@ -4,6 +4,7 @@
 // built without a span (C++ or JSON input) still gets the nearest located parent.
 #include <algorithm>
 #include <array>
+#include <bitset>
 #include <charconv>
 #include <cmath>
 #include <optional>
@@ -54,13 +55,30 @@ std::vector<bool> repeats(std::vector<std::pair<Key, std::uint32_t>>& keys) {
     if (keys[i].first == keys[i - 1].first) repeated[keys[i].second] = true;
   return repeated;
 }
-template <class Item, class KeyOf>
-std::vector<bool> repeats(const std::vector<Item>& items, KeyOf key_of) {
-  std::vector<std::pair<decltype(key_of(items.front())), std::uint32_t>> keys;
-  keys.reserve(items.size());
-  for (std::size_t i = 0; i < items.size(); ++i) keys.emplace_back(key_of(items[i]), static_cast<std::uint32_t>(i));
-  return repeats(keys);
-}
+// The same for items and their keys, without allocating for the few that a setplay's
+// players, parameters or a step's participants mostly are: compared pairwise then.
+class Repeats {
+ public:
+  template <class Item, class KeyOf>
+  Repeats(const std::vector<Item>& items, KeyOf key_of) : count_(items.size()) {
+    if (count_ <= kFew) {
+      for (std::size_t i = 1; i < count_; ++i)
+        for (std::size_t j = 0; j < i && !few_[i]; ++j) few_[i] = key_of(items[j]) == key_of(items[i]);
+      return;
+    }
+    std::vector<std::pair<decltype(key_of(items.front())), std::uint32_t>> keys;
+    keys.reserve(count_);
+    for (std::size_t i = 0; i < count_; ++i) keys.emplace_back(key_of(items[i]), static_cast<std::uint32_t>(i));
+    many_ = repeats(keys);
+  }
+  bool operator[](std::size_t i) const { return count_ <= kFew ? few_[i] : many_[i]; }
+
+ private:
+  static constexpr std::size_t kFew = 32;
+  std::size_t count_;
+  std::bitset<kFew> few_;
+  std::vector<bool> many_;
+};
 
 // A setplay's steps by id (the first of each id), sorted.
 using StepIds = std::vector<std::pair<std::uint32_t, const Step*>>;
@@ -119,8 +137,7 @@ class SetplayChecker {
   // ---------------------------------------------------------------------- declarations
   void declare_parameters(Span outer) {
     const auto& declared = setplay_.parameters;
-    const std::vector<bool> repeated =
-        repeats(declared, [](const Parameter& p) { return std::string_view(p.name); });
+    const Repeats repeated(declared, [](const Parameter& p) { return std::string_view(p.name); });
     for (std::size_t i = 0; i < declared.size(); ++i) {
       const Parameter& parameter = declared[i];
       const Span here = most_specific(parameter.span, outer);
@@ -149,7 +166,7 @@ class SetplayChecker {
 
   void declare_players(Span outer) {
     const auto& declared = setplay_.players;
-    const std::vector<bool> repeated = repeats(declared, player_key);
+    const Repeats repeated(declared, player_key);
     std::vector<std::pair<std::string_view, const PlayerRef*>> roles;  // sorted below
     for (std::size_t i = 0; i < declared.size(); ++i) {
       const PlayerRef& player = declared[i];
@@ -687,8 +704,7 @@ class SetplayChecker {
   void check_step(const Step& step, const StepIds& by_id, Span outer) {
     const Span here = most_specific(step.span, outer);
     const std::string step_name = concat("step ", std::to_string(step.id));
-    const std::vector<bool> again =
-        repeats(step.participants, [](const Participant& p) { return player_key(p.player); });
+    const Repeats again(step.participants, [](const Participant& p) { return player_key(p.player); });
     for (std::size_t i = 0; i < step.participants.size(); ++i) {
       const Participant& participant = step.participants[i];
       const Span at = most_specific(participant.span, here);

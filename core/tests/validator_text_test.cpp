@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <string>
+#include <vector>
 
 #include "setplay/setplay.hpp"
 
@@ -249,6 +250,33 @@ TEST(ValidateText, DuplicateSetplaysPointAtTheSecond) {
     EXPECT_TRUE(d.code == "W261" || d.code == "W262") << d.code;
     EXPECT_EQ(map.locate(d.span.begin).line, 30u);
     EXPECT_EQ(map.locate(d.span.begin).column, 1u);
+  }
+}
+
+// Repeats are found pairwise among a few players and by sorting among many: both ways
+// report each repeat, and only the repeats, at the later one.
+TEST(ValidateText, RepeatedPlayersAreFoundAmongFewAndAmongMany) {
+  for (const int roles : {5, 32, 33, 200}) {
+    std::string players, participants;
+    for (int i = 0; i < roles; ++i) players += " r" + std::to_string(i);
+    players += " r2 (player :team our :number 3) (player :team our :number 3)";
+    for (int i = 0; i < roles; ++i) participants += " r" + std::to_string(i);
+    participants += " r1";
+    const std::string text = "(setplay :name s :id 1 :players (list" + players +
+                             ") :steps (seq (step :id 0 :participants (list" + participants +
+                             ") :leadPlayer r0 :transitions (list (finish)))))";
+    const ParseResult parsed = parse(text);
+    ASSERT_FALSE(has_errors(parsed.diagnostics)) << roles;
+    std::vector<std::uint32_t> e202, e219;
+    for (const Diagnostic& d : validate(parsed.document)) {
+      if (d.code == "E202") e202.push_back(d.span.begin);
+      if (d.code == "E219") e219.push_back(d.span.begin);
+    }
+    ASSERT_EQ(e202.size(), 2u) << roles;  // the second r2 and the second number 3
+    EXPECT_EQ(e202[0], text.find(" r2 (player") + 1) << roles;
+    EXPECT_EQ(e202[1], text.rfind("(player :team our :number 3)")) << roles;
+    ASSERT_EQ(e219.size(), 1u) << roles;
+    EXPECT_EQ(e219[0], text.rfind(" r1)") + 1) << roles;
   }
 }
 
