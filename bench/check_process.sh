@@ -6,7 +6,7 @@
 #   BUILD_DIR=build RUNS=5 SMALL_RUNS=50 bash bench/check_process.sh
 #   BASELINE=/path/to/other/bin/setplay bash bench/check_process.sh   # both, same run
 #
-# Wall time is the best of RUNS (SMALL_RUNS for the small file); CPU time is perf's task-clock (mean of RUNS) when perf
+# Wall time is the best of RUNS (SMALL_RUNS for the small file); CPU time is perf's task-clock (median of RUNS) when perf
 # works, else user+sys from /usr/bin/time; peak memory is the maximum resident set size.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -39,7 +39,10 @@ measure() {
   wall=$best
   peak_kib=$peak
   if [ "$have_perf" = 1 ]; then
-    cpu=$( { perf stat -x, -e task-clock -r "$runs" "$@" 2>&1 >/dev/null || true; } | awk -F, '/task-clock/ { print $1 }' | tail -1)
+    # The median of the runs: on a shared VM one slow run moves a mean by milliseconds.
+    cpu=$(for _ in $(seq "$runs"); do
+            { perf stat -x, -e task-clock "$@" 2>&1 >/dev/null || true; } | awk -F, '/task-clock/ { print $1 }'
+          done | sort -n | awk '{ v[NR] = $1 } END { printf "%.1f", NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }')
   else
     cpu=$(awk -v s="$cpu_sum" -v n="$runs" 'BEGIN { printf "%.1f", s / n }')
   fi

@@ -91,8 +91,8 @@ class Tokenizer::Lexer {
     out_ = &stream;
     stream.tokens.clear();
     // Room for a batch and the form that ends it; a giant form grows the vector. Not
-    // the whole text's worth: on this project's VMs every fresh 2 MiB huge page the heap
-    // touches (the block's far end included) costs ~2 ms of the kernel's zeroing.
+    // the whole text's worth: the heap writes at the far end of so large a block too,
+    // and every fresh page it touches is one more for the kernel to fault in and zero.
     if (first_ == text_.data()) stream.tokens.reserve(std::min<std::size_t>(text_.size() + 1, 4 * kBatchTokens));
     lex_batch();
     const bool at_end = first_ == text_.data() + text_.size();
