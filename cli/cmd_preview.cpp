@@ -164,8 +164,7 @@ const CommandRegistration registration{{
       app.add_option("--seed", args->seed, "random seed for kick noise (replaces the scenario's); with --trial, "
                                            "setplay eval's base seed");
       app.add_option("--trial", args->trial, "run trial i of setplay eval: the scenario's variations drawn from seed + i");
-      std::vector<std::string> names;
-      for (const auto& known : field_profiles()) names.emplace_back(known.name);
+      const std::vector<std::string> names(profile_names().begin(), profile_names().end());
       app.add_option("--profile", args->profile, "field profile (replaces the scenario's)")->check(CLI::IsMember(names));
       app.add_option("--assignment", args->assignment, "role assignment")
           ->check(CLI::IsMember({"optimal", "greedy"}))

@@ -112,8 +112,7 @@ const Setplay* choose_setplay(const SourceFile& file, const std::string& name, i
 }
 
 CLI::Option* add_profile_option(CLI::App& app, std::string& profile) {
-  std::vector<std::string> names;
-  for (const auto& known : field_profiles()) names.emplace_back(known.name);
+  const std::vector<std::string> names(profile_names().begin(), profile_names().end());
   return app.add_option("--profile", profile,
                         "field profile for named regions and geometry (default: the sibling "
                         "scenario's, else the one the coordinates fit)")

@@ -1023,15 +1023,11 @@ void validate(const Document& document, const ValidateOptions& options, const Fi
   };
   const FieldProfile* profile = find_profile(options.profile);
   if (profile == nullptr) {
-    std::vector<std::string_view> names;
-    for (const FieldProfile& p : field_profiles()) names.push_back(p.name);
-    std::string known;
-    for (std::string_view name : names) known += (known.empty() ? "" : ", ") + std::string(name);
-    std::string hint = did_you_mean(options.profile, names);
+    std::string hint = did_you_mean(options.profile, profile_names());
     out.push_back({Severity::error, "E260",
                    "profile " + quoted(options.profile) + " is unknown; checked against " +
                        quoted(default_profile().name) + " instead",
-                   Span{}, hint.empty() ? "the profiles are " + known : hint});
+                   Span{}, hint.empty() ? "the profiles are " + profile_names_text() : hint});
     profile = &default_profile();
   }
 

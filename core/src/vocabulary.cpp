@@ -456,6 +456,24 @@ const std::vector<FieldProfile>& profiles_table() {
 
 std::span<const FieldProfile> field_profiles() { return profiles_table(); }
 
+std::span<const std::string_view> profile_names() {
+  static const std::vector<std::string_view> names = [] {
+    std::vector<std::string_view> out;
+    for (const FieldProfile& profile : profiles_table()) out.push_back(profile.name);
+    return out;
+  }();
+  return names;
+}
+
+const std::string& profile_names_text() {
+  static const std::string text = [] {
+    std::string out;
+    for (std::string_view name : profile_names()) out += (out.empty() ? "" : ", ") + std::string(name);
+    return out;
+  }();
+  return text;
+}
+
 const FieldProfile* find_profile(std::string_view name) {
   for (const FieldProfile& profile : profiles_table())
     if (text_rules::same_text(profile.name, name)) return &profile;

@@ -299,3 +299,23 @@ TEST(ProfileTable, RegionsScaleWithTheirProfile) {
 
 }  // namespace
 }  // namespace setplay
+
+namespace setplay {
+namespace {
+
+// The one list of profile names every message and option uses: the table's, in order.
+TEST(ProfileNames, AreTheTablesInOrderAndJoinForMessages) {
+  const auto names = profile_names();
+  ASSERT_EQ(names.size(), field_profiles().size());
+  std::string joined;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    EXPECT_EQ(names[i], field_profiles()[i].name);
+    EXPECT_EQ(find_profile(names[i]), &field_profiles()[i]);
+    joined += (i == 0 ? "" : ", ") + std::string(names[i]);
+  }
+  EXPECT_EQ(profile_names_text(), joined);
+  EXPECT_NE(profile_names_text().find("rcss2d"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace setplay

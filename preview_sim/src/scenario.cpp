@@ -126,9 +126,7 @@ bool decode_fields(const nlohmann::json& j, Scenario& out, Failure& failure) {
   if (j.contains("profile") && !d.string(j["profile"], "/profile", s.profile)) return false;
   const FieldProfile* profile = find_profile(s.profile);
   if (!profile) {
-    std::string known;
-    for (const FieldProfile& p : field_profiles()) known += (known.empty() ? "" : ", ") + std::string(p.name);
-    return d.fail("/profile", "unknown field profile `" + s.profile + "` (known: " + known + ")");
+    return d.fail("/profile", "unknown field profile `" + s.profile + "` (known: " + profile_names_text() + ")");
   }
   if (j.contains("playMode")) {
     if (!d.string(j["playMode"], "/playMode", s.play_mode)) return false;

@@ -11,9 +11,7 @@
 namespace setplay::preview {
 
 Result<team::Strategy> decode_strategy_text(std::string_view json_text) {
-  std::vector<std::string_view> names;
-  for (const FieldProfile& profile : field_profiles()) names.push_back(profile.name);
-  return team::decode_strategy(json_text, names);
+  return team::decode_strategy(json_text, profile_names());
 }
 
 Result<void> load_strategy(Scenario& scenario, const std::string& scenario_path) {

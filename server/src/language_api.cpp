@@ -203,9 +203,7 @@ json build_profiles_json() {
 std::string checked_profile(const json& request) {
   std::string profile = optional_string(request, "profile", std::string(default_profile().name));
   if (!find_profile(profile)) {
-    std::string known;
-    for (const auto& p : field_profiles()) known += (known.empty() ? "" : ", ") + std::string(p.name);
-    throw ApiError(400, "unknown profile \"" + profile + "\" (known: " + known + ")");
+    throw ApiError(400, "unknown profile \"" + profile + "\" (known: " + profile_names_text() + ")");
   }
   return profile;
 }

@@ -103,16 +103,9 @@ json patch_json(const edit::Patch& patch) {
   return {{"from", patch.begin}, {"to", patch.end}, {"text", patch.replacement}};
 }
 
-std::vector<std::string_view> known_profiles() {
-  std::vector<std::string_view> names;
-  for (const FieldProfile& p : field_profiles()) names.push_back(p.name);
-  return names;
-}
-
 // The strategy of the request's "text"; a text that does not decode is 422 at its field.
 team::Strategy decoded_strategy(const std::string& text) {
-  const auto profiles = known_profiles();
-  auto strategy = team::decode_strategy(text, profiles);
+  auto strategy = team::decode_strategy(text, profile_names());
   // "strategy /our: ..." at a field, "strategy: not JSON: ..." for the whole text.
   if (!strategy) {
     const Failure& failure = strategy.error();
@@ -226,8 +219,7 @@ json strategy_targets_route(const json& request) {
 }
 
 json strategy_listing_facts(std::string_view text) {
-  const auto profiles = known_profiles();
-  const auto strategy = team::decode_strategy(text, profiles);
+  const auto strategy = team::decode_strategy(text, profile_names());
   if (!strategy) {
     return {{"error", describe(strategy.error())}};
   }

@@ -14,11 +14,6 @@ namespace {
 
 constexpr double kDiskPollSeconds = 0.5;
 
-std::vector<std::string_view> known_profiles() {
-  std::vector<std::string_view> names;
-  for (const FieldProfile& p : field_profiles()) names.push_back(p.name);
-  return names;
-}
 
 std::string metres(double v) {
   char buffer[32];
@@ -53,8 +48,7 @@ FormationEditor::FormationEditor(Host& host, bool ascii) : host_(host), ascii_(a
 Result<void> FormationEditor::open(const std::string& path) {
   auto text = host_.read_file(path);
   if (!text) return text.error();
-  const auto profiles = known_profiles();
-  auto decoded = team::decode_strategy(*text, profiles);
+  auto decoded = team::decode_strategy(*text, profile_names());
   if (!decoded) return Failure{path + ": " + describe(decoded.error()) + "; not opened", path};
   path_ = path;
   disk_text_ = *text;
@@ -73,8 +67,7 @@ Result<void> FormationEditor::open(const std::string& path) {
 
 void FormationEditor::set_text(std::string text) {
   text_ = std::move(text);
-  const auto profiles = known_profiles();
-  auto decoded = team::decode_strategy(text_, profiles);
+  auto decoded = team::decode_strategy(text_, profile_names());
   if (!decoded) {  // only a reload from disk can bring this; the edits check their result
     message_ = "does not decode: " + describe(decoded.error());
     message_is_error_ = true;
@@ -333,8 +326,7 @@ void FormationEditor::check_disk() {
     return;
   }
   if (*disk == disk_text_) return;
-  const auto profiles = known_profiles();
-  if (!dirty() && team::decode_strategy(*disk, profiles)) {
+  if (!dirty() && team::decode_strategy(*disk, profile_names())) {
     reload(*disk);
     message_ = "reloaded: " + path_ + " changed on disk";
     message_is_error_ = false;
@@ -366,8 +358,7 @@ FormationEditor::Outcome FormationEditor::handle(const Key& key) {
       message_ = "not saved";
       message_is_error_ = false;
     } else if (key.kind == KeyKind::character && key.ch == U'r') {
-      const auto profiles = known_profiles();
-      if (!team::decode_strategy(*conflict_disk_, profiles)) {
+          if (!team::decode_strategy(*conflict_disk_, profile_names())) {
         message_ = "the disk's version does not decode; w writes yours, Esc keeps both";
         return Outcome::stay;
       }

@@ -158,6 +158,9 @@ struct FieldProfile {
 };
 
 std::span<const FieldProfile> field_profiles();
+// Their names in table order, and the same joined by ", " for messages.
+std::span<const std::string_view> profile_names();
+const std::string& profile_names_text();
 const FieldProfile* find_profile(std::string_view name);
 const FieldProfile& default_profile();  // rcss2d
 const NamedRegionGeometry* find_named_region(const FieldProfile& profile, std::string_view name);
