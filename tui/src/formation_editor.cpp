@@ -14,7 +14,6 @@ namespace {
 
 constexpr double kDiskPollSeconds = 0.5;
 
-
 std::string metres(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.2f", v);
