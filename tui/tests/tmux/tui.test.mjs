@@ -251,9 +251,12 @@ test('library mode: a browser save through the HTTP API shows in a clean tui wit
       body: JSON.stringify({ text: corner.replace(':waitTime 15', ':waitTime 19') }),
     });
     assert.equal(response.status, 200, await response.text());
-    const screen = await tui.waitFor(/waitTime\s+19/, 1000);
+    await tui.waitFor(/waitTime\s+19/, 1000);
     assert.ok(Date.now() - saved <= 1000);
-    assert.match(screen, /reloaded: .* changed on disk/);
+    // The status line of the same frame: a capture can fall while that frame is drawn
+    // (under ASan on a loaded machine it did), so it is waited for too.
+    const screen = await tui.waitFor(/reloaded: .* changed on disk/, 2000);
+    assert.match(screen, /waitTime\s+19/);
     assert.doesNotMatch(screen, /\[modified\]/);
     tui.stop();
   } finally {
