@@ -1,4 +1,6 @@
 // setplay check FILE...: syntax and reference checks with located diagnostics.
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -19,13 +21,33 @@ struct CheckOptions {
   std::string target = "none";
 };
 
+// A folder stands for the `.setplay` files directly in it, in name order (a library
+// folder: `setplay check --target fcportugal setplays/`).
+std::vector<std::string> expand_folders(const std::vector<std::string>& paths) {
+  std::vector<std::string> files;
+  for (const std::string& path : paths) {
+    std::error_code error;
+    if (path == "-" || !std::filesystem::is_directory(path, error)) {
+      files.push_back(path);
+      continue;
+    }
+    std::vector<std::string> inside;
+    for (const auto& entry : std::filesystem::directory_iterator(path, error))
+      if (entry.path().extension() == ".setplay" && entry.is_regular_file(error)) inside.push_back(entry.path().string());
+    std::sort(inside.begin(), inside.end());
+    if (inside.empty()) files.push_back(path);  // read_input says what it is
+    files.insert(files.end(), inside.begin(), inside.end());
+  }
+  return files;
+}
+
 int run_check(const CheckOptions& options) {
   int errors = 0, warnings = 0;
   bool unreadable = false;
   nlohmann::json report = {{"files", nlohmann::json::array()}};
   std::unique_ptr<SourceFile> previous;  // freed while the next file is read
   const Target target = *find_target(options.target);
-  for (const auto& path : options.files) {
+  for (const auto& path : expand_folders(options.files)) {
     const std::optional<ProfileChoice> given = given_profile(path, options.profile);
     const FieldProfile* given_field = given ? find_profile(given->name) : nullptr;
     // fcportugal's comment finding lies between setplays and counts all of them: that
@@ -63,7 +85,8 @@ int run_check(const CheckOptions& options) {
       std::size_t next_syntax = 0;
       const std::string profile =
           given ? given->name : std::string(infer_profile(file->parsed.document).name);
-      validate(file->parsed.document, {.profile = profile, .target = target}, [&](Diagnostics& batch) {
+      const std::optional<Vec2> ball = target == Target::none ? std::nullopt : scenario_ball(path);
+      validate(file->parsed.document, {.profile = profile, .target = target, .ball = ball}, [&](Diagnostics& batch) {
         for (const Diagnostic& d : batch) {
           while (next_syntax < syntax.size() && syntax[next_syntax].span.begin <= d.span.begin)
             emit(syntax[next_syntax++]);
@@ -94,7 +117,9 @@ const CommandRegistration registration{{
     "check", "check setplay files: syntax, references, geometry", 10,
     [](CLI::App& app) {
       auto options = std::make_shared<CheckOptions>();
-      app.add_option("files", options->files, "setplay files ('-' reads stdin)")->required();
+      app.add_option("files", options->files,
+                     "setplay files ('-' reads stdin; a folder: the .setplay files in it)")
+          ->required();
       add_profile_option(app, options->profile);
       app.add_option("--format", options->format, "output format")
           ->check(CLI::IsMember({"text", "json"}))

@@ -27,8 +27,13 @@ int run_export(const ExportOptions& options) {
     return exit_findings;
   }
   const Target target = *find_target(options.to);
-  const std::string profile = choose_profile(*file, options.file, options.profile).name;
-  const ExportResult exported = export_document(file->parsed.document, target, profile);
+  const ProfileChoice profile = choose_profile(*file, options.file, options.profile);
+  // `--profile P` exports the plays of P; otherwise a file mixing profiles is refused.
+  const ExportResult exported = export_document(file->parsed.document,
+                                                {.target = target,
+                                                 .profile = profile.name,
+                                                 .only_profile = profile.source == "option",
+                                                 .ball = scenario_ball(options.file)});
   // Refusals and rewrites are about the input, so they are located in it.
   print_diagnostics(std::cerr, file->name, file->text, exported.diagnostics);
   if (!exported.ok()) {
@@ -51,7 +56,9 @@ const CommandRegistration registration{{
       app.add_option("file", options->file, "setplay file ('-' reads stdin)")->required();
       app.footer(
           "Drops ';' comments, gives every setplay a unique :id and writes the spelling the\n"
-          "library reads. Refuses, with located errors, what the library cannot express.\n"
+          "library reads. Refuses, with located errors, what the library cannot express and\n"
+          "what kills its agent; warns of what its agent plays otherwise than meant. A file\n"
+          "mixing profiles is refused; --profile P writes the plays of P and names the rest.\n"
           "Exit status: 0 written, 1 refused or invalid input, 2 usage.");
       return [options] { return run_export(*options); };
     }}};

@@ -119,19 +119,32 @@ CLI::Option* add_profile_option(CLI::App& app, std::string& profile) {
       ->check(CLI::IsMember(names));
 }
 
+namespace {
+// NAME.scenario.json beside NAME.setplay, read as the preview reads it; nullopt when there
+// is none or it does not decode.
+std::optional<preview::Scenario> sibling_scenario(const std::string& path) {
+  if (path == "-") return std::nullopt;
+  std::filesystem::path scenario(path);
+  if (scenario.extension() != ".setplay") return std::nullopt;
+  scenario.replace_extension(".scenario.json");
+  const auto text = read_input(scenario.string());
+  if (!text) return std::nullopt;
+  Result<preview::Scenario> decoded = preview::parse_scenario(*text);
+  if (!decoded) return std::nullopt;
+  return std::move(*decoded);
+}
+}  // namespace
+
 std::optional<ProfileChoice> given_profile(const std::string& path, const std::string& option) {
   if (!option.empty()) return ProfileChoice{option, "option"};
-  if (path != "-") {
-    std::filesystem::path scenario(path);
-    if (scenario.extension() == ".setplay") {
-      scenario.replace_extension(".scenario.json");
-      // Read as the preview reads it: a scenario that does not decode names no field.
-      if (const auto text = read_input(scenario.string())) {
-        const Result<preview::Scenario> decoded = preview::parse_scenario(*text);
-        if (decoded && find_profile(decoded->profile) != nullptr) return ProfileChoice{decoded->profile, "scenario"};
-      }
-    }
-  }
+  // A scenario that names no known field decides nothing.
+  if (const auto scenario = sibling_scenario(path); scenario && find_profile(scenario->profile) != nullptr)
+    return ProfileChoice{scenario->profile, "scenario"};
+  return std::nullopt;
+}
+
+std::optional<Vec2> scenario_ball(const std::string& path) {
+  if (const auto scenario = sibling_scenario(path)) return scenario->ball;
   return std::nullopt;
 }
 

@@ -73,5 +73,8 @@ struct ProfileChoice {
 ProfileChoice choose_profile(const SourceFile& file, const std::string& path, const std::string& option);
 // The first two of those: nullopt when the coordinates decide.
 std::optional<ProfileChoice> given_profile(const std::string& path, const std::string& option);
+// The set piece's ball of the scenario beside the file, by the same rule (for the
+// FC Portugal agent's rules L and O).
+std::optional<Vec2> scenario_ball(const std::string& path);
 
 }  // namespace setplay::cli

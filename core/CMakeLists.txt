@@ -1,6 +1,7 @@
 # core/: the language. Depends on Boost (Spirit X3, private) and nlohmann-json (json.cpp
 # only; the users of setplay/json.hpp link it themselves).
 add_library(setplay_core STATIC
+  src/agent_checks.cpp
   src/check_stream.cpp
   src/diagnostics.cpp
   src/edit.cpp

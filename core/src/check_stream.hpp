@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -53,8 +54,10 @@ class SetplayValidator {
   // then only the first batch is filled.
   bool check(const Setplay& setplay, std::span<const FieldProfile* const> profiles,
              std::span<Diagnostics> batches);
-  // For validate(): the same findings, appended to `out` unsorted.
-  void check_unsorted(const Setplay& setplay, const FieldProfile& profile, Diagnostics& out);
+  // For validate(): the same findings, appended to `out` unsorted; under a target its
+  // agent rules too (agent_checks.hpp), with the set piece's ball when known.
+  void check_unsorted(const Setplay& setplay, const FieldProfile& profile, Diagnostics& out,
+                      Target target = Target::none, std::optional<Vec2> ball = std::nullopt);
 
  private:
   void header(const Setplay& setplay, Diagnostics& out);
@@ -67,6 +70,7 @@ class ProfileInference {
   void add(const Setplay& setplay);
   // infer_profile() of a document of the setplays added so far.
   const FieldProfile& result() const;
+  bool any() const { return any_; }  // whether a literal point was seen
   // What result() may still become, whatever setplays are added later: the profiles
   // holding every point so far and the default one, smallest first, without repeats.
   // One left: the profile is decided.

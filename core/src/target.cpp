@@ -6,26 +6,40 @@
 #include <set>
 #include <string>
 
+#include "agent_checks.hpp"
 #include "setplay/setplay.hpp"
 
 namespace setplay {
 namespace {
 
-// docs/language.md, "What the FC Portugal library loads", lists the same rows.
+// docs/language.md, "What the FC Portugal library loads" and "What the FC Portugal agent
+// does in a match", lists the same rows.
+constexpr Severity E = Severity::error, W = Severity::warning;
+constexpr TargetExport rewrites = TargetExport::rewrites, refuses = TargetExport::refuses,
+                       warns = TargetExport::warns;
 constexpr TargetRule kFcPortugalRules[] = {
-    {"W301", 'A', false, "point parameter (ptVar)"},
-    {"W106", 'B', true, "space before the `))` closing a rec/triang point list"},
-    {"W302", 'C', false, "attentionTo with a list of objects"},
-    {"W303", 'D', false, "constant condition (true)/(false)"},
-    {"W271", 'E', false, "clear"},
-    {"W104", 'F', true, ":invertable"},
-    {"W304", 'G', true, "setplay without :id"},
-    {"W305", 'H', true, "; comment"},
-    {"W262", 'I', true, "setplay id used twice in a file"},
-    {"W306", 'J', false, "role in step 0's condition"},
-    {"W105", '-', true, ":directives without (list ...)"},
-    {"W211", '-', false, "step without :leadPlayer"},
-    {"W270", '-', false, "step id above 65535"},
+    // code    construct  export    target  without  what
+    {"W301", "A", refuses, E, true, "point parameter (ptVar)"},
+    {"W106", "B", rewrites, E, true, "space before the `))` closing a rec/triang point list"},
+    {"W302", "C", refuses, E, true, "attentionTo with a list of objects"},
+    {"W303", "D", refuses, E, true, "constant condition (true)/(false)"},
+    {"W271", "E", refuses, E, true, "clear"},
+    {"W104", "F", rewrites, E, true, ":invertable"},
+    {"W304", "G", rewrites, E, true, "setplay without :id"},
+    {"W305", "H", rewrites, E, false, "; comment"},
+    {"W262", "I", rewrites, E, true, "setplay id used twice in a file"},
+    {"W306", "J", refuses, E, true, "role in step 0's condition"},
+    {"W307", "K", refuses, E, true, "(pt :player R) in an action's region"},
+    {"W308", "K′", warns, W, true, "another player's position tested beyond 20 m of the lead"},
+    {"W309", "L", warns, W, false, "a second player within 2 m of the ball in step 0"},
+    {"W310", "M", warns, W, false, "canShoot of a player outside their penalty box"},
+    {"W311", "N", warns, W, false, "step 0 without a play mode"},
+    {"W312", "O", warns, W, false, "invertible one-sided set piece without a ball test"},
+    {"W313", "P", refuses, E, false, "setplays of different profiles in one file"},
+    {"W314", "Q", warns, W, false, "step 0 in the opponents' play mode"},
+    {"W105", "-", rewrites, E, true, ":directives without (list ...)"},
+    {"W211", "-", refuses, E, true, "step without :leadPlayer"},
+    {"W270", "-", refuses, E, true, "step id above 65535"},
 };
 
 const TargetRule* find_rule(Target target, std::string_view code) {
@@ -79,17 +93,52 @@ std::string_view target_name(Target target) {
 
 void apply_target(Diagnostics& diagnostics, Target target) {
   for (Diagnostic& d : diagnostics)
-    if (find_rule(target, d.code) != nullptr) d.severity = Severity::error;
+    if (const TargetRule* rule = find_rule(target, d.code); rule != nullptr && rule->under_target == Severity::error)
+      d.severity = Severity::error;
 }
 
 ExportResult export_document(const Document& document, Target target, std::string_view profile) {
+  return export_document(document, {.target = target, .profile = profile});
+}
+
+ExportResult export_document(const Document& whole, const ExportOptions& options) {
   ExportResult result;
-  Diagnostics findings = validate(document, {.profile = profile});
+  const Target target = options.target;
+  const std::string_view profile = options.profile;
+  // `export --profile P`: the setplays written for another profile stay behind, told.
+  Document kept;
+  const Document* input = &whole;
+  if (options.only_profile) {
+    for (const Setplay& setplay : whole.setplays) {
+      const FieldProfile* written_for = detail::setplay_profile(setplay);
+      if (written_for == nullptr || written_for->name == profile) {
+        kept.setplays.push_back(setplay);
+        continue;
+      }
+      result.diagnostics.push_back({Severity::warning, "W313",
+                                    "setplay `" + setplay.name + "` is written for " +
+                                        std::string(written_for->name) + "; left out of this " +
+                                        std::string(profile) + " export",
+                                    setplay.span, "export it with --profile " + std::string(written_for->name)});
+    }
+    kept.trailing_comments = whole.trailing_comments;
+    input = &kept;
+  }
+  const Document& document = *input;
+  // Checked as the target sees it; then each row says what the export does with it.
+  Diagnostics findings = validate(document, {.profile = profile, .target = target, .ball = options.ball});
   for (Diagnostic& d : findings) {
     const TargetRule* rule = find_rule(target, d.code);
-    if (rule != nullptr && !rule->export_rewrites) d.severity = Severity::error;
-    if (d.severity == Severity::error) result.diagnostics.push_back(std::move(d));
+    if (rule == nullptr) {
+      if (d.severity == Severity::error) result.diagnostics.push_back(std::move(d));
+      continue;
+    }
+    if (rule->export_does == TargetExport::rewrites) continue;  // the rewrite says so below
+    d.severity = rule->export_does == TargetExport::refuses ? Severity::error : Severity::warning;
+    result.diagnostics.push_back(std::move(d));
   }
+  std::stable_sort(result.diagnostics.begin(), result.diagnostics.end(),
+                   [](const Diagnostic& a, const Diagnostic& b) { return a.span.begin < b.span.begin; });
   if (!result.ok()) return result;
 
   Document exported = without_comments(document);
@@ -99,7 +148,7 @@ ExportResult export_document(const Document& document, Target target, std::strin
   // The promise is that the target loads what we write: read it back as the target
   // would before handing it out.
   ParseResult reread = parse(text);
-  Diagnostics check = validate(reread.document, {.profile = profile, .target = target});
+  Diagnostics check = validate(reread.document, {.profile = profile, .target = target, .ball = options.ball});
   check.insert(check.begin(), reread.diagnostics.begin(), reread.diagnostics.end());
   const bool loads = std::none_of(check.begin(), check.end(), [](const Diagnostic& d) {
     return d.severity == Severity::error;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "agent_checks.hpp"
 #include "check_stream.hpp"
 #include "setplay/setplay.hpp"
 #include "model_walk.hpp"
@@ -989,9 +990,10 @@ void SetplayValidator::header(const Setplay& setplay, Diagnostics& out) {
 }
 
 void SetplayValidator::check_unsorted(const Setplay& setplay, const FieldProfile& profile,
-                                      Diagnostics& out) {
+                                      Diagnostics& out, Target target, std::optional<Vec2> ball) {
   header(setplay, out);
   SetplayChecker(setplay, profile, out).run();
+  detail::check_agent_rules(setplay, profile, target, ball, out);
 }
 
 bool SetplayValidator::check(const Setplay& setplay, std::span<const FieldProfile* const> profiles,
@@ -1005,8 +1007,9 @@ bool SetplayValidator::check(const Setplay& setplay, std::span<const FieldProfil
     Diagnostics& batch = batches[i];
     SetplayChecker checker(setplay, *profiles[i], batch);
     checker.run();
+    const bool placed = detail::check_agent_rules(setplay, *profiles[i], Target::none, std::nullopt, batch);
     sort_by_position(batch);
-    if (!checker.read_profile()) return true;  // the same under the others
+    if (!checker.read_profile() && !placed) return true;  // the same under the others
   }
   return profiles.size() == 1;
 }
@@ -1033,10 +1036,11 @@ void validate(const Document& document, const ValidateOptions& options, const Fi
 
   SetplayValidator validator;
   for (const Setplay& setplay : document.setplays) {
-    validator.check_unsorted(setplay, *profile, out);
+    validator.check_unsorted(setplay, *profile, out, options.target, options.ball);
     if (per_setplay) hand_over();
   }
   if (options.target == Target::fcportugal) report_comments(document, out);
+  detail::check_profile_mix(document, options.target, out);
   hand_over();
 }
 

@@ -1,6 +1,7 @@
-// The FC Portugal library target, one row per construct A-J of docs/language.md: the
-// finding (code, place, severity with and without the target) and what the export does
-// with it (rewrites it into text the library loads, or refuses with a located error).
+// The FC Portugal library target, one row per construct A-Q of docs/language.md: the
+// finding (code, place, severity with and without the target, hint) and what the export
+// does with it (rewrites it into text the library loads, refuses with a located error,
+// or writes it with the warning).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,46 +28,80 @@ constexpr std::string_view kBase = R"((setplay :name t :id 1 :invertible false
     :directives (list (do :players (list kicker) :actions (list (bto :players (list mate))))))))))
 )";
 
-enum class Export { rewritten, refused };
+enum class Export { rewritten, refused, kept };
+
+struct Edit {
+  std::string_view replace, with;  // `replace` empty: append `with`
+};
 
 struct Row {
-  char construct;
-  std::string_view replace, with;  // the edit of kBase; `replace` empty: append `with`
+  std::string_view construct;
+  Edit edit;
   std::string_view code;
   std::string_view marker;  // the diagnostic starts where `marker` first occurs, plus `shift`
   int shift;
+  Severity under_target;
   bool warns_without_target;
   Export export_outcome;
+  Edit second_edit = {};  // a row that needs two edits of kBase
 };
+
+void apply(std::string& text, const Edit& edit) {
+  if (edit.replace.empty()) {
+    text += std::string(edit.with);
+    return;
+  }
+  const std::size_t at = text.find(edit.replace);
+  ASSERT_NE(at, std::string::npos) << edit.replace;
+  text.replace(at, edit.replace.size(), edit.with);
+}
 
 std::string edited(const Row& row) {
   std::string text(kBase);
-  if (row.replace.empty()) return text + std::string(row.with);
-  const std::size_t at = text.find(row.replace);
-  EXPECT_NE(at, std::string::npos) << row.replace;
-  return text.replace(at, row.replace.size(), row.with);
+  apply(text, row.edit);
+  if (!row.second_edit.with.empty() || !row.second_edit.replace.empty()) apply(text, row.second_edit);
+  return text;
 }
 
+constexpr Severity E = Severity::error, W = Severity::warning;
+constexpr std::string_view kFarMate = "(at mate (pt :x 30 :y 0))";
+constexpr std::string_view kMatePlace = "(at mate (rec :points (list (pt :x 1 :y 1) (pt :x 3 :y 4))))";
+constexpr std::string_view kFinishOnMate = "(finish :condition (bowner :players (list mate))";
+
 const Row kRows[] = {
-    {'A', ":invertible false", ":invertible false :parameters (list (decimal :name d) (ptVar :name p))",
-     "W301", "(ptVar", 0, true, Export::refused},
-    {'B', "(pt :x 3 :y 4)))", "(pt :x 3 :y 4) ))", "W106", "(pt :x 3 :y 4) ))", 14, true,
+    {"A", {":invertible false", ":invertible false :parameters (list (decimal :name d) (ptVar :name p))"},
+     "W301", "(ptVar", 0, E, true, Export::refused},
+    {"B", {"(pt :x 3 :y 4)))", "(pt :x 3 :y 4) ))"}, "W106", "(pt :x 3 :y 4) ))", 14, E, true,
      Export::rewritten},
-    {'C', "(bto :players (list mate))", "(bto :players (list mate)) (attentionTo :object (list (ball) mate))",
-     "W302", "(attentionTo", 0, true, Export::refused},
-    {'D', "(finish :condition (bowner :players (list mate))",
-     "(finish :condition (and (true) (bowner :players (list mate)))", "W303", "(true)", 0, true,
-     Export::refused},
-    {'E', "(bto :players (list mate))", "(clear :region (regNamed :name field))", "W271", "(clear", 0,
+    {"C", {"(bto :players (list mate))", "(bto :players (list mate)) (attentionTo :object (list (ball) mate))"},
+     "W302", "(attentionTo", 0, E, true, Export::refused},
+    {"D", {kFinishOnMate, "(finish :condition (and (true) (bowner :players (list mate)))"}, "W303", "(true)", 0,
+     E, true, Export::refused},
+    {"E", {"(bto :players (list mate))", "(clear :region (regNamed :name field))"}, "W271", "(clear", 0, E,
      true, Export::refused},
-    {'F', ":invertible false", ":invertable false", "W104", ":invertable", 0, true, Export::rewritten},
-    {'G', " :id 1 ", " ", "W304", "(setplay", 0, true, Export::rewritten},
-    {'H', "", "; a coach's note\n", "W305", "; a coach", 0, false, Export::rewritten},
-    {'I', "", "(setplay :name u :id 1 :players (list k) :steps (step :id 0 :leadPlayer k "
-              ":participants (list k) :transitions (list (finish))))\n",
-     "W262", "(setplay :name u", 0, true, Export::rewritten},
-    {'J', ":condition (playm fk_our)", ":condition (bowner :players (list kicker))", "W306",
-     "(list kicker))", 6, true, Export::refused},
+    {"F", {":invertible false", ":invertable false"}, "W104", ":invertable", 0, E, true, Export::rewritten},
+    {"G", {" :id 1 ", " "}, "W304", "(setplay", 0, E, true, Export::rewritten},
+    {"H", {"", "; a coach's note\n"}, "W305", "; a coach", 0, E, false, Export::rewritten},
+    {"I", {"", "(setplay :name u :id 1 :players (list k) :steps (step :id 0 :leadPlayer k "
+               ":participants (list k) :transitions (list (finish))))\n"},
+     "W262", "(setplay :name u", 0, E, true, Export::rewritten},
+    {"J", {":condition (playm fk_our)", ":condition (bowner :players (list kicker))"}, "W306",
+     "(list kicker))", 6, E, true, Export::refused},
+    // The agent in a match (rcssserver 19, the FC Portugal team).
+    {"K", {"(bto :players (list mate))", "(dribble :region (pt :player mate))"}, "W307", "(pt :player mate)",
+     0, E, true, Export::refused},
+    {"Kprime", {kMatePlace, kFarMate}, "W308", "(list mate) :region", 6, W, true, Export::kept,
+     {kFinishOnMate, "(finish :condition (ppos :players (list mate) :region (regNamed :name their_penalty_box))"}},
+    {"L", {kMatePlace, "(at mate (pt :x 1.5 :y 0))"}, "W309", "(at mate", 0, W, false, Export::kept},
+    {"M", {kFinishOnMate, "(finish :condition (canShoot :players (list mate))"}, "W310", "(list mate))", 6, W,
+     false, Export::kept},
+    {"N", {":condition (playm fk_our)", ""}, "W311", "(step :id 0", 0, W, false, Export::kept},
+    {"O", {":invertible false", ":invertible true"}, "W312", "(setplay", 0, W, false, Export::kept,
+     {"(playm fk_our)", "(playm ck_our)"}},
+    {"P", {"", "(setplay :name u :id 2 :players (list k) :steps (step :id 0 :leadPlayer k :participants "
+               "(list (at k (pt :x 40 :y 20))) :condition (playm fk_our) :transitions (list (finish))))\n"},
+     "W313", "(setplay :name u", 0, E, false, Export::refused},
+    {"Q", {"(playm fk_our)", "(playm fk_opp)"}, "W314", "(playm fk_opp)", 0, W, false, Export::kept},
 };
 
 const Diagnostic* find_code(const Diagnostics& diagnostics, std::string_view code) {
@@ -93,13 +128,13 @@ std::string listing(const Diagnostics& diagnostics, const std::string& text) {
 
 class TargetConstruct : public ::testing::TestWithParam<Row> {};
 
-TEST_P(TargetConstruct, IsAnErrorUnderTheTargetAtItsPlace) {
+TEST_P(TargetConstruct, HasItsSeverityUnderTheTargetAtItsPlace) {
   const Row& row = GetParam();
   const std::string text = edited(row);
   const Diagnostics found = check(text, Target::fcportugal);
   const Diagnostic* d = find_code(found, row.code);
   ASSERT_NE(d, nullptr) << row.construct << "\n" << listing(found, text);
-  EXPECT_EQ(d->severity, Severity::error);
+  EXPECT_EQ(d->severity, row.under_target);
   EXPECT_FALSE(d->hint.empty()) << "the finding names the rewrite";
   const SourceMap map(text);
   const std::size_t expected = text.find(row.marker) + static_cast<std::size_t>(row.shift);
@@ -141,6 +176,13 @@ TEST_P(TargetConstruct, ExportRewritesItOrRefusesWithALocatedError) {
   }
   ASSERT_TRUE(exported.ok()) << listing(exported.diagnostics, text);
   EXPECT_EQ(find_code(exported.diagnostics, "E399"), nullptr) << "the export reads its output back";
+  if (row.export_outcome == Export::kept) {
+    const Diagnostic* d = find_code(exported.diagnostics, row.code);
+    ASSERT_NE(d, nullptr) << "the export warns: " << listing(exported.diagnostics, text);
+    EXPECT_EQ(d->severity, Severity::warning);
+    EXPECT_EQ(find_code(check(exported.text, Target::fcportugal), row.code) != nullptr, true)
+        << "written as it is: " << exported.text;
+  }
   EXPECT_EQ(fcportugal_violations(exported.text), std::vector<std::string>{}) << exported.text;
   const ParseResult reread = parse(exported.text);
   EXPECT_TRUE(reread.diagnostics.empty()) << listing(reread.diagnostics, exported.text);
@@ -148,8 +190,22 @@ TEST_P(TargetConstruct, ExportRewritesItOrRefusesWithALocatedError) {
   EXPECT_FALSE(has_errors(again)) << listing(again, exported.text);
 }
 
+TEST_P(TargetConstruct, IsTheTablesRow) {
+  const Row& row = GetParam();
+  const auto rules = target_rules(Target::fcportugal);
+  const auto rule = std::find_if(rules.begin(), rules.end(), [&](const TargetRule& r) { return r.code == row.code; });
+  ASSERT_NE(rule, rules.end()) << row.code;
+  EXPECT_EQ(rule->construct, row.construct == "Kprime" ? "K′" : row.construct);
+  EXPECT_EQ(rule->under_target, row.under_target);
+  EXPECT_EQ(rule->without_target, row.warns_without_target);
+  const TargetExport expected = row.export_outcome == Export::rewritten ? TargetExport::rewrites
+                                : row.export_outcome == Export::refused ? TargetExport::refuses
+                                                                        : TargetExport::warns;
+  EXPECT_EQ(rule->export_does, expected);
+}
+
 INSTANTIATE_TEST_SUITE_P(FcPortugal, TargetConstruct, ::testing::ValuesIn(kRows),
-                         [](const auto& test_info) { return std::string(1, test_info.param.construct); });
+                         [](const auto& test_info) { return std::string(test_info.param.construct); });
 
 TEST(TargetFcPortugal, TheBaseSetplayLoadsAsItIs) {
   const std::string text(kBase);
@@ -172,9 +228,9 @@ TEST(TargetFcPortugal, MissingIdsGetFreeIdsAndTheFirstClaimKeepsItsId) {
   EXPECT_EQ(out.setplays[1].id, 0u) << "the first claim to 0 keeps it";
   EXPECT_EQ(out.setplays[2].id, 3u);
   EXPECT_EQ(out.setplays[3].id, 2u);
-  // Each rewrite is told, located at its setplay.
+  // Each rewrite is told, located at its setplay (beside the agent's W311: no play mode).
   EXPECT_EQ(std::count_if(exported.diagnostics.begin(), exported.diagnostics.end(),
-                          [](const Diagnostic& d) { return d.severity == Severity::warning; }),
+                          [](const Diagnostic& d) { return d.code == "W304" || d.code == "W262"; }),
             2);
 }
 

@@ -33,6 +33,7 @@ const std::regex kRetired(R"(\n### ([EW][23][0-9][0-9]) [^\n]*retired)");
 std::set<std::string> emitted_codes() {
   std::set<std::string> codes = matches(read("core/src/validator.cpp"), kCodeLiteral);
   codes.merge(matches(read("core/src/target.cpp"), kCodeLiteral));
+  codes.merge(matches(read("core/src/agent_checks.cpp"), kCodeLiteral));
   return codes;
 }
 

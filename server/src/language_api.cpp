@@ -177,9 +177,15 @@ json build_profiles_json() {
   json targets = json::array();
   json rules = json::array();
   for (const TargetRule& rule : target_rules(Target::fcportugal)) {
+    const char* export_does = rule.export_does == TargetExport::rewrites ? "rewrites"
+                              : rule.export_does == TargetExport::refuses ? "refuses"
+                                                                           : "warns";
     rules.push_back({{"code", rule.code},
-                     {"construct", std::string(1, rule.construct)},
-                     {"exportRewrites", rule.export_rewrites},
+                     {"construct", rule.construct},
+                     {"export", export_does},
+                     {"exportRewrites", rule.export_does == TargetExport::rewrites},
+                     {"severity", rule.under_target == Severity::error ? "error" : "warning"},
+                     {"withoutTarget", rule.without_target},
                      {"name", rule.construct_name}});
   }
   targets.push_back({{"name", target_name(Target::fcportugal)},
@@ -257,7 +263,9 @@ json export_route(const json& request) {
   if (!target || *target == Target::none)
     throw ApiError(400, "unknown export target \"" + target_field + "\" (known: fcportugal)");
   ParseResult parsed = parse_cleanly(text);
-  ExportResult exported = export_document(parsed.document, *target, profile);
+  // "onlyProfile": the plays written for `profile`, as `setplay export --profile P`.
+  ExportResult exported = export_document(
+      parsed.document, {.target = *target, .profile = profile, .only_profile = optional_bool(request, "onlyProfile")});
   json diagnostics = diagnostics_json(exported.diagnostics, text);
   if (!exported.ok()) {
     throw ApiError(422, "the text cannot be exported for " + target_field + ": " +

@@ -132,6 +132,53 @@ TEST_P(LibraryFile, ValidatesWithoutErrors) {
               << describe(findings, setplay_path().filename(), text_);
 }
 
+// The FC Portugal agent's findings the library keeps, each explained in README.md
+// ("Under the FC Portugal agent"): Middle-Size plays keep CAMBADA's distances, which the
+// 2D agent's 2 m ball-owner and penalty-box rules read otherwise, and a defensive play
+// cannot start in an agent that starts setplays only with the ball.
+struct AgentWarning {
+  std::string_view file, code;
+};
+constexpr AgentWarning kAgentWarnings[] = {
+    {"cambada_barrier", "W314"},        {"cambada_free_challenge", "W310"},
+    {"cambada_free_kick", "W309"},      {"cambada_goal_kick", "W309"},
+    {"cambada_kick_off", "W309"},       {"cambada_throw_in", "W309"},
+};
+
+TEST_P(LibraryFile, LoadsInTheFcPortugalAgentWithOnlyTheWarningsItCannotAvoid) {
+  ASSERT_FALSE(has_errors(parsed_.diagnostics));
+  const Result<preview::Scenario> scenario = preview::parse_scenario(read_text(scenario_path()));
+  ASSERT_TRUE(scenario) << describe(scenario.error());
+  const auto findings = validate(parsed_.document, {.profile = scenario->profile,
+                                                    .target = Target::fcportugal,
+                                                    .ball = scenario->ball});
+  EXPECT_FALSE(has_errors(findings)) << describe(findings, setplay_path().filename(), text_);
+  std::vector<std::string> unexplained;
+  for (const Diagnostic& d : findings) {
+    const bool explained = std::any_of(std::begin(kAgentWarnings), std::end(kAgentWarnings), [&](const AgentWarning& w) {
+      return w.file == GetParam() && w.code == d.code;
+    });
+    if (!explained) unexplained.push_back(d.code);
+  }
+  EXPECT_TRUE(unexplained.empty()) << describe(findings, setplay_path().filename(), text_);
+  const ExportResult exported = export_document(
+      parsed_.document, {.target = Target::fcportugal, .profile = scenario->profile, .ball = scenario->ball});
+  EXPECT_TRUE(exported.ok()) << describe(exported.diagnostics, setplay_path().filename(), text_);
+}
+
+TEST(Library, TheAgentWarningsItKeepsAreExplainedInTheReadme) {
+  const std::string readme = read_text(library_dir / "README.md");
+  const std::size_t section = readme.find("## Under the FC Portugal agent");
+  ASSERT_NE(section, std::string::npos);
+  for (const AgentWarning& w : kAgentWarnings) {
+    bool found = false;
+    std::istringstream lines(readme.substr(section));
+    for (std::string line; std::getline(lines, line);)
+      found = found || (line.find(std::string(w.file)) != std::string::npos && line.find(std::string(w.code)) != std::string::npos);
+    EXPECT_TRUE(found) << w.file << " " << w.code << ": no README line names both";
+  }
+}
+
 TEST_P(LibraryFile, IsInCanonicalForm) {
   ASSERT_FALSE(has_errors(parsed_.diagnostics));
   const std::string printed = print(parsed_.document);

@@ -151,7 +151,7 @@ export function normalizeProfiles(raw) {
     compareOps: (raw && raw.compareOps) || [],
     passTypes: (raw && raw.passTypes) || [],
     paramTypes: (raw && raw.paramTypes) || [],
-    // name -> { description, rules: Map code -> { construct, exportRewrites, name } }
+    // name -> { description, rules: Map code -> { construct, export, exportRewrites, severity, withoutTarget, name } }
     targets: new Map(((raw && raw.targets) || []).map((t) => [t.name, {
       description: t.description, rules: new Map((t.rules || []).map((r) => [r.code, r])),
     }])),

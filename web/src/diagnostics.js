@@ -17,6 +17,14 @@ export function locateDiagnostic(state, diagnostic) {
   return { path, selection };
 }
 
+// What the export does with a target rule's finding (GET /api/profiles, `export`).
+export const exportDoes = (rule) => rule.export || (rule.exportRewrites ? 'rewrites' : 'refuses');
+const EXPORT_TAGS = {
+  rewrites: { tag: 'rewritten', text: 'export rewrites' },
+  refuses: { tag: 'refused', text: 'export refuses' },
+  warns: { tag: 'warned', text: 'export warns' },
+};
+
 // The findings of the chosen target (its rules come from GET /api/profiles) apart from
 // the rest: [diagnostic, index, rule] triples.
 export function splitDiagnostics(state) {
@@ -53,8 +61,8 @@ export function createDiagnosticsPanel(container, store, { reveal }) {
   h('span', { class: 'code' }, d.code),
   h('span', { class: 'loc' }, `${d.line}:${d.column}`),
   h('span', { class: 'msg' }, d.message, d.hint ? h('span', { class: 'hint' }, ' — ' + d.hint) : null),
-  rule ? h('span', { class: 'tag ' + (rule.exportRewrites ? 'rewritten' : 'refused'), title: rule.name },
-    rule.exportRewrites ? 'export rewrites' : 'export refuses') : null);
+  rule ? h('span', { class: 'tag ' + EXPORT_TAGS[exportDoes(rule)].tag, title: rule.name },
+    EXPORT_TAGS[exportDoes(rule)].text) : null);
 
   function render() {
     const st = store.getState();
@@ -62,10 +70,12 @@ export function createDiagnosticsPanel(container, store, { reveal }) {
     const errors = own.filter(([d]) => d.severity === 'error').length;
     const warnings = own.length - errors;
     summary.className = 'diag-summary ' + (errors ? 'has-errors' : warnings ? 'has-warnings' : 'clean');
-    const refused = target.filter(([, , r]) => !r.exportRewrites).length;
+    const count = (what) => target.filter(([, , r]) => exportDoes(r) === what).length;
+    const refused = count('refuses');
+    const warned = count('warns');
     summary.textContent = st.parsePending ? 'Checking…'
       : (errors || warnings ? `${errors} error${errors === 1 ? '' : 's'}, ${warnings} warning${warnings === 1 ? '' : 's'}` : 'No problems')
-        + (rules ? ` · ${label}: ${target.length ? `${refused} refused, ${target.length - refused} rewritten by the export` : 'loads'}` : '');
+        + (rules ? ` · ${label}: ${target.length ? `${refused} refused, ${target.length - refused - warned} rewritten by the export${warned ? `, ${warned} played otherwise by its agent` : ''}` : 'loads'}` : '');
     const children = own.map(([d, i]) => item(d, i, null));
     if (target.length) {
       children.push(h('li', { class: 'diag-group', role: 'presentation' }, `For ${label}`));

@@ -39,8 +39,12 @@ enum class Target : std::uint8_t { none, fcportugal };
 struct ValidateOptions {
   std::string_view profile = "rcss2d";
   // fcportugal: every construct that library refuses is an error, comments and
-  // `:invertable` included. none: the ones that crash it or drop a setplay are warnings.
+  // `:invertable` included, and what the FC Portugal agent plays otherwise than meant
+  // (rules K'-Q) is a warning. none: the ones that crash it or drop a setplay are warnings.
   Target target = Target::none;
+  // The set piece's ball (the scenario's), for the agent rules L and O; without it they
+  // take step 0's bpos point, else the place of step 0's lead.
+  std::optional<Vec2> ball = std::nullopt;
 };
 
 // Reference and consistency checks over a parsed document (roles, steps, parameters,
@@ -70,16 +74,24 @@ void check_each(std::string_view text, const FieldProfile* profile, const Findin
 // "fcportugal" -> Target::fcportugal; "none" -> Target::none; otherwise nullopt.
 std::optional<Target> find_target(std::string_view name);
 std::string_view target_name(Target target);
-// One row per finding a target cannot load as written (docs/language.md lists the same).
+// One row per finding about a target (docs/language.md lists the same): what it cannot
+// load (A-J), what kills its agent or makes it play otherwise than meant (K-Q).
+enum class TargetExport : std::uint8_t {
+  rewrites,  // export_document() writes a form that loads
+  refuses,   // export_document() writes nothing and says why, located
+  warns,     // export_document() writes it as it is, with the warning
+};
 struct TargetRule {
   std::string_view code;       // the finding's code, e.g. "W301"
-  char construct;              // its letter in docs/language.md's table; '-' for older rules
-  bool export_rewrites;        // true: export_document() writes a form that loads; false: refused
+  std::string_view construct;  // its letter in docs/language.md's table; "-" for older rules
+  TargetExport export_does;
+  Severity under_target;       // error: does not load or kills the agent; warning: plays otherwise
+  bool without_target;         // reported, as a warning, also without a target
   std::string_view construct_name;
 };
 std::span<const TargetRule> target_rules(Target target);
-// Makes an error of every finding `target` refuses (the parser's W104 and W106 too):
-// a file with any of them does not load there.
+// Makes an error of every finding whose row says so under `target` (the parser's W104
+// and W106 too): a file with any of them does not load there, or kills its agent.
 void apply_target(Diagnostics& diagnostics, Target target);
 
 // -------------------------------------------------------------------------- profiles
@@ -95,10 +107,22 @@ struct ExportResult {
   bool ok() const { return !has_errors(diagnostics); }
 };
 
+struct ExportOptions {
+  Target target = Target::fcportugal;
+  std::string_view profile = "rcss2d";
+  // true (`export --profile P`): keep only the setplays written for `profile` (and those
+  // with no literal point), each dropped one told (W313); false: a file whose setplays
+  // are written for different profiles is refused (rule P).
+  bool only_profile = false;
+  std::optional<Vec2> ball = std::nullopt;  // as ValidateOptions::ball
+};
+
 // Writes `document` so that `target` loads it: no comments, a unique `:id` for every
 // setplay (free ids are chosen), and the printer's canonical spelling. Refuses, with a
-// located error that names the rewrite that would load, what the target cannot express
-// and what does not validate. The caller reports parse errors first.
+// located error that names the rewrite that would load, what the target cannot express,
+// what kills its agent and what does not validate; what its agent plays otherwise than
+// meant is written, with a warning. The caller reports parse errors first.
+ExportResult export_document(const Document& document, const ExportOptions& options);
 ExportResult export_document(const Document& document, Target target,
                              std::string_view profile = "rcss2d");
 

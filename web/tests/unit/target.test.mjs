@@ -1,7 +1,7 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { createApi, ApiError, normalizeProfiles } from '../../src/api.js';
-import { splitDiagnostics } from '../../src/diagnostics.js';
+import { splitDiagnostics, exportDoes } from '../../src/diagnostics.js';
 import { exportForLibrary } from '../../src/files.js';
 import { createStore, initialState } from '../../src/store.js';
 
@@ -81,4 +81,14 @@ test('an export that fails for another reason is an error for the caller', async
   const store = createStore(initialState());
   const ctx = { getState: store.getState, dispatch: store.dispatch, api: createApi({ fetch }) };
   await assert.rejects(exportForLibrary(ctx, { download: () => {}, notify: () => {} }), (e) => e instanceof ApiError && e.status === 500);
+});
+
+test('a rule the export keeps with a warning is counted apart from rewrites and refusals', () => {
+  const body = { ...profilesBody, targets: [{ ...profilesBody.targets[0], rules: [
+    ...profilesBody.targets[0].rules,
+    { code: 'W309', construct: 'L', export: 'warns', exportRewrites: false, severity: 'warning', name: 'a second ball owner' },
+  ] }] };
+  const state = initialState({ profiles: normalizeProfiles(body), diagnostics: [{ code: 'W309', severity: 'warning' }, { code: 'W306', severity: 'error' }] });
+  const { target } = splitDiagnostics(state);
+  assert.deepEqual(target.map(([d, , r]) => [d.code, exportDoes(r)]), [['W309', 'warns'], ['W306', 'refuses']]);
 });
