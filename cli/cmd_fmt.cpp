@@ -67,7 +67,7 @@ int run_format(const FormatOptions& options) {
 }
 
 const CommandRegistration registration{{
-    "fmt", "print setplay files in the canonical form the FC Portugal library loads", 20,
+    "fmt", "print setplay files in the canonical form, comments kept (export writes what the FC Portugal library loads)", 20,
     [](CLI::App& app) {
       auto options = std::make_shared<FormatOptions>();
       app.add_option("files", options->files, "setplay files ('-' reads stdin)")->required();

@@ -17,14 +17,19 @@ namespace {
 
 int run_command_line(int argc, char** argv) {
   using namespace setplay::cli;
-  CLI::App app{"setplay: check, format, convert, preview and serve RoboCup Setplays", "setplay"};
+  auto& commands = command_registry();
+  std::stable_sort(commands.begin(), commands.end(),
+                   [](const Command& a, const Command& b) { return a.order < b.order; });
+  // The summary names every command, from the registry, so it cannot fall behind.
+  std::string summary = "setplay: design RoboCup Setplays (";
+  for (std::size_t i = 0; i < commands.size(); ++i)
+    summary += (i == 0 ? "" : i + 1 == commands.size() ? " and " : ", ") + commands[i].name;
+  summary += ")";
+  CLI::App app{summary, "setplay"};
   app.set_version_flag("--version", std::string("setplay ") + SETPLAY_VERSION);
   app.require_subcommand(0, 1);
   app.fallthrough(false);
 
-  auto& commands = command_registry();
-  std::stable_sort(commands.begin(), commands.end(),
-                   [](const Command& a, const Command& b) { return a.order < b.order; });
   std::function<int()> run;
   // When the first argument names a command, only that one defines its options: the
   // others' (eleven commands, their validators and help texts) were a good part of a

@@ -624,21 +624,73 @@ TEST_F(Cli, EvalRecordsCasesAndSelectRanksTheBetterPlayFirst) {
   EXPECT_EQ(run({"select", "plays", "--cases", "cbr.conf", "--situation", "transverse=sideways"}).exit_code, 2);
 }
 
-TEST_F(Cli, TheReadmesEvalExampleIsWhatTheProgramPrints) {
-  // The README tour shows `setplay eval` with its output: it must stay true.
-  const std::string readme = slurp(fs::path(SETPLAY_SOURCE_DIR) / "README.md");
-  const std::string prompt = "$ build/bin/setplay eval setplays/fivedpo_free_kick.setplay --trials 2000 | head -2\n";
-  const auto at = readme.find(prompt);
-  ASSERT_NE(at, std::string::npos) << "the README's eval example moved; update this test";
-  const auto start = at + prompt.size();
-  const std::string shown = readme.substr(start, readme.find("```", start) - start);
-  const Outcome run_now = run({"eval", library("fivedpo_free_kick.setplay"), "--trials", "2000"});
-  ASSERT_EQ(run_now.exit_code, 0) << run_now.err;
-  std::istringstream lines(run_now.out);
-  std::string first, second;
-  std::getline(lines, first);
-  std::getline(lines, second);
-  EXPECT_EQ(first + "\n" + second + "\n", shown);
+TEST_F(Cli, TuiWithoutATerminalSaysSoOnceAndFails) {
+  const Outcome out = run({"tui", library("thesis_corner.setplay")});
+  EXPECT_EQ(out.exit_code, 1);
+  EXPECT_EQ(out.err, "setplay tui: needs a terminal (stdin and stdout are not one)\n");
+}
+
+TEST_F(Cli, TheHelpSummaryNamesEveryCommand) {
+  const Outcome help = run({"--help"});
+  ASSERT_EQ(help.exit_code, 0);
+  const std::string summary = help.out.substr(0, help.out.find('\n'));
+  const std::size_t listed = help.out.find("Subcommands:");
+  ASSERT_NE(listed, std::string::npos) << help.out;
+  std::istringstream lines(help.out.substr(listed));
+  std::string line;
+  std::getline(lines, line);
+  int commands = 0;
+  while (std::getline(lines, line) && line.size() > 2 && line[0] == ' ') {
+    const std::string name = line.substr(2, line.find(' ', 2) - 2);
+    EXPECT_NE(summary.find(name), std::string::npos) << name << " is not in: " << summary;
+    ++commands;
+  }
+  EXPECT_GE(commands, 10);
+}
+
+// Every ```console block of the README is a test: each `$ build/bin/setplay ...` line is
+// run (through sh, in a folder that shows the repository's files, so a pipe or an
+// `-o FILE` works as printed) and must print exactly the lines under it, stdout and
+// stderr as a terminal shows them. Left out, by name: the interactive `tui` and `serve`,
+// which their own tmux and browser tests drive.
+struct ConsoleCommand {
+  std::string command, shown;
+};
+
+std::vector<ConsoleCommand> readme_console_commands(const std::string& readme) {
+  std::vector<ConsoleCommand> commands;
+  std::size_t at = 0;
+  while ((at = readme.find("```console\n", at)) != std::string::npos) {
+    const std::size_t begin = at + 11, end = readme.find("```", begin);
+    std::istringstream block(readme.substr(begin, end - begin));
+    for (std::string line; std::getline(block, line);) {
+      if (line.rfind("$ ", 0) == 0) commands.push_back({line.substr(2), ""});
+      else if (!commands.empty()) commands.back().shown += line + "\n";
+    }
+    at = end + 3;
+  }
+  return commands;
+}
+
+TEST_F(Cli, EveryReadmeConsoleBlockIsWhatTheProgramPrints) {
+  const fs::path source(SETPLAY_SOURCE_DIR);
+  const std::string readme = slurp(source / "README.md");
+  for (const char* folder : {"cli", "tests", "setplays", "docs", "examples"})
+    fs::create_symlink(source / folder, dir_ / folder);
+  fs::create_directories(dir_ / "build" / "bin");
+  fs::create_symlink(fs::path(SETPLAY_BIN), dir_ / "build" / "bin" / "setplay");
+  int ran = 0;
+  for (const ConsoleCommand& c : readme_console_commands(readme)) {
+    const std::string prefix = "build/bin/setplay ";
+    ASSERT_EQ(c.command.rfind(prefix, 0), 0u) << "a README command that is not ours: " << c.command;
+    const std::string verb = c.command.substr(prefix.size(), c.command.find(' ', prefix.size()) - prefix.size());
+    if (verb == "tui" || verb == "serve") continue;
+    const std::string shell = "cd " + quote(dir_.string()) + " && sh -c " + quote(c.command) + " > console.txt 2>&1";
+    std::system(shell.c_str());
+    EXPECT_EQ(slurp(dir_ / "console.txt"), c.shown) << "$ " << c.command;
+    ++ran;
+  }
+  EXPECT_GE(ran, 6) << "the README's tour lost its examples";
 }
 
 }  // namespace

@@ -215,7 +215,7 @@ class AgentChecker {
 
   // ------------------------------------------------------------------------------ L
   std::optional<std::pair<Vec2, std::string>> set_piece_ball(const Step& zero) {
-    if (ball_) return std::pair{*ball_, std::string("the scenario's ball")};
+    if (ball_) return std::pair{*ball_, std::string("the scenario's")};
     if (zero.condition) {
       std::optional<Vec2> at;
       each_condition_node(*zero.condition, [&](const Condition& c) {
@@ -224,11 +224,11 @@ class AgentChecker {
           if (const auto* xy = std::get_if<PointXY>(&point->value); xy && !xy->x.is_param() && !xy->y.is_param())
             at = Vec2{xy->x.value, xy->y.value};
       });
-      if (at) return std::pair{*at, std::string("the ball of step 0's bpos")};
+      if (at) return std::pair{*at, std::string("step 0's bpos point")};
     }
     if (zero.lead_player)
       if (const auto lead = place(zero, *zero.lead_player))
-        return std::pair{*lead, concat("the ball, taken at ", who(*zero.lead_player), "'s place")};
+        return std::pair{*lead, concat("taken at ", who(*zero.lead_player), "'s place")};
     return std::nullopt;
   }
 
@@ -244,8 +244,8 @@ class AgentChecker {
       const double distance = std::hypot(at->x - ball->first.x, at->y - ball->first.y);
       if (distance > kBallOwnerRange + 1e-9) continue;
       warning("W309", most_specific(p.span, zero.span),
-              concat(who(p.player), " stands ", metres(distance), " m from ", ball->second,
-                     " in step 0; the FC Portugal agent counts every player within 2 m as the ball "
+              concat(who(p.player), " stands ", metres(distance), " m from the ball (", ball->second,
+                     ") in step 0; the FC Portugal agent counts every player within 2 m as the ball "
                      "owner, and both start a setplay of their own"),
               concat("place ", who(p.player), " more than 2 m from the ball; only step 0's lead should own it"));
     }
@@ -269,8 +269,8 @@ class AgentChecker {
                            ", outside their penalty box; the FC Portugal agent finds canShoot true only "
                            "inside it, so this never holds"),
                     concat("place ", who(shooter), " inside their_penalty_box (", std::string(profile_.name),
-                           ": x >= ", metres(profile_.length / 2 - profile_.penalty_area_length),
-                           ", |y| <= ", metres(profile_.penalty_area_width / 2), ")"));
+                           ": x >= ", print_number(profile_.length / 2 - profile_.penalty_area_length),
+                           ", |y| <= ", print_number(profile_.penalty_area_width / 2), ")"));
           }
         });
       });
@@ -322,7 +322,7 @@ class AgentChecker {
                              [](const Condition* c) { return c->play_mode.rfind("ck_", 0) == 0; }))
       side = "a corner";
     else if (const auto ball = set_piece_ball(zero); ball && std::abs(ball->first.y) >= kCentreLine)
-      side = concat("a set piece with ", ball->second, " at y ", metres(ball->first.y));
+      side = concat("a ball off the centre line (y ", metres(ball->first.y), "; ", ball->second, ")");
     if (side.empty()) return;
     warning("W312", setplay_.span,
             concat("invertible setplay ", quoted(setplay_.name), " starts at ", side,

@@ -29,7 +29,7 @@ struct ServerContext {
   LibraryWatcher watcher;
   PreviewRegistry previews;
   EvalQueue evals;  // one runner thread below the HTTP workers' priority
-  StaticFiles web_files;  // web/dist, cached with ETags and gzip copies
+  StaticFiles web_files;  // share/setplay/web, cached with ETags and gzip copies
   std::atomic<bool> stopping{false};  // open streams end when this is set
 };
 

@@ -1,4 +1,4 @@
-// The editor's static files (web/dist), read once and kept in memory with their ETag.
+// The editor's static files (share/setplay/web), read once and kept in memory with their ETag.
 // The bundler writes compressed copies beside each file (`app.js.br`, `app.js.gz`); one
 // is served to a browser that accepts its coding, so nothing is compressed while a
 // request waits.

@@ -1,7 +1,8 @@
 // Every setplay of the library (setplays/*.setplay) parses, validates, is in canonical
 // form, and finishes in its scenario (NAME.scenario.json) in the preview engine. Every
 // play that passes the ball has a variant with an opponent in the passing lane
-// (NAME.blocked.scenario.json), in which the engine must take another branch or abort.
+// (NAME.blocked.scenario.json), in which the engine must take another branch or abort;
+// the plays that hand the ball over by dribbling are listed apart, not skipped.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -209,13 +210,24 @@ TEST_P(LibraryFile, FinishesInItsScenario) {
   ASSERT_FALSE(run.summary.steps_visited.empty());
 }
 
-TEST_P(LibraryFile, BlockedPassingLaneChangesTheOutcome) {
+// The plays that pass the ball: the ones a blocked passing lane can change. The others
+// hand the ball over by dribbling and never ask canPassPl, so no opponent in a lane can
+// change them; README.md names them ("Blocked variants") and they have no variant.
+std::vector<std::string> pass_plays(bool passes) {
+  std::vector<std::string> names;
+  for (const std::string& name : library_files()) {
+    const ParseResult parsed = parse(read_text(library_dir / (name + ".setplay")));
+    if (parsed.document.setplays.size() == 1 && passes_the_ball(parsed.document.setplays.front()) == passes)
+      names.push_back(name);
+  }
+  return names;
+}
+
+class PassPlay : public LibraryFile {};
+
+TEST_P(PassPlay, BlockedPassingLaneChangesTheOutcome) {
   const Setplay* setplay = only_setplay();
   ASSERT_NE(setplay, nullptr);
-  if (!passes_the_ball(*setplay)) {
-    EXPECT_FALSE(fs::exists(blocked_path())) << "a blocked variant for a play without canPassPl";
-    GTEST_SKIP() << "no canPassPl transition: no passing lane to block";
-  }
   ASSERT_TRUE(fs::exists(blocked_path())) << "a pass play needs " << blocked_path().filename();
   const auto free_run = run_scenario(*setplay, scenario_path());
   const auto blocked = run_scenario(*setplay, blocked_path());
@@ -233,9 +245,22 @@ TEST_P(LibraryFile, BlockedPassingLaneChangesTheOutcome) {
   }
 }
 
+TEST(Library, PlaysWithoutAPassHaveNoBlockedVariantAndTheReadmeSaysWhy) {
+  const std::string readme = read_text(library_dir / "README.md");
+  const std::size_t section = readme.find("## Blocked variants");
+  ASSERT_NE(section, std::string::npos);
+  const std::string listed = readme.substr(section, readme.find("\n## ", section + 1) - section);
+  EXPECT_FALSE(pass_plays(true).empty());
+  for (const std::string& name : pass_plays(false)) {
+    EXPECT_FALSE(fs::exists(library_dir / (name + ".blocked.scenario.json"))) << name;
+    EXPECT_NE(listed.find("`" + name + "`"), std::string::npos) << name << " is not named under Blocked variants";
+  }
+}
+
 std::string test_name(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
 
 INSTANTIATE_TEST_SUITE_P(Library, LibraryFile, ::testing::ValuesIn(library_files()), test_name);
+INSTANTIATE_TEST_SUITE_P(Library, PassPlay, ::testing::ValuesIn(pass_plays(true)), test_name);
 
 // The library covers both field profiles and every seed it was built from.
 TEST(Library, CoversBothProfiles) {

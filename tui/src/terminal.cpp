@@ -45,7 +45,7 @@ class Terminal {
 
   Result<void> start() {
     if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO))
-      return Failure{"setplay tui needs a terminal (stdin and stdout are not one)"};
+      return Failure{"needs a terminal (stdin and stdout are not one)"};
     set_escdelay(25);
     screen_ = newterm(nullptr, stdout, stdin);
     if (!screen_)
