@@ -110,9 +110,14 @@ int run_preview_command(const PreviewArguments& args) {
 
   preview::Scenario scenario;
   eval::Variations variations;
-  if (!args.scenario_file.empty()) {
+  // The scenario eval takes for the same file, so that --trial i is eval's trial i.
+  const ScenarioChoice choice = choose_scenario(args.file, args.scenario_file);
+  if (args.format == "summary")
+    std::cout << "scenario: " << (choice.path.empty() ? "default" : display_name(choice.path)) << " (" << choice.why
+              << ")\n";
+  if (!choice.path.empty()) {
     eval::ScenarioFile file;
-    if (!load_scenario_file(args.scenario_file, file)) return exit_findings;
+    if (!load_scenario_file(choice.path, file)) return exit_findings;
     scenario = std::move(file.scenario);
     variations = std::move(file.variations);
   } else {
@@ -123,9 +128,16 @@ int run_preview_command(const PreviewArguments& args) {
 
   preview::PreviewOptions options;
   options.profile_override = args.profile;
+  std::optional<eval::TrialResult> as_eval_counts_it;
   if (args.trial) {
-    // Exactly trial i of `setplay eval` with the same --seed (docs/eval.md).
-    scenario = eval::trial_scenario(scenario, variations, args.seed.value_or(scenario.seed), *args.trial);
+    // Exactly trial i of `setplay eval` with the same --seed (docs/eval.md): its scenario,
+    // and it ends at the setplay's outcome, as eval's trial does.
+    const std::uint64_t base = args.seed.value_or(scenario.seed);
+    eval::EvalCase trial_case{args.file, choice.path, chosen, scenario, variations};
+    if (args.profile.empty() && args.assignment == "optimal")  // eval runs neither otherwise
+      as_eval_counts_it = eval::run_trial(trial_case, base, *args.trial);
+    scenario = eval::trial_scenario(scenario, variations, base, *args.trial);
+    options.play_on_after_end = false;
   } else {
     options.seed = args.seed;
   }
@@ -147,6 +159,10 @@ int run_preview_command(const PreviewArguments& args) {
                                      else std::cout << line << '\n';
                                      return static_cast<bool>(std::cout);
                                    });
+  if (summary_only && as_eval_counts_it)
+    std::cout << "eval counts trial " << *args.trial << " as: "
+              << (as_eval_counts_it->failure ? eval::describe(*as_eval_counts_it->failure) : std::string("finished"))
+              << '\n';
   if (args.format == "measures") std::cout << preview::measures_text(collector.measures());
   if (args.format == "measures-json") std::cout << preview::measures_json(collector.measures()) << '\n';
   std::cout.flush();
@@ -160,7 +176,9 @@ const CommandRegistration registration{{
       auto args = std::make_shared<PreviewArguments>();
       app.add_option("file", args->file, "setplay file ('-' reads stdin)")->required();
       app.add_option("--setplay", args->setplay_name, "which setplay of the file");
-      app.add_option("--scenario", args->scenario_file, "scenario JSON (docs/preview.md); default: the step-0 positions");
+      app.add_option("--scenario", args->scenario_file,
+                     "scenario JSON (docs/preview.md); default: NAME.scenario.json beside the file, as eval "
+                     "takes it, else the step-0 positions");
       app.add_option("--seed", args->seed, "random seed for kick noise (replaces the scenario's); with --trial, "
                                            "setplay eval's base seed");
       app.add_option("--trial", args->trial, "run trial i of setplay eval: the scenario's variations drawn from seed + i");

@@ -18,6 +18,7 @@ namespace {
 struct SelectArguments {
   std::string path, cases_file, scenario_file, situation, adversary, profile;
   std::string format = "table";
+  bool explore = false;  // rank by estimate + exploration bonus instead of the sure record
 };
 
 // "transverse=middle,longitudinal=their_front,radial=mid,gameMode=ck_our"
@@ -98,9 +99,14 @@ int run_select(const SelectArguments& args) {
   for (const Candidate& c : candidates)
     if (c.applicability.applies) total += eval::weighted_tries(*base, c.setplay, situation);
   for (Candidate& c : candidates) c.ranking = eval::rank_setplay(*base, c.setplay, situation, total);
-  std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-    if (a.applicability.applies != b.applicability.applies) return a.applicability.applies;
-    return a.ranking.score > b.ranking.score;
+  // The plays that apply, best first; then those that cannot be judged; then the rest.
+  const auto group = [](const Candidate& c) { return c.applicability.applies ? 0 : c.applicability.judged ? 2 : 1; };
+  std::stable_sort(candidates.begin(), candidates.end(), [&](const Candidate& a, const Candidate& b) {
+    if (group(a) != group(b)) return group(a) < group(b);
+    if (group(a) != 0) return false;
+    const double ka = eval::ranking_key(a.ranking, args.explore), kb = eval::ranking_key(b.ranking, args.explore);
+    if (ka != kb) return ka > kb;
+    return a.ranking.estimate > b.ranking.estimate;
   });
 
   std::string out;
@@ -108,8 +114,10 @@ int run_select(const SelectArguments& args) {
     nlohmann::json j = nlohmann::json::array();
     for (const Candidate& c : candidates)
       j.push_back({{"setplay", c.setplay}, {"file", c.file}, {"applies", c.applicability.applies},
-                   {"why", c.applicability.why}, {"score", c.ranking.score}, {"estimate", c.ranking.estimate},
-                   {"tries", c.ranking.tries}, {"successes", c.ranking.successes}, {"cases", c.ranking.reasons}});
+                   {"judged", c.applicability.judged}, {"why", c.applicability.why},
+                   {"estimate", c.ranking.estimate}, {"low", c.ranking.low}, {"high", c.ranking.high},
+                   {"bonus", c.ranking.bonus}, {"score", c.ranking.score}, {"tries", c.ranking.tries},
+                   {"successes", c.ranking.successes}, {"cases", c.ranking.reasons}});
     out = j.dump(2) + "\n";
   } else {
     char line[512];
@@ -117,13 +125,24 @@ int run_select(const SelectArguments& args) {
                   situation.longitudinal.c_str(), situation.radial.c_str(), situation.game_mode.c_str(),
                   situation.adversary.c_str());
     out += line;
+    out += args.explore ? "ranked by estimate + exploration bonus (--explore)\n"
+                        : "ranked by the low end of the record's 95 % interval (--explore: estimate + bonus)\n";
+    std::size_t width = 8;
+    for (const Candidate& c : candidates) width = std::max(width, c.setplay.size());
+    std::snprintf(line, sizeof line, "    %-*s  estimate  95 %% interval  bonus  weighted tries\n",
+                  static_cast<int>(width), "setplay");
+    out += line;
     int rank = 0;
     for (const Candidate& c : candidates) {
       if (c.applicability.applies) {
-        std::snprintf(line, sizeof line, "%d. %s  score %.3f (estimate %.3f from %.1f weighted tries)\n", ++rank,
-                      c.setplay.c_str(), c.ranking.score, c.ranking.estimate, c.ranking.tries);
+        const std::string number = std::to_string(++rank) + ".";
+        std::snprintf(line, sizeof line, "%-3s %-*s  %8.3f    %.3f-%.3f  %5.3f  %14.1f\n", number.c_str(),
+                      static_cast<int>(width), c.setplay.c_str(), c.ranking.estimate, c.ranking.low,
+                      c.ranking.high, c.ranking.bonus, c.ranking.tries);
+      } else if (!c.applicability.judged) {
+        std::snprintf(line, sizeof line, "?   %s cannot be judged here\n", c.setplay.c_str());
       } else {
-        std::snprintf(line, sizeof line, "-  %s does not apply\n", c.setplay.c_str());
+        std::snprintf(line, sizeof line, "-   %s does not apply\n", c.setplay.c_str());
       }
       out += line;
       out += "     " + c.applicability.why + "\n";
@@ -149,7 +168,12 @@ const CommandRegistration registration{{
       app.add_option("--format", args->format, "table or json")
           ->check(CLI::IsMember({"table", "json"}))
           ->capture_default_str();
-      app.footer("Exit status: 0 ranked, 1 bad input, 2 usage. The formula is in docs/eval.md.");
+      app.add_flag("--explore", args->explore,
+                   "rank by estimate + exploration bonus, so that untried plays get tried");
+      app.footer(
+          "Plays rank by the low end of their record's 95 % interval, so an untried play\n"
+          "comes after a proven one unless --explore. Exit status: 0 ranked, 1 bad input,\n"
+          "2 usage. The formula, with an example, is in docs/eval.md.");
       return [args] { return run_select(*args); };
     }}};
 

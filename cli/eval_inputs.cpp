@@ -10,17 +10,22 @@
 #include "setplay/json.hpp"
 
 namespace setplay::cli {
-namespace {
-
 namespace fs = std::filesystem;
 
-std::string sibling_scenario(const fs::path& file) {
+std::string sibling_scenario(const std::string& file) {
+  if (file == "-") return {};
   fs::path scenario = file;
+  if (scenario.extension() != ".setplay") return {};
   scenario.replace_extension(".scenario.json");
-  return fs::exists(scenario) ? scenario.string() : std::string();
+  std::error_code error;
+  return fs::is_regular_file(scenario, error) ? scenario.string() : std::string();
 }
 
-}  // namespace
+ScenarioChoice choose_scenario(const std::string& file, const std::string& given) {
+  if (!given.empty()) return {given, "--scenario"};
+  if (std::string sibling = sibling_scenario(file); !sibling.empty()) return {std::move(sibling), "beside the file"};
+  return {"", "none given and none beside the file: the default scenario, the step-0 positions"};
+}
 
 bool load_scenario_file(const std::string& path, eval::ScenarioFile& out) {
   const Result<std::string> text = read_input(path);

@@ -19,6 +19,16 @@ struct EvalInputs {
 // Prints what is wrong (located) to stderr and returns false on bad input.
 bool load_eval_inputs(const std::string& path, const std::string& scenario_file, EvalInputs& inputs);
 
+// The scenario a command runs a setplay file in, by one rule for preview, eval, select
+// and the editors (docs/eval.md): the one given, else NAME.scenario.json beside
+// NAME.setplay, else none (the default scenario). `why` says which, for people.
+struct ScenarioChoice {
+  std::string path;  // empty: the default scenario
+  std::string why;
+};
+ScenarioChoice choose_scenario(const std::string& file, const std::string& given);
+std::string sibling_scenario(const std::string& file);  // empty when there is none
+
 // A scenario file with its variations; prints what is wrong and returns false.
 bool load_scenario_file(const std::string& path, eval::ScenarioFile& out);
 

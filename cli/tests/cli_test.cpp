@@ -337,9 +337,12 @@ TEST_F(Cli, TheProfileComesFromTheOptionTheSiblingScenarioOrTheCoordinates) {
   // A Middle-Size play without a scenario: its coordinates say msl.
   EXPECT_EQ(field_of({"preview", "--format", "summary", "mid.setplay"}), "msl");
   EXPECT_EQ(field_of({"preview", "--format", "summary", "--profile", "rcss2d", "mid.setplay"}), "rcss2d");
-  // A scenario beside the file names the field, whatever the coordinates.
-  spit(file("mid.scenario.json"), R"({"profile": "rcss2d"})");
+  // A scenario beside the file names the field, whatever the coordinates, and is the one
+  // preview runs (as eval does).
+  spit(file("mid.scenario.json"), R"({"profile": "rcss2d", "playMode": "ck_our", "ball": {"x": 8.85, "y": 5.85},
+    "ourPlayers": [{"number": 2, "x": 9.1, "y": 6.1}, {"number": 3, "x": 6, "y": 2.8}, {"number": 4, "x": 4.5, "y": -1.5}]})");
   EXPECT_EQ(field_of({"preview", "--format", "summary", "mid.setplay"}), "rcss2d");
+  EXPECT_EQ(run({"preview", "--format", "summary", "mid.setplay"}).out.rfind("scenario: mid.scenario.json (beside the file)\n", 0), 0u);
   fs::remove(file("mid.scenario.json"));
   // check validates named regions and geometry on the chosen field.
   const Outcome chosen = run({"check", "mid.setplay"});
@@ -605,15 +608,13 @@ TEST_F(Cli, EvalRecordsCasesAndSelectRanksTheBetterPlayFirst) {
   const Outcome select = run({"select", "plays", "--cases", "cbr.conf", "--scenario", "plays/thesis_corner.scenario.json",
                               "--adversary", "helios"});
   ASSERT_EQ(select.exit_code, 0) << select.err;
-  const auto first = select.out.find("1. "), second = select.out.find("2. ");
-  ASSERT_NE(second, std::string::npos) << select.out;
-  EXPECT_EQ(select.out.substr(first, 15), "1. simpleCorner") << select.out;
-  EXPECT_NE(select.out.find("2. dudCorner"), std::string::npos) << select.out;
+  EXPECT_TRUE(std::regex_search(select.out, std::regex(R"(\n1\.\s+simpleCorner\s)"))) << select.out;
+  EXPECT_TRUE(std::regex_search(select.out, std::regex(R"(\n2\.\s+dudCorner\s)"))) << select.out;
 
   const Outcome kick_off = run({"select", "plays", "--cases", "cbr.conf", "--situation",
                                 "transverse=middle,longitudinal=our_front,radial=far,gameMode=ko_our"});
   ASSERT_EQ(kick_off.exit_code, 0) << kick_off.err;
-  EXPECT_NE(kick_off.out.find("-  dudCorner does not apply"), std::string::npos) << kick_off.out;
+  EXPECT_NE(kick_off.out.find("-   dudCorner does not apply"), std::string::npos) << kick_off.out;
 
   spit(file("broken.conf"), cases + "(case :setplayName x :numTries many)\n");
   const Outcome broken = run({"select", "plays", "--cases", "broken.conf", "--scenario", "plays/dud.scenario.json"});
@@ -622,6 +623,25 @@ TEST_F(Cli, EvalRecordsCasesAndSelectRanksTheBetterPlayFirst) {
   EXPECT_NE(broken.err.find("expected a non-negative integer after `:numTries`"), std::string::npos) << broken.err;
   EXPECT_EQ(run({"select", "plays", "--cases", "cbr.conf"}).exit_code, 2) << "a situation is needed";
   EXPECT_EQ(run({"select", "plays", "--cases", "cbr.conf", "--situation", "transverse=sideways"}).exit_code, 2);
+}
+
+// Issue 25: `preview --trial i` is eval's trial i, with the scenario eval takes (the one
+// beside the file) when none is given.
+TEST_F(Cli, PreviewTrialIsEvalsTrialWithTheSameScenario) {
+  const Outcome eval = run({"eval", library("fivedpo_free_kick.setplay"), "--trials", "200"});
+  ASSERT_EQ(eval.exit_code, 0) << eval.err;
+  std::smatch lost;
+  ASSERT_TRUE(std::regex_search(eval.out, lost, std::regex(R"(ballLost \((\w+)\) in step (\d) +\d+ +[\d.]+ % +e\.g\. trial (\d+))")))
+      << eval.out;
+  const Outcome preview = run({"preview", library("fivedpo_free_kick.setplay"), "--trial", lost[3].str(), "--format", "summary"});
+  EXPECT_NE(preview.out.find("scenario: "), std::string::npos);
+  EXPECT_NE(preview.out.find("fivedpo_free_kick.scenario.json (beside the file)"), std::string::npos) << preview.out;
+  EXPECT_NE(preview.out.find("ball_lost"), std::string::npos) << "eval's trial " << lost[3] << " lost the ball:\n"
+                                                                << preview.out;
+  EXPECT_NE(preview.out.find("eval counts trial " + lost[3].str() + " as: ballLost (" + lost[1].str() + ") in step " +
+                             lost[2].str() + "\n"),
+            std::string::npos)
+      << preview.out;
 }
 
 TEST_F(Cli, TuiWithoutATerminalSaysSoOnceAndFails) {

@@ -1,5 +1,6 @@
 // cbr.conf: reading (strict, located), writing, recording trials, and ranking.
 #include "setplay/eval/cases.hpp"
+#include "setplay/eval/eval.hpp"
 
 #include <algorithm>
 #include <array>
@@ -250,7 +251,11 @@ Ranking rank_setplay(const CaseBase& base, const std::string& setplay_name, cons
   }
   if (r.reasons.empty()) r.reasons.emplace_back("no case in this play mode: the estimate is the prior, 1/2");
   r.estimate = (r.successes + 1) / (r.tries + 2);
-  r.score = r.estimate + kExploration * std::sqrt(std::log(total_tries + 1) / (r.tries + 1));
+  r.bonus = kExploration * std::sqrt(std::log(total_tries + 1) / (r.tries + 1));
+  r.score = r.estimate + r.bonus;
+  const Interval interval = weighted_wilson_interval(r.successes, r.tries);
+  r.low = interval.low;
+  r.high = interval.high;
   return r;
 }
 

@@ -236,15 +236,18 @@ Result<EvalResult> merge(const std::vector<EvalResult>& shards) {
   return merged;
 }
 
-Interval wilson_interval(std::uint64_t successes, std::uint64_t n, double z) {
-  if (n == 0) return {};
-  const double nn = static_cast<double>(n);
-  const double p = static_cast<double>(successes) / nn;
+Interval weighted_wilson_interval(double successes, double n, double z) {
+  if (n <= 0) return {};
+  const double p = std::clamp(successes / n, 0.0, 1.0);
   const double z2 = z * z;
-  const double centre = (p + z2 / (2 * nn)) / (1 + z2 / nn);
-  const double half = z / (1 + z2 / nn) * std::sqrt(p * (1 - p) / nn + z2 / (4 * nn * nn));
+  const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);
+  const double half = z / (1 + z2 / n) * std::sqrt(p * (1 - p) / n + z2 / (4 * n * n));
   // The ends are exact where they must be: none or all of the trials worked.
-  return {successes == 0 ? 0.0 : std::max(0.0, centre - half), successes == n ? 1.0 : std::min(1.0, centre + half)};
+  return {p == 0 ? 0.0 : std::max(0.0, centre - half), p == 1 ? 1.0 : std::min(1.0, centre + half)};
+}
+
+Interval wilson_interval(std::uint64_t successes, std::uint64_t n, double z) {
+  return weighted_wilson_interval(static_cast<double>(successes), static_cast<double>(n), z);
 }
 
 double success_rate(const PlayResult& play) {

@@ -95,32 +95,32 @@ std::optional<bool> judge(const Condition& c, const BallOnlyPlaces& places, cons
 
 Applicability applies_in_scenario(const Setplay& setplay, const preview::Scenario& scenario) {
   const FieldProfile* profile = find_profile(scenario.profile);
-  if (!profile) return {false, "unknown field profile " + scenario.profile};
+  if (!profile) return {false, true, "unknown field profile " + scenario.profile};
   const Step* zero = step_zero(setplay);
-  if (!zero) return {false, "no step 0"};
+  if (!zero) return {false, true, "no step 0"};
   const ScenarioWorld world(scenario, *profile);
   exec::SelectionOptions options;
   options.goalkeeper = scenario.goalkeeper;
   const auto roles = exec::select_participants(setplay, world, options);
-  if (!roles) return {false, "cannot be staffed: " + roles.error().message};
-  if (!zero->condition) return {true, "step 0 has no condition"};
+  if (!roles) return {false, true, "cannot be staffed: " + roles.error().message};
+  if (!zero->condition) return {true, true, "step 0 has no condition"};
   exec::ConditionReport report;
   const bool holds = exec::Situation(world, *roles).evaluate(*zero->condition, &report);
-  return {holds, "step 0: " + report_text(report)};
+  return {holds, true, "step 0: " + report_text(report)};
 }
 
 Applicability applies_in_situation(const Setplay& setplay, const FieldProfile& profile, const Features& situation) {
   const Step* zero = step_zero(setplay);
-  if (!zero) return {false, "no step 0"};
-  if (!zero->condition) return {true, "step 0 has no condition"};
+  if (!zero) return {false, true, "no step 0"};
+  if (!zero->condition) return {true, true, "step 0 has no condition"};
   const auto ball = band_centre(profile, situation);
-  if (!ball) return {false, "unknown bands"};
+  if (!ball) return {false, true, "unknown bands"};
   std::vector<std::string> unjudged;
   const auto value = judge(*zero->condition, BallOnlyPlaces(profile, *ball), situation, unjudged);
-  if (value) return {*value, std::string("step 0's condition is ") + (*value ? "true" : "false") + " there"};
+  if (value) return {*value, true, std::string("step 0's condition is ") + (*value ? "true" : "false") + " there"};
   std::string names;
   for (const auto& name : unjudged) names += (names.empty() ? "" : ", ") + name;
-  return {true, "step 0's condition holds as far as it can be judged without players (" + names + " not judged)"};
+  return {false, false, "step 0's condition cannot be judged without players (" + names + " not judged)"};
 }
 
 }  // namespace setplay::eval

@@ -396,5 +396,46 @@ TEST(Selection, AClearlyBetterPlayRanksFirstAndOnlyPlaysThatApply) {
   EXPECT_GT(untried.score - untried.estimate, good.score - good.estimate);
 }
 
+// Issue 25: at a corner, an untried open-play drill ranked above a corner that worked 100
+// times in 100. By default the sure record ranks; exploration is asked for.
+TEST(Selection, AnUntriedPlayRanksAboveAProvenOneOnlyWhenExplorationIsAskedFor) {
+  const Loaded corner = load("thesis_corner.setplay", "thesis_corner.scenario.json");
+  const Features here = features_at(*find_profile("rcss2d"), corner.scenario.scenario.ball, "ck_our", "any");
+  CaseBase base;
+  record_trials(base, "proven", here, 100, 0);
+  const double total = weighted_tries(base, "proven", here) + weighted_tries(base, "drill", here);
+  const Ranking proven = rank_setplay(base, "proven", here, total);
+  const Ranking drill = rank_setplay(base, "drill", here, total);
+  for (const Ranking* r : {&proven, &drill}) {
+    EXPECT_GE(r->estimate, 0.0);
+    EXPECT_LE(r->estimate, 1.0);
+    EXPECT_LE(r->low, r->estimate);
+    EXPECT_GE(r->high, r->estimate);
+    EXPECT_NEAR(r->score, r->estimate + r->bonus, 1e-12) << "the bonus is its own column";
+  }
+  EXPECT_EQ(drill.low, 0.0);
+  EXPECT_EQ(drill.high, 1.0);
+  EXPECT_GT(ranking_key(proven, false), ranking_key(drill, false));
+  EXPECT_GT(ranking_key(drill, true), ranking_key(proven, true));
+}
+
+TEST(Selection, AStepZeroThatCannotBeJudgedWithoutPlayersIsNotTakenAsApplying) {
+  const ParseResult parsed = parse(R"((setplay :name drill :id 3 :players (list a b)
+  :steps (seq (step :id 0 :leadPlayer a :participants (list a b)
+    :condition (and (playm ck_our) (bowner :players (list (player :team our :number 0))))
+    :transitions (list (finish))))))");
+  ASSERT_FALSE(has_errors(parsed.diagnostics));
+  const FieldProfile& profile = *find_profile("rcss2d");
+  Features corner = features_at(profile, {52, 34}, "ck_our", "any");
+  const Applicability unknown = applies_in_situation(parsed.document.setplays.front(), profile, corner);
+  EXPECT_FALSE(unknown.applies);
+  EXPECT_FALSE(unknown.judged);
+  EXPECT_NE(unknown.why.find("bowner"), std::string::npos) << unknown.why;
+  corner.game_mode = "ko_our";
+  const Applicability judged_false = applies_in_situation(parsed.document.setplays.front(), profile, corner);
+  EXPECT_FALSE(judged_false.applies);
+  EXPECT_TRUE(judged_false.judged) << "a false part decides an and: " << judged_false.why;
+}
+
 }  // namespace
 }  // namespace setplay::eval

@@ -64,6 +64,32 @@ TEST(StrategyFile, TheShippedFilesDecodeAndEncodeBackToTheSameStrategy) {
   EXPECT_EQ(four_four_two->our_formation().positionings.size(), 10u);
 }
 
+// docs/profiles.md: y points to the right of a player attacking +x. A positioning named
+// for a side stands on it, home and region both.
+TEST(StrategyFile, TheShippedFilesPutLeftAtNegativeYAndRightAtPositiveY) {
+  for (const char* name : {"cambada_2008.strategy.json", "rcss2d_442.strategy.json"}) {
+    auto strategy = decode_strategy(read_library(name));
+    ASSERT_TRUE(strategy.ok()) << name;
+    int sided = 0;
+    for (const Formation& formation : strategy->formations)
+      for (const Positioning& p : formation.positionings) {
+        const bool left = p.name.find("left") != std::string::npos;
+        const bool right = p.name.find("right") != std::string::npos;
+        if (left == right) continue;
+        ++sided;
+        const double centre = (p.region.min.y + p.region.max.y) / 2;
+        if (left) {
+          EXPECT_LT(p.home.y, 0) << name << " " << p.name;
+          EXPECT_LT(centre, 0) << name << " " << p.name << "'s region";
+        } else {
+          EXPECT_GT(p.home.y, 0) << name << " " << p.name;
+          EXPECT_GT(centre, 0) << name << " " << p.name << "'s region";
+        }
+      }
+    EXPECT_GE(sided, 2) << name;
+  }
+}
+
 TEST(StrategyFile, DecodesFieldsAndDefaults) {
   auto s = decode_strategy(kSmall);
   ASSERT_TRUE(s.ok()) << s.error().message;

@@ -65,13 +65,21 @@ void record_trials(CaseBase& base, const std::string& setplay_name, const Featur
 // The ranking (docs/eval.md): the cases in the same play mode weigh by how many of the
 // other features match; the estimate is (successes + 1) / (tries + 2) over them, and the
 // score adds an exploration term for plays tried little.
+// A play's record in a situation (docs/eval.md, "Ranking"). `estimate` is its success
+// rate, in [0, 1] (Laplace: ½ untried); `low`-`high` the 95 % Wilson interval of the
+// weighted record ([0, 1] untried); `bonus` the exploration term. By default plays rank
+// by `low`, what the record shows for sure, so an untried play comes after a proven
+// one; with exploration (`select --explore`) by `score` = estimate + bonus (UCB1).
 struct Ranking {
   std::string setplay_name;
-  double score = 0, estimate = 0;
+  double score = 0, estimate = 0, bonus = 0;
+  double low = 0, high = 1;
   double tries = 0, successes = 0;  // weighted
   std::vector<std::string> reasons;
 };
 inline constexpr double kExploration = 0.5;
+// The key the plays are ordered by, highest first.
+inline double ranking_key(const Ranking& r, bool explore) { return explore ? r.score : r.low; }
 Ranking rank_setplay(const CaseBase& base, const std::string& setplay_name, const Features& situation,
                      double total_tries);
 // The weighted tries of a play in a situation (the exploration term's N sums them).

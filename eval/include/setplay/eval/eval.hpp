@@ -114,6 +114,8 @@ struct Interval {
   double low = 0, high = 1;
 };
 Interval wilson_interval(std::uint64_t successes, std::uint64_t n, double z = 1.959963984540054);
+// The same for weighted counts (select's cases count with weights ½ᵏ); [0, 1] when n is 0.
+Interval weighted_wilson_interval(double successes, double n, double z = 1.959963984540054);
 
 // Readings of a play's sums.
 double success_rate(const PlayResult& play);            // finished / trials

@@ -12,7 +12,8 @@ namespace setplay::eval {
 
 struct Applicability {
   bool applies = false;
-  std::string why;  // for people: the condition's value, or what could not be judged
+  bool judged = true;  // false: the condition could not be decided there (then !applies)
+  std::string why;     // for people: the condition's value, or what could not be judged
 };
 
 // On the scenario's world at cycle 0: our players and the opponents where it puts them,
@@ -20,8 +21,9 @@ struct Applicability {
 Applicability applies_in_scenario(const Setplay& setplay, const preview::Scenario& scenario);
 
 // On features alone: the ball at the centre of its bands and the play mode. Conditions
-// about players cannot be judged there and do not exclude the setplay (an `and` is
-// false only when a part that can be judged is false).
+// about players cannot be judged there: an `and` is false when a part that can be judged
+// is false; a condition whose value depends on such a part is not judged, and the setplay
+// is not taken as applying (a coach reads "cannot be judged", not "applies").
 Applicability applies_in_situation(const Setplay& setplay, const FieldProfile& profile, const Features& situation);
 
 }  // namespace setplay::eval
