@@ -167,6 +167,26 @@ TEST_P(LibraryFile, LoadsInTheFcPortugalAgentWithOnlyTheWarningsItCannotAvoid) {
   EXPECT_TRUE(exported.ok()) << describe(exported.diagnostics, setplay_path().filename(), text_);
 }
 
+// The thesis corner's scenario is the paper's empty demo (no opponent): its defended
+// variant holds what a real opponent puts there, a keeper and markers.
+TEST(Library, TheThesisCornerHasADefendedScenarioBesideItsEmptyDemo) {
+  const Result<preview::Scenario> defended =
+      preview::parse_scenario(read_text(library_dir / "thesis_corner.defended.scenario.json"));
+  ASSERT_TRUE(defended) << describe(defended.error());
+  const auto count = [&](std::string_view behaviour) {
+    return std::count_if(defended->opponents.begin(), defended->opponents.end(),
+                         [&](const auto& o) { return o.behaviour == behaviour; });
+  };
+  EXPECT_EQ(count("keeper"), 1);
+  EXPECT_GE(count("mark_nearest"), 2);
+  const ParseResult corner = parse(read_text(library_dir / "thesis_corner.setplay"));
+  ASSERT_EQ(corner.document.setplays.size(), 1u);
+  const auto run = run_scenario(corner.document.setplays.front(), library_dir / "thesis_corner.defended.scenario.json");
+  ASSERT_TRUE(run.scenario_error.empty()) << run.scenario_error;
+  EXPECT_NE(run.summary.outcome, preview::Outcome::error) << run.summary.reason;
+  EXPECT_NE(read_text(library_dir / "README.md").find("thesis_corner.defended.scenario.json"), std::string::npos);
+}
+
 TEST(Library, TheAgentWarningsItKeepsAreExplainedInTheReadme) {
   const std::string readme = read_text(library_dir / "README.md");
   const std::size_t section = readme.find("## Under the FC Portugal agent");

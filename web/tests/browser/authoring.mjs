@@ -24,7 +24,8 @@ const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !
 
 const MAX_ACTIONS = 12;
 
-test('a pass-then-shoot in at most 12 actions, by drawing', { skip: ready || false, timeout: 180000 }, async (t) => {
+test('a pass-then-shoot in at most 12 actions, by drawing', { timeout: 180000 }, async (t) => {
+  assert.equal(ready, null, ready);  // a missing binary or bundle is a failed build
   const library = mkdtempSync(join(tmpdir(), 'setplay-authoring-'));
   writeFileSync(join(library, 'thesis_corner.setplay'), fixture);
   const server = await startServer(library);

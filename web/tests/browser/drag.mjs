@@ -126,7 +126,8 @@ const DRAGS = [
   },
 ];
 
-test('every draggable thing survives a drag at realistic event rates', { skip: ready || false, timeout: 600000 }, async (t) => {
+test('every draggable thing survives a drag at realistic event rates', { timeout: 600000 }, async (t) => {
+  assert.equal(ready, null, ready);  // a missing binary or bundle is a failed build
   const library = mkdtempSync(join(tmpdir(), 'setplay-drag-'));
   writeFileSync(join(library, 'drag_demo.setplay'), fixture);
   const server = await startServer(library);

@@ -18,7 +18,8 @@ process.env.SETPLAY_WEB = resolve(arg('web', join(repo, 'build', 'share', 'setpl
 const artifacts = resolve(arg('artifacts', tmpdir()));
 const ready = !existsSync(process.env.SETPLAY_BIN) ? 'no setplay binary' : !existsSync(join(process.env.SETPLAY_WEB, 'app.js')) ? 'no bundle' : null;
 
-test('the Evaluate panel', { skip: ready || false, timeout: 240000 }, async (t) => {
+test('the Evaluate panel', { timeout: 240000 }, async (t) => {
+  assert.equal(ready, null, ready);  // a missing binary or bundle is a failed build
   const library = mkdtempSync(join(tmpdir(), 'setplay-eval-'));
   for (const name of readdirSync(join(repo, 'setplays'))) {
     if (/^(thesis_corner|fivedpo_free_kick)\.(setplay|scenario\.json|blocked\.scenario\.json)$/.test(name)) cpSync(join(repo, 'setplays', name), join(library, name));

@@ -28,7 +28,8 @@ const corner = readFileSync(join(repo, 'setplays', 'thesis_corner.setplay'), 'ut
 const STEPS = 20;
 const near = (a, b, tol, what) => assert.ok(Math.abs(a - b) <= tol, `${what}: ${a} is not within ${tol} of ${b}`);
 
-test('the formation editor edits a strategy file through the server', { skip: ready || false, timeout: 240000 }, async (t) => {
+test('the formation editor edits a strategy file through the server', { timeout: 240000 }, async (t) => {
+  assert.equal(ready, null, ready);  // a missing binary or bundle is a failed build
   const library = mkdtempSync(join(tmpdir(), 'setplay-formation-'));
   const file = join(library, 'cambada.strategy.json');
   writeFileSync(file, strategy);

@@ -21,7 +21,8 @@ process.env.SETPLAY_BIN = setplayBin;
 process.env.SETPLAY_WEB = webRoot;
 const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !existsSync(join(webRoot, 'app.js')) ? `no bundle in ${webRoot}` : null;
 
-test('the preview player explains a run', { skip: ready || false, timeout: 240000 }, async (t) => {
+test('the preview player explains a run', { timeout: 240000 }, async (t) => {
+  assert.equal(ready, null, ready);  // a missing binary or bundle is a failed build
   const library = mkdtempSync(join(tmpdir(), 'setplay-player-'));
   const setplays = join(repo, 'setplays');
   for (const f of ['thesis_corner.setplay', 'thesis_corner.scenario.json', 'thesis_corner.blocked.scenario.json'])

@@ -43,7 +43,9 @@ function nth(text, needle, n) {
 
 const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !existsSync(join(webRoot, 'app.js')) ? `no bundle in ${webRoot} (run node web/build.mjs)` : null;
 
-test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async (t) => {
+// No skips of our own making: a missing binary or bundle is a failed build, so it fails.
+test('the editor in a browser', { timeout: 240000 }, async (t) => {
+  assert.equal(ready, null, ready);
   const library = mkdtempSync(join(tmpdir(), 'setplay-library-'));
   const file = join(library, 'thesis_corner.setplay');
   writeFileSync(file, fixture);
@@ -54,8 +56,7 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
   writeFileSync(join(library, 'step0_role.setplay'), step0Role);
   // A library file with preview scenarios beside it, when the library has one.
   const cambada = join(repo, 'setplays', 'cambada_corner_kick');
-  const withScenarios = existsSync(cambada + '.setplay') && existsSync(cambada + '.scenario.json');
-  if (withScenarios) for (const f of ['.setplay', '.scenario.json']) cpSync(cambada + f, join(library, 'cambada_corner_kick' + f));
+  for (const f of ['.setplay', '.scenario.json']) cpSync(cambada + f, join(library, 'cambada_corner_kick' + f));
   // A Middle-Size play with no scenario beside it: only its coordinates tell the field.
   cpSync(join(repo, 'setplays', 'cambada_kick_off.setplay'), join(library, 'mid_size_kick_off.setplay'));
   const server = await startServer(library);
@@ -475,18 +476,16 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       await open('thesis_corner');
       await open('mid_size_kick_off');
       assert.deepEqual(await fieldOf(), ['rcss2d', 'your choice'], 'the choice is remembered for that file');
-      if (withScenarios) {
-        await open('cambada_corner_kick');
-        assert.deepEqual(await fieldOf(), ['msl', 'from the scenario']);
-      }
+      await open('cambada_corner_kick');
+      assert.deepEqual(await fieldOf(), ['msl', 'from the scenario']);
       await open('thesis_corner');
     });
 
-    await t.test('a library scenario runs in the preview', { skip: withScenarios ? false : 'no library file with scenarios' }, async (st) => {
+    await t.test('a library scenario runs in the preview', async () => {
       await page.locator('.files button.file[data-name="cambada_corner_kick"]').click();
       await waitModel();
       const select = page.locator('select[aria-label="Preview scenario"]');
-      if (await select.isHidden()) { st.skip('this server does not list scenarios'); return; }
+      assert.ok(await select.isVisible(), 'the library lists the file\'s scenario, so the menu shows it');
       await select.selectOption('cambada_corner_kick');
       await page.locator('button', { hasText: 'Run preview' }).click();
       await page.locator('.badge.outcome').waitFor({ timeout: 30000 });

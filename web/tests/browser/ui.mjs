@@ -47,7 +47,8 @@ const boxesOf = (page, selector) => page.evaluate((sel) => [...document.querySel
   .map((e) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height, name: e.id || e.className?.baseVal || e.className }; }), selector);
 const overlap = (a, b) => a.x < b.x + b.w - 0.5 && b.x < a.x + a.w - 0.5 && a.y < b.y + b.h - 0.5 && b.y < a.y + a.h - 0.5;
 
-test('the editor page: windows, graph, conflicts, downloads, server state', { skip: ready || false, timeout: 240000 }, async (t) => {
+test('the editor page: windows, graph, conflicts, downloads, server state', { timeout: 240000 }, async (t) => {
+  assert.equal(ready, null, ready);  // a missing binary or bundle is a failed build
   const library = mkdtempSync(join(tmpdir(), 'setplay-ui-'));
   const file = join(library, 'thesis_corner.setplay');
   writeFileSync(file, fixture);

@@ -25,7 +25,8 @@ process.env.SETPLAY_WEB = webRoot;
 const fixture = readFileSync(join(webDir, 'tests', 'fixtures', 'drag_demo.setplay'), 'utf8');
 const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !existsSync(join(webRoot, 'app.js')) ? `no bundle in ${webRoot}` : null;
 
-test('undo and redo go through setplay and scenario edits in the order they were made', { skip: ready || false, timeout: 240000 }, async (t) => {
+test('undo and redo go through setplay and scenario edits in the order they were made', { timeout: 240000 }, async (t) => {
+  assert.equal(ready, null, ready);  // a missing binary or bundle is a failed build
   const library = mkdtempSync(join(tmpdir(), 'setplay-undo-'));
   const file = join(library, 'drag_demo.setplay');
   writeFileSync(file, fixture);
