@@ -21,8 +21,21 @@
 namespace setplay {
 namespace {
 
-// The refusals of docs/language.md: A, C, D, E, J, and the older W211 and W270.
-const std::set<std::string> kRefusals = {"W301", "W302", "W303", "W271", "W306", "W211", "W270"};
+// The refusals of docs/language.md, from the target's table: A, C, D, E, J, K, P and the
+// older W211 and W270. The rows the export writes with a warning (K'-O, Q) never refuse.
+std::set<std::string> rows_where(TargetExport what) {
+  std::set<std::string> codes;
+  for (const TargetRule& rule : target_rules(Target::fcportugal))
+    if (rule.export_does == what) codes.insert(std::string(rule.code));
+  return codes;
+}
+const std::set<std::string> kRefusals = rows_where(TargetExport::refuses);
+const std::set<std::string> kWarnings = rows_where(TargetExport::warns);
+
+TEST(ExportProperty, TheRefusalsAreTheDocumentedRows) {
+  EXPECT_EQ(kRefusals, (std::set<std::string>{"W301", "W302", "W303", "W271", "W306", "W307", "W313", "W211", "W270"}));
+  EXPECT_EQ(kWarnings, (std::set<std::string>{"W308", "W309", "W310", "W311", "W312", "W314"}));
+}
 
 struct Tally {
   int exported = 0;
@@ -59,6 +72,13 @@ void check_export(const std::string& text, const std::string& what, Tally& tally
     return;
   }
   ++tally.exported;
+  // What the agent plays otherwise than meant is told, located, and written as it is.
+  for (const Diagnostic& d : exported.diagnostics)
+    if (kWarnings.count(d.code) != 0) {
+      ++tally.by_code[d.code];
+      EXPECT_EQ(d.severity, Severity::warning) << what << ": " << d.code;
+      EXPECT_FALSE(d.span.empty()) << what << ": unlocated " << d.code;
+    }
   EXPECT_EQ(test_support::fcportugal_violations(exported.text), std::vector<std::string>{})
       << what << "\n" << exported.text;
   ParseResult reread = parse(exported.text);

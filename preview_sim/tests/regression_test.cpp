@@ -32,7 +32,7 @@ Scenario library_scenario(const std::string& name) {
 // ---- 1. a kicker does not trap its own slow pass
 TEST(Regression, ThrowInWithASlowPassInsteadOfTheDribbleFinishes) {
   std::string text = library_file("cambada_throw_in.setplay");
-  const std::string dribble = "(dribble :region (pt :player replacer))";
+  const std::string dribble = "(dribble :region (pt :x 4.77 :y 5.08))";  // to the Replacer's spot
   const std::size_t at = text.find(dribble);
   ASSERT_NE(at, std::string::npos);
   text.replace(at, dribble.size(), "(bto :players (list replacer) :type slow)");

@@ -317,7 +317,7 @@ TEST(PreviewRegistryExpiry, ExpiredPreviewsAreGone) {
 // ------------------------------------------------------------- the real process
 
 TEST(ServeProcess, PrintsItsUrlServesAndStopsCleanlyOnSigterm) {
-  if (!std::filesystem::exists(SETPLAY_BIN)) GTEST_SKIP() << "build the setplay target first";
+  ASSERT_TRUE(std::filesystem::exists(SETPLAY_BIN)) << "the setplay program is part of the build";
   auto library = make_temp_dir("setplay-serve-");
   write_file(library / "corner.setplay", thesis_corner());
   int out[2];

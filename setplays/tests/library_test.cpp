@@ -173,12 +173,12 @@ TEST(Library, TheThesisCornerHasADefendedScenarioBesideItsEmptyDemo) {
   const Result<preview::Scenario> defended =
       preview::parse_scenario(read_text(library_dir / "thesis_corner.defended.scenario.json"));
   ASSERT_TRUE(defended) << describe(defended.error());
-  const auto count = [&](std::string_view behaviour) {
+  const auto count = [&](preview::OpponentBehaviour behaviour) {
     return std::count_if(defended->opponents.begin(), defended->opponents.end(),
                          [&](const auto& o) { return o.behaviour == behaviour; });
   };
-  EXPECT_EQ(count("keeper"), 1);
-  EXPECT_GE(count("mark_nearest"), 2);
+  EXPECT_EQ(count(preview::OpponentBehaviour::keeper), 1);
+  EXPECT_GE(count(preview::OpponentBehaviour::mark_nearest), 2);
   const ParseResult corner = parse(read_text(library_dir / "thesis_corner.setplay"));
   ASSERT_EQ(corner.document.setplays.size(), 1u);
   const auto run = run_scenario(corner.document.setplays.front(), library_dir / "thesis_corner.defended.scenario.json");
