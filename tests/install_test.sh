@@ -36,7 +36,8 @@ cd "$prefix/share"
   fail "the installed setplay cannot check the installed library"
 # The default scenario plays the profile's default strategy, compiled in (docs/formations.md):
 # an installed preview shows formation roles with no data file to find.
-formation_trace=$("$prefix/bin/setplay" preview "$prefix/share/setplay/setplays/cambada_free_kick.setplay" || true)
+# (from stdin: a file beside its scenario plays that scenario, which names no strategy)
+formation_trace=$("$prefix/bin/setplay" preview - < "$prefix/share/setplay/setplays/cambada_free_kick.setplay" || true)
 grep -q '"teamRole":"supporter"' <<<"$formation_trace" || fail "the installed setplay preview plays no formation"
 [ -f "$prefix/share/setplay/setplays/cambada_2008.strategy.json" ] || fail "the strategy files are not installed"
 banner=$(mktemp -p "$prefix")

@@ -1,6 +1,8 @@
 // The coordination measures of a trace (preview_sim/measures.hpp, docs/formations.md).
 #include "preview_sim/measures.hpp"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -73,30 +75,36 @@ std::string measures_text(const Measures& m) {
   const double seconds = static_cast<double>(m.cycles) * m.cycle_seconds;
   out += "measures over " + fixed(seconds) + " s of play, " + fixed(static_cast<double>(m.robot_cycles) * m.cycle_seconds) +
          " robot-seconds of our field robots (seed 000, Tables 5-8)\n";
+  // Each value right-aligned under its column's heading, so the table reads as one.
+  const auto cell = [](const std::string& value, std::size_t width) {
+    return std::string(value.size() < width ? width - value.size() : 0, ' ') + value;
+  };
+  const auto name_cell = [](std::string name) {
+    name.resize(std::max<std::size_t>(16, name.size() + 1), ' ');
+    return name;
+  };
+  constexpr const char* kStates[] = {"openPlay", "setPieceFor", "setPieceAgainst"};
   out += "\nrole            % time";
-  for (const char* state : {"openPlay", "setPieceFor", "setPieceAgainst"}) out += "  " + std::string(state);
+  for (const char* state : kStates) out += "  " + std::string(state);
   out += "\n";
   for (const auto& [role, cycles] : m.role_cycles) {
-    std::string line = role;
-    line.resize(16, ' ');
-    line += fixed(percent(cycles, m.robot_cycles));
-    for (const char* state : {"openPlay", "setPieceFor", "setPieceAgainst"}) {
+    std::string line = name_cell(role) + cell(fixed(percent(cycles, m.robot_cycles)), 6);
+    for (const char* state : kStates) {
       std::uint64_t in_state = 0, total = 0;
       if (auto it = m.role_cycles_by_state.find(state); it != m.role_cycles_by_state.end()) {
         for (const auto& [r, c] : it->second) total += c;
         if (auto r = it->second.find(role); r != it->second.end()) in_state = r->second;
       }
-      line += "  " + (total ? fixed(percent(in_state, total)) : std::string("-"));
+      line += "  " + cell(total ? fixed(percent(in_state, total)) : std::string("-"), std::string_view(state).size());
     }
     out += line + "\n";
   }
   std::uint64_t striker_cycles = m.role_cycles.count("striker") ? m.role_cycles.at("striker") : 0;
   out += "\nbehaviour       % time (any role)  % time (striker)\n";
   for (const auto& [behaviour, cycles] : m.behaviour_cycles) {
-    std::string line = behaviour;
-    line.resize(16, ' ');
     const auto as_striker = m.striker_behaviour_cycles.count(behaviour) ? m.striker_behaviour_cycles.at(behaviour) : 0;
-    out += line + fixed(percent(cycles, m.robot_cycles)) + "  " + fixed(percent(as_striker, striker_cycles)) + "\n";
+    out += name_cell(behaviour) + cell(fixed(percent(cycles, m.robot_cycles)), 17) + "  " +
+           cell(fixed(percent(as_striker, striker_cycles)), 16) + "\n";
   }
   const double robot_minutes = minutes(m);
   out += "\nrole changes per minute          " + fixed(robot_minutes > 0 ? static_cast<double>(m.role_changes) / robot_minutes : 0, 2) + "\n";

@@ -3,6 +3,7 @@
 // strategy file, and determinism.
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "formation_players.hpp"
 #include "preview_sim/measures.hpp"
@@ -283,6 +284,21 @@ TEST(Measures, CountRoleTimeChangesInconsistencyAndDistanceToTarget) {
   const auto j = nlohmann::json::parse(measures_json(m));
   EXPECT_DOUBLE_EQ(j["strikerInconsistencySeconds"].get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(j["rolePercent"]["striker"].get<double>(), 62.5);
+  // Both tables' rows end where their heading does: the values stand under their columns.
+  std::istringstream text(measures_text(m));
+  std::string heading;
+  int rows = 0;
+  for (std::string line; std::getline(text, line);) {
+    if (line.rfind("role   ", 0) == 0 || line.rfind("behaviour   ", 0) == 0) {
+      heading = line;
+      continue;
+    }
+    if (line.empty()) heading.clear();
+    if (heading.empty()) continue;
+    EXPECT_EQ(line.size(), heading.size()) << "\n" << heading << "\n" << line;
+    ++rows;
+  }
+  EXPECT_GE(rows, 3);
 }
 
 }  // namespace

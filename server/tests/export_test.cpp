@@ -109,19 +109,28 @@ TEST_F(ExportRoutes, ProfilesListTheTargetAndItsRules) {
   ASSERT_EQ(profiles["targets"].size(), 1u);
   const json& target = profiles["targets"][0];
   EXPECT_EQ(target["name"], "fcportugal");
-  std::string letters;
+  std::vector<std::string> letters;
   for (const json& rule : target["rules"]) {
     const std::string letter = rule["construct"];
-    if (letter != "-") letters += letter;
+    if (letter != "-") letters.push_back(letter);
     if (rule["code"] == "W305") {
       EXPECT_TRUE(rule["exportRewrites"].get<bool>());
+      EXPECT_EQ(rule["export"], "rewrites");
     }
     if (rule["code"] == "W306") {
       EXPECT_FALSE(rule["exportRewrites"].get<bool>());
+      EXPECT_EQ(rule["export"], "refuses");
+      EXPECT_EQ(rule["severity"], "error");
+      EXPECT_TRUE(rule["withoutTarget"].get<bool>());
+    }
+    if (rule["code"] == "W309") {  // the agent's L: written, with the warning, only under the target
+      EXPECT_EQ(rule["export"], "warns");
+      EXPECT_EQ(rule["severity"], "warning");
+      EXPECT_FALSE(rule["withoutTarget"].get<bool>());
     }
   }
-  std::sort(letters.begin(), letters.end());
-  EXPECT_EQ(letters, "ABCDEFGHIJ");
+  EXPECT_EQ(letters, (std::vector<std::string>{"A", "B", "C", "D", "E", "F", "G", "H", "I", "J", "K", "K′", "L",
+                                               "M", "N", "O", "P", "Q"}));
 }
 
 }  // namespace

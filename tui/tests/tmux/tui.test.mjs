@@ -80,10 +80,10 @@ test('a file changed on disk is never overwritten silently', async () => {
   await tui.waitFor('changed on disk');
   tui.keys('s');
   const screen = await tui.waitFor('The file changed on disk since it was read');
-  assert.match(screen, /- +7 +\(step :id 0 :waitTime 16/);
-  assert.match(screen, /\+ +7 +\(step :id 0 :waitTime 15/);
-  assert.match(screen, /- +8 .*\(at receiver \(pt :x 40 :y 25\)\)/);
-  assert.match(screen, /\+ +8 .*\(at receiver \(pt :x 40\.5 :y 25\)\)/);
+  assert.match(screen, /- +5 +\(step :id 0 :waitTime 16/);
+  assert.match(screen, /\+ +5 +\(step :id 0 :waitTime 15/);
+  assert.match(screen, /- +6 .*\(at receiver \(pt :x 40 :y 25\)\)/);
+  assert.match(screen, /\+ +6 .*\(at receiver \(pt :x 40\.5 :y 25\)\)/);
   assert.equal(fs.readFileSync(file, 'utf8'), theirs);
   tui.keys('c');
   await tui.waitFor('saved a copy as');
