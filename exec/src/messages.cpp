@@ -1,4 +1,5 @@
-// The team messages' text forms (thesis section 4.5): "S0 10 7 11", "1 2", "2 -1".
+// The team messages' text forms, libsetplay's: "S0 10 7 11", "S-6 2 3", "1 2", "2 -1",
+// "-1 1", "-1 -1".
 #include "setplay/exec/messages.hpp"
 
 #include <charconv>
@@ -31,6 +32,7 @@ std::string encode_message(const TeamMessage& message) {
   switch (message.kind) {
     case TeamMessage::Kind::start: {
       std::string text(1, 'S');
+      if (message.inverted) text += '-';
       text += std::to_string(message.setplay_id);
       for (std::uint32_t number : message.players) {
         text += ' ';
@@ -40,7 +42,8 @@ std::string encode_message(const TeamMessage& message) {
     }
     case TeamMessage::Kind::transition:
       return std::to_string(message.step) + " " + std::to_string(message.next);
-    case TeamMessage::Kind::end: return std::to_string(message.step) + " -1";
+    case TeamMessage::Kind::waiting: return std::to_string(message.step) + " -1";
+    case TeamMessage::Kind::end: return message.finished ? "-1 1" : "-1 -1";
   }
   return {};
 }
@@ -49,7 +52,14 @@ std::optional<TeamMessage> decode_message(std::string_view text) {
   std::vector<long long> values;
   TeamMessage message;
   if (!text.empty() && text.front() == 'S') {
-    if (!integers(text.substr(1), values) || values.empty() || text.size() < 2 || text[1] == ' ') return std::nullopt;
+    std::string_view rest = text.substr(1);
+    // The inverted copy's id is negative in the library: `S-6 ...` (never `S- 6`).
+    if (!rest.empty() && rest.front() == '-') {
+      message.inverted = true;
+      rest.remove_prefix(1);
+    }
+    if (rest.empty() || rest.front() == ' ' || rest.front() == '-' || !integers(rest, values) || values.empty())
+      return std::nullopt;
     for (long long v : values)
       if (v < 0 || v > kMaxNumber) return std::nullopt;
     message.kind = TeamMessage::Kind::start;
@@ -57,12 +67,17 @@ std::optional<TeamMessage> decode_message(std::string_view text) {
     for (std::size_t i = 1; i < values.size(); ++i) message.players.push_back(static_cast<std::uint32_t>(values[i]));
     return message;
   }
-  if (!integers(text, values) || values.size() != 2 || values[0] < 0 || values[0] > kMaxNumber ||
-      values[1] < -1 || values[1] > kMaxNumber)
-    return std::nullopt;
+  if (!integers(text, values) || values.size() != 2) return std::nullopt;
+  if (values[0] == -1) {  // the end: -1 1 finished, -1 -1 aborted
+    if (values[1] != 1 && values[1] != -1) return std::nullopt;
+    message.kind = TeamMessage::Kind::end;
+    message.finished = values[1] == 1;
+    return message;
+  }
+  if (values[0] < 0 || values[0] > kMaxNumber || values[1] < -1 || values[1] > kMaxNumber) return std::nullopt;
   message.step = static_cast<std::uint32_t>(values[0]);
   if (values[1] == -1) {
-    message.kind = TeamMessage::Kind::end;
+    message.kind = TeamMessage::Kind::waiting;
   } else {
     message.kind = TeamMessage::Kind::transition;
     message.next = static_cast<std::uint32_t>(values[1]);
