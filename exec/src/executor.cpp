@@ -15,6 +15,7 @@ std::string_view end_cause_name(EndCause cause) {
     case EndCause::abort_transition: return "abortTransition";
     case EndCause::lead_ended: return "leadEnded";
     case EndCause::missing_step: return "missingStep";
+    case EndCause::agent_crash: return "agentCrash";
   }
   return "none";
 }
@@ -47,6 +48,7 @@ std::optional<std::uint32_t> announced_step(const TeamMessage& message, const Se
   switch (message.kind) {
     case TeamMessage::Kind::start: return first_step_id(setplay);
     case TeamMessage::Kind::transition: return message.next;
+    case TeamMessage::Kind::waiting:
     case TeamMessage::Kind::end: return std::nullopt;
   }
   return std::nullopt;
@@ -54,7 +56,13 @@ std::optional<std::uint32_t> announced_step(const TeamMessage& message, const Se
 }  // namespace
 
 Executor::Executor(const Setplay& setplay, std::uint32_t number, TeamChannel& channel, ExecutorOptions options)
-    : setplay_(setplay), number_(number), channel_(channel), options_(options) {}
+    : setplay_(setplay),
+      number_(number),
+      channel_(channel),
+      options_(options),
+      semantics_(semantics_of(options.semantics)) {}
+
+Situation Executor::situation(const WorldView& world) const { return Situation(world, roles_, semantics_, number_); }
 
 std::optional<std::uint32_t> Executor::step() const {
   if (!current_) return std::nullopt;
@@ -84,7 +92,8 @@ const Region* Executor::place() const {
 
 bool Executor::evaluate(const Condition& condition, const WorldView& world, ConditionReport* report) {
   std::vector<std::string> unsupported;
-  const bool value = Situation(world, roles_).evaluate(condition, report, &unsupported);
+  const Situation seen = situation(world);
+  const bool value = seen.evaluate(condition, report, &unsupported);
   for (std::string& name : unsupported) {
     if (std::find(unsupported_.begin(), unsupported_.end(), name) != unsupported_.end()) continue;
     unsupported_.push_back(name);
@@ -92,6 +101,10 @@ bool Executor::evaluate(const Condition& condition, const WorldView& world, Cond
     event.kind = ExecEvent::Kind::unsupported_condition;
     event.text = std::move(name);
     events_.push_back(std::move(event));
+  }
+  if (seen.crash()) {
+    crash(seen.crash_reason());
+    return false;
   }
   return value;
 }
@@ -118,7 +131,9 @@ void Executor::start(const RoleTable& roles, const WorldView& world) {
   awaited_ = first_step_id(setplay_);
   // Until step 0 is entered, its lead player leads (else the first role): the initiator.
   lead_ = number_;
-  send(start_message(setplay_, roles_), world.time());
+  TeamMessage message = start_message(setplay_, roles_);
+  message.inverted = options_.inverted;
+  send(message, world.time());
 }
 
 void Executor::send(const TeamMessage& message, std::uint32_t now) {
@@ -167,10 +182,15 @@ void Executor::ignore(const Heard& heard, std::string reason, bool copy) {
 }
 
 void Executor::drain(const WorldView& world) {
-  while (auto heard = channel_.receive()) handle(*heard, world);
+  while (auto heard = channel_.receive()) {
+    handle(*heard, world);
+    if (crashed()) return;  // a dead robot hears nothing more
+  }
 }
 
-void Executor::listen(const WorldView& world) { drain(world); }
+void Executor::listen(const WorldView& world) {
+  if (!crashed()) drain(world);
+}
 
 void Executor::handle(const Heard& heard, const WorldView& world) {
   if (heard.sender == number_) return;  // our own broadcast
@@ -179,7 +199,9 @@ void Executor::handle(const Heard& heard, const WorldView& world) {
   // Acknowledgement: the lead of the step this robot announced has spoken.
   if (last_sent_ && message->kind != TeamMessage::Kind::start && last_sent_->kind != TeamMessage::Kind::end) {
     const auto announced = announced_step(*last_sent_, setplay_);
-    if ((announced && message->step == *announced) || message->kind == TeamMessage::Kind::end) last_sent_.reset();
+    if ((announced && message->kind != TeamMessage::Kind::end && message->step == *announced) ||
+        message->kind == TeamMessage::Kind::end)
+      last_sent_.reset();
   }
   auto heard_event = [&] {
     ExecEvent event;
@@ -190,7 +212,8 @@ void Executor::handle(const Heard& heard, const WorldView& world) {
   };
 
   if (message->kind == TeamMessage::Kind::start) {
-    if (message->setplay_id != setplay_.id.value_or(0)) return ignore(heard, "another setplay");
+    if (message->setplay_id != setplay_.id.value_or(0) || message->inverted != options_.inverted)
+      return ignore(heard, "another setplay");
     if (phase_ != Phase::outside) return ignore(heard, "already started", true);
     const auto roles = roles_from_start(setplay_, *message);
     if (!roles) return ignore(heard, "does not fit the setplay's players");
@@ -224,44 +247,58 @@ void Executor::handle(const Heard& heard, const WorldView& world) {
     if (!in_s) enter(s, world);  // the lead is further on: catch up
     lead_ = heard.sender;
     heard_event();
-    follow(heard_transition(s, n, world), world);
+    const Transition* transition = heard_transition(s, n, world);
+    if (crashed()) return;  // judging it killed the robot
+    follow(transition, world);
     awaited_ = n;
     return;
   }
-  // `<s> -1`: the lead ended the setplay from step s.
-  if (!in_s && awaited_ != s && visited) return ignore(heard, "about a step this robot has left", true);
-  heard_event();
-  if (!in_s) enter(s, world);
-  lead_ = heard.sender;
-  if (!current_) return end(Phase::aborted, EndCause::lead_ended, "the lead ended step " + std::to_string(s), world);
-  // Finish or abort? As the lead would have judged it on this robot's view: its own
-  // abortCond or abortTime mean abort; else the first transition of s that holds.
-  const std::uint32_t now = world.time();
-  if ((setplay_.abort_condition && evaluate(*setplay_.abort_condition, world)) ||
-      (current_->abort_time > 0 && now - entered_at_ >= current_->abort_time))
-    return end(Phase::aborted, EndCause::lead_ended, "the lead ended step " + std::to_string(s), world);
-  const Transition* transition = heard_transition(s, std::nullopt, world);
-  if (transition && transition->kind == TransitionKind::finish) {
-    apply_directives(transition->directives, Situation(world, roles_));
-    return end(Phase::finished, EndCause::finished, "step " + std::to_string(s) + " finished", world);
+  if (message->kind == TeamMessage::Kind::waiting) {
+    // `<s> -1`: the lead is in step s and has not chosen the next step yet. A robot that
+    // awaits s learns that the lead got there; anyone else already knows as much.
+    if (in_s) return ignore(heard, "already known", true);
+    if (visited) return ignore(heard, "about a step this robot has left", true);
+    if (awaited_ != s) return ignore(heard, "about a step this robot does not await");
+    heard_event();
+    enter(s, world);
+    lead_ = heard.sender;
+    return;
   }
-  end(Phase::aborted, EndCause::lead_ended, "the lead ended step " + std::to_string(s), world);
+  // `-1 1` / `-1 -1`: the lead ended the setplay, finished or aborted. A robot that is
+  // behind first enters the step it awaits (the lead got there).
+  heard_event();
+  if (awaited_ && find_step(setplay_, *awaited_)) enter(*awaited_, world);
+  lead_ = heard.sender;
+  const std::string ended =
+      current_ ? "the lead ended step " + std::to_string(current_->id) : std::string("the lead ended the setplay");
+  if (!message->finished) return end(Phase::aborted, EndCause::lead_ended, ended, world);
+  // Finished: the robot carries out its share of that step's finish (e.g. the shot).
+  const Transition* finish = nullptr;
+  if (current_) {
+    for (const Transition& transition : current_->transitions) {
+      if (transition.kind != TransitionKind::finish) continue;
+      if (!finish) finish = &transition;
+      if (!transition.condition || evaluate(*transition.condition, world)) {
+        finish = &transition;
+        break;
+      }
+      if (crashed()) return;
+    }
+  }
+  if (finish) apply_directives(finish->directives, situation(world));
+  end(Phase::finished, EndCause::finished,
+      current_ ? "step " + std::to_string(current_->id) + " finished" : std::string("the lead finished the setplay"),
+      world);
 }
 
-const Transition* Executor::heard_transition(std::uint32_t from, std::optional<std::uint32_t> next,
-                                             const WorldView& world) {
+const Transition* Executor::heard_transition(std::uint32_t from, std::uint32_t next, const WorldView& world) {
   // The transition the lead fired: of those that fit the message, the first whose
   // condition holds on this robot's view, else the first that fits.
   const Step* step = find_step(setplay_, from);
   if (!step) return nullptr;
   const Transition* fallback = nullptr;
   for (const Transition& transition : step->transitions) {
-    const bool fits = next ? transition.kind == TransitionKind::next_step && transition.next_step == *next
-                           : transition.kind != TransitionKind::next_step;
-    if (!next) {  // an end: the first transition that holds, whatever its kind
-      if (!transition.condition || evaluate(*transition.condition, world)) return &transition;
-      continue;
-    }
+    const bool fits = transition.kind == TransitionKind::next_step && transition.next_step == next;
     if (!fits) continue;
     if (!fallback) fallback = &transition;
     if (!transition.condition || evaluate(*transition.condition, world)) return &transition;
@@ -288,11 +325,7 @@ void Executor::enter(std::uint32_t id, const WorldView& world) {
   } else if (const auto owner = world.ball_owner(); owner && owner->team == Team::our) {
     lead_ = owner->number;  // no lead named: the ball owner leads, else the last lead
   }
-  // The directives belonged to the transition that led here.
-  directives_.actions.clear();
-  directives_.forbidden.clear();
-  ++directives_.actions_serial;
-  ++directives_.forbidden_serial;
+  clear_directives();  // they belonged to the transition that led here
   ExecEvent event;
   event.kind = ExecEvent::Kind::step_entered;
   event.step = id;
@@ -328,8 +361,9 @@ void Executor::fire(const Transition& transition, ConditionReport report, const 
   const bool next = transition.kind == TransitionKind::next_step;
   TeamMessage message;
   message.kind = next ? TeamMessage::Kind::transition : TeamMessage::Kind::end;
-  message.step = from;
-  message.next = transition.next_step;
+  message.step = next ? from : 0;
+  message.next = next ? transition.next_step : 0;
+  message.finished = transition.kind == TransitionKind::finish;
   send(message, world.time());
   apply_directives(transition.directives, Situation(world, roles_));
   if (next) {
@@ -346,8 +380,14 @@ void Executor::fire(const Transition& transition, ConditionReport report, const 
   }
 }
 
-void Executor::end(Phase phase, EndCause cause, std::string reason, const WorldView& world) {
-  const bool leading = leads();
+void Executor::clear_directives() {
+  directives_.actions.clear();
+  directives_.forbidden.clear();
+  ++directives_.actions_serial;
+  ++directives_.forbidden_serial;
+}
+
+void Executor::record_end(Phase phase, EndCause cause, std::string reason, bool leading) {
   phase_ = phase;
   end_cause_ = cause;
   end_reason_ = reason;
@@ -358,24 +398,49 @@ void Executor::end(Phase phase, EndCause cause, std::string reason, const WorldV
   event.cause = cause;
   event.leads = leading;
   events_.push_back(std::move(event));
-  if (phase == Phase::aborted) {
-    directives_.actions.clear();
-    directives_.forbidden.clear();
-    ++directives_.actions_serial;
-    ++directives_.forbidden_serial;
-    // Only the lead announces, and only an abort after the start leaves a step to report.
-    if (leading && current_ && (!last_sent_ || last_sent_->kind != TeamMessage::Kind::end)) {
-      TeamMessage message;
-      message.kind = TeamMessage::Kind::end;
-      message.step = current_->id;
-      send(message, world.time());
-    }
+  if (phase == Phase::aborted) clear_directives();
+}
+
+void Executor::end(Phase phase, EndCause cause, std::string reason, const WorldView& world) {
+  const bool leading = leads();
+  record_end(phase, cause, std::move(reason), leading);
+  // Only the lead announces an abort, and only one after the start leaves a step to report.
+  if (phase == Phase::aborted && leading && current_ && (!last_sent_ || last_sent_->kind != TeamMessage::Kind::end)) {
+    TeamMessage message;
+    message.kind = TeamMessage::Kind::end;
+    message.finished = false;
+    send(message, world.time());
   }
 }
 
+void Executor::crash(std::string reason) {
+  // The library dereferences a position its integration does not have: the process dies.
+  // Nothing more is sent, heard or done; the robot stands where it is.
+  if (crashed()) return;
+  last_sent_.reset();
+  record_end(Phase::aborted, EndCause::agent_crash, std::move(reason), false);
+}
+
+void Executor::check_directive_places(const WorldView& world) {
+  // The library checks a directive's region every cycle (is it accomplished?): a region
+  // on a team mate's position it does not know kills it.
+  if (!semantics_.unknown_position_crashes || directives_.actions.empty()) return;
+  const Situation seen = situation(world);
+  auto check = [&](auto&& self, const Action& action) -> void {
+    if (action.region) (void)resolve_region(**action.region, seen);
+    for (const Action& sub : action.actions) self(self, sub);
+  };
+  for (const Action& action : directives_.actions) check(check, action);
+  if (seen.crash()) crash(seen.crash_reason());
+}
+
 void Executor::update(const WorldView& world) {
+  if (crashed()) return;
   evaluated_.clear();
   drain(world);
+  if (crashed()) return;
+  if (active()) check_directive_places(world);
+  if (crashed()) return;
   const std::uint32_t now = world.time();
   using Source = EvaluatedCondition::Source;
   if (active()) {
@@ -404,6 +469,7 @@ void Executor::update(const WorldView& world) {
           } else if (transition.condition) {
             holds = evaluate(*transition.condition, world, &report);
           }
+          if (!active()) break;  // the evaluation killed the robot
           if (holds) {
             fire(transition, std::move(report), world);
             break;

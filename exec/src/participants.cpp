@@ -103,6 +103,77 @@ Result<RoleTable> select_participants(const Setplay& setplay, const WorldView& w
   return table;
 }
 
+Result<std::vector<Start>> starts(const Setplay& setplay, const WorldView& world, const SelectionOptions& options,
+                                  const Semantics& semantics) {
+  return semantics.starts(setplay, world, options);
+}
+
+Result<std::vector<Start>> thesis_starts(const Setplay& setplay, const WorldView& world,
+                                         const SelectionOptions& options) {
+  auto roles = select_participants(setplay, world, options);
+  if (!roles) return roles.error();
+  // Step 0's lead player, else the first role's player; a coach (0) when that is no
+  // player of ours.
+  const Step& first = first_step(setplay);
+  std::uint32_t number = 0;
+  if (first.lead_player) {
+    const auto found = Situation(world, *roles).resolve_players({*first.lead_player});
+    if (!found.empty()) number = found.front()->number;
+  }
+  if (number == 0 && !roles->empty()) number = roles->front().second;
+  return std::vector<Start>{{number, std::move(*roles)}};
+}
+
+RoleTable fcportugal_staffing(const Setplay& setplay, const WorldView& world, std::uint32_t starter,
+                              const SelectionOptions& options, double sight) {
+  const std::vector<std::string> roles = setplay_roles(setplay);
+  const Step& first = first_step(setplay);
+  std::string lead_role;
+  if (first.lead_player) {
+    if (first.lead_player->is_role()) lead_role = first.lead_player->role;
+  } else if (!roles.empty()) {
+    lead_role = roles.front();
+  }
+  std::vector<std::uint32_t> taken{starter};
+  for (const PlayerRef& ref : setplay.players)
+    if (!ref.is_role() && ref.team == Team::our && ref.number != 0) taken.push_back(ref.number);
+  // The library's goalie is player 1 unless the scenario says otherwise; it never gets a
+  // role by choice, only as the fallback below.
+  const std::uint32_t goalie = options.goalkeeper.value_or(1);
+  constexpr std::uint32_t kFallback = 1;  // the library's answer when it knows no mate
+  const PlayerState* self = nullptr;
+  for (const PlayerState& player : world.players())
+    if (player.team == Team::our && player.number == starter) self = &player;
+  RoleTable table;
+  if (!lead_role.empty()) table.emplace_back(lead_role, starter);
+  const Vec2 ball = world.ball();
+  for (const std::string& role : roles) {
+    if (role == lead_role) continue;
+    Vec2 target = ball;
+    for (const Participant& participant : first.participants)
+      if (participant.player.is_role() && participant.player.role == role && participant.at) {
+        target = centre(resolve_region(*participant.at, Situation(world, table)), ball);
+        break;
+      }
+    const PlayerState* best = nullptr;
+    for (const PlayerState& player : world.players()) {
+      if (player.team != Team::our || player.number == goalie ||
+          std::find(taken.begin(), taken.end(), player.number) != taken.end())
+        continue;
+      if (self && distance(self->position, player.position) > sight) continue;  // no number seen
+      if (!best || distance(player.position, target) < distance(best->position, target)) best = &player;
+    }
+    const std::uint32_t number = best ? best->number : kFallback;
+    if (best) taken.push_back(number);
+    table.emplace_back(role, number);
+  }
+  // In the setplay's role order, as select_participants gives it.
+  RoleTable ordered;
+  for (const std::string& role : roles)
+    if (const auto number = number_of(table, role)) ordered.emplace_back(role, *number);
+  return ordered;
+}
+
 TeamMessage start_message(const Setplay& setplay, const RoleTable& roles) {
   TeamMessage message;
   message.kind = TeamMessage::Kind::start;

@@ -91,7 +91,88 @@ bool Situation::owns(const PlayerState* player) const {
 std::optional<Vec2> Situation::player_position(const PlayerRef& player) const {
   const PlayerState* found = player.is_role() ? find_role(player.role) : find(player.team, player.number);
   if (!found) return std::nullopt;
+  if (!knows(*found)) {
+    dereference_unknown(*found);
+    return std::nullopt;
+  }
   return found->position;
+}
+
+const PlayerState* Situation::viewer_state() const { return viewer_ ? find(Team::our, viewer_) : nullptr; }
+
+bool Situation::knows(const PlayerState& player) const {
+  if (viewer_ == 0 || player.team != Team::our || player.number == viewer_ || !std::isfinite(semantics_.sight))
+    return true;
+  const PlayerState* self = viewer_state();
+  return !self || distance(self->position, player.position) <= semantics_.sight;
+}
+
+void Situation::dereference_unknown(const PlayerState& player) const {
+  if (semantics_.unknown_position_crashes && crashed_ == 0) crashed_ = player.number;
+}
+
+std::string Situation::crash_reason() const {
+  return "player " + std::to_string(viewer_) + " used the position of player " + std::to_string(crashed_) +
+         ", which it does not know (beyond " + std::to_string(static_cast<int>(semantics_.sight)) +
+         " m), and crashed";
+}
+
+// ---- the rows' conditions
+bool thesis_bowner(const Situation& situation, const PlayerState& player) { return situation.owns(&player); }
+
+bool thesis_can_shoot(const Situation& situation, const PlayerState& player) {
+  const FieldProfile& profile = situation.field();
+  const Vec2 goal{profile.length / 2, 0};
+  const Vec2 from = situation.owns(&player) ? situation.ball_position() : player.position;
+  return distance(from, goal) <= situation.shoot_range() + profile.goal_width / 2 &&
+         situation.open_goal_point(from).has_value();
+}
+
+bool thesis_can_pass_to(const Situation& situation, const PlayerState& from, const PlayerState& to) {
+  const Vec2 origin = situation.owns(&from) ? situation.ball_position() : from.position;
+  const double d = distance(origin, to.position);
+  if (d < 1e-6 || d > situation.field().max_pass_distance) return false;
+  return situation.lane_free(origin, to.position, situation.pass_speed(d, "normal"));
+}
+
+namespace {
+// The library's ball owner: within 2.0 m of the ball, the ball slower than 2 m a cycle.
+constexpr double kLibraryOwnerDistance = 2.0;
+constexpr double kLibraryOwnerBallSpeed = 2.0;  // m per cycle
+}  // namespace
+
+bool fcportugal_bowner(const Situation& situation, const PlayerState& player) {
+  if (!situation.knows(player)) return false;  // no position: not the owner (no crash)
+  const FieldProfile& profile = situation.field();
+  const double per_cycle = length(situation.world().ball_velocity()) * profile.cycle_seconds;
+  return per_cycle < kLibraryOwnerBallSpeed &&
+         distance(player.position, situation.ball_position()) <= kLibraryOwnerDistance;
+}
+
+bool fcportugal_can_shoot(const Situation& situation, const PlayerState& player) {
+  // `bowner L` and L in their penalty box; the box test dereferences L's position, so
+  // both are judged (no lane, no goal check).
+  if (!situation.knows(player)) {
+    situation.dereference_unknown(player);
+    return false;
+  }
+  Region box;
+  box.value = RegionNamed{"their_penalty_box"};
+  const bool inside = contains(resolve_region(box, situation), player.position, 0);
+  return fcportugal_bowner(situation, player) && inside;
+}
+
+bool fcportugal_can_pass_to(const Situation& situation, const PlayerState& from, const PlayerState& to) {
+  // "I own the ball, I am in :from, and a kick reaches a receiver's seen position":
+  // the evaluating robot itself, no opponent and no lane check.
+  if (situation.viewer() != 0 && (from.team != Team::our || from.number != situation.viewer())) return false;
+  if (&from == &to || !fcportugal_bowner(situation, from) || !situation.knows(to)) return false;
+  const FieldProfile& profile = situation.field();
+  // A full-speed kick's whole travel: v0 / (1 - decay) (rcss2d: 3.0 m a cycle, 0.94: 50 m).
+  const double v0 = profile.ball_speed_max * profile.cycle_seconds;
+  const double reach = profile.ball_decay < 1 ? v0 / (1 - profile.ball_decay) : profile.max_pass_distance;
+  const double d = distance(situation.ball_position(), to.position);
+  return d > 1e-6 && d <= reach;
 }
 
 double Situation::pass_speed(double distance, std::string_view type) const {
@@ -197,6 +278,9 @@ bool Situation::evaluate(const Condition& c, ConditionReport* report, std::vecto
     case ConditionKind::false_: value = false; break;
     case ConditionKind::ppos: {
       const auto players = resolve_players(c.players);
+      // The library tests each listed mate's position: one it does not know kills it.
+      for (const PlayerState* player : players)
+        if (!knows(*player)) dereference_unknown(*player);
       const Shape shape = c.region ? resolve_region(**c.region, *this) : Shape{};
       std::uint32_t inside = 0;
       for (const PlayerState* player : players)
@@ -215,29 +299,31 @@ bool Situation::evaluate(const Condition& c, ConditionReport* report, std::vecto
     }
     case ConditionKind::bowner: {
       for (const PlayerState* player : resolve_players(c.players))
-        if (owns(player)) value = true;
+        if (semantics_.bowner(*this, *player)) value = true;
       break;
     }
     case ConditionKind::playm: value = world_.play_mode() == c.play_mode; break;
     case ConditionKind::canShoot: {
-      const Vec2 goal{profile.length / 2, 0};
       for (const PlayerState* player : resolve_players(c.players)) {
-        const Vec2 from = owns(player) ? ball : player->position;
-        if (distance(from, goal) <= shoot_range() + profile.goal_width / 2 && open_goal_point(from)) {
+        if (semantics_.can_shoot(*this, *player)) {
           value = true;
           break;
         }
       }
       break;
     }
-    case ConditionKind::canPassPl:
+    case ConditionKind::canPassPl: {
+      const auto receivers = resolve_players(c.to_players);
+      for (const PlayerState* from : resolve_players(c.players)) {
+        for (const PlayerState* to : receivers)
+          if (semantics_.can_pass_to(*this, *from, *to)) value = true;
+        if (value) break;
+      }
+      break;
+    }
     case ConditionKind::canPassReg: {
       std::vector<Vec2> targets;
-      if (c.kind == ConditionKind::canPassPl) {
-        for (const PlayerState* to : resolve_players(c.to_players)) targets.push_back(to->position);
-      } else if (c.region) {
-        targets.push_back(centre(resolve_region(**c.region, *this), ball));
-      }
+      if (c.region) targets.push_back(centre(resolve_region(**c.region, *this), ball));
       for (const PlayerState* from : resolve_players(c.players)) {
         const Vec2 origin = owns(from) ? ball : from->position;
         for (Vec2 target : targets) {

@@ -7,18 +7,11 @@
 #include <map>
 #include <memory>
 
+#include "exec_test_support.hpp"
 #include "setplay/exec/executor.hpp"
-#include "setplay/setplay.hpp"
 
 namespace setplay::exec {
 namespace {
-
-Setplay parse_one(const std::string& text) {
-  ParseResult result = parse(text);
-  for (const Diagnostic& d : result.diagnostics)
-    if (d.severity == Severity::error) ADD_FAILURE() << d.code << ": " << d.message;
-  return result.document.setplays.empty() ? Setplay{} : result.document.setplays.front();
-}
 
 // Roles a (lead of step 0) and b (lead of step 1). Step 0 -> 1 when a owns the ball
 // (a passes to b, b intercepts); step 1, entered when b owns the ball: abort in ki_opp,
@@ -128,17 +121,38 @@ class Team3 : public ::testing::Test {
   std::map<std::uint32_t, std::unique_ptr<Executor>> robots;
 };
 
-TEST(Messages, EncodeAndDecodeTheThesisForms) {
-  TeamMessage start{TeamMessage::Kind::start, 0, {10, 7, 11}, 0, 0};
+TEST(Messages, EncodeAndDecodeTheLibrarysForms) {
+  TeamMessage start;
+  start.players = {10, 7, 11};
   EXPECT_EQ(encode_message(start), "S0 10 7 11");
   EXPECT_EQ(decode_message("S0 10 7 11"), start);
-  TeamMessage step{TeamMessage::Kind::transition, 0, {}, 1, 2};
+  TeamMessage inverted = start;
+  inverted.setplay_id = 6;
+  inverted.inverted = true;
+  EXPECT_EQ(encode_message(inverted), "S-6 10 7 11");
+  EXPECT_EQ(decode_message("S-6 10 7 11"), inverted);
+  TeamMessage step;
+  step.kind = TeamMessage::Kind::transition;
+  step.step = 1, step.next = 2;
   EXPECT_EQ(encode_message(step), "1 2");
   EXPECT_EQ(decode_message("1 2"), step);
-  TeamMessage end{TeamMessage::Kind::end, 0, {}, 2, 0};
-  EXPECT_EQ(encode_message(end), "2 -1");
-  EXPECT_EQ(decode_message("2 -1"), end);
-  for (const char* bad : {"", "S", "S 1", "1", "1 2 3", "1 -2", "-1 2", "x y", "S1 -4", "1 2x", "99999999999 1"})
+  // `<s> -1`: in step s, no next step chosen yet (the thesis' old end form reads so too).
+  TeamMessage waiting;
+  waiting.kind = TeamMessage::Kind::waiting;
+  waiting.step = 2;
+  EXPECT_EQ(encode_message(waiting), "2 -1");
+  EXPECT_EQ(decode_message("2 -1"), waiting);
+  TeamMessage finished;
+  finished.kind = TeamMessage::Kind::end;
+  finished.finished = true;
+  EXPECT_EQ(encode_message(finished), "-1 1");
+  EXPECT_EQ(decode_message("-1 1"), finished);
+  TeamMessage aborted = finished;
+  aborted.finished = false;
+  EXPECT_EQ(encode_message(aborted), "-1 -1");
+  EXPECT_EQ(decode_message("-1 -1"), aborted);
+  for (const char* bad : {"", "S", "S 1", "S-", "S- 6", "S--6", "S-6 -1", "1", "1 2 3", "1 -2", "-1 2", "-1 0",
+                          "-2 1", "x y", "S1 -4", "1 2x", "99999999999 1"})
     EXPECT_FALSE(decode_message(bad)) << bad;
 }
 
@@ -253,12 +267,12 @@ TEST_F(Team3, TheLeadChangesWithTheStepAndOnlyTheLeadDecides) {
   EXPECT_FALSE(r(2).leads());
   const auto b_events = r(3).take_events();
   EXPECT_TRUE(has(b_events, ExecEvent::Kind::transition_fired));
-  EXPECT_TRUE(has(b_events, ExecEvent::Kind::sent, "1 -1"));
+  EXPECT_TRUE(has(b_events, ExecEvent::Kind::sent, "-1 1"));
   EXPECT_FALSE(has(r(2).take_events(), ExecEvent::Kind::transition_fired));
   EXPECT_EQ(r(3).phase(), Phase::finished);
   ASSERT_EQ(r(3).directives().actions.size(), 1u);
   EXPECT_EQ(r(3).directives().actions[0].kind, ActionKind::shoot);
-  // The others heard "1 -1" and judged it a finish, as the lead did.
+  // The others heard "-1 1": finished, as the lead did.
   EXPECT_EQ(r(2).phase(), Phase::finished);
   EXPECT_EQ(r(4).phase(), Phase::finished);
 }
@@ -273,7 +287,7 @@ TEST_F(Team3, AnAbortIsBroadcastAndEndsEveryRobot) {
   world.mode = "ki_opp";
   cycle();  // b enters step 1 and takes the abort transition
   const auto b_events = r(3).take_events();
-  EXPECT_TRUE(has(b_events, ExecEvent::Kind::sent, "1 -1"));
+  EXPECT_TRUE(has(b_events, ExecEvent::Kind::sent, "-1 -1"));
   EXPECT_TRUE(has(b_events, ExecEvent::Kind::aborted, "step 1 took its abort transition"));
   for (std::uint32_t n : {2u, 3u, 4u}) {
     EXPECT_EQ(r(n).phase(), Phase::aborted) << n;
@@ -294,7 +308,7 @@ TEST_F(Team3, ARobotThatHearsNothingGivesUpAfterTheAbortTime) {
   EXPECT_EQ(r(2).phase(), Phase::aborted);  // a, too: step 1 was never entered
   // Only the lead announces its end: a was still the lead of step 0.
   bool a_sent_end = false, b_sent = false;
-  for (const ExecEvent& e : r(2).take_events()) a_sent_end = a_sent_end || (e.kind == ExecEvent::Kind::sent && e.text == "0 -1");
+  for (const ExecEvent& e : r(2).take_events()) a_sent_end = a_sent_end || (e.kind == ExecEvent::Kind::sent && e.text == "-1 -1");
   for (const ExecEvent& e : r(3).take_events()) b_sent = b_sent || e.kind == ExecEvent::Kind::sent;
   EXPECT_TRUE(a_sent_end);
   EXPECT_FALSE(b_sent);
@@ -311,7 +325,7 @@ TEST_F(Team3, TheLeadReSendsUntilTheNextLeadIsHeardAndTheEndAFewTimes) {
   EXPECT_TRUE(has(r(2).take_events(), ExecEvent::Kind::resent, "0 1"));
   world.owner = PlayerId{Team::our, 3};
   world.mode = "play_on";
-  cycle();  // b enters step 1 and sends "1 -1": a hears the next lead, stops
+  cycle();  // b enters step 1 and sends "-1 1": a hears the next lead, stops
   r(2).take_events();
   cycle();
   EXPECT_FALSE(has(r(2).take_events(), ExecEvent::Kind::resent));
@@ -321,6 +335,53 @@ TEST_F(Team3, TheLeadReSendsUntilTheNextLeadIsHeardAndTheEndAFewTimes) {
     for (const ExecEvent& e : r(3).take_events()) end_resends += e.kind == ExecEvent::Kind::resent;
   }
   EXPECT_EQ(end_resends, 10);
+}
+
+TEST_F(Team3, TheOldEndFormIsReadAsWaitingAndNeverEndsTheSetplay) {
+  start();
+  cycle();
+  cycle();
+  world.owner = PlayerId{Team::our, 2};
+  cycle({3});  // a fires 0 -> 1; b does not hear it and stays in step 0
+  r(4).take_events();
+  // The library's lead of step 1 says "1 -1" (in step 1, no next step chosen yet): robot 4,
+  // awaiting step 1, learns that the lead is there; nobody ends.
+  bus.ends[4]->inbox.push_back({"1 -1", 3});
+  r(4).listen(world);
+  EXPECT_EQ(r(4).phase(), Phase::running);
+  EXPECT_EQ(r(4).step(), 1u);
+  EXPECT_EQ(r(4).lead(), 3u);
+  EXPECT_TRUE(has(r(4).take_events(), ExecEvent::Kind::heard, "1 -1"));
+  bus.ends[4]->inbox.push_back({"1 -1", 3});  // repeated while the lead waits
+  r(4).listen(world);
+  EXPECT_EQ(r(4).phase(), Phase::running);
+  EXPECT_TRUE(has(r(4).take_events(), ExecEvent::Kind::ignored, "already known"));
+  bus.ends[3]->inbox.push_back({"1 -1", 2});  // robot 3 awaits nothing: it is in step 0
+  r(3).listen(world);
+  EXPECT_EQ(r(3).phase(), Phase::running);
+  EXPECT_EQ(r(3).step(), 0u);
+}
+
+TEST(Messages, TheInvertedCopyStartsWithSMinusItsIdAndOnlyTheCopyFollowsIt) {
+  const Setplay play = parse_one(kPlay);
+  FakeWorld world;
+  Bus bus;
+  ExecutorOptions mirrored;
+  mirrored.inverted = true;
+  Executor starter(play, 2, bus.join(2), mirrored);
+  Executor copy(play, 3, bus.join(3), mirrored);
+  Executor original(play, 4, bus.join(4));
+  const auto roles = select_participants(play, world, {});
+  ASSERT_TRUE(roles) << roles.error().message;
+  starter.start(*roles, world);
+  ASSERT_EQ(bus.sent.size(), 1u);
+  EXPECT_EQ(bus.sent[0].text, "S-3 2 3");
+  bus.deliver_all();
+  copy.listen(world);
+  original.listen(world);
+  EXPECT_EQ(copy.phase(), Phase::waiting);
+  EXPECT_EQ(copy.role(), "b");
+  EXPECT_EQ(original.phase(), Phase::outside);
 }
 
 TEST_F(Team3, TheInitiatorChoosesParticipantsByDistanceAndTheGoalkeeperNever) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "setplay/exec/messages.hpp"
+#include "setplay/exec/semantics.hpp"
 #include "setplay/exec/world.hpp"
 #include "setplay/model.hpp"
 #include "setplay/support/result.hpp"
@@ -32,16 +33,7 @@ class TeamChannel {
 };
 
 // ----------------------------------------------------------------------------- participants
-enum class Assignment : std::uint8_t {
-  optimal,  // minimum total distance of roles to step-0 positions (Hungarian method)
-  greedy    // CAMBADA: roles in priority order, each takes the closest free player
-};
-
-struct SelectionOptions {
-  Assignment assignment = Assignment::optimal;
-  std::optional<std::uint32_t> goalkeeper;  // never given a role
-};
-
+// (Assignment, SelectionOptions and Start are in semantics.hpp.)
 // Every role the setplay uses: declared ones first (in :players order), then those only
 // named in steps' participants and lead players.
 std::vector<std::string> setplay_roles(const Setplay& setplay);
@@ -51,6 +43,20 @@ std::vector<std::string> setplay_roles(const Setplay& setplay);
 // the world's, in its order. A Failure saying why when the setplay cannot be staffed.
 Result<RoleTable> select_participants(const Setplay& setplay, const WorldView& world,
                                       const SelectionOptions& options);
+
+// Who starts the setplay now, each with its staffing, as `semantics` has it: thesis,
+// step 0's lead player (else the first role's) with select_participants' staffing;
+// fcportugal, every ball owner of ours, each with its own (docs/preview.md, "Two
+// semantics"). Empty: nobody may start yet.
+Result<std::vector<Start>> starts(const Setplay& setplay, const WorldView& world, const SelectionOptions& options,
+                                  const Semantics& semantics);
+// The thesis' staffing and its starter (the row of `thesis`).
+Result<std::vector<Start>> thesis_starts(const Setplay& setplay, const WorldView& world,
+                                         const SelectionOptions& options);
+// The library's: the lead role to the starter, the others in order to the nearest team
+// mate it knows (never the goalie), else to player 1 (the row of `fcportugal`).
+RoleTable fcportugal_staffing(const Setplay& setplay, const WorldView& world, std::uint32_t starter,
+                              const SelectionOptions& options, double sight);
 
 // The S message of a staffing, and back (nullopt: it does not fit the setplay).
 TeamMessage start_message(const Setplay& setplay, const RoleTable& roles);
@@ -74,7 +80,9 @@ enum class EndCause : std::uint8_t {
   abort_time,        // the step outlived its abortTime
   abort_transition,  // the lead took an abort transition
   lead_ended,        // the lead's `<step> -1` was heard and the robot judged it an abort
-  missing_step       // a nextStep names a step the setplay does not have
+  missing_step,      // a nextStep names a step the setplay does not have
+  agent_crash        // the robot dereferenced a team mate's position it does not know
+                     // (fcportugal semantics: the library segfaults, the robot stops)
 };
 std::string_view end_cause_name(EndCause cause);  // "abortTime", "abortCond", ...
 
@@ -133,6 +141,11 @@ struct ExecutorOptions {
   // Keep every condition the rules evaluate, with its sub-conditions (evaluated()); off,
   // and/or stop at the first operand that decides, as a team's agent wants.
   bool record_conditions = false;
+  // How this robot judges its world (semantics.hpp).
+  SemanticsKind semantics = SemanticsKind::thesis;
+  // This executor runs the setplay's mirrored copy: it starts with `S-<id>` and follows
+  // only that.
+  bool inverted = false;
 };
 
 class Executor {
@@ -160,6 +173,7 @@ class Executor {
   std::size_t steps_entered() const { return visited_.size(); }
   const std::string& end_reason() const { return end_reason_; }
   EndCause end_cause() const { return end_cause_; }
+  bool crashed() const { return end_cause_ == EndCause::agent_crash; }  // stopped for good
   const Directives& directives() const { return directives_; }
   // Where to stand while no directive says otherwise: this robot's `at` in the awaited
   // step, else in the current one; nullptr if neither places it.
@@ -180,10 +194,14 @@ class Executor {
   void follow(const Transition* transition, const WorldView& world);  // a transition heard of
   void apply_directives(const std::vector<Directive>& directives, const Situation& situation);
   void end(Phase phase, EndCause cause, std::string reason, const WorldView& world);
+  void record_end(Phase phase, EndCause cause, std::string reason, bool leading);
+  void clear_directives();
+  void crash(std::string reason);
+  void check_directive_places(const WorldView& world);
+  Situation situation(const WorldView& world) const;
   void send(const TeamMessage& message, std::uint32_t now);
   void resend_if_due(std::uint32_t now);
-  const Transition* heard_transition(std::uint32_t from, std::optional<std::uint32_t> next,
-                                     const WorldView& world);
+  const Transition* heard_transition(std::uint32_t from, std::uint32_t next, const WorldView& world);
   bool evaluate(const Condition& condition, const WorldView& world, ConditionReport* report = nullptr);
   // A rule's evaluation: recorded in evaluated_ when the options ask for it.
   bool evaluate_rule(const Condition& condition, const WorldView& world, EvaluatedCondition::Source source,
@@ -194,6 +212,7 @@ class Executor {
   std::uint32_t number_;
   TeamChannel& channel_;
   ExecutorOptions options_;
+  const Semantics& semantics_;
 
   Phase phase_ = Phase::outside;
   RoleTable roles_;

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "setplay/exec/semantics.hpp"
 #include "setplay/geometry.hpp"
 #include "setplay/model.hpp"
 #include "setplay/resolve.hpp"
@@ -48,7 +49,7 @@ class WorldView {
   virtual const ParameterValue* parameter(std::string_view name) const = 0;
 };
 
-// role -> our player number, roles in the setplay's order.
+// role -> our player number, roles in the setplay's order (also in semantics.hpp).
 using RoleTable = std::vector<std::pair<std::string, std::uint32_t>>;
 std::optional<std::uint32_t> number_of(const RoleTable& roles, std::string_view role);
 
@@ -60,13 +61,28 @@ struct ConditionReport {
 };
 
 // The world seen through one robot's role table: what the conditions, points and
-// regions of the setplay refer to. Cheap to make; keeps references to both.
+// regions of the setplay refer to. Cheap to make; keeps references to both. Judged as
+// `semantics` has it, by robot `viewer` (0: the team as a whole, who knows everything).
 class Situation final : public PlaceContext {
  public:
-  Situation(const WorldView& world, const RoleTable& roles) : world_(world), roles_(roles) {}
+  Situation(const WorldView& world, const RoleTable& roles) : Situation(world, roles, semantics_of(SemanticsKind::thesis)) {}
+  Situation(const WorldView& world, const RoleTable& roles, const Semantics& semantics, std::uint32_t viewer = 0)
+      : world_(world), roles_(roles), semantics_(semantics), viewer_(viewer) {}
 
   const WorldView& world() const { return world_; }
   const RoleTable& roles() const { return roles_; }
+  const Semantics& semantics() const { return semantics_; }
+  std::uint32_t viewer() const { return viewer_; }
+  const PlayerState* viewer_state() const;  // the viewer's own state (nullptr: none)
+
+  // Whether the viewer knows this player's number and position: itself, an opponent, or
+  // a team mate within the semantics' sight.
+  bool knows(const PlayerState& player) const;
+  // Marks that the viewer dereferenced the position of `player`, which it does not know
+  // (a crash where the semantics says so; the evaluation's value is then meaningless).
+  void dereference_unknown(const PlayerState& player) const;
+  bool crash() const { return crashed_ != 0; }
+  std::string crash_reason() const;
 
   const PlayerState* find(Team team, std::uint32_t number) const;
   const PlayerState* find_role(std::string_view role) const;
@@ -97,6 +113,17 @@ class Situation final : public PlaceContext {
  private:
   const WorldView& world_;
   const RoleTable& roles_;
+  const Semantics& semantics_;
+  std::uint32_t viewer_ = 0;
+  mutable std::uint32_t crashed_ = 0;  // the unknown team mate dereferenced first
 };
+
+// The conditions of each semantics' row (situation.cpp).
+bool thesis_bowner(const Situation& situation, const PlayerState& player);
+bool thesis_can_shoot(const Situation& situation, const PlayerState& player);
+bool thesis_can_pass_to(const Situation& situation, const PlayerState& from, const PlayerState& to);
+bool fcportugal_bowner(const Situation& situation, const PlayerState& player);
+bool fcportugal_can_shoot(const Situation& situation, const PlayerState& player);
+bool fcportugal_can_pass_to(const Situation& situation, const PlayerState& from, const PlayerState& to);
 
 }  // namespace setplay::exec
