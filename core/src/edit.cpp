@@ -1182,6 +1182,12 @@ Result<Edited> apply(std::string_view text, const Document& document, const Comm
                 "limit); nothing was changed");
 }
 
+Result<Setplay> mirrored_setplay(const Setplay& setplay) {
+  Setplay copy = setplay;
+  if (Change failure = run(copy, Mirror{})) return *failure;
+  return copy;
+}
+
 std::string new_setplay_text(std::string_view name) {
   std::string id;
   for (char c : name) id += text_rules::is_name_char(c) ? c : '_';

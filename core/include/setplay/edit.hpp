@@ -236,6 +236,11 @@ struct Edited {
 Result<Edited> apply(std::string_view text, const Command& command);
 Result<Edited> apply(std::string_view text, const Document& document, const Command& command);
 
+// The setplay's mirrored copy as a model (the `mirror` command's rule, applied to a copy
+// of `setplay`): what the FC Portugal library plays as the INV_ copy of an invertible
+// setplay (setplay eval's fcportugal semantics). A Failure when it cannot be mirrored.
+Result<Setplay> mirrored_setplay(const Setplay& setplay);
+
 // ------------------------------------------------------------------------ templates
 // The text of a new file holding one setplay called `name` (made a valid identifier),
 // written by the printer: two roles, one step at kick-off, a pass and finish (without a
