@@ -43,6 +43,7 @@ if(SETPLAY_BUILD_TESTS)
     tests/regression_test.cpp
     tests/scenario_edit_test.cpp
     tests/scenario_test.cpp
+    tests/semantics_test.cpp
     tests/skills_test.cpp
     tests/trace_test.cpp
     tests/world_test.cpp)

@@ -47,28 +47,48 @@ Result<void> Simulation::setup() {
   if (auto placed = world_.place(); !placed) return placed;
 
   // ---- participants: the initiator's choice (setplay::exec), which its S message tells.
-  exec::SelectionOptions selection;
-  selection.assignment = options_.assignment;
-  selection.goalkeeper = scenario_.goalkeeper;
-  auto roles = exec::select_participants(setplay_, world_.view(), selection);
-  if (!roles) return roles.error();
-  world_.roles = std::move(*roles);
-  for (const auto& [role, number] : world_.roles) world_.find_agent(Team::our, number)->role = role;
-  for (const PlayerRef& ref : setplay_.players)
-    if (!ref.is_role() && ref.team == Team::our && ref.number != 0) {
-      Agent* agent = world_.find_agent(Team::our, ref.number);
-      if (agent->role.empty()) agent->role = "player " + std::to_string(agent->number);
-    }
+  world_.semantics = options_.semantics;
+  if (auto found = find_starts(); !found) return found;
 
   // ---- one executor per robot of ours, on the simulated channel
   exec::ExecutorOptions executor_options;
   executor_options.record_conditions = options_.frames;  // only frames carry the conditions' truth
+  executor_options.semantics = options_.semantics;
+  executor_options.inverted = options_.inverted;
   const Comms comms = scenario_.comms.value_or(default_comms(world_.profile().name));
   executors_.join(comms, scenario_.seed, executor_options);
   world_.refresh();
   if (scenario_.strategy)
     formation_ = std::make_unique<FormationPlayers>(world_, trace_, *scenario_.strategy, comms, scenario_.seed);
   return {};
+}
+
+Result<void> Simulation::find_starts() {
+  exec::SelectionOptions selection;
+  selection.assignment = options_.assignment;
+  selection.goalkeeper = scenario_.goalkeeper;
+  auto found = exec::starts(setplay_, world_.view(), selection, exec::semantics_of(options_.semantics));
+  if (!found) return found.error();
+  starts_ = std::move(*found);
+  if (starts_.empty()) return {};  // nobody may start yet (fcportugal: no owner of ours)
+  world_.roles = starts_.front().roles;
+  // (The library may name player 1 even when the scenario has none: no robot takes it.)
+  for (const auto& [role, number] : world_.roles)
+    if (Agent* agent = world_.find_agent(Team::our, number)) agent->role = role;
+  for (const PlayerRef& ref : setplay_.players)
+    if (!ref.is_role() && ref.team == Team::our && ref.number != 0) {
+      Agent* agent = world_.find_agent(Team::our, ref.number);
+      if (agent && agent->role.empty()) agent->role = "player " + std::to_string(agent->number);
+    }
+  return {};
+}
+
+void Simulation::start_if_possible() {
+  if (progress_.started) return;
+  if (starts_.empty() && !find_starts()) return;
+  if (starts_.empty()) return;
+  executors_.start(starts_);
+  starts_.clear();
 }
 
 bool Simulation::evaluate(const Condition& condition, ConditionReport* report) {
@@ -82,8 +102,9 @@ void Simulation::advance() {
   commands_.clear();
   if (formation_) formation_->update(progress_.ended);
   for (Agent& agent : world_.agents)
-    commands_.push_back(formation_ && formation_->controls(agent) ? formation_->command(agent)
-                                                                  : decide(world_, trace_, agent));
+    commands_.push_back(agent.crashed                                 ? Command{}
+                        : formation_ && formation_->controls(agent) ? formation_->command(agent)
+                                                                      : decide(world_, trace_, agent));
   for (std::size_t i = 0; i < world_.agents.size(); ++i)
     carry_out(world_, referee_, trace_, world_.agents[i], commands_[i]);
   const Vec2 ball_before = world_.world->ball_position();
@@ -125,24 +146,6 @@ bool Simulation::follow_through_over() const {
   return length(world_.ball_velocity) < 0.05 * world_.profile().ball_speed_max;
 }
 
-std::uint32_t Simulation::initiator() {
-  // Step 0's lead player, else the first role's player; a coach (no robot) when that is
-  // no player of ours.
-  const Step* first = &setplay_.steps.front();
-  for (const Step& step : setplay_.steps)
-    if (step.id == 0) {
-      first = &step;
-      break;
-    }
-  std::uint32_t number = 0;
-  if (first->lead_player) {
-    auto found = world_.resolve_players({*first->lead_player});
-    if (!found.empty()) number = found.front()->number;
-  }
-  if (number == 0 && !world_.roles.empty()) number = world_.roles.front().second;
-  return number;
-}
-
 void Simulation::emit_header() {
   const FieldProfile& profile = world_.profile();
   TraceHeader h;
@@ -158,6 +161,7 @@ void Simulation::emit_header() {
   h.ball_radius = profile.ball_radius;
   h.seed = scenario_.seed;
   h.assignment = options_.assignment == Assignment::greedy ? "greedy" : "optimal";
+  h.semantics = std::string(exec::semantics_of(options_.semantics).name);
   h.play_mode = world_.play_mode;
   h.time_limit = scenario_.time_limit;
   trace_.emit(h);
@@ -166,9 +170,8 @@ void Simulation::emit_header() {
 PreviewSummary Simulation::run() {
   PreviewSummary& summary = progress_.summary;
   summary.roles = world_.roles;
-  const std::uint32_t first = initiator();
   emit_header();
-  executors_.start(first);
+  start_if_possible();
   commands_.reserve(world_.agents.size());
 
   // With a strategy, play goes on under the formations after the setplay, to the time
@@ -178,6 +181,7 @@ PreviewSummary Simulation::run() {
   while (!trace_.stopped()) {
     if (!progress_.ended) {
       const bool was_finishing = progress_.finishing;
+      start_if_possible();  // fcportugal: once one of ours owns the ball
       executors_.run_cycle();
       if (was_finishing && !progress_.ended && follow_through_over()) progress_.ended = true;
       if (!progress_.ended && world_.cycle >= scenario_.time_limit) {

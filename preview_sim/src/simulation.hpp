@@ -52,7 +52,9 @@ class Simulation {
   void advance();
 
  private:
-  std::uint32_t initiator();
+  // Who starts now (exec::starts, as the semantics has it); adopts the first's staffing.
+  Result<void> find_starts();
+  void start_if_possible();
   void emit_header();
   bool follow_through_over() const;
   void note_ball_loss();
@@ -68,6 +70,7 @@ class Simulation {
   std::vector<Command> commands_;  // one per agent, reused every cycle
   const Agent* previous_owner_ = nullptr;  // last cycle's, for the ball_lost event
   std::unique_ptr<FormationPlayers> formation_;  // with a strategy only
+  std::vector<exec::Start> starts_;  // found, not yet started
 };
 
 }  // namespace setplay::preview

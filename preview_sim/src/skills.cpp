@@ -217,9 +217,11 @@ Command pass_ball(SkillCall& call) {
   Command command;
   if (!action.players.empty()) {
     Agent* receiver = nullptr;
+    const bool leads_receiver = exec::semantics_of(world.semantics).pass_leads_receiver;
     for (Agent* candidate : world.resolve_players(action.players)) {
       if (candidate == &agent) continue;
       if (!receiver) receiver = candidate;
+      if (!leads_receiver) break;  // the library: the first receiver, no lane test
       const double d = distance(ball, candidate->position);
       if (d <= world.profile().max_pass_distance &&
           world.lane_free(ball, candidate->position, world.pass_speed(d, type))) {
@@ -233,7 +235,9 @@ Command pass_ball(SkillCall& call) {
     }
     // Lead the receiver: aim where it is going, as far as it gets while the ball travels.
     Vec2 target = receiver->position;
-    if (receiver->move_target) {
+    if (!leads_receiver) {
+      target.x += 0.5;  // the library's aim: where the receiver is, half a metre on
+    } else if (receiver->move_target) {
       const double d = distance(ball, receiver->position);
       const double travel = d / std::max(1e-6, world.pass_speed(d, type) * 0.6);
       const double run =

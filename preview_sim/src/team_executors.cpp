@@ -42,16 +42,20 @@ const exec::Executor* TeamExecutors::executor_of(std::uint32_t number) const {
   return nullptr;
 }
 
-void TeamExecutors::start(std::uint32_t initiator) {
-  exec::Executor* starter = nullptr;
-  if (Agent* agent = world_.find_agent(Team::our, initiator)) starter = agent->executor;
-  if (!starter) {  // a coach: no robot
-    executors_.push_back(std::make_unique<exec::Executor>(setplay_, initiator, channel_->join(initiator), options_));
-    starter = executors_.back().get();
+void TeamExecutors::start(const std::vector<exec::Start>& starts) {
+  if (starts.empty()) return;
+  team_lead_ = starts.front().starter;
+  for (const exec::Start& one : starts) {
+    exec::Executor* starter = nullptr;
+    if (Agent* agent = world_.find_agent(Team::our, one.starter)) starter = agent->executor;
+    if (!starter) {  // a coach: no robot
+      executors_.push_back(
+          std::make_unique<exec::Executor>(setplay_, one.starter, channel_->join(one.starter), options_));
+      starter = executors_.back().get();
+    }
+    starter->start(one.roles, world_.view());
+    take_events(*starter);
   }
-  team_lead_ = initiator;
-  starter->start(world_.roles, world_.view());
-  take_events(*starter);
   progress_.started = true;
   report_losses(channel_->dispatch(world_.cycle));
   listen_all();
@@ -163,7 +167,11 @@ void TeamExecutors::take_events(exec::Executor& executor) {
         break;
       case Kind::aborted:
         belief_changed = true;
-        if (e.leads && !progress_.finishing)
+        if (e.cause == exec::EndCause::agent_crash) {
+          // The robot's agent died: it stops where it is, and the trial ends.
+          if (Agent* agent = world_.find_agent(Team::our, executor.number())) agent->crashed = true;
+          if (!progress_.finishing) progress_.end(Outcome::aborted, e.reason, trace_, e.cause, world_.ball_position);
+        } else if (e.leads && !progress_.finishing)
           progress_.end(Outcome::aborted, e.reason, trace_, e.cause, world_.ball_position);
         break;
       case Kind::unsupported_condition: trace_.unsupported_condition(e.text); break;

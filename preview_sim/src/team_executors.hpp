@@ -39,8 +39,9 @@ class TeamExecutors {
   void join(const Comms& comms, std::uint64_t seed, exec::ExecutorOptions options = {});
   // The executor of robot `number` (nullptr: none).
   const exec::Executor* executor_of(std::uint32_t number) const;
-  // The initiator (a robot of ours, else a coach) chooses the team and tells it.
-  void start(std::uint32_t initiator);
+  // Each starter (a robot of ours, else a coach) tells its staffing; the first is the
+  // team's lead until step 0 is entered. Several: rival starts (fcportugal).
+  void start(const std::vector<exec::Start>& starts);
   // One cycle: messages due are heard, every robot applies its rules, what they sent
   // goes out; the agents take their directives. Ends the run when nobody follows it.
   void run_cycle();

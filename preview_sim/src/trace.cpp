@@ -45,8 +45,8 @@ void encode(JsonLine& line, const TraceHeader& h) {
       .field("goalWidth", h.goal_width).end_object();
   line.field("cycleSeconds", h.cycle_seconds).field("playerRadius", h.player_radius)
       .field("ballRadius", h.ball_radius).field("seed", static_cast<std::int64_t>(h.seed))
-      .field("assignment", h.assignment).field("playMode", h.play_mode).field("timeLimit", h.time_limit)
-      .end_object();
+      .field("assignment", h.assignment).field("semantics", h.semantics).field("playMode", h.play_mode)
+      .field("timeLimit", h.time_limit).end_object();
 }
 
 void encode(JsonLine& line, const TraceFrame& f) {
@@ -303,6 +303,7 @@ std::optional<TraceRecord> decode(const json& j, std::optional<Failure>& failure
         !r.number(sizes, "goalWidth", h.goal_width, false) || !r.number(j, "cycleSeconds", h.cycle_seconds, false) ||
         !r.number(j, "playerRadius", h.player_radius, false) || !r.number(j, "ballRadius", h.ball_radius, false) ||
         !r.number(j, "seed", seed, false) || !r.string(j, "assignment", h.assignment, false) ||
+        !r.string(j, "semantics", h.semantics, false) ||
         !r.string(j, "playMode", h.play_mode, false) || !r.unsigned_(j, "timeLimit", h.time_limit, false))
       return std::nullopt;
     h.seed = static_cast<std::uint64_t>(seed);

@@ -52,6 +52,7 @@ struct Agent {
   std::uint32_t beaten_until = 0;  // tackled: cannot control the ball before this cycle
   std::uint32_t reaction_cycles = 0;  // opponents: static until this cycle (setplay eval's variations)
   std::uint32_t kicked_until = 0;  // has just kicked: cannot touch the ball before this cycle
+  bool crashed = false;  // its agent died (fcportugal semantics, agentCrash): it stands still
   // Under a strategy (formation_players.hpp): what the frames show of its formation play.
   std::string team_role, positioning, formation_behaviour;
   std::optional<Vec2> formation_target;
@@ -119,6 +120,7 @@ class WorldState {
   std::uint32_t cycle = 0;
   int our_goals = 0, opp_goals = 0;
   exec::RoleTable roles;  // the initiator's staffing
+  exec::SemanticsKind semantics = exec::SemanticsKind::thesis;  // how the robots judge (the skills' bto)
 
  private:
   // The world as the executors see it.

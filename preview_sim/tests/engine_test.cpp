@@ -33,7 +33,7 @@ TEST(ThesisCorner, RunsToTheShotWithTheThesisMessages) {
   ASSERT_EQ(roles.size(), 3u);
   const std::string cornerP = std::to_string(roles[0].second), receiver = std::to_string(roles[1].second),
                     shooter = std::to_string(roles[2].second);
-  EXPECT_EQ(t.summary.messages, (Messages{"S0 " + cornerP + " " + receiver + " " + shooter, "0 1", "1 2", "2 -1"}));
+  EXPECT_EQ(t.summary.messages, (Messages{"S0 " + cornerP + " " + receiver + " " + shooter, "0 1", "1 2", "-1 1"}));
   EXPECT_EQ(t.summary.steps_visited, (std::vector<std::uint32_t>{0, 1, 2}));
   // The lead player changes with the step, and each message comes from the lead.
   const auto entered = t.events("step_entered");
@@ -85,7 +85,7 @@ TEST(Engine, AbortTimeEndsAStepThatCannotProgress) {
   EXPECT_EQ(t.summary.outcome, Outcome::aborted);
   EXPECT_EQ(cycle_of(t, "abort"), 12u);
   EXPECT_NE(t.summary.reason.find("abortTime"), std::string::npos) << t.summary.reason;
-  EXPECT_EQ(t.summary.messages, (Messages{"S3 2 3", "0 -1"}));
+  EXPECT_EQ(t.summary.messages, (Messages{"S3 2 3", "-1 -1"}));
 }
 
 TEST(Engine, AbortTimeZeroMeansNoTimeout) {
@@ -104,7 +104,7 @@ TEST(Engine, TheFirstTransitionThatHoldsFires) {
   const Trace t = run(with_steps(steps), two_players());
   EXPECT_EQ(t.summary.outcome, Outcome::finished);
   EXPECT_EQ(t.summary.steps_visited, (std::vector<std::uint32_t>{0, 2}));
-  EXPECT_EQ(t.summary.messages, (Messages{"S3 2 3", "0 2", "2 -1"}));
+  EXPECT_EQ(t.summary.messages, (Messages{"S3 2 3", "0 2", "-1 1"}));
   const auto fired = t.events("transition_fired");
   ASSERT_EQ(fired.size(), 2u);
   EXPECT_EQ(fired[0]["nextStep"], 2);
@@ -129,7 +129,7 @@ TEST(Engine, FiredTransitionsReportEverySubCondition) {
 TEST(Engine, AbortTransitionAborts) {
   const Trace t = run(with_steps(std::string(kStep0) + ":transitions (list (abort)))"), two_players());
   EXPECT_EQ(t.summary.outcome, Outcome::aborted);
-  EXPECT_EQ(t.summary.messages.back(), "0 -1");
+  EXPECT_EQ(t.summary.messages.back(), "-1 -1");
 }
 
 TEST(Engine, AbortConditionIsCheckedEveryCycle) {
@@ -198,7 +198,7 @@ TEST(Engine, ExplicitPlayersSendTheirNumbers) {
    :transitions (list (finish)))))
 )");
   const Trace t = run(s, two_players());
-  EXPECT_EQ(t.summary.messages, (Messages{"S0 3 2", "0 -1"}));
+  EXPECT_EQ(t.summary.messages, (Messages{"S0 3 2", "-1 1"}));
   EXPECT_EQ(t.events("message")[0]["sender"], 3);
 }
 

@@ -6,7 +6,9 @@
 // kinds added since (beliefs, message_sent/heard/lost) are left out of the comparison, and
 // so is the play after the setplay (frames and events after the summary's cycle): the
 // default scenario has the profile's default strategy since, under which a preview goes
-// on to the time limit (docs/preview.md), while the setplay itself runs as before.
+// on to the time limit (docs/preview.md), while the setplay itself runs as before. The
+// end's text is the one thing issue 22 changed on purpose (the thesis' `<s> -1` became
+// libsetplay's `-1 1` / `-1 -1`, docs/engine.md): both read as "end" here.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -79,6 +81,19 @@ std::uint64_t fnv1a(std::uint64_t hash, const std::string& text) {
     hash *= 1099511628211ull;
   }
   return hash;
+}
+
+// The end message, whichever form: "end" (the golden file has the thesis' `<s> -1`).
+void same_end_form(json& record) {
+  auto end = [](json& text) {
+    const std::string t = text.get<std::string>();
+    if (t == "-1 1" || t == "-1 -1" || (t.ends_with(" -1") && t.find_first_not_of("0123456789") == t.size() - 3))
+      text = "end";
+  };
+  if (record.contains("summary") && record["summary"].contains("messages"))
+    for (json& text : record["summary"]["messages"]) end(text);
+  for (json& event : record["events"])
+    if (event["event"] == "message") end(event["text"]);
 }
 
 struct Case {
@@ -173,7 +188,9 @@ TEST(Equivalence, ZeroLossZeroDelayGivesTheSingleStepMachineResultsOnTheLibrary)
   ASSERT_EQ(golden.size(), cases.size()) << "the library changed: record the golden file anew";
   for (std::size_t i = 0; i < cases.size(); ++i) {
     std::size_t played_on = 0;
-    const json now = run_case(cases[i], &played_on);
+    json now = run_case(cases[i], &played_on);
+    same_end_form(golden[i]);
+    same_end_form(now);
     // The library's scenarios name no strategy: the run ends with the setplay. The default
     // scenario's strategy plays on to the time limit (600 cycles, one frame each).
     if (cases[i].scenario_file.empty())

@@ -125,6 +125,11 @@ struct PreviewOptions {
   // With a strategy: after the setplay ends, play goes on under the formations to the
   // time limit (false: the run stops with the setplay, as without a strategy).
   bool play_on_after_end = true;
+  // How the robots judge the world and who starts (setplay::exec's semantics.hpp,
+  // docs/preview.md "Two semantics").
+  exec::SemanticsKind semantics = exec::SemanticsKind::thesis;
+  // Run the setplay's mirrored copy (`S-<id>`): setplay eval's candidate, given mirrored.
+  bool inverted = false;
 };
 
 enum class Outcome : std::uint8_t {
@@ -168,6 +173,7 @@ struct TraceHeader {
   double cycle_seconds = 0, player_radius = 0, ball_radius = 0;
   std::uint64_t seed = 0;
   std::string assignment;  // optimal | greedy
+  std::string semantics = "thesis";  // thesis | fcportugal (an older trace has none: thesis)
   std::string play_mode;
   std::uint32_t time_limit = 0;
 };
