@@ -1,7 +1,7 @@
 // setplay eval's speed (docs/eval.md, "Speed"): trials per second of the thesis corner
 // with its scenario's variations on 1 and 2 threads (frames off, as eval runs them), and
 // 10,000 trials of the whole library folder; and the thesis corner in the default scenario
-// (a play without a scenario file, as `setplay eval FILE` runs it).
+// (a play without a scenario file, as `setplay eval FILE` runs it); and both semantics.
 #include <benchmark/benchmark.h>
 
 #include <time.h>
@@ -60,21 +60,27 @@ double process_cpu_seconds() {
   return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
 }
 
+// Runs `cases` under `options` for the benchmark and reports trials per second, wall clock
+// and of CPU time summed over the threads: the figure per core, which other programs on a
+// shared machine disturb far less than the wall-clock rate.
+void evaluate_and_count(benchmark::State& state, const std::vector<eval::EvalCase>& cases,
+                        const eval::EvalOptions& options) {
+  const double cpu_before = process_cpu_seconds();
+  for (auto _ : state) benchmark::DoNotOptimize(eval::evaluate(cases, options));
+  const double cpu = process_cpu_seconds() - cpu_before;
+  state.counters["trials_per_s"] =
+      benchmark::Counter(static_cast<double>(options.trials), benchmark::Counter::kIsIterationInvariantRate);
+  if (cpu > 0)
+    state.counters["trials_per_cpu_s"] =
+        static_cast<double>(options.trials) * static_cast<double>(state.iterations()) / cpu;
+}
+
 void BM_Eval_ThesisCorner(benchmark::State& state) {
   static const Library corner("thesis_corner");
   eval::EvalOptions options;
   options.trials = 2000;
   options.jobs = static_cast<std::uint32_t>(state.range(0));
-  const double cpu_before = process_cpu_seconds();
-  for (auto _ : state) benchmark::DoNotOptimize(eval::evaluate(corner.cases, options));
-  const double cpu = process_cpu_seconds() - cpu_before;
-  state.counters["trials_per_s"] =
-      benchmark::Counter(static_cast<double>(options.trials), benchmark::Counter::kIsIterationInvariantRate);
-  // Trials per second of CPU time, summed over the threads: the figure per core, which
-  // other programs on a shared machine disturb far less than the wall-clock rate.
-  if (cpu > 0)
-    state.counters["trials_per_cpu_s"] =
-        static_cast<double>(options.trials) * static_cast<double>(state.iterations()) / cpu;
+  evaluate_and_count(state, corner.cases, options);
 }
 BENCHMARK(BM_Eval_ThesisCorner)->ArgName("jobs")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
@@ -97,6 +103,27 @@ void BM_Eval_ThesisCornerDefaultScenario(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(options.trials), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_Eval_ThesisCornerDefaultScenario)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// The two semantics on the same plays in the same run (issue 22: the agent's within 20 %
+// of the thesis' trials per second): the thesis corner and the 5dpo free kick (invertible:
+// under fcportugal each trial also judges its mirrored copy), one thread, CPU-time rate.
+void BM_Eval_Semantics(benchmark::State& state) {
+  static const Library corner("thesis_corner");
+  static const Library fivedpo("fivedpo_free_kick");
+  const eval::EvalCase& c = state.range(0) == 0 ? corner.cases.front() : fivedpo.cases.front();
+  eval::EvalOptions options;
+  options.trials = 1000;
+  options.jobs = 1;
+  options.semantics = state.range(1) == 0 ? exec::SemanticsKind::thesis : exec::SemanticsKind::fcportugal;
+  state.SetLabel(std::string(state.range(0) == 0 ? "thesis_corner " : "fivedpo_free_kick ") +
+                 std::string(exec::semantics_of(options.semantics).name));
+  evaluate_and_count(state, {c}, options);
+}
+BENCHMARK(BM_Eval_Semantics)
+    ->ArgNames({"play", "semantics"})
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 void BM_Eval_Library10k(benchmark::State& state) {
   static const Library library("");

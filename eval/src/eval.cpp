@@ -8,6 +8,10 @@
 #include <mutex>
 #include <thread>
 
+#include "setplay/edit.hpp"
+#include "setplay/eval/select.hpp"
+#include "setplay/random.hpp"
+
 namespace setplay::eval {
 
 void PlayResult::add(const TrialResult& trial) {
@@ -32,6 +36,7 @@ void PlayResult::add(const TrialResult& trial) {
   }
   for (std::uint32_t step : trial.steps_reached) ++reached[step];
   for (const TransitionKey& transition : trial.transitions) ++transitions[transition];
+  if (trial.mirrored) ++mirrored;
 }
 
 void PlayResult::add(const PlayResult& other) {
@@ -43,6 +48,7 @@ void PlayResult::add(const PlayResult& other) {
   for (const auto& [key, n] : other.transitions) transitions[key] += n;
   for (const auto& [key, n] : other.cycles_to_finish) cycles_to_finish[key] += n;
   for (const auto& [key, n] : other.failure_cells) failure_cells[key] += n;
+  mirrored += other.mirrored;
   for (const auto& [key, trial] : other.example_trial) {
     auto [it, fresh] = example_trial.try_emplace(key, trial);
     if (!fresh) it->second = std::min(it->second, trial);
@@ -53,9 +59,32 @@ std::uint64_t base_seed(const EvalCase& c, const EvalOptions& options) {
   return options.seed.value_or(c.scenario.seed);
 }
 
-TrialResult run_trial(const EvalCase& c, std::uint64_t seed, std::uint64_t trial) {
+std::shared_ptr<const Setplay> competing_mirror(const Setplay& setplay, exec::SemanticsKind semantics) {
+  if (!exec::semantics_of(semantics).mirrored_candidates || !setplay.invertible) return nullptr;
+  auto mirrored = edit::mirrored_setplay(setplay);
+  if (!mirrored) return nullptr;  // a y given by a parameter: the library could not either
+  return std::make_shared<const Setplay>(std::move(*mirrored));
+}
+
+TrialResult run_trial(const EvalCase& c, std::uint64_t seed, std::uint64_t trial, exec::SemanticsKind semantics) {
+  const auto mirrored = competing_mirror(*c.setplay, semantics);
+  return run_trial(c, mirrored.get(), seed, trial, semantics);
+}
+
+TrialResult run_trial(const EvalCase& c, const Setplay* mirrored, std::uint64_t seed, std::uint64_t trial,
+                      exec::SemanticsKind semantics) {
   const preview::Scenario scenario = trial_scenario(c.scenario, c.variations, seed, trial);
   preview::PreviewOptions options;
+  options.semantics = semantics;
+  const Setplay* chosen = c.setplay;
+  if (mirrored) {
+    // The library's selection tests only step 0's condition; of two feasible copies it
+    // draws one (both untried: equal weights), from a stream of its own per trial.
+    const bool original = applies_in_scenario(*c.setplay, scenario, semantics).applies;
+    const bool copy = applies_in_scenario(*mirrored, scenario, semantics).applies;
+    Random draw((seed + trial) ^ 0x6d6972726f72ull);  // "mirror"
+    if (copy && (!original || draw.uniform() < 0.5)) chosen = mirrored, options.inverted = true;
+  }
   options.frames = false;
   options.lines = false;
   // A trial is the setplay's: it ends at the outcome. Under a strategy (the default
@@ -70,8 +99,9 @@ TrialResult run_trial(const EvalCase& c, std::uint64_t seed, std::uint64_t trial
     return e.x && e.y ? std::optional<Vec2>(Vec2{*e.x, *e.y}) : std::nullopt;
   };
   result.trial = trial;
+  result.mirrored = options.inverted;
   const preview::PreviewSummary summary = preview::run_preview_records(
-      *c.setplay, scenario, options, [&](const preview::TraceRecord& record, const std::string&) {
+      *chosen, scenario, options, [&](const preview::TraceRecord& record, const std::string&) {
         const auto* e = std::get_if<preview::TraceEvent>(&record);
         if (!e) return true;
         const std::string& name = e->event;
@@ -124,6 +154,7 @@ std::uint64_t shard_trials(const EvalOptions& options) {
 std::optional<EvalResult> evaluate(const std::vector<EvalCase>& cases, const EvalOptions& options) {
   EvalResult result;
   result.trials = options.trials;
+  result.semantics = std::string(exec::semantics_of(options.semantics).name);
   if (options.shard_count > 1) result.shard = {options.shard_index, options.shard_count};
   const std::uint64_t per_case = shard_trials(options);
   const std::uint64_t total = per_case * cases.size();
@@ -133,6 +164,7 @@ std::optional<EvalResult> evaluate(const std::vector<EvalCase>& cases, const Eva
 
   for (const EvalCase& c : cases) {
     const std::uint64_t seed = base_seed(c, options);
+    const auto mirrored = competing_mirror(*c.setplay, options.semantics);
     std::atomic<std::uint64_t> next{0};
     std::vector<PlayResult> partial(jobs);
     for (PlayResult& sums : partial) sums.field = c.scenario.profile;
@@ -144,7 +176,8 @@ std::optional<EvalResult> evaluate(const std::vector<EvalCase>& cases, const Eva
         const std::uint64_t end = std::min(per_case, begin + chunk);
         for (std::uint64_t j = begin; j < end; ++j) {
           if (cancelled()) return;
-          sums.add(run_trial(c, seed, options.shard_index + j * options.shard_count));
+          sums.add(run_trial(c, mirrored.get(), seed, options.shard_index + j * options.shard_count,
+                             options.semantics));
           done.fetch_add(1, std::memory_order_relaxed);
         }
       }
@@ -194,6 +227,7 @@ Result<EvalResult> merge(const std::vector<EvalResult>& shards) {
   std::vector<bool> seen(count, false);
   EvalResult merged;
   merged.trials = first.trials;
+  merged.semantics = first.semantics;
   for (const PlayResult& play : first.plays) {
     PlayResult empty;
     empty.file = play.file, empty.setplay = play.setplay, empty.scenario = play.scenario, empty.seed = play.seed;
@@ -206,6 +240,9 @@ Result<EvalResult> merge(const std::vector<EvalResult>& shards) {
     if (!shard.shard || shard.shard->second != count) {
       const std::string of = std::to_string(count);
       return Failure{which + ": not a shard of " + of + " (run with --shard K/" + of + ")", ""};
+    }
+    if (shard.semantics != first.semantics) {
+      return Failure{which + ": semantics " + shard.semantics + ", the first has " + first.semantics, ""};
     }
     if (shard.trials != first.trials) {
       return Failure{

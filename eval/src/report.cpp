@@ -72,6 +72,9 @@ class Reader {
 json to_json(const EvalResult& result) {
   json out;
   out["trials"] = result.trials;
+  // The default semantics writes nothing new: its results stay byte for byte as before.
+  const bool thesis = result.semantics == "thesis";
+  if (!thesis) out["semantics"] = result.semantics;
   if (result.shard) out["shard"] = {{"index", result.shard->first}, {"count", result.shard->second}};
   json plays = json::array();
   for (const PlayResult& play : result.plays) {
@@ -84,6 +87,7 @@ json to_json(const EvalResult& result) {
     p["trials"] = play.trials;
     p["finished"] = play.finished;
     p["withGoal"] = play.with_goal;
+    if (!thesis) p["mirrored"] = play.mirrored;
     p["successRate"] = success_rate(play);
     const Interval interval = wilson_interval(play.finished, play.trials);
     p["interval95"] = {interval.low, interval.high};
@@ -125,6 +129,10 @@ bool decode(const json& j, EvalResult& result, Failure& failure) {
   Reader r(failure);
   EvalResult out;
   if (!r.count(j, "", "trials", out.trials)) return false;
+  if (j.contains("semantics")) {
+    if (!r.text(j, "", "semantics", out.semantics)) return false;
+    if (!exec::semantics_named(out.semantics)) return r.fail("/semantics", "expected thesis or fcportugal");
+  }
   if (j.contains("shard")) {
     std::uint64_t index = 0, count = 0;
     if (!r.count(j["shard"], "/shard", "index", index) || !r.count(j["shard"], "/shard", "count", count)) return false;
@@ -143,6 +151,7 @@ bool decode(const json& j, EvalResult& result, Failure& failure) {
         !r.count(p, at, "trials", play.trials) || !r.count(p, at, "finished", play.finished) ||
         !r.count(p, at, "withGoal", play.with_goal))
       return false;
+    if (p.contains("mirrored") && !r.count(p, at, "mirrored", play.mirrored)) return false;
     const json* failures = r.array(p, at, "failures");
     if (!failures) return false;
     for (std::size_t f = 0; f < failures->size(); ++f) {
@@ -241,7 +250,11 @@ std::string format_table(const EvalResult& result) {
   }
   for (const PlayResult& play : result.plays) {
     out += "\n" + play.setplay + " (" + play.file + ", scenario " + play.scenario + ", seed " +
-           std::to_string(play.seed) + ")\n  outcome by cause:\n";
+           std::to_string(play.seed) + ")\n";
+    if (result.semantics != "thesis")
+      out += "  semantics " + result.semantics + "; the mirrored copy ran in " + std::to_string(play.mirrored) +
+             " of " + std::to_string(play.trials) + " trials\n";
+    out += "  outcome by cause:\n";
     auto row = [&](const std::string& what, std::uint64_t n, std::optional<std::uint64_t> example) {
       const double share = play.trials ? static_cast<double>(n) / static_cast<double>(play.trials) : 0;
       std::snprintf(line, sizeof line, "    %-44s %9llu %6s %%", what.c_str(), static_cast<unsigned long long>(n),
@@ -268,6 +281,59 @@ std::string format_table(const EvalResult& result) {
   if (result.shard)
     out += "\n(shard " + std::to_string(result.shard->first) + "/" + std::to_string(result.shard->second) +
            ": a partial result; `setplay eval merge` sums the shards)\n";
+  return out;
+}
+
+std::string format_table_side_by_side(const EvalResult& a, const EvalResult& b) {
+  std::string out;
+  char line[640];
+  const std::string ha = "% correct " + a.semantics, hb = "% correct " + b.semantics;
+  std::snprintf(line, sizeof line, "%-28s %8s %22s %22s  %-40s  %s\n", "set piece", "trials", ha.c_str(), hb.c_str(),
+                ("most common failure, " + a.semantics).c_str(), ("most common failure, " + b.semantics).c_str());
+  out += line;
+  for (std::size_t k = 0; k < a.plays.size() && k < b.plays.size(); ++k) {
+    const PlayResult& pa = a.plays[k];
+    const PlayResult& pb = b.plays[k];
+    auto cell = [](const PlayResult& play) {
+      const Interval interval = wilson_interval(play.finished, play.trials);
+      return percent(success_rate(play)) + " (" + percent(interval.low) + "-" + percent(interval.high) + ")";
+    };
+    auto failure = [](const PlayResult& play) {
+      const auto common = most_common_failure(play);
+      return common ? describe(*common) : std::string("-");
+    };
+    std::snprintf(line, sizeof line, "%-28s %8llu %22s %22s  %-40s  %s\n", pa.setplay.c_str(),
+                  static_cast<unsigned long long>(pa.trials), cell(pa).c_str(), cell(pb).c_str(), failure(pa).c_str(),
+                  failure(pb).c_str());
+    out += line;
+  }
+  for (const EvalResult* r : {&a, &b})
+    for (const PlayResult& play : r->plays)
+      if (play.mirrored > 0)
+        out += "(" + r->semantics + ": " + play.setplay + " ran its mirrored copy in " + std::to_string(play.mirrored) +
+               " of " + std::to_string(play.trials) + " trials)\n";
+  return out;
+}
+
+nlohmann::json to_json_side_by_side(const EvalResult& a, const EvalResult& b) {
+  return json{{a.semantics, to_json(a)}, {b.semantics, to_json(b)}};
+}
+
+std::string format_csv_side_by_side(const EvalResult& a, const EvalResult& b) {
+  std::string out;
+  for (const EvalResult* r : {&a, &b}) {
+    const std::string csv = format_csv(*r);
+    std::size_t at = 0;
+    bool header = true;
+    while (at < csv.size()) {
+      const std::size_t end = csv.find('\n', at);
+      const std::string row = csv.substr(at, end - at);
+      if (header && r == &a) out += "semantics," + row + "\n";
+      else if (!header) out += r->semantics + "," + row + "\n";
+      header = false;
+      at = end == std::string::npos ? csv.size() : end + 1;
+    }
+  }
   return out;
 }
 

@@ -93,7 +93,8 @@ std::optional<bool> judge(const Condition& c, const BallOnlyPlaces& places, cons
 
 }  // namespace
 
-Applicability applies_in_scenario(const Setplay& setplay, const preview::Scenario& scenario) {
+Applicability applies_in_scenario(const Setplay& setplay, const preview::Scenario& scenario,
+                                  exec::SemanticsKind semantics) {
   const FieldProfile* profile = find_profile(scenario.profile);
   if (!profile) return {false, "unknown field profile " + scenario.profile};
   const Step* zero = step_zero(setplay);
@@ -101,11 +102,16 @@ Applicability applies_in_scenario(const Setplay& setplay, const preview::Scenari
   const ScenarioWorld world(scenario, *profile);
   exec::SelectionOptions options;
   options.goalkeeper = scenario.goalkeeper;
-  const auto roles = exec::select_participants(setplay, world, options);
-  if (!roles) return {false, "cannot be staffed: " + roles.error().message};
+  const exec::Semantics& row = exec::semantics_of(semantics);
+  const auto staffed = exec::select_participants(setplay, world, options);
+  if (!staffed) return {false, "cannot be staffed: " + staffed.error().message};
+  exec::RoleTable roles = *staffed;
+  // The starter's own staffing where the semantics has one (the ball owner's).
+  if (auto found = exec::starts(setplay, world, options, row); found && !found->empty())
+    roles = std::move(found->front().roles);
   if (!zero->condition) return {true, "step 0 has no condition"};
   exec::ConditionReport report;
-  const bool holds = exec::Situation(world, *roles).evaluate(*zero->condition, &report);
+  const bool holds = exec::Situation(world, roles, row).evaluate(*zero->condition, &report);
   return {holds, "step 0: " + report_text(report)};
 }
 

@@ -1,4 +1,4 @@
-// setplay eval's statistics, trials, determinism and shards.
+// setplay eval's statistics, trials, determinism and shards, and its two semantics.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -394,6 +394,113 @@ TEST(Selection, AClearlyBetterPlayRanksFirstAndOnlyPlaysThatApply) {
   const Ranking untried = rank_setplay(base, "new", here, total);
   EXPECT_EQ(untried.estimate, 0.5);
   EXPECT_GT(untried.score - untried.estimate, good.score - good.estimate);
+}
+
+// ---- under the FC Portugal agent's semantics: mirrored copies compete, the result names
+// its semantics (and the default's stays as it was), both side by side.
+// The 5dpo free kick as it was before issue 22 (preview_sim/tests/fixtures/README.md):
+// invertible, step 0 without a ball-position condition.
+struct Fivedpo {
+  Fivedpo() {
+    const std::string dir = std::string(SETPLAY_SOURCE_DIR) + "/preview_sim/tests/fixtures/";
+    ParseResult parsed = parse(read(dir + "fivedpo_free_kick.setplay"));
+    EXPECT_FALSE(has_errors(parsed.diagnostics));
+    document = std::move(parsed.document);
+    Result<ScenarioFile> scenario = parse_scenario_file(read(dir + "fivedpo_free_kick.scenario.json"));
+    EXPECT_TRUE(scenario) << describe(scenario.error());
+    c.file = "fivedpo_free_kick.setplay";
+    c.scenario_name = "fivedpo_free_kick.scenario.json";
+    c.setplay = &document.setplays.front();
+    if (scenario) c.scenario = scenario->scenario, c.variations = scenario->variations;
+  }
+  Document document;
+  EvalCase c;
+};
+
+EvalResult evaluated(const EvalCase& c, exec::SemanticsKind semantics, std::uint64_t trials = 24) {
+  EvalOptions options;
+  options.trials = trials;
+  options.jobs = 2;
+  options.semantics = semantics;
+  auto result = evaluate({c}, options);
+  EXPECT_TRUE(result);
+  return result ? *result : EvalResult{};
+}
+
+TEST(EvalSemantics, TheMirroredCopyOfAnInvertibleSetplayCompetesUnderTheAgent) {
+  const Fivedpo play;
+  ASSERT_TRUE(play.c.setplay->invertible);
+  const EvalResult library = evaluated(play.c, exec::SemanticsKind::fcportugal);
+  ASSERT_EQ(library.plays.size(), 1u);
+  // Both copies are feasible in a free kick (only `playm fk_our`): each trial draws one.
+  EXPECT_GT(library.plays[0].mirrored, 0u);
+  EXPECT_LT(library.plays[0].mirrored, library.plays[0].trials);
+  EXPECT_EQ(library.plays[0].finished, 0u);  // the kicker at x 34 never shoots
+  const EvalResult thesis = evaluated(play.c, exec::SemanticsKind::thesis);
+  EXPECT_EQ(thesis.plays[0].mirrored, 0u);
+  EXPECT_GT(thesis.plays[0].finished, 0u);
+  // A trial's draw is its own: the same trial picks the same copy.
+  const auto mirror = competing_mirror(*play.c.setplay, exec::SemanticsKind::fcportugal);
+  ASSERT_TRUE(mirror);
+  EXPECT_FALSE(competing_mirror(*play.c.setplay, exec::SemanticsKind::thesis));
+  for (std::uint64_t trial = 0; trial < 6; ++trial)
+    EXPECT_EQ(run_trial(play.c, mirror.get(), 1, trial, exec::SemanticsKind::fcportugal).mirrored,
+              run_trial(play.c, 1, trial, exec::SemanticsKind::fcportugal).mirrored);
+}
+
+TEST(EvalSemantics, TheResultNamesTheAgentsSemanticsAndTheDefaultsStaysAsItWas) {
+  const Fivedpo play;
+  const nlohmann::json thesis = to_json(evaluated(play.c, exec::SemanticsKind::thesis, 8));
+  EXPECT_FALSE(thesis.contains("semantics"));
+  EXPECT_FALSE(thesis["plays"][0].contains("mirrored"));
+  const EvalResult library = evaluated(play.c, exec::SemanticsKind::fcportugal, 8);
+  const nlohmann::json j = to_json(library);
+  EXPECT_EQ(j["semantics"], "fcportugal");
+  EXPECT_EQ(j["plays"][0]["mirrored"], library.plays[0].mirrored);
+  const auto back = decode_result(j);
+  ASSERT_TRUE(back) << describe(back.error());
+  EXPECT_EQ(back->semantics, "fcportugal");
+  EXPECT_EQ(back->plays[0].mirrored, library.plays[0].mirrored);
+  EXPECT_NE(format_table(library).find("semantics fcportugal"), std::string::npos);
+  nlohmann::json bad = j;
+  bad["semantics"] = "cambada";
+  EXPECT_EQ(decode_result(bad).error().where, "/semantics");
+}
+
+TEST(EvalSemantics, ShardsOfTheAgentsRunMergeAndMixedSemanticsDoNot) {
+  const Fivedpo play;
+  EvalOptions options;
+  options.trials = 8;
+  options.semantics = exec::SemanticsKind::fcportugal;
+  std::vector<EvalResult> shards;
+  for (std::uint32_t k = 0; k < 2; ++k) {
+    options.shard_index = k, options.shard_count = 2;
+    shards.push_back(*evaluate({play.c}, options));
+  }
+  options.shard_index = 0, options.shard_count = 1;
+  const EvalResult whole = *evaluate({play.c}, options);
+  const auto merged = merge(shards);
+  ASSERT_TRUE(merged) << merged.error().message;
+  EXPECT_EQ(to_json(*merged), to_json(whole));
+  shards[1].semantics = "thesis";
+  EXPECT_FALSE(merge(shards));
+}
+
+TEST(EvalSemantics, BothSideBySideShowEachSemanticsOfEachPlay) {
+  const Fivedpo play;
+  const EvalResult thesis = evaluated(play.c, exec::SemanticsKind::thesis, 8);
+  const EvalResult library = evaluated(play.c, exec::SemanticsKind::fcportugal, 8);
+  const std::string table = format_table_side_by_side(thesis, library);
+  EXPECT_NE(table.find("% correct thesis"), std::string::npos) << table;
+  EXPECT_NE(table.find("% correct fcportugal"), std::string::npos) << table;
+  EXPECT_NE(table.find("fivedpoFreeKick"), std::string::npos) << table;
+  const nlohmann::json j = to_json_side_by_side(thesis, library);
+  EXPECT_EQ(j["thesis"], to_json(thesis));
+  EXPECT_EQ(j["fcportugal"], to_json(library));
+  const std::string csv = format_csv_side_by_side(thesis, library);
+  EXPECT_TRUE(csv.starts_with("semantics,file,")) << csv;
+  EXPECT_NE(csv.find("\nthesis,\"fivedpo_free_kick.setplay\""), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nfcportugal,\"fivedpo_free_kick.setplay\""), std::string::npos) << csv;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -54,6 +55,7 @@ struct TrialResult {
   std::uint64_t trial = 0;                 // its number
   std::vector<std::uint32_t> steps_reached;
   std::vector<TransitionKey> transitions;  // in the order they fired
+  bool mirrored = false;                   // the setplay's mirrored copy was chosen and ran
 };
 
 // The sums over the trials of one setplay with one scenario.
@@ -70,6 +72,7 @@ struct PlayResult {
   // Where trials failed: the ball in cells of kHeatCell of the field length, by
   // (column, row) from the (-length/2, -width/2) corner.
   std::map<std::pair<std::int32_t, std::int32_t>, std::uint64_t> failure_cells;
+  std::uint64_t mirrored = 0;  // trials that ran the mirrored copy (fcportugal semantics)
   void add(const TrialResult& trial);
   void add(const PlayResult& other);  // the same play's other trials
 };
@@ -77,6 +80,7 @@ struct PlayResult {
 struct EvalResult {
   std::uint64_t trials = 0;  // asked for, per setplay (a shard runs its part of them)
   std::optional<std::pair<std::uint32_t, std::uint32_t>> shard;  // (K, N) of a partial result
+  std::string semantics = "thesis";  // how the trials judged the world (exec's semantics.hpp)
   std::vector<PlayResult> plays;
 };
 
@@ -96,10 +100,20 @@ struct EvalOptions {
   // Called on the calling thread about every 100 ms with the trials done and to do.
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;
   const std::atomic<bool>* cancel = nullptr;  // set: stop soon; evaluate returns nullopt
+  // How the robots judge the world; under fcportugal an invertible setplay's mirrored
+  // copy competes with it in every trial (docs/eval.md, "Semantics").
+  exec::SemanticsKind semantics = exec::SemanticsKind::thesis;
 };
 
 // One trial of a case: the scenario of `trial_scenario(..., trial)`, frames off.
-TrialResult run_trial(const EvalCase& c, std::uint64_t base_seed, std::uint64_t trial);
+TrialResult run_trial(const EvalCase& c, std::uint64_t base_seed, std::uint64_t trial,
+                      exec::SemanticsKind semantics = exec::SemanticsKind::thesis);
+// The same with the case's mirrored copy made beforehand (nullptr: none competes).
+TrialResult run_trial(const EvalCase& c, const Setplay* mirrored, std::uint64_t base_seed, std::uint64_t trial,
+                      exec::SemanticsKind semantics);
+// The setplay's mirrored copy when `semantics` lets it compete (an invertible setplay
+// that can be mirrored); else none.
+std::shared_ptr<const Setplay> competing_mirror(const Setplay& setplay, exec::SemanticsKind semantics);
 // The base seed a case uses under `options`.
 std::uint64_t base_seed(const EvalCase& c, const EvalOptions& options);
 
@@ -128,5 +142,11 @@ nlohmann::json to_json(const EvalResult& result);
 Result<EvalResult> decode_result(const nlohmann::json& json);
 std::string format_table(const EvalResult& result);
 std::string format_csv(const EvalResult& result);
+// Two results of the same plays under two semantics, side by side (`--semantics both`):
+// a table with each play's success and most common failure under each, JSON
+// {"<name>": result, ...}, CSV with a leading semantics column.
+std::string format_table_side_by_side(const EvalResult& a, const EvalResult& b);
+nlohmann::json to_json_side_by_side(const EvalResult& a, const EvalResult& b);
+std::string format_csv_side_by_side(const EvalResult& a, const EvalResult& b);
 
 }  // namespace setplay::eval

@@ -17,7 +17,9 @@ struct Applicability {
 
 // On the scenario's world at cycle 0: our players and the opponents where it puts them,
 // the roles given as the initiator would give them, the scenario's play mode.
-Applicability applies_in_scenario(const Setplay& setplay, const preview::Scenario& scenario);
+// Under `semantics`: its conditions, and its staffing (fcportugal: the ball owner's).
+Applicability applies_in_scenario(const Setplay& setplay, const preview::Scenario& scenario,
+                                  exec::SemanticsKind semantics = exec::SemanticsKind::thesis);
 
 // On features alone: the ball at the centre of its bands and the play mode. Conditions
 // about players cannot be judged there and do not exclude the setplay (an `and` is
