@@ -35,6 +35,7 @@ struct EvalArguments {
   std::string format = "table";
   std::string output;
   std::vector<std::string> merge_inputs;
+  std::string semantics = "thesis";  // thesis, fcportugal or both
   std::string update_cases;  // a cbr.conf to record the outcomes in
   std::string adversary;
 };
@@ -178,22 +179,39 @@ int run_eval(const EvalArguments& args) {
   options.cancel = &interrupted;
   auto previous_int = std::signal(SIGINT, on_interrupt);
   auto previous_term = std::signal(SIGTERM, on_interrupt);
-  std::optional<eval::EvalResult> result;
-  if (isatty(STDERR_FILENO)) {
-    ProgressBar bar;
-    options.progress = [&bar](std::uint64_t done, std::uint64_t total) { bar(done, total); };
-    result = eval::evaluate(cases, options);
-  } else {
-    result = eval::evaluate(cases, options);
+  // `both`: the thesis' run, then the library's, printed side by side.
+  const bool both = args.semantics == "both";
+  std::vector<exec::SemanticsKind> runs;
+  if (both) runs = {exec::SemanticsKind::thesis, exec::SemanticsKind::fcportugal};
+  else runs = {*exec::semantics_named(args.semantics)};
+  std::vector<eval::EvalResult> results;
+  for (const exec::SemanticsKind semantics : runs) {
+    options.semantics = semantics;
+    std::optional<eval::EvalResult> result;
+    if (isatty(STDERR_FILENO)) {
+      ProgressBar bar;
+      options.progress = [&bar](std::uint64_t done, std::uint64_t total) { bar(done, total); };
+      result = eval::evaluate(cases, options);
+    } else {
+      result = eval::evaluate(cases, options);
+    }
+    if (!result) break;
+    results.push_back(std::move(*result));
   }
   std::signal(SIGINT, previous_int);
   std::signal(SIGTERM, previous_term);
-  if (!result) {
+  if (results.size() != runs.size()) {
     std::cerr << "setplay eval: interrupted; nothing written\n";
     return exit_findings;
   }
-  if (!args.update_cases.empty() && !update_case_base(args, cases, *result)) return exit_findings;
-  if (!write_output(args.output, format_result(*result, args.format), "eval")) return exit_findings;
+  // The case base learns what the agent would do when that is what was asked for.
+  if (!args.update_cases.empty() && !update_case_base(args, cases, results.back())) return exit_findings;
+  std::string text;
+  if (!both) text = format_result(results.front(), args.format);
+  else if (args.format == "json") text = eval::to_json_side_by_side(results[0], results[1]).dump(2) + "\n";
+  else if (args.format == "csv") text = eval::format_csv_side_by_side(results[0], results[1]);
+  else text = eval::format_table_side_by_side(results[0], results[1]);
+  if (!write_output(args.output, text, "eval")) return exit_findings;
   return flush_stdout() ? exit_ok : exit_findings;
 }
 
@@ -216,6 +234,13 @@ const CommandRegistration registration{{
           ->check(CLI::IsMember({"table", "json", "csv"}))
           ->capture_default_str();
       app.add_option("-o,--output", args->output, "write the result here (atomically) instead of stdout");
+      std::vector<std::string> semantics = exec::semantics_names();
+      semantics.emplace_back("both");
+      app.add_option("--semantics", args->semantics,
+                     "how the robots judge the world: thesis, fcportugal (as the FC Portugal agent runs it, mirrored "
+                     "copies competing; docs/eval.md), or both side by side")
+          ->check(CLI::IsMember(semantics))
+          ->capture_default_str();
       app.add_option("--update-cases", args->update_cases,
                      "add each setplay's trials to this cbr.conf case base (made if missing), under its scenario's "
                      "situation");

@@ -1,5 +1,5 @@
 // `setplay preview FILE [--setplay NAME] [--scenario S.json] [--seed N] [--trial I] [--profile P]
-//  [--assignment optimal|greedy] [--format jsonl|summary]`: run a setplay in the preview
+//  [--assignment optimal|greedy] [--semantics thesis|fcportugal] [--format jsonl|summary]`: run a setplay in the preview
 // engine and print its trace (JSON Lines) or a readable account of it.
 #include <iostream>
 #include <sstream>
@@ -24,6 +24,7 @@ struct PreviewArguments {
   std::optional<std::uint64_t> seed;
   std::string profile;
   std::string assignment = "optimal";
+  std::string semantics = "thesis";
   std::string format = "jsonl";
   std::optional<std::uint64_t> trial;  // setplay eval's trial i of the scenario's variations
 };
@@ -35,7 +36,9 @@ struct Describer {
 
   void operator()(const preview::TraceHeader& h) const {
     out << "setplay " << h.setplay << " on " << h.profile << " (seed " << h.seed << ", " << h.assignment
-        << " assignment, play mode " << h.play_mode << ")\n";
+        << " assignment, play mode " << h.play_mode;
+    if (h.semantics != "thesis") out << ", " << h.semantics << " semantics";
+    out << ")\n";
     out << "roles:";
     for (const auto& [role, number] : h.roles) out << ' ' << role << "=" << number;
     out << '\n';
@@ -130,6 +133,7 @@ int run_preview_command(const PreviewArguments& args) {
     options.seed = args.seed;
   }
   options.assignment = args.assignment == "greedy" ? preview::Assignment::greedy : preview::Assignment::optimal;
+  options.semantics = *exec::semantics_named(args.semantics);  // checked by the option
   const bool summary_only = args.format == "summary";
   // measures: CAMBADA's Tables 5-8 from the frames of a run with formations (docs/formations.md).
   const bool measures = args.format == "measures" || args.format == "measures-json";
@@ -168,6 +172,11 @@ const CommandRegistration registration{{
       app.add_option("--profile", args->profile, "field profile (replaces the scenario's)")->check(CLI::IsMember(names));
       app.add_option("--assignment", args->assignment, "role assignment")
           ->check(CLI::IsMember({"optimal", "greedy"}))
+          ->capture_default_str();
+      app.add_option("--semantics", args->semantics,
+                     "how the robots judge the world: thesis (the thesis' reading) or fcportugal (as the FC Portugal "
+                     "agent runs it; docs/preview.md, \"Two semantics\")")
+          ->check(CLI::IsMember(exec::semantics_names()))
           ->capture_default_str();
       app.add_option("--format", args->format,
                      "jsonl: the trace; summary: a readable account; measures, measures-json: the coordination "

@@ -221,6 +221,37 @@ TEST_F(Cli, PreviewSummaryTellsTheStoryOfTheRun) {
   EXPECT_NE(outcome.out.find("outcome: finished"), std::string::npos) << outcome.out;
 }
 
+TEST_F(Cli, PreviewAndEvalTakeTheAgentsSemantics) {
+  const std::vector<std::string> preview = {"preview", library("thesis_corner.setplay"), "--scenario",
+                                            library("thesis_corner.scenario.json")};
+  const Outcome thesis = run(preview);
+  ASSERT_EQ(thesis.exit_code, 0) << thesis.err;
+  EXPECT_NE(thesis.out.find("\"semantics\":\"thesis\""), std::string::npos);
+  std::vector<std::string> args = preview;
+  args.insert(args.end(), {"--semantics", "fcportugal", "--format", "summary"});
+  const Outcome library_run = run(args);
+  EXPECT_NE(library_run.out.find(", fcportugal semantics)"), std::string::npos) << library_run.out;
+  EXPECT_EQ(run({"preview", library("thesis_corner.setplay"), "--semantics", "cambada"}).exit_code, 2);
+
+  const Outcome both = run({"eval", library("thesis_corner.setplay"), "--trials", "6", "--semantics", "both"});
+  ASSERT_EQ(both.exit_code, 0) << both.err;
+  EXPECT_NE(both.out.find("% correct thesis"), std::string::npos) << both.out;
+  EXPECT_NE(both.out.find("% correct fcportugal"), std::string::npos) << both.out;
+  const Outcome json_both =
+      run({"eval", library("thesis_corner.setplay"), "--trials", "6", "--semantics", "both", "--format", "json"});
+  ASSERT_EQ(json_both.exit_code, 0) << json_both.err;
+  // {"fcportugal": {... "semantics": "fcportugal" ...}, "thesis": {...}}: only the agent's names itself.
+  const auto thesis_at = json_both.out.find("\n  \"thesis\": {");
+  ASSERT_NE(thesis_at, std::string::npos) << json_both.out;
+  EXPECT_NE(json_both.out.rfind("\"semantics\": \"fcportugal\"", thesis_at), std::string::npos);
+  EXPECT_EQ(json_both.out.find("\"semantics\"", thesis_at), std::string::npos);
+  // The default is the thesis', byte for byte what it was without the option.
+  EXPECT_EQ(run({"eval", library("thesis_corner.setplay"), "--trials", "6", "--format", "json"}).out,
+            run({"eval", library("thesis_corner.setplay"), "--trials", "6", "--format", "json", "--semantics",
+                 "thesis"}).out);
+  EXPECT_EQ(run({"eval", library("thesis_corner.setplay"), "--semantics", "x"}).exit_code, 2);
+}
+
 TEST_F(Cli, PreviewTraceIsJsonLinesAndDeterministic) {
   const std::vector<std::string> args = {"preview", library("thesis_corner.setplay"), "--scenario",
                                          library("thesis_corner.scenario.json"), "--seed", "7"};

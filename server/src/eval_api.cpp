@@ -99,6 +99,7 @@ std::unique_ptr<PreparedEval> prepare_eval(const json& request, const LibrarySto
     if (!seed->is_number_unsigned()) throw ApiError(400, "field \"seed\" must be an unsigned integer");
     prepared->options.seed = seed->get<std::uint64_t>();
   }
+  prepared->options.semantics = checked_semantics(request);
 
   // The setplays: a text, or a library file with its sibling scenario.
   const bool has_text = request.contains("text"), has_file = request.contains("file");

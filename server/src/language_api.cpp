@@ -185,8 +185,12 @@ json build_profiles_json() {
   targets.push_back({{"name", target_name(Target::fcportugal)},
                      {"description", "the FC Portugal library (and SPlanner 1.5)"},
                      {"rules", rules}});
+  json semantics = json::array();
+  for (const exec::Semantics& row : exec::all_semantics())
+    semantics.push_back({{"name", std::string(row.name)}, {"description", std::string(row.summary)}});
   return {{"defaultProfile", default_profile().name},
           {"targets", targets},
+          {"semantics", semantics},
           {"profiles", profiles},
           {"playModes", strings(play_modes())},
           {"actions", actions},
@@ -272,6 +276,13 @@ Target checked_target(const json& request) {
   const auto target = find_target(name);
   if (!target) throw ApiError(400, "unknown target \"" + name + "\" (known: none, fcportugal)");
   return *target;
+}
+
+exec::SemanticsKind checked_semantics(const json& request) {
+  const std::string name = optional_string(request, "semantics", "thesis");
+  const auto semantics = exec::semantics_named(name);
+  if (!semantics) throw ApiError(400, "unknown semantics \"" + name + "\" (known: thesis, fcportugal)");
+  return *semantics;
 }
 
 LibraryFileFacts library_file_facts(const std::string& etag, const std::string& text) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "setplay/exec/semantics.hpp"
 #include "setplay/setplay.hpp"
 
 namespace setplay::server {
@@ -25,6 +26,9 @@ nlohmann::json diagnostics_json(const Diagnostics& diagnostics, const std::strin
 
 // The request's optional "target" ("none" or "fcportugal"), or ApiError 400.
 Target checked_target(const nlohmann::json& request);
+// The request's optional "semantics" (exec's table: "thesis", the default, or
+// "fcportugal"), or ApiError 400.
+exec::SemanticsKind checked_semantics(const nlohmann::json& request);
 // What the library listing tells of a file, remembered by the text's strong ETag: whether
 // it exports for the FC Portugal library, and the profile its coordinates fit.
 struct LibraryFileFacts {

@@ -103,6 +103,7 @@ std::shared_ptr<PreparedPreview> prepare(const json& request, const LibraryStore
     attach_library_strategy(prepared->scenario, *library);
   }
   if (request.contains("profile")) prepared->options.profile_override = profile;
+  prepared->options.semantics = checked_semantics(request);
   if (auto seed = request.find("seed"); seed != request.end() && !seed->is_null()) {
     if (!seed->is_number_unsigned()) throw ApiError(400, "field \"seed\" must be an unsigned integer");
     prepared->options.seed = seed->get<std::uint64_t>();

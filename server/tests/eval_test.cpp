@@ -73,6 +73,17 @@ class Evaluations : public ServerTest {
     auto res = client()->Get(("/api/eval/" + id).c_str());
     return res && res->status == 200 ? body_json(res)["state"].get<std::string>() : "";
   }
+  // POST /api/preview, then its whole stream: the trace's lines, as the CLI prints them.
+  std::string preview_trace(const json& request) {
+    auto res = post_json("/api/preview", request);
+    EXPECT_TRUE(res && res->status == 200) << (res ? res->body : "no response");
+    if (!res || res->status != 200) return "";
+    SseReader reader(server_->port(), body_json(res)["events"].get<std::string>() + "?rate=0");
+    EXPECT_TRUE(reader.wait_finished()) << reader.text();
+    std::string streamed;
+    for (const Event& e : events_of(reader.text())) streamed += e.data + "\n";
+    return streamed;
+  }
   bool wait_state(const std::string& id, const std::string& state) {
     for (int k = 0; k < 200; ++k) {
       if (state_of(id) == state) return true;
@@ -232,13 +243,8 @@ TEST_F(Evaluations, TheStreamChecksTheOriginLikeThePreviewStream) {
 TEST_F(Evaluations, ThePreviewRunsOneTrialAsTheCliDoes) {
   copy_from_library("fivedpo_free_kick");
   const std::string text = read_file(library_ / "fivedpo_free_kick.setplay");
-  auto res = post_json("/api/preview", {{"text", text}, {"libraryScenario", "fivedpo_free_kick"}, {"trial", 4}});
-  ASSERT_TRUE(res);
-  ASSERT_EQ(res->status, 200) << res->body;
-  SseReader reader(server_->port(), body_json(res)["events"].get<std::string>() + "?rate=0");
-  ASSERT_TRUE(reader.wait_finished()) << reader.text();
-  std::string streamed;
-  for (const Event& e : events_of(reader.text())) streamed += e.data + "\n";
+  const std::string streamed =
+      preview_trace({{"text", text}, {"libraryScenario", "fivedpo_free_kick"}, {"trial", 4}});
   const std::string expected = run_setplay(
       library_, "preview fivedpo_free_kick.setplay --scenario fivedpo_free_kick.scenario.json --trial 4");
   ASSERT_FALSE(expected.empty());
@@ -250,6 +256,36 @@ TEST_F(Evaluations, ThePreviewRunsOneTrialAsTheCliDoes) {
   ASSERT_TRUE(bad);
   EXPECT_EQ(bad->status, 400);
   EXPECT_EQ(body_json(bad)["error"], "field \"trial\" must be an unsigned integer");
+}
+
+// "semantics" (docs/api.md) is `--semantics`: the preview's trace and the evaluation's
+// result are the CLI's, and a name that is no row of exec's table is refused.
+TEST_F(Evaluations, TheAgentsSemanticsGivesWhatTheCliGivesWithIt) {
+  copy_from_library("fivedpo_free_kick");
+  const std::string text = read_file(library_ / "fivedpo_free_kick.setplay");
+  const std::string streamed =
+      preview_trace({{"text", text}, {"libraryScenario", "fivedpo_free_kick"}, {"semantics", "fcportugal"}});
+  EXPECT_EQ(streamed, run_setplay(library_, "preview fivedpo_free_kick.setplay --scenario "
+                                            "fivedpo_free_kick.scenario.json --semantics fcportugal"));
+  EXPECT_NE(streamed.find("\"semantics\":\"fcportugal\""), std::string::npos);
+
+  const std::string id = start({{"file", "fivedpo_free_kick"}, {"trials", 20}, {"semantics", "fcportugal"}});
+  ASSERT_FALSE(id.empty());
+  ASSERT_TRUE(wait_state(id, "done"));
+  auto status = client()->Get(("/api/eval/" + id).c_str());
+  const json expected = json::parse(
+      run_setplay(library_, "eval fivedpo_free_kick.setplay --trials 20 --semantics fcportugal --format json"), nullptr,
+      false);
+  ASSERT_FALSE(expected.is_discarded());
+  EXPECT_EQ(expected["semantics"], "fcportugal");
+  EXPECT_EQ(body_json(status)["result"], expected);
+
+  for (const char* route : {"/api/preview", "/api/eval"}) {
+    auto bad = post_json(route, {{"text", text}, {"trials", 5}, {"semantics", "cambada"}});
+    ASSERT_TRUE(bad);
+    EXPECT_EQ(bad->status, 400) << route;
+    EXPECT_EQ(body_json(bad)["error"], "unknown semantics \"cambada\" (known: thesis, fcportugal)") << route;
+  }
 }
 
 // A scenario's "strategy" (docs/formations.md) names a strategy file of the library: the

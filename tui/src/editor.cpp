@@ -944,6 +944,7 @@ void Editor::start_preview() {
   if (!from_file) scenario = preview::default_scenario(*play, *profile_);
   preview::PreviewOptions options;
   options.profile_override = options_.profile_option;
+  options.semantics = options_.semantics;
   preview_ = record_preview(*play, scenario, options);
   if (!preview_->error.empty()) {
     message_ = "preview: " + preview_->error;
@@ -957,6 +958,8 @@ void Editor::start_preview() {
   preview_clock_ = host_.now_seconds();
   message_ = std::string("preview with ") +
              (from_file ? std::filesystem::path(scenario_path_).filename().string() : "the default scenario");
+  if (options_.semantics != exec::SemanticsKind::thesis)
+    message_ += ", " + std::string(exec::semantics_of(options_.semantics).name) + " semantics";
   message_is_error_ = false;
 }
 

@@ -304,6 +304,7 @@ int run_tui(const TuiOptions& options, std::ostream& errors) {
   EditorOptions editor_options;
   editor_options.ascii = ascii;
   editor_options.profile_option = options.profile;
+  editor_options.semantics = options.semantics;
   Editor editor(host, editor_options);
   // Both messages name what failed (a file's name is in it), as the Host's do.
   if (const auto opened = editor.open(options.path); !opened) {

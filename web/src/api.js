@@ -151,6 +151,8 @@ export function normalizeProfiles(raw) {
     compareOps: (raw && raw.compareOps) || [],
     passTypes: (raw && raw.passTypes) || [],
     paramTypes: (raw && raw.paramTypes) || [],
+    // How the preview's robots judge the world: [{name, description}], the default first.
+    semantics: (raw && raw.semantics) || [],
     // name -> { description, rules: Map code -> { construct, exportRewrites, name } }
     targets: new Map(((raw && raw.targets) || []).map((t) => [t.name, {
       description: t.description, rules: new Map((t.rules || []).map((r) => [r.code, r])),

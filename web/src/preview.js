@@ -29,6 +29,10 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
   // Which scenario the engine starts from: the editor's (ball and opponents placed on the
   // field, or the engine's default) or one of the library's scenario files for this file.
   const scenarioSelect = h('select', { 'aria-label': 'Preview scenario', title: 'Scenario the preview starts from' });
+  // How the robots judge the world (the server's table, GET /api/profiles): the thesis'
+  // reading, or the FC Portugal agent's (docs/preview.md, "Two semantics").
+  const semanticsSelect = h('select', { 'aria-label': 'Preview semantics', title: 'How the robots judge the world' });
+  fillSemantics();
   const timeline = h('input', { type: 'range', min: 0, max: 0, value: 0, step: 1, disabled: true, 'aria-label': 'Timeline (cycle)', oninput: (e) => { playing = false; seek(Number(e.target.value)); } });
   const cycleLabel = h('span', { class: 'cycle mono' }, '—');
   const exportButton = h('button', { class: 'ghost', disabled: true, title: 'Download the trace as JSON lines', onclick: () => exportTrace() }, 'Export JSONL');
@@ -37,10 +41,19 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
   const strip = h('div', { class: 'cond-rows', role: 'img', 'aria-label': 'Condition truth over time' });
   const log = h('ol', { class: 'messages', 'aria-label': 'Team messages' });
   container.append(
-    h('div', { class: 'player-controls' }, runButton, scenarioSelect, playButton, stepButton, eventButton, speedSelect, timeline, cycleLabel, exportButton, closeButton),
+    h('div', { class: 'player-controls' }, runButton, scenarioSelect, semanticsSelect, playButton, stepButton, eventButton, speedSelect, timeline, cycleLabel, exportButton, closeButton),
     status,
     h('div', { class: 'player-detail' }, h('div', { class: 'strip-wrap' }, strip), h('div', { class: 'log-wrap' }, h('div', { class: 'sub' }, 'Team messages'), log)),
   );
+
+  function fillSemantics() {
+    const rows = store.getState().profiles?.semantics || [];
+    if (semanticsSelect.options.length === rows.length && rows.length) return;
+    const chosen = semanticsSelect.value;
+    semanticsSelect.replaceChildren(...rows.map((row, i) =>
+      h('option', { value: row.name, title: row.description, selected: chosen ? row.name === chosen : i === 0 }, row.name)));
+    semanticsSelect.hidden = rows.length < 2;
+  }
 
   function publish(extra = {}) {
     store.dispatch({ set: { preview: { active: !!trace && trace.frames.length > 0, cursor: Math.floor(cursor), frames: trace ? trace.frames.length : 0, ...extra } } });
@@ -59,6 +72,8 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
     ran = { setplay, text: st.text };
     const request = { text: st.text, profile: st.profileName };
     if (setplay?.name) request.setplay = setplay.name;
+    fillSemantics();
+    if (semanticsSelect.value) request.semantics = semanticsSelect.value;
     // A scenario file names its own field; a request profile would override it.
     if (scenarioSelect.value) { request.libraryScenario = scenarioSelect.value; delete request.profile; }
     else {
@@ -175,6 +190,7 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
   }
 
   function renderControls() {
+    fillSemantics();
     const has = !!trace && trace.frames.length > 0;
     playButton.disabled = stepButton.disabled = eventButton.disabled = timeline.disabled = !has;
     exportButton.disabled = !trace || !trace.lines.length;

@@ -13,6 +13,7 @@
 
 #include "render/svg.hpp"
 #include "setplay/edit.hpp"
+#include "setplay/exec/semantics.hpp"
 #include "setplay/setplay.hpp"
 #include "setplay/support/result.hpp"
 #include "tui/field_view.hpp"
@@ -73,6 +74,8 @@ class Host {
 struct EditorOptions {
   bool ascii = false;
   std::string profile_option;  // --profile
+  // --semantics: how the preview's robots judge the world (docs/preview.md, "Two semantics")
+  exec::SemanticsKind semantics = exec::SemanticsKind::thesis;
 };
 
 // ------------------------------------------------------------------------ editor

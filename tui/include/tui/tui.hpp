@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "setplay/exec/semantics.hpp"
 #include "setplay/setplay.hpp"
 #include "setplay/support/result.hpp"
 
@@ -17,6 +18,7 @@ struct TuiOptions {
   std::string path;     // a .setplay file or a library folder
   bool ascii = false;   // --ascii; also when the locale is not UTF-8
   std::string profile;  // --profile
+  exec::SemanticsKind semantics = exec::SemanticsKind::thesis;  // --semantics: the preview's
   std::function<Result<std::string>(const std::string& path)> read_file;
   std::function<Result<void>(const std::string& path, std::string_view text)> write_atomically;
   std::function<std::string(const ParseResult& parsed, const std::string& path, const std::string& option,

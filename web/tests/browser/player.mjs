@@ -201,6 +201,23 @@ test('the preview player explains a run', { skip: ready || false, timeout: 24000
       assert.equal(await page.locator('.field .astray-ring').count(), 0);
     });
 
+    await t.test('the semantics selector runs the preview as the FC Portugal agent would', async () => {
+      const select = page.locator('select[aria-label="Preview semantics"]');
+      // The server's table, the default first.
+      assert.deepEqual(await select.locator('option').allTextContents(), ['thesis', 'fcportugal']);
+      assert.equal(await select.inputValue(), 'thesis');
+      let run = await runScenario('thesis_corner');
+      assert.equal(await page.evaluate(() => window.setplayEditor.player.trace.header.semantics), 'thesis');
+      assert.equal(run.outcome, 'finished');
+      await page.locator('button', { hasText: 'Edit view' }).click();
+      await select.selectOption('fcportugal');
+      run = await runScenario('thesis_corner');
+      assert.equal(await page.evaluate(() => window.setplayEditor.player.trace.header.semantics), 'fcportugal');
+      assert.notEqual(run.outcome, 'error');
+      await page.locator('button', { hasText: 'Edit view' }).click();
+      await select.selectOption('thesis');
+    });
+
     assert.deepEqual(errors, [], 'no uncaught page errors');
   } finally {
     await browser.close();

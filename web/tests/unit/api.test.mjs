@@ -69,4 +69,7 @@ test('normalizeProfiles indexes profiles by name', () => {
   assert.equal(p.profiles.get('rcss2d').length, 105);
   assert.deepEqual(p.playModes, ['play_on']);
   assert.deepEqual(normalizeProfiles(null).actions, []);
+  assert.deepEqual(normalizeProfiles(null).semantics, []);
+  const rows = [{ name: 'thesis', description: 'd' }, { name: 'fcportugal', description: 'e' }];
+  assert.deepEqual(normalizeProfiles({ semantics: rows }).semantics, rows);
 });
