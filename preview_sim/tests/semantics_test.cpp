@@ -163,8 +163,10 @@ TEST(PreviewSemantics, TheAgentsPassAimsHalfAMetrePastTheReceiverNotAlongItsRun)
     const Vec2 aim = receiver + Vec2{0.5, 0} - ball;
     aim_error[i++] = std::fabs(std::atan2(v.y, v.x) - std::atan2(aim.y, aim.x));
   }
-  EXPECT_GT(aim_error[0], 0.05);  // the thesis leads the receiver
-  EXPECT_LT(aim_error[1], 0.01);  // the library kicks at where it is, + 0.5 m in x
+  // The thesis leads the receiver (by its run while the ball travels: 0.02 rad here); the
+  // library kicks at where it is, + 0.5 m in x.
+  EXPECT_GT(aim_error[0], 0.01) << aim_error[0];
+  EXPECT_LT(aim_error[1], aim_error[0] / 4) << aim_error[1];
 }
 
 TEST(PreviewSemantics, OverALossyChannelEveryRobotThatHearsTheEndAgreesWithTheLead) {
