@@ -117,7 +117,19 @@ void BM_Eval_Semantics(benchmark::State& state) {
   options.semantics = state.range(1) == 0 ? exec::SemanticsKind::thesis : exec::SemanticsKind::fcportugal;
   state.SetLabel(std::string(state.range(0) == 0 ? "thesis_corner " : "fivedpo_free_kick ") +
                  std::string(exec::semantics_of(options.semantics).name));
+  const double cpu_before = process_cpu_seconds();
   evaluate_and_count(state, {c}, options);
+  const double cpu = process_cpu_seconds() - cpu_before;
+  // The semantics change how long a trial lasts (a play the agent never finishes runs to
+  // its abortTime): the simulated cycles per CPU second compare the cost of a cycle.
+  const auto mirror = eval::competing_mirror(*c.setplay, options.semantics);
+  std::uint64_t cycles = 0;
+  for (std::uint64_t trial = 0; trial < options.trials; ++trial)
+    cycles += eval::run_trial(c, mirror.get(), eval::base_seed(c, options), trial, options.semantics).cycles;
+  state.counters["cycles_per_trial"] = static_cast<double>(cycles) / static_cast<double>(options.trials);
+  if (cpu > 0)
+    state.counters["cycles_per_cpu_s"] =
+        static_cast<double>(cycles) * static_cast<double>(state.iterations()) / cpu;
 }
 BENCHMARK(BM_Eval_Semantics)
     ->ArgNames({"play", "semantics"})
