@@ -357,6 +357,18 @@ TEST_F(EditorTest, PreviewPlaysToTheOutcome) {
   EXPECT_EQ(screen(editor).find("outcome:"), std::string::npos) << "not before it is decided";
 }
 
+TEST_F(EditorTest, ThePreviewRunsUnderTheSemanticsOfTheCommandLine) {
+  EditorOptions options;
+  options.semantics = exec::SemanticsKind::fcportugal;
+  Editor editor = open("lib/corner.setplay", options);
+  editor.handle(Key::of(U'p'));
+  ASSERT_EQ(editor.mode(), Mode::preview) << editor.message();
+  EXPECT_NE(editor.message().find("fcportugal semantics"), std::string::npos) << editor.message();
+  Editor thesis = open();
+  thesis.handle(Key::of(U'p'));
+  EXPECT_EQ(thesis.message().find("semantics"), std::string::npos) << thesis.message();
+}
+
 TEST_F(EditorTest, LibraryListsCreatesDuplicatesAndDeletes) {
   Editor editor = open("lib");
   EXPECT_EQ(editor.mode(), Mode::library);
