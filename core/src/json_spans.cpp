@@ -33,7 +33,7 @@ class Scanner {
         ++at_;
         Node member;
         if (!value(member, depth + 1)) return false;
-        out.members.emplace_back(std::move(key), std::move(member));
+        out.members.push_back(Member{std::move(key), std::move(member)});
         blanks();
         if (peek(',')) { ++at_; continue; }
         if (peek('}')) return close(out);
@@ -121,7 +121,7 @@ edit::Patch merge(std::string_view text, std::vector<Splice> splices) {
 
 std::string leading_blanks(std::string_view text, const Node& container) {
   Span first{container.span.end, container.span.end};
-  if (!container.members.empty()) first = container.members.front().second.span;
+  if (!container.members.empty()) first = container.members.front().value.span;
   if (!container.elements.empty()) first = container.elements.front().span;
   // For an object the member's key precedes its value: step back over `"key": `.
   std::uint32_t at = first.begin;
@@ -142,7 +142,7 @@ Splice append_item(std::string_view text, const Node& container, const std::stri
   const std::uint32_t close = container.span.end - 1;  // the `}` or `]`
   if (empty) return {container.span.begin + 1, close, item};
   const std::uint32_t last_end =
-      container.members.empty() ? container.elements.back().span.end : container.members.back().second.span.end;
+      container.members.empty() ? container.elements.back().span.end : container.members.back().value.span.end;
   std::string inserted = ",";
   inserted += leading_blanks(text, container);
   inserted += item;

@@ -125,7 +125,8 @@ class SetplayChecker {
   // each passed through two calls.
   void report(Severity severity, std::string_view code, Span span, std::string&& message,
               std::string&& hint = {}) {
-    out_.emplace_back(severity, std::string(code), std::move(message), span, std::move(hint));
+    // Braces, not emplace_back's parentheses: clang before 16 has no aggregate init by ().
+    out_.push_back({severity, std::string(code), std::move(message), span, std::move(hint)});
   }
   void error(std::string_view code, Span span, std::string&& message, std::string&& hint = {}) {
     report(Severity::error, code, span, std::move(message), std::move(hint));

@@ -19,18 +19,30 @@ struct Span {
   std::uint32_t begin = 0, end = 0;
 };
 
+struct Member;
+
 struct Node {
   char kind = 0;  // '{' object, '[' array, '"' string, '0' number, 'l' literal
   Span span;
-  std::vector<std::pair<std::string, Node>> members;  // raw key text (escapes as written), value
+  // A struct, not std::pair<std::string, Node>: a pair of the incomplete Node does not
+  // compile with clang's libstdc++ checks (clang-14, clang-16); a vector of an
+  // incomplete type is allowed.
+  std::vector<Member> members;
   std::vector<Node> elements;
 
-  const Node* member(std::string_view key) const {
-    for (const auto& [name, value] : members)
-      if (name == key) return &value;
-    return nullptr;
-  }
+  const Node* member(std::string_view key) const;
 };
+
+struct Member {
+  std::string key;  // raw key text (escapes as written)
+  Node value;
+};
+
+inline const Node* Node::member(std::string_view key) const {
+  for (const auto& [name, value] : members)
+    if (name == key) return &value;
+  return nullptr;
+}
 
 // The tree of `text`, which a strict decoder accepted first (this reader checks only the
 // structure it walks); nullopt when it is not one JSON value or nests deeper than 600.
