@@ -1059,6 +1059,9 @@ Document decode_document(const json& j, const Path& path) {
              });
   d.trailing_comments = decode_comments(r, "trailingComments");
   r.finish();
+  // As a setplay file (E111): the text form has no empty document, so that what
+  // decodes prints to text that parses (issue 23).
+  if (d.setplays.empty()) fail(r.at("setplays"), "a document holds at least one setplay");
   return d;
 }
 
