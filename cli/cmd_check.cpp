@@ -50,10 +50,14 @@ int run_check(const CheckOptions& options) {
     nlohmann::json entries = nlohmann::json::array();
     if (as_json) json_source.emplace(text);
     else writer.emplace(std::cout, name, text);
-    const FindingEmitter emit = [&](const Diagnostic& d) {
-      (d.severity == Severity::error ? errors : warnings)++;
+    FindingCap cap;  // every finding counts; the first kMaxFindingsShown are written
+    const auto write = [&](const Diagnostic& d) {
       if (as_json) entries.push_back(to_json(d, *json_source));
       else writer->add(d);
+    };
+    const FindingEmitter emit = [&](const Diagnostic& d) {
+      (d.severity == Severity::error ? errors : warnings)++;
+      if (cap.admit(d)) write(d);
     };
     if (streamed) {
       check_each(text, given_field, emit);
@@ -72,6 +76,7 @@ int run_check(const CheckOptions& options) {
       });
       while (next_syntax < syntax.size()) emit(syntax[next_syntax++]);
     }
+    if (auto more = cap.summary(static_cast<std::uint32_t>(text.size()))) write(*more);
     writer.reset();  // written before the next file's
     if (as_json) report["files"].push_back({{"file", name}, {"diagnostics", std::move(entries)}});
     if (file) previous = std::make_unique<SourceFile>(std::move(*file));

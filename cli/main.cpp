@@ -1,7 +1,12 @@
 // `setplay`: the command-line face of the editor. Each subcommand lives in cmd_*.cpp.
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdlib>
+#include <exception>
 #include <iostream>
 #include <memory>
+#include <new>
 
 #include "command.hpp"
 #include "io.hpp"
@@ -58,10 +63,37 @@ int run_command_line(int argc, char** argv) {
   return run();
 }
 
+// Running out of memory (a hostile file under `ulimit -v`, say) is a finding about the
+// machine, not a crash: one line and exit 1. write(2), not a stream: nothing is allocated.
+[[noreturn]] void out_of_memory() {
+  static const char message[] = "setplay: out of memory; the output above is incomplete\n";
+  std::cout.clear();  // stdout's error state aside, what it holds must still go first
+  std::cout.flush();
+  [[maybe_unused]] const auto written = ::write(2, message, sizeof message - 1);
+  std::_Exit(setplay::cli::exit_findings);
+}
+
 }  // namespace
 
 // Every command's output goes through stdout; it counts only once it is flushed.
 int main(int argc, char** argv) {
-  const int status = run_command_line(argc, argv);
+  // A std::bad_alloc that meets a noexcept frame never reaches the catch below.
+  std::set_terminate([] {
+    if (const std::exception_ptr failure = std::current_exception()) {
+      try {
+        std::rethrow_exception(failure);
+      } catch (const std::bad_alloc&) {
+        out_of_memory();
+      } catch (...) {
+      }
+    }
+    std::abort();
+  });
+  int status = 0;
+  try {
+    status = run_command_line(argc, argv);
+  } catch (const std::bad_alloc&) {
+    out_of_memory();
+  }
   return setplay::cli::flush_stdout() ? status : setplay::cli::exit_findings;
 }

@@ -87,8 +87,11 @@ void DiagnosticWriter::flush() {
 const Setplay* choose_setplay(const SourceFile& file, const std::string& name, int& status,
                               std::ostream& errors) {
   const auto& setplays = file.parsed.document.setplays;
+  // The first few names and how many more: a file of a million setplays is one line.
   const auto list_names = [&] {
-    for (const auto& setplay : setplays) errors << ' ' << setplay.name;
+    constexpr std::size_t kListed = 20;
+    for (std::size_t i = 0; i < setplays.size() && i < kListed; ++i) errors << ' ' << setplays[i].name;
+    if (setplays.size() > kListed) errors << " and " << setplays.size() - kListed << " more";
   };
   status = exit_findings;
   if (setplays.empty()) {

@@ -59,12 +59,15 @@ class Cli : public ::testing::Test {
   }
 
   // As run, with the shell redirections given (stdout.txt and stderr.txt are read back).
-  Outcome run_redirected(const std::vector<std::string>& args, const std::string& redirections) const {
+  // `prefix` comes before the command in the same shell (`ulimit -v N && `).
+  Outcome run_redirected(const std::vector<std::string>& args, const std::string& redirections,
+                         const std::string& prefix = "") const {
     spit(dir_ / "stdout.txt", "");
     spit(dir_ / "stderr.txt", "");
     std::string command = "cd ";
     command += quote(dir_.string());
     command += " && ";
+    command += prefix;
     command += quote(SETPLAY_BIN);
     for (const auto& arg : args) {
       command += ' ';
@@ -144,6 +147,68 @@ TEST_F(Cli, CheckJsonFormatCountsFindings) {
   EXPECT_TRUE(std::regex_search(outcome.out, std::regex(R"("errors": [1-9])"))) << outcome.out;
   EXPECT_TRUE(std::regex_search(outcome.out, std::regex(R"("line": 7)"))) << outcome.out;
   EXPECT_TRUE(std::regex_search(outcome.out, std::regex(R"("column": 59)"))) << outcome.out;
+}
+
+// One setplay of `steps` steps, each going to a step that does not exist: today each
+// E214 listed every step id, so output and memory grew with the square (issue 23).
+std::string missing_next_steps(std::size_t steps) {
+  std::string text = "(setplay :name hostile :id 1 :players (list (playerRole :roleName a)) :steps (seq";
+  for (std::size_t i = 0; i < steps; ++i)
+    text += "\n (step :id " + std::to_string(i) + " :waitTime 0 :abortTime 10 :participants (list (at a (pt :x 0 :y 0))) "
+            ":leadPlayer a :transitions (list (nextStep :id " + std::to_string(steps + i) + ")))";
+  return text + "))\n";
+}
+
+// The bound of a check of 40,000 such steps (5.7 MB): its virtual memory, which the
+// kernel enforces (`ulimit -v`), so RSS is below it too.
+constexpr int kCheckVirtualKb = 256 * 1024;
+
+TEST_F(Cli, CheckOf40000MissingStepsStaysWithinItsMemoryAndShowsTheFirst10000) {
+  spit(file("steps20000.setplay"), missing_next_steps(20000));
+  spit(file("steps40000.setplay"), missing_next_steps(40000));
+  const std::string limit = "ulimit -v " + std::to_string(kCheckVirtualKb) + " && ";
+  std::size_t previous_size = 0;
+  for (const char* name : {"steps20000.setplay", "steps40000.setplay"}) {
+    const Outcome outcome = run_redirected({"check", name}, ">stdout.txt 2>stderr.txt", limit);
+    EXPECT_EQ(outcome.exit_code, 1) << outcome.err;
+    // Every finding is counted; 10,000 are shown, then one that says how many are not.
+    std::size_t findings = 0;
+    std::istringstream lines(outcome.out);
+    std::string line, summary;
+    while (std::getline(lines, line))
+      if (line.find(": error: ") != std::string::npos || line.find(": warning: ") != std::string::npos) {
+        ++findings;
+        summary = line;
+      }
+    EXPECT_EQ(findings, 10001u);
+    EXPECT_TRUE(std::regex_match(summary, std::regex(std::string(name) +
+                                                     R"(:\d+:\d+: error: \d+ more findings not shown; only the first 10000 are \[E198\])")))
+        << summary;
+    EXPECT_NE(outcome.err.find(" error(s), "), std::string::npos) << outcome.err;
+    // The same output at both sizes (the names and the numbers have as many digits):
+    // it no longer grows with the file.
+    if (previous_size != 0) {
+      EXPECT_EQ(outcome.out.size(), previous_size);
+    }
+    previous_size = outcome.out.size();
+    EXPECT_LT(outcome.out.size(), 3'000'000u);
+  }
+  // The JSON form has the same bound.
+  const Outcome json = run_redirected({"check", "--format", "json", "steps40000.setplay"}, ">stdout.txt 2>stderr.txt", limit);
+  EXPECT_EQ(json.exit_code, 1) << json.err;
+  const std::size_t entries = static_cast<std::size_t>(std::count(json.out.begin(), json.out.end(), '{')) - 2;
+  EXPECT_EQ(entries, 10001u);
+  EXPECT_NE(json.out.find("\"E198\""), std::string::npos);
+}
+
+TEST_F(Cli, CheckOutOfMemoryEndsWithAClearMessageAndExitOne) {
+  spit(file("steps.setplay"), missing_next_steps(400000));
+  // Enough to start and read the 57 MB file, not to check it.
+  const Outcome outcome = run_redirected({"check", "steps.setplay"}, ">stdout.txt 2>stderr.txt", "ulimit -v 120000 && ");
+  EXPECT_EQ(outcome.exit_code, 1) << outcome.err;
+  EXPECT_NE(outcome.err.find("setplay: out of memory"), std::string::npos) << outcome.err;
+  EXPECT_EQ(outcome.err.find("terminate"), std::string::npos) << outcome.err;
+  EXPECT_EQ(outcome.err.find("bad_alloc"), std::string::npos) << outcome.err;
 }
 
 TEST_F(Cli, CheckOfAMissingFileFailsWithItsName) {

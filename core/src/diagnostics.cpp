@@ -12,6 +12,16 @@ bool has_errors(const Diagnostics& diagnostics) {
                      [](const Diagnostic& d) { return d.severity == Severity::error; });
 }
 
+std::optional<Diagnostic> FindingCap::summary(std::uint32_t end) const {
+  if (dropped() == 0) return std::nullopt;
+  return Diagnostic{dropped_error_ ? Severity::error : Severity::warning,
+                    dropped_error_ ? "E198" : "W198",
+                    std::to_string(dropped()) + " more findings not shown; only the first " +
+                        std::to_string(kMaxFindingsShown) + " are",
+                    {end, end},
+                    "fix those first, or split the file"};
+}
+
 namespace {
 constexpr std::uint32_t kChunkBytes = 256;
 

@@ -24,7 +24,17 @@ namespace {
 using detail::did_you_mean;
 using text_rules::concat;
 
-std::string quoted(std::string_view name) { return concat("`", name, "`"); }
+// A name as the messages show it: cut after 64 bytes (at a character's start), so that a
+// finding stays short whatever the file holds (issue 23), as the parser's `quoted` does.
+std::string shown(std::string_view name) {
+  constexpr std::size_t kShown = 64;
+  if (name.size() <= kShown) return std::string(name);
+  std::size_t cut = kShown;
+  while (cut > 0 && (static_cast<unsigned char>(name[cut]) & 0xC0) == 0x80) --cut;
+  return concat(name.substr(0, cut), "...");
+}
+
+std::string quoted(std::string_view name) { return concat("`", shown(name), "`"); }
 
 std::string player_text(const PlayerRef& player) {
   if (player.is_role()) return quoted(player.role);
@@ -82,6 +92,7 @@ class Repeats {
 
 // A setplay's steps by id (the first of each id), sorted.
 using StepIds = std::vector<std::pair<std::uint32_t, const Step*>>;
+constexpr std::size_t kStepIdsListed = 10;  // in E214's note
 const Step* step_with(const StepIds& by_id, std::uint32_t id) {
   const auto at = std::lower_bound(by_id.begin(), by_id.end(), id,
                                    [](const auto& entry, std::uint32_t wanted) { return entry.first < wanted; });
@@ -154,7 +165,7 @@ class SetplayChecker {
                     " (ptVar): the FC Portugal library builds it wrongly, and throws "
                     "std::bad_alloc when it is not the first parameter",
                 "write the points themselves, or make it a region parameter "
-                "(regVar :name " + parameter.name + ")");
+                "(regVar :name " + shown(parameter.name) + ")");
     }
     std::sort(parameters_.begin(), parameters_.end());
   }
@@ -281,9 +292,9 @@ class SetplayChecker {
       std::string hint = did_you_mean(name, parameter_names_);
       // A bare name that means something else is the likelier mistake.
       if (use != Use::number && contains(roles_, name))
-        hint = quoted(name) + " is a role; its position is (pt :player " + name + ")";
+        hint = quoted(name) + " is a role; its position is (pt :player " + shown(name) + ")";
       else if (use == Use::region && find_named_region(profile(), name) != nullptr)
-        hint = "a named region is written (regNamed :name " + name + ")";
+        hint = "a named region is written (regNamed :name " + shown(name) + ")";
       if (hint.empty()) hint = "declare it in the setplay's :parameters list";
       error("E220", here, "parameter " + quoted(name) + " is not declared", std::move(hint));
       return;
@@ -303,7 +314,7 @@ class SetplayChecker {
       warning("W223", here,
               "point parameter " + quoted(name) + " is used as a region; the FC Portugal library "
               "crashes on a bare point parameter where a region is expected",
-              "write it as a point: (ptVar :name " + name + ")");
+              "write it as a point: (ptVar :name " + shown(name) + ")");
   }
 
   // A variable without a value refers to a parameter of that name.
@@ -748,8 +759,13 @@ class SetplayChecker {
     for (const Transition& transition : step.transitions) {
       const Span t = most_specific(transition.span, here);
       if (transition.kind == TransitionKind::next_step && step_with(by_id, transition.next_step) == nullptr) {
+        // A few ids and how many more: listing all of them made each of 40,000 such
+        // findings as long as the file (quadratic output, issue 23).
         std::string ids;
-        for (const auto& [id, _] : by_id) ids += (ids.empty() ? "" : ", ") + std::to_string(id);
+        const std::size_t listed = std::min(by_id.size(), kStepIdsListed);
+        for (std::size_t i = 0; i < listed; ++i)
+          ids += (ids.empty() ? "" : ", ") + std::to_string(by_id[i].first);
+        if (listed < by_id.size()) ids += concat(" and ", std::to_string(by_id.size() - listed), " more");
         error("E214", t,
               step_name + " goes to step " + std::to_string(transition.next_step) +
                   ", which does not exist",
@@ -979,7 +995,7 @@ void SetplayValidator::header(const Setplay& setplay, Diagnostics& out) {
                    setplay.span, "the library selects setplays by name; rename one"});
   if (!setplay.id)
     out.push_back({Severity::warning, "W304",
-                   concat("setplay `", setplay.name, "` has no `:id`; the FC Portugal library refuses its header"),
+                   concat("setplay ", quoted(setplay.name), " has no `:id`; the FC Portugal library refuses its header"),
                    setplay.span,
                    "add `:id N` after `:name` (`setplay export --to fcportugal` chooses a free one)"});
   else if (const std::uint32_t id = *setplay.id;

@@ -2,9 +2,12 @@
 // well formed and located inside the text, whatever the damage.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <regex>
 #include <string>
+#include <utility>
 
 #include "setplay/setplay.hpp"
 
@@ -92,6 +95,88 @@ TEST(ValidateRobustness, DamagedTextGivesWellFormedLocatedFindings) {
     }
   }
   EXPECT_GT(with_findings, 100u);  // the damage does reach the validator
+}
+
+// One setplay of `steps` steps, each going to a step that does not exist (issue 23);
+// its steps name the player `role`, which is not declared unless it is `a`.
+std::string missing_next_steps(std::size_t steps, std::string_view role = "a") {
+  std::string text = "(setplay :name hostile :id 1 :players (list (playerRole :roleName a)) :steps (seq";
+  for (std::size_t i = 0; i < steps; ++i)
+    text += "\n (step :id " + std::to_string(i) + " :waitTime 0 :abortTime 10 :participants (list (at " +
+            std::string(role) + " (pt :x 0 :y 0))) :leadPlayer " + std::string(role) +
+            " :transitions (list (nextStep :id " + std::to_string(steps + i) + ")))";
+  return text + "))\n";
+}
+
+std::size_t longest_finding(const Diagnostics& diagnostics) {
+  std::size_t longest = 0;
+  for (const Diagnostic& d : diagnostics) longest = std::max(longest, d.message.size() + d.hint.size());
+  return longest;
+}
+
+// The first E214 among `diagnostics`, and how many there are.
+std::pair<const Diagnostic*, std::size_t> missing_step_findings(const Diagnostics& diagnostics) {
+  const Diagnostic* first = nullptr;
+  std::size_t count = 0;
+  for (const Diagnostic& d : diagnostics) {
+    if (d.code != "E214") continue;
+    if (first == nullptr) first = &d;
+    ++count;
+  }
+  return {first, count};
+}
+
+TEST(ValidateRobustness, AMissingStepsNoteListsTenIdsAndHowManyMore) {
+  const ParseResult few = parse(missing_next_steps(3));
+  ASSERT_TRUE(few.diagnostics.empty());
+  const Diagnostics of_few = validate(few.document);
+  const auto [first_of_few, few_count] = missing_step_findings(of_few);
+  ASSERT_NE(first_of_few, nullptr);
+  EXPECT_EQ(few_count, 3u);
+  EXPECT_EQ(first_of_few->hint, "the steps are 0, 1, 2");
+  EXPECT_EQ(first_of_few->message, "step 0 goes to step 3, which does not exist");
+
+  const Diagnostics of_many = validate(parse(missing_next_steps(2000)).document);
+  const auto [first_of_many, many_count] = missing_step_findings(of_many);
+  ASSERT_NE(first_of_many, nullptr);
+  EXPECT_EQ(many_count, 2000u);
+  EXPECT_EQ(first_of_many->hint, "the steps are 0, 1, 2, 3, 4, 5, 6, 7, 8, 9 and 1990 more");
+}
+
+TEST(ValidateRobustness, NoFindingGrowsWithTheFile) {
+  // Today's largest finding of a small file bounds that of files 100 times larger,
+  // with names of 100 KB.
+  const std::string long_name(100000, 'r');
+  const std::size_t small = longest_finding(validate(parse(missing_next_steps(20)).document));
+  const std::size_t large = longest_finding(validate(parse(missing_next_steps(2000)).document));
+  EXPECT_LE(large, small + 8);  // the count of steps has more digits
+  const Diagnostics named = validate(parse(missing_next_steps(20, long_name)).document);
+  ASSERT_TRUE(std::any_of(named.begin(), named.end(), [](const Diagnostic& d) { return d.code == "E201"; }));
+  EXPECT_LE(longest_finding(named), small + 200);
+}
+
+TEST(FindingCap, ShowsTheFirstOnesAndCountsTheRestBySeverity) {
+  FindingCap cap;
+  const Diagnostic warning{Severity::warning, "W216", "w", {}, {}};
+  const Diagnostic error{Severity::error, "E214", "e", {}, {}};
+  for (std::size_t i = 0; i < kMaxFindingsShown; ++i) EXPECT_TRUE(cap.admit(warning));
+  EXPECT_FALSE(cap.summary(7));  // none left out yet
+  EXPECT_FALSE(cap.admit(warning));
+  const std::optional<Diagnostic> only_warnings = cap.summary(7);
+  ASSERT_TRUE(only_warnings);
+  EXPECT_EQ(only_warnings->code, "W198");
+  EXPECT_EQ(only_warnings->severity, Severity::warning);
+  EXPECT_FALSE(cap.admit(error));
+  EXPECT_FALSE(cap.admit(warning));
+  const std::optional<Diagnostic> summary = cap.summary(7);
+  ASSERT_TRUE(summary);
+  EXPECT_EQ(summary->code, "E198");
+  EXPECT_EQ(summary->severity, Severity::error);
+  EXPECT_EQ(summary->message, "3 more findings not shown; only the first 10000 are");
+  EXPECT_EQ(summary->span.begin, 7u);
+  EXPECT_EQ(cap.errors(), 1u);
+  EXPECT_EQ(cap.warnings(), kMaxFindingsShown + 2);
+  EXPECT_EQ(cap.dropped(), 3u);
 }
 
 }  // namespace

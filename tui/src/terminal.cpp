@@ -15,6 +15,7 @@
 #include <cstring>
 #include <dirent.h>
 #include <filesystem>
+#include <new>
 #include <ostream>
 
 #include "tui/editor.hpp"
@@ -306,8 +307,13 @@ int run_tui(const TuiOptions& options, std::ostream& errors) {
   editor_options.profile_option = options.profile;
   Editor editor(host, editor_options);
   // Both messages name what failed (a file's name is in it), as the Host's do.
-  if (const auto opened = editor.open(options.path); !opened) {
-    errors << "setplay tui: " << opened.error().message << '\n';
+  try {
+    if (const auto opened = editor.open(options.path); !opened) {
+      errors << "setplay tui: " << opened.error().message << '\n';
+      return 1;
+    }
+  } catch (const std::bad_alloc&) {
+    errors << "setplay tui: out of memory while opening " << options.path << '\n';
     return 1;
   }
   if (const auto started = terminal.start(); !started) {
@@ -326,6 +332,10 @@ int run_tui(const TuiOptions& options, std::ostream& errors) {
       if (key) editor.handle(*key);
       editor.tick();
     }
+  } catch (const std::bad_alloc&) {
+    terminal.stop();
+    errors << "setplay tui: out of memory (nothing was saved)\n";
+    return 1;
   } catch (const std::exception& failure) {
     terminal.stop();
     errors << "setplay tui: internal error: " << failure.what() << " (nothing was saved)\n";

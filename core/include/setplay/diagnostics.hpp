@@ -1,7 +1,9 @@
 // Findings of the parser and the validator: values collected in a list, never thrown.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,6 +25,35 @@ struct Diagnostic {
 using Diagnostics = std::vector<Diagnostic>;
 
 bool has_errors(const Diagnostics& diagnostics);
+
+// The findings shown of one file or one request are at most kMaxFindingsShown; the rest
+// are counted, and told by one closing finding, E198 (W198 when only warnings were
+// left out): "N more findings not shown". Without the bound a hostile file (40,000 bad
+// steps) made output and memory grow without limit (docs/diagnostics.md, issue 23).
+inline constexpr std::size_t kMaxFindingsShown = 10000;
+
+class FindingCap {
+ public:
+  // Counts the finding; true when it is to be shown.
+  bool admit(const Diagnostic& diagnostic) {
+    (diagnostic.severity == Severity::error ? errors_ : warnings_)++;
+    if (shown_ < kMaxFindingsShown) {
+      ++shown_;
+      return true;
+    }
+    dropped_error_ = dropped_error_ || diagnostic.severity == Severity::error;
+    return false;
+  }
+  std::size_t errors() const { return errors_; }      // every one admitted, shown or not
+  std::size_t warnings() const { return warnings_; }
+  std::size_t dropped() const { return errors_ + warnings_ - shown_; }
+  // The closing finding, at `end` (the text's size), when any was left out.
+  std::optional<Diagnostic> summary(std::uint32_t end) const;
+
+ private:
+  std::size_t shown_ = 0, errors_ = 0, warnings_ = 0;
+  bool dropped_error_ = false;
+};
 
 // 1-based line and column; columns count characters (UTF-8 code points), not bytes.
 struct LineColumn {
