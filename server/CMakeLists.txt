@@ -30,6 +30,7 @@ if(SETPLAY_BUILD_TESTS)
     tests/export_test.cpp
     tests/figure_test.cpp
     tests/geometry_test.cpp
+    tests/hostile_input_test.cpp
     tests/library_test.cpp
     tests/routes_test.cpp
     tests/security_test.cpp

@@ -2,7 +2,8 @@
 # memory policy) shared by cli/ and server/. core/ uses only its result type (no I/O).
 add_library(setplay_support STATIC
   src/files.cpp
-  src/memory.cpp)
+  src/memory.cpp
+  src/memory_budget.cpp)
 target_include_directories(setplay_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(setplay_support PUBLIC setplay_result PRIVATE setplay_warnings)
 

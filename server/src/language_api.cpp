@@ -1,12 +1,15 @@
 #include "language_api.hpp"
 
+#include <atomic>
 #include <map>
 #include <mutex>
+#include <new>
 
 #include "api_error.hpp"
 #include "geometry_api.hpp"
 #include "setplay/json.hpp"
 #include "setplay/strategy_edit/strategy_edit.hpp"
+#include "setplay/support/memory_budget.hpp"
 
 namespace setplay::server {
 
@@ -39,6 +42,23 @@ int count(const Diagnostics& diagnostics, Severity severity) {
   int n = 0;
   for (const auto& d : diagnostics) n += d.severity == severity;
   return n;
+}
+
+// The work of one language request under the memory bound: past it, a clear 413 for
+// that request, and the server goes on (a hostile text once took it to 24 GB).
+std::atomic<std::size_t> memory_limit{kCheckMemoryBytes};
+
+std::string memory_limit_text() { return std::to_string(memory_limit.load() >> 20) + " MiB"; }
+
+template <class Work>
+json within_memory_bound(Work&& work) {
+  try {
+    const support::MemoryBudget budget(memory_limit.load());
+    return work();
+  } catch (const std::bad_alloc&) {
+    throw ApiError(413, "the text needs more than " + memory_limit_text() +
+                            " of memory to check; split it into smaller files");
+  }
 }
 
 json with_counts(json body, const Diagnostics& diagnostics) {
@@ -200,6 +220,9 @@ json build_profiles_json() {
 
 }  // namespace
 
+std::size_t check_memory_limit() { return memory_limit.load(); }
+void set_check_memory_limit(std::size_t bytes) { memory_limit.store(bytes); }
+
 std::string checked_profile(const json& request) {
   std::string profile = optional_string(request, "profile", std::string(default_profile().name));
   if (!find_profile(profile)) {
@@ -217,7 +240,10 @@ Document decode_document(const json& document_json) {
 json diagnostics_json(const Diagnostics& diagnostics, const std::string& text) {
   SourceMap source(text);
   json out = json::array();
-  for (const auto& diagnostic : diagnostics) out.push_back(to_json(diagnostic, source));
+  FindingCap cap;  // the first kMaxFindingsShown, and one "N more findings not shown"
+  for (const auto& diagnostic : diagnostics)
+    if (cap.admit(diagnostic)) out.push_back(to_json(diagnostic, source));
+  if (auto more = cap.summary(static_cast<std::uint32_t>(text.size()))) out.push_back(to_json(*more, source));
   return out;
 }
 
@@ -240,13 +266,16 @@ json parse_route(const json& request) {
   const std::string& text = required_string(request, "text");
   std::string profile = checked_profile(request);
   const std::optional<Vec2> ball = checked_ball(request);
-  Document document;
-  Diagnostics diagnostics = parse_and_validate(text, profile, checked_target(request), &document);
-  return with_counts({{"document", to_json(document)},
-                      {"geometry", geometry_json(document, profile, ball)},
-                      {"diagnostics", diagnostics_json(diagnostics, text)},
-                      {"inferredProfile", infer_profile(document).name}},
-                     diagnostics);
+  const Target target = checked_target(request);
+  return within_memory_bound([&] {
+    Document document;
+    Diagnostics diagnostics = parse_and_validate(text, profile, target, &document);
+    return with_counts({{"document", to_json(document)},
+                        {"geometry", geometry_json(document, profile, ball)},
+                        {"diagnostics", diagnostics_json(diagnostics, text)},
+                        {"inferredProfile", infer_profile(document).name}},
+                       diagnostics);
+  });
 }
 
 json export_route(const json& request) {
@@ -256,15 +285,17 @@ json export_route(const json& request) {
   const auto target = find_target(target_field);
   if (!target || *target == Target::none)
     throw ApiError(400, "unknown export target \"" + target_field + "\" (known: fcportugal)");
-  ParseResult parsed = parse_cleanly(text);
-  ExportResult exported = export_document(parsed.document, *target, profile);
-  json diagnostics = diagnostics_json(exported.diagnostics, text);
-  if (!exported.ok()) {
-    throw ApiError(422, "the text cannot be exported for " + target_field + ": " +
-                            exported.diagnostics.front().message,
-                   {{"diagnostics", diagnostics}});
-  }
-  return {{"text", exported.text}, {"target", target_field}, {"diagnostics", diagnostics}};
+  return within_memory_bound([&]() -> json {
+    ParseResult parsed = parse_cleanly(text);
+    ExportResult exported = export_document(parsed.document, *target, profile);
+    json diagnostics = diagnostics_json(exported.diagnostics, text);
+    if (!exported.ok()) {
+      throw ApiError(422, "the text cannot be exported for " + target_field + ": " +
+                              exported.diagnostics.front().message,
+                     {{"diagnostics", diagnostics}});
+    }
+    return {{"text", exported.text}, {"target", target_field}, {"diagnostics", diagnostics}};
+  });
 }
 
 Target checked_target(const json& request) {
@@ -281,11 +312,20 @@ LibraryFileFacts library_file_facts(const std::string& etag, const std::string& 
     std::lock_guard lock(mutex);
     if (auto it = known.find(etag); it != known.end()) return it->second;
   }
-  const ParseResult parsed = parse(text);
   LibraryFileFacts facts;
-  facts.exports_fcportugal = !has_errors(parsed.diagnostics) &&
-                             export_document(parsed.document, Target::fcportugal).ok();
-  facts.inferred_profile = std::string(infer_profile(parsed.document).name);
+  // Under the same bound as a request: one hostile file is an entry with a problem,
+  // not a failed listing.
+  try {
+    const support::MemoryBudget budget(memory_limit.load());
+    const ParseResult parsed = parse(text);
+    facts.exports_fcportugal = !has_errors(parsed.diagnostics) &&
+                               export_document(parsed.document, Target::fcportugal).ok();
+    facts.inferred_profile = std::string(infer_profile(parsed.document).name);
+  } catch (const std::bad_alloc&) {
+    facts = {};
+    facts.inferred_profile = std::string(default_profile().name);
+    facts.problem = "checking the file needs more than " + memory_limit_text() + " of memory; it was not checked";
+  }
   std::lock_guard lock(mutex);
   if (known.size() > 4096) known.clear();  // a bound, not a policy: libraries are small
   known[etag] = facts;
@@ -295,8 +335,11 @@ LibraryFileFacts library_file_facts(const std::string& etag, const std::string& 
 json validate_route(const json& request) {
   const std::string& text = required_string(request, "text");
   std::string profile = checked_profile(request);
-  Diagnostics diagnostics = parse_and_validate(text, profile, checked_target(request), nullptr);
-  return with_counts({{"diagnostics", diagnostics_json(diagnostics, text)}}, diagnostics);
+  const Target target = checked_target(request);
+  return within_memory_bound([&] {
+    Diagnostics diagnostics = parse_and_validate(text, profile, target, nullptr);
+    return with_counts({{"diagnostics", diagnostics_json(diagnostics, text)}}, diagnostics);
+  });
 }
 
 json format_route(const json& request) {
@@ -316,8 +359,11 @@ json format_route(const json& request) {
     return {{"text", checked_print(decode_document(request.at("document")))}};
   }
   if (request.contains("text")) {
-    ParseResult result = parse_cleanly(required_string(request, "text"));
-    return {{"text", checked_print(result.document)}};
+    const std::string& text = required_string(request, "text");
+    return within_memory_bound([&]() -> json {
+      ParseResult result = parse_cleanly(text);
+      return {{"text", checked_print(result.document)}};
+    });
   }
   throw ApiError(400, "expected one of the fields \"document\", \"text\" or \"node\" with \"kind\"");
 }

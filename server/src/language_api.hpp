@@ -2,6 +2,7 @@
 // and the vocabulary. No HTTP here; problems are thrown as ApiError.
 #pragma once
 
+#include <cstddef>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -30,7 +31,15 @@ Target checked_target(const nlohmann::json& request);
 struct LibraryFileFacts {
   bool exports_fcportugal = false;
   std::string inferred_profile;
+  std::string problem;  // why the file could not be checked (the memory bound); else empty
 };
+
+// What one language request (parse, validate, export, format of a text) and one listed
+// file's check may allocate (support::MemoryBudget, issue 23); past it the request is a
+// 413 and the file's entry has an "error". Tests lower it.
+inline constexpr std::size_t kCheckMemoryBytes = std::size_t{512} << 20;
+std::size_t check_memory_limit();
+void set_check_memory_limit(std::size_t bytes);
 LibraryFileFacts library_file_facts(const std::string& etag, const std::string& text);
 
 nlohmann::json parse_route(const nlohmann::json& request);

@@ -545,6 +545,7 @@ void register_routes(httplib::Server& server, ServerContext& context) {
         const LibraryFileFacts facts = library_file_facts(file->info.etag, file->text);
         entry["exports"] = {{"fcportugal", facts.exports_fcportugal}};
         entry["profile"] = {{"name", facts.inferred_profile}, {"source", "coordinates"}};
+        if (!facts.problem.empty()) entry["error"] = facts.problem;
         // The scenario beside the file names its field; that wins (docs/profiles.md).
         // Read as the preview reads it: a scenario that does not decode names no field.
         if (auto scenario = context.library.read_scenario(info.name)) {
