@@ -498,14 +498,20 @@ void Editor::edit_inspector_row() {
 // ------------------------------------------------------------------- files
 void Editor::save() {
   if (path_.empty()) return;
+  // The file was there when it was opened: deleted meanwhile, writing it again is the
+  // user's choice, asked first (issue 23).
+  if (!host_.exists(path_)) {
+    mode_ = Mode::confirm_recreate;
+    redraw_ = true;
+    return;
+  }
   auto disk = host_.read_file(path_);
-  if (!host_.exists(path_)) disk = std::string();  // deleted meanwhile: writing recreates it
-  else if (!disk) {
+  if (!disk) {
     message_ = "save: " + disk.error().message;
     message_is_error_ = true;
     return;
   }
-  if (host_.exists(path_) && *disk != disk_text_) {
+  if (*disk != disk_text_) {
     conflict_disk_ = *disk;
     mode_ = Mode::conflict;
     return;
@@ -546,7 +552,7 @@ void Editor::check_disk() {
   disk_stamp_ = now;
   const auto disk = now ? host_.read_file(path_) : Result<std::string>(Failure{path_ + " is gone", path_});
   if (!disk) {
-    message_ = path_ + " is gone from disk; s writes it again";
+    message_ = path_ + " is gone from disk; s asks before writing it again";
     message_is_error_ = true;
     redraw_ = true;
     return;
@@ -669,6 +675,15 @@ void Editor::handle(const Key& key) {
         message_ = "not deleted";
       }
       mode_ = Mode::library;
+      return;
+    case Mode::confirm_recreate:
+      mode_ = Mode::normal;
+      if (key.kind == KeyKind::character && key.ch == U'y') {
+        write_now(path_);
+      } else {
+        message_ = "not saved: " + path_ + " stays deleted";
+        message_is_error_ = true;
+      }
       return;
     case Mode::conflict: handle_conflict(key); return;
     case Mode::library: handle_library(key); return;

@@ -274,6 +274,13 @@ void FormationEditor::end_drag() {
 
 // The editor's save rule: the disk must still hold what was read, else the user chooses.
 void FormationEditor::save() {
+  // Deleted on disk since it was read: writing it again is asked first (issue 23).
+  if (!host_.exists(path_)) {
+    confirm_recreate_ = true;
+    message_ = path_ + " was deleted on disk: y writes it again, any other key cancels";
+    message_is_error_ = true;
+    return;
+  }
   auto disk = host_.read_file(path_);
   if (host_.exists(path_) && !disk) {
     message_ = "save: " + disk.error().message;
@@ -347,7 +354,7 @@ void FormationEditor::tick() {
 FormationEditor::Outcome FormationEditor::handle(const Key& key) {
   if (key.kind == KeyKind::resize) return Outcome::stay;
   if (key.kind == KeyKind::mouse) {
-    if (!conflict_disk_ && !confirm_quit_) handle_mouse(key);
+    if (!conflict_disk_ && !confirm_quit_ && !confirm_recreate_) handle_mouse(key);
     return Outcome::stay;
   }
   if (drag_) end_drag();  // a key during a drag keeps what was dragged, as one step
@@ -368,6 +375,16 @@ FormationEditor::Outcome FormationEditor::handle(const Key& key) {
     } else if (key.kind == KeyKind::character && key.ch == U'w') {
       conflict_disk_.reset();
       write_now();
+    }
+    return Outcome::stay;
+  }
+  if (confirm_recreate_) {
+    confirm_recreate_ = false;
+    if (key.kind == KeyKind::character && key.ch == U'y') {
+      write_now();
+    } else {
+      message_ = "not saved: " + path_ + " stays deleted";
+      message_is_error_ = true;
     }
     return Outcome::stay;
   }

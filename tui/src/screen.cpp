@@ -150,6 +150,7 @@ std::string Editor::keys_hint() const {
     case Mode::prompt: return "Enter accept  Esc cancel  Backspace erase";
     case Mode::confirm_quit: return "unsaved changes: y discard and quit  s save and quit  Esc stay";
     case Mode::confirm_delete: return "delete " + pending_delete_ + "? y delete  any other key keeps it";
+    case Mode::confirm_recreate: return path_ + " was deleted on disk: y write it again  any other key cancels";
     case Mode::conflict: return "changed on disk: r reload  c save as a copy  o overwrite  Esc cancel";
     case Mode::preview: return "Space play/pause  . , one cycle  Left/Right scrub  +/- speed  Home/End  p/Esc close";
     case Mode::formation: return "the formation editor's keys are on its status line";

@@ -179,6 +179,24 @@ TEST_F(EditorTest, SaveWritesTheBufferAndAConflictIsNeverOverwrittenSilently) {
   EXPECT_EQ(host.files["lib/corner.setplay"], editor.text());
 }
 
+TEST_F(EditorTest, SaveAsksBeforeWritingAFileDeletedOnDisk) {
+  Editor editor = open();
+  editor.handle(Key::of(KeyKind::right));
+  host.files.erase("lib/corner.setplay");
+  editor.handle(Key::of(U's'));
+  EXPECT_EQ(editor.mode(), Mode::confirm_recreate);
+  EXPECT_EQ(host.files.count("lib/corner.setplay"), 0u);
+  EXPECT_NE(screen(editor).find("was deleted on disk: y write it again"), std::string::npos) << screen(editor);
+  editor.handle(Key::of(U'n'));
+  EXPECT_EQ(editor.mode(), Mode::normal);
+  EXPECT_EQ(host.files.count("lib/corner.setplay"), 0u);
+  EXPECT_TRUE(editor.dirty());
+  editor.handle(Key::of(U's'));
+  editor.handle(Key::of(U'y'));
+  EXPECT_EQ(host.files["lib/corner.setplay"], editor.text());
+  EXPECT_FALSE(editor.dirty());
+}
+
 TEST_F(EditorTest, ConflictReloadTakesTheDiskTextAndUndoBringsOursBack) {
   Editor editor = open();
   editor.handle(Key::of(KeyKind::right));

@@ -170,6 +170,25 @@ void expect_near(team::Vec got, Vec2 want, const char* what) {
   EXPECT_NEAR(got.y, want.y, 0.051) << what;
 }
 
+TEST_F(FormationTest, SaveAsksBeforeWritingAFileDeletedOnDisk) {
+  Editor editor(host, {});
+  const auto opened = editor.open("lib/cambada.strategy.json");
+  ASSERT_TRUE(opened) << opened.error().message;
+  editor.handle(Key::of(KeyKind::right));
+  const FormationEditor* f = editor.formation_editor();
+  host.files.erase("lib/cambada.strategy.json");
+  editor.handle(Key::of(U's'));
+  EXPECT_EQ(host.files.count("lib/cambada.strategy.json"), 0u);
+  EXPECT_NE(f->message().find("was deleted on disk: y writes it again"), std::string::npos) << f->message();
+  editor.handle(Key::of(U'n'));
+  EXPECT_EQ(host.files.count("lib/cambada.strategy.json"), 0u);
+  EXPECT_NE(f->message().find("stays deleted"), std::string::npos) << f->message();
+  editor.handle(Key::of(U's'));
+  editor.handle(Key::of(U'y'));
+  EXPECT_EQ(host.files["lib/cambada.strategy.json"], f->text());
+  EXPECT_FALSE(editor.dirty());
+}
+
 TEST_F(FormationTest, AMouseDragOfAHomeChangesOnlyThatNumberAndIsOneUndoStep) {
   Editor editor(host, {});
   const auto opened = editor.open("lib/cambada.strategy.json");

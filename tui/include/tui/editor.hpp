@@ -78,7 +78,7 @@ struct EditorOptions {
 // ------------------------------------------------------------------------ editor
 enum class Focus : std::uint8_t { field, inspector, diagnostics, text };
 enum class Mode : std::uint8_t {
-  library, normal, help, prompt, confirm_quit, confirm_delete, conflict, preview,
+  library, normal, help, prompt, confirm_quit, confirm_delete, confirm_recreate, conflict, preview,
   formation  // a strategy file in the FormationEditor (tui/formation_editor.hpp)
 };
 

@@ -74,6 +74,7 @@ class FormationEditor {
   bool disk_changed_ = false;
   std::optional<std::string> conflict_disk_;  // a save found this on disk: r reload, w overwrite
   bool confirm_quit_ = false;
+  bool confirm_recreate_ = false;  // s found the file deleted on disk: y writes it again
   team::Strategy strategy_;
   const FieldProfile* profile_ = nullptr;
   std::size_t formation_ = 0, selected_ = 0;

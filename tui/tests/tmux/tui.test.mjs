@@ -97,6 +97,29 @@ test('a file changed on disk is never overwritten silently', async () => {
   tui.stop();
 });
 
+test('a file deleted on disk is written again only when the user says so', async () => {
+  const dir = library();
+  const file = path.join(dir, 'corner.setplay');
+  const tui = start([file]);
+  await tui.waitFor('Diagnostics (0)');
+  tui.keys('Tab', 'Right');
+  await tui.waitFor('receiver to (40.5, 25)');
+  fs.unlinkSync(file);
+  await tui.waitFor('is gone from disk; s asks before writing it again');
+  tui.keys('s');
+  await tui.waitFor('was deleted on disk: y write it again');
+  assert.equal(fs.existsSync(file), false, 's alone must not write it');
+  tui.keys('n');
+  await tui.waitFor('stays deleted');
+  assert.equal(fs.existsSync(file), false);
+  tui.keys('s');
+  await tui.waitFor('was deleted on disk: y write it again');
+  tui.keys('y');
+  await tui.waitFor('saved ');
+  assert.ok(fs.readFileSync(file, 'utf8').includes('(at receiver (pt :x 40.5 :y 25))'));
+  tui.stop();
+});
+
 test('the preview plays at x1 to the outcome', async () => {
   const dir = library();
   const tui = start([path.join(dir, 'corner.setplay')]);
