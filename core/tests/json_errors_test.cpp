@@ -39,6 +39,10 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorRow{"document_not_object", "[]", "", "expected an object, got an array"},
         ErrorRow{"setplays_missing", "{}", "/setplays", "missing required field"},
         ErrorRow{"setplays_not_array", R"js({"setplays":{}})js", "/setplays", "expected an array"},
+        // An empty document has no text form (E111): decoding and printing agree.
+        ErrorRow{"setplays_empty", R"js({"setplays":[]})js", "/setplays", "a document holds at least one setplay"},
+        ErrorRow{"setplays_empty_with_comments", R"js({"setplays":[],"trailingComments":[{"text":" a"}]})js",
+                 "/setplays", "at least one setplay"},
         ErrorRow{"unknown_document_field", R"js({"setplays":[],"extra":1})js", "/extra",
                  "unknown field"},
         ErrorRow{"pointer_escapes_key", R"js({"setplays":[],"a/b~c":1})js", "/a~1b~0c",
