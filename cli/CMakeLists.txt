@@ -30,6 +30,7 @@ install(TARGETS setplay-serve RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/se
 if(SETPLAY_BUILD_TESTS)
   add_executable(cli_tests tests/cli_test.cpp)
   target_link_libraries(cli_tests PRIVATE GTest::gtest_main setplay_warnings)
+  target_include_directories(cli_tests PRIVATE ${SETPLAY_SOURCE_DIR}/tests/generator)  # hostile_text.hpp
   target_compile_definitions(cli_tests PRIVATE SETPLAY_BIN="$<TARGET_FILE:setplay>"
                                                SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
   add_dependencies(cli_tests setplay)

@@ -51,3 +51,4 @@ foreach(area edit json parser printer resolve target validator vocabulary)
   target_compile_definitions(${test_binary} PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
   gtest_discover_tests(${test_binary} DISCOVERY_TIMEOUT 60)
 endforeach()
+target_include_directories(core_validator_tests PRIVATE ${SETPLAY_SOURCE_DIR}/tests/generator)  # hostile_text.hpp

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "hostile_text.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -149,15 +151,7 @@ TEST_F(Cli, CheckJsonFormatCountsFindings) {
   EXPECT_TRUE(std::regex_search(outcome.out, std::regex(R"("column": 59)"))) << outcome.out;
 }
 
-// One setplay of `steps` steps, each going to a step that does not exist: today each
-// E214 listed every step id, so output and memory grew with the square (issue 23).
-std::string missing_next_steps(std::size_t steps) {
-  std::string text = "(setplay :name hostile :id 1 :players (list (playerRole :roleName a)) :steps (seq";
-  for (std::size_t i = 0; i < steps; ++i)
-    text += "\n (step :id " + std::to_string(i) + " :waitTime 0 :abortTime 10 :participants (list (at a (pt :x 0 :y 0))) "
-            ":leadPlayer a :transitions (list (nextStep :id " + std::to_string(steps + i) + ")))";
-  return text + "))\n";
-}
+using setplay::hostile::missing_next_steps;
 
 // The bound of a check of 40,000 such steps (5.7 MB): its virtual memory, which the
 // kernel enforces (`ulimit -v`), so RSS is below it too.

@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "hostile_text.hpp"
 #include "setplay/setplay.hpp"
 
 namespace setplay {
@@ -97,16 +98,7 @@ TEST(ValidateRobustness, DamagedTextGivesWellFormedLocatedFindings) {
   EXPECT_GT(with_findings, 100u);  // the damage does reach the validator
 }
 
-// One setplay of `steps` steps, each going to a step that does not exist (issue 23);
-// its steps name the player `role`, which is not declared unless it is `a`.
-std::string missing_next_steps(std::size_t steps, std::string_view role = "a") {
-  std::string text = "(setplay :name hostile :id 1 :players (list (playerRole :roleName a)) :steps (seq";
-  for (std::size_t i = 0; i < steps; ++i)
-    text += "\n (step :id " + std::to_string(i) + " :waitTime 0 :abortTime 10 :participants (list (at " +
-            std::string(role) + " (pt :x 0 :y 0))) :leadPlayer " + std::string(role) +
-            " :transitions (list (nextStep :id " + std::to_string(steps + i) + ")))";
-  return text + "))\n";
-}
+using hostile::missing_next_steps;
 
 std::size_t longest_finding(const Diagnostics& diagnostics) {
   std::size_t longest = 0;

@@ -7,6 +7,7 @@
 #include <thread>
 #include <vector>
 
+#include "hostile_text.hpp"
 #include "language_api.hpp"
 #include "server_fixture.hpp"
 #include "setplay/support/memory_budget.hpp"
@@ -14,13 +15,7 @@
 namespace setplay::server::testing {
 namespace {
 
-std::string missing_next_steps(std::size_t steps) {
-  std::string text = "(setplay :name hostile :id 1 :players (list (playerRole :roleName a)) :steps (seq";
-  for (std::size_t i = 0; i < steps; ++i)
-    text += "\n (step :id " + std::to_string(i) + " :waitTime 0 :abortTime 10 :participants (list (at a (pt :x 0 :y 0))) "
-            ":leadPlayer a :transitions (list (nextStep :id " + std::to_string(steps + i) + ")))";
-  return text + "))\n";
-}
+using setplay::hostile::missing_next_steps;
 
 // The bound the tests state: what one check of the 40,000 steps (5.7 MB of text) may
 // allocate. The default bound (kCheckMemoryBytes) is larger; each test sets its own.

@@ -68,13 +68,19 @@ test('a mouse drag moves a player, and it is one undo step', async () => {
   tui.stop();
 });
 
-test('a file changed on disk is never overwritten silently', async () => {
+// The library's corner open, its receiver moved right by one key (the buffer modified).
+async function openWithTheReceiverMoved() {
   const dir = library();
   const file = path.join(dir, 'corner.setplay');
   const tui = start([file]);
   await tui.waitFor('Diagnostics (0)');
   tui.keys('Tab', 'Right');
   await tui.waitFor('receiver to (40.5, 25)');
+  return { dir, file, tui };
+}
+
+test('a file changed on disk is never overwritten silently', async () => {
+  const { dir, file, tui } = await openWithTheReceiverMoved();
   const theirs = corner.replace(':waitTime 15', ':waitTime 16');
   fs.writeFileSync(file, theirs);
   await tui.waitFor('changed on disk');
@@ -98,12 +104,7 @@ test('a file changed on disk is never overwritten silently', async () => {
 });
 
 test('a file deleted on disk is written again only when the user says so', async () => {
-  const dir = library();
-  const file = path.join(dir, 'corner.setplay');
-  const tui = start([file]);
-  await tui.waitFor('Diagnostics (0)');
-  tui.keys('Tab', 'Right');
-  await tui.waitFor('receiver to (40.5, 25)');
+  const { file, tui } = await openWithTheReceiverMoved();
   fs.unlinkSync(file);
   await tui.waitFor('is gone from disk; s asks before writing it again');
   tui.keys('s');
