@@ -20,7 +20,9 @@ function exportBadge(file) {
   if (ok === undefined) return null;
   return h('span', {
     class: 'badge ' + (ok ? 'exports' : 'no-export'), dataset: { exports: String(ok) },
-    title: ok ? 'Exports for the FC Portugal library' : 'Does not export for the FC Portugal library: open it to see why',
+    // A file the server could not check within its memory bound says so (docs/api.md).
+    title: file.error ? 'Not checked: ' + file.error
+      : ok ? 'Exports for the FC Portugal library' : 'Does not export for the FC Portugal library: open it to see why',
   }, ok ? 'FCP ✓' : 'FCP ✗');
 }
 
