@@ -1,5 +1,6 @@
 // setplay serve: the web editor's server (docs/api.md) on a loopback port. The server
 // itself is the program setplay-serve (cli/serve/serve_main.cpp), executed in place.
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -20,6 +21,8 @@ struct ServeOptions {
   int port = 8080;
   std::string library;  // empty: the installed library (install_layout.hpp)
   std::string web;      // empty: the installed web editor
+  std::string token;    // empty: setplay-serve makes one
+  bool no_token = false;
 };
 
 int run_serve(const ServeOptions& options) {
@@ -37,8 +40,13 @@ int run_serve(const ServeOptions& options) {
   }
   const fs::path server = helper_program("setplay-serve");
   const std::string port = std::to_string(options.port);
+  // The token goes in the environment: another user can read a process's arguments (ps),
+  // not its environment.
+  if (!options.token.empty()) ::setenv("SETPLAY_TOKEN", options.token.c_str(), 1);
+  else ::unsetenv("SETPLAY_TOKEN");
   const char* arguments[] = {"setplay serve", "--host", options.host.c_str(), "--port", port.c_str(),
-                             "--library", library.c_str(), "--web", web.c_str(), nullptr};
+                             "--library", library.c_str(), "--web", web.c_str(),
+                             options.no_token ? "--no-token" : nullptr, nullptr};
   ::execv(server.c_str(), const_cast<char* const*>(arguments));
   std::cerr << "setplay serve: cannot run " << server.string() << ": " << std::strerror(errno) << '\n';
   return exit_findings;
@@ -59,7 +67,15 @@ const CommandRegistration registration{{
       app.add_option("--web", options->web,
                      "folder of the web editor's static files (default: share/setplay/web beside bin/)")
           ->check(CLI::ExistingDirectory);
-      app.footer("Prints \"Setplay editor: http://HOST:PORT/\" once listening. SIGINT/SIGTERM stop it.");
+      app.add_option("--token", options->token,
+                     "the token every API request must show (default: a random one, printed in the address)")
+          ->envname("SETPLAY_TOKEN");
+      app.add_flag("--no-token", options->no_token,
+                   "no token: any process or user of this machine can use the API (a warning is printed)")
+          ->excludes("--token");
+      app.footer("Prints \"Setplay editor: http://HOST:PORT/?token=TOKEN\" once listening; open that address.\n"
+                 "Scripts send \"Authorization: Bearer TOKEN\" or ?token=TOKEN. A --host that is not a loopback\n"
+                 "address needs a token. SIGINT/SIGTERM stop it.");
       return [options] { return run_serve(*options); };
     }}};
 

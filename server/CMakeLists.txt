@@ -30,11 +30,14 @@ if(SETPLAY_BUILD_TESTS)
     tests/export_test.cpp
     tests/figure_test.cpp
     tests/geometry_test.cpp
+    tests/library_links_test.cpp
     tests/library_test.cpp
+    tests/load_limits_test.cpp
     tests/routes_test.cpp
     tests/security_test.cpp
     tests/streams_test.cpp
-    tests/strategy_test.cpp)
+    tests/strategy_test.cpp
+    tests/token_test.cpp)
   target_include_directories(server_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(server_tests PRIVATE setplay_server setplay_team setplay_strategy_edit PkgConfig::HTTPLIB
                                      nlohmann_json::nlohmann_json GTest::gtest_main GTest::gmock
@@ -63,4 +66,14 @@ if(SETPLAY_BUILD_BENCHMARKS)
                                                  SETPLAY_BIN="$<TARGET_FILE:setplay>"
                                                  SETPLAY_WEB_DIR="${SETPLAY_DATA_DIR}/web")
   add_dependencies(server_load setplay)
+
+  # Issue 23's figures: RSS under 100 slow readers and 600 streams, /api/parse with the
+  # token, beside an earlier build (--before PREFIX) in the same run.
+  add_executable(security_bench bench/security_bench.cpp)
+  target_link_libraries(security_bench PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads
+                                       setplay_warnings)
+  target_compile_definitions(security_bench PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}"
+                                                    SETPLAY_BIN="$<TARGET_FILE:setplay>"
+                                                    SETPLAY_WEB_DIR="${SETPLAY_DATA_DIR}/web")
+  add_dependencies(security_bench setplay)
 endif()

@@ -14,7 +14,8 @@
 
 namespace {
 
-int run_server(const std::string& host, int port, const std::string& library, const std::string& web) {
+int run_server(const std::string& host, int port, const std::string& library, const std::string& web,
+               const std::string& token) {
   // Block the stop signals in every thread (the server's workers inherit this mask) and
   // take them synchronously in one thread, so no handler runs inside the server.
   sigset_t stop_signals;
@@ -29,12 +30,15 @@ int run_server(const std::string& host, int port, const std::string& library, co
   server_options.port = port;
   server_options.library_dir = library;
   server_options.web_dir = web;
+  server_options.token = token;
   setplay::server::EditorServer editor(server_options);
   if (const auto bound = editor.bind(); !bound) {
     std::cerr << "setplay serve: " << bound.error().message << '\n';
     return 1;
   }
-  std::cout << "Setplay editor: http://" << host << ':' << editor.port() << "/" << std::endl;
+  const std::string shown_host = host.find(':') != std::string::npos ? "[" + host + "]" : host;
+  std::cout << "Setplay editor: http://" << shown_host << ':' << editor.port() << "/"
+            << (token.empty() ? "" : "?token=" + token) << std::endl;
   std::cerr << "library: " << server_options.library_dir.string()
             << "\nweb: " << server_options.web_dir.string() << "\n(Ctrl-C stops)" << std::endl;
 
@@ -51,17 +55,28 @@ int run_server(const std::string& host, int port, const std::string& library, co
 
 int main(int argc, char** argv) {
   CLI::App app{"the Setplay editor's server; run it as `setplay serve` (see its --help)", "setplay-serve"};
-  std::string host, library, web;
+  std::string host, library, web, token;
+  bool no_token = false;
   int port = 0;
   app.add_option("--host", host)->required();
   app.add_option("--port", port)->required()->check(CLI::Range(0, 65535));
   app.add_option("--library", library)->required()->check(CLI::ExistingDirectory);
   app.add_option("--web", web)->required()->check(CLI::ExistingDirectory);
+  // The token comes in the environment, not the arguments, which every user can read (ps).
+  app.add_option("--token", token)->envname("SETPLAY_TOKEN");
+  app.add_flag("--no-token", no_token)->excludes("--token");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int status = app.exit(e);
     return status == 0 ? 0 : 2;
   }
-  return run_server(host, port, library, web);
+  if (no_token) {
+    token.clear();
+    std::cerr << "setplay serve: warning: --no-token: any process or user of this machine can read, change and "
+                 "delete the library through the API\n";
+  } else if (token.empty()) {
+    token = setplay::server::random_token();
+  }
+  return run_server(host, port, library, web, token);
 }

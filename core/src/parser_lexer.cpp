@@ -4,6 +4,8 @@
 // token vector, which every batch reuses.
 #include "parser_lexer.hpp"
 
+#include "setplay/text_bytes.hpp"
+
 #include <boost/spirit/home/x3.hpp>
 
 #include <algorithm>
@@ -14,30 +16,6 @@ namespace setplay::parser {
 namespace {
 
 namespace x3 = boost::spirit::x3;
-
-std::uint32_t width_of_utf8_lead(unsigned char lead) {
-  if (lead < 0x80) return 1;
-  if (lead >= 0xC2 && lead <= 0xDF) return 2;
-  if (lead >= 0xE0 && lead <= 0xEF) return 3;
-  if (lead >= 0xF0 && lead <= 0xF4) return 4;
-  return 0;
-}
-
-// Length of the well-formed UTF-8 sequence at text[i], 0 if there is none.
-std::uint32_t utf8_sequence_at(std::string_view text, std::size_t i) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char lead = byte(i);
-  const std::uint32_t width = width_of_utf8_lead(lead);
-  if (width <= 1 || i + width > text.size()) return width == 1 ? 1 : 0;
-  for (std::uint32_t k = 1; k < width; ++k)
-    if ((byte(i + k) & 0xC0) != 0x80) return 0;
-  const unsigned char second = byte(i + 1);
-  if (lead == 0xE0 && second < 0xA0) return 0;  // overlong
-  if (lead == 0xED && second > 0x9F) return 0;  // surrogates
-  if (lead == 0xF0 && second < 0x90) return 0;  // overlong
-  if (lead == 0xF4 && second > 0x8F) return 0;  // above U+10FFFF
-  return width;
-}
 
 // A class of bytes as a 256-entry table: one load per byte, where x3::char_("a-z...")
 // tests a bitset with a range check.

@@ -57,6 +57,8 @@ int main(int argc, char** argv) {
   setplay::server::ServerOptions options;
   options.port = 0;
   options.library_dir = library;
+  options.token = setplay::server::random_token();  // as `setplay serve` runs: every request shows it
+  const std::string authorization = "Bearer " + options.token;
   setplay::server::EditorServer server(options);
   if (const auto bound = server.bind(); !bound) {
     std::cerr << bound.error().message << '\n';
@@ -76,6 +78,7 @@ int main(int argc, char** argv) {
         client.set_keep_alive(true);
         client.set_tcp_nodelay(true);  // as browsers do; else Nagle adds 40 ms per request
         client.set_read_timeout(30, 0);
+        client.set_default_headers({{"Authorization", authorization}});
         for (int i = 0; i < 10; ++i) client.Post("/api/parse", bodies[i % bodies.size()], "application/json");
         latencies[c].reserve(requests);
         const auto interval = rate_per_client > 0

@@ -26,70 +26,19 @@
 #include <thread>
 #include <vector>
 
-namespace {
+#include "serve_process.hpp"
 
-// RSS in KiB as megabytes for the report (a KiB count fits a double exactly).
-double megabytes(long kib) { return static_cast<double>(kib) / 1024.0; }
+namespace {
 
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
+using setplay::bench::megabytes;
+using setplay::bench::percentile;
+using setplay::bench::read_file;
+using setplay::bench::rss_kib;
 
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-long rss_kib(pid_t pid) {
-  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-  for (std::string line; std::getline(status, line);) {
-    if (line.rfind("VmRSS:", 0) == 0) return std::atol(line.c_str() + 6);
-  }
-  return -1;
-}
-
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return 0;
-  std::sort(values.begin(), values.end());
-  auto index = static_cast<std::size_t>(p / 100.0 * static_cast<double>(values.size() - 1) + 0.5);
-  return values[std::min(index, values.size() - 1)];
-}
-
-struct Server {
-  pid_t pid = -1;
-  int port = -1;
-};
-
-// Starts `setplay serve --port 0` on a library copy and reads the port it prints.
-Server start_server(const std::filesystem::path& library) {
-  int out[2];
-  if (::pipe(out) != 0) return {};
-  Server server;
-  server.pid = ::fork();
-  if (server.pid == 0) {
-    ::dup2(out[1], STDOUT_FILENO);
-    ::freopen("/dev/null", "w", stderr);  // its banner would interleave with the figures
-    ::close(out[0]);
-    ::close(out[1]);
-    const std::string lib = library.string();
-    ::execl(SETPLAY_BIN, SETPLAY_BIN, "serve", "--host", "127.0.0.1", "--port", "0", "--library", lib.c_str(),
-            "--web", SETPLAY_WEB_DIR, static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  ::close(out[1]);
-  std::string text;
-  char buffer[256];
-  while (text.find('\n') == std::string::npos) {
-    ssize_t n = ::read(out[0], buffer, sizeof buffer);
-    if (n <= 0) break;
-    text.append(buffer, static_cast<std::size_t>(n));
-  }
-  ::close(out[0]);
-  auto colon = text.rfind(':');
-  if (colon != std::string::npos) server.port = std::atoi(text.c_str() + colon + 1);
-  return server;
-}
+// The clients show it (docs/api.md, "The token").
+constexpr const char* load_token = "server-load-token";
 
 class Latencies {
  public:
@@ -157,7 +106,7 @@ int main(int argc, char** argv) {
     std::ofstream(library / ("load" + std::to_string(c) + ".setplay")) << texts[c % texts.size()];
   }
 
-  Server server = start_server(library);
+  setplay::bench::ServeProcess server = setplay::bench::start_serve(SETPLAY_BIN, library, SETPLAY_WEB_DIR, load_token);
   if (server.port <= 0) {
     std::cerr << "could not start " SETPLAY_BIN " serve\n";
     return 1;
@@ -218,6 +167,7 @@ int main(int argc, char** argv) {
       client.set_keep_alive(true);
       client.set_tcp_nodelay(true);
       client.set_read_timeout(30, 0);
+      client.set_default_headers({{"Authorization", std::string("Bearer ") + load_token}});
       std::mt19937 random(static_cast<unsigned>(c));
       const std::string mine = "load" + std::to_string(c);
       std::string etag = "*";
@@ -261,6 +211,7 @@ int main(int argc, char** argv) {
           if (res && res->status == 200) {
             httplib::Client stream("127.0.0.1", server.port);
             stream.set_read_timeout(30, 0);
+            stream.set_default_headers({{"Authorization", std::string("Bearer ") + load_token}});
             std::string received;
             auto events = stream.Get(json::parse(res->body)["events"].get<std::string>() + "?rate=0",
                                      [&](const char* data, std::size_t size) {
@@ -282,9 +233,8 @@ int main(int argc, char** argv) {
   std::this_thread::sleep_for(std::chrono::seconds(3));  // connections close, previews stay
   const long rss_after = rss_kib(server.pid);
 
-  ::kill(server.pid, SIGTERM);
-  int status = 0;
-  ::waitpid(server.pid, &status, 0);
+  int exit_status = -1;
+  server.stop(&exit_status);
   std::filesystem::remove_all(library);
 
   std::vector<long> during = rss_samples;
@@ -297,6 +247,6 @@ int main(int argc, char** argv) {
               megabytes(rss_before), during.empty() ? 0.0 : megabytes(during[during.size() / 2]),
               megabytes(rss_peak), megabytes(rss_end_of_load), megabytes(rss_after));
   std::printf("  slow-header connections cut by the server: %ld; server exit status %d\n", slow_cut.load(),
-              WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+              exit_status);
   return latencies.failures() == 0 ? 0 : 1;
 }

@@ -12,6 +12,35 @@
 
 namespace setplay::server {
 
+StreamLimiter::StreamLimiter(std::size_t max_total, std::size_t max_per_client)
+    : max_total_(max_total), max_per_client_(max_per_client) {}
+
+StreamLimiter::Ticket StreamLimiter::try_open(const std::string& client) {
+  {
+    std::lock_guard lock(mutex_);
+    std::size_t& mine = per_client_[client];
+    if (total_ >= max_total_ || mine >= max_per_client_) {
+      if (mine == 0) per_client_.erase(client);
+      return nullptr;
+    }
+    ++mine;
+    ++total_;
+  }
+  return Ticket(this, [client](StreamLimiter* limiter) { limiter->close(client); });
+}
+
+void StreamLimiter::close(const std::string& client) {
+  std::lock_guard lock(mutex_);
+  --total_;
+  auto it = per_client_.find(client);
+  if (it != per_client_.end() && --it->second == 0) per_client_.erase(it);
+}
+
+std::size_t StreamLimiter::open_streams() const {
+  std::lock_guard lock(mutex_);
+  return total_;
+}
+
 // ------------------------------------------------------------------------- worker pool
 
 WorkerPool::WorkerPool(std::size_t max_threads) : max_threads_(std::max<std::size_t>(max_threads, 1)) {}

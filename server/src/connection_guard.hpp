@@ -19,6 +19,7 @@
 #include <deque>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -47,6 +48,27 @@ class WorkerPool {
   std::vector<std::thread> threads_;
   std::size_t idle_ = 0;
   bool stopping_ = false;
+};
+
+// Caps the open event streams, in all and per client address, so that streams never take
+// the workers that ordinary requests need (one client held 600 streams, more than the
+// workers, and every other request failed).
+class StreamLimiter {
+ public:
+  StreamLimiter(std::size_t max_total, std::size_t max_per_client);
+  // Held for as long as the stream is open; nullptr when a cap is reached.
+  using Ticket = std::shared_ptr<void>;
+  Ticket try_open(const std::string& client);
+  std::size_t open_streams() const;
+  std::size_t max_total() const { return max_total_; }
+  std::size_t max_per_client() const { return max_per_client_; }
+
+ private:
+  void close(const std::string& client);
+  std::size_t max_total_, max_per_client_;
+  mutable std::mutex mutex_;
+  std::size_t total_ = 0;
+  std::map<std::string, std::size_t> per_client_;
 };
 
 struct ConnectionLimits {

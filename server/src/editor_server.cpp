@@ -32,6 +32,12 @@ std::optional<std::string_view> header(const httplib::Request& req, const char* 
   return std::string_view(it->second);
 }
 
+// Scripts: our bundle only (no inline script, no eval). Styles: CodeMirror sets element
+// styles from script. Images: the favicon and figures are data: and blob: URLs.
+constexpr const char* content_security_policy =
+    "default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; "
+    "connect-src 'self'; object-src 'none'; base-uri 'none'; form-action 'self'; frame-ancestors 'none'";
+
 std::string peer_of(const httplib::Request& req) { return req.remote_addr + ":" + std::to_string(req.remote_port); }
 
 }  // namespace
@@ -66,6 +72,13 @@ EditorServer::EditorServer(ServerOptions options) : impl_(std::make_unique<Impl>
   http.set_keep_alive_max_count(10000);
   http.set_keep_alive_timeout(3);
   http.set_read_timeout(settings.io_timeout.count(), 0);
+  // On every response (docs/api.md, "Security"): no page of another origin may frame the
+  // editor (clickjacking), only our own scripts run, and the token in the page's address
+  // is never sent on as a Referer.
+  http.set_default_headers({{"X-Frame-Options", "DENY"},
+                            {"Content-Security-Policy", content_security_policy},
+                            {"X-Content-Type-Options", "nosniff"},
+                            {"Referrer-Policy", "no-referrer"}});
   http.set_write_timeout(settings.io_timeout.count(), 0);
   // Before any route and before the body is read: Host, Origin, content type, size.
   http.set_pre_routing_handler([impl = impl_.get()](const httplib::Request& req, httplib::Response& res) {
@@ -75,10 +88,20 @@ EditorServer::EditorServer(ServerOptions options) : impl_(std::make_unique<Impl>
     const_cast<httplib::Request&>(req).ranges.clear();
     RequestFacts facts{req.method, req.path, header(req, "Host"), header(req, "Origin"),
                        header(req, "Sec-Fetch-Site"), header(req, "Content-Type"),
-                       header(req, "Content-Encoding"), header(req, "Content-Length")};
+                       header(req, "Content-Encoding"), header(req, "Content-Length"),
+                       header(req, "Authorization"), header(req, "Cookie"), std::nullopt};
+    auto query_token = req.params.find("token");
+    if (query_token != req.params.end()) facts.query_token = std::string_view(query_token->second);
     auto rejection = impl->guard ? impl->guard->check(facts) : std::nullopt;
-    if (!rejection) return httplib::Server::HandlerResponse::Unhandled;
+    if (!rejection) {
+      // The page's address carries ?token=T: the page comes with the cookie that stands
+      // for it, so that its own requests (fetch, EventSource) need no token in them.
+      if (impl->guard && facts.query_token && !is_api_path(req.path) && impl->guard->token_matches(*facts.query_token))
+        res.set_header("Set-Cookie", impl->guard->set_cookie_value());
+      return httplib::Server::HandlerResponse::Unhandled;
+    }
     res.status = rejection->status;
+    if (rejection->status == 401) res.set_header("WWW-Authenticate", "Bearer");
     res.set_header("Cache-Control", "no-store");
     // The body (if any) is left unread: the connection cannot carry another request.
     res.set_header("Connection", "close");
@@ -110,6 +133,10 @@ Result<void> EditorServer::bind() {
   if (!std::filesystem::is_directory(options.library_dir, fs_error))
     return Failure{"library folder " + options.library_dir.string() + " does not exist",
                    options.library_dir.string()};
+  if (options.token.empty() && !is_loopback_host(options.host))
+    return Failure{"--host " + options.host + " is not a loopback address: the library would be open to the "
+                       "network without a token (give --token T, or keep the default token)",
+                   ""};
   impl_->context.library.remove_stale_temporaries();  // a killed writer's leftovers
   int port = options.port;
   if (port == 0) {
@@ -123,7 +150,7 @@ Result<void> EditorServer::bind() {
                    ""};
   }
   impl_->bound_port = port;
-  impl_->guard.emplace(options.host, port, options.max_body_bytes);
+  impl_->guard.emplace(options.host, port, options.max_body_bytes, options.token);
   if (impl_->listen_socket >= 0) ::listen(impl_->listen_socket, 1024);  // Linux: updates the backlog
   return {};
 }

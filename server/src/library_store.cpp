@@ -14,8 +14,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <sstream>
+#include <climits>
+#include <utility>
+#include <vector>
 
 namespace setplay::server {
 
@@ -39,9 +40,7 @@ struct FileStat {
   mode_t mode = 0644;
 };
 
-std::optional<FileStat> stat_regular(const std::filesystem::path& path) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return std::nullopt;
+FileStat stat_of(const struct stat& st) {
   FileStat result;
   result.size = static_cast<std::uint64_t>(st.st_size);
   result.mtime_ns = static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1'000'000'000 + st.st_mtim.tv_nsec;
@@ -50,13 +49,71 @@ std::optional<FileStat> stat_regular(const std::filesystem::path& path) {
   return result;
 }
 
-std::optional<std::string> read_whole(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (in.bad()) return std::nullopt;
-  return std::move(content).str();
+std::int64_t change_ns_of(const struct stat& st) {
+  return static_cast<std::int64_t>(st.st_ctim.tv_sec) * 1'000'000'000 + st.st_ctim.tv_nsec;
+}
+
+constexpr std::size_t chunk_size = 64 * 1024;
+
+// pread until `length` bytes or the end; -1 on an error.
+ssize_t read_fully_at(int fd, char* out, std::size_t length, std::uint64_t offset) {
+  std::size_t done = 0;
+  while (done < length) {
+    const ssize_t got = ::pread(fd, out + done, length - done, static_cast<off_t>(offset + done));
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      return -1;
+    }
+    if (got == 0) break;
+    done += static_cast<std::size_t>(got);
+  }
+  return static_cast<ssize_t>(done);
+}
+
+std::optional<std::string> read_whole(int fd, std::uint64_t size_hint) {
+  std::string content;
+  content.resize(static_cast<std::size_t>(size_hint));
+  const ssize_t got = read_fully_at(fd, content.data(), content.size(), 0);
+  if (got < 0) return std::nullopt;
+  content.resize(static_cast<std::size_t>(got));
+  // A file that grew since the stat: the rest too.
+  char buffer[chunk_size];
+  for (std::uint64_t offset = content.size();;) {
+    const ssize_t more = read_fully_at(fd, buffer, sizeof buffer, offset);
+    if (more < 0) return std::nullopt;
+    if (more == 0) break;
+    content.append(buffer, static_cast<std::size_t>(more));
+    offset += static_cast<std::uint64_t>(more);
+  }
+  return content;
+}
+
+// content_etag() of what `fd` reads, a chunk at a time; nullopt on a read error.
+std::optional<std::string> etag_by_chunks(int fd) {
+  std::uint64_t hash = 14695981039346656037ull, size = 0;
+  std::vector<char> buffer(chunk_size);
+  while (true) {
+    const ssize_t got = read_fully_at(fd, buffer.data(), buffer.size(), size);
+    if (got < 0) return std::nullopt;
+    if (got == 0) break;
+    for (ssize_t i = 0; i < got; ++i) {
+      hash ^= static_cast<unsigned char>(buffer[static_cast<std::size_t>(i)]);
+      hash *= 1099511628211ull;
+    }
+    size += static_cast<std::uint64_t>(got);
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return "\"h-" + std::string(hex) + "-" + std::to_string(size) + "\"";
+}
+
+// Whether `path` is `root` or lies under it (both real paths).
+bool lies_inside(const std::filesystem::path& path, const std::filesystem::path& root) {
+  auto p = path.begin();
+  for (auto r = root.begin(); r != root.end(); ++r, ++p) {
+    if (p == path.end() || *p != *r) return false;
+  }
+  return true;
 }
 
 bool fsync_dir(const std::filesystem::path& dir) {
@@ -130,7 +187,106 @@ std::string content_etag(std::string_view content) {
   return "\"h-" + std::string(hex) + "-" + std::to_string(content.size()) + "\"";
 }
 
-LibraryStore::LibraryStore(std::filesystem::path dir) : dir_(std::move(dir)) {}
+struct LibraryStore::Opened {
+  int fd = -1;
+  struct stat st {};
+  std::filesystem::path real;  // where the descriptor really is
+  Opened() = default;
+  Opened(Opened&& other) noexcept : fd(std::exchange(other.fd, -1)), st(other.st), real(std::move(other.real)) {}
+  Opened& operator=(Opened&&) = delete;
+  ~Opened() {
+    if (fd >= 0) ::close(fd);
+  }
+  int release() { return std::exchange(fd, -1); }
+};
+
+LibraryStore::LibraryStore(std::filesystem::path dir) : dir_(std::move(dir)) {
+  std::error_code error;
+  root_ = std::filesystem::canonical(dir_, error);
+  if (error) root_ = std::filesystem::absolute(dir_, error).lexically_normal();
+}
+
+std::optional<LibraryStore::Opened> LibraryStore::open_inside(const std::filesystem::path& path) const {
+  Opened file;
+  // O_NONBLOCK: a FIFO named like a library file must not hang the open.
+  file.fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK);
+  if (file.fd < 0) return std::nullopt;
+  if (::fstat(file.fd, &file.st) != 0 || !S_ISREG(file.st.st_mode)) return std::nullopt;
+  // Where the descriptor really is, whatever links and renames led there.
+  char real[PATH_MAX + 1];
+  const std::string proc = "/proc/self/fd/" + std::to_string(file.fd);
+  const ssize_t length = ::readlink(proc.c_str(), real, PATH_MAX);
+  if (length <= 0) return std::nullopt;
+  real[length] = '\0';
+  file.real = real;
+  if (file.real == root_ || !lies_inside(file.real, root_)) return std::nullopt;
+  return file;
+}
+
+Result<std::filesystem::path> LibraryStore::write_target(const std::string& name) const {
+  const auto path = path_of(name);
+  struct stat entry {};
+  if (::lstat(path.c_str(), &entry) != 0 || !S_ISLNK(entry.st_mode)) return path;
+  // A link: written through only to another file of this folder, checked on the open file.
+  const std::string shown = path.string();
+  const auto file = open_inside(path);
+  if (!file) {
+    return Failure{shown + ": is a symbolic link to a file outside the library (or to nothing); not written",
+                   shown};
+  }
+  if (file->real.parent_path() != root_) {
+    return Failure{shown + ": is a symbolic link into a sub-folder of the library; not written", shown};
+  }
+  return dir_ / file->real.filename();
+}
+
+std::string LibraryStore::etag_of(const std::string& name, const Opened& file) const {
+  const FileStat before = stat_of(file.st);
+  {
+    std::lock_guard lock(cache_mutex_);
+    auto it = etag_cache_.find(name);
+    if (it != etag_cache_.end() && it->second.size == before.size && it->second.mtime_ns == before.mtime_ns &&
+        it->second.inode == before.inode)
+      return it->second.etag;
+  }
+  auto etag = etag_by_chunks(file.fd);
+  if (!etag) return {};
+  struct stat after {};
+  // Cache only what was read from a file that did not change meanwhile.
+  if (::fstat(file.fd, &after) == 0 && change_ns_of(after) == change_ns_of(file.st)) {
+    std::lock_guard lock(cache_mutex_);
+    etag_cache_[name] = CachedEtag{before.size, before.mtime_ns, before.inode, *etag};
+  }
+  return *etag;
+}
+
+LibraryFileReader::LibraryFileReader(int fd, LibraryFileInfo info, std::int64_t change_ns)
+    : fd_(fd), info_(std::move(info)), change_ns_(change_ns) {}
+
+LibraryFileReader::~LibraryFileReader() { ::close(fd_); }
+
+std::optional<std::size_t> LibraryFileReader::read_at(std::uint64_t offset, char* out, std::size_t length) const {
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0 || change_ns_of(st) != change_ns_) return std::nullopt;
+  const ssize_t got = read_fully_at(fd_, out, length, offset);
+  if (got < 0) return std::nullopt;
+  return static_cast<std::size_t>(got);
+}
+
+std::shared_ptr<const LibraryFileReader> LibraryStore::open(const std::string& name) const {
+  auto file = open_inside(path_of(name));
+  if (!file) return nullptr;
+  LibraryFileInfo info;
+  info.name = name;
+  info.kind = is_strategy_name(name) ? "strategy" : "setplay";
+  info.etag = etag_of(name, *file);
+  if (info.etag.empty()) return nullptr;
+  const FileStat st = stat_of(file->st);
+  info.size = st.size;
+  info.mtime_ms = st.mtime_ns / 1'000'000;
+  const std::int64_t change = change_ns_of(file->st);
+  return std::make_shared<const LibraryFileReader>(file->release(), std::move(info), change);
+}
 
 std::filesystem::path LibraryStore::path_of(const std::string& name) const {
   if (is_strategy_name(name)) return dir_ / (name + ".json");
@@ -138,34 +294,16 @@ std::filesystem::path LibraryStore::path_of(const std::string& name) const {
 }
 
 std::optional<LibraryFileInfo> LibraryStore::info_of(const std::string& name) const {
-  auto path = path_of(name);
-  auto before = stat_regular(path);
-  if (!before) return std::nullopt;
+  auto file = open_inside(path_of(name));
+  if (!file) return std::nullopt;
   LibraryFileInfo info;
   info.name = name;
   info.kind = is_strategy_name(name) ? "strategy" : "setplay";
-  info.size = before->size;
-  info.mtime_ms = before->mtime_ns / 1'000'000;
-  {
-    std::lock_guard lock(cache_mutex_);
-    auto it = etag_cache_.find(name);
-    if (it != etag_cache_.end() && it->second.size == before->size &&
-        it->second.mtime_ns == before->mtime_ns && it->second.inode == before->inode) {
-      info.etag = it->second.etag;
-      return info;
-    }
-  }
-  auto content = read_whole(path);
-  if (!content) return std::nullopt;
-  info.etag = content_etag(*content);
-  info.size = content->size();
-  auto after = stat_regular(path);
-  // Cache only what was read from a file that did not move meanwhile.
-  if (after && after->size == before->size && after->mtime_ns == before->mtime_ns &&
-      after->inode == before->inode) {
-    std::lock_guard lock(cache_mutex_);
-    etag_cache_[name] = CachedEtag{before->size, before->mtime_ns, before->inode, info.etag};
-  }
+  info.etag = etag_of(name, *file);
+  if (info.etag.empty()) return std::nullopt;
+  const FileStat st = stat_of(file->st);
+  info.size = st.size;
+  info.mtime_ms = st.mtime_ns / 1'000'000;
   return info;
 }
 
@@ -181,7 +319,7 @@ std::vector<LibraryFileInfo> LibraryStore::list() const {
     };
     if (ends_with(scenario_suffix)) {
       auto scenario = scenario_name(std::string_view(file_name).substr(0, file_name.size() - scenario_suffix.size()));
-      if (scenario) scenario_files.push_back(*scenario);
+      if (scenario && open_inside(entry.path())) scenario_files.push_back(*scenario);  // hidden: links out
     } else if (ends_with(extension) || ends_with(strategy_extension)) {
       if (auto name = library_name(file_name)) names.push_back(*name);
     }
@@ -206,33 +344,37 @@ std::vector<LibraryFileInfo> LibraryStore::list() const {
 }
 
 std::optional<std::string> LibraryStore::read_scenario(const std::string& scenario) const {
-  auto path = dir_ / (scenario + ".scenario.json");
-  if (!stat_regular(path)) return std::nullopt;
-  return read_whole(path);
+  auto file = open_inside(dir_ / (scenario + ".scenario.json"));
+  if (!file) return std::nullopt;
+  return read_whole(file->fd, static_cast<std::uint64_t>(file->st.st_size));
 }
 
 std::optional<LibraryFile> LibraryStore::read(const std::string& name) const {
-  auto path = path_of(name);
-  auto st = stat_regular(path);
-  if (!st) return std::nullopt;
-  auto content = read_whole(path);
+  auto file = open_inside(path_of(name));
+  if (!file) return std::nullopt;
+  auto content = read_whole(file->fd, static_cast<std::uint64_t>(file->st.st_size));
   if (!content) return std::nullopt;
-  LibraryFile file;
-  file.info.name = name;
-  file.info.kind = is_strategy_name(name) ? "strategy" : "setplay";
-  file.info.size = content->size();
-  file.info.mtime_ms = st->mtime_ns / 1'000'000;
-  file.info.etag = content_etag(*content);
-  file.text = std::move(*content);
-  return file;
+  LibraryFile result;
+  result.info.name = name;
+  result.info.kind = is_strategy_name(name) ? "strategy" : "setplay";
+  result.info.size = content->size();
+  result.info.mtime_ms = stat_of(file->st).mtime_ns / 1'000'000;
+  result.info.etag = content_etag(*content);
+  result.text = std::move(*content);
+  return result;
 }
 
-// support::write_file_atomically, the same as `setplay fmt -w`: a new file is created
-// with link(2), so a file created meanwhile is never replaced.
+// support::write_file_atomically, as `setplay fmt -w` but never through a link (a new
+// file is created with link(2), so a file created meanwhile is never replaced; an
+// existing entry is replaced by rename(2), which replaces the entry, not a link's target).
 WriteResult LibraryStore::write_atomically(const std::string& name, std::string_view text,
                                            bool must_not_exist) {
-  const auto target = path_of(name);
-  const auto status = support::write_file_atomically(target, text, {.create_only = must_not_exist});
+  Result<std::filesystem::path> resolved = must_not_exist ? Result<std::filesystem::path>(path_of(name))
+                                                          : write_target(name);
+  if (!resolved) return resolved.error();
+  const auto target = *resolved;
+  const auto status =
+      support::write_file_atomically(target, text, {.create_only = must_not_exist, .follow_links = false});
   if (!status) return status.error();
   WriteOutcome result;
   if (*status == support::WriteStatus::exists) {
@@ -244,7 +386,8 @@ WriteResult LibraryStore::write_atomically(const std::string& name, std::string_
   result.info.name = name;
   result.info.size = text.size();
   result.info.etag = content_etag(text);
-  if (auto st = stat_regular(target)) result.info.mtime_ms = st->mtime_ns / 1'000'000;
+  struct stat st {};
+  if (::lstat(target.c_str(), &st) == 0) result.info.mtime_ms = stat_of(st).mtime_ns / 1'000'000;
   return result;
 }
 

@@ -10,6 +10,7 @@
 #include <deque>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -50,6 +51,27 @@ struct LibraryFile {
   std::string text;
 };
 
+// One library file opened for a reply that is sent in chunks (GET /api/library/NAME), so
+// that a slow reader holds a descriptor and a chunk, never a copy of the file. Closed with
+// its last owner.
+class LibraryFileReader {
+ public:
+  LibraryFileReader(int fd, LibraryFileInfo info, std::int64_t change_ns);
+  ~LibraryFileReader();
+  LibraryFileReader(const LibraryFileReader&) = delete;
+  LibraryFileReader& operator=(const LibraryFileReader&) = delete;
+
+  const LibraryFileInfo& info() const { return info_; }
+  // Reads up to `length` bytes at `offset`; nullopt when the file was written in place
+  // since its ETag was taken (the reply is then cut, never sent with a wrong ETag).
+  std::optional<std::size_t> read_at(std::uint64_t offset, char* out, std::size_t length) const;
+
+ private:
+  int fd_;
+  LibraryFileInfo info_;
+  std::int64_t change_ns_;  // st_ctim when the ETag was taken
+};
+
 // Outcomes of a write that did not fail; the routes map them to status codes. A failed
 // write (the disk, the permissions) is a Failure of the Result instead.
 enum class WriteStatus { written, missing, exists, stale };
@@ -62,11 +84,15 @@ using WriteResult = Result<WriteOutcome>;
 
 class LibraryStore {
  public:
+  // Symbolic links in the folder are followed only to files inside it (its real path):
+  // one that leads outside is hidden, and no write goes through it (docs/api.md, "Security").
   explicit LibraryStore(std::filesystem::path dir);
   const std::filesystem::path& dir() const { return dir_; }
 
   std::vector<LibraryFileInfo> list() const;
   std::optional<LibraryFile> read(const std::string& name) const;
+  // The file for a chunked reply; nullptr when there is none (or it is hidden).
+  std::shared_ptr<const LibraryFileReader> open(const std::string& name) const;
   // The text of DIR/SCENARIO.scenario.json for a checked scenario_name().
   std::optional<std::string> read_scenario(const std::string& scenario) const;
 
@@ -84,9 +110,18 @@ class LibraryStore {
 
  private:
   std::filesystem::path path_of(const std::string& name) const;
+  struct Opened;
+  // Opens `path` for reading if it is a regular file whose real path (of the open
+  // descriptor: no window between the check and the use) lies inside the folder.
+  std::optional<Opened> open_inside(const std::filesystem::path& path) const;
+  // The folder entry a write of `name` replaces: the entry itself, or the file a link
+  // leads to when that is another entry of the folder; a Failure for any other link.
+  Result<std::filesystem::path> write_target(const std::string& name) const;
+  std::string etag_of(const std::string& name, const Opened& file) const;
   WriteResult write_atomically(const std::string& name, std::string_view text, bool must_not_exist);
 
   std::filesystem::path dir_;
+  std::filesystem::path root_;  // the folder's real path, the bound of every read and write
   std::mutex write_mutex_;  // check-and-write is one step for every writer of this process
   // ETags of unchanged files are not recomputed for listings: (size, mtime, inode) -> etag.
   struct CachedEtag {

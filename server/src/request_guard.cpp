@@ -1,9 +1,15 @@
 #include "request_guard.hpp"
 
+#include "server/server.hpp"
+
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cstdint>
+#include <stdexcept>
+
+#include <sys/random.h>
 
 namespace setplay::server {
 
@@ -96,6 +102,80 @@ RequestGuard::RequestGuard(std::string_view bound_host, int port, std::size_t ma
   }
 }
 
+RequestGuard::RequestGuard(std::string_view bound_host, int port, std::size_t max_body_bytes, std::string token)
+    : RequestGuard(bound_host, port, max_body_bytes) {
+  token_ = std::move(token);
+}
+
+bool RequestGuard::token_matches(std::string_view candidate) const {
+  if (token_.empty() || candidate.size() != token_.size()) return false;
+  unsigned char differ = 0;  // every byte compared: the time tells nothing of the prefix
+  for (std::size_t i = 0; i < token_.size(); ++i)
+    differ |= static_cast<unsigned char>(candidate[i] ^ token_[i]);
+  return differ == 0;
+}
+
+std::string RequestGuard::cookie_name() const { return "setplay-token-" + std::to_string(port_); }
+
+std::string RequestGuard::set_cookie_value() const {
+  return cookie_name() + "=" + token_ + "; Path=/; HttpOnly; SameSite=Strict";
+}
+
+bool RequestGuard::token_shown(const RequestFacts& request) const {
+  if (token_.empty()) return true;
+  if (request.query_token && token_matches(*request.query_token)) return true;
+  if (request.authorization) {
+    std::string_view value = trim(*request.authorization);
+    constexpr std::string_view scheme = "bearer ";
+    if (value.size() > scheme.size() && lower(value.substr(0, scheme.size())) == scheme &&
+        token_matches(trim(value.substr(scheme.size()))))
+      return true;
+  }
+  if (request.cookie) {
+    const std::string name = cookie_name();
+    std::string_view rest = *request.cookie;
+    while (!rest.empty()) {
+      const std::size_t semicolon = rest.find(';');
+      std::string_view pair = trim(rest.substr(0, semicolon));
+      rest = semicolon == std::string_view::npos ? std::string_view() : rest.substr(semicolon + 1);
+      const std::size_t equals = pair.find('=');
+      if (equals != std::string_view::npos && pair.substr(0, equals) == name &&
+          token_matches(pair.substr(equals + 1)))
+        return true;
+    }
+  }
+  return false;
+}
+
+bool is_api_path(std::string_view path) { return path == "/api" || path.rfind("/api/", 0) == 0; }
+
+bool is_loopback_host(std::string_view host) {
+  std::string name = lower(trim(host));
+  if (name.size() > 2 && name.front() == '[' && name.back() == ']') name = name.substr(1, name.size() - 2);
+  if (name == "localhost" || name == "::1") return true;
+  return is_ipv4_literal(name) && starts_with(name, "127.");
+}
+
+std::string random_token() {
+  unsigned char bytes[24];
+  std::size_t filled = 0;
+  while (filled < sizeof bytes) {
+    const ssize_t got = ::getrandom(bytes + filled, sizeof bytes - filled, 0);
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error("getrandom failed: no token can be made");
+    }
+    filled += static_cast<std::size_t>(got);
+  }
+  static constexpr char hex[] = "0123456789abcdef";
+  std::string token;
+  for (unsigned char b : bytes) {
+    token += hex[b >> 4];
+    token += hex[b & 15];
+  }
+  return token;
+}
+
 bool RequestGuard::authority_allowed(std::string_view authority) const {
   std::string name;
   std::optional<int> port;
@@ -143,6 +223,11 @@ std::optional<Rejection> RequestGuard::check(const RequestFacts& request) const 
     return Rejection{421, "this server does not answer to Host \"" + std::string(request.host->substr(0, 100)) +
                               "\" (allowed: " + allowed_list() +
                               "; `setplay serve --host NAME` allows NAME)"};
+  }
+  // Another process or user of this machine reaches 127.0.0.1 too: the API needs the token.
+  if (is_api_path(request.path) && !token_shown(request)) {
+    return Rejection{401, "this server needs its token: open the address `setplay serve` printed (it ends in "
+                          "?token=...), or send \"Authorization: Bearer TOKEN\""};
   }
   if (changes_state_or_starts_work(request.method, request.path)) {
     // Browsers send Sec-Fetch-Site on every request; only our own pages may write or start work.

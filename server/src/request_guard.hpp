@@ -19,6 +19,8 @@ struct RequestFacts {
   std::string_view method, path;
   std::optional<std::string_view> host, origin, sec_fetch_site, content_type, content_encoding,
       content_length;
+  // The three places a client may show the token (docs/api.md, "The token").
+  std::optional<std::string_view> authorization, cookie, query_token;
 };
 
 struct Rejection {
@@ -32,6 +34,8 @@ class RequestGuard {
   // allow the loopback names, a wildcard address also any IP literal, and any other name
   // or address is allowed as itself (plus the loopback names).
   RequestGuard(std::string_view bound_host, int port, std::size_t max_body_bytes);
+  // Every /api request must then show `token` (empty: no check, `--no-token`).
+  RequestGuard(std::string_view bound_host, int port, std::size_t max_body_bytes, std::string token);
 
   std::optional<Rejection> check(const RequestFacts& request) const;
 
@@ -40,13 +44,27 @@ class RequestGuard {
   bool origin_allowed(std::string_view origin) const;
   // The Host values accepted, for messages: "127.0.0.1:8080, localhost:8080, ...".
   std::string allowed_list() const;
+  // Whether the request shows the token: "Authorization: Bearer T", ?token=T, or the cookie.
+  bool token_shown(const RequestFacts& request) const;
+  bool token_matches(std::string_view candidate) const;
+  // The cookie that stands for the token: "setplay-token-PORT" (cookies ignore ports, so
+  // two servers on one host must not share a name), HttpOnly and SameSite=Strict.
+  std::string cookie_name() const;
+  std::string set_cookie_value() const;
 
  private:
   std::vector<std::string> names_;  // lower case; IPv6 with brackets
   bool any_ip_literal_ = false;
   int port_;
   std::size_t max_body_bytes_;
+  std::string token_;
 };
+
+// Whether `host` (ServerOptions::host) is a loopback address or name: 127.0.0.0/8, ::1,
+// localhost. Anything else needs a token (EditorServer::bind refuses otherwise).
+bool is_loopback_host(std::string_view host);
+
+bool is_api_path(std::string_view path);
 
 // True for the requests that change state or start work: every method other than GET,
 // HEAD and OPTIONS, and the GETs that open an event stream (a preview run, library events).

@@ -2,6 +2,7 @@
 
 #include <httplib.h>
 
+#include <array>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -17,6 +18,8 @@
 #include "strategy_api.hpp"
 #include "language_api.hpp"
 #include "request_guard.hpp"
+#include "setplay/diagnostics.hpp"
+#include "setplay/text_bytes.hpp"
 
 namespace setplay::server {
 
@@ -78,6 +81,23 @@ std::string checked_name(std::string_view requested) {
                             "\": use 1-100 of A-Z a-z 0-9 _ -, optionally followed by .setplay");
   }
   return *name;
+}
+
+// One rule for what a save may write, whichever form it came in: UTF-8 text without NUL
+// bytes, as the parser reads it (E102, E103). A text that breaks it is 422, with where.
+std::string_view checked_text(std::string_view text) {
+  const auto bad = first_bad_text_byte(text);
+  if (!bad) return text;
+  const SourceMap source(text);
+  const LineColumn at = source.locate(static_cast<std::uint32_t>(bad->offset));
+  char byte[8];
+  std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(text[bad->offset]));
+  throw ApiError(422,
+                 "text:" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": " +
+                     (bad->nul ? std::string("a NUL byte") : std::string("byte ") + byte + " is not UTF-8") +
+                     "; a library file is UTF-8 text without NUL bytes, nothing was written [" +
+                     (bad->nul ? "E102" : "E103") + "]",
+                 {{"line", at.line}, {"column", at.column}, {"offset", bad->offset}});
 }
 
 json info_json(const LibraryFileInfo& info) {
@@ -156,6 +176,25 @@ bool write(httplib::DataSink& sink, const std::string& text) {
   return sink.write(text.data(), text.size());
 }
 
+// A ticket for one more event stream of this client (429 past the caps, the connection
+// closed so that its worker is free at once); hold_stream() keeps it with the response.
+StreamLimiter::Ticket stream_ticket(const httplib::Request& req, httplib::Response& res, ServerContext& context) {
+  StreamLimiter::Ticket ticket = context.streams.try_open(req.remote_addr);
+  if (!ticket) {
+    res.set_header("Connection", "close");
+    res.set_header("Retry-After", "5");
+    throw ApiError(429, "too many open event streams (at most " + std::to_string(context.streams.max_per_client()) +
+                            " per client and " + std::to_string(context.streams.max_total()) +
+                            " in all); close some (other tabs or scripts)");
+  }
+  return ticket;
+}
+
+// After the stream's provider is set: its releaser lives as long as the stream.
+void hold_stream(httplib::Response& res, StreamLimiter::Ticket ticket) {
+  res.content_provider_resource_releaser_ = [ticket = std::move(ticket)](bool) {};
+}
+
 void prepare_stream(httplib::Response& res) {
   res.set_header("Cache-Control", "no-store");
   res.set_header("X-Accel-Buffering", "no");
@@ -191,8 +230,6 @@ bool accepts_coding(const std::string& accept_encoding, std::string_view wanted)
   }
   return false;
 }
-
-bool is_api_path(const std::string& path) { return path == "/api" || path.rfind("/api/", 0) == 0; }
 
 // ------------------------------------------------------------------------ route table
 
@@ -531,8 +568,10 @@ void register_routes(httplib::Server& server, ServerContext& context) {
   });
 
   // Library. The events route comes before the {name} routes that would match it.
-  table->add("GET", "/api/library/events", [&context](const httplib::Request&, httplib::Response& res) {
+  table->add("GET", "/api/library/events", [&context](const httplib::Request& req, httplib::Response& res) {
+    auto ticket = stream_ticket(req, res, context);
     stream_library_events(res, context);
+    hold_stream(res, std::move(ticket));
   });
   table->add("GET", "/api/library", [&context](const httplib::Request&, httplib::Response& res) {
     json files = json::array();
@@ -560,7 +599,7 @@ void register_routes(httplib::Server& server, ServerContext& context) {
   table->add("POST", "/api/library", [&context](const httplib::Request& req, httplib::Response& res) {
     json body = request_json(req);
     std::string name = checked_name(required_string(body, "name"));
-    WriteResult result = context.library.create(name, required_string(body, "text"));
+    WriteResult result = context.library.create(name, checked_text(required_string(body, "text")));
     if (result) result->info.name = name;
     if (result && result->status == WriteStatus::written) res.set_header("Location", "/api/library/" + name);
     send_write_result(res, result, 201);
@@ -569,15 +608,33 @@ void register_routes(httplib::Server& server, ServerContext& context) {
   const std::string file_route = R"(/api/library/([\s\S]+))";
   table->add("GET", file_route, [&context](const httplib::Request& req, httplib::Response& res) {
     std::string name = checked_name(req.matches[1].str());
-    auto file = context.library.read(name);
+    std::shared_ptr<const LibraryFileReader> file = context.library.open(name);
     if (!file) throw ApiError(404, "no library file named \"" + name + "\"");
-    res.set_header("ETag", file->info.etag);
+    const LibraryFileInfo& info = file->info();
+    res.set_header("ETag", info.etag);
     res.set_header("Cache-Control", "no-cache");
-    if (req.get_header_value("If-None-Match") == file->info.etag) {
+    // A file can be opened that cannot be saved back through the API: say so now.
+    if (info.size > context.options.max_body_bytes) {
+      res.set_header("X-Save-Refused", "the file has " + std::to_string(info.size) +
+                                           " bytes, more than the " + std::to_string(context.options.max_body_bytes) +
+                                           " a save may send: it can be read here but not saved");
+    }
+    if (req.get_header_value("If-None-Match") == info.etag) {
       res.status = 304;
       return;
     }
-    res.set_content(std::move(file->text), "text/plain; charset=utf-8");
+    if (info.size == 0) {
+      res.set_content("", "text/plain; charset=utf-8");
+      return;
+    }
+    // Sent a chunk at a time from the open file: a slow reader holds 64 KiB, not a copy.
+    res.set_content_provider(static_cast<std::size_t>(info.size), "text/plain; charset=utf-8",
+                             [file](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+                               std::array<char, 64 * 1024> chunk;
+                               const auto got = file->read_at(offset, chunk.data(), std::min(length, chunk.size()));
+                               if (!got || *got == 0) return false;  // written in place meanwhile: cut
+                               return sink.write(chunk.data(), *got);
+                             });
   });
   table->add("PUT", file_route, [&context](const httplib::Request& req, httplib::Response& res) {
     std::string name = checked_name(req.matches[1].str());
@@ -588,7 +645,7 @@ void register_routes(httplib::Server& server, ServerContext& context) {
     json body;
     if (as_json) body = request_json(req);
     std::string_view text = as_json ? std::string_view(required_string(body, "text")) : std::string_view(req.body);
-    WriteResult result = context.library.replace(name, text, req.get_header_value("If-Match"));
+    WriteResult result = context.library.replace(name, checked_text(text), req.get_header_value("If-Match"));
     if (result) result->info.name = name;
     send_write_result(res, result, 200);
   });
@@ -628,7 +685,9 @@ void register_routes(httplib::Server& server, ServerContext& context) {
       long long value = std::strtoll(text.c_str(), &end, 10);
       if (!text.empty() && *end == '\0' && value >= 0) resume_after = value;
     }
+    auto ticket = stream_ticket(req, res, context);
     stream_preview(res, context, std::move(preview), rate, resume_after);
+    hold_stream(res, std::move(ticket));
   });
 
   // Evaluations (docs/api.md, "Evaluation").
@@ -642,7 +701,10 @@ void register_routes(httplib::Server& server, ServerContext& context) {
     return id;
   };
   table->add("GET", R"(/api/eval/([^/]+)/events)", [&context, known_eval](const httplib::Request& req, httplib::Response& res) {
-    stream_eval(res, context, known_eval(req));
+    std::string id = known_eval(req);
+    auto ticket = stream_ticket(req, res, context);
+    stream_eval(res, context, std::move(id));
+    hold_stream(res, std::move(ticket));
   });
   table->add("GET", R"(/api/eval/([^/]+))", [&context, known_eval](const httplib::Request& req, httplib::Response& res) {
     std::string id = known_eval(req);

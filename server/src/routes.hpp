@@ -3,6 +3,7 @@
 
 #include <atomic>
 
+#include "connection_guard.hpp"
 #include "eval_api.hpp"
 #include "library_store.hpp"
 #include "preview_registry.hpp"
@@ -22,7 +23,8 @@ struct ServerContext {
         watcher(library, options.library_poll_interval),
         previews(options.preview_expiry, 256, options.max_preview_bytes, &library),
         evals(options.max_waiting_evals, options.preview_expiry, options.eval_follow_timeout),
-        web_files(options.web_dir) {}
+        web_files(options.web_dir),
+        streams(options.max_streams, options.max_streams_per_client) {}
 
   ServerOptions options;
   LibraryStore library;
@@ -30,6 +32,7 @@ struct ServerContext {
   PreviewRegistry previews;
   EvalQueue evals;  // one runner thread below the HTTP workers' priority
   StaticFiles web_files;  // web/dist, cached with ETags and gzip copies
+  StreamLimiter streams;
   std::atomic<bool> stopping{false};  // open streams end when this is set
 };
 

@@ -315,5 +315,67 @@ TEST_F(LibraryRoutes, PathTraversalIsRefused) {
   EXPECT_TRUE(std::filesystem::is_empty(library_));
 }
 
+// Issue 23, item 9: a NUL byte could be saved back through the API while invalid UTF-8
+// could not. One rule for both and for every form of save: UTF-8 text without NUL.
+TEST_F(LibraryRoutes, ASaveWithANulByteOrInvalidUtf8IsRefusedWith422SayingWhere) {
+  write_file(library_ / "corner.setplay", "(setplay :name a)");
+  const std::string etag = content_etag("(setplay :name a)");
+  struct Case {
+    std::string what, text;
+    int line, column;
+    std::string code;
+  };
+  const std::vector<Case> cases = {
+      {"NUL", std::string("(setplay\n :name \0a)", 19), 2, 8, "E102"},
+      {"a lone continuation byte", "(setplay :name a) ; caf\x80", 1, 24, "E103"},
+      {"an overlong sequence", "; \xc0\xaf\n(setplay :name a)", 1, 3, "E103"},
+      {"a surrogate", "; \xed\xa0\x80", 1, 3, "E103"},
+  };
+  for (const auto& c : cases) {
+    auto raw = client()->Put("/api/library/corner", {{"If-Match", etag}}, c.text, "text/plain");
+    ASSERT_TRUE(raw) << c.what;
+    EXPECT_EQ(raw->status, 422) << c.what << ": " << raw->body;
+    const json reply = body_json(raw);
+    EXPECT_EQ(reply["line"], c.line) << c.what;
+    EXPECT_EQ(reply["column"], c.column) << c.what;
+    const std::string message = reply["error"].get<std::string>();
+    EXPECT_NE(message.find("text:" + std::to_string(c.line) + ":" + std::to_string(c.column) + ":"), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("[" + c.code + "]"), std::string::npos) << message;
+  }
+  // JSON carries a NUL as \u0000: the same rule, on PUT and on POST.
+  const std::string with_nul("(setplay :name \0a)", 18);
+  auto as_json = client()->Put("/api/library/corner", {{"If-Match", etag}}, json{{"text", with_nul}}.dump(),
+                               "application/json");
+  ASSERT_TRUE(as_json);
+  EXPECT_EQ(as_json->status, 422) << as_json->body;
+  auto created = post_json("/api/library", {{"name", "fresh"}, {"text", with_nul}});
+  ASSERT_TRUE(created);
+  EXPECT_EQ(created->status, 422) << created->body;
+  EXPECT_EQ(read_file(library_ / "corner.setplay"), "(setplay :name a)");
+  EXPECT_FALSE(std::filesystem::exists(library_ / "fresh.setplay"));
+  // UTF-8 beyond ASCII is text like any other.
+  auto accented = client()->Put("/api/library/corner", {{"If-Match", etag}}, "; caf\xc3\xa9 \xf0\x9f\x8f\x86\n(setplay :name a)",
+                                "text/plain");
+  ASSERT_TRUE(accented);
+  EXPECT_EQ(accented->status, 200) << accented->body;
+}
+
+// Issue 23, item 9: a 60 MB file could be opened but never saved (the body limit).
+TEST_F(LibraryRoutes, AFileLargerThanTheSaveLimitSaysSoWhenItIsOpened) {
+  write_file(library_ / "huge.setplay", std::string((8u << 20) + 1, ' '));
+  write_file(library_ / "small.setplay", "(setplay :name a)");
+  auto huge = client()->Get("/api/library/huge");
+  ASSERT_TRUE(huge);
+  EXPECT_EQ(huge->status, 200);
+  EXPECT_EQ(huge->body.size(), (8u << 20) + 1);
+  const std::string refused = huge->get_header_value("X-Save-Refused");
+  EXPECT_NE(refused.find("8388609 bytes"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("not saved"), std::string::npos) << refused;
+  auto small = client()->Get("/api/library/small");
+  ASSERT_TRUE(small);
+  EXPECT_FALSE(small->has_header("X-Save-Refused"));
+}
+
 }  // namespace
 }  // namespace setplay::server::testing

@@ -246,6 +246,39 @@ TEST_F(Security, NoPermissiveCorsHeaders) {
   EXPECT_FALSE(options->has_header("Access-Control-Allow-Methods"));
 }
 
+// Issue 23, item 8: a page of another origin could frame the whole editor.
+TEST_F(Security, EveryResponseForbidsFramingAndForeignScripts) {
+  auto created = post_json("/api/preview", {{"text", thesis_corner()}});
+  ASSERT_EQ(created->status, 200);
+  auto stranger = std::make_unique<httplib::Client>("127.0.0.1", server_->port());
+  std::vector<std::pair<std::string, httplib::Result>> replies;
+  replies.emplace_back("the page", client()->Get("/"));
+  replies.emplace_back("a script", client()->Get("/src/app.js"));
+  replies.emplace_back("a missing file", client()->Get("/nowhere.html"));
+  replies.emplace_back("JSON", client()->Get("/api/profiles"));
+  replies.emplace_back("an API error", client()->Get("/api/library/missing"));
+  replies.emplace_back("a refusal before routing", stranger->Get("/api/profiles"));
+  for (const auto& [what, res] : replies) {
+    ASSERT_TRUE(res) << what;
+    EXPECT_EQ(res->get_header_value("X-Frame-Options"), "DENY") << what;
+    const std::string policy = res->get_header_value("Content-Security-Policy");
+    EXPECT_NE(policy.find("frame-ancestors 'none'"), std::string::npos) << what << ": " << policy;
+    EXPECT_NE(policy.find("script-src 'self';"), std::string::npos) << what << ": " << policy;
+    EXPECT_EQ(policy.find("unsafe-eval"), std::string::npos) << what;
+    EXPECT_EQ(res->get_header_value("X-Content-Type-Options"), "nosniff") << what;
+  }
+  // An event stream's head, read off the socket (the stream itself never ends).
+  int fd = connect_raw(server_->port());
+  ASSERT_GE(fd, 0);
+  ASSERT_TRUE(send_all(fd, "GET " + body_json(created)["events"].get<std::string>() + "?rate=1 HTTP/1.1\r\n" +
+                               auth_line() + "Host: " + authority() + "\r\n\r\n"));
+  const std::string head = read_response_head(fd, std::chrono::seconds(5));
+  ::close(fd);
+  EXPECT_EQ(head.rfind("HTTP/1.1 200", 0), 0u) << head;
+  EXPECT_NE(head.find("X-Frame-Options: DENY"), std::string::npos) << head;
+  EXPECT_NE(head.find("frame-ancestors 'none'"), std::string::npos) << head;
+}
+
 TEST(RequestGuardRules, HostWithARealNameAllowsThatNameAndLoopback) {
   RequestGuard guard("Editor.LAN", 8080, 1 << 20);
   EXPECT_TRUE(guard.authority_allowed("editor.lan:8080"));
@@ -280,7 +313,7 @@ TEST(RequestGuardRules, OnlyStreamGetsCountAsStartingWork) {
 TEST_F(Security, AChunkedBodyOverTheLimitIs413WithoutReadingItAll) {
   int fd = connect_raw(server_->port());
   ASSERT_GE(fd, 0);
-  ASSERT_TRUE(send_all(fd, "POST /api/parse HTTP/1.1\r\nHost: " + authority() +
+  ASSERT_TRUE(send_all(fd, "POST /api/parse HTTP/1.1\r\n" + auth_line() + "Host: " + authority() +
                                "\r\nContent-Type: application/json\r\nTransfer-Encoding: chunked\r\n\r\n"));
   // 64 MiB in 1 MiB chunks, sent while the answer is awaited; the server stops reading at 8 MiB.
   std::atomic<std::size_t> sent{0};
@@ -309,7 +342,7 @@ TEST_F(Security, AChunkedBodyOverTheLimitIs413WithoutReadingItAll) {
 TEST_F(Security, AHugeDeclaredBodyIsRefusedBeforeAnyOfItIsRead) {
   int fd = connect_raw(server_->port());
   ASSERT_GE(fd, 0);
-  ASSERT_TRUE(send_all(fd, "POST /api/parse HTTP/1.1\r\nHost: " + authority() +
+  ASSERT_TRUE(send_all(fd, "POST /api/parse HTTP/1.1\r\n" + auth_line() + "Host: " + authority() +
                                "\r\nContent-Type: application/json\r\nContent-Length: 1073741824\r\n\r\n{"));
   const std::string head = read_response_head(fd, std::chrono::seconds(2));
   EXPECT_EQ(head.rfind("HTTP/1.1 413", 0), 0u) << head;
@@ -323,7 +356,7 @@ TEST_F(Security, ASmallChunkedBodyIsStillRead) {
   const std::string body = R"j({"text":"(setplay :name a)"})j";
   char size[16];
   std::snprintf(size, sizeof size, "%zx", body.size());
-  ASSERT_TRUE(send_all(fd, "POST /api/validate HTTP/1.1\r\nHost: " + authority() +
+  ASSERT_TRUE(send_all(fd, "POST /api/validate HTTP/1.1\r\n" + auth_line() + "Host: " + authority() +
                                "\r\nContent-Type: application/json\r\nTransfer-Encoding: chunked\r\n\r\n" +
                                size + "\r\n" + body + "\r\n0\r\n\r\n"));
   const std::string head = read_response_head(fd, std::chrono::seconds(10));
@@ -476,14 +509,14 @@ TEST_F(Security, TwoHundredSlowHeaderClientsAndOpenStreamsDoNotStopService) {
   for (int i = 0; i < 20; ++i) {
     int fd = connect_raw(server_->port());
     ASSERT_GE(fd, 0);
-    ASSERT_TRUE(send_all(fd, "GET " + events + " HTTP/1.1\r\nHost: " + authority() + "\r\n\r\n"));
+    ASSERT_TRUE(send_all(fd, "GET " + events + " HTTP/1.1\r\n" + auth_line() + "Host: " + authority() + "\r\n\r\n"));
     streams.push_back(fd);
   }
   std::vector<int> slow;
   for (int i = 0; i < 200; ++i) {
     int fd = connect_raw(server_->port());
     ASSERT_GE(fd, 0) << "connection " << i;
-    ASSERT_TRUE(send_all(fd, "GET /api/profiles HTTP/1.1\r\nHost: " + authority() + "\r\nX-Slow: "));
+    ASSERT_TRUE(send_all(fd, "GET /api/profiles HTTP/1.1\r\n" + auth_line() + "Host: " + authority() + "\r\nX-Slow: "));
     slow.push_back(fd);
   }
   for (int fd : streams) EXPECT_NE(read_response_head(fd, std::chrono::seconds(5)).find("200"), std::string::npos);
@@ -508,7 +541,7 @@ TEST_F(Security, StopDoesNotWaitForSlowClients) {
   for (int i = 0; i < 50; ++i) {
     int fd = connect_raw(server_->port());
     ASSERT_GE(fd, 0);
-    ASSERT_TRUE(send_all(fd, "GET /api/profiles HTTP/1.1\r\nHost: " + authority() + "\r\nX-Slow: "));
+    ASSERT_TRUE(send_all(fd, "GET /api/profiles HTTP/1.1\r\n" + auth_line() + "Host: " + authority() + "\r\nX-Slow: "));
     slow.push_back(fd);
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // each has a worker reading
@@ -546,7 +579,7 @@ TEST_F(ShortTimeouts, ASlowHeaderSenderIsCutOff) {
 TEST_F(ShortTimeouts, ASlowBodySenderGets408) {
   int fd = connect_raw(server_->port());
   ASSERT_GE(fd, 0);
-  ASSERT_TRUE(send_all(fd, "POST /api/parse HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(server_->port()) +
+  ASSERT_TRUE(send_all(fd, "POST /api/parse HTTP/1.1\r\n" + auth_line() + "Host: 127.0.0.1:" + std::to_string(server_->port()) +
                                "\r\nContent-Type: application/json\r\nContent-Length: 1000\r\n\r\n{"));
   std::string head;
   for (int i = 0; i < 40 && head.empty(); ++i) {
@@ -655,6 +688,7 @@ TEST_F(NoPolling, AnExternalWriteIsAnnouncedThroughInotify) {
 
   // The server's own watcher, through the event stream.
   httplib::Client c("127.0.0.1", server_->port());
+  c.set_default_headers({{"Authorization", bearer()}});
   std::mutex mutex;
   std::string received;
   std::thread reader([&] {

@@ -19,6 +19,13 @@ namespace setplay::server::testing {
 
 using nlohmann::json;
 
+// The token every test server is started with (ServerOptions::token), and what a client
+// adds to show it.
+inline constexpr const char* test_token = "test-token-5b1f0c9e";
+inline std::string bearer() { return std::string("Bearer ") + test_token; }
+// The header line for requests written on a raw socket.
+inline std::string auth_line() { return "Authorization: " + bearer() + "\r\n"; }
+
 inline std::filesystem::path make_temp_dir(const char* prefix) {
   std::string pattern = (std::filesystem::temp_directory_path() / (std::string(prefix) + "XXXXXX")).string();
   char* made = ::mkdtemp(pattern.data());
@@ -57,6 +64,7 @@ class ServerTest : public ::testing::Test {
     options.port = 0;
     options.library_dir = library_;
     options.web_dir = web_;
+    options.token = test_token;
     options.library_poll_interval = std::chrono::milliseconds(50);
     options.keep_alive_interval = std::chrono::milliseconds(300);
     customize(options);
@@ -80,6 +88,7 @@ class ServerTest : public ::testing::Test {
     auto c = std::make_unique<httplib::Client>("127.0.0.1", server_->port());
     c->set_read_timeout(20, 0);
     c->set_connection_timeout(5, 0);
+    c->set_default_headers({{"Authorization", bearer()}});
     return c;
   }
 

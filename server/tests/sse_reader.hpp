@@ -10,11 +10,15 @@
 
 #include <httplib.h>
 
+#include "server_fixture.hpp"
+
 namespace setplay::server::testing {
 
 class SseReader {
  public:
+  // Shows the test servers' token (server_fixture.hpp) unless `headers` say otherwise.
   SseReader(int port, std::string path, httplib::Headers headers = {}) {
+    if (headers.find("Authorization") == headers.end()) headers.emplace("Authorization", bearer());
     thread_ = std::thread([this, port, path = std::move(path), headers = std::move(headers)] {
       httplib::Client client("127.0.0.1", port);
       client.set_read_timeout(60, 0);

@@ -339,16 +339,22 @@ TEST(ServeProcess, PrintsItsUrlServesAndStopsCleanlyOnSigterm) {
   while (::read(out[0], &c, 1) == 1 && c != '\n') line += c;
   ::close(out[0]);
   std::smatch match;
-  ASSERT_TRUE(std::regex_match(line, match, std::regex(R"(Setplay editor: http://127\.0\.0\.1:(\d+)/)"))) << line;
+  // The address carries a fresh random token (48 hex digits), which the API needs.
+  ASSERT_TRUE(std::regex_match(line, match, std::regex(R"(Setplay editor: http://127\.0\.0\.1:(\d+)/\?token=([0-9a-f]{48}))")))
+      << line;
   const int port = std::stoi(match[1]);
+  const std::string token = match[2];
   EXPECT_GT(port, 0);
 
   httplib::Client client("127.0.0.1", port);
-  auto listed = client.Get("/api/library");
+  auto refused = client.Get("/api/library");
+  ASSERT_TRUE(refused);
+  EXPECT_EQ(refused->status, 401);
+  auto listed = client.Get("/api/library?token=" + token);
   ASSERT_TRUE(listed);
   EXPECT_EQ(listed->status, 200);
   EXPECT_EQ(body_json(listed)["files"][0]["name"], "corner");
-  SseReader events(port, "/api/library/events");
+  SseReader events(port, "/api/library/events", {{"Authorization", "Bearer " + token}});
   ASSERT_TRUE(events.wait_for(": connected"));
 
   ::kill(pid, SIGTERM);

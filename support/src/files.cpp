@@ -86,7 +86,7 @@ Result<WriteStatus> write_file_atomically(const fs::path& path, std::string_view
   fs::path target = path;
   std::error_code ec;
   // Replacing a symlink by a regular file would cut the link and leave its target old.
-  if (fs::is_symlink(fs::symlink_status(target, ec))) {
+  if (options.follow_links && fs::is_symlink(fs::symlink_status(target, ec))) {
     fs::path resolved = fs::canonical(target, ec);
     if (ec) {
       return Failure{shown + ": cannot follow the symbolic link: " + ec.message(), shown};
@@ -94,9 +94,13 @@ Result<WriteStatus> write_file_atomically(const fs::path& path, std::string_view
     target = std::move(resolved);
   }
   struct stat existing {};
-  const bool exists = ::stat(target.c_str(), &existing) == 0;
+  const bool exists = (options.follow_links ? ::stat(target.c_str(), &existing)
+                                            : ::lstat(target.c_str(), &existing)) == 0;
   if (exists) {
     if (options.create_only) return WriteStatus::exists;
+    if (S_ISLNK(existing.st_mode)) {
+      return Failure{shown + ": is a symbolic link; not followed", shown};
+    }
     if (!S_ISREG(existing.st_mode)) {
       return Failure{shown + ": not a regular file", shown};
     }

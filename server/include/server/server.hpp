@@ -18,6 +18,9 @@ struct ServerOptions {
   int port = 8080;                  // 0: any free port (see EditorServer::port())
   std::filesystem::path library_dir;  // the *.setplay files GET/PUT /api/library serve
   std::filesystem::path web_dir;      // static files; empty: none
+  // Every /api request must show this token (docs/api.md, "The token"); empty: no check,
+  // which bind() refuses unless `host` is a loopback address.
+  std::string token;
   // Only used where inotify is unavailable: the library watcher polls then.
   std::chrono::milliseconds library_poll_interval{250};
   std::chrono::milliseconds keep_alive_interval{15000};  // SSE comment lines
@@ -31,10 +34,15 @@ struct ServerOptions {
   // after its POST or its last GET is cancelled.
   std::chrono::milliseconds eval_follow_timeout{5000};
   // Every connection and every open SSE stream holds a worker; workers start on demand up
-  // to this many, above max_connections so that slow clients never take the last one.
+  // to this many: max_streams for streams, max_connections for connections waiting for a
+  // request, and the rest (64) in reserve for requests being answered.
   std::size_t worker_threads = 512;
+  // Open event streams (library, preview, evaluation) in all and per client address;
+  // beyond them a stream is refused with 429 (a browser holds at most 6 per server).
+  std::size_t max_streams = 128;
+  std::size_t max_streams_per_client = 64;
   // Connections waiting for a request beyond this are cut, the longest-waiting first.
-  std::size_t max_connections = 448;
+  std::size_t max_connections = 320;
   std::size_t max_body_bytes = 8u << 20;
   // A request's headers must arrive within header_timeout of the connection's accept (or
   // of its previous response), its body within body_timeout; a single read or write
@@ -43,6 +51,9 @@ struct ServerOptions {
   std::chrono::milliseconds body_timeout{30000};
   std::chrono::seconds io_timeout{5};
 };
+
+// A fresh random token: 48 hex digits from getrandom(2), as Jupyter's.
+std::string random_token();
 
 class EditorServer {
  public:

@@ -22,6 +22,10 @@ struct AtomicWriteOptions {
   // Create a new file, never replace one (link(2) refuses an existing target, so a file
   // created meanwhile by someone else is never overwritten).
   bool create_only = false;
+  // `fmt -w` follows a symbolic link on purpose (its target is replaced, the link stays).
+  // The library store must not (a link may point outside the library): false writes the
+  // folder entry itself, and an entry that is a link is refused.
+  bool follow_links = true;
 };
 
 // Replaces `path` with `content` so that a reader sees the old or the new file, never a
