@@ -49,7 +49,8 @@ fuzz:
 	@cmake --build $(FUZZ_DIR) --target fuzzers -j$(JOBS)
 	@FUZZ_DIR=$(FUZZ_DIR) FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_RUNS=$(FUZZ_RUNS) scripts/fuzz.sh $(FUZZ_TARGETS)
 
-# Starts the editor on loopback and prints its address; PORT=0 picks a free port.
+# Starts the editor on loopback and prints its address with the token the API needs
+# (http://127.0.0.1:PORT/?token=T: open that); PORT=0 picks a free port.
 PORT ?= 8080
 run: build
 	@$(BUILD_DIR)/bin/setplay serve --port $(PORT)

@@ -52,7 +52,7 @@ const library = mkdtempSync(join(tmpdir(), 'setplay-bench-'));
 const text = twentySteps();
 writeFileSync(join(library, 'bench20.setplay'), text);
 const server = await startServer(library);
-const base = server.url.replace(/\/$/, '');
+const base = server.origin.replace(/\/$/, '');
 const results = {};
 
 try {
@@ -70,7 +70,7 @@ try {
         else { weights.static += body.length; weights.files.push([url.pathname, body.length]); }
       } catch { /* streams */ }
     });
-    await page.goto(server.url + '?file=bench20');
+    await page.goto(server.url + '&file=bench20');
     await page.waitForFunction(() => { const s = window.setplayEditor?.store.getState(); return s?.model && s.modelVersion === s.version; }, null, { timeout: 20000 });
     await page.waitForTimeout(500);
     // Snapshot before the drag, which sends its own API requests.
@@ -173,11 +173,11 @@ try {
   if (process.argv.includes('--drag-only')) throw Object.assign(new Error('drag only'), { dragOnly: true });
   // --------------------------------------------------------- 2. parse at 50 clients
   const body = JSON.stringify({ text });
-  for (let i = 0; i < 20; i++) await fetch(base + '/api/parse', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body }).then((r) => r.arrayBuffer());
+  for (let i = 0; i < 20; i++) await fetch(base + '/api/parse', { method: 'POST', headers: { ...server.auth, 'Content-Type': 'application/json' }, body }).then((r) => r.arrayBuffer());
   const single = [];
   for (let i = 0; i < 200; i++) {
     const t0 = performance.now();
-    await fetch(base + '/api/parse', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body }).then((r) => r.arrayBuffer());
+    await fetch(base + '/api/parse', { method: 'POST', headers: { ...server.auth, 'Content-Type': 'application/json' }, body }).then((r) => r.arrayBuffer());
     single.push(performance.now() - t0);
   }
   results.parseSingle = summary(single);
@@ -186,7 +186,7 @@ try {
   await Promise.all(Array.from({ length: clients }, async () => {
     for (let i = 0; i < perClient; i++) {
       const t0 = performance.now();
-      const r = await fetch(base + '/api/parse', { method: 'POST', body, headers: { 'Content-Type': 'application/json' } });
+      const r = await fetch(base + '/api/parse', { method: 'POST', body, headers: { ...server.auth, 'Content-Type': 'application/json' } });
       await r.arrayBuffer();
       if (!r.ok) throw new Error('parse failed ' + r.status);
       parseTimes.push(performance.now() - t0);
@@ -196,11 +196,11 @@ try {
 
   // ------------------------------------------------ 3. preview stream to 20 clients
   async function streamFrames(rate) {
-    const r = await fetch(base + '/api/preview', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify({ text }) });
+    const r = await fetch(base + '/api/preview', { method: 'POST', headers: { ...server.auth, 'Content-Type': 'application/json' }, body: JSON.stringify({ text }) });
     if (!r.ok) throw new Error('preview failed ' + r.status + ' ' + (await r.text()));
     const { events } = await r.json();
     const t0 = performance.now();
-    const res = await fetch(base + events + `?rate=${rate}`, { signal: AbortSignal.timeout(120000) });
+    const res = await fetch(base + events + `?rate=${rate}`, { headers: server.auth, signal: AbortSignal.timeout(120000) });
     const reader = res.body.getReader();
     const decoder = new TextDecoder();
     let buffer = '', frames = 0, first = null, last = null, done = false;

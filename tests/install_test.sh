@@ -51,17 +51,20 @@ url=$(sed -n 's/^Setplay editor: //p' "$banner")
 [ -n "$url" ] || fail "no banner from the installed setplay serve"
 node --input-type=module -e '
 const url = process.argv[1];
+const auth = { headers: { Authorization: `Bearer ${new URL(url).searchParams.get("token")}` } };
 const page = await fetch(url);
 const html = await page.text();
 if (page.status !== 200 || !html.includes("app.js")) throw new Error(`GET / gave ${page.status}`);
 const app = await fetch(new URL("app.js", url));
 if (app.status !== 200) throw new Error(`GET /app.js gave ${app.status}`);
-const profiles = await fetch(new URL("api/profiles", url));
+const profiles = await fetch(new URL("api/profiles", url), auth);
 const body = await profiles.json();
 if (profiles.status !== 200 || !Array.isArray(body.profiles) || body.profiles.length === 0)
   throw new Error(`GET /api/profiles gave ${profiles.status}`);
-const library = await fetch(new URL("api/library", url));
+const library = await fetch(new URL("api/library", url), auth);
 const listed = JSON.stringify(await library.json());
 if (library.status !== 200 || !listed.includes("thesis_corner")) throw new Error("the installed library is not served");
+const stranger = await fetch(new URL("/api/library", url));
+if (stranger.status !== 401) throw new Error(`GET /api/library without the token gave ${stranger.status}`);
 ' "$url" || fail "the installed server did not serve the page, /api/profiles and the library"
 echo "install_test: $prefix/bin/setplay serve works from $(pwd)"

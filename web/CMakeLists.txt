@@ -55,4 +55,6 @@ if(TARGET setplay)
   setplay_browser_test(web_eval eval.mjs 300)
   # The formation editor: a home, region corners and an attraction handle dragged at 16 ms, the ball and its targets, priority, save, undo, conflicts (issue 14).
   setplay_browser_test(web_formation formation.mjs 300)
+  # The page under its CSP, not framed by another loopback origin, its token cookie, a file too large to save (issue 23).
+  setplay_browser_test(web_security security.mjs 300)
 endif()

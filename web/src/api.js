@@ -116,7 +116,8 @@ export function createApi({ fetch: fetchImpl = globalThis.fetch?.bind(globalThis
         try { data = JSON.parse(text); } catch { data = { error: text }; }
         throw new ApiError(res.status, data);
       }
-      return { text, etag: res.headers.get('ETag') };
+      // X-Save-Refused: the file is larger than a save may send (docs/api.md).
+      return { text, etag: res.headers.get('ETag'), saveRefused: res.headers.get('X-Save-Refused') };
     },
     // Saves only if the file still has `etag`; a 409 comes back as ApiError with body.etag.
     saveFile: (name, text, etag) => request('PUT', libraryPath(name), {

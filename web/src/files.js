@@ -6,7 +6,7 @@ import { ApiError, isStrategyName } from './api.js';
 
 const history0 = { done: [], undone: [] };
 
-function loadText(ctx, name, text, etag, { isNew = false } = {}) {
+function loadText(ctx, name, text, etag, { isNew = false, saveRefused = null } = {}) {
   const st = ctx.getState();
   ctx.dispatch({
     changes: diffText(st.text, text),
@@ -14,7 +14,7 @@ function loadText(ctx, name, text, etag, { isNew = false } = {}) {
     history: history0,
     selection: { setplay: 0, step: 0, transition: null, item: null },
     scenario: { text: null, ball: null, opponents: [] },
-    set: { file: { name, etag, savedText: isNew ? '' : text, conflict: null, status: isNew ? 'new' : 'opened', isNew }, highlight: null },
+    set: { file: { name, etag, savedText: isNew ? '' : text, conflict: null, status: isNew ? 'new' : 'opened', isNew, saveRefused }, highlight: null },
     annotations: { origin: 'load', addToHistory: false },
   });
 }
@@ -37,8 +37,8 @@ export function chooseProfile(entry, remembered, known) {
 
 // `read` is the file's {text, etag} when already fetched (the first open, in parallel).
 export async function openFile(ctx, name, read = null) {
-  const { text, etag } = read || await ctx.api.readFile(name);
-  loadText(ctx, name, text, etag);
+  const { text, etag, saveRefused = null } = read || await ctx.api.readFile(name);
+  loadText(ctx, name, text, etag, { saveRefused });
   const st = ctx.getState();
   const entry = st.library.files.find((f) => f.name === name);
   const profile = chooseProfile(entry, ctx.profileMemory?.get(name), st.profiles?.profiles);

@@ -67,6 +67,14 @@ function watchServer(api, banner, { onBack, every = 2000 }) {
 }
 
 async function main() {
+  // The token `setplay serve` printed in the address came back as an HttpOnly cookie with
+  // this page: it leaves the address (history, bookmarks, a shared link) at once.
+  if (new URLSearchParams(location.search).has('token')) {
+    const query = new URLSearchParams(location.search);
+    query.delete('token');
+    const rest = query.toString();
+    history.replaceState(null, '', location.pathname + (rest ? '?' + rest : '') + location.hash);
+  }
   const api = createApi();
   const store = createStore(initialState());
   const sync = startParseSync(store, api, { onError: (e) => notify('Parse failed: ' + e.message, 'bad') });
@@ -131,6 +139,9 @@ async function main() {
     fileLabel.textContent = !st.file.name ? 'no file' : isStrategyName(st.file.name) ? st.file.name + '.json' : st.file.name + '.setplay';
     stateLabel.textContent = st.file.conflict ? 'conflict' : isDirty(st) ? 'modified' : st.file.name ? 'saved' : '';
     stateLabel.className = 'file-state ' + (st.file.conflict ? 'bad' : isDirty(st) ? 'dirty' : 'clean');
+    // Opened, but larger than a save may send: said at once, not at the first save.
+    $('save-refused').hidden = !st.file.saveRefused;
+    $('save-refused').textContent = st.file.saveRefused ? `${st.file.name} cannot be saved from this editor: ${st.file.saveRefused}.` : '';
     $('btn-undo').disabled = !st.history.done.length;
     $('btn-redo').disabled = !st.history.undone.length;
     document.title = (isDirty(st) ? '● ' : '') + (st.file.name || 'Setplay editor') + ' — Setplay editor';

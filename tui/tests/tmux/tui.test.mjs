@@ -229,12 +229,13 @@ test('library mode: a browser save through the HTTP API shows in a clean tui wit
   const dir = library();
   const server = spawn(BIN, ['serve', '--port', '0', '--library', dir], { stdio: ['ignore', 'pipe', 'inherit'] });
   try {
-    const address = await new Promise((resolve, reject) => {
+    const { base: address, auth } = await new Promise((resolve, reject) => {
       let out = '';
       server.stdout.on('data', (chunk) => {
         out += chunk;
-        const found = /http:\/\/[\d.]+:\d+\//.exec(out);
-        if (found) resolve(found[0]);
+        // The address carries the server's token: the API needs it (docs/api.md).
+        const found = /(http:\/\/[\d.]+:\d+\/)\?token=([0-9a-f]+)\n/.exec(out);
+        if (found) resolve({ base: found[1], auth: { Authorization: `Bearer ${found[2]}` } });
       });
       server.on('exit', () => reject(new Error('serve exited: ' + out)));
     });
@@ -242,12 +243,12 @@ test('library mode: a browser save through the HTTP API shows in a clean tui wit
     await tui.waitFor('corner.setplay');
     tui.keys('Enter');
     await tui.waitFor('Diagnostics (0)');
-    const current = await fetch(`${address}api/library/corner`);
+    const current = await fetch(`${address}api/library/corner`, { headers: auth });
     const etag = current.headers.get('etag');
     const saved = Date.now();
     const response = await fetch(`${address}api/library/corner`, {
       method: 'PUT',
-      headers: { 'Content-Type': 'application/json', 'If-Match': etag },
+      headers: { ...auth, 'Content-Type': 'application/json', 'If-Match': etag },
       body: JSON.stringify({ text: corner.replace(':waitTime 15', ':waitTime 19') }),
     });
     assert.equal(response.status, 200, await response.text());

@@ -135,7 +135,7 @@ test('every draggable thing survives a drag at realistic event rates', { skip: r
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
   const parse = async (text) => {
-    const res = await fetch(server.url + 'api/parse', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify({ text }) });
+    const res = await fetch(server.origin + 'api/parse', { method: 'POST', headers: { ...server.auth, 'Content-Type': 'application/json' }, body: JSON.stringify({ text }) });
     assert.equal(res.status, 200);
     return res.json();
   };
@@ -193,7 +193,7 @@ test('every draggable thing survives a drag at realistic event rates', { skip: r
   // A failed run may leave its text behind: start the next one from the file on disk.
   page.on('dialog', (d) => d.accept());
   async function reset() {
-    await page.goto(server.url + '?file=drag_demo');
+    await page.goto(server.url + '&file=drag_demo');
     await settle();
     assert.equal(await textOf(), fixture);
   }

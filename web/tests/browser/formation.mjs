@@ -40,7 +40,7 @@ test('the formation editor edits a strategy file through the server', { skip: re
   page.on('pageerror', (e) => errors.push(String(e)));
   page.on('dialog', (d) => d.accept());
   const api = async (path, body) => {
-    const res = await fetch(server.url + path.replace(/^\//, ''), { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(body) });
+    const res = await fetch(server.origin + path.replace(/^\//, ''), { method: 'POST', headers: { ...server.auth, 'Content-Type': 'application/json' }, body: JSON.stringify(body) });
     return { status: res.status, body: await res.json() };
   };
   const state = (fn, arg2) => page.evaluate(fn, arg2);
@@ -139,7 +139,7 @@ test('the formation editor edits a strategy file through the server', { skip: re
     const L = profile.length, W = profile.width;
     // The grid the drags must land on: the server's export (strategy_edit's formation_grid,
     // which the terminal snaps with; server_tests checks the export against it).
-    const exported = (await (await fetch(server.url + 'api/profiles')).json()).profiles.find((p) => p.name === 'msl');
+    const exported = (await (await fetch(server.origin + 'api/profiles', { headers: server.auth })).json()).profiles.find((p) => p.name === 'msl');
     const grid = exported.formationGrid;
     assert.deepEqual(grid, { metres: 0.1, attraction: 0.05 }, 'the msl grid (docs/formations.md)');
     const snapTo = (v, step) => Math.round(v / step) * step;

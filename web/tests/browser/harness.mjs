@@ -18,12 +18,16 @@ export async function startServer(library, extra = []) {
     const timer = setTimeout(() => reject(new Error('server did not start: ' + stderr)), 15000);
     child.stdout.on('data', (d) => {
       out += d;
-      const m = /Setplay editor: (http:\/\/127\.0\.0\.1:\d+\/)/.exec(out);
+      const m = /Setplay editor: (http:\/\/127\.0\.0\.1:\d+\/\?token=[0-9a-f]+)\n/.exec(out);
       if (m) { clearTimeout(timer); resolveUrl(m[1]); }
     });
     child.on('exit', (code) => { clearTimeout(timer); reject(new Error(`server exited with ${code}: ${stderr}`)); });
   });
-  return { url, child, stop: () => new Promise((r) => { if (child.exitCode !== null) return r(); child.once('exit', r); child.kill('SIGTERM'); }) };
+  // url: the page's address as printed, with ?token=T (the page swaps it for its cookie);
+  // origin: "http://127.0.0.1:PORT/" for requests from Node, which send `auth` headers.
+  const parsed = new URL(url);
+  const token = parsed.searchParams.get('token');
+  return { url, origin: parsed.origin + '/', token, auth: { Authorization: `Bearer ${token}` }, child, stop: () => new Promise((r) => { if (child.exitCode !== null) return r(); child.once('exit', r); child.kill('SIGTERM'); }) };
 }
 
 export async function launchBrowser() {

@@ -81,7 +81,7 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
 
   try {
     await t.test('opens the thesis corner with its steps and players', async () => {
-      await page.goto(server.url + '?file=thesis_corner');
+      await page.goto(server.url + '&file=thesis_corner');
       await waitModel();
       assert.equal(await textOf(), fixture);
       assert.equal(await page.locator('#file-name').textContent(), 'thesis_corner.setplay');

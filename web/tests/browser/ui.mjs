@@ -9,6 +9,7 @@ import { spawn, spawnSync } from 'node:child_process';
 import { tmpdir } from 'node:os';
 import { join, dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { randomBytes } from 'node:crypto';
 import { launchBrowser, centerOf } from './harness.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
@@ -27,8 +28,11 @@ const freePort = () => new Promise((res, rej) => {
   probe.listen(0, '127.0.0.1', () => { const { port } = probe.address(); probe.close(() => res(port)); });
 });
 
+// One token for every start, so that the page's cookie stays good when the server comes back.
+const token = randomBytes(24).toString('hex');
+
 function serve(library, port) {
-  const child = spawn(setplayBin, ['serve', '--port', String(port), '--library', library, '--web', webRoot], { stdio: ['ignore', 'pipe', 'pipe'] });
+  const child = spawn(setplayBin, ['serve', '--port', String(port), '--library', library, '--web', webRoot, '--token', token], { stdio: ['ignore', 'pipe', 'pipe'] });
   return new Promise((res, rej) => {
     let out = '', err = '';
     const timer = setTimeout(() => rej(new Error('server did not start: ' + err)), 15000);
@@ -54,9 +58,9 @@ test('the editor page: windows, graph, conflicts, downloads, server state', { sk
   cpSync(join(webDir, 'tests', 'fixtures', 'regions_demo.setplay'), join(library, 'regions_demo.setplay'));
   const port = await freePort();
   let server = await serve(library, port);
-  const url = `http://127.0.0.1:${port}/`;
+  const url = `http://127.0.0.1:${port}/?token=${token}`;
   const browser = await launchBrowser();
-  await browser.context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: url.replace(/\/$/, '') });
+  await browser.context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(url).origin });
   const page = browser.context.pages()[0] || await browser.context.newPage();
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));

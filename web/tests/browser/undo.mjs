@@ -84,7 +84,7 @@ test('undo and redo go through setplay and scenario edits in the order they were
   const scenarioOf = () => state(() => window.setplayEditor.store.getState().scenario);
   // The engine's own answer for a command on a scenario text (what the page must hold).
   const engine = async (scenario, command) => {
-    const res = await fetch(server.url + 'api/scenario/edit', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify({ scenario, command, profile: 'rcss2d' }) });
+    const res = await fetch(server.origin + 'api/scenario/edit', { method: 'POST', headers: { ...server.auth, 'Content-Type': 'application/json' }, body: JSON.stringify({ scenario, command, profile: 'rcss2d' }) });
     assert.equal(res.status, 200);
     return res.json();
   };

@@ -46,8 +46,14 @@ test('a stale save is an ApiError 409 carrying the current etag', async () => {
 test('readFile returns text and etag; names lose their suffix and are encoded', async () => {
   const { fetch, calls } = fakeFetch([{ status: 200, body: '(setplay)', headers: { etag: '"h-9"' } }]);
   const api = createApi({ fetch });
-  assert.deepEqual(await api.readFile('my corner.setplay'), { text: '(setplay)', etag: '"h-9"' });
+  assert.deepEqual(await api.readFile('my corner.setplay'), { text: '(setplay)', etag: '"h-9"', saveRefused: null });
   assert.equal(calls[0].url, '/api/library/my%20corner');
+});
+
+test('readFile passes on the server saying the file is too large to save', async () => {
+  const said = 'the file has 9000000 bytes, more than the 8388608 a save may send: it can be read here but not saved';
+  const { fetch } = fakeFetch([{ status: 200, body: '; big', headers: { etag: '"h-1"', 'x-save-refused': said } }]);
+  assert.equal((await createApi({ fetch }).readFile('big')).saveRefused, said);
 });
 
 test('errors without JSON bodies still become ApiErrors', async () => {
