@@ -70,6 +70,7 @@ if(SETPLAY_BUILD_BENCHMARKS)
   # Issue 23's figures: RSS under 100 slow readers and 600 streams, /api/parse with the
   # token, beside an earlier build (--before PREFIX) in the same run.
   add_executable(security_bench bench/security_bench.cpp)
+  target_include_directories(security_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)  # raw_socket.hpp
   target_link_libraries(security_bench PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads
                                        setplay_warnings)
   target_compile_definitions(security_bench PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}"

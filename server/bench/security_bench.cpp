@@ -17,11 +17,14 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "raw_socket.hpp"
 #include "serve_process.hpp"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using setplay::server::testing::connect_raw;
+using setplay::server::testing::read_response_head;
 using setplay::bench::megabytes;
 using setplay::bench::percentile;
 using setplay::bench::rss_kib;
@@ -41,46 +44,17 @@ struct Figures {
   int after_answered = 0;
 };
 
-int connect_loopback(int port, int receive_buffer) {
-  int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  if (fd < 0) return -1;
-  if (receive_buffer > 0) ::setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &receive_buffer, sizeof receive_buffer);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(static_cast<uint16_t>(port));
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
-    ::close(fd);
-    return -1;
-  }
-  return fd;
-}
-
-std::string read_head(int fd, std::chrono::milliseconds timeout) {
-  timeval tv{0, 50'000};
-  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-  std::string text;
-  char buffer[512];
-  const auto until = Clock::now() + timeout;
-  while (Clock::now() < until && text.find("\r\n\r\n") == std::string::npos) {
-    const ssize_t n = ::recv(fd, buffer, sizeof buffer, 0);
-    if (n == 0) break;
-    if (n > 0) text.append(buffer, static_cast<std::size_t>(n));
-  }
-  return text;
-}
-
 // `count` connections that send `request` and then read nothing more.
 std::vector<int> hold(int port, const std::string& request, int count, int& answered_200) {
   std::vector<int> fds;
   for (int i = 0; i < count; ++i) {
-    const int fd = connect_loopback(port, 4096);
+    const int fd = connect_raw(port, 4096);
     if (fd < 0) break;
     ::send(fd, request.data(), request.size(), MSG_NOSIGNAL);
     fds.push_back(fd);
   }
   answered_200 = 0;
-  for (int fd : fds) answered_200 += read_head(fd, std::chrono::seconds(2)).rfind("HTTP/1.1 200", 0) == 0;
+  for (int fd : fds) answered_200 += read_response_head(fd, std::chrono::seconds(2)).rfind("HTTP/1.1 200", 0) == 0;
   return fds;
 }
 
@@ -112,16 +86,22 @@ Figures measure(const std::string& setplay, const std::string& web, int parses) 
   const std::string corner = setplay::bench::read_file(SETPLAY_SOURCE_DIR "/setplays/thesis_corner.setplay");
   std::ofstream(library / "corner.setplay", std::ios::binary) << corner;
 
-  setplay::bench::ServeProcess server = setplay::bench::start_serve(setplay, library, web, bench_token);
-  if (server.port <= 0) {
-    std::cerr << "could not start " << setplay << " serve\n";
-    std::exit(1);
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  f.idle_mb = megabytes(rss_kib(server.pid));
+  // Each phase on a fresh server: memory a phase leaves behind is not the next one's.
+  auto start = [&] {
+    setplay::bench::ServeProcess server = setplay::bench::start_serve(setplay, library, web, bench_token);
+    if (server.port <= 0) {
+      std::cerr << "could not start " << setplay << " serve\n";
+      std::exit(1);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    return server;
+  };
+  const std::string auth = std::string("Authorization: Bearer ") + bench_token + "\r\n";
 
   // /api/parse, one keep-alive client showing the token (the check runs on every request).
   {
+    setplay::bench::ServeProcess server = start();
+    f.idle_mb = megabytes(rss_kib(server.pid));
     httplib::Client client("127.0.0.1", server.port);
     client.set_keep_alive(true);
     client.set_tcp_nodelay(true);
@@ -140,19 +120,21 @@ Figures measure(const std::string& setplay, const std::string& web, int parses) 
     double sum = 0;
     for (double v : ms) sum += v;
     f.parse_mean = sum / static_cast<double>(ms.size());
+    server.stop();
   }
-
-  const std::string auth = std::string("Authorization: Bearer ") + bench_token + "\r\n";
-  const std::string host = "Host: 127.0.0.1:" + std::to_string(server.port) + "\r\n";
   {
+    setplay::bench::ServeProcess server = start();
+    const std::string host = "Host: 127.0.0.1:" + std::to_string(server.port) + "\r\n";
     auto readers = hold(server.port, "GET /api/library/large HTTP/1.1\r\n" + host + auth + "\r\n", 100,
                         f.readers_answered);
     std::this_thread::sleep_for(std::chrono::seconds(1));
     f.readers_mb = megabytes(rss_kib(server.pid));
     for (int fd : readers) ::close(fd);
+    server.stop();
   }
-  std::this_thread::sleep_for(std::chrono::seconds(6));  // the readers' workers time out (5 s writes)
   {
+    setplay::bench::ServeProcess server = start();
+    const std::string host = "Host: 127.0.0.1:" + std::to_string(server.port) + "\r\n";
     auto streams = hold(server.port, "GET /api/library/events HTTP/1.1\r\n" + host + auth + "\r\n", 600,
                         f.streams_open);
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
@@ -160,8 +142,8 @@ Figures measure(const std::string& setplay, const std::string& web, int parses) 
     std::tie(f.normal_answered, f.normal_max_ms) = ordinary_requests(server.port);
     for (int fd : streams) ::close(fd);
     f.after_answered = ordinary_requests(server.port).first;
+    server.stop();
   }
-  server.stop();
   std::filesystem::remove_all(library);
   return f;
 }

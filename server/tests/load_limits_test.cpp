@@ -1,8 +1,6 @@
 // Slow readers and greedy stream holders (issue 23, items 4 and 5): memory stays bounded
 // whatever the number of readers of a file, and streams never take the workers that
 // ordinary requests need.
-#include <arpa/inet.h>
-#include <netinet/in.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -10,6 +8,7 @@
 #include <fstream>
 #include <thread>
 
+#include "raw_socket.hpp"
 #include "server_fixture.hpp"
 
 namespace setplay::server::testing {
@@ -35,35 +34,12 @@ void allow_many_files() {
 
 // A connection with a small receive buffer that sends `request` and reads only the head.
 int open_slow_reader(int port, const std::string& request) {
-  int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  if (fd < 0) return -1;
-  int small = 4096;
-  ::setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(static_cast<uint16_t>(port));
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 ||
-      ::send(fd, request.data(), request.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(request.size())) {
+  const int fd = connect_raw(port, 4096);
+  if (fd >= 0 && !send_all(fd, request)) {
     ::close(fd);
     return -1;
   }
   return fd;
-}
-
-// Reads until the head of the response has come (or `timeout`); returns what came.
-std::string read_head(int fd, std::chrono::milliseconds timeout) {
-  timeval tv{0, 50'000};
-  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-  std::string text;
-  char buffer[512];
-  const auto until = Clock::now() + timeout;
-  while (Clock::now() < until && text.find("\r\n\r\n") == std::string::npos) {
-    const ssize_t n = ::recv(fd, buffer, sizeof buffer, 0);
-    if (n == 0) break;
-    if (n > 0) text.append(buffer, static_cast<std::size_t>(n));
-  }
-  return text;
 }
 
 class SlowReaders : public ServerTest {};
@@ -96,7 +72,7 @@ TEST_F(SlowReaders, AHundredSlowReadersOfTheLargestFileKeepTheServersMemoryBound
     readers.push_back(fd);
   }
   for (int fd : readers) {
-    const std::string head = read_head(fd, std::chrono::seconds(10));
+    const std::string head = read_response_head(fd, std::chrono::seconds(10));
     EXPECT_EQ(head.rfind("HTTP/1.1 200", 0), 0u) << head.substr(0, 100);
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // every reply as far as the socket takes it
@@ -120,7 +96,7 @@ TEST_F(SlowReaders, AFileWrittenInPlaceDuringAReplyCutsTheReplyRatherThanMixVers
                               "\r\n" + auth_line() + "\r\n";
   const int fd = open_slow_reader(server_->port(), request);
   ASSERT_GE(fd, 0);
-  ASSERT_EQ(read_head(fd, std::chrono::seconds(10)).rfind("HTTP/1.1 200", 0), 0u);
+  ASSERT_EQ(read_response_head(fd, std::chrono::seconds(10)).rfind("HTTP/1.1 200", 0), 0u);
   {
     std::fstream in_place(library_ / "large.setplay", std::ios::in | std::ios::out | std::ios::binary);
     in_place.seekp(static_cast<std::streamoff>(file_size - 10));
@@ -152,7 +128,7 @@ TEST_F(ManyStreams, SixHundredStreamsHeldAndOrdinaryRequestsAreStillAnsweredWith
   }
   int opened = 0, refused = 0;
   for (int fd : streams) {
-    const std::string head = read_head(fd, std::chrono::seconds(5));
+    const std::string head = read_response_head(fd, std::chrono::seconds(5));
     if (head.rfind("HTTP/1.1 200", 0) == 0) ++opened;
     else if (head.rfind("HTTP/1.1 429", 0) == 0) ++refused;
   }
@@ -189,7 +165,7 @@ TEST_F(FewStreams, AStreamBeyondTheCapIs429AndAClosedStreamFreesItsPlace) {
   std::vector<int> streams;
   for (int i = 0; i < 4; ++i) {
     streams.push_back(open_slow_reader(server_->port(), request));
-    EXPECT_EQ(read_head(streams.back(), std::chrono::seconds(5)).rfind("HTTP/1.1 200", 0), 0u);
+    EXPECT_EQ(read_response_head(streams.back(), std::chrono::seconds(5)).rfind("HTTP/1.1 200", 0), 0u);
   }
   auto refused = client()->Get("/api/library/events");
   ASSERT_TRUE(refused);
@@ -202,7 +178,7 @@ TEST_F(FewStreams, AStreamBeyondTheCapIs429AndAClosedStreamFreesItsPlace) {
   for (int i = 0; i < 40 && !reopened; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     const int fd = open_slow_reader(server_->port(), request);
-    const std::string head = read_head(fd, std::chrono::seconds(5));
+    const std::string head = read_response_head(fd, std::chrono::seconds(5));
     reopened = head.rfind("HTTP/1.1 200", 0) == 0;
     if (reopened) streams.push_back(fd);
     else ::close(fd);

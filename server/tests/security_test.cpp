@@ -13,6 +13,7 @@
 
 #include "library_store.hpp"
 #include "preview_registry.hpp"
+#include "raw_socket.hpp"
 #include "request_guard.hpp"
 #include "server_fixture.hpp"
 
@@ -20,44 +21,6 @@ namespace setplay::server::testing {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-int connect_raw(int port) {
-  int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  if (fd < 0) return -1;
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(static_cast<uint16_t>(port));
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
-    ::close(fd);
-    return -1;
-  }
-  return fd;
-}
-
-bool send_all(int fd, std::string_view data) {
-  while (!data.empty()) {
-    ssize_t n = ::send(fd, data.data(), data.size(), MSG_NOSIGNAL);
-    if (n <= 0) return false;
-    data.remove_prefix(static_cast<std::size_t>(n));
-  }
-  return true;
-}
-
-// Reads until the peer closes, `timeout` passes, or the text holds a whole header block.
-std::string read_response_head(int fd, std::chrono::milliseconds timeout) {
-  timeval tv{0, 100'000};
-  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-  std::string text;
-  const auto until = Clock::now() + timeout;
-  char buffer[4096];
-  while (Clock::now() < until && text.find("\r\n\r\n") == std::string::npos) {
-    ssize_t n = ::recv(fd, buffer, sizeof buffer, 0);
-    if (n == 0) break;
-    if (n > 0) text.append(buffer, static_cast<std::size_t>(n));
-  }
-  return text;
-}
 
 // True when the server closed (or reset) the connection within `timeout`.
 bool closed_by_peer(int fd, std::chrono::milliseconds timeout) {
