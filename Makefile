@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 BUILD_TYPE ?= Release
 JOBS ?= 2
 
-.PHONY: all setup configure build test test-asan test-slurm fuzz run bench clean install
+.PHONY: all setup configure build test test-asan test-rcss test-slurm fuzz run bench clean install
 
 all: build
 
@@ -29,6 +29,18 @@ test-asan: setup
 	@cmake --build $(ASAN_DIR) -j$(JOBS)
 	@cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j$(JOBS) $(ASAN_CTEST_ARGS)
+
+# Real trials in rcssserver against helios-base (docs/rcss.md): scripts/setup-rcss.sh builds
+# rcssserver, librcsc and helios-base once (cached), then a build folder of its own with
+# SETPLAY_WITH_RCSS runs the ctest label rcss. Not part of `make test`; .ci/run runs it
+# when ../shared/vendor is there.
+RCSS_DIR ?= build-rcss
+test-rcss: setup
+	@prefix="$$(scripts/setup-rcss.sh)" && \
+	  cmake -S . -B $(RCSS_DIR) -DCMAKE_BUILD_TYPE=Release -DSETPLAY_WITH_RCSS=ON -DSETPLAY_RCSS_PREFIX="$$prefix" \
+	    -DSETPLAY_BUILD_BENCHMARKS=OFF >/dev/null && \
+	  cmake --build $(RCSS_DIR) -j$(JOBS) --target setplay setplay-helios-player helios_real_trials_tests && \
+	  cd $(RCSS_DIR) && ctest -L rcss --output-on-failure
 
 # `setplay eval --shard` on a private single-node Slurm (slurm-wlm and munge, installed when
 # missing; run as root): a 4-task array of the thesis corner merged equals one run, byte for
@@ -58,7 +70,7 @@ bench: build
 	@scripts/bench.sh
 
 clean:
-	rm -rf $(BUILD_DIR) $(ASAN_DIR) $(FUZZ_DIR)
+	rm -rf $(BUILD_DIR) $(ASAN_DIR) $(FUZZ_DIR) $(RCSS_DIR)
 
 # Installs the program, its web editor, library and docs under PREFIX (relocatable).
 PREFIX ?= /usr/local

@@ -13,6 +13,7 @@ add_executable(setplay
   cmd_eval.cpp
   cmd_select.cpp
   eval_inputs.cpp
+  eval_rcss.cpp
   cmd_render.cpp
   cmd_serve.cpp
   cmd_tui.cpp)

@@ -18,6 +18,7 @@
 #include "setplay/eval/eval.hpp"
 #include "setplay/json.hpp"
 #include "eval_inputs.hpp"
+#include "eval_rcss.hpp"
 #include "source_file.hpp"
 
 namespace setplay::cli {
@@ -37,6 +38,7 @@ struct EvalArguments {
   std::vector<std::string> merge_inputs;
   std::string update_cases;  // a cbr.conf to record the outcomes in
   std::string adversary;
+  RcssArguments rcss;  // --engine rcssserver (eval_rcss.hpp)
 };
 
 std::atomic<bool> interrupted{false};
@@ -176,6 +178,13 @@ int run_eval(const EvalArguments& args) {
 
   interrupted.store(false);
   options.cancel = &interrupted;
+  std::shared_ptr<eval::rcss::Options> real;
+  if (real_engine(args.rcss)) {
+    real = rcss_options(args.rcss, &interrupted);
+    if (!real) return exit_findings;
+    use_real_trials(real, options);
+    if (!args.jobs) options.jobs = 1;
+  }
   auto previous_int = std::signal(SIGINT, on_interrupt);
   auto previous_term = std::signal(SIGTERM, on_interrupt);
   std::optional<eval::EvalResult> result;
@@ -188,6 +197,7 @@ int run_eval(const EvalArguments& args) {
   }
   std::signal(SIGINT, previous_int);
   std::signal(SIGTERM, previous_term);
+  if (real) clean_up(*real);
   if (!result) {
     std::cerr << "setplay eval: interrupted; nothing written\n";
     return exit_findings;
@@ -220,6 +230,7 @@ const CommandRegistration registration{{
                      "add each setplay's trials to this cbr.conf case base (made if missing), under its scenario's "
                      "situation");
       app.add_option("--adversary", args->adversary, "the opponent's name for --update-cases (default: any)");
+      add_engine_options(app, args->rcss);
       CLI::App* merge = app.add_subcommand("merge", "sum the JSON results of --shard runs into the single run's result");
       merge->add_option("results", args->merge_inputs, "the shards' JSON results (every K of K/N once)")->required();
       merge->add_option("--format", args->format, "table, json or csv")

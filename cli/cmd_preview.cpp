@@ -5,8 +5,11 @@
 #include <sstream>
 #include <variant>
 
+#include <nlohmann/json.hpp>
+
 #include "command.hpp"
 #include "eval_inputs.hpp"
+#include "eval_rcss.hpp"
 #include "io.hpp"
 #include "preview_sim/measures.hpp"
 #include "preview_sim/preview.hpp"
@@ -26,6 +29,7 @@ struct PreviewArguments {
   std::string assignment = "optimal";
   std::string format = "jsonl";
   std::optional<std::uint64_t> trial;  // setplay eval's trial i of the scenario's variations
+  RcssArguments rcss;                  // --engine rcssserver: that trial for real (eval_rcss.hpp)
 };
 
 // The readable account, from the typed trace records: who took which role, steps,
@@ -97,7 +101,24 @@ struct Describer {
   }
 };
 
+// Trial i of `setplay eval --engine rcssserver`, run for real: its result as one JSON line.
+int run_real_trial(const RcssArguments& rcss_args, const std::string& file, const Setplay& setplay,
+                   const preview::Scenario& scenario, const eval::Variations& variations, std::uint64_t seed,
+                   std::uint64_t trial) {
+  const auto rcss = rcss_options(rcss_args, nullptr);
+  if (!rcss) return exit_findings;
+  const eval::EvalCase c{file, "", &setplay, scenario, variations};
+  const eval::TrialResult r = eval::rcss::run_trial(*rcss, c, seed, trial, 0);
+  clean_up(*rcss);
+  std::cout << eval::rcss::trial_json(r).dump() << '\n';
+  return r.outcome == preview::Outcome::finished ? exit_ok : exit_findings;
+}
+
 int run_preview_command(const PreviewArguments& args) {
+  if (real_engine(args.rcss) && !args.trial) {
+    std::cerr << "setplay preview: --engine rcssserver runs a trial of setplay eval: give --trial I\n";
+    return exit_usage;
+  }
   auto source = load_source(args.file, std::cerr);
   if (!source) return exit_findings;
   if (has_errors(source->parsed.diagnostics)) {
@@ -120,6 +141,9 @@ int run_preview_command(const PreviewArguments& args) {
     const FieldProfile* profile = find_profile(choose_profile(*source, args.file, args.profile).name);
     scenario = preview::default_scenario(*chosen, *profile);  // with the profile's default strategy
   }
+
+  if (real_engine(args.rcss)) return run_real_trial(args.rcss, source->name, *chosen, scenario, variations,
+                                                    args.seed.value_or(scenario.seed), *args.trial);
 
   preview::PreviewOptions options;
   options.profile_override = args.profile;
@@ -174,6 +198,7 @@ const CommandRegistration registration{{
                      "measures of the formations (docs/formations.md)")
           ->check(CLI::IsMember({"jsonl", "summary", "measures", "measures-json"}))
           ->capture_default_str();
+      add_engine_options(app, args->rcss);
       app.footer("Exit status: 0 the setplay finished, 1 aborted, timed out or failed, 2 usage.");
       return [args] { return run_preview_command(*args); };
     }}};

@@ -4,7 +4,9 @@ add_library(setplay_eval STATIC
   src/eval.cpp
   src/report.cpp
   src/cases.cpp
-  src/select.cpp)
+  src/select.cpp
+  src/rcss_engine.cpp     # --engine rcssserver (docs/rcss.md): processes and UDP, no librcsc
+  src/rcss_process.cpp)
 target_include_directories(setplay_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(setplay_eval PUBLIC setplay_preview setplay_exec setplay_core PRIVATE nlohmann_json::nlohmann_json setplay_warnings)
 find_package(Threads REQUIRED)

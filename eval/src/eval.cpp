@@ -136,15 +136,17 @@ std::optional<EvalResult> evaluate(const std::vector<EvalCase>& cases, const Eva
     std::atomic<std::uint64_t> next{0};
     std::vector<PlayResult> partial(jobs);
     for (PlayResult& sums : partial) sums.field = c.scenario.profile;
-    auto work = [&](PlayResult& sums) {
-      constexpr std::uint64_t chunk = 8;  // fewer atomic operations, still balanced
+    auto work = [&](PlayResult& sums, std::uint32_t worker) {
+      // Fewer atomic operations, still balanced; a real trial (seconds) one at a time.
+      const std::uint64_t chunk = options.runner ? 1 : 8;
       for (;;) {
         const std::uint64_t begin = next.fetch_add(chunk, std::memory_order_relaxed);
         if (begin >= per_case) return;
         const std::uint64_t end = std::min(per_case, begin + chunk);
         for (std::uint64_t j = begin; j < end; ++j) {
           if (cancelled()) return;
-          sums.add(run_trial(c, seed, options.shard_index + j * options.shard_count));
+          const std::uint64_t trial = options.shard_index + j * options.shard_count;
+          sums.add(options.runner ? options.runner(c, seed, trial, worker) : run_trial(c, seed, trial));
           done.fetch_add(1, std::memory_order_relaxed);
         }
       }
@@ -157,7 +159,7 @@ std::optional<EvalResult> evaluate(const std::vector<EvalCase>& cases, const Eva
     std::vector<std::thread> workers;
     for (std::uint32_t k = 0; k < jobs; ++k)
       workers.emplace_back([&, k] {
-        work(partial[k]);
+        work(partial[k], k);
         const std::lock_guard lock(mutex);
         if (--running == 0) all_done.notify_one();
       });

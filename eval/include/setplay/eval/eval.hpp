@@ -96,6 +96,9 @@ struct EvalOptions {
   // Called on the calling thread about every 100 ms with the trials done and to do.
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;
   const std::atomic<bool>* cancel = nullptr;  // set: stop soon; evaluate returns nullopt
+  // Runs one trial on worker thread `worker` (0..jobs-1); none: the preview's run_trial.
+  // `setplay eval --engine rcssserver` gives rcss::run_trial (setplay/eval/rcss.hpp).
+  std::function<TrialResult(const EvalCase&, std::uint64_t seed, std::uint64_t trial, std::uint32_t worker)> runner;
 };
 
 // One trial of a case: the scenario of `trial_scenario(..., trial)`, frames off.

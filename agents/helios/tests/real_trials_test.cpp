@@ -1,0 +1,181 @@
+// Real trials (make test-rcss): the library's rcss2d plays in a real rcssserver, our
+// players against helios-base opponents, through eval::rcss::run_trial, with every
+// trial's files kept and read back here.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "setplay/eval/rcss.hpp"
+#include "setplay/eval/variations.hpp"
+#include "setplay/setplay.hpp"
+
+namespace setplay::eval::rcss {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+struct Play {
+  Document document;
+  ScenarioFile scenario;
+};
+
+Play load(const std::string& name, const std::string& scenario_name) {
+  Play play;
+  play.document = parse(read(fs::path(SETPLAY_SOURCE_DIR) / "setplays" / (name + ".setplay"))).document;
+  auto scenario = parse_scenario_file(read(fs::path(SETPLAY_SOURCE_DIR) / "setplays" / scenario_name));
+  EXPECT_TRUE(scenario) << scenario_name;
+  if (scenario) play.scenario = std::move(*scenario);
+  // Against helios-base: their keeper in goal and two defenders in front of it (a line
+  // for the offside rule), as well as the scenario's opponents. From the set piece on,
+  // helios-base places them as it defends set pieces.
+  auto& opponents = play.scenario.scenario.opponents;
+  opponents.insert(opponents.begin(), {1, 50.5, 0, preview::OpponentBehaviour::keeper, 0});
+  opponents.push_back({2, 42, -14, preview::OpponentBehaviour::static_, 0});
+  opponents.push_back({3, 42, 14, preview::OpponentBehaviour::static_, 0});
+  play.scenario.scenario.goalkeeper = 1;
+  return play;
+}
+
+// What one trial left: its result and our players' logs, event by event.
+struct Kept {
+  TrialResult result;
+  fs::path dir;
+  std::vector<nlohmann::json> events;  // every player's, in file order
+  std::vector<nlohmann::json> of(const std::string& event) const {
+    std::vector<nlohmann::json> out;
+    for (const auto& e : events)
+      if (e.value("event", "") == event) out.push_back(e);
+    return out;
+  }
+};
+
+class RealTrials : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const char* player = std::getenv("SETPLAY_HELIOS_PLAYER");
+    ASSERT_NE(player, nullptr) << "SETPLAY_HELIOS_PLAYER: the path of setplay-helios-player (ctest sets it)";
+    auto stack = find_stack(player);
+    ASSERT_TRUE(stack) << stack.error().message;
+    options_.stack = *stack;
+    options_.work_dir = fs::path(::testing::TempDir()) / ("rcss-" + std::to_string(getpid()));
+    options_.keep_rcg = options_.work_dir / "kept";
+    options_.max_cycles = 250;
+  }
+  void TearDown() override { stop_all(); }
+
+  Kept run(const Play& play, std::uint64_t trial) {
+    const EvalCase c{"test", "test", &play.document.setplays.front(), play.scenario.scenario, play.scenario.variations};
+    Kept kept;
+    kept.result = run_trial(options_, c, play.scenario.scenario.seed, trial, 0);
+    kept.dir = *options_.keep_rcg / ("trial-" + std::to_string(trial));
+    std::vector<fs::path> logs;
+    for (const auto& entry : fs::directory_iterator(kept.dir))
+      if (entry.path().extension() == ".jsonl") logs.push_back(entry.path());
+    std::sort(logs.begin(), logs.end());
+    for (const fs::path& log : logs) {
+      std::istringstream lines(read(log));
+      for (std::string line; std::getline(lines, line);) kept.events.push_back(nlohmann::json::parse(line));
+    }
+    return kept;
+  }
+
+  Options options_;
+};
+
+// The participants (role -> number) from the starter's `started` event.
+std::map<std::string, int> roles_of(const Kept& kept) {
+  std::map<std::string, int> roles;
+  const auto started = kept.of("started");
+  if (!started.empty())
+    for (const auto& [role, number] : started.front()["roles"].items()) roles[role] = number.get<int>();
+  return roles;
+}
+
+// Every message a participant said was heard on the air by each other participant.
+void expect_messages_heard(const Kept& kept) {
+  const auto roles = roles_of(kept);
+  std::set<int> participants;
+  for (const auto& [role, number] : roles) participants.insert(number);
+  std::map<std::pair<int, std::string>, bool> heard;  // (listener, text)
+  for (const auto& e : kept.of("air"))
+    if (e.contains("text")) heard[{e.value("player", 0), e.value("text", "")}] = true;
+  bool start_said = false;
+  for (const auto& e : kept.of("said")) {
+    const int speaker = e.value("player", 0);
+    const std::string text = e.value("text", "");
+    if (!participants.count(speaker)) continue;
+    start_said = start_said || text.starts_with("S");
+    // The ends (`<s> -1`) go out after the setplay is over for the speaker: the
+    // others may have left already; every start and step message must be heard.
+    if (text.ends_with(" -1")) continue;
+    for (int listener : participants) {
+      if (listener == speaker) continue;
+      const bool got = heard[std::make_pair(listener, text)];
+      EXPECT_TRUE(got) << "player " << listener << " never heard <" << text << "> of player " << speaker;
+    }
+  }
+  EXPECT_TRUE(start_said) << "no start message was said";
+}
+
+TEST_F(RealTrials, theThesisCornerStartsIsHeardAndEndsWithItsPlayersAlive) {
+  const Play play = load("thesis_corner", "thesis_corner.scenario.json");
+  const Kept kept = run(play, 0);
+  // An error trial is a process that died, a wait that timed out, or a play not started.
+  ASSERT_NE(kept.result.outcome, preview::Outcome::error) << trial_json(kept.result).dump();
+  EXPECT_TRUE(fs::exists(kept.dir / "trial.rcg"));
+  EXPECT_TRUE(fs::exists(kept.dir / "result.json"));
+  const auto roles = roles_of(kept);
+  ASSERT_EQ(roles.size(), 3u) << "the corner has three roles";
+  EXPECT_FALSE(std::any_of(roles.begin(), roles.end(), [](const auto& r) { return r.second == 1; }))
+      << "the goalie is never given a role";
+  expect_messages_heard(kept);
+  EXPECT_FALSE(kept.result.steps_reached.empty());
+}
+
+TEST_F(RealTrials, theFivedpoFreeKickStartsIsHeardAndEndsWithItsPlayersAlive) {
+  const Play play = load("fivedpo_free_kick", "fivedpo_free_kick.scenario.json");
+  const Kept kept = run(play, 0);
+  ASSERT_NE(kept.result.outcome, preview::Outcome::error) << trial_json(kept.result).dump();
+  EXPECT_EQ(roles_of(kept).size(), 3u);
+  expect_messages_heard(kept);
+  EXPECT_FALSE(kept.result.steps_reached.empty());
+}
+
+// The path a trial took: its steps, the transitions fired, the outcome and its cause.
+std::string path_of(const TrialResult& r) {
+  std::string path = std::string(preview::outcome_name(r.outcome));
+  if (r.failure) path += " " + describe(*r.failure);
+  for (std::uint32_t s : r.steps_reached) path += " s" + std::to_string(s);
+  for (const auto& t : r.transitions) path += " " + t.kind + std::to_string(t.step);
+  return path;
+}
+
+TEST_F(RealTrials, aBlockedLaneChangesThePathOrTheOutcome) {
+  const Play open = load("thesis_corner", "thesis_corner.scenario.json");
+  const Play blocked = load("thesis_corner", "thesis_corner.blocked.scenario.json");
+  const Kept a = run(open, 1);
+  const Kept b = run(blocked, 2);
+  ASSERT_NE(a.result.outcome, preview::Outcome::error) << trial_json(a.result).dump();
+  ASSERT_NE(b.result.outcome, preview::Outcome::error) << trial_json(b.result).dump();
+  EXPECT_NE(path_of(a.result), path_of(b.result));
+}
+
+}  // namespace
+}  // namespace setplay::eval::rcss

@@ -1,0 +1,58 @@
+// Real trials: `setplay eval --engine rcssserver` (docs/rcss.md, "Real trials"). Each
+// trial starts an rcssserver in synch mode on loopback ports of its own, our players
+// (setplay-helios-player, playing the case's setplay) and helios-base opponents, and
+// a trainer on the coach port that sets the scenario; the outcome comes from what the
+// server and our players' logs tell. Plain POSIX and UDP: no librcsc here.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "setplay/eval/eval.hpp"
+#include "setplay/support/result.hpp"
+
+namespace setplay::eval::rcss {
+
+struct Stack {
+  std::filesystem::path server;    // rcssserver
+  std::filesystem::path player;    // our setplay-helios-player
+  std::filesystem::path opponent;  // helios-base's sample_player
+  std::filesystem::path helios_bin;  // its folder: player.conf, formations-dt/
+};
+
+// The programs, from SETPLAY_RCSS_PREFIX (else ~/.cache/setplay-rcss: what
+// scripts/setup-rcss.sh builds; its rcss.env), and our player at `player`; a Failure
+// saying what is missing and how to get it.
+Result<Stack> find_stack(const std::filesystem::path& player);
+
+struct Options {
+  Stack stack;
+  std::filesystem::path work_dir;         // a folder per trial under it (removed unless kept)
+  std::optional<std::filesystem::path> keep_rcg;  // copy each trial's .rcg (and logs) here
+  std::uint16_t first_port = 0;           // 0: the first free triple from 20000 up
+  std::uint32_t max_cycles = 300;         // a trial's cycles at most (also the scenario's timeLimit)
+  double connect_seconds = 20;            // for the server and every client to be up
+  double cycle_seconds = 5;               // for one cycle of the server (synch mode)
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+// One real trial of the case (trial i of base seed `seed`, on worker `worker`'s ports).
+// Any failure to run it (a process that dies, a wait that times out) is an `error`
+// trial whose detail names its log.
+TrialResult run_trial(const Options& options, const EvalCase& c, std::uint64_t seed, std::uint64_t trial,
+                      std::uint32_t worker);
+
+// One trial's result as a line of JSON: trial, outcome, cycles, ourGoals, and for a
+// failure its cause, step and detail (also the trial folder's result.json).
+nlohmann::json trial_json(const TrialResult& result);
+
+// Stops every process that real trials started and that still runs (SIGTERM, then
+// SIGKILL), by PID; for a signal handler's caller (not async-signal-safe itself).
+void stop_all();
+
+}  // namespace setplay::eval::rcss
