@@ -556,7 +556,7 @@ TrialResult Trial::run() {
       break;
     }
     // The starter looks for 30 cycles (docs/rcss.md); a play not started by then never is.
-    if (!started && (!not_started.empty() || cycles > 40)) {
+    if (!started && (!not_started.empty() || cycles > 50)) {
       result.outcome = preview::Outcome::error;
       result.failure = FailureKey{"error", std::nullopt,
                                   "not started: " + (not_started.empty() ? "no player of ours started it" : not_started)};

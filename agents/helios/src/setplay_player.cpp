@@ -358,9 +358,11 @@ void SetplayPlayer::actionImpl() {
   for (const Play& play : plays_) any_active = any_active || play.executor->active();
   if (!any_active) {
     maybe_start(view);
-    if (start_tries_ > 0 && !tried_this_set_piece_) {
-      // Still looking for a play it can staff: the ball stays where it is, the neck
-      // scans for the teammates' numbers.
+    const bool near_ball = distance(view.players().front().position, view.ball()) <= kStarterReach;
+    if (our_set_piece(mode) && !tried_this_set_piece_ && (start_tries_ > 0 || near_ball)) {
+      // The starter still looking for a play it can staff: the ball stays where it is
+      // (a kick would be the set piece's), the neck scans for the teammates' numbers;
+      // and no other player near the ball takes helios-base's set-piece kick meanwhile.
       look_around(this);
       return;
     }
@@ -380,7 +382,14 @@ void SetplayPlayer::actionImpl() {
 void SetplayPlayer::communicationImpl() {
   // The channel is the setplays': helios-base's own say messages would take the one
   // teammate message a cycle each listener hears (docs/rcss.md).
-  if (outbox_.empty()) return;
+  if (outbox_.empty()) {
+    // Outside every setplay helios-base's own messages go out (positions, the ball): they
+    // are how the starter learns the numbers of teammates beyond 20 m.
+    bool any_active = false;
+    for (const Play& play : plays_) any_active = any_active || (play.executor && play.executor->active());
+    if (!any_active) SamplePlayer::communicationImpl();
+    return;
+  }
   const std::string text = outbox_.front();
   outbox_.pop_front();
   const auto air = to_air(text);
