@@ -78,7 +78,14 @@ class RealTrials : public ::testing::Test {
     options_.keep_rcg = options_.work_dir / "kept";
     options_.max_cycles = 250;
   }
-  void TearDown() override { stop_all(); }
+  void TearDown() override {
+    stop_all();
+    // A failed test's trials stay, for their logs.
+    if (!HasFailure()) {
+      std::error_code ec;
+      fs::remove_all(options_.work_dir, ec);
+    }
+  }
 
   Kept run(const Play& play, std::uint64_t trial) {
     const EvalCase c{"test", "test", &play.document.setplays.front(), play.scenario.scenario, play.scenario.variations};
