@@ -66,15 +66,20 @@ std::optional<std::string> from_air(std::string_view air) {
   if (air.front() == 'S') {
     const std::string_view id = trim(air.substr(1, 3));
     if (id.empty()) return std::nullopt;
+    // The start's own shape is checked here, not by the executor's decoder: an inverted
+    // setplay's negative id (the FC Portugal agent's `S -6b7`) is the executor's to judge.
+    std::int64_t value = 0;
+    const auto [end, ec] = std::from_chars(id.data(), id.data() + id.size(), value);
+    if (ec != std::errc{} || end != id.data() + id.size()) return std::nullopt;
     text = "S" + std::string(id);
     for (const char c : trim(air.substr(4))) {
       const auto n = char_number(c);
       if (!n) return std::nullopt;
       text += ' ' + std::to_string(*n);
     }
-  } else {
-    text = std::string(trim(air));
+    return text;
   }
+  text = std::string(trim(air));
   if (!exec::decode_message(text)) return std::nullopt;
   return text;
 }

@@ -30,6 +30,7 @@ TEST(OnAir, whatIsNotOurFormIsNotHeard) {
   EXPECT_EQ(from_air("S  0x    "), std::nullopt);
   EXPECT_EQ(from_air("S   "), std::nullopt);  // not 9 characters
   EXPECT_EQ(from_air("S        "), std::nullopt);
+  EXPECT_EQ(from_air("S  x1    "), std::nullopt);  // an id that is no number
 }
 
 }  // namespace
