@@ -18,6 +18,7 @@
 #include "setplay/eval/eval.hpp"
 #include "setplay/json.hpp"
 #include "eval_inputs.hpp"
+#include "eval_rcss.hpp"
 #include "source_file.hpp"
 
 namespace setplay::cli {
@@ -38,6 +39,7 @@ struct EvalArguments {
   std::string semantics = "thesis";  // thesis, fcportugal or both
   std::string update_cases;  // a cbr.conf to record the outcomes in
   std::string adversary;
+  RcssArguments rcss;  // --engine rcssserver (eval_rcss.hpp)
 };
 
 std::atomic<bool> interrupted{false};
@@ -177,6 +179,13 @@ int run_eval(const EvalArguments& args) {
 
   interrupted.store(false);
   options.cancel = &interrupted;
+  std::shared_ptr<eval::rcss::Options> real;
+  if (real_engine(args.rcss)) {
+    real = rcss_options(args.rcss, &interrupted);
+    if (!real) return exit_findings;
+    use_real_trials(real, options);
+    if (!args.jobs) options.jobs = 1;
+  }
   auto previous_int = std::signal(SIGINT, on_interrupt);
   auto previous_term = std::signal(SIGTERM, on_interrupt);
   // `both`: the thesis' run, then the library's, printed side by side.
@@ -200,6 +209,7 @@ int run_eval(const EvalArguments& args) {
   }
   std::signal(SIGINT, previous_int);
   std::signal(SIGTERM, previous_term);
+  if (real) clean_up(*real);
   if (results.size() != runs.size()) {
     std::cerr << "setplay eval: interrupted; nothing written\n";
     return exit_findings;
@@ -245,6 +255,7 @@ const CommandRegistration registration{{
                      "add each setplay's trials to this cbr.conf case base (made if missing), under its scenario's "
                      "situation");
       app.add_option("--adversary", args->adversary, "the opponent's name for --update-cases (default: any)");
+      add_engine_options(app, args->rcss);
       CLI::App* merge = app.add_subcommand("merge", "sum the JSON results of --shard runs into the single run's result");
       merge->add_option("results", args->merge_inputs, "the shards' JSON results (every K of K/N once)")->required();
       merge->add_option("--format", args->format, "table, json or csv")

@@ -103,6 +103,9 @@ struct EvalOptions {
   // How the robots judge the world; under fcportugal an invertible setplay's mirrored
   // copy competes with it in every trial (docs/eval.md, "Semantics").
   exec::SemanticsKind semantics = exec::SemanticsKind::thesis;
+  // Runs one trial on worker thread `worker` (0..jobs-1); none: the preview's run_trial.
+  // `setplay eval --engine rcssserver` gives rcss::run_trial (setplay/eval/rcss.hpp).
+  std::function<TrialResult(const EvalCase&, std::uint64_t seed, std::uint64_t trial, std::uint32_t worker)> runner;
 };
 
 // One trial of a case: the scenario of `trial_scenario(..., trial)`, frames off.
