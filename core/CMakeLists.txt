@@ -2,6 +2,7 @@
 # only; the users of setplay/json.hpp link it themselves).
 add_library(setplay_core STATIC
   src/agent_checks.cpp
+  src/arrows.cpp
   src/check_stream.cpp
   src/diagnostics.cpp
   src/edit.cpp

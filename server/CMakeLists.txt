@@ -8,6 +8,7 @@ add_library(setplay_server STATIC
   src/figure_api.cpp
   src/geometry_api.cpp
   src/language_api.cpp
+  src/live_api.cpp
   src/library_store.cpp
   src/preview_registry.cpp
   src/request_guard.cpp
@@ -31,6 +32,7 @@ if(SETPLAY_BUILD_TESTS)
     tests/figure_test.cpp
     tests/geometry_test.cpp
     tests/library_test.cpp
+    tests/live_test.cpp
     tests/routes_test.cpp
     tests/security_test.cpp
     tests/streams_test.cpp

@@ -60,7 +60,10 @@ edit::Command random_command(Random& rng, const Document& doc) {
   const std::uint32_t pa = rng.below(participants + 1);
   const std::uint32_t tr = rng.below(transitions + (rng.percent(10) ? 1 : 0));
   const std::vector<std::string> roles = roles_of(s);
-  switch (rng.below(22)) {
+  switch (rng.below(23)) {
+    case 22:  // an arrow key on the field
+      return edit::NudgeParticipant{{sp, st, pa}, static_cast<edit::Direction>(rng.below(4)),
+                                    static_cast<edit::NudgeSize>(rng.below(3))};
     case 20: {  // an arrow drawn on the field: one more action for a player
       static const char* const kActions[] = {
           "(bto :players (list a))", "(pos :region (pt :x 12 :y -3.5))", "(shoot)",
@@ -169,6 +172,10 @@ Span addressed_span(const Document& doc, const edit::Command& command) {
     return st.participants.at(c->at.participant).span;
   }
   if (const auto* c = std::get_if<edit::TranslateParticipant>(&command)) {
+    const Step& st = doc.setplays.at(c->at.setplay).steps.at(c->at.step);
+    return st.participants.at(c->at.participant).span;
+  }
+  if (const auto* c = std::get_if<edit::NudgeParticipant>(&command)) {
     const Step& st = doc.setplays.at(c->at.setplay).steps.at(c->at.step);
     return st.participants.at(c->at.participant).span;
   }

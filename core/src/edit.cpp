@@ -192,14 +192,15 @@ bool literal_xy(const Point& p, double& x, double& y) {
 bool shift_point(Point& p, double dx, double dy) {
   if (auto* v = std::get_if<PointXY>(&p.value)) {
     if (v->x.is_param() || v->y.is_param()) return false;
-    v->x = literal(v->x.value + dx);
-    v->y = literal(v->y.value + dy);
+    // An axis not moved keeps its number as it is (a nudge along x leaves y's text alone).
+    if (dx != 0) v->x = literal(v->x.value + dx);
+    if (dy != 0) v->y = literal(v->y.value + dy);
     return true;
   }
   if (auto* v = std::get_if<PointRelative>(&p.value)) {
     if (v->x.is_param() || v->y.is_param()) return false;
-    v->x = literal(v->x.value + dx);
-    v->y = literal(v->y.value + dy);
+    if (dx != 0) v->x = literal(v->x.value + dx);
+    if (dy != 0) v->y = literal(v->y.value + dy);
     return true;
   }
   return false;
@@ -540,6 +541,14 @@ Change run(Setplay& s, const TranslateParticipant& c) {
   if (!std::isfinite(c.dx) || !std::isfinite(c.dy)) return Failure{"dx and dy must be finite"};
   if (!p->at) return Failure{"the participant has no position to move; place it first"};
   return shift_region(*p->at, c.dx, c.dy);
+}
+
+Change run(Setplay& s, const NudgeParticipant& c) {
+  Participant* p = nullptr;
+  if (auto f = locate_participant(s, c.at, p)) return f;
+  if (!p->at) return Failure{"the participant has no position to nudge; place it first"};
+  const auto [dx, dy] = nudge_delta(c.direction, c.size);
+  return shift_region(*p->at, dx, dy);
 }
 
 Change run(Setplay& s, const MoveRegionHandle& c) {
@@ -1018,6 +1027,7 @@ std::uint32_t setplay_of(const Command& command) {
       Overloaded{
           [](const MoveParticipant& c) { return c.at.setplay; },
           [](const TranslateParticipant& c) { return c.at.setplay; },
+          [](const NudgeParticipant& c) { return c.at.setplay; },
           [](const RemoveParticipant& c) { return c.at.setplay; },
           [](const MoveRegionHandle& c) { return c.setplay; },
           [](const AddStep& c) { return c.setplay; },
@@ -1095,6 +1105,7 @@ std::string_view command_name(const Command& command) {
   return std::visit(Overloaded{
                         [](const MoveParticipant&) { return "moveParticipant"; },
                         [](const TranslateParticipant&) { return "translateParticipant"; },
+                        [](const NudgeParticipant&) { return "nudgeParticipant"; },
                         [](const MoveRegionHandle&) { return "moveRegionHandle"; },
                         [](const SetStepNumber&) { return "setStepNumber"; },
                         [](const SetLeadPlayer&) { return "setLeadPlayer"; },
@@ -1116,6 +1127,23 @@ std::string_view command_name(const Command& command) {
                         [](const AddAction&) { return "addAction"; },
                     },
                     command);
+}
+
+double nudge_metres(NudgeSize size) {
+  for (const NudgeSizeInfo& row : kNudgeSizes)
+    if (row.size == size) return row.metres;
+  return 0;
+}
+
+std::pair<double, double> nudge_delta(Direction direction, NudgeSize size) {
+  const double m = nudge_metres(size);
+  switch (direction) {
+    case Direction::left: return {-m, 0.0};
+    case Direction::right: return {m, 0.0};
+    case Direction::up: return {0.0, -m};
+    case Direction::down: return {0.0, m};
+  }
+  return {0.0, 0.0};
 }
 
 Result<Edited> apply(std::string_view text, const Command& command) {

@@ -49,6 +49,27 @@ TEST(EditEngine, MovingAPlacedParticipantRewritesOnlyItsPoint) {
   EXPECT_EQ(edit::apply_patch(after(kText, r), r->undo), kText);
 }
 
+// Issue 26 F4: the terminal gave (-6.5, 1.5) and the browser (-6.3, 1.4) for one Right.
+TEST(EditEngine, ANudgeAlongXMovesByOneStepAndLeavesYAsWritten) {
+  const std::string text = replace_once(kText, "(pt :x 1 :y 2)", "(pt :x -6.8 :y 1.39)");
+  const auto right = edit::apply(text, edit::NudgeParticipant{{0, 0, 0}, edit::Direction::right, edit::NudgeSize::normal});
+  EXPECT_EQ(after(text, right), replace_once(text, "(pt :x -6.8 :y 1.39)", "(pt :x -6.3 :y 1.39)"));
+  const auto up = edit::apply(text, edit::NudgeParticipant{{0, 0, 0}, edit::Direction::up, edit::NudgeSize::fine});
+  EXPECT_EQ(after(text, up), replace_once(text, "(pt :x -6.8 :y 1.39)", "(pt :x -6.8 :y 1.29)"));
+  const auto left = edit::apply(text, edit::NudgeParticipant{{0, 0, 0}, edit::Direction::left, edit::NudgeSize::coarse});
+  EXPECT_EQ(after(text, left), replace_once(text, "(pt :x -6.8 :y 1.39)", "(pt :x -11.8 :y 1.39)"));
+  EXPECT_EQ(edit::nudge_metres(edit::NudgeSize::normal), 0.5);
+  EXPECT_EQ(edit::nudge_delta(edit::Direction::down, edit::NudgeSize::coarse), (std::pair{0.0, 5.0}));
+}
+
+TEST(EditEngine, ANudgeMovesARegionWholeAndRefusesABareParticipant) {
+  const auto arc = edit::apply(kText, edit::NudgeParticipant{{0, 1, 1}, edit::Direction::down, edit::NudgeSize::normal});
+  EXPECT_EQ(arc->patch.replacement, "(pt :x 0 :y 0.5)");
+  const auto bare = edit::apply(kText, edit::NudgeParticipant{{0, 0, 1}, edit::Direction::right, edit::NudgeSize::normal});
+  ASSERT_FALSE(bare.ok());
+  EXPECT_NE(bare.error().message.find("no position"), std::string::npos) << bare.error().message;
+}
+
 TEST(EditEngine, PlacingABareParticipantWritesItsAt) {
   const auto r = edit::apply(kText, edit::MoveParticipant{{0, 0, 1}, 4, 5});
   EXPECT_EQ(after(kText, r),

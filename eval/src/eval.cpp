@@ -111,6 +111,17 @@ TrialResult run_trial(const EvalCase& c, std::uint64_t seed, std::uint64_t trial
   return result;
 }
 
+std::optional<PlayResult> trials_within(const EvalCase& c, std::uint64_t base_seed, double budget_ms,
+                                        std::uint64_t max_trials, const std::function<bool()>& stop) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double, std::milli>(budget_ms);
+  PlayResult sums;
+  do {
+    if (stop && stop()) return std::nullopt;
+    sums.add(run_trial(c, base_seed, sums.trials));
+  } while (sums.trials < max_trials && std::chrono::steady_clock::now() < deadline);
+  return sums;
+}
+
 namespace {
 
 // The trial numbers of a shard: index, index + count, ... below trials.

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "render/svg.hpp"
+#include "setplay/arrows.hpp"
 #include "setplay/resolve.hpp"
 #include "setplay/setplay.hpp"
 
@@ -209,64 +210,44 @@ class StepLayout {
     figure_.arrows.push_back({kind, from, to, index});
   }
 
+  // Draws an action as core's arrow table says (setplay/arrows.hpp), the browser's too.
   void act(const Action& action, Vec2& cursor,
            const std::optional<Vec2>& ball_target, double still, std::size_t index, Board& after) {
-    switch (action.kind) {
-      case ActionKind::pos: {
-        if (!action.region) break;
-        add_region(**action.region, false);
-        if (const auto to = centre(**action.region); to && distance(*to, cursor) > still) {
-          arrow(MoveKind::run, cursor, *to, index);
-          cursor = *to;
-        }
-        break;
-      }
-      case ActionKind::bto:
-      case ActionKind::clear: {
+    if (action.kind == ActionKind::seq) {
+      for (const auto& inner : action.actions) act(inner, cursor, ball_target, still, index, after);
+      return;
+    }
+    if (action.region) add_region(**action.region, false);
+    const ActionArrow& drawn = action_arrow(action.kind);
+    if (drawn.style == ArrowStyle::none) return;
+    const MoveKind kind = drawn.style == ArrowStyle::pass      ? MoveKind::pass
+                          : drawn.style == ArrowStyle::dribble ? MoveKind::dribble
+                          : drawn.style == ArrowStyle::shot    ? MoveKind::shot
+                                                               : MoveKind::run;
+    std::vector<Vec2> targets;
+    switch (drawn.to) {
+      case ArrowTo::target:
         if (action.region) {
-          add_region(**action.region, false);
-          if (const auto to = centre(**action.region)) arrow(MoveKind::pass, cursor, *to, index);
+          if (const auto to = centre(**action.region)) targets.push_back(*to);
         }
         for (const auto& target : action.players) {
           const auto found = board_.players.find(player_key(target));
-          if (found != board_.players.end()) arrow(MoveKind::pass, cursor, found->second, index);
+          if (found != board_.players.end()) targets.push_back(found->second);
         }
         break;
-      }
-      case ActionKind::dribble: {
-        if (!action.region) break;
-        add_region(**action.region, false);
-        if (const auto to = centre(**action.region)) {
-          arrow(MoveKind::dribble, cursor, *to, index);
-          cursor = *to;
-        }
+      case ArrowTo::ball:
+        if (const std::optional<Vec2> to = ball_target ? ball_target : board_.ball) targets.push_back(*to);
         break;
-      }
-      case ActionKind::shoot: {
-        arrow(MoveKind::shot, cursor, {profile_.length / 2.0, 0.0}, index);
-        after.ball = Vec2{profile_.length / 2.0, 0.0};
-        break;
-      }
-      case ActionKind::intercept:
-      case ActionKind::receiveBall: {
-        const std::optional<Vec2> to = ball_target ? ball_target : board_.ball;
-        if (to && distance(*to, cursor) > still) {
-          arrow(MoveKind::run, cursor, *to, index);
-          cursor = *to;
-        }
-        break;
-      }
-      case ActionKind::mark:
-      case ActionKind::markl:
-      case ActionKind::attentionTo:
-        if (action.region) add_region(**action.region, false);
-        break;
-      case ActionKind::seq:
-        for (const auto& inner : action.actions)
-          act(inner, cursor, ball_target, still, index, after);
-        break;
-      default: break;
+      case ArrowTo::goal: targets.push_back({profile_.length / 2.0, 0.0}); break;
+      case ArrowTo::none: break;
     }
+    for (const Vec2& to : targets) {
+      // A run shorter than `still` is not worth an arrow; a pass or a dribble always is.
+      if (drawn.style == ArrowStyle::run && distance(to, cursor) <= still) continue;
+      arrow(kind, cursor, to, index);
+      if (moves_player(drawn.style)) cursor = to;
+    }
+    if (drawn.style == ArrowStyle::shot) after.ball = Vec2{profile_.length / 2.0, 0.0};
   }
 
   const FieldProfile& profile_;

@@ -5,6 +5,7 @@
 #include <regex>
 #include <string>
 
+#include "setplay/arrows.hpp"
 #include "render/svg.hpp"
 #include "render/svg_writer.hpp"
 #include "setplay/setplay.hpp"
@@ -231,6 +232,44 @@ TEST(Layout, EveryMoveKindAndRegion) {
     if (region.polygon.size() <= 4) continue;
     for (const auto& v : region.polygon) EXPECT_NEAR(std::hypot(v.x - 30, v.y + 10), 4, 1e-9);
   }
+}
+
+// Issue 26: the browser and the figures drew these five differently; both now read core's
+// arrow table (setplay/arrows.hpp, GET /api/profiles `actions[].arrow`).
+TEST(Layout, ClearOlineInterceptAndReceiveBallAreDrawnFromCoresArrowTable) {
+  const auto setplay = parse_one(R"(
+(setplay :name arrows :id 3 :invertible false
+  :players (list (playerRole :roleName taker) (playerRole :roleName wide) (playerRole :roleName catcher) (playerRole :roleName liner))
+  :steps (seq
+    (step :id 0 :waitTime 0 :abortTime 50
+      :participants (list (at taker (pt :x 0 :y 0)) (at wide (pt :x -10 :y 10)) (at catcher (pt :x 10 :y -10)) (at liner (pt :x -20 :y 0)))
+      :condition (playm fk_our)
+      :leadPlayer taker
+      :transitions (list
+        (finish
+          :directives (list
+            (do :players taker :actions (clear :region (pt :x 30 :y 20)))
+            (do :players catcher :actions (receiveBall))
+            (do :players wide :actions (intercept))
+            (do :players liner :actions (oline :region (pt :x -20 :y 15)))
+            (do :players liner :actions (moveToOffSideLine :y 3))))))))
+)");
+  const auto figures = layout_setplay(setplay, profile("rcss2d"), {.step = 0u});
+  ASSERT_EQ(figures.size(), 1u);
+  const auto& arrows = figures[0].arrows;
+  const auto kind_of = [&](ActionKind k) { return action_arrow(k); };
+  EXPECT_EQ(kind_of(ActionKind::clear).style, ArrowStyle::pass);
+  EXPECT_EQ(kind_of(ActionKind::moveToOffSideLine).style, ArrowStyle::none);
+  ASSERT_EQ(arrows.size(), 4u);
+  // clear: a pass to its region; receiveBall and intercept: runs to where it goes; oline: a run.
+  EXPECT_EQ(arrows[0].kind, MoveKind::pass);
+  EXPECT_EQ(arrows[0].to, (Vec2{30, 20}));
+  EXPECT_EQ(arrows[1].kind, MoveKind::run);
+  EXPECT_EQ(arrows[1].to, (Vec2{30, 20}));
+  EXPECT_EQ(arrows[2].kind, MoveKind::run);
+  EXPECT_EQ(arrows[2].to, (Vec2{30, 20}));
+  EXPECT_EQ(arrows[3].kind, MoveKind::run);
+  EXPECT_EQ(arrows[3].to, (Vec2{-20, 15}));
 }
 
 TEST(Layout, UnknownPositionsGoToTheBench) {

@@ -70,6 +70,17 @@ class CommandReader {
     }
     throw error(field, "must be one of " + known);
   }
+  template <class Rows, class Name>
+  std::string choice_of(const char* field, const Rows& rows, Name&& name_of) {
+    const std::string value = string(field);
+    std::string known;
+    for (const auto& row : rows) {
+      const std::string name(name_of(row));
+      if (value == name) return value;
+      known += known.empty() ? name : ", " + name;
+    }
+    throw error(field, "must be one of " + known);
+  }
   template <class Node>
   Node node(const char* field) {
     Result<Node> decoded = from_json<Node>(require(field));
@@ -126,6 +137,19 @@ edit::Command read_command(CommandReader& r, const std::string& type) {
   if (type == "translateParticipant") {
     auto at = participant_address(r);
     return edit::TranslateParticipant{at, r.number("dx"), r.number("dy")};
+  }
+  if (type == "nudgeParticipant") {
+    auto at = participant_address(r);
+    const std::string direction = r.choice("direction", {"left", "right", "up", "down"});
+    const std::string size = r.choice_of("size", edit::kNudgeSizes, [](const auto& row) { return row.name; });
+    edit::NudgeParticipant c{at, {}, {}};
+    c.direction = direction == "left"    ? edit::Direction::left
+                  : direction == "right" ? edit::Direction::right
+                  : direction == "up"    ? edit::Direction::up
+                                         : edit::Direction::down;
+    for (const auto& row : edit::kNudgeSizes)
+      if (row.name == size) c.size = row.size;
+    return c;
   }
   if (type == "moveRegionHandle") {
     edit::MoveRegionHandle c;

@@ -5,6 +5,8 @@
 
 #include "api_error.hpp"
 #include "geometry_api.hpp"
+#include "setplay/arrows.hpp"
+#include "setplay/edit.hpp"
 #include "setplay/json.hpp"
 #include "setplay/strategy_edit/strategy_edit.hpp"
 
@@ -142,10 +144,13 @@ json build_profiles_json() {
   for (const auto& profile : field_profiles()) profiles.push_back(profile_json(profile));
   json actions = json::array();
   for (const auto& action : action_shapes()) {
+    const ActionArrow& arrow = action_arrow(action.kind);
     actions.push_back({{"name", action.name},
                        {"shape", shape_name(action.shape)},
                        {"takesType", action.takes_type},
-                       {"withBall", action.with_ball}});
+                       {"withBall", action.with_ball},
+                       // How every figure draws it (setplay/arrows.hpp): the page draws the same.
+                       {"arrow", {{"style", arrow_style_name(arrow.style)}, {"to", arrow_to_name(arrow.to)}}}});
   }
   const auto condition_json = [](const ConditionShape& condition) {
     json arguments = json::array();
@@ -191,7 +196,12 @@ json build_profiles_json() {
   targets.push_back({{"name", target_name(Target::fcportugal)},
                      {"description", "the FC Portugal library (and SPlanner 1.5)"},
                      {"rules", rules}});
+  // The arrow-key steps of the edit engine's nudge, for what the page nudges itself
+  // (regions, the ball, opponents): one rule for players and the rest.
+  json nudge = json::object();
+  for (const auto& row : edit::kNudgeSizes) nudge[std::string(row.name)] = row.metres;
   return {{"defaultProfile", default_profile().name},
+          {"nudge", nudge},
           {"targets", targets},
           {"profiles", profiles},
           {"playModes", strings(play_modes())},

@@ -1,4 +1,5 @@
 #include "preview_registry.hpp"
+#include "prepared_preview.hpp"
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
@@ -16,12 +17,6 @@
 namespace setplay::server {
 
 using nlohmann::json;
-
-struct PreparedPreview {
-  Setplay setplay;
-  preview::Scenario scenario;
-  preview::PreviewOptions options;
-};
 
 namespace {
 
@@ -115,6 +110,10 @@ std::shared_ptr<PreparedPreview> prepare(const json& request, const LibraryStore
 }
 
 }  // namespace
+
+std::shared_ptr<PreparedPreview> prepare_preview(const json& request, const LibraryStore* library) {
+  return prepare(request, library);
+}
 
 PreviewRegistry::PreviewRegistry(std::chrono::milliseconds expiry, std::size_t capacity, std::size_t max_bytes,
                                  const LibraryStore* library)

@@ -17,8 +17,13 @@
 
 namespace setplay::server {
 
-struct PreparedPreview;  // the setplay, scenario and options, ready to run
 class LibraryStore;
+
+struct PreparedPreview;  // the setplay, scenario and options, ready to run (prepared_preview.hpp)
+
+// Checks and prepares a preview request as PreviewRegistry::create does, without keeping
+// it (POST /api/live runs it at once); throws ApiError for a bad one.
+std::shared_ptr<PreparedPreview> prepare_preview(const nlohmann::json& request, const LibraryStore* library);
 
 // One trace line for the stream: its kind (header|frame|event|summary) and the JSON line.
 using TraceEmitter = std::function<bool(std::string_view kind, const std::string& line)>;

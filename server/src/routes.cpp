@@ -610,6 +610,12 @@ void register_routes(httplib::Server& server, ServerContext& context) {
     std::string id = context.previews.create(request);
     send_json(res, {{"id", id}, {"events", "/api/preview/" + id + "/events"}});
   });
+  // The live preview: a run and a quick estimate per edit, the older run of a page stopped.
+  table->add("POST", "/api/live", [&context](const httplib::Request& req, httplib::Response& res) {
+    json request = request_json(req);
+    resolve_library_scenario(request, context.library);
+    send_json(res, live_route(request, context.library, context.live));
+  });
   table->add("GET", R"(/api/preview/([^/]+)/events)", [&context](const httplib::Request& req, httplib::Response& res) {
     auto preview = context.previews.find(req.matches[1].str());
     if (!preview) throw ApiError(404, "no preview \"" + printable(req.matches[1].str()) + "\" (unknown or expired)");

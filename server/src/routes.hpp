@@ -5,6 +5,7 @@
 
 #include "eval_api.hpp"
 #include "library_store.hpp"
+#include "live_api.hpp"
 #include "preview_registry.hpp"
 #include "static_files.hpp"
 #include "server/server.hpp"
@@ -28,6 +29,7 @@ struct ServerContext {
   LibraryStore library;
   LibraryWatcher watcher;
   PreviewRegistry previews;
+  LiveRuns live;  // POST /api/live: the newest run of each page
   EvalQueue evals;  // one runner thread below the HTTP workers' priority
   StaticFiles web_files;  // web/dist, cached with ETags and gzip copies
   std::atomic<bool> stopping{false};  // open streams end when this is set

@@ -18,6 +18,21 @@ namespace setplay::strategy_edit {
 
 namespace {
 
+// `value` written as the number it replaces is: as many decimals as it had, at least
+// (-6.0 dragged to -5 is written -5.0, not -5), more only when the value needs them.
+std::string styled_number(double value, std::string_view old) {
+  std::string shortest = print_number(value);
+  const auto dot = old.find('.');
+  if (dot == std::string_view::npos || old.find_first_of("eE") != std::string_view::npos) return shortest;
+  const std::size_t decimals = old.size() - dot - 1;
+  const auto own_dot = shortest.find('.');
+  const std::size_t has = own_dot == std::string::npos ? 0 : shortest.size() - own_dot - 1;
+  if (has >= decimals) return shortest;
+  if (own_dot == std::string::npos) shortest += '.';
+  return shortest + std::string(decimals - has, '0');
+}
+
+
 using json_spans::Node;
 using json_spans::Splice;
 
@@ -95,7 +110,7 @@ class Planner {
       refusal = {"is not a number", pointer(path)};
       return false;
     }
-    const std::string raw = print_number(value);
+    const std::string raw = styled_number(value, text_.substr(node.span.begin, node.span.end - node.span.begin));
     if (*old != value) plan.splices.push_back({node.span.begin, node.span.end, raw});
     plan.expected.push_back({std::move(path), *old != value ? raw : std::string(text_.substr(node.span.begin, node.span.end - node.span.begin))});
     return true;

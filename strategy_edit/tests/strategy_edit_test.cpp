@@ -49,10 +49,20 @@ TEST(StrategyEdit, SetHomeRewritesOnlyTheChangedNumber) {
   EXPECT_EQ(decoded->formations[0].positionings[0], team::decode_strategy(kStrategy)->formations[0].positionings[0]);
 }
 
+// Issue 26: a dragged value was written -5 beside the file's -6.0.
+TEST(StrategyEdit, ANewValueKeepsTheDecimalsOfTheNumberItReplaces) {
+  const auto r = apply_strategy_edit(kStrategy, SetHome{{"f", 1}, -5, 0});
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(kStrategy.substr(r->patch.begin, r->patch.end - r->patch.begin), "-6.0");
+  EXPECT_EQ(r->patch.replacement, "-5.0");
+  const auto twice = apply_strategy_edit(kStrategy, SetHome{{"f", 1}, -5.25, 0});
+  EXPECT_EQ(twice->patch.replacement, "-5.25");
+}
+
 TEST(StrategyEdit, BothCoordinatesAreOnePatchWithTheTextBetweenKept) {
   const auto r = apply_strategy_edit(kStrategy, SetHome{{"f", 2}, -1.5, 3});
   ASSERT_TRUE(r.ok()) << r.error().message;
-  EXPECT_EQ(r->patch.replacement, "-1.5,  3");
+  EXPECT_EQ(r->patch.replacement, "-1.5,  3.0");  // 3.5 was written with one decimal
   expect_only_patch_changed(r);
 }
 

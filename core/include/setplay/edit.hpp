@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -65,6 +66,29 @@ struct MoveParticipant {
 struct TranslateParticipant {
   ParticipantAddress at;
   double dx = 0, dy = 0;
+};
+
+// The arrow-key move, one rule for every editor (the browser sends it, the terminal editor
+// runs it): a participant's literal points or ptRel offset shift by one nudge along one
+// axis; the other coordinate is not touched, so its text stays as it was (no rounding,
+// no snapping to a grid).
+enum class NudgeSize : std::uint8_t { fine, normal, coarse };
+enum class Direction : std::uint8_t { left, right, up, down };  // screen: up is -y
+// One row per size: its name on the wire and in key sheets, and its metres.
+struct NudgeSizeInfo {
+  NudgeSize size;
+  std::string_view name;
+  double metres;
+};
+inline constexpr NudgeSizeInfo kNudgeSizes[] = {
+    {NudgeSize::fine, "fine", 0.1}, {NudgeSize::normal, "normal", 0.5}, {NudgeSize::coarse, "coarse", 5.0}};
+double nudge_metres(NudgeSize size);
+// The (dx, dy) of one nudge, metres; exactly one of them is non-zero.
+std::pair<double, double> nudge_delta(Direction direction, NudgeSize size);
+struct NudgeParticipant {
+  ParticipantAddress at;
+  Direction direction = Direction::right;
+  NudgeSize size = NudgeSize::normal;
 };
 
 // The handle of a region that a drag moves.
@@ -209,7 +233,7 @@ struct ReplaceNode {
 };
 
 using Command =
-    std::variant<MoveParticipant, TranslateParticipant, MoveRegionHandle, SetStepNumber,
+    std::variant<MoveParticipant, TranslateParticipant, NudgeParticipant, MoveRegionHandle, SetStepNumber,
                  SetLeadPlayer, AddStep, RemoveStep, RenumberSteps, AddParticipant,
                  RemoveParticipant, AddTransition, RemoveTransition, MoveTransition,
                  SetTransitionTarget, SetCondition, SetDirective, RemoveDirective, RenameRole,

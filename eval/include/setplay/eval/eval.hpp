@@ -98,6 +98,12 @@ struct EvalOptions {
   const std::atomic<bool>* cancel = nullptr;  // set: stop soon; evaluate returns nullopt
 };
 
+// The live preview's quick estimate (the browser's and the terminal editor's): trials 0,
+// 1, 2 ... of `c` from `base_seed` until `budget_ms` has passed or `max_trials` ran; at
+// least one trial. nullopt when `stop` (checked before each trial) says a newer edit came.
+std::optional<PlayResult> trials_within(const EvalCase& c, std::uint64_t base_seed, double budget_ms,
+                                        std::uint64_t max_trials, const std::function<bool()>& stop = {});
+
 // One trial of a case: the scenario of `trial_scenario(..., trial)`, frames off.
 TrialResult run_trial(const EvalCase& c, std::uint64_t base_seed, std::uint64_t trial);
 // The base seed a case uses under `options`.

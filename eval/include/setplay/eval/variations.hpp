@@ -35,6 +35,12 @@ struct Variations {
   bool operator==(const Variations&) const = default;
 };
 
+// Whether trials differ by more than their seed (the live estimate says "no variations").
+inline bool varies(const Variations& v) {
+  return v.kick_noise || v.our_jitter > 0 || v.opponent_jitter > 0 || v.behaviour_mix || v.extra_defenders ||
+         v.reaction_delay_cycles > 0;
+}
+
 // Strict, like the scenario decoder: an unknown field, a wrong type or a bad value fails
 // and the failure names the field by its JSON Pointer (`where`: "/variations/ourJitter").
 Result<Variations> decode_variations(const nlohmann::json& variations);

@@ -1,0 +1,41 @@
+// How a figure draws an action: one table for the playbook figures and the terminal's
+// field (render's layout), and the browser (GET /api/profiles, `actions[].arrow`), so
+// that `clear`, `oline`, `intercept`, `receiveBall` ... look the same everywhere (issue 26).
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+#include "setplay/model.hpp"
+
+namespace setplay {
+
+enum class ArrowStyle : std::uint8_t {
+  none,     // not drawn (marking, holding, a line only the opponents decide)
+  pass,     // the ball goes; the player stays
+  run,      // the player goes there
+  dribble,  // the player goes there with the ball
+  shot,     // the ball goes into the opponent goal
+};
+
+enum class ArrowTo : std::uint8_t {
+  none,
+  target,  // the action's players (a pass to them) or its region's centre
+  ball,    // where the transition's pass sends the ball, else where the ball is
+  goal,    // the opponent goal's centre
+};
+
+struct ActionArrow {
+  ActionKind kind;
+  ArrowStyle style;
+  ArrowTo to;
+};
+
+// The row of `kind` (an extension: not drawn). A run or a dribble moves the player: the
+// next action of its directive starts where it ended.
+const ActionArrow& action_arrow(ActionKind kind);
+std::string_view arrow_style_name(ArrowStyle style);  // "none", "pass", "run", "dribble", "shot"
+std::string_view arrow_to_name(ArrowTo to);           // "none", "target", "ball", "goal"
+constexpr bool moves_player(ArrowStyle style) { return style == ArrowStyle::run || style == ArrowStyle::dribble; }
+
+}  // namespace setplay
