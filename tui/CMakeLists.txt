@@ -5,14 +5,14 @@ pkg_check_modules(NCURSESW REQUIRED IMPORTED_TARGET ncursesw)
 
 add_library(setplay_tui STATIC src/grid.cpp src/field_view.cpp src/editor.cpp src/screen.cpp
                                src/preview_player.cpp src/line_diff.cpp src/terminal.cpp
-                               src/formation_editor.cpp)
+                               src/formation_editor.cpp src/keys.cpp)
 target_include_directories(setplay_tui PUBLIC include)
-target_link_libraries(setplay_tui PUBLIC setplay_core setplay_preview setplay_render setplay_team setplay_strategy_edit
+target_link_libraries(setplay_tui PUBLIC setplay_core setplay_preview setplay_eval setplay_render setplay_team setplay_strategy_edit
                                   PRIVATE nlohmann_json::nlohmann_json PkgConfig::NCURSESW)
 target_link_libraries(setplay_tui PRIVATE setplay_warnings)
 
 if(SETPLAY_BUILD_TESTS)
-  add_executable(tui_tests tests/editor_test.cpp tests/formation_test.cpp tests/grid_test.cpp)
+  add_executable(tui_tests tests/editor_test.cpp tests/formation_test.cpp tests/grid_test.cpp tests/keys_test.cpp)
   target_link_libraries(tui_tests PRIVATE setplay_tui GTest::gtest_main setplay_warnings)
   target_compile_definitions(tui_tests PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
   gtest_discover_tests(tui_tests DISCOVERY_TIMEOUT 60)

@@ -5,8 +5,10 @@
 #include <filesystem>
 
 #include "preview_sim/preview.hpp"
+#include "setplay/eval/eval.hpp"
 #include "tui/editor.hpp"
 #include "tui/formation_editor.hpp"
+#include "tui/keys.hpp"
 
 namespace setplay::tui {
 
@@ -14,7 +16,6 @@ std::string player_label(const PlayerRef& ref);  // screen.cpp
 
 namespace {
 
-constexpr double kStep = 0.5;         // metres per arrow key
 constexpr double kDiskPollSeconds = 0.2;
 
 // Binary input is refused before it reaches the screen: a NUL byte or bytes that are
@@ -36,6 +37,9 @@ PlayerRef role_ref(const std::string& role) {
   ref.role = role;
   return ref;
 }
+
+constexpr double kLiveBudgetMs = 15;  // the live estimate's budget per edit
+constexpr std::uint64_t kLiveMaxTrials = 500;
 
 double round_half(double value) { return std::round(value * 2) / 2; }
 
@@ -303,25 +307,21 @@ void Editor::cycle_participant(int delta) {
   scroll_text_to(current->participants[*participant_].span.begin);
 }
 
-void Editor::move_selected(double dx, double dy) {
+void Editor::move_selected(edit::Direction direction, edit::NudgeSize size) {
   const Step* current = step();
-  const render::StepFigure* fig = figure();
-  if (!current || !participant_ || !fig) {
+  if (!current || !participant_) {
     message_ = "select a participant first (Tab)";
     return;
   }
   const Participant& chosen = current->participants[*participant_];
-  std::optional<Vec2> from;
   const std::string label = player_label(chosen.player);
-  for (const auto& player : fig->players)
-    if (player.label == label && player.known) from = player.position;
   edit::ParticipantAddress at{play_index(), static_cast<std::uint32_t>(step_), static_cast<std::uint32_t>(*participant_)};
-  if (from) {
-    const double x = round_half(from->x + dx), y = round_half(from->y + dy);
-    run_command(edit::MoveParticipant{at, x, y}, label + " to (" + print_number(x) + ", " + print_number(y) + ")");
-  } else {
-    run_command(edit::TranslateParticipant{at, dx, dy}, "moved " + label);
-  }
+  // The edit engine's nudge: the browser's arrow keys run the same command.
+  if (!run_command(edit::NudgeParticipant{at, direction, size}, label) || message_is_error_) return;
+  if (const render::StepFigure* fig = figure())
+    for (const auto& player : fig->players)
+      if (player.label == label && player.known)
+        message_ = label + " to (" + print_number(player.position.x) + ", " + print_number(player.position.y) + ")";
 }
 
 void Editor::scroll_text_to(std::uint32_t offset) {
@@ -602,11 +602,62 @@ void Editor::request_quit() {
 }
 
 void Editor::handle(const Key& key) {
+  handle_key(key);
+  // A changed text (or setplay) gets a live run once the screen has shown this key.
+  if (live_ && mode_ != Mode::formation && mode_ != Mode::library &&
+      (live_for_ != text_ || live_status_.empty())) {
+    live_due_ = true;
+    live_wait_ = true;
+  }
+}
+
+void Editor::toggle_live() {
+  live_ = !live_;
+  live_status_.clear();
+  live_for_.clear();
+  message_ = live_ ? "live preview on" : "live preview off";
+  message_is_error_ = false;
+}
+
+void Editor::run_live() {
+  live_due_ = false;
+  live_for_ = text_;
+  redraw_ = true;
+  const Setplay* play = setplay();
+  if (!play) return live_status_.clear();
+  if (has_errors(parsed_.diagnostics)) {
+    live_status_ = "live: the text has errors";
+    return;
+  }
+  const preview::Scenario scenario = scenario_ ? *scenario_ : preview::default_scenario(*play, *profile_);
+  preview::PreviewOptions options;
+  options.profile_override = options_.profile_option;
+  options.frames = false;
+  options.lines = false;
+  options.play_on_after_end = false;
+  const preview::PreviewSummary summary =
+      preview::run_preview_records(*play, scenario, options, [](const preview::TraceRecord&, const std::string&) { return true; });
+  live_status_ = "live: " + std::string(preview::outcome_name(summary.outcome)) + " at " + std::to_string(summary.cycles);
+  eval::EvalCase c;
+  c.setplay = play;
+  c.scenario = scenario;
+  c.variations = variations_;
+  // The same quick estimate as the browser's (eval::trials_within), on a smaller budget:
+  // it runs between keys, on the editor's one thread.
+  if (const auto sums = eval::trials_within(c, eval::base_seed(c, {}), kLiveBudgetMs, kLiveMaxTrials)) {
+    const eval::Interval interval = eval::wilson_interval(sums->finished, sums->trials);
+    const auto pct = [](double v) { return std::to_string(static_cast<int>(std::lround(v * 100))); };
+    live_status_ += " · " + pct(eval::success_rate(*sums)) + " % (" + pct(interval.low) + "-" + pct(interval.high) + " %, " +
+                    std::to_string(sums->trials) + (eval::varies(variations_) ? " trials)" : " runs, no variations)");
+  }
+}
+
+void Editor::handle_key(const Key& key) {
   redraw_ = true;
   if (key.kind == KeyKind::resize) return;
   if (mode_ == Mode::formation && formation_) {
     // The one key sheet (its "Strategy files" lines), as from the setplay panes.
-    if (key.kind == KeyKind::character && key.ch == U'?' && !formation_->dragging()) {
+    if (key.kind == KeyKind::character && action_for(KeyMode::panes, key.ch) == Action::help && !formation_->dragging()) {
       mode_before_prompt_ = mode_;
       mode_ = Mode::help;
       return;
@@ -624,7 +675,7 @@ void Editor::handle(const Key& key) {
     }
     return;
   }
-  if (mode_ != Mode::prompt && mode_ != Mode::help && key.kind == KeyKind::character && key.ch == U'?') {
+  if (mode_ != Mode::prompt && mode_ != Mode::help && key.kind == KeyKind::character && action_for(KeyMode::panes, key.ch) == Action::help) {
     mode_before_prompt_ = mode_;
     mode_ = Mode::help;
     return;
@@ -723,21 +774,23 @@ void Editor::handle_normal(const Key& key) {
   }
   const Setplay* play = setplay();
   const std::uint32_t step_index = static_cast<std::uint32_t>(step_);
-  // Keys that work in every pane.
+  // Keys that work in every pane: tui/src/keys.cpp's table.
   if (key.kind == KeyKind::character) {
-    switch (key.ch) {
-      case U'q': case ctrl('c'): request_quit(); return;
-      case U'u': case ctrl('z'): undo(); return;
-      case ctrl('r'): case ctrl('y'): redo(); return;
-      case U's': case ctrl('s'): save(); return;
-      case U'e': open_external_editor(); return;
-      case U'p': start_preview(); return;
-      case U'[': if (step_ > 0) select_step(step_ - 1); return;
-      case U']': select_step(step_ + 1); return;
-      case U'i': focus_ = focus_ == Focus::inspector ? Focus::field : Focus::inspector; return;
-      case U'g': focus_ = focus_ == Focus::diagnostics ? Focus::field : Focus::diagnostics; return;
-      case U't': focus_ = focus_ == Focus::text ? Focus::field : Focus::text; return;
-      case U'l':
+    if (const auto action = action_for(KeyMode::panes, key.ch)) switch (*action) {
+      case Action::quit: request_quit(); return;
+      case Action::undo: undo(); return;
+      case Action::redo: redo(); return;
+      case Action::save: save(); return;
+      case Action::external_editor: open_external_editor(); return;
+      case Action::preview: start_preview(); return;
+      case Action::live: toggle_live(); return;
+      case Action::previous_step: if (step_ > 0) select_step(step_ - 1); return;
+      case Action::next_step: select_step(step_ + 1); return;
+      case Action::focus_field: focus_ = Focus::field; return;
+      case Action::focus_inspector: focus_ = focus_ == Focus::inspector ? Focus::field : Focus::inspector; return;
+      case Action::focus_problems: focus_ = focus_ == Focus::diagnostics ? Focus::field : Focus::diagnostics; return;
+      case Action::focus_text: focus_ = focus_ == Focus::text ? Focus::field : Focus::text; return;
+      case Action::library:
         if (!library_dir_.empty()) {
           if (dirty()) {
             message_ = "unsaved changes: s saves, u undoes them";
@@ -748,14 +801,14 @@ void Editor::handle_normal(const Key& key) {
           }
         }
         return;
-      case U'n':
+      case Action::add_step:
         if (play) run_command(edit::AddStep{play_index(), play->steps.empty() ? std::nullopt : std::optional<std::uint32_t>(step_index)}, "step added");
         if (play && !has_errors(parsed_.diagnostics)) select_step(setplay()->steps.size() - 1);
         return;
-      case U'D':
+      case Action::remove_step:
         if (step()) run_command(edit::RemoveStep{{play_index(), step_index}}, "step " + std::to_string(step()->id) + " removed");
         return;
-      case U'a':
+      case Action::add_participant:
         if (step())
           prompt("add participant (role)", "", [this, step_index](const std::string& role) {
             if (role.empty()) return;
@@ -763,11 +816,11 @@ void Editor::handle_normal(const Key& key) {
             run_command(edit::AddParticipant{{play_index(), step_index}, role_ref(role), centre.x, centre.y}, role + " added");
           });
         return;
-      case U'd':
+      case Action::remove_participant:
         if (step() && participant_)
           run_command(edit::RemoveParticipant{{play_index(), step_index, static_cast<std::uint32_t>(*participant_)}}, "participant removed");
         return;
-      case U'T':
+      case Action::add_transition:
         if (step())
           prompt("add transition (step id, finish or abort)", "", [this, step_index](const std::string& value) {
             edit::AddTransition command{{play_index(), step_index}, TransitionKind::next_step, 0};
@@ -785,7 +838,7 @@ void Editor::handle_normal(const Key& key) {
             run_command(command, "transition added");
           });
         return;
-      case U'X': {
+      case Action::remove_selected: {
         const auto rows = inspector_rows();
         if (focus_ == Focus::inspector && inspector_row_ < rows.size() && rows[inspector_row_].kind == InspectorRow::Kind::directive)
           remove_directive();
@@ -794,12 +847,12 @@ void Editor::handle_normal(const Key& key) {
         else message_ = "select a transition or a directive in the inspector (i) first";
         return;
       }
-      case U'A': add_directive(); return;
-      case U'{': if (setplay_count() > 1) select_setplay(setplay_ + setplay_count() - 1); else choose_setplay(); return;
-      case U'}': if (setplay_count() > 1) select_setplay(setplay_ + 1); else choose_setplay(); return;
-      case U'S': choose_setplay(); return;
-      case U'N': if (play) run_command(edit::RenumberSteps{play_index()}, "steps renumbered 0, 1, 2 ... (nextSteps follow)"); return;
-      case U'M': mirror(); return;
+      case Action::add_directive: add_directive(); return;
+      case Action::previous_setplay: if (setplay_count() > 1) select_setplay(setplay_ + setplay_count() - 1); else choose_setplay(); return;
+      case Action::next_setplay: if (setplay_count() > 1) select_setplay(setplay_ + 1); else choose_setplay(); return;
+      case Action::choose_setplay: choose_setplay(); return;
+      case Action::renumber: if (play) run_command(edit::RenumberSteps{play_index()}, "steps renumbered 0, 1, 2 ... (nextSteps follow)"); return;
+      case Action::mirror: mirror(); return;
       default: break;
     }
   }
@@ -821,13 +874,13 @@ void Editor::handle_normal(const Key& key) {
     else select_step(step_ + 1);
     return;
   }
-  const double factor = key.shift ? 10 : 1;
+  const edit::NudgeSize size = key.shift ? edit::NudgeSize::coarse : edit::NudgeSize::normal;
   switch (focus_) {
     case Focus::field:
-      if (key.kind == KeyKind::left) move_selected(-kStep * factor, 0);
-      else if (key.kind == KeyKind::right) move_selected(kStep * factor, 0);
-      else if (key.kind == KeyKind::up) move_selected(0, -kStep * factor);
-      else if (key.kind == KeyKind::down) move_selected(0, kStep * factor);
+      if (key.kind == KeyKind::left) move_selected(edit::Direction::left, size);
+      else if (key.kind == KeyKind::right) move_selected(edit::Direction::right, size);
+      else if (key.kind == KeyKind::up) move_selected(edit::Direction::up, size);
+      else if (key.kind == KeyKind::down) move_selected(edit::Direction::down, size);
       return;
     case Focus::inspector: {
       const std::size_t rows = inspector_rows().size();
@@ -907,6 +960,7 @@ void Editor::handle_mouse(const Key& key) {
 // ------------------------------------------------------------------- preview
 void Editor::load_scenario() {
   scenario_.reset();
+  variations_ = {};
   scenario_error_.clear();
   std::filesystem::path sibling(path_);
   if (path_.empty() || sibling.extension() != ".setplay") return;
@@ -924,6 +978,9 @@ void Editor::load_scenario() {
     return;
   }
   scenario_ = std::move(decoded).value();
+  // Its variations, for the live estimate (a file eval refuses has none here: the
+  // preview runs it all the same).
+  if (Result<eval::ScenarioFile> file = eval::parse_scenario_file(*text)) variations_ = std::move(file->variations);
 }
 
 void Editor::start_preview() {
@@ -967,23 +1024,24 @@ void Editor::handle_preview(const Key& key) {
   }
   const std::size_t last = preview_->frames.empty() ? 0 : preview_->frames.size() - 1;
   const std::size_t jump = key.shift ? 10 : 1;
-  if (key.kind == KeyKind::escape || (key.kind == KeyKind::character && (key.ch == U'p' || key.ch == U'q'))) {
+  const auto action = key.kind == KeyKind::character ? action_for(KeyMode::preview, key.ch) : std::nullopt;
+  if (key.kind == KeyKind::escape || action == Action::close_preview) {
     mode_ = Mode::normal;
     preview_playing_ = false;
     message_ = "preview closed";
     return;
   }
   if (key.kind == KeyKind::character) {
-    switch (key.ch) {
-      case U' ':
+    if (action) switch (*action) {
+      case Action::play_pause:
         if (preview_frame_ >= last) preview_frame_ = 0;
         preview_playing_ = !preview_playing_;
         preview_clock_ = host_.now_seconds();
         break;
-      case U'.': preview_playing_ = false; preview_frame_ = std::min(last, preview_frame_ + 1); break;
-      case U',': preview_playing_ = false; preview_frame_ = preview_frame_ > 0 ? preview_frame_ - 1 : 0; break;
-      case U'+': case U'=': preview_speed_ = std::min(16.0, preview_speed_ * 2); break;
-      case U'-': preview_speed_ = std::max(0.125, preview_speed_ / 2); break;
+      case Action::cycle_forward: preview_playing_ = false; preview_frame_ = std::min(last, preview_frame_ + 1); break;
+      case Action::cycle_back: preview_playing_ = false; preview_frame_ = preview_frame_ > 0 ? preview_frame_ - 1 : 0; break;
+      case Action::faster: preview_speed_ = std::min(16.0, preview_speed_ * 2); break;
+      case Action::slower: preview_speed_ = std::max(0.125, preview_speed_ / 2); break;
       default: break;
     }
     return;
@@ -1000,6 +1058,9 @@ void Editor::tick() {
     redraw_ = true;
     return;
   }
+  // The first tick after a key lets the screen show it; the next one runs the live preview.
+  if (live_wait_) live_wait_ = false;
+  else if (live_due_ && live_ && (mode_ == Mode::normal || mode_ == Mode::preview)) run_live();
   const double now = host_.now_seconds();
   if (now - last_disk_check_ >= kDiskPollSeconds) {
     last_disk_check_ = now;
@@ -1018,6 +1079,7 @@ void Editor::tick() {
 }
 
 int Editor::timeout_ms() const {
+  if (live_due_) return 0;  // the live run waits only for the screen, not for a key
   if (mode_ == Mode::preview && preview_playing_ && preview_) {
     const double per_frame = preview_->cycle_seconds / preview_speed_;
     const double left = preview_clock_ + per_frame - host_.now_seconds();

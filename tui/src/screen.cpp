@@ -5,6 +5,7 @@
 
 #include "tui/editor.hpp"
 #include "tui/formation_editor.hpp"
+#include "tui/keys.hpp"
 #include "tui/line_diff.hpp"
 
 namespace setplay::tui {
@@ -161,7 +162,7 @@ std::string Editor::keys_hint() const {
   switch (focus_) {
     case Focus::field:
       // The most used first: at 80 columns the end is cut.
-      return several + "Tab player  arrows move (Shift x10)  [ ] step  u undo  s save  p preview  ? keys  q quit  e $EDITOR  n/D step  a/d player  T transition  N renumber  M mirror  i g t panes";
+      return several + field_hint();
     case Focus::inspector: {
       const auto rows = inspector_rows();
       const bool on_directive = inspector_row_ < rows.size() && rows[inspector_row_].kind == InspectorRow::Kind::directive;
@@ -245,6 +246,16 @@ void Editor::render_status(Grid& grid) const {
     grid.put(std::min(grid.width() - 1, static_cast<int>(line.size())), h - 2, U'_', Style::key);
   } else {
     grid.text(0, h - 2, message_, message_is_error_ ? Style::error : Style::normal);
+    // The live preview's outcome and estimate, at the row's end (after a long message).
+    if (!live_status_.empty() && (mode_ == Mode::normal || mode_ == Mode::preview)) {
+      const auto cells = [](const std::string& text) {
+        int n = 0;
+        for (std::size_t pos = 0; pos < text.size(); ++n) decode_utf8(text, pos);
+        return n;
+      };
+      const int x = std::max(cells(message_) + 2, grid.width() - cells(live_status_) - 1);
+      if (x < grid.width()) grid.text(x, h - 2, fit(live_status_, grid.width() - x, options_.ascii), Style::dim);
+    }
   }
   grid.fill({0, h - 1, grid.width(), 1}, U' ', Style::status);
   grid.text(0, h - 1, fit(keys_hint(), grid.width(), options_.ascii), Style::status);
@@ -420,7 +431,15 @@ void Editor::render_conflict(Grid& grid) const {
 void Editor::render_library(Grid& grid) const {
   const bool ascii = options_.ascii;
   grid.fill({0, 0, grid.width(), 1}, U' ', Style::title);
-  grid.text(0, 0, " setplay tui  library " + library_dir_ + "  (" + std::to_string(library_files_.size()) + " setplays)", Style::title);
+  // Strategy files are listed too, but they are not setplays (issue 26).
+  const auto strategies = static_cast<std::size_t>(std::count_if(library_files_.begin(), library_files_.end(), [](const std::string& f) {
+    return f.ends_with(".strategy.json");
+  }));
+  const std::size_t setplays = library_files_.size() - strategies;
+  const auto plural = [](std::size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); };
+  grid.text(0, 0, " setplay tui  library " + library_dir_ + "  (" + plural(setplays, "setplay", "setplays") +
+                      (strategies ? ", " + plural(strategies, "strategy file", "strategy files") : std::string()) + ")",
+            Style::title);
   const Rect list{0, 1, grid.width(), grid.height() - 3};
   grid.frame(list, "Library", Style::focus_frame, ascii);
   const int visible = list.height - 2;
@@ -438,32 +457,9 @@ void Editor::render_library(Grid& grid) const {
 }
 
 void Editor::render_help(Grid& grid) const {
-  static const char* const sheet[] = {
-      "Key sheet (any key closes)",
-      "",
-      "Everywhere        ?  this sheet         q Ctrl-C  quit (asks when there are unsaved changes)",
-      "Selection         Tab Shift-Tab  next / previous participant      [ ] PgUp PgDn  previous / next step",
-      "                  mouse click  select a player or a step    mouse drag  move a player (one undo step)",
-      "Moving            arrows  0.5 m     Shift+arrows  5 m",
-      "Setplays          { }  previous / next setplay of the file    S  choose one by number or name",
-      "Steps             n  add a step (copy of this one)    D  remove this step (nextSteps to it go too)",
-      "                  N  renumber the steps 0, 1, 2 ... (nextSteps follow)    M  mirror left <-> right (:invertible only)",
-      "Participants      a  add (asks the role)    d  remove the selected one",
-      "Transitions       T  add (asks: step id, finish or abort)    in the inspector: R retarget, X remove",
-      "Directives        in the inspector, on a transition or a directive: A add one (text);  on a directive: Enter edit, X remove",
-      "Undo              u Ctrl-Z  undo     Ctrl-R Ctrl-Y  redo",
-      "Panes             i inspector (Enter edits the field)   g diagnostics (Enter jumps)   t text   Esc field",
-      "Files             s Ctrl-S  save (atomic; a file changed on disk is never overwritten silently)",
-      "                  e  edit the text in $EDITOR, re-read on return     l  back to the library",
-      "Preview           p  run it: Space play/pause  . , one cycle  Left/Right scrub (Shift 10)  + - speed  Home End",
-      "Library           Up/Down  Enter open  n new from the template  c duplicate  D delete (asks)",
-      "Strategy files    Tab Shift-Tab  positioning   arrows  its home (Shift x10)   b  the arrows move the ball   + -  priority",
-      "                  mouse drag  a home, a corner of the selected region or the ball (one undo step)   f  formation",
-      "                  x X  y Y  the selected attraction -/+ 0.1 on x, on y",
-      "                  u  undo   U Ctrl-R  redo   s  save   l  library",
-  };
+  const std::vector<std::string> sheet = key_sheet();
   int y = 0;
-  for (const char* line : sheet) {
+  for (const std::string& line : sheet) {
     grid.text(1, y, line, y == 0 ? Style::title : Style::normal, grid.width() - 2);
     ++y;
   }

@@ -85,6 +85,41 @@ TEST_F(EditorTest, ALargeTerminalGivesTheFieldMoreRoomAndKeepsTheTextView) {
   EXPECT_NE(screen(editor, 200, 60).find("Text"), std::string::npos);
 }
 
+// Issue 26 F4: Right on (-6.8, 1.39) gave (-6.5, 1.5) here and (-6.3, 1.4) in the browser.
+TEST_F(EditorTest, ArrowAlongXMovesByTheEnginesStepAndLeavesYAsWritten) {
+  std::string text = corner;
+  const std::string before = "(at receiver (pt :x 40 :y 25))";
+  text.replace(text.find(before), before.size(), "(at receiver (pt :x -6.8 :y 1.39))");
+  host.files["lib/odd.setplay"] = text;
+  host.versions["lib/odd.setplay"] = 1;
+  Editor editor = open("lib/odd.setplay");
+  editor.handle(Key::of(KeyKind::tab));  // receiver
+  editor.handle(Key::of(KeyKind::right));
+  EXPECT_NE(editor.text().find("(at receiver (pt :x -6.3 :y 1.39))"), std::string::npos) << editor.text();
+  editor.handle(Key::of(KeyKind::down));
+  EXPECT_NE(editor.text().find("(at receiver (pt :x -6.3 :y 1.89))"), std::string::npos) << editor.text();
+}
+
+// Issue 26: the outcome and the estimate on the status line after each key that edits.
+TEST_F(EditorTest, TheLivePreviewPutsTheOutcomeAndAnEstimateOnTheStatusLine) {
+  host.files["lib/corner.scenario.json"] = read_source("setplays/thesis_corner.scenario.json");
+  Editor editor = open();
+  editor.handle(Key::of(KeyKind::tab));
+  editor.handle(Key::of(KeyKind::right));
+  EXPECT_EQ(editor.timeout_ms(), 0) << "the live run waits for the screen only";
+  editor.tick();  // the screen shows the key first
+  EXPECT_EQ(editor.live_status(), "");
+  editor.tick();
+  EXPECT_EQ(editor.live_status().rfind("live: finished at ", 0), 0u) << editor.live_status();
+  EXPECT_NE(editor.live_status().find(" trials)"), std::string::npos) << editor.live_status();
+  EXPECT_NE(screen(editor).find(editor.live_status()), std::string::npos) << screen(editor);
+  // v turns it off: nothing runs, nothing is shown.
+  type(editor, "v");
+  editor.tick();
+  editor.tick();
+  EXPECT_EQ(editor.live_status(), "");
+}
+
 TEST_F(EditorTest, TooSmallTerminalSaysSo) {
   Editor editor = open();
   EXPECT_NE(screen(editor, 40, 10).find("terminal too small: 40x10"), std::string::npos);

@@ -13,6 +13,7 @@
 
 #include "render/svg.hpp"
 #include "setplay/edit.hpp"
+#include "setplay/eval/variations.hpp"
 #include "setplay/setplay.hpp"
 #include "setplay/support/result.hpp"
 #include "tui/field_view.hpp"
@@ -102,7 +103,8 @@ class Editor {
   Result<void> open(const std::string& path);
 
   void handle(const Key& key);
-  void tick();                      // polls the file on disk, advances the preview
+  void tick();                      // polls the file on disk, advances the preview, runs the live preview
+  const std::string& live_status() const { return live_status_; }  // "" when off or not run yet
   int timeout_ms() const;           // how long the main loop may wait for a key
   bool quit_requested() const { return quit_; }
   bool wants_redraw() const { return redraw_; }
@@ -160,7 +162,7 @@ class Editor {
   const render::StepFigure* figure() const;
   void select_step(std::size_t index);
   void cycle_participant(int delta);
-  void move_selected(double dx, double dy);
+  void move_selected(edit::Direction direction, edit::NudgeSize size);
   void handle_mouse(const Key& key);
   void jump_to_diagnostic();
   void scroll_text_to(std::uint32_t offset);
@@ -240,6 +242,18 @@ class Editor {
   std::optional<preview::Scenario> scenario_;
   std::string scenario_path_, scenario_error_;
   void load_scenario();
+
+  eval::Variations variations_;  // the sibling scenario's, for the live estimate
+
+  // The live preview (`v` turns it off): after a key changes the text, once the screen
+  // shows the key's effect and no other key waits, one run to the setplay's end and a
+  // quick estimate, on the status line.
+  bool live_ = true;
+  bool live_due_ = false, live_wait_ = false;
+  std::string live_for_, live_status_;
+  void handle_key(const Key& key);
+  void toggle_live();
+  void run_live();
 
   // preview
   std::optional<PreviewRun> preview_;
