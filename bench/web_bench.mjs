@@ -8,7 +8,9 @@
 //     its text was written counts as skipped);
 //  2. POST /api/parse latency with 50 concurrent clients (p50, p99), target p99 <= 5 ms;
 //  3. preview stream delivery to 20 concurrent clients, frames/s each, target >= 30;
-//  4. total page weight before compression, target <= 600 KB.
+//  4. total page weight before compression, target <= 600 KB;
+//  5. the live preview (issue 26): drag-to-text with it on and off, edit -> overlay drawn
+//     (p50, p99; target 100 ms), and the cold open.
 import { mkdtempSync, writeFileSync, rmSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, dirname, resolve } from 'node:path';
@@ -51,6 +53,9 @@ function twentySteps() {
 const library = mkdtempSync(join(tmpdir(), 'setplay-bench-'));
 const text = twentySteps();
 writeFileSync(join(library, 'bench20.setplay'), text);
+// Its own scenario: the live estimate draws these variations for the field's scenario.
+writeFileSync(join(library, 'bench20.scenario.json'), JSON.stringify({ profile: 'rcss2d',
+  variations: { kickNoise: { kickDirectionDeg: 4, kickSpeedFraction: 0.05 }, ourJitter: 0.5 } }));
 const server = await startServer(library);
 const base = server.url.replace(/\/$/, '');
 const results = {};
@@ -72,6 +77,8 @@ try {
     });
     await page.goto(server.url + '?file=bench20');
     await page.waitForFunction(() => { const s = window.setplayEditor?.store.getState(); return s?.model && s.modelVersion === s.version; }, null, { timeout: 20000 });
+    // Cold open: navigation start -> the model of the text in the page (a fresh profile).
+    results.coldOpen = await page.evaluate(() => performance.now());
     await page.waitForTimeout(500);
     // Snapshot before the drag, which sends its own API requests.
     results.pageWeight = { static: weights.static, api: weights.api, files: weights.files.slice() };
@@ -116,7 +123,37 @@ try {
       svg.dispatchEvent(new PointerEvent('pointerup', opts(start)));
       return out;
     }, role);
+    // With the live preview on (the default) and off, in the same run.
     results.drag = summary(await syntheticDrag('pivot'));
+    await undoAll();
+    await page.evaluate(() => window.setplayEditor.player.setLive(false));
+    results.dragLiveOff = summary(await syntheticDrag('pivot'));
+    await undoAll();
+    await page.evaluate(() => window.setplayEditor.player.setLive(true));
+    // Edit -> overlay: an arrow key on a player, then the live answer for that text drawn.
+    results.overlay = summary(await page.evaluate(async () => {
+      const { store } = window.setplayEditor;
+      store.dispatch({ selection: { step: 10, transition: null, item: null } });
+      await new Promise((r) => setTimeout(r, 300));
+      const out = [];
+      for (let i = 0; i < 60; i++) {
+        const el = document.querySelector('svg.field .player[data-role="pivot"]');
+        el.focus();
+        const before = store.getState().version;
+        const t0 = performance.now();
+        el.dispatchEvent(new KeyboardEvent('keydown', { key: i % 2 ? 'ArrowLeft' : 'ArrowRight', bubbles: true }));
+        const t1 = await new Promise((resolve) => {
+          const check = (s) => s.version > before && s.live?.result && s.live.version === s.version && !s.live.pending;
+          const done = () => requestAnimationFrame(() => resolve(performance.now()));
+          const un = store.subscribe((s) => { if (check(s)) { un(); done(); } });
+          setTimeout(() => { un(); resolve(null); }, 3000);
+        });
+        if (t1 !== null) out.push(t1 - t0);
+        await new Promise((r) => setTimeout(r, 150));
+      }
+      return out;
+    }));
+    results.overlayServer = await page.evaluate(() => window.setplayEditor.store.getState().live?.result?.ms);
     await undoAll();
     results.dragBench = summary(await syntheticDrag('sub'));
     results.dragBenchText = await page.evaluate(() => window.setplayEditor.store.getState().text);
@@ -234,7 +271,10 @@ try {
 
 const pw = results.pageWeight;
 console.log('web_bench (loopback, 2-core machine)');
-console.log(`drag-to-text latency, 20-step setplay: p50 ${ms(results.drag.p50)}  p99 ${ms(results.drag.p99)}  mean ${ms(results.drag.mean)}  (n=${results.drag.n}; target <= 16 ms)`);
+console.log(`drag-to-text latency, 20-step setplay, live preview on: p50 ${ms(results.drag.p50)}  p99 ${ms(results.drag.p99)}  mean ${ms(results.drag.mean)}  (n=${results.drag.n}; target <= 16 ms)`);
+console.log(`  live preview off: p50 ${ms(results.dragLiveOff.p50)}  p99 ${ms(results.dragLiveOff.p99)}  mean ${ms(results.dragLiveOff.mean)}  (n=${results.dragLiveOff.n})`);
+console.log(`edit -> live overlay drawn (arrow key, 20-step play): p50 ${ms(results.overlay.p50)}  p99 ${ms(results.overlay.p99)}  max ${ms(results.overlay.max)}  (n=${results.overlay.n}; target <= 100 ms; server: preview ${results.overlayServer?.preview} ms, with the estimate ${results.overlayServer?.total} ms)`);
+console.log(`cold open (navigation -> model in the page): ${ms(results.coldOpen)}`);
 console.log(`  from the bench (synthetic): p50 ${ms(results.dragBench.p50)}  p99 ${ms(results.dragBench.p99)}  mean ${ms(results.dragBench.mean)}  (n=${results.dragBench.n}; participant kept: ${/\(at sub \(pt /.test(results.dragBenchText) ? 'yes' : 'NO'})`);
 console.log(`  mouse events every 16 ms: p50 ${ms(results.dragMouse.p50)}  p99 ${ms(results.dragMouse.p99)}  mean ${ms(results.dragMouse.mean)}  (n=${results.dragMouse.n} of ${results.dragMouse.moves} pointermove events, ${results.dragMouse.skipped} superseded)`);
 if (process.argv.includes('--drag-only')) process.exit(0);

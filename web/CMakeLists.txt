@@ -55,4 +55,6 @@ if(TARGET setplay)
   setplay_browser_test(web_eval eval.mjs 300)
   # The formation editor: a home, region corners and an attraction handle dragged at 16 ms, the ball and its targets, priority, save, undo, conflicts (issue 14).
   setplay_browser_test(web_formation formation.mjs 300)
+  # What a new user tripped on: arrow keys, a saved copy, the server back, strategy files (issue 26).
+  setplay_browser_test(web_findings findings.mjs 300)
 endif()

@@ -42,8 +42,8 @@ export function createApi({ fetch: fetchImpl = globalThis.fetch?.bind(globalThis
     return res;
   }
 
-  async function request(method, path, { json, body, headers = {}, raw = false } = {}) {
-    const init = { method, headers: { ...headers } };
+  async function request(method, path, { json, body, headers = {}, raw = false, signal } = {}) {
+    const init = { method, headers: { ...headers }, signal };
     if (json !== undefined) {
       init.body = JSON.stringify(json);
       init.headers['Content-Type'] = 'application/json';
@@ -127,6 +127,8 @@ export function createApi({ fetch: fetchImpl = globalThis.fetch?.bind(globalThis
     libraryEvents: () => new ES(base + '/api/library/events'),
 
     startPreview: (request_) => request('POST', '/api/preview', { json: request_ }),
+    // The live preview of a preview request with a `session` (docs/api.md, POST /api/live).
+    live: (request_, signal) => request('POST', '/api/live', { json: request_, signal }),
     previewEvents: (events, rate) => new ES(base + events + (rate != null ? `?rate=${rate}` : '')),
 
     // An evaluation (docs/api.md, "Evaluation"): {id, events}; its stream; cancelling it.
@@ -142,6 +144,7 @@ export function normalizeProfiles(raw) {
   for (const p of (raw && raw.profiles) || []) profiles.set(p.name, p);
   return {
     defaultProfile: (raw && raw.defaultProfile) || 'rcss2d',
+    nudge: (raw && raw.nudge) || {},  // the edit engine's arrow-key steps, metres by size
     profiles,
     playModes: (raw && raw.playModes) || [],
     actions: (raw && raw.actions) || [],

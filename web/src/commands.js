@@ -159,6 +159,14 @@ export function moveParticipant(ctx, { step, index, x, y, group }) {
   return runEdit(ctx, (state) => participantMove(state, step, index, x, y), { group, light: true });
 }
 
+// An arrow key on a participant: the edit engine's nudge (the terminal editor's too), one
+// step along one axis, the other coordinate's text untouched. Each key counts: a nudge
+// sent for an older text is sent again for the current one (runEdit).
+export function nudgeParticipant(ctx, { step, index, direction, size, group }) {
+  return runEdit(ctx, (state) => ({ type: 'nudgeParticipant', setplay: state.selection.setplay, step, participant: index, direction, size }),
+    { group, light: true });
+}
+
 // ------------------------------------------------------------- a drag shown at once
 // A drag must show in the text within a frame, faster than a round trip to the engine.
 // For a participant at a literal point, the engine's patch is known in advance: the

@@ -67,8 +67,10 @@ export function createDiagnosticsPanel(container, store, { reveal }) {
   function render() {
     const st = store.getState();
     const { own, target, rules, label } = splitDiagnostics(st);
-    const errors = own.filter(([d]) => d.severity === 'error').length;
-    const warnings = own.length - errors;
+    // The headline counts every item listed, the target's too: "No problems" over a red
+    // item of the target's would say the opposite of the list (issue 26, F13).
+    const errors = st.diagnostics.filter((d) => d.severity === 'error').length;
+    const warnings = st.diagnostics.length - errors;
     summary.className = 'diag-summary ' + (errors ? 'has-errors' : warnings ? 'has-warnings' : 'clean');
     const count = (what) => target.filter(([, , r]) => exportDoes(r) === what).length;
     const refused = count('refuses');

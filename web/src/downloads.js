@@ -1,12 +1,18 @@
 // Getting a play out of the page: the text as a .setplay file or on the clipboard, and
 // the playbook figure (the one `setplay render` draws) as SVG or PNG.
 import { downloadText, downloadBlob } from './dom.js';
+import { isStrategyName } from './api.js';
 
 const baseName = (st) => st.file.name || st.model?.setplays?.[st.selection.setplay]?.name || 'setplay';
 
+// A strategy file downloads as itself, NAME.strategy.json (issue 26, F7).
+export function textFileName(st) {
+  return isStrategyName(st.file.name) ? st.file.name + '.json' : baseName(st) + '.setplay';
+}
+
 export function downloadSetplayText(st) {
-  const name = baseName(st) + '.setplay';
-  downloadText(name, st.text, 'text/plain;charset=utf-8');
+  const name = textFileName(st);
+  downloadText(name, st.text, isStrategyName(st.file.name) ? 'application/json;charset=utf-8' : 'text/plain;charset=utf-8');
   return name;
 }
 

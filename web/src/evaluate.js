@@ -4,6 +4,7 @@
 // as a bar chart, the step funnel and a heat map of where trials failed. Clicking a
 // cause plays its first trial in the preview player (the preview route's `trial`).
 import { h, s } from './dom.js';
+import { isDirty } from './store.js';
 
 // "ballLost (tackle) in step 0", as the CLI's table says it (eval::describe).
 export function describeFailure(f) {
@@ -94,6 +95,18 @@ function heatMap(play, profile) {
     s('title', {}, `${n} failed trial${n === 1 ? '' : 's'} here`)));
   }
   return svg;
+}
+
+// The `setplay eval` command that repeats a run, as it can be pasted in the library
+// folder: the file, the scenario the server used (its label, as the result names it), the
+// trials and a seed when one was given. A text not saved under a name goes through stdin.
+export function cliTwin({ fileName, scenario, trials, seed }) {
+  const quote = (w) => (/^[\w.@%+=:,/-]+$/.test(w) ? w : `'${w.replaceAll("'", "'\\''")}'`);
+  const words = ['setplay', 'eval', fileName ? quote(fileName) : '-'];
+  if (scenario && scenario.endsWith('.scenario.json')) words.push('--scenario', quote(scenario));
+  words.push('--trials', String(trials));
+  if (seed !== null && seed !== undefined) words.push('--seed', String(seed));
+  return words.join(' ') + (fileName ? '' : ' < TEXT');
 }
 
 export function createEvaluatePanel(container, store, api, { openTrial, notify = () => {} } = {}) {
@@ -195,7 +208,10 @@ export function createEvaluatePanel(container, store, api, { openTrial, notify =
       const left = d.secondsLeft != null && d.done < d.total ? ` · ${Math.ceil(d.secondsLeft)} s left` : '';
       progressText.textContent = `${d.done} / ${d.total} trials · ${Math.round(d.trialsPerSecond)} trials/s${left}`;
     });
-    on('result', (d) => { finish(); showResult(d, scenario, seed); });
+    // The twin runs the file on disk: a name only when it has one, a note when the page's
+    // text is not what is saved.
+    const twin = { file: st.file.name && !st.file.isNew ? st.file.name + '.setplay' : null, unsaved: isDirty(st) || !!st.file.isNew };
+    on('result', (d) => { finish(); showResult(d, scenario, seed, twin); });
     on('cancelled', (d) => { finish(); progressText.textContent = `cancelled after ${d.done} of ${d.total} trials`; });
     on('error', (d) => {
       if (!d) { if (source?.readyState === 2) { finish(); progressText.textContent = 'the evaluation stream closed'; } return; }
@@ -231,8 +247,10 @@ export function createEvaluatePanel(container, store, api, { openTrial, notify =
     }
   }
 
-  function showResult(result, scenario, seed) {
+  function showResult(result, scenario, seed, twin = { file: null, unsaved: true }) {
     const st = store.getState();
+    const twinFile = twin.file;
+    const twinNote = twin.file && twin.unsaved ? ', once the text is saved' : '';
     const plays = result.plays.map((play) => {
       const profile = st.profiles?.profiles.get(play.field);
       const [low, high] = play.interval95;
@@ -249,7 +267,8 @@ export function createEvaluatePanel(container, store, api, { openTrial, notify =
             h('div', { class: 'sub' }, 'Step funnel'), funnel(play)),
           h('div', {}, h('div', { class: 'sub' }, 'Where trials failed'), heatMap(play, profile))));
     });
-    results.replaceChildren(...plays, h('div', { class: 'muted small eval-seed' }, `scenario ${result.plays[0]?.scenario ?? ''}, seed ${result.plays[0]?.seed ?? ''}: trial i draws from seed + i; the CLI twin is setplay eval --trials ${result.trials}${seed !== null ? ' --seed ' + seed : ''}`));
+    results.replaceChildren(...plays, h('div', { class: 'muted small eval-seed' }, `scenario ${result.plays[0]?.scenario ?? ''}, seed ${result.plays[0]?.seed ?? ''}: trial i draws from seed + i; the CLI twin (in the library folder${twinNote}) is `,
+      h('code', { class: 'cli-twin' }, cliTwin({ fileName: twinFile, scenario: result.plays[0]?.scenario, trials: result.trials, seed }))));
   }
 
   function openCause(play, failure, scenario) {

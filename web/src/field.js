@@ -11,7 +11,7 @@ import { regionAt } from './geometry.js';
 import { drawPitch as drawPitchOf, fieldPoint } from './pitch.js';
 import {
   moveParticipant, showPredictedMove, confirmMove, moveRegionHandle, participantsOf, moveBall, addOpponent, moveOpponent,
-  removeOpponent, resetScenario, reportEditError, trackEdit,
+  removeOpponent, resetScenario, reportEditError, trackEdit, nudgeParticipant,
 } from './commands.js';
 import { freeSpot, createPicker } from './placement.js';
 import { createArrowTool } from './arrow_tool.js';
@@ -89,7 +89,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       s('marker', { id: 'head-' + k, viewBox: '0 0 10 10', refX: 8, refY: 5, markerWidth: 5, markerHeight: 5, orient: 'auto-start-reverse' },
         s('path', { d: 'M 0 0 L 10 5 L 0 10 z', fill: color }))));
   const layers = {};
-  for (const name of ['pitch', 'named', 'regions', 'arrows', 'players', 'scenario', 'ball', 'handles']) layers[name] = s('g', { class: 'layer-' + name });
+  for (const name of ['pitch', 'named', 'live', 'regions', 'arrows', 'players', 'scenario', 'ball', 'handles']) layers[name] = s('g', { class: 'layer-' + name });
   svg.append(defs, ...Object.values(layers));
   container.append(toolbar, svg);
 
@@ -244,20 +244,41 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       layers.arrows.append(s('path', { d: dpath, class: 'arrow ' + ARROW_STYLE[type], 'marker-end': `url(#head-${type})`, 'vector-effect': 'non-scaling-stroke' },
         s('title', {}, label)));
     };
+    // Drawn as core's arrow table says (GET /api/profiles, actions[].arrow), as the
+    // playbook figures and the terminal draw them: a run or a dribble moves the player.
+    const arrows = new Map((st.profiles?.actions || []).map((a) => [a.name, a.arrow]));
+    const STYLE_TYPE = { pass: 'pass', run: 'run', dribble: 'dribble', shot: 'shoot' };
+    const VERB = { pass: 'passes', run: 'runs', dribble: 'dribbles', shot: 'shoots' };
     for (const ti of transitionIndices) {
-      (step.transitions[ti].directives || []).forEach((dir, di) => {
+      const directives = step.transitions[ti].directives || [];
+      // Where the transition's pass sends the ball: intercept and receiveBall run there.
+      let ballTarget = null;
+      const findBall = (action, path) => {
+        if (ballTarget) return;
+        if (['bto', 'clear', 'dribble'].includes(action.action)) {
+          ballTarget = action.players?.length ? posOf(action.players[0]) : action.region ? regionAt(st, [...path, 'region']).center : null;
+        }
+        (action.actions || []).forEach((inner, k) => findBall(inner, [...path, 'actions', k]));
+      };
+      directives.forEach((dir, di) => { if (dir.kind === 'do') dir.actions.forEach((a, ai) => findBall(a, [...base, ti, 'directives', di, 'actions', ai])); });
+      const ball = ballTarget || ballPosition(st)?.at || null;
+      directives.forEach((dir, di) => {
         if (dir.kind !== 'do') return;
         for (const actor of dir.players) {
-          const from = posOf(actor);
+          let from = posOf(actor);
+          const who = playerLabel(actor);
           const visit = (action, path) => {
-            const name = action.action;
-            const target = action.players?.length ? posOf(action.players[0]) : action.region ? regionAt(st, [...path, 'region']).center : null;
-            const who = playerLabel(actor);
-            if (name === 'bto') arrow(from, target, 'pass', `${who} passes`);
-            else if (name === 'pos' || name === 'oline' || name === 'moveToOffSideLine') arrow(from, target, 'run', `${who} runs`);
-            else if (name === 'dribble') arrow(from, target, 'dribble', `${who} dribbles`);
-            else if (name === 'shoot') arrow(from, { x: L / 2, y: 0 }, 'shoot', `${who} shoots`);
             (action.actions || []).forEach((inner, k) => visit(inner, [...path, 'actions', k]));
+            const drawn = arrows.get(action.action);
+            if (!drawn || drawn.style === 'none') return;
+            const targets = drawn.to === 'goal' ? [{ x: L / 2, y: 0 }]
+              : drawn.to === 'ball' ? [ball]
+              : drawn.to === 'target' ? [...(action.players || []).map(posOf), action.region ? regionAt(st, [...path, 'region']).center : null]
+              : [];
+            for (const to of targets.filter(Boolean)) {
+              arrow(from, to, STYLE_TYPE[drawn.style], `${who} ${VERB[drawn.style]}`);
+              if (drawn.style === 'run' || drawn.style === 'dribble') from = to;
+            }
           };
           dir.actions.forEach((action, ai) => visit(action, [...base, ti, 'directives', di, 'actions', ai]));
         }
@@ -307,19 +328,23 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       };
     });
     const signature = unit + '#' + items.map((i) => [i.p.index, i.cls, i.label, i.tagText, i.invalid ? i.invalid.message : ''].join('~')).join('|');
+    const r = 1.6 * unit;
+    const places = labelPlaces(items, r, 2.1 * unit);
+    const placeLabel = (text, at) => { text.setAttribute('x', at.x); text.setAttribute('y', at.y); text.setAttribute('text-anchor', at.anchor); };
     if (signature === playersSignature && layers.players.children.length === items.length) {
       items.forEach((i, k) => {
         const g = layers.players.children[k];
         g.setAttribute('transform', `translate(${i.pos.x} ${i.pos.y})`);
         g.setAttribute('aria-label', i.aria);
         g.firstChild.textContent = i.title;
+        const name = g.querySelector('text.name');
+        if (name) placeLabel(name, places[k]);
       });
       return parts;
     }
     playersSignature = signature;
     layers.players.replaceChildren();
-    const r = 1.6 * unit;
-    for (const i of items) {
+    for (const [k, i] of items.entries()) {
       const g = s('g', {
         class: i.cls, transform: `translate(${i.pos.x} ${i.pos.y})`, tabindex: 0, role: 'button',
         'aria-label': i.aria, dataset: { drag: 'participant', index: i.p.index, role: i.label },
@@ -327,11 +352,32 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       s('title', {}, i.title),
       i.p.isLead ? s('circle', { r: r * 1.45, class: 'lead-ring', 'vector-effect': 'non-scaling-stroke' }) : null,
       s('circle', { r, class: 'body', 'vector-effect': 'non-scaling-stroke' }),
-      s('text', { y: r * 2.3, 'font-size': 2.1 * unit, 'text-anchor': 'middle', class: 'name', 'stroke-width': 0.3 * unit }, i.label),
+      s('text', { x: places[k].x, y: places[k].y, 'font-size': 2.1 * unit, 'text-anchor': places[k].anchor, class: 'name', 'stroke-width': 0.3 * unit }, i.label),
       i.tagText ? s('text', { y: -r * 1.65, 'font-size': 1.6 * unit, 'text-anchor': 'middle', class: 'tag', 'stroke-width': 0.25 * unit }, i.tagText) : null);
       layers.players.append(g);
     }
     return parts;
+  }
+
+  // Where each player's name goes, relative to the player: below it unless that box
+  // overlaps a name already placed or another player, then right, left, above (issue 26:
+  // labels of players close together overlapped). Boxes are estimated from the font size.
+  function labelPlaces(items, r, size) {
+    const placed = [];
+    const bodies = items.map((i) => ({ x0: i.pos.x - r, x1: i.pos.x + r, y0: i.pos.y - r, y1: i.pos.y + r }));
+    const hits = (a, b) => a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+    return items.map((i, k) => {
+      const w = 0.6 * size * i.label.length, hgt = size;
+      const options = [
+        { x: 0, y: r * 2.3, anchor: 'middle', box: [-w / 2, w / 2, r * 2.3 - hgt * 0.8, r * 2.3 + hgt * 0.2] },
+        { x: r * 1.25, y: size * 0.35, anchor: 'start', box: [r * 1.25, r * 1.25 + w, -hgt * 0.45, hgt * 0.55] },
+        { x: -r * 1.25, y: size * 0.35, anchor: 'end', box: [-r * 1.25 - w, -r * 1.25, -hgt * 0.45, hgt * 0.55] },
+        { x: 0, y: -r * 1.4 - (i.tagText ? size : 0), anchor: 'middle', box: [-w / 2, w / 2, -r * 1.4 - hgt * 0.8 - (i.tagText ? size : 0), -r * 1.4 - (i.tagText ? size : 0) + hgt * 0.2] },
+      ].map((o) => ({ ...o, abs: { x0: i.pos.x + o.box[0], x1: i.pos.x + o.box[1], y0: i.pos.y + o.box[2], y1: i.pos.y + o.box[3] } }));
+      const free = options.find((o) => !placed.some((p) => hits(p, o.abs)) && !bodies.some((b, j) => j !== k && hits(b, o.abs))) || options[0];
+      placed.push(free.abs);
+      return free;
+    });
   }
 
   function drawBall(st) {
@@ -391,6 +437,23 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     }
   }
 
+  // The live preview's run (live.js): the ball's and our players' paths, light, under
+  // everything that can be dragged; hidden while the preview player shows a frame.
+  let liveDrawn = null;
+  function drawLive(st) {
+    const result = st.ui.live === false || (getPreviewFrame && getPreviewFrame(st)) ? null : st.live?.result;
+    if (result === liveDrawn) return;
+    liveDrawn = result;
+    const line = (points, cls) => (points.length < 2 ? null : s('polyline', { class: cls, points: points.map(([x, y]) => `${x},${y}`).join(' '),
+      'vector-effect': 'non-scaling-stroke' }));
+    layers.live.replaceChildren(...(!result ? [] : [
+      ...result.players.map((p) => line(p.points, 'live-path player-path')),
+      line(result.ball, 'live-path ball-path'),
+    ].filter(Boolean)));
+    layers.live.dataset.outcome = result?.outcome || '';
+  }
+  const scheduleLive = frameScheduler(() => drawLive(state()));
+
   const focusKey = (el) => [el.dataset.drag, el.dataset.index, el.dataset.path, el.dataset.handle].join('|');
 
   function render() {
@@ -410,6 +473,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     if (profileDrawn !== profile) { drawPitch(profile); profileDrawn = profile; drawNamed(st, profile); }
     regionsToggle.checked = !!st.ui.showRegions;
     const frame = getPreviewFrame ? getPreviewFrame(st) : null;
+    drawLive(st);
     if (frame) { drawFrame(st, frame); svg.classList.add('previewing'); return; }
     svg.classList.remove('previewing');
     const setplay = st.model?.setplays?.[st.selection.setplay];
@@ -428,6 +492,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     if ((st.ui.showRegions !== lastShowRegions || st.profileName !== prev.profileName) && profileOf(st)) { lastShowRegions = st.ui.showRegions; drawNamed(st, profileOf(st)); }
     if (st.model !== prev.model || st.selection !== prev.selection || st.diagnostics !== prev.diagnostics || st.profiles !== prev.profiles
       || st.profileName !== prev.profileName || st.scenario !== prev.scenario || st.highlight !== prev.highlight || st.preview !== prev.preview || st.ui !== prev.ui) scheduleRender();
+    else if (st.live !== prev.live) scheduleLive();
   });
 
   // ------------------------------------------------------------------ interaction
@@ -562,6 +627,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
   });
 
   let nudgeCounter = 0;
+  const NUDGE_DIRECTIONS = { ArrowLeft: 'left', ArrowRight: 'right', ArrowUp: 'up', ArrowDown: 'down' };
   svg.addEventListener('keydown', (e) => {
     const deltas = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
     if (e.key === 'Escape') { store.dispatch({ selection: { item: null } }); return; }
@@ -577,7 +643,10 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     if (!deltas[e.key]) return;
     if (!item) return;
     e.preventDefault();
-    const step = e.shiftKey ? 5 : e.altKey ? 0.1 : 0.5;
+    // The edit engine's nudge sizes (GET /api/profiles): players move by its command,
+    // the rest by the same metres.
+    const size = e.shiftKey ? 'coarse' : e.altKey ? 'fine' : 'normal';
+    const step = st.profiles?.nudge?.[size] ?? 0;
     const [dx, dy] = deltas[e.key].map((v) => v * step);
     const group = `nudge-${Math.floor(Date.now() / 800)}-${nudgeCounter}`;
     if (item.type === 'participant') {
@@ -589,7 +658,8 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
         runMove({ step: st.selection.step, index: item.index, x: spot.x, y: spot.y, group });
         return;
       }
-      runMove({ step: st.selection.step, index: item.index, x: roundTo(part.pos.x + dx, 0.1), y: roundTo(part.pos.y + dy, 0.1), group });
+      nudgeParticipant(ctx, { step: st.selection.step, index: item.index, direction: NUDGE_DIRECTIONS[e.key], size, group })
+        .catch((error) => reportEditError(ctx, error));
     } else if (item.type === 'region') {
       runRegion({ path: item.path, handle: 'body', dx, dy, group });
     } else if (item.type === 'opponent') {

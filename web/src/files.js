@@ -22,6 +22,9 @@ function loadText(ctx, name, text, etag, { isNew = false } = {}) {
 // A new file: in the page only, unsaved, until saveFile() creates it in the library.
 export function startNewFile(ctx, name, text) {
   loadText(ctx, name, text, null, { isNew: true });
+  // The template's coordinates are the default field's (issue 26: the reason was stale).
+  const fallback = ctx.getState().profiles?.defaultProfile;
+  ctx.dispatch({ set: fallback ? { profileName: fallback, profileSource: 'default' } : { profileSource: 'default' } });
 }
 
 // The field a file is drawn on (docs/profiles.md): the scenario beside it names one;
@@ -29,6 +32,8 @@ export function startNewFile(ctx, name, text) {
 // coordinates fit (the listing's `profile`, computed by core).
 export function chooseProfile(entry, remembered, known) {
   const ok = (name) => name && (!known || known.has(name));
+  // A strategy file names its own field: no choice overrides it.
+  if (entry?.profile?.source === 'strategy' && ok(entry.profile.name)) return { name: entry.profile.name, source: 'strategy' };
   if (entry?.profile?.source === 'scenario' && ok(entry.profile.name)) return { name: entry.profile.name, source: 'scenario' };
   if (ok(remembered)) return { name: remembered, source: 'choice' };
   if (ok(entry?.profile?.name)) return { name: entry.profile.name, source: 'coordinates' };
@@ -42,7 +47,9 @@ export async function openFile(ctx, name, read = null) {
   const st = ctx.getState();
   const entry = st.library.files.find((f) => f.name === name);
   const profile = chooseProfile(entry, ctx.profileMemory?.get(name), st.profiles?.profiles);
-  if (profile) ctx.dispatch({ set: { profileName: profile.name, profileSource: profile.source } });
+  // Without a reason of its own the file keeps the field shown, and says so: the last
+  // file's reason would be stale (issue 26).
+  ctx.dispatch({ set: profile ? { profileName: profile.name, profileSource: profile.source } : { profileSource: 'default' } });
   return ctx.getState();
 }
 
@@ -54,9 +61,12 @@ export function setProfile(ctx, name) {
 }
 
 // The file a link names: `#file=NAME` (what the editor writes), or `?file=NAME`.
+// A link may name the file as it is on disk (`NAME.setplay`, `NAME.strategy.json`): the
+// page's name has no extension, or the title would read NAME.setplay.setplay.
 export function fileFromLocation(location) {
   const hash = new URLSearchParams(String(location.hash || '').replace(/^#/, '')).get('file');
-  return hash || new URLSearchParams(location.search || '').get('file') || null;
+  const name = hash || new URLSearchParams(location.search || '').get('file') || null;
+  return name && name.replace(/\.setplay$/, '').replace(/\.strategy\.json$/, '.strategy');
 }
 
 export async function refreshLibrary(ctx, listed = null) {

@@ -43,12 +43,42 @@ export function hasSyntaxErrors(diagnostics) {
 }
 
 // A transition's condition as its own text, in one line, at most `max` characters.
-export function conditionSummary(text, condition, max = 16) {
+export function conditionSummary(text, condition, max = 18) {
   if (!condition) return 'always';
   const [from, to] = condition.span || [];
   let summary = typeof from === 'number' && to > from ? sliceSpan(text, condition.span) : condition.cond || '';
   summary = summary.replace(/\s+/g, ' ').replace(/^\((.*)\)$/, '$1').replace(/:(players|player|from|to|region) /g, '');
-  return summary.length > max ? summary.slice(0, max - 1) + '…' : summary;
+  if (summary.length <= max) return summary;
+  // Too long for a pill: the heads of and/or/not's operands, then each word shortened
+  // alike, so that the pill shows the whole condition's shape, not its first token.
+  const full = conditionShape(condition, true), heads = conditionShape(condition, false);
+  for (const candidate of [full, squeeze(full, max, 5), heads, squeeze(heads, max, 3)]) {
+    if (candidate && candidate.length <= max) return candidate;
+  }
+  return summary.slice(0, max - 1) + '…';
+}
+
+// `bowner ∧ canShoot`, `¬ bpos`: the condition's heads and connectives, with the players
+// each names when `players`.
+function conditionShape(c, players) {
+  if (!c) return '';
+  if (c.cond === 'not') return '¬ ' + conditionShape(c.operands?.[0], players);
+  if (c.cond === 'and' || c.cond === 'or') return (c.operands || []).map((o) => conditionShape(o, players)).join(c.cond === 'and' ? ' ∧ ' : ' ∨ ');
+  if (c.cond === 'compare') return `${c.subject} ${c.op} ${c.value}`;
+  if (c.cond === 'playm') return players ? `playm ${c.playMode}` : 'playm';
+  const who = players ? [...(c.players || []), ...(c.to || [])].map((p) => p.role || (p.number != null ? '#' + p.number : '')).filter(Boolean) : [];
+  return [c.cond, ...who].join(' ');
+}
+
+// Every word cut to the same length (at least `least` letters) until the line fits; ''
+// when it does not.
+function squeeze(line, max, least) {
+  const words = line.split(' ');
+  for (let keep = 9; keep >= least; keep--) {
+    const cut = words.map((w) => (w.length > keep ? w.slice(0, keep - 1) + '…' : w)).join(' ');
+    if (cut.length <= max) return cut;
+  }
+  return '';
 }
 
 // Spans count UTF-8 bytes; the text is a JS string.

@@ -3,7 +3,7 @@
 import { h, frameScheduler } from './dom.js';
 import { isDirty } from './store.js';
 import { openFile, saveFile, createFile, deleteFile, startNewFile } from './files.js';
-import { askName } from './name_dialog.js';
+import { askName, askConfirm } from './name_dialog.js';
 
 // `base`, or base2, base3 … when a file has that name.
 function freeName(base, taken) {
@@ -54,7 +54,8 @@ export function createLibraryPanel(container, store, ctx, { newSetplayText, noti
       if (r) notify(`Saved ${store.getState().file.name}`);
     }),
     remove: guard(async (name) => {
-      if (!confirm(`Delete ${name} from the library? This cannot be undone.`)) return;
+      const sure = await askConfirm(document.body, { title: `Delete ${name}?`, message: `${name} is removed from the library. This cannot be undone.`, confirmLabel: 'Delete', danger: true });
+      if (!sure) return;
       await deleteFile(ctx, name);
       notify(`Deleted ${name}`);
     }),

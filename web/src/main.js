@@ -17,13 +17,14 @@ import { createPreviewPlayer } from './preview.js';
 import { createEvaluatePanel } from './evaluate.js';
 import { createFormationEditor } from './formation.js';
 import { isStrategyName } from './api.js';
+import { bindingOf } from './keymap.js';
 import { refreshLibrary, openFile, onLibraryEvent, exportForLibrary, setProfile, fileFromLocation } from './files.js';
-import { SHORTCUTS, createHelp } from './help.js';
+import { createHelp } from './help.js';
 import { downloadSetplayText, copySetplayText, downloadFigureSvg, downloadFigurePng } from './downloads.js';
 
 const $ = (id) => document.getElementById(id);
 
-const PROFILE_SOURCE = { scenario: 'from the scenario', choice: 'your choice', coordinates: 'from the coordinates', default: '' };
+const PROFILE_SOURCE = { scenario: 'from the scenario', choice: 'your choice', coordinates: 'from the coordinates', strategy: 'the strategy file\'s', default: 'the default' };
 
 // The user's field choice per file, kept in the browser (a choice, not part of the file).
 function profileMemory() {
@@ -65,6 +66,9 @@ function watchServer(api, banner, { onBack, every = 2000 }) {
     }
   });
 }
+
+// The controls that work on a setplay's text only (disabled while a strategy file is open).
+const SETPLAY_ONLY = ['btn-export', 'btn-download-svg', 'btn-download-png', 'target'];
 
 async function main() {
   const api = createApi();
@@ -134,7 +138,15 @@ async function main() {
     $('btn-undo').disabled = !st.history.done.length;
     $('btn-redo').disabled = !st.history.undone.length;
     document.title = (isDirty(st) ? '● ' : '') + (st.file.name || 'Setplay editor') + ' — Setplay editor';
+    // A strategy file is JSON: what reads a setplay does not apply to it (issue 26, F7).
+    const strategy = isStrategyName(st.file.name);
+    for (const id of SETPLAY_ONLY) {
+      $(id).disabled = strategy;
+      $(id).title = strategy ? 'Not for a strategy file' : $(id).dataset.title || $(id).title;
+    }
+    $('btn-download-text').textContent = strategy ? 'Strategy file (.strategy.json)' : 'Setplay text (.setplay)';
   });
+  for (const id of SETPLAY_ONLY) $(id).dataset.title = $(id).title;
   $('btn-undo').onclick = () => undo(ctx);
   $('btn-redo').onclick = () => redo(ctx);
   $('btn-save').onclick = () => library.save();
@@ -166,39 +178,50 @@ async function main() {
   for (const b of $('pane-tabs').querySelectorAll('button')) b.onclick = () => showPane(b.dataset.pane);
   showPane('center');
 
-  // Global shortcuts (the text pane handles its own Ctrl+Z/S while it has focus).
+  // Global shortcuts, from keymap.js's table (the text pane handles its own Ctrl+Z/S
+  // while it has focus).
+  const actions = {
+    help: () => help.toggle(),
+    undo: () => undo(ctx),
+    redo: () => redo(ctx),
+    save: () => library.save(),
+    previousStep: (st) => { if (st.selection.step > 0) selectStep(ctx, st.selection.step - 1); },
+    nextStep: (st) => { if (st.selection.step < (st.model?.setplays?.[st.selection.setplay]?.steps || []).length - 1) selectStep(ctx, st.selection.step + 1); },
+    focusField: () => $('field').querySelector('svg.field')?.focus(),
+    focusGraph: () => $('graph').querySelector('.node')?.focus(),
+    focusText: () => text.focus(),
+    focusProblems: () => $('diagnostics').querySelector('.diag')?.focus(),
+    focusInspector: () => $('inspector').querySelector('input, select, textarea, button')?.focus(),
+    regions: (st) => store.dispatch({ set: { ui: { showRegions: !st.ui.showRegions } } }),
+    live: () => player.setLive(!store.getState().ui.live),
+    preview: () => player.run(),
+    playPause: () => player.togglePlay(),
+    stepCycle: () => player.step(),
+    nextEvent: () => player.nextEvent(),
+    escape: (st) => { if (st.ui.help) help.toggle(false); else if (st.preview?.active) player.close(); },
+  };
+  // The preview and the steps are a setplay's: not for a strategy file.
+  const SETPLAY_ACTIONS = new Set(['previousStep', 'nextStep', 'preview', 'playPause', 'stepCycle', 'nextEvent', 'live']);
   document.addEventListener('keydown', (e) => {
-    const mod = e.ctrlKey || e.metaKey;
+    const binding = bindingOf(e);
+    if (!binding) return;
     const inText = e.target.closest?.('.cm-editor');
     const inForm = ['INPUT', 'SELECT', 'TEXTAREA'].includes(e.target.tagName);
-    if (mod && e.key.toLowerCase() === 's') { e.preventDefault(); library.save(); return; }
-    if (inText) return;
-    if (mod && e.key.toLowerCase() === 'z' && !inForm) { e.preventDefault(); if (e.shiftKey) redo(ctx); else undo(ctx); return; }
-    if (mod && e.key.toLowerCase() === 'y' && !inForm) { e.preventDefault(); redo(ctx); return; }
-    if (inForm || mod || e.altKey) return;
+    const { action, row } = binding;
+    if (inText && !row.inText) return;
+    if (inForm && !row.inText) return;
+    if (!row.anywhere && (e.altKey || (inForm || inText))) return;
     const st = store.getState();
-    const steps = st.model?.setplays?.[st.selection.setplay]?.steps || [];
-    switch (e.key) {
-      case '?': e.preventDefault(); help.toggle(); break;
-      case 'Escape': if (st.ui.help) help.toggle(false); else if (st.preview?.active) player.close(); break;
-      case '[': if (st.selection.step > 0) selectStep(ctx, st.selection.step - 1); break;
-      case ']': if (st.selection.step < steps.length - 1) selectStep(ctx, st.selection.step + 1); break;
-      case 'p': case 'P': player.run(); break;
-      case ' ': if (e.target === document.body || e.target.closest('#preview')) { e.preventDefault(); player.togglePlay(); } break;
-      case '.': player.step(); break;
-      case 'n': case 'N': player.nextEvent(); break;
-      case 'r': case 'R': store.dispatch({ set: { ui: { showRegions: !st.ui.showRegions } } }); break;
-      case 'f': $('field').querySelector('svg.field')?.focus(); break;
-      case 'g': $('graph').querySelector('.node')?.focus(); break;
-      case 't': e.preventDefault(); text.focus(); break;
-      case 'd': $('diagnostics').querySelector('.diag')?.focus(); break;
-      default: break;
-    }
+    if (isStrategyName(st.file.name) && SETPLAY_ACTIONS.has(action)) return;
+    // Space plays only where it does not press a button or type.
+    if (action === 'playPause' && !(e.target === document.body || e.target.closest('#preview'))) return;
+    if (row.anywhere || action === 'help' || action === 'focusText' || action === 'playPause') e.preventDefault();
+    actions[action](st);
   });
   window.addEventListener('beforeunload', (e) => { if (isDirty(store.getState())) { e.preventDefault(); e.returnValue = ''; } });
 
   // The server's state: a banner while it cannot be reached, and a retry every 2 s.
-  watchServer(api, $('server-status'), { onBack: () => { notify('The server is back'); refreshLibrary(ctx).catch(() => {}); } });
+  watchServer(api, $('server-status'), { onBack: () => { notify('The server is back'); sync.resend(); refreshLibrary(ctx).catch(() => {}); } });
 
   // The vocabulary, the library listing and the file the link names, all at once; the
   // field and the forms are built from the vocabulary, so it is applied first.
@@ -259,7 +282,6 @@ async function main() {
   // The stream reconnects by itself; a failure may mean the server is gone: ask.
   events.addEventListener('error', () => { api.ping(); });
   document.body.classList.add('ready');
-  void SHORTCUTS;
 }
 
 main();

@@ -46,3 +46,20 @@ export function askName(host, { title, suggestion = '', confirmLabel = 'Create',
     input.select();
   });
 }
+
+// An in-page yes/no question (not the browser's confirm()): resolves true when confirmed.
+export function askConfirm(host, { title, message, confirmLabel = 'OK', danger = false }) {
+  return new Promise((resolve) => {
+    const ok = h('button', { type: 'submit', class: danger ? 'danger' : 'primary', value: 'ok' }, confirmLabel);
+    const cancel = h('button', { type: 'button', value: 'cancel' }, 'Cancel');
+    const dialog = h('dialog', { class: 'name-dialog confirm-dialog', 'aria-label': title },
+      h('form', { method: 'dialog' }, h('h3', {}, title), h('p', {}, message), h('div', { class: 'dialog-buttons' }, cancel, ok)));
+    let answer = false;
+    dialog.addEventListener('submit', () => { answer = true; });
+    cancel.addEventListener('click', () => dialog.close());
+    dialog.addEventListener('close', () => { dialog.remove(); resolve(answer); });
+    host.append(dialog);
+    dialog.showModal();
+    cancel.focus();  // the safe answer is the default
+  });
+}

@@ -6,8 +6,25 @@ import { h } from './dom.js';
 import { TraceBuffer, describeEvent, eventName, truthBands, conditionAt } from './trace.js';
 import { previewScenario } from './commands.js';
 import { conditionSummary } from './graph.js';
+import { createLive } from './live.js';
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4];
+
+// The preview request of the current state: the text, its setplay, and the scenario the
+// preview menu chose (a library file) or the editor's ball and opponents. The Run preview
+// button and the live preview (live.js) both send it.
+export function previewRequest(st, libraryScenario = '') {
+  const setplay = st.model?.setplays?.[st.selection.setplay];
+  const request = { text: st.text, profile: st.profileName };
+  if (setplay?.name) request.setplay = setplay.name;
+  // A scenario file names its own field; a request profile would override it.
+  if (libraryScenario) { request.libraryScenario = libraryScenario; delete request.profile; }
+  else {
+    const scenario = previewScenario(st);
+    if (scenario) request.editorScenario = scenario;
+  }
+  return request;
+}
 
 export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
   let trace = null;
@@ -36,8 +53,23 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
   const status = h('div', { class: 'preview-status', 'aria-live': 'polite' }, h('span', { class: 'muted' }, 'Run the preview to watch the setplay execute.'));
   const strip = h('div', { class: 'cond-rows', role: 'img', 'aria-label': 'Condition truth over time' });
   const log = h('ol', { class: 'messages', 'aria-label': 'Team messages' });
+  // The menu's choice; while an evaluation's trial plays, the menu names the trial.
+  const TRIAL = '\u0000trial';
+  const scenarioChoice = () => (scenarioSelect.value === TRIAL ? '' : scenarioSelect.value);
+  const liveRow = h('div', { class: 'live-row' });
+  // The live estimate varies the field's scenario as the file's own scenario file would.
+  const liveRequest = (st) => {
+    const request = previewRequest(st, scenarioChoice());
+    const own = st.library.files.find((f) => f.name === st.file.name)?.scenarios || [];
+    if (!request.libraryScenario && own.includes(st.file.name)) request.variationsFrom = st.file.name;
+    return request;
+  };
+  const live = createLive(liveRow, store, api, { previewRequest: liveRequest });
+  scenarioSelect.addEventListener('change', () => { if (scenarioSelect.value !== TRIAL) { dropTrialOption(); live.run(); } });
+  const dropTrialOption = () => { for (const o of [...scenarioSelect.options]) if (o.value === TRIAL) o.remove(); };
   container.append(
     h('div', { class: 'player-controls' }, runButton, scenarioSelect, playButton, stepButton, eventButton, speedSelect, timeline, cycleLabel, exportButton, closeButton),
+    liveRow,
     status,
     h('div', { class: 'player-detail' }, h('div', { class: 'strip-wrap' }, strip), h('div', { class: 'log-wrap' }, h('div', { class: 'sub' }, 'Team messages'), log)),
   );
@@ -57,15 +89,13 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
     status.replaceChildren(h('span', { class: 'muted' }, 'Starting the engine…'));
     const setplay = st.model?.setplays?.[st.selection.setplay];
     ran = { setplay, text: st.text };
-    const request = { text: st.text, profile: st.profileName };
-    if (setplay?.name) request.setplay = setplay.name;
-    // A scenario file names its own field; a request profile would override it.
-    if (scenarioSelect.value) { request.libraryScenario = scenarioSelect.value; delete request.profile; }
-    else {
-      const scenario = previewScenario(st);
-      if (scenario) request.editorScenario = scenario;
-    }
+    const request = previewRequest(st, scenarioChoice());
+    dropTrialOption();
     if (trial) {
+      // The menu says what plays: this trial, not the field's scenario.
+      scenarioSelect.append(h('option', { value: TRIAL }, `eval trial ${trial.trial} (${trial.libraryScenario || 'default scenario'})`));
+      scenarioSelect.value = TRIAL;
+      scenarioSelect.hidden = false;
       delete request.scenario;
       if (trial.libraryScenario) delete request.profile;
       Object.assign(request, trial);
@@ -289,9 +319,11 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
     const entry = st.library.files.find((f) => f.name === st.file.name);
     const names = entry?.scenarios || [];
     const keep = scenarioSelect.value;
+    const trialOption = [...scenarioSelect.options].find((o) => o.value === TRIAL);
     scenarioSelect.replaceChildren(h('option', { value: '' }, 'field scenario'),
-      ...names.map((n) => h('option', { value: n, selected: n === keep }, n)));
-    scenarioSelect.hidden = names.length === 0;
+      ...names.map((n) => h('option', { value: n, selected: n === keep }, n)), ...(trialOption ? [trialOption] : []));
+    if (trialOption && keep === TRIAL) scenarioSelect.value = TRIAL;
+    scenarioSelect.hidden = names.length === 0 && !trialOption;
   }
   renderScenarios(store.getState());
   store.subscribe((st, prev) => { if (st.library !== prev.library || st.file.name !== prev.file.name) renderScenarios(st); });
@@ -312,7 +344,7 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
   });
 
   return {
-    run, togglePlay, close, nextEvent,
+    run, togglePlay, close, nextEvent, setLive: live.setLive, live,
     step: () => seek(Math.floor(cursor) + 1),
     getFrame: (st) => {
       if (!st.preview?.active || !trace) return null;

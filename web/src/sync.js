@@ -10,6 +10,7 @@ export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, o
   let timer = null;
   let inFlight = null;
   let waiters = [];
+  let failed = false;  // the last parse did not get an answer: resend() asks again
 
   async function run() {
     timer = null;
@@ -17,6 +18,7 @@ export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, o
     const version = state.version;
     const text = state.text;
     const ball = state.scenario?.ball;
+    failed = false;
     const request = api.parse(text, state.profileName, state.target, ball ? { x: ball.x, y: ball.y } : undefined).then(
       (result) => {
         if (store.getState().version !== version) return;
@@ -28,7 +30,7 @@ export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, o
           annotations: { origin: 'server', addToHistory: false },
         });
       },
-      (error) => { if (onError) onError(error); },
+      (error) => { failed = true; if (onError) onError(error); },
     );
     inFlight = request;
     await request;
@@ -52,7 +54,12 @@ export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, o
     const ball = state.scenario?.ball, before = prev.scenario?.ball;
     const ballMoved = ball !== before && (!ball || !before || ball.x !== before.x || ball.y !== before.y);
     if (ballMoved && state.version === prev.version) { schedule(editDelay); return; }
-    if (state.version === prev.version) return;
+    // A load that drops the model but keeps the text (a copy of the open file saved under
+    // a new name) parses it again: no text change would (issue 26, F1).
+    if (state.version === prev.version) {
+      if (state.modelVersion !== state.version && prev.modelVersion === prev.version) schedule(editDelay);
+      return;
+    }
     const origin = tr.annotations?.origin;
     // An edit whose answer carried this text's model needs no parse.
     if (origin === 'server' || tr.annotations?.parsed) return;
@@ -72,6 +79,8 @@ export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, o
     },
     // Parses again although the text did not change (another profile or target validates differently).
     refresh() { if (!isStrategyName(store.getState().file?.name)) schedule(0); },
+    // The server is back: the parse that found it gone is sent again (issue 26, F2).
+    resend() { if (failed && !isStrategyName(store.getState().file?.name)) schedule(0); },
     stop() { unsubscribe(); if (timer) clearTimeout(timer); },
   };
 }

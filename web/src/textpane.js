@@ -1,7 +1,7 @@
 // The text pane: CodeMirror 6 over the store's text. Typing dispatches store
 // transactions (origin "input"); text changes from elsewhere (graphical edits, undo,
 // server, loads) are applied to the editor without echoing back. Undo is the store's.
-import { EditorState, StateEffect, StateField, Annotation, Prec, Compartment } from '@codemirror/state';
+import { EditorState, EditorSelection, StateEffect, StateField, Annotation, Prec, Compartment } from '@codemirror/state';
 import {
   EditorView, keymap, lineNumbers, highlightActiveLine, highlightActiveLineGutter,
   drawSelection, Decoration,
@@ -146,12 +146,20 @@ export function createTextPane(parent, store, { onUndo, onRedo, onSave, onCursor
     from = Math.min(from, length);
     to = Math.min(Math.max(to, from), length);
     const mark = to > from ? Decoration.set([Decoration.mark({ class: 'cm-edit-flash' }).range(from, to)]) : Decoration.none;
+    // From the line's start to the change's end: both show when they fit, else the change
+    // does (CodeMirror keeps a range's head in view), and Wrap stays as it is (issue 26, F11).
+    const lineStart = view.state.doc.lineAt(from).from;
     view.dispatch({
-      effects: [setFlash.of(mark), EditorView.scrollIntoView(from, { y: 'nearest', yMargin: 40 })],
+      effects: [setFlash.of(mark), EditorView.scrollIntoView(EditorSelection.range(lineStart, to), { y: 'nearest', yMargin: 40, xMargin: 24 })],
       annotations: fromStore.of(true),
     });
     clearTimeout(flashTimer);
-    flashTimer = setTimeout(() => view.dispatch({ effects: setFlash.of(Decoration.none), annotations: fromStore.of(true) }), FLASH_MS);
+    flashTimer = setTimeout(() => {
+      view.dispatch({ effects: setFlash.of(Decoration.none), annotations: fromStore.of(true) });
+      // Scrolled sideways to show a change: once it has been seen, the lines' starts come
+      // back, unless the user works in the text (then the cursor decides).
+      if (!view.hasFocus && view.scrollDOM.scrollLeft > 0) view.scrollDOM.scrollLeft = 0;
+    }, FLASH_MS);
   }
   const shownOrigins = new Set(['edit', 'undo', 'redo']);
 

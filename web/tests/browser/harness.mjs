@@ -2,6 +2,7 @@
 // ephemeral loopback port, and launch Debian's Chromium through playwright-core.
 import { spawn } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
+import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { chromium } from 'playwright-core';
@@ -9,8 +10,15 @@ import { chromium } from 'playwright-core';
 export const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync'];
 
-export async function startServer(library, extra = []) {
-  const child = spawn(process.env.SETPLAY_BIN, ['serve', '--port', '0', '--library', library, '--web', process.env.SETPLAY_WEB, ...extra], { stdio: ['ignore', 'pipe', 'pipe'] });
+// A free loopback port, so that a server can be stopped and started again on it.
+export const freePort = () => new Promise((res, rej) => {
+  const probe = createServer();
+  probe.once('error', rej);
+  probe.listen(0, '127.0.0.1', () => { const { port } = probe.address(); probe.close(() => res(port)); });
+});
+
+export async function startServer(library, extra = [], { port = 0 } = {}) {
+  const child = spawn(process.env.SETPLAY_BIN, ['serve', '--port', String(port), '--library', library, '--web', process.env.SETPLAY_WEB, ...extra], { stdio: ['ignore', 'pipe', 'pipe'] });
   let stderr = '';
   child.stderr.on('data', (d) => { stderr += d; });
   const url = await new Promise((resolveUrl, reject) => {

@@ -405,6 +405,8 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       await page.waitForFunction(() => window.setplayEditor.store.getState().file.name === 'fresh_copy');
       assert.equal(readFileSync(join(library, 'fresh_copy.setplay'), 'utf8'), readFileSync(join(library, 'fresh_play.setplay'), 'utf8'));
       await page.locator('.files li', { hasText: 'fresh_copy' }).locator('button[aria-label="Delete fresh_copy"]').click();
+      // Asked in the page, not with the browser's confirm().
+      await page.locator('dialog.confirm-dialog', { hasText: 'cannot be undone' }).locator('button[type=submit]').click();
       await page.waitForFunction(() => !window.setplayEditor.store.getState().library.files.some((f) => f.name === 'fresh_copy'));
       assert.ok(!existsSync(join(library, 'fresh_copy.setplay')));
       page.off('dialog', acceptConfirm);

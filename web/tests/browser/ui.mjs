@@ -4,12 +4,11 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdtempSync, readFileSync, writeFileSync, existsSync, rmSync, cpSync } from 'node:fs';
-import { createServer } from 'node:net';
-import { spawn, spawnSync } from 'node:child_process';
+import { spawnSync } from 'node:child_process';
 import { tmpdir } from 'node:os';
 import { join, dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launchBrowser, centerOf } from './harness.mjs';
+import { launchBrowser, centerOf, freePort, startServer } from './harness.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const webDir = resolve(here, '..', '..');
@@ -18,28 +17,10 @@ const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); r
 const setplayBin = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
 const webRoot = resolve(arg('web', join(repo, 'build', 'share', 'setplay', 'web')));
 const fixture = readFileSync(join(webDir, 'tests', 'fixtures', 'thesis_corner.setplay'), 'utf8');
+process.env.SETPLAY_BIN = setplayBin;
+process.env.SETPLAY_WEB = webRoot;
+const serve = (library, port) => startServer(library, [], { port });
 const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !existsSync(join(webRoot, 'app.js')) ? `no bundle in ${webRoot}` : null;
-
-// A free loopback port, so that the server can be stopped and started again on it.
-const freePort = () => new Promise((res, rej) => {
-  const probe = createServer();
-  probe.once('error', rej);
-  probe.listen(0, '127.0.0.1', () => { const { port } = probe.address(); probe.close(() => res(port)); });
-});
-
-function serve(library, port) {
-  const child = spawn(setplayBin, ['serve', '--port', String(port), '--library', library, '--web', webRoot], { stdio: ['ignore', 'pipe', 'pipe'] });
-  return new Promise((res, rej) => {
-    let out = '', err = '';
-    const timer = setTimeout(() => rej(new Error('server did not start: ' + err)), 15000);
-    child.stderr.on('data', (d) => { err += d; });
-    child.stdout.on('data', (d) => {
-      out += d;
-      if (/Setplay editor: http/.test(out)) { clearTimeout(timer); res({ child, stop: () => new Promise((r) => { if (child.exitCode !== null) return r(); child.once('exit', r); child.kill('SIGTERM'); }) }); }
-    });
-    child.on('exit', (code) => { clearTimeout(timer); rej(new Error(`server exited with ${code}: ${err}`)); });
-  });
-}
 
 // Boxes of the visible elements matching `selector`, in CSS pixels.
 const boxesOf = (page, selector) => page.evaluate((sel) => [...document.querySelectorAll(sel)]

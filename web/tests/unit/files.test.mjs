@@ -2,7 +2,7 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import { createStore, initialState, undoTransaction } from '../../src/store.js';
 import { ApiError } from '../../src/api.js';
-import { openFile, saveFile, resolveConflict, onLibraryEvent } from '../../src/files.js';
+import { openFile, saveFile, resolveConflict, onLibraryEvent, fileFromLocation, startNewFile } from '../../src/files.js';
 
 function fakeLibrary(files) {
   const disk = new Map(Object.entries(files).map(([n, t]) => [n, { text: t, etag: `"e-${t.length}-${n}"` }]));
@@ -160,4 +160,27 @@ test('a file read in canonical form is saved in canonical form; a hand-laid one 
   edit(store, 'broken (');
   await saveFile(ctx);
   assert.equal(api.disk.get('made').text, 'broken (', 'a text that does not parse is saved as it is');
+});
+
+// Issue 26: `#file=NAME.setplay` titled the page NAME.setplay.setplay.
+test('a link naming the file with its extension opens the file by its name', () => {
+  assert.equal(fileFromLocation({ hash: '#file=thesis_corner.setplay', search: '' }), 'thesis_corner');
+  assert.equal(fileFromLocation({ hash: '#file=thesis_corner', search: '' }), 'thesis_corner');
+  assert.equal(fileFromLocation({ hash: '', search: '?file=cambada.strategy.json' }), 'cambada.strategy');
+  assert.equal(fileFromLocation({ hash: '', search: '' }), null);
+});
+
+// Issue 26: the field's reason stayed the last file's after + New and on strategy files.
+test('each file says why it has its field: a strategy its own, a new file the default', async () => {
+  const { store, ctx } = setup();
+  const profiles = new Map([['rcss2d', {}], ['msl', {}]]);
+  store.dispatch({ set: { profiles: { profiles, defaultProfile: 'rcss2d' }, profileName: 'msl', profileSource: 'scenario',
+    library: { files: [{ name: 'corner' }, { name: 'team.strategy', profile: { name: 'msl', source: 'strategy' } }] } } });
+  await openFile(ctx, 'corner');
+  assert.equal(store.getState().profileSource, 'default', 'no reason of its own: not the last file\'s');
+  ctx.api.disk.set('team.strategy', { text: '{}', etag: '"s"' });
+  await openFile(ctx, 'team.strategy');
+  assert.deepEqual([store.getState().profileName, store.getState().profileSource], ['msl', 'strategy']);
+  startNewFile(ctx, 'fresh', '(setplay)');
+  assert.deepEqual([store.getState().profileName, store.getState().profileSource], ['rcss2d', 'default']);
 });
