@@ -277,7 +277,8 @@ void Editor::render_steps(Grid& grid, const Rect& rect) const {
     const Step& s = play->steps[index];
     std::string line = index == step_ ? (ascii ? "> " : "▸ ") : "  ";
     line.append(std::to_string(s.id)).append(":");
-    for (const auto& t : s.transitions) line.append(" ").append(transition_summary(t)).append(";");
+    // `;` between transitions, none after the last (issue 26: "finish;").
+    for (std::size_t k = 0; k < s.transitions.size(); ++k) line.append(k ? "; " : " ").append(transition_summary(s.transitions[k]));
     if (s.transitions.empty()) line += " (no transitions)";
     grid.text(rect.x + 1, rect.y + 1 + row, fit(line, rect.width - 2, ascii), index == step_ ? Style::selected : Style::normal,
               rect.width - 2);

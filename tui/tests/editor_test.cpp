@@ -120,6 +120,14 @@ TEST_F(EditorTest, TheLivePreviewPutsTheOutcomeAndAnEstimateOnTheStatusLine) {
   EXPECT_EQ(editor.live_status(), "");
 }
 
+// Issue 26: the Steps pane wrote a stray `;` after a step's last transition ("finish;").
+TEST_F(EditorTest, TheStepsPaneSeparatesTransitionsWithoutATrailingSemicolon) {
+  Editor editor = open();
+  const std::string text = screen(editor, 200, 60);
+  EXPECT_NE(text.find("finish if (canShoot"), std::string::npos) << text;
+  EXPECT_EQ(text.find("(list shooter));"), std::string::npos) << text;
+}
+
 TEST_F(EditorTest, TooSmallTerminalSaysSo) {
   Editor editor = open();
   EXPECT_NE(screen(editor, 40, 10).find("terminal too small: 40x10"), std::string::npos);

@@ -444,12 +444,16 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     const result = st.ui.live === false || (getPreviewFrame && getPreviewFrame(st)) ? null : st.live?.result;
     if (result === liveDrawn) return;
     liveDrawn = result;
-    const line = (points, cls) => (points.length < 2 ? null : s('polyline', { class: cls, points: points.map(([x, y]) => `${x},${y}`).join(' '),
-      'vector-effect': 'non-scaling-stroke' }));
-    layers.live.replaceChildren(...(!result ? [] : [
-      ...result.players.map((p) => line(p.points, 'live-path player-path')),
-      line(result.ball, 'live-path ball-path'),
-    ].filter(Boolean)));
+    // The polylines are kept and their points replaced: a drag's answers come every frame.
+    const paths = !result ? [] : [...result.players.map((p) => [p.points, 'live-path player-path']), [result.ball, 'live-path ball-path']]
+      .filter(([points]) => points.length >= 2);
+    while (layers.live.children.length > paths.length) layers.live.lastChild.remove();
+    paths.forEach(([points, cls], k) => {
+      let el = layers.live.children[k];
+      if (!el) { el = s('polyline', { 'vector-effect': 'non-scaling-stroke' }); layers.live.append(el); }
+      el.setAttribute('class', cls);
+      el.setAttribute('points', points.map(([x, y]) => `${x},${y}`).join(' '));
+    });
     layers.live.dataset.outcome = result?.outcome || '';
   }
   const scheduleLive = frameScheduler(() => drawLive(state()));
@@ -628,6 +632,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
 
   let nudgeCounter = 0;
   const NUDGE_DIRECTIONS = { ArrowLeft: 'left', ArrowRight: 'right', ArrowUp: 'up', ArrowDown: 'down' };
+  let nudges = Promise.resolve();
   svg.addEventListener('keydown', (e) => {
     const deltas = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
     if (e.key === 'Escape') { store.dispatch({ selection: { item: null } }); return; }
@@ -658,8 +663,9 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
         runMove({ step: st.selection.step, index: item.index, x: spot.x, y: spot.y, group });
         return;
       }
-      nudgeParticipant(ctx, { step: st.selection.step, index: item.index, direction: NUDGE_DIRECTIONS[e.key], size, group })
-        .catch((error) => reportEditError(ctx, error));
+      // One after another: each press moves once, from where the last one left it.
+      const args = { step: st.selection.step, index: item.index, direction: NUDGE_DIRECTIONS[e.key], size, group };
+      nudges = nudges.then(() => nudgeParticipant(ctx, args)).catch((error) => reportEditError(ctx, error));
     } else if (item.type === 'region') {
       runRegion({ path: item.path, handle: 'body', dx, dy, group });
     } else if (item.type === 'opponent') {

@@ -13,7 +13,7 @@ import { isStrategyName } from './api.js';
 // frames, key repeat) get a short one, so that each answer lands before the next frame,
 // and a full run follows once the edits pause: the badge, the paths and an estimate follow
 // within a frame or two, the full estimate within ~100 ms of the last change.
-export const LIVE_BUDGET_MS = 40;
+export const LIVE_BUDGET_MS = 30;
 export const LIVE_QUICK_BUDGET_MS = 4;
 const QUICK_WITHIN_MS = 60;   // an edit this soon after the last one is "in quick succession"
 const SETTLE_MS = 45;         // then the full run, this long after the last edit
@@ -50,8 +50,12 @@ export function createLive(container, store, api, { previewRequest }) {
     else run();
   }
 
-  // An edit: a quick run now when edits come in quick succession, else the full one.
+  // An edit: a quick run when edits come in quick succession, else the full one; sent
+  // after the edit's own dispatch is done (a drag's text comes first).
   function edited() {
+    setTimeout(editedNow, 0);
+  }
+  function editedNow() {
     const now = performance.now();
     const quick = now - lastEdit < QUICK_WITHIN_MS;
     lastEdit = now;
@@ -71,7 +75,9 @@ export function createLive(container, store, api, { previewRequest }) {
     const id = ++sent;
     const began = performance.now();
     const version = st.version, scenario = st.scenario;
-    if (!st.live?.pending) store.dispatch({ set: { live: { ...(st.live || {}), pending: true } } });
+    // Pending is the badge's own look, not the store's: a drag's frames would each
+    // dispatch twice otherwise.
+    badge.classList.add('pending');
     let result;
     try {
       result = await api.live({ ...request, session, budgetMs }, mine.signal);
@@ -79,14 +85,16 @@ export function createLive(container, store, api, { previewRequest }) {
       if (id !== sent) return;  // a newer run took over (aborted here, or superseded there)
       if (e.status === 409 && e.body?.superseded) return;
       if (e.name === 'AbortError') return;
-      store.dispatch({ set: { live: { pending: false, error: e.message, result: null, version } } });
+      badge.classList.remove('pending');
+      store.dispatch({ set: { live: { error: e.message, result: null, version } } });
       return;
     }
     if (id !== sent) return;
+    badge.classList.remove('pending');
     const now = store.getState();
     // An answer for a text or scenario that is no longer shown would draw the wrong paths.
     if (now.version !== version || now.scenario !== scenario) return;
-    store.dispatch({ set: { live: { pending: false, error: null, result, version, ms: performance.now() - began } } });
+    store.dispatch({ set: { live: { error: null, result, version, ms: performance.now() - began } } });
   }
 
   function render(st) {
@@ -94,8 +102,9 @@ export function createLive(container, store, api, { previewRequest }) {
     const live = st.live;
     const result = live?.result;
     badge.dataset.outcome = result?.outcome || '';
-    badge.className = `live-badge ${result ? 'outcome-' + result.outcome : 'muted'}${live?.pending ? ' pending' : ''}`;
-    badge.textContent = st.ui.live === false ? 'off' : live?.error ? 'live: ' + live.error : result ? `${result.outcome} at cycle ${result.cycles}` : live?.pending ? '…' : '';
+    const pending = badge.classList.contains('pending');
+    badge.className = `live-badge ${result ? 'outcome-' + result.outcome : 'muted'}${pending ? ' pending' : ''}`;
+    badge.textContent = st.ui.live === false ? 'off' : live?.error ? 'live: ' + live.error : result ? `${result.outcome} at cycle ${result.cycles}` : '…';
     estimate.textContent = st.ui.live === false ? '' : estimateText(result?.estimate);
   }
 

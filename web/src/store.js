@@ -115,7 +115,7 @@ export function initialState(overrides = {}) {
     // targets for, the formation, how many robots, and the server's last answer.
     formationView: { ball: { x: 0, y: 0 }, formation: null, robots: null, selected: 0, view: null, error: null, forText: null, forBall: null },
     ui: { showRegions: false, help: false, message: null, live: true },
-    live: null,            // the live preview's last answer (live.js): {result, version, pending, error, ms}
+    live: null,            // the live preview's last answer (live.js): {result, version, error, ms}
     history: { done: [], undone: [] },
     ...overrides,
   };

@@ -6,20 +6,12 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdtempSync, readFileSync, writeFileSync, existsSync, rmSync, cpSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join, dirname, resolve } from 'node:path';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launchBrowser, freePort, startServer } from './harness.mjs';
+import { launchBrowser, freePort, startServer, testPaths, waitModel as modelOf } from './harness.mjs';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const webDir = resolve(here, '..', '..');
-const repo = resolve(webDir, '..');
-const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
-const setplayBin = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
-const webRoot = resolve(arg('web', join(repo, 'build', 'share', 'setplay', 'web')));
-process.env.SETPLAY_BIN = setplayBin;
-process.env.SETPLAY_WEB = webRoot;
+const { webDir, repo, ready } = testPaths(fileURLToPath(import.meta.url));
 const fixture = readFileSync(join(webDir, 'tests', 'fixtures', 'thesis_corner.setplay'), 'utf8');
-const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !existsSync(join(webRoot, 'app.js')) ? `no bundle in ${webRoot}` : null;
 
 test('the new user\'s findings', { skip: ready || false, timeout: 240000 }, async (t) => {
   const library = mkdtempSync(join(tmpdir(), 'setplay-findings-'));
@@ -39,10 +31,7 @@ test('the new user\'s findings', { skip: ready || false, timeout: 240000 }, asyn
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
   const textOf = () => page.evaluate(() => window.setplayEditor.store.getState().text);
-  const waitModel = () => page.waitForFunction(() => {
-    const s = window.setplayEditor?.store.getState();
-    return s && s.model && s.modelVersion === s.version && !s.parsePending;
-  }, null, { timeout: 20000 });
+  const waitModel = () => modelOf(page);
   const open = async (hash) => {
     await page.goto('about:blank');
     await page.goto(url + hash);
@@ -72,14 +61,15 @@ test('the new user\'s findings', { skip: ready || false, timeout: 240000 }, asyn
       await page.locator('.graph .node[data-step="0"]').click();
       await page.locator('.field .player[data-role="shooter"]').focus();
       await page.keyboard.press('ArrowRight');
+      // While it is lit, the changed text comes into sight (CodeMirror scrolls in its next measure).
       const seen = await page.waitForFunction(() => {
         const el = document.querySelector('#text .cm-edit-flash');
         if (!el) return null;
         const box = el.getBoundingClientRect(), pane = window.setplayEditor.text.view.scrollDOM.getBoundingClientRect();
-        return { inSight: box.left >= pane.left - 1 && box.right <= pane.right + 1, scrolled: window.setplayEditor.text.view.scrollDOM.scrollLeft };
-      }, null, { timeout: 5000, polling: 'raf' });
-      const { inSight, scrolled } = await seen.jsonValue();
-      assert.ok(inSight, 'the changed text is in sight');
+        const inSight = box.left >= pane.left - 1 && box.right <= pane.right + 1;
+        return inSight ? { scrolled: window.setplayEditor.text.view.scrollDOM.scrollLeft } : null;
+      }, null, { timeout: 1000, polling: 'raf' });
+      const { scrolled } = await seen.jsonValue();
       assert.ok(scrolled > 0, 'the change lies past the pane\'s width here (else this tests nothing)');
       await page.waitForFunction(() => !document.querySelector('#text .cm-edit-flash'), null, { timeout: 5000 });
       await page.waitForFunction(() => window.setplayEditor.text.view.scrollDOM.scrollLeft === 0, null, { timeout: 2000 });
@@ -117,16 +107,16 @@ test('the new user\'s findings', { skip: ready || false, timeout: 240000 }, asyn
     await t.test('F1: after Save mine as a copy, the views and Problems show the copy', async () => {
       await open('#file=thesis_corner');
       const before = await textOf();
-      const mine = before.replace(':waitTime 25', ':waitTime 35');
+      const mine = before.replace(':waitTime 15', ':waitTime 35');
       assert.notEqual(mine, before);
       await page.evaluate((m) => {
         const { store } = window.setplayEditor;
         const st = store.getState();
-        const from = st.text.indexOf(':waitTime 25');
-        store.dispatch({ changes: [{ from, to: from + ':waitTime 25'.length, insert: ':waitTime 35' }], annotations: { origin: 'input' } });
+        const from = st.text.indexOf(':waitTime 15');
+        store.dispatch({ changes: [{ from, to: from + ':waitTime 15'.length, insert: ':waitTime 35' }], annotations: { origin: 'input' } });
       }, mine);
       await waitModel();
-      writeFileSync(file, fixture.replace(':waitTime 25', ':waitTime 30'));
+      writeFileSync(file, fixture.replace(':waitTime 15', ':waitTime 30'));
       await page.locator('#conflict button', { hasText: 'Save mine as a copy' }).waitFor({ timeout: 10000 });
       await page.locator('#conflict button', { hasText: 'Save mine as a copy' }).click();
       await page.waitForFunction(() => window.setplayEditor.store.getState().file.name === 'thesis_corner_mine', null, { timeout: 10000 });
@@ -140,15 +130,21 @@ test('the new user\'s findings', { skip: ready || false, timeout: 240000 }, asyn
     await t.test('F2: when the server comes back, the check that failed is sent again', async () => {
       await open('#file=thesis_corner');
       await server.stop();
-      // Typing while the server is gone: the parse fails, Problems waits.
-      await page.evaluate(() => {
-        const { store } = window.setplayEditor;
-        const from = store.getState().text.indexOf(':waitTime 25');
-        store.dispatch({ changes: [{ from, to: from + ':waitTime 25'.length, insert: ':waitTime 26' }], annotations: { origin: 'input' } });
-      });
-      await page.locator('#server-status').waitFor({ state: 'visible', timeout: 10000 });
-      assert.equal(await page.locator('#diagnostics .diag-summary').textContent(), 'Checking…');
-      server = await startServer(library, [], { port });
+      let down = true;
+      try {
+        // Typing while the server is gone: the parse fails, Problems waits.
+        await page.evaluate(() => {
+          const { store } = window.setplayEditor;
+          const from = store.getState().text.indexOf(':waitTime 15');
+          store.dispatch({ changes: [{ from, to: from + ':waitTime 15'.length, insert: ':waitTime 16' }], annotations: { origin: 'input' } });
+        });
+        await page.locator('#server-status').waitFor({ state: 'visible', timeout: 10000 });
+        assert.equal(await page.locator('#diagnostics .diag-summary').textContent(), 'Checking…');
+        server = await startServer(library, [], { port });
+        down = false;
+      } finally {
+        if (down) server = await startServer(library, [], { port });
+      }
       await page.locator('#server-status').waitFor({ state: 'hidden', timeout: 10000 });
       // No edit since: the page asks again by itself.
       await waitModel();

@@ -1,10 +1,10 @@
 // Shared by the browser tests and bench/web_bench.mjs: start `setplay serve` on an
 // ephemeral loopback port, and launch Debian's Chromium through playwright-core.
 import { spawn } from 'node:child_process';
-import { mkdtempSync, rmSync } from 'node:fs';
+import { existsSync, mkdtempSync, rmSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { join, dirname, resolve } from 'node:path';
 import { chromium } from 'playwright-core';
 
 export const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
@@ -53,3 +53,24 @@ export async function centerOf(page, selector) {
   }
   throw new Error(`${selector} is not drawn`);
 }
+
+// A browser test's paths: the repository, web/, the program and the bundle (from
+// --setplay and --web, else the build tree), set for startServer; `ready` is why the test
+// cannot run (null when it can).
+export function testPaths(testFile) {
+  const webDir = resolve(dirname(testFile), '..', '..');
+  const repo = resolve(webDir, '..');
+  const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
+  const setplayBin = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
+  const webRoot = resolve(arg('web', join(repo, 'build', 'share', 'setplay', 'web')));
+  process.env.SETPLAY_BIN = setplayBin;
+  process.env.SETPLAY_WEB = webRoot;
+  const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !existsSync(join(webRoot, 'app.js')) ? `no bundle in ${webRoot}` : null;
+  return { webDir, repo, setplayBin, webRoot, ready };
+}
+
+// Resolves once the page's model is the parse of its current text.
+export const waitModel = (page, timeout = 20000) => page.waitForFunction(() => {
+  const s = window.setplayEditor?.store.getState();
+  return s && s.model && s.modelVersion === s.version && !s.parsePending;
+}, null, { timeout });

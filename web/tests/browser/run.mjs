@@ -465,7 +465,8 @@ test('the editor in a browser', { skip: ready || false, timeout: 240000 }, async
       await page.waitForFunction(() => document.querySelector('.convention').textContent.startsWith('msl'));
       // On the 18 x 12 m pitch the robots stand apart; on the 2D pitch they would clump.
       const spread = async () => {
-        const xs = await page.locator('.field .player').evaluateAll((els) => els.map((e) => e.getBoundingClientRect().x));
+        // The players' bodies: a name may stand beside its player when others crowd it.
+        const xs = await page.locator('.field .player circle.body').evaluateAll((els) => els.map((e) => e.getBoundingClientRect().x));
         return Math.max(...xs) - Math.min(...xs);
       };
       const onMsl = await spread();
