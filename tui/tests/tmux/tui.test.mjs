@@ -43,6 +43,26 @@ test('panes are drawn, a player moved with the keys is saved as that one coordin
   assert.ok(tui.dead(), 'a clean buffer quits at once');
 });
 
+// Issue 26: Right on (-6.8, 1.39) gave (-6.5, 1.5) here and (-6.3, 1.4) in the browser;
+// and the live preview's outcome and estimate follow each edit on the status line.
+test('an arrow key moves by the engine\'s step along one axis, and the live preview follows', async () => {
+  const dir = scratchFolder('setplay-tui-test-', {
+    'corner.setplay': corner.replace('(at receiver (pt :x 40 :y 25))', '(at receiver (pt :x -6.8 :y 1.39))'),
+    'corner.scenario.json': scenario,
+  });
+  const tui = start([path.join(dir, 'corner.setplay')], { cols: 160 });
+  await tui.waitFor('Diagnostics (0)');
+  tui.keys('Tab', 'Right');
+  await tui.waitFor('receiver to (-6.3, 1.39)');
+  await tui.waitFor(/live: \w+ at \d+ · \d+ % \(\d+-\d+ %, \d+ trials\)/);
+  tui.keys('s');
+  await tui.waitFor('saved ');
+  assert.ok(fs.readFileSync(path.join(dir, 'corner.setplay'), 'utf8').includes('(at receiver (pt :x -6.3 :y 1.39))'));
+  tui.keys('v');
+  await tui.waitFor('live preview off');
+  tui.stop();
+});
+
 test('a mouse drag moves a player, and it is one undo step', async () => {
   const dir = library();
   const file = path.join(dir, 'corner.setplay');
@@ -80,10 +100,11 @@ test('a file changed on disk is never overwritten silently', async () => {
   await tui.waitFor('changed on disk');
   tui.keys('s');
   const screen = await tui.waitFor('The file changed on disk since it was read');
-  assert.match(screen, /- +7 +\(step :id 0 :waitTime 16/);
-  assert.match(screen, /\+ +7 +\(step :id 0 :waitTime 15/);
-  assert.match(screen, /- +8 .*\(at receiver \(pt :x 40 :y 25\)\)/);
-  assert.match(screen, /\+ +8 .*\(at receiver \(pt :x 40\.5 :y 25\)\)/);
+  // Lines 5 and 6 of the library's corner (its comment is a :comment field, not `;` lines).
+  assert.match(screen, /- +5 +\(step :id 0 :waitTime 16/);
+  assert.match(screen, /\+ +5 +\(step :id 0 :waitTime 15/);
+  assert.match(screen, /- +6 .*\(at receiver \(pt :x 40 :y 25\)\)/);
+  assert.match(screen, /\+ +6 .*\(at receiver \(pt :x 40\.5 :y 25\)\)/);
   assert.equal(fs.readFileSync(file, 'utf8'), theirs);
   tui.keys('c');
   await tui.waitFor('saved a copy as');
