@@ -51,7 +51,7 @@ test('an arrow key moves by the engine\'s step along one axis, and the live prev
     'corner.scenario.json': scenario,
   });
   const tui = start([path.join(dir, 'corner.setplay')], { cols: 160 });
-  await tui.waitFor('Diagnostics (0)');
+  await tui.waitFor('Diagnostics (1)');  // W257: a pass that long
   tui.keys('Tab', 'Right');
   await tui.waitFor('receiver to (-6.3, 1.39)');
   await tui.waitFor(/live: \w+ at \d+ · \d+ % \(\d+-\d+ %, \d+ trials\)/);
