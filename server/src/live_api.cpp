@@ -18,7 +18,7 @@ using nlohmann::json;
 namespace {
 
 constexpr std::size_t kMaxSessions = 1024;   // sessions remembered (the oldest go first)
-constexpr std::uint32_t kMaxPathPoints = 200;  // per path: enough for a light overlay
+constexpr std::uint32_t kMaxPathPoints = 80;  // per path: enough for a light overlay, cheap to draw each frame
 constexpr double kDefaultBudgetMs = 40, kMaxBudgetMs = 2000;
 constexpr std::uint64_t kMaxEstimateTrials = 2000;
 

@@ -19,7 +19,7 @@ TEST_F(Live, AnswersTheOutcomeThePathsAndAnEstimateOfTheScenariosVariations) {
   EXPECT_EQ(body["outcome"], "finished") << body.dump();
   EXPECT_GT(body["cycles"].get<int>(), 0);
   EXPECT_GE(body["ball"].size(), 2u);
-  EXPECT_LE(body["ball"].size(), 201u);
+  EXPECT_LE(body["ball"].size(), 81u);
   ASSERT_FALSE(body["players"].empty());
   bool receiver = false;
   for (const json& p : body["players"]) receiver = receiver || (p["role"] == "receiver" && p["points"].size() >= 2);
