@@ -7,20 +7,12 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdtempSync, readFileSync, writeFileSync, rmSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join, dirname, resolve } from 'node:path';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { startServer, launchBrowser, centerOf } from './harness.mjs';
+import { startServer, launchBrowser, centerOf, testPaths } from './harness.mjs';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const webDir = resolve(here, '..', '..');
-const repo = resolve(webDir, '..');
-const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
-const setplayBin = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
-const webRoot = resolve(arg('web', join(repo, 'build', 'share', 'setplay', 'web')));
-process.env.SETPLAY_BIN = setplayBin;
-process.env.SETPLAY_WEB = webRoot;
+const { webDir, repo, setplayBin, webRoot, ready } = testPaths(fileURLToPath(import.meta.url));
 const fixture = readFileSync(join(webDir, 'tests', 'fixtures', 'thesis_corner.setplay'), 'utf8');
-const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !existsSync(join(webRoot, 'app.js')) ? `no bundle in ${webRoot}` : null;
 
 const MAX_ACTIONS = 12;
 

@@ -8,18 +8,11 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdtempSync, readFileSync, writeFileSync, existsSync, rmSync, cpSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join, dirname, resolve } from 'node:path';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { startServer, launchBrowser } from './harness.mjs';
+import { startServer, launchBrowser, testPaths } from './harness.mjs';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const repo = resolve(here, '..', '..', '..');
-const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
-const setplayBin = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
-const webRoot = resolve(arg('web', join(repo, 'build', 'share', 'setplay', 'web')));
-process.env.SETPLAY_BIN = setplayBin;
-process.env.SETPLAY_WEB = webRoot;
-const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !existsSync(join(webRoot, 'app.js')) ? `no bundle in ${webRoot}` : null;
+const { webDir, repo, setplayBin, webRoot, ready } = testPaths(fileURLToPath(import.meta.url));
 
 test('the preview player explains a run', { skip: ready || false, timeout: 240000 }, async (t) => {
   const library = mkdtempSync(join(tmpdir(), 'setplay-player-'));
