@@ -400,6 +400,13 @@ TEST_F(EditorTest, PreviewPlaysToTheOutcome) {
   EXPECT_EQ(screen(editor).find("outcome:"), std::string::npos) << "not before it is decided";
 }
 
+// Issue 26: the header counted strategy files as setplays.
+TEST_F(EditorTest, TheLibraryHeaderCountsStrategyFilesApart) {
+  host.files["lib/team.strategy.json"] = read_source("setplays/rcss2d_442.strategy.json");
+  Editor editor = open("lib");
+  EXPECT_NE(screen(editor).find("(1 setplay, 1 strategy file)"), std::string::npos) << screen(editor);
+}
+
 TEST_F(EditorTest, LibraryListsCreatesDuplicatesAndDeletes) {
   Editor editor = open("lib");
   EXPECT_EQ(editor.mode(), Mode::library);
