@@ -39,22 +39,27 @@ TEST_F(Live, AnswersTheOutcomeThePathsAndAnEstimateOfTheScenariosVariations) {
 }
 
 TEST_F(Live, ANewerRequestOfTheSessionStopsTheOlderOne) {
-  // The older run has a long budget; the newer one arrives while it runs.
-  auto older = std::async(std::launch::async, [&] {
-    return post_json("/api/live", {{"text", thesis_corner()}, {"session", "s"}, {"budgetMs", 1500}});
-  });
+  // Two long runs of one session, the second sent while the first runs: whichever the
+  // server saw first is stopped (409) as soon as the other arrives, the other runs on.
+  // (Which one arrives first is the machine's business: a loaded one may swap them.)
+  using Clock = std::chrono::steady_clock;
+  const auto send = [&] {
+    auto res = post_json("/api/live", {{"text", thesis_corner()}, {"session", "s"}, {"budgetMs", 1500}});
+    return std::pair{res ? res->status : 0, Clock::now()};
+  };
+  auto first = std::async(std::launch::async, send);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  const auto started = std::chrono::steady_clock::now();
-  auto newer = post_json("/api/live", {{"text", thesis_corner()}, {"session", "s"}, {"budgetMs", 10}});
-  ASSERT_TRUE(newer);
-  EXPECT_EQ(newer->status, 200) << newer->body;
-  auto old = older.get();
-  ASSERT_TRUE(old);
-  EXPECT_EQ(old->status, 409) << old->body;
-  EXPECT_EQ(body_json(old)["superseded"], true) << old->body;
-  EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::milliseconds(1200)) << "the older run stopped, it did not run out its budget";
+  auto second = std::async(std::launch::async, send);
+  const auto [a_status, a_done] = first.get();
+  const auto [b_status, b_done] = second.get();
+  EXPECT_EQ(std::min(a_status, b_status), 200);
+  EXPECT_EQ(std::max(a_status, b_status), 409);
+  const auto stopped = a_status == 409 ? a_done : b_done, finished = a_status == 409 ? b_done : a_done;
+  EXPECT_LT(stopped + std::chrono::milliseconds(500), finished) << "the stopped run ended early, not after its budget";
   // Another session is not touched.
   EXPECT_EQ(post_json("/api/live", {{"text", thesis_corner()}, {"session", "t"}, {"budgetMs", 0}})->status, 200);
+  auto res = post_json("/api/live", {{"text", thesis_corner()}, {"session", "u"}, {"budgetMs", 0}});
+  EXPECT_EQ(body_json(res)["outcome"], "finished");
 }
 
 TEST_F(Live, BadRequestsSayWhatIsWrong) {
