@@ -1,6 +1,7 @@
 // POST /api/live: one run to the setplay's end with its paths, a quick estimate within its
 // budget, and a newer request of the same session stopping an older one (issue 26).
 #include <future>
+#include <tuple>
 #include <thread>
 
 #include "server_fixture.hpp"
@@ -45,13 +46,15 @@ TEST_F(Live, ANewerRequestOfTheSessionStopsTheOlderOne) {
   using Clock = std::chrono::steady_clock;
   const auto send = [&] {
     auto res = post_json("/api/live", {{"text", thesis_corner()}, {"session", "s"}, {"budgetMs", 1500}});
-    return std::pair{res ? res->status : 0, Clock::now()};
+    const bool superseded = res && res->status == 409 && body_json(res)["superseded"] == true;
+    return std::tuple{res ? res->status : 0, Clock::now(), superseded};
   };
   auto first = std::async(std::launch::async, send);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   auto second = std::async(std::launch::async, send);
-  const auto [a_status, a_done] = first.get();
-  const auto [b_status, b_done] = second.get();
+  const auto [a_status, a_done, a_superseded] = first.get();
+  const auto [b_status, b_done, b_superseded] = second.get();
+  EXPECT_TRUE(a_superseded || b_superseded) << "the 409 says {\"superseded\": true}";
   EXPECT_EQ(std::min(a_status, b_status), 200);
   EXPECT_EQ(std::max(a_status, b_status), 409);
   const auto stopped = a_status == 409 ? a_done : b_done, finished = a_status == 409 ? b_done : a_done;
