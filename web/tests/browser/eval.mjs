@@ -103,7 +103,8 @@ test('the Evaluate panel', { skip: ready || false, timeout: 240000 }, async (t) 
       await panel.getByLabel('Trials per setplay').fill('200');
       const first = await runWith('41');
       assert.equal(first.request.seed, 41, 'the request carries the seed');
-      assert.match(first.shown, /seed 41: trial i draws from seed \+ i; the CLI twin is setplay eval --trials 200 --seed 41/);
+      // The twin runs as printed, in the library folder (issue 26, F14): the file and the scenario.
+      assert.match(first.shown, /seed 41: trial i draws from seed \+ i; the CLI twin \(in the library folder\) is setplay eval thesis_corner\.setplay --scenario thesis_corner\.scenario\.json --trials 200 --seed 41/);
       const again = await runWith('41');
       assert.equal(again.shown, first.shown, 'the same seed gives the same result');
       const other = await runWith('977');
