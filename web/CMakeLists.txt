@@ -57,4 +57,6 @@ if(TARGET setplay)
   setplay_browser_test(web_formation formation.mjs 300)
   # The page under its CSP, not framed by another loopback origin, its token cookie, a file too large to save (issue 23).
   setplay_browser_test(web_security security.mjs 300)
+  # What a new user tripped on: arrow keys, a saved copy, the server back, strategy files (issue 26).
+  setplay_browser_test(web_findings findings.mjs 300)
 endif()

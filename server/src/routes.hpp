@@ -6,6 +6,7 @@
 #include "connection_guard.hpp"
 #include "eval_api.hpp"
 #include "library_store.hpp"
+#include "live_api.hpp"
 #include "preview_registry.hpp"
 #include "static_files.hpp"
 #include "server/server.hpp"
@@ -30,6 +31,7 @@ struct ServerContext {
   LibraryStore library;
   LibraryWatcher watcher;
   PreviewRegistry previews;
+  LiveRuns live;  // POST /api/live: the newest run of each page
   EvalQueue evals;  // one runner thread below the HTTP workers' priority
   StaticFiles web_files;  // share/setplay/web, cached with ETags and gzip copies
   StreamLimiter streams;

@@ -85,6 +85,49 @@ TEST_F(EditorTest, ALargeTerminalGivesTheFieldMoreRoomAndKeepsTheTextView) {
   EXPECT_NE(screen(editor, 200, 60).find("Text"), std::string::npos);
 }
 
+// Issue 26 F4: Right on (-6.8, 1.39) gave (-6.5, 1.5) here and (-6.3, 1.4) in the browser.
+TEST_F(EditorTest, ArrowAlongXMovesByTheEnginesStepAndLeavesYAsWritten) {
+  std::string text = corner;
+  const std::string before = "(at receiver (pt :x 40 :y 25))";
+  text.replace(text.find(before), before.size(), "(at receiver (pt :x -6.8 :y 1.39))");
+  host.files["lib/odd.setplay"] = text;
+  host.versions["lib/odd.setplay"] = 1;
+  Editor editor = open("lib/odd.setplay");
+  editor.handle(Key::of(KeyKind::tab));  // receiver
+  editor.handle(Key::of(KeyKind::right));
+  EXPECT_NE(editor.text().find("(at receiver (pt :x -6.3 :y 1.39))"), std::string::npos) << editor.text();
+  editor.handle(Key::of(KeyKind::down));
+  EXPECT_NE(editor.text().find("(at receiver (pt :x -6.3 :y 1.89))"), std::string::npos) << editor.text();
+}
+
+// Issue 26: the outcome and the estimate on the status line after each key that edits.
+TEST_F(EditorTest, TheLivePreviewPutsTheOutcomeAndAnEstimateOnTheStatusLine) {
+  host.files["lib/corner.scenario.json"] = read_source("setplays/thesis_corner.scenario.json");
+  Editor editor = open();
+  editor.handle(Key::of(KeyKind::tab));
+  editor.handle(Key::of(KeyKind::right));
+  EXPECT_EQ(editor.timeout_ms(), 0) << "the live run waits for the screen only";
+  editor.tick();  // the screen shows the key first
+  EXPECT_EQ(editor.live_status(), "");
+  editor.tick();
+  EXPECT_EQ(editor.live_status().rfind("live: finished at ", 0), 0u) << editor.live_status();
+  EXPECT_NE(editor.live_status().find(" trials)"), std::string::npos) << editor.live_status();
+  EXPECT_NE(screen(editor).find(editor.live_status()), std::string::npos) << screen(editor);
+  // v turns it off: nothing runs, nothing is shown.
+  type(editor, "v");
+  editor.tick();
+  editor.tick();
+  EXPECT_EQ(editor.live_status(), "");
+}
+
+// Issue 26: the Steps pane wrote a stray `;` after a step's last transition ("finish;").
+TEST_F(EditorTest, TheStepsPaneSeparatesTransitionsWithoutATrailingSemicolon) {
+  Editor editor = open();
+  const std::string text = screen(editor, 200, 60);
+  EXPECT_NE(text.find("finish if (canShoot"), std::string::npos) << text;
+  EXPECT_EQ(text.find("(list shooter));"), std::string::npos) << text;
+}
+
 TEST_F(EditorTest, TooSmallTerminalSaysSo) {
   Editor editor = open();
   EXPECT_NE(screen(editor, 40, 10).find("terminal too small: 40x10"), std::string::npos);
@@ -385,6 +428,13 @@ TEST_F(EditorTest, ThePreviewRunsUnderTheSemanticsOfTheCommandLine) {
   Editor thesis = open();
   thesis.handle(Key::of(U'p'));
   EXPECT_EQ(thesis.message().find("semantics"), std::string::npos) << thesis.message();
+}
+
+// Issue 26: the header counted strategy files as setplays.
+TEST_F(EditorTest, TheLibraryHeaderCountsStrategyFilesApart) {
+  host.files["lib/team.strategy.json"] = read_source("setplays/rcss2d_442.strategy.json");
+  Editor editor = open("lib");
+  EXPECT_NE(screen(editor).find("(1 setplay, 1 strategy file)"), std::string::npos) << screen(editor);
 }
 
 TEST_F(EditorTest, LibraryListsCreatesDuplicatesAndDeletes) {

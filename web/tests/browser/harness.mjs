@@ -1,16 +1,24 @@
 // Shared by the browser tests and bench/web_bench.mjs: start `setplay serve` on an
 // ephemeral loopback port, and launch Debian's Chromium through playwright-core.
 import { spawn } from 'node:child_process';
-import { mkdtempSync, rmSync } from 'node:fs';
+import { existsSync, mkdtempSync, rmSync } from 'node:fs';
+import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { join, dirname, resolve } from 'node:path';
 import { chromium } from 'playwright-core';
 
 export const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync'];
 
-export async function startServer(library, extra = []) {
-  const child = spawn(process.env.SETPLAY_BIN, ['serve', '--port', '0', '--library', library, '--web', process.env.SETPLAY_WEB, ...extra], { stdio: ['ignore', 'pipe', 'pipe'] });
+// A free loopback port, so that a server can be stopped and started again on it.
+export const freePort = () => new Promise((res, rej) => {
+  const probe = createServer();
+  probe.once('error', rej);
+  probe.listen(0, '127.0.0.1', () => { const { port } = probe.address(); probe.close(() => res(port)); });
+});
+
+export async function startServer(library, extra = [], { port = 0 } = {}) {
+  const child = spawn(process.env.SETPLAY_BIN, ['serve', '--port', String(port), '--library', library, '--web', process.env.SETPLAY_WEB, ...extra], { stdio: ['ignore', 'pipe', 'pipe'] });
   let stderr = '';
   child.stderr.on('data', (d) => { stderr += d; });
   const url = await new Promise((resolveUrl, reject) => {
@@ -49,3 +57,24 @@ export async function centerOf(page, selector) {
   }
   throw new Error(`${selector} is not drawn`);
 }
+
+// A browser test's paths: the repository, web/, the program and the bundle (from
+// --setplay and --web, else the build tree), set for startServer; `ready` is why the test
+// cannot run (null when it can).
+export function testPaths(testFile) {
+  const webDir = resolve(dirname(testFile), '..', '..');
+  const repo = resolve(webDir, '..');
+  const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
+  const setplayBin = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
+  const webRoot = resolve(arg('web', join(repo, 'build', 'share', 'setplay', 'web')));
+  process.env.SETPLAY_BIN = setplayBin;
+  process.env.SETPLAY_WEB = webRoot;
+  const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !existsSync(join(webRoot, 'app.js')) ? `no bundle in ${webRoot}` : null;
+  return { webDir, repo, setplayBin, webRoot, ready };
+}
+
+// Resolves once the page's model is the parse of its current text.
+export const waitModel = (page, timeout = 20000) => page.waitForFunction(() => {
+  const s = window.setplayEditor?.store.getState();
+  return s && s.model && s.modelVersion === s.version && !s.parsePending;
+}, null, { timeout });

@@ -406,6 +406,8 @@ test('the editor in a browser', { timeout: 240000 }, async (t) => {
       await page.waitForFunction(() => window.setplayEditor.store.getState().file.name === 'fresh_copy');
       assert.equal(readFileSync(join(library, 'fresh_copy.setplay'), 'utf8'), readFileSync(join(library, 'fresh_play.setplay'), 'utf8'));
       await page.locator('.files li', { hasText: 'fresh_copy' }).locator('button[aria-label="Delete fresh_copy"]').click();
+      // Asked in the page, not with the browser's confirm().
+      await page.locator('dialog.confirm-dialog', { hasText: 'cannot be undone' }).locator('button[type=submit]').click();
       await page.waitForFunction(() => !window.setplayEditor.store.getState().library.files.some((f) => f.name === 'fresh_copy'));
       assert.ok(!existsSync(join(library, 'fresh_copy.setplay')));
       page.off('dialog', acceptConfirm);
@@ -464,7 +466,8 @@ test('the editor in a browser', { timeout: 240000 }, async (t) => {
       await page.waitForFunction(() => document.querySelector('.convention').textContent.startsWith('msl'));
       // On the 18 x 12 m pitch the robots stand apart; on the 2D pitch they would clump.
       const spread = async () => {
-        const xs = await page.locator('.field .player').evaluateAll((els) => els.map((e) => e.getBoundingClientRect().x));
+        // The players' bodies: a name may stand beside its player when others crowd it.
+        const xs = await page.locator('.field .player circle.body').evaluateAll((els) => els.map((e) => e.getBoundingClientRect().x));
         return Math.max(...xs) - Math.min(...xs);
       };
       const onMsl = await spread();
