@@ -43,7 +43,7 @@ if(SETPLAY_BUILD_TESTS)
     tests/token_test.cpp)
   target_include_directories(server_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
                                                   ${SETPLAY_SOURCE_DIR}/tests/generator)  # hostile_text.hpp
-  target_link_libraries(server_tests PRIVATE setplay_server setplay_team setplay_strategy_edit PkgConfig::HTTPLIB
+  target_link_libraries(server_tests PRIVATE setplay_server setplay_exec setplay_team setplay_strategy_edit PkgConfig::HTTPLIB
                                      nlohmann_json::nlohmann_json GTest::gtest_main GTest::gmock
                                      setplay_warnings)
   target_compile_definitions(server_tests PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}"

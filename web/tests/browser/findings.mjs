@@ -8,9 +8,12 @@ import { mkdtempSync, readFileSync, writeFileSync, existsSync, rmSync, cpSync } 
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { randomBytes } from 'node:crypto';
 import { launchBrowser, freePort, startServer, testPaths, waitModel as modelOf } from './harness.mjs';
 
 const { webDir, repo, ready } = testPaths(fileURLToPath(import.meta.url));
+// One token for every start, so that the page's cookie stays good when the server comes back.
+const token = ['--token', randomBytes(24).toString('hex')];
 const fixture = readFileSync(join(webDir, 'tests', 'fixtures', 'thesis_corner.setplay'), 'utf8');
 
 test('the new user\'s findings', { skip: ready || false, timeout: 240000 }, async (t) => {
@@ -24,7 +27,7 @@ test('the new user\'s findings', { skip: ready || false, timeout: 240000 }, asyn
   writeFileSync(join(library, 'crowded.setplay'), fixture.replace('(at receiver (pt :x 40 :y 25))', '(at receiver (pt :x 37 :y 2.5))'));
   writeFileSync(join(library, 'odd_spot.setplay'), fixture.replace('(at shooter (pt :x 36 :y 2))', '(at shooter (pt :x -6.8 :y 1.39))'));
   const port = await freePort();
-  let server = await startServer(library, [], { port });
+  let server = await startServer(library, token, { port });
   const url = server.url;
   const browser = await launchBrowser();
   const page = browser.context.pages()[0] || await browser.context.newPage();
@@ -140,10 +143,10 @@ test('the new user\'s findings', { skip: ready || false, timeout: 240000 }, asyn
         });
         await page.locator('#server-status').waitFor({ state: 'visible', timeout: 10000 });
         assert.equal(await page.locator('#diagnostics .diag-summary').textContent(), 'Checking…');
-        server = await startServer(library, [], { port });
+        server = await startServer(library, token, { port });
         down = false;
       } finally {
-        if (down) server = await startServer(library, [], { port });
+        if (down) server = await startServer(library, token, { port });
       }
       await page.locator('#server-status').waitFor({ state: 'hidden', timeout: 10000 });
       // No edit since: the page asks again by itself.
