@@ -154,13 +154,21 @@ TEST_F(Cli, CheckJsonFormatCountsFindings) {
 using setplay::hostile::missing_next_steps;
 
 // The bound of a check of 40,000 such steps (5.7 MB): its virtual memory, which the
-// kernel enforces (`ulimit -v`), so RSS is below it too.
+// kernel enforces (`ulimit -v`), so RSS is below it too. Under AddressSanitizer (`make
+// test-asan`, whose setplay these tests then run) no `ulimit -v` can hold: ASan reserves
+// terabytes of shadow address space at start. There the output's bounds are checked
+// without it, and the out-of-memory test below is left out; the plain build runs both.
 constexpr int kCheckVirtualKb = 256 * 1024;
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kUnderAddressSanitizer = true;
+#else
+constexpr bool kUnderAddressSanitizer = false;
+#endif
 
 TEST_F(Cli, CheckOf40000MissingStepsStaysWithinItsMemoryAndShowsTheFirst10000) {
   spit(file("steps20000.setplay"), missing_next_steps(20000));
   spit(file("steps40000.setplay"), missing_next_steps(40000));
-  const std::string limit = "ulimit -v " + std::to_string(kCheckVirtualKb) + " && ";
+  const std::string limit = kUnderAddressSanitizer ? "" : "ulimit -v " + std::to_string(kCheckVirtualKb) + " && ";
   std::size_t previous_size = 0;
   for (const char* name : {"steps20000.setplay", "steps40000.setplay"}) {
     const Outcome outcome = run_redirected({"check", name}, ">stdout.txt 2>stderr.txt", limit);
@@ -195,6 +203,7 @@ TEST_F(Cli, CheckOf40000MissingStepsStaysWithinItsMemoryAndShowsTheFirst10000) {
   EXPECT_NE(json.out.find("\"E198\""), std::string::npos);
 }
 
+#if !defined(__SANITIZE_ADDRESS__)  // see kCheckVirtualKb
 TEST_F(Cli, CheckOutOfMemoryEndsWithAClearMessageAndExitOne) {
   spit(file("steps.setplay"), missing_next_steps(400000));
   // Enough to start and read the 57 MB file, not to check it.
@@ -204,6 +213,7 @@ TEST_F(Cli, CheckOutOfMemoryEndsWithAClearMessageAndExitOne) {
   EXPECT_EQ(outcome.err.find("terminate"), std::string::npos) << outcome.err;
   EXPECT_EQ(outcome.err.find("bad_alloc"), std::string::npos) << outcome.err;
 }
+#endif
 
 TEST_F(Cli, CheckOfAMissingFileFailsWithItsName) {
   const Outcome outcome = run({"check", "absent.setplay"});

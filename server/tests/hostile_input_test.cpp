@@ -20,6 +20,11 @@ using setplay::hostile::missing_next_steps;
 // The bound the tests state: what one check of the 40,000 steps (5.7 MB of text) may
 // allocate. The default bound (kCheckMemoryBytes) is larger; each test sets its own.
 constexpr std::size_t kHostileBound = std::size_t{96} << 20;
+#if defined(__SANITIZE_ADDRESS__)
+constexpr std::size_t kSanitizerQuarantine = std::size_t{256} << 20;  // ASan's default quarantine_size_mb
+#else
+constexpr std::size_t kSanitizerQuarantine = 0;
+#endif
 
 // The process's peak resident memory (the server runs in this process), in bytes.
 std::size_t peak_rss() {
@@ -56,8 +61,9 @@ TEST_F(HostileInput, ValidateOf40000MissingStepsAnswersTheFirst10000WithinItsBou
     }
     previous_size = res->body.size();
     EXPECT_LT(res->body.size(), std::size_t{8} << 20);
-    // The request's text, its JSON, the answer and the check within the bound.
-    EXPECT_LT(peak_rss() - peak_before, kHostileBound + (std::size_t{64} << 20));
+    // The request's text, its JSON, the answer and the check within the bound (under
+    // AddressSanitizer, plus the freed memory its quarantine holds back: 256 MiB).
+    EXPECT_LT(peak_rss() - peak_before, kHostileBound + (std::size_t{64} << 20) + kSanitizerQuarantine);
   }
 }
 
