@@ -6,12 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "check_stream.hpp"
+#include "finding_text.hpp"
 #include "model_walk.hpp"
 #include "setplay/resolve.hpp"
 #include "text_rules.hpp"
@@ -26,22 +26,13 @@ constexpr double kUniformNumberRange = 20.0;  // unum_far_length: numbers read o
 constexpr double kBallOwnerRange = 2.0;       // bowner: within 2.0 m of the ball
 constexpr double kCentreLine = 1.0;           // a ball this far off y = 0 is on one side
 
-Span most_specific(Span node, Span outer) { return node.empty() ? outer : node; }
-
-std::string quoted(std::string_view name) { return concat("`", name, "`"); }
-
-std::string who(const PlayerRef& player) {
-  if (player.is_role()) return quoted(player.role);
-  return concat("(player :team ", player.team == Team::our ? "our" : "opp", " :number ",
-                std::to_string(player.number), ")");
-}
+using finding_text::most_specific;
+using finding_text::quoted;
+using finding_text::same_player;
+using finding_text::shown;
+std::string who(const PlayerRef& player) { return finding_text::player_text(player); }
 
 std::string metres(double d) { return print_number(std::round(d * 10) / 10); }
-
-bool same_player(const PlayerRef& a, const PlayerRef& b) {
-  if (a.is_role() || b.is_role()) return a.role == b.role;
-  return a.team == b.team && a.number == b.number;
-}
 
 // A teammate the agent must locate by number: a role, or one of our players by number
 // (not the "all eleven" wildcard, which the library expands to players it scans).
@@ -170,8 +161,8 @@ class AgentChecker {
       if (own) return;  // its own position: always known
       reported = true;
       warning("W307", most_specific(point.span, here),
-              concat("`(pt :player ", of->player.is_role() ? of->player.role : who(of->player),
-                     ")` in the region of `", action.name, "`; the FC Portugal agent tests the region with ",
+              concat("`(pt :player ", of->player.is_role() ? shown(of->player.role) : who(of->player),
+                     ")` in the region of `", shown(action.name), "`; the FC Portugal agent tests the region with ",
                      who(of->player), "'s position, which it has not when it cannot read that number, and dies"),
               "use a fixed point, or a point relative to the ball: (ptRel :x X :y Y :pt (pt ball))");
     });
@@ -205,7 +196,7 @@ class AgentChecker {
                     "test what the lead sees for sure (bowner, bpos), or keep the player within 20 m of the lead");
           };
           if (c.kind == ConditionKind::ppos || c.kind == ConditionKind::canShoot)
-            for (const PlayerRef& p : c.players) consider(p, concat("`", c.name, "`"));
+            for (const PlayerRef& p : c.players) consider(p, quoted(c.name));
           if (c.region)
             walk::players(**c.region, [&](const PlayerRef& p) { consider(p, "a region around the position"); });
         });
@@ -302,8 +293,8 @@ class AgentChecker {
     if (!reports("W314")) return;
     if (std::all_of(modes->begin(), modes->end(), [](const Condition* c) { return opponents_mode(c->play_mode); }))
       warning("W314", most_specific(modes->front()->span, zero.span),
-              concat("step 0 starts in the opponents' play mode `", modes->front()->play_mode,
-                     "`; the FC Portugal agent starts a setplay only as the ball owner, so this one never starts"),
+              concat("step 0 starts in the opponents' play mode ", quoted(modes->front()->play_mode),
+                     "; the FC Portugal agent starts a setplay only as the ball owner, so this one never starts"),
               "a defensive play needs an agent that starts it without the ball; the FC Portugal agent has none");
   }
 

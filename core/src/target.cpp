@@ -7,6 +7,7 @@
 #include <string>
 
 #include "agent_checks.hpp"
+#include "finding_text.hpp"
 #include "setplay/setplay.hpp"
 
 namespace setplay {
@@ -59,7 +60,7 @@ void assign_free_ids(Document& document, Diagnostics& notes) {
   for (Setplay& s : document.setplays) {
     if (s.id && taken.insert(*s.id).second) continue;
     while (named.count(candidate) != 0 || taken.count(candidate) != 0) ++candidate;
-    const std::string what = "setplay `" + s.name + "`";
+    const std::string what = "setplay " + finding_text::quoted(s.name);
     if (s.id)
       notes.push_back({Severity::warning, "W262",
                        what + " repeats `:id " + std::to_string(*s.id) + "`; exported as `:id " +
@@ -116,7 +117,7 @@ ExportResult export_document(const Document& whole, const ExportOptions& options
         continue;
       }
       result.diagnostics.push_back({Severity::warning, "W313",
-                                    "setplay `" + setplay.name + "` is written for " +
+                                    "setplay " + finding_text::quoted(setplay.name) + " is written for " +
                                         std::string(written_for->name) + "; left out of this " +
                                         std::string(profile) + " export",
                                     setplay.span, "export it with --profile " + std::string(written_for->name)});

@@ -14,6 +14,7 @@
 
 #include "agent_checks.hpp"
 #include "check_stream.hpp"
+#include "finding_text.hpp"
 #include "setplay/setplay.hpp"
 #include "model_walk.hpp"
 #include "text_rules.hpp"
@@ -25,23 +26,11 @@ namespace {
 using detail::did_you_mean;
 using text_rules::concat;
 
-// A name as the messages show it: cut after 64 bytes (at a character's start), so that a
-// finding stays short whatever the file holds (issue 23), as the parser's `quoted` does.
-std::string shown(std::string_view name) {
-  constexpr std::size_t kShown = 64;
-  if (name.size() <= kShown) return std::string(name);
-  std::size_t cut = kShown;
-  while (cut > 0 && (static_cast<unsigned char>(name[cut]) & 0xC0) == 0x80) --cut;
-  return concat(name.substr(0, cut), "...");
-}
-
-std::string quoted(std::string_view name) { return concat("`", shown(name), "`"); }
-
-std::string player_text(const PlayerRef& player) {
-  if (player.is_role()) return quoted(player.role);
-  return concat("(player :team ", player.team == Team::our ? "our" : "opp", " :number ",
-                std::to_string(player.number), ")");
-}
+using finding_text::most_specific;
+using finding_text::player_text;
+using finding_text::quoted;
+using finding_text::same_player;
+using finding_text::shown;
 
 // Equal for the same role or the same explicit player.
 struct PlayerKey {
@@ -108,12 +97,6 @@ bool contains(const std::vector<std::string_view>& sorted, std::string_view name
   return std::binary_search(sorted.begin(), sorted.end(), name);
 }
 
-bool same_player(const PlayerRef& a, const PlayerRef& b) {
-  if (a.is_role() || b.is_role()) return a.role == b.role;
-  return a.team == b.team && a.number == b.number;
-}
-
-Span most_specific(Span node, Span outer) { return node.empty() ? outer : node; }
 
 // Checks one setplay. Holds what the references are resolved against.
 class SetplayChecker {
