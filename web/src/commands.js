@@ -337,7 +337,8 @@ export function hasPendingEdits(ctx) {
 
 // Waits until no edit is pending: an edit that settles may start the next (a drag's
 // latest move waits for the answer to the one before), so look again, a few rounds at most.
-async function pendingSettled(ctx) {
+// Undo, redo and save wait for it.
+export async function pendingSettled(ctx) {
   for (let round = 0; round < 8 && hasPendingEdits(ctx); round++) {
     await Promise.allSettled([...pendingEdits.get(ctx)]);
     await new Promise((resolve) => setTimeout(resolve, 0));

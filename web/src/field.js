@@ -665,7 +665,8 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
       }
       // One after another: each press moves once, from where the last one left it.
       const args = { step: st.selection.step, index: item.index, direction: NUDGE_DIRECTIONS[e.key], size, group };
-      nudges = nudges.then(() => nudgeParticipant(ctx, args)).catch((error) => reportEditError(ctx, error));
+      // The whole queue counts as pending (a save waits for the presses before it).
+      nudges = trackEdit(ctx, nudges.then(() => nudgeParticipant(ctx, args)).catch((error) => reportEditError(ctx, error)));
     } else if (item.type === 'region') {
       runRegion({ path: item.path, handle: 'body', dx, dy, group });
     } else if (item.type === 'opponent') {

@@ -3,6 +3,7 @@
 // silently: a conflict keeps both versions until the user chooses.
 import { diffText } from './store.js';
 import { ApiError, isStrategyName } from './api.js';
+import { pendingSettled } from './commands.js';
 
 const history0 = { done: [], undone: [] };
 
@@ -103,6 +104,8 @@ async function keepCanonical(ctx) {
 // Saves with If-Match. A 409 becomes a conflict the user resolves; nothing is lost.
 export async function saveFile(ctx, { overwrite = false } = {}) {
   if (!ctx.getState().file.name) return null;
+  // What the user did before pressing save is in the file: edits on their way land first.
+  await pendingSettled(ctx);
   const text = await keepCanonical(ctx);
   const st = ctx.getState();
   if (st.file.isNew) {
