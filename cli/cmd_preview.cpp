@@ -1,6 +1,7 @@
 // `setplay preview FILE [--setplay NAME] [--scenario S.json] [--seed N] [--trial I] [--profile P]
 //  [--assignment optimal|greedy] [--semantics thesis|fcportugal] [--format jsonl|summary]`: run a setplay in the preview
-// engine and print its trace (JSON Lines) or a readable account of it.
+// engine and print its trace (JSON Lines) or a readable account of it. With --engine rcssserver
+// --trial I, that trial runs for real; `--open-trial DIR` prints a kept real trial's trace.
 #include <iostream>
 #include <sstream>
 #include <variant>
@@ -13,6 +14,7 @@
 #include "io.hpp"
 #include "preview_sim/measures.hpp"
 #include "preview_sim/preview.hpp"
+#include "setplay/eval/rcss_trace.hpp"
 #include "setplay/eval/variations.hpp"
 #include "setplay/json.hpp"
 #include "source_file.hpp"
@@ -31,6 +33,7 @@ struct PreviewArguments {
   std::string format = "jsonl";
   std::optional<std::uint64_t> trial;  // setplay eval's trial i of the scenario's variations
   RcssArguments rcss;                  // --engine rcssserver: that trial for real (eval_rcss.hpp)
+  std::string open_trial;              // a kept real trial's folder: its trace
 };
 
 // The readable account, from the typed trace records: who took which role, steps,
@@ -39,8 +42,9 @@ struct Describer {
   std::ostream& out;
 
   void operator()(const preview::TraceHeader& h) const {
-    out << "setplay " << h.setplay << " on " << h.profile << " (seed " << h.seed << ", " << h.assignment
-        << " assignment, play mode " << h.play_mode;
+    out << "setplay " << h.setplay << " on " << h.profile;
+    if (h.engine != "preview") out << " in " << h.engine << (h.trial ? ", trial " + std::to_string(*h.trial) : "");
+    out << " (seed " << h.seed << ", " << h.assignment << " assignment, play mode " << h.play_mode;
     if (h.semantics != "thesis") out << ", " << h.semantics << " semantics";
     out << ")\n";
     out << "roles:";
@@ -104,20 +108,63 @@ struct Describer {
   }
 };
 
-// Trial i of `setplay eval --engine rcssserver`, run for real: its result as one JSON line.
+// A real trial's trace (rcss_trace.hpp) as the preview's: JSON lines or the account.
+int print_real_trace(const std::vector<preview::TraceRecord>& records, const std::string& format) {
+  preview::Outcome outcome = preview::Outcome::error;
+  for (const preview::TraceRecord& record : records) {
+    if (format == "summary") std::visit(Describer{std::cout}, record);
+    else std::cout << preview::encode_trace_record(record) << '\n';
+    if (const auto* summary = std::get_if<preview::PreviewSummary>(&record)) outcome = summary->outcome;
+  }
+  std::cout.flush();
+  return outcome == preview::Outcome::finished ? exit_ok : exit_findings;
+}
+
+// Trial i of `setplay eval --engine rcssserver`, run for real: its trace, the .rcg
+// turned into frames (docs/rcss.md, "A real trial in the preview player").
 int run_real_trial(const RcssArguments& rcss_args, const std::string& file, const Setplay& setplay,
                    const preview::Scenario& scenario, const eval::Variations& variations, std::uint64_t seed,
-                   std::uint64_t trial) {
+                   std::uint64_t trial, const std::string& format) {
   const auto rcss = rcss_options(rcss_args, nullptr);
   if (!rcss) return exit_findings;
   const eval::EvalCase c{file, "", &setplay, scenario, variations};
-  const eval::TrialResult r = eval::rcss::run_trial(*rcss, c, seed, trial, 0);
+  eval::TrialResult result;
+  auto records = eval::rcss::run_trial_trace(*rcss, c, seed, trial, result);
   clean_up(*rcss);
-  std::cout << eval::rcss::trial_json(r).dump() << '\n';
-  return r.outcome == preview::Outcome::finished ? exit_ok : exit_findings;
+  if (!records) {
+    std::cerr << "setplay preview: " << records.error().message << '\n';
+    return exit_findings;
+  }
+  const int status = print_real_trace(*records, format);
+  if (format == "summary")
+    std::cout << "eval counts trial " << trial << " as: "
+              << (result.failure ? eval::describe(*result.failure) : std::string("finished")) << '\n';
+  return status;
 }
 
 int run_preview_command(const PreviewArguments& args) {
+  const bool measures_format = args.format == "measures" || args.format == "measures-json";
+  if (!args.open_trial.empty()) {
+    // A kept trial folder: its trace, without running anything.
+    if (!args.file.empty() || real_engine(args.rcss) || measures_format) {
+      std::cerr << "setplay preview: --open-trial DIR takes no FILE, --engine or measures format\n";
+      return exit_usage;
+    }
+    auto records = eval::rcss::trial_trace(args.open_trial);
+    if (!records) {
+      std::cerr << "setplay preview: " << records.error().message << '\n';
+      return exit_findings;
+    }
+    return print_real_trace(*records, args.format);
+  }
+  if (args.file.empty()) {
+    std::cerr << "setplay preview: give a setplay FILE (or --open-trial DIR)\n";
+    return exit_usage;
+  }
+  if (real_engine(args.rcss) && measures_format) {
+    std::cerr << "setplay preview: the measures need the preview's formations: not with --engine rcssserver\n";
+    return exit_usage;
+  }
   if (real_engine(args.rcss) && !args.trial) {
     std::cerr << "setplay preview: --engine rcssserver runs a trial of setplay eval: give --trial I\n";
     return exit_usage;
@@ -151,7 +198,7 @@ int run_preview_command(const PreviewArguments& args) {
   }
 
   if (real_engine(args.rcss)) return run_real_trial(args.rcss, source->name, *chosen, scenario, variations,
-                                                    args.seed.value_or(scenario.seed), *args.trial);
+                                                    args.seed.value_or(scenario.seed), *args.trial, args.format);
 
   preview::PreviewOptions options;
   options.profile_override = args.profile;
@@ -202,7 +249,10 @@ const CommandRegistration registration{{
     "preview", "run a setplay in the simulated preview and print its trace", 40,
     [](CLI::App& app) {
       auto args = std::make_shared<PreviewArguments>();
-      app.add_option("file", args->file, "setplay file ('-' reads stdin)")->required();
+      app.add_option("file", args->file, "setplay file ('-' reads stdin)");
+      app.add_option("--open-trial", args->open_trial,
+                     "a trial folder kept by `setplay eval --engine rcssserver --keep DIR` (DIR/trial-I): print its "
+                     "trace, the .rcg turned into frames, instead of running the preview");
       app.add_option("--setplay", args->setplay_name, "which setplay of the file");
       app.add_option("--scenario", args->scenario_file,
                      "scenario JSON (docs/preview.md); default: NAME.scenario.json beside the file, as eval "

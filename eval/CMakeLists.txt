@@ -6,14 +6,15 @@ add_library(setplay_eval STATIC
   src/cases.cpp
   src/select.cpp
   src/rcss_engine.cpp     # --engine rcssserver (docs/rcss.md): processes and UDP, no librcsc
-  src/rcss_process.cpp)
+  src/rcss_process.cpp
+  src/rcss_trace.cpp)     # a real trial's .rcg and logs as the preview's trace
 target_include_directories(setplay_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(setplay_eval PUBLIC setplay_preview setplay_exec setplay_core PRIVATE nlohmann_json::nlohmann_json setplay_warnings)
 find_package(Threads REQUIRED)
 target_link_libraries(setplay_eval PRIVATE Threads::Threads)
 
 if(SETPLAY_BUILD_TESTS)
-  add_executable(eval_tests tests/eval_test.cpp)
+  add_executable(eval_tests tests/eval_test.cpp tests/rcss_trace_test.cpp)
   target_link_libraries(eval_tests PRIVATE setplay_eval nlohmann_json::nlohmann_json GTest::gtest_main setplay_warnings)
   target_compile_definitions(eval_tests PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
   gtest_discover_tests(eval_tests DISCOVERY_TIMEOUT 60)

@@ -11,6 +11,7 @@ add_library(setplay_server STATIC
   src/live_api.cpp
   src/library_store.cpp
   src/preview_registry.cpp
+  src/real_trial_api.cpp
   src/request_guard.cpp
   src/routes.cpp
   src/scenario_api.cpp

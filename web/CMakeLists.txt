@@ -59,4 +59,5 @@ if(TARGET setplay)
   setplay_browser_test(web_security security.mjs 300)
   # What a new user tripped on: arrow keys, a saved copy, the server back, strategy files (issue 26).
   setplay_browser_test(web_findings findings.mjs 300)
+  # web/tests/browser/real_trial.mjs needs a real rcssserver: agents/helios registers it (label rcss).
 endif()

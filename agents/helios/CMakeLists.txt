@@ -98,4 +98,18 @@ if(SETPLAY_BUILD_TESTS)
                    ${SETPLAY_SOURCE_DIR})
   set_tests_properties(real_eval_of_20_thesis_corners_in_two_shards_adds_up PROPERTIES
                        LABELS rcss TIMEOUT 900 RUN_SERIAL TRUE ENVIRONMENT "SETPLAY_RCSS_PREFIX=${SETPLAY_RCSS_PREFIX}")
+  # A real trial's trace: `preview --engine rcssserver` prints it, `--open-trial` reads the kept folder back.
+  add_test(NAME real_trial_trace_from_its_rcg
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/real_trial_trace.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/setplay
+                   ${SETPLAY_SOURCE_DIR})
+  set_tests_properties(real_trial_trace_from_its_rcg PROPERTIES
+                       LABELS rcss TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT "SETPLAY_RCSS_PREFIX=${SETPLAY_RCSS_PREFIX}")
+  # The browser's preview player: a real trial beside the preview of the same trial.
+  if(NODE_EXECUTABLE AND TARGET web_bundle)
+    add_test(NAME web_real_trial
+             COMMAND ${NODE_EXECUTABLE} ${SETPLAY_SOURCE_DIR}/web/tests/browser/real_trial.mjs
+                     --setplay ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/setplay --web ${SETPLAY_DATA_DIR}/web)
+    set_tests_properties(web_real_trial PROPERTIES LABELS rcss TIMEOUT 300 RUN_SERIAL TRUE
+                         ENVIRONMENT "SETPLAY_RCSS_PREFIX=${SETPLAY_RCSS_PREFIX}")
+  endif()
 endif()

@@ -31,6 +31,11 @@ int run_server(const std::string& host, int port, const std::string& library, co
   server_options.library_dir = library;
   server_options.web_dir = web;
   server_options.token = token;
+  // Real trials (docs/rcss.md) need our helios-base player, built beside this program
+  // when librcsc was found; without it GET /api/profiles says why.
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) server_options.rcss_player = self.parent_path() / "setplay-helios-player";
   setplay::server::EditorServer editor(server_options);
   if (const auto bound = editor.bind(); !bound) {
     std::cerr << "setplay serve: " << bound.error().message << '\n';

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rcss_process.hpp"
+#include "sexpr.hpp"
 #include "setplay/eval/rcss.hpp"
 #include "setplay/eval/variations.hpp"
 #include "setplay/setplay.hpp"
@@ -35,47 +36,6 @@ constexpr double kOpponentReach = 1.2;
 constexpr std::uint32_t kCyclesAfterFinish = 50;
 
 using Clock = std::chrono::steady_clock;
-
-// ---------------------------------------------------------------- s-expressions
-struct Node {
-  std::string atom;  // empty for a list
-  std::vector<Node> list;
-  bool is_list = false;
-};
-
-// Reads one s-expression of rcssserver's (atoms, quoted strings, lists).
-bool parse_node(std::string_view text, std::size_t& i, Node& out, int depth = 0) {
-  while (i < text.size() && (text[i] == ' ' || text[i] == '\n' || text[i] == '\0')) ++i;
-  if (i >= text.size() || depth > 16) return false;
-  if (text[i] == '(') {
-    out.is_list = true;
-    ++i;
-    for (;;) {
-      while (i < text.size() && (text[i] == ' ' || text[i] == '\n')) ++i;
-      if (i >= text.size()) return false;
-      if (text[i] == ')') {
-        ++i;
-        return true;
-      }
-      Node child;
-      if (!parse_node(text, i, child, depth + 1)) return false;
-      out.list.push_back(std::move(child));
-    }
-  }
-  if (text[i] == '"') {
-    const std::size_t end = text.find('"', i + 1);
-    if (end == std::string_view::npos) return false;
-    out.atom = std::string(text.substr(i + 1, end - i - 1));
-    i = end + 1;
-    return true;
-  }
-  const std::size_t begin = i;
-  while (i < text.size() && text[i] != ' ' && text[i] != '(' && text[i] != ')' && text[i] != '\0') ++i;
-  out.atom = std::string(text.substr(begin, i - begin));
-  return true;
-}
-
-double number(const Node& n) { return std::strtod(n.atom.c_str(), nullptr); }
 
 // ---------------------------------------------------------------- the trainer's view
 struct SeenPlayer {
@@ -449,6 +409,23 @@ TrialResult Trial::run() {
   place_everyone();  // again: a player's own move of the set-up cycle goes first
   state_.referee.clear();
 
+  const std::uint32_t limit = std::min<std::uint32_t>(options_.max_cycles, scenario.time_limit);
+  // Who is who and when it started, for the trial's trace (rcss_trace.cpp): rcss numbers
+  // each side in the order of connection, and the server's time of cycle 0.
+  {
+    nlohmann::json roster = {{"version", 1}, {"startTime", state_.seen.time}, {"playMode", scenario.play_mode},
+                             {"setplay", case_.setplay->name}, {"seed", static_cast<std::int64_t>(seed_)},
+                             {"trial", trial_}, {"timeLimit", limit}};
+    if (case_.setplay->id) roster["setplayId"] = *case_.setplay->id;
+    roster["ours"] = nlohmann::json::array();
+    for (const auto& p : ours) roster["ours"].push_back(p.number);
+    roster["theirs"] = nlohmann::json::array();
+    for (const auto& p : theirs) roster["theirs"].push_back(p.number);
+    std::ofstream out(dir_ / "roster.json");
+    out << roster.dump() << '\n';
+  }
+  std::ofstream events(dir_ / "events.jsonl");
+
   // Watch until the outcome.
   TrialResult result;
   result.trial = trial_;
@@ -464,7 +441,6 @@ TrialResult Trial::run() {
   std::map<int, bool> active;  // our players' executors: started and not ended
   bool kicked_off = false;     // the ball has been played (play_on)
   double last_ball_speed = 0;
-  const std::uint32_t limit = std::min<std::uint32_t>(options_.max_cycles, scenario.time_limit);
   auto opp_has_ball = [&](const Seen& seen) -> std::optional<std::string> {
     double ours_d = 1e9, theirs_d = 1e9;
     const SeenPlayer* near = nullptr;
@@ -492,6 +468,9 @@ TrialResult Trial::run() {
     const Seen& seen = state_.seen;
     for (LogReader& log : logs)
       log.read([&](const nlohmann::json& e) {
+        nlohmann::json timed = e;
+        timed["trialCycle"] = cycles;
+        events << timed.dump() << '\n';
         const std::string event = e.value("event", "");
         const int player = e.value("player", 0);
         if (event == "started") started = true, active[player] = true;
@@ -568,6 +547,8 @@ TrialResult Trial::run() {
       break;
     }
   }
+  events << nlohmann::json{{"event", "end"}, {"trialCycle", cycles}}.dump() << '\n';
+  events.close();
   result.cycles = finished ? finished_at : cycles;
   result.steps_reached.assign(steps.begin(), steps.end());
   if (result.outcome == preview::Outcome::aborted || result.outcome == preview::Outcome::timeout) {

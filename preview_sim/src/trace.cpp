@@ -46,7 +46,10 @@ void encode(JsonLine& line, const TraceHeader& h) {
   line.field("cycleSeconds", h.cycle_seconds).field("playerRadius", h.player_radius)
       .field("ballRadius", h.ball_radius).field("seed", static_cast<std::int64_t>(h.seed))
       .field("assignment", h.assignment).field("semantics", h.semantics).field("playMode", h.play_mode)
-      .field("timeLimit", h.time_limit).end_object();
+      .field("timeLimit", h.time_limit);
+  if (h.engine != "preview") line.field("engine", h.engine);
+  if (h.trial) line.field("trial", static_cast<std::int64_t>(*h.trial));
+  line.end_object();
 }
 
 void encode(JsonLine& line, const TraceFrame& f) {
@@ -304,8 +307,12 @@ std::optional<TraceRecord> decode(const json& j, std::optional<Failure>& failure
         !r.number(j, "playerRadius", h.player_radius, false) || !r.number(j, "ballRadius", h.ball_radius, false) ||
         !r.number(j, "seed", seed, false) || !r.string(j, "assignment", h.assignment, false) ||
         !r.string(j, "semantics", h.semantics, false) ||
-        !r.string(j, "playMode", h.play_mode, false) || !r.unsigned_(j, "timeLimit", h.time_limit, false))
+        !r.string(j, "playMode", h.play_mode, false) || !r.unsigned_(j, "timeLimit", h.time_limit, false) ||
+        !r.string(j, "engine", h.engine, false))
       return std::nullopt;
+    std::optional<std::uint32_t> trial;
+    if (!r.unsigned_(j, "trial", trial)) return std::nullopt;
+    if (trial) h.trial = *trial;
     h.seed = static_cast<std::uint64_t>(seed);
     return h;
   }

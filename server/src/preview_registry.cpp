@@ -59,7 +59,7 @@ void apply_editor_scenario(const json& request, preview::Scenario& scenario) {
 
 // Trial i of `setplay eval` (docs/eval.md): the scenario's variations drawn from
 // seed + i, the seed the request's or the scenario's, as `setplay preview --trial` does.
-void use_trial(PreparedPreview& prepared, const json& request, std::uint64_t trial) {
+void use_trial(PreparedPreview& prepared, const json& request, std::uint64_t trial, bool real) {
   eval::Variations variations;
   if (auto scenario = request.find("scenario"); scenario != request.end() && scenario->is_object()) {
     if (auto found = scenario->find("variations"); found != scenario->end()) {
@@ -69,6 +69,7 @@ void use_trial(PreparedPreview& prepared, const json& request, std::uint64_t tri
     }
   }
   const std::uint64_t base = prepared.options.seed.value_or(prepared.scenario.seed);
+  if (real) prepared.real = PreparedPreview::Real{prepared.scenario, variations, base, trial};
   prepared.scenario = eval::trial_scenario(prepared.scenario, variations, base, trial);
   prepared.options.seed.reset();  // the trial's kick-noise seed is part of its scenario
 }
@@ -103,9 +104,22 @@ std::shared_ptr<PreparedPreview> prepare(const json& request, const LibraryStore
     if (!seed->is_number_unsigned()) throw ApiError(400, "field \"seed\" must be an unsigned integer");
     prepared->options.seed = seed->get<std::uint64_t>();
   }
-  if (auto trial = request.find("trial"); trial != request.end() && !trial->is_null()) {
+  // "engine": "preview" (the default) or "rcssserver", a trial run for real (real_trial_api.hpp).
+  bool real = false;
+  if (auto engine = request.find("engine"); engine != request.end() && !engine->is_null()) {
+    if (!engine->is_string() || (*engine != "preview" && *engine != "rcssserver"))
+      throw ApiError(400, "field \"engine\" must be \"preview\" or \"rcssserver\"");
+    real = *engine == "rcssserver";
+  }
+  auto trial = request.find("trial");
+  const bool has_trial = trial != request.end() && !trial->is_null();
+  if (real && !has_trial)
+    throw ApiError(400, "engine \"rcssserver\" runs a trial of an evaluation: give \"trial\"");
+  if (real && prepared->scenario.profile != "rcss2d")
+    throw ApiError(400, "engine \"rcssserver\" plays the rcss2d field, not " + prepared->scenario.profile);
+  if (has_trial) {
     if (!trial->is_number_unsigned()) throw ApiError(400, "field \"trial\" must be an unsigned integer");
-    use_trial(*prepared, request, trial->get<std::uint64_t>());
+    use_trial(*prepared, request, trial->get<std::uint64_t>(), real);
   }
   return prepared;
 }

@@ -309,11 +309,11 @@ class RouteTable {
 
 // --------------------------------------------------------------------- SSE: previews
 
-void stream_preview(httplib::Response& res, ServerContext& context,
+void stream_preview(httplib::Response& res, ServerContext& context, std::string id,
                     std::shared_ptr<const PreparedPreview> preview, int rate, std::int64_t resume_after) {
   prepare_stream(res);
   res.set_chunked_content_provider(
-      "text/event-stream", [&context, preview, rate, resume_after](std::size_t, httplib::DataSink& sink) {
+      "text/event-stream", [&context, id, preview, rate, resume_after](std::size_t, httplib::DataSink& sink) {
         if (!write(sink, "retry: 2000\n\n")) return false;
         std::int64_t sequence = -1;
         const auto period = rate > 0 ? std::chrono::microseconds(1'000'000 / rate) : std::chrono::microseconds(0);
@@ -332,7 +332,24 @@ void stream_preview(httplib::Response& res, ServerContext& context,
           }
           return write(sink, sse_event(kind, static_cast<std::uint64_t>(sequence), line));
         };
-        PreviewRunResult result = PreviewRegistry::run(*preview, emit);
+        PreviewRunResult result;
+        if (preview->real) {
+          // A trial run for real: its trace once it has run (seconds), then as a preview's.
+          if (!write(sink, ": running the trial in rcssserver\n\n")) return false;
+          auto trace = context.real_trials.trace(id, *preview, context.stopping);
+          if (!trace) result.error = trace.error().message;
+          else
+            for (const preview::TraceRecord& record : **trace) {
+              const std::string_view kind = preview::trace_record_type(record);
+              if (kind == "summary") result.summary_sent = true;
+              if (!emit(kind, preview::encode_trace_record(record))) {
+                result.stopped = true;
+                break;
+              }
+            }
+        } else {
+          result = PreviewRegistry::run(*preview, emit);
+        }
         if (result.stopped) return false;  // the client went away or the server stops
         if (!result.error.empty()) {
           write(sink, sse_event("error", static_cast<std::uint64_t>(sequence + 1),
@@ -563,8 +580,10 @@ void register_routes(httplib::Server& server, ServerContext& context) {
   table->add("POST", "/api/render", [](const httplib::Request& req, httplib::Response& res) {
     send_json(res, render_route(request_json(req)));
   });
-  table->add("GET", "/api/profiles", [](const httplib::Request&, httplib::Response& res) {
-    send_json(res, profiles_json());
+  table->add("GET", "/api/profiles", [&context](const httplib::Request&, httplib::Response& res) {
+    json profiles = profiles_json();
+    profiles["engines"] = context.real_trials.engines_json();
+    send_json(res, profiles);
   });
 
   // Library. The events route comes before the {name} routes that would match it.
@@ -693,7 +712,7 @@ void register_routes(httplib::Server& server, ServerContext& context) {
       if (!text.empty() && *end == '\0' && value >= 0) resume_after = value;
     }
     auto ticket = stream_ticket(req, res, context);
-    stream_preview(res, context, std::move(preview), rate, resume_after);
+    stream_preview(res, context, req.matches[1].str(), std::move(preview), rate, resume_after);
     hold_stream(res, std::move(ticket));
   });
 

@@ -8,6 +8,7 @@
 #include "library_store.hpp"
 #include "live_api.hpp"
 #include "preview_registry.hpp"
+#include "real_trial_api.hpp"
 #include "static_files.hpp"
 #include "server/server.hpp"
 
@@ -25,7 +26,8 @@ struct ServerContext {
         previews(options.preview_expiry, 256, options.max_preview_bytes, &library),
         evals(options.max_waiting_evals, options.preview_expiry, options.eval_follow_timeout),
         web_files(options.web_dir),
-        streams(options.max_streams, options.max_streams_per_client) {}
+        streams(options.max_streams, options.max_streams_per_client),
+        real_trials(options.rcss_player) {}
 
   ServerOptions options;
   LibraryStore library;
@@ -35,6 +37,7 @@ struct ServerContext {
   EvalQueue evals;  // one runner thread below the HTTP workers' priority
   StaticFiles web_files;  // share/setplay/web, cached with ETags and gzip copies
   StreamLimiter streams;
+  RealTrials real_trials;  // "engine": "rcssserver" previews
   std::atomic<bool> stopping{false};  // open streams end when this is set
 };
 

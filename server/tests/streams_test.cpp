@@ -144,6 +144,9 @@ TEST_F(Streams, PreviewRequestsAreChecked) {
       {{{"text", thesis_corner()}, {"profile", "hockey"}}, 400},
       {{{"document", {{"setplays", "x"}}}}, 400},
       {{{"nothing", 1}}, 400},
+      {{{"text", thesis_corner()}, {"engine", "box2d"}}, 400},
+      {{{"text", thesis_corner()}, {"engine", "rcssserver"}}, 400},  // a real run is a trial's
+      {{{"text", thesis_corner()}, {"engine", "rcssserver"}, {"trial", 0}, {"profile", "msl"}}, 400},
   };
   for (const auto& c : cases) {
     auto res = post_json("/api/preview", c.request);
@@ -192,6 +195,26 @@ TEST_F(Streams, PreviewStreamsTheTraceWithConsecutiveIdsEndingInSummary) {
   auto bad_rate = client()->Get(events_url + "?rate=fast");
   ASSERT_TRUE(bad_rate);
   EXPECT_EQ(bad_rate->status, 400);
+}
+
+// A server without our helios-base player says so: in GET /api/profiles, and as the
+// stream's error when a real trial is asked for (docs/rcss.md; make test-rcss runs one).
+TEST_F(Streams, AServerWithoutTheRealStackSaysWhyAndRunsNoRealTrial) {
+  const json profiles = body_json(client()->Get("/api/profiles"));
+  ASSERT_TRUE(profiles.contains("engines"));
+  EXPECT_EQ(profiles["engines"][0], json({{"name", "preview"}, {"available", true}}));
+  EXPECT_EQ(profiles["engines"][1]["name"], "rcssserver");
+  EXPECT_EQ(profiles["engines"][1]["available"], false);
+  EXPECT_NE(profiles["engines"][1]["why"].get<std::string>().find("runs no real trials"), std::string::npos);
+  auto created = post_json("/api/preview", {{"text", thesis_corner()}, {"engine", "rcssserver"}, {"trial", 3}});
+  ASSERT_TRUE(created);
+  ASSERT_EQ(created->status, 200) << created->body;
+  auto res = client()->Get(body_json(created)["events"].get<std::string>() + "?rate=0");
+  ASSERT_TRUE(res);
+  auto events = parse_events(res->body);
+  ASSERT_FALSE(events.empty()) << res->body;
+  EXPECT_EQ(events.back().event, "error");
+  EXPECT_NE(events.back().data.find("runs no real trials"), std::string::npos) << events.back().data;
 }
 
 // Without a scenario the preview runs the default scenario, with the profile's default

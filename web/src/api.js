@@ -157,6 +157,8 @@ export function normalizeProfiles(raw) {
     paramTypes: (raw && raw.paramTypes) || [],
     // How the preview's robots judge the world: [{name, description}], the default first.
     semantics: (raw && raw.semantics) || [],
+    // Who can run a preview: [{name: preview|rcssserver, available, why?}] (docs/api.md).
+    engines: (raw && raw.engines) || [],
     // name -> { description, rules: Map code -> { construct, export, exportRewrites, severity, withoutTarget, name } }
     targets: new Map(((raw && raw.targets) || []).map((t) => [t.name, {
       description: t.description, rules: new Map((t.rules || []).map((r) => [r.code, r])),

@@ -54,6 +54,16 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
   const cycleLabel = h('span', { class: 'cycle mono' }, '—');
   const exportButton = h('button', { class: 'ghost', disabled: true, title: 'Download the trace as JSON lines', onclick: () => exportTrace() }, 'Export JSONL');
   const closeButton = h('button', { class: 'ghost', disabled: true, title: 'Back to the step positions (Esc)', onclick: () => close() }, 'Edit view');
+  // An evaluation's trial plays in the preview and, where the server can, in a real
+  // rcssserver (docs/rcss.md): the switch shows one or the other at the same cycle.
+  // trialRuns: {trial, preview, rcssserver} (TraceBuffers, null until run), shown.
+  let trialRuns = null;
+  const engineButtons = {
+    preview: h('button', { class: 'ghost', dataset: { engine: 'preview' }, title: 'This trial in the preview engine', onclick: () => showEngine('preview') }, 'Preview'),
+    rcssserver: h('button', { class: 'ghost', dataset: { engine: 'rcssserver' }, title: 'This trial in a real rcssserver against helios-base (a few seconds to run)', onclick: () => showEngine('rcssserver') }, 'rcssserver'),
+  };
+  const engineSwitch = h('span', { class: 'engine-switch', role: 'group', 'aria-label': 'Which run of this trial', hidden: true },
+    engineButtons.preview, engineButtons.rcssserver);
   const status = h('div', { class: 'preview-status', 'aria-live': 'polite' }, h('span', { class: 'muted' }, 'Run the preview to watch the setplay execute.'));
   const strip = h('div', { class: 'cond-rows', role: 'img', 'aria-label': 'Condition truth over time' });
   const log = h('ol', { class: 'messages', 'aria-label': 'Team messages' });
@@ -75,11 +85,17 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
     return request;
   };
   const live = createLive(liveRow, store, api, { previewRequest: liveRequest });
-  scenarioSelect.addEventListener('change', () => { if (scenarioSelect.value !== TRIAL) { dropTrialOption(); live.run(); } });
+  scenarioSelect.addEventListener('change', () => {
+    if (scenarioSelect.value === TRIAL) return;
+    dropTrialOption();
+    trialRuns = null;
+    renderEngineSwitch();
+    live.run();
+  });
   semanticsSelect.addEventListener('change', () => live.run());
   const dropTrialOption = () => { for (const o of [...scenarioSelect.options]) if (o.value === TRIAL) o.remove(); };
   container.append(
-    h('div', { class: 'player-controls' }, runButton, scenarioSelect, semanticsSelect, playButton, stepButton, eventButton, speedSelect, timeline, cycleLabel, exportButton, closeButton),
+    h('div', { class: 'player-controls' }, runButton, scenarioSelect, semanticsSelect, engineSwitch, playButton, stepButton, eventButton, speedSelect, timeline, cycleLabel, exportButton, closeButton),
     liveRow,
     status,
     h('div', { class: 'player-detail' }, h('div', { class: 'strip-wrap' }, strip), h('div', { class: 'log-wrap' }, h('div', { class: 'sub' }, 'Team messages'), log)),
@@ -100,13 +116,19 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
 
   // `trial` (from the Evaluate panel): {trial, seed, setplay, libraryScenario?}, one
   // trial of an evaluation with its scenario's variations (docs/api.md).
-  async function run(trial = null) {
+  // `engine` (with a trial only): 'rcssserver' runs it for real.
+  async function run(trial = null, engine = 'preview') {
     const st = store.getState();
     close(false);
     const id = ++runId;
     trace = new TraceBuffer();
     cursor = 0;
-    status.replaceChildren(h('span', { class: 'muted' }, 'Starting the engine…'));
+    if (!trial) trialRuns = null;
+    else if (!trialRuns || trialRuns.trial !== trial) trialRuns = { trial, preview: null, rcssserver: null };
+    if (trialRuns) { trialRuns[engine] = trace; trialRuns.shown = engine; }
+    renderEngineSwitch();
+    status.replaceChildren(h('span', { class: 'muted' }, engine === 'rcssserver'
+      ? `Running trial ${trial.trial} in rcssserver against helios-base (a few seconds)…` : 'Starting the engine…'));
     const setplay = st.model?.setplays?.[st.selection.setplay];
     ran = { setplay, text: st.text };
     const request = withSemantics(previewRequest(st, scenarioChoice()));
@@ -119,6 +141,7 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
       delete request.scenario;
       if (trial.libraryScenario) delete request.profile;
       Object.assign(request, trial);
+      if (engine === 'rcssserver') { request.engine = engine; delete request.semantics; }
     }
     let started;
     try {
@@ -152,6 +175,34 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
       if (source && source.readyState === 2) { fail(new Error('the preview stream closed')); }
     });
     publish({ running: true });
+  }
+
+  // The other run of the same trial, at the cycle shown now; run when it has not been.
+  function showEngine(engine) {
+    if (!trialRuns || trialRuns.shown === engine) return;
+    const kept = trialRuns[engine];
+    if (!kept || (kept.error && !kept.frames.length)) { run(trialRuns.trial, engine); return; }
+    const cycle = trace && trace.frames.length ? trace.cycleOf(Math.floor(cursor)) : 0;
+    close(false);
+    trace = kept;
+    trialRuns.shown = engine;
+    cursor = trace.frames.length ? trace.frameIndexAt(cycle) : 0;
+    renderEngineSwitch();
+    publish();
+    renderControls();
+    renderDetail();
+  }
+
+  function renderEngineSwitch() {
+    const real = (store.getState().profiles?.engines || []).find((e) => e.name === 'rcssserver');
+    engineSwitch.hidden = !trialRuns;
+    engineButtons.rcssserver.disabled = !real?.available;
+    engineButtons.rcssserver.title = real?.available ? 'This trial in a real rcssserver against helios-base (a few seconds to run)'
+      : `No real trials on this server: ${real?.why || 'it did not say why'}`;
+    for (const [name, button] of Object.entries(engineButtons)) {
+      button.setAttribute('aria-pressed', String(trialRuns?.shown === name));
+      button.classList.toggle('on', trialRuns?.shown === name);
+    }
   }
 
   function fail(e) {
@@ -354,6 +405,8 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
     if (st.file.name === prev.file.name) return;
     close(false);
     trace = null;
+    trialRuns = null;
+    renderEngineSwitch();
     cursor = 0;
     store.dispatch({ set: { preview: { active: false, frames: 0 } } });
     strip.replaceChildren();
@@ -365,7 +418,7 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
   });
 
   return {
-    run, togglePlay, close, nextEvent, setLive: live.setLive, live,
+    run, togglePlay, close, nextEvent, setLive: live.setLive, live, showEngine,
     step: () => seek(Math.floor(cursor) + 1),
     getFrame: (st) => {
       if (!st.preview?.active || !trace) return null;

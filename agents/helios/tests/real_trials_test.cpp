@@ -94,7 +94,8 @@ class RealTrials : public ::testing::Test {
     kept.dir = *options_.keep_rcg / ("trial-" + std::to_string(trial));
     std::vector<fs::path> logs;
     for (const auto& entry : fs::directory_iterator(kept.dir))
-      if (entry.path().extension() == ".jsonl") logs.push_back(entry.path());
+      if (entry.path().extension() == ".jsonl" && entry.path().filename().string().starts_with("our-"))
+        logs.push_back(entry.path());  // our players' own logs (events.jsonl is the trial's copy)
     std::sort(logs.begin(), logs.end());
     for (const fs::path& log : logs) {
       std::istringstream lines(read(log));

@@ -176,6 +176,11 @@ struct TraceHeader {
   std::string semantics = "thesis";  // thesis | fcportugal (an older trace has none: thesis)
   std::string play_mode;
   std::uint32_t time_limit = 0;
+  // Who made the trace: this engine, or a real game turned into the same records
+  // (rcssserver: `setplay preview --engine rcssserver`, docs/rcss.md). Written only when
+  // not "preview", so a preview trace reads as it always did.
+  std::string engine = "preview";
+  std::optional<std::uint64_t> trial;  // a real trial's number in its evaluation
 };
 
 struct TracePlayer {

@@ -21,6 +21,10 @@ struct ServerOptions {
   // Every /api request must show this token (docs/api.md, "The token"); empty: no check,
   // which bind() refuses unless `host` is a loopback address.
   std::string token;
+  // Our setplay-helios-player, for previews of a trial run for real in rcssserver
+  // (docs/rcss.md; it finds rcssserver and helios-base as `setplay eval --engine
+  // rcssserver` does); empty: none.
+  std::filesystem::path rcss_player;
   // Only used where inotify is unavailable: the library watcher polls then.
   std::chrono::milliseconds library_poll_interval{250};
   std::chrono::milliseconds keep_alive_interval{15000};  // SSE comment lines

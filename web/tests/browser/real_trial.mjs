@@ -1,0 +1,103 @@
+// A real trial in the preview player (issue 24, docs/rcss.md): a failed trial of the
+// Evaluate panel plays in the preview, then, one click on "rcssserver", the same trial
+// in a real rcssserver against helios-base, its .rcg turned into frames; the switch goes
+// back to the preview at the same cycle. Label rcss (make test-rcss): it needs the
+// player of a build with librcsc beside `setplay`. Usage:
+//   node web/tests/browser/real_trial.mjs --setplay build-rcss/bin/setplay --web build-rcss/share/setplay/web
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdtempSync, existsSync, rmSync, cpSync, readdirSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, dirname, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { launchBrowser, startServer } from './harness.mjs';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const repo = resolve(here, '..', '..', '..');
+const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
+process.env.SETPLAY_BIN = resolve(arg('setplay', join(repo, 'build-rcss', 'bin', 'setplay')));
+process.env.SETPLAY_WEB = resolve(arg('web', join(repo, 'build-rcss', 'share', 'setplay', 'web')));
+const ready = !existsSync(process.env.SETPLAY_BIN) ? 'no setplay binary' : !existsSync(join(process.env.SETPLAY_WEB, 'app.js')) ? 'no bundle' : null;
+
+test('a real trial beside the preview of the same trial', { timeout: 240000 }, async () => {
+  assert.equal(ready, null, ready);
+  const library = mkdtempSync(join(tmpdir(), 'setplay-real-'));
+  for (const name of readdirSync(join(repo, 'setplays'))) {
+    if (/^fivedpo_free_kick\.(setplay|scenario\.json)$/.test(name)) cpSync(join(repo, 'setplays', name), join(library, name));
+  }
+  const server = await startServer(library);
+  const browser = await launchBrowser();
+  const page = browser.context.pages()[0] || await browser.context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  const previews = [];
+  page.on('request', (r) => { if (r.method() === 'POST' && new URL(r.url()).pathname === '/api/preview') previews.push(JSON.parse(r.postData())); });
+  const player = () => page.evaluate(() => {
+    const t = window.setplayEditor.player.trace;
+    return t && { engine: t.header?.engine || 'preview', frames: t.frames.length, summary: t.summary, error: t.error,
+      cycle: t.cycleOf(window.setplayEditor.store.getState().preview?.cursor ?? 0) };
+  });
+  try {
+    await page.goto(server.url + '#file=fivedpo_free_kick');
+    await page.waitForFunction(() => window.setplayEditor?.store.getState().model);
+    const panel = page.locator('#evaluate');
+    await page.locator('#evaluate-panel > summary').click();
+    await panel.getByLabel('Trials per setplay').fill('100');
+    await panel.getByLabel('Run the evaluation').click();
+    await panel.locator('.eval-play').waitFor({ timeout: 30000 });
+    const failure = panel.locator('.eval-causes .cause.failure').first();
+    const trial = Number(await failure.getAttribute('data-trial'));
+    await failure.click();
+    await page.waitForFunction(() => window.setplayEditor.player.trace?.summary, null, { timeout: 30000 });
+    const preview = await player();
+    assert.equal(preview.engine, 'preview');
+
+    const switcher = page.getByRole('group', { name: 'Which run of this trial' });
+    assert.ok(await switcher.isVisible(), 'an eval trial offers its real run');
+    const real = switcher.getByRole('button', { name: 'rcssserver' });
+    assert.equal(await real.isDisabled(), false, await real.getAttribute('title'));
+    await real.click();
+    await page.waitForFunction(() => {
+      const t = window.setplayEditor.player.trace;
+      return t?.header?.engine === 'rcssserver' && (t.summary || t.error);
+    }, null, { timeout: 120000 });
+    const shown = await player();
+    assert.equal(shown.error, null, JSON.stringify(shown.error));
+    assert.ok(shown.frames > 10, `the real trial's frames: ${shown.frames}`);
+    assert.match(shown.summary.reason, /^rcssserver: /);
+    const request = previews.at(-1);
+    assert.equal(request.engine, 'rcssserver');
+    assert.equal(request.trial, trial);
+    assert.equal(request.libraryScenario, 'fivedpo_free_kick');
+    assert.equal(await real.getAttribute('aria-pressed'), 'true');
+    // The field draws the real game: its players where the .rcg has them.
+    await page.waitForFunction(() => window.setplayEditor.store.getState().preview?.active);
+    const drawn = await page.evaluate(() => {
+      const frame = window.setplayEditor.player.trace.frameView(window.setplayEditor.store.getState().preview.cursor);
+      const at = (p) => `translate(${p.x} ${p.y})`;
+      const shown = new Set([...document.querySelectorAll('svg.field.previewing g.player.frame')].map((g) => g.getAttribute('transform')));
+      return { opponents: frame.players.filter((p) => p.team === 'opp').length, players: frame.players.length,
+        drawn: frame.players.filter((p) => shown.has(at(p))).length };
+    });
+    assert.ok(drawn.opponents >= 1, 'helios-base opponents are in the frames');
+    assert.equal(drawn.drawn, drawn.players, 'every player of the real frame is drawn where the .rcg has it');
+
+    // Back to the preview of the same trial, at the cycle shown.
+    await page.locator('#preview input[type=range]').fill('5');
+    const at = (await player()).cycle;
+    await switcher.getByRole('button', { name: 'Preview' }).click();
+    const back = await player();
+    assert.equal(back.engine, 'preview');
+    assert.equal(back.cycle, Math.min(at, preview.frames - 1), 'the same cycle in the other run');
+    assert.equal(previews.filter((p) => p.engine === 'rcssserver').length, 1, 'switching back runs nothing again');
+    // And to the real one again: kept, not run again.
+    await real.click();
+    assert.equal((await player()).engine, 'rcssserver');
+    assert.equal(previews.filter((p) => p.engine === 'rcssserver').length, 1);
+    assert.deepEqual(errors, []);
+  } finally {
+    await browser.close();
+    await server.stop();
+    rmSync(library, { recursive: true, force: true });
+  }
+});
