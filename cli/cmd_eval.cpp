@@ -181,6 +181,11 @@ int run_eval(const EvalArguments& args) {
   options.cancel = &interrupted;
   std::shared_ptr<eval::rcss::Options> real;
   if (real_engine(args.rcss)) {
+    if (!args.rcss.cbr.empty() && args.jobs > 1) {
+      std::cerr << "setplay eval: --cbr is read and written by one trial at a time: not with --jobs " << args.jobs
+                << '\n';
+      return exit_usage;
+    }
     real = rcss_options(args.rcss, &interrupted);
     if (!real) return exit_findings;
     use_real_trials(real, options);

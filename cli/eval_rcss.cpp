@@ -19,6 +19,9 @@ void add_engine_options(CLI::App& app, RcssArguments& args) {
   app.add_option("--max-cycles", args.max_cycles, "rcssserver: a trial's cycles at most (and the scenario's timeLimit)")
       ->check(CLI::Range(10u, 6000u))
       ->capture_default_str();
+  app.add_option("--cbr", args.cbr,
+                 "rcssserver: our players choose by this case base and record each try in it, as in a game "
+                 "(docs/rcss.md; one job at a time writes it)");
 }
 
 std::shared_ptr<eval::rcss::Options> rcss_options(const RcssArguments& args, const std::atomic<bool>* cancel) {
@@ -40,6 +43,7 @@ std::shared_ptr<eval::rcss::Options> rcss_options(const RcssArguments& args, con
   options->first_port = args.port;
   options->max_cycles = args.max_cycles;
   options->cancel = cancel;
+  if (!args.cbr.empty()) options->cbr_file = fs::absolute(args.cbr);
   return options;
 }
 

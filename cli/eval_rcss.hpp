@@ -19,6 +19,7 @@ struct RcssArguments {
   std::string keep;                // keep each trial's .rcg and logs in this folder
   std::uint16_t port = 0;          // the first of the ports (3 a job); 0: free ones from 20000
   std::uint32_t max_cycles = 300;
+  std::string cbr;                 // our players' case base, read and updated as in a game
 };
 
 void add_engine_options(CLI::App& app, RcssArguments& args);

@@ -104,6 +104,12 @@ if(SETPLAY_BUILD_TESTS)
                    ${SETPLAY_SOURCE_DIR})
   set_tests_properties(real_trial_trace_from_its_rcg PROPERTIES
                        LABELS rcss TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT "SETPLAY_RCSS_PREFIX=${SETPLAY_RCSS_PREFIX}")
+  # --jobs 2, and Ctrl-C in the middle of real trials: every process stopped, no result.
+  add_test(NAME real_eval_on_two_jobs_and_ctrl_c
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/real_eval_jobs_and_interrupt.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/setplay
+                   ${SETPLAY_SOURCE_DIR})
+  set_tests_properties(real_eval_on_two_jobs_and_ctrl_c PROPERTIES
+                       LABELS rcss TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT "SETPLAY_RCSS_PREFIX=${SETPLAY_RCSS_PREFIX}")
   # The browser's preview player: a real trial beside the preview of the same trial.
   if(NODE_EXECUTABLE AND TARGET web_bundle)
     add_test(NAME web_real_trial

@@ -670,6 +670,17 @@ TEST_F(Cli, EvalRefusesBadInputClearly) {
   const Outcome junk = run({"eval", "merge", "junk.json"});
   EXPECT_EQ(junk.exit_code, 1);
   EXPECT_NE(junk.err.find("junk.json: error: /plays: missing"), std::string::npos) << junk.err;
+  // Real trials' case base has one writer at a time.
+  const Outcome cbr_jobs = run({"eval", corner, "--engine", "rcssserver", "--cbr", "cbr.conf", "--jobs", "2"});
+  EXPECT_EQ(cbr_jobs.exit_code, 2);
+  EXPECT_NE(cbr_jobs.err.find("--cbr is read and written by one trial at a time"), std::string::npos) << cbr_jobs.err;
+  // A kept real trial's folder that is none, and --open-trial with a FILE.
+  fs::create_directories(file("no_trial"));
+  const Outcome no_trial = run({"preview", "--open-trial", "no_trial"});
+  EXPECT_EQ(no_trial.exit_code, 1);
+  EXPECT_NE(no_trial.err.find("roster.json: cannot read"), std::string::npos) << no_trial.err;
+  EXPECT_EQ(run({"preview", corner, "--open-trial", "no_trial"}).exit_code, 2);
+  EXPECT_EQ(run({"preview"}).exit_code, 2);
 }
 
 TEST_F(Cli, AnInterruptedEvalStopsPromptlyAndWritesNothing) {

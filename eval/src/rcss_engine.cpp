@@ -367,6 +367,7 @@ TrialResult Trial::run() {
                                      "--goalie", our_keeper ? "1" : "0", "-t", kOurTeam, "-h", "127.0.0.1", "-p", P,
                                      "--player-config", conf, "--config_dir", formations};
     if (k == 0 && our_keeper) args.push_back("-g");
+    if (options_.cbr_file) args.insert(args.begin() + 1, {"--cbr", options_.cbr_file->string()});
     if (!start(args, "our-" + std::to_string(k + 1), why)) return error(why);
     // One at a time: the server numbers players in the order they connect.
     if (auto problem = wait_players(k + 1, 0)) return error(*problem);

@@ -42,8 +42,9 @@ ours = {p["number"]: p for p in frames[0]["players"] if p["team"] == "our"}
 for p in scenario["ourPlayers"]:
     q = ours[p["number"]]
     assert abs(q["x"] - p["x"]) < 1.0 and abs(q["y"] - p["y"]) < 1.0, (p, q)
-# The game goes on in the frames: the ball moves.
-assert any(abs(f["ball"]["x"] - ball["x"]) > 1 for f in frames), "the ball never moved"
+# The game goes on in the frames: past step 0 the corner was kicked, and the ball moved.
+if any(s > 0 for s in summary["steps_visited"]):
+    assert any(abs(f["ball"]["x"] - ball["x"]) > 1 for f in frames), "step 1 was entered, but the ball never moved"
 # The roles in the scenario's numbers, one of them on each step's lead.
 roles = header["roles"]
 assert len(roles) == 3 and 1 not in roles.values(), roles

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "setplay/eval/cases.hpp"
 #include "setplay/eval/rcss.hpp"
 #include "setplay/eval/variations.hpp"
 #include "setplay/setplay.hpp"
@@ -183,6 +184,40 @@ TEST_F(RealTrials, aBlockedLaneChangesThePathOrTheOutcome) {
   ASSERT_NE(a.result.outcome, preview::Outcome::error) << trial_json(a.result).dump();
   ASSERT_NE(b.result.outcome, preview::Outcome::error) << trial_json(b.result).dump();
   EXPECT_NE(path_of(a.result), path_of(b.result));
+}
+
+// The starter reads the case base to choose and writes the try when the play has ended,
+// as in a game: one try of the corner, a failure when it did not finish.
+TEST_F(RealTrials, theStarterRecordsItsTryInTheCaseBase) {
+  const Play play = load("thesis_corner", "thesis_corner.scenario.json");
+  const fs::path cbr = options_.work_dir / "cbr.conf";
+  fs::create_directories(options_.work_dir);
+  std::ofstream(cbr) << "";
+  options_.cbr_file = cbr;
+  const Kept kept = run(play, 4);
+  ASSERT_NE(kept.result.outcome, preview::Outcome::error) << trial_json(kept.result).dump();
+  const auto started = kept.of("started");
+  ASSERT_EQ(started.size(), 1u);
+  const int starter = started.front().value("player", 0);
+  // The starter's own end of the play, if it came before the trial ended.
+  std::optional<bool> failed;
+  for (const auto& e : kept.events)
+    if (e.value("player", 0) == starter && (e.value("event", "") == "finished" || e.value("event", "") == "aborted")) {
+      failed = e.value("event", "") == "aborted";
+      break;
+    }
+  CaseError error;
+  const auto base = parse_case_base(read(cbr), error);
+  ASSERT_TRUE(base) << cbr << ":" << error.line << ":" << error.column << ": " << error.message;
+  const double tries = weighted_tries(*base, "simpleCorner", features_at(*find_profile("rcss2d"),
+                                                                          play.scenario.scenario.ball, "ck_our", "any"));
+  if (!failed) {
+    EXPECT_EQ(tries, 0) << "nothing recorded before the play ended";
+    return;
+  }
+  EXPECT_GT(tries, 0) << "the try is in the case base: " << read(cbr);
+  const std::string text = read(cbr);
+  EXPECT_NE(text.find("simpleCorner"), std::string::npos) << text;
 }
 
 }  // namespace

@@ -39,6 +39,9 @@ struct Options {
   double connect_seconds = 20;            // for the server and every client to be up
   double cycle_seconds = 5;               // for one cycle of the server (synch mode)
   const std::atomic<bool>* cancel = nullptr;
+  // Our players' case base (--cbr of setplay-helios-player): read to choose the play and
+  // updated with the try when it ends, as in a game. One trial at a time writes it.
+  std::optional<std::filesystem::path> cbr_file;
 };
 
 // One real trial of the case (trial i of base seed `seed`, on worker `worker`'s ports).
