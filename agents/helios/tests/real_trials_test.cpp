@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -213,11 +214,14 @@ TEST_F(RealTrials, theStarterRecordsItsTryInTheCaseBase) {
                                                                           play.scenario.scenario.ball, "ck_our", "any"));
   if (!failed) {
     EXPECT_EQ(tries, 0) << "nothing recorded before the play ended";
+    std::cout << "the trial ended before the starter's play did: nothing to record\n";
     return;
   }
+  std::cout << "the starter's play " << (*failed ? "aborted" : "finished") << "; cbr.conf:\n" << read(cbr);
   EXPECT_GT(tries, 0) << "the try is in the case base: " << read(cbr);
   const std::string text = read(cbr);
-  EXPECT_NE(text.find("simpleCorner"), std::string::npos) << text;
+  EXPECT_NE(text.find(":setplayName simpleCorner"), std::string::npos) << text;
+  EXPECT_NE(text.find(":numTries 1 :numFail " + std::string(*failed ? "1" : "0")), std::string::npos) << text;
 }
 
 }  // namespace
