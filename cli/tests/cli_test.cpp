@@ -683,6 +683,37 @@ TEST_F(Cli, EvalRefusesBadInputClearly) {
   EXPECT_EQ(run({"preview"}).exit_code, 2);
 }
 
+// Without the 2D stack, real trials say what is missing and what to run (docs/rcss.md).
+TEST_F(Cli, RealTrialsWithoutTheStackSayWhatToRun) {
+  const std::string corner = library("thesis_corner.setplay");
+  ::setenv("SETPLAY_RCSS_PREFIX", file("no-stack").c_str(), 1);
+  const Outcome no_prefix = run({"eval", corner, "--engine", "rcssserver", "--trials", "2"});
+  const Outcome no_prefix_preview = run({"preview", corner, "--engine", "rcssserver", "--trial", "0"});
+  ::unsetenv("SETPLAY_RCSS_PREFIX");
+  EXPECT_EQ(no_prefix.exit_code, 1);
+  EXPECT_NE(no_prefix.err.find("rcss.env not found: run scripts/setup-rcss.sh"), std::string::npos) << no_prefix.err;
+  EXPECT_EQ(no_prefix_preview.exit_code, 1);
+  EXPECT_NE(no_prefix_preview.err.find("run scripts/setup-rcss.sh"), std::string::npos) << no_prefix_preview.err;
+  EXPECT_EQ(no_prefix.out, "");
+  // The programs there, but this build has no player (it was built without librcsc).
+  fs::create_directories(file("stack/bin"));
+  fs::create_directories(file("stack/helios"));
+  for (const char* program : {"stack/bin/rcssserver", "stack/helios/sample_player"}) {
+    spit(file(program), "#!/bin/sh\nexit 0\n");
+    fs::permissions(file(program), fs::perms::owner_all);
+  }
+  spit(file("stack/rcss.env"), "RCSS_PREFIX=" + file("stack").string() + "\nHELIOS_BIN=" + file("stack/helios").string() + "\n");
+  ::setenv("SETPLAY_RCSS_PREFIX", file("stack").c_str(), 1);
+  const Outcome no_player = run({"eval", corner, "--engine", "rcssserver", "--trials", "2"});
+  ::unsetenv("SETPLAY_RCSS_PREFIX");
+  EXPECT_EQ(no_player.exit_code, 1);
+  if (!fs::exists(fs::path(SETPLAY_BIN).parent_path() / "setplay-helios-player"))
+    EXPECT_NE(no_player.err.find("setplay-helios-player is missing: this build has no librcsc"), std::string::npos)
+        << no_player.err;
+  else  // a build with librcsc: the stand-in server ends at once, and the trials are errors
+    EXPECT_NE(no_player.out.find("error"), std::string::npos) << no_player.out << no_player.err;
+}
+
 TEST_F(Cli, AnInterruptedEvalStopsPromptlyAndWritesNothing) {
   const std::string command = "cd " + quote(dir_.string()) + " || exit 1; " + quote(SETPLAY_BIN) + " eval " +
                               quote(library("thesis_corner.setplay")) +
