@@ -7,7 +7,14 @@ add_library(setplay_support STATIC
 target_include_directories(setplay_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(setplay_support PUBLIC setplay_result PRIVATE setplay_warnings)
 
-# The header-only result type (setplay/support/result.hpp), the one layer below core
-# that core uses: failures that are not diagnostics share one shape in every layer.
+# The header-only result type and enum name tables (setplay/support/result.hpp,
+# enum_names.hpp), the one layer below core that core uses: failures that are not
+# diagnostics share one shape in every layer, and an enum's names one table.
 add_library(setplay_result INTERFACE)
 target_include_directories(setplay_result INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+if(SETPLAY_BUILD_TESTS)
+  add_executable(support_tests tests/enum_names_test.cpp)
+  target_link_libraries(support_tests PRIVATE setplay_result GTest::gtest_main setplay_warnings)
+  gtest_discover_tests(support_tests DISCOVERY_TIMEOUT 60)
+endif()

@@ -42,14 +42,4 @@ static_assert(in_order(), "kArrows: one row per ActionKind, in its order");
 
 const ActionArrow& action_arrow(ActionKind kind) { return kArrows[static_cast<std::size_t>(kind)]; }
 
-std::string_view arrow_style_name(ArrowStyle style) {
-  constexpr std::string_view kNames[] = {"none", "pass", "run", "dribble", "shot"};
-  return kNames[static_cast<std::size_t>(style)];
-}
-
-std::string_view arrow_to_name(ArrowTo to) {
-  constexpr std::string_view kNames[] = {"none", "target", "ball", "goal"};
-  return kNames[static_cast<std::size_t>(to)];
-}
-
 }  // namespace setplay

@@ -1011,14 +1011,9 @@ Parameter decode_parameter(const json& j, const Path& path) {
   Parameter p;
   p.name = read_name(r.required("name"), r.at("name"));
   const std::string type = read_string(r.required("type"), r.at("type"));
-  bool known = false;
-  for (ParamType t : {ParamType::integer, ParamType::decimal, ParamType::region, ParamType::point})
-    if (param_type_name(t) == type) {
-      p.type = t;
-      known = true;
-    }
-  if (!known)
-    fail(r.at("type"), "expected integer, decimal, region or point, got \"" + type + "\"");
+  const std::optional<ParamType> known = kParamTypeNames.parse(type);
+  if (!known) fail(r.at("type"), "expected " + kParamTypeNames.list(" or ") + ", got \"" + type + "\"");
+  p.type = *known;
   p.span = read_span(r);
   r.finish();
   return p;

@@ -82,16 +82,6 @@ std::span<const TargetRule> target_rules(Target target) {
   return {};
 }
 
-std::optional<Target> find_target(std::string_view name) {
-  if (name == "fcportugal") return Target::fcportugal;
-  if (name == "none") return Target::none;
-  return std::nullopt;
-}
-
-std::string_view target_name(Target target) {
-  return target == Target::fcportugal ? "fcportugal" : "none";
-}
-
 void apply_target(Diagnostics& diagnostics, Target target) {
   for (Diagnostic& d : diagnostics)
     if (const TargetRule* rule = find_rule(target, d.code); rule != nullptr && rule->under_target == Severity::error)

@@ -134,20 +134,6 @@ const ConditionArgumentInfo& condition_argument(ConditionArgument argument) {
   return kConditionArguments[static_cast<std::size_t>(argument)];
 }
 
-std::string_view argument_value_name(ArgumentValue value) {
-  switch (value) {
-    case AV::players: return "players";
-    case AV::region: return "region";
-    case AV::count: return "count";
-    case AV::word: return "word";
-    case AV::play_mode: return "playMode";
-    case AV::conditions: return "conditions";
-    case AV::condition: return "condition";
-    case AV::comparison: return "comparison";
-  }
-  return "word";
-}
-
 const ConditionShape* find_condition_json(std::string_view cond) {
   for (const ConditionShape& shape : kConditionShapes)
     if (shape.json_name() == cond) return &shape;
@@ -217,16 +203,6 @@ std::optional<CompareOp> parse_compare_op(std::string_view text) {
 }
 
 std::span<const std::string_view> pass_types() { return kPassTypes; }
-
-std::string_view param_type_name(ParamType type) {
-  switch (type) {
-    case ParamType::integer: return "integer";
-    case ParamType::decimal: return "decimal";
-    case ParamType::region: return "region";
-    case ParamType::point: return "point";
-  }
-  return "integer";
-}
 
 // --------------------------------------------------------------------- field profiles
 namespace {

@@ -153,8 +153,7 @@ Result<std::vector<preview::TraceRecord>> trial_trace(const fs::path& dir) {
   if (!roster.is_object() || roster.value("version", 0) != 1 || !roster.contains("ours") || !roster["ours"].is_array() ||
       !roster.contains("theirs") || !roster["theirs"].is_array())
     return Failure{(dir / "roster.json").string() + ": not a trial's roster (version 1)", dir.string()};
-  Result<RcgGame> game = read_rcg_file(dir / "trial.rcg");
-  if (!game) return game.error();
+  SETPLAY_TRY(game, read_rcg_file(dir / "trial.rcg"));
   const json result = json::parse(read_all(dir / "result.json", 1 << 20, error), nullptr, false);
   if (!error.empty() || !result.is_object()) return Failure{(dir / "result.json").string() + ": not a trial's result", dir.string()};
 
@@ -212,12 +211,12 @@ Result<std::vector<preview::TraceRecord>> trial_trace(const fs::path& dir) {
   // Frame 0 is the first show at the trial's start time; a cycle a show after it.
   const int start_time = roster.value("startTime", 0);
   std::size_t first = 0;
-  while (first < game->frames.size() && game->frames[first].time < start_time) ++first;
-  if (first == game->frames.size())
+  while (first < game.frames.size() && game.frames[first].time < start_time) ++first;
+  if (first == game.frames.size())
     return Failure{(dir / "trial.rcg").string() + ": no cycle at or after the trial's start (time " +
                        std::to_string(start_time) + ")",
                    dir.string()};
-  const std::size_t frames = std::min<std::size_t>(game->frames.size() - first, std::size_t{last_cycle} + 1);
+  const std::size_t frames = std::min<std::size_t>(game.frames.size() - first, std::size_t{last_cycle} + 1);
 
   std::vector<preview::TraceRecord> records;
   records.emplace_back(header);
@@ -228,10 +227,10 @@ Result<std::vector<preview::TraceRecord>> trial_trace(const fs::path& dir) {
   std::size_t next_event = 0, next_mode = 0, next_score = 0;
   std::string mode = header.play_mode;
   int goals_l = 0, goals_r = 0;
-  while (next_mode < game->play_modes.size() && game->play_modes[next_mode].frame <= first)
-    mode = core_mode(game->play_modes[next_mode++].mode);
-  while (next_score < game->scores.size() && game->scores[next_score].frame <= first)
-    goals_l = game->scores[next_score].left, goals_r = game->scores[next_score].right, ++next_score;
+  while (next_mode < game.play_modes.size() && game.play_modes[next_mode].frame <= first)
+    mode = core_mode(game.play_modes[next_mode++].mode);
+  while (next_score < game.scores.size() && game.scores[next_score].frame <= first)
+    goals_l = game.scores[next_score].left, goals_r = game.scores[next_score].right, ++next_score;
   for (std::size_t k = 0; k < frames; ++k) {
     const auto cycle = static_cast<std::uint32_t>(k);
     const std::size_t index = first + k;
@@ -279,16 +278,16 @@ Result<std::vector<preview::TraceRecord>> trial_trace(const fs::path& dir) {
       }
       records.emplace_back(std::move(ev));
     }
-    for (; next_mode < game->play_modes.size() && game->play_modes[next_mode].frame <= index; ++next_mode) {
-      mode = core_mode(game->play_modes[next_mode].mode);
+    for (; next_mode < game.play_modes.size() && game.play_modes[next_mode].frame <= index; ++next_mode) {
+      mode = core_mode(game.play_modes[next_mode].mode);
       preview::TraceEvent ev;
       ev.cycle = cycle;
       ev.event = "play_mode";
       ev.play_mode = mode;
       records.emplace_back(std::move(ev));
     }
-    for (; next_score < game->scores.size() && game->scores[next_score].frame <= index; ++next_score) {
-      const RcgScore& s = game->scores[next_score];
+    for (; next_score < game.scores.size() && game.scores[next_score].frame <= index; ++next_score) {
+      const RcgScore& s = game.scores[next_score];
       if (s.left != goals_l || s.right != goals_r) {
         preview::TraceEvent ev;
         ev.cycle = cycle;
@@ -300,7 +299,7 @@ Result<std::vector<preview::TraceRecord>> trial_trace(const fs::path& dir) {
       }
       goals_l = s.left, goals_r = s.right;
     }
-    const RcgFrame& f = game->frames[index];
+    const RcgFrame& f = game.frames[index];
     preview::TraceFrame frame;
     frame.cycle = cycle;
     frame.ball = f.ball;
@@ -324,10 +323,7 @@ Result<std::vector<preview::TraceRecord>> trial_trace(const fs::path& dir) {
   }
 
   const std::string outcome = result.value("outcome", "error");
-  summary.outcome = outcome == "finished" ? preview::Outcome::finished
-                    : outcome == "aborted" ? preview::Outcome::aborted
-                    : outcome == "timeout" ? preview::Outcome::timeout
-                                           : preview::Outcome::error;
+  summary.outcome = preview::kOutcomeNames.parse(outcome).value_or(preview::Outcome::error);
   summary.cycles = result.value("cycles", 0u);
   summary.reason = "rcssserver: " + outcome;
   if (result.contains("cause")) {

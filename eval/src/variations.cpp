@@ -2,6 +2,7 @@
 #include "setplay/eval/variations.hpp"
 
 #include <cmath>
+#include <span>
 #include <nlohmann/json.hpp>
 
 #include "ball_only_places.hpp"
@@ -14,8 +15,6 @@ namespace {
 
 using nlohmann::json;
 
-constexpr std::string_view kBehaviourNames[] = {"static", "mark_nearest", "press_ball", "keeper"};
-
 class Decoder {
  public:
   explicit Decoder(Failure& failure) : failure_(failure) {}
@@ -25,6 +24,9 @@ class Decoder {
     return false;
   }
   bool object(const json& j, const std::string& pointer, std::initializer_list<std::string_view> allowed) {
+    return object(j, pointer, std::span<const std::string_view>(allowed.begin(), allowed.size()));
+  }
+  bool object(const json& j, const std::string& pointer, std::span<const std::string_view> allowed) {
     if (!j.is_object()) return fail(pointer, "expected an object");
     for (auto it = j.begin(); it != j.end(); ++it) {
       bool known = false;
@@ -67,11 +69,15 @@ constexpr std::uint32_t kMaxExtraDefenders = 11;
 constexpr std::uint32_t kMaxReactionDelay = 1000;  // cycles
 
 bool decode_mix(Decoder& d, const json& j, const std::string& pointer, BehaviourMix& mix) {
-  if (!d.object(j, pointer, {"static", "mark_nearest", "press_ball", "keeper"})) return false;
+  // The mix's entries are the behaviours in their table's order.
+  static_assert(std::tuple_size_v<BehaviourMix> == preview::kBehaviourNames.size());
+  std::array<std::string_view, preview::kBehaviourNames.size()> names;
+  for (std::size_t i = 0; i < names.size(); ++i) names[i] = preview::kBehaviourNames.name(preview::OpponentBehaviour(i));
+  if (!d.object(j, pointer, names)) return false;
   mix = {0, 0, 0, 0};
   double total = 0;
   for (std::size_t i = 0; i < mix.size(); ++i) {
-    const std::string name(kBehaviourNames[i]);
+    const std::string name(names[i]);
     if (j.contains(name) && !d.number(j[name], pointer + "/" + name, 0, 1, mix[i])) return false;
     total += mix[i];
   }

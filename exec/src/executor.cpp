@@ -6,31 +6,6 @@
 
 namespace setplay::exec {
 
-std::string_view end_cause_name(EndCause cause) {
-  switch (cause) {
-    case EndCause::none: return "none";
-    case EndCause::finished: return "finished";
-    case EndCause::abort_condition: return "abortCond";
-    case EndCause::abort_time: return "abortTime";
-    case EndCause::abort_transition: return "abortTransition";
-    case EndCause::lead_ended: return "leadEnded";
-    case EndCause::missing_step: return "missingStep";
-    case EndCause::agent_crash: return "agentCrash";
-  }
-  return "none";
-}
-
-std::string_view phase_name(Phase phase) {
-  switch (phase) {
-    case Phase::outside: return "outside";
-    case Phase::waiting: return "waiting";
-    case Phase::running: return "running";
-    case Phase::finished: return "finished";
-    case Phase::aborted: return "aborted";
-  }
-  return "outside";
-}
-
 namespace {
 const Step* find_step(const Setplay& setplay, std::uint32_t id) {
   for (const Step& step : setplay.steps)

@@ -1,29 +1,9 @@
-// run_preview and the names of the public enums.
+// run_preview.
 #include "preview_sim/preview.hpp"
 
 #include "simulation.hpp"
 
 namespace setplay::preview {
-
-std::string_view behaviour_name(OpponentBehaviour behaviour) {
-  switch (behaviour) {
-    case OpponentBehaviour::static_: return "static";
-    case OpponentBehaviour::mark_nearest: return "mark_nearest";
-    case OpponentBehaviour::press_ball: return "press_ball";
-    case OpponentBehaviour::keeper: return "keeper";
-  }
-  return "static";
-}
-
-std::string_view outcome_name(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::finished: return "finished";
-    case Outcome::aborted: return "aborted";
-    case Outcome::timeout: return "timeout";
-    case Outcome::error: return "error";
-  }
-  return "error";
-}
 
 PreviewSummary run_preview_records(const Setplay& setplay, const Scenario& scenario,
                                    const PreviewOptions& options, const TraceRecordSink& sink) {

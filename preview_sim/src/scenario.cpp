@@ -160,15 +160,9 @@ bool decode_fields(const nlohmann::json& j, Scenario& out, Failure& failure) {
         if (p.contains("behaviour")) {
           std::string name;
           if (!d.string(p["behaviour"], path + "/behaviour", name)) return false;
-          bool known = false;
-          for (auto b : {OpponentBehaviour::static_, OpponentBehaviour::mark_nearest, OpponentBehaviour::press_ball,
-                         OpponentBehaviour::keeper})
-            if (behaviour_name(b) == name) {
-              o.behaviour = b;
-              known = true;
-            }
-          if (!known)
-            return d.fail(path + "/behaviour", "expected one of static, mark_nearest, press_ball, keeper");
+          const std::optional<OpponentBehaviour> known = kBehaviourNames.parse(name);
+          if (!known) return d.fail(path + "/behaviour", "expected one of " + kBehaviourNames.list());
+          o.behaviour = *known;
         }
         s.opponents.push_back(o);
       } else {

@@ -414,14 +414,10 @@ std::optional<TraceRecord> decode(const json& j, std::optional<Failure>& failure
     PreviewSummary s;
     std::string outcome;
     if (!r.string(j, "outcome", outcome)) return std::nullopt;
-    bool known = false;
-    for (Outcome o : {Outcome::finished, Outcome::aborted, Outcome::timeout, Outcome::error})
-      if (outcome_name(o) == outcome) {
-        s.outcome = o;
-        known = true;
-      }
+    const std::optional<Outcome> known = kOutcomeNames.parse(outcome);
+    if (known) s.outcome = *known;
     if (!known) {
-      r.fail("outcome", "finished, aborted, timeout or error");
+      r.fail("outcome", kOutcomeNames.list(" or "));
       return std::nullopt;
     }
     if (!r.string(j, "reason", s.reason, false) || !r.unsigned_(j, "cycles", s.cycles, false) ||

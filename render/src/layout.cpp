@@ -416,14 +416,4 @@ std::vector<StepFigure> layout_setplay(const Setplay& setplay, const FieldProfil
   return figures;
 }
 
-std::string_view move_kind_name(MoveKind kind) {
-  switch (kind) {
-    case MoveKind::pass: return "pass";
-    case MoveKind::run: return "run";
-    case MoveKind::dribble: return "dribble";
-    case MoveKind::shot: return "shot";
-  }
-  return "pass";
-}
-
 }  // namespace setplay::render

@@ -39,10 +39,9 @@ std::uint32_t opponent_index(const json& command) {
 preview::OpponentBehaviour behaviour(const json& command) {
   auto it = command.find("behaviour");
   if (it == command.end() || it->is_null()) return preview::OpponentBehaviour::mark_nearest;
-  for (auto b : {preview::OpponentBehaviour::static_, preview::OpponentBehaviour::mark_nearest,
-                 preview::OpponentBehaviour::press_ball, preview::OpponentBehaviour::keeper})
-    if (it->is_string() && it->get<std::string>() == preview::behaviour_name(b)) return b;
-  throw bad_field("behaviour", "must be one of static, mark_nearest, press_ball, keeper");
+  if (it->is_string())
+    if (auto b = preview::kBehaviourNames.parse(it->get<std::string>())) return *b;
+  throw bad_field("behaviour", "must be one of " + preview::kBehaviourNames.list());
 }
 
 void only_fields(const json& command, std::initializer_list<const char*> fields) {

@@ -8,34 +8,12 @@
 
 namespace setplay::team {
 
-std::string_view open_play_role_name(OpenPlayRole role) {
-  switch (role) {
-    case OpenPlayRole::goalie: return "goalie";
-    case OpenPlayRole::striker: return "striker";
-    case OpenPlayRole::supporter: return "supporter";
-    case OpenPlayRole::backup_striker: return "backupStriker";
-  }
-  return "supporter";
-}
-
-std::string_view set_piece_role_name(SetPieceRole role) {
-  switch (role) {
-    case SetPieceRole::toucher: return "toucher";
-    case SetPieceRole::replacer: return "replacer";
-    case SetPieceRole::receiver: return "receiver";
-    case SetPieceRole::barrier: return "barrier";
-    case SetPieceRole::parking: return "parking";
-  }
-  return "toucher";
-}
-
 std::optional<SetPieceRole> set_piece_role_of(std::string_view role_name) {
   std::string lower;
   for (char c : role_name) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (lower.rfind("role", 0) == 0) lower.erase(0, 4);
-  for (SetPieceRole role : {SetPieceRole::toucher, SetPieceRole::replacer, SetPieceRole::receiver,
-                            SetPieceRole::barrier, SetPieceRole::parking})
-    if (lower.rfind(set_piece_role_name(role), 0) == 0) return role;
+  for (const auto& [role, name] : kSetPieceRoleNames)
+    if (lower.rfind(name, 0) == 0) return role;
   return std::nullopt;
 }
 

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "setplay/model.hpp"
+#include "setplay/support/enum_names.hpp"
 
 namespace setplay {
 
@@ -34,8 +35,15 @@ struct ActionArrow {
 // The row of `kind` (an extension: not drawn). A run or a dribble moves the player: the
 // next action of its directive starts where it ended.
 const ActionArrow& action_arrow(ActionKind kind);
-std::string_view arrow_style_name(ArrowStyle style);  // "none", "pass", "run", "dribble", "shot"
-std::string_view arrow_to_name(ArrowTo to);           // "none", "target", "ball", "goal"
+inline constexpr auto kArrowStyleNames =
+    enum_names<ArrowStyle>({{ArrowStyle::none, "none"}, {ArrowStyle::pass, "pass"}, {ArrowStyle::run, "run"},
+                            {ArrowStyle::dribble, "dribble"}, {ArrowStyle::shot, "shot"}});
+static_assert(kArrowStyleNames.in_order());
+inline constexpr auto kArrowToNames = enum_names<ArrowTo>(
+    {{ArrowTo::none, "none"}, {ArrowTo::target, "target"}, {ArrowTo::ball, "ball"}, {ArrowTo::goal, "goal"}});
+static_assert(kArrowToNames.in_order());
+inline std::string_view arrow_style_name(ArrowStyle style) { return kArrowStyleNames.name(style); }
+inline std::string_view arrow_to_name(ArrowTo to) { return kArrowToNames.name(to); }
 constexpr bool moves_player(ArrowStyle style) { return style == ArrowStyle::run || style == ArrowStyle::dribble; }
 
 }  // namespace setplay

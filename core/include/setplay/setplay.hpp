@@ -12,6 +12,7 @@
 
 #include "setplay/diagnostics.hpp"
 #include "setplay/model.hpp"
+#include "setplay/support/enum_names.hpp"
 #include "setplay/vocabulary.hpp"
 
 namespace setplay {
@@ -35,6 +36,8 @@ ParseResult parse(std::string_view text, const ParseLimits& limits = {});
 // A program that loads setplay files, and so refuses some constructs (docs/language.md,
 // "What the FC Portugal library loads").
 enum class Target : std::uint8_t { none, fcportugal };
+inline constexpr auto kTargetNames = enum_names<Target>({{Target::none, "none"}, {Target::fcportugal, "fcportugal"}});
+static_assert(kTargetNames.in_order());
 
 struct ValidateOptions {
   std::string_view profile = "rcss2d";
@@ -72,8 +75,8 @@ using FindingEmitter = std::function<void(const Diagnostic&)>;
 void check_each(std::string_view text, const FieldProfile* profile, const FindingEmitter& emit);
 
 // "fcportugal" -> Target::fcportugal; "none" -> Target::none; otherwise nullopt.
-std::optional<Target> find_target(std::string_view name);
-std::string_view target_name(Target target);
+inline std::optional<Target> find_target(std::string_view name) { return kTargetNames.parse(name); }
+inline std::string_view target_name(Target target) { return kTargetNames.name(target); }
 // One row per finding about a target (docs/language.md lists the same): what it cannot
 // load (A-J), what kills its agent or makes it play otherwise than meant (K-Q).
 enum class TargetExport : std::uint8_t {

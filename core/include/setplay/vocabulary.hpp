@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "setplay/model.hpp"
+#include "setplay/support/enum_names.hpp"
 
 namespace setplay {
 
@@ -78,7 +79,12 @@ struct ConditionArgumentInfo {
 };
 std::span<const ConditionArgumentInfo> condition_arguments();  // in enum order
 const ConditionArgumentInfo& condition_argument(ConditionArgument argument);
-std::string_view argument_value_name(ArgumentValue value);  // players region count ...
+inline constexpr auto kArgumentValueNames = enum_names<ArgumentValue>(
+    {{ArgumentValue::players, "players"}, {ArgumentValue::region, "region"}, {ArgumentValue::count, "count"},
+     {ArgumentValue::word, "word"}, {ArgumentValue::play_mode, "playMode"}, {ArgumentValue::conditions, "conditions"},
+     {ArgumentValue::condition, "condition"}, {ArgumentValue::comparison, "comparison"}});
+static_assert(kArgumentValueNames.in_order());
+inline std::string_view argument_value_name(ArgumentValue value) { return kArgumentValueNames.name(value); }
 
 struct ConditionParameter {
   ConditionArgument argument;
@@ -114,7 +120,12 @@ std::string_view compare_op_text(CompareOp op);
 std::optional<CompareOp> parse_compare_op(std::string_view text);
 
 std::span<const std::string_view> pass_types();  // normal fast slow
-std::string_view param_type_name(ParamType type);  // integer decimal region point
+inline constexpr auto kParamTypeNames = enum_names<ParamType>({{ParamType::integer, "integer"},
+                                                              {ParamType::decimal, "decimal"},
+                                                              {ParamType::region, "region"},
+                                                              {ParamType::point, "point"}});
+static_assert(kParamTypeNames.in_order());
+inline std::string_view param_type_name(ParamType type) { return kParamTypeNames.name(type); }
 
 // --------------------------------------------------------------------- field profiles
 struct Vec2 {

@@ -19,6 +19,7 @@
 #include "setplay/exec/executor.hpp"
 #include "setplay/model.hpp"
 #include "setplay/resolve.hpp"
+#include "setplay/support/enum_names.hpp"
 #include "setplay/support/result.hpp"
 #include "setplay/team/strategy.hpp"
 #include "setplay/vocabulary.hpp"
@@ -27,7 +28,12 @@ namespace setplay::preview {
 
 // ----------------------------------------------------------------------------- scenario
 enum class OpponentBehaviour : std::uint8_t { static_, mark_nearest, press_ball, keeper };
-std::string_view behaviour_name(OpponentBehaviour behaviour);  // "static", "mark_nearest", ...
+inline constexpr auto kBehaviourNames = enum_names<OpponentBehaviour>({{OpponentBehaviour::static_, "static"},
+                                                                       {OpponentBehaviour::mark_nearest, "mark_nearest"},
+                                                                       {OpponentBehaviour::press_ball, "press_ball"},
+                                                                       {OpponentBehaviour::keeper, "keeper"}});
+static_assert(kBehaviourNames.in_order());
+inline std::string_view behaviour_name(OpponentBehaviour behaviour) { return kBehaviourNames.name(behaviour); }
 
 struct ScenarioPlayer {
   std::uint32_t number = 0;
@@ -138,7 +144,10 @@ enum class Outcome : std::uint8_t {
   timeout,   // the time limit passed first
   error      // the setplay or scenario cannot be run (no steps, unknown profile, ...)
 };
-std::string_view outcome_name(Outcome outcome);  // "finished", "aborted", "timeout", "error"
+inline constexpr auto kOutcomeNames = enum_names<Outcome>(
+    {{Outcome::finished, "finished"}, {Outcome::aborted, "aborted"}, {Outcome::timeout, "timeout"}, {Outcome::error, "error"}});
+static_assert(kOutcomeNames.in_order());
+inline std::string_view outcome_name(Outcome outcome) { return kOutcomeNames.name(outcome); }
 
 struct PreviewSummary {
   Outcome outcome = Outcome::error;

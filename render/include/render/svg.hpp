@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "setplay/model.hpp"
+#include "setplay/support/enum_names.hpp"
 #include "setplay/support/result.hpp"
 #include "setplay/vocabulary.hpp"
 
@@ -66,6 +67,9 @@ Result<Trace> parse_trace(std::string_view jsonl);
 // What a step's drawing shows, in field metres, before any pixel is placed. Exposed so
 // that tests (and other views) can check the content apart from its SVG spelling.
 enum class MoveKind : std::uint8_t { pass, run, dribble, shot };
+inline constexpr auto kMoveKindNames = enum_names<MoveKind>(
+    {{MoveKind::pass, "pass"}, {MoveKind::run, "run"}, {MoveKind::dribble, "dribble"}, {MoveKind::shot, "shot"}});
+static_assert(kMoveKindNames.in_order());
 
 struct FigurePlayer {
   std::string label;  // the role, or "#7" / "opp #3" for explicit and traced players
@@ -123,6 +127,6 @@ Result<Rendered> render_svg(const Setplay& setplay, const FieldProfile& profile,
                         const RenderOptions& options = {});
 
 // The class names the SVG gives to arrows, one per MoveKind ("arrow pass", ...).
-std::string_view move_kind_name(MoveKind kind);
+inline std::string_view move_kind_name(MoveKind kind) { return kMoveKindNames.name(kind); }
 
 }  // namespace setplay::render

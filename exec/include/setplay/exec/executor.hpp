@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "setplay/exec/messages.hpp"
+#include "setplay/support/enum_names.hpp"
 #include "setplay/exec/semantics.hpp"
 #include "setplay/exec/world.hpp"
 #include "setplay/model.hpp"
@@ -70,7 +71,11 @@ enum class Phase : std::uint8_t {
   finished,  // a finish transition fired (or was heard of)
   aborted    // abortCond, abortTime, an abort transition, or the lead's `<step> -1`
 };
-std::string_view phase_name(Phase phase);
+inline constexpr auto kPhaseNames = enum_names<Phase>({{Phase::outside, "outside"}, {Phase::waiting, "waiting"},
+                                                      {Phase::running, "running"}, {Phase::finished, "finished"},
+                                                      {Phase::aborted, "aborted"}});
+static_assert(kPhaseNames.in_order());
+inline std::string_view phase_name(Phase phase) { return kPhaseNames.name(phase); }
 
 // Why a robot's setplay ended, for statistics (setplay eval) and the trace's `abort` event.
 enum class EndCause : std::uint8_t {
@@ -84,7 +89,16 @@ enum class EndCause : std::uint8_t {
   agent_crash        // the robot dereferenced a team mate's position it does not know
                      // (fcportugal semantics: the library segfaults, the robot stops)
 };
-std::string_view end_cause_name(EndCause cause);  // "abortTime", "abortCond", ...
+inline constexpr auto kEndCauseNames = enum_names<EndCause>({{EndCause::none, "none"},
+                                                            {EndCause::finished, "finished"},
+                                                            {EndCause::abort_condition, "abortCond"},
+                                                            {EndCause::abort_time, "abortTime"},
+                                                            {EndCause::abort_transition, "abortTransition"},
+                                                            {EndCause::lead_ended, "leadEnded"},
+                                                            {EndCause::missing_step, "missingStep"},
+                                                            {EndCause::agent_crash, "agentCrash"}});
+static_assert(kEndCauseNames.in_order());
+inline std::string_view end_cause_name(EndCause cause) { return kEndCauseNames.name(cause); }
 
 // What the robot must do now.
 struct Directives {

@@ -61,3 +61,13 @@ class [[nodiscard]] Result<void> {
 };
 
 }  // namespace setplay
+
+// `SETPLAY_TRY(name, expr)`: evaluates `expr` (a Result<T>); on a Failure returns it from
+// the enclosing function (whose Result type takes a Failure), else binds its value to
+// `name`.
+#define SETPLAY_TRY_CONCAT_(a, b) a##b
+#define SETPLAY_TRY_NAME_(line) SETPLAY_TRY_CONCAT_(setplay_try_result_, line)
+#define SETPLAY_TRY(name, expr)                                    \
+  auto SETPLAY_TRY_NAME_(__LINE__) = (expr);                       \
+  if (!SETPLAY_TRY_NAME_(__LINE__)) return SETPLAY_TRY_NAME_(__LINE__).error(); \
+  auto name = std::move(*SETPLAY_TRY_NAME_(__LINE__))

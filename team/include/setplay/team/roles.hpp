@@ -9,14 +9,24 @@
 #include <vector>
 
 #include "setplay/team/strategy.hpp"
+#include "setplay/support/enum_names.hpp"
 
 namespace setplay::team {
 
 enum class OpenPlayRole { goalie, striker, supporter, backup_striker };
-std::string_view open_play_role_name(OpenPlayRole role);  // "goalie", "striker", "supporter", "backupStriker"
+inline constexpr auto kOpenPlayRoleNames =
+    enum_names<OpenPlayRole>({{OpenPlayRole::goalie, "goalie"}, {OpenPlayRole::striker, "striker"},
+                              {OpenPlayRole::supporter, "supporter"}, {OpenPlayRole::backup_striker, "backupStriker"}});
+static_assert(kOpenPlayRoleNames.in_order());
+inline std::string_view open_play_role_name(OpenPlayRole role) { return kOpenPlayRoleNames.name(role); }
 
 enum class SetPieceRole { toucher, replacer, receiver, barrier, parking };
-std::string_view set_piece_role_name(SetPieceRole role);  // "toucher", ...
+inline constexpr auto kSetPieceRoleNames =
+    enum_names<SetPieceRole>({{SetPieceRole::toucher, "toucher"}, {SetPieceRole::replacer, "replacer"},
+                              {SetPieceRole::receiver, "receiver"}, {SetPieceRole::barrier, "barrier"},
+                              {SetPieceRole::parking, "parking"}});
+static_assert(kSetPieceRoleNames.in_order());
+inline std::string_view set_piece_role_name(SetPieceRole role) { return kSetPieceRoleNames.name(role); }
 // The set-piece role a setplay role's name stands for ("replacer", "receiverLeft",
 // "RoleBarrier" ...; case does not matter), if any.
 std::optional<SetPieceRole> set_piece_role_of(std::string_view role_name);
