@@ -9,7 +9,7 @@ add_library(setplay_eval STATIC
   src/rcss_process.cpp
   src/rcss_trace.cpp)     # a real trial's .rcg and logs as the preview's trace
 target_include_directories(setplay_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(setplay_eval PUBLIC setplay_preview setplay_exec setplay_core PRIVATE nlohmann_json::nlohmann_json setplay_warnings)
+target_link_libraries(setplay_eval PUBLIC setplay_preview setplay_exec setplay_core PRIVATE setplay_support nlohmann_json::nlohmann_json setplay_warnings)
 find_package(Threads REQUIRED)
 target_link_libraries(setplay_eval PRIVATE Threads::Threads)
 

@@ -30,7 +30,7 @@ add_library(setplay_preview STATIC
 target_include_directories(setplay_preview PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(setplay_preview PUBLIC setplay_core setplay_exec setplay_team
-                                      PRIVATE box2d::box2d nlohmann_json::nlohmann_json setplay_warnings)
+                                      PRIVATE setplay_support box2d::box2d nlohmann_json::nlohmann_json setplay_warnings)
 
 if(SETPLAY_BUILD_TESTS)
   add_executable(preview_sim_tests

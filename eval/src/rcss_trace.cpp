@@ -4,11 +4,11 @@
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "setplay/eval/eval.hpp"
+#include "setplay/support/files.hpp"
 #include "setplay/vocabulary.hpp"
 #include "sexpr.hpp"
 
@@ -51,24 +51,6 @@ bool read_object(const Node& object, RcgFrame& frame) {
     frame.players.push_back(p);
   }
   return true;  // (pm N), (tm ...) and what a later version adds: not needed here
-}
-
-std::string read_all(const fs::path& path, std::size_t limit, std::string& error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = path.string() + ": cannot read";
-    return {};
-  }
-  std::error_code ec;
-  const auto size = fs::file_size(path, ec);
-  if (!ec && size > limit) {
-    error = path.string() + ": " + std::to_string(size) + " bytes, more than the " + std::to_string(limit) +
-            " read";
-    return {};
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 // rcss's play mode names, ours where core has one (from our side: we are left).
@@ -140,22 +122,23 @@ Result<RcgGame> read_rcg(std::string_view text, std::string_view name) {
 }
 
 Result<RcgGame> read_rcg_file(const fs::path& path) {
-  std::string error;
-  const std::string text = read_all(path, kMaxRcgBytes, error);
-  if (!error.empty()) return Failure{error, path.string()};
+  SETPLAY_TRY(text, support::read_file(path, kMaxRcgBytes));
   return read_rcg(text, path.string());
 }
 
 Result<std::vector<preview::TraceRecord>> trial_trace(const fs::path& dir) {
-  std::string error;
-  const json roster = json::parse(read_all(dir / "roster.json", 1 << 20, error), nullptr, false);
-  if (!error.empty()) return Failure{error + " (a trial folder of `setplay eval --engine rcssserver --keep`)", dir.string()};
+  auto roster_text = support::read_file(dir / "roster.json", 1 << 20);
+  if (!roster_text)
+    return Failure{roster_text.error().message + " (a trial folder of `setplay eval --engine rcssserver --keep`)",
+                   dir.string()};
+  const json roster = json::parse(*roster_text, nullptr, false);
   if (!roster.is_object() || roster.value("version", 0) != 1 || !roster.contains("ours") || !roster["ours"].is_array() ||
       !roster.contains("theirs") || !roster["theirs"].is_array())
     return Failure{(dir / "roster.json").string() + ": not a trial's roster (version 1)", dir.string()};
   SETPLAY_TRY(game, read_rcg_file(dir / "trial.rcg"));
-  const json result = json::parse(read_all(dir / "result.json", 1 << 20, error), nullptr, false);
-  if (!error.empty() || !result.is_object()) return Failure{(dir / "result.json").string() + ": not a trial's result", dir.string()};
+  const auto result_text = support::read_file(dir / "result.json", 1 << 20);
+  const json result = result_text ? json::parse(*result_text, nullptr, false) : json();
+  if (!result.is_object()) return Failure{(dir / "result.json").string() + ": not a trial's result", dir.string()};
 
   // rcss numbers (1..11, in the order of connection) to the scenario's, each side.
   std::vector<std::uint32_t> ours, theirs;

@@ -1,12 +1,11 @@
 // A scenario's strategy file (docs/preview.md, docs/formations.md): read relative to the
 // scenario, decoded against core's profiles; and the profiles' compiled-in defaults.
 #include <filesystem>
-#include <fstream>
 #include <mutex>
-#include <sstream>
 
 #include "default_strategies.hpp"
 #include "preview_sim/preview.hpp"
+#include "setplay/support/files.hpp"
 
 namespace setplay::preview {
 
@@ -20,11 +19,14 @@ Result<void> load_strategy(Scenario& scenario, const std::string& scenario_path)
   const fs::path folder = scenario_path.empty() || scenario_path == "-" ? fs::path(".") : fs::path(scenario_path).parent_path();
   const fs::path file = fs::path(scenario.strategy_file).is_absolute() ? fs::path(scenario.strategy_file)
                                                                       : folder / scenario.strategy_file;
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return Failure{"cannot read the strategy file " + file.string(), "/strategy"};
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  Result<team::Strategy> strategy = decode_strategy_text(buffer.str());
+  // A strategy file is a few KB; 16 MiB is far past any, and bounds what a scenario names.
+  Result<std::string> text = support::read_file(file, std::size_t{16} << 20);
+  if (!text) {
+    if (text.error().message.find(": cannot read: ") == std::string::npos)
+      return Failure{text.error().message, "/strategy"};
+    return Failure{"cannot read the strategy file " + file.string(), "/strategy"};
+  }
+  Result<team::Strategy> strategy = decode_strategy_text(*text);
   // About the strategy file (where: the file), its field's pointer in the message.
   if (!strategy) return Failure{describe(strategy.error()), file.string()};
   if (strategy->profile != scenario.profile)

@@ -116,14 +116,6 @@ bool lies_inside(const std::filesystem::path& path, const std::filesystem::path&
   return true;
 }
 
-bool fsync_dir(const std::filesystem::path& dir) {
-  int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return false;
-  bool ok = ::fsync(fd) == 0;
-  ::close(fd);
-  return ok;
-}
-
 // An If-Match header is "*" or a comma-separated list of entity tags.
 bool if_match_accepts(const std::string& header, const std::string& etag) {
   std::size_t pos = 0;
@@ -419,7 +411,7 @@ WriteResult LibraryStore::remove(const std::string& name, const std::string& if_
   const std::string path = path_of(name).string();
   if (::unlink(path.c_str()) != 0)
     return Failure{"cannot delete " + path + ": " + std::strerror(errno), path};
-  fsync_dir(dir_);
+  support::sync_folder(dir_);
   return WriteOutcome{WriteStatus::written, current->info};
 }
 

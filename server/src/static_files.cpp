@@ -2,11 +2,10 @@
 
 #include <sys/stat.h>
 
-#include <fstream>
 #include <optional>
-#include <sstream>
 
 #include "library_store.hpp"
+#include "setplay/support/files.hpp"
 
 namespace setplay::server {
 
@@ -22,12 +21,13 @@ std::int64_t mtime_ns(const struct stat& st) {
   return static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1'000'000'000 + st.st_mtim.tv_nsec;
 }
 
+// The bundle's files are small (the page weighs under 600 KB); anything past this is not ours.
+constexpr std::size_t kMaxStaticBytes = std::size_t{64} << 20;
+
 std::optional<std::string> read_whole(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream content;
-  content << in.rdbuf();
-  return std::move(content).str();
+  auto text = support::read_file(path, kMaxStaticBytes);
+  if (!text) return std::nullopt;
+  return std::move(*text);
 }
 
 }  // namespace

@@ -29,16 +29,62 @@ bool write_all(int fd, std::string_view content) {
   return true;
 }
 
-void fsync_folder(const fs::path& folder) {
-  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;
-  ::fsync(fd);
-  ::close(fd);
-}
+void fsync_folder(const fs::path& folder) { sync_folder(folder); }
 
 std::string why(int error_number) { return std::strerror(error_number); }
 
 }  // namespace
+
+bool sync_folder(const fs::path& folder) {
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool ok = ::fsync(fd) == 0;
+  ::close(fd);
+  return ok;
+}
+
+Result<std::string> read_file(const fs::path& path, std::size_t max_bytes) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) return Failure{path.string() + ": cannot read: " + why(errno), path.string()};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    return Failure{path.string() + ": not a file", path.string()};
+  }
+  if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) {
+    ::close(fd);
+    return Failure{path.string() + ": " + std::to_string(st.st_size) + " bytes, more than the " +
+                       std::to_string(max_bytes) + " read",
+                   path.string()};
+  }
+  std::string text;
+  text.resize(static_cast<std::size_t>(st.st_size));
+  std::size_t done = 0;
+  while (true) {
+    if (done == text.size()) {
+      // A file that grew since fstat: read on, within the bound.
+      char more = 0;
+      if (text.size() >= max_bytes) {
+        if (::read(fd, &more, 1) <= 0) break;
+        ::close(fd);
+        return Failure{path.string() + ": more than the " + std::to_string(max_bytes) + " bytes read", path.string()};
+      }
+      text.resize(std::min<std::size_t>(max_bytes, text.size() + 65536));
+    }
+    const ssize_t got = ::read(fd, text.data() + done, text.size() - done);
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      const int error = errno;
+      ::close(fd);
+      return Failure{path.string() + ": cannot read: " + why(error), path.string()};
+    }
+    if (got == 0) break;
+    done += static_cast<std::size_t>(got);
+  }
+  ::close(fd);
+  text.resize(done);
+  return text;
+}
 
 std::optional<TemporaryFile> parse_temporary_name(std::string_view entry) {
   // ".NAME.tmp-PID-XXXXXX"

@@ -1,5 +1,6 @@
-// Atomic file replacement, the one helper both the CLI (`fmt -w`, `-o FILE`) and the
-// server's library store use, so that a save behaves the same from either.
+// Files: atomic replacement, the one helper both the CLI (`fmt -w`, `-o FILE`) and the
+// server's library store use, so that a save behaves the same from either; a bounded
+// whole-file read and a folder's fsync, for every layer that reads or syncs by itself.
 #pragma once
 
 #include <chrono>
@@ -38,6 +39,14 @@ struct AtomicWriteOptions {
 Result<WriteStatus> write_file_atomically(const std::filesystem::path& path,
                                           std::string_view content,
                                           const AtomicWriteOptions& options = {});
+
+// The whole of the regular file `path`, if it has at most `max_bytes`; a Failure "PATH:
+// cannot read: why", "PATH: not a file" or "PATH: N bytes, more than the M read" (where:
+// the path). Reads what it opened: the size is checked on the open descriptor.
+Result<std::string> read_file(const std::filesystem::path& path, std::size_t max_bytes);
+
+// fsync(2) of a folder, so that a rename or unlink in it is on disk; false if it could not.
+bool sync_folder(const std::filesystem::path& folder);
 
 // Temp files are ".NAME.tmp-PID-XXXXXX" (XXXXXX from mkostemp). For a folder entry of
 // that shape, the writer's PID and NAME; otherwise nullopt.
