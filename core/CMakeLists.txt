@@ -9,7 +9,9 @@ add_library(setplay_core STATIC
   src/edit_splice.cpp
   src/geometry.cpp
   src/json_spans.cpp
-  src/json.cpp
+  src/json_encode.cpp
+  src/json_decode.cpp
+  src/json_text.cpp
   src/parser.cpp
   src/parser_builder.cpp
   src/parser_lexer.cpp

@@ -9,6 +9,7 @@
 #include "setplay/json.hpp"
 #include "setplay/random.hpp"
 #include "setplay/resolve.hpp"
+#include "setplay/support/json_pointer.hpp"
 
 namespace setplay::eval {
 namespace {
@@ -34,7 +35,7 @@ class Decoder {
       if (known) continue;
       std::string names;
       for (std::string_view name : allowed) names += (names.empty() ? "" : ", ") + std::string(name);
-      return fail(pointer + "/" + it.key(), "unknown field (expected one of " + names + ")");
+      return fail(pointer_child(pointer, it.key()), "unknown field (expected one of " + names + ")");
     }
     return true;
   }

@@ -9,6 +9,7 @@
 #include "setplay/json.hpp"
 #include "json_line.hpp"
 #include "simulation.hpp"
+#include "setplay/support/json_pointer.hpp"
 
 namespace setplay::preview {
 namespace {
@@ -79,15 +80,7 @@ class Decoder {
     return true;
   }
 
-  static std::string child(const std::string& path, std::string_view key) {
-    std::string out = path + "/";
-    for (char c : key) {  // RFC 6901: ~ and / are escaped
-      if (c == '~') out += "~0";
-      else if (c == '/') out += "~1";
-      else out += c;
-    }
-    return out;
-  }
+  static std::string child(const std::string& path, std::string_view key) { return pointer_child(path, key); }
   static std::string child(const std::string& path, std::size_t index) { return path + "/" + std::to_string(index); }
 
  private:

@@ -13,6 +13,7 @@
 #include "setplay/json_spans.hpp"
 #include "setplay/setplay.hpp"
 #include "setplay/team/strategy.hpp"
+#include "setplay/support/json_pointer.hpp"
 
 namespace setplay::strategy_edit {
 
@@ -35,17 +36,6 @@ std::string styled_number(double value, std::string_view old) {
 
 using json_spans::Node;
 using json_spans::Splice;
-
-// A JSON Pointer token: "~" and "/" escaped (RFC 6901).
-std::string pointer_token(std::string_view name) {
-  std::string out;
-  for (char c : name) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
-  }
-  return out;
-}
 
 std::optional<double> number_at(std::string_view text, const Node& node) {
   if (node.kind != '0') return std::nullopt;

@@ -1,6 +1,7 @@
 // The strategy file (docs/formations.md): strict decoding, the encoder, targets and the
 // coach's priority assignment.
 #include "setplay/team/strategy.hpp"
+#include "setplay/support/json_pointer.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -19,16 +20,7 @@ constexpr int kMaxDepth = 32;
 // At most the largest team (11) less its goalie; more would never be assigned.
 constexpr std::size_t kMaxPositionings = 10;
 
-std::string escape_token(std::string_view token) {  // RFC 6901
-  std::string out;
-  for (char c : token) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
-  }
-  return out;
-}
-std::string child(const std::string& path, std::string_view key) { return path + "/" + escape_token(key); }
+std::string child(const std::string& path, std::string_view key) { return pointer_child(path, key); }
 std::string child(const std::string& path, std::size_t index) { return path + "/" + std::to_string(index); }
 
 struct DecodeError {
