@@ -263,111 +263,170 @@ double Situation::offside_line_x() const {
   return std::max({xs[1], world_.ball().x, 0.0});
 }
 
-bool Situation::evaluate(const Condition& c, ConditionReport* report, std::vector<std::string>* unsupported) const {
-  auto sub = [&](const Condition& operand) -> bool {
-    if (!report) return evaluate(operand, nullptr, unsupported);
+namespace {
+
+// One evaluation's context: the operands are judged through `sub` (which records their
+// reports when a report is asked for), extensions are listed in `unsupported`.
+struct Judging {
+  const Situation& situation;
+  ConditionReport* report = nullptr;
+  std::vector<std::string>* unsupported = nullptr;
+  const FieldProfile& profile() const { return situation.world().profile(); }
+  bool reporting() const { return report != nullptr; }
+  bool sub(const Condition& operand) const {
+    if (!report) return situation.evaluate(operand, nullptr, unsupported);
     report->operands.emplace_back();
-    return evaluate(operand, &report->operands.back(), unsupported);
-  };
-  const FieldProfile& profile = world_.profile();
-  const double point_tolerance = std::max(profile.kickable_distance, 2 * profile.player_radius);
-  const Vec2 ball = world_.ball();
-  bool value = false;
-  switch (c.kind) {
-    case ConditionKind::true_: value = true; break;
-    case ConditionKind::false_: value = false; break;
-    case ConditionKind::ppos: {
-      const auto players = resolve_players(c.players);
-      // The library tests each listed mate's position: one it does not know kills it.
-      for (const PlayerState* player : players)
-        if (!knows(*player)) dereference_unknown(*player);
-      const Shape shape = c.region ? resolve_region(**c.region, *this) : Shape{};
-      std::uint32_t inside = 0;
-      for (const PlayerState* player : players)
-        if (contains(shape, player->position, point_tolerance)) ++inside;
-      bool wildcard = false;
-      for (const PlayerRef& ref : c.players) wildcard = wildcard || (!ref.is_role() && ref.number == 0);
-      const std::uint32_t min = c.min.value_or(wildcard ? 1u : static_cast<std::uint32_t>(players.size()));
-      const std::uint32_t max = c.max.value_or(std::numeric_limits<std::uint32_t>::max());
-      value = !players.empty() && inside >= min && inside <= max;
-      break;
-    }
-    case ConditionKind::bpos: {
-      const Shape shape = c.region ? resolve_region(**c.region, *this) : Shape{};
-      value = contains(shape, ball, profile.kickable_distance);
-      break;
-    }
-    case ConditionKind::bowner: {
-      for (const PlayerState* player : resolve_players(c.players))
-        if (semantics_.bowner(*this, *player)) value = true;
-      break;
-    }
-    case ConditionKind::playm: value = world_.play_mode() == c.play_mode; break;
-    case ConditionKind::canShoot: {
-      for (const PlayerState* player : resolve_players(c.players)) {
-        if (semantics_.can_shoot(*this, *player)) {
-          value = true;
-          break;
-        }
-      }
-      break;
-    }
-    case ConditionKind::canPassPl: {
-      const auto receivers = resolve_players(c.to_players);
-      for (const PlayerState* from : resolve_players(c.players)) {
-        for (const PlayerState* to : receivers)
-          if (semantics_.can_pass_to(*this, *from, *to)) value = true;
-        if (value) break;
-      }
-      break;
-    }
-    case ConditionKind::canPassReg: {
-      std::vector<Vec2> targets;
-      if (c.region) targets.push_back(centre(resolve_region(**c.region, *this), ball));
-      for (const PlayerState* from : resolve_players(c.players)) {
-        const Vec2 origin = owns(from) ? ball : from->position;
-        for (Vec2 target : targets) {
-          const double d = distance(origin, target);
-          if (d < 1e-6 || d > profile.max_pass_distance) continue;
-          if (lane_free(origin, target, pass_speed(d, "normal"))) value = true;
-        }
-        if (value) break;
-      }
-      break;
-    }
-    case ConditionKind::and_: {
-      value = true;
-      for (const Condition& operand : c.operands) {
-        const bool v = sub(operand);
-        value = value && v;
-        if (!value && !report) break;
-      }
-      break;
-    }
-    case ConditionKind::or_: {
-      for (const Condition& operand : c.operands) {
-        const bool v = sub(operand);
-        value = value || v;
-        if (value && !report) break;
-      }
-      break;
-    }
-    case ConditionKind::not_: value = c.operands.empty() ? true : !sub(c.operands[0]); break;
-    case ConditionKind::compare:
-      value = compare(compare_value(c.subject, world_.time(), world_.score()), c.op, static_cast<double>(c.operand));
-      break;
-    case ConditionKind::nearOffsideLine: {
-      const double line = offside_line_x();
-      const double tolerance = 4 * profile.player_radius;
-      for (const PlayerState* player : resolve_players(c.players))
-        if (std::fabs(player->position.x - line) <= tolerance) value = true;
-      break;
-    }
-    case ConditionKind::extension:
-      if (unsupported) unsupported->push_back(c.name);
-      value = false;
-      break;
+    return situation.evaluate(operand, &report->operands.back(), unsupported);
   }
+};
+
+bool judge_true(const Judging&, const Condition&) { return true; }
+bool judge_false(const Judging&, const Condition&) { return false; }
+
+bool judge_ppos(const Judging& j, const Condition& c) {
+  const Situation& s = j.situation;
+  const auto players = s.resolve_players(c.players);
+  // The library tests each listed mate's position: one it does not know kills it.
+  for (const PlayerState* player : players)
+    if (!s.knows(*player)) s.dereference_unknown(*player);
+  const Shape shape = c.region ? resolve_region(**c.region, s) : Shape{};
+  const double point_tolerance = std::max(j.profile().kickable_distance, 2 * j.profile().player_radius);
+  std::uint32_t inside = 0;
+  for (const PlayerState* player : players)
+    if (contains(shape, player->position, point_tolerance)) ++inside;
+  bool wildcard = false;
+  for (const PlayerRef& ref : c.players) wildcard = wildcard || (!ref.is_role() && ref.number == 0);
+  const std::uint32_t min = c.min.value_or(wildcard ? 1u : static_cast<std::uint32_t>(players.size()));
+  const std::uint32_t max = c.max.value_or(std::numeric_limits<std::uint32_t>::max());
+  return !players.empty() && inside >= min && inside <= max;
+}
+
+bool judge_bpos(const Judging& j, const Condition& c) {
+  const Shape shape = c.region ? resolve_region(**c.region, j.situation) : Shape{};
+  return contains(shape, j.situation.world().ball(), j.profile().kickable_distance);
+}
+
+bool judge_bowner(const Judging& j, const Condition& c) {
+  bool value = false;
+  for (const PlayerState* player : j.situation.resolve_players(c.players))
+    if (j.situation.semantics().bowner(j.situation, *player)) value = true;
+  return value;
+}
+
+bool judge_playm(const Judging& j, const Condition& c) { return j.situation.world().play_mode() == c.play_mode; }
+
+bool judge_can_shoot(const Judging& j, const Condition& c) {
+  for (const PlayerState* player : j.situation.resolve_players(c.players))
+    if (j.situation.semantics().can_shoot(j.situation, *player)) return true;
+  return false;
+}
+
+bool judge_can_pass_to_players(const Judging& j, const Condition& c) {
+  const auto receivers = j.situation.resolve_players(c.to_players);
+  for (const PlayerState* from : j.situation.resolve_players(c.players)) {
+    bool value = false;
+    for (const PlayerState* to : receivers)
+      if (j.situation.semantics().can_pass_to(j.situation, *from, *to)) value = true;
+    if (value) return true;
+  }
+  return false;
+}
+
+bool judge_can_pass_to_region(const Judging& j, const Condition& c) {
+  const Situation& s = j.situation;
+  const Vec2 ball = s.world().ball();
+  std::vector<Vec2> targets;
+  if (c.region) targets.push_back(centre(resolve_region(**c.region, s), ball));
+  for (const PlayerState* from : s.resolve_players(c.players)) {
+    const Vec2 origin = s.owns(from) ? ball : from->position;
+    bool value = false;
+    for (Vec2 target : targets) {
+      const double d = distance(origin, target);
+      if (d < 1e-6 || d > j.profile().max_pass_distance) continue;
+      if (s.lane_free(origin, target, s.pass_speed(d, "normal"))) value = true;
+    }
+    if (value) return true;
+  }
+  return false;
+}
+
+// and/or judge every operand when a report is asked for (each gets its value), else stop
+// at the first that decides.
+bool judge_and(const Judging& j, const Condition& c) {
+  bool value = true;
+  for (const Condition& operand : c.operands) {
+    const bool v = j.sub(operand);
+    value = value && v;
+    if (!value && !j.reporting()) break;
+  }
+  return value;
+}
+
+bool judge_or(const Judging& j, const Condition& c) {
+  bool value = false;
+  for (const Condition& operand : c.operands) {
+    const bool v = j.sub(operand);
+    value = value || v;
+    if (value && !j.reporting()) break;
+  }
+  return value;
+}
+
+bool judge_not(const Judging& j, const Condition& c) { return c.operands.empty() ? true : !j.sub(c.operands[0]); }
+
+bool judge_compare(const Judging& j, const Condition& c) {
+  const WorldView& world = j.situation.world();
+  return compare(compare_value(c.subject, world.time(), world.score()), c.op, static_cast<double>(c.operand));
+}
+
+bool judge_near_offside_line(const Judging& j, const Condition& c) {
+  const double line = j.situation.offside_line_x();
+  const double tolerance = 4 * j.profile().player_radius;
+  for (const PlayerState* player : j.situation.resolve_players(c.players))
+    if (std::fabs(player->position.x - line) <= tolerance) return true;
+  return false;
+}
+
+// Extension conditions are false; their names are listed.
+bool judge_extension(const Judging& j, const Condition& c) {
+  if (j.unsupported) j.unsupported->push_back(c.name);
+  return false;
+}
+
+// One evaluator per condition kind, in the kind's order (like the preview's skill table).
+struct ConditionEvaluator {
+  ConditionKind kind;
+  bool (*judge)(const Judging&, const Condition&);
+};
+constexpr ConditionEvaluator kEvaluators[] = {
+    {ConditionKind::true_, judge_true},
+    {ConditionKind::false_, judge_false},
+    {ConditionKind::ppos, judge_ppos},
+    {ConditionKind::bpos, judge_bpos},
+    {ConditionKind::bowner, judge_bowner},
+    {ConditionKind::playm, judge_playm},
+    {ConditionKind::canShoot, judge_can_shoot},
+    {ConditionKind::canPassPl, judge_can_pass_to_players},
+    {ConditionKind::canPassReg, judge_can_pass_to_region},
+    {ConditionKind::and_, judge_and},
+    {ConditionKind::or_, judge_or},
+    {ConditionKind::not_, judge_not},
+    {ConditionKind::compare, judge_compare},
+    {ConditionKind::nearOffsideLine, judge_near_offside_line},
+    {ConditionKind::extension, judge_extension},
+};
+constexpr bool evaluators_complete() {
+  for (std::size_t i = 0; i < std::size(kEvaluators); ++i)
+    if (static_cast<std::size_t>(kEvaluators[i].kind) != i) return false;
+  return std::size(kEvaluators) == static_cast<std::size_t>(ConditionKind::extension) + 1;
+}
+static_assert(evaluators_complete(), "one evaluator per ConditionKind, in its order");
+
+}  // namespace
+
+bool Situation::evaluate(const Condition& c, ConditionReport* report, std::vector<std::string>* unsupported) const {
+  const Judging judging{*this, report, unsupported};
+  const bool value = kEvaluators[static_cast<std::size_t>(c.kind)].judge(judging, c);
   if (report) {
     report->name = condition_name(c);
     report->value = value;
