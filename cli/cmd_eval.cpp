@@ -105,11 +105,10 @@ bool update_case_base(const EvalArguments& args, const std::vector<eval::EvalCas
       std::cerr << "setplay eval: " << text.error().message << '\n';
       return false;
     }
-    eval::CaseError case_error;
-    auto parsed = eval::parse_case_base(*text, case_error);
+    auto parsed = eval::parse_case_base(*text);
     if (!parsed) {
-      std::cerr << display_name(args.update_cases) << ':' << case_error.line << ':' << case_error.column
-                << ": error: " << case_error.message << '\n';
+      std::cerr << display_name(args.update_cases) << ':' << parsed.error().where << ": error: "
+                << parsed.error().message << '\n';
       return false;
     }
     base = std::move(*parsed);

@@ -60,11 +60,10 @@ int run_select(const SelectArguments& args) {
     std::cerr << "setplay select: " << text.error().message << '\n';
     return exit_findings;
   }
-  eval::CaseError case_error;
-  const auto base = eval::parse_case_base(*text, case_error);
+  const auto base = eval::parse_case_base(*text);
   if (!base) {
-    std::cerr << display_name(args.cases_file) << ':' << case_error.line << ':' << case_error.column
-              << ": error: " << case_error.message << '\n';
+    std::cerr << display_name(args.cases_file) << ':' << base.error().where << ": error: " << base.error().message
+              << '\n';
     return exit_findings;
   }
   EvalInputs inputs;

@@ -99,7 +99,7 @@ Result<void> check_features(const Features& f) {
   return {};
 }
 
-std::optional<CaseBase> parse_case_base(std::string_view text, CaseError& error) {
+Result<CaseBase> parse_case_base(std::string_view text) {
   CaseBase base;
   std::size_t line_number = 0;
   while (!text.empty() || line_number == 0) {
@@ -108,8 +108,7 @@ std::optional<CaseBase> parse_case_base(std::string_view text, CaseError& error)
     text = end == std::string_view::npos ? std::string_view() : text.substr(end + 1);
     ++line_number;
     const auto fail = [&](std::size_t column, std::string message) {
-      error = {line_number, column, std::move(message)};
-      return std::nullopt;
+      return Failure{std::move(message), std::to_string(line_number) + ":" + std::to_string(column)};
     };
     const std::vector<Token> tokens = tokens_of(line);
     if (tokens.empty()) {

@@ -326,9 +326,8 @@ TEST(CaseBase, RoundTripsByteForByteAndRecordsTrials) {
       "\n"
       "(case   :setplayName other :transverse middle :longitudinal our_back :radial far :gameMode fk_our :adversary any "
       ":numTries 1 :numFail 0 :numTriesThisGame 0 :numFailThisGame 0)\n";
-  CaseError error;
-  auto base = parse_case_base(text, error);
-  ASSERT_TRUE(base) << error.line << ":" << error.column << ": " << error.message;
+  auto base = parse_case_base(text);
+  ASSERT_TRUE(base) << base.error().where << ": " << base.error().message;
   EXPECT_EQ(print_case_base(*base), text);
   ASSERT_TRUE(base->lines[0].value);
   EXPECT_EQ(base->lines[0].value->num_fail, 3u);
@@ -340,16 +339,16 @@ TEST(CaseBase, RoundTripsByteForByteAndRecordsTrials) {
   EXPECT_NE(printed.find(":numTries 15 :numFail 4 :numTriesThisGame 2 :numFailThisGame 1)"), std::string::npos);
   EXPECT_NE(printed.find("(case   :setplayName other"), std::string::npos) << "untouched lines stay as written";
   EXPECT_NE(printed.find(":radial mid :gameMode ck_our :adversary helios :numTries 4 :numFail 4"), std::string::npos);
-  auto again = parse_case_base(printed, error);
+  auto again = parse_case_base(printed);
   ASSERT_TRUE(again);
   EXPECT_EQ(print_case_base(*again), printed);
 }
 
 TEST(CaseBase, BadLinesAreLocated) {
   auto error_of = [](const std::string& text) {
-    CaseError error;
-    EXPECT_FALSE(parse_case_base(text, error)) << text;
-    return std::to_string(error.line) + ":" + std::to_string(error.column) + ": " + error.message;
+    const auto base = parse_case_base(text);
+    EXPECT_FALSE(base) << text;
+    return base ? std::string() : base.error().where + ": " + base.error().message;
   };
   const std::string good =
       "(case :setplayName a :transverse middle :longitudinal our_back :radial far :gameMode ck_our :adversary any "

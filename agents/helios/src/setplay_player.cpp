@@ -127,10 +127,8 @@ bool SetplayPlayer::load() {
   }
   if (!options_.cbr_file.empty()) {
     const std::string cases = read_text(options_.cbr_file, ok);
-    eval::CaseError error;
-    if (ok && !eval::parse_case_base(cases, error)) {
-      std::cerr << options_.cbr_file << ':' << error.line << ':' << error.column << ": error: " << error.message
-                << '\n';
+    if (const auto parsed = eval::parse_case_base(cases); ok && !parsed) {
+      std::cerr << options_.cbr_file << ':' << parsed.error().where << ": error: " << parsed.error().message << '\n';
       return false;
     }
   }
@@ -223,9 +221,8 @@ void SetplayPlayer::maybe_start(const exec::WorldView& view) {
   if (!options_.cbr_file.empty()) {
     bool ok = false;
     const std::string text = read_text(options_.cbr_file, ok);
-    eval::CaseError error;
-    base = ok ? eval::parse_case_base(text, error) : eval::CaseBase{};
-    if (!base) base = eval::CaseBase{};
+    auto parsed = ok ? eval::parse_case_base(text) : Result<eval::CaseBase>(eval::CaseBase{});
+    base = parsed ? std::move(*parsed) : eval::CaseBase{};
   }
   struct Candidate {
     std::size_t play;
@@ -282,10 +279,9 @@ void SetplayPlayer::record_outcome(const Play& play) {
   if (options_.cbr_file.empty() || !started_at_) return;
   bool ok = false;
   const std::string text = read_text(options_.cbr_file, ok);
-  eval::CaseError error;
-  std::optional<eval::CaseBase> base = ok ? eval::parse_case_base(text, error) : eval::CaseBase{};
+  auto base = ok ? eval::parse_case_base(text) : Result<eval::CaseBase>(eval::CaseBase{});
   if (!base) {
-    std::cerr << options_.cbr_file << ':' << error.line << ':' << error.column << ": error: " << error.message << '\n';
+    std::cerr << options_.cbr_file << ':' << base.error().where << ": error: " << base.error().message << '\n';
     return;
   }
   const bool failed = play.executor->phase() != exec::Phase::finished;

@@ -207,9 +207,8 @@ TEST_F(RealTrials, theStarterRecordsItsTryInTheCaseBase) {
       failed = e.value("event", "") == "aborted";
       break;
     }
-  CaseError error;
-  const auto base = parse_case_base(read(cbr), error);
-  ASSERT_TRUE(base) << cbr << ":" << error.line << ":" << error.column << ": " << error.message;
+  const auto base = parse_case_base(read(cbr));
+  ASSERT_TRUE(base) << cbr << ":" << base.error().where << ": " << base.error().message;
   const double tries = weighted_tries(*base, "simpleCorner", features_at(*find_profile("rcss2d"),
                                                                           play.scenario.scenario.ball, "ck_our", "any"));
   if (!failed) {

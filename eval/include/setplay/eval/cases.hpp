@@ -48,12 +48,9 @@ struct CaseBase {
   std::vector<Line> lines;
 };
 
-struct CaseError {
-  std::size_t line = 0, column = 0;  // 1-based
-  std::string message;
-};
-
-std::optional<CaseBase> parse_case_base(std::string_view text, CaseError& error);
+// A file's cases; a Failure's `where` is "LINE:COL" (1-based), so that a caller writes
+// "FILE:LINE:COL: error: MESSAGE".
+Result<CaseBase> parse_case_base(std::string_view text);
 std::string print_case(const Case& c);  // the library's order of fields
 std::string print_case_base(const CaseBase& base);
 
