@@ -17,6 +17,9 @@ foreach(bench_name ${SETPLAY_BENCHMARKS})
   endforeach()
   target_compile_definitions(${bench_name} PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
 endforeach()
+if(TARGET tui_bench)
+  target_include_directories(tui_bench PRIVATE ${SETPLAY_SOURCE_DIR}/tui/tests)  # memory_host.hpp, the test double
+endif()
 
 # bench/check_process.sh: its inputs, and nlohmann's JSON parse as a process of its own.
 if(TARGET setplay_test_generator)

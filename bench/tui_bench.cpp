@@ -12,7 +12,7 @@
 #include "setplay/edit.hpp"
 #include "tui/editor.hpp"
 #include "tui/formation_editor.hpp"
-#include "tui/memory_host.hpp"
+#include "memory_host.hpp"  // tui/tests: the tests' in-memory Host
 
 namespace {
 

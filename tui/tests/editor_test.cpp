@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "tui/editor.hpp"
-#include "tui/memory_host.hpp"
+#include "memory_host.hpp"
 
 namespace setplay::tui {
 namespace {

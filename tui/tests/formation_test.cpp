@@ -11,7 +11,7 @@
 #include "setplay/team/strategy.hpp"
 #include "tui/editor.hpp"
 #include "tui/formation_editor.hpp"
-#include "tui/memory_host.hpp"
+#include "memory_host.hpp"
 #include "tui/patch_history.hpp"
 
 namespace setplay::tui {
