@@ -27,12 +27,10 @@ int run_tui_command(const TuiArguments& args) {
   options.write_atomically = [](const std::string& path, std::string_view text) {
     return write_file_atomically(path, text);
   };
-  options.choose_profile = [](const ParseResult& parsed, const std::string& path, const std::string& option,
-                              std::string& source) {
+  options.choose_profile = [](const ParseResult& parsed, const std::string& path, const std::string& option) {
     SourceFile file{display_name(path), {}, parsed};
-    ProfileChoice choice = choose_profile(file, path.empty() ? "-" : path, option);
-    source = choice.source;
-    return choice.name;
+    const ProfileChoice choice = choose_profile(file, path.empty() ? "-" : path, option);
+    return tui::ProfileChoice{choice.name, choice.source};
   };
   return tui::run_tui(options, std::cerr);
 }

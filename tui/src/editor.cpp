@@ -110,7 +110,9 @@ Result<void> Editor::load_file(const std::string& path) {
 void Editor::set_text(std::string text) {
   text_ = std::move(text);
   parsed_ = parse(text_);
-  profile_name_ = host_.choose_profile(parsed_, path_, options_.profile_option, profile_source_);
+  ProfileChoice choice = host_.choose_profile(parsed_, path_, options_.profile_option);
+  profile_name_ = std::move(choice.name);
+  profile_source_ = std::move(choice.source);
   profile_ = find_profile(profile_name_);
   if (!profile_) profile_ = &default_profile();
   diagnostics_ = parsed_.diagnostics;

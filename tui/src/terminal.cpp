@@ -243,9 +243,8 @@ class PosixHost : public Host {
     std::sort(names.begin(), names.end());
     return names;
   }
-  std::string choose_profile(const ParseResult& parsed, const std::string& path, const std::string& option,
-                             std::string& source) override {
-    return options_.choose_profile(parsed, path, option, source);
+  ProfileChoice choose_profile(const ParseResult& parsed, const std::string& path, const std::string& option) override {
+    return options_.choose_profile(parsed, path, option);
   }
   Result<std::string> edit_externally(const std::string& text, const std::string& file_name) override {
     const char* editor = std::getenv("VISUAL");

@@ -47,10 +47,9 @@ class MemoryHost : public Host {
         names.push_back(path.substr(dir.size() + 1));
     return names;
   }
-  std::string choose_profile(const ParseResult& parsed, const std::string&, const std::string& option,
-                             std::string& source) override {
-    source = option.empty() ? "coordinates" : "option";
-    return option.empty() ? std::string(infer_profile(parsed.document).name) : option;
+  ProfileChoice choose_profile(const ParseResult& parsed, const std::string&, const std::string& option) override {
+    if (!option.empty()) return {option, "option"};
+    return {std::string(infer_profile(parsed.document).name), "coordinates"};
   }
   Result<std::string> edit_externally(const std::string& text, const std::string&) override {
     if (!editor_result) return Failure{"no editor", {}};

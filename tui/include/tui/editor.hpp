@@ -21,6 +21,7 @@
 #include "tui/grid.hpp"
 #include "tui/patch_history.hpp"
 #include "tui/preview_player.hpp"
+#include "tui/tui.hpp"
 
 namespace setplay::tui {
 
@@ -64,8 +65,8 @@ class Host {
   virtual bool is_directory(const std::string& path) = 0;
   virtual std::vector<std::string> list_setplays(const std::string& dir) = 0;  // file names, sorted
   // The profile for a file (docs/profiles.md): the option, the sibling scenario, the coordinates.
-  virtual std::string choose_profile(const ParseResult& parsed, const std::string& path,
-                                     const std::string& option, std::string& source) = 0;
+  virtual ProfileChoice choose_profile(const ParseResult& parsed, const std::string& path,
+                                      const std::string& option) = 0;
   // Lets the user edit `text` in $EDITOR (the terminal handed over meanwhile); the
   // edited text, or a Failure saying why that failed.
   virtual Result<std::string> edit_externally(const std::string& text, const std::string& file_name) = 0;

@@ -14,6 +14,13 @@
 
 namespace setplay::tui {
 
+// The field a file is shown on, and what chose it (docs/profiles.md): "option",
+// "scenario" or "coordinates".
+struct ProfileChoice {
+  std::string name;
+  std::string source;
+};
+
 struct TuiOptions {
   std::string path;     // a .setplay file or a library folder
   bool ascii = false;   // --ascii; also when the locale is not UTF-8
@@ -21,8 +28,7 @@ struct TuiOptions {
   exec::SemanticsKind semantics = exec::SemanticsKind::thesis;  // --semantics: the preview's
   std::function<Result<std::string>(const std::string& path)> read_file;
   std::function<Result<void>(const std::string& path, std::string_view text)> write_atomically;
-  std::function<std::string(const ParseResult& parsed, const std::string& path, const std::string& option,
-                            std::string& source)>
+  std::function<ProfileChoice(const ParseResult& parsed, const std::string& path, const std::string& option)>
       choose_profile;
 };
 
