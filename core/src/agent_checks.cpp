@@ -3,6 +3,7 @@
 // Places come from the editor's geometry (each participant at its region's centre, or
 // where an earlier step put it), so what these rules see is what the field view draws.
 #include "agent_checks.hpp"
+#include "setplay/diagnostic_codes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -141,7 +142,7 @@ class AgentChecker {
   // The agent tests whether a point lies in an action's region every cycle (a dribble's
   // "accomplished"), with the position of a teammate it may not know: it dies.
   void check_player_points_in_actions() {
-    if (!reports("W307")) return;
+    if (!reports(diagnostic_code("W307"))) return;
     for (const Step& step : setplay_.steps)
       for (const Transition& t : step.transitions)
         for (const Directive& d : t.directives)
@@ -160,7 +161,7 @@ class AgentChecker {
                                    [&](const PlayerRef& p) { return same_player(p, of->player); });
       if (own) return;  // its own position: always known
       reported = true;
-      warning("W307", most_specific(point.span, here),
+      warning(diagnostic_code("W307"), most_specific(point.span, here),
               concat("`(pt :player ", of->player.is_role() ? shown(of->player.role) : who(of->player),
                      ")` in the region of `", shown(action.name), "`; the FC Portugal agent tests the region with ",
                      who(of->player), "'s position, which it has not when it cannot read that number, and dies"),
@@ -171,7 +172,7 @@ class AgentChecker {
   // ----------------------------------------------------------------------------- K'
   // A lead evaluates another player's position: known only within 20 m.
   void check_far_positions() {
-    if (!reports("W308")) return;
+    if (!reports(diagnostic_code("W308"))) return;
     for (const Step& step : setplay_.steps) {
       if (!step.lead_player) continue;
       const PlayerRef& lead = *step.lead_player;
@@ -188,7 +189,7 @@ class AgentChecker {
             const double distance = std::hypot(to->x - from->x, to->y - from->y);
             if (distance <= kUniformNumberRange) return;
             reported.push_back(&player);
-            warning("W308", most_specific(player.span, here),
+            warning(diagnostic_code("W308"), most_specific(player.span, here),
                     concat(std::string(through), " of ", who(player), ", who stands ", metres(distance), " m from ",
                            who(lead), " (step ", std::to_string(step.id),
                            "'s lead); agents read numbers only within 20 m, so the FC Portugal agent may "
@@ -225,7 +226,7 @@ class AgentChecker {
 
   // Two players within 2 m of the ball both own it, and each starts its own setplay.
   void check_second_owner(const Step& zero) {
-    if (!reports("W309") || !zero.lead_player) return;
+    if (!reports(diagnostic_code("W309")) || !zero.lead_player) return;
     const auto ball = set_piece_ball(zero);
     if (!ball) return;
     for (const Participant& p : zero.participants) {
@@ -234,7 +235,7 @@ class AgentChecker {
       if (!at) continue;
       const double distance = std::hypot(at->x - ball->first.x, at->y - ball->first.y);
       if (distance > kBallOwnerRange + 1e-9) continue;
-      warning("W309", most_specific(p.span, zero.span),
+      warning(diagnostic_code("W309"), most_specific(p.span, zero.span),
               concat(who(p.player), " stands ", metres(distance), " m from the ball (", ball->second,
                      ") in step 0; the FC Portugal agent counts every player within 2 m as the ball "
                      "owner, and both start a setplay of their own"),
@@ -244,7 +245,7 @@ class AgentChecker {
 
   // ------------------------------------------------------------------------------ M
   void check_shooters_outside_the_box() {
-    if (!reports("W310")) return;
+    if (!reports(diagnostic_code("W310"))) return;
     const NamedRegionGeometry* box = find_named_region(profile_, "their_penalty_box");
     if (box == nullptr) return;
     for (const Step& step : setplay_.steps)
@@ -254,7 +255,7 @@ class AgentChecker {
           for (const PlayerRef& shooter : c.players) {
             const auto at = place(step, shooter);
             if (!at || inside(box->polygon, *at)) continue;
-            warning("W310", most_specific(shooter.span, most_specific(c.span, outer)),
+            warning(diagnostic_code("W310"), most_specific(shooter.span, most_specific(c.span, outer)),
                     concat("`canShoot` of ", who(shooter), ", who stands at (", metres(at->x), ", ", metres(at->y),
                            ") in step ", std::to_string(step.id),
                            ", outside their penalty box; the FC Portugal agent finds canShoot true only "
@@ -283,16 +284,16 @@ class AgentChecker {
   void check_play_mode_of_step_zero(const Step& zero) {
     const auto modes = zero.condition ? required_play_modes(*zero.condition) : std::nullopt;
     if (!modes) {
-      if (reports("W311"))
-        warning("W311", zero.condition ? most_specific(zero.condition->span, zero.span) : zero.span,
+      if (reports(diagnostic_code("W311")))
+        warning(diagnostic_code("W311"), zero.condition ? most_specific(zero.condition->span, zero.span) : zero.span,
                 "step 0 does not name a play mode; the FC Portugal agent finds it feasible in every "
                 "play mode and starts it at corners and in open play",
                 "add (playm M) to step 0's condition, e.g. (and (playm fk_our) ...)");
       return;
     }
-    if (!reports("W314")) return;
+    if (!reports(diagnostic_code("W314"))) return;
     if (std::all_of(modes->begin(), modes->end(), [](const Condition* c) { return opponents_mode(c->play_mode); }))
-      warning("W314", most_specific(modes->front()->span, zero.span),
+      warning(diagnostic_code("W314"), most_specific(modes->front()->span, zero.span),
               concat("step 0 starts in the opponents' play mode ", quoted(modes->front()->play_mode),
                      "; the FC Portugal agent starts a setplay only as the ball owner, so this one never starts"),
               "a defensive play needs an agent that starts it without the ball; the FC Portugal agent has none");
@@ -302,7 +303,7 @@ class AgentChecker {
   // The agent loads an invertible setplay twice and tests only step 0: unless step 0
   // tests where the ball is, the mirrored copy is as feasible on a one-sided set piece.
   void check_mirrored_copy(const Step& zero) {
-    if (!setplay_.invertible || !reports("W312")) return;
+    if (!setplay_.invertible || !reports(diagnostic_code("W312"))) return;
     bool tests_ball = false;
     if (zero.condition)
       each_condition_node(*zero.condition, [&](const Condition& c) { tests_ball = tests_ball || c.kind == ConditionKind::bpos; });
@@ -315,7 +316,7 @@ class AgentChecker {
     else if (const auto ball = set_piece_ball(zero); ball && std::abs(ball->first.y) >= kCentreLine)
       side = concat("a ball off the centre line (y ", metres(ball->first.y), "; ", ball->second, ")");
     if (side.empty()) return;
-    warning("W312", setplay_.span,
+    warning(diagnostic_code("W312"), setplay_.span,
             concat("invertible setplay ", quoted(setplay_.name), " starts at ", side,
                    " and step 0 does not test where the ball is; the FC Portugal agent finds its "
                    "mirrored copy as feasible and often plays that one"),
@@ -358,7 +359,7 @@ void check_profile_mix(const Document& document, Target target, Diagnostics& out
       continue;
     }
     if (profile == first_profile) continue;
-    out.push_back({Severity::warning, "W313",
+    out.push_back({Severity::warning, diagnostic_code("W313"),
                    concat("setplay ", quoted(setplay.name), " is written for ", profile->name, " and ",
                           quoted(first->name), " for ", first_profile->name,
                           "; the FC Portugal agent plays every setplay of a file in its league, so an ",

@@ -1,4 +1,5 @@
 #include "setplay/diagnostics.hpp"
+#include "setplay/diagnostic_codes.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -15,7 +16,7 @@ bool has_errors(const Diagnostics& diagnostics) {
 std::optional<Diagnostic> FindingCap::summary(std::uint32_t end) const {
   if (dropped() == 0) return std::nullopt;
   return Diagnostic{dropped_error_ ? Severity::error : Severity::warning,
-                    dropped_error_ ? "E198" : "W198",
+                    dropped_error_ ? diagnostic_code("E198") : diagnostic_code("W198"),
                     std::to_string(dropped()) + " more findings not shown; only the first " +
                         std::to_string(kMaxFindingsShown) + " are",
                     {end, end},

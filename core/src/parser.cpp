@@ -6,6 +6,7 @@
 #include <string>
 
 #include "parser_builder.hpp"
+#include "setplay/diagnostic_codes.hpp"
 #include "parser_lexer.hpp"
 #include "check_stream.hpp"
 #include "setplay/setplay.hpp"
@@ -21,7 +22,7 @@ bool within_limit(std::string_view text, const ParseLimits& limits, Diagnostics&
       std::min<std::size_t>(limits.max_input_bytes, parser::Token::kFieldLimit - 1);
   if (text.size() <= max_bytes) return true;
   const auto at = static_cast<std::uint32_t>(max_bytes);
-  diagnostics.push_back({Severity::error, "E104",
+  diagnostics.push_back({Severity::error, diagnostic_code("E104"),
                          "the input is " + std::to_string(text.size()) + " bytes; the limit is " +
                              std::to_string(max_bytes) + " bytes",
                          {at, at}, "split the file: setplay files are a few kilobytes each"});

@@ -3,6 +3,7 @@
 // any order. An error throws SyntaxError after it is recorded, and the nearest recovery
 // point (a setplay or step field, a step, a setplay) skips to the next boundary.
 #include "parser_builder.hpp"
+#include "setplay/diagnostic_codes.hpp"
 
 #include <algorithm>
 #include <array>
@@ -264,7 +265,7 @@ class Builder {
         continue;
       }
       if (!in_junk) {
-        report(Severity::error, "E110",
+        report(Severity::error, diagnostic_code("E110"),
                built == 0
                    ? "expected `(setplay`, found " + describe(pos_)
                    : "expected `(setplay` or the end of the file after the last setplay, found " +
@@ -277,13 +278,13 @@ class Builder {
     take_comments(static_cast<std::uint32_t>(text_.size()) + 1, doc.trailing_comments);
     if (built == 0 && !has_errors(diagnostics_)) {
       const auto end = static_cast<std::uint32_t>(text_.size());
-      report(Severity::error, "E111", "the file contains no setplay", {end, end},
+      report(Severity::error, diagnostic_code("E111"), "the file contains no setplay", {end, end},
              "a setplay file holds one or more `(setplay :name N ...)`");
     }
     if (dropped_error_ || dropped_warning_ || stream_.truncated) {
       const bool errors = dropped_error_ || stream_.truncated;
       diagnostics_.push_back({errors ? Severity::error : Severity::warning,
-                              errors ? "E199" : "W199",
+                              errors ? diagnostic_code("E199") : diagnostic_code("W199"),
                               std::string(errors ? "too many problems" : "too many warnings") +
                                   "; only the first " + std::to_string(kMaxDiagnostics) +
                                   " are reported",
@@ -382,18 +383,18 @@ class Builder {
 
   // ------------------------------------------------------------------- navigation
   std::uint32_t open_form() {
-    if (tok().kind() != TokenKind::open) fail_expected("E110", "`(`");
+    if (tok().kind() != TokenKind::open) fail_expected(diagnostic_code("E110"), "`(`");
     if (++depth_ > limits_.max_depth) throw SyntaxError{};  // E105 came from the lexer
     return pos_++;
   }
   // The head word of the form just opened.
   std::string_view head(std::string_view what) {
-    if (tok().kind() != TokenKind::word && tok().kind() != TokenKind::op) fail_expected("E110", what);
+    if (tok().kind() != TokenKind::word && tok().kind() != TokenKind::op) fail_expected(diagnostic_code("E110"), what);
     return text_of(toks_[pos_++]);
   }
   void close_form(std::uint32_t open_index, std::string_view after) {
     if (tok().kind() != TokenKind::close) {
-      fail_expected("E110", "`)` after " + std::string(after));
+      fail_expected(diagnostic_code("E110"), "`)` after " + std::string(after));
     }
     (void)open_index;
     ++pos_;
@@ -444,7 +445,7 @@ class Builder {
   template <std::size_t N, class OnField>
   std::uint32_t fields(const Fields<N>& specs, std::uint32_t open_index, bool recover,
                        OnField&& on_field, std::uint32_t allowed = kAllFields,
-                       const char* unknown_code = "E112") {
+                       const char* unknown_code = diagnostic_code("E112")) {
     std::uint32_t seen = 0;
     std::string_view after;  // what the last field was; empty: right after the head
     const auto after_text = [&] {
@@ -456,7 +457,7 @@ class Builder {
       if (t.kind() == TokenKind::close) return seen;
       if (t.kind() == TokenKind::end) {
         if (recover) return seen;
-        fail_expected("E110", "`)`");
+        fail_expected(diagnostic_code("E110"), "`)`");
       }
       if (t.kind() == TokenKind::keyword || t.kind() == TokenKind::free_text) {
         in_junk = false;
@@ -476,7 +477,7 @@ class Builder {
                  token_span(key_index));
           }
           if (seen & bit(spec->id)) {
-            report(Severity::error, "E113",
+            report(Severity::error, diagnostic_code("E113"),
                    quoted(text_of(t).substr(0, key.size() + 1)) + " is given twice in " +
                        construct_of(open_index),
                    token_span(key_index), "the second one is used");
@@ -493,10 +494,10 @@ class Builder {
         continue;
       }
       if (!recover) {
-        fail_expected("E110", expected_fields(specs, allowed, seen, true) + " after " + after_text());
+        fail_expected(diagnostic_code("E110"), expected_fields(specs, allowed, seen, true) + " after " + after_text());
       }
       if (!in_junk) {
-        report(Severity::error, "E110",
+        report(Severity::error, diagnostic_code("E110"),
                "expected " + expected_fields(specs, allowed, seen, true) + " after " + after_text() +
                    ", found " + describe(pos_),
                token_span(pos_));
@@ -512,7 +513,7 @@ class Builder {
 
   void require(bool present, std::uint32_t open_index, std::string_view what) {
     if (!present)
-      fail("E127", construct_of(open_index) + " needs " + std::string(what), form_span(open_index));
+      fail(diagnostic_code("E127"), construct_of(open_index) + " needs " + std::string(what), form_span(open_index));
   }
 
   // ------------------------------------------------------------------ atoms
@@ -529,9 +530,9 @@ class Builder {
       }
       if (is_digit(text[0]) && end == text.data() + text.size() &&
           (error == std::errc::result_out_of_range || error == std::errc()))
-        fail("E114", std::string(what) + " " + quoted(text) + " is too large", token_span(pos_));
+        fail(diagnostic_code("E114"), std::string(what) + " " + quoted(text) + " is too large", token_span(pos_));
     }
-    fail_expected("E114", std::string(what) + " (an unsigned integer)");
+    fail_expected(diagnostic_code("E114"), std::string(what) + " (an unsigned integer)");
   }
 
   std::int64_t signed_integer(std::string_view what) {
@@ -546,7 +547,7 @@ class Builder {
         return value;
       }
     }
-    fail_expected("E114", std::string(what) + " (an integer)");
+    fail_expected(diagnostic_code("E114"), std::string(what) + " (an integer)");
   }
 
   // A real number, or the name of an integer/decimal parameter.
@@ -566,19 +567,19 @@ class Builder {
         return n;
       }
     }
-    fail_expected("E115", std::string(what) + " (a number or a parameter name)");
+    fail_expected(diagnostic_code("E115"), std::string(what) + " (a number or a parameter name)");
   }
 
   std::string name(std::string_view what) {
     const Token& t = tok();
     if (t.kind() == TokenKind::word && is_identifier(text_of(t))) return std::string(text_of(toks_[pos_++]));
-    fail_expected("E116", std::string(what) + " (letters, digits, `_` and `-`)");
+    fail_expected(diagnostic_code("E116"), std::string(what) + " (letters, digits, `_` and `-`)");
   }
 
   bool boolean(std::string_view what) {
     if (is_word("true")) return ++pos_, true;
     if (is_word("false")) return ++pos_, false;
-    fail_expected("E121", std::string(what) + " (`true` or `false`)");
+    fail_expected(diagnostic_code("E121"), std::string(what) + " (`true` or `false`)");
   }
 
   // (list E ...) or a single E. Returns whether the list form was written.
@@ -616,7 +617,7 @@ class Builder {
       ++pos_;
       out.reserve(out.size() + count_elements(pos_));
       while (tok().kind() != TokenKind::close) {
-        if (tok().kind() == TokenKind::end) fail_expected("E110", "`)`");
+        if (tok().kind() == TokenKind::end) fail_expected(diagnostic_code("E110"), "`)`");
         element();
       }
       close_form(open_index, "the list");
@@ -657,7 +658,7 @@ class Builder {
               ref.team = is_word("our") ? Team::our : Team::opp;
               ++pos_;
             } else {
-              fail_expected("E116", "a team (`our` or `opp`)");
+              fail_expected(diagnostic_code("E116"), "a team (`our` or `opp`)");
             }
           },
           bit(pl_team) | bit(pl_number));
@@ -667,7 +668,7 @@ class Builder {
       close_form(open_index, "the player number");
       return ref;
     }
-    fail_expected("E120", what);
+    fail_expected(diagnostic_code("E120"), what);
   }
 
   std::vector<PlayerRef> players() {
@@ -685,12 +686,12 @@ class Builder {
       p.span = token_span(pos_++);
       return p;
     }
-    if (t.kind() != TokenKind::open) fail_expected("E119", "a point such as `(pt :x 10 :y 5)`");
+    if (t.kind() != TokenKind::open) fail_expected(diagnostic_code("E119"), "a point such as `(pt :x 10 :y 5)`");
     const std::uint32_t open_index = open_form();
     const std::uint32_t head_index = pos_;
     const std::string_view h = head("a point such as `(pt :x 10 :y 5)`");
     if (!is_point_head(h)) {
-      fail("E119",
+      fail(diagnostic_code("E119"),
            quoted("(" + std::string(h)) + " is not a point; expected " +
                one_of({"(pt", "(ptRel", "(ptVar", "(+"}) + " or a parameter name",
            token_span(head_index));
@@ -717,7 +718,7 @@ class Builder {
             bit(pt_x) | bit(pt_y) | bit(pt_player));
         if (seen & bit(pt_player)) {
           if (seen & (bit(pt_x) | bit(pt_y)))
-            fail("E127", "`(pt` takes `:player` or `:x` and `:y`, not both", form_span(open_index));
+            fail(diagnostic_code("E127"), "`(pt` takes `:player` or `:x` and `:y`, not both", form_span(open_index));
           p.value = std::move(of);
         } else {
           require(seen & bit(pt_x), open_index, "`:x` and `:y` (or `ball`, or `:player P`)");
@@ -773,7 +774,7 @@ class Builder {
       return r;
     }
     if (t.kind() != TokenKind::open)
-      fail_expected("E119", "a region such as `(regNamed :name field)` or a point");
+      fail_expected(diagnostic_code("E119"), "a region such as `(regNamed :name field)` or a point");
     const std::uint32_t open_index = open_form();
     const std::uint32_t head_index = pos_;
     const std::string_view h = head("a region such as `(regNamed :name field)` or a point");
@@ -817,7 +818,7 @@ class Builder {
       const std::uint32_t all = bit(rg_center) | bit(rg_radius_small) | bit(rg_radius_large) |
                                 bit(rg_angle_begin) | bit(rg_angle_span);
       if ((seen & all) != all) {
-        fail("E127",
+        fail(diagnostic_code("E127"),
              "`(arc` needs all of " +
                  expected_fields(kRegionFields, all & ~seen, 0, false),
              form_span(open_index), "the FC Portugal library crashes on an incomplete arc");
@@ -836,7 +837,7 @@ class Builder {
       if (text_rules::same_text(h, "rec")) r.value = Rectangle{std::move(points)};
       else r.value = Triangle{std::move(points)};
     } else {
-      fail("E119",
+      fail(diagnostic_code("E119"),
            quoted("(" + std::string(h)) + " is not a region; expected " +
                one_of({"(regNamed", "(regVar", "(arc", "(triang", "(rec"}) +
                ", a point or a parameter name",
@@ -857,7 +858,7 @@ class Builder {
     const std::uint32_t gap_begin = toks_[close_index - 1].end();
     const std::uint32_t gap_end = toks_[close_index].begin;
     if (gap_begin == gap_end) return;
-    warn("W106", "space before the `)` that closes a rec/triang point list",
+    warn(diagnostic_code("W106"), "space before the `)` that closes a rec/triang point list",
          Span{gap_begin, toks_[close_index].end()},
          "the FC Portugal library rejects the setplay; write the last point and `))` "
          "together, e.g. `(pt :x 3 :y 4)))` (`setplay fmt` does)");
@@ -866,7 +867,7 @@ class Builder {
   // --------------------------------------------------------------------- actions
   Action action() {
     Action a;
-    if (tok().kind() != TokenKind::open) fail_expected("E117", "an action such as `(pos :region R)`");
+    if (tok().kind() != TokenKind::open) fail_expected(diagnostic_code("E117"), "an action such as `(pos :region R)`");
     const std::uint32_t open_index = open_form();
     const std::uint32_t head_index = pos_;
     const std::string_view h = head("an action name");
@@ -885,7 +886,7 @@ class Builder {
       case ArgumentShape::actions:
         a.actions.reserve(count_elements(pos_));
         while (tok().kind() != TokenKind::close) {
-          if (tok().kind() == TokenKind::end) fail_expected("E110", "`)`");
+          if (tok().kind() == TokenKind::end) fail_expected(diagnostic_code("E110"), "`)`");
           list_or_one(a.actions, [&] { a.actions.push_back(action()); });
         }
         break;
@@ -905,13 +906,13 @@ class Builder {
         const std::uint32_t given = seen & choice;
         const std::uint32_t needed = allowed & (choice | bit(ac_y));
         if ((given & (given - 1)) != 0) {
-          fail("E127",
+          fail(diagnostic_code("E127"),
                construct_of(open_index) + " takes " + expected_fields(kActionFields, needed, 0, false) +
                    ", not several",
                a.span);
         }
         if (needed != 0 && (seen & needed) == 0) {
-          fail("E127", construct_of(open_index) + " needs " + expected_fields(kActionFields, needed, 0, false),
+          fail(diagnostic_code("E127"), construct_of(open_index) + " needs " + expected_fields(kActionFields, needed, 0, false),
                a.span);
         }
       }
@@ -960,23 +961,23 @@ class Builder {
   void extension_action(std::uint32_t open_index, std::uint32_t head_index, Action& a) {
     const std::string_view h = text_of(head_index);
     const std::string unknown = "unknown action " + quoted(h);
-    if (!is_identifier(h)) fail("E117", unknown, token_span(head_index));
+    if (!is_identifier(h)) fail(diagnostic_code("E117"), unknown, token_span(head_index));
     a.kind = ActionKind::extension;
     a.name = std::string(h);
     const std::string shape_hint =
         "an unknown action is kept only in the shape `(name)`, `(name :region R [:type T])` or "
         "`(name :players L [:type T])`";
     if (tok().kind() != TokenKind::close && tok().kind() != TokenKind::keyword)
-      fail("E117", unknown + " with " + describe(pos_), token_span(head_index), shape_hint);
+      fail(diagnostic_code("E117"), unknown + " with " + describe(pos_), token_span(head_index), shape_hint);
     const std::uint32_t seen = fields(kActionFields, open_index, false,
         [&](std::uint8_t id, std::uint32_t) { action_field(id, a); },
-        bit(ac_region) | bit(ac_players) | bit(ac_type), "E117");
+        bit(ac_region) | bit(ac_players) | bit(ac_type), diagnostic_code("E117"));
     if ((seen & bit(ac_region)) && (seen & bit(ac_players)))
-      fail("E117", unknown + " with both `:region` and `:players`", a.span, shape_hint);
+      fail(diagnostic_code("E117"), unknown + " with both `:region` and `:players`", a.span, shape_hint);
     if ((seen & bit(ac_type)) && !(seen & (bit(ac_region) | bit(ac_players))))
-      fail("E117", unknown + " with `:type` but no `:region` or `:players`", a.span, shape_hint);
+      fail(diagnostic_code("E117"), unknown + " with `:type` but no `:region` or `:players`", a.span, shape_hint);
     close_form(open_index, "the action");
-    warn("W101", unknown + ", kept as a team extension", a.span,
+    warn(diagnostic_code("W101"), unknown + ", kept as a team extension", a.span,
          "known actions: pos bto mark markl markGoal oline clear hold dribble shoot tackle "
          "intercept receiveBall stop attentionTo htype seq moveToOffSideLine");
   }
@@ -985,7 +986,7 @@ class Builder {
   Condition condition() {
     Condition c;
     if (tok().kind() != TokenKind::open)
-      fail_expected("E118", "a condition such as `(playm play_on)`");
+      fail_expected(diagnostic_code("E118"), "a condition such as `(playm play_on)`");
     const std::uint32_t open_index = open_form();
     const std::uint32_t head_index = pos_;
     const std::string_view h = head("a condition name");
@@ -1010,7 +1011,7 @@ class Builder {
         case ConditionArgument::operands:
           c.operands.reserve(count_elements(pos_));
           while (tok().kind() != TokenKind::close) {
-            if (tok().kind() == TokenKind::end) fail_expected("E110", "`)`");
+            if (tok().kind() == TokenKind::end) fail_expected(diagnostic_code("E110"), "`)`");
             list_or_one(c.operands, [&] { c.operands.push_back(condition()); });
           }
           break;
@@ -1023,7 +1024,7 @@ class Builder {
       const std::uint32_t seen = fields(condition_fields(), open_index, false,
           [&](std::uint8_t id, std::uint32_t) { condition_field(id, c); }, masks.allowed);
       if ((seen & masks.needed) != masks.needed) {
-        fail("E127",
+        fail(diagnostic_code("E127"),
              construct_of(open_index) + " needs " +
                  expected_fields(condition_fields(), masks.needed & ~seen, 0, false),
              c.span);
@@ -1053,13 +1054,13 @@ class Builder {
     const auto subject = [&] {
       if (tok().kind() == TokenKind::word && is_compare_subject(text_of(tok())))
         return std::string(text_of(toks_[pos_++]));
-      fail_expected("E126", "a subject: " + one_of(compare_subjects()));
+      fail_expected(diagnostic_code("E126"), "a subject: " + one_of(compare_subjects()));
     };
     const auto op = [&](std::uint32_t index) {
       const std::optional<CompareOp> parsed =
           toks_[index].kind() == TokenKind::op ? parse_compare_op(text_of(index)) : std::nullopt;
       if (!parsed)
-        fail("E126",
+        fail(diagnostic_code("E126"),
              "expected a comparison " + one_of(compare_ops()) + ", found " +
                  describe(index),
              token_span(index));
@@ -1082,25 +1083,25 @@ class Builder {
   void extension_condition(std::uint32_t open_index, std::uint32_t head_index, Condition& c) {
     const std::string_view h = text_of(head_index);
     const std::string unknown = "unknown condition " + quoted(h);
-    if (!is_identifier(h)) fail("E118", unknown, token_span(head_index));
+    if (!is_identifier(h)) fail(diagnostic_code("E118"), unknown, token_span(head_index));
     c.kind = ConditionKind::extension;
     c.name = std::string(h);
     const std::string shape_hint =
         "an unknown condition is kept only in the shape `(name)`, `(name :region R [:type T])` "
         "or `(name :players L [:type T])`";
     if (tok().kind() != TokenKind::close && tok().kind() != TokenKind::keyword)
-      fail("E118", unknown + " with " + describe(pos_), token_span(head_index), shape_hint);
+      fail(diagnostic_code("E118"), unknown + " with " + describe(pos_), token_span(head_index), shape_hint);
     const std::uint32_t seen = fields(condition_fields(), open_index, false,
         [&](std::uint8_t id, std::uint32_t) { condition_field(id, c); },
-        keyword_masks(condition_shape(ConditionKind::extension)).allowed, "E118");
+        keyword_masks(condition_shape(ConditionKind::extension)).allowed, diagnostic_code("E118"));
     const std::uint32_t region_bit = bit(field_id(ConditionArgument::region));
     const std::uint32_t players_bit = bit(field_id(ConditionArgument::players));
     if ((seen & region_bit) && (seen & players_bit))
-      fail("E118", unknown + " with both `:region` and `:players`", c.span, shape_hint);
+      fail(diagnostic_code("E118"), unknown + " with both `:region` and `:players`", c.span, shape_hint);
     if ((seen & bit(field_id(ConditionArgument::type))) && !(seen & (region_bit | players_bit)))
-      fail("E118", unknown + " with `:type` but no `:region` or `:players`", c.span, shape_hint);
+      fail(diagnostic_code("E118"), unknown + " with `:type` but no `:region` or `:players`", c.span, shape_hint);
     close_form(open_index, "the condition");
-    warn("W102", unknown + ", kept as a team extension", c.span);
+    warn(diagnostic_code("W102"), unknown + ", kept as a team extension", c.span);
   }
 
   // ---------------------------------------------------------- directives, transitions
@@ -1120,7 +1121,7 @@ class Builder {
       close_form(open_index, "the directive");
       return d;
     }
-    fail_expected("E124", "a directive `(do :players L :actions A)` or `(dont ...)`");
+    fail_expected(diagnostic_code("E124"), "a directive `(do :players L :actions A)` or `(dont ...)`");
   }
 
   Transition transition() {
@@ -1128,7 +1129,7 @@ class Builder {
     if (head_is("nextStep")) t.kind = TransitionKind::next_step;
     else if (head_is("finish")) t.kind = TransitionKind::finish;
     else if (head_is("abort")) t.kind = TransitionKind::abort;
-    else fail_expected("E122", "a transition: " + one_of({"(nextStep", "(finish", "(abort"}));
+    else fail_expected(diagnostic_code("E122"), "a transition: " + one_of({"(nextStep", "(finish", "(abort"}));
     take_comments(tok().begin, t.comments);  // after the check: a bad form keeps none
     const std::uint32_t open_index = open_form();
     ++pos_;
@@ -1145,7 +1146,7 @@ class Builder {
           } else {
             const bool listed = list_or_one(t.directives, [&] { t.directives.push_back(directive()); });
             if (!listed) {
-              warn("W105", "`:directives` without `(list ...)`", token_span(key_index),
+              warn(diagnostic_code("W105"), "`:directives` without `(list ...)`", token_span(key_index),
                    "the FC Portugal library then drops the whole setplay; `setplay fmt` writes "
                    "`(list ...)`");
             }
@@ -1177,7 +1178,7 @@ class Builder {
   // -------------------------------------------------------------------------- steps
   void step(Setplay& setplay) {
     if (!head_is("step")) {
-      fail_expected("E123", "a step `(step :id N ...)`");
+      fail_expected(diagnostic_code("E123"), "a step `(step :id N ...)`");
     }
     Step& s = setplay.steps.emplace_back();
     take_comments(tok().begin, s.comments);
@@ -1215,7 +1216,7 @@ class Builder {
       while (tok().kind() != TokenKind::close && tok().kind() != TokenKind::end) {
         if (tok().kind() != TokenKind::open || !head_is("step")) {
           if (!in_junk) {
-            report(Severity::error, "E123", "expected a step `(step :id N ...)`, found " + describe(pos_),
+            report(Severity::error, diagnostic_code("E123"), "expected a step `(step :id N ...)`, found " + describe(pos_),
                    token_span(pos_));
           }
           in_junk = true;
@@ -1229,7 +1230,7 @@ class Builder {
       return;
     }
     if (head_is("step")) return guarded_step(setplay);
-    fail_expected("E123", "the steps `(seq (step ...) ...)`");
+    fail_expected(diagnostic_code("E123"), "the steps `(seq (step ...) ...)`");
   }
 
   void guarded_step(Setplay& setplay) {
@@ -1275,7 +1276,7 @@ class Builder {
                 return;
               }
             }
-            fail_expected("E125", "a parameter type: " +
+            fail_expected(diagnostic_code("E125"), "a parameter type: " +
                                       one_of({"integer", "decimal", "region", "point"}));
           },
           generic ? bit(pa_name) | bit(pa_type) : bit(pa_name));
@@ -1284,7 +1285,7 @@ class Builder {
       close_form(open_index, "the parameter");
       return param;
     }
-    fail_expected("E125", "a parameter such as `(integer :name N)` or `(ptVar :name P)`");
+    fail_expected(diagnostic_code("E125"), "a parameter such as `(integer :name N)` or `(ptVar :name P)`");
   }
 
   void setplay(Setplay& sp) {
@@ -1298,17 +1299,17 @@ class Builder {
         case sp_name: sp.name = name("the setplay name"); break;
         case sp_id: sp.id = unsigned_integer("the setplay id"); break;
         case sp_invertable:
-          warn("W104", "`:invertable` is the SPlanner 1.0 spelling of `:invertible`",
+          warn(diagnostic_code("W104"), "`:invertable` is the SPlanner 1.0 spelling of `:invertible`",
                token_span(key_index), "the FC Portugal library accepts only `:invertible`");
           [[fallthrough]];
         case sp_invertible: sp.invertible = boolean("`:invertible`"); break;
         case sp_version:
-          if (tok().kind() != TokenKind::word) fail_expected("E116", "a version such as `splanner_1.5`");
+          if (tok().kind() != TokenKind::word) fail_expected(diagnostic_code("E116"), "a version such as `splanner_1.5`");
           sp.version = std::string(text_of(toks_[pos_++]));
           break;
         case sp_comment: {
           if (tok_at(key_index).kind() != TokenKind::free_text)
-            fail("E110", "expected `( free text )` after `:comment`, closed by a `)`",
+            fail(diagnostic_code("E110"), "expected `( free text )` after `:comment`, closed by a `)`",
                  token_span(key_index));
           std::string_view inner = text_of(key_index);
           inner = inner.substr(inner.find('(') + 1);

@@ -3,6 +3,7 @@
 // iterators from raw[] in a semantic action, so the grammar allocates nothing but the
 // token vector, which every batch reuses.
 #include "parser_lexer.hpp"
+#include "setplay/diagnostic_codes.hpp"
 
 #include "setplay/text_bytes.hpp"
 
@@ -85,7 +86,7 @@ class Tokenizer::Lexer {
       for (std::uint32_t index : open_stack_) stream.tokens[index].set_match(end_index);
       const Token& innermost = stream.tokens[open_stack_.back()];
       const LineColumn where = SourceMap(text_).locate(innermost.begin);
-      report(Severity::error, "E106",
+      report(Severity::error, diagnostic_code("E106"),
              "the file ends inside " + std::to_string(open_stack_.size()) +
                  " unclosed `(`; the innermost opened at line " + std::to_string(where.line) +
                  ", column " + std::to_string(where.column),
@@ -161,7 +162,7 @@ class Tokenizer::Lexer {
   [[gnu::cold]] void too_deep(std::uint32_t at) {
     depth_reported_ = true;
     out_->too_deep = true;
-    report(Severity::error, "E105",
+    report(Severity::error, diagnostic_code("E105"),
            "parentheses nested deeper than " + std::to_string(limits_.max_depth) + " levels",
            {at, at + 1}, "no setplay needs this depth; is a `)` missing?");
   }
@@ -177,7 +178,7 @@ class Tokenizer::Lexer {
     }
   }
   [[gnu::cold]] void stray_close(std::uint32_t at) {
-    report(Severity::error, "E107", "`)` without a matching `(`", {at, at + 1});
+    report(Severity::error, diagnostic_code("E107"), "`)` without a matching `(`", {at, at + 1});
   }
 
   void comment(std::uint32_t begin, std::uint32_t end) {
@@ -190,14 +191,14 @@ class Tokenizer::Lexer {
     for (std::uint32_t i = begin; i < end;) {
       const auto byte = static_cast<unsigned char>(text_[i]);
       if (byte == 0) {
-        report_bad(Severity::error, "E102", "NUL byte in the text", i, 1);
+        report_bad(Severity::error, diagnostic_code("E102"), "NUL byte in the text", i, 1);
         ++i;
       } else if (byte < 0x80) {
         ++i;
       } else if (std::uint32_t width = utf8_sequence_at(text_, i)) {
         i += width;
       } else {
-        report_bad(Severity::error, "E103", "invalid UTF-8", i, 1);
+        report_bad(Severity::error, diagnostic_code("E103"), "invalid UTF-8", i, 1);
         ++i;
       }
     }
@@ -206,16 +207,16 @@ class Tokenizer::Lexer {
   void bad_byte(std::uint32_t at) {
     if (at < skip_until_) return;  // a continuation byte of a character already reported
     const auto byte = static_cast<unsigned char>(text_[at]);
-    if (byte == 0) return report_bad(Severity::error, "E102", "NUL byte in the text", at, 1);
+    if (byte == 0) return report_bad(Severity::error, diagnostic_code("E102"), "NUL byte in the text", at, 1);
     if (byte >= 0x80) {
       const std::uint32_t width = utf8_sequence_at(text_, at);
-      if (width == 0) return report_bad(Severity::error, "E103", "invalid UTF-8", at, 1);
+      if (width == 0) return report_bad(Severity::error, diagnostic_code("E103"), "invalid UTF-8", at, 1);
       skip_until_ = at + width;
-      return report_bad(Severity::error, "E101",
+      return report_bad(Severity::error, diagnostic_code("E101"),
                         "unexpected character `" + std::string(text_.substr(at, width)) + "`",
                         at, width);
     }
-    report_bad(Severity::error, "E101", "unexpected character `" + std::string(1, text_[at]) + "`",
+    report_bad(Severity::error, diagnostic_code("E101"), "unexpected character `" + std::string(1, text_[at]) + "`",
                at, 1);
   }
 
@@ -225,7 +226,7 @@ class Tokenizer::Lexer {
     if (!diagnostics_.empty() && diagnostics_.back().code == code &&
         diagnostics_.back().span.end == at) {
       diagnostics_.back().span.end = at + width;
-      if (code == std::string_view("E101")) diagnostics_.back().message = "unexpected characters";
+      if (code == std::string_view(diagnostic_code("E101"))) diagnostics_.back().message = "unexpected characters";
       return;
     }
     report(severity, code, std::move(message), {at, at + width});

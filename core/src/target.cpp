@@ -7,6 +7,7 @@
 #include <string>
 
 #include "agent_checks.hpp"
+#include "setplay/diagnostic_codes.hpp"
 #include "finding_text.hpp"
 #include "setplay/setplay.hpp"
 
@@ -20,27 +21,27 @@ constexpr TargetExport rewrites = TargetExport::rewrites, refuses = TargetExport
                        warns = TargetExport::warns;
 constexpr TargetRule kFcPortugalRules[] = {
     // code    construct  export    target  without  what
-    {"W301", "A", refuses, E, true, "point parameter (ptVar)"},
-    {"W106", "B", rewrites, E, true, "space before the `))` closing a rec/triang point list"},
-    {"W302", "C", refuses, E, true, "attentionTo with a list of objects"},
-    {"W303", "D", refuses, E, true, "constant condition (true)/(false)"},
-    {"W271", "E", refuses, E, true, "clear"},
-    {"W104", "F", rewrites, E, true, ":invertable"},
-    {"W304", "G", rewrites, E, true, "setplay without :id"},
-    {"W305", "H", rewrites, E, false, "; comment"},
-    {"W262", "I", rewrites, E, true, "setplay id used twice in a file"},
-    {"W306", "J", refuses, E, true, "role in step 0's condition"},
-    {"W307", "K", refuses, E, true, "(pt :player R) in an action's region"},
-    {"W308", "K′", warns, W, true, "another player's position tested beyond 20 m of the lead"},
-    {"W309", "L", warns, W, false, "a second player within 2 m of the ball in step 0"},
-    {"W310", "M", warns, W, false, "canShoot of a player outside their penalty box"},
-    {"W311", "N", warns, W, false, "step 0 without a play mode"},
-    {"W312", "O", warns, W, false, "invertible one-sided set piece without a ball test"},
-    {"W313", "P", refuses, E, false, "setplays of different profiles in one file"},
-    {"W314", "Q", warns, W, false, "step 0 in the opponents' play mode"},
-    {"W105", "-", rewrites, E, true, ":directives without (list ...)"},
-    {"W211", "-", refuses, E, true, "step without :leadPlayer"},
-    {"W270", "-", refuses, E, true, "step id above 65535"},
+    {diagnostic_code("W301"), "A", refuses, E, true, "point parameter (ptVar)"},
+    {diagnostic_code("W106"), "B", rewrites, E, true, "space before the `))` closing a rec/triang point list"},
+    {diagnostic_code("W302"), "C", refuses, E, true, "attentionTo with a list of objects"},
+    {diagnostic_code("W303"), "D", refuses, E, true, "constant condition (true)/(false)"},
+    {diagnostic_code("W271"), "E", refuses, E, true, "clear"},
+    {diagnostic_code("W104"), "F", rewrites, E, true, ":invertable"},
+    {diagnostic_code("W304"), "G", rewrites, E, true, "setplay without :id"},
+    {diagnostic_code("W305"), "H", rewrites, E, false, "; comment"},
+    {diagnostic_code("W262"), "I", rewrites, E, true, "setplay id used twice in a file"},
+    {diagnostic_code("W306"), "J", refuses, E, true, "role in step 0's condition"},
+    {diagnostic_code("W307"), "K", refuses, E, true, "(pt :player R) in an action's region"},
+    {diagnostic_code("W308"), "K′", warns, W, true, "another player's position tested beyond 20 m of the lead"},
+    {diagnostic_code("W309"), "L", warns, W, false, "a second player within 2 m of the ball in step 0"},
+    {diagnostic_code("W310"), "M", warns, W, false, "canShoot of a player outside their penalty box"},
+    {diagnostic_code("W311"), "N", warns, W, false, "step 0 without a play mode"},
+    {diagnostic_code("W312"), "O", warns, W, false, "invertible one-sided set piece without a ball test"},
+    {diagnostic_code("W313"), "P", refuses, E, false, "setplays of different profiles in one file"},
+    {diagnostic_code("W314"), "Q", warns, W, false, "step 0 in the opponents' play mode"},
+    {diagnostic_code("W105"), "-", rewrites, E, true, ":directives without (list ...)"},
+    {diagnostic_code("W211"), "-", refuses, E, true, "step without :leadPlayer"},
+    {diagnostic_code("W270"), "-", refuses, E, true, "step id above 65535"},
 };
 
 const TargetRule* find_rule(Target target, std::string_view code) {
@@ -62,12 +63,12 @@ void assign_free_ids(Document& document, Diagnostics& notes) {
     while (named.count(candidate) != 0 || taken.count(candidate) != 0) ++candidate;
     const std::string what = "setplay " + finding_text::quoted(s.name);
     if (s.id)
-      notes.push_back({Severity::warning, "W262",
+      notes.push_back({Severity::warning, diagnostic_code("W262"),
                        what + " repeats `:id " + std::to_string(*s.id) + "`; exported as `:id " +
                            std::to_string(candidate) + "`",
                        s.span, "team messages name the setplay by this id (S<id>)"});
     else
-      notes.push_back({Severity::warning, "W304",
+      notes.push_back({Severity::warning, diagnostic_code("W304"),
                        what + " has no `:id`; exported as `:id " + std::to_string(candidate) + "`",
                        s.span, "team messages name the setplay by this id (S<id>)"});
     s.id = candidate;
@@ -106,7 +107,7 @@ ExportResult export_document(const Document& whole, const ExportOptions& options
         kept.setplays.push_back(setplay);
         continue;
       }
-      result.diagnostics.push_back({Severity::warning, "W313",
+      result.diagnostics.push_back({Severity::warning, diagnostic_code("W313"),
                                     "setplay " + finding_text::quoted(setplay.name) + " is written for " +
                                         std::string(written_for->name) + "; left out of this " +
                                         std::string(profile) + " export",
@@ -145,7 +146,7 @@ ExportResult export_document(const Document& whole, const ExportOptions& options
     return d.severity == Severity::error;
   });
   if (!loads || !(reread.document == exported)) {
-    result.diagnostics.push_back({Severity::error, "E399",
+    result.diagnostics.push_back({Severity::error, diagnostic_code("E399"),
                                   "internal error: the export would not load in " +
                                       std::string(target_name(target)) + " as written",
                                   Span{}, "please report this file"});

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "agent_checks.hpp"
+#include "setplay/diagnostic_codes.hpp"
 #include "check_stream.hpp"
 #include "finding_text.hpp"
 #include "setplay/setplay.hpp"
@@ -138,13 +139,13 @@ class SetplayChecker {
       const Parameter& parameter = declared[i];
       const Span here = most_specific(parameter.span, outer);
       if (repeated[i]) {
-        error("E221", here, "parameter " + quoted(parameter.name) + " is declared twice");
+        error(diagnostic_code("E221"), here, "parameter " + quoted(parameter.name) + " is declared twice");
         continue;
       }
       parameters_.emplace_back(parameter.name, parameter.type);
       parameter_names_.push_back(parameter.name);
       if (parameter.type == ParamType::point)
-        warning("W301", here,
+        warning(diagnostic_code("W301"), here,
                 "point parameter " + quoted(parameter.name) +
                     " (ptVar): the FC Portugal library builds it wrongly, and throws "
                     "std::bad_alloc when it is not the first parameter",
@@ -168,7 +169,7 @@ class SetplayChecker {
       const PlayerRef& player = declared[i];
       const Span here = most_specific(player.span, outer);
       if (repeated[i]) {
-        error("E202", here, "player " + player_text(player) + " is declared twice");
+        error(diagnostic_code("E202"), here, "player " + player_text(player) + " is declared twice");
         continue;
       }
       if (player.is_role()) {
@@ -186,7 +187,7 @@ class SetplayChecker {
     for (auto it = roles.begin(); it != roles.end(); ++it) {
       const auto next = std::next(it);
       if (next == roles.end() || !next->first.starts_with(it->first)) continue;
-      warning("W203", most_specific(it->second->span, outer),
+      warning(diagnostic_code("W203"), most_specific(it->second->span, outer),
               "role " + quoted(it->first) + " is a prefix of role " + quoted(next->first) +
                   "; the FC Portugal library matches bare role names by prefix",
               "rename one of them so that neither name starts with the other (`setplay fmt` "
@@ -196,11 +197,11 @@ class SetplayChecker {
 
   void check_explicit_player(const PlayerRef& player, Span here) {
     if (player.number > 11) {
-      error("E204", here,
+      error(diagnostic_code("E204"), here,
             "player number " + std::to_string(player.number) + " is out of range",
             "numbers are 1 to 11, or 0 for all players of the team");
     } else if (player.number > static_cast<std::uint32_t>(profile().players_per_team)) {
-      warning("W205", here,
+      warning(diagnostic_code("W205"), here,
               "player number " + std::to_string(player.number) + " does not exist in profile " +
                   quoted(profile().name),
               "a team has " + std::to_string(profile().players_per_team) + " players there");
@@ -218,7 +219,7 @@ class SetplayChecker {
     NestingGuard(SetplayChecker& checker, Span here) : checker_(checker) {
       if (++checker_.nesting_ > kMaxNesting && !checker_.nesting_reported_) {
         checker_.nesting_reported_ = true;
-        checker_.error("E263", here,
+        checker_.error(diagnostic_code("E263"), here,
                        "conditions, actions, points or regions are nested more than " +
                            std::to_string(kMaxNesting) + " levels deep; the rest is not checked");
       }
@@ -242,13 +243,13 @@ class SetplayChecker {
     if (contains(roles_, player.role)) return;
     std::string hint = did_you_mean(player.role, role_names_);
     if (hint.empty()) hint = "declare it in the setplay's :players list";
-    error("E201", here, "role " + quoted(player.role) + " is not declared", std::move(hint));
+    error(diagnostic_code("E201"), here, "role " + quoted(player.role) + " is not declared", std::move(hint));
   }
 
   // Only our own players can be told what to do.
   void check_our_player(const PlayerRef& player, Span outer, std::string_view what) {
     if (player.is_role() || player.team == Team::our) return;
-    error("E206", most_specific(player.span, outer),
+    error(diagnostic_code("E206"), most_specific(player.span, outer),
           concat("opponent ", player_text(player), " cannot ", what),
           "opponents appear only in conditions and in actions such as mark or tackle");
   }
@@ -280,7 +281,7 @@ class SetplayChecker {
       else if (use == Use::region && find_named_region(profile(), name) != nullptr)
         hint = "a named region is written (regNamed :name " + shown(name) + ")";
       if (hint.empty()) hint = "declare it in the setplay's :parameters list";
-      error("E220", here, "parameter " + quoted(name) + " is not declared", std::move(hint));
+      error(diagnostic_code("E220"), here, "parameter " + quoted(name) + " is not declared", std::move(hint));
       return;
     }
     const ParamType type = *found;
@@ -289,13 +290,13 @@ class SetplayChecker {
                       (use == Use::point && type == ParamType::point) ||
                       (use == Use::region && (type == ParamType::region || type == ParamType::point));
     if (!fits) {
-      error("E222", here,
+      error(diagnostic_code("E222"), here,
             std::string(param_type_name(type)) + " parameter " + quoted(name) + " is used as " +
                 std::string(use_text(use)));
       return;
     }
     if (use == Use::region && type == ParamType::point)
-      warning("W223", here,
+      warning(diagnostic_code("W223"), here,
               "point parameter " + quoted(name) + " is used as a region; the FC Portugal library "
               "crashes on a bare point parameter where a region is expected",
               "write it as a point: (ptVar :name " + shown(name) + ")");
@@ -307,7 +308,7 @@ class SetplayChecker {
     if (found == nullptr) {
       std::string hint = did_you_mean(name, parameter_names_);
       if (hint.empty()) hint = "declare it in :parameters or give it a :value";
-      warning("W224", here, concat("variable `", name, "` has no value and no parameter of that name"),
+      warning(diagnostic_code("W224"), here, concat("variable `", name, "` has no value and no parameter of that name"),
               std::move(hint));
       return;
     }
@@ -315,7 +316,7 @@ class SetplayChecker {
     const bool fits = (use == Use::point && type == ParamType::point) ||
                       (use == Use::region && (type == ParamType::region || type == ParamType::point));
     if (!fits)
-      error("E222", here,
+      error(diagnostic_code("E222"), here,
             std::string(param_type_name(type)) + " parameter " + quoted(name) + " is used as " +
                 std::string(use_text(use)));
   }
@@ -361,7 +362,7 @@ class SetplayChecker {
     const double tolerance = std::min(2.0, profile().length / 36);
     if (std::abs(x) <= profile().length / 2 + tolerance && std::abs(y) <= profile().width / 2 + tolerance)
       return;
-    warning("W245", here,
+    warning(diagnostic_code("W245"), here,
             concat("point (", print_coordinate(x), ", ", print_coordinate(y), ") is outside the ",
                    profile().name, " field"),
             concat("the field spans x ", print_coordinate(-profile().length / 2), " to ",
@@ -403,25 +404,25 @@ class SetplayChecker {
             check_arc(r, here);
           } else if constexpr (std::is_same_v<T, Triangle>) {
             if (r.points.size() != 3)
-              error("E241", here,
+              error(diagnostic_code("E241"), here,
                     "triang has " + std::to_string(r.points.size()) + " points; it takes exactly 3");
             else if (const auto corners = literal_points(r.points)) {
               const Vec2 a = (*corners)[0], b = (*corners)[1], c = (*corners)[2];
               const double twice_area = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
               if (twice_area < kDegenerateArea)
-                warning("W246", here, "triang has no area: its corners lie on one line",
+                warning(diagnostic_code("W246"), here, "triang has no area: its corners lie on one line",
                         "move one corner off the line through the other two");
             }
             for (const Point& p : r.points) check_point(p, here, true);
           } else if constexpr (std::is_same_v<T, Rectangle>) {
             if (r.points.size() != 2)
-              error("E240", here,
+              error(diagnostic_code("E240"), here,
                     "rec has " + std::to_string(r.points.size()) +
                         " points; it takes exactly 2 opposite corners");
             else if (const auto corners = literal_points(r.points)) {
               const Vec2 a = (*corners)[0], b = (*corners)[1];
               if (std::abs((b.x - a.x) * (b.y - a.y)) < kDegenerateArea)
-                warning("W246", here, "rec has no area: its corners share an x or a y",
+                warning(diagnostic_code("W246"), here, "rec has no area: its corners share an x or a y",
                         "the two points are opposite corners; move one diagonally");
             }
             for (const Point& p : r.points) check_point(p, here, true);
@@ -449,7 +450,7 @@ class SetplayChecker {
       if (text_rules::same_text(region.name, name)) return;
     for (const RegionAlias& alias : profile().aliases) {
       if (text_rules::same_text(alias.alias, name)) {
-        warning("W231", here,
+        warning(diagnostic_code("W231"), here,
                 "region " + quoted(name) + " is SPlanner's name for " + quoted(alias.canonical) +
                     "; the FC Portugal library does not know it",
                 "write " + quoted(alias.canonical));
@@ -469,7 +470,7 @@ class SetplayChecker {
     } else {
       hint = "docs/profiles.md lists every named region";
     }
-    error("E230", here, "region " + quoted(name) + " is not a named region of profile " +
+    error(diagnostic_code("E230"), here, "region " + quoted(name) + " is not a named region of profile " +
                             quoted(profile().name), std::move(hint));
   }
 
@@ -480,15 +481,15 @@ class SetplayChecker {
     const auto literal = [](const Number& n) { return !n.is_param(); };
     if ((literal(arc.radius_small) && arc.radius_small.value < 0) ||
         (literal(arc.radius_large) && arc.radius_large.value < 0))
-      error("E243", here, "arc radius is negative");
+      error(diagnostic_code("E243"), here, "arc radius is negative");
     else if (literal(arc.radius_small) && literal(arc.radius_large) &&
              arc.radius_small.value > arc.radius_large.value)
-      error("E242", here,
+      error(diagnostic_code("E242"), here,
             concat("arc :radius_small ", print_coordinate(arc.radius_small.value),
                    " is larger than :radius_large ", print_coordinate(arc.radius_large.value)),
             "swap the two radii");
     if (literal(arc.angle_span) && std::abs(arc.angle_span.value) > 360)
-      error("E244", here,
+      error(diagnostic_code("E244"), here,
             "arc :angle_span " + print_coordinate(arc.angle_span.value) +
                 " is outside [-360, 360] degrees");
   }
@@ -526,16 +527,16 @@ class SetplayChecker {
         case ArgumentShape::none: break;
       }
       if (!missing.empty())
-        error("E255", here, "action " + quoted(shape.name) + " needs " + missing);
+        error(diagnostic_code("E255"), here, "action " + quoted(shape.name) + " needs " + missing);
       if (shape.takes_type && action.type) check_pass_type(*action.type, here);
       if (action.kind == ActionKind::attentionTo && action.objects.size() > 1)
-        warning("W302", here,
+        warning(diagnostic_code("W302"), here,
                 "`attentionTo` with a list of " + std::to_string(action.objects.size()) +
                     " objects; the FC Portugal library reads one object only and rejects "
                     "the setplay",
                 "write one (attentionTo :object O) action per object");
       if (action.kind == ActionKind::clear)
-        warning("W271", here,
+        warning(diagnostic_code("W271"), here,
                 "the FC Portugal library cannot read `clear`; it rejects the whole setplay",
                 "kick the ball away with (bto :region R) for the old library");
     }
@@ -553,7 +554,7 @@ class SetplayChecker {
     if (std::find(types.begin(), types.end(), type) != types.end()) return;
     std::string hint = did_you_mean(type, types);
     if (hint.empty()) hint = "the library knows normal, fast and slow";
-    warning("W254", here, "pass type " + quoted(type) + " is not normal, fast or slow",
+    warning(diagnostic_code("W254"), here, "pass type " + quoted(type) + " is not normal, fast or slow",
             std::move(hint));
   }
 
@@ -564,7 +565,7 @@ class SetplayChecker {
     if (nesting.too_deep()) return;
     const auto need = [&](bool present, std::string_view what) {
       if (!present)
-        error("E255", here, "condition " + quoted(condition_name(condition)) + " needs " +
+        error(diagnostic_code("E255"), here, "condition " + quoted(condition_name(condition)) + " needs " +
                                 std::string(what));
     };
     // The arguments the kind's row in vocabulary.hpp requires; a `not`'s operand and a
@@ -580,11 +581,11 @@ class SetplayChecker {
     switch (condition.kind) {
       case ConditionKind::ppos:
         if (condition.min && condition.max && *condition.min > *condition.max)
-          error("E250", here,
+          error(diagnostic_code("E250"), here,
                 "ppos :min " + std::to_string(*condition.min) + " is larger than :max " +
                     std::to_string(*condition.max));
         else if (condition.min && *condition.min > listed_players(condition.players))
-          warning("W256", here,
+          warning(diagnostic_code("W256"), here,
                   "ppos :min " + std::to_string(*condition.min) + " asks for more players than the " +
                       std::to_string(listed_players(condition.players)) + " it lists; it can never hold",
                   "lower :min, or list more players (number 0 stands for a whole team)");
@@ -599,7 +600,7 @@ class SetplayChecker {
         if (!condition.play_mode.empty() && !is_play_mode(condition.play_mode)) {
           std::string hint = did_you_mean(condition.play_mode, play_modes());
           if (hint.empty()) hint = "docs/diagnostics.md (E232) lists the play modes";
-          error("E232", here,
+          error(diagnostic_code("E232"), here,
                 "play mode " + quoted(condition.play_mode) +
                     " is unknown; the FC Portugal library crashes on it",
                 std::move(hint));
@@ -608,11 +609,11 @@ class SetplayChecker {
       case ConditionKind::and_:
       case ConditionKind::or_:
         if (condition.operands.empty())
-          error("E252", here, "condition " + quoted(condition_name(condition)) + " has no operands");
+          error(diagnostic_code("E252"), here, "condition " + quoted(condition_name(condition)) + " has no operands");
         break;
       case ConditionKind::not_:
         if (condition.operands.size() != 1)
-          error("E251", here,
+          error(diagnostic_code("E251"), here,
                 "`not` takes exactly one condition, not " + std::to_string(condition.operands.size()));
         break;
       case ConditionKind::compare: {
@@ -625,20 +626,20 @@ class SetplayChecker {
               hint += std::string(i == 0 ? " " : i + 1 == subjects.size() ? " or " : ", ") +
                       std::string(subjects[i]);
           }
-          error("E253", here, "comparison subject " + quoted(condition.subject) + " is unknown",
+          error(diagnostic_code("E253"), here, "comparison subject " + quoted(condition.subject) + " is unknown",
                 std::move(hint));
         }
         break;
       }
       case ConditionKind::true_:
-        warning("W303", here,
+        warning(diagnostic_code("W303"), here,
                 "constant condition `(true)`; the FC Portugal library has none and rejects the "
                 "setplay",
                 "drop it from its `and`, or leave out the `:condition`: a transition without "
                 "one is unconditional");
         break;
       case ConditionKind::false_:
-        warning("W303", here,
+        warning(diagnostic_code("W303"), here,
                 "constant condition `(false)`; the FC Portugal library has none and rejects the "
                 "setplay",
                 "drop it from its `or`, or remove what it guards: it never holds");
@@ -680,17 +681,17 @@ class SetplayChecker {
       const Step& step = steps[i];
       const Span here = most_specific(step.span, outer);
       if (repeated[i])
-        error("E213", here, "step " + std::to_string(step.id) + " is defined twice",
+        error(diagnostic_code("E213"), here, "step " + std::to_string(step.id) + " is defined twice",
               "give each step its own :id");
       if (step.id > kLibraryLargestStepId)
-        warning("W270", here,
+        warning(diagnostic_code("W270"), here,
                 "step id " + std::to_string(step.id) +
                     " is above 65535; the FC Portugal library wraps it to " +
                     std::to_string(step.id & kLibraryLargestStepId),
                 "number steps from 0 upwards");
     }
     if (step_with(by_id, 0) == nullptr)
-      error("E212", outer, "setplay " + quoted(setplay_.name) + " has no step 0",
+      error(diagnostic_code("E212"), outer, "setplay " + quoted(setplay_.name) + " has no step 0",
             "execution starts at the step with :id 0");
 
     for (const Step& step : setplay_.steps) check_step(step, by_id, outer);
@@ -708,12 +709,12 @@ class SetplayChecker {
       check_our_player(participant.player, at, "take part in a step");
       if (participant.at) check_region(*participant.at, at);
       if (again[i])
-        error("E219", most_specific(participant.player.span, at),
+        error(diagnostic_code("E219"), most_specific(participant.player.span, at),
               concat(player_text(participant.player), " takes part in ", step_name, " twice"),
               "a player has one place in a step; remove one of them");
     }
     if (!step.lead_player) {
-      warning("W211", here, step_name + " has no :leadPlayer; the FC Portugal library refuses it",
+      warning(diagnostic_code("W211"), here, step_name + " has no :leadPlayer; the FC Portugal library refuses it",
               "name the participant who decides the transitions");
     } else {
       const PlayerRef& lead = *step.lead_player;
@@ -724,7 +725,7 @@ class SetplayChecker {
           std::any_of(step.participants.begin(), step.participants.end(),
                       [&](const Participant& p) { return same_player(p.player, lead); });
       if (!participates)
-        error("E210", lead_span,
+        error(diagnostic_code("E210"), lead_span,
               concat("lead player ", player_text(lead), " is not a participant of ", step_name),
               "add it to the step's :participants");
     }
@@ -733,12 +734,12 @@ class SetplayChecker {
       if (step.id == 0) check_step_zero_roles(*step.condition, here);
     }
     if (step.abort_time != 0 && step.wait_time > step.abort_time)
-      error("E218", here,
+      error(diagnostic_code("E218"), here,
             step_name + " waits " + std::to_string(step.wait_time) +
                 " cycles but aborts after " + std::to_string(step.abort_time),
             "make :abortTime larger than :waitTime, or 0 for no timeout");
     if (step.transitions.empty())
-      warning("W216", here, concat(step_name, " has no transition; the setplay can only time out there"),
+      warning(diagnostic_code("W216"), here, concat(step_name, " has no transition; the setplay can only time out there"),
               "add a nextStep, finish or abort");
     for (const Transition& transition : step.transitions) {
       const Span t = most_specific(transition.span, here);
@@ -750,7 +751,7 @@ class SetplayChecker {
         for (std::size_t i = 0; i < listed; ++i)
           ids += (ids.empty() ? "" : ", ") + std::to_string(by_id[i].first);
         if (listed < by_id.size()) ids += concat(" and ", std::to_string(by_id.size() - listed), " more");
-        error("E214", t,
+        error(diagnostic_code("E214"), t,
               step_name + " goes to step " + std::to_string(transition.next_step) +
                   ", which does not exist",
               ids.empty() ? std::string() : "the steps are " + ids);
@@ -772,7 +773,7 @@ class SetplayChecker {
     std::set<std::string_view> reported;
     walk::players(condition, [&](const PlayerRef& player) {
       if (!player.is_role() || !reported.insert(player.role).second) return;
-      warning("W306", most_specific(player.span, outer),
+      warning(diagnostic_code("W306"), most_specific(player.span, outer),
               "role " + quoted(player.role) +
                   " in step 0's condition; the FC Portugal agent evaluates it before roles are "
                   "bound and dies",
@@ -806,7 +807,7 @@ class SetplayChecker {
           if (!to) continue;
           const double length = std::hypot(to->x - from->x, to->y - from->y);
           if (length <= profile().max_pass_distance) continue;
-          warning("W257", most_specific(action.span, outer),
+          warning(diagnostic_code("W257"), most_specific(action.span, outer),
                   "pass from " + player_text(passer) + " to " + player_text(receiver) + " is " +
                       print_coordinate(std::round(length * 10) / 10) + " m long; " +
                       std::string(profile().name) + " passes reach about " +
@@ -843,11 +844,11 @@ class SetplayChecker {
     }
     for (std::size_t i = 0; i < by_id.size(); ++i)
       if (const auto& [id, step] = by_id[i]; !reached[i])
-        warning("W215", most_specific(step->span, outer),
+        warning(diagnostic_code("W215"), most_specific(step->span, outer),
                 concat("step ", std::to_string(id), " cannot be reached from step 0"),
                 "add a nextStep to it, or remove it");
     if (!finish_reached)
-      warning("W217", outer, "setplay " + quoted(setplay_.name) + " can never finish",
+      warning(diagnostic_code("W217"), outer, "setplay " + quoted(setplay_.name) + " can never finish",
               "no step reachable from step 0 has a finish transition");
   }
 
@@ -893,7 +894,7 @@ void report_comments(const Document& document, Diagnostics& out) {
   const Span first = *std::min_element(spans.begin(), spans.end(), [](Span a, Span b) {
     return a.begin < b.begin;
   });
-  out.push_back({Severity::warning, "W305",
+  out.push_back({Severity::warning, diagnostic_code("W305"),
                  std::to_string(spans.size()) + " `;` comment(s); the FC Portugal library has no "
                  "comment syntax and rejects the file",
                  first, "`setplay export --to fcportugal` (or `fmt --strict`) drops them"});
@@ -974,17 +975,17 @@ bool SeenKeys::insert(std::string_view candidate) {
 void SetplayValidator::header(const Setplay& setplay, Diagnostics& out) {
   // The first setplay of a name or an id is no repeat; the ones after it are.
   if (!setplay.name.empty() && !names_.insert(setplay.name))
-    out.push_back({Severity::warning, "W261",
+    out.push_back({Severity::warning, diagnostic_code("W261"),
                    "setplay name " + quoted(setplay.name) + " is used twice in this file",
                    setplay.span, "the library selects setplays by name; rename one"});
   if (!setplay.id)
-    out.push_back({Severity::warning, "W304",
+    out.push_back({Severity::warning, diagnostic_code("W304"),
                    concat("setplay ", quoted(setplay.name), " has no `:id`; the FC Portugal library refuses its header"),
                    setplay.span,
                    "add `:id N` after `:name` (`setplay export --to fcportugal` chooses a free one)"});
   else if (const std::uint32_t id = *setplay.id;
            !ids_.insert(std::string_view(reinterpret_cast<const char*>(&id), sizeof id)))
-    out.push_back({Severity::warning, "W262",
+    out.push_back({Severity::warning, diagnostic_code("W262"),
                    "setplay id " + std::to_string(*setplay.id) + " is used twice in this file",
                    setplay.span, "team messages name a setplay by its id (S<id>); renumber one"});
 }
@@ -1027,7 +1028,7 @@ void validate(const Document& document, const ValidateOptions& options, const Fi
   const FieldProfile* profile = find_profile(options.profile);
   if (profile == nullptr) {
     std::string hint = did_you_mean(options.profile, profile_names());
-    out.push_back({Severity::error, "E260",
+    out.push_back({Severity::error, diagnostic_code("E260"),
                    "profile " + quoted(options.profile) + " is unknown; checked against " +
                        quoted(default_profile().name) + " instead",
                    Span{}, hint.empty() ? "the profiles are " + profile_names_text() : hint});

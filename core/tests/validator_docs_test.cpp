@@ -2,6 +2,8 @@
 // marked retired): docs/diagnostics.md and the validator cannot drift apart.
 #include <gtest/gtest.h>
 
+#include "setplay/diagnostic_codes.hpp"
+
 #include <fstream>
 #include <regex>
 #include <set>
@@ -56,6 +58,26 @@ TEST(DiagnosticDocs, EveryDocumentedCodeIsEmittedOrRetired) {
   for (const std::string& code : matches(docs, kHeading))
     EXPECT_TRUE(emitted.count(code) || retired.count(code))
         << code << " is documented but never emitted; mark it retired, never reuse it";
+}
+
+// The code table (setplay/diagnostic_codes.hpp) and the docs agree row for row: each
+// row is the heading `### CODE — title` (retired ones say so), each heading a row, and
+// the letter is the severity.
+TEST(DiagnosticDocs, TheCodeTableIsTheDocsHeadings) {
+  const std::string docs = read("docs/diagnostics.md");
+  const std::regex heading(R"(\n### ([EW][0-9]{3}) — ([^\n]*))");
+  std::set<std::string> headed;
+  for (std::sregex_iterator it(docs.begin(), docs.end(), heading), end; it != end; ++it) {
+    const std::string code = (*it)[1].str();
+    headed.insert(code);
+    const setplay::DiagnosticCode* row = setplay::find_diagnostic_code(code);
+    ASSERT_NE(row, nullptr) << code << " is documented but has no row in kDiagnosticCodes";
+    EXPECT_EQ((*it)[2].str(), std::string(row->title) + (row->retired ? " (retired)" : "")) << code;
+  }
+  for (const setplay::DiagnosticCode& row : setplay::kDiagnosticCodes) {
+    EXPECT_TRUE(headed.count(row.code)) << row.code << " has a row but no heading in docs/diagnostics.md";
+    EXPECT_EQ(row.severity, row.code[0] == 'E' ? setplay::Severity::error : setplay::Severity::warning) << row.code;
+  }
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include "strategy_api.hpp"
 #include "language_api.hpp"
 #include "request_guard.hpp"
+#include "setplay/diagnostic_codes.hpp"
 #include "setplay/diagnostics.hpp"
 #include "setplay/text_bytes.hpp"
 
@@ -96,7 +97,7 @@ std::string_view checked_text(std::string_view text) {
                  "text:" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": " +
                      (bad->nul ? std::string("a NUL byte") : std::string("byte ") + byte + " is not UTF-8") +
                      "; a library file is UTF-8 text without NUL bytes, nothing was written [" +
-                     (bad->nul ? "E102" : "E103") + "]",
+                     (bad->nul ? diagnostic_code("E102") : diagnostic_code("E103")) + "]",
                  {{"line", at.line}, {"column", at.column}, {"offset", bad->offset}});
 }
 
