@@ -110,6 +110,10 @@ if(SETPLAY_BUILD_TESTS)
                    ${SETPLAY_SOURCE_DIR})
   set_tests_properties(real_eval_on_two_jobs_and_ctrl_c PROPERTIES
                        LABELS rcss TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT "SETPLAY_RCSS_PREFIX=${SETPLAY_RCSS_PREFIX}")
+  # scripts/setup-rcss.sh with the user's folders: --installed and --helios-src.
+  add_test(NAME setup_rcss_with_installed_prefix_and_source_folder
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/setup_rcss_paths.sh ${SETPLAY_SOURCE_DIR} ${SETPLAY_RCSS_PREFIX})
+  set_tests_properties(setup_rcss_with_installed_prefix_and_source_folder PROPERTIES LABELS rcss TIMEOUT 900 RUN_SERIAL TRUE)
   # The browser's preview player: a real trial beside the preview of the same trial.
   if(NODE_EXECUTABLE AND TARGET web_bundle)
     add_test(NAME web_real_trial

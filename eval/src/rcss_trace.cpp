@@ -167,16 +167,10 @@ Result<std::vector<preview::TraceRecord>> trial_trace(const fs::path& dir) {
   const FieldProfile& profile = *find_profile("rcss2d");
   preview::TraceHeader header;
   header.engine = "rcssserver";
-  header.profile = std::string(profile.name);
+  preview::set_field(header, profile);
   header.setplay = roster.value("setplay", "");
   if (roster.contains("setplayId") && roster["setplayId"].is_number_unsigned())
     header.setplay_id = roster["setplayId"].get<std::uint32_t>();
-  header.length = profile.length;
-  header.width = profile.width;
-  header.goal_width = profile.goal_width;
-  header.cycle_seconds = profile.cycle_seconds;
-  header.player_radius = profile.player_radius;
-  header.ball_radius = profile.ball_radius;
   header.seed = static_cast<std::uint64_t>(roster.value("seed", std::int64_t{0}));
   header.trial = roster.value("trial", std::uint64_t{0});
   header.assignment = "helios";  // our players staff the play themselves (docs/rcss.md)

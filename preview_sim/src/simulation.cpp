@@ -149,16 +149,10 @@ bool Simulation::follow_through_over() const {
 void Simulation::emit_header() {
   const FieldProfile& profile = world_.profile();
   TraceHeader h;
-  h.profile = profile.name;
+  set_field(h, profile);
   h.setplay = setplay_.name;
   h.setplay_id = setplay_.id;
   h.roles = world_.roles;
-  h.length = profile.length;
-  h.width = profile.width;
-  h.goal_width = profile.goal_width;
-  h.cycle_seconds = profile.cycle_seconds;
-  h.player_radius = profile.player_radius;
-  h.ball_radius = profile.ball_radius;
   h.seed = scenario_.seed;
   h.assignment = options_.assignment == Assignment::greedy ? "greedy" : "optimal";
   h.semantics = std::string(exec::semantics_of(options_.semantics).name);

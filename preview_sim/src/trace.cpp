@@ -504,4 +504,14 @@ Result<TraceRecord> decode_trace_record(std::string_view json_line) {
 #pragma GCC diagnostic pop
 #endif
 
+void set_field(TraceHeader& header, const FieldProfile& profile) {
+  header.profile = std::string(profile.name);
+  header.length = profile.length;
+  header.width = profile.width;
+  header.goal_width = profile.goal_width;
+  header.cycle_seconds = profile.cycle_seconds;
+  header.player_radius = profile.player_radius;
+  header.ball_radius = profile.ball_radius;
+}
+
 }  // namespace setplay::preview

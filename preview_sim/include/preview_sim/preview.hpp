@@ -192,6 +192,9 @@ struct TraceHeader {
   std::optional<std::uint64_t> trial;  // a real trial's number in its evaluation
 };
 
+// The header's field: the profile's name, size, cycle and radii.
+void set_field(TraceHeader& header, const FieldProfile& profile);
+
 struct TracePlayer {
   Team team = Team::our;
   std::uint32_t number = 0;
