@@ -87,7 +87,7 @@ try {
     const undoAll = async () => {
       await page.evaluate(async () => {
         const { store } = window.setplayEditor;
-        while (store.getState().history.done.length) { document.getElementById('btn-undo').click(); await new Promise((r) => setTimeout(r, 0)); }
+        while (store.getState().undoDepth) { document.getElementById('btn-undo').click(); await new Promise((r) => setTimeout(r, 0)); }
       });
       await settled();
     };

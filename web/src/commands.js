@@ -8,7 +8,7 @@ import {
 } from './model.js';
 import { geometryChange, geometryAfterMove, participantPlace, regionAt } from './geometry.js';
 import { offsetMap, byteLength } from './utf8.js';
-import { undoTransaction, redoTransaction, diffText, applyBytePatch } from './store.js';
+import { diffText, applyBytePatch } from './store.js';
 
 // Sets (or, with undefined, removes) a value inside a plain JSON tree, immutably.
 export function updateIn(root, path, value) {
@@ -349,10 +349,10 @@ const historyQueues = new WeakMap();
 
 // Undo and redo go in the order pressed. With nothing pending (the usual case) they are
 // dispatched at once and return the new state; otherwise they return a promise of it.
-function historyStep(ctx, makeTransaction) {
+function historyStep(ctx, spec) {
   const apply = () => {
     try {
-      return ctx.dispatch(makeTransaction(ctx.getState()));
+      return ctx.dispatch(spec);
     } catch (error) {
       return reportEditError(ctx, error);
     }
@@ -367,11 +367,11 @@ function historyStep(ctx, makeTransaction) {
 }
 
 export function undo(ctx) {
-  return historyStep(ctx, undoTransaction);
+  return historyStep(ctx, { undo: true });
 }
 
 export function redo(ctx) {
-  return historyStep(ctx, redoTransaction);
+  return historyStep(ctx, { redo: true });
 }
 
 export function selectStep(ctx, step) {

@@ -5,16 +5,16 @@ import { diffText } from './store.js';
 import { ApiError, isStrategyName } from './api.js';
 import { pendingSettled } from './commands.js';
 
-const history0 = { done: [], undone: [] };
-
-function loadText(ctx, name, text, etag, { isNew = false, saveRefused = null } = {}) {
+// `keepHistory`: the same text under another name (a copy) carries on the same edits,
+// the scenario's too.
+function loadText(ctx, name, text, etag, { isNew = false, saveRefused = null, keepHistory = false } = {}) {
   const st = ctx.getState();
   ctx.dispatch({
     changes: diffText(st.text, text),
     model: null, modelVersion: -1, diagnostics: [],
-    history: history0,
+    resetHistory: !keepHistory,
     selection: { setplay: 0, step: 0, transition: null, item: null },
-    scenario: { text: null, ball: null, opponents: [] },
+    ...(keepHistory ? {} : { scenario: { text: null, ball: null, opponents: [] } }),
     set: { file: { name, etag, savedText: isNew ? '' : text, conflict: null, status: isNew ? 'new' : 'opened', isNew, saveRefused }, highlight: null },
     annotations: { origin: 'load', addToHistory: false },
   });
@@ -186,18 +186,15 @@ export async function resolveConflict(ctx, choice) {
   }
   if (choice === 'copy') {
     const name = copyName(st.file.name, await ctx.api.listLibrary());
-    const { history, scenario } = st;
-    const result = await createFile(ctx, name, st.text);
-    ctx.dispatch({ history, scenario });  // the copy carries on the same edits, the scenario's too
-    return result;
+    return createFile(ctx, name, st.text, { keepHistory: true });
   }
   return ctx.getState();
 }
 
-export async function createFile(ctx, name, text) {
+export async function createFile(ctx, name, text, { keepHistory = false } = {}) {
   const result = await ctx.api.createFile(name, text);
   await refreshLibrary(ctx);
-  loadText(ctx, result.name || name, text, result.etag);
+  loadText(ctx, result.name || name, text, result.etag, { keepHistory });
   return result;
 }
 

@@ -4,21 +4,17 @@
 // resolves no point or region itself.
 import { setAt } from './model.js';
 
-// The geometry each reply gave, by the model it was computed for, so that undo (which
-// brings an older model back) finds that model's geometry again.
-const byModel = new WeakMap();
-
-// The store change that goes with a model from a server reply: its geometry.
-export function geometryChange(model, geometry) {
-  if (!geometry) return {};
-  if (model && typeof model === 'object') byModel.set(model, geometry);
-  return { geometry };
+// The store change that goes with a model from a server reply: its geometry. The store
+// keeps it with the model, so that undo (which brings an older model back) brings that
+// model's geometry back too.
+export function geometryChange(_model, geometry) {
+  return geometry ? { geometry } : {};
 }
 
 // The geometry of the state's model; for a model the editor made itself (span-mapped
 // while typing) the last reply's, until the next parse.
 export function geometryOf(state) {
-  return (state.model && byModel.get(state.model)) || state.geometry || null;
+  return state.geometry || null;
 }
 
 function stepGeometry(state, setplay, stepIndex) {

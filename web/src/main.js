@@ -139,15 +139,15 @@ async function main() {
   const fileLabel = $('file-name');
   const stateLabel = $('file-state');
   store.subscribe((st, prev) => {
-    if (st.file === prev.file && st.text === prev.text && st.history === prev.history) return;
+    if (st.file === prev.file && st.text === prev.text && st.undoDepth === prev.undoDepth && st.redoDepth === prev.redoDepth) return;
     fileLabel.textContent = !st.file.name ? 'no file' : isStrategyName(st.file.name) ? st.file.name + '.json' : st.file.name + '.setplay';
     stateLabel.textContent = st.file.conflict ? 'conflict' : isDirty(st) ? 'modified' : st.file.name ? 'saved' : '';
     stateLabel.className = 'file-state ' + (st.file.conflict ? 'bad' : isDirty(st) ? 'dirty' : 'clean');
     // Opened, but larger than a save may send: said at once, not at the first save.
     $('save-refused').hidden = !st.file.saveRefused;
     $('save-refused').textContent = st.file.saveRefused ? `${st.file.name} cannot be saved from this editor: ${st.file.saveRefused}.` : '';
-    $('btn-undo').disabled = !st.history.done.length;
-    $('btn-redo').disabled = !st.history.undone.length;
+    $('btn-undo').disabled = !st.undoDepth;
+    $('btn-redo').disabled = !st.redoDepth;
     document.title = (isDirty(st) ? '● ' : '') + (st.file.name || 'Setplay editor') + ' — Setplay editor';
     // A strategy file is JSON: what reads a setplay does not apply to it (issue 26, F7).
     const strategy = isStrategyName(st.file.name);

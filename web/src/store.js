@@ -1,12 +1,15 @@
-// The document store: the single source of truth of the editor. State is immutable;
-// it changes only through dispatch(transaction). It holds two documents: the setplay
-// text and the preview scenario's JSON text. A transaction may change the setplay text
-// (changes are invertible), apply one engine patch to the scenario text (the engine's
-// answer carries its inverse), replace the model, and set other fields. Both documents
-// share one undo history, so undo takes edits back in the order they were made, whichever
-// document each touched. Annotations decide how a transaction enters it:
-// `addToHistory: false` (server echoes, loads) stays out, and transactions of one
-// document that share a `group` (one drag, one burst of typing) are one undo step.
+// The document store: one CodeMirror EditorState (@codemirror/state) holds everything
+// the page knows. The setplay text is its document; every other part (the model and its
+// geometry, the diagnostics, the selection, the scenario, the file, the live preview, the
+// UI...) is a StateField, changed only by the named StateEffects below. The text pane is
+// an EditorView of this same state (textpane.js), so there is no second copy to keep in
+// step. Undo is CodeMirror's history(): text changes invert themselves, and
+// `invertedEffects` gives back the model, the selection and the engine's scenario as they
+// were. Annotations decide how a transaction enters the history: `addToHistory: false`
+// (server echoes, loads) stays out, and transactions of one document that share a
+// `group` (one drag, one burst of typing) are one undo step.
+import { EditorState, StateField, StateEffect, Annotation, Transaction, Compartment } from '@codemirror/state';
+import { history, undo as undoCommand, redo as redoCommand, undoDepth, redoDepth, invertedEffects } from '@codemirror/commands';
 import { byteEdits, mapSpans } from './model.js';
 import { offsetMap } from './utf8.js';
 
@@ -22,29 +25,6 @@ export function normalizeChanges(changes) {
   return sorted;
 }
 
-export function applyChanges(text, changes) {
-  let out = '';
-  let pos = 0;
-  for (const c of changes) {
-    if (c.to > text.length) throw new Error('change beyond the end of the text');
-    out += text.slice(pos, c.from) + c.insert;
-    pos = c.to;
-  }
-  return out + text.slice(pos);
-}
-
-// The changes that turn the new text back into `text`, in the new text's indices.
-export function invertChanges(text, changes) {
-  const inverse = [];
-  let delta = 0;
-  for (const c of changes) {
-    const from = c.from + delta;
-    inverse.push({ from, to: from + c.insert.length, insert: text.slice(c.from, c.to) });
-    delta += c.insert.length - (c.to - c.from);
-  }
-  return inverse;
-}
-
 // One change covering the difference between two texts (common prefix and suffix kept).
 export function diffText(a, b) {
   if (a === b) return [];
@@ -56,242 +36,335 @@ export function diffText(a, b) {
   return [{ from: start, to: endA, insert: b.slice(start, endB) }];
 }
 
+// A transaction's text changes as {from, to, insert} in the indices of the text before it.
+export function changesOf(tr) {
+  const out = [];
+  tr.changes.iterChanges((fromA, toA, _fromB, _toB, inserted) => out.push({ from: fromA, to: toA, insert: inserted.toString() }));
+  return out;
+}
+
 // ----------------------------------------------------------------- scenario changes
 // The scenario text changes only by the engine's patches (POST /api/scenario/edit): a
 // patch {from, to, text} replaces UTF-8 bytes [from, to) of the text. No JavaScript
-// writes scenario text; undo applies the engine's inverse patch.
+// writes scenario text; undo gives back the text the engine wrote before.
 export function applyBytePatch(text, patch) {
   const map = offsetMap(text);
   if (!(patch.from >= 0 && patch.to >= patch.from && patch.to <= map.totalBytes)) throw new Error('scenario patch beyond the end of the text');
   return text.slice(0, map.toIndex(patch.from)) + patch.text + text.slice(map.toIndex(patch.to));
 }
 
-// One scenario step of the history, from an engine answer ({base, patch, undo}) or a
-// reset (the scenario forgotten). The engine edits a missing scenario (null) as `base`,
-// the text that only names the field; undoing that edit gives null again.
-function scenarioStep(text, edit) {
-  if (edit.reset) return { reset: true, before: text };
-  const step = { patch: edit.patch, undo: edit.undo };
-  if (text == null) step.base = edit.base;
-  return step;
+const noScenario = () => ({ text: null, ball: null, opponents: [] });
+
+// ------------------------------------------------------------------------ effects
+// How a transaction came about: {origin, group, mergeWithin, parsed, predicted}. Origin
+// is edit (a graphical edit), input (typing), server, load, format, reload, strategy,
+// undo or redo; `parsed`: the model set with the text is that text's parse.
+export const editMeta = Annotation.define();
+
+// The model (docs/json.md) with, optionally, its version and geometry. Without
+// `modelVersion` a model is the new text's (null: none).
+export const setModel = StateEffect.define();
+// The field's geometry as the server resolved it (geometry.js), for the current model.
+export const setGeometry = StateEffect.define();
+// The engine's answer to a scenario command: {base, patch, undo, ball, opponents}.
+export const editScenario = StateEffect.define();
+// The scenario forgotten (the engine's default scenario again), as an edit.
+export const resetScenario = StateEffect.define();
+// The whole scenario {text, ball, opponents}: a load, undo, redo.
+export const setScenario = StateEffect.define();
+// Part of the selection {setplay, step, transition, item}.
+export const setSelection = StateEffect.define();
+
+const isPlain = (v) => v && typeof v === 'object' && !Array.isArray(v);
+
+// A part of the state set by its own effect; `merge`: an object value is merged into
+// the old one; `clearOnEdit`: a text change resets it (a highlight belongs to its text).
+function definePart(initial, { merge = false, clearOnEdit = false } = {}) {
+  const effect = StateEffect.define();
+  const field = StateField.define({
+    create: () => initial,
+    update(value, tr) {
+      let next = clearOnEdit && tr.docChanged ? null : value;
+      for (const e of tr.effects) {
+        if (e.is(effect)) next = merge && isPlain(next) && isPlain(e.value) ? { ...next, ...e.value } : e.value;
+      }
+      return next;
+    },
+  });
+  return { effect, field, initial };
 }
 
-function applyScenarioStep(text, step) {
-  if (step.reset) return null;
-  const from = text ?? step.base;
-  if (from == null) throw new Error('a scenario patch without a text to apply it to');
-  return applyBytePatch(from, step.patch);
+// Every part but the text, the model and the scenario, with its initial value.
+const parts = {
+  diagnostics: definePart([]),
+  parsePending: definePart(false),
+  profiles: definePart(null),            // GET /api/profiles, normalised
+  profileName: definePart('rcss2d'),
+  profileSource: definePart('default'),  // why that field: scenario | choice | coordinates | strategy | default
+  target: definePart('fcportugal'),      // what the diagnostics also check for: a program that loads the file
+  highlight: definePart(null, { clearOnEdit: true }),  // {span, path} a diagnostic or hover points at
+  file: definePart({ name: null, etag: null, savedText: '', conflict: null, status: '' }, { merge: true }),
+  library: definePart({ files: [] }, { merge: true }),
+  // The formation editor's view of an open strategy file (formation.js): the ball it shows
+  // targets for, the formation, how many robots, and the server's last answer.
+  formationView: definePart({ ball: { x: 0, y: 0 }, formation: null, robots: null, selected: 0, view: null, error: null, forText: null, forBall: null }, { merge: true }),
+  ui: definePart({ showRegions: false, help: false, message: null, live: true }, { merge: true }),
+  live: definePart(null),                // the live preview's last answer (live.js): {result, version, error, ms}
+  preview: definePart(null, { merge: true }),  // the preview player's frame (preview.js): {active, cursor, frames, ...}
+};
+
+export const setDiagnostics = parts.diagnostics.effect;
+export const setParsePending = parts.parsePending.effect;
+export const setProfiles = parts.profiles.effect;
+export const setProfileName = parts.profileName.effect;
+export const setProfileSource = parts.profileSource.effect;
+export const setTarget = parts.target.effect;
+export const setHighlight = parts.highlight.effect;
+export const setFile = parts.file.effect;
+export const setLibrary = parts.library.effect;
+export const setFormationView = parts.formationView.effect;
+export const setUi = parts.ui.effect;
+export const setLive = parts.live.effect;
+export const setPreview = parts.preview.effect;
+
+// The field chosen and why: both effects at once.
+export const chooseField = (profileName, profileSource) =>
+  [...(profileName != null ? [setProfileName.of(profileName)] : []), setProfileSource.of(profileSource)];
+
+// ------------------------------------------------------------------------ fields
+// The model, the text version it was parsed from, and its geometry. `version` increases
+// with every text change; a text change without a new model moves the model's spans.
+const modelField = StateField.define({
+  create: () => ({ version: 0, model: null, modelVersion: -1, geometry: null }),
+  update(v, tr) {
+    const version = tr.docChanged ? v.version + 1 : v.version;
+    let set = null, geometry;
+    for (const e of tr.effects) {
+      if (e.is(setModel)) { set = e.value; if ('geometry' in e.value) geometry = e.value.geometry; }
+      if (e.is(setGeometry)) geometry = e.value;
+    }
+    let next = v;
+    if (set) {
+      next = { version, model: set.model ?? null, modelVersion: set.modelVersion ?? (set.model ? version : -1), geometry: v.geometry };
+    } else if (tr.docChanged) {
+      next = { ...v, version, model: v.model ? mapSpans(v.model, byteEdits(tr.startState.doc.toString(), changesOf(tr))) : null };
+    }
+    if (geometry !== undefined && geometry !== next.geometry) next = { ...next, geometry };
+    return next;
+  },
+});
+
+const noSelection = () => ({ setplay: 0, step: 0, transition: null, item: null });
+const selectionField = StateField.define({
+  create: noSelection,
+  update(v, tr) {
+    for (const e of tr.effects) if (e.is(setSelection)) v = { ...v, ...e.value };
+    return v;
+  },
+});
+
+const scenarioField = StateField.define({
+  create: noScenario,
+  update(v, tr) {
+    for (const e of tr.effects) {
+      if (e.is(editScenario)) {
+        const from = v.text ?? e.value.base;
+        if (from == null) throw new Error('a scenario patch without a text to apply it to');
+        v = { text: applyBytePatch(from, e.value.patch), ball: e.value.ball ?? null, opponents: e.value.opponents || [] };
+      } else if (e.is(resetScenario)) {
+        v = noScenario();
+      } else if (e.is(setScenario)) {
+        v = e.value;
+      }
+    }
+    return v;
+  },
+});
+
+const fromHistory = (tr) => tr.isUserEvent('undo') || tr.isUserEvent('redo');
+
+// What a transaction is: its annotation, or, for one the text pane made, typing.
+export function metaOf(tr) {
+  const meta = tr.annotation(editMeta);
+  if (meta) return meta;
+  if (tr.isUserEvent('undo')) return { origin: 'undo' };
+  if (tr.isUserEvent('redo')) return { origin: 'redo' };
+  if (tr.docChanged) return { origin: 'input', group: 'typing', mergeWithin: 1000 };
+  return { origin: 'edit' };
 }
 
-function revertScenarioStep(text, step) {
-  if (step.reset) return step.before;
-  const before = applyBytePatch(text, step.undo);
-  return 'base' in step ? null : before;
-}
+const changesScenario = (tr) => tr.effects.some((e) => e.is(editScenario) || e.is(resetScenario) || (e.is(setScenario) && fromHistory(tr)));
 
-// What the field draws of a scenario: the engine's reading of its text, kept with the
-// history so that undo and redo need no round trip (the text itself comes from the patches).
-const scenarioView = (scenario) => ({ ball: scenario.ball, opponents: scenario.opponents });
+// The last undo step: which document it changed, its group and when, so that the next
+// transaction of the same group joins it. Undo and redo end it.
+const clearTail = StateEffect.define();
+const tailField = StateField.define({
+  create: () => null,
+  update(v, tr) {
+    if (fromHistory(tr) || tr.effects.some((e) => e.is(clearTail))) return null;
+    if (tr.annotation(Transaction.addToHistory) === false) return v;
+    const scenario = changesScenario(tr);
+    if (!tr.docChanged && !scenario) return v;
+    return { doc: tr.docChanged ? 'setplay' : 'scenario', group: metaOf(tr).group || null, time: tr.annotation(Transaction.time) };
+  },
+});
 
-// --------------------------------------------------------------------------- state
-export function initialState(overrides = {}) {
-  return {
-    text: '',
-    version: 0,            // increases with every text change
-    model: null,           // the parsed document (docs/json.md) or null
-    modelVersion: -1,      // the text version the model was parsed from
-    diagnostics: [],
-    parsePending: false,
-    profiles: null,        // GET /api/profiles, normalised
-    profileName: 'rcss2d',
-    profileSource: 'default',  // why that field: scenario | choice | coordinates | default
-    target: 'fcportugal',  // what the diagnostics also check for: a program that loads the file
-    selection: { setplay: 0, step: 0, transition: null, item: null },
-    highlight: null,       // {span, path} a diagnostic or hover points at
-    file: { name: null, etag: null, savedText: '', conflict: null, status: '' },
-    library: { files: [] },
-    scenario: { text: null, ball: null, opponents: [] },  // the preview scenario's JSON text, and what it places
-    // The formation editor's view of an open strategy file (formation.js): the ball it shows
-    // targets for, the formation, how many robots, and the server's last answer.
-    formationView: { ball: { x: 0, y: 0 }, formation: null, robots: null, selected: 0, view: null, error: null, forText: null, forBall: null },
-    ui: { showRegions: false, help: false, message: null, live: true },
-    live: null,            // the live preview's last answer (live.js): {result, version, error, ms}
-    history: { done: [], undone: [] },
-    ...overrides,
-  };
-}
+// What an undo step gives back besides the text: the selection, the model with its
+// geometry, and the scenario as the engine wrote it. An undo's own inverse is its redo.
+const inverse = invertedEffects.of((tr) => {
+  const scenario = changesScenario(tr);
+  if (!tr.docChanged && !scenario) return [];
+  const start = tr.startState;
+  const out = [setSelection.of(start.field(selectionField))];
+  if (tr.docChanged) {
+    const m = start.field(modelField);
+    out.push(setModel.of({ model: m.model, geometry: m.geometry }));
+  }
+  if (scenario) out.push(setScenario.of(start.field(scenarioField)));
+  return out;
+});
 
 const HISTORY_LIMIT = 500;
+const historyExtension = history({
+  minDepth: HISTORY_LIMIT,
+  newGroupDelay: Number.MAX_SAFE_INTEGER,  // grouping is by `group` (joinToEvent), not by time alone
+  joinToEvent: (tr) => {
+    const meta = metaOf(tr);
+    const tail = tr.startState.field(tailField, false);
+    return !!(tr.docChanged && meta.group && tail && tail.doc === 'setplay' && tail.group === meta.group
+      && (meta.mergeWithin == null || tr.annotation(Transaction.time) - tail.time <= meta.mergeWithin));
+  },
+});
+const historySlot = new Compartment();
+// The text pane's extensions (textpane.js), added when it is made.
+export const viewSlot = new Compartment();
 
-function pushHistory(history, entry, tr, now) {
-  const done = history.done;
-  const last = done[done.length - 1];
-  const group = tr.annotations.group;
-  const within = tr.annotations.mergeWithin;
-  if (last && group && last.group === group && last.doc === entry.doc && (within == null || now - last.time <= within)) {
-    const merged = {
-      ...last,
-      steps: [...last.steps, ...entry.steps],
-      time: now,
-    };
-    return { done: [...done.slice(0, -1), merged], undone: [] };
-  }
-  const next = [...done, entry];
-  if (next.length > HISTORY_LIMIT) next.shift();
-  return { done: next, undone: [] };
+// --------------------------------------------------------------------------- state
+// The state as plain values (what getState() returns), with `overrides`: the start of a
+// store, or a state for the pure functions that read one.
+export function initialState(overrides = {}) {
+  const base = { text: '', version: 0, model: null, modelVersion: -1, geometry: null, selection: noSelection(), scenario: noScenario() };
+  for (const [key, part] of Object.entries(parts)) base[key] = part.initial;
+  return { ...base, undoDepth: 0, redoDepth: 0, ...overrides };
 }
 
-// The pure reducer. `now` is injectable so grouping by time is testable.
-export function reduce(state, tr, now = Date.now()) {
-  const annotations = { origin: 'edit', ...(tr.annotations || {}) };
-  let next = { ...state };
-  if (tr.changes && tr.changes.length) {
-    const changes = normalizeChanges(tr.changes);
-    const text = applyChanges(state.text, changes);
-    const inverse = invertChanges(state.text, changes);
-    next.text = text;
-    next.version = state.version + 1;
-    next.highlight = null; // a highlighted span belongs to the text it was made for
-    if (!('model' in tr)) {
-      next.model = state.model ? mapSpans(state.model, byteEdits(state.text, changes)) : null;
-    }
-    if (annotations.addToHistory !== false) {
-      const entry = {
-        doc: 'setplay',
-        steps: [{ changes, inverse }],
-        modelBefore: state.model,
-        selectionBefore: state.selection,
-        group: annotations.group || null,
-        time: now,
-      };
-      next.history = pushHistory(state.history, entry, { annotations }, now);
-    }
-  }
-  // An engine answer for the scenario: {base, patch, undo, ball, opponents} (ball and
-  // opponents as the engine decoded the new text), or {reset: true}.
-  if (tr.scenarioEdit) {
-    const step = scenarioStep(state.scenario.text, tr.scenarioEdit);
-    const text = applyScenarioStep(state.scenario.text, step);
-    next.scenario = text == null ? { text: null, ball: null, opponents: [] }
-      : { text, ball: tr.scenarioEdit.ball ?? null, opponents: tr.scenarioEdit.opponents || [] };
-    if (annotations.addToHistory !== false) {
-      const entry = {
-        doc: 'scenario',
-        steps: [step],
-        scenarioBefore: scenarioView(state.scenario),
-        selectionBefore: state.selection,
-        group: annotations.group || null,
-        time: now,
-      };
-      next.history = pushHistory(next.history, entry, { annotations }, now);
-    }
-  }
-  // The whole scenario as it is (a load, undo, redo): no history of its own.
-  if (tr.scenario) next.scenario = tr.scenario;
-  if ('model' in tr) {
-    next.model = tr.model;
-    next.modelVersion = 'modelVersion' in tr ? tr.modelVersion : next.version;
-  }
-  if ('diagnostics' in tr) next.diagnostics = tr.diagnostics;
-  if ('history' in tr) next.history = tr.history;
-  if (tr.selection) next.selection = { ...state.selection, ...tr.selection };
-  if (tr.set) {
-    for (const [key, value] of Object.entries(tr.set)) {
-      const old = state[key];
-      next[key] = old && typeof old === 'object' && !Array.isArray(old) && value && typeof value === 'object' && !Array.isArray(value)
-        ? { ...old, ...value } : value;
-    }
-  }
-  return next;
+function createEditorState(init) {
+  return EditorState.create({
+    doc: init.text,
+    extensions: [
+      modelField.init(() => ({ version: init.version, model: init.model, modelVersion: init.modelVersion, geometry: init.geometry ?? null })),
+      selectionField.init(() => init.selection),
+      scenarioField.init(() => init.scenario),
+      ...Object.entries(parts).map(([key, part]) => part.field.init(() => init[key])),
+      tailField, inverse, historySlot.of(historyExtension), viewSlot.of([]),
+    ],
+  });
 }
 
-// ------------------------------------------------------------------------ undo, redo
-function replaySteps(text, steps, inverse) {
-  let out = text;
-  if (inverse) {
-    for (let i = steps.length - 1; i >= 0; i--) out = applyChanges(out, steps[i].inverse);
-  } else {
-    for (const step of steps) out = applyChanges(out, step.changes);
-  }
-  return out;
-}
-
-function replayScenario(text, steps, inverse) {
-  let out = text;
-  if (inverse) {
-    for (let i = steps.length - 1; i >= 0; i--) out = revertScenarioStep(out, steps[i]);
-  } else {
-    for (const step of steps) out = applyScenarioStep(out, step);
-  }
-  return out;
-}
-
-// The undo of the last history entry, whichever document it changed, as a transaction
-// (null when there is nothing to undo). It stays out of the history itself.
-export function undoTransaction(state) {
-  const { done, undone } = state.history;
-  if (!done.length) return null;
-  const entry = done[done.length - 1];
-  const annotations = { origin: 'undo', addToHistory: false };
-  if (entry.doc === 'scenario') {
-    const text = replayScenario(state.scenario.text, entry.steps, true);
-    const redoEntry = { ...entry, scenarioAfter: scenarioView(state.scenario), selectionAfter: state.selection };
-    return {
-      scenario: text == null ? { text: null, ball: null, opponents: [] } : { text, ...entry.scenarioBefore },
-      selection: entry.selectionBefore,
-      history: { done: done.slice(0, -1), undone: [...undone, redoEntry] },
-      annotations,
-    };
-  }
-  const target = replaySteps(state.text, entry.steps, true);
-  const redoEntry = { ...entry, modelAfter: state.model, selectionAfter: state.selection };
-  return {
-    changes: diffText(state.text, target),
-    model: entry.modelBefore,
-    modelVersion: entry.modelBefore ? state.version + 1 : -1,
-    selection: entry.selectionBefore,
-    history: { done: done.slice(0, -1), undone: [...undone, redoEntry] },
-    annotations,
+// The plain view of an EditorState; unchanged parts keep their identity, so that views
+// tell what changed by comparing with the previous one.
+function snapshotOf(state, prev) {
+  const m = state.field(modelField);
+  const st = {
+    text: prev && prev.editorState.doc === state.doc ? prev.text : state.doc.toString(),
+    version: m.version, model: m.model, modelVersion: m.modelVersion, geometry: m.geometry,
+    selection: state.field(selectionField), scenario: state.field(scenarioField),
+    undoDepth: undoDepth(state), redoDepth: redoDepth(state),
   };
-}
-
-export function redoTransaction(state) {
-  const { done, undone } = state.history;
-  if (!undone.length) return null;
-  const entry = undone[undone.length - 1];
-  if (entry.doc === 'scenario') {
-    const text = replayScenario(state.scenario.text, entry.steps, false);
-    return {
-      scenario: text == null ? { text: null, ball: null, opponents: [] } : { text, ...entry.scenarioAfter },
-      selection: entry.selectionAfter || state.selection,
-      history: { done: [...done, { ...entry, scenarioBefore: scenarioView(state.scenario) }], undone: undone.slice(0, -1) },
-      annotations: { origin: 'redo', addToHistory: false },
-    };
-  }
-  const target = replaySteps(state.text, entry.steps, false);
-  return {
-    changes: diffText(state.text, target),
-    model: entry.modelAfter || null,
-    modelVersion: entry.modelAfter ? state.version + 1 : -1,
-    selection: entry.selectionAfter || state.selection,
-    history: { done: [...done, { ...entry, modelBefore: state.model }], undone: undone.slice(0, -1) },
-    annotations: { origin: 'redo', addToHistory: false },
-  };
+  for (const [key, part] of Object.entries(parts)) st[key] = state.field(part.field);
+  Object.defineProperty(st, 'editorState', { value: state });
+  return st;
 }
 
 // ---------------------------------------------------------------------------- store
-export function createStore(state = initialState(), { now = () => Date.now() } = {}) {
-  let current = state;
+// dispatch(spec): {changes, effects, annotations: {origin, group, mergeWithin, parsed,
+// predicted, addToHistory}, resetHistory} or {undo: true} / {redo: true}. It returns the
+// new state (getState()). Subscribers get (state, previous, {annotations, changes, transaction}).
+export function createStore(init = initialState(), { now = null } = {}) {
+  let current = createEditorState(init);
+  let snapshot = snapshotOf(current, null);
+  let view = null;
   const listeners = new Set();
+
+  // The patch form of a transaction ({model, selection, set: {...}}), as effects.
+  function legacyEffects(spec) {
+    const effects = [];
+    if ('model' in spec) effects.push(setModel.of({ model: spec.model, modelVersion: spec.modelVersion }));
+    if ('diagnostics' in spec) effects.push(setDiagnostics.of(spec.diagnostics));
+    if (spec.selection) effects.push(setSelection.of(spec.selection));
+    if (spec.scenarioEdit) effects.push(spec.scenarioEdit.reset ? resetScenario.of(null) : editScenario.of(spec.scenarioEdit));
+    if (spec.scenario) effects.push(setScenario.of(spec.scenario));
+    for (const [key, value] of Object.entries(spec.set || {})) {
+      if (key === 'geometry') effects.push(setGeometry.of(value));
+      else if (key === 'scenario') effects.push(setScenario.of({ ...current.field(scenarioField), ...value }));
+      else if (key === 'selection') effects.push(setSelection.of(value));
+      else if (parts[key]) effects.push(parts[key].effect.of(value));
+      else throw new Error('no such part of the state: ' + key);
+    }
+    return effects;
+  }
+
+  function specOf(spec) {
+    const a = spec.annotations || {};
+    const meta = { origin: 'edit', ...a };
+    delete meta.addToHistory;
+    const effects = [...(spec.effects ? [].concat(spec.effects) : []), ...legacyEffects(spec)];
+    let addToHistory = a.addToHistory !== false;
+    // A scenario edit that goes on with the last undo step's group joins it: it stays out
+    // of the history, whose step gives back the scenario from before the group.
+    if (addToHistory && meta.group && effects.some((e) => e.is(editScenario) || e.is(resetScenario))) {
+      const tail = current.field(tailField);
+      const time = now ? now() : Date.now();
+      if (tail && tail.doc === 'scenario' && tail.group === meta.group && (meta.mergeWithin == null || time - tail.time <= meta.mergeWithin)) addToHistory = false;
+    }
+    const annotations = [editMeta.of(meta)];
+    if (!addToHistory) annotations.push(Transaction.addToHistory.of(false));
+    if (now) annotations.push(Transaction.time.of(now()));
+    const out = { effects, annotations };
+    if (spec.changes && spec.changes.length) out.changes = normalizeChanges(spec.changes);
+    return out;
+  }
+
+  // Applies transactions made from the current state in order, then tells the views.
+  function apply(trs, info) {
+    const prev = snapshot;
+    for (const tr of trs) current = tr.state;
+    snapshot = snapshotOf(current, prev);
+    if (view) view.update(trs);
+    for (const fn of listeners) fn(snapshot, prev, info);
+    return snapshot;
+  }
+
+  const infoOf = (tr) => ({
+    transaction: tr,
+    annotations: { ...metaOf(tr), addToHistory: tr.annotation(Transaction.addToHistory) !== false },
+    get changes() { return changesOf(tr); },
+  });
+
+  function dispatch(spec) {
+    if (!spec) return snapshot;
+    if (spec.undo || spec.redo) {
+      let tr = null;
+      (spec.undo ? undoCommand : redoCommand)({ state: current, dispatch: (t) => { tr = t; } });
+      return tr ? apply([tr], infoOf(tr)) : snapshot;
+    }
+    const tr = current.update(specOf(spec));
+    if (!spec.resetHistory && !spec.history) return apply([tr], infoOf(tr));
+    // A new history: CodeMirror's starts empty when it is configured anew.
+    const cleared = tr.state.update({ effects: [historySlot.reconfigure([]), clearTail.of(null)], annotations: Transaction.addToHistory.of(false) });
+    const fresh = cleared.state.update({ effects: historySlot.reconfigure(historyExtension), annotations: Transaction.addToHistory.of(false) });
+    return apply([tr, cleared, fresh], infoOf(tr));
+  }
+
   return {
-    getState: () => current,
-    dispatch(tr) {
-      if (!tr) return current;
-      const prev = current;
-      current = reduce(prev, tr, now());
-      for (const fn of listeners) fn(current, prev, tr);
-      return current;
-    },
+    getState: () => snapshot,
+    dispatch,
+    // The EditorState itself (the text pane's view is made over it).
+    get editorState() { return current; },
+    // The text pane: its transactions (typing, cursor moves) come here, and every
+    // transaction goes to it, so the view always shows this state.
+    attachView(v) { view = v; },
+    applyTransactions(trs) { return apply(trs, infoOf(trs[trs.length - 1])); },
     subscribe(fn) {
       listeners.add(fn);
       return () => listeners.delete(fn);

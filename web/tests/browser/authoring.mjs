@@ -28,7 +28,7 @@ test('a pass-then-shoot in at most 12 actions, by drawing', { timeout: 180000 },
   const state = (fn, arg) => page.evaluate(fn, arg);
   const model = () => state(() => window.setplayEditor.store.getState().model);
   const textOf = () => state(() => window.setplayEditor.store.getState().text);
-  const undoDepth = () => state(() => window.setplayEditor.store.getState().history.done.length);
+  const undoDepth = () => state(() => window.setplayEditor.store.getState().undoDepth);
   const waitModel = () => page.waitForFunction(() => {
     const s = window.setplayEditor?.store.getState();
     return s && s.model && s.modelVersion === s.version && !s.parsePending;

@@ -224,7 +224,7 @@ test('every draggable thing survives a drag at realistic event rates', { timeout
             slowParse = rep % 2 === 1;
             const before = await textOf();
             const beforeModel = await state(() => window.setplayEditor.store.getState().model);
-            const undoDepth = await state(() => window.setplayEditor.store.getState().history.done.length);
+            const undoDepth = await state(() => window.setplayEditor.store.getState().undoDepth);
             const scenarioBefore = await state(() => window.setplayEditor.store.getState().scenario.text);
             const end = await drag(await centreOf(spec.grab), spec.by, interval);
             const drop = await toField(end);
@@ -244,7 +244,7 @@ test('every draggable thing survives a drag at realistic event rates', { timeout
               assert.ok(await state(() => window.setplayEditor.store.getState().scenario.text), `${label}: the scenario is a text`);
               // The drag is one undo step, and undo gives the scenario text back byte for byte.
               await page.waitForFunction(() => !window.setplayEditor.pendingEdits());
-              assert.equal(await state(() => window.setplayEditor.store.getState().history.done.length), undoDepth + 1, `${label}: one undo step`);
+              assert.equal(await state(() => window.setplayEditor.store.getState().undoDepth), undoDepth + 1, `${label}: one undo step`);
               await page.locator('#btn-undo').click();
               await page.waitForFunction((b) => window.setplayEditor.store.getState().scenario.text === b, scenarioBefore);
               continue;
@@ -263,7 +263,7 @@ test('every draggable thing survives a drag at realistic event rates', { timeout
             if (spec.model) spec.model(result.document);
             // The store's model is the parse of its text; the drag is one undo step.
             assert.deepEqual(await state(() => window.setplayEditor.store.getState().model), result.document, `${label}: the store holds the parsed model`);
-            assert.equal(await state(() => window.setplayEditor.store.getState().history.done.length), undoDepth + 1, `${label}: one undo step`);
+            assert.equal(await state(() => window.setplayEditor.store.getState().undoDepth), undoDepth + 1, `${label}: one undo step`);
             await page.locator('#btn-undo').click();
             await page.waitForFunction((b) => window.setplayEditor.store.getState().text === b, before);
           }

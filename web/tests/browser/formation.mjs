@@ -111,7 +111,7 @@ test('the formation editor edits a strategy file through the server', { timeout:
       const open = needle.indexOf('[');
       const at = before.indexOf(needle);
       assert.ok(at >= 0 && before.indexOf(needle, at + 1) < 0, `${needle} is once in the file`);
-      const undoDepth = await state(() => window.setplayEditor.store.getState().history.done.length);
+      const undoDepth = await state(() => window.setplayEditor.store.getState().undoDepth);
       const end = await drag(await centerOf(page, grab), by);
       const drop = await toField(end, 0);
       await settle();
@@ -131,7 +131,7 @@ test('the formation editor edits a strategy file through the server', { timeout:
       }
       for (const key of others) assert.deepEqual(view.positionings[positioning][key], original.positionings[positioning][key], `${key} is untouched`);
       assert.deepEqual(view.priority, original.priority, 'the priority is untouched');
-      assert.equal(await state(() => window.setplayEditor.store.getState().history.done.length), undoDepth + 1, 'one drag, one undo step');
+      assert.equal(await state(() => window.setplayEditor.store.getState().undoDepth), undoDepth + 1, 'one drag, one undo step');
       await page.locator('#btn-undo').click();
       await settle();
       assert.equal(await textOf(), strategy, 'undo gives the file back byte for byte');

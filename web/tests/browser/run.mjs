@@ -120,7 +120,7 @@ test('the editor in a browser', { timeout: 240000 }, async (t) => {
       assert.equal(dragged, want);
       // The text pane shows the same text (it catches up once per frame during a drag).
       await page.waitForFunction(() => window.setplayEditor.text.view.state.doc.toString() === window.setplayEditor.store.getState().text);
-      assert.equal(await page.evaluate(() => window.setplayEditor.store.getState().history.done.length), 1, 'the drag is one undo step');
+      assert.equal(await page.evaluate(() => window.setplayEditor.store.getState().undoDepth), 1, 'the drag is one undo step');
       await shot('02-drag');
     });
 
@@ -313,7 +313,7 @@ test('the editor in a browser', { timeout: 240000 }, async (t) => {
         await waitModel();
         const drawn = await page.evaluate(() => window.setplayEditor.store.getState().model.setplays[0].steps[0].participants[0].at.point.x);
         assert.equal(drawn, x);
-        assert.equal(await page.evaluate(() => window.setplayEditor.store.getState().history.done.length), 0, 'a reload is no edit to undo');
+        assert.equal(await page.evaluate(() => window.setplayEditor.store.getState().undoDepth), 0, 'a reload is no edit to undo');
       }
     });
 

@@ -29,7 +29,7 @@ test('undo and redo go through setplay and scenario edits in the order they were
   page.on('pageerror', (e) => errors.push(String(e)));
   page.on('dialog', (d) => d.accept());
   const state = (fn, a) => page.evaluate(fn, a);
-  const history = () => state(() => { const h = window.setplayEditor.store.getState().history; return { done: h.done.length, undone: h.undone.length }; });
+  const history = () => state(() => { const s = window.setplayEditor.store.getState(); return { done: s.undoDepth, undone: s.redoDepth }; });
   // Both documents as the store holds them, and what the field draws of the scenario.
   const snapshot = () => state(() => {
     const st = window.setplayEditor.store.getState();

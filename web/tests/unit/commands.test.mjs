@@ -87,7 +87,7 @@ test('a whole drag is one undo step', async () => {
   });
   for (let i = 1; i <= 6; i++) await moveParticipant(ctx, { step: 0, index: 1, x: i, y: i, group: 'drag-7' });
   assert.match(store.getState().text, /\(at s \(pt :x 6 :y 6\)\)/);
-  assert.equal(store.getState().history.done.length, 1);
+  assert.equal(store.getState().undoDepth, 1);
   undo(ctx);
   assert.equal(store.getState().text, text);
   redo(ctx);
@@ -219,7 +219,7 @@ test('an answer whose patch does not give its text is refused, not half applied'
   ctx.api.editScenario = async (...args) => ({ ...(await engine.editScenario(...args)), text: '{}' });
   await assert.rejects(addOpponent(ctx, 1, 2), /does not give the engine's text/);
   assert.equal(store.getState().scenario.text, null);
-  assert.equal(store.getState().history.done.length, 0);
+  assert.equal(store.getState().undoDepth, 0);
 });
 
 // Undo of scenario edits: the engine's inverse patches, in one history with the text's.
@@ -236,7 +236,7 @@ test('undo takes back setplay and scenario edits in the reverse order they were 
   states.push(snap());
   for (let i = 1; i <= 3; i++) await moveOpponent(ctx, 0, 30 - i, 5 + i, { group: 'drag-opp' });
   states.push(snap());
-  assert.equal(store.getState().history.done.length, 4, 'a drag is one step, whichever document it moves');
+  assert.equal(store.getState().undoDepth, 4, 'a drag is one step, whichever document it moves');
   assert.deepEqual(states[0], { text, scenario: null });
   for (let i = states.length - 2; i >= 0; i--) {
     await undo(ctx);
@@ -286,7 +286,7 @@ test('a drag of the ball sends only its latest waiting move and is one undo step
   await Promise.all(moves);
   assert.deepEqual(api.log.map((l) => l.command.x), [1, 5], 'the first move, then the latest');
   assert.deepEqual(store.getState().scenario.ball, { x: 5, y: 0 });
-  assert.equal(store.getState().history.done.length, 1);
+  assert.equal(store.getState().undoDepth, 1);
   await undo(ctx);
   assert.equal(store.getState().scenario.text, null);
   assert.equal(store.getState().scenario.ball, null);
@@ -301,9 +301,9 @@ test('a scenario edit after an undo drops the redo branch', async () => {
   await moveOpponent(ctx, 0, 12, 3, { group: 'drag-2' });
   await undo(ctx);
   assert.equal(store.getState().scenario.text, afterAdd);
-  assert.equal(store.getState().history.undone.length, 1);
+  assert.equal(store.getState().redoDepth, 1);
   await moveBall(ctx, -5, 5, { group: 'drag-3' });
-  assert.equal(store.getState().history.undone.length, 0, 'nothing to redo');
+  assert.equal(store.getState().redoDepth, 0, 'nothing to redo');
   const before = store.getState().scenario.text;
   await redo(ctx);
   assert.equal(store.getState().scenario.text, before, 'redo does nothing');
@@ -324,11 +324,11 @@ test('an answer that comes after another file was opened is dropped', async () =
   const adding = addOpponent(ctx, 10, 0);
   await new Promise((r) => setTimeout(r, 0));
   // What files.js does on open: a new scenario (none) and a new history.
-  store.dispatch({ scenario: { text: null, ball: null, opponents: [] }, history: { done: [], undone: [] }, annotations: { addToHistory: false } });
+  store.dispatch({ scenario: { text: null, ball: null, opponents: [] }, resetHistory: true, annotations: { addToHistory: false } });
   open();
   assert.equal(await adding, null);
   assert.equal(store.getState().scenario.text, null);
-  assert.equal(store.getState().history.done.length, 0);
+  assert.equal(store.getState().undoDepth, 0);
 });
 
 test('reset scenario is one undo step; undo brings the text back as it was', async () => {
@@ -392,7 +392,7 @@ test('a predicted drag shows before the engine answers, and the engine confirms 
   assert.equal(api.log[0].text, text, 'the command goes for the text before the prediction');
   assert.equal(api.log[0].reply, 'patch');
   assert.equal(store.getState().text, predicted, 'the engine agreed: nothing more');
-  assert.equal(store.getState().history.done.length, 1);
+  assert.equal(store.getState().undoDepth, 1);
 });
 
 test('when the engine writes other text than predicted, its text wins and the drag is one undo step', async () => {
@@ -404,7 +404,7 @@ test('when the engine writes other text than predicted, its text wins and the dr
   }
   assert.match(store.getState().text, /\(at s \(pt :x 3\.0 :y -3\.0\)\)/, 'the engine\'s spelling, not the prediction\'s');
   assert.equal(store.getState().model.setplays[0].fromEngine, 3, 'the model of the engine\'s answer');
-  assert.equal(store.getState().history.done.length, 1);
+  assert.equal(store.getState().undoDepth, 1);
   undo(ctx);
   assert.equal(store.getState().text, text);
 });

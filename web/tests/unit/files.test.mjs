@@ -1,6 +1,6 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { createStore, initialState, undoTransaction } from '../../src/store.js';
+import { createStore, initialState } from '../../src/store.js';
 import { ApiError } from '../../src/api.js';
 import { openFile, saveFile, resolveConflict, onLibraryEvent, fileFromLocation, startNewFile } from '../../src/files.js';
 
@@ -46,7 +46,7 @@ test('open loads text and etag and clears history', async () => {
   const st = store.getState();
   assert.equal(st.text, 'one');
   assert.equal(st.file.savedText, 'one');
-  assert.equal(st.history.done.length, 0);
+  assert.equal(st.undoDepth, 0);
 });
 
 test('a stale save becomes a conflict and keeps both versions', async () => {
@@ -77,7 +77,7 @@ test('a conflict holds the disk version; taking it keeps mine one undo away', as
   assert.equal(st.file.conflict, null);
   assert.equal(st.file.savedText, 'theirs');
   assert.equal(st.file.etag, api.disk.get('corner').etag, 'the next save is not a conflict');
-  store.dispatch(undoTransaction(store.getState()));
+  store.dispatch({ undo: true });
   st = store.getState();
   assert.equal(st.text, 'mine', 'undo brings my version back');
   await saveFile(ctx);
@@ -100,7 +100,7 @@ test('save mine as a copy: a new file with my text, the disk version untouched',
   assert.equal(api.disk.get('corner').text, 'theirs');
   assert.equal(api.disk.get('corner_mine').text, 'an older copy');
   assert.equal(st.file.conflict, null);
-  assert.equal(st.history.done.length, 1, 'the edits stay undoable in the copy');
+  assert.equal(st.undoDepth, 1, 'the edits stay undoable in the copy');
   assert.deepEqual(st.scenario, scenario, 'with the scenario they were made with');
 });
 
@@ -147,7 +147,7 @@ test('a file read in canonical form is saved in canonical form; a hand-laid one 
   await saveFile(ctx);
   assert.equal(api.disk.get('made').text, 'mine\n');
   assert.equal(store.getState().text, 'mine\n');
-  store.dispatch(undoTransaction(store.getState()));
+  store.dispatch({ undo: true });
   assert.equal(store.getState().text, '  mine  ', 'the formatting is one undo step');
 
   await openFile(ctx, 'corner');  // "one": not canonical (no newline)

@@ -1,20 +1,20 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  applyChanges, invertChanges, diffText, normalizeChanges, createStore, initialState,
-  undoTransaction, redoTransaction, reduce, isDirty, applyBytePatch,
+  diffText, normalizeChanges, createStore, initialState, isDirty, applyBytePatch,
 } from '../../src/store.js';
 
-test('changes apply and invert', () => {
+test('changes apply and undo gives the text back', () => {
   const cases = [
-    ['hello world', [{ from: 0, to: 5, insert: 'bye' }]],
-    ['hello world', [{ from: 5, to: 5, insert: ',' }, { from: 6, to: 11, insert: 'there' }]],
-    ['abc', [{ from: 0, to: 3, insert: '' }]],
-    ['', [{ from: 0, to: 0, insert: 'new' }]],
+    ['hello world', [{ from: 0, to: 5, insert: 'bye' }], 'bye world'],
+    ['hello world', [{ from: 5, to: 5, insert: ',' }, { from: 6, to: 11, insert: 'there' }], 'hello, there'],
+    ['abc', [{ from: 0, to: 3, insert: '' }], ''],
+    ['', [{ from: 0, to: 0, insert: 'new' }], 'new'],
   ];
-  for (const [text, changes] of cases) {
-    const after = applyChanges(text, changes);
-    assert.equal(applyChanges(after, invertChanges(text, changes)), text);
+  for (const [text, changes, after] of cases) {
+    const store = createStore(initialState({ text }));
+    assert.equal(store.dispatch({ changes }).text, after);
+    assert.equal(store.dispatch({ undo: true }).text, text);
   }
 });
 
@@ -33,7 +33,7 @@ test('edits enter history; server echoes do not', () => {
   store.dispatch({ model: { setplays: [] }, annotations: { origin: 'server', addToHistory: false } });
   store.dispatch({ changes: [{ from: 0, to: 0, insert: '>' }], annotations: { origin: 'server', addToHistory: false } });
   assert.equal(store.getState().text, '>abcd');
-  assert.equal(store.getState().history.done.length, 1);
+  assert.equal(store.getState().undoDepth, 1);
 });
 
 test('transactions sharing a group are one undo step', () => {
@@ -45,15 +45,15 @@ test('transactions sharing a group are one undo step', () => {
     t += 16;
   }
   store.dispatch({ changes: [{ from: 0, to: 0, insert: '!' }], annotations: { group: 'drag-2' } });
-  assert.equal(store.getState().history.done.length, 2);
-  store.dispatch(undoTransaction(store.getState()));
+  assert.equal(store.getState().undoDepth, 2);
+  store.dispatch({ undo: true });
   assert.equal(store.getState().text, 'x=50');
-  store.dispatch(undoTransaction(store.getState()));
+  store.dispatch({ undo: true });
   assert.equal(store.getState().text, 'x=0');
-  assert.equal(undoTransaction(store.getState()), null);
-  store.dispatch(redoTransaction(store.getState()));
+  assert.equal(store.getState().undoDepth, 0);
+  store.dispatch({ redo: true });
   assert.equal(store.getState().text, 'x=50');
-  store.dispatch(redoTransaction(store.getState()));
+  store.dispatch({ redo: true });
   assert.equal(store.getState().text, '!x=50');
 });
 
@@ -65,8 +65,8 @@ test('typing merges only within its time window', () => {
     store.dispatch({ changes: [{ from: n, to: n, insert: ch }], annotations: { origin: 'input', group: 'typing', mergeWithin: 1000 } });
   };
   type('a'); t += 100; type('b'); t += 5000; type('c');
-  assert.equal(store.getState().history.done.length, 2);
-  store.dispatch(undoTransaction(store.getState()));
+  assert.equal(store.getState().undoDepth, 2);
+  store.dispatch({ undo: true });
   assert.equal(store.getState().text, 'ab');
 });
 
@@ -74,16 +74,16 @@ test('a new edit clears redo; undo restores model and selection', () => {
   const model0 = { setplays: [], trailingComments: [] };
   const store = createStore(initialState({ text: 'a', model: model0 }));
   store.dispatch({ changes: [{ from: 1, to: 1, insert: 'b' }], selection: { step: 2 }, model: { setplays: [1] } });
-  store.dispatch(undoTransaction(store.getState()));
+  store.dispatch({ undo: true });
   assert.equal(store.getState().model, model0);
   assert.equal(store.getState().selection.step, 0);
   store.dispatch({ changes: [{ from: 0, to: 0, insert: 'z' }] });
-  assert.equal(redoTransaction(store.getState()), null);
+  assert.equal(store.getState().redoDepth, 0);
 });
 
 test('text changes map model spans; set merges objects', () => {
-  const state = initialState({ text: 'ab(pt)', model: { x: { point: 'ball', span: [2, 6] } } });
-  const next = reduce(state, { changes: [{ from: 0, to: 0, insert: 'é' }], set: { file: { name: 'f' } } });
+  const store = createStore(initialState({ text: 'ab(pt)', model: { x: { point: 'ball', span: [2, 6] } } }));
+  const next = store.dispatch({ changes: [{ from: 0, to: 0, insert: 'é' }], set: { file: { name: 'f' } } });
   assert.deepEqual(next.model.x.span, [4, 8]);
   assert.equal(next.file.name, 'f');
   assert.equal(next.file.etag, null);
@@ -122,15 +122,21 @@ test('one history over the setplay and the scenario, undone in the reverse order
   assert.equal(store.getState().scenario.text, '{"profile": "rcss2d", "ball": {"x": 8, "y": 2}}');
   store.dispatch({ changes: [{ from: 0, to: 0, insert: '!' }] });
   states.push(snap());
-  assert.deepEqual(store.getState().history.done.map((e) => e.doc), ['setplay', 'scenario', 'scenario', 'setplay']);
+  assert.equal(store.getState().undoDepth, 4);
+  // Each undo step changes the document it was made in, and only that one.
+  const docs = [];
   for (let i = states.length - 2; i >= 0; i--) {
-    store.dispatch(undoTransaction(store.getState()));
+    const before = snap();
+    store.dispatch({ undo: true });
     assert.deepEqual(snap(), states[i]);
+    docs.unshift(before[0] !== states[i][0] ? 'setplay' : 'scenario');
+    assert.equal(before[0] !== states[i][0] && before[1] !== states[i][1], false);
   }
+  assert.deepEqual(docs, ['setplay', 'scenario', 'scenario', 'setplay']);
   assert.equal(store.getState().scenario.ball, null);
-  assert.equal(undoTransaction(store.getState()), null);
+  assert.equal(store.getState().undoDepth, 0);
   for (let i = 1; i < states.length; i++) {
-    store.dispatch(redoTransaction(store.getState()));
+    store.dispatch({ redo: true });
     assert.deepEqual(snap(), states[i]);
   }
   assert.deepEqual(store.getState().scenario.ball, { x: 8, y: 2 }, 'the engine\'s reading comes back with the text');
@@ -139,12 +145,12 @@ test('one history over the setplay and the scenario, undone in the reverse order
 test('a scenario edit clears redo, and undo restores the selection', () => {
   const store = createStore(initialState({ text: 'a' }));
   store.dispatch({ changes: [{ from: 1, to: 1, insert: 'b' }] });
-  store.dispatch(undoTransaction(store.getState()));
+  store.dispatch({ undo: true });
   store.dispatch({ selection: { item: { type: 'ball' } } });
   store.dispatch({ scenarioEdit: scenarioAnswer(null, '{}', 1, 1, '"ball": {"x": 1, "y": 1}', { ball: { x: 1, y: 1 } }) });
-  assert.equal(redoTransaction(store.getState()), null);
+  assert.equal(store.getState().redoDepth, 0);
   store.dispatch({ selection: { item: null, step: 3 } });
-  store.dispatch(undoTransaction(store.getState()));
+  store.dispatch({ undo: true });
   assert.deepEqual(store.getState().selection.item, { type: 'ball' });
   assert.equal(store.getState().selection.step, 0);
   assert.equal(store.getState().text, 'a');
@@ -156,8 +162,8 @@ test('a reset scenario comes back by undo', () => {
   const store = createStore(initialState({ scenario: { text, ball: null, opponents } }));
   store.dispatch({ scenarioEdit: { reset: true } });
   assert.deepEqual(store.getState().scenario, { text: null, ball: null, opponents: [] });
-  store.dispatch(undoTransaction(store.getState()));
+  store.dispatch({ undo: true });
   assert.deepEqual(store.getState().scenario, { text, ball: null, opponents });
   store.dispatch({ scenarioEdit: { reset: true }, annotations: { addToHistory: false } });
-  assert.equal(store.getState().history.done.length, 0, 'out of the history when asked');
+  assert.equal(store.getState().undoDepth, 0, 'out of the history when asked');
 });

@@ -4,7 +4,7 @@
 // dragged handle sends.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { createStore, initialState, undoTransaction } from '../../src/store.js';
+import { createStore, initialState } from '../../src/store.js';
 import { setHome, movePriority, isStrategyOpen, robotsAtHomes, handleValue } from '../../src/strategy.js';
 import { copyName } from '../../src/files.js';
 
@@ -37,8 +37,8 @@ test("a drag's moves are one undo step, and a waiting move is replaced by the ne
   await Promise.all(moves);
   assert.deepEqual(sent.map((c) => c.x), [2.5], 'moves that waited for their turn never went out');
   assert.equal(store.getState().text, '{"home": [2.5, 1]}');
-  assert.equal(store.getState().history.done.length, 1);
-  store.dispatch(undoTransaction(store.getState()));
+  assert.equal(store.getState().undoDepth, 1);
+  store.dispatch({ undo: true });
   assert.equal(store.getState().text, text);
 });
 

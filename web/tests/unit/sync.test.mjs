@@ -33,7 +33,7 @@ test('a parse answer for an old text is dropped; server echoes stay out of histo
   assert.equal(st.modelVersion, st.version);
   assert.equal(st.diagnostics[0].code, 'E1');
   assert.equal(st.parsePending, false);
-  assert.equal(st.history.done.length, 1);
+  assert.equal(st.undoDepth, 1);
   sync.stop();
 });
 
