@@ -94,7 +94,7 @@ try {
     // Synthetic pointer events, one per frame; latency = pointermove -> text in the store.
     const syntheticDrag = (role) => page.evaluate(async (role) => {
       const { store } = window.setplayEditor;
-      store.dispatch({ selection: { step: 10, transition: null, item: null } });
+      store.dispatch({ effects: window.setplayEditor.effects.setSelection.of({ step: 10, transition: null, item: null }) });
       await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
       const svg = document.querySelector('svg.field');
       const target = svg.querySelector(`.player[data-role="${role}"]`);
@@ -133,7 +133,7 @@ try {
     // Edit -> overlay: an arrow key on a player, then the live answer for that text drawn.
     results.overlay = summary(await page.evaluate(async () => {
       const { store } = window.setplayEditor;
-      store.dispatch({ selection: { step: 10, transition: null, item: null } });
+      store.dispatch({ effects: window.setplayEditor.effects.setSelection.of({ step: 10, transition: null, item: null }) });
       await new Promise((r) => setTimeout(r, 300));
       const out = [];
       for (let i = 0; i < 60; i++) {
@@ -169,7 +169,7 @@ try {
     // none, so a point's text tells which move it came from).
     const path = await page.evaluate(async () => {
       const { store } = window.setplayEditor;
-      store.dispatch({ selection: { step: 10, transition: null, item: null } });
+      store.dispatch({ effects: window.setplayEditor.effects.setSelection.of({ step: 10, transition: null, item: null }) });
       await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
       const svg = document.querySelector('svg.field');
       const m = svg.getScreenCTM();

@@ -7,6 +7,7 @@ import { s, h } from './dom.js';
 import { participantsOf } from './commands.js';
 import { samePlayer, roundTo } from './model.js';
 import { ballOwner, arrowAction, arrowTransition, addArrow } from './authoring.js';
+import { setSelection } from './store.js';
 
 export function createArrowTool({ svg, toolbar, store, ctx, toField, unit, profile, previewing }) {
   let armed = false;
@@ -86,7 +87,7 @@ export function createArrowTool({ svg, toolbar, store, ctx, toField, unit, profi
     e.stopPropagation();
     const setplay = st.model.setplays[st.selection.setplay];
     draw = { pointerId: e.pointerId, stepIndex, from, hasBall: samePlayer(ballOwner(setplay, stepIndex), from.player) };
-    store.dispatch({ selection: { item: { type: 'participant', index, step: stepIndex } } });
+    store.dispatch({ effects: setSelection.of({ item: { type: 'participant', index, step: stepIndex } }) });
     try { svg.setPointerCapture(e.pointerId); } catch { /* a synthetic pointer */ }
     drawPreview(meaning(e));
   }, true);

@@ -6,9 +6,12 @@
 import {
   getAt, setAt, kindOfNode, mapSpans, roundTo, samePlayer,
 } from './model.js';
-import { geometryChange, geometryAfterMove, participantPlace, regionAt } from './geometry.js';
+import { geometryAfterMove, participantPlace, regionAt } from './geometry.js';
 import { offsetMap, byteLength } from './utf8.js';
-import { diffText, applyBytePatch } from './store.js';
+import {
+  diffText, applyBytePatch, setModel, setDiagnostics, setSelection, setUi, editScenario, forgetScenario,
+  addPending, settlePending, setQueue,
+} from './store.js';
 
 // Sets (or, with undefined, removes) a value inside a plain JSON tree, immutably.
 export function updateIn(root, path, value) {
@@ -60,21 +63,21 @@ async function sendEdit(ctx, command, { group, selection, origin = 'edit', light
     const state = ctx.getState();
     if (state.version !== before.version) continue;
     if (!reply.changed) {
-      if (selection) ctx.dispatch({ selection });
+      if (selection) ctx.dispatch({ effects: setSelection.of(selection) });
       return state;
     }
     const changes = [patchToChange(state.text, reply.patch)];
     if (light) {
       const model = modelAfterPatch(state.model, reply.patch, reply.node);
       if (!model) { light = false; attempt--; continue; }
-      return ctx.dispatch({ changes, model, selection, set: geometryChange(model, reply.geometry), annotations: { origin, group } });
+      return ctx.dispatch({ changes, effects: withSelection([setModel.of({ model, geometry: reply.geometry || undefined })], selection), annotations: { origin, group } });
     }
     return ctx.dispatch({
       changes,
-      model: reply.document,
-      diagnostics: reply.diagnostics || [],
-      set: geometryChange(reply.document, reply.geometry),
-      selection,
+      effects: withSelection([
+        setModel.of({ model: reply.document, geometry: reply.geometry || undefined }),
+        setDiagnostics.of(reply.diagnostics || []),
+      ], selection),
       // `parsed`: the model above is this text's parse; no need to ask /api/parse again.
       annotations: { origin, group, parsed: true },
     });
@@ -82,9 +85,11 @@ async function sendEdit(ctx, command, { group, selection, origin = 'edit', light
   return null;
 }
 
+const withSelection = (effects, selection) => (selection ? [...effects, setSelection.of(selection)] : effects);
+
 // Reports a refused edit on the status line instead of throwing into an event handler.
 export function reportEditError(ctx, error) {
-  ctx.dispatch({ set: { ui: { message: 'Edit failed: ' + (error?.message || error) } } });
+  ctx.dispatch({ effects: setUi.of({ message: 'Edit failed: ' + (error?.message || error) }) });
   return null;
 }
 
@@ -216,8 +221,8 @@ export function showPredictedMove(ctx, { step, index, x, y, group }) {
   if (!prediction) return null;
   const command = participantMove(before, step, index, x, y);
   if (!command) return null;
-  const geometry = geometryChange(prediction.model, geometryAfterMove(before, step, index, x, y));
-  const after = ctx.dispatch({ changes: prediction.changes, model: prediction.model, set: geometry, annotations: { origin: 'edit', group, predicted: true } });
+  const geometry = geometryAfterMove(before, step, index, x, y) || undefined;
+  const after = ctx.dispatch({ changes: prediction.changes, effects: setModel.of({ model: prediction.model, geometry }), annotations: { origin: 'edit', group, predicted: true } });
   return { base: before.text, baseModel: before.model, text: prediction.text, version: after.version, command, group };
 }
 
@@ -236,7 +241,7 @@ export async function confirmMove(ctx, record) {
   if (engineText === state.text) return state;  // the prediction was the engine's text
   const model = reply.changed ? modelAfterPatch(record.baseModel, reply.patch, reply.node) : record.baseModel;
   const changes = diffText(state.text, engineText);
-  if (model) return ctx.dispatch({ changes, model, set: geometryChange(model, reply.geometry), annotations: { origin: 'edit', group: record.group } });
+  if (model) return ctx.dispatch({ changes, effects: setModel.of({ model, geometry: reply.geometry || undefined }), annotations: { origin: 'edit', group: record.group } });
   return ctx.dispatch({ changes, annotations: { origin: 'edit', group: record.group } });
 }
 
@@ -316,23 +321,22 @@ export function removeTransition(ctx, stepIndex, index) {
 }
 
 // --------------------------------------------------------------------- history, misc
-// Edits still waiting for the engine, per context. Undo and redo wait for them, so that
-// undo takes back the last edit the user made, not the last one the engine answered
-// (two quick clicks on "+ Opponent" and Undo: the second opponent goes).
-const pendingEdits = new WeakMap();
+// Bookkeeping transactions: in the state, out of the history.
+const quiet = { origin: 'queue', addToHistory: false };
 
+// Edits still waiting for the engine (the store's `pending`). Undo and redo wait for
+// them, so that undo takes back the last edit the user made, not the last one the engine
+// answered (two quick clicks on "+ Opponent" and Undo: the second opponent goes).
 // Marks `promise` (an edit on its way) as pending until it settles; returns it.
 export function trackEdit(ctx, promise) {
-  let pending = pendingEdits.get(ctx);
-  if (!pending) pendingEdits.set(ctx, (pending = new Set()));
-  pending.add(promise);
-  const settled = () => pending.delete(promise);
+  ctx.dispatch({ effects: addPending.of(promise), annotations: quiet });
+  const settled = () => ctx.dispatch({ effects: settlePending.of(promise), annotations: quiet });
   promise.then(settled, settled);
   return promise;
 }
 
 export function hasPendingEdits(ctx) {
-  return (pendingEdits.get(ctx)?.size || 0) > 0;
+  return ctx.getState().pending.length > 0;
 }
 
 // Waits until no edit is pending: an edit that settles may start the next (a drag's
@@ -340,12 +344,43 @@ export function hasPendingEdits(ctx) {
 // Undo, redo and save wait for it.
 export async function pendingSettled(ctx) {
   for (let round = 0; round < 8 && hasPendingEdits(ctx); round++) {
-    await Promise.allSettled([...pendingEdits.get(ctx)]);
+    await Promise.allSettled(ctx.getState().pending);
     await new Promise((resolve) => setTimeout(resolve, 0));
   }
 }
 
-const historyQueues = new WeakMap();
+// A queue of the store (`queues`): edits that go one at a time, each on the state the
+// one before left. {tail: the last one's promise, entries: those not started yet, next: id}.
+const queueOf = (ctx, name) => ctx.getState().queues[name] || { tail: Promise.resolve(), entries: [], next: 0, busy: 0 };
+const setQueueOf = (ctx, name, queue) => ctx.dispatch({ effects: setQueue.of({ [name]: queue }), annotations: quiet });
+
+// Runs `run(request)` after the queue's edits; a request `same` as the last one still
+// waiting replaces it, so that a drag sends only its latest position.
+export function enqueue(ctx, name, request, same, run) {
+  const queue = queueOf(ctx, name);
+  const last = queue.entries[queue.entries.length - 1];
+  if (last && last.open && same(last.request, request)) {
+    setQueueOf(ctx, name, { ...queue, entries: [...queue.entries.slice(0, -1), { ...last, request }] });
+    return last.promise;
+  }
+  const id = queue.next;
+  const promise = queue.tail.then(() => {
+    const now = queueOf(ctx, name);
+    const entry = now.entries.find((e) => e.id === id);
+    setQueueOf(ctx, name, { ...now, entries: now.entries.filter((e) => e.id !== id) });
+    return run(entry ? entry.request : request);
+  });
+  setQueueOf(ctx, name, { ...queue, tail: promise.catch(() => {}), entries: [...queue.entries, { id, request, open: true, promise }], next: id + 1 });
+  return promise;
+}
+
+// Runs `run()` after the queue's edits; no later request joins one queued before it.
+function enqueueBarrier(ctx, name, run) {
+  const queue = queueOf(ctx, name);
+  const promise = queue.tail.then(run);
+  setQueueOf(ctx, name, { ...queue, tail: promise.catch(() => {}), entries: queue.entries.map((e) => ({ ...e, open: false })) });
+  return promise;
+}
 
 // Undo and redo go in the order pressed. With nothing pending (the usual case) they are
 // dispatched at once and return the new state; otherwise they return a promise of it.
@@ -357,12 +392,11 @@ function historyStep(ctx, spec) {
       return reportEditError(ctx, error);
     }
   };
-  let queue = historyQueues.get(ctx);
-  if (!queue) historyQueues.set(ctx, (queue = { busy: 0, tail: Promise.resolve() }));
+  const queue = queueOf(ctx, 'history');
   if (!queue.busy && !hasPendingEdits(ctx)) return apply();
-  queue.busy++;
-  const result = queue.tail.then(() => pendingSettled(ctx)).then(apply).finally(() => { queue.busy--; });
-  queue.tail = result.catch(() => {});
+  const result = queue.tail.then(() => pendingSettled(ctx)).then(apply)
+    .finally(() => { const now = queueOf(ctx, 'history'); setQueueOf(ctx, 'history', { ...now, busy: now.busy - 1 }); });
+  setQueueOf(ctx, 'history', { ...queue, busy: queue.busy + 1, tail: result.catch(() => {}) });
   return result;
 }
 
@@ -375,7 +409,7 @@ export function redo(ctx) {
 }
 
 export function selectStep(ctx, step) {
-  return ctx.dispatch({ selection: { step, transition: null, item: null } });
+  return ctx.dispatch({ effects: setSelection.of({ step, transition: null, item: null }) });
 }
 
 // The editor's preview scenario is a JSON text (docs/preview.md) changed only by the
@@ -388,32 +422,13 @@ export function selectStep(ctx, step) {
 // Scenario edits go one at a time, each on the text the previous one left, so that two
 // quick clicks on "+ Opponent" add two. A move still waiting for its turn is replaced by
 // a newer move of the same thing in the same group: a drag sends only its latest position.
-const scenarioQueues = new WeakMap();
-
 function sameMove(a, b) {
   if (a.group !== b.group || a.command.type !== b.command.type) return false;
   return a.command.type === 'moveBall' || (a.command.type === 'moveOpponent' && a.command.index === b.command.index);
 }
 
 export function runScenarioEdit(ctx, command, { group } = {}) {
-  let queue = scenarioQueues.get(ctx);
-  if (!queue) {
-    queue = { tail: Promise.resolve(), waiting: null };
-    scenarioQueues.set(ctx, queue);
-  }
-  const request = { command, group };
-  if (queue.waiting && sameMove(queue.waiting.request, request)) {
-    queue.waiting.request = request;
-    return queue.waiting.promise;
-  }
-  const entry = { request, promise: null };
-  entry.promise = queue.tail.then(() => {
-    if (queue.waiting === entry) queue.waiting = null;
-    return applyScenarioEdit(ctx, entry.request);
-  });
-  queue.waiting = entry;
-  queue.tail = entry.promise.catch(() => {});
-  return trackEdit(ctx, entry.promise);
+  return trackEdit(ctx, enqueue(ctx, 'scenario', { command, group }, sameMove, (request) => applyScenarioEdit(ctx, request)));
 }
 
 async function applyScenarioEdit(ctx, { command, group }) {
@@ -427,11 +442,11 @@ async function applyScenarioEdit(ctx, { command, group }) {
   }
   const own = JSON.parse(reply.text);
   return ctx.dispatch({
-    scenarioEdit: {
-      base: reply.base, patch: reply.patch, undo: reply.undo,
+    effects: editScenario.of({
+      base: reply.base, patch: reply.patch,
       ball: own.ball !== undefined ? reply.scenario.ball : null,
       opponents: reply.scenario.opponents,
-    },
+    }),
     annotations: { origin: 'edit', group },
   });
 }
@@ -461,15 +476,10 @@ export function moveBall(ctx, x, y, { group } = {}) {
 // Forgets the scenario's ball and opponents (the engine's default scenario again); one
 // undo step, which brings the text back as it was. It waits for the edits before it.
 export function resetScenario(ctx) {
-  let queue = scenarioQueues.get(ctx);
-  if (!queue) scenarioQueues.set(ctx, (queue = { tail: Promise.resolve(), waiting: null }));
-  const promise = queue.tail.then(() => {
+  return trackEdit(ctx, enqueueBarrier(ctx, 'scenario', () => {
     if (ctx.getState().scenario.text == null) return ctx.getState();
-    return ctx.dispatch({ scenarioEdit: { reset: true }, annotations: { origin: 'edit' } });
-  });
-  queue.waiting = null;
-  queue.tail = promise.catch(() => {});
-  return trackEdit(ctx, promise);
+    return ctx.dispatch({ effects: forgetScenario.of(null), annotations: { origin: 'edit' } });
+  }));
 }
 
 // Where a participant of a step is drawn (the server's geometry) and whether it may be dragged.

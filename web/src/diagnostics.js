@@ -2,6 +2,7 @@
 // highlights its text span, selects the step it is in and marks the item on the field.
 import { h, frameScheduler } from './dom.js';
 import { nodePathAtByte } from './model.js';
+import { setSelection, setHighlight } from './store.js';
 
 export function locateDiagnostic(state, diagnostic) {
   const path = diagnostic.span && state.model ? nodePathAtByte(state.model, diagnostic.span[0]) : null;
@@ -47,7 +48,7 @@ export function createDiagnosticsPanel(container, store, { reveal }) {
   function choose(d) {
     const st = store.getState();
     const { path, selection } = locateDiagnostic(st, d);
-    store.dispatch({ selection, set: { highlight: { span: d.span, path, code: d.code } } });
+    store.dispatch({ effects: [setSelection.of(selection), setHighlight.of({ span: d.span, path, code: d.code })] });
     if (d.span) reveal(d.span);
   }
 

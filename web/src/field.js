@@ -15,6 +15,7 @@ import {
 } from './commands.js';
 import { freeSpot, createPicker } from './placement.js';
 import { createArrowTool } from './arrow_tool.js';
+import { setSelection, setHighlight, setUi } from './store.js';
 
 // Runs `fn` one call at a time; a call made while one runs replaces any call waiting.
 // From the first call until the last one ends, the burst counts as an edit pending in
@@ -70,7 +71,7 @@ const ARROW_STYLE = { pass: 'arrow-pass', run: 'arrow-run', dribble: 'arrow-drib
 
 export function createFieldView(container, store, ctx, { getPreviewFrame } = {}) {
   const coords = h('span', { class: 'coords', 'aria-live': 'off' }, '');
-  const regionsToggle = h('input', { type: 'checkbox', id: 'toggle-regions', onchange: (e) => store.dispatch({ set: { ui: { showRegions: e.target.checked } } }) });
+  const regionsToggle = h('input', { type: 'checkbox', id: 'toggle-regions', onchange: (e) => store.dispatch({ effects: setUi.of({ showRegions: e.target.checked }) }) });
   const caption = h('span', { class: 'muted convention' }, '');
   const toolbar = h('div', { class: 'field-toolbar' },
     h('label', { class: 'toggle' }, regionsToggle, ' Named regions'), caption,
@@ -558,17 +559,16 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     if (kind === 'participant' || kind === 'region' || kind === 'handle') drag.ready = parsed();
     if (kind === 'participant') {
       drag.index = Number(target.dataset.index);
-      store.dispatch({ selection: { item: { type: 'participant', index: drag.index, step: stepIndex } },
-        highlight: null });
+      store.dispatch({ effects: [setSelection.of({ item: { type: 'participant', index: drag.index, step: stepIndex } }), setHighlight.of(null)] });
     } else if (kind === 'region' || kind === 'handle') {
       drag.path = JSON.parse(target.dataset.path);
       drag.handle = kind === 'handle' ? target.dataset.handle : 'body';
-      if (kind === 'region') store.dispatch({ selection: { item: { type: 'region', path: drag.path } } });
+      if (kind === 'region') store.dispatch({ effects: setSelection.of({ item: { type: 'region', path: drag.path } }) });
     } else if (kind === 'ball') {
-      store.dispatch({ selection: { item: { type: 'ball' } } });
+      store.dispatch({ effects: setSelection.of({ item: { type: 'ball' } }) });
     } else if (kind === 'opponent') {
       drag.index = Number(target.dataset.index);
-      store.dispatch({ selection: { item: { type: 'opponent', index: drag.index } } });
+      store.dispatch({ effects: setSelection.of({ item: { type: 'opponent', index: drag.index } }) });
     }
     try { svg.setPointerCapture(e.pointerId); } catch { /* synthetic pointer (benchmark) */ }
   });
@@ -618,15 +618,15 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     if (target.dataset.drag === 'participant') {
       const index = Number(target.dataset.index);
       if (st.selection.item?.type !== 'participant' || st.selection.item.index !== index) {
-        store.dispatch({ selection: { item: { type: 'participant', index, step: st.selection.step } } });
+        store.dispatch({ effects: setSelection.of({ item: { type: 'participant', index, step: st.selection.step } }) });
       }
     } else if (target.dataset.drag === 'region') {
       const path = JSON.parse(target.dataset.path);
-      if (!samePath(st.selection.item?.path, path)) store.dispatch({ selection: { item: { type: 'region', path } } });
-    } else if (target.dataset.drag === 'ball') store.dispatch({ selection: { item: { type: 'ball' } } });
+      if (!samePath(st.selection.item?.path, path)) store.dispatch({ effects: setSelection.of({ item: { type: 'region', path } }) });
+    } else if (target.dataset.drag === 'ball') store.dispatch({ effects: setSelection.of({ item: { type: 'ball' } }) });
     else if (target.dataset.drag === 'opponent') {
       const index = Number(target.dataset.index);
-      if (st.selection.item?.type !== 'opponent' || st.selection.item.index !== index) store.dispatch({ selection: { item: { type: 'opponent', index } } });
+      if (st.selection.item?.type !== 'opponent' || st.selection.item.index !== index) store.dispatch({ effects: setSelection.of({ item: { type: 'opponent', index } }) });
     }
   });
 
@@ -635,13 +635,13 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
   let nudges = Promise.resolve();
   svg.addEventListener('keydown', (e) => {
     const deltas = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
-    if (e.key === 'Escape') { store.dispatch({ selection: { item: null } }); return; }
+    if (e.key === 'Escape') { store.dispatch({ effects: setSelection.of({ item: null }) }); return; }
     const st = state();
     const item = st.selection.item;
     // Delete takes a selected opponent out of the scenario (one undo step).
     if ((e.key === 'Delete' || e.key === 'Backspace') && item?.type === 'opponent' && st.scenario.opponents[item.index]) {
       e.preventDefault();
-      store.dispatch({ selection: { item: null } });
+      store.dispatch({ effects: setSelection.of({ item: null }) });
       removeOpponent(ctx, item.index).catch((error) => reportEditError(ctx, error));
       return;
     }

@@ -1,7 +1,9 @@
 // File commands: open, new, duplicate, save, delete, and what to do when a file changed
 // on disk (a 409 on save, or a library event). Nothing the user typed is ever dropped
 // silently: a conflict keeps both versions until the user chooses.
-import { diffText } from './store.js';
+import {
+  diffText, setModel, setDiagnostics, setSelection, setScenario, setFile, setHighlight, setLibrary, setTarget, chooseField,
+} from './store.js';
 import { ApiError, isStrategyName } from './api.js';
 import { pendingSettled } from './commands.js';
 
@@ -11,11 +13,14 @@ function loadText(ctx, name, text, etag, { isNew = false, saveRefused = null, ke
   const st = ctx.getState();
   ctx.dispatch({
     changes: diffText(st.text, text),
-    model: null, modelVersion: -1, diagnostics: [],
+    effects: [
+      setModel.of({ model: null, modelVersion: -1 }), setDiagnostics.of([]),
+      setSelection.of({ setplay: 0, step: 0, transition: null, item: null }),
+      ...(keepHistory ? [] : [setScenario.of({ text: null, ball: null, opponents: [] })]),
+      setFile.of({ name, etag, savedText: isNew ? '' : text, conflict: null, status: isNew ? 'new' : 'opened', isNew, saveRefused }),
+      setHighlight.of(null),
+    ],
     resetHistory: !keepHistory,
-    selection: { setplay: 0, step: 0, transition: null, item: null },
-    ...(keepHistory ? {} : { scenario: { text: null, ball: null, opponents: [] } }),
-    set: { file: { name, etag, savedText: isNew ? '' : text, conflict: null, status: isNew ? 'new' : 'opened', isNew, saveRefused }, highlight: null },
     annotations: { origin: 'load', addToHistory: false },
   });
 }
@@ -25,7 +30,7 @@ export function startNewFile(ctx, name, text) {
   loadText(ctx, name, text, null, { isNew: true });
   // The template's coordinates are the default field's (issue 26: the reason was stale).
   const fallback = ctx.getState().profiles?.defaultProfile;
-  ctx.dispatch({ set: fallback ? { profileName: fallback, profileSource: 'default' } : { profileSource: 'default' } });
+  ctx.dispatch({ effects: chooseField(fallback, 'default') });
 }
 
 // The field a file is drawn on (docs/profiles.md): the scenario beside it names one;
@@ -50,7 +55,7 @@ export async function openFile(ctx, name, read = null) {
   const profile = chooseProfile(entry, ctx.profileMemory?.get(name), st.profiles?.profiles);
   // Without a reason of its own the file keeps the field shown, and says so: the last
   // file's reason would be stale (issue 26).
-  ctx.dispatch({ set: profile ? { profileName: profile.name, profileSource: profile.source } : { profileSource: 'default' } });
+  ctx.dispatch({ effects: profile ? chooseField(profile.name, profile.source) : chooseField(null, 'default') });
   return ctx.getState();
 }
 
@@ -58,7 +63,7 @@ export async function openFile(ctx, name, read = null) {
 export function setProfile(ctx, name) {
   const st = ctx.getState();
   if (st.file.name) ctx.profileMemory?.set(st.file.name, name);
-  ctx.dispatch({ set: { profileName: name, profileSource: 'choice' } });
+  ctx.dispatch({ effects: chooseField(name, 'choice') });
 }
 
 // The file a link names: `#file=NAME` (what the editor writes), or `?file=NAME`.
@@ -72,7 +77,7 @@ export function fileFromLocation(location) {
 
 export async function refreshLibrary(ctx, listed = null) {
   const files = listed || await ctx.api.listLibrary();
-  ctx.dispatch({ set: { library: { files } } });
+  ctx.dispatch({ effects: setLibrary.of({ files }) });
   return files;
 }
 
@@ -111,25 +116,25 @@ export async function saveFile(ctx, { overwrite = false } = {}) {
   if (st.file.isNew) {
     // POST refuses a name that exists meanwhile (409): nothing is overwritten.
     const result = await ctx.api.createFile(st.file.name, text);
-    ctx.dispatch({ set: { file: { name: result.name || st.file.name, etag: result.etag, savedText: text, conflict: null, status: 'saved', isNew: false } } });
+    ctx.dispatch({ effects: setFile.of({ name: result.name || st.file.name, etag: result.etag, savedText: text, conflict: null, status: 'saved', isNew: false }) });
     await refreshLibrary(ctx);
     return result;
   }
   const etag = overwrite ? (st.file.conflict?.etag || '*') : st.file.etag;
   try {
     const result = await ctx.api.saveFile(st.file.name, text, etag);
-    ctx.dispatch({ set: { file: { etag: result.etag, savedText: text, conflict: null, status: 'saved' } } });
+    ctx.dispatch({ effects: setFile.of({ etag: result.etag, savedText: text, conflict: null, status: 'saved' }) });
     return result;
   } catch (e) {
     if (e instanceof ApiError && e.status === 409) {
-      ctx.dispatch({ set: { file: { conflict: { reason: 'save', etag: e.body.etag || null, disk: null }, status: 'conflict' } } });
+      ctx.dispatch({ effects: setFile.of({ conflict: { reason: 'save', etag: e.body.etag || null, disk: null }, status: 'conflict' }) });
       await loadDiskVersion(ctx);
       return null;
     }
     if (e instanceof ApiError && e.status === 404) {
       // Deleted on disk meanwhile: create it again from what the user has.
       const result = await ctx.api.createFile(st.file.name, text);
-      ctx.dispatch({ set: { file: { etag: result.etag, savedText: text, conflict: null, status: 'saved' } } });
+      ctx.dispatch({ effects: setFile.of({ etag: result.etag, savedText: text, conflict: null, status: 'saved' }) });
       return result;
     }
     throw e;
@@ -151,7 +156,7 @@ export async function loadDiskVersion(ctx) {
   if (st.file.name !== name || !st.file.conflict) return null;
   const conflict = { ...st.file.conflict, disk, etag: disk.etag || st.file.conflict.etag };
   if (disk.deleted) conflict.reason = 'deleted';
-  ctx.dispatch({ set: { file: { conflict } } });
+  ctx.dispatch({ effects: setFile.of({ conflict }) });
   return disk;
 }
 
@@ -179,7 +184,7 @@ export async function resolveConflict(ctx, choice) {
     const disk = conflict?.disk && !conflict.disk.deleted ? conflict.disk : await ctx.api.readFile(st.file.name);
     ctx.dispatch({
       changes: diffText(st.text, disk.text),
-      set: { file: { etag: disk.etag, savedText: disk.text, conflict: null, status: 'reloaded' } },
+      effects: setFile.of({ etag: disk.etag, savedText: disk.text, conflict: null, status: 'reloaded' }),
       annotations: { origin: 'reload' },  // in the history: undo brings my text back
     });
     return ctx.getState();
@@ -203,7 +208,7 @@ export async function deleteFile(ctx, name) {
   const etag = st.file.name === name ? st.file.etag : undefined;
   await ctx.api.deleteFile(name, etag);
   if (st.file.name === name) {
-    ctx.dispatch({ set: { file: { name: null, etag: null, savedText: '', conflict: null, status: 'deleted' } } });
+    ctx.dispatch({ effects: setFile.of({ name: null, etag: null, savedText: '', conflict: null, status: 'deleted' }) });
   }
   return refreshLibrary(ctx);
 }
@@ -218,15 +223,15 @@ export async function onLibraryEvent(ctx, kind, data) {
     if (data.etag && data.etag === st.file.etag) return 'own';
     if (st.text === st.file.savedText) {
       await openFile(ctx, st.file.name);
-      ctx.dispatch({ set: { file: { status: 'reloaded' } } });
+      ctx.dispatch({ effects: setFile.of({ status: 'reloaded' }) });
       return 'reloaded';
     }
-    ctx.dispatch({ set: { file: { conflict: { reason: 'disk', etag: data.etag || null, disk: null }, status: 'conflict' } } });
+    ctx.dispatch({ effects: setFile.of({ conflict: { reason: 'disk', etag: data.etag || null, disk: null }, status: 'conflict' }) });
     await loadDiskVersion(ctx);
     return 'conflict';
   }
   if (kind === 'deleted') {
-    ctx.dispatch({ set: { file: { status: 'deleted on disk', conflict: { reason: 'deleted', etag: null, disk: { deleted: true } } } } });
+    ctx.dispatch({ effects: setFile.of({ status: 'deleted on disk', conflict: { reason: 'deleted', etag: null, disk: { deleted: true } } }) });
     return 'deleted';
   }
   return 'ignored';
@@ -245,7 +250,7 @@ export async function exportForLibrary(ctx, { download, notify }) {
     return result;
   } catch (e) {
     if (!(e instanceof ApiError) || e.status !== 422) throw e;
-    if (st.target !== 'fcportugal') ctx.dispatch({ set: { target: 'fcportugal' } });
+    if (st.target !== 'fcportugal') ctx.dispatch({ effects: setTarget.of('fcportugal') });
     const first = e.body?.diagnostics?.find((d) => d.severity === 'error');
     notify('Not exported: ' + (first ? `${first.line}:${first.column} ${first.message}` : e.message), 'bad');
     return null;

@@ -8,6 +8,7 @@ import { drawPitch as drawPitchOf, fieldPoint } from './pitch.js';
 import {
   isStrategyOpen, setHome, setAttraction, setRegionCorner, movePriority, createTargetsFetcher, handleValue,
 } from './strategy.js';
+import { setFormationView } from './store.js';
 
 const CORNERS = [['min', 'min'], ['max', 'min'], ['max', 'max'], ['min', 'max']];
 
@@ -50,7 +51,7 @@ export function createFormationEditor(container, store, ctx, { notify = () => {}
     status);
 
   const state = () => store.getState();
-  const setView = (fields) => store.dispatch({ set: { formationView: fields } });
+  const setView = (fields) => store.dispatch({ effects: setFormationView.of(fields) });
   const fetchTargets = coalesce(createTargetsFetcher(ctx));
   let drag = null;
   let dragCounter = 0;
@@ -206,7 +207,7 @@ export function createFormationEditor(container, store, ctx, { notify = () => {}
     if (!open) return;
     const fv = st.formationView, pv = prev.formationView;
     const opened = !isStrategyOpen(prev) || st.file.name !== prev.file.name;
-    if (opened) { pitchFor = null; store.dispatch({ set: { formationView: { view: null, error: null, selected: 0, formation: null, robots: null } } }); return; }
+    if (opened) { pitchFor = null; store.dispatch({ effects: setFormationView.of({ view: null, error: null, selected: 0, formation: null, robots: null }) }); return; }
     if (st.text !== fv.forText || fv.ball !== pv.ball || fv.formation !== pv.formation || fv.robots !== pv.robots) {
       if (st.text !== fv.forText || fv.ball !== fv.forBall || fv.robots !== pv.robots || (fv.formation !== pv.formation && fv.formation !== fv.view?.formation)) fetchTargets();
     }

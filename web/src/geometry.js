@@ -4,15 +4,9 @@
 // resolves no point or region itself.
 import { setAt } from './model.js';
 
-// The store change that goes with a model from a server reply: its geometry. The store
-// keeps it with the model, so that undo (which brings an older model back) brings that
-// model's geometry back too.
-export function geometryChange(_model, geometry) {
-  return geometry ? { geometry } : {};
-}
-
 // The geometry of the state's model; for a model the editor made itself (span-mapped
-// while typing) the last reply's, until the next parse.
+// while typing) the last reply's, until the next parse. The store keeps it with the model
+// (setModel), so that undo, which brings an older model back, brings its geometry too.
 export function geometryOf(state) {
   return state.geometry || null;
 }

@@ -6,6 +6,7 @@ import { playerLabel } from './model.js';
 import { spanToRange } from './utf8.js';
 import { addStep, removeStep, renumberSteps, addTransition, selectStep, reportEditError } from './commands.js';
 import { connectSteps, retargetTransition } from './authoring.js';
+import { setSelection } from './store.js';
 
 // Layers by breadth-first distance from the first step; unreachable steps go last.
 export function layoutSteps(steps) {
@@ -215,7 +216,7 @@ export function createStepGraph(container, store, ctx, { getPreviewFrame = () =>
       const { x, y } = place(i);
       step.transitions.forEach((t, k) => {
         const selected = i === st.selection.step && k === st.selection.transition;
-        const onclick = (e) => { e.stopPropagation(); store.dispatch({ selection: { step: i, transition: k, item: null } }); };
+        const onclick = (e) => { e.stopPropagation(); store.dispatch({ effects: setSelection.of({ step: i, transition: k, item: null }) }); };
         const targetIndex = t.kind === 'nextStep' ? steps.findIndex((x2) => x2.id === t.nextStep) : -1;
         const terminal = targetIndex < 0;
         const summary = conditionSummary(text, t.condition);

@@ -1,6 +1,7 @@
 // The help overlay (`?`): every key of keymap.js's table, the one web/README.md lists.
 import { h } from './dom.js';
 import { KEYS } from './keymap.js';
+import { setUi } from './store.js';
 
 const sentence = (what) => what[0].toUpperCase() + what.slice(1);
 
@@ -15,7 +16,7 @@ export function createHelp(container, store) {
   container.addEventListener('click', (e) => { if (e.target === container) toggle(false); });
   function toggle(force) {
     const show = force ?? !store.getState().ui.help;
-    store.dispatch({ set: { ui: { help: show } } });
+    store.dispatch({ effects: setUi.of({ help: show }) });
     container.hidden = !show;
     if (show) close.focus();
   }

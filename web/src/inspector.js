@@ -6,6 +6,7 @@ import { h, replaceChildrenKeepingFocus, fmt, idleScheduler } from './dom.js';
 import { getAt, playerLabel, roleNames } from './model.js';
 import { regionAt } from './geometry.js';
 import { commitEdit, removeNode, appendToList, renameRole, mirrorSetplay, reportEditError } from './commands.js';
+import { setSelection, setUi } from './store.js';
 
 const xy = (x, y) => ({ point: 'xy', x, y });
 
@@ -70,7 +71,7 @@ export function createInspector(container, store, ctx) {
   let setplayOpen = false;
   const root = h('div', { class: 'inspector', role: 'form', 'aria-label': 'Inspector' });
   container.append(root);
-  const commit = (path, value) => commitEdit(ctx, path, value).catch((e) => store.dispatch({ set: { ui: { message: 'Edit failed: ' + e.message } } }));
+  const commit = (path, value) => commitEdit(ctx, path, value).catch((e) => store.dispatch({ effects: setUi.of({ message: 'Edit failed: ' + e.message }) }));
   const keyOf = (path, extra = '') => JSON.stringify(path) + extra;
 
   function vocab(st) {
@@ -272,7 +273,7 @@ export function createInspector(container, store, ctx) {
         const where = !p.at ? 'no position' : c ? `${p.at.region === 'point' ? '' : p.at.region + ' '}${fmt(c.x)}, ${fmt(c.y)}` : p.at.region;
         const selected = st.selection.item?.type === 'participant' && st.selection.item.index === i;
         return h('li', { class: selected ? 'selected' : '' },
-          h('button', { class: 'link', onclick: () => store.dispatch({ selection: { item: { type: 'participant', index: i, step: path[3] } } }) }, playerLabel(p.player)),
+          h('button', { class: 'link', onclick: () => store.dispatch({ effects: setSelection.of({ item: { type: 'participant', index: i, step: path[3] } }) }) }, playerLabel(p.player)),
           h('span', { class: 'muted' }, where),
           h('button', { class: 'icon', title: 'Remove from this step', 'aria-label': `Remove ${playerLabel(p.player)} from this step`, onclick: () => removeNode(ctx, [...path, 'participants', i]) }, '×'));
       })),
@@ -360,7 +361,7 @@ export function createInspector(container, store, ctx) {
       if (t) parts.push(transitionEditor([...spath, 'transitions', st.selection.transition], t, setplay.steps, st, roles));
       else if (step.transitions.length) {
         parts.push(h('section', { class: 'card' }, h('h3', {}, 'Transitions'),
-          step.transitions.map((tr, k) => h('button', { class: 'link block', onclick: () => store.dispatch({ selection: { transition: k } }) },
+          step.transitions.map((tr, k) => h('button', { class: 'link block', onclick: () => store.dispatch({ effects: setSelection.of({ transition: k }) }) },
             tr.kind === 'nextStep' ? `→ step ${tr.nextStep}` : tr.kind, tr.condition ? h('span', { class: 'muted' }, ` when ${tr.condition.cond}`) : null))));
       }
     }

@@ -8,6 +8,7 @@
 // whatever a preview request must carry.
 import { h } from './dom.js';
 import { isStrategyName } from './api.js';
+import { setUi, setLiveResult } from './store.js';
 
 // The estimate's time budget on the server, ms. Edits in quick succession (a drag's
 // frames, key repeat) get a short one, so that each answer lands before the next frame,
@@ -45,8 +46,8 @@ export function createLive(container, store, api, { previewRequest }) {
   let settle = null;
 
   function setLive(on) {
-    store.dispatch({ set: { ui: { live: on } } });
-    if (!on) { sent++; controller?.abort(); clearTimeout(settle); store.dispatch({ set: { live: null } }); }
+    store.dispatch({ effects: setUi.of({ live: on }) });
+    if (!on) { sent++; controller?.abort(); clearTimeout(settle); store.dispatch({ effects: setLiveResult.of(null) }); }
     else run();
   }
 
@@ -86,7 +87,7 @@ export function createLive(container, store, api, { previewRequest }) {
       if (e.status === 409 && e.body?.superseded) return;
       if (e.name === 'AbortError') return;
       badge.classList.remove('pending');
-      store.dispatch({ set: { live: { error: e.message, result: null, version } } });
+      store.dispatch({ effects: setLiveResult.of({ error: e.message, result: null, version }) });
       return;
     }
     if (id !== sent) return;
@@ -94,7 +95,7 @@ export function createLive(container, store, api, { previewRequest }) {
     const now = store.getState();
     // An answer for a text or scenario that is no longer shown would draw the wrong paths.
     if (now.version !== version || now.scenario !== scenario) return;
-    store.dispatch({ set: { live: { error: null, result, version, ms: performance.now() - began } } });
+    store.dispatch({ effects: setLiveResult.of({ error: null, result, version, ms: performance.now() - began }) });
   }
 
   function render(st) {

@@ -1,7 +1,8 @@
 // Wires the editor: one store, the API client, the parse sync, and the views. Views
 // render from the store and send commands; they never call each other.
 import { h, downloadText } from './dom.js';
-import { createStore, initialState, isDirty } from './store.js';
+import * as effects from './store.js';
+import { createStore, initialState, isDirty, setSelection, setUi, setTarget, setProfiles, setProfileName, chooseField } from './store.js';
 import { createApi, normalizeProfiles } from './api.js';
 import { startParseSync } from './sync.js';
 import { undo, redo, selectStep, hasPendingEdits } from './commands.js';
@@ -83,8 +84,9 @@ async function main() {
   const store = createStore(initialState());
   const sync = startParseSync(store, api, { onError: (e) => notify('Parse failed: ' + e.message, 'bad') });
   const ctx = { getState: store.getState, dispatch: store.dispatch, api, flushParse: () => sync.flush(), profileMemory: profileMemory() };
-  // For tests and the benchmark; `pendingEdits()`: an edit is still waiting for the engine.
-  window.setplayEditor = { store, ctx, api, sync, pendingEdits: () => hasPendingEdits(ctx) };
+  // For tests and the benchmark: `effects`, the store's effects (store.js); `pendingEdits()`:
+  // an edit is still waiting for the engine.
+  window.setplayEditor = { store, ctx, api, sync, effects, pendingEdits: () => hasPendingEdits(ctx) };
 
   let toastTimer = null;
   function notify(message, kind = 'ok') {
@@ -98,7 +100,7 @@ async function main() {
   const player = createPreviewPlayer($('preview'), store, api, {
     onProfile: (name) => {
       if (!store.getState().profiles?.profiles.has(name)) return;
-      store.dispatch({ set: { profileName: name, profileSource: 'scenario' } });
+      store.dispatch({ effects: chooseField(name, 'scenario') });
     },
   });
   createFieldView($('field'), store, ctx, { getPreviewFrame: player.getFrame });
@@ -120,7 +122,7 @@ async function main() {
       const st = store.getState();
       const path = st.model ? nodePathAtByte(st.model, byte) : null;
       if (path && path[2] === 'steps' && typeof path[3] === 'number' && (path[3] !== st.selection.step || path[1] !== st.selection.setplay)) {
-        store.dispatch({ selection: { setplay: path[1], step: path[3], transition: path[4] === 'transitions' ? path[5] : null, item: null } });
+        store.dispatch({ effects: setSelection.of({ setplay: path[1], step: path[3], transition: path[4] === 'transitions' ? path[5] : null, item: null }) });
       }
     },
   });
@@ -169,7 +171,7 @@ async function main() {
     $('profile-source').textContent = PROFILE_SOURCE[st.profileSource] || '';
     if (st.profileName !== prev.profileName) sync.refresh();
   });
-  $('target').onchange = (e) => store.dispatch({ set: { target: e.target.value } });
+  $('target').onchange = (e) => store.dispatch({ effects: setTarget.of(e.target.value) });
   $('btn-export').onclick = () => exportForLibrary(ctx, { download: downloadText, notify }).catch((e) => notify('Export: ' + e.message, 'bad'));
   store.subscribe((st, prev) => { if (st.target !== prev.target) { $('target').value = st.target; sync.refresh(); } });
   const menuAction = (fn, done) => async () => {
@@ -203,7 +205,7 @@ async function main() {
     focusText: () => text.focus(),
     focusProblems: () => $('diagnostics').querySelector('.diag')?.focus(),
     focusInspector: () => $('inspector').querySelector('input, select, textarea, button')?.focus(),
-    regions: (st) => store.dispatch({ set: { ui: { showRegions: !st.ui.showRegions } } }),
+    regions: (st) => store.dispatch({ effects: setUi.of({ showRegions: !st.ui.showRegions }) }),
     live: () => player.setLive(!store.getState().ui.live),
     preview: () => player.run(),
     playPause: () => player.togglePlay(),
@@ -241,7 +243,7 @@ async function main() {
     api.profiles(), api.listLibrary(), wanted ? api.readFile(wanted) : Promise.resolve(null)]);
   if (vocabulary.status === 'fulfilled') {
     const profiles = normalizeProfiles(vocabulary.value);
-    store.dispatch({ set: { profiles, profileName: profiles.defaultProfile } });
+    store.dispatch({ effects: [setProfiles.of(profiles), setProfileName.of(profiles.defaultProfile)] });
     $('profile').replaceChildren(...[...profiles.profiles.keys()].map((n) => h('option', { value: n, selected: n === profiles.defaultProfile }, n)));
   } else {
     notify('Cannot reach the server: ' + vocabulary.reason.message, 'bad');

@@ -7,6 +7,7 @@ import { TraceBuffer, describeEvent, eventName, truthBands, conditionAt } from '
 import { previewScenario } from './commands.js';
 import { conditionSummary } from './graph.js';
 import { createLive } from './live.js';
+import { setPreview } from './store.js';
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4];
 
@@ -95,7 +96,7 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
   }
 
   function publish(extra = {}) {
-    store.dispatch({ set: { preview: { active: !!trace && trace.frames.length > 0, cursor: Math.floor(cursor), frames: trace ? trace.frames.length : 0, ...extra } } });
+    store.dispatch({ effects: setPreview.of({ active: !!trace && trace.frames.length > 0, cursor: Math.floor(cursor), frames: trace ? trace.frames.length : 0, ...extra }) });
   }
 
   // `trial` (from the Evaluate panel): {trial, seed, setplay, libraryScenario?}, one
@@ -163,7 +164,7 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
     runId++;
     if (source) { source.close(); source = null; }
     playing = false;
-    if (republish) { trace = trace || null; store.dispatch({ set: { preview: { active: false } } }); renderControls(); }
+    if (republish) { trace = trace || null; store.dispatch({ effects: setPreview.of({ active: false }) }); renderControls(); }
   }
 
   function togglePlay() {
@@ -355,7 +356,7 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
     close(false);
     trace = null;
     cursor = 0;
-    store.dispatch({ set: { preview: { active: false, frames: 0 } } });
+    store.dispatch({ effects: setPreview.of({ active: false, frames: 0 }) });
     strip.replaceChildren();
     log.replaceChildren();
     status.replaceChildren(h('span', { class: 'muted' }, 'Run the preview to watch the setplay execute.'));

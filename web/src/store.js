@@ -69,7 +69,7 @@ export const setGeometry = StateEffect.define();
 // The engine's answer to a scenario command: {base, patch, undo, ball, opponents}.
 export const editScenario = StateEffect.define();
 // The scenario forgotten (the engine's default scenario again), as an edit.
-export const resetScenario = StateEffect.define();
+export const forgetScenario = StateEffect.define();
 // The whole scenario {text, ball, opponents}: a load, undo, redo.
 export const setScenario = StateEffect.define();
 // Part of the selection {setplay, step, transition, item}.
@@ -111,6 +111,8 @@ const parts = {
   ui: definePart({ showRegions: false, help: false, message: null, live: true }, { merge: true }),
   live: definePart(null),                // the live preview's last answer (live.js): {result, version, error, ms}
   preview: definePart(null, { merge: true }),  // the preview player's frame (preview.js): {active, cursor, frames, ...}
+  // The queues that put edits in order (commands.js, strategy.js): {scenario, strategy, history}.
+  queues: definePart({ scenario: null, strategy: null, history: null }, { merge: true }),
 };
 
 export const setDiagnostics = parts.diagnostics.effect;
@@ -124,8 +126,11 @@ export const setFile = parts.file.effect;
 export const setLibrary = parts.library.effect;
 export const setFormationView = parts.formationView.effect;
 export const setUi = parts.ui.effect;
-export const setLive = parts.live.effect;
+export const setLiveResult = parts.live.effect;
 export const setPreview = parts.preview.effect;
+export const setQueue = parts.queues.effect;
+export const diagnosticsField = parts.diagnostics.field;
+export const highlightField = parts.highlight.field;
 
 // The field chosen and why: both effects at once.
 export const chooseField = (profileName, profileSource) =>
@@ -171,11 +176,26 @@ const scenarioField = StateField.define({
         const from = v.text ?? e.value.base;
         if (from == null) throw new Error('a scenario patch without a text to apply it to');
         v = { text: applyBytePatch(from, e.value.patch), ball: e.value.ball ?? null, opponents: e.value.opponents || [] };
-      } else if (e.is(resetScenario)) {
+      } else if (e.is(forgetScenario)) {
         v = noScenario();
       } else if (e.is(setScenario)) {
         v = e.value;
       }
+    }
+    return v;
+  },
+});
+
+// The edits on their way to the engine (promises; commands.js trackEdit): undo, redo and
+// save wait for them.
+export const addPending = StateEffect.define();
+export const settlePending = StateEffect.define();
+const pendingField = StateField.define({
+  create: () => [],
+  update(v, tr) {
+    for (const e of tr.effects) {
+      if (e.is(addPending)) v = [...v, e.value];
+      else if (e.is(settlePending)) v = v.filter((p) => p !== e.value);
     }
     return v;
   },
@@ -193,7 +213,7 @@ export function metaOf(tr) {
   return { origin: 'edit' };
 }
 
-const changesScenario = (tr) => tr.effects.some((e) => e.is(editScenario) || e.is(resetScenario) || (e.is(setScenario) && fromHistory(tr)));
+const changesScenario = (tr) => tr.effects.some((e) => e.is(editScenario) || e.is(forgetScenario) || (e.is(setScenario) && fromHistory(tr)));
 
 // The last undo step: which document it changed, its group and when, so that the next
 // transaction of the same group joins it. Undo and redo end it.
@@ -243,7 +263,7 @@ export const viewSlot = new Compartment();
 // The state as plain values (what getState() returns), with `overrides`: the start of a
 // store, or a state for the pure functions that read one.
 export function initialState(overrides = {}) {
-  const base = { text: '', version: 0, model: null, modelVersion: -1, geometry: null, selection: noSelection(), scenario: noScenario() };
+  const base = { text: '', version: 0, model: null, modelVersion: -1, geometry: null, selection: noSelection(), scenario: noScenario(), pending: [] };
   for (const [key, part] of Object.entries(parts)) base[key] = part.initial;
   return { ...base, undoDepth: 0, redoDepth: 0, ...overrides };
 }
@@ -255,6 +275,7 @@ function createEditorState(init) {
       modelField.init(() => ({ version: init.version, model: init.model, modelVersion: init.modelVersion, geometry: init.geometry ?? null })),
       selectionField.init(() => init.selection),
       scenarioField.init(() => init.scenario),
+      pendingField.init(() => init.pending || []),
       ...Object.entries(parts).map(([key, part]) => part.field.init(() => init[key])),
       tailField, inverse, historySlot.of(historyExtension), viewSlot.of([]),
     ],
@@ -268,7 +289,7 @@ function snapshotOf(state, prev) {
   const st = {
     text: prev && prev.editorState.doc === state.doc ? prev.text : state.doc.toString(),
     version: m.version, model: m.model, modelVersion: m.modelVersion, geometry: m.geometry,
-    selection: state.field(selectionField), scenario: state.field(scenarioField),
+    selection: state.field(selectionField), scenario: state.field(scenarioField), pending: state.field(pendingField),
     undoDepth: undoDepth(state), redoDepth: redoDepth(state),
   };
   for (const [key, part] of Object.entries(parts)) st[key] = state.field(part.field);
@@ -278,41 +299,26 @@ function snapshotOf(state, prev) {
 
 // ---------------------------------------------------------------------------- store
 // dispatch(spec): {changes, effects, annotations: {origin, group, mergeWithin, parsed,
-// predicted, addToHistory}, resetHistory} or {undo: true} / {redo: true}. It returns the
-// new state (getState()). Subscribers get (state, previous, {annotations, changes, transaction}).
+// predicted, addToHistory}, resetHistory, textSelection, scrollIntoView}, or {undo: true}
+// or {redo: true}; it returns the new state (getState()). Subscribers get (state,
+// previous, {annotations, changes, transaction}).
 export function createStore(init = initialState(), { now = null } = {}) {
   let current = createEditorState(init);
   let snapshot = snapshotOf(current, null);
   let view = null;
   const listeners = new Set();
 
-  // The patch form of a transaction ({model, selection, set: {...}}), as effects.
-  function legacyEffects(spec) {
-    const effects = [];
-    if ('model' in spec) effects.push(setModel.of({ model: spec.model, modelVersion: spec.modelVersion }));
-    if ('diagnostics' in spec) effects.push(setDiagnostics.of(spec.diagnostics));
-    if (spec.selection) effects.push(setSelection.of(spec.selection));
-    if (spec.scenarioEdit) effects.push(spec.scenarioEdit.reset ? resetScenario.of(null) : editScenario.of(spec.scenarioEdit));
-    if (spec.scenario) effects.push(setScenario.of(spec.scenario));
-    for (const [key, value] of Object.entries(spec.set || {})) {
-      if (key === 'geometry') effects.push(setGeometry.of(value));
-      else if (key === 'scenario') effects.push(setScenario.of({ ...current.field(scenarioField), ...value }));
-      else if (key === 'selection') effects.push(setSelection.of(value));
-      else if (parts[key]) effects.push(parts[key].effect.of(value));
-      else throw new Error('no such part of the state: ' + key);
-    }
-    return effects;
-  }
-
+  const KEYS = new Set(['changes', 'effects', 'annotations', 'resetHistory', 'textSelection', 'scrollIntoView']);
   function specOf(spec) {
     const a = spec.annotations || {};
     const meta = { origin: 'edit', ...a };
     delete meta.addToHistory;
-    const effects = [...(spec.effects ? [].concat(spec.effects) : []), ...legacyEffects(spec)];
+    for (const key of Object.keys(spec)) if (!KEYS.has(key)) throw new Error(`not a transaction of the store: ${key}`);
+    const effects = spec.effects ? [].concat(spec.effects) : [];
     let addToHistory = a.addToHistory !== false;
     // A scenario edit that goes on with the last undo step's group joins it: it stays out
     // of the history, whose step gives back the scenario from before the group.
-    if (addToHistory && meta.group && effects.some((e) => e.is(editScenario) || e.is(resetScenario))) {
+    if (addToHistory && meta.group && effects.some((e) => e.is(editScenario) || e.is(forgetScenario))) {
       const tail = current.field(tailField);
       const time = now ? now() : Date.now();
       if (tail && tail.doc === 'scenario' && tail.group === meta.group && (meta.mergeWithin == null || time - tail.time <= meta.mergeWithin)) addToHistory = false;
@@ -322,6 +328,9 @@ export function createStore(init = initialState(), { now = null } = {}) {
     if (now) annotations.push(Transaction.time.of(now()));
     const out = { effects, annotations };
     if (spec.changes && spec.changes.length) out.changes = normalizeChanges(spec.changes);
+    // The text pane's cursor and whether to scroll to it.
+    if (spec.textSelection) out.selection = spec.textSelection;
+    if (spec.scrollIntoView) out.scrollIntoView = true;
     return out;
   }
 
@@ -349,7 +358,7 @@ export function createStore(init = initialState(), { now = null } = {}) {
       return tr ? apply([tr], infoOf(tr)) : snapshot;
     }
     const tr = current.update(specOf(spec));
-    if (!spec.resetHistory && !spec.history) return apply([tr], infoOf(tr));
+    if (!spec.resetHistory) return apply([tr], infoOf(tr));
     // A new history: CodeMirror's starts empty when it is configured anew.
     const cleared = tr.state.update({ effects: [historySlot.reconfigure([]), clearTail.of(null)], annotations: Transaction.addToHistory.of(false) });
     const fresh = cleared.state.update({ effects: historySlot.reconfigure(historyExtension), annotations: Transaction.addToHistory.of(false) });

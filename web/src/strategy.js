@@ -3,41 +3,26 @@
 // patch (written in C++, only the changed values) enters the store as one change, so
 // saving, conflicts and undo are those of any library file. The targets drawn for a ball
 // position come from POST /api/strategy/targets (team/), never from JavaScript.
-import { patchToChange } from './commands.js';
+import { patchToChange, enqueue } from './commands.js';
 import { isStrategyName } from './api.js';
+import { setFormationView } from './store.js';
 
 export { isStrategyName };
 
 export const isStrategyOpen = (state) => isStrategyName(state.file?.name);
 
-// Edits go one at a time, each on the text the previous one left; a move still waiting
-// for its turn is replaced by a newer move of the same handle, so a drag sends only its
-// latest position (the mouse moves every 16 ms; the server answers in about 1 ms).
-const queues = new WeakMap();
-
+// Edits go one at a time, each on the text the previous one left (the store's strategy
+// queue); a move still waiting for its turn is replaced by a newer move of the same
+// handle, so a drag sends only its latest position (the mouse moves every 16 ms; the
+// server answers in about 1 ms).
 function sameHandle(a, b) {
   return a.type === b.type && a.formation === b.formation && a.positioning === b.positioning &&
     JSON.stringify(a.corner) === JSON.stringify(b.corner) && a.type !== 'movePriority';
 }
 
 export function runStrategyEdit(ctx, command, { group } = {}) {
-  let queue = queues.get(ctx);
-  if (!queue) {
-    queue = { tail: Promise.resolve(), waiting: null };
-    queues.set(ctx, queue);
-  }
-  if (queue.waiting && sameHandle(queue.waiting.command, command)) {
-    queue.waiting.command = command;
-    return queue.waiting.promise;
-  }
-  const entry = { command, promise: null };
-  entry.promise = queue.tail.then(() => {
-    if (queue.waiting === entry) queue.waiting = null;
-    return applyStrategyEdit(ctx, entry.command, group);
-  });
-  queue.waiting = entry;
-  queue.tail = entry.promise.catch(() => {});
-  return entry.promise;
+  return enqueue(ctx, 'strategy', { command, group }, (a, b) => sameHandle(a.command, b.command),
+    (request) => applyStrategyEdit(ctx, request.command, request.group));
 }
 
 async function applyStrategyEdit(ctx, command, group) {
@@ -115,11 +100,11 @@ export function createTargetsFetcher(ctx) {
         formation: fv.formation || undefined, robots: robotsAtHomes(fv.view, fv.robots),
       });
       if (id !== latest) return null;
-      ctx.dispatch({ set: { formationView: { view: reply, formation: reply.formation, error: null, forText: st.text, forBall: fv.ball } } });
+      ctx.dispatch({ effects: setFormationView.of({ view: reply, formation: reply.formation, error: null, forText: st.text, forBall: fv.ball }) });
       return reply;
     } catch (e) {
       if (id !== latest) return null;
-      ctx.dispatch({ set: { formationView: { error: e.body?.path ? `${e.message}` : e.message, forText: st.text } } });
+      ctx.dispatch({ effects: setFormationView.of({ error: e.body?.path ? `${e.message}` : e.message, forText: st.text }) });
       return null;
     }
   };

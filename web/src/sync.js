@@ -3,7 +3,7 @@
 // applied only if the text has not changed since, and never enters the undo history.
 // The reply's geometry (core's resolution of the points and regions the field draws)
 // comes with the model; a new scenario ball asks for it again.
-import { geometryChange } from './geometry.js';
+import { setModel, setDiagnostics, setParsePending } from './store.js';
 import { isStrategyName } from './api.js';
 
 export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, onError } = {}) {
@@ -23,10 +23,11 @@ export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, o
       (result) => {
         if (store.getState().version !== version) return;
         store.dispatch({
-          model: result.document,
-          modelVersion: version,
-          diagnostics: result.diagnostics || [],
-          set: { parsePending: false, ...geometryChange(result.document, result.geometry) },
+          effects: [
+            setModel.of({ model: result.document, modelVersion: version, geometry: result.geometry || undefined }),
+            setDiagnostics.of(result.diagnostics || []),
+            setParsePending.of(false),
+          ],
           annotations: { origin: 'server', addToHistory: false },
         });
       },
@@ -45,7 +46,7 @@ export function startParseSync(store, api, { inputDelay = 150, editDelay = 40, o
   function schedule(delay) {
     if (timer) clearTimeout(timer);
     timer = setTimeout(run, delay);
-    if (!store.getState().parsePending) store.dispatch({ set: { parsePending: true } });
+    if (!store.getState().parsePending) store.dispatch({ effects: setParsePending.of(true), annotations: { addToHistory: false } });
   }
 
   const unsubscribe = store.subscribe((state, prev, tr) => {

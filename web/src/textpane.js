@@ -1,7 +1,9 @@
-// The text pane: CodeMirror 6 over the store's text. Typing dispatches store
-// transactions (origin "input"); text changes from elsewhere (graphical edits, undo,
-// server, loads) are applied to the editor without echoing back. Undo is the store's.
-import { EditorState, EditorSelection, StateEffect, StateField, Annotation, Prec, Compartment } from '@codemirror/state';
+// The text pane: a CodeMirror 6 view of the store's own EditorState (store.js). Its
+// transactions (typing, cursor moves) go to the store, and every store transaction comes
+// back to it, so there is one text and nothing to keep in step by hand. The diagnostics'
+// underlines are drawn from the store's diagnostics and highlight fields; an edit made
+// elsewhere (a drag, undo, redo) is scrolled into sight and lit for a moment.
+import { EditorState, EditorSelection, StateEffect, StateField, Prec, Compartment } from '@codemirror/state';
 import {
   EditorView, keymap, lineNumbers, highlightActiveLine, highlightActiveLineGutter,
   drawSelection, Decoration,
@@ -12,31 +14,72 @@ import { searchKeymap, highlightSelectionMatches } from '@codemirror/search';
 import { setplayLanguage, setplayHighlight } from './language.js';
 import { offsetMap } from './utf8.js';
 import { nodePathAtByte } from './model.js';
-import { diffText } from './store.js';
+import { viewSlot, diagnosticsField, highlightField, editMeta, metaOf } from './store.js';
 import { h } from './dom.js';
 
-const fromStore = Annotation.define();
-const setMarks = StateEffect.define();
-
-// Decorations replaced wholesale by `effect` and mapped through text changes otherwise.
-function decorationField(effect) {
-  return StateField.define({
-    create: () => Decoration.none,
-    update(marks, tr) {
-      for (const e of tr.effects) if (e.is(effect)) return e.value;
-      return marks.map(tr.changes);
-    },
-    provide: (f) => EditorView.decorations.from(f),
-  });
+// Diagnostic underlines and the highlighted span, built from the store's fields when they
+// change and mapped through text changes otherwise (a highlight goes with its text).
+function buildMarks(state) {
+  const text = state.doc.toString();
+  const map = offsetMap(text);
+  const len = text.length;
+  const ranges = [];
+  for (const d of state.field(diagnosticsField)) {
+    if (!d.span) continue;
+    let from = Math.min(len, map.toIndex(d.span[0])), to = Math.min(len, map.toIndex(d.span[1]));
+    if (to <= from) { to = Math.min(len, from + 1); if (to <= from) { from = Math.max(0, from - 1); } }
+    if (to > from) ranges.push(Decoration.mark({ class: d.severity === 'warning' ? 'cm-diag-warning' : 'cm-diag-error' }).range(from, to));
+  }
+  const highlight = state.field(highlightField);
+  if (highlight && highlight.span) {
+    const from = Math.min(len, map.toIndex(highlight.span[0])), to = Math.min(len, map.toIndex(highlight.span[1]));
+    if (to > from) ranges.push(Decoration.mark({ class: 'cm-highlight-span' }).range(from, to));
+  }
+  return Decoration.set(ranges, true);
 }
+const marksField = StateField.define({
+  create: buildMarks,
+  update(marks, tr) {
+    const diagnostics = tr.state.field(diagnosticsField) !== tr.startState.field(diagnosticsField);
+    const highlight = tr.state.field(highlightField) !== tr.startState.field(highlightField);
+    if (tr.docChanged && !diagnostics) {
+      const mapped = marks.map(tr.changes);
+      return highlight ? mapped.update({ filter: (_f, _t, deco) => deco.spec.class !== 'cm-highlight-span' }) : mapped;
+    }
+    return diagnostics || highlight ? buildMarks(tr.state) : marks;
+  },
+  provide: (f) => EditorView.decorations.from(f),
+});
 
-// Diagnostic underlines and the highlighted span.
-const marksField = decorationField(setMarks);
-
-// The span the last graphical edit (or undo) rewrote, lit for a moment so the eye finds
-// it after a drag on the field.
+// The span a graphical edit (or undo) rewrote, lit for a moment so the eye finds it after
+// a drag on the field; cleared by `setFlash`.
 const setFlash = StateEffect.define();
-const flashField = decorationField(setFlash);
+const SHOWN = new Set(['edit', 'undo', 'redo']);
+const shownEdit = (tr) => tr.docChanged && SHOWN.has(metaOf(tr).origin);
+function changedRange(tr) {
+  let from = Infinity, to = -Infinity;
+  tr.changes.iterChangedRanges((_fa, _ta, fromB, toB) => { from = Math.min(from, fromB); to = Math.max(to, toB); });
+  return { from, to };
+}
+const flashField = StateField.define({
+  create: () => Decoration.none,
+  update(marks, tr) {
+    for (const e of tr.effects) if (e.is(setFlash)) return Decoration.none;
+    if (!shownEdit(tr)) return marks.map(tr.changes);
+    const { from, to } = changedRange(tr);
+    return to > from ? Decoration.set([Decoration.mark({ class: 'cm-edit-flash' }).range(from, to)]) : Decoration.none;
+  },
+  provide: (f) => EditorView.decorations.from(f),
+});
+// The edit comes into sight with it: from the line's start to the change's end, both
+// when they fit, else the change (CodeMirror keeps a range's head in view); Wrap stays as
+// it is (issue 26, F11).
+const scrollToEdit = EditorState.transactionExtender.of((tr) => {
+  if (!shownEdit(tr)) return null;
+  const { from, to } = changedRange(tr);
+  const lineStart = tr.newDoc.lineAt(from).from;
+  return { effects: EditorView.scrollIntoView(EditorSelection.range(lineStart, Math.max(to, from)), { y: 'nearest', yMargin: 40, xMargin: 24 }) };
+});
 const FLASH_MS = 1200;
 const WRAP_KEY = 'setplay.textWrap';
 
@@ -78,127 +121,40 @@ export function createTextPane(parent, store, { onUndo, onRedo, onSave, onCursor
     { key: 'Mod-y', run: () => { onRedo(); return true; }, preventDefault: true },
     { key: 'Mod-s', run: () => { onSave(); return true; }, preventDefault: true },
   ]));
+  // The user moved the cursor (not an edit, an undo or a reveal from elsewhere).
   const listener = EditorView.updateListener.of((update) => {
-    if (update.docChanged && !update.transactions.some((t) => t.annotation(fromStore))) {
-      const changes = [];
-      update.changes.iterChanges((fromA, toA, _fromB, _toB, inserted) => {
-        changes.push({ from: fromA, to: toA, insert: inserted.toString() });
-      });
-      store.dispatch({ changes, annotations: { origin: 'input', group: 'typing', mergeWithin: 1000 } });
-    }
-    if (update.selectionSet && !update.transactions.some((t) => t.annotation(fromStore)) && onCursor) {
-      const head = update.state.selection.main.head;
-      const byte = offsetMap(update.state.doc.toString()).toByte(head);
-      queueMicrotask(() => onCursor(byte));
-    }
+    if (!onCursor || !update.selectionSet) return;
+    if (update.transactions.some((t) => t.annotation(editMeta) || t.isUserEvent('undo') || t.isUserEvent('redo'))) return;
+    const head = update.state.selection.main.head;
+    const byte = offsetMap(update.state.doc.toString()).toByte(head);
+    queueMicrotask(() => onCursor(byte));
   });
-  view = new EditorView({
-    parent,
-    state: EditorState.create({
-      doc: store.getState().text,
-      extensions: [
-        keys, lineNumbers(), highlightActiveLineGutter(), highlightActiveLine(), drawSelection(),
-        bracketMatching(), indentOnInput(), highlightSelectionMatches(),
-        keymap.of([...searchKeymap, ...defaultKeymap, indentWithTab]),
-        setplayLanguage, setplayHighlight, marksField, flashField, theme, listener,
-        wrapping.of(wrap ? EditorView.lineWrapping : []),
-        EditorView.contentAttributes.of({ 'aria-label': 'Setplay text', 'aria-multiline': 'true' }),
-        EditorState.tabSize.of(2),
-      ],
-    }),
+  store.dispatch({
+    effects: viewSlot.reconfigure([
+      keys, lineNumbers(), highlightActiveLineGutter(), highlightActiveLine(), drawSelection(),
+      bracketMatching(), indentOnInput(), highlightSelectionMatches(),
+      keymap.of([...searchKeymap, ...defaultKeymap, indentWithTab]),
+      setplayLanguage, setplayHighlight, marksField, flashField, scrollToEdit, theme, listener,
+      wrapping.of(wrap ? EditorView.lineWrapping : []),
+      EditorView.contentAttributes.of({ 'aria-label': 'Setplay text', 'aria-multiline': 'true' }),
+      EditorState.tabSize.of(2),
+    ]),
+    annotations: { origin: 'view', addToHistory: false },
   });
+  view = new EditorView({ parent, state: store.editorState, dispatchTransactions: (trs) => store.applyTransactions(trs) });
+  store.attachView(view);
 
-  // Marks are rebuilt when diagnostics or the highlight change; text edits map them.
-  let lastDiagnostics = null, lastHighlight = null;
-  function syncMarks(state) {
-    if (state.diagnostics === lastDiagnostics && state.highlight === lastHighlight) return;
-    if (view.state.doc.length !== state.text.length) return; // not in step yet; the next call will be
-    lastDiagnostics = state.diagnostics; lastHighlight = state.highlight;
-    const map = offsetMap(state.text);
-    const len = state.text.length;
-    const ranges = [];
-    for (const d of state.diagnostics) {
-      if (!d.span) continue;
-      let from = map.toIndex(d.span[0]), to = map.toIndex(d.span[1]);
-      if (to <= from) { to = Math.min(len, from + 1); if (to <= from) { from = Math.max(0, from - 1); } }
-      if (to > from) ranges.push(Decoration.mark({ class: d.severity === 'warning' ? 'cm-diag-warning' : 'cm-diag-error' }).range(from, to));
-    }
-    if (state.highlight && state.highlight.span) {
-      const from = map.toIndex(state.highlight.span[0]), to = map.toIndex(state.highlight.span[1]);
-      if (to > from) ranges.push(Decoration.mark({ class: 'cm-highlight-span' }).range(from, to));
-    }
-    ranges.sort((a, b) => a.from - b.from || a.to - b.to);
-    view.dispatch({ effects: setMarks.of(Decoration.set(ranges, true)), annotations: fromStore.of(true) });
-  }
-
-  // Scrolls a graphical edit's text into sight and lights it briefly. `changes` are in
-  // the editor's text before the edit (the store's form); the lit range is after it.
+  // The flash goes after a while; a change scrolled into sight sideways lets the lines'
+  // starts come back once seen, unless the user works in the text (then the cursor decides).
   let flashTimer = null;
-  function showEdit(changes) {
-    if (!changes.length) return;
-    let shift = 0, from = Infinity, to = -Infinity;
-    for (const c of changes) {
-      from = Math.min(from, c.from + shift);
-      to = Math.max(to, c.from + shift + c.insert.length);
-      shift += c.insert.length - (c.to - c.from);
-    }
-    const length = view.state.doc.length;
-    from = Math.min(from, length);
-    to = Math.min(Math.max(to, from), length);
-    const mark = to > from ? Decoration.set([Decoration.mark({ class: 'cm-edit-flash' }).range(from, to)]) : Decoration.none;
-    // From the line's start to the change's end: both show when they fit, else the change
-    // does (CodeMirror keeps a range's head in view), and Wrap stays as it is (issue 26, F11).
-    const lineStart = view.state.doc.lineAt(from).from;
-    view.dispatch({
-      effects: [setFlash.of(mark), EditorView.scrollIntoView(EditorSelection.range(lineStart, to), { y: 'nearest', yMargin: 40, xMargin: 24 })],
-      annotations: fromStore.of(true),
-    });
+  store.subscribe((_st, _prev, info) => {
+    if (!info?.transaction || !shownEdit(info.transaction)) return;
     clearTimeout(flashTimer);
     flashTimer = setTimeout(() => {
-      view.dispatch({ effects: setFlash.of(Decoration.none), annotations: fromStore.of(true) });
-      // Scrolled sideways to show a change: once it has been seen, the lines' starts come
-      // back, unless the user works in the text (then the cursor decides).
+      view.dispatch({ effects: setFlash.of(null) });
       if (!view.hasFocus && view.scrollDOM.scrollLeft > 0) view.scrollDOM.scrollLeft = 0;
     }, FLASH_MS);
-  }
-  const shownOrigins = new Set(['edit', 'undo', 'redo']);
-
-  // A drag sends a change per pointer move; while the editor is not focused, the text
-  // pane catches up once per frame instead (the store has the text at once).
-  let behind = false;
-  function catchUp() {
-    if (!behind) return;
-    behind = false;
-    const current = view.state.doc.toString();
-    const target = store.getState().text;
-    if (current !== target) {
-      const changes = diffText(current, target);
-      view.dispatch({ changes, annotations: fromStore.of(true) });
-      showEdit(changes);
-    }
-    syncMarks(store.getState());
-  }
-
-  store.subscribe((state, prev, tr) => {
-    if (state.text !== prev.text && tr.annotations?.origin !== 'input' && tr.annotations?.group && !view.hasFocus) {
-      if (!behind) { behind = true; requestAnimationFrame(catchUp); }
-      return;
-    }
-    if (behind) catchUp();
-    if (state.text !== prev.text && tr.annotations?.origin !== 'input') {
-      const current = view.state.doc.toString();
-      if (current !== state.text) {
-        // The store's changes are in the previous text's indices, which is what the editor holds.
-        const changes = current === prev.text && tr.changes ? tr.changes : [{ from: 0, to: current.length, insert: state.text }];
-        view.dispatch({ changes, annotations: fromStore.of(true) });
-        if (changes === tr.changes && shownOrigins.has(tr.annotations?.origin)) showEdit(changes);
-      }
-    }
-    // The editor refuses a dispatch while its own update (our typing) is running.
-    if (tr.annotations?.origin === 'input') queueMicrotask(() => syncMarks(store.getState()));
-    else syncMarks(state);
   });
-  syncMarks(store.getState());
 
   return {
     view,
@@ -208,7 +164,7 @@ export function createTextPane(parent, store, { onUndo, onRedo, onSave, onCursor
     revealSpan(span) {
       const map = offsetMap(view.state.doc.toString());
       const from = map.toIndex(span[0]), to = map.toIndex(span[1]);
-      view.dispatch({ selection: { anchor: from, head: to }, scrollIntoView: true, annotations: fromStore.of(true) });
+      store.dispatch({ textSelection: { anchor: from, head: to }, scrollIntoView: true, annotations: { origin: 'reveal', addToHistory: false } });
     },
   };
 }

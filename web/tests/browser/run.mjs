@@ -486,6 +486,8 @@ test('the editor in a browser', { timeout: 240000 }, async (t) => {
 
     await t.test('a library scenario runs in the preview', async () => {
       await page.locator('.files button.file[data-name="cambada_corner_kick"]').click();
+      // Opened (the model of the file before would pass waitModel at once).
+      await page.waitForFunction(() => window.setplayEditor.store.getState().file.name === 'cambada_corner_kick');
       await waitModel();
       const select = page.locator('select[aria-label="Preview scenario"]');
       assert.ok(await select.isVisible(), 'the library lists the file\'s scenario, so the menu shows it');

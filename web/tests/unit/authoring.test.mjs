@@ -1,6 +1,6 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { createStore, initialState } from '../../src/store.js';
+import { createStore, initialState, setSelection, setModel } from '../../src/store.js';
 import { ballOwner, onOpponentGoal, arrowAction, arrowTransition, addArrow, connectSteps, retargetTransition } from '../../src/authoring.js';
 import { smallDocument } from './helpers.mjs';
 
@@ -11,7 +11,7 @@ const r = { role: 'r' }, s = { role: 's' };
 function setup(selection = {}) {
   const { text, model } = smallDocument();
   const store = createStore(initialState({ text, model, modelVersion: 0 }));
-  store.dispatch({ selection });
+  store.dispatch({ effects: setSelection.of(selection) });
   const log = [];
   const api = { async edit(t, command) { log.push(command); return { changed: false, patch: { from: 0, to: 0, text: '' } }; } };
   return { store, log, model, ctx: { getState: store.getState, dispatch: store.dispatch, api } };
@@ -65,9 +65,9 @@ test('an arrow goes into the selected transition, or the step\'s only one', () =
   const two = setup();
   const model = structuredClone(two.model);
   model.setplays[0].steps[0].transitions.push({ kind: 'finish', directives: [] });
-  two.store.dispatch({ model });
+  two.store.dispatch({ effects: setModel.of({ model }) });
   assert.equal(arrowTransition(two.store.getState(), 0), null, 'two and none selected');
-  two.store.dispatch({ selection: { transition: 1 } });
+  two.store.dispatch({ effects: setSelection.of({ transition: 1 }) });
   assert.equal(arrowTransition(two.store.getState(), 0), 1);
 });
 

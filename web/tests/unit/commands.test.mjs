@@ -1,6 +1,6 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { createStore, initialState } from '../../src/store.js';
+import { createStore, initialState, setSelection, setScenario } from '../../src/store.js';
 import {
   commitEdit, moveParticipant, moveRegionHandle, removeNode, removeStep, addStep, renumberSteps, addTransition,
   participantMove, regionHandleCommand, patchToChange, runEdit, undo, redo, appendToList, modelAfterPatch,
@@ -156,7 +156,7 @@ test('a form edit sends the smallest enclosing node in structured form', async (
 
 test('step commands name the step by its index and copy the selected one', async () => {
   const { ctx, api, store } = setup();
-  store.dispatch({ selection: { step: 1 } });
+  store.dispatch({ effects: setSelection.of({ step: 1 }) });
   await addStep(ctx);
   await removeStep(ctx, 0);
   await renumberSteps(ctx);
@@ -324,7 +324,7 @@ test('an answer that comes after another file was opened is dropped', async () =
   const adding = addOpponent(ctx, 10, 0);
   await new Promise((r) => setTimeout(r, 0));
   // What files.js does on open: a new scenario (none) and a new history.
-  store.dispatch({ scenario: { text: null, ball: null, opponents: [] }, resetHistory: true, annotations: { addToHistory: false } });
+  store.dispatch({ effects: setScenario.of({ text: null, ball: null, opponents: [] }), resetHistory: true, annotations: { addToHistory: false } });
   open();
   assert.equal(await adding, null);
   assert.equal(store.getState().scenario.text, null);

@@ -1,6 +1,6 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { createStore, initialState } from '../../src/store.js';
+import { createStore, initialState, setScenario, setProfiles, setLibrary, chooseField } from '../../src/store.js';
 import { ApiError } from '../../src/api.js';
 import { openFile, saveFile, resolveConflict, onLibraryEvent, fileFromLocation, startNewFile } from '../../src/files.js';
 
@@ -90,7 +90,7 @@ test('save mine as a copy: a new file with my text, the disk version untouched',
   api.disk.set('corner_mine', { text: 'an older copy', etag: '"x"' });
   edit(store, 'mine');
   const scenario = { text: '{"profile": "rcss2d", "ball": {"x": 1, "y": 2}}', ball: { x: 1, y: 2 }, opponents: [] };
-  store.dispatch({ scenario });
+  store.dispatch({ effects: setScenario.of(scenario) });
   api.writeBehind('corner', 'theirs');
   await saveFile(ctx);
   await resolveConflict(ctx, 'copy');
@@ -174,8 +174,8 @@ test('a link naming the file with its extension opens the file by its name', () 
 test('each file says why it has its field: a strategy its own, a new file the default', async () => {
   const { store, ctx } = setup();
   const profiles = new Map([['rcss2d', {}], ['msl', {}]]);
-  store.dispatch({ set: { profiles: { profiles, defaultProfile: 'rcss2d' }, profileName: 'msl', profileSource: 'scenario',
-    library: { files: [{ name: 'corner' }, { name: 'team.strategy', profile: { name: 'msl', source: 'strategy' } }] } } });
+  store.dispatch({ effects: [setProfiles.of({ profiles, defaultProfile: 'rcss2d' }), ...chooseField('msl', 'scenario'),
+    setLibrary.of({ files: [{ name: 'corner' }, { name: 'team.strategy', profile: { name: 'msl', source: 'strategy' } }] })] });
   await openFile(ctx, 'corner');
   assert.equal(store.getState().profileSource, 'default', 'no reason of its own: not the last file\'s');
   ctx.api.disk.set('team.strategy', { text: '{}', etag: '"s"' });

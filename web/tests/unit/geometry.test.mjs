@@ -1,7 +1,7 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { createStore, initialState } from '../../src/store.js';
-import { geometryChange, geometryOf, participantPlace, regionAt, geometryAfterMove } from '../../src/geometry.js';
+import { createStore, initialState, setScenario } from '../../src/store.js';
+import { geometryOf, participantPlace, regionAt, geometryAfterMove } from '../../src/geometry.js';
 import { showPredictedMove, participantsOf, runEdit, undo } from '../../src/commands.js';
 import { startParseSync } from '../../src/sync.js';
 import { smallDocument } from './helpers.mjs';
@@ -17,7 +17,7 @@ function geometryOfSmallDocument(shift = 0) {
 
 test('the field reads places and shapes from the geometry, by step and JSON path', () => {
   const { text, model } = smallDocument();
-  const state = initialState({ text, model, ...geometryChange(model, geometryOfSmallDocument()) });
+  const state = initialState({ text, model, geometry: geometryOfSmallDocument() });
   assert.deepEqual(participantPlace(state, 1, 1), { x: 3, y: -4 }, 'carried over from step 0');
   assert.deepEqual(regionAt(state, ['setplays', 0, 'steps', 0, 'participants', 1, 'at']).center, { x: 3, y: -4 });
   assert.equal(regionAt(state, ['setplays', 0, 'steps', 1, 'participants', 1, 'at']).shape, 'unknown');
@@ -29,7 +29,7 @@ test('the field reads places and shapes from the geometry, by step and JSON path
 
 test('a model brought back by undo finds its own geometry again', async () => {
   const { text, model } = smallDocument();
-  const store = createStore(initialState({ text, model, modelVersion: 0, ...geometryChange(model, geometryOfSmallDocument()) }));
+  const store = createStore(initialState({ text, model, modelVersion: 0, geometry: geometryOfSmallDocument() }));
   const moved = { ...model, moved: true };
   const api = {
     async edit() {
@@ -47,7 +47,7 @@ test('a model brought back by undo finds its own geometry again', async () => {
 
 test('a predicted move moves the participant and its place at once, nothing else', () => {
   const { text, model } = smallDocument();
-  const store = createStore(initialState({ text, model, modelVersion: 0, ...geometryChange(model, geometryOfSmallDocument()) }));
+  const store = createStore(initialState({ text, model, modelVersion: 0, geometry: geometryOfSmallDocument() }));
   const ctx = { getState: store.getState, dispatch: store.dispatch, api: {} };
   const before = geometryOf(store.getState());
   assert.ok(showPredictedMove(ctx, { step: 0, index: 1, x: 7.5, y: 1, group: 'drag' }));
@@ -67,12 +67,12 @@ test('the parse sends the scenario ball and keeps the geometry; a moved ball par
   store.dispatch({ changes: [{ from: 0, to: 1, insert: 'y' }], annotations: { origin: 'input' } });
   await sync.flush();
   assert.equal(calls.at(-1), undefined);
-  store.dispatch({ set: { scenario: { ball: { x: 4, y: 5 } } } });
+  store.dispatch({ effects: setScenario.of({ ...store.getState().scenario, ball: { x: 4, y: 5 } }) });
   await new Promise((r) => setTimeout(r, 20));
   assert.deepEqual(calls.at(-1), { x: 4, y: 5 });
   assert.deepEqual(geometryOf(store.getState()).ball, { x: 4, y: 5 });
   const n = calls.length;
-  store.dispatch({ set: { scenario: { ball: { x: 4, y: 5 } } } });  // the same place again
+  store.dispatch({ effects: setScenario.of({ ...store.getState().scenario, ball: { x: 4, y: 5 } }) });  // the same place again
   await new Promise((r) => setTimeout(r, 20));
   assert.equal(calls.length, n);
   sync.stop();

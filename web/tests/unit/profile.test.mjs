@@ -1,7 +1,7 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { chooseProfile, openFile, setProfile } from '../../src/files.js';
-import { createStore, initialState } from '../../src/store.js';
+import { createStore, initialState, setProfileName } from '../../src/store.js';
 
 const known = new Map([['rcss2d', {}], ['msl', {}]]);
 
@@ -31,7 +31,7 @@ test('opening a file applies its field; a choice is remembered for that file', a
   assert.equal(store.getState().profileSource, 'coordinates');
   setProfile(ctx, 'rcss2d');
   assert.equal(memory.get('mid'), 'rcss2d');
-  store.dispatch({ set: { profileName: 'msl' } });
+  store.dispatch({ effects: setProfileName.of('msl') });
   await openFile(ctx, 'mid');
   assert.equal(store.getState().profileName, 'rcss2d');
   assert.equal(store.getState().profileSource, 'choice');

@@ -1,8 +1,6 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import {
-  diffText, normalizeChanges, createStore, initialState, isDirty, applyBytePatch,
-} from '../../src/store.js';
+import { diffText, normalizeChanges, createStore, initialState, isDirty, applyBytePatch, setModel, setSelection, setFile, forgetScenario, editScenario } from '../../src/store.js';
 
 test('changes apply and undo gives the text back', () => {
   const cases = [
@@ -30,7 +28,7 @@ test('diffText keeps the common prefix and suffix', () => {
 test('edits enter history; server echoes do not', () => {
   const store = createStore(initialState({ text: 'abc' }));
   store.dispatch({ changes: [{ from: 3, to: 3, insert: 'd' }] });
-  store.dispatch({ model: { setplays: [] }, annotations: { origin: 'server', addToHistory: false } });
+  store.dispatch({ effects: setModel.of({ model: { setplays: [] } }), annotations: { origin: 'server', addToHistory: false } });
   store.dispatch({ changes: [{ from: 0, to: 0, insert: '>' }], annotations: { origin: 'server', addToHistory: false } });
   assert.equal(store.getState().text, '>abcd');
   assert.equal(store.getState().undoDepth, 1);
@@ -73,7 +71,7 @@ test('typing merges only within its time window', () => {
 test('a new edit clears redo; undo restores model and selection', () => {
   const model0 = { setplays: [], trailingComments: [] };
   const store = createStore(initialState({ text: 'a', model: model0 }));
-  store.dispatch({ changes: [{ from: 1, to: 1, insert: 'b' }], selection: { step: 2 }, model: { setplays: [1] } });
+  store.dispatch({ changes: [{ from: 1, to: 1, insert: 'b' }], effects: [setSelection.of({ step: 2 }), setModel.of({ model: { setplays: [1] } })] });
   store.dispatch({ undo: true });
   assert.equal(store.getState().model, model0);
   assert.equal(store.getState().selection.step, 0);
@@ -81,9 +79,9 @@ test('a new edit clears redo; undo restores model and selection', () => {
   assert.equal(store.getState().redoDepth, 0);
 });
 
-test('text changes map model spans; set merges objects', () => {
+test('text changes map model spans; setFile merges into the file', () => {
   const store = createStore(initialState({ text: 'ab(pt)', model: { x: { point: 'ball', span: [2, 6] } } }));
-  const next = store.dispatch({ changes: [{ from: 0, to: 0, insert: 'é' }], set: { file: { name: 'f' } } });
+  const next = store.dispatch({ changes: [{ from: 0, to: 0, insert: 'é' }], effects: setFile.of({ name: 'f' }) });
   assert.deepEqual(next.model.x.span, [4, 8]);
   assert.equal(next.file.name, 'f');
   assert.equal(next.file.etag, null);
@@ -113,11 +111,11 @@ test('one history over the setplay and the scenario, undone in the reverse order
   store.dispatch({ changes: [{ from: 2, to: 3, insert: '1' }], annotations: { group: 'g' } });
   states.push(snap());
   // Same group, other document: a step of its own.
-  store.dispatch({ scenarioEdit: scenarioAnswer(null, base, 20, 20, ', "ball": {"x": 1, "y": 2}', { ball: { x: 1, y: 2 } }), annotations: { group: 'g' } });
+  store.dispatch({ effects: editScenario.of(scenarioAnswer(null, base, 20, 20, ', "ball": {"x": 1, "y": 2}', { ball: { x: 1, y: 2 } })), annotations: { group: 'g' } });
   states.push(snap());
   const x = store.getState().scenario.text.indexOf('1');
-  store.dispatch({ scenarioEdit: scenarioAnswer(store.getState().scenario.text, base, x, x + 1, '7', { ball: { x: 7, y: 2 } }), annotations: { group: 'drag' } });
-  store.dispatch({ scenarioEdit: scenarioAnswer(store.getState().scenario.text, base, x, x + 1, '8', { ball: { x: 8, y: 2 } }), annotations: { group: 'drag' } });
+  store.dispatch({ effects: editScenario.of(scenarioAnswer(store.getState().scenario.text, base, x, x + 1, '7', { ball: { x: 7, y: 2 } })), annotations: { group: 'drag' } });
+  store.dispatch({ effects: editScenario.of(scenarioAnswer(store.getState().scenario.text, base, x, x + 1, '8', { ball: { x: 8, y: 2 } })), annotations: { group: 'drag' } });
   states.push(snap());
   assert.equal(store.getState().scenario.text, '{"profile": "rcss2d", "ball": {"x": 8, "y": 2}}');
   store.dispatch({ changes: [{ from: 0, to: 0, insert: '!' }] });
@@ -146,10 +144,10 @@ test('a scenario edit clears redo, and undo restores the selection', () => {
   const store = createStore(initialState({ text: 'a' }));
   store.dispatch({ changes: [{ from: 1, to: 1, insert: 'b' }] });
   store.dispatch({ undo: true });
-  store.dispatch({ selection: { item: { type: 'ball' } } });
-  store.dispatch({ scenarioEdit: scenarioAnswer(null, '{}', 1, 1, '"ball": {"x": 1, "y": 1}', { ball: { x: 1, y: 1 } }) });
+  store.dispatch({ effects: setSelection.of({ item: { type: 'ball' } }) });
+  store.dispatch({ effects: editScenario.of(scenarioAnswer(null, '{}', 1, 1, '"ball": {"x": 1, "y": 1}', { ball: { x: 1, y: 1 } })) });
   assert.equal(store.getState().redoDepth, 0);
-  store.dispatch({ selection: { item: null, step: 3 } });
+  store.dispatch({ effects: setSelection.of({ item: null, step: 3 }) });
   store.dispatch({ undo: true });
   assert.deepEqual(store.getState().selection.item, { type: 'ball' });
   assert.equal(store.getState().selection.step, 0);
@@ -160,10 +158,10 @@ test('a reset scenario comes back by undo', () => {
   const text = '{"profile": "msl", "opponents": [{"number": 1, "x": 2, "y": 3}]}';
   const opponents = [{ number: 1, x: 2, y: 3, behaviour: 'static' }];
   const store = createStore(initialState({ scenario: { text, ball: null, opponents } }));
-  store.dispatch({ scenarioEdit: { reset: true } });
+  store.dispatch({ effects: forgetScenario.of(null) });
   assert.deepEqual(store.getState().scenario, { text: null, ball: null, opponents: [] });
   store.dispatch({ undo: true });
   assert.deepEqual(store.getState().scenario, { text, ball: null, opponents });
-  store.dispatch({ scenarioEdit: { reset: true }, annotations: { addToHistory: false } });
+  store.dispatch({ effects: forgetScenario.of(null), annotations: { addToHistory: false } });
   assert.equal(store.getState().undoDepth, 0, 'out of the history when asked');
 });
