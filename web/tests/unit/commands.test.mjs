@@ -292,6 +292,25 @@ test('a drag of the ball sends only its latest waiting move and is one undo step
   assert.equal(store.getState().scenario.ball, null);
 });
 
+test('the edits on their way and their queue are in the store, each store its own', async () => {
+  const { store, ctx, api } = setup();
+  const other = setup();
+  let open;
+  const gate = new Promise((r) => { open = r; });
+  Object.assign(api, fakeScenarioEngine({ gate: () => gate }));
+  const first = moveBall(ctx, 1, 0, { group: 'drag-1' });
+  await new Promise((r) => setTimeout(r, 0));
+  const second = moveBall(ctx, 2, 0, { group: 'drag-1' });
+  assert.equal(store.getState().pending.length, 2, 'both moves are on their way');
+  assert.deepEqual(store.getState().queues.scenario.entries.map((e) => e.request.command.x), [2], 'the second waits its turn');
+  assert.equal(other.store.getState().pending.length, 0, 'another store knows nothing of them');
+  assert.equal(other.store.getState().queues.scenario, null);
+  open();
+  await Promise.all([first, second]);
+  assert.equal(store.getState().pending.length, 0);
+  assert.deepEqual(store.getState().queues.scenario.entries, []);
+});
+
 test('a scenario edit after an undo drops the redo branch', async () => {
   const { store, ctx, api } = setup(movingEngine());
   Object.assign(api, fakeScenarioEngine());

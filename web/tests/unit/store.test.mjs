@@ -165,3 +165,43 @@ test('a reset scenario comes back by undo', () => {
   store.dispatch({ effects: forgetScenario.of(null), annotations: { addToHistory: false } });
   assert.equal(store.getState().undoDepth, 0, 'out of the history when asked');
 });
+
+test('undo brings a model back with its geometry', () => {
+  const m1 = { setplays: [], n: 1 }, m2 = { setplays: [], n: 2 };
+  const g1 = { setplays: [{ steps: [] }] }, g2 = { setplays: [] };
+  const store = createStore(initialState({ text: 'a' }));
+  store.dispatch({ effects: setModel.of({ model: m1, geometry: g1 }), annotations: { origin: 'server', addToHistory: false } });
+  store.dispatch({ changes: [{ from: 1, to: 1, insert: 'b' }], effects: setModel.of({ model: m2, geometry: g2 }) });
+  assert.equal(store.getState().geometry, g2);
+  store.dispatch({ undo: true });
+  assert.equal(store.getState().model, m1);
+  assert.equal(store.getState().geometry, g1);
+  store.dispatch({ redo: true });
+  assert.equal(store.getState().model, m2);
+  assert.equal(store.getState().geometry, g2);
+});
+
+test('a load starts a new history and keeps the text it loads', () => {
+  const store = createStore(initialState({ text: 'a' }));
+  store.dispatch({ changes: [{ from: 1, to: 1, insert: 'b' }] });
+  store.dispatch({ changes: [{ from: 0, to: 2, insert: 'new file' }], resetHistory: true, annotations: { origin: 'load', addToHistory: false } });
+  assert.equal(store.getState().undoDepth, 0);
+  assert.equal(store.dispatch({ undo: true }).text, 'new file');
+  store.dispatch({ changes: [{ from: 0, to: 0, insert: '!' }] });
+  assert.equal(store.dispatch({ undo: true }).text, 'new file', 'the history goes on after the load');
+});
+
+test('a transaction a view of the state makes (typing) is the store\'s, and typing joins one undo step', () => {
+  const store = createStore(initialState({ text: '' }));
+  const seen = [];
+  store.subscribe((_st, _prev, info) => seen.push(info.annotations.origin));
+  for (const ch of 'ab') {
+    const state = store.editorState;
+    store.applyTransactions([state.update({ changes: { from: state.doc.length, insert: ch }, userEvent: 'input.type' })]);
+  }
+  assert.equal(store.getState().text, 'ab');
+  assert.equal(store.getState().version, 2);
+  assert.deepEqual(seen, ['input', 'input']);
+  assert.equal(store.getState().undoDepth, 1);
+  assert.throws(() => store.dispatch({ set: { ui: { help: true } } }), /not a transaction of the store: set/);
+});
