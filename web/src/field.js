@@ -8,7 +8,7 @@ import {
   getAt, playerLabel, samePlayer, roundTo, samePath, isPrefix, kindOfNode,
 } from './model.js';
 import { regionAt } from './geometry.js';
-import { drawPitch as drawPitchOf, fieldPoint } from './pitch.js';
+import { drawPitch as drawPitchOf, fieldPoint, screenToField } from './pitch.js';
 import {
   moveParticipant, showPredictedMove, confirmMove, moveRegionHandle, participantsOf, moveBall, addOpponent, moveOpponent,
   removeOpponent, resetScenario, reportEditError, trackEdit, nudgeParticipant,
@@ -127,7 +127,9 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     return freeSpot(preferred, occupied, { gap: 4 * 1.6 * unit, halfLength: L / 2, halfWidth: W / 2 });
   }
 
-  const toField = (evt) => fieldPoint(svg, evt);
+  // During a drag the field does not move: its screen transform is read once, at the
+  // press, so that no pointer move waits for the page's layout.
+  const toField = (evt) => (drag?.screen ? screenToField(drag.screen, evt) : fieldPoint(svg, evt));
 
   function drawPitch(profile) {
     const L = profile.length, W = profile.width;
@@ -555,7 +557,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     const kind = target.dataset.drag;
     const p = toField(e);
     const stepIndex = st.selection.step;
-    drag = { kind, group: `drag-${++dragCounter}`, last: p, moved: false, pointerId: e.pointerId };
+    drag = { kind, group: `drag-${++dragCounter}`, last: p, moved: false, pointerId: e.pointerId, screen: svg.getScreenCTM()?.inverse() };
     if (kind === 'participant' || kind === 'region' || kind === 'handle') drag.ready = parsed();
     if (kind === 'participant') {
       drag.index = Number(target.dataset.index);

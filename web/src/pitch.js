@@ -36,6 +36,11 @@ export function drawPitch(svg, g, profile, { bench = 0 } = {}) {
 export function fieldPoint(svg, evt) {
   const m = svg.getScreenCTM();
   if (!m) return { x: 0, y: 0 };
-  const p = new DOMPoint(evt.clientX, evt.clientY).matrixTransform(m.inverse());
+  return screenToField(m.inverse(), evt);
+}
+
+// The same with the inverse screen transform already known (a drag reads it once).
+export function screenToField(inverse, evt) {
+  const p = new DOMPoint(evt.clientX, evt.clientY).matrixTransform(inverse);
   return { x: p.x, y: p.y };
 }

@@ -8,7 +8,7 @@
 // were. Annotations decide how a transaction enters the history: `addToHistory: false`
 // (server echoes, loads) stays out, and transactions of one document that share a
 // `group` (one drag, one burst of typing) are one undo step.
-import { EditorState, StateField, StateEffect, Annotation, Transaction, Compartment } from '@codemirror/state';
+import { EditorState, StateField, StateEffect, Annotation, Transaction, Compartment, ChangeSet } from '@codemirror/state';
 import { history, undo as undoCommand, redo as redoCommand, undoDepth, redoDepth, invertedEffects } from '@codemirror/commands';
 import { byteEdits, mapSpans } from './model.js';
 import { offsetMap } from './utf8.js';
@@ -334,14 +334,52 @@ export function createStore(init = initialState(), { now = null } = {}) {
     return out;
   }
 
+  // The text pane's view gets every transaction, in order. While it does not have the
+  // focus it gets them at the end of the task that made them (a drag dispatches several
+  // per pointer move: the views, the bench and the text all follow the state first, and
+  // the view's DOM changes once, before the frame is laid out); with the focus, at once.
+  let behind = [];
+  let queued = false;
+  function flushView() {
+    if (!behind.length) return;
+    const trs = behind;
+    behind = [];
+    view.update(trs);
+  }
+  function toView(trs) {
+    if (!view) return;
+    if (view.hasFocus) { flushView(); view.update(trs); return; }
+    behind.push(...trs);
+    if (!queued) { queued = true; queueMicrotask(() => { queued = false; flushView(); }); }
+  }
+
   // Applies transactions made from the current state in order, then tells the views.
   function apply(trs, info) {
     const prev = snapshot;
     for (const tr of trs) current = tr.state;
     snapshot = snapshotOf(current, prev);
-    if (view) view.update(trs);
+    toView(trs);
     for (const fn of listeners) fn(snapshot, prev, info);
     return snapshot;
+  }
+
+  // A transaction the view made from a state it showed before catching up (its own
+  // background work, or an input before the frame came): its changes and cursor, moved
+  // past what it had not seen yet, or nothing when it had neither.
+  function rebase(trs) {
+    const unseen = behind.reduce((acc, tr) => acc.compose(tr.changes), ChangeSet.empty(trs[0].startState.doc.length));
+    flushView();
+    const last = trs[trs.length - 1];
+    const docChanged = trs.some((tr) => tr.docChanged);
+    if (!docChanged && !last.selection) return null;
+    const changes = trs.slice(1).reduce((acc, tr) => acc.compose(tr.changes), trs[0].changes);
+    const userEvent = last.annotation(Transaction.userEvent);
+    return current.update({
+      changes: docChanged ? changes.map(unseen) : undefined,
+      selection: last.selection ? last.selection.map(unseen.mapDesc(changes, true)) : undefined,
+      scrollIntoView: last.scrollIntoView,
+      ...(userEvent ? { userEvent } : {}),
+    });
   }
 
   const infoOf = (tr) => ({
@@ -372,8 +410,23 @@ export function createStore(init = initialState(), { now = null } = {}) {
     get editorState() { return current; },
     // The text pane: its transactions (typing, cursor moves) come here, and every
     // transaction goes to it, so the view always shows this state.
-    attachView(v) { view = v; },
-    applyTransactions(trs) { return apply(trs, infoOf(trs[trs.length - 1])); },
+    attachView(v) {
+      view = v;
+      // Before the view handles an input, it catches up with the state.
+      for (const type of ['mousedown', 'pointerdown', 'touchstart', 'keydown', 'focusin', 'beforeinput', 'compositionstart', 'paste', 'drop']) {
+        v.dom.addEventListener(type, flushView, true);
+      }
+    },
+    applyTransactions(trs) {
+      if (trs[0].startState !== current) {
+        const tr = rebase(trs);
+        return tr ? apply([tr], infoOf(tr)) : snapshot;
+      }
+      flushView();
+      return apply(trs, infoOf(trs[trs.length - 1]));
+    },
+    // Brings the view up to date now (tests, measuring).
+    syncView: () => { if (view) flushView(); },
     subscribe(fn) {
       listeners.add(fn);
       return () => listeners.delete(fn);

@@ -113,7 +113,7 @@ export function createTextPane(parent, store, { onUndo, onRedo, onSave, onCursor
     wrap = on;
     wrapButton.setAttribute('aria-pressed', String(on));
     try { localStorage.setItem(WRAP_KEY, on ? '1' : '0'); } catch { /* no storage */ }
-    view.dispatch({ effects: wrapping.reconfigure(on ? EditorView.lineWrapping : []) });
+    store.dispatch({ effects: wrapping.reconfigure(on ? EditorView.lineWrapping : []), annotations: { origin: 'view', addToHistory: false } });
   }
   const keys = Prec.highest(keymap.of([
     { key: 'Mod-z', run: () => { onUndo(); return true; }, preventDefault: true },
@@ -151,7 +151,7 @@ export function createTextPane(parent, store, { onUndo, onRedo, onSave, onCursor
     if (!info?.transaction || !shownEdit(info.transaction)) return;
     clearTimeout(flashTimer);
     flashTimer = setTimeout(() => {
-      view.dispatch({ effects: setFlash.of(null) });
+      store.dispatch({ effects: setFlash.of(null), annotations: { origin: 'view', addToHistory: false } });
       if (!view.hasFocus && view.scrollDOM.scrollLeft > 0) view.scrollDOM.scrollLeft = 0;
     }, FLASH_MS);
   });
@@ -162,7 +162,7 @@ export function createTextPane(parent, store, { onUndo, onRedo, onSave, onCursor
     focus: () => view.focus(),
     // Selects and scrolls to a byte span of the text.
     revealSpan(span) {
-      const map = offsetMap(view.state.doc.toString());
+      const map = offsetMap(store.getState().text);
       const from = map.toIndex(span[0]), to = map.toIndex(span[1]);
       store.dispatch({ textSelection: { anchor: from, head: to }, scrollIntoView: true, annotations: { origin: 'reveal', addToHistory: false } });
     },
