@@ -127,9 +127,18 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     return freeSpot(preferred, occupied, { gap: 4 * 1.6 * unit, halfLength: L / 2, halfWidth: W / 2 });
   }
 
-  // During a drag the field does not move: its screen transform is read once, at the
-  // press, so that no pointer move waits for the page's layout.
-  const toField = (evt) => (drag?.screen ? screenToField(drag.screen, evt) : fieldPoint(svg, evt));
+  // During a drag the field's screen transform is read once, and again only after a
+  // scroll (the text pane brings an edit into sight, which may scroll the page) or a
+  // resize, so that no pointer move waits for the page's layout.
+  const toField = (evt) => {
+    if (!drag) return fieldPoint(svg, evt);
+    if (!drag.screen) drag.screen = svg.getScreenCTM()?.inverse() || null;
+    return drag.screen ? screenToField(drag.screen, evt) : { x: 0, y: 0 };
+  };
+  const moved = () => { if (drag) drag.screen = null; };
+  window.addEventListener('scroll', moved, true);
+  window.addEventListener('resize', moved);
+  if (typeof ResizeObserver === 'function') new ResizeObserver(moved).observe(svg);
 
   function drawPitch(profile) {
     const L = profile.length, W = profile.width;
@@ -557,7 +566,7 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     const kind = target.dataset.drag;
     const p = toField(e);
     const stepIndex = st.selection.step;
-    drag = { kind, group: `drag-${++dragCounter}`, last: p, moved: false, pointerId: e.pointerId, screen: svg.getScreenCTM()?.inverse() };
+    drag = { kind, group: `drag-${++dragCounter}`, last: p, moved: false, pointerId: e.pointerId, screen: null };
     if (kind === 'participant' || kind === 'region' || kind === 'handle') drag.ready = parsed();
     if (kind === 'participant') {
       drag.index = Number(target.dataset.index);

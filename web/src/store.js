@@ -224,16 +224,32 @@ const tailField = StateField.define({
     if (fromHistory(tr) || tr.effects.some((e) => e.is(clearTail))) return null;
     if (tr.annotation(Transaction.addToHistory) === false) return v;
     const scenario = changesScenario(tr);
-    if (!tr.docChanged && !scenario) return v;
+    // A cursor move of the user ends the step (CodeMirror's history notes it there).
+    if (!tr.docChanged && !scenario) return tr.selection ? null : v;
     return { doc: tr.docChanged ? 'setplay' : 'scenario', group: metaOf(tr).group || null, time: tr.annotation(Transaction.time) };
   },
 });
 
+// Whether a text change joins the last undo step: the same group (within `mergeWithin`),
+// and an event CodeMirror's history joins (typing or deleting, or no user event).
+function joinsLastStep(tr) {
+  if (!tr.docChanged) return false;
+  const meta = metaOf(tr);
+  const tail = tr.startState.field(tailField, false);
+  const userEvent = tr.annotation(Transaction.userEvent);
+  return !!(meta.group && tail && tail.doc === 'setplay' && tail.group === meta.group
+    && (!userEvent || /^(input\.type|delete)($|\.)/.test(userEvent))
+    && (meta.mergeWithin == null || tr.annotation(Transaction.time) - tail.time <= meta.mergeWithin));
+}
+
 // What an undo step gives back besides the text: the selection, the model with its
 // geometry, and the scenario as the engine wrote it. An undo's own inverse is its redo.
+// A change that joins the step carries none: the step's first gives back the state from
+// before the step (a drag's step keeps one model, not one per move).
 const inverse = invertedEffects.of((tr) => {
   const scenario = changesScenario(tr);
   if (!tr.docChanged && !scenario) return [];
+  if (!scenario && joinsLastStep(tr)) return [];
   const start = tr.startState;
   const out = [setSelection.of(start.field(selectionField))];
   if (tr.docChanged) {
@@ -248,12 +264,7 @@ const HISTORY_LIMIT = 500;
 const historyExtension = history({
   minDepth: HISTORY_LIMIT,
   newGroupDelay: Number.MAX_SAFE_INTEGER,  // grouping is by `group` (joinToEvent), not by time alone
-  joinToEvent: (tr) => {
-    const meta = metaOf(tr);
-    const tail = tr.startState.field(tailField, false);
-    return !!(tr.docChanged && meta.group && tail && tail.doc === 'setplay' && tail.group === meta.group
-      && (meta.mergeWithin == null || tr.annotation(Transaction.time) - tail.time <= meta.mergeWithin));
-  },
+  joinToEvent: joinsLastStep,
 });
 const historySlot = new Compartment();
 // The text pane's extensions (textpane.js), added when it is made.
@@ -346,19 +357,19 @@ export function createStore(init = initialState(), { now = null } = {}) {
     behind = [];
     view.update(trs);
   }
-  function toView(trs) {
+  function toView(trs, now = false) {
     if (!view) return;
-    if (view.hasFocus) { flushView(); view.update(trs); return; }
+    if (now || view.hasFocus) { flushView(); view.update(trs); return; }
     behind.push(...trs);
     if (!queued) { queued = true; queueMicrotask(() => { queued = false; flushView(); }); }
   }
 
   // Applies transactions made from the current state in order, then tells the views.
-  function apply(trs, info) {
+  function apply(trs, info, fromView = false) {
     const prev = snapshot;
     for (const tr of trs) current = tr.state;
     snapshot = snapshotOf(current, prev);
-    toView(trs);
+    toView(trs, fromView);
     for (const fn of listeners) fn(snapshot, prev, info);
     return snapshot;
   }
@@ -420,10 +431,12 @@ export function createStore(init = initialState(), { now = null } = {}) {
     applyTransactions(trs) {
       if (trs[0].startState !== current) {
         const tr = rebase(trs);
-        return tr ? apply([tr], infoOf(tr)) : snapshot;
+        return tr ? apply([tr], infoOf(tr), true) : snapshot;
       }
       flushView();
-      return apply(trs, infoOf(trs[trs.length - 1]));
+      // The view made them from what it shows: it follows at once (its input handling
+      // goes on from there).
+      return apply(trs, infoOf(trs[trs.length - 1]), true);
     },
     // Brings the view up to date now (tests, measuring).
     syncView: () => { if (view) flushView(); },

@@ -205,3 +205,19 @@ test('a transaction a view of the state makes (typing) is the store\'s, and typi
   assert.equal(store.getState().undoDepth, 1);
   assert.throws(() => store.dispatch({ set: { ui: { help: true } } }), /not a transaction of the store: set/);
 });
+
+test('a drag of many moves is one step that gives back the model and selection from before it, and redo the last', () => {
+  const before = { setplays: [], n: 0 };
+  const store = createStore(initialState({ text: 'x=0', model: before, modelVersion: 0 }));
+  const models = [];
+  for (let i = 1; i <= 5; i++) {
+    const model = { setplays: [], n: i };
+    models.push(model);
+    store.dispatch({ changes: [{ from: 2, to: store.getState().text.length, insert: String(i) }], effects: [setModel.of({ model }), setSelection.of({ step: i })], annotations: { group: 'drag-1' } });
+  }
+  assert.equal(store.getState().undoDepth, 1);
+  store.dispatch({ undo: true });
+  assert.deepEqual([store.getState().text, store.getState().model, store.getState().selection.step], ['x=0', before, 0]);
+  store.dispatch({ redo: true });
+  assert.deepEqual([store.getState().text, store.getState().model, store.getState().selection.step], ['x=5', models[4], 5]);
+});
