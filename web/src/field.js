@@ -8,13 +8,14 @@ import {
   getAt, playerLabel, samePlayer, roundTo, samePath, isPrefix, kindOfNode,
 } from './model.js';
 import { regionAt } from './geometry.js';
-import { drawPitch as drawPitchOf, fieldPoint } from './pitch.js';
+import { drawPitch as drawPitchOf, fieldPoint, screenToField } from './pitch.js';
 import {
   moveParticipant, showPredictedMove, confirmMove, moveRegionHandle, participantsOf, moveBall, addOpponent, moveOpponent,
   removeOpponent, resetScenario, reportEditError, trackEdit, nudgeParticipant,
 } from './commands.js';
 import { freeSpot, createPicker } from './placement.js';
 import { createArrowTool } from './arrow_tool.js';
+import { setSelection, setHighlight, setUi } from './store.js';
 
 // Runs `fn` one call at a time; a call made while one runs replaces any call waiting.
 // From the first call until the last one ends, the burst counts as an edit pending in
@@ -70,7 +71,7 @@ const ARROW_STYLE = { pass: 'arrow-pass', run: 'arrow-run', dribble: 'arrow-drib
 
 export function createFieldView(container, store, ctx, { getPreviewFrame } = {}) {
   const coords = h('span', { class: 'coords', 'aria-live': 'off' }, '');
-  const regionsToggle = h('input', { type: 'checkbox', id: 'toggle-regions', onchange: (e) => store.dispatch({ set: { ui: { showRegions: e.target.checked } } }) });
+  const regionsToggle = h('input', { type: 'checkbox', id: 'toggle-regions', onchange: (e) => store.dispatch({ effects: setUi.of({ showRegions: e.target.checked }) }) });
   const caption = h('span', { class: 'muted convention' }, '');
   const toolbar = h('div', { class: 'field-toolbar' },
     h('label', { class: 'toggle' }, regionsToggle, ' Named regions'), caption,
@@ -126,7 +127,18 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     return freeSpot(preferred, occupied, { gap: 4 * 1.6 * unit, halfLength: L / 2, halfWidth: W / 2 });
   }
 
-  const toField = (evt) => fieldPoint(svg, evt);
+  // During a drag the field's screen transform is read once, and again only after a
+  // scroll (the text pane brings an edit into sight, which may scroll the page) or a
+  // resize, so that no pointer move waits for the page's layout.
+  const toField = (evt) => {
+    if (!drag) return fieldPoint(svg, evt);
+    if (!drag.screen) drag.screen = svg.getScreenCTM()?.inverse() || null;
+    return drag.screen ? screenToField(drag.screen, evt) : { x: 0, y: 0 };
+  };
+  const moved = () => { if (drag) drag.screen = null; };
+  window.addEventListener('scroll', moved, true);
+  window.addEventListener('resize', moved);
+  if (typeof ResizeObserver === 'function') new ResizeObserver(moved).observe(svg);
 
   function drawPitch(profile) {
     const L = profile.length, W = profile.width;
@@ -554,21 +566,20 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     const kind = target.dataset.drag;
     const p = toField(e);
     const stepIndex = st.selection.step;
-    drag = { kind, group: `drag-${++dragCounter}`, last: p, moved: false, pointerId: e.pointerId };
+    drag = { kind, group: `drag-${++dragCounter}`, last: p, moved: false, pointerId: e.pointerId, screen: null };
     if (kind === 'participant' || kind === 'region' || kind === 'handle') drag.ready = parsed();
     if (kind === 'participant') {
       drag.index = Number(target.dataset.index);
-      store.dispatch({ selection: { item: { type: 'participant', index: drag.index, step: stepIndex } },
-        highlight: null });
+      store.dispatch({ effects: [setSelection.of({ item: { type: 'participant', index: drag.index, step: stepIndex } }), setHighlight.of(null)] });
     } else if (kind === 'region' || kind === 'handle') {
       drag.path = JSON.parse(target.dataset.path);
       drag.handle = kind === 'handle' ? target.dataset.handle : 'body';
-      if (kind === 'region') store.dispatch({ selection: { item: { type: 'region', path: drag.path } } });
+      if (kind === 'region') store.dispatch({ effects: setSelection.of({ item: { type: 'region', path: drag.path } }) });
     } else if (kind === 'ball') {
-      store.dispatch({ selection: { item: { type: 'ball' } } });
+      store.dispatch({ effects: setSelection.of({ item: { type: 'ball' } }) });
     } else if (kind === 'opponent') {
       drag.index = Number(target.dataset.index);
-      store.dispatch({ selection: { item: { type: 'opponent', index: drag.index } } });
+      store.dispatch({ effects: setSelection.of({ item: { type: 'opponent', index: drag.index } }) });
     }
     try { svg.setPointerCapture(e.pointerId); } catch { /* synthetic pointer (benchmark) */ }
   });
@@ -618,15 +629,15 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
     if (target.dataset.drag === 'participant') {
       const index = Number(target.dataset.index);
       if (st.selection.item?.type !== 'participant' || st.selection.item.index !== index) {
-        store.dispatch({ selection: { item: { type: 'participant', index, step: st.selection.step } } });
+        store.dispatch({ effects: setSelection.of({ item: { type: 'participant', index, step: st.selection.step } }) });
       }
     } else if (target.dataset.drag === 'region') {
       const path = JSON.parse(target.dataset.path);
-      if (!samePath(st.selection.item?.path, path)) store.dispatch({ selection: { item: { type: 'region', path } } });
-    } else if (target.dataset.drag === 'ball') store.dispatch({ selection: { item: { type: 'ball' } } });
+      if (!samePath(st.selection.item?.path, path)) store.dispatch({ effects: setSelection.of({ item: { type: 'region', path } }) });
+    } else if (target.dataset.drag === 'ball') store.dispatch({ effects: setSelection.of({ item: { type: 'ball' } }) });
     else if (target.dataset.drag === 'opponent') {
       const index = Number(target.dataset.index);
-      if (st.selection.item?.type !== 'opponent' || st.selection.item.index !== index) store.dispatch({ selection: { item: { type: 'opponent', index } } });
+      if (st.selection.item?.type !== 'opponent' || st.selection.item.index !== index) store.dispatch({ effects: setSelection.of({ item: { type: 'opponent', index } }) });
     }
   });
 
@@ -635,13 +646,13 @@ export function createFieldView(container, store, ctx, { getPreviewFrame } = {})
   let nudges = Promise.resolve();
   svg.addEventListener('keydown', (e) => {
     const deltas = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
-    if (e.key === 'Escape') { store.dispatch({ selection: { item: null } }); return; }
+    if (e.key === 'Escape') { store.dispatch({ effects: setSelection.of({ item: null }) }); return; }
     const st = state();
     const item = st.selection.item;
     // Delete takes a selected opponent out of the scenario (one undo step).
     if ((e.key === 'Delete' || e.key === 'Backspace') && item?.type === 'opponent' && st.scenario.opponents[item.index]) {
       e.preventDefault();
-      store.dispatch({ selection: { item: null } });
+      store.dispatch({ effects: setSelection.of({ item: null }) });
       removeOpponent(ctx, item.index).catch((error) => reportEditError(ctx, error));
       return;
     }

@@ -4,21 +4,11 @@
 // resolves no point or region itself.
 import { setAt } from './model.js';
 
-// The geometry each reply gave, by the model it was computed for, so that undo (which
-// brings an older model back) finds that model's geometry again.
-const byModel = new WeakMap();
-
-// The store change that goes with a model from a server reply: its geometry.
-export function geometryChange(model, geometry) {
-  if (!geometry) return {};
-  if (model && typeof model === 'object') byModel.set(model, geometry);
-  return { geometry };
-}
-
 // The geometry of the state's model; for a model the editor made itself (span-mapped
-// while typing) the last reply's, until the next parse.
+// while typing) the last reply's, until the next parse. The store keeps it with the model
+// (setModel), so that undo, which brings an older model back, brings its geometry too.
 export function geometryOf(state) {
-  return (state.model && byModel.get(state.model)) || state.geometry || null;
+  return state.geometry || null;
 }
 
 function stepGeometry(state, setplay, stepIndex) {
