@@ -125,7 +125,7 @@ void BM_Eval_Semantics(benchmark::State& state) {
   const auto mirror = eval::competing_mirror(*c.setplay, options.semantics);
   std::uint64_t cycles = 0;
   for (std::uint64_t trial = 0; trial < options.trials; ++trial)
-    cycles += eval::run_trial(c, mirror.get(), eval::base_seed(c, options), trial, options.semantics).cycles;
+    cycles += eval::run_trial(c, mirror.get(), eval::base_seed(c, options), trial, eval::TrialOptions{options.semantics}).cycles;
   state.counters["cycles_per_trial"] = static_cast<double>(cycles) / static_cast<double>(options.trials);
   if (cpu > 0)
     state.counters["cycles_per_cpu_s"] =

@@ -40,6 +40,8 @@ struct EvalArguments {
   std::string update_cases;  // a cbr.conf to record the outcomes in
   std::string adversary;
   RcssArguments rcss;  // --engine rcssserver (eval_rcss.hpp)
+  std::uint32_t possession_seconds = eval::kDefaultPossessionSeconds;
+  bool measures = false;
 };
 
 std::atomic<bool> interrupted{false};
@@ -168,6 +170,8 @@ int run_eval(const EvalArguments& args) {
   options.trials = args.trials;
   options.seed = args.seed;
   options.jobs = args.jobs ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
+  options.possession_seconds = args.possession_seconds;
+  options.measures = args.measures;
   if (!args.shard.empty() && !parse_shard(args.shard, options.shard_index, options.shard_count)) {
     std::cerr << "setplay eval: --shard " << args.shard << ": expected K/N with 0 <= K < N\n";
     return exit_usage;
@@ -255,6 +259,13 @@ const CommandRegistration registration{{
                      "add each setplay's trials to this cbr.conf case base (made if missing), under its scenario's "
                      "situation");
       app.add_option("--adversary", args->adversary, "the opponent's name for --update-cases (default: any)");
+      app.add_option("--possession", args->possession_seconds,
+                     "seconds our team must keep the ball after the set piece for its result to be `kept`")
+          ->check(CLI::Range(0u, eval::kMaxPossessionSeconds))
+          ->capture_default_str();
+      app.add_flag("--measures", args->measures,
+                   "also sum CAMBADA's Tables 5-8 measures over the trials (roles, behaviours, the ball; slower: "
+                   "frames on)");
       add_engine_options(app, args->rcss);
       CLI::App* merge = app.add_subcommand("merge", "sum the JSON results of --shard runs into the single run's result");
       merge->add_option("results", args->merge_inputs, "the shards' JSON results (every K of K/N once)")->required();

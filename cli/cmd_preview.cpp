@@ -76,6 +76,12 @@ struct Describer {
       if (e.to) out << " to player " << *e.to;
       else if (e.target) out << " to " << *e.target;
       out << " at " << e.speed.value_or(0) << " m/s";
+    } else if (e.event == "shot_ended") {
+      const bool ours = e.team.value_or("our") == "our";
+      out << "shot by " << (ours ? "player " : "opponent ") << e.from.value_or(0) << " ended: " << e.kind.value_or("");
+      if (e.player) out << " by " << (ours == (*e.kind != "recovered") ? "opponent " : "player ") << *e.player;
+    } else if (e.event == "possession") {
+      out << "possession " << e.kind.value_or("");
     } else if (e.event == "abort") {
       out << "abort: " << e.reason.value_or("");
     } else {
@@ -165,6 +171,7 @@ int run_preview_command(const PreviewArguments& args) {
       as_eval_counts_it = eval::run_trial(trial_case, base, *args.trial);
     scenario = eval::trial_scenario(scenario, variations, base, *args.trial);
     options.play_on_after_end = false;
+    options.possession_cycles = eval::possession_cycles(scenario.profile, eval::kDefaultPossessionSeconds);
   } else {
     options.seed = args.seed;
   }
@@ -190,7 +197,7 @@ int run_preview_command(const PreviewArguments& args) {
   if (summary_only && as_eval_counts_it)
     std::cout << "eval counts trial " << *args.trial << " as: "
               << (as_eval_counts_it->failure ? eval::describe(*as_eval_counts_it->failure) : std::string("finished"))
-              << '\n';
+              << "; result: " << as_eval_counts_it->result << '\n';
   if (args.format == "measures") std::cout << preview::measures_text(collector.measures());
   if (args.format == "measures-json") std::cout << preview::measures_json(collector.measures()) << '\n';
   std::cout.flush();

@@ -37,6 +37,12 @@ void PlayResult::add(const TrialResult& trial) {
   for (std::uint32_t step : trial.steps_reached) ++reached[step];
   for (const TransitionKey& transition : trial.transitions) ++transitions[transition];
   if (trial.mirrored) ++mirrored;
+  for (const std::string& end : trial.shots) ++shots[end];
+  if (!trial.result.empty()) ++results[trial.result];
+  if (trial.measures) {
+    if (!measures) measures.emplace();
+    measures->add(*trial.measures);
+  }
 }
 
 void PlayResult::add(const PlayResult& other) {
@@ -49,10 +55,22 @@ void PlayResult::add(const PlayResult& other) {
   for (const auto& [key, n] : other.cycles_to_finish) cycles_to_finish[key] += n;
   for (const auto& [key, n] : other.failure_cells) failure_cells[key] += n;
   mirrored += other.mirrored;
+  for (const auto& [key, n] : other.shots) shots[key] += n;
+  for (const auto& [key, n] : other.results) results[key] += n;
+  if (other.measures) {
+    if (!measures) measures.emplace();
+    measures->add(*other.measures);
+  }
   for (const auto& [key, trial] : other.example_trial) {
     auto [it, fresh] = example_trial.try_emplace(key, trial);
     if (!fresh) it->second = std::min(it->second, trial);
   }
+}
+
+std::uint32_t possession_cycles(const std::string& profile_name, std::uint32_t seconds) {
+  const FieldProfile* profile = find_profile(profile_name);
+  if (!profile) return 1;  // the trial fails on its profile anyway
+  return std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(seconds / profile->cycle_seconds)));
 }
 
 std::uint64_t base_seed(const EvalCase& c, const EvalOptions& options) {
@@ -68,11 +86,14 @@ std::shared_ptr<const Setplay> competing_mirror(const Setplay& setplay, exec::Se
 
 TrialResult run_trial(const EvalCase& c, std::uint64_t seed, std::uint64_t trial, exec::SemanticsKind semantics) {
   const auto mirrored = competing_mirror(*c.setplay, semantics);
-  return run_trial(c, mirrored.get(), seed, trial, semantics);
+  TrialOptions options;
+  options.semantics = semantics;
+  return run_trial(c, mirrored.get(), seed, trial, options);
 }
 
 TrialResult run_trial(const EvalCase& c, const Setplay* mirrored, std::uint64_t seed, std::uint64_t trial,
-                      exec::SemanticsKind semantics) {
+                      const TrialOptions& trial_options) {
+  const exec::SemanticsKind semantics = trial_options.semantics;
   const preview::Scenario scenario = trial_scenario(c.scenario, c.variations, seed, trial);
   preview::PreviewOptions options;
   options.semantics = semantics;
@@ -85,8 +106,12 @@ TrialResult run_trial(const EvalCase& c, const Setplay* mirrored, std::uint64_t 
     Random draw((seed + trial) ^ 0x6d6972726f72ull);  // "mirror"
     if (copy && (!original || draw.uniform() < 0.5)) chosen = mirrored, options.inverted = true;
   }
-  options.frames = false;
+  options.frames = trial_options.measures;  // the measures read the frames
   options.lines = false;
+  // After the outcome the run watches whether the ball stays ours (the set piece's result).
+  options.possession_cycles = possession_cycles(scenario.profile, trial_options.possession_seconds);
+  std::optional<preview::MeasuresCollector> collector;
+  if (trial_options.measures) collector.emplace();
   // A trial is the setplay's: it ends at the outcome. Under a strategy (the default
   // scenario has one) the preview would play on to timeLimit, which costs time and whose
   // events (a later goal, a ball lost after an abort) are no part of the result.
@@ -95,6 +120,8 @@ TrialResult run_trial(const EvalCase& c, const Setplay* mirrored, std::uint64_t 
   std::optional<std::uint32_t> step;  // the team's, as the events tell it
   std::optional<FailureKey> ball_lost, ball_out, abort;
   std::optional<Vec2> lost_at, out_at, abort_at;
+  std::uint32_t out_cycle = 0;
+  bool kept = false;
   auto where = [](const preview::TraceEvent& e) {
     return e.x && e.y ? std::optional<Vec2>(Vec2{*e.x, *e.y}) : std::nullopt;
   };
@@ -102,6 +129,7 @@ TrialResult run_trial(const EvalCase& c, const Setplay* mirrored, std::uint64_t 
   result.mirrored = options.inverted;
   const preview::PreviewSummary summary = preview::run_preview_records(
       *chosen, scenario, options, [&](const preview::TraceRecord& record, const std::string&) {
+        if (collector && !std::holds_alternative<preview::PreviewSummary>(record)) collector->add(record);
         const auto* e = std::get_if<preview::TraceEvent>(&record);
         if (!e) return true;
         const std::string& name = e->event;
@@ -112,16 +140,25 @@ TrialResult run_trial(const EvalCase& c, const Setplay* mirrored, std::uint64_t 
         } else if (name == "ball_lost") {
           if (!ball_lost) ball_lost = FailureKey{"ballLost", step, e->kind.value_or("")}, lost_at = where(*e);
         } else if (name == "ball_out") {
-          if (!ball_out) ball_out = FailureKey{"ballOut", step, ""}, out_at = where(*e);
+          if (!ball_out) ball_out = FailureKey{"ballOut", step, ""}, out_at = where(*e), out_cycle = e->cycle;
         } else if (name == "goal") {
           if (e->team && *e->team == "our") ++result.our_goals;
+        } else if (name == "shot_ended") {
+          if (e->team && *e->team == "our") result.shots.push_back(e->kind.value_or(""));
+        } else if (name == "possession") {
+          kept = e->kind && *e->kind == "kept";
         } else if (name == "abort") {
           abort = FailureKey{e->kind.value_or("aborted"), step, ""}, abort_at = where(*e);
         }
         return true;
       });
+  // A ball out while the run watched the possession came after the setplay's end.
+  if (ball_out && out_cycle > summary.cycles) ball_out.reset();
   result.outcome = summary.outcome;
   result.cycles = summary.cycles;
+  const bool on_target = std::find(result.shots.begin(), result.shots.end(), "saved") != result.shots.end();
+  result.result = result.our_goals > 0 ? "goal" : on_target ? "shotOnTarget" : kept ? "kept" : "lost";
+  if (collector) result.measures = collector->measures();
   result.steps_reached = summary.steps_visited;
   std::sort(result.steps_reached.begin(), result.steps_reached.end());
   result.steps_reached.erase(std::unique(result.steps_reached.begin(), result.steps_reached.end()),
@@ -168,6 +205,12 @@ std::optional<EvalResult> evaluate(const std::vector<EvalCase>& cases, const Eva
   result.semantics = std::string(exec::semantics_of(options.semantics).name);
   if (options.shard_count > 1) result.shard = {options.shard_index, options.shard_count};
   const std::uint64_t per_case = shard_trials(options);
+  result.possession_seconds = options.possession_seconds;
+  result.measures = options.measures;
+  TrialOptions trial_options;
+  trial_options.semantics = options.semantics;
+  trial_options.possession_seconds = options.possession_seconds;
+  trial_options.measures = options.measures;
   const std::uint64_t total = per_case * cases.size();
   std::atomic<std::uint64_t> done{0};
   const std::uint32_t jobs = std::max<std::uint32_t>(1, options.jobs);
@@ -190,7 +233,7 @@ std::optional<EvalResult> evaluate(const std::vector<EvalCase>& cases, const Eva
           if (cancelled()) return;
           const std::uint64_t trial = options.shard_index + j * options.shard_count;
           sums.add(options.runner ? options.runner(c, seed, trial, worker)
-                                  : run_trial(c, mirrored.get(), seed, trial, options.semantics));
+                                  : run_trial(c, mirrored.get(), seed, trial, trial_options));
           done.fetch_add(1, std::memory_order_relaxed);
         }
       }
@@ -241,6 +284,8 @@ Result<EvalResult> merge(const std::vector<EvalResult>& shards) {
   EvalResult merged;
   merged.trials = first.trials;
   merged.semantics = first.semantics;
+  merged.possession_seconds = first.possession_seconds;
+  merged.measures = first.measures;
   for (const PlayResult& play : first.plays) {
     PlayResult empty;
     empty.file = play.file, empty.setplay = play.setplay, empty.scenario = play.scenario, empty.seed = play.seed;
@@ -256,6 +301,14 @@ Result<EvalResult> merge(const std::vector<EvalResult>& shards) {
     }
     if (shard.semantics != first.semantics) {
       return Failure{which + ": semantics " + shard.semantics + ", the first has " + first.semantics, ""};
+    }
+    if (shard.possession_seconds != first.possession_seconds) {
+      return Failure{which + ": possession kept for " + std::to_string(shard.possession_seconds) +
+                         " s, the first has " + std::to_string(first.possession_seconds) + " s", ""};
+    }
+    if (shard.measures != first.measures) {
+      return Failure{which + (shard.measures ? ": has" : ": has no") + std::string(" measures, the first ") +
+                         (first.measures ? "has" : "has none"), ""};
     }
     if (shard.trials != first.trials) {
       return Failure{
@@ -329,6 +382,18 @@ std::optional<FailureKey> most_common_failure(const PlayResult& play) {
   for (const auto& [key, n] : play.failures)  // ties: the first in key order
     if (n > best_n) best = key, best_n = n;
   return best;
+}
+
+std::uint64_t shots_of(const PlayResult& play, std::string_view end) {
+  const auto it = play.shots.find(std::string(end));
+  return it == play.shots.end() ? 0 : it->second;
+}
+
+std::uint64_t shots_on_target(const PlayResult& play) { return shots_of(play, "goal") + shots_of(play, "saved"); }
+
+std::uint64_t trials_with_result(const PlayResult& play, std::string_view result) {
+  const auto it = play.results.find(std::string(result));
+  return it == play.results.end() ? 0 : it->second;
 }
 
 std::string describe(const FailureKey& failure) {

@@ -1,6 +1,8 @@
 // An evaluation's result as JSON (and back), as a table and as CSV.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "setplay/eval/eval.hpp"
@@ -67,10 +69,34 @@ class Reader {
   Failure& failure_;
 };
 
+// The measures' integer sums (preview_sim/measures.hpp); the percentages follow from them.
+json measures_to_json(const preview::Measures& m) {
+  json states = json::object();
+  for (const auto& [state, roles] : m.role_cycles_by_state) states[state] = roles;
+  return {{"cycleSeconds", m.cycle_seconds},
+          {"cycles", m.cycles},
+          {"robotCycles", m.robot_cycles},
+          {"roleCycles", m.role_cycles},
+          {"roleCyclesByState", states},
+          {"behaviourCycles", m.behaviour_cycles},
+          {"strikerBehaviourCycles", m.striker_behaviour_cycles},
+          {"roleChanges", m.role_changes},
+          {"positioningChanges", m.positioning_changes},
+          {"inconsistentCycles", m.inconsistent_cycles},
+          {"targetDistanceMm", m.target_distance_mm},
+          {"targetSamples", m.target_samples},
+          {"ballDistanceMm", m.ball_distance_mm},
+          {"ballSamples", m.ball_samples},
+          {"engagedCycles", m.engaged_cycles}};
+}
+
 }  // namespace
 
 json to_json(const EvalResult& result) {
   json out;
+  out["formatVersion"] = kResultFormatVersion;
+  out["possessionSeconds"] = result.possession_seconds;
+  out["measures"] = result.measures;
   out["trials"] = result.trials;
   // The default semantics writes nothing new: its results stay byte for byte as before.
   const bool thesis = result.semantics == "thesis";
@@ -87,6 +113,15 @@ json to_json(const EvalResult& result) {
     p["trials"] = play.trials;
     p["finished"] = play.finished;
     p["withGoal"] = play.with_goal;
+    json shots = json::object();
+    for (std::string_view end : kShotEnds) shots[std::string(end)] = shots_of(play, end);
+    p["shots"] = shots;
+    p["shotsOnTarget"] = shots_on_target(play);
+    p["saves"] = shots_of(play, "saved");
+    json results = json::object();
+    for (std::string_view r : kSetPieceResults) results[std::string(r)] = trials_with_result(play, r);
+    p["result"] = results;
+    if (result.measures) p["measures"] = measures_to_json(play.measures.value_or(preview::Measures{}));
     if (!thesis) p["mirrored"] = play.mirrored;
     p["successRate"] = success_rate(play);
     const Interval interval = wilson_interval(play.finished, play.trials);
@@ -125,9 +160,84 @@ json to_json(const EvalResult& result) {
 
 namespace {
 
+// {"name": count, ...} with only the names of `names` (each at most once, by JSON).
+template <std::size_t N>
+bool decode_counts(Reader& r, const json& j, const std::string& at, const char* name,
+                   const std::string_view (&names)[N], std::map<std::string, std::uint64_t>& out) {
+  const json* v = r.field(j, at, name);
+  if (!v) return false;
+  if (!v->is_object()) return r.fail(at + "/" + name, "expected an object");
+  for (auto it = v->begin(); it != v->end(); ++it) {
+    const std::string here = at + "/" + name + "/" + it.key();
+    if (std::find(std::begin(names), std::end(names), it.key()) == std::end(names)) return r.fail(here, "unknown name");
+    if (!it->is_number_unsigned()) return r.fail(here, "expected a non-negative integer");
+    if (it->get<std::uint64_t>() > 0) out[it.key()] = it->get<std::uint64_t>();
+  }
+  return true;
+}
+
+// {"name": count, ...} with any names (roles, behaviours).
+bool decode_named_counts(Reader& r, const json& v, const std::string& here,
+                         std::map<std::string, std::uint64_t>& out) {
+  if (!v.is_object()) return r.fail(here, "expected an object");
+  for (auto it = v.begin(); it != v.end(); ++it) {
+    if (!it->is_number_unsigned()) return r.fail(here + "/" + it.key(), "expected a non-negative integer");
+    out[it.key()] = it->get<std::uint64_t>();
+  }
+  return true;
+}
+
+bool decode_measures(Reader& r, const json& j, const std::string& at, preview::Measures& m) {
+  const json* v = r.field(j, at, "cycleSeconds");
+  if (!v) return false;
+  if (!v->is_number() || v->get<double>() < 0) return r.fail(at + "/cycleSeconds", "expected a number");
+  m.cycle_seconds = v->get<double>();
+  struct Count {
+    const char* name;
+    std::uint64_t& out;
+  };
+  for (const Count& c : {Count{"cycles", m.cycles}, Count{"robotCycles", m.robot_cycles},
+                         Count{"roleChanges", m.role_changes}, Count{"positioningChanges", m.positioning_changes},
+                         Count{"inconsistentCycles", m.inconsistent_cycles},
+                         Count{"targetDistanceMm", m.target_distance_mm}, Count{"targetSamples", m.target_samples},
+                         Count{"ballDistanceMm", m.ball_distance_mm}, Count{"ballSamples", m.ball_samples},
+                         Count{"engagedCycles", m.engaged_cycles}})
+    if (!r.count(j, at, c.name, c.out)) return false;
+  for (const auto& [name, out] :
+       {std::pair<const char*, std::map<std::string, std::uint64_t>*>{"roleCycles", &m.role_cycles},
+        {"behaviourCycles", &m.behaviour_cycles},
+        {"strikerBehaviourCycles", &m.striker_behaviour_cycles}}) {
+    const json* counts = r.field(j, at, name);
+    if (!counts || !decode_named_counts(r, *counts, at + "/" + name, *out)) return false;
+  }
+  const json* states = r.field(j, at, "roleCyclesByState");
+  if (!states) return false;
+  if (!states->is_object()) return r.fail(at + "/roleCyclesByState", "expected an object");
+  for (auto it = states->begin(); it != states->end(); ++it)
+    if (!decode_named_counts(r, *it, at + "/roleCyclesByState/" + it.key(), m.role_cycles_by_state[it.key()]))
+      return false;
+  return true;
+}
+
 bool decode(const json& j, EvalResult& result, Failure& failure) {
   Reader r(failure);
   EvalResult out;
+  std::uint64_t version = 0;
+  if (j.is_object() && !j.contains("formatVersion"))
+    return r.fail("/formatVersion", "missing: a result of an older setplay eval (format 1); run it again");
+  if (!r.count(j, "", "formatVersion", version)) return false;
+  if (version != kResultFormatVersion)
+    return r.fail("/formatVersion", "format " + std::to_string(version) + ", this program reads format " +
+                                        std::to_string(kResultFormatVersion));
+  std::uint64_t possession = 0;
+  if (!r.count(j, "", "possessionSeconds", possession)) return false;
+  if (possession > kMaxPossessionSeconds)
+    return r.fail("/possessionSeconds", "expected at most " + std::to_string(kMaxPossessionSeconds));
+  out.possession_seconds = static_cast<std::uint32_t>(possession);
+  const json* measures = r.field(j, "", "measures");
+  if (!measures) return false;
+  if (!measures->is_boolean()) return r.fail("/measures", "expected true or false");
+  out.measures = measures->get<bool>();
   if (!r.count(j, "", "trials", out.trials)) return false;
   if (j.contains("semantics")) {
     if (!r.text(j, "", "semantics", out.semantics)) return false;
@@ -152,6 +262,13 @@ bool decode(const json& j, EvalResult& result, Failure& failure) {
         !r.count(p, at, "withGoal", play.with_goal))
       return false;
     if (p.contains("mirrored") && !r.count(p, at, "mirrored", play.mirrored)) return false;
+    if (!decode_counts(r, p, at, "shots", kShotEnds, play.shots) ||
+        !decode_counts(r, p, at, "result", kSetPieceResults, play.results))
+      return false;
+    if (out.measures) {
+      const json* m = r.field(p, at, "measures");
+      if (!m || !decode_measures(r, *m, at + "/measures", play.measures.emplace())) return false;
+    }
     const json* failures = r.array(p, at, "failures");
     if (!failures) return false;
     for (std::size_t f = 0; f < failures->size(); ++f) {
@@ -229,10 +346,17 @@ Result<EvalResult> decode_result(const json& j) {
 std::string format_table(const EvalResult& result) {
   // CAMBADA's set-piece tables (seed 000, Tables 9-12): set piece, occurrences, correct
   // executions and their share; then our interval, goals, speed and the chief failure.
+  // Beside "correct" (the setplay's finish fired), what came of the set piece, and the shots.
   std::string out;
-  char line[512];
-  std::snprintf(line, sizeof line, "%-28s %11s %8s %9s %15s %6s %15s  %s\n", "set piece", "occurrences", "correct",
-                "% correct", "95 % interval", "goals", "cycles mean/p90", "most common failure");
+  char line[640];
+  const auto ull = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
+  const std::string kept = "kept " + std::to_string(result.possession_seconds) + " s";
+  std::snprintf(line, sizeof line, "%-28s %11s %8s %9s %15s  %-32s  %s\n", "", "", "", "", "",
+                "result of the set piece", "our shots");
+  out += line;
+  std::snprintf(line, sizeof line, "%-28s %11s %8s %9s %15s  %6s %9s %8s %6s  %5s %9s %5s  %15s  %s\n", "set piece",
+                "occurrences", "correct", "% correct", "95 % interval", "goal", "on target", kept.c_str(), "lost",
+                "shots", "on target", "saves", "cycles mean/p90", "most common failure");
   out += line;
   for (const PlayResult& play : result.plays) {
     const Interval interval = wilson_interval(play.finished, play.trials);
@@ -242,10 +366,13 @@ std::string format_table(const EvalResult& result) {
     char cycles[48] = "-";
     if (mean && p90) std::snprintf(cycles, sizeof cycles, "%.1f/%u", *mean, *p90);
     const std::string range = percent(interval.low) + "-" + percent(interval.high);
-    std::snprintf(line, sizeof line, "%-28s %11llu %8llu %9s %15s %6llu %15s  %s\n", play.setplay.c_str(),
-                  static_cast<unsigned long long>(play.trials), static_cast<unsigned long long>(play.finished),
-                  percent(success_rate(play)).c_str(), range.c_str(), static_cast<unsigned long long>(play.with_goal),
-                  cycles, common ? describe(*common).c_str() : "-");
+    std::uint64_t shots = 0;
+    for (const auto& [end, k] : play.shots) shots += k;
+    std::snprintf(line, sizeof line, "%-28s %11llu %8llu %9s %15s  %6llu %9llu %8llu %6llu  %5llu %9llu %5llu  %15s  %s\n",
+                  play.setplay.c_str(), ull(play.trials), ull(play.finished), percent(success_rate(play)).c_str(),
+                  range.c_str(), ull(trials_with_result(play, "goal")), ull(trials_with_result(play, "shotOnTarget")),
+                  ull(trials_with_result(play, "kept")), ull(trials_with_result(play, "lost")), ull(shots),
+                  ull(shots_on_target(play)), ull(shots_of(play, "saved")), cycles, common ? describe(*common).c_str() : "-");
     out += line;
   }
   for (const PlayResult& play : result.plays) {
@@ -266,6 +393,23 @@ std::string format_table(const EvalResult& result) {
     row("finished", play.finished, std::nullopt);
     for (const auto& [key, n] : play.failures)
       row(describe(key), n, play.example_trial.count(key) ? std::optional(play.example_trial.at(key)) : std::nullopt);
+    out += "  result of the set piece (the first that holds):\n";
+    row("goal", trials_with_result(play, "goal"), std::nullopt);
+    row("shot on target (saved)", trials_with_result(play, "shotOnTarget"), std::nullopt);
+    row("possession kept for " + std::to_string(result.possession_seconds) + " s", trials_with_result(play, "kept"),
+        std::nullopt);
+    row("lost", trials_with_result(play, "lost"), std::nullopt);
+    out += "  our shots:";
+    for (std::string_view end : kShotEnds) out += " " + std::string(end) + " " + std::to_string(shots_of(play, end));
+    out += "\n";
+    if (play.measures) {
+      std::string text = preview::measures_text(*play.measures);
+      out += "  ";
+      for (std::size_t k = 0; k < text.size(); ++k) {
+        out += text[k];
+        if (text[k] == '\n' && k + 1 < text.size()) out += text[k + 1] == '\n' ? "" : "  ";
+      }
+    }
     out += "  step funnel:\n";
     for (const auto& [step, n] : play.reached) {
       std::snprintf(line, sizeof line, "    step %-5u reached %9llu\n", step, static_cast<unsigned long long>(n));
@@ -344,7 +488,8 @@ std::string format_csv(const EvalResult& result) {
     return q + "\"";
   };
   std::string out = "file,setplay,scenario,seed,trials,finished,success_rate,interval_low,interval_high,with_goal,"
-                    "mean_cycles,p90_cycles,most_common_failure\n";
+                    "mean_cycles,p90_cycles,most_common_failure,result_goal,result_shot_on_target,result_kept,"
+                    "result_lost,shots,shots_on_target,saves\n";
   for (const PlayResult& play : result.plays) {
     const Interval interval = wilson_interval(play.finished, play.trials);
     const auto mean = mean_cycles(play);
@@ -363,7 +508,14 @@ std::string format_csv(const EvalResult& result) {
     }
     out += ",";
     if (p90) out += std::to_string(*p90);
-    out += "," + quoted(common ? describe(*common) : "") + "\n";
+    std::uint64_t shots = 0;
+    for (const auto& [end, k] : play.shots) shots += k;
+    out += "," + quoted(common ? describe(*common) : "");
+    for (std::uint64_t v : {trials_with_result(play, "goal"), trials_with_result(play, "shotOnTarget"),
+                            trials_with_result(play, "kept"), trials_with_result(play, "lost"), shots,
+                            shots_on_target(play), shots_of(play, "saved")})
+      out += "," + std::to_string(v);
+    out += "\n";
   }
   return out;
 }

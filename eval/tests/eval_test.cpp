@@ -241,8 +241,8 @@ TEST(Evaluate, TrialIIsTheSameRunInsideAndOutside) {
 
 // A play without a scenario runs in the default scenario, which has the profile's default
 // strategy: a preview plays on after the setplay, a trial stops at the outcome. The goal
-// kick's shot goes in only after its follow-through (3 s) is over, during the after-play,
-// so a trial that played on would count the goal.
+// kick's long shot rolls for more than 3 s: it plays on to its goal, which is the
+// setplay's (it was once cut off after 3 s and its goal left to the after-play).
 TEST(Evaluate, APlayWithoutAScenarioStopsAtTheOutcomeUnderTheDefaultStrategy) {
   ParseResult parsed = parse(read(std::string(SETPLAY_SOURCE_DIR) + "/setplays/cambada_goal_kick.setplay"));
   ASSERT_FALSE(has_errors(parsed.diagnostics));
@@ -263,12 +263,14 @@ TEST(Evaluate, APlayWithoutAScenarioStopsAtTheOutcomeUnderTheDefaultStrategy) {
       });
   ASSERT_EQ(alone.outcome, preview::Outcome::finished) << alone.reason;
   EXPECT_EQ(last_frame, c.scenario.time_limit);  // the preview plays on to the time limit
-  EXPECT_GT(goal_cycle, alone.cycles);           // and the ball goes in after the outcome
+  EXPECT_EQ(goal_cycle, alone.cycles);           // the shot's goal ends the setplay's run
+  EXPECT_GT(goal_cycle, 75u);                     // 3 s of msl after the shot at cycle 48
 
   const TrialResult trial = run_trial(c, c.scenario.seed, 0);
   EXPECT_EQ(trial.outcome, preview::Outcome::finished);
   EXPECT_EQ(trial.cycles, alone.cycles);
-  EXPECT_EQ(trial.our_goals, 0u);
+  EXPECT_EQ(trial.our_goals, 1u);
+  EXPECT_EQ(trial.result, "goal");
 
   EvalOptions eval_options;
   eval_options.trials = 24;
@@ -279,7 +281,7 @@ TEST(Evaluate, APlayWithoutAScenarioStopsAtTheOutcomeUnderTheDefaultStrategy) {
   EXPECT_EQ(to_json(*one).dump(2), to_json(*two).dump(2));
   const PlayResult& play = one->plays.front();
   EXPECT_EQ(play.finished, 24u);
-  EXPECT_EQ(play.with_goal, 0u);
+  EXPECT_EQ(play.with_goal, 24u);
   EXPECT_EQ(play.cycles_to_finish.begin()->first, alone.cycles);
 }
 
@@ -485,7 +487,7 @@ TEST(EvalSemantics, TheMirroredCopyOfAnInvertibleSetplayCompetesUnderTheAgent) {
   ASSERT_TRUE(mirror);
   EXPECT_FALSE(competing_mirror(*play.c.setplay, exec::SemanticsKind::thesis));
   for (std::uint64_t trial = 0; trial < 6; ++trial)
-    EXPECT_EQ(run_trial(play.c, mirror.get(), 1, trial, exec::SemanticsKind::fcportugal).mirrored,
+    EXPECT_EQ(run_trial(play.c, mirror.get(), 1, trial, TrialOptions{exec::SemanticsKind::fcportugal}).mirrored,
               run_trial(play.c, 1, trial, exec::SemanticsKind::fcportugal).mirrored);
 }
 

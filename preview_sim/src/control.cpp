@@ -69,6 +69,7 @@ void carry_out(WorldState& world, Referee& referee, TraceWriter& trace, Agent& a
     if (!command.kick_target.empty()) e.target = command.kick_target;
     e.speed = std::round(kick_speed * 100) / 100;  // as the trace prints it (cm/s)
     trace.emit(e);
+    if (command.kick_event == "shot") world.shot = ShotInFlight{agent.team, agent.number};
     return;
   }
   if (command.trap || command.keep_ball) {

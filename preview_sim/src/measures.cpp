@@ -2,10 +2,14 @@
 #include "preview_sim/measures.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+
+#include "setplay/team/roles.hpp"
 
 namespace setplay::preview {
 namespace {
@@ -28,13 +32,53 @@ std::string fixed(double value, int digits = 1) {
   return buffer;
 }
 
+double mean_metres(std::uint64_t millimetres, std::uint64_t samples) {
+  return samples == 0 ? 0.0 : static_cast<double>(millimetres) / 1000.0 / static_cast<double>(samples);
+}
+
 double minutes(const Measures& m) { return static_cast<double>(m.robot_cycles) * m.cycle_seconds / 60.0; }
+
+}  // namespace
+
+void Measures::add(const Measures& o) {
+  if (cycle_seconds == 0) cycle_seconds = o.cycle_seconds;
+  cycles += o.cycles;
+  robot_cycles += o.robot_cycles;
+  for (const auto& [role, n] : o.role_cycles) role_cycles[role] += n;
+  for (const auto& [state, roles] : o.role_cycles_by_state)
+    for (const auto& [role, n] : roles) role_cycles_by_state[state][role] += n;
+  for (const auto& [behaviour, n] : o.behaviour_cycles) behaviour_cycles[behaviour] += n;
+  for (const auto& [behaviour, n] : o.striker_behaviour_cycles) striker_behaviour_cycles[behaviour] += n;
+  role_changes += o.role_changes;
+  positioning_changes += o.positioning_changes;
+  inconsistent_cycles += o.inconsistent_cycles;
+  target_distance_mm += o.target_distance_mm;
+  target_samples += o.target_samples;
+  ball_distance_mm += o.ball_distance_mm;
+  ball_samples += o.ball_samples;
+  engaged_cycles += o.engaged_cycles;
+}
+
+namespace {
+
+std::uint64_t millimetres(double metres) { return static_cast<std::uint64_t>(std::llround(metres * 1000)); }
+
+// A robot's role for the measures: its formation role (teamRole); without a strategy, a
+// participant's set-piece role by the name of its setplay role (CAMBADA's Toucher,
+// Replacer, ...), else "setplay". Empty: not counted (a bystander, a goalie).
+std::string measured_role(const TracePlayer& p) {
+  if (!p.team_role.empty()) return p.team_role == "goalie" ? std::string() : p.team_role;
+  if (p.role.empty()) return {};
+  const auto role = team::set_piece_role_of(p.role);
+  return role ? std::string(team::set_piece_role_name(*role)) : std::string("setplay");
+}
 
 }  // namespace
 
 void MeasuresCollector::add(const TraceRecord& record) {
   if (const auto* header = std::get_if<TraceHeader>(&record)) {
     measures_.cycle_seconds = header->cycle_seconds;
+    ball_reach_ = header->player_radius + header->ball_radius + 0.05;
     return;
   }
   const auto* frame = std::get_if<TraceFrame>(&record);
@@ -42,24 +86,29 @@ void MeasuresCollector::add(const TraceRecord& record) {
   ++measures_.cycles;
   const char* state = state_class(frame->play_mode);
   int strikers = 0;
+  std::optional<double> nearest;
   for (const TracePlayer& p : frame->players) {
-    if (p.team != Team::our || p.team_role.empty() || p.team_role == "goalie") continue;
+    if (p.team != Team::our) continue;
+    const std::string team_role = measured_role(p);
+    if (team_role.empty()) continue;
+    const double to_ball = distance(p.position, frame->ball);
+    if (!nearest || to_ball < *nearest) nearest = to_ball;
     ++measures_.robot_cycles;
-    ++measures_.role_cycles[p.team_role];
-    ++measures_.role_cycles_by_state[state][p.team_role];
+    ++measures_.role_cycles[team_role];
+    ++measures_.role_cycles_by_state[state][team_role];
     if (!p.behaviour.empty()) {
       ++measures_.behaviour_cycles[p.behaviour];
-      if (p.team_role == "striker") ++measures_.striker_behaviour_cycles[p.behaviour];
+      if (team_role == "striker") ++measures_.striker_behaviour_cycles[p.behaviour];
     }
-    if (p.team_role == "striker") ++strikers;
-    if (p.team_role == "supporter" && p.target) {
-      measures_.target_distance_sum += distance(p.position, *p.target);
+    if (team_role == "striker") ++strikers;
+    if (team_role == "supporter" && p.target) {
+      measures_.target_distance_mm += millimetres(distance(p.position, *p.target));
       ++measures_.target_samples;
     }
-    auto [role, first] = last_role_.try_emplace(p.number, p.team_role);
-    if (!first && role->second != p.team_role) {
+    auto [role, first] = last_role_.try_emplace(p.number, team_role);
+    if (!first && role->second != team_role) {
       ++measures_.role_changes;
-      role->second = p.team_role;
+      role->second = team_role;
     }
     auto [positioning, new_robot] = last_positioning_.try_emplace(p.number, p.positioning);
     if (!new_robot && positioning->second != p.positioning) {
@@ -68,6 +117,11 @@ void MeasuresCollector::add(const TraceRecord& record) {
     }
   }
   if (strikers >= 2) ++measures_.inconsistent_cycles;
+  if (nearest) {
+    measures_.ball_distance_mm += millimetres(*nearest);
+    ++measures_.ball_samples;
+    if (*nearest <= ball_reach_) ++measures_.engaged_cycles;
+  }
 }
 
 std::string measures_text(const Measures& m) {
@@ -112,8 +166,10 @@ std::string measures_text(const Measures& m) {
          fixed(robot_minutes > 0 ? static_cast<double>(m.positioning_changes) / robot_minutes : 0, 2) + "\n";
   out += "striker inconsistency            " + fixed(static_cast<double>(m.inconsistent_cycles) * m.cycle_seconds) + " s (" +
          fixed(percent(m.inconsistent_cycles, m.cycles)) + "% of the time)\n";
-  out += "mean distance to target          " +
-         fixed(m.target_samples ? m.target_distance_sum / static_cast<double>(m.target_samples) : 0, 2) + " m\n";
+  out += "mean distance to target          " + fixed(mean_metres(m.target_distance_mm, m.target_samples), 2) + " m\n";
+  out += "\nball (Table 8)\n";
+  out += "mean nearest distance to ball    " + fixed(mean_metres(m.ball_distance_mm, m.ball_samples), 2) + " m\n";
+  out += "time with ball engaged           " + fixed(percent(m.engaged_cycles, m.ball_samples)) + "%\n";
   return out;
 }
 
@@ -140,7 +196,9 @@ std::string measures_json(const Measures& m) {
   j["positioningChangesPerMinute"] = robot_minutes > 0 ? static_cast<double>(m.positioning_changes) / robot_minutes : 0.0;
   j["strikerInconsistencySeconds"] = static_cast<double>(m.inconsistent_cycles) * m.cycle_seconds;
   j["strikerInconsistencyPercent"] = percent(m.inconsistent_cycles, m.cycles);
-  j["meanDistanceToTarget"] = m.target_samples ? m.target_distance_sum / static_cast<double>(m.target_samples) : 0.0;
+  j["meanDistanceToTarget"] = mean_metres(m.target_distance_mm, m.target_samples);
+  j["meanNearestDistanceToBall"] = mean_metres(m.ball_distance_mm, m.ball_samples);
+  j["ballEngagedPercent"] = percent(m.engaged_cycles, m.ball_samples);
   return j.dump();
 }
 

@@ -8,16 +8,20 @@
 
 namespace setplay::preview {
 
-bool Referee::check_ball_out() {
+std::optional<BallExit> Referee::check_ball_out() {
   const FieldProfile& profile = world_.profile();
   const double hl = profile.length / 2, hw = profile.width / 2;
   const Vec2 b = world_.ball_position;
   // As in rcss: out only when wholly beyond the line, so a ball placed on the line (a
   // corner or kick-in spot) is in play and an exit is reported once.
   const double r = profile.ball_radius;
-  if (std::fabs(b.x) <= hl + r && std::fabs(b.y) <= hw + r) return false;
+  if (std::fabs(b.x) <= hl + r && std::fabs(b.y) <= hw + r) return std::nullopt;
+  BallExit exit;
+  exit.their_end = b.x > hl;
+  exit.at = {std::clamp(b.x, -hl, hl), std::clamp(b.y, -hw, hw)};
   if (std::fabs(b.x) > hl && std::fabs(b.y) <= profile.goal_width / 2) {
     const bool ours = b.x > 0;
+    exit.kind = BallExit::Kind::goal;
     (ours ? world_.our_goals : world_.opp_goals) += 1;
     world_.play_mode = ours ? "ko_opp" : "ko_our";
     TraceEvent e = trace_.event("goal");
@@ -29,6 +33,7 @@ bool Referee::check_ball_out() {
   } else {
     const Team last = world_.last_touch;
     std::string mode;
+    exit.kind = std::fabs(b.y) > hw ? BallExit::Kind::touch_line : BallExit::Kind::goal_line;
     if (std::fabs(b.y) > hw) {
       mode = last == Team::our ? "ki_opp" : "ki_our";
     } else if (b.x > 0) {
@@ -46,7 +51,7 @@ bool Referee::check_ball_out() {
     world_.world->set_ball(spot, {0, 0});
   }
   world_.refresh();
-  return true;
+  return exit;
 }
 
 void Referee::restart_play() {

@@ -3,6 +3,7 @@
 // set piece, and our players kept off the ball at the opponents' restart.
 #pragma once
 
+#include <optional>
 #include <string_view>
 
 #include "geometry.hpp"
@@ -20,13 +21,20 @@ inline bool is_opponents_restart(std::string_view mode) {
   return mode.size() > 4 && mode.substr(mode.size() - 4) == "_opp";
 }
 
+// How the ball left the field (Referee::check_ball_out).
+struct BallExit {
+  enum class Kind { goal, goal_line, touch_line } kind = Kind::touch_line;
+  bool their_end = false;  // beyond x = +length/2 (their goal line), else ours or a touch line
+  Vec2 at;                 // where it crossed, on the line
+};
+
 class Referee {
  public:
   Referee(WorldState& world, TraceWriter& trace) : world_(world), trace_(trace) {}
 
   // After the cycle's physics: a ball wholly beyond a line is a goal, a kick-in, a corner
-  // or a goal kick, placed for it. True when the ball went out.
-  bool check_ball_out();
+  // or a goal kick, placed for it. How it went out, if it did.
+  std::optional<BallExit> check_ball_out();
   // A set piece's kick or dribble: the play mode becomes play_on.
   void restart_play();
   // At the opponents' restart, the velocity that keeps `agent` outside the distance

@@ -113,7 +113,47 @@ void Simulation::advance() {
   catch_passing_ball(world_, ball_before);
   world_.refresh();
   note_ball_loss();
-  if (referee_.check_ball_out()) progress_.ball_event_since_finish = true;
+  const Agent* owner = world_.owner;  // before a ball out puts the ball on its spot
+  const std::optional<BallExit> exit = referee_.check_ball_out();
+  if (exit) progress_.ball_event_since_finish = true;
+  judge_shot(owner, exit);
+}
+
+// A shot on its way ends when someone has the ball, it leaves the field (a goal, wide of
+// the posts, over a touch line) or it comes to rest: the trace's shot_ended event.
+void Simulation::judge_shot(const Agent* owner, const std::optional<BallExit>& exit) {
+  if (!world_.shot) return;
+  const ShotInFlight shot = *world_.shot;
+  const bool at_their_goal = shot.team == Team::our;  // the end it was shot at
+  const char* kind = nullptr;
+  Vec2 at = world_.ball_position;
+  // A ball beyond a line is out, whoever stands near it; a mate near a ball rushing past
+  // does not stop it, one that has trapped it does.
+  if (exit) owner = nullptr;
+  if (owner && owner->team == shot.team && world_.ball_free) owner = nullptr;
+  if (exit) {
+    at = exit->at;
+    if (exit->kind == BallExit::Kind::goal) kind = "goal";
+    else if (exit->kind == BallExit::Kind::goal_line && exit->their_end == at_their_goal) kind = "wide";
+    else kind = "out";
+  } else if (owner) {
+    const bool keeper = owner->team == Team::opp
+                            ? owner->behaviour == OpponentBehaviour::keeper
+                            : owner->team_role == "goalie" || (scenario_.goalkeeper && *scenario_.goalkeeper == owner->number);
+    kind = owner->team == shot.team ? "recovered" : keeper ? "saved" : "blocked";
+  } else if (length(world_.ball_velocity) < kBallAtRest * world_.profile().ball_speed_max) {
+    kind = "short";
+  }
+  if (!kind) return;
+  world_.shot.reset();
+  TraceEvent e = trace_.event("shot_ended");
+  e.kind = kind;
+  e.team = shot.team == Team::our ? "our" : "opp";
+  e.from = shot.shooter;
+  if (owner) e.player = owner->number;
+  e.x = at.x;
+  e.y = at.y;
+  trace_.emit(e);
 }
 
 // The moment an opponent first owns the ball while the setplay runs, and how (setplay
@@ -136,14 +176,33 @@ void Simulation::note_ball_loss() {
 }
 
 bool Simulation::follow_through_over() const {
-  // A finish's directives (the shot) play out, for at most 3 s, until the ball rests,
-  // leaves the field or is caught.
+  // A finish's directives play out, for at most 3 s, until the ball rests, leaves the
+  // field or is caught; a shot plays on to its end, however long it rolls.
+  if (world_.shot) return false;
   if (static_cast<double>(world_.cycle - progress_.finish_cycle) * world_.dt() >= 3.0) return true;
   for (const Agent& agent : world_.agents)
     if (!agent.actions.empty() && !agent.state.done) return false;
   if (progress_.ball_event_since_finish) return true;
   if (world_.owner && world_.owner->team == Team::opp) return true;
-  return length(world_.ball_velocity) < 0.05 * world_.profile().ball_speed_max;
+  return length(world_.ball_velocity) < kBallAtRest * world_.profile().ball_speed_max;
+}
+
+// After the setplay: is it known yet whether our team kept the ball? Emits the
+// `possession` event once, when it is.
+bool Simulation::watch_possession(std::uint32_t end_cycle) {
+  if (possession_told_) return true;
+  const char* kind = nullptr;
+  if ((world_.owner && world_.owner->team == Team::opp) || is_opponents_restart(world_.play_mode)) kind = "lost";
+  else if (world_.shot) return false;  // its end decides
+  else if (world_.cycle - end_cycle >= options_.possession_cycles) kind = "kept";
+  if (!kind) return false;
+  possession_told_ = true;
+  TraceEvent e = trace_.event("possession");
+  e.kind = kind;
+  e.x = world_.ball_position.x;
+  e.y = world_.ball_position.y;
+  trace_.emit(e);
+  return true;
 }
 
 void Simulation::emit_header() {
@@ -196,11 +255,12 @@ PreviewSummary Simulation::run() {
     if (options_.frames)
       trace_.frame(world_, executors_.team_step(), executors_.team_lead(),
                    executors_.executor_of(executors_.team_lead()));
-    if (progress_.ended && !(play_on && world_.cycle < scenario_.time_limit)) break;
+    const bool watching = progress_.ended && options_.possession_cycles > 0 && !watch_possession(end_cycle);
+    if (progress_.ended && !watching && !(play_on && world_.cycle < scenario_.time_limit)) break;
     advance();
   }
 
-  summary.cycles = play_on ? end_cycle : world_.cycle;
+  summary.cycles = play_on || options_.possession_cycles > 0 ? end_cycle : world_.cycle;
   summary.messages = trace_.messages();
   summary.stopped_by_sink = trace_.stopped();
   if (trace_.stopped() && !progress_.ended) {

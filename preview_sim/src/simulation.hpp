@@ -57,6 +57,10 @@ class Simulation {
   void start_if_possible();
   void emit_header();
   bool follow_through_over() const;
+  bool watch_possession(std::uint32_t end_cycle);
+  void judge_shot(const Agent* owner, const std::optional<BallExit>& exit);
+  // A ball slower than this share of the profile's top speed has come to rest.
+  static constexpr double kBallAtRest = 0.05;
   void note_ball_loss();
 
   const Setplay& setplay_;
@@ -71,6 +75,7 @@ class Simulation {
   const Agent* previous_owner_ = nullptr;  // last cycle's, for the ball_lost event
   std::unique_ptr<FormationPlayers> formation_;  // with a strategy only
   std::vector<exec::Start> starts_;  // found, not yet started
+  bool possession_told_ = false;     // the `possession` event was sent
 };
 
 }  // namespace setplay::preview

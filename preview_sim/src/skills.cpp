@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <limits>
 
 #include "trace_writer.hpp"
 #include "world_state.hpp"
@@ -277,11 +278,30 @@ Command dribble(SkillCall& call) {
   return command;
 }
 
+// With no free lane to the goal, the point of the mouth farthest from every opponent's
+// reach (the corner away from the keeper), not the keeper's hands in the middle.
+Vec2 least_covered_goal_point(const WorldState& world, Vec2 from) {
+  const FieldProfile& profile = world.profile();
+  const double half = profile.goal_width / 2 - 2 * profile.ball_radius;
+  Vec2 best = world.their_goal();
+  double best_clearance = -1;
+  for (int i = 0; i <= 14; ++i) {  // from the centre outwards: ties go to the middle
+    const int k = (i + 1) / 2 * (i % 2 == 1 ? 1 : -1);
+    const Vec2 g{profile.length / 2, half * k / 7.0};
+    double clearance = std::numeric_limits<double>::infinity();
+    for (const Agent& other : world.agents)
+      if (other.team == Team::opp) clearance = std::min(clearance, distance_to_segment(other.position, from, g));
+    if (clearance > best_clearance + 1e-9) best = g, best_clearance = clearance;
+  }
+  return best;
+}
+
 Command shoot(SkillCall& call) {
   WorldState& world = call.world;
   if (call.state.kicked) return call.hand_over(default_behaviour(world, call.agent));
   if (!world.can_reach_ball(call.agent)) return call.hand_over(go_to_ball(world, call.agent));
-  const Vec2 target = world.open_goal_point(world.ball_position).value_or(world.their_goal());
+  const Vec2 target = world.open_goal_point(world.ball_position)
+                          .value_or(least_covered_goal_point(world, world.ball_position));
   Command command = kick_to(world, call.agent, target, world.profile().ball_speed_max);
   command.kick_event = "shot";
   command.kick_target = "goal";

@@ -62,6 +62,12 @@ struct Agent {
 // order, as one seq.
 void give_actions(Agent& agent, std::vector<Action> actions);
 
+// A shot on its way, from its kick to its end (the trace's shot_ended event).
+struct ShotInFlight {
+  Team team = Team::our;
+  std::uint32_t shooter = 0;
+};
+
 class WorldState {
  public:
   // `scenario` outlives the state (the Simulation owns its copy); kick noise draws from
@@ -119,6 +125,7 @@ class WorldState {
   bool ball_free = false;  // kicked and not kept since: rolling on its own
   std::uint32_t cycle = 0;
   int our_goals = 0, opp_goals = 0;
+  std::optional<ShotInFlight> shot;  // set by a shot's kick, cleared when it ends
   exec::RoleTable roles;  // the initiator's staffing
   exec::SemanticsKind semantics = exec::SemanticsKind::thesis;  // how the robots judge (the skills' bto)
 

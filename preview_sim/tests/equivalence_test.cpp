@@ -8,7 +8,10 @@
 // default scenario has the profile's default strategy since, under which a preview goes
 // on to the time limit (docs/preview.md), while the setplay itself runs as before. The
 // end's text is the one thing issue 22 changed on purpose (the thesis' `<s> -1` became
-// libsetplay's `-1 1` / `-1 -1`, docs/engine.md): both read as "end" here.
+// libsetplay's `-1 1` / `-1 -1`, docs/engine.md): both read as "end" here. Issue 25
+// re-recorded the file on purpose: a shot plays on to its end (the goal kick's goal, 3 s
+// and more after the kick) and, with no free lane, aims at the least covered point of the
+// goal mouth, not at its centre (the frames of the msl plays that shoot so).
 #include <gtest/gtest.h>
 
 #include <algorithm>

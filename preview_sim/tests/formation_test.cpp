@@ -277,7 +277,7 @@ TEST(Measures, CountRoleTimeChangesInconsistencyAndDistanceToTarget) {
   EXPECT_EQ(m.role_cycles_by_state.at("setPieceFor").at("supporter"), 1u);
   EXPECT_EQ(m.role_changes, 2u);  // 3: supporter -> striker -> supporter
   EXPECT_EQ(m.inconsistent_cycles, 1u);
-  EXPECT_DOUBLE_EQ(m.target_distance_sum / static_cast<double>(m.target_samples), 3.0);
+  EXPECT_EQ(m.target_distance_mm, 3000 * m.target_samples);
   EXPECT_EQ(m.striker_behaviour_cycles.at("move"), 5u);
   // 8 robot-cycles of 0.5 s: 4 s; 2 changes in 1/15 min: 30 a minute.
   EXPECT_NE(measures_text(m).find("role changes per minute          30.00"), std::string::npos) << measures_text(m);

@@ -28,6 +28,7 @@ std::string describe_event(const nlohmann::json& line) {
     else if (line.contains("target") && line["target"].is_string()) out += " to " + line["target"].get<std::string>();
     return out;
   }
+  if (event == "shot_ended") return "shot ended: " + line.value("kind", "");
   if (event == "abort") return "abort: " + line.value("reason", "");
   if (event == "goal") return "goal " + line.value("team", "") + " " + std::to_string(line.value("our_goals", 0)) + ":" +
                               std::to_string(line.value("opp_goals", 0));

@@ -1,5 +1,5 @@
 // CAMBADA's coordination measures (seed 000, section 6, Tables 5-8) taken from a preview
-// trace with formations (docs/formations.md): our field robots' time in each role,
+// trace (docs/formations.md): our field robots' time in each role,
 // overall and per game-state class, time in each behaviour overall and as striker, role
 // and positioning changes per minute, the striker inconsistency (two robots that both
 // believe they are striker) and the mean distance of supporters to their targets.
@@ -23,8 +23,15 @@ struct Measures {
   std::map<std::string, std::uint64_t> behaviour_cycles, striker_behaviour_cycles;
   std::uint64_t role_changes = 0, positioning_changes = 0;
   std::uint64_t inconsistent_cycles = 0;  // two or more robots of ours striker at once
-  double target_distance_sum = 0;         // supporters', metres
+  // Integers (millimetres), so that sums over trials are the same in any order.
+  std::uint64_t target_distance_mm = 0;   // supporters' distance to their targets
   std::uint64_t target_samples = 0;
+  // Table 8: our field robot nearest the ball (frames with one), and the frames in which
+  // one of ours has the ball at its body (CAMBADA's "engaged" in the grabber). The ball
+  // is always seen in the preview, so "visible" is 100 % and not counted.
+  std::uint64_t ball_distance_mm = 0;
+  std::uint64_t ball_samples = 0, engaged_cycles = 0;
+  void add(const Measures& other);  // another run's (setplay eval's trials)
 };
 
 // Feeds on trace records one by one (a record sink can call it as the run goes).
@@ -36,6 +43,7 @@ class MeasuresCollector {
  private:
   Measures measures_;
   std::map<std::uint32_t, std::string> last_role_, last_positioning_;
+  double ball_reach_ = 0;  // player + ball radius + 5 cm: the ball at a robot's body
 };
 
 // The paper's tables, as text (percentages of robot time, per minute figures) and JSON.

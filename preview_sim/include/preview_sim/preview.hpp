@@ -130,6 +130,11 @@ struct PreviewOptions {
   exec::SemanticsKind semantics = exec::SemanticsKind::thesis;
   // Run the setplay's mirrored copy (`S-<id>`): setplay eval's candidate, given mirrored.
   bool inverted = false;
+  // Above 0: after the setplay ends the run goes on (strategy or not) until what came of
+  // it is known, and a `possession` event says it: `lost` once an opponent owns the ball
+  // or a restart is theirs, `kept` after this many cycles without either (a shot still
+  // on its way is watched to its end first). setplay eval's result (docs/eval.md).
+  std::uint32_t possession_cycles = 0;
 };
 
 enum class Outcome : std::uint8_t {

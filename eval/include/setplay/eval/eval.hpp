@@ -10,11 +10,13 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <tuple>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "preview_sim/measures.hpp"
 #include "preview_sim/preview.hpp"
 #include "setplay/eval/variations.hpp"
 #include "setplay/model.hpp"
@@ -23,6 +25,15 @@ namespace setplay::eval {
 
 inline constexpr std::uint64_t kMaxTrials = 100'000'000;  // per setplay, for the CLI
 inline constexpr double kHeatCell = 1.0 / 21;              // a heat-map cell, of the field length
+// The result file's format (docs/eval.md, "Formats"); 2 added the shots, the set piece's
+// result and the measures. Results of another version do not decode (nor merge).
+inline constexpr std::uint32_t kResultFormatVersion = 2;
+inline constexpr std::uint32_t kDefaultPossessionSeconds = 5, kMaxPossessionSeconds = 600;
+
+// How a shot of ours ended (the trace's shot_ended kinds, docs/preview.md).
+inline constexpr std::string_view kShotEnds[] = {"goal", "saved", "blocked", "wide", "out", "short", "recovered"};
+// What came of a set piece, one per trial, the first that holds (docs/eval.md).
+inline constexpr std::string_view kSetPieceResults[] = {"goal", "shotOnTarget", "kept", "lost"};
 
 // Why a trial that did not finish failed, and where: the cause's name (below), the step
 // the team was in (none before step 0) and a detail (how the ball was lost).
@@ -56,6 +67,9 @@ struct TrialResult {
   std::vector<std::uint32_t> steps_reached;
   std::vector<TransitionKey> transitions;  // in the order they fired
   bool mirrored = false;                   // the setplay's mirrored copy was chosen and ran
+  std::vector<std::string> shots;          // how each of our shots ended (kShotEnds)
+  std::string result;                      // kSetPieceResults; empty: not known (rcssserver)
+  std::optional<preview::Measures> measures;  // with EvalOptions::measures
 };
 
 // The sums over the trials of one setplay with one scenario.
@@ -73,6 +87,9 @@ struct PlayResult {
   // (column, row) from the (-length/2, -width/2) corner.
   std::map<std::pair<std::int32_t, std::int32_t>, std::uint64_t> failure_cells;
   std::uint64_t mirrored = 0;  // trials that ran the mirrored copy (fcportugal semantics)
+  std::map<std::string, std::uint64_t> shots;    // shot end (kShotEnds) -> shots
+  std::map<std::string, std::uint64_t> results;  // set-piece result (kSetPieceResults) -> trials
+  std::optional<preview::Measures> measures;     // summed over the trials (--measures)
   void add(const TrialResult& trial);
   void add(const PlayResult& other);  // the same play's other trials
 };
@@ -81,6 +98,8 @@ struct EvalResult {
   std::uint64_t trials = 0;  // asked for, per setplay (a shard runs its part of them)
   std::optional<std::pair<std::uint32_t, std::uint32_t>> shard;  // (K, N) of a partial result
   std::string semantics = "thesis";  // how the trials judged the world (exec's semantics.hpp)
+  std::uint32_t possession_seconds = kDefaultPossessionSeconds;  // "kept" means kept this long
+  bool measures = false;             // the plays carry the paper's measures
   std::vector<PlayResult> plays;
 };
 
@@ -106,6 +125,10 @@ struct EvalOptions {
   // Runs one trial on worker thread `worker` (0..jobs-1); none: the preview's run_trial.
   // `setplay eval --engine rcssserver` gives rcss::run_trial (setplay/eval/rcss.hpp).
   std::function<TrialResult(const EvalCase&, std::uint64_t seed, std::uint64_t trial, std::uint32_t worker)> runner;
+  // A set piece's result is `kept` when our team keeps the ball this long after it.
+  std::uint32_t possession_seconds = kDefaultPossessionSeconds;
+  // Also collect CAMBADA's Tables 5-8 measures over the trials (frames on: slower).
+  bool measures = false;
 };
 
 // The live preview's quick estimate (the browser's and the terminal editor's): trials 0,
@@ -114,15 +137,24 @@ struct EvalOptions {
 std::optional<PlayResult> trials_within(const EvalCase& c, std::uint64_t base_seed, double budget_ms,
                                         std::uint64_t max_trials, const std::function<bool()>& stop = {});
 
-// One trial of a case: the scenario of `trial_scenario(..., trial)`, frames off.
+// How a trial runs besides its case and number.
+struct TrialOptions {
+  exec::SemanticsKind semantics = exec::SemanticsKind::thesis;
+  std::uint32_t possession_seconds = kDefaultPossessionSeconds;
+  bool measures = false;
+};
+// One trial of a case: the scenario of `trial_scenario(..., trial)`, frames off (on with
+// measures).
 TrialResult run_trial(const EvalCase& c, std::uint64_t base_seed, std::uint64_t trial,
                       exec::SemanticsKind semantics = exec::SemanticsKind::thesis);
 // The same with the case's mirrored copy made beforehand (nullptr: none competes).
 TrialResult run_trial(const EvalCase& c, const Setplay* mirrored, std::uint64_t base_seed, std::uint64_t trial,
-                      exec::SemanticsKind semantics);
+                      const TrialOptions& options);
 // The setplay's mirrored copy when `semantics` lets it compete (an invertible setplay
 // that can be mirrored); else none.
 std::shared_ptr<const Setplay> competing_mirror(const Setplay& setplay, exec::SemanticsKind semantics);
+// The cycles of `seconds` on a profile (at least 1): how long a trial watches the ball.
+std::uint32_t possession_cycles(const std::string& profile, std::uint32_t seconds);
 // The base seed a case uses under `options`.
 std::uint64_t base_seed(const EvalCase& c, const EvalOptions& options);
 
@@ -146,6 +178,9 @@ std::optional<double> mean_cycles(const PlayResult& play);
 std::optional<std::uint32_t> p90_cycles(const PlayResult& play);
 std::optional<FailureKey> most_common_failure(const PlayResult& play);
 std::string describe(const FailureKey& failure);       // "abortTime in step 0"
+std::uint64_t shots_of(const PlayResult& play, std::string_view end);     // 0 when none
+std::uint64_t shots_on_target(const PlayResult& play);                    // goal + saved
+std::uint64_t trials_with_result(const PlayResult& play, std::string_view result);
 
 // The result as JSON (keys sorted, so equal results give equal bytes) and back (strict,
 // errors with JSON Pointers), a table in the shape of CAMBADA's set-piece tables, CSV.
