@@ -44,6 +44,7 @@ if(SETPLAY_BUILD_TESTS)
     tests/scenario_edit_test.cpp
     tests/scenario_test.cpp
     tests/semantics_test.cpp
+    tests/shot_test.cpp
     tests/skills_test.cpp
     tests/trace_test.cpp
     tests/world_test.cpp)

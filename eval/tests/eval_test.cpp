@@ -226,6 +226,116 @@ TEST(Evaluate, ResultsDoNotDependOnJobsOrShards) {
   EXPECT_NE(twice.error().message.find("given twice"), std::string::npos) << twice.error().message;
 }
 
+// The new counts and the measures are integer sums: jobs and shards (through JSON, in any
+// order) give the single run's bytes.
+TEST(Evaluate, ShardsMergedWithShotsResultsAndMeasuresAreTheSingleRunsBytes) {
+  const Loaded loaded = load("cambada_corner_kick.setplay", "cambada_corner_kick.scenario.json");
+  EvalOptions options;
+  options.trials = 23;
+  options.measures = true;
+  const auto one = evaluate({case_of(loaded)}, options);
+  ASSERT_TRUE(one);
+  const PlayResult& play = one->plays.front();
+  ASSERT_TRUE(play.measures);
+  EXPECT_GT(play.measures->ball_samples, 0u);
+  EXPECT_GT(play.measures->role_cycles.at("toucher"), 0u);
+  std::uint64_t shots = 0;
+  for (const auto& [end, n] : play.shots) shots += n;
+  EXPECT_GT(shots, 0u);
+  const std::string single = to_json(*one).dump(2);
+  options.jobs = 2;
+  EXPECT_EQ(to_json(*evaluate({case_of(loaded)}, options)).dump(2), single);
+  options.jobs = 1;
+  std::vector<EvalResult> shards;
+  for (std::uint32_t k : {2u, 0u, 1u}) {
+    options.shard_index = k;
+    options.shard_count = 3;
+    auto part = evaluate({case_of(loaded)}, options);
+    ASSERT_TRUE(part);
+    const Result<EvalResult> decoded = decode_result(nlohmann::json::parse(to_json(*part).dump()));
+    ASSERT_TRUE(decoded) << describe(decoded.error());
+    shards.push_back(*decoded);
+  }
+  const Result<EvalResult> merged = merge(shards);
+  ASSERT_TRUE(merged) << merged.error().message;
+  EXPECT_EQ(to_json(*merged).dump(2), single);
+  // Shards of another possession time, or without the measures, are not of this run.
+  shards[1].possession_seconds = 3;
+  EXPECT_FALSE(merge(shards));
+  shards[1].possession_seconds = kDefaultPossessionSeconds;
+  shards[1].measures = false;
+  EXPECT_FALSE(merge(shards));
+}
+
+// CAMBADA's plays end in shots at a keeper: every shot has its end, the keeper saves most,
+// some go in (issue 25: an msl shot once stopped near the keeper with no event, and
+// eval counted neither shots nor saves).
+TEST(Evaluate, CambadaPlaysCountGoalsShotsOnTargetAndSaves) {
+  for (const char* name : {"cambada_corner_kick", "cambada_throw_in"}) {
+    const Loaded loaded = load(std::string(name) + ".setplay", std::string(name) + ".scenario.json");
+    EvalOptions options;
+    options.trials = 300;
+    options.jobs = 2;
+    const auto result = evaluate({case_of(loaded)}, options);
+    ASSERT_TRUE(result);
+    const PlayResult& play = result->plays.front();
+    EXPECT_GT(play.with_goal, 0u) << name;
+    EXPECT_EQ(shots_of(play, "goal"), play.with_goal) << name;  // each goal was a shot's
+    EXPECT_GT(shots_of(play, "saved"), 0u) << name;
+    EXPECT_EQ(shots_on_target(play), shots_of(play, "goal") + shots_of(play, "saved"));
+    std::uint64_t shots = 0, results = 0;
+    for (const auto& [end, n] : play.shots) shots += n;
+    for (const auto& [r, n] : play.results) results += n;
+    EXPECT_GE(shots, play.finished) << name << ": every finish is a shot, and each shot has an end";
+    EXPECT_EQ(results, play.trials) << name << ": one result per trial";
+    EXPECT_EQ(trials_with_result(play, "goal"), play.with_goal) << name;
+    EXPECT_EQ(trials_with_result(play, "shotOnTarget"), shots_of(play, "saved")) << name;
+  }
+}
+
+// "correct" is the finish; the result is what came of it: a play that finishes with a
+// pass into the opponents' feet is correct and lost.
+TEST(Evaluate, ACorrectSetPieceCanStillBeLost) {
+  ParseResult parsed = parse(R"((setplay :name giveAway :players (list (playerRole :roleName k))
+    :steps (seq (step :id 0 :participants (list (at k (pt :x 0 :y 0))) :leadPlayer k
+      :transitions (list (finish :directives (list (do :players k :actions (bto :region (pt :x 10 :y 0))))))))))");
+  ASSERT_FALSE(has_errors(parsed.diagnostics));
+  Result<ScenarioFile> scenario = parse_scenario_file(R"({"ball": [0.3, 0], "ourPlayers": [{"number": 2, "x": 0, "y": 0}],
+      "opponents": [{"number": 4, "x": 10, "y": 0}]})");
+  ASSERT_TRUE(scenario) << describe(scenario.error());
+  EvalCase c;
+  c.file = c.scenario_name = "giveAway";
+  c.setplay = &parsed.document.setplays.front();
+  c.scenario = scenario->scenario;
+  EvalOptions options;
+  options.trials = 3;
+  const auto lost = evaluate({c}, options);
+  ASSERT_TRUE(lost);
+  EXPECT_EQ(lost->plays.front().finished, 3u);
+  EXPECT_EQ(trials_with_result(lost->plays.front(), "lost"), 3u);
+  c.scenario.opponents.clear();  // nobody there: the ball stays ours
+  const auto kept = evaluate({c}, options);
+  ASSERT_TRUE(kept);
+  EXPECT_EQ(trials_with_result(kept->plays.front(), "kept"), 3u);
+  EXPECT_NE(format_table(*kept).find("possession kept for 5 s"), std::string::npos);
+}
+
+TEST(Report, AResultOfAnotherFormatVersionIsRefusedByPointer) {
+  const Loaded loaded = load("thesis_corner.setplay", "thesis_corner.scenario.json");
+  EvalOptions options;
+  options.trials = 2;
+  nlohmann::json j = to_json(*evaluate({case_of(loaded)}, options));
+  EXPECT_EQ(j["formatVersion"], kResultFormatVersion);
+  nlohmann::json old = j;
+  old.erase("formatVersion");
+  const auto refused = decode_result(old);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().where, "/formatVersion");
+  EXPECT_NE(refused.error().message.find("older"), std::string::npos) << refused.error().message;
+  j["plays"][0]["shots"]["lob"] = 1;
+  EXPECT_EQ(decode_result(j).error().where, "/plays/0/shots/lob");
+}
+
 TEST(Evaluate, TrialIIsTheSameRunInsideAndOutside) {
   const Loaded loaded = load("thesis_corner.setplay", "thesis_corner.scenario.json");
   const EvalCase c = case_of(loaded);

@@ -2,6 +2,7 @@
 #include "preview_sim/measures.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <optional>
 
@@ -65,12 +66,17 @@ std::uint64_t millimetres(double metres) { return static_cast<std::uint64_t>(std
 
 // A robot's role for the measures: its formation role (teamRole); without a strategy, a
 // participant's set-piece role by the name of its setplay role (CAMBADA's Toucher,
-// Replacer, ...), else "setplay". Empty: not counted (a bystander, a goalie).
+// Replacer, ...; a supporter by name), else "setplay". Empty: not counted (a bystander,
+// a goalie).
 std::string measured_role(const TracePlayer& p) {
   if (!p.team_role.empty()) return p.team_role == "goalie" ? std::string() : p.team_role;
   if (p.role.empty()) return {};
   const auto role = team::set_piece_role_of(p.role);
-  return role ? std::string(team::set_piece_role_name(*role)) : std::string("setplay");
+  if (role) return std::string(team::set_piece_role_name(*role));
+  // CAMBADA's setplays name their RoleSupporter so (supporter, supporterLeft, ...).
+  std::string lower(p.role.size(), ' ');
+  std::transform(p.role.begin(), p.role.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return lower.find("supporter") != std::string::npos ? "supporter" : "setplay";
 }
 
 }  // namespace
@@ -160,16 +166,22 @@ std::string measures_text(const Measures& m) {
     out += name_cell(behaviour) + cell(fixed(percent(cycles, m.robot_cycles)), 17) + "  " +
            cell(fixed(percent(as_striker, striker_cycles)), 16) + "\n";
   }
+  // The figures right-aligned in one column, their units after them.
+  const auto figure = [&](const char* what, const std::string& value, const std::string& unit) {
+    out += what;
+    out += std::string(34 - std::string_view(what).size(), ' ') + cell(value, 8) + unit + "\n";
+  };
   const double robot_minutes = minutes(m);
-  out += "\nrole changes per minute          " + fixed(robot_minutes > 0 ? static_cast<double>(m.role_changes) / robot_minutes : 0, 2) + "\n";
-  out += "positioning changes per minute   " +
-         fixed(robot_minutes > 0 ? static_cast<double>(m.positioning_changes) / robot_minutes : 0, 2) + "\n";
-  out += "striker inconsistency            " + fixed(static_cast<double>(m.inconsistent_cycles) * m.cycle_seconds) + " s (" +
-         fixed(percent(m.inconsistent_cycles, m.cycles)) + "% of the time)\n";
-  out += "mean distance to target          " + fixed(mean_metres(m.target_distance_mm, m.target_samples), 2) + " m\n";
+  out += "\n";
+  figure("role changes per minute", fixed(robot_minutes > 0 ? static_cast<double>(m.role_changes) / robot_minutes : 0, 2), "");
+  figure("positioning changes per minute",
+         fixed(robot_minutes > 0 ? static_cast<double>(m.positioning_changes) / robot_minutes : 0, 2), "");
+  figure("striker inconsistency", fixed(static_cast<double>(m.inconsistent_cycles) * m.cycle_seconds, 2),
+         " s (" + fixed(percent(m.inconsistent_cycles, m.cycles), 2) + " % of the time)");
+  figure("mean distance to target", fixed(mean_metres(m.target_distance_mm, m.target_samples), 2), " m");
   out += "\nball (Table 8)\n";
-  out += "mean nearest distance to ball    " + fixed(mean_metres(m.ball_distance_mm, m.ball_samples), 2) + " m\n";
-  out += "time with ball engaged           " + fixed(percent(m.engaged_cycles, m.ball_samples)) + "%\n";
+  figure("mean nearest distance to ball", fixed(mean_metres(m.ball_distance_mm, m.ball_samples), 2), " m");
+  figure("time with ball engaged", fixed(percent(m.engaged_cycles, m.ball_samples), 2), " %");
   return out;
 }
 

@@ -280,7 +280,7 @@ TEST(Measures, CountRoleTimeChangesInconsistencyAndDistanceToTarget) {
   EXPECT_EQ(m.target_distance_mm, 3000 * m.target_samples);
   EXPECT_EQ(m.striker_behaviour_cycles.at("move"), 5u);
   // 8 robot-cycles of 0.5 s: 4 s; 2 changes in 1/15 min: 30 a minute.
-  EXPECT_NE(measures_text(m).find("role changes per minute          30.00"), std::string::npos) << measures_text(m);
+  EXPECT_NE(measures_text(m).find("role changes per minute              30.00"), std::string::npos) << measures_text(m);
   const auto j = nlohmann::json::parse(measures_json(m));
   EXPECT_DOUBLE_EQ(j["strikerInconsistencySeconds"].get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(j["rolePercent"]["striker"].get<double>(), 62.5);
