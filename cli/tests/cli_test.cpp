@@ -639,8 +639,9 @@ TEST_F(Cli, EvalTableHasCambadasColumnsForAFolder) {
     fs::copy(library(name), file("plays") / name);
   const Outcome table = run({"eval", "plays", "--trials", "20"});
   ASSERT_EQ(table.exit_code, 0) << table.err;
-  EXPECT_EQ(table.out.rfind("set piece", 0), 0u) << table.out;
-  for (const char* column : {"occurrences", "correct", "% correct", "95 % interval", "most common failure"})
+  EXPECT_NE(table.out.find("\nset piece "), std::string::npos) << table.out;
+  for (const char* column : {"occurrences", "correct", "% correct", "95 % interval", "result of the set piece", "goal",
+                             "on target", "kept 5 s", "lost", "our shots", "saves", "most common failure"})
     EXPECT_NE(table.out.find(column), std::string::npos) << column;
   EXPECT_NE(table.out.find("fivedpoFreeKick"), std::string::npos);
   EXPECT_NE(table.out.find("simpleCorner"), std::string::npos);
@@ -666,10 +667,44 @@ TEST_F(Cli, EvalRefusesBadInputClearly) {
   const Outcome empty = run({"eval", "empty"});
   EXPECT_EQ(empty.exit_code, 1);
   EXPECT_NE(empty.err.find("no .setplay files"), std::string::npos) << empty.err;
-  spit(file("junk.json"), "{\"trials\": 3}");
+  spit(file("old.json"), "{\"trials\": 3, \"plays\": []}");
+  const Outcome old = run({"eval", "merge", "old.json"});
+  EXPECT_EQ(old.exit_code, 1);
+  EXPECT_NE(old.err.find("old.json: error: /formatVersion: missing: a result of an older setplay eval"),
+            std::string::npos)
+      << old.err;
+  spit(file("junk.json"), "{\"formatVersion\": 2, \"possessionSeconds\": 5, \"measures\": false, \"trials\": 3}");
   const Outcome junk = run({"eval", "merge", "junk.json"});
   EXPECT_EQ(junk.exit_code, 1);
   EXPECT_NE(junk.err.find("junk.json: error: /plays: missing"), std::string::npos) << junk.err;
+  EXPECT_EQ(run({"eval", corner, "--possession", "601"}).exit_code, 2);
+}
+
+// Issue 25 §7: the paper's Tables 5-8 over eval's trials, integer sums: shards merged
+// give the single run's bytes, and the table shows them under each play.
+TEST_F(Cli, EvalMeasuresOfShardsMergeIntoTheSingleRunsBytes) {
+  const std::string corner = library("cambada_corner_kick.setplay");
+  const Outcome single = run({"eval", corner, "--trials", "30", "--jobs", "2", "--measures", "--format", "json"});
+  ASSERT_EQ(single.exit_code, 0) << single.err;
+  EXPECT_NE(single.out.find("\"ballDistanceMm\""), std::string::npos) << single.out;
+  for (const char* k : {"0/2", "1/2"}) {
+    const std::string out = std::string("part") + k[0] + ".json";
+    ASSERT_EQ(run({"eval", corner, "--trials", "30", "--jobs", "1", "--measures", "--shard", k, "--format", "json", "-o",
+                   out}).exit_code,
+              0);
+  }
+  const Outcome merged = run({"eval", "merge", "part1.json", "part0.json", "--format", "json"});
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  EXPECT_EQ(merged.out, single.out);
+  const Outcome table = run({"eval", "merge", "part1.json", "part0.json"});
+  EXPECT_NE(table.out.find("(seed 000, Tables 5-8)"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("ball (Table 8)"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("toucher"), std::string::npos) << table.out;
+  // A shard without the measures is not of the same run.
+  ASSERT_EQ(run({"eval", corner, "--trials", "30", "--shard", "1/2", "--format", "json", "-o", "plain.json"}).exit_code, 0);
+  const Outcome mixed = run({"eval", "merge", "part0.json", "plain.json"});
+  EXPECT_EQ(mixed.exit_code, 1);
+  EXPECT_NE(mixed.err.find("measures"), std::string::npos) << mixed.err;
 }
 
 TEST_F(Cli, AnInterruptedEvalStopsPromptlyAndWritesNothing) {
@@ -739,7 +774,7 @@ TEST_F(Cli, PreviewTrialIsEvalsTrialWithTheSameScenario) {
   EXPECT_NE(preview.out.find("ball_lost"), std::string::npos) << "eval's trial " << lost[3] << " lost the ball:\n"
                                                                 << preview.out;
   EXPECT_NE(preview.out.find("eval counts trial " + lost[3].str() + " as: ballLost (" + lost[1].str() + ") in step " +
-                             lost[2].str() + "\n"),
+                             lost[2].str() + "; result: lost\n"),
             std::string::npos)
       << preview.out;
 }
