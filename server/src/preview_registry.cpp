@@ -12,6 +12,7 @@
 #include "setplay/setplay.hpp"
 
 #include "preview_sim/preview.hpp"
+#include "setplay/eval/eval.hpp"
 #include "setplay/eval/variations.hpp"
 
 namespace setplay::server {
@@ -71,6 +72,8 @@ void use_trial(PreparedPreview& prepared, const json& request, std::uint64_t tri
   const std::uint64_t base = prepared.options.seed.value_or(prepared.scenario.seed);
   prepared.scenario = eval::trial_scenario(prepared.scenario, variations, base, trial);
   prepared.options.seed.reset();  // the trial's kick-noise seed is part of its scenario
+  // As eval's trial, it watches what came of the set piece after the setplay.
+  prepared.options.possession_cycles = eval::possession_cycles(prepared.scenario.profile, eval::kDefaultPossessionSeconds);
 }
 
 std::shared_ptr<PreparedPreview> prepare(const json& request, const LibraryStore* library) {

@@ -58,6 +58,34 @@ function causeChart(play, onCause) {
   return svg;
 }
 
+// What came of the set piece (docs/eval.md): one result per trial, beside "correct".
+const RESULTS = [['goal', 'goal'], ['shotOnTarget', 'shot on target'], ['kept', 'kept'], ['lost', 'lost']];
+const SHOT_ENDS = ['goal', 'saved', 'blocked', 'wide', 'out', 'short', 'recovered'];
+
+function resultChart(play, keptSeconds) {
+  const rows = RESULTS.map(([key, label]) => ({ key, label: key === 'kept' ? `kept ${keptSeconds} s` : label, trials: play.result?.[key] ?? 0 }));
+  const rowH = 20, labelW = 230, barW = 220, numW = 110;
+  const W = labelW + barW + numW;
+  const svg = s('svg', { class: 'eval-causes eval-result', viewBox: `0 0 ${W} ${rows.length * rowH}`, width: W, height: rows.length * rowH,
+    role: 'group', 'aria-label': 'Result of the set piece' });
+  rows.forEach((r, k) => {
+    svg.append(s('g', { class: 'cause ' + r.key, transform: `translate(0 ${k * rowH})`, dataset: { result: r.key } },
+      s('title', {}, `${r.label}: ${r.trials} trials`),
+      s('text', { x: labelW - 6, y: rowH / 2 + 4, 'text-anchor': 'end', class: 'label' }, r.label),
+      s('rect', { x: labelW, y: 3, width: Math.max(1, (barW * r.trials) / Math.max(1, play.trials)), height: rowH - 6, class: 'bar' }),
+      s('text', { x: labelW + barW + 6, y: rowH / 2 + 4, class: 'num' }, `${r.trials}  ${pct(r.trials / Math.max(1, play.trials))}`)));
+  });
+  return svg;
+}
+
+function shotsLine(play) {
+  const ends = SHOT_ENDS.map((end) => [end, play.shots?.[end] ?? 0]);
+  const total = ends.reduce((sum, [, n]) => sum + n, 0);
+  const detail = ends.filter(([, n]) => n > 0).map(([end, n]) => `${end} ${n}`).join(', ');
+  return h('div', { class: 'muted eval-shots', 'aria-label': 'our shots' },
+    `our shots: ${total} · ${play.shotsOnTarget ?? 0} on target · ${play.saves ?? 0} saves${detail ? ' (' + detail + ')' : ''}`);
+}
+
 // How many trials entered each step and took each of its transitions.
 function funnel(play) {
   const list = h('ol', { class: 'eval-funnel', 'aria-label': 'Step funnel' });
@@ -258,9 +286,12 @@ export function createEvaluatePanel(container, store, api, { openTrial, notify =
       return h('section', { class: 'eval-play', dataset: { setplay: play.setplay } },
         h('div', { class: 'eval-head' },
           h('b', {}, play.setplay), ' ',
-          h('span', { class: 'eval-rate', 'aria-label': 'success rate' }, pct(play.successRate)),
+          h('span', { class: 'eval-rate', 'aria-label': 'success rate' }, pct(play.successRate)), ' correct',
           h('span', { class: 'muted' }, ` (95 % interval ${pct(low)} – ${pct(high)}) · ${play.finished} of ${play.trials} finished · ${play.withGoal} with a goal${cycles}`)),
         intervalFigure(play),
+        h('div', { class: 'sub' }, 'Result of the set piece', h('span', { class: 'muted' }, ' — what came of it, correct or not')),
+        resultChart(play, result.possessionSeconds ?? 5),
+        shotsLine(play),
         h('div', { class: 'eval-grid' },
           h('div', {}, h('div', { class: 'sub' }, 'Outcome by cause', play.failures.length ? h('span', { class: 'muted' }, ' — click a cause to watch a trial') : null),
             causeChart(play, (p, f) => openCause(p, f, scenario)),

@@ -77,7 +77,17 @@ test('the Evaluate panel', { timeout: 240000 }, async (t) => {
       const bar = await page.evaluate(() => { const b = document.querySelector('.eval-progress'); return [b.value, b.max]; });
       assert.deepEqual(bar, [300, 300]);
       const head = await panel.locator('.eval-head').textContent();
-      assert.match(head, /simpleCorner \d+\.\d % \(95 % interval \d+\.\d % – \d+\.\d %\) · \d+ of 300 finished/);
+      assert.match(head, /simpleCorner \d+\.\d % correct \(95 % interval \d+\.\d % – \d+\.\d %\) · \d+ of 300 finished/);
+      // Beside "correct", what came of the set piece: one result per trial, and the shots.
+      const results = await panel.locator('.eval-result .cause').evaluateAll((gs) =>
+        gs.map((g) => [g.dataset.result, Number(g.querySelector('.num').textContent.trim().split(/\s+/)[0])]));
+      assert.deepEqual(results.map(([key]) => key), ['goal', 'shotOnTarget', 'kept', 'lost']);
+      assert.equal(results.reduce((sum, [, n]) => sum + n, 0), 300, 'one result per trial: ' + JSON.stringify(results));
+      const goals = Number(head.match(/· (\d+) with a goal/)[1]);
+      assert.equal(results[0][1], goals, 'the result goal is the trials with a goal');
+      assert.ok(goals > 0, 'the thesis corner scores');
+      assert.match(await panel.locator('.eval-result text.label').nth(2).textContent(), /^kept 5 s$/);
+      assert.match(await panel.locator('.eval-shots').textContent(), new RegExp(`^our shots: \\d+ · \\d+ on target · \\d+ saves \\(goal ${goals}`));
       assert.equal(await panel.locator('.eval-interval').count(), 1);
       const bars = await panel.locator('.eval-causes .cause').count();
       assert.ok(bars >= 1);
