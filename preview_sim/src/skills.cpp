@@ -66,7 +66,13 @@ Command hold_ball(const WorldState& world, const Agent& agent) {
   Vec2 side = from_angle(agent.heading);
   if (nearest && distance(nearest->position, agent.position) < 5 * profile.kickable_distance + 2)
     side = normalized(agent.position - nearest->position);
-  command.carry_offset = side * (profile.player_radius + profile.ball_radius + 0.02);
+  const double reach = profile.player_radius + profile.ball_radius + 0.02;
+  // Never over a line: a keeper on its line shielding from a striker once put the ball in
+  // its own goal. Such a ball is kept on the field's side of the player.
+  const Vec2 at = agent.position + side * reach;
+  if (std::fabs(at.x) > profile.length / 2 || std::fabs(at.y) > profile.width / 2)
+    side = normalized(Vec2{0, 0} - agent.position);
+  command.carry_offset = side * reach;
   return command;
 }
 

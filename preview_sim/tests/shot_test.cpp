@@ -56,6 +56,18 @@ TEST(Shots, AShotStoppedByAFieldPlayerEndsBlocked) {
   EXPECT_EQ(end["player"], 5);
 }
 
+// A keeper on its line with the ball shields it from the striker, on the field's side: it
+// once put the ball in its own goal (a "save" followed by our goal).
+TEST(Shots, AKeeperHoldingTheBallOnItsLineKeepsItOutOfTheGoal) {
+  Harness h(msl({{3, 7.8, 0}}, {{1, 8.9, 0, kKeeper}}, {8.55, 0}));
+  h.sim().refresh();
+  ASSERT_EQ(h.sim().ball_owner(), &h.opp(1));
+  h.advance(20);
+  EXPECT_EQ(h.count_events("goal"), 0);
+  EXPECT_LT(h.sim().ball().x, 9);
+  EXPECT_EQ(h.sim().ball_owner(), &h.opp(1));
+}
+
 // The shot's kick, then the ball sent elsewhere by hand: where it goes decides the end.
 nlohmann::json end_of_shot_sent(Vec2 velocity) {
   Harness h(msl({{3, 5, 0}}, {}, {5.4, 0}));
