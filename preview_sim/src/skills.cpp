@@ -68,10 +68,12 @@ Command hold_ball(const WorldState& world, const Agent& agent) {
     side = normalized(agent.position - nearest->position);
   const double reach = profile.player_radius + profile.ball_radius + 0.02;
   // Never over a line: a keeper on its line shielding from a striker once put the ball in
-  // its own goal. Such a ball is kept on the field's side of the player.
+  // its own goal. Near a line the part of the shield across it is dropped (the ball stays
+  // away from the opponent, along the line); with nothing left, it goes the field's side.
   const Vec2 at = agent.position + side * reach;
-  if (std::fabs(at.x) > profile.length / 2 || std::fabs(at.y) > profile.width / 2)
-    side = normalized(Vec2{0, 0} - agent.position);
+  if (std::fabs(at.x) > profile.length / 2) side.x = 0;
+  if (std::fabs(at.y) > profile.width / 2) side.y = 0;
+  side = length(side) > 0.3 ? normalized(side) : normalized(Vec2{0, 0} - agent.position);
   command.carry_offset = side * reach;
   return command;
 }
