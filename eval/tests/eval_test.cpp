@@ -47,6 +47,23 @@ EvalCase case_of(const Loaded& loaded, const std::string& name = "thesis") {
   return c;
 }
 
+// The shards K of N = order.size(), in that order, each through JSON as shards travel
+// between machines.
+std::vector<EvalResult> shards_through_json(const EvalCase& c, EvalOptions options, std::vector<std::uint32_t> order) {
+  std::vector<EvalResult> shards;
+  for (std::uint32_t k : order) {
+    options.shard_index = k;
+    options.shard_count = static_cast<std::uint32_t>(order.size());
+    const auto part = evaluate({c}, options);
+    EXPECT_TRUE(part);
+    if (!part) return shards;
+    const Result<EvalResult> decoded = decode_result(nlohmann::json::parse(to_json(*part).dump()));
+    EXPECT_TRUE(decoded) << describe(decoded.error());
+    if (decoded) shards.push_back(*decoded);
+  }
+  return shards;
+}
+
 TEST(Wilson, MatchesNewcombesPublishedIntervals) {
   // Newcombe (1998), Statistics in Medicine 17, Table I, method 3 (score, no correction).
   const Interval a = wilson_interval(81, 263);
@@ -200,18 +217,7 @@ TEST(Evaluate, ResultsDoNotDependOnJobsOrShards) {
   const std::string single = to_json(*one).dump(2);
   EXPECT_EQ(single, to_json(*two).dump(2));
 
-  std::vector<EvalResult> shards;
-  for (std::uint32_t k = 0; k < 4; ++k) {
-    options.shard_index = k;
-    options.shard_count = 4;
-    auto part = evaluate({case_of(loaded)}, options);
-    ASSERT_TRUE(part);
-    // Through JSON, as the shards travel between machines.
-    const Result<EvalResult> decoded = decode_result(nlohmann::json::parse(to_json(*part).dump()));
-    ASSERT_TRUE(decoded) << describe(decoded.error());
-    shards.push_back(*decoded);
-  }
-  std::swap(shards[0], shards[2]);  // any order
+  std::vector<EvalResult> shards = shards_through_json(case_of(loaded), options, {2, 1, 0, 3});  // any order
   const Result<EvalResult> merged = merge(shards);
   ASSERT_TRUE(merged) << merged.error().message;
   EXPECT_EQ(to_json(*merged).dump(2), single);
@@ -246,16 +252,7 @@ TEST(Evaluate, ShardsMergedWithShotsResultsAndMeasuresAreTheSingleRunsBytes) {
   options.jobs = 2;
   EXPECT_EQ(to_json(*evaluate({case_of(loaded)}, options)).dump(2), single);
   options.jobs = 1;
-  std::vector<EvalResult> shards;
-  for (std::uint32_t k : {2u, 0u, 1u}) {
-    options.shard_index = k;
-    options.shard_count = 3;
-    auto part = evaluate({case_of(loaded)}, options);
-    ASSERT_TRUE(part);
-    const Result<EvalResult> decoded = decode_result(nlohmann::json::parse(to_json(*part).dump()));
-    ASSERT_TRUE(decoded) << describe(decoded.error());
-    shards.push_back(*decoded);
-  }
+  std::vector<EvalResult> shards = shards_through_json(case_of(loaded), options, {2, 0, 1});
   const Result<EvalResult> merged = merge(shards);
   ASSERT_TRUE(merged) << merged.error().message;
   EXPECT_EQ(to_json(*merged).dump(2), single);
