@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <limits>
 
 #include "trace_writer.hpp"
 #include "world_state.hpp"
@@ -65,7 +66,15 @@ Command hold_ball(const WorldState& world, const Agent& agent) {
   Vec2 side = from_angle(agent.heading);
   if (nearest && distance(nearest->position, agent.position) < 5 * profile.kickable_distance + 2)
     side = normalized(agent.position - nearest->position);
-  command.carry_offset = side * (profile.player_radius + profile.ball_radius + 0.02);
+  const double reach = profile.player_radius + profile.ball_radius + 0.02;
+  // Never over a line: a keeper on its line shielding from a striker once put the ball in
+  // its own goal. Near a line the part of the shield across it is dropped (the ball stays
+  // away from the opponent, along the line); with nothing left, it goes the field's side.
+  const Vec2 at = agent.position + side * reach;
+  if (std::fabs(at.x) > profile.length / 2) side.x = 0;
+  if (std::fabs(at.y) > profile.width / 2) side.y = 0;
+  side = length(side) > 0.3 ? normalized(side) : normalized(Vec2{0, 0} - agent.position);
+  command.carry_offset = side * reach;
   return command;
 }
 
@@ -277,11 +286,30 @@ Command dribble(SkillCall& call) {
   return command;
 }
 
+// With no free lane to the goal, the point of the mouth farthest from every opponent's
+// reach (the corner away from the keeper), not the keeper's hands in the middle.
+Vec2 least_covered_goal_point(const WorldState& world, Vec2 from) {
+  const FieldProfile& profile = world.profile();
+  const double half = profile.goal_width / 2 - 2 * profile.ball_radius;
+  Vec2 best = world.their_goal();
+  double best_clearance = -1;
+  for (int i = 0; i <= 14; ++i) {  // from the centre outwards: ties go to the middle
+    const int k = (i + 1) / 2 * (i % 2 == 1 ? 1 : -1);
+    const Vec2 g{profile.length / 2, half * k / 7.0};
+    double clearance = std::numeric_limits<double>::infinity();
+    for (const Agent& other : world.agents)
+      if (other.team == Team::opp) clearance = std::min(clearance, distance_to_segment(other.position, from, g));
+    if (clearance > best_clearance + 1e-9) best = g, best_clearance = clearance;
+  }
+  return best;
+}
+
 Command shoot(SkillCall& call) {
   WorldState& world = call.world;
   if (call.state.kicked) return call.hand_over(default_behaviour(world, call.agent));
   if (!world.can_reach_ball(call.agent)) return call.hand_over(go_to_ball(world, call.agent));
-  const Vec2 target = world.open_goal_point(world.ball_position).value_or(world.their_goal());
+  const Vec2 target = world.open_goal_point(world.ball_position)
+                          .value_or(least_covered_goal_point(world, world.ball_position));
   Command command = kick_to(world, call.agent, target, world.profile().ball_speed_max);
   command.kick_event = "shot";
   command.kick_target = "goal";
