@@ -476,7 +476,9 @@ void check_shape(const ObjectReader& r, const std::string& head, const Presence&
       if (k == key) return p;
     return false;
   };
-  const auto at = [&](std::string_view key) { return r.at(std::string(key).c_str()); };
+  // The keys are the rule's literals: the path may keep a view of them (a temporary
+  // std::string here left the path pointing at freed bytes, seen under ASan).
+  const auto at = [&](std::string_view key) { return r.path().child(key); };
   for (const auto& [key, is_present] : present) {
     if (!is_present) continue;
     bool ok = false;

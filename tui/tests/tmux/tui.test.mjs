@@ -324,10 +324,11 @@ test('a file of several setplays: the chooser shows which one, and } { S change 
   const file = path.join(dir, 'two.setplay');
   fs.writeFileSync(file, twoSetplays());
   const tui = start([file]);
-  let screen = await tui.waitFor('setplay simpleCorner (1 of 2)');
+  // Both the title and the status line: on a loaded machine a capture can fall between them.
+  let screen = await tui.waitFor(/setplay simpleCorner \(1 of 2\)[^]*\n\{ \} setplay 1\/2 /);
   assert.match(screen.split('\n').at(-2), /^\{ \} setplay 1\/2 /, 'the status line names it');
   tui.keys('}');
-  screen = await tui.waitFor('setplay mirrorCorner (2 of 2)');
+  screen = await tui.waitFor(/setplay mirrorCorner \(2 of 2\)[^]*\n\{ \} setplay 2\/2 /);
   assert.ok(screen.includes('7: finish if'), screen);
   assert.match(screen.split('\n').at(-2), /^\{ \} setplay 2\/2 /);
   tui.keys('S');
