@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 
 #include <nlohmann/json.hpp>
@@ -126,7 +125,25 @@ Result<RcgGame> read_rcg_file(const fs::path& path) {
   return read_rcg(text, path.string());
 }
 
+namespace {
+
+Result<std::vector<preview::TraceRecord>> read_trial(const fs::path& dir);
+
+}  // namespace
+
 Result<std::vector<preview::TraceRecord>> trial_trace(const fs::path& dir) {
+  try {
+    return read_trial(dir);
+  } catch (const json::exception& e) {
+    // A field of the wrong type in one of the folder's files (value() throws).
+    return Failure{dir.string() + ": a file of the trial folder has a field of the wrong kind: " + e.what(),
+                   dir.string()};
+  }
+}
+
+namespace {
+
+Result<std::vector<preview::TraceRecord>> read_trial(const fs::path& dir) {
   auto roster_text = support::read_file(dir / "roster.json", 1 << 20);
   if (!roster_text)
     return Failure{roster_text.error().message + " (a trial folder of `setplay eval --engine rcssserver --keep`)",
@@ -152,11 +169,12 @@ Result<std::vector<preview::TraceRecord>> trial_trace(const fs::path& dir) {
   std::vector<json> logged;
   std::uint32_t last_cycle = 0;
   {
-    std::ifstream in(dir / "events.jsonl", std::ios::binary);
-    std::string line;
-    std::size_t bytes = 0;
-    while (std::getline(in, line) && (bytes += line.size()) < (std::size_t{64} << 20)) {
-      json e = json::parse(line, nullptr, false);
+    SETPLAY_TRY(text, support::read_file(dir / "events.jsonl", std::size_t{64} << 20));
+    std::string_view rest = text;
+    while (!rest.empty()) {
+      const std::size_t end = std::min(rest.find('\n'), rest.size());
+      json e = json::parse(rest.substr(0, end), nullptr, false);
+      rest.remove_prefix(std::min(end + 1, rest.size()));
       if (!e.is_object()) continue;
       const auto cycle = e.value("trialCycle", 0u);
       if (e.value("event", "") == "end") last_cycle = cycle;
@@ -311,6 +329,8 @@ Result<std::vector<preview::TraceRecord>> trial_trace(const fs::path& dir) {
   records.emplace_back(std::move(summary));
   return records;
 }
+
+}  // namespace
 
 Result<std::vector<preview::TraceRecord>> run_trial_trace(const Options& options, const EvalCase& c,
                                                           std::uint64_t seed, std::uint64_t trial,

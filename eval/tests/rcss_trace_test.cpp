@@ -159,9 +159,15 @@ TEST_F(TrialFolder, AFolderThatIsNoTrialSaysWhatIsMissing) {
   write("roster.json", R"({"version":1,"startTime":99,"ours":[1],"theirs":[]})");
   write("trial.rcg", "ULG6\n" + show(10, 0, 0, 0, 0));
   write("result.json", R"({"outcome":"timeout"})");
+  write("events.jsonl", "");
   auto early = trial_trace(dir_);
   ASSERT_FALSE(early);
   EXPECT_NE(early.error().message.find("no cycle at or after the trial's start (time 99)"), std::string::npos);
+  // A field of the wrong kind is a message, not an exception.
+  write("roster.json", R"({"version":1,"startTime":"soon","ours":[1],"theirs":[]})");
+  auto wrong_kind = trial_trace(dir_);
+  ASSERT_FALSE(wrong_kind);
+  EXPECT_NE(wrong_kind.error().message.find("a field of the wrong kind"), std::string::npos) << wrong_kind.error().message;
 }
 
 }  // namespace
