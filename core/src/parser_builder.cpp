@@ -21,6 +21,11 @@
 #include "text_rules.hpp"
 
 namespace setplay::parser {
+
+// A field the form does not have (a default argument below: clang wants the immediate
+// call of diagnostic_code outside the parameter list).
+constexpr const char* kUnknownFieldCode = diagnostic_code("E112");
+
 namespace {
 
 struct SyntaxError {};  // thrown after the diagnostic is recorded (or knowingly without one)
@@ -445,7 +450,7 @@ class Builder {
   template <std::size_t N, class OnField>
   std::uint32_t fields(const Fields<N>& specs, std::uint32_t open_index, bool recover,
                        OnField&& on_field, std::uint32_t allowed = kAllFields,
-                       const char* unknown_code = diagnostic_code("E112")) {
+                       const char* unknown_code = kUnknownFieldCode) {
     std::uint32_t seen = 0;
     std::string_view after;  // what the last field was; empty: right after the head
     const auto after_text = [&] {
