@@ -4,14 +4,16 @@
 # (--helios-src) build only helios-base's player into a prefix of its own, whose rcss.env
 # names them; a second run only checks; a folder that is no source or prefix is refused
 # with a message (make test-rcss).
-#   setup_rcss_paths.sh SOURCE_DIR INSTALLED_PREFIX
+#   setup_rcss_paths.sh SOURCE_DIR STACK_PREFIX
 set -euo pipefail
 src="$1"
-installed="$2"
+stack="$2"  # the prefix the stack was set up in: its rcss.env names where each part is
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
-helios="$(ls -d "$installed"/src/helios-base-* | head -n1)"
-[ -f "$helios/CMakeLists.txt" ] || { echo "no helios-base source folder under $installed/src"; exit 1; }
+installed="$(sed -n 's/^RCSS_PREFIX=//p' "$stack/rcss.env")"
+helios="$(sed -n 's/^HELIOS_SRC=//p' "$stack/rcss.env")"
+[ -x "$installed/bin/rcssserver" ] || { echo "no rcssserver in $installed (from $stack/rcss.env)"; exit 1; }
+[ -f "$helios/CMakeLists.txt" ] || { echo "no helios-base source folder $helios (from $stack/rcss.env)"; exit 1; }
 
 prefix="$("$src/scripts/setup-rcss.sh" --prefix "$out/p" --installed "$installed" --helios-src "$helios" 2>"$out/first.log")"
 [ "$prefix" = "$out/p" ] || { echo "printed prefix $prefix"; exit 1; }
