@@ -93,33 +93,28 @@ if(SETPLAY_BUILD_TESTS)
                      "SETPLAY_RCSS_PREFIX=${SETPLAY_RCSS_PREFIX}")
   gtest_discover_tests(helios_real_trials_tests PROPERTIES LABELS rcss TIMEOUT 300 RUN_SERIAL TRUE
                        ENVIRONMENT "${_rcss_test_env}")
-  add_test(NAME real_eval_of_20_thesis_corners_in_two_shards_adds_up
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/real_eval_shards.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/setplay
-                   ${SETPLAY_SOURCE_DIR})
-  set_tests_properties(real_eval_of_20_thesis_corners_in_two_shards_adds_up PROPERTIES
-                       LABELS rcss TIMEOUT 900 RUN_SERIAL TRUE ENVIRONMENT "SETPLAY_RCSS_PREFIX=${SETPLAY_RCSS_PREFIX}")
+  # One real test: NAME, its timeout in seconds, its command. Each runs alone (a trial
+  # keeps both cores busy) and finds the stack through SETPLAY_RCSS_PREFIX.
+  function(setplay_rcss_test name timeout)
+    add_test(NAME ${name} COMMAND ${ARGN})
+    set_tests_properties(${name} PROPERTIES LABELS rcss TIMEOUT ${timeout} RUN_SERIAL TRUE
+                         ENVIRONMENT "SETPLAY_RCSS_PREFIX=${SETPLAY_RCSS_PREFIX}")
+  endfunction()
+  set(_setplay ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/setplay)
+  set(_tests ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  setplay_rcss_test(real_eval_of_20_thesis_corners_in_two_shards_adds_up 900
+                    ${_tests}/real_eval_shards.sh ${_setplay} ${SETPLAY_SOURCE_DIR})
   # A real trial's trace: `preview --engine rcssserver` prints it, `--open-trial` reads the kept folder back.
-  add_test(NAME real_trial_trace_from_its_rcg
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/real_trial_trace.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/setplay
-                   ${SETPLAY_SOURCE_DIR})
-  set_tests_properties(real_trial_trace_from_its_rcg PROPERTIES
-                       LABELS rcss TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT "SETPLAY_RCSS_PREFIX=${SETPLAY_RCSS_PREFIX}")
+  setplay_rcss_test(real_trial_trace_from_its_rcg 300 ${_tests}/real_trial_trace.sh ${_setplay} ${SETPLAY_SOURCE_DIR})
   # --jobs 2, and Ctrl-C in the middle of real trials: every process stopped, no result.
-  add_test(NAME real_eval_on_two_jobs_and_ctrl_c
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/real_eval_jobs_and_interrupt.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/setplay
-                   ${SETPLAY_SOURCE_DIR})
-  set_tests_properties(real_eval_on_two_jobs_and_ctrl_c PROPERTIES
-                       LABELS rcss TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT "SETPLAY_RCSS_PREFIX=${SETPLAY_RCSS_PREFIX}")
+  setplay_rcss_test(real_eval_on_two_jobs_and_ctrl_c 300
+                    ${_tests}/real_eval_jobs_and_interrupt.sh ${_setplay} ${SETPLAY_SOURCE_DIR})
   # scripts/setup-rcss.sh with the user's folders: --installed and --helios-src.
-  add_test(NAME setup_rcss_with_installed_prefix_and_source_folder
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/setup_rcss_paths.sh ${SETPLAY_SOURCE_DIR} ${SETPLAY_RCSS_PREFIX})
-  set_tests_properties(setup_rcss_with_installed_prefix_and_source_folder PROPERTIES LABELS rcss TIMEOUT 900 RUN_SERIAL TRUE)
+  setplay_rcss_test(setup_rcss_with_installed_prefix_and_source_folder 900
+                    ${_tests}/setup_rcss_paths.sh ${SETPLAY_SOURCE_DIR} ${SETPLAY_RCSS_PREFIX})
   # The browser's preview player: a real trial beside the preview of the same trial.
   if(NODE_EXECUTABLE AND TARGET web_bundle)
-    add_test(NAME web_real_trial
-             COMMAND ${NODE_EXECUTABLE} ${SETPLAY_SOURCE_DIR}/web/tests/browser/real_trial.mjs
-                     --setplay ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/setplay --web ${SETPLAY_DATA_DIR}/web)
-    set_tests_properties(web_real_trial PROPERTIES LABELS rcss TIMEOUT 300 RUN_SERIAL TRUE
-                         ENVIRONMENT "SETPLAY_RCSS_PREFIX=${SETPLAY_RCSS_PREFIX}")
+    setplay_rcss_test(web_real_trial 300 ${NODE_EXECUTABLE} ${SETPLAY_SOURCE_DIR}/web/tests/browser/real_trial.mjs
+                      --setplay ${_setplay} --web ${SETPLAY_DATA_DIR}/web)
   endif()
 endif()
