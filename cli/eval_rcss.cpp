@@ -32,13 +32,12 @@ std::shared_ptr<eval::rcss::Options> rcss_options(const RcssArguments& args, con
   }
   auto options = std::make_shared<eval::rcss::Options>();
   options->stack = std::move(*stack);
-  const char* tmp = std::getenv("TMPDIR");
-  std::string pattern = (fs::path(tmp && *tmp ? tmp : "/tmp") / "setplay-rcss-XXXXXX").string();
-  if (!mkdtemp(pattern.data())) {
-    std::cerr << "setplay: cannot make a work folder " << pattern << '\n';
+  auto folder = eval::rcss::make_work_folder();
+  if (!folder) {
+    std::cerr << "setplay: " << folder.error().message << '\n';
     return nullptr;
   }
-  options->work_dir = pattern;
+  options->work_dir = std::move(*folder);
   if (!args.keep.empty()) options->keep_rcg = fs::absolute(args.keep);
   options->first_port = args.port;
   options->max_cycles = args.max_cycles;

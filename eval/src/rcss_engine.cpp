@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <set>
@@ -18,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rcss_process.hpp"
+#include "rcss_modes.hpp"
 #include "sexpr.hpp"
 #include "setplay/eval/rcss.hpp"
 #include "setplay/eval/variations.hpp"
@@ -144,15 +147,6 @@ void absorb(const std::string& message, ServerState& state, Trainer& trainer) {
 }
 
 // ---------------------------------------------------------------- one trial
-std::string rcss_mode(std::string_view core) {
-  static const std::map<std::string_view, std::string_view> modes = {
-      {"ck_our", "corner_kick_l"}, {"fk_our", "free_kick_l"},     {"ki_our", "kick_in_l"},
-      {"gk_our", "goal_kick_l"},   {"ko_our", "kick_off_l"},      {"ifk_our", "indirect_free_kick_l"},
-      {"play_on", "play_on"},      {"", "play_on"}};
-  const auto m = modes.find(core);
-  return m == modes.end() ? std::string() : std::string(m->second);
-}
-
 bool port_free(std::uint16_t port) {
   // rcssserver binds every interface: that is what must be free.
   const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
@@ -613,6 +607,13 @@ nlohmann::json trial_json(const TrialResult& result) {
     if (result.failure->step) j["step"] = *result.failure->step;
   }
   return j;
+}
+
+Result<fs::path> make_work_folder() {
+  const char* tmp = std::getenv("TMPDIR");
+  std::string pattern = (fs::path(tmp && *tmp ? tmp : "/tmp") / "setplay-rcss-XXXXXX").string();
+  if (!mkdtemp(pattern.data())) return Failure{"cannot make a work folder " + pattern + ": " + std::strerror(errno), pattern};
+  return fs::path(pattern);
 }
 
 Result<Stack> find_stack(const fs::path& player) {

@@ -9,6 +9,7 @@
 #include "setplay/eval/eval.hpp"
 #include "setplay/support/files.hpp"
 #include "setplay/vocabulary.hpp"
+#include "rcss_modes.hpp"
 #include "sexpr.hpp"
 
 namespace setplay::eval::rcss {
@@ -50,18 +51,6 @@ bool read_object(const Node& object, RcgFrame& frame) {
     frame.players.push_back(p);
   }
   return true;  // (pm N), (tm ...) and what a later version adds: not needed here
-}
-
-// rcss's play mode names, ours where core has one (from our side: we are left).
-std::string core_mode(const std::string& rcss) {
-  static const std::map<std::string, std::string> modes = {
-      {"play_on", "play_on"},       {"corner_kick_l", "ck_our"}, {"corner_kick_r", "ck_opp"},
-      {"free_kick_l", "fk_our"},    {"free_kick_r", "fk_opp"},   {"kick_in_l", "ki_our"},
-      {"kick_in_r", "ki_opp"},      {"goal_kick_l", "gk_our"},   {"goal_kick_r", "gk_opp"},
-      {"kick_off_l", "ko_our"},     {"kick_off_r", "ko_opp"},    {"indirect_free_kick_l", "ifk_our"},
-      {"indirect_free_kick_r", "ifk_opp"}};
-  const auto m = modes.find(rcss);
-  return m == modes.end() ? rcss : m->second;
 }
 
 }  // namespace

@@ -1,7 +1,5 @@
 #include "real_trial_api.hpp"
 
-#include <stdlib.h>
-
 #include <nlohmann/json.hpp>
 
 #include "setplay/eval/rcss_trace.hpp"
@@ -42,10 +40,8 @@ Result<std::shared_ptr<const RealTrace>> RealTrials::trace(const std::string& id
   options.stack = std::move(*found);
   options.max_cycles = std::min<std::uint32_t>(options.max_cycles, preview.real->scenario.time_limit);
   options.cancel = &stop;
-  const char* tmp = std::getenv("TMPDIR");
-  std::string pattern = (fs::path(tmp && *tmp ? tmp : "/tmp") / "setplay-real-trial-XXXXXX").string();
-  if (!mkdtemp(pattern.data())) return Failure{"cannot make a work folder " + pattern};
-  options.work_dir = pattern;
+  SETPLAY_TRY(folder, eval::rcss::make_work_folder());
+  options.work_dir = std::move(folder);
   const eval::EvalCase c{"", "", &preview.setplay, preview.real->scenario, preview.real->variations};
   eval::TrialResult result;
   auto records = eval::rcss::run_trial_trace(options, c, preview.real->seed, preview.real->trial, result);

@@ -54,6 +54,9 @@ TrialResult run_trial(const Options& options, const EvalCase& c, std::uint64_t s
 // failure its cause, step and detail (also the trial folder's result.json).
 nlohmann::json trial_json(const TrialResult& result);
 
+// A new, empty work folder for trials: $TMPDIR/setplay-rcss-XXXXXX (else /tmp).
+Result<std::filesystem::path> make_work_folder();
+
 // Stops every process that real trials started and that still runs (SIGTERM, then
 // SIGKILL), by PID; for a signal handler's caller (not async-signal-safe itself).
 void stop_all();
