@@ -61,7 +61,7 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
   let trialRuns = null;
   const engineButtons = {
     preview: h('button', { class: 'ghost', dataset: { engine: 'preview' }, title: 'This trial in the preview engine', onclick: () => showEngine('preview') }, 'Preview'),
-    rcssserver: h('button', { class: 'ghost', dataset: { engine: 'rcssserver' }, title: 'This trial in a real rcssserver against helios-base (a few seconds to run)', onclick: () => showEngine('rcssserver') }, 'rcssserver'),
+    rcssserver: h('button', { class: 'ghost', dataset: { engine: 'rcssserver' }, onclick: () => showEngine('rcssserver') }, 'rcssserver'),  // title: renderEngineSwitch
   };
   const engineSwitch = h('span', { class: 'engine-switch', role: 'group', 'aria-label': 'Which run of this trial', hidden: true },
     engineButtons.preview, engineButtons.rcssserver);
