@@ -127,8 +127,8 @@ bool SetplayPlayer::load() {
   }
   if (!options_.cbr_file.empty()) {
     const std::string cases = read_text(options_.cbr_file, ok);
-    if (const auto parsed = eval::parse_case_base(cases); ok && !parsed) {
-      std::cerr << options_.cbr_file << ':' << parsed.error().where << ": error: " << parsed.error().message << '\n';
+    if (const auto case_base = eval::parse_case_base(cases); ok && !case_base) {
+      std::cerr << options_.cbr_file << ':' << case_base.error().where << ": error: " << case_base.error().message << '\n';
       return false;
     }
   }
