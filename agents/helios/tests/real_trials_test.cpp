@@ -18,6 +18,7 @@
 
 #include "setplay/eval/cases.hpp"
 #include "setplay/eval/rcss.hpp"
+#include "setplay/eval/rcss_trace.hpp"
 #include "setplay/eval/variations.hpp"
 #include "setplay/setplay.hpp"
 
@@ -168,23 +169,47 @@ TEST_F(RealTrials, theFivedpoFreeKickStartsIsHeardAndEndsWithItsPlayersAlive) {
   EXPECT_FALSE(kept.result.steps_reached.empty());
 }
 
-// The path a trial took: its steps, the transitions fired, the outcome and its cause.
-std::string path_of(const TrialResult& r) {
-  std::string path = std::string(preview::outcome_name(r.outcome));
-  if (r.failure) path += " " + describe(*r.failure);
-  for (std::uint32_t s : r.steps_reached) path += " s" + std::to_string(s);
-  for (const auto& t : r.transitions) path += " " + t.kind + std::to_string(t.step);
-  return path;
-}
-
-TEST_F(RealTrials, aBlockedLaneChangesThePathOrTheOutcome) {
-  const Play open = load("thesis_corner", "thesis_corner.scenario.json");
+// The blocked corner's opponent stands 7.8 m from the ball, in the lane to the receiver.
+// rcssserver's referee places every opponent outside 9.15 m of the ball each cycle of our
+// set piece (what the preview does too, docs/calibration.md), and helios-base then moves
+// it as it defends: the lane is not blocked for long, so the real play finishes as the
+// open one does, where the old preview said 0 %.
+TEST_F(RealTrials, theRefereeKeepsOpponentsOutsideTheDistanceUntilTheKick) {
   const Play blocked = load("thesis_corner", "thesis_corner.blocked.scenario.json");
-  const Kept a = run(open, 1);
-  const Kept b = run(blocked, 2);
-  ASSERT_NE(a.result.outcome, preview::Outcome::error) << trial_json(a.result).dump();
-  ASSERT_NE(b.result.outcome, preview::Outcome::error) << trial_json(b.result).dump();
-  EXPECT_NE(path_of(a.result), path_of(b.result));
+  const Kept kept = run(blocked, 2);
+  ASSERT_NE(kept.result.outcome, preview::Outcome::error) << trial_json(kept.result).dump();
+  const auto game = read_rcg_file(kept.dir / "trial.rcg");
+  ASSERT_TRUE(game) << game.error().message;
+  std::size_t corner_frames = 0, first_play_on = game->frames.size();
+  for (std::size_t m = 0; m < game->play_modes.size(); ++m) {
+    const std::size_t end = m + 1 < game->play_modes.size() ? game->play_modes[m + 1].frame : game->frames.size();
+    if (game->play_modes[m].mode == "play_on" && first_play_on == game->frames.size()) first_play_on = game->play_modes[m].frame;
+    if (game->play_modes[m].mode != "corner_kick_l") continue;
+    // The trainer moves the players at the set piece's first two cycles; from then on the
+    // referee has had its turn.
+    for (std::size_t f = game->play_modes[m].frame + 2; f < end; ++f) {
+      const RcgFrame& frame = game->frames[f];
+      for (const RcgPlayer& p : frame.players) {
+        if (p.side != 'r') continue;
+        EXPECT_GE(distance(p.position, frame.ball), 9.15) << "cycle " << frame.time << ": opponent " << p.unum;
+      }
+      ++corner_frames;
+    }
+  }
+  EXPECT_GT(corner_frames, 0u) << "the corner lasted no cycle after its set-up";
+  ASSERT_LT(first_play_on, game->frames.size()) << "the corner was never taken";
+  // After the kick they play: every opponent moves.
+  const RcgFrame& kick = game->frames[first_play_on];
+  const RcgFrame& last = game->frames.back();
+  for (const RcgPlayer& p : kick.players) {
+    if (p.side != 'r') continue;
+    const auto later = std::find_if(last.players.begin(), last.players.end(),
+                                    [&](const RcgPlayer& q) { return q.side == 'r' && q.unum == p.unum; });
+    ASSERT_NE(later, last.players.end());
+    if (last.time > kick.time + 20) {
+      EXPECT_GT(distance(p.position, later->position), 0.5) << "opponent " << p.unum << " never moved";
+    }
+  }
 }
 
 // The starter reads the case base to choose and writes the try when the play has ended,
