@@ -7,27 +7,19 @@
 //          [--rates 16,30] [--repeats 3] [--only 'bench player']
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, readFileSync, writeFileSync, rmSync, existsSync } from 'node:fs';
+import { mkdtempSync, readFileSync, writeFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join, dirname, resolve } from 'node:path';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { startServer, launchBrowser } from './harness.mjs';
+import { startServer, launchBrowser, testPaths, arg } from './harness.mjs';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const webDir = resolve(here, '..', '..');
-const repo = resolve(webDir, '..');
-const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
-const setplayBin = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
-const webRoot = resolve(arg('web', join(webDir, '..', 'build', 'share', 'setplay', 'web')));
-process.env.SETPLAY_BIN = setplayBin;
-process.env.SETPLAY_WEB = webRoot;
+const { webDir, ready } = testPaths(fileURLToPath(import.meta.url));
 const RATES = (arg('rates', '16,30')).split(',').map(Number);
 const REPEATS = Number(arg('repeats', '3'));
 const ONLY = arg('only', ''); // run only the drags whose name contains this
 const STEPS = 20;
 
 const fixture = readFileSync(join(webDir, 'tests', 'fixtures', 'drag_demo.setplay'), 'utf8');
-const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !existsSync(join(webRoot, 'app.js')) ? `no bundle in ${webRoot} (run node web/build.mjs)` : null;
 
 const STEP0 = ['setplays', 0, 'steps', 0];
 const participant = (i) => [...STEP0, 'participants', i];

@@ -6,22 +6,14 @@
 // Usage: node web/tests/browser/formation.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, readFileSync, writeFileSync, rmSync, existsSync } from 'node:fs';
+import { mkdtempSync, readFileSync, writeFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join, dirname, resolve } from 'node:path';
+import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { startServer, launchBrowser, centerOf } from './harness.mjs';
+import { startServer, launchBrowser, centerOf, testPaths, arg } from './harness.mjs';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const webDir = resolve(here, '..', '..');
-const repo = resolve(webDir, '..');
-const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
-const setplayBin = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
-const webRoot = resolve(arg('web', join(webDir, '..', 'build', 'share', 'setplay', 'web')));
+const { repo, ready } = testPaths(fileURLToPath(import.meta.url));
 const artifacts = resolve(arg('artifacts', join(repo, 'build', 'test-artifacts')));
-process.env.SETPLAY_BIN = setplayBin;
-process.env.SETPLAY_WEB = webRoot;
-const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !existsSync(join(webRoot, 'app.js')) ? `no bundle in ${webRoot}` : null;
 
 const strategy = readFileSync(join(repo, 'setplays', 'cambada_2008.strategy.json'), 'utf8');
 const corner = readFileSync(join(repo, 'setplays', 'thesis_corner.setplay'), 'utf8');

@@ -61,15 +61,21 @@ export async function centerOf(page, selector) {
 // A browser test's paths: the repository, web/, the program and the bundle (from
 // --setplay and --web, else the build tree), set for startServer; `ready` is why the test
 // cannot run (null when it can).
-export function testPaths(testFile) {
+// A command-line option of the test: --NAME VALUE, else `fallback`.
+export const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
+
+// The paths every browser test starts from: the repository, the setplay binary (--setplay)
+// and the web bundle (--web) of the build folder `build` (build-rcss for the real trials),
+// put where startServer finds them, and `ready`: null, or why the test cannot run (a missing
+// binary or bundle is a failed build, never a skip).
+export function testPaths(testFile, { build = 'build' } = {}) {
   const webDir = resolve(dirname(testFile), '..', '..');
   const repo = resolve(webDir, '..');
-  const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
-  const setplayBin = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
-  const webRoot = resolve(arg('web', join(repo, 'build', 'share', 'setplay', 'web')));
+  const setplayBin = resolve(arg('setplay', join(repo, build, 'bin', 'setplay')));
+  const webRoot = resolve(arg('web', join(repo, build, 'share', 'setplay', 'web')));
   process.env.SETPLAY_BIN = setplayBin;
   process.env.SETPLAY_WEB = webRoot;
-  const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !existsSync(join(webRoot, 'app.js')) ? `no bundle in ${webRoot}` : null;
+  const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !existsSync(join(webRoot, 'app.js')) ? `no bundle in ${webRoot} (run node web/build.mjs)` : null;
   return { webDir, repo, setplayBin, webRoot, ready };
 }
 

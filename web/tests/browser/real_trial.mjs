@@ -6,18 +6,13 @@
 //   node web/tests/browser/real_trial.mjs --setplay build-rcss/bin/setplay --web build-rcss/share/setplay/web
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, existsSync, rmSync, cpSync, readdirSync } from 'node:fs';
+import { mkdtempSync, rmSync, cpSync, readdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join, dirname, resolve } from 'node:path';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launchBrowser, startServer } from './harness.mjs';
+import { launchBrowser, startServer, testPaths } from './harness.mjs';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const repo = resolve(here, '..', '..', '..');
-const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
-process.env.SETPLAY_BIN = resolve(arg('setplay', join(repo, 'build-rcss', 'bin', 'setplay')));
-process.env.SETPLAY_WEB = resolve(arg('web', join(repo, 'build-rcss', 'share', 'setplay', 'web')));
-const ready = !existsSync(process.env.SETPLAY_BIN) ? 'no setplay binary' : !existsSync(join(process.env.SETPLAY_WEB, 'app.js')) ? 'no bundle' : null;
+const { repo, ready } = testPaths(fileURLToPath(import.meta.url), { build: 'build-rcss' });
 
 test('a real trial beside the preview of the same trial', { timeout: 240000 }, async () => {
   assert.equal(ready, null, ready);

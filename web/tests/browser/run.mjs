@@ -6,22 +6,11 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdtempSync, cpSync, readFileSync, writeFileSync, mkdirSync, rmSync, existsSync, renameSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join, dirname, resolve } from 'node:path';
+import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { startServer, launchBrowser } from './harness.mjs';
+import { startServer, launchBrowser, testPaths, arg } from './harness.mjs';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const webDir = resolve(here, '..', '..');
-const repo = resolve(webDir, '..');
-
-function arg(name, fallback) {
-  const i = process.argv.indexOf('--' + name);
-  return i > 0 ? process.argv[i + 1] : fallback;
-}
-const setplayBin = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
-const webRoot = resolve(arg('web', join(webDir, '..', 'build', 'share', 'setplay', 'web')));
-process.env.SETPLAY_BIN = setplayBin;
-process.env.SETPLAY_WEB = webRoot;
+const { webDir, repo, ready } = testPaths(fileURLToPath(import.meta.url));
 const artifacts = resolve(arg('artifacts', join(repo, 'build', 'test-artifacts')));
 mkdirSync(artifacts, { recursive: true });
 
@@ -41,7 +30,6 @@ function nth(text, needle, n) {
   return at;
 }
 
-const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !existsSync(join(webRoot, 'app.js')) ? `no bundle in ${webRoot} (run node web/build.mjs)` : null;
 
 // No skips of our own making: a missing binary or bundle is a failed build, so it fails.
 test('the editor in a browser', { timeout: 240000 }, async (t) => {

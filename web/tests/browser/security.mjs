@@ -6,20 +6,14 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { createServer } from 'node:http';
-import { mkdtempSync, existsSync, rmSync, cpSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, rmSync, cpSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join, dirname, resolve } from 'node:path';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launchBrowser, startServer } from './harness.mjs';
+import { launchBrowser, startServer, testPaths } from './harness.mjs';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const repo = resolve(here, '..', '..', '..');
-const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
-process.env.SETPLAY_BIN = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
-process.env.SETPLAY_WEB = resolve(arg('web', join(repo, 'build', 'share', 'setplay', 'web')));
-const ready = !existsSync(process.env.SETPLAY_BIN) ? 'no setplay binary' : !existsSync(join(process.env.SETPLAY_WEB, 'app.js')) ? 'no bundle' : null;
+const { repo, ready } = testPaths(fileURLToPath(import.meta.url));
 
-// A page of another loopback origin (another port) that frames `target`.
 function framingPage(target) {
   const server = createServer((req, res) => {
     res.writeHead(200, { 'Content-Type': 'text/html' });

@@ -3,27 +3,19 @@
 //   node web/tests/browser/ui.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, readFileSync, writeFileSync, existsSync, rmSync, cpSync } from 'node:fs';
+import { mkdtempSync, readFileSync, writeFileSync, rmSync, cpSync } from 'node:fs';
 import { spawnSync } from 'node:child_process';
 import { tmpdir } from 'node:os';
-import { join, dirname, resolve } from 'node:path';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { randomBytes } from 'node:crypto';
-import { launchBrowser, centerOf, freePort, startServer } from './harness.mjs';
+import { launchBrowser, centerOf, freePort, startServer, testPaths } from './harness.mjs';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const webDir = resolve(here, '..', '..');
-const repo = resolve(webDir, '..');
-const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
-const setplayBin = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
-const webRoot = resolve(arg('web', join(repo, 'build', 'share', 'setplay', 'web')));
+const { webDir, repo, setplayBin, webRoot, ready } = testPaths(fileURLToPath(import.meta.url));
 const fixture = readFileSync(join(webDir, 'tests', 'fixtures', 'thesis_corner.setplay'), 'utf8');
-process.env.SETPLAY_BIN = setplayBin;
-process.env.SETPLAY_WEB = webRoot;
 // One token for every start, so that the page's cookie stays good when the server comes back.
 const token = randomBytes(24).toString('hex');
 const serve = (library, port) => startServer(library, ['--token', token], { port });
-const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !existsSync(join(webRoot, 'app.js')) ? `no bundle in ${webRoot}` : null;
 
 // Boxes of the visible elements matching `selector`, in CSS pixels.
 const boxesOf = (page, selector) => page.evaluate((sel) => [...document.querySelectorAll(sel)]
