@@ -391,6 +391,12 @@ std::uint64_t shots_of(const PlayResult& play, std::string_view end) {
 
 std::uint64_t shots_on_target(const PlayResult& play) { return shots_of(play, "goal") + shots_of(play, "saved"); }
 
+bool results_known(const PlayResult& play) {
+  for (std::string_view r : kSetPieceResults)
+    if (trials_with_result(play, r) > 0) return true;
+  return play.trials == 0;
+}
+
 std::uint64_t trials_with_result(const PlayResult& play, std::string_view result) {
   const auto it = play.results.find(std::string(result));
   return it == play.results.end() ? 0 : it->second;

@@ -368,11 +368,16 @@ std::string format_table(const EvalResult& result) {
     const std::string range = percent(interval.low) + "-" + percent(interval.high);
     std::uint64_t shots = 0;
     for (const auto& [end, k] : play.shots) shots += k;
-    std::snprintf(line, sizeof line, "%-28s %11llu %8llu %9s %15s  %6llu %9llu %8llu %6llu  %5llu %9llu %5llu  %15s  %s\n",
+    // Unknown (rcssserver's trials): a dash in each column, not counts of 0.
+    const bool known = results_known(play);
+    const auto count = [&](std::uint64_t n) { return known ? std::to_string(n) : std::string("-"); };
+    std::snprintf(line, sizeof line, "%-28s %11llu %8llu %9s %15s  %6s %9s %8s %6s  %5s %9s %5s  %15s  %s\n",
                   play.setplay.c_str(), ull(play.trials), ull(play.finished), percent(success_rate(play)).c_str(),
-                  range.c_str(), ull(trials_with_result(play, "goal")), ull(trials_with_result(play, "shotOnTarget")),
-                  ull(trials_with_result(play, "kept")), ull(trials_with_result(play, "lost")), ull(shots),
-                  ull(shots_on_target(play)), ull(shots_of(play, "saved")), cycles, common ? describe(*common).c_str() : "-");
+                  range.c_str(), count(trials_with_result(play, "goal")).c_str(),
+                  count(trials_with_result(play, "shotOnTarget")).c_str(), count(trials_with_result(play, "kept")).c_str(),
+                  count(trials_with_result(play, "lost")).c_str(), count(shots).c_str(),
+                  count(shots_on_target(play)).c_str(), count(shots_of(play, "saved")).c_str(), cycles,
+                  common ? describe(*common).c_str() : "-");
     out += line;
   }
   for (const PlayResult& play : result.plays) {
@@ -393,15 +398,19 @@ std::string format_table(const EvalResult& result) {
     row("finished", play.finished, std::nullopt);
     for (const auto& [key, n] : play.failures)
       row(describe(key), n, play.example_trial.count(key) ? std::optional(play.example_trial.at(key)) : std::nullopt);
-    out += "  result of the set piece (the first that holds):\n";
-    row("goal", trials_with_result(play, "goal"), std::nullopt);
-    row("shot on target (saved)", trials_with_result(play, "shotOnTarget"), std::nullopt);
-    row("possession kept for " + std::to_string(result.possession_seconds) + " s", trials_with_result(play, "kept"),
-        std::nullopt);
-    row("lost", trials_with_result(play, "lost"), std::nullopt);
-    out += "  our shots:";
-    for (std::string_view end : kShotEnds) out += " " + std::string(end) + " " + std::to_string(shots_of(play, end));
-    out += "\n";
+    if (!results_known(play)) {
+      out += "  result of the set piece and our shots: not judged by these trials (rcssserver's: docs/rcss.md)\n";
+    } else {
+      out += "  result of the set piece (the first that holds):\n";
+      row("goal", trials_with_result(play, "goal"), std::nullopt);
+      row("shot on target (saved)", trials_with_result(play, "shotOnTarget"), std::nullopt);
+      row("possession kept for " + std::to_string(result.possession_seconds) + " s", trials_with_result(play, "kept"),
+          std::nullopt);
+      row("lost", trials_with_result(play, "lost"), std::nullopt);
+      out += "  our shots:";
+      for (std::string_view end : kShotEnds) out += " " + std::string(end) + " " + std::to_string(shots_of(play, end));
+      out += "\n";
+    }
     if (play.measures) {
       std::string text = preview::measures_text(*play.measures);
       out += "  ";

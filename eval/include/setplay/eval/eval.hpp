@@ -181,6 +181,9 @@ std::string describe(const FailureKey& failure);       // "abortTime in step 0"
 std::uint64_t shots_of(const PlayResult& play, std::string_view end);     // 0 when none
 std::uint64_t shots_on_target(const PlayResult& play);                    // goal + saved
 std::uint64_t trials_with_result(const PlayResult& play, std::string_view result);
+// Whether the trials judged the set piece's result and our shots: the preview's do,
+// rcssserver's do not (their results are empty).
+bool results_known(const PlayResult& play);
 
 // The result as JSON (keys sorted, so equal results give equal bytes) and back (strict,
 // errors with JSON Pointers), a table in the shape of CAMBADA's set-piece tables, CSV.
