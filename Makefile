@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 BUILD_TYPE ?= Release
 JOBS ?= 2
 
-.PHONY: all setup configure build test test-asan test-rcss test-slurm fuzz run bench clean install
+.PHONY: all setup configure build test test-asan test-rcss test-slurm fuzz run bench clean install record-calibration
 
 all: build
 
@@ -69,6 +69,11 @@ run: build
 
 bench: build
 	@scripts/bench.sh
+
+# Re-records the real rates the preview is calibrated against (docs/calibration.md): about
+# an hour of both cores in rcssserver, after `make test-rcss` has built the stack.
+record-calibration:
+	@scripts/record-calibration.sh
 
 clean:
 	rm -rf $(BUILD_DIR) $(ASAN_DIR) $(FUZZ_DIR) $(RCSS_DIR)

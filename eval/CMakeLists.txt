@@ -14,7 +14,7 @@ find_package(Threads REQUIRED)
 target_link_libraries(setplay_eval PRIVATE Threads::Threads)
 
 if(SETPLAY_BUILD_TESTS)
-  add_executable(eval_tests tests/eval_test.cpp tests/rcss_trace_test.cpp)
+  add_executable(eval_tests tests/eval_test.cpp tests/rcss_trace_test.cpp tests/calibration_test.cpp)
   target_link_libraries(eval_tests PRIVATE setplay_eval nlohmann_json::nlohmann_json GTest::gtest_main setplay_warnings)
   target_compile_definitions(eval_tests PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
   gtest_discover_tests(eval_tests DISCOVERY_TIMEOUT 60)

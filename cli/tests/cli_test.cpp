@@ -805,14 +805,19 @@ TEST_F(Cli, EvalRecordsCasesAndSelectRanksTheBetterPlayFirst) {
 // Issue 25: `preview --trial i` is eval's trial i, with the scenario eval takes (the one
 // beside the file) when none is given.
 TEST_F(Cli, PreviewTrialIsEvalsTrialWithTheSameScenario) {
-  const Outcome eval = run({"eval", library("fivedpo_free_kick.setplay"), "--trials", "200"});
+  // The free kick against a crowded box (a calibration situation), beside the file as its
+  // own scenario: it loses the ball now and then.
+  fs::copy_file(library("fivedpo_free_kick.setplay"), file("fk.setplay"));
+  fs::copy_file(std::string(SETPLAY_SOURCE_DIR) + "/eval/calibration/situations/fivedpo_free_kick.box.scenario.json",
+                file("fk.scenario.json"));
+  const Outcome eval = run({"eval", file("fk.setplay").string(), "--trials", "200"});
   ASSERT_EQ(eval.exit_code, 0) << eval.err;
   std::smatch lost;
   ASSERT_TRUE(std::regex_search(eval.out, lost, std::regex(R"(ballLost \((\w+)\) in step (\d) +\d+ +[\d.]+ % +e\.g\. trial (\d+))")))
       << eval.out;
-  const Outcome preview = run({"preview", library("fivedpo_free_kick.setplay"), "--trial", lost[3].str(), "--format", "summary"});
+  const Outcome preview = run({"preview", file("fk.setplay").string(), "--trial", lost[3].str(), "--format", "summary"});
   EXPECT_NE(preview.out.find("scenario: "), std::string::npos);
-  EXPECT_NE(preview.out.find("fivedpo_free_kick.scenario.json (beside the file)"), std::string::npos) << preview.out;
+  EXPECT_NE(preview.out.find("fk.scenario.json (beside the file)"), std::string::npos) << preview.out;
   EXPECT_NE(preview.out.find("ball_lost"), std::string::npos) << "eval's trial " << lost[3] << " lost the ball:\n"
                                                                 << preview.out;
   EXPECT_NE(preview.out.find("eval counts trial " + lost[3].str() + " as: ballLost (" + lost[1].str() + ") in step " +

@@ -400,11 +400,19 @@ std::vector<FieldProfile> build_profiles() {
   rcss.cycle_seconds = 0.1;
   rcss.player_speed_max = 10.5;  // 1.05 m/cycle
   rcss.player_radius = 0.3;
+  rcss.player_accel_max = 60;  // dash_power_rate 0.006 × power 100: 0.6 m a cycle, each cycle
+  rcss.player_decay = 0.4;
+  rcss.keeper_catch_distance = 1.3;
+  rcss.offside = true;
   rcss.ball_speed_max = 30.0;  // 3.0 m/cycle
   rcss.ball_decay = 0.94;
   rcss.ball_radius = 0.085;
   rcss.kickable_distance = 0.7;
   rcss.max_pass_distance = 35;
+  // As our helios-base player kicks (agents/helios): 0.6, 1.0 and 1.5 m a cycle.
+  rcss.pass_arrival_slow = 6.0;
+  rcss.pass_arrival_normal = 10.0;
+  rcss.pass_arrival_fast = 15.0;
   rcss.players_per_team = 11;
   profiles.push_back(std::move(rcss));
 
@@ -418,6 +426,9 @@ std::vector<FieldProfile> build_profiles() {
   msl.ball_radius = 0.11;
   msl.kickable_distance = msl.player_radius + msl.ball_radius + 0.05;
   msl.max_pass_distance = 12;
+  msl.pass_arrival_slow = 0.8;  // a tenth, a quarter and half of the top speed
+  msl.pass_arrival_normal = 2.0;
+  msl.pass_arrival_fast = 4.0;
   msl.players_per_team = 5;
   profiles.push_back(std::move(msl));
   return profiles;

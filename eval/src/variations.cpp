@@ -75,7 +75,7 @@ bool decode_mix(Decoder& d, const json& j, const std::string& pointer, Behaviour
   std::array<std::string_view, preview::kBehaviourNames.size()> names;
   for (std::size_t i = 0; i < names.size(); ++i) names[i] = preview::kBehaviourNames.name(preview::OpponentBehaviour(i));
   if (!d.object(j, pointer, names)) return false;
-  mix = {0, 0, 0, 0};
+  mix = {};
   double total = 0;
   for (std::size_t i = 0; i < mix.size(); ++i) {
     const std::string name(names[i]);

@@ -167,9 +167,11 @@ TEST(Evaluate, APlayThatNeverWorksGivesZeroOfN) {
   EXPECT_EQ(wilson_interval(0, 25).low, 0);
 }
 
-TEST(Evaluate, TheBlockedCornerWorksLessOften) {
+// Two helios-base defenders between the receiver and the shooter (a calibration situation,
+// docs/calibration.md): the second pass is cut out or never made.
+TEST(Evaluate, TheCornerAgainstDefendersInTheSecondLaneWorksLessOften) {
   const Loaded open = load("thesis_corner.setplay", "thesis_corner.scenario.json");
-  const Loaded blocked = load("thesis_corner.setplay", "thesis_corner.blocked.scenario.json");
+  const Loaded blocked = load("thesis_corner.setplay", "../eval/calibration/situations/thesis_corner.lane.scenario.json");
   EvalOptions options;
   options.trials = 40;
   const auto a = evaluate({case_of(open)}, options);

@@ -175,6 +175,11 @@ bool fcportugal_can_pass_to(const Situation& situation, const PlayerState& from,
   return d > 1e-6 && d <= reach;
 }
 
+double Situation::pass_arrival_speed(std::string_view type) const {
+  const FieldProfile& profile = world_.profile();
+  return type == "fast" ? profile.pass_arrival_fast : type == "slow" ? profile.pass_arrival_slow : profile.pass_arrival_normal;
+}
+
 double Situation::pass_speed(double distance, std::string_view type) const {
   // The ball should arrive with a speed that depends on the type; from the decay
   // d per cycle, a kick of v0 (per cycle) covers d (v0 - v_end) / (1 - d) until it has
@@ -182,7 +187,7 @@ double Situation::pass_speed(double distance, std::string_view type) const {
   const FieldProfile& profile = world_.profile();
   const double dt = profile.cycle_seconds;
   const double max_per_cycle = profile.ball_speed_max * dt;
-  const double arrive = max_per_cycle * (type == "fast" ? 0.5 : type == "slow" ? 0.1 : 0.25);
+  const double arrive = pass_arrival_speed(type) * dt;
   const double d = profile.ball_decay;
   const double v0 = d < 1 ? arrive + distance * (1 - d) / d : arrive;
   return std::min(v0, max_per_cycle) / dt;

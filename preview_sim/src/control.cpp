@@ -19,6 +19,13 @@ void carry_out(WorldState& world, Referee& referee, TraceWriter& trace, Agent& a
   Vec2 velocity = command.velocity;
   const double speed = length(velocity);
   if (speed > max_speed) velocity = velocity * (max_speed / speed);
+  // A player gets to the velocity it wants over cycles (rcss: a dash pushes 0.6 m a cycle
+  // each cycle, and a player keeps 0.4 of its speed when it stops pushing).
+  if (profile.player_accel_max > 0) {
+    const Vec2 change = velocity - agent.velocity;
+    const double most = profile.player_accel_max * world.dt() + (1 - profile.player_decay) * length(agent.velocity);
+    if (length(change) > most) velocity = agent.velocity + change * (most / length(change));
+  }
   if (agent.team == Team::our && world.opponents_restart()) velocity = referee.keep_off_ball(agent, velocity);
   world.world->set_player_velocity(agent.body, velocity);
 
@@ -46,6 +53,7 @@ void carry_out(WorldState& world, Referee& referee, TraceWriter& trace, Agent& a
     owner = &agent;
   }
   if (command.kick) {
+    referee.note_kick(agent);
     referee.restart_play();
     const KickNoise& noise = world.scenario().noise;
     Vec2 kick = *command.kick;
@@ -58,6 +66,7 @@ void carry_out(WorldState& world, Referee& referee, TraceWriter& trace, Agent& a
     kick = from_angle(angle) * kick_speed;
     world.world->set_ball_velocity(kick);
     world.ball_velocity = kick;
+    world.kicked_at = world.cycle;
     world.last_touch = agent.team;
     owner = nullptr;  // released: nobody keeps it this cycle
     // As in rcss, a kicker cannot control its own kick at once: 0.2 s without a touch.
@@ -94,13 +103,25 @@ void carry_out(WorldState& world, Referee& referee, TraceWriter& trace, Agent& a
   }
 }
 
+// Their keeper, inside their penalty area, reaches as far as its catch (rcss's catchable area).
+double reach_of(const WorldState& world, const Agent& agent) {
+  const FieldProfile& profile = world.profile();
+  if (agent.team != Team::opp || agent.behaviour != OpponentBehaviour::keeper || profile.keeper_catch_distance <= 0)
+    return profile.kickable_distance;
+  const bool in_area = agent.position.x >= profile.length / 2 - profile.penalty_area_length &&
+                       std::fabs(agent.position.y) <= profile.penalty_area_width / 2;
+  return in_area ? std::max(profile.kickable_distance, profile.keeper_catch_distance) : profile.kickable_distance;
+}
+
 void catch_passing_ball(WorldState& world, Vec2 before) {
-  const double reach = world.profile().kickable_distance;
+  const FieldProfile& profile = world.profile();
+  const double reach = profile.kickable_distance;
   const Vec2 after = world.world->ball_position();
   if (distance(before, after) < reach) return;
   const Agent* catcher = nullptr;
   double earliest = 2;
   Vec2 where;
+  bool in_hands = false;
   for (const Agent& agent : world.agents) {
     const bool wants = agent.team == Team::opp ||
                        (!agent.actions.empty() && !agent.state.done &&
@@ -111,13 +132,15 @@ void catch_passing_ball(WorldState& world, Vec2 before) {
     const Vec2 p = world.world->player_position(agent.body);
     const Vec2 q = closest_on_segment(p, before, after);
     const double t = distance(before, q) / distance(before, after);
-    if (distance(p, q) <= reach && t < earliest && t > 0) {
+    if (distance(p, q) <= reach_of(world, agent) && t < earliest && t > 0) {
       earliest = t;
       catcher = &agent;
-      where = q;
+      // A keeper's catch beyond its kickable distance puts the ball, stopped, in its hands.
+      in_hands = distance(p, q) > reach;
+      where = in_hands ? p + normalized(q - p) * (profile.player_radius + profile.ball_radius) : q;
     }
   }
-  if (catcher) world.world->set_ball(where, world.world->ball_velocity());
+  if (catcher) world.world->set_ball(where, in_hands ? Vec2{0, 0} : world.world->ball_velocity());
 }
 
 }  // namespace setplay::preview

@@ -59,7 +59,8 @@ FormationPlayers::FormationPlayers(WorldState& world, TraceWriter& trace, const 
       robot.goalie = agent.behaviour == OpponentBehaviour::keeper;
       // Someone chose this opponent's behaviour (the editor's "+ Opponent" marks): keep it.
       robot.own_behaviour = agent.behaviour == OpponentBehaviour::mark_nearest ||
-                            agent.behaviour == OpponentBehaviour::press_ball;
+                            agent.behaviour == OpponentBehaviour::press_ball ||
+                            agent.behaviour == OpponentBehaviour::helios;
     }
   }
   for (std::size_t i : ours_) robots_[i].heard.resize(ours_.size());

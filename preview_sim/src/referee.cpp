@@ -82,4 +82,72 @@ Vec2 Referee::keep_off_ball(const Agent& agent, Vec2 velocity) const {
   return side * (dot(round, side) < 0 ? -length(velocity) : length(velocity));
 }
 
+void Referee::note_kick(const Agent& kicker) {
+  // As rcssserver: a marked player's kick (a touch to stop the ball, a pass, a shot).
+  if (kicker.team == Team::our &&
+      std::find(offside_marked_.begin(), offside_marked_.end(), kicker.number) != offside_marked_.end()) {
+    offside_by_ = kicker.number;
+    return;
+  }
+  offside_marked_.clear();
+  const std::string& mode = world_.play_mode;
+  if (!world_.profile().offside || kicker.team != Team::our || mode == "gk_our" || mode == "ki_our" || mode == "ck_our")
+    return;
+  double first = 0, second = 0;  // their two players nearest their goal line, the halfway line at least
+  for (const Agent& agent : world_.agents) {
+    if (agent.team != Team::opp || agent.position.x <= second) continue;
+    second = agent.position.x;
+    if (second > first) std::swap(first, second);
+  }
+  offside_line_ = std::max(second, world_.ball_position.x);
+  for (const Agent& agent : world_.agents)
+    if (agent.team == Team::our && &agent != &kicker && agent.position.x > offside_line_)
+      offside_marked_.push_back(agent.number);
+}
+
+bool Referee::check_offside() {
+  const Agent* offender = offside_by_ ? world_.find_agent(Team::our, *offside_by_) : nullptr;
+  offside_by_.reset();
+  if (!offender) {
+    if (world_.play_mode != "play_on") offside_marked_.clear();  // a stop clears the marks
+    return false;
+  }
+  offside_marked_.clear();
+  const FieldProfile& profile = world_.profile();
+  const Vec2 spot{std::min(offside_line_, profile.length / 2 - 1),
+                  std::clamp(offender->position.y, -profile.width / 2 + 1, profile.width / 2 - 1)};
+  world_.play_mode = "fk_opp";
+  TraceEvent e = trace_.event("offside");
+  e.player = offender->number;
+  e.x = spot.x;
+  e.y = spot.y;
+  e.play_mode = world_.play_mode;
+  trace_.emit(e);
+  world_.world->set_ball(spot, {0, 0});
+  world_.refresh();
+  return true;
+}
+
+bool Referee::clear_opponents_from_ball() {
+  if (!is_set_piece(world_.play_mode) || world_.opponents_restart()) return false;
+  const FieldProfile& profile = world_.profile();
+  const Vec2 ball = world_.ball_position;
+  const double clear = profile.center_circle_radius + profile.player_radius;
+  const auto off_field = [&](Vec2 p) { return std::fabs(p.x) > profile.length / 2 || std::fabs(p.y) > profile.width / 2; };
+  bool moved = false;
+  for (Agent& agent : world_.agents) {
+    if (agent.team != Team::opp) continue;
+    const Vec2 out = agent.position - ball;
+    const double d = length(out);
+    if (d >= clear) continue;
+    const Vec2 radial = d > 1e-9 ? out * (1.0 / d) : normalized(Vec2{0, 0} - ball);
+    Vec2 spot = ball + radial * (clear + 1e-3);
+    if (off_field(spot)) spot = ball - radial * (clear + 1e-3);
+    world_.world->place_player(agent.body, spot);
+    moved = true;
+  }
+  if (moved) world_.refresh();
+  return moved;
+}
+
 }  // namespace setplay::preview

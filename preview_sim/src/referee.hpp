@@ -4,7 +4,9 @@
 #pragma once
 
 #include <optional>
+#include <cstdint>
 #include <string_view>
+#include <vector>
 
 #include "geometry.hpp"
 
@@ -40,10 +42,26 @@ class Referee {
   // At the opponents' restart, the velocity that keeps `agent` outside the distance
   // (rcss' 9.15 m; the centre circle's radius in every league).
   Vec2 keep_off_ball(const Agent& agent, Vec2 velocity) const;
+  // At our restart, every opponent inside the distance (plus its radius) is placed on the
+  // circle's edge, nearest its spot, each cycle until the kick: rcssserver's referee does
+  // this to the defending side (Referee::clearPlayersFromBall). A spot off the field goes
+  // to the far side of the ball. Whether any was moved.
+  bool clear_opponents_from_ball();
+  // rcssserver's offside (when the profile has it): at a kick of ours, but for a goal
+  // kick's, a kick-in's or a corner's, our players (the kicker aside) beyond the ball and
+  // their second-last player (the halfway line at least) are marked; a kick of theirs or a
+  // stop clears the marks, and a marked player's own kick is offside.
+  void note_kick(const Agent& kicker);
+  // After the cycle: a marked player kicked. Their free kick at the line where he stood
+  // (event `offside`). Whether it was called.
+  bool check_offside();
 
  private:
   WorldState& world_;
   TraceWriter& trace_;
+  std::vector<std::uint32_t> offside_marked_;  // our players' numbers
+  double offside_line_ = 0;
+  std::optional<std::uint32_t> offside_by_;  // the marked player who kicked
 };
 
 }  // namespace setplay::preview

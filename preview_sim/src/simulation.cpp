@@ -112,6 +112,8 @@ void Simulation::advance() {
   ++world_.cycle;
   catch_passing_ball(world_, ball_before);
   world_.refresh();
+  referee_.clear_opponents_from_ball();
+  if (referee_.check_offside()) note_foul();
   note_ball_loss();
   const Agent* owner = world_.owner;  // before a ball out puts the ball on its spot
   const std::optional<BallExit> exit = referee_.check_ball_out();
@@ -170,6 +172,17 @@ void Simulation::note_ball_loss() {
   else if (previous && previous->team == Team::our) e.kind = "tackle";
   else e.kind = "interception";
   if (previous) e.from = previous->number;
+  e.x = world_.ball_position.x;
+  e.y = world_.ball_position.y;
+  trace_.emit(e);
+}
+
+// The referee gave them the ball (offside) while the setplay ran: eval counts it as the
+// ball lost by a foul, as it counts rcssserver's free kicks to them.
+void Simulation::note_foul() {
+  if (!progress_.started || progress_.ended || progress_.finishing) return;
+  TraceEvent e = trace_.event("ball_lost");
+  e.kind = "foul";
   e.x = world_.ball_position.x;
   e.y = world_.ball_position.y;
   trace_.emit(e);

@@ -62,6 +62,7 @@ class Simulation {
   // A ball slower than this share of the profile's top speed has come to rest.
   static constexpr double kBallAtRest = 0.05;
   void note_ball_loss();
+  void note_foul();
 
   const Setplay& setplay_;
   Scenario scenario_;

@@ -7,6 +7,7 @@
 #include <iterator>
 #include <limits>
 
+#include "referee.hpp"
 #include "trace_writer.hpp"
 #include "world_state.hpp"
 
@@ -117,6 +118,75 @@ Command default_behaviour(const WorldState& world, Agent& agent) {
   return command;
 }
 
+// Cycles until `agent` can have the ball on its path if nobody touches it: a cycle to turn
+// and start, then its top speed (rcss: 1.05 m a cycle, about 2 cycles to reach it), as
+// helios-base's interception tables count; INT_MAX when not within the path's 3 s.
+int reach_cycles(const WorldState& world, const Agent& agent, const std::vector<Vec2>& path) {
+  const double reach = world.profile().kickable_distance;
+  const double run = world.player_speed() * world.dt();
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const double travel = run * std::max(0.0, static_cast<double>(k) - 1.0);
+    if (distance(agent.position, path[k]) - reach <= travel) return static_cast<int>(k);
+  }
+  return std::numeric_limits<int>::max();
+}
+
+// A helios-base defender's spot in its zone: its own spot brought into their penalty
+// area, a third of the way on to the goal. In the real trials helios-base's defenders leave
+// a spot outside the area for one in it as soon as our set piece is given (docs/calibration.md).
+Vec2 helios_zone(const WorldState& world, const Agent& agent) {
+  const FieldProfile& profile = world.profile();
+  const double goal_line = profile.length / 2;
+  const double half_width = profile.penalty_area_width / 2;
+  const Vec2 in_area{std::clamp(agent.home.x, goal_line - profile.penalty_area_length, goal_line - 1.0),
+                     std::clamp(agent.home.y, -half_width, half_width)};
+  return in_area + (world.their_goal() - in_area) * (1.0 / 3);
+}
+
+// How a helios-base defender plays, from the real trials (docs/calibration.md): in play its
+// zone is drawn this share of the way to the ball, and it sees a kick this many cycles late.
+constexpr double kHeliosPull = 0.15;
+constexpr std::uint32_t kHeliosKickSeenAfter = 2;
+
+// helios-base's rule for going to the ball: when it is its team's first to it and not 3
+// cycles behind our first, or within 3 cycles of it; else it holds its zone.
+Command helios_defender(WorldState& world, Agent& agent) {
+  const double speed = world.player_speed(), dt = world.dt();
+  Command command;
+  command.face = world.ball_position;
+  const bool our_restart = is_set_piece(world.play_mode) && !world.opponents_restart();
+  const bool theirs_have_it = world.owner && world.owner->team == Team::opp;
+  // A kick is seen late (the ball's new velocity takes two sightings): until then it goes
+  // on as before the kick.
+  const bool kick_unseen = world.kicked_at && world.cycle < *world.kicked_at + kHeliosKickSeenAfter;
+  if (!our_restart && !theirs_have_it && !kick_unseen) {
+    if (world.reach_cycle != world.cycle) {  // the players have not moved since: once a cycle
+      const auto path = world.predict_ball(static_cast<int>(std::ceil(3.0 / dt)));
+      world.reach_by_agent.clear();
+      for (const Agent& other : world.agents) world.reach_by_agent.push_back(reach_cycles(world, other, path));
+      world.reach_cycle = world.cycle;
+    }
+    const auto reach_of = [&](const Agent& a) { return world.reach_by_agent[static_cast<std::size_t>(&a - world.agents.data())]; };
+    const int mine = reach_of(agent);
+    int mates = std::numeric_limits<int>::max(), ours = std::numeric_limits<int>::max();
+    for (const Agent& other : world.agents) {
+      if (&other == &agent || other.crashed || other.beaten_until > world.cycle) continue;
+      int& first = other.team == Team::opp ? mates : ours;
+      first = std::min(first, reach_of(other));
+    }
+    constexpr int never = std::numeric_limits<int>::max();
+    const bool ahead_of_ours = ours == never || mine < ours + 3;  // (no overflow past `never`)
+    if (mine != never && (mine <= 3 || (mine <= mates && ahead_of_ours))) return go_to_ball(world, agent);
+  }
+  // Else it holds its zone, drawn towards the ball in play as helios-base's formations
+  // draw it (at our set piece it waits in the zone); it follows no attacker.
+  const Vec2 zone = helios_zone(world, agent);
+  const double pull = our_restart ? 0.0 : kHeliosPull;
+  const Vec2 spot = zone + (world.ball_position - zone) * pull;
+  command.velocity = velocity_towards(agent.position, spot, speed, dt);
+  return command;
+}
+
 Command opponent_behaviour(WorldState& world, Agent& agent) {
   if (agent.beaten_until > world.cycle) return Command{};  // beaten by a tackle: a moment to recover
   // An opponent with the ball keeps it: the setplay has lost it.
@@ -144,6 +214,7 @@ Command opponent_behaviour(WorldState& world, Agent& agent) {
       break;
     }
     case OpponentBehaviour::press_ball: command = go_to_ball(world, agent); break;
+    case OpponentBehaviour::helios: command = helios_defender(world, agent); break;
     case OpponentBehaviour::keeper: {
       // On the line from the goal centre to the ball, inside the goal area; onto the
       // ball's path when a shot is coming.

@@ -126,6 +126,11 @@ class WorldState {
   std::uint32_t cycle = 0;
   int our_goals = 0, opp_goals = 0;
   std::optional<ShotInFlight> shot;  // set by a shot's kick, cleared when it ends
+  std::optional<std::uint32_t> kicked_at;  // the cycle of the last kick (the opponents read it late)
+  // Each agent's cycles to the ball (skills.cpp, reach_cycles), worked out once a cycle for
+  // all the helios-base defenders that ask.
+  std::vector<int> reach_by_agent;
+  std::optional<std::uint32_t> reach_cycle;
   exec::RoleTable roles;  // the initiator's staffing
   exec::SemanticsKind semantics = exec::SemanticsKind::thesis;  // how the robots judge (the skills' bto)
 

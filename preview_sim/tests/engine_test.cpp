@@ -47,11 +47,11 @@ TEST(ThesisCorner, RunsToTheShotWithTheThesisMessages) {
   EXPECT_EQ(cycle_of(t, "pass"), 15u);
   EXPECT_EQ(t.events("goal").size(), 1u);
   // The header and the summary frame the trace; a frame per cycle in between. The default
-  // scenario has the profile's default strategy: after the setplay (43 cycles) play goes
+  // scenario has the profile's default strategy: after the setplay (45 cycles) play goes
   // on under the formation to the time limit, and the summary stays the setplay's.
   EXPECT_NE(t.lines.front().find("\"type\":\"header\""), std::string::npos);
   EXPECT_NE(t.lines.back().find("\"type\":\"summary\""), std::string::npos);
-  EXPECT_EQ(t.summary.cycles, 43u);
+  EXPECT_EQ(t.summary.cycles, 45u);
   int frames = 0, striker_after = 0;
   for (const auto& line : t.lines) {
     if (line.find("\"type\":\"frame\"") == std::string::npos) continue;
@@ -61,16 +61,16 @@ TEST(ThesisCorner, RunsToTheShotWithTheThesisMessages) {
       for (const auto& player : frame["players"]) striker_after += player.value("teamRole", "") == "striker";
   }
   EXPECT_EQ(frames, 601);
-  EXPECT_EQ(striker_after, 600 - 43);  // one striker of ours in every frame after the setplay
+  EXPECT_EQ(striker_after, 600 - 45);  // one striker of ours in every frame after the setplay
   // Without the strategy the run ends with the setplay, a frame per cycle.
   Scenario alone = default_scenario(corner, default_profile());
   alone.strategy.reset();
   const Trace u = run(corner, alone);
-  EXPECT_EQ(u.summary.cycles, 43u);
+  EXPECT_EQ(u.summary.cycles, 45u);
   EXPECT_EQ(u.text().find("teamRole"), std::string::npos);
   frames = 0;
   for (const auto& line : u.lines) frames += line.find("\"type\":\"frame\"") != std::string::npos;
-  EXPECT_EQ(frames, 44);
+  EXPECT_EQ(frames, 46);
 }
 
 TEST(Engine, TransitionsWaitForWaitTime) {

@@ -252,5 +252,98 @@ TEST(Opponents, KeeperGuardsTheGoal) {
   EXPECT_GT(h.opp(1).position.y, 0);
 }
 
+// rcssserver's referee at our restart (docs/calibration.md): an opponent inside 9.15 m
+// (plus its radius) is put on the circle's edge nearest it, every cycle until the kick.
+TEST(Referee, OurRestartKeepsOpponentsOutsideTheDistance) {
+  Scenario s = scenario_with({{7, 0, 0}}, {{5, 4, 3, kStatic}}, {0.3, 0});
+  s.play_mode = "fk_our";
+  Harness h(std::move(s));
+  h.advance(1);
+  const Vec2 ball = h.sim().ball();
+  const double clear = h.sim().profile().center_circle_radius + h.sim().profile().player_radius;
+  EXPECT_NEAR(distance(h.opp(5).position, ball), clear, 0.05);
+  // Nearest its spot: on the same side of the ball.
+  EXPECT_GT(h.opp(5).position.x, ball.x);
+  EXPECT_GT(h.opp(5).position.y, 0);
+  h.advance(20);  // a static one keeps walking home, and is kept out
+  EXPECT_GE(distance(h.opp(5).position, ball), clear - 0.05);
+}
+
+TEST(Referee, AtACornerTheEdgeOffTheFieldBecomesTheFarSide) {
+  // Behind the ball, off the field's corner: the edge nearest it is off the field.
+  Scenario s = scenario_with({{10, 51.5, 33.5}}, {{6, 52.45, 33.95, kStatic}}, {52.4, 33.9});
+  s.play_mode = "ck_our";
+  Harness h(std::move(s));
+  h.advance(1);
+  EXPECT_LT(h.opp(6).position.x, 52.4);
+  EXPECT_LT(h.opp(6).position.y, 33.9);
+  EXPECT_GE(distance(h.opp(6).position, h.sim().ball()), 9.15);
+}
+
+TEST(Referee, TheOpponentsRestartLeavesTheirPlayersAlone) {
+  Scenario s = scenario_with({{7, -20, 0}}, {{5, 4, 3, kStatic}}, {0, 0});
+  s.play_mode = "fk_opp";
+  Harness h(std::move(s));
+  h.advance(1);
+  EXPECT_LT(distance(h.opp(5).position, {4, 3}), 0.5);
+}
+
+// helios-base's defender: at our set piece to its zone in their penalty area, and in play
+// to the ball when it is the first there.
+TEST(Opponents, HeliosDefenderWaitsInItsZoneAtOurSetPiece) {
+  Scenario s = scenario_with({{10, 51.5, 33.5}, {7, 40, 25}}, {{2, 41.5, 24, OpponentBehaviour::helios}}, {52.4, 33.9});
+  s.play_mode = "ck_our";
+  Harness h(std::move(s));
+  h.advance(60);
+  const FieldProfile& f = h.sim().profile();
+  const Vec2 at = h.opp(2).position;
+  EXPECT_GE(at.x, f.length / 2 - f.penalty_area_length);
+  EXPECT_LE(std::fabs(at.y), f.penalty_area_width / 2);
+  EXPECT_EQ(h.sim().play_mode(), "ck_our");  // nobody kicked
+}
+
+TEST(Opponents, HeliosDefenderGoesForABallItReachesFirst) {
+  // A loose ball 3 m from it and 15 m from our player: it takes it.
+  Harness h(scenario_with({{7, 20, 0}}, {{4, 38, 3, OpponentBehaviour::helios}}, {38, 0}));
+  h.advance(15);
+  EXPECT_EQ(h.sim().ball_owner(), &h.opp(4));
+}
+
+TEST(Opponents, HeliosDefenderLeavesABallOursReachFirst) {
+  // Our player stands on the ball; the defender, 12 m off, holds its zone.
+  Harness h(scenario_with({{7, 30, 0}}, {{4, 42, 0, OpponentBehaviour::helios}}, {30.4, 0}));
+  h.advance(10);
+  EXPECT_GT(distance(h.opp(4).position, h.our(7).position), 5);
+}
+
+// rcss2d players take cycles to get up to speed (a dash adds 0.6 m a cycle).
+TEST(Physics, PlayersAccelerateOverCycles) {
+  Harness h(scenario_with({{7, 0, 0}}, {}, {30, 30}));
+  h.give(7, "(pos :region (pt :x 20 :y 0))");
+  h.advance(1);
+  const double first = h.our(7).position.x;
+  EXPECT_GT(first, 0.3);
+  EXPECT_LT(first, 0.7);
+  h.advance(3);
+  EXPECT_GT(h.our(7).position.x - first, 2.5);  // near the top speed, 1.05 m a cycle
+}
+
+// Their keeper catches a ball passing 1.1 m from it in its area (rcss's catchable area),
+// beyond any field player's reach, and the ball stops in its hands; 1.6 m off it does not.
+// (It stands still for the test: its reaction delay outlasts it.)
+TEST(Physics, TheirKeeperCatchesWithinItsCatchableArea) {
+  for (const double off : {1.1, 1.6}) {
+    Harness h(scenario_with({{9, 40, off}}, {{1, 50, 0, OpponentBehaviour::keeper, 100}}, {40.3, off}));
+    h.give(9, "(bto :region (pt :x 60 :y " + std::to_string(off) + "))");
+    h.advance(12);
+    if (off < 1.3) {
+      EXPECT_EQ(h.sim().ball_owner(), &h.opp(1));
+      EXPECT_LT(length(h.sim().ball_velocity()), 1.0);
+    } else {
+      EXPECT_EQ(h.count_events("goal"), 1) << "past the keeper and in";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace setplay::preview

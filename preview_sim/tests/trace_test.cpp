@@ -21,12 +21,21 @@ std::string library_file(const std::string& name) {
   return text.str();
 }
 
+// The blocked corner with its blocker standing still: the preview's `static` adversary,
+// which the referee keeps 9.15 m off the ball, on the lane still. (helios-base's defender,
+// the library file's, leaves the lane for its zone, as in rcssserver: docs/calibration.md.)
+Scenario with_static_opponents(Scenario scenario) {
+  for (ScenarioOpponent& o : scenario.opponents)
+    if (o.behaviour != OpponentBehaviour::keeper) o.behaviour = OpponentBehaviour::static_;
+  return scenario;
+}
+
 TEST(TypedTrace, EveryLineRoundTripsThroughTheDecoderAndTheEncoder) {
   const Setplay corner = parse_one(library_file("thesis_corner.setplay"));
   std::set<std::string> kinds;
   std::size_t lines = 0, frames_with_conditions = 0;
   for (const char* file : {"thesis_corner.scenario.json", "thesis_corner.blocked.scenario.json"}) {
-    Scenario scenario = decoded_scenario(library_file(file));
+    Scenario scenario = with_static_opponents(decoded_scenario(library_file(file)));
     scenario.comms = Comms{0.3, 1, 1};
     run_preview_records(corner, scenario, {}, [&](const TraceRecord& record, const std::string& line) {
       ++lines;
@@ -49,15 +58,15 @@ TEST(TypedTrace, EveryLineRoundTripsThroughTheDecoderAndTheEncoder) {
     EXPECT_TRUE(kinds.count(kind)) << kind;
 }
 
-// Frames carry the truth of what the lead's executor evaluated: in the blocked corner the
-// opponent stands in the lane, so step 0's only transition is false from its waitTime
+// Frames carry the truth of what the lead's executor evaluated: in the blocked corner a
+// static opponent stands in the lane, so step 0's only transition is false from its waitTime
 // (15) to its abortTime (70); in the open corner it holds in the cycle it fires.
 TEST(TypedTrace, FramesCarryTheTruthOfEveryConditionTheLeadEvaluated) {
   const Setplay corner = parse_one(library_file("thesis_corner.setplay"));
   for (const char* file : {"thesis_corner.blocked.scenario.json", "thesis_corner.scenario.json"}) {
     SCOPED_TRACE(file);
     const bool blocked = std::string(file).find("blocked") != std::string::npos;
-    Scenario scenario = decoded_scenario(library_file(file));
+    Scenario scenario = with_static_opponents(decoded_scenario(library_file(file)));
     std::map<std::uint32_t, std::map<std::string, bool>> truth;  // cycle -> path -> value
     std::optional<std::uint32_t> fired_at;
     const PreviewSummary summary = run_preview_records(corner, scenario, {}, [&](const TraceRecord& record, const std::string&) {

@@ -128,8 +128,8 @@ TEST_F(Evaluations, TrialsOutsideTheBoundsAreRefusedNamingTheField) {
 }
 
 TEST_F(Evaluations, TheResultEqualsSetplayEvalOnTheSameInputs) {
-  copy_from_library("fivedpo_free_kick");
-  const std::string id = start({{"file", "fivedpo_free_kick"}, {"trials", 300}, {"jobs", 2}});
+  copy_from_library("cambada_receivers_2009");
+  const std::string id = start({{"file", "cambada_receivers_2009"}, {"trials", 300}, {"jobs", 2}});
   ASSERT_FALSE(id.empty());
   SseReader reader(server_->port(), "/api/eval/" + id + "/events");
   ASSERT_TRUE(reader.wait_finished()) << reader.text();
@@ -142,13 +142,14 @@ TEST_F(Evaluations, TheResultEqualsSetplayEvalOnTheSameInputs) {
   EXPECT_EQ(json::parse(last_progress.data)["total"], 300);
 
   const json expected = json::parse(
-      run_setplay(library_, "eval fivedpo_free_kick.setplay --trials 300 --format json"), nullptr, false);
+      run_setplay(library_, "eval cambada_receivers_2009.setplay --trials 300 --format json"), nullptr, false);
   ASSERT_FALSE(expected.is_discarded());
   EXPECT_EQ(json::parse(events.back().data), expected);
   // The play fails sometimes: there is something to show.
   EXPECT_FALSE(expected["plays"][0]["failures"].empty());
 
   // The text form with the library's scenario and a seed gives what the CLI gives.
+  copy_from_library("fivedpo_free_kick");
   const std::string text = read_file(library_ / "fivedpo_free_kick.setplay");
   const std::string again = start({{"text", text}, {"name", "fivedpo_free_kick.setplay"},
                                    {"libraryScenario", "fivedpo_free_kick.blocked"}, {"trials", 50}, {"seed", 9}});

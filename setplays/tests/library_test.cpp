@@ -178,7 +178,7 @@ TEST(Library, TheThesisCornerHasADefendedScenarioBesideItsEmptyDemo) {
                          [&](const auto& o) { return o.behaviour == behaviour; });
   };
   EXPECT_EQ(count(preview::OpponentBehaviour::keeper), 1);
-  EXPECT_GE(count(preview::OpponentBehaviour::mark_nearest), 2);
+  EXPECT_GE(count(preview::OpponentBehaviour::helios), 2);
   const ParseResult corner = parse(read_text(library_dir / "thesis_corner.setplay"));
   ASSERT_EQ(corner.document.setplays.size(), 1u);
   const auto run = run_scenario(corner.document.setplays.front(), library_dir / "thesis_corner.defended.scenario.json");
@@ -255,6 +255,14 @@ TEST_P(PassPlay, BlockedPassingLaneChangesTheOutcome) {
   ASSERT_TRUE(blocked.scenario_error.empty()) << blocked.scenario_error;
   const bool other_branch = blocked.summary.steps_visited != free_run.summary.steps_visited;
   const bool not_finished = blocked.summary.outcome != preview::Outcome::finished;
+  if (scenario_profile(blocked_path()) == "rcss2d") {
+    // In the 2D league the blocker stands inside the 9.15 m the referee keeps clear at our
+    // restart: it is moved off, helios-base's defender goes to its zone, and the play goes
+    // as the open one, in rcssserver (docs/calibration.md) and so in the preview.
+    EXPECT_EQ(blocked.summary.outcome, preview::Outcome::finished) << blocked.last_lines;
+    EXPECT_FALSE(other_branch) << steps_text(blocked.summary.steps_visited);
+    return;
+  }
   EXPECT_TRUE(other_branch || not_finished)
       << "with the lane blocked the engine still went " << steps_text(blocked.summary.steps_visited)
       << " and " << preview::outcome_name(blocked.summary.outcome) << "\n"

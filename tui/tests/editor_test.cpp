@@ -392,7 +392,7 @@ TEST_F(EditorTest, PreviewPlaysToTheOutcome) {
   editor.handle(Key::of(U'p'));
   ASSERT_EQ(editor.mode(), Mode::preview) << editor.message();
   // No sibling scenario: the default one, with the profile's default strategy, so play
-  // goes on after the outcome (43 cycles) to the time limit under the formation.
+  // goes on after the outcome (45 cycles) to the time limit under the formation.
   editor.handle(Key::of(KeyKind::end));
   const std::string end = screen(editor);
   EXPECT_NE(end.find("preview cycle 600/600"), std::string::npos) << end;
@@ -403,13 +403,13 @@ TEST_F(EditorTest, PreviewPlaysToTheOutcome) {
   // At the outcome's cycle: the outcome and the setplay's messages, no formation play yet.
   editor.handle(Key::of(KeyKind::home));
   for (int i = 0; i < 4; ++i) editor.handle(Key::of(KeyKind::right, true));
-  for (int i = 0; i < 3; ++i) editor.handle(Key::of(KeyKind::right));
+  for (int i = 0; i < 5; ++i) editor.handle(Key::of(KeyKind::right));
   const std::string text = screen(editor);
-  EXPECT_NE(text.find("preview cycle 43/600"), std::string::npos) << text;
+  EXPECT_NE(text.find("preview cycle 45/600"), std::string::npos) << text;
   EXPECT_NE(text.find("outcome: finished"), std::string::npos) << text;
   EXPECT_NE(text.find("message <"), std::string::npos) << text;
   EXPECT_EQ(text.find("formation play"), std::string::npos) << text;
-  // Played by the clock: at x1, 4.4 s for 44 cycles.
+  // Played by the clock: at x1, 4.6 s for 46 cycles.
   editor.handle(Key::of(KeyKind::home));
   editor.handle(Key::of(U' '));  // play from the start
   host.clock += 2.0;

@@ -104,8 +104,9 @@ const std::map<ActionKind, Skill>& skill_table() {
        [](const Action& a, rcsc::PlayerAgent* agent, const exec::Situation& s, SkillState& state) {
          const auto spot = receiver_spot(a, s);
          if (!spot) return SkillResult::unsupported;  // nobody it knows to pass to
-         // A pass that arrives at the receiver's spot, rolling at about a metre a cycle.
-         const double end_speed = a.type && *a.type == "fast" ? 1.5 : a.type && *a.type == "slow" ? 0.6 : 1.0;
+         // A pass that arrives at the receiver's spot at the profile's speed for its type
+         // (rcss2d: about a metre a cycle), as the preview's and the lane test's passes.
+         const double end_speed = s.pass_arrival_speed(a.type.value_or("normal")) * s.world().profile().cycle_seconds;
          return kick_action(agent, state, *spot, end_speed);
        }},
       {ActionKind::shoot,

@@ -158,11 +158,25 @@ struct FieldProfile {
   double cycle_seconds = 0;       // one simulation cycle (waitTime, abortTime count these)
   double player_speed_max = 0;    // m/s
   double player_radius = 0;       // m
+  // How fast a player changes its velocity in a cycle: player_accel_max·cycle (m/s) plus
+  // the share (1 - player_decay) of its speed that it sheds on its own (rcss: a full dash,
+  // and the 0.4 a cycle its speed keeps). 0: at once (msl, not measured).
+  double player_accel_max = 0;    // m/s²
+  double player_decay = 0;
+  // Their keeper takes a passing ball this far from its centre inside its penalty area
+  // (rcss: the catchable area, 1.2 m by 1.0 m, reaches sqrt(1.2² + 0.5²)); 0: its
+  // kickable distance.
+  double keeper_catch_distance = 0;  // m
+  bool offside = false;  // the referee calls offside (rcss2d: rcssserver's rule; msl has none)
   double ball_speed_max = 0;      // m/s
   double ball_decay = 0;          // speed factor per cycle
   double ball_radius = 0;         // m
   double kickable_distance = 0;   // m from the player's centre to the ball's
   double max_pass_distance = 0;   // m
+  // The speed a pass still has at its receiver, by bto's :type (m/s): the kick's speed is
+  // worked out from it and the decay. The preview's passes, the lane tests and our
+  // helios-base player's kicks all take it from here.
+  double pass_arrival_slow = 0, pass_arrival_normal = 0, pass_arrival_fast = 0;
   int players_per_team = 11;
   std::vector<NamedRegionGeometry> named_regions;
   std::vector<RegionAlias> aliases;

@@ -27,11 +27,14 @@
 namespace setplay::preview {
 
 // ----------------------------------------------------------------------------- scenario
-enum class OpponentBehaviour : std::uint8_t { static_, mark_nearest, press_ball, keeper };
+// helios: a defender as helios-base plays one (docs/preview.md, "Opponents"); the others
+// are simple adversaries of the preview's own.
+enum class OpponentBehaviour : std::uint8_t { static_, mark_nearest, press_ball, keeper, helios };
 inline constexpr auto kBehaviourNames = enum_names<OpponentBehaviour>({{OpponentBehaviour::static_, "static"},
                                                                        {OpponentBehaviour::mark_nearest, "mark_nearest"},
                                                                        {OpponentBehaviour::press_ball, "press_ball"},
-                                                                       {OpponentBehaviour::keeper, "keeper"}});
+                                                                       {OpponentBehaviour::keeper, "keeper"},
+                                                                       {OpponentBehaviour::helios, "helios"}});
 static_assert(kBehaviourNames.in_order());
 inline std::string_view behaviour_name(OpponentBehaviour behaviour) { return kBehaviourNames.name(behaviour); }
 

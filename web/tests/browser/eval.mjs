@@ -4,19 +4,14 @@
 //   node web/tests/browser/eval.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, mkdirSync, existsSync, rmSync, cpSync, readdirSync } from 'node:fs';
+import { mkdtempSync, mkdirSync, rmSync, cpSync, readdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join, dirname, resolve } from 'node:path';
+import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launchBrowser, startServer } from './harness.mjs';
+import { launchBrowser, startServer, testPaths, arg } from './harness.mjs';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const repo = resolve(here, '..', '..', '..');
-const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
-process.env.SETPLAY_BIN = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
-process.env.SETPLAY_WEB = resolve(arg('web', join(repo, 'build', 'share', 'setplay', 'web')));
+const { repo, ready } = testPaths(fileURLToPath(import.meta.url));
 const artifacts = resolve(arg('artifacts', tmpdir()));
-const ready = !existsSync(process.env.SETPLAY_BIN) ? 'no setplay binary' : !existsSync(join(process.env.SETPLAY_WEB, 'app.js')) ? 'no bundle' : null;
 
 test('the Evaluate panel', { timeout: 240000 }, async (t) => {
   assert.equal(ready, null, ready);  // a missing binary or bundle is a failed build
@@ -24,6 +19,8 @@ test('the Evaluate panel', { timeout: 240000 }, async (t) => {
   for (const name of readdirSync(join(repo, 'setplays'))) {
     if (/^(thesis_corner|fivedpo_free_kick)\.(setplay|scenario\.json|blocked\.scenario\.json)$/.test(name)) cpSync(join(repo, 'setplays', name), join(library, name));
   }
+  // The free kick against a crowded box (a calibration situation): it fails now and then.
+  cpSync(join(repo, 'eval', 'calibration', 'situations', 'fivedpo_free_kick.box.scenario.json'), join(library, 'fivedpo_free_kick.box.scenario.json'));
   mkdirSync(artifacts, { recursive: true });
   const server = await startServer(library);
   const browser = await launchBrowser();
@@ -145,6 +142,7 @@ test('the Evaluate panel', { timeout: 240000 }, async (t) => {
       await page.waitForFunction(() => window.setplayEditor.store.getState().file.name === 'fivedpo_free_kick');
       await waitModel();
       assert.equal(await panel.getByLabel('Evaluation scenario').inputValue(), 'fivedpo_free_kick');
+      await panel.getByLabel('Evaluation scenario').selectOption('fivedpo_free_kick.box');
       await panel.getByLabel('Trials per setplay').fill('300');
       await panel.getByLabel('Run the evaluation').click();
       await panel.locator('.eval-play').waitFor({ timeout: 30000 });
@@ -160,7 +158,7 @@ test('the Evaluate panel', { timeout: 240000 }, async (t) => {
       await page.waitForFunction(() => window.setplayEditor.player.trace?.summary, null, { timeout: 30000 });
       assert.equal(previews.length, 1);
       assert.equal(previews[0].trial, trial);
-      assert.equal(previews[0].libraryScenario, 'fivedpo_free_kick');
+      assert.equal(previews[0].libraryScenario, 'fivedpo_free_kick.box');
       assert.equal(previews[0].setplay, 'fivedpoFreeKick');
       const outcome = await page.locator('#preview .badge.outcome').getAttribute('data-outcome');
       assert.notEqual(outcome, 'finished', `trial ${trial} is a failure (${cause}), and the preview shows it so`);

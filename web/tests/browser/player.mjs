@@ -25,6 +25,11 @@ test('the preview player explains a run', { timeout: 240000 }, async (t) => {
   const delayed = JSON.parse(readFileSync(join(setplays, 'thesis_corner.scenario.json'), 'utf8'));
   delayed.comms = { loss: 0, delayCycles: 3, perCycle: 0 };
   writeFileSync(join(library, 'thesis_corner.delayed.scenario.json'), JSON.stringify(delayed, null, 2));
+  // The blocked corner with its blocker standing still (the preview's `static`): the
+  // referee keeps it 9.15 m off, on the lane. (helios-base's, the library's, walks off it.)
+  const stood = JSON.parse(readFileSync(join(setplays, 'thesis_corner.blocked.scenario.json'), 'utf8'));
+  for (const o of stood.opponents) o.behaviour = 'static';
+  writeFileSync(join(library, 'thesis_corner.stood.scenario.json'), JSON.stringify(stood, null, 2));
 
   const server = await startServer(library);
   const browser = await launchBrowser();
@@ -86,7 +91,7 @@ test('the preview player explains a run', { timeout: 240000 }, async (t) => {
     }, null, { timeout: 20000 });
 
     await t.test('the blocked corner: which condition never became true, and the outcome at its cycle', async () => {
-      const run = await runScenario('thesis_corner.blocked');
+      const run = await runScenario('thesis_corner.stood');
       assert.equal(run.outcome, 'aborted');
       assert.ok(run.decided > 20, `decided at cycle ${run.decided}`);
       // Rows of bands, one per condition the lead evaluated, labelled with its text.

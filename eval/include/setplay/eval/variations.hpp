@@ -16,9 +16,9 @@
 
 namespace setplay::eval {
 
-// Probabilities of the opponents' behaviours, by preview::OpponentBehaviour (static,
-// mark_nearest, press_ball, keeper); they sum to 1.
-using BehaviourMix = std::array<double, 4>;
+// Probabilities of the opponents' behaviours, by preview::OpponentBehaviour in its
+// table's order (static, mark_nearest, press_ball, keeper, helios); they sum to 1.
+using BehaviourMix = std::array<double, preview::kBehaviourNames.size()>;
 
 struct ExtraDefenders {
   std::uint32_t count = 0;

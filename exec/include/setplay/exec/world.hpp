@@ -98,6 +98,7 @@ class Situation final : public PlaceContext {
 
   // ---- pass and shot judgement (docs/preview.md, "Conditions on the simulated world")
   double pass_speed(double distance, std::string_view type) const;  // m/s at the kick
+  double pass_arrival_speed(std::string_view type) const;           // m/s at the receiver (the profile's)
   // True when no opponent can reach the ball's path from `from` to `to` before the ball,
   // for a kick of `speed` m/s. With `to_receiver`, a mate stands at `to`: the last
   // kickable distance of the path is its own, and it wins any point it reaches first.
