@@ -113,6 +113,7 @@ bool Referee::check_offside() {
     return false;
   }
   offside_marked_.clear();
+  world_.shot.reset();  // an offside kick is no shot
   const FieldProfile& profile = world_.profile();
   const Vec2 spot{std::min(offside_line_, profile.length / 2 - 1),
                   std::clamp(offender->position.y, -profile.width / 2 + 1, profile.width / 2 - 1)};

@@ -288,6 +288,27 @@ TEST(Referee, TheOpponentsRestartLeavesTheirPlayersAlone) {
   EXPECT_LT(distance(h.opp(5).position, {4, 3}), 0.5);
 }
 
+// rcssserver's offside: our free kick's pass to a player beyond the ball (no defender
+// behind him) marks him, and his own kick is offside: their free kick at the line.
+TEST(Referee, AMarkedPlayersKickIsOffside) {
+  for (const char* mode : {"fk_our", "ck_our"}) {
+    SCOPED_TRACE(mode);
+    Scenario s = scenario_with({{7, 29.7, 0}, {9, 40, 5}}, {{1, 51, 0, OpponentBehaviour::keeper, 100}}, {30, 0});
+    s.play_mode = mode;
+    Harness h(std::move(s));
+    h.give(7, "(bto :players (list (player :team our :number 9)))");
+    h.give(9, "(bto :region (pt :x 45 :y -5))");
+    h.advance(40);
+    if (std::string(mode) == "fk_our") {
+      EXPECT_EQ(h.count_events("offside"), 1);
+      EXPECT_EQ(h.sim().play_mode(), "fk_opp");
+      EXPECT_NEAR(h.sim().ball().x, 30, 0.01);  // at the line: the ball's x when 7 kicked
+    } else {
+      EXPECT_EQ(h.count_events("offside"), 0) << "no offside from a corner kick";
+    }
+  }
+}
+
 // helios-base's defender: at our set piece to its zone in their penalty area, and in play
 // to the ball when it is the first there.
 TEST(Opponents, HeliosDefenderWaitsInItsZoneAtOurSetPiece) {
