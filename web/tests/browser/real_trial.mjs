@@ -71,13 +71,20 @@ test('a real trial beside the preview of the same trial', { timeout: 240000 }, a
     assert.equal(await real.getAttribute('aria-pressed'), 'true');
     // The field draws the real game: its players where the .rcg has them.
     await page.waitForFunction(() => window.setplayEditor.store.getState().preview?.active);
-    const drawn = await page.evaluate(() => {
+    // What the field shows against the frame at the cursor. The field draws on the next
+    // animation frame, so on a loaded machine the two agree a moment after the cursor moves.
+    const drawnNow = () => page.evaluate(() => {
       const frame = window.setplayEditor.player.trace.frameView(window.setplayEditor.store.getState().preview.cursor);
       const at = (p) => `translate(${p.x} ${p.y})`;
       const shown = new Set([...document.querySelectorAll('svg.field.previewing g.player.frame')].map((g) => g.getAttribute('transform')));
       return { opponents: frame.players.filter((p) => p.team === 'opp').length, players: frame.players.length,
         drawn: frame.players.filter((p) => shown.has(at(p))).length };
     });
+    let drawn = await drawnNow();
+    for (let tries = 0; drawn.drawn !== drawn.players && tries < 50; ++tries) {
+      await page.waitForTimeout(100);
+      drawn = await drawnNow();
+    }
     assert.ok(drawn.opponents >= 1, 'helios-base opponents are in the frames');
     assert.equal(drawn.drawn, drawn.players, 'every player of the real frame is drawn where the .rcg has it');
 
