@@ -160,19 +160,19 @@ Command helios_defender(WorldState& world, Agent& agent) {
   // on as before the kick.
   const bool kick_unseen = world.kicked_at && world.cycle < *world.kicked_at + kHeliosKickSeenAfter;
   if (!our_restart && !theirs_have_it && !kick_unseen) {
-    if (world.reach_cycle != world.cycle) {  // the players have not moved since: once a cycle
+    if (world.ball_cycles_at != world.cycle) {  // the players have not moved since: once a cycle
       const auto path = world.predict_ball(static_cast<int>(std::ceil(3.0 / dt)));
-      world.reach_by_agent.clear();
-      for (const Agent& other : world.agents) world.reach_by_agent.push_back(reach_cycles(world, other, path));
-      world.reach_cycle = world.cycle;
+      world.ball_cycles_by_agent.clear();
+      for (const Agent& other : world.agents) world.ball_cycles_by_agent.push_back(reach_cycles(world, other, path));
+      world.ball_cycles_at = world.cycle;
     }
-    const auto reach_of = [&](const Agent& a) { return world.reach_by_agent[static_cast<std::size_t>(&a - world.agents.data())]; };
-    const int mine = reach_of(agent);
+    const auto cycles_to_ball = [&](const Agent& a) { return world.ball_cycles_by_agent[static_cast<std::size_t>(&a - world.agents.data())]; };
+    const int mine = cycles_to_ball(agent);
     int mates = std::numeric_limits<int>::max(), ours = std::numeric_limits<int>::max();
     for (const Agent& other : world.agents) {
       if (&other == &agent || other.crashed || other.beaten_until > world.cycle) continue;
       int& first = other.team == Team::opp ? mates : ours;
-      first = std::min(first, reach_of(other));
+      first = std::min(first, cycles_to_ball(other));
     }
     constexpr int never = std::numeric_limits<int>::max();
     const bool ahead_of_ours = ours == never || mine < ours + 3;  // (no overflow past `never`)

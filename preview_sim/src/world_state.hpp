@@ -129,8 +129,8 @@ class WorldState {
   std::optional<std::uint32_t> kicked_at;  // the cycle of the last kick (the opponents read it late)
   // Each agent's cycles to the ball (skills.cpp, reach_cycles), worked out once a cycle for
   // all the helios-base defenders that ask.
-  std::vector<int> reach_by_agent;
-  std::optional<std::uint32_t> reach_cycle;
+  std::vector<int> ball_cycles_by_agent;
+  std::optional<std::uint32_t> ball_cycles_at;
   exec::RoleTable roles;  // the initiator's staffing
   exec::SemanticsKind semantics = exec::SemanticsKind::thesis;  // how the robots judge (the skills' bto)
 
