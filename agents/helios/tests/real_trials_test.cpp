@@ -180,11 +180,12 @@ TEST_F(RealTrials, theRefereeKeepsOpponentsOutsideTheDistanceUntilTheKick) {
   ASSERT_NE(kept.result.outcome, preview::Outcome::error) << trial_json(kept.result).dump();
   const auto game = read_rcg_file(kept.dir / "trial.rcg");
   ASSERT_TRUE(game) << game.error().message;
-  std::size_t corner_frames = 0, first_play_on = game->frames.size();
+  std::size_t corner_frames = 0, first_play_on = game->frames.size(), set_up = game->frames.size();
   for (std::size_t m = 0; m < game->play_modes.size(); ++m) {
     const std::size_t end = m + 1 < game->play_modes.size() ? game->play_modes[m + 1].frame : game->frames.size();
     if (game->play_modes[m].mode == "play_on" && first_play_on == game->frames.size()) first_play_on = game->play_modes[m].frame;
     if (game->play_modes[m].mode != "corner_kick_l") continue;
+    set_up = std::min(set_up, game->play_modes[m].frame + 2);
     // The trainer moves the players at the set piece's first two cycles; from then on the
     // referee has had its turn.
     for (std::size_t f = game->play_modes[m].frame + 2; f < end; ++f) {
@@ -198,17 +199,16 @@ TEST_F(RealTrials, theRefereeKeepsOpponentsOutsideTheDistanceUntilTheKick) {
   }
   EXPECT_GT(corner_frames, 0u) << "the corner lasted no cycle after its set-up";
   ASSERT_LT(first_play_on, game->frames.size()) << "the corner was never taken";
-  // After the kick they play: every opponent moves.
-  const RcgFrame& kick = game->frames[first_play_on];
-  const RcgFrame& last = game->frames.back();
-  for (const RcgPlayer& p : kick.players) {
-    if (p.side != 'r') continue;
-    const auto later = std::find_if(last.players.begin(), last.players.end(),
-                                    [&](const RcgPlayer& q) { return q.side == 'r' && q.unum == p.unum; });
-    ASSERT_NE(later, last.players.end());
-    if (last.time > kick.time + 20) {
-      EXPECT_GT(distance(p.position, later->position), 0.5) << "opponent " << p.unum << " never moved";
-    }
+  // helios-base then moves its field players as it defends: each goes somewhere from where
+  // the referee left it. (Their keeper may hold its spot in goal when the play is short.)
+  ASSERT_LT(set_up, game->frames.size());
+  for (const RcgPlayer& p : game->frames[set_up].players) {
+    if (p.side != 'r' || p.unum == 1) continue;
+    double farthest = 0;
+    for (std::size_t f = set_up; f < game->frames.size(); ++f)
+      for (const RcgPlayer& q : game->frames[f].players)
+        if (q.side == 'r' && q.unum == p.unum) farthest = std::max(farthest, distance(p.position, q.position));
+    EXPECT_GT(farthest, 0.5) << "opponent " << p.unum << " never moved";
   }
 }
 
