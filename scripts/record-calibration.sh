@@ -3,8 +3,10 @@
 # every situation of eval/calibration/situations.json in real rcssserver trials against
 # helios-base, written to eval/calibration/rcss_rates.json with the command and the
 # rcssserver, librcsc and helios-base commits that produced it.
-#   scripts/record-calibration.sh [--setplay BIN] [--trials N] [--jobs J] [--only NAME] [--out FILE] [--resume]
+#   scripts/record-calibration.sh [--setplay BIN] [--trials N] [--jobs J] [--only NAME] [--out FILE] [--resume] [--places]
 # Default: build-rcss/bin/setplay (make test-rcss builds it), the manifest's trials, 2 jobs.
+# First it measures where helios-base stands (preview_sim/data/helios_places.json, about a
+# minute, with setplay-measure-helios-places beside BIN); --places does only that.
 # --only re-records one situation and keeps the others' figures. About 40 real trials a
 # minute with 2 jobs on two cores: the whole set (2,200 trials) takes about an hour. Each
 # situation's result is kept in build-rcss/calibration/ as it is done; --resume skips those
@@ -18,7 +20,8 @@ only=""
 resume=false
 out=eval/calibration/rcss_rates.json
 manifest=eval/calibration/situations.json
-usage() { sed -n 2,11p "$0" | sed 's/^# \{0,1\}//'; }
+places_only=false
+usage() { sed -n 2,13p "$0" | sed 's/^# \{0,1\}//'; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --setplay) setplay="$2"; shift 2 ;;
@@ -27,6 +30,7 @@ while [ $# -gt 0 ]; do
     --only) only="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --resume) resume=true; shift ;;
+    --places) places_only=true; shift ;;
     -h|--help) usage; exit 0 ;;
     *) echo "record-calibration.sh: unknown option $1" >&2; usage >&2; exit 2 ;;
   esac
@@ -36,6 +40,48 @@ prefix="${SETPLAY_RCSS_PREFIX:-$HOME/.cache/setplay-rcss}"
 for p in rcssserver librcsc helios-base; do
   [ -f "$prefix/.stamp-$p" ] || { echo "record-calibration.sh: $prefix: no $p (run scripts/setup-rcss.sh)" >&2; exit 1; }
 done
+stamps() {  # the JSON fields naming the stack: rcssserver, librcsc, heliosBase
+  python3 - "$prefix" <<'PY'
+import json, os, re, sys
+def stamp(package):  # the stamp names an archive (NAME-COMMIT) or a checkout's commit
+    text = open(os.path.join(sys.argv[1], ".stamp-" + package)).read()
+    found = re.search(r"\b[0-9a-f]{7,40}\b", text)
+    return found.group(0) if found else text.strip()
+print(json.dumps({"rcssserver": stamp("rcssserver"), "librcsc": stamp("librcsc"), "heliosBase": stamp("helios-base")}))
+PY
+}
+# helios-base's places, unless resuming past them or recording one situation.
+places_out=preview_sim/data/helios_places.json
+if $places_only || { [ -z "$only" ] && ! $resume; }; then
+  measure="$(dirname "$setplay")/setplay-measure-helios-places"
+  [ -x "$measure" ] || { echo "record-calibration.sh: $measure: not built" >&2; exit 1; }
+  echo "record-calibration.sh: helios-base's places" >&2
+  mkdir -p build-rcss
+  "$measure" --out build-rcss/helios_places.part.json
+  python3 - build-rcss/helios_places.part.json "$places_out" "$(stamps)" <<'PY'
+import datetime, json, os, subprocess, sys
+measured, out, stack = json.load(open(sys.argv[1])), sys.argv[2], json.loads(sys.argv[3])
+data = {
+    "version": 1,
+    "comment": "Where helios-base's players 1..11 (1 its goalie) stand for the ball held at each grid point, at our free kick (setPiece) and in play (playOn): [x index][y index][number - 1] = [x, y], null for a player at the ball. Measured in rcssserver (docs/calibration.md); re-record with the command below, do not edit by hand.",
+    "command": "scripts/record-calibration.sh --places",
+    "recorded": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
+    "setplayCommit": subprocess.run(["git", "describe", "--always", "--dirty", "--abbrev=7"], capture_output=True, text=True).stdout.strip(),
+    **stack, "grid": measured["grid"], "setPiece": measured["setPiece"], "playOn": measured["playOn"],
+}
+# A row of the grid a line, for diffs a reader can follow.
+text = "{\n" + ",\n".join(" %s: %s" % (json.dumps(k), json.dumps(v, separators=(",", ":")))
+                           for k, v in data.items() if k not in ("setPiece", "playOn"))
+for k in ("setPiece", "playOn"):
+    text += ",\n %s: [\n" % json.dumps(k) + ",\n".join("  " + json.dumps(r, separators=(",", ":")) for r in data[k]) + "\n ]"
+text += "\n}\n"
+with open(out + ".tmp", "w") as f:
+    f.write(text)
+os.replace(out + ".tmp", out)
+PY
+  rm -f build-rcss/helios_places.part.json
+  $places_only && exit 0
+fi
 [ -n "$trials" ] || trials="$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["trials"])' "$manifest")"
 work=build-rcss/calibration
 $resume || rm -rf "$work"
@@ -54,14 +100,10 @@ while read -r name file scenario; do
   echo "$name $start $end" >>"$work/times"
   mv "$work/$name.json.part" "$work/$name.json"
 done
-python3 - "$manifest" "$work" "$out" "$prefix" "$trials" "$jobs" "$only" <<'PY'
+python3 - "$manifest" "$work" "$out" "$(stamps)" "$trials" "$jobs" "$only" <<'PY'
 import datetime, json, os, subprocess, sys
-manifest, work, out, prefix, trials, jobs, only = sys.argv[1:]
-import re
-def stamp(package):  # the stamp names an archive (NAME-COMMIT) or a checkout's commit
-    text = open(os.path.join(prefix, ".stamp-" + package)).read()
-    found = re.search(r"\b[0-9a-f]{7,40}\b", text)
-    return found.group(0) if found else text.strip()
+manifest, work, out, stack, trials, jobs, only = sys.argv[1:]
+stack = json.loads(stack)
 times = {l.split()[0]: float(l.split()[2]) - float(l.split()[1]) for l in open(os.path.join(work, "times"))
          if os.path.exists(os.path.join(work, l.split()[0] + ".json"))}
 old = {}
@@ -82,7 +124,7 @@ data = {
     "command": "scripts/record-calibration.sh --trials %s --jobs %s" % (trials, jobs) + (" --only " + only if only else ""),
     "recorded": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
     "setplayCommit": commit,
-    "rcssserver": stamp("rcssserver"), "librcsc": stamp("librcsc"), "heliosBase": stamp("helios-base"),
+    **stack,
     "situations": situations,
 }
 tmp = out + ".tmp"

@@ -21,6 +21,7 @@
 
 #include "rcss_process.hpp"
 #include "rcss_modes.hpp"
+#include "rcss_trainer.hpp"
 #include "sexpr.hpp"
 #include "setplay/eval/rcss.hpp"
 #include "setplay/eval/variations.hpp"
@@ -30,8 +31,6 @@ namespace setplay::eval::rcss {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr const char* kOurTeam = "setplay";
-constexpr const char* kTheirTeam = "helios";
 // An opponent this near the ball, and nearer than all of ours, has it (rcss's kickable
 // area is 1.085 m for the default type; heterogeneous types reach a little further).
 constexpr double kOpponentReach = 1.2;
@@ -40,126 +39,7 @@ constexpr std::uint32_t kCyclesAfterFinish = 50;
 
 using Clock = std::chrono::steady_clock;
 
-// ---------------------------------------------------------------- the trainer's view
-struct SeenPlayer {
-  bool ours = false;
-  int unum = 0;
-  bool goalie = false;
-  Vec2 position, velocity;
-  bool kicked = false, tackled = false;
-};
-
-struct Seen {
-  int time = -1;
-  Vec2 ball, ball_velocity;
-  std::vector<SeenPlayer> players;
-};
-
-// The trainer: UDP to the coach port on 127.0.0.1 only; answers (think) with (done).
-class Trainer {
- public:
-  explicit Trainer(std::uint16_t port) {
-    fd_ = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-    server_.sin_family = AF_INET;
-    server_.sin_port = htons(port);
-    server_.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    sockaddr_in local{};
-    local.sin_family = AF_INET;
-    local.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    if (fd_ >= 0) bind(fd_, reinterpret_cast<sockaddr*>(&local), sizeof local);
-  }
-  ~Trainer() {
-    if (fd_ >= 0) close(fd_);
-  }
-  Trainer(const Trainer&) = delete;
-  Trainer& operator=(const Trainer&) = delete;
-
-  bool ok() const { return fd_ >= 0; }
-  void send(const std::string& command) {
-    // Only ever to the loopback address: the server binds every interface.
-    sendto(fd_, command.c_str(), command.size() + 1, 0, reinterpret_cast<const sockaddr*>(&server_), sizeof server_);
-  }
-  // The next datagram within `seconds`, or none.
-  std::optional<std::string> receive(double seconds) {
-    pollfd p{fd_, POLLIN, 0};
-    if (poll(&p, 1, static_cast<int>(seconds * 1000)) <= 0) return std::nullopt;
-    char buffer[8192];
-    sockaddr_in from{};
-    socklen_t len = sizeof from;
-    const ssize_t n = recvfrom(fd_, buffer, sizeof buffer - 1, 0, reinterpret_cast<sockaddr*>(&from), &len);
-    if (n <= 0 || from.sin_addr.s_addr != htonl(INADDR_LOOPBACK)) return std::nullopt;
-    // The server answers from its coach port; keep talking to where it answers from.
-    server_.sin_port = from.sin_port;
-    return std::string(buffer, static_cast<std::size_t>(n));
-  }
-
- private:
-  int fd_ = -1;
-  sockaddr_in server_{};
-};
-
-// What the server told the trainer, message by message.
-struct ServerState {
-  Seen seen;
-  bool fresh = false;           // a see_global since the last look
-  std::vector<std::string> referee;  // new referee messages, in order
-  bool init_ok = false;
-};
-
-void absorb(const std::string& message, ServerState& state, Trainer& trainer) {
-  std::size_t i = 0;
-  Node node;
-  if (!parse_node(message, i, node) || !node.is_list || node.list.empty()) return;
-  const std::string& head = node.list[0].atom;
-  if (head == "think") {
-    trainer.send("(done)");
-  } else if (head == "init") {
-    state.init_ok = node.list.size() > 1 && node.list[1].atom == "ok";
-  } else if (head == "hear" && node.list.size() >= 4 && node.list[1].atom == "referee") {
-    state.referee.push_back(node.list[3].atom);
-  } else if (head == "see_global" && node.list.size() >= 2) {
-    Seen seen;
-    seen.time = static_cast<int>(number(node.list[1]));
-    for (std::size_t k = 2; k < node.list.size(); ++k) {
-      const Node& object = node.list[k];
-      if (!object.is_list || object.list.size() < 5 || !object.list[0].is_list || object.list[0].list.empty()) continue;
-      const Node& name = object.list[0];
-      if (name.list[0].atom == "b") {
-        seen.ball = {number(object.list[1]), number(object.list[2])};
-        seen.ball_velocity = {number(object.list[3]), number(object.list[4])};
-      } else if (name.list[0].atom == "p" && name.list.size() >= 3) {
-        SeenPlayer p;
-        p.ours = name.list[1].atom == kOurTeam;
-        p.unum = static_cast<int>(number(name.list[2]));
-        p.goalie = name.list.size() >= 4 && name.list[3].atom == "goalie";
-        p.position = {number(object.list[1]), number(object.list[2])};
-        p.velocity = {number(object.list[3]), number(object.list[4])};
-        for (std::size_t f = 5; f < object.list.size(); ++f) {
-          if (object.list[f].atom == "k") p.kicked = true;
-          if (object.list[f].atom == "t") p.tackled = true;
-        }
-        seen.players.push_back(p);
-      }
-    }
-    state.seen = std::move(seen);
-    state.fresh = true;
-  }
-}
-
 // ---------------------------------------------------------------- one trial
-bool port_free(std::uint16_t port) {
-  // rcssserver binds every interface: that is what must be free.
-  const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-  if (fd < 0) return false;
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_port = htons(port);
-  a.sin_addr.s_addr = htonl(INADDR_ANY);
-  const bool ok = bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
-  close(fd);
-  return ok;
-}
-
 std::string tail(const fs::path& path, std::size_t bytes = 600) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream text;
@@ -292,26 +172,12 @@ TrialResult Trial::run() {
   }
 
   // Three ports of this worker's own: players, trainer, online coach.
-  std::uint16_t port = options_.first_port ? static_cast<std::uint16_t>(options_.first_port + worker_ * 3) : 0;
-  if (!port) {
-    for (std::uint32_t p = 20000 + worker_ * 300; p < 60000; p += 3)
-      if (port_free(static_cast<std::uint16_t>(p)) && port_free(static_cast<std::uint16_t>(p + 1)) &&
-          port_free(static_cast<std::uint16_t>(p + 2))) {
-        port = static_cast<std::uint16_t>(p);
-        break;
-      }
-    if (!port) return error("no free port triple for rcssserver");
-  }
-  const std::string P = std::to_string(port), T = std::to_string(port + 1), O = std::to_string(port + 2);
+  std::uint16_t port = options_.first_port ? static_cast<std::uint16_t>(options_.first_port + worker_ * 3)
+                                           : free_port_triple(20000 + worker_ * 300);
+  if (!port) return error("no free port triple for rcssserver");
+  const std::string P = std::to_string(port);
   std::string why;
-  const std::vector<std::string> server_args = {
-      options_.stack.server.string(), "server::port=" + P, "server::coach_port=" + T, "server::olcoach_port=" + O,
-      "server::synch_mode=true", "server::coach=true", "server::coach_w_referee=true", "server::auto_mode=false",
-      "server::game_logging=true", "server::text_logging=true", "server::game_log_dir=" + dir_.string(),
-      "server::text_log_dir=" + dir_.string(), "server::game_log_fixed=true", "server::text_log_fixed=true",
-      "server::game_log_fixed_name=trial", "server::text_log_fixed_name=trial", "server::game_log_compression=0",
-      "server::text_log_compression=0", "server::keepaway=false", "server::penalty_shoot_outs=false",
-      "server::nr_extra_halfs=0"};
+  const std::vector<std::string> server_args = server_argv(options_.stack.server, port, dir_);
   if (!start(server_args, "server", why)) return error(why);
 
   trainer_ = std::make_unique<Trainer>(static_cast<std::uint16_t>(port + 1));
@@ -638,7 +504,7 @@ Result<Stack> find_stack(const fs::path& player) {
   for (const fs::path& p : {stack.server, stack.opponent})
     if (access(p.c_str(), X_OK) != 0)
       return Failure{"--engine rcssserver: " + p.string() + " is missing: run scripts/setup-rcss.sh", p.string()};
-  if (access(stack.player.c_str(), X_OK) != 0)
+  if (!stack.player.empty() && access(stack.player.c_str(), X_OK) != 0)
     return Failure{"--engine rcssserver: " + stack.player.string() +
                        " is missing: this build has no librcsc (configure with -DSETPLAY_WITH_RCSS=ON "
                        "-DSETPLAY_RCSS_PREFIX=" + prefix.string() + ", as `make test-rcss` does)",

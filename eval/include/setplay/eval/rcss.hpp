@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -26,8 +27,8 @@ struct Stack {
 };
 
 // The programs, from SETPLAY_RCSS_PREFIX (else ~/.cache/setplay-rcss: what
-// scripts/setup-rcss.sh builds; its rcss.env), and our player at `player`; a Failure
-// saying what is missing and how to get it.
+// scripts/setup-rcss.sh builds; its rcss.env), and our player at `player` (empty: none
+// needed); a Failure saying what is missing and how to get it.
 Result<Stack> find_stack(const std::filesystem::path& player);
 
 struct Options {
@@ -53,6 +54,16 @@ TrialResult run_trial(const Options& options, const EvalCase& c, std::uint64_t s
 // One trial's result as a line of JSON: trial, outcome, cycles, ourGoals, and for a
 // failure its cause, step and detail (also the trial folder's result.json).
 nlohmann::json trial_json(const TrialResult& result);
+
+// Where helios-base's players 1..11 (1 its goalie) stand for the ball held at each point of
+// a grid, at our free kick and in play: measured in one rcssserver with helios-base alone
+// (docs/calibration.md, "helios-base's places"). {"version", "grid": {"x", "y"},
+// "setPiece" and "playOn": [x index][y index][unum - 1] = [x, y] or null (at the ball)}.
+struct PlacesGrid {
+  std::vector<double> x, y;
+  std::uint32_t max_settle_cycles = 60;  // at each point, for the players to stand still
+};
+Result<nlohmann::json> measure_helios_places(const Options& options, const PlacesGrid& grid);
 
 // A new, empty work folder for trials: $TMPDIR/setplay-rcss-XXXXXX (else /tmp).
 Result<std::filesystem::path> make_work_folder();
