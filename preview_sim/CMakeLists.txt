@@ -7,9 +7,15 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SETPLAY_STRATEG
 file(READ ${CMAKE_SOURCE_DIR}/setplays/cambada_2008.strategy.json SETPLAY_MSL_STRATEGY)
 file(READ ${CMAKE_SOURCE_DIR}/setplays/rcss2d_442.strategy.json SETPLAY_RCSS2D_STRATEGY)
 configure_file(src/default_strategies.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_strategies.cpp @ONLY)
+# Where helios-base stands (docs/calibration.md), compiled in the same way.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/helios_places.json)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/helios_places.json SETPLAY_HELIOS_PLACES)
+configure_file(src/helios_places_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/helios_places_data.cpp @ONLY)
 
 add_library(setplay_preview STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/default_strategies.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/helios_places_data.cpp
+  src/helios_places.cpp
   src/formation_players.cpp
   src/channel.cpp
   src/control.cpp

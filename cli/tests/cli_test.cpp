@@ -805,10 +805,10 @@ TEST_F(Cli, EvalRecordsCasesAndSelectRanksTheBetterPlayFirst) {
 // Issue 25: `preview --trial i` is eval's trial i, with the scenario eval takes (the one
 // beside the file) when none is given.
 TEST_F(Cli, PreviewTrialIsEvalsTrialWithTheSameScenario) {
-  // The free kick against a crowded box (a calibration situation), beside the file as its
-  // own scenario: it loses the ball now and then.
-  fs::copy_file(library("fivedpo_free_kick.setplay"), file("fk.setplay"));
-  fs::copy_file(std::string(SETPLAY_SOURCE_DIR) + "/eval/calibration/situations/fivedpo_free_kick.box.scenario.json",
+  // The corner with the second lane defended (a calibration situation), beside the file
+  // as its own scenario: it loses the ball now and then.
+  fs::copy_file(library("thesis_corner.setplay"), file("fk.setplay"));
+  fs::copy_file(std::string(SETPLAY_SOURCE_DIR) + "/eval/calibration/situations/thesis_corner.lane.scenario.json",
                 file("fk.scenario.json"));
   const Outcome eval = run({"eval", file("fk.setplay").string(), "--trials", "200"});
   ASSERT_EQ(eval.exit_code, 0) << eval.err;

@@ -82,7 +82,8 @@ TEST(Calibration, ThePreviewIsWithinTenPointsOfRcssserverInEverySituation) {
     const double preview_rate = success_rate(preview);
     const double points = std::abs(preview_rate - real_rate) * 100;
     const auto gap = situation.find("knownGap");
-    if (gap != situation.end()) {
+    const auto real_causes = causes_of(measured);
+    if (gap != situation.end() && gap->contains("points")) {
       // Not there yet: no worse than when it was written down (a point of slack for the
       // rounding of the figure).
       EXPECT_LE(points, gap->at("points").get<double>() + 1) << gap->at("why").get<std::string>();
@@ -91,8 +92,15 @@ TEST(Calibration, ThePreviewIsWithinTenPointsOfRcssserverInEverySituation) {
     }
     EXPECT_LE(points, kTargetPoints) << "preview " << preview.finished << "/" << preview.trials << ", rcssserver "
                                      << measured.at("finished") << "/" << measured.at("trials");
+    if (gap != situation.end()) {
+      // The rate is there, the reason is not yet: the preview's most common failure is the
+      // one written down, not rcssserver's.
+      EXPECT_EQ(most_common_cause(causes_of(preview)), gap->at("cause").get<std::string>()) << gap->at("why").get<std::string>();
+      EXPECT_NE(most_common_cause(causes_of(preview)), most_common_cause(real_causes))
+          << "the same cause as rcssserver's now: drop its knownGap";
+      continue;
+    }
 
-    const auto real_causes = causes_of(measured);
     std::uint64_t real_failed = 0;
     for (const auto& [cause, trials] : real_causes) real_failed += trials;
     if (static_cast<double>(real_failed) >= kCauseShareOfTrials * static_cast<double>(options.trials)) {

@@ -2,11 +2,14 @@
 // the opponents' behaviours.
 #include "skills.hpp"
 
+#include "helios_places.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <limits>
 
+#include "helios_places.hpp"
 #include "referee.hpp"
 #include "trace_writer.hpp"
 #include "world_state.hpp"
@@ -131,25 +134,40 @@ int reach_cycles(const WorldState& world, const Agent& agent, const std::vector<
   return std::numeric_limits<int>::max();
 }
 
-// A helios-base defender's spot in its zone: its own spot brought into their penalty
-// area, a third of the way on to the goal. In the real trials helios-base's defenders leave
-// a spot outside the area for one in it as soon as our set piece is given (docs/calibration.md).
-Vec2 helios_zone(const WorldState& world, const Agent& agent) {
+// A helios-base defender's spot in its zone, where no measured place says (their player 1
+// when it is not their keeper): its own spot brought into their penalty area, a third of
+// the way on to the goal, drawn kHeliosPull of the way to the ball in play.
+constexpr double kHeliosPull = 0.15;
+Vec2 helios_zone(const WorldState& world, const Agent& agent, bool in_play) {
   const FieldProfile& profile = world.profile();
   const double goal_line = profile.length / 2;
   const double half_width = profile.penalty_area_width / 2;
   const Vec2 in_area{std::clamp(agent.home.x, goal_line - profile.penalty_area_length, goal_line - 1.0),
                      std::clamp(agent.home.y, -half_width, half_width)};
-  return in_area + (world.their_goal() - in_area) * (1.0 / 3);
+  const Vec2 zone = in_area + (world.their_goal() - in_area) * (1.0 / 3);
+  return in_play ? zone + (world.ball_position - zone) * kHeliosPull : zone;
 }
 
-// How a helios-base defender plays, from the real trials (docs/calibration.md): in play its
-// zone is drawn this share of the way to the ball, and it sees a kick this many cycles late.
-constexpr double kHeliosPull = 0.15;
+// Where helios-base places the defender for the ball at `ball`: its measured place for its
+// rcss number (helios_places.hpp), on this profile's field; else its zone.
+Vec2 helios_spot(const WorldState& world, const Agent& agent, bool in_play, Vec2 ball) {
+  const FieldProfile& profile = world.profile();
+  const Vec2 scale{105.0 / profile.length, 68.0 / profile.width};  // to rcssserver's field and back
+  const bool measured = agent.rcss_number >= 2 || (agent.rcss_number == 1 && agent.behaviour == OpponentBehaviour::keeper);
+  if (measured)
+    if (const auto place = helios_place(in_play ? HeliosSituation::play_on : HeliosSituation::set_piece,
+                                        agent.rcss_number, {ball.x * scale.x, ball.y * scale.y}))
+      return {place->x / scale.x, place->y / scale.y};
+  return helios_zone(world, agent, in_play);
+}
+
+// How a helios-base defender sees the play (docs/calibration.md): a kick this many cycles late.
 constexpr std::uint32_t kHeliosKickSeenAfter = 2;
+constexpr double kHeliosNearEnough = 0.7;  // m: the least it stops short of its place
 
 // helios-base's rule for going to the ball: when it is its team's first to it and not 3
-// cycles behind our first, or within 3 cycles of it; else it holds its zone.
+// cycles behind our first, or within 3 cycles of it; else it goes to its place for where
+// the ball will be when the first player reaches it.
 Command helios_defender(WorldState& world, Agent& agent) {
   const double speed = world.player_speed(), dt = world.dt();
   Command command;
@@ -159,11 +177,12 @@ Command helios_defender(WorldState& world, Agent& agent) {
   // A kick is seen late (the ball's new velocity takes two sightings): until then it goes
   // on as before the kick.
   const bool kick_unseen = world.kicked_at && world.cycle < *world.kicked_at + kHeliosKickSeenAfter;
+  Vec2 ball = world.ball_position;
   if (!our_restart && !theirs_have_it && !kick_unseen) {
     if (world.ball_cycles_at != world.cycle) {  // the players have not moved since: once a cycle
-      const auto path = world.predict_ball(static_cast<int>(std::ceil(3.0 / dt)));
+      world.ball_path = world.predict_ball(static_cast<int>(std::ceil(3.0 / dt)));
       world.ball_cycles_by_agent.clear();
-      for (const Agent& other : world.agents) world.ball_cycles_by_agent.push_back(reach_cycles(world, other, path));
+      for (const Agent& other : world.agents) world.ball_cycles_by_agent.push_back(reach_cycles(world, other, world.ball_path));
       world.ball_cycles_at = world.cycle;
     }
     const auto cycles_to_ball = [&](const Agent& a) { return world.ball_cycles_by_agent[static_cast<std::size_t>(&a - world.agents.data())]; };
@@ -177,13 +196,17 @@ Command helios_defender(WorldState& world, Agent& agent) {
     constexpr int never = std::numeric_limits<int>::max();
     const bool ahead_of_ours = ours == never || mine < ours + 3;  // (no overflow past `never`)
     if (mine != never && (mine <= 3 || (mine <= mates && ahead_of_ours))) return go_to_ball(world, agent);
+    // helios-base's formation takes the ball where the first player will reach it.
+    const int first = std::min({mine, mates, ours});
+    if (!world.ball_path.empty())
+      ball = world.ball_path[std::min<std::size_t>(first == never ? world.ball_path.size() - 1 : static_cast<std::size_t>(first),
+                                                   world.ball_path.size() - 1)];
   }
-  // Else it holds its zone, drawn towards the ball in play as helios-base's formations
-  // draw it (at our set piece it waits in the zone); it follows no attacker.
-  const Vec2 zone = helios_zone(world, agent);
-  const double pull = our_restart ? 0.0 : kHeliosPull;
-  const Vec2 spot = zone + (world.ball_position - zone) * pull;
-  command.velocity = velocity_towards(agent.position, spot, speed, dt);
+  // It follows no attacker, and stops short of its place: nearer than a tenth of its
+  // distance to the ball is near enough (as the real trials show, docs/calibration.md).
+  const Vec2 spot = helios_spot(world, agent, !our_restart, ball);
+  const double near_enough = std::max(kHeliosNearEnough, 0.1 * distance(agent.position, world.ball_position));
+  if (distance(agent.position, spot) > near_enough) command.velocity = velocity_towards(agent.position, spot, speed, dt);
   return command;
 }
 

@@ -44,6 +44,12 @@ Result<void> WorldState::place() {
     agent.body = world->add_player(agent.home);
     agents.push_back(std::move(agent));
   }
+  // rcssserver numbers the opponents as real trials connect them: keepers first.
+  std::uint32_t next_number = 1;
+  for (Agent& agent : agents)
+    if (agent.team == Team::opp && agent.behaviour == OpponentBehaviour::keeper) agent.rcss_number = next_number++;
+  for (Agent& agent : agents)
+    if (agent.team == Team::opp && !agent.rcss_number) agent.rcss_number = next_number++;
   ball_position = scenario_.ball;
   world->set_ball(ball_position, {0, 0});
   refresh();

@@ -51,6 +51,9 @@ struct Agent {
   std::uint64_t actions_serial = 0, forbidden_serial = 0;
   std::uint32_t beaten_until = 0;  // tackled: cannot control the ball before this cycle
   std::uint32_t reaction_cycles = 0;  // opponents: static until this cycle (setplay eval's variations)
+  // Opponents: the number rcssserver gives it in a real trial (their keeper first, then the
+  // scenario's order), by which helios-base places it (helios_places.hpp).
+  std::uint32_t rcss_number = 0;
   std::uint32_t kicked_until = 0;  // has just kicked: cannot touch the ball before this cycle
   bool crashed = false;  // its agent died (fcportugal semantics, agentCrash): it stands still
   // Under a strategy (formation_players.hpp): what the frames show of its formation play.
@@ -127,8 +130,9 @@ class WorldState {
   int our_goals = 0, opp_goals = 0;
   std::optional<ShotInFlight> shot;  // set by a shot's kick, cleared when it ends
   std::optional<std::uint32_t> kicked_at;  // the cycle of the last kick (the opponents read it late)
-  // Each agent's cycles to the ball (skills.cpp, reach_cycles), worked out once a cycle for
-  // all the helios-base defenders that ask.
+  // The ball's path for 3 s and each agent's cycles to it (skills.cpp, reach_cycles),
+  // worked out once a cycle for all the helios-base defenders that ask.
+  std::vector<Vec2> ball_path;
   std::vector<int> ball_cycles_by_agent;
   std::optional<std::uint32_t> ball_cycles_at;
   exec::RoleTable roles;  // the initiator's staffing
