@@ -6,7 +6,11 @@ add_library(setplay_core STATIC
   src/check_stream.cpp
   src/diagnostics.cpp
   src/edit.cpp
+  src/edit_fragments.cpp
+  src/edit_geometry.cpp
+  src/edit_players.cpp
   src/edit_splice.cpp
+  src/edit_steps.cpp
   src/geometry.cpp
   src/json_spans.cpp
   src/json_encode.cpp
