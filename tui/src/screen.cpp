@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "editor_parts.hpp"
 #include "tui/editor.hpp"
 #include "tui/formation_editor.hpp"
 #include "tui/keys.hpp"
