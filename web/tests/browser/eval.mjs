@@ -20,7 +20,7 @@ test('the Evaluate panel', { timeout: 240000 }, async (t) => {
     if (/^(thesis_corner|fivedpo_free_kick)\.(setplay|scenario\.json|blocked\.scenario\.json)$/.test(name)) cpSync(join(repo, 'setplays', name), join(library, name));
   }
   // The free kick against a crowded box (a calibration situation): it fails now and then.
-  cpSync(join(repo, 'eval', 'calibration', 'situations', 'fivedpo_free_kick.box.scenario.json'), join(library, 'fivedpo_free_kick.box.scenario.json'));
+  cpSync(join(repo, 'eval', 'calibration', 'situations', 'thesis_corner.lane.scenario.json'), join(library, 'thesis_corner.lane.scenario.json'));
   mkdirSync(artifacts, { recursive: true });
   const server = await startServer(library);
   const browser = await launchBrowser();
@@ -137,17 +137,19 @@ test('the Evaluate panel', { timeout: 240000 }, async (t) => {
       assert.match(first.shown, new RegExp(`${direct.finished} of 200 finished`));
     });
 
-    await t.test('a failure cause of the free kick opens that trial in the preview', async () => {
-      await page.locator('.files button.file[data-name="fivedpo_free_kick"]').click();
-      await page.waitForFunction(() => window.setplayEditor.store.getState().file.name === 'fivedpo_free_kick');
+    await t.test('a failure cause of the corner opens that trial in the preview', async () => {
+      // The corner with its second lane defended (a calibration situation) fails now and then.
+      await page.locator('.files button.file[data-name="thesis_corner"]').click();
+      await page.waitForFunction(() => window.setplayEditor.store.getState().file.name === 'thesis_corner');
       await waitModel();
-      assert.equal(await panel.getByLabel('Evaluation scenario').inputValue(), 'fivedpo_free_kick');
-      await panel.getByLabel('Evaluation scenario').selectOption('fivedpo_free_kick.box');
+      await panel.getByLabel('Evaluation scenario').selectOption('thesis_corner.lane');
       await panel.getByLabel('Trials per setplay').fill('300');
       await panel.getByLabel('Run the evaluation').click();
-      await panel.locator('.eval-play').waitFor({ timeout: 30000 });
+      // The panel still shows the open corner's result (no failures) until this run's comes.
       const failures = panel.locator('.eval-causes .cause.failure');
-      assert.ok(await failures.count() >= 1, 'the free kick fails sometimes');
+      await failures.first().waitFor({ timeout: 30000 });
+      assert.equal(evals.at(-1).libraryScenario, 'thesis_corner.lane');
+      assert.match(await panel.locator('.eval-head').textContent(), /of 300 finished/);
       const heat = await panel.locator('.eval-heat rect.heat').count();
       assert.ok(heat >= 1, 'failed trials are placed on the field');
       const first = failures.first();
@@ -158,8 +160,8 @@ test('the Evaluate panel', { timeout: 240000 }, async (t) => {
       await page.waitForFunction(() => window.setplayEditor.player.trace?.summary, null, { timeout: 30000 });
       assert.equal(previews.length, 1);
       assert.equal(previews[0].trial, trial);
-      assert.equal(previews[0].libraryScenario, 'fivedpo_free_kick.box');
-      assert.equal(previews[0].setplay, 'fivedpoFreeKick');
+      assert.equal(previews[0].libraryScenario, 'thesis_corner.lane');
+      assert.equal(previews[0].setplay, 'simpleCorner');
       const outcome = await page.locator('#preview .badge.outcome').getAttribute('data-outcome');
       assert.notEqual(outcome, 'finished', `trial ${trial} is a failure (${cause}), and the preview shows it so`);
       if (/^ballLost/.test(cause)) {

@@ -18,11 +18,11 @@ test('a real trial beside the preview of the same trial', { timeout: 240000 }, a
   assert.equal(ready, null, ready);
   const library = mkdtempSync(join(tmpdir(), 'setplay-real-'));
   for (const name of readdirSync(join(repo, 'setplays'))) {
-    if (/^fivedpo_free_kick\.(setplay|scenario\.json)$/.test(name)) cpSync(join(repo, 'setplays', name), join(library, name));
+    if (/^thesis_corner\.(setplay|scenario\.json)$/.test(name)) cpSync(join(repo, 'setplays', name), join(library, name));
   }
-  // The free kick against a crowded box (a calibration situation): the preview fails it now
-  // and then, so the Evaluate panel has a failed trial to open.
-  cpSync(join(repo, 'eval', 'calibration', 'situations', 'fivedpo_free_kick.box.scenario.json'), join(library, 'fivedpo_free_kick.box.scenario.json'));
+  // The corner with its second lane defended (a calibration situation): the preview fails
+  // it now and then, so the Evaluate panel has a failed trial to open.
+  cpSync(join(repo, 'eval', 'calibration', 'situations', 'thesis_corner.lane.scenario.json'), join(library, 'thesis_corner.lane.scenario.json'));
   const server = await startServer(library);
   const browser = await launchBrowser();
   const page = browser.context.pages()[0] || await browser.context.newPage();
@@ -36,11 +36,11 @@ test('a real trial beside the preview of the same trial', { timeout: 240000 }, a
       cycle: t.cycleOf(window.setplayEditor.store.getState().preview?.cursor ?? 0) };
   });
   try {
-    await page.goto(server.url + '#file=fivedpo_free_kick');
+    await page.goto(server.url + '#file=thesis_corner');
     await page.waitForFunction(() => window.setplayEditor?.store.getState().model);
     const panel = page.locator('#evaluate');
     await page.locator('#evaluate-panel > summary').click();
-    await panel.getByLabel('Evaluation scenario').selectOption('fivedpo_free_kick.box');
+    await panel.getByLabel('Evaluation scenario').selectOption('thesis_corner.lane');
     await panel.getByLabel('Trials per setplay').fill('100');
     await panel.getByLabel('Run the evaluation').click();
     await panel.locator('.eval-play').waitFor({ timeout: 30000 });
@@ -67,7 +67,7 @@ test('a real trial beside the preview of the same trial', { timeout: 240000 }, a
     const request = previews.at(-1);
     assert.equal(request.engine, 'rcssserver');
     assert.equal(request.trial, trial);
-    assert.equal(request.libraryScenario, 'fivedpo_free_kick.box');
+    assert.equal(request.libraryScenario, 'thesis_corner.lane');
     assert.equal(await real.getAttribute('aria-pressed'), 'true');
     // The field draws the real game: its players where the .rcg has them.
     await page.waitForFunction(() => window.setplayEditor.store.getState().preview?.active);
