@@ -404,6 +404,8 @@ std::vector<FieldProfile> build_profiles() {
   rcss.player_decay = 0.4;
   rcss.keeper_catch_distance = 1.3;
   rcss.offside = true;
+  rcss.kick_seen_after_cycles = 2;
+  rcss.turn_cycles = 1;
   rcss.ball_speed_max = 30.0;  // 3.0 m/cycle
   rcss.ball_decay = 0.94;
   rcss.ball_radius = 0.085;

@@ -67,6 +67,7 @@ void carry_out(WorldState& world, Referee& referee, TraceWriter& trace, Agent& a
     world.world->set_ball_velocity(kick);
     world.ball_velocity = kick;
     world.kicked_at = world.cycle;
+    world.pass_to = agent.team == Team::our ? command.kick_receiver : std::nullopt;
     world.last_touch = agent.team;
     owner = nullptr;  // released: nobody keeps it this cycle
     // As in rcss, a kicker cannot control its own kick at once: 0.2 s without a touch.
@@ -92,6 +93,7 @@ void carry_out(WorldState& world, Referee& referee, TraceWriter& trace, Agent& a
       }
       referee.restart_play();
     }
+    world.pass_to.reset();
     const Vec2 offset = command.carry_offset.value_or(
         from_angle(agent.heading) * (profile.player_radius + profile.ball_radius + 0.02));
     // At the feet and moving with the player, so that both arrive together.

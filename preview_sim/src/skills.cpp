@@ -111,7 +111,10 @@ Command default_behaviour(const WorldState& world, Agent& agent) {
   // is left alone; only a ball at rest or coming towards it is kept.
   const bool rolling_away = world.ball_free && length(world.ball_velocity) > 0.02 * ball_speed_max &&
                             dot(world.ball_velocity, world.ball_position - agent.position) > 0;
-  if (world.owner == &agent && length(world.ball_velocity) <= idle_trap_speed && !rolling_away &&
+  // The player a pass was kicked to stops it however fast it comes, as a real one does with
+  // a kick (a step entered on its arrival has cleared its intercept).
+  const bool passed_to = agent.team == Team::our && world.pass_to == agent.number;
+  if (world.owner == &agent && (passed_to || (length(world.ball_velocity) <= idle_trap_speed && !rolling_away)) &&
       !is_forbidden(agent, ActionKind::hold, "hold"))
     return hold_ball(world, agent);
   const Vec2 spot = agent.role.empty() ? agent.home : step_position(world, agent);
@@ -161,8 +164,6 @@ Vec2 helios_spot(const WorldState& world, const Agent& agent, bool in_play, Vec2
   return helios_zone(world, agent, in_play);
 }
 
-// How a helios-base defender sees the play (docs/calibration.md): a kick this many cycles late.
-constexpr std::uint32_t kHeliosKickSeenAfter = 2;
 constexpr double kHeliosNearEnough = 0.7;  // m: the least it stops short of its place
 
 // helios-base's rule for going to the ball: when it is its team's first to it and not 3
@@ -174,9 +175,10 @@ Command helios_defender(WorldState& world, Agent& agent) {
   command.face = world.ball_position;
   const bool our_restart = is_set_piece(world.play_mode) && !world.opponents_restart();
   const bool theirs_have_it = world.owner && world.owner->team == Team::opp;
-  // A kick is seen late (the ball's new velocity takes two sightings): until then it goes
-  // on as before the kick.
-  const bool kick_unseen = world.kicked_at && world.cycle < *world.kicked_at + kHeliosKickSeenAfter;
+  // A kick is seen late (the profile's kick_seen_after_cycles): until then it goes on as
+  // before the kick.
+  const auto seen_after = static_cast<std::uint32_t>(world.profile().kick_seen_after_cycles);
+  const bool kick_unseen = world.kicked_at && world.cycle < *world.kicked_at + seen_after;
   Vec2 ball = world.ball_position;
   if (!our_restart && !theirs_have_it && !kick_unseen) {
     if (world.ball_cycles_at != world.cycle) {  // the players have not moved since: once a cycle
@@ -433,6 +435,15 @@ Command hold(SkillCall& call) {
 }
 
 Command intercept_ball(SkillCall& call) {
+  // The receiver of a pass sees the kick late and turns before it runs, as the defenders
+  // (docs/calibration.md): it waits those cycles, facing the ball.
+  const WorldState& world = call.world;
+  const auto late = static_cast<std::uint32_t>(world.profile().kick_seen_after_cycles + world.profile().turn_cycles);
+  if (world.kicked_at && world.cycle < *world.kicked_at + late && !world.can_reach_ball(call.agent)) {
+    Command wait;
+    wait.face = world.ball_position;
+    return wait;
+  }
   Command command = intercept(call.world, call.agent, false);
   if (call.world.can_reach_ball(call.agent)) call.state.done = true;
   return command;

@@ -130,6 +130,7 @@ class WorldState {
   int our_goals = 0, opp_goals = 0;
   std::optional<ShotInFlight> shot;  // set by a shot's kick, cleared when it ends
   std::optional<std::uint32_t> kicked_at;  // the cycle of the last kick (the opponents read it late)
+  std::optional<std::uint32_t> pass_to;    // our player the last kick was a pass to, until it is kept
   // The ball's path for 3 s and each agent's cycles to it (skills.cpp, reach_cycles),
   // worked out once a cycle for all the helios-base defenders that ask.
   std::vector<Vec2> ball_path;

@@ -1,6 +1,7 @@
 #include "setplay_player.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -188,6 +189,15 @@ void SetplayPlayer::log_events(Play& play) {
                        : e.transition == TransitionKind::finish  ? "finish"
                                                                  : "abort";
         if (e.transition == TransitionKind::next_step) line["next"] = e.next;
+        {
+          // The opponents it judged the transition on (docs/calibration.md: what our player
+          // sees is not all there is).
+          const RcscView view(world(), cycle_);
+          nlohmann::json known = nlohmann::json::array();
+          for (const exec::PlayerState& p : view.players())
+            if (p.team == Team::opp) known.push_back({p.number, std::round(p.position.x * 10) / 10, std::round(p.position.y * 10) / 10});
+          line["opponentsKnown"] = std::move(known);
+        }
         break;
       case exec::ExecEvent::Kind::finished: line["event"] = "finished"; line["step"] = e.step; break;
       case exec::ExecEvent::Kind::aborted:

@@ -168,6 +168,11 @@ struct FieldProfile {
   // kickable distance.
   double keeper_catch_distance = 0;  // m
   bool offside = false;  // the referee calls offside (rcss2d: rcssserver's rule; msl has none)
+  // A kick is seen this many cycles late by every player (rcss2d: the ball's new velocity
+  // takes two sightings), and a player turns this many cycles before it runs to the ball
+  // it was passed (rcss2d: a turn is a cycle's command). 0: at once (msl, not measured).
+  int kick_seen_after_cycles = 0;
+  int turn_cycles = 0;
   double ball_speed_max = 0;      // m/s
   double ball_decay = 0;          // speed factor per cycle
   double ball_radius = 0;         // m

@@ -149,13 +149,13 @@ test('the preview plays at x1 to the outcome', async () => {
   tui.keys('p');
   await tui.waitFor('preview with corner.scenario.json');
   const screen = await tui.waitFor('outcome: finished', 15000);
-  assert.match(screen, /preview cycle 46\/46/);
+  assert.match(screen, /preview cycle 45\/45/);
   assert.match(screen, /message <-1 1> from 11/);
   assert.match(screen, /shot by 11/);
   tui.keys('Home');
-  await tui.waitFor('preview cycle 0/46');
+  await tui.waitFor('preview cycle 0/45');
   tui.keys('.');
-  await tui.waitFor('preview cycle 1/46');
+  await tui.waitFor('preview cycle 1/45');
   tui.keys('Escape');
   await tui.waitFor('preview closed');
   tui.stop();
