@@ -73,7 +73,7 @@ std::optional<std::vector<const Condition*>> required_play_modes(const Condition
   }
 }
 
-bool opponents_mode(std::string_view mode) { return mode.find("_opp") != std::string_view::npos; }
+bool opponents_mode(std::string_view mode) { return play_mode_info(mode).side == ModeSide::opp; }
 
 template <class Visit>
 void each_condition_node(const Condition& condition, Visit&& visit) {

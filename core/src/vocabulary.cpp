@@ -34,6 +34,34 @@ bool is_play_mode(std::string_view name) {
   return std::find(modes.begin(), modes.end(), name) != modes.end();
 }
 
+namespace {
+// The properties spelled in a name of the table: KIND_SIDE[_after].
+constexpr PlayModeInfo describe_mode(std::string_view name) {
+  PlayModeInfo info{name};
+  std::string_view rest = name;
+  if (rest.ends_with("_after")) {
+    info.after = true;
+    rest.remove_suffix(6);
+  }
+  if (rest.ends_with("_our")) info.side = ModeSide::our;
+  else if (rest.ends_with("_opp")) info.side = ModeSide::opp;
+  return info;
+}
+constexpr auto kPlayModeInfo = [] {
+  std::array<PlayModeInfo, kPlayModes.size()> table{};
+  for (std::size_t i = 0; i < kPlayModes.size(); ++i) table[i] = describe_mode(kPlayModes[i]);
+  return table;
+}();
+static_assert(kPlayModeInfo[3].side == ModeSide::our && !kPlayModeInfo[3].after);  // ko_our
+static_assert(kPlayModeInfo[6].side == ModeSide::opp && kPlayModeInfo[6].after);   // ko_opp_after
+}  // namespace
+
+PlayModeInfo play_mode_info(std::string_view name) {
+  for (const PlayModeInfo& info : kPlayModeInfo)
+    if (info.name == name) return info;
+  return PlayModeInfo{name};
+}
+
 // ----------------------------------------------------------------------------- shapes
 namespace {
 

@@ -153,3 +153,20 @@ TEST(PassTypesAndParams, Names) {
 
 }  // namespace
 }  // namespace setplay
+
+// Every play mode's side and kick come from the table, as its name spells them; a name the
+// table does not know is nobody's (rcssserver's own names, "").
+TEST(PlayModeTable, SideAndAfterAreThoseItsNameSpells) {
+  for (std::string_view mode : setplay::play_modes()) {
+    SCOPED_TRACE(std::string(mode));
+    const setplay::PlayModeInfo info = setplay::play_mode_info(mode);
+    EXPECT_EQ(info.name, mode);
+    EXPECT_EQ(info.after, mode.ends_with("_after"));
+    const bool ours = mode.find("_our") != std::string_view::npos, theirs = mode.find("_opp") != std::string_view::npos;
+    EXPECT_EQ(info.side, ours ? setplay::ModeSide::our : theirs ? setplay::ModeSide::opp : setplay::ModeSide::none);
+    EXPECT_EQ(setplay::is_restart_of(mode, setplay::ModeSide::our), ours && !info.after);
+  }
+  EXPECT_EQ(setplay::play_mode_info("corner_kick_l").side, setplay::ModeSide::none);
+  EXPECT_EQ(setplay::play_mode_info("").side, setplay::ModeSide::none);
+  EXPECT_EQ(setplay::play_mode_info("play_on").side, setplay::ModeSide::none);
+}

@@ -7,6 +7,8 @@
 #include <string_view>
 #include <utility>
 
+#include "setplay/vocabulary.hpp"
+
 namespace setplay::eval::rcss {
 
 inline constexpr std::pair<std::string_view, std::string_view> kPlayModes[] = {  // {core, rcss}
@@ -20,7 +22,7 @@ inline constexpr std::pair<std::string_view, std::string_view> kPlayModes[] = { 
 // empty for anything else (a trial plays our set pieces only).
 inline std::string rcss_mode(std::string_view core) {
   if (core.empty()) return "play_on";
-  if (core != "play_on" && !core.ends_with("_our")) return {};
+  if (core != "play_on" && !is_restart_of(core, ModeSide::our)) return {};
   for (const auto& [ours, rcss] : kPlayModes)
     if (ours == core) return std::string(rcss);
   return {};

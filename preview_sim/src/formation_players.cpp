@@ -32,7 +32,7 @@ std::string behaviour_of_action(const Agent& agent) {
 
 // Our set piece before its kick: the opponents keep their distance.
 bool our_restart(const WorldState& world) {
-  return world.play_mode.find("_our") != std::string::npos && world.play_mode.find("_after") == std::string::npos;
+  return is_restart_of(world.play_mode, ModeSide::our);
 }
 
 }  // namespace
@@ -205,7 +205,7 @@ void FormationPlayers::describe(bool setplay_over) {
     if (robot.ours && robot.participant && !setplay_over) {
       auto piece = team::set_piece_role_of(agent.role);
       if (piece) role = std::string(team::set_piece_role_name(*piece));
-      else if (world_.play_mode.find("_opp") != std::string::npos) role = "barrier";
+      else if (play_mode_info(world_.play_mode).side == ModeSide::opp) role = "barrier";
       else role = "setplay";
       agent.formation_behaviour = behaviour_of_action(agent);
     } else if (!robot.own_behaviour) {

@@ -11,15 +11,18 @@
 #include <cstdio>
 
 #include "setplay/team/roles.hpp"
+#include "setplay/vocabulary.hpp"
 
 namespace setplay::preview {
 namespace {
 
 // The paper's three classes of game state (Table 2).
 const char* state_class(const std::string& play_mode) {
-  if (play_mode == "play_on") return "openPlay";
-  if (play_mode.find("_our") != std::string::npos) return "setPieceFor";
-  if (play_mode.find("_opp") != std::string::npos) return "setPieceAgainst";
+  switch (play_mode_info(play_mode).side) {
+    case ModeSide::our: return "setPieceFor";
+    case ModeSide::opp: return "setPieceAgainst";
+    case ModeSide::none: break;
+  }
   return "openPlay";
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "geometry.hpp"
+#include "setplay/vocabulary.hpp"
 
 namespace setplay::preview {
 
@@ -19,9 +20,7 @@ struct Agent;
 // Anything but play_on: a set piece whose kick (or dribble) restarts play.
 inline bool is_set_piece(std::string_view mode) { return mode != "play_on"; }
 // The opponents' set piece (ck_opp, ki_opp, ...).
-inline bool is_opponents_restart(std::string_view mode) {
-  return mode.size() > 4 && mode.substr(mode.size() - 4) == "_opp";
-}
+inline bool is_opponents_restart(std::string_view mode) { return is_restart_of(mode, ModeSide::opp); }
 
 // How the ball left the field (Referee::check_ball_out).
 struct BallExit {

@@ -21,6 +21,22 @@ namespace setplay {
 std::span<const std::string_view> play_modes();
 bool is_play_mode(std::string_view name);
 
+// Whose a play mode is and whether its kick has been taken: read from the table, where
+// each layer used to test the name's letters.
+enum class ModeSide : std::uint8_t { none, our, opp };  // none: bko, time_over, play_on
+struct PlayModeInfo {
+  std::string_view name;
+  ModeSide side = ModeSide::none;
+  bool after = false;  // ko_our_after, ...: the kick has been taken
+};
+// A name not in the table (rcssserver's own, "") is nobody's.
+PlayModeInfo play_mode_info(std::string_view name);
+// Ours or theirs before its kick: ck_our, gc_opp, ... (not ko_our_after).
+inline bool is_restart_of(std::string_view mode, ModeSide side) {
+  const PlayModeInfo info = play_mode_info(mode);
+  return info.side == side && !info.after;
+}
+
 // ----------------------------------------------------------------------------- shapes
 // The arguments an action or a condition takes, so that each layer handles a kind by
 // looking it up rather than by knowing it.
