@@ -106,6 +106,9 @@ if(SETPLAY_BUILD_TESTS)
                     ${_tests}/real_eval_shards.sh ${_setplay} ${SETPLAY_SOURCE_DIR})
   # A real trial's trace: `preview --engine rcssserver` prints it, `--open-trial` reads the kept folder back.
   setplay_rcss_test(real_trial_trace_from_its_rcg 300 ${_tests}/real_trial_trace.sh ${_setplay} ${SETPLAY_SOURCE_DIR})
+  # helios-base's places for the preview, measured on a coarse grid (docs/calibration.md).
+  setplay_rcss_test(measure_helios_places_on_a_coarse_grid 300 ${_tests}/measure_places.sh
+                    ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/setplay-measure-helios-places)
   # --jobs 2, and Ctrl-C in the middle of real trials: every process stopped, no result.
   setplay_rcss_test(real_eval_on_two_jobs_and_ctrl_c 300
                     ${_tests}/real_eval_jobs_and_interrupt.sh ${_setplay} ${SETPLAY_SOURCE_DIR})

@@ -2,8 +2,6 @@
 // the opponents' behaviours.
 #include "skills.hpp"
 
-#include "helios_places.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -200,9 +198,10 @@ Command helios_defender(WorldState& world, Agent& agent) {
     if (mine != never && (mine <= 3 || (mine <= mates && ahead_of_ours))) return go_to_ball(world, agent);
     // helios-base's formation takes the ball where the first player will reach it.
     const int first = std::min({mine, mates, ours});
-    if (!world.ball_path.empty())
-      ball = world.ball_path[std::min<std::size_t>(first == never ? world.ball_path.size() - 1 : static_cast<std::size_t>(first),
-                                                   world.ball_path.size() - 1)];
+    if (!world.ball_path.empty()) {
+      const std::size_t last = world.ball_path.size() - 1;
+      ball = world.ball_path[first == never ? last : std::min(static_cast<std::size_t>(first), last)];
+    }
   }
   // It follows no attacker, and stops short of its place: nearer than a tenth of its
   // distance to the ball is near enough (as the real trials show, docs/calibration.md).

@@ -51,7 +51,7 @@ struct Agent {
   std::uint64_t actions_serial = 0, forbidden_serial = 0;
   std::uint32_t beaten_until = 0;  // tackled: cannot control the ball before this cycle
   std::uint32_t reaction_cycles = 0;  // opponents: static until this cycle (setplay eval's variations)
-  // Opponents: the number rcssserver gives it in a real trial (their keeper first, then the
+  // Opponents: the number rcssserver gives it in a real trial (keepers first, then the
   // scenario's order), by which helios-base places it (helios_places.hpp).
   std::uint32_t rcss_number = 0;
   std::uint32_t kicked_until = 0;  // has just kicked: cannot touch the ball before this cycle
