@@ -3,10 +3,12 @@
 # every situation of eval/calibration/situations.json in real rcssserver trials against
 # helios-base, written to eval/calibration/rcss_rates.json with the command and the
 # rcssserver, librcsc and helios-base commits that produced it.
-#   scripts/record-calibration.sh [--setplay BIN] [--trials N] [--jobs J] [--only NAME] [--out FILE] [--resume] [--places]
+#   scripts/record-calibration.sh [--setplay BIN] [--trials N] [--jobs J] [--only NAME] [--out FILE] [--resume]
+#                                 [--places] [--places-repeat N]
 # Default: build-rcss/bin/setplay (make test-rcss builds it), the manifest's trials, 2 jobs.
 # First it measures where helios-base stands (preview_sim/data/helios_places.json, about a
-# minute, with setplay-measure-helios-places beside BIN); --places does only that.
+# minute, with setplay-measure-helios-places beside BIN); --places does only that, and
+# --places-repeat N walks the grid N times each way and averages (one measure is noisy).
 # --only re-records one situation and keeps the others' figures. About 40 real trials a
 # minute with 2 jobs on two cores: the whole set (2,200 trials) takes about an hour. Each
 # situation's result is kept in build-rcss/calibration/ as it is done; --resume skips those
@@ -21,7 +23,8 @@ resume=false
 out=eval/calibration/rcss_rates.json
 manifest=eval/calibration/situations.json
 places_only=false
-usage() { sed -n 2,13p "$0" | sed 's/^# \{0,1\}//'; }
+places_repeat=1
+usage() { sed -n 2,15p "$0" | sed 's/^# \{0,1\}//'; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --setplay) setplay="$2"; shift 2 ;;
@@ -31,6 +34,7 @@ while [ $# -gt 0 ]; do
     --out) out="$2"; shift 2 ;;
     --resume) resume=true; shift ;;
     --places) places_only=true; shift ;;
+    --places-repeat) places_repeat="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "record-calibration.sh: unknown option $1" >&2; usage >&2; exit 2 ;;
   esac
@@ -57,14 +61,14 @@ if $places_only || { [ -z "$only" ] && ! $resume; }; then
   [ -x "$measure" ] || { echo "record-calibration.sh: $measure: not built" >&2; exit 1; }
   echo "record-calibration.sh: helios-base's places" >&2
   mkdir -p build-rcss
-  "$measure" --out build-rcss/helios_places.part.json
-  python3 - build-rcss/helios_places.part.json "$places_out" "$(stamps)" <<'PY'
+  "$measure" --out build-rcss/helios_places.part.json --repeat "$places_repeat"
+  python3 - build-rcss/helios_places.part.json "$places_out" "$(stamps)" "$places_repeat" <<'PY'
 import datetime, json, os, subprocess, sys
-measured, out, stack = json.load(open(sys.argv[1])), sys.argv[2], json.loads(sys.argv[3])
+measured, out, stack, repeat = json.load(open(sys.argv[1])), sys.argv[2], json.loads(sys.argv[3]), sys.argv[4]
 data = {
     "version": 1,
     "comment": "Where helios-base's players 1..11 (1 its goalie) stand for the ball held at each grid point, at our free kick (setPiece) and in play (playOn): [x index][y index][number - 1] = [x, y], null for a player at the ball. Measured in rcssserver (docs/calibration.md); re-record with the command below, do not edit by hand.",
-    "command": "scripts/record-calibration.sh --places",
+    "command": "scripts/record-calibration.sh --places" + ("" if repeat == "1" else " --places-repeat " + repeat),
     "recorded": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
     "setplayCommit": subprocess.run(["git", "describe", "--always", "--dirty", "--abbrev=7"], capture_output=True, text=True).stdout.strip(),
     **stack, "grid": measured["grid"], "setPiece": measured["setPiece"], "playOn": measured["playOn"],

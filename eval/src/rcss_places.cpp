@@ -5,6 +5,7 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -151,34 +152,39 @@ Result<nlohmann::json> measure_helios_places(const Options& options, const Place
   nlohmann::json out = {{"version", 1}, {"grid", {{"x", grid.x}, {"y", grid.y}}}};
   // Row by row, every other row backwards: the players walk a grid step between points.
   // helios-base stops short of its place (by a tenth of its distance to the ball): walked
-  // once forwards and once backwards, the mean of both is the place.
+  // forwards and backwards (`repeats` times each), the mean of all is the place.
   const std::size_t nx = grid.x.size(), ny = grid.y.size();
   std::vector<std::pair<std::size_t, std::size_t>> order;
   for (std::size_t i = 0; i < nx; ++i)
     for (std::size_t n = 0; n < ny; ++n) order.emplace_back(i, i % 2 ? ny - 1 - n : n);
+  struct Sum {
+    double x = 0, y = 0;
+    int n = 0;
+  };
   const std::pair<const char*, const char*> situations[] = {{"setPiece", "free_kick_l"}, {"playOn", "play_on"}};
   for (const auto& [name, mode] : situations) {
-    std::vector<nlohmann::json> forwards(nx * ny), backwards(nx * ny);
-    for (int pass = 0; pass < 2; ++pass)
+    std::vector<std::array<Sum, 11>> sums(nx * ny);
+    for (std::uint32_t pass = 0; pass < 2 * std::max<std::uint32_t>(1, grid.repeats); ++pass)
       for (std::size_t k = 0; k < order.size(); ++k) {
-        const auto [i, j] = pass == 0 ? order[k] : order[order.size() - 1 - k];
+        const auto [i, j] = pass % 2 == 0 ? order[k] : order[order.size() - 1 - k];
         auto places = session.places(mode, {grid.x[i], grid.y[j]}, grid.max_settle_cycles);
         if (!places) return places.error();
-        (pass == 0 ? forwards : backwards)[i * ny + j] = std::move(*places);
+        for (std::size_t u = 0; u < 11; ++u)
+          if (const nlohmann::json& p = (*places)[u]; !p.is_null()) {
+            Sum& sum = sums[i * ny + j][u];
+            sum.x += p[0].get<double>();
+            sum.y += p[1].get<double>();
+            ++sum.n;
+          }
       }
     nlohmann::json table = nlohmann::json::array();
     for (std::size_t i = 0; i < nx; ++i) {
       nlohmann::json row = nlohmann::json::array();
       for (std::size_t j = 0; j < ny; ++j) {
         nlohmann::json point = nlohmann::json::array();
-        for (std::size_t u = 0; u < 11; ++u) {
-          const nlohmann::json& a = forwards[i * ny + j][u];
-          const nlohmann::json& b = backwards[i * ny + j][u];
-          if (a.is_null() || b.is_null()) point.push_back(a.is_null() ? b : a);
-          else
-            point.push_back({std::round((a[0].get<double>() + b[0].get<double>()) * 5) / 10,
-                             std::round((a[1].get<double>() + b[1].get<double>()) * 5) / 10});
-        }
+        for (const Sum& sum : sums[i * ny + j])
+          if (sum.n == 0) point.push_back(nullptr);
+          else point.push_back({std::round(sum.x / sum.n * 10) / 10, std::round(sum.y / sum.n * 10) / 10});
         row.push_back(std::move(point));
       }
       table.push_back(std::move(row));

@@ -3,7 +3,7 @@
 // (docs/calibration.md, "helios-base's places"). scripts/record-calibration.sh --places
 // runs it and adds the commits; the preview reads the result from
 // preview_sim/data/helios_places.json.
-//   setplay-measure-helios-places --out FILE [--x-step M] [--y-step M]
+//   setplay-measure-helios-places --out FILE [--x-step M] [--y-step M] [--repeat N]
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -17,9 +17,10 @@ namespace rcss = setplay::eval::rcss;
 
 namespace {
 int usage(int code) {
-  (code ? std::cerr : std::cout) << "usage: setplay-measure-helios-places --out FILE [--x-step M] [--y-step M]\n"
+  (code ? std::cerr : std::cout) << "usage: setplay-measure-helios-places --out FILE [--x-step M] [--y-step M] [--repeat N]\n"
                                     "  Measures helios-base's places in rcssserver (scripts/setup-rcss.sh builds it)\n"
-                                    "  on a grid over the whole field: x every M m (7.5), y every M m (8.5).\n";
+                                    "  on a grid over the whole field: x every M m (7.5), y every M m (8.5); each\n"
+                                    "  point walked to forwards and backwards N times (1), the places averaged.\n";
   return code;
 }
 
@@ -33,6 +34,7 @@ std::vector<double> steps(double from, double to, double step) {
 int main(int argc, char** argv) {
   std::string out;
   double x_step = 7.5, y_step = 8.5;
+  int repeat = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "-h" || arg == "--help") return usage(0);
@@ -41,9 +43,10 @@ int main(int argc, char** argv) {
     if (arg == "--out") out = value;
     else if (arg == "--x-step") x_step = std::atof(value.c_str());
     else if (arg == "--y-step") y_step = std::atof(value.c_str());
+    else if (arg == "--repeat") repeat = std::atoi(value.c_str());
     else return usage(2);
   }
-  if (out.empty() || !(x_step >= 1) || !(y_step >= 1)) return usage(2);
+  if (out.empty() || !(x_step >= 1) || !(y_step >= 1) || repeat < 1 || repeat > 20) return usage(2);
   auto stack = rcss::find_stack("");
   if (!stack) {
     std::cerr << "setplay-measure-helios-places: " << stack.error().message << '\n';
@@ -57,7 +60,8 @@ int main(int argc, char** argv) {
   rcss::Options options;
   options.stack = *stack;
   options.work_dir = *folder;
-  const rcss::PlacesGrid grid{steps(-52.5, 52.5, x_step), steps(-34, 34, y_step)};
+  rcss::PlacesGrid grid{steps(-52.5, 52.5, x_step), steps(-34, 34, y_step)};
+  grid.repeats = static_cast<std::uint32_t>(repeat);
   auto places = rcss::measure_helios_places(options, grid);
   if (!places) {
     std::cerr << "setplay-measure-helios-places: " << setplay::describe(places.error()) << '\n';

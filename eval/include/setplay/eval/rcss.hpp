@@ -62,6 +62,7 @@ nlohmann::json trial_json(const TrialResult& result);
 struct PlacesGrid {
   std::vector<double> x, y;
   std::uint32_t max_settle_cycles = 60;  // at each point, for the players to stand still
+  std::uint32_t repeats = 1;  // walks forwards and backwards through the grid, averaged
 };
 Result<nlohmann::json> measure_helios_places(const Options& options, const PlacesGrid& grid);
 
