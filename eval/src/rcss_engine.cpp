@@ -131,19 +131,7 @@ std::optional<std::string> Trial::dead_process() {
   return std::nullopt;
 }
 
-bool Trial::next_cycle(double seconds) {
-  const auto until = Clock::now() + std::chrono::duration<double>(seconds);
-  state_.fresh = false;
-  while (Clock::now() < until) {
-    if (options_.cancel && options_.cancel->load()) return false;
-    const double left = std::chrono::duration<double>(until - Clock::now()).count();
-    const auto message = trainer_->receive(std::min(left, 0.2));
-    if (!message) continue;
-    absorb(*message, state_, *trainer_);
-    if (state_.fresh) return true;
-  }
-  return false;
-}
+bool Trial::next_cycle(double seconds) { return await_cycle(*trainer_, state_, seconds, options_.cancel); }
 
 void Trial::stop_everything() {
   // Players first, then the server (SIGINT: it writes out its logs and leaves).

@@ -116,19 +116,7 @@ class Session {
     pids_.insert(what == "server" ? pids_.begin() : pids_.end(), *pid);
     return true;
   }
-  bool cycle() {
-    const auto until = Clock::now() + std::chrono::duration<double>(options_.cycle_seconds);
-    state_.fresh = false;
-    while (Clock::now() < until) {
-      if (options_.cancel && options_.cancel->load()) return false;
-      if (ours_)
-        while (auto m = ours_->receive(0))
-          if (m->starts_with("(think")) ours_->send("(done)");
-      if (auto m = trainer_->receive(0.01)) absorb(*m, state_, *trainer_);
-      if (state_.fresh) return true;
-    }
-    return false;
-  }
+  bool cycle() { return await_cycle(*trainer_, state_, options_.cycle_seconds, options_.cancel, ours_.get()); }
 
   const Options& options_;
   fs::path dir_;

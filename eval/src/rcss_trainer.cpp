@@ -5,6 +5,9 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
+
 #include "sexpr.hpp"
 
 namespace setplay::eval::rcss {
@@ -79,6 +82,25 @@ void absorb(const std::string& message, ServerState& state, Trainer& trainer) {
     state.seen = std::move(seen);
     state.fresh = true;
   }
+}
+
+bool await_cycle(Trainer& trainer, ServerState& state, double seconds, const std::atomic<bool>* cancel,
+                 Trainer* idle) {
+  using Clock = std::chrono::steady_clock;
+  const auto until = Clock::now() + std::chrono::duration<double>(seconds);
+  state.fresh = false;
+  while (Clock::now() < until) {
+    if (cancel && cancel->load()) return false;
+    if (idle)
+      while (auto m = idle->receive(0))
+        if (m->starts_with("(think")) idle->send("(done)");
+    const double left = std::chrono::duration<double>(until - Clock::now()).count();
+    const auto message = trainer.receive(std::min(left, idle ? 0.01 : 0.2));
+    if (!message) continue;
+    absorb(*message, state, trainer);
+    if (state.fresh) return true;
+  }
+  return false;
 }
 
 bool port_free(std::uint16_t port) {

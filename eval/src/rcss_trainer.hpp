@@ -5,6 +5,7 @@
 
 #include <netinet/in.h>
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -61,6 +62,12 @@ struct ServerState {
 
 // Takes in one message; answers (think) with (done), as synch mode asks.
 void absorb(const std::string& message, ServerState& state, Trainer& trainer);
+
+// Reads the server until a new see_global, for at most `seconds`; false on a timeout or
+// when `cancel` is set. `idle`: a player socket of ours that only answers (think) (synch
+// mode waits for every client).
+bool await_cycle(Trainer& trainer, ServerState& state, double seconds, const std::atomic<bool>* cancel,
+                 Trainer* idle = nullptr);
 
 // Whether a UDP port is free on every interface (where rcssserver binds).
 bool port_free(std::uint16_t port);
