@@ -39,7 +39,7 @@ test-rcss: setup
 	@prefix="$$(scripts/setup-rcss.sh)" && \
 	  cmake -S . -B $(RCSS_DIR) -DCMAKE_BUILD_TYPE=Release -DSETPLAY_WITH_RCSS=ON -DSETPLAY_RCSS_PREFIX="$$prefix" \
 	    -DSETPLAY_BUILD_BENCHMARKS=OFF >/dev/null && \
-	  cmake --build $(RCSS_DIR) -j$(JOBS) --target setplay setplay-helios-player helios_real_trials_tests web_bundle && \
+	  cmake --build $(RCSS_DIR) -j$(JOBS) --target rcss_test_programs && \
 	  cd $(RCSS_DIR) && ctest -L rcss --output-on-failure
 
 # `setplay eval --shard` on a private single-node Slurm (slurm-wlm and munge, installed when

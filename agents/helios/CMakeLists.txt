@@ -120,4 +120,12 @@ if(SETPLAY_BUILD_TESTS)
     setplay_rcss_test(web_real_trial 300 ${NODE_EXECUTABLE} ${SETPLAY_SOURCE_DIR}/web/tests/browser/real_trial.mjs
                       --setplay ${_setplay} --web ${SETPLAY_DATA_DIR}/web)
   endif()
+  # Every program the label rcss runs, so that `make test-rcss` builds this one target and
+  # a new test cannot find its program missing on a clean clone.
+  add_custom_target(rcss_test_programs)
+  add_dependencies(rcss_test_programs setplay setplay-helios-player setplay-measure-helios-places
+                   helios_real_trials_tests)
+  if(TARGET web_bundle)
+    add_dependencies(rcss_test_programs web_bundle)
+  endif()
 endif()
