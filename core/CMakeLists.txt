@@ -12,7 +12,6 @@ add_library(setplay_core STATIC
   src/edit_splice.cpp
   src/edit_steps.cpp
   src/geometry.cpp
-  src/json_spans.cpp
   src/json_encode.cpp
   src/json_decode.cpp
   src/json_text.cpp
@@ -29,7 +28,7 @@ add_library(setplay_core STATIC
   src/vocabulary.cpp)
 target_include_directories(setplay_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(setplay_core PUBLIC setplay_result
+target_link_libraries(setplay_core PUBLIC setplay_result setplay_text
                                    PRIVATE nlohmann_json::nlohmann_json Boost::headers setplay_warnings)
 
 if(NOT SETPLAY_BUILD_TESTS)

@@ -13,8 +13,17 @@ target_link_libraries(setplay_support PUBLIC setplay_result PRIVATE setplay_warn
 add_library(setplay_result INTERFACE)
 target_include_directories(setplay_result INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
+# The text-patch kit (setplay/support/text_patch.hpp: patch, inverse, splice, merge), the
+# JSON span reader the JSON-file edits splice with, and the seeded Random: pure text and
+# numbers, no I/O, so that core and team edit text with one kit.
+add_library(setplay_text STATIC
+  src/json_spans.cpp
+  src/text_patch.cpp)
+target_include_directories(setplay_text PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(setplay_text PRIVATE setplay_warnings)
+
 if(SETPLAY_BUILD_TESTS)
-  add_executable(support_tests tests/enum_names_test.cpp tests/files_test.cpp)
-  target_link_libraries(support_tests PRIVATE setplay_support GTest::gtest_main setplay_warnings)
+  add_executable(support_tests tests/enum_names_test.cpp tests/files_test.cpp tests/text_patch_test.cpp)
+  target_link_libraries(support_tests PRIVATE setplay_support setplay_text GTest::gtest_main setplay_warnings)
   gtest_discover_tests(support_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -69,31 +69,6 @@ std::uint32_t setplay_of(const Command& command) {
 }
 
 // ------------------------------------------------------------------ assembling
-Patch merge(std::string_view text, std::vector<edit_detail::Splice> splices) {
-  std::sort(splices.begin(), splices.end(),
-            [](const auto& a, const auto& b) { return a.begin < b.begin || (a.begin == b.begin && a.end < b.end); });
-  Patch patch;
-  if (splices.empty()) return patch;
-  patch.begin = splices.front().begin;
-  std::uint32_t at = patch.begin;
-  for (const auto& s : splices) {
-    patch.replacement.append(text.substr(at, s.begin - at));
-    patch.replacement += s.text;
-    at = std::max(at, s.end);
-  }
-  patch.end = at;
-  return patch;
-}
-
-bool disjoint(const std::vector<edit_detail::Splice>& splices) {
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> spans;
-  for (const auto& s : splices) spans.emplace_back(s.begin, s.end);
-  std::sort(spans.begin(), spans.end());
-  for (std::size_t i = 1; i < spans.size(); ++i)
-    if (spans[i].first < spans[i - 1].second) return false;
-  return true;
-}
-
 // The patch's text parses without errors into `expected`.
 bool reads_as(std::string_view text, const Patch& patch, const Document& expected, ParseResult& got) {
   const std::string after = apply_patch(text, patch);
@@ -107,27 +82,6 @@ bool reads_as(std::string_view text, const Patch& patch, const Document& expecte
 Failure failed(std::string message) { return Failure{std::move(message), {}}; }
 
 }  // namespace
-
-std::string apply_patch(std::string_view text, const Patch& patch) {
-  const std::size_t begin = std::min<std::size_t>(patch.begin, text.size());
-  const std::size_t end = std::clamp<std::size_t>(patch.end, begin, text.size());
-  std::string out;
-  out.reserve(text.size() - (end - begin) + patch.replacement.size());
-  out.append(text.substr(0, begin));
-  out += patch.replacement;
-  out.append(text.substr(end));
-  return out;
-}
-
-Patch inverse(std::string_view text, const Patch& patch) {
-  const std::size_t begin = std::min<std::size_t>(patch.begin, text.size());
-  const std::size_t end = std::clamp<std::size_t>(patch.end, begin, text.size());
-  Patch back;
-  back.begin = static_cast<std::uint32_t>(begin);
-  back.end = static_cast<std::uint32_t>(begin + patch.replacement.size());
-  back.replacement = std::string(text.substr(begin, end - begin));
-  return back;
-}
 
 std::string_view command_name(const Command& command) {
   return std::visit(Overloaded{
@@ -214,8 +168,8 @@ Result<Edited> apply(std::string_view text, const Document& document, const Comm
   // in the setplay changes its spelling, and the setplay is written whole.
   if (roles_before == roles_after) {
     auto splices = edit_detail::diff_setplay(text, before, after, roles_after);
-    if (disjoint(splices)) {
-      Patch patch = merge(text, std::move(splices));
+    if (text_patch::disjoint(splices)) {
+      Patch patch = text_patch::merge(text, std::move(splices));
       if (reads_as(text, patch, expected, got)) {
         result.undo = inverse(text, patch);
         result.patch = std::move(patch);

@@ -11,13 +11,11 @@
 #include <vector>
 
 #include "setplay/model.hpp"
+#include "setplay/support/text_patch.hpp"
 
 namespace setplay::edit_detail {
 
-struct Splice {
-  std::uint32_t begin = 0, end = 0;
-  std::string text;
-};
+using Splice = text_patch::Splice;
 
 // The splices that turn `text` (whose parse holds `before`) into text that parses to
 // `after`, in source order and disjoint. `roles_as_declarations`: the prefix-role rule

@@ -10,7 +10,7 @@
 
 #include "setplay/edit.hpp"
 #include "setplay/eval/select.hpp"
-#include "setplay/random.hpp"
+#include "setplay/support/random.hpp"
 
 namespace setplay::eval {
 

@@ -7,7 +7,7 @@
 
 #include "ball_only_places.hpp"
 #include "setplay/json.hpp"
-#include "setplay/random.hpp"
+#include "setplay/support/random.hpp"
 #include "setplay/resolve.hpp"
 #include "setplay/support/json_pointer.hpp"
 

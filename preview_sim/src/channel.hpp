@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "preview_sim/preview.hpp"
-#include "setplay/random.hpp"
+#include "setplay/support/random.hpp"
 
 namespace setplay::preview {
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "preview_sim/preview.hpp"
-#include "setplay/random.hpp"
+#include "setplay/support/random.hpp"
 #include "setplay/team/roles.hpp"
 #include "skills.hpp"
 

@@ -1,6 +1,6 @@
 // Scenario-side edits (preview_sim/scenario_edit.hpp): the ball and the opponents of a
 // scenario's JSON text, changed by patching only their numbers. The text is first
-// decoded by parse_scenario (strict, bounded), so the span reader (setplay/json_spans.hpp) only ever reads
+// decoded by parse_scenario (strict, bounded), so the span reader (setplay/support/json_spans.hpp) only ever reads
 // valid JSON; the result is decoded again and must be the scenario the command describes.
 #include "preview_sim/scenario_edit.hpp"
 
@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "setplay/json_spans.hpp"
+#include "setplay/support/json_spans.hpp"
 #include "setplay/setplay.hpp"
 
 namespace setplay::preview {
@@ -147,7 +147,7 @@ Result<ScenarioEdit> apply_scenario_edit(std::string_view json_text, const Scena
   if (auto* failure = std::get_if<Failure>(&planned)) return std::move(*failure);
 
   ScenarioEdit result;
-  result.patch = json_spans::merge(json_text, std::move(std::get<std::vector<Splice>>(planned)));
+  result.patch = text_patch::merge(json_text, std::move(std::get<std::vector<Splice>>(planned)));
   const std::string after = edit::apply_patch(json_text, result.patch);
   Result<Scenario> edited = parse_scenario(after);
   if (!edited) return failed(std::string(scenario_command_name(command)) + ": " + describe(edited.error()));

@@ -13,7 +13,7 @@
 
 #include "geometry.hpp"
 #include "preview_sim/preview.hpp"
-#include "setplay/random.hpp"
+#include "setplay/support/random.hpp"
 #include "setplay/exec/executor.hpp"
 #include "world.hpp"
 

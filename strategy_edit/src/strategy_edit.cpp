@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "setplay/json_spans.hpp"
+#include "setplay/support/json_spans.hpp"
 #include "setplay/setplay.hpp"
 #include "setplay/team/strategy.hpp"
 #include "setplay/support/json_pointer.hpp"
@@ -258,7 +258,7 @@ Result<StrategyEdit> apply_strategy_edit(std::string_view json_text, const Strat
   Plan& p = std::get<Plan>(planned);
 
   StrategyEdit result;
-  result.patch = json_spans::merge(json_text, std::move(p.splices));
+  result.patch = text_patch::merge(json_text, std::move(p.splices));
   const std::string after = edit::apply_patch(json_text, result.patch);
   // The new text must decode (an attraction above 1, a region turned inside out are refused
   // here, at their field) and hold exactly the values the command set. The callers name

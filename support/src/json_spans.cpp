@@ -1,5 +1,5 @@
-// The span reader and splice helpers of setplay/json_spans.hpp.
-#include "setplay/json_spans.hpp"
+// The span reader and splice helpers of setplay/support/json_spans.hpp.
+#include "setplay/support/json_spans.hpp"
 
 #include <algorithm>
 
@@ -102,21 +102,6 @@ std::optional<Node> scan(std::string_view text) {
   Scanner scanner(text);
   if (!scanner.value(root)) return std::nullopt;
   return root;
-}
-
-edit::Patch merge(std::string_view text, std::vector<Splice> splices) {
-  std::sort(splices.begin(), splices.end(), [](const Splice& a, const Splice& b) { return a.begin < b.begin; });
-  edit::Patch patch;
-  if (splices.empty()) return patch;
-  patch.begin = splices.front().begin;
-  std::uint32_t at = patch.begin;
-  for (const Splice& s : splices) {
-    patch.replacement.append(text.substr(at, s.begin - at));
-    patch.replacement += s.text;
-    at = s.end;
-  }
-  patch.end = at;
-  return patch;
 }
 
 std::string leading_blanks(std::string_view text, const Node& container) {

@@ -20,23 +20,17 @@
 #include "setplay/diagnostics.hpp"
 #include "setplay/model.hpp"
 #include "setplay/support/result.hpp"
+#include "setplay/support/text_patch.hpp"
 
 namespace setplay::edit {
 
 // ------------------------------------------------------------------------- patches
-// Replace the bytes [begin, end) of the text by `replacement`.
-struct Patch {
-  std::uint32_t begin = 0;
-  std::uint32_t end = 0;
-  std::string replacement;
-  bool operator==(const Patch&) const = default;
-  bool empty() const { return begin == end && replacement.empty(); }
-};
-
+// support's text-patch kit (setplay/support/text_patch.hpp), which every editor shares.
+using Patch = text_patch::Patch;
 // The text with `patch` applied. A patch outside the text is clamped to its end.
-std::string apply_patch(std::string_view text, const Patch& patch);
+using text_patch::apply_patch;
 // The patch that turns apply_patch(text, patch) back into `text`.
-Patch inverse(std::string_view text, const Patch& patch);
+using text_patch::inverse;
 
 // ------------------------------------------------------------------------ commands
 struct StepAddress {

@@ -1,6 +1,6 @@
 // JSON text with the byte span of every value, for edits that rewrite only what changed:
 // the scenario edits (preview_sim/scenario_edit.hpp) and the strategy edits
-// (strategy_edit/) read a text that their strict decoder has already accepted, find the
+// (team's strategy_edit.hpp) read a text that their strict decoder has already accepted, find the
 // values a command changes, and splice new text over exactly those bytes.
 #pragma once
 
@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "setplay/edit.hpp"
+#include "setplay/support/text_patch.hpp"
 
 namespace setplay::json_spans {
 
@@ -48,14 +48,8 @@ inline const Node* Node::member(std::string_view key) const {
 // structure it walks); nullopt when it is not one JSON value or nests deeper than 600.
 std::optional<Node> scan(std::string_view text);
 
-// Replace the bytes [begin, end) by `text`; splices of one edit never overlap.
-struct Splice {
-  std::uint32_t begin = 0, end = 0;
-  std::string text;
-};
-
-// The splices as one patch (the bytes between them copied), sorted by position.
-edit::Patch merge(std::string_view text, std::vector<Splice> splices);
+// Splices of one edit never overlap; text_patch::merge makes them one patch.
+using text_patch::Splice;
 
 // The blanks a member or element of `container` starts with (its indentation), so that
 // an inserted one lines up with its siblings; a single space when it has none.
