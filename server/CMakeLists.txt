@@ -21,7 +21,7 @@ target_include_directories(setplay_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 find_package(Threads REQUIRED)
 target_link_libraries(setplay_server PUBLIC setplay_core Threads::Threads
-                                     PRIVATE setplay_eval setplay_preview setplay_render setplay_strategy_edit setplay_team
+                                     PRIVATE setplay_eval setplay_preview setplay_render setplay_team
                                              setplay_support PkgConfig::HTTPLIB
                                              nlohmann_json::nlohmann_json setplay_warnings)
 
@@ -44,7 +44,7 @@ if(SETPLAY_BUILD_TESTS)
     tests/token_test.cpp)
   target_include_directories(server_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
                                                   ${SETPLAY_SOURCE_DIR}/tests/generator)  # hostile_text.hpp
-  target_link_libraries(server_tests PRIVATE setplay_server setplay_exec setplay_team setplay_strategy_edit PkgConfig::HTTPLIB
+  target_link_libraries(server_tests PRIVATE setplay_server setplay_exec setplay_team PkgConfig::HTTPLIB
                                      nlohmann_json::nlohmann_json GTest::gtest_main GTest::gmock
                                      setplay_warnings)
   target_compile_definitions(server_tests PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}"

@@ -14,10 +14,11 @@ add_library(setplay_result INTERFACE)
 target_include_directories(setplay_result INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 # The text-patch kit (setplay/support/text_patch.hpp: patch, inverse, splice, merge), the
-# JSON span reader the JSON-file edits splice with, and the seeded Random: pure text and
-# numbers, no I/O, so that core and team edit text with one kit.
+# JSON span reader the JSON-file edits splice with, print_number and the seeded Random:
+# pure text and numbers, no I/O, so that core and team edit text with one kit.
 add_library(setplay_text STATIC
   src/json_spans.cpp
+  src/number_text.cpp
   src/text_patch.cpp)
 target_include_directories(setplay_text PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(setplay_text PRIVATE setplay_warnings)

@@ -8,7 +8,7 @@ add_library(setplay_tui STATIC src/grid.cpp src/field_view.cpp src/editor.cpp sr
                                src/screen.cpp src/preview_player.cpp src/line_diff.cpp src/terminal.cpp
                                src/formation_editor.cpp src/keys.cpp)
 target_include_directories(setplay_tui PUBLIC include)
-target_link_libraries(setplay_tui PUBLIC setplay_core setplay_preview setplay_eval setplay_render setplay_team setplay_strategy_edit
+target_link_libraries(setplay_tui PUBLIC setplay_core setplay_preview setplay_eval setplay_render setplay_team
                                   PRIVATE nlohmann_json::nlohmann_json PkgConfig::NCURSESW)
 target_link_libraries(setplay_tui PRIVATE setplay_warnings)
 

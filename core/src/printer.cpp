@@ -542,16 +542,6 @@ std::string print_block(const Node& node, void (Writer::*method)(const Node&, in
 
 }  // namespace
 
-std::string print_number(double value) {
-  if (!std::isfinite(value)) return "0";  // not a number the language can write
-  if (value == 0) return "0";              // also -0
-  // Fixed notation without a precision: the shortest digits that read back exactly.
-  char buffer[400];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value,
-                                    std::chars_format::fixed);
-  return std::string(buffer, result.ptr);
-}
-
 std::string print(const Document& document, const PrintOptions& options) {
   Writer writer(options);
   writer.document(document);

@@ -13,6 +13,7 @@
 #include "api_error.hpp"
 #include "geometry_api.hpp"
 #include "language_api.hpp"
+#include "patch_json.hpp"
 #include "setplay/edit.hpp"
 #include "setplay/json.hpp"
 
@@ -379,10 +380,6 @@ class RecentParses {
 RecentParses& recent_parses() {
   static RecentParses parses;
   return parses;
-}
-
-json patch_json(const edit::Patch& patch) {
-  return {{"from", patch.begin}, {"to", patch.end}, {"text", patch.replacement}};
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 #include "setplay/arrows.hpp"
 #include "setplay/edit.hpp"
 #include "setplay/json.hpp"
-#include "setplay/strategy_edit/strategy_edit.hpp"
+#include "setplay/team/strategy_edit.hpp"
 #include "setplay/support/memory_budget.hpp"
 
 namespace setplay::server {
@@ -133,8 +133,8 @@ json profile_json(const FieldProfile& profile) {
   for (const auto& alias : profile.aliases) {
     aliases.push_back({{"alias", alias.alias}, {"canonical", alias.canonical}});
   }
-  // The formation editors' grid (strategy_edit/), which the browser's drags snap to.
-  const strategy_edit::FormationGrid grid = strategy_edit::formation_grid(profile);
+  // The formation editors' grid (team/strategy_edit.hpp), which the browser's drags snap to.
+  const team::FormationGrid grid = team::formation_grid(profile.length);
   return {{"name", profile.name},
           {"description", profile.description},
           {"length", profile.length},

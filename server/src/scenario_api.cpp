@@ -9,6 +9,7 @@
 
 #include "api_error.hpp"
 #include "language_api.hpp"
+#include "patch_json.hpp"
 #include "preview_sim/scenario_edit.hpp"
 
 namespace setplay::server {
@@ -76,10 +77,6 @@ preview::ScenarioCommand decode_scenario_command(const json& command) {
   }
   throw ApiError(400, "command.type \"" + name + "\" is not a scenario command (moveBall, moveOpponent, addOpponent, removeOpponent)",
                  {{"path", "/command/type"}});
-}
-
-json patch_json(const edit::Patch& patch) {
-  return {{"from", patch.begin}, {"to", patch.end}, {"text", patch.replacement}};
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // POST /api/strategy/edit and POST /api/strategy/targets (docs/api.md): the command is
-// decoded strictly here and carried out by strategy_edit/; targets and assignments are
+// decoded strictly here and carried out by team (strategy_edit.hpp); targets and assignments are
 // team/'s functions, never recomputed by the browser.
 #include "strategy_api.hpp"
 
@@ -11,7 +11,8 @@
 
 #include "api_error.hpp"
 #include "library_store.hpp"
-#include "setplay/strategy_edit/strategy_edit.hpp"
+#include "patch_json.hpp"
+#include "setplay/team/strategy_edit.hpp"
 #include "setplay/team/strategy.hpp"
 #include "setplay/vocabulary.hpp"
 
@@ -55,20 +56,20 @@ void only_fields(const json& command, std::initializer_list<const char*> fields)
   }
 }
 
-strategy_edit::PositioningAddress positioning_address(const json& command) {
+team::PositioningAddress positioning_address(const json& command) {
   return {formation_field(command), index_field(command, "positioning")};
 }
 
-strategy_edit::Bound bound(const json& corner, std::size_t i) {
+team::Bound bound(const json& corner, std::size_t i) {
   const std::string at = "/command/corner/" + std::to_string(i);
   if (!corner[i].is_string()) throw bad_field(at, "must be \"min\" or \"max\"");
   const std::string b = corner[i].get<std::string>();
-  if (b == "min") return strategy_edit::Bound::min;
-  if (b == "max") return strategy_edit::Bound::max;
+  if (b == "min") return team::Bound::min;
+  if (b == "max") return team::Bound::max;
   throw bad_field(at, "must be \"min\" or \"max\"");
 }
 
-strategy_edit::StrategyCommand decode_strategy_command(const json& command) {
+team::StrategyCommand decode_strategy_command(const json& command) {
   if (!command.is_object()) throw ApiError(400, "field \"command\" must be an object", {{"path", "/command"}});
   auto type = command.find("type");
   if (type == command.end() || !type->is_string())
@@ -78,8 +79,8 @@ strategy_edit::StrategyCommand decode_strategy_command(const json& command) {
     only_fields(command, {"formation", "positioning", "x", "y"});
     const auto at = positioning_address(command);
     const double x = finite(command, "x", "/command"), y = finite(command, "y", "/command");
-    if (name == "setHome") return strategy_edit::SetHome{at, x, y};
-    return strategy_edit::SetAttraction{at, x, y};
+    if (name == "setHome") return team::SetHome{at, x, y};
+    return team::SetAttraction{at, x, y};
   }
   if (name == "setRegionCorner") {
     only_fields(command, {"formation", "positioning", "corner", "x", "y"});
@@ -87,20 +88,16 @@ strategy_edit::StrategyCommand decode_strategy_command(const json& command) {
     auto corner = command.find("corner");
     if (corner == command.end() || !corner->is_array() || corner->size() != 2)
       throw bad_field("/command/corner", "must be [xBound, yBound], each \"min\" or \"max\"");
-    return strategy_edit::SetRegionCorner{at, bound(*corner, 0), bound(*corner, 1), finite(command, "x", "/command"),
+    return team::SetRegionCorner{at, bound(*corner, 0), bound(*corner, 1), finite(command, "x", "/command"),
                                           finite(command, "y", "/command")};
   }
   if (name == "movePriority") {
     only_fields(command, {"formation", "from", "to"});
-    return strategy_edit::MovePriority{formation_field(command), index_field(command, "from"), index_field(command, "to")};
+    return team::MovePriority{formation_field(command), index_field(command, "from"), index_field(command, "to")};
   }
   throw ApiError(400, "command.type \"" + name +
                           "\" is not a strategy command (setHome, setRegionCorner, setAttraction, movePriority)",
                  {{"path", "/command/type"}});
-}
-
-json patch_json(const edit::Patch& patch) {
-  return {{"from", patch.begin}, {"to", patch.end}, {"text", patch.replacement}};
 }
 
 // The strategy of the request's "text"; a text that does not decode is 422 at its field.
@@ -135,17 +132,17 @@ json strategy_edit_route(const json& request) {
   const std::string& text = text_field(request);
   auto command_it = request.find("command");
   if (command_it == request.end()) throw ApiError(400, "missing field \"command\"", {{"path", "/command"}});
-  const strategy_edit::StrategyCommand command = decode_strategy_command(*command_it);
+  const team::StrategyCommand command = decode_strategy_command(*command_it);
   decoded_strategy(text);  // the profile is checked against core's table too
-  const Result<strategy_edit::StrategyEdit> result = strategy_edit::apply_strategy_edit(text, command);
+  const Result<team::StrategyEdit> result = team::apply_strategy_edit(text, command);
   if (!result) {
-    const std::string name(strategy_edit::strategy_command_name(command));
+    const std::string name(team::strategy_command_name(command));
     throw ApiError(422, name + ": " + describe(result.error()), {{"path", result.error().where}, {"command", name}});
   }
   return {{"changed", !result->patch.empty()},
           {"patch", patch_json(result->patch)},
           {"undo", patch_json(result->undo)},
-          {"text", edit::apply_patch(text, result->patch)}};
+          {"text", text_patch::apply_patch(text, result->patch)}};
 }
 
 json strategy_targets_route(const json& request) {

@@ -6,7 +6,7 @@
 #include <unistd.h>
 
 #include "server_fixture.hpp"
-#include "setplay/strategy_edit/strategy_edit.hpp"
+#include "setplay/team/strategy_edit.hpp"
 #include "setplay/vocabulary.hpp"
 
 namespace setplay::server::testing {
@@ -169,7 +169,7 @@ TEST_F(Routes, FormatOnlyHandsOutTextThatReadsBack) {
 }
 
 // The formation editors' grid: the browser snaps its drags to what this exports, the
-// terminal to strategy_edit's function itself; both must be the one rule.
+// terminal to team's function itself; both must be the one rule.
 TEST_F(Routes, ProfilesExportTheFormationGridTheTerminalUses) {
   json body = body_json(client()->Get("/api/profiles"));
   ASSERT_EQ(body["profiles"].size(), field_profiles().size());
@@ -178,7 +178,8 @@ TEST_F(Routes, ProfilesExportTheFormationGridTheTerminalUses) {
     for (const auto& p : body["profiles"])
       if (p["name"] == profile.name) exported = &p;
     ASSERT_NE(exported, nullptr) << profile.name;
-    const strategy_edit::FormationGrid grid = strategy_edit::formation_grid(profile);
+    const team::FormationGrid grid = team::formation_grid(profile.length);
+    EXPECT_DOUBLE_EQ(grid.metres, profile.length < 50 ? 0.1 : 0.5) << profile.name;
     EXPECT_EQ((*exported)["formationGrid"], json({{"metres", grid.metres}, {"attraction", grid.attraction}})) << profile.name;
   }
 }

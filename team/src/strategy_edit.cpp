@@ -1,7 +1,7 @@
 // Strategy-side edits (setplay/strategy_edit/strategy_edit.hpp). The text is decoded by
 // team's strict decoder first, so the span reader only ever walks valid JSON; the new
 // text is decoded again (its errors name the field) and read back, value by value.
-#include "setplay/strategy_edit/strategy_edit.hpp"
+#include "setplay/team/strategy_edit.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -10,12 +10,12 @@
 #include <utility>
 #include <vector>
 
-#include "setplay/support/json_spans.hpp"
-#include "setplay/setplay.hpp"
-#include "setplay/team/strategy.hpp"
 #include "setplay/support/json_pointer.hpp"
+#include "setplay/support/json_spans.hpp"
+#include "setplay/support/number_text.hpp"
+#include "setplay/team/strategy.hpp"
 
-namespace setplay::strategy_edit {
+namespace setplay::team {
 
 namespace {
 
@@ -230,8 +230,8 @@ bool finite_values(const StrategyCommand& command) {
 
 }  // namespace
 
-FormationGrid formation_grid(const FieldProfile& profile) {
-  return {profile.length < 50 ? 0.1 : 0.5, 0.05};
+FormationGrid formation_grid(double field_length) {
+  return {field_length < 50 ? 0.1 : 0.5, 0.05};
 }
 
 double snap_to_grid(double value, double step, double lo, double hi) {
@@ -259,7 +259,7 @@ Result<StrategyEdit> apply_strategy_edit(std::string_view json_text, const Strat
 
   StrategyEdit result;
   result.patch = text_patch::merge(json_text, std::move(p.splices));
-  const std::string after = edit::apply_patch(json_text, result.patch);
+  const std::string after = text_patch::apply_patch(json_text, result.patch);
   // The new text must decode (an attraction above 1, a region turned inside out are refused
   // here, at their field) and hold exactly the values the command set. The callers name
   // the command; the Failure says what and where.
@@ -270,8 +270,8 @@ Result<StrategyEdit> apply_strategy_edit(std::string_view json_text, const Strat
     if (node == nullptr || after.substr(node->span.begin, node->span.end - node->span.begin) != e.raw)
       return refused("the edited strategy does not read back as intended", Planner::pointer(e.path));
   }
-  result.undo = edit::inverse(json_text, result.patch);
+  result.undo = text_patch::inverse(json_text, result.patch);
   return result;
 }
 
-}  // namespace setplay::strategy_edit
+}  // namespace setplay::team

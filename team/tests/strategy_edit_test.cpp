@@ -1,6 +1,6 @@
 // Strategy-side edits: the exact patch on a hand-laid-out text, the rest byte for byte,
 // undo byte for byte, and refusals that name the field.
-#include "setplay/strategy_edit/strategy_edit.hpp"
+#include "setplay/team/strategy_edit.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include "setplay/team/strategy.hpp"
 
-namespace setplay::strategy_edit {
+namespace setplay::team {
 namespace {
 
 const std::string kStrategy =
@@ -28,14 +28,14 @@ const std::string kStrategy =
     "  \"opponents\": \"f\"\n"
     "}\n";
 
-std::string edited(const Result<StrategyEdit>& r) { return edit::apply_patch(kStrategy, r->patch); }
+std::string edited(const Result<StrategyEdit>& r) { return text_patch::apply_patch(kStrategy, r->patch); }
 
 // Everything outside the patch is the old text, and undo gives the old text back.
 void expect_only_patch_changed(const Result<StrategyEdit>& r) {
   const std::string after = edited(r);
   EXPECT_EQ(kStrategy.substr(0, r->patch.begin), after.substr(0, r->patch.begin));
   EXPECT_EQ(kStrategy.substr(r->patch.end), after.substr(r->patch.begin + r->patch.replacement.size()));
-  EXPECT_EQ(edit::apply_patch(after, r->undo), kStrategy);
+  EXPECT_EQ(text_patch::apply_patch(after, r->undo), kStrategy);
 }
 
 TEST(StrategyEdit, SetHomeRewritesOnlyTheChangedNumber) {
@@ -104,7 +104,7 @@ TEST(StrategyEdit, MovePriorityRewritesTheEntriesThatMoved) {
   EXPECT_EQ(s->formations[0].priority, (std::vector<int>{2, 0, 1}));
   const auto back = apply_strategy_edit(edited(r), MovePriority{"f", 0, 2});
   ASSERT_TRUE(back.ok());
-  EXPECT_EQ(edit::apply_patch(edited(r), back->patch), kStrategy);
+  EXPECT_EQ(text_patch::apply_patch(edited(r), back->patch), kStrategy);
 }
 
 TEST(StrategyEdit, UnknownAddressesAndBadTextsAreRefused) {
@@ -124,17 +124,14 @@ TEST(StrategyEdit, UnknownAddressesAndBadTextsAreRefused) {
 }
 
 // The editors' grid: the browser's unit test (web/tests/unit/strategy.test.mjs, "a dragged
-// handle sends a value on the grid") checks its handleValue on the same values.
+// handle sends a value on the grid") checks its handleValue on the same values, and the
+// server's routes test each profile's export of it.
 TEST(FormationGrid, IsATenthOfAMetreUnderFiftyMetresElseHalfAMetreAndAttractionsTwentieths) {
-  for (const FieldProfile& profile : field_profiles()) {
-    const FormationGrid grid = formation_grid(profile);
-    EXPECT_DOUBLE_EQ(grid.metres, profile.length < 50 ? 0.1 : 0.5) << profile.name;
-    EXPECT_DOUBLE_EQ(grid.attraction, 0.05) << profile.name;
-  }
-  ASSERT_NE(find_profile("msl"), nullptr);
-  ASSERT_NE(find_profile("rcss2d"), nullptr);
-  EXPECT_DOUBLE_EQ(formation_grid(*find_profile("msl")).metres, 0.1);
-  EXPECT_DOUBLE_EQ(formation_grid(*find_profile("rcss2d")).metres, 0.5);
+  EXPECT_DOUBLE_EQ(formation_grid(18).metres, 0.1);   // msl
+  EXPECT_DOUBLE_EQ(formation_grid(49.9).metres, 0.1);
+  EXPECT_DOUBLE_EQ(formation_grid(50).metres, 0.5);
+  EXPECT_DOUBLE_EQ(formation_grid(105).metres, 0.5);  // rcss2d
+  for (const double length : {18.0, 105.0}) EXPECT_DOUBLE_EQ(formation_grid(length).attraction, 0.05);
 }
 
 TEST(FormationGrid, SnapsToTheGridThenClampsToTheBounds) {
@@ -153,4 +150,4 @@ TEST(FormationGrid, SnapsToTheGridThenClampsToTheBounds) {
 }
 
 }  // namespace
-}  // namespace setplay::strategy_edit
+}  // namespace setplay::team

@@ -32,9 +32,9 @@ std::string pair_text(team::Vec v) {
   return out;
 }
 
-// Keys and drags alike go to strategy_edit's grid, the browser's too (handleValue,
+// Keys and drags alike go to team's formation grid, the browser's too (handleValue,
 // web/src/strategy.js, reads it from GET /api/profiles).
-using strategy_edit::snap_to_grid;
+using team::snap_to_grid;
 
 std::vector<Vec2> rectangle(const team::Rect& r) {
   return {{r.min.x, r.min.y}, {r.max.x, r.min.y}, {r.max.x, r.max.y}, {r.min.x, r.max.y}};
@@ -79,14 +79,14 @@ void FormationEditor::set_text(std::string text) {
   selected_ = std::min(selected_, formation().positionings.size() - 1);
 }
 
-bool FormationEditor::run(const strategy_edit::StrategyCommand& command, const std::string& what) {
-  const auto applied = strategy_edit::apply_strategy_edit(text_, command);
+bool FormationEditor::run(const team::StrategyCommand& command, const std::string& what) {
+  const auto applied = team::apply_strategy_edit(text_, command);
   if (!applied) {
     message_ = what + ": " + describe(applied.error());
     message_is_error_ = true;
     return false;
   }
-  const strategy_edit::StrategyEdit& result = *applied;
+  const team::StrategyEdit& result = *applied;
   if (!result.patch.empty()) {
     history_.record(result.patch, result.undo);
     set_text(edit::apply_patch(text_, result.patch));
@@ -96,8 +96,8 @@ bool FormationEditor::run(const strategy_edit::StrategyCommand& command, const s
   return true;
 }
 
-strategy_edit::FormationGrid FormationEditor::grid() const {
-  return strategy_edit::formation_grid(profile_ != nullptr ? *profile_ : default_profile());
+team::FormationGrid FormationEditor::grid() const {
+  return team::formation_grid((profile_ != nullptr ? *profile_ : default_profile()).length);
 }
 
 void FormationEditor::move_home(double dx, double dy) {
@@ -105,7 +105,7 @@ void FormationEditor::move_home(double dx, double dy) {
   // To the step's grid, so that repeated keys give round numbers in the file.
   const double s = grid().metres, half_l = profile_->length / 2, half_w = profile_->width / 2;
   const double cx = snap_to_grid(p.home.x + dx, s, -half_l, half_l), cy = snap_to_grid(p.home.y + dy, s, -half_w, half_w);
-  run(strategy_edit::SetHome{{formation().name, static_cast<std::uint32_t>(selected_)}, cx, cy},
+  run(team::SetHome{{formation().name, static_cast<std::uint32_t>(selected_)}, cx, cy},
       p.name + " home to " + pair_text({cx, cy}));
 }
 
@@ -114,7 +114,7 @@ void FormationEditor::change_attraction(double dx, double dy) {
   // To the attraction's grid, within [0, 1].
   const double s = grid().attraction;
   const team::Vec a{snap_to_grid(p.attraction.x + dx, s, 0, 1), snap_to_grid(p.attraction.y + dy, s, 0, 1)};
-  run(strategy_edit::SetAttraction{{formation().name, static_cast<std::uint32_t>(selected_)}, a.x, a.y},
+  run(team::SetAttraction{{formation().name, static_cast<std::uint32_t>(selected_)}, a.x, a.y},
       p.name + " attraction " + pair_text(a));
 }
 
@@ -133,7 +133,7 @@ void FormationEditor::move_priority(int delta) {
   const auto from = static_cast<std::size_t>(at - priority.begin());
   if ((delta < 0 && from == 0) || (delta > 0 && from + 1 >= priority.size())) return;
   const std::size_t to = delta < 0 ? from - 1 : from + 1;
-  run(strategy_edit::MovePriority{formation().name, static_cast<std::uint32_t>(from), static_cast<std::uint32_t>(to)},
+  run(team::MovePriority{formation().name, static_cast<std::uint32_t>(from), static_cast<std::uint32_t>(to)},
       formation().positionings[selected_].name + " to priority " + std::to_string(to + 1));
 }
 
@@ -183,7 +183,7 @@ void FormationEditor::handle_mouse(const Key& key) {
       const double d = on ? 0 : std::hypot(key.x - cell->first, 2.0 * (key.y - cell->second));
       if (d < best_distance) best_distance = d, best = std::move(candidate);
     };
-    const auto holding = [](Drag::What what, std::size_t positioning, strategy_edit::Bound bx, strategy_edit::Bound by) {
+    const auto holding = [](Drag::What what, std::size_t positioning, team::Bound bx, team::Bound by) {
       Drag d;
       d.what = what;
       d.positioning = positioning;
@@ -191,7 +191,7 @@ void FormationEditor::handle_mouse(const Key& key) {
       d.corner_y = by;
       return d;
     };
-    using strategy_edit::Bound;
+    using team::Bound;
     for (std::size_t i = 0; i < f.positionings.size(); ++i) {
       consider(f.positionings[i].home, true, holding(Drag::What::home, i, Bound::min, Bound::min));
     }
@@ -230,31 +230,31 @@ void FormationEditor::drag_to(Vec2 at) {
     return;
   }
   const team::Positioning& p = formation().positionings[drag_->positioning];
-  const strategy_edit::PositioningAddress address{formation().name, static_cast<std::uint32_t>(drag_->positioning)};
-  strategy_edit::StrategyCommand command;
+  const team::PositioningAddress address{formation().name, static_cast<std::uint32_t>(drag_->positioning)};
+  team::StrategyCommand command;
   std::string what, value;
   if (drag_->what == Drag::What::home) {
     const team::Vec home{snap(at.x, -half_l, half_l), snap(at.y, -half_w, half_w)};
-    command = strategy_edit::SetHome{address, home.x, home.y};
+    command = team::SetHome{address, home.x, home.y};
     what = p.name + " home";
     value = pair_text(home);
   } else {
     // A corner stays on its side of the opposite one: the region's min is at most its max.
-    using strategy_edit::Bound;
+    using team::Bound;
     const bool min_x = drag_->corner_x == Bound::min, min_y = drag_->corner_y == Bound::min;
     const team::Vec corner{snap(at.x, min_x ? -half_l : p.region.min.x, min_x ? p.region.max.x : half_l),
                            snap(at.y, min_y ? -half_w : p.region.min.y, min_y ? p.region.max.y : half_w)};
-    command = strategy_edit::SetRegionCorner{address, drag_->corner_x, drag_->corner_y, corner.x, corner.y};
+    command = team::SetRegionCorner{address, drag_->corner_x, drag_->corner_y, corner.x, corner.y};
     what = p.name + " region corner";
     value = pair_text(corner);
   }
-  const auto applied = strategy_edit::apply_strategy_edit(drag_->base, command);
+  const auto applied = team::apply_strategy_edit(drag_->base, command);
   if (!applied) {
     message_ = what + " to " + value + ": " + describe(applied.error());
     message_is_error_ = true;
     return;
   }
-  const strategy_edit::StrategyEdit& result = *applied;
+  const team::StrategyEdit& result = *applied;
   drag_->patch = result.patch;
   drag_->undo = result.undo;
   drag_->done = what + " dragged to " + value;

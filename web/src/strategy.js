@@ -49,12 +49,12 @@ export const movePriority = (ctx, formation, from, to) =>
   runStrategyEdit(ctx, { type: 'movePriority', formation, from, to });
 
 // The value a dragged handle sends for the pointer at `pt` (field metres): to the
-// profile's formation grid (GET /api/profiles `formationGrid`, strategy_edit's
+// profile's formation grid (GET /api/profiles `formationGrid`, team's
 // formation_grid: `metres` for a home, a corner or the ball, `attraction` for an
 // attraction), then within what the file accepts: the field for a home or the ball,
 // [0, 1] for an attraction, a region's min at most its max. The grid comes first, so that
 // a bound off the grid (a corner at 3.25) is reached rather than passed: the rule of
-// strategy_edit::snap_to_grid, which the terminal uses. `handle`: {kind, corner}, kind
+// team::snap_to_grid, which the terminal uses. `handle`: {kind, corner}, kind
 // 'ball', 'home', 'attraction' or 'corner' (corner: [xBound, yBound]).
 const clamp = (v, lo, hi) => Math.min(hi, Math.max(lo, v));
 // Written with at most two decimals (0.30000000000000004 would reach the file); +0: no -0.

@@ -14,6 +14,7 @@
 #include "setplay/model.hpp"
 #include "setplay/support/enum_names.hpp"
 #include "setplay/vocabulary.hpp"
+#include "setplay/support/number_text.hpp"  // print_number
 
 namespace setplay {
 
@@ -153,6 +154,5 @@ std::string print(const Condition& condition);
 std::string print(const Region& region);
 std::string print(const Point& point);
 std::string print(const PlayerRef& player);
-std::string print_number(double value);  // shortest exact plain decimal: 52, -29.5
 
 }  // namespace setplay

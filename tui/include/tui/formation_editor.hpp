@@ -1,7 +1,7 @@
 // The terminal's formation editor (docs/tui.md, "Strategy files"): a strategy file
 // (docs/formations.md) shown on the field with every positioning's home, region and
 // target for the ball; the ball and the selected home move with the keys, and the mouse
-// drags a home, a corner of the selected region or the ball. Edits are strategy_edit's
+// drags a home, a corner of the selected region or the ball. Edits are team's strategy
 // patches (only the changed numbers), undone by their inverse (a drag is one); saving
 // follows the editor's rule: a file changed on disk since it was read is never
 // overwritten without the user's choice. Pure like Editor: keys in, a Grid out, files
@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "setplay/edit.hpp"
-#include "setplay/strategy_edit/strategy_edit.hpp"
+#include "setplay/team/strategy_edit.hpp"
 #include "setplay/team/strategy.hpp"
 #include "setplay/vocabulary.hpp"
 #include "tui/editor.hpp"
@@ -51,7 +51,7 @@ class FormationEditor {
 
  private:
   void set_text(std::string text);  // decodes; keeps the selection in range
-  bool run(const strategy_edit::StrategyCommand& command, const std::string& what);
+  bool run(const team::StrategyCommand& command, const std::string& what);
   void move_home(double dx, double dy);
   void move_ball(double dx, double dy);
   void change_attraction(double dx, double dy);
@@ -65,7 +65,7 @@ class FormationEditor {
   void write_now();
   void reload(const std::string& disk);
   void check_disk();
-  strategy_edit::FormationGrid grid() const;  // of the file's profile
+  team::FormationGrid grid() const;  // of the file's profile
 
   Host& host_;
   bool ascii_ = false;
@@ -87,7 +87,7 @@ class FormationEditor {
   struct Drag {
     enum class What : std::uint8_t { home, corner, ball } what = What::ball;
     std::size_t positioning = 0;
-    strategy_edit::Bound corner_x = strategy_edit::Bound::min, corner_y = strategy_edit::Bound::min;
+    team::Bound corner_x = team::Bound::min, corner_y = team::Bound::min;
     std::string base;
     edit::Patch patch, undo;  // base -> text_ and back; empty before a motion changed it
     std::string done;         // the message of the release

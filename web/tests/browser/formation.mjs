@@ -130,7 +130,7 @@ test('the formation editor edits a strategy file through the server', { timeout:
     }
     const profile = await state(() => window.setplayEditor.store.getState().profiles.profiles.get('msl'));
     const L = profile.length, W = profile.width;
-    // The grid the drags must land on: the server's export (strategy_edit's formation_grid,
+    // The grid the drags must land on: the server's export (team's formation_grid,
     // which the terminal snaps with; server_tests checks the export against it).
     const exported = (await (await fetch(server.origin + 'api/profiles', { headers: server.auth })).json()).profiles.find((p) => p.name === 'msl');
     const grid = exported.formationGrid;

@@ -62,7 +62,7 @@ test("a conflict's copy of a strategy file keeps its kind", () => {
 
 test('a dragged handle sends a value on the grid that the file accepts', () => {
   // The profiles as GET /api/profiles exports them (server_tests checks the export against
-  // strategy_edit::formation_grid, and strategy_edit_tests its snap_to_grid on these values).
+  // team::formation_grid, and team_tests its snap_to_grid on these values).
   const msl = { name: 'msl', length: 18, width: 12, formationGrid: { metres: 0.1, attraction: 0.05 } };
   const rcss = { name: 'rcss2d', length: 105, width: 68, formationGrid: { metres: 0.5, attraction: 0.05 } };
   // The defender of cambada_2008, its region's max off the 0.1 grid (a hand-written 3.25).

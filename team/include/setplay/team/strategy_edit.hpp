@@ -1,5 +1,5 @@
 // Edits of a strategy file's JSON text (docs/formations.md), the formation editor's side
-// of the edit engine (core/include/setplay/edit.hpp): a dragged home, region corner or
+// of the edit engine (core/include/setplay/edit.hpp), on support's text-patch kit: a dragged home, region corner or
 // attraction handle, and a reordered priority, are commands whose result is one text
 // patch. Only the changed values are rewritten; every other byte (the layout, the other
 // formations) stays. Undo is the inverse patch. Errors are values (a Failure) and carry
@@ -11,10 +11,10 @@
 #include <string_view>
 #include <variant>
 
-#include "setplay/edit.hpp"
-#include "setplay/vocabulary.hpp"
+#include "setplay/support/result.hpp"
+#include "setplay/support/text_patch.hpp"
 
-namespace setplay::strategy_edit {
+namespace setplay::team {
 
 // A positioning: its formation (by name) and its index in `positionings`.
 struct PositioningAddress {
@@ -56,8 +56,8 @@ std::string_view strategy_command_name(const StrategyCommand& command);
 // JSON Pointer of the field (empty: the whole text or the command); the callers name the
 // command ("setAttraction: " + describe(failure)).
 struct StrategyEdit {
-  edit::Patch patch;  // empty when the command changes nothing
-  edit::Patch undo;   // turns the new text back into the old, byte for byte
+  text_patch::Patch patch;  // empty when the command changes nothing
+  text_patch::Patch undo;   // turns the new text back into the old, byte for byte
 };
 
 // The grid a dragged or keyed value goes to (docs/formations.md): `metres` for a home, a
@@ -69,14 +69,14 @@ struct FormationGrid {
   double metres = 0.5;
   double attraction = 0.05;
 };
-FormationGrid formation_grid(const FieldProfile& profile);
+FormationGrid formation_grid(double field_length);
 
 // `value` to the grid `step` at two decimals at most, then within [lo, hi], in that order,
 // so that a bound off the grid (a corner at 3.25) is reached rather than passed.
 double snap_to_grid(double value, double step, double lo, double hi);
 
 // Applies `command` to a strategy file's text. The text must decode as a strategy
-// (team::decode_strategy); so must the result, with the values the command sets.
+// (decode_strategy); so must the result, with the values the command sets.
 Result<StrategyEdit> apply_strategy_edit(std::string_view json_text, const StrategyCommand& command);
 
-}  // namespace setplay::strategy_edit
+}  // namespace setplay::team
