@@ -65,7 +65,7 @@ elseif(SETPLAY_SANITIZE)
 endif()
 
 # The build tree has the install layout: bin/, share/setplay/{web,setplays}, so that the
-# program finds its data beside itself in both (cli/install_layout.hpp). Nothing is
+# program finds its data beside itself in both (programs/cli/install_layout.hpp). Nothing is
 # written into the source tree: a read-only checkout builds (tests/source_tree_test.sh).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(SETPLAY_DATA_DIR ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/setplay)
@@ -91,26 +91,26 @@ if(SETPLAY_BUILD_TESTS)
 endif()
 
 # Layers, lowest first; each folder owns its CMakeLists.txt and its tests.
-add_subdirectory(support)
-add_subdirectory(team)
-add_subdirectory(core)
-add_subdirectory(exec)
-add_subdirectory(preview_sim)
-add_subdirectory(eval)
-add_subdirectory(render)
-add_subdirectory(server)
-add_subdirectory(tui)
-add_subdirectory(cli)
+add_subdirectory(libs/support)
+add_subdirectory(libs/team)
+add_subdirectory(libs/core)
+add_subdirectory(libs/exec)
+add_subdirectory(libs/preview)
+add_subdirectory(libs/eval)
+add_subdirectory(libs/render)
+add_subdirectory(programs/server)
+add_subdirectory(programs/tui)
+add_subdirectory(programs/cli)
 add_subdirectory(setplays)
-add_subdirectory(web)
+add_subdirectory(programs/web)
 add_subdirectory(examples)
-add_subdirectory(agents/helios)
+add_subdirectory(programs/helios_player)
 if(SETPLAY_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 # Figures, not tests: not worth a sanitizer build's time.
 if(SETPLAY_BUILD_BENCHMARKS AND NOT (SETPLAY_SANITIZE OR SETPLAY_FUZZ))
-  add_subdirectory(bench)
+  add_subdirectory(tools/bench)
 endif()
 
 # The docs beside the program: PREFIX/share/doc/setplay.

@@ -30,13 +30,13 @@ test-asan: setup
 	@cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j$(JOBS) $(ASAN_CTEST_ARGS)
 
-# Real trials in rcssserver against helios-base (docs/rcss.md): scripts/setup-rcss.sh builds
+# Real trials in rcssserver against helios-base (docs/rcss.md): tools/scripts/setup-rcss.sh builds
 # rcssserver, librcsc and helios-base once (cached), then a build folder of its own with
 # SETPLAY_WITH_RCSS runs the ctest label rcss. Not part of `make test`; .ci/run runs it
 # when ../shared/vendor is there.
 RCSS_DIR ?= build-rcss
 test-rcss: setup
-	@prefix="$$(scripts/setup-rcss.sh)" && \
+	@prefix="$$(tools/scripts/setup-rcss.sh)" && \
 	  cmake -S . -B $(RCSS_DIR) -DCMAKE_BUILD_TYPE=Release -DSETPLAY_WITH_RCSS=ON -DSETPLAY_RCSS_PREFIX="$$prefix" \
 	    -DSETPLAY_BUILD_BENCHMARKS=OFF >/dev/null && \
 	  cmake --build $(RCSS_DIR) -j$(JOBS) --target rcss_test_programs && \
@@ -46,7 +46,7 @@ test-rcss: setup
 # missing; run as root): a 4-task array of the thesis corner merged equals one run, byte for
 # byte, and so do the Kubernetes job files' commands. Not part of `make test` (docs/cluster.md).
 test-slurm: build
-	@SETPLAY=$(BUILD_DIR)/bin/setplay scripts/test_slurm.sh
+	@SETPLAY=$(BUILD_DIR)/bin/setplay tools/scripts/test_slurm.sh
 
 # libFuzzer targets (tests/fuzz/, clang), each run for FUZZ_SECONDS on one core and at most
 # FUZZ_RUNS executions when set; not part of `make test`. FUZZ_TARGETS picks some.
@@ -59,7 +59,7 @@ fuzz:
 	@scripts/setup.sh --fuzz
 	@cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=$(FUZZ_CXX) -DSETPLAY_FUZZ=ON >/dev/null
 	@cmake --build $(FUZZ_DIR) --target fuzzers -j$(JOBS)
-	@FUZZ_DIR=$(FUZZ_DIR) FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_RUNS=$(FUZZ_RUNS) scripts/fuzz.sh $(FUZZ_TARGETS)
+	@FUZZ_DIR=$(FUZZ_DIR) FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_RUNS=$(FUZZ_RUNS) tools/scripts/fuzz.sh $(FUZZ_TARGETS)
 
 # Starts the editor on loopback and prints its address with the token the API needs
 # (http://127.0.0.1:PORT/?token=T: open that); PORT=0 picks a free port.

@@ -1,4 +1,4 @@
-# tests/: cross-layer tests and the random setplay generator they share with bench/.
+# tests/: cross-layer tests and the random setplay generator they share with tools/bench/.
 add_library(setplay_test_generator STATIC generator/setplay_generator.cpp generator/valid_setplay.cpp)
 target_include_directories(setplay_test_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/generator)
 target_link_libraries(setplay_test_generator PUBLIC setplay_core PRIVATE setplay_warnings)

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 #include "setplay_generator.hpp"
 #include "test_random.hpp"
 
@@ -63,7 +63,7 @@ std::string read(const std::filesystem::path& path) {
 
 std::vector<std::filesystem::path> repository_files() {
   std::vector<std::filesystem::path> files;
-  for (const char* folder : {"setplays", "tests/fixtures", "cli/tests/fixtures", "tests/fuzz/corpus/text"}) {
+  for (const char* folder : {"setplays", "tests/fixtures", "programs/cli/tests/fixtures", "tests/fuzz/corpus/text"}) {
     const std::filesystem::path root = std::filesystem::path(SETPLAY_SOURCE_DIR) / folder;
     for (const auto& entry : std::filesystem::recursive_directory_iterator(root))
       if (entry.is_regular_file() && (entry.path().extension() == ".setplay" || std::string(folder).find("corpus") != std::string::npos))

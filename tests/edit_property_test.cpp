@@ -16,9 +16,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "setplay/edit.hpp"
-#include "setplay/json.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/edit.hpp"
+#include "setplay/core/json.hpp"
+#include "setplay/core/setplay.hpp"
 #include "setplay_generator.hpp"
 #include "test_random.hpp"
 #include "valid_setplay.hpp"

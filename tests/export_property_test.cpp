@@ -13,8 +13,8 @@
 #include <sstream>
 #include <string>
 
-#include "../core/tests/fcportugal_scan.hpp"
-#include "setplay/setplay.hpp"
+#include "../libs/core/tests/fcportugal_scan.hpp"
+#include "setplay/core/setplay.hpp"
 #include "setplay_generator.hpp"
 #include "valid_setplay.hpp"
 
@@ -130,7 +130,7 @@ TEST(ExportProperty, EveryLibraryPlayExports) {
 
 TEST(ExportProperty, RepositoryFilesExportOrAreRefusedForANamedConstruct) {
   Tally tally;
-  for (const std::string folder : {"setplays", "tests/fixtures", "cli/tests/fixtures"})
+  for (const std::string folder : {"setplays", "tests/fixtures", "programs/cli/tests/fixtures"})
     for (const auto& path : setplay_files(folder)) check_export(read_file(path), path.string(), tally);
   EXPECT_GT(tally.exported, 10);
   // The fixtures hold what the library refuses: library_freekick (A, C) and the

@@ -8,8 +8,8 @@
 #include <string>
 #include <variant>
 
-#include "setplay/setplay.hpp"
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/setplay.hpp"
+#include "setplay/core/vocabulary.hpp"
 #include "setplay_generator.hpp"
 
 namespace setplay {

@@ -13,8 +13,8 @@
 #include <sstream>
 #include <string>
 
-#include "setplay/json.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/json.hpp"
+#include "setplay/core/setplay.hpp"
 #include "setplay_generator.hpp"
 
 namespace setplay {

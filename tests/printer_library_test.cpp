@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay {
 namespace {

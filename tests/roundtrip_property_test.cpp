@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "setplay/json.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/json.hpp"
+#include "setplay/core/setplay.hpp"
 #include "setplay_generator.hpp"
 
 namespace setplay {

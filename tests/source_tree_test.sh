@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # The build and the tests write nothing into the source tree: no web bundle, no test
 # artifacts, no temp files there (issue 13). Run by ctest after the build; a read-only
-# checkout building in full is scripts/readonly_build.sh.
+# checkout building in full is tools/scripts/readonly_build.sh.
 #   tests/source_tree_test.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
 source_dir=$1
 build=$(cd "$2" && pwd)
 fail() { echo "source_tree_test: $*" >&2; exit 1; }
 # Outputs the build used to write into the checkout, by name: whatever the VCS says.
-for output in web/dist test-artifacts; do
+for output in programs/web/dist test-artifacts; do
   [ ! -e "$source_dir/$output" ] || fail "$source_dir/$output exists: build outputs belong in the build tree"
 done
 # Any other file git ignores (and so would not show) that the build or a test wrote:
@@ -19,7 +19,7 @@ if git -C "$source_dir" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
       "$build"/*|"$build") continue ;;
     esac
     case "$path" in
-      build/*|build-*/*|web/node_modules/*) continue ;;
+      build/*|build-*/*|programs/web/node_modules/*) continue ;;
     esac
     fail "$path (ignored by git) was written into the source tree"
   done < <(git -C "$source_dir" status --porcelain --ignored=matching --untracked-files=all | sed -n 's/^!! //p')

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "setplay/exec/executor.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 using namespace setplay;
 

@@ -1,5 +1,5 @@
-# core/: the language. Depends on Boost (Spirit X3, private) and nlohmann-json (json.cpp
-# only; the users of setplay/json.hpp link it themselves).
+# libs/core/: the language. Depends on Boost (Spirit X3, private) and nlohmann-json (json.cpp
+# only; the users of setplay/core/json.hpp link it themselves).
 add_library(setplay_core STATIC
   src/agent_checks.cpp
   src/arrows.cpp
@@ -34,7 +34,7 @@ target_link_libraries(setplay_core PUBLIC setplay_result setplay_text
 if(NOT SETPLAY_BUILD_TESTS)
   return()
 endif()
-# One test binary per area (core/tests/<area>_*_test.cpp), so areas build and fail apart.
+# One test binary per area (libs/core/tests/<area>_*_test.cpp), so areas build and fail apart.
 set(core_edit_tests_sources edit_engine_test.cpp)
 set(core_json_tests_sources json_docs_example_test.cpp json_errors_test.cpp json_limits_test.cpp
     json_nodes_test.cpp)

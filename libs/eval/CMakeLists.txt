@@ -1,4 +1,4 @@
-# eval/: Monte Carlo evaluation of setplays on the preview engine (docs/eval.md).
+# libs/eval/: Monte Carlo evaluation of setplays on the preview engine (docs/eval.md).
 add_library(setplay_eval STATIC
   src/variations.cpp
   src/eval.cpp
@@ -22,6 +22,6 @@ if(SETPLAY_BUILD_TESTS)
   gtest_discover_tests(eval_tests DISCOVERY_TIMEOUT 60)
 endif()
 
-# Measures helios-base's places for the preview (scripts/record-calibration.sh --places).
+# Measures helios-base's places for the preview (tools/scripts/record-calibration.sh --places).
 add_executable(setplay-measure-helios-places tools/measure_helios_places.cpp)
 target_link_libraries(setplay-measure-helios-places PRIVATE setplay_eval nlohmann_json::nlohmann_json setplay_warnings)

@@ -1,4 +1,4 @@
-# exec/: setplay::exec, one step machine per robot (docs/engine.md). Depends on core only:
+# libs/exec/: setplay::exec, one step machine per robot (docs/engine.md). Depends on core only:
 # no Box2D, no I/O, so that a team can put it into its own agent.
 add_library(setplay_exec STATIC
   src/assignment.cpp

@@ -1,4 +1,4 @@
-# preview_sim/: executes a setplay in a Box2D world. Box2D stays private to this folder.
+# libs/preview/: executes a setplay in a Box2D world. Box2D stays private to this folder.
 # The profiles' default strategies are compiled in (an installed program reads no data
 # file for them): generated into the build tree from setplays/.
 set(SETPLAY_STRATEGY_FILES ${CMAKE_SOURCE_DIR}/setplays/cambada_2008.strategy.json
@@ -39,7 +39,7 @@ target_link_libraries(setplay_preview PUBLIC setplay_core setplay_exec setplay_t
                                       PRIVATE setplay_support box2d::box2d nlohmann_json::nlohmann_json setplay_warnings)
 
 if(SETPLAY_BUILD_TESTS)
-  add_executable(preview_sim_tests
+  add_executable(preview_tests
     tests/assignment_test.cpp
     tests/comms_test.cpp
     tests/conditions_test.cpp
@@ -54,9 +54,9 @@ if(SETPLAY_BUILD_TESTS)
     tests/skills_test.cpp
     tests/trace_test.cpp
     tests/world_test.cpp)
-  target_include_directories(preview_sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_link_libraries(preview_sim_tests PRIVATE setplay_preview box2d::box2d GTest::gtest_main GTest::gmock
+  target_include_directories(preview_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(preview_tests PRIVATE setplay_preview box2d::box2d GTest::gtest_main GTest::gmock
                                                   setplay_warnings)
-  target_compile_definitions(preview_sim_tests PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
-  gtest_discover_tests(preview_sim_tests DISCOVERY_TIMEOUT 60)
+  target_compile_definitions(preview_tests PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
+  gtest_discover_tests(preview_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -1,4 +1,4 @@
-# render/: playbook figures (SVG) of setplays and preview traces. Pixels live here, never in core.
+# libs/render/: playbook figures (SVG) of setplays and preview traces. Pixels live here, never in core.
 add_library(setplay_render STATIC
   src/layout.cpp
   src/svg_render.cpp

@@ -1,5 +1,5 @@
-# support/: the lowest layer, below core: process and file services (atomic writes,
-# memory policy) shared by cli/ and server/. core/ uses only its result type (no I/O).
+# libs/support/: the lowest layer, below core: process and file services (atomic writes,
+# memory policy) shared by programs/cli/ and programs/server/. libs/core/ uses only its result type (no I/O).
 add_library(setplay_support STATIC
   src/files.cpp
   src/memory.cpp

@@ -1,4 +1,4 @@
-# team/: the rest of the team (docs/formations.md): the strategy file, positioning targets,
+# libs/team/: the rest of the team (docs/formations.md): the strategy file, positioning targets,
 # the coach's priority assignment, and the formation editors' edits of a strategy file's
 # text (strategy_edit.hpp: only the changed values rewritten, undo as the inverse patch;
 # shared by the server and the terminal editor). Pure functions: support's Result and

@@ -1,4 +1,4 @@
-# cli/: the `setplay` command (each cmd_*.cpp registers one subcommand) and setplay-serve,
+# programs/cli/: the `setplay` command (each cmd_*.cpp registers one subcommand) and setplay-serve,
 # the server program `setplay serve` executes: the command itself never loads httplib.
 add_executable(setplay
   main.cpp

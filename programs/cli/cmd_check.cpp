@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
-#include "setplay/json.hpp"
+#include "setplay/core/json.hpp"
 #include "setplay/support/memory.hpp"
 #include "source_file.hpp"
 

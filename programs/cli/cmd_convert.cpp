@@ -4,7 +4,7 @@
 
 #include "command.hpp"
 #include "io.hpp"
-#include "setplay/json.hpp"
+#include "setplay/core/json.hpp"
 #include "source_file.hpp"
 
 namespace setplay::cli {

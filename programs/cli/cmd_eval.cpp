@@ -16,7 +16,7 @@
 #include "io.hpp"
 #include "setplay/eval/cases.hpp"
 #include "setplay/eval/eval.hpp"
-#include "setplay/json.hpp"
+#include "setplay/core/json.hpp"
 #include "eval_inputs.hpp"
 #include "eval_rcss.hpp"
 #include "source_file.hpp"

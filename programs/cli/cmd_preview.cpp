@@ -12,11 +12,11 @@
 #include "eval_inputs.hpp"
 #include "eval_rcss.hpp"
 #include "io.hpp"
-#include "preview_sim/measures.hpp"
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/measures.hpp"
+#include "setplay/preview/preview.hpp"
 #include "setplay/eval/rcss_trace.hpp"
 #include "setplay/eval/variations.hpp"
-#include "setplay/json.hpp"
+#include "setplay/core/json.hpp"
 #include "source_file.hpp"
 
 namespace setplay::cli {

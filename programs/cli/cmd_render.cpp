@@ -6,7 +6,7 @@
 
 #include "command.hpp"
 #include "io.hpp"
-#include "render/svg.hpp"
+#include "setplay/render/svg.hpp"
 #include "source_file.hpp"
 
 namespace setplay::cli {

@@ -1,5 +1,5 @@
 // setplay serve: the web editor's server (docs/api.md) on a loopback port. The server
-// itself is the program setplay-serve (cli/serve/serve_main.cpp), executed in place.
+// itself is the program setplay-serve (programs/cli/serve/serve_main.cpp), executed in place.
 #include <stdlib.h>
 #include <unistd.h>
 

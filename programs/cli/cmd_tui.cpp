@@ -5,7 +5,7 @@
 #include "command.hpp"
 #include "io.hpp"
 #include "source_file.hpp"
-#include "tui/tui.hpp"
+#include "setplay/tui/tui.hpp"
 
 namespace setplay::cli {
 namespace {

@@ -1,6 +1,6 @@
-// Subcommands register themselves: each cli/cmd_*.cpp defines one and adds it with a
+// Subcommands register themselves: each programs/cli/cmd_*.cpp defines one and adds it with a
 // static CommandRegistration, so adding a command touches only its own file and its line
-// in cli/CMakeLists.txt (sources are listed, not globbed); `--help` lists it by itself.
+// in programs/cli/CMakeLists.txt (sources are listed, not globbed); `--help` lists it by itself.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -7,7 +7,7 @@
 
 #include "command.hpp"
 #include "io.hpp"
-#include "setplay/json.hpp"
+#include "setplay/core/json.hpp"
 
 namespace setplay::cli {
 namespace fs = std::filesystem;

@@ -11,7 +11,7 @@ namespace fs = std::filesystem;
 void add_engine_options(CLI::App& app, RcssArguments& args) {
   app.add_option("--engine", args.engine,
                  "preview: the Box2D preview; rcssserver: real trials in rcssserver with helios-base players "
-                 "(docs/rcss.md; scripts/setup-rcss.sh builds them)")
+                 "(docs/rcss.md; tools/scripts/setup-rcss.sh builds them)")
       ->check(CLI::IsMember({"preview", "rcssserver"}))
       ->capture_default_str();
   app.add_option("--keep", args.keep, "rcssserver: keep each trial's .rcg, .rcl and our players' logs here");

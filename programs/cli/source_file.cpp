@@ -6,7 +6,7 @@
 
 #include "command.hpp"
 #include "io.hpp"
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/preview.hpp"
 #include "setplay/support/memory.hpp"
 
 namespace setplay::cli {

@@ -10,7 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "io.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay::cli {
 

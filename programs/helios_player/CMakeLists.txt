@@ -1,6 +1,6 @@
-# agents/helios: a helios-base player whose set plays run on setplay::exec (docs/rcss.md).
+# programs/helios_player: a helios-base player whose set plays run on setplay::exec (docs/rcss.md).
 # Built only with SETPLAY_WITH_RCSS, which is ON when librcsc is found in
-# SETPLAY_RCSS_PREFIX (what scripts/setup-rcss.sh prints) or the system's paths.
+# SETPLAY_RCSS_PREFIX (what tools/scripts/setup-rcss.sh prints) or the system's paths.
 # helios-base's player sources are compiled from its folder (HELIOS_SRC), never copied.
 
 # The on-air encoding has no librcsc in it: always built and tested.
@@ -14,7 +14,7 @@ if(SETPLAY_BUILD_TESTS)
 endif()
 
 set(SETPLAY_RCSS_PREFIX "$ENV{SETPLAY_RCSS_PREFIX}" CACHE PATH
-    "Where scripts/setup-rcss.sh installed rcssserver and librcsc (its rcss.env names helios-base's folder)")
+    "Where tools/scripts/setup-rcss.sh installed rcssserver and librcsc (its rcss.env names helios-base's folder)")
 if(SETPLAY_RCSS_PREFIX AND EXISTS "${SETPLAY_RCSS_PREFIX}/rcss.env")
   file(STRINGS "${SETPLAY_RCSS_PREFIX}/rcss.env" _rcss_env)
   foreach(_line IN LISTS _rcss_env)
@@ -32,18 +32,18 @@ if(LIBRCSC_LIBRARY AND LIBRCSC_INCLUDE_DIR)
 else()
   set(_rcss_found OFF)
 endif()
-option(SETPLAY_WITH_RCSS "Build the helios-base player (agents/helios; needs librcsc and helios-base)" ${_rcss_found})
+option(SETPLAY_WITH_RCSS "Build the helios-base player (programs/helios_player; needs librcsc and helios-base)" ${_rcss_found})
 if(NOT SETPLAY_WITH_RCSS)
   return()
 endif()
 if(NOT _rcss_found)
   message(FATAL_ERROR "SETPLAY_WITH_RCSS is ON but librcsc was not found (looked in SETPLAY_RCSS_PREFIX="
-                      "'${SETPLAY_RCSS_PREFIX}' and the system's paths). Run scripts/setup-rcss.sh and pass "
+                      "'${SETPLAY_RCSS_PREFIX}' and the system's paths). Run tools/scripts/setup-rcss.sh and pass "
                       "-DSETPLAY_RCSS_PREFIX=<the prefix it prints>, or turn SETPLAY_WITH_RCSS off.")
 endif()
 if(NOT EXISTS "${HELIOS_SRC}/src/player/CMakeLists.txt")
   message(FATAL_ERROR "SETPLAY_WITH_RCSS: helios-base's sources not found (HELIOS_SRC='${HELIOS_SRC}'); "
-                      "scripts/setup-rcss.sh writes it into ${SETPLAY_RCSS_PREFIX}/rcss.env, or pass -DHELIOS_SRC=DIR")
+                      "tools/scripts/setup-rcss.sh writes it into ${SETPLAY_RCSS_PREFIX}/rcss.env, or pass -DHELIOS_SRC=DIR")
 endif()
 find_package(Boost 1.74 REQUIRED COMPONENTS system)
 find_package(ZLIB REQUIRED)
@@ -112,12 +112,12 @@ if(SETPLAY_BUILD_TESTS)
   # --jobs 2, and Ctrl-C in the middle of real trials: every process stopped, no result.
   setplay_rcss_test(real_eval_on_two_jobs_and_ctrl_c 300
                     ${_tests}/real_eval_jobs_and_interrupt.sh ${_setplay} ${SETPLAY_SOURCE_DIR})
-  # scripts/setup-rcss.sh with the user's folders: --installed and --helios-src.
+  # tools/scripts/setup-rcss.sh with the user's folders: --installed and --helios-src.
   setplay_rcss_test(setup_rcss_with_installed_prefix_and_source_folder 900
                     ${_tests}/setup_rcss_paths.sh ${SETPLAY_SOURCE_DIR} ${SETPLAY_RCSS_PREFIX})
   # The browser's preview player: a real trial beside the preview of the same trial.
   if(NODE_EXECUTABLE AND TARGET web_bundle)
-    setplay_rcss_test(web_real_trial 300 ${NODE_EXECUTABLE} ${SETPLAY_SOURCE_DIR}/web/tests/browser/real_trial.mjs
+    setplay_rcss_test(web_real_trial 300 ${NODE_EXECUTABLE} ${SETPLAY_SOURCE_DIR}/programs/web/tests/browser/real_trial.mjs
                       --setplay ${_setplay} --web ${SETPLAY_DATA_DIR}/web)
   endif()
   # Every program the label rcss runs, so that `make test-rcss` builds this one target and

@@ -1,4 +1,4 @@
-# server/: the editor's HTTP API (cpp-httplib), the library on disk, previews as SSE.
+# programs/server/: the editor's HTTP API (cpp-httplib), the library on disk, previews as SSE.
 # httplib.h costs ~1.5 s per TU: only src/routes.cpp and src/editor_server.cpp include it.
 add_library(setplay_server STATIC
   src/connection_guard.cpp
@@ -55,14 +55,14 @@ endif()
 
 if(SETPLAY_BUILD_BENCHMARKS)
   # Latency figures of /api/parse under 50 concurrent clients (a program, not a test).
-  # Lives here, not in bench/, because it links the server.
+  # Lives here, not in tools/bench/, because it links the server.
   add_executable(server_bench bench/server_bench.cpp)
   target_link_libraries(server_bench PRIVATE setplay_server PkgConfig::HTTPLIB nlohmann_json::nlohmann_json
                                      setplay_warnings)
   target_compile_definitions(server_bench PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
 
   # A bounded mixed load against a real `setplay serve` child on loopback, with the server's
-  # RSS and p50/p99 latencies (issue 12). Not named *_bench: scripts/bench.sh runs it with
+  # RSS and p50/p99 latencies (issue 12). Not named *_bench: tools/scripts/bench.sh runs it with
   # its own duration (LOAD_SECONDS, default 300).
   add_executable(server_load bench/server_load.cpp)
   target_link_libraries(server_load PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads

@@ -1,4 +1,4 @@
-# tui/: `setplay tui`, the full-screen terminal editor. The editor and its screen are
+# programs/tui/: `setplay tui`, the full-screen terminal editor. The editor and its screen are
 # pure (a character grid, tested without a terminal); src/terminal.cpp alone knows curses.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NCURSESW REQUIRED IMPORTED_TARGET ncursesw)
@@ -19,7 +19,7 @@ if(SETPLAY_BUILD_TESTS)
   gtest_discover_tests(tui_tests DISCOVERY_TIMEOUT 60)
 endif()
 
-# End to end in real tmux (node drives tmux; both installed by scripts/setup.sh).
+# End to end in real tmux (node drives tmux; both installed by tools/scripts/setup.sh).
 find_program(TMUX_EXECUTABLE tmux)
 find_program(NODE_FOR_TUI_TESTS node)
 if(SETPLAY_BUILD_TESTS AND TMUX_EXECUTABLE AND NODE_FOR_TUI_TESTS)

@@ -3,7 +3,7 @@
 # unit tests with node --test, browser tests with playwright-core and Debian's Chromium.
 find_program(NODE_EXECUTABLE node)
 if(NOT NODE_EXECUTABLE)
-  message(WARNING "node not found: the web editor is not built or tested (run scripts/setup.sh)")
+  message(WARNING "node not found: the web editor is not built or tested (run tools/scripts/setup.sh)")
   return()
 endif()
 
@@ -59,5 +59,5 @@ if(TARGET setplay)
   setplay_browser_test(web_security security.mjs 300)
   # What a new user tripped on: arrow keys, a saved copy, the server back, strategy files (issue 26).
   setplay_browser_test(web_findings findings.mjs 300)
-  # web/tests/browser/real_trial.mjs needs a real rcssserver: agents/helios registers it (label rcss).
+  # programs/web/tests/browser/real_trial.mjs needs a real rcssserver: programs/helios_player registers it (label rcss).
 endif()

@@ -1,7 +1,7 @@
 // Bundles the editor into OUT (the build tree's share/setplay/web, which `setplay serve`
 // serves): app.js (our modules + CodeMirror, minified), index.html, style.css.
 // Beside each, a brotli and a gzip copy (`app.js.br`, `app.js.gz` …), compressed once here.
-//   node web/build.mjs OUT [DEPFILE]
+//   node programs/web/build.mjs OUT [DEPFILE]
 // DEPFILE (Make syntax) lists every module the bundle read, so that the build reruns
 // the bundler when one changes without a list of sources to keep.
 import { build } from 'esbuild';

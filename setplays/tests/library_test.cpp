@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "preview_sim/preview.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/preview/preview.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay {
 namespace {

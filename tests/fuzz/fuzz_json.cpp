@@ -1,4 +1,4 @@
-// The JSON form's strict decoder (core/include/setplay/json.hpp): any text, decoded as a
+// The JSON form's strict decoder (libs/core/include/setplay/core/json.hpp): any text, decoded as a
 // document and as each single node kind. What decodes must encode to JSON that decodes
 // to the same model, and a decoded document must survive the text printer and parser.
 #include <nlohmann/json.hpp>
@@ -9,8 +9,8 @@
 #include <string_view>
 
 #include "fuzz_support.hpp"
-#include "setplay/json.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/json.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace {
 

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "preview_sim/preview.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/preview/preview.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// The preview's scenario decoder (preview_sim/include/preview_sim/preview.hpp): any text.
+// The preview's scenario decoder (libs/preview/include/setplay/preview/preview.hpp): any text.
 // What decodes must be written back by scenario_to_json as text that decodes to the same
 // scenario (compared through a second write, since Scenario has no equality).
 #include <nlohmann/json.hpp>
@@ -9,7 +9,7 @@
 #include <string_view>
 
 #include "fuzz_support.hpp"
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/preview.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

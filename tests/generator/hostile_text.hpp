@@ -1,5 +1,5 @@
 // The hostile text of issue 23, shared by the tests of core, the CLI and the server (and
-// written the same way by bench/hostile_steps.sh): one setplay whose `steps` steps each
+// written the same way by tools/bench/hostile_steps.sh): one setplay whose `steps` steps each
 // go to a step that does not exist. Its steps name the player `role`, declared only
 // when it is `a`. Each E214 once listed every step id: output and memory grew with the
 // square of the steps.

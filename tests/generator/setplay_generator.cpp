@@ -6,8 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include "setplay/setplay.hpp"
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/setplay.hpp"
+#include "setplay/core/vocabulary.hpp"
 #include "test_random.hpp"
 
 namespace setplay::testgen {

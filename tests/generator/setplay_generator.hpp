@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-#include "setplay/model.hpp"
+#include "setplay/core/model.hpp"
 
 namespace setplay::testgen {
 

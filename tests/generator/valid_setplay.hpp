@@ -3,7 +3,7 @@
 // of what runs after validation (the export), which an invalid model never reaches.
 #pragma once
 
-#include "setplay/model.hpp"
+#include "setplay/core/model.hpp"
 
 namespace setplay::testgen {
 

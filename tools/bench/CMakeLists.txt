@@ -1,5 +1,5 @@
-# bench/: Google Benchmark programs and the whole-process benchmark's helpers. Figures,
-# never tests (scripts/bench.sh runs them all: `make bench`).
+# tools/bench/: Google Benchmark programs and the whole-process benchmark's helpers. Figures,
+# never tests (tools/scripts/bench.sh runs them all: `make bench`).
 set(SETPLAY_BENCHMARKS core_bench preview_bench edit_bench tui_bench eval_bench)
 foreach(bench_name ${SETPLAY_BENCHMARKS})
   if((bench_name STREQUAL preview_bench AND NOT TARGET setplay_preview) OR
@@ -18,10 +18,10 @@ foreach(bench_name ${SETPLAY_BENCHMARKS})
   target_compile_definitions(${bench_name} PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
 endforeach()
 if(TARGET tui_bench)
-  target_include_directories(tui_bench PRIVATE ${SETPLAY_SOURCE_DIR}/tui/tests)  # memory_host.hpp, the test double
+  target_include_directories(tui_bench PRIVATE ${SETPLAY_SOURCE_DIR}/programs/tui/tests)  # memory_host.hpp, the test double
 endif()
 
-# bench/check_process.sh: its inputs, and nlohmann's JSON parse as a process of its own.
+# tools/bench/check_process.sh: its inputs, and nlohmann's JSON parse as a process of its own.
 if(TARGET setplay_test_generator)
   add_executable(make_bench_inputs process/make_inputs.cpp)
   target_link_libraries(make_bench_inputs PRIVATE setplay_core setplay_test_generator nlohmann_json::nlohmann_json

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # The preview's eval speed (trials/s) on the calibration situations (docs/calibration.md),
 # for this build and, with BASELINE, another setplay (the one before the calibration) in
-# the same run, interleaved. Figures, never a test. Run by `make bench` (scripts/bench.sh).
+# the same run, interleaved. Figures, never a test. Run by `make bench` (tools/scripts/bench.sh).
 #
-#   BUILD_DIR=build TRIALS=1000 bash bench/calibration_speed.sh
-#   BASELINE=/path/to/before/bin/setplay bash bench/calibration_speed.sh
+#   BUILD_DIR=build TRIALS=1000 bash tools/bench/calibration_speed.sh
+#   BASELINE=/path/to/before/bin/setplay bash tools/bench/calibration_speed.sh
 # A baseline without the `helios` behaviour reads the scenarios with it as `static`.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 build=${BUILD_DIR:-build}
 trials=${TRIALS:-1000}
 setplay=$build/bin/setplay
@@ -28,7 +28,7 @@ trials_per_second() {
 }
 printf '%-28s %12s %12s\n' situation "${BASELINE:+before}" "trials/s"
 python3 -c 'import json
-for s in json.load(open("eval/calibration/situations.json"))["situations"]: print(s["name"], s["setplay"], s["scenario"])' |
+for s in json.load(open("libs/eval/calibration/situations.json"))["situations"]: print(s["name"], s["setplay"], s["scenario"])' |
 while read -r name file scenario; do
   before=""
   if [ -n "${BASELINE:-}" ]; then

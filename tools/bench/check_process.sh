@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
 # `setplay check` as a whole process (start-up, reading, parsing, validating, exit), beside
 # nlohmann parsing the JSON form of the same setplays in the same run (issue 13). Figures,
-# never a test: nothing fails on a slow machine. Run by `make bench` (scripts/bench.sh).
+# never a test: nothing fails on a slow machine. Run by `make bench` (tools/scripts/bench.sh).
 #
-#   BUILD_DIR=build RUNS=5 SMALL_RUNS=50 bash bench/check_process.sh
-#   BASELINE=/path/to/other/bin/setplay bash bench/check_process.sh   # both, same run
+#   BUILD_DIR=build RUNS=5 SMALL_RUNS=50 bash tools/bench/check_process.sh
+#   BASELINE=/path/to/other/bin/setplay bash tools/bench/check_process.sh   # both, same run
 #
 # Wall time is the best of RUNS (SMALL_RUNS for the small file); CPU time is perf's task-clock (median of RUNS) when perf
 # works, else user+sys from /usr/bin/time; peak memory is the maximum resident set size.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 build=${BUILD_DIR:-build}
 runs=${RUNS:-5}
 # A small check takes milliseconds: many runs, or the load of a shared machine decides.

@@ -1,4 +1,4 @@
-// core/ throughput: parse+model, validate, print, to_json, and nlohmann parsing the JSON
+// libs/core/ throughput: parse+model, validate, print, to_json, and nlohmann parsing the JSON
 // form of the same setplays (the yardstick our parser must beat). Figures, not tests.
 //
 //   build/bin/core_bench --benchmark_repetitions=3
@@ -18,8 +18,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "setplay/json.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/json.hpp"
+#include "setplay/core/setplay.hpp"
 
 #if __has_include("setplay_generator.hpp")
 #include "setplay_generator.hpp"

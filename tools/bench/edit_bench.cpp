@@ -8,14 +8,14 @@
 #include <stdexcept>
 #include <string>
 
-#include "setplay/edit.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/edit.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace {
 
 using namespace setplay;
 
-// The same file as bench/web_bench.mjs's twentySteps(): four roles passing along 20
+// The same file as tools/bench/web_bench.mjs's twentySteps(): four roles passing along 20
 // steps, a fifth on the bench in every step.
 std::string twenty_steps() {
   const char* roles[] = {"taker", "wing", "pivot", "striker"};

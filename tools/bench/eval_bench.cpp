@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "setplay/eval/eval.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace {
 

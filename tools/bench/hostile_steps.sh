@@ -6,13 +6,13 @@
 # HostileInput). Linear means: twice the steps, about twice the time, and memory and
 # output that no longer grow with the square.
 #
-#   bash bench/hostile_steps.sh                       # this build
-#   BASELINE=/path/to/old/bin BASELINE_MAX=10000 bash bench/hostile_steps.sh
+#   bash tools/bench/hostile_steps.sh                       # this build
+#   BASELINE=/path/to/old/bin BASELINE_MAX=10000 bash tools/bench/hostile_steps.sh
 #
 # BASELINE is a bin/ folder holding an older setplay (and its setplay-serve), measured in the
 # same run up to BASELINE_MAX steps (the old check needed 5 GB at 20k steps).
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 bin=${BUILD_DIR:-build}/bin
 sizes=${SIZES:-5000 10000 20000 40000}
 baseline=${BASELINE:-}

@@ -1,4 +1,4 @@
-// preview_sim/ speed: whole previews against real time, and raw world steps with 22
+// libs/preview/ speed: whole previews against real time, and raw world steps with 22
 // players and a ball. Figures, not tests.
 //
 //   build/bin/preview_bench
@@ -11,9 +11,9 @@
 #include <sstream>
 #include <string>
 
-#include "preview_sim/preview.hpp"
-#include "../preview_sim/src/world.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/preview/preview.hpp"
+#include "../../libs/preview/src/world.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace {
 using namespace setplay;

@@ -1,6 +1,6 @@
 // The terminal editor's budgets (issue 8): a key press to an updated screen within 16 ms
 // for a 20-step setplay, start-up to the first screen within 100 ms. In-process, on the
-// same Editor the terminal runs, with the files in memory; bench/tui_terminal.sh measures
+// same Editor the terminal runs, with the files in memory; tools/bench/tui_terminal.sh measures
 // the whole program in tmux (start-up, and the CPU share of the preview at x1). The
 // formation editor's mouse drag: one motion (the strategy edit from the drag's base text,
 // the decode, render, diff) against an arrow key moving the same home.
@@ -9,10 +9,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "setplay/edit.hpp"
-#include "tui/editor.hpp"
-#include "tui/formation_editor.hpp"
-#include "memory_host.hpp"  // tui/tests: the tests' in-memory Host
+#include "setplay/core/edit.hpp"
+#include "setplay/tui/editor.hpp"
+#include "setplay/tui/formation_editor.hpp"
+#include "memory_host.hpp"  // programs/tui/tests: the tests' in-memory Host
 
 namespace {
 

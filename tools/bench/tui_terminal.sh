@@ -3,7 +3,7 @@
 # screen (<= 100 ms, median of 10 starts, including tmux's own latency) and the CPU share
 # of the preview playing at x1 (<= 5 % of a core), from /proc/PID/stat.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 bin=build/bin/setplay
 command -v tmux >/dev/null || { echo "tmux missing: skipped"; exit 0; }
 socket="setplay-tui-bench-$$"

@@ -1,5 +1,5 @@
 // Web benchmark (prints figures; not a test). Needs a built `setplay` and its web bundle:
-//   node bench/web_bench.mjs [--setplay build/bin/setplay] [--web build/share/setplay/web] [--drag-only]
+//   node tools/bench/web_bench.mjs [--setplay build/bin/setplay] [--web build/share/setplay/web] [--drag-only]
 // Measures, all against loopback:
 //  1. drag-to-text latency in Chromium on a 20-step setplay (pointermove -> new text in
 //     the store), target <= 16 ms: a placed player and a player dragged from the bench,
@@ -17,7 +17,7 @@ import { join, dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const here = dirname(fileURLToPath(import.meta.url));
-const repo = resolve(here, '..');
+const repo = resolve(here, '..', '..');
 const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
 process.env.SETPLAY_BIN = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
 process.env.SETPLAY_WEB = resolve(arg('web', join(repo, 'build', 'share', 'setplay', 'web')));
@@ -25,7 +25,7 @@ if (!existsSync(process.env.SETPLAY_BIN) || !existsSync(join(process.env.SETPLAY
   console.error('web_bench: needs build/bin/setplay and build/share/setplay/web (run make)');
   process.exit(1);
 }
-const { startServer, launchBrowser } = await import(join(repo, 'web', 'tests', 'browser', 'harness.mjs'));
+const { startServer, launchBrowser } = await import(join(repo, 'programs', 'web', 'tests', 'browser', 'harness.mjs'));
 
 const quantile = (sorted, q) => sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))];
 const summary = (values) => {

@@ -1,5 +1,5 @@
 // Cold open of the editor (prints figures; not a test), run by `make bench`:
-//   node bench/web_open_bench.mjs [--setplay build/bin/setplay] [--web build/share/setplay/web] [--runs 5]
+//   node tools/bench/web_open_bench.mjs [--setplay build/bin/setplay] [--web build/share/setplay/web] [--runs 5]
 //                                 [--baseline OLD/bin/setplay]
 // A fresh Chromium profile (empty cache) opens the page on loopback until the editor is
 // ready with the first file parsed. Two servers in the same run: one with the bundler's
@@ -12,7 +12,7 @@ import { join, dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const here = dirname(fileURLToPath(import.meta.url));
-const repo = resolve(here, '..');
+const repo = resolve(here, '..', '..');
 const arg = (name, fallback) => { const i = process.argv.indexOf('--' + name); return i > 0 ? process.argv[i + 1] : fallback; };
 process.env.SETPLAY_BIN = resolve(arg('setplay', join(repo, 'build', 'bin', 'setplay')));
 const webDir = resolve(arg('web', join(repo, 'build', 'share', 'setplay', 'web')));
@@ -21,7 +21,7 @@ if (!existsSync(process.env.SETPLAY_BIN) || !existsSync(join(webDir, 'app.js')))
   console.error('web_open_bench: needs build/bin/setplay and build/share/setplay/web (run make)');
   process.exit(1);
 }
-const { startServer, launchBrowser } = await import(join(repo, 'web', 'tests', 'browser', 'harness.mjs'));
+const { startServer, launchBrowser } = await import(join(repo, 'programs', 'web', 'tests', 'browser', 'harness.mjs'));
 
 const library = mkdtempSync(join(tmpdir(), 'setplay-open-'));
 for (const f of readdirSync(join(repo, 'setplays')).filter((n) => /\.(setplay|json)$/.test(n))) cpSync(join(repo, 'setplays', f), join(library, f));

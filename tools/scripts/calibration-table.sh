@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
 # The preview beside rcssserver for every calibration situation (docs/calibration.md):
-# runs the preview's eval with the trials and seed of eval/calibration/rcss_rates.json and
+# runs the preview's eval with the trials and seed of libs/eval/calibration/rcss_rates.json and
 # prints the Markdown table of the docs, the real figures read from the data.
-#   scripts/calibration-table.sh [SETPLAY_BIN]   (default build/bin/setplay)
+#   tools/scripts/calibration-table.sh [SETPLAY_BIN]   (default build/bin/setplay)
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 setplay="${1:-build/bin/setplay}"
 [ -x "$setplay" ] || { echo "calibration-table.sh: $setplay: not built (make build)" >&2; exit 1; }
 python3 - "$setplay" <<'PY'
 import collections, json, subprocess, sys
 setplay = sys.argv[1]
-data = json.load(open("eval/calibration/rcss_rates.json"))
+data = json.load(open("libs/eval/calibration/rcss_rates.json"))
 real = {s["name"]: s["real"] for s in data["situations"]}
 def causes(play):
     c = collections.Counter()
@@ -24,7 +24,7 @@ def rate(p):
     return f'{p["finished"]}/{p["trials"]} ({100*p["successRate"]:.1f} %, {100*lo:.1f}–{100*hi:.1f})'
 print("| situation | preview (95 % interval) | rcssserver (95 % interval) | difference | preview's most common failure | rcssserver's | target met |")
 print("|---|---|---|---|---|---|---|")
-for s in json.load(open("eval/calibration/situations.json"))["situations"]:
+for s in json.load(open("libs/eval/calibration/situations.json"))["situations"]:
     r = real.get(s["name"])
     if r is None:
         print(f'| {s["name"]} | | not recorded | | | | |'); continue

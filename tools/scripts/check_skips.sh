@@ -2,9 +2,9 @@
 # Fails when the last ctest run of a build folder reports a skipped test that is not on
 # tests/allowed_skips.txt. A skip on a condition of our own making hides a failure
 # (docs/testing.md, "Skips"); only skips that depend on the machine may stand, each
-# listed with its reason. Usage: scripts/check_skips.sh BUILD_DIR
+# listed with its reason. Usage: tools/scripts/check_skips.sh BUILD_DIR
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 log="${1:?usage: check_skips.sh BUILD_DIR}/Testing/Temporary/LastTest.log"
 [ -f "$log" ] || { echo "check_skips: no test log at $log (run ctest first)" >&2; exit 1; }
 allowed=tests/allowed_skips.txt

@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
 # Regenerates the fuzz targets' seed corpora (tests/fuzz/corpus/<target>/) from the
 # library and the test fixtures. Crash inputs kept as regression seeds (crash-*, named so)
-# are left alone. Usage: scripts/fuzz-seeds.sh PATH/TO/setplay
+# are left alone. Usage: tools/scripts/fuzz-seeds.sh PATH/TO/setplay
 set -euo pipefail
-cd "$(dirname "$0")/.."
-setplay_bin=${1:?usage: scripts/fuzz-seeds.sh PATH/TO/setplay}
+cd "$(dirname "$0")/../.."
+setplay_bin=${1:?usage: tools/scripts/fuzz-seeds.sh PATH/TO/setplay}
 corpus=tests/fuzz/corpus
 mkdir -p $corpus/{text,json,scenario,preview}
 find $corpus -type f ! -name 'crash-*' -delete
 
-texts=(setplays/*.setplay tests/fixtures/*.setplay cli/tests/fixtures/*.setplay)
+texts=(setplays/*.setplay tests/fixtures/*.setplay programs/cli/tests/fixtures/*.setplay)
 for f in "${texts[@]}"; do
   name=$(echo "${f%.setplay}" | tr / _)
   cp "$f" "$corpus/text/$name.setplay"

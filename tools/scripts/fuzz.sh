@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Runs each libFuzzer target (built by `make fuzz` in $FUZZ_DIR) on one core, from its
 # committed seeds, for FUZZ_SECONDS each (and at most FUZZ_RUNS executions when set), then
-# prints executions, exec/s and seconds per target. Exit 1 if any target found a defect;
+# prints executions, libs/exec/s and seconds per target. Exit 1 if any target found a defect;
 # the input is left in $FUZZ_DIR/artifacts/<target>/ (see docs/testing.md).
 set -uo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 FUZZ_DIR=${FUZZ_DIR:-build-fuzz}
 FUZZ_SECONDS=${FUZZ_SECONDS:-60}
 FUZZ_RUNS=${FUZZ_RUNS:-}
@@ -23,7 +23,7 @@ for t in "${targets[@]}"; do
   [ -n "$FUZZ_RUNS" ] && args+=(-runs="$FUZZ_RUNS")
   echo "fuzz: $t for ${FUZZ_SECONDS}s${FUZZ_RUNS:+ or $FUZZ_RUNS runs} (log: $log)"
   # New inputs go to the work corpus; the committed seeds are only read. CPU seconds are
-  # kept beside wall seconds: on a shared machine exec/s says more about the neighbours.
+  # kept beside wall seconds: on a shared machine libs/exec/s says more about the neighbours.
   TIMEFORMAT='%R %U %S'
   times=$( { time "$bin" "${args[@]}" "$work" tests/fuzz/corpus/$t > "$log" 2>&1; } 2>&1 )
   rc=$?
@@ -38,6 +38,6 @@ for t in "${targets[@]}"; do
   summary+=("$(printf '%-9s %12s %9s %9s %9s %11s  %s' "$t" "${execs:-?}" "${rate:-?}" "$seconds" "$cpu" \
                 "$per_cpu" "$result")")
 done
-printf '%-9s %12s %9s %9s %9s %11s  %s\n' target executions exec/s seconds cpu-sec exec/cpu-s result
+printf '%-9s %12s %9s %9s %9s %11s  %s\n' target executions libs/exec/s seconds cpu-sec libs/exec/cpu-s result
 printf '%s\n' "${summary[@]}"
 exit $failed

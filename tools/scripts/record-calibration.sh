@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Re-records the real success rates the preview is calibrated against (docs/calibration.md):
-# every situation of eval/calibration/situations.json in real rcssserver trials against
-# helios-base, written to eval/calibration/rcss_rates.json with the command and the
+# every situation of libs/eval/calibration/situations.json in real rcssserver trials against
+# helios-base, written to libs/eval/calibration/rcss_rates.json with the command and the
 # rcssserver, librcsc and helios-base commits that produced it.
-#   scripts/record-calibration.sh [--setplay BIN] [--trials N] [--jobs J] [--only NAME] [--out FILE] [--resume]
+#   tools/scripts/record-calibration.sh [--setplay BIN] [--trials N] [--jobs J] [--only NAME] [--out FILE] [--resume]
 #                                 [--places] [--places-repeat N]
 # Default: build-rcss/bin/setplay (make test-rcss builds it), the manifest's trials, 2 jobs.
-# First it measures where helios-base stands (preview_sim/data/helios_places.json, about a
+# First it measures where helios-base stands (libs/preview/data/helios_places.json, about a
 # minute, with setplay-measure-helios-places beside BIN); --places does only that, and
 # --places-repeat N walks the grid N times each way and averages (one measure is noisy).
 # --only re-records one situation and keeps the others' figures. About 40 real trials a
@@ -14,14 +14,14 @@
 # situation's result is kept in build-rcss/calibration/ as it is done; --resume skips those
 # (an interrupted run goes on where it stopped).
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 setplay=build-rcss/bin/setplay
 trials=""
 jobs=2
 only=""
 resume=false
-out=eval/calibration/rcss_rates.json
-manifest=eval/calibration/situations.json
+out=libs/eval/calibration/rcss_rates.json
+manifest=libs/eval/calibration/situations.json
 places_only=false
 places_repeat=1
 usage() { sed -n 2,15p "$0" | sed 's/^# \{0,1\}//'; }
@@ -42,7 +42,7 @@ done
 [ -x "$setplay" ] || { echo "record-calibration.sh: $setplay: not built (run make test-rcss, or give --setplay)" >&2; exit 1; }
 prefix="${SETPLAY_RCSS_PREFIX:-$HOME/.cache/setplay-rcss}"
 for p in rcssserver librcsc helios-base; do
-  [ -f "$prefix/.stamp-$p" ] || { echo "record-calibration.sh: $prefix: no $p (run scripts/setup-rcss.sh)" >&2; exit 1; }
+  [ -f "$prefix/.stamp-$p" ] || { echo "record-calibration.sh: $prefix: no $p (run tools/scripts/setup-rcss.sh)" >&2; exit 1; }
 done
 stamps() {  # the JSON fields naming the stack: rcssserver, librcsc, heliosBase
   python3 - "$prefix" <<'PY'
@@ -55,7 +55,7 @@ print(json.dumps({"rcssserver": stamp("rcssserver"), "librcsc": stamp("librcsc")
 PY
 }
 # helios-base's places, unless resuming past them or recording one situation.
-places_out=preview_sim/data/helios_places.json
+places_out=libs/preview/data/helios_places.json
 if $places_only || { [ -z "$only" ] && ! $resume; }; then
   measure="$(dirname "$setplay")/setplay-measure-helios-places"
   [ -x "$measure" ] || { echo "record-calibration.sh: $measure: not built" >&2; exit 1; }
@@ -68,7 +68,7 @@ measured, out, stack, repeat = json.load(open(sys.argv[1])), sys.argv[2], json.l
 data = {
     "version": 1,
     "comment": "Where helios-base's players 1..11 (1 its goalie) stand for the ball held at each grid point, at our free kick (setPiece) and in play (playOn): [x index][y index][number - 1] = [x, y], null for a player at the ball. Measured in rcssserver (docs/calibration.md); re-record with the command below, do not edit by hand.",
-    "command": "scripts/record-calibration.sh --places" + ("" if repeat == "1" else " --places-repeat " + repeat),
+    "command": "tools/scripts/record-calibration.sh --places" + ("" if repeat == "1" else " --places-repeat " + repeat),
     "recorded": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
     "setplayCommit": subprocess.run(["git", "describe", "--always", "--dirty", "--abbrev=7"], capture_output=True, text=True).stdout.strip(),
     **stack, "grid": measured["grid"], "setPiece": measured["setPiece"], "playOn": measured["playOn"],
@@ -124,8 +124,8 @@ for s in json.load(open(manifest))["situations"]:
                        "trialsPerMinute": round(60 * play["trials"] / times[s["name"]], 1), "real": play})
 data = {
     "version": 1,
-    "comment": "Real success rates of eval/calibration/situations.json in rcssserver against helios-base (docs/calibration.md). Re-record with the command below; do not edit by hand.",
-    "command": "scripts/record-calibration.sh --trials %s --jobs %s" % (trials, jobs) + (" --only " + only if only else ""),
+    "comment": "Real success rates of libs/eval/calibration/situations.json in rcssserver against helios-base (docs/calibration.md). Re-record with the command below; do not edit by hand.",
+    "command": "tools/scripts/record-calibration.sh --trials %s --jobs %s" % (trials, jobs) + (" --only " + only if only else ""),
     "recorded": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
     "setplayCommit": commit,
     **stack,

@@ -16,7 +16,7 @@
 # Writes PREFIX/rcss.env (RCSS_PREFIX, HELIOS_SRC, HELIOS_BIN) for cmake and the tests.
 # Nothing is downloaded, apart from Debian packages that are missing (apt-get).
 set -euo pipefail
-root="$(cd "$(dirname "$0")/.." && pwd)"
+root="$(cd "$(dirname "$0")/../.." && pwd)"
 
 vendor="${SETPLAY_RCSS_VENDOR:-$root/../shared/vendor}"
 prefix="${SETPLAY_RCSS_PREFIX:-$HOME/.cache/setplay-rcss}"

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Installs what the build and the tests need, only when it is missing.
-# Debian packages through apt-get; npm packages from web/package-lock.json through `npm ci`.
+# Debian packages through apt-get; npm packages from programs/web/package-lock.json through `npm ci`.
 # `--fuzz` (from `make fuzz`) adds clang and its runtimes for libFuzzer; `make test` and
 # `make test-asan` (g++'s own ASan/UBSan) need neither.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 
 fuzz=false
 for arg in "$@"; do
@@ -20,7 +20,7 @@ debian_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libncurses-dev tmux
   nodejs npm chromium
-  time  # GNU time: peak memory and whole-process timings in `make bench` (bench/check_process.sh)
+  time  # GNU time: peak memory and whole-process timings in `make bench` (tools/bench/check_process.sh)
 )
 # clang-14 only recommends libclang-rt-14-dev, which holds libFuzzer and the sanitizer
 # runtimes; --no-install-recommends would leave it out, so it is named here.
@@ -44,9 +44,9 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-if [ -f web/package-lock.json ]; then
-  stamp=web/node_modules/.setup-stamp
-  if [ ! -f "$stamp" ] || [ web/package-lock.json -nt "$stamp" ]; then
+if [ -f programs/web/package-lock.json ]; then
+  stamp=programs/web/node_modules/.setup-stamp
+  if [ ! -f "$stamp" ] || [ programs/web/package-lock.json -nt "$stamp" ]; then
     echo "setup: installing npm packages (npm ci)"
     (cd web && npm ci --no-audit --no-fund --loglevel=error)
     touch "$stamp"

@@ -3,16 +3,16 @@
 # this machine. Installs Debian's slurm-wlm and munge when missing, starts a private
 # single-node Slurm (munged with a generated key, slurmctld and slurmd with a generated
 # slurm.conf, all in a temporary folder, in a network namespace of their own with only
-# loopback), submits deploy/slurm/eval-array.sbatch as a 4-task array of the thesis corner
-# and deploy/slurm/eval-merge.sbatch after it (afterok), and checks that the merged JSON is
-# byte for byte a single run's. Then it reads deploy/k8s/*.yaml and runs their pods' shell
+# loopback), submits tools/deploy/slurm/eval-array.sbatch as a 4-task array of the thesis corner
+# and tools/deploy/slurm/eval-merge.sbatch after it (afterok), and checks that the merged JSON is
+# byte for byte a single run's. Then it reads tools/deploy/k8s/*.yaml and runs their pods' shell
 # lines as processes, which must give the same bytes. The daemons are stopped and the
 # folder removed on every exit. Not part of `make test`: it installs packages, runs as root.
 #
 # Environment: SETPLAY (default build/bin/setplay), TRIALS (2000), SHARDS (4),
 # TIMEOUT seconds for the jobs (300), KEEP=1 keeps the temporary folder.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 repo=$PWD
 
 SETPLAY=$(realpath -m "${SETPLAY:-build/bin/setplay}")
@@ -29,7 +29,7 @@ fail() { echo "test-slurm: FAIL: $*" >&2; exit 1; }
 [ "$(id -u)" -eq 0 ] || fail "run as root: slurmd starts the jobs as the submitting user and needs root"
 
 # --- packages --------------------------------------------------------------------------
-packages=(slurm-wlm munge python3-yaml)  # python3-yaml reads deploy/k8s
+packages=(slurm-wlm munge python3-yaml)  # python3-yaml reads tools/deploy/k8s
 missing=()
 for pkg in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed' || missing+=("$pkg")
@@ -169,12 +169,12 @@ out=$tmp/out
 export SETPLAY PLAY SCENARIO TRIALS OUT_DIR=$out
 cd "$repo"   # the jobs run in the submission folder, so the file names in the JSON match
 array=$(sbatch --parsable --array=0-$((SHARDS - 1)) --output="$tmp/job/eval-%A_%a.out" \
-  deploy/slurm/eval-array.sbatch)
+  tools/deploy/slurm/eval-array.sbatch)
 say "submitted array job $array (tasks 0-$((SHARDS - 1)), $TRIALS trials of $PLAY)"
 started=$(date +%s.%N)
 merge_rc=0
 timeout "$TIMEOUT" sbatch --parsable --wait --dependency=afterok:"$array" \
-  --output="$tmp/job/merge-%j.out" deploy/slurm/eval-merge.sbatch >"$tmp/merge.id" || merge_rc=$?
+  --output="$tmp/job/merge-%j.out" tools/deploy/slurm/eval-merge.sbatch >"$tmp/merge.id" || merge_rc=$?
 elapsed=$(python3 -c "import time; print(f'{time.time() - $started:.1f}')")
 merge_job=$(head -n 1 "$tmp/merge.id" 2>/dev/null || true)
 
@@ -215,7 +215,7 @@ PY
 k8s=$tmp/k8s
 mkdir -p "$k8s/bin" "$k8s/out"
 ln -s "$SETPLAY" "$k8s/bin/setplay"
-python3 - "$repo/deploy/k8s" "$k8s" <<'PY' || fail "deploy/k8s: the job files are not as expected"
+python3 - "$repo/tools/deploy/k8s" "$k8s" <<'PY' || fail "tools/deploy/k8s: the job files are not as expected"
 import json, os, sys
 import yaml  # python3-yaml
 folder, work = sys.argv[1], sys.argv[2]

@@ -3,7 +3,7 @@
 // Places come from the editor's geometry (each participant at its region's centre, or
 // where an earlier step put it), so what these rules see is what the field view draws.
 #include "agent_checks.hpp"
-#include "setplay/diagnostic_codes.hpp"
+#include "setplay/core/diagnostic_codes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,7 @@
 #include "check_stream.hpp"
 #include "finding_text.hpp"
 #include "model_walk.hpp"
-#include "setplay/resolve.hpp"
+#include "setplay/core/resolve.hpp"
 #include "text_rules.hpp"
 
 namespace setplay::detail {

@@ -1,4 +1,4 @@
-// Private to core/: the FC Portugal agent's rules K-Q (docs/language.md, "What the FC
+// Private to libs/core/: the FC Portugal agent's rules K-Q (docs/language.md, "What the FC
 // Portugal agent does in a match"). The library loads these constructs, but in a real
 // rcssserver match they kill the agent or make it play otherwise than the file means.
 // Which of them are reported without a target is the target table's word
@@ -7,7 +7,7 @@
 
 #include <optional>
 
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay::detail {
 

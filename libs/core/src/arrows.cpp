@@ -1,4 +1,4 @@
-#include "setplay/arrows.hpp"
+#include "setplay/core/arrows.hpp"
 
 #include <array>
 

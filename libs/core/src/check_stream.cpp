@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "check_stream.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay {
 namespace {

@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay {
 

@@ -1,5 +1,5 @@
-#include "setplay/diagnostics.hpp"
-#include "setplay/diagnostic_codes.hpp"
+#include "setplay/core/diagnostics.hpp"
+#include "setplay/core/diagnostic_codes.hpp"
 
 #include <algorithm>
 #include <charconv>

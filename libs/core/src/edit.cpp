@@ -1,16 +1,16 @@
-// The edit engine (setplay/edit.hpp): each command changes a copy of one setplay; the
+// The edit engine (setplay/core/edit.hpp): each command changes a copy of one setplay; the
 // splicer (edit_splice.hpp) writes the difference as the smallest reprinted nodes; the
 // result is checked by parsing it back before anyone sees it. This file holds the entry
 // points, the commands' addressing and dispatch, and the patch's assembly; the commands
 // themselves are in the files edit_command.hpp lists.
-#include "setplay/edit.hpp"
+#include "setplay/core/edit.hpp"
 
 #include <algorithm>
 
 #include "edit_command.hpp"
 #include "edit_splice.hpp"
 #include "printer_fragment.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 #include "text_rules.hpp"
 
 namespace setplay::edit {

@@ -1,4 +1,4 @@
-// Private to core/: what the edit engine's command files share. Each command is one
+// Private to libs/core/: what the edit engine's command files share. Each command is one
 // run() overload that changes a copy of the setplay or fails; edit.cpp dispatches to
 // them and turns the changed copy into a patch. The overloads live by what they change:
 // edit_geometry.cpp (positions, region handles, the mirror), edit_steps.cpp (steps and
@@ -11,8 +11,8 @@
 #include <string>
 #include <variant>
 
-#include "setplay/edit.hpp"
-#include "setplay/model.hpp"
+#include "setplay/core/edit.hpp"
+#include "setplay/core/model.hpp"
 #include "setplay/support/result.hpp"
 #include "text_rules.hpp"
 

@@ -1,4 +1,4 @@
-// The edit commands whose value is a node (setplay/edit.hpp): a condition, a directive
+// The edit commands whose value is a node (setplay/core/edit.hpp): a condition, a directive
 // or an action, given as a fragment of text or in structured form and read as the parser
 // reads it; and ReplaceNode, a node of any kind put where one begins at a byte offset.
 #include <string>
@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "edit_command.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay::edit::detail {
 

@@ -1,4 +1,4 @@
-// The edit commands that move things on the field (setplay/edit.hpp): a participant's
+// The edit commands that move things on the field (setplay/core/edit.hpp): a participant's
 // position (placed, shifted, nudged), a region's drag handles, and the mirror left <->
 // right. What they write is tidied, so that the text reads as a person would type it.
 #include <algorithm>

@@ -1,11 +1,11 @@
-// The edit commands on who takes part (setplay/edit.hpp): a step's participants (added
+// The edit commands on who takes part (setplay/core/edit.hpp): a step's participants (added
 // and removed; moving one is edit_geometry.cpp's), its lead player, and a role renamed in
 // every reference to it.
 #include <algorithm>
 #include <cmath>
 
 #include "edit_command.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay::edit::detail {
 namespace {

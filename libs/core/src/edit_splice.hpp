@@ -1,4 +1,4 @@
-// Private to core/: turns "this setplay became that one" into the smallest splices of
+// Private to libs/core/: turns "this setplay became that one" into the smallest splices of
 // its text. Both trees are compared node by node (equality ignores spans); where only
 // child nodes differ the comparison descends, and where a node's own fields differ that
 // node is reprinted by the printer over its span, re-indented to its place. One element
@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "setplay/model.hpp"
+#include "setplay/core/model.hpp"
 #include "setplay/support/text_patch.hpp"
 
 namespace setplay::edit_detail {

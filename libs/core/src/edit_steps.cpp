@@ -1,4 +1,4 @@
-// The edit commands on a setplay's steps and their transitions (setplay/edit.hpp): a
+// The edit commands on a setplay's steps and their transitions (setplay/core/edit.hpp): a
 // step's numbers, adding one (with the context defaults of the step it follows),
 // removing and renumbering them; adding, removing, moving and retargeting a transition.
 // Every nextStep follows its step's id wherever the id changes or goes.

@@ -1,11 +1,11 @@
-// Private to core/: how findings name things, shared by the validator and the agent's
+// Private to libs/core/: how findings name things, shared by the validator and the agent's
 // rules (agent_checks.cpp), so that both bound a name alike (issue 23) and say the same.
 #pragma once
 
 #include <string>
 #include <string_view>
 
-#include "setplay/model.hpp"
+#include "setplay/core/model.hpp"
 #include "text_rules.hpp"
 
 namespace setplay::finding_text {

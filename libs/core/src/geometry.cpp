@@ -1,4 +1,4 @@
-#include "setplay/geometry.hpp"
+#include "setplay/core/geometry.hpp"
 
 #include <cmath>
 

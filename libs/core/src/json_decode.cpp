@@ -1,6 +1,6 @@
 // The JSON form of the model (docs/json.md), read back: decoding is strict and names the
 // JSON path of the first bad field (json_encode.cpp writes it).
-#include "setplay/json.hpp"
+#include "setplay/core/json.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -15,7 +15,7 @@
 #include <string_view>
 #include <variant>
 
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 #include "setplay/support/json_pointer.hpp"
 #include "text_rules.hpp"
 

@@ -2,7 +2,7 @@
 // field. Variants get an explicit tag ("point": "xy") and enums are strings, so the form
 // stays readable and stable when the C++ enums change. json_decode.cpp reads it back,
 // json_text.cpp reads JSON text within a depth bound.
-#include "setplay/json.hpp"
+#include "setplay/core/json.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -17,7 +17,7 @@
 #include <string_view>
 #include <variant>
 
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 #include "text_rules.hpp"
 
 namespace setplay {

@@ -1,6 +1,6 @@
-// JSON text read within a depth bound (setplay/json.hpp, parse_json_text): the inputs of
+// JSON text read within a depth bound (setplay/core/json.hpp, parse_json_text): the inputs of
 // the CLI and the server, before json_decode.cpp reads the model from them.
-#include "setplay/json.hpp"
+#include "setplay/core/json.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -15,7 +15,7 @@
 #include <string_view>
 #include <variant>
 
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 #include "setplay/support/json_pointer.hpp"
 #include "text_rules.hpp"
 

@@ -1,4 +1,4 @@
-// Private to core/: visits every player reference below a node, wherever the grammar
+// Private to libs/core/: visits every player reference below a node, wherever the grammar
 // allows one (lists, points of players, regions built from such points, sub-actions
 // and sub-conditions). One walk, so that the printer's prefix-role rule and the
 // validator's step-0 rule see the same references.
@@ -6,7 +6,7 @@
 
 #include <variant>
 
-#include "setplay/model.hpp"
+#include "setplay/core/model.hpp"
 #include "text_rules.hpp"
 
 namespace setplay::walk {

@@ -6,10 +6,10 @@
 #include <string>
 
 #include "parser_builder.hpp"
-#include "setplay/diagnostic_codes.hpp"
+#include "setplay/core/diagnostic_codes.hpp"
 #include "parser_lexer.hpp"
 #include "check_stream.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay {
 

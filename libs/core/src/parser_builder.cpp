@@ -3,7 +3,7 @@
 // any order. An error throws SyntaxError after it is recorded, and the nearest recovery
 // point (a setplay or step field, a step, a setplay) skips to the next boundary.
 #include "parser_builder.hpp"
-#include "setplay/diagnostic_codes.hpp"
+#include "setplay/core/diagnostic_codes.hpp"
 
 #include <algorithm>
 #include <array>
@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 #include "text_rules.hpp"
 
 namespace setplay::parser {

@@ -1,11 +1,11 @@
-// Private to core/: the model builder, a recursive descent over the X3 token batches.
+// Private to libs/core/: the model builder, a recursive descent over the X3 token batches.
 #pragma once
 
 #include <string_view>
 
 #include "check_stream.hpp"
 #include "parser_lexer.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay::parser {
 

@@ -3,9 +3,9 @@
 // iterators from raw[] in a semantic action, so the grammar allocates nothing but the
 // token vector, which every batch reuses.
 #include "parser_lexer.hpp"
-#include "setplay/diagnostic_codes.hpp"
+#include "setplay/core/diagnostic_codes.hpp"
 
-#include "setplay/text_bytes.hpp"
+#include "setplay/core/text_bytes.hpp"
 
 #include <boost/spirit/home/x3.hpp>
 

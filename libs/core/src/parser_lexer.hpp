@@ -1,4 +1,4 @@
-// Private to core/: the token level of the parser. A Spirit X3 grammar cuts the text
+// Private to libs/core/: the token level of the parser. A Spirit X3 grammar cuts the text
 // into flat tokens (byte offsets only, no strings), a batch of whole top-level forms at a
 // time; the model builder walks each batch before the next is cut.
 #pragma once
@@ -8,9 +8,9 @@
 #include <string_view>
 #include <vector>
 
-#include "setplay/diagnostics.hpp"
-#include "setplay/model.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/diagnostics.hpp"
+#include "setplay/core/model.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay::parser {
 

@@ -1,6 +1,6 @@
 // reads_back: the printer's promise parse(print(x)) == x, checked on the real document
 // before a command writes the text anywhere.
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay {
 Document without_comments(Document document) {

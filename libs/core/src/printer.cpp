@@ -13,7 +13,7 @@
 #include <string_view>
 #include <variant>
 
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 #include "model_walk.hpp"
 #include "printer_fragment.hpp"
 #include "text_rules.hpp"

@@ -1,11 +1,11 @@
-// Private to core/: fragment prints for the edit engine. A fragment knows its setplay:
+// Private to libs/core/: fragment prints for the edit engine. A fragment knows its setplay:
 // where some role name is a prefix of another, the old library needs every role written
 // `(playerRole :roleName X)`, spliced text included (print() of a lone node cannot know).
 #pragma once
 
 #include <string>
 
-#include "setplay/model.hpp"
+#include "setplay/core/model.hpp"
 
 namespace setplay::fragment {
 

@@ -5,7 +5,7 @@
 
 #include "model_walk.hpp"
 #include "check_stream.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay {
 

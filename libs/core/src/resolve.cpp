@@ -1,7 +1,7 @@
 // Points and regions in metres (docs/preview.md, "Regions"). One resolver serves both
 // modes: the lenient one (the executor, the preview) puts a default where something is
 // unknown, the strict one (render, the editor's field) says "unknown" there instead.
-#include "setplay/resolve.hpp"
+#include "setplay/core/resolve.hpp"
 
 #include <algorithm>
 #include <map>

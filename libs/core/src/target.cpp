@@ -7,9 +7,9 @@
 #include <string>
 
 #include "agent_checks.hpp"
-#include "setplay/diagnostic_codes.hpp"
+#include "setplay/core/diagnostic_codes.hpp"
 #include "finding_text.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay {
 namespace {

@@ -1,4 +1,4 @@
-// Private to core/: the lexical rules that the parser, the printer and the JSON decoder
+// Private to libs/core/: the lexical rules that the parser, the printer and the JSON decoder
 // must agree on, written once so that what one accepts the others write and read back.
 #pragma once
 

@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "agent_checks.hpp"
-#include "setplay/diagnostic_codes.hpp"
+#include "setplay/core/diagnostic_codes.hpp"
 #include "check_stream.hpp"
 #include "finding_text.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 #include "model_walk.hpp"
 #include "text_rules.hpp"
 #include "validator_suggest.hpp"

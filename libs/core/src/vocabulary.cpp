@@ -1,7 +1,7 @@
 // The tables behind vocabulary.hpp. Each vocabulary is written once, here; the region
 // geometry of a profile is computed from its own dimensions so that rcss2d and msl
 // never drift apart. docs/profiles.md describes every region and the convention.
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 #include "text_rules.hpp"
 
 #include <algorithm>
@@ -439,7 +439,7 @@ std::vector<FieldProfile> build_profiles() {
   rcss.ball_radius = 0.085;
   rcss.kickable_distance = 0.7;
   rcss.max_pass_distance = 35;
-  // As our helios-base player kicks (agents/helios): 0.6, 1.0 and 1.5 m a cycle.
+  // As our helios-base player kicks (programs/helios_player): 0.6, 1.0 and 1.5 m a cycle.
   rcss.pass_arrival_slow = 6.0;
   rcss.pass_arrival_normal = 10.0;
   rcss.pass_arrival_fast = 15.0;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <string>
 
-#include "setplay/edit.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/edit.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay {
 namespace {

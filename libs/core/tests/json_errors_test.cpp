@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "setplay/json.hpp"
+#include "setplay/core/json.hpp"
 
 namespace setplay {
 namespace {

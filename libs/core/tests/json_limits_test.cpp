@@ -7,8 +7,8 @@
 #include <limits>
 #include <string>
 
-#include "setplay/json.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/json.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay {
 namespace {

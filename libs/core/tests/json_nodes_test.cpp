@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "printer_build_helpers.hpp"
-#include "setplay/json.hpp"
+#include "setplay/core/json.hpp"
 
 namespace setplay {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "repository_files.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay {
 namespace {

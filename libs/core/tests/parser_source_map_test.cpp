@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay {
 namespace {

@@ -1,12 +1,12 @@
 // Small constructors for model nodes, so that printer and JSON tests read like the text
-// they expect. Header-only; included by core/tests/printer_*_test.cpp and json_*_test.cpp.
+// they expect. Header-only; included by libs/core/tests/printer_*_test.cpp and json_*_test.cpp.
 #pragma once
 
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "setplay/model.hpp"
+#include "setplay/core/model.hpp"
 
 namespace setplay::build {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "printer_build_helpers.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay {
 namespace {

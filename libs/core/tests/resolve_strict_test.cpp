@@ -5,8 +5,8 @@
 #include <map>
 #include <string>
 
-#include "setplay/resolve.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/resolve.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay {
 namespace {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "fcportugal_scan.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay {
 namespace {

@@ -2,7 +2,7 @@
 // marked retired): docs/diagnostics.md and the validator cannot drift apart.
 #include <gtest/gtest.h>
 
-#include "setplay/diagnostic_codes.hpp"
+#include "setplay/core/diagnostic_codes.hpp"
 
 #include <fstream>
 #include <regex>
@@ -33,17 +33,17 @@ const std::regex kHeading(R"(\n### ([EW][23][0-9][0-9]) )");
 const std::regex kRetired(R"(\n### ([EW][23][0-9][0-9]) [^\n]*retired)");
 
 std::set<std::string> emitted_codes() {
-  std::set<std::string> codes = matches(read("core/src/validator.cpp"), kCodeLiteral);
-  codes.merge(matches(read("core/src/target.cpp"), kCodeLiteral));
-  codes.merge(matches(read("core/src/agent_checks.cpp"), kCodeLiteral));
+  std::set<std::string> codes = matches(read("libs/core/src/validator.cpp"), kCodeLiteral);
+  codes.merge(matches(read("libs/core/src/target.cpp"), kCodeLiteral));
+  codes.merge(matches(read("libs/core/src/agent_checks.cpp"), kCodeLiteral));
   return codes;
 }
 
 TEST(DiagnosticDocs, EveryEmittedCodeIsDocumentedAndTested) {
   const std::set<std::string> emitted = emitted_codes();
   const std::set<std::string> documented = matches(read("docs/diagnostics.md"), kHeading);
-  std::set<std::string> tested = matches(read("core/tests/validator_model_test.cpp"), kCodeLiteral);
-  tested.merge(matches(read("core/tests/target_fcportugal_test.cpp"), kCodeLiteral));
+  std::set<std::string> tested = matches(read("libs/core/tests/validator_model_test.cpp"), kCodeLiteral);
+  tested.merge(matches(read("libs/core/tests/target_fcportugal_test.cpp"), kCodeLiteral));
   ASSERT_GT(emitted.size(), 30u);
   for (const std::string& code : emitted) {
     EXPECT_TRUE(documented.count(code)) << code << " has no `### " << code << "` in docs/diagnostics.md";
@@ -60,7 +60,7 @@ TEST(DiagnosticDocs, EveryDocumentedCodeIsEmittedOrRetired) {
         << code << " is documented but never emitted; mark it retired, never reuse it";
 }
 
-// The code table (setplay/diagnostic_codes.hpp) and the docs agree row for row: each
+// The code table (setplay/core/diagnostic_codes.hpp) and the docs agree row for row: each
 // row is the heading `### CODE — title` (retired ones say so), each heading a row, and
 // the letter is the severity.
 TEST(DiagnosticDocs, TheCodeTableIsTheDocsHeadings) {

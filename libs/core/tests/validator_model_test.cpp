@@ -7,7 +7,7 @@
 #include <functional>
 #include <string>
 
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay {
 namespace {

@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "hostile_text.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay {
 namespace {

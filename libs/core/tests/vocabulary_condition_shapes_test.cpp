@@ -8,9 +8,9 @@
 #include <set>
 #include <string>
 
-#include "setplay/json.hpp"
-#include "setplay/setplay.hpp"
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/json.hpp"
+#include "setplay/core/setplay.hpp"
+#include "setplay/core/vocabulary.hpp"
 
 namespace setplay {
 namespace {

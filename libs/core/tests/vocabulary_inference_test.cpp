@@ -7,7 +7,7 @@
 #include <regex>
 #include <sstream>
 
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay {
 namespace {

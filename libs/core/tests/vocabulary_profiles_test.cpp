@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 
 namespace setplay {
 namespace {

@@ -6,7 +6,7 @@
 #include <set>
 #include <string>
 
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 
 namespace setplay {
 namespace {

@@ -1,11 +1,11 @@
 // A PlaceContext that knows only the field and the ball: points that name players or
-// parameters resolve to the ball (eval/ places things before any player moves).
+// parameters resolve to the ball (libs/eval/ places things before any player moves).
 #pragma once
 
 #include <optional>
 #include <string_view>
 
-#include "setplay/resolve.hpp"
+#include "setplay/core/resolve.hpp"
 
 namespace setplay::eval {
 

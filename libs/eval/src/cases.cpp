@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "setplay/geometry.hpp"
+#include "setplay/core/geometry.hpp"
 
 namespace setplay::eval {
 namespace {

@@ -8,7 +8,7 @@
 #include <mutex>
 #include <thread>
 
-#include "setplay/edit.hpp"
+#include "setplay/core/edit.hpp"
 #include "setplay/eval/select.hpp"
 #include "setplay/support/random.hpp"
 

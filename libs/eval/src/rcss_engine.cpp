@@ -25,7 +25,7 @@
 #include "sexpr.hpp"
 #include "setplay/eval/rcss.hpp"
 #include "setplay/eval/variations.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay::eval::rcss {
 namespace fs = std::filesystem;
@@ -478,7 +478,7 @@ Result<Stack> find_stack(const fs::path& player) {
   std::ifstream in(env_file);
   if (!in)
     return Failure{"--engine rcssserver: " + env_file.string() +
-                       " not found: run scripts/setup-rcss.sh (or set SETPLAY_RCSS_PREFIX to its prefix)",
+                       " not found: run tools/scripts/setup-rcss.sh (or set SETPLAY_RCSS_PREFIX to its prefix)",
                    env_file.string()};
   std::map<std::string, std::string> vars;
   std::string line;
@@ -491,7 +491,7 @@ Result<Stack> find_stack(const fs::path& player) {
   stack.player = player;
   for (const fs::path& p : {stack.server, stack.opponent})
     if (access(p.c_str(), X_OK) != 0)
-      return Failure{"--engine rcssserver: " + p.string() + " is missing: run scripts/setup-rcss.sh", p.string()};
+      return Failure{"--engine rcssserver: " + p.string() + " is missing: run tools/scripts/setup-rcss.sh", p.string()};
   if (!stack.player.empty() && access(stack.player.c_str(), X_OK) != 0)
     return Failure{"--engine rcssserver: " + stack.player.string() +
                        " is missing: this build has no librcsc (configure with -DSETPLAY_WITH_RCSS=ON "

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <utility>
 
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 
 namespace setplay::eval::rcss {
 

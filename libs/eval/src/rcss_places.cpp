@@ -1,7 +1,7 @@
 // Where helios-base puts its players for a ball at each point of a grid, measured in one
 // rcssserver with helios-base's eleven alone on the field and the trainer holding the ball
 // (docs/calibration.md, "helios-base's places"). The preview's helios opponents stand
-// where these say (preview_sim/data/helios_places.json).
+// where these say (libs/preview/data/helios_places.json).
 #include <signal.h>
 
 #include <algorithm>

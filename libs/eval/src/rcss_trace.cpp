@@ -8,7 +8,7 @@
 
 #include "setplay/eval/eval.hpp"
 #include "setplay/support/files.hpp"
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 #include "rcss_modes.hpp"
 #include "sexpr.hpp"
 

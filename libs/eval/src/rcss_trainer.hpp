@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 
 namespace setplay::eval::rcss {
 

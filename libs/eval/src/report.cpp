@@ -69,7 +69,7 @@ class Reader {
   Failure& failure_;
 };
 
-// The measures' integer sums (preview_sim/measures.hpp); the percentages follow from them.
+// The measures' integer sums (setplay/preview/measures.hpp); the percentages follow from them.
 json measures_to_json(const preview::Measures& m) {
   json states = json::object();
   for (const auto& [state, roles] : m.role_cycles_by_state) states[state] = roles;

@@ -5,8 +5,8 @@
 
 #include "ball_only_places.hpp"
 #include "setplay/exec/executor.hpp"
-#include "setplay/geometry.hpp"
-#include "setplay/resolve.hpp"
+#include "setplay/core/geometry.hpp"
+#include "setplay/core/resolve.hpp"
 
 namespace setplay::eval {
 namespace {

@@ -6,9 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include "ball_only_places.hpp"
-#include "setplay/json.hpp"
+#include "setplay/core/json.hpp"
 #include "setplay/support/random.hpp"
-#include "setplay/resolve.hpp"
+#include "setplay/core/resolve.hpp"
 #include "setplay/support/json_pointer.hpp"
 
 namespace setplay::eval {

@@ -1,5 +1,5 @@
 // The preview against rcssserver (docs/calibration.md): every situation of
-// eval/calibration/situations.json, run in the preview with the trials and seed of the
+// libs/eval/calibration/situations.json, run in the preview with the trials and seed of the
 // real ones in rcss_rates.json, must come within 10 percentage points of the real success
 // rate and fail most often for the same cause whenever the real trials failed often enough
 // (10 % of them) for a most common cause to mean something. A situation the calibration has
@@ -13,8 +13,8 @@
 #include <sstream>
 
 #include "setplay/eval/eval.hpp"
-#include "setplay/json.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/json.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay::eval {
 namespace {
@@ -54,15 +54,15 @@ constexpr double kTargetPoints = 10;         // the calibration's target
 constexpr double kCauseShareOfTrials = 0.1;  // below it, no most common cause to compare
 
 TEST(Calibration, ThePreviewIsWithinTenPointsOfRcssserverInEverySituation) {
-  const auto manifest = nlohmann::json::parse(read(source_dir / "eval/calibration/situations.json"));
-  const auto data = nlohmann::json::parse(read(source_dir / "eval/calibration/rcss_rates.json"));
+  const auto manifest = nlohmann::json::parse(read(source_dir / "libs/eval/calibration/situations.json"));
+  const auto data = nlohmann::json::parse(read(source_dir / "libs/eval/calibration/rcss_rates.json"));
   ASSERT_EQ(data.at("version"), 1);
   std::map<std::string, nlohmann::json> real;
   for (const auto& s : data.at("situations")) real[s.at("name").get<std::string>()] = s;
   for (const auto& situation : manifest.at("situations")) {
     const std::string name = situation.at("name");
     SCOPED_TRACE(name);
-    ASSERT_TRUE(real.count(name)) << "no real figures: run scripts/record-calibration.sh --only " << name;
+    ASSERT_TRUE(real.count(name)) << "no real figures: run tools/scripts/record-calibration.sh --only " << name;
     const nlohmann::json& measured = real[name].at("real");
     ASSERT_EQ(real[name].at("scenario"), situation.at("scenario")) << "recorded under another scenario";
     const ParseResult parsed = parse(read(source_dir / situation.at("setplay").get<std::string>()));
@@ -112,11 +112,11 @@ TEST(Calibration, ThePreviewIsWithinTenPointsOfRcssserverInEverySituation) {
 
 // The data says where it came from, so that a reader can run it again.
 TEST(Calibration, TheRealFiguresNameTheirCommandAndTheStackTheyRanOn) {
-  const auto data = nlohmann::json::parse(read(source_dir / "eval/calibration/rcss_rates.json"));
-  EXPECT_NE(data.at("command").get<std::string>().find("scripts/record-calibration.sh"), std::string::npos);
+  const auto data = nlohmann::json::parse(read(source_dir / "libs/eval/calibration/rcss_rates.json"));
+  EXPECT_NE(data.at("command").get<std::string>().find("tools/scripts/record-calibration.sh"), std::string::npos);
   for (const char* key : {"rcssserver", "librcsc", "heliosBase", "setplayCommit", "recorded"})
     EXPECT_FALSE(data.at(key).get<std::string>().empty()) << key;
-  EXPECT_TRUE(fs::exists(source_dir / "scripts/record-calibration.sh"));
+  EXPECT_TRUE(fs::exists(source_dir / "tools/scripts/record-calibration.sh"));
   for (const auto& s : data.at("situations")) {
     EXPECT_GE(s.at("real").at("trials").get<std::uint64_t>(), 200u) << s.at("name");
     EXPECT_GT(s.at("trialsPerMinute").get<double>(), 0) << s.at("name");

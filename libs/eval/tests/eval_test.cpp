@@ -8,8 +8,8 @@
 #include "setplay/eval/cases.hpp"
 #include "setplay/eval/eval.hpp"
 #include "setplay/eval/select.hpp"
-#include "setplay/json.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/json.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay::eval {
 namespace {
@@ -171,7 +171,7 @@ TEST(Evaluate, APlayThatNeverWorksGivesZeroOfN) {
 // docs/calibration.md): the second pass is cut out or never made.
 TEST(Evaluate, TheCornerAgainstDefendersInTheSecondLaneWorksLessOften) {
   const Loaded open = load("thesis_corner.setplay", "thesis_corner.scenario.json");
-  const Loaded blocked = load("thesis_corner.setplay", "../eval/calibration/situations/thesis_corner.lane.scenario.json");
+  const Loaded blocked = load("thesis_corner.setplay", "../libs/eval/calibration/situations/thesis_corner.lane.scenario.json");
   EvalOptions options;
   options.trials = 40;
   const auto a = evaluate({case_of(open)}, options);
@@ -549,11 +549,11 @@ TEST(Selection, AStepZeroThatCannotBeJudgedWithoutPlayersIsNotTakenAsApplying) {
 
 // ---- under the FC Portugal agent's semantics: mirrored copies compete, the result names
 // its semantics (and the default's stays as it was), both side by side.
-// The 5dpo free kick as it was before issue 22 (preview_sim/tests/fixtures/README.md):
+// The 5dpo free kick as it was before issue 22 (libs/preview/tests/fixtures/README.md):
 // invertible, step 0 without a ball-position condition.
 struct Fivedpo {
   Fivedpo() {
-    const std::string dir = std::string(SETPLAY_SOURCE_DIR) + "/preview_sim/tests/fixtures/";
+    const std::string dir = std::string(SETPLAY_SOURCE_DIR) + "/libs/preview/tests/fixtures/";
     ParseResult parsed = parse(read(dir + "fivedpo_free_kick.setplay"));
     EXPECT_FALSE(has_errors(parsed.diagnostics));
     document = std::move(parsed.document);

@@ -1,6 +1,6 @@
 // A real trial's game log and logs as the preview's trace (rcss_trace.hpp). The logs
 // here are written by hand in rcssserver's text form (version 6); the real ones, from a
-// real rcssserver, are read by agents/helios/tests (make test-rcss).
+// real rcssserver, are read by programs/helios_player/tests (make test-rcss).
 #include "setplay/eval/rcss_trace.hpp"
 
 #include <fstream>

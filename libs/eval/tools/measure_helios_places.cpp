@@ -1,8 +1,8 @@
 // setplay-measure-helios-places: where helios-base's players stand for the ball at each
 // point of a grid, at our free kick and in play, measured in a real rcssserver
-// (docs/calibration.md, "helios-base's places"). scripts/record-calibration.sh --places
+// (docs/calibration.md, "helios-base's places"). tools/scripts/record-calibration.sh --places
 // runs it and adds the commits; the preview reads the result from
-// preview_sim/data/helios_places.json.
+// libs/preview/data/helios_places.json.
 //   setplay-measure-helios-places --out FILE [--x-step M] [--y-step M] [--repeat N]
 #include <cstdlib>
 #include <fstream>
@@ -18,7 +18,7 @@ namespace rcss = setplay::eval::rcss;
 namespace {
 int usage(int code) {
   (code ? std::cerr : std::cout) << "usage: setplay-measure-helios-places --out FILE [--x-step M] [--y-step M] [--repeat N]\n"
-                                    "  Measures helios-base's places in rcssserver (scripts/setup-rcss.sh builds it)\n"
+                                    "  Measures helios-base's places in rcssserver (tools/scripts/setup-rcss.sh builds it)\n"
                                     "  on a grid over the whole field: x every M m (7.5), y every M m (8.5); each\n"
                                     "  point walked to forwards and backwards N times (1), the places averaged.\n";
   return code;

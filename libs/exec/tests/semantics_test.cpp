@@ -1,4 +1,4 @@
-// The two semantics (exec/include/setplay/exec/semantics.hpp) on hand-built worlds: each
+// The two semantics (libs/exec/include/setplay/exec/semantics.hpp) on hand-built worlds: each
 // condition the FC Portugal agent judges otherwise, its staffing, who starts, and the
 // crash on a team mate's position the robot does not know (../shared/notes/rcss.md).
 #include <gtest/gtest.h>

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/preview.hpp"
 #include "setplay/support/random.hpp"
 
 namespace setplay::preview {

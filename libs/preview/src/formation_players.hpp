@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/preview.hpp"
 #include "setplay/support/random.hpp"
 #include "setplay/team/roles.hpp"
 #include "skills.hpp"

@@ -1,4 +1,4 @@
-// The plane geometry lives in core (setplay/geometry.hpp), shared with the executor.
+// The plane geometry lives in core (setplay/core/geometry.hpp), shared with the executor.
 #pragma once
 
-#include "setplay/geometry.hpp"
+#include "setplay/core/geometry.hpp"

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "setplay/geometry.hpp"
+#include "setplay/core/geometry.hpp"
 
 namespace setplay::preview {
 

@@ -1,4 +1,4 @@
-// Where helios-base puts its players, measured in rcssserver (preview_sim/data/
+// Where helios-base puts its players, measured in rcssserver (libs/preview/data/
 // helios_places.json, docs/calibration.md): for its player number and the ball, at our set
 // piece and in play. The preview's helios opponents go there.
 #pragma once
@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 
 namespace setplay::preview {
 

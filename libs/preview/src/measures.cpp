@@ -1,5 +1,5 @@
-// The coordination measures of a trace (preview_sim/measures.hpp, docs/formations.md).
-#include "preview_sim/measures.hpp"
+// The coordination measures of a trace (setplay/preview/measures.hpp, docs/formations.md).
+#include "setplay/preview/measures.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -11,7 +11,7 @@
 #include <cstdio>
 
 #include "setplay/team/roles.hpp"
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 
 namespace setplay::preview {
 namespace {

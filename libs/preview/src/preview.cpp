@@ -1,5 +1,5 @@
 // run_preview.
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/preview.hpp"
 
 #include "simulation.hpp"
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "geometry.hpp"
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 
 namespace setplay::preview {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <set>
 
-#include "setplay/json.hpp"
+#include "setplay/core/json.hpp"
 #include "json_line.hpp"
 #include "simulation.hpp"
 #include "setplay/support/json_pointer.hpp"
@@ -111,7 +111,7 @@ bool decode_fields(const nlohmann::json& j, Scenario& out, Failure& failure) {
   Decoder d(failure);
   Scenario s;
   if (!j.is_object()) return d.fail("", "expected a scenario object");
-  // `variations` belongs to setplay eval (eval/, docs/eval.md), which decodes it; a
+  // `variations` belongs to setplay eval (libs/eval/, docs/eval.md), which decodes it; a
   // single preview runs the scenario as written.
   if (!d.object(j, "", {"profile", "playMode", "ball", "ourPlayers", "opponents", "seed", "noise", "timeLimit",
                         "score", "parameters", "goalkeeper", "comms", "strategy", "variations"}))

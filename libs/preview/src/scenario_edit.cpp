@@ -1,8 +1,8 @@
-// Scenario-side edits (preview_sim/scenario_edit.hpp): the ball and the opponents of a
+// Scenario-side edits (setplay/preview/scenario_edit.hpp): the ball and the opponents of a
 // scenario's JSON text, changed by patching only their numbers. The text is first
 // decoded by parse_scenario (strict, bounded), so the span reader (setplay/support/json_spans.hpp) only ever reads
 // valid JSON; the result is decoded again and must be the scenario the command describes.
-#include "preview_sim/scenario_edit.hpp"
+#include "setplay/preview/scenario_edit.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "setplay/support/json_spans.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay::preview {
 

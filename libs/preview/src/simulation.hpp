@@ -2,7 +2,7 @@
 // executors of our robots (team_executors.hpp), the referee (referee.hpp), the skills
 // (skills.hpp, carried out by control.hpp) and the trace writer (trace_writer.hpp).
 // Public to the tests (they include src/), not to the rest of the project, which sees
-// preview_sim/preview.hpp only.
+// setplay/preview/preview.hpp only.
 #pragma once
 
 #include <cstdint>
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "formation_players.hpp"
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/preview.hpp"
 #include "referee.hpp"
 #include "skills.hpp"
 #include "team_executors.hpp"

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "geometry.hpp"
-#include "setplay/model.hpp"
+#include "setplay/core/model.hpp"
 
 namespace setplay::preview {
 

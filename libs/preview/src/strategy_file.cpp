@@ -4,7 +4,7 @@
 #include <mutex>
 
 #include "default_strategies.hpp"
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/preview.hpp"
 #include "setplay/support/files.hpp"
 
 namespace setplay::preview {

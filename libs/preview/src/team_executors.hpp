@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "channel.hpp"
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/preview.hpp"
 
 namespace setplay::preview {
 

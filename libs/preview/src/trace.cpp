@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "json_line.hpp"
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/preview.hpp"
 
 namespace setplay::preview {
 namespace {

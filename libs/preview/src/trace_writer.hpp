@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/preview.hpp"
 
 namespace setplay::preview {
 

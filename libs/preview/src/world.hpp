@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 
 class b2World;
 class b2Body;

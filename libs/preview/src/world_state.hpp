@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "geometry.hpp"
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/preview.hpp"
 #include "setplay/support/random.hpp"
 #include "setplay/exec/executor.hpp"
 #include "world.hpp"

@@ -24,8 +24,8 @@
 #include <string>
 #include <vector>
 
-#include "preview_sim/preview.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/preview/preview.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay::preview {
 namespace {
@@ -34,7 +34,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const fs::path library_dir = fs::path(SETPLAY_SOURCE_DIR) / "setplays";
-const fs::path golden_path = fs::path(SETPLAY_SOURCE_DIR) / "preview_sim/tests/golden/equivalence.jsonl";
+const fs::path golden_path = fs::path(SETPLAY_SOURCE_DIR) / "libs/preview/tests/golden/equivalence.jsonl";
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

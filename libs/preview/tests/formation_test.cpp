@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "formation_players.hpp"
-#include "preview_sim/measures.hpp"
+#include "setplay/preview/measures.hpp"
 #include "test_support.hpp"
 
 namespace setplay::preview {

@@ -1,6 +1,6 @@
 // Scenario-side edits: the exact patch on hand-laid-out texts, undo byte for byte, and
 // errors as values.
-#include "preview_sim/scenario_edit.hpp"
+#include "setplay/preview/scenario_edit.hpp"
 
 #include <gtest/gtest.h>
 

@@ -22,7 +22,7 @@ std::string read_text(const std::string& path) {
   return text.str();
 }
 std::string fixture(const std::string& name) {
-  return read_text(std::string(SETPLAY_SOURCE_DIR) + "/preview_sim/tests/fixtures/" + name);
+  return read_text(std::string(SETPLAY_SOURCE_DIR) + "/libs/preview/tests/fixtures/" + name);
 }
 
 PreviewOptions under(exec::SemanticsKind semantics) {

@@ -7,10 +7,10 @@
 #include <numbers>
 #include <set>
 
-#include "render/svg.hpp"
-#include "setplay/arrows.hpp"
-#include "setplay/resolve.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/render/svg.hpp"
+#include "setplay/core/arrows.hpp"
+#include "setplay/core/resolve.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay::render {
 namespace {
@@ -210,7 +210,7 @@ class StepLayout {
     figure_.arrows.push_back({kind, from, to, index});
   }
 
-  // Draws an action as core's arrow table says (setplay/arrows.hpp), the browser's too.
+  // Draws an action as core's arrow table says (setplay/core/arrows.hpp), the browser's too.
   void act(const Action& action, Vec2& cursor,
            const std::optional<Vec2>& ball_target, double still, std::size_t index, Board& after) {
     if (action.kind == ActionKind::seq) {

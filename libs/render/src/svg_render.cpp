@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/svg.hpp"
-#include "render/svg_writer.hpp"
+#include "setplay/render/svg.hpp"
+#include "setplay/render/svg_writer.hpp"
 
 namespace setplay::render {
 namespace {

@@ -1,4 +1,4 @@
-#include "render/svg_writer.hpp"
+#include "setplay/render/svg_writer.hpp"
 
 #include <cmath>
 #include <cstdio>

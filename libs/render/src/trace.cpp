@@ -1,9 +1,9 @@
 // Reads the preview engine's JSON Lines trace through the engine's own decoder
-// (preview_sim/preview.hpp): frames give the paths, the summary the outcome.
+// (setplay/preview/preview.hpp): frames give the paths, the summary the outcome.
 #include <variant>
 
-#include "preview_sim/preview.hpp"
-#include "render/svg.hpp"
+#include "setplay/preview/preview.hpp"
+#include "setplay/render/svg.hpp"
 
 namespace setplay::render {
 

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "render/svg.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/render/svg.hpp"
+#include "setplay/core/setplay.hpp"
 #include "xml_check.hpp"
 
 namespace setplay::render {

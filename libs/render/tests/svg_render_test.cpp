@@ -5,10 +5,10 @@
 #include <regex>
 #include <string>
 
-#include "setplay/arrows.hpp"
-#include "render/svg.hpp"
-#include "render/svg_writer.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/arrows.hpp"
+#include "setplay/render/svg.hpp"
+#include "setplay/render/svg_writer.hpp"
+#include "setplay/core/setplay.hpp"
 #include "xml_check.hpp"
 
 namespace setplay::render {
@@ -235,7 +235,7 @@ TEST(Layout, EveryMoveKindAndRegion) {
 }
 
 // Issue 26: the browser and the figures drew these five differently; both now read core's
-// arrow table (setplay/arrows.hpp, GET /api/profiles `actions[].arrow`).
+// arrow table (setplay/core/arrows.hpp, GET /api/profiles `actions[].arrow`).
 TEST(Layout, ClearOlineInterceptAndReceiveBallAreDrawnFromCoresArrowTable) {
   const auto setplay = parse_one(R"(
 (setplay :name arrows :id 3 :invertible false

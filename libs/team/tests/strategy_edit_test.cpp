@@ -123,7 +123,7 @@ TEST(StrategyEdit, UnknownAddressesAndBadTextsAreRefused) {
   EXPECT_NE(r.error().message.find("does not decode"), std::string::npos);
 }
 
-// The editors' grid: the browser's unit test (web/tests/unit/strategy.test.mjs, "a dragged
+// The editors' grid: the browser's unit test (programs/web/tests/unit/strategy.test.mjs, "a dragged
 // handle sends a value on the grid") checks its handleValue on the same values, and the
 // server's routes test each profile's export of it.
 TEST(FormationGrid, IsATenthOfAMetreUnderFiftyMetresElseHalfAMetreAndAttractionsTwentieths) {

@@ -10,7 +10,7 @@
 #include <iostream>
 #include <thread>
 
-#include "server/server.hpp"
+#include "setplay/server/server.hpp"
 
 namespace {
 

@@ -51,7 +51,7 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  static fs::path fixtures() { return fs::path(SETPLAY_SOURCE_DIR) / "cli" / "tests" / "fixtures"; }
+  static fs::path fixtures() { return fs::path(SETPLAY_SOURCE_DIR) / "programs" / "cli" / "tests" / "fixtures"; }
   fs::path file(const std::string& name) const { return dir_ / name; }
 
   // Runs `setplay ARGS` in the temp folder, with `input` on stdin.
@@ -699,9 +699,9 @@ TEST_F(Cli, RealTrialsWithoutTheStackSayWhatToRun) {
   const Outcome no_prefix_preview = run({"preview", corner, "--engine", "rcssserver", "--trial", "0"});
   ::unsetenv("SETPLAY_RCSS_PREFIX");
   EXPECT_EQ(no_prefix.exit_code, 1);
-  EXPECT_NE(no_prefix.err.find("rcss.env not found: run scripts/setup-rcss.sh"), std::string::npos) << no_prefix.err;
+  EXPECT_NE(no_prefix.err.find("rcss.env not found: run tools/scripts/setup-rcss.sh"), std::string::npos) << no_prefix.err;
   EXPECT_EQ(no_prefix_preview.exit_code, 1);
-  EXPECT_NE(no_prefix_preview.err.find("run scripts/setup-rcss.sh"), std::string::npos) << no_prefix_preview.err;
+  EXPECT_NE(no_prefix_preview.err.find("run tools/scripts/setup-rcss.sh"), std::string::npos) << no_prefix_preview.err;
   EXPECT_EQ(no_prefix.out, "");
   // The programs there, but this build has no player (it was built without librcsc).
   fs::create_directories(file("stack/bin"));
@@ -808,7 +808,7 @@ TEST_F(Cli, PreviewTrialIsEvalsTrialWithTheSameScenario) {
   // The corner with the second lane defended (a calibration situation), beside the file
   // as its own scenario: it loses the ball now and then.
   fs::copy_file(library("thesis_corner.setplay"), file("fk.setplay"));
-  fs::copy_file(std::string(SETPLAY_SOURCE_DIR) + "/eval/calibration/situations/thesis_corner.lane.scenario.json",
+  fs::copy_file(std::string(SETPLAY_SOURCE_DIR) + "/libs/eval/calibration/situations/thesis_corner.lane.scenario.json",
                 file("fk.scenario.json"));
   const Outcome eval = run({"eval", file("fk.setplay").string(), "--trials", "200"});
   ASSERT_EQ(eval.exit_code, 0) << eval.err;
@@ -877,7 +877,7 @@ std::vector<ConsoleCommand> readme_console_commands(const std::string& readme) {
 TEST_F(Cli, EveryReadmeConsoleBlockIsWhatTheProgramPrints) {
   const fs::path source(SETPLAY_SOURCE_DIR);
   const std::string readme = slurp(source / "README.md");
-  for (const char* folder : {"cli", "tests", "setplays", "docs", "examples"})
+  for (const char* folder : {"libs", "programs", "tools", "tests", "setplays", "docs", "examples"})
     fs::create_symlink(source / folder, dir_ / folder);
   fs::create_directories(dir_ / "build" / "bin");
   fs::create_symlink(fs::path(SETPLAY_BIN), dir_ / "build" / "bin" / "setplay");

@@ -15,8 +15,8 @@
 
 #include "on_air.hpp"
 #include "rcsc_view.hpp"
-#include "setplay/diagnostics.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/diagnostics.hpp"
+#include "setplay/core/setplay.hpp"
 #include "setplay/support/files.hpp"
 #include "skills.hpp"
 

@@ -16,7 +16,7 @@
 #include "sample_player.h"
 #include "setplay/eval/cases.hpp"
 #include "setplay/exec/executor.hpp"
-#include "setplay/model.hpp"
+#include "setplay/core/model.hpp"
 #include "skills.hpp"
 
 namespace setplay::helios {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "setplay/exec/world.hpp"
-#include "setplay/model.hpp"
+#include "setplay/core/model.hpp"
 
 namespace rcsc {
 class PlayerAgent;

@@ -20,7 +20,7 @@
 #include "setplay/eval/rcss.hpp"
 #include "setplay/eval/rcss_trace.hpp"
 #include "setplay/eval/variations.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay::eval::rcss {
 namespace {

@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-#include "server/server.hpp"
+#include "setplay/server/server.hpp"
 
 namespace {
 

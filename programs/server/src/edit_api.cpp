@@ -14,8 +14,8 @@
 #include "geometry_api.hpp"
 #include "language_api.hpp"
 #include "patch_json.hpp"
-#include "setplay/edit.hpp"
-#include "setplay/json.hpp"
+#include "setplay/core/edit.hpp"
+#include "setplay/core/json.hpp"
 
 namespace setplay::server {
 

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "setplay/edit.hpp"
+#include "setplay/core/edit.hpp"
 
 namespace setplay::server {
 

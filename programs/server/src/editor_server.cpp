@@ -9,7 +9,7 @@
 #include "connection_guard.hpp"
 #include "request_guard.hpp"
 #include "routes.hpp"
-#include "server/server.hpp"
+#include "setplay/server/server.hpp"
 
 namespace setplay::server {
 

@@ -12,10 +12,10 @@
 #include "strategy_api.hpp"
 #include "library_store.hpp"
 #include "setplay/eval/eval.hpp"
-#include "setplay/json.hpp"
-#include "setplay/json.hpp"
+#include "setplay/core/json.hpp"
+#include "setplay/core/json.hpp"
 #include "setplay/eval/variations.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay::server {
 

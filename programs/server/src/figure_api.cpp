@@ -2,7 +2,7 @@
 
 #include "api_error.hpp"
 #include "language_api.hpp"
-#include "render/svg.hpp"
+#include "setplay/render/svg.hpp"
 
 namespace setplay::server {
 

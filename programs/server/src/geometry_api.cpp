@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "api_error.hpp"
-#include "setplay/resolve.hpp"
+#include "setplay/core/resolve.hpp"
 
 namespace setplay::server {
 

@@ -1,4 +1,4 @@
-// The geometry the browser's field view draws, resolved by core (setplay/resolve.hpp) and
+// The geometry the browser's field view draws, resolved by core (setplay/core/resolve.hpp) and
 // sent with the parse and edit replies, so that the browser resolves nothing itself.
 #pragma once
 
@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay::server {
 

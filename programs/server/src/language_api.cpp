@@ -7,9 +7,9 @@
 
 #include "api_error.hpp"
 #include "geometry_api.hpp"
-#include "setplay/arrows.hpp"
-#include "setplay/edit.hpp"
-#include "setplay/json.hpp"
+#include "setplay/core/arrows.hpp"
+#include "setplay/core/edit.hpp"
+#include "setplay/core/json.hpp"
 #include "setplay/team/strategy_edit.hpp"
 #include "setplay/support/memory_budget.hpp"
 
@@ -133,7 +133,7 @@ json profile_json(const FieldProfile& profile) {
   for (const auto& alias : profile.aliases) {
     aliases.push_back({{"alias", alias.alias}, {"canonical", alias.canonical}});
   }
-  // The formation editors' grid (team/strategy_edit.hpp), which the browser's drags snap to.
+  // The formation editors' grid (libs/team/strategy_edit.hpp), which the browser's drags snap to.
   const team::FormationGrid grid = team::formation_grid(profile.length);
   return {{"name", profile.name},
           {"description", profile.description},
@@ -169,7 +169,7 @@ json build_profiles_json() {
                        {"shape", shape_name(action.shape)},
                        {"takesType", action.takes_type},
                        {"withBall", action.with_ball},
-                       // How every figure draws it (setplay/arrows.hpp): the page draws the same.
+                       // How every figure draws it (setplay/core/arrows.hpp): the page draws the same.
                        {"arrow", {{"style", arrow_style_name(arrow.style)}, {"to", arrow_to_name(arrow.to)}}}});
   }
   const auto condition_json = [](const ConditionShape& condition) {

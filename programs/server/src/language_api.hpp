@@ -8,7 +8,7 @@
 #include <string_view>
 
 #include "setplay/exec/semantics.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay::server {
 

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <optional>
 
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/preview.hpp"
 #include "setplay/eval/variations.hpp"
-#include "setplay/model.hpp"
+#include "setplay/core/model.hpp"
 
 namespace setplay::server {
 

@@ -8,10 +8,10 @@
 #include "api_error.hpp"
 #include "language_api.hpp"
 #include "strategy_api.hpp"
-#include "setplay/json.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/json.hpp"
+#include "setplay/core/setplay.hpp"
 
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/preview.hpp"
 #include "setplay/eval/eval.hpp"
 #include "setplay/eval/variations.hpp"
 

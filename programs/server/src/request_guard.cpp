@@ -1,6 +1,6 @@
 #include "request_guard.hpp"
 
-#include "server/server.hpp"
+#include "setplay/server/server.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "setplay/json.hpp"
+#include "setplay/core/json.hpp"
 
 namespace setplay::server {
 

@@ -12,15 +12,15 @@
 
 #include "api_error.hpp"
 #include "figure_api.hpp"
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/preview.hpp"
 #include "edit_api.hpp"
 #include "scenario_api.hpp"
 #include "strategy_api.hpp"
 #include "language_api.hpp"
 #include "request_guard.hpp"
-#include "setplay/diagnostic_codes.hpp"
-#include "setplay/diagnostics.hpp"
-#include "setplay/text_bytes.hpp"
+#include "setplay/core/diagnostic_codes.hpp"
+#include "setplay/core/diagnostics.hpp"
+#include "setplay/core/text_bytes.hpp"
 
 namespace setplay::server {
 

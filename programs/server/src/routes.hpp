@@ -10,7 +10,7 @@
 #include "preview_registry.hpp"
 #include "real_trial_api.hpp"
 #include "static_files.hpp"
-#include "server/server.hpp"
+#include "setplay/server/server.hpp"
 
 namespace httplib {
 class Server;

@@ -1,5 +1,5 @@
 // POST /api/scenario/edit (docs/api.md): decodes the command strictly and hands it to
-// preview_sim's scenario edits; the answer is the patch, its inverse and the new text.
+// preview's scenario edits; the answer is the patch, its inverse and the new text.
 #include "scenario_api.hpp"
 
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "api_error.hpp"
 #include "language_api.hpp"
 #include "patch_json.hpp"
-#include "preview_sim/scenario_edit.hpp"
+#include "setplay/preview/scenario_edit.hpp"
 
 namespace setplay::server {
 

@@ -1,6 +1,6 @@
 // POST /api/strategy/edit and POST /api/strategy/targets (docs/api.md): the command is
 // decoded strictly here and carried out by team (strategy_edit.hpp); targets and assignments are
-// team/'s functions, never recomputed by the browser.
+// libs/team/'s functions, never recomputed by the browser.
 #include "strategy_api.hpp"
 
 #include <cmath>
@@ -14,7 +14,7 @@
 #include "patch_json.hpp"
 #include "setplay/team/strategy_edit.hpp"
 #include "setplay/team/strategy.hpp"
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 
 namespace setplay::server {
 

@@ -1,12 +1,12 @@
 // The formation editor's routes (docs/api.md, "Strategy files"): POST /api/strategy/edit,
 // the strategy side of the edit engine over JSON, and POST /api/strategy/targets, the
-// positionings' targets and the coach's assignment for a ball position, from team/.
+// positionings' targets and the coach's assignment for a ball position, from libs/team/.
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <string_view>
 
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/preview.hpp"
 
 namespace setplay::server {
 

@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "server_fixture.hpp"
-#include "setplay/resolve.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/resolve.hpp"
+#include "setplay/core/setplay.hpp"
 
 namespace setplay::server::testing {
 namespace {

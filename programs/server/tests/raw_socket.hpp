@@ -1,6 +1,6 @@
 // Requests written by hand on a loopback socket: for clients that misbehave on purpose
 // (slow senders, slow readers, streams held open). Shared by the server's tests and
-// server/bench/security_bench.cpp.
+// programs/server/bench/security_bench.cpp.
 #pragma once
 
 #include <arpa/inet.h>

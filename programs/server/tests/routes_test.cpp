@@ -7,7 +7,7 @@
 
 #include "server_fixture.hpp"
 #include "setplay/team/strategy_edit.hpp"
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 
 namespace setplay::server::testing {
 namespace {
@@ -303,7 +303,7 @@ TEST_F(Routes, UnknownRoutesAre404JsonAndWrongMethods405) {
 }
 
 TEST_F(Routes, StaticFilesComeGzippedFromTheBundlersCopyAndFollowTheDisk) {
-  // The bundler's copy (web/build.mjs writes app.js.gz); its bytes are sent as they are.
+  // The bundler's copy (programs/web/build.mjs writes app.js.gz); its bytes are sent as they are.
   write_file(web_ / "src" / "app.js.gz", "GZIP-BYTES");
   auto c = client();
   c->set_decompress(false);  // the bytes as sent

@@ -105,7 +105,7 @@ TEST_F(Security, SecFetchSiteOtherThanSameOriginIsRefused) {
   EXPECT_FALSE(std::filesystem::exists(library_ / "pwned.setplay"));
 }
 
-// What the web editor sends (web/src/api.js: fetch with Content-Type: application/json).
+// What the web editor sends (programs/web/src/api.js: fetch with Content-Type: application/json).
 TEST_F(Security, TheEditorsOwnRequestsStillPass) {
   const httplib::Headers browser = {{"Origin", own_origin()}, {"Sec-Fetch-Site", "same-origin"}};
   auto created = post("/api/library", R"j({"name":"mine","text":"(setplay :name a)"})j", "application/json", browser);

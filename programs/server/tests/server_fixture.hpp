@@ -13,7 +13,7 @@
 #include <sstream>
 #include <string>
 
-#include "server/server.hpp"
+#include "setplay/server/server.hpp"
 
 namespace setplay::server::testing {
 

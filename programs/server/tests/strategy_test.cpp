@@ -1,6 +1,6 @@
 // The formation editor's routes: strategy files in the library, POST /api/strategy/edit
 // (one patch, the rest of the text byte for byte, refusals at the field) and
-// POST /api/strategy/targets (team/'s targets and priority assignment).
+// POST /api/strategy/targets (libs/team/'s targets and priority assignment).
 #include <algorithm>
 
 #include "library_store.hpp"

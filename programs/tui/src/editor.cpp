@@ -5,8 +5,8 @@
 #include <algorithm>
 
 #include "editor_parts.hpp"
-#include "tui/editor.hpp"
-#include "tui/formation_editor.hpp"
+#include "setplay/tui/editor.hpp"
+#include "setplay/tui/formation_editor.hpp"
 
 namespace setplay::tui {
 

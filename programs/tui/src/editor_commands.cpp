@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "editor_parts.hpp"
-#include "tui/editor.hpp"
+#include "setplay/tui/editor.hpp"
 
 namespace setplay::tui {
 

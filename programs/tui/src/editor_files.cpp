@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "editor_parts.hpp"
-#include "tui/editor.hpp"
+#include "setplay/tui/editor.hpp"
 
 namespace setplay::tui {
 namespace {

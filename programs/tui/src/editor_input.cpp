@@ -1,14 +1,14 @@
 // Keys and the mouse, mode by mode: the prompt, the confirmations, and the panes' keys
-// (tui/src/keys.cpp's table) to the editor's commands; a click selects a step or a
+// (programs/tui/src/keys.cpp's table) to the editor's commands; a click selects a step or a
 // participant, a drag moves it. The save conflict's and the library's keys are
 // editor_files.cpp's, the preview's editor_preview.cpp's.
 #include <algorithm>
 #include <cmath>
 
 #include "editor_parts.hpp"
-#include "tui/editor.hpp"
-#include "tui/formation_editor.hpp"
-#include "tui/keys.hpp"
+#include "setplay/tui/editor.hpp"
+#include "setplay/tui/formation_editor.hpp"
+#include "setplay/tui/keys.hpp"
 
 namespace setplay::tui {
 namespace {
@@ -134,7 +134,7 @@ void Editor::handle_normal(const Key& key) {
   }
   const Setplay* play = setplay();
   const std::uint32_t step_index = static_cast<std::uint32_t>(step_);
-  // Keys that work in every pane: tui/src/keys.cpp's table.
+  // Keys that work in every pane: programs/tui/src/keys.cpp's table.
   if (key.kind == KeyKind::character) {
     if (const auto action = action_for(KeyMode::panes, key.ch)) switch (*action) {
       case Action::quit: request_quit(); return;

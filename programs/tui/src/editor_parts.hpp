@@ -1,5 +1,5 @@
-// Private to tui/src: what the Editor's source files share. The class is one
-// (tui/editor.hpp); its members are defined by concern: editor.cpp (the buffer, the
+// Private to programs/tui/src: what the Editor's source files share. The class is one
+// (setplay/tui/editor.hpp); its members are defined by concern: editor.cpp (the buffer, the
 // selection, running edits), editor_commands.cpp (the inspector and the edits it and
 // the keys start), editor_input.cpp (keys and mouse, mode by mode), editor_files.cpp
 // (saving and its conflict, the file on disk, $EDITOR, the library), editor_preview.cpp
@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-#include "setplay/model.hpp"
+#include "setplay/core/model.hpp"
 
 namespace setplay::tui {
 

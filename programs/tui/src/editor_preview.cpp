@@ -5,11 +5,11 @@
 #include <cmath>
 #include <filesystem>
 
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/preview.hpp"
 #include "setplay/eval/eval.hpp"
-#include "tui/editor.hpp"
-#include "tui/formation_editor.hpp"
-#include "tui/keys.hpp"
+#include "setplay/tui/editor.hpp"
+#include "setplay/tui/formation_editor.hpp"
+#include "setplay/tui/keys.hpp"
 
 namespace setplay::tui {
 namespace {

@@ -1,4 +1,4 @@
-#include "tui/field_view.hpp"
+#include "setplay/tui/field_view.hpp"
 
 #include <algorithm>
 #include <cctype>

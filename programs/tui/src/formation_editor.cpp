@@ -1,12 +1,12 @@
-// The terminal's formation editor (tui/formation_editor.hpp).
-#include "tui/formation_editor.hpp"
+// The terminal's formation editor (setplay/tui/formation_editor.hpp).
+#include "setplay/tui/formation_editor.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "setplay/setplay.hpp"
-#include "tui/field_view.hpp"
+#include "setplay/core/setplay.hpp"
+#include "setplay/tui/field_view.hpp"
 
 namespace setplay::tui {
 
@@ -33,7 +33,7 @@ std::string pair_text(team::Vec v) {
 }
 
 // Keys and drags alike go to team's formation grid, the browser's too (handleValue,
-// web/src/strategy.js, reads it from GET /api/profiles).
+// programs/web/src/strategy.js, reads it from GET /api/profiles).
 using team::snap_to_grid;
 
 std::vector<Vec2> rectangle(const team::Rect& r) {

@@ -1,4 +1,4 @@
-#include "tui/grid.hpp"
+#include "setplay/tui/grid.hpp"
 
 #include <algorithm>
 

@@ -1,8 +1,8 @@
-#include "tui/keys.hpp"
+#include "setplay/tui/keys.hpp"
 
 #include <algorithm>
 
-#include "tui/editor.hpp"
+#include "setplay/tui/editor.hpp"
 
 namespace setplay::tui {
 namespace {
@@ -10,7 +10,7 @@ namespace {
 using enum Action;
 constexpr KeyMode P = KeyMode::panes, V = KeyMode::preview;
 
-// Names of shared actions are the browser's (web/src/keymap.js); the rest are ours.
+// Names of shared actions are the browser's (programs/web/src/keymap.js); the rest are ours.
 const KeyRow kRows[] = {
     {P, help, {U'?'}, "help", "?", "this sheet"},
     {P, quit, {U'q', ctrl('c')}, "quit", "q Ctrl-C", "quit (asks when there are unsaved changes)"},

@@ -1,4 +1,4 @@
-#include "tui/line_diff.hpp"
+#include "setplay/tui/line_diff.hpp"
 
 #include <algorithm>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "tui/preview_player.hpp"
+#include "setplay/tui/preview_player.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -4,10 +4,10 @@
 #include <cmath>
 
 #include "editor_parts.hpp"
-#include "tui/editor.hpp"
-#include "tui/formation_editor.hpp"
-#include "tui/keys.hpp"
-#include "tui/line_diff.hpp"
+#include "setplay/tui/editor.hpp"
+#include "setplay/tui/formation_editor.hpp"
+#include "setplay/tui/keys.hpp"
+#include "setplay/tui/line_diff.hpp"
 
 namespace setplay::tui {
 

@@ -18,8 +18,8 @@
 #include <new>
 #include <ostream>
 
-#include "tui/editor.hpp"
-#include "tui/tui.hpp"
+#include "setplay/tui/editor.hpp"
+#include "setplay/tui/tui.hpp"
 
 namespace setplay::tui {
 namespace {

@@ -7,7 +7,7 @@
 #include <map>
 #include <sstream>
 
-#include "tui/editor.hpp"
+#include "setplay/tui/editor.hpp"
 #include "memory_host.hpp"
 
 namespace setplay::tui {

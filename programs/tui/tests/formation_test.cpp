@@ -9,10 +9,10 @@
 #include <sstream>
 
 #include "setplay/team/strategy.hpp"
-#include "tui/editor.hpp"
-#include "tui/formation_editor.hpp"
+#include "setplay/tui/editor.hpp"
+#include "setplay/tui/formation_editor.hpp"
 #include "memory_host.hpp"
-#include "tui/patch_history.hpp"
+#include "setplay/tui/patch_history.hpp"
 
 namespace setplay::tui {
 namespace {

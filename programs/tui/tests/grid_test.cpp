@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "tui/field_view.hpp"
-#include "tui/grid.hpp"
+#include "setplay/tui/field_view.hpp"
+#include "setplay/tui/grid.hpp"
 
 namespace setplay::tui {
 namespace {
@@ -93,7 +93,7 @@ TEST(FieldView, RoleInitials) {
 }  // namespace
 }  // namespace setplay::tui
 
-#include "tui/line_diff.hpp"
+#include "setplay/tui/line_diff.hpp"
 
 namespace setplay::tui {
 namespace {

@@ -1,14 +1,14 @@
-// The terminal editor's key table (tui/src/keys.cpp): one action per key and mode, the
+// The terminal editor's key table (programs/tui/src/keys.cpp): one action per key and mode, the
 // `?` sheet docs/tui.md shows, the status-line hint written from it (issue 26). The keys
-// it shares with the browser are checked by web/tests/unit/keymap.test.mjs.
+// it shares with the browser are checked by programs/web/tests/unit/keymap.test.mjs.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <set>
 #include <sstream>
 
-#include "tui/editor.hpp"
-#include "tui/keys.hpp"
+#include "setplay/tui/editor.hpp"
+#include "setplay/tui/keys.hpp"
 
 namespace setplay::tui {
 namespace {

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "tui/editor.hpp"
+#include "setplay/tui/editor.hpp"
 
 namespace setplay::tui {
 

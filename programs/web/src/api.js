@@ -96,7 +96,7 @@ export function createApi({ fetch: fetchImpl = globalThis.fetch?.bind(globalThis
     // One formation-editor command (setHome, setRegionCorner, setAttraction, movePriority)
     // on a strategy file's text: {changed, patch, undo, text}; the patch is written in C++.
     editStrategy: (text, command) => request('POST', '/api/strategy/edit', { json: { text, command } }),
-    // team/'s targets of every positioning for `ball` ([x, y]) and the coach's assignment:
+    // libs/team/'s targets of every positioning for `ball` ([x, y]) and the coach's assignment:
     // {profile, formations, formation, positionings, targets, priority, robots}.
     strategyTargets: (text, ball, { formation, robots } = {}) => request('POST', '/api/strategy/targets', {
       json: { text, ball, ...(formation ? { formation } : {}), ...(robots ? { robots } : {}) },

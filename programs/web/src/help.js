@@ -1,4 +1,4 @@
-// The help overlay (`?`): every key of keymap.js's table, the one web/README.md lists.
+// The help overlay (`?`): every key of keymap.js's table, the one programs/web/README.md lists.
 import { h } from './dom.js';
 import { KEYS } from './keymap.js';
 import { setUi } from './store.js';

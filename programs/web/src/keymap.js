@@ -1,7 +1,7 @@
 // The browser editor's keys, one table (issue 26): main.js binds the rows with an
 // `action` from it, the `?` sheet lists every row, and tests/unit/keymap.test.mjs checks
-// web/README.md's table row for row and the keys shared with the terminal editor
-// (tui/src/keys.cpp). Rows without `action` are keys a pane handles itself (the field,
+// programs/web/README.md's table row for row and the keys shared with the terminal editor
+// (programs/tui/src/keys.cpp). Rows without `action` are keys a pane handles itself (the field,
 // the step graph, CodeMirror): listed, not bound here.
 // `bind`: what keyOf(event) gives for the keys, e.g. 'Ctrl+z', 'Ctrl+Shift+z', '['.
 export const KEYS = [
@@ -31,7 +31,7 @@ export const KEYS = [
 ];
 
 // The actions both editors have, and the key each one has in both (the terminal's table,
-// tui/src/keys.cpp, names the same actions; keymap.test.mjs compares them).
+// programs/tui/src/keys.cpp, names the same actions; keymap.test.mjs compares them).
 export const SHARED = {
   help: '?', undo: 'Ctrl+z', redo: 'Ctrl+y', save: 'Ctrl+s', previousStep: '[', nextStep: ']',
   focusField: 'f', focusInspector: 'i', focusProblems: 'j', focusText: 't',

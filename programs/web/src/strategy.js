@@ -2,7 +2,7 @@
 // DOM: every edit of a strategy file is a command to POST /api/strategy/edit, whose text
 // patch (written in C++, only the changed values) enters the store as one change, so
 // saving, conflicts and undo are those of any library file. The targets drawn for a ball
-// position come from POST /api/strategy/targets (team/), never from JavaScript.
+// position come from POST /api/strategy/targets (libs/team/), never from JavaScript.
 import { patchToChange, enqueue } from './commands.js';
 import { isStrategyName } from './api.js';
 import { setFormationView } from './store.js';

@@ -1,4 +1,4 @@
-// The yardstick of bench/check_process.sh: a whole process that reads a JSON file and
+// The yardstick of tools/bench/check_process.sh: a whole process that reads a JSON file and
 // builds nlohmann's DOM of it (not even our model), then exits. Exit 1 on bad JSON.
 #include <fstream>
 #include <iostream>

@@ -1,4 +1,4 @@
-// Writes the inputs of the whole-process benchmark (bench/check_process.sh) into a folder:
+// Writes the inputs of the whole-process benchmark (tools/bench/check_process.sh) into a folder:
 //   big.setplay   ~5 MB of generated setplays covering every construct (seed 2026)
 //   big.json      the JSON form of the same setplays, for the nlohmann yardstick
 //   many.setplay  1 M one-step setplays (~50 MB): the model's cost per node
@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "setplay/json.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/json.hpp"
+#include "setplay/core/setplay.hpp"
 #include "setplay_generator.hpp"
 
 namespace {

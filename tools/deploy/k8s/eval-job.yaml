@@ -3,9 +3,9 @@
 # /eval/out/part-K.json on the shared volume; eval-merge-job.yaml, applied once this Job
 # is complete, sums the parts into the single run's result:
 #
-#   kubectl apply -f deploy/k8s/eval-job.yaml
+#   kubectl apply -f tools/deploy/k8s/eval-job.yaml
 #   kubectl wait --for=condition=complete --timeout=1h job/setplay-eval-shards
-#   kubectl apply -f deploy/k8s/eval-merge-job.yaml
+#   kubectl apply -f tools/deploy/k8s/eval-merge-job.yaml
 #
 # The image must hold the setplay program (PATH) and the setplays to evaluate (under
 # /eval/plays here, or put them on the volume). SHARDS must equal `completions`;

@@ -7,8 +7,8 @@
 #
 #   export SETPLAY=/opt/setplay/bin/setplay PLAY=setplays/thesis_corner.setplay \
 #          SCENARIO=setplays/thesis_corner.scenario.json TRIALS=100000 OUT_DIR=$PWD/eval-out
-#   array=$(sbatch --parsable deploy/slurm/eval-array.sbatch)
-#   sbatch --dependency=afterok:$array deploy/slurm/eval-merge.sbatch
+#   array=$(sbatch --parsable tools/deploy/slurm/eval-array.sbatch)
+#   sbatch --dependency=afterok:$array tools/deploy/slurm/eval-merge.sbatch
 #
 # OUT_DIR must be on a file system every node sees. The array must be 0-(N-1) with step 1
 # (no `%` limit is needed, but `0-7%2` is fine): the shard count is the number of tasks.

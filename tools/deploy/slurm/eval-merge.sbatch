@@ -2,7 +2,7 @@
 # Sums the parts of eval-array.sbatch into the single run's result (docs/cluster.md).
 # Submit it after the array, so that it starts only when every shard succeeded:
 #
-#   sbatch --dependency=afterok:$array deploy/slurm/eval-merge.sbatch
+#   sbatch --dependency=afterok:$array tools/deploy/slurm/eval-merge.sbatch
 #
 # with the same SETPLAY and OUT_DIR in the environment. FORMAT picks json (the default,
 # byte for byte a single run's `--format json`), table or csv; RESULT the file written.

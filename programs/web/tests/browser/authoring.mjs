@@ -2,7 +2,7 @@
 // dialog with arrows drawn on the field and steps connected in the step graph, counted
 // user action by user action (the target is at most 12; it took 34 before), then
 // previewed to `finished`. Real mouse events, a move every 16 ms.
-// Usage: node web/tests/browser/authoring.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
+// Usage: node programs/web/tests/browser/authoring.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdtempSync, readFileSync, writeFileSync, rmSync, existsSync } from 'node:fs';

@@ -3,7 +3,7 @@
 // player dragged at 16 ms lost its role). After each drag the text must parse to the
 // expected node, only that node's text may differ, and one undo restores the text (the
 // scenario's text, for the ball and an opponent).
-// Usage: node web/tests/browser/drag.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
+// Usage: node programs/web/tests/browser/drag.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
 //          [--rates 16,30] [--repeats 3] [--only 'bench player']
 import test from 'node:test';
 import assert from 'node:assert/strict';

@@ -1,7 +1,7 @@
 // The Evaluate panel (issue 9): run an evaluation with a live progress bar, cancel one,
 // see the success rate, the outcome chart, the funnel and the heat map, and click a
 // failure cause to watch that trial in the preview player. Real mouse clicks. Usage:
-//   node web/tests/browser/eval.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
+//   node programs/web/tests/browser/eval.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdtempSync, mkdirSync, rmSync, cpSync, readdirSync } from 'node:fs';
@@ -20,7 +20,7 @@ test('the Evaluate panel', { timeout: 240000 }, async (t) => {
     if (/^(thesis_corner|fivedpo_free_kick)\.(setplay|scenario\.json|blocked\.scenario\.json)$/.test(name)) cpSync(join(repo, 'setplays', name), join(library, name));
   }
   // The free kick against a crowded box (a calibration situation): it fails now and then.
-  cpSync(join(repo, 'eval', 'calibration', 'situations', 'thesis_corner.lane.scenario.json'), join(library, 'thesis_corner.lane.scenario.json'));
+  cpSync(join(repo, 'libs', 'eval', 'calibration', 'situations', 'thesis_corner.lane.scenario.json'), join(library, 'thesis_corner.lane.scenario.json'));
   mkdirSync(artifacts, { recursive: true });
   const server = await startServer(library);
   const browser = await launchBrowser();

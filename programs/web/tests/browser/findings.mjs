@@ -1,7 +1,7 @@
 // What a new user tripped on in the browser (issue 26, part 4), each as it was seen:
 // arrow keys, a copy saved after a conflict, the server coming back, a strategy file open,
 // the Problems headline, the Evaluate panel's CLI twin and a link naming NAME.setplay.
-// Usage: node web/tests/browser/findings.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
+// Usage: node programs/web/tests/browser/findings.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdtempSync, readFileSync, writeFileSync, existsSync, rmSync, cpSync } from 'node:fs';

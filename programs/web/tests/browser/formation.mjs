@@ -1,9 +1,9 @@
 // The formation editor (issue 14): a strategy file opened from the library panel, a home,
 // two region corners and an attraction handle dragged with real mouse events (a move
 // every 16 ms), each changing only its numbers in the file and undone byte for byte; the
-// ball dragged with the targets following (checked against the server's team/ targets),
+// ball dragged with the targets following (checked against the server's libs/team/ targets),
 // the priority reordered, undo, save, and a change on disk never overwritten silently.
-// Usage: node web/tests/browser/formation.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
+// Usage: node programs/web/tests/browser/formation.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdtempSync, readFileSync, writeFileSync, rmSync } from 'node:fs';

@@ -1,4 +1,4 @@
-// Shared by the browser tests and bench/web_bench.mjs: start `setplay serve` on an
+// Shared by the browser tests and tools/bench/web_bench.mjs: start `setplay serve` on an
 // ephemeral loopback port, and launch Debian's Chromium through playwright-core.
 import { spawn } from 'node:child_process';
 import { existsSync, mkdtempSync, rmSync } from 'node:fs';
@@ -58,7 +58,7 @@ export async function centerOf(page, selector) {
   throw new Error(`${selector} is not drawn`);
 }
 
-// A browser test's paths: the repository, web/, the program and the bundle (from
+// A browser test's paths: the repository, programs/web/, the program and the bundle (from
 // --setplay and --web, else the build tree), set for startServer; `ready` is why the test
 // cannot run (null when it can).
 // A command-line option of the test: --NAME VALUE, else `fallback`.
@@ -70,12 +70,12 @@ export const arg = (name, fallback) => { const i = process.argv.indexOf('--' + n
 // binary or bundle is a failed build, never a skip).
 export function testPaths(testFile, { build = 'build' } = {}) {
   const webDir = resolve(dirname(testFile), '..', '..');
-  const repo = resolve(webDir, '..');
+  const repo = resolve(webDir, '..', '..');
   const setplayBin = resolve(arg('setplay', join(repo, build, 'bin', 'setplay')));
   const webRoot = resolve(arg('web', join(repo, build, 'share', 'setplay', 'web')));
   process.env.SETPLAY_BIN = setplayBin;
   process.env.SETPLAY_WEB = webRoot;
-  const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !existsSync(join(webRoot, 'app.js')) ? `no bundle in ${webRoot} (run node web/build.mjs)` : null;
+  const ready = !existsSync(setplayBin) ? `no setplay binary at ${setplayBin}` : !existsSync(join(webRoot, 'app.js')) ? `no bundle in ${webRoot} (run node programs/web/build.mjs)` : null;
   return { webDir, repo, setplayBin, webRoot, ready };
 }
 

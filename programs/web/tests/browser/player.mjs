@@ -3,7 +3,7 @@
 // the cycle it was decided in, the ball's trail, and a robot out of step with the lead
 // ringed in the other colour. The timeline is scrubbed with real mouse events, a move
 // every 16 ms. Usage:
-//   node web/tests/browser/player.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
+//   node programs/web/tests/browser/player.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdtempSync, readFileSync, writeFileSync, existsSync, rmSync, cpSync } from 'node:fs';

@@ -3,7 +3,7 @@
 // in a real rcssserver against helios-base, its .rcg turned into frames; the switch goes
 // back to the preview at the same cycle. Label rcss (make test-rcss): it needs the
 // player of a build with librcsc beside `setplay`. Usage:
-//   node web/tests/browser/real_trial.mjs --setplay build-rcss/bin/setplay --web build-rcss/share/setplay/web
+//   node programs/web/tests/browser/real_trial.mjs --setplay build-rcss/bin/setplay --web build-rcss/share/setplay/web
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdtempSync, rmSync, cpSync, readdirSync } from 'node:fs';
@@ -22,7 +22,7 @@ test('a real trial beside the preview of the same trial', { timeout: 240000 }, a
   }
   // The corner with its second lane defended (a calibration situation): the preview fails
   // it now and then, so the Evaluate panel has a failed trial to open.
-  cpSync(join(repo, 'eval', 'calibration', 'situations', 'thesis_corner.lane.scenario.json'), join(library, 'thesis_corner.lane.scenario.json'));
+  cpSync(join(repo, 'libs', 'eval', 'calibration', 'situations', 'thesis_corner.lane.scenario.json'), join(library, 'thesis_corner.lane.scenario.json'));
   const server = await startServer(library);
   const browser = await launchBrowser();
   const page = browser.context.pages()[0] || await browser.context.newPage();

@@ -1,6 +1,6 @@
 // Browser tests: `setplay serve` on a temporary copy of the fixtures, Debian's Chromium
 // driven by playwright-core. Usage:
-//   node web/tests/browser/run.mjs --setplay build/bin/setplay [--web build/share/setplay/web] [--artifacts DIR]
+//   node programs/web/tests/browser/run.mjs --setplay build/bin/setplay [--web build/share/setplay/web] [--artifacts DIR]
 // Screenshots of the main views go to the artifacts folder (default <repo>/build/test-artifacts).
 import test from 'node:test';
 import assert from 'node:assert/strict';

@@ -2,7 +2,7 @@
 // it works under its Content-Security-Policy, a page of another loopback origin cannot
 // frame it, the token in its address becomes an HttpOnly SameSite=Strict cookie and
 // leaves the address, and a file too large to save says so when it is opened. Usage:
-//   node web/tests/browser/security.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
+//   node programs/web/tests/browser/security.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { createServer } from 'node:http';

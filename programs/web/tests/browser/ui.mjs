@@ -1,6 +1,6 @@
 // Browser tests of issue 11's page-level fixes: smaller windows, the step graph, conflicts
 // that keep both versions, downloads and links, and a server that goes away. Usage:
-//   node web/tests/browser/ui.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
+//   node programs/web/tests/browser/ui.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdtempSync, readFileSync, writeFileSync, rmSync, cpSync } from 'node:fs';

@@ -5,7 +5,7 @@
 // they were at that point, byte for byte, and the field, the header and the preview's
 // request follow. Then a new edit after an undo drops the redo branch, and an undo
 // pressed right after two quick "+ Opponent" clicks removes the second.
-// Usage: node web/tests/browser/undo.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
+// Usage: node programs/web/tests/browser/undo.mjs --setplay build/bin/setplay [--web build/share/setplay/web]
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdtempSync, readFileSync, writeFileSync, rmSync, existsSync } from 'node:fs';

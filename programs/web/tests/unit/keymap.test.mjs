@@ -1,5 +1,5 @@
-// One key table (src/keymap.js): web/README.md's table row for row, the bindings, and the
-// actions shared with the terminal editor, whose table is tui/src/keys.cpp (issue 26).
+// One key table (src/keymap.js): programs/web/README.md's table row for row, the bindings, and the
+// actions shared with the terminal editor, whose table is programs/tui/src/keys.cpp (issue 26).
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
@@ -7,10 +7,10 @@ import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { KEYS, SHARED, BINDINGS, bindingOf, keyOf } from '../../src/keymap.js';
 
-const repo = join(dirname(fileURLToPath(import.meta.url)), '..', '..', '..');
+const repo = join(dirname(fileURLToPath(import.meta.url)), '..', '..', '..', '..');
 
-test('web/README.md lists the key table, row for row', () => {
-  const readme = readFileSync(join(repo, 'web', 'README.md'), 'utf8');
+test('programs/web/README.md lists the key table, row for row', () => {
+  const readme = readFileSync(join(repo, 'programs', 'web', 'README.md'), 'utf8');
   const section = readme.slice(readme.indexOf('## Keyboard shortcuts'));
   const rows = section.split('\n').filter((l) => l.startsWith('| ') && !l.startsWith('| keys |'))
     .map((l) => l.split(' | ').map((c) => c.replace(/^\| |\|$/g, '').replaceAll('`', '').trim()));
@@ -29,9 +29,9 @@ test('an event finds its binding, modifiers included', () => {
   assert.equal(new Set(all).size, all.length);
 });
 
-// The terminal's rows: {MODE, action, {KEYS}, "name", ...} in tui/src/keys.cpp.
+// The terminal's rows: {MODE, action, {KEYS}, "name", ...} in programs/tui/src/keys.cpp.
 function terminalKeys() {
-  const source = readFileSync(join(repo, 'tui', 'src', 'keys.cpp'), 'utf8');
+  const source = readFileSync(join(repo, 'programs', 'tui', 'src', 'keys.cpp'), 'utf8');
   const keys = new Map();
   for (const m of source.matchAll(/\{[PV], \w+, \{([^}]*)\}, "(\w+)"/g)) {
     const list = [...m[1].matchAll(/U'(.)'|ctrl\('(.)'\)/g)].map((k) => (k[2] ? 'Ctrl+' + k[2] : k[1]));

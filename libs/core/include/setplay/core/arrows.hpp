@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "setplay/model.hpp"
+#include "setplay/core/model.hpp"
 #include "setplay/support/enum_names.hpp"
 
 namespace setplay {

@@ -6,7 +6,7 @@
 
 #include <string_view>
 
-#include "setplay/diagnostics.hpp"
+#include "setplay/core/diagnostics.hpp"
 
 namespace setplay {
 
@@ -120,7 +120,7 @@ inline constexpr DiagnosticCode kDiagnosticCodes[] = {
 consteval const char* diagnostic_code(const char* code) {
   for (const DiagnosticCode& row : kDiagnosticCodes)
     if (std::string_view(row.code) == code && !row.retired) return row.code;
-  throw "not a code of kDiagnosticCodes (setplay/diagnostic_codes.hpp)";
+  throw "not a code of kDiagnosticCodes (setplay/core/diagnostic_codes.hpp)";
 }
 
 // The row of a code, or nullptr.

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "setplay/model.hpp"
+#include "setplay/core/model.hpp"
 
 namespace setplay {
 

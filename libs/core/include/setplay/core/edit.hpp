@@ -17,8 +17,8 @@
 #include <variant>
 #include <vector>
 
-#include "setplay/diagnostics.hpp"
-#include "setplay/model.hpp"
+#include "setplay/core/diagnostics.hpp"
+#include "setplay/core/model.hpp"
 #include "setplay/support/result.hpp"
 #include "setplay/support/text_patch.hpp"
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 
 namespace setplay {
 

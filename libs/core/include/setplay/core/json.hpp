@@ -7,8 +7,8 @@
 #include <string>
 #include <string_view>
 
-#include "setplay/diagnostics.hpp"
-#include "setplay/model.hpp"
+#include "setplay/core/diagnostics.hpp"
+#include "setplay/core/model.hpp"
 #include "setplay/support/result.hpp"
 
 namespace setplay {

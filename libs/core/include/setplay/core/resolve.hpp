@@ -10,9 +10,9 @@
 #include <string_view>
 #include <vector>
 
-#include "setplay/geometry.hpp"
-#include "setplay/model.hpp"
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/geometry.hpp"
+#include "setplay/core/model.hpp"
+#include "setplay/core/vocabulary.hpp"
 
 namespace setplay {
 

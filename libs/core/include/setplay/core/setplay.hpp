@@ -1,4 +1,4 @@
-// The public entry to core/: parse, validate, print, and the JSON form.
+// The public entry to libs/core/: parse, validate, print, and the JSON form.
 // A user of core needs these names and the model types, nothing else.
 #pragma once
 
@@ -10,10 +10,10 @@
 #include <string>
 #include <string_view>
 
-#include "setplay/diagnostics.hpp"
-#include "setplay/model.hpp"
+#include "setplay/core/diagnostics.hpp"
+#include "setplay/core/model.hpp"
 #include "setplay/support/enum_names.hpp"
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 #include "setplay/support/number_text.hpp"  // print_number
 
 namespace setplay {

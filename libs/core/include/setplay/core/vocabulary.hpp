@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "setplay/model.hpp"
+#include "setplay/core/model.hpp"
 #include "setplay/support/enum_names.hpp"
 
 namespace setplay {

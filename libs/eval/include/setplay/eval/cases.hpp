@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "setplay/support/result.hpp"
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 
 namespace setplay::eval {
 

@@ -16,10 +16,10 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "preview_sim/measures.hpp"
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/measures.hpp"
+#include "setplay/preview/preview.hpp"
 #include "setplay/eval/variations.hpp"
-#include "setplay/model.hpp"
+#include "setplay/core/model.hpp"
 
 namespace setplay::eval {
 

@@ -27,7 +27,7 @@ struct Stack {
 };
 
 // The programs, from SETPLAY_RCSS_PREFIX (else ~/.cache/setplay-rcss: what
-// scripts/setup-rcss.sh builds; its rcss.env), and our player at `player` (empty: none
+// tools/scripts/setup-rcss.sh builds; its rcss.env), and our player at `player` (empty: none
 // needed); a Failure saying what is missing and how to get it.
 Result<Stack> find_stack(const std::filesystem::path& player);
 

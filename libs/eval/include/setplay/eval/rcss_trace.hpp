@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/preview.hpp"
 #include "setplay/eval/rcss.hpp"
 #include "setplay/support/result.hpp"
 

@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/preview.hpp"
 #include "setplay/eval/cases.hpp"
-#include "setplay/model.hpp"
+#include "setplay/core/model.hpp"
 
 namespace setplay::eval {
 

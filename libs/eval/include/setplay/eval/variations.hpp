@@ -10,8 +10,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "preview_sim/preview.hpp"
-#include "setplay/model.hpp"
+#include "setplay/preview/preview.hpp"
+#include "setplay/core/model.hpp"
 #include "setplay/support/result.hpp"
 
 namespace setplay::eval {

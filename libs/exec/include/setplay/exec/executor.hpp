@@ -13,7 +13,7 @@
 #include "setplay/support/enum_names.hpp"
 #include "setplay/exec/semantics.hpp"
 #include "setplay/exec/world.hpp"
-#include "setplay/model.hpp"
+#include "setplay/core/model.hpp"
 #include "setplay/support/result.hpp"
 
 namespace setplay::exec {

@@ -2,7 +2,7 @@
 // (docs/preview.md, "Two semantics"). `thesis` is the Setplay thesis' reading (and
 // this library's since it began); `fcportugal` is the FC Portugal agent's, as measured
 // in real rcssserver matches (libsetplay inside FC Portugal's integration). The rows
-// hold functions and numbers; nothing else in exec/ asks which semantics it runs.
+// hold functions and numbers; nothing else in libs/exec/ asks which semantics it runs.
 #pragma once
 
 #include <cstdint>
@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "setplay/model.hpp"
+#include "setplay/core/model.hpp"
 #include "setplay/support/result.hpp"
 
 namespace setplay::exec {

@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "setplay/exec/semantics.hpp"
-#include "setplay/geometry.hpp"
-#include "setplay/model.hpp"
-#include "setplay/resolve.hpp"
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/geometry.hpp"
+#include "setplay/core/model.hpp"
+#include "setplay/core/resolve.hpp"
+#include "setplay/core/vocabulary.hpp"
 
 namespace setplay::exec {
 

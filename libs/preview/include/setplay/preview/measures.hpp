@@ -9,7 +9,7 @@
 #include <map>
 #include <string>
 
-#include "preview_sim/preview.hpp"
+#include "setplay/preview/preview.hpp"
 
 namespace setplay::preview {
 

@@ -1,5 +1,5 @@
 // The preview engine's public face: run a setplay in a small simulated world and
-// receive its trace line by line. No Box2D here; the physics stays inside preview_sim/.
+// receive its trace line by line. No Box2D here; the physics stays inside libs/preview/.
 // Semantics, scenario format and trace format: docs/preview.md.
 #pragma once
 
@@ -17,12 +17,12 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "setplay/exec/executor.hpp"
-#include "setplay/model.hpp"
-#include "setplay/resolve.hpp"
+#include "setplay/core/model.hpp"
+#include "setplay/core/resolve.hpp"
 #include "setplay/support/enum_names.hpp"
 #include "setplay/support/result.hpp"
 #include "setplay/team/strategy.hpp"
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 
 namespace setplay::preview {
 
@@ -52,7 +52,7 @@ struct ScenarioOpponent {
   std::uint32_t reaction_cycles = 0;
 };
 
-// A value for a setplay parameter (core's setplay/resolve.hpp).
+// A value for a setplay parameter (core's setplay/core/resolve.hpp).
 using setplay::ParameterValue;
 
 // The simulated team channel (docs/preview.md, "Team messages"): each message reaches
@@ -109,7 +109,7 @@ std::shared_ptr<const team::Strategy> default_strategy(std::string_view profile)
 
 // Strict: an unknown field, a wrong type or a bad value is a Failure whose `where` is the
 // field's JSON Pointer ("/opponents/1/behaviour", message "expected one of static,
-// mark_nearest, press_ball, keeper"); describe() (setplay/json.hpp) joins the two.
+// mark_nearest, press_ball, keeper"); describe() (setplay/core/json.hpp) joins the two.
 // Fields left out keep the defaults above.
 Result<Scenario> parse_scenario(std::string_view json_text);
 // The same from JSON already parsed (the server's request body), without a dump and re-parse.

@@ -1,5 +1,5 @@
 // Edits of a preview scenario's JSON text (docs/preview.md), the scenario side of the edit
-// engine (core/include/setplay/edit.hpp): the browser's dragged ball and opponents are
+// engine (libs/core/include/setplay/core/edit.hpp): the browser's dragged ball and opponents are
 // commands whose result is one text patch. Only the changed numbers are rewritten; every
 // other byte of the text (its layout, the fields this code does not know) stays. Undo is
 // the inverse patch. Errors are values (a Failure).
@@ -11,8 +11,8 @@
 #include <string_view>
 #include <variant>
 
-#include "preview_sim/preview.hpp"
-#include "setplay/edit.hpp"
+#include "setplay/preview/preview.hpp"
+#include "setplay/core/edit.hpp"
 
 namespace setplay::preview {
 

@@ -10,10 +10,10 @@
 #include <string_view>
 #include <vector>
 
-#include "setplay/model.hpp"
+#include "setplay/core/model.hpp"
 #include "setplay/support/enum_names.hpp"
 #include "setplay/support/result.hpp"
-#include "setplay/vocabulary.hpp"
+#include "setplay/core/vocabulary.hpp"
 
 namespace setplay::render {
 

@@ -1,5 +1,5 @@
 // JSON text with the byte span of every value, for edits that rewrite only what changed:
-// the scenario edits (preview_sim/scenario_edit.hpp) and the strategy edits
+// the scenario edits (setplay/preview/scenario_edit.hpp) and the strategy edits
 // (team's strategy_edit.hpp) read a text that their strict decoder has already accepted, find the
 // values a command changes, and splice new text over exactly those bytes.
 #pragma once

@@ -1,5 +1,5 @@
 // Edits of a strategy file's JSON text (docs/formations.md), the formation editor's side
-// of the edit engine (core/include/setplay/edit.hpp), on support's text-patch kit: a dragged home, region corner or
+// of the edit engine (libs/core/include/setplay/core/edit.hpp), on support's text-patch kit: a dragged home, region corner or
 // attraction handle, and a reordered priority, are commands whose result is one text
 // patch. Only the changed values are rewritten; every other byte (the layout, the other
 // formations) stays. Undo is the inverse patch. Errors are values (a Failure) and carry

@@ -1,6 +1,6 @@
-// The editor's HTTP server (docs/api.md): the JSON API over core and preview_sim, the
+// The editor's HTTP server (docs/api.md): the JSON API over core and preview, the
 // setplay library on disk, previews and library changes as Server-Sent Events, and the
-// static web/ files. The HTTP library stays behind this header.
+// static programs/web/ files. The HTTP library stays behind this header.
 #pragma once
 
 #include <chrono>

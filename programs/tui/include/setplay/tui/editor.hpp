@@ -11,17 +11,17 @@
 #include <string_view>
 #include <vector>
 
-#include "render/svg.hpp"
-#include "setplay/edit.hpp"
+#include "setplay/render/svg.hpp"
+#include "setplay/core/edit.hpp"
 #include "setplay/eval/variations.hpp"
 #include "setplay/exec/semantics.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 #include "setplay/support/result.hpp"
-#include "tui/field_view.hpp"
-#include "tui/grid.hpp"
-#include "tui/patch_history.hpp"
-#include "tui/preview_player.hpp"
-#include "tui/tui.hpp"
+#include "setplay/tui/field_view.hpp"
+#include "setplay/tui/grid.hpp"
+#include "setplay/tui/patch_history.hpp"
+#include "setplay/tui/preview_player.hpp"
+#include "setplay/tui/tui.hpp"
 
 namespace setplay::tui {
 
@@ -57,7 +57,7 @@ class Host {
  public:
   virtual ~Host() = default;
   virtual Result<std::string> read_file(const std::string& path) = 0;
-  // Atomic, as every writer of this project writes (cli/io.cpp).
+  // Atomic, as every writer of this project writes (programs/cli/io.cpp).
   virtual Result<void> write_file(const std::string& path, std::string_view text) = 0;
   virtual Result<void> remove_file(const std::string& path) = 0;
   virtual std::optional<FileStamp> stamp(const std::string& path) = 0;
@@ -84,7 +84,7 @@ struct EditorOptions {
 enum class Focus : std::uint8_t { field, inspector, diagnostics, text };
 enum class Mode : std::uint8_t {
   library, normal, help, prompt, confirm_quit, confirm_delete, confirm_recreate, conflict, preview,
-  formation  // a strategy file in the FormationEditor (tui/formation_editor.hpp)
+  formation  // a strategy file in the FormationEditor (setplay/tui/formation_editor.hpp)
 };
 
 // One row of the inspector: a field of the step, a participant or a transition.

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "render/svg.hpp"
-#include "setplay/vocabulary.hpp"
-#include "tui/grid.hpp"
+#include "setplay/render/svg.hpp"
+#include "setplay/core/vocabulary.hpp"
+#include "setplay/tui/grid.hpp"
 
 namespace setplay::tui {
 

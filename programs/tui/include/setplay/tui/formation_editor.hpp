@@ -13,14 +13,14 @@
 #include <string>
 #include <vector>
 
-#include "setplay/edit.hpp"
+#include "setplay/core/edit.hpp"
 #include "setplay/team/strategy_edit.hpp"
 #include "setplay/team/strategy.hpp"
-#include "setplay/vocabulary.hpp"
-#include "tui/editor.hpp"
-#include "tui/field_view.hpp"
-#include "tui/grid.hpp"
-#include "tui/patch_history.hpp"
+#include "setplay/core/vocabulary.hpp"
+#include "setplay/tui/editor.hpp"
+#include "setplay/tui/field_view.hpp"
+#include "setplay/tui/grid.hpp"
+#include "setplay/tui/patch_history.hpp"
 
 namespace setplay::tui {
 

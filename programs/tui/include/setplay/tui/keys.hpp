@@ -1,8 +1,8 @@
 // The terminal editor's keys, one table (issue 26): the setplay panes and the preview
 // dispatch their character keys through action_for(), the `?` sheet and the field's
 // status-line hint are written from it, docs/tui.md's sheet is checked against it, and
-// the actions it shares with the browser (web/src/keymap.js, SHARED) have the browser's
-// key (tui/tests/keys_test.cpp).
+// the actions it shares with the browser (programs/web/src/keymap.js, SHARED) have the browser's
+// key (programs/tui/tests/keys_test.cpp).
 #pragma once
 
 #include <cstdint>

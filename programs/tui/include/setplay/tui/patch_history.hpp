@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "setplay/edit.hpp"
+#include "setplay/core/edit.hpp"
 
 namespace setplay::tui {
 

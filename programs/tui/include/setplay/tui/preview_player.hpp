@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "preview_sim/preview.hpp"
-#include "setplay/model.hpp"
+#include "setplay/preview/preview.hpp"
+#include "setplay/core/model.hpp"
 
 namespace setplay::tui {
 

@@ -9,7 +9,7 @@
 #include <string_view>
 
 #include "setplay/exec/semantics.hpp"
-#include "setplay/setplay.hpp"
+#include "setplay/core/setplay.hpp"
 #include "setplay/support/result.hpp"
 
 namespace setplay::tui {
