@@ -8,7 +8,7 @@ JOBS ?= 2
 all: build
 
 setup:
-	@scripts/setup.sh
+	@tools/scripts/setup.sh
 
 configure: setup
 	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) >/dev/null
@@ -56,7 +56,7 @@ FUZZ_SECONDS ?= 60
 FUZZ_RUNS ?=
 FUZZ_TARGETS ?= text json scenario preview
 fuzz:
-	@scripts/setup.sh --fuzz
+	@tools/scripts/setup.sh --fuzz
 	@cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=$(FUZZ_CXX) -DSETPLAY_FUZZ=ON >/dev/null
 	@cmake --build $(FUZZ_DIR) --target fuzzers -j$(JOBS)
 	@FUZZ_DIR=$(FUZZ_DIR) FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_RUNS=$(FUZZ_RUNS) tools/scripts/fuzz.sh $(FUZZ_TARGETS)
@@ -68,12 +68,12 @@ run: build
 	@$(BUILD_DIR)/bin/setplay serve --port $(PORT)
 
 bench: build
-	@scripts/bench.sh
+	@tools/scripts/bench.sh
 
 # Re-records the real rates the preview is calibrated against (docs/calibration.md): about
 # an hour of both cores in rcssserver, after `make test-rcss` has built the stack.
 record-calibration:
-	@scripts/record-calibration.sh
+	@tools/scripts/record-calibration.sh
 
 clean:
 	rm -rf $(BUILD_DIR) $(ASAN_DIR) $(FUZZ_DIR) $(RCSS_DIR)

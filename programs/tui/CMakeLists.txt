@@ -6,7 +6,7 @@ pkg_check_modules(NCURSESW REQUIRED IMPORTED_TARGET ncursesw)
 add_library(setplay_tui STATIC src/grid.cpp src/field_view.cpp src/editor.cpp src/editor_commands.cpp
                                src/editor_files.cpp src/editor_input.cpp src/editor_preview.cpp
                                src/screen.cpp src/preview_player.cpp src/line_diff.cpp src/terminal.cpp
-                               src/formation_editor.cpp src/keys.cpp)
+                               src/formation_editor.cpp src/keys.cpp src/disk_file.cpp)
 target_include_directories(setplay_tui PUBLIC include)
 target_link_libraries(setplay_tui PUBLIC setplay_core setplay_preview setplay_eval setplay_render setplay_team
                                   PRIVATE nlohmann_json::nlohmann_json PkgConfig::NCURSESW)

@@ -48,7 +48,7 @@ if [ -f programs/web/package-lock.json ]; then
   stamp=programs/web/node_modules/.setup-stamp
   if [ ! -f "$stamp" ] || [ programs/web/package-lock.json -nt "$stamp" ]; then
     echo "setup: installing npm packages (npm ci)"
-    (cd web && npm ci --no-audit --no-fund --loglevel=error)
+    (cd programs/web && npm ci --no-audit --no-fund --loglevel=error)
     touch "$stamp"
   fi
 fi

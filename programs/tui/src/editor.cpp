@@ -10,7 +10,7 @@
 
 namespace setplay::tui {
 
-Editor::Editor(Host& host, EditorOptions options) : host_(host), options_(std::move(options)) {
+Editor::Editor(Host& host, EditorOptions options) : host_(host), options_(std::move(options)), disk_(host) {
   profile_ = &default_profile();
   profile_name_ = std::string(profile_->name);
 }
@@ -20,7 +20,7 @@ Editor::~Editor() = default;
 
 bool Editor::dirty() const {
   if (mode_ == Mode::formation && formation_) return formation_->dirty();
-  return text_ != disk_text_;
+  return text_ != disk_.text();
 }
 
 Result<void> Editor::open(const std::string& path) {
@@ -49,9 +49,7 @@ Result<void> Editor::load_file(const std::string& path) {
   if (auto reason = binary_reason(*text)) return Failure{path + ": " + *reason + "; not opened", path};
   path_ = path;
   load_scenario();
-  disk_text_ = *text;
-  disk_stamp_ = host_.stamp(path);
-  disk_changed_ = false;
+  disk_.holds(path, *text);
   history_.clear();
   flash_.reset();
   setplay_ = 0;

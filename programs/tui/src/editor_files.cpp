@@ -33,25 +33,19 @@ std::optional<std::string> binary_reason(std::string_view text) {
 
 void Editor::save() {
   if (path_.empty()) return;
-  // The file was there when it was opened: deleted meanwhile, writing it again is the
-  // user's choice, asked first (issue 23).
-  if (!host_.exists(path_)) {
+  DiskFile::SaveCheck found = disk_.before_save(path_);
+  if (std::holds_alternative<DiskFile::Clear>(found)) {
+    write_now(path_);
+  } else if (std::holds_alternative<DiskFile::Deleted>(found)) {
     mode_ = Mode::confirm_recreate;
     redraw_ = true;
-    return;
-  }
-  auto disk = host_.read_file(path_);
-  if (!disk) {
-    message_ = "save: " + disk.error().message;
+  } else if (auto* failed = std::get_if<DiskFile::Unreadable>(&found)) {
+    message_ = "save: " + failed->message;
     message_is_error_ = true;
-    return;
-  }
-  if (*disk != disk_text_) {
-    conflict_disk_ = *disk;
+  } else {
+    conflict_disk_ = std::move(std::get<DiskFile::Conflict>(found).disk);
     mode_ = Mode::conflict;
-    return;
   }
-  write_now(path_);
 }
 
 void Editor::write_now(const std::string& path) {
@@ -60,11 +54,7 @@ void Editor::write_now(const std::string& path) {
     message_is_error_ = true;
     return;
   }
-  if (path == path_) {
-    disk_text_ = text_;
-    disk_stamp_ = host_.stamp(path_);
-    disk_changed_ = false;
-  }
+  if (path == path_) disk_.holds(path_, text_);
   message_ = "saved " + path;
   message_is_error_ = false;
   redraw_ = true;
@@ -75,34 +65,29 @@ void Editor::reload_from_disk(const std::string& disk) {
     const edit::Patch whole{0, static_cast<std::uint32_t>(text_.size()), disk};
     record_patch(whole, edit::inverse(text_, whole));
   }
-  disk_text_ = disk;
-  disk_stamp_ = host_.stamp(path_);
-  disk_changed_ = false;
+  disk_.holds(path_, disk);
 }
 
 void Editor::check_disk() {
   if (path_.empty() || mode_ == Mode::library) return;
-  const auto now = host_.stamp(path_);
-  if (now == disk_stamp_) return;
-  disk_stamp_ = now;
-  const auto disk = now ? host_.read_file(path_) : Result<std::string>(Failure{path_ + " is gone", path_});
-  if (!disk) {
+  DiskFile::Look seen = disk_.look(path_);
+  if (std::holds_alternative<std::monostate>(seen)) return;
+  redraw_ = true;
+  if (std::holds_alternative<DiskFile::Gone>(seen)) {
     message_ = path_ + " is gone from disk; s asks before writing it again";
     message_is_error_ = true;
-    redraw_ = true;
     return;
   }
-  if (*disk == disk_text_) return;
-  if (!dirty() && !binary_reason(*disk)) {
-    reload_from_disk(*disk);
+  const std::string& disk = std::get<DiskFile::Changed>(seen).disk;
+  if (!dirty() && !binary_reason(disk)) {
+    reload_from_disk(disk);
     message_ = "reloaded: " + path_ + " changed on disk";
     message_is_error_ = false;
   } else {
-    disk_changed_ = true;
+    disk_.set_changed();
     message_ = path_ + " changed on disk; s shows the difference";
     message_is_error_ = true;
   }
-  redraw_ = true;
 }
 
 void Editor::open_external_editor() {
@@ -156,7 +141,7 @@ void Editor::handle_conflict(const Key& key) {
       if (!message_is_error_) {
         // The buffer now stands for the disk's file again, so the copy holds the edits.
         message_ = "saved a copy as " + copy + "; the buffer still has your edits";
-        disk_changed_ = true;
+        disk_.set_changed();
       }
       break;
     }

@@ -169,11 +169,8 @@ void Editor::tick() {
   // The first tick after a key lets the screen show it; the next one runs the live preview.
   if (live_wait_) live_wait_ = false;
   else if (live_due_ && live_ && (mode_ == Mode::normal || mode_ == Mode::preview)) run_live();
+  if (disk_.due(kDiskPollSeconds) && mode_ == Mode::normal) check_disk();
   const double now = host_.now_seconds();
-  if (now - last_disk_check_ >= kDiskPollSeconds) {
-    last_disk_check_ = now;
-    if (mode_ == Mode::normal) check_disk();
-  }
   if (mode_ == Mode::preview && preview_ && preview_playing_ && !preview_->frames.empty()) {
     const double per_frame = preview_->cycle_seconds / preview_speed_;
     const auto due = static_cast<std::size_t>((now - preview_clock_) / per_frame);

@@ -42,7 +42,7 @@ std::vector<Vec2> rectangle(const team::Rect& r) {
 
 }  // namespace
 
-FormationEditor::FormationEditor(Host& host, bool ascii) : host_(host), ascii_(ascii) {}
+FormationEditor::FormationEditor(Host& host, bool ascii) : host_(host), ascii_(ascii), disk_(host) {}
 
 Result<void> FormationEditor::open(const std::string& path) {
   auto text = host_.read_file(path);
@@ -50,9 +50,7 @@ Result<void> FormationEditor::open(const std::string& path) {
   auto decoded = team::decode_strategy(*text, profile_names());
   if (!decoded) return Failure{path + ": " + describe(decoded.error()) + "; not opened", path};
   path_ = path;
-  disk_text_ = *text;
-  disk_stamp_ = host_.stamp(path);
-  disk_changed_ = false;
+  disk_.holds(path, *text);
   history_.clear();
   drag_.reset();
   formation_ = static_cast<std::size_t>(decoded->our);
@@ -274,27 +272,19 @@ void FormationEditor::end_drag() {
 
 // The editor's save rule: the disk must still hold what was read, else the user chooses.
 void FormationEditor::save() {
-  // Deleted on disk since it was read: writing it again is asked first (issue 23).
-  if (!host_.exists(path_)) {
+  DiskFile::SaveCheck found = disk_.before_save(path_);
+  if (std::holds_alternative<DiskFile::Clear>(found)) return write_now();
+  message_is_error_ = true;
+  if (std::holds_alternative<DiskFile::Deleted>(found)) {
     confirm_recreate_ = true;
     message_ = path_ + " was deleted on disk: y writes it again, any other key cancels";
-    message_is_error_ = true;
-    return;
-  }
-  auto disk = host_.read_file(path_);
-  if (host_.exists(path_) && !disk) {
-    message_ = "save: " + disk.error().message;
-    message_is_error_ = true;
-    return;
-  }
-  if (host_.exists(path_) && *disk != disk_text_) {
-    conflict_disk_ = *disk;
+  } else if (auto* failed = std::get_if<DiskFile::Unreadable>(&found)) {
+    message_ = "save: " + failed->message;
+  } else {
+    conflict_disk_ = std::move(std::get<DiskFile::Conflict>(found).disk);
     message_ = path_ + " changed on disk since it was read: r takes the disk's version (u brings yours back), "
                "w writes yours over it, Esc keeps both as they are";
-    message_is_error_ = true;
-    return;
   }
-  write_now();
 }
 
 void FormationEditor::write_now() {
@@ -303,9 +293,7 @@ void FormationEditor::write_now() {
     message_is_error_ = true;
     return;
   }
-  disk_text_ = text_;
-  disk_stamp_ = host_.stamp(path_);
-  disk_changed_ = false;
+  disk_.holds(path_, text_);
   message_ = "saved " + path_;
   message_is_error_ = false;
 }
@@ -316,37 +304,31 @@ void FormationEditor::reload(const std::string& disk) {
     history_.record(whole, edit::inverse(text_, whole));
     set_text(disk);
   }
-  disk_text_ = disk;
-  disk_stamp_ = host_.stamp(path_);
-  disk_changed_ = false;
+  disk_.holds(path_, disk);
 }
 
 void FormationEditor::check_disk() {
-  const auto now = host_.stamp(path_);
-  if (now == disk_stamp_) return;
-  disk_stamp_ = now;
-  const auto disk = now ? host_.read_file(path_) : Result<std::string>(Failure{path_ + " is gone", path_});
-  if (!disk) {
+  DiskFile::Look seen = disk_.look(path_);
+  if (std::holds_alternative<std::monostate>(seen)) return;
+  if (std::holds_alternative<DiskFile::Gone>(seen)) {
     message_ = path_ + " is gone from disk; s writes it again";
     message_is_error_ = true;
     return;
   }
-  if (*disk == disk_text_) return;
-  if (!dirty() && team::decode_strategy(*disk, profile_names())) {
-    reload(*disk);
+  const std::string disk = std::move(std::get<DiskFile::Changed>(seen).disk);
+  if (!dirty() && team::decode_strategy(disk, profile_names())) {
+    reload(disk);
     message_ = "reloaded: " + path_ + " changed on disk";
     message_is_error_ = false;
   } else {
-    disk_changed_ = true;
+    disk_.set_changed();
     message_ = path_ + " changed on disk; s asks what to do";
     message_is_error_ = true;
   }
 }
 
 void FormationEditor::tick() {
-  const double now = host_.now_seconds();
-  if (now - last_disk_check_ < kDiskPollSeconds) return;
-  last_disk_check_ = now;
+  if (!disk_.due(kDiskPollSeconds)) return;
   // Not during a drag: its base text must stay the buffer's.
   if (!conflict_disk_ && !drag_) check_disk();
 }
@@ -454,7 +436,7 @@ void FormationEditor::render(Grid& grid) const {
   grid.clear();
   const int w = grid.width(), h = grid.height();
   const team::Formation& f = formation();
-  std::string title = " setplay tui  " + path_ + (dirty() ? " [modified]" : "") + (disk_changed_ ? " [changed on disk]" : "") +
+  std::string title = " setplay tui  " + path_ + (dirty() ? " [modified]" : "") + (disk_.changed() ? " [changed on disk]" : "") +
                       "  formation " + f.name + "  field " + std::string(profile_->name);
   grid.fill({0, 0, w, 1}, U' ', Style::title);
   grid.text(0, 0, title, Style::title);

@@ -210,7 +210,7 @@ void Editor::render(Grid& grid) const {
   // Title: file, state, setplay, profile and why.
   const Setplay* play = setplay();
   std::string title = " setplay tui  " + (path_.empty() ? std::string("(no file)") : path_) + (dirty() ? " [modified]" : "");
-  if (disk_changed_) title += " [changed on disk]";
+  if (disk_.changed()) title += " [changed on disk]";
   if (play) title += "  setplay " + play->name;
   if (play && setplay_count() > 1) title += " (" + std::to_string(setplay_ + 1) + " of " + std::to_string(setplay_count()) + ")";
   title += "  field " + profile_name_ + " (" + profile_source_ + ")";

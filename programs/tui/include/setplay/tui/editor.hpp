@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "setplay/render/svg.hpp"
@@ -71,6 +72,52 @@ class Host {
   // edited text, or a Failure saying why that failed.
   virtual Result<std::string> edit_externally(const std::string& text, const std::string& file_name) = 0;
   virtual double now_seconds() = 0;
+};
+
+// ------------------------------------------------------------------ the file on disk
+// What both terminal editors know of the file their buffer stands for: the text the disk
+// held when it was last read or written, its stamp, and whether it changed since. One
+// save rule and one watch for the setplay and the formation editor: a file changed or
+// deleted on disk since it was read is never overwritten without the user's choice.
+class DiskFile {
+ public:
+  explicit DiskFile(Host& host) : host_(host) {}
+
+  // The disk holds `text` at `path` now: just opened, reloaded or written.
+  void holds(const std::string& path, std::string text);
+  const std::string& text() const { return text_; }
+  bool changed() const { return changed_; }  // changed on disk, not taken in
+  void set_changed() { changed_ = true; }
+
+  // What a save finds: the disk as read (write), the file deleted (ask before writing it
+  // again), a file that cannot be read, or another text on disk (the user chooses).
+  struct Clear {};
+  struct Deleted {};
+  struct Unreadable {
+    std::string message;
+  };
+  struct Conflict {
+    std::string disk;
+  };
+  using SaveCheck = std::variant<Clear, Deleted, Unreadable, Conflict>;
+  SaveCheck before_save(const std::string& path) const;
+
+  // The watch, once per `period` seconds of the host's clock (due), then look: nothing
+  // new (the stamp, or the text, is the same), the file gone, or its new text.
+  bool due(double period);
+  struct Gone {};
+  struct Changed {
+    std::string disk;
+  };
+  using Look = std::variant<std::monostate, Gone, Changed>;
+  Look look(const std::string& path);
+
+ private:
+  Host& host_;
+  std::string text_;
+  std::optional<FileStamp> stamp_;
+  bool changed_ = false;
+  double last_look_ = 0;
 };
 
 struct EditorOptions {
@@ -209,10 +256,8 @@ class Editor {
 
   // the file
   std::string path_;
-  std::string text_, disk_text_;
-  std::optional<FileStamp> disk_stamp_;
-  bool disk_changed_ = false;
-  double last_disk_check_ = 0;
+  std::string text_;
+  DiskFile disk_;
   ParseResult parsed_;
   Diagnostics diagnostics_;  // parse errors, then the validator's, by position
   std::string profile_name_, profile_source_;

@@ -39,7 +39,7 @@ class FormationEditor {
 
   // For tests and the status line.
   const std::string& text() const { return text_; }
-  bool dirty() const { return text_ != disk_text_; }
+  bool dirty() const { return text_ != disk_.text(); }
   const std::string& message() const { return message_; }
   team::Vec ball() const { return ball_; }
   std::size_t selected() const { return selected_; }
@@ -69,9 +69,8 @@ class FormationEditor {
 
   Host& host_;
   bool ascii_ = false;
-  std::string path_, text_, disk_text_;
-  std::optional<FileStamp> disk_stamp_;
-  bool disk_changed_ = false;
+  std::string path_, text_;
+  DiskFile disk_;
   std::optional<std::string> conflict_disk_;  // a save found this on disk: r reload, w overwrite
   bool confirm_quit_ = false;
   bool confirm_recreate_ = false;  // s found the file deleted on disk: y writes it again
@@ -96,7 +95,6 @@ class FormationEditor {
   mutable int last_width_ = 0, last_height_ = 0;  // the last render's size, for the mouse
   std::string message_;
   bool message_is_error_ = false;
-  double last_disk_check_ = 0;
 };
 
 }  // namespace setplay::tui
