@@ -59,37 +59,38 @@ struct Describer {
     out << '\n';
   }
   void operator()(const preview::TraceEvent& e) const {
+    using K = preview::TraceEventKind;
     // Each robot's hearing and belief, and the re-sends, are the trace's detail: the
     // account shows the team's story, and the messages lost.
-    if (e.event == "message_heard" || e.event == "message_resent" || e.event == "belief") return;
+    if (preview::is_robot_detail(e.event)) return;
     out << "cycle " << e.cycle << ": ";
-    if (e.event == "message") {
+    if (e.event == K::message) {
       out << "message <" << e.text.value_or("") << "> from player " << e.sender.value_or(0);
-    } else if (e.event == "message_lost") {
+    } else if (e.event == K::message_lost) {
       out << "message <" << e.text.value_or("") << "> from player " << e.sender.value_or(0) << " lost";
       if (e.player) out << " for player " << *e.player;
       if (e.reason && *e.reason != "lost") out << " (" << *e.reason << ")";
-    } else if (e.event == "step_entered") {
+    } else if (e.event == K::step_entered) {
       out << "entered step " << e.step.value_or(0) << ", lead player " << e.lead.value_or(0);
-    } else if (e.event == "transition_fired") {
+    } else if (e.event == K::transition_fired) {
       out << "step " << e.step.value_or(0) << " fired " << e.kind.value_or("");
       if (e.next_step) out << ' ' << *e.next_step;
       if (e.condition) out << " (" << e.condition->name << " = " << (e.condition->value ? "true" : "false") << ")";
-    } else if (e.event == "pass" || e.event == "shot" || e.event == "clear" || e.event == "kick") {
-      out << e.event << " by player " << e.player.value_or(0);
+    } else if (e.event == K::pass || e.event == K::shot || e.event == K::clear || e.event == K::kick) {
+      out << preview::trace_event_name(e.event) << " by player " << e.player.value_or(0);
       if (e.to) out << " to player " << *e.to;
       else if (e.target) out << " to " << *e.target;
       out << " at " << e.speed.value_or(0) << " m/s";
-    } else if (e.event == "shot_ended") {
+    } else if (e.event == K::shot_ended) {
       const bool ours = e.team.value_or("our") == "our";
       out << "shot by " << (ours ? "player " : "opponent ") << e.from.value_or(0) << " ended: " << e.kind.value_or("");
       if (e.player) out << " by " << (ours == (*e.kind != "recovered") ? "opponent " : "player ") << *e.player;
-    } else if (e.event == "possession") {
+    } else if (e.event == K::possession) {
       out << "possession " << e.kind.value_or("");
-    } else if (e.event == "abort") {
+    } else if (e.event == K::abort) {
       out << "abort: " << e.reason.value_or("");
     } else {
-      out << e.event;
+      out << preview::trace_event_name(e.event);
       auto text = [&](const char* key, const std::optional<std::string>& v) {
         if (v) out << ' ' << key << "=\"" << *v << '"';
       };

@@ -15,18 +15,33 @@ namespace setplay {
 // ------------------------------------------------------------------------ play modes
 namespace {
 
-constexpr std::array<std::string_view, 31> kPlayModes = {
-    "bko",           "time_over",     "play_on",       "ko_our",        "ko_our_after",
-    "ko_opp",        "ko_opp_after",  "ki_our",        "ki_our_after",  "ki_opp",
-    "ki_opp_after",  "fk_our",        "fk_our_after",  "fk_opp",        "fk_opp_after",
-    "ifk_our",       "ifk_our_after", "ifk_opp",       "ifk_opp_after", "ck_our",
-    "ck_our_after",  "ck_opp",        "ck_opp_after",  "gk_our",        "gk_our_after",
-    "gk_opp",        "gk_opp_after",  "gc_our",        "gc_opp",        "ag_our",
-    "ag_opp",
-};
+using PM = PlayMode;
+constexpr auto kPlayModeNames = enum_names<PlayMode>({
+    {PM::bko, "bko"},                     {PM::time_over, "time_over"},         {PM::play_on, "play_on"},
+    {PM::ko_our, "ko_our"},               {PM::ko_our_after, "ko_our_after"},   {PM::ko_opp, "ko_opp"},
+    {PM::ko_opp_after, "ko_opp_after"},   {PM::ki_our, "ki_our"},               {PM::ki_our_after, "ki_our_after"},
+    {PM::ki_opp, "ki_opp"},               {PM::ki_opp_after, "ki_opp_after"},   {PM::fk_our, "fk_our"},
+    {PM::fk_our_after, "fk_our_after"},   {PM::fk_opp, "fk_opp"},               {PM::fk_opp_after, "fk_opp_after"},
+    {PM::ifk_our, "ifk_our"},             {PM::ifk_our_after, "ifk_our_after"}, {PM::ifk_opp, "ifk_opp"},
+    {PM::ifk_opp_after, "ifk_opp_after"}, {PM::ck_our, "ck_our"},               {PM::ck_our_after, "ck_our_after"},
+    {PM::ck_opp, "ck_opp"},               {PM::ck_opp_after, "ck_opp_after"},   {PM::gk_our, "gk_our"},
+    {PM::gk_our_after, "gk_our_after"},   {PM::gk_opp, "gk_opp"},               {PM::gk_opp_after, "gk_opp_after"},
+    {PM::gc_our, "gc_our"},               {PM::gc_opp, "gc_opp"},               {PM::ag_our, "ag_our"},
+    {PM::ag_opp, "ag_opp"},
+});
+static_assert(kPlayModeNames.in_order() && kPlayModeNames.size() == static_cast<std::size_t>(PM::ag_opp) + 1);
+
+constexpr auto kPlayModes = [] {
+  std::array<std::string_view, kPlayModeNames.size()> names{};
+  std::size_t i = 0;
+  for (const auto& row : kPlayModeNames) names[i++] = row.name;
+  return names;
+}();
 
 }  // namespace
 
+std::string_view play_mode_name(PlayMode mode) { return kPlayModeNames.name(mode); }
+std::optional<PlayMode> parse_play_mode(std::string_view name) { return kPlayModeNames.parse(name); }
 std::span<const std::string_view> play_modes() { return kPlayModes; }
 
 bool is_play_mode(std::string_view name) {
@@ -55,6 +70,8 @@ constexpr auto kPlayModeInfo = [] {
 static_assert(kPlayModeInfo[3].side == ModeSide::our && !kPlayModeInfo[3].after);  // ko_our
 static_assert(kPlayModeInfo[6].side == ModeSide::opp && kPlayModeInfo[6].after);   // ko_opp_after
 }  // namespace
+
+PlayModeInfo play_mode_info(PlayMode mode) { return kPlayModeInfo[static_cast<std::size_t>(mode)]; }
 
 PlayModeInfo play_mode_info(std::string_view name) {
   for (const PlayModeInfo& info : kPlayModeInfo)

@@ -132,22 +132,23 @@ TrialResult run_trial(const EvalCase& c, const Setplay* mirrored, std::uint64_t 
         if (collector && !std::holds_alternative<preview::PreviewSummary>(record)) collector->add(record);
         const auto* e = std::get_if<preview::TraceEvent>(&record);
         if (!e) return true;
-        const std::string& name = e->event;
-        if (name == "step_entered") {
+        using K = preview::TraceEventKind;
+        const K name = e->event;
+        if (name == K::step_entered) {
           step = e->step;
-        } else if (name == "transition_fired") {
+        } else if (name == K::transition_fired) {
           result.transitions.push_back({e->step.value_or(0), e->kind.value_or(""), e->next_step});
-        } else if (name == "ball_lost") {
+        } else if (name == K::ball_lost) {
           if (!ball_lost) ball_lost = FailureKey{"ballLost", step, e->kind.value_or("")}, lost_at = where(*e);
-        } else if (name == "ball_out") {
+        } else if (name == K::ball_out) {
           if (!ball_out) ball_out = FailureKey{"ballOut", step, ""}, out_at = where(*e), out_cycle = e->cycle;
-        } else if (name == "goal") {
+        } else if (name == K::goal) {
           if (e->team && *e->team == "our") ++result.our_goals;
-        } else if (name == "shot_ended") {
+        } else if (name == K::shot_ended) {
           if (e->team && *e->team == "our") result.shots.push_back(e->kind.value_or(""));
-        } else if (name == "possession") {
+        } else if (name == K::possession) {
           kept = e->kind && *e->kind == "kept";
-        } else if (name == "abort") {
+        } else if (name == K::abort) {
           abort = FailureKey{e->kind.value_or("aborted"), step, ""}, abort_at = where(*e);
         }
         return true;

@@ -226,7 +226,7 @@ Result<std::vector<preview::TraceRecord>> read_trial(const fs::path& dir) {
       ev.cycle = cycle;
       ev.player = our_number(e.value("player", 0u));
       if (kind == "step") {
-        ev.event = "step_entered";
+        ev.event = preview::TraceEventKind::step_entered;
         ev.step = e.value("step", 0u);
         ev.lead = our_number(e.value("lead", 0u));
         step = ev.step, lead = *ev.lead;
@@ -235,24 +235,24 @@ Result<std::vector<preview::TraceRecord>> read_trial(const fs::path& dir) {
               summary.steps_visited.end())
             summary.steps_visited.push_back(*ev.step);
       } else if (kind == "transition") {
-        ev.event = "transition_fired";
+        ev.event = preview::TraceEventKind::transition_fired;
         ev.step = e.value("step", 0u);
         ev.kind = e.value("kind", "nextStep");
         if (e.contains("next") && e["next"].is_number_unsigned()) ev.next_step = e["next"].get<std::uint32_t>();
       } else if (kind == "sent" || kind == "resent") {
-        ev.event = kind == "sent" ? "message" : "message_resent";
+        ev.event = kind == "sent" ? preview::TraceEventKind::message : preview::TraceEventKind::message_resent;
         ev.text = e.value("text", "");
         ev.sender = ev.player;
         ev.player.reset();
         if (kind == "sent" && std::find(summary.messages.begin(), summary.messages.end(), *ev.text) == summary.messages.end())
           summary.messages.push_back(*ev.text);
       } else if (kind == "heard") {
-        ev.event = "message_heard";
+        ev.event = preview::TraceEventKind::message_heard;
         ev.text = e.value("text", "");
         ev.sender = our_number(e.value("sender", 0u));
       } else if (kind == "started" || kind == "finished" || kind == "aborted" || kind == "not_started" ||
                  kind == "unsupported_action" || kind == "unsupported_condition") {
-        ev.event = kind;
+        ev.event = *preview::parse_trace_event(kind);  // the names above are the table's
         if (e.contains("step") && e["step"].is_number_unsigned()) ev.step = e["step"].get<std::uint32_t>();
         if (kind == "aborted") ev.reason = e.value("cause", "");
         if (kind == "not_started") ev.reason = e.value("why", "");
@@ -266,7 +266,7 @@ Result<std::vector<preview::TraceRecord>> read_trial(const fs::path& dir) {
       mode = core_mode(game.play_modes[next_mode].mode);
       preview::TraceEvent ev;
       ev.cycle = cycle;
-      ev.event = "play_mode";
+      ev.event = preview::TraceEventKind::play_mode;
       ev.play_mode = mode;
       records.emplace_back(std::move(ev));
     }
@@ -275,7 +275,7 @@ Result<std::vector<preview::TraceRecord>> read_trial(const fs::path& dir) {
       if (s.left != goals_l || s.right != goals_r) {
         preview::TraceEvent ev;
         ev.cycle = cycle;
-        ev.event = "goal";
+        ev.event = preview::TraceEventKind::goal;
         ev.team = s.left > goals_l ? "our" : "opp";
         ev.our_goals = s.left;
         ev.opp_goals = s.right;

@@ -366,7 +366,7 @@ TEST(Evaluate, APlayWithoutAScenarioStopsAtTheOutcomeUnderTheDefaultStrategy) {
   preview::PreviewOptions options;
   const preview::PreviewSummary alone = preview::run_preview_records(
       *c.setplay, c.scenario, options, [&](const preview::TraceRecord& record, const std::string&) {
-        if (const auto* e = std::get_if<preview::TraceEvent>(&record); e && e->event == "goal") goal_cycle = e->cycle;
+        if (const auto* e = std::get_if<preview::TraceEvent>(&record); e && e->event == preview::TraceEventKind::goal) goal_cycle = e->cycle;
         if (const auto* f = std::get_if<preview::TraceFrame>(&record)) last_frame = f->cycle;
         return true;
       });

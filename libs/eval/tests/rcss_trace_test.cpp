@@ -130,7 +130,7 @@ TEST_F(TrialFolder, ATrialBecomesTheTraceThePreviewPlayerReadsInTheScenariosNumb
   EXPECT_EQ(frames[1].step, 0u);
   EXPECT_EQ(frames[1].lead, 10u);
   std::vector<std::string> names;
-  for (const auto& e : events) names.push_back(e.event + "@" + std::to_string(e.cycle));
+  for (const auto& e : events) names.push_back(std::string(preview::trace_event_name(e.event)) + "@" + std::to_string(e.cycle));
   EXPECT_EQ(names, (std::vector<std::string>{"started@1", "message@1", "step_entered@1", "message_heard@2",
                                              "transition_fired@2", "play_mode@2", "goal@2"}));
   EXPECT_EQ(events[3].sender, 10u);

@@ -45,7 +45,7 @@ void carry_out(WorldState& world, Referee& referee, TraceWriter& trace, Agent& a
                       distance(agent.position, world.ball_position) <= world.tackle_reach();
   if (owner != &agent && !tackle) return;
   if (tackle) {
-    TraceEvent e = trace.event("tackle");
+    TraceEvent e = trace.event(TraceEventKind::tackle);
     e.player = agent.number;
     e.from = owner->number;
     trace.emit(e);
@@ -73,13 +73,13 @@ void carry_out(WorldState& world, Referee& referee, TraceWriter& trace, Agent& a
     // As in rcss, a kicker cannot control its own kick at once: 0.2 s without a touch.
     world.ball_free = true;
     agent.kicked_until = world.cycle + 1 + static_cast<std::uint32_t>(std::ceil(0.2 / world.dt()));
-    TraceEvent e = trace.event(command.kick_event.empty() ? "kick" : command.kick_event);
+    TraceEvent e = trace.event(command.kick_event.value_or(TraceEventKind::kick));
     e.player = agent.number;
     e.to = command.kick_receiver;
     if (!command.kick_target.empty()) e.target = command.kick_target;
     e.speed = std::round(kick_speed * 100) / 100;  // as the trace prints it (cm/s)
     trace.emit(e);
-    if (command.kick_event == "shot") world.shot = ShotInFlight{agent.team, agent.number};
+    if (command.kick_event == TraceEventKind::shot) world.shot = ShotInFlight{agent.team, agent.number};
     return;
   }
   if (command.trap || command.keep_ball) {

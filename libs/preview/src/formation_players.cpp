@@ -222,7 +222,7 @@ void FormationPlayers::describe(bool setplay_over) {
       const bool first = agent.team_role.empty();
       agent.team_role = role;
       if (!first && !role.empty()) {
-        TraceEvent e = trace_.event("role_changed");
+        TraceEvent e = trace_.event(TraceEventKind::role_changed);
         e.team = robot.ours ? "our" : "opp";
         e.player = agent.number;
         e.kind = role;
@@ -252,7 +252,7 @@ void FormationPlayers::report_set_piece_roles() {
   for (std::size_t k = 0; k < ours_.size(); ++k) {
     if (chosen[k] < 0) continue;
     const team::SetPieceRole kind = slots[static_cast<std::size_t>(chosen[k])].role;
-    TraceEvent e = trace_.event("set_piece_role");
+    TraceEvent e = trace_.event(TraceEventKind::set_piece_role);
     e.player = world_.agents[ours_[k]].number;
     e.kind = std::string(team::set_piece_role_name(kind));
     std::string staffed;
@@ -284,7 +284,7 @@ Command FormationPlayers::to_ball(Agent& agent, const Robot& robot) {
     const Vec2 to_goal = attack - world_.ball_position;
     if (length(to_goal) < std::min(0.4 * profile.length, 20.0) && !world_.opponents_restart()) {
       command.kick = normalized(to_goal) * profile.ball_speed_max;
-      command.kick_event = "shot";
+      command.kick_event = TraceEventKind::shot;
       command.kick_target = robot.ours ? "their goal" : "our goal";
       agent.formation_behaviour = "kick";
       return command;
@@ -342,7 +342,7 @@ Command FormationPlayers::command(Agent& agent) {
   Command command;
   command.face = world_.ball_position;
   Vec2 target = robot.positioning >= 0 ? target_of(index) : agent.home;
-  if (robot.ours && robot.participant == false && world_.play_mode != "play_on") {
+  if (robot.ours && robot.participant == false && world_.play_mode != PlayMode::play_on) {
     // During our setplay the others keep clear of the ball (the set-piece distance).
     const double clearance = profile.center_circle_radius;
     const Vec2 away = target - world_.ball_position;

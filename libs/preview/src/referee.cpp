@@ -23,8 +23,8 @@ std::optional<BallExit> Referee::check_ball_out() {
     const bool ours = b.x > 0;
     exit.kind = BallExit::Kind::goal;
     (ours ? world_.our_goals : world_.opp_goals) += 1;
-    world_.play_mode = ours ? "ko_opp" : "ko_our";
-    TraceEvent e = trace_.event("goal");
+    world_.play_mode = ours ? PlayMode::ko_opp : PlayMode::ko_our;
+    TraceEvent e = trace_.event(TraceEventKind::goal);
     e.team = ours ? "our" : "opp";
     e.our_goals = world_.our_goals;
     e.opp_goals = world_.opp_goals;
@@ -32,21 +32,21 @@ std::optional<BallExit> Referee::check_ball_out() {
     world_.world->set_ball({0, 0}, {0, 0});
   } else {
     const Team last = world_.last_touch;
-    std::string mode;
+    PlayMode mode;
     exit.kind = std::fabs(b.y) > hw ? BallExit::Kind::touch_line : BallExit::Kind::goal_line;
     if (std::fabs(b.y) > hw) {
-      mode = last == Team::our ? "ki_opp" : "ki_our";
+      mode = last == Team::our ? PlayMode::ki_opp : PlayMode::ki_our;
     } else if (b.x > 0) {
-      mode = last == Team::our ? "gk_opp" : "ck_our";
+      mode = last == Team::our ? PlayMode::gk_opp : PlayMode::ck_our;
     } else {
-      mode = last == Team::our ? "ck_opp" : "gk_our";
+      mode = last == Team::our ? PlayMode::ck_opp : PlayMode::gk_our;
     }
     world_.play_mode = mode;
     const Vec2 spot{std::clamp(b.x, -hl, hl), std::clamp(b.y, -hw, hw)};
-    TraceEvent e = trace_.event("ball_out");
+    TraceEvent e = trace_.event(TraceEventKind::ball_out);
     e.x = spot.x;
     e.y = spot.y;
-    e.play_mode = mode;
+    e.play_mode = std::string(play_mode_name(mode));
     trace_.emit(e);
     world_.world->set_ball(spot, {0, 0});
   }
@@ -56,9 +56,9 @@ std::optional<BallExit> Referee::check_ball_out() {
 
 void Referee::restart_play() {
   if (!is_set_piece(world_.play_mode)) return;
-  world_.play_mode = "play_on";
-  TraceEvent e = trace_.event("play_mode");
-  e.play_mode = world_.play_mode;
+  world_.play_mode = PlayMode::play_on;
+  TraceEvent e = trace_.event(TraceEventKind::play_mode);
+  e.play_mode = std::string(play_mode_name(world_.play_mode));
   trace_.emit(e);
 }
 
@@ -90,8 +90,9 @@ void Referee::note_kick(const Agent& kicker) {
     return;
   }
   offside_marked_.clear();
-  const std::string& mode = world_.play_mode;
-  if (!world_.profile().offside || kicker.team != Team::our || mode == "gk_our" || mode == "ki_our" || mode == "ck_our")
+  const PlayMode mode = world_.play_mode;
+  if (!world_.profile().offside || kicker.team != Team::our || mode == PlayMode::gk_our || mode == PlayMode::ki_our ||
+      mode == PlayMode::ck_our)
     return;
   double first = 0, second = 0;  // their two players nearest their goal line, the halfway line at least
   for (const Agent& agent : world_.agents) {
@@ -109,7 +110,7 @@ bool Referee::check_offside() {
   const Agent* offender = offside_by_ ? world_.find_agent(Team::our, *offside_by_) : nullptr;
   offside_by_.reset();
   if (!offender) {
-    if (world_.play_mode != "play_on") offside_marked_.clear();  // a stop clears the marks
+    if (world_.play_mode != PlayMode::play_on) offside_marked_.clear();  // a stop clears the marks
     return false;
   }
   offside_marked_.clear();
@@ -117,12 +118,12 @@ bool Referee::check_offside() {
   const FieldProfile& profile = world_.profile();
   const Vec2 spot{std::min(offside_line_, profile.length / 2 - 1),
                   std::clamp(offender->position.y, -profile.width / 2 + 1, profile.width / 2 - 1)};
-  world_.play_mode = "fk_opp";
-  TraceEvent e = trace_.event("offside");
+  world_.play_mode = PlayMode::fk_opp;
+  TraceEvent e = trace_.event(TraceEventKind::offside);
   e.player = offender->number;
   e.x = spot.x;
   e.y = spot.y;
-  e.play_mode = world_.play_mode;
+  e.play_mode = std::string(play_mode_name(world_.play_mode));
   trace_.emit(e);
   world_.world->set_ball(spot, {0, 0});
   world_.refresh();

@@ -18,9 +18,9 @@ class TraceWriter;
 struct Agent;
 
 // Anything but play_on: a set piece whose kick (or dribble) restarts play.
-inline bool is_set_piece(std::string_view mode) { return mode != "play_on"; }
+inline bool is_set_piece(PlayMode mode) { return mode != PlayMode::play_on; }
 // The opponents' set piece (ck_opp, ki_opp, ...).
-inline bool is_opponents_restart(std::string_view mode) { return is_restart_of(mode, ModeSide::opp); }
+inline bool is_opponents_restart(PlayMode mode) { return is_restart_of(mode, ModeSide::opp); }
 
 // How the ball left the field (Referee::check_ball_out).
 struct BallExit {

@@ -148,7 +148,7 @@ void Simulation::judge_shot(const Agent* owner, const std::optional<BallExit>& e
   }
   if (!kind) return;
   world_.shot.reset();
-  TraceEvent e = trace_.event("shot_ended");
+  TraceEvent e = trace_.event(TraceEventKind::shot_ended);
   e.kind = kind;
   e.team = shot.team == Team::our ? "our" : "opp";
   e.from = shot.shooter;
@@ -166,7 +166,7 @@ void Simulation::note_ball_loss() {
   previous_owner_ = owner;
   if (!owner || owner->team != Team::opp || (previous && previous->team == Team::opp)) return;
   if (!progress_.started || progress_.ended || progress_.finishing) return;
-  TraceEvent e = trace_.event("ball_lost");
+  TraceEvent e = trace_.event(TraceEventKind::ball_lost);
   e.player = owner->number;
   if (owner->behaviour == OpponentBehaviour::keeper) e.kind = "keeper";
   else if (previous && previous->team == Team::our) e.kind = "tackle";
@@ -181,7 +181,7 @@ void Simulation::note_ball_loss() {
 // ball lost by a foul, as it counts rcssserver's free kicks to them.
 void Simulation::note_foul() {
   if (!progress_.started || progress_.ended || progress_.finishing) return;
-  TraceEvent e = trace_.event("ball_lost");
+  TraceEvent e = trace_.event(TraceEventKind::ball_lost);
   e.kind = "foul";
   e.x = world_.ball_position.x;
   e.y = world_.ball_position.y;
@@ -210,7 +210,7 @@ bool Simulation::watch_possession(std::uint32_t end_cycle) {
   else if (world_.cycle - end_cycle >= options_.possession_cycles) kind = "kept";
   if (!kind) return false;
   possession_told_ = true;
-  TraceEvent e = trace_.event("possession");
+  TraceEvent e = trace_.event(TraceEventKind::possession);
   e.kind = kind;
   e.x = world_.ball_position.x;
   e.y = world_.ball_position.y;
@@ -228,7 +228,7 @@ void Simulation::emit_header() {
   h.seed = scenario_.seed;
   h.assignment = options_.assignment == Assignment::greedy ? "greedy" : "optimal";
   h.semantics = std::string(exec::semantics_of(options_.semantics).name);
-  h.play_mode = world_.play_mode;
+  h.play_mode = std::string(play_mode_name(world_.play_mode));
   h.time_limit = scenario_.time_limit;
   trace_.emit(h);
 }

@@ -42,7 +42,7 @@ class Simulation {
   Vec2 ball() const { return world_.ball_position; }
   Vec2 ball_velocity() const { return world_.ball_velocity; }
   Agent* ball_owner() { return world_.owner; }
-  const std::string& play_mode() const { return world_.play_mode; }
+  PlayMode play_mode() const { return world_.play_mode; }
   double offside_line_x() const { return world_.offside_line_x(); }
   void refresh() { world_.refresh(); }
   void give_actions(Agent& agent, std::vector<Action> actions) { preview::give_actions(agent, std::move(actions)); }

@@ -262,15 +262,15 @@ Command opponent_behaviour(WorldState& world, Agent& agent) {
 }
 
 // A note about the action (no receiver, nothing to mark, unsupported): once per action.
-void report_once(SkillCall& call, std::string_view event_name) {
+void report_once(SkillCall& call, TraceEventKind event) {
   if (call.state.reported) return;
   call.state.reported = true;
   const Action& action = call.action;
-  TraceEvent e = call.trace.event(event_name);
+  TraceEvent e = call.trace.event(event);
   e.player = call.agent.number;
   e.action = action.name.empty() ? std::string(action_shape(action.kind).name) : action.name;
   if (action.kind == ActionKind::htype && action.value) e.value = call.world.resolve_number(*action.value);
-  if (event_name == "unsupported_action")
+  if (event == TraceEventKind::unsupported_action)
     e.text = "unsupported action " + action.name + " by player " + std::to_string(call.agent.number);
   call.trace.emit(e);
 }
@@ -334,7 +334,7 @@ Command pass_ball(SkillCall& call) {
       }
     }
     if (!receiver) {
-      report_once(call, "no_receiver");
+      report_once(call, TraceEventKind::no_receiver);
       return call.hand_over(hold_ball(world, agent));
     }
     // Lead the receiver: aim where it is going, as far as it gets while the ball travels.
@@ -349,13 +349,13 @@ Command pass_ball(SkillCall& call) {
       target = receiver->position + normalized(*receiver->move_target - receiver->position) * run;
     }
     command = kick_to(world, agent, target, world.pass_speed(distance(ball, target), type));
-    command.kick_event = "pass";
+    command.kick_event = TraceEventKind::pass;
     command.kick_receiver = receiver->number;
     command.kick_target = "player " + std::to_string(receiver->number);
   } else {
     const Vec2 target = centre(region_of(call), ball);
     command = kick_to(world, agent, target, world.pass_speed(distance(ball, target), type));
-    command.kick_event = "pass";
+    command.kick_event = TraceEventKind::pass;
     command.kick_target = "region";
   }
   call.state.kicked = call.state.done = true;
@@ -406,7 +406,7 @@ Command shoot(SkillCall& call) {
   const Vec2 target = world.open_goal_point(world.ball_position)
                           .value_or(least_covered_goal_point(world, world.ball_position));
   Command command = kick_to(world, call.agent, target, world.profile().ball_speed_max);
-  command.kick_event = "shot";
+  command.kick_event = TraceEventKind::shot;
   command.kick_target = "goal";
   call.state.kicked = call.state.done = true;
   return command;
@@ -421,7 +421,7 @@ Command clear_ball(SkillCall& call) {
   const Vec2 target = call.action.region ? centre(region_of(call), ball)
                                          : Vec2{world.profile().length / 2, ball.y * 0.5};
   Command command = kick_to(world, call.agent, target, world.profile().ball_speed_max);
-  command.kick_event = "clear";
+  command.kick_event = TraceEventKind::clear;
   command.kick_target = call.action.region ? "region" : "upfield";
   call.state.kicked = call.state.done = true;
   return command;
@@ -470,7 +470,7 @@ Command mark(SkillCall& call) {
         (!target || distance(candidate->position, agent.position) < distance(target->position, agent.position)))
       target = candidate;
   if (!target) {
-    report_once(call, "nothing_to_mark");
+    report_once(call, TraceEventKind::nothing_to_mark);
     return Command{};
   }
   // Between the opponent and our goal, close enough to reach a pass first.
@@ -496,7 +496,7 @@ Command mark_lane(SkillCall& call) {
         break;
       }
     if (target) spot = world.ball_position + (target->position - world.ball_position) * 0.6;  // in the passing lane
-    else report_once(call, "nothing_to_mark");
+    else report_once(call, TraceEventKind::nothing_to_mark);
   }
   Command command = face_ball_and_go(call, spot);
   done_after_a_second(call);
@@ -607,13 +607,13 @@ Command sequence(SkillCall& call) {
 }
 
 Command hand_type(SkillCall& call) {
-  report_once(call, "htype");
+  report_once(call, TraceEventKind::htype);
   call.state.done = true;
   return call.hand_over(default_behaviour(call.world, call.agent));
 }
 
 Command unsupported(SkillCall& call) {
-  report_once(call, "unsupported_action");
+  report_once(call, TraceEventKind::unsupported_action);
   call.state.done = true;
   return call.hand_over(default_behaviour(call.world, call.agent));
 }

@@ -10,6 +10,7 @@
 
 #include "geometry.hpp"
 #include "setplay/core/model.hpp"
+#include "setplay/preview/preview.hpp"  // TraceEventKind
 
 namespace setplay::preview {
 
@@ -28,7 +29,7 @@ struct Command {
   bool tackle = false;          // take the ball from an opponent within reach
   std::optional<Vec2> carry_offset;  // where, relative to the agent, the ball is kept
   std::optional<Vec2> face;     // a point to face
-  std::string kick_event;       // "pass" or "shot" or "clear", for the trace
+  std::optional<TraceEventKind> kick_event;  // pass, shot or clear, for the trace (none: kick)
   std::string kick_target;      // a readable target for the trace
   std::optional<std::uint32_t> kick_receiver;
 };

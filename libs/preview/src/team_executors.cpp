@@ -14,7 +14,7 @@ void RunProgress::end(Outcome outcome, std::string reason, TraceWriter& trace, e
   summary.outcome = outcome;
   summary.reason = std::move(reason);
   if (outcome == Outcome::aborted) {
-    TraceEvent e = trace.event("abort");
+    TraceEvent e = trace.event(TraceEventKind::abort);
     e.reason = summary.reason;
     if (cause != exec::EndCause::none) e.kind = std::string(exec::end_cause_name(cause));
     if (ball) e.x = ball->x, e.y = ball->y;
@@ -103,7 +103,7 @@ void TeamExecutors::take_events(exec::Executor& executor) {
     switch (e.kind) {
       case Kind::sent: trace_.message(e.text, e.sender); break;
       case Kind::resent: {
-        TraceEvent t = trace_.event("message_resent");
+        TraceEvent t = trace_.event(TraceEventKind::message_resent);
         t.text = e.text;
         t.sender = e.sender;
         trace_.emit(t);
@@ -116,7 +116,7 @@ void TeamExecutors::take_events(exec::Executor& executor) {
                                         e.reason == "about a step this robot has left" ||
                                         e.reason == "the setplay is over for this robot"))
           break;
-        TraceEvent t = trace_.event("message_heard");
+        TraceEvent t = trace_.event(TraceEventKind::message_heard);
         t.text = e.text;
         t.sender = e.sender;
         t.player = executor.number();
@@ -133,14 +133,14 @@ void TeamExecutors::take_events(exec::Executor& executor) {
           team_step_ = e.step;
           team_lead_ = e.lead;
           progress_.summary.steps_visited.push_back(e.step);
-          TraceEvent t = trace_.event("step_entered");
+          TraceEvent t = trace_.event(TraceEventKind::step_entered);
           t.step = e.step;
           t.lead = e.lead;
           trace_.emit(t);
         }
         break;
       case Kind::transition_fired: {
-        TraceEvent t = trace_.event("transition_fired");
+        TraceEvent t = trace_.event(TraceEventKind::transition_fired);
         t.step = e.step;
         switch (e.transition) {
           case TransitionKind::next_step:
@@ -179,7 +179,7 @@ void TeamExecutors::take_events(exec::Executor& executor) {
     if (trace_.stopped()) return;
   }
   if (belief_changed && executor.number() != 0) {
-    TraceEvent t = trace_.event("belief");
+    TraceEvent t = trace_.event(TraceEventKind::belief);
     t.player = executor.number();
     t.belief = TraceWriter::belief_of(executor);
     trace_.emit(t);
@@ -188,7 +188,7 @@ void TeamExecutors::take_events(exec::Executor& executor) {
 
 void TeamExecutors::report_losses(const std::vector<SimulatedChannel::Loss>& losses) {
   for (const SimulatedChannel::Loss& loss : losses) {
-    TraceEvent t = trace_.event("message_lost");
+    TraceEvent t = trace_.event(TraceEventKind::message_lost);
     t.text = loss.text;
     t.sender = loss.sender;
     t.player = loss.listener;  // none: nobody heard it (the channel was full)

@@ -1,5 +1,6 @@
 // The trace records' one encoder and one decoder (docs/preview.md, "The trace").
 #include <algorithm>
+#include <array>
 
 #include <nlohmann/json.hpp>
 
@@ -7,6 +8,54 @@
 #include "setplay/preview/preview.hpp"
 
 namespace setplay::preview {
+
+namespace {
+using EK = TraceEventKind;
+constexpr auto kTraceEventNames = enum_names<TraceEventKind>({
+    {EK::message, "message"},
+    {EK::message_lost, "message_lost"},
+    {EK::message_heard, "message_heard"},
+    {EK::message_resent, "message_resent"},
+    {EK::belief, "belief"},
+    {EK::step_entered, "step_entered"},
+    {EK::transition_fired, "transition_fired"},
+    {EK::abort, "abort"},
+    {EK::unsupported_condition, "unsupported_condition"},
+    {EK::unsupported_action, "unsupported_action"},
+    {EK::no_receiver, "no_receiver"},
+    {EK::nothing_to_mark, "nothing_to_mark"},
+    {EK::htype, "htype"},
+    {EK::pass, "pass"},
+    {EK::shot, "shot"},
+    {EK::clear, "clear"},
+    {EK::kick, "kick"},
+    {EK::shot_ended, "shot_ended"},
+    {EK::ball_lost, "ball_lost"},
+    {EK::possession, "possession"},
+    {EK::tackle, "tackle"},
+    {EK::goal, "goal"},
+    {EK::ball_out, "ball_out"},
+    {EK::play_mode, "play_mode"},
+    {EK::offside, "offside"},
+    {EK::role_changed, "role_changed"},
+    {EK::set_piece_role, "set_piece_role"},
+    {EK::started, "started"},
+    {EK::finished, "finished"},
+    {EK::aborted, "aborted"},
+    {EK::not_started, "not_started"},
+});
+static_assert(kTraceEventNames.in_order() && kTraceEventNames.size() == static_cast<std::size_t>(EK::not_started) + 1);
+constexpr auto kTraceEventList = [] {
+  std::array<std::string_view, kTraceEventNames.size()> names{};
+  std::size_t i = 0;
+  for (const auto& row : kTraceEventNames) names[i++] = row.name;
+  return names;
+}();
+}  // namespace
+
+std::string_view trace_event_name(TraceEventKind kind) { return kTraceEventNames.name(kind); }
+std::optional<TraceEventKind> parse_trace_event(std::string_view name) { return kTraceEventNames.parse(name); }
+std::span<const std::string_view> trace_event_names() { return kTraceEventList; }
 namespace {
 
 using nlohmann::json;
@@ -84,7 +133,7 @@ void encode(JsonLine& line, const TraceFrame& f) {
 }
 
 void encode(JsonLine& line, const TraceEvent& e) {
-  line.begin_object().field("type", "event").field("cycle", e.cycle).field("event", e.event);
+  line.begin_object().field("type", "event").field("cycle", e.cycle).field("event", trace_event_name(e.event));
   auto text = [&](const char* key, const std::optional<std::string>& v) {
     if (v) line.field(key, *v);
   };
@@ -97,7 +146,7 @@ void encode(JsonLine& line, const TraceEvent& e) {
   number("lead", e.lead);
   text("kind", e.kind);
   number("nextStep", e.next_step);
-  if (e.event == "transition_fired") {
+  if (e.event == TraceEventKind::transition_fired) {
     line.key("condition");
     if (e.condition) write_report(line, *e.condition);
     else line.null();
@@ -385,7 +434,13 @@ std::optional<TraceRecord> decode(const json& j, std::optional<Failure>& failure
   }
   if (type == "event") {
     TraceEvent e;
-    if (!r.unsigned_(j, "cycle", e.cycle) || !r.string(j, "event", e.event)) return std::nullopt;
+    std::string event;
+    if (!r.unsigned_(j, "cycle", e.cycle) || !r.string(j, "event", event)) return std::nullopt;
+    if (auto kind = parse_trace_event(event)) e.event = *kind;
+    else {
+      r.fail("event", "a trace event (" + kTraceEventNames.list(" or ") + "), not `" + event + "`");
+      return std::nullopt;
+    }
     if (!r.string(j, "text", e.text) || !r.string(j, "kind", e.kind) || !r.string(j, "target", e.target) ||
         !r.string(j, "reason", e.reason) || !r.string(j, "playMode", e.play_mode) || !r.string(j, "team", e.team) ||
         !r.string(j, "action", e.action) || !r.string(j, "ignored", e.ignored) ||

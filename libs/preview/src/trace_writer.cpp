@@ -9,11 +9,10 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
-TraceEvent TraceWriter::event(std::string_view name) {
-  event_names_.emplace_back(name);
+TraceEvent TraceWriter::event(TraceEventKind kind) {
   TraceEvent e;
   e.cycle = cycle_;
-  e.event = std::string(name);
+  e.event = kind;
   return e;
 }
 
@@ -24,7 +23,7 @@ void TraceWriter::emit(const TraceRecord& record) {
 
 void TraceWriter::message(std::string text, std::uint32_t sender) {
   messages_.push_back(text);
-  TraceEvent e = event("message");
+  TraceEvent e = event(TraceEventKind::message);
   e.text = std::move(text);
   e.sender = sender;
   emit(e);
@@ -35,7 +34,7 @@ void TraceWriter::unsupported_condition(const std::string& name) {
       unsupported_conditions_.end())
     return;
   unsupported_conditions_.push_back(name);
-  TraceEvent e = event("unsupported_condition");
+  TraceEvent e = event(TraceEventKind::unsupported_condition);
   e.condition_name = name;
   emit(e);
 }
@@ -75,7 +74,7 @@ void TraceWriter::frame(const WorldState& world, std::optional<std::uint32_t> te
   }
   f.step = team_step;
   f.lead = team_lead;
-  f.play_mode = world.play_mode;
+  f.play_mode = std::string(play_mode_name(world.play_mode));
   // What the lead player's executor evaluated this cycle: why the team does what it does.
   f.conditions.clear();
   if (lead) condition_truths(lead->evaluated(), f.conditions);

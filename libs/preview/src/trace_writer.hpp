@@ -21,7 +21,7 @@ class TraceWriter {
       : sink_(std::move(sink)), cycle_(cycle), lines_(lines) {}
 
   // A new event of this cycle; its name is kept for trace_events().
-  TraceEvent event(std::string_view name);
+  TraceEvent event(TraceEventKind kind);
   void emit(const TraceRecord& record);
   // A team message sent: kept for the summary, and an event.
   void message(std::string text, std::uint32_t sender);
@@ -34,7 +34,6 @@ class TraceWriter {
 
   bool stopped() const { return stopped_; }
   const std::vector<std::string>& messages() const { return messages_; }
-  const std::vector<std::string>& event_names() const { return event_names_; }
 
   static TraceBelief belief_of(const exec::Executor& executor);
 
@@ -45,7 +44,6 @@ class TraceWriter {
   bool stopped_ = false;
   TraceFrame frame_;
   std::vector<std::string> messages_;
-  std::vector<std::string> event_names_;
   std::vector<std::string> unsupported_conditions_;
 };
 

@@ -11,7 +11,8 @@ WorldState::WorldState(const Scenario& scenario, const FieldProfile& profile, st
     : random(seed), scenario_(scenario), profile_(profile) {
   our_goals = scenario_.our_goals;
   opp_goals = scenario_.opp_goals;
-  play_mode = scenario_.play_mode.empty() ? "play_on" : scenario_.play_mode;
+  // The scenario's name (checked when it was read); none: play on.
+  play_mode = parse_play_mode(scenario_.play_mode).value_or(PlayMode::play_on);
 }
 
 const ParameterValue* WorldState::View::parameter(std::string_view name) const {

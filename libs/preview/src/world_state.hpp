@@ -123,7 +123,7 @@ class WorldState {
   std::vector<Agent> agents;    // ours first (scenario order), then the opponents
   Agent* owner = nullptr;
   Vec2 ball_position, ball_velocity;
-  std::string play_mode = "play_on";
+  PlayMode play_mode = PlayMode::play_on;
   Team last_touch = Team::our;
   bool ball_free = false;  // kicked and not kept since: rolling on its own
   std::uint32_t cycle = 0;
@@ -152,7 +152,7 @@ class WorldState {
       if (!state_.owner) return std::nullopt;
       return exec::PlayerId{state_.owner->team, state_.owner->number};
     }
-    std::string_view play_mode() const override { return state_.play_mode; }
+    std::string_view play_mode() const override { return play_mode_name(state_.play_mode); }
     std::uint32_t time() const override { return state_.cycle; }
     exec::Score score() const override { return {state_.our_goals, state_.opp_goals}; }
     const ParameterValue* parameter(std::string_view name) const override;

@@ -88,7 +88,7 @@ TEST(Regression, HoldingTheCornerBallDoesNotPushItOut) {
   h.give(2, "(hold)");
   h.advance(15);
   EXPECT_EQ(h.count_events("ball_out"), 0);
-  EXPECT_EQ(h.sim().play_mode(), "ck_our");
+  EXPECT_EQ(h.sim().play_mode(), PlayMode::ck_our);
   EXPECT_NEAR(h.sim().ball().x, 52, 1e-6);
   EXPECT_NEAR(h.sim().ball().y, 34, 1e-6);
 }
@@ -97,7 +97,7 @@ TEST(Regression, ABallOnTheLineIsInPlay) {
   Harness h(scenario_with({{2, 0, 0}}, {}, {10, 34.05}));  // less than a ball radius beyond
   h.advance(3);
   EXPECT_EQ(h.count_events("ball_out"), 0);
-  EXPECT_EQ(h.sim().play_mode(), "play_on");
+  EXPECT_EQ(h.sim().play_mode(), PlayMode::play_on);
 }
 
 TEST(Regression, BallOutFiresOncePerExit) {
@@ -105,7 +105,7 @@ TEST(Regression, BallOutFiresOncePerExit) {
   h.give(2, "(bto :region (pt :x 0.4 :y 50) :type fast)");
   h.advance(40);
   EXPECT_EQ(h.count_events("ball_out"), 1);
-  EXPECT_EQ(h.sim().play_mode(), "ki_opp");
+  EXPECT_EQ(h.sim().play_mode(), PlayMode::ki_opp);
 }
 
 // ---- 3. the opponents' set piece: our players keep off the ball
@@ -132,7 +132,7 @@ TEST(Regression, OurPlayersGoRoundTheOpponentsSetPieceBall) {
   EXPECT_NEAR(h.sim().ball().x, -2, 1e-6);
   EXPECT_NEAR(h.sim().ball().y, 2.5, 1e-6);
   EXPECT_LT(distance(h.our(4).position, Vec2{-4.8, 1.5}), 0.5);
-  EXPECT_EQ(h.sim().play_mode(), "fk_opp");
+  EXPECT_EQ(h.sim().play_mode(), PlayMode::fk_opp);
 }
 
 TEST(Regression, OurPlayerInsideTheDistanceStepsBack) {
@@ -198,7 +198,7 @@ TEST(Regression, ADribbleSwitchesASetPieceToPlayOn) {
   Harness h(s);
   h.give(2, "(dribble :region (pt :x 10 :y 0))");
   h.advance(5);
-  EXPECT_EQ(h.sim().play_mode(), "play_on");
+  EXPECT_EQ(h.sim().play_mode(), PlayMode::play_on);
   EXPECT_EQ(h.count_events("play_mode"), 1);
 }
 

@@ -44,7 +44,7 @@ TEST(Skills, PassToAPlayerGetsTheBallToHim) {
   EXPECT_GT(h.sim().ball_velocity().x, 5);
   h.advance(40);
   EXPECT_EQ(h.sim().ball_owner(), &h.our(9));
-  EXPECT_EQ(h.sim().play_mode(), "play_on");
+  EXPECT_EQ(h.sim().play_mode(), PlayMode::play_on);
 }
 
 TEST(Skills, FastPassesAreFasterThanSlowOnes) {
@@ -301,7 +301,7 @@ TEST(Referee, AMarkedPlayersKickIsOffside) {
     h.advance(40);
     if (std::string(mode) == "fk_our") {
       EXPECT_EQ(h.count_events("offside"), 1);
-      EXPECT_EQ(h.sim().play_mode(), "fk_opp");
+      EXPECT_EQ(h.sim().play_mode(), PlayMode::fk_opp);
       EXPECT_NEAR(h.sim().ball().x, 30, 0.01);  // at the line: the ball's x when 7 kicked
     } else {
       EXPECT_EQ(h.count_events("offside"), 0) << "no offside from a corner kick";
@@ -320,7 +320,7 @@ TEST(Opponents, HeliosDefenderWaitsInItsZoneAtOurSetPiece) {
   const Vec2 at = h.opp(2).position;
   EXPECT_GE(at.x, f.length / 2 - f.penalty_area_length);
   EXPECT_LE(std::fabs(at.y), f.penalty_area_width / 2);
-  EXPECT_EQ(h.sim().play_mode(), "ck_our");  // nobody kicked
+  EXPECT_EQ(h.sim().play_mode(), PlayMode::ck_our);  // nobody kicked
 }
 
 TEST(Opponents, HeliosDefenderGoesForABallItReachesFirst) {

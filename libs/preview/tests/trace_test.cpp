@@ -45,7 +45,7 @@ TEST(TypedTrace, EveryLineRoundTripsThroughTheDecoderAndTheEncoder) {
       if (decoded) {
         EXPECT_EQ(decoded->index(), record.index());
         EXPECT_EQ(encode_trace_record(*decoded), line);
-        if (const auto* e = std::get_if<TraceEvent>(&*decoded)) kinds.insert(e->event);
+        if (const auto* e = std::get_if<TraceEvent>(&*decoded)) kinds.insert(std::string(trace_event_name(e->event)));
         if (const auto* f = std::get_if<TraceFrame>(&*decoded); f && !f->conditions.empty()) ++frames_with_conditions;
       }
       return true;
@@ -75,7 +75,7 @@ TEST(TypedTrace, FramesCarryTheTruthOfEveryConditionTheLeadEvaluated) {
                                    [](const TraceTruth& a, const TraceTruth& b) { return a.path < b.path; }));
         for (const TraceTruth& t : f->conditions) truth[f->cycle][t.path] = t.value;
       }
-      if (const auto* e = std::get_if<TraceEvent>(&record); e && e->event == "transition_fired" && !fired_at)
+      if (const auto* e = std::get_if<TraceEvent>(&record); e && e->event == TraceEventKind::transition_fired && !fired_at)
         fired_at = e->cycle;
       return true;
     });

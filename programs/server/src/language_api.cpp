@@ -10,6 +10,7 @@
 #include "setplay/core/arrows.hpp"
 #include "setplay/core/edit.hpp"
 #include "setplay/core/json.hpp"
+#include "setplay/preview/preview.hpp"
 #include "setplay/team/strategy_edit.hpp"
 #include "setplay/support/memory_budget.hpp"
 
@@ -221,6 +222,10 @@ json build_profiles_json() {
     semantics.push_back({{"name", std::string(row.name)}, {"description", std::string(row.summary)}});
   // The arrow-key steps of the edit engine's nudge, for what the page nudges itself
   // (regions, the ball, opponents): one rule for players and the rest.
+  // The trace's events (docs/preview.md), and which are a robot's own detail.
+  json trace_events = json::array();
+  for (const std::string_view name : preview::trace_event_names())
+    trace_events.push_back({{"name", name}, {"detail", preview::is_robot_detail(*preview::parse_trace_event(name))}});
   json nudge = json::object();
   for (const auto& row : edit::kNudgeSizes) nudge[std::string(row.name)] = row.metres;
   return {{"defaultProfile", default_profile().name},
@@ -229,6 +234,7 @@ json build_profiles_json() {
           {"semantics", semantics},
           {"profiles", profiles},
           {"playModes", strings(play_modes())},
+          {"traceEvents", trace_events},
           {"actions", actions},
           {"conditions", conditions},
           {"conditionExtension", extension},

@@ -80,8 +80,8 @@ PreviewRun record_preview(const Setplay& setplay, const preview::Scenario& scena
         } else if (type == "event") {
           // Each robot's belief, and the hearings and re-sends of the team channel, are per
           // robot and per cycle: the log keeps the team's events and the messages sent.
-          const std::string event = line.value("event", "");
-          if (event == "belief" || event == "message_heard" || event == "message_resent") return true;
+          const auto kind = preview::parse_trace_event(line.value("event", ""));
+          if (kind && preview::is_robot_detail(*kind)) return true;
           run.events.push_back({line.value("cycle", 0u), describe_event(line), line.value("event", "") == "message"});
         }
         return true;

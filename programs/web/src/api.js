@@ -148,6 +148,9 @@ export function normalizeProfiles(raw) {
     nudge: (raw && raw.nudge) || {},  // the edit engine's arrow-key steps, metres by size
     profiles,
     playModes: (raw && raw.playModes) || [],
+    // The trace's events, [{name, detail}]: detail is a robot's own hearing, belief or
+    // re-send, which the timeline leaves out as the CLI's log does.
+    traceEvents: (raw && raw.traceEvents) || [],
     actions: (raw && raw.actions) || [],
     conditions: (raw && raw.conditions) || [],
     conditionExtension: (raw && raw.conditionExtension) || null,

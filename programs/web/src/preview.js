@@ -340,7 +340,8 @@ export function createPreviewPlayer(container, store, api, { onProfile } = {}) {
     if (!trace) return;
     const slot = 100 / Math.max(1, trace.frames.length);
     const at = (i) => `${slot * (i + 0.5)}%`;
-    const ticks = trace.events.filter((e) => eventName(e) !== 'message').map((e) =>
+    const detail = new Set((store.getState().profiles?.traceEvents || []).filter((t) => t.detail).map((t) => t.name));
+    const ticks = trace.events.filter((e) => eventName(e) !== 'message' && !detail.has(eventName(e))).map((e) =>
       h('span', { class: 'tick', style: `left:${at(trace.frameIndexAt(e.cycle ?? 0))}`, title: `${e.cycle}: ${describeEvent(e)}` }));
     const rows = [h('div', { class: 'cond-row events' }, h('span', { class: 'name' }, 'events'), h('div', { class: 'track' }, ticks, h('span', { class: 'now' })))];
     const never = [];

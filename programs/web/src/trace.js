@@ -1,8 +1,8 @@
-// The preview trace as the engine streams it (docs/preview.md): a header, one frame
-// per cycle, events, a summary. The buffer only grows; the player reads it by cycle.
-// Frame readers accept the shapes {x, y} and [x, y] for positions.
+// The preview trace as the engine streams it (docs/preview.md, "The trace"), a real
+// trial's too: a header, one frame per cycle, events, a summary. The buffer only grows;
+// the player reads it by cycle. It reads the fields the engine writes, and no others.
 
-const xyOf = (v) => (Array.isArray(v) ? { x: v[0], y: v[1] } : v && typeof v === 'object' ? { x: v.x, y: v.y } : null);
+const xyOf = (v) => (v && typeof v === 'object' && typeof v.x === 'number' ? { x: v.x, y: v.y } : null);
 
 export class TraceBuffer {
   constructor() {
@@ -27,18 +27,12 @@ export class TraceBuffer {
     return this.lines.map((l) => JSON.stringify(l)).join('\n') + (this.lines.length ? '\n' : '');
   }
 
-  // Role names by our player number, from the header (or the summary when it came).
+  // Role names by our player number, from the header (or the summary when it came):
+  // both write {role: number}.
   roleByNumber() {
     const map = new Map();
     const roles = this.header?.roles || this.summary?.roles;
-    if (Array.isArray(roles)) {
-      for (const r of roles) {
-        if (Array.isArray(r)) map.set(r[1], r[0]);
-        else if (r && typeof r === 'object') map.set(r.number ?? r.player, r.role ?? r.name);
-      }
-    } else if (roles && typeof roles === 'object') {
-      for (const [role, number] of Object.entries(roles)) map.set(number, role);
-    }
+    if (roles && typeof roles === 'object') for (const [role, number] of Object.entries(roles)) map.set(number, role);
     return map;
   }
 
@@ -48,22 +42,18 @@ export class TraceBuffer {
     if (!f) return null;
     const roles = this.roleByNumber();
     const players = [];
-    const push = (p, team) => {
-      const pos = xyOf(p.pos || p.position || p);
-      if (!pos || typeof pos.x !== 'number') return;
-      const number = p.number ?? p.unum;
-      players.push({ team, number, x: pos.x, y: pos.y, role: p.role || (team === 'our' ? roles.get(number) : undefined), lead: !!p.lead, belief: p.belief || null });
-    };
-    if (Array.isArray(f.players)) for (const p of f.players) push(p, p.team === 'opp' || p.side === 'opp' ? 'opp' : 'our');
-    for (const p of f.our || f.ours || []) push(p, 'our');
-    for (const p of f.opp || f.opponents || f.theirs || []) push(p, 'opp');
-    const lead = f.lead ?? f.leadPlayer;
-    if (lead != null) for (const p of players) if (p.team === 'our' && (p.number === lead || p.role === lead)) p.lead = true;
+    for (const p of f.players || []) {
+      if (typeof p.x !== 'number') continue;
+      const team = p.team === 'opp' ? 'opp' : 'our';
+      players.push({ team, number: p.number, x: p.x, y: p.y, role: p.role || (team === 'our' ? roles.get(p.number) : undefined), lead: false, belief: p.belief || null });
+    }
+    // The frame's lead player: a number, 0 when there is none.
+    if (f.lead) for (const p of players) if (p.team === 'our' && p.number === f.lead) p.lead = true;
     // A robot of ours whose belief (step, awaited step, lead) is not the lead player's:
     // it missed or has not yet heard a team message (docs/preview.md, "Team messages").
     const leader = players.find((p) => p.lead && p.belief);
     for (const p of players) p.astray = !!(leader && p.belief && p !== leader && beliefDiffers(p.belief, leader.belief));
-    return { cycle: f.cycle ?? index, ball: xyOf(f.ball?.pos || f.ball), players, step: f.step, raw: f };
+    return { cycle: f.cycle ?? index, ball: xyOf(f.ball), players, step: f.step, raw: f };
   }
 
   cycleOf(index) {
@@ -149,8 +139,8 @@ export class TraceBuffer {
     let run = [];
     let previous = null;
     const take = (i) => {
-      const b = xyOf(this.frames[i].ball?.pos || this.frames[i].ball);
-      if (!b || typeof b.x !== 'number') return;
+      const b = xyOf(this.frames[i].ball);
+      if (!b) return;
       const cycles = previous ? Math.max(1, this.cycleOf(i) - this.cycleOf(previous.i)) : 1;
       if (previous && Math.hypot(b.x - previous.b.x, b.y - previous.b.y) > jump * cycles) {
         if (run.length > 1) runs.push(run);
@@ -175,7 +165,7 @@ export class TraceBuffer {
     const out = [];
     for (const e of this.events) {
       if ((e.cycle ?? 0) > cycle) continue;
-      if (eventName(e) === 'message') out.push({ cycle: e.cycle, text: e.text ?? e.message, sender: e.sender });
+      if (eventName(e) === 'message') out.push({ cycle: e.cycle, text: e.text, sender: e.sender });
     }
     if (!out.length && this.summary?.messages && index === Infinity) {
       for (const m of this.summary.messages) out.push({ cycle: null, text: m });
@@ -243,8 +233,9 @@ function beliefDiffers(a, b) {
     a.lead !== b.lead || a.phase !== b.phase;
 }
 
+// The event's name: one of GET /api/profiles' traceEvents (the engine's table).
 export function eventName(e) {
-  return e.event ?? e.what ?? e.kind;
+  return e.event;
 }
 
 export function describeEvent(e) {

@@ -113,6 +113,19 @@ test('the preview player explains a run', { timeout: 240000 }, async (t) => {
       const track = await page.locator('.cond-row[data-path="step0.t0"] .track').boundingBox();
       assert.ok(band.x > track.x + 0.1 * track.width, 'the band starts after the waitTime');
       assert.ok(band.width > 0.5 * track.width, 'and covers most of the run');
+      // The events track: a tick per event of the team's story; the robots' own hearing,
+      // beliefs and re-sends (GET /api/profiles' traceEvents, detail) are left out.
+      const story = await page.evaluate(async () => {
+        const vocabulary = await (await fetch('/api/profiles')).json();
+        const detail = new Set(vocabulary.traceEvents.filter((t) => t.detail).map((t) => t.name));
+        const events = window.setplayEditor.player.trace.events;
+        return { detail: events.filter((e) => detail.has(e.event)).length,
+                 story: events.filter((e) => e.event !== 'message' && !detail.has(e.event)).length,
+                 names: [...detail] };
+      });
+      assert.deepEqual(story.names.sort(), ['belief', 'message_heard', 'message_resent']);
+      assert.ok(story.detail > 0, 'the blocked corner\'s robots hear messages');
+      assert.equal(await page.locator('.cond-row.events .tick').count(), story.story);
 
       // Before the abort the outcome is not shown; from its cycle on it is.
       await scrubTo(Math.floor(run.frames / 2), run.frames);

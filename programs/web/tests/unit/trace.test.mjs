@@ -6,7 +6,7 @@ function sample() {
   const t = new TraceBuffer();
   t.add('header', { type: 'header', roles: { cornerP: 10, receiver: 7 } });
   for (let c = 0; c < 5; c++) {
-    t.add('frame', { type: 'frame', cycle: c, ball: { x: c, y: 0 }, players: [{ team: 'our', number: 10, x: 52, y: 34 }, { team: 'opp', number: 1, pos: [50, 0] }], conditions: c >= 1 ? { 'step0.t0': c >= 2, 'step0.t0.1': c === 4, abortCond: false } : { step0: true } });
+    t.add('frame', { type: 'frame', cycle: c, ball: { x: c, y: 0 }, players: [{ team: 'our', number: 10, x: 52, y: 34 }, { team: 'opp', number: 1, x: 50, y: 0 }], conditions: c >= 1 ? { 'step0.t0': c >= 2, 'step0.t0.1': c === 4, abortCond: false } : { step0: true } });
   }
   t.add('event', { type: 'event', cycle: 2, event: 'step_entered', step: 1, lead: 7 });
   t.add('event', { type: 'event', cycle: 2, event: 'transition_fired', step: 0, kind: 'nextStep', nextStep: 1, condition: { cond: 'and', value: true, operands: [{ cond: 'bowner', value: true }] } });
@@ -15,10 +15,18 @@ function sample() {
   return t;
 }
 
-test('frames read both position shapes and name our roles', () => {
+test('frames read the players and the ball as the engine writes them, and name our roles', () => {
   const f = sample().frameView(1);
   assert.deepEqual(f.ball, { x: 1, y: 0 });
   assert.deepEqual(f.players.map((p) => [p.team, p.role ?? null, p.x, p.y]), [['our', 'cornerP', 52, 34], ['opp', null, 50, 0]]);
+});
+
+test('a frame\'s lead is a player number, 0 for none', () => {
+  const t = new TraceBuffer();
+  t.add('frame', { type: 'frame', cycle: 0, lead: 7, players: [{ team: 'our', number: 7, x: 0, y: 0 }, { team: 'opp', number: 7, x: 1, y: 0 }] });
+  t.add('frame', { type: 'frame', cycle: 1, lead: 0, players: [{ team: 'our', number: 7, x: 0, y: 0 }] });
+  assert.deepEqual(t.frameView(0).players.map((p) => p.lead), [true, false]);
+  assert.deepEqual(t.frameView(1).players.map((p) => p.lead), [false]);
 });
 
 test('events: next event, active step, messages', () => {

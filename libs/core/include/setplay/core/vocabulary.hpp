@@ -17,8 +17,21 @@
 namespace setplay {
 
 // ------------------------------------------------------------------------ play modes
-// The rcss coach-language play modes, in the order the 2D simulator lists them.
-std::span<const std::string_view> play_modes();
+// The rcss coach-language play modes, in the order the 2D simulator lists them. The text
+// and the files write their names; the preview's world holds the enum.
+enum class PlayMode : std::uint8_t {
+  bko, time_over, play_on,
+  ko_our, ko_our_after, ko_opp, ko_opp_after,
+  ki_our, ki_our_after, ki_opp, ki_opp_after,
+  fk_our, fk_our_after, fk_opp, fk_opp_after,
+  ifk_our, ifk_our_after, ifk_opp, ifk_opp_after,
+  ck_our, ck_our_after, ck_opp, ck_opp_after,
+  gk_our, gk_our_after, gk_opp, gk_opp_after,
+  gc_our, gc_opp, ag_our, ag_opp,
+};
+std::string_view play_mode_name(PlayMode mode);
+std::optional<PlayMode> parse_play_mode(std::string_view name);
+std::span<const std::string_view> play_modes();  // the names, in the enum's order
 bool is_play_mode(std::string_view name);
 
 // Whose a play mode is and whether its kick has been taken: read from the table, where
@@ -29,9 +42,14 @@ struct PlayModeInfo {
   ModeSide side = ModeSide::none;
   bool after = false;  // ko_our_after, ...: the kick has been taken
 };
+PlayModeInfo play_mode_info(PlayMode mode);
 // A name not in the table (rcssserver's own, "") is nobody's.
 PlayModeInfo play_mode_info(std::string_view name);
 // Ours or theirs before its kick: ck_our, gc_opp, ... (not ko_our_after).
+inline bool is_restart_of(PlayMode mode, ModeSide side) {
+  const PlayModeInfo info = play_mode_info(mode);
+  return info.side == side && !info.after;
+}
 inline bool is_restart_of(std::string_view mode, ModeSide side) {
   const PlayModeInfo info = play_mode_info(mode);
   return info.side == side && !info.after;

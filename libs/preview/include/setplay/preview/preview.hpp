@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -242,9 +243,32 @@ struct TraceFrame {
 };
 
 // An event: `event` names its kind; the fields that kind has are set (docs/preview.md).
+// Every event a trace holds, the preview's and a real trial's (docs/preview.md, "The
+// trace"), written by its name in one table (trace_event_name): the emitters, the decoder,
+// the CLI's log and GET /api/profiles' "traceEvents" read it.
+enum class TraceEventKind : std::uint8_t {
+  message, message_lost, message_heard, message_resent, belief,   // the team channel
+  step_entered, transition_fired, abort,                          // the step machine
+  unsupported_condition, unsupported_action, no_receiver, nothing_to_mark, htype,  // notes
+  pass, shot, clear, kick, shot_ended, ball_lost, possession, tackle,  // the ball
+  goal, ball_out, play_mode, offside,                             // the referee
+  role_changed, set_piece_role,                                   // under a strategy
+  started, finished, aborted, not_started,                        // a real trial's players
+};
+std::string_view trace_event_name(TraceEventKind kind);
+std::optional<TraceEventKind> parse_trace_event(std::string_view name);
+std::span<const std::string_view> trace_event_names();  // in the enum's order
+// A robot's own hearing, belief or re-send: per robot and per cycle, the trace's detail,
+// which the team's story leaves out (the CLI's and the terminal's logs, the browser's
+// timeline; /api/profiles exports it).
+constexpr bool is_robot_detail(TraceEventKind kind) {
+  return kind == TraceEventKind::message_heard || kind == TraceEventKind::message_resent ||
+         kind == TraceEventKind::belief;
+}
+
 struct TraceEvent {
   std::uint32_t cycle = 0;
-  std::string event;
+  TraceEventKind event = TraceEventKind::message;
   std::optional<std::string> text, kind, target, reason, play_mode, team, action, ignored;
   std::optional<std::uint32_t> sender, step, next_step, lead, player, to, from;
   std::optional<double> speed, x, y, value;
