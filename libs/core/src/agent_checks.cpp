@@ -261,8 +261,8 @@ class AgentChecker {
                            ", outside their penalty box; the FC Portugal agent finds canShoot true only "
                            "inside it, so this never holds"),
                     concat("place ", who(shooter), " inside their_penalty_box (", std::string(profile_.name),
-                           ": x >= ", print_number(profile_.length / 2 - profile_.penalty_area_length),
-                           ", |y| <= ", print_number(profile_.penalty_area_width / 2), ")"));
+                           ": x >= ", print_number(their_penalty_area(profile_).min_x),
+                           ", |y| <= ", print_number(their_penalty_area(profile_).half_width), ")"));
           }
         });
       });

@@ -110,8 +110,7 @@ double reach_of(const WorldState& world, const Agent& agent) {
   const FieldProfile& profile = world.profile();
   if (agent.team != Team::opp || agent.behaviour != OpponentBehaviour::keeper || profile.keeper_catch_distance <= 0)
     return profile.kickable_distance;
-  const bool in_area = agent.position.x >= profile.length / 2 - profile.penalty_area_length &&
-                       std::fabs(agent.position.y) <= profile.penalty_area_width / 2;
+  const bool in_area = their_penalty_area(profile).holds(agent.position);
   return in_area ? std::max(profile.kickable_distance, profile.keeper_catch_distance) : profile.kickable_distance;
 }
 

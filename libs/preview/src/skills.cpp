@@ -140,11 +140,9 @@ int reach_cycles(const WorldState& world, const Agent& agent, const std::vector<
 // the way on to the goal, drawn kHeliosPull of the way to the ball in play.
 constexpr double kHeliosPull = 0.15;
 Vec2 helios_zone(const WorldState& world, const Agent& agent, bool in_play) {
-  const FieldProfile& profile = world.profile();
-  const double goal_line = profile.length / 2;
-  const double half_width = profile.penalty_area_width / 2;
-  const Vec2 in_area{std::clamp(agent.home.x, goal_line - profile.penalty_area_length, goal_line - 1.0),
-                     std::clamp(agent.home.y, -half_width, half_width)};
+  const PenaltyArea area = their_penalty_area(world.profile());
+  const Vec2 in_area{std::clamp(agent.home.x, area.min_x, area.goal_line - 1.0),
+                     std::clamp(agent.home.y, -area.half_width, area.half_width)};
   const Vec2 zone = in_area + (world.their_goal() - in_area) * (1.0 / 3);
   return in_play ? zone + (world.ball_position - zone) * kHeliosPull : zone;
 }

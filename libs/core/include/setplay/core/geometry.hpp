@@ -23,6 +23,18 @@ inline Vec2 normalized(Vec2 a) {
 }
 inline Vec2 from_angle(double radians) { return {std::cos(radians), std::sin(radians)}; }
 // Velocity to reach `target` from `from` within one cycle of `dt` s, at most `max_speed`.
+// Their penalty area (at +x): x from min_x to the goal line, |y| up to half_width. Its
+// bounds are worked out here only: the keeper's catch, helios-base's zones and canShoot's
+// hint read them.
+struct PenaltyArea {
+  double min_x = 0, goal_line = 0, half_width = 0;
+  // Up to its side and front lines; a player past the goal line is still in it.
+  bool holds(Vec2 p) const { return p.x >= min_x && std::fabs(p.y) <= half_width; }
+};
+inline PenaltyArea their_penalty_area(const FieldProfile& profile) {
+  return {profile.length / 2 - profile.penalty_area_length, profile.length / 2, profile.penalty_area_width / 2};
+}
+
 Vec2 velocity_towards(Vec2 from, Vec2 target, double max_speed, double dt);
 // The point of segment [a, b] nearest p, and the distance to it.
 Vec2 closest_on_segment(Vec2 p, Vec2 a, Vec2 b);
