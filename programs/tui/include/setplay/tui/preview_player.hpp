@@ -1,6 +1,6 @@
-// The preview as the terminal plays it: the engine's trace read once into frames and
-// readable events, then shown at a chosen speed. All trace reading of the terminal
-// editor is here (the trace is JSON Lines today, docs/preview.md).
+// The preview as the terminal plays it: the engine's typed trace records (docs/preview.md)
+// read once into frames and readable events, then shown at a chosen speed. All trace
+// reading of the terminal editor is here.
 #pragma once
 
 #include <cstdint>
