@@ -3,22 +3,14 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "setplay/tui/editor.hpp"
 #include "memory_host.hpp"
+#include "source_file.hpp"
 
 namespace setplay::tui {
 namespace {
-
-std::string read_source(const std::string& relative) {
-  std::ifstream in(std::string(SETPLAY_SOURCE_DIR) + "/" + relative, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
 
 class EditorTest : public ::testing::Test {
  protected:

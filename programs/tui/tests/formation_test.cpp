@@ -5,24 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "setplay/team/strategy.hpp"
 #include "setplay/tui/editor.hpp"
 #include "setplay/tui/formation_editor.hpp"
 #include "memory_host.hpp"
+#include "source_file.hpp"
 #include "setplay/tui/patch_history.hpp"
 
 namespace setplay::tui {
 namespace {
-
-std::string read_source(const std::string& relative) {
-  std::ifstream in(std::string(SETPLAY_SOURCE_DIR) + "/" + relative, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
 
 class FormationTest : public ::testing::Test {
  protected:
