@@ -45,12 +45,7 @@ constexpr auto kTraceEventNames = enum_names<TraceEventKind>({
     {EK::not_started, "not_started"},
 });
 static_assert(kTraceEventNames.in_order() && kTraceEventNames.size() == static_cast<std::size_t>(EK::not_started) + 1);
-constexpr auto kTraceEventList = [] {
-  std::array<std::string_view, kTraceEventNames.size()> names{};
-  std::size_t i = 0;
-  for (const auto& row : kTraceEventNames) names[i++] = row.name;
-  return names;
-}();
+constexpr auto kTraceEventList = kTraceEventNames.names();
 }  // namespace
 
 std::string_view trace_event_name(TraceEventKind kind) { return kTraceEventNames.name(kind); }

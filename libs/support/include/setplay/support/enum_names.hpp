@@ -52,6 +52,12 @@ class EnumNames {
       if (static_cast<std::size_t>(static_cast<std::underlying_type_t<E>>(rows_[i].value)) != i) return false;
     return true;
   }
+  // The names alone, in the rows' order: for a span of names that outlives the table.
+  constexpr std::array<std::string_view, N> names() const {
+    std::array<std::string_view, N> out{};
+    for (std::size_t i = 0; i < N; ++i) out[i] = rows_[i].name;
+    return out;
+  }
   static constexpr std::size_t size() { return N; }
   constexpr auto begin() const { return rows_.begin(); }
   constexpr auto end() const { return rows_.end(); }
