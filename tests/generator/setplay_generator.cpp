@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -260,47 +261,52 @@ class Generator {
     const ActionShape* shape = nullptr;
     do {
       shape = &shapes[random_.below(static_cast<std::uint32_t>(shapes.size()))];
-    } while (shape->shape == ArgumentShape::actions && depth >= options_.max_depth);
+    } while (shape->takes(ActionArgument::actions) && depth >= options_.max_depth);
     a.kind = shape->kind;
     a.name = std::string(shape->name);
-    switch (shape->shape) {
-      case ArgumentShape::none: break;
-      case ArgumentShape::region: a.region = Box<Region>(region(depth + 1)); break;
-      case ArgumentShape::players: a.players = players(3); break;
-      case ArgumentShape::region_or_players:
-        if (random_.percent(50))
-          a.region = Box<Region>(region(depth + 1));
-        else
-          a.players = players(2);
-        break;
-      case ArgumentShape::objects_or_region:
-        if (random_.percent(30)) {
-          a.region = Box<Region>(region(depth + 1));
-        } else {
-          const std::uint32_t count = 1 + random_.below(3);
-          for (std::uint32_t i = 0; i < count; ++i) {
-            AttentionObject o;
-            o.kind = static_cast<AttentionObject::Kind>(random_.below(4));
-            if (o.kind == AttentionObject::Kind::player) o.player = any_player();
-            a.objects.push_back(o);
-          }
+    // Every argument from the kind's row: one of its `either` group, each optional one
+    // half of the time.
+    std::vector<ActionArgument> either;
+    for (const ActionParameter& p : shape->arguments())
+      if (p.either) either.push_back(p.argument);
+    const std::optional<ActionArgument> chosen =
+        either.empty() ? std::nullopt
+                       : std::optional(either[random_.below(static_cast<std::uint32_t>(either.size()))]);
+    for (const ActionParameter& p : shape->arguments()) {
+      if (p.either ? p.argument != chosen : !p.required && !random_.percent(50)) continue;
+      action_argument_value(p.argument, depth, a);
+    }
+    return a;
+  }
+
+  void action_argument_value(ActionArgument argument, std::size_t depth, Action& a) {
+    switch (argument) {
+      case ActionArgument::region: a.region = Box<Region>(region(depth + 1)); break;
+      case ActionArgument::players: a.players = players(3); break;
+      case ActionArgument::type: a.type = pass_type(); break;
+      case ActionArgument::objects: {
+        const std::uint32_t count = 1 + random_.below(3);
+        for (std::uint32_t i = 0; i < count; ++i) {
+          AttentionObject o;
+          o.kind = static_cast<AttentionObject::Kind>(random_.below(4));
+          if (o.kind == AttentionObject::Kind::player) o.player = any_player();
+          a.objects.push_back(o);
         }
         break;
-      case ArgumentShape::integer_value:
+      }
+      case ActionArgument::y: a.value = number(); break;
+      case ActionArgument::value:
         if (!params_.integers.empty() && random_.percent(20))
           a.value = Number{0, random_.pick(params_.integers)};
         else
           a.value = Number{static_cast<double>(random_.below(10)), {}};
         break;
-      case ArgumentShape::y_value: a.value = number(); break;
-      case ArgumentShape::actions: {
+      case ActionArgument::actions: {
         const std::uint32_t count = 1 + random_.below(3);
         for (std::uint32_t i = 0; i < count; ++i) a.actions.push_back(action(depth + 1));
         break;
       }
     }
-    if (shape->takes_type && random_.percent(50)) a.type = pass_type();
-    return a;
   }
 
   std::string pass_type() {

@@ -469,6 +469,21 @@ struct ShapeRule {
 
 using Presence = std::vector<std::pair<std::string_view, bool>>;
 
+// Which JSON keys a node gives, from its kind's argument rows; two arguments that share
+// a key (`:from` and `:players`, `:y` and a positional number) give it once.
+template <class Rows, class Node>
+Presence presence_of(const Rows& rows, const Node& node) {
+  Presence present;
+  for (const auto& info : rows) {
+    const bool given = has_argument(node, info.argument);
+    auto same_key = std::find_if(present.begin(), present.end(),
+                                 [&](const auto& entry) { return entry.first == info.json_key; });
+    if (same_key == present.end()) present.emplace_back(info.json_key, given);
+    else same_key->second = same_key->second || given;
+  }
+  return present;
+}
+
 void check_shape(const ObjectReader& r, const std::string& head, const Presence& present,
                  const ShapeRule& rule) {
   const auto has = [&](std::string_view key) {
@@ -507,51 +522,27 @@ void check_shape(const ObjectReader& r, const std::string& head, const Presence&
     fail(r.path(), "`" + head + "` takes " + names(rule.at_most_one) + ", not several");
 }
 
+// The rule comes from the kind's row in vocabulary.hpp, as a condition's does.
 void check_action_shape(const ObjectReader& r, const Action& a) {
-  const Presence present = {
-      {"region", a.region.has_value()}, {"players", !a.players.empty()},
-      {"type", a.type.has_value()},     {"objects", !a.objects.empty()},
-      {"value", a.value.has_value()},   {"actions", !a.actions.empty()}};
-  ShapeRule rule;
-  if (a.kind == ActionKind::extension) {
-    // (name), (name :region R [:type T]) or (name :players L [:type T])
-    rule.allowed = {"region", "players", "type"};
-    rule.at_most_one = {"region", "players"};
-    check_shape(r, a.name, present, rule);
-    if (a.type && !a.region && a.players.empty())
-      fail(r.at("type"), "an extension takes `type` only with `region` or `players`");
-    return;
-  }
+  const Presence present = presence_of(action_arguments(), a);
   const ActionShape& shape = action_shape(a.kind);
-  switch (shape.shape) {
-    case ArgumentShape::none: break;
-    case ArgumentShape::region: rule.allowed = rule.all_of = {"region"}; break;
-    case ArgumentShape::players: rule.allowed = rule.all_of = {"players"}; break;
-    case ArgumentShape::region_or_players:
-      rule.allowed = rule.exactly_one = {"region", "players"};
-      break;
-    case ArgumentShape::objects_or_region:
-      rule.allowed = rule.exactly_one = {"objects", "region"};
-      break;
-    case ArgumentShape::integer_value:
-    case ArgumentShape::y_value: rule.allowed = rule.all_of = {"value"}; break;
-    case ArgumentShape::actions: rule.allowed = {"actions"}; break;
+  ShapeRule rule;
+  for (const ActionParameter& p : shape.arguments()) {
+    const ActionArgumentInfo& info = action_argument(p.argument);
+    rule.allowed.push_back(info.json_key);
+    if (p.either) (p.required ? rule.exactly_one : rule.at_most_one).push_back(info.json_key);
+    else if (p.required && info.value != ArgumentValue::actions) rule.all_of.push_back(info.json_key);
   }
-  if (shape.takes_type) rule.allowed.push_back("type");
-  check_shape(r, std::string(shape.name), present, rule);
+  const std::string head = a.kind == ActionKind::extension ? a.name : std::string(shape.name);
+  check_shape(r, head, present, rule);
+  if (a.kind == ActionKind::extension && a.type && !a.region && a.players.empty())
+    fail(r.at("type"), "an extension takes `type` only with `region` or `players`");
 }
 
 // The rule comes from the kind's row in vocabulary.hpp. A `not`'s one operand and a
 // comparison's subject are checked where they are read, with their own messages.
 void check_condition_shape(const ObjectReader& r, const Condition& c, const std::string& head) {
-  Presence present;
-  for (const ConditionArgumentInfo& info : condition_arguments()) {
-    const bool given = has_argument(c, info.argument);
-    auto same_key = std::find_if(present.begin(), present.end(),
-                                 [&](const auto& entry) { return entry.first == info.json_key; });
-    if (same_key == present.end()) present.emplace_back(info.json_key, given);
-    else same_key->second = same_key->second || given;
-  }
+  const Presence present = presence_of(condition_arguments(), c);
   ShapeRule rule;
   for (const ConditionParameter& p : condition_shape(c.kind).arguments()) {
     const ConditionArgumentInfo& info = condition_argument(p.argument);

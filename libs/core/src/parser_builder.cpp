@@ -89,15 +89,6 @@ constexpr Fields<2> kDirectiveFields{{
     {"actions", di_actions, "the actions"},
 }};
 
-enum ActionField : std::uint8_t { ac_region, ac_players, ac_type, ac_object, ac_y };
-constexpr Fields<5> kActionFields{{
-    {"region", ac_region, "the region"},
-    {"players", ac_players, "the players"},
-    {"type", ac_type, "the type"},
-    {"object", ac_object, "the object"},
-    {"y", ac_y, "`:y`"},
-}};
-
 // A condition's keyword arguments come from vocabulary.hpp's table: the field id is the
 // ConditionArgument, so a shape's row gives the allowed and needed masks directly.
 constexpr std::uint8_t field_id(ConditionArgument argument) { return static_cast<std::uint8_t>(argument); }
@@ -122,6 +113,34 @@ ConditionMasks keyword_masks(const ConditionShape& shape) {
     if (condition_argument(p.argument).keyword.empty()) continue;
     masks.allowed |= bit(field_id(p.argument));
     if (p.required) masks.needed |= bit(field_id(p.argument));
+  }
+  return masks;
+}
+
+// An action's keyword arguments, likewise: the field id is the ActionArgument.
+constexpr std::uint8_t field_id(ActionArgument argument) { return static_cast<std::uint8_t>(argument); }
+
+const Fields<kActionArgumentCount>& action_fields() {
+  static const Fields<kActionArgumentCount> table = [] {
+    Fields<kActionArgumentCount> specs{};
+    for (const ActionArgumentInfo& info : action_arguments())
+      specs[field_id(info.argument)] = {info.keyword, field_id(info.argument), info.what};
+    return specs;
+  }();
+  return table;
+}
+
+// `either`: the shape's one-of group (bto's :region | :players).
+struct ActionMasks {
+  std::uint32_t allowed = 0, needed = 0, either = 0;
+};
+ActionMasks keyword_masks(const ActionShape& shape) {
+  ActionMasks masks;
+  for (const ActionParameter& p : shape.arguments()) {
+    if (action_argument(p.argument).keyword.empty()) continue;
+    masks.allowed |= bit(field_id(p.argument));
+    if (p.required) masks.needed |= bit(field_id(p.argument));
+    if (p.either) masks.either |= bit(field_id(p.argument));
   }
   return masks;
 }
@@ -884,42 +903,39 @@ class Builder {
     }
     a.kind = shape->kind;
     a.name = std::string(shape->name);
-    switch (shape->shape) {
-      case ArgumentShape::integer_value:
-        a.value = number("the value");
-        break;
-      case ArgumentShape::actions:
-        a.actions.reserve(count_elements(pos_));
-        while (tok().kind() != TokenKind::close) {
-          if (tok().kind() == TokenKind::end) fail_expected(diagnostic_code("E110"), "`)`");
-          list_or_one(a.actions, [&] { a.actions.push_back(action()); });
-        }
-        break;
-      default: {
-        std::uint32_t allowed = shape->takes_type ? bit(ac_type) : 0;
-        switch (shape->shape) {
-          case ArgumentShape::region: allowed |= bit(ac_region); break;
-          case ArgumentShape::players: allowed |= bit(ac_players); break;
-          case ArgumentShape::region_or_players: allowed |= bit(ac_region) | bit(ac_players); break;
-          case ArgumentShape::objects_or_region: allowed |= bit(ac_object) | bit(ac_region); break;
-          case ArgumentShape::y_value: allowed |= bit(ac_y); break;
-          default: break;
-        }
-        const std::uint32_t seen = fields(kActionFields, open_index, false,
-            [&](std::uint8_t id, std::uint32_t) { action_field(id, a); }, allowed);
-        const std::uint32_t choice = bit(ac_region) | bit(ac_players) | bit(ac_object);
-        const std::uint32_t given = seen & choice;
-        const std::uint32_t needed = allowed & (choice | bit(ac_y));
-        if ((given & (given - 1)) != 0) {
-          fail(diagnostic_code("E127"),
-               construct_of(open_index) + " takes " + expected_fields(kActionFields, needed, 0, false) +
-                   ", not several",
-               a.span);
-        }
-        if (needed != 0 && (seen & needed) == 0) {
-          fail(diagnostic_code("E127"), construct_of(open_index) + " needs " + expected_fields(kActionFields, needed, 0, false),
-               a.span);
-        }
+    bool positional = false;
+    for (const ActionParameter& p : shape->arguments()) {
+      switch (p.argument) {
+        case ActionArgument::value: a.value = number("the value"); break;
+        case ActionArgument::actions:
+          a.actions.reserve(count_elements(pos_));
+          while (tok().kind() != TokenKind::close) {
+            if (tok().kind() == TokenKind::end) fail_expected(diagnostic_code("E110"), "`)`");
+            list_or_one(a.actions, [&] { a.actions.push_back(action()); });
+          }
+          break;
+        default: continue;  // keyword arguments, read below
+      }
+      positional = true;
+    }
+    // Keywords are read even for a shape that takes none, so that `(hold :region R)` is
+    // told that `:region` is no field of `(hold`.
+    const ActionMasks masks = keyword_masks(*shape);
+    if (!positional) {
+      const std::uint32_t seen = fields(action_fields(), open_index, false,
+          [&](std::uint8_t id, std::uint32_t) { action_field(id, a); }, masks.allowed);
+      const std::uint32_t given = seen & masks.either;
+      if ((given & (given - 1)) != 0) {
+        fail(diagnostic_code("E127"),
+             construct_of(open_index) + " takes " + expected_fields(action_fields(), masks.either, 0, false) +
+                 ", not several",
+             a.span);
+      }
+      // The one-of group counts as given when one of it is; no shape has a second need.
+      const std::uint32_t missing = masks.needed & ~(given != 0 ? masks.either : 0u) & ~seen;
+      if (missing != 0) {
+        fail(diagnostic_code("E127"),
+             construct_of(open_index) + " needs " + expected_fields(action_fields(), missing, 0, false), a.span);
       }
     }
     close_form(open_index, "the action");
@@ -927,14 +943,15 @@ class Builder {
   }
 
   void action_field(std::uint8_t id, Action& a) {
-    switch (id) {
-      case ac_region: a.region = Box<Region>(region()); break;
-      case ac_players: a.players = players(); break;
-      case ac_type: a.type = name("a type such as `normal`, `fast` or `slow`"); break;
-      case ac_y: a.value = number("`:y`"); break;
-      default:
+    switch (static_cast<ActionArgument>(id)) {
+      case ActionArgument::region: a.region = Box<Region>(region()); break;
+      case ActionArgument::players: a.players = players(); break;
+      case ActionArgument::type: a.type = name("a type such as `normal`, `fast` or `slow`"); break;
+      case ActionArgument::y: a.value = number("`:y`"); break;
+      case ActionArgument::objects:
         list_or_one(a.objects, [&] { a.objects.push_back(attention_object()); });
         break;
+      default: break;  // positional arguments have no keyword
     }
   }
 
@@ -974,12 +991,12 @@ class Builder {
         "`(name :players L [:type T])`";
     if (tok().kind() != TokenKind::close && tok().kind() != TokenKind::keyword)
       fail(diagnostic_code("E117"), unknown + " with " + describe(pos_), token_span(head_index), shape_hint);
-    const std::uint32_t seen = fields(kActionFields, open_index, false,
-        [&](std::uint8_t id, std::uint32_t) { action_field(id, a); },
-        bit(ac_region) | bit(ac_players) | bit(ac_type), diagnostic_code("E117"));
-    if ((seen & bit(ac_region)) && (seen & bit(ac_players)))
+    const ActionMasks masks = keyword_masks(action_shape(ActionKind::extension));
+    const std::uint32_t seen = fields(action_fields(), open_index, false,
+        [&](std::uint8_t id, std::uint32_t) { action_field(id, a); }, masks.allowed, diagnostic_code("E117"));
+    if ((seen & masks.either) == masks.either)
       fail(diagnostic_code("E117"), unknown + " with both `:region` and `:players`", a.span, shape_hint);
-    if ((seen & bit(ac_type)) && !(seen & (bit(ac_region) | bit(ac_players))))
+    if ((seen & bit(field_id(ActionArgument::type))) && !(seen & masks.either))
       fail(diagnostic_code("E117"), unknown + " with `:type` but no `:region` or `:players`", a.span, shape_hint);
     close_form(open_index, "the action");
     warn(diagnostic_code("W101"), unknown + ", kept as a team extension", a.span,

@@ -501,34 +501,10 @@ class SetplayChecker {
     if (nesting.too_deep()) return;
     if (action.kind != ActionKind::extension) {
       const ActionShape& shape = action_shape(action.kind);
-      std::string missing;
-      switch (shape.shape) {
-        case ArgumentShape::region:
-          if (!action.region) missing = ":region";
-          break;
-        case ArgumentShape::players:
-          if (action.players.empty()) missing = ":players";
-          break;
-        case ArgumentShape::region_or_players:
-          if (!action.region && action.players.empty()) missing = ":region or :players";
-          break;
-        case ArgumentShape::objects_or_region:
-          if (!action.region && action.objects.empty()) missing = ":object or :region";
-          break;
-        case ArgumentShape::integer_value:
-          if (!action.value) missing = "a number";
-          break;
-        case ArgumentShape::y_value:
-          if (!action.value) missing = ":y";
-          break;
-        case ArgumentShape::actions:
-          if (action.actions.empty()) missing = "at least one action";
-          break;
-        case ArgumentShape::none: break;
-      }
+      const std::string missing = missing_arguments(shape, action);
       if (!missing.empty())
         error(diagnostic_code("E255"), here, "action " + quoted(shape.name) + " needs " + missing);
-      if (shape.takes_type && action.type) check_pass_type(*action.type, here);
+      if (shape.takes(ActionArgument::type) && action.type) check_pass_type(*action.type, here);
       if (action.kind == ActionKind::attentionTo && action.objects.size() > 1)
         warning(diagnostic_code("W302"), here,
                 "`attentionTo` with a list of " + std::to_string(action.objects.size()) +
@@ -547,6 +523,24 @@ class SetplayChecker {
         check_player(object.player, most_specific(object.span, here));
     if (action.value) check_number(*action.value, here);
     for (const Action& inner : action.actions) check_action(inner, here);
+  }
+
+  // What a required argument of the row lacks: ":region", ":region or :players", "a number"; empty: nothing.
+  static std::string missing_arguments(const ActionShape& shape, const Action& action) {
+    std::string missing, either;
+    bool either_given = false;
+    for (const ActionParameter& p : shape.arguments()) {
+      if (!p.required) continue;
+      const ActionArgumentInfo& info = action_argument(p.argument);
+      const std::string what = info.keyword.empty() ? std::string(info.what) : ":" + std::string(info.keyword);
+      if (p.either) {
+        either += (either.empty() ? "" : " or ") + what;
+        either_given = either_given || has_argument(action, p.argument);
+      } else if (!has_argument(action, p.argument) && missing.empty()) {
+        missing = what;
+      }
+    }
+    return missing.empty() && !either_given ? either : missing;
   }
 
   void check_pass_type(const std::string& type, Span here) {

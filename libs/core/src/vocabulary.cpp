@@ -31,12 +31,7 @@ constexpr auto kPlayModeNames = enum_names<PlayMode>({
 });
 static_assert(kPlayModeNames.in_order() && kPlayModeNames.size() == static_cast<std::size_t>(PM::ag_opp) + 1);
 
-constexpr auto kPlayModes = [] {
-  std::array<std::string_view, kPlayModeNames.size()> names{};
-  std::size_t i = 0;
-  for (const auto& row : kPlayModeNames) names[i++] = row.name;
-  return names;
-}();
+constexpr auto kPlayModes = kPlayModeNames.names();
 
 }  // namespace
 
@@ -82,33 +77,56 @@ PlayModeInfo play_mode_info(std::string_view name) {
 // ----------------------------------------------------------------------------- shapes
 namespace {
 
-using AS = ArgumentShape;
-constexpr std::array<ActionShape, 18> kActionShapes = {{
-    {ActionKind::pos, "pos", AS::region, false, false},
-    {ActionKind::bto, "bto", AS::region_or_players, true, true},
-    {ActionKind::mark, "mark", AS::players, false, false},
-    {ActionKind::markl, "markl", AS::region_or_players, false, false},
-    {ActionKind::markGoal, "markGoal", AS::none, false, false},
-    {ActionKind::oline, "oline", AS::region, false, false},
-    {ActionKind::clear, "clear", AS::region, false, true},
-    {ActionKind::hold, "hold", AS::none, false, true},
-    {ActionKind::dribble, "dribble", AS::region, false, true},
-    {ActionKind::shoot, "shoot", AS::none, false, true},
-    {ActionKind::tackle, "tackle", AS::players, false, false},
-    {ActionKind::intercept, "intercept", AS::none, false, false},
-    {ActionKind::receiveBall, "receiveBall", AS::none, false, false},
-    {ActionKind::stop, "stop", AS::none, false, false},
-    {ActionKind::attentionTo, "attentionTo", AS::objects_or_region, false, false},
-    {ActionKind::htype, "htype", AS::integer_value, false, false},
-    {ActionKind::seq, "seq", AS::actions, false, false},
-    {ActionKind::moveToOffSideLine, "moveToOffSideLine", AS::y_value, false, false},
+using AA = ActionArgument;
+using AV = ArgumentValue;
+constexpr std::array<ActionArgumentInfo, kActionArgumentCount> kActionArguments = {{
+    {AA::region, "region", "region", "region", AV::region, "R", "the region"},
+    {AA::players, "players", "players", "players", AV::players, "L", "the players"},
+    {AA::type, "type", "type", "type", AV::word, "T", "the type"},
+    {AA::objects, "objects", "object", "objects", AV::objects, "O", "the object"},
+    {AA::y, "y", "y", "value", AV::number, "D", "`:y`"},
+    {AA::value, "value", "", "value", AV::number, "N", "a number"},
+    {AA::actions, "actions", "", "actions", AV::actions, "A A ...", "at least one action"},
 }};
 
-// An extension's shape depends on what was written; callers look at the node itself.
-constexpr ActionShape kExtensionAction = {ActionKind::extension, "", AS::none, true, false};
+static_assert([] {
+  for (std::size_t i = 0; i < kActionArguments.size(); ++i)
+    if (static_cast<std::size_t>(kActionArguments[i].argument) != i) return false;
+  return true;
+}());
+
+constexpr ActionParameter needs(AA argument) { return {argument, true}; }
+constexpr ActionParameter may(AA argument) { return {argument, false}; }
+constexpr ActionParameter one_of(AA argument) { return {argument, true, true}; }
+
+constexpr std::array<ActionShape, 18> kActionShapes = {{
+    {ActionKind::pos, "pos", {needs(AA::region)}, 1, false},
+    {ActionKind::bto, "bto", {one_of(AA::region), one_of(AA::players), may(AA::type)}, 3, true},
+    {ActionKind::mark, "mark", {needs(AA::players)}, 1, false},
+    {ActionKind::markl, "markl", {one_of(AA::region), one_of(AA::players)}, 2, false},
+    {ActionKind::markGoal, "markGoal", {}, 0, false},
+    {ActionKind::oline, "oline", {needs(AA::region)}, 1, false},
+    {ActionKind::clear, "clear", {needs(AA::region)}, 1, true},
+    {ActionKind::hold, "hold", {}, 0, true},
+    {ActionKind::dribble, "dribble", {needs(AA::region)}, 1, true},
+    {ActionKind::shoot, "shoot", {}, 0, true},
+    {ActionKind::tackle, "tackle", {needs(AA::players)}, 1, false},
+    {ActionKind::intercept, "intercept", {}, 0, false},
+    {ActionKind::receiveBall, "receiveBall", {}, 0, false},
+    {ActionKind::stop, "stop", {}, 0, false},
+    {ActionKind::attentionTo, "attentionTo", {one_of(AA::objects), one_of(AA::region)}, 2, false},
+    {ActionKind::htype, "htype", {needs(AA::value)}, 1, false},
+    {ActionKind::seq, "seq", {needs(AA::actions)}, 1, false},
+    {ActionKind::moveToOffSideLine, "moveToOffSideLine", {needs(AA::y)}, 1, false},
+}};
+
+// (name), (name :region R [:type T]) or (name :players L [:type T]): the type only with
+// one of the two (the parser and the JSON decoder check that pairing themselves).
+constexpr ActionShape kExtensionAction = {
+    ActionKind::extension, "", {ActionParameter{AA::region, false, true}, ActionParameter{AA::players, false, true},
+                                may(AA::type)}, 3, false};
 
 using CA = ConditionArgument;
-using AV = ArgumentValue;
 constexpr std::array<ConditionArgumentInfo, kConditionArgumentCount> kConditionArguments = {{
     {CA::players, "players", "players", "players", AV::players, "L", "the players"},
     {CA::from, "from", "from", "players", AV::players, "L", "`:from`"},
@@ -159,6 +177,59 @@ constexpr std::array<std::string_view, 3> kPassTypes = {"normal", "fast", "slow"
 
 std::span<const ActionShape> action_shapes() { return kActionShapes; }
 
+std::span<const ActionArgumentInfo> action_arguments() { return kActionArguments; }
+
+const ActionArgumentInfo& action_argument(ActionArgument argument) {
+  return kActionArguments[static_cast<std::size_t>(argument)];
+}
+
+namespace {
+// ":keyword P", or the placeholder alone for a positional argument.
+std::string argument_text(std::string_view keyword, std::string_view placeholder) {
+  return keyword.empty() ? std::string(placeholder) : ":" + std::string(keyword) + " " + std::string(placeholder);
+}
+}  // namespace
+
+std::string action_summary(const ActionShape& shape) {
+  // A shape's `either` arguments stand together, so they print as one group: A | B.
+  std::string out, group;
+  bool group_required = false;
+  const auto flush = [&] {
+    if (group.empty()) return;
+    if (!out.empty()) out += ' ';
+    out += group_required ? group : "[" + group + "]";
+    group.clear();
+  };
+  bool in_either = false;
+  for (const ActionParameter& p : shape.arguments()) {
+    const ActionArgumentInfo& info = action_argument(p.argument);
+    const std::string part = argument_text(info.keyword, info.placeholder);
+    if (p.either && in_either) {
+      group += " | " + part;
+      continue;
+    }
+    flush();
+    in_either = p.either;
+    group = part;
+    group_required = p.required;
+  }
+  flush();
+  return out;
+}
+
+bool has_argument(const Action& action, ActionArgument argument) {
+  switch (argument) {
+    case ActionArgument::region: return action.region.has_value();
+    case ActionArgument::players: return !action.players.empty();
+    case ActionArgument::type: return action.type.has_value();
+    case ActionArgument::objects: return !action.objects.empty();
+    case ActionArgument::y:
+    case ActionArgument::value: return action.value.has_value();
+    case ActionArgument::actions: return !action.actions.empty();
+  }
+  return false;
+}
+
 const ActionShape* find_action(std::string_view name) {
   for (const ActionShape& shape : kActionShapes)
     if (text_rules::same_text(shape.name, name)) return &shape;
@@ -189,9 +260,7 @@ std::string condition_summary(const ConditionShape& shape) {
   std::string out;
   for (const ConditionParameter& p : shape.arguments()) {
     const ConditionArgumentInfo& info = condition_argument(p.argument);
-    std::string part = info.keyword.empty()
-                           ? std::string(info.placeholder)
-                           : ":" + std::string(info.keyword) + " " + std::string(info.placeholder);
+    const std::string part = argument_text(info.keyword, info.placeholder);
     if (!out.empty()) out += ' ';
     out += p.required ? part : "[" + part + "]";
   }

@@ -558,6 +558,40 @@ TEST(ValidateModel, DontPassIsNotMeasured) {
   EXPECT_TRUE(validate(d).empty()) << describe(validate(d));
 }
 
+// E255's words come from the action's row: each required argument, a one-of group as
+// "A or B" (docs/diagnostics.md). A model built by an edit can lack what the parser demands.
+struct MissingArgumentRow {
+  ActionKind kind;
+  const char* message;  // empty: nothing is missing
+};
+class ActionArgumentsMissing : public ::testing::TestWithParam<MissingArgumentRow> {};
+TEST_P(ActionArgumentsMissing, NamesWhatTheRowRequires) {
+  Document d = thesis_corner();
+  first_transition(d, 0).directives[1].actions = {act(GetParam().kind, 839)};
+  std::string found;
+  for (const Diagnostic& diagnostic : validate(d))
+    if (diagnostic.code == "E255") found = diagnostic.message;
+  EXPECT_EQ(found, GetParam().message);
+}
+INSTANTIATE_TEST_SUITE_P(
+    EveryShape, ActionArgumentsMissing,
+    ::testing::Values(MissingArgumentRow{ActionKind::pos, "action `pos` needs :region"},
+                      MissingArgumentRow{ActionKind::bto, "action `bto` needs :region or :players"},
+                      MissingArgumentRow{ActionKind::mark, "action `mark` needs :players"},
+                      MissingArgumentRow{ActionKind::attentionTo, "action `attentionTo` needs :object or :region"},
+                      MissingArgumentRow{ActionKind::htype, "action `htype` needs a number"},
+                      MissingArgumentRow{ActionKind::seq, "action `seq` needs at least one action"},
+                      MissingArgumentRow{ActionKind::moveToOffSideLine, "action `moveToOffSideLine` needs :y"},
+                      MissingArgumentRow{ActionKind::hold, ""}));
+
+TEST(ValidateModel, AGivenMemberOfTheGroupIsEnough) {
+  Document d = thesis_corner();
+  Action a = act(ActionKind::attentionTo, 839);
+  a.objects.push_back(AttentionObject{});
+  first_transition(d, 0).directives[1].actions = {a};
+  for (const Diagnostic& diagnostic : validate(d)) EXPECT_NE(diagnostic.code, "E255") << diagnostic.message;
+}
+
 TEST(ValidateModel, ExtensionsAreNotShapeChecked) {
   Document d = thesis_corner();
   Action a = act(ActionKind::extension);

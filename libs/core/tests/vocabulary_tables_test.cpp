@@ -53,7 +53,7 @@ TEST(ActionShapes, EveryKindButExtensionHasExactlyOneShape) {
 
 struct ActionRow {
   const char* name;
-  ArgumentShape shape;
+  const char* summary;
   bool takes_type;
   bool with_ball;
 };
@@ -64,32 +64,56 @@ TEST_P(ActionShapeRows, MatchesTheLanguage) {
   const ActionRow& row = GetParam();
   const ActionShape* shape = find_action(row.name);
   ASSERT_NE(shape, nullptr);
-  EXPECT_EQ(shape->shape, row.shape);
-  EXPECT_EQ(shape->takes_type, row.takes_type);
+  EXPECT_EQ(action_summary(*shape), row.summary);
+  EXPECT_EQ(shape->takes(ActionArgument::type), row.takes_type);
   EXPECT_EQ(shape->with_ball, row.with_ball);
 }
 
-using AS = ArgumentShape;
 INSTANTIATE_TEST_SUITE_P(
     All, ActionShapeRows,
-    ::testing::Values(ActionRow{"pos", AS::region, false, false},
-                      ActionRow{"bto", AS::region_or_players, true, true},
-                      ActionRow{"mark", AS::players, false, false},
-                      ActionRow{"markl", AS::region_or_players, false, false},
-                      ActionRow{"markGoal", AS::none, false, false},
-                      ActionRow{"oline", AS::region, false, false},
-                      ActionRow{"clear", AS::region, false, true},
-                      ActionRow{"hold", AS::none, false, true},
-                      ActionRow{"dribble", AS::region, false, true},
-                      ActionRow{"shoot", AS::none, false, true},
-                      ActionRow{"tackle", AS::players, false, false},
-                      ActionRow{"intercept", AS::none, false, false},
-                      ActionRow{"receiveBall", AS::none, false, false},
-                      ActionRow{"stop", AS::none, false, false},
-                      ActionRow{"attentionTo", AS::objects_or_region, false, false},
-                      ActionRow{"htype", AS::integer_value, false, false},
-                      ActionRow{"seq", AS::actions, false, false},
-                      ActionRow{"moveToOffSideLine", AS::y_value, false, false}));
+    ::testing::Values(ActionRow{"pos", ":region R", false, false},
+                      ActionRow{"bto", ":region R | :players L [:type T]", true, true},
+                      ActionRow{"mark", ":players L", false, false},
+                      ActionRow{"markl", ":region R | :players L", false, false},
+                      ActionRow{"markGoal", "", false, false},
+                      ActionRow{"oline", ":region R", false, false},
+                      ActionRow{"clear", ":region R", false, true},
+                      ActionRow{"hold", "", false, true},
+                      ActionRow{"dribble", ":region R", false, true},
+                      ActionRow{"shoot", "", false, true},
+                      ActionRow{"tackle", ":players L", false, false},
+                      ActionRow{"intercept", "", false, false},
+                      ActionRow{"receiveBall", "", false, false},
+                      ActionRow{"stop", "", false, false},
+                      ActionRow{"attentionTo", ":object O | :region R", false, false},
+                      ActionRow{"htype", "N", false, false},
+                      ActionRow{"seq", "A A ...", false, false},
+                      ActionRow{"moveToOffSideLine", ":y D", false, false}));
+
+TEST(ActionShapes, TheExtensionTakesAtMostRegionOrPlayersAndAType) {
+  EXPECT_EQ(action_summary(action_shape(ActionKind::extension)), "[:region R | :players L] [:type T]");
+}
+
+// Each argument row is in the enum's order, and an argument that fills the same model
+// field as another says so by sharing its JSON key.
+TEST(ActionArguments, RowsAreInOrderAndKeysNameTheModelField) {
+  ASSERT_EQ(action_arguments().size(), kActionArgumentCount);
+  for (std::size_t i = 0; i < kActionArgumentCount; ++i)
+    EXPECT_EQ(static_cast<std::size_t>(action_arguments()[i].argument), i);
+  EXPECT_EQ(action_argument(ActionArgument::y).json_key, action_argument(ActionArgument::value).json_key);
+  EXPECT_EQ(action_argument(ActionArgument::objects).keyword, "object");
+}
+
+TEST(ActionArguments, HasArgumentReadsTheFieldEachRowNames) {
+  Action a;
+  for (const ActionArgumentInfo& info : action_arguments()) EXPECT_FALSE(has_argument(a, info.argument));
+  a.value = Number{1, {}};
+  EXPECT_TRUE(has_argument(a, ActionArgument::y));
+  EXPECT_TRUE(has_argument(a, ActionArgument::value));
+  EXPECT_FALSE(has_argument(a, ActionArgument::region));
+  a.objects.push_back(AttentionObject{});
+  EXPECT_TRUE(has_argument(a, ActionArgument::objects));
+}
 
 TEST(ActionShapes, UnknownNamesAreNotFound) {
   EXPECT_EQ(find_action("passTo"), nullptr);

@@ -109,20 +109,6 @@ std::string print_fragment(const std::string& kind, const json& node) {
                           "action, condition, region, point or player");
 }
 
-std::string_view shape_name(ArgumentShape shape) {
-  switch (shape) {
-    case ArgumentShape::none: return "none";
-    case ArgumentShape::region: return "region";
-    case ArgumentShape::players: return "players";
-    case ArgumentShape::region_or_players: return "regionOrPlayers";
-    case ArgumentShape::objects_or_region: return "objectsOrRegion";
-    case ArgumentShape::integer_value: return "integerValue";
-    case ArgumentShape::y_value: return "yValue";
-    case ArgumentShape::actions: return "actions";
-  }
-  return "none";
-}
-
 json profile_json(const FieldProfile& profile) {
   json regions = json::array();
   for (const auto& region : profile.named_regions) {
@@ -166,9 +152,20 @@ json build_profiles_json() {
   json actions = json::array();
   for (const auto& action : action_shapes()) {
     const ActionArrow& arrow = action_arrow(action.kind);
+    json arguments = json::array();
+    for (const ActionParameter& p : action.arguments()) {
+      const ActionArgumentInfo& info = action_argument(p.argument);
+      arguments.push_back({{"name", info.name},
+                           {"keyword", info.keyword},
+                           {"json", info.json_key},
+                           {"value", argument_value_name(info.value)},
+                           {"required", p.required},
+                           {"either", p.either}});
+    }
     actions.push_back({{"name", action.name},
-                       {"shape", shape_name(action.shape)},
-                       {"takesType", action.takes_type},
+                       {"summary", action_summary(action)},
+                       {"arguments", std::move(arguments)},
+                       {"takesType", action.takes(ActionArgument::type)},
                        {"withBall", action.with_ball},
                        // How every figure draws it (setplay/core/arrows.hpp): the page draws the same.
                        {"arrow", {{"style", arrow_style_name(arrow.style)}, {"to", arrow_to_name(arrow.to)}}}});

@@ -207,9 +207,25 @@ TEST_F(Routes, ProfilesCarryCoreVocabulary) {
   EXPECT_NE(std::find(body["playModes"].begin(), body["playModes"].end(), "ck_our"), body["playModes"].end());
   bool bto_ok = false;
   for (const auto& action : body["actions"]) {
-    if (action["name"] == "bto") bto_ok = action["shape"] == "regionOrPlayers" && action["takesType"] == true;
+    if (action["name"] == "bto")
+      bto_ok = action["summary"] == ":region R | :players L [:type T]" && action["takesType"] == true;
   }
   EXPECT_TRUE(bto_ok) << body["actions"].dump();
+  // Every action row is core's shape table, as the conditions' are.
+  ASSERT_EQ(body["actions"].size(), action_shapes().size());
+  for (const auto& action : body["actions"]) {
+    const ActionShape* shape = find_action(action["name"].get<std::string>());
+    ASSERT_NE(shape, nullptr) << action.dump();
+    EXPECT_EQ(action["summary"], action_summary(*shape));
+    ASSERT_EQ(action["arguments"].size(), shape->arguments().size()) << action.dump();
+    for (std::size_t i = 0; i < shape->arguments().size(); ++i) {
+      const ActionParameter& p = shape->arguments()[i];
+      EXPECT_EQ(action["arguments"][i]["json"], action_argument(p.argument).json_key);
+      EXPECT_EQ(action["arguments"][i]["keyword"], action_argument(p.argument).keyword);
+      EXPECT_EQ(action["arguments"][i]["required"], p.required);
+      EXPECT_EQ(action["arguments"][i]["either"], p.either);
+    }
+  }
   bool has_compare = false;
   for (const auto& condition : body["conditions"]) has_compare |= condition["name"] == "compare";
   EXPECT_TRUE(has_compare);

@@ -52,17 +52,27 @@ export function defaultCondition(name, vocab, roles) {
   return cond;
 }
 
+// A new action of a kind, from core's rows (GET /api/profiles `actions[].arguments`): its
+// required arguments filled in. Of a one-of group it takes a player, else an object, else
+// the first: a new bto passes to the first role, a new attentionTo watches the ball.
+const EITHER_PREFERENCE = ['players', 'objects'];
 export function defaultAction(shape, roles) {
   const role = roles[0] ? [{ role: roles[0] }] : [{ team: 'our', number: 1 }];
   const action = { action: shape.name };
-  switch (shape.shape) {
-    case 'region': action.region = defaultRegion('point'); break;
-    case 'players': action.players = role; break;
-    case 'regionOrPlayers': action.players = role; break;
-    case 'objectsOrRegion': action.objects = [{ object: 'ball' }]; break;
-    case 'integerValue': case 'yValue': action.value = 0; break;
-    case 'actions': action.actions = [{ action: 'hold' }]; break;
-    default: break;
+  const args = (shape.arguments || []).filter((a) => a.required);
+  const either = args.filter((a) => a.either);
+  const rank = (a) => { const i = EITHER_PREFERENCE.indexOf(a.value); return i < 0 ? EITHER_PREFERENCE.length : i; };
+  const chosen = either.reduce((best, a) => (best === null || rank(a) < rank(best) ? a : best), null);
+  for (const arg of args) {
+    if (arg.either && arg !== chosen) continue;
+    switch (arg.value) {
+      case 'region': action[arg.json] = defaultRegion('point'); break;
+      case 'players': action[arg.json] = role; break;
+      case 'objects': action[arg.json] = [{ object: 'ball' }]; break;
+      case 'number': action[arg.json] = 0; break;
+      case 'actions': action[arg.json] = [{ action: 'hold' }]; break;
+      default: break;
+    }
   }
   return action;
 }
@@ -210,7 +220,8 @@ export function createInspector(container, store, ctx) {
         (name) => commit(path, defaultAction(shapes.find((a) => a.name === name), roles)), 'action'),
       shape?.withBall ? h('span', { class: 'badge' }, 'with ball') : null,
       h('button', { class: 'icon', title: 'Remove this action', 'aria-label': 'Remove action', onclick: () => removeNode(ctx, path) }, '×')));
-    if (shape?.shape === 'regionOrPlayers') {
+    const either = (shape?.arguments || []).filter((a) => a.either);
+    if (either.some((a) => a.name === 'region') && either.some((a) => a.name === 'players')) {
       box.append(field('Target', select([...path, '#target'], [['players', 'players'], ['region', 'region']], action.region ? 'region' : 'players', (v) => {
         const { players: _p, region: _r, ...rest } = action;
         commit(path, v === 'region' ? { ...rest, region: defaultRegion('point') } : { ...rest, players: roles[0] ? [{ role: roles[0] }] : [] });
@@ -221,7 +232,8 @@ export function createInspector(container, store, ctx) {
     if (shape?.takesType) {
       box.append(field('Type', select([...path, 'type'], ['', ...vocabulary.passTypes], action.type || '', (v) => commit([...path, 'type'], v || undefined))));
     }
-    if ('value' in action) box.append(field(shape?.shape === 'yValue' ? 'y' : 'Value', numberInput([...path, 'value'], action.value)));
+    const numberArgument = (shape?.arguments || []).find((a) => a.json === 'value');
+    if ('value' in action) box.append(field(numberArgument?.keyword || 'Value', numberInput([...path, 'value'], action.value)));
     if (action.objects) box.append(h('div', { class: 'note' }, 'Objects: ' + action.objects.map((o) => o.object === 'player' ? playerLabel(o.player) : o.object).join(', ')));
     if (action.actions) action.actions.forEach((a, i) => box.append(actionEditor([...path, 'actions', i], a, st, roles)));
     return box;

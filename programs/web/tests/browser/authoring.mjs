@@ -195,6 +195,37 @@ test('a pass-then-shoot in at most 12 actions, by drawing', { timeout: 180000 },
       assert.equal(await textOf(), before);
     });
 
+    await t.test('every action of the inspector menu makes a node the engine takes', async () => {
+      // The menu's new nodes come from core's rows (GET /api/profiles): each one is sent
+      // to the server's edit engine, which decodes it as strictly as a file.
+      await page.locator('.graph .pill[data-step="0"][data-transition="0"]').click();
+      const menu = page.locator('.inspector select[aria-label="action"]').first();
+      await menu.waitFor({ timeout: 5000 });
+      await waitModel();
+      const before = await textOf();
+      const depth = await undoDepth();
+      const names = await menu.locator('option').evaluateAll((options) => options.map((o) => o.value));
+      const profile = await state(() => window.setplayEditor.store.getState().profiles.actions.map((a) => a.name));
+      assert.deepEqual(names, profile, 'the menu lists core\'s actions');
+      let edits = 0;
+      for (const name of names) {
+        const current = await page.locator('.inspector select[aria-label="action"]').first().inputValue();
+        if (current === name) continue;
+        const text = await textOf();
+        await page.locator('.inspector select[aria-label="action"]').first().selectOption(name);
+        await page.waitForFunction((t0) => window.setplayEditor.store.getState().text !== t0, text, { timeout: 10000 });
+        await waitModel();
+        edits++;
+        const message = await state(() => window.setplayEditor.store.getState().ui.message);
+        assert.ok(!/failed/i.test(message || ''), `${name}: ${message}`);
+        const m = await model();
+        assert.equal(m.setplays[0].steps[0].transitions[0].directives[0].actions[0].action, name);
+      }
+      assert.equal(await undoDepth(), depth + edits, 'one undoable edit each');
+      for (let i = 0; i < edits; i++) await page.locator('#btn-undo').click();
+      await page.waitForFunction((t0) => window.setplayEditor.store.getState().text === t0, before, { timeout: 10000 });
+    });
+
     assert.deepEqual(errors, [], 'no page errors');
   } finally {
     await browser.close();

@@ -1,6 +1,6 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { defaultCondition, conditionArguments } from '../../src/inspector.js';
+import { defaultCondition, conditionArguments, defaultAction } from '../../src/inspector.js';
 
 // Rows in the shape GET /api/profiles sends (core's ConditionShape table).
 const arg = (name, keyword, json, value, required) => ({ name, keyword, json, value, required });
@@ -42,4 +42,26 @@ test('an unknown head takes the extension row, which requires nothing', () => {
   assert.equal(conditionArguments('teamCond', vocab), vocab.conditionExtension.arguments);
   assert.deepEqual(defaultCondition('teamCond', vocab, ['kicker']), { cond: 'teamCond' });
   assert.deepEqual(conditionArguments('teamCond', { ...vocab, conditionExtension: null }), []);
+});
+
+// Action rows as GET /api/profiles sends them (core's ActionShape table).
+const actionArg = (name, keyword, json, value, required, either = false) => ({ name, keyword, json, value, required, either });
+const actions = {
+  bto: { name: 'bto', arguments: [actionArg('region', 'region', 'region', 'region', true, true),
+    actionArg('players', 'players', 'players', 'players', true, true), actionArg('type', 'type', 'type', 'word', false)] },
+  attentionTo: { name: 'attentionTo', arguments: [actionArg('objects', 'object', 'objects', 'objects', true, true),
+    actionArg('region', 'region', 'region', 'region', true, true)] },
+  pos: { name: 'pos', arguments: [actionArg('region', 'region', 'region', 'region', true)] },
+  htype: { name: 'htype', arguments: [actionArg('value', '', 'value', 'number', true)] },
+  seq: { name: 'seq', arguments: [actionArg('actions', '', 'actions', 'actions', true)] },
+  hold: { name: 'hold', arguments: [] },
+};
+
+test('a new action fills its required arguments, one of a one-of group', () => {
+  assert.deepEqual(defaultAction(actions.bto, ['receiver']), { action: 'bto', players: [{ role: 'receiver' }] });
+  assert.deepEqual(defaultAction(actions.attentionTo, []), { action: 'attentionTo', objects: [{ object: 'ball' }] });
+  assert.deepEqual(defaultAction(actions.pos, []), { action: 'pos', region: { region: 'point', point: { point: 'xy', x: 0, y: 0 } } });
+  assert.deepEqual(defaultAction(actions.htype, []), { action: 'htype', value: 0 });
+  assert.deepEqual(defaultAction(actions.seq, []), { action: 'seq', actions: [{ action: 'hold' }] });
+  assert.deepEqual(defaultAction(actions.hold, []), { action: 'hold' });
 });

@@ -56,29 +56,77 @@ inline bool is_restart_of(std::string_view mode, ModeSide side) {
 }
 
 // ----------------------------------------------------------------------------- shapes
-// The arguments an action or a condition takes, so that each layer handles a kind by
-// looking it up rather than by knowing it.
-enum class ArgumentShape : std::uint8_t {
-  none,             // (hold)
-  region,           // (pos :region R)
-  players,          // (mark :players L)
-  region_or_players,  // (bto :region R | :players L) [:type T]
-  objects_or_region,  // (attentionTo :object O | :region R)
-  integer_value,    // (htype N)
-  y_value,          // (moveToOffSideLine :y D)
-  actions,          // (seq A A ...)
+// What an argument's value is, so that a form knows which control to show.
+enum class ArgumentValue : std::uint8_t {
+  players, region, count, word, play_mode, conditions, condition, comparison,
+  number, objects, actions,
+};
+inline constexpr auto kArgumentValueNames = enum_names<ArgumentValue>(
+    {{ArgumentValue::players, "players"}, {ArgumentValue::region, "region"}, {ArgumentValue::count, "count"},
+     {ArgumentValue::word, "word"}, {ArgumentValue::play_mode, "playMode"}, {ArgumentValue::conditions, "conditions"},
+     {ArgumentValue::condition, "condition"}, {ArgumentValue::comparison, "comparison"},
+     {ArgumentValue::number, "number"}, {ArgumentValue::objects, "objects"}, {ArgumentValue::actions, "actions"}});
+static_assert(kArgumentValueNames.in_order());
+inline std::string_view argument_value_name(ArgumentValue value) { return kArgumentValueNames.name(value); }
+
+// One argument an action takes: how the text writes it, where the JSON form keeps it and
+// which model field it fills. Parser, JSON decoder, validator, the test generator and
+// (through GET /api/profiles) the browser's action forms read these rows. The order is the
+// order the parser lists keywords in its messages.
+enum class ActionArgument : std::uint8_t {
+  region,   // :region R        -> Action::region   JSON "region"
+  players,  // :players L       -> Action::players  JSON "players"
+  type,     // :type T          -> Action::type     JSON "type"
+  objects,  // :object O        -> Action::objects  JSON "objects"
+  y,        // :y D             -> Action::value    JSON "value"
+  value,    // N (no keyword)   -> Action::value    JSON "value"
+  actions,  // A A ... (no keyword) -> Action::actions JSON "actions"
+};
+inline constexpr std::size_t kActionArgumentCount = 7;
+
+struct ActionArgumentInfo {
+  ActionArgument argument;
+  std::string_view name;         // API name: region players type objects y value actions
+  std::string_view keyword;      // text `:keyword` without the colon; empty: positional
+  std::string_view json_key;
+  ArgumentValue value;
+  std::string_view placeholder;  // in summaries: R L T O D N A ...
+  // In messages: a keyword one's is what the parser says it read ("after the region"); a
+  // positional one's is what a missing-argument message asks for ("a number").
+  std::string_view what;
+};
+std::span<const ActionArgumentInfo> action_arguments();  // in enum order
+const ActionArgumentInfo& action_argument(ActionArgument argument);
+
+// `either`: at most one of a shape's `either` arguments is given, and exactly one when
+// they are required (bto takes :region or :players). A required list (seq's actions) may
+// still be written empty: the validator, not the syntax, asks for one.
+struct ActionParameter {
+  ActionArgument argument;
+  bool required;
+  bool either = false;
 };
 
 struct ActionShape {
   ActionKind kind;
   std::string_view name;
-  ArgumentShape shape;
-  bool takes_type;  // accepts :type normal|fast|slow
-  bool with_ball;   // performed by the ball owner (pass, shot, dribble, ...)
+  std::array<ActionParameter, 3> slots;  // the first `count`, in the order summaries list them
+  std::uint8_t count;
+  bool with_ball;  // performed by the ball owner (pass, shot, dribble, ...): it kicks
+
+  std::span<const ActionParameter> arguments() const { return {slots.data(), count}; }
+  const ActionParameter* find(ActionArgument argument) const {
+    for (const ActionParameter& p : arguments())
+      if (p.argument == argument) return &p;
+    return nullptr;
+  }
+  bool takes(ActionArgument argument) const { return find(argument) != nullptr; }
 };
 std::span<const ActionShape> action_shapes();  // every known action, extension excluded
 const ActionShape* find_action(std::string_view name);
-const ActionShape& action_shape(ActionKind kind);
+const ActionShape& action_shape(ActionKind kind);  // extension: the shape it may take
+std::string action_summary(const ActionShape& shape);  // ":region R | :players L [:type T]"
+bool has_argument(const Action& action, ActionArgument argument);
 
 // One argument a condition takes: how the text writes it, where the JSON form keeps it
 // and which model field it fills. Parser, JSON decoder, printer, validator and (through
@@ -99,8 +147,6 @@ enum class ConditionArgument : std::uint8_t {
 };
 inline constexpr std::size_t kConditionArgumentCount = 12;
 
-// What an argument's value is, so that a form knows which control to show.
-enum class ArgumentValue : std::uint8_t { players, region, count, word, play_mode, conditions, condition, comparison };
 
 struct ConditionArgumentInfo {
   ConditionArgument argument;
@@ -113,12 +159,6 @@ struct ConditionArgumentInfo {
 };
 std::span<const ConditionArgumentInfo> condition_arguments();  // in enum order
 const ConditionArgumentInfo& condition_argument(ConditionArgument argument);
-inline constexpr auto kArgumentValueNames = enum_names<ArgumentValue>(
-    {{ArgumentValue::players, "players"}, {ArgumentValue::region, "region"}, {ArgumentValue::count, "count"},
-     {ArgumentValue::word, "word"}, {ArgumentValue::play_mode, "playMode"}, {ArgumentValue::conditions, "conditions"},
-     {ArgumentValue::condition, "condition"}, {ArgumentValue::comparison, "comparison"}});
-static_assert(kArgumentValueNames.in_order());
-inline std::string_view argument_value_name(ArgumentValue value) { return kArgumentValueNames.name(value); }
 
 struct ConditionParameter {
   ConditionArgument argument;
