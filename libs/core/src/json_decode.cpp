@@ -17,6 +17,7 @@
 
 #include "setplay/core/vocabulary.hpp"
 #include "setplay/support/json_pointer.hpp"
+#include "structure_fields.hpp"
 #include "text_rules.hpp"
 
 namespace setplay {
@@ -24,6 +25,10 @@ namespace setplay {
 using nlohmann::json;
 
 namespace {
+
+using SF = structure::Field;
+// The JSON key of a structural node's field (structure_fields.hpp).
+constexpr std::string_view key(SF field) { return structure::json_key(field); }
 
 // "a, b or c" from a vocabulary list, for messages.
 std::string joined(std::span<const std::string_view> items, std::string_view separator,
@@ -119,17 +124,18 @@ class ObjectReader {
       fail(path_, "nested deeper than " + std::to_string(kMaxJsonObjectDepth) + " objects");
   }
 
-  const json* optional(const char* key) {
+  // `key` is a literal or a row of a static table: seen_ keeps a view of it.
+  const json* optional(std::string_view key) {
     seen_.push_back(key);
     auto it = json_.find(key);
     return it == json_.end() ? nullptr : &*it;
   }
-  const json& required(const char* key) {
+  const json& required(std::string_view key) {
     const json* j = optional(key);
     if (!j) fail(child(path_, key), "missing required field");
     return *j;
   }
-  Path at(const char* key) const { return child(path_, key); }
+  Path at(std::string_view key) const { return child(path_, key); }
   const Path& path() const { return path_; }
 
   void finish() const {
@@ -308,7 +314,7 @@ PlayerRef decode_player(const json& j, const Path& path) {
   return p;
 }
 
-std::vector<PlayerRef> decode_players(ObjectReader& r, const char* key) {
+std::vector<PlayerRef> decode_players(ObjectReader& r, std::string_view key) {
   std::vector<PlayerRef> out;
   read_array(r.optional(key), r.at(key),
              [&](const json& j, const Path& p) { out.push_back(decode_player(j, p)); });
@@ -656,8 +662,8 @@ Directive decode_directive(const json& j, const Path& path) {
     d.forbid = true;
   else
     fail(r.at("kind"), "expected \"do\" or \"dont\", got \"" + kind + "\"");
-  d.players = decode_players(r, "players");
-  read_array(r.optional("actions"), r.at("actions"), [&](const json& a, const Path& p) {
+  d.players = decode_players(r, key(SF::directive_players));
+  read_array(r.optional(key(SF::directive_actions)), r.at(key(SF::directive_actions)), [&](const json& a, const Path& p) {
     d.actions.push_back(decode_action(a, p));
   });
   d.span = read_span(r);
@@ -671,7 +677,7 @@ Transition decode_transition(const json& j, const Path& path) {
   const std::string kind = read_string(r.required("kind"), r.at("kind"));
   if (kind == "nextStep") {
     t.kind = TransitionKind::next_step;
-    t.next_step = read_uint32(r.required("nextStep"), r.at("nextStep"));
+    t.next_step = read_uint32(r.required(key(SF::transition_id)), r.at(key(SF::transition_id)));
   } else if (kind == "finish") {
     t.kind = TransitionKind::finish;
   } else if (kind == "abort") {
@@ -679,8 +685,9 @@ Transition decode_transition(const json& j, const Path& path) {
   } else {
     fail(r.at("kind"), "expected \"nextStep\", \"finish\" or \"abort\", got \"" + kind + "\"");
   }
-  if (const json* c = r.optional("condition")) t.condition = decode_condition(*c, r.at("condition"));
-  read_array(r.optional("directives"), r.at("directives"),
+  if (const json* c = r.optional(key(SF::transition_condition)))
+    t.condition = decode_condition(*c, r.at(key(SF::transition_condition)));
+  read_array(r.optional(key(SF::transition_directives)), r.at(key(SF::transition_directives)),
              [&](const json& d, const Path& p) {
                t.directives.push_back(decode_directive(d, p));
              });
@@ -703,17 +710,18 @@ Participant decode_participant(const json& j, const Path& path) {
 Step decode_step(const json& j, const Path& path) {
   ObjectReader r(j, path);
   Step s;
-  s.id = read_uint32(r.required("id"), r.at("id"));
-  if (const json* w = r.optional("waitTime")) s.wait_time = read_uint32(*w, r.at("waitTime"));
-  if (const json* a = r.optional("abortTime")) s.abort_time = read_uint32(*a, r.at("abortTime"));
-  read_array(r.optional("participants"), r.at("participants"),
+  s.id = read_uint32(r.required(key(SF::step_id)), r.at(key(SF::step_id)));
+  if (const json* w = r.optional(key(SF::step_wait))) s.wait_time = read_uint32(*w, r.at(key(SF::step_wait)));
+  if (const json* a = r.optional(key(SF::step_abort))) s.abort_time = read_uint32(*a, r.at(key(SF::step_abort)));
+  read_array(r.optional(key(SF::step_participants)), r.at(key(SF::step_participants)),
              [&](const json& p, const Path& at) {
                s.participants.push_back(decode_participant(p, at));
              });
-  if (const json* c = r.optional("condition")) s.condition = decode_condition(*c, r.at("condition"));
-  if (const json* lead = r.optional("leadPlayer"))
-    s.lead_player = decode_player(*lead, r.at("leadPlayer"));
-  read_array(r.optional("transitions"), r.at("transitions"),
+  if (const json* c = r.optional(key(SF::step_condition)))
+    s.condition = decode_condition(*c, r.at(key(SF::step_condition)));
+  if (const json* lead = r.optional(key(SF::step_lead)))
+    s.lead_player = decode_player(*lead, r.at(key(SF::step_lead)));
+  read_array(r.optional(key(SF::step_transitions)), r.at(key(SF::step_transitions)),
              [&](const json& t, const Path& at) {
                s.transitions.push_back(decode_transition(t, at));
              });
@@ -739,20 +747,22 @@ Parameter decode_parameter(const json& j, const Path& path) {
 Setplay decode_setplay(const json& j, const Path& path) {
   ObjectReader r(j, path);
   Setplay s;
-  s.name = read_name(r.required("name"), r.at("name"));
-  if (const json* id = r.optional("id")) s.id = read_uint32(*id, r.at("id"));
-  if (const json* inv = r.optional("invertible")) s.invertible = read_bool(*inv, r.at("invertible"));
-  if (const json* v = r.optional("version")) s.version = read_version(*v, r.at("version"));
-  if (const json* c = r.optional("comment"))
-    s.comment = normalized_free_text(read_line_text(*c, r.at("comment"), false));
-  read_array(r.optional("parameters"), r.at("parameters"),
+  s.name = read_name(r.required(key(SF::setplay_name)), r.at(key(SF::setplay_name)));
+  if (const json* id = r.optional(key(SF::setplay_id))) s.id = read_uint32(*id, r.at(key(SF::setplay_id)));
+  if (const json* inv = r.optional(key(SF::setplay_invertible)))
+    s.invertible = read_bool(*inv, r.at(key(SF::setplay_invertible)));
+  if (const json* v = r.optional(key(SF::setplay_version)))
+    s.version = read_version(*v, r.at(key(SF::setplay_version)));
+  if (const json* c = r.optional(key(SF::setplay_comment)))
+    s.comment = normalized_free_text(read_line_text(*c, r.at(key(SF::setplay_comment)), false));
+  read_array(r.optional(key(SF::setplay_parameters)), r.at(key(SF::setplay_parameters)),
              [&](const json& p, const Path& at) {
                s.parameters.push_back(decode_parameter(p, at));
              });
-  s.players = decode_players(r, "players");
-  if (const json* c = r.optional("abortCond"))
-    s.abort_condition = decode_condition(*c, r.at("abortCond"));
-  read_array(r.optional("steps"), r.at("steps"), [&](const json& st, const Path& at) {
+  s.players = decode_players(r, key(SF::setplay_players));
+  if (const json* c = r.optional(key(SF::setplay_abort)))
+    s.abort_condition = decode_condition(*c, r.at(key(SF::setplay_abort)));
+  read_array(r.optional(key(SF::setplay_steps)), r.at(key(SF::setplay_steps)), [&](const json& st, const Path& at) {
     s.steps.push_back(decode_step(st, at));
   });
   s.comments = decode_comments(r, "comments");

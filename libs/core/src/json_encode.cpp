@@ -18,6 +18,7 @@
 #include <variant>
 
 #include "setplay/core/vocabulary.hpp"
+#include "structure_fields.hpp"
 #include "text_rules.hpp"
 
 namespace setplay {
@@ -27,6 +28,9 @@ using nlohmann::json;
 namespace {
 
 using text_rules::Overloaded;
+using SF = structure::Field;
+// The JSON key of a structural node's field (structure_fields.hpp).
+std::string key(SF field) { return std::string(structure::json_key(field)); }
 
 // ===================================================================== encoding
 json encode_span(const Span& s) { return json::array({s.begin, s.end}); }
@@ -208,8 +212,8 @@ json encode(const Directive& d) {
   json actions = json::array();
   for (const Action& a : d.actions) actions.push_back(encode(a));
   return {{"kind", d.forbid ? "dont" : "do"},
-          {"players", encode_players(d.players)},
-          {"actions", std::move(actions)},
+          {key(SF::directive_players), encode_players(d.players)},
+          {key(SF::directive_actions), std::move(actions)},
           {"span", encode_span(d.span)}};
 }
 
@@ -224,11 +228,11 @@ const char* transition_kind_name(TransitionKind kind) {
 
 json encode(const Transition& t) {
   json out = {{"kind", transition_kind_name(t.kind)}};
-  if (t.kind == TransitionKind::next_step) out["nextStep"] = t.next_step;
-  if (t.condition) out["condition"] = encode(*t.condition);
+  if (t.kind == TransitionKind::next_step) out[key(SF::transition_id)] = t.next_step;
+  if (t.condition) out[key(SF::transition_condition)] = encode(*t.condition);
   json directives = json::array();
   for (const Directive& d : t.directives) directives.push_back(encode(d));
-  out["directives"] = std::move(directives);
+  out[key(SF::transition_directives)] = std::move(directives);
   out["comments"] = encode_comments(t.comments);
   out["span"] = encode_span(t.span);
   return out;
@@ -242,15 +246,15 @@ json encode(const Participant& p) {
 }
 
 json encode(const Step& s) {
-  json out = {{"id", s.id}, {"waitTime", s.wait_time}, {"abortTime", s.abort_time}};
+  json out = {{key(SF::step_id), s.id}, {key(SF::step_wait), s.wait_time}, {key(SF::step_abort), s.abort_time}};
   json participants = json::array();
   for (const Participant& p : s.participants) participants.push_back(encode(p));
-  out["participants"] = std::move(participants);
-  if (s.condition) out["condition"] = encode(*s.condition);
-  if (s.lead_player) out["leadPlayer"] = encode(*s.lead_player);
+  out[key(SF::step_participants)] = std::move(participants);
+  if (s.condition) out[key(SF::step_condition)] = encode(*s.condition);
+  if (s.lead_player) out[key(SF::step_lead)] = encode(*s.lead_player);
   json transitions = json::array();
   for (const Transition& t : s.transitions) transitions.push_back(encode(t));
-  out["transitions"] = std::move(transitions);
+  out[key(SF::step_transitions)] = std::move(transitions);
   out["comments"] = encode_comments(s.comments);
   out["span"] = encode_span(s.span);
   return out;
@@ -263,19 +267,19 @@ json encode(const Parameter& p) {
 }
 
 json encode(const Setplay& s) {
-  json out = {{"name", s.name}};
-  if (s.id) out["id"] = *s.id;
-  out["invertible"] = s.invertible;
-  if (!s.version.empty()) out["version"] = s.version;
-  if (s.comment) out["comment"] = *s.comment;
+  json out = {{key(SF::setplay_name), s.name}};
+  if (s.id) out[key(SF::setplay_id)] = *s.id;
+  out[key(SF::setplay_invertible)] = s.invertible;
+  if (!s.version.empty()) out[key(SF::setplay_version)] = s.version;
+  if (s.comment) out[key(SF::setplay_comment)] = *s.comment;
   json parameters = json::array();
   for (const Parameter& p : s.parameters) parameters.push_back(encode(p));
-  out["parameters"] = std::move(parameters);
-  out["players"] = encode_players(s.players);
-  if (s.abort_condition) out["abortCond"] = encode(*s.abort_condition);
+  out[key(SF::setplay_parameters)] = std::move(parameters);
+  out[key(SF::setplay_players)] = encode_players(s.players);
+  if (s.abort_condition) out[key(SF::setplay_abort)] = encode(*s.abort_condition);
   json steps = json::array();
   for (const Step& st : s.steps) steps.push_back(encode(st));
-  out["steps"] = std::move(steps);
+  out[key(SF::setplay_steps)] = std::move(steps);
   out["comments"] = encode_comments(s.comments);
   out["trailingComments"] = encode_comments(s.trailing_comments);
   out["span"] = encode_span(s.span);

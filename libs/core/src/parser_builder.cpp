@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "setplay/core/vocabulary.hpp"
+#include "structure_fields.hpp"
 #include "text_rules.hpp"
 
 namespace setplay::parser {
@@ -44,50 +45,23 @@ constexpr std::uint32_t bit(std::uint8_t id) { return 1u << id; }
 constexpr std::uint32_t kAllFields = ~0u;
 
 // ------------------------------------------------------------------------ field tables
-enum SetplayField : std::uint8_t {
-  sp_name, sp_id, sp_invertible, sp_version, sp_comment, sp_parameters, sp_players, sp_abort,
-  sp_steps, sp_invertable
-};
-constexpr Fields<10> kSetplayFields{{
-    {"name", sp_name, "the setplay name"},
-    {"id", sp_id, "the setplay id"},
-    {"invertible", sp_invertible, "`:invertible`"},
-    {"version", sp_version, "the version"},
-    {"comment", sp_comment, "the comment"},
-    {"parameters", sp_parameters, "the parameters"},
-    {"players", sp_players, "the players"},
-    {"abortCond", sp_abort, "the abort condition"},
-    {"steps", sp_steps, "the steps"},
-    {"invertable", sp_invertable, "`:invertable`"},  // SPlanner 1.0
-}};
+// The four structural nodes' fields come from structure_fields.hpp: the field id is the
+// structure::Field, aliases included.
+using SF = structure::Field;
+constexpr std::uint32_t bit(SF field) { return bit(static_cast<std::uint8_t>(field)); }
 
-enum StepField : std::uint8_t {
-  st_id, st_wait, st_abort, st_participants, st_condition, st_lead, st_transitions
-};
-constexpr Fields<8> kStepFields{{
-    {"id", st_id, "the step id"},
-    {"waitTime", st_wait, "the wait time"},
-    {"abortTime", st_abort, "the abort time"},
-    {"participants", st_participants, "the participants"},
-    {"condition", st_condition, "the step condition"},
-    {"leadPlayer", st_lead, "the lead player"},
-    {"transitions", st_transitions, "the transitions"},
-    {"order", st_id, "the step id"},  // thesis BNF
-}};
-
-enum TransitionField : std::uint8_t { tr_id, tr_condition, tr_directives };
-constexpr Fields<4> kTransitionFields{{
-    {"id", tr_id, "the next step id"},
-    {"condition", tr_condition, "the condition"},
-    {"directives", tr_directives, "the directives"},
-    {"nextStepNumber", tr_id, "the next step id"},  // thesis BNF
-}};
-
-enum DirectiveField : std::uint8_t { di_players, di_actions };
-constexpr Fields<2> kDirectiveFields{{
-    {"players", di_players, "the players"},
-    {"actions", di_actions, "the actions"},
-}};
+template <structure::Node node>
+constexpr Fields<structure::row_count(node)> structure_fields() {
+  Fields<structure::row_count(node)> specs{};
+  std::size_t i = 0;
+  for (const structure::FieldInfo& row : structure::kFields)
+    if (row.node == node) specs[i++] = {row.keyword, static_cast<std::uint8_t>(row.field), row.what};
+  return specs;
+}
+constexpr auto kSetplayFields = structure_fields<structure::Node::setplay>();
+constexpr auto kStepFields = structure_fields<structure::Node::step>();
+constexpr auto kTransitionFields = structure_fields<structure::Node::transition>();
+constexpr auto kDirectiveFields = structure_fields<structure::Node::directive>();
 
 // A condition's keyword arguments come from vocabulary.hpp's table: the field id is the
 // ConditionArgument, so a shape's row gives the allowed and needed masks directly.
@@ -1135,11 +1109,11 @@ class Builder {
       d.span = form_span(open_index);
       const std::uint32_t seen = fields(kDirectiveFields, open_index, false,
           [&](std::uint8_t id, std::uint32_t) {
-            if (id == di_players) d.players = players();
+            if (static_cast<SF>(id) == SF::directive_players) d.players = players();
             else list_or_one(d.actions, [&] { d.actions.push_back(action()); });
           });
-      require(seen & bit(di_players), open_index, "`:players`");
-      require(seen & bit(di_actions), open_index, "`:actions`");
+      require(seen & bit(SF::directive_players), open_index, "`:players`");
+      require(seen & bit(SF::directive_actions), open_index, "`:actions`");
       close_form(open_index, "the directive");
       return d;
     }
@@ -1158,12 +1132,12 @@ class Builder {
     t.span = form_span(open_index);
     const std::uint32_t allowed = t.kind == TransitionKind::next_step
                                       ? kAllFields
-                                      : bit(tr_condition) | bit(tr_directives);
+                                      : bit(SF::transition_condition) | bit(SF::transition_directives);
     const std::uint32_t seen = fields(kTransitionFields, open_index, false,
         [&](std::uint8_t id, std::uint32_t key_index) {
-          if (id == tr_id) {
+          if (static_cast<SF>(id) == SF::transition_id) {
             t.next_step = unsigned_integer("the next step id");
-          } else if (id == tr_condition) {
+          } else if (static_cast<SF>(id) == SF::transition_condition) {
             t.condition = condition();
           } else {
             const bool listed = list_or_one(t.directives, [&] { t.directives.push_back(directive()); });
@@ -1176,7 +1150,7 @@ class Builder {
         },
         allowed);
     if (t.kind == TransitionKind::next_step)
-      require(seen & bit(tr_id), open_index, "`:id` (the next step)");
+      require(seen & bit(SF::transition_id), open_index, "`:id` (the next step)");
     close_form(open_index, "the transition");
     return t;
   }
@@ -1208,18 +1182,18 @@ class Builder {
     ++pos_;
     s.span = form_span(open_index);
     fields(kStepFields, open_index, true, [&](std::uint8_t id, std::uint32_t /*key_index*/) {
-      switch (id) {
-        case st_id:
+      switch (static_cast<SF>(id)) {
+        case SF::step_id:
           s.id = unsigned_integer("the step id");  // ids above 65535: the validator's W270
           break;
-        case st_wait: s.wait_time = unsigned_integer("the wait time"); break;
-        case st_abort: s.abort_time = unsigned_integer("the abort time"); break;
-        case st_participants:
+        case SF::step_wait: s.wait_time = unsigned_integer("the wait time"); break;
+        case SF::step_abort: s.abort_time = unsigned_integer("the abort time"); break;
+        case SF::step_participants:
           s.participants.clear();
           list_or_one(s.participants, [&] { s.participants.push_back(participant()); });
           break;
-        case st_condition: s.condition = condition(); break;
-        case st_lead: s.lead_player = player(); break;
+        case SF::step_condition: s.condition = condition(); break;
+        case SF::step_lead: s.lead_player = player(); break;
         default:
           s.transitions.clear();
           list_or_one(s.transitions, [&] { s.transitions.push_back(transition()); });
@@ -1317,19 +1291,19 @@ class Builder {
     sp.span = form_span(open_index);
     const std::uint32_t seen =
         fields(kSetplayFields, open_index, true, [&](std::uint8_t id, std::uint32_t key_index) {
-      switch (id) {
-        case sp_name: sp.name = name("the setplay name"); break;
-        case sp_id: sp.id = unsigned_integer("the setplay id"); break;
-        case sp_invertable:
+      switch (static_cast<SF>(id)) {
+        case SF::setplay_name: sp.name = name("the setplay name"); break;
+        case SF::setplay_id: sp.id = unsigned_integer("the setplay id"); break;
+        case SF::setplay_invertable:
           warn(diagnostic_code("W104"), "`:invertable` is the SPlanner 1.0 spelling of `:invertible`",
                token_span(key_index), "the FC Portugal library accepts only `:invertible`");
           [[fallthrough]];
-        case sp_invertible: sp.invertible = boolean("`:invertible`"); break;
-        case sp_version:
+        case SF::setplay_invertible: sp.invertible = boolean("`:invertible`"); break;
+        case SF::setplay_version:
           if (tok().kind() != TokenKind::word) fail_expected(diagnostic_code("E116"), "a version such as `splanner_1.5`");
           sp.version = std::string(text_of(toks_[pos_++]));
           break;
-        case sp_comment: {
+        case SF::setplay_comment: {
           if (tok_at(key_index).kind() != TokenKind::free_text)
             fail(diagnostic_code("E110"), "expected `( free text )` after `:comment`, closed by a `)`",
                  token_span(key_index));
@@ -1340,20 +1314,20 @@ class Builder {
           ++pos_;
           break;
         }
-        case sp_parameters:
+        case SF::setplay_parameters:
           sp.parameters.clear();
           list_or_one(sp.parameters, [&] { sp.parameters.push_back(parameter()); });
           break;
-        case sp_players:
+        case SF::setplay_players:
           sp.players.clear();
           list_or_one(sp.players, [&] { sp.players.push_back(player()); });
           break;
-        case sp_abort: sp.abort_condition = condition(); break;
+        case SF::setplay_abort: sp.abort_condition = condition(); break;
         default: steps(sp); break;
       }
     });
     // Without a name the printed `(setplay :name  ...` would not read back.
-    require(seen & bit(sp_name), open_index, "`:name`");
+    require(seen & bit(SF::setplay_name), open_index, "`:name`");
     take_comments(toks_[toks_[open_index].match()].begin, sp.trailing_comments);
     close_form(open_index, "the setplay");
   }

@@ -16,10 +16,13 @@
 #include "setplay/core/setplay.hpp"
 #include "model_walk.hpp"
 #include "printer_fragment.hpp"
+#include "structure_fields.hpp"
 #include "text_rules.hpp"
 
 namespace setplay {
 namespace {
+
+using SF = structure::Field;
 
 using text_rules::Overloaded;
 
@@ -317,9 +320,11 @@ class Writer {
 
   // Both fields even when empty: the parser (and the library) require them.
   void directive(const Directive& d) {
-    out_ += d.forbid ? "(dont :players " : "(do :players ";
+    out_ += d.forbid ? "(dont " : "(do ";
+    key(SF::directive_players);
     player_list(d.players);
-    out_ += " :actions ";
+    out_ += ' ';
+    key(SF::directive_actions);
     action_list(d.actions);
     out_ += ')';
   }
@@ -340,19 +345,22 @@ class Writer {
   void transition(const Transition& t, int indent) {
     switch (t.kind) {
       case TransitionKind::next_step:
-        out_ += "(nextStep :id ";
+        out_ += "(nextStep ";
+        key(SF::transition_id);
         out_ += std::to_string(t.next_step);
         break;
       case TransitionKind::finish: out_ += "(finish"; break;
       case TransitionKind::abort: out_ += "(abort"; break;
     }
     if (t.condition) {
-      out_ += " :condition ";
+      out_ += ' ';
+      key(SF::transition_condition);
       condition(*t.condition);
     }
     if (!t.directives.empty()) {
       line_break(indent + 2);
-      out_ += ":directives (list";
+      key(SF::transition_directives);
+      out_ += "(list";
       for (const Directive& d : t.directives) {
         line_break(indent + 4);
         directive(d);
@@ -363,15 +371,19 @@ class Writer {
   }
 
   void step(const Step& s, int indent) {
-    out_ += "(step :id ";
+    out_ += "(step ";
+    key(SF::step_id);
     out_ += std::to_string(s.id);
-    out_ += " :waitTime ";
+    out_ += ' ';
+    key(SF::step_wait);
     out_ += std::to_string(s.wait_time);
-    out_ += " :abortTime ";
+    out_ += ' ';
+    key(SF::step_abort);
     out_ += std::to_string(s.abort_time);
     if (!s.participants.empty()) {
       line_break(indent + 2);
-      out_ += ":participants (list";
+      key(SF::step_participants);
+      out_ += "(list";
       for (const Participant& p : s.participants) {
         out_ += ' ';
         participant(p);
@@ -380,17 +392,18 @@ class Writer {
     }
     if (s.condition) {
       line_break(indent + 2);
-      out_ += ":condition ";
+      key(SF::step_condition);
       condition(*s.condition);
     }
     if (s.lead_player) {
       line_break(indent + 2);
-      out_ += ":leadPlayer ";
+      key(SF::step_lead);
       player(*s.lead_player);
     }
     if (!s.transitions.empty()) {
       line_break(indent + 2);
-      out_ += ":transitions (list";
+      key(SF::step_transitions);
+      out_ += "(list";
       for (const Transition& t : s.transitions) {
         line_break(indent + 4);
         comments(t.comments, indent + 4);
@@ -416,28 +429,35 @@ class Writer {
   void setplay(const Setplay& s) {
     comments(s.comments, 0);
     set_roles_as_declarations(some_role_is_prefix_of_another(s));
-    out_ += "(setplay :name ";
+    out_ += "(setplay ";
+    key(SF::setplay_name);
     out_ += s.name;
     if (s.id) {
-      out_ += " :id ";
+      out_ += ' ';
+      key(SF::setplay_id);
       out_ += std::to_string(*s.id);
     }
-    out_ += s.invertible ? " :invertible true" : " :invertible false";
+    out_ += ' ';
+    key(SF::setplay_invertible);
+    out_ += s.invertible ? "true" : "false";
     if (!s.version.empty()) {
-      out_ += " :version ";
+      out_ += ' ';
+      key(SF::setplay_version);
       out_ += s.version;
     }
     if (s.comment) {
       line_break(2);
       // Written as the parser reads it back (trimmed, whitespace runs one space), so
       // that parse(print(x)) == x holds for a comment from any source.
-      out_ += ":comment (";
+      key(SF::setplay_comment);
+      out_ += '(';
       out_ += text_rules::normalized_free_text(*s.comment);
       out_ += ')';
     }
     if (!s.parameters.empty()) {
       line_break(2);
-      out_ += ":parameters (list";
+      key(SF::setplay_parameters);
+      out_ += "(list";
       for (const Parameter& p : s.parameters) {
         out_ += ' ';
         parameter(p);
@@ -446,7 +466,8 @@ class Writer {
     }
     if (!s.players.empty()) {
       line_break(2);
-      out_ += ":players (list";
+      key(SF::setplay_players);
+      out_ += "(list";
       for (const PlayerRef& p : s.players) {
         out_ += ' ';
         declaration(p);
@@ -455,11 +476,12 @@ class Writer {
     }
     if (s.abort_condition) {
       line_break(2);
-      out_ += ":abortCond ";
+      key(SF::setplay_abort);
       condition(*s.abort_condition);
     }
     line_break(2);
-    out_ += ":steps (seq";
+    key(SF::setplay_steps);
+    out_ += "(seq";
     for (const Step& st : s.steps) {
       line_break(4);
       comments(st.comments, 4);
@@ -488,6 +510,13 @@ class Writer {
   }
 
  private:
+  // `:keyword ` of a structural node's field (structure_fields.hpp).
+  void key(SF field) {
+    out_ += ':';
+    out_ += structure::keyword(field);
+    out_ += ' ';
+  }
+
   // Ends the line so that the next one cannot glue onto its last token.
   void line_break(int indent) {
     if (!out_.empty()) {
