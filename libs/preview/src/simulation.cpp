@@ -110,6 +110,7 @@ void Simulation::advance() {
   const Vec2 ball_before = world_.world->ball_position();
   world_.world->step();
   ++world_.cycle;
+  note_body_touches();
   catch_passing_ball(world_, ball_before);
   world_.refresh();
   referee_.clear_opponents_from_ball();
@@ -119,6 +120,19 @@ void Simulation::advance() {
   const std::optional<BallExit> exit = referee_.check_ball_out();
   if (exit) progress_.ball_event_since_finish = true;
   judge_shot(owner, exit);
+}
+
+// As rcssserver: a loose ball that ends a cycle inside a player's body has touched it,
+// and for offside a touch is a kick. A pass that runs into a receiver who stood offside
+// is called before the receiver can play it (the ball passes through bodies here: it
+// collides with nothing in the physics world).
+void Simulation::note_body_touches() {
+  if (!world_.ball_free) return;
+  const FieldProfile& profile = world_.profile();
+  const Vec2 ball = world_.world->ball_position();
+  for (const Agent& agent : world_.agents)
+    if (distance(world_.world->player_position(agent.body), ball) < profile.player_radius + profile.ball_radius)
+      referee_.note_kick(agent);
 }
 
 // A shot on its way ends when someone has the ball, it leaves the field (a goal, wide of

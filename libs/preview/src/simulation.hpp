@@ -58,6 +58,7 @@ class Simulation {
   void emit_header();
   bool follow_through_over() const;
   bool watch_possession(std::uint32_t end_cycle);
+  void note_body_touches();
   void judge_shot(const Agent* owner, const std::optional<BallExit>& exit);
   // A ball slower than this share of the profile's top speed has come to rest.
   static constexpr double kBallAtRest = 0.05;

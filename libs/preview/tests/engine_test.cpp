@@ -166,7 +166,9 @@ TEST(Engine, DirectivesCarryTheBallToTheNextStepsCondition) {
                             ":waitTime 2 :transitions (list (nextStep :id 1 :directives (list "
                             "(do :players a :actions (bto :players b)) (do :players b :actions (receiveBall))))))"
                             "(step :id 1 :condition (bowner :players b) :leadPlayer b :transitions (list (finish)))";
-  const Trace t = run(with_steps(steps), two_players());
+  Scenario onside = two_players();  // two of theirs deep: b is onside when a passes
+  onside.opponents = {{1, 50, 30}, {2, 50, -30}};
+  const Trace t = run(with_steps(steps), onside);
   EXPECT_EQ(t.summary.outcome, Outcome::finished) << t.summary.reason;
   EXPECT_GT(cycle_of(t, "step_entered") + 1, 0u);
   EXPECT_GT(t.events("step_entered")[1]["cycle"].get<int>(), 2);

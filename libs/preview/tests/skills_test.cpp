@@ -36,7 +36,8 @@ TEST(Skills, PosToARectangleGoesToItsCentre) {
 }
 
 TEST(Skills, PassToAPlayerGetsTheBallToHim) {
-  Harness h(scenario_with({{7, 0, 0}, {9, 20, 0}}, {}, {0.3, 0}));
+  // Two of theirs stand deep so that 9 is onside: the pass runs into him (docs/preview.md, Offside).
+  Harness h(scenario_with({{7, 0, 0}, {9, 20, 0}}, {{1, 50, 30}, {2, 50, -30}}, {0.3, 0}));
   h.give(7, "(bto :players (list (player :team our :number 9)))");
   h.give(9, "(receiveBall)");
   h.advance(1);
@@ -45,6 +46,17 @@ TEST(Skills, PassToAPlayerGetsTheBallToHim) {
   h.advance(40);
   EXPECT_EQ(h.sim().ball_owner(), &h.our(9));
   EXPECT_EQ(h.sim().play_mode(), PlayMode::play_on);
+}
+
+// As rcssserver: a pass that runs into a receiver standing offside (here beyond the ball
+// with nobody of theirs behind him) is called at that touch, before he can play it.
+TEST(Skills, APassIntoAnOffsideReceiverIsCalledAtTheTouch) {
+  Harness h(scenario_with({{7, 0, 0}, {9, 20, 0}}, {}, {0.3, 0}));
+  h.give(7, "(bto :players (list (player :team our :number 9)))");
+  h.give(9, "(receiveBall)");
+  h.advance(40);
+  EXPECT_EQ(h.count_events("offside"), 1);
+  EXPECT_EQ(h.sim().play_mode(), PlayMode::fk_opp);
 }
 
 TEST(Skills, FastPassesAreFasterThanSlowOnes) {
