@@ -15,6 +15,7 @@ add_library(setplay_core STATIC
   src/json_encode.cpp
   src/json_decode.cpp
   src/json_text.cpp
+  src/new_node.cpp
   src/parser.cpp
   src/parser_builder.cpp
   src/parser_lexer.cpp
@@ -35,7 +36,7 @@ if(NOT SETPLAY_BUILD_TESTS)
   return()
 endif()
 # One test binary per area (libs/core/tests/<area>_*_test.cpp), so areas build and fail apart.
-set(core_edit_tests_sources edit_engine_test.cpp)
+set(core_edit_tests_sources edit_engine_test.cpp new_node_test.cpp)
 set(core_json_tests_sources json_docs_example_test.cpp json_errors_test.cpp json_limits_test.cpp
     json_nodes_test.cpp)
 set(core_parser_tests_sources parser_constructs_test.cpp parser_errors_test.cpp

@@ -63,6 +63,7 @@ std::uint32_t setplay_of(const Command& command) {
           [](const RenameRole& c) { return c.setplay; },
           [](const Mirror& c) { return c.setplay; },
           [](const ReplaceNode& c) { return c.setplay; },
+          [](const NewNode& c) { return c.setplay; },
           [](const auto& c) { return c.at.setplay; },
       },
       command);
@@ -106,6 +107,7 @@ std::string_view command_name(const Command& command) {
                         [](const RenameRole&) { return "renameRole"; },
                         [](const Mirror&) { return "mirror"; },
                         [](const ReplaceNode&) { return "replaceNode"; },
+                        [](const NewNode&) { return "newNode"; },
                         [](const AddAction&) { return "addAction"; },
                     },
                     command);

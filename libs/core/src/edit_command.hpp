@@ -104,5 +104,6 @@ Change run(Setplay& s, const SetDirective& c);
 Change run(Setplay& s, const RemoveDirective& c);
 Change run(Setplay& s, const AddAction& c);
 Change run(Setplay& s, const ReplaceNode& c);
+Change run(Setplay& s, const NewNode& c);
 
 }  // namespace setplay::edit::detail

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "edit_command.hpp"
+#include "setplay/core/new_node.hpp"
 #include "setplay/core/setplay.hpp"
 
 namespace setplay::edit::detail {
@@ -312,6 +313,29 @@ Change run(Setplay& s, const ReplaceNode& c) {
   if (!found)
     return Failure{"no " + std::string(node_kind_name(c.node)) + " starts at byte " +
                    num(c.offset) + " of setplay `" + s.name + "`"};
+  return std::nullopt;
+}
+
+Change run(Setplay& s, const NewNode& c) {
+  if (c.kind == NewNodeKind::condition) {
+    if (c.append) return Failure{"only an action is appended to a directive"};
+    const std::optional<Condition> fresh = new_condition(c.name, s);
+    if (!fresh) return Failure{"no condition is written `" + c.name + "`"};
+    return run(s, ReplaceNode{c.setplay, c.offset, *fresh});
+  }
+  const std::optional<Action> fresh = new_action(c.name, s);
+  if (!fresh) return Failure{"no action is written `" + c.name + "`"};
+  if (!c.append) return run(s, ReplaceNode{c.setplay, c.offset, *fresh});
+  bool found = false;
+  every_node(s, [&](auto& n) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(n)>, Directive>) {
+      if (!found && n.span.begin == c.offset) {
+        found = true;
+        n.actions.push_back(*fresh);
+      }
+    }
+  });
+  if (!found) return Failure{"no directive starts at byte " + num(c.offset) + " of setplay `" + s.name + "`"};
   return std::nullopt;
 }
 

@@ -57,6 +57,12 @@ class CommandReader {
     if (find(field) == nullptr) return std::nullopt;
     return number(field);
   }
+  bool optional_bool(const char* field) {
+    const json* v = find(field);
+    if (v == nullptr) return false;
+    if (!v->is_boolean()) throw error(field, "must be true or false");
+    return v->get<bool>();
+  }
   std::string string(const char* field) {
     const json& v = require(field);
     if (!v.is_string()) throw error(field, "must be a string");
@@ -263,6 +269,16 @@ edit::Command read_command(CommandReader& r, const std::string& type) {
     else if (kind == "region") c.node = r.node<Region>("node");
     else if (kind == "point") c.node = r.node<Point>("node");
     else c.node = r.node<PlayerRef>("node");
+    return c;
+  }
+  if (type == "newNode") {
+    edit::NewNode c;
+    c.setplay = r.index("setplay");
+    c.offset = r.index("at");
+    c.kind = r.choice("kind", {"action", "condition"}) == "action" ? edit::NewNodeKind::action
+                                                                   : edit::NewNodeKind::condition;
+    c.name = r.string("name");
+    c.append = r.optional_bool("append");
     return c;
   }
   throw ApiError(400, "unknown command type \"" + type +

@@ -120,6 +120,17 @@ export function commitEdit(ctx, path, value, { group, selection, origin = 'edit'
   }, { group, selection, origin });
 }
 
+// A new action or condition of the kind `name` where the user picked one: core makes it,
+// its required arguments filled in (newNode, docs/editing.md "New nodes"). The node at
+// `path` becomes it, or with `append` (a directive's path) it ends the directive's actions.
+export function newNode(ctx, path, kind, name, { append = false, selection } = {}) {
+  return runEdit(ctx, (state) => {
+    const node = state.model && getAt(state.model, path);
+    if (!node?.span) return null;
+    return { type: 'newNode', setplay: path[1], kind, at: node.span[0], name, ...(append ? { append } : {}) };
+  }, { selection });
+}
+
 // Removes a list element (its text and the blanks before it).
 export function removeNode(ctx, path, { selection } = {}) {
   return commitEdit(ctx, path, undefined, { selection });

@@ -5,7 +5,7 @@
 import { h, replaceChildrenKeepingFocus, fmt, idleScheduler } from './dom.js';
 import { getAt, playerLabel, roleNames } from './model.js';
 import { regionAt } from './geometry.js';
-import { commitEdit, removeNode, appendToList, renameRole, mirrorSetplay, reportEditError } from './commands.js';
+import { commitEdit, newNode, removeNode, appendToList, renameRole, mirrorSetplay, reportEditError } from './commands.js';
 import { setSelection, setUi } from './store.js';
 
 const xy = (x, y) => ({ point: 'xy', x, y });
@@ -30,58 +30,14 @@ export function conditionArguments(name, vocab) {
   return shape ? shape.arguments || [] : vocab.conditionExtension?.arguments || [];
 }
 
-// A new node of a kind: its required arguments filled in, `and`/`or` with two operands.
-export function defaultCondition(name, vocab, roles) {
-  const role = roles[0] ? [{ role: roles[0] }] : [{ team: 'our', number: 1 }];
-  const cond = { cond: name };
-  for (const arg of conditionArguments(name, vocab)) {
-    if (!arg.required && arg.value !== 'conditions') continue;
-    switch (arg.value) {
-      case 'players': cond[arg.json] = arg.name === 'toPlayers' && roles[1] ? [{ role: roles[1] }] : role; break;
-      case 'region': cond[arg.json] = { region: 'named', name: 'field' }; break;
-      case 'count': cond[arg.json] = 0; break;
-      case 'playMode': cond[arg.json] = vocab.playModes.includes('play_on') ? 'play_on' : vocab.playModes[0]; break;
-      case 'conditions': cond[arg.json] = [{ cond: 'true' }, { cond: 'true' }]; break;
-      case 'condition': cond[arg.json] = [{ cond: 'true' }]; break;
-      case 'comparison':
-        Object.assign(cond, { subject: vocab.compareSubjects[0] || 'time', op: vocab.compareOps.includes('>') ? '>' : vocab.compareOps[0], value: 0 });
-        break;
-      default: break;
-    }
-  }
-  return cond;
-}
-
-// A new action of a kind, from core's rows (GET /api/profiles `actions[].arguments`): its
-// required arguments filled in. Of a one-of group it takes a player, else an object, else
-// the first: a new bto passes to the first role, a new attentionTo watches the ball.
-const EITHER_PREFERENCE = ['players', 'objects'];
-export function defaultAction(shape, roles) {
-  const role = roles[0] ? [{ role: roles[0] }] : [{ team: 'our', number: 1 }];
-  const action = { action: shape.name };
-  const args = (shape.arguments || []).filter((a) => a.required);
-  const either = args.filter((a) => a.either);
-  const rank = (a) => { const i = EITHER_PREFERENCE.indexOf(a.value); return i < 0 ? EITHER_PREFERENCE.length : i; };
-  const chosen = either.reduce((best, a) => (best === null || rank(a) < rank(best) ? a : best), null);
-  for (const arg of args) {
-    if (arg.either && arg !== chosen) continue;
-    switch (arg.value) {
-      case 'region': action[arg.json] = defaultRegion('point'); break;
-      case 'players': action[arg.json] = role; break;
-      case 'objects': action[arg.json] = [{ object: 'ball' }]; break;
-      case 'number': action[arg.json] = 0; break;
-      case 'actions': action[arg.json] = [{ action: 'hold' }]; break;
-      default: break;
-    }
-  }
-  return action;
-}
-
 export function createInspector(container, store, ctx) {
   let setplayOpen = false;
   const root = h('div', { class: 'inspector', role: 'form', 'aria-label': 'Inspector' });
   container.append(root);
-  const commit = (path, value) => commitEdit(ctx, path, value).catch((e) => store.dispatch({ effects: setUi.of({ message: 'Edit failed: ' + e.message }) }));
+  const failed = (e) => store.dispatch({ effects: setUi.of({ message: 'Edit failed: ' + e.message }) });
+  const commit = (path, value) => commitEdit(ctx, path, value).catch(failed);
+  // A node of another kind, or a new action: core fills in its arguments.
+  const fresh = (path, kind, name, opts) => newNode(ctx, path, kind, name, opts).catch(failed);
   const keyOf = (path, extra = '') => JSON.stringify(path) + extra;
 
   function vocab(st) {
@@ -167,7 +123,7 @@ export function createInspector(container, store, ctx) {
     const row = h('div', { class: 'cond', style: `--depth:${depth}` });
     const summary = vocabulary.conditions.find((c) => c.name === cond.cond)?.summary;
     row.append(h('div', { class: 'cond-head' },
-      select([...path, '#cond'], known ? names : [cond.cond, ...names], cond.cond, (name) => commit(path, defaultCondition(name, vocabulary, roles)), 'condition'),
+      select([...path, '#cond'], known ? names : [cond.cond, ...names], cond.cond, (name) => fresh(path, 'condition', name), 'condition'),
       summary ? h('span', { class: 'muted small' }, summary) : null,
       depth > 0 ? h('button', { class: 'icon', title: 'Remove this condition', 'aria-label': 'Remove condition', onclick: () => removeNode(ctx, path) }, '×') : null));
     const label = (arg) => (arg.keyword ? arg.keyword[0].toUpperCase() + arg.keyword.slice(1) : arg.name);
@@ -217,7 +173,7 @@ export function createInspector(container, store, ctx) {
     const box = h('div', { class: 'action' });
     box.append(h('div', { class: 'cond-head' },
       select([...path, '#action'], shape ? shapes.map((a) => a.name) : [action.action, ...shapes.map((a) => a.name)], action.action,
-        (name) => commit(path, defaultAction(shapes.find((a) => a.name === name), roles)), 'action'),
+        (name) => fresh(path, 'action', name), 'action'),
       shape?.withBall ? h('span', { class: 'badge' }, 'with ball') : null,
       h('button', { class: 'icon', title: 'Remove this action', 'aria-label': 'Remove action', onclick: () => removeNode(ctx, path) }, '×')));
     const either = (shape?.arguments || []).filter((a) => a.either);
@@ -248,7 +204,7 @@ export function createInspector(container, store, ctx) {
       playersPicker([...path, 'players'], dir.players, roles, 'Who'),
       dir.actions.map((a, i) => actionEditor([...path, 'actions', i], a, st, roles)),
       vocabulary.actions.length ? h('div', { class: 'add-row' }, select([...path, '#add'], [['', '+ action…'], ...vocabulary.actions.map((a) => [a.name, a.name])], '',
-        (name) => name && appendToList(ctx, [...path, 'actions'], defaultAction(vocabulary.actions.find((a) => a.name === name), roles)), 'add action')) : null);
+        (name) => name && fresh(path, 'action', name, { append: true }), 'add action')) : null);
   }
 
   function transitionEditor(path, t, steps, st, roles) {

@@ -195,7 +195,7 @@ test('a pass-then-shoot in at most 12 actions, by drawing', { timeout: 180000 },
       assert.equal(await textOf(), before);
     });
 
-    await t.test('every action of the inspector menu makes a node the engine takes', async () => {
+    await t.test('every action and condition kind of the inspector menus makes a node core fills in', async () => {
       // The menu's new nodes come from core's rows (GET /api/profiles): each one is sent
       // to the server's edit engine, which decodes it as strictly as a file.
       await page.locator('.graph .pill[data-step="0"][data-transition="0"]').click();
@@ -220,6 +220,29 @@ test('a pass-then-shoot in at most 12 actions, by drawing', { timeout: 180000 },
         assert.ok(!/failed/i.test(message || ''), `${name}: ${message}`);
         const m = await model();
         assert.equal(m.setplays[0].steps[0].transitions[0].directives[0].actions[0].action, name);
+      }
+      // "+ action": a new action ends the directive, made by core too.
+      let text = await textOf();
+      await page.locator('.inspector select[aria-label="add action"]').first().selectOption('hold');
+      await page.waitForFunction((t0) => window.setplayEditor.store.getState().text !== t0, text, { timeout: 10000 });
+      await waitModel();
+      edits++;
+      let m = await model();
+      assert.deepEqual(m.setplays[0].steps[0].transitions[0].directives[0].actions.map((a) => a.action), [names[names.length - 1], 'hold']);
+      // The step's condition menu (the first the inspector shows): every kind, each a node
+      // the engine made.
+      const conditionMenu = () => page.locator('.inspector select[aria-label="condition"]').first();
+      const conditionNames = await state(() => window.setplayEditor.store.getState().profiles.conditions.map((c) => c.name));
+      for (const name of conditionNames) {
+        if ((await conditionMenu().inputValue()) === name) continue;
+        text = await textOf();
+        await conditionMenu().selectOption(name);
+        await page.waitForFunction((t0) => window.setplayEditor.store.getState().text !== t0, text, { timeout: 10000 })
+          .catch(async (e) => assert.fail(`${name}: ${await state(() => window.setplayEditor.store.getState().ui.message)} (${e.message})`));
+        await waitModel();
+        edits++;
+        m = await model();
+        assert.equal(m.setplays[0].steps[0].condition.cond, name);
       }
       assert.equal(await undoDepth(), depth + edits, 'one undoable edit each');
       for (let i = 0; i < edits; i++) await page.locator('#btn-undo').click();

@@ -1,6 +1,6 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { defaultCondition, conditionArguments, defaultAction } from '../../src/inspector.js';
+import { conditionArguments } from '../../src/inspector.js';
 
 // Rows in the shape GET /api/profiles sends (core's ConditionShape table).
 const arg = (name, keyword, json, value, required) => ({ name, keyword, json, value, required });
@@ -24,44 +24,10 @@ const vocab = {
     arg('type', 'type', 'type', 'word', false)] },
 };
 
-test('a new condition fills the required arguments of its row', () => {
-  assert.deepEqual(defaultCondition('ppos', vocab, ['kicker']),
-    { cond: 'ppos', players: [{ role: 'kicker' }], region: { region: 'named', name: 'field' } });
-  assert.deepEqual(defaultCondition('playm', vocab, []), { cond: 'playm', playMode: 'play_on' });
-  assert.deepEqual(defaultCondition('canPassPl', vocab, ['kicker', 'receiver']),
-    { cond: 'canPassPl', players: [{ role: 'kicker' }], to: [{ role: 'receiver' }] });
-});
-
-test('and/or get two operands, not one, a comparison its three fields', () => {
-  assert.equal(defaultCondition('and', vocab, []).operands.length, 2);
-  assert.deepEqual(defaultCondition('not', vocab, []).operands, [{ cond: 'true' }]);
-  assert.deepEqual(defaultCondition('compare', vocab, []), { cond: 'compare', subject: 'time', op: '>', value: 0 });
-});
-
-test('an unknown head takes the extension row, which requires nothing', () => {
+// A new node's arguments are core's choice (newNode, libs/core/tests/new_node_test.cpp);
+// the forms read the rows to know what to show.
+test('a condition form reads its row; an unknown head the extension row', () => {
+  assert.equal(conditionArguments('ppos', vocab), vocab.conditions[0].arguments);
   assert.equal(conditionArguments('teamCond', vocab), vocab.conditionExtension.arguments);
-  assert.deepEqual(defaultCondition('teamCond', vocab, ['kicker']), { cond: 'teamCond' });
   assert.deepEqual(conditionArguments('teamCond', { ...vocab, conditionExtension: null }), []);
-});
-
-// Action rows as GET /api/profiles sends them (core's ActionShape table).
-const actionArg = (name, keyword, json, value, required, either = false) => ({ name, keyword, json, value, required, either });
-const actions = {
-  bto: { name: 'bto', arguments: [actionArg('region', 'region', 'region', 'region', true, true),
-    actionArg('players', 'players', 'players', 'players', true, true), actionArg('type', 'type', 'type', 'word', false)] },
-  attentionTo: { name: 'attentionTo', arguments: [actionArg('objects', 'object', 'objects', 'objects', true, true),
-    actionArg('region', 'region', 'region', 'region', true, true)] },
-  pos: { name: 'pos', arguments: [actionArg('region', 'region', 'region', 'region', true)] },
-  htype: { name: 'htype', arguments: [actionArg('value', '', 'value', 'number', true)] },
-  seq: { name: 'seq', arguments: [actionArg('actions', '', 'actions', 'actions', true)] },
-  hold: { name: 'hold', arguments: [] },
-};
-
-test('a new action fills its required arguments, one of a one-of group', () => {
-  assert.deepEqual(defaultAction(actions.bto, ['receiver']), { action: 'bto', players: [{ role: 'receiver' }] });
-  assert.deepEqual(defaultAction(actions.attentionTo, []), { action: 'attentionTo', objects: [{ object: 'ball' }] });
-  assert.deepEqual(defaultAction(actions.pos, []), { action: 'pos', region: { region: 'point', point: { point: 'xy', x: 0, y: 0 } } });
-  assert.deepEqual(defaultAction(actions.htype, []), { action: 'htype', value: 0 });
-  assert.deepEqual(defaultAction(actions.seq, []), { action: 'seq', actions: [{ action: 'hold' }] });
-  assert.deepEqual(defaultAction(actions.hold, []), { action: 'hold' });
 });

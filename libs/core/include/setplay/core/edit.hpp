@@ -226,12 +226,25 @@ struct ReplaceNode {
   AnyNode node;
 };
 
+// A new action or condition of the kind `name` where the user picked one (new_node.hpp
+// makes it, so that no editor keeps its own defaults): the node of that type whose text
+// begins at byte `offset` becomes it, or with `append` (actions only) it ends the actions
+// of the directive that begins there.
+enum class NewNodeKind : std::uint8_t { action, condition };
+struct NewNode {
+  std::uint32_t setplay = 0;
+  std::uint32_t offset = 0;
+  NewNodeKind kind = NewNodeKind::action;
+  std::string name;
+  bool append = false;
+};
+
 using Command =
     std::variant<MoveParticipant, TranslateParticipant, NudgeParticipant, MoveRegionHandle, SetStepNumber,
                  SetLeadPlayer, AddStep, RemoveStep, RenumberSteps, AddParticipant,
                  RemoveParticipant, AddTransition, RemoveTransition, MoveTransition,
                  SetTransitionTarget, SetCondition, SetDirective, RemoveDirective, RenameRole,
-                 Mirror, ReplaceNode,
+                 Mirror, ReplaceNode, NewNode,
                  AddAction>;
 
 // The command's name as the server's JSON spells it ("moveParticipant" ...).
