@@ -475,6 +475,25 @@ struct ShapeRule {
 
 using Presence = std::vector<std::pair<std::string_view, bool>>;
 
+// The rule of a shape's row: its keys, the one-of group, and what is needed. A list that
+// may be written empty (seq's actions) and what is checked where it is read (a `not`'s
+// one operand, a comparison's subject) are not needed here.
+template <class Shape, class Info>
+ShapeRule rule_of(const Shape& shape, Info&& info_of) {
+  ShapeRule rule;
+  for (const auto& p : shape.arguments()) {
+    const auto& info = info_of(p.argument);
+    rule.allowed.push_back(info.json_key);
+    if (p.either) {
+      (p.required ? rule.exactly_one : rule.at_most_one).push_back(info.json_key);
+    } else if (p.required && info.value != ArgumentValue::actions && info.value != ArgumentValue::condition &&
+               info.value != ArgumentValue::comparison) {
+      rule.all_of.push_back(info.json_key);
+    }
+  }
+  return rule;
+}
+
 // Which JSON keys a node gives, from its kind's argument rows; two arguments that share
 // a key (`:from` and `:players`, `:y` and a positional number) give it once.
 template <class Rows, class Node>
@@ -532,13 +551,7 @@ void check_shape(const ObjectReader& r, const std::string& head, const Presence&
 void check_action_shape(const ObjectReader& r, const Action& a) {
   const Presence present = presence_of(action_arguments(), a);
   const ActionShape& shape = action_shape(a.kind);
-  ShapeRule rule;
-  for (const ActionParameter& p : shape.arguments()) {
-    const ActionArgumentInfo& info = action_argument(p.argument);
-    rule.allowed.push_back(info.json_key);
-    if (p.either) (p.required ? rule.exactly_one : rule.at_most_one).push_back(info.json_key);
-    else if (p.required && info.value != ArgumentValue::actions) rule.all_of.push_back(info.json_key);
-  }
+  const ShapeRule rule = rule_of(shape, action_argument);
   const std::string head = a.kind == ActionKind::extension ? a.name : std::string(shape.name);
   check_shape(r, head, present, rule);
   if (a.kind == ActionKind::extension && a.type && !a.region && a.players.empty())
@@ -549,17 +562,7 @@ void check_action_shape(const ObjectReader& r, const Action& a) {
 // comparison's subject are checked where they are read, with their own messages.
 void check_condition_shape(const ObjectReader& r, const Condition& c, const std::string& head) {
   const Presence present = presence_of(condition_arguments(), c);
-  ShapeRule rule;
-  for (const ConditionParameter& p : condition_shape(c.kind).arguments()) {
-    const ConditionArgumentInfo& info = condition_argument(p.argument);
-    rule.allowed.push_back(info.json_key);
-    if (p.required && info.value != ArgumentValue::condition && info.value != ArgumentValue::comparison)
-      rule.all_of.push_back(info.json_key);
-  }
-  if (c.kind == ConditionKind::extension) {
-    rule.all_of.clear();
-    rule.at_most_one = {"players", "region"};
-  }
+  const ShapeRule rule = rule_of(condition_shape(c.kind), condition_argument);
   check_shape(r, head, present, rule);
   if (condition_shape(c.kind).takes(ConditionArgument::operand) && c.operands.size() != 1)
     fail(r.at("operands"), "`" + head + "` takes exactly one operand");

@@ -63,61 +63,45 @@ constexpr auto kStepFields = structure_fields<structure::Node::step>();
 constexpr auto kTransitionFields = structure_fields<structure::Node::transition>();
 constexpr auto kDirectiveFields = structure_fields<structure::Node::directive>();
 
-// A condition's keyword arguments come from vocabulary.hpp's table: the field id is the
-// ConditionArgument, so a shape's row gives the allowed and needed masks directly.
-constexpr std::uint8_t field_id(ConditionArgument argument) { return static_cast<std::uint8_t>(argument); }
+// An action's and a condition's keyword arguments come from vocabulary.hpp's rows: the
+// field id is the ActionArgument or ConditionArgument, so a shape's row gives the allowed
+// and needed masks directly.
+template <class Argument>
+constexpr std::uint8_t field_id(Argument argument) { return static_cast<std::uint8_t>(argument); }
 
+template <std::size_t N, class Rows>
+Fields<N> argument_fields(const Rows& rows) {
+  Fields<N> specs{};
+  for (const auto& info : rows) specs[field_id(info.argument)] = {info.keyword, field_id(info.argument), info.what};
+  return specs;
+}
 const Fields<kConditionArgumentCount>& condition_fields() {
-  static const Fields<kConditionArgumentCount> table = [] {
-    Fields<kConditionArgumentCount> specs{};
-    for (const ConditionArgumentInfo& info : condition_arguments())
-      specs[field_id(info.argument)] = {info.keyword, field_id(info.argument), info.what};
-    return specs;
-  }();
+  static const auto table = argument_fields<kConditionArgumentCount>(condition_arguments());
+  return table;
+}
+const Fields<kActionArgumentCount>& action_fields() {
+  static const auto table = argument_fields<kActionArgumentCount>(action_arguments());
   return table;
 }
 
 // The keyword arguments of a shape, as field masks; positional ones are read apart.
-struct ConditionMasks {
-  std::uint32_t allowed = 0, needed = 0;
-};
-ConditionMasks keyword_masks(const ConditionShape& shape) {
-  ConditionMasks masks;
-  for (const ConditionParameter& p : shape.arguments()) {
-    if (condition_argument(p.argument).keyword.empty()) continue;
-    masks.allowed |= bit(field_id(p.argument));
-    if (p.required) masks.needed |= bit(field_id(p.argument));
-  }
-  return masks;
-}
-
-// An action's keyword arguments, likewise: the field id is the ActionArgument.
-constexpr std::uint8_t field_id(ActionArgument argument) { return static_cast<std::uint8_t>(argument); }
-
-const Fields<kActionArgumentCount>& action_fields() {
-  static const Fields<kActionArgumentCount> table = [] {
-    Fields<kActionArgumentCount> specs{};
-    for (const ActionArgumentInfo& info : action_arguments())
-      specs[field_id(info.argument)] = {info.keyword, field_id(info.argument), info.what};
-    return specs;
-  }();
-  return table;
-}
-
 // `either`: the shape's one-of group (bto's :region | :players).
-struct ActionMasks {
+struct ArgumentMasks {
   std::uint32_t allowed = 0, needed = 0, either = 0;
 };
-ActionMasks keyword_masks(const ActionShape& shape) {
-  ActionMasks masks;
-  for (const ActionParameter& p : shape.arguments()) {
-    if (action_argument(p.argument).keyword.empty()) continue;
+template <class Shape, class Info>
+ArgumentMasks keyword_masks(const Shape& shape, Info&& info_of) {
+  ArgumentMasks masks;
+  for (const auto& p : shape.arguments()) {
+    if (info_of(p.argument).keyword.empty()) continue;
     masks.allowed |= bit(field_id(p.argument));
     if (p.required) masks.needed |= bit(field_id(p.argument));
     if (p.either) masks.either |= bit(field_id(p.argument));
   }
   return masks;
 }
+ArgumentMasks keyword_masks(const ConditionShape& shape) { return keyword_masks(shape, condition_argument); }
+ArgumentMasks keyword_masks(const ActionShape& shape) { return keyword_masks(shape, action_argument); }
 
 enum PointField : std::uint8_t { pt_x, pt_y, pt_player, pt_pt, pt_name, pt_value };
 constexpr Fields<6> kPointFields{{
@@ -894,7 +878,7 @@ class Builder {
     }
     // Keywords are read even for a shape that takes none, so that `(hold :region R)` is
     // told that `:region` is no field of `(hold`.
-    const ActionMasks masks = keyword_masks(*shape);
+    const ArgumentMasks masks = keyword_masks(*shape);
     if (!positional) {
       const std::uint32_t seen = fields(action_fields(), open_index, false,
           [&](std::uint8_t id, std::uint32_t) { action_field(id, a); }, masks.allowed);
@@ -965,17 +949,25 @@ class Builder {
         "`(name :players L [:type T])`";
     if (tok().kind() != TokenKind::close && tok().kind() != TokenKind::keyword)
       fail(diagnostic_code("E117"), unknown + " with " + describe(pos_), token_span(head_index), shape_hint);
-    const ActionMasks masks = keyword_masks(action_shape(ActionKind::extension));
+    const ArgumentMasks masks = keyword_masks(action_shape(ActionKind::extension));
     const std::uint32_t seen = fields(action_fields(), open_index, false,
         [&](std::uint8_t id, std::uint32_t) { action_field(id, a); }, masks.allowed, diagnostic_code("E117"));
-    if ((seen & masks.either) == masks.either)
-      fail(diagnostic_code("E117"), unknown + " with both `:region` and `:players`", a.span, shape_hint);
-    if ((seen & bit(field_id(ActionArgument::type))) && !(seen & masks.either))
-      fail(diagnostic_code("E117"), unknown + " with `:type` but no `:region` or `:players`", a.span, shape_hint);
+    check_extension_pairs(seen, masks, bit(field_id(ActionArgument::type)), diagnostic_code("E117"), unknown, a.span,
+                          shape_hint);
     close_form(open_index, "the action");
     warn(diagnostic_code("W101"), unknown + ", kept as a team extension", a.span,
          "known actions: pos bto mark markl markGoal oline clear hold dribble shoot tackle "
          "intercept receiveBall stop attentionTo htype seq moveToOffSideLine");
+  }
+
+  // An extension's keywords, as its row in vocabulary.hpp has them: at most one of its
+  // `either` group (`:region`, `:players`), and `:type` only with one of them.
+  void check_extension_pairs(std::uint32_t seen, const ArgumentMasks& masks, std::uint32_t type_bit,
+                             const char* code, const std::string& unknown, Span span, const std::string& hint) {
+    if ((seen & masks.either) == masks.either)
+      fail(code, unknown + " with both `:region` and `:players`", span, hint);
+    if ((seen & type_bit) && !(seen & masks.either))
+      fail(code, unknown + " with `:type` but no `:region` or `:players`", span, hint);
   }
 
   // ------------------------------------------------------------------ conditions
@@ -1015,7 +1007,7 @@ class Builder {
         default: break;  // keyword arguments, read below
       }
     }
-    const ConditionMasks masks = keyword_masks(*shape);
+    const ArgumentMasks masks = keyword_masks(*shape);
     if (masks.allowed != 0) {
       const std::uint32_t seen = fields(condition_fields(), open_index, false,
           [&](std::uint8_t id, std::uint32_t) { condition_field(id, c); }, masks.allowed);
@@ -1087,15 +1079,11 @@ class Builder {
         "or `(name :players L [:type T])`";
     if (tok().kind() != TokenKind::close && tok().kind() != TokenKind::keyword)
       fail(diagnostic_code("E118"), unknown + " with " + describe(pos_), token_span(head_index), shape_hint);
+    const ArgumentMasks masks = keyword_masks(condition_shape(ConditionKind::extension));
     const std::uint32_t seen = fields(condition_fields(), open_index, false,
-        [&](std::uint8_t id, std::uint32_t) { condition_field(id, c); },
-        keyword_masks(condition_shape(ConditionKind::extension)).allowed, diagnostic_code("E118"));
-    const std::uint32_t region_bit = bit(field_id(ConditionArgument::region));
-    const std::uint32_t players_bit = bit(field_id(ConditionArgument::players));
-    if ((seen & region_bit) && (seen & players_bit))
-      fail(diagnostic_code("E118"), unknown + " with both `:region` and `:players`", c.span, shape_hint);
-    if ((seen & bit(field_id(ConditionArgument::type))) && !(seen & (region_bit | players_bit)))
-      fail(diagnostic_code("E118"), unknown + " with `:type` but no `:region` or `:players`", c.span, shape_hint);
+        [&](std::uint8_t id, std::uint32_t) { condition_field(id, c); }, masks.allowed, diagnostic_code("E118"));
+    check_extension_pairs(seen, masks, bit(field_id(ConditionArgument::type)), diagnostic_code("E118"), unknown,
+                          c.span, shape_hint);
     close_form(open_index, "the condition");
     warn(diagnostic_code("W102"), unknown + ", kept as a team extension", c.span);
   }

@@ -95,36 +95,41 @@ static_assert([] {
   return true;
 }());
 
-constexpr ActionParameter needs(AA argument) { return {argument, true}; }
-constexpr ActionParameter may(AA argument) { return {argument, false}; }
-constexpr ActionParameter one_of(AA argument) { return {argument, true, true}; }
+// A shape's parameters: needed, optional, one of a needed group, at most one of a group.
+template <class A>
+constexpr ShapeParameter<A> need(A argument) { return {argument, true}; }
+template <class A>
+constexpr ShapeParameter<A> may(A argument) { return {argument, false}; }
+template <class A>
+constexpr ShapeParameter<A> one_of(A argument) { return {argument, true, true}; }
+template <class A>
+constexpr ShapeParameter<A> at_most_one_of(A argument) { return {argument, false, true}; }
 
 constexpr std::array<ActionShape, 18> kActionShapes = {{
-    {ActionKind::pos, "pos", {needs(AA::region)}, 1, false},
+    {ActionKind::pos, "pos", {need(AA::region)}, 1, false},
     {ActionKind::bto, "bto", {one_of(AA::region), one_of(AA::players), may(AA::type)}, 3, true},
-    {ActionKind::mark, "mark", {needs(AA::players)}, 1, false},
+    {ActionKind::mark, "mark", {need(AA::players)}, 1, false},
     {ActionKind::markl, "markl", {one_of(AA::region), one_of(AA::players)}, 2, false},
     {ActionKind::markGoal, "markGoal", {}, 0, false},
-    {ActionKind::oline, "oline", {needs(AA::region)}, 1, false},
-    {ActionKind::clear, "clear", {needs(AA::region)}, 1, true},
+    {ActionKind::oline, "oline", {need(AA::region)}, 1, false},
+    {ActionKind::clear, "clear", {need(AA::region)}, 1, true},
     {ActionKind::hold, "hold", {}, 0, true},
-    {ActionKind::dribble, "dribble", {needs(AA::region)}, 1, true},
+    {ActionKind::dribble, "dribble", {need(AA::region)}, 1, true},
     {ActionKind::shoot, "shoot", {}, 0, true},
-    {ActionKind::tackle, "tackle", {needs(AA::players)}, 1, false},
+    {ActionKind::tackle, "tackle", {need(AA::players)}, 1, false},
     {ActionKind::intercept, "intercept", {}, 0, false},
     {ActionKind::receiveBall, "receiveBall", {}, 0, false},
     {ActionKind::stop, "stop", {}, 0, false},
     {ActionKind::attentionTo, "attentionTo", {one_of(AA::objects), one_of(AA::region)}, 2, false},
-    {ActionKind::htype, "htype", {needs(AA::value)}, 1, false},
-    {ActionKind::seq, "seq", {needs(AA::actions)}, 1, false},
-    {ActionKind::moveToOffSideLine, "moveToOffSideLine", {needs(AA::y)}, 1, false},
+    {ActionKind::htype, "htype", {need(AA::value)}, 1, false},
+    {ActionKind::seq, "seq", {need(AA::actions)}, 1, false},
+    {ActionKind::moveToOffSideLine, "moveToOffSideLine", {need(AA::y)}, 1, false},
 }};
 
 // (name), (name :region R [:type T]) or (name :players L [:type T]): the type only with
 // one of the two (the parser and the JSON decoder check that pairing themselves).
 constexpr ActionShape kExtensionAction = {
-    ActionKind::extension, "", {ActionParameter{AA::region, false, true}, ActionParameter{AA::players, false, true},
-                                may(AA::type)}, 3, false};
+    ActionKind::extension, "", {at_most_one_of(AA::region), at_most_one_of(AA::players), may(AA::type)}, 3, false};
 
 using CA = ConditionArgument;
 constexpr std::array<ConditionArgumentInfo, kConditionArgumentCount> kConditionArguments = {{
@@ -142,31 +147,29 @@ constexpr std::array<ConditionArgumentInfo, kConditionArgumentCount> kConditionA
     {CA::comparison, "comparison", "", "subject", AV::comparison, "SUBJECT OP N", "the comparison"},
 }};
 
-constexpr ConditionParameter req(CA argument) { return {argument, true}; }
-constexpr ConditionParameter opt(CA argument) { return {argument, false}; }
 
 constexpr std::array<ConditionShape, 14> kConditionShapes = {{
     {ConditionKind::true_, "true", {}, 0},
     {ConditionKind::false_, "false", {}, 0},
-    {ConditionKind::ppos, "ppos", {req(CA::players), opt(CA::min), opt(CA::max), req(CA::region)}, 4},
-    {ConditionKind::bpos, "bpos", {req(CA::region)}, 1},
-    {ConditionKind::bowner, "bowner", {req(CA::players)}, 1},
-    {ConditionKind::playm, "playm", {req(CA::play_mode)}, 1},
-    {ConditionKind::canShoot, "canShoot", {req(CA::players)}, 1},
-    {ConditionKind::canPassPl, "canPassPl", {req(CA::from), req(CA::to_players)}, 2},
-    {ConditionKind::canPassReg, "canPassReg", {req(CA::from), req(CA::to_region)}, 2},
-    {ConditionKind::and_, "and", {opt(CA::operands)}, 1},
-    {ConditionKind::or_, "or", {opt(CA::operands)}, 1},
-    {ConditionKind::not_, "not", {req(CA::operand)}, 1},
-    {ConditionKind::compare, "", {req(CA::comparison)}, 1},
-    {ConditionKind::nearOffsideLine, "nearOffsideLine", {req(CA::players)}, 1},
+    {ConditionKind::ppos, "ppos", {need(CA::players), may(CA::min), may(CA::max), need(CA::region)}, 4},
+    {ConditionKind::bpos, "bpos", {need(CA::region)}, 1},
+    {ConditionKind::bowner, "bowner", {need(CA::players)}, 1},
+    {ConditionKind::playm, "playm", {need(CA::play_mode)}, 1},
+    {ConditionKind::canShoot, "canShoot", {need(CA::players)}, 1},
+    {ConditionKind::canPassPl, "canPassPl", {need(CA::from), need(CA::to_players)}, 2},
+    {ConditionKind::canPassReg, "canPassReg", {need(CA::from), need(CA::to_region)}, 2},
+    {ConditionKind::and_, "and", {may(CA::operands)}, 1},
+    {ConditionKind::or_, "or", {may(CA::operands)}, 1},
+    {ConditionKind::not_, "not", {need(CA::operand)}, 1},
+    {ConditionKind::compare, "", {need(CA::comparison)}, 1},
+    {ConditionKind::nearOffsideLine, "nearOffsideLine", {need(CA::players)}, 1},
 }};
 
 // (name), (name :players L [:type T]) or (name :region R [:type T]): at most one of
 // players and region, and the type only with one of them (the parser and the JSON
 // decoder check that pairing themselves).
 constexpr ConditionShape kExtensionCondition = {
-    ConditionKind::extension, "", {opt(CA::players), opt(CA::region), opt(CA::type)}, 3};
+    ConditionKind::extension, "", {at_most_one_of(CA::players), at_most_one_of(CA::region), may(CA::type)}, 3};
 
 constexpr std::array<std::string_view, 4> kCompareSubjects = {"time", "our_goals", "opp_goals",
                                                              "goal_diff"};
@@ -188,10 +191,10 @@ namespace {
 std::string argument_text(std::string_view keyword, std::string_view placeholder) {
   return keyword.empty() ? std::string(placeholder) : ":" + std::string(keyword) + " " + std::string(placeholder);
 }
-}  // namespace
 
-std::string action_summary(const ActionShape& shape) {
-  // A shape's `either` arguments stand together, so they print as one group: A | B.
+// A shape's arguments as text: optional ones in brackets, an `either` group as one: A | B.
+template <class Shape, class Info>
+std::string summary_of(const Shape& shape, Info&& info_of) {
   std::string out, group;
   bool group_required = false;
   const auto flush = [&] {
@@ -201,8 +204,8 @@ std::string action_summary(const ActionShape& shape) {
     group.clear();
   };
   bool in_either = false;
-  for (const ActionParameter& p : shape.arguments()) {
-    const ActionArgumentInfo& info = action_argument(p.argument);
+  for (const auto& p : shape.arguments()) {
+    const auto& info = info_of(p.argument);
     const std::string part = argument_text(info.keyword, info.placeholder);
     if (p.either && in_either) {
       group += " | " + part;
@@ -216,6 +219,9 @@ std::string action_summary(const ActionShape& shape) {
   flush();
   return out;
 }
+}  // namespace
+
+std::string action_summary(const ActionShape& shape) { return summary_of(shape, action_argument); }
 
 bool has_argument(const Action& action, ActionArgument argument) {
   switch (argument) {
@@ -256,16 +262,7 @@ const ConditionShape* find_condition_json(std::string_view cond) {
   return nullptr;
 }
 
-std::string condition_summary(const ConditionShape& shape) {
-  std::string out;
-  for (const ConditionParameter& p : shape.arguments()) {
-    const ConditionArgumentInfo& info = condition_argument(p.argument);
-    const std::string part = argument_text(info.keyword, info.placeholder);
-    if (!out.empty()) out += ' ';
-    out += p.required ? part : "[" + part + "]";
-  }
-  return out;
-}
+std::string condition_summary(const ConditionShape& shape) { return summary_of(shape, condition_argument); }
 
 bool has_argument(const Condition& c, ConditionArgument argument) {
   switch (argument) {

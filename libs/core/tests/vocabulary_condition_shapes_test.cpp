@@ -194,8 +194,9 @@ TEST(ConditionShapeTable, SummariesFollowTheRows) {
             ":players L [:min N] [:max N] :region R");
   EXPECT_EQ(condition_summary(condition_shape(ConditionKind::canPassReg)), ":from L :to R");
   EXPECT_EQ(condition_summary(condition_shape(ConditionKind::playm)), "PLAY_MODE");
+  // An extension takes :players or :region, not both: one group.
   EXPECT_EQ(condition_summary(condition_shape(ConditionKind::extension)),
-            "[:players L] [:region R] [:type T]");
+            "[:players L | :region R] [:type T]");
   EXPECT_EQ(find_condition_json("compare")->kind, ConditionKind::compare);
   EXPECT_EQ(find_condition_json("time"), nullptr);  // JSON writes a comparison "compare"
 }

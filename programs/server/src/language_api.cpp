@@ -178,7 +178,8 @@ json build_profiles_json() {
                            {"keyword", info.keyword},
                            {"json", info.json_key},
                            {"value", argument_value_name(info.value)},
-                           {"required", p.required}});
+                           {"required", p.required},
+                           {"either", p.either}});
     }
     return json{{"name", condition.json_name()},
                 {"summary", condition_summary(condition)},

@@ -247,10 +247,10 @@ TEST_F(Routes, ProfilesCarryCoreVocabulary) {
   for (const auto& condition : body["conditions"])
     if (condition["name"] == "canPassReg")
       from_to = condition["arguments"] == json::parse(R"([
-          {"name":"from","keyword":"from","json":"players","value":"players","required":true},
-          {"name":"toRegion","keyword":"to","json":"region","value":"region","required":true}])");
+          {"name":"from","keyword":"from","json":"players","value":"players","required":true,"either":false},
+          {"name":"toRegion","keyword":"to","json":"region","value":"region","required":true,"either":false}])");
   EXPECT_TRUE(from_to);
-  EXPECT_EQ(body["conditionExtension"]["summary"], "[:players L] [:region R] [:type T]");
+  EXPECT_EQ(body["conditionExtension"]["summary"], "[:players L | :region R] [:type T]");
   EXPECT_EQ(body["compareOps"], json({"<", "<=", "==", "!=", ">=", ">"}));
   EXPECT_EQ(body["passTypes"], json({"normal", "fast", "slow"}));
   EXPECT_EQ(body["paramTypes"], json({"integer", "decimal", "region", "point"}));

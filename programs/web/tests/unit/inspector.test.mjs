@@ -19,7 +19,7 @@ const vocab = {
     { name: 'not', summary: 'C', arguments: [arg('operand', '', 'operands', 'condition', true)] },
     { name: 'compare', summary: 'SUBJECT OP N', arguments: [arg('comparison', '', 'subject', 'comparison', true)] },
   ],
-  conditionExtension: { summary: '[:players L] [:region R] [:type T]', arguments: [
+  conditionExtension: { summary: '[:players L | :region R] [:type T]', arguments: [
     arg('players', 'players', 'players', 'players', false), arg('region', 'region', 'region', 'region', false),
     arg('type', 'type', 'type', 'word', false)] },
 };

@@ -69,6 +69,32 @@ inline constexpr auto kArgumentValueNames = enum_names<ArgumentValue>(
 static_assert(kArgumentValueNames.in_order());
 inline std::string_view argument_value_name(ArgumentValue value) { return kArgumentValueNames.name(value); }
 
+// One argument an action or a condition takes: how the text writes it, where the JSON form
+// keeps it and which model field it fills (the enums below list them).
+template <class Argument>
+struct ArgumentInfo {
+  Argument argument;
+  std::string_view name;         // API name: region players ... toPlayers toRegion ...
+  std::string_view keyword;      // text `:keyword` without the colon; empty: positional
+  std::string_view json_key;     // a comparison's: "subject" (with "op" and "value")
+  ArgumentValue value;
+  std::string_view placeholder;  // in summaries: R L T N PLAY_MODE C ...
+  // In messages: a keyword one's is what the parser says it read ("after the region"); a
+  // positional one's is what a missing-argument message asks for ("a number").
+  std::string_view what;
+};
+
+// One argument of a shape. `either`: at most one of a shape's `either` arguments is given,
+// and exactly one when they are required (bto takes :region or :players; an extension
+// :players or :region or neither). A required list (seq's actions) may still be written
+// empty: the validator, not the syntax, asks for one.
+template <class Argument>
+struct ShapeParameter {
+  Argument argument;
+  bool required;
+  bool either = false;
+};
+
 // One argument an action takes: how the text writes it, where the JSON form keeps it and
 // which model field it fills. Parser, JSON decoder, validator, the test generator and
 // (through GET /api/profiles) the browser's action forms read these rows. The order is the
@@ -84,28 +110,11 @@ enum class ActionArgument : std::uint8_t {
 };
 inline constexpr std::size_t kActionArgumentCount = 7;
 
-struct ActionArgumentInfo {
-  ActionArgument argument;
-  std::string_view name;         // API name: region players type objects y value actions
-  std::string_view keyword;      // text `:keyword` without the colon; empty: positional
-  std::string_view json_key;
-  ArgumentValue value;
-  std::string_view placeholder;  // in summaries: R L T O D N A ...
-  // In messages: a keyword one's is what the parser says it read ("after the region"); a
-  // positional one's is what a missing-argument message asks for ("a number").
-  std::string_view what;
-};
+using ActionArgumentInfo = ArgumentInfo<ActionArgument>;
 std::span<const ActionArgumentInfo> action_arguments();  // in enum order
 const ActionArgumentInfo& action_argument(ActionArgument argument);
 
-// `either`: at most one of a shape's `either` arguments is given, and exactly one when
-// they are required (bto takes :region or :players). A required list (seq's actions) may
-// still be written empty: the validator, not the syntax, asks for one.
-struct ActionParameter {
-  ActionArgument argument;
-  bool required;
-  bool either = false;
-};
+using ActionParameter = ShapeParameter<ActionArgument>;
 
 struct ActionShape {
   ActionKind kind;
@@ -148,22 +157,11 @@ enum class ConditionArgument : std::uint8_t {
 inline constexpr std::size_t kConditionArgumentCount = 12;
 
 
-struct ConditionArgumentInfo {
-  ConditionArgument argument;
-  std::string_view name;         // API name: players from toPlayers toRegion region ...
-  std::string_view keyword;      // text `:keyword` without the colon; empty: positional
-  std::string_view json_key;     // comparison: "subject" (with "op" and "value")
-  ArgumentValue value;
-  std::string_view placeholder;  // in summaries: L R N T PLAY_MODE C ...
-  std::string_view what;         // in messages: "the players", "`:min`"
-};
+using ConditionArgumentInfo = ArgumentInfo<ConditionArgument>;
 std::span<const ConditionArgumentInfo> condition_arguments();  // in enum order
 const ConditionArgumentInfo& condition_argument(ConditionArgument argument);
 
-struct ConditionParameter {
-  ConditionArgument argument;
-  bool required;
-};
+using ConditionParameter = ShapeParameter<ConditionArgument>;
 
 struct ConditionShape {
   ConditionKind kind;
