@@ -846,6 +846,17 @@ class Builder {
          "together, e.g. `(pt :x 3 :y 4)))` (`setplay fmt` does)");
   }
 
+  // A positional list up to the form's `)`: `(seq A A ...)`, `(and C C ...)`, each item
+  // or a `(list ...)` of them.
+  template <class List, class ReadOne>
+  void rest_of_form(List& list, ReadOne&& read_one) {
+    list.reserve(count_elements(pos_));
+    while (tok().kind() != TokenKind::close) {
+      if (tok().kind() == TokenKind::end) fail_expected(diagnostic_code("E110"), "`)`");
+      list_or_one(list, read_one);
+    }
+  }
+
   // --------------------------------------------------------------------- actions
   Action action() {
     Action a;
@@ -866,11 +877,7 @@ class Builder {
       switch (p.argument) {
         case ActionArgument::value: a.value = number("the value"); break;
         case ActionArgument::actions:
-          a.actions.reserve(count_elements(pos_));
-          while (tok().kind() != TokenKind::close) {
-            if (tok().kind() == TokenKind::end) fail_expected(diagnostic_code("E110"), "`)`");
-            list_or_one(a.actions, [&] { a.actions.push_back(action()); });
-          }
+          rest_of_form(a.actions, [&] { a.actions.push_back(action()); });
           break;
         default: continue;  // keyword arguments, read below
       }
@@ -997,11 +1004,7 @@ class Builder {
           c.play_mode = name("a play mode such as `play_on`");
           break;
         case ConditionArgument::operands:
-          c.operands.reserve(count_elements(pos_));
-          while (tok().kind() != TokenKind::close) {
-            if (tok().kind() == TokenKind::end) fail_expected(diagnostic_code("E110"), "`)`");
-            list_or_one(c.operands, [&] { c.operands.push_back(condition()); });
-          }
+          rest_of_form(c.operands, [&] { c.operands.push_back(condition()); });
           break;
         case ConditionArgument::operand: c.operands.push_back(condition()); break;
         default: break;  // keyword arguments, read below

@@ -146,44 +146,40 @@ json profile_json(const FieldProfile& profile) {
           {"formationGrid", {{"metres", grid.metres}, {"attraction", grid.attraction}}}};
 }
 
+// A shape's argument rows (vocabulary.hpp), as the browser's forms read them.
+template <class Shape, class Info>
+json arguments_json(const Shape& shape, Info&& info_of) {
+  json arguments = json::array();
+  for (const auto& p : shape.arguments()) {
+    const auto& info = info_of(p.argument);
+    arguments.push_back({{"name", info.name},
+                         {"keyword", info.keyword},
+                         {"json", info.json_key},
+                         {"value", argument_value_name(info.value)},
+                         {"required", p.required},
+                         {"either", p.either}});
+  }
+  return arguments;
+}
+
 json build_profiles_json() {
   json profiles = json::array();
   for (const auto& profile : field_profiles()) profiles.push_back(profile_json(profile));
   json actions = json::array();
   for (const auto& action : action_shapes()) {
     const ActionArrow& arrow = action_arrow(action.kind);
-    json arguments = json::array();
-    for (const ActionParameter& p : action.arguments()) {
-      const ActionArgumentInfo& info = action_argument(p.argument);
-      arguments.push_back({{"name", info.name},
-                           {"keyword", info.keyword},
-                           {"json", info.json_key},
-                           {"value", argument_value_name(info.value)},
-                           {"required", p.required},
-                           {"either", p.either}});
-    }
     actions.push_back({{"name", action.name},
                        {"summary", action_summary(action)},
-                       {"arguments", std::move(arguments)},
+                       {"arguments", arguments_json(action, action_argument)},
                        {"takesType", action.takes(ActionArgument::type)},
                        {"withBall", action.with_ball},
                        // How every figure draws it (setplay/core/arrows.hpp): the page draws the same.
                        {"arrow", {{"style", arrow_style_name(arrow.style)}, {"to", arrow_to_name(arrow.to)}}}});
   }
   const auto condition_json = [](const ConditionShape& condition) {
-    json arguments = json::array();
-    for (const ConditionParameter& p : condition.arguments()) {
-      const ConditionArgumentInfo& info = condition_argument(p.argument);
-      arguments.push_back({{"name", info.name},
-                           {"keyword", info.keyword},
-                           {"json", info.json_key},
-                           {"value", argument_value_name(info.value)},
-                           {"required", p.required},
-                           {"either", p.either}});
-    }
     return json{{"name", condition.json_name()},
                 {"summary", condition_summary(condition)},
-                {"arguments", std::move(arguments)}};
+                {"arguments", arguments_json(condition, condition_argument)}};
   };
   json conditions = json::array();
   for (const auto& condition : condition_shapes()) conditions.push_back(condition_json(condition));
