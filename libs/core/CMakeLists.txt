@@ -57,6 +57,7 @@ foreach(area edit json parser printer resolve target validator vocabulary)
   target_link_libraries(${test_binary} PRIVATE setplay_core nlohmann_json::nlohmann_json
                                               GTest::gtest_main GTest::gmock setplay_warnings)
   target_compile_definitions(${test_binary} PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
+  target_include_directories(${test_binary} PRIVATE ${SETPLAY_SOURCE_DIR}/tests/support)  # repository_files.hpp
   gtest_discover_tests(${test_binary} DISCOVERY_TIMEOUT 60)
 endforeach()
 target_include_directories(core_validator_tests PRIVATE ${SETPLAY_SOURCE_DIR}/tests/generator)  # hostile_text.hpp

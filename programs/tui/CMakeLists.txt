@@ -16,6 +16,7 @@ if(SETPLAY_BUILD_TESTS)
   add_executable(tui_tests tests/editor_test.cpp tests/formation_test.cpp tests/grid_test.cpp tests/keys_test.cpp)
   target_link_libraries(tui_tests PRIVATE setplay_tui GTest::gtest_main setplay_warnings)
   target_compile_definitions(tui_tests PRIVATE SETPLAY_SOURCE_DIR="${SETPLAY_SOURCE_DIR}")
+  target_include_directories(tui_tests PRIVATE ${SETPLAY_SOURCE_DIR}/tests/support)  # repository_files.hpp
   gtest_discover_tests(tui_tests DISCOVERY_TIMEOUT 60)
 endif()
 

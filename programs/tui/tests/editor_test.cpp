@@ -7,7 +7,7 @@
 
 #include "setplay/tui/editor.hpp"
 #include "memory_host.hpp"
-#include "source_file.hpp"
+#include "repository_files.hpp"
 
 namespace setplay::tui {
 namespace {
@@ -15,7 +15,7 @@ namespace {
 class EditorTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    corner = read_source("setplays/thesis_corner.setplay");
+    corner = test_support::read_repository_file("setplays/thesis_corner.setplay");
     host.files["lib/corner.setplay"] = corner;
     host.versions["lib/corner.setplay"] = 1;
   }
@@ -94,7 +94,7 @@ TEST_F(EditorTest, ArrowAlongXMovesByTheEnginesStepAndLeavesYAsWritten) {
 
 // Issue 26: the outcome and the estimate on the status line after each key that edits.
 TEST_F(EditorTest, TheLivePreviewPutsTheOutcomeAndAnEstimateOnTheStatusLine) {
-  host.files["lib/corner.scenario.json"] = read_source("setplays/thesis_corner.scenario.json");
+  host.files["lib/corner.scenario.json"] = test_support::read_repository_file("setplays/thesis_corner.scenario.json");
   Editor editor = open();
   editor.handle(Key::of(KeyKind::tab));
   editor.handle(Key::of(KeyKind::right));
@@ -424,7 +424,7 @@ TEST_F(EditorTest, ThePreviewRunsUnderTheSemanticsOfTheCommandLine) {
 
 // Issue 26: the header counted strategy files as setplays.
 TEST_F(EditorTest, TheLibraryHeaderCountsStrategyFilesApart) {
-  host.files["lib/team.strategy.json"] = read_source("setplays/rcss2d_442.strategy.json");
+  host.files["lib/team.strategy.json"] = test_support::read_repository_file("setplays/rcss2d_442.strategy.json");
   Editor editor = open("lib");
   EXPECT_NE(screen(editor).find("(1 setplay, 1 strategy file)"), std::string::npos) << screen(editor);
 }
@@ -462,7 +462,7 @@ TEST_F(EditorTest, EmptyLibraryIsRefused) {
 }
 
 TEST_F(EditorTest, TheSiblingScenarioPutsItsOpponentsOnTheField) {
-  host.files["lib/corner.scenario.json"] = read_source("setplays/thesis_corner.blocked.scenario.json");
+  host.files["lib/corner.scenario.json"] = test_support::read_repository_file("setplays/thesis_corner.blocked.scenario.json");
   Editor editor = open();
   const Result<preview::Scenario> decoded = preview::parse_scenario(host.files["lib/corner.scenario.json"]);
   ASSERT_TRUE(decoded) << decoded.error().message;

@@ -10,7 +10,7 @@
 #include "setplay/tui/editor.hpp"
 #include "setplay/tui/formation_editor.hpp"
 #include "memory_host.hpp"
-#include "source_file.hpp"
+#include "repository_files.hpp"
 #include "setplay/tui/patch_history.hpp"
 
 namespace setplay::tui {
@@ -19,10 +19,10 @@ namespace {
 class FormationTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    strategy = read_source("setplays/cambada_2008.strategy.json");
+    strategy = test_support::read_repository_file("setplays/cambada_2008.strategy.json");
     host.files["lib/cambada.strategy.json"] = strategy;
     host.versions["lib/cambada.strategy.json"] = 1;
-    host.files["lib/corner.setplay"] = read_source("setplays/thesis_corner.setplay");
+    host.files["lib/corner.setplay"] = test_support::read_repository_file("setplays/thesis_corner.setplay");
   }
   static std::string screen(const Editor& editor, int width = 120, int height = 40) {
     Grid grid(width, height);

@@ -1,4 +1,5 @@
-// Test helper: reads a file of this repository (fixtures, docs, the setplays library).
+// Test helper: reads a file of this repository (fixtures, docs, the setplays library);
+// the core and terminal tests include it from tests/support.
 #pragma once
 
 #include <fstream>
