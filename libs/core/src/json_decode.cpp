@@ -547,6 +547,14 @@ void check_shape(const ObjectReader& r, const std::string& head, const Presence&
     fail(r.path(), "`" + head + "` takes " + names(rule.at_most_one) + ", not several");
 }
 
+// An extension's `type` only with one of its `either` group, as the parser's
+// check_extension_pairs has it (the rule of the row cannot say "only with").
+template <class Node>
+void check_extension_type(const ObjectReader& r, const Node& node) {
+  if (node.type && !node.region && node.players.empty())
+    fail(r.at("type"), "an extension takes `type` only with `region` or `players`");
+}
+
 // The rule comes from the kind's row in vocabulary.hpp, as a condition's does.
 void check_action_shape(const ObjectReader& r, const Action& a) {
   const Presence present = presence_of(action_arguments(), a);
@@ -554,8 +562,7 @@ void check_action_shape(const ObjectReader& r, const Action& a) {
   const ShapeRule rule = rule_of(shape, action_argument);
   const std::string head = a.kind == ActionKind::extension ? a.name : std::string(shape.name);
   check_shape(r, head, present, rule);
-  if (a.kind == ActionKind::extension && a.type && !a.region && a.players.empty())
-    fail(r.at("type"), "an extension takes `type` only with `region` or `players`");
+  if (a.kind == ActionKind::extension) check_extension_type(r, a);
 }
 
 // The rule comes from the kind's row in vocabulary.hpp. A `not`'s one operand and a
@@ -566,8 +573,7 @@ void check_condition_shape(const ObjectReader& r, const Condition& c, const std:
   check_shape(r, head, present, rule);
   if (condition_shape(c.kind).takes(ConditionArgument::operand) && c.operands.size() != 1)
     fail(r.at("operands"), "`" + head + "` takes exactly one operand");
-  if (c.kind == ConditionKind::extension && c.type && !c.region && c.players.empty())
-    fail(r.at("type"), "an extension takes `type` only with `region` or `players`");
+  if (c.kind == ConditionKind::extension) check_extension_type(r, c);
 }
 
 Action decode_action(const json& j, const Path& path) {
