@@ -211,38 +211,29 @@ TEST_F(Routes, ProfilesCarryCoreVocabulary) {
       bto_ok = action["summary"] == ":region R | :players L [:type T]" && action["takesType"] == true;
   }
   EXPECT_TRUE(bto_ok) << body["actions"].dump();
-  // Every action row is core's shape table, as the conditions' are.
-  ASSERT_EQ(body["actions"].size(), action_shapes().size());
-  for (const auto& action : body["actions"]) {
-    const ActionShape* shape = find_action(action["name"].get<std::string>());
-    ASSERT_NE(shape, nullptr) << action.dump();
-    EXPECT_EQ(action["summary"], action_summary(*shape));
-    ASSERT_EQ(action["arguments"].size(), shape->arguments().size()) << action.dump();
-    for (std::size_t i = 0; i < shape->arguments().size(); ++i) {
-      const ActionParameter& p = shape->arguments()[i];
-      EXPECT_EQ(action["arguments"][i]["json"], action_argument(p.argument).json_key);
-      EXPECT_EQ(action["arguments"][i]["keyword"], action_argument(p.argument).keyword);
-      EXPECT_EQ(action["arguments"][i]["required"], p.required);
-      EXPECT_EQ(action["arguments"][i]["either"], p.either);
+  // Every action and condition row is core's shape table: the JSON fields the browser's
+  // forms fill.
+  const auto expect_core_rows = [](const json& rows, auto shapes, auto find, auto summary, auto info_of) {
+    ASSERT_EQ(rows.size(), shapes.size());
+    for (const auto& row : rows) {
+      const auto* shape = find(row["name"].template get<std::string>());
+      ASSERT_NE(shape, nullptr) << row.dump();
+      EXPECT_EQ(row["summary"], summary(*shape));
+      ASSERT_EQ(row["arguments"].size(), shape->arguments().size()) << row.dump();
+      for (std::size_t i = 0; i < shape->arguments().size(); ++i) {
+        const auto& p = shape->arguments()[i];
+        EXPECT_EQ(row["arguments"][i]["json"], info_of(p.argument).json_key);
+        EXPECT_EQ(row["arguments"][i]["keyword"], info_of(p.argument).keyword);
+        EXPECT_EQ(row["arguments"][i]["required"], p.required);
+        EXPECT_EQ(row["arguments"][i]["either"], p.either);
+      }
     }
-  }
+  };
+  expect_core_rows(body["actions"], action_shapes(), find_action, action_summary, action_argument);
   bool has_compare = false;
   for (const auto& condition : body["conditions"]) has_compare |= condition["name"] == "compare";
   EXPECT_TRUE(has_compare);
-  // Every condition row is core's shape table: the JSON fields the browser's forms fill.
-  ASSERT_EQ(body["conditions"].size(), condition_shapes().size());
-  for (const auto& condition : body["conditions"]) {
-    const ConditionShape* shape = find_condition_json(condition["name"].get<std::string>());
-    ASSERT_NE(shape, nullptr) << condition.dump();
-    EXPECT_EQ(condition["summary"], condition_summary(*shape));
-    ASSERT_EQ(condition["arguments"].size(), shape->arguments().size()) << condition.dump();
-    for (std::size_t i = 0; i < shape->arguments().size(); ++i) {
-      const ConditionArgumentInfo& info = condition_argument(shape->arguments()[i].argument);
-      EXPECT_EQ(condition["arguments"][i]["json"], info.json_key);
-      EXPECT_EQ(condition["arguments"][i]["keyword"], info.keyword);
-      EXPECT_EQ(condition["arguments"][i]["required"], shape->arguments()[i].required);
-    }
-  }
+  expect_core_rows(body["conditions"], condition_shapes(), find_condition_json, condition_summary, condition_argument);
   bool from_to = false;
   for (const auto& condition : body["conditions"])
     if (condition["name"] == "canPassReg")
