@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "setplay/core/geometry.hpp"
 #include "setplay/core/vocabulary.hpp"
 
 namespace setplay {
@@ -235,6 +236,21 @@ TEST_P(Profiles, BoxesAndGoalAreasSitOnTheirGoalLines) {
   // Goal strips lie across the goal mouth, left (y < 0) to right.
   EXPECT_LT(polygon_of(p, "their_goal_left")[0].y, polygon_of(p, "their_goal_center")[0].y);
   EXPECT_LT(polygon_of(p, "their_goal_center")[0].y, polygon_of(p, "their_goal_right")[0].y);
+}
+
+// The preview's and the checks' penalty area (geometry.hpp) is the named region the text,
+// the figures and the browser draw: the same bounds, worked out from the same sizes.
+TEST_P(Profiles, TheirPenaltyAreaIsTheNamedRegion) {
+  const FieldProfile& p = profile();
+  const PenaltyArea area = their_penalty_area(p);
+  double lo_x = 1e9, hi_x = -1e9, hi_y = -1e9;
+  for (const Vec2& v : polygon_of(p, "their_penalty_box")) {
+    lo_x = std::min(lo_x, v.x), hi_x = std::max(hi_x, v.x), hi_y = std::max(hi_y, std::abs(v.y));
+    EXPECT_TRUE(area.holds(v)) << v.x << ", " << v.y;
+  }
+  EXPECT_DOUBLE_EQ(area.min_x, lo_x);
+  EXPECT_DOUBLE_EQ(area.goal_line, hi_x);
+  EXPECT_DOUBLE_EQ(area.half_width, hi_y);
 }
 
 TEST_P(Profiles, OutsideIsTheComplementOfTheField) {
